@@ -1,0 +1,34 @@
+#pragma once
+
+#include <QString>
+#include <vector>
+
+namespace mocapcut {
+
+/**
+ * A proposed cut and why it was proposed. For the paper's swing rule, kind says
+ * whether the filtered signal has a maximum or minimum there, swingLeft/Right are
+ * |value - value of the neighbouring opposite extremum| and ratio = min/max.
+ * Other detectors set kind = Score and put their own evidence in score/reason.
+ */
+struct Candidate {
+    enum class Kind { Maximum, Minimum, Score };
+    int frame = 0;
+    Kind kind = Kind::Maximum;
+    float swingLeft = 0.0f;
+    float swingRight = 0.0f;
+    float ratio = 0.0f;
+    float score = 0.0f;
+    QString detector;       ///< detector id ("swing", "ppca", ...)
+
+    bool operator==(const Candidate &o) const
+    {
+        return frame == o.frame && kind == o.kind && swingLeft == o.swingLeft
+            && swingRight == o.swingRight && ratio == o.ratio && score == o.score
+            && detector == o.detector;
+    }
+};
+
+using CandidateList = std::vector<Candidate>;
+
+} // namespace mocapcut

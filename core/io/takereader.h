@@ -1,0 +1,49 @@
+#pragma once
+
+#include "loaderror.h"
+#include "model/take.h"
+
+#include <QByteArray>
+#include <QString>
+
+namespace mocapcut {
+
+/** Hard limits every reader enforces before allocating (see DESIGN §5). */
+struct ReadLimits {
+    qint64 maxFileBytes = qint64(4) * 1024 * 1024 * 1024; ///< 4 GiB
+    int maxJoints = 1024;
+    int maxDepth = 256;
+    qint64 maxFrames = 50'000'000;
+    qint64 maxValues = qint64(1) << 31; ///< frames * channels
+};
+
+/** Reads BVH text into a Take. Never throws; on failure returns false and fills error. */
+class BvhReader {
+public:
+    static bool readFile(const QString &path, Take &out, LoadError &error,
+                         const ProgressCallback &progress = {}, const ReadLimits &limits = {});
+    /** displayName is what error messages call the file. */
+    static bool readData(const QByteArray &data, const QString &displayName, Take &out,
+                         LoadError &error, const ProgressCallback &progress = {},
+                         const ReadLimits &limits = {});
+};
+
+/**
+ * Reads CMU ASF/AMC. path may be the .amc (the .asf is looked for beside it: same
+ * stem prefix before '_', e.g. 02_01.amc -> 02.asf, or the only .asf in the folder)
+ * or asfPath can be given explicitly. The skeleton is converted to BVH conventions
+ * (joint offsets from direction*length, channels in the ASF dof/axis order) so the
+ * rest of MocapCut treats both formats alike.
+ */
+class AsfAmcReader {
+public:
+    static bool readFile(const QString &amcPath, const QString &asfPath, Take &out,
+                         LoadError &error, const ProgressCallback &progress = {},
+                         const ReadLimits &limits = {});
+};
+
+/** Picks the reader from the file extension (.bvh, .amc). */
+bool readTake(const QString &path, Take &out, LoadError &error,
+              const ProgressCallback &progress = {}, const ReadLimits &limits = {});
+
+} // namespace mocapcut

@@ -1,0 +1,21 @@
+#!/bin/sh
+# Installs the Debian 12 packages MocapCut needs to build, test and run.
+# Idempotent: only missing packages are installed. Run as root (or via sudo).
+set -e
+PKGS="cmake g++ ninja-build ccache pkg-config python3 \
+ qt6-base-dev qt6-base-dev-tools qt6-charts-dev libqt6opengl6-dev libqt6charts6-dev \
+ qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n \
+ libgl-dev libegl-dev libglx-mesa0 libgl1-mesa-dri libxkbcommon-dev \
+ libeigen3-dev libbenchmark-dev \
+ xvfb xauth imagemagick fonts-noto-cjk desktop-file-utils"
+missing=""
+for p in $PKGS; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO=sudo
+  echo "Installing:$missing"
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing
+fi

@@ -1,0 +1,62 @@
+# Every tests/<group>/tst_<unit>.cpp is one Qt Test executable registered with CTest.
+#   core/  links mocapcut_core, runs without a display
+#   ui/    links mocapcut_ui, runs on the offscreen platform
+#   gl/    links mocapcut_ui, needs an X server: run under xvfb-run when available
+# Benchmarks (benchmarks/bench_*.cpp) are built but are not tests.
+find_program(XVFB_RUN xvfb-run)
+
+function(mocapcut_add_qtest src group)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  if(group STREQUAL "core")
+    target_link_libraries(${name} PRIVATE mocapcut_core Qt6::Test)
+  else()
+    target_link_libraries(${name} PRIVATE mocapcut_ui Qt6::Test)
+  endif()
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  target_compile_definitions(${name} PRIVATE
+    MOCAPCUT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    MOCAPCUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MOCAPCUT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(TARGET mocapcut-cli)
+    target_compile_definitions(${name} PRIVATE MOCAPCUT_CLI_PATH="$<TARGET_FILE:mocapcut-cli>")
+    add_dependencies(${name} mocapcut-cli)
+  endif()
+  if(group STREQUAL "gl")
+    if(XVFB_RUN)
+      add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
+    else()
+      add_test(NAME ${name} COMMAND ${name})
+    endif()
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS ${group} TIMEOUT 600)
+endfunction()
+
+foreach(group core ui gl)
+  if(group STREQUAL "core" OR TARGET mocapcut_ui)
+    file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/tst_*.cpp)
+    foreach(t ${tests})
+      mocapcut_add_qtest(${t} ${group})
+    endforeach()
+  endif()
+endforeach()
+
+if(MOCAPCUT_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/bench_*.cpp)
+    foreach(b ${benches})
+      get_filename_component(name ${b} NAME_WE)
+      add_executable(${name} ${b})
+      target_link_libraries(${name} PRIVATE mocapcut_core benchmark::benchmark)
+      if(TARGET mocapcut_ui AND name MATCHES "^bench_ui_")
+        target_link_libraries(${name} PRIVATE mocapcut_ui)
+      endif()
+      target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+      target_compile_definitions(${name} PRIVATE MOCAPCUT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    endforeach()
+  endif()
+endif()
