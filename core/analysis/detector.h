@@ -1,0 +1,34 @@
+#pragma once
+
+#include "analysisresult.h"
+#include "detectionparams.h"
+
+#include <QString>
+#include <vector>
+
+namespace mocapcut {
+
+/**
+ * A cut detector. Implementations are stateless and thread-safe; detect() must be
+ * fast enough to rerun while a slider moves (it gets the precomputed features).
+ */
+class Detector {
+public:
+    virtual ~Detector() = default;
+    /** Stable id used in project files and the CLI ("swing", "ppca", ...). */
+    virtual QString id() const = 0;
+    /** Translated name for menus. */
+    virtual QString displayName() const = 0;
+    /** motion/skeleton-level inputs some detectors need beyond Q live in FeatureSignal. */
+    virtual DetectionOutput detect(const FeatureSignal &features, const DetectionParams &params) const = 0;
+
+    /** All registered detectors, the paper's swing rule first. */
+    static const std::vector<const Detector *> &all();
+    /** The detector with this id, or nullptr. */
+    static const Detector *find(const QString &id);
+};
+
+/** Translated one-line explanation of why a candidate was proposed (tooltips, CLI). */
+QString describeCandidate(const Candidate &c, double frameTime);
+
+} // namespace mocapcut
