@@ -1,0 +1,41 @@
+#include "extremasnapper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace mocapcut {
+
+void ExtremaSnapper::setSignal(const std::vector<float> &v)
+{
+    mExtrema.clear();
+    const int n = static_cast<int>(v.size());
+    int i = 1;
+    while (i < n - 1) {
+        // Extend over a plateau of equal values starting at i.
+        int j = i;
+        while (j + 1 < n - 1 && v[static_cast<size_t>(j + 1)] == v[static_cast<size_t>(i)])
+            ++j;
+        const float left = v[static_cast<size_t>(i - 1)];
+        const float right = v[static_cast<size_t>(j + 1)];
+        const float here = v[static_cast<size_t>(i)];
+        if ((here > left && here > right) || (here < left && here < right))
+            mExtrema.push_back((i + j) / 2);
+        i = j + 1;
+    }
+}
+
+int ExtremaSnapper::snap(int frame, double tolerance) const
+{
+    if (mExtrema.empty())
+        return frame;
+    const auto it = std::lower_bound(mExtrema.begin(), mExtrema.end(), frame);
+    int best = -1;
+    if (it != mExtrema.end())
+        best = *it;
+    if (it != mExtrema.begin() && (best < 0 || frame - *(it - 1) < best - frame))
+        best = *(it - 1);
+    return std::abs(best - frame) <= tolerance ? best : frame;
+}
+
+} // namespace mocapcut
