@@ -17,10 +17,18 @@ function(mocapcut_add_qtest src group)
   target_compile_definitions(${name} PRIVATE
     MOCAPCUT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     MOCAPCUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MOCAPCUT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    MOCAPCUT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    MOCAPCUT_CMAKE_COMMAND="${CMAKE_COMMAND}")
   if(TARGET mocapcut-cli)
     target_compile_definitions(${name} PRIVATE MOCAPCUT_CLI_PATH="$<TARGET_FILE:mocapcut-cli>")
     add_dependencies(${name} mocapcut-cli)
+  endif()
+  if(TARGET mocapcut)
+    # Only tests that start the editor wait for it to build.
+    target_compile_definitions(${name} PRIVATE MOCAPCUT_GUI_PATH="$<TARGET_FILE:mocapcut>")
+    if(name MATCHES "^tst_(install|gui)")
+      add_dependencies(${name} mocapcut)
+    endif()
   endif()
   if(group STREQUAL "gl")
     if(XVFB_RUN)
