@@ -19,12 +19,13 @@ struct Candidate {
     float swingRight = 0.0f;
     float ratio = 0.0f;
     float score = 0.0f;
+    float param = 0.0f;     ///< swing rule: the param the ratio was compared with (ratio <= param)
     QString detector;       ///< detector id ("swing", "ppca", ...)
 
     bool operator==(const Candidate &o) const
     {
         return frame == o.frame && kind == o.kind && swingLeft == o.swingLeft
-            && swingRight == o.swingRight && ratio == o.ratio && score == o.score
+            && swingRight == o.swingRight && ratio == o.ratio && score == o.score && param == o.param
             && detector == o.detector;
     }
 };
