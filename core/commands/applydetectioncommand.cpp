@@ -1,0 +1,37 @@
+#include "applydetectioncommand.h"
+
+#include "commandids.h"
+#include "document/motiondocument.h"
+
+#include <QCoreApplication>
+
+namespace mocapcut {
+
+ApplyDetectionCommand::ApplyDetectionCommand(MotionDocument *doc, std::shared_ptr<const DetectionOutput> output,
+                                             QUndoCommand *parent)
+    : QUndoCommand(parent), mDoc(doc), mBefore(doc->cutList()),
+      mAfter(doc->cutList().withCandidates(output ? output->candidates : CandidateList())),
+      mOldOutput(doc->detection()), mNewOutput(std::move(output))
+{
+    int candidates = 0;
+    for (const Cut &c : mAfter.cuts())
+        candidates += c.isConfirmed() ? 0 : 1;
+    setText(QCoreApplication::translate("Commands", "Detect cuts (%n candidate(s))", nullptr, candidates));
+}
+
+void ApplyDetectionCommand::redo()
+{
+    mDoc->doReplaceCuts(mAfter, mNewOutput);
+}
+
+void ApplyDetectionCommand::undo()
+{
+    mDoc->doReplaceCuts(mBefore, mOldOutput);
+}
+
+int ApplyDetectionCommand::id() const
+{
+    return commandId(CommandId::ApplyDetection);
+}
+
+} // namespace mocapcut

@@ -1,0 +1,37 @@
+#pragma once
+
+#include "analysis/analysisresult.h"
+#include "model/cutlist.h"
+
+#include <QUndoCommand>
+#include <memory>
+
+namespace mocapcut {
+
+class MotionDocument;
+
+/**
+ * Replaces the candidates with a detector's output and keeps the confirmed cuts.
+ * Stores the whole cut list before and after (labels and flags included), so
+ * undo restores exactly what was there; one entry however many cuts change.
+ */
+class ApplyDetectionCommand : public QUndoCommand {
+public:
+    ApplyDetectionCommand(MotionDocument *doc, std::shared_ptr<const DetectionOutput> output,
+                          QUndoCommand *parent = nullptr);
+    void redo() override;
+    void undo() override;
+    int id() const override;
+
+    const CutList &before() const { return mBefore; }
+    const CutList &after() const { return mAfter; }
+
+private:
+    MotionDocument *mDoc;
+    CutList mBefore;
+    CutList mAfter;
+    std::shared_ptr<const DetectionOutput> mOldOutput;
+    std::shared_ptr<const DetectionOutput> mNewOutput;
+};
+
+} // namespace mocapcut

@@ -1,0 +1,33 @@
+#include "insertcutcommand.h"
+
+#include "commandids.h"
+#include "document/motiondocument.h"
+
+#include <QCoreApplication>
+
+namespace mocapcut {
+
+InsertCutCommand::InsertCutCommand(MotionDocument *doc, const Cut &cut, QUndoCommand *parent)
+    : QUndoCommand(parent), mDoc(doc), mCut(cut)
+{
+    setText(QCoreApplication::translate("Commands", "Insert cut at frame %1").arg(cut.frame));
+}
+
+void InsertCutCommand::redo()
+{
+    mDoc->doInsertCut(mCut);
+}
+
+void InsertCutCommand::undo()
+{
+    // The merge on remove may have changed the left clip's label only if the halves differ;
+    // after an insert both halves are copies, so removing gives back the original attributes.
+    mDoc->doRemoveCut(mDoc->indexOfCut(mCut.frame));
+}
+
+int InsertCutCommand::id() const
+{
+    return commandId(CommandId::InsertCut);
+}
+
+} // namespace mocapcut

@@ -1,0 +1,50 @@
+#pragma once
+
+#include "model/cut.h"
+
+#include <QUndoCommand>
+
+namespace mocapcut {
+
+class MotionDocument;
+
+/**
+ * Moves a cut between its neighbours; the cut becomes confirmed. With a drag
+ * id >= 0, pushes with the same id merge into this entry until setCommitted();
+ * when the merged move ends where it began the entry becomes obsolete and
+ * QUndoStack drops it. cancel() + QUndoStack::undo() restores the start and
+ * drops the entry too (Escape during a drag).
+ */
+class MoveCutCommand : public QUndoCommand {
+public:
+    /** fromFrame must hold a cut and toFrame pass CutList::canMove(). */
+    MoveCutCommand(MotionDocument *doc, int fromFrame, int toFrame, int dragId = -1,
+                   QUndoCommand *parent = nullptr);
+    void redo() override;
+    void undo() override;
+    int id() const override;
+    bool mergeWith(const QUndoCommand *other) override;
+
+    int dragId() const { return mDragId; }
+    int fromFrame() const { return mFrom; }
+    int toFrame() const { return mTo; }
+    bool isCommitted() const { return mCommitted; }
+    /** The gesture ended (mouse release): stop merging. */
+    void setCommitted(bool committed = true) { mCommitted = committed; }
+    /** The next undo() makes this command obsolete, so the stack deletes it. */
+    void cancel() { mCancelled = true; }
+
+private:
+    void updateText();
+
+    MotionDocument *mDoc;
+    int mFrom;
+    int mTo;
+    int mDragId;
+    CutState mOldState = CutState::Confirmed;
+    bool mCommitted = false;
+    bool mCancelled = false;
+    bool mHaveOldState = false;
+};
+
+} // namespace mocapcut

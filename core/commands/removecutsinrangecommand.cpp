@@ -1,0 +1,29 @@
+#include "removecutsinrangecommand.h"
+
+#include "commandids.h"
+#include "document/motiondocument.h"
+#include "removecutcommand.h"
+
+#include <QCoreApplication>
+
+namespace mocapcut {
+
+RemoveCutsInRangeCommand::RemoveCutsInRangeCommand(MotionDocument *doc, int first, int last, QUndoCommand *parent)
+    : QUndoCommand(parent)
+{
+    const CutList &cuts = doc->cutList();
+    const int begin = cuts.lowerBound(first);
+    const int end = cuts.lowerBound(last + 1);
+    // Highest first: each removal merges into the left clip, which is never one still to be removed.
+    for (int i = end - 1; i >= begin; --i)
+        new RemoveCutCommand(doc, cuts.cut(i).frame, this);
+    setText(QCoreApplication::translate("Commands", "Remove %n cut(s) between frames %1 and %2", nullptr, end - begin)
+                .arg(first).arg(last));
+}
+
+int RemoveCutsInRangeCommand::id() const
+{
+    return commandId(CommandId::RemoveCutsInRange);
+}
+
+} // namespace mocapcut

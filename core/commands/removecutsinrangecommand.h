@@ -1,0 +1,22 @@
+#pragma once
+
+#include <QUndoCommand>
+
+namespace mocapcut {
+
+class MotionDocument;
+
+/**
+ * Removes every cut with first <= frame <= last as one entry: a compound of one
+ * RemoveCutCommand child per cut (QUndoCommand runs children in order on redo
+ * and in reverse on undo), so labels come back exactly.
+ */
+class RemoveCutsInRangeCommand : public QUndoCommand {
+public:
+    RemoveCutsInRangeCommand(MotionDocument *doc, int first, int last, QUndoCommand *parent = nullptr);
+    int id() const override;
+    /** How many cuts it removes (0 means there is nothing to push). */
+    int removedCount() const { return childCount(); }
+};
+
+} // namespace mocapcut

@@ -1,0 +1,69 @@
+#include "setdetectionparamscommand.h"
+
+#include "commandids.h"
+#include "document/motiondocument.h"
+
+#include <QCoreApplication>
+
+namespace mocapcut {
+
+SetDetectionParamsCommand::SetDetectionParamsCommand(MotionDocument *doc, const DetectionParams &params,
+                                                     std::shared_ptr<const DetectionOutput> output, int mergeId,
+                                                     QUndoCommand *parent)
+    : QUndoCommand(parent), mDoc(doc), mOld(doc->detectionParams()), mNew(params),
+      mOldOutput(doc->detection()), mNewOutput(std::move(output)), mMergeId(mergeId)
+{
+    if (mNewOutput) {
+        mBefore = doc->cutList();
+        mAfter = doc->cutList().withCandidates(mNewOutput->candidates);
+    }
+    setText(QCoreApplication::translate("Commands", "Change detection parameters"));
+}
+
+void SetDetectionParamsCommand::redo()
+{
+    mDoc->doSetDetectionParams(mNew);
+    if (mAfter)
+        mDoc->doReplaceCuts(*mAfter, mNewOutput);
+}
+
+void SetDetectionParamsCommand::undo()
+{
+    if (mBefore)
+        mDoc->doReplaceCuts(*mBefore, mOldOutput);
+    mDoc->doSetDetectionParams(mOld);
+}
+
+int SetDetectionParamsCommand::id() const
+{
+    return commandId(CommandId::SetDetectionParams);
+}
+
+bool SetDetectionParamsCommand::mergeWith(const QUndoCommand *other)
+{
+    if (mMergeId < 0 || mCommitted || other->id() != id())
+        return false;
+    const auto *o = static_cast<const SetDetectionParamsCommand *>(other);
+    if (o->mMergeId != mMergeId)
+        return false;
+    // other is already applied; this entry now spans from our start to its end.
+    mNew = o->mNew;
+    if (o->mAfter) {
+        if (!mBefore) {
+            mBefore = o->mBefore;
+            mOldOutput = o->mOldOutput;
+        }
+        mAfter = o->mAfter;
+        mNewOutput = o->mNewOutput;
+    }
+    if (mNew == mOld && (!mAfter || *mAfter == *mBefore)) {
+        // Nothing changed overall; the stack deletes the entry without undo(), so the
+        // detection output the chart shows must go back too.
+        if (mAfter)
+            mDoc->doReplaceCuts(*mBefore, mOldOutput);
+        setObsolete(true);
+    }
+    return true;
+}
+
+} // namespace mocapcut

@@ -1,0 +1,423 @@
+#include "motiondocument.h"
+
+#include "analysis/detector.h"
+#include "commands/applydetectioncommand.h"
+#include "commands/commandids.h"
+#include "commands/confirmcutscommand.h"
+#include "commands/insertcutcommand.h"
+#include "commands/macroguard.h"
+#include "commands/movecutcommand.h"
+#include "commands/removecutcommand.h"
+#include "commands/removecutsinrangecommand.h"
+#include "commands/setclipexcludedcommand.h"
+#include "commands/setcliplabelcommand.h"
+#include "commands/setdetectionparamscommand.h"
+#include "commands/splitclipcommand.h"
+#include "io/projectloader.h"
+
+#include <QFileInfo>
+#include <algorithm>
+
+namespace mocapcut {
+
+MotionDocument::MotionDocument(QObject *parent)
+    : QObject(parent)
+{
+    connect(&mUndoStack, &QUndoStack::cleanChanged, this, &MotionDocument::updateModified);
+}
+
+MotionDocument::MotionDocument(TakeData data, QObject *parent)
+    : MotionDocument(parent)
+{
+    mData = std::move(data);
+    mExtraModified = false;
+}
+
+MotionDocument::~MotionDocument()
+{
+    // Commands hold a raw pointer to this document; drop them before members go.
+    mUndoStack.clear();
+}
+
+double MotionDocument::frameTime() const
+{
+    if (mData.take.motion.frameTime() > 0)
+        return mData.take.motion.frameTime();
+    return mData.features ? mData.features->frameTime : 0.0;
+}
+
+bool MotionDocument::isModified() const
+{
+    return mExtraModified || !mUndoStack.isClean();
+}
+
+void MotionDocument::markSaved()
+{
+    mUndoStack.setClean();
+    setExtraModified(false);
+}
+
+void MotionDocument::setExtraModified(bool modified)
+{
+    mExtraModified = modified;
+    updateModified();
+}
+
+void MotionDocument::updateModified()
+{
+    const bool m = isModified();
+    if (m != mLastModified) {
+        mLastModified = m;
+        emit modifiedChanged(m);
+    }
+}
+
+// --- edit requests ------------------------------------------------------------
+
+EditResult MotionDocument::insertCut(int frame)
+{
+    if (QString why = mData.cuts.canInsert(frame); !why.isEmpty())
+        return EditResult::refused(why);
+    Cut cut;
+    cut.frame = frame;
+    cut.state = CutState::Confirmed;
+    mUndoStack.push(new InsertCutCommand(this, cut));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::removeCut(int frame)
+{
+    if (QString why = mData.cuts.canRemove(frame); !why.isEmpty())
+        return EditResult::refused(why);
+    mUndoStack.push(new RemoveCutCommand(this, frame));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::moveCut(int fromFrame, int toFrame, int dragId)
+{
+    if (QString why = mData.cuts.canMove(fromFrame, toFrame); !why.isEmpty())
+        return EditResult::refused(why);
+    mUndoStack.push(new MoveCutCommand(this, fromFrame, toFrame, dragId));
+    return EditResult::success();
+}
+
+namespace {
+/** The top command, when it is the still-open entry of a gesture. */
+template <typename Command>
+Command *openGesture(QUndoStack &stack, int id, int gestureId)
+{
+    if (stack.index() == 0 || gestureId < 0)
+        return nullptr;
+    auto *cmd = const_cast<QUndoCommand *>(stack.command(stack.index() - 1));
+    if (!cmd || cmd->id() != id)
+        return nullptr;
+    return static_cast<Command *>(cmd);
+}
+}
+
+void MotionDocument::finishDrag(int dragId)
+{
+    if (auto *cmd = openGesture<MoveCutCommand>(mUndoStack, commandId(CommandId::MoveCut), dragId))
+        if (cmd->dragId() == dragId)
+            cmd->setCommitted();
+}
+
+void MotionDocument::cancelDrag(int dragId)
+{
+    if (auto *cmd = openGesture<MoveCutCommand>(mUndoStack, commandId(CommandId::MoveCut), dragId)) {
+        if (cmd->dragId() == dragId && !cmd->isCommitted()) {
+            cmd->cancel();
+            mUndoStack.undo();  // undo() sees the command obsolete afterwards and deletes it
+        }
+    }
+}
+
+EditResult MotionDocument::confirmCuts(const QList<int> &frames, CutState state)
+{
+    std::vector<int> list(frames.begin(), frames.end());
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    if (list.empty())
+        return EditResult::refused(tr("No cuts selected."));
+    bool anyChange = false;
+    for (int f : list) {
+        if (QString why = mData.cuts.canRemove(f); !why.isEmpty())
+            return EditResult::refused(why);
+        anyChange = anyChange || mData.cuts.cut(mData.cuts.indexOf(f)).state != state;
+    }
+    if (!anyChange)
+        return EditResult::refused(state == CutState::Confirmed ? tr("The selected cuts are already confirmed.")
+                                                                : tr("The selected cuts are already candidates."));
+    mUndoStack.push(new ConfirmCutsCommand(this, std::move(list), state));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::setClipLabel(int clipIndex, const QString &label)
+{
+    if (QString why = mData.cuts.checkClipIndex(clipIndex); !why.isEmpty())
+        return EditResult::refused(why);
+    const QString trimmed = label.trimmed();
+    if (mData.cuts.clipAttributes(clipIndex).label == trimmed)
+        return EditResult::refused(tr("Clip %1 already has this label.").arg(clipIndex + 1));
+    mUndoStack.push(new SetClipLabelCommand(this, clipIndex, trimmed));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::setClipExcluded(int clipIndex, bool excluded)
+{
+    if (QString why = mData.cuts.checkClipIndex(clipIndex); !why.isEmpty())
+        return EditResult::refused(why);
+    if (mData.cuts.clipAttributes(clipIndex).excluded == excluded)
+        return EditResult::refused(excluded ? tr("Clip %1 is already excluded.").arg(clipIndex + 1)
+                                            : tr("Clip %1 is already included.").arg(clipIndex + 1));
+    mUndoStack.push(new SetClipExcludedCommand(this, clipIndex, excluded));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::splitClip(int frame)
+{
+    if (QString why = mData.cuts.canInsert(frame); !why.isEmpty())
+        return EditResult::refused(why);
+    mUndoStack.push(new SplitClipCommand(this, frame));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::removeCutsInRange(int first, int last)
+{
+    if (first > last)
+        std::swap(first, last);
+    auto *cmd = new RemoveCutsInRangeCommand(this, first, last);
+    if (cmd->removedCount() == 0) {
+        delete cmd;
+        return EditResult::refused(tr("There are no cuts between frames %1 and %2.").arg(first).arg(last));
+    }
+    mUndoStack.push(cmd);
+    return EditResult::success();
+}
+
+std::shared_ptr<const DetectionOutput> MotionDocument::runDetection(const DetectionParams &params, QString *error) const
+{
+    auto fail = [&](const QString &why) {
+        if (error)
+            *error = why;
+        return std::shared_ptr<const DetectionOutput>();
+    };
+    if (!mData.features)
+        return fail(mData.featureMessage.isEmpty() ? tr("This take has no features to detect cuts on.")
+                                                   : mData.featureMessage);
+    const Detector *detector = Detector::find(params.method);
+    if (!detector)
+        return fail(tr("Unknown detection method \u201c%1\u201d.").arg(params.method));
+    return std::make_shared<const DetectionOutput>(detector->detect(*mData.features, params));
+}
+
+EditResult MotionDocument::applyDetection()
+{
+    QString why;
+    auto output = runDetection(mData.params, &why);
+    if (!output)
+        return EditResult::refused(why);
+    return applyDetection(std::move(output));
+}
+
+EditResult MotionDocument::applyDetection(std::shared_ptr<const DetectionOutput> output)
+{
+    if (!output)
+        return EditResult::refused(tr("There is no detection result to apply."));
+    if (mData.cuts.frameCount() < 2)
+        return EditResult::refused(mData.cuts.canInsert(1));
+    mUndoStack.push(new ApplyDetectionCommand(this, std::move(output)));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::setDetectionParams(const DetectionParams &params, bool redetect, int mergeId)
+{
+    if (!(params.param >= 0.0 && params.param <= 1.0))
+        return EditResult::refused(tr("The jump parameter must be between 0 and 1 (got %1).").arg(params.param));
+    if (!(params.cutoffHz > 0.0))
+        return EditResult::refused(tr("The cut-off frequency must be above 0 Hz (got %1).").arg(params.cutoffHz));
+    if (!(params.minGapSeconds >= 0.0))
+        return EditResult::refused(tr("The minimum gap must not be negative (got %1).").arg(params.minGapSeconds));
+    std::shared_ptr<const DetectionOutput> output;
+    if (redetect) {
+        QString why;
+        output = runDetection(params, &why);
+        if (!output)
+            return EditResult::refused(why);
+    } else if (params == mData.params) {
+        return EditResult::refused(tr("The detection parameters are unchanged."));
+    }
+    mUndoStack.push(new SetDetectionParamsCommand(this, params, std::move(output), mergeId));
+    return EditResult::success();
+}
+
+void MotionDocument::finishParamsChange(int mergeId)
+{
+    if (auto *cmd = openGesture<SetDetectionParamsCommand>(
+            mUndoStack, commandId(CommandId::SetDetectionParams), mergeId))
+        if (cmd->mergeId() == mergeId)
+            cmd->setCommitted();
+}
+
+// --- non-undoable -------------------------------------------------------------
+
+void MotionDocument::adopt(TakeData data)
+{
+    emit aboutToReset();
+    mUndoStack.clear();
+    mData = std::move(data);
+    mExtraModified = false;
+    emit reset();
+    emit cutsChanged();
+    updateModified();
+}
+
+bool MotionDocument::relocate(const QString &newPath, QString *error)
+{
+    TakeData fresh;
+    LoadError why;
+    if (!loadSource(newPath, mData, fresh, why)) {
+        if (error)
+            *error = why.toString();
+        return false;
+    }
+    emit aboutToReset();
+    // Undo entries refer to frames of the old source; after relocation they may be invalid.
+    mUndoStack.clear();
+    mData = std::move(fresh);
+    emit reset();
+    emit cutsChanged();
+    emit sourceStateChanged();
+    setExtraModified(true);
+    return true;
+}
+
+void MotionDocument::setName(const QString &name)
+{
+    if (name == mData.name)
+        return;
+    mData.name = name;
+    emit nameChanged();
+    setExtraModified(true);
+}
+
+void MotionDocument::setBoneMapOverride(const std::optional<BoneMapNames> &names)
+{
+    mData.boneMapOverride = names;
+    emit boneMapOverrideChanged();
+    setExtraModified(true);
+}
+
+void MotionDocument::setFeatures(std::shared_ptr<const FeatureSignal> features, const QString &message)
+{
+    mData.features = std::move(features);
+    mData.featureMessage = message;
+    mData.detection.reset();
+    emit featuresChanged();
+    emit detectionOutputChanged();
+}
+
+// --- mutators -----------------------------------------------------------------
+
+int MotionDocument::doInsertCut(const Cut &cut)
+{
+    const int index = mData.cuts.lowerBound(cut.frame);
+    emit cutAboutToBeInserted(index);
+    emit clipAboutToBeInserted(index + 1);
+    mData.cuts.insert(cut);
+    emit cutInserted(index);
+    emit clipInserted(index + 1);
+    emit clipRangeChanged(index);
+    emit cutsChanged();
+    return index;
+}
+
+CutList::Removed MotionDocument::doRemoveCut(int index)
+{
+    emit cutAboutToBeRemoved(index);
+    emit clipAboutToBeRemoved(index + 1);
+    const ClipAttributes before = mData.cuts.clipAttributes(index);
+    CutList::Removed removed = mData.cuts.remove(index);
+    const ClipAttributes &after = mData.cuts.clipAttributes(index);
+    emit cutRemoved(index);
+    emit clipRemoved(index + 1);
+    emit clipRangeChanged(index);
+    if (after.label != before.label)
+        emit clipLabelChanged(index);
+    if (after.excluded != before.excluded)
+        emit clipExcludedChanged(index);
+    emit cutsChanged();
+    return removed;
+}
+
+int MotionDocument::doRestoreCut(const CutList::Removed &removed)
+{
+    const int index = mData.cuts.lowerBound(removed.cut.frame);
+    const ClipAttributes before = mData.cuts.clipAttributes(index);
+    emit cutAboutToBeInserted(index);
+    emit clipAboutToBeInserted(index + 1);
+    mData.cuts.restore(removed);
+    emit cutInserted(index);
+    emit clipInserted(index + 1);
+    emit clipRangeChanged(index);
+    if (removed.left.label != before.label)
+        emit clipLabelChanged(index);
+    if (removed.left.excluded != before.excluded)
+        emit clipExcludedChanged(index);
+    emit cutsChanged();
+    return index;
+}
+
+void MotionDocument::doMoveCut(int index, int toFrame)
+{
+    const int from = mData.cuts.cut(index).frame;
+    mData.cuts.move(index, toFrame);
+    emit cutMoved(index, from, toFrame);
+    emit clipRangeChanged(index);
+    emit clipRangeChanged(index + 1);
+    emit cutsChanged();
+}
+
+void MotionDocument::doSetCutState(int index, CutState state)
+{
+    mData.cuts.setState(index, state);
+    emit cutStateChanged(index);
+    emit cutsChanged();
+}
+
+void MotionDocument::doSetClipLabel(int clipIndex, const QString &label)
+{
+    mData.cuts.setClipLabel(clipIndex, label);
+    emit clipLabelChanged(clipIndex);
+    emit cutsChanged();
+}
+
+void MotionDocument::doSetClipExcluded(int clipIndex, bool excluded)
+{
+    mData.cuts.setClipExcluded(clipIndex, excluded);
+    emit clipExcludedChanged(clipIndex);
+    emit cutsChanged();
+}
+
+void MotionDocument::doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output)
+{
+    emit cutsAboutToBeReplaced();
+    mData.cuts = std::move(cuts);
+    const bool outputChanged = output != mData.detection;
+    mData.detection = std::move(output);
+    emit cutsReplaced();
+    emit candidatesReplaced();
+    if (outputChanged)
+        emit detectionOutputChanged();
+    emit cutsChanged();
+}
+
+void MotionDocument::doSetDetectionParams(const DetectionParams &params)
+{
+    if (params == mData.params)
+        return;
+    mData.params = params;
+    emit detectionParamsChanged();
+}
+
+} // namespace mocapcut

@@ -1,0 +1,204 @@
+#pragma once
+
+#include "editresult.h"
+#include "takedata.h"
+
+#include <QList>
+#include <QObject>
+#include <QUndoStack>
+#include <memory>
+
+namespace mocapcut {
+
+class InsertCutCommand;
+class RemoveCutCommand;
+class MoveCutCommand;
+class ConfirmCutsCommand;
+class SetClipLabelCommand;
+class SetClipExcludedCommand;
+class ApplyDetectionCommand;
+class SetDetectionParamsCommand;
+class SplitClipCommand;
+
+/**
+ * One take being segmented: its motion, analysis results, cut list with clip
+ * attributes, detection method and parameters, bone-map override, source state
+ * and its own QUndoStack.
+ *
+ * Views read through the const accessors and edit through the request methods
+ * (insertCut(), moveCut(), setClipLabel(), ...): those validate, push exactly
+ * one undo entry (or a macro) and return EditResult; refused edits push nothing.
+ * Only the document emits change signals; the signal indices map 1:1 onto
+ * QAbstractItemModel calls of a cut model and a clip model:
+ *
+ *  - insert cut i:  cutAboutToBeInserted(i), clipAboutToBeInserted(i+1), [change],
+ *                   cutInserted(i), clipInserted(i+1), clipRangeChanged(i)
+ *                   (clip i is split into i and i+1; both keep its label)
+ *  - remove cut i:  cutAboutToBeRemoved(i), clipAboutToBeRemoved(i+1), [change],
+ *                   cutRemoved(i), clipRemoved(i+1), clipRangeChanged(i), clipLabelChanged(i), clipExcludedChanged(i)
+ *  - move cut i:    [change], cutMoved(i, from, to), clipRangeChanged(i), clipRangeChanged(i+1)
+ *                   (a cut never passes its neighbours, so indices do not change)
+ *  - wholesale replacement (detection, parameter change with redetect):
+ *                   cutsAboutToBeReplaced(), [change], cutsReplaced(), candidatesReplaced()
+ *  - load/reload/relocate: aboutToReset(), [change], reset()
+ *
+ * After any change of cuts or clips cutsChanged() is emitted last (coarse, for
+ * repainting a chart). Selection and playhead are not part of the document.
+ */
+class MotionDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit MotionDocument(QObject *parent = nullptr);
+    /** Adopts data built by a loader (see core/io/projectloader.h). */
+    explicit MotionDocument(TakeData data, QObject *parent = nullptr);
+    ~MotionDocument() override;
+
+    // --- reading -------------------------------------------------------------
+    const QString &name() const { return mData.name; }
+    const Take &take() const { return mData.take; }
+    const Skeleton &skeleton() const { return mData.take.skeleton; }
+    const Motion &motion() const { return mData.take.motion; }
+    /** Frame count of the cut list: the motion's, or the recorded one when the source is missing. */
+    int frameCount() const { return mData.cuts.frameCount(); }
+    double frameTime() const;
+    const CutList &cutList() const { return mData.cuts; }
+    int cutCount() const { return mData.cuts.cutCount(); }
+    const Cut &cut(int index) const { return mData.cuts.cut(index); }
+    int clipCount() const { return mData.cuts.clipCount(); }
+    Clip clip(int index) const { return mData.cuts.clip(index); }
+    /** Clip containing frame, -1 outside the take. O(log n). */
+    int clipAt(int frame) const { return mData.cuts.clipAt(frame); }
+    /** Cut at exactly frame, -1 if none. O(log n). */
+    int indexOfCut(int frame) const { return mData.cuts.indexOf(frame); }
+    const std::shared_ptr<const FeatureSignal> &features() const { return mData.features; }
+    const std::shared_ptr<const DetectionOutput> &detection() const { return mData.detection; }
+    const QString &featureMessage() const { return mData.featureMessage; }
+    const DetectionParams &detectionParams() const { return mData.params; }
+    const std::optional<BoneMapNames> &boneMapOverride() const { return mData.boneMapOverride; }
+    const SourceInfo &source() const { return mData.source; }
+    SourceState sourceState() const { return mData.source.state; }
+    /** The whole state as a value (for saving, autosave and tests). */
+    const TakeData &data() const { return mData; }
+
+    QUndoStack *undoStack() { return &mUndoStack; }
+    const QUndoStack *undoStack() const { return &mUndoStack; }
+    /** Unsaved edits: the stack is not clean, or a non-undoable change (bone map, relocate) happened. */
+    bool isModified() const;
+    /** Marks the current state as saved (stack clean). Call only after the file was committed. */
+    void markSaved();
+
+    // --- edit requests: validate, push one undo entry, or refuse with a reason ---
+    /** Inserts a confirmed cut at frame. */
+    EditResult insertCut(int frame);
+    EditResult removeCut(int frame);
+    /**
+     * Moves the cut at fromFrame to toFrame (it becomes confirmed). With dragId >= 0
+     * consecutive moves of the same drag merge into one undo entry until
+     * finishDrag(dragId); a drag ending where it began leaves no entry.
+     */
+    EditResult moveCut(int fromFrame, int toFrame, int dragId = -1);
+    /** Mouse release: the drag's entry stops merging. */
+    void finishDrag(int dragId);
+    /** Escape: puts the cut back where the drag began and leaves no undo entry. */
+    void cancelDrag(int dragId);
+    /** A new drag id, unique within this document. */
+    int newDragId() { return ++mLastDragId; }
+    /** Marks the cuts at frames as confirmed (or back to candidates with state = Candidate). */
+    EditResult confirmCuts(const QList<int> &frames, CutState state = CutState::Confirmed);
+    EditResult setClipLabel(int clipIndex, const QString &label);
+    EditResult setClipExcluded(int clipIndex, bool excluded);
+    /** Inserts a confirmed cut at frame, splitting the clip there (undo text names the clip). */
+    EditResult splitClip(int frame);
+    /** Removes every cut with first <= frame <= last, as one undo entry. */
+    EditResult removeCutsInRange(int first, int last);
+    /**
+     * Runs the detector of detectionParams() on features() and replaces the
+     * candidates with its output, keeping confirmed cuts (one undo entry).
+     */
+    EditResult applyDetection();
+    /** Same with an output computed elsewhere (e.g. on a worker thread). */
+    EditResult applyDetection(std::shared_ptr<const DetectionOutput> output);
+    /**
+     * Changes the parameters; with redetect the candidates follow (same entry).
+     * With mergeId >= 0 consecutive changes merge (slider drag) until finishParamsChange(mergeId).
+     */
+    EditResult setDetectionParams(const DetectionParams &params, bool redetect = true, int mergeId = -1);
+    void finishParamsChange(int mergeId);
+
+    // --- non-undoable state changes (mark the document modified) -------------
+    /** Uses another file for the take (after "Locate…"); cuts are kept, clamped to its length. */
+    bool relocate(const QString &newPath, QString *error = nullptr);
+    /** Replaces everything (load, reload, recovery); clears the undo stack. */
+    void adopt(TakeData data);
+    void setName(const QString &name);
+    /** Stores the override; the caller recomputes features (see setFeatures). */
+    void setBoneMapOverride(const std::optional<BoneMapNames> &names);
+    /** New features (after a bone-map change); detection output is cleared. */
+    void setFeatures(std::shared_ptr<const FeatureSignal> features, const QString &message = {});
+
+    /** The cut list detection would give for output, keeping confirmed cuts (no change made). */
+    CutList cutListWithCandidates(const DetectionOutput &output) const { return mData.cuts.withCandidates(output.candidates); }
+    /** Runs the current detector on the features; null when there are no features or no such detector. */
+    std::shared_ptr<const DetectionOutput> runDetection(const DetectionParams &params, QString *error = nullptr) const;
+
+signals:
+    void cutAboutToBeInserted(int index);
+    void cutInserted(int index);
+    void cutAboutToBeRemoved(int index);
+    void cutRemoved(int index);
+    void cutMoved(int index, int fromFrame, int toFrame);
+    void cutStateChanged(int index);
+    void clipAboutToBeInserted(int index);
+    void clipInserted(int index);
+    void clipAboutToBeRemoved(int index);
+    void clipRemoved(int index);
+    void clipRangeChanged(int index);
+    void clipLabelChanged(int index);
+    void clipExcludedChanged(int index);
+    void cutsAboutToBeReplaced();
+    void cutsReplaced();
+    void candidatesReplaced();
+    void cutsChanged();
+    void detectionParamsChanged();
+    void detectionOutputChanged();
+    void featuresChanged();
+    void boneMapOverrideChanged();
+    void sourceStateChanged();
+    void nameChanged();
+    void aboutToReset();
+    void reset();
+    void modifiedChanged(bool modified);
+
+private:
+    friend class InsertCutCommand;
+    friend class RemoveCutCommand;
+    friend class MoveCutCommand;
+    friend class ConfirmCutsCommand;
+    friend class SetClipLabelCommand;
+    friend class SetClipExcludedCommand;
+    friend class ApplyDetectionCommand;
+    friend class SetDetectionParamsCommand;
+    friend class SplitClipCommand;
+
+    // Mutators: called by commands only; they emit the signals.
+    int doInsertCut(const Cut &cut);
+    CutList::Removed doRemoveCut(int index);
+    int doRestoreCut(const CutList::Removed &removed);
+    void doMoveCut(int index, int toFrame);
+    void doSetCutState(int index, CutState state);
+    void doSetClipLabel(int clipIndex, const QString &label);
+    void doSetClipExcluded(int clipIndex, bool excluded);
+    void doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output);
+    void doSetDetectionParams(const DetectionParams &params);
+
+    void setExtraModified(bool modified);
+    void updateModified();
+
+    TakeData mData;
+    QUndoStack mUndoStack;
+    int mLastDragId = 0;
+    bool mExtraModified = false;
+    bool mLastModified = false;
+};
+
+} // namespace mocapcut

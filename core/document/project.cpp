@@ -1,0 +1,149 @@
+#include "project.h"
+
+#include <QSet>
+#include <algorithm>
+
+namespace mocapcut {
+
+Project::Project(QObject *parent)
+    : QObject(parent)
+{
+}
+
+Project::~Project()
+{
+    // Documents are children, but delete them while the undo group still exists.
+    const QList<MotionDocument *> takes = mTakes;
+    mTakes.clear();
+    qDeleteAll(takes);
+}
+
+void Project::setPath(const QString &path)
+{
+    if (path == mPath)
+        return;
+    mPath = path;
+    emit pathChanged(mPath);
+}
+
+int Project::indexOf(const MotionDocument *doc) const
+{
+    for (int i = 0; i < mTakes.size(); ++i)
+        if (mTakes[i] == doc)
+            return i;
+    return -1;
+}
+
+int Project::indexOfSource(const QString &absolutePath) const
+{
+    for (int i = 0; i < mTakes.size(); ++i)
+        if (mTakes[i]->source().absolutePath == absolutePath)
+            return i;
+    return -1;
+}
+
+int Project::addTake(MotionDocument *doc)
+{
+    const int index = static_cast<int>(mTakes.size());
+    emit takeAboutToBeAdded(index);
+    doc->setParent(this);
+    mTakes.append(doc);
+    mUndoGroup.addStack(doc->undoStack());
+    connect(doc, &MotionDocument::modifiedChanged, this, &Project::updateModified);
+    connect(doc, &MotionDocument::clipLabelChanged, this, &Project::labelVocabularyChanged);
+    connect(doc, &MotionDocument::cutsReplaced, this, &Project::labelVocabularyChanged);
+    connect(doc, &MotionDocument::reset, this, &Project::labelVocabularyChanged);
+    mProjectModified = true;
+    emit takeAdded(index);
+    emit labelVocabularyChanged();
+    updateModified();
+    return index;
+}
+
+void Project::removeTake(int index)
+{
+    if (index < 0 || index >= mTakes.size())
+        return;
+    emit takeAboutToBeRemoved(index);
+    MotionDocument *doc = mTakes.takeAt(index);
+    mUndoGroup.removeStack(doc->undoStack());
+    doc->disconnect(this);
+    delete doc;
+    mProjectModified = true;
+    emit takeRemoved(index);
+    emit labelVocabularyChanged();
+    updateModified();
+}
+
+void Project::clear()
+{
+    while (!mTakes.isEmpty())
+        removeTake(static_cast<int>(mTakes.size()) - 1);
+    mExtraLabels.clear();
+    setPath(QString());
+    mProjectModified = false;
+    emit labelVocabularyChanged();
+    updateModified();
+}
+
+bool Project::isModified() const
+{
+    if (mProjectModified)
+        return true;
+    return std::any_of(mTakes.begin(), mTakes.end(), [](const MotionDocument *d) { return d->isModified(); });
+}
+
+void Project::markSaved()
+{
+    for (MotionDocument *d : std::as_const(mTakes))
+        d->markSaved();
+    mProjectModified = false;
+    updateModified();
+}
+
+void Project::setModified()
+{
+    mProjectModified = true;
+    updateModified();
+}
+
+QStringList Project::labelVocabulary() const
+{
+    QSet<QString> seen;
+    QStringList out;
+    auto add = [&](const QString &l) {
+        if (!l.isEmpty() && !seen.contains(l)) {
+            seen.insert(l);
+            out.append(l);
+        }
+    };
+    for (const MotionDocument *d : mTakes)
+        for (const ClipAttributes &a : d->cutList().allClipAttributes())
+            add(a.label);
+    for (const QString &l : mExtraLabels)
+        add(l);
+    std::sort(out.begin(), out.end(), [](const QString &a, const QString &b) {
+        return QString::localeAwareCompare(a, b) < 0;
+    });
+    return out;
+}
+
+void Project::setExtraLabels(const QStringList &labels)
+{
+    if (labels == mExtraLabels)
+        return;
+    mExtraLabels = labels;
+    setModified();
+    emit labelVocabularyChanged();
+}
+
+void Project::updateModified()
+{
+    const bool m = isModified();
+    if (m != mLastModified) {
+        mLastModified = m;
+        emit modifiedChanged(m);
+    }
+}
+
+} // namespace mocapcut

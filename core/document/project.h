@@ -1,0 +1,81 @@
+#pragma once
+
+#include "motiondocument.h"
+
+#include <QList>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <QUndoGroup>
+#include <memory>
+
+namespace mocapcut {
+
+/**
+ * A segmentation project: a library of takes (one MotionDocument each, each with
+ * its own undo stack), the project file path, the modified state and the label
+ * vocabulary (labels used anywhere in the project, offered for completion).
+ * The project owns its documents (QObject children).
+ */
+class Project : public QObject {
+    Q_OBJECT
+public:
+    explicit Project(QObject *parent = nullptr);
+    ~Project() override;
+
+    /** Absolute path of the project file; empty for an untitled project. */
+    const QString &path() const { return mPath; }
+    void setPath(const QString &path);
+
+    int takeCount() const { return static_cast<int>(mTakes.size()); }
+    MotionDocument *take(int index) const { return mTakes.value(index); }
+    const QList<MotionDocument *> &takes() const { return mTakes; }
+    int indexOf(const MotionDocument *doc) const;
+    /** Index of the take whose source absolute path is path, or -1. */
+    int indexOfSource(const QString &absolutePath) const;
+
+    /** Adds a take (the project takes ownership) at the end; returns its index. */
+    int addTake(MotionDocument *doc);
+    int addTake(TakeData data) { return addTake(new MotionDocument(std::move(data))); }
+    /** Removes and deletes take index (not undoable; marks the project modified). */
+    void removeTake(int index);
+    /** Removes everything and resets path and modified state. */
+    void clear();
+
+    /** All stacks of the project, for the Edit menu (the UI sets the active stack). */
+    QUndoGroup *undoGroup() { return &mUndoGroup; }
+
+    /** Any take modified, or a project-level change (take added/removed). */
+    bool isModified() const;
+    /** After a committed save: every stack clean, project-level changes cleared. */
+    void markSaved();
+    /** Project-level change that is not on any undo stack. */
+    void setModified();
+
+    /** Sorted, unique, non-empty labels used in any clip of the project plus extra ones. */
+    QStringList labelVocabulary() const;
+    /** Labels remembered without being used (kept in the project file). */
+    const QStringList &extraLabels() const { return mExtraLabels; }
+    void setExtraLabels(const QStringList &labels);
+
+signals:
+    void pathChanged(const QString &path);
+    void takeAboutToBeAdded(int index);
+    void takeAdded(int index);
+    void takeAboutToBeRemoved(int index);
+    void takeRemoved(int index);
+    void modifiedChanged(bool modified);
+    void labelVocabularyChanged();
+
+private:
+    void updateModified();
+
+    QString mPath;
+    QList<MotionDocument *> mTakes;
+    QUndoGroup mUndoGroup;
+    QStringList mExtraLabels;
+    bool mProjectModified = false;
+    bool mLastModified = false;
+};
+
+} // namespace mocapcut

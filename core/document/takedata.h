@@ -1,0 +1,61 @@
+#pragma once
+
+#include "analysis/analysisresult.h"
+#include "analysis/bonemap.h"
+#include "analysis/detectionparams.h"
+#include "model/cutlist.h"
+#include "model/take.h"
+
+#include <QByteArray>
+#include <QString>
+#include <array>
+#include <memory>
+#include <optional>
+#include <utility>
+
+namespace mocapcut {
+
+/** Joint names (from, to) per feature bone, as the user set them; stored in the project. */
+using BoneMapNames = std::array<std::pair<QString, QString>, kFeatureBoneCount>;
+
+/** Whether the source take file behind a document is usable. */
+enum class SourceState {
+    Ok,       ///< loaded, matches what the project recorded
+    Missing,  ///< the file is not there (or unreadable): cuts kept, relocate() it
+    Changed   ///< loaded, but its SHA-256 or frame count differs from the project's record
+};
+
+/** Where a take came from and what the project knew about it. */
+struct SourceInfo {
+    QString absolutePath;
+    QString relativePath;   ///< relative to the project file (as saved); may be empty
+    QByteArray sha256;      ///< hex, of the file as last loaded or saved
+    int frameCount = 0;     ///< as last loaded or saved
+    SourceState state = SourceState::Ok;
+    QString stateMessage;   ///< translated detail for Missing/Changed ("file not found: ...")
+
+    bool operator==(const SourceInfo &o) const
+    {
+        return absolutePath == o.absolutePath && relativePath == o.relativePath && sha256 == o.sha256
+            && frameCount == o.frameCount && state == o.state;
+    }
+};
+
+/**
+ * Everything a MotionDocument holds, as a plain value. Loaders build it on a
+ * worker thread (no QObjects involved); MotionDocument::adopt() swaps it in on
+ * the caller's thread.
+ */
+struct TakeData {
+    QString name;                                    ///< display name (file base name by default)
+    Take take;                                       ///< empty skeleton/motion when the source is missing
+    std::shared_ptr<const FeatureSignal> features;   ///< null when missing or bone map incomplete
+    std::shared_ptr<const DetectionOutput> detection;///< last detection run (chart); may be null
+    QString featureMessage;                          ///< why features is null (bone map problem), translated
+    CutList cuts;
+    DetectionParams params;
+    std::optional<BoneMapNames> boneMapOverride;
+    SourceInfo source;
+};
+
+} // namespace mocapcut

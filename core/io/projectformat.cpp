@@ -1,0 +1,77 @@
+#include "projectformat.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <functional>
+#include <vector>
+
+namespace mocapcut {
+namespace ProjectFormat {
+
+namespace {
+
+/** v1 -> v2: the single "take" becomes the first entry of "takes"; cut frames become confirmed cuts. */
+bool migrate1to2(QJsonObject &root, QString *error)
+{
+    const QJsonValue takeValue = root.value(QStringLiteral("take"));
+    if (!takeValue.isObject()) {
+        *error = QCoreApplication::translate("ProjectFormat", "version 1 file without a \u201ctake\u201d object");
+        return false;
+    }
+    const QJsonObject v1 = takeValue.toObject();
+    QJsonObject take;
+    const QString source = v1.value(QStringLiteral("source")).toString();
+    take.insert(QStringLiteral("name"), v1.value(QStringLiteral("name")).toString());
+    QJsonObject src;
+    src.insert(QStringLiteral("relative"), source);
+    src.insert(QStringLiteral("absolute"), QString());
+    src.insert(QStringLiteral("sha256"), QString());
+    src.insert(QStringLiteral("frameCount"), v1.value(QStringLiteral("frames")));
+    take.insert(QStringLiteral("source"), src);
+    take.insert(QStringLiteral("boneMap"), QJsonValue::Null);
+    QJsonObject detection;
+    detection.insert(QStringLiteral("method"), QStringLiteral("swing"));
+    detection.insert(QStringLiteral("param"), 0.5);
+    detection.insert(QStringLiteral("cutoffHz"), 0.5);
+    detection.insert(QStringLiteral("minGapSeconds"), 0.0);
+    take.insert(QStringLiteral("detection"), detection);
+    QJsonArray cuts;
+    for (const QJsonValue &f : v1.value(QStringLiteral("cuts")).toArray()) {
+        QJsonObject cut;
+        cut.insert(QStringLiteral("frame"), f);
+        cut.insert(QStringLiteral("state"), QStringLiteral("confirmed"));
+        cuts.append(cut);
+    }
+    take.insert(QStringLiteral("cuts"), cuts);
+    if (v1.contains(QStringLiteral("labels"))) {
+        QJsonArray clips;
+        for (const QJsonValue &l : v1.value(QStringLiteral("labels")).toArray()) {
+            QJsonObject clip;
+            clip.insert(QStringLiteral("label"), l);
+            clip.insert(QStringLiteral("excluded"), false);
+            clips.append(clip);
+        }
+        take.insert(QStringLiteral("clips"), clips);
+    }
+    root.remove(QStringLiteral("take"));
+    root.insert(QStringLiteral("takes"), QJsonArray{take});
+    root.insert(QStringLiteral("labels"), QJsonArray());
+    root.insert(QStringLiteral("formatVersion"), 2);
+    return true;
+}
+
+} // namespace
+
+bool migrate(QJsonObject &root, int fromVersion, QString *error)
+{
+    // steps[i] upgrades version i + 1 to i + 2. Append new steps; never edit old ones.
+    static const std::vector<std::function<bool(QJsonObject &, QString *)>> steps{migrate1to2};
+    for (int v = fromVersion; v < kCurrentVersion; ++v) {
+        if (!steps[static_cast<size_t>(v - 1)](root, error))
+            return false;
+    }
+    return true;
+}
+
+} // namespace ProjectFormat
+} // namespace mocapcut

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <QJsonObject>
+#include <QString>
+
+namespace mocapcut {
+
+/**
+ * The project file format: JSON with "format": "mocapcut-project" and an
+ * integer "formatVersion".
+ *
+ * Version 1 (MocapCut 0.0.x, one take per file, kept readable forever; sample in
+ * tests/data/projects/v1_single_take.mocapcut):
+ *   { "format": "mocapcut-project", "formatVersion": 1, "generator": "...",
+ *     "take": { "source": "<path relative to the project>", "frames": N,
+ *               "cuts": [120, 560, ...],            // frames, all user cuts
+ *               "labels": ["walk", "", "kick"] } }  // optional, one per clip
+ *
+ * Version 2 (current): a library of takes.
+ *   { "format": "mocapcut-project", "formatVersion": 2, "generator": "MocapCut 0.1.0",
+ *     "labels": [...],                                  // remembered vocabulary
+ *     "takes": [ {
+ *        "name": "13_29",
+ *        "source": { "relative": "...", "absolute": "...", "sha256": "<hex>", "frameCount": N },
+ *        "boneMap": null | { "<featureBoneId>": ["fromJoint", "toJoint"], ... },  // user override
+ *        "detection": { "method": "swing", "param": 0.5, "cutoffHz": 0.5, "minGapSeconds": 0 },
+ *        "cuts": [ { "frame": 120, "state": "confirmed" },
+ *                  { "frame": 300, "state": "candidate",
+ *                    "evidence": { "kind": "maximum"|"minimum"|"score", "swingLeft": .., "swingRight": ..,
+ *                                  "ratio": .., "score": .., "detector": "swing" } } ],
+ *        "clips": [ { "label": "walk", "excluded": false }, ... ]   // cuts + 1 entries
+ *     } ] }
+ */
+namespace ProjectFormat {
+
+inline const char *formatName() { return "mocapcut-project"; }
+constexpr int kCurrentVersion = 2;
+constexpr int kOldestVersion = 1;
+/** File name suffix of project files (without dot). */
+inline QString suffix() { return QStringLiteral("mocapcut"); }
+
+/**
+ * Brings a parsed document of version `fromVersion` up to kCurrentVersion in
+ * ordered steps (1 -> 2 -> ...), each step a pure JSON rewrite. Returns false
+ * with a translated reason when a step finds something it cannot convert.
+ */
+bool migrate(QJsonObject &root, int fromVersion, QString *error);
+
+} // namespace ProjectFormat
+} // namespace mocapcut

@@ -1,0 +1,213 @@
+#include "projectloader.h"
+
+#include "analysis/detector.h"
+#include "analysis/featureextractor.h"
+#include "document/project.h"
+#include "takereader.h"
+
+#include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+namespace mocapcut {
+
+QByteArray sha256OfFile(const QString &path, QString *error)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        if (error)
+            *error = f.errorString();
+        return {};
+    }
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    if (!hash.addData(&f)) {
+        if (error)
+            *error = f.errorString();
+        return {};
+    }
+    return hash.result().toHex();
+}
+
+std::shared_ptr<const FeatureSignal> featuresForTake(const Take &take, const std::optional<BoneMapNames> &boneMapOverride,
+                                                     QString *message, const ProgressCallback &progress)
+{
+    const BoneMapResult map = boneMapOverride ? boneMapFromNames(take.skeleton, *boneMapOverride)
+                                              : detectBoneMap(take.skeleton);
+    if (!map.ok()) {
+        if (message)
+            *message = map.message;
+        return nullptr;
+    }
+    auto features = std::make_shared<FeatureSignal>();
+    QString why;
+    if (!computeFeatures(take, map.map, *features, &why, progress)) {
+        if (message)
+            *message = why;
+        return nullptr;
+    }
+    return features;
+}
+
+namespace {
+std::shared_ptr<const DetectionOutput> detectOn(const FeatureSignal *features, const DetectionParams &params)
+{
+    if (!features)
+        return nullptr;
+    const Detector *detector = Detector::find(params.method);
+    if (!detector)
+        return nullptr;
+    return std::make_shared<const DetectionOutput>(detector->detect(*features, params));
+}
+}
+
+bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, LoadError &error,
+                const ProgressCallback &progress)
+{
+    Take take;
+    // Reading dominates; leave the last 10 % of the progress range to the features.
+    ProgressCallback readProgress;
+    if (progress)
+        readProgress = [&](qint64 done, qint64 total) { return progress(total > 0 ? done * 900 / total : 0, 1000); };
+    if (!readTake(path, take, error, readProgress))
+        return false;
+    QString hashError;
+    const QByteArray sha = sha256OfFile(path, &hashError);
+    if (sha.isEmpty()) {
+        error.file = path;
+        error.message = QCoreApplication::translate("ProjectLoader", "Cannot read %1: %2").arg(path, hashError);
+        return false;
+    }
+    TakeData d;
+    d.name = recorded.name.isEmpty() ? QFileInfo(path).completeBaseName() : recorded.name;
+    d.params = recorded.params;
+    d.boneMapOverride = recorded.boneMapOverride;
+    d.cuts = recorded.cuts;
+    const int frames = take.motion.frameCount();
+    QStringList changes;
+    if (!recorded.source.sha256.isEmpty() && recorded.source.sha256 != sha)
+        changes << QCoreApplication::translate("ProjectLoader", "its contents differ from when the project was saved (SHA-256)");
+    if (recorded.source.frameCount > 0 && recorded.source.frameCount != frames)
+        changes << QCoreApplication::translate("ProjectLoader", "it has %1 frames instead of %2")
+                       .arg(frames).arg(recorded.source.frameCount);
+    if (d.cuts.frameCount() == 0 && recorded.source.frameCount == 0)
+        d.cuts = CutList(frames);
+    const int dropped = d.cuts.setFrameCount(frames);
+    if (dropped > 0)
+        changes << QCoreApplication::translate("ProjectLoader", "%n cut(s) beyond its last frame were dropped", nullptr, dropped);
+    d.source.absolutePath = QFileInfo(path).absoluteFilePath();
+    d.source.relativePath = recorded.source.relativePath;
+    d.source.sha256 = sha;
+    d.source.frameCount = frames;
+    if (!changes.isEmpty()) {
+        d.source.state = SourceState::Changed;
+        d.source.stateMessage = QCoreApplication::translate("ProjectLoader", "%1 has changed: %2")
+                                    .arg(QDir::toNativeSeparators(d.source.absolutePath),
+                                         changes.join(QCoreApplication::translate("ProjectLoader", "; ")));
+    }
+    QString featureMessage;
+    ProgressCallback featureProgress;
+    if (progress)
+        featureProgress = [&](qint64 done, qint64 total) { return progress(900 + (total > 0 ? done * 100 / total : 0), 1000); };
+    d.features = featuresForTake(take, d.boneMapOverride, &featureMessage, featureProgress);
+    if (!d.features && featureMessage.isEmpty()) {
+        error.file = path;
+        error.cancelled = true;
+        return false;
+    }
+    d.featureMessage = featureMessage;
+    d.detection = detectOn(d.features.get(), d.params);
+    d.take = std::move(take);
+    out = std::move(d);
+    return true;
+}
+
+bool loadNewTake(const QString &path, TakeData &out, LoadError &error, bool detect, const ProgressCallback &progress,
+                 const DetectionParams &params)
+{
+    TakeData recorded;
+    recorded.params = params;
+    if (!loadSource(path, recorded, out, error, progress))
+        return false;
+    if (detect && out.detection)
+        out.cuts = out.cuts.withCandidates(out.detection->candidates);
+    return true;
+}
+
+bool loadProject(const QString &path, LoadedProject &out, LoadError &error, const ProgressCallback &progress)
+{
+    out = LoadedProject();
+    out.path = QFileInfo(path).absoluteFilePath();
+    if (!ProjectReader::readFile(out.path, out.data, error))
+        return false;
+    const QString dir = QFileInfo(out.path).absolutePath();
+    const qint64 total = static_cast<qint64>(out.data.takes.size()) * 1000;
+    for (size_t i = 0; i < out.data.takes.size(); ++i) {
+        TakeData &recorded = out.data.takes[i];
+        QStringList candidates;
+        if (!recorded.source.relativePath.isEmpty())
+            candidates << QDir::cleanPath(QDir(dir).absoluteFilePath(recorded.source.relativePath));
+        if (!recorded.source.absolutePath.isEmpty() && !candidates.contains(recorded.source.absolutePath))
+            candidates << recorded.source.absolutePath;
+        ProgressCallback takeProgress;
+        if (progress)
+            takeProgress = [&, i](qint64 done, qint64) { return progress(static_cast<qint64>(i) * 1000 + done, total); };
+        bool loaded = false;
+        LoadError lastError;
+        for (const QString &p : candidates) {
+            if (!QFileInfo::exists(p))
+                continue;
+            TakeData fresh;
+            LoadError e;
+            if (loadSource(p, recorded, fresh, e, takeProgress)) {
+                if (fresh.source.state == SourceState::Changed)
+                    out.warnings << fresh.source.stateMessage;
+                recorded = std::move(fresh);
+                loaded = true;
+                break;
+            }
+            if (e.cancelled) {
+                error = e;
+                return false;
+            }
+            lastError = e;
+        }
+        if (!loaded) {
+            recorded.source.state = SourceState::Missing;
+            if (lastError.isError())
+                recorded.source.stateMessage = QCoreApplication::translate("ProjectLoader", "%1 cannot be read: %2")
+                                                   .arg(QDir::toNativeSeparators(recorded.source.absolutePath), lastError.toString());
+            else
+                recorded.source.stateMessage = QCoreApplication::translate("ProjectLoader", "%1 was not found; its cuts are kept. Use Locate\u2026 to point to the file.")
+                                                   .arg(QDir::toNativeSeparators(recorded.source.absolutePath));
+            out.warnings << recorded.source.stateMessage;
+        }
+    }
+    return true;
+}
+
+void applyLoadedProject(Project &project, LoadedProject loaded)
+{
+    project.clear();
+    for (TakeData &t : loaded.data.takes)
+        project.addTake(std::move(t));
+    project.setExtraLabels(loaded.data.extraLabels);
+    project.setPath(loaded.path);
+    // A migrated file is not modified by opening it: saving will write the current version.
+    project.markSaved();
+}
+
+QString describeSourceState(const SourceInfo &source)
+{
+    switch (source.state) {
+    case SourceState::Ok:
+        return QCoreApplication::translate("ProjectLoader", "OK");
+    case SourceState::Missing:
+    case SourceState::Changed:
+        return source.stateMessage;
+    }
+    return {};
+}
+
+} // namespace mocapcut

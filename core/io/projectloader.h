@@ -1,0 +1,73 @@
+#pragma once
+
+#include "document/takedata.h"
+#include "loaderror.h"
+#include "projectreader.h"
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+#include <vector>
+
+namespace mocapcut {
+
+class Project;
+
+/**
+ * Loading is a factory (DESIGN §5): these functions parse everything into plain
+ * values and touch no QObject, so they can run on a worker thread
+ * (QtConcurrent::run); the caller then swaps the result into a Project or
+ * MotionDocument on its own thread. progress may be empty; returning false from
+ * it cancels (error.cancelled = true).
+ */
+
+/** Hex SHA-256 of a file, empty (and *error set) when it cannot be read. */
+QByteArray sha256OfFile(const QString &path, QString *error = nullptr);
+
+/**
+ * Computes features for take, using the override when given and the
+ * automatic bone map otherwise. Returns null with *message saying which bones
+ * are missing when the map is incomplete.
+ */
+std::shared_ptr<const FeatureSignal> featuresForTake(const Take &take, const std::optional<BoneMapNames> &boneMapOverride,
+                                                     QString *message, const ProgressCallback &progress = {});
+
+/**
+ * Reads the source at path into data: take, SHA-256, features and the chart's
+ * detection output for data.params. data's cuts, labels and parameters are kept;
+ * cuts beyond the new frame count are dropped. Sets data.source.state to Ok, or
+ * Changed when data.source recorded a different hash or frame count (message
+ * says what). Returns false (data untouched) when the file cannot be read.
+ */
+bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, LoadError &error,
+                const ProgressCallback &progress = {});
+
+/**
+ * A take to add to a project: reads path, computes features and, with detect,
+ * starts from the detector's candidates (not an undo entry).
+ */
+bool loadNewTake(const QString &path, TakeData &out, LoadError &error, bool detect = true,
+                 const ProgressCallback &progress = {}, const DetectionParams &params = {});
+
+/** A project file with every take loaded (or marked missing). */
+struct LoadedProject {
+    QString path;                 ///< absolute path of the project file
+    ProjectData data;             ///< takes[i] are complete TakeData values
+    QStringList warnings;         ///< translated: missing / changed sources, dropped cuts
+};
+
+/**
+ * Reads the project file and each take's source (relative path first, then
+ * the absolute one). A source that cannot be read leaves its take Missing with
+ * its cuts; a changed one is loaded and marked Changed. Fails only when the
+ * project file itself is unreadable, or on cancel.
+ */
+bool loadProject(const QString &path, LoadedProject &out, LoadError &error, const ProgressCallback &progress = {});
+
+/** Replaces project's contents with a loaded project (call on project's thread). */
+void applyLoadedProject(Project &project, LoadedProject loaded);
+
+/** Translated one-line status of a take's source for the takes dock and `project show`. */
+QString describeSourceState(const SourceInfo &source);
+
+} // namespace mocapcut

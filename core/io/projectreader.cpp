@@ -1,0 +1,378 @@
+#include "projectreader.h"
+
+#include "projectformat.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonParseError>
+#include <cmath>
+
+namespace mocapcut {
+
+namespace {
+
+/** 1-based line and column of a byte offset. */
+void lineColumn(const QByteArray &data, int offset, int &line, int &column)
+{
+    line = 1;
+    column = 1;
+    const int end = std::min(offset, static_cast<int>(data.size()));
+    for (int i = 0; i < end; ++i) {
+        if (data[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+}
+
+/** Walks the JSON tree and remembers where it is for messages. */
+class Parser {
+public:
+    QString error;
+
+    bool fail(const QString &where, const QString &what)
+    {
+        error = QCoreApplication::translate("ProjectReader", "%1: %2").arg(where, what);
+        return false;
+    }
+
+    bool getObject(const QJsonObject &o, const char *key, const QString &where, QJsonObject &out, bool optional = false)
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined() && optional)
+            return true;
+        if (!v.isObject())
+            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), v));
+        out = v.toObject();
+        return true;
+    }
+    bool getArray(const QJsonObject &o, const char *key, const QString &where, QJsonArray &out, bool optional = false)
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined() && optional)
+            return true;
+        if (!v.isArray())
+            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an array"), v));
+        out = v.toArray();
+        return true;
+    }
+    bool getString(const QJsonObject &o, const char *key, const QString &where, QString &out, bool optional = false)
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined() && optional)
+            return true;
+        if (!v.isString())
+            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "a string"), v));
+        out = v.toString();
+        return true;
+    }
+    bool getBool(const QJsonObject &o, const char *key, const QString &where, bool &out, bool optional = false)
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined() && optional)
+            return true;
+        if (!v.isBool())
+            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "true or false"), v));
+        out = v.toBool();
+        return true;
+    }
+    bool getNumber(const QJsonObject &o, const char *key, const QString &where, double &out, bool optional = false)
+    {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined() && optional)
+            return true;
+        if (!v.isDouble() || !std::isfinite(v.toDouble()))
+            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "a number"), v));
+        out = v.toDouble();
+        return true;
+    }
+    bool getInt(const QJsonValue &v, const QString &where, int &out)
+    {
+        const double d = v.toDouble();
+        if (!v.isDouble() || d != std::floor(d) || d < -2147483647.0 || d > 2147483647.0)
+            return fail(where, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an integer"), v));
+        out = static_cast<int>(d);
+        return true;
+    }
+    bool getInt(const QJsonObject &o, const char *key, const QString &where, int &out)
+    {
+        return getInt(o.value(QLatin1String(key)), where + QLatin1Char('.') + QLatin1String(key), out);
+    }
+
+    static QString typeName(const QJsonValue &v)
+    {
+        switch (v.type()) {
+        case QJsonValue::Null: return QStringLiteral("null");
+        case QJsonValue::Bool: return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+        case QJsonValue::Double: return QString::number(v.toDouble());
+        case QJsonValue::String: return QLatin1Char('"') + v.toString().left(40) + QLatin1Char('"');
+        case QJsonValue::Array: return QCoreApplication::translate("ProjectReader", "an array");
+        case QJsonValue::Object: return QCoreApplication::translate("ProjectReader", "an object");
+        case QJsonValue::Undefined: break;
+        }
+        return QCoreApplication::translate("ProjectReader", "nothing");
+    }
+    QString typeMessage(const char *expected, const QJsonValue &v)
+    {
+        return QCoreApplication::translate("ProjectReader", "expected %1, found %2")
+            .arg(QCoreApplication::translate("ProjectReader", expected), typeName(v));
+    }
+
+    bool parseTake(const QJsonObject &o, const QString &where, const QString &projectDir, TakeData &take)
+    {
+        QJsonObject src;
+        if (!getString(o, "name", where, take.name, true) || !getObject(o, "source", where, src))
+            return false;
+        const QString srcWhere = where + QStringLiteral(".source");
+        QString sha;
+        if (!getString(src, "relative", srcWhere, take.source.relativePath, true)
+            || !getString(src, "absolute", srcWhere, take.source.absolutePath, true)
+            || !getString(src, "sha256", srcWhere, sha, true)
+            || !getInt(src, "frameCount", srcWhere, take.source.frameCount))
+            return false;
+        take.source.sha256 = sha.toLatin1();
+        if (take.source.frameCount < 0)
+            return fail(srcWhere + QStringLiteral(".frameCount"),
+                        QCoreApplication::translate("ProjectReader", "negative frame count %1").arg(take.source.frameCount));
+        if (take.source.relativePath.isEmpty() && take.source.absolutePath.isEmpty())
+            return fail(srcWhere, QCoreApplication::translate("ProjectReader", "no source path"));
+        if (take.source.absolutePath.isEmpty())
+            take.source.absolutePath = QDir::cleanPath(QDir(projectDir).absoluteFilePath(take.source.relativePath));
+        if (take.name.isEmpty())
+            take.name = QFileInfo(take.source.absolutePath).completeBaseName();
+
+        const QJsonValue bm = o.value(QStringLiteral("boneMap"));
+        if (bm.isObject()) {
+            BoneMapNames names;
+            const QJsonObject m = bm.toObject();
+            for (int b = 0; b < kFeatureBoneCount; ++b) {
+                const QString id = featureBoneId(static_cast<FeatureBone>(b));
+                const QJsonArray pair = m.value(id).toArray();
+                if (pair.size() != 2 || !pair[0].isString() || !pair[1].isString())
+                    return fail(where + QStringLiteral(".boneMap.") + id,
+                                QCoreApplication::translate("ProjectReader", "expected [\"fromJoint\", \"toJoint\"]"));
+                names[static_cast<size_t>(b)] = {pair[0].toString(), pair[1].toString()};
+            }
+            take.boneMapOverride = names;
+        } else if (!bm.isNull() && !bm.isUndefined()) {
+            return fail(where + QStringLiteral(".boneMap"), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object or null"), bm));
+        }
+
+        QJsonObject det;
+        if (!getObject(o, "detection", where, det, true))
+            return false;
+        const QString detWhere = where + QStringLiteral(".detection");
+        if (!getString(det, "method", detWhere, take.params.method, true)
+            || !getNumber(det, "param", detWhere, take.params.param, true)
+            || !getNumber(det, "cutoffHz", detWhere, take.params.cutoffHz, true)
+            || !getNumber(det, "minGapSeconds", detWhere, take.params.minGapSeconds, true))
+            return false;
+        if (take.params.param < 0.0 || take.params.param > 1.0)
+            return fail(detWhere + QStringLiteral(".param"),
+                        QCoreApplication::translate("ProjectReader", "%1 is not between 0 and 1").arg(take.params.param));
+        if (take.params.cutoffHz <= 0.0)
+            return fail(detWhere + QStringLiteral(".cutoffHz"),
+                        QCoreApplication::translate("ProjectReader", "%1 Hz is not above 0").arg(take.params.cutoffHz));
+
+        QJsonArray cutsJson;
+        if (!getArray(o, "cuts", where, cutsJson))
+            return false;
+        const int frames = take.source.frameCount;
+        std::vector<Cut> cuts;
+        cuts.reserve(static_cast<size_t>(cutsJson.size()));
+        for (int i = 0; i < cutsJson.size(); ++i) {
+            const QString cw = QStringLiteral("%1.cuts[%2]").arg(where).arg(i);
+            if (!cutsJson[i].isObject())
+                return fail(cw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), cutsJson[i]));
+            const QJsonObject c = cutsJson[i].toObject();
+            Cut cut;
+            QString state;
+            if (!getInt(c, "frame", cw, cut.frame) || !getString(c, "state", cw, state))
+                return false;
+            if (state == QLatin1String("confirmed"))
+                cut.state = CutState::Confirmed;
+            else if (state == QLatin1String("candidate"))
+                cut.state = CutState::Candidate;
+            else
+                return fail(cw + QStringLiteral(".state"),
+                            QCoreApplication::translate("ProjectReader", "expected \"confirmed\" or \"candidate\", found \"%1\"").arg(state));
+            if (cut.frame < 1 || cut.frame > frames - 1)
+                return fail(cw + QStringLiteral(".frame"),
+                            QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
+                                .arg(cut.frame).arg(frames - 1));
+            if (!cuts.empty() && cut.frame <= cuts.back().frame)
+                return fail(cw + QStringLiteral(".frame"),
+                            QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)")
+                                .arg(cut.frame).arg(cuts.back().frame));
+            QJsonObject ev;
+            if (!getObject(c, "evidence", cw, ev, true))
+                return false;
+            if (!ev.isEmpty()) {
+                const QString ew = cw + QStringLiteral(".evidence");
+                QString kind;
+                double sl = 0, sr = 0, ratio = 0, score = 0, param = 0;
+                cut.evidence.frame = cut.frame;
+                if (!getString(ev, "kind", ew, kind, true) || !getNumber(ev, "swingLeft", ew, sl, true)
+                    || !getNumber(ev, "swingRight", ew, sr, true) || !getNumber(ev, "ratio", ew, ratio, true)
+                    || !getNumber(ev, "score", ew, score, true) || !getNumber(ev, "param", ew, param, true) || !getString(ev, "detector", ew, cut.evidence.detector, true))
+                    return false;
+                cut.evidence.kind = kind == QLatin1String("minimum") ? Candidate::Kind::Minimum
+                    : kind == QLatin1String("score")                 ? Candidate::Kind::Score
+                                                                     : Candidate::Kind::Maximum;
+                cut.evidence.swingLeft = static_cast<float>(sl);
+                cut.evidence.swingRight = static_cast<float>(sr);
+                cut.evidence.ratio = static_cast<float>(ratio);
+                cut.evidence.score = static_cast<float>(score);
+                cut.evidence.param = static_cast<float>(param);
+            }
+            cuts.push_back(cut);
+        }
+
+        QJsonArray clipsJson;
+        if (!getArray(o, "clips", where, clipsJson, true))
+            return false;
+        std::vector<ClipAttributes> clips;
+        const int clipCount = frames > 0 ? static_cast<int>(cuts.size()) + 1 : 0;
+        if (o.contains(QStringLiteral("clips"))) {
+            if (clipsJson.size() != clipCount)
+                return fail(where + QStringLiteral(".clips"),
+                            QCoreApplication::translate("ProjectReader", "%1 entries for %n clip(s)", nullptr, clipCount)
+                                .arg(clipsJson.size()));
+            for (int i = 0; i < clipsJson.size(); ++i) {
+                const QString kw = QStringLiteral("%1.clips[%2]").arg(where).arg(i);
+                if (!clipsJson[i].isObject())
+                    return fail(kw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), clipsJson[i]));
+                ClipAttributes a;
+                if (!getString(clipsJson[i].toObject(), "label", kw, a.label, true)
+                    || !getBool(clipsJson[i].toObject(), "excluded", kw, a.excluded, true))
+                    return false;
+                clips.push_back(a);
+            }
+        }
+        take.cuts = CutList::fromCuts(frames, std::move(cuts), std::move(clips));
+        return true;
+    }
+};
+
+} // namespace
+
+bool ProjectReader::readFile(const QString &path, ProjectData &out, LoadError &error)
+{
+    error = LoadError();
+    error.file = path;
+    QFile f(path);
+    if (!f.exists()) {
+        error.message = QCoreApplication::translate("ProjectReader", "The project file does not exist.");
+        return false;
+    }
+    if (!f.open(QIODevice::ReadOnly)) {
+        error.message = QCoreApplication::translate("ProjectReader", "Cannot open the project file: %1").arg(f.errorString());
+        return false;
+    }
+    constexpr qint64 kMaxBytes = qint64(512) * 1024 * 1024;
+    if (f.size() > kMaxBytes) {
+        error.message = QCoreApplication::translate("ProjectReader", "The project file is too large (%1 MB).").arg(f.size() / (1024 * 1024));
+        return false;
+    }
+    const QByteArray data = f.readAll();
+    return readData(data, path, QFileInfo(path).absolutePath(), out, error);
+}
+
+bool ProjectReader::readData(const QByteArray &data, const QString &displayName, const QString &projectDir,
+                             ProjectData &out, LoadError &error)
+{
+    error = LoadError();
+    error.file = displayName;
+    out = ProjectData();
+    QJsonParseError pe;
+    const QJsonDocument doc = QJsonDocument::fromJson(data, &pe);
+    if (pe.error != QJsonParseError::NoError) {
+        lineColumn(data, pe.offset, error.line, error.column);
+        error.message = QCoreApplication::translate("ProjectReader", "not valid JSON: %1").arg(pe.errorString());
+        return false;
+    }
+    if (!doc.isObject()) {
+        error.message = QCoreApplication::translate("ProjectReader", "not a MocapCut project (the file is not a JSON object)");
+        return false;
+    }
+    QJsonObject root = doc.object();
+    if (root.value(QStringLiteral("format")).toString() != QLatin1String(ProjectFormat::formatName())) {
+        error.message = QCoreApplication::translate("ProjectReader", "not a MocapCut project (\"format\" is not \"%1\")")
+                            .arg(QLatin1String(ProjectFormat::formatName()));
+        return false;
+    }
+    Parser p;
+    int version = 0;
+    if (!p.getInt(root, "formatVersion", QStringLiteral("root"), version)) {
+        error.message = p.error;
+        return false;
+    }
+    out.generator = root.value(QStringLiteral("generator")).toString();
+    if (version > ProjectFormat::kCurrentVersion) {
+        error.message = QCoreApplication::translate(
+                            "ProjectReader",
+                            "This project was saved by a newer MocapCut (%1, format version %2); this version reads up to format version %3. "
+                            "Open it with a newer MocapCut; it has not been changed.")
+                            .arg(out.generator.isEmpty() ? QStringLiteral("?") : out.generator)
+                            .arg(version)
+                            .arg(ProjectFormat::kCurrentVersion);
+        return false;
+    }
+    if (version < ProjectFormat::kOldestVersion) {
+        error.message = QCoreApplication::translate("ProjectReader", "unknown format version %1").arg(version);
+        return false;
+    }
+    out.formatVersion = version;
+    QString why;
+    if (!ProjectFormat::migrate(root, version, &why)) {
+        error.message = QCoreApplication::translate("ProjectReader", "cannot upgrade from format version %1: %2").arg(version).arg(why);
+        return false;
+    }
+
+    QJsonArray takes;
+    QJsonArray labels;
+    if (!p.getArray(root, "takes", QStringLiteral("root"), takes) || !p.getArray(root, "labels", QStringLiteral("root"), labels, true)) {
+        error.message = p.error;
+        return false;
+    }
+    for (const QJsonValue &l : labels)
+        if (l.isString() && !l.toString().isEmpty())
+            out.extraLabels.append(l.toString());
+    out.takes.reserve(static_cast<size_t>(takes.size()));
+    for (int i = 0; i < takes.size(); ++i) {
+        const QString where = QStringLiteral("takes[%1]").arg(i);
+        if (!takes[i].isObject()) {
+            p.fail(where, p.typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), takes[i]));
+            error.message = p.error;
+            return false;
+        }
+        TakeData take;
+        if (!p.parseTake(takes[i].toObject(), where, projectDir, take)) {
+            error.message = p.error;
+            return false;
+        }
+        out.takes.push_back(std::move(take));
+    }
+    return true;
+}
+
+int ProjectReader::peekVersion(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return 0;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.read(qint64(512) * 1024 * 1024));
+    const QJsonObject root = doc.object();
+    if (root.value(QStringLiteral("format")).toString() != QLatin1String(ProjectFormat::formatName()))
+        return 0;
+    return root.value(QStringLiteral("formatVersion")).toInt();
+}
+
+} // namespace mocapcut

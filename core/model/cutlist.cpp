@@ -1,0 +1,289 @@
+#include "cutlist.h"
+
+#include <QCoreApplication>
+#include <algorithm>
+#include <cassert>
+
+namespace mocapcut {
+
+namespace {
+bool frameLess(const Cut &c, int frame) { return c.frame < frame; }
+}
+
+CutList::CutList(int frameCount)
+    : mFrameCount(std::max(0, frameCount))
+{
+    if (mFrameCount > 0)
+        mClips.resize(1);
+}
+
+int CutList::setFrameCount(int frameCount)
+{
+    frameCount = std::max(0, frameCount);
+    int dropped = 0;
+    while (!mCuts.empty() && mCuts.back().frame > frameCount - 1) {
+        remove(cutCount() - 1);
+        ++dropped;
+    }
+    mFrameCount = frameCount;
+    if (mFrameCount == 0) {
+        dropped += cutCount();
+        mCuts.clear();
+        mClips.clear();
+    } else if (mClips.empty()) {
+        mClips.resize(1);
+    }
+    return dropped;
+}
+
+std::vector<int> CutList::cutFrames() const
+{
+    std::vector<int> frames;
+    frames.reserve(mCuts.size());
+    for (const Cut &c : mCuts)
+        frames.push_back(c.frame);
+    return frames;
+}
+
+int CutList::lowerBound(int frame) const
+{
+    return static_cast<int>(std::lower_bound(mCuts.begin(), mCuts.end(), frame, frameLess) - mCuts.begin());
+}
+
+int CutList::indexOf(int frame) const
+{
+    const int i = lowerBound(frame);
+    return i < cutCount() && mCuts[static_cast<size_t>(i)].frame == frame ? i : -1;
+}
+
+int CutList::clipAt(int frame) const
+{
+    if (frame < 0 || frame >= mFrameCount)
+        return -1;
+    // The clip index is the number of cuts at or before frame.
+    return static_cast<int>(std::upper_bound(mCuts.begin(), mCuts.end(), frame,
+                                             [](int f, const Cut &c) { return f < c.frame; })
+                            - mCuts.begin());
+}
+
+int CutList::clipFirst(int clipIndex) const
+{
+    return clipIndex <= 0 ? 0 : mCuts[static_cast<size_t>(clipIndex - 1)].frame;
+}
+
+int CutList::clipLast(int clipIndex) const
+{
+    return clipIndex >= cutCount() ? mFrameCount - 1 : mCuts[static_cast<size_t>(clipIndex)].frame - 1;
+}
+
+Clip CutList::clip(int clipIndex) const
+{
+    Clip c;
+    c.index = clipIndex;
+    c.first = clipFirst(clipIndex);
+    c.last = clipLast(clipIndex);
+    const ClipAttributes &a = clipAttributes(clipIndex);
+    c.label = a.label;
+    c.excluded = a.excluded;
+    return c;
+}
+
+std::vector<Clip> CutList::clips() const
+{
+    std::vector<Clip> out;
+    out.reserve(static_cast<size_t>(clipCount()));
+    for (int i = 0; i < clipCount(); ++i)
+        out.push_back(clip(i));
+    return out;
+}
+
+QString CutList::canInsert(int frame) const
+{
+    if (mFrameCount < 2)
+        return QCoreApplication::translate("CutList", "The take is too short to cut.");
+    if (frame < 1 || frame > mFrameCount - 1)
+        return QCoreApplication::translate("CutList", "Frame %1 is outside the take (cuts go from frame 1 to %2).")
+            .arg(frame).arg(mFrameCount - 1);
+    if (hasCut(frame))
+        return QCoreApplication::translate("CutList", "There is already a cut at frame %1.").arg(frame);
+    return {};
+}
+
+QString CutList::canRemove(int frame) const
+{
+    if (!hasCut(frame))
+        return QCoreApplication::translate("CutList", "There is no cut at frame %1.").arg(frame);
+    return {};
+}
+
+QString CutList::canMove(int fromFrame, int toFrame) const
+{
+    const int index = indexOf(fromFrame);
+    if (index < 0)
+        return QCoreApplication::translate("CutList", "There is no cut at frame %1.").arg(fromFrame);
+    if (toFrame < 1 || toFrame > mFrameCount - 1)
+        return QCoreApplication::translate("CutList", "Frame %1 is outside the take (cuts go from frame 1 to %2).")
+            .arg(toFrame).arg(mFrameCount - 1);
+    if (toFrame != fromFrame && hasCut(toFrame))
+        return QCoreApplication::translate("CutList", "There is already a cut at frame %1.").arg(toFrame);
+    if (index > 0 && toFrame < mCuts[static_cast<size_t>(index - 1)].frame)
+        return QCoreApplication::translate("CutList", "A cut cannot pass the cut at frame %1.")
+            .arg(mCuts[static_cast<size_t>(index - 1)].frame);
+    if (index + 1 < cutCount() && toFrame > mCuts[static_cast<size_t>(index + 1)].frame)
+        return QCoreApplication::translate("CutList", "A cut cannot pass the cut at frame %1.")
+            .arg(mCuts[static_cast<size_t>(index + 1)].frame);
+    return {};
+}
+
+QString CutList::checkClipIndex(int clipIndex) const
+{
+    if (clipIndex < 0 || clipIndex >= clipCount())
+        return QCoreApplication::translate("CutList", "There is no clip %1 (the take has %n clip(s)).", nullptr, clipCount())
+            .arg(clipIndex + 1);
+    return {};
+}
+
+int CutList::clampMoveTarget(int index, int frame) const
+{
+    const int lo = index > 0 ? mCuts[static_cast<size_t>(index - 1)].frame + 1 : 1;
+    const int hi = index + 1 < cutCount() ? mCuts[static_cast<size_t>(index + 1)].frame - 1 : mFrameCount - 1;
+    return std::clamp(frame, lo, std::max(lo, hi));
+}
+
+int CutList::insert(const Cut &cut)
+{
+    const int index = lowerBound(cut.frame);
+    assert(index >= cutCount() || mCuts[static_cast<size_t>(index)].frame != cut.frame);
+    mCuts.insert(mCuts.begin() + index, cut);
+    // Clip `index` is split; the new right half (index + 1) copies its attributes.
+    const ClipAttributes attrs = mClips[static_cast<size_t>(index)];
+    mClips.insert(mClips.begin() + index + 1, attrs);
+    return index;
+}
+
+CutList::Removed CutList::remove(int index)
+{
+    Removed r;
+    r.cut = mCuts[static_cast<size_t>(index)];
+    r.left = mClips[static_cast<size_t>(index)];
+    r.right = mClips[static_cast<size_t>(index + 1)];
+    ClipAttributes merged = r.left;
+    if (merged.label.isEmpty())
+        merged.label = r.right.label;
+    merged.excluded = r.left.excluded && r.right.excluded;
+    mCuts.erase(mCuts.begin() + index);
+    mClips.erase(mClips.begin() + index + 1);
+    mClips[static_cast<size_t>(index)] = merged;
+    return r;
+}
+
+int CutList::restore(const Removed &removed)
+{
+    const int index = insert(removed.cut);
+    mClips[static_cast<size_t>(index)] = removed.left;
+    mClips[static_cast<size_t>(index + 1)] = removed.right;
+    return index;
+}
+
+void CutList::move(int index, int frame)
+{
+    mCuts[static_cast<size_t>(index)].frame = frame;
+}
+
+void CutList::setState(int index, CutState state)
+{
+    mCuts[static_cast<size_t>(index)].state = state;
+}
+
+void CutList::setEvidence(int index, const Candidate &evidence)
+{
+    mCuts[static_cast<size_t>(index)].evidence = evidence;
+}
+
+void CutList::setClipLabel(int clipIndex, const QString &label)
+{
+    mClips[static_cast<size_t>(clipIndex)].label = label;
+}
+
+void CutList::setClipExcluded(int clipIndex, bool excluded)
+{
+    mClips[static_cast<size_t>(clipIndex)].excluded = excluded;
+}
+
+void CutList::setClipAttributes(int clipIndex, const ClipAttributes &attributes)
+{
+    mClips[static_cast<size_t>(clipIndex)] = attributes;
+}
+
+CutList CutList::withCandidates(const CandidateList &candidates) const
+{
+    std::vector<Cut> cuts;
+    cuts.reserve(mCuts.size() + candidates.size());
+    for (const Cut &c : mCuts)
+        if (c.isConfirmed())
+            cuts.push_back(c);
+    const size_t confirmed = cuts.size();
+    for (const Candidate &cand : candidates) {
+        if (cand.frame < 1 || cand.frame > mFrameCount - 1)
+            continue;
+        Cut c;
+        c.frame = cand.frame;
+        c.state = CutState::Candidate;
+        c.evidence = cand;
+        cuts.push_back(c);
+    }
+    // Stable sort puts a confirmed cut before a candidate on the same frame; unique keeps it.
+    std::stable_sort(cuts.begin(), cuts.end(), [](const Cut &a, const Cut &b) { return a.frame < b.frame; });
+    cuts.erase(std::unique(cuts.begin(), cuts.end(), [](const Cut &a, const Cut &b) { return a.frame == b.frame; }),
+               cuts.end());
+    Q_UNUSED(confirmed);
+
+    CutList out(mFrameCount);
+    out.mCuts = std::move(cuts);
+    out.mClips.assign(static_cast<size_t>(out.clipCount()), ClipAttributes());
+    for (int i = 0; i < out.clipCount(); ++i) {
+        const int middle = (out.clipFirst(i) + out.clipLast(i)) / 2;
+        const int old = clipAt(middle);
+        if (old >= 0)
+            out.mClips[static_cast<size_t>(i)] = mClips[static_cast<size_t>(old)];
+    }
+    return out;
+}
+
+CutList CutList::fromCuts(int frameCount, std::vector<Cut> cuts, std::vector<ClipAttributes> clips)
+{
+    CutList out(frameCount);
+    std::stable_sort(cuts.begin(), cuts.end(), [](const Cut &a, const Cut &b) { return a.frame < b.frame; });
+    cuts.erase(std::remove_if(cuts.begin(), cuts.end(),
+                              [&](const Cut &c) { return c.frame < 1 || c.frame > frameCount - 1; }),
+               cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end(), [](const Cut &a, const Cut &b) { return a.frame == b.frame; }),
+               cuts.end());
+    out.mCuts = std::move(cuts);
+    if (static_cast<int>(clips.size()) == out.clipCount())
+        out.mClips = std::move(clips);
+    else
+        out.mClips.assign(static_cast<size_t>(out.clipCount()), ClipAttributes());
+    return out;
+}
+
+bool CutList::isValid(QString *why) const
+{
+    auto fail = [&](const QString &reason) {
+        if (why)
+            *why = reason;
+        return false;
+    };
+    if (static_cast<int>(mClips.size()) != clipCount())
+        return fail(QStringLiteral("%1 clip attributes for %2 clips").arg(mClips.size()).arg(clipCount()));
+    for (size_t i = 0; i < mCuts.size(); ++i) {
+        const int f = mCuts[i].frame;
+        if (f < 1 || f > mFrameCount - 1)
+            return fail(QStringLiteral("cut %1 at frame %2 out of range").arg(i).arg(f));
+        if (i > 0 && mCuts[i - 1].frame >= f)
+            return fail(QStringLiteral("cut %1 at frame %2 not after frame %3").arg(i).arg(f).arg(mCuts[i - 1].frame));
+    }
+    return true;
+}
+
+} // namespace mocapcut

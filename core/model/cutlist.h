@@ -1,0 +1,119 @@
+#pragma once
+
+#include "clip.h"
+#include "cut.h"
+
+#include <QString>
+#include <vector>
+
+namespace mocapcut {
+
+/**
+ * The cuts of one take and the attributes of the clips between them.
+ *
+ * Invariants (checked by isValid()): cuts are sorted, unique and in
+ * 1 ... frameCount-1; there is exactly one ClipAttributes per clip, i.e.
+ * cutCount()+1 of them (0 clips when frameCount is 0). Clip i is
+ * [i == 0 ? 0 : cut(i-1).frame, i == cutCount() ? frameCount-1 : cut(i).frame - 1].
+ *
+ * Lookups are O(log n) binary searches. Inserting or removing one cut is a
+ * single vector insert/erase (memmove), so thousands of cuts stay cheap;
+ * bulk replacement (detection) is O(n log n), never quadratic.
+ *
+ * This is a plain value with no signals and no undo; MotionDocument wraps it.
+ * Mutators do not validate beyond asserts: callers (commands) validate first
+ * with the can...() functions, which return a translated reason or an empty string.
+ */
+class CutList {
+public:
+    CutList() = default;
+    explicit CutList(int frameCount);
+
+    int frameCount() const { return mFrameCount; }
+    /** Changes the frame count; cuts outside 1 ... frameCount-1 are dropped (their clips merge). Returns how many were dropped. */
+    int setFrameCount(int frameCount);
+
+    int cutCount() const { return static_cast<int>(mCuts.size()); }
+    const Cut &cut(int index) const { return mCuts[static_cast<size_t>(index)]; }
+    const std::vector<Cut> &cuts() const { return mCuts; }
+    /** Frames of all cuts, ascending. */
+    std::vector<int> cutFrames() const;
+    /** Index of the cut at exactly this frame, or -1. */
+    int indexOf(int frame) const;
+    /** Index the cut would get if inserted at frame (first cut with frame >= frame). */
+    int lowerBound(int frame) const;
+    bool hasCut(int frame) const { return indexOf(frame) >= 0; }
+
+    int clipCount() const { return mFrameCount > 0 ? cutCount() + 1 : 0; }
+    /** Index of the clip containing frame, or -1 if frame is outside the take. */
+    int clipAt(int frame) const;
+    int clipFirst(int clipIndex) const;
+    int clipLast(int clipIndex) const;
+    const ClipAttributes &clipAttributes(int clipIndex) const { return mClips[static_cast<size_t>(clipIndex)]; }
+    const std::vector<ClipAttributes> &allClipAttributes() const { return mClips; }
+    Clip clip(int clipIndex) const;
+    std::vector<Clip> clips() const;
+
+    /** Reasons an edit is invalid (translated), empty when it is fine. */
+    QString canInsert(int frame) const;
+    QString canRemove(int frame) const;
+    /** Moving keeps the cut between its neighbours, so its index never changes. */
+    QString canMove(int fromFrame, int toFrame) const;
+    QString checkClipIndex(int clipIndex) const;
+    /** Nearest frame in the open interval between the neighbours of cut index (for drags). */
+    int clampMoveTarget(int index, int frame) const;
+
+    // --- mutators (no validation; commands validate first) -------------------
+    /** Inserts a cut and splits the clip it falls into; both halves keep its attributes. Returns the cut index. */
+    int insert(const Cut &cut);
+    /**
+     * Removes cut index and merges the clips on either side into the left one.
+     * The merged clip keeps the left clip's attributes, or the right clip's label
+     * when the left one had none; excluded only if both were. Returns what it
+     * needs to undo: the removed cut and the attributes of both clips.
+     */
+    struct Removed {
+        Cut cut;
+        ClipAttributes left;
+        ClipAttributes right;
+    };
+    Removed remove(int index);
+    /** Undo of remove(): reinserts the cut and restores both clips' attributes. Returns the cut index. */
+    int restore(const Removed &removed);
+    /** Moves cut index to frame (must stay between its neighbours). */
+    void move(int index, int frame);
+    void setState(int index, CutState state);
+    void setEvidence(int index, const Candidate &evidence);
+    void setClipLabel(int clipIndex, const QString &label);
+    void setClipExcluded(int clipIndex, bool excluded);
+    void setClipAttributes(int clipIndex, const ClipAttributes &attributes);
+
+    /**
+     * The cut list detection would give: the confirmed cuts of this list plus the
+     * candidates (those landing on a confirmed cut are dropped). Each new clip takes
+     * the attributes of the old clip containing its middle frame.
+     */
+    CutList withCandidates(const CandidateList &candidates) const;
+
+    /**
+     * Builds a list from saved data. cuts may be in any order; clip attributes are
+     * matched by position when their count is cutCount()+1, otherwise defaults.
+     */
+    static CutList fromCuts(int frameCount, std::vector<Cut> cuts, std::vector<ClipAttributes> clips = {});
+
+    /** Checks every invariant; on failure returns false and says why in *why. */
+    bool isValid(QString *why = nullptr) const;
+
+    bool operator==(const CutList &o) const
+    {
+        return mFrameCount == o.mFrameCount && mCuts == o.mCuts && mClips == o.mClips;
+    }
+    bool operator!=(const CutList &o) const { return !(*this == o); }
+
+private:
+    int mFrameCount = 0;
+    std::vector<Cut> mCuts;
+    std::vector<ClipAttributes> mClips;
+};
+
+} // namespace mocapcut
