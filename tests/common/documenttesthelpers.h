@@ -1,0 +1,82 @@
+#pragma once
+
+// Shared by the document/commands/project tests (issue 3). Header-only.
+
+#include "document/motiondocument.h"
+#include "io/projectloader.h"
+
+#include <QObject>
+#include <QStringList>
+#include <QTest>
+
+namespace mocapcut::testing {
+
+/** A document over a take of frameCount frames with cuts at the given frames (candidates when asked). */
+inline TakeData syntheticTake(int frameCount, const std::vector<int> &cuts = {}, CutState state = CutState::Confirmed)
+{
+    TakeData d;
+    d.name = QStringLiteral("synthetic");
+    d.take.motion = Motion(frameCount, 3, 1.0 / 120.0);
+    std::vector<Cut> list;
+    for (int f : cuts) {
+        Cut c;
+        c.frame = f;
+        c.state = state;
+        if (state == CutState::Candidate) {
+            c.evidence.frame = f;
+            c.evidence.detector = QStringLiteral("swing");
+            c.evidence.ratio = 0.25f;
+        }
+        list.push_back(c);
+    }
+    d.cuts = CutList::fromCuts(frameCount, list);
+    d.source.frameCount = frameCount;
+    return d;
+}
+
+/** Path of a test data file; fails the test when it is missing. */
+inline QString dataPath(const QString &relative)
+{
+    return QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/") + relative;
+}
+
+/** Records every change signal of a document as "name(args)" in order. */
+class SignalLog : public QObject {
+public:
+    QStringList entries;
+
+    explicit SignalLog(MotionDocument *d)
+    {
+        auto rec1 = [this](const char *name) { return [this, name](int i) { entries << QStringLiteral("%1(%2)").arg(QLatin1String(name)).arg(i); }; };
+        auto rec0 = [this](const char *name) { return [this, name]() { entries << QLatin1String(name); }; };
+        connect(d, &MotionDocument::cutAboutToBeInserted, this, rec1("cutAboutToBeInserted"));
+        connect(d, &MotionDocument::cutInserted, this, rec1("cutInserted"));
+        connect(d, &MotionDocument::cutAboutToBeRemoved, this, rec1("cutAboutToBeRemoved"));
+        connect(d, &MotionDocument::cutRemoved, this, rec1("cutRemoved"));
+        connect(d, &MotionDocument::cutMoved, this, [this](int i, int from, int to) {
+            entries << QStringLiteral("cutMoved(%1,%2,%3)").arg(i).arg(from).arg(to);
+        });
+        connect(d, &MotionDocument::cutStateChanged, this, rec1("cutStateChanged"));
+        connect(d, &MotionDocument::clipAboutToBeInserted, this, rec1("clipAboutToBeInserted"));
+        connect(d, &MotionDocument::clipInserted, this, rec1("clipInserted"));
+        connect(d, &MotionDocument::clipAboutToBeRemoved, this, rec1("clipAboutToBeRemoved"));
+        connect(d, &MotionDocument::clipRemoved, this, rec1("clipRemoved"));
+        connect(d, &MotionDocument::clipRangeChanged, this, rec1("clipRangeChanged"));
+        connect(d, &MotionDocument::clipLabelChanged, this, rec1("clipLabelChanged"));
+        connect(d, &MotionDocument::clipExcludedChanged, this, rec1("clipExcludedChanged"));
+        connect(d, &MotionDocument::cutsAboutToBeReplaced, this, rec0("cutsAboutToBeReplaced"));
+        connect(d, &MotionDocument::cutsReplaced, this, rec0("cutsReplaced"));
+        connect(d, &MotionDocument::candidatesReplaced, this, rec0("candidatesReplaced"));
+        connect(d, &MotionDocument::detectionParamsChanged, this, rec0("detectionParamsChanged"));
+        connect(d, &MotionDocument::aboutToReset, this, rec0("aboutToReset"));
+        connect(d, &MotionDocument::reset, this, rec0("reset"));
+    }
+    QStringList take()
+    {
+        QStringList out = entries;
+        entries.clear();
+        return out;
+    }
+};
+
+} // namespace mocapcut::testing

@@ -1,0 +1,443 @@
+#include "commands/commandids.h"
+#include "commands/macroguard.h"
+#include "commands/movecutcommand.h"
+#include "document/motiondocument.h"
+#include "documenttesthelpers.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+using namespace mocapcut;
+using namespace mocapcut::testing;
+
+namespace {
+std::vector<int> frames(const MotionDocument &d) { return d.cutList().cutFrames(); }
+QStringList labels(const MotionDocument &d)
+{
+    QStringList out;
+    for (const ClipAttributes &a : d.cutList().allClipAttributes())
+        out << a.label + (a.excluded ? QStringLiteral("[x]") : QString());
+    return out;
+}
+void label(MotionDocument &doc, const QStringList &names)
+{
+    for (int i = 0; i < names.size(); ++i)
+        if (!names[i].isEmpty())
+            QVERIFY(doc.setClipLabel(i, names[i]).ok());
+    doc.undoStack()->clear();
+}
+}
+
+class TestCommands : public QObject {
+    Q_OBJECT
+private slots:
+    void insertCut()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}));
+        label(doc, {QStringLiteral("a"), QStringLiteral("b"), QStringLiteral("c")});
+        SignalLog log(&doc);
+        QSignalSpy inserted(&doc, &MotionDocument::cutInserted);
+        const CutList before = doc.cutList();
+
+        QVERIFY(doc.insertCut(400).ok());
+        QCOMPARE(inserted.count(), 1);
+        QCOMPARE(inserted.at(0).at(0).toInt(), 1);
+        QCOMPARE(log.take(), (QStringList{"cutAboutToBeInserted(1)", "clipAboutToBeInserted(2)", "cutInserted(1)",
+                                          "clipInserted(2)", "clipRangeChanged(1)"}));
+        QCOMPARE(frames(doc), (std::vector<int>{200, 400, 600}));
+        QCOMPARE(labels(doc), (QStringList{"a", "b", "b", "c"}));
+        QVERIFY(doc.cut(1).isConfirmed());
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Insert cut at frame 400"));
+        const CutList after = doc.cutList();
+
+        doc.undoStack()->undo();
+        QCOMPARE(log.take(), (QStringList{"cutAboutToBeRemoved(1)", "clipAboutToBeRemoved(2)", "cutRemoved(1)",
+                                          "clipRemoved(2)", "clipRangeChanged(1)"}));
+        QCOMPARE(doc.cutList(), before);
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+        QCOMPARE(log.take().size(), 5);
+    }
+
+    void invalidEditsPushNothing_data()
+    {
+        QTest::addColumn<QString>("edit");
+        QTest::addColumn<int>("a");
+        QTest::addColumn<int>("b");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("insert at 0") << "insert" << 0 << 0 << "outside the take";
+        QTest::newRow("insert past end") << "insert" << 1000 << 0 << "outside the take";
+        QTest::newRow("insert duplicate") << "insert" << 600 << 0 << "already a cut at frame 600";
+        QTest::newRow("remove missing") << "remove" << 601 << 0 << "no cut at frame 601";
+        QTest::newRow("move onto cut") << "move" << 200 << 600 << "already a cut at frame 600";
+        QTest::newRow("move past neighbour") << "move" << 200 << 700 << "cannot pass the cut at frame 600";
+        QTest::newRow("move missing") << "move" << 201 << 300 << "no cut at frame 201";
+        QTest::newRow("move out of range") << "move" << 600 << 1000 << "outside the take";
+        QTest::newRow("label missing clip") << "label" << 3 << 0 << "no clip 4";
+        QTest::newRow("label same") << "label" << 0 << 0 << "already has this label";
+        QTest::newRow("exclude missing clip") << "exclude" << -1 << 0 << "no clip 0";
+        QTest::newRow("include included") << "include" << 0 << 0 << "already included";
+        QTest::newRow("split on cut") << "split" << 200 << 0 << "already a cut";
+        QTest::newRow("range empty") << "range" << 300 << 500 << "no cuts between frames 300 and 500";
+        QTest::newRow("confirm missing") << "confirm" << 300 << 0 << "no cut at frame 300";
+        QTest::newRow("confirm confirmed") << "confirm" << 200 << 0 << "already confirmed";
+    }
+    void invalidEditsPushNothing()
+    {
+        QFETCH(QString, edit);
+        QFETCH(int, a);
+        QFETCH(int, b);
+        QFETCH(QString, reason);
+        MotionDocument doc(syntheticTake(1000, {200, 600}));
+        const CutList before = doc.cutList();
+        SignalLog log(&doc);
+        EditResult r;
+        if (edit == "insert")
+            r = doc.insertCut(a);
+        else if (edit == "remove")
+            r = doc.removeCut(a);
+        else if (edit == "move")
+            r = doc.moveCut(a, b);
+        else if (edit == "label")
+            r = doc.setClipLabel(a, QString());
+        else if (edit == "exclude")
+            r = doc.setClipExcluded(a, true);
+        else if (edit == "include")
+            r = doc.setClipExcluded(a, false);
+        else if (edit == "split")
+            r = doc.splitClip(a);
+        else if (edit == "range")
+            r = doc.removeCutsInRange(a, b);
+        else if (edit == "confirm")
+            r = doc.confirmCuts({a});
+        QVERIFY(!r.ok());
+        QVERIFY2(r.reason.contains(reason), qPrintable(r.reason));
+        QCOMPARE(doc.undoStack()->count(), 0);
+        QCOMPARE(doc.cutList(), before);
+        QVERIFY(log.entries.isEmpty());
+        QVERIFY(!doc.isModified());
+    }
+
+    void removeCutRestoresLabels()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}));
+        label(doc, {QString(), QStringLiteral("kick"), QStringLiteral("c")});
+        QVERIFY(doc.setClipExcluded(0, true).ok());
+        doc.undoStack()->clear();
+        const CutList before = doc.cutList();
+        SignalLog log(&doc);
+
+        QVERIFY(doc.removeCut(200).ok());
+        // left was unlabelled and excluded, right "kick" and included -> merged "kick", included
+        QCOMPARE(labels(doc), (QStringList{"kick", "c"}));
+        QCOMPARE(log.take(), (QStringList{"cutAboutToBeRemoved(0)", "clipAboutToBeRemoved(1)", "cutRemoved(0)",
+                                          "clipRemoved(1)", "clipRangeChanged(0)", "clipLabelChanged(0)",
+                                          "clipExcludedChanged(0)"}));
+        const CutList after = doc.cutList();
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        QCOMPARE(labels(doc), (QStringList{"[x]", "kick", "c"}));
+        QCOMPARE(log.take(), (QStringList{"cutAboutToBeInserted(0)", "clipAboutToBeInserted(1)", "cutInserted(0)",
+                                          "clipInserted(1)", "clipRangeChanged(0)", "clipLabelChanged(0)",
+                                          "clipExcludedChanged(0)"}));
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+    }
+
+    void moveCutConfirmsAndKeepsLabels()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}, CutState::Candidate));
+        label(doc, {QStringLiteral("a"), QStringLiteral("b"), QStringLiteral("c")});
+        const CutList before = doc.cutList();
+        SignalLog log(&doc);
+        QVERIFY(doc.moveCut(600, 650).ok());
+        QCOMPARE(log.take(), (QStringList{"cutMoved(1,600,650)", "clipRangeChanged(1)", "clipRangeChanged(2)",
+                                          "cutStateChanged(1)"}));
+        QCOMPARE(frames(doc), (std::vector<int>{200, 650}));
+        QVERIFY(doc.cut(1).isConfirmed());
+        QVERIFY(!doc.cut(0).isConfirmed());
+        QCOMPARE(labels(doc), (QStringList{"a", "b", "c"}));
+        QCOMPARE(doc.clip(1).last, 649);
+        const CutList after = doc.cutList();
+        doc.undoStack()->undo();
+        QCOMPARE(log.take(), (QStringList{"cutMoved(1,650,600)", "clipRangeChanged(1)", "clipRangeChanged(2)",
+                                          "cutStateChanged(1)"}));
+        QCOMPARE(doc.cutList(), before);
+        QVERIFY(!doc.cut(1).isConfirmed());
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+    }
+
+    void dragMergesIntoOneEntry()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}, CutState::Candidate));
+        const CutList before = doc.cutList();
+        const int drag = doc.newDragId();
+        int at = 600;
+        for (int f : {610, 620, 640, 630}) {
+            QVERIFY(doc.moveCut(at, f, drag).ok());
+            at = f;
+        }
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Move cut from frame 600 to 630"));
+        doc.finishDrag(drag);
+        const CutList after = doc.cutList();
+        QCOMPARE(frames(doc), (std::vector<int>{200, 630}));
+
+        // a second drag of the same cut is a separate entry
+        const int drag2 = doc.newDragId();
+        QVERIFY(doc.moveCut(630, 500, drag2).ok());
+        doc.finishDrag(drag2);
+        QCOMPARE(doc.undoStack()->count(), 2);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), after);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+
+        // after finishDrag, pushing with the old id does not merge
+        QVERIFY(doc.moveCut(630, 631, drag).ok());
+        QCOMPARE(doc.undoStack()->count(), 2);
+    }
+
+    void dragBackToStartLeavesNoEntry()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}, CutState::Candidate));
+        QVERIFY(doc.insertCut(800).ok());
+        const CutList before = doc.cutList();
+        const int drag = doc.newDragId();
+        QVERIFY(doc.moveCut(600, 640, drag).ok());
+        QVERIFY(doc.moveCut(640, 580, drag).ok());
+        QVERIFY(doc.moveCut(580, 600, drag).ok());
+        doc.finishDrag(drag);
+        QCOMPARE(doc.undoStack()->count(), 1);  // only the insert
+        QCOMPARE(doc.cutList(), before);        // the candidate is a candidate again
+        QVERIFY(!doc.cut(1).isConfirmed());
+        // a press-and-release without motion pushes nothing either
+        QVERIFY(doc.moveCut(600, 600, doc.newDragId()).ok());
+        QCOMPARE(doc.undoStack()->count(), 1);
+    }
+
+    void escapeRestoresDragStart()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}, CutState::Candidate));
+        QVERIFY(doc.insertCut(800).ok());
+        const CutList before = doc.cutList();
+        SignalLog log(&doc);
+        const int drag = doc.newDragId();
+        QVERIFY(doc.moveCut(600, 650, drag).ok());
+        QVERIFY(doc.moveCut(650, 700, drag).ok());
+        log.take();
+        doc.cancelDrag(drag);
+        QCOMPARE(doc.cutList(), before);
+        QCOMPARE(log.take().first(), QStringLiteral("cutMoved(1,700,600)"));
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.undoStack()->index(), 1);
+        QVERIFY(!doc.undoStack()->canRedo());
+        // cancelling a drag that was already finished does nothing
+        const int drag2 = doc.newDragId();
+        QVERIFY(doc.moveCut(600, 610, drag2).ok());
+        doc.finishDrag(drag2);
+        doc.cancelDrag(drag2);
+        QCOMPARE(frames(doc), (std::vector<int>{200, 610, 800}));
+    }
+
+    void confirmCuts()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600, 800}, CutState::Candidate));
+        QVERIFY(doc.confirmCuts({600}).ok());
+        doc.undoStack()->clear();
+        const CutList before = doc.cutList();
+        QSignalSpy spy(&doc, &MotionDocument::cutStateChanged);
+        QVERIFY(doc.confirmCuts({800, 200, 600}).ok());
+        QCOMPARE(spy.count(), 2);  // 600 was already confirmed
+        QCOMPARE(spy.at(0).at(0).toInt(), 0);
+        QCOMPARE(spy.at(1).at(0).toInt(), 2);
+        for (int i = 0; i < 3; ++i)
+            QVERIFY(doc.cut(i).isConfirmed());
+        QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Confirm 3 cut(s)"));
+        const CutList after = doc.cutList();
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        QVERIFY(doc.cut(1).isConfirmed());
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+        // and back to candidates
+        QVERIFY(doc.confirmCuts({200}, CutState::Candidate).ok());
+        QVERIFY(!doc.cut(0).isConfirmed());
+    }
+
+    void setClipLabelAndExcluded()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}));
+        const CutList before = doc.cutList();
+        QSignalSpy labelSpy(&doc, &MotionDocument::clipLabelChanged);
+        QSignalSpy exclSpy(&doc, &MotionDocument::clipExcludedChanged);
+        QVERIFY(doc.setClipLabel(1, QStringLiteral("  walk ")).ok());
+        QCOMPARE(doc.clip(1).label, QStringLiteral("walk"));  // trimmed
+        QCOMPARE(labelSpy.count(), 1);
+        QCOMPARE(labelSpy.at(0).at(0).toInt(), 1);
+        QVERIFY(doc.setClipExcluded(2, true).ok());
+        QCOMPARE(exclSpy.count(), 1);
+        QCOMPARE(exclSpy.at(0).at(0).toInt(), 2);
+        QVERIFY(doc.clip(2).excluded);
+        const CutList after = doc.cutList();
+        doc.undoStack()->undo();
+        QVERIFY(!doc.clip(2).excluded);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        QCOMPARE(labelSpy.count(), 2);
+        doc.undoStack()->redo();
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+    }
+
+    void splitClip()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}));
+        label(doc, {QStringLiteral("a"), QStringLiteral("b"), QStringLiteral("c")});
+        const CutList before = doc.cutList();
+        SignalLog log(&doc);
+        QVERIFY(doc.splitClip(300).ok());
+        QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Split clip 2 at frame 300"));
+        QCOMPARE(labels(doc), (QStringList{"a", "b", "b", "c"}));
+        QCOMPARE(log.take().first(), QStringLiteral("cutAboutToBeInserted(1)"));
+        const CutList after = doc.cutList();
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+    }
+
+    void removeCutsInRange()
+    {
+        MotionDocument doc(syntheticTake(1000, {100, 200, 300, 400, 500}));
+        label(doc, {"a", "b", "c", "d", "e", "f"});
+        const CutList before = doc.cutList();
+        QSignalSpy removed(&doc, &MotionDocument::cutRemoved);
+        QVERIFY(doc.removeCutsInRange(400, 150).ok());  // reversed range is accepted
+        QCOMPARE(removed.count(), 3);
+        QCOMPARE(frames(doc), (std::vector<int>{100, 500}));
+        QCOMPARE(labels(doc), (QStringList{"a", "b", "f"}));
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Remove 3 cut(s) between frames 150 and 400"));
+        const CutList after = doc.cutList();
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+    }
+
+    void applyDetectionKeepsConfirmed()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}, CutState::Candidate));
+        QVERIFY(doc.confirmCuts({600}).ok());
+        label(doc, {"a", "b", "c"});
+        QVERIFY(doc.setClipExcluded(2, true).ok());
+        doc.undoStack()->clear();
+        const CutList before = doc.cutList();
+        auto out = std::make_shared<DetectionOutput>();
+        out->filtered.assign(1000, 1.0f);
+        for (int f : {100, 450, 600, 900}) {
+            Candidate c;
+            c.frame = f;
+            c.detector = QStringLiteral("swing");
+            c.ratio = 0.1f;
+            out->candidates.push_back(c);
+        }
+        SignalLog log(&doc);
+        QSignalSpy outputSpy(&doc, &MotionDocument::detectionOutputChanged);
+        QVERIFY(doc.applyDetection(out).ok());
+        QCOMPARE(log.take(), (QStringList{"cutsAboutToBeReplaced", "cutsReplaced", "candidatesReplaced"}));
+        QCOMPARE(outputSpy.count(), 1);
+        QCOMPARE(frames(doc), (std::vector<int>{100, 450, 600, 900}));
+        QVERIFY(!doc.cut(0).isConfirmed());
+        QVERIFY(doc.cut(2).isConfirmed());            // the confirmed cut stays (and is not doubled)
+        QCOMPARE(doc.cut(1).evidence.ratio, 0.1f);    // candidates carry their evidence
+        QCOMPARE(labels(doc), (QStringList{"a", "b", "b", "c[x]", "c[x]"})); // by each new clip's middle frame
+        QCOMPARE(doc.detection().get(), out.get());
+        QCOMPARE(doc.undoStack()->count(), 1);
+        const CutList after = doc.cutList();
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        QVERIFY(!doc.detection());
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+    }
+
+    void setDetectionParamsMergesWhileSliding()
+    {
+        MotionDocument doc(syntheticTake(1000));
+        const DetectionParams start = doc.detectionParams();
+        QSignalSpy spy(&doc, &MotionDocument::detectionParamsChanged);
+        DetectionParams p = start;
+        const int slider = 7;
+        for (double v : {0.4, 0.3, 0.2}) {
+            p.param = v;
+            QVERIFY(doc.setDetectionParams(p, false, slider).ok());
+        }
+        doc.finishParamsChange(slider);
+        QCOMPARE(spy.count(), 3);
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.detectionParams().param, 0.2);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.detectionParams(), start);
+        doc.undoStack()->redo();
+        QCOMPARE(doc.detectionParams().param, 0.2);
+        // a committed slide does not merge with the next one
+        p.param = 0.9;
+        QVERIFY(doc.setDetectionParams(p, false, slider).ok());
+        QCOMPARE(doc.undoStack()->count(), 2);
+        // invalid values are refused
+        p.param = 1.5;
+        QVERIFY(!doc.setDetectionParams(p, false).ok());
+        p.param = 0.5;
+        p.cutoffHz = 0;
+        QVERIFY(!doc.setDetectionParams(p, false).ok());
+        QCOMPARE(doc.undoStack()->count(), 2);
+        // sliding back to the start leaves no entry
+        const DetectionParams now = doc.detectionParams();
+        DetectionParams q = now;
+        q.param = 0.1;
+        QVERIFY(doc.setDetectionParams(q, false, 9).ok());
+        QVERIFY(doc.setDetectionParams(now, false, 9).ok());
+        QCOMPARE(doc.undoStack()->count(), 2);
+        QCOMPARE(doc.detectionParams(), now);
+    }
+
+    void macroGuardMakesOneEntry()
+    {
+        MotionDocument doc(syntheticTake(1000));
+        {
+            MacroGuard guard(doc.undoStack(), QStringLiteral("two cuts"));
+            QVERIFY(doc.insertCut(100).ok());
+            QVERIFY(doc.insertCut(200).ok());
+        }
+        QCOMPARE(doc.undoStack()->count(), 1);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutCount(), 0);
+    }
+
+    void modifiedFollowsCleanState()
+    {
+        MotionDocument doc(syntheticTake(1000));
+        QSignalSpy spy(&doc, &MotionDocument::modifiedChanged);
+        QVERIFY(!doc.isModified());
+        QVERIFY(doc.insertCut(100).ok());
+        QVERIFY(doc.isModified());
+        doc.markSaved();
+        QVERIFY(!doc.isModified());
+        doc.undoStack()->undo();
+        QVERIFY(doc.isModified());
+        doc.undoStack()->redo();
+        QVERIFY(!doc.isModified());
+        QCOMPARE(spy.count(), 4);
+        doc.setName(QStringLiteral("renamed"));
+        QVERIFY(doc.isModified());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCommands)
+#include "tst_commands.moc"
