@@ -5,6 +5,8 @@
 #include "seriesreducer.h"
 
 #include <QChartView>
+#include "document/motiondocument.h"
+
 #include <QPointer>
 #include <array>
 #include <memory>

@@ -1,0 +1,91 @@
+#include "cliplistview.h"
+
+#include "cliptablemodel.h"
+#include "labeldelegate.h"
+
+#include <QEvent>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+
+namespace mocapcut {
+
+ClipListView::ClipListView(QWidget *parent)
+    : QTableView(parent)
+    , mModel(new ClipTableModel(this))
+    , mLabelDelegate(new LabelDelegate(this))
+{
+    setObjectName(QStringLiteral("clipList"));
+    setModel(mModel);
+    setItemDelegateForColumn(ClipTableModel::LabelColumn, mLabelDelegate);
+    setSelectionBehavior(QAbstractItemView::SelectRows);
+    setSelectionMode(QAbstractItemView::SingleSelection);
+    setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed
+                    | QAbstractItemView::SelectedClicked);
+    setAlternatingRowColors(true);
+    setShowGrid(false);
+    setWordWrap(false);
+    setCornerButtonEnabled(false);
+    verticalHeader()->setVisible(false);
+    verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
+    QHeaderView *h = horizontalHeader();
+    h->setHighlightSections(false);
+    h->setStretchLastSection(false);
+    h->setSectionResizeMode(QHeaderView::ResizeToContents);
+    h->setSectionResizeMode(ClipTableModel::LabelColumn, QHeaderView::Stretch);
+    h->setMinimumSectionSize(36);
+    connect(this, &QAbstractItemView::doubleClicked, this, &ClipListView::onDoubleClicked);
+    connect(selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex &current, const QModelIndex &) { onCurrentRowChanged(current); });
+    connect(mModel, &ClipTableModel::editRefused, this, &ClipListView::statusMessage);
+}
+
+ClipListView::~ClipListView() = default;
+
+void ClipListView::setDocument(MotionDocument *document)
+{
+    mModel->setDocument(document);
+}
+
+int ClipListView::currentClip() const
+{
+    const QModelIndex i = selectionModel()->currentIndex();
+    return i.isValid() ? i.row() : -1;
+}
+
+void ClipListView::setCurrentClip(int index)
+{
+    if (index == currentClip())
+        return;
+    mSyncing = true;
+    if (index < 0 || index >= mModel->rowCount()) {
+        selectionModel()->clearSelection();
+        selectionModel()->setCurrentIndex(QModelIndex(), QItemSelectionModel::Clear);
+    } else {
+        const QModelIndex i = mModel->index(index, ClipTableModel::IndexColumn);
+        selectionModel()->setCurrentIndex(i, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        scrollTo(i);
+    }
+    mSyncing = false;
+}
+
+void ClipListView::onCurrentRowChanged(const QModelIndex &current)
+{
+    if (!mSyncing)
+        emit clipSelected(current.isValid() ? current.row() : -1);
+}
+
+void ClipListView::onDoubleClicked(const QModelIndex &index)
+{
+    if (index.isValid() && !(mModel->flags(index) & Qt::ItemIsEditable)
+        && index.column() != ClipTableModel::ExcludeColumn)
+        emit playRequested(index.row());
+}
+
+void ClipListView::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        mModel->headerDataChanged(Qt::Horizontal, 0, ClipTableModel::ColumnCount - 1);
+    QTableView::changeEvent(event);
+}
+
+} // namespace mocapcut

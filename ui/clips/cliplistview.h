@@ -1,0 +1,50 @@
+#pragma once
+
+#include <QTableView>
+
+namespace mocapcut {
+
+class ClipTableModel;
+class LabelDelegate;
+class MotionDocument;
+
+/**
+ * The clip list: one row per clip (index, label, start, end, duration,
+ * exclude). Selecting a row selects the clip in the chart (clipSelected),
+ * double clicking a non-editable cell plays it (playRequested); the label is
+ * edited in place with completion from the project's labels.
+ */
+class ClipListView : public QTableView {
+    Q_OBJECT
+public:
+    explicit ClipListView(QWidget *parent = nullptr);
+    ~ClipListView() override;
+
+    void setDocument(MotionDocument *document);
+    ClipTableModel *clipModel() const { return mModel; }
+    LabelDelegate *labelDelegate() const { return mLabelDelegate; }
+    /** Selected clip row, or -1. */
+    int currentClip() const;
+
+public slots:
+    /** Selects (and scrolls to) a clip without emitting clipSelected. */
+    void setCurrentClip(int index);
+
+signals:
+    void clipSelected(int index);
+    void playRequested(int index);
+    void statusMessage(const QString &message);
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    void onDoubleClicked(const QModelIndex &index);
+    void onCurrentRowChanged(const QModelIndex &current);
+
+    ClipTableModel *mModel = nullptr;
+    LabelDelegate *mLabelDelegate = nullptr;
+    bool mSyncing = false;
+};
+
+} // namespace mocapcut

@@ -1,0 +1,181 @@
+#include "transportbar.h"
+
+#include "icons.h"
+#include "playbackcontroller.h"
+
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSpinBox>
+#include <QToolButton>
+#include <cmath>
+
+namespace mocapcut {
+
+TransportBar::TransportBar(PlaybackController *controller, QWidget *parent)
+    : QWidget(parent)
+    , mController(controller)
+{
+    setObjectName(QStringLiteral("transportBar"));
+    auto makeAction = [this](const char *name, const char *icon, const QList<QKeySequence> &keys) {
+        auto *a = new QAction(uiIcon(icon), QString(), this);
+        a->setObjectName(QLatin1String(name));
+        a->setShortcuts(keys);
+        a->setShortcutContext(Qt::WindowShortcut);
+        a->setAutoRepeat(true);
+        return a;
+    };
+    mToStart = makeAction("transportToStart", "to-start", {Qt::Key_Home});
+    mJumpBack = makeAction("transportJumpBack", "prev-cut", {QKeySequence(Qt::SHIFT | Qt::Key_Left), Qt::Key_PageUp});
+    mJumpBack->setIcon(QIcon());
+    mStepBack = makeAction("transportStepBack", "step-back", {Qt::Key_Left});
+    mPlay = makeAction("transportPlay", "play", {Qt::Key_Space});
+    mPlay->setAutoRepeat(false);
+    mStepForward = makeAction("transportStepForward", "step-forward", {Qt::Key_Right});
+    mJumpForward = makeAction("transportJumpForward", "next-cut", {QKeySequence(Qt::SHIFT | Qt::Key_Right), Qt::Key_PageDown});
+    mJumpForward->setIcon(QIcon());
+    mToEnd = makeAction("transportToEnd", "to-end", {Qt::Key_End});
+    mLoop = makeAction("transportLoop", "loop", {Qt::Key_L});
+    mLoop->setCheckable(true);
+    mLoop->setAutoRepeat(false);
+
+    connect(mToStart, &QAction::triggered, controller, &PlaybackController::goToStart);
+    connect(mToEnd, &QAction::triggered, controller, &PlaybackController::goToEnd);
+    connect(mStepBack, &QAction::triggered, controller, [controller] { controller->stepFrames(-1); });
+    connect(mStepForward, &QAction::triggered, controller, [controller] { controller->stepFrames(1); });
+    connect(mJumpBack, &QAction::triggered, controller, [controller] { controller->stepSeconds(-1.0); });
+    connect(mJumpForward, &QAction::triggered, controller, [controller] { controller->stepSeconds(1.0); });
+    connect(mPlay, &QAction::triggered, controller, &PlaybackController::togglePlay);
+    connect(mLoop, &QAction::toggled, controller, &PlaybackController::setLooping);
+    connect(controller, &PlaybackController::loopingChanged, mLoop, &QAction::setChecked);
+
+    auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(6, 2, 6, 2);
+    layout->setSpacing(2);
+    auto addButton = [&](QAction *a) {
+        auto *b = new QToolButton(this);
+        b->setDefaultAction(a);
+        b->setAutoRaise(true);
+        b->setIconSize(QSize(20, 20));
+        b->setFocusPolicy(Qt::NoFocus);
+        layout->addWidget(b);
+        return b;
+    };
+    addButton(mToStart);
+    addButton(mStepBack);
+    QToolButton *play = addButton(mPlay);
+    play->setIconSize(QSize(24, 24));
+    addButton(mStepForward);
+    addButton(mToEnd);
+    layout->addSpacing(6);
+    addButton(mLoop);
+    layout->addSpacing(12);
+
+    mFrame = new QSpinBox(this);
+    mFrame->setObjectName(QStringLiteral("transportFrame"));
+    mFrame->setKeyboardTracking(false);
+    mFrame->setAlignment(Qt::AlignRight);
+    mFrame->setButtonSymbols(QAbstractSpinBox::NoButtons);
+    mFrame->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0000000")) + 12);
+    connect(mFrame, &QSpinBox::valueChanged, controller, &PlaybackController::setFrame);
+    layout->addWidget(mFrame);
+    mFrameTotal = new QLabel(this);
+    layout->addWidget(mFrameTotal);
+    layout->addSpacing(12);
+    mTime = new QLabel(this);
+    mTime->setObjectName(QStringLiteral("transportTime"));
+    QFont mono = mTime->font();
+    mono.setFamily(QStringLiteral("monospace"));
+    mono.setStyleHint(QFont::Monospace);
+    mTime->setFont(mono);
+    layout->addWidget(mTime);
+    layout->addStretch(1);
+    mSpeedLabel = new QLabel(this);
+    layout->addWidget(mSpeedLabel);
+    mSpeed = new QDoubleSpinBox(this);
+    mSpeed->setObjectName(QStringLiteral("transportSpeed"));
+    mSpeed->setRange(PlaybackController::kMinSpeed, PlaybackController::kMaxSpeed);
+    mSpeed->setSingleStep(0.1);
+    mSpeed->setDecimals(2);
+    mSpeed->setValue(controller->speed());
+    mSpeed->setSuffix(QStringLiteral("\u00d7"));
+    mSpeed->setKeyboardTracking(false);
+    connect(mSpeed, &QDoubleSpinBox::valueChanged, controller, &PlaybackController::setSpeed);
+    connect(controller, &PlaybackController::speedChanged, mSpeed, &QDoubleSpinBox::setValue);
+    layout->addWidget(mSpeed);
+
+    connect(controller, &PlaybackController::frameChanged, this, &TransportBar::updateFrame);
+    connect(controller, &PlaybackController::playingChanged, this, &TransportBar::updatePlaying);
+    retranslateUi();
+    updateFrame(controller->currentFrame());
+}
+
+QList<QAction *> TransportBar::transportActions() const
+{
+    return {mPlay, mStepBack, mStepForward, mJumpBack, mJumpForward, mToStart, mToEnd, mLoop};
+}
+
+void TransportBar::retranslateUi()
+{
+    updatePlaying(mController->isPlaying());
+    mStepBack->setText(tr("Previous Frame"));
+    mStepBack->setToolTip(tr("Previous frame (\u2190)"));
+    mStepForward->setText(tr("Next Frame"));
+    mStepForward->setToolTip(tr("Next frame (\u2192)"));
+    mJumpBack->setText(tr("Back 1 Second"));
+    mJumpBack->setToolTip(tr("Back one second (Shift+\u2190, Page Up)"));
+    mJumpForward->setText(tr("Forward 1 Second"));
+    mJumpForward->setToolTip(tr("Forward one second (Shift+\u2192, Page Down)"));
+    mToStart->setText(tr("First Frame"));
+    mToStart->setToolTip(tr("First frame (Home)"));
+    mToEnd->setText(tr("Last Frame"));
+    mToEnd->setToolTip(tr("Last frame (End)"));
+    mLoop->setText(tr("Loop Selected Clip"));
+    mLoop->setToolTip(tr("Loop the selected clip while playing (L)"));
+    mSpeedLabel->setText(tr("Speed"));
+    mSpeed->setToolTip(tr("Playback speed, 0.1\u00d7 to 4\u00d7"));
+    mFrame->setToolTip(tr("Current frame (type to jump)"));
+    updateFrame(mController->currentFrame());
+}
+
+void TransportBar::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+QString TransportBar::formatTime(double seconds) const
+{
+    const int total = int(std::floor(seconds));
+    const int ms = int(std::lround((seconds - total) * 1000.0)) % 1000;
+    return QStringLiteral("%1:%2.%3")
+        .arg(total / 60, 2, 10, QLatin1Char('0'))
+        .arg(total % 60, 2, 10, QLatin1Char('0'))
+        .arg(ms, 3, 10, QLatin1Char('0'));
+}
+
+void TransportBar::updateFrame(int frame)
+{
+    const int frames = mController->frameCount();
+    {
+        const QSignalBlocker block(mFrame);
+        mFrame->setRange(0, std::max(0, frames - 1));
+        mFrame->setValue(frame);
+    }
+    mFrameTotal->setText(tr("/ %1").arg(std::max(0, frames - 1)));
+    mTime->setText(tr("%1 / %2")
+                       .arg(formatTime(frame * mController->frameTime()),
+                            formatTime(std::max(0, frames - 1) * mController->frameTime())));
+}
+
+void TransportBar::updatePlaying(bool playing)
+{
+    mPlay->setIcon(uiIcon(playing ? "pause" : "play"));
+    mPlay->setText(playing ? tr("Pause") : tr("Play"));
+    mPlay->setToolTip(playing ? tr("Pause (Space)") : tr("Play (Space)"));
+}
+
+} // namespace mocapcut

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <QWidget>
+
+QT_BEGIN_NAMESPACE
+class QAction;
+class QDoubleSpinBox;
+class QLabel;
+class QSpinBox;
+class QToolButton;
+QT_END_NAMESPACE
+
+namespace mocapcut {
+
+class PlaybackController;
+
+/**
+ * Play/pause, frame stepping, 1 s jumps, speed, loop and the frame/time
+ * display. The actions carry the keyboard shortcuts (Space, ←/→,
+ * Shift+←/→ and PgUp/PgDn, Home/End, L); the main window adds them to itself
+ * so they work wherever the focus is.
+ */
+class TransportBar : public QWidget {
+    Q_OBJECT
+public:
+    explicit TransportBar(PlaybackController *controller, QWidget *parent = nullptr);
+
+    QList<QAction *> transportActions() const;
+    QAction *playAction() const { return mPlay; }
+    QAction *loopAction() const { return mLoop; }
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    void retranslateUi();
+    void updateFrame(int frame);
+    void updatePlaying(bool playing);
+    QString formatTime(double seconds) const;
+
+    PlaybackController *mController;
+    QAction *mPlay = nullptr;
+    QAction *mStepBack = nullptr;
+    QAction *mStepForward = nullptr;
+    QAction *mJumpBack = nullptr;
+    QAction *mJumpForward = nullptr;
+    QAction *mToStart = nullptr;
+    QAction *mToEnd = nullptr;
+    QAction *mLoop = nullptr;
+    QSpinBox *mFrame = nullptr;
+    QLabel *mFrameTotal = nullptr;
+    QLabel *mTime = nullptr;
+    QLabel *mSpeedLabel = nullptr;
+    QDoubleSpinBox *mSpeed = nullptr;
+};
+
+} // namespace mocapcut
