@@ -369,24 +369,36 @@ struct NameMatcher {
     }
 };
 
-/** What we look for, shown to the user when a bone is missing. */
+/** What we look for, shown to the user when a bone is missing (example names are not translated). */
 QString expectedJoints(FeatureBone b)
 {
+    const bool left = b == FeatureBone::LeftUpperArm || b == FeatureBone::LeftForearm
+        || b == FeatureBone::LeftThigh || b == FeatureBone::LeftShin;
+    const QString side = left ? QStringLiteral("Left") : QStringLiteral("Right");
+    const QString s = left ? QStringLiteral("l") : QStringLiteral("r");
+    const QString biped = left ? QStringLiteral("Bip01 L ") : QStringLiteral("Bip01 R ");
     switch (b) {
     case FeatureBone::LeftUpperArm:
     case FeatureBone::RightUpperArm:
-        return QCoreApplication::translate("BoneMap", "a shoulder joint (LeftArm, LeftUpArm, lShldr, lhumerus, \"L UpperArm\"...) with an elbow joint below it");
+        return QCoreApplication::translate("BoneMap", "a shoulder joint (%1) with an elbow joint below it")
+            .arg(QStringLiteral("%1Arm, %1UpArm, %2Shldr, %2humerus, \"%3UpperArm\"").arg(side, s, biped));
     case FeatureBone::LeftForearm:
     case FeatureBone::RightForearm:
-        return QCoreApplication::translate("BoneMap", "an elbow joint (LeftForeArm, LeftLowArm, lradius...) with a wrist joint below it (LeftHand, lwrist...)");
+        return QCoreApplication::translate("BoneMap", "an elbow joint (%1) with a wrist joint below it (%2)")
+            .arg(QStringLiteral("%1ForeArm, %1LowArm, %2radius, \"%3Forearm\"").arg(side, s, biped),
+                 QStringLiteral("%1Hand, %2wrist").arg(side, s));
     case FeatureBone::LeftThigh:
     case FeatureBone::RightThigh:
-        return QCoreApplication::translate("BoneMap", "a hip joint (LeftUpLeg, lThigh, lfemur, \"L Thigh\"...) with a knee joint below it");
+        return QCoreApplication::translate("BoneMap", "a hip joint (%1) with a knee joint below it")
+            .arg(QStringLiteral("%1UpLeg, %2Thigh, %2femur, \"%3Thigh\"").arg(side, s, biped));
     case FeatureBone::LeftShin:
     case FeatureBone::RightShin:
-        return QCoreApplication::translate("BoneMap", "a knee joint (LeftLeg, LeftLowLeg, lShin, ltibia, \"L Calf\"...) with an ankle joint below it (LeftFoot, lfoot...)");
+        return QCoreApplication::translate("BoneMap", "a knee joint (%1) with an ankle joint below it (%2)")
+            .arg(QStringLiteral("%1Leg, %1LowLeg, %2Shin, %2tibia, \"%3Calf\"").arg(side, s, biped),
+                 QStringLiteral("%1Foot, %2foot").arg(side, s));
     case FeatureBone::Central:
-        return QCoreApplication::translate("BoneMap", "a root joint (Hips, hip, pelvis, root) and a chest joint above it that carries both arms");
+        return QCoreApplication::translate("BoneMap", "a root joint (%1) and a chest joint above it that carries both arms (%2)")
+            .arg(QStringLiteral("Hips, hip, pelvis, root"), QStringLiteral("Chest, Spine1, thorax"));
     }
     return {};
 }
