@@ -15,6 +15,7 @@ struct ReadLimits {
     int maxDepth = 256;
     qint64 maxFrames = 50'000'000;
     qint64 maxValues = qint64(1) << 31; ///< frames * channels
+    int maxThreads = 0; ///< threads a reader may use for one large file; 0 = one per core
 };
 
 /** Reads BVH text into a Take. Never throws; on failure returns false and fills error. */
