@@ -29,12 +29,7 @@ bool migrate1to2(QJsonObject &root, QString *error)
     src.insert(QStringLiteral("frameCount"), v1.value(QStringLiteral("frames")));
     take.insert(QStringLiteral("source"), src);
     take.insert(QStringLiteral("boneMap"), QJsonValue::Null);
-    QJsonObject detection;
-    detection.insert(QStringLiteral("method"), QStringLiteral("swing"));
-    detection.insert(QStringLiteral("param"), 0.5);
-    detection.insert(QStringLiteral("cutoffHz"), 0.5);
-    detection.insert(QStringLiteral("minGapSeconds"), 0.0);
-    take.insert(QStringLiteral("detection"), detection);
+    // Version 1 stored no detection settings; leaving "detection" out gives the reader's defaults.
     QJsonArray cuts;
     for (const QJsonValue &f : v1.value(QStringLiteral("cuts")).toArray()) {
         QJsonObject cut;

@@ -187,7 +187,7 @@ bool loadProject(const QString &path, LoadedProject &out, LoadError &error, cons
     return true;
 }
 
-void applyLoadedProject(Project &project, LoadedProject loaded)
+void applyLoadedProject(Project &project, LoadedProject loaded, bool markClean)
 {
     project.clear();
     for (TakeData &t : loaded.data.takes)
@@ -195,7 +195,10 @@ void applyLoadedProject(Project &project, LoadedProject loaded)
     project.setExtraLabels(loaded.data.extraLabels);
     project.setPath(loaded.path);
     // A migrated file is not modified by opening it: saving will write the current version.
-    project.markSaved();
+    if (markClean)
+        project.markSaved();
+    else
+        project.setModified();
 }
 
 QString describeSourceState(const SourceInfo &source)

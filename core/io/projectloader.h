@@ -64,8 +64,12 @@ struct LoadedProject {
  */
 bool loadProject(const QString &path, LoadedProject &out, LoadError &error, const ProgressCallback &progress = {});
 
-/** Replaces project's contents with a loaded project (call on project's thread). */
-void applyLoadedProject(Project &project, LoadedProject loaded);
+/**
+ * Replaces project's contents with a loaded project (call on project's thread).
+ * With markClean the result is unmodified (a freshly opened file, migrated or
+ * not); otherwise it is marked modified (a restored recovery).
+ */
+void applyLoadedProject(Project &project, LoadedProject loaded, bool markClean = true);
 
 /** Translated one-line status of a take's source for the takes dock and `project show`. */
 QString describeSourceState(const SourceInfo &source);

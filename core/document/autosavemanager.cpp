@@ -1,0 +1,228 @@
+#include "autosavemanager.h"
+
+#include "io/projectloader.h"
+#include "io/projectwriter.h"
+#include "project.h"
+
+#include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <QStandardPaths>
+#include <algorithm>
+
+namespace mocapcut {
+
+namespace {
+QString &recoveryDirOverride()
+{
+    static QString dir;
+    return dir;
+}
+const char *kSuffix = ".mocapcut-recovery";
+}
+
+AutosaveManager::AutosaveManager(Project *project, QObject *parent)
+    : QObject(parent), mProject(project)
+{
+    mIntervalTimer.setInterval(60 * 1000);
+    mQuietTimer.setInterval(5 * 1000);
+    mQuietTimer.setSingleShot(true);
+    connect(&mIntervalTimer, &QTimer::timeout, this, [this] {
+        if (mDirty)
+            saveNow();
+    });
+    connect(&mQuietTimer, &QTimer::timeout, this, [this] { saveNow(); });
+    mIntervalTimer.start();
+    mCurrentFile = recoveryFile();
+    watchProject();
+}
+
+AutosaveManager::~AutosaveManager() = default;
+
+void AutosaveManager::setInterval(int ms)
+{
+    mIntervalTimer.setInterval(ms);
+}
+
+void AutosaveManager::setQuietPeriod(int ms)
+{
+    mQuietTimer.setInterval(ms);
+}
+
+void AutosaveManager::setEnabled(bool enabled)
+{
+    mEnabled = enabled;
+    if (enabled) {
+        mIntervalTimer.start();
+    } else {
+        mIntervalTimer.stop();
+        mQuietTimer.stop();
+    }
+}
+
+void AutosaveManager::watchProject()
+{
+    if (!mProject)
+        return;
+    auto watchTake = [this](int index) {
+        MotionDocument *doc = mProject->take(index);
+        connect(doc->undoStack(), &QUndoStack::indexChanged, this, &AutosaveManager::onEdited);
+        connect(doc, &MotionDocument::reset, this, &AutosaveManager::onEdited);
+    };
+    for (int i = 0; i < mProject->takeCount(); ++i)
+        watchTake(i);
+    connect(mProject, &Project::takeAdded, this, [this, watchTake](int i) {
+        watchTake(i);
+        onEdited();
+    });
+    connect(mProject, &Project::takeRemoved, this, &AutosaveManager::onEdited);
+    connect(mProject, &Project::modifiedChanged, this, &AutosaveManager::onModifiedChanged);
+    connect(mProject, &Project::pathChanged, this, &AutosaveManager::onPathChanged);
+}
+
+void AutosaveManager::onEdited()
+{
+    if (!mProject || !mProject->isModified())
+        return;
+    mDirty = true;
+    if (mEnabled)
+        mQuietTimer.start();  // restarts: writes once the user pauses
+}
+
+void AutosaveManager::onModifiedChanged(bool modified)
+{
+    if (!modified) {
+        // Saved (or everything undone to the saved state): the user's file is the truth.
+        mQuietTimer.stop();
+        mDirty = false;
+        discard();
+    }
+}
+
+void AutosaveManager::onPathChanged()
+{
+    const QString next = recoveryFile();
+    if (next != mCurrentFile) {
+        QFile::remove(mCurrentFile);
+        mCurrentFile = next;
+    }
+}
+
+QString AutosaveManager::recoveryDirectory()
+{
+    if (!recoveryDirOverride().isEmpty())
+        return recoveryDirOverride();
+    return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + QStringLiteral("/recovery");
+}
+
+void AutosaveManager::setRecoveryDirectory(const QString &dir)
+{
+    recoveryDirOverride() = dir;
+}
+
+QString AutosaveManager::recoveryFileFor(const QString &projectPath, qint64 pid)
+{
+    // Untitled projects get one file per process so two sessions do not collide.
+    const QByteArray key = projectPath.isEmpty() ? QByteArray("untitled-") + QByteArray::number(pid)
+                                                 : QDir::cleanPath(projectPath).toUtf8();
+    const QByteArray hash = QCryptographicHash::hash(key, QCryptographicHash::Sha1).toHex();
+    return recoveryDirectory() + QLatin1Char('/') + QString::fromLatin1(hash) + QLatin1String(kSuffix);
+}
+
+QString AutosaveManager::recoveryFile() const
+{
+    return recoveryFileFor(mProject ? mProject->path() : QString(), QCoreApplication::applicationPid());
+}
+
+bool AutosaveManager::saveNow()
+{
+    if (!mProject || !mProject->isModified())
+        return true;
+    const QString path = recoveryFile();
+    mCurrentFile = path;
+    if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
+        mLastError = tr("Cannot create the recovery folder %1.").arg(QDir::toNativeSeparators(QFileInfo(path).absolutePath()));
+        emit failed(mLastError);
+        return false;
+    }
+    // No project directory: every source is written with its absolute path only.
+    QJsonObject root = ProjectWriter::toJson(*mProject, QString());
+    QJsonObject recovery;
+    recovery.insert(QStringLiteral("projectPath"), mProject->path());
+    recovery.insert(QStringLiteral("savedAt"), QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
+    recovery.insert(QStringLiteral("pid"), QCoreApplication::applicationPid());
+    root.insert(QStringLiteral("recovery"), recovery);
+    QSaveFile file(path);
+    const QByteArray json = QJsonDocument(root).toJson(QJsonDocument::Compact);
+    if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
+        mLastError = tr("Cannot write the recovery file %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+        emit failed(mLastError);
+        return false;
+    }
+    mDirty = false;
+    emit saved(path);
+    return true;
+}
+
+void AutosaveManager::discard()
+{
+    QFile::remove(mCurrentFile);
+    if (mCurrentFile != recoveryFile())
+        QFile::remove(recoveryFile());
+}
+
+QList<RecoveryInfo> AutosaveManager::findRecoveries()
+{
+    QList<RecoveryInfo> out;
+    const QDir dir(recoveryDirectory());
+    const QStringList files = dir.entryList({QStringLiteral("*") + QLatin1String(kSuffix)}, QDir::Files);
+    for (const QString &name : files) {
+        QFile f(dir.absoluteFilePath(name));
+        if (!f.open(QIODevice::ReadOnly))
+            continue;
+        const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
+        const QJsonObject rec = root.value(QStringLiteral("recovery")).toObject();
+        if (rec.isEmpty())
+            continue;
+        RecoveryInfo info;
+        info.recoveryFile = f.fileName();
+        info.projectPath = rec.value(QStringLiteral("projectPath")).toString();
+        info.savedAt = QDateTime::fromString(rec.value(QStringLiteral("savedAt")).toString(), Qt::ISODateWithMs);
+        info.pid = static_cast<qint64>(rec.value(QStringLiteral("pid")).toDouble());
+        info.takeCount = static_cast<int>(root.value(QStringLiteral("takes")).toArray().size());
+        if (info.pid == QCoreApplication::applicationPid())
+            continue;
+        out.append(info);
+    }
+    std::sort(out.begin(), out.end(), [](const RecoveryInfo &a, const RecoveryInfo &b) { return a.savedAt > b.savedAt; });
+    return out;
+}
+
+bool AutosaveManager::restore(const RecoveryInfo &info, Project &project, LoadError &error)
+{
+    LoadedProject loaded;
+    if (!loadProject(info.recoveryFile, loaded, error))
+        return false;
+    loaded.path = info.projectPath;
+    // An untitled recovery is named after the process that wrote it; hand it to this
+    // process so its AutosaveManager replaces it and removes it after a save.
+    const QString mine = recoveryFileFor(info.projectPath, QCoreApplication::applicationPid());
+    if (mine != info.recoveryFile) {
+        QFile::remove(mine);
+        QFile::rename(info.recoveryFile, mine);
+    }
+    applyLoadedProject(project, std::move(loaded), false);
+    return true;
+}
+
+bool AutosaveManager::removeRecovery(const RecoveryInfo &info)
+{
+    return QFile::remove(info.recoveryFile);
+}
+
+} // namespace mocapcut
