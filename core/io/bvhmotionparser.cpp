@@ -14,6 +14,10 @@
 #include <system_error>
 #include <thread>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 namespace mocapcut::bvh {
 namespace {
 
@@ -122,8 +126,24 @@ bool reportProgress(const MotionParseOptions &o, qint64 done)
 
 bool resizeRows(std::vector<float> &data, qint64 rows, int channels)
 {
+    const size_t n = static_cast<size_t>(rows) * static_cast<size_t>(channels);
     try {
-        data.resize(static_cast<size_t>(rows) * static_cast<size_t>(channels));
+#ifdef __linux__
+        // For big takes, ask for transparent huge pages before the vector first touches
+        // the memory: 2 MB pages cut the page faults, which cost as much as parsing here.
+        if (n > data.capacity() && n * sizeof(float) >= (size_t(8) << 20)) {
+            std::vector<float> bigger;
+            bigger.reserve(n);
+            const uintptr_t page = uintptr_t(2) << 20;
+            const uintptr_t from = (reinterpret_cast<uintptr_t>(bigger.data()) + page - 1) & ~(page - 1);
+            const uintptr_t to = (reinterpret_cast<uintptr_t>(bigger.data() + n)) & ~(page - 1);
+            if (to > from)
+                madvise(reinterpret_cast<void *>(from), to - from, MADV_HUGEPAGE);
+            bigger.assign(data.begin(), data.end());
+            data.swap(bigger);
+        }
+#endif
+        data.resize(n);
     } catch (const std::bad_alloc &) {
         return false;
     } catch (const std::length_error &) {
