@@ -15,11 +15,6 @@ using namespace bvh;
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("BvhReader", text);
-}
-
 QString trn(const char *text, qint64 n)
 {
     return QCoreApplication::translate("BvhReader", text, nullptr, static_cast<int>(std::min<qint64>(n, INT_MAX)));
@@ -84,7 +79,7 @@ private:
     }
     QString found(const char *at) const
     {
-        return at >= mTok.end() ? tr("end of file") : QStringLiteral("'%1'").arg(excerpt(at, mTok.end()));
+        return at >= mTok.end() ? QCoreApplication::translate("BvhReader", "end of file") : QStringLiteral("'%1'").arg(excerpt(at, mTok.end()));
     }
     int lineOf(const char *at) const { return locate(mTok.begin(), mTok.end(), at).line; }
     const QString &nameOf(const Open &o) const { return joints[static_cast<size_t>(o.joint)].name; }
@@ -112,13 +107,13 @@ bool HeaderParser::parse()
     else if (mTok.end() - begin >= 2
              && ((static_cast<unsigned char>(begin[0]) == 0xFF && static_cast<unsigned char>(begin[1]) == 0xFE)
                  || (static_cast<unsigned char>(begin[0]) == 0xFE && static_cast<unsigned char>(begin[1]) == 0xFF)))
-        return fail(begin, tr("the file is UTF-16 encoded; BVH files must be ASCII or UTF-8"));
+        return fail(begin, QCoreApplication::translate("BvhReader", "the file is UTF-16 encoded; BVH files must be ASCII or UTF-8"));
     mTok.skipWhitespace();
     if (mTok.atEnd())
-        return fail(mTok.pos(), mTok.end() == begin ? tr("the file is empty") : tr("the file contains only whitespace"));
+        return fail(mTok.pos(), mTok.end() == begin ? QCoreApplication::translate("BvhReader", "the file is empty") : QCoreApplication::translate("BvhReader", "the file contains only whitespace"));
     const char *at = mTok.pos();
     if (!equalsNoCase(mTok.readWord(), "HIERARCHY"))
-        return fail(at, tr("expected HIERARCHY at the start of a BVH file, found %1").arg(found(at)));
+        return fail(at, QCoreApplication::translate("BvhReader", "expected HIERARCHY at the start of a BVH file, found %1").arg(found(at)));
 
     for (;;) {
         mTok.skipWhitespace();
@@ -129,14 +124,14 @@ bool HeaderParser::parse()
                 return false;
         } else if (equalsNoCase(word, "MOTION")) {
             if (joints.empty())
-                return fail(at, tr("the HIERARCHY has no ROOT joint"));
+                return fail(at, QCoreApplication::translate("BvhReader", "the HIERARCHY has no ROOT joint"));
             return readMotionHeader();
         } else if (word == "}") {
-            return fail(at, tr("unexpected '}' outside of any joint (unbalanced braces)"));
+            return fail(at, QCoreApplication::translate("BvhReader", "unexpected '}' outside of any joint (unbalanced braces)"));
         } else {
             if (joints.empty())
-                return fail(at, tr("expected ROOT, found %1").arg(found(at)));
-            return fail(at, tr("expected ROOT or MOTION, found %1").arg(found(at)));
+                return fail(at, QCoreApplication::translate("BvhReader", "expected ROOT, found %1").arg(found(at)));
+            return fail(at, QCoreApplication::translate("BvhReader", "expected ROOT or MOTION, found %1").arg(found(at)));
         }
         // The body of the root and everything below it, iteratively (depth is bounded by
         // ReadLimits::maxDepth, not by the C++ stack).
@@ -144,7 +139,7 @@ bool HeaderParser::parse()
             mTok.skipWhitespace();
             at = mTok.pos();
             if (mTok.atEnd())
-                return fail(at, tr("the file ends inside joint '%1' opened at line %2 (missing '}')")
+                return fail(at, QCoreApplication::translate("BvhReader", "the file ends inside joint '%1' opened at line %2 (missing '}')")
                                     .arg(nameOf(mStack.back()))
                                     .arg(lineOf(mStack.back().openedAt)));
             const std::string_view w = mTok.readWord();
@@ -158,30 +153,30 @@ bool HeaderParser::parse()
                     return false;
             } else if (equalsNoCase(w, "CHANNELS")) {
                 if (inEndSite)
-                    return fail(at, tr("an End Site cannot have CHANNELS"));
+                    return fail(at, QCoreApplication::translate("BvhReader", "an End Site cannot have CHANNELS"));
                 if (!readChannels(open, at))
                     return false;
             } else if (equalsNoCase(w, "JOINT") || equalsNoCase(w, "End") || equalsNoCase(w, "EndSite")) {
                 if (inEndSite)
-                    return fail(at, tr("an End Site cannot have child joints"));
+                    return fail(at, QCoreApplication::translate("BvhReader", "an End Site cannot have child joints"));
                 const bool endSite = !equalsNoCase(w, "JOINT");
                 if (equalsNoCase(w, "End")) {
                     mTok.skipBlanks();
                     const char *sitePos = mTok.pos();
                     if (!equalsNoCase(mTok.readWord(), "Site"))
-                        return fail(sitePos, tr("expected 'Site' after 'End', found %1").arg(found(sitePos)));
+                        return fail(sitePos, QCoreApplication::translate("BvhReader", "expected 'Site' after 'End', found %1").arg(found(sitePos)));
                 }
                 if (!beginJoint(at, false, endSite))
                     return false;
             } else if (equalsNoCase(w, "MOTION") || equalsNoCase(w, "ROOT")) {
-                return fail(at, tr("expected '}' to close joint '%1' opened at line %2, found %3")
+                return fail(at, QCoreApplication::translate("BvhReader", "expected '}' to close joint '%1' opened at line %2, found %3")
                                     .arg(nameOf(open))
                                     .arg(lineOf(open.openedAt))
                                     .arg(found(at)));
             } else if (w == "{") {
-                return fail(at, tr("unexpected '{' in joint '%1'").arg(nameOf(open)));
+                return fail(at, QCoreApplication::translate("BvhReader", "unexpected '{' in joint '%1'").arg(nameOf(open)));
             } else {
-                return fail(at, tr("unexpected %1 in joint '%2'; expected OFFSET, CHANNELS, JOINT, End Site or '}'")
+                return fail(at, QCoreApplication::translate("BvhReader", "unexpected %1 in joint '%2'; expected OFFSET, CHANNELS, JOINT, End Site or '}'")
                                     .arg(found(at), nameOf(open)));
             }
         }
@@ -191,9 +186,9 @@ bool HeaderParser::parse()
 bool HeaderParser::beginJoint(const char *keyword, bool isRoot, bool isEndSite)
 {
     if (static_cast<int>(mStack.size()) >= mLimits.maxDepth)
-        return fail(keyword, tr("the joints are nested more than %1 levels deep").arg(mLimits.maxDepth));
+        return fail(keyword, QCoreApplication::translate("BvhReader", "the joints are nested more than %1 levels deep").arg(mLimits.maxDepth));
     if (static_cast<int>(joints.size()) >= mLimits.maxJoints)
-        return fail(keyword, tr("more than %1 joints (End Sites included)").arg(mLimits.maxJoints));
+        return fail(keyword, QCoreApplication::translate("BvhReader", "more than %1 joints (End Sites included)").arg(mLimits.maxJoints));
     const char *namePos = mTok.pos();
     const std::string_view name = mTok.readName();
     Joint joint;
@@ -205,13 +200,13 @@ bool HeaderParser::beginJoint(const char *keyword, bool isRoot, bool isEndSite)
                                   : decodeName(name);
     } else {
         if (name.empty())
-            return fail(namePos, isRoot ? tr("expected a joint name after ROOT") : tr("expected a joint name after JOINT"));
+            return fail(namePos, isRoot ? QCoreApplication::translate("BvhReader", "expected a joint name after ROOT") : QCoreApplication::translate("BvhReader", "expected a joint name after JOINT"));
         joint.name = decodeName(name);
     }
     mTok.skipWhitespace();
     const char *bracePos = mTok.pos();
     if (mTok.readWord() != "{")
-        return fail(bracePos, tr("expected '{' after '%1', found %2").arg(joint.name, found(bracePos)));
+        return fail(bracePos, QCoreApplication::translate("BvhReader", "expected '{' after '%1', found %2").arg(joint.name, found(bracePos)));
     mStack.push_back({static_cast<int>(joints.size()), keyword});
     joints.push_back(std::move(joint));
     return true;
@@ -220,14 +215,14 @@ bool HeaderParser::beginJoint(const char *keyword, bool isRoot, bool isEndSite)
 bool HeaderParser::readOffset(Open &open, const char *keyword)
 {
     if (open.hasOffset)
-        return fail(keyword, tr("joint '%1' has a second OFFSET").arg(nameOf(open)));
+        return fail(keyword, QCoreApplication::translate("BvhReader", "joint '%1' has a second OFFSET").arg(nameOf(open)));
     open.hasOffset = true;
     Eigen::Vector3d &offset = joints[static_cast<size_t>(open.joint)].offset;
     for (int i = 0; i < 3; ++i) {
         mTok.skipWhitespace();
         const char *at = mTok.pos();
         if (mTok.atEnd())
-            return fail(at, tr("the file ends inside the OFFSET of joint '%1'").arg(nameOf(open)));
+            return fail(at, QCoreApplication::translate("BvhReader", "the file ends inside the OFFSET of joint '%1'").arg(nameOf(open)));
         const char *p = at;
         double v = 0;
         // A '}' may follow the last number directly.
@@ -236,9 +231,9 @@ bool HeaderParser::readOffset(Open &open, const char *keyword)
             ++stop;
         const NumberStatus status = stop > p ? scanNumber(p, stop, v) : NumberStatus::NotANumber;
         if (status == NumberStatus::NonFinite)
-            return fail(at, tr("OFFSET of joint '%1' is not a finite number: %2").arg(nameOf(open), found(at)));
+            return fail(at, QCoreApplication::translate("BvhReader", "OFFSET of joint '%1' is not a finite number: %2").arg(nameOf(open), found(at)));
         if (status != NumberStatus::Ok)
-            return fail(at, tr("OFFSET of joint '%1' needs 3 numbers; found %2").arg(nameOf(open), found(at)));
+            return fail(at, QCoreApplication::translate("BvhReader", "OFFSET of joint '%1' needs 3 numbers; found %2").arg(nameOf(open), found(at)));
         offset[i] = v;
         mTok.setPos(p);
     }
@@ -249,7 +244,7 @@ bool HeaderParser::readChannels(Open &open, const char *keyword)
 {
     Joint &joint = joints[static_cast<size_t>(open.joint)];
     if (open.hasChannels)
-        return fail(keyword, tr("joint '%1' has a second CHANNELS line").arg(joint.name));
+        return fail(keyword, QCoreApplication::translate("BvhReader", "joint '%1' has a second CHANNELS line").arg(joint.name));
     open.hasChannels = true;
     mTok.skipBlanks();
     const char *countPos = mTok.pos();
@@ -258,27 +253,27 @@ bool HeaderParser::readChannels(Open &open, const char *keyword)
     const auto r = std::from_chars(countWord.data(), countWord.data() + countWord.size(), count);
     if (countWord.empty() || mTok.pos() != countPos + countWord.size() || r.ec != std::errc()
         || r.ptr != countWord.data() + countWord.size())
-        return fail(countPos, tr("expected the number of channels after CHANNELS, found %1").arg(found(countPos)));
+        return fail(countPos, QCoreApplication::translate("BvhReader", "expected the number of channels after CHANNELS, found %1").arg(found(countPos)));
     if (count < 0 || count > 6)
-        return fail(countPos, tr("CHANNELS %1 is out of range; a joint has 0 to 6 channels").arg(count));
+        return fail(countPos, QCoreApplication::translate("BvhReader", "CHANNELS %1 is out of range; a joint has 0 to 6 channels").arg(count));
     for (int i = 0; i < count; ++i) {
         mTok.skipBlanks();
         const char *at = mTok.pos();
         if (mTok.atLineEnd())
-            return fail(countPos, trn("CHANNELS declares %1 channels but the line lists %n", i).arg(count));
+            return fail(countPos, trn(QT_TRANSLATE_N_NOOP("BvhReader", "CHANNELS declares %1 channels but the line lists %n"), i).arg(count));
         const std::string_view name = mTok.readWord();
         const std::optional<Channel> channel = channelFromName(name);
         if (!channel)
-            return fail(at, tr("unknown channel %1 (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)")
+            return fail(at, QCoreApplication::translate("BvhReader", "unknown channel %1 (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)")
                                 .arg(found(at)));
         for (Channel c : joint.channels)
             if (c == *channel)
-                return fail(at, tr("channel %1 appears twice in joint '%2'").arg(found(at), joint.name));
+                return fail(at, QCoreApplication::translate("BvhReader", "channel %1 appears twice in joint '%2'").arg(found(at), joint.name));
         joint.channels.push_back(*channel);
     }
     mTok.skipBlanks();
     if (!mTok.atLineEnd() && channelFromName(mTok.peekWord()))
-        return fail(countPos, tr("CHANNELS declares %1 channels but the line lists more").arg(count));
+        return fail(countPos, QCoreApplication::translate("BvhReader", "CHANNELS declares %1 channels but the line lists more").arg(count));
     return true;
 }
 
@@ -286,7 +281,7 @@ bool HeaderParser::closeJoint()
 {
     const Open &open = mStack.back();
     if (!open.hasOffset)
-        return fail(mTok.pos() - 1, tr("joint '%1' has no OFFSET").arg(nameOf(open)));
+        return fail(mTok.pos() - 1, QCoreApplication::translate("BvhReader", "joint '%1' has no OFFSET").arg(nameOf(open)));
     mStack.pop_back();
     return true;
 }
@@ -299,14 +294,14 @@ bool HeaderParser::readLabel(std::string_view label, const char *expected)
     std::string_view w = mTok.readWord();
     if (!w.empty() && w.back() == ':') {
         w.remove_suffix(1);
-        return equalsNoCase(w, label) || fail(at, tr(expected).arg(found(at)));
+        return equalsNoCase(w, label) || fail(at, QCoreApplication::translate("BvhReader", expected).arg(found(at)));
     }
     if (!equalsNoCase(w, label))
-        return fail(at, tr(expected).arg(found(at)));
+        return fail(at, QCoreApplication::translate("BvhReader", expected).arg(found(at)));
     mTok.skipBlanks();
     const char *colon = mTok.pos();
     if (mTok.atEnd() || *colon != ':')
-        return fail(colon, tr(expected).arg(found(at)));
+        return fail(colon, QCoreApplication::translate("BvhReader", expected).arg(found(at)));
     mTok.setPos(colon + 1);
     return true;
 }
@@ -325,15 +320,15 @@ bool HeaderParser::readMotionHeader()
         while (stop < mTok.end() && !isSpace(*stop))
             ++stop;
         if (p < stop && *p == '-')
-            return fail(framesPos, tr("the frame count cannot be negative: %1").arg(found(framesPos)));
+            return fail(framesPos, QCoreApplication::translate("BvhReader", "the frame count cannot be negative: %1").arg(found(framesPos)));
         const auto r = std::from_chars(p, stop, declaredFrames);
         if (r.ec == std::errc::result_out_of_range
             || (r.ec == std::errc() && r.ptr == stop && declaredFrames > mLimits.maxFrames))
-            return fail(framesPos, tr("Frames: %1 is more than the %2 frames a take may have")
+            return fail(framesPos, QCoreApplication::translate("BvhReader", "Frames: %1 is more than the %2 frames a take may have")
                                        .arg(excerpt(framesPos, mTok.end()))
                                        .arg(mLimits.maxFrames));
         if (r.ec != std::errc() || r.ptr != stop)
-            return fail(framesPos, tr("expected the number of frames after 'Frames:', found %1").arg(found(framesPos)));
+            return fail(framesPos, QCoreApplication::translate("BvhReader", "expected the number of frames after 'Frames:', found %1").arg(found(framesPos)));
         mTok.setPos(stop);
     }
     // "Frame Time:" is two words; some writers glue them.
@@ -345,26 +340,26 @@ bool HeaderParser::readMotionHeader()
     } else {
         const std::string_view frame = mTok.readWord();
         if (!equalsNoCase(frame, "Frame"))
-            return fail(at, tr(expectedFrameTime).arg(found(at)));
+            return fail(at, QCoreApplication::translate("BvhReader", expectedFrameTime).arg(found(at)));
         if (!readLabel("Time", expectedFrameTime))
             return false;
     }
     mTok.skipBlanks();
     const char *timePos = mTok.pos();
     if (mTok.atLineEnd())
-        return fail(timePos, tr("expected the frame time in seconds after 'Frame Time:', found %1").arg(found(timePos)));
+        return fail(timePos, QCoreApplication::translate("BvhReader", "expected the frame time in seconds after 'Frame Time:', found %1").arg(found(timePos)));
     const char *p = timePos;
     const NumberStatus status = scanNumber(p, mTok.end(), frameTime);
     if (status == NumberStatus::NonFinite || status == NumberStatus::OutOfRange)
-        return fail(timePos, tr("the frame time must be a finite number, found %1").arg(found(timePos)));
+        return fail(timePos, QCoreApplication::translate("BvhReader", "the frame time must be a finite number, found %1").arg(found(timePos)));
     if (status != NumberStatus::Ok)
-        return fail(timePos, tr("expected the frame time in seconds after 'Frame Time:', found %1").arg(found(timePos)));
+        return fail(timePos, QCoreApplication::translate("BvhReader", "expected the frame time in seconds after 'Frame Time:', found %1").arg(found(timePos)));
     if (!(frameTime > 0))
-        return fail(timePos, tr("the frame time must be positive, found %1").arg(found(timePos)));
+        return fail(timePos, QCoreApplication::translate("BvhReader", "the frame time must be positive, found %1").arg(found(timePos)));
     mTok.setPos(p);
     mTok.skipBlanks();
     if (!mTok.atLineEnd())
-        return fail(mTok.pos(), tr("unexpected %1 after the frame time").arg(found(mTok.pos())));
+        return fail(mTok.pos(), QCoreApplication::translate("BvhReader", "unexpected %1 after the frame time").arg(found(mTok.pos())));
     motionBegin = mTok.pos();
     return true;
 }
@@ -374,32 +369,32 @@ QString motionMessage(const MotionError &e, int channels, qint64 frameLimit, con
     switch (e.kind) {
     case MotionError::Kind::TooFewValues:
         if (e.pos >= end)
-            return tr("the file ends in the middle of frame %1 (%2 of %3 values); it is truncated")
+            return QCoreApplication::translate("BvhReader", "the file ends in the middle of frame %1 (%2 of %3 values); it is truncated")
                 .arg(e.frame).arg(e.valuesFound).arg(channels);
-        return tr("frame %1 has %2 values, expected %3").arg(e.frame).arg(e.valuesFound).arg(channels);
+        return QCoreApplication::translate("BvhReader", "frame %1 has %2 values, expected %3").arg(e.frame).arg(e.valuesFound).arg(channels);
     case MotionError::Kind::TooManyValues:
-        return tr("frame %1 has more than the %2 values the hierarchy defines").arg(e.frame).arg(channels);
+        return QCoreApplication::translate("BvhReader", "frame %1 has more than the %2 values the hierarchy defines").arg(e.frame).arg(channels);
     case MotionError::Kind::NotANumber: {
         const QString token = excerpt(e.pos, end);
         if (token.contains(QLatin1Char(',')))
-            return tr("expected a number in frame %1, found '%2' (BVH numbers use a decimal point, not a comma)")
+            return QCoreApplication::translate("BvhReader", "expected a number in frame %1, found '%2' (BVH numbers use a decimal point, not a comma)")
                 .arg(e.frame).arg(token);
-        return tr("expected a number in frame %1, found '%2'").arg(e.frame).arg(token);
+        return QCoreApplication::translate("BvhReader", "expected a number in frame %1, found '%2'").arg(e.frame).arg(token);
     }
     case MotionError::Kind::NonFinite:
-        return tr("frame %1 contains '%2', which is not a finite number").arg(e.frame).arg(excerpt(e.pos, end));
+        return QCoreApplication::translate("BvhReader", "frame %1 contains '%2', which is not a finite number").arg(e.frame).arg(excerpt(e.pos, end));
     case MotionError::Kind::OutOfRange:
-        return tr("the value '%2' in frame %1 is out of range").arg(e.frame).arg(excerpt(e.pos, end));
+        return QCoreApplication::translate("BvhReader", "the value '%2' in frame %1 is out of range").arg(e.frame).arg(excerpt(e.pos, end));
     case MotionError::Kind::TooManyFrames:
-        return tr("the take has more than %1 frames, more than MocapCut can load").arg(frameLimit);
+        return QCoreApplication::translate("BvhReader", "the take has more than %1 frames, more than MocapCut can load").arg(frameLimit);
     case MotionError::Kind::OutOfMemory:
-        return tr("not enough memory to load the motion data");
+        return QCoreApplication::translate("BvhReader", "not enough memory to load the motion data");
     case MotionError::Kind::Cancelled:
-        return tr("loading was cancelled");
+        return QCoreApplication::translate("BvhReader", "loading was cancelled");
     case MotionError::Kind::None:
         break;
     }
-    return tr("invalid motion data");
+    return QCoreApplication::translate("BvhReader", "invalid motion data");
 }
 
 bool parseBvh(const char *data, qint64 size, const QString &displayName, Take &out, LoadError &error,
@@ -409,12 +404,12 @@ bool parseBvh(const char *data, qint64 size, const QString &displayName, Take &o
     error.file = displayName;
     const char *end = data + size;
     if (size > limits.maxFileBytes) {
-        error.message = tr("the file is larger than %1 bytes").arg(limits.maxFileBytes);
+        error.message = QCoreApplication::translate("BvhReader", "the file is larger than %1 bytes").arg(limits.maxFileBytes);
         return false;
     }
     if (progress && !progress(0, size)) {
         error.cancelled = true;
-        error.message = tr("loading was cancelled");
+        error.message = QCoreApplication::translate("BvhReader", "loading was cancelled");
         return false;
     }
     HeaderParser header(data, end, displayName, limits, error);
@@ -450,16 +445,16 @@ bool parseBvh(const char *data, qint64 size, const QString &displayName, Take &o
         const TextPosition where = locate(data, end, end);
         error.line = where.line;
         error.column = where.column;
-        error.message = trn("Frames: says %n frame(s) but no motion rows follow; the file is truncated",
+        error.message = trn(QT_TRANSLATE_N_NOOP("BvhReader", "Frames: says %n frame(s) but no motion rows follow; the file is truncated"),
                             header.declaredFrames);
         return false;
     }
     QStringList warnings;
     if (frames != header.declaredFrames)
-        warnings << trn("Frames: says %1 but %n row(s) follow; using the rows", frames).arg(header.declaredFrames);
+        warnings << trn(QT_TRANSLATE_N_NOOP("BvhReader", "Frames: says %1 but %n row(s) follow; using the rows"), frames).arg(header.declaredFrames);
     if (progress && !progress(size, size)) {
         error.cancelled = true;
-        error.message = tr("loading was cancelled");
+        error.message = QCoreApplication::translate("BvhReader", "loading was cancelled");
         return false;
     }
 
@@ -481,12 +476,12 @@ bool BvhReader::readFile(const QString &path, Take &out, LoadError &error,
     error.file = path;
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        error.message = tr("cannot open the file: %1").arg(file.errorString());
+        error.message = QCoreApplication::translate("BvhReader", "cannot open the file: %1").arg(file.errorString());
         return false;
     }
     const qint64 size = file.size();
     if (size > limits.maxFileBytes) {
-        error.message = tr("the file is larger than %1 bytes").arg(limits.maxFileBytes);
+        error.message = QCoreApplication::translate("BvhReader", "the file is larger than %1 bytes").arg(limits.maxFileBytes);
         return false;
     }
     bool ok = false;
