@@ -1,0 +1,174 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en_US">
+<context>
+    <name>AsfAmcReader</name>
+    <message numerus="yes">
+        <source>bone &apos;%1&apos; has %n degree(s) of freedom but the line has %2 value(s)</source>
+        <translation>
+            <numerusform>bone &apos;%1&apos; has %n degree of freedom but the line has %2 value(s)</numerusform>
+            <numerusform>bone &apos;%1&apos; has %n degrees of freedom but the line has %2 value(s)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>&apos;%1&apos; needs %n number(s)</source>
+        <translation>
+            <numerusform>&apos;%1&apos; needs %n number</numerusform>
+            <numerusform>&apos;%1&apos; needs %n numbers</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>&apos;%1&apos; takes %n number(s); unexpected &apos;%2&apos;</source>
+        <translation>
+            <numerusform>&apos;%1&apos; takes %n number; unexpected &apos;%2&apos;</numerusform>
+            <numerusform>&apos;%1&apos; takes %n numbers; unexpected &apos;%2&apos;</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>more than %n bones</source>
+        <translation>
+            <numerusform>more than %n bone</numerusform>
+            <numerusform>more than %n bones</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>the hierarchy is nested more than %n levels deep</source>
+        <translation>
+            <numerusform>the hierarchy is nested more than %n level deep</numerusform>
+            <numerusform>the hierarchy is nested more than %n levels deep</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>BoneMap</name>
+    <message numerus="yes">
+        <source>Could not find %n feature bone(s) from the joint names: %1. Map them by hand: for each bone choose the joint nearer the root and the joint farther from it.
+%2</source>
+        <translation>
+            <numerusform>Could not find %n feature bone from the joint names: %1. Map it by hand: choose the joint nearer the root and the joint farther from it.
+%2</numerusform>
+            <numerusform>Could not find %n feature bones from the joint names: %1. Map them by hand: for each bone choose the joint nearer the root and the joint farther from it.
+%2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>BvhReader</name>
+    <message numerus="yes">
+        <source>CHANNELS declares %1 channels but the line lists %n</source>
+        <translation>
+            <numerusform>CHANNELS declares %1 channels but the line lists %n</numerusform>
+            <numerusform>CHANNELS declares %1 channels but the line lists %n</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Frames: says %n frame(s) but no motion rows follow; the file is truncated</source>
+        <translation>
+            <numerusform>Frames: says %n frame but no motion rows follow; the file is truncated</numerusform>
+            <numerusform>Frames: says %n frames but no motion rows follow; the file is truncated</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Frames: says %1 but %n row(s) follow; using the rows</source>
+        <translation>
+            <numerusform>Frames: says %1 but %n row follow; using the rows</numerusform>
+            <numerusform>Frames: says %1 but %n rows follow; using the rows</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>Commands</name>
+    <message numerus="yes">
+        <source>Detect cuts (%n candidate(s))</source>
+        <translation>
+            <numerusform>Detect cuts (%n candidate)</numerusform>
+            <numerusform>Detect cuts (%n candidates)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Confirm %n cut(s)</source>
+        <translation>
+            <numerusform>Confirm %n cut</numerusform>
+            <numerusform>Confirm %n cuts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Mark %n cut(s) as candidates</source>
+        <translation>
+            <numerusform>Mark %n cut as candidate</numerusform>
+            <numerusform>Mark %n cuts as candidates</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n cut(s) between frames %1 and %2</source>
+        <translation>
+            <numerusform>Remove %n cut between frames %1 and %2</numerusform>
+            <numerusform>Remove %n cuts between frames %1 and %2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>CutList</name>
+    <message numerus="yes">
+        <source>There is no clip %1 (the take has %n clip(s)).</source>
+        <translation>
+            <numerusform>There is no clip %1 (the take has %n clip).</numerusform>
+            <numerusform>There is no clip %1 (the take has %n clips).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ProjectLoader</name>
+    <message numerus="yes">
+        <source>%n cut(s) beyond its last frame were dropped</source>
+        <translation>
+            <numerusform>%n cut beyond its last frame was dropped</numerusform>
+            <numerusform>%n cuts beyond its last frame were dropped</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ProjectReader</name>
+    <message numerus="yes">
+        <source>%1 entries for %n clip(s)</source>
+        <translation>
+            <numerusform>%1 entries for %n clip</numerusform>
+            <numerusform>%1 entries for %n clips</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ClipTableModel</name>
+    <message numerus="yes">
+        <source>Clip %1: frames %2–%3 (%n frames, %4 s)</source>
+        <translation>
+            <numerusform>Clip %1: frames %2–%3 (%n frame, %4 s)</numerusform>
+            <numerusform>Clip %1: frames %2–%3 (%n frames, %4 s)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::DetectionPanel</name>
+    <message numerus="yes">
+        <source>%n candidate(s)</source>
+        <translation>
+            <numerusform>%n candidate</numerusform>
+            <numerusform>%n candidates</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n confirmed</source>
+        <translation>
+            <numerusform>%n confirmed</numerusform>
+            <numerusform>%n confirmed</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s)</source>
+        <translation>
+            <numerusform>%n clip</numerusform>
+            <numerusform>%n clips</numerusform>
+        </translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,1833 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>AsfAmcReader</name>
+    <message>
+        <source>unexpected end of file: frame %1 (line %2) has no values for bone &apos;%3&apos;</source>
+        <translation>文件意外结束：第 %1 帧（第 %2 行）缺少骨骼“%3”的数值</translation>
+    </message>
+    <message>
+        <source>frame %1 (line %2) has no values for bone &apos;%3&apos;</source>
+        <translation>第 %1 帧（第 %2 行）缺少骨骼“%3”的数值</translation>
+    </message>
+    <message>
+        <source>loading was cancelled</source>
+        <translation>加载已取消</translation>
+    </message>
+    <message>
+        <source>unexpected header &apos;%1&apos; between frames</source>
+        <translation>帧之间出现意外的文件头“%1”</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; needs a positive frame rate</source>
+        <translation>“%1”需要一个正的帧率</translation>
+    </message>
+    <message>
+        <source>%1, line %2: unknown header &apos;%3&apos; ignored</source>
+        <translation>%1，第 %2 行：已忽略未知的文件头“%3”</translation>
+    </message>
+    <message>
+        <source>%1, line %2: frame numbers jump from %3 to %4; frames are used in file order</source>
+        <translation>%1，第 %2 行：帧号从 %3 跳到 %4；将按文件中的顺序使用各帧</translation>
+    </message>
+    <message>
+        <source>expected a frame number, found &apos;%1&apos;</source>
+        <translation>此处应为帧号，实际为“%1”</translation>
+    </message>
+    <message>
+        <source>unexpected &apos;%1&apos; after frame number %2</source>
+        <translation>帧号 %2 之后出现意外的“%1”</translation>
+    </message>
+    <message>
+        <source>unknown bone &apos;%1&apos;; the skeleton does not define it</source>
+        <translation>未知骨骼“%1”：骨架中没有定义它</translation>
+    </message>
+    <message>
+        <source>bone &apos;%1&apos; appears twice in frame %2</source>
+        <translation>骨骼“%1”在第 %2 帧中出现了两次</translation>
+    </message>
+    <message numerus="yes">
+        <source>bone &apos;%1&apos; has %n degree(s) of freedom but the line has %2 value(s)</source>
+        <translation>
+            <numerusform>骨骼“%1”有 %n 个自由度，但该行有 %2 个数值</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>expected a number, found &apos;%1&apos;</source>
+        <translation>此处应为数字，实际为“%1”</translation>
+    </message>
+    <message>
+        <source>the file has no frames</source>
+        <translation>文件中没有任何帧</translation>
+    </message>
+    <message>
+        <source>cannot open the file: %1</source>
+        <translation>无法打开文件：%1</translation>
+    </message>
+    <message>
+        <source>the file is larger than %1 MiB</source>
+        <translation>文件大于 %1 MiB</translation>
+    </message>
+    <message>
+        <source>cannot read the file: %1</source>
+        <translation>无法读取文件：%1</translation>
+    </message>
+    <message>
+        <source>no skeleton file found for this motion: expected %1 or a single .asf file in the same folder</source>
+        <translation>找不到该运动数据对应的骨架文件：应为 %1，或同一文件夹中唯一的 .asf 文件</translation>
+    </message>
+    <message>
+        <source>%1, line %2: %3</source>
+        <translation>%1，第 %2 行：%3</translation>
+    </message>
+    <message numerus="yes">
+        <source>&apos;%1&apos; needs %n number(s)</source>
+        <translation>
+            <numerusform>“%1”需要 %n 个数字</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>&apos;%1&apos; takes %n number(s); unexpected &apos;%2&apos;</source>
+        <translation>
+            <numerusform>“%1”只接受 %n 个数字；意外的“%2”</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>expected a rotation order such as XYZ</source>
+        <translation>此处应为旋转顺序，例如 XYZ</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a rotation order; expected a permutation of XYZ</source>
+        <translation>“%1”不是旋转顺序；应为 XYZ 的某种排列</translation>
+    </message>
+    <message>
+        <source>unexpected &apos;%1&apos; after the rotation order</source>
+        <translation>旋转顺序之后出现意外的“%1”</translation>
+    </message>
+    <message>
+        <source>the length degree of freedom &apos;l&apos; is not supported</source>
+        <translation>不支持长度自由度“l”</translation>
+    </message>
+    <message>
+        <source>unknown root channel &apos;%1&apos;; expected TX, TY, TZ, RX, RY or RZ</source>
+        <translation>未知的根关节通道“%1”；应为 TX、TY、TZ、RX、RY 或 RZ</translation>
+    </message>
+    <message>
+        <source>unknown degree of freedom &apos;%1&apos;; expected rx, ry, rz, tx, ty or tz</source>
+        <translation>未知的自由度“%1”；应为 rx、ry、rz、tx、ty 或 tz</translation>
+    </message>
+    <message>
+        <source>degree of freedom &apos;%1&apos; is listed twice</source>
+        <translation>自由度“%1”被列出了两次</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; lists no degrees of freedom</source>
+        <translation>“%1”没有列出任何自由度</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; needs a value</source>
+        <translation>“%1”需要一个值</translation>
+    </message>
+    <message>
+        <source>unknown angle unit &apos;%1&apos;; expected deg or rad</source>
+        <translation>未知的角度单位“%1”；应为 deg 或 rad</translation>
+    </message>
+    <message>
+        <source>unknown unit &apos;%1&apos; ignored</source>
+        <translation>已忽略未知单位“%1”</translation>
+    </message>
+    <message>
+        <source>unknown root property &apos;%1&apos; ignored</source>
+        <translation>已忽略未知的根关节属性“%1”</translation>
+    </message>
+    <message>
+        <source>the bone that starts on line %1 has no name</source>
+        <translation>从第 %1 行开始的骨骼没有名称</translation>
+    </message>
+    <message>
+        <source>bone &apos;%1&apos; is defined twice</source>
+        <translation>骨骼“%1”被定义了两次</translation>
+    </message>
+    <message numerus="yes">
+        <source>more than %n bones</source>
+        <translation>
+            <numerusform>骨骼数超过 %n 个</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>bone &apos;%1&apos; has a length but no direction</source>
+        <translation>骨骼“%1”有长度但没有方向</translation>
+    </message>
+    <message>
+        <source>expected &apos;begin&apos; to start a bone, found &apos;%1&apos;</source>
+        <translation>骨骼应以“begin”开始，实际为“%1”</translation>
+    </message>
+    <message>
+        <source>the bone that starts on line %1 has no &apos;end&apos;</source>
+        <translation>从第 %1 行开始的骨骼缺少“end”</translation>
+    </message>
+    <message>
+        <source>&apos;name&apos; takes exactly one word</source>
+        <translation>“name”只能是一个单词</translation>
+    </message>
+    <message>
+        <source>a bone cannot be called &apos;root&apos;</source>
+        <translation>骨骼不能命名为“root”</translation>
+    </message>
+    <message>
+        <source>&apos;id&apos; needs a whole number</source>
+        <translation>“id”需要一个整数</translation>
+    </message>
+    <message>
+        <source>a bone length cannot be negative</source>
+        <translation>骨骼长度不能为负数</translation>
+    </message>
+    <message>
+        <source>&apos;axis&apos; needs three angles and a rotation order</source>
+        <translation>“axis”需要三个角度和一个旋转顺序</translation>
+    </message>
+    <message>
+        <source>unknown bone property &apos;%1&apos; ignored</source>
+        <translation>已忽略未知的骨骼属性“%1”</translation>
+    </message>
+    <message>
+        <source>unexpected &apos;%1&apos; after the end of :hierarchy</source>
+        <translation>:hierarchy 结束之后出现意外的“%1”</translation>
+    </message>
+    <message>
+        <source>expected &apos;begin&apos; in :hierarchy, found &apos;%1&apos;</source>
+        <translation>:hierarchy 中应为“begin”，实际为“%1”</translation>
+    </message>
+    <message>
+        <source>the hierarchy refers to bone &apos;%1&apos;, which :bonedata does not define</source>
+        <translation>层级引用了骨骼“%1”，但 :bonedata 中没有定义它</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; lists no child bones</source>
+        <translation>“%1”没有列出任何子骨骼</translation>
+    </message>
+    <message>
+        <source>the root cannot be the child of another bone</source>
+        <translation>根关节不能是其他骨骼的子骨骼</translation>
+    </message>
+    <message>
+        <source>bone &apos;%1&apos; already has the parent &apos;%2&apos;</source>
+        <translation>骨骼“%1”已有父骨骼“%2”</translation>
+    </message>
+    <message>
+        <source>bone &apos;%1&apos; cannot be its own child</source>
+        <translation>骨骼“%1”不能是自己的子骨骼</translation>
+    </message>
+    <message>
+        <source>:hierarchy has no &apos;end&apos;</source>
+        <translation>:hierarchy 缺少“end”</translation>
+    </message>
+    <message>
+        <source>unknown section &apos;%1&apos; ignored</source>
+        <translation>已忽略未知的段“%1”</translation>
+    </message>
+    <message>
+        <source>unexpected &apos;%1&apos; after &apos;%2&apos;</source>
+        <translation>“%2”之后出现意外的“%1”</translation>
+    </message>
+    <message>
+        <source>expected a section such as &apos;:root&apos; or &apos;:bonedata&apos;, found &apos;%1&apos;</source>
+        <translation>此处应为“:root”或“:bonedata”等段，实际为“%1”</translation>
+    </message>
+    <message>
+        <source>unexpected end of file: the bone that starts on line %1 has no &apos;end&apos;</source>
+        <translation>文件意外结束：从第 %1 行开始的骨骼缺少“end”</translation>
+    </message>
+    <message>
+        <source>unexpected end of file: :hierarchy has no &apos;end&apos;</source>
+        <translation>文件意外结束：:hierarchy 缺少“end”</translation>
+    </message>
+    <message>
+        <source>the file has no :root section; is it an ASF skeleton?</source>
+        <translation>文件中没有 :root 段；这是 ASF 骨架文件吗？</translation>
+    </message>
+    <message>
+        <source>the file has no :hierarchy section</source>
+        <translation>文件中没有 :hierarchy 段</translation>
+    </message>
+    <message>
+        <source>the :root section has no &apos;order&apos;</source>
+        <translation>:root 段缺少“order”</translation>
+    </message>
+    <message numerus="yes">
+        <source>the hierarchy is nested more than %n levels deep</source>
+        <translation>
+            <numerusform>层级嵌套超过 %n 层</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: bone &apos;%2&apos; is not connected to the root in :hierarchy; it is ignored</source>
+        <translation>%1：骨骼“%2”在 :hierarchy 中没有连接到根关节，已忽略</translation>
+    </message>
+</context>
+<context>
+    <name>BoneMap</name>
+    <message>
+        <source>left upper arm</source>
+        <translation>左上臂</translation>
+    </message>
+    <message>
+        <source>left forearm</source>
+        <translation>左前臂</translation>
+    </message>
+    <message>
+        <source>right upper arm</source>
+        <translation>右上臂</translation>
+    </message>
+    <message>
+        <source>right forearm</source>
+        <translation>右前臂</translation>
+    </message>
+    <message>
+        <source>left thigh</source>
+        <translation>左大腿</translation>
+    </message>
+    <message>
+        <source>left shin</source>
+        <translation>左小腿</translation>
+    </message>
+    <message>
+        <source>right thigh</source>
+        <translation>右大腿</translation>
+    </message>
+    <message>
+        <source>right shin</source>
+        <translation>右小腿</translation>
+    </message>
+    <message>
+        <source>central bone (root to chest)</source>
+        <translation>中心骨骼（根关节到胸部）</translation>
+    </message>
+    <message>
+        <source>%1: expected %2</source>
+        <translation>%1：应为%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Could not find %n feature bone(s) from the joint names: %1. Map them by hand: for each bone choose the joint nearer the root and the joint farther from it.
+%2</source>
+        <translation>
+            <numerusform>无法根据关节名称找到 %n 段特征骨骼：%1。请手动映射：为每段骨骼选择靠近根关节的关节和远离根关节的关节。
+%2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: there is no joint &quot;%2&quot;</source>
+        <translation>%1：没有名为“%2”的关节</translation>
+    </message>
+    <message>
+        <source>%1: both ends are the joint &quot;%2&quot;</source>
+        <translation>%1：两端都是关节“%2”</translation>
+    </message>
+    <message>
+        <source>The bone map names joints this skeleton does not have (%1). Choose existing joints for each bone:
+%2</source>
+        <translation>骨骼映射中引用了该骨架没有的关节（%1）。请为每段骨骼选择已有的关节：
+%2</translation>
+    </message>
+    <message>
+        <source>a shoulder joint (%1) with an elbow joint below it</source>
+        <translation>一个肩关节（%1）及其下方的肘关节</translation>
+    </message>
+    <message>
+        <source>an elbow joint (%1) with a wrist joint below it (%2)</source>
+        <translation>一个肘关节（%1）及其下方的腕关节（%2）</translation>
+    </message>
+    <message>
+        <source>a hip joint (%1) with a knee joint below it</source>
+        <translation>一个髋关节（%1）及其下方的膝关节</translation>
+    </message>
+    <message>
+        <source>a knee joint (%1) with an ankle joint below it (%2)</source>
+        <translation>一个膝关节（%1）及其下方的踝关节（%2）</translation>
+    </message>
+    <message>
+        <source>a root joint (%1) and a chest joint above it that carries both arms (%2)</source>
+        <translation>一个根关节（%1）及其上方连接双臂的胸部关节（%2）</translation>
+    </message>
+</context>
+<context>
+    <name>BvhReader</name>
+    <message>
+        <source>expected &apos;Frames:&apos; after MOTION, found %1</source>
+        <translation>MOTION 之后应为“Frames:”，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected &apos;Frame Time:&apos; after the frame count, found %1</source>
+        <translation>帧数之后应为“Frame Time:”，实际为 %1</translation>
+    </message>
+    <message>
+        <source>end of file</source>
+        <translation>文件末尾</translation>
+    </message>
+    <message>
+        <source>the file is UTF-16 encoded; BVH files must be ASCII or UTF-8</source>
+        <translation>文件是 UTF-16 编码；BVH 文件必须是 ASCII 或 UTF-8 编码</translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation>文件为空</translation>
+    </message>
+    <message>
+        <source>the file contains only whitespace</source>
+        <translation>文件只包含空白字符</translation>
+    </message>
+    <message>
+        <source>expected HIERARCHY at the start of a BVH file, found %1</source>
+        <translation>BVH 文件应以 HIERARCHY 开头，实际为 %1</translation>
+    </message>
+    <message>
+        <source>the HIERARCHY has no ROOT joint</source>
+        <translation>HIERARCHY 中没有 ROOT 关节</translation>
+    </message>
+    <message>
+        <source>unexpected &apos;}&apos; outside of any joint (unbalanced braces)</source>
+        <translation>在所有关节之外出现意外的“}”（花括号不匹配）</translation>
+    </message>
+    <message>
+        <source>expected ROOT, found %1</source>
+        <translation>此处应为 ROOT，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected ROOT or MOTION, found %1</source>
+        <translation>此处应为 ROOT 或 MOTION，实际为 %1</translation>
+    </message>
+    <message>
+        <source>the file ends inside joint &apos;%1&apos; opened at line %2 (missing &apos;}&apos;)</source>
+        <translation>文件在第 %2 行开始的关节“%1”内部结束（缺少“}”）</translation>
+    </message>
+    <message>
+        <source>an End Site cannot have CHANNELS</source>
+        <translation>End Site 不能有 CHANNELS</translation>
+    </message>
+    <message>
+        <source>an End Site cannot have child joints</source>
+        <translation>End Site 不能有子关节</translation>
+    </message>
+    <message>
+        <source>expected &apos;Site&apos; after &apos;End&apos;, found %1</source>
+        <translation>“End”之后应为“Site”，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected &apos;}&apos; to close joint &apos;%1&apos; opened at line %2, found %3</source>
+        <translation>此处应为“}”以结束第 %2 行开始的关节“%1”，实际为 %3</translation>
+    </message>
+    <message>
+        <source>unexpected &apos;{&apos; in joint &apos;%1&apos;</source>
+        <translation>关节“%1”中出现意外的“{”</translation>
+    </message>
+    <message>
+        <source>unexpected %1 in joint &apos;%2&apos;; expected OFFSET, CHANNELS, JOINT, End Site or &apos;}&apos;</source>
+        <translation>关节“%2”中出现意外的 %1；应为 OFFSET、CHANNELS、JOINT、End Site 或“}”</translation>
+    </message>
+    <message>
+        <source>the joints are nested more than %1 levels deep</source>
+        <translation>关节嵌套超过 %1 层</translation>
+    </message>
+    <message>
+        <source>more than %1 joints (End Sites included)</source>
+        <translation>关节数超过 %1 个（含 End Site）</translation>
+    </message>
+    <message>
+        <source>expected a joint name after ROOT</source>
+        <translation>ROOT 之后应为关节名称</translation>
+    </message>
+    <message>
+        <source>expected a joint name after JOINT</source>
+        <translation>JOINT 之后应为关节名称</translation>
+    </message>
+    <message>
+        <source>expected &apos;{&apos; after &apos;%1&apos;, found %2</source>
+        <translation>“%1”之后应为“{”，实际为 %2</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; has a second OFFSET</source>
+        <translation>关节“%1”有第二个 OFFSET</translation>
+    </message>
+    <message>
+        <source>the file ends inside the OFFSET of joint &apos;%1&apos;</source>
+        <translation>文件在关节“%1”的 OFFSET 中间结束</translation>
+    </message>
+    <message>
+        <source>OFFSET of joint &apos;%1&apos; is not a finite number: %2</source>
+        <translation>关节“%1”的 OFFSET 不是有限数值：%2</translation>
+    </message>
+    <message>
+        <source>OFFSET of joint &apos;%1&apos; needs 3 numbers; found %2</source>
+        <translation>关节“%1”的 OFFSET 需要 3 个数字；实际为 %2</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; has a second CHANNELS line</source>
+        <translation>关节“%1”有第二个 CHANNELS 行</translation>
+    </message>
+    <message>
+        <source>expected the number of channels after CHANNELS, found %1</source>
+        <translation>CHANNELS 之后应为通道数，实际为 %1</translation>
+    </message>
+    <message>
+        <source>CHANNELS %1 is out of range; a joint has 0 to 6 channels</source>
+        <translation>CHANNELS %1 超出范围；一个关节有 0 到 6 个通道</translation>
+    </message>
+    <message numerus="yes">
+        <source>CHANNELS declares %1 channels but the line lists %n</source>
+        <translation>
+            <numerusform>CHANNELS 声明了 %1 个通道，但该行列出了 %n 个</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>unknown channel %1 (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)</source>
+        <translation>未知通道 %1（应为 Xposition、Yposition、Zposition、Xrotation、Yrotation 或 Zrotation）</translation>
+    </message>
+    <message>
+        <source>channel %1 appears twice in joint &apos;%2&apos;</source>
+        <translation>通道 %1 在关节“%2”中出现了两次</translation>
+    </message>
+    <message>
+        <source>CHANNELS declares %1 channels but the line lists more</source>
+        <translation>CHANNELS 声明了 %1 个通道，但该行列出的更多</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; has no OFFSET</source>
+        <translation>关节“%1”没有 OFFSET</translation>
+    </message>
+    <message>
+        <source>the frame count cannot be negative: %1</source>
+        <translation>帧数不能为负数：%1</translation>
+    </message>
+    <message>
+        <source>Frames: %1 is more than the %2 frames a take may have</source>
+        <translation>Frames: %1 超过了运动序列允许的最大帧数 %2</translation>
+    </message>
+    <message>
+        <source>expected the number of frames after &apos;Frames:&apos;, found %1</source>
+        <translation>“Frames:”之后应为帧数，实际为 %1</translation>
+    </message>
+    <message>
+        <source>expected the frame time in seconds after &apos;Frame Time:&apos;, found %1</source>
+        <translation>“Frame Time:”之后应为以秒为单位的帧时长，实际为 %1</translation>
+    </message>
+    <message>
+        <source>the frame time must be a finite number, found %1</source>
+        <translation>帧时长必须是有限数值，实际为 %1</translation>
+    </message>
+    <message>
+        <source>the frame time must be positive, found %1</source>
+        <translation>帧时长必须为正数，实际为 %1</translation>
+    </message>
+    <message>
+        <source>unexpected %1 after the frame time</source>
+        <translation>帧时长之后出现意外的 %1</translation>
+    </message>
+    <message>
+        <source>the file ends in the middle of frame %1 (%2 of %3 values); it is truncated</source>
+        <translation>文件在第 %1 帧中间结束（共 %3 个数值，只有 %2 个）；文件不完整</translation>
+    </message>
+    <message>
+        <source>frame %1 has %2 values, expected %3</source>
+        <translation>第 %1 帧有 %2 个数值，应为 %3 个</translation>
+    </message>
+    <message>
+        <source>frame %1 has more than the %2 values the hierarchy defines</source>
+        <translation>第 %1 帧的数值多于层级定义的 %2 个</translation>
+    </message>
+    <message>
+        <source>expected a number in frame %1, found &apos;%2&apos; (BVH numbers use a decimal point, not a comma)</source>
+        <translation>第 %1 帧中此处应为数字，实际为“%2”（BVH 数字使用小数点，而不是逗号）</translation>
+    </message>
+    <message>
+        <source>expected a number in frame %1, found &apos;%2&apos;</source>
+        <translation>第 %1 帧中此处应为数字，实际为“%2”</translation>
+    </message>
+    <message>
+        <source>frame %1 contains &apos;%2&apos;, which is not a finite number</source>
+        <translation>第 %1 帧包含“%2”，它不是有限数值</translation>
+    </message>
+    <message>
+        <source>the value &apos;%2&apos; in frame %1 is out of range</source>
+        <translation>第 %1 帧中的数值“%2”超出范围</translation>
+    </message>
+    <message>
+        <source>the take has more than %1 frames, more than MocapCut can load</source>
+        <translation>该运动序列超过 %1 帧，超出了 MocapCut 能加载的上限</translation>
+    </message>
+    <message>
+        <source>not enough memory to load the motion data</source>
+        <translation>内存不足，无法加载运动数据</translation>
+    </message>
+    <message>
+        <source>loading was cancelled</source>
+        <translation>加载已取消</translation>
+    </message>
+    <message>
+        <source>invalid motion data</source>
+        <translation>无效的运动数据</translation>
+    </message>
+    <message>
+        <source>the file is larger than %1 bytes</source>
+        <translation>文件大于 %1 字节</translation>
+    </message>
+    <message numerus="yes">
+        <source>Frames: says %n frame(s) but no motion rows follow; the file is truncated</source>
+        <translation>
+            <numerusform>Frames: 声明了 %n 帧，但后面没有运动数据行；文件不完整</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Frames: says %1 but %n row(s) follow; using the rows</source>
+        <translation>
+            <numerusform>Frames: 声明了 %1 帧，但后面有 %n 行；将按实际行数读取</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>cannot open the file: %1</source>
+        <translation>无法打开文件：%1</translation>
+    </message>
+</context>
+<context>
+    <name>ClipExporter</name>
+    <message>
+        <source>Cannot create the folder %1.</source>
+        <translation>无法创建文件夹 %1。</translation>
+    </message>
+    <message>
+        <source>The take %1 has no motion loaded (is its source missing?).</source>
+        <translation>运动序列 %1 没有加载运动数据（源文件是否缺失？）。</translation>
+    </message>
+    <message>
+        <source>Frames %1 to %2 are not inside the take %3 (0 to %4).</source>
+        <translation>第 %1 帧到第 %2 帧不在运动序列 %3 的范围内（0 到 %4）。</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>The source of %1 is missing: %2</source>
+        <translation>%1 的源文件缺失：%2</translation>
+    </message>
+</context>
+<context>
+    <name>ClipPicker</name>
+    <message>
+        <source>No frame selected.</source>
+        <translation>未选择帧。</translation>
+    </message>
+    <message>
+        <source>Frame %1 is outside the take (0 to %2).</source>
+        <translation>第 %1 帧超出了运动序列范围（0 到 %2）。</translation>
+    </message>
+    <message>
+        <source>Unknown detection method “%1”.</source>
+        <translation>未知的检测方法“%1”。</translation>
+    </message>
+</context>
+<context>
+    <name>Commands</name>
+    <message numerus="yes">
+        <source>Detect cuts (%n candidate(s))</source>
+        <translation>
+            <numerusform>检测分割点（%n 个候选分割点）</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Confirm %n cut(s)</source>
+        <translation>
+            <numerusform>确认 %n 个分割点</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Mark %n cut(s) as candidates</source>
+        <translation>
+            <numerusform>将 %n 个分割点设为候选</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Insert cut at frame %1</source>
+        <translation>在第 %1 帧插入分割点</translation>
+    </message>
+    <message>
+        <source>Move cut from frame %1 to %2</source>
+        <translation>将分割点从第 %1 帧移到第 %2 帧</translation>
+    </message>
+    <message>
+        <source>Remove cut at frame %1</source>
+        <translation>删除第 %1 帧的分割点</translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n cut(s) between frames %1 and %2</source>
+        <translation>
+            <numerusform>删除第 %1 帧到第 %2 帧之间的 %n 个分割点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Exclude clip %1 from export</source>
+        <translation>导出时排除运动片段 %1</translation>
+    </message>
+    <message>
+        <source>Include clip %1 in export</source>
+        <translation>导出时包含运动片段 %1</translation>
+    </message>
+    <message>
+        <source>Clear label of clip %1</source>
+        <translation>清除运动片段 %1 的标签</translation>
+    </message>
+    <message>
+        <source>Label clip %1 “%2”</source>
+        <translation>将运动片段 %1 的标签设为“%2”</translation>
+    </message>
+    <message>
+        <source>Change detection parameters</source>
+        <translation>更改检测参数</translation>
+    </message>
+    <message>
+        <source>Split clip %1 at frame %2</source>
+        <translation>在第 %2 帧拆分运动片段 %1</translation>
+    </message>
+</context>
+<context>
+    <name>CutList</name>
+    <message>
+        <source>The take is too short to cut.</source>
+        <translation>运动序列太短，无法分割。</translation>
+    </message>
+    <message>
+        <source>Frame %1 is outside the take (cuts go from frame 1 to %2).</source>
+        <translation>第 %1 帧超出了运动序列范围（分割点可在第 1 帧到第 %2 帧之间）。</translation>
+    </message>
+    <message>
+        <source>There is already a cut at frame %1.</source>
+        <translation>第 %1 帧已有分割点。</translation>
+    </message>
+    <message>
+        <source>There is no cut at frame %1.</source>
+        <translation>第 %1 帧没有分割点。</translation>
+    </message>
+    <message>
+        <source>A cut cannot pass the cut at frame %1.</source>
+        <translation>分割点不能越过第 %1 帧的分割点。</translation>
+    </message>
+    <message numerus="yes">
+        <source>There is no clip %1 (the take has %n clip(s)).</source>
+        <translation>
+            <numerusform>没有运动片段 %1（该运动序列共有 %n 个运动片段）。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>Detector</name>
+    <message>
+        <source>%1 at %2 s; score %3</source>
+        <translation>%2 秒处的%1；得分 %3</translation>
+    </message>
+    <message>
+        <source>maximum</source>
+        <translation>极大值</translation>
+    </message>
+    <message>
+        <source>minimum</source>
+        <translation>极小值</translation>
+    </message>
+    <message>
+        <source>%1; swing left %2 rad, right %3 rad, ratio %4 ≤ %5</source>
+        <translation>%1；左侧振幅 %2 rad，右侧振幅 %3 rad，振幅比 %4 ≤ %5</translation>
+    </message>
+    <message>
+        <source>Swing ratio (Xiao et al. 2008)</source>
+        <translation>振幅比（Xiao 等，2008）</translation>
+    </message>
+    <message>
+        <source>Kernel change points (bone angles)</source>
+        <translation>核变点检测（骨骼夹角）</translation>
+    </message>
+    <message>
+        <source>PPCA (Barbič et al. 2004)</source>
+        <translation>PPCA（Barbič 等，2004）</translation>
+    </message>
+    <message>
+        <source>movement changes at %1 s: pose distributions before and after differ by MMD² %2; the cut saves %3× the penalty (%4 s)</source>
+        <translation>%1 秒处运动发生变化：前后姿态分布的 MMD² 差异为 %2；该分割点节省的代价是惩罚项的 %3 倍（%4 秒）</translation>
+    </message>
+    <message>
+        <source>PPCA at %1 s: the next frames fit the model of the clip so far badly; Mahalanobis distance rose %2 over its valley (%3× the required rise)</source>
+        <translation>%1 秒处的 PPCA：后续帧与当前运动片段的模型拟合较差；马氏距离比其谷值上升了 %2（为所需升幅的 %3 倍）</translation>
+    </message>
+</context>
+<context>
+    <name>Evaluation</name>
+    <message>
+        <source>not valid JSON: %1 (offset %2)</source>
+        <translation>不是有效的 JSON：%1（偏移量 %2）</translation>
+    </message>
+    <message>
+        <source>ground truth must be a JSON object</source>
+        <translation>真值标注必须是 JSON 对象</translation>
+    </message>
+    <message>
+        <source>ground truth needs a positive &quot;fps&quot; or &quot;frameTime&quot;</source>
+        <translation>真值标注需要正的“fps”或“frameTime”</translation>
+    </message>
+    <message>
+        <source>ground truth has no &quot;cuts&quot; array</source>
+        <translation>真值标注中没有“cuts”数组</translation>
+    </message>
+    <message>
+        <source>cut %1 is not a frame number</source>
+        <translation>分割点 %1 不是帧号</translation>
+    </message>
+    <message>
+        <source>cut window %1 needs integer &quot;cut&quot;, &quot;window_first&quot; &lt;= &quot;window_last&quot;</source>
+        <translation>分割窗口 %1 需要整数“cut”，且“window_first” &lt;= “window_last”</translation>
+    </message>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation>%1：无法打开：%2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>Features</name>
+    <message>
+        <source>The bone map is incomplete; the features need all nine bones.</source>
+        <translation>骨骼映射不完整；特征需要全部九段骨骼。</translation>
+    </message>
+    <message>
+        <source>The motion has %1 channels per frame but the skeleton needs %2.</source>
+        <translation>运动数据每帧有 %1 个通道，但骨架需要 %2 个。</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectFormat</name>
+    <message>
+        <source>version 1 file without a “take” object</source>
+        <translation>版本 1 的文件中没有“take”对象</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectLoader</name>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>its contents differ from when the project was saved (SHA-256)</source>
+        <translation>其内容与保存项目时不同（SHA-256）</translation>
+    </message>
+    <message>
+        <source>it has %1 frames instead of %2</source>
+        <translation>它有 %1 帧，而不是 %2 帧</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n cut(s) beyond its last frame were dropped</source>
+        <translation>
+            <numerusform>已丢弃超出其最后一帧的 %n 个分割点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 has changed: %2</source>
+        <translation>%1 已更改：%2</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>；</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1 was not found; its cuts are kept. Use Locate… to point to the file.</source>
+        <translation>找不到 %1；其分割点已保留。请使用“定位…”指定该文件。</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>正常</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectReader</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>对象</translation>
+    </message>
+    <message>
+        <source>an array</source>
+        <translation>数组</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>字符串</translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation>true 或 false</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>数字</translation>
+    </message>
+    <message>
+        <source>an integer</source>
+        <translation>整数</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>空</translation>
+    </message>
+    <message>
+        <source>expected %1, found %2</source>
+        <translation>应为%1，实际为%2</translation>
+    </message>
+    <message>
+        <source>negative frame count %1</source>
+        <translation>帧数为负数：%1</translation>
+    </message>
+    <message>
+        <source>no source path</source>
+        <translation>没有源文件路径</translation>
+    </message>
+    <message>
+        <source>expected [&quot;fromJoint&quot;, &quot;toJoint&quot;]</source>
+        <translation>应为 [&quot;fromJoint&quot;, &quot;toJoint&quot;]</translation>
+    </message>
+    <message>
+        <source>an object or null</source>
+        <translation>对象或 null</translation>
+    </message>
+    <message>
+        <source>%1 is not between 0 and 1</source>
+        <translation>%1 不在 0 到 1 之间</translation>
+    </message>
+    <message>
+        <source>%1 Hz is not above 0</source>
+        <translation>%1 Hz 不大于 0</translation>
+    </message>
+    <message>
+        <source>expected &quot;confirmed&quot; or &quot;candidate&quot;, found &quot;%1&quot;</source>
+        <translation>应为“confirmed”或“candidate”，实际为“%1”</translation>
+    </message>
+    <message>
+        <source>frame %1 is outside the take (cuts go from frame 1 to %2)</source>
+        <translation>第 %1 帧超出了运动序列范围（分割点可在第 1 帧到第 %2 帧之间）</translation>
+    </message>
+    <message>
+        <source>frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)</source>
+        <translation>第 %1 帧不在上一个分割点（第 %2 帧）之后（分割点必须有序且不重复）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 entries for %n clip(s)</source>
+        <translation>
+            <numerusform>%1 个条目，但有 %n 个运动片段</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The project file does not exist.</source>
+        <translation>项目文件不存在。</translation>
+    </message>
+    <message>
+        <source>Cannot open the project file: %1</source>
+        <translation>无法打开项目文件：%1</translation>
+    </message>
+    <message>
+        <source>The project file is too large (%1 MB).</source>
+        <translation>项目文件太大（%1 MB）。</translation>
+    </message>
+    <message>
+        <source>not valid JSON: %1</source>
+        <translation>不是有效的 JSON：%1</translation>
+    </message>
+    <message>
+        <source>not a MocapCut project (the file is not a JSON object)</source>
+        <translation>不是 MocapCut 项目（文件不是 JSON 对象）</translation>
+    </message>
+    <message>
+        <source>not a MocapCut project (&quot;format&quot; is not &quot;%1&quot;)</source>
+        <translation>不是 MocapCut 项目（“format”不是“%1”）</translation>
+    </message>
+    <message>
+        <source>This project was saved by a newer MocapCut (%1, format version %2); this version reads up to format version %3. Open it with a newer MocapCut; it has not been changed.</source>
+        <translation>该项目由更新版本的 MocapCut（%1，格式版本 %2）保存；当前版本最高只能读取格式版本 %3。请使用更新版本的 MocapCut 打开；该文件未被修改。</translation>
+    </message>
+    <message>
+        <source>unknown format version %1</source>
+        <translation>未知的格式版本 %1</translation>
+    </message>
+    <message>
+        <source>cannot upgrade from format version %1: %2</source>
+        <translation>无法从格式版本 %1 升级：%2</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectWriter</name>
+    <message>
+        <source>Cannot save %1: %2</source>
+        <translation>无法保存 %1：%2</translation>
+    </message>
+    <message>
+        <source>the file was written by a newer MocapCut (format version %1); it is left untouched.</source>
+        <translation>该文件由更新版本的 MocapCut（格式版本 %1）写入；未作任何改动。</translation>
+    </message>
+</context>
+<context>
+    <name>QProgressDialog</name>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+</context>
+<context>
+    <name>TakeReader</name>
+    <message>
+        <source>an .asf file holds only a skeleton; open one of its .amc motion files instead</source>
+        <translation>.asf 文件只包含骨架；请改为打开与之对应的某个 .amc 运动文件</translation>
+    </message>
+    <message>
+        <source>unknown file type &apos;%1&apos;; MocapCut reads .bvh and .amc (with its .asf) files</source>
+        <translation>未知的文件类型“%1”；MocapCut 可以读取 .bvh 和 .amc（及其 .asf）文件</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut</name>
+    <message>
+        <source>cannot write a BVH file without joints</source>
+        <translation>无法写出没有关节的 BVH 文件</translation>
+    </message>
+    <message>
+        <source>the motion has %1 channels but the skeleton %2</source>
+        <translation>运动数据有 %1 个通道，但骨架有 %2 个</translation>
+    </message>
+    <message>
+        <source>frames %1 to %2 are outside the take&apos;s %3 frames</source>
+        <translation>第 %1 帧到第 %2 帧超出了运动序列的 %3 帧</translation>
+    </message>
+    <message>
+        <source>the frame time %1 is not a positive number</source>
+        <translation>帧时长 %1 不是正数</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; comes before its parent</source>
+        <translation>关节“%1”出现在其父关节之前</translation>
+    </message>
+    <message>
+        <source>End Site &apos;%1&apos; cannot have child joints</source>
+        <translation>End Site“%1”不能有子关节</translation>
+    </message>
+    <message>
+        <source>End Site &apos;%1&apos; cannot have channels</source>
+        <translation>End Site“%1”不能有通道</translation>
+    </message>
+    <message>
+        <source>the joint name &apos;%1&apos; cannot be written to BVH</source>
+        <translation>关节名称“%1”无法写入 BVH</translation>
+    </message>
+    <message>
+        <source>the offset of joint &apos;%1&apos; is not finite</source>
+        <translation>关节“%1”的偏移量不是有限数值</translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation>无法写入：%1</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::AutosaveManager</name>
+    <message>
+        <source>Cannot create the recovery folder %1.</source>
+        <translation>无法创建恢复文件夹 %1。</translation>
+    </message>
+    <message>
+        <source>Cannot write the recovery file %1: %2</source>
+        <translation>无法写入恢复文件 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::BvhWriter</name>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot save %1: %2</source>
+        <translation>无法保存 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ClipTableModel</name>
+    <message numerus="yes">
+        <source>Clip %1: frames %2–%3 (%n frames, %4 s)</source>
+        <translation>
+            <numerusform>运动片段 %1：第 %2–%3 帧（%n 帧，%4 秒）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>标签</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>起始帧</translation>
+    </message>
+    <message>
+        <source>End</source>
+        <translation>结束帧</translation>
+    </message>
+    <message>
+        <source>Duration (s)</source>
+        <translation>时长（秒）</translation>
+    </message>
+    <message>
+        <source>Exclude</source>
+        <translation>排除</translation>
+    </message>
+    <message>
+        <source>First frame of the clip</source>
+        <translation>运动片段的第一帧</translation>
+    </message>
+    <message>
+        <source>Last frame of the clip (inclusive)</source>
+        <translation>运动片段的最后一帧（包含该帧）</translation>
+    </message>
+    <message>
+        <source>Leave this clip out of the export</source>
+        <translation>导出时不包含此运动片段</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::DetectionPanel</name>
+    <message>
+        <source>&amp;Method</source>
+        <translation>方法(&amp;M)</translation>
+    </message>
+    <message>
+        <source>&amp;Jump</source>
+        <translation>跳变参数(&amp;J)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s jump parameter: an extremum becomes a candidate when its smaller swing is at most this fraction of the larger one (0.5 works best)</source>
+        <translation>论文中的信号跳变检测参数：当极值点较小一侧的振幅不超过较大一侧振幅的这一比例时，该极值点成为候选分割点（取 0.5 效果最好）</translation>
+    </message>
+    <message>
+        <source>&amp;Low-pass</source>
+        <translation>低通滤波(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Cutoff frequency of the zero-phase low-pass filter applied to Q</source>
+        <translation>对 Q 进行零相位低通滤波的截止频率</translation>
+    </message>
+    <message>
+        <source>&amp;Re-detect</source>
+        <translation>重新检测(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Run the detector again; confirmed cuts are kept</source>
+        <translation>重新运行检测；已确认的分割点会保留</translation>
+    </message>
+    <message>
+        <source>&amp;Accept All</source>
+        <translation>全部确认(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Confirm every candidate cut</source>
+        <translation>确认所有候选分割点</translation>
+    </message>
+    <message>
+        <source>No take open.</source>
+        <translation>没有打开的运动序列。</translation>
+    </message>
+    <message>
+        <source>%1 · %2 · %3</source>
+        <comment>candidates, confirmed, clips</comment>
+        <translation>%1 · %2 · %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n candidate(s)</source>
+        <translation>
+            <numerusform>%n 个候选分割点</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n confirmed</source>
+        <translation>
+            <numerusform>%n 个已确认</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s)</source>
+        <translation>
+            <numerusform>%n 个运动片段</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::DocumentController</name>
+    <message>
+        <source>MocapCut projects (*.%1)</source>
+        <translation>MocapCut 项目 (*.%1)</translation>
+    </message>
+    <message>
+        <source>Motion capture takes (*.bvh *.amc);;BVH files (*.bvh);;CMU ASF/AMC (*.amc)</source>
+        <translation>动作捕捉数据 (*.bvh *.amc);;BVH 文件 (*.bvh);;CMU ASF/AMC (*.amc)</translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>未保存的更改</translation>
+    </message>
+    <message>
+        <source>The project has unsaved changes. Do you want to save them?</source>
+        <translation>项目有未保存的更改。是否保存？</translation>
+    </message>
+    <message>
+        <source>Open Takes</source>
+        <translation>打开运动序列</translation>
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation>打开项目</translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>正在读取 %1…</translation>
+    </message>
+    <message>
+        <source>Loading %1 was cancelled</source>
+        <translation>已取消加载 %1</translation>
+    </message>
+    <message>
+        <source>Cannot Open Take</source>
+        <translation>无法打开运动序列</translation>
+    </message>
+    <message>
+        <source>Bone Map Incomplete</source>
+        <translation>骨骼映射不完整</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>正在打开 %1…</translation>
+    </message>
+    <message>
+        <source>Opening the project was cancelled</source>
+        <translation>已取消打开项目</translation>
+    </message>
+    <message>
+        <source>Cannot Open Project</source>
+        <translation>无法打开项目</translation>
+    </message>
+    <message>
+        <source>Project Opened With Warnings</source>
+        <translation>项目已打开，但有警告</translation>
+    </message>
+    <message>
+        <source>Cannot Open File</source>
+        <translation>无法打开文件</translation>
+    </message>
+    <message>
+        <source>%1: not a BVH, AMC or MocapCut project file</source>
+        <translation>%1：不是 BVH、AMC 或 MocapCut 项目文件</translation>
+    </message>
+    <message>
+        <source>Save Project As</source>
+        <translation>项目另存为</translation>
+    </message>
+    <message>
+        <source>Cannot Save Project</source>
+        <translation>无法保存项目</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>已保存 %1</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::LabelDelegate</name>
+    <message>
+        <source>label, e.g. walk</source>
+        <translation>标签，例如 walk</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MainWindow</name>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Playback</source>
+        <translation>播放(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Main Toolbar</source>
+        <translation>主工具栏</translation>
+    </message>
+    <message>
+        <source>Player</source>
+        <translation>播放器</translation>
+    </message>
+    <message>
+        <source>Signal</source>
+        <translation>特征信号</translation>
+    </message>
+    <message>
+        <source>Clips</source>
+        <translation>运动片段</translation>
+    </message>
+    <message>
+        <source>Takes</source>
+        <translation>运动序列</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>分割点检测</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>历史记录</translation>
+    </message>
+    <message>
+        <source>&lt;opened take&gt;</source>
+        <translation>&lt;打开的运动序列&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>（无）</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <source>%1[*] – %2 – MocapCut</source>
+        <translation>%1[*] – %2 – MocapCut</translation>
+    </message>
+    <message>
+        <source>%1[*] – MocapCut</source>
+        <translation>%1[*] – MocapCut</translation>
+    </message>
+    <message>
+        <source>No take</source>
+        <translation>无运动序列</translation>
+    </message>
+    <message>
+        <source>Frame %1 / %2</source>
+        <translation>帧 %1 / %2</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>Clip %1 of %2</source>
+        <translation>运动片段 %1 / %2</translation>
+    </message>
+    <message>
+        <source>Clip %1 of %2: %3</source>
+        <translation>运动片段 %1 / %2：%3</translation>
+    </message>
+    <message>
+        <source>Clip export is not available in this build yet</source>
+        <translation>此版本尚不支持导出运动片段</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MainWindowActions</name>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>新建项目(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Start an empty project</source>
+        <translation>新建一个空项目</translation>
+    </message>
+    <message>
+        <source>&amp;Open Take(s)…</source>
+        <translation>打开运动序列(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Add BVH or ASF/AMC takes to the project</source>
+        <translation>将 BVH 或 ASF/AMC 运动序列添加到项目</translation>
+    </message>
+    <message>
+        <source>Open &amp;Project…</source>
+        <translation>打开项目(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>保存项目</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Export Clips…</source>
+        <translation>导出运动片段(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Write every clip that is not excluded as its own BVH file</source>
+        <translation>将每个未排除的运动片段分别写成一个 BVH 文件</translation>
+    </message>
+    <message>
+        <source>Export Se&amp;lected Clip…</source>
+        <translation>导出所选运动片段(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Insert Cut at Playhead	I</source>
+        <translation>在播放头处插入分割点(&amp;I)	I</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Selected Cut	Del</source>
+        <translation>删除所选分割点(&amp;D)	Del</translation>
+    </message>
+    <message>
+        <source>&amp;Confirm Selected Cut	Enter</source>
+        <translation>确认所选分割点(&amp;C)	Enter</translation>
+    </message>
+    <message>
+        <source>&amp;Previous Cut</source>
+        <translation>上一个分割点(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Next Cut</source>
+        <translation>下一个分割点(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Pre&amp;ferences…</source>
+        <translation>首选项(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Layout</source>
+        <translation>重置布局(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Frame Skeleton</source>
+        <translation>显示整个骨架(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;About MocapCut</source>
+        <translation>关于 MocapCut(&amp;A)</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>关于 Qt(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Recent Files</source>
+        <translation>清除最近打开的文件(&amp;C)</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MotionDocument</name>
+    <message>
+        <source>No cuts selected.</source>
+        <translation>未选择分割点。</translation>
+    </message>
+    <message>
+        <source>The selected cuts are already confirmed.</source>
+        <translation>所选分割点已经确认。</translation>
+    </message>
+    <message>
+        <source>The selected cuts are already candidates.</source>
+        <translation>所选分割点已经是候选分割点。</translation>
+    </message>
+    <message>
+        <source>Clip %1 already has this label.</source>
+        <translation>运动片段 %1 已经是这个标签。</translation>
+    </message>
+    <message>
+        <source>Clip %1 is already excluded.</source>
+        <translation>运动片段 %1 已被排除。</translation>
+    </message>
+    <message>
+        <source>Clip %1 is already included.</source>
+        <translation>运动片段 %1 已被包含。</translation>
+    </message>
+    <message>
+        <source>There are no cuts between frames %1 and %2.</source>
+        <translation>第 %1 帧到第 %2 帧之间没有分割点。</translation>
+    </message>
+    <message>
+        <source>This take has no features to detect cuts on.</source>
+        <translation>该运动序列没有可用于检测分割点的特征。</translation>
+    </message>
+    <message>
+        <source>Unknown detection method “%1”.</source>
+        <translation>未知的检测方法“%1”。</translation>
+    </message>
+    <message>
+        <source>There is no detection result to apply.</source>
+        <translation>没有可应用的检测结果。</translation>
+    </message>
+    <message>
+        <source>The jump parameter must be between 0 and 1 (got %1).</source>
+        <translation>信号跳变检测参数必须在 0 到 1 之间（当前为 %1）。</translation>
+    </message>
+    <message>
+        <source>The cut-off frequency must be above 0 Hz (got %1).</source>
+        <translation>截止频率必须大于 0 Hz（当前为 %1）。</translation>
+    </message>
+    <message>
+        <source>The minimum gap must not be negative (got %1).</source>
+        <translation>最小间隔不能为负数（当前为 %1）。</translation>
+    </message>
+    <message>
+        <source>The detection parameters are unchanged.</source>
+        <translation>检测参数没有变化。</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>首选项</translation>
+    </message>
+    <message>
+        <source>&amp;Autosave every</source>
+        <translation>自动保存间隔(&amp;A)</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> 分钟</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>Autosave writes a separate recovery file; your project file is never overwritten</source>
+        <translation>自动保存会写入单独的恢复文件，绝不会覆盖您的项目文件</translation>
+    </message>
+    <message>
+        <source>&amp;Snap dragged cuts to extrema of the filtered signal</source>
+        <translation>拖动分割点时吸附到滤波后信号的极值点(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;MocapCut %1&lt;/h3&gt;&lt;p&gt;Interactive segmentation of motion-capture takes, after Xiao, Zhuang &amp;amp; Wu, &lt;i&gt;Feature Visualization and Interactive Segmentation of 3D Human Motion&lt;/i&gt;, Journal of Software 19(8), 2008.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3), used under the GNU LGPL v3; Qt Charts under the GNU GPL v3; Eigen under the MPL 2.0.&lt;/p&gt;&lt;p&gt;The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;MocapCut %1&lt;/h3&gt;&lt;p&gt;动作捕捉运动序列的交互式分割工具，方法源自肖俊、庄越挺、吴飞：&lt;i&gt;三维人体运动特征可视化与交互式运动分割&lt;/i&gt;，软件学报 19(8)，2008。&lt;/p&gt;&lt;p&gt;基于 Qt %2 构建（运行于 Qt %3），依据 GNU LGPL v3 使用；Qt Charts 依据 GNU GPL v3；Eigen 依据 MPL 2.0。&lt;/p&gt;&lt;p&gt;本项目使用的数据来自 mocap.cs.cmu.edu。该数据库由 NSF EIA-0196217 资助建立。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>About MocapCut</source>
+        <translation>关于 MocapCut</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::SignalChart</name>
+    <message>
+        <source>Q</source>
+        <translation>Q</translation>
+    </message>
+    <message>
+        <source>Q filtered</source>
+        <translation>Q（已滤波）</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation>rad</translation>
+    </message>
+    <message>
+        <source>&amp;Fit All</source>
+        <translation>全部显示(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Show the whole take (F)</source>
+        <translation>显示整个运动序列（F）</translation>
+    </message>
+    <message>
+        <source>&amp;Bone Angles</source>
+        <translation>骨骼夹角(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Show the 8 bone-angle curves in their skeleton colours</source>
+        <translation>以骨架中对应的颜色显示 8 条骨骼夹角曲线</translation>
+    </message>
+    <message>
+        <source>&amp;Raw Signal</source>
+        <translation>原始信号(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Show the unfiltered feature signal Q</source>
+        <translation>显示未经滤波的特征信号 Q</translation>
+    </message>
+    <message>
+        <source>&amp;Snap to Extrema</source>
+        <translation>吸附到极值点(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Dragged cuts snap to extrema of the filtered signal (hold Shift to move freely)</source>
+        <translation>拖动的分割点会吸附到滤波后信号的极值点（按住 Shift 可自由移动）</translation>
+    </message>
+    <message>
+        <source>Confirmed cut at frame %1 (%2 s)</source>
+        <translation>第 %1 帧的已确认分割点（%2 秒）</translation>
+    </message>
+    <message>
+        <source>Candidate at frame %1 (%2 s)
+%3</source>
+        <translation>第 %1 帧的候选分割点（%2 秒）
+%3</translation>
+    </message>
+    <message>
+        <source>Select a cut first (click its line)</source>
+        <translation>请先选择一个分割点（单击其竖线）</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Cut</source>
+        <translation>删除分割点(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Confirm Cut</source>
+        <translation>确认分割点(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Make &amp;Candidate</source>
+        <translation>设为候选(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Insert Cut Here</source>
+        <translation>在此插入分割点(&amp;I)</translation>
+    </message>
+    <message>
+        <source>Open a take (File ▸ Open Take…) or drop a BVH file here</source>
+        <translation>打开运动序列（文件 ▸ 打开运动序列…），或将 BVH 文件拖放到此处</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::SignalChartPanel</name>
+    <message>
+        <source>&lt;span style=&apos;color:#f2b13a&apos;&gt;┆&lt;/span&gt; candidate &amp;nbsp; &lt;span style=&apos;color:#eef0f3&apos;&gt;│&lt;/span&gt; confirmed &amp;nbsp; &lt;span style=&apos;color:#ff4f4f&apos;&gt;▼&lt;/span&gt; playhead &amp;nbsp;&amp;nbsp;</source>
+        <translation>&lt;span style=&apos;color:#f2b13a&apos;&gt;┆&lt;/span&gt; 候选 &amp;nbsp; &lt;span style=&apos;color:#eef0f3&apos;&gt;│&lt;/span&gt; 已确认 &amp;nbsp; &lt;span style=&apos;color:#ff4f4f&apos;&gt;▼&lt;/span&gt; 播放头 &amp;nbsp;&amp;nbsp;</translation>
+    </message>
+    <message>
+        <source>Drag a cut to move it (Shift: no snapping, Esc: cancel), double click to insert, Del to delete, Enter to confirm, Ctrl+←/→ to jump between cuts; wheel zooms, dragging the background pans</source>
+        <translation>拖动分割点可移动它（Shift：不吸附，Esc：取消），双击插入，Del 删除，Enter 确认，Ctrl+←/→ 在分割点之间跳转；滚轮缩放，拖动背景平移</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::SkeletonView</name>
+    <message>
+        <source>Drag to orbit, middle-drag or Shift+drag to pan, wheel to zoom, double-click or F to frame the whole motion</source>
+        <translation>拖动以环绕视图，中键拖动或 Shift+拖动以平移，滚轮缩放，双击或按 F 显示整个运动</translation>
+    </message>
+    <message>
+        <source>OpenGL 3.3 is required, but only %1.%2 is available</source>
+        <translation>需要 OpenGL 3.3，但当前只有 %1.%2</translation>
+    </message>
+    <message>
+        <source>Could not build the skeleton shaders: %1</source>
+        <translation>无法构建骨架着色器：%1</translation>
+    </message>
+    <message>
+        <source>Frame all</source>
+        <translation>全部显示</translation>
+    </message>
+    <message>
+        <source>Fit the whole motion into the view</source>
+        <translation>让整个运动充满视图</translation>
+    </message>
+    <message>
+        <source>Follow root</source>
+        <translation>跟随根关节</translation>
+    </message>
+    <message>
+        <source>Keep the camera on the character as it moves</source>
+        <translation>角色移动时让摄像机保持对准角色</translation>
+    </message>
+    <message>
+        <source>Show ghosts</source>
+        <translation>显示残影</translation>
+    </message>
+    <message>
+        <source>Show faint poses just before and after the cut under the playhead</source>
+        <translation>以淡色显示播放头所在分割点前后的姿态</translation>
+    </message>
+    <message>
+        <source>Show grid</source>
+        <translation>显示网格</translation>
+    </message>
+    <message>
+        <source>Show the floor grid</source>
+        <translation>显示地面网格</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::TakeListModel</name>
+    <message>
+        <source>missing</source>
+        <translation>缺失</translation>
+    </message>
+    <message>
+        <source>changed</source>
+        <translation>已更改</translation>
+    </message>
+    <message>
+        <source>modified</source>
+        <translation>已修改</translation>
+    </message>
+    <message>
+        <source>%1 *</source>
+        <translation>%1 *</translation>
+    </message>
+    <message>
+        <source>%1
+%2</source>
+        <translation>%1
+%2</translation>
+    </message>
+    <message>
+        <source>Take</source>
+        <translation>运动序列</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>帧数</translation>
+    </message>
+    <message>
+        <source>Clips</source>
+        <translation>运动片段</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::TransportBar</name>
+    <message>
+        <source>Previous Frame</source>
+        <translation>上一帧</translation>
+    </message>
+    <message>
+        <source>Previous frame (←)</source>
+        <translation>上一帧（←）</translation>
+    </message>
+    <message>
+        <source>Next Frame</source>
+        <translation>下一帧</translation>
+    </message>
+    <message>
+        <source>Next frame (→)</source>
+        <translation>下一帧（→）</translation>
+    </message>
+    <message>
+        <source>Back 1 Second</source>
+        <translation>后退 1 秒</translation>
+    </message>
+    <message>
+        <source>Back one second (Shift+←, Page Up)</source>
+        <translation>后退一秒（Shift+←，Page Up）</translation>
+    </message>
+    <message>
+        <source>Forward 1 Second</source>
+        <translation>前进 1 秒</translation>
+    </message>
+    <message>
+        <source>Forward one second (Shift+→, Page Down)</source>
+        <translation>前进一秒（Shift+→，Page Down）</translation>
+    </message>
+    <message>
+        <source>First Frame</source>
+        <translation>第一帧</translation>
+    </message>
+    <message>
+        <source>First frame (Home)</source>
+        <translation>第一帧（Home）</translation>
+    </message>
+    <message>
+        <source>Last Frame</source>
+        <translation>最后一帧</translation>
+    </message>
+    <message>
+        <source>Last frame (End)</source>
+        <translation>最后一帧（End）</translation>
+    </message>
+    <message>
+        <source>Loop Selected Clip</source>
+        <translation>循环播放所选运动片段</translation>
+    </message>
+    <message>
+        <source>Loop the selected clip while playing (L)</source>
+        <translation>播放时循环所选运动片段（L）</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>Playback speed, 0.1× to 4×</source>
+        <translation>播放速度，0.1× 到 4×</translation>
+    </message>
+    <message>
+        <source>Current frame (type to jump)</source>
+        <translation>当前帧（输入帧号以跳转）</translation>
+    </message>
+    <message>
+        <source>/ %1</source>
+        <translation>/ %1</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>播放</translation>
+    </message>
+    <message>
+        <source>Pause (Space)</source>
+        <translation>暂停（空格键）</translation>
+    </message>
+    <message>
+        <source>Play (Space)</source>
+        <translation>播放（空格键）</translation>
+    </message>
+</context>
+</TS>
