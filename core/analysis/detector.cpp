@@ -1,5 +1,7 @@
 #include "detector.h"
 
+#include "changepointdetector.h"
+#include "ppcadetector.h"
 #include "swingdetector.h"
 
 #include <QCoreApplication>
@@ -11,7 +13,9 @@ const std::vector<const Detector *> &Detector::all()
     // An explicit list: self-registering statics would be dropped by the linker
     // from the static library. Add new detectors here, the paper's rule first.
     static const SwingDetector swing;
-    static const std::vector<const Detector *> detectors{&swing};
+    static const PpcaDetector ppca;
+    static const ChangePointDetector changepoint;
+    static const std::vector<const Detector *> detectors{&swing, &ppca, &changepoint};
     return detectors;
 }
 
@@ -25,6 +29,19 @@ const Detector *Detector::find(const QString &id)
 
 QString describeCandidate(const Candidate &c, double frameTime)
 {
+    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String("changepoint")) {
+        return QCoreApplication::translate("Detector", "movement changes at %1 s: pose distributions before and after differ by MMD\u00b2 %2; the cut saves %3\u00d7 the penalty (%4 s)")
+            .arg(c.frame * frameTime, 0, 'f', 2)
+            .arg(c.score, 0, 'f', 3)
+            .arg(c.ratio, 0, 'f', 2)
+            .arg(c.param, 0, 'f', 2);
+    }
+    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String("ppca")) {
+        return QCoreApplication::translate("Detector", "PPCA at %1 s: the next frames fit the model of the clip so far badly; Mahalanobis distance rose %2 over its valley (%3\u00d7 the required rise)")
+            .arg(c.frame * frameTime, 0, 'f', 2)
+            .arg(c.score, 0, 'g', 3)
+            .arg(c.ratio, 0, 'f', 2);
+    }
     if (c.kind == Candidate::Kind::Score) {
         return QCoreApplication::translate("Detector", "%1 at %2 s; score %3")
             .arg(c.detector)

@@ -1,0 +1,278 @@
+#include "changepointdetector.h"
+
+#include "featureextractor.h"
+#include "lowpassfilter.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mocapcut {
+
+namespace {
+
+constexpr int kDims = 2 * kLimbBoneCount; // 8 angles + 8 scaled angular velocities
+
+/** Sum of G over the square block [a, b) x [a, b) (G symmetric, row-major m x m). */
+double blockSum(const std::vector<float> &g, int m, int a, int b)
+{
+    double s = 0.0;
+    for (int i = a; i < b; ++i) {
+        const float *row = g.data() + static_cast<size_t>(i) * static_cast<size_t>(m);
+        for (int j = a; j < b; ++j)
+            s += row[j];
+    }
+    return s;
+}
+
+/**
+ * Box filter of every row of the m x m matrix, window [j - h, j + h] truncated at
+ * the edges (mean of the samples that exist).
+ */
+void filterRows(std::vector<float> &g, int m, int h, std::vector<double> &prefix)
+{
+    prefix.assign(static_cast<size_t>(m) + 1, 0.0);
+    for (int i = 0; i < m; ++i) {
+        float *row = g.data() + static_cast<size_t>(i) * static_cast<size_t>(m);
+        for (int j = 0; j < m; ++j)
+            prefix[static_cast<size_t>(j) + 1] = prefix[static_cast<size_t>(j)] + row[j];
+        for (int j = 0; j < m; ++j) {
+            const int lo = std::max(0, j - h), hi = std::min(m, j + h + 1);
+            row[j] = static_cast<float>((prefix[static_cast<size_t>(hi)] - prefix[static_cast<size_t>(lo)]) / (hi - lo));
+        }
+    }
+}
+
+/**
+ * The same box filter down every column, in place: a running sum of the rows in the
+ * window, with the overwritten original rows kept in a ring of h + 1 rows.
+ */
+void filterColumns(std::vector<float> &g, int m, int h, std::vector<double> &acc, std::vector<float> &ring)
+{
+    const size_t um = static_cast<size_t>(m);
+    const int ringRows = h + 1;
+    acc.assign(um, 0.0);
+    ring.resize(static_cast<size_t>(ringRows) * um);
+    for (int r = 0; r < std::min(m, h + 1); ++r) {
+        const float *row = g.data() + static_cast<size_t>(r) * um;
+        for (size_t j = 0; j < um; ++j)
+            acc[j] += row[j];
+    }
+    for (int i = 0; i < m; ++i) {
+        if (i > 0 && i + h < m) {
+            const float *add = g.data() + static_cast<size_t>(i + h) * um; // not overwritten yet
+            for (size_t j = 0; j < um; ++j)
+                acc[j] += add[j];
+        }
+        float *slot = ring.data() + static_cast<size_t>(i % ringRows) * um;
+        if (i - h - 1 >= 0) {
+            // Row i - h - 1 lives in the slot row i is about to take.
+            for (size_t j = 0; j < um; ++j)
+                acc[j] -= slot[j];
+        }
+        float *row = g.data() + static_cast<size_t>(i) * um;
+        std::copy(row, row + m, slot);
+        const int lo = std::max(0, i - h), hi = std::min(m, i + h + 1);
+        const double inv = 1.0 / (hi - lo);
+        for (size_t j = 0; j < um; ++j)
+            row[j] = static_cast<float>(acc[j] * inv);
+    }
+}
+
+struct Scratch {
+    std::vector<double> samples;
+    std::vector<float> gram;
+    std::vector<float> pairs;
+    std::vector<double> prefix;
+    std::vector<double> acc;
+    std::vector<float> ring;
+    std::vector<double> s, f, diag, rowPrefix;
+    std::vector<int> arg;
+};
+
+} // namespace
+
+QString ChangePointDetector::id() const
+{
+    return QStringLiteral("changepoint");
+}
+
+QString ChangePointDetector::displayName() const
+{
+    return QCoreApplication::translate("Detector", "Kernel change points (bone angles)");
+}
+
+ChangePointSettings ChangePointDetector::settingsFor(const DetectionParams &params)
+{
+    ChangePointSettings s;
+    const double param = std::clamp(params.param, 0.0, 1.0);
+    s.penaltySeconds *= std::pow(16.0, 0.5 - param);
+    if (params.minGapSeconds > 0)
+        s.minSegmentSeconds = params.minGapSeconds;
+    return s;
+}
+
+CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, const ChangePointSettings &settings)
+{
+    CandidateList out;
+    const int n = std::min<int>(features.frameCount, static_cast<int>(features.angles.size() / kLimbBoneCount));
+    if (n < 2 || !(features.frameTime > 0) || !(settings.analysisRateHz > 0))
+        return out;
+    const int skip = std::min(leadingReferenceFrames(features), n - 1);
+    const int frames = n - skip;
+
+    // Samples at ~analysisRateHz: mean of each block of `step` frames.
+    int step = std::max(1, static_cast<int>(std::lround(1.0 / (settings.analysisRateHz * features.frameTime))));
+    const int maxSamples = std::max(16, settings.maxSamples);
+    if ((frames + step - 1) / step > maxSamples)
+        step = (frames + maxSamples - 1) / maxSamples;
+    const int m = (frames + step - 1) / step;
+    const double ts = step * features.frameTime; // seconds per sample
+    const int minLen = std::max(1, static_cast<int>(std::lround(settings.minSegmentSeconds / ts)));
+    if (m < 2 * minLen)
+        return out;
+    const int h = std::max(0, static_cast<int>(std::lround(settings.windowSeconds / ts)) / 2);
+
+    thread_local Scratch sc;
+    const size_t um = static_cast<size_t>(m);
+    sc.samples.assign(um * kDims, 0.0);
+    for (int j = 0; j < m; ++j) {
+        const int first = skip + j * step, last = std::min(n, first + step);
+        double *x = sc.samples.data() + static_cast<size_t>(j) * kDims;
+        for (int fr = first; fr < last; ++fr)
+            for (int k = 0; k < kLimbBoneCount; ++k)
+                x[k] += features.angle(fr, k);
+        for (int k = 0; k < kLimbBoneCount; ++k)
+            x[k] /= (last - first);
+    }
+    // Angular velocity by central differences (one-sided at the ends), times velocitySeconds.
+    for (int j = 0; j < m; ++j) {
+        const int jl = std::max(0, j - 1), jr = std::min(m - 1, j + 1);
+        const double dt = (jr - jl) * ts;
+        double *x = sc.samples.data() + static_cast<size_t>(j) * kDims;
+        const double *l = sc.samples.data() + static_cast<size_t>(jl) * kDims;
+        const double *r = sc.samples.data() + static_cast<size_t>(jr) * kDims;
+        for (int k = 0; k < kLimbBoneCount; ++k)
+            x[kLimbBoneCount + k] = dt > 0 ? settings.velocitySeconds * (r[k] - l[k]) / dt : 0.0;
+    }
+
+    // Squared distances, the median heuristic for the Gaussian bandwidth, the kernel.
+    sc.gram.resize(um * um);
+    sc.pairs.clear();
+    sc.pairs.reserve(um * (um - 1) / 2);
+    for (int i = 0; i < m; ++i) {
+        const double *xi = sc.samples.data() + static_cast<size_t>(i) * kDims;
+        sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(i)] = 0.0f;
+        for (int j = i + 1; j < m; ++j) {
+            const double *xj = sc.samples.data() + static_cast<size_t>(j) * kDims;
+            double d2 = 0.0;
+            for (int k = 0; k < kDims; ++k) {
+                const double d = xi[k] - xj[k];
+                d2 += d * d;
+            }
+            const float v = static_cast<float>(d2);
+            sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(j)] = v;
+            sc.gram[static_cast<size_t>(j) * um + static_cast<size_t>(i)] = v;
+            sc.pairs.push_back(v);
+        }
+    }
+    auto mid = sc.pairs.begin() + static_cast<std::ptrdiff_t>(sc.pairs.size() / 2);
+    std::nth_element(sc.pairs.begin(), mid, sc.pairs.end());
+    const double median = *mid;
+    if (!(median > 1e-12))
+        return out; // the pose never changes: nothing to cut
+    // k(x, y) = exp(-|x - y|^2 / (2 sigma^2)) with 2 sigma^2 = median |x - y|^2.
+    const float invMedian = static_cast<float>(1.0 / median);
+    for (float &v : sc.gram)
+        v = std::exp(-v * invMedian);
+
+    // Windowed kernel mean embeddings: G = B K B^T with B the box filter of +-h samples.
+    if (h > 0) {
+        filterRows(sc.gram, m, h, sc.prefix);
+        filterColumns(sc.gram, m, h, sc.acc, sc.ring);
+    }
+
+    // Exact penalised segmentation: F[b] = min_a F[a] + cost(a, b) + penalty, with
+    // cost(a, b) = ts * (sum_i G_ii - S(a, b) / (b - a)) over samples [a, b) and S the
+    // block sum, kept incrementally per a as b grows (O(m^2) time, O(m) extra memory).
+    const double pen = settings.penaltySeconds;
+    const double inf = std::numeric_limits<double>::infinity();
+    sc.s.assign(um + 1, 0.0);
+    sc.f.assign(um + 1, inf);
+    sc.arg.assign(um + 1, 0);
+    sc.diag.assign(um + 1, 0.0);
+    sc.rowPrefix.assign(um + 1, 0.0);
+    for (int i = 0; i < m; ++i)
+        sc.diag[static_cast<size_t>(i) + 1] = sc.diag[static_cast<size_t>(i)] + sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(i)];
+    sc.f[0] = -pen;
+    for (int b = 1; b <= m; ++b) {
+        const float *g = sc.gram.data() + static_cast<size_t>(b - 1) * um; // row b-1 = column b-1
+        for (int i = 0; i < b - 1; ++i)
+            sc.rowPrefix[static_cast<size_t>(i) + 1] = sc.rowPrefix[static_cast<size_t>(i)] + g[i];
+        const double total = sc.rowPrefix[static_cast<size_t>(b) - 1];
+        const double gbb = g[b - 1];
+        for (int a = 0; a < b; ++a)
+            sc.s[static_cast<size_t>(a)] += 2.0 * (total - sc.rowPrefix[static_cast<size_t>(a)]) + gbb;
+        double best = inf;
+        int bestA = 0;
+        for (int a = 0; a <= b - minLen; ++a) {
+            if (a != 0 && a < minLen)
+                continue;
+            const double fa = sc.f[static_cast<size_t>(a)];
+            if (fa == inf)
+                continue;
+            const double cost = ts * ((sc.diag[static_cast<size_t>(b)] - sc.diag[static_cast<size_t>(a)]) - sc.s[static_cast<size_t>(a)] / (b - a));
+            const double v = fa + cost + pen;
+            if (v < best) {
+                best = v;
+                bestA = a;
+            }
+        }
+        sc.f[static_cast<size_t>(b)] = best;
+        sc.arg[static_cast<size_t>(b)] = bestA;
+    }
+    std::vector<int> bounds{m};
+    for (int b = m; b > 0;) {
+        b = sc.arg[static_cast<size_t>(b)];
+        bounds.push_back(b);
+    }
+    std::reverse(bounds.begin(), bounds.end()); // 0, c1, ..., m
+
+    // Evidence: MMD^2 between neighbouring clips and the cost the cut saves.
+    for (size_t k = 1; k + 1 < bounds.size(); ++k) {
+        const int a = bounds[k - 1], c = bounds[k], b = bounds[k + 1];
+        const double l1 = c - a, l2 = b - c;
+        const double sl = blockSum(sc.gram, m, a, c), sr = blockSum(sc.gram, m, c, b), sab = blockSum(sc.gram, m, a, b);
+        const double cross = 0.5 * (sab - sl - sr);
+        const double mmd2 = sl / (l1 * l1) + sr / (l2 * l2) - 2.0 * cross / (l1 * l2);
+        const double gain = ts * (sl / l1 + sr / l2 - sab / (l1 + l2));
+        Candidate cand;
+        cand.frame = skip + c * step;
+        cand.kind = Candidate::Kind::Score;
+        cand.score = static_cast<float>(std::max(0.0, mmd2));
+        cand.ratio = static_cast<float>(pen > 0 ? gain / pen : 0.0);
+        cand.param = static_cast<float>(pen);
+        cand.detector = QStringLiteral("changepoint");
+        out.push_back(cand);
+    }
+    return out;
+}
+
+DetectionOutput ChangePointDetector::detect(const FeatureSignal &features, const DetectionParams &params) const
+{
+    DetectionOutput out;
+    const int n = std::min<int>(features.frameCount, static_cast<int>(features.q.size()));
+    if (n <= 0)
+        return out;
+    // The chart shows filtered Q as for the swing rule; the cuts come from the 8-D signal.
+    const int skip = std::min(leadingReferenceFrames(features), n - 1);
+    LowPassFilter::apply(features.q.data() + skip, n - skip, features.frameTime, params.cutoffHz, out.filtered);
+    if (skip > 0 && !out.filtered.empty())
+        out.filtered.insert(out.filtered.begin(), static_cast<size_t>(skip), out.filtered.front());
+    out.candidates = detectCuts(features, settingsFor(params));
+    return out;
+}
+
+} // namespace mocapcut

@@ -1,0 +1,186 @@
+#include "ppcadetector.h"
+
+#include "featureextractor.h"
+#include "lowpassfilter.h"
+
+#include <QCoreApplication>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace mocapcut {
+
+namespace {
+
+constexpr int kD = kLimbBoneCount;
+constexpr double kMinRise = 1.0;
+using Vec = Eigen::Matrix<double, kD, 1>;
+using Mat = Eigen::Matrix<double, kD, kD>;
+
+Vec frameVector(const FeatureSignal &fs, int frame)
+{
+    Vec x;
+    for (int k = 0; k < kD; ++k)
+        x[k] = fs.angle(frame, k);
+    return x;
+}
+
+/** Running sum and scatter of frames. */
+struct Moments {
+    Vec sum = Vec::Zero();
+    Mat sq = Mat::Zero();
+    int count = 0;
+    void add(const Vec &x)
+    {
+        sum += x;
+        sq.noalias() += x * x.transpose();
+        ++count;
+    }
+    void remove(const Vec &x)
+    {
+        sum -= x;
+        sq.noalias() -= x * x.transpose();
+        --count;
+    }
+};
+
+/**
+ * Inverse of the PPCA covariance fitted to `model`: U_r diag(1/lambda) U_r^T +
+ * (I - U_r U_r^T) / sigma^2, r axes holding `energy` of the variance.
+ */
+Mat ppcaInverse(const Moments &model, double energy, Vec *mean)
+{
+    *mean = model.sum / model.count;
+    Mat cov = model.sq / model.count - (*mean) * mean->transpose();
+    cov = 0.5 * (cov + cov.transpose());
+    Eigen::SelfAdjointEigenSolver<Mat> es(cov);
+    Vec lambda = es.eigenvalues().reverse(); // descending
+    Mat u = es.eigenvectors().rowwise().reverse();
+    const double total = std::max(lambda.sum(), 1e-12);
+    // Angles are float32 radians: variance below 1e-8 rad^2 (0.006 degree std) is rounding, not motion.
+    const double floor = std::max(1e-9 * total, 1e-8);
+    for (int k = 0; k < kD; ++k)
+        lambda[k] = std::max(lambda[k], floor);
+    int r = 1;
+    double kept = lambda[0];
+    while (r < kD - 1 && kept / total < energy)
+        kept += lambda[r++];
+    double sigma2 = 0.0;
+    for (int k = r; k < kD; ++k)
+        sigma2 += lambda[k];
+    sigma2 = std::max(sigma2 / (kD - r), floor);
+    Mat inv = Mat::Identity() / sigma2;
+    for (int k = 0; k < r; ++k)
+        inv.noalias() += (1.0 / lambda[k] - 1.0 / sigma2) * u.col(k) * u.col(k).transpose();
+    return inv;
+}
+
+} // namespace
+
+QString PpcaDetector::id() const
+{
+    return QStringLiteral("ppca");
+}
+
+QString PpcaDetector::displayName() const
+{
+    return QCoreApplication::translate("Detector", "PPCA (Barbi\u010d et al. 2004)");
+}
+
+PpcaSettings PpcaDetector::settingsFor(const DetectionParams &params)
+{
+    PpcaSettings s;
+    s.riseFraction = 0.2 * (1.0 - std::clamp(params.param, 0.0, 1.0));
+    return s;
+}
+
+CandidateList PpcaDetector::detectCuts(const FeatureSignal &features, const PpcaSettings &settings)
+{
+    CandidateList out;
+    const int n = std::min<int>(features.frameCount, static_cast<int>(features.angles.size() / kD));
+    if (n < 2 || !(features.frameTime > 0))
+        return out;
+    const int skip = std::min(leadingReferenceFrames(features), n - 1);
+    const int window = std::max(2, static_cast<int>(std::lround(settings.windowSeconds / features.frameTime)));
+    const int delta = std::max(1, static_cast<int>(std::lround(settings.stepSeconds / features.frameTime)));
+
+    std::vector<double> h;
+    std::vector<int> ks;
+    int start = skip;
+    while (start + 2 * window <= n) {
+        // One pass: H(K) for K = start + T, start + T + Delta, ... while K + T <= n.
+        h.clear();
+        ks.clear();
+        Moments model, next;
+        for (int f = start; f < start + window; ++f)
+            model.add(frameVector(features, f));
+        int k = start + window;
+        for (int f = k; f < k + window; ++f)
+            next.add(frameVector(features, f));
+        while (true) {
+            Vec mean;
+            const Mat inv = ppcaInverse(model, settings.energy, &mean);
+            // Mean Mahalanobis distance of [k, k+T): trace(C^-1 * scatter about the model mean).
+            const Vec mu = next.sum / next.count;
+            const Mat scatter = next.sq / next.count - mean * mu.transpose() - mu * mean.transpose() + mean * mean.transpose();
+            h.push_back((inv.cwiseProduct(scatter)).sum());
+            ks.push_back(k);
+            if (k + delta + window > n)
+                break;
+            for (int f = k; f < k + delta; ++f) {
+                const Vec x = frameVector(features, f);
+                model.add(x);
+                next.remove(x);
+            }
+            for (int f = k + window; f < k + window + delta; ++f)
+                next.add(frameVector(features, f));
+            k += delta;
+        }
+        if (h.size() < 3)
+            break;
+        const auto [lo, hi] = std::minmax_element(h.begin(), h.end());
+        const double rise = settings.riseFraction * (*hi - *lo);
+        double valley = h[0];
+        int found = -1;
+        for (size_t i = 1; i + 1 < h.size(); ++i) {
+            valley = std::min(valley, h[i]);
+            // A model explains its own data at a mean squared Mahalanobis distance of about d = 8;
+            // a rise below kMinRise is noise even when the pass has no larger peak.
+            if (h[i] >= h[i - 1] && h[i] > h[i + 1] && h[i] - valley >= std::max(rise, kMinRise)) {
+                found = static_cast<int>(i);
+                break;
+            }
+        }
+        if (found < 0)
+            break;
+        Candidate c;
+        c.frame = ks[static_cast<size_t>(found)];
+        c.kind = Candidate::Kind::Score;
+        c.score = static_cast<float>(h[static_cast<size_t>(found)] - valley);
+        c.ratio = static_cast<float>(rise > 0 ? c.score / rise : 0.0);
+        c.param = static_cast<float>(rise);
+        c.detector = QStringLiteral("ppca");
+        out.push_back(c);
+        start = c.frame;
+    }
+    return out;
+}
+
+DetectionOutput PpcaDetector::detect(const FeatureSignal &features, const DetectionParams &params) const
+{
+    DetectionOutput out;
+    const int n = std::min<int>(features.frameCount, static_cast<int>(features.q.size()));
+    if (n <= 0)
+        return out;
+    const int skip = std::min(leadingReferenceFrames(features), n - 1);
+    LowPassFilter::apply(features.q.data() + skip, n - skip, features.frameTime, params.cutoffHz, out.filtered);
+    if (skip > 0 && !out.filtered.empty())
+        out.filtered.insert(out.filtered.begin(), static_cast<size_t>(skip), out.filtered.front());
+    out.candidates = detectCuts(features, settingsFor(params));
+    return out;
+}
+
+} // namespace mocapcut
