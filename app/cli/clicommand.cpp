@@ -1,0 +1,69 @@
+#include "clicommand.h"
+
+#include <QCoreApplication>
+#include <algorithm>
+#include <cstdio>
+
+namespace mocapcut::cli {
+
+namespace {
+
+std::vector<std::unique_ptr<CliCommand>> &registry()
+{
+    static std::vector<std::unique_ptr<CliCommand>> commands;
+    return commands;
+}
+
+} // namespace
+
+void CliRegistry::add(std::unique_ptr<CliCommand> command)
+{
+    registry().push_back(std::move(command));
+}
+
+std::vector<const CliCommand *> CliRegistry::all()
+{
+    std::vector<const CliCommand *> result;
+    for (const auto &c : registry())
+        result.push_back(c.get());
+    std::sort(result.begin(), result.end(), [](const CliCommand *a, const CliCommand *b) { return a->name() < b->name(); });
+    return result;
+}
+
+const CliCommand *CliRegistry::find(const QString &name)
+{
+    for (const auto &c : registry())
+        if (c->name() == name)
+            return c.get();
+    return nullptr;
+}
+
+void writeOut(const QByteArray &bytes)
+{
+    std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stdout);
+}
+
+void writeOut(const QString &text)
+{
+    writeOut(text.toUtf8());
+}
+
+void writeErr(const QString &text)
+{
+    const QByteArray bytes = text.toUtf8();
+    std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stderr);
+}
+
+int usageError(const QString &message)
+{
+    writeErr(QCoreApplication::translate("Cli", "%1: %2\nTry '%1 --help' for more information.\n")
+                 .arg(QCoreApplication::applicationName(), message));
+    return ExitUsage;
+}
+
+double tidy(double value)
+{
+    return QString::number(value, 'g', 7).toDouble();
+}
+
+} // namespace mocapcut::cli

@@ -1,0 +1,86 @@
+#include "clitake.h"
+
+#include "clicommand.h"
+
+#include "analysis/bonemap.h"
+#include "analysis/detector.h"
+#include "analysis/featureextractor.h"
+#include "io/takereader.h"
+
+#include <QCoreApplication>
+
+namespace mocapcut::cli {
+
+bool loadTake(const QString &path, Take &take)
+{
+    LoadError error;
+    if (readTake(path, take, error))
+        return true;
+    writeErr(error.toString() + QLatin1Char('\n'));
+    return false;
+}
+
+bool computeTakeFeatures(const QString &path, const Take &take, FeatureSignal &features)
+{
+    const BoneMapResult map = detectBoneMap(take.skeleton);
+    if (!map.ok()) {
+        writeErr(QCoreApplication::translate("Cli", "%1: %2\n").arg(path, map.message));
+        return false;
+    }
+    QString error;
+    if (!computeFeatures(take, map.map, features, &error)) {
+        writeErr(QCoreApplication::translate("Cli", "%1: %2\n").arg(path, error));
+        return false;
+    }
+    return true;
+}
+
+void addDetectionOptions(QCommandLineParser &parser)
+{
+    const DetectionParams defaults;
+    QStringList ids;
+    for (const Detector *d : Detector::all())
+        ids << d->id();
+    parser.addOption(QCommandLineOption(QStringLiteral("method"),
+                                        QCoreApplication::translate("Cli", "Detector to use: %1 (default %2).")
+                                            .arg(ids.join(QLatin1String(", ")), defaults.method),
+                                        QStringLiteral("ID"), defaults.method));
+    parser.addOption(QCommandLineOption(QStringLiteral("param"),
+                                        QCoreApplication::translate("Cli", "Swing-ratio parameter, 0 to 1 (default %1).").arg(defaults.param),
+                                        QStringLiteral("P"), QString::number(defaults.param)));
+    parser.addOption(QCommandLineOption(QStringLiteral("cutoff"),
+                                        QCoreApplication::translate("Cli", "Low-pass cutoff of the feature signal in Hz (default %1).").arg(defaults.cutoffHz),
+                                        QStringLiteral("HZ"), QString::number(defaults.cutoffHz)));
+    parser.addOption(QCommandLineOption(QStringLiteral("min-gap"),
+                                        QCoreApplication::translate("Cli", "Minimum gap between cuts in seconds, for detectors that use it (default: the detector's own)."),
+                                        QStringLiteral("SECONDS"), QString::number(defaults.minGapSeconds)));
+}
+
+int detectionParamsFromOptions(const QCommandLineParser &parser, DetectionParams &params)
+{
+    params = DetectionParams();
+    params.method = parser.value(QStringLiteral("method"));
+    if (!Detector::find(params.method)) {
+        QStringList ids;
+        for (const Detector *d : Detector::all())
+            ids << d->id();
+        return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2")
+                              .arg(params.method, ids.join(QLatin1String(", "))));
+    }
+    bool ok = false;
+    params.param = parser.value(QStringLiteral("param")).toDouble(&ok);
+    if (!ok || !(params.param >= 0.0 && params.param <= 1.0))
+        return usageError(QCoreApplication::translate("Cli", "--param must be a number from 0 to 1, not '%1'")
+                              .arg(parser.value(QStringLiteral("param"))));
+    params.cutoffHz = parser.value(QStringLiteral("cutoff")).toDouble(&ok);
+    if (!ok || !(params.cutoffHz > 0.0 && params.cutoffHz < 1e6))
+        return usageError(QCoreApplication::translate("Cli", "--cutoff must be a positive frequency in Hz, not '%1'")
+                              .arg(parser.value(QStringLiteral("cutoff"))));
+    params.minGapSeconds = parser.value(QStringLiteral("min-gap")).toDouble(&ok);
+    if (!ok || !(params.minGapSeconds >= 0.0 && params.minGapSeconds < 1e6))
+        return usageError(QCoreApplication::translate("Cli", "--min-gap must be a number of seconds (0 or more), not '%1'")
+                              .arg(parser.value(QStringLiteral("min-gap"))));
+    return ExitOk;
+}
+
+} // namespace mocapcut::cli

@@ -1,0 +1,71 @@
+// mocapcut-cli features FILE --csv: the per-frame bone-angle features.
+#include "clicommand.h"
+#include "clitake.h"
+
+#include "analysis/bonemap.h"
+#include "analysis/detector.h"
+
+#include <QCoreApplication>
+#include <cmath>
+
+namespace mocapcut::cli {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+class FeaturesCommand : public CliCommand {
+public:
+    QString name() const override { return QStringLiteral("features"); }
+    QString summary() const override
+    {
+        return QCoreApplication::translate("Cli", "Print per-frame features as CSV: frame, the 8 bone angles, Q and filtered Q (degrees).");
+    }
+    QString synopsis() const override { return QStringLiteral("FILE"); }
+    void addOptions(QCommandLineParser &parser) const override
+    {
+        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A .bvh or .amc take."));
+        parser.addOption(QCommandLineOption(QStringLiteral("csv"),
+                                            QCoreApplication::translate("Cli", "Comma-separated values with a header line (the default and only format).")));
+        addDetectionOptions(parser);
+    }
+    int run(const QCommandLineParser &parser, const CliContext &context) const override
+    {
+        if (context.files.size() != 1)
+            return usageError(QCoreApplication::translate("Cli", "features needs exactly one FILE"));
+        DetectionParams params;
+        if (const int code = detectionParamsFromOptions(parser, params))
+            return code;
+        const QString path = context.files.first();
+        Take take;
+        if (!loadTake(path, take))
+            return ExitBadInput;
+        FeatureSignal features;
+        if (!computeTakeFeatures(path, take, features))
+            return ExitBadInput;
+        // The filtered signal is the one the chosen detector looks at.
+        const DetectionOutput output = Detector::find(params.method)->detect(features, params);
+
+        QByteArray csv;
+        csv.reserve(features.frameCount * 120 + 200);
+        csv += "frame";
+        for (int b = 0; b < kLimbBoneCount; ++b)
+            csv += ',' + featureBoneId(static_cast<FeatureBone>(b)).toUtf8();
+        csv += ",Q,filteredQ\n";
+        auto number = [&csv](double v) { csv += ',' + QByteArray::number(v * kRadToDeg, 'g', 7); };
+        for (int f = 0; f < features.frameCount; ++f) {
+            csv += QByteArray::number(f);
+            for (int b = 0; b < kLimbBoneCount; ++b)
+                number(features.angle(f, b));
+            number(features.q[static_cast<size_t>(f)]);
+            number(static_cast<size_t>(f) < output.filtered.size() ? output.filtered[static_cast<size_t>(f)] : std::nan(""));
+            csv += '\n';
+        }
+        writeOut(csv);
+        return ExitOk;
+    }
+};
+
+const CliRegistration<FeaturesCommand> registration;
+
+} // namespace
+} // namespace mocapcut::cli

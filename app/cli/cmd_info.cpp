@@ -1,0 +1,105 @@
+// mocapcut-cli info FILE: the structure of a take as JSON.
+#include "clicommand.h"
+#include "clitake.h"
+
+#include "analysis/bonemap.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+namespace mocapcut::cli {
+namespace {
+
+QString channelName(Channel c)
+{
+    switch (c) {
+    case Channel::Xposition: return QStringLiteral("Xposition");
+    case Channel::Yposition: return QStringLiteral("Yposition");
+    case Channel::Zposition: return QStringLiteral("Zposition");
+    case Channel::Xrotation: return QStringLiteral("Xrotation");
+    case Channel::Yrotation: return QStringLiteral("Yrotation");
+    case Channel::Zrotation: return QStringLiteral("Zrotation");
+    }
+    return {};
+}
+
+QJsonObject boneMapJson(const Skeleton &skeleton)
+{
+    const BoneMapResult result = detectBoneMap(skeleton);
+    QJsonObject bones;
+    for (int b = 0; b < kFeatureBoneCount; ++b) {
+        const FeatureBone bone = static_cast<FeatureBone>(b);
+        const BoneRef &ref = result.map.bone(bone);
+        QJsonObject entry;
+        if (ref.isValid()) {
+            entry[QStringLiteral("from")] = skeleton.joint(ref.from).name;
+            entry[QStringLiteral("to")] = skeleton.joint(ref.to).name;
+        } else {
+            entry[QStringLiteral("error")] = QCoreApplication::translate("Cli", "no joints found for the %1").arg(featureBoneName(bone));
+        }
+        bones[featureBoneId(bone)] = entry;
+    }
+    QJsonObject map;
+    map[QStringLiteral("ok")] = result.ok();
+    map[QStringLiteral("style")] = result.map.style;
+    if (!result.ok())
+        map[QStringLiteral("message")] = result.message;
+    map[QStringLiteral("bones")] = bones;
+    return map;
+}
+
+class InfoCommand : public CliCommand {
+public:
+    QString name() const override { return QStringLiteral("info"); }
+    QString summary() const override
+    {
+        return QCoreApplication::translate("Cli", "Print a take's joints, frames, frame time, channels, warnings and bone map as JSON.");
+    }
+    QString synopsis() const override { return QStringLiteral("FILE"); }
+    void addOptions(QCommandLineParser &parser) const override
+    {
+        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A .bvh or .amc take (the .asf is found beside the .amc)."));
+    }
+    int run(const QCommandLineParser &, const CliContext &context) const override
+    {
+        if (context.files.size() != 1)
+            return usageError(QCoreApplication::translate("Cli", "info needs exactly one FILE"));
+        const QString path = context.files.first();
+        Take take;
+        if (!loadTake(path, take))
+            return ExitBadInput;
+
+        QJsonArray joints;
+        for (const Joint &j : take.skeleton.joints()) {
+            QJsonObject o;
+            o[QStringLiteral("name")] = j.name;
+            o[QStringLiteral("parent")] = j.parent >= 0 ? QJsonValue(take.skeleton.joint(j.parent).name) : QJsonValue();
+            QJsonArray channels;
+            for (Channel c : j.channels)
+                channels.append(channelName(c));
+            o[QStringLiteral("channels")] = channels;
+            o[QStringLiteral("offset")] = QJsonArray{tidy(j.offset.x()), tidy(j.offset.y()), tidy(j.offset.z())};
+            o[QStringLiteral("endSite")] = j.isEndSite;
+            joints.append(o);
+        }
+        QJsonObject out;
+        out[QStringLiteral("file")] = path;
+        out[QStringLiteral("format")] = take.formatName;
+        out[QStringLiteral("frames")] = take.motion.frameCount();
+        out[QStringLiteral("frameTime")] = take.motion.frameTime();
+        out[QStringLiteral("channels")] = take.skeleton.channelCount();
+        out[QStringLiteral("upAxis")] = take.upAxis == UpAxis::Z ? QStringLiteral("Z") : QStringLiteral("Y");
+        out[QStringLiteral("joints")] = joints;
+        out[QStringLiteral("warnings")] = QJsonArray::fromStringList(take.warnings);
+        out[QStringLiteral("boneMap")] = boneMapJson(take.skeleton);
+        writeOut(QJsonDocument(out).toJson(QJsonDocument::Indented));
+        return ExitOk;
+    }
+};
+
+const CliRegistration<InfoCommand> registration;
+
+} // namespace
+} // namespace mocapcut::cli
