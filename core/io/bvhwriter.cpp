@@ -12,11 +12,6 @@
 namespace mocapcut {
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("BvhWriter", text);
-}
-
 const char *channelName(Channel c)
 {
     static const char *names[] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
@@ -47,34 +42,34 @@ bool fail(QString *error, const QString &message)
 bool validate(const Skeleton &skeleton, const Motion &motion, int first, int last, QString *error)
 {
     if (skeleton.jointCount() == 0)
-        return fail(error, tr("cannot write a BVH file without joints"));
+        return fail(error, QCoreApplication::translate("BvhWriter", "cannot write a BVH file without joints"));
     if (motion.channelCount() != skeleton.channelCount())
-        return fail(error, tr("the motion has %1 channels but the skeleton %2")
+        return fail(error, QCoreApplication::translate("BvhWriter", "the motion has %1 channels but the skeleton %2")
                                .arg(motion.channelCount())
                                .arg(skeleton.channelCount()));
     const bool emptyRange = last == first - 1 && first >= 0 && first <= motion.frameCount();
     if (!emptyRange && (first < 0 || last < first || last >= motion.frameCount()))
-        return fail(error, tr("frames %1 to %2 are outside the take's %3 frames")
+        return fail(error, QCoreApplication::translate("BvhWriter", "frames %1 to %2 are outside the take's %3 frames")
                                .arg(first)
                                .arg(last)
                                .arg(motion.frameCount()));
     if (!(motion.frameTime() > 0) || !std::isfinite(motion.frameTime()))
-        return fail(error, tr("the frame time %1 is not a positive number").arg(motion.frameTime()));
+        return fail(error, QCoreApplication::translate("BvhWriter", "the frame time %1 is not a positive number").arg(motion.frameTime()));
     for (int i = 0; i < skeleton.jointCount(); ++i) {
         const Joint &j = skeleton.joint(i);
         if (j.parent >= i || (j.parent < 0 && j.isEndSite))
-            return fail(error, tr("joint '%1' comes before its parent").arg(j.name));
+            return fail(error, QCoreApplication::translate("BvhWriter", "joint '%1' comes before its parent").arg(j.name));
         if (j.parent >= 0 && skeleton.joint(j.parent).isEndSite)
-            return fail(error, tr("End Site '%1' cannot have child joints").arg(skeleton.joint(j.parent).name));
+            return fail(error, QCoreApplication::translate("BvhWriter", "End Site '%1' cannot have child joints").arg(skeleton.joint(j.parent).name));
         if (j.isEndSite && !j.channels.empty())
-            return fail(error, tr("End Site '%1' cannot have channels").arg(j.name));
+            return fail(error, QCoreApplication::translate("BvhWriter", "End Site '%1' cannot have channels").arg(j.name));
         const bool nameWritten = !j.isEndSite || j.endSiteNamed;
         if (nameWritten
             && (j.name.trimmed().isEmpty() || j.name.contains(QLatin1Char('\n')) || j.name.contains(QLatin1Char('\r'))
                 || j.name.contains(QLatin1Char('{')) || j.name.contains(QLatin1Char('}'))))
-            return fail(error, tr("the joint name '%1' cannot be written to BVH").arg(j.name));
+            return fail(error, QCoreApplication::translate("BvhWriter", "the joint name '%1' cannot be written to BVH").arg(j.name));
         if (!j.offset.allFinite())
-            return fail(error, tr("the offset of joint '%1' is not finite").arg(j.name));
+            return fail(error, QCoreApplication::translate("BvhWriter", "the offset of joint '%1' is not finite").arg(j.name));
     }
     return true;
 }
@@ -151,7 +146,7 @@ std::string hierarchy(const Skeleton &skeleton, std::vector<int> &columns)
 bool writeAll(QIODevice &device, const char *bytes, size_t size, QString *error)
 {
     if (device.write(bytes, static_cast<qint64>(size)) != static_cast<qint64>(size))
-        return fail(error, tr("cannot write: %1").arg(device.errorString()));
+        return fail(error, QCoreApplication::translate("BvhWriter", "cannot write: %1").arg(device.errorString()));
     return true;
 }
 
@@ -208,14 +203,14 @@ bool BvhWriter::writeFile(const QString &path, const Skeleton &skeleton, const M
 {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
-        return fail(error, tr("cannot write %1: %2").arg(path, file.errorString()));
+        return fail(error, QCoreApplication::translate("BvhWriter", "cannot write %1: %2").arg(path, file.errorString()));
     QString writeError;
     if (!write(file, skeleton, motion, firstFrame, lastFrame, &writeError)) {
         file.cancelWriting();
-        return fail(error, tr("cannot write %1: %2").arg(path, writeError));
+        return fail(error, QCoreApplication::translate("BvhWriter", "cannot write %1: %2").arg(path, writeError));
     }
     if (!file.commit())
-        return fail(error, tr("cannot save %1: %2").arg(path, file.errorString()));
+        return fail(error, QCoreApplication::translate("BvhWriter", "cannot save %1: %2").arg(path, file.errorString()));
     return true;
 }
 
