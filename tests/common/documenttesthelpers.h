@@ -31,6 +31,7 @@ inline TakeData syntheticTake(int frameCount, const std::vector<int> &cuts = {},
     }
     d.cuts = CutList::fromCuts(frameCount, list);
     d.source.frameCount = frameCount;
+    d.source.absolutePath = QStringLiteral("/nonexistent/mocapcut-test/synthetic.bvh");
     return d;
 }
 
