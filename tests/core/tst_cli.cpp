@@ -1,0 +1,316 @@
+// End-to-end tests of mocapcut-cli: runs the built executable with QProcess on real
+// takes and checks exit codes, JSON/CSV structure and error reporting.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
+
+struct Run {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run cli(const QStringList &args)
+{
+    Run r;
+#ifdef MOCAPCUT_CLI_PATH
+    QProcess p;
+    p.start(QStringLiteral(MOCAPCUT_CLI_PATH), args);
+    if (!p.waitForFinished(120000) || p.exitStatus() != QProcess::NormalExit) {
+        qWarning("mocapcut-cli did not finish: %s", qPrintable(p.errorString()));
+        return r;
+    }
+    r.exitCode = p.exitCode();
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+#else
+    Q_UNUSED(args);
+#endif
+    return r;
+}
+
+QJsonObject parseObject(const QByteArray &bytes)
+{
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &error);
+    if (error.error != QJsonParseError::NoError || !doc.isObject())
+        qWarning("not a JSON object: %s", qPrintable(error.errorString()));
+    return doc.object();
+}
+
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#endif
+    }
+
+    void versionAndHelp()
+    {
+        Run r = cli({QStringLiteral("--version")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(QRegularExpression(QStringLiteral("^mocapcut-cli \\d+\\.\\d+\\.\\d+\\n$")).match(QString::fromUtf8(r.out)).hasMatch());
+        r = cli({QStringLiteral("--help")});
+        QCOMPARE(r.exitCode, 0);
+        for (const char *command : {"info", "detect", "features"})
+            QVERIFY2(r.out.contains(command), command);
+        QVERIFY(r.out.contains("--lang"));
+        r = cli({QStringLiteral("detect"), QStringLiteral("--help")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains("--cutoff"));
+        QVERIFY(r.out.contains("--jsonl"));
+        // --lang is accepted (and stored for translations) anywhere before the command.
+        r = cli({QStringLiteral("--lang"), QStringLiteral("zh_CN"), QStringLiteral("--version")});
+        QCOMPARE(r.exitCode, 0);
+    }
+
+    void badUsageExitsOne_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
+        QTest::newRow("no command") << QStringList();
+        QTest::newRow("unknown command") << QStringList{QStringLiteral("frobnicate"), take};
+        QTest::newRow("unknown option") << QStringList{QStringLiteral("info"), QStringLiteral("--bogus"), take};
+        QTest::newRow("info without file") << QStringList{QStringLiteral("info")};
+        QTest::newRow("info with two files") << QStringList{QStringLiteral("info"), take, take};
+        QTest::newRow("detect without file") << QStringList{QStringLiteral("detect"), QStringLiteral("--json")};
+        QTest::newRow("param out of range") << QStringList{QStringLiteral("detect"), QStringLiteral("--param"), QStringLiteral("1.5"), take};
+        QTest::newRow("param not a number") << QStringList{QStringLiteral("detect"), QStringLiteral("--param"), QStringLiteral("half"), take};
+        QTest::newRow("negative cutoff") << QStringList{QStringLiteral("detect"), QStringLiteral("--cutoff"), QStringLiteral("-1"), take};
+        QTest::newRow("unknown method") << QStringList{QStringLiteral("detect"), QStringLiteral("--method"), QStringLiteral("nope"), take};
+        QTest::newRow("option without value") << QStringList{QStringLiteral("detect"), take, QStringLiteral("--cutoff")};
+    }
+    void badUsageExitsOne()
+    {
+        QFETCH(QStringList, args);
+        const Run r = cli(args);
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.out.isEmpty());
+        QVERIFY(r.err.startsWith("mocapcut-cli: "));
+    }
+
+    void infoOnCmuTake()
+    {
+        const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
+        const Run r = cli({QStringLiteral("info"), take});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = parseObject(r.out);
+        QCOMPARE(o.value(QStringLiteral("file")).toString(), take);
+        QCOMPARE(o.value(QStringLiteral("format")).toString(), QStringLiteral("BVH"));
+        QCOMPARE(o.value(QStringLiteral("frames")).toInt(), 4593);
+        QVERIFY(std::abs(o.value(QStringLiteral("frameTime")).toDouble() - 1.0 / 120) < 1e-6);
+        QCOMPARE(o.value(QStringLiteral("upAxis")).toString(), QStringLiteral("Y"));
+        QVERIFY(o.value(QStringLiteral("warnings")).isArray());
+        const QJsonArray joints = o.value(QStringLiteral("joints")).toArray();
+        int animated = 0, channels = 0;
+        for (const QJsonValue &v : joints) {
+            const QJsonObject j = v.toObject();
+            QVERIFY(j.contains(QStringLiteral("name")));
+            QVERIFY(j.contains(QStringLiteral("parent")));
+            QCOMPARE(j.value(QStringLiteral("offset")).toArray().size(), 3);
+            animated += j.value(QStringLiteral("endSite")).toBool() ? 0 : 1;
+            channels += j.value(QStringLiteral("channels")).toArray().size();
+        }
+        QCOMPARE(animated, 31);
+        QCOMPARE(joints.first().toObject().value(QStringLiteral("name")).toString(), QStringLiteral("Hips"));
+        QVERIFY(joints.first().toObject().value(QStringLiteral("parent")).isNull());
+        QCOMPARE(joints.first().toObject().value(QStringLiteral("channels")).toArray().size(), 6);
+        QCOMPARE(o.value(QStringLiteral("channels")).toInt(), channels);
+        const QJsonObject map = o.value(QStringLiteral("boneMap")).toObject();
+        QVERIFY(map.value(QStringLiteral("ok")).toBool());
+        const QJsonObject bones = map.value(QStringLiteral("bones")).toObject();
+        QCOMPARE(bones.size(), 9);
+        QCOMPARE(bones.value(QStringLiteral("leftThigh")).toObject().value(QStringLiteral("from")).toString(), QStringLiteral("LeftUpLeg"));
+        QCOMPARE(bones.value(QStringLiteral("leftThigh")).toObject().value(QStringLiteral("to")).toString(), QStringLiteral("LeftLeg"));
+    }
+
+    void infoOnAsfAmc()
+    {
+        const Run r = cli({QStringLiteral("info"), kData + QStringLiteral("/cmu/asf_amc/02_01.amc")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = parseObject(r.out);
+        QCOMPARE(o.value(QStringLiteral("format")).toString(), QStringLiteral("ASF/AMC"));
+        QCOMPARE(o.value(QStringLiteral("frames")).toInt(), 343);
+        QCOMPARE(o.value(QStringLiteral("channels")).toInt(), 90);
+        const QJsonObject bones = o.value(QStringLiteral("boneMap")).toObject().value(QStringLiteral("bones")).toObject();
+        QCOMPARE(bones.value(QStringLiteral("rightUpperArm")).toObject().value(QStringLiteral("from")).toString(), QStringLiteral("rhumerus"));
+    }
+
+    void infoReportsMissingBones()
+    {
+        // A Z-up single-frame skeleton: whatever the bone map finds, every bone has from/to or an error.
+        const Run r = cli({QStringLiteral("info"), kData + QStringLiteral("/bvh/threejs_pirouette_first3frames.bvh")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject bones = parseObject(r.out).value(QStringLiteral("boneMap")).toObject().value(QStringLiteral("bones")).toObject();
+        QCOMPARE(bones.size(), 9);
+        for (const QJsonValue &v : bones) {
+            const QJsonObject b = v.toObject();
+            QVERIFY((b.contains(QStringLiteral("from")) && b.contains(QStringLiteral("to"))) || b.contains(QStringLiteral("error")));
+        }
+    }
+
+    void detectJson()
+    {
+        const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
+        const Run r = cli({QStringLiteral("detect"), take, QStringLiteral("--json"), QStringLiteral("--param"), QStringLiteral("0.4"),
+                           QStringLiteral("--cutoff"), QStringLiteral("1.5")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.err.isEmpty());
+        const QJsonObject o = parseObject(r.out);
+        for (const char *key : {"file", "frames", "frameTime", "method", "params", "candidates", "timing"})
+            QVERIFY2(o.contains(QLatin1String(key)), key);
+        QCOMPARE(o.value(QStringLiteral("file")).toString(), take);
+        QCOMPARE(o.value(QStringLiteral("method")).toString(), QStringLiteral("swing"));
+        const int frames = o.value(QStringLiteral("frames")).toInt();
+        QCOMPARE(frames, 4593);
+        const QJsonObject params = o.value(QStringLiteral("params")).toObject();
+        QCOMPARE(params.value(QStringLiteral("param")).toDouble(), 0.4);
+        QCOMPARE(params.value(QStringLiteral("cutoffHz")).toDouble(), 1.5);
+        const QJsonObject timing = o.value(QStringLiteral("timing")).toObject();
+        QVERIFY(timing.value(QStringLiteral("loadMs")).toDouble() > 0);
+        QVERIFY(timing.value(QStringLiteral("analysisMs")).toDouble() > 0);
+        const QJsonArray candidates = o.value(QStringLiteral("candidates")).toArray();
+        QVERIFY(candidates.size() >= 5);
+        int previous = -1;
+        for (const QJsonValue &v : candidates) {
+            const QJsonObject c = v.toObject();
+            for (const char *key : {"frame", "kind", "swingLeft", "swingRight", "ratio"})
+                QVERIFY2(c.contains(QLatin1String(key)), key);
+            const int frame = c.value(QStringLiteral("frame")).toInt();
+            QVERIFY(frame > previous);
+            QVERIFY(frame >= 0 && frame < frames);
+            previous = frame;
+            const QString kind = c.value(QStringLiteral("kind")).toString();
+            QVERIFY(kind == QLatin1String("max") || kind == QLatin1String("min"));
+            const double l = c.value(QStringLiteral("swingLeft")).toDouble(), rr = c.value(QStringLiteral("swingRight")).toDouble();
+            const double ratio = c.value(QStringLiteral("ratio")).toDouble();
+            // The swing rule: ratio = min/max <= param.
+            QVERIFY(std::abs(ratio - std::min(l, rr) / std::max(l, rr)) < 1e-4);
+            QVERIFY(ratio <= 0.4 + 1e-6);
+        }
+        // A smaller param proposes no more candidates (the rule only gets stricter).
+        const Run strict = cli({QStringLiteral("detect"), take, QStringLiteral("--json"), QStringLiteral("--param"), QStringLiteral("0.1"),
+                                QStringLiteral("--cutoff"), QStringLiteral("1.5")});
+        QCOMPARE(strict.exitCode, 0);
+        QVERIFY(parseObject(strict.out).value(QStringLiteral("candidates")).toArray().size() < candidates.size());
+    }
+
+    void detectTable()
+    {
+        const Run r = cli({QStringLiteral("detect"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.startsWith("13_29.bvh: 4593 frames"));
+        QVERIFY(r.out.count('\n') > 5);
+    }
+
+    void detectSeveralFilesSkipsBrokenOne()
+    {
+        const QString good1 = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
+        const QString good2 = kData + QStringLiteral("/cmu/asf_amc/02_05.amc");
+        const QString broken = kData + QStringLiteral("/broken/amc_nan.amc");
+        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--jsonl"), good1, broken, good2});
+        QCOMPARE(r.exitCode, 2);
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 2);
+        QCOMPARE(parseObject(lines[0]).value(QStringLiteral("file")).toString(), good1);
+        QCOMPARE(parseObject(lines[1]).value(QStringLiteral("file")).toString(), good2);
+        QCOMPARE(parseObject(lines[1]).value(QStringLiteral("frames")).toInt(), 1854);
+        QVERIFY(r.err.startsWith(broken.toUtf8() + ':'));
+        QCOMPARE(r.err.count('\n'), 1);
+    }
+
+    void featuresCsv()
+    {
+        const Run r = cli({QStringLiteral("features"), kData + QStringLiteral("/cmu/bvh/13_29.bvh"), QStringLiteral("--csv")});
+        QCOMPARE(r.exitCode, 0);
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 4593 + 1);
+        QCOMPARE(lines[0], QByteArray("frame,leftUpperArm,leftForearm,rightUpperArm,rightForearm,leftThigh,leftShin,rightThigh,rightShin,Q,filteredQ"));
+        for (int i = 1; i < lines.size(); ++i) {
+            const QList<QByteArray> cells = lines[i].split(',');
+            QCOMPARE(cells.size(), 11);
+            QCOMPARE(cells[0].toInt(), i - 1);
+            double sumSquares = 0;
+            for (int k = 1; k <= 8; ++k) {
+                bool ok = false;
+                const double angle = cells[k].toDouble(&ok);
+                QVERIFY(ok && angle >= 0.0 && angle <= 180.0);
+                sumSquares += angle * angle;
+            }
+            // Q = ||theta||, in degrees like the angles.
+            QVERIFY(std::abs(std::sqrt(sumSquares) - cells[9].toDouble()) < 1e-3 * std::max(1.0, cells[9].toDouble()));
+            bool ok = false;
+            cells[10].toDouble(&ok);
+            QVERIFY(ok);
+        }
+    }
+
+    void brokenFileExitsTwo_data()
+    {
+        QTest::addColumn<QString>("command");
+        QTest::addColumn<int>("line");
+        QTest::addColumn<int>("column");
+        QTest::newRow("info, letters in a number") << "info" << 57 << 8;
+        QTest::newRow("detect, letters in a number") << "detect" << 57 << 8;
+        QTest::newRow("features, letters in a number") << "features" << 57 << 8;
+    }
+    void brokenFileExitsTwo()
+    {
+        QFETCH(QString, command);
+        QFETCH(int, line);
+        QFETCH(int, column);
+        // An AMC needs its .asf beside it: copy a broken AMC next to a good skeleton.
+        QTemporaryDir dir;
+        QVERIFY(QFile::copy(kData + QStringLiteral("/cmu/asf_amc/02.asf"), dir.filePath(QStringLiteral("02.asf"))));
+        const QString amc = dir.filePath(QStringLiteral("02_99.amc"));
+        QVERIFY(QFile::copy(kData + QStringLiteral("/broken/amc_letters_in_number.amc"), amc));
+        const Run r = cli({command, amc});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.out.isEmpty());
+        const QString expected = QStringLiteral("%1:%2:%3: ").arg(amc).arg(line).arg(column);
+        QVERIFY2(QString::fromUtf8(r.err).startsWith(expected), r.err.constData());
+    }
+
+    void brokenBvhExitsTwoWithLocation()
+    {
+        // Whatever the BVH corpus holds, a truncated real take must fail with file:line:col.
+        QTemporaryDir dir;
+        QFile in(kData + QStringLiteral("/cmu/bvh/13_29.bvh"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray text = in.read(200000);
+        text.chop(text.size() - text.lastIndexOf(' ')); // cut mid-row
+        const QString path = dir.filePath(QStringLiteral("cut.bvh"));
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(text);
+        out.close();
+        const Run r = cli({QStringLiteral("info"), path});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(QRegularExpression(QStringLiteral("^%1:\\d+:\\d+: .+\\n$").arg(QRegularExpression::escape(path)))
+                     .match(QString::fromUtf8(r.err)).hasMatch(),
+                 r.err.constData());
+    }
+
+    void missingFileExitsTwo()
+    {
+        const Run r = cli({QStringLiteral("info"), kData + QStringLiteral("/does_not_exist.bvh")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.startsWith((kData + QStringLiteral("/does_not_exist.bvh: ")).toUtf8()));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"
