@@ -1,0 +1,269 @@
+#include "documentcontroller.h"
+
+#include "backgroundtask.h"
+#include "document/project.h"
+#include "io/projectformat.h"
+#include "io/projectloader.h"
+#include "io/projectwriter.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QWidget>
+
+namespace mocapcut {
+
+namespace {
+constexpr int kMaxRecent = 10;
+const char *const kRecentKey = "recentFiles";
+} // namespace
+
+DocumentController::DocumentController(QWidget *dialogParent, QObject *parent)
+    : QObject(parent)
+    , mDialogParent(dialogParent)
+    , mProject(new Project(this))
+{
+    connect(mProject, &Project::takeRemoved, this, [this] {
+        if (!mCurrent || mProject->indexOf(mCurrent) < 0)
+            setCurrentDocument(mProject->take(0));
+    });
+}
+
+DocumentController::~DocumentController() = default;
+
+QString DocumentController::projectFilter()
+{
+    return tr("MocapCut projects (*.%1)").arg(ProjectFormat::suffix());
+}
+
+QString DocumentController::takeFilter()
+{
+    return tr("Motion capture takes (*.bvh *.amc);;BVH files (*.bvh);;CMU ASF/AMC (*.amc)");
+}
+
+bool DocumentController::isTakePath(const QString &path)
+{
+    const QString s = QFileInfo(path).suffix().toLower();
+    return s == QLatin1String("bvh") || s == QLatin1String("amc");
+}
+
+bool DocumentController::isProjectPath(const QString &path)
+{
+    return QFileInfo(path).suffix().compare(ProjectFormat::suffix(), Qt::CaseInsensitive) == 0;
+}
+
+void DocumentController::setCurrentDocument(MotionDocument *doc)
+{
+    if (mCurrent == doc)
+        return;
+    mCurrent = doc;
+    mProject->undoGroup()->setActiveStack(doc ? doc->undoStack() : nullptr);
+    emit currentDocumentChanged(doc);
+}
+
+void DocumentController::showError(const QString &title, const QString &message)
+{
+    emit errorOccurred(message);
+    if (mInteractive)
+        QMessageBox::warning(mDialogParent, title, message);
+}
+
+bool DocumentController::maybeSave()
+{
+    if (!mProject->isModified())
+        return true;
+    if (!mInteractive)
+        return true;
+    const auto answer = QMessageBox::warning(
+        mDialogParent, tr("Unsaved Changes"),
+        tr("The project has unsaved changes. Do you want to save them?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+bool DocumentController::newProject()
+{
+    if (!maybeSave())
+        return false;
+    setCurrentDocument(nullptr);
+    mProject->clear();
+    emit projectReplaced();
+    return true;
+}
+
+bool DocumentController::openTakesDialog()
+{
+    QSettings settings;
+    const QStringList paths = QFileDialog::getOpenFileNames(
+        mDialogParent, tr("Open Takes"), settings.value(QStringLiteral("lastTakeDir")).toString(), takeFilter());
+    if (paths.isEmpty())
+        return false;
+    settings.setValue(QStringLiteral("lastTakeDir"), QFileInfo(paths.first()).absolutePath());
+    return openTakes(paths);
+}
+
+bool DocumentController::openProjectDialog()
+{
+    if (!maybeSave())
+        return false;
+    QSettings settings;
+    const QString path = QFileDialog::getOpenFileName(
+        mDialogParent, tr("Open Project"), settings.value(QStringLiteral("lastProjectDir")).toString(),
+        projectFilter());
+    if (path.isEmpty())
+        return false;
+    settings.setValue(QStringLiteral("lastProjectDir"), QFileInfo(path).absolutePath());
+    return openProject(path);
+}
+
+bool DocumentController::openTakes(const QStringList &paths)
+{
+    bool any = false;
+    MotionDocument *last = nullptr;
+    for (const QString &p : paths) {
+        const QString path = QFileInfo(p).absoluteFilePath();
+        const int existing = mProject->indexOfSource(path);
+        if (existing >= 0) {
+            last = mProject->take(existing);
+            continue;
+        }
+        TakeData data;
+        LoadError error;
+        bool cancelled = false;
+        const bool ok = BackgroundTask::run(
+            mDialogParent, tr("Reading %1\u2026").arg(QFileInfo(path).fileName()),
+            [&](const ProgressCallback &progress) { return loadNewTake(path, data, error, true, progress); },
+            &cancelled);
+        if (cancelled || error.cancelled) {
+            emit statusMessage(tr("Loading %1 was cancelled").arg(QFileInfo(path).fileName()));
+            break;
+        }
+        if (!ok) {
+            showError(tr("Cannot Open Take"), error.toString());
+            continue;
+        }
+        const QStringList warnings = data.take.warnings;
+        const QString featureMessage = data.featureMessage;
+        const int index = mProject->addTake(std::move(data));
+        last = mProject->take(index);
+        addRecent(path);
+        any = true;
+        if (!featureMessage.isEmpty())
+            showError(tr("Bone Map Incomplete"), featureMessage);
+        else if (!warnings.isEmpty())
+            emit statusMessage(warnings.join(QLatin1Char(' ')));
+    }
+    if (last)
+        setCurrentDocument(last);
+    return any || last;
+}
+
+bool DocumentController::openProject(const QString &p)
+{
+    const QString path = QFileInfo(p).absoluteFilePath();
+    LoadedProject loaded;
+    LoadError error;
+    bool cancelled = false;
+    const bool ok = BackgroundTask::run(
+        mDialogParent, tr("Opening %1\u2026").arg(QFileInfo(path).fileName()),
+        [&](const ProgressCallback &progress) { return loadProject(path, loaded, error, progress); }, &cancelled);
+    if (cancelled || error.cancelled) {
+        emit statusMessage(tr("Opening the project was cancelled"));
+        return false;
+    }
+    if (!ok) {
+        showError(tr("Cannot Open Project"), error.toString());
+        return false;
+    }
+    const QStringList warnings = loaded.warnings;
+    setCurrentDocument(nullptr);
+    applyLoadedProject(*mProject, std::move(loaded));
+    addRecent(path);
+    emit projectReplaced();
+    setCurrentDocument(mProject->take(0));
+    if (!warnings.isEmpty())
+        showError(tr("Project Opened With Warnings"), warnings.join(QLatin1Char('\n')));
+    return true;
+}
+
+bool DocumentController::openPaths(const QStringList &paths)
+{
+    QStringList takes;
+    bool ok = false;
+    for (const QString &p : paths) {
+        if (isProjectPath(p)) {
+            if (maybeSave())
+                ok = openProject(p) || ok;
+        } else if (isTakePath(p)) {
+            takes << p;
+        } else {
+            showError(tr("Cannot Open File"), tr("%1: not a BVH, AMC or MocapCut project file").arg(p));
+        }
+    }
+    if (!takes.isEmpty())
+        ok = openTakes(takes) || ok;
+    return ok;
+}
+
+bool DocumentController::save()
+{
+    if (mProject->path().isEmpty())
+        return saveAs();
+    return saveTo(mProject->path());
+}
+
+bool DocumentController::saveAs()
+{
+    QString dir = mProject->path();
+    if (dir.isEmpty() && mProject->takeCount() > 0)
+        dir = QFileInfo(mProject->take(0)->source().absolutePath).absolutePath() + QLatin1Char('/')
+            + mProject->take(0)->name() + QLatin1Char('.') + ProjectFormat::suffix();
+    const QString path = QFileDialog::getSaveFileName(mDialogParent, tr("Save Project As"), dir, projectFilter());
+    if (path.isEmpty())
+        return false;
+    QString file = path;
+    if (QFileInfo(file).suffix().isEmpty())
+        file += QLatin1Char('.') + ProjectFormat::suffix();
+    return saveTo(file);
+}
+
+bool DocumentController::saveTo(const QString &path)
+{
+    QString error;
+    if (!saveProject(*mProject, path, &error)) {
+        showError(tr("Cannot Save Project"), error);
+        return false;
+    }
+    addRecent(path);
+    emit statusMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)));
+    return true;
+}
+
+QStringList DocumentController::recentFiles() const
+{
+    return QSettings().value(QLatin1String(kRecentKey)).toStringList();
+}
+
+void DocumentController::addRecent(const QString &path)
+{
+    QSettings settings;
+    QStringList list = settings.value(QLatin1String(kRecentKey)).toStringList();
+    list.removeAll(path);
+    list.prepend(path);
+    while (list.size() > kMaxRecent)
+        list.removeLast();
+    settings.setValue(QLatin1String(kRecentKey), list);
+    emit recentFilesChanged();
+}
+
+void DocumentController::clearRecentFiles()
+{
+    QSettings().remove(QLatin1String(kRecentKey));
+    emit recentFilesChanged();
+}
+
+} // namespace mocapcut

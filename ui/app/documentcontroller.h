@@ -1,0 +1,81 @@
+#pragma once
+
+#include <QObject>
+#include <QPointer>
+#include <QStringList>
+
+QT_BEGIN_NAMESPACE
+class QWidget;
+QT_END_NAMESPACE
+
+namespace mocapcut {
+
+class MotionDocument;
+class Project;
+
+/**
+ * File operations of the editor: new / open take(s) / open project / save /
+ * save as, recent files, the current take and the questions asked before
+ * unsaved work is lost. Loading runs on a worker thread (BackgroundTask) so
+ * the window stays responsive; errors are shown with the reader's message.
+ *
+ * Kept out of MainWindow so the window only wires widgets together.
+ */
+class DocumentController : public QObject {
+    Q_OBJECT
+public:
+    /** dialogParent is used for file dialogs, message boxes and progress dialogs. */
+    explicit DocumentController(QWidget *dialogParent, QObject *parent = nullptr);
+    ~DocumentController() override;
+
+    Project *project() const { return mProject; }
+    MotionDocument *currentDocument() const { return mCurrent; }
+
+    /** Without interaction (tests): no dialogs, errors go to errorOccurred, questions answer Discard. */
+    void setInteractive(bool on) { mInteractive = on; }
+    bool isInteractive() const { return mInteractive; }
+
+    QStringList recentFiles() const;
+    static QString projectFilter();
+    static QString takeFilter();
+    /** True for .bvh / .amc paths. */
+    static bool isTakePath(const QString &path);
+    static bool isProjectPath(const QString &path);
+
+public slots:
+    void setCurrentDocument(MotionDocument *doc);
+    bool newProject();
+    /** Asks for take files and adds them to the project. */
+    bool openTakesDialog();
+    bool openProjectDialog();
+    /** Adds takes (BVH/AMC) to the project; a take already in it becomes current. */
+    bool openTakes(const QStringList &paths);
+    bool openProject(const QString &path);
+    /** Dispatches by extension: projects open, takes are added. */
+    bool openPaths(const QStringList &paths);
+    bool save();
+    bool saveAs();
+    /** Before closing or replacing the project: Save / Discard / Cancel. Returns false on Cancel. */
+    bool maybeSave();
+    void clearRecentFiles();
+
+signals:
+    void currentDocumentChanged(MotionDocument *doc);
+    void recentFilesChanged();
+    void errorOccurred(const QString &message);
+    void statusMessage(const QString &message);
+    /** A project was loaded or reset (window title, takes dock). */
+    void projectReplaced();
+
+private:
+    void addRecent(const QString &path);
+    void showError(const QString &title, const QString &message);
+    bool saveTo(const QString &path);
+
+    QWidget *mDialogParent;
+    Project *mProject;
+    QPointer<MotionDocument> mCurrent;
+    bool mInteractive = true;
+};
+
+} // namespace mocapcut

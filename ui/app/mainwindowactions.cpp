@@ -1,0 +1,87 @@
+#include "mainwindowactions.h"
+
+#include "icons.h"
+
+#include <QAction>
+#include <QUndoGroup>
+
+namespace mocapcut {
+
+MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
+    : QObject(parent)
+{
+    auto make = [this](const char *name, const char *icon, const QList<QKeySequence> &keys) {
+        auto *a = new QAction(this);
+        a->setObjectName(QLatin1String(name));
+        if (icon)
+            a->setIcon(uiIcon(icon));
+        a->setShortcuts(keys);
+        return a;
+    };
+    newProject = make("actionNewProject", "new-project", QKeySequence::keyBindings(QKeySequence::New));
+    openTakes = make("actionOpenTakes", "open-take", QKeySequence::keyBindings(QKeySequence::Open));
+    openProject = make("actionOpenProject", "open-project", {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O)});
+    save = make("actionSave", "save", QKeySequence::keyBindings(QKeySequence::Save));
+    saveAs = make("actionSaveAs", nullptr, QKeySequence::keyBindings(QKeySequence::SaveAs));
+    exportClips = make("actionExportClips", "export", {QKeySequence(Qt::CTRL | Qt::Key_E)});
+    exportSelectedClip = make("actionExportSelectedClip", nullptr, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E)});
+    quit = make("actionQuit", nullptr, QKeySequence::keyBindings(QKeySequence::Quit));
+    quit->setMenuRole(QAction::QuitRole);
+
+    undo = undoGroup->createUndoAction(this);
+    undo->setObjectName(QStringLiteral("actionUndo"));
+    undo->setIcon(uiIcon("undo"));
+    undo->setShortcuts(QKeySequence::Undo);
+    redo = undoGroup->createRedoAction(this);
+    redo->setObjectName(QStringLiteral("actionRedo"));
+    redo->setIcon(uiIcon("redo"));
+    redo->setShortcuts(QKeySequence::Redo);
+
+    // Cut edits: menu entries for what the chart does with keys; the chart keeps the
+    // keyboard shortcuts itself (they only make sense while it has focus).
+    insertCut = make("actionInsertCut", "insert-cut", {});
+    deleteCut = make("actionDeleteCut", "delete-cut", {});
+    confirmCut = make("actionConfirmCut", "accept", {});
+    previousCut = make("actionPreviousCut", "prev-cut", {QKeySequence(Qt::CTRL | Qt::Key_Left)});
+    nextCut = make("actionNextCut", "next-cut", {QKeySequence(Qt::CTRL | Qt::Key_Right)});
+
+    preferences = make("actionPreferences", nullptr, QKeySequence::keyBindings(QKeySequence::Preferences));
+    preferences->setMenuRole(QAction::PreferencesRole);
+    resetLayout = make("actionResetLayout", nullptr, {});
+    frameSkeleton = make("actionFrameSkeleton", "fit", {QKeySequence(Qt::SHIFT | Qt::Key_F)});
+    about = make("actionAbout", nullptr, {});
+    about->setMenuRole(QAction::AboutRole);
+    aboutQt = make("actionAboutQt", nullptr, {});
+    aboutQt->setMenuRole(QAction::AboutQtRole);
+    clearRecent = make("actionClearRecent", nullptr, {});
+    retranslate();
+}
+
+void MainWindowActions::retranslate()
+{
+    newProject->setText(tr("&New Project"));
+    newProject->setToolTip(tr("Start an empty project"));
+    openTakes->setText(tr("&Open Take(s)\u2026"));
+    openTakes->setToolTip(tr("Add BVH or ASF/AMC takes to the project"));
+    openProject->setText(tr("Open &Project\u2026"));
+    save->setText(tr("&Save"));
+    save->setToolTip(tr("Save the project"));
+    saveAs->setText(tr("Save &As\u2026"));
+    exportClips->setText(tr("&Export Clips\u2026"));
+    exportClips->setToolTip(tr("Write every clip that is not excluded as its own BVH file"));
+    exportSelectedClip->setText(tr("Export Se&lected Clip\u2026"));
+    quit->setText(tr("&Quit"));
+    insertCut->setText(tr("&Insert Cut at Playhead\tI"));
+    deleteCut->setText(tr("&Delete Selected Cut\tDel"));
+    confirmCut->setText(tr("&Confirm Selected Cut\tEnter"));
+    previousCut->setText(tr("&Previous Cut"));
+    nextCut->setText(tr("&Next Cut"));
+    preferences->setText(tr("Pre&ferences\u2026"));
+    resetLayout->setText(tr("&Reset Layout"));
+    frameSkeleton->setText(tr("&Frame Skeleton"));
+    about->setText(tr("&About MocapCut"));
+    aboutQt->setText(tr("About &Qt"));
+    clearRecent->setText(tr("&Clear Recent Files"));
+}
+
+} // namespace mocapcut

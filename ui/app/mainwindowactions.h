@@ -1,0 +1,49 @@
+#pragma once
+
+#include <QObject>
+
+QT_BEGIN_NAMESPACE
+class QAction;
+class QMenu;
+class QUndoGroup;
+QT_END_NAMESPACE
+
+namespace mocapcut {
+
+/**
+ * The main window's menu and toolbar actions with their standard shortcuts
+ * and icons, created and retranslated in one place. The window connects them;
+ * this class only owns them.
+ */
+class MainWindowActions : public QObject {
+    Q_OBJECT
+public:
+    MainWindowActions(QUndoGroup *undoGroup, QObject *parent);
+
+    QAction *newProject = nullptr;
+    QAction *openTakes = nullptr;
+    QAction *openProject = nullptr;
+    QAction *save = nullptr;
+    QAction *saveAs = nullptr;
+    QAction *exportClips = nullptr;
+    QAction *exportSelectedClip = nullptr;
+    QAction *quit = nullptr;
+    QAction *undo = nullptr;
+    QAction *redo = nullptr;
+    QAction *insertCut = nullptr;
+    QAction *deleteCut = nullptr;
+    QAction *confirmCut = nullptr;
+    QAction *previousCut = nullptr;
+    QAction *nextCut = nullptr;
+    QAction *preferences = nullptr;
+    QAction *resetLayout = nullptr;
+    QAction *frameSkeleton = nullptr;
+    QAction *about = nullptr;
+    QAction *aboutQt = nullptr;
+    QAction *clearRecent = nullptr;
+
+    /** Retranslates every action (call on QEvent::LanguageChange). */
+    void retranslate();
+};
+
+} // namespace mocapcut

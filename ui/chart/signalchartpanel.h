@@ -1,0 +1,32 @@
+#pragma once
+
+#include <QWidget>
+
+QT_BEGIN_NAMESPACE
+class QLabel;
+class QToolBar;
+QT_END_NAMESPACE
+
+namespace mocapcut {
+
+class SignalChart;
+
+/** The chart dock's contents: a slim tool row (fit, curves, snapping, legend) above the chart. */
+class SignalChartPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit SignalChartPanel(QWidget *parent = nullptr);
+    SignalChart *chart() const { return mChart; }
+    QToolBar *toolBar() const { return mToolBar; }
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    void retranslateUi();
+    SignalChart *mChart;
+    QToolBar *mToolBar;
+    QLabel *mLegend;
+};
+
+} // namespace mocapcut

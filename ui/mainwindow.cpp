@@ -1,0 +1,503 @@
+#include "mainwindow.h"
+
+#include "app/documentcontroller.h"
+#include "app/mainwindowactions.h"
+#include "app/preferencesdialog.h"
+#include "chart/signalchart.h"
+#include "chart/signalchartpanel.h"
+#include "clips/cliplistview.h"
+#include "clips/labeldelegate.h"
+#include "document/project.h"
+#include "icons.h"
+#include "panels/detectionpanel.h"
+#include "panels/takesview.h"
+#include "playback/playbackcontroller.h"
+#include "playback/transportbar.h"
+#include "skeletonview.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QScreen>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoGroup>
+#include <QUndoView>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace mocapcut {
+
+MainWindow::MainWindow(QWidget *parent)
+    : QMainWindow(parent)
+    , mDocuments(new DocumentController(this, this))
+    , mPlayback(new PlaybackController(this))
+    , mActions(new MainWindowActions(mDocuments->project()->undoGroup(), this))
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    setWindowIcon(uiIcon("app"));
+    setAcceptDrops(true);
+    setDockNestingEnabled(true);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks | QMainWindow::AllowTabbedDocks);
+    createDocks();
+    createToolBar();
+    createMenus();
+    createStatusBar();
+    connectActions();
+    retranslateUi();
+    mDefaultState = saveState();
+    restoreLayout();
+    onCurrentDocumentChanged(nullptr);
+    chart()->setSnapping(PreferencesDialog::snapping());
+    QMetaObject::invokeMethod(this, &MainWindow::offerAutosaveRecovery, Qt::QueuedConnection);
+}
+
+MainWindow::~MainWindow() = default;
+
+SignalChart *MainWindow::chart() const { return mChartPanel->chart(); }
+
+void MainWindow::createDocks()
+{
+    // The player (3D view + transport) is the central widget; everything else docks around it.
+    auto *player = new QWidget(this);
+    player->setObjectName(QStringLiteral("player"));
+    mSkeleton = new SkeletonView(player);
+    mTransport = new TransportBar(mPlayback, player);
+    auto *pl = new QVBoxLayout(player);
+    pl->setContentsMargins(0, 0, 0, 0);
+    pl->setSpacing(0);
+    pl->addWidget(mSkeleton, 1);
+    pl->addWidget(mTransport);
+    addActions(mTransport->transportActions());
+
+    auto makeDock = [this](const char *name, QWidget *w, Qt::DockWidgetArea area) {
+        auto *d = new QDockWidget(this);
+        d->setObjectName(QLatin1String(name));
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    mPlayerDock = makeDock("playerDock", player, Qt::TopDockWidgetArea);
+    mPlayerDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    mChartPanel = new SignalChartPanel(this);
+    mChartDock = makeDock("signalChartDock", mChartPanel, Qt::BottomDockWidgetArea);
+    mTakes = new TakesView(this);
+    mTakes->setProject(mDocuments->project());
+    mTakesDock = makeDock("takesDock", mTakes, Qt::LeftDockWidgetArea);
+    mDetection = new DetectionPanel(this);
+    mDetectionDock = makeDock("detectionDock", mDetection, Qt::LeftDockWidgetArea);
+    mClipList = new ClipListView(this);
+    mClipList->labelDelegate()->setVocabularyProvider(
+        [this] { return mDocuments->project()->labelVocabulary(); });
+    mClipsDock = makeDock("clipsDock", mClipList, Qt::RightDockWidgetArea);
+    mUndoView = new QUndoView(mDocuments->project()->undoGroup(), this);
+    mUndoView->setObjectName(QStringLiteral("undoView"));
+    mHistoryDock = makeDock("historyDock", mUndoView, Qt::RightDockWidgetArea);
+
+    setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+    setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+    splitDockWidget(mTakesDock, mDetectionDock, Qt::Vertical);
+    splitDockWidget(mClipsDock, mHistoryDock, Qt::Vertical);
+    resizeDocks({mTakesDock, mClipsDock}, {300, 380}, Qt::Horizontal);
+    resizeDocks({mChartDock}, {330}, Qt::Vertical);
+    resizeDocks({mTakesDock, mDetectionDock}, {220, 300}, Qt::Vertical);
+    resizeDocks({mClipsDock, mHistoryDock}, {380, 160}, Qt::Vertical);
+    // The main window needs a central widget for sensible resizing; the player dock
+    // takes the top area, so the central one is a zero-size placeholder.
+    auto *central = new QWidget(this);
+    central->setObjectName(QStringLiteral("centralPlaceholder"));
+    central->setMaximumSize(0, 0);
+    setCentralWidget(central);
+}
+
+void MainWindow::createToolBar()
+{
+    mToolBar = addToolBar(QString());
+    mToolBar->setObjectName(QStringLiteral("mainToolBar"));
+    mToolBar->setIconSize(QSize(20, 20));
+    mToolBar->setMovable(false);
+    mToolBar->addAction(mActions->newProject);
+    mToolBar->addAction(mActions->openTakes);
+    mToolBar->addAction(mActions->openProject);
+    mToolBar->addAction(mActions->save);
+    mToolBar->addSeparator();
+    mToolBar->addAction(mActions->undo);
+    mToolBar->addAction(mActions->redo);
+    mToolBar->addSeparator();
+    mToolBar->addAction(mActions->insertCut);
+    mToolBar->addAction(mActions->deleteCut);
+    mToolBar->addAction(mActions->confirmCut);
+    mToolBar->addAction(mActions->previousCut);
+    mToolBar->addAction(mActions->nextCut);
+    mToolBar->addSeparator();
+    mToolBar->addAction(mActions->exportClips);
+}
+
+void MainWindow::createMenus()
+{
+    mFileMenu = menuBar()->addMenu(QString());
+    mFileMenu->setObjectName(QStringLiteral("fileMenu"));
+    mFileMenu->addAction(mActions->newProject);
+    mFileMenu->addAction(mActions->openTakes);
+    mFileMenu->addAction(mActions->openProject);
+    mRecentMenu = mFileMenu->addMenu(QString());
+    mRecentMenu->setObjectName(QStringLiteral("recentMenu"));
+    mFileMenu->addSeparator();
+    mFileMenu->addAction(mActions->save);
+    mFileMenu->addAction(mActions->saveAs);
+    mFileMenu->addSeparator();
+    mFileMenu->addAction(mActions->exportClips);
+    mFileMenu->addAction(mActions->exportSelectedClip);
+    mFileMenu->addSeparator();
+    mFileMenu->addAction(mActions->quit);
+
+    mEditMenu = menuBar()->addMenu(QString());
+    mEditMenu->setObjectName(QStringLiteral("editMenu"));
+    mEditMenu->addAction(mActions->undo);
+    mEditMenu->addAction(mActions->redo);
+    mEditMenu->addSeparator();
+    mEditMenu->addAction(mActions->insertCut);
+    mEditMenu->addAction(mActions->deleteCut);
+    mEditMenu->addAction(mActions->confirmCut);
+    mEditMenu->addAction(mActions->previousCut);
+    mEditMenu->addAction(mActions->nextCut);
+    mEditMenu->addSeparator();
+    mEditMenu->addAction(mActions->preferences);
+
+    mViewMenu = menuBar()->addMenu(QString());
+    mViewMenu->setObjectName(QStringLiteral("viewMenu"));
+    mViewMenu->addAction(chart()->fitAllAction());
+    mViewMenu->addAction(chart()->rawSignalAction());
+    mViewMenu->addAction(chart()->boneAnglesAction());
+    mViewMenu->addAction(chart()->snapAction());
+    mViewMenu->addSeparator();
+    mViewMenu->addAction(mActions->frameSkeleton);
+    mViewMenu->addSeparator();
+    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mHistoryDock})
+        mViewMenu->addAction(d->toggleViewAction());
+    mViewMenu->addAction(mActions->resetLayout);
+
+    mPlaybackMenu = menuBar()->addMenu(QString());
+    mPlaybackMenu->setObjectName(QStringLiteral("playbackMenu"));
+    mPlaybackMenu->addActions(mTransport->transportActions());
+
+    mHelpMenu = menuBar()->addMenu(QString());
+    mHelpMenu->setObjectName(QStringLiteral("helpMenu"));
+    mHelpMenu->addAction(mActions->about);
+    mHelpMenu->addAction(mActions->aboutQt);
+    rebuildRecentMenu();
+}
+
+void MainWindow::createStatusBar()
+{
+    mStatusFrame = new QLabel(this);
+    mStatusTime = new QLabel(this);
+    mStatusClip = new QLabel(this);
+    mStatusClip->setMinimumWidth(180);
+    statusBar()->addPermanentWidget(mStatusClip);
+    statusBar()->addPermanentWidget(mStatusFrame);
+    statusBar()->addPermanentWidget(mStatusTime);
+}
+
+void MainWindow::connectActions()
+{
+    DocumentController *dc = mDocuments;
+    connect(mActions->newProject, &QAction::triggered, dc, &DocumentController::newProject);
+    connect(mActions->openTakes, &QAction::triggered, dc, &DocumentController::openTakesDialog);
+    connect(mActions->openProject, &QAction::triggered, dc, &DocumentController::openProjectDialog);
+    connect(mActions->save, &QAction::triggered, dc, &DocumentController::save);
+    connect(mActions->saveAs, &QAction::triggered, dc, &DocumentController::saveAs);
+    connect(mActions->quit, &QAction::triggered, this, &QWidget::close);
+    connect(mActions->exportClips, &QAction::triggered, this, [this] { exportClips(false); });
+    connect(mActions->exportSelectedClip, &QAction::triggered, this, [this] { exportClips(true); });
+    connect(mActions->insertCut, &QAction::triggered, chart(), &SignalChart::insertCutAtPlayhead);
+    connect(mActions->deleteCut, &QAction::triggered, chart(), &SignalChart::removeSelectedCut);
+    connect(mActions->confirmCut, &QAction::triggered, chart(), &SignalChart::confirmSelectedCut);
+    connect(mActions->previousCut, &QAction::triggered, chart(), &SignalChart::jumpToPreviousCut);
+    connect(mActions->nextCut, &QAction::triggered, chart(), &SignalChart::jumpToNextCut);
+    connect(mActions->preferences, &QAction::triggered, this, &MainWindow::showPreferences);
+    connect(mActions->resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
+    connect(mActions->frameSkeleton, &QAction::triggered, mSkeleton, &SkeletonView::frameAll);
+    connect(mActions->about, &QAction::triggered, this, [this] { showAboutDialog(this); });
+    connect(mActions->aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
+    connect(mActions->clearRecent, &QAction::triggered, dc, &DocumentController::clearRecentFiles);
+
+    connect(dc, &DocumentController::currentDocumentChanged, this, &MainWindow::onCurrentDocumentChanged);
+    connect(dc, &DocumentController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
+    connect(dc, &DocumentController::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
+    connect(dc, &DocumentController::projectReplaced, this, &MainWindow::updateTitle);
+    connect(dc->project(), &Project::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(dc->project(), &Project::pathChanged, this, &MainWindow::updateTitle);
+    connect(mTakes, &TakesView::currentTakeChanged, dc, &DocumentController::setCurrentDocument);
+
+    auto status = [this](const QString &m) { statusBar()->showMessage(m, 6000); };
+    connect(chart(), &SignalChart::statusMessage, this, status);
+    connect(mClipList, &ClipListView::statusMessage, this, status);
+    connect(mDetection, &DetectionPanel::statusMessage, this, status);
+
+    connect(mPlayback, &PlaybackController::frameChanged, this, &MainWindow::onFrameChanged);
+    connect(chart(), &SignalChart::playheadScrubbed, mPlayback, &PlaybackController::setFrame);
+    connect(chart(), &SignalChart::clipSelected, this, [this](int i) { selectClip(i, false); });
+    connect(mClipList, &ClipListView::clipSelected, this, [this](int i) { selectClip(i, true); });
+    connect(mClipList, &ClipListView::playRequested, this, [this](int i) {
+        if (mDocument && i >= 0 && i < mDocument->clipCount()) {
+            selectClip(i, false);
+            const Clip c = mDocument->clip(i);
+            mPlayback->playRange(c.first, c.last);
+        }
+    });
+}
+
+void MainWindow::retranslateUi()
+{
+    mActions->retranslate();
+    mFileMenu->setTitle(tr("&File"));
+    mRecentMenu->setTitle(tr("Open &Recent"));
+    mEditMenu->setTitle(tr("&Edit"));
+    mViewMenu->setTitle(tr("&View"));
+    mPlaybackMenu->setTitle(tr("&Playback"));
+    mHelpMenu->setTitle(tr("&Help"));
+    mToolBar->setWindowTitle(tr("Main Toolbar"));
+    mPlayerDock->setWindowTitle(tr("Player"));
+    mChartDock->setWindowTitle(tr("Signal"));
+    mClipsDock->setWindowTitle(tr("Clips"));
+    mTakesDock->setWindowTitle(tr("Takes"));
+    mDetectionDock->setWindowTitle(tr("Detection"));
+    mHistoryDock->setWindowTitle(tr("History"));
+    mUndoView->setEmptyLabel(tr("<opened take>"));
+    updateTitle();
+    updateStatus();
+    rebuildRecentMenu();
+}
+
+void MainWindow::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::restoreLayout()
+{
+    QSettings settings;
+    const QByteArray geometry = settings.value(QStringLiteral("mainWindow/geometry")).toByteArray();
+    if (geometry.isEmpty() || !restoreGeometry(geometry)) {
+        const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1600, 1000);
+        resize(avail.size().boundedTo(QSize(1920, 1200)));
+        move(avail.topLeft());
+    }
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+}
+
+void MainWindow::resetLayout()
+{
+    restoreState(mDefaultState);
+    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mHistoryDock})
+        d->show();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    if (!mRecentMenu)
+        return;
+    mRecentMenu->clear();
+    const QStringList files = mDocuments->recentFiles();
+    int n = 0;
+    for (const QString &f : files) {
+        ++n;
+        QAction *a = mRecentMenu->addAction(tr("&%1 %2").arg(n).arg(QFileInfo(f).fileName()));
+        a->setToolTip(f);
+        connect(a, &QAction::triggered, this, [this, f] { openPaths({f}); });
+    }
+    if (files.isEmpty())
+        mRecentMenu->addAction(tr("(none)"))->setEnabled(false);
+    mRecentMenu->addSeparator();
+    mRecentMenu->addAction(mActions->clearRecent);
+    mActions->clearRecent->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::updateTitle()
+{
+    Project *p = mDocuments->project();
+    const QString name = p->path().isEmpty() ? tr("Untitled") : QFileInfo(p->path()).completeBaseName();
+    if (mDocument)
+        setWindowTitle(tr("%1[*] \u2013 %2 \u2013 MocapCut").arg(name, mDocument->name()));
+    else
+        setWindowTitle(tr("%1[*] \u2013 MocapCut").arg(name));
+    setWindowModified(p->isModified());
+}
+
+void MainWindow::updateActions()
+{
+    const bool hasDoc = mDocument && mDocument->frameCount() > 0;
+    for (QAction *a : {mActions->insertCut, mActions->deleteCut, mActions->confirmCut, mActions->previousCut,
+                       mActions->nextCut, mActions->exportClips, mActions->exportSelectedClip})
+        a->setEnabled(hasDoc);
+    for (QAction *a : mTransport->transportActions())
+        a->setEnabled(hasDoc);
+}
+
+void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
+{
+    for (const auto &c : std::as_const(mDocConnections))
+        disconnect(c);
+    mDocConnections.clear();
+    mDocument = doc;
+    chart()->setDocument(doc);
+    mClipList->setDocument(doc);
+    mDetection->setDocument(doc);
+    mTakes->setCurrentDocument(doc);
+    auto showTake = [this] {
+        if (mDocument && mDocument->motion().frameCount() > 0) {
+            const auto &features = mDocument->features();
+            mSkeleton->setTake(mDocument->skeleton(), &mDocument->motion(), mDocument->take().upAxis,
+                               features ? features->boneMap : BoneMap{});
+        } else {
+            mSkeleton->clear();
+        }
+        mPlayback->setTake(mDocument ? mDocument->frameCount() : 0, mDocument ? mDocument->frameTime() : 0.0);
+        onFrameChanged(mPlayback->currentFrame());
+    };
+    showTake();
+    if (doc) {
+        mDocConnections << connect(doc, &MotionDocument::reset, this, showTake);
+        mDocConnections << connect(doc, &MotionDocument::cutsChanged, this, [this] {
+            selectClip(chart()->selectedClip(), false);
+            updateStatus();
+        });
+        mDocConnections << connect(doc, &MotionDocument::clipLabelChanged, this, &MainWindow::updateStatus);
+        mDocConnections << connect(doc, &MotionDocument::nameChanged, this, &MainWindow::updateTitle);
+    }
+    updateActions();
+    updateTitle();
+}
+
+void MainWindow::selectClip(int index, bool seekToStart)
+{
+    if (!mDocument || index < 0 || index >= mDocument->clipCount()) {
+        chart()->setSelectedClip(-1);
+        mClipList->setCurrentClip(-1);
+        mPlayback->setRange(-1, -1);
+        return;
+    }
+    chart()->setSelectedClip(index);
+    mClipList->setCurrentClip(index);
+    const Clip c = mDocument->clip(index);
+    mPlayback->setRange(c.first, c.last);
+    if (seekToStart) {
+        mPlayback->setFrame(c.first);
+        chart()->setPlayheadFrame(c.first);
+    }
+}
+
+void MainWindow::onFrameChanged(int frame)
+{
+    chart()->setPlayheadFrame(frame);
+    mSkeleton->setFrame(frame);
+    int before = -1, after = -1;
+    if (mDocument && mDocument->cutCount() > 0) {
+        // Ghost poses around the cut under the playhead (within 0.3 s) help judge the cut.
+        const int window = std::max(1, int(std::lround(0.3 / mDocument->frameTime())));
+        const CutList &cuts = mDocument->cutList();
+        const int i = cuts.lowerBound(frame - window);
+        if (i < cuts.cutCount() && std::abs(cuts.cut(i).frame - frame) <= window) {
+            const int c = cuts.cut(i).frame;
+            before = std::max(0, c - window);
+            after = std::min(mDocument->frameCount() - 1, c + window);
+        }
+    }
+    mSkeleton->setGhostFrames(before, after);
+    updateStatus();
+}
+
+void MainWindow::updateStatus()
+{
+    if (!mStatusFrame)
+        return;
+    if (!mDocument || mDocument->frameCount() == 0) {
+        mStatusFrame->setText(tr("No take"));
+        mStatusTime->clear();
+        mStatusClip->clear();
+        return;
+    }
+    const int frame = mPlayback->currentFrame();
+    mStatusFrame->setText(tr("Frame %1 / %2").arg(frame).arg(mDocument->frameCount() - 1));
+    mStatusTime->setText(tr("%1 s").arg(frame * mDocument->frameTime(), 0, 'f', 3));
+    const int clip = mDocument->clipAt(frame);
+    if (clip >= 0) {
+        const QString label = mDocument->clip(clip).label;
+        mStatusClip->setText(label.isEmpty() ? tr("Clip %1 of %2").arg(clip + 1).arg(mDocument->clipCount())
+                                             : tr("Clip %1 of %2: %3").arg(clip + 1).arg(mDocument->clipCount()).arg(label));
+    } else {
+        mStatusClip->clear();
+    }
+}
+
+bool MainWindow::openPaths(const QStringList &paths)
+{
+    return mDocuments->openPaths(paths);
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!mDocuments->maybeSave()) {
+        event->ignore();
+        return;
+    }
+    mPlayback->pause();
+    QSettings settings;
+    settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    const QMimeData *mime = event->mimeData();
+    if (!mime->hasUrls())
+        return;
+    for (const QUrl &url : mime->urls()) {
+        const QString path = url.toLocalFile();
+        if (DocumentController::isTakePath(path) || DocumentController::isProjectPath(path)) {
+            event->acceptProposedAction();
+            return;
+        }
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent *event)
+{
+    QStringList paths;
+    for (const QUrl &url : event->mimeData()->urls())
+        if (url.isLocalFile())
+            paths << url.toLocalFile();
+    event->acceptProposedAction();
+    // Open after the drop returns so the drag source is not kept waiting by a progress dialog.
+    QMetaObject::invokeMethod(this, [this, paths] { openPaths(paths); }, Qt::QueuedConnection);
+}
+
+void MainWindow::showPreferences()
+{
+    PreferencesDialog dialog(this);
+    if (dialog.exec() == QDialog::Accepted)
+        chart()->setSnapping(PreferencesDialog::snapping());
+}
+
+void MainWindow::exportClips(bool selectedOnly)
+{
+    Q_UNUSED(selectedOnly);
+    statusBar()->showMessage(tr("Clip export is not available in this build yet"), 6000);
+}
+
+void MainWindow::offerAutosaveRecovery()
+{
+}
+
+} // namespace mocapcut

@@ -1,0 +1,109 @@
+#pragma once
+
+#include <QMainWindow>
+#include <QPointer>
+
+QT_BEGIN_NAMESPACE
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QUndoView;
+QT_END_NAMESPACE
+
+namespace mocapcut {
+
+class ClipListView;
+class DetectionPanel;
+class DocumentController;
+class MainWindowActions;
+class MotionDocument;
+class PlaybackController;
+class SignalChart;
+class SignalChartPanel;
+class SkeletonView;
+class TakesView;
+class TransportBar;
+
+/**
+ * The editor window. It only builds and wires components: file operations
+ * live in DocumentController, actions in MainWindowActions, the clock in
+ * PlaybackController, and every view edits the document through its requests.
+ */
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    DocumentController *documents() const { return mDocuments; }
+    PlaybackController *playback() const { return mPlayback; }
+    MainWindowActions *actions() const { return mActions; }
+    SignalChart *chart() const;
+    ClipListView *clipList() const { return mClipList; }
+    SkeletonView *skeletonView() const { return mSkeleton; }
+    DetectionPanel *detectionPanel() const { return mDetection; }
+    TakesView *takesView() const { return mTakes; }
+
+    /** Opens files given on the command line or dropped on the window. */
+    bool openPaths(const QStringList &paths);
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
+    void changeEvent(QEvent *event) override;
+
+private:
+    void createDocks();
+    void createMenus();
+    void createToolBar();
+    void createStatusBar();
+    void connectActions();
+    void retranslateUi();
+    void restoreLayout();
+    void resetLayout();
+    void rebuildRecentMenu();
+    void updateTitle();
+    void updateStatus();
+    void updateActions();
+    void onCurrentDocumentChanged(MotionDocument *doc);
+    void onFrameChanged(int frame);
+    void selectClip(int index, bool seekToStart);
+    void showPreferences();
+    void exportClips(bool selectedOnly);
+    void offerAutosaveRecovery();
+
+    DocumentController *mDocuments;
+    PlaybackController *mPlayback;
+    MainWindowActions *mActions;
+    QPointer<MotionDocument> mDocument;
+    QByteArray mDefaultState;
+
+    SkeletonView *mSkeleton = nullptr;
+    TransportBar *mTransport = nullptr;
+    SignalChartPanel *mChartPanel = nullptr;
+    ClipListView *mClipList = nullptr;
+    DetectionPanel *mDetection = nullptr;
+    TakesView *mTakes = nullptr;
+    QUndoView *mUndoView = nullptr;
+    QDockWidget *mPlayerDock = nullptr;
+    QDockWidget *mChartDock = nullptr;
+    QDockWidget *mClipsDock = nullptr;
+    QDockWidget *mDetectionDock = nullptr;
+    QDockWidget *mTakesDock = nullptr;
+    QDockWidget *mHistoryDock = nullptr;
+
+    QMenu *mFileMenu = nullptr;
+    QMenu *mRecentMenu = nullptr;
+    QMenu *mEditMenu = nullptr;
+    QMenu *mViewMenu = nullptr;
+    QMenu *mPlaybackMenu = nullptr;
+    QMenu *mHelpMenu = nullptr;
+    QToolBar *mToolBar = nullptr;
+    QLabel *mStatusFrame = nullptr;
+    QLabel *mStatusTime = nullptr;
+    QLabel *mStatusClip = nullptr;
+    QList<QMetaObject::Connection> mDocConnections;
+};
+
+} // namespace mocapcut

@@ -1,0 +1,252 @@
+#include "detectionpanel.h"
+
+#include "analysis/detector.h"
+#include "icons.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace mocapcut {
+
+DetectionPanel::DetectionPanel(QWidget *parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("detectionPanel"));
+    auto *form = new QFormLayout;
+    form->setContentsMargins(0, 0, 0, 0);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
+
+    mMethod = new QComboBox(this);
+    mMethod->setObjectName(QStringLiteral("detectionMethod"));
+    mMethodLabel = new QLabel(this);
+    form->addRow(mMethodLabel, mMethod);
+
+    auto *paramRow = new QHBoxLayout;
+    mParam = new QSlider(Qt::Horizontal, this);
+    mParam->setObjectName(QStringLiteral("detectionParam"));
+    mParam->setRange(0, 100);
+    mParam->setPageStep(5);
+    mParamValue = new QLabel(this);
+    mParamValue->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0.00")) + 4);
+    mParamValue->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    paramRow->addWidget(mParam, 1);
+    paramRow->addWidget(mParamValue);
+    mParamLabel = new QLabel(this);
+    form->addRow(mParamLabel, paramRow);
+
+    mCutoff = new QDoubleSpinBox(this);
+    mCutoff->setObjectName(QStringLiteral("detectionCutoff"));
+    mCutoff->setRange(0.05, 10.0);
+    mCutoff->setDecimals(2);
+    mCutoff->setSingleStep(0.05);
+    mCutoff->setSuffix(QStringLiteral(" Hz"));
+    mCutoff->setKeyboardTracking(false);
+    mCutoffLabel = new QLabel(this);
+    form->addRow(mCutoffLabel, mCutoff);
+
+    mRedetect = new QPushButton(uiIcon("detect"), QString(), this);
+    mRedetect->setObjectName(QStringLiteral("detectionRedetect"));
+    mAcceptAll = new QPushButton(uiIcon("accept"), QString(), this);
+    mAcceptAll->setObjectName(QStringLiteral("detectionAcceptAll"));
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(mRedetect);
+    buttons->addWidget(mAcceptAll);
+
+    mSummary = new QLabel(this);
+    mSummary->setObjectName(QStringLiteral("detectionSummary"));
+    mSummary->setWordWrap(true);
+    mProblem = new QLabel(this);
+    mProblem->setWordWrap(true);
+    mProblem->setStyleSheet(QStringLiteral("color: #f2b13a;"));
+    mProblem->hide();
+
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(8, 6, 8, 6);
+    layout->addLayout(form);
+    layout->addLayout(buttons);
+    layout->addWidget(mSummary);
+    layout->addWidget(mProblem);
+    layout->addStretch(1);
+
+    connect(mParam, &QSlider::valueChanged, this, &DetectionPanel::onSliderMoved);
+    connect(mParam, &QSlider::sliderReleased, this, &DetectionPanel::onSliderReleased);
+    connect(mCutoff, &QDoubleSpinBox::valueChanged, this, [this] {
+        if (!mSyncing)
+            applyParams(currentParams(), -1);
+    });
+    connect(mMethod, &QComboBox::currentIndexChanged, this, [this] {
+        if (!mSyncing)
+            applyParams(currentParams(), -1);
+    });
+    connect(mRedetect, &QPushButton::clicked, this, [this] {
+        if (!mDocument)
+            return;
+        const EditResult r = mDocument->applyDetection();
+        if (!r.ok())
+            emit statusMessage(r.reason);
+    });
+    connect(mAcceptAll, &QPushButton::clicked, this, &DetectionPanel::acceptAll);
+
+    retranslateUi();
+    setDocument(nullptr);
+}
+
+void DetectionPanel::retranslateUi()
+{
+    mMethodLabel->setText(tr("&Method"));
+    mMethodLabel->setBuddy(mMethod);
+    mParamLabel->setText(tr("&Jump"));
+    mParamLabel->setBuddy(mParam);
+    mParam->setToolTip(tr("The paper's jump parameter: an extremum becomes a candidate when its smaller "
+                          "swing is at most this fraction of the larger one (0.5 works best)"));
+    mCutoffLabel->setText(tr("&Low-pass"));
+    mCutoffLabel->setBuddy(mCutoff);
+    mCutoff->setToolTip(tr("Cutoff frequency of the zero-phase low-pass filter applied to Q"));
+    mRedetect->setText(tr("&Re-detect"));
+    mRedetect->setToolTip(tr("Run the detector again; confirmed cuts are kept"));
+    mAcceptAll->setText(tr("&Accept All"));
+    mAcceptAll->setToolTip(tr("Confirm every candidate cut"));
+    {
+        const QSignalBlocker block(mMethod);
+        const QString current = mMethod->currentData().toString();
+        mMethod->clear();
+        for (const Detector *d : Detector::all())
+            mMethod->addItem(d->displayName(), d->id());
+        const int i = mMethod->findData(current);
+        mMethod->setCurrentIndex(i >= 0 ? i : 0);
+    }
+    updateSummary();
+}
+
+void DetectionPanel::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void DetectionPanel::setDocument(MotionDocument *document)
+{
+    for (const auto &c : std::as_const(mConnections))
+        disconnect(c);
+    mConnections.clear();
+    mDocument = document;
+    mMergeId = -1;
+    if (document) {
+        mConnections << connect(document, &MotionDocument::detectionParamsChanged, this, &DetectionPanel::syncFromDocument);
+        mConnections << connect(document, &MotionDocument::featuresChanged, this, &DetectionPanel::syncFromDocument);
+        mConnections << connect(document, &MotionDocument::reset, this, &DetectionPanel::syncFromDocument);
+        mConnections << connect(document, &MotionDocument::cutsChanged, this, &DetectionPanel::updateSummary);
+    }
+    syncFromDocument();
+}
+
+void DetectionPanel::syncFromDocument()
+{
+    const bool usable = mDocument && mDocument->features();
+    for (QWidget *w : {static_cast<QWidget *>(mMethod), static_cast<QWidget *>(mParam),
+                       static_cast<QWidget *>(mCutoff), static_cast<QWidget *>(mRedetect)})
+        w->setEnabled(usable);
+    mAcceptAll->setEnabled(mDocument != nullptr);
+    if (mDocument) {
+        const QSignalBlocker b1(mMethod), b2(mCutoff);
+        mSyncing = true;
+        const DetectionParams &p = mDocument->detectionParams();
+        const int i = mMethod->findData(p.method);
+        if (i >= 0)
+            mMethod->setCurrentIndex(i);
+        if (!mParam->isSliderDown())
+            mParam->setValue(int(std::lround(p.param * 100)));
+        mCutoff->setValue(p.cutoffHz);
+        mSyncing = false;
+        mParamValue->setText(QString::number(p.param, 'f', 2));
+        mProblem->setText(mDocument->featureMessage());
+        mProblem->setVisible(!mDocument->featureMessage().isEmpty());
+    } else {
+        mProblem->hide();
+    }
+    updateSummary();
+}
+
+void DetectionPanel::updateSummary()
+{
+    if (!mDocument) {
+        mSummary->setText(tr("No take open."));
+        return;
+    }
+    int candidates = 0;
+    for (const Cut &c : mDocument->cutList().cuts())
+        candidates += c.isConfirmed() ? 0 : 1;
+    const int confirmed = mDocument->cutCount() - candidates;
+    mSummary->setText(tr("%1 \u00b7 %2 \u00b7 %3", "candidates, confirmed, clips")
+                          .arg(tr("%n candidate(s)", nullptr, candidates),
+                               tr("%n confirmed", nullptr, confirmed),
+                               tr("%n clip(s)", nullptr, mDocument->clipCount())));
+    mAcceptAll->setEnabled(candidates > 0);
+}
+
+DetectionParams DetectionPanel::currentParams() const
+{
+    DetectionParams p = mDocument ? mDocument->detectionParams() : DetectionParams{};
+    p.method = mMethod->currentData().toString();
+    p.param = mParam->value() / 100.0;
+    p.cutoffHz = mCutoff->value();
+    return p;
+}
+
+void DetectionPanel::applyParams(const DetectionParams &params, int mergeId)
+{
+    if (!mDocument || params == mDocument->detectionParams())
+        return;
+    const EditResult r = mDocument->setDetectionParams(params, true, mergeId);
+    if (!r.ok())
+        emit statusMessage(r.reason);
+}
+
+void DetectionPanel::onSliderMoved(int value)
+{
+    mParamValue->setText(QString::number(value / 100.0, 'f', 2));
+    if (mSyncing || !mDocument)
+        return;
+    if (mParam->isSliderDown()) {
+        // Live re-detection while dragging; all steps merge into one undo entry.
+        if (mMergeId < 0)
+            mMergeId = mDocument->newDragId();
+        applyParams(currentParams(), mMergeId);
+    } else {
+        applyParams(currentParams(), -1);
+    }
+}
+
+void DetectionPanel::onSliderReleased()
+{
+    if (mDocument && mMergeId >= 0)
+        mDocument->finishParamsChange(mMergeId);
+    mMergeId = -1;
+}
+
+void DetectionPanel::acceptAll()
+{
+    if (!mDocument)
+        return;
+    QList<int> frames;
+    for (const Cut &c : mDocument->cutList().cuts())
+        if (!c.isConfirmed())
+            frames << c.frame;
+    if (frames.isEmpty())
+        return;
+    const EditResult r = mDocument->confirmCuts(frames);
+    if (!r.ok())
+        emit statusMessage(r.reason);
+}
+
+} // namespace mocapcut
