@@ -1,0 +1,223 @@
+#include "clipexporter.h"
+
+#include "bvhwriter.h"
+#include "document/project.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRegularExpression>
+#include <QSaveFile>
+#include <QSet>
+
+namespace mocapcut {
+
+namespace {
+
+struct Job {
+    const Take *take;
+    QString takeName;
+    int clipIndex;
+    QString label;
+    int first;
+    int last;
+};
+
+QString csvField(const QString &s)
+{
+    if (!s.contains(QLatin1Char(',')) && !s.contains(QLatin1Char('"')) && !s.contains(QLatin1Char('\n'))
+        && !s.contains(QLatin1Char('\r')))
+        return s;
+    QString q = s;
+    q.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+    return QLatin1Char('"') + q + QLatin1Char('"');
+}
+
+ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOptions &options)
+{
+    ExportResult result;
+    QDir dir(outDir);
+    if (!dir.mkpath(QStringLiteral("."))) {
+        result.error = QCoreApplication::translate("ClipExporter", "Cannot create the folder %1.").arg(QDir::toNativeSeparators(outDir));
+        return result;
+    }
+    QSet<QString> used;
+    for (const Job &job : jobs) {
+        if (job.take->motion.frameCount() == 0 || job.take->skeleton.jointCount() == 0) {
+            result.error = QCoreApplication::translate("ClipExporter", "The take %1 has no motion loaded (is its source missing?).").arg(job.takeName);
+            return result;
+        }
+        if (job.first < 0 || job.last >= job.take->motion.frameCount() || job.first > job.last) {
+            result.error = QCoreApplication::translate("ClipExporter", "Frames %1 to %2 are not inside the take %3 (0 to %4).")
+                               .arg(job.first).arg(job.last).arg(job.takeName).arg(job.take->motion.frameCount() - 1);
+            return result;
+        }
+        QString name = ClipExporter::fileName(options.nameTemplate, job.takeName, job.clipIndex, job.label, job.first, job.last);
+        const QString stem = name.chopped(4);
+        for (int n = 2; used.contains(name.toLower()); ++n)
+            name = QStringLiteral("%1_%2.bvh").arg(stem).arg(n);
+        used.insert(name.toLower());
+        QString why;
+        const QString path = dir.absoluteFilePath(name);
+        if (!BvhWriter::writeFile(path, job.take->skeleton, job.take->motion, job.first, job.last, &why)) {
+            result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
+            return result;
+        }
+        ExportedClip c;
+        c.take = job.takeName;
+        c.clipIndex = job.clipIndex;
+        c.label = job.label;
+        c.start = job.first;
+        c.end = job.last;
+        c.frames = job.last - job.first + 1;
+        c.seconds = c.frames * job.take->motion.frameTime();
+        c.file = name;
+        result.clips.append(c);
+    }
+    if (options.writeManifest)
+        ClipExporter::writeManifest(result.clips, outDir, result);
+    return result;
+}
+
+void addClips(QList<Job> &jobs, const Take &take, const QString &name, const CutList &cuts, const ExportOptions &options)
+{
+    for (int i = 0; i < cuts.clipCount(); ++i) {
+        const ClipAttributes &a = cuts.clipAttributes(i);
+        if (a.excluded && !options.includeExcluded)
+            continue;
+        jobs.append(Job{&take, name, i + 1, a.label, cuts.clipFirst(i), cuts.clipLast(i)});
+    }
+}
+
+} // namespace
+
+QString ClipExporter::sanitize(const QString &name)
+{
+    QString out;
+    out.reserve(name.size());
+    for (const QChar c : name) {
+        const bool safe = c.isLetterOrNumber() || c == QLatin1Char('-') || c == QLatin1Char('_') || c == QLatin1Char('.');
+        out.append(safe ? c : QLatin1Char('_'));
+    }
+    return out;
+}
+
+QString ClipExporter::fileName(const QString &nameTemplate, const QString &takeName, int clipIndex, const QString &label,
+                               int start, int end)
+{
+    static const QRegularExpression placeholder(QStringLiteral("\\{(take|index|label|start|end|frames)(?::(\\d{1,2}))?\\}"));
+    QString out;
+    qsizetype pos = 0;
+    auto it = placeholder.globalMatch(nameTemplate);
+    while (it.hasNext()) {
+        const QRegularExpressionMatch m = it.next();
+        out += sanitize(nameTemplate.mid(pos, m.capturedStart() - pos));
+        const QString key = m.captured(1);
+        const int width = m.captured(2).isEmpty() ? 0 : m.captured(2).toInt();
+        auto number = [&](int v) { return QStringLiteral("%1").arg(v, width, 10, QLatin1Char('0')); };
+        if (key == QLatin1String("take"))
+            out += sanitize(takeName);
+        else if (key == QLatin1String("index"))
+            out += number(clipIndex);
+        else if (key == QLatin1String("label"))
+            out += sanitize(label.trimmed());
+        else if (key == QLatin1String("start"))
+            out += number(start);
+        else if (key == QLatin1String("end"))
+            out += number(end);
+        else
+            out += number(end - start + 1);
+        pos = m.capturedEnd();
+    }
+    out += sanitize(nameTemplate.mid(pos));
+    // An empty placeholder must not leave "a__b" or a trailing "_".
+    static const QRegularExpression repeats(QStringLiteral("([_\\-.])[_\\-.]+"));
+    out.replace(repeats, QStringLiteral("\\1"));
+    while (!out.isEmpty() && (out.endsWith(QLatin1Char('_')) || out.endsWith(QLatin1Char('-')) || out.endsWith(QLatin1Char('.'))))
+        out.chop(1);
+    while (!out.isEmpty() && (out.startsWith(QLatin1Char('_')) || out.startsWith(QLatin1Char('.'))))
+        out.remove(0, 1);
+    if (out.isEmpty())
+        out = QStringLiteral("clip_%1").arg(clipIndex, 2, 10, QLatin1Char('0'));
+    return out.left(200) + QStringLiteral(".bvh");
+}
+
+bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result)
+{
+    const QDir dir(outDir);
+    QJsonArray array;
+    QString csv = QStringLiteral("take,clipIndex,label,start,end,frames,seconds,file\n");
+    for (const ExportedClip &c : clips) {
+        QJsonObject o;
+        o.insert(QStringLiteral("take"), c.take);
+        o.insert(QStringLiteral("clipIndex"), c.clipIndex);
+        o.insert(QStringLiteral("label"), c.label);
+        o.insert(QStringLiteral("start"), c.start);
+        o.insert(QStringLiteral("end"), c.end);
+        o.insert(QStringLiteral("frames"), c.frames);
+        o.insert(QStringLiteral("seconds"), c.seconds);
+        o.insert(QStringLiteral("file"), c.file);
+        array.append(o);
+        csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8\n")
+                   .arg(csvField(c.take)).arg(c.clipIndex).arg(csvField(c.label)).arg(c.start).arg(c.end).arg(c.frames)
+                   .arg(QString::number(c.seconds, 'f', 6), csvField(c.file));
+    }
+    QJsonObject root;
+    root.insert(QStringLiteral("generator"), QStringLiteral("MocapCut " MOCAPCUT_VERSION));
+    root.insert(QStringLiteral("clips"), array);
+    const QList<QPair<QString, QByteArray>> files{
+        {dir.absoluteFilePath(QStringLiteral("manifest.json")), QJsonDocument(root).toJson(QJsonDocument::Indented)},
+        {dir.absoluteFilePath(QStringLiteral("manifest.csv")), csv.toUtf8()}};
+    for (const auto &[path, data] : files) {
+        QSaveFile f(path);
+        if (!f.open(QIODevice::WriteOnly) || f.write(data) != data.size() || !f.commit()) {
+            result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), f.errorString());
+            return false;
+        }
+    }
+    result.manifestJson = files[0].first;
+    result.manifestCsv = files[1].first;
+    return true;
+}
+
+ExportResult ClipExporter::exportTake(const Take &take, const QString &takeName, const CutList &cuts,
+                                      const QString &outDir, const ExportOptions &options)
+{
+    QList<Job> jobs;
+    addClips(jobs, take, takeName, cuts, options);
+    return run(jobs, outDir, options);
+}
+
+ExportResult ClipExporter::exportDocument(const MotionDocument &doc, const QString &outDir, const ExportOptions &options)
+{
+    if (doc.sourceState() == SourceState::Missing) {
+        ExportResult r;
+        r.error = QCoreApplication::translate("ClipExporter", "The source of %1 is missing: %2").arg(doc.name(), doc.source().stateMessage);
+        return r;
+    }
+    return exportTake(doc.take(), doc.name(), doc.cutList(), outDir, options);
+}
+
+ExportResult ClipExporter::exportProject(const Project &project, const QString &outDir, const ExportOptions &options)
+{
+    QList<Job> jobs;
+    for (const MotionDocument *doc : project.takes()) {
+        if (doc->sourceState() == SourceState::Missing) {
+            ExportResult r;
+            r.error = QCoreApplication::translate("ClipExporter", "The source of %1 is missing: %2").arg(doc->name(), doc->source().stateMessage);
+            return r;
+        }
+        addClips(jobs, doc->take(), doc->name(), doc->cutList(), options);
+    }
+    return run(jobs, outDir, options);
+}
+
+ExportResult ClipExporter::exportRange(const Take &take, const QString &takeName, int first, int last, const QString &label,
+                                       const QString &outDir, const ExportOptions &options)
+{
+    return run({Job{&take, takeName, 1, label, first, last}}, outDir, options);
+}
+
+} // namespace mocapcut

@@ -1,0 +1,74 @@
+#pragma once
+
+#include "model/cutlist.h"
+#include "model/take.h"
+
+#include <QList>
+#include <QString>
+
+namespace mocapcut {
+
+class MotionDocument;
+class Project;
+
+/** How clips are written. */
+struct ExportOptions {
+    /**
+     * File name (without ".bvh") from placeholders: {take}, {index} (1-based),
+     * {index:NN} (zero-padded to NN digits), {label}, {start}, {end}, {frames}.
+     * Characters unsafe in file names are replaced by '_'; an empty label leaves no
+     * dangling separator; names that would collide get "_2", "_3", ...
+     */
+    QString nameTemplate = QStringLiteral("{take}_{index:02}_{label}");
+    bool includeExcluded = false;   ///< also write clips flagged "exclude from export"
+    bool writeManifest = true;      ///< manifest.json and manifest.csv in the output folder
+};
+
+/** One written clip, as listed in the manifest. */
+struct ExportedClip {
+    QString take;
+    int clipIndex = 0;      ///< 1-based, as shown in the clip list
+    QString label;
+    int start = 0;          ///< first frame in the source take (0-based, inclusive)
+    int end = 0;            ///< last frame (inclusive)
+    int frames = 0;
+    double seconds = 0.0;
+    QString file;           ///< file name inside the output folder
+};
+
+struct ExportResult {
+    QString error;                 ///< translated, names the file; empty on success
+    QList<ExportedClip> clips;     ///< what was written (also on partial failure)
+    QString manifestJson;          ///< absolute paths of the manifests, when written
+    QString manifestCsv;
+
+    bool ok() const { return error.isEmpty(); }
+};
+
+/**
+ * Writes clips as separate BVH files through BvhWriter (same hierarchy, the
+ * clip's frames, right Frames:/Frame Time:) plus a manifest in JSON and CSV
+ * (take, clip index, label, start, end, frames, seconds, file).
+ */
+class ClipExporter {
+public:
+    /** Every clip of cuts (not excluded unless options say so). */
+    static ExportResult exportTake(const Take &take, const QString &takeName, const CutList &cuts,
+                                   const QString &outDir, const ExportOptions &options = {});
+    static ExportResult exportDocument(const MotionDocument &doc, const QString &outDir, const ExportOptions &options = {});
+    /** All takes of a project into one folder, one manifest; missing sources are an error. */
+    static ExportResult exportProject(const Project &project, const QString &outDir, const ExportOptions &options = {});
+    /** Just frames [first, last] (e.g. a picked clip), with its own manifest entry. */
+    static ExportResult exportRange(const Take &take, const QString &takeName, int first, int last, const QString &label,
+                                    const QString &outDir, const ExportOptions &options = {});
+
+    /** The file name (with ".bvh") for a clip; see ExportOptions::nameTemplate. */
+    static QString fileName(const QString &nameTemplate, const QString &takeName, int clipIndex, const QString &label,
+                            int start, int end);
+    /** Replaces characters that are unsafe in file names on any platform. */
+    static QString sanitize(const QString &name);
+    /** Writes manifest.json and manifest.csv for clips into outDir. */
+    static bool writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result);
+};
+
+} // namespace mocapcut

@@ -1,0 +1,189 @@
+#include "document/clippicker.h"
+#include "document/project.h"
+#include "documenttesthelpers.h"
+#include "io/clipexporter.h"
+#include "io/takereader.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace mocapcut;
+using namespace mocapcut::testing;
+
+class TestClipExport : public QObject {
+    Q_OBJECT
+private:
+    TakeData mTake;
+
+private slots:
+    void initTestCase()
+    {
+        LoadError error;
+        QVERIFY2(loadNewTake(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), mTake, error, false), qPrintable(error.toString()));
+    }
+
+    void fileNames_data()
+    {
+        QTest::addColumn<QString>("tmpl");
+        QTest::addColumn<QString>("take");
+        QTest::addColumn<int>("index");
+        QTest::addColumn<QString>("label");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("default") << "{take}_{index:02}_{label}" << "13_29" << 3 << "walk" << "13_29_03_walk.bvh";
+        QTest::newRow("no label") << "{take}_{index:02}_{label}" << "13_29" << 3 << "" << "13_29_03.bvh";
+        QTest::newRow("unsafe") << "{take}_{index:02}_{label}" << "a/b" << 12 << "jump: left?*" << "a_b_12_jump_left.bvh";
+        QTest::newRow("spaces and quotes") << "{label}" << "t" << 1 << "wipe \"window\"" << "wipe_window.bvh";
+        QTest::newRow("chinese kept") << "{take}-{label}" << "t" << 1 << "\u8d70\u8def" << "t-\u8d70\u8def.bvh";
+        QTest::newRow("ranges") << "{take}_{start}-{end}_{frames}" << "t" << 1 << "" << "t_100-199_100.bvh";
+        QTest::newRow("wide index") << "{index:4}" << "t" << 7 << "" << "0007.bvh";
+        QTest::newRow("dots") << "../{label}" << "t" << 2 << ".." << "clip_02.bvh";
+        QTest::newRow("literal unsafe") << "x<y>|{index}" << "t" << 2 << "" << "x_y_2.bvh";
+    }
+    void fileNames()
+    {
+        QFETCH(QString, tmpl);
+        QFETCH(QString, take);
+        QFETCH(int, index);
+        QFETCH(QString, label);
+        QFETCH(QString, expected);
+        QCOMPARE(ClipExporter::fileName(tmpl, take, index, label, 100, 199), expected);
+    }
+
+    /** export -> readTake -> every row equals the source slice, and the manifest says so. */
+    void exportReimportsIdentically()
+    {
+        MotionDocument doc(mTake);
+        for (int f : {400, 1300, 2200, 3500})
+            QVERIFY(doc.insertCut(f).ok());
+        QVERIFY(doc.setClipLabel(0, QStringLiteral("stand")).ok());
+        QVERIFY(doc.setClipLabel(1, QStringLiteral("jumping, jacks")).ok());
+        QVERIFY(doc.setClipLabel(2, QStringLiteral("stand")).ok());  // same label twice: distinct names
+        QVERIFY(doc.setClipExcluded(3, true).ok());
+        QTemporaryDir tmp;
+        const ExportResult r = ClipExporter::exportDocument(doc, tmp.path());
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.clips.size(), 4);  // 5 clips, one excluded
+        QCOMPARE(r.clips[0].file, QStringLiteral("13_29_01_stand.bvh"));
+        QCOMPARE(r.clips[1].file, QStringLiteral("13_29_02_jumping_jacks.bvh"));
+        QCOMPARE(r.clips[2].file, QStringLiteral("13_29_03_stand.bvh"));
+        QCOMPARE(r.clips[3].file, QStringLiteral("13_29_05.bvh"));
+        QCOMPARE(r.clips[3].clipIndex, 5);
+        const Motion &src = doc.motion();
+        for (const ExportedClip &c : r.clips) {
+            Take back;
+            LoadError error;
+            QVERIFY2(readTake(tmp.filePath(c.file), back, error), qPrintable(error.toString()));
+            QCOMPARE(back.skeleton, doc.skeleton());
+            QCOMPARE(back.motion.frameCount(), c.frames);
+            QCOMPARE(back.motion.frameTime(), src.frameTime());
+            QCOMPARE(back.motion, src.slice(c.start, c.end));
+            QVERIFY(back.warnings.isEmpty());
+        }
+        QCOMPARE(r.clips[1].start, 400);
+        QCOMPARE(r.clips[1].end, 1299);
+        QCOMPARE(r.clips[1].frames, 900);
+        QCOMPARE(r.clips[1].seconds, 900 * src.frameTime());
+
+        // manifests
+        QFile json(r.manifestJson);
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonArray clips = QJsonDocument::fromJson(json.readAll()).object().value(QStringLiteral("clips")).toArray();
+        QCOMPARE(clips.size(), 4);
+        const QJsonObject c1 = clips[1].toObject();
+        QCOMPARE(c1.value(QStringLiteral("take")).toString(), QStringLiteral("13_29"));
+        QCOMPARE(c1.value(QStringLiteral("clipIndex")).toInt(), 2);
+        QCOMPARE(c1.value(QStringLiteral("label")).toString(), QStringLiteral("jumping, jacks"));
+        QCOMPARE(c1.value(QStringLiteral("start")).toInt(), 400);
+        QCOMPARE(c1.value(QStringLiteral("end")).toInt(), 1299);
+        QCOMPARE(c1.value(QStringLiteral("frames")).toInt(), 900);
+        QCOMPARE(c1.value(QStringLiteral("file")).toString(), QStringLiteral("13_29_02_jumping_jacks.bvh"));
+        QFile csv(r.manifestCsv);
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(csv.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 5);
+        QCOMPARE(lines[0], QStringLiteral("take,clipIndex,label,start,end,frames,seconds,file"));
+        QCOMPARE(lines[2], QStringLiteral("13_29,2,\"jumping, jacks\",400,1299,900,%1,13_29_02_jumping_jacks.bvh")
+                               .arg(QString::number(900 * src.frameTime(), 'f', 6)));
+
+        // includeExcluded writes all five
+        QTemporaryDir tmp2;
+        ExportOptions all;
+        all.includeExcluded = true;
+        all.nameTemplate = QStringLiteral("{index:03}");
+        const ExportResult r2 = ClipExporter::exportDocument(doc, tmp2.path(), all);
+        QVERIFY(r2.ok());
+        QCOMPARE(r2.clips.size(), 5);
+        QVERIFY(QFile::exists(tmp2.filePath(QStringLiteral("004.bvh"))));
+    }
+
+    void missingSourceRefused()
+    {
+        MotionDocument doc(syntheticTake(100, {50}));
+        TakeData d = doc.data();
+        d.source.state = SourceState::Missing;
+        d.source.stateMessage = QStringLiteral("gone");
+        doc.adopt(d);
+        QTemporaryDir tmp;
+        const ExportResult r = ClipExporter::exportDocument(doc, tmp.path());
+        QVERIFY(!r.ok());
+        QVERIFY(r.error.contains(QStringLiteral("missing")));
+        QVERIFY(QDir(tmp.path()).isEmpty());
+    }
+
+    void projectExportSharesOneManifest()
+    {
+        Project project;
+        project.addTake(mTake);
+        TakeData other;
+        LoadError error;
+        QVERIFY(loadNewTake(dataPath(QStringLiteral("cmu/bvh/14_14.bvh")), other, error, true));
+        const int otherClips = other.cuts.clipCount();
+        project.addTake(std::move(other));
+        QVERIFY(project.take(0)->insertCut(2000).ok());
+        QTemporaryDir tmp;
+        const ExportResult r = ClipExporter::exportProject(project, tmp.path());
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.clips.size(), 2 + otherClips);
+        QCOMPARE(r.clips.last().take, QStringLiteral("14_14"));
+    }
+
+    /** Pick a frame of an unsegmented take, export just its clip. */
+    void pickFrameAndExportItsClip()
+    {
+        MotionDocument doc(mTake);
+        QCOMPARE(doc.cutCount(), 0);
+        const ClipPick pick = ClipPicker::pick(doc, {2000});
+        QVERIFY2(pick.ok(), qPrintable(pick.reason));
+        QVERIFY(pick.fromDetection);
+        QVERIFY(pick.first <= 2000 && pick.last >= 2000);
+        QVERIFY(pick.frameCount() < doc.frameCount());
+        // it agrees with detecting on the whole take
+        auto full = doc.runDetection(doc.detectionParams());
+        QVERIFY(full);
+        int left = 0, right = doc.frameCount();
+        for (const Candidate &c : full->candidates) {
+            if (c.frame <= 2000)
+                left = c.frame;
+            else if (right == doc.frameCount())
+                right = c.frame;
+        }
+        qInfo("picked [%d, %d], full detection [%d, %d]", pick.first, pick.last, left, right - 1);
+        QVERIFY(std::abs(pick.first - left) <= 12);
+        QVERIFY(std::abs(pick.last - (right - 1)) <= 12);
+
+        QTemporaryDir tmp;
+        const ExportResult r = ClipExporter::exportRange(doc.take(), doc.name(), pick.first, pick.last, pick.label, tmp.path());
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        Take back;
+        LoadError error;
+        QVERIFY(readTake(tmp.filePath(r.clips[0].file), back, error));
+        QCOMPARE(back.motion, doc.motion().slice(pick.first, pick.last));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestClipExport)
+#include "tst_clipexport.moc"
