@@ -2,9 +2,12 @@
 // from the rows of CMU 14_20, parsed on one core and on all cores, next to a bare
 // std::from_chars scan of the same numbers (the practical upper bound).
 // Run: build-<you>/tests/bench_parse   (RelWithDebInfo; MB/s = bytes_per_second)
+#include "io/bvhwriter.h"
 #include "io/takereader.h"
 
+#include <QBuffer>
 #include <QFile>
+#include <QTemporaryDir>
 #include <QRegularExpression>
 #include <benchmark/benchmark.h>
 
@@ -109,10 +112,70 @@ void BM_FromCharsBaseline(benchmark::State &state)
     state.SetBytesProcessed(state.iterations() * (end - begin));
 }
 
+/** readFile on the same take saved to disk: the file is mapped, not copied. */
+void BM_ReadFileAllCores(benchmark::State &state)
+{
+    const BigTake &big = bigTake();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("big.bvh"));
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(big.text) != big.text.size()) {
+        state.SkipWithError("cannot write the temporary file");
+        return;
+    }
+    f.close();
+    for (auto _ : state) {
+        Take take;
+        LoadError error;
+        if (!BvhReader::readFile(path, take, error)) {
+            state.SkipWithError(qPrintable(error.toString()));
+            break;
+        }
+        benchmark::DoNotOptimize(take.motion.data().data());
+    }
+    state.SetBytesProcessed(state.iterations() * big.text.size());
+}
+
+/** Clip export speed: the whole 100k-frame take written as BVH (bytes = output size). */
+void BM_WriteAllFrames(benchmark::State &state)
+{
+    const BigTake &big = bigTake();
+    Take take;
+    LoadError error;
+    if (!BvhReader::readData(big.text, QStringLiteral("big.bvh"), take, error)) {
+        state.SkipWithError(qPrintable(error.toString()));
+        return;
+    }
+    QByteArray storage;
+    storage.reserve(big.text.size() + (big.text.size() >> 2));
+    qint64 bytes = 0;
+    for (auto _ : state) {
+        storage.resize(0); // keeps the capacity, so the device does not reallocate
+        QBuffer buffer(&storage);
+        buffer.open(QIODevice::WriteOnly);
+        if (!BvhWriter::write(buffer, take.skeleton, take.motion)) {
+            state.SkipWithError("write failed");
+            break;
+        }
+        bytes = storage.size();
+    }
+    state.SetBytesProcessed(state.iterations() * bytes);
+    state.counters["frames/s"] = benchmark::Counter(double(state.iterations()) * take.motion.frameCount(), benchmark::Counter::kIsRate);
+}
+
 } // namespace
 
+// Wall-clock rates (what a user waits for) ...
 BENCHMARK(BM_FromCharsBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ParseSingleThread)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ParseAllCores)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReadFileAllCores)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WriteAllFrames)->Unit(benchmark::kMillisecond)->UseRealTime();
+// ... and CPU-time rates, which stay meaningful when other jobs share the two cores.
+// For the parallel parse this is the CPU of all threads together (the cost per core).
+BENCHMARK(BM_FromCharsBaseline)->Name("BM_FromCharsBaseline/cpu")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseSingleThread)->Name("BM_ParseSingleThread/cpu")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseAllCores)->Name("BM_ParseAllCores/process_cpu")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_ReadFileAllCores)->Name("BM_ReadFileAllCores/process_cpu")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 BENCHMARK_MAIN();

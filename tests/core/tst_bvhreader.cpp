@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QLocale>
 #include <QProcess>
+#include <QRandomGenerator>
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -616,6 +617,43 @@ private slots:
         limits.maxFileBytes = 100;
         QVERIFY(!load(text, take, error, limits));
         QVERIFY(error.message.contains(QStringLiteral("larger than 100 bytes")));
+    }
+
+    void randomDamageNeverCrashes()
+    {
+        // Thousands of damaged copies of real files: every one must either load or give
+        // an error with a position; run under -DMOCAPCUT_SANITIZE=ON this also checks memory.
+        const QByteArray sources[] = {fileBytes(QStringLiteral("bvh/biovision_spec_example__bvhio.bvh")),
+                                      fileBytes(QStringLiteral("bvh/rotation_first_root__pybvh.bvh")),
+                                      bvhsamples::mixedLayouts()};
+        static const char alphabet[] = "{}\r\n\t 0123456789.-+eE:abcXYZ\0\xEF\xBB\xBF";
+        QRandomGenerator rng(2026);
+        int loaded = 0;
+        int failed = 0;
+        for (int round = 0; round < 3000; ++round) {
+            QByteArray text = sources[round % 3];
+            const int edits = 1 + int(rng.bounded(4));
+            for (int e = 0; e < edits && !text.isEmpty(); ++e) {
+                const qsizetype at = rng.bounded(int(text.size()));
+                switch (rng.bounded(4)) {
+                case 0: text[at] = alphabet[rng.bounded(int(sizeof alphabet - 1))]; break;
+                case 1: text.remove(at, 1 + rng.bounded(40)); break;
+                case 2: text.insert(at, alphabet[rng.bounded(int(sizeof alphabet - 1))]); break;
+                default: text.truncate(at); break;
+                }
+            }
+            Take take;
+            LoadError error;
+            if (BvhReader::readData(text, QStringLiteral("damaged.bvh"), take, error)) {
+                ++loaded;
+                QCOMPARE(take.motion.data().size(), size_t(take.motion.frameCount()) * size_t(take.skeleton.channelCount()));
+            } else {
+                ++failed;
+                QVERIFY2(error.line >= 1 && !error.message.isEmpty(), qPrintable(error.toString()));
+            }
+        }
+        QVERIFY(loaded > 100);
+        QVERIFY(failed > 1000);
     }
 
     void missingFile()
