@@ -589,6 +589,354 @@
     </message>
 </context>
 <context>
+    <name>BvhWriter</name>
+    <message>
+        <source>cannot write a BVH file without joints</source>
+        <translation>无法写出没有关节的 BVH 文件</translation>
+    </message>
+    <message>
+        <source>the motion has %1 channels but the skeleton %2</source>
+        <translation>运动数据有 %1 个通道，但骨架有 %2 个</translation>
+    </message>
+    <message>
+        <source>frames %1 to %2 are outside the take&apos;s %3 frames</source>
+        <translation>第 %1 帧到第 %2 帧超出了运动序列的 %3 帧</translation>
+    </message>
+    <message>
+        <source>the frame time %1 is not a positive number</source>
+        <translation>帧时长 %1 不是正数</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; comes before its parent</source>
+        <translation>关节“%1”出现在其父关节之前</translation>
+    </message>
+    <message>
+        <source>End Site &apos;%1&apos; cannot have child joints</source>
+        <translation>End Site“%1”不能有子关节</translation>
+    </message>
+    <message>
+        <source>End Site &apos;%1&apos; cannot have channels</source>
+        <translation>End Site“%1”不能有通道</translation>
+    </message>
+    <message>
+        <source>the joint name &apos;%1&apos; cannot be written to BVH</source>
+        <translation>关节名称“%1”无法写入 BVH</translation>
+    </message>
+    <message>
+        <source>the offset of joint &apos;%1&apos; is not finite</source>
+        <translation>关节“%1”的偏移量不是有限数值</translation>
+    </message>
+    <message>
+        <source>cannot write: %1</source>
+        <translation>无法写入：%1</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>cannot save %1: %2</source>
+        <translation>无法保存 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>Cli</name>
+    <message>
+        <source>%1: %2
+Try &apos;%1 --help&apos; for more information.
+</source>
+        <translation>%1：%2
+请运行“%1 --help”获取更多信息。
+</translation>
+    </message>
+    <message>
+        <source>%1: %2
+</source>
+        <translation>%1：%2
+</translation>
+    </message>
+    <message>
+        <source>Detector to use: %1 (default %2).</source>
+        <translation>使用的检测方法：%1（默认 %2）。</translation>
+    </message>
+    <message>
+        <source>Swing-ratio parameter, 0 to 1 (default %1).</source>
+        <translation>振幅比参数（信号跳变检测参数），0 到 1（默认 %1）。</translation>
+    </message>
+    <message>
+        <source>Low-pass cutoff of the feature signal in Hz (default %1).</source>
+        <translation>特征信号低通滤波的截止频率，单位 Hz（默认 %1）。</translation>
+    </message>
+    <message>
+        <source>Minimum gap between cuts in seconds, for detectors that use it (default: the detector&apos;s own).</source>
+        <translation>分割点之间的最小间隔，单位为秒，适用于使用该参数的检测方法（默认：由检测方法决定）。</translation>
+    </message>
+    <message>
+        <source>unknown method &apos;%1&apos;; available: %2</source>
+        <translation>未知的检测方法“%1”；可用的方法：%2</translation>
+    </message>
+    <message>
+        <source>--param must be a number from 0 to 1, not &apos;%1&apos;</source>
+        <translation>--param 必须是 0 到 1 之间的数字，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--cutoff must be a positive frequency in Hz, not &apos;%1&apos;</source>
+        <translation>--cutoff 必须是以 Hz 为单位的正频率，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--min-gap must be a number of seconds (0 or more), not &apos;%1&apos;</source>
+        <translation>--min-gap 必须是以秒为单位的数字（0 或更大），而不是“%1”</translation>
+    </message>
+    <message>
+        <source>frame</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <source>time s</source>
+        <translation>秒</translation>
+    </message>
+    <message>
+        <source>kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>swing L</source>
+        <translation>左振幅</translation>
+    </message>
+    <message>
+        <source>swing R</source>
+        <translation>右振幅</translation>
+    </message>
+    <message>
+        <source>ratio</source>
+        <translation>振幅比</translation>
+    </message>
+    <message>
+        <source>load %1 ms, analysis %2 ms</source>
+        <translation>加载 %1 毫秒，分析 %2 毫秒</translation>
+    </message>
+    <message>
+        <source>Detect cut candidates (readable table, or JSON with --json / --jsonl).</source>
+        <translation>检测候选分割点（输出易读的表格，或用 --json / --jsonl 输出 JSON）。</translation>
+    </message>
+    <message>
+        <source>One or more .bvh or .amc takes. A file that cannot be read is reported on stderr and skipped (exit code 2).</source>
+        <translation>一个或多个 .bvh 或 .amc 运动序列。无法读取的文件会在 stderr 上报告并跳过（退出码 2）。</translation>
+    </message>
+    <message>
+        <source>Print JSON: one indented object for one file, one object per line for several.</source>
+        <translation>输出 JSON：单个文件输出一个缩进的对象，多个文件时每行一个对象。</translation>
+    </message>
+    <message>
+        <source>Print JSON Lines: one compact object per file and line.</source>
+        <translation>输出 JSON Lines：每个文件一行，每行一个紧凑的对象。</translation>
+    </message>
+    <message>
+        <source>detect needs at least one FILE</source>
+        <translation>detect 至少需要一个 FILE</translation>
+    </message>
+    <message>
+        <source>Print per-frame features as CSV: frame, the 8 bone angles, Q and filtered Q (degrees).</source>
+        <translation>以 CSV 格式输出逐帧特征：帧号、8 个骨骼夹角、Q 和滤波后的 Q（单位：度）。</translation>
+    </message>
+    <message>
+        <source>A .bvh or .amc take.</source>
+        <translation>一个 .bvh 或 .amc 运动序列。</translation>
+    </message>
+    <message>
+        <source>Comma-separated values with a header line (the default and only format).</source>
+        <translation>带表头行的逗号分隔值（默认且唯一的格式）。</translation>
+    </message>
+    <message>
+        <source>features needs exactly one FILE</source>
+        <translation>features 只需要一个 FILE</translation>
+    </message>
+    <message>
+        <source>no joints found for the %1</source>
+        <translation>找不到%1对应的关节</translation>
+    </message>
+    <message>
+        <source>Print a take&apos;s joints, frames, frame time, channels, warnings and bone map as JSON.</source>
+        <translation>以 JSON 格式输出运动序列的关节、帧数、帧时长、通道、警告和骨骼映射。</translation>
+    </message>
+    <message>
+        <source>A .bvh or .amc take (the .asf is found beside the .amc).</source>
+        <translation>一个 .bvh 或 .amc 运动序列（.asf 文件应与 .amc 位于同一文件夹）。</translation>
+    </message>
+    <message>
+        <source>info needs exactly one FILE</source>
+        <translation>info 只需要一个 FILE</translation>
+    </message>
+    <message>
+        <source>Commands:</source>
+        <translation>命令：</translation>
+    </message>
+    <message>
+        <source>Exit codes: 0 success, 1 usage error, 2 unreadable or unusable input file.</source>
+        <translation>退出码：0 成功，1 用法错误，2 输入文件无法读取或无法使用。</translation>
+    </message>
+    <message>
+        <source>Language of messages, e.g. en or zh_CN.</source>
+        <translation>消息的语言，例如 en 或 zh_CN。</translation>
+    </message>
+    <message>
+        <source>The command to run (see below).</source>
+        <translation>要运行的命令（见下文）。</translation>
+    </message>
+    <message>
+        <source>Inspect motion-capture takes (BVH, ASF/AMC), detect cut candidates and dump bone-angle features.</source>
+        <translation>查看动作捕捉运动序列（BVH、ASF/AMC），检测候选分割点，并导出骨骼夹角特征。</translation>
+    </message>
+    <message>
+        <source>no command given</source>
+        <translation>没有指定命令</translation>
+    </message>
+    <message>
+        <source>unknown command &apos;%1&apos;; the commands are: %2</source>
+        <translation>未知命令“%1”；可用的命令：%2</translation>
+    </message>
+    <message>
+        <source>method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <source>tol s</source>
+        <translation>容差 s</translation>
+    </message>
+    <message>
+        <source>P %</source>
+        <translation>查准%</translation>
+    </message>
+    <message>
+        <source>R %</source>
+        <translation>查全%</translation>
+    </message>
+    <message>
+        <source>F1 %</source>
+        <translation>F1 %</translation>
+    </message>
+    <message>
+        <source>match/det/true</source>
+        <translation>匹配/检出/真值</translation>
+    </message>
+    <message>
+        <source>|off| s</source>
+        <translation>|偏移| s</translation>
+    </message>
+    <message>
+        <source>edits</source>
+        <translation>编辑</translation>
+    </message>
+    <message>
+        <source>by hand</source>
+        <translation>手工</translation>
+    </message>
+    <message>
+        <source>ms/clip</source>
+        <translation>毫秒/片段</translation>
+    </message>
+    <message>
+        <source>  %1 candidates: %2
+</source>
+        <translation>  %1 的候选分割点：%2
+</translation>
+    </message>
+    <message>
+        <source>%1: no take found; its cuts count as missed
+</source>
+        <translation>%1：找不到运动序列；其分割点计为漏检
+</translation>
+    </message>
+    <message>
+        <source>ms/10k frames</source>
+        <translation>毫秒/万帧</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the chart (use .png or .jpg)
+</source>
+        <translation>%1：无法写入图表（请使用 .png 或 .jpg）
+</translation>
+    </message>
+    <message>
+        <source>Score detectors against ground-truth cuts: precision, recall, F1, offsets, edits, timing.</source>
+        <translation>以真值标注的分割点评估检测方法：查准率、查全率、F1、偏移、编辑次数、耗时。</translation>
+    </message>
+    <message>
+        <source>The take (.bvh or .amc) that GT.json annotates.</source>
+        <translation>GT.json 所标注的运动序列（.bvh 或 .amc）。</translation>
+    </message>
+    <message>
+        <source>Ground-truth JSON of TAKE (format of score_cuts.py).</source>
+        <translation>TAKE 的真值标注 JSON（score_cuts.py 的格式）。</translation>
+    </message>
+    <message>
+        <source>Folder of ground-truth JSON files; each names its take (&quot;take&quot;, or the file name).</source>
+        <translation>存放真值标注 JSON 文件的文件夹；每个文件指明其运动序列（“take”字段或文件名）。</translation>
+    </message>
+    <message>
+        <source>Folder with the takes &lt;take&gt;.bvh (or .amc) for --gt-dir.</source>
+        <translation>供 --gt-dir 使用的、存放运动序列 &lt;take&gt;.bvh（或 .amc）的文件夹。</translation>
+    </message>
+    <message>
+        <source>Detector to score: %1, or all (default all).</source>
+        <translation>要评估的检测方法：%1，或 all（默认 all）。</translation>
+    </message>
+    <message>
+        <source>Detector sensitivity, 0 to 1 (default %1).</source>
+        <translation>检测灵敏度，0 到 1（默认 %1）。</translation>
+    </message>
+    <message>
+        <source>Minimum clip length in seconds for detectors that use it (default: the detector&apos;s own).</source>
+        <translation>运动片段的最短时长，单位为秒，适用于使用该参数的检测方法（默认：由检测方法决定）。</translation>
+    </message>
+    <message>
+        <source>Evaluate only at this tolerance in seconds (default: 0.25, 0.5 and 1.0).</source>
+        <translation>只在此容差（秒）下评估（默认：0.25、0.5 和 1.0）。</translation>
+    </message>
+    <message>
+        <source>A matched cut closer than this to its true cut needs no drag (default %1 s).</source>
+        <translation>与真值分割点的距离小于此值的匹配分割点无需拖动（默认 %1 秒）。</translation>
+    </message>
+    <message>
+        <source>Print JSON instead of tables.</source>
+        <translation>输出 JSON 而不是表格。</translation>
+    </message>
+    <message>
+        <source>Write a chart of the (first) take: signal, true cuts, each detector&apos;s candidates (.png).</source>
+        <translation>为（第一个）运动序列绘制图表：特征信号、真值分割点、各检测方法的候选分割点（.png）。</translation>
+    </message>
+    <message>
+        <source>--gt-dir needs --take-dir and no --gt or TAKE</source>
+        <translation>--gt-dir 需要配合 --take-dir 使用，且不能同时指定 --gt 或 TAKE</translation>
+    </message>
+    <message>
+        <source>no such folder: %1</source>
+        <translation>文件夹不存在：%1</translation>
+    </message>
+    <message>
+        <source>evaluate needs --gt GT.json and one TAKE, or --gt-dir and --take-dir</source>
+        <translation>evaluate 需要 --gt GT.json 和一个 TAKE，或者 --gt-dir 和 --take-dir</translation>
+    </message>
+    <message>
+        <source>%1: no take %1.bvh or .amc in the take folder
+</source>
+        <translation>%1：运动序列文件夹中没有 %1.bvh 或 .amc
+</translation>
+    </message>
+    <message>
+        <source>unknown method &apos;%1&apos;; available: %2, all</source>
+        <translation>未知的检测方法“%1”；可用的方法：%2、all</translation>
+    </message>
+    <message>
+        <source>--tol must be a number of seconds, not &apos;%1&apos;</source>
+        <translation>--tol 必须是以秒为单位的数字，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--drag-tol must be a number of seconds, not &apos;%1&apos;</source>
+        <translation>--drag-tol 必须是以秒为单位的数字，而不是“%1”</translation>
+    </message>
+</context>
+<context>
     <name>ClipExporter</name>
     <message>
         <source>Cannot create the folder %1.</source>
@@ -998,46 +1346,22 @@
     </message>
 </context>
 <context>
-    <name>mocapcut</name>
+    <name>main</name>
     <message>
-        <source>cannot write a BVH file without joints</source>
-        <translation>无法写出没有关节的 BVH 文件</translation>
+        <source>Interactive segmentation of motion-capture takes into clips.</source>
+        <translation>将动作捕捉运动序列交互式地分割为运动片段。</translation>
     </message>
     <message>
-        <source>the motion has %1 channels but the skeleton %2</source>
-        <translation>运动数据有 %1 个通道，但骨架有 %2 个</translation>
+        <source>User interface language (e.g. en, zh_CN).</source>
+        <translation>界面语言（例如 en、zh_CN）。</translation>
     </message>
     <message>
-        <source>frames %1 to %2 are outside the take&apos;s %3 frames</source>
-        <translation>第 %1 帧到第 %2 帧超出了运动序列的 %3 帧</translation>
+        <source>language</source>
+        <translation>语言</translation>
     </message>
     <message>
-        <source>the frame time %1 is not a positive number</source>
-        <translation>帧时长 %1 不是正数</translation>
-    </message>
-    <message>
-        <source>joint &apos;%1&apos; comes before its parent</source>
-        <translation>关节“%1”出现在其父关节之前</translation>
-    </message>
-    <message>
-        <source>End Site &apos;%1&apos; cannot have child joints</source>
-        <translation>End Site“%1”不能有子关节</translation>
-    </message>
-    <message>
-        <source>End Site &apos;%1&apos; cannot have channels</source>
-        <translation>End Site“%1”不能有通道</translation>
-    </message>
-    <message>
-        <source>the joint name &apos;%1&apos; cannot be written to BVH</source>
-        <translation>关节名称“%1”无法写入 BVH</translation>
-    </message>
-    <message>
-        <source>the offset of joint &apos;%1&apos; is not finite</source>
-        <translation>关节“%1”的偏移量不是有限数值</translation>
-    </message>
-    <message>
-        <source>cannot write: %1</source>
-        <translation>无法写入：%1</translation>
+        <source>Takes (.bvh, .amc) or a project (.mocapcut) to open.</source>
+        <translation>要打开的运动序列（.bvh、.amc）或项目（.mocapcut）。</translation>
     </message>
 </context>
 <context>
@@ -1049,17 +1373,6 @@
     <message>
         <source>Cannot write the recovery file %1: %2</source>
         <translation>无法写入恢复文件 %1：%2</translation>
-    </message>
-</context>
-<context>
-    <name>mocapcut::BvhWriter</name>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>无法写入 %1：%2</translation>
-    </message>
-    <message>
-        <source>cannot save %1: %2</source>
-        <translation>无法保存 %1：%2</translation>
     </message>
 </context>
 <context>

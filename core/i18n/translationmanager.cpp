@@ -127,6 +127,27 @@ QString TranslationManager::systemLanguage()
     return QStringLiteral("en");
 }
 
+QString TranslationManager::languageFromArguments(const QStringList &arguments)
+{
+    for (qsizetype i = 1; i < arguments.size(); ++i) {
+        const QString &a = arguments.at(i);
+        if (a == QLatin1String("--"))
+            break;
+        if (a == QLatin1String("--lang") || a == QLatin1String("-lang"))
+            return arguments.value(i + 1);
+        for (const QLatin1String prefix : {QLatin1String("--lang="), QLatin1String("-lang=")})
+            if (a.startsWith(prefix))
+                return a.mid(prefix.size());
+    }
+    return {};
+}
+
+QString TranslationManager::commandLineLanguage(const QStringList &arguments)
+{
+    const QString requested = matchLanguage(languageFromArguments(arguments));
+    return requested.isEmpty() ? systemLanguage() : requested;
+}
+
 QString TranslationManager::savedLanguage()
 {
     return matchLanguage(QSettings().value(QLatin1String(kSettingsKey)).toString());

@@ -50,6 +50,15 @@ public:
     /** environmentLanguage(), else QLocale::system()'s UI languages, else "en". */
     static QString systemLanguage();
 
+    /**
+     * The value of a --lang option in a command line ("--lang zh_CN", "--lang=zh_CN", "-lang zh_CN"),
+     * looked for before the real option parser runs because option descriptions and help texts are
+     * translated while the parser is set up. Empty when absent.
+     */
+    static QString languageFromArguments(const QStringList &arguments);
+    /** The CLI's language: --lang from arguments, else systemLanguage() (never the editor's saved choice). */
+    static QString commandLineLanguage(const QStringList &arguments);
+
     /** The choice remembered in QSettings ("i18n/language"), empty before the first choice. */
     static QString savedLanguage();
     static void saveLanguage(const QString &code);

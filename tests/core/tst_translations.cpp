@@ -193,6 +193,10 @@ private slots:
     void readerErrorIsTranslated_data();
     void readerErrorIsTranslated();
     void qtDialogsAreTranslated();
+    void languageFromArguments_data();
+    void languageFromArguments();
+    void cliSpeaksChinese_data();
+    void cliSpeaksChinese();
     void switchingEmitsAndRestores();
     void savedLanguageIsRemembered();
 
@@ -484,6 +488,65 @@ void TstTranslations::qtDialogsAreTranslated()
     // QCommandLineParser's help option, used by mocapcut-cli --help.
     const QString help = QCoreApplication::translate("QCommandLineParser", "Displays help on commandline options.");
     QVERIFY2(cjk().match(help).hasMatch(), qPrintable(help));
+}
+
+void TstTranslations::languageFromArguments_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("lang");
+    QTest::newRow("--lang X") << QStringList{"cli", "--lang", "zh_CN", "info", "a.bvh"} << "zh_CN";
+    QTest::newRow("--lang=X") << QStringList{"cli", "info", "--lang=en", "a.bvh"} << "en";
+    QTest::newRow("-lang X") << QStringList{"cli", "-lang", "zh_CN"} << "zh_CN";
+    QTest::newRow("none") << QStringList{"cli", "info", "a.bvh"} << "";
+    QTest::newRow("after --") << QStringList{"cli", "info", "--", "--lang", "zh_CN"} << "";
+    QTest::newRow("file named like the option") << QStringList{"--lang"} << "";
+}
+
+void TstTranslations::languageFromArguments()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QString, lang);
+    QCOMPARE(TranslationManager::languageFromArguments(args), lang);
+}
+
+void TstTranslations::cliSpeaksChinese_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("lang");     // LANG for the child; LC_ALL/LANGUAGE are cleared
+    QTest::addColumn<bool>("chinese");
+    const QStringList info{QStringLiteral("info"), QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/broken/binary_garbage.bvh")};
+    QTest::newRow("--lang zh_CN") << (QStringList{"--lang", "zh_CN"} + info) << "C.UTF-8" << true;
+    QTest::newRow("LANG=zh_CN.UTF-8") << info << "zh_CN.UTF-8" << true;
+    QTest::newRow("LANG=C.UTF-8") << info << "C.UTF-8" << false;
+    QTest::newRow("--lang en beats LANG") << (QStringList{"--lang=en"} + info) << "zh_CN.UTF-8" << false;
+}
+
+void TstTranslations::cliSpeaksChinese()
+{
+#ifndef MOCAPCUT_CLI_PATH
+    QSKIP("mocapcut-cli is not built");
+#else
+    QFETCH(QStringList, args);
+    QFETCH(QString, lang);
+    QFETCH(bool, chinese);
+    if (!QFileInfo::exists(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/broken/binary_garbage.bvh")))
+        QSKIP("the broken corpus has no binary_garbage.bvh");
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("LC_ALL"));
+    env.remove(QStringLiteral("LC_MESSAGES"));
+    env.remove(QStringLiteral("LANGUAGE"));
+    env.insert(QStringLiteral("LANG"), lang);
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(MOCAPCUT_CLI_PATH), args);
+    QVERIFY(p.waitForFinished(30000));
+    QCOMPARE(p.exitCode(), 2);
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QVERIFY2(err.contains(QStringLiteral("binary_garbage.bvh:1:1: ")), qPrintable(err)); // file:line:col stays ASCII
+    QVERIFY2(cjk().match(err).hasMatch() == chinese, qPrintable(err));
+    if (chinese)
+        QVERIFY2(err.contains(QStringLiteral("HIERARCHY")), qPrintable(err));   // the keyword is not translated
+#endif
 }
 
 void TstTranslations::switchingEmitsAndRestores()
