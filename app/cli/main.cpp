@@ -2,6 +2,7 @@
 // register themselves (see clicommand.h); this file only parses the global options
 // and dispatches, so adding a subcommand never touches it.
 #include "clicommand.h"
+#include "i18n/translationmanager.h"
 
 #include <QCoreApplication>
 #include <QStringList>
@@ -36,6 +37,15 @@ int main(int argc, char *argv[])
     QCoreApplication::setApplicationName(QStringLiteral("mocapcut-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MOCAPCUT_VERSION));
     QCoreApplication::setOrganizationName(QStringLiteral("MocapCut"));
+
+    // Install the language before any option description or message is translated:
+    // --lang if given, else the environment's (never the editor's saved choice).
+    mocapcut::TranslationManager translations;
+    translations.setLanguage(mocapcut::TranslationManager::commandLineLanguage(QCoreApplication::arguments()));
+    // Before the first translate(): option descriptions and help are translated while the
+    // parser is set up. --lang wins, else LANGUAGE/LC_ALL/LC_MESSAGES/LANG.
+    mocapcut::TranslationManager translations;
+    translations.setLanguage(mocapcut::TranslationManager::commandLineLanguage(QCoreApplication::arguments()));
 
     QCommandLineParser parser;
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
