@@ -18,9 +18,14 @@ namespace mocapcut {
  * filtered alike. A sine at 0.1 x cutoff keeps 99.7 % of its amplitude, one at
  * 3 x cutoff keeps 4 %.
  *
- * Implementation: the recursive Gaussian of Young & van Vliet (1995), run
- * forward and backward (O(n) whatever the cutoff), with odd-reflected edges
- * (2 x[0] - x[i]) so the ends are neither pulled toward zero nor flattened.
+ * Implementation: for sigma up to 10 frames (every cutoff >= 1.6 Hz at 120 fps,
+ * >= 0.4 Hz at 30 fps) the exact sampled Gaussian, truncated at 4 sigma; for wider
+ * kernels the recursive Gaussian of Young & van Vliet (1995), run forward and
+ * backward, O(n) whatever the cutoff: within ~4 % of the exact gain up to
+ * sigma = 64 frames, less accurate beyond (0.29 instead of 0.25 at twice the cutoff
+ * for sigma = 106 frames, e.g. 0.3 Hz at 240 fps). Both use
+ * odd-reflected edges (2 x[0] - x[i]) so the ends are neither pulled toward zero
+ * nor flattened.
  */
 class LowPassFilter {
 public:

@@ -190,6 +190,39 @@ private slots:
         QVERIFY2(std::abs(peak - M_SQRT1_2) < 0.02, qPrintable(QString::number(peak)));
     }
 
+    void filterGainMatchesTheGaussian_data()
+    {
+        QTest::addColumn<double>("fps");
+        QTest::addColumn<double>("cutoff");
+        QTest::addColumn<double>("tolerance");
+        // Exact sampled Gaussian (sigma <= 10 frames): the defaults at 30 and 120 fps.
+        QTest::newRow("30 fps, 2 Hz") << 30.0 << 2.0 << 0.005;
+        QTest::newRow("120 fps, 2 Hz") << 120.0 << 2.0 << 0.005;
+        QTest::newRow("60 fps, 1 Hz") << 60.0 << 1.0 << 0.005;
+        // Recursive approximation for wide kernels.
+        QTest::newRow("120 fps, 0.5 Hz") << 120.0 << 0.5 << 0.04;
+        QTest::newRow("240 fps, 0.5 Hz") << 240.0 << 0.5 << 0.04;
+    }
+    void filterGainMatchesTheGaussian()
+    {
+        QFETCH(double, fps);
+        QFETCH(double, cutoff);
+        QFETCH(double, tolerance);
+        for (double rel : {0.25, 0.5, 1.0, 2.0}) {
+            const double f = rel * cutoff;
+            const auto v = sampled(60.0, fps, [f](double t) { return std::sin(2 * M_PI * f * t); });
+            const auto y = LowPassFilter::apply(v, 1 / fps, cutoff);
+            double num = 0, den = 0;
+            for (size_t i = v.size() / 4; i < 3 * v.size() / 4; ++i) {
+                num += double(y[i]) * v[i];
+                den += double(v[i]) * v[i];
+            }
+            const double expected = std::exp(-std::log(2.0) / 2 * rel * rel); // 1/sqrt(2) at the cutoff
+            QVERIFY2(std::abs(num / den - expected) < tolerance,
+                     qPrintable(QStringLiteral("f = %1 Hz: gain %2, expected %3").arg(f).arg(num / den).arg(expected)));
+        }
+    }
+
     void filterKeepsConstantsAndRampsAtTheEdges()
     {
         std::vector<float> c(500, 3.25f);
