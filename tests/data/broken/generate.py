@@ -173,6 +173,8 @@ for name, data, *_ in cases:
     with open(name, 'wb') as f:
         f.write(data)
 
+old = open('README.md').read() if os.path.exists('README.md') else ''
+kept = old[old.index('\n## Full messages'):] if '\n## Full messages' in old else ''
 with open('README.md', 'w') as f:
     f.write('# Broken BVH corpus\n\n'
             'One defect per file; each must give a LoadError (never a crash, an exception or a huge\n'
@@ -184,6 +186,7 @@ with open('README.md', 'w') as f:
             '| file | exercises | line | column | expected message contains |\n|---|---|---|---|---|\n')
     for name, data, line, col, what, frag in cases:
         f.write('| %s | %s | %d | %d | %s |\n' % (name, what, line, col, frag.replace('|', '\\|')))
+    f.write(kept)
 
 for name, data, line, col, what, frag in cases:
     esc = frag.replace('\\', '\\\\').replace('"', '\\"')
