@@ -38,10 +38,6 @@ int main(int argc, char *argv[])
     QCoreApplication::setApplicationVersion(QStringLiteral(MOCAPCUT_VERSION));
     QCoreApplication::setOrganizationName(QStringLiteral("MocapCut"));
 
-    // Install the language before any option description or message is translated:
-    // --lang if given, else the environment's (never the editor's saved choice).
-    mocapcut::TranslationManager translations;
-    translations.setLanguage(mocapcut::TranslationManager::commandLineLanguage(QCoreApplication::arguments()));
     // Before the first translate(): option descriptions and help are translated while the
     // parser is set up. --lang wins, else LANGUAGE/LC_ALL/LC_MESSAGES/LANG.
     mocapcut::TranslationManager translations;
