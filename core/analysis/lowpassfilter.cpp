@@ -1,5 +1,7 @@
 #include "lowpassfilter.h"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -46,20 +48,16 @@ void firGaussian(const float *__restrict in, int n, double sigma, int radius, fl
         slow(i);
     for (int i = std::max(interiorEnd, interiorBegin); i < n; ++i)
         slow(i);
-    // Interior in cache-sized blocks, tap by tap so the inner loop vectorises.
+    // Interior in cache-sized blocks, tap by tap; Eigen's array expressions are
+    // explicitly vectorised (the compiler's -O2 cost model leaves this loop scalar).
     constexpr int kBlock = 2048;
     for (int b = interiorBegin; b < interiorEnd; b += kBlock) {
-        const int e = std::min(b + kBlock, interiorEnd);
-        const float w0 = w[0];
-        for (int i = b; i < e; ++i)
-            out[i] = w0 * in[i];
-        for (int k = 1; k <= radius; ++k) {
-            const float wk = w[size_t(k)];
-            const float *lo = in - k;
-            const float *hi = in + k;
-            for (int i = b; i < e; ++i)
-                out[i] += wk * (lo[i] + hi[i]);
-        }
+        const int len = std::min(kBlock, interiorEnd - b);
+        Eigen::Map<Eigen::ArrayXf> dst(out + b, len);
+        dst = w[0] * Eigen::Map<const Eigen::ArrayXf>(in + b, len);
+        for (int k = 1; k <= radius; ++k)
+            dst += w[size_t(k)] * (Eigen::Map<const Eigen::ArrayXf>(in + b - k, len)
+                                   + Eigen::Map<const Eigen::ArrayXf>(in + b + k, len));
     }
 }
 
