@@ -1,0 +1,192 @@
+// mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH plus a manifest.
+#include "clicommand.h"
+#include "clitake.h"
+
+#include "document/clippicker.h"
+#include "document/project.h"
+#include "io/clipexporter.h"
+#include "io/projectformat.h"
+#include "io/projectloader.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <algorithm>
+
+namespace mocapcut::cli {
+namespace {
+
+bool parseFrames(const QString &text, std::vector<int> &out)
+{
+    for (const QString &part : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const int f = part.trimmed().toInt(&ok);
+        if (!ok)
+            return false;
+        out.push_back(f);
+    }
+    return !out.empty();
+}
+
+bool isProjectFile(const QString &path)
+{
+    return path.endsWith(QLatin1Char('.') + ProjectFormat::suffix(), Qt::CaseInsensitive)
+        || path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive);
+}
+
+class ExportCommand : public CliCommand {
+public:
+    QString name() const override { return QStringLiteral("export"); }
+    QString summary() const override
+    {
+        return QCoreApplication::translate("Cli", "Export clips as separate BVH files with a JSON and CSV manifest.");
+    }
+    QString synopsis() const override { return QStringLiteral("PROJECT_OR_TAKE"); }
+    void addOptions(QCommandLineParser &parser) const override
+    {
+        parser.addPositionalArgument(QStringLiteral("PROJECT_OR_TAKE"),
+                                     QCoreApplication::translate("Cli", "A project (.mocapcut): its clips as segmented. A take (.bvh, .amc): cut at --cuts, "
+                                                                        "or at the detector's candidates."));
+        parser.addOption(QCommandLineOption(QStringLiteral("out"), QCoreApplication::translate("Cli", "Output folder (created if needed)."),
+                                            QStringLiteral("DIR")));
+        parser.addOption(QCommandLineOption(QStringLiteral("cuts"),
+                                            QCoreApplication::translate("Cli", "Take only: cut frames, comma separated (e.g. 120,560)."),
+                                            QStringLiteral("FRAMES")));
+        parser.addOption(QCommandLineOption(QStringLiteral("template"),
+                                            QCoreApplication::translate("Cli", "File name template: {take} {index} {index:02} {label} {start} {end} {frames} (default %1).")
+                                                .arg(ExportOptions().nameTemplate),
+                                            QStringLiteral("T"), ExportOptions().nameTemplate));
+        parser.addOption(QCommandLineOption(QStringLiteral("frame"),
+                                            QCoreApplication::translate("Cli", "Export only the clip containing these frames (comma separated); "
+                                                                               "on a take without cuts it is found by detecting around the frames."),
+                                            QStringLiteral("F")));
+        parser.addOption(QCommandLineOption(QStringLiteral("take"),
+                                            QCoreApplication::translate("Cli", "Project only: export just this take (name, file name or 1-based index)."),
+                                            QStringLiteral("T")));
+        parser.addOption(QCommandLineOption(QStringLiteral("include-excluded"),
+                                            QCoreApplication::translate("Cli", "Also export clips marked \"exclude from export\".")));
+        parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "Print the manifest as JSON instead of a table.")));
+        addDetectionOptions(parser);
+    }
+
+    int run(const QCommandLineParser &parser, const CliContext &context) const override
+    {
+        if (context.files.size() != 1)
+            return usageError(QCoreApplication::translate("Cli", "export needs exactly one PROJECT_OR_TAKE"));
+        if (!parser.isSet(QStringLiteral("out")))
+            return usageError(QCoreApplication::translate("Cli", "export needs --out DIR"));
+        const QString input = context.files[0];
+        const QString outDir = parser.value(QStringLiteral("out"));
+        ExportOptions options;
+        options.nameTemplate = parser.value(QStringLiteral("template"));
+        options.includeExcluded = parser.isSet(QStringLiteral("include-excluded"));
+        if (options.nameTemplate.trimmed().isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "--template must not be empty"));
+        std::vector<int> cutFrames;
+        if (parser.isSet(QStringLiteral("cuts")) && !parseFrames(parser.value(QStringLiteral("cuts")), cutFrames))
+            return usageError(QCoreApplication::translate("Cli", "--cuts must be frame numbers separated by commas, not '%1'")
+                                  .arg(parser.value(QStringLiteral("cuts"))));
+        std::vector<int> pickFrames;
+        if (parser.isSet(QStringLiteral("frame")) && !parseFrames(parser.value(QStringLiteral("frame")), pickFrames))
+            return usageError(QCoreApplication::translate("Cli", "--frame must be frame numbers separated by commas, not '%1'")
+                                  .arg(parser.value(QStringLiteral("frame"))));
+        DetectionParams params;
+        if (const int code = detectionParamsFromOptions(parser, params))
+            return code;
+
+        Project project;
+        if (isProjectFile(input)) {
+            if (!cutFrames.empty())
+                return usageError(QCoreApplication::translate("Cli", "--cuts is for a take; a project exports its own cuts"));
+            LoadedProject loaded;
+            LoadError error;
+            if (!loadProject(input, loaded, error)) {
+                writeErr(error.toString() + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
+            for (const QString &w : std::as_const(loaded.warnings))
+                writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
+            applyLoadedProject(project, std::move(loaded));
+            if (parser.isSet(QStringLiteral("take"))) {
+                const QString want = parser.value(QStringLiteral("take"));
+                bool isIndex = false;
+                const int index = want.toInt(&isIndex);
+                for (int i = project.takeCount() - 1; i >= 0; --i) {
+                    const MotionDocument *d = project.take(i);
+                    const bool match = (isIndex && index == i + 1) || d->name() == want
+                        || QFileInfo(d->source().absolutePath).fileName() == want;
+                    if (!match)
+                        project.removeTake(i);
+                }
+                if (project.takeCount() == 0)
+                    return usageError(QCoreApplication::translate("Cli", "the project has no take '%1'").arg(want));
+            }
+        } else {
+            if (parser.isSet(QStringLiteral("take")))
+                return usageError(QCoreApplication::translate("Cli", "--take is for a project"));
+            TakeData data;
+            LoadError error;
+            const bool detect = cutFrames.empty() && pickFrames.empty();
+            if (!loadNewTake(QFileInfo(input).absoluteFilePath(), data, error, detect, {}, params)) {
+                writeErr(error.toString() + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
+            if (detect && !data.features)
+                writeErr(QCoreApplication::translate("Cli", "warning: %1: %2; exporting the whole take").arg(input, data.featureMessage) + QLatin1Char('\n'));
+            if (!cutFrames.empty()) {
+                CutList probe(data.cuts.frameCount());
+                for (int f : cutFrames) {
+                    const QString why = probe.canInsert(f);
+                    if (!why.isEmpty())
+                        return usageError(QCoreApplication::translate("Cli", "--cuts: %1").arg(why));
+                    Cut c;
+                    c.frame = f;
+                    probe.insert(c);
+                }
+                data.cuts = probe;
+            }
+            project.addTake(std::move(data));
+        }
+
+        ExportResult result;
+        if (!pickFrames.empty()) {
+            if (project.takeCount() != 1)
+                return usageError(QCoreApplication::translate("Cli", "--frame needs a single take; use --take"));
+            const MotionDocument *doc = project.take(0);
+            const ClipPick pick = ClipPicker::pick(*doc, QList<int>(pickFrames.begin(), pickFrames.end()));
+            if (!pick.ok())
+                return usageError(QCoreApplication::translate("Cli", "--frame: %1").arg(pick.reason));
+            if (doc->sourceState() == SourceState::Missing) {
+                writeErr(doc->source().stateMessage + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
+            result = ClipExporter::exportRange(doc->take(), doc->name(), pick.first, pick.last, pick.label, outDir, options);
+        } else {
+            result = ClipExporter::exportProject(project, outDir, options);
+        }
+        if (!result.ok()) {
+            writeErr(result.error + QLatin1Char('\n'));
+            return ExitBadInput;
+        }
+        if (parser.isSet(QStringLiteral("json"))) {
+            QFile f(result.manifestJson);
+            if (f.open(QIODevice::ReadOnly))
+                writeOut(f.readAll());
+        } else {
+            for (const ExportedClip &c : std::as_const(result.clips))
+                writeOut(QStringLiteral("%1  %2  %3-%4  %5\n").arg(c.take).arg(c.clipIndex, 3).arg(c.start, 7).arg(c.end, -7).arg(c.file));
+            writeOut(QCoreApplication::translate("Cli", "%n clip(s) written to %1", nullptr, static_cast<int>(result.clips.size()))
+                         .arg(QDir::toNativeSeparators(QDir(outDir).absolutePath()))
+                     + QLatin1Char('\n'));
+        }
+        return ExitOk;
+    }
+};
+
+const CliRegistration<ExportCommand> registration;
+
+} // namespace
+} // namespace mocapcut::cli

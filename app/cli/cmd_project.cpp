@@ -1,0 +1,285 @@
+// mocapcut-cli project new|add|detect|show: segment a library of takes from scripts.
+#include "clicommand.h"
+#include "clitake.h"
+
+#include "analysis/detector.h"
+#include "document/project.h"
+#include "io/projectloader.h"
+#include "io/projectreader.h"
+#include "io/projectwriter.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+namespace mocapcut::cli {
+namespace {
+
+QString stateId(SourceState s)
+{
+    switch (s) {
+    case SourceState::Ok: return QStringLiteral("ok");
+    case SourceState::Missing: return QStringLiteral("missing");
+    case SourceState::Changed: return QStringLiteral("changed");
+    }
+    return {};
+}
+
+/** Opens P into project; prints the error and returns false when it cannot be read. */
+bool openProject(const QString &path, Project &project)
+{
+    LoadedProject loaded;
+    LoadError error;
+    if (!loadProject(path, loaded, error)) {
+        writeErr(error.toString() + QLatin1Char('\n'));
+        return false;
+    }
+    for (const QString &w : std::as_const(loaded.warnings))
+        writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
+    applyLoadedProject(project, std::move(loaded));
+    return true;
+}
+
+bool save(Project &project, const QString &path)
+{
+    QString why;
+    if (!saveProject(project, path, &why)) {
+        writeErr(why + QLatin1Char('\n'));
+        return false;
+    }
+    return true;
+}
+
+/** Takes selected by --take (name, file name or 1-based index); all when not given. */
+bool selectTakes(const QCommandLineParser &parser, const Project &project, QList<MotionDocument *> &out)
+{
+    if (!parser.isSet(QStringLiteral("take"))) {
+        out = project.takes();
+        return true;
+    }
+    const QString want = parser.value(QStringLiteral("take"));
+    bool isIndex = false;
+    const int index = want.toInt(&isIndex);
+    for (int i = 0; i < project.takeCount(); ++i) {
+        MotionDocument *d = project.take(i);
+        if ((isIndex && index == i + 1) || d->name() == want || QFileInfo(d->source().absolutePath).fileName() == want
+            || d->source().absolutePath == QFileInfo(want).absoluteFilePath())
+            out << d;
+    }
+    if (out.isEmpty()) {
+        usageError(QCoreApplication::translate("Cli", "the project has no take '%1'").arg(want));
+        return false;
+    }
+    return true;
+}
+
+QJsonObject projectSummary(const Project &project, int formatVersion)
+{
+    QJsonArray takes;
+    for (const MotionDocument *d : project.takes()) {
+        QJsonObject t;
+        t[QStringLiteral("name")] = d->name();
+        QJsonObject src;
+        src[QStringLiteral("path")] = d->source().absolutePath;
+        src[QStringLiteral("state")] = stateId(d->sourceState());
+        if (!d->source().stateMessage.isEmpty())
+            src[QStringLiteral("message")] = d->source().stateMessage;
+        src[QStringLiteral("sha256")] = QString::fromLatin1(d->source().sha256);
+        t[QStringLiteral("source")] = src;
+        t[QStringLiteral("frames")] = d->frameCount();
+        t[QStringLiteral("frameTime")] = d->frameTime();
+        QJsonObject det;
+        det[QStringLiteral("method")] = d->detectionParams().method;
+        det[QStringLiteral("param")] = d->detectionParams().param;
+        det[QStringLiteral("cutoffHz")] = d->detectionParams().cutoffHz;
+        det[QStringLiteral("minGapSeconds")] = d->detectionParams().minGapSeconds;
+        t[QStringLiteral("detection")] = det;
+        QJsonArray cuts;
+        int confirmed = 0;
+        for (const Cut &c : d->cutList().cuts()) {
+            QJsonObject o;
+            o[QStringLiteral("frame")] = c.frame;
+            o[QStringLiteral("state")] = c.isConfirmed() ? QStringLiteral("confirmed") : QStringLiteral("candidate");
+            confirmed += c.isConfirmed() ? 1 : 0;
+            cuts.append(o);
+        }
+        t[QStringLiteral("cuts")] = cuts;
+        t[QStringLiteral("confirmedCuts")] = confirmed;
+        QJsonArray clips;
+        for (const Clip &c : d->cutList().clips()) {
+            QJsonObject o;
+            o[QStringLiteral("index")] = c.index + 1;
+            o[QStringLiteral("start")] = c.first;
+            o[QStringLiteral("end")] = c.last;
+            o[QStringLiteral("frames")] = c.frameCount();
+            o[QStringLiteral("seconds")] = tidy(c.frameCount() * d->frameTime());
+            o[QStringLiteral("label")] = c.label;
+            o[QStringLiteral("excluded")] = c.excluded;
+            clips.append(o);
+        }
+        t[QStringLiteral("clips")] = clips;
+        takes.append(t);
+    }
+    QJsonObject out;
+    out[QStringLiteral("path")] = project.path();
+    out[QStringLiteral("formatVersion")] = formatVersion;
+    out[QStringLiteral("labels")] = QJsonArray::fromStringList(project.labelVocabulary());
+    out[QStringLiteral("takes")] = takes;
+    return out;
+}
+
+class ProjectCommand : public CliCommand {
+public:
+    QString name() const override { return QStringLiteral("project"); }
+    QString summary() const override
+    {
+        return QCoreApplication::translate("Cli", "Create and segment a project (library of takes): new, add, detect, show.");
+    }
+    QString synopsis() const override { return QStringLiteral("new|add|detect|show PROJECT [TAKE...]"); }
+    void addOptions(QCommandLineParser &parser) const override
+    {
+        parser.addPositionalArgument(QStringLiteral("ACTION"),
+                                     QCoreApplication::translate("Cli",
+                                                                 "new PROJECT: create an empty project file.\n"
+                                                                 "add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).\n"
+                                                                 "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
+                                                                 "show PROJECT: print a JSON summary of takes, cuts and clips."),
+                                     QStringLiteral("new|add|detect|show"));
+        parser.addPositionalArgument(QStringLiteral("PROJECT"), QCoreApplication::translate("Cli", "The project file (.mocapcut)."));
+        addDetectionOptions(parser);
+        parser.addOption(QCommandLineOption(QStringLiteral("take"),
+                                            QCoreApplication::translate("Cli", "detect: only this take (name, file name or 1-based index)."),
+                                            QStringLiteral("T")));
+        parser.addOption(QCommandLineOption(QStringLiteral("no-detect"), QCoreApplication::translate("Cli", "add: do not detect candidates.")));
+        parser.addOption(QCommandLineOption(QStringLiteral("force"), QCoreApplication::translate("Cli", "new: replace an existing file.")));
+    }
+
+    int run(const QCommandLineParser &parser, const CliContext &context) const override
+    {
+        if (context.files.size() < 2)
+            return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show) and a PROJECT file"));
+        const QString action = context.files[0];
+        const QString path = QFileInfo(context.files[1]).absoluteFilePath();
+        const QStringList rest = context.files.mid(2);
+        if (action == QLatin1String("new"))
+            return create(parser, path, rest);
+        if (action == QLatin1String("add"))
+            return add(parser, path, rest);
+        if (action == QLatin1String("detect"))
+            return detect(parser, path, rest);
+        if (action == QLatin1String("show"))
+            return show(path, rest);
+        return usageError(QCoreApplication::translate("Cli", "unknown project action '%1'; use new, add, detect or show").arg(action));
+    }
+
+private:
+    static int create(const QCommandLineParser &parser, const QString &path, const QStringList &rest)
+    {
+        if (!rest.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "project new takes no TAKE arguments; use project add"));
+        if (QFileInfo::exists(path) && !parser.isSet(QStringLiteral("force"))) {
+            writeErr(QCoreApplication::translate("Cli", "%1: the file exists; use --force to replace it").arg(path) + QLatin1Char('\n'));
+            return ExitBadInput;
+        }
+        Project project;
+        return save(project, path) ? int(ExitOk) : int(ExitBadInput);
+    }
+
+    static int add(const QCommandLineParser &parser, const QString &path, const QStringList &takes)
+    {
+        if (takes.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "project add needs at least one TAKE"));
+        DetectionParams params;
+        if (const int code = detectionParamsFromOptions(parser, params))
+            return code;
+        Project project;
+        if (!openProject(path, project))
+            return ExitBadInput;
+        int code = ExitOk;
+        for (const QString &t : takes) {
+            const QString abs = QFileInfo(t).absoluteFilePath();
+            if (project.indexOfSource(abs) >= 0) {
+                writeErr(QCoreApplication::translate("Cli", "%1: already in the project, skipped").arg(t) + QLatin1Char('\n'));
+                continue;
+            }
+            TakeData data;
+            LoadError error;
+            if (!loadNewTake(abs, data, error, !parser.isSet(QStringLiteral("no-detect")), {}, params)) {
+                writeErr(error.toString() + QLatin1Char('\n'));
+                code = ExitBadInput;
+                continue;
+            }
+            if (!data.features)
+                writeErr(QCoreApplication::translate("Cli", "warning: %1: %2").arg(t, data.featureMessage) + QLatin1Char('\n'));
+            writeOut(QCoreApplication::translate("Cli", "%1: %2 frames, %n cut(s)", nullptr, data.cuts.cutCount())
+                         .arg(data.name).arg(data.cuts.frameCount())
+                     + QLatin1Char('\n'));
+            project.addTake(std::move(data));
+        }
+        if (project.isModified() && !save(project, path))
+            return ExitBadInput;
+        return code;
+    }
+
+    static int detect(const QCommandLineParser &parser, const QString &path, const QStringList &rest)
+    {
+        if (!rest.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "project detect takes no TAKE arguments; use --take"));
+        DetectionParams options;
+        if (const int code = detectionParamsFromOptions(parser, options))
+            return code;
+        Project project;
+        if (!openProject(path, project))
+            return ExitBadInput;
+        QList<MotionDocument *> docs;
+        if (!selectTakes(parser, project, docs))
+            return ExitUsage;
+        int code = ExitOk;
+        for (MotionDocument *d : std::as_const(docs)) {
+            // Options given on the command line override the take's own parameters.
+            DetectionParams p = d->detectionParams();
+            if (parser.isSet(QStringLiteral("method")))
+                p.method = options.method;
+            if (parser.isSet(QStringLiteral("param")))
+                p.param = options.param;
+            if (parser.isSet(QStringLiteral("cutoff")))
+                p.cutoffHz = options.cutoffHz;
+            if (parser.isSet(QStringLiteral("min-gap")))
+                p.minGapSeconds = options.minGapSeconds;
+            const EditResult r = d->setDetectionParams(p, true);
+            if (!r.ok()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), r.reason) + QLatin1Char('\n'));
+                code = ExitBadInput;
+                continue;
+            }
+            int candidates = 0;
+            for (const Cut &c : d->cutList().cuts())
+                candidates += c.isConfirmed() ? 0 : 1;
+            writeOut(QCoreApplication::translate("Cli", "%1: %n candidate(s), %2 confirmed cut(s) kept", nullptr, candidates)
+                         .arg(d->name()).arg(d->cutCount() - candidates)
+                     + QLatin1Char('\n'));
+        }
+        if (project.isModified() && !save(project, path))
+            return ExitBadInput;
+        return code;
+    }
+
+    static int show(const QString &path, const QStringList &rest)
+    {
+        if (!rest.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "project show takes no TAKE arguments"));
+        Project project;
+        if (!openProject(path, project))
+            return ExitBadInput;
+        writeOut(QJsonDocument(projectSummary(project, ProjectReader::peekVersion(path))).toJson(QJsonDocument::Indented));
+        return ExitOk;
+    }
+};
+
+const CliRegistration<ProjectCommand> registration;
+
+} // namespace
+} // namespace mocapcut::cli

@@ -1,0 +1,199 @@
+// End-to-end: mocapcut-cli project new|add|detect|show and export (issue 3).
+#include "documenttesthelpers.h"
+#include "io/takereader.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace mocapcut;
+using namespace mocapcut::testing;
+
+namespace {
+struct Run {
+    int code = -1;
+    QByteArray out;
+    QByteArray err;
+};
+Run cli(const QStringList &args)
+{
+    Run r;
+#ifdef MOCAPCUT_CLI_PATH
+    QProcess p;
+    p.setProgram(QStringLiteral(MOCAPCUT_CLI_PATH));
+    p.setArguments(args);
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("LANGUAGE"), QStringLiteral("en"));
+    env.insert(QStringLiteral("LC_ALL"), QStringLiteral("C.UTF-8"));
+    p.setProcessEnvironment(env);
+    p.start();
+    if (!p.waitForFinished(60000))
+        return r;
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+#else
+    Q_UNUSED(args);
+#endif
+    return r;
+}
+QByteArray fileBytes(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+}
+
+class TestCliProject : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#endif
+    }
+
+    void projectWorkflow()
+    {
+        QTemporaryDir tmp;
+        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
+        const QString a = dataPath(QStringLiteral("cmu/bvh/13_29.bvh"));
+        const QString b = dataPath(QStringLiteral("cmu/bvh/14_14.bvh"));
+        Run r = cli({"project", "new", p});
+        QCOMPARE(r.code, 0);
+        QVERIFY(QFile::exists(p));
+        r = cli({"project", "new", p});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("use --force"));
+        QCOMPARE(cli({"project", "new", p, "--force"}).code, 0);
+
+        r = cli({"project", "add", p, a, b, "--no-detect"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        r = cli({"project", "add", p, a});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.err.contains("already in the project"));
+
+        r = cli({"project", "show", p});
+        QCOMPARE(r.code, 0);
+        QJsonObject show = QJsonDocument::fromJson(r.out).object();
+        QJsonArray takes = show.value(QStringLiteral("takes")).toArray();
+        QCOMPARE(takes.size(), 2);
+        QCOMPARE(takes[0].toObject().value(QStringLiteral("cuts")).toArray().size(), 0);
+        QCOMPARE(takes[0].toObject().value(QStringLiteral("frames")).toInt(), 4593);
+        QCOMPARE(takes[0].toObject().value(QStringLiteral("source")).toObject().value(QStringLiteral("state")).toString(), QStringLiteral("ok"));
+
+        r = cli({"project", "detect", p, "--take", "14_14", "--param", "0.4", "--cutoff", "1.5"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        show = QJsonDocument::fromJson(cli({"project", "show", p}).out).object();
+        takes = show.value(QStringLiteral("takes")).toArray();
+        QCOMPARE(takes[0].toObject().value(QStringLiteral("cuts")).toArray().size(), 0);  // not selected
+        const QJsonObject t1 = takes[1].toObject();
+        const int cuts = t1.value(QStringLiteral("cuts")).toArray().size();
+        QVERIFY(cuts > 0);
+        QCOMPARE(t1.value(QStringLiteral("clips")).toArray().size(), cuts + 1);
+        QCOMPARE(t1.value(QStringLiteral("detection")).toObject().value(QStringLiteral("param")).toDouble(), 0.4);
+        QCOMPARE(t1.value(QStringLiteral("detection")).toObject().value(QStringLiteral("cutoffHz")).toDouble(), 1.5);
+        // the CLI's result matches the core detector on the same take
+        {
+            TakeData d;
+            LoadError error;
+            DetectionParams params;
+            params.param = 0.4;
+            params.cutoffHz = 1.5;
+            QVERIFY(loadNewTake(b, d, error, true, {}, params));
+            QCOMPARE(d.cuts.cutCount(), cuts);
+            QCOMPARE(t1.value(QStringLiteral("cuts")).toArray()[0].toObject().value(QStringLiteral("frame")).toInt(), d.cuts.cut(0).frame);
+        }
+
+        // export the project
+        const QString out = tmp.filePath(QStringLiteral("out"));
+        r = cli({"export", p, "--out", out, "--template", "{take}-{index:03}"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QJsonArray manifest = QJsonDocument::fromJson(fileBytes(out + QStringLiteral("/manifest.json"))).object().value(QStringLiteral("clips")).toArray();
+        QCOMPARE(manifest.size(), 1 + cuts + 1);
+        QVERIFY(QFile::exists(out + QStringLiteral("/13_29-001.bvh")));
+        QVERIFY(QFile::exists(out + QStringLiteral("/14_14-002.bvh")));
+        QVERIFY(QFile::exists(out + QStringLiteral("/manifest.csv")));
+
+        // errors
+        QCOMPARE(cli({"project", "frobnicate", p}).code, 1);
+        QCOMPARE(cli({"project", "show"}).code, 1);
+        QCOMPARE(cli({"project", "detect", p, "--take", "nope"}).code, 1);
+        QCOMPARE(cli({"project", "detect", p, "--param", "3"}).code, 1);
+        r = cli({"project", "show", tmp.filePath(QStringLiteral("missing.mocapcut"))});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("does not exist"));
+        r = cli({"project", "add", p, tmp.filePath(QStringLiteral("nope.bvh"))});
+        QCOMPARE(r.code, 2);
+    }
+
+    void brokenAndNewerProjects()
+    {
+        Run r = cli({"project", "show", dataPath(QStringLiteral("projects/broken_cuts_unsorted.mocapcut"))});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("takes[0].cuts[1].frame"), r.err.constData());
+        r = cli({"project", "show", dataPath(QStringLiteral("projects/broken_not_json.mocapcut"))});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("broken_not_json.mocapcut:4:"), r.err.constData());
+
+        QTemporaryDir tmp;
+        const QString newer = tmp.filePath(QStringLiteral("newer.mocapcut"));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("projects/newer_version.mocapcut")), newer));
+        QFile::setPermissions(newer, QFile::ReadOwner | QFile::WriteOwner);
+        const QByteArray before = fileBytes(newer);
+        r = cli({"project", "add", newer, dataPath(QStringLiteral("cmu/bvh/13_29.bvh"))});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("newer MocapCut"));
+        QCOMPARE(cli({"project", "new", newer, "--force"}).code, 2);
+        QCOMPARE(fileBytes(newer), before);
+
+        // v1 still opens
+        r = cli({"project", "show", dataPath(QStringLiteral("projects/v1_single_take.mocapcut"))});
+        QCOMPARE(r.code, 0);
+        const QJsonObject show = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(show.value(QStringLiteral("formatVersion")).toInt(), 1);
+        QCOMPARE(show.value(QStringLiteral("takes")).toArray()[0].toObject().value(QStringLiteral("clips")).toArray()[1].toObject()
+                     .value(QStringLiteral("label")).toString(), QStringLiteral("jumping jacks"));
+    }
+
+    void exportTakeWithCuts()
+    {
+        QTemporaryDir tmp;
+        const QString take = dataPath(QStringLiteral("cmu/bvh/13_29.bvh"));
+        Run r = cli({"export", take, "--out", tmp.path(), "--cuts", "1200,300", "--json"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QJsonArray clips = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray();
+        QCOMPARE(clips.size(), 3);
+        QCOMPARE(clips[1].toObject().value(QStringLiteral("start")).toInt(), 300);
+        QCOMPARE(clips[1].toObject().value(QStringLiteral("end")).toInt(), 1199);
+        Take src, back;
+        LoadError error;
+        QVERIFY(readTake(take, src, error));
+        QVERIFY(readTake(tmp.filePath(clips[1].toObject().value(QStringLiteral("file")).toString()), back, error));
+        QCOMPARE(back.motion, src.motion.slice(300, 1199));
+        QCOMPARE(back.skeleton, src.skeleton);
+
+        // pick a frame: only its clip
+        QTemporaryDir tmp2;
+        r = cli({"export", take, "--out", tmp2.path(), "--frame", "700", "--json"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QJsonArray one = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray();
+        QCOMPARE(one.size(), 1);
+        QVERIFY(one[0].toObject().value(QStringLiteral("start")).toInt() <= 700);
+        QVERIFY(one[0].toObject().value(QStringLiteral("end")).toInt() >= 700);
+
+        QCOMPARE(cli({"export", take, "--out", tmp.path(), "--cuts", "0,12"}).code, 1);
+        QCOMPARE(cli({"export", take, "--out", tmp.path(), "--cuts", "a,b"}).code, 1);
+        QCOMPARE(cli({"export", take}).code, 1);
+        QCOMPARE(cli({"export", take, "--out", tmp.path(), "--frame", "99999"}).code, 1);
+        QCOMPARE(cli({"export", tmp.filePath(QStringLiteral("none.bvh")), "--out", tmp.path()}).code, 2);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliProject)
+#include "tst_cliproject.moc"
