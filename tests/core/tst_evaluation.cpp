@@ -8,6 +8,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -329,6 +330,66 @@ private slots:
                 compareTotals(pooled, ref.value(QStringLiteral("total")).toObject());
             }
         }
+    }
+
+    /** mocapcut-cli evaluate --json (folder mode) reports the same pooled counts as the library, and --plot writes a PNG. */
+    void cliEvaluate()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#else
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString png = dir.filePath(QStringLiteral("chart.png"));
+        QProcess p;
+        p.start(QStringLiteral(MOCAPCUT_CLI_PATH),
+                {QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"), QStringLiteral("--take-dir"),
+                 kData + QStringLiteral("/cmu/bvh"), QStringLiteral("--method"), QStringLiteral("changepoint"), QStringLiteral("--json"),
+                 QStringLiteral("--plot"), png});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        const QJsonObject out = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        const QJsonArray pooled = out.value(QStringLiteral("pooled")).toArray();
+        QCOMPARE(pooled.size(), 1);
+        const QJsonArray scores = pooled.at(0).toObject().value(QStringLiteral("scores")).toArray();
+        QCOMPARE(scores.size(), static_cast<qsizetype>(kEvaluationTolerances.size()));
+        const Detector *cp = Detector::find(QStringLiteral("changepoint"));
+        QVERIFY(cp);
+        for (qsizetype t = 0; t < scores.size(); ++t) {
+            const QJsonObject s = scores.at(t).toObject();
+            const double tol = s.value(QStringLiteral("tolerance")).toDouble();
+            MatchCounts expected;
+            for (const char *take : {"13_29", "13_30", "14_14"}) {
+                FeatureSignal fs;
+                QString error;
+                QVERIFY(testing::loadFeatures(kData + QStringLiteral("/cmu/bvh/") + QLatin1String(take) + QStringLiteral(".bvh"), fs, &error));
+                const auto gt = GroundTruth::readFile(kData + QStringLiteral("/groundtruth/") + QLatin1String(take) + QStringLiteral(".json"));
+                QVERIFY(gt.has_value());
+                std::vector<int> frames;
+                for (const Candidate &c : cp->detect(fs, DetectionParams()).candidates)
+                    frames.push_back(c.frame);
+                expected += matchCuts(*gt, frames, tol).counts;
+            }
+            QCOMPARE(s.value(QStringLiteral("matched")).toInt(), expected.matched);
+            QCOMPARE(s.value(QStringLiteral("detected")).toInt(), expected.detected);
+            QCOMPARE(s.value(QStringLiteral("true")).toInt(), expected.truth);
+            const QJsonObject edits = s.value(QStringLiteral("editsFromEmpty")).toObject();
+            QCOMPARE(edits.value(QStringLiteral("inserts")).toInt(), expected.truth);
+        }
+        QImage chart(png);
+        QVERIFY(!chart.isNull());
+        QVERIFY(chart.width() >= 800 && chart.height() >= 300);
+
+        // Usage errors: no ground truth, unknown method.
+        QProcess bad;
+        bad.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("evaluate"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
+        QVERIFY(bad.waitForFinished(30000));
+        QCOMPARE(bad.exitCode(), 1);
+        bad.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("evaluate"), QStringLiteral("--gt"), kData + QStringLiteral("/groundtruth/13_29.json"),
+                                                       QStringLiteral("--method"), QStringLiteral("nonsense"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
+        QVERIFY(bad.waitForFinished(30000));
+        QCOMPARE(bad.exitCode(), 1);
+#endif
     }
 };
 
