@@ -23,6 +23,12 @@ Run cli(const QStringList &args)
     Run r;
 #ifdef MOCAPCUT_CLI_PATH
     QProcess p;
+    // English output whatever the machine's locale (the CLI follows LANGUAGE/LC_*/LANG).
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const char *name : {"LANGUAGE", "LC_ALL", "LC_MESSAGES"})
+        env.remove(QLatin1String(name));
+    env.insert(QStringLiteral("LANG"), QStringLiteral("C"));
+    p.setProcessEnvironment(env);
     p.start(QStringLiteral(MOCAPCUT_CLI_PATH), args);
     if (!p.waitForFinished(120000) || p.exitStatus() != QProcess::NormalExit) {
         qWarning("mocapcut-cli did not finish: %s", qPrintable(p.errorString()));
@@ -75,6 +81,19 @@ private slots:
         // --lang is accepted (and stored for translations) anywhere before the command.
         r = cli({QStringLiteral("--lang"), QStringLiteral("zh_CN"), QStringLiteral("--version")});
         QCOMPARE(r.exitCode, 0);
+    }
+
+    void langSwitchesMessages()
+    {
+        // Same usage error in English (LANG=C) and with --lang zh_CN: same exit code, other text.
+        const QStringList args{QStringLiteral("detect"), QStringLiteral("--param"), QStringLiteral("3"), QStringLiteral("x.bvh")};
+        const Run en = cli(args);
+        const Run zh = cli(QStringList{QStringLiteral("--lang"), QStringLiteral("zh_CN")} + args);
+        QCOMPARE(en.exitCode, 1);
+        QCOMPARE(zh.exitCode, 1);
+        QVERIFY(en.err.contains("--param must be a number from 0 to 1"));
+        QVERIFY(zh.err.contains("--param"));
+        QVERIFY(zh.err != en.err);
     }
 
     void badUsageExitsOne_data()
