@@ -123,7 +123,9 @@ QStringList Project::labelVocabulary() const
     for (const QString &l : mExtraLabels)
         add(l);
     std::sort(out.begin(), out.end(), [](const QString &a, const QString &b) {
-        return QString::localeAwareCompare(a, b) < 0;
+        // Case-insensitive so "kick" and "Run" sort as a person expects in any locale.
+        const int c = QString::compare(a, b, Qt::CaseInsensitive);
+        return c != 0 ? c < 0 : a < b;
     });
     return out;
 }
