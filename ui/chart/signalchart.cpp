@@ -455,7 +455,9 @@ bool SignalChart::nearPlayhead(double x) const
 
 int SignalChart::dragTarget(double x, bool noSnap) const
 {
-    int frame = int(std::lround(frameAtX(x)));
+    // Relative to where the cut was grabbed: no jump on press, and returning to the
+    // press position returns the cut exactly to where it started.
+    int frame = int(std::lround(mDragStartFrame + frameAtX(x) - frameAtX(mPressPos.x())));
     if (mSnapping && !noSnap) {
         const double tol = kSnapPixels * mRange.span() / std::max(1.0, plotRect().width());
         frame = mSnapper.snap(frame, tol);
