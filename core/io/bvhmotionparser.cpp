@@ -5,7 +5,6 @@
 #include <QThread>
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <climits>
 #include <condition_variable>
 #include <cstring>
@@ -211,23 +210,45 @@ struct Piece {
     std::atomic<qint64> done{0};
 };
 
-/** Runs fn(i) for i in [0, n) on n threads; false if a thread could not be started. */
+/** Lets workers wake the calling thread when they finish or pass a progress step. */
+struct WorkerSync {
+    std::mutex mutex;
+    std::condition_variable wake;
+    int remaining = 0;
+    quint64 steps = 0; ///< progress steps passed by all workers together
+
+    void stepPassed()
+    {
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            ++steps;
+        }
+        wake.notify_one();
+    }
+};
+
+/**
+ * Runs fn(i, sync) for i in [0, n) on n threads; false if a thread could not be
+ * started. The calling thread reports progress whenever a worker passes a step (about
+ * every 1 MB), so the callback never runs on a worker thread.
+ */
 template <typename Fn>
 bool runOnThreads(int n, Fn fn, const MotionParseOptions &o, qint64 totalBytes,
                   std::atomic<int> &stopBelow, bool &cancelled, Piece *pieces)
 {
-    std::mutex mutex;
-    std::condition_variable finished;
-    int remaining = n;
+    WorkerSync sync;
+    sync.remaining = n;
     std::thread threads[maxPieces];
     int started = 0;
     try {
         for (; started < n; ++started) {
             threads[started] = std::thread([&, started] {
-                fn(started);
-                std::lock_guard<std::mutex> lock(mutex);
-                --remaining;
-                finished.notify_one();
+                fn(started, sync);
+                {
+                    std::lock_guard<std::mutex> lock(sync.mutex);
+                    --sync.remaining;
+                }
+                sync.wake.notify_one();
             });
         }
     } catch (const std::system_error &) {
@@ -236,10 +257,14 @@ bool runOnThreads(int n, Fn fn, const MotionParseOptions &o, qint64 totalBytes,
             threads[i].join();
         return false;
     }
-    // The calling thread only reports progress, so the callback never runs on a worker.
     {
-        std::unique_lock<std::mutex> lock(mutex);
-        while (!finished.wait_for(lock, std::chrono::milliseconds(40), [&] { return remaining == 0; })) {
+        std::unique_lock<std::mutex> lock(sync.mutex);
+        quint64 reported = 0;
+        for (;;) {
+            sync.wake.wait(lock, [&] { return sync.remaining == 0 || sync.steps != reported; });
+            if (sync.remaining == 0)
+                break;
+            reported = sync.steps;
             if (cancelled || !o.progress || !*o.progress)
                 continue;
             qint64 done = 0;
@@ -259,7 +284,7 @@ bool runOnThreads(int n, Fn fn, const MotionParseOptions &o, qint64 totalBytes,
     return true;
 }
 
-void parsePiece(Piece &piece, int index, float *out, int ch, std::atomic<int> &stopBelow)
+void parsePiece(Piece &piece, int index, float *out, int ch, std::atomic<int> &stopBelow, WorkerSync &sync)
 {
     const char *p = piece.begin;
     const char *checkpoint = p + BvhMotionParser::progressStep;
@@ -274,6 +299,7 @@ void parsePiece(Piece &piece, int index, float *out, int ch, std::atomic<int> &s
             // An earlier piece failed (its error wins) or the user cancelled.
             if (stopBelow.load(std::memory_order_relaxed) < index)
                 break;
+            sync.stepPassed();
             checkpoint = p + BvhMotionParser::progressStep;
             continue;
         }
@@ -307,7 +333,7 @@ bool parseParallel(const char *begin, const char *end, const MotionParseOptions 
     std::atomic<int> stopBelow{INT_MAX};
     bool cancelled = false;
     // Pass 1: an exact upper bound of rows per piece, so each piece knows where its rows go.
-    if (!runOnThreads(n, [&](int i) {
+    if (!runOnThreads(n, [&](int i, WorkerSync &) {
             Piece &pc = pieces[i];
             pc.bound = std::min(countLines(pc.begin, pc.end), BvhMotionParser::rowBound(pc.end - pc.begin, ch));
         }, MotionParseOptions{}, size, stopBelow, cancelled, pieces))
@@ -327,7 +353,7 @@ bool parseParallel(const char *begin, const char *end, const MotionParseOptions 
 
     // Pass 2: parse every piece into its slot.
     float *out = data.data();
-    if (!runOnThreads(n, [&](int i) { parsePiece(pieces[i], i, out, ch, stopBelow); }, o, size,
+    if (!runOnThreads(n, [&](int i, WorkerSync &sync) { parsePiece(pieces[i], i, out, ch, stopBelow, sync); }, o, size,
                       stopBelow, cancelled, pieces))
         return false;
     handled = true;

@@ -292,9 +292,12 @@ bool HeaderParser::readLabel(std::string_view label, const char *expected)
     mTok.skipWhitespace();
     const char *at = mTok.pos();
     std::string_view w = mTok.readWord();
-    if (!w.empty() && w.back() == ':') {
-        w.remove_suffix(1);
-        return equalsNoCase(w, label) || fail(at, QCoreApplication::translate("BvhReader", expected).arg(found(at)));
+    const size_t colonAt = w.find(':');
+    if (colonAt != std::string_view::npos) {
+        // "Frames:", and also "Frames:3" with the value glued on.
+        mTok.setPos(at + colonAt + 1);
+        return equalsNoCase(w.substr(0, colonAt), label)
+            || fail(at, QCoreApplication::translate("BvhReader", expected).arg(found(at)));
     }
     if (!equalsNoCase(w, label))
         return fail(at, QCoreApplication::translate("BvhReader", expected).arg(found(at)));
@@ -323,10 +326,10 @@ bool HeaderParser::readMotionHeader()
             return fail(framesPos, QCoreApplication::translate("BvhReader", "the frame count cannot be negative: %1").arg(found(framesPos)));
         const auto r = std::from_chars(p, stop, declaredFrames);
         if (r.ec == std::errc::result_out_of_range
-            || (r.ec == std::errc() && r.ptr == stop && declaredFrames > mLimits.maxFrames))
+            || (r.ec == std::errc() && r.ptr == stop && declaredFrames > std::min<qint64>(mLimits.maxFrames, INT_MAX)))
             return fail(framesPos, QCoreApplication::translate("BvhReader", "Frames: %1 is more than the %2 frames a take may have")
                                        .arg(excerpt(framesPos, mTok.end()))
-                                       .arg(mLimits.maxFrames));
+                                       .arg(std::min<qint64>(mLimits.maxFrames, INT_MAX)));
         if (r.ec != std::errc() || r.ptr != stop)
             return fail(framesPos, QCoreApplication::translate("BvhReader", "expected the number of frames after 'Frames:', found %1").arg(found(framesPos)));
         mTok.setPos(stop);
@@ -495,7 +498,18 @@ bool BvhReader::readFile(const QString &path, Take &out, LoadError &error,
             ok = parseBvh(bytes.constData(), bytes.size(), path, out, error, progress, limits);
         }
     } else {
-        const QByteArray bytes = file.read(limits.maxFileBytes); // size 0 may still be a stream
+        // Size 0 may still be a stream (a pipe, /proc): read it in bounded chunks.
+        QByteArray bytes;
+        for (;;) {
+            const QByteArray chunk = file.read(qint64(1) << 20);
+            if (chunk.isEmpty())
+                break;
+            if (bytes.size() + chunk.size() > limits.maxFileBytes) {
+                error.message = QCoreApplication::translate("BvhReader", "the file is larger than %1 bytes").arg(limits.maxFileBytes);
+                return false;
+            }
+            bytes += chunk;
+        }
         ok = parseBvh(bytes.constData(), bytes.size(), path, out, error, progress, limits);
     }
     if (ok)

@@ -340,6 +340,8 @@ private slots:
             QTest::newRow("last row without newline") << s;
             QTest::newRow("last row without newline, CR") << QByteArray(s).replace('\n', '\r');
         }
+        QTest::newRow("glued and spaced labels")
+            << QByteArray(lf).replace("Frames: 524", "Frames:524").replace("Frame Time: ", "FRAME TIME :\t");
         {
             // Same values written as "+12.5e0" and "-12.5E+00".
             QString s = QString::fromLatin1(lf);
@@ -499,6 +501,24 @@ private slots:
         }
         QCOMPARE(calls.first().first, qint64(0));
         QCOMPARE(calls.last().first, size);
+    }
+
+    void progressIsReportedInParallel()
+    {
+        const QByteArray big = repeatedTake(fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")), 64);
+        QList<qint64> done;
+        Take take;
+        LoadError error;
+        QVERIFY(BvhReader::readData(big, QStringLiteral("big.bvh"), take, error, [&](qint64 d, qint64 total) {
+            if (total != big.size())
+                return false;
+            done.append(d);
+            return true;
+        }));
+        // Workers pass a step every 1 MB; the reporting thread may merge a few when busy.
+        QVERIFY2(done.size() >= big.size() / (4 << 20), qPrintable(QString::number(done.size())));
+        QVERIFY(std::is_sorted(done.begin(), done.end()));
+        QCOMPARE(done.last(), qint64(big.size()));
     }
 
     void cancelStops_data()
