@@ -3,6 +3,7 @@
 #include "asflinescanner.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <string_view>
 #include <unordered_map>
 
@@ -24,7 +25,7 @@ bool AmcParser::parse(const QByteArray &data, const QString &displayName, const 
     AsfLineScanner scanner(data.constData(), data.constData() + data.size());
     auto fail = [&](int column, const QString &message) {
         error.file = displayName;
-        error.line = scanner.line();
+        error.line = std::max(1, scanner.line()); // an empty file fails on its (empty) line 1
         error.column = column;
         error.message = message;
         return false;

@@ -3,6 +3,7 @@
 #include "asflinescanner.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <cmath>
 
 namespace mocapcut {
@@ -402,7 +403,7 @@ bool Parser::run()
 bool Parser::finish()
 {
     mError.file = mName;
-    mError.line = mScanner.line();
+    mError.line = std::max(1, mScanner.line()); // an empty file fails on its (empty) line 1
     mError.column = mScanner.endColumn();
     if (mInBone) {
         mError.message = QCoreApplication::translate("AsfAmcReader", "unexpected end of file: the bone that starts on line %1 has no 'end'").arg(mBone.line);

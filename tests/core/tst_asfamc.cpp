@@ -533,6 +533,91 @@ private slots:
         QCOMPARE(error.line, 0);
     }
 
+    void translationDofsAndAxisFrame()
+    {
+        // A hand-made skeleton: bone "b" points up (length 2), its axis frame is turned
+        // 90 degrees about Z and it has translation dofs. With tx = 1 and rz = 90 the bone
+        // starts at C*(1,0,0) = (0,1,0) and, rotated by C*Rz(90)*C^-1 = Rz(90), points along -X.
+        QTemporaryDir dir;
+        auto write = [&](const QString &name, const QByteArray &text) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        };
+        write(QStringLiteral("t.asf"),
+              ":version 1.10\r:units\r  angle deg\r:root\r  order TX TY TZ RX RY RZ\r  axis XYZ\r"
+              "  position 0 0 0\r  orientation 0 0 0\r:bonedata\r  begin\r    name b\r    direction 0 3 0\r"
+              "    length 2\r    axis 0 0 90 XYZ\r    dof tx ty tz rz\r    limits (-inf inf)\r  (-inf inf)\r"
+              "  (-inf inf) (-180 180)\r  end\r:hierarchy\r  begin\r    root b\r  end\r");
+        write(QStringLiteral("t_1.amc"), ":FULLY-SPECIFIED\n:DEGREES\n:SAMPLES-PER-SECOND 30\n1\nroot 0 0 0 0 0 0\nb 1 0 0 90\n"
+                                         "2\nroot 5 0 0 0 0 0\nb 0 0 0 0\n");
+        Take take;
+        LoadError error;
+        QVERIFY2(readTake(dir.filePath(QStringLiteral("t_1.amc")), take, error), qPrintable(error.toString()));
+        QCOMPARE(take.motion.frameCount(), 2);
+        QCOMPARE(take.motion.frameTime(), 1.0 / 30);
+        const Skeleton &s = take.skeleton;
+        QCOMPARE(s.jointCount(), 3);
+        QCOMPARE(s.joint(1).channels.size(), size_t(6)); // X/Y/Z position + Z/X/Y rotation
+        QCOMPARE(s.joint(1).channels[0], Channel::Xposition);
+        QCOMPARE(s.joint(1).channels[3], Channel::Zrotation);
+        const ForwardKinematics fk(s);
+        std::vector<Eigen::Vector3d> pos(3);
+        fk.pose(take.motion.row(0), pos.data());
+        QVERIFY((pos[1] - Eigen::Vector3d(0, 1, 0)).norm() < 1e-5);
+        QVERIFY((pos[2] - Eigen::Vector3d(-2, 1, 0)).norm() < 1e-5);
+        fk.pose(take.motion.row(1), pos.data());
+        QVERIFY((pos[0] - Eigen::Vector3d(5, 0, 0)).norm() < 1e-5);
+        QVERIFY((pos[2] - Eigen::Vector3d(5, 2, 0)).norm() < 1e-5);
+    }
+
+    void truncationsNeverCrash()
+    {
+        // Every prefix (in steps) of the skeleton and of the motion either loads or fails
+        // with a located message; none crashes or hangs.
+        QTemporaryDir dir;
+        QFile asfIn(kDir + QStringLiteral("02.asf")), amcIn(kDir + QStringLiteral("02_01.amc"));
+        QVERIFY(asfIn.open(QIODevice::ReadOnly) && amcIn.open(QIODevice::ReadOnly));
+        const QByteArray asf = asfIn.readAll(), amc = amcIn.read(6000);
+        const QString asfPath = dir.filePath(QStringLiteral("p.asf")), amcPath = dir.filePath(QStringLiteral("p_01.amc"));
+        auto write = [](const QString &path, const QByteArray &data) {
+            QFile f(path);
+            f.open(QIODevice::WriteOnly);
+            f.write(data);
+        };
+        int failures = 0, loads = 0;
+        write(amcPath, amc);
+        for (qsizetype n = 0; n < asf.size(); n += 37) {
+            write(asfPath, asf.left(n));
+            Take take;
+            LoadError error;
+            if (AsfAmcReader::readFile(amcPath, asfPath, take, error))
+                ++loads;
+            else {
+                ++failures;
+                QVERIFY(!error.message.isEmpty());
+                QCOMPARE(error.file, asfPath);
+            }
+        }
+        write(asfPath, asf);
+        for (qsizetype n = 0; n < amc.size(); n += 13) {
+            write(amcPath, amc.left(n));
+            Take take;
+            LoadError error;
+            if (AsfAmcReader::readFile(amcPath, asfPath, take, error)) {
+                ++loads;
+                QVERIFY(take.motion.frameCount() >= 1);
+            } else {
+                ++failures;
+                QVERIFY(!error.message.isEmpty());
+                QCOMPARE(error.file, amcPath);
+                QVERIFY(error.line >= 1);
+            }
+        }
+        QVERIFY(failures > 300);
+        QVERIFY(loads > 0);
+    }
+
     void radiansAndDegreesAgree()
     {
         // The same skeleton and motion written in radians load to the same rows.
