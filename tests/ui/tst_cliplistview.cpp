@@ -1,0 +1,178 @@
+#include "clips/cliplistview.h"
+#include "clips/cliptablemodel.h"
+#include "clips/labeldelegate.h"
+#include "playback/playbackcontroller.h"
+#include "uitestutil.h"
+
+#include <QAbstractItemModelTester>
+#include <QCompleter>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace mocapcut;
+using namespace mocapcut::uitest;
+
+class TestClipListView : public QObject {
+    Q_OBJECT
+private:
+    std::unique_ptr<MotionDocument> mDoc;
+    std::unique_ptr<ClipListView> mView;
+
+private slots:
+    void init()
+    {
+        mDoc = loadDocument();
+        mView = std::make_unique<ClipListView>();
+        mView->resize(600, 500);
+        mView->setDocument(mDoc.get());
+        mView->labelDelegate()->setVocabularyProvider([] { return QStringList{"walk", "jump", "wave"}; });
+        mView->show();
+        QVERIFY(QTest::qWaitForWindowExposed(mView.get()));
+    }
+    void cleanup()
+    {
+        mView.reset();
+        mDoc.reset();
+    }
+
+    void rowsFollowTheDocument()
+    {
+        ClipTableModel *m = mView->clipModel();
+        QCOMPARE(m->rowCount(), mDoc->clipCount());
+        QCOMPARE(m->columnCount(), int(ClipTableModel::ColumnCount));
+        const Clip c = mDoc->clip(1);
+        QCOMPARE(m->data(m->index(1, ClipTableModel::StartColumn)).toInt(), c.first);
+        QCOMPARE(m->data(m->index(1, ClipTableModel::EndColumn)).toInt(), c.last);
+        QCOMPARE(m->data(m->index(1, ClipTableModel::DurationColumn)).toString(),
+                 QString::number(c.frameCount() * mDoc->frameTime(), 'f', 2));
+
+        QSignalSpy inserted(m, &QAbstractItemModel::rowsInserted);
+        QSignalSpy removed(m, &QAbstractItemModel::rowsRemoved);
+        QSignalSpy changed(m, &QAbstractItemModel::dataChanged);
+        const int frame = (c.first + c.last) / 2;
+        QVERIFY(mDoc->insertCut(frame).ok());
+        QCOMPARE(inserted.count(), 1);
+        QCOMPARE(inserted.first().at(1).toInt(), 2);
+        QCOMPARE(m->rowCount(), mDoc->clipCount());
+        QCOMPARE(m->data(m->index(2, ClipTableModel::StartColumn)).toInt(), frame);
+        QVERIFY(mDoc->moveCut(frame, frame + 3).ok());
+        QVERIFY(changed.count() > 0);
+        QCOMPARE(m->data(m->index(2, ClipTableModel::StartColumn)).toInt(), frame + 3);
+        mDoc->undoStack()->undo();
+        mDoc->undoStack()->undo();
+        QCOMPARE(removed.count(), 1);
+        QCOMPARE(m->rowCount(), mDoc->clipCount());
+        // Wholesale replacement (re-detect) resets the model.
+        QSignalSpy reset(m, &QAbstractItemModel::modelReset);
+        DetectionParams p = mDoc->detectionParams();
+        p.param = 0.2;
+        QVERIFY(mDoc->setDetectionParams(p).ok());
+        QCOMPARE(m->rowCount(), mDoc->clipCount());
+        QVERIFY(reset.count() >= 1);
+        // (The tester is created after the row changes: the # column is derived from the
+        // row and is refreshed with dataChanged right after rowsInserted/rowsRemoved.)
+        QAbstractItemModelTester tester(m, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QVERIFY(m->setData(m->index(1, ClipTableModel::LabelColumn), QStringLiteral("jump")));
+    }
+
+    void labelEditPushesOneCommand()
+    {
+        ClipTableModel *m = mView->clipModel();
+        const int before = mDoc->undoStack()->count();
+        QVERIFY(m->setData(m->index(3, ClipTableModel::LabelColumn), QStringLiteral("walk")));
+        QCOMPARE(mDoc->clip(3).label, QStringLiteral("walk"));
+        QCOMPARE(mDoc->undoStack()->count(), before + 1);
+        QVERIFY(!mDoc->undoStack()->text(before).isEmpty());
+        // Same label again: no entry.
+        QVERIFY(m->setData(m->index(3, ClipTableModel::LabelColumn), QStringLiteral("walk")));
+        QCOMPARE(mDoc->undoStack()->count(), before + 1);
+        mDoc->undoStack()->undo();
+        QCOMPARE(mDoc->clip(3).label, QString());
+    }
+
+    void labelEditThroughTheEditorWithCompletion()
+    {
+        const QModelIndex idx = mView->clipModel()->index(2, ClipTableModel::LabelColumn);
+        mView->setCurrentIndex(idx);
+        mView->edit(idx);
+        auto *editor = mView->findChild<QLineEdit *>(QStringLiteral("clipLabelEditor"));
+        QVERIFY(editor);
+        QVERIFY(editor->completer());
+        QCOMPARE(editor->completer()->model()->rowCount(), 3);
+        const int before = mDoc->undoStack()->count();
+        QTest::keyClicks(editor, QStringLiteral("kick"));
+        QCOMPARE(editor->text(), QStringLiteral("kick"));
+        QTest::keyClick(editor, Qt::Key_Return);
+        QTRY_COMPARE(mDoc->clip(2).label, QStringLiteral("kick")); // the delegate commits queued
+        QCOMPARE(mDoc->undoStack()->count(), before + 1);
+    }
+
+    void excludeCheckboxPushesCommand()
+    {
+        ClipTableModel *m = mView->clipModel();
+        const QModelIndex idx = m->index(4, ClipTableModel::ExcludeColumn);
+        QVERIFY(m->flags(idx) & Qt::ItemIsUserCheckable);
+        const int before = mDoc->undoStack()->count();
+        QVERIFY(m->setData(idx, Qt::Checked, Qt::CheckStateRole));
+        QVERIFY(mDoc->clip(4).excluded);
+        QCOMPARE(m->data(idx, Qt::CheckStateRole).toInt(), int(Qt::Checked));
+        QCOMPARE(mDoc->undoStack()->count(), before + 1);
+        mDoc->undoStack()->undo();
+        QVERIFY(!mDoc->clip(4).excluded);
+    }
+
+    void selectionAndDoubleClick()
+    {
+        QSignalSpy selected(mView.get(), &ClipListView::clipSelected);
+        QSignalSpy play(mView.get(), &ClipListView::playRequested);
+        const QRect r = mView->visualRect(mView->clipModel()->index(3, ClipTableModel::StartColumn));
+        QTest::mouseClick(mView->viewport(), Qt::LeftButton, Qt::NoModifier, r.center());
+        QCOMPARE(selected.count(), 1);
+        QCOMPARE(selected.first().at(0).toInt(), 3);
+        QCOMPARE(mView->currentClip(), 3);
+        QTest::mouseDClick(mView->viewport(), Qt::LeftButton, Qt::NoModifier, r.center());
+        QCOMPARE(play.count(), 1);
+        QCOMPARE(play.first().at(0).toInt(), 3);
+        // Programmatic selection (from the chart) does not echo back.
+        mView->setCurrentClip(5);
+        QCOMPARE(mView->currentClip(), 5);
+        QCOMPARE(selected.count(), 1);
+    }
+
+    void playbackClockAndLoop()
+    {
+        PlaybackController pc;
+        pc.setTake(mDoc->frameCount(), mDoc->frameTime());
+        QSignalSpy frames(&pc, &PlaybackController::frameChanged);
+        pc.stepFrames(5);
+        QCOMPARE(pc.currentFrame(), 5);
+        pc.stepSeconds(1.0);
+        QCOMPARE(pc.currentFrame(), 5 + 120);
+        pc.setSpeed(10.0);
+        QCOMPARE(pc.speed(), PlaybackController::kMaxSpeed);
+        pc.setSpeed(0.01);
+        QCOMPARE(pc.speed(), PlaybackController::kMinSpeed);
+        pc.setSpeed(1.0);
+        // Loop a short clip; after more than its length it must have wrapped and stayed inside.
+        pc.setLooping(true);
+        pc.setRange(100, 130);
+        pc.setFrame(100);
+        pc.play();
+        QVERIFY(pc.isPlaying());
+        QTest::qWait(400);
+        QVERIFY(pc.isPlaying());
+        QVERIFY(pc.currentFrame() >= 100 && pc.currentFrame() <= 130);
+        pc.pause();
+        // playRange stops at the clip's end.
+        pc.setLooping(false);
+        pc.playRange(200, 215);
+        QTRY_VERIFY_WITH_TIMEOUT(!pc.isPlaying(), 2000);
+        QCOMPARE(pc.currentFrame(), 215);
+        QVERIFY(frames.count() > 10);
+    }
+};
+
+QTEST_MAIN(TestClipListView)
+#include "tst_cliplistview.moc"
