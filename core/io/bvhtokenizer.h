@@ -52,6 +52,35 @@ inline NumberStatus scanNumber(const char *&p, const char *end, T &value)
     const char *s = p;
     if (*s == '+' && s + 1 < end && (s[1] == '.' || (s[1] >= '0' && s[1] <= '9')))
         ++s;
+    if constexpr (sizeof(T) == sizeof(float)) {
+        // Fast path for what BVH rows are made of ("-12.3456"): at most 7 significant
+        // digits and 10 decimals. Then the digits and the power of ten are exact floats
+        // and one IEEE division rounds correctly, giving exactly what from_chars gives
+        // (Clinger's fast path); anything else falls through to from_chars.
+        static constexpr float powers[] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
+        const char *q = s;
+        const bool negative = q < end && *q == '-';
+        q += negative ? 1 : 0;
+        quint32 mantissa = 0;
+        int significant = 0;
+        int decimals = 0;
+        int digits = 0;
+        for (; q < end && *q >= '0' && *q <= '9'; ++q, ++digits) {
+            mantissa = mantissa * 10 + quint32(*q - '0');
+            significant += mantissa != 0 ? 1 : 0;
+        }
+        if (q < end && *q == '.')
+            for (++q; q < end && *q >= '0' && *q <= '9'; ++q, ++digits, ++decimals) {
+                mantissa = mantissa * 10 + quint32(*q - '0');
+                significant += mantissa != 0 ? 1 : 0;
+            }
+        if (digits > 0 && significant <= 7 && decimals <= 10 && (q >= end || isSpace(*q))) {
+            const float v = static_cast<float>(mantissa) / powers[decimals];
+            value = negative ? -v : v;
+            p = q;
+            return NumberStatus::Ok;
+        }
+    }
     std::from_chars_result r = std::from_chars(s, end, value);
     if (Q_UNLIKELY(r.ec != std::errc())) {
         if (r.ec != std::errc::result_out_of_range)

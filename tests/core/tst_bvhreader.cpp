@@ -13,7 +13,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <charconv>
 #include <clocale>
+#include <cstring>
 #include <cstdlib>
 
 using namespace mocapcut;
@@ -442,6 +444,48 @@ private slots:
         QCOMPARE(take.skeleton.joint(0).channels.size(), size_t(3)); // root without position channels
         QCOMPARE(take.motion.value(0, 9), 9.27476E-16f);
         QCOMPARE(take.motion.value(1, 12), 7.65152999999998E-14f);
+    }
+
+    void valuesMatchFromChars()
+    {
+        // Rows of random decimals in the forms exporters write; every value must be the
+        // float std::from_chars gives for the same text (the reader has a fast path).
+        QRandomGenerator rng(7);
+        QByteArray text = "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                          "End Site\n{\nOFFSET 0 1 0\n}\n}\nMOTION\nFrames: 20000\nFrame Time: 0.01\n";
+        std::vector<QByteArray> tokens;
+        for (int i = 0; i < 20000 * 6; ++i) {
+            QByteArray t;
+            if (rng.bounded(2))
+                t += '-';
+            const int form = int(rng.bounded(6));
+            const int intDigits = int(rng.bounded(form == 5 ? 12 : 5));
+            for (int d = 0; d < intDigits; ++d)
+                t += char('0' + rng.bounded(10));
+            if (form != 4) {
+                t += '.';
+                const int decimals = int(rng.bounded(form == 3 ? 14 : 8));
+                for (int d = 0; d < decimals; ++d)
+                    t += char('0' + rng.bounded(10));
+            }
+            if (t.isEmpty() || t == "-" || t == "." || t == "-.")
+                t = "0";
+            tokens.push_back(t);
+            text += t;
+            text += (i % 6 == 5) ? '\n' : ' ';
+        }
+        Take take;
+        LoadError error;
+        QVERIFY2(load(text, take, error), qPrintable(error.toString()));
+        QCOMPARE(take.motion.frameCount(), 20000);
+        for (size_t i = 0; i < tokens.size(); ++i) {
+            float expected = 0;
+            const auto r = std::from_chars(tokens[i].constData(), tokens[i].constData() + tokens[i].size(), expected);
+            QVERIFY(r.ec == std::errc());
+            const float got = take.motion.data()[i];
+            if (std::memcmp(&got, &expected, sizeof got) != 0)
+                QFAIL(qPrintable(QStringLiteral("%1 read as %2, from_chars %3").arg(QString::fromLatin1(tokens[i])).arg(got, 0, 'g', 9).arg(expected, 0, 'g', 9)));
+        }
     }
 
     void numbersIgnoreTheLocale()
