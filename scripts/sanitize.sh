@@ -1,0 +1,24 @@
+#!/bin/sh
+# Builds the core library, the CLI and every core test with AddressSanitizer +
+# UndefinedBehaviorSanitizer (MOCAPCUT_SANITIZE=ON) in a separate build dir and
+# runs the core test suite (CTest label "core"), fuzz regressions included.
+# The UI is left out to keep CI time down (its widgets code has its own tests in
+# the normal build). Any sanitizer report aborts the test that triggered it.
+#   MOCAPCUT_ASAN_BUILD_DIR  build dir (default build-asan)
+#   MOCAPCUT_JOBS            parallel jobs (default: nproc)
+set -e
+cd "$(dirname "$0")/.."
+BUILD_DIR="${MOCAPCUT_ASAN_BUILD_DIR:-build-asan}"
+JOBS="${MOCAPCUT_JOBS:-$(nproc)}"
+start=$(date +%s)
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DMOCAPCUT_SANITIZE=ON -DMOCAPCUT_BUILD_UI=OFF -DMOCAPCUT_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$BUILD_DIR" -j "$JOBS"
+built=$(date +%s)
+# halt_on_error: the first report fails the test; leaks are not checked (Qt keeps
+# process-lifetime singletons that LeakSanitizer would report).
+ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1}" \
+UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
+  ctest --test-dir "$BUILD_DIR" -L core --output-on-failure --parallel "$JOBS"
+done_=$(date +%s)
+echo "sanitizer step: build $((built - start)) s, tests $((done_ - built)) s"
