@@ -9,6 +9,7 @@
 #include "clips/labeldelegate.h"
 #include "document/project.h"
 #include "icons.h"
+#include "languagemenu.h"
 #include "panels/detectionpanel.h"
 #include "panels/takesview.h"
 #include "playback/playbackcontroller.h"
@@ -183,6 +184,8 @@ void MainWindow::createMenus()
     for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mHistoryDock})
         mViewMenu->addAction(d->toggleViewAction());
     mViewMenu->addAction(mActions->resetLayout);
+    mViewMenu->addSeparator();
+    mViewMenu->addMenu(new LanguageMenu(mViewMenu)); // retranslates itself
 
     mPlaybackMenu = menuBar()->addMenu(QString());
     mPlaybackMenu->setObjectName(QStringLiteral("playbackMenu"));
@@ -228,6 +231,7 @@ void MainWindow::connectActions()
     connect(mActions->about, &QAction::triggered, this, [this] { showAboutDialog(this); });
     connect(mActions->aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
     connect(mActions->clearRecent, &QAction::triggered, dc, &DocumentController::clearRecentFiles);
+    connect(chart()->snapAction(), &QAction::toggled, this, &PreferencesDialog::setSnapping);
 
     connect(dc, &DocumentController::currentDocumentChanged, this, &MainWindow::onCurrentDocumentChanged);
     connect(dc, &DocumentController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
@@ -486,18 +490,27 @@ void MainWindow::dropEvent(QDropEvent *event)
 void MainWindow::showPreferences()
 {
     PreferencesDialog dialog(this);
-    if (dialog.exec() == QDialog::Accepted)
+    if (dialog.exec() == QDialog::Accepted) {
         chart()->setSnapping(PreferencesDialog::snapping());
+        mDocuments->applyAutosaveSettings();
+    }
 }
 
 void MainWindow::exportClips(bool selectedOnly)
 {
-    Q_UNUSED(selectedOnly);
-    statusBar()->showMessage(tr("Clip export is not available in this build yet"), 6000);
+    if (selectedOnly) {
+        int clip = chart()->selectedClip();
+        if (clip < 0 && mDocument)
+            clip = mDocument->clipAt(mPlayback->currentFrame()); // the clip under the playhead
+        mDocuments->exportClipDialog(clip);
+    } else {
+        mDocuments->exportClipsDialog();
+    }
 }
 
 void MainWindow::offerAutosaveRecovery()
 {
+    mDocuments->offerRecovery();
 }
 
 } // namespace mocapcut

@@ -1,17 +1,23 @@
 #include "documentcontroller.h"
 
 #include "backgroundtask.h"
+#include "document/autosavemanager.h"
 #include "document/project.h"
+#include "io/clipexporter.h"
 #include "io/projectformat.h"
 #include "io/projectloader.h"
 #include "io/projectwriter.h"
 
+#include <QCoreApplication>
 #include <QDir>
+#include <QLocale>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QSettings>
 #include <QWidget>
+
+#include "preferencesdialog.h"
 
 namespace mocapcut {
 
@@ -24,7 +30,10 @@ DocumentController::DocumentController(QWidget *dialogParent, QObject *parent)
     : QObject(parent)
     , mDialogParent(dialogParent)
     , mProject(new Project(this))
+    , mAutosave(new AutosaveManager(mProject, this))
 {
+    connect(mAutosave, &AutosaveManager::failed, this, &DocumentController::statusMessage);
+    applyAutosaveSettings();
     connect(mProject, &Project::takeRemoved, this, [this] {
         if (!mCurrent || mProject->indexOf(mCurrent) < 0)
             setCurrentDocument(mProject->take(0));
@@ -264,6 +273,114 @@ void DocumentController::clearRecentFiles()
 {
     QSettings().remove(QLatin1String(kRecentKey));
     emit recentFilesChanged();
+}
+
+void DocumentController::applyAutosaveSettings()
+{
+    const int minutes = PreferencesDialog::autosaveMinutes();
+    if (minutes > 0)
+        mAutosave->setInterval(minutes * 60 * 1000);
+    mAutosave->setEnabled(minutes > 0);
+}
+
+void DocumentController::offerRecovery()
+{
+    if (!mInteractive)
+        return;
+    const QList<RecoveryInfo> recoveries = AutosaveManager::findRecoveries();
+    for (const RecoveryInfo &info : recoveries) {
+        if (info.pid == QCoreApplication::applicationPid())
+            continue;
+        const QString what = info.projectPath.isEmpty() ? tr("an untitled project")
+                                                        : QDir::toNativeSeparators(info.projectPath);
+        const auto answer = QMessageBox::question(
+            mDialogParent, tr("Recover Unsaved Work"),
+            tr("MocapCut found unsaved work from %1 (%n take(s), autosaved %2). Recover it?", nullptr, info.takeCount)
+                .arg(what, QLocale().toString(info.savedAt.toLocalTime(), QLocale::ShortFormat)),
+            QMessageBox::Yes | QMessageBox::No | QMessageBox::Ignore, QMessageBox::Yes);
+        if (answer == QMessageBox::Ignore)
+            continue; // ask again next time
+        if (answer == QMessageBox::Yes) {
+            LoadError error;
+            setCurrentDocument(nullptr);
+            if (AutosaveManager::restore(info, *mProject, error)) {
+                emit projectReplaced();
+                setCurrentDocument(mProject->take(0));
+            } else {
+                showError(tr("Cannot Recover"), error.toString());
+                continue;
+            }
+        }
+        AutosaveManager::removeRecovery(info);
+        break;
+    }
+}
+
+QString DocumentController::askExportFolder()
+{
+    QSettings settings;
+    const QString dir = QFileDialog::getExistingDirectory(mDialogParent, tr("Export Clips To"),
+                                                          settings.value(QStringLiteral("lastExportDir")).toString());
+    if (!dir.isEmpty())
+        settings.setValue(QStringLiteral("lastExportDir"), dir);
+    return dir;
+}
+
+bool DocumentController::exportClipsDialog()
+{
+    if (!mCurrent)
+        return false;
+    const QString dir = askExportFolder();
+    return !dir.isEmpty() && exportClips(dir);
+}
+
+bool DocumentController::exportClipDialog(int clipIndex)
+{
+    if (!mCurrent || clipIndex < 0 || clipIndex >= mCurrent->clipCount()) {
+        emit statusMessage(tr("Select a clip to export first"));
+        return false;
+    }
+    const QString dir = askExportFolder();
+    return !dir.isEmpty() && exportClip(clipIndex, dir);
+}
+
+bool DocumentController::exportClips(const QString &outDir)
+{
+    if (!mCurrent || mCurrent->motion().frameCount() == 0) {
+        showError(tr("Cannot Export"), tr("The take's motion is not loaded (source missing)."));
+        return false;
+    }
+    ExportResult result;
+    const MotionDocument *doc = mCurrent;
+    BackgroundTask::run(mDialogParent, tr("Exporting clips\u2026"), [&](const ProgressCallback &) {
+        result = ClipExporter::exportDocument(*doc, outDir);
+        return result.ok();
+    });
+    if (!result.ok()) {
+        showError(tr("Export Failed"), result.error);
+        return false;
+    }
+    emit statusMessage(tr("Exported %n clip(s) to %1", nullptr, int(result.clips.size()))
+                           .arg(QDir::toNativeSeparators(outDir)));
+    return true;
+}
+
+bool DocumentController::exportClip(int clipIndex, const QString &outDir)
+{
+    if (!mCurrent || mCurrent->motion().frameCount() == 0 || clipIndex < 0 || clipIndex >= mCurrent->clipCount())
+        return false;
+    const Clip clip = mCurrent->clip(clipIndex);
+    const ExportResult result = ClipExporter::exportRange(mCurrent->take(), mCurrent->name(), clip.first, clip.last,
+                                                          clip.label, outDir);
+    if (!result.ok()) {
+        showError(tr("Export Failed"), result.error);
+        return false;
+    }
+    emit statusMessage(tr("Exported clip %1 to %2")
+                           .arg(clipIndex + 1)
+                           .arg(QDir::toNativeSeparators(outDir + QLatin1Char('/')
+                                                         + (result.clips.isEmpty() ? QString() : result.clips.first().file))));
+    return true;
 }
 
 } // namespace mocapcut

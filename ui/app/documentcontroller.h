@@ -10,6 +10,7 @@ QT_END_NAMESPACE
 
 namespace mocapcut {
 
+class AutosaveManager;
 class MotionDocument;
 class Project;
 
@@ -58,6 +59,16 @@ public slots:
     /** Before closing or replacing the project: Save / Discard / Cancel. Returns false on Cancel. */
     bool maybeSave();
     void clearRecentFiles();
+    /** Exports every clip of the current take that is not excluded (asks for a folder). */
+    bool exportClipsDialog();
+    /** Exports one clip of the current take (asks for a folder). */
+    bool exportClipDialog(int clipIndex);
+    bool exportClips(const QString &outDir);
+    bool exportClip(int clipIndex, const QString &outDir);
+    /** Applies the autosave interval from the preferences (0 minutes = off). */
+    void applyAutosaveSettings();
+    /** At start: offers recovery files left by a crashed session. */
+    void offerRecovery();
 
 signals:
     void currentDocumentChanged(MotionDocument *doc);
@@ -71,10 +82,12 @@ private:
     void addRecent(const QString &path);
     void showError(const QString &title, const QString &message);
     bool saveTo(const QString &path);
+    QString askExportFolder();
 
     QWidget *mDialogParent;
     Project *mProject;
     QPointer<MotionDocument> mCurrent;
+    AutosaveManager *mAutosave = nullptr;
     bool mInteractive = true;
 };
 

@@ -1,0 +1,183 @@
+#include "app/documentcontroller.h"
+#include "app/mainwindowactions.h"
+#include "chart/signalchart.h"
+#include "clips/cliplistview.h"
+#include "clips/cliptablemodel.h"
+#include "document/project.h"
+#include "mainwindow.h"
+#include "panels/detectionpanel.h"
+#include "panels/takelistmodel.h"
+#include "panels/takesview.h"
+#include "playback/playbackcontroller.h"
+#include "uitestutil.h"
+
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoGroup>
+#include <QUndoStack>
+
+using namespace mocapcut;
+using namespace mocapcut::uitest;
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("MocapCutTest"));
+        QCoreApplication::setApplicationName(QStringLiteral("tst_mainwindow"));
+        QSettings().clear();
+        qRegisterMetaType<MotionDocument *>();
+    }
+
+    void constructsWithDocksAndMenus()
+    {
+        MainWindow w;
+        for (const char *dock : {"playerDock", "signalChartDock", "clipsDock", "takesDock", "detectionDock", "historyDock"})
+            QVERIFY2(w.findChild<QDockWidget *>(QLatin1String(dock)), dock);
+        for (const char *menu : {"fileMenu", "editMenu", "viewMenu", "playbackMenu", "helpMenu", "recentMenu"})
+            QVERIFY2(w.findChild<QMenu *>(QLatin1String(menu)), menu);
+        QCOMPARE(w.actions()->save->shortcut(), QKeySequence(QKeySequence::Save));
+        QCOMPARE(w.actions()->openTakes->shortcut(), QKeySequence(QKeySequence::Open));
+        QVERIFY(!w.actions()->insertCut->isEnabled()); // no take yet
+        // Every dock and toolbar has an objectName, so saveState/restoreState work.
+        for (QDockWidget *d : w.findChildren<QDockWidget *>())
+            QVERIFY(!d->objectName().isEmpty());
+        QVERIFY(!w.saveState().isEmpty());
+    }
+
+    void opensSampleTakeThroughTheLoader()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QSignalSpy current(w.documents(), &DocumentController::currentDocumentChanged);
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        QCOMPARE(current.count(), 1);
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc);
+        QCOMPARE(doc->frameCount(), 4593);
+        QVERIFY(doc->cutCount() > 5);
+        QCOMPARE(w.chart()->document(), doc);
+        QCOMPARE(w.clipList()->clipModel()->rowCount(), doc->clipCount());
+        QCOMPARE(w.takesView()->takeModel()->rowCount(), 1);
+        QCOMPARE(w.playback()->frameCount(), 4593);
+        QVERIFY(w.actions()->insertCut->isEnabled());
+        QCOMPARE(w.documents()->project()->undoGroup()->activeStack(), doc->undoStack());
+
+        // Playback drives the chart's playhead.
+        w.playback()->setFrame(321);
+        QCOMPARE(w.chart()->playheadFrame(), 321);
+        // Selecting a clip in the list selects it in the chart and sets the loop range.
+        emit w.clipList()->clipSelected(3);
+        QCOMPARE(w.chart()->selectedClip(), 3);
+        QCOMPARE(w.playback()->rangeFirst(), doc->clip(3).first);
+        QCOMPARE(w.playback()->currentFrame(), doc->clip(3).first);
+
+        // An edit from the Edit menu action lands on the take's stack, undo via the group.
+        w.playback()->setFrame(doc->clip(3).first + 5);
+        const int cuts = doc->cutCount();
+        w.actions()->insertCut->trigger();
+        QCOMPARE(doc->cutCount(), cuts + 1);
+        QVERIFY(doc->isModified());
+        QVERIFY(w.isWindowModified());
+        w.actions()->undo->trigger();
+        QCOMPARE(doc->cutCount(), cuts);
+
+        // Opening the same file again switches to it instead of adding a copy.
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        QCOMPARE(w.documents()->project()->takeCount(), 1);
+    }
+
+    void errorsAreReportedWithTheReadersMessage()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QSignalSpy errors(w.documents(), &DocumentController::errorOccurred);
+        QTemporaryDir dir;
+        const QString bad = dir.filePath(QStringLiteral("broken.bvh"));
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("HIERARCHY\nROOT Hips\n{\n OFFSET 0 0\n");
+        f.close();
+        QVERIFY(!w.openPaths({bad}));
+        QCOMPARE(errors.count(), 1);
+        QVERIFY2(errors.first().at(0).toString().contains(QStringLiteral("broken.bvh")),
+                 qPrintable(errors.first().at(0).toString()));
+        QVERIFY(!w.documents()->currentDocument());
+    }
+
+    void twoTakesKeepTheirOwnHistory()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath(), QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/14_14.bvh")}));
+        Project *p = w.documents()->project();
+        QCOMPARE(p->takeCount(), 2);
+        MotionDocument *a = p->take(0), *b = p->take(1);
+        QCOMPARE(w.documents()->currentDocument(), b);
+        QVERIFY(b->insertCut(50).ok() || b->insertCut(51).ok());
+        w.documents()->setCurrentDocument(a);
+        QCOMPARE(w.chart()->document(), a);
+        QCOMPARE(p->undoGroup()->activeStack(), a->undoStack());
+        QVERIFY(a->insertCut(60).ok() || a->insertCut(61).ok());
+        QCOMPARE(a->undoStack()->count(), 1);
+        QCOMPARE(b->undoStack()->count(), 1);
+        w.documents()->setCurrentDocument(b);
+        QCOMPARE(p->undoGroup()->activeStack(), b->undoStack());
+        QCOMPARE(b->undoStack()->count(), 1);
+        QCOMPARE(w.takesView()->takeModel()->data(w.takesView()->takeModel()->index(0, TakeListModel::StateColumn)).toString(),
+                 TakeListModel::tr("modified"));
+    }
+
+    void detectionSliderIsOneUndoEntry()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QSlider *slider = w.detectionPanel()->paramSlider();
+        QVERIFY(slider->isEnabled());
+        const int before = doc->undoStack()->count();
+        const int cutsBefore = doc->cutCount();
+        slider->setSliderDown(true);
+        for (int v = 50; v >= 20; v -= 5)
+            slider->setValue(v);
+        slider->setSliderDown(false);
+        emit slider->sliderReleased();
+        QCOMPARE(doc->detectionParams().param, 0.2);
+        QCOMPARE(doc->undoStack()->count(), before + 1);
+        QVERIFY(doc->cutCount() != cutsBefore);
+        doc->undoStack()->undo();
+        QCOMPARE(doc->detectionParams().param, 0.5);
+        QCOMPARE(doc->cutCount(), cutsBefore);
+    }
+
+    void savesProject()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("p.mocapcut"));
+        w.documents()->project()->setPath(path);
+        QVERIFY(w.documents()->save());
+        QVERIFY(QFile::exists(path));
+        QVERIFY(!w.documents()->project()->isModified());
+        QVERIFY(w.documents()->recentFiles().contains(path));
+        // Export of every clip and of one clip.
+        const QString out = dir.filePath(QStringLiteral("clips"));
+        QDir().mkpath(out);
+        QVERIFY(w.documents()->exportClips(out));
+        QVERIFY(QDir(out).entryList({QStringLiteral("*.bvh")}).size() >= 2);
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"
