@@ -103,15 +103,28 @@ void OrbitCamera::fitBox(const QVector3D &boxMin, const QVector3D &boxMax, float
 {
     const QVector3D center = (boxMin + boxMax) * 0.5f;
     const float radius = std::max((boxMax - boxMin).length() * 0.5f, 1.0e-4f);
-    const float halfV = qDegreesToRadians(mFov) * 0.5f;
-    const float halfH = std::atan(std::tan(halfV) * (aspect > 0.0f ? aspect : 1.0f));
-    const float halfMin = std::min(halfV, halfH);
+    const float tanV = std::tan(qDegreesToRadians(mFov) * 0.5f);
+    const float tanH = tanV * (aspect > 0.0f ? aspect : 1.0f);
     mSceneRadius = radius;
     mTarget = center;
-    // The sphere touches the frustum planes at distance r / sin(half angle); a
-    // small margin keeps the skeleton off the widget border.
     setDistanceLimits(radius * 0.05f, radius * 200.0f);
-    setDistance(radius / std::sin(halfMin) * 1.05f);
+    // Tight fit of the eight corners for the current orientation (a bounding
+    // sphere leaves a tall skeleton small in the middle of the view). With the
+    // eye at centre - forward * d, a corner at p - centre = (x, y) in the
+    // camera's right/up axes and z along forward is inside the frustum when
+    // |x| <= (d + z) tanH and |y| <= (d + z) tanV.
+    const QVector3D r = right(), u = up(), f = forward();
+    float needed = 0.0f;
+    for (int i = 0; i < 8; ++i) {
+        const QVector3D c(i & 1 ? boxMax.x() : boxMin.x(), i & 2 ? boxMax.y() : boxMin.y(),
+                          i & 4 ? boxMax.z() : boxMin.z());
+        const QVector3D p = c - center;
+        const float z = QVector3D::dotProduct(p, f);
+        needed = std::max({needed, std::abs(QVector3D::dotProduct(p, r)) / tanH - z,
+                           std::abs(QVector3D::dotProduct(p, u)) / tanV - z});
+    }
+    // Margin keeps the figure off the border; never closer than the near plane allows.
+    setDistance(std::max(needed * 1.08f, radius * 1.2f));
 }
 
 } // namespace mocapcut

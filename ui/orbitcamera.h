@@ -55,9 +55,9 @@ public:
     /** Dolly towards (steps > 0) or away from the target; one wheel notch = 1 step. */
     void zoom(float steps);
     /**
-     * Aims at the box centre and backs off until its bounding sphere fits the
-     * narrower of the two fields of view (so the whole box is in the frustum).
-     * Also adapts the distance limits and the scene radius to the box size.
+     * Aims at the box centre and backs off until all eight corners are inside
+     * the frustum for the current yaw/pitch (with a small margin). Also adapts
+     * the distance limits and the scene radius to the box size.
      */
     void fitBox(const QVector3D &boxMin, const QVector3D &boxMax, float aspect);
 

@@ -45,6 +45,8 @@ public:
     bool showGhosts() const;
     /** Milliseconds the last paintGL() took on the CPU side (for profiling). */
     double lastPaintMs() const;
+    /** Why nothing can be drawn (no OpenGL 3.3, shader build failed); empty when rendering works. */
+    QString renderError() const;
 
     QSize minimumSizeHint() const override;
     QSize sizeHint() const override;

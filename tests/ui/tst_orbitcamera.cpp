@@ -63,8 +63,8 @@ void TestOrbitCamera::fitAllPutsBoxInsideFrustum()
         QVERIFY2(ndc.z() > -1.0f && ndc.z() < 1.0f, "corner outside near/far");
         maxAbs = std::max({maxAbs, std::abs(ndc.x()), std::abs(ndc.y())});
     }
-    // Not absurdly far either: the box fills a reasonable part of the view.
-    QVERIFY2(maxAbs > 0.3f, qPrintable(QString::number(maxAbs)));
+    // Tight: the box fills the view in at least one direction (not a loose sphere fit).
+    QVERIFY2(maxAbs > 0.8f, qPrintable(QString::number(maxAbs)));
 }
 
 void TestOrbitCamera::orbitKeepsDistanceAndTarget()
