@@ -281,6 +281,12 @@ bool MotionDocument::relocate(const QString &newPath, QString *error)
             *error = why.toString();
         return false;
     }
+    applyRelocation(std::move(fresh));
+    return true;
+}
+
+void MotionDocument::applyRelocation(TakeData fresh)
+{
     emit aboutToReset();
     // Undo entries refer to frames of the old source; after relocation they may be invalid.
     mUndoStack.clear();
@@ -289,7 +295,6 @@ bool MotionDocument::relocate(const QString &newPath, QString *error)
     emit cutsChanged();
     emit sourceStateChanged();
     setExtraModified(true);
-    return true;
 }
 
 void MotionDocument::setName(const QString &name)

@@ -128,6 +128,11 @@ public:
     // --- non-undoable state changes (mark the document modified) -------------
     /** Uses another file for the take (after "Locate…"); cuts are kept, clamped to its length. */
     bool relocate(const QString &newPath, QString *error = nullptr);
+    /**
+     * The second half of relocate() for callers that ran loadSource(newPath, data(), fresh, ...)
+     * on a worker thread: swaps fresh in (reset signals), clears the undo stack, marks modified.
+     */
+    void applyRelocation(TakeData fresh);
     /** Replaces everything (load, reload, recovery); clears the undo stack. */
     void adopt(TakeData data);
     void setName(const QString &name);
