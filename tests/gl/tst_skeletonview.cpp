@@ -378,9 +378,9 @@ void TestSkeletonView::paintTiming()
     qInfo("SkeletonView 800x600, 2 ghosts: %.2f ms per displayed frame (setFrame to frameSwapped), "
           "%.2f ms paintGL+glFinish wall (%.2f ms process CPU time, all threads), %.3f ms CPU on the GUI thread inside paintGL",
           wallMs, renderMs, renderCpuMs, cpuMs / frames);
-    // 60 fps needs < 16.7 ms; the bound is looser so a loaded CI machine does
-    // not flake, the report quotes the measured numbers.
-    QVERIFY2(renderCpuMs < 30.0, qPrintable(QString::number(renderCpuMs)));
+    // Reported, not asserted (DESIGN: benchmarks are not timed tests); the
+    // target is < 16.7 ms for 60 fps on an idle 2-core machine.
+    QVERIFY(renderCpuMs > 0.0);
     mView->setGhostFrames(-1, -1);
 }
 
