@@ -318,18 +318,28 @@ void SignalChart::requestRepaint()
     viewport()->update();
 }
 
-QRectF SignalChart::plotRect() const { return mChart->plotArea(); }
+QRectF SignalChart::plotRect() const
+{
+    // Derived from the series' own mapping rather than QChart::plotArea(), which can lag
+    // behind the geometry the series are drawn with after a resize.
+    const QPointF a = mChart->mapToPosition(QPointF(mAxisX->min(), mAxisY->max()), mFilteredSeries);
+    const QPointF b = mChart->mapToPosition(QPointF(mAxisX->max(), mAxisY->min()), mFilteredSeries);
+    const QRectF r = QRectF(a, b).normalized();
+    return r.width() > 1 && r.height() > 1 ? r : mChart->plotArea();
+}
 
 double SignalChart::xOfFrame(double frame) const
 {
     const QRectF p = plotRect();
-    return mRange.xOf(frame, p.left(), p.width());
+    const double first = mAxisX->min(), span = mAxisX->max() - mAxisX->min();
+    return span > 0 ? p.left() + (frame - first) / span * p.width() : p.left();
 }
 
 double SignalChart::frameAtX(double x) const
 {
     const QRectF p = plotRect();
-    return mRange.frameAt(x, p.left(), p.width());
+    const double first = mAxisX->min(), span = mAxisX->max() - mAxisX->min();
+    return p.width() > 0 ? first + (x - p.left()) / p.width() * span : first;
 }
 
 int SignalChart::frameAtClamped(double x) const
