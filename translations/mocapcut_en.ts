@@ -77,6 +77,23 @@
     </message>
 </context>
 <context>
+    <name>Cli</name>
+    <message numerus="yes">
+        <source>%1: %2 frames, %n cut(s)</source>
+        <translation>
+            <numerusform>%1: %2 frames, %n cut</numerusform>
+            <numerusform>%1: %2 frames, %n cuts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n candidate(s), %2 confirmed cut(s) kept</source>
+        <translation>
+            <numerusform>%1: %n candidate, %2 confirmed cut(s) kept</numerusform>
+            <numerusform>%1: %n candidates, %2 confirmed cut(s) kept</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>Commands</name>
     <message numerus="yes">
         <source>Detect cuts (%n candidate(s))</source>
@@ -168,6 +185,23 @@
         <translation>
             <numerusform>%n clip</numerusform>
             <numerusform>%n clips</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::DocumentController</name>
+    <message numerus="yes">
+        <source>MocapCut found unsaved work from %1 (%n take(s), autosaved %2). Recover it?</source>
+        <translation>
+            <numerusform>MocapCut found unsaved work from %1 (%n take, autosaved %2). Recover it?</numerusform>
+            <numerusform>MocapCut found unsaved work from %1 (%n takes, autosaved %2). Recover it?</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n clip(s) to %1</source>
+        <translation>
+            <numerusform>Exported %n clip to %1</numerusform>
+            <numerusform>Exported %n clips to %1</numerusform>
         </translation>
     </message>
 </context>

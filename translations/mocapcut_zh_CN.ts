@@ -935,6 +935,188 @@ Try &apos;%1 --help&apos; for more information.
         <source>--drag-tol must be a number of seconds, not &apos;%1&apos;</source>
         <translation>--drag-tol 必须是以秒为单位的数字，而不是“%1”</translation>
     </message>
+    <message>
+        <source>Export clips as separate BVH files with a JSON and CSV manifest.</source>
+        <translation>将运动片段导出为单独的 BVH 文件，并附带 JSON 和 CSV 清单。</translation>
+    </message>
+    <message>
+        <source>A project (.mocapcut): its clips as segmented. A take (.bvh, .amc): cut at --cuts, or at the detector&apos;s candidates.</source>
+        <translation>项目（.mocapcut）：按已分割的运动片段导出。运动序列（.bvh、.amc）：在 --cuts 指定的帧处分割，或在检测到的候选分割点处分割。</translation>
+    </message>
+    <message>
+        <source>Output folder (created if needed).</source>
+        <translation>输出文件夹（不存在时会自动创建）。</translation>
+    </message>
+    <message>
+        <source>Take only: cut frames, comma separated (e.g. 120,560).</source>
+        <translation>仅用于运动序列：分割点所在的帧，用逗号分隔（例如 120,560）。</translation>
+    </message>
+    <message>
+        <source>File name template: {take} {index} {index:02} {label} {start} {end} {frames} (default %1).</source>
+        <translation>文件名模板：{take} {index} {index:02} {label} {start} {end} {frames}（默认 %1）。</translation>
+    </message>
+    <message>
+        <source>Export only the clip containing these frames (comma separated); on a take without cuts it is found by detecting around the frames.</source>
+        <translation>只导出包含这些帧（用逗号分隔）的运动片段；对没有分割点的运动序列，会在这些帧附近检测以找到该片段。</translation>
+    </message>
+    <message>
+        <source>Project only: export just this take (name, file name or 1-based index).</source>
+        <translation>仅用于项目：只导出此运动序列（名称、文件名或从 1 开始的序号）。</translation>
+    </message>
+    <message>
+        <source>Also export clips marked &quot;exclude from export&quot;.</source>
+        <translation>同时导出标记为“导出时排除”的运动片段。</translation>
+    </message>
+    <message>
+        <source>Print the manifest as JSON instead of a table.</source>
+        <translation>以 JSON 而不是表格输出清单。</translation>
+    </message>
+    <message>
+        <source>export needs exactly one PROJECT_OR_TAKE</source>
+        <translation>export 只需要一个 PROJECT_OR_TAKE</translation>
+    </message>
+    <message>
+        <source>export needs --out DIR</source>
+        <translation>export 需要 --out DIR</translation>
+    </message>
+    <message>
+        <source>--template must not be empty</source>
+        <translation>--template 不能为空</translation>
+    </message>
+    <message>
+        <source>--cuts must be frame numbers separated by commas, not &apos;%1&apos;</source>
+        <translation>--cuts 必须是用逗号分隔的帧号，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--frame must be frame numbers separated by commas, not &apos;%1&apos;</source>
+        <translation>--frame 必须是用逗号分隔的帧号，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--cuts is for a take; a project exports its own cuts</source>
+        <translation>--cuts 只用于运动序列；项目会按自身的分割点导出</translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <source>the project has no take &apos;%1&apos;</source>
+        <translation>项目中没有运动序列“%1”</translation>
+    </message>
+    <message>
+        <source>--take is for a project</source>
+        <translation>--take 只用于项目</translation>
+    </message>
+    <message>
+        <source>warning: %1: %2; exporting the whole take</source>
+        <translation>警告：%1：%2；将导出整个运动序列</translation>
+    </message>
+    <message>
+        <source>--cuts: %1</source>
+        <translation>--cuts：%1</translation>
+    </message>
+    <message>
+        <source>--frame needs a single take; use --take</source>
+        <translation>--frame 只能用于单个运动序列；请使用 --take</translation>
+    </message>
+    <message>
+        <source>--frame: %1</source>
+        <translation>--frame：%1</translation>
+    </message>
+    <message>
+        <source>Create and segment a project (library of takes): new, add, detect, show.</source>
+        <translation>创建并分割项目（运动序列库）：new、add、detect、show。</translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT: print a JSON summary of takes, cuts and clips.</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列（除非指定 --no-detect，否则会检测候选分割点）。
+detect PROJECT：重新检测并替换候选分割点，保留已确认的分割点。
+show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要。</translation>
+    </message>
+    <message>
+        <source>The project file (.mocapcut).</source>
+        <translation>项目文件（.mocapcut）。</translation>
+    </message>
+    <message>
+        <source>detect: only this take (name, file name or 1-based index).</source>
+        <translation>detect：只处理此运动序列（名称、文件名或从 1 开始的序号）。</translation>
+    </message>
+    <message>
+        <source>add: do not detect candidates.</source>
+        <translation>add：不检测候选分割点。</translation>
+    </message>
+    <message>
+        <source>new: replace an existing file.</source>
+        <translation>new：替换已有的文件。</translation>
+    </message>
+    <message>
+        <source>project needs an action (new, add, detect, show) and a PROJECT file</source>
+        <translation>project 需要一个操作（new、add、detect、show）和一个 PROJECT 文件</translation>
+    </message>
+    <message>
+        <source>unknown project action &apos;%1&apos;; use new, add, detect or show</source>
+        <translation>未知的项目操作“%1”；请使用 new、add、detect 或 show</translation>
+    </message>
+    <message>
+        <source>project new takes no TAKE arguments; use project add</source>
+        <translation>project new 不接受 TAKE 参数；请使用 project add</translation>
+    </message>
+    <message>
+        <source>%1: the file exists; use --force to replace it</source>
+        <translation>%1：文件已存在；使用 --force 可替换它</translation>
+    </message>
+    <message>
+        <source>project add needs at least one TAKE</source>
+        <translation>project add 至少需要一个 TAKE</translation>
+    </message>
+    <message>
+        <source>%1: already in the project, skipped</source>
+        <translation>%1：已在项目中，已跳过</translation>
+    </message>
+    <message>
+        <source>warning: %1: %2</source>
+        <translation>警告：%1：%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %2 frames, %n cut(s)</source>
+        <translation>
+            <numerusform>%1：%2 帧，%n 个分割点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>project detect takes no TAKE arguments; use --take</source>
+        <translation>project detect 不接受 TAKE 参数；请使用 --take</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n candidate(s), %2 confirmed cut(s) kept</source>
+        <translation>
+            <numerusform>%1：%n 个候选分割点，保留了 %2 个已确认的分割点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>project show takes no TAKE arguments</source>
+        <translation>project show 不接受 TAKE 参数</translation>
+    </message>
+    <message>
+        <source>Process N takes in parallel (0 = one per core) with a progress line per take on stderr; results stay in input order.</source>
+        <translation>并行处理 N 个运动序列（0 = 每个核心一个），每个运动序列在 stderr 上输出一行进度；结果按输入顺序排列。</translation>
+    </message>
+    <message>
+        <source>no .bvh or .amc takes found in %1</source>
+        <translation>在 %1 中找不到 .bvh 或 .amc 运动序列</translation>
+    </message>
+    <message>
+        <source>--jobs must be a whole number from 0 to 256, not &apos;%1&apos;</source>
+        <translation>--jobs 必须是 0 到 256 之间的整数，而不是“%1”</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1335,6 +1517,25 @@ Try &apos;%1 --help&apos; for more information.
     </message>
 </context>
 <context>
+    <name>Similarity</name>
+    <message>
+        <source>There is no take %1.</source>
+        <translation>没有运动序列 %1。</translation>
+    </message>
+    <message>
+        <source>Take %1 has no bone-angle features.</source>
+        <translation>运动序列 %1 没有骨骼夹角特征。</translation>
+    </message>
+    <message>
+        <source>Frames %1-%2 are not inside the take (0-%3).</source>
+        <translation>第 %1-%2 帧不在运动序列范围内（0-%3）。</translation>
+    </message>
+    <message>
+        <source>The range is too short to search for: select at least %1 frames.</source>
+        <translation>范围太短，无法检索：请至少选择 %1 帧。</translation>
+    </message>
+</context>
+<context>
     <name>TakeReader</name>
     <message>
         <source>an .asf file holds only a skeleton; open one of its .amc motion files instead</source>
@@ -1564,12 +1765,75 @@ Try &apos;%1 --help&apos; for more information.
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
+    <message>
+        <source>an untitled project</source>
+        <translation>未命名项目</translation>
+    </message>
+    <message>
+        <source>Recover Unsaved Work</source>
+        <translation>恢复未保存的工作</translation>
+    </message>
+    <message numerus="yes">
+        <source>MocapCut found unsaved work from %1 (%n take(s), autosaved %2). Recover it?</source>
+        <translation>
+            <numerusform>MocapCut 发现了 %1 中未保存的工作（%n 个运动序列，自动保存于 %2）。是否恢复？</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cannot Recover</source>
+        <translation>无法恢复</translation>
+    </message>
+    <message>
+        <source>Export Clips To</source>
+        <translation>将运动片段导出到</translation>
+    </message>
+    <message>
+        <source>Select a clip to export first</source>
+        <translation>请先选择要导出的运动片段</translation>
+    </message>
+    <message>
+        <source>Cannot Export</source>
+        <translation>无法导出</translation>
+    </message>
+    <message>
+        <source>The take&apos;s motion is not loaded (source missing).</source>
+        <translation>该运动序列的运动数据未加载（源文件缺失）。</translation>
+    </message>
+    <message>
+        <source>Exporting clips…</source>
+        <translation>正在导出运动片段…</translation>
+    </message>
+    <message>
+        <source>Export Failed</source>
+        <translation>导出失败</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n clip(s) to %1</source>
+        <translation>
+            <numerusform>已将 %n 个运动片段导出到 %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Exported clip %1 to %2</source>
+        <translation>已将运动片段 %1 导出到 %2</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::LabelDelegate</name>
     <message>
         <source>label, e.g. walk</source>
         <translation>标签，例如 walk</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::LanguageMenu</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>语言(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Switch the user interface to %1</source>
+        <translation>将界面语言切换为%1</translation>
     </message>
 </context>
 <context>
@@ -1670,10 +1934,6 @@ Try &apos;%1 --help&apos; for more information.
         <source>Clip %1 of %2: %3</source>
         <translation>运动片段 %1 / %2：%3</translation>
     </message>
-    <message>
-        <source>Clip export is not available in this build yet</source>
-        <translation>此版本尚不支持导出运动片段</translation>
-    </message>
 </context>
 <context>
     <name>mocapcut::MainWindowActions</name>
@@ -1768,6 +2028,22 @@ Try &apos;%1 --help&apos; for more information.
     <message>
         <source>&amp;Clear Recent Files</source>
         <translation>清除最近打开的文件(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>撤销(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>重做 %1(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>撤销 %1(&amp;U)</translation>
     </message>
 </context>
 <context>
