@@ -1,5 +1,6 @@
 // The MocapCut editor: parses the command line, sets up the application and
 // opens the files it was given. Everything else lives in mocapcut_ui.
+#include "i18n/translationmanager.h"
 #include "mainwindow.h"
 #include "theme.h"
 
@@ -18,6 +19,12 @@ int main(int argc, char *argv[])
     QApplication::setApplicationVersion(QStringLiteral(MOCAPCUT_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("io.github.mocapcut.MocapCut"));
 
+    // Installed before the first translated string (the --help text below). --lang applies to
+    // this session only; View > Language changes and remembers the choice.
+    mocapcut::TranslationManager translations;
+    translations.setLanguage(mocapcut::TranslationManager::startupLanguage(
+        mocapcut::TranslationManager::languageFromArguments(QCoreApplication::arguments())));
+
     QCommandLineParser parser;
     parser.setApplicationDescription(QCoreApplication::translate(
         "main", "Interactive segmentation of motion-capture takes into clips."));
@@ -31,10 +38,6 @@ int main(int argc, char *argv[])
                                  QCoreApplication::translate("main", "Takes (.bvh, .amc) or a project (.mocapcut) to open."),
                                  QStringLiteral("[files...]"));
     parser.process(app);
-    if (parser.isSet(langOption)) {
-        // Read by the translation loader at startup (View > Language stores the same key).
-        QSettings().setValue(QStringLiteral("ui/language"), parser.value(langOption));
-    }
 
     mocapcut::applyEditorTheme(app);
     mocapcut::MainWindow window;

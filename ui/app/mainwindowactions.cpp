@@ -7,6 +7,21 @@
 
 namespace mocapcut {
 
+namespace {
+
+// QUndoGroup's own undo/redo actions keep the "Undo %1" prefix of the language they were
+// created in; these texts follow a language switch (see retranslate()).
+void setUndoText(QAction *action, bool redo, const QString &command)
+{
+    action->setProperty("commandText", command);
+    if (command.isEmpty())
+        action->setText(redo ? MainWindowActions::tr("&Redo") : MainWindowActions::tr("&Undo"));
+    else
+        action->setText((redo ? MainWindowActions::tr("&Redo %1") : MainWindowActions::tr("&Undo %1")).arg(command));
+}
+
+} // namespace
+
 MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     : QObject(parent)
 {
@@ -36,6 +51,9 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     redo->setObjectName(QStringLiteral("actionRedo"));
     redo->setIcon(uiIcon("redo"));
     redo->setShortcuts(QKeySequence::Redo);
+    // Connected after QUndoGroup's own handlers, so these texts win.
+    connect(undoGroup, &QUndoGroup::undoTextChanged, undo, [this](const QString &t) { setUndoText(undo, false, t); });
+    connect(undoGroup, &QUndoGroup::redoTextChanged, redo, [this](const QString &t) { setUndoText(redo, true, t); });
 
     // Cut edits: menu entries for what the chart does with keys; the chart keeps the
     // keyboard shortcuts itself (they only make sense while it has focus).
@@ -71,6 +89,8 @@ void MainWindowActions::retranslate()
     exportClips->setToolTip(tr("Write every clip that is not excluded as its own BVH file"));
     exportSelectedClip->setText(tr("Export Se&lected Clip\u2026"));
     quit->setText(tr("&Quit"));
+    setUndoText(undo, false, undo->property("commandText").toString());
+    setUndoText(redo, true, redo->property("commandText").toString());
     insertCut->setText(tr("&Insert Cut at Playhead\tI"));
     deleteCut->setText(tr("&Delete Selected Cut\tDel"));
     confirmCut->setText(tr("&Confirm Selected Cut\tEnter"));
