@@ -1,0 +1,112 @@
+#include "featuresequence.h"
+
+#include "analysis/featureextractor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mocapcut {
+
+int FeatureSequence::lastFrameOfSample(int s) const
+{
+    return std::min(frameCount - 1, firstFrame + (s + 1) * step - 1);
+}
+
+int FeatureSequence::sampleOfFrame(int frame) const
+{
+    if (length <= 0)
+        return 0;
+    return std::clamp((frame - firstFrame) / std::max(1, step), 0, length - 1);
+}
+
+int SequencePreparer::stepFor(double frameTime) const
+{
+    if (frameTime <= 0 || mOptions.sampleRate <= 0)
+        return 1;
+    return std::max(1, static_cast<int>(std::lround(1.0 / (frameTime * mOptions.sampleRate))));
+}
+
+FeatureSequence SequencePreparer::downsample(const FeatureSignal &features) const
+{
+    FeatureSequence out;
+    out.dims = kLimbBoneCount;
+    out.step = stepFor(features.frameTime);
+    out.frameCount = features.frameCount;
+    out.firstFrame = features.frameCount > 1 ? leadingReferenceFrames(features) : 0;
+    const int usable = features.frameCount - out.firstFrame;
+    // A trailing partial block still counts when it is at least half a block.
+    out.length = usable <= 0 ? 0 : (usable + out.step / 2) / out.step;
+    if (out.length == 0 && usable > 0)
+        out.length = 1;
+    out.values.assign(static_cast<size_t>(out.length) * kLimbBoneCount, 0.0f);
+    for (int s = 0; s < out.length; ++s) {
+        const int f0 = out.firstFrame + s * out.step;
+        const int f1 = std::min(features.frameCount, f0 + out.step);
+        float *dst = out.values.data() + static_cast<size_t>(s) * kLimbBoneCount;
+        for (int f = f0; f < f1; ++f)
+            for (int d = 0; d < kLimbBoneCount; ++d)
+                dst[d] += features.angle(f, d);
+        const float inv = 1.0f / static_cast<float>(std::max(1, f1 - f0));
+        for (int d = 0; d < kLimbBoneCount; ++d)
+            dst[d] *= inv;
+    }
+    return out;
+}
+
+FeatureStats SequencePreparer::statistics(const std::vector<const FeatureSequence *> &raw)
+{
+    FeatureStats stats;
+    std::array<double, kLimbBoneCount> sum{}, sum2{}, vsum2{};
+    double count = 0, vcount = 0;
+    for (const FeatureSequence *seq : raw) {
+        for (int s = 0; s < seq->length; ++s) {
+            const float *x = seq->sample(s);
+            for (int d = 0; d < kLimbBoneCount; ++d) {
+                sum[static_cast<size_t>(d)] += x[d];
+                sum2[static_cast<size_t>(d)] += double(x[d]) * x[d];
+            }
+            count += 1;
+            if (s > 0) {
+                const float *p = seq->sample(s - 1);
+                for (int d = 0; d < kLimbBoneCount; ++d)
+                    vsum2[static_cast<size_t>(d)] += double(x[d] - p[d]) * (x[d] - p[d]);
+                vcount += 1;
+            }
+        }
+    }
+    for (size_t d = 0; d < kLimbBoneCount; ++d) {
+        const double mean = count > 0 ? sum[d] / count : 0.0;
+        const double var = count > 0 ? std::max(0.0, sum2[d] / count - mean * mean) : 0.0;
+        const double vvar = vcount > 0 ? vsum2[d] / vcount : 0.0;
+        // A dimension that never moves must not blow up into noise: floor the deviation.
+        stats.mean[d] = static_cast<float>(mean);
+        stats.scale[d] = static_cast<float>(1.0 / std::max(std::sqrt(var), 0.05));
+        stats.velScale[d] = static_cast<float>(1.0 / std::max(std::sqrt(vvar), 0.01));
+    }
+    return stats;
+}
+
+FeatureSequence SequencePreparer::normalise(const FeatureSequence &raw, const FeatureStats &stats) const
+{
+    FeatureSequence out = raw;
+    out.dims = mOptions.velocity ? 2 * kLimbBoneCount : kLimbBoneCount;
+    out.values.assign(static_cast<size_t>(out.length) * static_cast<size_t>(out.dims), 0.0f);
+    for (int s = 0; s < raw.length; ++s) {
+        const float *x = raw.sample(s);
+        float *dst = out.values.data() + static_cast<size_t>(s) * static_cast<size_t>(out.dims);
+        for (int d = 0; d < kLimbBoneCount; ++d)
+            dst[d] = (x[d] - stats.mean[static_cast<size_t>(d)]) * stats.scale[static_cast<size_t>(d)];
+        if (!mOptions.velocity)
+            continue;
+        // Central difference (one-sided at the ends), in units of one sample step.
+        const float *prev = raw.sample(std::max(0, s - 1));
+        const float *next = raw.sample(std::min(raw.length - 1, s + 1));
+        const int span = std::min(raw.length - 1, s + 1) - std::max(0, s - 1);
+        const float inv = span > 0 ? 1.0f / static_cast<float>(span) : 0.0f;
+        for (int d = 0; d < kLimbBoneCount; ++d)
+            dst[kLimbBoneCount + d] = (next[d] - prev[d]) * inv * stats.velScale[static_cast<size_t>(d)] * mOptions.velocityWeight;
+    }
+    return out;
+}
+
+} // namespace mocapcut

@@ -1,0 +1,277 @@
+#include "similaritysearch.h"
+
+#include "queryenvelope.h"
+
+#include <QCoreApplication>
+#include <QMutex>
+#include <QMutexLocker>
+#include <QtConcurrent/QtConcurrentMap>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace mocapcut {
+namespace {
+
+constexpr float kInf = BandedDtw::kInfinity;
+
+bool overlapsTooMuch(int aFirst, int aLast, int bFirst, int bLast, double maxOverlap)
+{
+    const int overlap = std::min(aLast, bLast) - std::max(aFirst, bFirst) + 1;
+    if (overlap <= 0)
+        return false;
+    const int shorter = std::min(aLast - aFirst + 1, bLast - bFirst + 1);
+    return overlap > maxOverlap * shorter;
+}
+
+/**
+ * The best non-overlapping matches of one take, kept incrementally: a new match that
+ * overlaps a better one is dropped, otherwise it replaces the worse ones it overlaps.
+ */
+class TakeBest {
+public:
+    TakeBest(int k, double maxOverlap) : mK(std::max(1, k)), mMaxOverlap(maxOverlap) { mItems.reserve(static_cast<size_t>(mK) + 1); }
+
+    float threshold() const { return static_cast<int>(mItems.size()) >= mK ? mItems.back().distance : kInf; }
+
+    void offer(const SimilarityMatch &m)
+    {
+        for (const SimilarityMatch &a : mItems)
+            if (a.distance <= m.distance && overlapsTooMuch(a.first, a.last, m.first, m.last, mMaxOverlap))
+                return;
+        mItems.erase(std::remove_if(mItems.begin(), mItems.end(),
+                                    [&](const SimilarityMatch &a) {
+                                        return overlapsTooMuch(a.first, a.last, m.first, m.last, mMaxOverlap);
+                                    }),
+                     mItems.end());
+        mItems.insert(std::upper_bound(mItems.begin(), mItems.end(), m), m);
+        if (static_cast<int>(mItems.size()) > mK)
+            mItems.pop_back();
+    }
+
+    const std::vector<SimilarityMatch> &items() const { return mItems; }
+
+private:
+    int mK;
+    double mMaxOverlap;
+    std::vector<SimilarityMatch> mItems;
+};
+
+/** Window lengths (samples) and the query's envelope for each. */
+struct PreparedQuery {
+    const float *samples = nullptr;
+    int n = 0;
+    int dims = 0;
+    std::vector<QueryEnvelope> envelopes;  ///< one per window length, ascending
+    int minLength = 0;
+    int maxLength = 0;
+};
+
+PreparedQuery prepareQuery(const std::vector<float> &query, int dims, const SearchOptions &options)
+{
+    PreparedQuery pq;
+    pq.samples = query.data();
+    pq.dims = dims;
+    pq.n = dims > 0 ? static_cast<int>(query.size()) / dims : 0;
+    std::vector<int> lengths;
+    const int steps = std::max(1, options.lengthSteps);
+    for (int k = 0; k < steps; ++k) {
+        const double f = steps == 1 ? 1.0
+                                    : options.minLengthFactor + (options.maxLengthFactor - options.minLengthFactor) * k / (steps - 1);
+        lengths.push_back(std::max(2, static_cast<int>(std::lround(pq.n * f))));
+    }
+    std::sort(lengths.begin(), lengths.end());
+    lengths.erase(std::unique(lengths.begin(), lengths.end()), lengths.end());
+    for (int m : lengths)
+        pq.envelopes.emplace_back(pq.samples, dims, DtwBand::make(pq.n, m, options.bandFraction));
+    pq.minLength = lengths.front();
+    pq.maxLength = lengths.back();
+    return pq;
+}
+
+/** Samples [a, b) lying wholly inside frames [first, last]. */
+void sampleRange(const FeatureSequence &seq, int first, int last, int &a, int &b)
+{
+    const int step = std::max(1, seq.step);
+    a = std::clamp((first - seq.firstFrame + step - 1) / step, 0, seq.length);
+    if (first < seq.firstFrame)
+        a = 0;
+    b = std::clamp((last + 1 - seq.firstFrame) / step, 0, seq.length);
+    if (last >= seq.frameCount - 1)
+        b = seq.length;  // the trailing partial sample belongs to the last clip
+}
+
+} // namespace
+
+std::vector<float> SimilaritySearch::querySequence(const SimilarityQuery &query, QString *error) const
+{
+    auto fail = [&](const QString &why) {
+        if (error)
+            *error = why;
+        return std::vector<float>{};
+    };
+    if (query.take < 0 || query.take >= mLibrary.takeCount())
+        return fail(QCoreApplication::translate("Similarity", "There is no take %1.").arg(query.take + 1));
+    const FeatureSequence &seq = mLibrary.take(query.take).sequence;
+    if (seq.length == 0)
+        return fail(QCoreApplication::translate("Similarity", "Take %1 has no bone-angle features.").arg(mLibrary.take(query.take).name));
+    if (query.first < 0 || query.last < query.first || query.last >= seq.frameCount)
+        return fail(QCoreApplication::translate("Similarity", "Frames %1-%2 are not inside the take (0-%3).")
+                        .arg(query.first).arg(query.last).arg(seq.frameCount - 1));
+    std::vector<float> out;
+    for (int s = 0; s < seq.length; ++s) {
+        const int centre = seq.frameOfSample(s) + (seq.step - 1) / 2;
+        if (centre >= query.first && centre <= query.last)
+            out.insert(out.end(), seq.sample(s), seq.sample(s) + seq.dims);
+    }
+    if (static_cast<int>(out.size()) < 2 * seq.dims)
+        return fail(QCoreApplication::translate("Similarity", "The range is too short to search for: select at least %1 frames.")
+                        .arg(2 * seq.step));
+    return out;
+}
+
+std::vector<SimilarityMatch> SimilaritySearch::run(const SimilarityQuery &query, const SearchOptions &options,
+                                                   const ResultCallback &onTake, const std::atomic<bool> *cancel,
+                                                   QString *error) const
+{
+    const std::vector<float> q = querySequence(query, error);
+    if (q.empty())
+        return {};
+    return runSequence(q, query.take, query.first, query.last, options, onTake, cancel);
+}
+
+std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<float> &query, int queryTake, int queryFirst,
+                                                           int queryLast, const SearchOptions &options,
+                                                           const ResultCallback &onTake,
+                                                           const std::atomic<bool> *cancel) const
+{
+    int dims = 0;
+    for (int t = 0; t < mLibrary.takeCount() && dims == 0; ++t)
+        dims = mLibrary.take(t).sequence.dims;
+    if (dims == 0 || query.size() < static_cast<size_t>(2 * dims) || query.size() % static_cast<size_t>(dims) != 0)
+        return {};
+    const PreparedQuery pq = prepareQuery(query, dims, options);
+    const int topK = std::max(1, options.topK);
+
+    std::vector<int> takes = options.takes;
+    if (takes.empty()) {
+        takes.resize(static_cast<size_t>(mLibrary.takeCount()));
+        std::iota(takes.begin(), takes.end(), 0);
+    }
+    takes.erase(std::remove_if(takes.begin(), takes.end(), [&](int t) { return t < 0 || t >= mLibrary.takeCount(); }),
+                takes.end());
+
+    QMutex mutex;
+    std::vector<SimilarityMatch> merged;
+    std::atomic<float> globalThreshold{kInf};
+    int done = 0;
+    const int total = static_cast<int>(takes.size());
+    auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
+
+    auto searchTake = [&](int takeIndex) {
+        const LibraryTake &take = mLibrary.take(takeIndex);
+        const FeatureSequence &seq = take.sequence;
+        TakeBest best(topK, options.maxOverlap);
+        const bool queryHere = options.excludeQuery && takeIndex == queryTake;
+        auto makeMatch = [&](int f0, int f1, float distance, bool wholeClip) {
+            SimilarityMatch m;
+            m.take = takeIndex;
+            m.first = f0;
+            m.last = f1;
+            m.distance = distance;
+            m.wholeClip = wholeClip;
+            m.clip = take.cuts.clipAt((f0 + f1) / 2);
+            if (m.clip >= 0) {
+                const int cf = take.cuts.clipFirst(m.clip), cl = take.cuts.clipLast(m.clip);
+                const int ov = std::min(cl, f1) - std::max(cf, f0) + 1;
+                m.clipCoverage = static_cast<float>(std::max(0, ov)) / static_cast<float>(cl - cf + 1);
+            }
+            return m;
+        };
+        auto excluded = [&](int f0, int f1) {
+            return queryHere && overlapsTooMuch(f0, f1, queryFirst, queryLast, 0.0);
+        };
+        if (seq.length > 0 && seq.dims == dims && !cancelled()) {
+            // Regions the windows may use: the whole take, or the clips the filter accepts.
+            std::vector<std::pair<int, int>> regions;
+            std::vector<int> regionClips;
+            if (options.clipFilter) {
+                for (int c = 0; c < take.cuts.clipCount(); ++c) {
+                    if (!options.clipFilter(takeIndex, c))
+                        continue;
+                    int a, b;
+                    sampleRange(seq, take.cuts.clipFirst(c), take.cuts.clipLast(c), a, b);
+                    if (b > a) {
+                        regions.emplace_back(a, b);
+                        regionClips.push_back(c);
+                    }
+                }
+            } else {
+                regions.emplace_back(0, seq.length);
+            }
+            BandedDtw dtw;
+            dtw.reserve(std::max(pq.maxLength, seq.length));
+            const int hop = std::max(1, static_cast<int>(std::lround(pq.n * options.hopFraction)));
+            for (const auto &[a, b] : regions) {
+                for (int s = a; s + pq.minLength <= b; s += hop) {
+                    if (cancelled())
+                        break;
+                    const float *cand = seq.sample(s);
+                    for (const QueryEnvelope &env : pq.envelopes) {
+                        const int m = env.band().m;
+                        if (s + m > b)
+                            break;
+                        const int f0 = seq.frameOfSample(s), f1 = seq.lastFrameOfSample(s + m - 1);
+                        if (excluded(f0, f1))
+                            continue;
+                        const float thr = std::min(best.threshold(), globalThreshold.load(std::memory_order_relaxed));
+                        const float thrCost = thr == kInf ? kInf : thr * static_cast<float>(pq.n + m);
+                        if (env.lowerBound(cand, thrCost) > thrCost)
+                            continue;
+                        const float c = dtw.cost(pq.samples, cand, dims, env.band(), thrCost);
+                        if (!(c <= thrCost))
+                            continue;
+                        best.offer(makeMatch(f0, f1, c / static_cast<float>(pq.n + m), false));
+                    }
+                }
+            }
+            // Whole clips of a comparable length: the natural unit for labelling.
+            if (options.includeClips && !cancelled() && take.cuts.clipCount() > 1) {
+                for (int c = 0; c < take.cuts.clipCount(); ++c) {
+                    if (options.clipFilter && !options.clipFilter(takeIndex, c))
+                        continue;
+                    const int cf = take.cuts.clipFirst(c), cl = take.cuts.clipLast(c);
+                    int a, b;
+                    sampleRange(seq, cf, cl, a, b);
+                    const int m = b - a;
+                    if (m < pq.minLength || m > pq.maxLength || excluded(cf, cl))
+                        continue;
+                    const float thr = std::min(best.threshold(), globalThreshold.load(std::memory_order_relaxed));
+                    const float thrCost = thr == kInf ? kInf : thr * static_cast<float>(pq.n + m);
+                    const float cost = dtw.cost(pq.samples, seq.sample(a), dims, DtwBand::make(pq.n, m, options.bandFraction), thrCost);
+                    if (cost <= thrCost) {
+                        SimilarityMatch match = makeMatch(cf, cl, cost / static_cast<float>(pq.n + m), true);
+                        match.clip = c;
+                        match.clipCoverage = 1.0f;
+                        best.offer(match);
+                    }
+                }
+            }
+        }
+        QMutexLocker lock(&mutex);
+        merged.insert(merged.end(), best.items().begin(), best.items().end());
+        std::sort(merged.begin(), merged.end());
+        if (static_cast<int>(merged.size()) > topK)
+            merged.resize(static_cast<size_t>(topK));
+        if (static_cast<int>(merged.size()) == topK)
+            globalThreshold.store(merged.back().distance, std::memory_order_relaxed);
+        ++done;
+        if (onTake)
+            onTake(takeIndex, best.items(), done, total);
+    };
+    QtConcurrent::blockingMap(takes, searchTake);
+    return merged;
+}
+
+} // namespace mocapcut
