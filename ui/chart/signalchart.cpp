@@ -121,7 +121,9 @@ SignalChart::SignalChart(QWidget *parent)
     mSnapAction->setChecked(true);
     connect(mSnapAction, &QAction::toggled, this, &SignalChart::setSnapping);
 
-    connect(mChart, &QChart::plotAreaChanged, this, [this] { updateSeries(); });
+    // Queued: updating axes from inside the chart's own layout pass leaves stale item geometry.
+    connect(mChart, &QChart::plotAreaChanged, this, [this] { mPlotCacheValid = false; }, Qt::DirectConnection);
+    connect(mChart, &QChart::plotAreaChanged, this, [this] { updateSeries(); }, Qt::QueuedConnection);
     retranslateUi();
     updateAxes();
 }
@@ -288,6 +290,10 @@ void SignalChart::updateAxes()
     const double width = std::max(50.0, mChart->plotArea().width());
     mAxisX->setTickInterval(niceStep((last - first) / (width / 90.0)));
     mAxisY->setRange(mYMin, mYMax);
+    // Painting maps every visible cut; cache the mapping instead of asking the chart each time.
+    mPlotCacheValid = false;
+    mPlotCache = computePlotRect();
+    mPlotCacheValid = true;
 }
 
 void SignalChart::updateSeries()
@@ -319,6 +325,13 @@ void SignalChart::requestRepaint()
 }
 
 QRectF SignalChart::plotRect() const
+{
+    if (mPlotCacheValid)
+        return mPlotCache;
+    return computePlotRect();
+}
+
+QRectF SignalChart::computePlotRect() const
 {
     // Derived from the series' own mapping rather than QChart::plotArea(), which can lag
     // behind the geometry the series are drawn with after a resize.
@@ -356,6 +369,7 @@ void SignalChart::setVisibleRange(double first, double last)
 
 void SignalChart::resizeEvent(QResizeEvent *event)
 {
+    mPlotCacheValid = false;
     QChartView::resizeEvent(event);
     updateSeries();
 }

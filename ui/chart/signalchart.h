@@ -129,6 +129,7 @@ private:
     void updateSeries();
     void updateAxes();
     void updateYRange();
+    QRectF computePlotRect() const;
     void connectDocument();
     void requestRepaint();
     int frameAtClamped(double x) const;
@@ -160,6 +161,8 @@ private:
     ChartViewport mRange;
     double mYMin = 0.0;
     double mYMax = 1.0;
+    QRectF mPlotCache;
+    bool mPlotCacheValid = false;
 
     int mPlayhead = 0;
     int mSelectedClip = -1;
