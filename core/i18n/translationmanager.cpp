@@ -199,6 +199,9 @@ bool TranslationManager::setLanguage(const QString &requested)
     mQtTranslator = std::move(qt);
     mAppTranslator = std::move(app);
     mLanguage = code;
+    // Dates and numbers shown through QLocale() follow the UI language, except that a user
+    // whose system already speaks it keeps the system's regional formats (en_GB stays en_GB).
+    QLocale::setDefault(matchLanguage(QLocale::system().name()) == code ? QLocale::system() : QLocale(code));
     emit languageChanged(code);
     return true;
 }

@@ -69,6 +69,8 @@ public:
      * Installs the translators of code (any name matchLanguage() accepts). Returns false, and
      * leaves the current language installed, when code is unknown or its catalogue fails to load.
      * Qt's own catalogue is optional: without qt6-translations-l10n only Qt's dialogs stay English.
+     * Also sets QLocale's default to the language (dates in messages), or to the system locale
+     * when that already speaks it.
      */
     bool setLanguage(const QString &code);
     /** The installed language code; empty before the first setLanguage(). */

@@ -559,7 +559,9 @@ void TstTranslations::switchingEmitsAndRestores()
     QVERIFY(tm.setLanguage(QStringLiteral("zh_CN")));   // no change, no signal
     QVERIFY(!tm.setLanguage(QStringLiteral("fr")));     // unknown: keeps Chinese
     QCOMPARE(tm.language(), QStringLiteral("zh_CN"));
+    QCOMPARE(QLocale().language(), QLocale::Chinese); // dates in messages follow the UI
     QVERIFY(tm.setLanguage(QStringLiteral("en")));
+    QVERIFY(QLocale().language() != QLocale::Chinese);
     QCOMPARE(spy.count(), 2);
     QCOMPARE(spy.at(0).at(0).toString(), QStringLiteral("zh_CN"));
     QCOMPARE(spy.at(1).at(0).toString(), QStringLiteral("en"));
