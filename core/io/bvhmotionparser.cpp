@@ -15,6 +15,7 @@
 
 #ifdef __linux__
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace mocapcut::bvh {
@@ -118,6 +119,46 @@ const char *nextLineStart(const char *p, const char *e)
     return p;
 }
 
+/**
+ * With MotionParseOptions::releaseInput: drops the whole pages of [released, upTo) from
+ * the resident set and advances released. The pages stay in the page cache.
+ */
+void releaseParsed(const MotionParseOptions &o, const char *&released, const char *upTo)
+{
+#ifdef __linux__
+    if (!o.releaseInput)
+        return;
+    static const uintptr_t page = uintptr_t(sysconf(_SC_PAGESIZE));
+    const uintptr_t from = (reinterpret_cast<uintptr_t>(released) + page - 1) & ~(page - 1);
+    const uintptr_t to = reinterpret_cast<uintptr_t>(upTo) & ~(page - 1);
+    if (to > from) {
+        madvise(reinterpret_cast<void *>(from), to - from, MADV_DONTNEED);
+        released = reinterpret_cast<const char *>(to);
+    }
+#else
+    (void)o;
+    (void)released;
+    (void)upTo;
+#endif
+}
+
+/** countLines in 1 MB slices, releasing each slice after it was counted (see releaseParsed). */
+qint64 countLinesReleasing(const MotionParseOptions &o, const char *b, const char *e)
+{
+    if (!o.releaseInput)
+        return countLines(b, e);
+    qint64 n = 0;
+    const char *released = b;
+    for (const char *p = b; p < e;) {
+        // Slices end just after a line break, so their counts add up exactly.
+        const char *q = e - p > BvhMotionParser::progressStep ? nextLineStart(p + BvhMotionParser::progressStep, e) : e;
+        n += countLines(p, q);
+        releaseParsed(o, released, q);
+        p = q;
+    }
+    return n;
+}
+
 bool reportProgress(const MotionParseOptions &o, qint64 done)
 {
     return !o.progress || !*o.progress || (*o.progress)(o.progressOffset + done, o.progressTotal);
@@ -164,6 +205,7 @@ bool parseSingle(const char *begin, const char *end, const MotionParseOptions &o
     }
     const char *p = begin;
     const char *checkpoint = begin + BvhMotionParser::progressStep;
+    const char *released = begin;
     qint64 rows = 0;
     for (;;) {
         const Stop stop = parseRows(p, end, checkpoint, data.data(), ch, rows, capacity, error);
@@ -172,6 +214,7 @@ bool parseSingle(const char *begin, const char *end, const MotionParseOptions &o
         if (stop == Stop::Error)
             return false;
         if (stop == Stop::Checkpoint) {
+            releaseParsed(o, released, p);
             if (!reportProgress(o, p - begin)) {
                 error = {MotionError::Kind::Cancelled, p, rows, 0};
                 return false;
@@ -284,10 +327,12 @@ bool runOnThreads(int n, Fn fn, const MotionParseOptions &o, qint64 totalBytes,
     return true;
 }
 
-void parsePiece(Piece &piece, int index, float *out, int ch, std::atomic<int> &stopBelow, WorkerSync &sync)
+void parsePiece(Piece &piece, int index, float *out, const MotionParseOptions &o, std::atomic<int> &stopBelow, WorkerSync &sync)
 {
+    const int ch = o.channels;
     const char *p = piece.begin;
     const char *checkpoint = p + BvhMotionParser::progressStep;
+    const char *released = p;
     qint64 rows = 0;
     float *dst = out + piece.offset * ch;
     for (;;) {
@@ -299,6 +344,7 @@ void parsePiece(Piece &piece, int index, float *out, int ch, std::atomic<int> &s
             // An earlier piece failed (its error wins) or the user cancelled.
             if (stopBelow.load(std::memory_order_relaxed) < index)
                 break;
+            releaseParsed(o, released, p);
             sync.stepPassed();
             checkpoint = p + BvhMotionParser::progressStep;
             continue;
@@ -335,7 +381,7 @@ bool parseParallel(const char *begin, const char *end, const MotionParseOptions 
     // Pass 1: an exact upper bound of rows per piece, so each piece knows where its rows go.
     if (!runOnThreads(n, [&](int i, WorkerSync &) {
             Piece &pc = pieces[i];
-            pc.bound = std::min(countLines(pc.begin, pc.end), BvhMotionParser::rowBound(pc.end - pc.begin, ch));
+            pc.bound = std::min(countLinesReleasing(o, pc.begin, pc.end), BvhMotionParser::rowBound(pc.end - pc.begin, ch));
         }, MotionParseOptions{}, size, stopBelow, cancelled, pieces))
         return false;
     qint64 total = 0;
@@ -353,7 +399,7 @@ bool parseParallel(const char *begin, const char *end, const MotionParseOptions 
 
     // Pass 2: parse every piece into its slot.
     float *out = data.data();
-    if (!runOnThreads(n, [&](int i, WorkerSync &sync) { parsePiece(pieces[i], i, out, ch, stopBelow, sync); }, o, size,
+    if (!runOnThreads(n, [&](int i, WorkerSync &sync) { parsePiece(pieces[i], i, out, o, stopBelow, sync); }, o, size,
                       stopBelow, cancelled, pieces))
         return false;
     handled = true;

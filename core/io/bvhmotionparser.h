@@ -36,6 +36,13 @@ struct MotionParseOptions {
     const ProgressCallback *progress = nullptr;
     qint64 progressOffset = 0;   ///< bytes before the MOTION rows (progress is reported file-wide)
     qint64 progressTotal = 0;
+    /**
+     * The text is a read-only file mapping: pages already parsed may be dropped from
+     * the resident set (they fault back in from the file if read again, e.g. to locate
+     * an error). Keeps the peak memory of a 330 MB take near its float data instead of
+     * text + floats. Never set it for heap memory.
+     */
+    bool releaseInput = false;
 };
 
 /**

@@ -401,7 +401,7 @@ QString motionMessage(const MotionError &e, int channels, qint64 frameLimit, con
 }
 
 bool parseBvh(const char *data, qint64 size, const QString &displayName, Take &out, LoadError &error,
-              const ProgressCallback &progress, const ReadLimits &limits)
+              const ProgressCallback &progress, const ReadLimits &limits, bool mappedFile = false)
 {
     error = LoadError();
     error.file = displayName;
@@ -430,6 +430,7 @@ bool parseBvh(const char *data, qint64 size, const QString &displayName, Take &o
     options.progress = &progress;
     options.progressOffset = header.motionBegin - data;
     options.progressTotal = size;
+    options.releaseInput = mappedFile;
     std::vector<float> values;
     qint64 frames = 0;
     MotionError motionError;
@@ -491,7 +492,7 @@ bool BvhReader::readFile(const QString &path, Take &out, LoadError &error,
     if (size > 0) {
         // Mapping avoids copying hundreds of MB; the parser reads the pages once, in order.
         if (const uchar *mapped = file.map(0, size)) {
-            ok = parseBvh(reinterpret_cast<const char *>(mapped), size, path, out, error, progress, limits);
+            ok = parseBvh(reinterpret_cast<const char *>(mapped), size, path, out, error, progress, limits, true);
             file.unmap(const_cast<uchar *>(mapped));
         } else {
             const QByteArray bytes = file.read(size); // not mappable (e.g. a pipe): one copy
