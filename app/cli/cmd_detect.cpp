@@ -2,14 +2,27 @@
 #include "clicommand.h"
 #include "clitake.h"
 
+#include "analysis/bonemap.h"
 #include "analysis/detector.h"
+#include "analysis/featureextractor.h"
+#include "io/takereader.h"
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QDirIterator>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMutex>
+#include <QThread>
+#include <QThreadPool>
+#include <QWaitCondition>
+
+#include <algorithm>
+#include <optional>
+#include <vector>
 
 namespace mocapcut::cli {
 namespace {
@@ -98,6 +111,134 @@ QString toTable(const Result &r)
     return text;
 }
 
+/**
+ * Expands directories among the arguments into the .bvh and .amc files below them
+ * (recursively, sorted by path so the order is reproducible); files are kept as given.
+ */
+QStringList expandInputs(const QStringList &args)
+{
+    QStringList files;
+    for (const QString &arg : args) {
+        if (!QFileInfo(arg).isDir()) {
+            files << arg;
+            continue;
+        }
+        QStringList found;
+        QDirIterator it(arg, {QStringLiteral("*.bvh"), QStringLiteral("*.BVH"), QStringLiteral("*.amc"), QStringLiteral("*.AMC")},
+                        QDir::Files, QDirIterator::Subdirectories);
+        while (it.hasNext())
+            found << it.next();
+        found.sort();
+        files << found;
+    }
+    return files;
+}
+
+/** What one batch job produced: the text for stdout, or the error lines for stderr. */
+struct JobOutput {
+    QByteArray out;
+    QString err;
+};
+
+/**
+ * One take of a batch, run on a worker thread. Same steps as the sequential loop,
+ * but errors are returned instead of printed so lines of different takes never
+ * interleave, and the reader gets one thread (the batch already fills the cores).
+ */
+JobOutput detectOne(const QString &path, const DetectionParams &params, const Detector *detector, bool json, bool jsonLines)
+{
+    JobOutput job;
+    Result r;
+    r.file = path;
+    r.params = params;
+    QElapsedTimer timer;
+    timer.start();
+    Take take;
+    LoadError loadError;
+    ReadLimits limits;
+    limits.maxThreads = 1;
+    if (!readTake(path, take, loadError, {}, limits)) {
+        job.err = loadError.toString() + QLatin1Char('\n');
+        return job;
+    }
+    r.loadMs = timer.nsecsElapsed() / 1e6;
+    timer.restart();
+    const BoneMapResult map = detectBoneMap(take.skeleton);
+    if (!map.ok()) {
+        job.err = QCoreApplication::translate("Cli", "%1: %2\n").arg(path, map.message);
+        return job;
+    }
+    FeatureSignal features;
+    QString featureError;
+    if (!computeFeatures(take, map.map, features, &featureError)) {
+        job.err = QCoreApplication::translate("Cli", "%1: %2\n").arg(path, featureError);
+        return job;
+    }
+    const DetectionOutput output = detector->detect(features, params);
+    r.analysisMs = timer.nsecsElapsed() / 1e6;
+    r.frames = take.motion.frameCount();
+    r.frameTime = take.motion.frameTime();
+    r.candidates = output.candidates;
+    if (!json)
+        job.out = toTable(r).toUtf8();
+    else if (jsonLines)
+        job.out = QJsonDocument(toJson(r)).toJson(QJsonDocument::Compact) + '\n';
+    else
+        job.out = QJsonDocument(toJson(r)).toJson(QJsonDocument::Indented);
+    return job;
+}
+
+/**
+ * --jobs N: the takes run on a private pool of N threads. Results are printed in
+ * INPUT order (a finished take waits until all earlier ones are printed), so the
+ * output of a batch is the same whatever N; the progress line "[k/n] name" goes to
+ * stderr in completion order, with the error lines of a failing take just before it.
+ */
+int runBatch(const QStringList &files, int jobs, const DetectionParams &params, const Detector *detector, bool json, bool jsonLines)
+{
+    const int n = static_cast<int>(files.size());
+    std::vector<std::optional<JobOutput>> results(static_cast<size_t>(n));
+    QMutex mutex;
+    QWaitCondition finished;
+    int done = 0;
+    QThreadPool pool;
+    pool.setMaxThreadCount(jobs);
+    for (int i = 0; i < n; ++i) {
+        pool.start([&, i] {
+            JobOutput job = detectOne(files[i], params, detector, json, jsonLines);
+            QMutexLocker lock(&mutex);
+            ++done;
+            writeErr(job.err + QStringLiteral("[%1/%2] %3\n").arg(done).arg(n).arg(QFileInfo(files[i]).fileName()));
+            std::fflush(stderr);
+            results[static_cast<size_t>(i)] = std::move(job);
+            finished.wakeAll();
+        });
+    }
+    int exitCode = ExitOk;
+    bool firstTable = true;
+    for (int i = 0; i < n; ++i) {
+        JobOutput job;
+        {
+            QMutexLocker lock(&mutex);
+            while (!results[static_cast<size_t>(i)])
+                finished.wait(&mutex);
+            job = std::move(*results[static_cast<size_t>(i)]);
+            results[static_cast<size_t>(i)].reset(); // release the text early in a long batch
+        }
+        if (job.out.isEmpty()) {
+            exitCode = ExitBadInput;
+            continue;
+        }
+        if (!json && !firstTable)
+            writeOut(QByteArrayLiteral("\n"));
+        writeOut(job.out);
+        std::fflush(stdout);
+        firstTable = false;
+    }
+    pool.waitForDone();
+    return exitCode;
+}
+
 class DetectCommand : public CliCommand {
 public:
     QString name() const override { return QStringLiteral("detect"); }
@@ -116,6 +257,9 @@ public:
                                             QCoreApplication::translate("Cli", "Print JSON: one indented object for one file, one object per line for several.")));
         parser.addOption(QCommandLineOption(QStringLiteral("jsonl"),
                                             QCoreApplication::translate("Cli", "Print JSON Lines: one compact object per file and line.")));
+        parser.addOption(QCommandLineOption(QStringLiteral("jobs"),
+                                            QCoreApplication::translate("Cli", "Process N takes in parallel (0 = one per core) with a progress line per take on stderr; results stay in input order."),
+                                            QStringLiteral("N")));
     }
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
@@ -125,12 +269,25 @@ public:
         if (const int code = detectionParamsFromOptions(parser, params))
             return code;
         const Detector *detector = Detector::find(params.method);
-        const bool jsonLines = parser.isSet(QStringLiteral("jsonl")) || (parser.isSet(QStringLiteral("json")) && context.files.size() > 1);
+        const QStringList files = expandInputs(context.files);
+        if (files.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "no .bvh or .amc takes found in %1").arg(context.files.join(QLatin1String(", "))));
+        const bool jsonLines = parser.isSet(QStringLiteral("jsonl")) || (parser.isSet(QStringLiteral("json")) && files.size() > 1);
         const bool json = jsonLines || parser.isSet(QStringLiteral("json"));
+        if (parser.isSet(QStringLiteral("jobs"))) {
+            bool ok = false;
+            int jobs = parser.value(QStringLiteral("jobs")).toInt(&ok);
+            if (!ok || jobs < 0 || jobs > 256)
+                return usageError(QCoreApplication::translate("Cli", "--jobs must be a whole number from 0 to 256, not '%1'")
+                                      .arg(parser.value(QStringLiteral("jobs"))));
+            if (jobs == 0)
+                jobs = std::max(1, QThread::idealThreadCount());
+            return runBatch(files, jobs, params, detector, json, jsonLines);
+        }
 
         int exitCode = ExitOk;
         bool firstTable = true;
-        for (const QString &path : context.files) {
+        for (const QString &path : files) {
             Result r;
             r.file = path;
             r.params = params;
