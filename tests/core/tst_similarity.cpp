@@ -16,6 +16,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QRandomGenerator>
 #include <QtTest>
 
@@ -125,6 +126,7 @@ private slots:
     void invalidQueriesAreRefused();
     void labelAllMatchesIsOneMacroPerTake();
     void suggestLabels();
+    void cliSimilar();
 
 private:
     /** Ground-truth label of frames [first, last] of a take: the label covering >= half of it, or empty. */
@@ -655,6 +657,42 @@ void TestSimilarity::suggestLabels()
     // The threshold leaves out the doubtful ones.
     options.maxDistance = all[all.size() / 2].distance;
     QVERIFY(suggester.suggest(options).size() < all.size());
+}
+
+void TestSimilarity::cliSimilar()
+{
+#ifndef MOCAPCUT_CLI_PATH
+    QSKIP("mocapcut-cli is not built");
+#else
+    const QString dir = QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/");
+    QProcess cli;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("LANG"), QStringLiteral("C"));
+    cli.setProcessEnvironment(env);
+    cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), dir + QStringLiteral("14_14.bvh"),
+                                                 QStringLiteral("--take"), QStringLiteral("13_29"), QStringLiteral("--range"),
+                                                 QStringLiteral("1:468"), QStringLiteral("--top"), QStringLiteral("3"), QStringLiteral("--json")});
+    QVERIFY(cli.waitForFinished(30000));
+    QCOMPARE(cli.exitCode(), 0);
+    const QJsonObject root = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
+    const QJsonArray matches = root.value(QStringLiteral("matches")).toArray();
+    QCOMPARE(matches.size(), 3);
+    const QJsonObject best = matches.first().toObject();
+    QCOMPARE(best.value(QStringLiteral("take")).toString(), QStringLiteral("14_14"));
+    QCOMPARE(truthLabel(QStringLiteral("14_14"), best.value(QStringLiteral("first")).toInt(), best.value(QStringLiteral("last")).toInt()),
+             QStringLiteral("JumpJack"));
+    QVERIFY(matches[1].toObject().value(QStringLiteral("distance")).toDouble() >= best.value(QStringLiteral("distance")).toDouble());
+    // Usage errors exit 1, unreadable input 2.
+    cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), QStringLiteral("--range"), QStringLiteral("9:3")});
+    QVERIFY(cli.waitForFinished(30000));
+    QCOMPARE(cli.exitCode(), 1);
+    cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), QStringLiteral("--range"), QStringLiteral("1:5000")});
+    QVERIFY(cli.waitForFinished(30000));
+    QCOMPARE(cli.exitCode(), 2);
+    cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), dir + QStringLiteral("nope.bvh"), QStringLiteral("--range"), QStringLiteral("1:50")});
+    QVERIFY(cli.waitForFinished(30000));
+    QCOMPARE(cli.exitCode(), 2);
+#endif
 }
 
 QTEST_GUILESS_MAIN(TestSimilarity)

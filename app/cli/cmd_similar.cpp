@@ -1,0 +1,180 @@
+// mocapcut-cli similar PROJECT|FILE... --take T --range A:B [--top K] [--json]:
+// content-based retrieval of the stretches most similar to a frame range.
+#include "clicommand.h"
+#include "clitake.h"
+
+#include "document/project.h"
+#include "io/projectloader.h"
+#include "retrieval/similaritysearch.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <memory>
+
+namespace mocapcut::cli {
+namespace {
+
+/** Reads "A:B" (inclusive frames). */
+bool parseRange(const QString &text, int &first, int &last)
+{
+    const QStringList parts = text.split(QLatin1Char(':'));
+    if (parts.size() != 2)
+        return false;
+    bool okA = false, okB = false;
+    first = parts[0].trimmed().toInt(&okA);
+    last = parts[1].trimmed().toInt(&okB);
+    return okA && okB && first >= 0 && last >= first;
+}
+
+class SimilarCommand : public CliCommand {
+public:
+    QString name() const override { return QStringLiteral("similar"); }
+    QString summary() const override
+    {
+        return QCoreApplication::translate("Cli", "Find the stretches of a project (or of take files) most similar to a frame range, by DTW on the bone angles.");
+    }
+    QString synopsis() const override { return QStringLiteral("PROJECT|FILE..."); }
+    void addOptions(QCommandLineParser &parser) const override
+    {
+        parser.addPositionalArgument(QStringLiteral("PROJECT"),
+                                     QCoreApplication::translate("Cli", "A .mocapcut project, or one or more .bvh/.amc takes to search."));
+        parser.addOption(QCommandLineOption(QStringLiteral("take"),
+                                            QCoreApplication::translate("Cli", "The take the query range is in: name, file name or 1-based index (default: the first)."),
+                                            QStringLiteral("T")));
+        parser.addOption(QCommandLineOption(QStringLiteral("range"),
+                                            QCoreApplication::translate("Cli", "Query frames A to B (0-based, inclusive)."), QStringLiteral("A:B")));
+        parser.addOption(QCommandLineOption(QStringLiteral("top"),
+                                            QCoreApplication::translate("Cli", "Number of matches (default 10)."), QStringLiteral("K"),
+                                            QStringLiteral("10")));
+        parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "Print JSON instead of a table.")));
+    }
+
+    int run(const QCommandLineParser &parser, const CliContext &context) const override
+    {
+        if (context.files.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "similar needs a PROJECT or at least one FILE"));
+        if (!parser.isSet(QStringLiteral("range")))
+            return usageError(QCoreApplication::translate("Cli", "similar needs --range A:B"));
+        int first = 0, last = 0;
+        if (!parseRange(parser.value(QStringLiteral("range")), first, last))
+            return usageError(QCoreApplication::translate("Cli", "--range must be A:B with 0 <= A <= B, not '%1'").arg(parser.value(QStringLiteral("range"))));
+        bool okTop = false;
+        const int top = parser.value(QStringLiteral("top")).toInt(&okTop);
+        if (!okTop || top < 1)
+            return usageError(QCoreApplication::translate("Cli", "--top must be a positive number, not '%1'").arg(parser.value(QStringLiteral("top"))));
+
+        // The library: a project's takes, or the given take files.
+        SimilarityLibrary library;
+        QStringList names, paths;
+        const bool isProject = context.files.size() == 1
+            && QFileInfo(context.files.first()).suffix().compare(QLatin1String("mocapcut"), Qt::CaseInsensitive) == 0;
+        if (isProject) {
+            LoadedProject loaded;
+            LoadError error;
+            if (!loadProject(context.files.first(), loaded, error)) {
+                writeErr(error.toString() + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
+            for (const QString &w : std::as_const(loaded.warnings))
+                writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
+            Project project;
+            applyLoadedProject(project, std::move(loaded));
+            for (const MotionDocument *doc : project.takes()) {
+                library.addTake(doc->name(), doc->features(), doc->cutList());
+                names << doc->name();
+                paths << doc->source().absolutePath;
+            }
+        } else {
+            for (const QString &path : context.files) {
+                Take take;
+                if (!loadTake(path, take))
+                    return ExitBadInput;
+                auto features = std::make_shared<FeatureSignal>();
+                if (!computeTakeFeatures(path, take, *features))
+                    return ExitBadInput;
+                const QString name = QFileInfo(path).completeBaseName();
+                library.addTake(name, features, CutList(features->frameCount));
+                names << name;
+                paths << QFileInfo(path).absoluteFilePath();
+            }
+        }
+        int queryTake = 0;
+        if (parser.isSet(QStringLiteral("take"))) {
+            const QString want = parser.value(QStringLiteral("take"));
+            bool isIndex = false;
+            const int index = want.toInt(&isIndex);
+            queryTake = -1;
+            for (int i = 0; i < names.size() && queryTake < 0; ++i)
+                if ((isIndex && index == i + 1) || names[i] == want || QFileInfo(paths[i]).fileName() == want)
+                    queryTake = i;
+            if (queryTake < 0)
+                return usageError(QCoreApplication::translate("Cli", "there is no take '%1'").arg(want));
+        }
+
+        QElapsedTimer timer;
+        timer.start();
+        library.prepare();
+        const qint64 prepareMs = timer.restart();
+        SimilaritySearch search(library);
+        SearchOptions options;
+        options.topK = top;
+        QString why;
+        const std::vector<SimilarityMatch> matches = search.run({queryTake, first, last}, options, {}, nullptr, &why);
+        const qint64 searchMs = timer.elapsed();
+        if (!why.isEmpty()) {
+            writeErr(QStringLiteral("%1: %2\n").arg(paths.value(queryTake), why));
+            return ExitBadInput;
+        }
+
+        if (parser.isSet(QStringLiteral("json"))) {
+            QJsonArray list;
+            for (const SimilarityMatch &m : matches) {
+                const LibraryTake &t = library.take(m.take);
+                QJsonObject o{{QStringLiteral("take"), t.name},
+                              {QStringLiteral("takeIndex"), m.take + 1},
+                              {QStringLiteral("file"), paths.value(m.take)},
+                              {QStringLiteral("first"), m.first},
+                              {QStringLiteral("last"), m.last},
+                              {QStringLiteral("distance"), tidy(m.distance)},
+                              {QStringLiteral("wholeClip"), m.wholeClip}};
+                if (m.clip >= 0) {
+                    o.insert(QStringLiteral("clip"), m.clip + 1);
+                    o.insert(QStringLiteral("clipLabel"), t.cuts.clipAttributes(m.clip).label);
+                    o.insert(QStringLiteral("clipCoverage"), tidy(m.clipCoverage));
+                }
+                list.append(o);
+            }
+            const QJsonObject root{{QStringLiteral("query"), QJsonObject{{QStringLiteral("take"), names.value(queryTake)},
+                                                                         {QStringLiteral("first"), first},
+                                                                         {QStringLiteral("last"), last}}},
+                                   {QStringLiteral("takes"), library.takeCount()},
+                                   {QStringLiteral("prepareMs"), prepareMs},
+                                   {QStringLiteral("searchMs"), searchMs},
+                                   {QStringLiteral("matches"), list}};
+            writeOut(QJsonDocument(root).toJson(QJsonDocument::Indented));
+            return ExitOk;
+        }
+        QString text = QCoreApplication::translate("Cli", "rank  distance  take  frames  clip") + QLatin1Char('\n');
+        int rank = 0;
+        for (const SimilarityMatch &m : matches) {
+            const LibraryTake &t = library.take(m.take);
+            const QString clip = m.clip < 0 ? QStringLiteral("-")
+                                            : QCoreApplication::translate("Cli", "%1 %2").arg(m.clip + 1).arg(t.cuts.clipAttributes(m.clip).label);
+            text += QStringLiteral("%1  %2  %3  %4-%5  %6\n").arg(++rank, 4).arg(double(m.distance), 8, 'f', 4)
+                        .arg(t.name).arg(m.first).arg(m.last).arg(clip.trimmed());
+        }
+        text += QCoreApplication::translate("Cli", "%n take(s) searched in %1 ms", nullptr, library.takeCount()).arg(searchMs) + QLatin1Char('\n');
+        writeOut(text);
+        return ExitOk;
+    }
+};
+
+const CliRegistration<SimilarCommand> registration;
+
+} // namespace
+} // namespace mocapcut::cli
