@@ -1,0 +1,341 @@
+#include "similaritypanel.h"
+
+#include "commands/labelmatchescommand.h"
+#include "document/project.h"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
+
+namespace mocapcut {
+namespace {
+constexpr int kRoleIndex = Qt::UserRole + 1;
+}
+
+SimilarityPanel::SimilarityPanel(QWidget *parent)
+    : QWidget(parent)
+    , mQueryLabel(new QLabel(this))
+    , mTopLabel(new QLabel(this))
+    , mTop(new QSpinBox(this))
+    , mFind(new QPushButton(this))
+    , mCancel(new QPushButton(this))
+    , mProgress(new QLabel(this))
+    , mResults(new QTreeWidget(this))
+    , mLabel(new QLineEdit(this))
+    , mLabelAll(new QPushButton(this))
+    , mSuggest(new QPushButton(this))
+    , mAccept(new QPushButton(this))
+{
+    setObjectName(QStringLiteral("similarityPanel"));
+    mFind->setObjectName(QStringLiteral("findSimilar"));
+    mCancel->setObjectName(QStringLiteral("cancelSearch"));
+    mResults->setObjectName(QStringLiteral("similarityResults"));
+    mLabel->setObjectName(QStringLiteral("matchLabel"));
+    mLabelAll->setObjectName(QStringLiteral("labelAllMatches"));
+    mSuggest->setObjectName(QStringLiteral("suggestLabels"));
+    mAccept->setObjectName(QStringLiteral("acceptSuggestions"));
+    mTop->setRange(1, 200);
+    mTop->setValue(10);
+    mQueryLabel->setWordWrap(true);
+    mResults->setColumnCount(4);
+    mResults->setRootIsDecorated(false);
+    mResults->setUniformRowHeights(true);
+    mResults->header()->setStretchLastSection(true);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(mQueryLabel);
+    auto *row = new QHBoxLayout;
+    row->addWidget(mTopLabel);
+    row->addWidget(mTop);
+    row->addWidget(mFind);
+    row->addWidget(mCancel);
+    layout->addLayout(row);
+    layout->addWidget(mProgress);
+    layout->addWidget(mResults, 1);
+    auto *labelRow = new QHBoxLayout;
+    labelRow->addWidget(mLabel, 1);
+    labelRow->addWidget(mLabelAll);
+    layout->addLayout(labelRow);
+    auto *suggestRow = new QHBoxLayout;
+    suggestRow->addWidget(mSuggest);
+    suggestRow->addWidget(mAccept);
+    layout->addLayout(suggestRow);
+
+    connect(mFind, &QPushButton::clicked, this, &SimilarityPanel::findSimilar);
+    connect(mCancel, &QPushButton::clicked, this, &SimilarityPanel::cancel);
+    connect(mLabelAll, &QPushButton::clicked, this, &SimilarityPanel::labelAllMatches);
+    connect(mLabel, &QLineEdit::textChanged, this, &SimilarityPanel::updateButtons);
+    connect(mSuggest, &QPushButton::clicked, this, &SimilarityPanel::suggestLabels);
+    connect(mAccept, &QPushButton::clicked, this, &SimilarityPanel::acceptSuggestions);
+    connect(mResults, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem *item, int) { onItemActivated(item); });
+    connect(mResults, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem *item, int) { onItemActivated(item); });
+    connect(&mSearchWatcher, &QFutureWatcherBase::finished, this, &SimilarityPanel::onSearchFinished);
+    connect(&mSuggestWatcher, &QFutureWatcherBase::finished, this, &SimilarityPanel::onSuggestFinished);
+    retranslateUi();
+    updateButtons();
+}
+
+SimilarityPanel::~SimilarityPanel()
+{
+    // The jobs read the library snapshot they share; stop them before the watchers go.
+    if (mCancelFlag)
+        *mCancelFlag = true;
+    mSearchWatcher.waitForFinished();
+    mSuggestWatcher.waitForFinished();
+}
+
+void SimilarityPanel::setProject(Project *project)
+{
+    if (mProject == project)
+        return;
+    cancel();
+    mProject = project;
+    mMatches.clear();
+    mSuggestions.clear();
+    mQueryTake = -1;
+    showMatches();
+    retranslateUi();
+    updateButtons();
+}
+
+void SimilarityPanel::setQuery(int takeIndex, int first, int last)
+{
+    mQueryTake = takeIndex;
+    mQueryFirst = first;
+    mQueryLast = last;
+    retranslateUi();
+    updateButtons();
+}
+
+bool SimilarityPanel::isSearching() const
+{
+    return mSearchWatcher.isRunning() || mSuggestWatcher.isRunning();
+}
+
+std::shared_ptr<SimilarityLibrary> SimilarityPanel::snapshot() const
+{
+    return std::make_shared<SimilarityLibrary>(SimilarityLibrary::fromProject(*mProject));
+}
+
+void SimilarityPanel::findSimilar()
+{
+    if (!mProject || mQueryTake < 0 || isSearching())
+        return;
+    mLibrary = snapshot();
+    mCancelFlag = std::make_shared<std::atomic<bool>>(false);
+    const quint64 generation = ++mGeneration;
+    mMatches.clear();
+    mShowingSuggestions = false;
+    showMatches();
+    SearchOptions options;
+    options.topK = mTop->value();
+    QString why;
+    SimilaritySearch probe(*mLibrary);
+    if (probe.querySequence({mQueryTake, mQueryFirst, mQueryLast}, &why).empty()) {
+        emit message(why);
+        return;
+    }
+    // Each finished take is posted to the GUI thread, so the list fills while the search runs.
+    QPointer<SimilarityPanel> self(this);
+    auto onTake = [self, generation](int, const std::vector<SimilarityMatch> &m, int done, int total) {
+        QMetaObject::invokeMethod(
+            self.data(), [self, generation, m, done, total] {
+                if (self)
+                    self->addTakeMatches(generation, m, done, total);
+            },
+            Qt::QueuedConnection);
+    };
+    const auto library = mLibrary;
+    const auto flag = mCancelFlag;
+    const SimilarityQuery query{mQueryTake, mQueryFirst, mQueryLast};
+    mSearchWatcher.setFuture(QtConcurrent::run([library, flag, query, options, onTake] {
+        return SimilaritySearch(*library).run(query, options, onTake, flag.get());
+    }));
+    mProgress->setText(tr("Searching %n take(s)…", nullptr, mLibrary->takeCount()));
+    emit busyChanged(true);
+    updateButtons();
+}
+
+void SimilarityPanel::cancel()
+{
+    if (mCancelFlag)
+        *mCancelFlag = true;
+}
+
+void SimilarityPanel::addTakeMatches(quint64 generation, const std::vector<SimilarityMatch> &matches, int done, int total)
+{
+    if (generation != mGeneration)
+        return;  // a late result of a search that was replaced
+    mMatches.insert(mMatches.end(), matches.begin(), matches.end());
+    std::sort(mMatches.begin(), mMatches.end());
+    if (static_cast<int>(mMatches.size()) > mTop->value())
+        mMatches.resize(static_cast<size_t>(mTop->value()));
+    mProgress->setText(tr("Searched %1 of %n take(s)…", nullptr, total).arg(done));
+    showMatches();
+}
+
+void SimilarityPanel::onSearchFinished()
+{
+    const bool cancelled = mCancelFlag && mCancelFlag->load();
+    if (!cancelled)
+        mMatches = mSearchWatcher.result();
+    showMatches();
+    mProgress->setText(cancelled ? tr("Search cancelled; %n match(es) so far.", nullptr, static_cast<int>(mMatches.size()))
+                                 : tr("%n match(es).", nullptr, static_cast<int>(mMatches.size())));
+    emit busyChanged(false);
+    updateButtons();
+}
+
+void SimilarityPanel::showMatches()
+{
+    mResults->clear();
+    mResults->setHeaderLabels({tr("Distance"), tr("Take"), tr("Frames"), tr("Clip")});
+    for (size_t i = 0; i < mMatches.size(); ++i) {
+        const SimilarityMatch &m = mMatches[i];
+        auto *item = new QTreeWidgetItem(mResults);
+        item->setText(0, QString::number(double(m.distance), 'f', 3));
+        const LibraryTake *t = mLibrary && m.take < mLibrary->takeCount() ? &mLibrary->take(m.take) : nullptr;
+        item->setText(1, t ? t->name : QString());
+        item->setText(2, tr("%1–%2").arg(m.first).arg(m.last));
+        if (m.clip >= 0 && t) {
+            const QString label = t->cuts.clipAttributes(m.clip).label;
+            item->setText(3, label.isEmpty() ? tr("Clip %1").arg(m.clip + 1) : tr("Clip %1: %2").arg(m.clip + 1).arg(label));
+        }
+        item->setData(0, kRoleIndex, static_cast<int>(i));
+    }
+    mResults->resizeColumnToContents(0);
+    updateButtons();
+}
+
+void SimilarityPanel::onItemActivated(QTreeWidgetItem *item)
+{
+    const int i = item->data(0, kRoleIndex).toInt();
+    if (mShowingSuggestions) {
+        if (i >= 0 && i < static_cast<int>(mSuggestions.size()) && mProject) {
+            const LabelSuggestion &s = mSuggestions[static_cast<size_t>(i)];
+            if (MotionDocument *doc = mProject->take(s.take); doc && s.clip < doc->clipCount())
+                emit matchActivated(s.take, doc->clip(s.clip).first, doc->clip(s.clip).last);
+        }
+        return;
+    }
+    if (i >= 0 && i < static_cast<int>(mMatches.size()))
+        emit matchActivated(mMatches[static_cast<size_t>(i)].take, mMatches[static_cast<size_t>(i)].first,
+                            mMatches[static_cast<size_t>(i)].last);
+}
+
+void SimilarityPanel::labelAllMatches()
+{
+    const QString label = mLabel->text().trimmed();
+    if (!mProject || label.isEmpty() || mMatches.empty() || mShowingSuggestions)
+        return;
+    const LabelMatchesResult r = LabelMatches::apply(*mProject, mMatches, label);
+    emit message(tr("Labelled %n clip(s) as \"%1\"; %2 match(es) did not cover a clip.", nullptr, r.clipsLabelled)
+                     .arg(label).arg(r.skipped));
+}
+
+void SimilarityPanel::suggestLabels()
+{
+    if (!mProject || isSearching())
+        return;
+    mLibrary = snapshot();
+    mCancelFlag = std::make_shared<std::atomic<bool>>(false);
+    ++mGeneration;
+    const auto library = mLibrary;
+    const auto flag = mCancelFlag;
+    mSuggestWatcher.setFuture(QtConcurrent::run([library, flag] { return LabelSuggester(*library).suggest({}, flag.get()); }));
+    mProgress->setText(tr("Comparing unlabelled clips with labelled ones…"));
+    emit busyChanged(true);
+    updateButtons();
+}
+
+void SimilarityPanel::onSuggestFinished()
+{
+    mSuggestions = mSuggestWatcher.result();
+    mShowingSuggestions = true;
+    showSuggestions();
+    mProgress->setText(mCancelFlag && mCancelFlag->load() ? tr("Suggestions cancelled.")
+                                                          : tr("%n suggestion(s); check the ones to accept.", nullptr, static_cast<int>(mSuggestions.size())));
+    emit busyChanged(false);
+    updateButtons();
+}
+
+void SimilarityPanel::showSuggestions()
+{
+    mResults->clear();
+    mResults->setHeaderLabels({tr("Distance"), tr("Take"), tr("Clip"), tr("Suggested label")});
+    for (size_t i = 0; i < mSuggestions.size(); ++i) {
+        const LabelSuggestion &s = mSuggestions[i];
+        auto *item = new QTreeWidgetItem(mResults);
+        item->setText(0, QString::number(double(s.distance), 'f', 3));
+        item->setText(1, mLibrary ? mLibrary->take(s.take).name : QString());
+        item->setText(2, tr("Clip %1").arg(s.clip + 1));
+        item->setText(3, tr("%1 (like %2, clip %3)").arg(s.label, mLibrary ? mLibrary->take(s.sourceTake).name : QString()).arg(s.sourceClip + 1));
+        item->setCheckState(0, Qt::Checked);
+        item->setData(0, kRoleIndex, static_cast<int>(i));
+    }
+    mResults->resizeColumnToContents(0);
+}
+
+void SimilarityPanel::acceptSuggestions()
+{
+    if (!mProject || !mShowingSuggestions)
+        return;
+    std::vector<LabelSuggestion> accepted;
+    for (int r = 0; r < mResults->topLevelItemCount(); ++r) {
+        QTreeWidgetItem *item = mResults->topLevelItem(r);
+        const int i = item->data(0, kRoleIndex).toInt();
+        if (item->checkState(0) == Qt::Checked && i >= 0 && i < static_cast<int>(mSuggestions.size()))
+            accepted.push_back(mSuggestions[static_cast<size_t>(i)]);
+    }
+    const LabelMatchesResult r = LabelMatches::applySuggestions(*mProject, accepted);
+    emit message(tr("Accepted %n suggested label(s).", nullptr, r.clipsLabelled));
+    mSuggestions.clear();
+    mShowingSuggestions = false;
+    showMatches();
+}
+
+void SimilarityPanel::updateButtons()
+{
+    const bool busy = isSearching();
+    mFind->setEnabled(!busy && mProject && mQueryTake >= 0);
+    mCancel->setEnabled(busy);
+    mLabelAll->setEnabled(!busy && mProject && !mMatches.empty() && !mShowingSuggestions && !mLabel->text().trimmed().isEmpty());
+    mSuggest->setEnabled(!busy && mProject && mProject->takeCount() > 0);
+    mAccept->setEnabled(!busy && mShowingSuggestions && !mSuggestions.empty());
+}
+
+void SimilarityPanel::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void SimilarityPanel::retranslateUi()
+{
+    MotionDocument *doc = mProject && mQueryTake >= 0 ? mProject->take(mQueryTake) : nullptr;
+    mQueryLabel->setText(doc ? tr("Query: %1, frames %2–%3").arg(doc->name()).arg(mQueryFirst).arg(mQueryLast)
+                             : tr("Select a clip or a range, then press Find similar."));
+    mTopLabel->setText(tr("Matches:"));
+    mFind->setText(tr("Find similar"));
+    mCancel->setText(tr("Cancel"));
+    mLabel->setPlaceholderText(tr("Label"));
+    mLabelAll->setText(tr("Label all matches"));
+    mSuggest->setText(tr("Suggest labels"));
+    mAccept->setText(tr("Accept checked"));
+    if (mShowingSuggestions)
+        showSuggestions();
+    else
+        showMatches();
+}
+
+} // namespace mocapcut
