@@ -14,6 +14,7 @@
 #include "panels/takesview.h"
 #include "playback/playbackcontroller.h"
 #include "playback/transportbar.h"
+#include "similarity/similaritypanel.h"
 #include "skeletonview.h"
 
 #include <QApplication>
@@ -99,6 +100,19 @@ void MainWindow::createDocks()
     mUndoView = new QUndoView(mDocuments->project()->undoGroup(), this);
     mUndoView->setObjectName(QStringLiteral("undoView"));
     mHistoryDock = makeDock("historyDock", mUndoView, Qt::RightDockWidgetArea);
+    // Find similar motions: the panel tells which take/range to open, the window opens it.
+    mSimilarity = new SimilarityPanel(this);
+    mSimilarity->setProject(mDocuments->project());
+    mSimilarityDock = makeDock("similarityDock", mSimilarity, Qt::RightDockWidgetArea);
+    connect(mSimilarity, &SimilarityPanel::message, this, [this](const QString &text) { statusBar()->showMessage(text, 5000); });
+    connect(mSimilarity, &SimilarityPanel::matchActivated, this, [this](int take, int first, int last) {
+        if (MotionDocument *doc = mDocuments->project()->take(take)) {
+            mDocuments->setCurrentDocument(doc);
+            mPlayback->setRange(first, last);
+            mPlayback->setFrame(first);
+            chart()->setPlayheadFrame(first);
+        }
+    });
 
     setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
@@ -106,6 +120,8 @@ void MainWindow::createDocks()
     setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
     splitDockWidget(mTakesDock, mDetectionDock, Qt::Vertical);
     splitDockWidget(mClipsDock, mHistoryDock, Qt::Vertical);
+    tabifyDockWidget(mHistoryDock, mSimilarityDock);
+    mHistoryDock->raise();
     resizeDocks({mTakesDock, mClipsDock}, {300, 380}, Qt::Horizontal);
     resizeDocks({mChartDock}, {330}, Qt::Vertical);
     resizeDocks({mTakesDock, mDetectionDock}, {220, 300}, Qt::Vertical);
@@ -169,6 +185,14 @@ void MainWindow::createMenus()
     mEditMenu->addAction(mActions->confirmCut);
     mEditMenu->addAction(mActions->previousCut);
     mEditMenu->addAction(mActions->nextCut);
+    mEditMenu->addSeparator();
+    mFindSimilarAction = mEditMenu->addAction(QString());
+    mFindSimilarAction->setObjectName(QStringLiteral("findSimilarMotions"));
+    connect(mFindSimilarAction, &QAction::triggered, this, [this] {
+        mSimilarityDock->show();
+        mSimilarityDock->raise();
+        mSimilarity->findSimilar();
+    });
     mEditMenu->addSeparator();
     mEditMenu->addAction(mActions->preferences);
 
@@ -275,6 +299,8 @@ void MainWindow::retranslateUi()
     mTakesDock->setWindowTitle(tr("Takes"));
     mDetectionDock->setWindowTitle(tr("Detection"));
     mHistoryDock->setWindowTitle(tr("History"));
+    mSimilarityDock->setWindowTitle(tr("Similar Motions"));
+    mFindSimilarAction->setText(tr("Find Similar Motions"));
     mUndoView->setEmptyLabel(tr("<opened take>"));
     updateTitle();
     updateStatus();
@@ -303,7 +329,7 @@ void MainWindow::restoreLayout()
 void MainWindow::resetLayout()
 {
     restoreState(mDefaultState);
-    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mHistoryDock})
+    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mHistoryDock, mSimilarityDock})
         d->show();
 }
 
@@ -395,6 +421,7 @@ void MainWindow::selectClip(int index, bool seekToStart)
     mClipList->setCurrentClip(index);
     const Clip c = mDocument->clip(index);
     mPlayback->setRange(c.first, c.last);
+    mSimilarity->setQuery(mDocuments->project()->indexOf(mDocument), c.first, c.last);
     if (seekToStart) {
         mPlayback->setFrame(c.first);
         chart()->setPlayheadFrame(c.first);

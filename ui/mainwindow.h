@@ -14,6 +14,7 @@ namespace mocapcut {
 
 class ClipListView;
 class DetectionPanel;
+class SimilarityPanel;
 class DocumentController;
 class MainWindowActions;
 class MotionDocument;
@@ -92,6 +93,9 @@ private:
     QDockWidget *mDetectionDock = nullptr;
     QDockWidget *mTakesDock = nullptr;
     QDockWidget *mHistoryDock = nullptr;
+    SimilarityPanel *mSimilarity = nullptr;  // owned by the similarity helper (ui/similarity)
+    QDockWidget *mSimilarityDock = nullptr;
+    QAction *mFindSimilarAction = nullptr;
 
     QMenu *mFileMenu = nullptr;
     QMenu *mRecentMenu = nullptr;
