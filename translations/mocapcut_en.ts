@@ -71,7 +71,7 @@
     <message numerus="yes">
         <source>Frames: says %1 but %n row(s) follow; using the rows</source>
         <translation>
-            <numerusform>Frames: says %1 but %n row follow; using the rows</numerusform>
+            <numerusform>Frames: says %1 but %n row follows; using the rows</numerusform>
             <numerusform>Frames: says %1 but %n rows follow; using the rows</numerusform>
         </translation>
     </message>
@@ -90,6 +90,13 @@
         <translation>
             <numerusform>%1: %n candidate, %2 confirmed cut(s) kept</numerusform>
             <numerusform>%1: %n candidates, %2 confirmed cut(s) kept</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s) searched in %1 ms</source>
+        <translation>
+            <numerusform>%n take searched in %1 ms</numerusform>
+            <numerusform>%n takes searched in %1 ms</numerusform>
         </translation>
     </message>
 </context>
@@ -202,6 +209,78 @@
         <translation>
             <numerusform>Exported %n clip to %1</numerusform>
             <numerusform>Exported %n clips to %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::GroundTruthController</name>
+    <message numerus="yes">
+        <source>Imported %n true cut(s) for %1.</source>
+        <translation>
+            <numerusform>Imported %n true cut(s) for %1.</numerusform>
+            <numerusform>Imported %n true cut(s) for %1.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::GroundTruthPanel</name>
+    <message numerus="yes">
+        <source>%1: %n true cut(s)</source>
+        <translation>
+            <numerusform>%1: %n true cut(s)</numerusform>
+            <numerusform>%1: %n true cut(s)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::SimilarityPanel</name>
+    <message numerus="yes">
+        <source>Searching %n take(s)…</source>
+        <translation>
+            <numerusform>Searching %n take…</numerusform>
+            <numerusform>Searching %n takes…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Searched %1 of %n take(s)…</source>
+        <translation>
+            <numerusform>Searched %1 of %n take…</numerusform>
+            <numerusform>Searched %1 of %n takes…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Search cancelled; %n match(es) so far.</source>
+        <translation>
+            <numerusform>Search cancelled; %n match so far.</numerusform>
+            <numerusform>Search cancelled; %n matches so far.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n match(es).</source>
+        <translation>
+            <numerusform>%n match.</numerusform>
+            <numerusform>%n matches.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Labelled %n clip(s) as &quot;%1&quot;; %2 match(es) did not cover a clip.</source>
+        <translation>
+            <numerusform>Labelled %n clip as &quot;%1&quot;; %2 match(es) did not cover a clip.</numerusform>
+            <numerusform>Labelled %n clips as &quot;%1&quot;; %2 match(es) did not cover a clip.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n suggestion(s); check the ones to accept.</source>
+        <translation>
+            <numerusform>%n suggestion; check the ones to accept.</numerusform>
+            <numerusform>%n suggestions; check the ones to accept.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n suggested label(s).</source>
+        <translation>
+            <numerusform>Accepted %n suggested label(s).</numerusform>
+            <numerusform>Accepted %n suggested label(s).</numerusform>
         </translation>
     </message>
 </context>

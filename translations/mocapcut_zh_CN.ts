@@ -1117,6 +1117,64 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <source>--jobs must be a whole number from 0 to 256, not &apos;%1&apos;</source>
         <translation>--jobs 必须是 0 到 256 之间的整数，而不是“%1”</translation>
     </message>
+    <message>
+        <source>Find the stretches of a project (or of take files) most similar to a frame range, by DTW on the bone angles.</source>
+        <translation>在项目（或运动序列文件）中查找与某个帧范围最相似的片段，基于骨骼夹角的 DTW。</translation>
+    </message>
+    <message>
+        <source>A .mocapcut project, or one or more .bvh/.amc takes to search.</source>
+        <translation>要检索的 .mocapcut 项目，或一个或多个 .bvh/.amc 运动序列。</translation>
+    </message>
+    <message>
+        <source>The take the query range is in: name, file name or 1-based index (default: the first).</source>
+        <translation>查询范围所在的运动序列：名称、文件名或从 1 开始的序号（默认：第一个）。</translation>
+    </message>
+    <message>
+        <source>Query frames A to B (0-based, inclusive).</source>
+        <translation>查询第 A 帧到第 B 帧（从 0 开始，包含两端）。</translation>
+    </message>
+    <message>
+        <source>Number of matches (default 10).</source>
+        <translation>匹配结果的数量（默认 10）。</translation>
+    </message>
+    <message>
+        <source>Print JSON instead of a table.</source>
+        <translation>输出 JSON 而不是表格。</translation>
+    </message>
+    <message>
+        <source>similar needs a PROJECT or at least one FILE</source>
+        <translation>similar 需要一个 PROJECT 或至少一个 FILE</translation>
+    </message>
+    <message>
+        <source>similar needs --range A:B</source>
+        <translation>similar 需要 --range A:B</translation>
+    </message>
+    <message>
+        <source>--range must be A:B with 0 &lt;= A &lt;= B, not &apos;%1&apos;</source>
+        <translation>--range 必须是满足 0 &lt;= A &lt;= B 的 A:B，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--top must be a positive number, not &apos;%1&apos;</source>
+        <translation>--top 必须是正数，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>there is no take &apos;%1&apos;</source>
+        <translation>没有运动序列“%1”</translation>
+    </message>
+    <message>
+        <source>rank  distance  take  frames  clip</source>
+        <translation>排名  距离      运动序列  帧范围  运动片段</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s) searched in %1 ms</source>
+        <translation>
+            <numerusform>已检索 %n 个运动序列，用时 %1 毫秒</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1819,6 +1877,120 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     </message>
 </context>
 <context>
+    <name>mocapcut::GroundTruthController</name>
+    <message>
+        <source>Open a take before importing its ground truth.</source>
+        <translation>请先打开运动序列，再导入其真值标注。</translation>
+    </message>
+    <message>
+        <source>Import Ground Truth for %1</source>
+        <translation>为 %1 导入真值标注</translation>
+    </message>
+    <message>
+        <source>Ground truth (*.json);;All files (*)</source>
+        <translation>真值标注 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>%1: not a ground-truth file.</source>
+        <translation>%1：不是真值标注文件。</translation>
+    </message>
+    <message>
+        <source>%1: annotated for %2 frames, but take %3 has %4 frames.</source>
+        <translation>%1：标注的是 %2 帧，但运动序列 %3 有 %4 帧。</translation>
+    </message>
+    <message>
+        <source>%1: cut at frame %2 lies outside take %3 (frames 0 to %4).</source>
+        <translation>%1：第 %2 帧的分割点超出了运动序列 %3 的范围（第 0 帧到第 %4 帧）。</translation>
+    </message>
+    <message>
+        <source>Ground truth of &quot;%1&quot; imported for take &quot;%2&quot;.</source>
+        <translation>已为运动序列“%2”导入“%1”的真值标注。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n true cut(s) for %1.</source>
+        <translation>
+            <numerusform>已为 %1 导入 %n 个真值分割点。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Import Ground Truth</source>
+        <translation>导入真值标注</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::GroundTruthPanel</name>
+    <message>
+        <source>%1 (%2 deletes, %3 inserts, %4 drags)</source>
+        <translation>%1（删除 %2 次，插入 %3 次，拖动 %4 次）</translation>
+    </message>
+    <message>
+        <source>No take.</source>
+        <translation>没有运动序列。</translation>
+    </message>
+    <message>
+        <source>No ground truth for this take. Use File ▸ Import Ground Truth…</source>
+        <translation>该运动序列没有真值标注。请使用“文件 ▸ 导入真值标注…”</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n true cut(s)</source>
+        <translation>
+            <numerusform>%1：%n 个真值分割点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>%1 / %2 / %3</source>
+        <translation>%1 / %2 / %3</translation>
+    </message>
+    <message>
+        <source>Edits to reach the truth (±%1 s):</source>
+        <translation>达到真值所需的编辑（±%1 秒）：</translation>
+    </message>
+    <message>
+        <source>from the current cuts: %1</source>
+        <translation>从当前分割点开始：%1</translation>
+    </message>
+    <message>
+        <source>from the detector&apos;s candidates: %1</source>
+        <translation>从检测到的候选分割点开始：%1</translation>
+    </message>
+    <message>
+        <source>from an empty timeline: %1</source>
+        <translation>从空白时间线开始：%1</translation>
+    </message>
+    <message>
+        <source>Precision</source>
+        <translation>查准率</translation>
+    </message>
+    <message>
+        <source>Recall</source>
+        <translation>查全率</translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation>F1</translation>
+    </message>
+    <message>
+        <source>Mean offset</source>
+        <translation>平均偏移</translation>
+    </message>
+    <message>
+        <source>Matched / cuts / true</source>
+        <translation>匹配 / 分割点 / 真值</translation>
+    </message>
+    <message>
+        <source>±%1 s</source>
+        <translation>±%1 秒</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::LabelDelegate</name>
     <message>
         <source>label, e.g. walk</source>
@@ -1934,6 +2106,18 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <source>Clip %1 of %2: %3</source>
         <translation>运动片段 %1 / %2：%3</translation>
     </message>
+    <message>
+        <source>Ground Truth</source>
+        <translation>真值标注</translation>
+    </message>
+    <message>
+        <source>Similar Motions</source>
+        <translation>相似运动</translation>
+    </message>
+    <message>
+        <source>Find Similar Motions</source>
+        <translation>查找相似运动</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MainWindowActions</name>
@@ -2044,6 +2228,22 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>&amp;Undo %1</source>
         <translation>撤销 %1(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Import &amp;Ground Truth…</source>
+        <translation>导入真值标注(&amp;G)…</translation>
+    </message>
+    <message>
+        <source>Read the true cuts of the current take from a JSON file and score the cuts against them</source>
+        <translation>从 JSON 文件读取当前运动序列的真值分割点，并据此为分割点评分</translation>
+    </message>
+    <message>
+        <source>Forget Ground &amp;Truth</source>
+        <translation>清除真值标注(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Show &amp;Ground Truth</source>
+        <translation>显示真值标注(&amp;G)</translation>
     </message>
 </context>
 <context>
@@ -2234,6 +2434,131 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>Drag a cut to move it (Shift: no snapping, Esc: cancel), double click to insert, Del to delete, Enter to confirm, Ctrl+←/→ to jump between cuts; wheel zooms, dragging the background pans</source>
         <translation>拖动分割点可移动它（Shift：不吸附，Esc：取消），双击插入，Del 删除，Enter 确认，Ctrl+←/→ 在分割点之间跳转；滚轮缩放，拖动背景平移</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::SimilarityPanel</name>
+    <message numerus="yes">
+        <source>Searching %n take(s)…</source>
+        <translation>
+            <numerusform>正在检索 %n 个运动序列…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Searched %1 of %n take(s)…</source>
+        <translation>
+            <numerusform>已检索 %1 / %n 个运动序列…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Search cancelled; %n match(es) so far.</source>
+        <translation>
+            <numerusform>检索已取消；目前有 %n 个匹配结果。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n match(es).</source>
+        <translation>
+            <numerusform>%n 个匹配结果。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation>距离</translation>
+    </message>
+    <message>
+        <source>Take</source>
+        <translation>运动序列</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>帧数</translation>
+    </message>
+    <message>
+        <source>Clip</source>
+        <translation>运动片段</translation>
+    </message>
+    <message>
+        <source>%1–%2</source>
+        <translation>%1–%2</translation>
+    </message>
+    <message>
+        <source>Clip %1</source>
+        <translation>运动片段 %1</translation>
+    </message>
+    <message>
+        <source>Clip %1: %2</source>
+        <translation>运动片段 %1：%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Labelled %n clip(s) as &quot;%1&quot;; %2 match(es) did not cover a clip.</source>
+        <translation>
+            <numerusform>已将 %n 个运动片段的标签设为“%1”；%2 个匹配结果没有覆盖运动片段。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Comparing unlabelled clips with labelled ones…</source>
+        <translation>正在将未加标签的运动片段与已加标签的进行比较…</translation>
+    </message>
+    <message>
+        <source>Suggestions cancelled.</source>
+        <translation>已取消标签建议。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n suggestion(s); check the ones to accept.</source>
+        <translation>
+            <numerusform>%n 条建议；请勾选要接受的建议。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Suggested label</source>
+        <translation>建议的标签</translation>
+    </message>
+    <message>
+        <source>%1 (like %2, clip %3)</source>
+        <translation>%1（类似 %2 的运动片段 %3）</translation>
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n suggested label(s).</source>
+        <translation>
+            <numerusform>已接受 %n 个建议的标签。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Query: %1, frames %2–%3</source>
+        <translation>查询：%1，第 %2–%3 帧</translation>
+    </message>
+    <message>
+        <source>Select a clip or a range, then press Find similar.</source>
+        <translation>请选择一个运动片段或一个范围，然后单击“查找相似”。</translation>
+    </message>
+    <message>
+        <source>Matches:</source>
+        <translation>匹配结果：</translation>
+    </message>
+    <message>
+        <source>Find similar</source>
+        <translation>查找相似</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>标签</translation>
+    </message>
+    <message>
+        <source>Label all matches</source>
+        <translation>为所有匹配结果加标签</translation>
+    </message>
+    <message>
+        <source>Suggest labels</source>
+        <translation>建议标签</translation>
+    </message>
+    <message>
+        <source>Accept checked</source>
+        <translation>接受勾选的建议</translation>
     </message>
 </context>
 <context>

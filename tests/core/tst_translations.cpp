@@ -322,7 +322,7 @@ void TstTranslations::chinesePunctuation()
     QStringList problems;
     for (const TsMessage &m : std::as_const(mZh))
         for (const QString &t : m.translations)
-            if (bad.match(t).hasMatch())
+            if (bad.match(QString(t).replace(QStringLiteral(";;"), QStringLiteral(" "))).hasMatch()) // ";;" separates file filters
                 problems << describe(m.key()) + QStringLiteral(" → \"") + t + QLatin1Char('"');
     QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
 }
@@ -332,7 +332,7 @@ void TstTranslations::englishPlurals()
     const QList<TsMessage> en = readTs(QStringLiteral(MOCAPCUT_TS_EN));
     QVERIFY(!en.isEmpty());
     // Only the word counted by %n can be declined; "%2 value(s)" elsewhere has no plural form.
-    static const QRegularExpression nWord(QStringLiteral("%n [\\w-]+\\(s\\)"));
+    static const QRegularExpression nWord(QStringLiteral("%n [\\w-]+\\((s|es)\\)"));
     QStringList problems;
     for (const TsMessage &m : en) {
         if (!m.numerus)
