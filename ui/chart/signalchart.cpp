@@ -286,9 +286,18 @@ void SignalChart::updateYRange()
 void SignalChart::updateAxes()
 {
     const double first = mRange.first(), last = std::max(mRange.first() + 1.0, mRange.last());
-    mAxisX->setRange(first, last);
     const double width = std::max(50.0, mChart->plotArea().width());
-    mAxisX->setTickInterval(niceStep((last - first) / (width / 90.0)));
+    // Qt Charts lays out a label per tick on each call: applying a long range with the
+    // old small interval (or a small interval on the old long range) made millions of
+    // labels, minutes when opening a 432k-frame take. Change whichever keeps ticks few first.
+    const double interval = niceStep((last - first) / (width / 90.0));
+    if (interval >= mAxisX->tickInterval()) {
+        mAxisX->setTickInterval(interval);
+        mAxisX->setRange(first, last);
+    } else {
+        mAxisX->setRange(first, last);
+        mAxisX->setTickInterval(interval);
+    }
     mAxisY->setRange(mYMin, mYMax);
     // Painting maps every visible cut; cache the mapping instead of asking the chart each time.
     mPlotCacheValid = false;
