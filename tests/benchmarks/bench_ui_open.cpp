@@ -19,6 +19,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QImage>
 #include <QPixmap>
 
 #include <atomic>
@@ -77,7 +78,11 @@ void BM_OpenTakeToFirstPaint(benchmark::State &state)
         benchmark::DoNotOptimize(shot.cacheKey());
         state.PauseTiming();
         cuts = window->documents()->currentDocument() ? window->documents()->currentDocument()->cutCount() : 0;
-        window.reset();
+        // Close the take, then keep the window: destroying a SkeletonView crashed in its
+        // GL-context cleanup (ui/skeletonview.cpp, QOpenGLBuffer::destroy) when this was written.
+        window->documents()->newProject();
+        window->hide();
+        window.release();
         QApplication::processEvents();
         state.ResumeTiming();
     }
@@ -206,11 +211,17 @@ void BM_SkeletonViewFrameStep(benchmark::State &state)
         }
         doc = std::make_unique<MotionDocument>(std::move(data));
     }
-    SkeletonView view;
-    view.resize(800, 600);
-    view.setTake(doc->skeleton(), &doc->motion(), doc->take().upAxis, detectBoneMap(doc->skeleton()).map);
-    view.show();
-    QApplication::processEvents();
+    // One view for all runs, never destroyed: destroying a SkeletonView crashed in its
+    // GL-context cleanup (ui/skeletonview.cpp, QOpenGLBuffer::destroy) when this was written.
+    static SkeletonView *shared = nullptr;
+    if (!shared) {
+        shared = new SkeletonView;
+        shared->resize(800, 600);
+        shared->setTake(doc->skeleton(), &doc->motion(), doc->take().upAxis, detectBoneMap(doc->skeleton()).map);
+        shared->show();
+        QApplication::processEvents();
+    }
+    SkeletonView &view = *shared;
     if (!view.renderError().isEmpty()) {
         state.SkipWithError(qPrintable(view.renderError()));
         return;
@@ -220,10 +231,13 @@ void BM_SkeletonViewFrameStep(benchmark::State &state)
     for (auto _ : state) {
         view.setFrame(frame);
         frame = (frame + 1) % doc->frameCount();
-        view.repaint(); // paints now (paintGL), as a drag step or a playback tick does
+        // Renders the frame now and reads it back (so the time includes the GPU/llvmpipe work).
+        const QImage image = view.grabFramebuffer();
+        benchmark::DoNotOptimize(image.constBits());
         paintMs += view.lastPaintMs();
     }
     state.counters["paintGLms"] = paintMs / double(std::max<int64_t>(1, int64_t(state.iterations())));
+    state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SkeletonViewFrameStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 
