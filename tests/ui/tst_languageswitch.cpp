@@ -36,7 +36,7 @@ bool hasCjk(const QString &s)
 bool hasEnglishWords(QString s)
 {
     static const QRegularExpression ignore(QStringLiteral(
-        "MocapCut|BVH|ASF|AMC|OpenGL|Qt|Shift|Ctrl|Del|Enter|Esc|Home|End|Page ?(Up|Down)|Space|"
+        "MocapCut|BVH|ASF|AMC|JSON|CSV|DTW|PPCA|MMD|SHA|Hz|rad|fps|OpenGL|Qt|Shift|Ctrl|Del|Enter|Esc|Home|End|Page ?(Up|Down)|Space|"
         "\\\\t.*$|\\(&\\w\\)|&\\w+;|\\S+\\.(bvh|amc|asf|mocapcut)|[A-Za-z]:|\\bQ\\b"));
     static const QRegularExpression tags(QStringLiteral("<[^>]*>"));
     s.remove(tags);
@@ -173,6 +173,19 @@ void TstLanguageSwitch::switchAtRuntime()
         if (hasEnglishWords(t) && !t.contains(QStringLiteral("English")))
             english << t;
     QVERIFY2(english.isEmpty(), qPrintable(QStringLiteral("not retranslated: ") + english.join(QLatin1String(" | "))));
+
+    // Every action anywhere in the window (context menus, view toolbars, panels).
+    QStringList actions;
+    for (QAction *a : w.findChildren<QAction *>()) {
+        if (a->isSeparator() || a->text().isEmpty())
+            continue;
+        if (a->text().contains(QStringLiteral("English")) || a->text().contains(QStringLiteral(".bvh")))
+            continue;
+        if (hasEnglishWords(a->text()) || hasEnglishWords(a->toolTip()))
+            actions << QString::fromLatin1(a->parent() ? a->parent()->metaObject()->className() : "?")
+                           + QStringLiteral(" ") + a->objectName() + QStringLiteral(": ") + a->text() + QStringLiteral(" / ") + a->toolTip();
+    }
+    QVERIFY2(actions.isEmpty(), qPrintable(QStringLiteral("not retranslated: ") + actions.join(QLatin1String(" | "))));
 
     // The chart's own actions and labels.
     QVERIFY(hasCjk(w.chart()->fitAllAction()->text()));
