@@ -1381,6 +1381,25 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     </message>
 </context>
 <context>
+    <name>EvaluationPlot</name>
+    <message>
+        <source>filtered Q</source>
+        <translation>滤波后的 Q</translation>
+    </message>
+    <message>
+        <source>(rad)</source>
+        <translation>(rad)</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>时间（秒）</translation>
+    </message>
+    <message>
+        <source>dashed: true cuts, grey band: ±%1 s;  filled dot: candidate matched, hollow: extra</source>
+        <translation>虚线：真值分割点，灰色带：±%1 秒；实心点：已匹配的候选分割点，空心点：多余的候选分割点</translation>
+    </message>
+</context>
+<context>
     <name>Features</name>
     <message>
         <source>The bone map is incomplete; the features need all nine bones.</source>
@@ -1621,6 +1640,14 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>Takes (.bvh, .amc) or a project (.mocapcut) to open.</source>
         <translation>要打开的运动序列（.bvh、.amc）或项目（.mocapcut）。</translation>
+    </message>
+    <message>
+        <source>Ground-truth JSON of the take opened first (true cuts and scores).</source>
+        <translation>首个打开的运动序列的真值标注 JSON（真值分割点和评分）。</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>文件</translation>
     </message>
 </context>
 <context>
