@@ -40,9 +40,14 @@ QString findAsfBeside(const QString &amcPath)
     return QString();
 }
 
-bool readWholeFile(const QString &path, const ReadLimits &limits, QByteArray &data, LoadError &error)
+/**
+ * Maps file (kept open by the caller for as long as data is used) so that a huge
+ * file is never read in: a 2 GB file of garbage fails on its first line at the
+ * cost of one page. Falls back to reading when the file cannot be mapped.
+ */
+bool readWholeFile(QFile &file, const ReadLimits &limits, QByteArray &data, LoadError &error)
 {
-    QFile file(path);
+    const QString path = file.fileName();
     if (!file.open(QIODevice::ReadOnly)) {
         error.file = path;
         error.message = QCoreApplication::translate("AsfAmcReader", "cannot open the file: %1").arg(file.errorString());
@@ -53,6 +58,12 @@ bool readWholeFile(const QString &path, const ReadLimits &limits, QByteArray &da
         error.message = QCoreApplication::translate("AsfAmcReader", "the file is larger than %1 MiB")
                             .arg(limits.maxFileBytes / (1024 * 1024));
         return false;
+    }
+    if (file.size() > 0) {
+        if (const uchar *mapped = file.map(0, file.size())) {
+            data = QByteArray::fromRawData(reinterpret_cast<const char *>(mapped), file.size());
+            return true;
+        }
     }
     data = file.readAll();
     if (data.size() != file.size()) {
@@ -82,16 +93,18 @@ bool AsfAmcReader::readFile(const QString &amcPath, const QString &asfPath, Take
         }
     }
 
+    QFile asfFile(skeletonPath); // owns the mapping behind asfData
     QByteArray asfData;
-    if (!readWholeFile(skeletonPath, limits, asfData, error))
+    if (!readWholeFile(asfFile, limits, asfData, error))
         return false;
     QStringList warnings;
     AsfSkeleton asf;
     if (!AsfParser::parse(asfData, skeletonPath, asf, warnings, error, limits))
         return false;
 
+    QFile amcFile(amcPath); // owns the mapping behind amcData
     QByteArray amcData;
-    if (!readWholeFile(amcPath, limits, amcData, error))
+    if (!readWholeFile(amcFile, limits, amcData, error))
         return false;
     AsfAmcConverter converter(asf);
     AmcMotion motion;

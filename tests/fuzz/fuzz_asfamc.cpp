@@ -22,9 +22,11 @@ extern "C" int MOCAPCUT_FUZZ_ENTRY(const uint8_t *data, size_t size)
     const QByteArray all = QByteArray::fromRawData(reinterpret_cast<const char *>(data), qsizetype(size));
     const qsizetype split = all.indexOf(mocapcut_fuzz_asfamc::kSeparator);
     const qsizetype sepLen = qsizetype(sizeof(mocapcut_fuzz_asfamc::kSeparator) - 1);
-    // Deep copies: the parsers may keep views into the text, and ASan should see the exact extent.
-    const QByteArray asfText = split < 0 ? QByteArray(all) : all.left(split);
-    const QByteArray amcText = split < 0 ? QByteArray() : all.mid(split + sepLen);
+    // Views into libFuzzer's buffer (no copies, no terminator), so ASan sees the exact extent of
+    // each part, like the memory-mapped files AsfAmcReader::readFile hands to the parsers.
+    const char *bytes = reinterpret_cast<const char *>(data);
+    const QByteArray asfText = split < 0 ? all : QByteArray::fromRawData(bytes, split);
+    const QByteArray amcText = split < 0 ? QByteArray() : QByteArray::fromRawData(bytes + split + sepLen, all.size() - split - sepLen);
 
     ReadLimits limits;
     limits.maxThreads = 1;

@@ -1,0 +1,115 @@
+// Runs every libFuzzer target's entry point (tests/fuzz/fuzz_*.cpp, compiled here
+// as plain functions) over its seed corpus and every file of tests/data/broken
+// and tests/data/projects, so CI replays the fuzz findings without clang. A
+// crash, a sanitizer report (in the ASan build) or a violated invariant (the
+// targets trap) fails the test.
+#define MOCAPCUT_FUZZ_ENTRY mocapcutFuzzBvh
+#include "../fuzz/fuzz_bvh.cpp"
+#undef MOCAPCUT_FUZZ_ENTRY
+#define MOCAPCUT_FUZZ_ENTRY mocapcutFuzzAsfAmc
+#include "../fuzz/fuzz_asfamc.cpp"
+#undef MOCAPCUT_FUZZ_ENTRY
+#define MOCAPCUT_FUZZ_ENTRY mocapcutFuzzProject
+#include "../fuzz/fuzz_project.cpp"
+#undef MOCAPCUT_FUZZ_ENTRY
+
+#include <QDir>
+#include <QDirIterator>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QtTest>
+
+using FuzzEntry = int (*)(const uint8_t *, size_t);
+
+class TestFuzzRegression : public QObject {
+    Q_OBJECT
+private slots:
+    void replay_data();
+    void replay();
+    void corporaAreThere();
+
+private:
+    static QStringList filesIn(const QString &dir)
+    {
+        QStringList out;
+        QDirIterator it(dir, QDir::Files);
+        while (it.hasNext())
+            out << it.next();
+        out.sort();
+        return out;
+    }
+    static QString data(const QString &rel) { return QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/") + rel; }
+    static QString fuzz(const QString &rel) { return QStringLiteral(MOCAPCUT_SOURCE_DIR "/tests/fuzz/") + rel; }
+};
+
+namespace {
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return QByteArray();
+    return f.readAll();
+}
+} // namespace
+
+void TestFuzzRegression::replay_data()
+{
+    QTest::addColumn<int>("target");      // 0 bvh, 1 asf/amc, 2 project
+    QTest::addColumn<QByteArray>("input");
+
+    const QStringList broken = filesIn(data(QStringLiteral("broken")));
+    const QStringList projects = filesIn(data(QStringLiteral("projects")));
+    const QByteArray goodAsf = readAll(data(QStringLiteral("cmu/asf_amc/02.asf")));
+    const QByteArray sep(mocapcut_fuzz_asfamc::kSeparator);
+
+    auto add = [](int target, const QString &path, const QByteArray &bytes) {
+        static const char *names[] = {"bvh", "asfamc", "project"};
+        const QByteArray tag = QByteArray(names[target]) + ':' + QFileInfo(path).fileName().toUtf8();
+        QTest::newRow(tag.constData()) << target << bytes;
+    };
+    // Every corpus seed goes to its own target.
+    for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/bvh"))))
+        add(0, f, readAll(f));
+    for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/asfamc"))))
+        add(1, f, readAll(f));
+    for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/project"))))
+        add(2, f, readAll(f));
+    // Every broken file goes to every target (all of them must survive any bytes);
+    // AMC files are also paired with the good skeleton so their motion is parsed.
+    for (const QString &f : broken + projects) {
+        const QByteArray bytes = readAll(f);
+        add(0, f, bytes);
+        add(1, f, bytes);
+        if (f.endsWith(QLatin1String(".amc")))
+            add(1, f + QStringLiteral("+02.asf"), goodAsf + sep + bytes);
+        add(2, f, bytes);
+    }
+}
+
+void TestFuzzRegression::replay()
+{
+    QFETCH(int, target);
+    QFETCH(QByteArray, input);
+    static const FuzzEntry entries[] = {mocapcutFuzzBvh, mocapcutFuzzAsfAmc, mocapcutFuzzProject};
+    QElapsedTimer timer;
+    timer.start();
+    // libFuzzer hands the target exactly size bytes with no terminator; so do we
+    // (a heap copy of exactly that size, so ASan catches a read past the end).
+    std::unique_ptr<uint8_t[]> exact(new uint8_t[size_t(std::max<qsizetype>(input.size(), 1))]);
+    std::memcpy(exact.get(), input.constData(), size_t(input.size()));
+    QCOMPARE(entries[target](exact.get(), size_t(input.size())), 0);
+    // libFuzzer's default -timeout is 1200 s; we hold the readers to far less.
+    QVERIFY2(timer.elapsed() < 5000, qPrintable(QStringLiteral("took %1 ms").arg(timer.elapsed())));
+}
+
+void TestFuzzRegression::corporaAreThere()
+{
+    // An empty glob would make replay() pass vacuously.
+    QVERIFY(filesIn(fuzz(QStringLiteral("corpus/bvh"))).size() >= 10);
+    QVERIFY(filesIn(fuzz(QStringLiteral("corpus/asfamc"))).size() >= 10);
+    QVERIFY(filesIn(data(QStringLiteral("broken"))).size() >= 50);
+    QVERIFY(filesIn(data(QStringLiteral("projects"))).size() >= 20);
+}
+
+QTEST_GUILESS_MAIN(TestFuzzRegression)
+#include "tst_fuzzregression.moc"
