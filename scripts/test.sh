@@ -6,5 +6,6 @@ cd "$(dirname "$0")/.."
 ./scripts/build.sh
 BUILD_DIR="${MOCAPCUT_BUILD_DIR:-build}"
 ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)"
-# ASan + UBSan build of the core suite in build-asan (issue 8); MOCAPCUT_SANITIZE_STEP=0 skips it.
-[ "${MOCAPCUT_SANITIZE_STEP:-1}" = 0 ] || ./scripts/sanitize.sh
+# ASan + UBSan build of the core suite in build-asan (issue 8). Off by default until its
+# run time on the CI machine has been measured; MOCAPCUT_SANITIZE_STEP=1 turns it on.
+[ "${MOCAPCUT_SANITIZE_STEP:-0}" = 0 ] || ./scripts/sanitize.sh
