@@ -6,8 +6,11 @@
 #include "chart/signalchart.h"
 #include "chart/signalchartpanel.h"
 #include "clips/cliplistview.h"
+#include "chart/truthmarkers.h"
 #include "clips/labeldelegate.h"
 #include "document/project.h"
+#include "groundtruth/groundtruthcontroller.h"
+#include "groundtruth/groundtruthpanel.h"
 #include "icons.h"
 #include "languagemenu.h"
 #include "panels/detectionpanel.h"
@@ -100,6 +103,11 @@ void MainWindow::createDocks()
     mUndoView = new QUndoView(mDocuments->project()->undoGroup(), this);
     mUndoView->setObjectName(QStringLiteral("undoView"));
     mHistoryDock = makeDock("historyDock", mUndoView, Qt::RightDockWidgetArea);
+    // Ground truth is view state of the window, not part of the project.
+    mGroundTruth = new GroundTruthController(this, this);
+    mTruthMarkers = new TruthMarkers(chart());
+    mGroundTruthPanel = new GroundTruthPanel(mGroundTruth, this);
+    mGroundTruthDock = makeDock("groundTruthDock", mGroundTruthPanel, Qt::LeftDockWidgetArea);
     // Find similar motions: the panel tells which take/range to open, the window opens it.
     mSimilarity = new SimilarityPanel(this);
     mSimilarity->setProject(mDocuments->project());
@@ -120,8 +128,10 @@ void MainWindow::createDocks()
     setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
     splitDockWidget(mTakesDock, mDetectionDock, Qt::Vertical);
     splitDockWidget(mClipsDock, mHistoryDock, Qt::Vertical);
+    tabifyDockWidget(mDetectionDock, mGroundTruthDock);
     tabifyDockWidget(mHistoryDock, mSimilarityDock);
     mHistoryDock->raise();
+    mDetectionDock->raise();
     resizeDocks({mTakesDock, mClipsDock}, {300, 380}, Qt::Horizontal);
     resizeDocks({mChartDock}, {330}, Qt::Vertical);
     resizeDocks({mTakesDock, mDetectionDock}, {220, 300}, Qt::Vertical);
@@ -173,6 +183,9 @@ void MainWindow::createMenus()
     mFileMenu->addAction(mActions->exportClips);
     mFileMenu->addAction(mActions->exportSelectedClip);
     mFileMenu->addSeparator();
+    mFileMenu->addAction(mActions->importGroundTruth);
+    mFileMenu->addAction(mActions->clearGroundTruth);
+    mFileMenu->addSeparator();
     mFileMenu->addAction(mActions->quit);
 
     mEditMenu = menuBar()->addMenu(QString());
@@ -202,10 +215,11 @@ void MainWindow::createMenus()
     mViewMenu->addAction(chart()->rawSignalAction());
     mViewMenu->addAction(chart()->boneAnglesAction());
     mViewMenu->addAction(chart()->snapAction());
+    mViewMenu->addAction(mActions->showGroundTruth);
     mViewMenu->addSeparator();
     mViewMenu->addAction(mActions->frameSkeleton);
     mViewMenu->addSeparator();
-    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mHistoryDock})
+    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mGroundTruthDock, mHistoryDock})
         mViewMenu->addAction(d->toggleViewAction());
     mViewMenu->addAction(mActions->resetLayout);
     mViewMenu->addSeparator();
@@ -256,6 +270,16 @@ void MainWindow::connectActions()
     connect(mActions->aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
     connect(mActions->clearRecent, &QAction::triggered, dc, &DocumentController::clearRecentFiles);
     connect(chart()->snapAction(), &QAction::toggled, this, &PreferencesDialog::setSnapping);
+    connect(mActions->importGroundTruth, &QAction::triggered, mGroundTruth, &GroundTruthController::importDialog);
+    connect(mGroundTruth, &GroundTruthController::truthImported, mGroundTruthDock, &QWidget::raise);
+    connect(mActions->clearGroundTruth, &QAction::triggered, mGroundTruth, &GroundTruthController::clearCurrent);
+    connect(mActions->showGroundTruth, &QAction::toggled, mGroundTruth, &GroundTruthController::setMarkersVisible);
+    connect(mGroundTruth, &GroundTruthController::markersVisibleChanged, mTruthMarkers, &TruthMarkers::setMarkersShown);
+    connect(mGroundTruth, &GroundTruthController::truthChanged, this, [this] {
+        mTruthMarkers->setTruth(mGroundTruth->currentTruth());
+        updateActions();
+    });
+    connect(mGroundTruth, &GroundTruthController::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
 
     connect(dc, &DocumentController::currentDocumentChanged, this, &MainWindow::onCurrentDocumentChanged);
     connect(dc, &DocumentController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
@@ -299,6 +323,7 @@ void MainWindow::retranslateUi()
     mTakesDock->setWindowTitle(tr("Takes"));
     mDetectionDock->setWindowTitle(tr("Detection"));
     mHistoryDock->setWindowTitle(tr("History"));
+    mGroundTruthDock->setWindowTitle(tr("Ground Truth"));
     mSimilarityDock->setWindowTitle(tr("Similar Motions"));
     mFindSimilarAction->setText(tr("Find Similar Motions"));
     mUndoView->setEmptyLabel(tr("<opened take>"));
@@ -329,7 +354,7 @@ void MainWindow::restoreLayout()
 void MainWindow::resetLayout()
 {
     restoreState(mDefaultState);
-    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mHistoryDock, mSimilarityDock})
+    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mGroundTruthDock, mHistoryDock, mSimilarityDock})
         d->show();
 }
 
@@ -370,6 +395,8 @@ void MainWindow::updateActions()
     for (QAction *a : {mActions->insertCut, mActions->deleteCut, mActions->confirmCut, mActions->previousCut,
                        mActions->nextCut, mActions->exportClips, mActions->exportSelectedClip})
         a->setEnabled(hasDoc);
+    mActions->importGroundTruth->setEnabled(hasDoc);
+    mActions->clearGroundTruth->setEnabled(mGroundTruth->currentTruth() != nullptr);
     for (QAction *a : mTransport->transportActions())
         a->setEnabled(hasDoc);
 }
@@ -384,6 +411,7 @@ void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
     mClipList->setDocument(doc);
     mDetection->setDocument(doc);
     mTakes->setCurrentDocument(doc);
+    mGroundTruth->setCurrentDocument(doc);
     auto showTake = [this] {
         if (mDocument && mDocument->motion().frameCount() > 0) {
             const auto &features = mDocument->features();

@@ -14,8 +14,10 @@ namespace mocapcut {
 
 class ClipListView;
 class DetectionPanel;
-class SimilarityPanel;
 class DocumentController;
+class GroundTruthController;
+class GroundTruthPanel;
+class SimilarityPanel;
 class MainWindowActions;
 class MotionDocument;
 class PlaybackController;
@@ -24,6 +26,7 @@ class SignalChartPanel;
 class SkeletonView;
 class TakesView;
 class TransportBar;
+class TruthMarkers;
 
 /**
  * The editor window. It only builds and wires components: file operations
@@ -44,6 +47,9 @@ public:
     SkeletonView *skeletonView() const { return mSkeleton; }
     DetectionPanel *detectionPanel() const { return mDetection; }
     TakesView *takesView() const { return mTakes; }
+    GroundTruthController *groundTruth() const { return mGroundTruth; }
+    GroundTruthPanel *groundTruthPanel() const { return mGroundTruthPanel; }
+    TruthMarkers *truthMarkers() const { return mTruthMarkers; }
 
     /** Opens files given on the command line or dropped on the window. */
     bool openPaths(const QStringList &paths);
@@ -93,9 +99,13 @@ private:
     QDockWidget *mDetectionDock = nullptr;
     QDockWidget *mTakesDock = nullptr;
     QDockWidget *mHistoryDock = nullptr;
+    GroundTruthController *mGroundTruth = nullptr;
+    GroundTruthPanel *mGroundTruthPanel = nullptr;
     SimilarityPanel *mSimilarity = nullptr;  // owned by the similarity helper (ui/similarity)
     QDockWidget *mSimilarityDock = nullptr;
     QAction *mFindSimilarAction = nullptr;
+    TruthMarkers *mTruthMarkers = nullptr;
+    QDockWidget *mGroundTruthDock = nullptr;
 
     QMenu *mFileMenu = nullptr;
     QMenu *mRecentMenu = nullptr;

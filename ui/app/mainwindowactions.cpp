@@ -40,6 +40,11 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     saveAs = make("actionSaveAs", nullptr, QKeySequence::keyBindings(QKeySequence::SaveAs));
     exportClips = make("actionExportClips", "export", {QKeySequence(Qt::CTRL | Qt::Key_E)});
     exportSelectedClip = make("actionExportSelectedClip", nullptr, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E)});
+    importGroundTruth = make("actionImportGroundTruth", nullptr, {});
+    clearGroundTruth = make("actionClearGroundTruth", nullptr, {});
+    showGroundTruth = make("actionShowGroundTruth", nullptr, {});
+    showGroundTruth->setCheckable(true);
+    showGroundTruth->setChecked(true);
     quit = make("actionQuit", nullptr, QKeySequence::keyBindings(QKeySequence::Quit));
     quit->setMenuRole(QAction::QuitRole);
 
@@ -88,6 +93,10 @@ void MainWindowActions::retranslate()
     exportClips->setText(tr("&Export Clips\u2026"));
     exportClips->setToolTip(tr("Write every clip that is not excluded as its own BVH file"));
     exportSelectedClip->setText(tr("Export Se&lected Clip\u2026"));
+    importGroundTruth->setText(tr("Import &Ground Truth\u2026"));
+    importGroundTruth->setToolTip(tr("Read the true cuts of the current take from a JSON file and score the cuts against them"));
+    clearGroundTruth->setText(tr("Forget Ground &Truth"));
+    showGroundTruth->setText(tr("Show &Ground Truth"));
     quit->setText(tr("&Quit"));
     setUndoText(undo, false, undo->property("commandText").toString());
     setUndoText(redo, true, redo->property("commandText").toString());

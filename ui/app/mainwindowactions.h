@@ -27,6 +27,9 @@ public:
     QAction *saveAs = nullptr;
     QAction *exportClips = nullptr;
     QAction *exportSelectedClip = nullptr;
+    QAction *importGroundTruth = nullptr;
+    QAction *clearGroundTruth = nullptr;
+    QAction *showGroundTruth = nullptr; ///< checkable: the chart's true-cut row
     QAction *quit = nullptr;
     QAction *undo = nullptr;
     QAction *redo = nullptr;
