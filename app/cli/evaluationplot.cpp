@@ -1,52 +1,44 @@
 #include "evaluationplot.h"
 
-#include "bitmapfont.h"
-
 #include <QCoreApplication>
+#include <QFont>
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace mocapcut::cli {
 
 namespace {
 
-/** Draws ASCII text with the bitmap font; (x, y) is the top-left corner of the first cell. */
-class BitmapText {
+/** Text with its top-left corner at (x, y), in the system sans font (CJK falls back to Noto). */
+class PlotText {
 public:
-    void draw(QPainter &p, double x, double y, const QString &text, const QColor &color, double scale = 1.0)
+    explicit PlotText(QPainter &painter) : mPainter(painter) {}
+
+    void draw(double x, double y, const QString &text, const QColor &color, double pointSize = 10.0, bool bold = false)
     {
-        const QByteArray latin = text.toLatin1();
-        for (char ch : latin) {
-            const int code = static_cast<unsigned char>(ch);
-            if (code >= bitmapfont::kFirst && code <= bitmapfont::kLast && code != ' ')
-                p.drawImage(QRectF(x, y, bitmapfont::kCellWidth * scale, bitmapfont::kCellHeight * scale), glyph(code, color));
-            x += bitmapfont::kCellWidth * scale;
-        }
+        mPainter.setFont(font(pointSize, bold));
+        mPainter.setPen(color);
+        mPainter.drawText(QPointF(x, y + QFontMetricsF(mPainter.font()).ascent()), text);
     }
-    static double width(const QString &text, double scale = 1.0) { return text.size() * bitmapfont::kCellWidth * scale; }
+    static double width(const QString &text, double pointSize = 10.0, bool bold = false)
+    {
+        return QFontMetricsF(font(pointSize, bold)).horizontalAdvance(text);
+    }
 
 private:
-    const QImage &glyph(int code, const QColor &color)
+    static QFont font(double pointSize, bool bold)
     {
-        const quint64 key = (quint64(color.rgba()) << 8) | quint64(code);
-        auto it = mCache.find(key);
-        if (it != mCache.end())
-            return it->second;
-        QImage img(bitmapfont::kCellWidth, bitmapfont::kCellHeight, QImage::Format_ARGB32);
-        const char *data = bitmapfont::kGlyphs[code - bitmapfont::kFirst];
-        for (int y = 0; y < bitmapfont::kCellHeight; ++y)
-            for (int x = 0; x < bitmapfont::kCellWidth; ++x) {
-                const char c = data[y * bitmapfont::kCellWidth + x];
-                const int v = c <= '9' ? c - '0' : c - 'a' + 10;
-                img.setPixel(x, y, qRgba(color.red(), color.green(), color.blue(), v * 17));
-            }
-        return mCache.emplace(key, img).first->second;
+        QFont f(QStringLiteral("DejaVu Sans"));
+        f.setStyleHint(QFont::SansSerif);
+        f.setPointSizeF(pointSize);
+        f.setBold(bold);
+        return f;
     }
-    std::map<quint64, QImage> mCache;
+    QPainter &mPainter;
 };
 
 } // namespace
@@ -61,7 +53,7 @@ QImage renderEvaluationPlot(const QString &title, const std::vector<float> &sign
     image.fill(Qt::white);
     QPainter p(&image);
     p.setRenderHint(QPainter::Antialiasing);
-    BitmapText text;
+    PlotText text(p);
 
     const int frames = std::max<int>(1, static_cast<int>(signal.size()));
     const double duration = frames * frameTime;
@@ -69,7 +61,7 @@ QImage renderEvaluationPlot(const QString &title, const std::vector<float> &sign
     auto xOf = [&](double seconds) { return left + plotW * seconds / std::max(duration, 1e-9); };
     const int chartBottom = top + signalHeight + rowHeight * static_cast<int>(rows.size());
 
-    text.draw(p, left, 12, title, Qt::black, 1.6);
+    text.draw(left, 10, title, Qt::black, 15.0, true);
 
     // Tolerance bands and true cuts over the whole chart.
     for (int cut : truth) {
@@ -108,8 +100,8 @@ QImage renderEvaluationPlot(const QString &title, const std::vector<float> &sign
         p.setPen(QPen(QColor(40, 90, 160), 1.4));
         p.drawPath(path);
     }
-    text.draw(p, 10, top + 8, QStringLiteral("filtered Q"), QColor(40, 90, 160));
-    text.draw(p, 10, top + 26, QStringLiteral("(rad)"), QColor(120, 120, 120));
+    text.draw(10, top + 6, QCoreApplication::translate("EvaluationPlot", "filtered Q"), QColor(40, 90, 160), 11.0);
+    text.draw(10, top + 26, QCoreApplication::translate("EvaluationPlot", "(rad)"), QColor(120, 120, 120));
 
     // One row of candidate ticks per detector.
     for (size_t r = 0; r < rows.size(); ++r) {
@@ -117,8 +109,8 @@ QImage renderEvaluationPlot(const QString &title, const std::vector<float> &sign
         const double y0 = top + signalHeight + rowHeight * static_cast<double>(r);
         p.setPen(QPen(QColor(220, 220, 220), 1));
         p.drawLine(QPointF(left, y0 + rowHeight), QPointF(left + plotW, y0 + rowHeight));
-        text.draw(p, 10, y0 + 8, row.label, row.color.darker(130), 1.2);
-        text.draw(p, 10, y0 + 30, row.stats, QColor(90, 90, 90));
+        text.draw(10, y0 + 6, row.label, row.color.darker(130), 11.0, true);
+        text.draw(10, y0 + 28, row.stats, QColor(90, 90, 90), 9.0);
         for (size_t k = 0; k < row.frames.size(); ++k) {
             const double x = xOf(row.frames[k] * frameTime);
             const bool hit = k < row.matched.size() && row.matched[k];
@@ -144,13 +136,13 @@ QImage renderEvaluationPlot(const QString &title, const std::vector<float> &sign
         const double x = xOf(t);
         p.drawLine(QPointF(x, chartBottom), QPointF(x, chartBottom + 6));
         const QString label = QString::number(t, 'f', 0);
-        text.draw(p, x - BitmapText::width(label) / 2, chartBottom + 8, label, QColor(60, 60, 60));
+        text.draw(x - PlotText::width(label) / 2, chartBottom + 8, label, QColor(60, 60, 60));
     }
-    const QString axis = QStringLiteral("time (s)");
-    text.draw(p, left + plotW / 2 - BitmapText::width(axis) / 2, chartBottom + 26, axis, QColor(60, 60, 60));
-    const QString legend = QStringLiteral("dashed: true cuts, grey band: +-%1 s;  filled dot: candidate matched, hollow: extra")
+    const QString axis = QCoreApplication::translate("EvaluationPlot", "time (s)");
+    text.draw(left + plotW / 2 - PlotText::width(axis) / 2, chartBottom + 26, axis, QColor(60, 60, 60));
+    const QString legend = QCoreApplication::translate("EvaluationPlot", "dashed: true cuts, grey band: \u00b1%1 s;  filled dot: candidate matched, hollow: extra")
                                .arg(toleranceSeconds, 0, 'g', 3);
-    text.draw(p, left, height - 22, legend, QColor(90, 90, 90));
+    text.draw(left, height - 24, legend, QColor(90, 90, 90));
     p.end();
     return image;
 }

@@ -20,8 +20,9 @@ struct PlotRow {
  * Paints the chart of one take: the filtered Q signal on top, the true cuts as
  * dashed lines with their +-tolerance band across the whole chart, and one row of
  * candidate ticks per detector (filled = matched, hollow = extra). Painted with
- * QPainter into a QImage; text uses a built-in bitmap font so no QGuiApplication
- * (and no display) is needed.
+ * QPainter into a QImage with the system fonts (translated labels, CJK included).
+ * Text needs a QGuiApplication: mocapcut-cli creates one on the offscreen
+ * platform when the command line asks for a plot (see main.cpp).
  */
 QImage renderEvaluationPlot(const QString &title, const std::vector<float> &signal, double frameTime,
                             const std::vector<int> &truth, double toleranceSeconds, const std::vector<PlotRow> &rows,

@@ -5,7 +5,10 @@
 #include "i18n/translationmanager.h"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 #include <QStringList>
+
+#include <memory>
 
 using namespace mocapcut::cli;
 
@@ -29,11 +32,33 @@ void showVersion()
     writeOut(QStringLiteral("%1 %2\n").arg(QCoreApplication::applicationName(), QCoreApplication::applicationVersion()));
 }
 
+/**
+ * Charts (evaluate --plot) draw text, which needs a QGuiApplication; every other
+ * command runs with a plain QCoreApplication so it works without any platform plugin.
+ */
+bool needsGui(int argc, char *argv[])
+{
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray arg(argv[i]);
+        if (arg == "--plot" || arg == "-plot" || arg.startsWith("--plot=") || arg.startsWith("-plot="))
+            return true;
+    }
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    std::unique_ptr<QCoreApplication> application;
+    if (needsGui(argc, argv)) {
+        // Headless: the offscreen platform needs no display; a platform set by the user wins.
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        application = std::make_unique<QGuiApplication>(argc, argv);
+    } else {
+        application = std::make_unique<QCoreApplication>(argc, argv);
+    }
     QCoreApplication::setApplicationName(QStringLiteral("mocapcut-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MOCAPCUT_VERSION));
     QCoreApplication::setOrganizationName(QStringLiteral("MocapCut"));
