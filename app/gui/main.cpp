@@ -1,6 +1,7 @@
 // The MocapCut editor: parses the command line, sets up the application and
 // opens the files it was given. Everything else lives in mocapcut_ui.
 #include "i18n/translationmanager.h"
+#include "groundtruth/groundtruthcontroller.h"
 #include "mainwindow.h"
 #include "theme.h"
 
@@ -34,6 +35,10 @@ int main(int argc, char *argv[])
                                   QCoreApplication::translate("main", "User interface language (e.g. en, zh_CN)."),
                                   QCoreApplication::translate("main", "language"));
     parser.addOption(langOption);
+    QCommandLineOption groundTruthOption(QStringLiteral("ground-truth"),
+                                         QCoreApplication::translate("main", "Ground-truth JSON of the take opened first (true cuts and scores)."),
+                                         QCoreApplication::translate("main", "file"));
+    parser.addOption(groundTruthOption);
     parser.addPositionalArgument(QStringLiteral("files"),
                                  QCoreApplication::translate("main", "Takes (.bvh, .amc) or a project (.mocapcut) to open."),
                                  QStringLiteral("[files...]"));
@@ -43,7 +48,12 @@ int main(int argc, char *argv[])
     mocapcut::MainWindow window;
     window.show();
     const QStringList files = parser.positionalArguments();
+    const QString groundTruth = parser.value(groundTruthOption);
     if (!files.isEmpty())
-        QTimer::singleShot(0, &window, [&window, files] { window.openPaths(files); });
+        QTimer::singleShot(0, &window, [&window, files, groundTruth] {
+            // Opening runs a modal progress loop, so the take is current once openPaths returns.
+            if (window.openPaths(files) && !groundTruth.isEmpty())
+                window.groundTruth()->importFile(groundTruth);
+        });
     return app.exec();
 }

@@ -26,6 +26,16 @@ const GroundTruth *GroundTruthController::truthFor(const MotionDocument *doc) co
     return it == mEntries.end() ? nullptr : &it->second.truth;
 }
 
+MotionDocument *GroundTruthController::currentDocument() const
+{
+    return mCurrent;
+}
+
+const GroundTruth *GroundTruthController::currentTruth() const
+{
+    return truthFor(mCurrent);
+}
+
 QString GroundTruthController::currentPath() const
 {
     const auto it = mEntries.find(mCurrent.data());

@@ -30,11 +30,11 @@ public:
     /** Without interaction (tests): no dialogs, errors go to errorOccurred only. */
     void setInteractive(bool on) { mInteractive = on; }
 
-    MotionDocument *currentDocument() const { return mCurrent; }
+    MotionDocument *currentDocument() const;
     /** The truth imported for doc, or null. */
     const GroundTruth *truthFor(const MotionDocument *doc) const;
     /** The truth of the current take, or null. */
-    const GroundTruth *currentTruth() const { return truthFor(mCurrent); }
+    const GroundTruth *currentTruth() const;
     /** Path the current take's truth was read from (empty without one). */
     QString currentPath() const;
 
