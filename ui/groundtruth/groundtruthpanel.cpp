@@ -33,6 +33,7 @@ GroundTruthPanel::GroundTruthPanel(GroundTruthController *controller, QWidget *p
     mTable->setSelectionMode(QAbstractItemView::NoSelection);
     mTable->setFocusPolicy(Qt::NoFocus);
     mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    mTable->horizontalHeader()->setSectionResizeMode(kColumns - 1, QHeaderView::ResizeToContents);
     mTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     for (int r = 0; r < mTable->rowCount(); ++r)
         for (int c = 0; c < kColumns; ++c) {
