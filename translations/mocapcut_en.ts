@@ -99,6 +99,20 @@
             <numerusform>%n takes searched in %1 ms</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1: %2 frames at %3 fps; method %4 (param %5, cutoff %6 Hz); %n candidate(s)</source>
+        <translation>
+            <numerusform>%1: %2 frames at %3 fps; method %4 (param %5, cutoff %6 Hz); %n candidate</numerusform>
+            <numerusform>%1: %2 frames at %3 fps; method %4 (param %5, cutoff %6 Hz); %n candidates</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s) written to %1</source>
+        <translation>
+            <numerusform>%n clip written to %1</numerusform>
+            <numerusform>%n clips written to %1</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>Commands</name>
@@ -128,6 +142,20 @@
         <translation>
             <numerusform>Remove %n cut between frames %1 and %2</numerusform>
             <numerusform>Remove %n cuts between frames %1 and %2</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Label %n clip(s) as &quot;%1&quot;</source>
+        <translation>
+            <numerusform>Label %n clip as &quot;%1&quot;</numerusform>
+            <numerusform>Label %n clips as &quot;%1&quot;</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Accept %n suggested label(s)</source>
+        <translation>
+            <numerusform>Accept %n suggested label(s)</numerusform>
+            <numerusform>Accept %n suggested label(s)</numerusform>
         </translation>
     </message>
 </context>

@@ -1175,6 +1175,18 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
             <numerusform>已检索 %n 个运动序列，用时 %1 毫秒</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1: %2 frames at %3 fps; method %4 (param %5, cutoff %6 Hz); %n candidate(s)</source>
+        <translation>
+            <numerusform>%1：%2 帧，%3 fps；检测方法 %4（参数 %5，截止频率 %6 Hz）；%n 个候选分割点</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s) written to %1</source>
+        <translation>
+            <numerusform>已将 %n 个运动片段写入 %1</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1275,6 +1287,18 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>Split clip %1 at frame %2</source>
         <translation>在第 %2 帧拆分运动片段 %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Label %n clip(s) as &quot;%1&quot;</source>
+        <translation>
+            <numerusform>将 %n 个运动片段的标签设为“%1”</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Accept %n suggested label(s)</source>
+        <translation>
+            <numerusform>接受 %n 个建议的标签</numerusform>
+        </translation>
     </message>
 </context>
 <context>
