@@ -83,7 +83,7 @@ QJsonObject toJson(const Result &r)
 QString toTable(const Result &r)
 {
     QString text = QCoreApplication::translate("Cli", "%1: %2 frames at %3 fps; method %4 (param %5, cutoff %6 Hz); %n candidate(s)", nullptr,
-                                               static_cast<int>(r.candidates.size()))
+                                               int(r.candidates.size())) // int(): lupdate 6.4 skips translate() with static_cast<> here
                        .arg(QFileInfo(r.file).fileName())
                        .arg(r.frames)
                        .arg(r.frameTime > 0 ? 1.0 / r.frameTime : 0.0, 0, 'g', 4)

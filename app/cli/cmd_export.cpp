@@ -178,7 +178,7 @@ public:
         } else {
             for (const ExportedClip &c : std::as_const(result.clips))
                 writeOut(QStringLiteral("%1  %2  %3-%4  %5\n").arg(c.take).arg(c.clipIndex, 3).arg(c.start, 7).arg(c.end, -7).arg(c.file));
-            writeOut(QCoreApplication::translate("Cli", "%n clip(s) written to %1", nullptr, static_cast<int>(result.clips.size()))
+            writeOut(QCoreApplication::translate("Cli", "%n clip(s) written to %1", nullptr, int(result.clips.size()))
                          .arg(QDir::toNativeSeparators(QDir(outDir).absolutePath()))
                      + QLatin1Char('\n'));
         }

@@ -33,10 +33,10 @@ LabelMatchesResult labelClips(Project &project, const std::map<int, std::map<int
             continue;  // an empty macro would still leave an undo entry
         QString text;
         if (todo.size() == 1 || std::all_of(todo.begin(), todo.end(), [&](const auto &p) { return p.second == todo.front().second; }))
-            text = QCoreApplication::translate("Commands", "Label %n clip(s) as \"%1\"", nullptr, static_cast<int>(todo.size()))
+            text = QCoreApplication::translate("Commands", "Label %n clip(s) as \"%1\"", nullptr, int(todo.size()))
                        .arg(todo.front().second.trimmed());
         else
-            text = QCoreApplication::translate("Commands", "Accept %n suggested label(s)", nullptr, static_cast<int>(todo.size()));
+            text = QCoreApplication::translate("Commands", "Accept %n suggested label(s)", nullptr, int(todo.size()));
         MacroGuard macro(doc->undoStack(), text);
         for (const auto &[clip, label] : todo)
             if (doc->setClipLabel(clip, label).ok())
