@@ -124,6 +124,9 @@ SkeletonView::SkeletonView(QWidget *parent)
 
 SkeletonView::~SkeletonView()
 {
+    // QOpenGLWidget's destructor destroys the context after our members are gone;
+    // the aboutToBeDestroyed handler must not run then (it would touch a dead d).
+    disconnect(d->contextConnection);
     // The GL objects belong to our context; release them while it is current.
     if (d->glReady && context()) {
         makeCurrent();
