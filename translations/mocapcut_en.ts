@@ -38,6 +38,13 @@
             <numerusform>the hierarchy is nested more than %n levels deep</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>more than %n frames</source>
+        <translation>
+            <numerusform>more than %n frame</numerusform>
+            <numerusform>more than %n frames</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>BoneMap</name>

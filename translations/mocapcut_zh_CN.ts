@@ -265,6 +265,12 @@
         <source>%1: bone &apos;%2&apos; is not connected to the root in :hierarchy; it is ignored</source>
         <translation>%1：骨骼“%2”在 :hierarchy 中没有连接到根关节，已忽略</translation>
     </message>
+    <message numerus="yes">
+        <source>more than %n frames</source>
+        <translation>
+            <numerusform>超过 %n 帧</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>BoneMap</name>

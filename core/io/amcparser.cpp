@@ -59,9 +59,12 @@ bool AmcParser::parse(const QByteArray &data, const QString &displayName, const 
             }
         }
         if (frameIndex >= limits.maxFrames
-            || qint64(frameIndex + 1) * channelCount > limits.maxValues)
-            return fail(1, QCoreApplication::translate("AsfAmcReader", "more than %n frames", nullptr,
-                                                       static_cast<int>(std::min<qint64>(limits.maxFrames, 2147483647))));
+            || qint64(frameIndex + 1) * channelCount > limits.maxValues) {
+            // Computed outside the translate() call: lupdate 6.4 cannot parse template
+            // arguments inside its arguments.
+            const int frameLimit = int(qMin(limits.maxFrames, qint64(2147483647)));
+            return fail(1, QCoreApplication::translate("AsfAmcReader", "more than %n frames", nullptr, frameLimit));
+        }
         const size_t at = out.rows.size();
         out.rows.resize(at + static_cast<size_t>(channelCount));
         converter.convert(values.data(), out.rows.data() + at);
