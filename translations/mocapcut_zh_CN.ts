@@ -1193,6 +1193,10 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
             <numerusform>已将 %n 个运动片段写入 %1</numerusform>
         </translation>
     </message>
+    <message>
+        <source>%1: true cuts and candidates (tolerance ±%2 s)</source>
+        <translation>%1：真实分割点与候选分割点（容差 ±%2 秒）</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

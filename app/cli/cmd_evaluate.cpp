@@ -295,7 +295,8 @@ bool writePlot(const std::vector<TakeRun> &runs, const GroundTruth &gt, const Op
     }
     if (!signal)
         return false;
-    const QString title = QStringLiteral("%1: true cuts and candidates (tolerance +-%2 s)").arg(gt.take).arg(opt.tolerances[t]);
+    const QString title = QCoreApplication::translate("Cli", "%1: true cuts and candidates (tolerance ±%2 s)")
+                              .arg(gt.take).arg(opt.tolerances[t]);
     const QImage image = renderEvaluationPlot(title, *signal, frameTime, gt.cuts, opt.tolerances[t], rows);
     if (!image.save(opt.plotPath)) {
         writeErr(QCoreApplication::translate("Cli", "%1: cannot write the chart (use .png or .jpg)\n").arg(opt.plotPath));
