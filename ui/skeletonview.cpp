@@ -128,21 +128,27 @@ SkeletonView::~SkeletonView()
     // the aboutToBeDestroyed handler must not run then (it would touch a dead d).
     disconnect(d->contextConnection);
     // The GL objects belong to our context; release them while it is current.
-    if (d->glReady && context()) {
-        makeCurrent();
-        d->capsuleProgram.reset();
-        d->floorProgram.reset();
-        d->backgroundProgram.reset();
-        d->capsuleVao.destroy();
-        d->floorVao.destroy();
-        d->backgroundVao.destroy();
-        d->meshVbo.destroy();
-        d->meshIbo.destroy();
-        for (QOpenGLBuffer &b : d->instanceVbos)
-            b.destroy();
-        d->floorVbo.destroy();
-        doneCurrent();
-    }
+    if (d->glReady && context())
+        releaseGlObjects();
+}
+
+void SkeletonView::releaseGlObjects()
+{
+    makeCurrent();
+    d->capsuleProgram.reset();
+    d->floorProgram.reset();
+    d->backgroundProgram.reset();
+    d->capsuleVao.destroy();
+    d->floorVao.destroy();
+    d->backgroundVao.destroy();
+    d->meshVbo.destroy();
+    d->meshIbo.destroy();
+    for (QOpenGLBuffer &b : d->instanceVbos)
+        b.destroy();
+    d->floorVbo.destroy();
+    d->instanceCapacity = 0;
+    d->glReady = false;
+    doneCurrent();
 }
 
 QSize SkeletonView::minimumSizeHint() const { return QSize(160, 120); }
@@ -319,23 +325,8 @@ void SkeletonView::initializeGL()
     // The context goes away when the widget moves to another window (a dock
     // being floated); drop our objects with it, initializeGL runs again later.
     disconnect(d->contextConnection);
-    d->contextConnection = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-        makeCurrent();
-        d->capsuleProgram.reset();
-        d->floorProgram.reset();
-        d->backgroundProgram.reset();
-        d->capsuleVao.destroy();
-        d->floorVao.destroy();
-        d->backgroundVao.destroy();
-        d->meshVbo.destroy();
-        d->meshIbo.destroy();
-        for (QOpenGLBuffer &b : d->instanceVbos)
-            b.destroy();
-        d->floorVbo.destroy();
-        d->instanceCapacity = 0;
-        d->glReady = false;
-        doneCurrent();
-    });
+    d->contextConnection = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this,
+                                   [this] { releaseGlObjects(); });
 
     QString error;
     d->capsuleProgram = buildProgram(QStringLiteral("capsule"), &error);

@@ -85,6 +85,9 @@ protected:
     void contextMenuEvent(QContextMenuEvent *event) override;
 
 private:
+    /** Drops every GL object of ours; the context must still exist. */
+    void releaseGlObjects();
+
     struct Private;
     std::unique_ptr<Private> d;
 };
