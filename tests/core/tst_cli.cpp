@@ -8,40 +8,14 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "clirunner.h"
+
 namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-Run cli(const QStringList &args)
-{
-    Run r;
-#ifdef MOCAPCUT_CLI_PATH
-    QProcess p;
-    // English output whatever the machine's locale (the CLI follows LANGUAGE/LC_*/LANG).
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    for (const char *name : {"LANGUAGE", "LC_ALL", "LC_MESSAGES"})
-        env.remove(QLatin1String(name));
-    env.insert(QStringLiteral("LANG"), QStringLiteral("C"));
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(MOCAPCUT_CLI_PATH), args);
-    if (!p.waitForFinished(120000) || p.exitStatus() != QProcess::NormalExit) {
-        qWarning("mocapcut-cli did not finish: %s", qPrintable(p.errorString()));
-        return r;
-    }
-    r.exitCode = p.exitCode();
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-#else
-    Q_UNUSED(args);
-#endif
-    return r;
-}
+using Run = mocapcut::testing::CliRun;
+Run cli(const QStringList &args) { return mocapcut::testing::runCli(args); }
 
 QJsonObject parseObject(const QByteArray &bytes)
 {
