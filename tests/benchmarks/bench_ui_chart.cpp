@@ -1,10 +1,19 @@
 // Signal chart redraw cost for takes of 10k, 100k and 432k frames (one hour at
-// 120 fps): a full redraw after zoom/pan (reduce + replace + paint) and one step
-// of a cut drag (document move + repaint). Runs on the offscreen platform.
+// 120 fps), fit-all, 1600x320, bone angles shown, a cut every ~2.4 s:
+// - BM_ChartZoomRedraw: a full redraw after zoom/pan (reduce + replace + paint);
+// - BM_ChartDragStep: one step of a cut drag as the editor runs it (document move,
+//   then the event loop paints what the chart marked dirty);
+// - BM_ChartDragStepFullRepaint: the same step with a forced full repaint (the
+//   cost of a step when the whole viewport is dirty, curves from the cache);
+// - BM_ChartPlayheadStep: playback moving the playhead a frame.
+// Counters: paints (viewport paint events per step), curveRenders (renders of
+// the cached Qt Charts layer per step; 0 means the curves came from the cache).
+// Runs on the offscreen platform; compare the CPU column (the machine is shared).
 #include "chart/signalchart.h"
 #include "document/motiondocument.h"
 
 #include <QApplication>
+#include <QEvent>
 #include <QPixmap>
 #include <QRandomGenerator>
 #include <benchmark/benchmark.h>
@@ -48,6 +57,17 @@ std::unique_ptr<MotionDocument> syntheticDocument(int frames)
     return std::make_unique<MotionDocument>(std::move(data));
 }
 
+/** Counts the paint events of a widget. */
+struct PaintCounter : QObject {
+    int paints = 0;
+    bool eventFilter(QObject *, QEvent *event) override
+    {
+        if (event->type() == QEvent::Paint)
+            ++paints;
+        return false;
+    }
+};
+
 struct Fixture {
     explicit Fixture(int frames)
         : doc(syntheticDocument(frames))
@@ -56,14 +76,24 @@ struct Fixture {
         chart.setDocument(doc.get());
         chart.setShowBoneAngles(true);
         chart.show();
+        chart.viewport()->installEventFilter(&counter);
         QCoreApplication::processEvents();
-    }
-    void repaint()
-    {
         chart.viewport()->repaint();
+    }
+    /** Paints the whole viewport now. */
+    void repaint() { chart.viewport()->repaint(); }
+    /** Lets the event loop paint what was marked dirty, as in the editor. */
+    void flush() { QCoreApplication::processEvents(); }
+    void report(benchmark::State &state, int paints0, int renders0) const
+    {
+        const double n = double(std::max<benchmark::IterationCount>(1, state.iterations()));
+        state.counters["paints"] = (counter.paints - paints0) / n;
+        state.counters["curveRenders"] = (chart.curveRenderCount() - renders0) / n;
+        state.counters["cuts"] = doc->cutCount();
     }
     std::unique_ptr<MotionDocument> doc;
     SignalChart chart;
+    PaintCounter counter;
 };
 
 void BM_ChartZoomRedraw(benchmark::State &state)
@@ -84,36 +114,49 @@ void BM_ChartZoomRedraw(benchmark::State &state)
 }
 BENCHMARK(BM_ChartZoomRedraw)->Arg(10'000)->Arg(100'000)->Arg(432'000)->Unit(benchmark::kMillisecond);
 
-void BM_ChartDragStep(benchmark::State &state)
+/** One cut drag: the middle cut moves 1 to 3 frames per step, back and forth. */
+void dragSteps(benchmark::State &state, bool fullRepaint)
 {
     Fixture fx(int(state.range(0)));
     MotionDocument &doc = *fx.doc;
     const int index = doc.cutCount() / 2;
     int frame = doc.cut(index).frame;
+    const int start = frame;
     const int dragId = doc.newDragId();
-    int dir = 1;
+    int step = 0;
+    const int paints0 = fx.counter.paints, renders0 = fx.chart.curveRenderCount();
     for (auto _ : state) {
-        const int target = doc.cutList().clampMoveTarget(index, frame + dir);
-        if (target == frame)
-            dir = -dir;
-        if (doc.moveCut(frame, target, dragId).ok())
-            frame = target;
-        fx.repaint();
+        // 40 frames out and back: at fit-all the cut crosses pixel columns now and then.
+        const int target = start + (step++ % 40 < 20 ? 2 : -2) + (frame - start);
+        if (doc.moveCut(frame, doc.cutList().clampMoveTarget(index, target), dragId).ok())
+            frame = doc.cut(index).frame;
+        fx.chart.setPlayheadFrame(frame); // the chart seeks to the dragged cut
+        if (fullRepaint)
+            fx.repaint();
+        fx.flush();
     }
     doc.finishDrag(dragId);
+    fx.report(state, paints0, renders0);
 }
+
+void BM_ChartDragStep(benchmark::State &state) { dragSteps(state, false); }
 BENCHMARK(BM_ChartDragStep)->Arg(10'000)->Arg(100'000)->Arg(432'000)->Unit(benchmark::kMillisecond);
+
+void BM_ChartDragStepFullRepaint(benchmark::State &state) { dragSteps(state, true); }
+BENCHMARK(BM_ChartDragStepFullRepaint)->Arg(10'000)->Arg(100'000)->Arg(432'000)->Unit(benchmark::kMillisecond);
 
 void BM_ChartPlayheadStep(benchmark::State &state)
 {
     Fixture fx(int(state.range(0)));
     int f = 0;
+    const int paints0 = fx.counter.paints, renders0 = fx.chart.curveRenderCount();
     for (auto _ : state) {
         fx.chart.setPlayheadFrame(f++ % int(state.range(0)));
-        fx.repaint();
+        fx.flush();
     }
+    fx.report(state, paints0, renders0);
 }
-BENCHMARK(BM_ChartPlayheadStep)->Arg(432'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChartPlayheadStep)->Arg(10'000)->Arg(432'000)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

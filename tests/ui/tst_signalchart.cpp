@@ -1,5 +1,4 @@
-#include "chart/signalchart.h"
-#include "uitestutil.h"
+#include "signalcharttestutil.h"
 
 #include <QSignalSpy>
 #include <QTest>
@@ -9,63 +8,11 @@
 using namespace mocapcut;
 using namespace mocapcut::uitest;
 
-class TestSignalChart : public QObject {
+class TestSignalChart : public QObject, SignalChartFixture {
     Q_OBJECT
-private:
-    std::unique_ptr<MotionDocument> mDoc;
-    std::unique_ptr<SignalChart> mChart;
-
-    QWidget *vp() const { return mChart->viewport(); }
-    QPointF posOf(double frame, double yFraction = 0.6) const
-    {
-        const QRectF plot = mChart->plotRect();
-        const QPointF scene(mChart->xOfFrame(frame), plot.top() + plot.height() * yFraction);
-        return QPointF(mChart->mapFromScene(scene));
-    }
-    /** A candidate cut far from its neighbours, so drags have room. */
-    int roomyCut() const
-    {
-        int best = -1, bestGap = 0;
-        for (int i = 1; i + 1 < mDoc->cutCount(); ++i) {
-            const int gap = std::min(mDoc->cut(i).frame - mDoc->cut(i - 1).frame,
-                                     mDoc->cut(i + 1).frame - mDoc->cut(i).frame);
-            if (gap > bestGap) {
-                bestGap = gap;
-                best = i;
-            }
-        }
-        return best;
-    }
-    /** Drags the cut at frame to target in a few steps. */
-    void drag(int frame, int target, Qt::KeyboardModifiers mods = Qt::NoModifier, bool release = true)
-    {
-        sendMouse(vp(), QEvent::MouseButtonPress, posOf(frame), Qt::LeftButton, Qt::LeftButton, mods);
-        for (int s = 1; s <= 5; ++s)
-            sendMouse(vp(), QEvent::MouseMove, posOf(frame + (target - frame) * s / 5.0), Qt::NoButton,
-                      Qt::LeftButton, mods);
-        if (release)
-            sendMouse(vp(), QEvent::MouseButtonRelease, posOf(target), Qt::LeftButton, Qt::NoButton, mods);
-    }
-
 private slots:
-    void init()
-    {
-        mDoc = loadDocument();
-        QVERIFY(mDoc->cutCount() > 5);
-        mChart = std::make_unique<SignalChart>();
-        mChart->resize(1400, 320);
-        mChart->setDocument(mDoc.get());
-        mChart->setSnapping(false);
-        mChart->show();
-        QVERIFY(QTest::qWaitForWindowExposed(mChart.get()));
-        QCoreApplication::processEvents();
-        QVERIFY(mChart->plotRect().width() > 1000);
-    }
-    void cleanup()
-    {
-        mChart.reset();
-        mDoc.reset();
-    }
+    void init() { QVERIFY(setUp()); }
+    void cleanup() { tearDown(); }
 
     void seriesAreReduced()
     {

@@ -5,23 +5,15 @@
 #include "featurepalette.h"
 
 #include <QAction>
-#include <QContextMenuEvent>
-#include <QGuiApplication>
 #include <QLineSeries>
-#include <QMenu>
-#include <QToolTip>
+#include <QGraphicsScene>
 #include <QValueAxis>
-#include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 
 namespace mocapcut {
 
 namespace {
-constexpr double kCutHitPixels = 6.0;
-constexpr double kSnapPixels = 10.0;
-constexpr double kPanThreshold = 4.0;
-
 double niceStep(double raw)
 {
     if (raw <= 0)
@@ -54,8 +46,13 @@ SignalChart::SignalChart(QWidget *parent)
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setFrameShape(QFrame::NoFrame);
-    // Bands and cut lines are painted by the view; every change needs the whole viewport.
+    // A scene change (curves, axes, legend) invalidates the whole cached layer, so it
+    // repaints the whole viewport; the chart's own changes update strips (update(QRect)).
     setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
+    // The items are drawn from SceneLayer's pixmap: drawItems() is the hook that skips
+    // the per-repaint stroking of every curve.
+    setOptimizationFlag(QGraphicsView::IndirectPainting, true);
+    connect(scene(), &QGraphicsScene::changed, this, [this] { mSceneLayer.invalidate(); });
 
     const QColor axisLabel(0xa8, 0xad, 0xb5);
     const QColor grid(0x33, 0x37, 0x3d);
@@ -171,6 +168,7 @@ void SignalChart::setDocument(MotionDocument *document)
     mSelectedClip = -1;
     mSelectedCut = -1;
     mHoverCut = -1;
+    mRangeFirst = mRangeLast = -1;
     mPlayhead = 0;
     connectDocument();
     rebuildSignals();
@@ -181,16 +179,11 @@ void SignalChart::connectDocument()
     if (!mDocument)
         return;
     auto *d = mDocument.data();
-    mConnections << connect(d, &MotionDocument::cutsChanged, this, &SignalChart::requestRepaint);
+    mConnections << connect(d, &MotionDocument::cutsChanged, this, &SignalChart::onCutsChanged);
     mConnections << connect(d, &MotionDocument::clipLabelChanged, this, &SignalChart::requestRepaint);
     mConnections << connect(d, &MotionDocument::clipExcludedChanged, this, &SignalChart::requestRepaint);
-    mConnections << connect(d, &MotionDocument::cutStateChanged, this, &SignalChart::requestRepaint);
-    mConnections << connect(d, &MotionDocument::cutMoved, this, [this](int, int from, int to) {
-        if (mSelectedCut == from)
-            mSelectedCut = to;
-        if (mHoverCut == from)
-            mHoverCut = to;
-    });
+    mConnections << connect(d, &MotionDocument::cutStateChanged, this, &SignalChart::onCutStateChanged);
+    mConnections << connect(d, &MotionDocument::cutMoved, this, &SignalChart::onCutMoved);
     mConnections << connect(d, &MotionDocument::clipInserted, this, &SignalChart::onClipInserted);
     mConnections << connect(d, &MotionDocument::clipRemoved, this, &SignalChart::onClipRemoved);
     mConnections << connect(d, &MotionDocument::cutsReplaced, this, [this] {
@@ -202,6 +195,7 @@ void SignalChart::connectDocument()
     mConnections << connect(d, &MotionDocument::reset, this, [this] {
         mSelectedClip = -1;
         mSelectedCut = -1;
+        mRangeFirst = mRangeLast = -1;
         rebuildSignals();
     });
     mConnections << connect(d, &QObject::destroyed, this, [this] { setDocument(nullptr); });
@@ -308,6 +302,9 @@ void SignalChart::updateAxes()
 void SignalChart::updateSeries()
 {
     updateAxes();
+    // Explicit as well as through QGraphicsScene::changed: a repaint() right after this
+    // (tests, grab(), benchmarks) runs before the scene's queued change notification.
+    mSceneLayer.invalidate();
     const int pixels = std::max(16, int(std::ceil(mChart->plotArea().width() * devicePixelRatioF())));
     const double a = mRange.first(), b = mRange.last();
     auto feed = [&](QLineSeries *s, const SeriesReducer &r, bool visible) {
@@ -352,9 +349,7 @@ QRectF SignalChart::computePlotRect() const
 
 double SignalChart::xOfFrame(double frame) const
 {
-    const QRectF p = plotRect();
-    const double first = mAxisX->min(), span = mAxisX->max() - mAxisX->min();
-    return span > 0 ? p.left() + (frame - first) / span * p.width() : p.left();
+    return frameMapping().x(frame);
 }
 
 double SignalChart::frameAtX(double x) const
@@ -379,6 +374,7 @@ void SignalChart::setVisibleRange(double first, double last)
 void SignalChart::resizeEvent(QResizeEvent *event)
 {
     mPlotCacheValid = false;
+    mSceneLayer.invalidate();
     QChartView::resizeEvent(event);
     updateSeries();
 }
@@ -393,17 +389,17 @@ void SignalChart::setPlayheadFrame(int frame)
 {
     if (frame == mPlayhead)
         return;
-    const double oldX = xOfFrame(mPlayhead);
-    mPlayhead = frame;
     // Only the strips around the old and new playhead need repainting.
-    const QRectF p = plotRect();
-    const double newX = xOfFrame(frame);
-    viewport()->update(QRect(int(oldX) - 8, int(p.top()) - 2, 16, int(p.height()) + 4));
-    viewport()->update(QRect(int(newX) - 8, int(p.top()) - 2, 16, int(p.height()) + 4));
+    updateColumns(mPlayhead, mPlayhead);
+    mPlayhead = frame;
+    updateColumns(frame, frame);
 }
 
 void SignalChart::setSelectedClip(int index)
 {
+    // A clip is the similarity query as much as a range is: selecting one drops the range.
+    if (index >= 0)
+        clearSelectedRange();
     if (index == mSelectedClip)
         return;
     mSelectedClip = index;
@@ -449,8 +445,11 @@ int SignalChart::selectedCutFrame() const
 
 void SignalChart::selectCut(int frame)
 {
+    if (frame == mSelectedCut)
+        return;
+    updateColumns(mSelectedCut, mSelectedCut);
     mSelectedCut = frame;
-    requestRepaint();
+    updateColumns(frame, frame);
 }
 
 void SignalChart::seek(int frame)
@@ -458,427 +457,144 @@ void SignalChart::seek(int frame)
     setPlayheadFrame(frame);
     emit playheadScrubbed(frame);
 }
-
-// --- hit testing --------------------------------------------------------------
-
-int SignalChart::cutNear(double x) const
+void SignalChart::onCutMoved(int index, int from, int to)
 {
-    if (!mDocument || mDocument->cutCount() == 0)
-        return -1;
-    const double f = frameAtX(x);
-    const double tol = kCutHitPixels * mRange.span() / std::max(1.0, plotRect().width());
+    if (mSelectedCut == from)
+        mSelectedCut = to;
+    if (mHoverCut == from)
+        mHoverCut = to;
+    // What a move changes: the line and the bands between the old and the new column,
+    // and the labels of the two clips beside the cut.
+    updateColumns(from, to);
     const CutList &cuts = mDocument->cutList();
-    const int i = cuts.lowerBound(int(std::floor(f - tol)));
-    int best = -1;
-    double bestDist = kCutHitPixels + 1;
-    for (int k = i; k < cuts.cutCount() && cuts.cut(k).frame <= f + tol + 1; ++k) {
-        const double d = std::abs(xOfFrame(cuts.cut(k).frame) - x);
-        if (d <= kCutHitPixels && d < bestDist) {
-            best = k;
-            bestDist = d;
-        }
-    }
-    return best;
+    const int before = index > 0 ? cuts.cut(index - 1).frame : 0;
+    const int after = index + 1 < cuts.cutCount() ? cuts.cut(index + 1).frame : mDocument->frameCount();
+    updateLabelStrip(before, after);
+    mStripHandled = true;
 }
 
-bool SignalChart::nearPlayhead(double x) const
+void SignalChart::onCutStateChanged(int index)
 {
-    return std::abs(xOfFrame(mPlayhead) - x) <= 5.0;
+    const int frame = mDocument->cut(index).frame;
+    updateColumns(frame, frame);
+    mStripHandled = true;
 }
 
-int SignalChart::dragTarget(double x, bool noSnap) const
+void SignalChart::onCutsChanged()
 {
-    // Relative to where the cut was grabbed: no jump on press, and returning to the
-    // press position returns the cut exactly to where it started.
-    int frame = int(std::lround(mDragStartFrame + frameAtX(x) - frameAtX(mPressPos.x())));
-    if (mSnapping && !noSnap) {
-        const double tol = kSnapPixels * mRange.span() / std::max(1.0, plotRect().width());
-        frame = mSnapper.snap(frame, tol);
-    }
-    const int index = mDocument->indexOfCut(mDragFrame);
-    return index >= 0 ? mDocument->cutList().clampMoveTarget(index, frame) : frame;
-}
-
-QString SignalChart::cutToolTip(int cutIndex) const
-{
-    const Cut &c = mDocument->cut(cutIndex);
-    const double t = c.frame * mDocument->frameTime();
-    if (c.isConfirmed())
-        return tr("Confirmed cut at frame %1 (%2 s)").arg(c.frame).arg(t, 0, 'f', 2);
-    return tr("Candidate at frame %1 (%2 s)\n%3")
-        .arg(c.frame)
-        .arg(t, 0, 'f', 2)
-        .arg(describeCandidate(c.evidence, mDocument->frameTime()));
-}
-
-// --- mouse ----------------------------------------------------------------------
-
-void SignalChart::mousePressEvent(QMouseEvent *event)
-{
-    setFocus(Qt::MouseFocusReason);
-    if (!mDocument || mDocument->frameCount() == 0 || event->button() != Qt::LeftButton) {
-        event->accept();
-        return;
-    }
-    const QPointF pos = event->position();
-    const QRectF plot = plotRect();
-    mPressPos = pos;
-    const int cut = cutNear(pos.x());
-    if (cut >= 0 && pos.y() >= plot.top() - 4 && pos.y() <= plot.bottom()) {
-        mGesture = Gesture::DragCut;
-        mDragFrame = mDragStartFrame = mDocument->cut(cut).frame;
-        mDragId = mDocument->newDragId();
-        selectCut(mDragFrame);
-        QToolTip::hideText();
-    } else if (nearPlayhead(pos.x()) || (pos.y() < plot.top() + kLabelStripHeight && pos.y() >= plot.top() - 6)) {
-        mGesture = Gesture::Scrub;
-        seek(frameAtClamped(pos.x()));
-    } else {
-        mGesture = Gesture::PressBackground;
-        mPanStartFirst = mRange.first();
-    }
-    event->accept();
-}
-
-void SignalChart::mouseMoveEvent(QMouseEvent *event)
-{
-    const QPointF pos = event->position();
-    switch (mGesture) {
-    case Gesture::DragCut: {
-        if (!mDocument)
-            return;
-        const int target = dragTarget(pos.x(), event->modifiers() & Qt::ShiftModifier);
-        if (target != mDragFrame) {
-            const EditResult r = mDocument->moveCut(mDragFrame, target, mDragId);
-            if (r.ok()) {
-                mDragFrame = target;
-                seek(target);
-            } else {
-                emit statusMessage(r.reason);
-            }
-        }
-        return;
-    }
-    case Gesture::Scrub:
-        seek(frameAtClamped(pos.x()));
-        return;
-    case Gesture::PressBackground:
-        if ((pos - mPressPos).manhattanLength() < kPanThreshold)
-            return;
-        mGesture = Gesture::Pan;
-        viewport()->setCursor(Qt::ClosedHandCursor);
-        [[fallthrough]];
-    case Gesture::Pan: {
-        const double framesPerPixel = mRange.span() / std::max(1.0, plotRect().width());
-        mRange.setRange(mPanStartFirst - (pos.x() - mPressPos.x()) * framesPerPixel,
-                        mPanStartFirst - (pos.x() - mPressPos.x()) * framesPerPixel + mRange.span());
-        updateSeries();
-        return;
-    }
-    case Gesture::None:
-        break;
-    }
-    // Hover feedback.
-    int hover = -1;
-    if (mDocument && plotRect().adjusted(0, -4, 0, 0).contains(pos)) {
-        const int cut = cutNear(pos.x());
-        if (cut >= 0) {
-            hover = mDocument->cut(cut).frame;
-            if (hover != mHoverCut)
-                QToolTip::showText(event->globalPosition().toPoint(), cutToolTip(cut), this);
-        }
-    }
-    if (hover < 0 && mHoverCut >= 0)
-        QToolTip::hideText();
-    if (hover != mHoverCut) {
-        mHoverCut = hover;
-        requestRepaint();
-    }
-    if (hover >= 0)
-        viewport()->setCursor(Qt::SizeHorCursor);
-    else if (nearPlayhead(pos.x()) || (pos.y() < plotRect().top() + kLabelStripHeight && pos.y() >= plotRect().top()))
-        viewport()->setCursor(Qt::PointingHandCursor);
+    // The document emits cutsChanged() after every cut edit; moves and state changes
+    // have repainted their strips already.
+    if (mStripHandled)
+        mStripHandled = false;
     else
-        viewport()->setCursor(Qt::ArrowCursor);
+        requestRepaint();
 }
 
-void SignalChart::mouseReleaseEvent(QMouseEvent *event)
+void SignalChart::setSelectedRange(int first, int last)
 {
-    if (event->button() != Qt::LeftButton) {
-        event->accept();
+    const int frames = mDocument ? mDocument->frameCount() : 0;
+    if (frames == 0 || first < 0 || last < 0) {
+        clearSelectedRange();
         return;
     }
-    if (mGesture == Gesture::PressBackground && mDocument) {
-        // A click: select the clip under the cursor and put the playhead there.
-        const int frame = frameAtClamped(event->position().x());
-        mSelectedCut = -1;
-        const int clip = mDocument->clipAt(frame);
-        setSelectedClip(clip);
-        emit clipSelected(clip);
-        seek(frame);
-    }
-    finishGesture();
-    event->accept();
+    if (first > last)
+        std::swap(first, last);
+    setRange(std::clamp(first, 0, frames - 1), std::clamp(last, 0, frames - 1));
 }
 
-void SignalChart::finishGesture()
+void SignalChart::clearSelectedRange()
 {
-    if (mGesture == Gesture::DragCut && mDocument)
-        mDocument->finishDrag(mDragId);
-    mGesture = Gesture::None;
-    mDragId = -1;
-    viewport()->setCursor(Qt::ArrowCursor);
-    requestRepaint();
+    setRange(-1, -1);
 }
 
-void SignalChart::cancelGesture()
+void SignalChart::setRange(int first, int last)
 {
-    if (mGesture == Gesture::DragCut && mDocument) {
-        mDocument->cancelDrag(mDragId);
-        mSelectedCut = mDragStartFrame;
-        seek(mDragStartFrame);
-    } else if (mGesture == Gesture::Pan) {
-        mRange.setRange(mPanStartFirst, mPanStartFirst + mRange.span());
-        updateSeries();
-    }
-    mGesture = Gesture::None;
-    mDragId = -1;
-    viewport()->setCursor(Qt::ArrowCursor);
-    requestRepaint();
-}
-
-void SignalChart::mouseDoubleClickEvent(QMouseEvent *event)
-{
-    if (!mDocument || event->button() != Qt::LeftButton || !plotRect().contains(event->position())) {
-        event->accept();
+    if (first == mRangeFirst && last == mRangeLast)
         return;
+    // Only the columns between the old and the new ends of the band change.
+    if (mRangeFirst >= 0 && first >= 0) {
+        updateColumns(first, mRangeFirst);
+        updateColumns(last, mRangeLast);
+    } else if (first >= 0) {
+        updateColumns(first, last);
+    } else {
+        updateColumns(mRangeFirst, mRangeLast);
     }
-    mGesture = Gesture::None;
-    if (cutNear(event->position().x()) >= 0) {
-        event->accept();
-        return;
-    }
-    const int frame = frameAtClamped(event->position().x());
-    const EditResult r = mDocument->insertCut(frame);
-    if (r.ok())
+    mRangeFirst = first;
+    mRangeLast = last;
+}
+
+// --- edits -----------------------------------------------------------------------
+
+bool SignalChart::report(const EditResult &result)
+{
+    if (!result.ok())
+        emit statusMessage(result.reason);
+    return result.ok();
+}
+
+void SignalChart::insertCutAt(int frame)
+{
+    if (mDocument && report(mDocument->insertCut(frame)))
         selectCut(frame);
-    else
-        emit statusMessage(r.reason);
-    event->accept();
 }
 
-void SignalChart::wheelEvent(QWheelEvent *event)
+int SignalChart::cutToEdit()
 {
-    if (!mDocument || mDocument->frameCount() == 0)
-        return;
-    const QPoint delta = event->angleDelta();
-    if (delta.y() != 0 && !(event->modifiers() & Qt::ShiftModifier)) {
-        const double factor = std::pow(1.2, delta.y() / 120.0);
-        mRange.zoom(factor, frameAtX(event->position().x()));
-    } else {
-        const int d = delta.y() != 0 ? delta.y() : delta.x();
-        mRange.pan(-d / 120.0 * mRange.span() * 0.1);
-    }
-    updateSeries();
-    event->accept();
-}
-
-void SignalChart::leaveEvent(QEvent *event)
-{
-    if (mHoverCut >= 0) {
-        mHoverCut = -1;
-        requestRepaint();
-    }
-    QChartView::leaveEvent(event);
-}
-
-// --- keyboard -------------------------------------------------------------------
-
-bool SignalChart::event(QEvent *event)
-{
-    if (event->type() == QEvent::ShortcutOverride) {
-        // Keys the chart handles itself win over window shortcuts while it has focus.
-        auto *ke = static_cast<QKeyEvent *>(event);
-        const int key = ke->key();
-        const bool ctrl = ke->modifiers() & Qt::ControlModifier;
-        if (key == Qt::Key_Delete || key == Qt::Key_Backspace || key == Qt::Key_Insert
-            || key == Qt::Key_Return || key == Qt::Key_Enter || key == Qt::Key_Escape
-            || (ctrl && (key == Qt::Key_Left || key == Qt::Key_Right))
-            || (!ctrl && (key == Qt::Key_I || key == Qt::Key_F || key == Qt::Key_Plus
-                          || key == Qt::Key_Minus || key == Qt::Key_Equal))) {
-            event->accept();
-            return true;
-        }
-    }
-    return QChartView::event(event);
-}
-
-void SignalChart::keyPressEvent(QKeyEvent *event)
-{
-    const bool ctrl = event->modifiers() & Qt::ControlModifier;
-    switch (event->key()) {
-    case Qt::Key_Escape:
-        if (mGesture != Gesture::None)
-            cancelGesture();
-        else if (mSelectedCut >= 0)
-            selectCut(-1);
-        return;
-    case Qt::Key_Delete:
-    case Qt::Key_Backspace:
-        removeSelectedCut();
-        return;
-    case Qt::Key_Insert:
-    case Qt::Key_I:
-        insertCutAtPlayhead();
-        return;
-    case Qt::Key_Return:
-    case Qt::Key_Enter:
-        confirmSelectedCut();
-        return;
-    case Qt::Key_F:
-        fitAll();
-        return;
-    case Qt::Key_Plus:
-    case Qt::Key_Equal:
-        mRange.zoom(1.5, mPlayhead);
-        updateSeries();
-        return;
-    case Qt::Key_Minus:
-        mRange.zoom(1 / 1.5, mPlayhead);
-        updateSeries();
-        return;
-    case Qt::Key_Left:
-        if (ctrl) {
-            jumpToPreviousCut();
-            return;
-        }
-        break;
-    case Qt::Key_Right:
-        if (ctrl) {
-            jumpToNextCut();
-            return;
-        }
-        break;
-    default:
-        break;
-    }
-    QChartView::keyPressEvent(event);
+    int frame = selectedCutFrame();
+    if (frame < 0 && mDocument->indexOfCut(mPlayhead) >= 0)
+        frame = mPlayhead;
+    if (frame < 0)
+        emit statusMessage(tr("Select a cut first (click its line)"));
+    return frame;
 }
 
 void SignalChart::insertCutAtPlayhead()
 {
-    if (!mDocument)
-        return;
-    const EditResult r = mDocument->insertCut(mPlayhead);
-    if (r.ok())
-        selectCut(mPlayhead);
-    else
-        emit statusMessage(r.reason);
+    insertCutAt(mPlayhead);
 }
 
 void SignalChart::removeSelectedCut()
 {
     if (!mDocument)
         return;
-    int frame = selectedCutFrame();
-    if (frame < 0 && mDocument->indexOfCut(mPlayhead) >= 0)
-        frame = mPlayhead;
-    if (frame < 0) {
-        emit statusMessage(tr("Select a cut first (click its line)"));
-        return;
-    }
-    const EditResult r = mDocument->removeCut(frame);
-    if (r.ok())
+    const int frame = cutToEdit();
+    if (frame >= 0 && report(mDocument->removeCut(frame)))
         selectCut(-1);
-    else
-        emit statusMessage(r.reason);
 }
 
 void SignalChart::confirmSelectedCut()
 {
     if (!mDocument)
         return;
-    int frame = selectedCutFrame();
-    if (frame < 0 && mDocument->indexOfCut(mPlayhead) >= 0)
-        frame = mPlayhead;
-    if (frame < 0) {
-        emit statusMessage(tr("Select a cut first (click its line)"));
+    const int frame = cutToEdit();
+    if (frame < 0 || mDocument->cut(mDocument->indexOfCut(frame)).isConfirmed())
         return;
-    }
-    if (mDocument->cut(mDocument->indexOfCut(frame)).isConfirmed())
+    report(mDocument->confirmCuts({frame}));
+}
+
+void SignalChart::jumpToCut(int index)
+{
+    const CutList &cuts = mDocument->cutList();
+    if (index < 0 || index >= cuts.cutCount())
         return;
-    const EditResult r = mDocument->confirmCuts({frame});
-    if (!r.ok())
-        emit statusMessage(r.reason);
+    const int frame = cuts.cut(index).frame;
+    selectCut(frame);
+    mRange.ensureVisible(frame);
+    updateSeries();
+    seek(frame);
 }
 
 void SignalChart::jumpToNextCut()
 {
-    if (!mDocument)
-        return;
-    const CutList &cuts = mDocument->cutList();
-    const int i = cuts.lowerBound(mPlayhead + 1);
-    if (i >= cuts.cutCount())
-        return;
-    const int frame = cuts.cut(i).frame;
-    selectCut(frame);
-    mRange.ensureVisible(frame);
-    updateSeries();
-    seek(frame);
+    if (mDocument)
+        jumpToCut(mDocument->cutList().lowerBound(mPlayhead + 1));
 }
 
 void SignalChart::jumpToPreviousCut()
 {
-    if (!mDocument)
-        return;
-    const CutList &cuts = mDocument->cutList();
-    const int i = cuts.lowerBound(mPlayhead) - 1;
-    if (i < 0)
-        return;
-    const int frame = cuts.cut(i).frame;
-    selectCut(frame);
-    mRange.ensureVisible(frame);
-    updateSeries();
-    seek(frame);
-}
-
-void SignalChart::contextMenuEvent(QContextMenuEvent *event)
-{
-    QMenu menu(this);
-    if (mDocument && mDocument->frameCount() > 0) {
-        const double x = event->pos().x();
-        const int cut = cutNear(x);
-        if (cut >= 0) {
-            const int frame = mDocument->cut(cut).frame;
-            selectCut(frame);
-            menu.addAction(tr("&Delete Cut"), this, [this, frame] {
-                const EditResult r = mDocument->removeCut(frame);
-                if (!r.ok())
-                    emit statusMessage(r.reason);
-            })->setShortcut(QKeySequence::Delete);
-            if (!mDocument->cut(cut).isConfirmed())
-                menu.addAction(tr("&Confirm Cut"), this, [this, frame] { mDocument->confirmCuts({frame}); })
-                    ->setShortcut(Qt::Key_Return);
-            else
-                menu.addAction(tr("Make &Candidate"), this,
-                               [this, frame] { mDocument->confirmCuts({frame}, CutState::Candidate); });
-        } else {
-            const int frame = frameAtClamped(x);
-            menu.addAction(tr("&Insert Cut Here"), this, [this, frame] {
-                const EditResult r = mDocument->insertCut(frame);
-                if (r.ok())
-                    selectCut(frame);
-                else
-                    emit statusMessage(r.reason);
-            });
-        }
-        menu.addSeparator();
-    }
-    menu.addAction(mFitAction);
-    menu.addAction(mRawAction);
-    menu.addAction(mBonesAction);
-    menu.addAction(mSnapAction);
-    menu.exec(event->globalPos());
+    if (mDocument)
+        jumpToCut(mDocument->cutList().lowerBound(mPlayhead) - 1);
 }
 
 } // namespace mocapcut

@@ -1,7 +1,9 @@
 #pragma once
 
 #include "chartviewport.h"
+#include "cutcolumns.h"
 #include "extremasnapper.h"
+#include "scenelayer.h"
 #include "seriesreducer.h"
 
 #include <QChartView>
@@ -10,6 +12,7 @@
 #include <QPointer>
 #include <array>
 #include <memory>
+#include <utility>
 
 QT_BEGIN_NAMESPACE
 class QLineSeries;
@@ -29,8 +32,12 @@ class MotionDocument;
  *
  * Curves are fed min/max-per-pixel reductions of the visible range (replace()
  * on zoom, pan and resize), so a one-hour take draws as fast as a short one.
- * Bands are painted in drawBackground() and cuts/playhead in drawForeground(),
- * so dragging a cut repaints without touching the series data.
+ * Painting is layered: bands in drawBackground(), then the Qt Charts items from
+ * a cached pixmap (SceneLayer; re-rendered only when the scene changes), then
+ * labels, cut lines (merged per pixel column, CutColumns), the selected range
+ * and the playhead in drawForeground(). Moving a cut, the playhead, the hover
+ * or the range only repaints the pixel strips that changed, so a drag step on
+ * a one-hour take with ~1,400 cuts costs about as much as on a short one.
  *
  * The chart never changes the document itself: every edit goes through the
  * document's request methods (which push undo commands); a refused edit is
@@ -38,10 +45,13 @@ class MotionDocument;
  *
  * Mouse: drag a cut to move it (snaps to extrema of the filtered signal unless
  * Shift is held; Escape restores), drag the playhead or the label strip to
- * scrub, drag the background to pan, wheel to zoom around the cursor, click a
- * band to select its clip, double click to insert a cut, right click for a menu.
+ * scrub, drag the background to pan, Shift+drag the background to select a
+ * frame range (the query of a similarity search), wheel to zoom around the
+ * cursor, click a band to select its clip (and clear the range), double click
+ * to insert a cut, right click for a menu.
  * Keys: Insert/I insert at the playhead, Delete remove the selected cut, Enter
- * confirm it, Ctrl+Left/Right previous/next cut, F fit all, +/- zoom.
+ * confirm it, Ctrl+Left/Right previous/next cut, F fit all, +/- zoom, Escape
+ * cancel a gesture, else clear the range, else deselect the cut.
  */
 class SignalChart : public QChartView {
     Q_OBJECT
@@ -74,6 +84,12 @@ public:
     static constexpr int kLabelStripHeight = 20;
     /** Points currently handed to the filtered-signal series (tests, benchmarks). */
     int filteredPointCount() const;
+    /** How often the curves have been rendered into the cached layer (tests, benchmarks). */
+    int curveRenderCount() const { return mSceneLayer.renderCount(); }
+
+    /** The selected frame range [first, last], or (-1, -1) when there is none. */
+    std::pair<int, int> selectedRange() const { return {mRangeFirst, mRangeLast}; }
+    bool hasSelectedRange() const { return mRangeFirst >= 0; }
 
     /** Actions for menus and toolbars (owned by the chart). */
     QAction *fitAllAction() const { return mFitAction; }
@@ -96,6 +112,9 @@ public slots:
     void confirmSelectedCut();
     void jumpToNextCut();
     void jumpToPreviousCut();
+    /** Selects the frames [first, last] (clamped to the take; emits nothing). */
+    void setSelectedRange(int first, int last);
+    void clearSelectedRange();
 
 signals:
     /** The user moved the playhead (scrub, click, jump to a cut, drag a cut). */
@@ -105,10 +124,17 @@ signals:
     /** An edit was refused or something worth a status-bar note happened. */
     void statusMessage(const QString &message);
     void visibleRangeChanged(double first, double last);
+    /** The user selected the frames [first, last] with Shift+drag. */
+    void rangeSelected(int first, int last);
+    /** "Find similar motions" was chosen for the frames [first, last] (a range or a clip). */
+    void findSimilarRequested(int first, int last);
 
 protected:
     void drawBackground(QPainter *painter, const QRectF &rect) override;
     void drawForeground(QPainter *painter, const QRectF &rect) override;
+    /** The items are drawn from the cached layer in drawBackground(); see SceneLayer. */
+    void drawItems(QPainter *painter, int numItems, QGraphicsItem *items[],
+                   const QStyleOptionGraphicsItem options[]) override;
     void resizeEvent(QResizeEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
@@ -122,7 +148,7 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    enum class Gesture { None, DragCut, Scrub, PressBackground, Pan };
+    enum class Gesture { None, DragCut, Scrub, PressBackground, Pan, PressRange, SelectRange };
 
     void retranslateUi();
     void rebuildSignals();
@@ -132,12 +158,37 @@ private:
     QRectF computePlotRect() const;
     void connectDocument();
     void requestRepaint();
+    /** Repaints the full-height strip of the plot between the columns of two frames. */
+    void updateColumns(double frameA, double frameB);
+    /** Repaints the label strip between two frames. */
+    void updateLabelStrip(double frameA, double frameB);
+    void onCutMoved(int index, int from, int to);
+    void onCutStateChanged(int index);
+    void onCutsChanged();
+    void setRange(int first, int last);
+    void paintBands(QPainter *painter, const QRectF &plot, int firstFrame, int lastFrame);
+    void paintLabels(QPainter *painter, const QRectF &plot, int firstFrame, int lastFrame);
+    void paintCuts(QPainter *painter, const QRectF &plot, int firstFrame, int lastFrame);
+    void paintSelectedRange(QPainter *painter, const QRectF &plot);
+    void paintPlayhead(QPainter *painter, const QRectF &plot);
+    /** The frame to scene x mapping of the current plot (xOfFrame() and the cut batches). */
+    CutColumns::Mapping frameMapping() const;
+    /** Visible frames whose pixels intersect the scene rect (with a margin for handles). */
+    std::pair<int, int> framesIn(const QRectF &rect) const;
     int frameAtClamped(double x) const;
     /** Index of the cut whose line is within a few pixels of x, or -1. */
     int cutNear(double x) const;
     bool nearPlayhead(double x) const;
     int dragTarget(double x, bool noSnap) const;
     void selectCut(int frame);
+    /** Emits statusMessage() for a refused edit; returns whether it succeeded. */
+    bool report(const EditResult &result);
+    void insertCutAt(int frame);
+    /** The selected cut, else the cut under the playhead; -1 (with a status note) if neither. */
+    int cutToEdit();
+    void jumpToCut(int index);
+    /** Frames [first, last] the context menu's "Find similar motions" would search for at x. */
+    std::pair<int, int> queryRangeAt(double x) const;
     void seek(int frame);
     void cancelGesture();
     void finishGesture();
@@ -157,6 +208,8 @@ private:
     SeriesReducer mFilteredReducer;
     std::array<SeriesReducer, 8> mBoneReducers;
     ExtremaSnapper mSnapper;
+    CutColumns mColumns;
+    SceneLayer mSceneLayer;
     QList<QPointF> mBuffer;
     ChartViewport mRange;
     double mYMin = 0.0;
@@ -171,6 +224,11 @@ private:
     bool mSnapping = true;
     bool mShowBones = false;
     bool mShowRaw = true;
+    int mRangeFirst = -1;    ///< selected frame range, -1 when none
+    int mRangeLast = -1;
+    int mRangeAnchor = -1;   ///< frame where the range gesture started
+    /** The document's last cut change was repainted as strips; skip the full repaint of cutsChanged. */
+    bool mStripHandled = false;
 
     Gesture mGesture = Gesture::None;
     QPointF mPressPos;

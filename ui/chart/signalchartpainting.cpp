@@ -1,11 +1,14 @@
-// Painting of the signal chart's bands, cut lines and playhead, kept apart from
-// the interaction code. Everything here is O(visible cuts) per repaint.
+// Painting of the signal chart: bands, the cached curve layer, labels, cut
+// lines, the selected range and the playhead, and the strips a change dirties.
+// A repaint only looks at the clips and cuts inside the exposed rect, so the
+// strip repaint of a drag step is O(cuts in the strip), not O(cuts).
 #include "clippalette.h"
 #include "document/motiondocument.h"
 #include "signalchart.h"
 
 #include <QPainter>
 #include <QPainterPath>
+#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 
@@ -18,49 +21,129 @@ const QColor kCandidate(0xf2, 0xb1, 0x3a);
 const QColor kConfirmed(0xee, 0xf0, 0xf3);
 const QColor kPlayhead(0xff, 0x4f, 0x4f);
 const QColor kSelection(0x4f, 0xb0, 0xff);
+const QColor kRange(0x9e, 0xe6, 0xc4);
+/** Half-width of the widest mark drawn at a column (playhead head, cut handle, pens). */
+constexpr double kStripMargin = 8.0;
+
+/**
+ * Pen of a cut line. The batched (not hot) lines are 1 px cosmetic pens: the raster
+ * engine's fast cosmetic stroker only takes widths <= 1, wider or dashed-and-wide
+ * pens go through the general stroker, ~20x the cost with 1,400 lines on screen.
+ */
+QPen cutPen(bool confirmed, bool hot)
+{
+    QPen pen(confirmed ? kConfirmed : kCandidate);
+    pen.setCosmetic(true);
+    pen.setWidthF(hot ? 2.5 : 1.0);
+    if (!confirmed)
+        pen.setDashPattern(hot ? QList<qreal>{4.0, 3.0} : QList<qreal>{5.0, 4.0});
+    return pen;
+}
+
+/** top composited over an opaque bottom: opaque fills take the raster engine's memfill path. */
+QColor over(const QColor &top, const QColor &bottom)
+{
+    const double a = top.alphaF();
+    return QColor::fromRgbF(float(top.redF() * a + bottom.redF() * (1 - a)),
+                            float(top.greenF() * a + bottom.greenF() * (1 - a)),
+                            float(top.blueF() * a + bottom.blueF() * (1 - a)));
+}
 } // namespace
+
+CutColumns::Mapping SignalChart::frameMapping() const
+{
+    const QRectF p = plotRect();
+    const double first = mAxisX->min(), span = mAxisX->max() - mAxisX->min();
+    return {first, p.left(), span > 0 ? p.width() / span : 0.0};
+}
+
+std::pair<int, int> SignalChart::framesIn(const QRectF &rect) const
+{
+    const double margin = kStripMargin * mRange.span() / std::max(1.0, plotRect().width());
+    const double a = std::max(mRange.first(), frameAtX(rect.left())) - margin;
+    const double b = std::min(mRange.last(), frameAtX(rect.right())) + margin;
+    return {int(std::floor(std::max(0.0, a))), int(std::ceil(b))};
+}
+
+void SignalChart::updateColumns(double frameA, double frameB)
+{
+    if (frameA < 0 || frameB < 0)
+        return;
+    const QRectF p = plotRect();
+    // Clamped: a frame far outside a zoomed-in view must not make a huge rect.
+    const double lo = p.left() - kStripMargin, hi = p.right() + kStripMargin;
+    const double xa = std::clamp(xOfFrame(std::min(frameA, frameB)), lo, hi);
+    const double xb = std::clamp(xOfFrame(std::max(frameA, frameB)), lo, hi);
+    viewport()->update(
+        QRectF(xa - kStripMargin, p.top() - 2, xb - xa + 2 * kStripMargin, p.height() + 4).toAlignedRect());
+}
+
+void SignalChart::updateLabelStrip(double frameA, double frameB)
+{
+    const QRectF p = plotRect();
+    const double xa = std::max(p.left(), xOfFrame(std::min(frameA, frameB))) - 1;
+    const double xb = std::min(p.right(), xOfFrame(std::max(frameA, frameB))) + 1;
+    if (xb > xa)
+        viewport()->update(QRectF(xa, p.top() - 1, xb - xa, kLabelStripHeight + 2).toAlignedRect());
+}
 
 void SignalChart::drawBackground(QPainter *painter, const QRectF &rect)
 {
     painter->fillRect(rect, kPanel);
     const QRectF plot = plotRect();
     painter->fillRect(plot, kPlot);
-    if (!mDocument || mDocument->frameCount() == 0)
-        return;
+    if (mDocument && mDocument->frameCount() > 0) {
+        const auto [first, last] = framesIn(rect);
+        paintBands(painter, plot, first, last);
+    }
+    // The curves, grid, axes and legend over the bands, from the cache.
+    mSceneLayer.draw(painter, scene(), mapToScene(viewport()->rect()).boundingRect(), devicePixelRatioF(),
+                     renderHints());
+}
+
+void SignalChart::drawItems(QPainter *, int, QGraphicsItem *[], const QStyleOptionGraphicsItem[])
+{
+    // Drawn by drawBackground() from SceneLayer.
+}
+
+void SignalChart::paintBands(QPainter *painter, const QRectF &plot, int firstFrame, int lastFrame)
+{
     const int count = mDocument->clipCount();
-    const int firstClip = std::max(0, mDocument->clipAt(std::max(0, int(mRange.first()))));
     const CutList &cuts = mDocument->cutList();
     painter->save();
-    painter->setClipRect(plot);
-    for (int i = firstClip; i < count; ++i) {
+    painter->setClipRect(plot, Qt::IntersectClip);
+    // Whole pixel columns: at fit-all thousands of clips share the columns, and a
+    // column belongs to the clip that covers its centre (aligned fills are also the
+    // raster engine's fast path).
+    const QRect rows(0, int(std::floor(plot.top())), 0, int(std::ceil(plot.bottom()) - std::floor(plot.top())));
+    for (int i = std::max(0, mDocument->clipAt(firstFrame)); i < count; ++i) {
         const int first = i == 0 ? 0 : cuts.cut(i - 1).frame;
-        if (first > mRange.last())
+        if (first > lastFrame)
             break;
         const int last = i == count - 1 ? mDocument->frameCount() - 1 : cuts.cut(i).frame - 1;
-        const double x0 = xOfFrame(first);
-        const double x1 = xOfFrame(last + 1);
-        if (x1 - x0 < 0.5)
+        const int x0 = int(std::lround(xOfFrame(first)));
+        const int x1 = int(std::lround(xOfFrame(last + 1)));
+        if (x1 <= x0)
             continue;
         const ClipAttributes &attr = cuts.clipAttributes(i);
         QColor c = clipColor(attr.label, i);
         c.setAlpha(attr.excluded ? 70 : 150);
-        const QRectF band(x0, plot.top(), x1 - x0, plot.height());
-        painter->fillRect(band, c);
-        if (attr.excluded) {
-            painter->fillRect(band, QBrush(QColor(0, 0, 0, 90), Qt::BDiagPattern));
-        }
+        c = over(c, kPlot);
         if (i == mSelectedClip) {
             QColor s = kSelection;
             s.setAlpha(40);
-            painter->fillRect(band, s);
+            c = over(s, c);
         }
+        const QRect band(x0, rows.top(), x1 - x0, rows.height());
+        painter->fillRect(band, c);
+        if (attr.excluded)
+            painter->fillRect(band, QBrush(QColor(0, 0, 0, 90), Qt::BDiagPattern));
     }
     painter->restore();
 }
 
 void SignalChart::drawForeground(QPainter *painter, const QRectF &rect)
 {
-    Q_UNUSED(rect);
     const QRectF plot = plotRect();
     if (!mDocument || mDocument->frameCount() == 0 || plot.width() < 2) {
         if (!mDocument || mDocument->frameCount() == 0) {
@@ -71,21 +154,29 @@ void SignalChart::drawForeground(QPainter *painter, const QRectF &rect)
         return;
     }
     painter->save();
-    painter->setClipRect(plot.adjusted(-1, -1, 1, 1));
+    painter->setClipRect(plot.adjusted(-1, -1, 1, 1), Qt::IntersectClip);
+    const auto [first, last] = framesIn(rect);
+    paintLabels(painter, plot, first, last);
+    paintSelectedRange(painter, plot);
+    paintCuts(painter, plot, first, last);
+    paintPlayhead(painter, plot);
+    painter->restore();
+}
+
+void SignalChart::paintLabels(QPainter *painter, const QRectF &plot, int firstFrame, int lastFrame)
+{
+    // Clip labels (or numbers) on a darkened strip so curves do not clutter them.
     const CutList &cuts = mDocument->cutList();
     const int count = mDocument->clipCount();
-
-    // Label strip: clip labels (or numbers) on a darkened strip so curves do not clutter them.
     const QRectF strip(plot.left(), plot.top(), plot.width(), kLabelStripHeight);
     painter->fillRect(strip, QColor(0x12, 0x13, 0x16, 200));
     QFont labelFont = font();
     labelFont.setPointSizeF(labelFont.pointSizeF() * 0.9);
     painter->setFont(labelFont);
     const QFontMetricsF fm(labelFont);
-    const int firstClip = std::max(0, mDocument->clipAt(std::max(0, int(mRange.first()))));
-    for (int i = firstClip; i < count; ++i) {
+    for (int i = std::max(0, mDocument->clipAt(firstFrame)); i < count; ++i) {
         const int first = i == 0 ? 0 : cuts.cut(i - 1).frame;
-        if (first > mRange.last())
+        if (first > lastFrame)
             break;
         const int last = i == count - 1 ? mDocument->frameCount() - 1 : cuts.cut(i).frame - 1;
         const double x0 = std::max(plot.left(), xOfFrame(first));
@@ -97,69 +188,92 @@ void SignalChart::drawForeground(QPainter *painter, const QRectF &rect)
             swatch = QColor(0xff, 0xff, 0xff);
         }
         painter->fillRect(QRectF(x0, strip.bottom() - 3, x1 - x0, 3), clipColor(attr.label, i).lighter(140));
-        const QString text = attr.label.isEmpty() ? QString::number(i + 1)
-                                                  : tr("%1 %2").arg(i + 1).arg(attr.label);
         const double avail = x1 - x0 - 8;
         if (avail > 10) {
+            const QString text = attr.label.isEmpty() ? QString::number(i + 1)
+                                                      : tr("%1 %2").arg(i + 1).arg(attr.label);
             painter->setPen(attr.excluded ? QColor(0x80, 0x80, 0x80) : swatch);
             const QString elided = fm.elidedText(text, Qt::ElideRight, avail);
             painter->drawText(QRectF(x0 + 4, strip.top(), avail, strip.height() - 3),
                               Qt::AlignVCenter | Qt::AlignLeft, elided);
         }
     }
+}
 
-    // Cut lines.
+void SignalChart::paintSelectedRange(QPainter *painter, const QRectF &plot)
+{
+    if (!hasSelectedRange())
+        return;
+    const double x0 = CutColumns::columnCentre(xOfFrame(mRangeFirst));
+    const double x1 = std::max(x0 + 1, CutColumns::columnCentre(xOfFrame(mRangeLast + 1)));
+    QColor fill = kRange;
+    fill.setAlpha(60);
+    painter->fillRect(QRectF(x0, plot.top(), x1 - x0, plot.height()), fill);
+    QPen pen(kRange);
+    pen.setCosmetic(true);
+    pen.setWidthF(1.5);
+    painter->setPen(pen);
+    const QLineF edges[] = {{x0, plot.top(), x0, plot.bottom()}, {x1, plot.top(), x1, plot.bottom()}};
+    painter->drawLines(edges, 2);
+}
+
+void SignalChart::paintCuts(QPainter *painter, const QRectF &plot, int firstFrame, int lastFrame)
+{
+    const double top = plot.top() + kLabelStripHeight;
     const int selected = selectedCutFrame();
-    const double tol = mRange.span() / std::max(1.0, plot.width());
-    const int startCut = cuts.lowerBound(int(std::floor(mRange.first() - tol)));
-    double lastX = -1e9;
-    for (int i = startCut; i < cuts.cutCount(); ++i) {
-        const Cut &c = cuts.cut(i);
-        if (c.frame > mRange.last() + tol)
-            break;
-        const double x = std::round(xOfFrame(c.frame)) + 0.5;
-        const bool hot = c.frame == selected || c.frame == mHoverCut;
-        // With thousands of cuts on screen, one line per pixel column is enough.
-        if (!hot && x - lastX < 1.0)
+    mColumns.build(mDocument->cutList(), firstFrame, lastFrame, frameMapping(), top, plot.bottom(), selected,
+                   mHoverCut);
+    // One call per kind; confirmed (solid) over candidates (dashed) where they share a column.
+    if (!mColumns.candidates().empty()) {
+        painter->setPen(cutPen(false, false));
+        painter->drawLines(mColumns.candidates().data(), int(mColumns.candidates().size()));
+    }
+    if (!mColumns.confirmed().empty()) {
+        // Twice, a pixel apart: confirmed cuts read as bolder than candidates.
+        painter->setPen(cutPen(true, false));
+        painter->drawLines(mColumns.confirmed().data(), int(mColumns.confirmed().size()));
+        painter->translate(1, 0);
+        painter->drawLines(mColumns.confirmed().data(), int(mColumns.confirmed().size()));
+        painter->translate(-1, 0);
+    }
+    // The selected and the hovered cut on top, thicker, with a handle: the grab point.
+    for (int frame : {mHoverCut, selected == mHoverCut ? -1 : selected}) {
+        const int index = frame >= firstFrame && frame <= lastFrame ? mDocument->indexOfCut(frame) : -1;
+        if (index < 0)
             continue;
-        lastX = x;
-        QPen pen(c.isConfirmed() ? kConfirmed : kCandidate);
-        pen.setCosmetic(true);
-        pen.setWidthF(hot ? 2.5 : (c.isConfirmed() ? 1.6 : 1.3));
-        if (!c.isConfirmed())
-            pen.setDashPattern({4.0, 3.0});
+        const QPen pen = cutPen(mDocument->cut(index).isConfirmed(), true);
+        const double x = CutColumns::columnCentre(xOfFrame(frame));
         painter->setPen(pen);
-        painter->drawLine(QPointF(x, strip.bottom()), QPointF(x, plot.bottom()));
-        if (hot) {
-            // Handle at the top: the grab point of a selected/hovered cut.
-            QPainterPath handle;
-            handle.moveTo(x - 5, strip.bottom());
-            handle.lineTo(x + 5, strip.bottom());
-            handle.lineTo(x, strip.bottom() + 7);
-            handle.closeSubpath();
-            painter->fillPath(handle, pen.color());
-        }
+        painter->drawLine(QPointF(x, top), QPointF(x, plot.bottom()));
+        QPainterPath handle;
+        handle.moveTo(x - 5, top);
+        handle.lineTo(x + 5, top);
+        handle.lineTo(x, top + 7);
+        handle.closeSubpath();
+        painter->fillPath(handle, pen.color());
     }
+}
 
-    // Playhead.
-    if (mPlayhead >= mRange.first() - tol && mPlayhead <= mRange.last() + tol) {
-        const double x = std::round(xOfFrame(mPlayhead)) + 0.5;
-        QPen pen(kPlayhead);
-        pen.setWidthF(1.5);
-        pen.setCosmetic(true);
-        painter->setPen(pen);
-        painter->drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
-        QPainterPath head;
-        head.moveTo(x - 6, plot.top());
-        head.lineTo(x + 6, plot.top());
-        head.lineTo(x + 6, plot.top() + 6);
-        head.lineTo(x, plot.top() + 12);
-        head.lineTo(x - 6, plot.top() + 6);
-        head.closeSubpath();
-        painter->setRenderHint(QPainter::Antialiasing, true);
-        painter->fillPath(head, kPlayhead);
-    }
-    painter->restore();
+void SignalChart::paintPlayhead(QPainter *painter, const QRectF &plot)
+{
+    const double tol = mRange.span() / std::max(1.0, plot.width());
+    if (mPlayhead < mRange.first() - tol || mPlayhead > mRange.last() + tol)
+        return;
+    const double x = CutColumns::columnCentre(xOfFrame(mPlayhead));
+    QPen pen(kPlayhead);
+    pen.setWidthF(1.5);
+    pen.setCosmetic(true);
+    painter->setPen(pen);
+    painter->drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+    QPainterPath head;
+    head.moveTo(x - 6, plot.top());
+    head.lineTo(x + 6, plot.top());
+    head.lineTo(x + 6, plot.top() + 6);
+    head.lineTo(x, plot.top() + 12);
+    head.lineTo(x - 6, plot.top() + 6);
+    head.closeSubpath();
+    painter->setRenderHint(QPainter::Antialiasing, true);
+    painter->fillPath(head, kPlayhead);
 }
 
 } // namespace mocapcut

@@ -1,0 +1,28 @@
+#include "scenelayer.h"
+
+#include <QGraphicsScene>
+
+namespace mocapcut {
+
+void SceneLayer::draw(QPainter *painter, QGraphicsScene *scene, const QRectF &sceneArea, qreal devicePixelRatio,
+                      QPainter::RenderHints hints)
+{
+    if (!scene || sceneArea.isEmpty())
+        return;
+    const QSize pixels = (sceneArea.size() * devicePixelRatio).toSize();
+    if (!mValid || sceneArea != mArea || mPixmap.size() != pixels || mPixmap.devicePixelRatio() != devicePixelRatio) {
+        if (mPixmap.size() != pixels)
+            mPixmap = QPixmap(pixels);
+        mPixmap.setDevicePixelRatio(devicePixelRatio);
+        mPixmap.fill(Qt::transparent);
+        QPainter p(&mPixmap);
+        p.setRenderHints(hints);
+        scene->render(&p, QRectF(QPointF(0, 0), sceneArea.size()), sceneArea, Qt::IgnoreAspectRatio);
+        mArea = sceneArea;
+        mValid = true;
+        ++mRenders;
+    }
+    painter->drawPixmap(sceneArea.topLeft(), mPixmap);
+}
+
+} // namespace mocapcut

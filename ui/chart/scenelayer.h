@@ -1,0 +1,44 @@
+#pragma once
+
+#include <QPainter>
+#include <QPixmap>
+
+QT_BEGIN_NAMESPACE
+class QGraphicsScene;
+QT_END_NAMESPACE
+
+namespace mocapcut {
+
+/**
+ * The signal chart's Qt Charts items (curves, grid, axes, legend) rendered once
+ * into a transparent pixmap and blitted on later repaints.
+ *
+ * The curves only change on zoom, pan, resize or new signals; without the
+ * cache every cut drag step re-stroked 9 antialiased curves of ~3,000 points
+ * (half of a drag step's instructions at 432k frames). The owner invalidates
+ * it when the series change and whenever the scene reports a change.
+ */
+class SceneLayer {
+public:
+    void invalidate() { mValid = false; }
+    bool isValid() const { return mValid; }
+
+    /**
+     * Draws the scene's sceneArea (what the view shows) with a painter in scene
+     * coordinates, rendering it into the cache first if the cache is stale or
+     * the area changed. The painter's clip (the exposed region) limits the blit.
+     */
+    void draw(QPainter *painter, QGraphicsScene *scene, const QRectF &sceneArea, qreal devicePixelRatio,
+              QPainter::RenderHints hints);
+
+    /** How often the scene has been rendered into the cache (tests, benchmarks). */
+    int renderCount() const { return mRenders; }
+
+private:
+    QPixmap mPixmap;
+    QRectF mArea;
+    bool mValid = false;
+    int mRenders = 0;
+};
+
+} // namespace mocapcut
