@@ -1,7 +1,7 @@
 #include "changepointdetector.h"
 
+#include "detectorsupport.h"
 #include "featureextractor.h"
-#include "lowpassfilter.h"
 
 #include <QCoreApplication>
 
@@ -84,6 +84,7 @@ void filterColumns(std::vector<float> &g, int m, int h, std::vector<double> &acc
 struct Scratch {
     std::vector<double> samples;
     std::vector<float> gram;
+    std::vector<float> work;
     std::vector<float> pairs;
     std::vector<double> prefix;
     std::vector<double> acc;
@@ -117,7 +118,7 @@ ChangePointSettings ChangePointDetector::settingsFor(const DetectionParams &para
 CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, const ChangePointSettings &settings)
 {
     CandidateList out;
-    const int n = std::min<int>(features.frameCount, static_cast<int>(features.angles.size() / kLimbBoneCount));
+    const int n = detectorsupport::angleFrameCount(features);
     if (n < 2 || !(features.frameTime > 0) || !(settings.analysisRateHz > 0))
         return out;
     const int skip = std::min(leadingReferenceFrames(features), n - 1);
@@ -189,9 +190,51 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
         v = std::exp(-v * invMedian);
 
     // Windowed kernel mean embeddings: G = B K B^T with B the box filter of +-h samples.
-    if (h > 0) {
-        filterRows(sc.gram, m, h, sc.prefix);
-        filterColumns(sc.gram, m, h, sc.acc, sc.ring);
+    // With several scales, G is the mean of B_s K B_s^T over octave-spaced windows: the kernel
+    // of the concatenated (scaled) embeddings, so a cut must pay off at every scale on average.
+    const int scales = std::max(1, settings.windowScales);
+    if (scales == 1) {
+        if (h > 0) {
+            filterRows(sc.gram, m, h, sc.prefix);
+            filterColumns(sc.gram, m, h, sc.acc, sc.ring);
+        }
+    } else {
+        sc.work = sc.gram; // K
+        const double first = settings.windowSeconds / std::pow(2.0, 0.5 * (scales - 1));
+        for (int k = 0; k < scales; ++k) {
+            const int hk = std::max(0, static_cast<int>(std::lround(first * std::pow(2.0, k) / ts)) / 2);
+            if (k > 1) {
+                // The kernel again for this scale (sc.gram holds the running sum; after the
+                // first scale's swap sc.work still holds K, so the second scale reuses it).
+                for (int i = 0; i < m; ++i) {
+                    const double *xi = sc.samples.data() + static_cast<size_t>(i) * kDims;
+                    float *row = sc.work.data() + static_cast<size_t>(i) * um;
+                    for (int j = 0; j < m; ++j) {
+                        const double *xj = sc.samples.data() + static_cast<size_t>(j) * kDims;
+                        double d2 = 0.0;
+                        for (int c = 0; c < kDims; ++c) {
+                            const double d = xi[c] - xj[c];
+                            d2 += d * d;
+                        }
+                        row[j] = std::exp(-static_cast<float>(d2) * invMedian);
+                    }
+                }
+            }
+            if (hk > 0) {
+                filterRows(sc.work, m, hk, sc.prefix);
+                filterColumns(sc.work, m, hk, sc.acc, sc.ring);
+            }
+            if (k == 0) {
+                sc.gram.swap(sc.work);
+                sc.work.resize(um * um);
+            } else {
+                for (size_t i = 0; i < um * um; ++i)
+                    sc.gram[i] += sc.work[i];
+            }
+        }
+        const float inv = 1.0f / static_cast<float>(scales);
+        for (float &v : sc.gram)
+            v *= inv;
     }
 
     // Exact penalised segmentation: F[b] = min_a F[a] + cost(a, b) + penalty, with
@@ -262,16 +305,10 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
 
 DetectionOutput ChangePointDetector::detect(const FeatureSignal &features, const DetectionParams &params) const
 {
-    DetectionOutput out;
-    const int n = std::min<int>(features.frameCount, static_cast<int>(features.q.size()));
-    if (n <= 0)
-        return out;
     // The chart shows filtered Q as for the swing rule; the cuts come from the 8-D signal.
-    const int skip = std::min(leadingReferenceFrames(features), n - 1);
-    LowPassFilter::apply(features.q.data() + skip, n - skip, features.frameTime, params.cutoffHz, out.filtered);
-    if (skip > 0 && !out.filtered.empty())
-        out.filtered.insert(out.filtered.begin(), static_cast<size_t>(skip), out.filtered.front());
-    out.candidates = detectCuts(features, settingsFor(params));
+    DetectionOutput out = detectorsupport::chartOutput(features, params.cutoffHz);
+    if (!out.filtered.empty())
+        out.candidates = detectCuts(features, settingsFor(params));
     return out;
 }
 

@@ -36,6 +36,12 @@ struct ChangePointSettings {
     double windowSeconds = 2.5;
     double minSegmentSeconds = 1.5;
     double penaltySeconds = 0.3;
+    /**
+     * Number of octave-spaced embedding windows centred (geometrically) on windowSeconds:
+     * 1 = windowSeconds only; 3 = windowSeconds / 2, x 1 and x 2, averaged (kernel of the
+     * concatenated embeddings). Costs one more m x m buffer and box filter per scale.
+     */
+    int windowScales = 1;
     /** Longer takes are analysed at a lower rate so the n x n kernel stays <= 16 MB. */
     int maxSamples = 2048;
 };

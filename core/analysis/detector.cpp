@@ -1,6 +1,7 @@
 #include "detector.h"
 
 #include "changepointdetector.h"
+#include "pcasvddetector.h"
 #include "ppcadetector.h"
 #include "swingdetector.h"
 
@@ -14,8 +15,9 @@ const std::vector<const Detector *> &Detector::all()
     // from the static library. Add new detectors here, the paper's rule first.
     static const SwingDetector swing;
     static const PpcaDetector ppca;
+    static const PcaSvdDetector pcasvd;
     static const ChangePointDetector changepoint;
-    static const std::vector<const Detector *> detectors{&swing, &ppca, &changepoint};
+    static const std::vector<const Detector *> detectors{&swing, &pcasvd, &ppca, &changepoint};
     return detectors;
 }
 
@@ -41,6 +43,12 @@ QString describeCandidate(const Candidate &c, double frameTime)
             .arg(c.frame * frameTime, 0, 'f', 2)
             .arg(c.score, 0, 'g', 3)
             .arg(c.ratio, 0, 'f', 2);
+    }
+    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String("pcasvd")) {
+        return QCoreApplication::translate("Detector", "PCA-SVD at %1 s: the projection error of the clip's low-dimensional fit grows faster than before, %2 standard deviations above its mean rate (a cut needs %3)")
+            .arg(c.frame * frameTime, 0, 'f', 2)
+            .arg(c.score, 0, 'f', 1)
+            .arg(c.param, 0, 'f', 1);
     }
     if (c.kind == Candidate::Kind::Score) {
         return QCoreApplication::translate("Detector", "%1 at %2 s; score %3")

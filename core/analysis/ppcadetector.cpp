@@ -1,7 +1,7 @@
 #include "ppcadetector.h"
 
+#include "detectorsupport.h"
 #include "featureextractor.h"
-#include "lowpassfilter.h"
 
 #include <QCoreApplication>
 
@@ -17,46 +17,19 @@ namespace {
 
 constexpr int kD = kLimbBoneCount;
 constexpr double kMinRise = 1.0;
-using Vec = Eigen::Matrix<double, kD, 1>;
-using Mat = Eigen::Matrix<double, kD, kD>;
-
-Vec frameVector(const FeatureSignal &fs, int frame)
-{
-    Vec x;
-    for (int k = 0; k < kD; ++k)
-        x[k] = fs.angle(frame, k);
-    return x;
-}
-
-/** Running sum and scatter of frames. */
-struct Moments {
-    Vec sum = Vec::Zero();
-    Mat sq = Mat::Zero();
-    int count = 0;
-    void add(const Vec &x)
-    {
-        sum += x;
-        sq.noalias() += x * x.transpose();
-        ++count;
-    }
-    void remove(const Vec &x)
-    {
-        sum -= x;
-        sq.noalias() -= x * x.transpose();
-        --count;
-    }
-};
+using Vec = detectorsupport::AngleVector;
+using Mat = detectorsupport::AngleMatrix;
+using detectorsupport::AngleMoments;
+using detectorsupport::angleVector;
 
 /**
  * Inverse of the PPCA covariance fitted to `model`: U_r diag(1/lambda) U_r^T +
  * (I - U_r U_r^T) / sigma^2, r axes holding `energy` of the variance.
  */
-Mat ppcaInverse(const Moments &model, double energy, Vec *mean)
+Mat ppcaInverse(const AngleMoments &model, double energy, Vec *mean)
 {
-    *mean = model.sum / model.count;
-    Mat cov = model.sq / model.count - (*mean) * mean->transpose();
-    cov = 0.5 * (cov + cov.transpose());
-    Eigen::SelfAdjointEigenSolver<Mat> es(cov);
+    *mean = model.mean();
+    Eigen::SelfAdjointEigenSolver<Mat> es(model.covariance());
     Vec lambda = es.eigenvalues().reverse(); // descending
     Mat u = es.eigenvectors().rowwise().reverse();
     const double total = std::max(lambda.sum(), 1e-12);
@@ -100,7 +73,7 @@ PpcaSettings PpcaDetector::settingsFor(const DetectionParams &params)
 CandidateList PpcaDetector::detectCuts(const FeatureSignal &features, const PpcaSettings &settings)
 {
     CandidateList out;
-    const int n = std::min<int>(features.frameCount, static_cast<int>(features.angles.size() / kD));
+    const int n = detectorsupport::angleFrameCount(features);
     if (n < 2 || !(features.frameTime > 0))
         return out;
     const int skip = std::min(leadingReferenceFrames(features), n - 1);
@@ -114,29 +87,26 @@ CandidateList PpcaDetector::detectCuts(const FeatureSignal &features, const Ppca
         // One pass: H(K) for K = start + T, start + T + Delta, ... while K + T <= n.
         h.clear();
         ks.clear();
-        Moments model, next;
-        for (int f = start; f < start + window; ++f)
-            model.add(frameVector(features, f));
+        AngleMoments model, next;
+        model.addFrames(features, start, start + window);
         int k = start + window;
-        for (int f = k; f < k + window; ++f)
-            next.add(frameVector(features, f));
+        next.addFrames(features, k, k + window);
         while (true) {
             Vec mean;
             const Mat inv = ppcaInverse(model, settings.energy, &mean);
             // Mean Mahalanobis distance of [k, k+T): trace(C^-1 * scatter about the model mean).
-            const Vec mu = next.sum / next.count;
+            const Vec mu = next.mean();
             const Mat scatter = next.sq / next.count - mean * mu.transpose() - mu * mean.transpose() + mean * mean.transpose();
             h.push_back((inv.cwiseProduct(scatter)).sum());
             ks.push_back(k);
             if (k + delta + window > n)
                 break;
             for (int f = k; f < k + delta; ++f) {
-                const Vec x = frameVector(features, f);
+                const Vec x = angleVector(features, f);
                 model.add(x);
                 next.remove(x);
             }
-            for (int f = k + window; f < k + window + delta; ++f)
-                next.add(frameVector(features, f));
+            next.addFrames(features, k + window, k + window + delta);
             k += delta;
         }
         if (h.size() < 3)
@@ -171,15 +141,9 @@ CandidateList PpcaDetector::detectCuts(const FeatureSignal &features, const Ppca
 
 DetectionOutput PpcaDetector::detect(const FeatureSignal &features, const DetectionParams &params) const
 {
-    DetectionOutput out;
-    const int n = std::min<int>(features.frameCount, static_cast<int>(features.q.size()));
-    if (n <= 0)
-        return out;
-    const int skip = std::min(leadingReferenceFrames(features), n - 1);
-    LowPassFilter::apply(features.q.data() + skip, n - skip, features.frameTime, params.cutoffHz, out.filtered);
-    if (skip > 0 && !out.filtered.empty())
-        out.filtered.insert(out.filtered.begin(), static_cast<size_t>(skip), out.filtered.front());
-    out.candidates = detectCuts(features, settingsFor(params));
+    DetectionOutput out = detectorsupport::chartOutput(features, params.cutoffHz);
+    if (!out.filtered.empty())
+        out.candidates = detectCuts(features, settingsFor(params));
     return out;
 }
 

@@ -1,7 +1,9 @@
-// Detection cost of every registered detector (swing rule, PPCA, kernel change points) on
+// Detection cost of every registered detector (swing rule, PCA-SVD, PPCA, kernel change
+// points) and of the change-point detector's multi-scale option (windowScales = 3) on
 // precomputed features, as the editor reruns it while a slider moves: per clip (the real
 // take CMU 13_29, 4,593 frames) and per 10,000 frames, plus 100,000 frames for scaling.
 // Features are computed once outside the timed loop; docs/EVALUATION.md quotes the numbers.
+#include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
 #include "analysis/bonemap.h"
@@ -83,6 +85,22 @@ void runDetector(benchmark::State &state, const Detector *detector, const Featur
     state.counters["frames/s"] = benchmark::Counter(static_cast<double>(fs.frameCount) * state.iterations(), benchmark::Counter::kIsRate);
 }
 
+/** The change-point detector with its multi-scale option (not the default). */
+void runMultiScale(benchmark::State &state, const FeatureSignal &fs)
+{
+    ChangePointSettings settings;
+    settings.windowScales = 3;
+    size_t candidates = 0;
+    for (auto _ : state) {
+        const CandidateList c = ChangePointDetector::detectCuts(fs, settings);
+        candidates = c.size();
+        benchmark::DoNotOptimize(c.data());
+    }
+    state.counters["frames"] = fs.frameCount;
+    state.counters["candidates"] = static_cast<double>(candidates);
+    state.counters["frames/s"] = benchmark::Counter(static_cast<double>(fs.frameCount) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -100,6 +118,10 @@ int main(int argc, char **argv)
                                      [d](benchmark::State &s) { runDetector(s, d, tiled(100000)); })
             ->Unit(benchmark::kMillisecond);
     }
+    benchmark::RegisterBenchmark("detect/changepoint_scales3/clip_13_29", [](benchmark::State &s) { runMultiScale(s, take1329()); })
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("detect/changepoint_scales3/10k_frames", [](benchmark::State &s) { runMultiScale(s, tiled(10000)); })
+        ->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

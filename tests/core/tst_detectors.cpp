@@ -1,14 +1,16 @@
-// PPCA (Barbic et al. 2004) and the kernel change-point detector: synthetic signals with
+// PCA-SVD and PPCA (Barbic et al. 2004) and the kernel change-point detector: synthetic signals with
 // a known change, frame-rate independence, and floors on the real annotated CMU takes
 // that the fixed defaults reach (docs/EVALUATION.md has the full table).
 #include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
 #include "analysis/evaluation.h"
+#include "analysis/pcasvddetector.h"
 #include "analysis/ppcadetector.h"
 #include "detectortesthelpers.h"
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -63,6 +65,7 @@ private slots:
     {
         QVERIFY(Detector::find(QStringLiteral("ppca")) != nullptr);
         QVERIFY(Detector::find(QStringLiteral("changepoint")) != nullptr);
+        QVERIFY(Detector::find(QStringLiteral("pcasvd")) != nullptr);
         QCOMPARE(Detector::all().front()->id(), QStringLiteral("swing")); // the paper's rule stays first
         for (const Detector *d : Detector::all())
             QVERIFY(!d->displayName().isEmpty());
@@ -72,7 +75,7 @@ private slots:
     {
         QTest::addColumn<QString>("method");
         QTest::addColumn<double>("fps");
-        for (const char *m : {"changepoint", "ppca"})
+        for (const char *m : {"changepoint", "ppca", "pcasvd"})
             for (double fps : {120.0, 30.0})
                 QTest::newRow(qPrintable(QStringLiteral("%1 %2 fps").arg(QLatin1String(m)).arg(fps)))
                     << QString::fromLatin1(m) << fps;
@@ -93,11 +96,19 @@ private slots:
         // The change-point detector gives exactly the one cut. PPCA finds the change too, but
         // may over-segment the periodic action after it: its model restarts at the cut with
         // less than one leg cycle (a known weakness of the method, kept faithful here).
+        // PCA-SVD also cuts inside the first action: when the r axes explain the swing, the
+        // growth of its projection error is sensor noise only, whose spread over 1 s is small,
+        // so a 3-sigma excursion of noise passes for a new behaviour (the method's weakness on
+        // clean periodic data; on real takes it over-segments likewise, see EVALUATION.md).
         if (method == QLatin1String("changepoint"))
             QVERIFY2(out.candidates.size() == 1, qPrintable(framesText(out.candidates)));
         QVERIFY2(!out.candidates.empty(), qPrintable(framesText(out.candidates)));
-        const Candidate &c = out.candidates.front(); // nothing before the change
-        QVERIFY2(std::abs(c.frame / fps - 12.0) <= 0.5, qPrintable(framesText(out.candidates)));
+        auto atChange = std::find_if(out.candidates.begin(), out.candidates.end(),
+                                     [&](const Candidate &x) { return std::abs(x.frame / fps - 12.0) <= 0.5; });
+        QVERIFY2(atChange != out.candidates.end(), qPrintable(framesText(out.candidates)));
+        if (method != QLatin1String("pcasvd"))
+            QVERIFY2(atChange == out.candidates.begin(), qPrintable(framesText(out.candidates))); // nothing before the change
+        const Candidate &c = *atChange;
         QCOMPARE(c.kind, Candidate::Kind::Score);
         QCOMPARE(c.detector, method);
         QVERIFY(c.score > 0);
@@ -135,7 +146,9 @@ private slots:
         DetectionParams p;
         QCOMPARE(ChangePointDetector::settingsFor(p).penaltySeconds, ChangePointSettings().penaltySeconds);
         QCOMPARE(PpcaDetector::settingsFor(p).riseFraction, 0.1);
+        QCOMPARE(PcaSvdDetector::settingsFor(p).kSigma, 3.0); // Barbic et al.'s k_sigma at the default
         p.param = 1.0;
+        QCOMPARE(PcaSvdDetector::settingsFor(p).kSigma, 0.0);
         QVERIFY(ChangePointDetector::settingsFor(p).penaltySeconds < ChangePointSettings().penaltySeconds);
         QCOMPARE(PpcaDetector::settingsFor(p).riseFraction, 0.0);
         p.minGapSeconds = 3.0;
@@ -189,6 +202,7 @@ private slots:
         QTest::addColumn<double>("minRecall");
         QTest::newRow("changepoint") << QStringLiteral("changepoint") << 0.99 << 0.92;
         QTest::newRow("ppca") << QStringLiteral("ppca") << 0.6 << 0.55;
+        QTest::newRow("pcasvd") << QStringLiteral("pcasvd") << 0.3 << 0.4;
         // The swing rule belongs to the analysis code and has its own tests; only a loose sanity floor here.
         QTest::newRow("swing") << QStringLiteral("swing") << 0.05 << 0.5;
     }
@@ -236,6 +250,61 @@ private slots:
             QCOMPARE(x.param, static_cast<float>(ChangePointSettings().penaltySeconds));
             QVERIFY(describeCandidate(x, s.frameTime).contains(QStringLiteral("MMD")));
         }
+    }
+
+    /**
+     * PCA-SVD on real data: every cut is past mean + 3 sigma of the error derivative, and a
+     * segment is never shorter than the first window + lag + history (2 + 0.5 + 1 s) it needs
+     * before it can cut.
+     */
+    void pcaSvdEvidence()
+    {
+        const PcaSvdSettings settings;
+        const double minSegment = settings.initialSeconds + settings.lagSeconds + settings.historySeconds;
+        for (const char *t : {"13_29", "14_14"}) {
+            const FeatureSignal &s = cmuTakes().at(QLatin1String(t));
+            const CandidateList c = PcaSvdDetector().detect(s, DetectionParams()).candidates;
+            QVERIFY2(c.size() >= 3, qPrintable(framesText(c)));
+            int previous = 1; // after the T-pose frame
+            for (const Candidate &x : c) {
+                QVERIFY(x.ratio > 1.0f);
+                QCOMPARE(x.param, 3.0f);
+                QVERIFY((x.frame - previous) * s.frameTime >= minSegment - s.frameTime);
+                QVERIFY(describeCandidate(x, s.frameTime).contains(QStringLiteral("PCA-SVD")));
+                previous = x.frame;
+            }
+        }
+    }
+
+    /**
+     * The multi-scale option (windows 1.25, 2.5 and 5 s averaged): one cut on the synthetic
+     * change, and on the annotated takes the tighter localisation measured in
+     * docs/EVALUATION.md (pooled 11 of 13 within +-0.25 s, 12 of 13 within +-0.5 s).
+     */
+    void multiScaleOption()
+    {
+        ChangePointSettings settings;
+        settings.windowScales = 3;
+        const FeatureSignal synthetic = syntheticSignal(24.0, 120.0, [](double t, int b) { return armsThenLegs(t, b, 12.0); }, 0.01);
+        const CandidateList one = ChangePointDetector::detectCuts(synthetic, settings);
+        QVERIFY2(one.size() == 1, qPrintable(framesText(one)));
+        QVERIFY(std::abs(one.front().frame * synthetic.frameTime - 12.0) <= 0.25);
+        MatchCounts tight, headline;
+        QStringList log;
+        for (const char *t : {"13_29", "13_30", "14_14"}) {
+            QString error;
+            const auto gt = GroundTruth::readFile(kData + QStringLiteral("/groundtruth/") + QLatin1String(t) + QStringLiteral(".json"), &error);
+            QVERIFY2(gt.has_value(), qPrintable(error));
+            const CandidateList c = ChangePointDetector::detectCuts(cmuTakes().at(QLatin1String(t)), settings);
+            tight += matchCuts(*gt, framesOf(c), 0.25).counts;
+            headline += matchCuts(*gt, framesOf(c), 0.5).counts;
+            log << QStringLiteral("%1: %2").arg(QLatin1String(t), framesText(c));
+        }
+        const QString msg = QStringLiteral("+-0.25 s %1/%2, +-0.5 s %3/%4; %5")
+                                .arg(tight.matched).arg(tight.detected).arg(headline.matched).arg(headline.detected)
+                                .arg(log.join(QStringLiteral("; ")));
+        qInfo("multi-scale %s", qPrintable(msg));
+        QVERIFY2(tight.matched >= 11 && headline.matched >= 12 && headline.detected <= 14, qPrintable(msg));
     }
 
     /** Long takes are analysed at a lower rate instead of allocating an n^2 kernel. */

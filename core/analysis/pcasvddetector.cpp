@@ -1,0 +1,140 @@
+#include "pcasvddetector.h"
+
+#include "detectorsupport.h"
+#include "featureextractor.h"
+
+#include <QCoreApplication>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace mocapcut {
+
+namespace {
+
+constexpr int kD = kLimbBoneCount;
+using Vec = detectorsupport::AngleVector;
+using Mat = detectorsupport::AngleMatrix;
+
+/** Eigenvalues of the covariance of the frames in m, descending, >= 0. */
+Vec eigenvalues(const detectorsupport::AngleMoments &m)
+{
+    Eigen::SelfAdjointEigenSolver<Mat> es(m.covariance(), Eigen::EigenvaluesOnly);
+    return es.eigenvalues().reverse().cwiseMax(0.0);
+}
+
+/** Smallest r whose leading eigenvalues hold `energy` of the total (at least 1, at most d - 1). */
+int axesFor(const Vec &lambda, double energy)
+{
+    const double total = lambda.sum();
+    int r = 1;
+    double kept = lambda[0];
+    while (r < kD - 1 && kept < energy * total)
+        kept += lambda[r++];
+    return r;
+}
+
+} // namespace
+
+QString PcaSvdDetector::id() const
+{
+    return QStringLiteral("pcasvd");
+}
+
+QString PcaSvdDetector::displayName() const
+{
+    return QCoreApplication::translate("Detector", "PCA-SVD (Barbi\u010d et al. 2004)");
+}
+
+PcaSvdSettings PcaSvdDetector::settingsFor(const DetectionParams &params)
+{
+    PcaSvdSettings s;
+    s.kSigma = 6.0 * (1.0 - std::clamp(params.param, 0.0, 1.0));
+    return s;
+}
+
+CandidateList PcaSvdDetector::detectCuts(const FeatureSignal &features, const PcaSvdSettings &settings)
+{
+    CandidateList out;
+    const int n = detectorsupport::angleFrameCount(features);
+    if (n < 2 || !(features.frameTime > 0))
+        return out;
+    const int skip = std::min(leadingReferenceFrames(features), n - 1);
+    const int initial = std::max(2, static_cast<int>(std::lround(settings.initialSeconds / features.frameTime)));
+    const int step = std::max(1, static_cast<int>(std::lround(settings.stepSeconds / features.frameTime)));
+    const int lagSteps = std::max(1, static_cast<int>(std::lround(settings.lagSeconds / (step * features.frameTime))));
+    const int historySteps = std::max(2, static_cast<int>(std::lround(settings.historySeconds / (step * features.frameTime))));
+
+    const double dFloor = 1e-8 * lagSteps * step;
+    std::vector<double> errors; // e at i = s + T, s + T + step, ...
+    int start = skip;
+    while (start + initial + lagSteps * step <= n) {
+        detectorsupport::AngleMoments m;
+        m.addFrames(features, start, start + initial);
+        const Vec first = eigenvalues(m);
+        // A segment that does not move has no subspace to leave: stop (nothing to cut).
+        if (!(first.sum() > 1e-8))
+            break;
+        const int r = axesFor(first, settings.energy);
+        errors.clear();
+        double dSum = 0.0, dSq = 0.0;
+        int dCount = 0;
+        int i = start + initial;
+        int found = -1;
+        double z = 0.0;
+        while (true) {
+            const Vec lambda = eigenvalues(m);
+            double discarded = 0.0;
+            for (int k = r; k < kD; ++k)
+                discarded += lambda[k];
+            errors.push_back(m.count * discarded);
+            const size_t at = errors.size() - 1;
+            if (at >= static_cast<size_t>(lagSteps)) {
+                const double d = errors[at] - errors[at - static_cast<size_t>(lagSteps)];
+                if (dCount >= historySteps) {
+                    const double mean = dSum / dCount;
+                    // Float32 angles: a residual variance below 1e-8 rad^2 per frame is rounding, not
+                    // motion, so the spread of d is floored there (a still pose gives no cuts).
+                    const double sd = std::max(std::sqrt(std::max(0.0, dSq / dCount - mean * mean)), dFloor);
+                    if (d > mean + settings.kSigma * sd && d - mean > dFloor) {
+                        found = i;
+                        z = (d - mean) / sd;
+                        break;
+                    }
+                }
+                dSum += d;
+                dSq += d * d;
+                ++dCount;
+            }
+            if (i + step > n)
+                break;
+            m.addFrames(features, i, i + step);
+            i += step;
+        }
+        if (found < 0)
+            break;
+        Candidate c;
+        c.frame = found;
+        c.kind = Candidate::Kind::Score;
+        c.score = static_cast<float>(z);
+        c.ratio = static_cast<float>(settings.kSigma > 0 ? z / settings.kSigma : 0.0);
+        c.param = static_cast<float>(settings.kSigma);
+        c.detector = QStringLiteral("pcasvd");
+        out.push_back(c);
+        start = found;
+    }
+    return out;
+}
+
+DetectionOutput PcaSvdDetector::detect(const FeatureSignal &features, const DetectionParams &params) const
+{
+    DetectionOutput out = detectorsupport::chartOutput(features, params.cutoffHz);
+    if (!out.filtered.empty())
+        out.candidates = detectCuts(features, settingsFor(params));
+    return out;
+}
+
+} // namespace mocapcut
