@@ -191,6 +191,31 @@ private slots:
     }
 
     /**
+     * One action repeated (a real 4.4-s cgspeed walk, ~4 strides; the other walks in
+     * tests/data are under 3 s, shorter than two minimum clips): neither the change-point
+     * detector nor PCA-SVD splits it. (PPCA does cut it once; that is not asserted.)
+     */
+    void realWalkIsNotSplit_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("cgspeed 12_01 walk") << QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh");
+    }
+    void realWalkIsNotSplit()
+    {
+        QFETCH(QString, file);
+        FeatureSignal s;
+        QString error;
+        QVERIFY2(testing::loadFeatures(kData + QLatin1Char('/') + file, s, &error), qPrintable(error));
+        QVERIFY(s.frameCount * s.frameTime >= 4.0); // long enough for either detector to cut
+        for (const char *m : {"changepoint", "pcasvd"}) {
+            DetectionParams params;
+            params.method = QLatin1String(m);
+            const CandidateList c = Detector::find(params.method)->detect(s, params).candidates;
+            QVERIFY2(c.empty(), qPrintable(QStringLiteral("%1: %2").arg(params.method, framesText(c))));
+        }
+    }
+
+    /**
      * Pooled P/R at +-0.5 s on the three annotated takes with the fixed defaults.
      * Floors are what the defaults reach today (changepoint 13/13 matched of 14 true,
      * PPCA 8/13): a regression fails, an improvement needs the floor raised.
