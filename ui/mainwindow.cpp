@@ -119,6 +119,7 @@ void MainWindow::createDocks()
             mPlayback->setRange(first, last);
             mPlayback->setFrame(first);
             chart()->setPlayheadFrame(first);
+            chart()->setSelectedRange(first, last);
         }
     });
 
@@ -297,6 +298,19 @@ void MainWindow::connectActions()
     connect(mPlayback, &PlaybackController::frameChanged, this, &MainWindow::onFrameChanged);
     connect(chart(), &SignalChart::playheadScrubbed, mPlayback, &PlaybackController::setFrame);
     connect(chart(), &SignalChart::clipSelected, this, [this](int i) { selectClip(i, false); });
+    // A frame range selected on the chart is a similarity query just as a selected clip is.
+    connect(chart(), &SignalChart::rangeSelected, this, [this](int first, int last) {
+        if (mDocument)
+            mSimilarity->setQuery(mDocuments->project()->indexOf(mDocument), first, last);
+    });
+    connect(chart(), &SignalChart::findSimilarRequested, this, [this](int first, int last) {
+        if (!mDocument)
+            return;
+        mSimilarity->setQuery(mDocuments->project()->indexOf(mDocument), first, last);
+        mSimilarityDock->show();
+        mSimilarityDock->raise();
+        mSimilarity->findSimilar();
+    });
     connect(mClipList, &ClipListView::clipSelected, this, [this](int i) { selectClip(i, true); });
     connect(mClipList, &ClipListView::playRequested, this, [this](int i) {
         if (mDocument && i >= 0 && i < mDocument->clipCount()) {

@@ -49,7 +49,8 @@ void SignalChartPanel::retranslateUi()
                         "<span style='color:#ff4f4f'>\u25bc</span> playhead &nbsp;&nbsp;"));
     mLegend->setToolTip(tr("Drag a cut to move it (Shift: no snapping, Esc: cancel), double click to insert, "
                            "Del to delete, Enter to confirm, Ctrl+\u2190/\u2192 to jump between cuts; "
-                           "wheel zooms, dragging the background pans"));
+                           "wheel zooms, dragging the background pans, Shift+dragging it selects a range "
+                           "(right click it to find similar motions)"));
 }
 
 void SignalChartPanel::changeEvent(QEvent *event)
