@@ -33,6 +33,15 @@ AngleVector angleVector(const FeatureSignal &features, int frame)
     return x;
 }
 
+int axesHolding(const AngleVector &descending, double total, double energy)
+{
+    int r = 1;
+    double kept = descending[0];
+    while (r < kLimbBoneCount - 1 && kept / total < energy)
+        kept += descending[r++];
+    return r;
+}
+
 void AngleMoments::addFrames(const FeatureSignal &features, int first, int last)
 {
     for (int f = first; f < last; ++f)

@@ -29,6 +29,12 @@ using AngleMatrix = Eigen::Matrix<double, kLimbBoneCount, kLimbBoneCount>;
 AngleVector angleVector(const FeatureSignal &features, int frame);
 
 /**
+ * The fewest leading axes (at least 1, at most d - 1, so one is always left for the
+ * residual) whose eigenvalues, sorted descending, hold `energy` of `total`.
+ */
+int axesHolding(const AngleVector &descending, double total, double energy);
+
+/**
  * Running sum and scatter of bone-angle frames, so the PCA detectors get the mean and
  * covariance of a growing or sliding window in O(d^2) per frame instead of a refit.
  */

@@ -26,17 +26,6 @@ Vec eigenvalues(const detectorsupport::AngleMoments &m)
     return es.eigenvalues().reverse().cwiseMax(0.0);
 }
 
-/** Smallest r whose leading eigenvalues hold `energy` of the total (at least 1, at most d - 1). */
-int axesFor(const Vec &lambda, double energy)
-{
-    const double total = lambda.sum();
-    int r = 1;
-    double kept = lambda[0];
-    while (r < kD - 1 && kept < energy * total)
-        kept += lambda[r++];
-    return r;
-}
-
 } // namespace
 
 QString PcaSvdDetector::id() const
@@ -78,7 +67,7 @@ CandidateList PcaSvdDetector::detectCuts(const FeatureSignal &features, const Pc
         // A segment that does not move has no subspace to leave: stop (nothing to cut).
         if (!(first.sum() > 1e-8))
             break;
-        const int r = axesFor(first, settings.energy);
+        const int r = detectorsupport::axesHolding(first, first.sum(), settings.energy);
         errors.clear();
         double dSum = 0.0, dSq = 0.0;
         int dCount = 0;

@@ -37,10 +37,7 @@ Mat ppcaInverse(const AngleMoments &model, double energy, Vec *mean)
     const double floor = std::max(1e-9 * total, 1e-8);
     for (int k = 0; k < kD; ++k)
         lambda[k] = std::max(lambda[k], floor);
-    int r = 1;
-    double kept = lambda[0];
-    while (r < kD - 1 && kept / total < energy)
-        kept += lambda[r++];
+    const int r = detectorsupport::axesHolding(lambda, total, energy);
     double sigma2 = 0.0;
     for (int k = r; k < kD; ++k)
         sigma2 += lambda[k];
