@@ -3,6 +3,7 @@
 #include "forwardkinematics.h"
 
 #include <QCoreApplication>
+#include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
@@ -16,14 +17,21 @@ namespace {
 // Below this many frames a second thread costs more than it saves.
 constexpr int kParallelThreshold = 20000;
 constexpr int kProgressStep = 4096;
+// Frames per parallel work item: small enough that a core slowed down by other
+// processes does not hold the others up (a fixed half each did), large enough that
+// the pool's per-item cost (~µs) is noise against ~3 ms of FK per item.
+constexpr int kChunkFrames = 2048;
 
 /** Features for frames [first, last); returns false when cancelled. */
 bool computeRange(const ForwardKinematics &fk, const Motion &motion, const BoneMap &map, int first,
                   int last, FeatureSignal &out, std::atomic<bool> &cancel,
                   const ProgressCallback &progress, qint64 progressTotal)
 {
-    std::vector<Eigen::Vector3f> positions(static_cast<size_t>(fk.skeleton().jointCount()),
-                                           Eigen::Vector3f::Zero());
+    // One scratch per thread, reused by every chunk it runs: no allocation per chunk.
+    thread_local std::vector<Eigen::Vector3f> scratch;
+    if (scratch.size() < static_cast<size_t>(fk.skeleton().jointCount()))
+        scratch.resize(static_cast<size_t>(fk.skeleton().jointCount()), Eigen::Vector3f::Zero());
+    Eigen::Vector3f *positions = scratch.data();
     const BoneRef central = map.bone(FeatureBone::Central);
     for (int f = first; f < last; ++f) {
         if (((f - first) % kProgressStep) == 0) {
@@ -34,7 +42,7 @@ bool computeRange(const ForwardKinematics &fk, const Motion &motion, const BoneM
                 return false;
             }
         }
-        fk.pose(motion.row(f), positions.data());
+        fk.pose(motion.row(f), positions);
         // Double for the dot products: acos is steep near 0 and pi.
         const Eigen::Vector3d c = (positions[static_cast<size_t>(central.to)]
                                    - positions[static_cast<size_t>(central.from)]).cast<double>();
@@ -95,16 +103,39 @@ bool computeFeatures(const Take &take, const BoneMap &map, FeatureSignal &out, Q
     std::atomic<bool> cancel{false};
     bool ok = true;
     if (n >= kParallelThreshold) {
-        // Two halves: the second on the pool, the first here (it reports progress).
-        const int mid = n / 2;
-        QFuture<bool> second = QtConcurrent::run([&] {
-            return computeRange(fk, motion, map, mid, n, out, cancel, {}, 0);
-        });
-        const bool firstOk = computeRange(fk, motion, map, 0, mid, out, cancel, progress, mid);
-        if (!firstOk)
-            cancel = true;
-        second.waitForFinished();
-        ok = firstOk && second.result();
+        // Frames are independent: every thread takes the next chunk until none is left.
+        // The calling thread works too (it may itself be the pool's last free thread,
+        // e.g. under BackgroundTask) and is the only one reporting progress; helpers
+        // that start late find no work left. Balances itself when a core is busy with
+        // other processes, which a fixed half per thread did not.
+        const int chunkCount = (n + kChunkFrames - 1) / kChunkFrames;
+        std::atomic<int> next{0};
+        std::atomic<qint64> done{0};
+        auto work = [&](bool reports) {
+            for (;;) {
+                if (cancel.load(std::memory_order_relaxed))
+                    return;
+                const int chunk = next.fetch_add(1, std::memory_order_relaxed);
+                if (chunk >= chunkCount)
+                    return;
+                const int first = chunk * kChunkFrames;
+                const int last = std::min(n, first + kChunkFrames);
+                if (!computeRange(fk, motion, map, first, last, out, cancel, {}, 0))
+                    return;
+                const qint64 total = done.fetch_add(last - first, std::memory_order_relaxed) + (last - first);
+                if (reports && progress && !progress(total, n))
+                    cancel = true;
+            }
+        };
+        const int helpers = std::clamp(QThread::idealThreadCount() - 1, 0, chunkCount - 1);
+        std::vector<QFuture<void>> running;
+        running.reserve(static_cast<size_t>(helpers));
+        for (int i = 0; i < helpers; ++i)
+            running.push_back(QtConcurrent::run([&work] { work(false); }));
+        work(true);
+        for (QFuture<void> &f : running)
+            f.waitForFinished(); // runs a helper here if the pool never started it
+        ok = !cancel.load();
     } else {
         ok = computeRange(fk, motion, map, 0, n, out, cancel, progress, n);
     }

@@ -1,13 +1,22 @@
 #include "bvhmotionparser.h"
 #include "bvhtokenizer.h"
+#include "sha256.h"
 #include "takereader.h"
 
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
+#include <atomic>
 #include <cmath>
 #include <climits>
 #include <optional>
+#include <system_error>
+#include <thread>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
 
 namespace mocapcut {
 
@@ -471,12 +480,90 @@ bool parseBvh(const char *data, qint64 size, const QString &displayName, Take &o
     return true;
 }
 
+/**
+ * SHA-256 of a mapped file on its own thread while the parser runs: the hash is
+ * sequential, the parse uses every core, so on two cores they overlap instead of
+ * adding up. With release, hashed pages are dropped from the resident set like
+ * the parser's (BvhMotionParser releaseInput), so the peak memory stays the same.
+ */
+class MappedFileHasher {
+public:
+    MappedFileHasher(const char *data, qint64 size, bool release)
+        : mData(data), mSize(size), mRelease(release)
+    {
+        try {
+            mThread = std::thread([this] { run(); });
+        } catch (const std::system_error &) {
+            mThread = std::thread(); // no thread to spare: hash on finish()
+        }
+    }
+    ~MappedFileHasher() { cancel(); }
+    MappedFileHasher(const MappedFileHasher &) = delete;
+    MappedFileHasher &operator=(const MappedFileHasher &) = delete;
+
+    /** Waits for the hash (computes it here if no thread could be started). */
+    QByteArray finish()
+    {
+        if (mThread.joinable())
+            mThread.join();
+        else if (mHex.isEmpty() && !mCancel.load())
+            run();
+        return mHex;
+    }
+    /** The parse failed: stop early, the hash is not needed. */
+    void cancel()
+    {
+        mCancel.store(true);
+        if (mThread.joinable())
+            mThread.join();
+    }
+
+private:
+    void run()
+    {
+        constexpr qint64 step = qint64(1) << 20;
+        Sha256 hash;
+        for (qint64 pos = 0; pos < mSize; pos += step) {
+            if (mCancel.load(std::memory_order_relaxed))
+                return;
+            const qint64 n = std::min(step, mSize - pos);
+            hash.addData(mData + pos, n);
+            release(pos, pos + n);
+        }
+        mHex = hash.resultHex();
+    }
+    void release(qint64 from, qint64 to) const
+    {
+#ifdef __linux__
+        if (!mRelease)
+            return;
+        static const uintptr_t page = uintptr_t(sysconf(_SC_PAGESIZE));
+        const uintptr_t a = (reinterpret_cast<uintptr_t>(mData + from) + page - 1) & ~(page - 1);
+        const uintptr_t b = reinterpret_cast<uintptr_t>(mData + to) & ~(page - 1);
+        if (b > a)
+            madvise(reinterpret_cast<void *>(a), b - a, MADV_DONTNEED);
+#else
+        (void)from;
+        (void)to;
+#endif
+    }
+
+    const char *mData;
+    qint64 mSize;
+    bool mRelease;
+    std::atomic<bool> mCancel{false};
+    QByteArray mHex;
+    std::thread mThread;
+};
+
 } // namespace
 
 bool BvhReader::readFile(const QString &path, Take &out, LoadError &error,
-                         const ProgressCallback &progress, const ReadLimits &limits)
+                         const ProgressCallback &progress, const ReadLimits &limits, QByteArray *sha256Hex)
 {
     error = LoadError();
+    if (sha256Hex)
+        sha256Hex->clear();
     error.file = path;
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
@@ -492,11 +579,27 @@ bool BvhReader::readFile(const QString &path, Take &out, LoadError &error,
     if (size > 0) {
         // Mapping avoids copying hundreds of MB; the parser reads the pages once, in order.
         if (const uchar *mapped = file.map(0, size)) {
-            ok = parseBvh(reinterpret_cast<const char *>(mapped), size, path, out, error, progress, limits, true);
+            const char *text = reinterpret_cast<const char *>(mapped);
+            std::optional<MappedFileHasher> hasher;
+            if (sha256Hex)
+                hasher.emplace(text, size, true);
+            ok = parseBvh(text, size, path, out, error, progress, limits, true);
+            if (hasher) {
+                if (ok)
+                    *sha256Hex = hasher->finish();
+                else
+                    hasher->cancel();
+            }
+            hasher.reset(); // joined before the pages go away
             file.unmap(const_cast<uchar *>(mapped));
         } else {
             const QByteArray bytes = file.read(size); // not mappable (e.g. a pipe): one copy
             ok = parseBvh(bytes.constData(), bytes.size(), path, out, error, progress, limits);
+            if (ok && sha256Hex) {
+                Sha256 hash;
+                hash.addData(bytes);
+                *sha256Hex = hash.resultHex();
+            }
         }
     } else {
         // Size 0 may still be a stream (a pipe, /proc): read it in bounded chunks.
@@ -512,6 +615,11 @@ bool BvhReader::readFile(const QString &path, Take &out, LoadError &error,
             bytes += chunk;
         }
         ok = parseBvh(bytes.constData(), bytes.size(), path, out, error, progress, limits);
+        if (ok && sha256Hex) {
+            Sha256 hash;
+            hash.addData(bytes);
+            *sha256Hex = hash.resultHex();
+        }
     }
     if (ok)
         out.sourcePath = QFileInfo(path).absoluteFilePath();

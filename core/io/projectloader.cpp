@@ -3,10 +3,10 @@
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
 #include "document/project.h"
+#include "sha256.h"
 #include "takereader.h"
 
 #include <QCoreApplication>
-#include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -15,19 +15,7 @@ namespace mocapcut {
 
 QByteArray sha256OfFile(const QString &path, QString *error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        if (error)
-            *error = f.errorString();
-        return {};
-    }
-    QCryptographicHash hash(QCryptographicHash::Sha256);
-    if (!hash.addData(&f)) {
-        if (error)
-            *error = f.errorString();
-        return {};
-    }
-    return hash.result().toHex();
+    return Sha256::hashFile(path, error);
 }
 
 std::shared_ptr<const FeatureSignal> featuresForTake(const Take &take, const std::optional<BoneMapNames> &boneMapOverride,
@@ -70,10 +58,13 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
     ProgressCallback readProgress;
     if (progress)
         readProgress = [&](qint64 done, qint64 total) { return progress(total > 0 ? done * 900 / total : 0, 1000); };
-    if (!readTake(path, take, error, readProgress))
+    // The reader hashes the bytes it parses on a second thread, overlapped with the parse.
+    QByteArray sha;
+    if (!readTake(path, take, error, readProgress, {}, &sha))
         return false;
     QString hashError;
-    const QByteArray sha = sha256OfFile(path, &hashError);
+    if (sha.isEmpty())
+        sha = sha256OfFile(path, &hashError);
     if (sha.isEmpty()) {
         error.file = path;
         error.message = QCoreApplication::translate("ProjectLoader", "Cannot read %1: %2").arg(path, hashError);

@@ -21,8 +21,13 @@ struct ReadLimits {
 /** Reads BVH text into a Take. Never throws; on failure returns false and fills error. */
 class BvhReader {
 public:
+    /**
+     * With sha256Hex, also the hex SHA-256 of the bytes parsed (= the file's), computed on
+     * a second thread while the text is parsed; left empty when the read fails.
+     */
     static bool readFile(const QString &path, Take &out, LoadError &error,
-                         const ProgressCallback &progress = {}, const ReadLimits &limits = {});
+                         const ProgressCallback &progress = {}, const ReadLimits &limits = {},
+                         QByteArray *sha256Hex = nullptr);
     /** displayName is what error messages call the file. */
     static bool readData(const QByteArray &data, const QString &displayName, Take &out,
                          LoadError &error, const ProgressCallback &progress = {},
@@ -43,8 +48,12 @@ public:
                          const ReadLimits &limits = {});
 };
 
-/** Picks the reader from the file extension (.bvh, .amc). */
+/**
+ * Picks the reader from the file extension (.bvh, .amc). With sha256Hex, also the hex
+ * SHA-256 of the file (of the .amc for ASF/AMC), as sha256OfFile() would give it.
+ */
 bool readTake(const QString &path, Take &out, LoadError &error,
-              const ProgressCallback &progress = {}, const ReadLimits &limits = {});
+              const ProgressCallback &progress = {}, const ReadLimits &limits = {},
+              QByteArray *sha256Hex = nullptr);
 
 } // namespace mocapcut

@@ -5,6 +5,7 @@
 //   scripts/make-long-take.sh 432000 && build/tests/bench_memory /tmp/mocapcut-long-432000.bvh
 // Prints the peak RSS (above the process's baseline) per frame and as a multiple of the
 // float32 channel data (frames x channels x 4 bytes); --threads N caps the reader's threads.
+// The file's SHA-256 is computed beside the parse as the editor does (--no-hash: without).
 #include "analysis/featureextractor.h"
 #include "analysis/swingdetector.h"
 #include "io/takereader.h"
@@ -61,9 +62,12 @@ int main(int argc, char **argv)
     QCoreApplication app(argc, argv);
     QString path = QStringLiteral("/tmp/mocapcut-long-432000.bvh");
     ReadLimits limits;
+    bool hash = true;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc)
             limits.maxThreads = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--no-hash") == 0)
+            hash = false;
         else
             path = QString::fromLocal8Bit(argv[i]);
     }
@@ -78,7 +82,8 @@ int main(int argc, char **argv)
 
     Take take;
     LoadError error;
-    if (!readTake(path, take, error, {}, limits)) {
+    QByteArray sha;
+    if (!readTake(path, take, error, {}, limits, hash ? &sha : nullptr)) {
         std::fprintf(stderr, "%s\n", qPrintable(error.toString()));
         return 1;
     }
@@ -106,6 +111,7 @@ int main(int argc, char **argv)
     std::printf("frames          %.0f x %.0f channels, file %.1f MiB, float32 channel data %.1f MiB\n", frames, channels,
                 fileBytes / kMiB, channelBytes / kMiB);
     std::printf("reader threads  %s\n", limits.maxThreads > 0 ? qPrintable(QString::number(limits.maxThreads)) : "one per core");
+    std::printf("SHA-256         %s\n", hash ? sha.constData() : "not computed (--no-hash)");
     std::printf("baseline RSS    %.1f MiB (Qt, libraries)\n", baseline / kMiB);
     std::printf("load            %.3f s wall, %.3f s CPU; peak RSS %.1f MiB above baseline (after: anon %.1f MiB, file-backed %.1f MiB)\n",
                 loadWall, loadCpu, (afterLoad - baseline) / kMiB, anonAfterLoad / kMiB, fileAfterLoad / kMiB);

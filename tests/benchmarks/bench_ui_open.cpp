@@ -6,10 +6,14 @@
 // scripts/make-long-take.sh on first use. Without a display it falls back to the
 // offscreen platform, where the SkeletonView benchmark is skipped.
 #include "analysis/bonemap.h"
+#include "analysis/detector.h"
 #include "chart/seriesreducer.h"
 #include "chart/signalchart.h"
 #include "document/motiondocument.h"
+#include "document/project.h"
 #include "io/projectloader.h"
+#include "io/sha256.h"
+#include "io/takereader.h"
 #include "mainwindow.h"
 #include "skeletonview.h"
 #include "app/documentcontroller.h"
@@ -28,6 +32,9 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+
+#include <sys/resource.h>
+#include <time.h>
 
 using namespace mocapcut;
 
@@ -48,6 +55,50 @@ QString longTake(int frames)
     return path;
 }
 
+/** CPU seconds of the whole process (every thread) and of the calling thread. */
+double processCpu()
+{
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+double threadCpu()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+/** Wall and CPU time of one stage, summed over the benchmark's iterations. */
+struct StageClock {
+    double wall = 0;
+    double cpu = 0;    ///< whole process
+    double thread = 0; ///< calling thread only
+    QElapsedTimer timer;
+    double cpu0 = 0;
+    double thread0 = 0;
+    void start()
+    {
+        cpu0 = processCpu();
+        thread0 = threadCpu();
+        timer.start();
+    }
+    void stop()
+    {
+        wall += double(timer.nsecsElapsed()) * 1e-6;
+        cpu += (processCpu() - cpu0) * 1e3;
+        thread += (threadCpu() - thread0) * 1e3;
+    }
+    void report(benchmark::State &state, const char *name, bool withThread = false) const
+    {
+        const double n = double(std::max<int64_t>(1, int64_t(state.iterations())));
+        state.counters[std::string(name) + "_ms"] = wall / n;
+        state.counters[std::string(name) + "_cpu_ms"] = cpu / n;
+        if (withThread)
+            state.counters[std::string(name) + "_mainCpu_ms"] = thread / n;
+    }
+};
+
 /**
  * File -> editor showing it: DocumentController::openTakes (worker-thread load with the
  * progress dialog: parse, SHA-256, FK + features, detection), then the window's first
@@ -61,6 +112,10 @@ void BM_OpenTakeToFirstPaint(benchmark::State &state)
         return;
     }
     int cuts = 0;
+    // Stages: worker (parse + hash + features + detection, main thread in the dialog's
+    // event loop), adopt (Project::addTake and every dock/chart/view taking the document),
+    // paint (pending events + the first grab()). Total is the sum.
+    StageClock worker, adopt, paint, total;
     for (auto _ : state) {
         state.PauseTiming();
         auto window = std::make_unique<MainWindow>();
@@ -68,15 +123,28 @@ void BM_OpenTakeToFirstPaint(benchmark::State &state)
         window->resize(1600, 1000);
         window->show();
         QApplication::processEvents();
+        // Project::takeAboutToBeAdded fires when the worker is done, currentDocumentChanged
+        // after the window's own handler (connected first) has set every view up.
+        const QMetaObject::Connection c1 = QObject::connect(window->documents()->project(), &Project::takeAboutToBeAdded,
+                                                            [&] { worker.stop(); adopt.start(); });
+        const QMetaObject::Connection c2 = QObject::connect(window->documents(), &DocumentController::currentDocumentChanged,
+                                                            [&](MotionDocument *doc) { if (doc) adopt.stop(); });
         state.ResumeTiming();
+        total.start();
+        worker.start();
         if (!window->documents()->openTakes({path})) {
             state.SkipWithError("openTakes failed");
             break;
         }
+        paint.start();
         QApplication::processEvents();
         const QPixmap shot = window->grab();
         benchmark::DoNotOptimize(shot.cacheKey());
+        paint.stop();
+        total.stop();
         state.PauseTiming();
+        QObject::disconnect(c1);
+        QObject::disconnect(c2);
         cuts = window->documents()->currentDocument() ? window->documents()->currentDocument()->cutCount() : 0;
         // Close the take, then keep the window: destroying a SkeletonView crashed in its
         // GL-context cleanup (ui/skeletonview.cpp, QOpenGLBuffer::destroy) when this was written.
@@ -88,6 +156,10 @@ void BM_OpenTakeToFirstPaint(benchmark::State &state)
     }
     state.counters["frames"] = double(state.range(0));
     state.counters["cuts"] = cuts;
+    worker.report(state, "worker", true);
+    adopt.report(state, "adopt", true);
+    paint.report(state, "paint", true);
+    total.report(state, "total", true);
     state.SetBytesProcessed(state.iterations() * QFileInfo(path).size());
 }
 BENCHMARK(BM_OpenTakeToFirstPaint)->Arg(10000)->Arg(100000)->Arg(432000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
@@ -122,6 +194,56 @@ void BM_LoadNewTakeWithProgress(benchmark::State &state)
     state.SetBytesProcessed(state.iterations() * QFileInfo(path).size());
 }
 BENCHMARK(BM_LoadNewTakeWithProgress)->Arg(100000)->Arg(432000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+/**
+ * The worker's stages one by one (what loadNewTake does in sequence), wall and
+ * whole-process CPU each: read = parse on every core with the SHA-256 on a thread of
+ * its own beside it; hash = that SHA-256 alone (sha256OfFile, for reference: it is
+ * overlapped in read); features = FK + angles + Q; detect = the default detector.
+ */
+void BM_OpenStages(benchmark::State &state)
+{
+    const QString path = longTake(int(state.range(0)));
+    if (path.isEmpty()) {
+        state.SkipWithError("scripts/make-long-take.sh failed");
+        return;
+    }
+    StageClock read, hash, features, detect;
+    for (auto _ : state) {
+        Take take;
+        LoadError error;
+        QByteArray sha;
+        read.start();
+        const bool ok = readTake(path, take, error, {}, {}, &sha);
+        read.stop();
+        if (!ok || sha.isEmpty()) {
+            state.SkipWithError(qPrintable(error.toString()));
+            break;
+        }
+        hash.start();
+        benchmark::DoNotOptimize(sha256OfFile(path).size());
+        hash.stop();
+        QString message;
+        features.start();
+        const std::shared_ptr<const FeatureSignal> f = featuresForTake(take, std::nullopt, &message);
+        features.stop();
+        if (!f) {
+            state.SkipWithError(qPrintable(message));
+            break;
+        }
+        detect.start();
+        const DetectionOutput out = Detector::all().front()->detect(*f, DetectionParams());
+        detect.stop();
+        benchmark::DoNotOptimize(out.candidates.size());
+    }
+    read.report(state, "read");
+    hash.report(state, "hashAlone");
+    features.report(state, "features");
+    detect.report(state, "detect");
+    state.counters["shaNi"] = Sha256::usesShaExtensions() ? 1 : 0;
+    state.SetBytesProcessed(state.iterations() * QFileInfo(path).size());
+}
+BENCHMARK(BM_OpenStages)->Arg(10000)->Arg(100000)->Arg(432000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 /** A smooth signal with noise, like Q of a take. */
 const SeriesReducer &reducer(int frames)
@@ -228,6 +350,12 @@ void BM_SkeletonViewFrameStep(benchmark::State &state)
     }
     int frame = 0;
     double paintMs = 0;
+    // Warm up: the first frames build shader variants (llvmpipe JITs them on first use).
+    for (int i = 0; i < 5; ++i) {
+        view.setFrame(i);
+        benchmark::DoNotOptimize(view.grabFramebuffer().constBits());
+    }
+    const double cpu0 = processCpu();
     for (auto _ : state) {
         view.setFrame(frame);
         frame = (frame + 1) % doc->frameCount();
@@ -236,10 +364,72 @@ void BM_SkeletonViewFrameStep(benchmark::State &state)
         benchmark::DoNotOptimize(image.constBits());
         paintMs += view.lastPaintMs();
     }
-    state.counters["paintGLms"] = paintMs / double(std::max<int64_t>(1, int64_t(state.iterations())));
+    const double n = double(std::max<int64_t>(1, int64_t(state.iterations())));
+    state.counters["paintGLms"] = paintMs / n;
+    // Every thread of the process: with software GL the rasteriser threads do most of the work.
+    state.counters["processCpu_ms"] = (processCpu() - cpu0) * 1e3 / n;
     state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SkeletonViewFrameStep)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/**
+ * Playback as the user sees it: setFrame, then wait until the view's frame reached the
+ * window (frameSwapped): FK + upload + render + composition, no read back.
+ */
+void BM_SkeletonViewFrameToScreen(benchmark::State &state)
+{
+    if (QGuiApplication::platformName() == QLatin1String("offscreen")) {
+        state.SkipWithError("needs OpenGL: run under xvfb-run");
+        return;
+    }
+    TakeData data;
+    LoadError error;
+    if (!loadNewTake(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/13_29.bvh"), data, error, false)) {
+        state.SkipWithError(qPrintable(error.toString()));
+        return;
+    }
+    static std::unique_ptr<MotionDocument> doc;
+    static SkeletonView *view = nullptr; // never destroyed, see BM_SkeletonViewFrameStep
+    doc = std::make_unique<MotionDocument>(std::move(data));
+    if (!view) {
+        view = new SkeletonView;
+        view->resize(800, 600);
+        view->show();
+    }
+    view->setTake(doc->skeleton(), &doc->motion(), doc->take().upAxis, detectBoneMap(doc->skeleton()).map);
+    view->setGhostFrames(100, 300); // as while dragging a cut: the two ghost poses are drawn too
+    if (!view->renderError().isEmpty()) {
+        state.SkipWithError(qPrintable(view->renderError()));
+        return;
+    }
+    int swaps = 0;
+    const QMetaObject::Connection counting = QObject::connect(view, &QOpenGLWidget::frameSwapped, view, [&] { ++swaps; });
+    auto showFrame = [&](int frame) {
+        const int before = swaps;
+        view->setFrame(frame);
+        QElapsedTimer timeout;
+        timeout.start();
+        while (swaps == before && timeout.elapsed() < 2000)
+            QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+    };
+    for (int i = 0; i < 10; ++i)
+        showFrame(200 + i);
+    int frame = 0;
+    double paintMs = 0;
+    const double cpu0 = processCpu();
+    for (auto _ : state) {
+        showFrame(200 + frame);
+        frame = (frame + 4) % std::max(1, doc->frameCount() - 200);
+        paintMs += view->lastPaintMs();
+    }
+    const double n = double(std::max<int64_t>(1, int64_t(state.iterations())));
+    state.counters["paintGLms"] = paintMs / n;
+    state.counters["processCpu_ms"] = (processCpu() - cpu0) * 1e3 / n;
+    state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    QObject::disconnect(counting);
+    view->clear();
+}
+BENCHMARK(BM_SkeletonViewFrameToScreen)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace
 
