@@ -77,8 +77,11 @@ struct Fixture {
         chart.setShowBoneAngles(true);
         chart.show();
         chart.viewport()->installEventFilter(&counter);
-        QCoreApplication::processEvents();
-        chart.viewport()->repaint();
+        // Settle: the chart's queued layout and scene notifications, then a full paint.
+        for (int i = 0; i < 3; ++i) {
+            QCoreApplication::processEvents();
+            chart.viewport()->repaint();
+        }
     }
     /** Paints the whole viewport now. */
     void repaint() { chart.viewport()->repaint(); }
@@ -114,27 +117,34 @@ void BM_ChartZoomRedraw(benchmark::State &state)
 }
 BENCHMARK(BM_ChartZoomRedraw)->Arg(10'000)->Arg(100'000)->Arg(432'000)->Unit(benchmark::kMillisecond);
 
-/** One cut drag: the middle cut moves 1 to 3 frames per step, back and forth. */
+/**
+ * One step of a cut drag (a function of its own so that callgrind can count just the
+ * steps: --toggle-collect='*dragStep*'): 2 frames out and back over 40 frames; at
+ * fit-all the cut crosses pixel columns now and then.
+ */
+[[gnu::noinline]] void dragStep(Fixture &fx, int index, int dragId, int &frame, int step, bool fullRepaint)
+{
+    MotionDocument &doc = *fx.doc;
+    const int target = frame + (step % 40 < 20 ? 2 : -2);
+    if (doc.moveCut(frame, doc.cutList().clampMoveTarget(index, target), dragId).ok())
+        frame = doc.cut(index).frame;
+    fx.chart.setPlayheadFrame(frame); // the chart seeks to the dragged cut
+    if (fullRepaint)
+        fx.repaint();
+    fx.flush();
+}
+
 void dragSteps(benchmark::State &state, bool fullRepaint)
 {
     Fixture fx(int(state.range(0)));
     MotionDocument &doc = *fx.doc;
     const int index = doc.cutCount() / 2;
     int frame = doc.cut(index).frame;
-    const int start = frame;
     const int dragId = doc.newDragId();
     int step = 0;
     const int paints0 = fx.counter.paints, renders0 = fx.chart.curveRenderCount();
-    for (auto _ : state) {
-        // 40 frames out and back: at fit-all the cut crosses pixel columns now and then.
-        const int target = start + (step++ % 40 < 20 ? 2 : -2) + (frame - start);
-        if (doc.moveCut(frame, doc.cutList().clampMoveTarget(index, target), dragId).ok())
-            frame = doc.cut(index).frame;
-        fx.chart.setPlayheadFrame(frame); // the chart seeks to the dragged cut
-        if (fullRepaint)
-            fx.repaint();
-        fx.flush();
-    }
+    for (auto _ : state)
+        dragStep(fx, index, dragId, frame, step++, fullRepaint);
     doc.finishDrag(dragId);
     fx.report(state, paints0, renders0);
 }
