@@ -59,9 +59,10 @@ private slots:
         // "Find similar motions" from the chart runs the search for that range.
         QSignalSpy busy(panel, &SimilarityPanel::busyChanged);
         QMetaObject::invokeMethod(chart, "findSimilarRequested", Q_ARG(int, first), Q_ARG(int, last));
+        // (The panel starts a search only for a valid query; what it finds is tst_similarity's business.)
         QTRY_VERIFY_WITH_TIMEOUT(busy.count() >= 1, 5000);
+        QCOMPARE(busy.first().at(0).toBool(), true);
         QTRY_VERIFY_WITH_TIMEOUT(!panel->isSearching(), 20000);
-        QVERIFY(!panel->matches().empty());
 
         // Clicking a clip makes the clip the query again.
         QTest::mouseClick(vp, Qt::LeftButton, Qt::NoModifier, posOf(from - 40).toPoint());
