@@ -8,3 +8,18 @@ target_link_libraries(mocapcut_core PUBLIC Qt6::Core Qt6::Gui Qt6::Concurrent Ei
 target_compile_definitions(mocapcut_core PUBLIC
   MOCAPCUT_VERSION="${PROJECT_VERSION}")
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/mocapcut_version.h @ONLY)
+
+# Build identification (commit, build type, compiler) for About and --version,
+# regenerated on every build but rewritten only when the commit changes.
+set(MOCAPCUT_BUILDINFO_CPP ${CMAKE_CURRENT_BINARY_DIR}/buildinfo.cpp)
+add_custom_target(mocapcut_buildinfo
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
+          -DIN=${CMAKE_CURRENT_SOURCE_DIR}/buildinfo.cpp.in -DOUT=${MOCAPCUT_BUILDINFO_CPP}
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/BuildInfo.cmake
+  BYPRODUCTS ${MOCAPCUT_BUILDINFO_CPP}
+  COMMENT "Build identification"
+  VERBATIM)
+target_sources(mocapcut_core PRIVATE ${MOCAPCUT_BUILDINFO_CPP})
+add_dependencies(mocapcut_core mocapcut_buildinfo)

@@ -11,6 +11,7 @@
 #include "document/project.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "groundtruth/groundtruthpanel.h"
+#include "glsupport.h"
 #include "icons.h"
 #include "languagemenu.h"
 #include "panels/detectionpanel.h"
@@ -71,12 +72,22 @@ void MainWindow::createDocks()
     // The player (3D view + transport) is the central widget; everything else docks around it.
     auto *player = new QWidget(this);
     player->setObjectName(QStringLiteral("player"));
-    mSkeleton = new SkeletonView(player);
+    // Without a usable OpenGL 3.3 context the player keeps its transport and shows why the
+    // 3D view is missing; everything else works (Qt would crash on the failed view).
+    if (openGlUnavailableReason().isEmpty()) {
+        mSkeleton = new SkeletonView(player);
+    } else {
+        mGlNote = new QLabel(player);
+        mGlNote->setObjectName(QStringLiteral("skeletonUnavailable"));
+        mGlNote->setAlignment(Qt::AlignCenter);
+        mGlNote->setWordWrap(true);
+        mGlNote->setMargin(24);
+    }
     mTransport = new TransportBar(mPlayback, player);
     auto *pl = new QVBoxLayout(player);
     pl->setContentsMargins(0, 0, 0, 0);
     pl->setSpacing(0);
-    pl->addWidget(mSkeleton, 1);
+    pl->addWidget(mSkeleton ? static_cast<QWidget *>(mSkeleton) : mGlNote, 1);
     pl->addWidget(mTransport);
     addActions(mTransport->transportActions());
 
@@ -266,7 +277,10 @@ void MainWindow::connectActions()
     connect(mActions->nextCut, &QAction::triggered, chart(), &SignalChart::jumpToNextCut);
     connect(mActions->preferences, &QAction::triggered, this, &MainWindow::showPreferences);
     connect(mActions->resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
-    connect(mActions->frameSkeleton, &QAction::triggered, mSkeleton, &SkeletonView::frameAll);
+    if (mSkeleton)
+        connect(mActions->frameSkeleton, &QAction::triggered, mSkeleton, &SkeletonView::frameAll);
+    else
+        mActions->frameSkeleton->setEnabled(false);
     connect(mActions->about, &QAction::triggered, this, [this] { showAboutDialog(this); });
     connect(mActions->aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
     connect(mActions->clearRecent, &QAction::triggered, dc, &DocumentController::clearRecentFiles);
@@ -341,6 +355,9 @@ void MainWindow::retranslateUi()
     mSimilarityDock->setWindowTitle(tr("Similar Motions"));
     mFindSimilarAction->setText(tr("Find Similar Motions"));
     mUndoView->setEmptyLabel(tr("<opened take>"));
+    if (mGlNote)
+        mGlNote->setText(tr("The 3D view is not available: %1.\n\nThe signal chart, the clips and playback work as usual.")
+                             .arg(openGlUnavailableReason()));
     updateTitle();
     updateStatus();
     rebuildRecentMenu();
@@ -427,11 +444,11 @@ void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
     mTakes->setCurrentDocument(doc);
     mGroundTruth->setCurrentDocument(doc);
     auto showTake = [this] {
-        if (mDocument && mDocument->motion().frameCount() > 0) {
+        if (mSkeleton && mDocument && mDocument->motion().frameCount() > 0) {
             const auto &features = mDocument->features();
             mSkeleton->setTake(mDocument->skeleton(), &mDocument->motion(), mDocument->take().upAxis,
                                features ? features->boneMap : BoneMap{});
-        } else {
+        } else if (mSkeleton) {
             mSkeleton->clear();
         }
         mPlayback->setTake(mDocument ? mDocument->frameCount() : 0, mDocument ? mDocument->frameTime() : 0.0);
@@ -473,7 +490,8 @@ void MainWindow::selectClip(int index, bool seekToStart)
 void MainWindow::onFrameChanged(int frame)
 {
     chart()->setPlayheadFrame(frame);
-    mSkeleton->setFrame(frame);
+    if (mSkeleton)
+        mSkeleton->setFrame(frame);
     int before = -1, after = -1;
     if (mDocument && mDocument->cutCount() > 0) {
         // Ghost poses around the cut under the playhead (within 0.3 s) help judge the cut.
@@ -486,7 +504,8 @@ void MainWindow::onFrameChanged(int frame)
             after = std::min(mDocument->frameCount() - 1, c + window);
         }
     }
-    mSkeleton->setGhostFrames(before, after);
+    if (mSkeleton)
+        mSkeleton->setGhostFrames(before, after);
     updateStatus();
 }
 

@@ -44,6 +44,7 @@ public:
     MainWindowActions *actions() const { return mActions; }
     SignalChart *chart() const;
     ClipListView *clipList() const { return mClipList; }
+    /** The 3D view, or null when this machine has no usable OpenGL 3.3 (a note is shown instead). */
     SkeletonView *skeletonView() const { return mSkeleton; }
     DetectionPanel *detectionPanel() const { return mDetection; }
     TakesView *takesView() const { return mTakes; }
@@ -86,7 +87,8 @@ private:
     QPointer<MotionDocument> mDocument;
     QByteArray mDefaultState;
 
-    SkeletonView *mSkeleton = nullptr;
+    SkeletonView *mSkeleton = nullptr;  ///< null when OpenGL 3.3 is unavailable (see glsupport.h)
+    QLabel *mGlNote = nullptr;          ///< shown instead of the 3D view then
     TransportBar *mTransport = nullptr;
     SignalChartPanel *mChartPanel = nullptr;
     ClipListView *mClipList = nullptr;

@@ -1,5 +1,6 @@
 // mocapcut-cli detect FILE...: cut candidates of one or more takes.
 #include "clicommand.h"
+#include "textcolumns.h"
 #include "clitake.h"
 
 #include "analysis/bonemap.h"
@@ -92,12 +93,12 @@ QString toTable(const Result &r)
                        .arg(r.params.cutoffHz)
                  + QLatin1Char('\n');
     text += QStringLiteral("%1 %2 %3 %4 %5 %6\n")
-                .arg(QCoreApplication::translate("Cli", "frame"), 7)
-                .arg(QCoreApplication::translate("Cli", "time s"), 8)
-                .arg(QCoreApplication::translate("Cli", "kind"), 5)
-                .arg(QCoreApplication::translate("Cli", "swing L"), 8)
-                .arg(QCoreApplication::translate("Cli", "swing R"), 8)
-                .arg(QCoreApplication::translate("Cli", "ratio"), 6);
+                .arg(cli::padToWidth(QCoreApplication::translate("Cli", "frame"), 7))
+                .arg(cli::padToWidth(QCoreApplication::translate("Cli", "time s"), 8))
+                .arg(cli::padToWidth(QCoreApplication::translate("Cli", "kind"), 5))
+                .arg(cli::padToWidth(QCoreApplication::translate("Cli", "swing L"), 8))
+                .arg(cli::padToWidth(QCoreApplication::translate("Cli", "swing R"), 8))
+                .arg(cli::padToWidth(QCoreApplication::translate("Cli", "ratio"), 6));
     for (const Candidate &c : r.candidates)
         text += QStringLiteral("%1 %2 %3 %4 %5 %6\n")
                     .arg(c.frame, 7)

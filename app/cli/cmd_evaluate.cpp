@@ -2,6 +2,7 @@
 // the same numbers as ../shared/tools/score_cuts.py, plus timing and the edits a user needs
 // to reach the ground truth.
 #include "clicommand.h"
+#include "textcolumns.h"
 #include "clitake.h"
 #include "evaluationplot.h"
 
@@ -129,16 +130,16 @@ QString pct(double v)
 QString tableHeader()
 {
     return QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
-        .arg(QCoreApplication::translate("Cli", "method"), -12)
-        .arg(QCoreApplication::translate("Cli", "tol s"), 6)
-        .arg(QCoreApplication::translate("Cli", "P %"), 6)
-        .arg(QCoreApplication::translate("Cli", "R %"), 6)
-        .arg(QCoreApplication::translate("Cli", "F1 %"), 6)
-        .arg(QCoreApplication::translate("Cli", "match/det/true"), 15)
-        .arg(QCoreApplication::translate("Cli", "|off| s"), 8)
-        .arg(QCoreApplication::translate("Cli", "edits"), 6)
-        .arg(QCoreApplication::translate("Cli", "by hand"), 8)
-        .arg(QCoreApplication::translate("Cli", "ms/clip"), 8);
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "method"), -12))
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "tol s"), 6))
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "P %"), 6))
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "R %"), 6))
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "F1 %"), 6))
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "match/det/true"), 15))
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "|off| s"), 8))
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "edits"), 6))
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "by hand"), 8))
+        .arg(cli::padToWidth(QCoreApplication::translate("Cli", "ms/clip"), 8));
 }
 
 QString tableLine(const QString &method, double tol, const MatchCounts &c, const EditCount &det, const EditCount &empty, double ms)
@@ -191,7 +192,7 @@ QString textReport(const std::vector<TakeRun> &runs, const std::map<QString, Poo
     out += QLatin1Char('\n') + QCoreApplication::translate("Cli", "pooled over %n take(s) (edits: to reach the ground truth from the candidates; by hand: from an empty timeline)", nullptr,
                                                            pooled.begin()->second.takes)
            + QLatin1Char('\n');
-    out += tableHeader().trimmed() + QStringLiteral(" %1\n").arg(QCoreApplication::translate("Cli", "ms/10k frames"), 13);
+    out += tableHeader().trimmed() + QStringLiteral(" %1\n").arg(cli::padToWidth(QCoreApplication::translate("Cli", "ms/10k frames"), 13));
     for (const Detector *d : opt.detectors) {
         const Pooled &p = pooled.at(d->id());
         const double msPerClip = p.takes > 0 ? p.totalMs / p.takes : 0.0;

@@ -1,6 +1,7 @@
 // mocapcut-cli: batch front end of MocapCut. Subcommands live in cmd_<name>.cpp and
 // register themselves (see clicommand.h); this file only parses the global options
 // and dispatches, so adding a subcommand never touches it.
+#include "buildinfo.h"
 #include "clicommand.h"
 #include "i18n/translationmanager.h"
 
@@ -60,7 +61,7 @@ int main(int argc, char *argv[])
         application = std::make_unique<QCoreApplication>(argc, argv);
     }
     QCoreApplication::setApplicationName(QStringLiteral("mocapcut-cli"));
-    QCoreApplication::setApplicationVersion(QStringLiteral(MOCAPCUT_VERSION));
+    QCoreApplication::setApplicationVersion(mocapcut::BuildInfo::versionLine());
     QCoreApplication::setOrganizationName(QStringLiteral("MocapCut"));
 
     // Before the first translate(): option descriptions and help are translated while the

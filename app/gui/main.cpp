@@ -1,5 +1,6 @@
 // The MocapCut editor: parses the command line, sets up the application and
 // opens the files it was given. Everything else lives in mocapcut_ui.
+#include "buildinfo.h"
 #include "i18n/translationmanager.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "mainwindow.h"
@@ -10,14 +11,31 @@
 #include <QSettings>
 #include <QTimer>
 
+namespace {
+
+/** True for the options that only print text, so that they work without a display (over ssh, in scripts). */
+bool onlyPrints(int argc, char *argv[])
+{
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray a(argv[i]);
+        if (a == "-h" || a == "--help" || a == "--help-all" || a == "-v" || a == "--version" || a == "-?")
+            return true;
+    }
+    return false;
+}
+
+} // namespace
+
 int main(int argc, char *argv[])
 {
+    if (onlyPrints(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("MocapCut"));
     QApplication::setOrganizationDomain(QStringLiteral("mocapcut.github.io"));
     QApplication::setApplicationName(QStringLiteral("MocapCut"));
     QApplication::setApplicationDisplayName(QStringLiteral("MocapCut"));
-    QApplication::setApplicationVersion(QStringLiteral(MOCAPCUT_VERSION));
+    QApplication::setApplicationVersion(mocapcut::BuildInfo::versionLine());
     QApplication::setDesktopFileName(QStringLiteral("io.github.mocapcut.MocapCut"));
 
     // Installed before the first translated string (the --help text below). --lang applies to

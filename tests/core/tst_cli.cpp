@@ -42,7 +42,7 @@ private slots:
     {
         Run r = cli({QStringLiteral("--version")});
         QCOMPARE(r.exitCode, 0);
-        QVERIFY(QRegularExpression(QStringLiteral("^mocapcut-cli \\d+\\.\\d+\\.\\d+\\n$")).match(QString::fromUtf8(r.out)).hasMatch());
+        QVERIFY(QRegularExpression(QStringLiteral("^mocapcut-cli \\d+\\.\\d+\\.\\d+ \\((?:[0-9a-f]{7,}(?:-modified)?|unknown), \\w+\\)\\n$")).match(QString::fromUtf8(r.out)).hasMatch());
         r = cli({QStringLiteral("--help")});
         QCOMPARE(r.exitCode, 0);
         for (const char *command : {"info", "detect", "features"})
@@ -68,6 +68,28 @@ private slots:
         QVERIFY(en.err.contains("--param must be a number from 0 to 1"));
         QVERIFY(zh.err.contains("--param"));
         QVERIFY(zh.err != en.err);
+    }
+
+    void chineseTableColumnsLineUp()
+    {
+        // The candidate table's header is translated; in a terminal a Chinese character is
+        // two columns wide, so the header must be padded by display width to stay above the numbers.
+        const Run zh = cli({QStringLiteral("--lang"), QStringLiteral("zh_CN"), QStringLiteral("detect"),
+                            kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
+        QCOMPARE(zh.exitCode, 0);
+        const QStringList lines = QString::fromUtf8(zh.out).split(QLatin1Char('\n'));
+        QVERIFY(lines.size() > 3);
+        const QString header = lines.at(1);
+        const QString firstRow = lines.at(2);
+        QVERIFY2(header.contains(QRegularExpression(QStringLiteral("[\\x{4e00}-\\x{9fff}]"))), qPrintable(header));
+        auto columns = [](const QString &s) {
+            int w = 0;
+            for (const QChar c : s)
+                w += c.unicode() >= 0x2E80 ? 2 : 1;
+            return w;
+        };
+        // Same field widths in the header and the rows, so the same display width.
+        QCOMPARE(columns(header), columns(firstRow));
     }
 
     void badUsageExitsOne_data()

@@ -1,5 +1,8 @@
 #include "preferencesdialog.h"
 
+#include "buildinfo.h"
+
+
 #include <QApplication>
 #include <QCheckBox>
 #include <QDialogButtonBox>
@@ -85,6 +88,7 @@ void showAboutDialog(QWidget *parent)
     const QString text =
         PreferencesDialog::tr(
             "<h3>MocapCut %1</h3>"
+            "<p>Build %4 (%5), compiled with %6.</p>"
             "<p>Interactive segmentation of motion-capture takes, after Xiao, Zhuang &amp; Wu, "
             "<i>Feature Visualization and Interactive Segmentation of 3D Human Motion</i>, "
             "Journal of Software 19(8), 2008.</p>"
@@ -92,7 +96,8 @@ void showAboutDialog(QWidget *parent)
             "Eigen under the MPL 2.0.</p>"
             "<p>The data used in this project was obtained from mocap.cs.cmu.edu. "
             "The database was created with funding from NSF EIA-0196217.</p>")
-            .arg(QStringLiteral(MOCAPCUT_VERSION), QStringLiteral(QT_VERSION_STR), QString::fromLatin1(qVersion()));
+            .arg(QStringLiteral(MOCAPCUT_VERSION), QStringLiteral(QT_VERSION_STR), QString::fromLatin1(qVersion()),
+                 BuildInfo::commit(), BuildInfo::buildType(), BuildInfo::compiler());
     QMessageBox::about(parent, PreferencesDialog::tr("About MocapCut"), text);
 }
 

@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QSpinBox>
 #include <QToolButton>
+#include <algorithm>
 #include <cmath>
 
 namespace mocapcut {
@@ -90,6 +91,10 @@ TransportBar::TransportBar(PlaybackController *controller, QWidget *parent)
     mono.setFamily(QStringLiteral("monospace"));
     mono.setStyleHint(QFont::Monospace);
     mTime->setFont(mono);
+    // Never squeezed: a clipped time reads as a wrong time. The bar's minimum width
+    // (and so the player dock's) grows instead, in every language.
+    mTime->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
+    mFrameTotal->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
     layout->addWidget(mTime);
     layout->addStretch(1);
     mSpeedLabel = new QLabel(this);
@@ -149,8 +154,10 @@ void TransportBar::changeEvent(QEvent *event)
 
 QString TransportBar::formatTime(double seconds) const
 {
-    const int total = int(std::floor(seconds));
-    const int ms = int(std::lround((seconds - total) * 1000.0)) % 1000;
+    // Round to whole milliseconds first so 59.9996 s reads 01:00.000, not 00:59.000.
+    const long long totalMs = std::llround(std::max(0.0, seconds) * 1000.0);
+    const int total = int(totalMs / 1000);
+    const int ms = int(totalMs % 1000);
     return QStringLiteral("%1:%2.%3")
         .arg(total / 60, 2, 10, QLatin1Char('0'))
         .arg(total % 60, 2, 10, QLatin1Char('0'))
