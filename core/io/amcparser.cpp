@@ -22,7 +22,7 @@ bool AmcParser::parse(const QByteArray &data, const QString &displayName, const 
 {
     error = LoadError();
     out = AmcMotion();
-    AsfLineScanner scanner(data.constData(), data.constData() + data.size());
+    AsfLineScanner scanner(data.constData(), data.constData() + data.size(), limits.maxLineBytes);
     auto fail = [&](int column, const QString &message) {
         error.file = displayName;
         error.line = std::max(1, scanner.line()); // an empty file fails on its (empty) line 1
@@ -158,6 +158,9 @@ bool AmcParser::parse(const QByteArray &data, const QString &displayName, const 
                 v[k] *= kDegToRad;
         }
     }
+    if (scanner.problem() != AsfLineScanner::Problem::None)
+        return fail(scanner.problem() == AsfLineScanner::Problem::NulByte ? scanner.problemColumn() : 0,
+                    asfProblemMessage(scanner, false));
     if (!inFrames) {
         return fail(scanner.endColumn(), QCoreApplication::translate("AsfAmcReader", "the file has no frames"));
     }

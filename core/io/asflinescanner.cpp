@@ -1,12 +1,15 @@
 #include "asflinescanner.h"
 
+#include <QCoreApplication>
+#include <QLocale>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
 namespace mocapcut {
 
-AsfLineScanner::AsfLineScanner(const char *begin, const char *end)
-    : mBegin(begin), mPos(begin), mEnd(end)
+AsfLineScanner::AsfLineScanner(const char *begin, const char *end, qint64 maxLineBytes)
+    : mBegin(begin), mPos(begin), mEnd(end), mMaxLine(std::max<qint64>(maxLineBytes, 1))
 {
     if (mEnd - mPos >= 3 && static_cast<unsigned char>(mPos[0]) == 0xEF
         && static_cast<unsigned char>(mPos[1]) == 0xBB && static_cast<unsigned char>(mPos[2]) == 0xBF)
@@ -17,13 +20,24 @@ AsfLineScanner::AsfLineScanner(const char *begin, const char *end)
 bool AsfLineScanner::next()
 {
     mTokens.clear();
-    if (mPos >= mEnd)
+    if (mPos >= mEnd || mProblem != Problem::None)
         return false;
     ++mLine;
     const char *lineStart = mPos;
     const char *p = mPos;
-    while (p < mEnd && *p != '\n' && *p != '\r')
+    const char *stop = mEnd - p > mMaxLine ? p + mMaxLine : mEnd;
+    // Bytes above '\r' are never a line break or NUL: one compare for almost every byte.
+    while (p < stop && (static_cast<unsigned char>(*p) > '\r' || (*p != '\n' && *p != '\r' && *p != '\0')))
         ++p;
+    if (p < mEnd && *p == '\0') {
+        mProblem = Problem::NulByte;
+        mProblemColumn = static_cast<int>(p - lineStart) + 1;
+        return false;
+    }
+    if (p == stop && p < mEnd && *p != '\n' && *p != '\r') {
+        mProblem = Problem::LineTooLong;
+        return false;
+    }
     const char *lineEnd = p;
     if (p < mEnd) {
         if (*p == '\r' && p + 1 < mEnd && p[1] == '\n')
@@ -93,6 +107,26 @@ bool asfEqualsNoCase(std::string_view a, std::string_view b)
             return false;
     }
     return true;
+}
+
+QString asfProblemMessage(const AsfLineScanner &scanner, bool skeleton)
+{
+    const QString size = QLocale().formattedDataSize(scanner.maxLineBytes(), scanner.maxLineBytes() % 1024 == 0 ? 0 : 1);
+    switch (scanner.problem()) {
+    case AsfLineScanner::Problem::LineTooLong:
+        return skeleton ? QCoreApplication::translate("AsfAmcReader", "line %1 is longer than %2; this does not look like an ASF skeleton file")
+                              .arg(scanner.line()).arg(size)
+                        : QCoreApplication::translate("AsfAmcReader", "line %1 is longer than %2; this does not look like an AMC motion file")
+                              .arg(scanner.line()).arg(size);
+    case AsfLineScanner::Problem::NulByte:
+        return skeleton ? QCoreApplication::translate("AsfAmcReader", "line %1 contains a NUL byte (binary data); this does not look like an ASF skeleton file")
+                              .arg(scanner.line())
+                        : QCoreApplication::translate("AsfAmcReader", "line %1 contains a NUL byte (binary data); this does not look like an AMC motion file")
+                              .arg(scanner.line());
+    case AsfLineScanner::Problem::None:
+        break;
+    }
+    return QString();
 }
 
 QString asfTokenText(std::string_view text)

@@ -18,7 +18,7 @@ class Parser {
 public:
     Parser(const QByteArray &data, const QString &name, AsfSkeleton &out, QStringList &warnings,
            LoadError &error, const ReadLimits &limits)
-        : mScanner(data.constData(), data.constData() + data.size()), mName(name), mOut(out),
+        : mScanner(data.constData(), data.constData() + data.size(), limits.maxLineBytes), mName(name), mOut(out),
           mWarnings(warnings), mError(error), mLimits(limits)
     {
     }
@@ -89,6 +89,7 @@ private:
     bool mRootAxisRaw = false;
     Eigen::Vector3d mRawOrientation = Eigen::Vector3d::Zero(); ///< file units until :units is known
     std::vector<Eigen::Vector3d> mRawAxis;                    ///< per bone, file units
+    std::vector<int> mParentLine;                             ///< per bone, the :hierarchy line giving its parent
     AsfBone mBone;
     Eigen::Vector3d mBoneRawAxis = Eigen::Vector3d::Zero();
 };
@@ -332,6 +333,8 @@ bool Parser::hierarchyLine()
             return failAtToken(i, QCoreApplication::translate("AsfAmcReader", "bone '%1' cannot be its own child").arg(asfTokenText(t[i].text)));
         c.parent = parent;
         mOut.bones[static_cast<size_t>(parent)].children.push_back(child);
+        mParentLine.resize(mOut.bones.size(), 0);
+        mParentLine[static_cast<size_t>(child)] = mScanner.line();
     }
     return true;
 }
@@ -397,6 +400,9 @@ bool Parser::run()
         if (!ok)
             return false;
     }
+    if (mScanner.problem() != AsfLineScanner::Problem::None)
+        return fail(mScanner.problem() == AsfLineScanner::Problem::NulByte ? mScanner.problemColumn() : 0,
+                    asfProblemMessage(mScanner, true));
     return finish();
 }
 
@@ -439,6 +445,7 @@ bool Parser::finish()
         stack.pop_back();
         if (depth > mLimits.maxDepth) {
             mError.file = mName;
+            mError.line = static_cast<size_t>(b) < mParentLine.size() ? mParentLine[static_cast<size_t>(b)] : 0;
             mError.message = QCoreApplication::translate("AsfAmcReader", "the hierarchy is nested more than %n levels deep", nullptr, mLimits.maxDepth);
             return false;
         }

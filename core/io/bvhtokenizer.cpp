@@ -1,8 +1,112 @@
 #include "bvhtokenizer.h"
 
+#include "bvhmotionparser.h"
+#include "loaderror.h"
+#include "takereader.h"
+
+#include <QCoreApplication>
+#include <QLocale>
 #include <QStringDecoder>
+#include <algorithm>
+#include <cstring>
 
 namespace mocapcut::bvh {
+
+namespace {
+
+/** A limit for messages, e.g. "1 MiB". */
+QString sizeText(qint64 bytes)
+{
+    return QLocale().formattedDataSize(bytes, bytes % 1024 == 0 ? 0 : 1);
+}
+
+} // namespace
+
+bool checkText(const char *begin, const char *end, const QString &displayName, const ReadLimits &limits,
+               LoadError &error)
+{
+    auto fail = [&](int line, const QString &message) {
+        error.file = displayName;
+        error.line = line;
+        error.column = 0;
+        error.message = message;
+        return false;
+    };
+    const char *p = begin;
+    if (end - p >= 3 && static_cast<unsigned char>(p[0]) == 0xEF && static_cast<unsigned char>(p[1]) == 0xBB
+        && static_cast<unsigned char>(p[2]) == 0xBF)
+        p += 3;
+    else if (end - p >= 2
+             && ((static_cast<unsigned char>(p[0]) == 0xFF && static_cast<unsigned char>(p[1]) == 0xFE)
+                 || (static_cast<unsigned char>(p[0]) == 0xFE && static_cast<unsigned char>(p[1]) == 0xFF)))
+        return true; // UTF-16: the header parser refuses it at byte 0, naming the encoding
+    const qint64 maxLine = std::max<qint64>(limits.maxLineBytes, 1);
+    const char *const headerEnd = end - p > limits.maxHeaderBytes ? p + std::max<qint64>(limits.maxHeaderBytes, 0) : end;
+    int line = 1;
+    int afterMotion = -1; // non-blank lines since the MOTION line; -1 before it
+    bool first = true;
+    while (p < end && afterMotion < 2) {
+        if (p >= headerEnd)
+            return fail(line, QCoreApplication::translate("BvhReader", "the first %1 of the file hold no complete MOTION header; this does not look like a BVH file")
+                                  .arg(sizeText(limits.maxHeaderBytes)));
+        const char *lineStart = p;
+        const char *stop = end - p > maxLine ? p + maxLine : end;
+        while (p < stop && !isLineBreak(*p))
+            ++p;
+        if (p == stop && p < end && !isLineBreak(*p))
+            return fail(line, QCoreApplication::translate("BvhReader", "line %1 is longer than %2; this does not look like a BVH file")
+                                  .arg(line).arg(sizeText(maxLine)));
+        const char *w = lineStart;
+        while (w < p && isSpace(*w))
+            ++w;
+        if (w < p) {
+            const char *wordEnd = w;
+            while (wordEnd < p && !isSpace(*wordEnd) && *wordEnd != '{' && *wordEnd != '}')
+                ++wordEnd;
+            const std::string_view word(w, static_cast<size_t>(wordEnd - w));
+            if (first) {
+                first = false;
+                if (!equalsNoCase(word, "HIERARCHY"))
+                    return true; // the header parser refuses this word, which lies on a checked line
+            } else if (afterMotion >= 0) {
+                ++afterMotion; // "Frames:" and "Frame Time:"
+            } else if (equalsNoCase(word, "MOTION")) {
+                afterMotion = 0;
+            }
+        }
+        if (p < end) {
+            const char c = *p++;
+            if (c == '\r' && p < end && *p == '\n')
+                ++p;
+        }
+        ++line;
+    }
+    if (p >= end)
+        return true;
+
+    // The motion rows [p, end): only their far end is looked at, so this stays cheap.
+    if (end - p >= BvhMotionParser::parallelThreshold) {
+        // The parallel row parser counts every line before it parses one, so a zero-filled
+        // tail would cost a walk over the whole file; smaller files reach it row by row.
+        constexpr qint64 kTail = 4096;
+        const char *tail = end - kTail;
+        if (const void *nul = std::memchr(tail, 0, static_cast<size_t>(kTail)))
+            return fail(0, QCoreApplication::translate("BvhReader", "the file ends in binary data (a NUL byte at byte %1 of %2); it is damaged or incomplete")
+                               .arg(static_cast<const char *>(nul) - begin + 1)
+                               .arg(end - begin));
+    }
+    // A row is never longer than a line may be.
+    const char *floor = end - p > maxLine ? end - maxLine : p;
+    const char *q = end;
+    while (q > floor && isSpace(q[-1]))
+        --q;
+    while (q > floor && !isLineBreak(q[-1]))
+        --q;
+    if (q == floor && floor > p && !isLineBreak(floor[-1]))
+        return fail(0, QCoreApplication::translate("BvhReader", "the last line of the file is longer than %1; the file is damaged or not a BVH file")
+                           .arg(sizeText(maxLine)));
+    return true;
+}
 
 TextPosition locate(const char *begin, const char *end, const char *pos)
 {

@@ -7,6 +7,11 @@
 #include <string_view>
 #include <system_error>
 
+namespace mocapcut {
+struct LoadError;
+struct ReadLimits;
+} // namespace mocapcut
+
 namespace mocapcut::bvh {
 
 /** 1-based line and column of a byte in BVH text (columns count UTF-8 characters). */
@@ -27,6 +32,22 @@ QString excerpt(const char *pos, const char *end);
 
 /** Bytes as a QString: UTF-8 when valid, otherwise Latin-1 (old exporters). */
 QString decodeName(std::string_view bytes);
+
+/**
+ * Cheap checks before parsing, so that a huge file of garbage is refused at once
+ * instead of being walked byte by byte by a tokenizer loop (every such loop stops
+ * at whitespace, so bounded lines bound them all):
+ * - every line of the text before the first motion row (the HIERARCHY and the
+ *   MOTION header, at most limits.maxHeaderBytes in all) is at most
+ *   limits.maxLineBytes long; when the first word is not HIERARCHY only line 1 is
+ *   checked, which the header parser then refuses;
+ * - the last line is at most limits.maxLineBytes long and, for a motion part large
+ *   enough to be parsed in parallel (which first counts every line), the last 4 KiB
+ *   hold no NUL byte (a zero-filled tail: an interrupted copy or download).
+ * Returns false with error filled (file = displayName); costs O(header + 1 MiB).
+ */
+bool checkText(const char *begin, const char *end, const QString &displayName, const ReadLimits &limits,
+               LoadError &error);
 
 /** Case-insensitive ASCII comparison (BVH keywords come in any letter case). */
 bool equalsNoCase(std::string_view a, std::string_view b);

@@ -9,7 +9,11 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QLocale>
 #include <QSaveFile>
+#include <QStorageInfo>
+#include <algorithm>
+#include <cerrno>
 
 namespace mocapcut {
 
@@ -103,6 +107,44 @@ QJsonObject ProjectWriter::toJson(const Project &project, const QString &project
     return root;
 }
 
+namespace {
+
+/**
+ * Why saving at path failed, in words a user can act on. QSaveFile often loses the
+ * system's reason (a full disk reaches commit() as "Unknown error"), so the reason
+ * is taken from errno right after the failing call and, failing that, from the
+ * folder itself (free space, read-only mount, permissions).
+ */
+QString saveFailureReason(const QSaveFile &file, const QString &path, int savedErrno, qint64 bytesNeeded)
+{
+    const QFileInfo info(path);
+    const QString folder = info.absolutePath();
+    const QString nativeFolder = QDir::toNativeSeparators(folder);
+    const QStorageInfo storage(folder);
+    const bool storageKnown = storage.isValid() && storage.isReady();
+    if (savedErrno == ENOSPC || savedErrno == EDQUOT || file.error() == QFileDevice::ResourceError
+        || (storageKnown && storage.bytesAvailable() >= 0 && storage.bytesAvailable() < bytesNeeded)) {
+        const QLocale locale;
+        return QCoreApplication::translate("ProjectWriter", "the disk is full: the project needs %1 and only %2 are free on %3. "
+                                                            "Free some space or save the project on another disk.")
+            .arg(locale.formattedDataSize(bytesNeeded), locale.formattedDataSize(std::max<qint64>(storage.bytesAvailable(), 0)),
+                 QDir::toNativeSeparators(storageKnown ? storage.rootPath() : folder));
+    }
+    if (savedErrno == EROFS || (storageKnown && storage.isReadOnly()))
+        return QCoreApplication::translate("ProjectWriter", "the folder %1 is on a read-only disk; save the project somewhere else.")
+            .arg(nativeFolder);
+    if (!QFileInfo(folder).isDir())
+        return QCoreApplication::translate("ProjectWriter", "the folder %1 does not exist.").arg(nativeFolder);
+    if (info.isDir())
+        return QCoreApplication::translate("ProjectWriter", "%1 is a folder, not a file.").arg(QDir::toNativeSeparators(info.absoluteFilePath()));
+    if (savedErrno == EACCES || savedErrno == EPERM || !QFileInfo(folder).isWritable() || (info.exists() && !info.isWritable()))
+        return QCoreApplication::translate("ProjectWriter", "permission denied: you may not write in the folder %1; save the project somewhere else.")
+            .arg(nativeFolder);
+    return QCoreApplication::translate("ProjectWriter", "the file could not be written (%1).").arg(file.errorString());
+}
+
+} // namespace
+
 bool ProjectWriter::writeFile(const Project &project, const QString &path, QString *error)
 {
     auto fail = [&](const QString &why) {
@@ -117,15 +159,22 @@ bool ProjectWriter::writeFile(const Project &project, const QString &path, QStri
                         .arg(existing));
     const QByteArray json = QJsonDocument(toJson(project, QFileInfo(path).absoluteFilePath())).toJson(QJsonDocument::Indented);
     QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(file.errorString());
-    if (file.write(json) != json.size()) {
-        const QString why = file.errorString();
+    errno = 0;
+    if (!file.open(QIODevice::WriteOnly)) {
+        const int savedErrno = errno;
+        return fail(saveFailureReason(file, path, savedErrno, json.size()));
+    }
+    // flush() before commit(): a write error (ENOSPC) is then still reported with its errno.
+    if (file.write(json) != json.size() || !file.flush()) {
+        const int savedErrno = errno;
+        const QString why = saveFailureReason(file, path, savedErrno, json.size());
         file.cancelWriting();
         return fail(why);
     }
-    if (!file.commit())
-        return fail(file.errorString());
+    if (!file.commit()) {
+        const int savedErrno = errno;
+        return fail(saveFailureReason(file, path, savedErrno, json.size()));
+    }
     return true;
 }
 

@@ -15,6 +15,10 @@ struct ReadLimits {
     int maxDepth = 256;
     qint64 maxFrames = 50'000'000;
     qint64 maxValues = qint64(1) << 31; ///< frames * channels
+    /** No line of BVH/ASF/AMC text is longer (a 1024-joint BVH row is ~80 KB); bounds every scan. */
+    qint64 maxLineBytes = qint64(1) << 20;
+    /** BVH text before the first motion row (HIERARCHY + MOTION header; real ones are < 1 MB). */
+    qint64 maxHeaderBytes = qint64(16) << 20;
     int maxThreads = 0; ///< threads a reader may use for one large file; 0 = one per core
 };
 

@@ -3,8 +3,9 @@
 // The test binary doubles as the child process: started with --save-child it
 // saves a project over and over through the real ProjectWriter/QSaveFile; with
 // --autosave-child it edits a project and lets AutosaveManager write a recovery.
-// The parent kills the child with SIGKILL (QProcess::kill) at random, seeded
-// moments and checks what is left on disk.
+// The parent kills the child with SIGKILL at random, seeded moments inside the
+// write window of a save (while QSaveFile's temporary file is open, seen through
+// /proc/<pid>/fd) and checks what is left on disk.
 #include "document/autosavemanager.h"
 #include "document/motiondocument.h"
 #include "document/project.h"
@@ -26,7 +27,13 @@
 #include <QThread>
 #include <QtTest>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
+
+#include <dirent.h>
+#include <signal.h>
+#include <unistd.h>
 
 using namespace mocapcut;
 
@@ -34,6 +41,7 @@ namespace {
 
 constexpr int kSpacing = 4;        ///< base cuts every kSpacing frames
 constexpr int kCycle = 1000;       ///< generations wrap so the extra cuts stay inside the take
+constexpr int kTakes = 2;          ///< takes per project: ~700 KB to write, a write window of milliseconds
 
 QString takePath()
 {
@@ -96,10 +104,13 @@ int runSaveChild(const QString &projectPath, const QString &take, qint64 first)
     std::fflush(stdout);
     for (qint64 g = first;; ++g) {
         Project project;
-        TakeData d = base;
-        d.cuts = CutList::fromCuts(frames, cutsOfGeneration(frames, g));
-        project.addTake(std::move(d));
-        project.take(0)->setClipLabel(0, generationLabel(g)); // through the document, like the editor
+        for (int t = 0; t < kTakes; ++t) {
+            TakeData d = base;
+            d.name = QStringLiteral("%1 #%2").arg(base.name).arg(t + 1);
+            d.cuts = CutList::fromCuts(frames, cutsOfGeneration(frames, g));
+            project.addTake(std::move(d));
+            project.take(t)->setClipLabel(0, generationLabel(g)); // through the document, like the editor
+        }
         if (!saveProject(project, projectPath, &why)) {
             std::fprintf(stderr, "save child: %s\n", qPrintable(why));
             return 3;
@@ -150,11 +161,12 @@ bool readGeneration(const QString &path, int frameCount, qint64 *g, QString *why
         *why = error.toString();
         return false;
     }
-    if (data.takes.size() != 1) {
+    if (data.takes.size() != kTakes) {
         *why = QStringLiteral("%1 takes").arg(data.takes.size());
         return false;
     }
-    const TakeData &t = data.takes.front();
+    qint64 first = -1;
+    for (const TakeData &t : data.takes) {
     const QString label = t.cuts.clipAttributes(0).label;
     bool ok = false;
     const qint64 found = label.mid(generationLabel(0).size() - 1).toLongLong(&ok);
@@ -172,8 +184,65 @@ bool readGeneration(const QString &path, int frameCount, qint64 *g, QString *why
             *why = QStringLiteral("generation %1: cut %2 at %3").arg(found).arg(i).arg(t.cuts.cut(static_cast<int>(i)).frame);
             return false;
         }
-    *g = found;
+    if (first >= 0 && found != first) {
+        *why = QStringLiteral("takes of generations %1 and %2 in one file").arg(first).arg(found);
+        return false;
+    }
+    first = found;
+    }
+    *g = first;
     return true;
+}
+
+/**
+ * True while the child has a file open in dir other than the project itself: the
+ * temporary QSaveFile writes before it renames (or, with O_TMPFILE, links) it over
+ * the project. Plain POSIX so that one look costs microseconds, not a QDir listing.
+ */
+bool savingNow(qint64 pid, const QByteArray &dir, const QByteArray &project)
+{
+    char fdDir[64];
+    std::snprintf(fdDir, sizeof fdDir, "/proc/%lld/fd", static_cast<long long>(pid));
+    DIR *d = ::opendir(fdDir);
+    if (!d)
+        return false;
+    bool found = false;
+    char path[4096];
+    char link[4096];
+    while (const dirent *e = ::readdir(d)) {
+        if (e->d_name[0] == '.')
+            continue;
+        std::snprintf(path, sizeof path, "%s/%s", fdDir, e->d_name);
+        const ssize_t n = ::readlink(path, link, sizeof link - 1);
+        if (n <= 0)
+            continue;
+        link[n] = 0;
+        if (std::strncmp(link, dir.constData(), static_cast<size_t>(dir.size())) == 0 && link[dir.size()] == '/'
+            && project != link) {
+            found = true;
+            break;
+        }
+    }
+    ::closedir(d);
+    return found;
+}
+
+/** Polls savingNow() until it equals `state`; false when timeoutMs pass or the child died first. */
+bool waitSaving(QProcess &child, const QByteArray &dir, const QByteArray &project, bool state, qint64 timeoutMs,
+                qint64 *atNs, const QElapsedTimer &clock)
+{
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < timeoutMs) {
+        if (savingNow(child.processId(), dir, project) == state) {
+            *atNs = clock.nsecsElapsed();
+            return true;
+        }
+        if (child.state() != QProcess::Running)
+            return false;
+        ::usleep(100); // fine enough for a window of milliseconds, and leaves the CPU to the child
+    }
+    return false;
 }
 
 /** Last "saved N" line of the child's output so far, or -1. */
@@ -199,7 +268,10 @@ void TestCrashSafety::killedWhileSavingLeavesOldOrNewVersion()
 {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
-    const QString project = dir.filePath(QStringLiteral("crash.mocapcut"));
+    const QString folder = QFileInfo(dir.path()).canonicalFilePath(); // what /proc/<pid>/fd shows
+    const QString project = folder + QStringLiteral("/crash.mocapcut");
+    const QByteArray folderBytes = QFile::encodeName(folder);
+    const QByteArray projectBytes = QFile::encodeName(project);
     TakeData base;
     QString why;
     QVERIFY2(loadTakeData(takePath(), base, &why), qPrintable(why));
@@ -209,67 +281,103 @@ void TestCrashSafety::killedWhileSavingLeavesOldOrNewVersion()
         ? quint32(qEnvironmentVariableIntValue("MOCAPCUT_CRASH_SEED")) : 20261213u;
     QRandomGenerator rng(seed);
     const int kills = qEnvironmentVariableIsSet("MOCAPCUT_CRASH_KILLS") ? qEnvironmentVariableIntValue("MOCAPCUT_CRASH_KILLS") : 60;
-    qInfo("seed %u, %d kills of a child saving %s", seed, kills, qPrintable(QFileInfo(takePath()).fileName()));
+    qInfo("seed %u, %d kills of a child saving %d x %s", seed, kills, kTakes, qPrintable(QFileInfo(takePath()).fileName()));
 
-    qint64 generation = -1;      // what the file holds now; -1 = no file yet
-    int midWrite = 0;            // kills that left a QSaveFile temporary behind
-    int savesTotal = 0;
-    QElapsedTimer total;
-    total.start();
-    for (int i = 0; i < kills; ++i) {
-        QProcess child;
+    auto startChild = [&](QProcess &child, qint64 first, QByteArray &out) {
         child.setProcessChannelMode(QProcess::SeparateChannels);
         child.start(QCoreApplication::applicationFilePath(),
-                    {QStringLiteral("--save-child"), project, takePath(), QString::number(generation + 1)});
-        QVERIFY2(child.waitForStarted(10000), qPrintable(child.errorString()));
-        QByteArray out;
+                    {QStringLiteral("--save-child"), project, takePath(), QString::number(first)});
+        if (!child.waitForStarted(10000))
+            return false;
         while (!out.contains("ready\n")) {
-            QVERIFY2(child.waitForReadyRead(30000), qPrintable(QString::fromLocal8Bit(child.readAllStandardError())));
+            if (!child.waitForReadyRead(30000))
+                return false;
             out += child.readAllStandardOutput();
         }
-        // Kill somewhere in the first few saves: before the first, inside one, between two.
-        const int delayMs = rng.bounded(0, 120);
-        QElapsedTimer t;
-        t.start();
-        while (t.elapsed() < delayMs) {
-            child.waitForReadyRead(qMax<qint64>(1, delayMs - t.elapsed()));
-            out += child.readAllStandardOutput();
+        return true;
+    };
+    QElapsedTimer clock;
+    clock.start();
+
+    // Calibration: how long the temporary file of one save stays open on this machine.
+    std::vector<qint64> windows;
+    qint64 generation = -1; // what the file holds now; -1 = no file yet
+    {
+        QProcess child;
+        QByteArray out;
+        QVERIFY2(startChild(child, 0, out), qPrintable(QString::fromLocal8Bit(child.readAllStandardError())));
+        for (int i = 0; i < 5; ++i) {
+            qint64 opened = 0, closed = 0;
+            QVERIFY(waitSaving(child, folderBytes, projectBytes, true, 10000, &opened, clock));
+            QVERIFY(waitSaving(child, folderBytes, projectBytes, false, 10000, &closed, clock));
+            windows.push_back(closed - opened);
         }
-        child.kill(); // SIGKILL
+        child.kill();
+        QVERIFY(child.waitForFinished(10000));
+        out += child.readAllStandardOutput();
+        QVERIFY2(readGeneration(project, frames, &generation, &why), qPrintable(why));
+    }
+    std::sort(windows.begin(), windows.end());
+    const qint64 window = std::max<qint64>(windows[windows.size() / 2], 20000);
+    qInfo("write window (temporary file open): median %.2f ms, min %.2f ms, max %.2f ms",
+          window / 1e6, windows.front() / 1e6, windows.back() / 1e6);
+
+    int midWrite = 0;   // killed while the temporary was open and before it replaced the project
+    int afterCommit = 0; // killed after the new version was in place (its "saved" line not written yet)
+    for (int i = 0; i < kills; ++i) {
+        QProcess child;
+        QByteArray out;
+        QVERIFY2(startChild(child, generation + 1, out), qPrintable(QString::fromLocal8Bit(child.readAllStandardError())));
+        // Inside the write of the 1st or 2nd save of this child, at a uniform moment of the window.
+        const int saveIndex = int(rng.bounded(1, 3));
+        for (int k = 1; k < saveIndex; ++k) {
+            qint64 at = 0;
+            QVERIFY(waitSaving(child, folderBytes, projectBytes, true, 10000, &at, clock));
+            QVERIFY(waitSaving(child, folderBytes, projectBytes, false, 10000, &at, clock));
+        }
+        qint64 opened = 0;
+        QVERIFY(waitSaving(child, folderBytes, projectBytes, true, 10000, &opened, clock));
+        const qint64 delay = qint64(rng.bounded(quint32(window)));
+        while (clock.nsecsElapsed() < opened + delay) {
+        }
+        const bool stillSaving = savingNow(child.processId(), folderBytes, projectBytes);
+        ::kill(pid_t(child.processId()), SIGKILL);
         QVERIFY(child.waitForFinished(10000));
         out += child.readAllStandardOutput();
         QCOMPARE(child.exitStatus(), QProcess::CrashExit);
         QVERIFY2(child.readAllStandardError().isEmpty(), "the child reported an error");
 
         const qint64 reported = lastSaved(out);
-        if (reported >= 0)
-            savesTotal += int(reported - generation);
-        const QStringList temps = QDir(dir.path()).entryList({QStringLiteral("crash.mocapcut.*")}, QDir::Files | QDir::Hidden);
-        if (!temps.isEmpty())
-            ++midWrite;
+        const QStringList temps = QDir(folder).entryList({QStringLiteral("crash.mocapcut.*")}, QDir::Files | QDir::Hidden);
         for (const QString &tmp : temps) // what a user would see as leftovers; never the project
-            QFile::remove(dir.filePath(tmp));
+            QFile::remove(QDir(folder).filePath(tmp));
 
+        const qint64 known = std::max(reported, generation); // last committed one we heard of
+        qint64 found = -1;
         if (!QFile::exists(project)) {
-            // Killed before its first commit: only allowed while nothing was ever committed.
+            // Killed inside the very first save: only allowed while nothing was ever committed.
             QCOMPARE(generation, qint64(-1));
             QCOMPARE(reported, qint64(-1));
-            continue;
+        } else {
+            QVERIFY2(readGeneration(project, frames, &found, &why),
+                     qPrintable(QStringLiteral("kill %1 (%2 ms into save %3): corrupt project: %4")
+                                    .arg(i).arg(delay / 1e6).arg(saveIndex).arg(why)));
+            // Old or new: the last committed one we heard of, or the one whose
+            // commit() returned just before the kill.
+            QVERIFY2(found == known || found == known + 1,
+                     qPrintable(QStringLiteral("kill %1: file holds generation %2, expected %3 or %4").arg(i).arg(found).arg(known).arg(known + 1)));
+            generation = found;
         }
-        qint64 found = -1;
-        QVERIFY2(readGeneration(project, frames, &found, &why),
-                 qPrintable(QStringLiteral("kill %1 (after %2 ms): corrupt project: %3").arg(i).arg(delayMs).arg(why)));
-        // Old or new: the last committed one we heard of, or the one whose
-        // commit() returned just before the kill (its "saved" line not written yet).
-        const qint64 known = std::max(reported, generation);
-        QVERIFY2(found == known || found == known + 1,
-                 qPrintable(QStringLiteral("kill %1: file holds generation %2, expected %3 or %4").arg(i).arg(found).arg(known).arg(known + 1)));
-        generation = found;
+        if (found == known && stillSaving)
+            ++midWrite;
+        else
+            ++afterCommit;
     }
-    qInfo("%d kills, %d saves committed, %d kills left a QSaveFile temporary (killed mid-write), %lld ms",
-          kills, savesTotal, midWrite, static_cast<long long>(total.elapsed()));
-    QVERIFY(generation > 0);      // the children did save
-    QVERIFY(savesTotal >= kills / 2);
+    qInfo("%d kills: %d inside the write window (old version left), %d after the commit (new version); "
+          "generation %lld on disk; %lld ms",
+          kills, midWrite, afterCommit, static_cast<long long>(generation), static_cast<long long>(clock.elapsed()));
+    QVERIFY(generation > kills / 2); // the children did save
+    QVERIFY2(midWrite * 3 >= kills * 2, qPrintable(QStringLiteral("only %1 of %2 kills landed mid-write").arg(midWrite).arg(kills)));
 }
 
 void TestCrashSafety::recoveryAfterKilledSessionRestoresEdits()

@@ -10,6 +10,9 @@
 #include "document/project.h"
 #include "io/projectloader.h"
 #include "io/projectreader.h"
+#include "io/amcparser.h"
+#include "io/asfamcconverter.h"
+#include "io/asfparser.h"
 #include "io/projectwriter.h"
 #include "io/takereader.h"
 
@@ -120,8 +123,8 @@ private:
         QVERIFY2(message.contains(QDir::toNativeSeparators(path)), qPrintable(message));
         // went through translate("ProjectWriter", "Cannot save %1: %2")
         QVERIFY2(message.startsWith(QStringLiteral("\u27e6Cannot save ")), qPrintable(message));
-        if (reason)
-            QVERIFY2(message.contains(QLatin1String(reason), Qt::CaseInsensitive), qPrintable(message));
+        if (reason) // the translated source text (the marker shows it went through translate())
+            QVERIFY2(message.contains(QString::fromUtf8(reason)), qPrintable(message));
         QVERIFY(project.isModified());
         QVERIFY(!project.take(0)->undoStack()->isClean());
         QVERIFY(project.path() != QFileInfo(path).absoluteFilePath() || project.isModified());
@@ -153,7 +156,8 @@ private slots:
         QString message;
         QVERIFY(!saveProject(project, path, &message));
         qInfo("%s", qPrintable(message));
-        checkRefusedSave(project, path, message, ::geteuid() == 0 ? "read-only" : "denied");
+        checkRefusedSave(project, path, message,
+                         ::geteuid() == 0 ? "is on a read-only disk; save the project somewhere else." : "\u27e6permission denied: you may not write in the folder ");
         QVERIFY(!QFile::exists(path));
         QVERIFY(QDir(folder).entryList(QDir::Files | QDir::Hidden).isEmpty());
         // The edit is still there and a save elsewhere keeps it.
@@ -191,11 +195,10 @@ private slots:
         QVERIFY(project.take(0)->cutList().cutCount() > 1000);
         QVERIFY(!saveProject(project, path, &message));
         qInfo("%s", qPrintable(message));
-        checkRefusedSave(project, path, message, nullptr);
-        // OPEN BUG (issue 8): QSaveFile::commit() fails with errorString() "Unknown error" when the
-        // disk is full, so the message names the path but not the reason.
-        QEXPECT_FAIL("", "ProjectWriter passes on QSaveFile's 'Unknown error' for ENOSPC", Continue);
-        QVERIFY2(message.contains(QLatin1String("space"), Qt::CaseInsensitive), qPrintable(message));
+        // QSaveFile alone reports "Unknown error" here; the reason must be the full disk, translated.
+        checkRefusedSave(project, path, message, "\u27e6the disk is full: the project needs ");
+        QVERIFY2(message.contains(QLatin1String("Free some space")), qPrintable(message));
+        QVERIFY2(!message.contains(QLatin1String("Unknown error")), qPrintable(message));
         // Nothing lost: the old file is intact and no temporary is left behind.
         QCOMPARE(fileBytes(path), old);
         QCOMPARE(QDir(folder).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("p.mocapcut")});
@@ -207,25 +210,49 @@ private slots:
 
     /**
      * Resource bounds: a 2 GB file (sparse, QFile::resize) of garbage is refused
-     * by every reader in well under a second, without being read in.
+     * by every reader in well under a second, without being read in, with a message
+     * that says where and what (expected: a substring of the message).
      */
     void hugeGarbageFileIsRejectedQuickly_data()
     {
         QTest::addColumn<QString>("name");
         QTest::addColumn<QByteArray>("head");   // bytes before the zeros
+        QTest::addColumn<int>("line");          // of the error; 0 = none
+        QTest::addColumn<QString>("expected");  // in the message; empty = any message
         const QByteArray noise = QByteArray::fromHex("9f3c00ffe1a2b37c4d5e6f708192a3b4c5d6e7f8091a2b3c4d5e6f70");
         for (const char *ext : {"bvh", "amc", "asf", "mocapcut"}) {
             const QString name = QStringLiteral("02_99.%1").arg(QLatin1String(ext));
-            QTest::newRow(qPrintable(QStringLiteral("%1 zeros").arg(QLatin1String(ext)))) << name << QByteArray();
-            QTest::newRow(qPrintable(QStringLiteral("%1 noise").arg(QLatin1String(ext)))) << name << noise.repeated(100);
+            const bool bvh = ext == QByteArray("bvh");
+            const bool project = ext == QByteArray("mocapcut");
+            const QString kind = QLatin1String(bvh ? "a BVH file" : ext == QByteArray("amc") ? "an AMC motion file" : "an ASF skeleton file");
+            const QString tooLong = QStringLiteral("line 1 is longer than 1 MiB; this does not look like %1").arg(kind);
+            const QString nul = QStringLiteral("contains a NUL byte (binary data); this does not look like %1").arg(kind);
+            QTest::newRow(qPrintable(QStringLiteral("%1 zeros").arg(QLatin1String(ext))))
+                << name << QByteArray() << (project ? 0 : 1) << (project ? QString() : bvh ? tooLong : QStringLiteral("line 1 ") + nul);
+            QTest::newRow(qPrintable(QStringLiteral("%1 noise").arg(QLatin1String(ext))))
+                << name << noise.repeated(100) << (project ? 0 : 1) << (project ? QString() : bvh ? tooLong : QStringLiteral("line 1 ") + nul);
             QTest::newRow(qPrintable(QStringLiteral("%1 plausible start").arg(QLatin1String(ext)))) << name
-                << QByteArray(ext == QByteArray("bvh") ? "HIERARCHY\nROOT Hips\n{\n" : ext == QByteArray("mocapcut") ? "{\"format\": \"mocapcut-project\", \"x\": \"" : ":version 1.10\n:name x\n");
+                << QByteArray(bvh ? "HIERARCHY\nROOT Hips\n{\n" : project ? "{\"format\": \"mocapcut-project\", \"x\": \"" : ":version 1.10\n:name x\n")
+                << (project ? 0 : bvh ? 4 : 3)
+                << (project ? QString() : bvh ? QStringLiteral("line 4 is longer than 1 MiB; this does not look like a BVH file") : QStringLiteral("line 3 ") + nul);
         }
+        // A real file with a zero-filled tail (an interrupted copy): refused at the tail
+        // without parsing 2 GB of rows, or at the first bad line after the real ones.
+        QTest::newRow("bvh real take, zero tail") << QStringLiteral("13_29.bvh") << fileBytes(dataFile(QStringLiteral("cmu/bvh/13_29.bvh")))
+                                                  << 0 << QStringLiteral("the file ends in binary data (a NUL byte at byte");
+        const QByteArray amc = fileBytes(dataFile(QStringLiteral("cmu/asf_amc/02_01.amc")));
+        QTest::newRow("amc real take, zero tail") << QStringLiteral("02_99.amc") << amc << int(amc.count('\n')) + 1
+                                                  << QStringLiteral("contains a NUL byte (binary data); this does not look like an AMC motion file");
+        const QByteArray asf = fileBytes(dataFile(QStringLiteral("cmu/asf_amc/02.asf")));
+        QTest::newRow("asf real skeleton, zero tail") << QStringLiteral("02_99.asf") << asf << int(asf.count('\n')) + 1
+                                                      << QStringLiteral("contains a NUL byte (binary data); this does not look like an ASF skeleton file");
     }
     void hugeGarbageFileIsRejectedQuickly()
     {
         QFETCH(QString, name);
         QFETCH(QByteArray, head);
+        QFETCH(int, line);
+        QFETCH(QString, expected);
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const QString path = dir.filePath(name);
@@ -259,13 +286,197 @@ private slots:
         QVERIFY(!error.message.isEmpty());
         QVERIFY2(error.file.endsWith(name), qPrintable(error.file));
         QVERIFY2(error.message.startsWith(QChar(0x27e6)), qPrintable(error.message)); // went through translate()
-        // OPEN BUGS (issue 8), measured 3.5-10 s: the ASF line scanner and the AMC parser walk a
-        // whole 2 GB "line" before failing, and the BVH tokenizer a whole 2 GB token of NULs.
-        const bool knownSlow = name.endsWith(QLatin1String(".asf")) || name.endsWith(QLatin1String(".amc"))
-            || (name.endsWith(QLatin1String(".bvh")) && !head.startsWith('\x9f'));
-        if (knownSlow)
-            QEXPECT_FAIL("", "unbounded line/token length in the ASF/AMC scanner and BVH tokenizer", Continue);
+        if (!expected.isEmpty()) {
+            QVERIFY2(error.message.contains(expected), qPrintable(error.message));
+            QCOMPARE(error.line, line);
+        }
         QVERIFY2(ms < 1000, qPrintable(QStringLiteral("%1 took %2 ms").arg(name).arg(ms)));
+    }
+
+    /**
+     * The same limits on small inputs: ReadLimits::maxLineBytes lowered to 256 bytes
+     * so every place a long line can hide is reachable (name, OFFSET, blank run, last row).
+     */
+    void longLinesAreRefused_data()
+    {
+        QTest::addColumn<QString>("format");   // bvh, asf, amc
+        QTest::addColumn<QByteArray>("text");
+        QTest::addColumn<int>("line");
+        QTest::addColumn<QString>("expected");
+        const QByteArray x(300, 'x');
+        const QByteArray digits(300, '7');
+        const QByteArray hierarchy = "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n"
+                                     "  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 2\nFrame Time: 0.04\n";
+        const QString bvhLine = QStringLiteral("is longer than 256 bytes; this does not look like a BVH file");
+        QTest::newRow("bvh first line") << "bvh" << x << 1 << QStringLiteral("line 1 ") + bvhLine;
+        QTest::newRow("bvh blank first line") << "bvh" << QByteArray(300, ' ') + "\nHIERARCHY\n" << 1 << QStringLiteral("line 1 ") + bvhLine;
+        QTest::newRow("bvh joint name") << "bvh" << QByteArray("HIERARCHY\nROOT ") + x + "\n{\n" << 2 << QStringLiteral("line 2 ") + bvhLine;
+        QTest::newRow("bvh offset") << "bvh" << QByteArray("HIERARCHY\nROOT Hips\n{\n  OFFSET ") + digits + "\n" << 4 << QStringLiteral("line 4 ") + bvhLine;
+        QTest::newRow("bvh frames") << "bvh" << QByteArray(hierarchy).replace("Frames: 2", "Frames: " + digits) << 12 << QStringLiteral("line 12 ") + bvhLine;
+        QTest::newRow("bvh last row") << "bvh" << hierarchy + "1 2 3\n" + digits + "\n\n" << 0
+                                      << QStringLiteral("the last line of the file is longer than 256 bytes");
+        QTest::newRow("bvh header without MOTION") << "bvh" << QByteArray("HIERARCHY\n") + QByteArray("\n").repeated(5000) << 4088
+                                                   << QStringLiteral("the first 4 KiB of the file hold no complete MOTION header");
+        QTest::newRow("bvh just under the limit") << "bvh" << QByteArray("HIERARCHY\nROOT ") + QByteArray(250, 'y') + "\n" << 3
+                                                  << QStringLiteral("expected '{' after '");
+        const QString asfLine = QStringLiteral("is longer than 256 bytes; this does not look like an ASF skeleton file");
+        QTest::newRow("asf first line") << "asf" << x << 1 << QStringLiteral("line 1 ") + asfLine;
+        QTest::newRow("asf in a skipped section") << "asf" << QByteArray(":version 1.10\n:documentation\n") + x << 3 << QStringLiteral("line 3 ") + asfLine;
+        QTest::newRow("asf NUL in a skipped section") << "asf" << QByteArrayLiteral(":documentation\n  made by \0 tool\n") << 2
+                                                      << QStringLiteral("line 2 contains a NUL byte (binary data); this does not look like an ASF skeleton file");
+        const QString amcLine = QStringLiteral("is longer than 256 bytes; this does not look like an AMC motion file");
+        QTest::newRow("amc first line") << "amc" << x << 1 << QStringLiteral("line 1 ") + amcLine;
+        QTest::newRow("amc comment") << "amc" << QByteArray("# ") + x + "\n" << 1 << QStringLiteral("line 1 ") + amcLine;
+        QTest::newRow("amc NUL in the header") << "amc" << QByteArrayLiteral(":FULLY-SPECIFIED\n:DEGREES\x00\n") << 2
+                                               << QStringLiteral("line 2 contains a NUL byte (binary data); this does not look like an AMC motion file");
+    }
+    void longLinesAreRefused()
+    {
+        QFETCH(QString, format);
+        QFETCH(QByteArray, text);
+        QFETCH(int, line);
+        QFETCH(QString, expected);
+        ReadLimits limits;
+        limits.maxLineBytes = 256;
+        limits.maxHeaderBytes = 4096;
+        LoadError error;
+        QStringList warnings;
+        bool ok = true;
+        if (format == QLatin1String("bvh")) {
+            Take take;
+            ok = BvhReader::readData(text, QStringLiteral("x.bvh"), take, error, {}, limits);
+        } else {
+            AsfSkeleton asf;
+            const QByteArray skeleton = format == QLatin1String("asf") ? text : fileBytes(dataFile(QStringLiteral("cmu/asf_amc/02.asf")));
+            ok = AsfParser::parse(skeleton, QStringLiteral("x.asf"), asf, warnings, error, limits);
+            if (format == QLatin1String("amc")) {
+                QVERIFY2(ok, qPrintable(error.toString()));
+                AsfAmcConverter converter(asf);
+                AmcMotion motion;
+                ok = AmcParser::parse(text, QStringLiteral("x.amc"), asf, converter, motion, warnings, error, {}, limits);
+            }
+        }
+        qInfo("%s", qPrintable(error.toString()));
+        QVERIFY(!ok);
+        QVERIFY2(error.message.startsWith(QChar(0x27e6)), qPrintable(error.message));
+        QVERIFY2(error.message.contains(expected), qPrintable(error.message));
+        QCOMPARE(error.line, line);
+        // With the default limits (1 MiB) the same short lines are no problem for the scanners.
+        LoadError relaxed;
+        if (format == QLatin1String("bvh")) {
+            Take take;
+            BvhReader::readData(text, QStringLiteral("x.bvh"), take, relaxed);
+            QVERIFY2(!relaxed.message.contains(QLatin1String("longer than")), qPrintable(relaxed.toString()));
+        }
+    }
+
+    /**
+     * The small regression files of tests/data/broken/limits: a NUL byte where the
+     * scanner used to pass it on (an ASF :documentation line was skipped, an AMC
+     * header became an unknown keyword and the angles silently radians).
+     */
+    void limitRegressionFiles_data()
+    {
+        QTest::addColumn<QString>("asf");
+        QTest::addColumn<QString>("amc");
+        QTest::addColumn<QString>("broken");
+        QTest::addColumn<int>("line");
+        QTest::addColumn<int>("column");
+        QTest::addColumn<QString>("message");
+        const QString good = dataFile(QStringLiteral("cmu/asf_amc/"));
+        const QString limits = dataFile(QStringLiteral("broken/limits/"));
+        QTest::newRow("nul_in_documentation.asf") << limits + "nul_in_documentation.asf" << good + "02_01.amc" << limits + "nul_in_documentation.asf" << 11 << 9
+                                                  << QStringLiteral("\u27e6line 11 contains a NUL byte (binary data); this does not look like an ASF skeleton file\u27e7");
+        QTest::newRow("nul_in_header.amc") << good + "02.asf" << limits + "nul_in_header.amc" << limits + "nul_in_header.amc" << 3 << 9
+                                           << QStringLiteral("\u27e6line 3 contains a NUL byte (binary data); this does not look like an AMC motion file\u27e7");
+    }
+    void limitRegressionFiles()
+    {
+        QFETCH(QString, asf);
+        QFETCH(QString, amc);
+        QFETCH(QString, broken);
+        QFETCH(int, line);
+        QFETCH(int, column);
+        QFETCH(QString, message);
+        Take take;
+        LoadError error;
+        QVERIFY(!AsfAmcReader::readFile(amc, asf, take, error));
+        QCOMPARE(error.file, broken);
+        QCOMPARE(error.line, line);
+        QCOMPARE(error.column, column);
+        QCOMPARE(error.message, message);
+    }
+
+    /** Absurd counts and nesting are refused with a message, before anything large is allocated. */
+    void absurdCountsAreRefused_data()
+    {
+        QTest::addColumn<QString>("format");
+        QTest::addColumn<QByteArray>("text");
+        QTest::addColumn<QString>("expected");
+        QByteArray deep = "HIERARCHY\nROOT j\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
+        for (int i = 0; i < 300; ++i)
+            deep += "JOINT j" + QByteArray::number(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Xrotation\n";
+        QTest::newRow("bvh 300 levels") << "bvh" << deep << QStringLiteral("nested more than 256 levels deep");
+        QByteArray wide = "HIERARCHY\nROOT j\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
+        for (int i = 0; i < 1100; ++i)
+            wide += "JOINT j" + QByteArray::number(i) + "\n{\nOFFSET 0 1 0\n}\n";
+        QTest::newRow("bvh 1100 joints") << "bvh" << wide << QStringLiteral("more than 1024 joints");
+        QTest::newRow("bvh 10^11 frames") << "bvh" << QByteArray("HIERARCHY\nROOT j\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 99999999999\nFrame Time: 0.1\n1\n")
+                                          << QStringLiteral("is more than the 50000000 frames");
+        QByteArray bones = ":root\n order TX TY TZ RX RY RZ\n axis XYZ\n:bonedata\n";
+        for (int i = 0; i < 1100; ++i)
+            bones += " begin\n name b" + QByteArray::number(i) + "\n direction 0 1 0\n length 1\n axis 0 0 0 XYZ\n dof rx\n end\n";
+        bones += ":hierarchy\n begin\n root b0\n end\n";
+        QTest::newRow("asf 1100 bones") << "asf" << bones << QStringLiteral("more than 1024 bones");
+        QByteArray chain = ":root\n order TX TY TZ RX RY RZ\n axis XYZ\n:bonedata\n";
+        for (int i = 0; i < 300; ++i)
+            chain += " begin\n name b" + QByteArray::number(i) + "\n direction 0 1 0\n length 1\n axis 0 0 0 XYZ\n end\n";
+        chain += ":hierarchy\n begin\n root b0\n";
+        for (int i = 0; i + 1 < 300; ++i)
+            chain += " b" + QByteArray::number(i) + " b" + QByteArray::number(i + 1) + "\n";
+        chain += " end\n";
+        QTest::newRow("asf 300 levels") << "asf" << chain << QStringLiteral("nested more than 256 levels deep");
+    }
+    void absurdCountsAreRefused()
+    {
+        QFETCH(QString, format);
+        QFETCH(QByteArray, text);
+        QFETCH(QString, expected);
+        LoadError error;
+        bool ok = true;
+        QElapsedTimer timer;
+        timer.start();
+        if (format == QLatin1String("bvh")) {
+            Take take;
+            ok = BvhReader::readData(text, QStringLiteral("x.bvh"), take, error);
+        } else {
+            AsfSkeleton asf;
+            QStringList warnings;
+            ok = AsfParser::parse(text, QStringLiteral("x.asf"), asf, warnings, error);
+        }
+        qInfo("%s (%lld ms)", qPrintable(error.toString()), static_cast<long long>(timer.elapsed()));
+        QVERIFY(!ok);
+        QVERIFY2(error.message.startsWith(QChar(0x27e6)), qPrintable(error.message));
+        QVERIFY2(error.message.contains(expected), qPrintable(error.message));
+        QVERIFY(error.line > 0);
+    }
+
+    /** An AMC with more frames than ReadLimits::maxFrames stops at the limit; Frames: in a BVH is only a hint. */
+    void frameLimits()
+    {
+        ReadLimits limits;
+        limits.maxFrames = 10;
+        Take take;
+        LoadError error;
+        QVERIFY(!AsfAmcReader::readFile(dataFile(QStringLiteral("cmu/asf_amc/02_01.amc")), QString(), take, error, {}, limits));
+        QVERIFY2(error.message.contains(QLatin1String("more than")), qPrintable(error.toString()));
+        QVERIFY2(error.line > 10 * 30, qPrintable(error.toString())); // after ten frames of ~30 lines
+        // A BVH that claims 49,999,999 frames of 6 channels but has 2 rows: sized from the text, not from Frames:.
+        const QByteArray claim = "HIERARCHY\nROOT j\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation\n}\n"
+                                 "MOTION\nFrames: 49999999\nFrame Time: 0.1\n1 2 3 4 5 6\n1 2 3 4 5 6\n";
+        QVERIFY2(BvhReader::readData(claim, QStringLiteral("x.bvh"), take, error), qPrintable(error.toString()));
+        QCOMPARE(take.motion.frameCount(), 2);
+        QCOMPARE(take.warnings.size(), 1);
     }
 
     void sourceReplacedWhileOpen()

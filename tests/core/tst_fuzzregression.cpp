@@ -57,9 +57,11 @@ void TestFuzzRegression::replay_data()
     QTest::addColumn<int>("target");      // 0 bvh, 1 asf/amc, 2 project
     QTest::addColumn<QByteArray>("input");
 
-    const QStringList broken = filesIn(data(QStringLiteral("broken")));
+    // broken/limits: the resource-limit regressions (NUL bytes, long lines) of issue 8.
+    const QStringList broken = filesIn(data(QStringLiteral("broken"))) + filesIn(data(QStringLiteral("broken/limits")));
     const QStringList projects = filesIn(data(QStringLiteral("projects")));
     const QByteArray goodAsf = readAll(data(QStringLiteral("cmu/asf_amc/02.asf")));
+    const QByteArray goodAmc = readAll(data(QStringLiteral("cmu/asf_amc/02_01.amc")));
     const QByteArray sep(mocapcut_fuzz_asfamc::kSeparator);
 
     auto add = [](int target, const QString &path, const QByteArray &bytes) {
@@ -82,6 +84,8 @@ void TestFuzzRegression::replay_data()
         add(1, f, bytes);
         if (f.endsWith(QLatin1String(".amc")))
             add(1, f + QStringLiteral("+02.asf"), goodAsf + sep + bytes);
+        if (f.endsWith(QLatin1String(".asf")))
+            add(1, f + QStringLiteral("+02_01.amc"), bytes + sep + goodAmc);
         add(2, f, bytes);
     }
 }
@@ -108,6 +112,7 @@ void TestFuzzRegression::corporaAreThere()
     QVERIFY(filesIn(fuzz(QStringLiteral("corpus/bvh"))).size() >= 10);
     QVERIFY(filesIn(fuzz(QStringLiteral("corpus/asfamc"))).size() >= 10);
     QVERIFY(filesIn(data(QStringLiteral("broken"))).size() >= 50);
+    QVERIFY(filesIn(data(QStringLiteral("broken/limits"))).size() >= 2);
     QVERIFY(filesIn(data(QStringLiteral("projects"))).size() >= 20);
 }
 
