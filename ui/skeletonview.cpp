@@ -12,10 +12,14 @@
 #include <QKeyEvent>
 #include <QMenu>
 #include <QMouseEvent>
+#include <QGuiApplication>
+#include <QOffscreenSurface>
 #include <QOpenGLBuffer>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
+#include <QSettings>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <QtMath>
@@ -39,6 +43,40 @@ constexpr int kGizmoInstances = 4;   // three axes and a centre ball
 constexpr float kGhostAlpha = 0.32f;
 
 QVector3D toQt(const Eigen::Vector3f &v) { return QVector3D(v.x(), v.y(), v.z()); }
+
+/**
+ * Multisampling for the view: 4x on a GPU, none on software OpenGL, where 4x MSAA
+ * tripled the CPU time per frame (80 vs 28 ms on llvmpipe) and scrubbing fell far
+ * below 60 fps. The setting "skeletonView/samples" (0-16) overrides the choice.
+ * Probed once per process with a throw-away context (GUI thread, like glsupport).
+ */
+int preferredSamples()
+{
+    static const int samples = [] {
+        bool forced = false;
+        const int setting = QSettings().value(QStringLiteral("skeletonView/samples")).toInt(&forced);
+        if (forced)
+            return std::clamp(setting, 0, 16);
+        if (QGuiApplication::platformName() == QLatin1String("offscreen") || qEnvironmentVariableIntValue("LIBGL_ALWAYS_SOFTWARE") != 0)
+            return 0;
+        QOpenGLContext context;
+        if (!context.create())
+            return 0;
+        QOffscreenSurface surface;
+        surface.setFormat(context.format());
+        surface.create();
+        if (!surface.isValid() || !context.makeCurrent(&surface))
+            return 0;
+        const GLubyte *name = context.functions()->glGetString(GL_RENDERER);
+        const QByteArray renderer = QByteArray(name ? reinterpret_cast<const char *>(name) : "").toLower();
+        context.doneCurrent();
+        for (const char *software : {"llvmpipe", "softpipe", "swrast", "software", "lavapipe", "gdi generic"})
+            if (renderer.isEmpty() || renderer.contains(software))
+                return 0;
+        return 4;
+    }();
+    return samples;
+}
 
 /** 1, 2 or 5 times a power of ten, closest to x from below. */
 float niceStep(float x)
@@ -112,8 +150,7 @@ SkeletonView::SkeletonView(QWidget *parent)
     fmt.setProfile(QSurfaceFormat::CoreProfile);
     fmt.setDepthBufferSize(24);
     fmt.setStencilBufferSize(8);
-    // No multisampling: on llvmpipe 4x MSAA tripled the frame cost (80 vs 28 ms
-    // of CPU per frame), too much to keep 60 fps while scrubbing.
+    fmt.setSamples(preferredSamples());
     setFormat(fmt);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(false);
@@ -340,7 +377,12 @@ void SkeletonView::initializeGL()
         return;
     }
 
-    const CapsuleMesh mesh = makeCapsuleMesh(18, 7);
+    // 12 segments x 4 rings per hemisphere: 216 triangles per capsule instead of 540
+    // (18 x 7). Bones cover a few dozen pixels, where the per-pixel lighting hides the
+    // facets; software GL (llvmpipe) shades vertices and bins triangles on this thread,
+    // and each pose is drawn twice (shadow + body) plus its ghosts, so this is most of
+    // the GUI thread's cost per frame there.
+    const CapsuleMesh mesh = makeCapsuleMesh(12, 4);
     d->indexCount = static_cast<int>(mesh.indices.size());
     d->capsuleVao.create();
     d->capsuleVao.bind();
@@ -458,9 +500,13 @@ void SkeletonView::paintGL()
         }
         for (int slot = 0; slot <= kPoseSlots; ++slot) {
             const int count = slot < kPoseSlots ? d->perPose : kGizmoInstances;
+            const GLsizeiptr bytes = count * static_cast<GLsizeiptr>(sizeof(CapsuleInstance));
             d->instanceVbos[static_cast<size_t>(slot)].bind();
-            glBufferSubData(GL_ARRAY_BUFFER, 0, count * static_cast<GLsizeiptr>(sizeof(CapsuleInstance)),
-                            d->instances.data() + slot * d->perPose);
+            // Orphan first: the previous frame may still be rendering from this buffer
+            // (llvmpipe rasterises on its own threads after the swap); writing into it
+            // would wait for that frame, a fresh store of the same size does not.
+            glBufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_DYNAMIC_DRAW);
+            glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, d->instances.data() + slot * d->perPose);
         }
         d->instancesDirty = false;
     }

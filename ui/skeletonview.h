@@ -18,9 +18,10 @@ class Motion;
  * lets the user orbit (left drag), pan (middle drag or Shift+left drag) and
  * zoom (wheel). Double click or F frames the whole motion.
  *
- * All GPU buffers are sized when the take is set; moving the playhead only
- * runs forward kinematics into preallocated storage and updates the instance
- * buffer with glBufferSubData, so scrubbing never allocates.
+ * All CPU buffers are sized when the take is set; moving the playhead only
+ * runs forward kinematics into preallocated storage and refills the small
+ * instance buffers (orphaned first, so the driver never waits for the frame
+ * still being drawn from them).
  */
 class SkeletonView : public QOpenGLWidget, protected QOpenGLExtraFunctions {
     Q_OBJECT

@@ -369,6 +369,7 @@ void BM_SkeletonViewFrameStep(benchmark::State &state)
     // Every thread of the process: with software GL the rasteriser threads do most of the work.
     state.counters["processCpu_ms"] = (processCpu() - cpu0) * 1e3 / n;
     state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["msaaSamples"] = view.format().samples(); // 0 expected on llvmpipe
 }
 BENCHMARK(BM_SkeletonViewFrameStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 
