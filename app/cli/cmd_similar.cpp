@@ -142,6 +142,8 @@ public:
                               {QStringLiteral("last"), m.last},
                               {QStringLiteral("distance"), tidy(m.distance)},
                               {QStringLiteral("wholeClip"), m.wholeClip}};
+                if (m.cycles > 0)
+                    o.insert(QStringLiteral("cycles"), m.cycles);  // a run of the query's period
                 if (m.clip >= 0) {
                     o.insert(QStringLiteral("clip"), m.clip + 1);
                     o.insert(QStringLiteral("clipLabel"), t.cuts.clipAttributes(m.clip).label);

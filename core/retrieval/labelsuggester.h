@@ -24,7 +24,7 @@ struct LabelSuggestion {
 
 /** Tuning of LabelSuggester. */
 struct SuggestOptions {
-    float maxDistance = 2.5f;      ///< no suggestion when even the nearest labelled stretch is farther (correct CMU neighbours: 1.1-1.8)
+    float maxDistance = 5.0f;      ///< no suggestion when even the nearest labelled stretch is farther (correct CMU neighbours: 1.7-3.1, the unknown Jog 7-8)
     double queryMaxSeconds = 3.0;  ///< the centre of a long clip is enough to recognise it
     SearchOptions search;          ///< window lengths, band, ... (topK and clipFilter are set by the suggester)
 };

@@ -1,6 +1,7 @@
 #include "similaritysearch.h"
 
 #include "queryenvelope.h"
+#include "subsequencedtw.h"
 
 #include <QCoreApplication>
 #include <QMutex>
@@ -102,7 +103,158 @@ void sampleRange(const FeatureSequence &seq, int first, int last, int &a, int &b
         b = seq.length;  // the trailing partial sample belongs to the last clip
 }
 
+
+/** A match in samples of one take: [first, last] inclusive. */
+struct SampleMatch {
+    int first = 0;
+    int last = -1;
+    float cost = 0.0f;
+    int cycles = 0;
+};
+
+bool samplesOverlapTooMuch(const SampleMatch &a, int first, int last, double maxOverlap)
+{
+    return overlapsTooMuch(a.first, a.last, first, last, maxOverlap);
+}
+
+/**
+ * The subsequence search of one take: one alignment pass per region, then the best
+ * non-overlapping matches, grown into runs of the period for a cyclic query.
+ * threshold() is the library-wide K-th best so far (a seed above it cannot enter the list).
+ */
+template<typename Threshold>
+std::vector<SampleMatch> searchSubsequence(const FeatureSequence &seq, const std::vector<std::pair<int, int>> &regions,
+                                           const float *query, int n, bool cyclic, const SearchOptions &options, int topK,
+                                           const Threshold &threshold, const std::atomic<bool> *cancel, SubsequenceDtw &dtw)
+{
+    const size_t length = static_cast<size_t>(seq.length);
+    std::vector<float> cost(length, kInf);
+    std::vector<int> start(length, -1);
+    std::vector<int> region(length, -1);
+    const int minMatch = (n + 1) / 2;
+    for (size_t r = 0; r < regions.size(); ++r) {
+        const auto [a, b] = regions[r];
+        if (b - a < minMatch)
+            continue;
+        if (cancel && cancel->load(std::memory_order_relaxed))
+            return {};
+        const size_t off = static_cast<size_t>(a);
+        dtw.align(query, n, seq.sample(a), b - a, seq.dims, cost.data() + off, start.data() + off, threshold(), cancel);
+        for (int j = a; j < b; ++j) {
+            region[static_cast<size_t>(j)] = static_cast<int>(r);
+            if (start[static_cast<size_t>(j)] >= 0)
+                start[static_cast<size_t>(j)] += a;
+        }
+    }
+    std::vector<int> ends;
+    ends.reserve(length);
+    for (int j = 0; j < seq.length; ++j)
+        if (cost[static_cast<size_t>(j)] < kInf)
+            ends.push_back(j);
+    std::sort(ends.begin(), ends.end(), [&](int x, int y) { return cost[static_cast<size_t>(x)] < cost[static_cast<size_t>(y)]; });
+
+    std::vector<SampleMatch> picked;
+    auto free = [&](int first, int last) {
+        for (const SampleMatch &m : picked)
+            if (samplesOverlapTooMuch(m, first, last, options.maxOverlap))
+                return false;
+        return true;
+    };
+    // A cyclic seed's run can only get worse than the seed, so a few more seeds than K
+    // are taken before the runs are ranked.
+    const int seeds = cyclic ? 2 * topK : topK;
+    const int tol = std::max(1, n / 4);
+    for (int e : ends) {
+        if (static_cast<int>(picked.size()) >= seeds)
+            break;
+        const float c = cost[static_cast<size_t>(e)];
+        if (c > threshold())
+            break;
+        SampleMatch m{start[static_cast<size_t>(e)], e, c, cyclic ? 1 : 0};
+        if (!free(m.first, m.last))
+            continue;
+        if (cyclic) {
+            const int r = region[static_cast<size_t>(e)];
+            const float limit = options.runExtendRatio * c;
+            double sum = c;
+            // Forward: the next period starts right after this one ends (within a quarter period).
+            for (;;) {
+                int best = -1;
+                const int hi = std::min(seq.length - 1, m.last + 2 * n + tol);
+                for (int j = m.last + minMatch; j <= hi; ++j) {
+                    const size_t u = static_cast<size_t>(j);
+                    if (region[u] != r || std::abs(start[u] - (m.last + 1)) > tol)
+                        continue;
+                    if (best < 0 || cost[u] < cost[static_cast<size_t>(best)])
+                        best = j;
+                }
+                if (best < 0 || cost[static_cast<size_t>(best)] > limit || !free(m.last + 1, best))
+                    break;
+                sum += cost[static_cast<size_t>(best)];
+                m.last = best;
+                ++m.cycles;
+            }
+            // Backward: the previous period ends right before this one starts.
+            for (;;) {
+                int best = -1;
+                for (int j = std::max(0, m.first - 1 - tol); j <= std::min(seq.length - 1, m.first - 1 + tol); ++j) {
+                    const size_t u = static_cast<size_t>(j);
+                    if (region[u] != r || cost[u] == kInf || start[u] > m.first - minMatch)
+                        continue;
+                    if (best < 0 || cost[u] < cost[static_cast<size_t>(best)])
+                        best = j;
+                }
+                if (best < 0 || cost[static_cast<size_t>(best)] > limit || !free(start[static_cast<size_t>(best)], m.first - 1))
+                    break;
+                sum += cost[static_cast<size_t>(best)];
+                m.first = start[static_cast<size_t>(best)];
+                ++m.cycles;
+            }
+            m.cost = static_cast<float>(sum / m.cycles);
+        }
+        picked.push_back(m);
+    }
+    std::sort(picked.begin(), picked.end(), [](const SampleMatch &x, const SampleMatch &y) { return x.cost < y.cost; });
+    if (static_cast<int>(picked.size()) > topK)
+        picked.resize(static_cast<size_t>(topK));
+    return picked;
+}
+
+/** regions minus the samples that touch frames [first, last]. */
+std::vector<std::pair<int, int>> withoutFrames(const FeatureSequence &seq, const std::vector<std::pair<int, int>> &regions,
+                                               int first, int last)
+{
+    int qa = seq.length, qb = -1;  // samples [qa, qb] touch the frames
+    for (int s = 0; s < seq.length; ++s)
+        if (seq.lastFrameOfSample(s) >= first && seq.frameOfSample(s) <= last) {
+            qa = std::min(qa, s);
+            qb = std::max(qb, s);
+        }
+    if (qb < qa)
+        return regions;
+    std::vector<std::pair<int, int>> out;
+    for (const auto &[a, b] : regions) {
+        if (a < qa)
+            out.emplace_back(a, std::min(b, qa));
+        if (b > qb + 1)
+            out.emplace_back(std::max(a, qb + 1), b);
+    }
+    return out;
+}
+
 } // namespace
+
+QueryPeriod SimilaritySearch::queryPeriod(const std::vector<float> &query, const SearchOptions &options) const
+{
+    int dims = 0;
+    for (int t = 0; t < mLibrary.takeCount() && dims == 0; ++t)
+        dims = mLibrary.take(t).sequence.dims;
+    if (dims == 0 || query.size() % static_cast<size_t>(dims) != 0)
+        return {};
+    const int n = static_cast<int>(query.size()) / dims;
+    const int minLag = static_cast<int>(std::lround(options.minPeriodSeconds * mLibrary.preparer().options().sampleRate));
+    return detectPeriod(query.data(), n, dims, std::min(dims, static_cast<int>(kLimbBoneCount)), minLag, n / 2);
+}
 
 std::vector<float> SimilaritySearch::querySequence(const SimilarityQuery &query, QString *error) const
 {
@@ -151,8 +303,21 @@ std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<flo
         dims = mLibrary.take(t).sequence.dims;
     if (dims == 0 || query.size() < static_cast<size_t>(2 * dims) || query.size() % static_cast<size_t>(dims) != 0)
         return {};
-    const PreparedQuery pq = prepareQuery(query, dims, options);
+    const bool subsequence = options.method == SearchMethod::Subsequence;
+    const PreparedQuery pq = subsequence ? PreparedQuery{} : prepareQuery(query, dims, options);
     const int topK = std::max(1, options.topK);
+    // Subsequence: the whole query, or one period from its middle when it repeats.
+    const float *subQuery = query.data();
+    int subN = static_cast<int>(query.size()) / dims;
+    bool cyclic = false;
+    if (subsequence && options.cyclic) {
+        const QueryPeriod period = queryPeriod(query, options);
+        if (period.isCyclic(options.minPeriodicity, options.minPeriodContrast)) {
+            cyclic = true;
+            subQuery += static_cast<size_t>((subN - period.period) / 2) * static_cast<size_t>(dims);
+            subN = period.period;
+        }
+    }
 
     std::vector<int> takes = options.takes;
     if (takes.empty()) {
@@ -210,51 +375,62 @@ std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<flo
             } else {
                 regions.emplace_back(0, seq.length);
             }
-            BandedDtw dtw;
-            dtw.reserve(std::max(pq.maxLength, seq.length));
-            const int hop = std::max(1, static_cast<int>(std::lround(pq.n * options.hopFraction)));
-            for (const auto &[a, b] : regions) {
-                for (int s = a; s + pq.minLength <= b; s += hop) {
-                    if (cancelled())
-                        break;
-                    const float *cand = seq.sample(s);
-                    for (const QueryEnvelope &env : pq.envelopes) {
-                        const int m = env.band().m;
-                        if (s + m > b)
+            if (subsequence) {
+                SubsequenceDtw subDtw;
+                const auto threshold = [&] { return std::min(best.threshold(), globalThreshold.load(std::memory_order_relaxed)); };
+                const std::vector<std::pair<int, int>> searched = queryHere ? withoutFrames(seq, regions, queryFirst, queryLast) : regions;
+                for (const SampleMatch &sm : searchSubsequence(seq, searched, subQuery, subN, cyclic, options, topK, threshold, cancel, subDtw)) {
+                    SimilarityMatch m = makeMatch(seq.frameOfSample(sm.first), seq.lastFrameOfSample(sm.last), sm.cost, false);
+                    m.cycles = sm.cycles;
+                    best.offer(m);
+                }
+            } else {
+                BandedDtw dtw;
+                dtw.reserve(std::max(pq.maxLength, seq.length));
+                const int hop = std::max(1, static_cast<int>(std::lround(pq.n * options.hopFraction)));
+                for (const auto &[a, b] : regions) {
+                    for (int s = a; s + pq.minLength <= b; s += hop) {
+                        if (cancelled())
                             break;
-                        const int f0 = seq.frameOfSample(s), f1 = seq.lastFrameOfSample(s + m - 1);
-                        if (excluded(f0, f1))
+                        const float *cand = seq.sample(s);
+                        for (const QueryEnvelope &env : pq.envelopes) {
+                            const int m = env.band().m;
+                            if (s + m > b)
+                                break;
+                            const int f0 = seq.frameOfSample(s), f1 = seq.lastFrameOfSample(s + m - 1);
+                            if (excluded(f0, f1))
+                                continue;
+                            const float thr = std::min(best.threshold(), globalThreshold.load(std::memory_order_relaxed));
+                            const float thrCost = thr == kInf ? kInf : thr * static_cast<float>(pq.n + m);
+                            if (env.lowerBound(cand, thrCost) > thrCost)
+                                continue;
+                            const float c = dtw.cost(pq.samples, cand, dims, env.band(), thrCost);
+                            if (!(c <= thrCost))
+                                continue;
+                            best.offer(makeMatch(f0, f1, c / static_cast<float>(pq.n + m), false));
+                        }
+                    }
+                }
+                // Whole clips of a comparable length: the natural unit for labelling.
+                if (options.includeClips && !cancelled() && take.cuts.clipCount() > 1) {
+                    for (int c = 0; c < take.cuts.clipCount(); ++c) {
+                        if (options.clipFilter && !options.clipFilter(takeIndex, c))
+                            continue;
+                        const int cf = take.cuts.clipFirst(c), cl = take.cuts.clipLast(c);
+                        int a, b;
+                        sampleRange(seq, cf, cl, a, b);
+                        const int m = b - a;
+                        if (m < pq.minLength || m > pq.maxLength || excluded(cf, cl))
                             continue;
                         const float thr = std::min(best.threshold(), globalThreshold.load(std::memory_order_relaxed));
                         const float thrCost = thr == kInf ? kInf : thr * static_cast<float>(pq.n + m);
-                        if (env.lowerBound(cand, thrCost) > thrCost)
-                            continue;
-                        const float c = dtw.cost(pq.samples, cand, dims, env.band(), thrCost);
-                        if (!(c <= thrCost))
-                            continue;
-                        best.offer(makeMatch(f0, f1, c / static_cast<float>(pq.n + m), false));
-                    }
-                }
-            }
-            // Whole clips of a comparable length: the natural unit for labelling.
-            if (options.includeClips && !cancelled() && take.cuts.clipCount() > 1) {
-                for (int c = 0; c < take.cuts.clipCount(); ++c) {
-                    if (options.clipFilter && !options.clipFilter(takeIndex, c))
-                        continue;
-                    const int cf = take.cuts.clipFirst(c), cl = take.cuts.clipLast(c);
-                    int a, b;
-                    sampleRange(seq, cf, cl, a, b);
-                    const int m = b - a;
-                    if (m < pq.minLength || m > pq.maxLength || excluded(cf, cl))
-                        continue;
-                    const float thr = std::min(best.threshold(), globalThreshold.load(std::memory_order_relaxed));
-                    const float thrCost = thr == kInf ? kInf : thr * static_cast<float>(pq.n + m);
-                    const float cost = dtw.cost(pq.samples, seq.sample(a), dims, DtwBand::make(pq.n, m, options.bandFraction), thrCost);
-                    if (cost <= thrCost) {
-                        SimilarityMatch match = makeMatch(cf, cl, cost / static_cast<float>(pq.n + m), true);
-                        match.clip = c;
-                        match.clipCoverage = 1.0f;
-                        best.offer(match);
+                        const float cost = dtw.cost(pq.samples, seq.sample(a), dims, DtwBand::make(pq.n, m, options.bandFraction), thrCost);
+                        if (cost <= thrCost) {
+                            SimilarityMatch match = makeMatch(cf, cl, cost / static_cast<float>(pq.n + m), true);
+                            match.clip = c;
+                            match.clipCoverage = 1.0f;
+                            best.offer(match);
+                        }
                     }
                 }
             }

@@ -1,15 +1,20 @@
-// Similar-motion retrieval (core/retrieval): banded DTW against a brute-force DTW, the
-// LB_Keogh bound, retrieval of the annotated CMU exercise stretches (precision at K),
-// progressive results, cancellation, "label all matches" and "suggest labels".
+// Similar-motion retrieval (core/retrieval): banded and subsequence DTW against brute-force
+// versions, the LB_Keogh bound, period detection, retrieval of the annotated CMU exercise
+// stretches (precision at K, both search methods, three query protocols), progressive
+// results, cancellation, "label all matches" and "suggest labels".
 #include "analysis/bonemap.h"
 #include "analysis/featureextractor.h"
 #include "commands/labelmatchescommand.h"
 #include "document/project.h"
+#include "io/projectloader.h"
+#include "io/projectwriter.h"
 #include "io/takereader.h"
 #include "retrieval/bandeddtw.h"
 #include "retrieval/labelsuggester.h"
 #include "retrieval/queryenvelope.h"
+#include "retrieval/queryperiod.h"
 #include "retrieval/similaritysearch.h"
+#include "retrieval/subsequencedtw.h"
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -18,8 +23,10 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QRandomGenerator>
+#include <QTemporaryDir>
 #include <QtTest>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -89,6 +96,44 @@ double classicDtw(const std::vector<float> &a, const std::vector<float> &b, int 
     return D[size_t(n)][size_t(m)];
 }
 
+/**
+ * The subsequence-DTW definition, evaluated the slow way: for every start a, every
+ * alignment j(0) = a, j(i) - j(i-1) in {0, 1, 2}, no two 0-steps in a row, by a memoised
+ * recursion over (i, j, last step was 0). Returns the mean cell cost per end (inf if none).
+ */
+std::vector<double> bruteForceSubsequence(const std::vector<float> &q, const std::vector<float> &y, int dims)
+{
+    const int n = int(q.size()) / dims, m = int(y.size()) / dims;
+    const double inf = std::numeric_limits<double>::infinity();
+    auto cell = [&](int i, int j) {
+        double c = 0;
+        for (int d = 0; d < dims; ++d) {
+            const double t = double(q[size_t(i * dims + d)]) - y[size_t(j * dims + d)];
+            c += t * t;
+        }
+        return c;
+    };
+    std::vector<double> out(size_t(m), inf);
+    for (int a = 0; a < m; ++a) {
+        // best[i][j][z]: cheapest alignment of rows 0..i starting at a, row i on j, z = arrived by a 0-step.
+        std::vector<std::array<double, 2>> prev(size_t(m), {inf, inf}), cur(size_t(m), {inf, inf});
+        prev[size_t(a)][0] = cell(0, a);
+        for (int i = 1; i < n; ++i) {
+            for (int j = 0; j < m; ++j) {
+                double adv = inf;
+                for (int step : {1, 2})
+                    if (j - step >= 0)
+                        adv = std::min({adv, prev[size_t(j - step)][0], prev[size_t(j - step)][1]});
+                cur[size_t(j)] = {adv + cell(i, j), prev[size_t(j)][0] + cell(i, j)};
+            }
+            std::swap(prev, cur);
+        }
+        for (int j = 0; j < m; ++j)
+            out[size_t(j)] = std::min(out[size_t(j)], std::min(prev[size_t(j)][0], prev[size_t(j)][1]) / n);
+    }
+    return out;
+}
+
 std::vector<float> randomSeries(QRandomGenerator &rng, int n, int dims)
 {
     std::vector<float> v(size_t(n * dims));
@@ -117,9 +162,14 @@ private slots:
     void lowerBoundNeverExceedsDtw_data();
     void lowerBoundNeverExceedsDtw();
     void lowerBoundOnRealWindows();
+    void subsequenceMatchesBruteForce_data();
+    void subsequenceMatchesBruteForce();
+    void subsequenceFindsPlantedStretch();
+    void periodOfSyntheticAndRealQueries();
     void sequencePreparation();
     void jumpingJacksFindJumpingJacks();
     void jumpingJacksShortQuery();
+    void precisionAtK_data();
     void precisionAtK();
     void resultsArriveProgressively();
     void cancellationStopsPromptly();
@@ -129,10 +179,21 @@ private slots:
     void cliSimilar();
 
 private:
+    /** Query protocols of precisionAtK (docs/EVALUATION.md). */
+    enum class Protocol {
+        WholeSegments,      ///< each segment is a query; results in every annotated take (the first protocol)
+        WholeSegmentsOther, ///< each segment is a query; only the other annotated takes are searched
+        TwoSecondOther,     ///< 2-s pieces (every 1 s, 0.5 s from the ends) of every segment; other annotated takes only
+    };
+    struct Scores {
+        double p1 = 0, p3 = 0, p5 = 0, recall5 = 0;
+        int queries = 0;
+        QString table;
+    };
     /** Ground-truth label of frames [first, last] of a take: the label covering >= half of it, or empty. */
     QString truthLabel(const QString &take, int first, int last) const;
-    /** Precision at K of the search for a query, counting only results in annotated takes. */
-    std::vector<double> precision(int queryTake, const Segment &segment, const std::vector<int> &ks, QString *ranked = nullptr) const;
+    /** Runs every query of a protocol with a method; P@1/3/5 and recall of relevant segments at 5. */
+    Scores evaluate(Protocol protocol, SearchMethod method) const;
     int takeIndex(const QString &name) const;
 
     std::vector<std::shared_ptr<FeatureSignal>> mFeatures;
@@ -328,6 +389,120 @@ void TestSimilarity::lowerBoundOnRealWindows()
     }
 }
 
+void TestSimilarity::subsequenceMatchesBruteForce_data()
+{
+    QTest::addColumn<int>("n");
+    QTest::addColumn<int>("m");
+    QTest::addColumn<int>("dims");
+    QTest::newRow("query 6, stretch 20, d3") << 6 << 20 << 3;
+    QTest::newRow("query 10, stretch 12, d16") << 10 << 12 << 16;
+    QTest::newRow("query 1, stretch 5, d2") << 1 << 5 << 2;
+    QTest::newRow("query 9, stretch 4 (too short for some ends)") << 9 << 4 << 2;
+    QTest::newRow("query 12, stretch 40, d8") << 12 << 40 << 8;
+}
+
+void TestSimilarity::subsequenceMatchesBruteForce()
+{
+    QFETCH(int, n);
+    QFETCH(int, m);
+    QFETCH(int, dims);
+    QRandomGenerator rng(555u + uint(n * 17 + m));
+    SubsequenceDtw dtw;
+    std::vector<float> cost(static_cast<size_t>(m));
+    std::vector<int> start(static_cast<size_t>(m));
+    for (int trial = 0; trial < 30; ++trial) {
+        const std::vector<float> q = randomSeries(rng, n, dims), y = randomSeries(rng, m, dims);
+        QVERIFY(dtw.align(q.data(), n, y.data(), m, dims, cost.data(), start.data()));
+        const std::vector<double> expected = bruteForceSubsequence(q, y, dims);
+        for (int j = 0; j < m; ++j) {
+            const double e = expected[size_t(j)];
+            if (std::isinf(e)) {
+                QVERIFY2(std::isinf(cost[size_t(j)]) && start[size_t(j)] == -1, qPrintable(QStringLiteral("end %1 should be unreachable").arg(j)));
+                continue;
+            }
+            QVERIFY2(std::abs(cost[size_t(j)] - e) <= 1e-4 * std::max(1.0, e),
+                     qPrintable(QStringLiteral("trial %1 end %2: %3 vs %4").arg(trial).arg(j).arg(double(cost[size_t(j)])).arg(e)));
+            // Tempo 1/2..2: the match spans ceil(n/2)..2n-1 samples.
+            const int span = j - start[size_t(j)] + 1;
+            QVERIFY2(span >= (n + 1) / 2 && span <= std::max(1, 2 * n - 1), qPrintable(QStringLiteral("span %1 for n %2").arg(span).arg(n)));
+            // The reported start is optimal: anchoring the brute force there gives the same cost.
+            const std::vector<float> from(y.begin() + start[size_t(j)] * dims, y.begin() + (j + 1) * dims);
+            QVERIFY(std::abs(bruteForceSubsequence(q, from, dims)[size_t(j - start[size_t(j)])] - e) <= 1e-4 * std::max(1.0, e));
+        }
+        // Abandoning: a threshold below the best end cost gives up; one above it changes nothing.
+        const float bestCost = *std::min_element(cost.begin(), cost.end());
+        std::vector<float> again(static_cast<size_t>(m));
+        QVERIFY(dtw.align(q.data(), n, y.data(), m, dims, again.data(), start.data(), bestCost * 1.01f + 1e-6f));
+        QCOMPARE(*std::min_element(again.begin(), again.end()), bestCost);
+    }
+}
+
+void TestSimilarity::subsequenceFindsPlantedStretch()
+{
+    // A query stretched to 1.6x its length (resampled) and planted in noise is found there,
+    // at a cost far below every other end.
+    QRandomGenerator rng(77);
+    const int dims = 4, n = 20, planted = 32, at = 57, m = 150;
+    const std::vector<float> q = randomSeries(rng, n, dims);
+    std::vector<float> y = randomSeries(rng, m, dims);
+    for (int k = 0; k < planted; ++k) {
+        const double pos = double(k) * (n - 1) / (planted - 1);
+        const int i0 = int(pos), i1 = std::min(n - 1, i0 + 1);
+        const double w = pos - i0;
+        for (int d = 0; d < dims; ++d)
+            y[size_t((at + k) * dims + d)] = float((1 - w) * q[size_t(i0 * dims + d)] + w * q[size_t(i1 * dims + d)]) + 5.0f;
+    }
+    std::vector<float> qShifted = q;
+    for (float &v : qShifted)
+        v += 5.0f;  // away from the random walk's range, so only the planted copy is close
+    SubsequenceDtw dtw;
+    std::vector<float> cost(static_cast<size_t>(m));
+    std::vector<int> start(static_cast<size_t>(m));
+    QVERIFY(dtw.align(qShifted.data(), n, y.data(), m, dims, cost.data(), start.data()));
+    const int best = int(std::min_element(cost.begin(), cost.end()) - cost.begin());
+    QVERIFY2(std::abs(best - (at + planted - 1)) <= 1 && std::abs(start[size_t(best)] - at) <= 1,
+             qPrintable(QStringLiteral("found %1-%2").arg(start[size_t(best)]).arg(best)));
+    QVERIFY(cost[size_t(best)] < 0.05f);
+}
+
+void TestSimilarity::periodOfSyntheticAndRealQueries()
+{
+    // Synthetic: a sine of period 11 samples in 2 of 4 dims plus noise.
+    QRandomGenerator rng(3);
+    const int n = 50, dims = 4;
+    std::vector<float> x(size_t(n * dims));
+    for (int t = 0; t < n; ++t)
+        for (int d = 0; d < dims; ++d)
+            x[size_t(t * dims + d)] = (d < 2 ? float(std::sin(2 * M_PI * t / 11.0 + d)) : 0.0f) + float(rng.generateDouble() * 0.1);
+    const QueryPeriod p = detectPeriod(x.data(), n, dims, dims, 3, n / 2);
+    QCOMPARE(p.period, 11);
+    QVERIFY(p.isCyclic(0.5f, 0.5f));
+    // A ramp has no period.
+    for (int t = 0; t < n; ++t)
+        for (int d = 0; d < dims; ++d)
+            x[size_t(t * dims + d)] = float(t) + float(rng.generateDouble() * 0.1);
+    QVERIFY(!detectPeriod(x.data(), n, dims, dims, 3, n / 2).isCyclic(0.5f, 0.5f));
+
+    // Real: every annotated segment; the exercises repeat, at about 0.7-2 s per cycle.
+    SimilaritySearch search(mLibrary);
+    int cyclic = 0, total = 0;
+    for (const auto &[take, segments] : mTruth)
+        for (const Segment &s : segments) {
+            const std::vector<float> q = search.querySequence({takeIndex(take), s.start, s.end});
+            const QueryPeriod qp = search.queryPeriod(q);
+            const bool c = qp.isCyclic(SearchOptions{}.minPeriodicity, SearchOptions{}.minPeriodContrast);
+            qInfo("%s %s %d-%d: period %d samples (%.2f s), r %.2f, dip %.2f%s", qPrintable(take), qPrintable(s.label), s.start, s.end,
+                  qp.period, qp.period / 12.0, double(qp.strength), double(qp.dip), c ? " cyclic" : "");
+            cyclic += c ? 1 : 0;
+            ++total;
+        }
+    const std::vector<float> jj = search.querySequence({takeIndex(QStringLiteral("13_29")), 1, 468});
+    const QueryPeriod jp = search.queryPeriod(jj);
+    QVERIFY(jp.isCyclic(SearchOptions{}.minPeriodicity, SearchOptions{}.minPeriodContrast));
+    QVERIFY2(jp.period >= 9 && jp.period <= 15, qPrintable(QString::number(jp.period)));  // ~1 s per jumping jack
+    QVERIFY2(cyclic >= total / 2, qPrintable(QStringLiteral("%1 of %2 cyclic").arg(cyclic).arg(total)));
+}
+
 void TestSimilarity::sequencePreparation()
 {
     const LibraryTake &t = mLibrary.take(takeIndex(QStringLiteral("13_29")));
@@ -365,33 +540,60 @@ void TestSimilarity::sequencePreparation()
 
 void TestSimilarity::jumpingJacksFindJumpingJacks()
 {
+    // The example: 13_29's jumping jacks (frames 1-468, 3.9 s, four cycles) as the query.
+    // 13_30 has only 1.8 s of them (frames 1-216), 14_14 3.8 s (1-456).
     SimilaritySearch search(mLibrary);
-    SearchOptions options;
-    options.topK = 10;
-    QString error;
     const int q = takeIndex(QStringLiteral("13_29"));
-    const std::vector<SimilarityMatch> matches = search.run({q, 1, 468}, options, {}, nullptr, &error);
+    const std::vector<float> qs = search.querySequence({q, 1, 468});
+    const QueryPeriod period = search.queryPeriod(qs);
+    qInfo("query period %d samples (%.2f s), r %.2f", period.period, period.period / 12.0, double(period.strength));
+    auto ranking = [&](SearchMethod method, std::vector<SimilarityMatch> &matches, QString &error) {
+        SearchOptions options;
+        options.topK = 10;
+        options.method = method;
+        matches = search.run({q, 1, 468}, options, {}, nullptr, &error);
+        QStringList ranked;
+        std::vector<std::pair<QString, QString>> annotated;  // (take, label) of results in annotated takes
+        for (const SimilarityMatch &m : matches) {
+            const QString take = mLibrary.take(m.take).name;
+            const QString label = truthLabel(take, m.first, m.last);
+            ranked << QStringLiteral("%1 %2-%3 d=%4 cycles %5 %6").arg(take).arg(m.first).arg(m.last).arg(double(m.distance), 0, 'f', 3)
+                          .arg(m.cycles).arg(label);
+            if (mTruth.count(take))
+                annotated.emplace_back(take, label);
+        }
+        qInfo("%s:\n%s", method == SearchMethod::Subsequence ? "subsequence" : "windows", qPrintable(ranked.join(QStringLiteral("\n"))));
+        return annotated;
+    };
+    std::vector<SimilarityMatch> windows, matches;
+    QString error;
+    const auto before = ranking(SearchMethod::Windows, windows, error);
     QVERIFY2(error.isEmpty(), qPrintable(error));
-    QCOMPARE(int(matches.size()), options.topK);
+    const auto after = ranking(SearchMethod::Subsequence, matches, error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QCOMPARE(int(matches.size()), 10);
     QVERIFY(std::is_sorted(matches.begin(), matches.end()));
-    QStringList ranked;
-    std::vector<QString> annotated;
-    for (const SimilarityMatch &m : matches) {
-        const QString take = mLibrary.take(m.take).name;
-        const QString label = truthLabel(take, m.first, m.last);
-        ranked << QStringLiteral("%1 %2-%3 d=%4 %5").arg(take).arg(m.first).arg(m.last).arg(double(m.distance), 0, 'f', 3).arg(label);
+    for (const SimilarityMatch &m : matches)
         QVERIFY(!(m.take == q && m.last >= 1 && m.first <= 468));  // the query itself is excluded
-        if (mTruth.count(take))
-            annotated.push_back(label);
+    // The windows method does not find 13_30's jumping jacks among its ten (the reason for the
+    // subsequence search); the subsequence search ranks them and 14_14's first among the
+    // annotated takes, each as one run covering most of the stretch.
+    QVERIFY(std::none_of(before.begin(), before.end(), [](const auto &p) { return p.first == QLatin1String("13_30") && p.second == QLatin1String("JumpJack"); }));
+    QVERIFY(after.size() >= 2);
+    QCOMPARE(after[0].second, QStringLiteral("JumpJack"));
+    QCOMPARE(after[1].second, QStringLiteral("JumpJack"));
+    QStringList firstTwo{after[0].first, after[1].first};
+    firstTwo.sort();
+    QCOMPARE(firstTwo, (QStringList{QStringLiteral("13_30"), QStringLiteral("14_14")}));
+    // The best match in each take covers most of its jumping jacks (13_30: frames 1-216, 14_14: 1-456;
+    // 14_14's later cycles are less alike and may come as a second match).
+    for (const auto &[name, end] : {std::pair<const char *, int>{"13_30", 216}, std::pair<const char *, int>{"14_14", 456}}) {
+        const auto it = std::find_if(matches.begin(), matches.end(), [&, n = name](const SimilarityMatch &m) {
+            return mLibrary.take(m.take).name == QLatin1String(n);
+        });
+        QVERIFY(it != matches.end());
+        QVERIFY2(std::min(it->last, end) - std::max(it->first, 1) + 1 >= end * 6 / 10, qPrintable(QStringLiteral("%1-%2").arg(it->first).arg(it->last)));
     }
-    qInfo("%s", qPrintable(ranked.join(QStringLiteral("\n"))));
-    // The first two results in annotated takes are the jumping jacks of 13_30 and 14_14.
-    // The first result in an annotated take is the jumping jacks of 14_14. (13_30's stretch is
-    // 1.8 s, less than half this 3.9 s query, so no window of 0.5x-1.5x its length is mostly
-    // jumping jacks: see jumpingJacksShortQuery and docs/EVALUATION.md.)
-    QVERIFY(!annotated.empty());
-    QCOMPARE(annotated[0], QStringLiteral("JumpJack"));
-    QCOMPARE(mLibrary.take(matches[1].take).name, QStringLiteral("14_14"));
 }
 
 void TestSimilarity::jumpingJacksShortQuery()
@@ -413,71 +615,133 @@ void TestSimilarity::jumpingJacksShortQuery()
     QCOMPARE(firstTwo, (QStringList{QStringLiteral("13_29"), QStringLiteral("14_14")}));
 }
 
-std::vector<double> TestSimilarity::precision(int queryTake, const Segment &segment, const std::vector<int> &ks, QString *ranked) const
+TestSimilarity::Scores TestSimilarity::evaluate(Protocol protocol, SearchMethod method) const
 {
-    SimilaritySearch search(mLibrary);
-    SearchOptions options;
-    options.topK = 20;  // unannotated takes are dropped afterwards
-    const std::vector<SimilarityMatch> matches = search.run({queryTake, segment.start, segment.end}, options);
-    std::vector<int> relevant;
-    for (const SimilarityMatch &m : matches) {
-        const QString take = mLibrary.take(m.take).name;
-        if (!mTruth.count(take))
-            continue;
-        const QString label = truthLabel(take, m.first, m.last);
-        relevant.push_back(label == segment.label ? 1 : 0);
-        if (ranked)
-            *ranked += QStringLiteral(" %1:%2").arg(take, label.isEmpty() ? QStringLiteral("?") : label);
-    }
-    std::vector<double> out;
-    for (int k : ks) {
-        int hits = 0;
-        for (int i = 0; i < k && i < int(relevant.size()); ++i)
-            hits += relevant[size_t(i)];
-        out.push_back(double(hits) / k);
-    }
-    return out;
-}
-
-void TestSimilarity::precisionAtK()
-{
-    // Every label that occurs in at least two annotated takes; each of its segments is a query.
+    // Every label that occurs in at least two annotated takes; its segments (or their 2-s pieces) are the queries.
     std::map<QString, std::vector<std::pair<QString, Segment>>> byLabel;
     for (const auto &[take, segments] : mTruth)
         for (const Segment &s : segments)
             byLabel[s.label].push_back({take, s});
-    const std::vector<int> ks{1, 3, 5};
-    QString table = QStringLiteral("| label | queries | P@1 | P@3 | P@5 |\n|---|---|---|---|---|\n");
-    std::vector<double> pooled(3);
-    int queries = 0;
+    const bool other = protocol != Protocol::WholeSegments;
+    SimilaritySearch search(mLibrary);
+    Scores out;
+    out.table = QStringLiteral("| label | queries | P@1 | P@3 | P@5 | R@5 |\n|---|---|---|---|---|---|\n");
     for (const auto &[label, list] : byLabel) {
         std::set<QString> takes;
         for (const auto &p : list)
             takes.insert(p.first);
         if (takes.size() < 2)
             continue;
-        std::vector<double> sum(3);
+        double sum[4] = {0, 0, 0, 0};
+        int queries = 0;
         for (const auto &[take, segment] : list) {
-            QString ranked;
-            const std::vector<double> p = precision(takeIndex(take), segment, ks, &ranked);
-            qInfo("%s %s %d-%d:%s", qPrintable(label), qPrintable(take), segment.start, segment.end, qPrintable(ranked));
-            for (size_t i = 0; i < 3; ++i) {
-                sum[i] += p[i];
-                pooled[i] += p[i];
+            std::vector<std::pair<int, int>> ranges;
+            const int fps = 120, piece = 2 * fps, margin = fps / 2;
+            if (protocol != Protocol::TwoSecondOther) {
+                ranges.emplace_back(segment.start, segment.end);
+            } else if (segment.end - segment.start + 1 < piece + 2 * margin) {
+                const int keep = std::min(piece, segment.end - segment.start + 1);
+                const int first = segment.start + (segment.end - segment.start + 1 - keep) / 2;
+                ranges.emplace_back(first, first + keep - 1);
+            } else {
+                for (int f = segment.start + margin; f + piece - 1 <= segment.end - margin; f += fps)
+                    ranges.emplace_back(f, f + piece - 1);
             }
-            ++queries;
+            SearchOptions options;
+            options.method = method;
+            if (other) {
+                options.topK = 5;
+                for (const auto &[t, unused] : mTruth)
+                    if (t != take)
+                        options.takes.push_back(takeIndex(t));
+            } else {
+                options.topK = 20;  // results in the unannotated takes are dropped afterwards
+            }
+            // Relevant segments in the other takes: one per take here (a label occurs once per take).
+            int relevantSegments = 0;
+            for (const auto &p : list)
+                relevantSegments += p.first != take ? 1 : 0;
+            for (const auto &[qf, ql] : ranges) {
+                const std::vector<SimilarityMatch> matches = search.run({takeIndex(take), qf, ql}, options);
+                std::vector<int> relevant;
+                std::set<QString> segmentsHit;
+                QString ranked;
+                for (const SimilarityMatch &m : matches) {
+                    const QString t = mLibrary.take(m.take).name;
+                    if (!mTruth.count(t))
+                        continue;
+                    const QString l = truthLabel(t, m.first, m.last);
+                    const bool hit = l == label;
+                    relevant.push_back(hit ? 1 : 0);
+                    if (hit && relevant.size() <= 5 && t != take)
+                        segmentsHit.insert(t);
+                    ranked += QStringLiteral(" %1:%2(%3)").arg(t, l.isEmpty() ? QStringLiteral("?") : l).arg(m.last - m.first + 1);
+                }
+                if (protocol != Protocol::TwoSecondOther)
+                    qInfo("%s %s %d-%d:%s", qPrintable(label), qPrintable(take), qf, ql, qPrintable(ranked));
+                int k = 0;
+                for (int K : {1, 3, 5}) {
+                    int hits = 0;
+                    for (int i = 0; i < K && i < int(relevant.size()); ++i)
+                        hits += relevant[size_t(i)];
+                    sum[k++] += double(hits) / K;
+                }
+                sum[3] += relevantSegments > 0 ? double(segmentsHit.size()) / relevantSegments : 0.0;
+                ++queries;
+            }
         }
-        const double n = double(list.size());
-        table += QStringLiteral("| %1 | %2 | %3 | %4 | %5 |\n").arg(label).arg(list.size())
-                     .arg(sum[0] / n, 0, 'f', 2).arg(sum[1] / n, 0, 'f', 2).arg(sum[2] / n, 0, 'f', 2);
+        out.p1 += sum[0];
+        out.p3 += sum[1];
+        out.p5 += sum[2];
+        out.recall5 += sum[3];
+        out.queries += queries;
+        out.table += QStringLiteral("| %1 | %2 | %3 | %4 | %5 | %6 |\n").arg(label).arg(queries).arg(sum[0] / queries, 0, 'f', 2)
+                         .arg(sum[1] / queries, 0, 'f', 2).arg(sum[2] / queries, 0, 'f', 2).arg(sum[3] / queries, 0, 'f', 2);
     }
-    table += QStringLiteral("| all | %1 | %2 | %3 | %4 |\n").arg(queries)
-                 .arg(pooled[0] / queries, 0, 'f', 2).arg(pooled[1] / queries, 0, 'f', 2).arg(pooled[2] / queries, 0, 'f', 2);
-    qInfo("\n%s", qPrintable(table));
-    QCOMPARE(queries, 16);  // JumpJack 3, Twist 3, ArmCircle 2, KneeRaise 3, Squat 3, Jog 2
-    // Floors well above chance (the most frequent label covers under a quarter of the frames).
-    QVERIFY2(pooled[0] / queries >= 0.75, qPrintable(table));
-    QVERIFY2(pooled[1] / queries >= 0.4, qPrintable(table));
+    out.p1 /= out.queries;
+    out.p3 /= out.queries;
+    out.p5 /= out.queries;
+    out.recall5 /= out.queries;
+    out.table += QStringLiteral("| all | %1 | %2 | %3 | %4 | %5 |\n").arg(out.queries).arg(out.p1, 0, 'f', 2).arg(out.p3, 0, 'f', 2)
+                     .arg(out.p5, 0, 'f', 2).arg(out.recall5, 0, 'f', 2);
+    return out;
+}
+
+void TestSimilarity::precisionAtK_data()
+{
+    QTest::addColumn<int>("protocol");
+    QTest::addColumn<int>("method");
+    QTest::addColumn<double>("minP1");
+    QTest::addColumn<double>("minP3");
+    QTest::addColumn<double>("minRecall5");
+    const int sub = int(SearchMethod::Subsequence), win = int(SearchMethod::Windows);
+    // Floors for the default method, a little under what it measured (docs/EVALUATION.md); the
+    // windows method is run for comparison only (floors 0). Chance: the most frequent label
+    // covers under a quarter of the frames.
+    QTest::newRow("whole segments, all takes, subsequence") << int(Protocol::WholeSegments) << sub << 0.8 << 0.4 << 0.0;
+    QTest::newRow("whole segments, all takes, windows") << int(Protocol::WholeSegments) << win << 0.0 << 0.0 << 0.0;
+    QTest::newRow("whole segments, other takes, subsequence") << int(Protocol::WholeSegmentsOther) << sub << 0.8 << 0.4 << 0.7;
+    QTest::newRow("whole segments, other takes, windows") << int(Protocol::WholeSegmentsOther) << win << 0.0 << 0.0 << 0.0;
+    QTest::newRow("2-s pieces, other takes, subsequence") << int(Protocol::TwoSecondOther) << sub << 0.7 << 0.4 << 0.6;
+    QTest::newRow("2-s pieces, other takes, windows") << int(Protocol::TwoSecondOther) << win << 0.0 << 0.0 << 0.0;
+}
+
+void TestSimilarity::precisionAtK()
+{
+    QFETCH(int, protocol);
+    QFETCH(int, method);
+    QFETCH(double, minP1);
+    QFETCH(double, minP3);
+    QFETCH(double, minRecall5);
+    const Scores s = evaluate(Protocol(protocol), SearchMethod(method));
+    qInfo("\n%s", qPrintable(s.table));
+    if (Protocol(protocol) == Protocol::TwoSecondOther)
+        QVERIFY(s.queries > 40);
+    else
+        QCOMPARE(s.queries, 16);  // JumpJack 3, Twist 3, ArmCircle 2, KneeRaise 3, Squat 3, Jog 2
+    QVERIFY2(s.p1 >= minP1, qPrintable(s.table));
+    QVERIFY2(s.p3 >= minP3, qPrintable(s.table));
+    QVERIFY2(s.recall5 >= minRecall5, qPrintable(s.table));
 }
 
 void TestSimilarity::resultsArriveProgressively()
@@ -508,41 +772,44 @@ void TestSimilarity::resultsArriveProgressively()
 
 void TestSimilarity::cancellationStopsPromptly()
 {
-    // A library big enough that the full search takes a while: every take 6 times.
+    // A library big enough that the full search takes a while: every take 40 times, and a
+    // 38-s query (13_29 frames 1-4592, not cyclic as a whole) with a K that never prunes.
     SimilarityLibrary big;
-    for (int r = 0; r < 6; ++r)
+    for (int r = 0; r < 40; ++r)
         for (int i = 0; i < int(mFeatures.size()); ++i)
             big.addTake(QStringLiteral("%1 #%2").arg(QLatin1String(kTakes[i])).arg(r), mFeatures[size_t(i)], CutList(mFeatures[size_t(i)]->frameCount));
     big.prepare();
     SimilaritySearch search(big);
     SearchOptions options;
-    options.hopFraction = 0.01;  // every sample, all lengths: slow on purpose
-    options.lengthSteps = 21;
-    options.topK = 1000;         // a large K keeps the pruning threshold loose
+    options.topK = 1000;
+    options.cyclic = false;
+    const SimilarityQuery query{0, 1, 4592};
 
     QElapsedTimer full;
     full.start();
     std::atomic<bool> never{false};
-    search.run({0, 1, 468}, options, {}, &never);
+    const auto all = search.run(query, options, {}, &never);
     const qint64 fullMs = full.elapsed();
+    QVERIFY(!all.empty());
 
     std::atomic<bool> cancel{false};
     std::atomic<int> callbacks{0};
     QElapsedTimer clock;
     clock.start();
+    const qint64 cancelAfter = fullMs / 10 + 1;
     std::thread canceller([&] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(fullMs / 10 + 1));
+        std::this_thread::sleep_for(std::chrono::milliseconds(cancelAfter));
         cancel = true;
     });
-    qint64 cancelledAt = 0;
-    search.run({0, 1, 468}, options, [&](int, const std::vector<SimilarityMatch> &, int, int) { ++callbacks; }, &cancel);
+    const auto partial = search.run(query, options, [&](int, const std::vector<SimilarityMatch> &, int, int) { ++callbacks; }, &cancel);
     const qint64 returnedAt = clock.elapsed();
     canceller.join();
-    cancelledAt = fullMs / 10 + 1;
-    qInfo("full search %lld ms; cancelled at %lld ms, returned at %lld ms", fullMs, cancelledAt, returnedAt);
+    qInfo("full search %lld ms, %d matches; cancelled at %lld ms, returned at %lld ms with %d matches", fullMs, int(all.size()),
+          cancelAfter, returnedAt, int(partial.size()));
     QVERIFY2(fullMs > 200, "the uncancelled search is too fast to test cancellation");
-    QVERIFY(returnedAt < cancelledAt + 50);
+    QVERIFY(returnedAt < cancelAfter + 50);
     QVERIFY(returnedAt < fullMs / 2);
+    QVERIFY(partial.size() < all.size());
 }
 
 void TestSimilarity::invalidQueriesAreRefused()
@@ -682,6 +949,47 @@ void TestSimilarity::cliSimilar()
     QCOMPARE(truthLabel(QStringLiteral("14_14"), best.value(QStringLiteral("first")).toInt(), best.value(QStringLiteral("last")).toInt()),
              QStringLiteral("JumpJack"));
     QVERIFY(matches[1].toObject().value(QStringLiteral("distance")).toDouble() >= best.value(QStringLiteral("distance")).toDouble());
+    QVERIFY(best.value(QStringLiteral("cycles")).toInt() >= 1);  // the query repeats: a run of its period
+
+    // A saved project: takes cut and labelled like the ground truth; 13_30's jumping jacks
+    // find the "JumpJack" clips of the other two takes first.
+    {
+        QTemporaryDir work;
+        QVERIFY(work.isValid());
+        Project project;
+        for (const char *name : {"13_29", "13_30", "14_14"}) {
+            TakeData d;
+            LoadError error;
+            QVERIFY2(loadNewTake(dir + QLatin1String(name) + QStringLiteral(".bvh"), d, error, false), qPrintable(error.toString()));
+            project.addTake(std::move(d));
+            MotionDocument *doc = project.take(project.takeCount() - 1);
+            const std::vector<Segment> &segments = mTruth[QLatin1String(name)];
+            for (const Segment &seg : segments)
+                if (seg.start > 1)
+                    QVERIFY(doc->insertCut(seg.start).ok());
+            for (size_t c = 0; c < segments.size(); ++c)
+                QVERIFY(doc->setClipLabel(int(c), segments[c].label).ok());
+        }
+        const QString path = work.filePath(QStringLiteral("exercises.mocapcut"));
+        QString why;
+        QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), path, QStringLiteral("--take"), QStringLiteral("13_30"),
+                                                     QStringLiteral("--range"), QStringLiteral("1:216"), QStringLiteral("--top"),
+                                                     QStringLiteral("3"), QStringLiteral("--json")});
+        QVERIFY(cli.waitForFinished(30000));
+        QCOMPARE(cli.exitCode(), 0);
+        const QJsonArray found = QJsonDocument::fromJson(cli.readAllStandardOutput()).object().value(QStringLiteral("matches")).toArray();
+        QCOMPARE(found.size(), 3);
+        QStringList firstTwo;
+        for (int i = 0; i < 2; ++i) {
+            const QJsonObject m = found[i].toObject();
+            QCOMPARE(m.value(QStringLiteral("clipLabel")).toString(), QStringLiteral("JumpJack"));
+            QCOMPARE(m.value(QStringLiteral("clip")).toInt(), 1);
+            firstTwo << m.value(QStringLiteral("take")).toString();
+        }
+        firstTwo.sort();
+        QCOMPARE(firstTwo, (QStringList{QStringLiteral("13_29"), QStringLiteral("14_14")}));
+    }
     // Usage errors exit 1, unreadable input 2.
     cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), QStringLiteral("--range"), QStringLiteral("9:3")});
     QVERIFY(cli.waitForFinished(30000));

@@ -8,6 +8,7 @@
 #include "similarity/similaritypanel.h"
 
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
 #include <QPushButton>
@@ -86,8 +87,14 @@ void TestSimilarityPanel::searchFillsListAndOpensMatch()
     auto *results = panel.findChild<QTreeWidget *>(QStringLiteral("similarityResults"));
     QVERIFY(find && results);
     QVERIFY(!find->isEnabled());  // nothing selected yet
-    panel.setQuery(0, 1, 468);
+    panel.setQuery(0, 468, 1);  // a range dragged right to left on the chart
     QVERIFY(find->isEnabled());
+    // The query label names the take, the range and its length (468 frames at 120 fps).
+    auto *query = panel.findChild<QLabel *>(QStringLiteral("similarityQuery"));
+    QVERIFY(query);
+    QVERIFY2(query->text().contains(QStringLiteral("13_29")) && query->text().contains(QStringLiteral("1–468"))
+                 && query->text().contains(QLocale().toString(3.9, 'f', 1)),
+             qPrintable(query->text()));
     QSignalSpy busy(&panel, &SimilarityPanel::busyChanged);
     QTest::mouseClick(find, Qt::LeftButton);
     QVERIFY(waitIdle(panel));

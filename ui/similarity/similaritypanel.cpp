@@ -8,6 +8,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTreeWidget>
@@ -39,6 +40,7 @@ SimilarityPanel::SimilarityPanel(QWidget *parent)
     mFind->setObjectName(QStringLiteral("findSimilar"));
     mCancel->setObjectName(QStringLiteral("cancelSearch"));
     mResults->setObjectName(QStringLiteral("similarityResults"));
+    mQueryLabel->setObjectName(QStringLiteral("similarityQuery"));
     mLabel->setObjectName(QStringLiteral("matchLabel"));
     mLabelAll->setObjectName(QStringLiteral("labelAllMatches"));
     mSuggest->setObjectName(QStringLiteral("suggestLabels"));
@@ -109,6 +111,8 @@ void SimilarityPanel::setProject(Project *project)
 
 void SimilarityPanel::setQuery(int takeIndex, int first, int last)
 {
+    if (first > last)
+        std::swap(first, last);  // a range dragged right to left
     mQueryTake = takeIndex;
     mQueryFirst = first;
     mQueryLast = last;
@@ -205,7 +209,9 @@ void SimilarityPanel::showMatches()
         item->setText(0, QString::number(double(m.distance), 'f', 3));
         const LibraryTake *t = mLibrary && m.take < mLibrary->takeCount() ? &mLibrary->take(m.take) : nullptr;
         item->setText(1, t ? t->name : QString());
-        item->setText(2, tr("%1–%2").arg(m.first).arg(m.last));
+        // A run of a repeated motion says how many periods of the query it holds.
+        item->setText(2, m.cycles > 1 ? tr("%1–%2 (%n cycle(s))", nullptr, m.cycles).arg(m.first).arg(m.last)
+                                      : tr("%1–%2").arg(m.first).arg(m.last));
         if (m.clip >= 0 && t) {
             const QString label = t->cuts.clipAttributes(m.clip).label;
             item->setText(3, label.isEmpty() ? tr("Clip %1").arg(m.clip + 1) : tr("Clip %1: %2").arg(m.clip + 1).arg(label));
@@ -323,8 +329,17 @@ void SimilarityPanel::changeEvent(QEvent *event)
 void SimilarityPanel::retranslateUi()
 {
     MotionDocument *doc = mProject && mQueryTake >= 0 ? mProject->take(mQueryTake) : nullptr;
-    mQueryLabel->setText(doc ? tr("Query: %1, frames %2–%3").arg(doc->name()).arg(mQueryFirst).arg(mQueryLast)
-                             : tr("Select a clip or a range, then press Find similar."));
+    if (doc) {
+        // Frames are inclusive: A-B spans B - A + 1 frames.
+        const double seconds = (mQueryLast - mQueryFirst + 1) * doc->frameTime();
+        mQueryLabel->setText(tr("Query: %1, frames %2–%3 (%4 s)")
+                                 .arg(doc->name())
+                                 .arg(mQueryFirst)
+                                 .arg(mQueryLast)
+                                 .arg(QLocale().toString(seconds, 'f', 1)));
+    } else {
+        mQueryLabel->setText(tr("Select a clip or a range, then press Find similar."));
+    }
     mTopLabel->setText(tr("Matches:"));
     mFind->setText(tr("Find similar"));
     mCancel->setText(tr("Cancel"));

@@ -37,7 +37,10 @@ public:
 
     /** The project to search (may be null). Cancels a running search. */
     void setProject(Project *project);
-    /** What "Find similar" looks for: frames [first, last] of take takeIndex (-1 = nothing selected). */
+    /**
+     * What "Find similar" looks for: frames [first, last] of take takeIndex (-1 = nothing
+     * selected); a range given right to left is swapped. The query label shows the range and its length.
+     */
     void setQuery(int takeIndex, int first, int last);
 
     bool isSearching() const;
