@@ -6,7 +6,8 @@ namespace mocapcut {
 
 /**
  * Settings of the PCA-SVD segmenter, Barbic et al. 2004's first method, in seconds
- * (their frame counts at 120 fps in brackets).
+ * (their frame counts at 120 fps in brackets; stepSeconds and historySeconds are ours,
+ * docs/EVALUATION.md says why).
  */
 struct PcaSvdSettings {
     double initialSeconds = 2.0;       ///< T [240]: the first window of a segment; it fixes r
