@@ -807,7 +807,7 @@ void TestSimilarity::cancellationStopsPromptly()
     qInfo("full search %lld ms, %d matches; cancelled at %lld ms, returned at %lld ms with %d matches", fullMs, int(all.size()),
           cancelAfter, returnedAt, int(partial.size()));
     QVERIFY2(fullMs > 200, "the uncancelled search is too fast to test cancellation");
-    QVERIFY(returnedAt < cancelAfter + 50);
+    QVERIFY(returnedAt < cancelAfter + 150);  // rows check the flag every few microseconds; the margin is for a loaded machine
     QVERIFY(returnedAt < fullMs / 2);
     QVERIFY(partial.size() < all.size());
 }

@@ -121,7 +121,7 @@ void TestSimilarityPanel::searchFillsListAndOpensMatch()
 void TestSimilarityPanel::cancelStops()
 {
     Project project;
-    for (int i = 0; i < 8; ++i)
+    for (int i = 0; i < 60; ++i)  // the subsequence search is fast: enough takes that it is still running when Cancel is clicked
         project.addTake(takeData("14_14", m1414, {}, {}));
     SimilarityPanel panel;
     panel.setProject(&project);

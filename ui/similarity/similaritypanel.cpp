@@ -122,7 +122,9 @@ void SimilarityPanel::setQuery(int takeIndex, int first, int last)
 
 bool SimilarityPanel::isSearching() const
 {
-    return mSearchWatcher.isRunning() || mSuggestWatcher.isRunning();
+    // Not the watchers' isRunning(): a job can be finished before its finished() handler
+    // has stored the results, and callers must not see "idle" with the list still empty.
+    return mBusy;
 }
 
 std::shared_ptr<SimilarityLibrary> SimilarityPanel::snapshot() const
@@ -164,6 +166,7 @@ void SimilarityPanel::findSimilar()
     mSearchWatcher.setFuture(QtConcurrent::run([library, flag, query, options, onTake] {
         return SimilaritySearch(*library).run(query, options, onTake, flag.get());
     }));
+    mBusy = true;
     mProgress->setText(tr("Searching %n take(s)…", nullptr, mLibrary->takeCount()));
     emit busyChanged(true);
     updateButtons();
@@ -189,6 +192,7 @@ void SimilarityPanel::addTakeMatches(quint64 generation, const std::vector<Simil
 
 void SimilarityPanel::onSearchFinished()
 {
+    mBusy = false;
     const bool cancelled = mCancelFlag && mCancelFlag->load();
     if (!cancelled)
         mMatches = mSearchWatcher.result();
@@ -258,6 +262,7 @@ void SimilarityPanel::suggestLabels()
     const auto library = mLibrary;
     const auto flag = mCancelFlag;
     mSuggestWatcher.setFuture(QtConcurrent::run([library, flag] { return LabelSuggester(*library).suggest({}, flag.get()); }));
+    mBusy = true;
     mProgress->setText(tr("Comparing unlabelled clips with labelled ones…"));
     emit busyChanged(true);
     updateButtons();
@@ -265,6 +270,7 @@ void SimilarityPanel::suggestLabels()
 
 void SimilarityPanel::onSuggestFinished()
 {
+    mBusy = false;
     mSuggestions = mSuggestWatcher.result();
     mShowingSuggestions = true;
     showSuggestions();

@@ -43,6 +43,7 @@ public:
      */
     void setQuery(int takeIndex, int first, int last);
 
+    /** A search or suggestion run is going on (true until its results are listed). */
     bool isSearching() const;
     /** Matches listed now, best first. */
     const std::vector<SimilarityMatch> &matches() const { return mMatches; }
@@ -105,6 +106,7 @@ private:
     std::shared_ptr<std::atomic<bool>> mCancelFlag;
     quint64 mGeneration = 0;
     bool mShowingSuggestions = false;
+    bool mBusy = false;  ///< a search or suggestion job runs or its results are not handled yet
     QFutureWatcher<std::vector<SimilarityMatch>> mSearchWatcher;
     QFutureWatcher<std::vector<LabelSuggestion>> mSuggestWatcher;
 };
