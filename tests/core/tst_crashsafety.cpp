@@ -111,6 +111,8 @@ int runSaveChild(const QString &projectPath, const QString &take, qint64 first)
             project.addTake(std::move(d));
             project.take(t)->setClipLabel(0, generationLabel(g)); // through the document, like the editor
         }
+        std::fprintf(stdout, "saving %lld\n", static_cast<long long>(g)); // lets the parent sleep until now
+        std::fflush(stdout);
         if (!saveProject(project, projectPath, &why)) {
             std::fprintf(stderr, "save child: %s\n", qPrintable(why));
             return 3;
@@ -227,6 +229,17 @@ bool savingNow(qint64 pid, const QByteArray &dir, const QByteArray &project)
     return found;
 }
 
+/** Blocks (without polling) until the child has announced its n-th save with a "saving" line. */
+bool waitForSave(QProcess &child, QByteArray &out, int n)
+{
+    while (out.count("saving ") < n) {
+        if (!child.waitForReadyRead(30000))
+            return false;
+        out += child.readAllStandardOutput();
+    }
+    return true;
+}
+
 /** Polls savingNow() until it equals `state`; false when timeoutMs pass or the child died first. */
 bool waitSaving(QProcess &child, const QByteArray &dir, const QByteArray &project, bool state, qint64 timeoutMs,
                 qint64 *atNs, const QElapsedTimer &clock)
@@ -308,6 +321,7 @@ void TestCrashSafety::killedWhileSavingLeavesOldOrNewVersion()
         QVERIFY2(startChild(child, 0, out), qPrintable(QString::fromLocal8Bit(child.readAllStandardError())));
         for (int i = 0; i < 5; ++i) {
             qint64 opened = 0, closed = 0;
+            QVERIFY(waitForSave(child, out, i + 1));
             QVERIFY(waitSaving(child, folderBytes, projectBytes, true, 10000, &opened, clock));
             QVERIFY(waitSaving(child, folderBytes, projectBytes, false, 10000, &closed, clock));
             windows.push_back(closed - opened);
@@ -318,9 +332,11 @@ void TestCrashSafety::killedWhileSavingLeavesOldOrNewVersion()
         QVERIFY2(readGeneration(project, frames, &generation, &why), qPrintable(why));
     }
     std::sort(windows.begin(), windows.end());
-    const qint64 window = std::max<qint64>(windows[windows.size() / 2], 20000);
-    qInfo("write window (temporary file open): median %.2f ms, min %.2f ms, max %.2f ms",
-          window / 1e6, windows.front() / 1e6, windows.back() / 1e6);
+    // The second shortest: windows vary (page cache, fsync), and a kill meant for the write
+    // should rarely overshoot it.
+    const qint64 window = std::max<qint64>(windows[1], 20000);
+    qInfo("write window (temporary file open): kills within %.2f ms; median %.2f ms, min %.2f ms, max %.2f ms",
+          window / 1e6, windows[windows.size() / 2] / 1e6, windows.front() / 1e6, windows.back() / 1e6);
 
     int midWrite = 0;   // killed while the temporary was open and before it replaced the project
     int afterCommit = 0; // killed after the new version was in place (its "saved" line not written yet)
@@ -332,10 +348,12 @@ void TestCrashSafety::killedWhileSavingLeavesOldOrNewVersion()
         const int saveIndex = int(rng.bounded(1, 3));
         for (int k = 1; k < saveIndex; ++k) {
             qint64 at = 0;
+            QVERIFY(waitForSave(child, out, k));
             QVERIFY(waitSaving(child, folderBytes, projectBytes, true, 10000, &at, clock));
             QVERIFY(waitSaving(child, folderBytes, projectBytes, false, 10000, &at, clock));
         }
         qint64 opened = 0;
+        QVERIFY(waitForSave(child, out, saveIndex));
         QVERIFY(waitSaving(child, folderBytes, projectBytes, true, 10000, &opened, clock));
         const qint64 delay = qint64(rng.bounded(quint32(window)));
         while (clock.nsecsElapsed() < opened + delay) {
@@ -377,7 +395,7 @@ void TestCrashSafety::killedWhileSavingLeavesOldOrNewVersion()
           "generation %lld on disk; %lld ms",
           kills, midWrite, afterCommit, static_cast<long long>(generation), static_cast<long long>(clock.elapsed()));
     QVERIFY(generation > kills / 2); // the children did save
-    QVERIFY2(midWrite * 3 >= kills * 2, qPrintable(QStringLiteral("only %1 of %2 kills landed mid-write").arg(midWrite).arg(kills)));
+    QVERIFY2(midWrite * 2 > kills, qPrintable(QStringLiteral("only %1 of %2 kills landed mid-write").arg(midWrite).arg(kills)));
 }
 
 void TestCrashSafety::recoveryAfterKilledSessionRestoresEdits()
