@@ -19,6 +19,10 @@ function(mocapcut_add_qtest src group)
     MOCAPCUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MOCAPCUT_BINARY_DIR="${PROJECT_BINARY_DIR}"
     MOCAPCUT_CMAKE_COMMAND="${CMAKE_COMMAND}")
+  if(MOCAPCUT_SANITIZE)
+    # ASan + UBSan run code ~3-10x slower: tests scale their time limits (timelimits.h).
+    target_compile_definitions(${name} PRIVATE MOCAPCUT_TIME_FACTOR=10)
+  endif()
   if(TARGET mocapcut-cli)
     target_compile_definitions(${name} PRIVATE MOCAPCUT_CLI_PATH="$<TARGET_FILE:mocapcut-cli>")
     add_dependencies(${name} mocapcut-cli)

@@ -318,5 +318,12 @@
             <numerusform>Accepted %n suggested label(s).</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1–%2 (%n cycle(s))</source>
+        <translation>
+            <numerusform>%1–%2 (%n cycle)</numerusform>
+            <numerusform>%1–%2 (%n cycles)</numerusform>
+        </translation>
+    </message>
 </context>
 </TS>

@@ -271,6 +271,22 @@
             <numerusform>超过 %n 帧</numerusform>
         </translation>
     </message>
+    <message>
+        <source>line %1 is longer than %2; this does not look like an ASF skeleton file</source>
+        <translation>第 %1 行超过 %2；这不像是 ASF 骨架文件</translation>
+    </message>
+    <message>
+        <source>line %1 is longer than %2; this does not look like an AMC motion file</source>
+        <translation>第 %1 行超过 %2；这不像是 AMC 运动文件</translation>
+    </message>
+    <message>
+        <source>line %1 contains a NUL byte (binary data); this does not look like an ASF skeleton file</source>
+        <translation>第 %1 行含有 NUL 字节（二进制数据）；这不像是 ASF 骨架文件</translation>
+    </message>
+    <message>
+        <source>line %1 contains a NUL byte (binary data); this does not look like an AMC motion file</source>
+        <translation>第 %1 行含有 NUL 字节（二进制数据）；这不像是 AMC 运动文件</translation>
+    </message>
 </context>
 <context>
     <name>BoneMap</name>
@@ -592,6 +608,22 @@
     <message>
         <source>cannot open the file: %1</source>
         <translation>无法打开文件：%1</translation>
+    </message>
+    <message>
+        <source>the first %1 of the file hold no complete MOTION header; this does not look like a BVH file</source>
+        <translation>文件的前 %1 中没有完整的 MOTION 头；这不像是 BVH 文件</translation>
+    </message>
+    <message>
+        <source>line %1 is longer than %2; this does not look like a BVH file</source>
+        <translation>第 %1 行超过 %2；这不像是 BVH 文件</translation>
+    </message>
+    <message>
+        <source>the file ends in binary data (a NUL byte at byte %1 of %2); it is damaged or incomplete</source>
+        <translation>文件末尾是二进制数据（第 %1 字节为 NUL，共 %2）；文件已损坏或不完整</translation>
+    </message>
+    <message>
+        <source>the last line of the file is longer than %1; the file is damaged or not a BVH file</source>
+        <translation>文件最后一行超过 %1；文件已损坏或不是 BVH 文件</translation>
     </message>
 </context>
 <context>
@@ -1378,6 +1410,14 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <source>PPCA at %1 s: the next frames fit the model of the clip so far badly; Mahalanobis distance rose %2 over its valley (%3× the required rise)</source>
         <translation>%1 秒处的 PPCA：后续帧与当前运动片段的模型拟合较差；马氏距离比其谷值上升了 %2（为所需升幅的 %3 倍）</translation>
     </message>
+    <message>
+        <source>PCA-SVD at %1 s: the projection error of the clip&apos;s low-dimensional fit grows faster than before, %2 standard deviations above its mean rate (a cut needs %3)</source>
+        <translation>PCA-SVD 于 %1 秒：运动片段低维拟合的投影误差增长加快，比其平均增长率高 %2 个标准差（分割需要 %3）</translation>
+    </message>
+    <message>
+        <source>PCA-SVD (Barbič et al. 2004)</source>
+        <translation>PCA-SVD（Barbič 等，2004）</translation>
+    </message>
 </context>
 <context>
     <name>Evaluation</name>
@@ -1442,6 +1482,21 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>The motion has %1 channels per frame but the skeleton needs %2.</source>
         <translation>运动数据每帧有 %1 个通道，但骨架需要 %2 个。</translation>
+    </message>
+</context>
+<context>
+    <name>GlSupport</name>
+    <message>
+        <source>no OpenGL 3.3 context could be created on the “%1” display platform</source>
+        <translation>无法在“%1”显示平台上创建 OpenGL 3.3 上下文</translation>
+    </message>
+    <message>
+        <source>the OpenGL context cannot be used on the “%1” display platform</source>
+        <translation>无法在“%1”显示平台上使用 OpenGL 上下文</translation>
+    </message>
+    <message>
+        <source>OpenGL %1.%2 is available, the 3D view needs 3.3</source>
+        <translation>可用的是 OpenGL %1.%2，三维视图需要 3.3</translation>
     </message>
 </context>
 <context>
@@ -1618,6 +1673,30 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>the file was written by a newer MocapCut (format version %1); it is left untouched.</source>
         <translation>该文件由更新版本的 MocapCut（格式版本 %1）写入；未作任何改动。</translation>
+    </message>
+    <message>
+        <source>the disk is full: the project needs %1 and only %2 are free on %3. Free some space or save the project on another disk.</source>
+        <translation>磁盘已满：项目需要 %1，而 %3 上只剩 %2 可用。请释放空间，或将项目保存到其他磁盘。</translation>
+    </message>
+    <message>
+        <source>the folder %1 is on a read-only disk; save the project somewhere else.</source>
+        <translation>文件夹 %1 位于只读磁盘上；请将项目保存到其他位置。</translation>
+    </message>
+    <message>
+        <source>the folder %1 does not exist.</source>
+        <translation>文件夹 %1 不存在。</translation>
+    </message>
+    <message>
+        <source>%1 is a folder, not a file.</source>
+        <translation>%1 是文件夹，不是文件。</translation>
+    </message>
+    <message>
+        <source>permission denied: you may not write in the folder %1; save the project somewhere else.</source>
+        <translation>权限不足：不能写入文件夹 %1；请将项目保存到其他位置。</translation>
+    </message>
+    <message>
+        <source>the file could not be written (%1).</source>
+        <translation>无法写入文件（%1）。</translation>
     </message>
 </context>
 <context>
@@ -2179,6 +2258,14 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <source>Find Similar Motions</source>
         <translation>查找相似运动</translation>
     </message>
+    <message>
+        <source>The 3D view is not available: %1.
+
+The signal chart, the clips and playback work as usual.</source>
+        <translation>三维视图不可用：%1。
+
+特征信号图、运动片段和播放功能照常可用。</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MainWindowActions</name>
@@ -2393,12 +2480,12 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <translation>拖动分割点时吸附到滤波后信号的极值点(&amp;S)</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;MocapCut %1&lt;/h3&gt;&lt;p&gt;Interactive segmentation of motion-capture takes, after Xiao, Zhuang &amp;amp; Wu, &lt;i&gt;Feature Visualization and Interactive Segmentation of 3D Human Motion&lt;/i&gt;, Journal of Software 19(8), 2008.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3), used under the GNU LGPL v3; Qt Charts under the GNU GPL v3; Eigen under the MPL 2.0.&lt;/p&gt;&lt;p&gt;The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;MocapCut %1&lt;/h3&gt;&lt;p&gt;动作捕捉运动序列的交互式分割工具，方法源自肖俊、庄越挺、吴飞：&lt;i&gt;三维人体运动特征可视化与交互式运动分割&lt;/i&gt;，软件学报 19(8)，2008。&lt;/p&gt;&lt;p&gt;基于 Qt %2 构建（运行于 Qt %3），依据 GNU LGPL v3 使用；Qt Charts 依据 GNU GPL v3；Eigen 依据 MPL 2.0。&lt;/p&gt;&lt;p&gt;本项目使用的数据来自 mocap.cs.cmu.edu。该数据库由 NSF EIA-0196217 资助建立。&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>About MocapCut</source>
         <translation>关于 MocapCut</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;MocapCut %1&lt;/h3&gt;&lt;p&gt;Build %4 (%5), compiled with %6.&lt;/p&gt;&lt;p&gt;Interactive segmentation of motion-capture takes, after Xiao, Zhuang &amp;amp; Wu, &lt;i&gt;Feature Visualization and Interactive Segmentation of 3D Human Motion&lt;/i&gt;, Journal of Software 19(8), 2008.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3), used under the GNU LGPL v3; Qt Charts under the GNU GPL v3; Eigen under the MPL 2.0.&lt;/p&gt;&lt;p&gt;The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;MocapCut %1&lt;/h3&gt;&lt;p&gt;构建版本 %4（%5），编译器 %6。&lt;/p&gt;&lt;p&gt;动作捕捉运动序列的交互式分割工具，方法源自肖俊、庄越挺、吴飞：&lt;i&gt;三维人体运动特征可视化与交互式运动分割&lt;/i&gt;，软件学报 19(8)，2008。&lt;/p&gt;&lt;p&gt;基于 Qt %2 构建（运行于 Qt %3），依据 GNU LGPL v3 使用；Qt Charts 依据 GNU GPL v3；Eigen 依据 MPL 2.0。&lt;/p&gt;&lt;p&gt;本项目使用的数据来自 mocap.cs.cmu.edu。该数据库由 NSF EIA-0196217 资助建立。&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -2485,6 +2572,14 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <source>%1 %2</source>
         <translation>%1 %2</translation>
     </message>
+    <message>
+        <source>Selected frames %1–%2 (%3 s)</source>
+        <translation>已选择第 %1–%2 帧（%3 秒）</translation>
+    </message>
+    <message>
+        <source>Find &amp;Similar Motions (Frames %1–%2)</source>
+        <translation>查找相似运动（第 %1–%2 帧）(&amp;S)</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::SignalChartPanel</name>
@@ -2493,8 +2588,8 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <translation>&lt;span style=&apos;color:#f2b13a&apos;&gt;┆&lt;/span&gt; 候选 &amp;nbsp; &lt;span style=&apos;color:#eef0f3&apos;&gt;│&lt;/span&gt; 已确认 &amp;nbsp; &lt;span style=&apos;color:#ff4f4f&apos;&gt;▼&lt;/span&gt; 播放头 &amp;nbsp;&amp;nbsp;</translation>
     </message>
     <message>
-        <source>Drag a cut to move it (Shift: no snapping, Esc: cancel), double click to insert, Del to delete, Enter to confirm, Ctrl+←/→ to jump between cuts; wheel zooms, dragging the background pans</source>
-        <translation>拖动分割点可移动它（Shift：不吸附，Esc：取消），双击插入，Del 删除，Enter 确认，Ctrl+←/→ 在分割点之间跳转；滚轮缩放，拖动背景平移</translation>
+        <source>Drag a cut to move it (Shift: no snapping, Esc: cancel), double click to insert, Del to delete, Enter to confirm, Ctrl+←/→ to jump between cuts; wheel zooms, dragging the background pans, Shift+dragging it selects a range (right click it to find similar motions)</source>
+        <translation>拖动分割点可移动它（Shift：不吸附，Esc：取消），双击插入，Del 删除，Enter 确认，Ctrl+←/→ 在分割点之间跳转；滚轮缩放，拖动背景平移，按住 Shift 拖动背景选择范围（右键单击该范围可查找相似运动）</translation>
     </message>
 </context>
 <context>
@@ -2586,10 +2681,6 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         </translation>
     </message>
     <message>
-        <source>Query: %1, frames %2–%3</source>
-        <translation>查询：%1，第 %2–%3 帧</translation>
-    </message>
-    <message>
         <source>Select a clip or a range, then press Find similar.</source>
         <translation>请选择一个运动片段或一个范围，然后单击“查找相似”。</translation>
     </message>
@@ -2620,6 +2711,16 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>Accept checked</source>
         <translation>接受勾选的建议</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1–%2 (%n cycle(s))</source>
+        <translation>
+            <numerusform>%1–%2（%n 个周期）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Query: %1, frames %2–%3 (%4 s)</source>
+        <translation>查询：%1，第 %2–%3 帧（%4 秒）</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,6 @@
 #include "bvhsamples.h"
 #include "io/takereader.h"
+#include "timelimits.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -385,7 +386,7 @@ private slots:
         QElapsedTimer timer;
         timer.start();
         const Take take = mustLoad(text);
-        QVERIFY(timer.elapsed() < 2000);
+        QVERIFY(timer.elapsed() < mocapcut::testing::timeLimitMs(2000));
         QCOMPARE(take.motion.frameCount(), 524);
         QVERIFY(take.motion.data().capacity() < size_t(2 * 524 * 96) + 8192);
         QCOMPARE(take.warnings.size(), 1);

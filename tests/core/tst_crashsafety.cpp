@@ -395,7 +395,9 @@ void TestCrashSafety::killedWhileSavingLeavesOldOrNewVersion()
           "generation %lld on disk; %lld ms",
           kills, midWrite, afterCommit, static_cast<long long>(generation), static_cast<long long>(clock.elapsed()));
     QVERIFY(generation > kills / 2); // the children did save
-    QVERIFY2(midWrite * 2 > kills, qPrintable(QStringLiteral("only %1 of %2 kills landed mid-write").arg(midWrite).arg(kills)));
+    // 58-60 of 60 on an idle machine; a loaded one (CI neighbours, ASan) delays some kills past
+    // the commit. A third mid-write still proves the test hits the write, without flaking.
+    QVERIFY2(midWrite * 3 > kills, qPrintable(QStringLiteral("only %1 of %2 kills landed mid-write").arg(midWrite).arg(kills)));
 }
 
 void TestCrashSafety::recoveryAfterKilledSessionRestoresEdits()

@@ -26,6 +26,7 @@
 #include <QtTest>
 
 #include <unistd.h>
+#include "timelimits.h"
 
 using namespace mocapcut;
 
@@ -290,7 +291,7 @@ private slots:
             QVERIFY2(error.message.contains(expected), qPrintable(error.message));
             QCOMPARE(error.line, line);
         }
-        QVERIFY2(ms < 1000, qPrintable(QStringLiteral("%1 took %2 ms").arg(name).arg(ms)));
+        QVERIFY2(ms < mocapcut::testing::timeLimitMs(1000), qPrintable(QStringLiteral("%1 took %2 ms").arg(name).arg(ms)));
     }
 
     /**

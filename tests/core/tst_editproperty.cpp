@@ -6,6 +6,7 @@
 #include "document/motiondocument.h"
 #include "documenttesthelpers.h"
 #include "io/projectloader.h"
+#include "timelimits.h"
 
 #include <QElapsedTimer>
 #include <QRandomGenerator>
@@ -255,7 +256,7 @@ private slots:
         doc.undoStack()->undo();
         QCOMPARE(doc.cutCount(), 9999);
         qInfo("10k inserts + 5k range removal + undo: %lld ms", timer.elapsed());
-        QVERIFY(timer.elapsed() < 10000);
+        QVERIFY(timer.elapsed() < mocapcut::testing::timeLimitMs(10000));
     }
 };
 

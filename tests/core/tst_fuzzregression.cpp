@@ -18,6 +18,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QtTest>
+#include "timelimits.h"
 
 using FuzzEntry = int (*)(const uint8_t *, size_t);
 
@@ -103,7 +104,7 @@ void TestFuzzRegression::replay()
     std::memcpy(exact.get(), input.constData(), size_t(input.size()));
     QCOMPARE(entries[target](exact.get(), size_t(input.size())), 0);
     // libFuzzer's default -timeout is 1200 s; we hold the readers to far less.
-    QVERIFY2(timer.elapsed() < 5000, qPrintable(QStringLiteral("took %1 ms").arg(timer.elapsed())));
+    QVERIFY2(timer.elapsed() < mocapcut::testing::timeLimitMs(5000), qPrintable(QStringLiteral("took %1 ms").arg(timer.elapsed())));
 }
 
 void TestFuzzRegression::corporaAreThere()

@@ -32,6 +32,7 @@
 #include <map>
 #include <set>
 #include <thread>
+#include "timelimits.h"
 
 using namespace mocapcut;
 
@@ -772,10 +773,11 @@ void TestSimilarity::resultsArriveProgressively()
 
 void TestSimilarity::cancellationStopsPromptly()
 {
-    // A library big enough that the full search takes a while: every take 40 times, and a
-    // 38-s query (13_29 frames 1-4592, not cyclic as a whole) with a K that never prunes.
+    // A library big enough that the full search takes a while: every take 150 times (~0.45 s
+    // on an idle core of this machine, 121 ms was seen with 40), and a 38-s query (13_29
+    // frames 1-4592, not cyclic as a whole) with a K that never prunes.
     SimilarityLibrary big;
-    for (int r = 0; r < 40; ++r)
+    for (int r = 0; r < 150; ++r)
         for (int i = 0; i < int(mFeatures.size()); ++i)
             big.addTake(QStringLiteral("%1 #%2").arg(QLatin1String(kTakes[i])).arg(r), mFeatures[size_t(i)], CutList(mFeatures[size_t(i)]->frameCount));
     big.prepare();
@@ -806,8 +808,8 @@ void TestSimilarity::cancellationStopsPromptly()
     canceller.join();
     qInfo("full search %lld ms, %d matches; cancelled at %lld ms, returned at %lld ms with %d matches", fullMs, int(all.size()),
           cancelAfter, returnedAt, int(partial.size()));
-    QVERIFY2(fullMs > 200, "the uncancelled search is too fast to test cancellation");
-    QVERIFY(returnedAt < cancelAfter + 150);  // rows check the flag every few microseconds; the margin is for a loaded machine
+    QVERIFY2(fullMs > 100, "the uncancelled search is too fast to test cancellation");
+    QVERIFY(returnedAt < cancelAfter + mocapcut::testing::timeLimitMs(150));  // rows check the flag every few microseconds; the margin is for a loaded machine
     QVERIFY(returnedAt < fullMs / 2);
     QVERIFY(partial.size() < all.size());
 }

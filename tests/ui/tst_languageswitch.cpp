@@ -16,6 +16,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QGuiApplication>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QStandardPaths>
@@ -41,6 +42,7 @@ bool hasEnglishWords(QString s)
     static const QRegularExpression tags(QStringLiteral("<[^>]*>"));
     s.remove(tags);
     s.remove(ignore);
+    s.remove(QGuiApplication::platformName()); // "offscreen", "xcb": a name, quoted in the no-OpenGL note
     static const QRegularExpression word(QStringLiteral("[A-Za-z]{2,}"));
     return word.match(s).hasMatch();
 }

@@ -15,6 +15,7 @@
 #include <QSignalSpy>
 #include <QTreeWidget>
 #include <QtTest>
+#include "timelimits.h"
 
 using namespace mocapcut;
 
@@ -135,7 +136,7 @@ void TestSimilarityPanel::cancelStops()
     t.start();
     QTest::mouseClick(cancel, Qt::LeftButton);
     QVERIFY(waitIdle(panel));
-    QVERIFY2(t.elapsed() < 2000, qPrintable(QString::number(t.elapsed())));
+    QVERIFY2(t.elapsed() < mocapcut::testing::timeLimitMs(2000), qPrintable(QString::number(t.elapsed())));
     QVERIFY(!cancel->isEnabled());
 }
 

@@ -97,6 +97,7 @@ TransportBar::TransportBar(PlaybackController *controller, QWidget *parent)
     mFrameTotal->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
     layout->addWidget(mTime);
     layout->addStretch(1);
+    layout->addSpacing(12);
     mSpeedLabel = new QLabel(this);
     layout->addWidget(mSpeedLabel);
     mSpeed = new QDoubleSpinBox(this);
