@@ -161,8 +161,8 @@
     <message numerus="yes">
         <source>Accept %n suggested label(s)</source>
         <translation>
-            <numerusform>Accept %n suggested label(s)</numerusform>
-            <numerusform>Accept %n suggested label(s)</numerusform>
+            <numerusform>Accept %n suggested label</numerusform>
+            <numerusform>Accept %n suggested labels</numerusform>
         </translation>
     </message>
 </context>
@@ -252,8 +252,8 @@
     <message numerus="yes">
         <source>Imported %n true cut(s) for %1.</source>
         <translation>
-            <numerusform>Imported %n true cut(s) for %1.</numerusform>
-            <numerusform>Imported %n true cut(s) for %1.</numerusform>
+            <numerusform>Imported %n true cut for %1.</numerusform>
+            <numerusform>Imported %n true cuts for %1.</numerusform>
         </translation>
     </message>
 </context>
@@ -262,8 +262,8 @@
     <message numerus="yes">
         <source>%1: %n true cut(s)</source>
         <translation>
-            <numerusform>%1: %n true cut(s)</numerusform>
-            <numerusform>%1: %n true cut(s)</numerusform>
+            <numerusform>%1: %n true cut</numerusform>
+            <numerusform>%1: %n true cuts</numerusform>
         </translation>
     </message>
 </context>
@@ -314,8 +314,8 @@
     <message numerus="yes">
         <source>Accepted %n suggested label(s).</source>
         <translation>
-            <numerusform>Accepted %n suggested label(s).</numerusform>
-            <numerusform>Accepted %n suggested label(s).</numerusform>
+            <numerusform>Accepted %n suggested label.</numerusform>
+            <numerusform>Accepted %n suggested labels.</numerusform>
         </translation>
     </message>
     <message numerus="yes">

@@ -2060,10 +2060,6 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
 <context>
     <name>mocapcut::GroundTruthPanel</name>
     <message>
-        <source>%1 (%2 deletes, %3 inserts, %4 drags)</source>
-        <translation>%1（删除 %2 次，插入 %3 次，拖动 %4 次）</translation>
-    </message>
-    <message>
         <source>No take.</source>
         <translation>没有运动序列。</translation>
     </message>
@@ -2118,16 +2114,22 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <translation>F1</translation>
     </message>
     <message>
-        <source>Mean offset</source>
+        <source>±%1 s</source>
+        <translation>±%1 秒</translation>
+    </message>
+    <message>
+        <source>%1 (delete %2, insert %3, drag %4)</source>
+        <translation>%1（删除 %2 次，插入 %3 次，拖动 %4 次）</translation>
+    </message>
+    <message>
+        <source>Mean
+offset</source>
         <translation>平均偏移</translation>
     </message>
     <message>
-        <source>Matched / cuts / true</source>
+        <source>Matched /
+cuts / true</source>
         <translation>匹配 / 分割点 / 真值</translation>
-    </message>
-    <message>
-        <source>±%1 s</source>
-        <translation>±%1 秒</translation>
     </message>
 </context>
 <context>

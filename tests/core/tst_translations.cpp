@@ -332,7 +332,8 @@ void TstTranslations::englishPlurals()
     const QList<TsMessage> en = readTs(QStringLiteral(MOCAPCUT_TS_EN));
     QVERIFY(!en.isEmpty());
     // Only the word counted by %n can be declined; "%2 value(s)" elsewhere has no plural form.
-    static const QRegularExpression nWord(QStringLiteral("%n [\\w-]+\\((s|es)\\)"));
+    // (an adjective may sit between: "%n true cut(s)", "%n suggested label(s)")
+    static const QRegularExpression nWord(QStringLiteral("%n (?:[\\w-]+ )?[\\w-]+\\((s|es)\\)"));
     QStringList problems;
     for (const TsMessage &m : en) {
         if (!m.numerus)

@@ -32,9 +32,13 @@ GroundTruthPanel::GroundTruthPanel(GroundTruthController *controller, QWidget *p
     mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mTable->setSelectionMode(QAbstractItemView::NoSelection);
     mTable->setFocusPolicy(Qt::NoFocus);
-    mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    mTable->horizontalHeader()->setSectionResizeMode(kColumns - 1, QHeaderView::ResizeToContents);
+    // Headers are never cut ("Mean offset" was, in English); all three tolerance rows always show.
+    mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mTable->horizontalHeader()->setStretchLastSection(true);
     mTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    mTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    mTable->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
     for (int r = 0; r < mTable->rowCount(); ++r)
         for (int c = 0; c < kColumns; ++c) {
             auto *item = new QTableWidgetItem;
@@ -109,7 +113,8 @@ void GroundTruthPanel::refresh()
 
 QString GroundTruthPanel::editText(const EditCount &e) const
 {
-    return tr("%1 (%2 deletes, %3 inserts, %4 drags)").arg(e.total()).arg(e.deletes).arg(e.inserts).arg(e.drags);
+    // Verbs, not counted nouns: "1 inserts" would need a plural per number.
+    return tr("%1 (delete %2, insert %3, drag %4)").arg(e.total()).arg(e.deletes).arg(e.inserts).arg(e.drags);
 }
 
 void GroundTruthPanel::showScores()
@@ -146,8 +151,8 @@ void GroundTruthPanel::showScores()
 
 void GroundTruthPanel::retranslateUi()
 {
-    mTable->setHorizontalHeaderLabels({tr("Precision"), tr("Recall"), tr("F1"), tr("Mean offset"),
-                                       tr("Matched / cuts / true")});
+    mTable->setHorizontalHeaderLabels({tr("Precision"), tr("Recall"), tr("F1"), tr("Mean\noffset"),
+                                       tr("Matched /\ncuts / true")}); // two lines: fits the dock in English
     QStringList rows;
     for (const double tol : kEvaluationTolerances)
         rows << tr("\u00b1%1 s").arg(tol);
