@@ -1698,6 +1698,10 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <source>the file could not be written (%1).</source>
         <translation>无法写入文件（%1）。</translation>
     </message>
+    <message>
+        <source>Cannot save %1: another program changed the file after it was opened here. Saving would overwrite those changes; use Save As to keep both.</source>
+        <translation>无法保存 %1：此文件在这里打开之后已被其他程序修改。保存会覆盖那些修改；请使用“另存为”以保留两者。</translation>
+    </message>
 </context>
 <context>
     <name>QProgressDialog</name>

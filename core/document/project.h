@@ -27,6 +27,19 @@ public:
     const QString &path() const { return mPath; }
     void setPath(const QString &path);
 
+    /**
+     * Size and modification time of the project file when this session last read or
+     * wrote it; saving over a file that another program changed since is refused
+     * (saveProject()), so nobody's work is silently overwritten. Empty = not known.
+     */
+    struct DiskStamp {
+        qint64 size = -1;
+        qint64 modifiedMs = -1;
+        bool operator==(const DiskStamp &o) const { return size == o.size && modifiedMs == o.modifiedMs; }
+    };
+    const DiskStamp &diskStamp() const { return mDiskStamp; }
+    void setDiskStamp(const DiskStamp &stamp) { mDiskStamp = stamp; }
+
     int takeCount() const { return static_cast<int>(mTakes.size()); }
     MotionDocument *take(int index) const { return mTakes.value(index); }
     const QList<MotionDocument *> &takes() const { return mTakes; }
@@ -71,6 +84,7 @@ private:
     void updateModified();
 
     QString mPath;
+    DiskStamp mDiskStamp;
     QList<MotionDocument *> mTakes;
     QUndoGroup mUndoGroup;
     QStringList mExtraLabels;

@@ -3,6 +3,7 @@
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
 #include "document/project.h"
+#include "projectwriter.h"
 #include "sha256.h"
 #include "takereader.h"
 
@@ -185,6 +186,7 @@ void applyLoadedProject(Project &project, LoadedProject loaded, bool markClean)
         project.addTake(std::move(t));
     project.setExtraLabels(loaded.data.extraLabels);
     project.setPath(loaded.path);
+    project.setDiskStamp(diskStampOf(loaded.path));
     // A migrated file is not modified by opening it: saving will write the current version.
     if (markClean)
         project.markSaved();

@@ -5,6 +5,7 @@
 #include "projectreader.h"
 
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -178,12 +179,34 @@ bool ProjectWriter::writeFile(const Project &project, const QString &path, QStri
     return true;
 }
 
-bool saveProject(Project &project, const QString &path, QString *error)
+Project::DiskStamp diskStampOf(const QString &path)
+{
+    const QFileInfo info(path);
+    if (!info.exists())
+        return {};
+    return {info.size(), info.lastModified().toMSecsSinceEpoch()};
+}
+
+bool saveProject(Project &project, const QString &path, QString *error, bool overwriteChanged)
 {
     const QString abs = QFileInfo(path).absoluteFilePath();
+    // Saving to the file this session opened, which another program (or another MocapCut)
+    // rewrote meanwhile: refuse rather than silently replace that work. Save As (a new name,
+    // or a confirmed overwrite) passes overwriteChanged.
+    const Project::DiskStamp recorded = project.diskStamp();
+    if (!overwriteChanged && abs == project.path() && recorded.size >= 0 && QFileInfo::exists(abs)
+        && !(diskStampOf(abs) == recorded)) {
+        if (error)
+            *error = QCoreApplication::translate("ProjectWriter",
+                                                 "Cannot save %1: another program changed the file after it was opened here. "
+                                                 "Saving would overwrite those changes; use Save As to keep both.")
+                         .arg(QDir::toNativeSeparators(abs));
+        return false;
+    }
     if (!ProjectWriter::writeFile(project, abs, error))
         return false;
     project.setPath(abs);
+    project.setDiskStamp(diskStampOf(abs));
     project.markSaved();
     return true;
 }

@@ -1,11 +1,12 @@
 #pragma once
 
+#include "document/project.h"
+
 #include <QJsonObject>
 #include <QString>
 
 namespace mocapcut {
 
-class Project;
 class MotionDocument;
 
 /** Writes project files (current format version, see projectformat.h). */
@@ -31,6 +32,12 @@ public:
  * Saves project to path and, only when the file was committed, marks every take
  * clean and sets the project's path. On failure the project stays modified.
  */
-bool saveProject(Project &project, const QString &path, QString *error);
+bool saveProject(Project &project, const QString &path, QString *error, bool overwriteChanged = false);
+
+/**
+ * The stamp of the file at path now (size, modification time), or an empty stamp when
+ * it does not exist. Recorded after a load and after a save.
+ */
+Project::DiskStamp diskStampOf(const QString &path);
 
 } // namespace mocapcut

@@ -531,6 +531,59 @@ private slots:
             kept += c.frame < t.take.motion.frameCount() ? 1 : 0;
         QCOMPARE(t.cuts.cutCount(), kept);
     }
+
+    void projectFileReplacedWhileOpen()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString take = dir.filePath(QStringLiteral("take.bvh"));
+        QVERIFY(QFile::copy(dataFile(QStringLiteral("cmu/bvh/13_29.bvh")), take));
+        const QString path = dir.filePath(QStringLiteral("p.mocapcut"));
+        {
+            Project p;
+            QVERIFY(makeProject(p, take, 100));
+            QString why;
+            QVERIFY2(saveProject(p, path, &why), qPrintable(why));
+        }
+        LoadedProject loaded;
+        LoadError error;
+        QVERIFY(loadProject(path, loaded, error));
+        Project project;
+        applyLoadedProject(project, std::move(loaded));
+        // Saving an unchanged file twice is fine (the stamp follows our own saves).
+        QVERIFY(project.take(0)->insertCut(150).ok());
+        QString why;
+        QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        QVERIFY(project.take(0)->insertCut(250).ok());
+        QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        QVERIFY(project.take(0)->insertCut(350).ok());
+        QVERIFY(project.isModified());
+
+        // Another program (a colleague's MocapCut, a sync tool) rewrites the project file.
+        QFile other(path);
+        QVERIFY(other.open(QIODevice::ReadOnly));
+        QByteArray theirs = other.readAll();
+        other.close();
+        theirs.replace("\"name\"", "\"name\" ");
+        QVERIFY(other.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        QCOMPARE(other.write(theirs), qint64(theirs.size()));
+        other.close();
+
+        // Save refuses with a specific, translated message; their file and our edits both survive.
+        QVERIFY(!saveProject(project, path, &why));
+        qInfo("%s", qPrintable(why));
+        QVERIFY2(why.startsWith(QChar(0x27e6)), qPrintable(why));
+        QVERIFY2(why.contains(QDir::toNativeSeparators(path)) && why.contains(QStringLiteral("another program")), qPrintable(why));
+        QVERIFY(project.isModified());
+        QVERIFY(other.open(QIODevice::ReadOnly));
+        QCOMPARE(other.readAll(), theirs);
+        other.close();
+        // Save As elsewhere works; a confirmed overwrite (Save As onto the same name) works too.
+        QVERIFY2(saveProject(project, dir.filePath(QStringLiteral("mine.mocapcut")), &why), qPrintable(why));
+        QVERIFY(project.take(0)->insertCut(450).ok());
+        QVERIFY2(saveProject(project, path, &why, true), qPrintable(why));
+        QVERIFY(!project.isModified());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestDiskErrors)

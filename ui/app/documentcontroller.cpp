@@ -237,13 +237,13 @@ bool DocumentController::saveAs()
     QString file = path;
     if (QFileInfo(file).suffix().isEmpty())
         file += QLatin1Char('.') + ProjectFormat::suffix();
-    return saveTo(file);
+    return saveTo(file, true); // the file dialog asked before replacing an existing file
 }
 
-bool DocumentController::saveTo(const QString &path)
+bool DocumentController::saveTo(const QString &path, bool overwriteChanged)
 {
     QString error;
-    if (!saveProject(*mProject, path, &error)) {
+    if (!saveProject(*mProject, path, &error, overwriteChanged)) {
         showError(tr("Cannot Save Project"), error);
         return false;
     }

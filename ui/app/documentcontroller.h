@@ -81,7 +81,8 @@ signals:
 private:
     void addRecent(const QString &path);
     void showError(const QString &title, const QString &message);
-    bool saveTo(const QString &path);
+    /** overwriteChanged: the user confirmed replacing the file (Save As), even if another program changed it. */
+    bool saveTo(const QString &path, bool overwriteChanged = false);
     QString askExportFolder();
 
     QWidget *mDialogParent;
