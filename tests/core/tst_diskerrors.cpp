@@ -116,6 +116,22 @@ bool makeProject(Project &project, const QString &take, int spacing)
 class TestDiskErrors : public QObject {
     Q_OBJECT
 private:
+    /** Copies 13_29 to take, saves a project of it at path, and opens that file into project (no warnings). */
+    void openSavedProject(const QString &take, const QString &path, Project &project)
+    {
+        QVERIFY(QFile::copy(dataFile(QStringLiteral("cmu/bvh/13_29.bvh")), take));
+        {
+            Project p;
+            QVERIFY(makeProject(p, take, 100));
+            QString why;
+            QVERIFY2(saveProject(p, path, &why), qPrintable(why));
+        }
+        LoadedProject loaded;
+        LoadError error;
+        QVERIFY(loadProject(path, loaded, error));
+        QVERIFY(loaded.warnings.isEmpty());
+        applyLoadedProject(project, std::move(loaded));
+    }
     MarkingTranslator mTranslator;
 
     /** The common postconditions of a refused save. */
@@ -485,20 +501,12 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const QString take = dir.filePath(QStringLiteral("take.bvh"));
-        QVERIFY(QFile::copy(dataFile(QStringLiteral("cmu/bvh/13_29.bvh")), take));
         const QString path = dir.filePath(QStringLiteral("p.mocapcut"));
-        {
-            Project p;
-            QVERIFY(makeProject(p, take, 100));
-            QString why;
-            QVERIFY2(saveProject(p, path, &why), qPrintable(why));
-        }
-        LoadedProject loaded;
-        LoadError error;
-        QVERIFY(loadProject(path, loaded, error));
-        QVERIFY(loaded.warnings.isEmpty());
         Project project;
-        applyLoadedProject(project, std::move(loaded));
+        openSavedProject(take, path, project);
+        if (QTest::currentTestFailed())
+            return;
+        LoadError error;
         QVERIFY(project.take(0)->insertCut(150).ok());
         const int cutsBefore = project.take(0)->cutList().cutCount();
 
@@ -537,19 +545,12 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const QString take = dir.filePath(QStringLiteral("take.bvh"));
-        QVERIFY(QFile::copy(dataFile(QStringLiteral("cmu/bvh/13_29.bvh")), take));
         const QString path = dir.filePath(QStringLiteral("p.mocapcut"));
-        {
-            Project p;
-            QVERIFY(makeProject(p, take, 100));
-            QString why;
-            QVERIFY2(saveProject(p, path, &why), qPrintable(why));
-        }
-        LoadedProject loaded;
-        LoadError error;
-        QVERIFY(loadProject(path, loaded, error));
         Project project;
-        applyLoadedProject(project, std::move(loaded));
+        openSavedProject(take, path, project);
+        if (QTest::currentTestFailed())
+            return;
+        LoadError error;
         // Saving an unchanged file twice is fine (the stamp follows our own saves).
         QVERIFY(project.take(0)->insertCut(150).ok());
         QString why;
