@@ -550,7 +550,6 @@ private slots:
         openSavedProject(take, path, project);
         if (QTest::currentTestFailed())
             return;
-        LoadError error;
         // Saving an unchanged file twice is fine (the stamp follows our own saves).
         QVERIFY(project.take(0)->insertCut(150).ok());
         QString why;
