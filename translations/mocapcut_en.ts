@@ -120,6 +120,13 @@
             <numerusform>%n clips written to %1</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1, %n setting(s) (%2); in-sample at %3: P %4 %, R %5 %, F1 %6 %</source>
+        <translation>
+            <numerusform>%1, %n setting (%2); in-sample at %3: P %4 %, R %5 %, F1 %6 %</numerusform>
+            <numerusform>%1, %n settings (%2); in-sample at %3: P %4 %, R %5 %, F1 %6 %</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>Commands</name>

@@ -1229,6 +1229,80 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <source>%1: true cuts and candidates (tolerance ±%2 s)</source>
         <translation>%1：真实分割点与候选分割点（容差 ±%2 秒）</translation>
     </message>
+    <message>
+        <source>Leave-one-take-out: for each take, choose the sensitivity on the other takes and score it on this one (at --tol, default 0.5 s).</source>
+        <translation>留一运动序列交叉验证：对每个运动序列，在其他运动序列上选择灵敏度，再在该运动序列上评分（容差取 --tol，默认 0.5 秒）。</translation>
+    </message>
+    <message>
+        <source>With --cross-validate: also choose the change-point detector&apos;s internal settings (512 combinations).</source>
+        <translation>与 --cross-validate 一起使用：同时选择变点检测器的内部设置（512 种组合）。</translation>
+    </message>
+    <message>
+        <source>--settings-grid needs --cross-validate</source>
+        <translation>--settings-grid 需要与 --cross-validate 一起使用</translation>
+    </message>
+    <message>
+        <source>--plot cannot be combined with --cross-validate</source>
+        <translation>--plot 不能与 --cross-validate 同时使用</translation>
+    </message>
+    <message>
+        <source>param %1</source>
+        <translation>参数 %1</translation>
+    </message>
+    <message>
+        <source>velocity %1 s, window %2 s x%3, min %4 s, penalty %5 s</source>
+        <translation>速度 %1 秒，窗口 %2 秒 ×%3，最短 %4 秒，惩罚 %5 秒</translation>
+    </message>
+    <message>
+        <source>Leave-one-take-out cross-validation at ±%1 s: for each take, the setting with the best pooled F1 on the other takes is scored on that take.
+</source>
+        <translation>留一运动序列交叉验证（±%1 秒）：对每个运动序列，用在其他运动序列上合并 F1 最高的设置为该运动序列评分。
+</translation>
+    </message>
+    <message>
+        <source>held out</source>
+        <translation>留出序列</translation>
+    </message>
+    <message>
+        <source>train F1 %</source>
+        <translation>训练 F1 %</translation>
+    </message>
+    <message>
+        <source>ties</source>
+        <translation>并列</translation>
+    </message>
+    <message>
+        <source>ties: match/det</source>
+        <translation>并列：匹配/检出</translation>
+    </message>
+    <message>
+        <source>first tied setting</source>
+        <translation>首个并列设置</translation>
+    </message>
+    <message>
+        <source>  held-out, pooled, ties averaged: P %1 %, R %2 %, F1 %3 %; first tied setting: P %4 %, R %5 %, F1 %6 %
+</source>
+        <translation>  留出序列合并（并列取平均）：P %1 %，R %2 %，F1 %3 %；首个并列设置：P %4 %，R %5 %，F1 %6 %
+</translation>
+    </message>
+    <message>
+        <source>--cross-validate needs at least two annotated takes (use --gt-dir)</source>
+        <translation>--cross-validate 至少需要两个有标注的运动序列（请使用 --gt-dir）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %n setting(s) (%2); in-sample at %3: P %4 %, R %5 %, F1 %6 %</source>
+        <translation>
+            <numerusform>%1，%n 个设置（%2）；样本内（%3）：P %4 %，R %5 %，F1 %6 %</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>internal settings</source>
+        <translation>内部设置</translation>
+    </message>
+    <message>
+        <source>sensitivity</source>
+        <translation>灵敏度</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

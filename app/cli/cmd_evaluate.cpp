@@ -4,6 +4,7 @@
 #include "clicommand.h"
 #include "textcolumns.h"
 #include "clitake.h"
+#include "evaluatecrossvalidation.h"
 #include "evaluationplot.h"
 
 #include "analysis/detector.h"
@@ -55,6 +56,8 @@ struct Options {
     double dragTolerance = kDefaultDragToleranceSeconds;
     bool json = false;
     QString plotPath;
+    bool crossValidate = false;
+    bool settingsGrid = false;
 };
 
 struct Job {
@@ -353,6 +356,10 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("plot"),
                                             QCoreApplication::translate("Cli", "Write a chart of the (first) take: signal, true cuts, each detector's candidates (.png)."),
                                             QStringLiteral("FILE")));
+        parser.addOption(QCommandLineOption(QStringLiteral("cross-validate"),
+                                            QCoreApplication::translate("Cli", "Leave-one-take-out: for each take, choose the sensitivity on the other takes and score it on this one (at --tol, default 0.5 s).")));
+        parser.addOption(QCommandLineOption(QStringLiteral("settings-grid"),
+                                            QCoreApplication::translate("Cli", "With --cross-validate: also choose the change-point detector's internal settings (512 combinations).")));
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
@@ -396,6 +403,9 @@ public:
             }
             jobs.push_back(Job{*gt, context.files.first()});
         }
+
+        if (opt.crossValidate)
+            return crossValidate(jobs, opt, exitCode);
 
         std::vector<TakeRun> runs;
         std::map<QString, Pooled> pooled;
@@ -445,6 +455,31 @@ public:
     }
 
 private:
+    /** Reads every annotated take once; a take that cannot be read stops it (the folds would not compare). */
+    static int crossValidate(const std::vector<Job> &jobs, const Options &opt, int exitCode)
+    {
+        std::vector<AnnotatedTake> takes;
+        for (const Job &job : jobs) {
+            if (job.takePath.isEmpty()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: no take %1.bvh or .amc in the take folder\n").arg(job.truth.take));
+                return ExitBadInput;
+            }
+            AnnotatedTake take{job.truth, {}};
+            Take motion;
+            if (!loadTake(job.takePath, motion) || !computeTakeFeatures(job.takePath, motion, take.features))
+                return ExitBadInput;
+            takes.push_back(std::move(take));
+        }
+        CrossValidationRequest request;
+        request.detectors = opt.detectors;
+        request.params = opt.params;
+        request.toleranceSeconds = opt.tolerances.size() == 1 ? opt.tolerances.front() : 0.5;
+        request.settingsGrid = opt.settingsGrid;
+        request.json = opt.json;
+        const int code = runCrossValidation(takes, request);
+        return code != ExitOk ? code : exitCode;
+    }
+
     static int readOptions(const QCommandLineParser &parser, Options &opt)
     {
         const QString method = parser.value(QStringLiteral("method"));
@@ -481,6 +516,12 @@ private:
             return usageError(QCoreApplication::translate("Cli", "--drag-tol must be a number of seconds, not '%1'").arg(parser.value(QStringLiteral("drag-tol"))));
         opt.json = parser.isSet(QStringLiteral("json"));
         opt.plotPath = parser.value(QStringLiteral("plot"));
+        opt.crossValidate = parser.isSet(QStringLiteral("cross-validate"));
+        opt.settingsGrid = parser.isSet(QStringLiteral("settings-grid"));
+        if (opt.settingsGrid && !opt.crossValidate)
+            return usageError(QCoreApplication::translate("Cli", "--settings-grid needs --cross-validate"));
+        if (opt.crossValidate && !opt.plotPath.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "--plot cannot be combined with --cross-validate"));
         return ExitOk;
     }
 };
