@@ -1250,10 +1250,6 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <translation>参数 %1</translation>
     </message>
     <message>
-        <source>velocity %1 s, window %2 s x%3, min %4 s, penalty %5 s</source>
-        <translation>速度 %1 秒，窗口 %2 秒 ×%3，最短 %4 秒，惩罚 %5 秒</translation>
-    </message>
-    <message>
         <source>Leave-one-take-out cross-validation at ±%1 s: for each take, the setting with the best pooled F1 on the other takes is scored on that take.
 </source>
         <translation>留一运动序列交叉验证（±%1 秒）：对每个运动序列，用在其他运动序列上合并 F1 最高的设置为该运动序列评分。
@@ -1302,6 +1298,10 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>sensitivity</source>
         <translation>灵敏度</translation>
+    </message>
+    <message>
+        <source>speed %1 s, window %2 s x%3, min %4 s, penalty %5 s</source>
+        <translation>速率 %1 秒，窗口 %2 秒 ×%3，最短 %4 秒，惩罚 %5 秒</translation>
     </message>
 </context>
 <context>

@@ -59,7 +59,7 @@ std::vector<Setting> sensitivitySettings(const Detector *detector, DetectionPara
 
 /**
  * The change-point detector's internal settings around the shipped ones (the defaults first):
- * velocity weight, embedding window, number of window scales, minimum clip and penalty.
+ * speed weight, embedding window, number of window scales, minimum clip and penalty.
  * 4 x 4 x 2 x 2 x 8 = 512 settings; the grid the defaults were picked from.
  */
 std::vector<Setting> changePointSettings(const DetectionParams &params)
@@ -85,7 +85,7 @@ std::vector<Setting> changePointSettings(const DetectionParams &params)
                     }
     std::vector<Setting> out;
     for (const ChangePointSettings &s : grid)
-        out.push_back({QCoreApplication::translate("Cli", "velocity %1 s, window %2 s x%3, min %4 s, penalty %5 s")
+        out.push_back({QCoreApplication::translate("Cli", "speed %1 s, window %2 s x%3, min %4 s, penalty %5 s")
                            .arg(s.velocitySeconds, 0, 'f', 2)
                            .arg(s.windowSeconds, 0, 'f', 1)
                            .arg(s.windowScales)

@@ -148,15 +148,18 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
         for (int k = 0; k < kLimbBoneCount; ++k)
             x[k] /= (last - first);
     }
-    // Angular velocity by central differences (one-sided at the ends), times velocitySeconds.
+    // Angular velocity by central differences (one-sided at the ends), times velocitySeconds;
+    // its magnitude unless signedVelocity (ChangePointSettings says why).
     for (int j = 0; j < m; ++j) {
         const int jl = std::max(0, j - 1), jr = std::min(m - 1, j + 1);
         const double dt = (jr - jl) * ts;
         double *x = sc.samples.data() + static_cast<size_t>(j) * kDims;
         const double *l = sc.samples.data() + static_cast<size_t>(jl) * kDims;
         const double *r = sc.samples.data() + static_cast<size_t>(jr) * kDims;
-        for (int k = 0; k < kLimbBoneCount; ++k)
-            x[kLimbBoneCount + k] = dt > 0 ? settings.velocitySeconds * (r[k] - l[k]) / dt : 0.0;
+        for (int k = 0; k < kLimbBoneCount; ++k) {
+            const double v = dt > 0 ? settings.velocitySeconds * (r[k] - l[k]) / dt : 0.0;
+            x[kLimbBoneCount + k] = settings.signedVelocity ? v : std::abs(v);
+        }
     }
 
     // Squared distances, the median heuristic for the Gaussian bandwidth, the kernel.

@@ -14,28 +14,37 @@ namespace mocapcut {
  *   so 0.1 s resolution loses nothing; each sample is the mean of its frames
  *   (a box anti-alias filter), and the quadratic cost below stays small.
  * - velocitySeconds 0.3: each sample is the 8 bone angles plus 0.3 s x their
- *   angular velocity, i.e. "where the limbs are" and "where they are going in the
- *   next 0.3 s" weigh alike. Exercise cycles run at 0.5-2 Hz; for a 0.5 Hz cycle the
- *   velocity term is 2 pi 0.5 0.3 = 0.94 x the pose term, so standing still and
+ *   angular speed |d theta / dt|, i.e. "where the limbs are" and "how far they move
+ *   in the next 0.3 s" weigh alike. Exercise cycles run at 0.5-2 Hz; for a 0.5 Hz cycle
+ *   the speed term is up to 2 pi 0.5 0.3 = 0.94 x the pose term, so standing still and
  *   moving slowly through the same poses are different.
+ * - signedVelocity false: the speed, not the signed velocity. In a repeated action
+ *   the signed velocity swings around zero every cycle, so two actions through
+ *   similar poses at different speeds (13_29: twist, arms at 23-25 deg/s, then arm
+ *   circles, 83-106 deg/s) differ only in the spread of that term, which a wide
+ *   Gaussian kernel barely sees; their speeds differ in the mean, which it sees
+ *   first. Measured by leave-one-take-out cross-validation over the 512-setting grid
+ *   (docs/EVALUATION.md): F1 0.80 with the signed velocity, 0.85 with the speed.
  * - windowSeconds 2.5: a sample is represented by the kernel mean embedding of the
  *   2.5 s around it (Gaussian kernel, bandwidth by the median heuristic of the take,
  *   i.e. normalised per take). 2.5 s covers a full cycle of the slowest repeated
  *   actions (>= 0.4 Hz: squats, slow twists), so within one action the embedding
  *   hardly depends on the phase of the cycle and a segment is close to stationary.
  * - minSegmentSeconds 1.5: no clip shorter than one slow cycle.
- * - penaltySeconds 0.3: the cut list minimises sum over clips of
+ * - penaltySeconds 0.35: the cut list minimises sum over clips of
  *   (seconds x spread of the clip's embeddings) + penalty x cuts. A cut between two
- *   clips of a and b seconds pays for itself when ab/(a+b) x MMD^2 > 0.3 s; for two
- *   3 s clips that is MMD^2 > 0.2 (the kernel's MMD^2 lies in [0, 2]): clearly
- *   different pose distributions, not the drift within one exercise.
+ *   clips of a and b seconds pays for itself when ab/(a+b) x MMD^2 > 0.35 s; for two
+ *   3 s clips that is MMD^2 > 0.23 (the kernel's MMD^2 lies in [0, 2]): clearly
+ *   different pose distributions, not the drift within one exercise. 0.35 s is the
+ *   middle of the range (0.3-0.45 s) over which the public annotated takes score the same.
  */
 struct ChangePointSettings {
     double analysisRateHz = 10.0;
     double velocitySeconds = 0.3;
+    bool signedVelocity = false; ///< false: angular speed |d theta / dt| (see above); true: signed velocity
     double windowSeconds = 2.5;
     double minSegmentSeconds = 1.5;
-    double penaltySeconds = 0.3;
+    double penaltySeconds = 0.35;
     /**
      * Number of octave-spaced embedding windows centred (geometrically) on windowSeconds:
      * 1 = windowSeconds only; 3 = windowSeconds / 2, x 1 and x 2, averaged (kernel of the
