@@ -359,6 +359,48 @@ private slots:
         }
     }
 
+    /**
+     * The same real takes at 30 fps (every 4th frame after the T-pose, as a 30 fps export
+     * would hold) give the same change points: every cut within 0.2 s of the 120 fps cut,
+     * and the same pooled score at +-0.5 s. Settings are in seconds, so the frame rate
+     * must not matter.
+     */
+    void realTakesAt30FpsCutAlike()
+    {
+        const ChangePointDetector cp;
+        MatchCounts at120, at30;
+        for (const char *t : {"13_29", "13_30", "14_14"}) {
+            const FeatureSignal &full = cmuTakes().at(QLatin1String(t));
+            FeatureSignal low;
+            low.frameTime = full.frameTime * 4;
+            low.boneMap = full.boneMap;
+            std::vector<int> rows{0};
+            for (int f = 1; f < full.frameCount; f += 4)
+                rows.push_back(f);
+            for (int f : rows) {
+                for (int k = 0; k < kLimbBoneCount; ++k)
+                    low.angles.push_back(full.angle(f, k));
+                low.q.push_back(full.q[static_cast<size_t>(f)]);
+            }
+            low.frameCount = static_cast<int>(rows.size());
+            const CandidateList hi = cp.detect(full, DetectionParams()).candidates;
+            std::vector<int> mapped;
+            for (const Candidate &c : cp.detect(low, DetectionParams()).candidates)
+                mapped.push_back(rows[static_cast<size_t>(c.frame)]);
+            const QString msg = QStringLiteral("%1: 120 fps %2; 30 fps, as 120 fps frames:").arg(QLatin1String(t), framesText(hi))
+                + [&] { QString x; for (int f : mapped) x += QLatin1Char(' ') + QString::number(f); return x; }();
+            QVERIFY2(mapped.size() == hi.size(), qPrintable(msg));
+            for (size_t i = 0; i < hi.size(); ++i)
+                QVERIFY2(std::abs(mapped[i] - hi[i].frame) * full.frameTime <= 0.2 + 1e-9, qPrintable(msg));
+            const auto gt = GroundTruth::readFile(kData + QStringLiteral("/groundtruth/") + QLatin1String(t) + QStringLiteral(".json"));
+            QVERIFY(gt.has_value());
+            at120 += matchCuts(*gt, framesOf(hi), 0.5).counts;
+            at30 += matchCuts(*gt, mapped, 0.5).counts;
+        }
+        QCOMPARE(at30.matched, at120.matched);
+        QCOMPARE(at30.detected, at120.detected);
+    }
+
     /** Long takes are analysed at a lower rate instead of allocating an n^2 kernel. */
     void longTakeIsBounded()
     {
