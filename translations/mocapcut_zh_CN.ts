@@ -1234,10 +1234,6 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <translation>留一运动序列交叉验证：对每个运动序列，在其他运动序列上选择灵敏度，再在该运动序列上评分（容差取 --tol，默认 0.5 秒）。</translation>
     </message>
     <message>
-        <source>With --cross-validate: also choose the change-point detector&apos;s internal settings (512 combinations).</source>
-        <translation>与 --cross-validate 一起使用：同时选择变点检测器的内部设置（512 种组合）。</translation>
-    </message>
-    <message>
         <source>--settings-grid needs --cross-validate</source>
         <translation>--settings-grid 需要与 --cross-validate 一起使用</translation>
     </message>
@@ -1302,6 +1298,14 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>speed %1 s, window %2 s x%3, min %4 s, penalty %5 s</source>
         <translation>速率 %1 秒，窗口 %2 秒 ×%3，最短 %4 秒，惩罚 %5 秒</translation>
+    </message>
+    <message>
+        <source>With --cross-validate: also choose the change-point detector&apos;s internal settings (512 combinations around the defaults).</source>
+        <translation>与 --cross-validate 一起使用：同时选择变点检测器的内部设置（默认值附近的 512 种组合）。</translation>
+    </message>
+    <message>
+        <source>--settings-grid is for the change-point detector (--method changepoint or all)</source>
+        <translation>--settings-grid 仅用于变点检测器（--method changepoint 或 all）</translation>
     </message>
 </context>
 <context>

@@ -359,7 +359,7 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("cross-validate"),
                                             QCoreApplication::translate("Cli", "Leave-one-take-out: for each take, choose the sensitivity on the other takes and score it on this one (at --tol, default 0.5 s).")));
         parser.addOption(QCommandLineOption(QStringLiteral("settings-grid"),
-                                            QCoreApplication::translate("Cli", "With --cross-validate: also choose the change-point detector's internal settings (512 combinations).")));
+                                            QCoreApplication::translate("Cli", "With --cross-validate: also choose the change-point detector's internal settings (512 combinations around the defaults).")));
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
@@ -455,9 +455,14 @@ public:
     }
 
 private:
-    /** Reads every annotated take once; a take that cannot be read stops it (the folds would not compare). */
+    /**
+     * Reads every annotated take once. A ground-truth file or take that cannot be read stops it:
+     * folds over a silently smaller set of takes would not compare with other runs.
+     */
     static int crossValidate(const std::vector<Job> &jobs, const Options &opt, int exitCode)
     {
+        if (exitCode != ExitOk)
+            return exitCode; // the unreadable ground-truth file was reported while reading the folder
         std::vector<AnnotatedTake> takes;
         for (const Job &job : jobs) {
             if (job.takePath.isEmpty()) {
@@ -476,8 +481,7 @@ private:
         request.toleranceSeconds = opt.tolerances.size() == 1 ? opt.tolerances.front() : 0.5;
         request.settingsGrid = opt.settingsGrid;
         request.json = opt.json;
-        const int code = runCrossValidation(takes, request);
-        return code != ExitOk ? code : exitCode;
+        return runCrossValidation(takes, request);
     }
 
     static int readOptions(const QCommandLineParser &parser, Options &opt)

@@ -15,6 +15,7 @@
 #include <QJsonObject>
 #include <QtConcurrent/QtConcurrentMap>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numeric>
@@ -28,6 +29,7 @@ using RunSetting = std::function<std::vector<int>(const FeatureSignal &)>;
 struct Setting {
     QString label;
     RunSetting run;
+    QJsonObject values; ///< the setting's numbers, for --json (the label is translated)
 };
 
 std::vector<int> frames(const CandidateList &candidates)
@@ -52,7 +54,8 @@ std::vector<Setting> sensitivitySettings(const Detector *detector, DetectionPara
         DetectionParams p = params;
         p.param = v;
         out.push_back({QCoreApplication::translate("Cli", "param %1").arg(v, 0, 'f', 2),
-                       [detector, p](const FeatureSignal &f) { return frames(detector->detect(f, p).candidates); }});
+                       [detector, p](const FeatureSignal &f) { return frames(detector->detect(f, p).candidates); },
+                       QJsonObject{{QStringLiteral("param"), v}}});
     }
     return out;
 }
@@ -60,7 +63,8 @@ std::vector<Setting> sensitivitySettings(const Detector *detector, DetectionPara
 /**
  * The change-point detector's internal settings around the shipped ones (the defaults first):
  * speed weight, embedding window, number of window scales, minimum clip and penalty.
- * 4 x 4 x 2 x 2 x 8 = 512 settings; the grid the defaults were picked from.
+ * 4 x 4 x 2 x 2 x 8 = 512 settings, the grid the defaults were picked from; the settings of
+ * --param / --min-gap come first and are a 513th when they are not on the grid.
  */
 std::vector<Setting> changePointSettings(const DetectionParams &params)
 {
@@ -91,7 +95,12 @@ std::vector<Setting> changePointSettings(const DetectionParams &params)
                            .arg(s.windowScales)
                            .arg(s.minSegmentSeconds, 0, 'f', 1)
                            .arg(s.penaltySeconds, 0, 'f', 2),
-                       [s](const FeatureSignal &f) { return frames(ChangePointDetector::detectCuts(f, s)); }});
+                       [s](const FeatureSignal &f) { return frames(ChangePointDetector::detectCuts(f, s)); },
+                       QJsonObject{{QStringLiteral("speedSeconds"), s.velocitySeconds},
+                                   {QStringLiteral("windowSeconds"), s.windowSeconds},
+                                   {QStringLiteral("windowScales"), s.windowScales},
+                                   {QStringLiteral("minSegmentSeconds"), s.minSegmentSeconds},
+                                   {QStringLiteral("penaltySeconds"), s.penaltySeconds}}});
     return out;
 }
 
@@ -138,8 +147,19 @@ struct Report {
     QString method;
     QString grid; ///< "sensitivity" or "settings"
     std::vector<SettingScores> scores;
+    std::vector<QJsonObject> values; ///< per setting, Setting::values
     CrossValidation cv;
 };
+
+Report makeReport(const QString &method, const QString &grid, const std::vector<Setting> &settings,
+                  const std::vector<AnnotatedTake> &takes, double tol)
+{
+    Report r{method, grid, scoreSettings(settings, takes, tol), {}, {}};
+    for (const Setting &s : settings)
+        r.values.push_back(s.values);
+    r.cv = leaveOneTakeOut(r.scores);
+    return r;
+}
 
 QString textReport(const std::vector<Report> &reports, const std::vector<AnnotatedTake> &takes, double tol)
 {
@@ -187,6 +207,7 @@ QJsonObject jsonReport(const std::vector<Report> &reports, const std::vector<Ann
             folds.append(QJsonObject{{QStringLiteral("heldOut"), takes[static_cast<size_t>(f.take)].truth.take},
                                      {QStringLiteral("chosen"), r.scores[static_cast<size_t>(f.chosen)].label},
                                      {QStringLiteral("chosenIndex"), f.chosen},
+                                     {QStringLiteral("chosenValues"), r.values[static_cast<size_t>(f.chosen)]},
                                      {QStringLiteral("tiedSettings"), f.tiedSettings},
                                      {QStringLiteral("tiedMatched"), f.tiedMatched},
                                      {QStringLiteral("tiedDetected"), f.tiedDetected},
@@ -196,6 +217,7 @@ QJsonObject jsonReport(const std::vector<Report> &reports, const std::vector<Ann
                                    {QStringLiteral("grid"), r.grid},
                                    {QStringLiteral("settings"), static_cast<int>(r.scores.size())},
                                    {QStringLiteral("default"), r.scores.front().label},
+                                   {QStringLiteral("defaultValues"), r.values.front()},
                                    {QStringLiteral("inSample"), countsJson(pooled(r.scores.front()))},
                                    {QStringLiteral("folds"), folds},
                                    {QStringLiteral("heldOut"), countsJson(r.cv.heldOut)},
@@ -217,15 +239,14 @@ int runCrossValidation(const std::vector<AnnotatedTake> &takes, const CrossValid
     if (takes.size() < 2)
         return usageError(QCoreApplication::translate("Cli", "--cross-validate needs at least two annotated takes (use --gt-dir)"));
     std::vector<Report> reports;
+    const bool hasChangePoint = std::any_of(request.detectors.begin(), request.detectors.end(),
+                                            [](const Detector *d) { return d->id() == QLatin1String("changepoint"); });
+    if (request.settingsGrid && !hasChangePoint)
+        return usageError(QCoreApplication::translate("Cli", "--settings-grid is for the change-point detector (--method changepoint or all)"));
     for (const Detector *d : request.detectors) {
-        Report r{d->id(), QStringLiteral("sensitivity"), scoreSettings(sensitivitySettings(d, request.params), takes, request.toleranceSeconds), {}};
-        r.cv = leaveOneTakeOut(r.scores);
-        reports.push_back(std::move(r));
-        if (request.settingsGrid && d->id() == QLatin1String("changepoint")) {
-            Report s{d->id(), QStringLiteral("settings"), scoreSettings(changePointSettings(request.params), takes, request.toleranceSeconds), {}};
-            s.cv = leaveOneTakeOut(s.scores);
-            reports.push_back(std::move(s));
-        }
+        reports.push_back(makeReport(d->id(), QStringLiteral("sensitivity"), sensitivitySettings(d, request.params), takes, request.toleranceSeconds));
+        if (request.settingsGrid && d->id() == QLatin1String("changepoint"))
+            reports.push_back(makeReport(d->id(), QStringLiteral("settings"), changePointSettings(request.params), takes, request.toleranceSeconds));
     }
     if (request.json)
         writeOut(QJsonDocument(jsonReport(reports, takes, request.toleranceSeconds)).toJson(QJsonDocument::Indented));

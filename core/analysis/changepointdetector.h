@@ -35,8 +35,8 @@ namespace mocapcut {
  *   (seconds x spread of the clip's embeddings) + penalty x cuts. A cut between two
  *   clips of a and b seconds pays for itself when ab/(a+b) x MMD^2 > 0.35 s; for two
  *   3 s clips that is MMD^2 > 0.23 (the kernel's MMD^2 lies in [0, 2]): clearly
- *   different pose distributions, not the drift within one exercise. 0.35 s is the
- *   middle of the range (0.3-0.45 s) over which the public annotated takes score the same.
+ *   different pose distributions, not the drift within one exercise. 0.35 s is a round
+ *   value inside the range (0.30-0.46 s) over which the public annotated takes score the same.
  */
 struct ChangePointSettings {
     double analysisRateHz = 10.0;

@@ -24,14 +24,17 @@ CrossValidation leaveOneTakeOut(const std::vector<SettingScores> &settings)
             for (size_t t = 0; t < takes && t < settings[s].perTake.size(); ++t)
                 if (t != held)
                     training += settings[s].perTake[t];
-            trainingF1[s] = training.f1();
+            // 2m / (detected + true) in one correctly rounded division: equal fractions give the
+            // same double, so ties are found (2pr / (p + r) can differ in the last bit).
+            const int denominator = training.detected + training.truth;
+            trainingF1[s] = denominator > 0 ? 2.0 * training.matched / denominator : 0.0;
             if (trainingF1[s] > bestF1) {
                 bestF1 = trainingF1[s];
                 fold.chosen = static_cast<int>(s);
                 fold.training = training;
             }
         }
-        // Exact comparison is right here: equal counts give bit-identical F1 values.
+        // Exact comparison is right here (see above).
         for (size_t s = 0; s < settings.size(); ++s)
             if (trainingF1[s] == bestF1) {
                 const MatchCounts h = heldOutOf(settings[s]);

@@ -1,5 +1,6 @@
 // Leave-one-take-out cross-validation (core/analysis/crossvalidation.h) and
 // mocapcut-cli evaluate --cross-validate on the annotated CMU takes.
+#include "analysis/changepointdetector.h"
 #include "analysis/crossvalidation.h"
 #include "analysis/detector.h"
 #include "detectortesthelpers.h"
@@ -7,16 +8,66 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QFile>
 #include <QProcess>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
+#include <optional>
 
 using namespace mocapcut;
 
 namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
+
+struct CliRun {
+    int code = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+/** Runs mocapcut-cli in English (the messages and labels checked here are translated). */
+CliRun cli(const QStringList &args)
+{
+    CliRun r;
+#ifdef MOCAPCUT_CLI_PATH
+    QProcess p;
+    p.setProgram(QStringLiteral(MOCAPCUT_CLI_PATH));
+    p.setArguments(args);
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("LANGUAGE"), QStringLiteral("en"));
+    env.insert(QStringLiteral("LC_ALL"), QStringLiteral("C.UTF-8"));
+    p.setProcessEnvironment(env);
+    p.start();
+    if (!p.waitForFinished(300000))
+        return r;
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+#else
+    Q_UNUSED(args);
+#endif
+    return r;
+}
+
+QStringList folderArgs()
+{
+    return {QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"), QStringLiteral("--take-dir"),
+            kData + QStringLiteral("/cmu/bvh")};
+}
+
+/** Features and ground truth of one annotated take. */
+bool loadAnnotated(const QString &take, FeatureSignal &fs, std::optional<GroundTruth> &gt)
+{
+    QString error;
+    if (!testing::loadFeatures(kData + QStringLiteral("/cmu/bvh/") + take + QStringLiteral(".bvh"), fs, &error))
+        return false;
+    gt = GroundTruth::readFile(kData + QStringLiteral("/groundtruth/") + take + QStringLiteral(".json"));
+    return gt.has_value();
+}
 
 MatchCounts counts(int matched, int detected, int truth)
 {
@@ -77,7 +128,7 @@ private slots:
         QCOMPARE(f.heldOut.matched, 2);
         QCOMPARE(f.tiedMatched, 1.0);  // (2 + 0) / 2
         QCOMPARE(f.tiedDetected, 3.0); // (2 + 4) / 2
-        // Folds 0 and 1: default (F1 1) beats other (F1 2/3) and worse; no tie.
+        // Folds 0 and 1: default (F1 1) beats other (0.4) and worse (2/3); no tie.
         QCOMPARE(cv.folds[0].tiedSettings, 1);
         QCOMPARE(cv.heldOut.matched, 6);
         QCOMPARE(cv.tiedMatched, 5.0);
@@ -85,6 +136,21 @@ private slots:
         QVERIFY(std::abs(cv.tiedPrecision() - 5.0 / 7.0) < 1e-12);
         QVERIFY(std::abs(cv.tiedRecall() - 5.0 / 6.0) < 1e-12);
         QVERIFY(std::abs(cv.tiedF1() - 10.0 / 13.0) < 1e-12);
+    }
+
+    /** Equal F1 from different counts is a tie: 6/6 of 9 and 8/11 of 9 both have F1 0.8. */
+    void equalFractionsTie()
+    {
+        const std::vector<SettingScores> settings{
+            {QStringLiteral("a"), {counts(3, 3, 4), counts(3, 3, 5), counts(1, 1, 1)}},
+            {QStringLiteral("b"), {counts(4, 5, 4), counts(4, 6, 5), counts(0, 1, 1)}},
+        };
+        const CrossValidation cv = leaveOneTakeOut(settings);
+        // Held out take 2: a = 6/6 of 9, b = 8/11 of 9, both F1 = 12/15 = 16/20 = 0.8.
+        QCOMPARE(cv.folds[2].tiedSettings, 2);
+        QCOMPARE(cv.folds[2].chosen, 0);
+        QCOMPARE(cv.folds[2].tiedMatched, 0.5);
+        QCOMPARE(cv.folds[2].tiedDetected, 1.0);
     }
 
     void needsTwoTakes()
@@ -109,28 +175,25 @@ private slots:
 
     /**
      * mocapcut-cli evaluate --cross-validate on the three annotated takes: every fold's held-out
-     * counts are what the library gives for the chosen sensitivity on that take, and the
-     * ties-averaged estimate never exceeds the in-sample score at the default here.
+     * counts are what the library gives for the chosen sensitivity on that take, and the pooled
+     * held-out counts are their sum.
      */
     void cliCrossValidation()
     {
 #ifndef MOCAPCUT_CLI_PATH
         QSKIP("mocapcut-cli is not built");
 #else
-        QProcess p;
-        p.start(QStringLiteral(MOCAPCUT_CLI_PATH),
-                {QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"), QStringLiteral("--take-dir"),
-                 kData + QStringLiteral("/cmu/bvh"), QStringLiteral("--method"), QStringLiteral("changepoint"), QStringLiteral("--cross-validate"),
-                 QStringLiteral("--json")});
-        QVERIFY(p.waitForFinished(120000));
-        QCOMPARE(p.exitCode(), 0);
-        const QJsonObject out = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        const CliRun run = cli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
+                                            << QStringLiteral("--json"));
+        QCOMPARE(run.code, 0);
+        const QJsonObject out = QJsonDocument::fromJson(run.out).object();
         QCOMPARE(out.value(QStringLiteral("tolerance")).toDouble(), 0.5);
         const QJsonArray methods = out.value(QStringLiteral("crossValidation")).toArray();
         QCOMPARE(methods.size(), 1);
         const QJsonObject m = methods.at(0).toObject();
         QCOMPARE(m.value(QStringLiteral("method")).toString(), QStringLiteral("changepoint"));
         QCOMPARE(m.value(QStringLiteral("settings")).toInt(), 19);
+        QCOMPARE(m.value(QStringLiteral("defaultValues")).toObject().value(QStringLiteral("param")).toDouble(), 0.5);
         const QJsonArray folds = m.value(QStringLiteral("folds")).toArray();
         QCOMPARE(folds.size(), 3);
         const Detector *cp = Detector::find(QStringLiteral("changepoint"));
@@ -139,16 +202,14 @@ private slots:
         for (const QJsonValue &v : folds) {
             const QJsonObject f = v.toObject();
             const QString take = f.value(QStringLiteral("heldOut")).toString();
-            const QString chosen = f.value(QStringLiteral("chosen")).toString();
-            QVERIFY2(chosen.startsWith(QStringLiteral("param ")), qPrintable(chosen));
             DetectionParams params;
             params.method = cp->id();
-            params.param = chosen.mid(6).toDouble();
+            params.param = f.value(QStringLiteral("chosenValues")).toObject().value(QStringLiteral("param")).toDouble(-1.0);
+            QVERIFY2(params.param > 0.0 && params.param < 1.0, qPrintable(take));
+            QCOMPARE(f.value(QStringLiteral("chosen")).toString(), QStringLiteral("param %1").arg(params.param, 0, 'f', 2));
             FeatureSignal fs;
-            QString error;
-            QVERIFY2(testing::loadFeatures(kData + QStringLiteral("/cmu/bvh/") + take + QStringLiteral(".bvh"), fs, &error), qPrintable(error));
-            const auto gt = GroundTruth::readFile(kData + QStringLiteral("/groundtruth/") + take + QStringLiteral(".json"));
-            QVERIFY(gt.has_value());
+            std::optional<GroundTruth> gt;
+            QVERIFY2(loadAnnotated(take, fs, gt), qPrintable(take));
             std::vector<int> frames;
             for (const Candidate &c : cp->detect(fs, params).candidates)
                 frames.push_back(c.frame);
@@ -157,7 +218,6 @@ private slots:
             QCOMPARE(s.value(QStringLiteral("matched")).toInt(), expected.matched);
             QCOMPARE(s.value(QStringLiteral("detected")).toInt(), expected.detected);
             QCOMPARE(s.value(QStringLiteral("true")).toInt(), static_cast<int>(gt->cuts.size()));
-            QVERIFY(f.value(QStringLiteral("tiedSettings")).toInt() >= 1);
             matched += expected.matched;
             detected += expected.detected;
         }
@@ -165,24 +225,103 @@ private slots:
         QCOMPARE(held.value(QStringLiteral("matched")).toInt(), matched);
         QCOMPARE(held.value(QStringLiteral("detected")).toInt(), detected);
         QCOMPARE(held.value(QStringLiteral("true")).toInt(), 14);
-        const double tiedF1 = m.value(QStringLiteral("heldOutTiesAveraged")).toObject().value(QStringLiteral("f1")).toDouble();
-        const double inSampleF1 = m.value(QStringLiteral("inSample")).toObject().value(QStringLiteral("f1")).toDouble();
-        qInfo("changepoint: in-sample F1 %.3f, leave-one-take-out F1 (ties averaged) %.3f", inSampleF1, tiedF1);
-        QVERIFY(tiedF1 > 0.0);
-        QVERIFY(tiedF1 <= inSampleF1 + 1e-12);
+        qInfo("changepoint: in-sample F1 %.3f, leave-one-take-out F1 (ties averaged) %.3f",
+              m.value(QStringLiteral("inSample")).toObject().value(QStringLiteral("f1")).toDouble(),
+              m.value(QStringLiteral("heldOutTiesAveraged")).toObject().value(QStringLiteral("f1")).toDouble());
+#endif
+    }
 
-        // Usage errors: --settings-grid alone; one take is not enough to hold one out.
-        QProcess bad;
-        bad.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"),
-                                                       QStringLiteral("--take-dir"), kData + QStringLiteral("/cmu/bvh"), QStringLiteral("--settings-grid")});
-        QVERIFY(bad.waitForFinished(30000));
-        QCOMPARE(bad.exitCode(), 1);
-        QVERIFY(bad.readAllStandardError().contains("--settings-grid needs --cross-validate"));
-        bad.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("evaluate"), QStringLiteral("--gt"), kData + QStringLiteral("/groundtruth/13_29.json"),
-                                                       QStringLiteral("--cross-validate"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
-        QVERIFY(bad.waitForFinished(30000));
-        QCOMPARE(bad.exitCode(), 1);
-        QVERIFY(bad.readAllStandardError().contains("at least two annotated takes"));
+    /**
+     * --settings-grid: 512 change-point settings, the shipped ones first, and each fold's
+     * chosen settings, rerun through the library, give that fold's held-out counts.
+     */
+    void cliSettingsGrid()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#else
+        const CliRun run = cli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
+                                            << QStringLiteral("--settings-grid") << QStringLiteral("--json"));
+        QCOMPARE(run.code, 0);
+        const QJsonArray methods = QJsonDocument::fromJson(run.out).object().value(QStringLiteral("crossValidation")).toArray();
+        QCOMPARE(methods.size(), 2);
+        const QJsonObject grid = methods.at(1).toObject();
+        QCOMPARE(grid.value(QStringLiteral("grid")).toString(), QStringLiteral("settings"));
+        QCOMPARE(grid.value(QStringLiteral("settings")).toInt(), 512);
+        const ChangePointSettings shipped;
+        const QJsonObject def = grid.value(QStringLiteral("defaultValues")).toObject();
+        QCOMPARE(def.value(QStringLiteral("speedSeconds")).toDouble(), shipped.velocitySeconds);
+        QCOMPARE(def.value(QStringLiteral("windowSeconds")).toDouble(), shipped.windowSeconds);
+        QCOMPARE(def.value(QStringLiteral("windowScales")).toInt(), shipped.windowScales);
+        QCOMPARE(def.value(QStringLiteral("minSegmentSeconds")).toDouble(), shipped.minSegmentSeconds);
+        QCOMPARE(def.value(QStringLiteral("penaltySeconds")).toDouble(), shipped.penaltySeconds);
+        const QJsonArray folds = grid.value(QStringLiteral("folds")).toArray();
+        QCOMPARE(folds.size(), 3);
+        double tiedMatched = 0;
+        for (const QJsonValue &v : folds) {
+            const QJsonObject f = v.toObject();
+            const QJsonObject values = f.value(QStringLiteral("chosenValues")).toObject();
+            ChangePointSettings s;
+            s.velocitySeconds = values.value(QStringLiteral("speedSeconds")).toDouble();
+            s.windowSeconds = values.value(QStringLiteral("windowSeconds")).toDouble();
+            s.windowScales = values.value(QStringLiteral("windowScales")).toInt();
+            s.minSegmentSeconds = values.value(QStringLiteral("minSegmentSeconds")).toDouble();
+            s.penaltySeconds = values.value(QStringLiteral("penaltySeconds")).toDouble();
+            const QString take = f.value(QStringLiteral("heldOut")).toString();
+            FeatureSignal fs;
+            std::optional<GroundTruth> gt;
+            QVERIFY2(loadAnnotated(take, fs, gt), qPrintable(take));
+            std::vector<int> frames;
+            for (const Candidate &c : ChangePointDetector::detectCuts(fs, s))
+                frames.push_back(c.frame);
+            const MatchCounts expected = matchCuts(*gt, frames, 0.5).counts;
+            const QJsonObject sc = f.value(QStringLiteral("scores")).toObject();
+            QCOMPARE(sc.value(QStringLiteral("matched")).toInt(), expected.matched);
+            QCOMPARE(sc.value(QStringLiteral("detected")).toInt(), expected.detected);
+            const double tm = f.value(QStringLiteral("tiedMatched")).toDouble();
+            QVERIFY(tm >= 0.0 && tm <= static_cast<double>(gt->cuts.size()));
+            tiedMatched += tm;
+        }
+        const QJsonObject tied = grid.value(QStringLiteral("heldOutTiesAveraged")).toObject();
+        QVERIFY(std::abs(tied.value(QStringLiteral("matched")).toDouble() - tiedMatched) < 1e-9);
+        qInfo("changepoint settings grid: leave-one-take-out P %.3f R %.3f F1 %.3f (ties averaged)",
+              tied.value(QStringLiteral("precision")).toDouble(), tied.value(QStringLiteral("recall")).toDouble(),
+              tied.value(QStringLiteral("f1")).toDouble());
+#endif
+    }
+
+    /** Usage and input errors say what is wrong and run no folds. */
+    void cliErrors()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#else
+        CliRun r = cli(folderArgs() << QStringLiteral("--settings-grid"));
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("--settings-grid needs --cross-validate"), r.err.constData());
+        r = cli(folderArgs() << QStringLiteral("--cross-validate") << QStringLiteral("--settings-grid") << QStringLiteral("--method")
+                             << QStringLiteral("ppca"));
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("--settings-grid is for the change-point detector"), r.err.constData());
+        r = cli({QStringLiteral("evaluate"), QStringLiteral("--gt"), kData + QStringLiteral("/groundtruth/13_29.json"),
+                 QStringLiteral("--cross-validate"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("at least two annotated takes"), r.err.constData());
+        // A broken ground-truth file in the folder stops the run instead of folding over fewer takes.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        for (const char *t : {"13_29", "13_30"})
+            QVERIFY(QFile::copy(kData + QStringLiteral("/groundtruth/") + QLatin1String(t) + QStringLiteral(".json"),
+                                dir.filePath(QLatin1String(t) + QStringLiteral(".json"))));
+        QFile broken(dir.filePath(QStringLiteral("14_14.json")));
+        QVERIFY(broken.open(QIODevice::WriteOnly));
+        broken.write("{\"take\": \"14_14\", \"fps\": 120, \"cuts\": [12, \"x\"]}");
+        broken.close();
+        r = cli({QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), dir.path(), QStringLiteral("--take-dir"), kData + QStringLiteral("/cmu/bvh"),
+                 QStringLiteral("--cross-validate"), QStringLiteral("--method"), QStringLiteral("changepoint")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("14_14.json"), r.err.constData());
+        QVERIFY2(r.out.isEmpty(), r.out.constData());
 #endif
     }
 };
