@@ -5,7 +5,7 @@
 namespace mocapcut {
 
 void SceneLayer::draw(QPainter *painter, QGraphicsScene *scene, const QRectF &sceneArea, qreal devicePixelRatio,
-                      QPainter::RenderHints hints)
+                      QPainter::RenderHints hints, const std::function<void(QPainter *)> &more)
 {
     if (!scene || sceneArea.isEmpty())
         return;
@@ -18,6 +18,10 @@ void SceneLayer::draw(QPainter *painter, QGraphicsScene *scene, const QRectF &sc
         QPainter p(&mPixmap);
         p.setRenderHints(hints);
         scene->render(&p, QRectF(QPointF(0, 0), sceneArea.size()), sceneArea, Qt::IgnoreAspectRatio);
+        if (more) {
+            p.translate(-sceneArea.topLeft()); // same size: render() maps sceneArea by this translation
+            more(&p);
+        }
         mArea = sceneArea;
         mValid = true;
         ++mRenders;

@@ -2,6 +2,7 @@
 
 #include <QPainter>
 #include <QPixmap>
+#include <functional>
 
 QT_BEGIN_NAMESPACE
 class QGraphicsScene;
@@ -10,8 +11,8 @@ QT_END_NAMESPACE
 namespace mocapcut {
 
 /**
- * The signal chart's Qt Charts items (curves, grid, axes, legend) rendered once
- * into a transparent pixmap and blitted on later repaints.
+ * The signal chart's Qt Charts items (grid, axes, legend) and its curves rendered
+ * once into a transparent pixmap and blitted on later repaints.
  *
  * The curves only change on zoom, pan, resize or new signals; without the
  * cache every cut drag step re-stroked 9 antialiased curves of ~3,000 points
@@ -26,10 +27,11 @@ public:
     /**
      * Draws the scene's sceneArea (what the view shows) with a painter in scene
      * coordinates, rendering it into the cache first if the cache is stale or
-     * the area changed. The painter's clip (the exposed region) limits the blit.
+     * the area changed; `more` then paints into the cache too, in scene coordinates
+     * (the curves, see ChartCurves). The painter's clip (the exposed region) limits the blit.
      */
     void draw(QPainter *painter, QGraphicsScene *scene, const QRectF &sceneArea, qreal devicePixelRatio,
-              QPainter::RenderHints hints);
+              QPainter::RenderHints hints, const std::function<void(QPainter *)> &more = {});
 
     /** How often the scene has been rendered into the cache (tests, benchmarks). */
     int renderCount() const { return mRenders; }

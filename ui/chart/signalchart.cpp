@@ -79,6 +79,10 @@ SignalChart::SignalChart(QWidget *parent)
     mChart->addAxis(mAxisX, Qt::AlignBottom);
     mChart->addAxis(mAxisY, Qt::AlignLeft);
 
+    // The series carry no points: they give the legend its entries and the plot its
+    // mapping; ChartCurves draws the curves (see there why).
+    mCurves.resize(2 + kLimbBoneCount);
+    int curveIndex = 0;
     auto makeSeries = [&](const QColor &c, qreal width) {
         auto *s = new QLineSeries(this);
         QPen pen(c);
@@ -88,6 +92,7 @@ SignalChart::SignalChart(QWidget *parent)
         mChart->addSeries(s);
         s->attachAxis(mAxisX);
         s->attachAxis(mAxisY);
+        mCurves.curve(curveIndex++).pen = pen;
         return s;
     };
     mRawSeries = makeSeries(QColor(0x7d, 0x84, 0x90), 1.0);
@@ -307,23 +312,23 @@ void SignalChart::updateSeries()
     mSceneLayer.invalidate();
     const int pixels = std::max(16, int(std::ceil(mChart->plotArea().width() * devicePixelRatioF())));
     const double a = mRange.first(), b = mRange.last();
-    auto feed = [&](QLineSeries *s, const SeriesReducer &r, bool visible) {
-        if (visible && !r.isEmpty()) {
-            r.reduce(a, b, pixels, mBuffer);
-            s->replace(mBuffer);
-        } else if (s->count() > 0) {
-            s->clear();
-        }
+    auto feed = [&](int curve, const SeriesReducer &r, bool visible) {
+        ChartCurves::Curve &c = mCurves.curve(curve);
+        c.visible = visible && !r.isEmpty();
+        if (c.visible)
+            r.reduce(a, b, pixels, c.points); // reuses the curve's storage
+        else
+            c.points.clear();
     };
-    feed(mRawSeries, mRawReducer, mShowRaw);
-    feed(mFilteredSeries, mFilteredReducer, true);
+    feed(0, mRawReducer, mShowRaw);
+    feed(1, mFilteredReducer, true);
     for (int i = 0; i < kLimbBoneCount; ++i)
-        feed(mBoneSeries[static_cast<size_t>(i)], mBoneReducers[static_cast<size_t>(i)], mShowBones);
+        feed(2 + i, mBoneReducers[static_cast<size_t>(i)], mShowBones);
     requestRepaint();
     emit visibleRangeChanged(a, b);
 }
 
-int SignalChart::filteredPointCount() const { return mFilteredSeries->count(); }
+int SignalChart::filteredPointCount() const { return static_cast<int>(mCurves.curve(1).points.size()); }
 
 void SignalChart::requestRepaint()
 {

@@ -3,6 +3,7 @@
 #include "chartviewport.h"
 #include "cutcolumns.h"
 #include "extremasnapper.h"
+#include "chartcurves.h"
 #include "scenelayer.h"
 #include "seriesreducer.h"
 
@@ -210,7 +211,7 @@ private:
     ExtremaSnapper mSnapper;
     CutColumns mColumns;
     SceneLayer mSceneLayer;
-    QList<QPointF> mBuffer;
+    ChartCurves mCurves; ///< 0 raw Q, 1 filtered Q, 2.. the bone angles (the series' order)
     ChartViewport mRange;
     double mYMin = 0.0;
     double mYMax = 1.0;

@@ -97,8 +97,8 @@ void SignalChart::drawBackground(QPainter *painter, const QRectF &rect)
         paintBands(painter, plot, first, last);
     }
     // The curves, grid, axes and legend over the bands, from the cache.
-    mSceneLayer.draw(painter, scene(), mapToScene(viewport()->rect()).boundingRect(), devicePixelRatioF(),
-                     renderHints());
+    mSceneLayer.draw(painter, scene(), mapToScene(viewport()->rect()).boundingRect(), devicePixelRatioF(), renderHints(),
+                     [this](QPainter *p) { mCurves.paint(p, plotRect(), mAxisX->min(), mAxisX->max(), mAxisY->min(), mAxisY->max()); });
 }
 
 void SignalChart::drawItems(QPainter *, int, QGraphicsItem *[], const QStyleOptionGraphicsItem[])
