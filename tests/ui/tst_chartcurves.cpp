@@ -27,6 +27,18 @@ bool isEmpty(const QImage &img, int x, int y)
     return img.pixelColor(x, y).alpha() == 0;
 }
 
+/** One visible red curve through these points. */
+ChartCurves redCurve(const QList<QPointF> &points)
+{
+    ChartCurves curves;
+    curves.resize(1);
+    ChartCurves::Curve &c = curves.curve(0);
+    c.pen = QPen(kRed, 3);
+    c.visible = true;
+    c.points = points;
+    return curves;
+}
+
 QImage paint(const ChartCurves &curves, const QRectF &plot, double x0, double x1, double y0, double y1)
 {
     QImage img(200, 200, QImage::Format_ARGB32_Premultiplied);
@@ -44,12 +56,7 @@ private slots:
     /** Data maps onto the plot rectangle with y up, as Qt Charts maps its series. */
     void mapsDataOntoThePlot()
     {
-        ChartCurves curves;
-        curves.resize(1);
-        ChartCurves::Curve &c = curves.curve(0);
-        c.pen = QPen(kRed, 3);
-        c.visible = true;
-        c.points = {QPointF(0, 0), QPointF(10, 10)}; // the diagonal, bottom-left to top-right
+        const ChartCurves curves = redCurve({QPointF(0, 0), QPointF(10, 10)}); // the diagonal, bottom-left to top-right
         const QImage img = paint(curves, QRectF(50, 50, 100, 100), 0, 10, 0, 10);
         QVERIFY(isRed(img, 100, 100)); // middle
         QVERIFY(isRed(img, 60, 140));  // near (1, 1): low left
@@ -61,12 +68,7 @@ private slots:
     /** Nothing is drawn outside the plot, even for points outside the visible range. */
     void clipsToThePlot()
     {
-        ChartCurves curves;
-        curves.resize(1);
-        ChartCurves::Curve &c = curves.curve(0);
-        c.pen = QPen(kRed, 3);
-        c.visible = true;
-        c.points = {QPointF(-10, 5), QPointF(20, 5)}; // a horizontal line wider than the range
+        const ChartCurves curves = redCurve({QPointF(-10, 5), QPointF(20, 5)}); // a horizontal line wider than the range
         const QImage img = paint(curves, QRectF(50, 50, 100, 100), 0, 10, 0, 10);
         QVERIFY(isRed(img, 55, 100));
         QVERIFY(isRed(img, 145, 100));
