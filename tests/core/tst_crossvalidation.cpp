@@ -3,6 +3,7 @@
 #include "analysis/changepointdetector.h"
 #include "analysis/crossvalidation.h"
 #include "analysis/detector.h"
+#include "clirunner.h"
 #include "detectortesthelpers.h"
 
 #include <QJsonArray>
@@ -10,7 +11,6 @@
 #include <QJsonObject>
 #include <QFile>
 #include <QProcess>
-#include <QProcessEnvironment>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -23,34 +23,10 @@ namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
 
-struct CliRun {
-    int code = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-/** Runs mocapcut-cli in English (the messages and labels checked here are translated). */
-CliRun cli(const QStringList &args)
+/** mocapcut-cli in English (labels and messages checked here are translated). */
+testing::CliRun cli(const QStringList &args)
 {
-    CliRun r;
-#ifdef MOCAPCUT_CLI_PATH
-    QProcess p;
-    p.setProgram(QStringLiteral(MOCAPCUT_CLI_PATH));
-    p.setArguments(args);
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("LANGUAGE"), QStringLiteral("en"));
-    env.insert(QStringLiteral("LC_ALL"), QStringLiteral("C.UTF-8"));
-    p.setProcessEnvironment(env);
-    p.start();
-    if (!p.waitForFinished(300000))
-        return r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-#else
-    Q_UNUSED(args);
-#endif
-    return r;
+    return testing::runCli(args);
 }
 
 QStringList folderArgs()
@@ -183,9 +159,9 @@ private slots:
 #ifndef MOCAPCUT_CLI_PATH
         QSKIP("mocapcut-cli is not built");
 #else
-        const CliRun run = cli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
+        const testing::CliRun run = cli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
                                             << QStringLiteral("--json"));
-        QCOMPARE(run.code, 0);
+        QCOMPARE(run.exitCode, 0);
         const QJsonObject out = QJsonDocument::fromJson(run.out).object();
         QCOMPARE(out.value(QStringLiteral("tolerance")).toDouble(), 0.5);
         const QJsonArray methods = out.value(QStringLiteral("crossValidation")).toArray();
@@ -240,9 +216,9 @@ private slots:
 #ifndef MOCAPCUT_CLI_PATH
         QSKIP("mocapcut-cli is not built");
 #else
-        const CliRun run = cli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
+        const testing::CliRun run = cli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
                                             << QStringLiteral("--settings-grid") << QStringLiteral("--json"));
-        QCOMPARE(run.code, 0);
+        QCOMPARE(run.exitCode, 0);
         const QJsonArray methods = QJsonDocument::fromJson(run.out).object().value(QStringLiteral("crossValidation")).toArray();
         QCOMPARE(methods.size(), 2);
         const QJsonObject grid = methods.at(1).toObject();
@@ -296,16 +272,16 @@ private slots:
 #ifndef MOCAPCUT_CLI_PATH
         QSKIP("mocapcut-cli is not built");
 #else
-        CliRun r = cli(folderArgs() << QStringLiteral("--settings-grid"));
-        QCOMPARE(r.code, 1);
+        testing::CliRun r = cli(folderArgs() << QStringLiteral("--settings-grid"));
+        QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("--settings-grid needs --cross-validate"), r.err.constData());
         r = cli(folderArgs() << QStringLiteral("--cross-validate") << QStringLiteral("--settings-grid") << QStringLiteral("--method")
                              << QStringLiteral("ppca"));
-        QCOMPARE(r.code, 1);
+        QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("--settings-grid is for the change-point detector"), r.err.constData());
         r = cli({QStringLiteral("evaluate"), QStringLiteral("--gt"), kData + QStringLiteral("/groundtruth/13_29.json"),
                  QStringLiteral("--cross-validate"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
-        QCOMPARE(r.code, 1);
+        QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("at least two annotated takes"), r.err.constData());
         // A broken ground-truth file in the folder stops the run instead of folding over fewer takes.
         QTemporaryDir dir;
@@ -319,7 +295,7 @@ private slots:
         broken.close();
         r = cli({QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), dir.path(), QStringLiteral("--take-dir"), kData + QStringLiteral("/cmu/bvh"),
                  QStringLiteral("--cross-validate"), QStringLiteral("--method"), QStringLiteral("changepoint")});
-        QCOMPARE(r.code, 2);
+        QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("14_14.json"), r.err.constData());
         QVERIFY2(r.out.isEmpty(), r.out.constData());
 #endif
