@@ -1966,6 +1966,14 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
             <numerusform>%n 个运动片段</numerusform>
         </translation>
     </message>
+    <message>
+        <source>&amp;Sensitivity</source>
+        <translation>灵敏度(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Higher proposes more cuts, lower fewer (0.5 is the evaluated default): it scales the change-point penalty, PPCA&apos;s peak rise and PCA-SVD&apos;s threshold</source>
+        <translation>越高提出的分割点越多，越低越少（0.5 为经过评估的默认值）：它缩放变点检测的惩罚、PPCA 的峰值升幅和 PCA-SVD 的阈值</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::DocumentController</name>
@@ -2570,6 +2578,14 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>&lt;h3&gt;MocapCut %1&lt;/h3&gt;&lt;p&gt;Build %4 (%5), compiled with %6.&lt;/p&gt;&lt;p&gt;Interactive segmentation of motion-capture takes, after Xiao, Zhuang &amp;amp; Wu, &lt;i&gt;Feature Visualization and Interactive Segmentation of 3D Human Motion&lt;/i&gt;, Journal of Software 19(8), 2008.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3), used under the GNU LGPL v3; Qt Charts under the GNU GPL v3; Eigen under the MPL 2.0.&lt;/p&gt;&lt;p&gt;The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;MocapCut %1&lt;/h3&gt;&lt;p&gt;构建版本 %4（%5），编译器 %6。&lt;/p&gt;&lt;p&gt;动作捕捉运动序列的交互式分割工具，方法源自肖俊、庄越挺、吴飞：&lt;i&gt;三维人体运动特征可视化与交互式运动分割&lt;/i&gt;，软件学报 19(8)，2008。&lt;/p&gt;&lt;p&gt;基于 Qt %2 构建（运行于 Qt %3），依据 GNU LGPL v3 使用；Qt Charts 依据 GNU GPL v3；Eigen 依据 MPL 2.0。&lt;/p&gt;&lt;p&gt;本项目使用的数据来自 mocap.cs.cmu.edu。该数据库由 NSF EIA-0196217 资助建立。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Detector for new takes</source>
+        <translation>新运动序列的检测器(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Proposes the cuts of a take you open; a project keeps the detector it was saved with</source>
+        <translation>为打开的运动序列提出分割点；项目保留其保存时使用的检测器</translation>
     </message>
 </context>
 <context>

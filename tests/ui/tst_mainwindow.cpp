@@ -1,5 +1,7 @@
 #include "app/documentcontroller.h"
+#include "analysis/detector.h"
 #include "app/mainwindowactions.h"
+#include "app/preferencesdialog.h"
 #include "chart/signalchart.h"
 #include "clips/cliplistview.h"
 #include "clips/cliptablemodel.h"
@@ -11,7 +13,9 @@
 #include "playback/playbackcontroller.h"
 #include "uitestutil.h"
 
+#include <QComboBox>
 #include <QDockWidget>
+#include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
 #include <QSignalSpy>
@@ -35,6 +39,57 @@ private slots:
         QCoreApplication::setApplicationName(QStringLiteral("tst_mainwindow"));
         QSettings().clear();
         qRegisterMetaType<MotionDocument *>();
+    }
+
+    /** The detector for new takes is a preference; the dialog lists every detector and stores the choice. */
+    void newTakeDetectorIsAPreference()
+    {
+        QSettings().remove(QStringLiteral("detection/newTakeMethod"));
+        QCOMPARE(PreferencesDialog::newTakeMethod(), QStringLiteral("changepoint"));
+        PreferencesDialog dialog;
+        auto *combo = dialog.findChild<QComboBox *>(QStringLiteral("newTakeMethod"));
+        QVERIFY(combo);
+        QCOMPARE(combo->count(), static_cast<int>(Detector::all().size()));
+        QCOMPARE(combo->currentData().toString(), QStringLiteral("changepoint"));
+        combo->setCurrentIndex(combo->findData(QStringLiteral("swing")));
+        dialog.accept();
+        QCOMPARE(PreferencesDialog::newTakeMethod(), QStringLiteral("swing"));
+        {
+            MainWindow w;
+            w.documents()->setInteractive(false);
+            QVERIFY(w.openPaths({sampleTakePath()}));
+            MotionDocument *doc = w.documents()->currentDocument();
+            QVERIFY(doc);
+            QCOMPARE(doc->detectionParams().method, QStringLiteral("swing"));
+            QVERIFY(doc->cutCount() > 10); // the paper's rule proposes many more candidates
+        }
+        // An id this version does not know falls back to the default.
+        PreferencesDialog::setNewTakeMethod(QStringLiteral("no-such-detector"));
+        QCOMPARE(PreferencesDialog::newTakeMethod(), QStringLiteral("changepoint"));
+        QSettings().remove(QStringLiteral("detection/newTakeMethod"));
+    }
+
+    /** The slider is the paper's "Jump" for the swing rule and a "Sensitivity" for the other detectors. */
+    void paramLabelFollowsTheMethod()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc);
+        QLabel *label = nullptr;
+        for (QLabel *l : w.detectionPanel()->findChildren<QLabel *>())
+            if (l->buddy() == w.detectionPanel()->paramSlider())
+                label = l;
+        QVERIFY(label);
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("changepoint"));
+        QCOMPARE(label->text(), QStringLiteral("&Sensitivity"));
+        DetectionParams swing = doc->detectionParams();
+        swing.method = QStringLiteral("swing");
+        QVERIFY(doc->setDetectionParams(swing).ok());
+        QCOMPARE(label->text(), QStringLiteral("&Jump"));
+        doc->undoStack()->undo();
+        QCOMPARE(label->text(), QStringLiteral("&Sensitivity"));
     }
 
     void constructsWithDocksAndMenus()
@@ -63,7 +118,10 @@ private slots:
         MotionDocument *doc = w.documents()->currentDocument();
         QVERIFY(doc);
         QCOMPARE(doc->frameCount(), 4593);
-        QVERIFY(doc->cutCount() > 5);
+        // A new take gets the preferred detector's candidates: by default the change points
+        // (13_29: one per exercise change, 4-6), not the swing rule's dozens.
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("changepoint"));
+        QVERIFY2(doc->cutCount() >= 4 && doc->cutCount() <= 6, qPrintable(QString::number(doc->cutCount())));
         QCOMPARE(w.chart()->document(), doc);
         QCOMPARE(w.clipList()->clipModel()->rowCount(), doc->clipCount());
         QCOMPARE(w.takesView()->takeModel()->rowCount(), 1);

@@ -143,9 +143,10 @@ bool DocumentController::openTakes(const QStringList &paths)
         TakeData data;
         LoadError error;
         bool cancelled = false;
+        const DetectionParams params = PreferencesDialog::newTakeParams(); // read here, not on the worker
         const bool ok = BackgroundTask::run(
             mDialogParent, tr("Reading %1\u2026").arg(QFileInfo(path).fileName()),
-            [&](const ProgressCallback &progress) { return loadNewTake(path, data, error, true, progress); },
+            [&](const ProgressCallback &progress) { return loadNewTake(path, data, error, true, progress, params); },
             &cancelled);
         if (cancelled || error.cancelled) {
             emit statusMessage(tr("Loading %1 was cancelled").arg(QFileInfo(path).fileName()));

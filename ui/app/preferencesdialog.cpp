@@ -1,10 +1,12 @@
 #include "preferencesdialog.h"
 
+#include "analysis/detector.h"
 #include "buildinfo.h"
 
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -14,11 +16,15 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace mocapcut {
 
 namespace {
 const char *const kAutosaveKey = "autosave/intervalMinutes";
 const char *const kSnapKey = "chart/snapToExtrema";
+const char *const kNewTakeMethodKey = "detection/newTakeMethod";
+const char *const kDefaultNewTakeMethod = "changepoint";
 } // namespace
 
 PreferencesDialog::PreferencesDialog(QWidget *parent)
@@ -31,9 +37,13 @@ PreferencesDialog::PreferencesDialog(QWidget *parent)
     mAutosaveLabel = new QLabel(this);
     mSnap = new QCheckBox(this);
     mSnap->setChecked(snapping());
+    mMethodLabel = new QLabel(this);
+    mMethod = new QComboBox(this);
+    mMethod->setObjectName(QStringLiteral("newTakeMethod"));
     auto *form = new QFormLayout;
     form->addRow(mAutosaveLabel, mAutosave);
     form->addRow(QString(), mSnap);
+    form->addRow(mMethodLabel, mMethod);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -52,6 +62,15 @@ void PreferencesDialog::retranslateUi()
     mAutosave->setSpecialValueText(tr("off"));
     mAutosave->setToolTip(tr("Autosave writes a separate recovery file; your project file is never overwritten"));
     mSnap->setText(tr("&Snap dragged cuts to extrema of the filtered signal"));
+    mMethodLabel->setText(tr("&Detector for new takes"));
+    mMethodLabel->setBuddy(mMethod);
+    mMethod->setToolTip(tr("Proposes the cuts of a take you open; a project keeps the detector it was saved with"));
+    // Names are translated: rebuild the list, keeping the selection.
+    const QString selected = mMethod->count() > 0 ? mMethod->currentData().toString() : newTakeMethod();
+    mMethod->clear();
+    for (const Detector *d : Detector::all())
+        mMethod->addItem(d->displayName(), d->id());
+    mMethod->setCurrentIndex(std::max(0, mMethod->findData(selected)));
 }
 
 void PreferencesDialog::changeEvent(QEvent *event)
@@ -76,8 +95,30 @@ void PreferencesDialog::setSnapping(bool on)
     QSettings().setValue(QLatin1String(kSnapKey), on);
 }
 
+QString PreferencesDialog::newTakeMethod()
+{
+    const QString id = QSettings().value(QLatin1String(kNewTakeMethodKey), QLatin1String(kDefaultNewTakeMethod)).toString();
+    if (Detector::find(id))
+        return id;
+    // An unknown id (a detector of another version): the default, or the paper's rule.
+    return Detector::find(QLatin1String(kDefaultNewTakeMethod)) ? QString::fromLatin1(kDefaultNewTakeMethod) : DetectionParams().method;
+}
+
+void PreferencesDialog::setNewTakeMethod(const QString &id)
+{
+    QSettings().setValue(QLatin1String(kNewTakeMethodKey), id);
+}
+
+DetectionParams PreferencesDialog::newTakeParams()
+{
+    DetectionParams p;
+    p.method = newTakeMethod();
+    return p;
+}
+
 void PreferencesDialog::accept()
 {
+    setNewTakeMethod(mMethod->currentData().toString());
     QSettings().setValue(QLatin1String(kAutosaveKey), mAutosave->value());
     setSnapping(mSnap->isChecked());
     QDialog::accept();

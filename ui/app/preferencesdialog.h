@@ -1,9 +1,12 @@
 #pragma once
 
+#include "analysis/detectionparams.h"
+
 #include <QDialog>
 
 QT_BEGIN_NAMESPACE
 class QCheckBox;
+class QComboBox;
 class QSpinBox;
 class QLabel;
 QT_END_NAMESPACE
@@ -20,6 +23,15 @@ public:
     static int autosaveMinutes();
     static bool snapping();
     static void setSnapping(bool on);
+    /**
+     * Detector that proposes the cuts of a take opened in the editor (projects keep their
+     * own). Default: the change-point detector, which needs the fewest edits on the
+     * annotated takes (docs/EVALUATION.md); the paper's swing rule is one choice away.
+     */
+    static QString newTakeMethod();
+    static void setNewTakeMethod(const QString &id);
+    /** Default detection parameters with newTakeMethod(). */
+    static DetectionParams newTakeParams();
 
     void accept() override;
 
@@ -31,6 +43,8 @@ private:
     QLabel *mAutosaveLabel = nullptr;
     QSpinBox *mAutosave = nullptr;
     QCheckBox *mSnap = nullptr;
+    QLabel *mMethodLabel = nullptr;
+    QComboBox *mMethod = nullptr;
 };
 
 /** The About box: version, Qt version, licences and the CMU acknowledgement. */

@@ -104,10 +104,7 @@ void DetectionPanel::retranslateUi()
 {
     mMethodLabel->setText(tr("&Method"));
     mMethodLabel->setBuddy(mMethod);
-    mParamLabel->setText(tr("&Jump"));
     mParamLabel->setBuddy(mParam);
-    mParam->setToolTip(tr("The paper's jump parameter: an extremum becomes a candidate when its smaller "
-                          "swing is at most this fraction of the larger one (0.5 works best)"));
     mCutoffLabel->setText(tr("&Low-pass"));
     mCutoffLabel->setBuddy(mCutoff);
     mCutoff->setToolTip(tr("Cutoff frequency of the zero-phase low-pass filter applied to Q"));
@@ -124,7 +121,21 @@ void DetectionPanel::retranslateUi()
         const int i = mMethod->findData(current);
         mMethod->setCurrentIndex(i >= 0 ? i : 0);
     }
+    updateParamLabel();
     updateSummary();
+}
+
+void DetectionPanel::updateParamLabel()
+{
+    if (mMethod->currentData().toString() == QLatin1String("swing")) {
+        mParamLabel->setText(tr("&Jump"));
+        mParam->setToolTip(tr("The paper's jump parameter: an extremum becomes a candidate when its smaller "
+                              "swing is at most this fraction of the larger one (0.5 works best)"));
+    } else {
+        mParamLabel->setText(tr("&Sensitivity"));
+        mParam->setToolTip(tr("Higher proposes more cuts, lower fewer (0.5 is the evaluated default): it scales the "
+                              "change-point penalty, PPCA's peak rise and PCA-SVD's threshold"));
+    }
 }
 
 void DetectionPanel::changeEvent(QEvent *event)
@@ -164,6 +175,7 @@ void DetectionPanel::syncFromDocument()
         const int i = mMethod->findData(p.method);
         if (i >= 0)
             mMethod->setCurrentIndex(i);
+        updateParamLabel(); // the combo's signals are blocked here
         if (!mParam->isSliderDown())
             mParam->setValue(int(std::lround(p.param * 100)));
         mCutoff->setValue(p.cutoffHz);

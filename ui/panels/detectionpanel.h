@@ -37,6 +37,8 @@ protected:
 
 private:
     void retranslateUi();
+    /** The slider's name and tooltip: the paper's jump parameter for the swing rule, a sensitivity otherwise. */
+    void updateParamLabel();
     void syncFromDocument();
     void updateSummary();
     void applyParams(const DetectionParams &params, int mergeId);
