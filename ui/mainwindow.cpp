@@ -60,6 +60,7 @@ MainWindow::MainWindow(QWidget *parent)
     restoreLayout();
     onCurrentDocumentChanged(nullptr);
     chart()->setSnapping(PreferencesDialog::snapping());
+    mDetection->setIdleParams(PreferencesDialog::newTakeParams());
     QMetaObject::invokeMethod(this, &MainWindow::offerAutosaveRecovery, Qt::QueuedConnection);
 }
 
@@ -580,6 +581,7 @@ void MainWindow::showPreferences()
     PreferencesDialog dialog(this);
     if (dialog.exec() == QDialog::Accepted) {
         chart()->setSnapping(PreferencesDialog::snapping());
+        mDetection->setIdleParams(PreferencesDialog::newTakeParams());
         mDocuments->applyAutosaveSettings();
     }
 }

@@ -63,6 +63,14 @@ private slots:
             QCOMPARE(doc->detectionParams().method, QStringLiteral("swing"));
             QVERIFY(doc->cutCount() > 10); // the paper's rule proposes many more candidates
         }
+        {
+            // With no take open, the disabled panel shows what a new take will get.
+            MainWindow w;
+            auto *method = w.detectionPanel()->findChild<QComboBox *>(QStringLiteral("detectionMethod"));
+            QVERIFY(method);
+            QCOMPARE(method->currentData().toString(), QStringLiteral("swing"));
+            QCOMPARE(w.detectionPanel()->paramSlider()->value(), 50);
+        }
         // An id this version does not know falls back to the default.
         PreferencesDialog::setNewTakeMethod(QStringLiteral("no-such-detector"));
         QCOMPARE(PreferencesDialog::newTakeMethod(), QStringLiteral("changepoint"));

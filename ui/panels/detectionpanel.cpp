@@ -169,24 +169,36 @@ void DetectionPanel::syncFromDocument()
         w->setEnabled(usable);
     mAcceptAll->setEnabled(mDocument != nullptr);
     if (mDocument) {
-        const QSignalBlocker b1(mMethod), b2(mCutoff);
-        mSyncing = true;
-        const DetectionParams &p = mDocument->detectionParams();
-        const int i = mMethod->findData(p.method);
-        if (i >= 0)
-            mMethod->setCurrentIndex(i);
-        updateParamLabel(); // the combo's signals are blocked here
-        if (!mParam->isSliderDown())
-            mParam->setValue(int(std::lround(p.param * 100)));
-        mCutoff->setValue(p.cutoffHz);
-        mSyncing = false;
-        mParamValue->setText(QString::number(p.param, 'f', 2));
+        showParams(mDocument->detectionParams());
         mProblem->setText(mDocument->featureMessage());
         mProblem->setVisible(!mDocument->featureMessage().isEmpty());
     } else {
+        showParams(mIdleParams);
         mProblem->hide();
     }
     updateSummary();
+}
+
+void DetectionPanel::setIdleParams(const DetectionParams &params)
+{
+    mIdleParams = params;
+    if (!mDocument)
+        syncFromDocument();
+}
+
+void DetectionPanel::showParams(const DetectionParams &p)
+{
+    const QSignalBlocker b1(mMethod), b2(mCutoff), b3(mParam);
+    mSyncing = true;
+    const int i = mMethod->findData(p.method);
+    if (i >= 0)
+        mMethod->setCurrentIndex(i);
+    updateParamLabel(); // the combo's signals are blocked here
+    if (!mParam->isSliderDown())
+        mParam->setValue(int(std::lround(p.param * 100)));
+    mCutoff->setValue(p.cutoffHz);
+    mSyncing = false;
+    mParamValue->setText(QString::number(p.param, 'f', 2));
 }
 
 void DetectionPanel::updateSummary()

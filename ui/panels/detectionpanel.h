@@ -26,6 +26,8 @@ class DetectionPanel : public QWidget {
 public:
     explicit DetectionPanel(QWidget *parent = nullptr);
     void setDocument(MotionDocument *document);
+    /** What the (disabled) controls show while no take is open: the settings a new take will get. */
+    void setIdleParams(const DetectionParams &params);
 
     QSlider *paramSlider() const { return mParam; }
 
@@ -37,6 +39,8 @@ protected:
 
 private:
     void retranslateUi();
+    /** Shows params in the controls without applying them. */
+    void showParams(const DetectionParams &params);
     /** The slider's name and tooltip: the paper's jump parameter for the swing rule, a sensitivity otherwise. */
     void updateParamLabel();
     void syncFromDocument();
@@ -62,6 +66,7 @@ private:
     QLabel *mProblem = nullptr;
     int mMergeId = -1;
     bool mSyncing = false;
+    DetectionParams mIdleParams;
 };
 
 } // namespace mocapcut
