@@ -11,7 +11,11 @@ cd "$(dirname "$0")/.."
 BUILD_DIR="${MOCAPCUT_ASAN_BUILD_DIR:-build-asan}"
 JOBS="${MOCAPCUT_JOBS:-$(nproc)}"
 start=$(date +%s)
+# -O1 -g1: line tables are all the sanitizers' stack traces need (function, file, line), and
+# from an empty cache this build takes ~7 min instead of ~9 on 2 cores (417 s vs 532 s measured),
+# with the tests as fast (143 s vs 158 s).
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DMOCAPCUT_SANITIZE=ON -DMOCAPCUT_BUILD_UI=OFF -DMOCAPCUT_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$BUILD_DIR" -j "$JOBS"
 built=$(date +%s)
