@@ -15,7 +15,7 @@ start=$(date +%s)
 # from an empty cache this build takes ~7 min instead of ~9 on 2 cores (417 s vs 532 s measured),
 # with the tests as fast (143 s vs 158 s).
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DMOCAPCUT_SANITIZE=ON -DMOCAPCUT_BUILD_UI=OFF -DMOCAPCUT_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$BUILD_DIR" -j "$JOBS"
 built=$(date +%s)

@@ -124,7 +124,11 @@ SignalChart::SignalChart(QWidget *parent)
     connect(mSnapAction, &QAction::toggled, this, &SignalChart::setSnapping);
 
     // Queued: updating axes from inside the chart's own layout pass leaves stale item geometry.
-    connect(mChart, &QChart::plotAreaChanged, this, [this] { mPlotCacheValid = false; }, Qt::DirectConnection);
+    // The curves are mapped with plotRect(): a repaint before the queued update must not blit the old layer.
+    connect(mChart, &QChart::plotAreaChanged, this, [this] {
+        mPlotCacheValid = false;
+        mSceneLayer.invalidate();
+    }, Qt::DirectConnection);
     connect(mChart, &QChart::plotAreaChanged, this, [this] { updateSeries(); }, Qt::QueuedConnection);
     retranslateUi();
     updateAxes();

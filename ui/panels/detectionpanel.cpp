@@ -232,8 +232,10 @@ void DetectionPanel::applyParams(const DetectionParams &params, int mergeId)
     if (!mDocument || params == mDocument->detectionParams())
         return;
     const EditResult r = mDocument->setDetectionParams(params, true, mergeId);
-    if (!r.ok())
+    if (!r.ok()) {
         emit statusMessage(r.reason);
+        syncFromDocument(); // show the settings the document kept, not the refused ones
+    }
 }
 
 void DetectionPanel::onSliderMoved(int value)
