@@ -41,6 +41,8 @@ if(MOCAPCUT_BUILD_UI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Charts)
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# SHA-256 of source takes (libcrypto uses the CPU's SHA extensions).
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 
 include(GNUInstallDirs)
 
@@ -49,9 +51,7 @@ if(MOCAPCUT_BUILD_UI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/translations/CMakeLists.txt)
-  add_subdirectory(translations)
-endif()
+add_subdirectory(translations)
 
 if(MOCAPCUT_BUILD_TESTS)
   enable_testing()
@@ -75,6 +75,6 @@ set(CPACK_DEBIAN_PACKAGE_SECTION "graphics")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Debug info stays in the build tree: it is most of the binaries' size.
 set(CPACK_STRIP_FILES ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, qt6-translations-l10n, libqt6svg6")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, qt6-translations-l10n, libqt6svg6")  # shared libraries (libcrypto, Qt) via SHLIBDEPS
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-noto-cjk | fonts-wqy-microhei")
 include(CPack)

@@ -1,14 +1,12 @@
 # mocapcut-cli: one file per subcommand under cli/, dispatched from cli/main.cpp.
 file(GLOB MOCAPCUT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
-if(MOCAPCUT_CLI_SOURCES)
-  add_executable(mocapcut-cli ${MOCAPCUT_CLI_SOURCES})
-  target_link_libraries(mocapcut-cli PRIVATE mocapcut_core)
-  install(TARGETS mocapcut-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()
+add_executable(mocapcut-cli ${MOCAPCUT_CLI_SOURCES})
+target_link_libraries(mocapcut-cli PRIVATE mocapcut_core)
+install(TARGETS mocapcut-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # mocapcut: the editor.
 file(GLOB MOCAPCUT_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.h)
-if(MOCAPCUT_BUILD_UI AND MOCAPCUT_GUI_SOURCES)
+if(MOCAPCUT_BUILD_UI)
   add_executable(mocapcut ${MOCAPCUT_GUI_SOURCES})
   target_link_libraries(mocapcut PRIVATE mocapcut_ui)
   install(TARGETS mocapcut RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

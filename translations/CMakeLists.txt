@@ -1,4 +1,4 @@
-# Translations (issue 5).
+# Translations.
 #
 # lupdate scans every source of core/, ui/ and app/ (globbed, so a new file is never missed)
 # into mocapcut_zh_CN.ts (all strings) and mocapcut_en.ts (plural forms only: English needs
@@ -56,18 +56,7 @@ endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lupdate_sources.lst CONTENT "${lst}")
 list(JOIN MOCAPCUT_LUPDATE_OPTIONS "|" opts)
 
-# The tests are defined after this directory (top-level order), so attach the definitions at
-# the end of the top-level directory; EVAL captures this directory's values now.
-function(mocapcut_i18n_test_definitions lst opts tszh tsen)
-  foreach(t tst_translations tst_languageswitch)
-    if(TARGET ${t})
-      target_compile_definitions(${t} PRIVATE
-        MOCAPCUT_LUPDATE_PATH="$<TARGET_FILE:Qt6::lupdate>"
-        MOCAPCUT_LUPDATE_LST="${lst}"
-        MOCAPCUT_LUPDATE_OPTIONS="${opts}"
-        MOCAPCUT_TS_ZH="${tszh}"
-        MOCAPCUT_TS_EN="${tsen}")
-    endif()
-  endforeach()
-endfunction()
-cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY [[${PROJECT_SOURCE_DIR}]] CALL mocapcut_i18n_test_definitions [[${CMAKE_CURRENT_BINARY_DIR}/lupdate_sources.lst]] [[${opts}]] [[${MOCAPCUT_TS_ZH}]] [[${MOCAPCUT_TS_EN}]])")
+set(MOCAPCUT_LUPDATE_LST ${CMAKE_CURRENT_BINARY_DIR}/lupdate_sources.lst PARENT_SCOPE)
+set(MOCAPCUT_LUPDATE_OPTIONS_JOINED "${opts}" PARENT_SCOPE)
+set(MOCAPCUT_TS_ZH ${MOCAPCUT_TS_ZH} PARENT_SCOPE)
+set(MOCAPCUT_TS_EN ${MOCAPCUT_TS_EN} PARENT_SCOPE)

@@ -698,10 +698,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>使用的检测方法：%1（默认 %2）。</translation>
     </message>
     <message>
-        <source>Swing-ratio parameter, 0 to 1 (default %1).</source>
-        <translation>振幅比参数（信号跳变检测参数），0 到 1（默认 %1）。</translation>
-    </message>
-    <message>
         <source>Low-pass cutoff of the feature signal in Hz (default %1).</source>
         <translation>特征信号低通滤波的截止频率，单位 Hz（默认 %1）。</translation>
     </message>
@@ -922,10 +918,6 @@ Try &apos;%1 --help&apos; for more information.
     <message>
         <source>Detector sensitivity, 0 to 1 (default %1).</source>
         <translation>检测灵敏度，0 到 1（默认 %1）。</translation>
-    </message>
-    <message>
-        <source>Minimum clip length in seconds for detectors that use it (default: the detector&apos;s own).</source>
-        <translation>运动片段的最短时长，单位为秒，适用于使用该参数的检测方法（默认：由检测方法决定）。</translation>
     </message>
     <message>
         <source>Evaluate only at this tolerance in seconds (default: 0.25, 0.5 and 1.0).</source>

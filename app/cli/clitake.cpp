@@ -35,18 +35,30 @@ bool computeTakeFeatures(const QString &path, const Take &take, FeatureSignal &f
     return true;
 }
 
-void addDetectionOptions(QCommandLineParser &parser)
+namespace {
+QString detectorIds()
 {
-    const DetectionParams defaults;
     QStringList ids;
     for (const Detector *d : Detector::all())
         ids << d->id();
-    parser.addOption(QCommandLineOption(QStringLiteral("method"),
-                                        QCoreApplication::translate("Cli", "Detector to use: %1 (default %2).")
-                                            .arg(ids.join(QLatin1String(", ")), defaults.method),
-                                        QStringLiteral("ID"), defaults.method));
+    return ids.join(QLatin1String(", "));
+}
+}
+
+void addDetectionOptions(QCommandLineParser &parser, MethodChoice methods)
+{
+    const DetectionParams defaults;
+    if (methods == MethodChoice::OneOrAll)
+        parser.addOption(QCommandLineOption(QStringLiteral("method"),
+                                            QCoreApplication::translate("Cli", "Detector to score: %1, or all (default all).").arg(detectorIds()),
+                                            QStringLiteral("ID"), QStringLiteral("all")));
+    else
+        parser.addOption(QCommandLineOption(QStringLiteral("method"),
+                                            QCoreApplication::translate("Cli", "Detector to use: %1 (default %2).")
+                                                .arg(detectorIds(), defaults.method),
+                                            QStringLiteral("ID"), defaults.method));
     parser.addOption(QCommandLineOption(QStringLiteral("param"),
-                                        QCoreApplication::translate("Cli", "Swing-ratio parameter, 0 to 1 (default %1).").arg(defaults.param),
+                                        QCoreApplication::translate("Cli", "Detector sensitivity, 0 to 1 (default %1).").arg(defaults.param),
                                         QStringLiteral("P"), QString::number(defaults.param)));
     parser.addOption(QCommandLineOption(QStringLiteral("cutoff"),
                                         QCoreApplication::translate("Cli", "Low-pass cutoff of the feature signal in Hz (default %1).").arg(defaults.cutoffHz),
@@ -56,16 +68,16 @@ void addDetectionOptions(QCommandLineParser &parser)
                                         QStringLiteral("SECONDS"), QString::number(defaults.minGapSeconds)));
 }
 
-int detectionParamsFromOptions(const QCommandLineParser &parser, DetectionParams &params)
+int detectionParamsFromOptions(const QCommandLineParser &parser, DetectionParams &params, MethodChoice methods)
 {
     params = DetectionParams();
     params.method = parser.value(QStringLiteral("method"));
-    if (!Detector::find(params.method)) {
-        QStringList ids;
-        for (const Detector *d : Detector::all())
-            ids << d->id();
-        return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2")
-                              .arg(params.method, ids.join(QLatin1String(", "))));
+    if (methods == MethodChoice::OneOrAll && params.method == QLatin1String("all")) {
+        params.method.clear();
+    } else if (!Detector::find(params.method)) {
+        if (methods == MethodChoice::OneOrAll)
+            return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2, all").arg(params.method, detectorIds()));
+        return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2").arg(params.method, detectorIds()));
     }
     bool ok = false;
     params.param = parser.value(QStringLiteral("param")).toDouble(&ok);

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "analysis/analysisresult.h"
-#include "analysis/detectionparams.h"
+#include "model/detectionparams.h"
+#include "model/featuresignal.h"
 #include "model/take.h"
 
 #include <QCommandLineParser>
@@ -18,13 +18,21 @@ bool loadTake(const QString &path, Take &take);
  */
 bool computeTakeFeatures(const QString &path, const Take &take, FeatureSignal &features);
 
-/** Adds --method, --param, --cutoff and --min-gap to a parser. */
-void addDetectionOptions(QCommandLineParser &parser);
+/** Which --method values a command takes: one detector, or also "all" (evaluate). */
+enum class MethodChoice { One, OneOrAll };
+
+/**
+ * Adds --method, --param, --cutoff and --min-gap to a parser: every verb that runs a
+ * detector declares them here, so their names, defaults and help read the same everywhere.
+ */
+void addDetectionOptions(QCommandLineParser &parser, MethodChoice methods = MethodChoice::One);
 
 /**
  * Reads those options into params. Returns ExitOk, or prints a usage error and
- * returns ExitUsage for an unknown method or a value out of range.
+ * returns ExitUsage for an unknown method or a value out of range. With OneOrAll,
+ * "--method all" leaves params.method empty.
  */
-int detectionParamsFromOptions(const QCommandLineParser &parser, DetectionParams &params);
+int detectionParamsFromOptions(const QCommandLineParser &parser, DetectionParams &params,
+                               MethodChoice methods = MethodChoice::One);
 
 } // namespace mocapcut::cli

@@ -1,7 +1,7 @@
 // mocapcut-cli detect FILE...: cut candidates of one or more takes.
 #include "clicommand.h"
-#include "textcolumns.h"
 #include "clitake.h"
+#include "textcolumns.h"
 
 #include "analysis/bonemap.h"
 #include "analysis/detector.h"
@@ -142,11 +142,12 @@ struct JobOutput {
 };
 
 /**
- * One take of a batch, run on a worker thread. Same steps as the sequential loop,
- * but errors are returned instead of printed so lines of different takes never
- * interleave, and the reader gets one thread (the batch already fills the cores).
+ * One take, run on a worker thread. Errors are returned instead of printed so lines of
+ * different takes never interleave. readerThreads 1 when several takes run at once
+ * (they already fill the cores), 0 (one per core) for one take at a time.
  */
-JobOutput detectOne(const QString &path, const DetectionParams &params, const Detector *detector, bool json, bool jsonLines)
+JobOutput detectOne(const QString &path, const DetectionParams &params, const Detector *detector, bool json, bool jsonLines,
+                    int readerThreads)
 {
     JobOutput job;
     Result r;
@@ -157,7 +158,7 @@ JobOutput detectOne(const QString &path, const DetectionParams &params, const De
     Take take;
     LoadError loadError;
     ReadLimits limits;
-    limits.maxThreads = 1;
+    limits.maxThreads = readerThreads;
     if (!readTake(path, take, loadError, {}, limits)) {
         job.err = loadError.toString() + QLatin1Char('\n');
         return job;
@@ -190,12 +191,14 @@ JobOutput detectOne(const QString &path, const DetectionParams &params, const De
 }
 
 /**
- * --jobs N: the takes run on a private pool of N threads. Results are printed in
- * INPUT order (a finished take waits until all earlier ones are printed), so the
- * output of a batch is the same whatever N; the progress line "[k/n] name" goes to
- * stderr in completion order, with the error lines of a failing take just before it.
+ * The takes run on a private pool of `jobs` threads (1 without --jobs). Results are
+ * printed in INPUT order (a finished take waits until all earlier ones are printed), so
+ * the output is the same whatever the number of jobs. With progress, the line
+ * "[k/n] name" goes to stderr in completion order; a failing take's error lines go to
+ * stderr either way, before its progress line.
  */
-int runBatch(const QStringList &files, int jobs, const DetectionParams &params, const Detector *detector, bool json, bool jsonLines)
+int runBatch(const QStringList &files, int jobs, bool progress, const DetectionParams &params, const Detector *detector,
+             bool json, bool jsonLines)
 {
     const int n = static_cast<int>(files.size());
     std::vector<std::optional<JobOutput>> results(static_cast<size_t>(n));
@@ -206,10 +209,13 @@ int runBatch(const QStringList &files, int jobs, const DetectionParams &params, 
     pool.setMaxThreadCount(jobs);
     for (int i = 0; i < n; ++i) {
         pool.start([&, i] {
-            JobOutput job = detectOne(files[i], params, detector, json, jsonLines);
+            JobOutput job = detectOne(files[i], params, detector, json, jsonLines, jobs == 1 ? 0 : 1);
             QMutexLocker lock(&mutex);
             ++done;
-            writeErr(job.err + QStringLiteral("[%1/%2] %3\n").arg(done).arg(n).arg(QFileInfo(files[i]).fileName()));
+            QString err = job.err;
+            if (progress)
+                err += QStringLiteral("[%1/%2] %3\n").arg(done).arg(n).arg(QFileInfo(files[i]).fileName());
+            writeErr(err);
             std::fflush(stderr);
             results[static_cast<size_t>(i)] = std::move(job);
             finished.wakeAll();
@@ -275,55 +281,18 @@ public:
             return usageError(QCoreApplication::translate("Cli", "no .bvh or .amc takes found in %1").arg(context.files.join(QLatin1String(", "))));
         const bool jsonLines = parser.isSet(QStringLiteral("jsonl")) || (parser.isSet(QStringLiteral("json")) && files.size() > 1);
         const bool json = jsonLines || parser.isSet(QStringLiteral("json"));
-        if (parser.isSet(QStringLiteral("jobs"))) {
+        int jobs = 1;
+        const bool progress = parser.isSet(QStringLiteral("jobs"));
+        if (progress) {
             bool ok = false;
-            int jobs = parser.value(QStringLiteral("jobs")).toInt(&ok);
+            jobs = parser.value(QStringLiteral("jobs")).toInt(&ok);
             if (!ok || jobs < 0 || jobs > 256)
                 return usageError(QCoreApplication::translate("Cli", "--jobs must be a whole number from 0 to 256, not '%1'")
                                       .arg(parser.value(QStringLiteral("jobs"))));
             if (jobs == 0)
                 jobs = std::max(1, QThread::idealThreadCount());
-            return runBatch(files, jobs, params, detector, json, jsonLines);
         }
-
-        int exitCode = ExitOk;
-        bool firstTable = true;
-        for (const QString &path : files) {
-            Result r;
-            r.file = path;
-            r.params = params;
-            QElapsedTimer timer;
-            timer.start();
-            Take take;
-            if (!loadTake(path, take)) {
-                exitCode = ExitBadInput;
-                continue;
-            }
-            r.loadMs = timer.nsecsElapsed() / 1e6;
-            timer.restart();
-            FeatureSignal features;
-            if (!computeTakeFeatures(path, take, features)) {
-                exitCode = ExitBadInput;
-                continue;
-            }
-            const DetectionOutput output = detector->detect(features, params);
-            r.analysisMs = timer.nsecsElapsed() / 1e6;
-            r.frames = take.motion.frameCount();
-            r.frameTime = take.motion.frameTime();
-            r.candidates = output.candidates;
-            if (json) {
-                writeOut(QJsonDocument(toJson(r)).toJson(jsonLines ? QJsonDocument::Compact : QJsonDocument::Indented));
-                if (jsonLines)
-                    writeOut(QByteArrayLiteral("\n"));
-            } else {
-                if (!firstTable)
-                    writeOut(QByteArrayLiteral("\n"));
-                writeOut(toTable(r));
-                firstTable = false;
-            }
-            std::fflush(stdout);
-        }
-        return exitCode;
+        return runBatch(files, jobs, progress, params, detector, json, jsonLines);
     }
 };
 

@@ -2,10 +2,10 @@
 // the same numbers as ../shared/tools/score_cuts.py, plus timing and the edits a user needs
 // to reach the ground truth.
 #include "clicommand.h"
-#include "textcolumns.h"
 #include "clitake.h"
 #include "evaluatecrossvalidation.h"
 #include "evaluationplot.h"
+#include "textcolumns.h"
 
 #include "analysis/detector.h"
 #include "analysis/evaluation.h"
@@ -329,22 +329,7 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("take-dir"),
                                             QCoreApplication::translate("Cli", "Folder with the takes <take>.bvh (or .amc) for --gt-dir."),
                                             QStringLiteral("DIR")));
-        QStringList ids;
-        for (const Detector *d : Detector::all())
-            ids << d->id();
-        parser.addOption(QCommandLineOption(QStringLiteral("method"),
-                                            QCoreApplication::translate("Cli", "Detector to score: %1, or all (default all).").arg(ids.join(QLatin1String(", "))),
-                                            QStringLiteral("ID"), QStringLiteral("all")));
-        const DetectionParams defaults;
-        parser.addOption(QCommandLineOption(QStringLiteral("param"),
-                                            QCoreApplication::translate("Cli", "Detector sensitivity, 0 to 1 (default %1).").arg(defaults.param),
-                                            QStringLiteral("P"), QString::number(defaults.param)));
-        parser.addOption(QCommandLineOption(QStringLiteral("cutoff"),
-                                            QCoreApplication::translate("Cli", "Low-pass cutoff of the feature signal in Hz (default %1).").arg(defaults.cutoffHz),
-                                            QStringLiteral("HZ"), QString::number(defaults.cutoffHz)));
-        parser.addOption(QCommandLineOption(QStringLiteral("min-gap"),
-                                            QCoreApplication::translate("Cli", "Minimum clip length in seconds for detectors that use it (default: the detector's own)."),
-                                            QStringLiteral("SECONDS"), QStringLiteral("0")));
+        addDetectionOptions(parser, MethodChoice::OneOrAll);
         parser.addOption(QCommandLineOption(QStringLiteral("tol"),
                                             QCoreApplication::translate("Cli", "Evaluate only at this tolerance in seconds (default: 0.25, 0.5 and 1.0)."),
                                             QStringLiteral("S")));
@@ -486,27 +471,14 @@ private:
 
     static int readOptions(const QCommandLineParser &parser, Options &opt)
     {
-        const QString method = parser.value(QStringLiteral("method"));
-        if (method == QLatin1String("all")) {
+        if (const int code = detectionParamsFromOptions(parser, opt.params, MethodChoice::OneOrAll))
+            return code;
+        if (opt.params.method.isEmpty()) {
             opt.detectors = Detector::all();
-        } else if (const Detector *d = Detector::find(method)) {
-            opt.detectors = {d};
-        } else {
-            QStringList ids;
-            for (const Detector *x : Detector::all())
-                ids << x->id();
-            return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2, all").arg(method, ids.join(QLatin1String(", "))));
-        }
+            opt.params.method = DetectionParams().method;  // each detector sets its own id when it runs
+        } else
+            opt.detectors = {Detector::find(opt.params.method)};
         bool ok = false;
-        opt.params.param = parser.value(QStringLiteral("param")).toDouble(&ok);
-        if (!ok || !(opt.params.param >= 0.0 && opt.params.param <= 1.0))
-            return usageError(QCoreApplication::translate("Cli", "--param must be a number from 0 to 1, not '%1'").arg(parser.value(QStringLiteral("param"))));
-        opt.params.cutoffHz = parser.value(QStringLiteral("cutoff")).toDouble(&ok);
-        if (!ok || !(opt.params.cutoffHz > 0.0 && opt.params.cutoffHz < 1e6))
-            return usageError(QCoreApplication::translate("Cli", "--cutoff must be a positive frequency in Hz, not '%1'").arg(parser.value(QStringLiteral("cutoff"))));
-        opt.params.minGapSeconds = parser.value(QStringLiteral("min-gap")).toDouble(&ok);
-        if (!ok || !(opt.params.minGapSeconds >= 0.0 && opt.params.minGapSeconds < 1e6))
-            return usageError(QCoreApplication::translate("Cli", "--min-gap must be a number of seconds (0 or more), not '%1'").arg(parser.value(QStringLiteral("min-gap"))));
         if (parser.isSet(QStringLiteral("tol"))) {
             const double tol = parser.value(QStringLiteral("tol")).toDouble(&ok);
             if (!ok || !(tol >= 0.0 && tol < 1e6))

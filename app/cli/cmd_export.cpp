@@ -4,9 +4,10 @@
 
 #include "document/clippicker.h"
 #include "document/project.h"
+#include "document/projectexport.h"
+#include "document/projectio.h"
 #include "io/clipexporter.h"
 #include "io/projectformat.h"
-#include "io/projectloader.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -98,59 +99,81 @@ public:
             return code;
 
         Project project;
-        if (isProjectFile(input)) {
-            if (!cutFrames.empty())
-                return usageError(QCoreApplication::translate("Cli", "--cuts is for a take; a project exports its own cuts"));
-            LoadedProject loaded;
-            LoadError error;
-            if (!loadProject(input, loaded, error)) {
-                writeErr(error.toString() + QLatin1Char('\n'));
-                return ExitBadInput;
-            }
-            for (const QString &w : std::as_const(loaded.warnings))
-                writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
-            applyLoadedProject(project, std::move(loaded));
-            if (parser.isSet(QStringLiteral("take"))) {
-                const QString want = parser.value(QStringLiteral("take"));
-                bool isIndex = false;
-                const int index = want.toInt(&isIndex);
-                for (int i = project.takeCount() - 1; i >= 0; --i) {
-                    const MotionDocument *d = project.take(i);
-                    const bool match = (isIndex && index == i + 1) || d->name() == want
-                        || QFileInfo(d->source().absolutePath).fileName() == want;
-                    if (!match)
-                        project.removeTake(i);
-                }
-                if (project.takeCount() == 0)
-                    return usageError(QCoreApplication::translate("Cli", "the project has no take '%1'").arg(want));
-            }
-        } else {
-            if (parser.isSet(QStringLiteral("take")))
-                return usageError(QCoreApplication::translate("Cli", "--take is for a project"));
-            TakeData data;
-            LoadError error;
-            const bool detect = cutFrames.empty() && pickFrames.empty();
-            if (!loadNewTake(QFileInfo(input).absoluteFilePath(), data, error, detect, {}, params)) {
-                writeErr(error.toString() + QLatin1Char('\n'));
-                return ExitBadInput;
-            }
-            if (detect && !data.features)
-                writeErr(QCoreApplication::translate("Cli", "warning: %1: %2; exporting the whole take").arg(input, data.featureMessage) + QLatin1Char('\n'));
-            if (!cutFrames.empty()) {
-                CutList probe(data.cuts.frameCount());
-                for (int f : cutFrames) {
-                    const QString why = probe.canInsert(f);
-                    if (!why.isEmpty())
-                        return usageError(QCoreApplication::translate("Cli", "--cuts: %1").arg(why));
-                    Cut c;
-                    c.frame = f;
-                    probe.insert(c);
-                }
-                data.cuts = probe;
-            }
-            project.addTake(std::move(data));
-        }
+        const int loaded = isProjectFile(input) ? loadProjectInput(parser, input, cutFrames, project)
+                                                : loadTakeInput(parser, input, cutFrames, pickFrames, params, project);
+        if (loaded != ExitOk)
+            return loaded;
+        return exportAndReport(parser, project, pickFrames, outDir, options);
+    }
 
+private:
+    /** A project file: its takes (just --take's, when given) with their own cuts. */
+    static int loadProjectInput(const QCommandLineParser &parser, const QString &input, const std::vector<int> &cutFrames,
+                                Project &project)
+    {
+        if (!cutFrames.empty())
+            return usageError(QCoreApplication::translate("Cli", "--cuts is for a take; a project exports its own cuts"));
+        LoadedProject loaded;
+        LoadError error;
+        if (!loadProject(input, loaded, error)) {
+            writeErr(error.toString() + QLatin1Char('\n'));
+            return ExitBadInput;
+        }
+        for (const QString &w : std::as_const(loaded.warnings))
+            writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
+        applyLoadedProject(project, std::move(loaded));
+        if (parser.isSet(QStringLiteral("take"))) {
+            const QString want = parser.value(QStringLiteral("take"));
+            bool isIndex = false;
+            const int index = want.toInt(&isIndex);
+            for (int i = project.takeCount() - 1; i >= 0; --i) {
+                const MotionDocument *d = project.take(i);
+                const bool match = (isIndex && index == i + 1) || d->name() == want
+                    || QFileInfo(d->source().absolutePath).fileName() == want;
+                if (!match)
+                    project.removeTake(i);
+            }
+            if (project.takeCount() == 0)
+                return usageError(QCoreApplication::translate("Cli", "the project has no take '%1'").arg(want));
+        }
+        return ExitOk;
+    }
+
+    /** A take file: cut at --cuts, or by the detector unless --frame picks a clip. */
+    static int loadTakeInput(const QCommandLineParser &parser, const QString &input, const std::vector<int> &cutFrames,
+                             const std::vector<int> &pickFrames, const DetectionParams &params, Project &project)
+    {
+        if (parser.isSet(QStringLiteral("take")))
+            return usageError(QCoreApplication::translate("Cli", "--take is for a project"));
+        TakeData data;
+        LoadError error;
+        const bool detect = cutFrames.empty() && pickFrames.empty();
+        if (!loadNewTake(QFileInfo(input).absoluteFilePath(), data, error, detect, {}, params)) {
+            writeErr(error.toString() + QLatin1Char('\n'));
+            return ExitBadInput;
+        }
+        if (detect && !data.features)
+            writeErr(QCoreApplication::translate("Cli", "warning: %1: %2; exporting the whole take").arg(input, data.featureMessage) + QLatin1Char('\n'));
+        if (!cutFrames.empty()) {
+            CutList probe(data.cuts.frameCount());
+            for (int f : cutFrames) {
+                const QString why = probe.canInsert(f);
+                if (!why.isEmpty())
+                    return usageError(QCoreApplication::translate("Cli", "--cuts: %1").arg(why));
+                Cut c;
+                c.frame = f;
+                probe.insert(c);
+            }
+            data.cuts = probe;
+        }
+        project.addTake(std::move(data));
+        return ExitOk;
+    }
+
+    /** Writes the clips (or the one --frame picks) and prints the manifest. */
+    static int exportAndReport(const QCommandLineParser &parser, const Project &project, const std::vector<int> &pickFrames,
+                               const QString &outDir, const ExportOptions &options)
+    {
         ExportResult result;
         if (!pickFrames.empty()) {
             if (project.takeCount() != 1)
@@ -165,7 +188,7 @@ public:
             }
             result = ClipExporter::exportRange(doc->take(), doc->name(), pick.first, pick.last, pick.label, outDir, options);
         } else {
-            result = ClipExporter::exportProject(project, outDir, options);
+            result = exportProject(project, outDir, options);
         }
         if (!result.ok()) {
             writeErr(result.error + QLatin1Char('\n'));

@@ -4,7 +4,7 @@
 
 #include "analysis/detector.h"
 #include "document/project.h"
-#include "io/projectloader.h"
+#include "document/projectio.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
 

@@ -4,7 +4,7 @@
 #include "clitake.h"
 
 #include "document/project.h"
-#include "io/projectloader.h"
+#include "document/projectio.h"
 #include "retrieval/similaritysearch.h"
 
 #include <QCoreApplication>
@@ -69,14 +69,55 @@ public:
             return usageError(QCoreApplication::translate("Cli", "--top must be a positive number, not '%1'").arg(parser.value(QStringLiteral("top"))));
 
         // The library: a project's takes, or the given take files.
+        Library lib;
+        if (const int code = loadLibrary(context.files, lib))
+            return code;
+        int queryTake = 0;
+        if (parser.isSet(QStringLiteral("take"))) {
+            queryTake = findTake(lib, parser.value(QStringLiteral("take")));
+            if (queryTake < 0)
+                return usageError(QCoreApplication::translate("Cli", "there is no take '%1'").arg(parser.value(QStringLiteral("take"))));
+        }
+        SimilarityLibrary &library = lib.library;
+        QElapsedTimer timer;
+        timer.start();
+        library.prepare();
+        const qint64 prepareMs = timer.restart();
+        SimilaritySearch search(library);
+        SearchOptions options;
+        options.topK = top;
+        QString why;
+        const std::vector<SimilarityMatch> matches = search.run({queryTake, first, last}, options, {}, nullptr, &why);
+        const qint64 searchMs = timer.elapsed();
+        if (!why.isEmpty()) {
+            writeErr(QStringLiteral("%1: %2\n").arg(lib.paths.value(queryTake), why));
+            return ExitBadInput;
+        }
+        if (parser.isSet(QStringLiteral("json")))
+            printJson(lib, matches, queryTake, first, last, prepareMs, searchMs);
+        else
+            printTable(lib, matches, searchMs);
+        return ExitOk;
+    }
+
+private:
+    struct Library {
         SimilarityLibrary library;
-        QStringList names, paths;
-        const bool isProject = context.files.size() == 1
-            && QFileInfo(context.files.first()).suffix().compare(QLatin1String("mocapcut"), Qt::CaseInsensitive) == 0;
+        QStringList names;
+        QStringList paths;
+    };
+
+    static int loadLibrary(const QStringList &inputs, Library &lib)
+    {
+        SimilarityLibrary &library = lib.library;
+        QStringList &names = lib.names;
+        QStringList &paths = lib.paths;
+        const bool isProject = inputs.size() == 1
+            && QFileInfo(inputs.first()).suffix().compare(QLatin1String("mocapcut"), Qt::CaseInsensitive) == 0;
         if (isProject) {
             LoadedProject loaded;
             LoadError error;
-            if (!loadProject(context.files.first(), loaded, error)) {
+            if (!loadProject(inputs.first(), loaded, error)) {
                 writeErr(error.toString() + QLatin1Char('\n'));
                 return ExitBadInput;
             }
@@ -90,7 +131,7 @@ public:
                 paths << doc->source().absolutePath;
             }
         } else {
-            for (const QString &path : context.files) {
+            for (const QString &path : inputs) {
                 Take take;
                 if (!loadTake(path, take))
                     return ExitBadInput;
@@ -103,64 +144,59 @@ public:
                 paths << QFileInfo(path).absoluteFilePath();
             }
         }
-        int queryTake = 0;
-        if (parser.isSet(QStringLiteral("take"))) {
-            const QString want = parser.value(QStringLiteral("take"));
-            bool isIndex = false;
-            const int index = want.toInt(&isIndex);
-            queryTake = -1;
-            for (int i = 0; i < names.size() && queryTake < 0; ++i)
-                if ((isIndex && index == i + 1) || names[i] == want || QFileInfo(paths[i]).fileName() == want)
-                    queryTake = i;
-            if (queryTake < 0)
-                return usageError(QCoreApplication::translate("Cli", "there is no take '%1'").arg(want));
-        }
+        return ExitOk;
+    }
 
-        QElapsedTimer timer;
-        timer.start();
-        library.prepare();
-        const qint64 prepareMs = timer.restart();
-        SimilaritySearch search(library);
-        SearchOptions options;
-        options.topK = top;
-        QString why;
-        const std::vector<SimilarityMatch> matches = search.run({queryTake, first, last}, options, {}, nullptr, &why);
-        const qint64 searchMs = timer.elapsed();
-        if (!why.isEmpty()) {
-            writeErr(QStringLiteral("%1: %2\n").arg(paths.value(queryTake), why));
-            return ExitBadInput;
-        }
+    /** The take a --take value names (1-based index, name or file name), or -1. */
+    static int findTake(const Library &lib, const QString &want)
+    {
+        bool isIndex = false;
+        const int index = want.toInt(&isIndex);
+        for (int i = 0; i < lib.names.size(); ++i)
+            if ((isIndex && index == i + 1) || lib.names[i] == want || QFileInfo(lib.paths[i]).fileName() == want)
+                return i;
+        return -1;
+    }
 
-        if (parser.isSet(QStringLiteral("json"))) {
-            QJsonArray list;
-            for (const SimilarityMatch &m : matches) {
-                const LibraryTake &t = library.take(m.take);
-                QJsonObject o{{QStringLiteral("take"), t.name},
-                              {QStringLiteral("takeIndex"), m.take + 1},
-                              {QStringLiteral("file"), paths.value(m.take)},
-                              {QStringLiteral("first"), m.first},
-                              {QStringLiteral("last"), m.last},
-                              {QStringLiteral("distance"), tidy(m.distance)},
-                              {QStringLiteral("wholeClip"), m.wholeClip}};
-                if (m.cycles > 0)
-                    o.insert(QStringLiteral("cycles"), m.cycles);  // a run of the query's period
-                if (m.clip >= 0) {
-                    o.insert(QStringLiteral("clip"), m.clip + 1);
-                    o.insert(QStringLiteral("clipLabel"), t.cuts.clipAttributes(m.clip).label);
-                    o.insert(QStringLiteral("clipCoverage"), tidy(m.clipCoverage));
-                }
-                list.append(o);
+    static void printJson(const Library &lib, const std::vector<SimilarityMatch> &matches, int queryTake, int first, int last,
+                          qint64 prepareMs, qint64 searchMs)
+    {
+        const SimilarityLibrary &library = lib.library;
+        const QStringList &names = lib.names;
+        const QStringList &paths = lib.paths;
+
+        QJsonArray list;
+        for (const SimilarityMatch &m : matches) {
+            const LibraryTake &t = library.take(m.take);
+            QJsonObject o{{QStringLiteral("take"), t.name},
+                          {QStringLiteral("takeIndex"), m.take + 1},
+                          {QStringLiteral("file"), paths.value(m.take)},
+                          {QStringLiteral("first"), m.first},
+                          {QStringLiteral("last"), m.last},
+                          {QStringLiteral("distance"), tidy(m.distance)},
+                          {QStringLiteral("wholeClip"), m.wholeClip}};
+            if (m.cycles > 0)
+                o.insert(QStringLiteral("cycles"), m.cycles);  // a run of the query's period
+            if (m.clip >= 0) {
+                o.insert(QStringLiteral("clip"), m.clip + 1);
+                o.insert(QStringLiteral("clipLabel"), t.cuts.clipAttributes(m.clip).label);
+                o.insert(QStringLiteral("clipCoverage"), tidy(m.clipCoverage));
             }
-            const QJsonObject root{{QStringLiteral("query"), QJsonObject{{QStringLiteral("take"), names.value(queryTake)},
-                                                                         {QStringLiteral("first"), first},
-                                                                         {QStringLiteral("last"), last}}},
-                                   {QStringLiteral("takes"), library.takeCount()},
-                                   {QStringLiteral("prepareMs"), prepareMs},
-                                   {QStringLiteral("searchMs"), searchMs},
-                                   {QStringLiteral("matches"), list}};
-            writeOut(QJsonDocument(root).toJson(QJsonDocument::Indented));
-            return ExitOk;
+            list.append(o);
         }
+        const QJsonObject root{{QStringLiteral("query"), QJsonObject{{QStringLiteral("take"), names.value(queryTake)},
+                                                                     {QStringLiteral("first"), first},
+                                                                     {QStringLiteral("last"), last}}},
+                               {QStringLiteral("takes"), library.takeCount()},
+                               {QStringLiteral("prepareMs"), prepareMs},
+                               {QStringLiteral("searchMs"), searchMs},
+                               {QStringLiteral("matches"), list}};
+        writeOut(QJsonDocument(root).toJson(QJsonDocument::Indented));
+    }
+
+    static void printTable(const Library &lib, const std::vector<SimilarityMatch> &matches, qint64 searchMs)
+    {
+        const SimilarityLibrary &library = lib.library;
         QString text = QCoreApplication::translate("Cli", "rank  distance  take  frames  clip") + QLatin1Char('\n');
         int rank = 0;
         for (const SimilarityMatch &m : matches) {
@@ -172,7 +208,6 @@ public:
         }
         text += QCoreApplication::translate("Cli", "%n take(s) searched in %1 ms", nullptr, library.takeCount()).arg(searchMs) + QLatin1Char('\n');
         writeOut(text);
-        return ExitOk;
     }
 };
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "analysis/analysisresult.h"
-#include "analysis/detectionparams.h"
 #include "analysis/evaluation.h"
+#include "model/detectionparams.h"
+#include "model/featuresignal.h"
 
 #include <QString>
 #include <vector>

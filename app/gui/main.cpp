@@ -1,10 +1,10 @@
 // The MocapCut editor: parses the command line, sets up the application and
 // opens the files it was given. Everything else lives in mocapcut_ui.
 #include "buildinfo.h"
-#include "i18n/translationmanager.h"
 #include "groundtruth/groundtruthcontroller.h"
-#include "mainwindow.h"
+#include "i18n/translationmanager.h"
 #include "theme.h"
+#include "window/mainwindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -115,32 +115,28 @@ ChangePointSettings ChangePointDetector::settingsFor(const DetectionParams &para
     return s;
 }
 
-CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, const ChangePointSettings &settings)
+namespace {
+
+/** Where and how densely a take is analysed: samples of `step` frames after the reference pose. */
+struct Sampling {
+    int n = 0;        ///< frames of the take
+    int skip = 0;     ///< leading reference (T-pose) frames left out
+    int step = 1;     ///< frames per sample
+    int m = 0;        ///< samples
+    double ts = 0.0;  ///< seconds per sample
+};
+
+/**
+ * Samples at ~analysisRateHz: the mean angles of each block of `step` frames, then the
+ * angular velocity by central differences (one-sided at the ends) times velocitySeconds;
+ * its magnitude unless signedVelocity (ChangePointSettings says why).
+ */
+void sampleFeatures(const FeatureSignal &features, const Sampling &sp, const ChangePointSettings &settings, Scratch &sc)
 {
-    CandidateList out;
-    const int n = detectorsupport::angleFrameCount(features);
-    if (n < 2 || !(features.frameTime > 0) || !(settings.analysisRateHz > 0))
-        return out;
-    const int skip = std::min(leadingReferenceFrames(features), n - 1);
-    const int frames = n - skip;
-
-    // Samples at ~analysisRateHz: mean of each block of `step` frames.
-    int step = std::max(1, static_cast<int>(std::lround(1.0 / (settings.analysisRateHz * features.frameTime))));
-    const int maxSamples = std::max(16, settings.maxSamples);
-    if ((frames + step - 1) / step > maxSamples)
-        step = (frames + maxSamples - 1) / maxSamples;
-    const int m = (frames + step - 1) / step;
-    const double ts = step * features.frameTime; // seconds per sample
-    const int minLen = std::max(1, static_cast<int>(std::lround(settings.minSegmentSeconds / ts)));
-    if (m < 2 * minLen)
-        return out;
-    const int h = std::max(0, static_cast<int>(std::lround(settings.windowSeconds / ts)) / 2);
-
-    thread_local Scratch sc;
-    const size_t um = static_cast<size_t>(m);
-    sc.samples.assign(um * kDims, 0.0);
+    const int m = sp.m;
+    sc.samples.assign(static_cast<size_t>(m) * kDims, 0.0);
     for (int j = 0; j < m; ++j) {
-        const int first = skip + j * step, last = std::min(n, first + step);
+        const int first = sp.skip + j * sp.step, last = std::min(sp.n, first + sp.step);
         double *x = sc.samples.data() + static_cast<size_t>(j) * kDims;
         for (int fr = first; fr < last; ++fr)
             for (int k = 0; k < kLimbBoneCount; ++k)
@@ -148,11 +144,9 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
         for (int k = 0; k < kLimbBoneCount; ++k)
             x[k] /= (last - first);
     }
-    // Angular velocity by central differences (one-sided at the ends), times velocitySeconds;
-    // its magnitude unless signedVelocity (ChangePointSettings says why).
     for (int j = 0; j < m; ++j) {
         const int jl = std::max(0, j - 1), jr = std::min(m - 1, j + 1);
-        const double dt = (jr - jl) * ts;
+        const double dt = (jr - jl) * sp.ts;
         double *x = sc.samples.data() + static_cast<size_t>(j) * kDims;
         const double *l = sc.samples.data() + static_cast<size_t>(jl) * kDims;
         const double *r = sc.samples.data() + static_cast<size_t>(jr) * kDims;
@@ -161,8 +155,26 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
             x[kLimbBoneCount + k] = settings.signedVelocity ? v : std::abs(v);
         }
     }
+}
 
-    // Squared distances, the median heuristic for the Gaussian bandwidth, the kernel.
+double squaredDistance(const double *x, const double *y)
+{
+    double d2 = 0.0;
+    for (int k = 0; k < kDims; ++k) {
+        const double d = x[k] - y[k];
+        d2 += d * d;
+    }
+    return d2;
+}
+
+/**
+ * The Gaussian kernel of the samples into sc.gram, its bandwidth from the median
+ * heuristic: k(x, y) = exp(-|x - y|^2 / (2 sigma^2)) with 2 sigma^2 = median |x - y|^2.
+ * Returns 1 / median, or 0 when the pose never changes (nothing to cut).
+ */
+float gaussianGram(int m, Scratch &sc)
+{
+    const size_t um = static_cast<size_t>(m);
     sc.gram.resize(um * um);
     sc.pairs.clear();
     sc.pairs.reserve(um * (um - 1) / 2);
@@ -170,13 +182,7 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
         const double *xi = sc.samples.data() + static_cast<size_t>(i) * kDims;
         sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(i)] = 0.0f;
         for (int j = i + 1; j < m; ++j) {
-            const double *xj = sc.samples.data() + static_cast<size_t>(j) * kDims;
-            double d2 = 0.0;
-            for (int k = 0; k < kDims; ++k) {
-                const double d = xi[k] - xj[k];
-                d2 += d * d;
-            }
-            const float v = static_cast<float>(d2);
+            const float v = static_cast<float>(squaredDistance(xi, sc.samples.data() + static_cast<size_t>(j) * kDims));
             sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(j)] = v;
             sc.gram[static_cast<size_t>(j) * um + static_cast<size_t>(i)] = v;
             sc.pairs.push_back(v);
@@ -186,64 +192,71 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
     std::nth_element(sc.pairs.begin(), mid, sc.pairs.end());
     const double median = *mid;
     if (!(median > 1e-12))
-        return out; // the pose never changes: nothing to cut
-    // k(x, y) = exp(-|x - y|^2 / (2 sigma^2)) with 2 sigma^2 = median |x - y|^2.
+        return 0.0f;
     const float invMedian = static_cast<float>(1.0 / median);
     for (float &v : sc.gram)
         v = std::exp(-v * invMedian);
+    return invMedian;
+}
 
-    // Windowed kernel mean embeddings: G = B K B^T with B the box filter of +-h samples.
-    // With several scales, G is the mean of B_s K B_s^T over octave-spaced windows: the kernel
-    // of the concatenated (scaled) embeddings, so a cut must pay off at every scale on average.
+/**
+ * Windowed kernel mean embeddings: G = B K B^T with B the box filter of +-h samples.
+ * With several scales, G is the mean of B_s K B_s^T over octave-spaced windows: the kernel
+ * of the concatenated (scaled) embeddings, so a cut must pay off at every scale on average.
+ */
+void windowedEmbedding(const Sampling &sp, const ChangePointSettings &settings, float invMedian, Scratch &sc)
+{
+    const int m = sp.m;
+    const size_t um = static_cast<size_t>(m);
     const int scales = std::max(1, settings.windowScales);
     if (scales == 1) {
+        const int h = std::max(0, static_cast<int>(std::lround(settings.windowSeconds / sp.ts)) / 2);
         if (h > 0) {
             filterRows(sc.gram, m, h, sc.prefix);
             filterColumns(sc.gram, m, h, sc.acc, sc.ring);
         }
-    } else {
-        sc.work = sc.gram; // K
-        const double first = settings.windowSeconds / std::pow(2.0, 0.5 * (scales - 1));
-        for (int k = 0; k < scales; ++k) {
-            const int hk = std::max(0, static_cast<int>(std::lround(first * std::pow(2.0, k) / ts)) / 2);
-            if (k > 1) {
-                // The kernel again for this scale (sc.gram holds the running sum; after the
-                // first scale's swap sc.work still holds K, so the second scale reuses it).
-                for (int i = 0; i < m; ++i) {
-                    const double *xi = sc.samples.data() + static_cast<size_t>(i) * kDims;
-                    float *row = sc.work.data() + static_cast<size_t>(i) * um;
-                    for (int j = 0; j < m; ++j) {
-                        const double *xj = sc.samples.data() + static_cast<size_t>(j) * kDims;
-                        double d2 = 0.0;
-                        for (int c = 0; c < kDims; ++c) {
-                            const double d = xi[c] - xj[c];
-                            d2 += d * d;
-                        }
-                        row[j] = std::exp(-static_cast<float>(d2) * invMedian);
-                    }
-                }
-            }
-            if (hk > 0) {
-                filterRows(sc.work, m, hk, sc.prefix);
-                filterColumns(sc.work, m, hk, sc.acc, sc.ring);
-            }
-            if (k == 0) {
-                sc.gram.swap(sc.work);
-                sc.work.resize(um * um);
-            } else {
-                for (size_t i = 0; i < um * um; ++i)
-                    sc.gram[i] += sc.work[i];
+        return;
+    }
+    sc.work = sc.gram; // K
+    const double first = settings.windowSeconds / std::pow(2.0, 0.5 * (scales - 1));
+    for (int k = 0; k < scales; ++k) {
+        const int hk = std::max(0, static_cast<int>(std::lround(first * std::pow(2.0, k) / sp.ts)) / 2);
+        if (k > 1) {
+            // The kernel again for this scale (sc.gram holds the running sum; after the
+            // first scale's swap sc.work still holds K, so the second scale reuses it).
+            for (int i = 0; i < m; ++i) {
+                const double *xi = sc.samples.data() + static_cast<size_t>(i) * kDims;
+                float *row = sc.work.data() + static_cast<size_t>(i) * um;
+                for (int j = 0; j < m; ++j)
+                    row[j] = std::exp(-static_cast<float>(squaredDistance(xi, sc.samples.data() + static_cast<size_t>(j) * kDims)) * invMedian);
             }
         }
-        const float inv = 1.0f / static_cast<float>(scales);
-        for (float &v : sc.gram)
-            v *= inv;
+        if (hk > 0) {
+            filterRows(sc.work, m, hk, sc.prefix);
+            filterColumns(sc.work, m, hk, sc.acc, sc.ring);
+        }
+        if (k == 0) {
+            sc.gram.swap(sc.work);
+            sc.work.resize(um * um);
+        } else {
+            for (size_t i = 0; i < um * um; ++i)
+                sc.gram[i] += sc.work[i];
+        }
     }
+    const float inv = 1.0f / static_cast<float>(scales);
+    for (float &v : sc.gram)
+        v *= inv;
+}
 
-    // Exact penalised segmentation: F[b] = min_a F[a] + cost(a, b) + penalty, with
-    // cost(a, b) = ts * (sum_i G_ii - S(a, b) / (b - a)) over samples [a, b) and S the
-    // block sum, kept incrementally per a as b grows (O(m^2) time, O(m) extra memory).
-    const double pen = settings.penaltySeconds;
+/**
+ * Exact penalised segmentation: F[b] = min_a F[a] + cost(a, b) + penalty, with
+ * cost(a, b) = ts * (sum_i G_ii - S(a, b) / (b - a)) over samples [a, b) and S the
+ * block sum, kept incrementally per a as b grows (O(m^2) time, O(m) extra memory).
+ * Returns the segment bounds 0, c1, ..., m.
+ */
+std::vector<int> segment(int m, double ts, int minLen, double pen, Scratch &sc)
+{
+    const size_t um = static_cast<size_t>(m);
     const double inf = std::numeric_limits<double>::infinity();
     sc.s.assign(um + 1, 0.0);
     sc.f.assign(um + 1, inf);
@@ -284,18 +297,23 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
         b = sc.arg[static_cast<size_t>(b)];
         bounds.push_back(b);
     }
-    std::reverse(bounds.begin(), bounds.end()); // 0, c1, ..., m
+    std::reverse(bounds.begin(), bounds.end());
+    return bounds;
+}
 
-    // Evidence: MMD^2 between neighbouring clips and the cost the cut saves.
+/** A candidate per inner bound, with its evidence: MMD^2 between the neighbouring clips and the cost the cut saves. */
+CandidateList candidatesAt(const std::vector<int> &bounds, const Sampling &sp, double pen, const Scratch &sc)
+{
+    CandidateList out;
     for (size_t k = 1; k + 1 < bounds.size(); ++k) {
         const int a = bounds[k - 1], c = bounds[k], b = bounds[k + 1];
         const double l1 = c - a, l2 = b - c;
-        const double sl = blockSum(sc.gram, m, a, c), sr = blockSum(sc.gram, m, c, b), sab = blockSum(sc.gram, m, a, b);
+        const double sl = blockSum(sc.gram, sp.m, a, c), sr = blockSum(sc.gram, sp.m, c, b), sab = blockSum(sc.gram, sp.m, a, b);
         const double cross = 0.5 * (sab - sl - sr);
         const double mmd2 = sl / (l1 * l1) + sr / (l2 * l2) - 2.0 * cross / (l1 * l2);
-        const double gain = ts * (sl / l1 + sr / l2 - sab / (l1 + l2));
+        const double gain = sp.ts * (sl / l1 + sr / l2 - sab / (l1 + l2));
         Candidate cand;
-        cand.frame = skip + c * step;
+        cand.frame = sp.skip + c * sp.step;
         cand.kind = Candidate::Kind::Score;
         cand.score = static_cast<float>(std::max(0.0, mmd2));
         cand.ratio = static_cast<float>(pen > 0 ? gain / pen : 0.0);
@@ -304,6 +322,36 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
         out.push_back(cand);
     }
     return out;
+}
+
+} // namespace
+
+CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, const ChangePointSettings &settings)
+{
+    Sampling sp;
+    sp.n = detectorsupport::angleFrameCount(features);
+    if (sp.n < 2 || !(features.frameTime > 0) || !(settings.analysisRateHz > 0))
+        return {};
+    sp.skip = std::min(leadingReferenceFrames(features), sp.n - 1);
+    const int frames = sp.n - sp.skip;
+    sp.step = std::max(1, static_cast<int>(std::lround(1.0 / (settings.analysisRateHz * features.frameTime))));
+    const int maxSamples = std::max(16, settings.maxSamples);
+    if ((frames + sp.step - 1) / sp.step > maxSamples)
+        sp.step = (frames + maxSamples - 1) / maxSamples;
+    sp.m = (frames + sp.step - 1) / sp.step;
+    sp.ts = sp.step * features.frameTime;
+    const int minLen = std::max(1, static_cast<int>(std::lround(settings.minSegmentSeconds / sp.ts)));
+    if (sp.m < 2 * minLen)
+        return {};
+
+    thread_local Scratch sc;
+    sampleFeatures(features, sp, settings, sc);
+    const float invMedian = gaussianGram(sp.m, sc);
+    if (invMedian == 0.0f)
+        return {}; // the pose never changes: nothing to cut
+    windowedEmbedding(sp, settings, invMedian, sc);
+    const std::vector<int> bounds = segment(sp.m, sp.ts, minLen, settings.penaltySeconds, sc);
+    return candidatesAt(bounds, sp, settings.penaltySeconds, sc);
 }
 
 DetectionOutput ChangePointDetector::detect(const FeatureSignal &features, const DetectionParams &params) const

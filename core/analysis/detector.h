@@ -1,7 +1,7 @@
 #pragma once
 
-#include "analysisresult.h"
-#include "detectionparams.h"
+#include "model/detectionparams.h"
+#include "model/featuresignal.h"
 
 #include <QString>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "analysisresult.h"
+#include "model/featuresignal.h"
 
 #include <Eigen/Core>
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "analysisresult.h"
 #include "bonemap.h"
-#include "io/loaderror.h"
+#include "model/featuresignal.h"
+#include "model/loaderror.h"
 #include "model/take.h"
 
 #include <QString>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/loaderror.h"
+#include "model/loaderror.h"
 #include "model/motion.h"
 #include "model/skeleton.h"
 

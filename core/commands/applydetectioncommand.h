@@ -1,7 +1,7 @@
 #pragma once
 
-#include "analysis/analysisresult.h"
 #include "model/cutlist.h"
+#include "model/featuresignal.h"
 
 #include <QUndoCommand>
 #include <memory>

@@ -16,7 +16,6 @@ enum class CommandId : int {
     ApplyDetection,
     SetDetectionParams,   ///< merges while a slider moves
     RemoveCutsInRange,
-    SplitClip,
 };
 
 constexpr int commandId(CommandId id) { return static_cast<int>(id); }

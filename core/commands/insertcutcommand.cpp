@@ -13,6 +13,16 @@ InsertCutCommand::InsertCutCommand(MotionDocument *doc, const Cut &cut, QUndoCom
     setText(QCoreApplication::translate("Commands", "Insert cut at frame %1").arg(cut.frame));
 }
 
+InsertCutCommand *InsertCutCommand::split(MotionDocument *doc, int frame)
+{
+    Cut cut;
+    cut.frame = frame;
+    cut.state = CutState::Confirmed;
+    auto *cmd = new InsertCutCommand(doc, cut);
+    cmd->setText(QCoreApplication::translate("Commands", "Split clip %1 at frame %2").arg(doc->clipAt(frame) + 1).arg(frame));
+    return cmd;
+}
+
 void InsertCutCommand::redo()
 {
     mDoc->doInsertCut(mCut);

@@ -8,11 +8,16 @@ namespace mocapcut {
 
 class MotionDocument;
 
-/** Inserts one cut (splitting the clip it falls into; both halves keep the label). */
+/**
+ * Inserts one cut, splitting the clip it falls into (both halves keep the label).
+ * "Split clip" is the same edit offered from the clip list: split() gives it that name.
+ */
 class InsertCutCommand : public QUndoCommand {
 public:
     /** cut.frame must pass CutList::canInsert(). */
     InsertCutCommand(MotionDocument *doc, const Cut &cut, QUndoCommand *parent = nullptr);
+    /** A confirmed cut at frame, named "Split clip N at frame F" in the undo history. */
+    static InsertCutCommand *split(MotionDocument *doc, int frame);
     void redo() override;
     void undo() override;
     int id() const override;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QString>
+#include <QUndoCommand>
 #include <QUndoStack>
 
 namespace mocapcut {
@@ -8,22 +9,43 @@ namespace mocapcut {
 /**
  * RAII wrapper around QUndoStack::beginMacro()/endMacro(): every command pushed
  * while the guard lives becomes one undo entry, and the macro is closed on every
- * return path. An empty macro (nothing pushed) still leaves an entry, so callers
- * validate before opening one.
+ * return path. A macro in which nothing was pushed (every edit was refused) is
+ * taken off the stack again, so a request that changed nothing leaves no entry and
+ * keeps the stack's clean state.
  */
 class MacroGuard {
 public:
     MacroGuard(QUndoStack *stack, const QString &text)
         : mStack(stack)
+        , mCountBefore(stack->count())
     {
         mStack->beginMacro(text);
+        // A top-level macro is on the stack from beginMacro() on; a nested one is a
+        // child of the enclosing macro and is the enclosing guard's business.
+        mTopLevel = mStack->count() == mCountBefore + 1;
     }
-    ~MacroGuard() { mStack->endMacro(); }
+    ~MacroGuard()
+    {
+        mStack->endMacro();
+        if (!mTopLevel)
+            return;
+        const QUndoCommand *macro = mStack->command(mStack->index() - 1);
+        if (!macro || macro->childCount() > 0)
+            return;
+        // undo() of an empty macro changes nothing; pushing an obsolete command then
+        // drops the undone entry above the index without adding one.
+        mStack->undo();
+        auto *nothing = new QUndoCommand;
+        nothing->setObsolete(true);
+        mStack->push(nothing);
+    }
     MacroGuard(const MacroGuard &) = delete;
     MacroGuard &operator=(const MacroGuard &) = delete;
 
 private:
     QUndoStack *mStack;
+    int mCountBefore;
+    bool mTopLevel = false;
 };
 
 } // namespace mocapcut

@@ -8,7 +8,7 @@
 namespace mocapcut {
 
 MoveCutCommand::MoveCutCommand(MotionDocument *doc, int fromFrame, int toFrame, int dragId, QUndoCommand *parent)
-    : QUndoCommand(parent), mDoc(doc), mFrom(fromFrame), mTo(toFrame), mDragId(dragId)
+    : GestureCommand(dragId, parent), mDoc(doc), mFrom(fromFrame), mTo(toFrame)
 {
     updateText();
     // A "move" to the same frame changes nothing: QUndoStack::push() drops obsolete commands.
@@ -47,15 +47,15 @@ int MoveCutCommand::id() const
     return commandId(CommandId::MoveCut);
 }
 
-bool MoveCutCommand::mergeWith(const QUndoCommand *other)
+bool MoveCutCommand::continues(const GestureCommand &other) const
 {
-    if (mDragId < 0 || mCommitted || other->id() != id())
-        return false;
-    const auto *move = static_cast<const MoveCutCommand *>(other);
-    if (move->mDragId != mDragId || move->mFrom != mTo)
-        return false;
+    return static_cast<const MoveCutCommand &>(other).mFrom == mTo;
+}
+
+void MoveCutCommand::continueWith(const GestureCommand &other)
+{
     // The other command has already been applied by push(); it moved the cut on from mTo.
-    mTo = move->mTo;
+    mTo = static_cast<const MoveCutCommand &>(other).mTo;
     updateText();
     if (mTo == mFrom) {
         // Back where it began: the stack deletes this entry without undo(), so put the
@@ -64,7 +64,6 @@ bool MoveCutCommand::mergeWith(const QUndoCommand *other)
             mDoc->doSetCutState(mDoc->indexOfCut(mFrom), mOldState);
         setObsolete(true);
     }
-    return true;
 }
 
 } // namespace mocapcut

@@ -1,8 +1,7 @@
 #pragma once
 
+#include "gesturecommand.h"
 #include "model/cut.h"
-
-#include <QUndoCommand>
 
 namespace mocapcut {
 
@@ -15,7 +14,7 @@ class MotionDocument;
  * QUndoStack drops it. cancel() + QUndoStack::undo() restores the start and
  * drops the entry too (Escape during a drag).
  */
-class MoveCutCommand : public QUndoCommand {
+class MoveCutCommand : public GestureCommand {
 public:
     /** fromFrame must hold a cut and toFrame pass CutList::canMove(). */
     MoveCutCommand(MotionDocument *doc, int fromFrame, int toFrame, int dragId = -1,
@@ -23,16 +22,16 @@ public:
     void redo() override;
     void undo() override;
     int id() const override;
-    bool mergeWith(const QUndoCommand *other) override;
 
-    int dragId() const { return mDragId; }
+    int dragId() const { return gestureId(); }
     int fromFrame() const { return mFrom; }
     int toFrame() const { return mTo; }
-    bool isCommitted() const { return mCommitted; }
-    /** The gesture ended (mouse release): stop merging. */
-    void setCommitted(bool committed = true) { mCommitted = committed; }
     /** The next undo() makes this command obsolete, so the stack deletes it. */
     void cancel() { mCancelled = true; }
+
+protected:
+    bool continues(const GestureCommand &other) const override;
+    void continueWith(const GestureCommand &other) override;
 
 private:
     void updateText();
@@ -40,9 +39,7 @@ private:
     MotionDocument *mDoc;
     int mFrom;
     int mTo;
-    int mDragId;
     CutState mOldState = CutState::Confirmed;
-    bool mCommitted = false;
     bool mCancelled = false;
     bool mHaveOldState = false;
 };

@@ -10,8 +10,8 @@ namespace mocapcut {
 SetDetectionParamsCommand::SetDetectionParamsCommand(MotionDocument *doc, const DetectionParams &params,
                                                      std::shared_ptr<const DetectionOutput> output, int mergeId,
                                                      QUndoCommand *parent)
-    : QUndoCommand(parent), mDoc(doc), mOld(doc->detectionParams()), mNew(params),
-      mOldOutput(doc->detection()), mNewOutput(std::move(output)), mMergeId(mergeId)
+    : GestureCommand(mergeId, parent), mDoc(doc), mOld(doc->detectionParams()), mNew(params),
+      mOldOutput(doc->detection()), mNewOutput(std::move(output))
 {
     if (mNewOutput) {
         mBefore = doc->cutList();
@@ -39,13 +39,9 @@ int SetDetectionParamsCommand::id() const
     return commandId(CommandId::SetDetectionParams);
 }
 
-bool SetDetectionParamsCommand::mergeWith(const QUndoCommand *other)
+void SetDetectionParamsCommand::continueWith(const GestureCommand &other)
 {
-    if (mMergeId < 0 || mCommitted || other->id() != id())
-        return false;
-    const auto *o = static_cast<const SetDetectionParamsCommand *>(other);
-    if (o->mMergeId != mMergeId)
-        return false;
+    const auto *o = static_cast<const SetDetectionParamsCommand *>(&other);
     // other is already applied; this entry now spans from our start to its end.
     mNew = o->mNew;
     if (o->mAfter) {
@@ -63,7 +59,6 @@ bool SetDetectionParamsCommand::mergeWith(const QUndoCommand *other)
             mDoc->doReplaceCuts(*mBefore, mOldOutput);
         setObsolete(true);
     }
-    return true;
 }
 
 } // namespace mocapcut

@@ -1,10 +1,10 @@
 #pragma once
 
-#include "analysis/analysisresult.h"
-#include "analysis/detectionparams.h"
+#include "gesturecommand.h"
 #include "model/cutlist.h"
+#include "model/detectionparams.h"
+#include "model/featuresignal.h"
 
-#include <QUndoCommand>
 #include <memory>
 #include <optional>
 
@@ -18,7 +18,7 @@ class MotionDocument;
  * merge id >= 0, consecutive pushes with the same id merge (a slider drag is one
  * entry) until setCommitted(); undo restores parameters and cuts exactly.
  */
-class SetDetectionParamsCommand : public QUndoCommand {
+class SetDetectionParamsCommand : public GestureCommand {
 public:
     SetDetectionParamsCommand(MotionDocument *doc, const DetectionParams &params,
                               std::shared_ptr<const DetectionOutput> output = nullptr, int mergeId = -1,
@@ -26,11 +26,11 @@ public:
     void redo() override;
     void undo() override;
     int id() const override;
-    bool mergeWith(const QUndoCommand *other) override;
 
-    int mergeId() const { return mMergeId; }
-    bool isCommitted() const { return mCommitted; }
-    void setCommitted(bool committed = true) { mCommitted = committed; }
+    int mergeId() const { return gestureId(); }
+
+protected:
+    void continueWith(const GestureCommand &other) override;
 
 private:
     MotionDocument *mDoc;
@@ -40,8 +40,6 @@ private:
     std::optional<CutList> mAfter;
     std::shared_ptr<const DetectionOutput> mOldOutput;
     std::shared_ptr<const DetectionOutput> mNewOutput;
-    int mMergeId;
-    bool mCommitted = false;
 };
 
 } // namespace mocapcut

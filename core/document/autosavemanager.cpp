@@ -1,8 +1,8 @@
 #include "autosavemanager.h"
 
-#include "io/projectloader.h"
 #include "io/projectwriter.h"
 #include "project.h"
+#include "projectio.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -151,7 +151,7 @@ bool AutosaveManager::saveNow()
         return false;
     }
     // No project directory: every source is written with its absolute path only.
-    QJsonObject root = ProjectWriter::toJson(*mProject, QString());
+    QJsonObject root = ProjectWriter::toJson(projectContent(*mProject), QString());
     QJsonObject recovery;
     recovery.insert(QStringLiteral("projectPath"), mProject->path());
     recovery.insert(QStringLiteral("savedAt"), QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "analysis/analysisresult.h"
-#include "analysis/detectionparams.h"
 #include "model/cutlist.h"
+#include "model/detectionparams.h"
+#include "model/featuresignal.h"
 
 #include <QList>
 #include <QString>

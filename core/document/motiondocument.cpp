@@ -12,8 +12,7 @@
 #include "commands/setclipexcludedcommand.h"
 #include "commands/setcliplabelcommand.h"
 #include "commands/setdetectionparamscommand.h"
-#include "commands/splitclipcommand.h"
-#include "io/projectloader.h"
+#include "document/projectio.h"
 
 #include <QFileInfo>
 #include <algorithm>
@@ -178,7 +177,7 @@ EditResult MotionDocument::splitClip(int frame)
 {
     if (QString why = mData.cuts.canInsert(frame); !why.isEmpty())
         return EditResult::refused(why);
-    mUndoStack.push(new SplitClipCommand(this, frame));
+    mUndoStack.push(InsertCutCommand::split(this, frame));
     return EditResult::success();
 }
 

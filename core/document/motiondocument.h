@@ -1,7 +1,7 @@
 #pragma once
 
 #include "editresult.h"
-#include "takedata.h"
+#include "model/takedata.h"
 
 #include <QList>
 #include <QObject>
@@ -18,7 +18,6 @@ class SetClipLabelCommand;
 class SetClipExcludedCommand;
 class ApplyDetectionCommand;
 class SetDetectionParamsCommand;
-class SplitClipCommand;
 
 /**
  * One take being segmented: its motion, analysis results, cut list with clip
@@ -49,7 +48,7 @@ class MotionDocument : public QObject {
     Q_OBJECT
 public:
     explicit MotionDocument(QObject *parent = nullptr);
-    /** Adopts data built by a loader (see core/io/projectloader.h). */
+    /** Adopts data built by a loader (see document/projectio.h). */
     explicit MotionDocument(TakeData data, QObject *parent = nullptr);
     ~MotionDocument() override;
 
@@ -183,7 +182,6 @@ private:
     friend class SetClipExcludedCommand;
     friend class ApplyDetectionCommand;
     friend class SetDetectionParamsCommand;
-    friend class SplitClipCommand;
 
     // Mutators: called by commands only; they emit the signals.
     int doInsertCut(const Cut &cut);

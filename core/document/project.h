@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/projectdata.h"
 #include "motiondocument.h"
 
 #include <QList>
@@ -28,15 +29,10 @@ public:
     void setPath(const QString &path);
 
     /**
-     * Size and modification time of the project file when this session last read or
-     * wrote it; saving over a file that another program changed since is refused
-     * (saveProject()), so nobody's work is silently overwritten. Empty = not known.
+     * The project file's stamp when this session last read or wrote it; saving over a
+     * file that another program changed since is refused (saveProject()).
      */
-    struct DiskStamp {
-        qint64 size = -1;
-        qint64 modifiedMs = -1;
-        bool operator==(const DiskStamp &o) const { return size == o.size && modifiedMs == o.modifiedMs; }
-    };
+    using DiskStamp = FileStamp;
     const DiskStamp &diskStamp() const { return mDiskStamp; }
     void setDiskStamp(const DiskStamp &stamp) { mDiskStamp = stamp; }
 

@@ -2,7 +2,7 @@
 
 #include "asfamcconverter.h"
 #include "asfskeleton.h"
-#include "loaderror.h"
+#include "model/loaderror.h"
 #include "takereader.h"
 
 #include <QByteArray>

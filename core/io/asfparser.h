@@ -1,7 +1,7 @@
 #pragma once
 
 #include "asfskeleton.h"
-#include "loaderror.h"
+#include "model/loaderror.h"
 #include "takereader.h"
 
 #include <QByteArray>

@@ -1,7 +1,7 @@
 #include "bvhtokenizer.h"
 
 #include "bvhmotionparser.h"
-#include "loaderror.h"
+#include "model/loaderror.h"
 #include "takereader.h"
 
 #include <QCoreApplication>

@@ -1,7 +1,6 @@
 #include "clipexporter.h"
 
 #include "bvhwriter.h"
-#include "document/project.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -185,32 +184,15 @@ bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString
 ExportResult ClipExporter::exportTake(const Take &take, const QString &takeName, const CutList &cuts,
                                       const QString &outDir, const ExportOptions &options)
 {
-    QList<Job> jobs;
-    addClips(jobs, take, takeName, cuts, options);
-    return run(jobs, outDir, options);
+    return exportTakes({ExportSource{&take, takeName, &cuts}}, outDir, options);
 }
 
-ExportResult ClipExporter::exportDocument(const MotionDocument &doc, const QString &outDir, const ExportOptions &options)
-{
-    if (doc.sourceState() == SourceState::Missing) {
-        ExportResult r;
-        r.error = QCoreApplication::translate("ClipExporter", "The source of %1 is missing: %2").arg(doc.name(), doc.source().stateMessage);
-        return r;
-    }
-    return exportTake(doc.take(), doc.name(), doc.cutList(), outDir, options);
-}
-
-ExportResult ClipExporter::exportProject(const Project &project, const QString &outDir, const ExportOptions &options)
+ExportResult ClipExporter::exportTakes(const std::vector<ExportSource> &takes, const QString &outDir,
+                                       const ExportOptions &options)
 {
     QList<Job> jobs;
-    for (const MotionDocument *doc : project.takes()) {
-        if (doc->sourceState() == SourceState::Missing) {
-            ExportResult r;
-            r.error = QCoreApplication::translate("ClipExporter", "The source of %1 is missing: %2").arg(doc->name(), doc->source().stateMessage);
-            return r;
-        }
-        addClips(jobs, doc->take(), doc->name(), doc->cutList(), options);
-    }
+    for (const ExportSource &source : takes)
+        addClips(jobs, *source.take, source.name, *source.cuts, options);
     return run(jobs, outDir, options);
 }
 

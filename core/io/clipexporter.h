@@ -5,11 +5,9 @@
 
 #include <QList>
 #include <QString>
+#include <vector>
 
 namespace mocapcut {
-
-class MotionDocument;
-class Project;
 
 /** How clips are written. */
 struct ExportOptions {
@@ -45,6 +43,13 @@ struct ExportResult {
     bool ok() const { return error.isEmpty(); }
 };
 
+/** A take to export: its motion, name and cuts (not owned). */
+struct ExportSource {
+    const Take *take = nullptr;
+    QString name;
+    const CutList *cuts = nullptr;
+};
+
 /**
  * Writes clips as separate BVH files through BvhWriter (same hierarchy, the
  * clip's frames, right Frames:/Frame Time:) plus a manifest in JSON and CSV
@@ -55,9 +60,9 @@ public:
     /** Every clip of cuts (not excluded unless options say so). */
     static ExportResult exportTake(const Take &take, const QString &takeName, const CutList &cuts,
                                    const QString &outDir, const ExportOptions &options = {});
-    static ExportResult exportDocument(const MotionDocument &doc, const QString &outDir, const ExportOptions &options = {});
-    /** All takes of a project into one folder, one manifest; missing sources are an error. */
-    static ExportResult exportProject(const Project &project, const QString &outDir, const ExportOptions &options = {});
+    /** Several takes into one folder, one manifest (a project's export). */
+    static ExportResult exportTakes(const std::vector<ExportSource> &takes, const QString &outDir,
+                                    const ExportOptions &options = {});
     /** Just frames [first, last] (e.g. a picked clip), with its own manifest entry. */
     static ExportResult exportRange(const Take &take, const QString &takeName, int first, int last, const QString &label,
                                     const QString &outDir, const ExportOptions &options = {});

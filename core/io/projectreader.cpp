@@ -127,6 +127,19 @@ public:
 
     bool parseTake(const QJsonObject &o, const QString &where, const QString &projectDir, TakeData &take)
     {
+        std::vector<Cut> cuts;
+        std::vector<ClipAttributes> clips;
+        if (!parseSource(o, where, projectDir, take) || !parseBoneMap(o, where, take) || !parseDetection(o, where, take)
+            || !parseCuts(o, where, take.source.frameCount, cuts)
+            || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, clips))
+            return false;
+        take.cuts = CutList::fromCuts(take.source.frameCount, std::move(cuts), std::move(clips));
+        return true;
+    }
+
+    /** "name" and "source": where the take's file is and what it was when saved. */
+    bool parseSource(const QJsonObject &o, const QString &where, const QString &projectDir, TakeData &take)
+    {
         QJsonObject src;
         if (!getString(o, "name", where, take.name, true) || !getObject(o, "source", where, src))
             return false;
@@ -147,7 +160,12 @@ public:
             take.source.absolutePath = QDir::cleanPath(QDir(projectDir).absoluteFilePath(take.source.relativePath));
         if (take.name.isEmpty())
             take.name = QFileInfo(take.source.absolutePath).completeBaseName();
+        return true;
+    }
 
+    /** "boneMap": the user's override, or null for the automatic map. */
+    bool parseBoneMap(const QJsonObject &o, const QString &where, TakeData &take)
+    {
         const QJsonValue bm = o.value(QStringLiteral("boneMap"));
         if (bm.isObject()) {
             BoneMapNames names;
@@ -164,7 +182,12 @@ public:
         } else if (!bm.isNull() && !bm.isUndefined()) {
             return fail(where + QStringLiteral(".boneMap"), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object or null"), bm));
         }
+        return true;
+    }
 
+    /** "detection": method and parameters. */
+    bool parseDetection(const QJsonObject &o, const QString &where, TakeData &take)
+    {
         QJsonObject det;
         if (!getObject(o, "detection", where, det, true))
             return false;
@@ -180,12 +203,15 @@ public:
         if (take.params.cutoffHz <= 0.0)
             return fail(detWhere + QStringLiteral(".cutoffHz"),
                         QCoreApplication::translate("ProjectReader", "%1 Hz is not above 0").arg(take.params.cutoffHz));
+        return true;
+    }
 
+    /** "cuts": sorted, unique, inside the recorded frame count. */
+    bool parseCuts(const QJsonObject &o, const QString &where, int frames, std::vector<Cut> &cuts)
+    {
         QJsonArray cutsJson;
         if (!getArray(o, "cuts", where, cutsJson))
             return false;
-        const int frames = take.source.frameCount;
-        std::vector<Cut> cuts;
         cuts.reserve(static_cast<size_t>(cutsJson.size()));
         for (int i = 0; i < cutsJson.size(); ++i) {
             const QString cw = QStringLiteral("%1.cuts[%2]").arg(where).arg(i);
@@ -211,35 +237,46 @@ public:
                 return fail(cw + QStringLiteral(".frame"),
                             QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)")
                                 .arg(cut.frame).arg(cuts.back().frame));
-            QJsonObject ev;
-            if (!getObject(c, "evidence", cw, ev, true))
+            if (!parseEvidence(c, cw, cut))
                 return false;
-            if (!ev.isEmpty()) {
-                const QString ew = cw + QStringLiteral(".evidence");
-                QString kind;
-                double sl = 0, sr = 0, ratio = 0, score = 0, param = 0;
-                cut.evidence.frame = cut.frame;
-                if (!getString(ev, "kind", ew, kind, true) || !getNumber(ev, "swingLeft", ew, sl, true)
-                    || !getNumber(ev, "swingRight", ew, sr, true) || !getNumber(ev, "ratio", ew, ratio, true)
-                    || !getNumber(ev, "score", ew, score, true) || !getNumber(ev, "param", ew, param, true) || !getString(ev, "detector", ew, cut.evidence.detector, true))
-                    return false;
-                cut.evidence.kind = kind == QLatin1String("minimum") ? Candidate::Kind::Minimum
-                    : kind == QLatin1String("score")                 ? Candidate::Kind::Score
-                                                                     : Candidate::Kind::Maximum;
-                cut.evidence.swingLeft = static_cast<float>(sl);
-                cut.evidence.swingRight = static_cast<float>(sr);
-                cut.evidence.ratio = static_cast<float>(ratio);
-                cut.evidence.score = static_cast<float>(score);
-                cut.evidence.param = static_cast<float>(param);
-            }
             cuts.push_back(cut);
         }
+        return true;
+    }
 
+    /** A cut's "evidence" (why a detector proposed it); absent for cuts the user made. */
+    bool parseEvidence(const QJsonObject &c, const QString &cw, Cut &cut)
+    {
+        QJsonObject ev;
+        if (!getObject(c, "evidence", cw, ev, true))
+            return false;
+        if (!ev.isEmpty()) {
+            const QString ew = cw + QStringLiteral(".evidence");
+            QString kind;
+            double sl = 0, sr = 0, ratio = 0, score = 0, param = 0;
+            cut.evidence.frame = cut.frame;
+            if (!getString(ev, "kind", ew, kind, true) || !getNumber(ev, "swingLeft", ew, sl, true)
+                || !getNumber(ev, "swingRight", ew, sr, true) || !getNumber(ev, "ratio", ew, ratio, true)
+                || !getNumber(ev, "score", ew, score, true) || !getNumber(ev, "param", ew, param, true) || !getString(ev, "detector", ew, cut.evidence.detector, true))
+                return false;
+            cut.evidence.kind = kind == QLatin1String("minimum") ? Candidate::Kind::Minimum
+                : kind == QLatin1String("score")                 ? Candidate::Kind::Score
+                                                                 : Candidate::Kind::Maximum;
+            cut.evidence.swingLeft = static_cast<float>(sl);
+            cut.evidence.swingRight = static_cast<float>(sr);
+            cut.evidence.ratio = static_cast<float>(ratio);
+            cut.evidence.score = static_cast<float>(score);
+            cut.evidence.param = static_cast<float>(param);
+        }
+        return true;
+    }
+
+    /** "clips": one entry per clip when present (label, excluded). */
+    bool parseClips(const QJsonObject &o, const QString &where, int clipCount, std::vector<ClipAttributes> &clips)
+    {
         QJsonArray clipsJson;
         if (!getArray(o, "clips", where, clipsJson, true))
             return false;
-        std::vector<ClipAttributes> clips;
-        const int clipCount = frames > 0 ? static_cast<int>(cuts.size()) + 1 : 0;
         if (o.contains(QStringLiteral("clips"))) {
             if (clipsJson.size() != clipCount)
                 return fail(where + QStringLiteral(".clips"),
@@ -256,7 +293,6 @@ public:
                 clips.push_back(a);
             }
         }
-        take.cuts = CutList::fromCuts(frames, std::move(cuts), std::move(clips));
         return true;
     }
 };

@@ -1,26 +1,12 @@
 #pragma once
 
-#include "document/takedata.h"
-#include "loaderror.h"
+#include "model/loaderror.h"
+#include "model/projectdata.h"
 
 #include <QByteArray>
 #include <QString>
-#include <QStringList>
-#include <vector>
 
 namespace mocapcut {
-
-/**
- * A project file as read, before any take is loaded: per take the recorded
- * source, parameters, bone-map override and cuts (TakeData with an empty Take;
- * cuts use the recorded frame count).
- */
-struct ProjectData {
-    int formatVersion = 0;        ///< version found in the file (before migration)
-    QString generator;
-    std::vector<TakeData> takes;
-    QStringList extraLabels;      ///< remembered label vocabulary
-};
 
 /**
  * Parses project files. Never throws; every problem is reported with the file,

@@ -1,6 +1,5 @@
 #include "projectwriter.h"
 
-#include "document/project.h"
 #include "projectformat.h"
 #include "projectreader.h"
 
@@ -34,9 +33,8 @@ QString kindName(Candidate::Kind k)
 }
 }
 
-QJsonObject ProjectWriter::takeToJson(const MotionDocument &doc, const QString &projectDir)
+QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectDir)
 {
-    const TakeData &d = doc.data();
     QJsonObject take;
     take.insert(QStringLiteral("name"), d.name);
     QJsonObject src;
@@ -44,7 +42,7 @@ QJsonObject ProjectWriter::takeToJson(const MotionDocument &doc, const QString &
     src.insert(QStringLiteral("relative"), projectDir.isEmpty() ? QString() : QDir(projectDir).relativeFilePath(abs));
     src.insert(QStringLiteral("absolute"), abs);
     src.insert(QStringLiteral("sha256"), QString::fromLatin1(d.source.sha256));
-    src.insert(QStringLiteral("frameCount"), doc.frameCount());
+    src.insert(QStringLiteral("frameCount"), d.cuts.frameCount());
     take.insert(QStringLiteral("source"), src);
     if (d.boneMapOverride) {
         QJsonObject bm;
@@ -93,17 +91,17 @@ QJsonObject ProjectWriter::takeToJson(const MotionDocument &doc, const QString &
     return take;
 }
 
-QJsonObject ProjectWriter::toJson(const Project &project, const QString &projectPath)
+QJsonObject ProjectWriter::toJson(const ProjectContent &content, const QString &projectPath)
 {
     const QString dir = projectPath.isEmpty() ? QString() : QFileInfo(projectPath).absolutePath();
     QJsonObject root;
     root.insert(QStringLiteral("format"), QLatin1String(ProjectFormat::formatName()));
     root.insert(QStringLiteral("formatVersion"), ProjectFormat::kCurrentVersion);
     root.insert(QStringLiteral("generator"), QStringLiteral("MocapCut " MOCAPCUT_VERSION));
-    root.insert(QStringLiteral("labels"), QJsonArray::fromStringList(project.extraLabels()));
+    root.insert(QStringLiteral("labels"), QJsonArray::fromStringList(content.extraLabels));
     QJsonArray takes;
-    for (const MotionDocument *doc : project.takes())
-        takes.append(takeToJson(*doc, dir));
+    for (const TakeData *take : content.takes)
+        takes.append(takeToJson(*take, dir));
     root.insert(QStringLiteral("takes"), takes);
     return root;
 }
@@ -146,7 +144,7 @@ QString saveFailureReason(const QSaveFile &file, const QString &path, int savedE
 
 } // namespace
 
-bool ProjectWriter::writeFile(const Project &project, const QString &path, QString *error)
+bool ProjectWriter::writeFile(const ProjectContent &content, const QString &path, QString *error)
 {
     auto fail = [&](const QString &why) {
         if (error)
@@ -158,7 +156,7 @@ bool ProjectWriter::writeFile(const Project &project, const QString &path, QStri
         return fail(QCoreApplication::translate("ProjectWriter",
                                                 "the file was written by a newer MocapCut (format version %1); it is left untouched.")
                         .arg(existing));
-    const QByteArray json = QJsonDocument(toJson(project, QFileInfo(path).absoluteFilePath())).toJson(QJsonDocument::Indented);
+    const QByteArray json = QJsonDocument(toJson(content, QFileInfo(path).absoluteFilePath())).toJson(QJsonDocument::Indented);
     QSaveFile file(path);
     errno = 0;
     if (!file.open(QIODevice::WriteOnly)) {
@@ -179,7 +177,7 @@ bool ProjectWriter::writeFile(const Project &project, const QString &path, QStri
     return true;
 }
 
-Project::DiskStamp diskStampOf(const QString &path)
+FileStamp fileStampOf(const QString &path)
 {
     const QFileInfo info(path);
     if (!info.exists())
@@ -187,28 +185,5 @@ Project::DiskStamp diskStampOf(const QString &path)
     return {info.size(), info.lastModified().toMSecsSinceEpoch()};
 }
 
-bool saveProject(Project &project, const QString &path, QString *error, bool overwriteChanged)
-{
-    const QString abs = QFileInfo(path).absoluteFilePath();
-    // Saving to the file this session opened, which another program (or another MocapCut)
-    // rewrote meanwhile: refuse rather than silently replace that work. Save As (a new name,
-    // or a confirmed overwrite) passes overwriteChanged.
-    const Project::DiskStamp recorded = project.diskStamp();
-    if (!overwriteChanged && abs == project.path() && recorded.size >= 0 && QFileInfo::exists(abs)
-        && !(diskStampOf(abs) == recorded)) {
-        if (error)
-            *error = QCoreApplication::translate("ProjectWriter",
-                                                 "Cannot save %1: another program changed the file after it was opened here. "
-                                                 "Saving would overwrite those changes; use Save As to keep both.")
-                         .arg(QDir::toNativeSeparators(abs));
-        return false;
-    }
-    if (!ProjectWriter::writeFile(project, abs, error))
-        return false;
-    project.setPath(abs);
-    project.setDiskStamp(diskStampOf(abs));
-    project.markSaved();
-    return true;
-}
 
 } // namespace mocapcut

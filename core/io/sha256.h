@@ -3,22 +3,26 @@
 #include <QByteArray>
 #include <QString>
 #include <QtGlobal>
-#include <cstdint>
+
+#include <memory>
+
+struct evp_md_ctx_st;
 
 namespace mocapcut {
 
 /**
- * Streaming SHA-256 (FIPS 180-4), bit-identical to QCryptographicHash::Sha256.
- * Uses the x86 SHA extensions when the CPU has them (about 2 GB/s per core,
- * several times Qt 6.4's portable code), a portable implementation otherwise.
- * Opening a one-hour take hashes 330 MB for the project's "source changed"
- * check, so the speed shows up directly in the time to open it.
+ * Streaming SHA-256 through OpenSSL's libcrypto (EVP), which uses the x86 SHA
+ * extensions where the CPU has them: several times faster than Qt 6.4's portable
+ * QCryptographicHash (docs/PERFORMANCE.md). Opening a one-hour take hashes 330 MB for
+ * the project's "source changed" check, so the speed shows up directly in the time to
+ * open it. Bit-identical to QCryptographicHash::Sha256.
  */
 class Sha256 {
 public:
-    /** Which compression code runs; Portable is for tests of the fallback. */
-    enum class Implementation { Best, Portable };
-    explicit Sha256(Implementation implementation = Implementation::Best);
+    Sha256();
+    ~Sha256();
+    Sha256(const Sha256 &) = delete;
+    Sha256 &operator=(const Sha256 &) = delete;
 
     void addData(const char *data, qint64 size);
     void addData(const QByteArray &data) { addData(data.constData(), data.size()); }
@@ -29,17 +33,15 @@ public:
 
     /** Hex SHA-256 of a file, read in chunks; empty with *error set when it cannot be read. */
     static QByteArray hashFile(const QString &path, QString *error = nullptr);
-    /** True when the SHA-NI code path is used on this CPU. */
-    static bool usesShaExtensions();
 
 private:
-    using Compress = void (*)(std::uint32_t state[8], const unsigned char *blocks, size_t count);
-
-    std::uint32_t mState[8];
-    unsigned char mBuffer[64];
-    int mBuffered = 0;
-    quint64 mLength = 0;
-    Compress mCompress;
+    struct ContextDeleter {
+        void operator()(evp_md_ctx_st *context) const;
+    };
+    std::unique_ptr<evp_md_ctx_st, ContextDeleter> mContext;
 };
+
+/** Hex SHA-256 of a file (Sha256::hashFile), empty (and *error set) when it cannot be read. */
+QByteArray sha256OfFile(const QString &path, QString *error = nullptr);
 
 } // namespace mocapcut

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "analysis/candidate.h"
+#include "candidate.h"
 
 #include <cstdint>
 

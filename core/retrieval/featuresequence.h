@@ -1,6 +1,6 @@
 #pragma once
 
-#include "analysis/analysisresult.h"
+#include "model/featuresignal.h"
 
 #include <array>
 #include <vector>

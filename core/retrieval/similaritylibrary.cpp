@@ -1,7 +1,5 @@
 #include "similaritylibrary.h"
 
-#include "document/project.h"
-
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <numeric>
@@ -15,15 +13,6 @@ void SimilarityLibrary::addTake(const QString &name, const std::shared_ptr<const
     t.cuts = cuts;
     mTakes.push_back(std::move(t));
     mFeatures.push_back(features);
-}
-
-SimilarityLibrary SimilarityLibrary::fromProject(const Project &project, SequenceOptions options)
-{
-    SimilarityLibrary library(options);
-    for (const MotionDocument *doc : project.takes())
-        library.addTake(doc->name(), doc->features(), doc->cutList());
-    library.prepare();
-    return library;
 }
 
 void SimilarityLibrary::prepare()

@@ -10,8 +10,6 @@
 
 namespace mocapcut {
 
-class Project;
-
 /** One take as the search sees it: name, clips and the prepared feature sequence. */
 struct LibraryTake {
     QString name;
@@ -30,8 +28,6 @@ public:
 
     /** Adds a take; features may be null (the take is kept so indices match, but never matches). */
     void addTake(const QString &name, const std::shared_ptr<const FeatureSignal> &features, const CutList &cuts);
-    /** Every take of a project, in project order (take index = project index). */
-    static SimilarityLibrary fromProject(const Project &project, SequenceOptions options = {});
 
     /** Down-samples and normalises every take (both cores); call after the last addTake(). */
     void prepare();

@@ -293,6 +293,180 @@ std::vector<SimilarityMatch> SimilaritySearch::run(const SimilarityQuery &query,
     return runSequence(q, query.take, query.first, query.last, options, onTake, cancel);
 }
 
+namespace {
+
+/** What every take's search shares: the prepared query and the best distance found so far in any take. */
+struct SearchShared {
+    explicit SearchShared(const SearchOptions &o) : options(o) {}
+
+    const SearchOptions &options;
+    int dims = 0;
+    int topK = 1;
+    bool subsequence = true;
+    PreparedQuery pq;            ///< windows method
+    const float *subQuery = nullptr; ///< subsequence method: the query, or one period of it
+    int subN = 0;
+    bool cyclic = false;
+    int queryTake = -1;
+    int queryFirst = 0;
+    int queryLast = -1;
+    std::atomic<float> globalThreshold{kInf};
+    const std::atomic<bool> *cancel = nullptr;
+
+    bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
+};
+
+/** The search of one take of the library, on a worker thread. */
+class TakeSearch {
+public:
+    TakeSearch(SearchShared &shared, const LibraryTake &take, int takeIndex)
+        : mShared(shared), mOptions(shared.options), mTake(take), mSeq(take.sequence), mTakeIndex(takeIndex)
+        , mBest(shared.topK, shared.options.maxOverlap)
+        , mQueryHere(shared.options.excludeQuery && takeIndex == shared.queryTake)
+    {
+    }
+
+    const TakeBest &run()
+    {
+        if (mSeq.length == 0 || mSeq.dims != mShared.dims || mShared.cancelled())
+            return mBest;
+        const std::vector<std::pair<int, int>> regions = searchRegions();
+        if (mShared.subsequence) {
+            subsequences(regions);
+        } else {
+            BandedDtw dtw;
+            dtw.reserve(std::max(mShared.pq.maxLength, mSeq.length));
+            windows(regions, dtw);
+            // Whole clips of a comparable length: the natural unit for labelling.
+            if (mOptions.includeClips && !mShared.cancelled() && mTake.cuts.clipCount() > 1)
+                wholeClips(dtw);
+        }
+        return mBest;
+    }
+
+private:
+    float threshold() const { return std::min(mBest.threshold(), mShared.globalThreshold.load(std::memory_order_relaxed)); }
+
+    bool excluded(int f0, int f1) const
+    {
+        return mQueryHere && overlapsTooMuch(f0, f1, mShared.queryFirst, mShared.queryLast, 0.0);
+    }
+
+    SimilarityMatch makeMatch(int f0, int f1, float distance, bool wholeClip) const
+    {
+        SimilarityMatch m;
+        m.take = mTakeIndex;
+        m.first = f0;
+        m.last = f1;
+        m.distance = distance;
+        m.wholeClip = wholeClip;
+        m.clip = mTake.cuts.clipAt((f0 + f1) / 2);
+        if (m.clip >= 0) {
+            const int cf = mTake.cuts.clipFirst(m.clip), cl = mTake.cuts.clipLast(m.clip);
+            const int ov = std::min(cl, f1) - std::max(cf, f0) + 1;
+            m.clipCoverage = static_cast<float>(std::max(0, ov)) / static_cast<float>(cl - cf + 1);
+        }
+        return m;
+    }
+
+    /** Sample ranges the search may use: the whole take, or the clips the filter accepts. */
+    std::vector<std::pair<int, int>> searchRegions() const
+    {
+        std::vector<std::pair<int, int>> regions;
+        if (!mOptions.clipFilter) {
+            regions.emplace_back(0, mSeq.length);
+            return regions;
+        }
+        for (int c = 0; c < mTake.cuts.clipCount(); ++c) {
+            if (!mOptions.clipFilter(mTakeIndex, c))
+                continue;
+            int a, b;
+            sampleRange(mSeq, mTake.cuts.clipFirst(c), mTake.cuts.clipLast(c), a, b);
+            if (b > a)
+                regions.emplace_back(a, b);
+        }
+        return regions;
+    }
+
+    void subsequences(const std::vector<std::pair<int, int>> &regions)
+    {
+        SubsequenceDtw subDtw;
+        const auto limit = [this] { return threshold(); };
+        const std::vector<std::pair<int, int>> searched =
+            mQueryHere ? withoutFrames(mSeq, regions, mShared.queryFirst, mShared.queryLast) : regions;
+        for (const SampleMatch &sm : searchSubsequence(mSeq, searched, mShared.subQuery, mShared.subN, mShared.cyclic, mOptions,
+                                                       mShared.topK, limit, mShared.cancel, subDtw)) {
+            SimilarityMatch m = makeMatch(mSeq.frameOfSample(sm.first), mSeq.lastFrameOfSample(sm.last), sm.cost, false);
+            m.cycles = sm.cycles;
+            mBest.offer(m);
+        }
+    }
+
+    /** Windows of the query's lengths every hop samples, pruned by LB_Keogh before the banded DTW. */
+    void windows(const std::vector<std::pair<int, int>> &regions, BandedDtw &dtw)
+    {
+        const PreparedQuery &pq = mShared.pq;
+        const int hop = std::max(1, static_cast<int>(std::lround(pq.n * mOptions.hopFraction)));
+        for (const auto &[a, b] : regions) {
+            for (int s = a; s + pq.minLength <= b; s += hop) {
+                if (mShared.cancelled())
+                    return;
+                const float *cand = mSeq.sample(s);
+                for (const QueryEnvelope &env : pq.envelopes) {
+                    const int m = env.band().m;
+                    if (s + m > b)
+                        break;
+                    const int f0 = mSeq.frameOfSample(s), f1 = mSeq.lastFrameOfSample(s + m - 1);
+                    if (excluded(f0, f1))
+                        continue;
+                    const float thr = threshold();
+                    const float thrCost = thr == kInf ? kInf : thr * static_cast<float>(pq.n + m);
+                    if (env.lowerBound(cand, thrCost) > thrCost)
+                        continue;
+                    const float c = dtw.cost(pq.samples, cand, mShared.dims, env.band(), thrCost);
+                    if (!(c <= thrCost))
+                        continue;
+                    mBest.offer(makeMatch(f0, f1, c / static_cast<float>(pq.n + m), false));
+                }
+            }
+        }
+    }
+
+    void wholeClips(BandedDtw &dtw)
+    {
+        const PreparedQuery &pq = mShared.pq;
+        for (int c = 0; c < mTake.cuts.clipCount(); ++c) {
+            if (mOptions.clipFilter && !mOptions.clipFilter(mTakeIndex, c))
+                continue;
+            const int cf = mTake.cuts.clipFirst(c), cl = mTake.cuts.clipLast(c);
+            int a, b;
+            sampleRange(mSeq, cf, cl, a, b);
+            const int m = b - a;
+            if (m < pq.minLength || m > pq.maxLength || excluded(cf, cl))
+                continue;
+            const float thr = threshold();
+            const float thrCost = thr == kInf ? kInf : thr * static_cast<float>(pq.n + m);
+            const float cost = dtw.cost(pq.samples, mSeq.sample(a), mShared.dims, DtwBand::make(pq.n, m, mOptions.bandFraction), thrCost);
+            if (cost <= thrCost) {
+                SimilarityMatch match = makeMatch(cf, cl, cost / static_cast<float>(pq.n + m), true);
+                match.clip = c;
+                match.clipCoverage = 1.0f;
+                mBest.offer(match);
+            }
+        }
+    }
+
+    SearchShared &mShared;
+    const SearchOptions &mOptions;
+    const LibraryTake &mTake;
+    const FeatureSequence &mSeq;
+    const int mTakeIndex;
+    TakeBest mBest;
+    const bool mQueryHere;
+};
+
+} // namespace
+
 std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<float> &query, int queryTake, int queryFirst,
                                                            int queryLast, const SearchOptions &options,
                                                            const ResultCallback &onTake,
@@ -303,19 +477,25 @@ std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<flo
         dims = mLibrary.take(t).sequence.dims;
     if (dims == 0 || query.size() < static_cast<size_t>(2 * dims) || query.size() % static_cast<size_t>(dims) != 0)
         return {};
-    const bool subsequence = options.method == SearchMethod::Subsequence;
-    const PreparedQuery pq = subsequence ? PreparedQuery{} : prepareQuery(query, dims, options);
-    const int topK = std::max(1, options.topK);
+    SearchShared shared(options);
+    shared.dims = dims;
+    shared.topK = std::max(1, options.topK);
+    shared.subsequence = options.method == SearchMethod::Subsequence;
+    if (!shared.subsequence)
+        shared.pq = prepareQuery(query, dims, options);
+    shared.queryTake = queryTake;
+    shared.queryFirst = queryFirst;
+    shared.queryLast = queryLast;
+    shared.cancel = cancel;
     // Subsequence: the whole query, or one period from its middle when it repeats.
-    const float *subQuery = query.data();
-    int subN = static_cast<int>(query.size()) / dims;
-    bool cyclic = false;
-    if (subsequence && options.cyclic) {
+    shared.subQuery = query.data();
+    shared.subN = static_cast<int>(query.size()) / dims;
+    if (shared.subsequence && options.cyclic) {
         const QueryPeriod period = queryPeriod(query, options);
         if (period.isCyclic(options.minPeriodicity, options.minPeriodContrast)) {
-            cyclic = true;
-            subQuery += static_cast<size_t>((subN - period.period) / 2) * static_cast<size_t>(dims);
-            subN = period.period;
+            shared.cyclic = true;
+            shared.subQuery += static_cast<size_t>((shared.subN - period.period) / 2) * static_cast<size_t>(dims);
+            shared.subN = period.period;
         }
     }
 
@@ -327,126 +507,26 @@ std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<flo
     takes.erase(std::remove_if(takes.begin(), takes.end(), [&](int t) { return t < 0 || t >= mLibrary.takeCount(); }),
                 takes.end());
 
+    // Each take's best matches merge into the global top K, whose worst distance then
+    // prunes the takes still being searched.
     QMutex mutex;
     std::vector<SimilarityMatch> merged;
-    std::atomic<float> globalThreshold{kInf};
     int done = 0;
     const int total = static_cast<int>(takes.size());
-    auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
-
-    auto searchTake = [&](int takeIndex) {
-        const LibraryTake &take = mLibrary.take(takeIndex);
-        const FeatureSequence &seq = take.sequence;
-        TakeBest best(topK, options.maxOverlap);
-        const bool queryHere = options.excludeQuery && takeIndex == queryTake;
-        auto makeMatch = [&](int f0, int f1, float distance, bool wholeClip) {
-            SimilarityMatch m;
-            m.take = takeIndex;
-            m.first = f0;
-            m.last = f1;
-            m.distance = distance;
-            m.wholeClip = wholeClip;
-            m.clip = take.cuts.clipAt((f0 + f1) / 2);
-            if (m.clip >= 0) {
-                const int cf = take.cuts.clipFirst(m.clip), cl = take.cuts.clipLast(m.clip);
-                const int ov = std::min(cl, f1) - std::max(cf, f0) + 1;
-                m.clipCoverage = static_cast<float>(std::max(0, ov)) / static_cast<float>(cl - cf + 1);
-            }
-            return m;
-        };
-        auto excluded = [&](int f0, int f1) {
-            return queryHere && overlapsTooMuch(f0, f1, queryFirst, queryLast, 0.0);
-        };
-        if (seq.length > 0 && seq.dims == dims && !cancelled()) {
-            // Regions the windows may use: the whole take, or the clips the filter accepts.
-            std::vector<std::pair<int, int>> regions;
-            std::vector<int> regionClips;
-            if (options.clipFilter) {
-                for (int c = 0; c < take.cuts.clipCount(); ++c) {
-                    if (!options.clipFilter(takeIndex, c))
-                        continue;
-                    int a, b;
-                    sampleRange(seq, take.cuts.clipFirst(c), take.cuts.clipLast(c), a, b);
-                    if (b > a) {
-                        regions.emplace_back(a, b);
-                        regionClips.push_back(c);
-                    }
-                }
-            } else {
-                regions.emplace_back(0, seq.length);
-            }
-            if (subsequence) {
-                SubsequenceDtw subDtw;
-                const auto threshold = [&] { return std::min(best.threshold(), globalThreshold.load(std::memory_order_relaxed)); };
-                const std::vector<std::pair<int, int>> searched = queryHere ? withoutFrames(seq, regions, queryFirst, queryLast) : regions;
-                for (const SampleMatch &sm : searchSubsequence(seq, searched, subQuery, subN, cyclic, options, topK, threshold, cancel, subDtw)) {
-                    SimilarityMatch m = makeMatch(seq.frameOfSample(sm.first), seq.lastFrameOfSample(sm.last), sm.cost, false);
-                    m.cycles = sm.cycles;
-                    best.offer(m);
-                }
-            } else {
-                BandedDtw dtw;
-                dtw.reserve(std::max(pq.maxLength, seq.length));
-                const int hop = std::max(1, static_cast<int>(std::lround(pq.n * options.hopFraction)));
-                for (const auto &[a, b] : regions) {
-                    for (int s = a; s + pq.minLength <= b; s += hop) {
-                        if (cancelled())
-                            break;
-                        const float *cand = seq.sample(s);
-                        for (const QueryEnvelope &env : pq.envelopes) {
-                            const int m = env.band().m;
-                            if (s + m > b)
-                                break;
-                            const int f0 = seq.frameOfSample(s), f1 = seq.lastFrameOfSample(s + m - 1);
-                            if (excluded(f0, f1))
-                                continue;
-                            const float thr = std::min(best.threshold(), globalThreshold.load(std::memory_order_relaxed));
-                            const float thrCost = thr == kInf ? kInf : thr * static_cast<float>(pq.n + m);
-                            if (env.lowerBound(cand, thrCost) > thrCost)
-                                continue;
-                            const float c = dtw.cost(pq.samples, cand, dims, env.band(), thrCost);
-                            if (!(c <= thrCost))
-                                continue;
-                            best.offer(makeMatch(f0, f1, c / static_cast<float>(pq.n + m), false));
-                        }
-                    }
-                }
-                // Whole clips of a comparable length: the natural unit for labelling.
-                if (options.includeClips && !cancelled() && take.cuts.clipCount() > 1) {
-                    for (int c = 0; c < take.cuts.clipCount(); ++c) {
-                        if (options.clipFilter && !options.clipFilter(takeIndex, c))
-                            continue;
-                        const int cf = take.cuts.clipFirst(c), cl = take.cuts.clipLast(c);
-                        int a, b;
-                        sampleRange(seq, cf, cl, a, b);
-                        const int m = b - a;
-                        if (m < pq.minLength || m > pq.maxLength || excluded(cf, cl))
-                            continue;
-                        const float thr = std::min(best.threshold(), globalThreshold.load(std::memory_order_relaxed));
-                        const float thrCost = thr == kInf ? kInf : thr * static_cast<float>(pq.n + m);
-                        const float cost = dtw.cost(pq.samples, seq.sample(a), dims, DtwBand::make(pq.n, m, options.bandFraction), thrCost);
-                        if (cost <= thrCost) {
-                            SimilarityMatch match = makeMatch(cf, cl, cost / static_cast<float>(pq.n + m), true);
-                            match.clip = c;
-                            match.clipCoverage = 1.0f;
-                            best.offer(match);
-                        }
-                    }
-                }
-            }
-        }
+    QtConcurrent::blockingMap(takes, [&](int takeIndex) {
+        TakeSearch search(shared, mLibrary.take(takeIndex), takeIndex);
+        const TakeBest &best = search.run();
         QMutexLocker lock(&mutex);
         merged.insert(merged.end(), best.items().begin(), best.items().end());
         std::sort(merged.begin(), merged.end());
-        if (static_cast<int>(merged.size()) > topK)
-            merged.resize(static_cast<size_t>(topK));
-        if (static_cast<int>(merged.size()) == topK)
-            globalThreshold.store(merged.back().distance, std::memory_order_relaxed);
+        if (static_cast<int>(merged.size()) > shared.topK)
+            merged.resize(static_cast<size_t>(shared.topK));
+        if (static_cast<int>(merged.size()) == shared.topK)
+            shared.globalThreshold.store(merged.back().distance, std::memory_order_relaxed);
         ++done;
         if (onTake)
             onTake(takeIndex, best.items(), done, total);
-    };
-    QtConcurrent::blockingMap(takes, searchTake);
+    });
     return merged;
 }
 

@@ -1,4 +1,4 @@
-// Peak memory (issue 7: at most ~3x the float32 channel data) of loading a take and
+// Peak memory (at most ~3x the float32 channel data) of loading a take and
 // computing its features and candidates, as the editor does when it opens a take.
 // Not a Google Benchmark loop: one process, one load, so getrusage(RUSAGE_SELF).ru_maxrss
 // is the peak of exactly that load. Run it once per take size, e.g.

@@ -1,4 +1,4 @@
-// Parse throughput of the BVH reader (issue 7): a ~100,000-frame take built in memory
+// Parse throughput of the BVH reader: a ~100,000-frame take built in memory
 // from the rows of CMU 14_20, parsed on one core and on all cores, next to a bare
 // std::from_chars scan of the same numbers (the practical upper bound).
 // Run: build-<you>/tests/bench_parse   (RelWithDebInfo; MB/s = bytes_per_second)

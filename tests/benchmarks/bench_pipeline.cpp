@@ -1,6 +1,6 @@
 // The paper's pipeline on a 100,000-frame take built from CMU 14_20: FK + features,
 // filter + extrema + rule, parse -> candidates, and re-detection on 432,000 frames
-// (an hour at 120 fps, issue 7: must stay <= 16 ms).
+// (an hour at 120 fps, must stay <= 16 ms).
 #include "analysis/featureextractor.h"
 #include "analysis/forwardkinematics.h"
 #include "analysis/swingdetector.h"

@@ -1,10 +1,11 @@
-// Project save/load and clip export (issue 7): a library of the five CMU BVH takes in
+// Project save/load and clip export: a library of the five CMU BVH takes in
 // tests/data with their detected cuts and labels, the same with thousands of cuts, and
 // clip export of 13_29 and of a 100,000-frame take (14_20 repeated, built in /tmp).
 #include "document/motiondocument.h"
 #include "document/project.h"
+#include "document/projectexport.h"
+#include "document/projectio.h"
 #include "io/clipexporter.h"
-#include "io/projectloader.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
 
@@ -187,7 +188,7 @@ void exportDocument(benchmark::State &state, const MotionDocument &doc)
     for (auto _ : state) {
         const QString out = scratch().filePath(QStringLiteral("export-%1-%2").arg(doc.name()).arg(iteration++ % 2));
         QDir(out).removeRecursively();
-        const ExportResult r = ClipExporter::exportDocument(doc, out);
+        const ExportResult r = exportDocument(doc, out);
         if (!r.ok()) {
             state.SkipWithError(qPrintable(r.error));
             break;

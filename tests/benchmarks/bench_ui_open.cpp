@@ -1,4 +1,4 @@
-// Opening a take in the editor (issue 7: a 432k-frame take <= 3 s, with a progress bar),
+// Opening a take in the editor (a 432k-frame take <= 3 s, with a progress bar),
 // the chart's min/max reduction for 10k -> 432k frames, and the SkeletonView's paint
 // time. Run it under xvfb-run (the main window holds an OpenGL view):
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/tests/bench_ui_open
@@ -11,12 +11,12 @@
 #include "chart/signalchart.h"
 #include "document/motiondocument.h"
 #include "document/project.h"
-#include "io/projectloader.h"
+#include "document/projectio.h"
 #include "io/sha256.h"
 #include "io/takereader.h"
-#include "mainwindow.h"
-#include "skeletonview.h"
-#include "app/documentcontroller.h"
+#include "skeleton/skeletonview.h"
+#include "window/documentcontroller.h"
+#include "window/mainwindow.h"
 
 #include <benchmark/benchmark.h>
 
@@ -240,7 +240,6 @@ void BM_OpenStages(benchmark::State &state)
     hash.report(state, "hashAlone");
     features.report(state, "features");
     detect.report(state, "detect");
-    state.counters["shaNi"] = Sha256::usesShaExtensions() ? 1 : 0;
     state.SetBytesProcessed(state.iterations() * QFileInfo(path).size());
 }
 BENCHMARK(BM_OpenStages)->Arg(10000)->Arg(100000)->Arg(432000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);

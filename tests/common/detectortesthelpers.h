@@ -2,10 +2,10 @@
 // Helpers for the detector / evaluation tests: load a real take's features, make
 // synthetic bone-angle signals with a known change.
 
-#include "analysis/analysisresult.h"
 #include "analysis/bonemap.h"
 #include "analysis/featureextractor.h"
 #include "io/takereader.h"
+#include "model/featuresignal.h"
 
 #include <QString>
 #include <cmath>

@@ -1,9 +1,9 @@
 #pragma once
 
-// Shared by the document/commands/project tests (issue 3). Header-only.
+// Shared by the document/commands/project tests. Header-only.
 
 #include "document/motiondocument.h"
-#include "io/projectloader.h"
+#include "document/projectio.h"
 
 #include <QObject>
 #include <QStringList>
@@ -35,7 +35,7 @@ inline TakeData syntheticTake(int frameCount, const std::vector<int> &cuts = {},
     return d;
 }
 
-/** Path of a test data file; fails the test when it is missing. */
+/** Absolute path of a file in tests/data (whether or not it exists: callers check). */
 inline QString dataPath(const QString &relative)
 {
     return QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/") + relative;

@@ -2,7 +2,7 @@
 // Helpers for the widget tests of mocapcut_ui (header-only).
 
 #include "document/motiondocument.h"
-#include "io/projectloader.h"
+#include "document/projectio.h"
 
 #include <QApplication>
 #include <QMouseEvent>

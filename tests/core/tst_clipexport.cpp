@@ -1,5 +1,6 @@
 #include "document/clippicker.h"
 #include "document/project.h"
+#include "document/projectexport.h"
 #include "documenttesthelpers.h"
 #include "io/clipexporter.h"
 #include "io/takereader.h"
@@ -64,7 +65,7 @@ private slots:
         QVERIFY(doc.setClipLabel(2, QStringLiteral("stand")).ok());  // same label twice: distinct names
         QVERIFY(doc.setClipExcluded(3, true).ok());
         QTemporaryDir tmp;
-        const ExportResult r = ClipExporter::exportDocument(doc, tmp.path());
+        const ExportResult r = exportDocument(doc, tmp.path());
         QVERIFY2(r.ok(), qPrintable(r.error));
         QCOMPARE(r.clips.size(), 4);  // 5 clips, one excluded
         QCOMPARE(r.clips[0].file, QStringLiteral("13_29_01_stand.bvh"));
@@ -114,7 +115,7 @@ private slots:
         ExportOptions all;
         all.includeExcluded = true;
         all.nameTemplate = QStringLiteral("{index:03}");
-        const ExportResult r2 = ClipExporter::exportDocument(doc, tmp2.path(), all);
+        const ExportResult r2 = exportDocument(doc, tmp2.path(), all);
         QVERIFY(r2.ok());
         QCOMPARE(r2.clips.size(), 5);
         QVERIFY(QFile::exists(tmp2.filePath(QStringLiteral("004.bvh"))));
@@ -128,7 +129,7 @@ private slots:
         d.source.stateMessage = QStringLiteral("gone");
         doc.adopt(d);
         QTemporaryDir tmp;
-        const ExportResult r = ClipExporter::exportDocument(doc, tmp.path());
+        const ExportResult r = exportDocument(doc, tmp.path());
         QVERIFY(!r.ok());
         QVERIFY(r.error.contains(QStringLiteral("missing")));
         QVERIFY(QDir(tmp.path()).isEmpty());
@@ -145,7 +146,7 @@ private slots:
         project.addTake(std::move(other));
         QVERIFY(project.take(0)->insertCut(2000).ok());
         QTemporaryDir tmp;
-        const ExportResult r = ClipExporter::exportProject(project, tmp.path());
+        const ExportResult r = exportProject(project, tmp.path());
         QVERIFY2(r.ok(), qPrintable(r.error));
         QCOMPARE(r.clips.size(), 2 + otherClips);
         QCOMPARE(r.clips.last().take, QStringLiteral("14_14"));

@@ -1,4 +1,4 @@
-// End-to-end: mocapcut-cli project new|add|detect|show and export (issue 3).
+// End-to-end: mocapcut-cli project new|add|detect|show and export.
 #include "documenttesthelpers.h"
 #include "io/takereader.h"
 

@@ -420,6 +420,33 @@ private slots:
         QCOMPARE(doc.cutCount(), 0);
     }
 
+    void macroGuardLeavesNoEntryWhenNothingHappened()
+    {
+        MotionDocument doc(syntheticTake(1000));
+        QVERIFY(doc.insertCut(100).ok());
+        doc.markSaved();
+        {
+            MacroGuard guard(doc.undoStack(), QStringLiteral("refused"));
+            QVERIFY(!doc.insertCut(100).ok());   // duplicate: refused, pushes nothing
+            QVERIFY(!doc.insertCut(0).ok());     // out of range: refused
+        }
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QCOMPARE(doc.undoStack()->index(), 1);
+        QVERIFY(!doc.isModified());
+        QCOMPARE(doc.undoStack()->undoText(), doc.undoStack()->text(0));
+        QVERIFY(!doc.undoStack()->canRedo());
+        // Nested: the inner empty macro stays inside the outer one, which is kept.
+        {
+            MacroGuard outer(doc.undoStack(), QStringLiteral("outer"));
+            { MacroGuard inner(doc.undoStack(), QStringLiteral("inner")); }
+            QVERIFY(doc.insertCut(300).ok());
+        }
+        QCOMPARE(doc.undoStack()->count(), 2);
+        QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("outer"));
+        doc.undoStack()->undo();
+        QCOMPARE(frames(doc), std::vector<int>{100});
+    }
+
     void modifiedFollowsCleanState()
     {
         MotionDocument doc(syntheticTake(1000));

@@ -1,4 +1,4 @@
-// Crash safety of project saving and autosave (issue 8).
+// Crash safety of project saving and autosave.
 //
 // The test binary doubles as the child process: started with --save-child it
 // saves a project over and over through the real ProjectWriter/QSaveFile; with
@@ -9,9 +9,10 @@
 #include "document/autosavemanager.h"
 #include "document/motiondocument.h"
 #include "document/project.h"
-#include "io/projectloader.h"
+#include "document/projectio.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
+#include "io/sha256.h"
 #include "io/takereader.h"
 
 #include <QCoreApplication>

@@ -1,4 +1,4 @@
-// Saving when the disk says no (issue 8): a read-only folder, a full
+// Saving when the disk says no: a read-only folder, a full
 // filesystem, and the source take replaced on disk while the project is open.
 // Every case: a specific message (path + reason) that went through translate(),
 // the project stays modified (undo stacks not clean), nothing already on disk is lost.
@@ -8,12 +8,13 @@
 // folder is made with chmod and the disk-full case is skipped with the reason.
 #include "document/motiondocument.h"
 #include "document/project.h"
-#include "io/projectloader.h"
-#include "io/projectreader.h"
+#include "document/projectio.h"
 #include "io/amcparser.h"
 #include "io/asfamcconverter.h"
 #include "io/asfparser.h"
+#include "io/projectreader.h"
 #include "io/projectwriter.h"
+#include "io/sha256.h"
 #include "io/takereader.h"
 
 #include <QDir>

@@ -1,11 +1,11 @@
-// Property test (issue 3): thousands of random edits on a real take. After every
+// Property test: thousands of random edits on a real take. After every
 // step the invariants hold and a mirror kept up to date only from the document's
 // fine-grained signals (as an item model would be) equals the document; undoing
 // everything restores every intermediate state exactly, redoing everything the end.
 
 #include "document/motiondocument.h"
+#include "document/projectio.h"
 #include "documenttesthelpers.h"
-#include "io/projectloader.h"
 #include "timelimits.h"
 
 #include <QElapsedTimer>

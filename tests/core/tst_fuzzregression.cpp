@@ -58,7 +58,7 @@ void TestFuzzRegression::replay_data()
     QTest::addColumn<int>("target");      // 0 bvh, 1 asf/amc, 2 project
     QTest::addColumn<QByteArray>("input");
 
-    // broken/limits: the resource-limit regressions (NUL bytes, long lines) of issue 8.
+    // broken/limits: the resource-limit regressions (NUL bytes, long lines).
     const QStringList broken = filesIn(data(QStringLiteral("broken"))) + filesIn(data(QStringLiteral("broken/limits")));
     const QStringList projects = filesIn(data(QStringLiteral("projects")));
     const QByteArray goodAsf = readAll(data(QStringLiteral("cmu/asf_amc/02.asf")));

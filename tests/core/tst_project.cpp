@@ -1,10 +1,12 @@
+#include "analysis/bonemap.h"
 #include "document/project.h"
+#include "document/projectio.h"
 #include "documenttesthelpers.h"
 #include "io/bvhwriter.h"
 #include "io/projectformat.h"
-#include "io/projectloader.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
+#include "io/sha256.h"
 
 #include <QCryptographicHash>
 #include <QFile>

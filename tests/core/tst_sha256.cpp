@@ -1,7 +1,7 @@
 // Sha256 (core/io/sha256.h) must give exactly QCryptographicHash's SHA-256: projects
 // saved before it replaced QCryptographicHash store those digests, and a different
 // value would mark every take of them as "changed".
-#include "io/projectloader.h"
+#include "document/projectio.h"
 #include "io/sha256.h"
 #include "io/takereader.h"
 
@@ -51,26 +51,17 @@ private slots:
     {
         QFETCH(QByteArray, input);
         QFETCH(QByteArray, hex);
-        for (Sha256::Implementation impl : {Sha256::Implementation::Best, Sha256::Implementation::Portable}) {
-            Sha256 h(impl);
-            h.addData(input);
-            QCOMPARE(h.resultHex(), hex);
-        }
+        Sha256 h;
+        h.addData(input);
+        QCOMPARE(h.resultHex(), hex);
     }
 
     /** Every length around the block and padding boundaries, fed in uneven pieces. */
-    void matchesQt_data()
-    {
-        QTest::addColumn<bool>("portable");
-        QTest::newRow("best (SHA-NI when available)") << false;
-        QTest::newRow("portable") << true;
-    }
     void matchesQt()
     {
-        QFETCH(bool, portable);
         const QByteArray data = testBytes(4200);
         for (int n = 0; n <= 1100; ++n) {
-            Sha256 h(portable ? Sha256::Implementation::Portable : Sha256::Implementation::Best);
+            Sha256 h;
             int pos = 0;
             int step = 1 + n % 13;
             while (pos < n) {
@@ -81,7 +72,7 @@ private slots:
             }
             QCOMPARE(h.resultHex(), qtHex(data.left(n)));
         }
-        Sha256 whole(portable ? Sha256::Implementation::Portable : Sha256::Implementation::Best);
+        Sha256 whole;
         whole.addData(data);
         QCOMPARE(whole.resultHex(), qtHex(data));
     }

@@ -4,9 +4,10 @@
 // results, cancellation, "label all matches" and "suggest labels".
 #include "analysis/bonemap.h"
 #include "analysis/featureextractor.h"
-#include "commands/labelmatchescommand.h"
+#include "document/labelmatches.h"
 #include "document/project.h"
-#include "io/projectloader.h"
+#include "document/projectio.h"
+#include "document/projectlibrary.h"
 #include "io/projectwriter.h"
 #include "io/takereader.h"
 #include "retrieval/bandeddtw.h"
@@ -845,7 +846,7 @@ void TestSimilarity::labelAllMatchesIsOneMacroPerTake()
         data.cuts = CutList::fromCuts(mFeatures[size_t(fi)]->frameCount, cuts);
         project.addTake(std::move(data));
     }
-    const SimilarityLibrary library = SimilarityLibrary::fromProject(project);
+    const SimilarityLibrary library = similarityLibraryOf(project);
     SimilaritySearch search(library);
     SearchOptions options;
     options.topK = 4;

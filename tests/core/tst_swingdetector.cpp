@@ -356,7 +356,7 @@ private slots:
 
     void redetectionIsFastAndAllocationFree()
     {
-        // Issue 7: rerunning filter + extrema + rule on an hour at 120 fps stays interactive.
+        // Rerunning filter + extrema + rule on an hour at 120 fps stays interactive.
         const double fps = 120;
         const FeatureSignal s = signalFromQ(sampled(3600.0, fps, [](double t) {
             // a new "action" every minute: the amplitude of a 0.3 Hz cycle alternates

@@ -1,7 +1,7 @@
 // Smoke and looks test of the 3D skeleton view; needs an X server with OpenGL
 // 3.3 (CTest runs it under xvfb-run, where Mesa's llvmpipe provides it).
 #include "featurepalette.h"
-#include "skeletonview.h"
+#include "skeleton/skeletonview.h"
 
 #include "analysis/bonemap.h"
 #include "io/takereader.h"

@@ -1,14 +1,14 @@
-// Ground truth in the editor (issue 6): import, marker row on the chart, live scores.
+// Ground truth in the editor: import, marker row on the chart, live scores.
 #include "analysis/evaluation.h"
-#include "app/documentcontroller.h"
-#include "app/mainwindowactions.h"
 #include "chart/signalchart.h"
 #include "chart/truthmarkers.h"
 #include "document/motiondocument.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "groundtruth/groundtruthpanel.h"
-#include "mainwindow.h"
 #include "uitestutil.h"
+#include "window/documentcontroller.h"
+#include "window/mainwindow.h"
+#include "window/mainwindowactions.h"
 
 #include <QAction>
 #include <QSettings>

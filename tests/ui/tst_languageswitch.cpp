@@ -5,7 +5,7 @@
 #include "i18n/translationmanager.h"
 #include "io/takereader.h"
 #include "languagemenu.h"
-#include "mainwindow.h"
+#include "window/mainwindow.h"
 
 #include <QAbstractButton>
 #include <QApplication>

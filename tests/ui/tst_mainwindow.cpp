@@ -1,17 +1,18 @@
-#include "app/documentcontroller.h"
 #include "analysis/detector.h"
-#include "app/mainwindowactions.h"
-#include "app/preferencesdialog.h"
 #include "chart/signalchart.h"
 #include "clips/cliplistview.h"
 #include "clips/cliptablemodel.h"
 #include "document/project.h"
-#include "mainwindow.h"
 #include "panels/detectionpanel.h"
 #include "panels/takelistmodel.h"
 #include "panels/takesview.h"
 #include "playback/playbackcontroller.h"
 #include "uitestutil.h"
+#include "window/documentcontroller.h"
+#include "window/mainwindow.h"
+#include "window/mainwindowactions.h"
+#include "window/preferences.h"
+#include "window/preferencesdialog.h"
 
 #include <QComboBox>
 #include <QDockWidget>
@@ -45,7 +46,7 @@ private slots:
     void newTakeDetectorIsAPreference()
     {
         QSettings().remove(QStringLiteral("detection/newTakeMethod"));
-        QCOMPARE(PreferencesDialog::newTakeMethod(), QStringLiteral("changepoint"));
+        QCOMPARE(Preferences::instance().newTakeMethod(), QStringLiteral("changepoint"));
         PreferencesDialog dialog;
         auto *combo = dialog.findChild<QComboBox *>(QStringLiteral("newTakeMethod"));
         QVERIFY(combo);
@@ -53,7 +54,7 @@ private slots:
         QCOMPARE(combo->currentData().toString(), QStringLiteral("changepoint"));
         combo->setCurrentIndex(combo->findData(QStringLiteral("swing")));
         dialog.accept();
-        QCOMPARE(PreferencesDialog::newTakeMethod(), QStringLiteral("swing"));
+        QCOMPARE(Preferences::instance().newTakeMethod(), QStringLiteral("swing"));
         {
             MainWindow w;
             w.documents()->setInteractive(false);
@@ -72,8 +73,8 @@ private slots:
             QCOMPARE(w.detectionPanel()->paramSlider()->value(), 50);
         }
         // An id this version does not know falls back to the default.
-        PreferencesDialog::setNewTakeMethod(QStringLiteral("no-such-detector"));
-        QCOMPARE(PreferencesDialog::newTakeMethod(), QStringLiteral("changepoint"));
+        Preferences::instance().setNewTakeMethod(QStringLiteral("no-such-detector"));
+        QCOMPARE(Preferences::instance().newTakeMethod(), QStringLiteral("changepoint"));
         QSettings().remove(QStringLiteral("detection/newTakeMethod"));
     }
 

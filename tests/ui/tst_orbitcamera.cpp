@@ -1,4 +1,4 @@
-#include "orbitcamera.h"
+#include "skeleton/orbitcamera.h"
 
 #include <QTest>
 #include <QVector4D>

@@ -2,10 +2,10 @@
 // chart becomes the similarity query, "Find similar motions" from the chart
 // searches it, and opening a match selects its range on the chart.
 #include "chart/signalchart.h"
-#include "app/documentcontroller.h"
-#include "mainwindow.h"
 #include "similarity/similaritypanel.h"
 #include "uitestutil.h"
+#include "window/documentcontroller.h"
+#include "window/mainwindow.h"
 
 #include <QLabel>
 #include <QSignalSpy>

@@ -10,7 +10,7 @@ class SignalChart;
 struct GroundTruth;
 
 /**
- * The ground-truth row of the signal chart (issue 6): a strip along the bottom
+ * The ground-truth row of the signal chart: a strip along the bottom
  * of the plot with a triangle at every true cut, the annotated transition
  * windows as shaded spans and a faint line through the plot, in a colour no
  * other chart item uses.

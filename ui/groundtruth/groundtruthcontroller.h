@@ -15,7 +15,7 @@ namespace mocapcut {
 class MotionDocument;
 
 /**
- * Ground truth of the takes open in the editor (issue 6): one imported
+ * Ground truth of the takes open in the editor: one imported
  * GroundTruth per take, kept as view state (no undo entry, not saved in the
  * project). Switching takes switches the truth shown by the chart markers and
  * the score panel, which both listen to truthChanged().

@@ -18,7 +18,7 @@ class MotionDocument;
 
 /**
  * Scores of the current take's cuts against its imported ground truth
- * (issue 6): precision, recall, F1 and mean offset at the protocol's
+ *: precision, recall, F1 and mean offset at the protocol's
  * tolerances, and the edits still needed to reach the truth from the current
  * cuts, from the detector's candidates and from an empty timeline.
  * Recomputed on every cut change (matching a few hundred cuts is cheap).

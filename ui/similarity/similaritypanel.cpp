@@ -1,7 +1,8 @@
 #include "similaritypanel.h"
 
-#include "commands/labelmatchescommand.h"
+#include "document/labelmatches.h"
 #include "document/project.h"
+#include "document/projectlibrary.h"
 
 #include <QEvent>
 #include <QHBoxLayout>
@@ -129,7 +130,7 @@ bool SimilarityPanel::isSearching() const
 
 std::shared_ptr<SimilarityLibrary> SimilarityPanel::snapshot() const
 {
-    return std::make_shared<SimilarityLibrary>(SimilarityLibrary::fromProject(*mProject));
+    return std::make_shared<SimilarityLibrary>(similarityLibraryOf(*mProject));
 }
 
 void SimilarityPanel::findSimilar()

@@ -1,11 +1,12 @@
-#include "projectloader.h"
+#include "projectio.h"
 
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
-#include "document/project.h"
-#include "projectwriter.h"
-#include "sha256.h"
-#include "takereader.h"
+#include "io/projectreader.h"
+#include "io/projectwriter.h"
+#include "io/sha256.h"
+#include "io/takereader.h"
+#include "project.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -13,11 +14,6 @@
 #include <QFileInfo>
 
 namespace mocapcut {
-
-QByteArray sha256OfFile(const QString &path, QString *error)
-{
-    return Sha256::hashFile(path, error);
-}
 
 std::shared_ptr<const FeatureSignal> featuresForTake(const Take &take, const std::optional<BoneMapNames> &boneMapOverride,
                                                      QString *message, const ProgressCallback &progress)
@@ -186,12 +182,46 @@ void applyLoadedProject(Project &project, LoadedProject loaded, bool markClean)
         project.addTake(std::move(t));
     project.setExtraLabels(loaded.data.extraLabels);
     project.setPath(loaded.path);
-    project.setDiskStamp(diskStampOf(loaded.path));
+    project.setDiskStamp(fileStampOf(loaded.path));
     // A migrated file is not modified by opening it: saving will write the current version.
     if (markClean)
         project.markSaved();
     else
         project.setModified();
+}
+
+ProjectContent projectContent(const Project &project)
+{
+    ProjectContent content;
+    content.extraLabels = project.extraLabels();
+    content.takes.reserve(static_cast<size_t>(project.takeCount()));
+    for (const MotionDocument *doc : project.takes())
+        content.takes.push_back(&doc->data());
+    return content;
+}
+
+bool saveProject(Project &project, const QString &path, QString *error, bool overwriteChanged)
+{
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    // Saving to the file this session opened, which another program (or another MocapCut)
+    // rewrote meanwhile: refuse rather than silently replace that work. Save As (a new name,
+    // or a confirmed overwrite) passes overwriteChanged.
+    const Project::DiskStamp recorded = project.diskStamp();
+    if (!overwriteChanged && abs == project.path() && recorded.size >= 0 && QFileInfo::exists(abs)
+        && !(fileStampOf(abs) == recorded)) {
+        if (error)
+            *error = QCoreApplication::translate("ProjectWriter",
+                                                 "Cannot save %1: another program changed the file after it was opened here. "
+                                                 "Saving would overwrite those changes; use Save As to keep both.")
+                         .arg(QDir::toNativeSeparators(abs));
+        return false;
+    }
+    if (!ProjectWriter::writeFile(projectContent(project), abs, error))
+        return false;
+    project.setPath(abs);
+    project.setDiskStamp(fileStampOf(abs));
+    project.markSaved();
+    return true;
 }
 
 QString describeSourceState(const SourceInfo &source)

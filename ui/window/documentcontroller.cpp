@@ -3,9 +3,10 @@
 #include "backgroundtask.h"
 #include "document/autosavemanager.h"
 #include "document/project.h"
+#include "document/projectexport.h"
+#include "document/projectio.h"
 #include "io/clipexporter.h"
 #include "io/projectformat.h"
-#include "io/projectloader.h"
 #include "io/projectwriter.h"
 
 #include <QCoreApplication>
@@ -17,7 +18,7 @@
 #include <QSettings>
 #include <QWidget>
 
-#include "preferencesdialog.h"
+#include "preferences.h"
 
 namespace mocapcut {
 
@@ -34,6 +35,7 @@ DocumentController::DocumentController(QWidget *dialogParent, QObject *parent)
 {
     connect(mAutosave, &AutosaveManager::failed, this, &DocumentController::statusMessage);
     applyAutosaveSettings();
+    connect(&Preferences::instance(), &Preferences::autosaveMinutesChanged, this, &DocumentController::applyAutosaveSettings);
     connect(mProject, &Project::takeRemoved, this, [this] {
         if (!mCurrent || mProject->indexOf(mCurrent) < 0)
             setCurrentDocument(mProject->take(0));
@@ -143,7 +145,7 @@ bool DocumentController::openTakes(const QStringList &paths)
         TakeData data;
         LoadError error;
         bool cancelled = false;
-        const DetectionParams params = PreferencesDialog::newTakeParams(); // read here, not on the worker
+        const DetectionParams params = Preferences::instance().newTakeParams(); // read here, not on the worker
         const bool ok = BackgroundTask::run(
             mDialogParent, tr("Reading %1\u2026").arg(QFileInfo(path).fileName()),
             [&](const ProgressCallback &progress) { return loadNewTake(path, data, error, true, progress, params); },
@@ -278,7 +280,7 @@ void DocumentController::clearRecentFiles()
 
 void DocumentController::applyAutosaveSettings()
 {
-    const int minutes = PreferencesDialog::autosaveMinutes();
+    const int minutes = Preferences::instance().autosaveMinutes();
     if (minutes > 0)
         mAutosave->setInterval(minutes * 60 * 1000);
     mAutosave->setEnabled(minutes > 0);
@@ -354,7 +356,7 @@ bool DocumentController::exportClips(const QString &outDir)
     ExportResult result;
     const MotionDocument *doc = mCurrent;
     BackgroundTask::run(mDialogParent, tr("Exporting clips\u2026"), [&](const ProgressCallback &) {
-        result = ClipExporter::exportDocument(*doc, outDir);
+        result = exportDocument(*doc, outDir);
         return result.ok();
     });
     if (!result.ok()) {

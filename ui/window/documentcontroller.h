@@ -65,7 +65,7 @@ public slots:
     bool exportClipDialog(int clipIndex);
     bool exportClips(const QString &outDir);
     bool exportClip(int clipIndex, const QString &outDir);
-    /** Applies the autosave interval from the preferences (0 minutes = off). */
+    /** Applies the autosave interval from Preferences (0 minutes = off); follows its changes. */
     void applyAutosaveSettings();
     /** At start: offers recovery files left by a crashed session. */
     void offerRecovery();

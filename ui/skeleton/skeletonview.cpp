@@ -443,8 +443,21 @@ void SkeletonView::paintGL()
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     if (!d->glReady)
         return;
+    drawBackground();
+    if (d->motion && d->perPose > 0) {
+        const float aspect = h > 0 ? float(w) / float(h) : 1.0f;
+        const QMatrix4x4 view = d->camera.viewMatrix();
+        const QMatrix4x4 proj = d->camera.projectionMatrix(aspect);
+        uploadInstances();
+        drawFloor(view, proj);
+        drawCharacter(view, proj);
+        drawAxisGizmo(view, w, h, dpr);
+    }
+    d->lastPaintMs = timer.nsecsElapsed() / 1.0e6;
+}
 
-    // Background.
+void SkeletonView::drawBackground()
+{
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
@@ -454,19 +467,11 @@ void SkeletonView::paintGL()
     d->backgroundVao.bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
     d->backgroundVao.release();
+}
 
-    if (!d->motion || d->perPose == 0) {
-        d->lastPaintMs = timer.nsecsElapsed() / 1.0e6;
-        return;
-    }
-
-    const float aspect = h > 0 ? float(w) / float(h) : 1.0f;
-    const QMatrix4x4 view = d->camera.viewMatrix();
-    const QMatrix4x4 proj = d->camera.projectionMatrix(aspect);
-    const float floorY = d->scene.floorHeight();
-    const Eigen::Vector3f root = d->scene.lastRoot();
-
-    // Upload instances (buffers sized once per take; frames only overwrite).
+/** Instance buffers: sized once per take; frames only overwrite them. */
+void SkeletonView::uploadInstances()
+{
     const int needed = d->perPose;
     if (d->instanceCapacity < needed) {
         for (int slot = 0; slot < kPoseSlots; ++slot) {
@@ -510,8 +515,13 @@ void SkeletonView::paintGL()
         }
         d->instancesDirty = false;
     }
+}
 
-    // Floor: grid, axes and the contact shadow blob, blended over the background.
+/** Floor: grid, axes and the contact shadow blob, blended over the background. */
+void SkeletonView::drawFloor(const QMatrix4x4 &view, const QMatrix4x4 &proj)
+{
+    const float floorY = d->scene.floorHeight();
+    const Eigen::Vector3f root = d->scene.lastRoot();
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     const float size = d->scene.characterSize();
@@ -534,17 +544,24 @@ void SkeletonView::paintGL()
     d->floorVao.bind();
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     d->floorVao.release();
+}
 
-    auto drawPose = [&](int slot, int count) {
-        d->instanceVbos[static_cast<size_t>(slot)].bind();
-        const GLintptr base = 0;
-        const GLsizei stride = sizeof(CapsuleInstance);
-        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void *>(base + offsetof(CapsuleInstance, a)));
-        glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void *>(base + offsetof(CapsuleInstance, b)));
-        glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void *>(base + offsetof(CapsuleInstance, color)));
-        glDrawElementsInstanced(GL_TRIANGLES, d->indexCount, GL_UNSIGNED_SHORT, nullptr, count);
-    };
+void SkeletonView::drawPose(int slot, int count)
+{
+    d->instanceVbos[static_cast<size_t>(slot)].bind();
+    const GLintptr base = 0;
+    const GLsizei stride = sizeof(CapsuleInstance);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void *>(base + offsetof(CapsuleInstance, a)));
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void *>(base + offsetof(CapsuleInstance, b)));
+    glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void *>(base + offsetof(CapsuleInstance, color)));
+    glDrawElementsInstanced(GL_TRIANGLES, d->indexCount, GL_UNSIGNED_SHORT, nullptr, count);
+}
 
+/** The current pose with its planar shadow, and the ghost poses; leaves the capsule program and VAO bound. */
+void SkeletonView::drawCharacter(const QMatrix4x4 &view, const QMatrix4x4 &proj)
+{
+    const float floorY = d->scene.floorHeight();
+    const float size = d->scene.characterSize();
     d->capsuleProgram->bind();
     d->capsuleProgram->setUniformValue("uView", view);
     d->capsuleProgram->setUniformValue("uProj", proj);
@@ -588,8 +605,11 @@ void SkeletonView::paintGL()
         }
         glDisable(GL_BLEND);
     }
+}
 
-    // Axis gizmo in the lower-left corner: the file's X/Y/Z, orbiting with the view.
+/** Axis gizmo in the lower-left corner: the file's X/Y/Z, orbiting with the view. */
+void SkeletonView::drawAxisGizmo(const QMatrix4x4 &view, int w, int h, qreal dpr)
+{
     const int gizmo = std::max(56, static_cast<int>(std::min(w, h) * 0.14f));
     const int margin = static_cast<int>(6 * dpr);
     glEnable(GL_SCISSOR_TEST);
@@ -612,7 +632,6 @@ void SkeletonView::paintGL()
     d->capsuleVao.release();
     glDisable(GL_CULL_FACE);
     glDisable(GL_DEPTH_TEST);
-    d->lastPaintMs = timer.nsecsElapsed() / 1.0e6;
 }
 
 // --- Interaction --------------------------------------------------------------

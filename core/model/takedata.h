@@ -1,10 +1,10 @@
 #pragma once
 
-#include "analysis/analysisresult.h"
-#include "analysis/bonemap.h"
-#include "analysis/detectionparams.h"
-#include "model/cutlist.h"
-#include "model/take.h"
+#include "bonemap.h"
+#include "cutlist.h"
+#include "detectionparams.h"
+#include "featuresignal.h"
+#include "take.h"
 
 #include <QByteArray>
 #include <QString>
@@ -14,9 +14,6 @@
 #include <utility>
 
 namespace mocapcut {
-
-/** Joint names (from, to) per feature bone, as the user set them; stored in the project. */
-using BoneMapNames = std::array<std::pair<QString, QString>, kFeatureBoneCount>;
 
 /** Whether the source take file behind a document is usable. */
 enum class SourceState {

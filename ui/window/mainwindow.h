@@ -103,7 +103,7 @@ private:
     QDockWidget *mHistoryDock = nullptr;
     GroundTruthController *mGroundTruth = nullptr;
     GroundTruthPanel *mGroundTruthPanel = nullptr;
-    SimilarityPanel *mSimilarity = nullptr;  // owned by the similarity helper (ui/similarity)
+    SimilarityPanel *mSimilarity = nullptr;  // owned by its dock
     QDockWidget *mSimilarityDock = nullptr;
     QAction *mFindSimilarAction = nullptr;
     TruthMarkers *mTruthMarkers = nullptr;

@@ -1,9 +1,10 @@
 #pragma once
 
-#include "analysis/bonemap.h"
+#include "model/bonemap.h"
 #include "model/skeleton.h"
 #include "model/take.h"
 
+#include <QMatrix4x4>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLWidget>
 #include <memory>
@@ -88,6 +89,14 @@ protected:
 private:
     /** Drops every GL object of ours; the context must still exist. */
     void releaseGlObjects();
+
+    // The passes of paintGL(), in drawing order.
+    void drawBackground();
+    void uploadInstances();
+    void drawFloor(const QMatrix4x4 &view, const QMatrix4x4 &proj);
+    void drawCharacter(const QMatrix4x4 &view, const QMatrix4x4 &proj);
+    void drawAxisGizmo(const QMatrix4x4 &view, int w, int h, qreal dpr);
+    void drawPose(int slot, int count);
 
     struct Private;
     std::unique_ptr<Private> d;

@@ -1,17 +1,13 @@
 #include "mainwindow.h"
 
-#include "app/documentcontroller.h"
-#include "app/mainwindowactions.h"
-#include "app/preferencesdialog.h"
 #include "chart/signalchart.h"
 #include "chart/signalchartpanel.h"
-#include "clips/cliplistview.h"
 #include "chart/truthmarkers.h"
+#include "clips/cliplistview.h"
 #include "clips/labeldelegate.h"
 #include "document/project.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "groundtruth/groundtruthpanel.h"
-#include "glsupport.h"
 #include "icons.h"
 #include "languagemenu.h"
 #include "panels/detectionpanel.h"
@@ -19,7 +15,12 @@
 #include "playback/playbackcontroller.h"
 #include "playback/transportbar.h"
 #include "similarity/similaritypanel.h"
-#include "skeletonview.h"
+#include "skeleton/glsupport.h"
+#include "skeleton/skeletonview.h"
+#include "window/documentcontroller.h"
+#include "window/mainwindowactions.h"
+#include "window/preferences.h"
+#include "window/preferencesdialog.h"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -59,8 +60,12 @@ MainWindow::MainWindow(QWidget *parent)
     mDefaultState = saveState();
     restoreLayout();
     onCurrentDocumentChanged(nullptr);
-    chart()->setSnapping(PreferencesDialog::snapping());
-    mDetection->setIdleParams(PreferencesDialog::newTakeParams());
+    const Preferences &preferences = Preferences::instance();
+    chart()->setSnapping(preferences.snapping());
+    mDetection->setIdleParams(preferences.newTakeParams());
+    connect(&preferences, &Preferences::snappingChanged, this, [this](bool on) { chart()->setSnapping(on); });
+    connect(&preferences, &Preferences::newTakeMethodChanged, this,
+            [this] { mDetection->setIdleParams(Preferences::instance().newTakeParams()); });
     QMetaObject::invokeMethod(this, &MainWindow::offerAutosaveRecovery, Qt::QueuedConnection);
 }
 
@@ -70,7 +75,8 @@ SignalChart *MainWindow::chart() const { return mChartPanel->chart(); }
 
 void MainWindow::createDocks()
 {
-    // The player (3D view + transport) is the central widget; everything else docks around it.
+    // The player (3D view + transport) is a dock like every other panel, so users can
+    // rearrange all of them; the central widget is only a placeholder (see the end).
     auto *player = new QWidget(this);
     player->setObjectName(QStringLiteral("player"));
     // Without a usable OpenGL 3.3 context the player keeps its transport and shows why the
@@ -285,7 +291,7 @@ void MainWindow::connectActions()
     connect(mActions->about, &QAction::triggered, this, [this] { showAboutDialog(this); });
     connect(mActions->aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
     connect(mActions->clearRecent, &QAction::triggered, dc, &DocumentController::clearRecentFiles);
-    connect(chart()->snapAction(), &QAction::toggled, this, &PreferencesDialog::setSnapping);
+    connect(chart()->snapAction(), &QAction::toggled, &Preferences::instance(), &Preferences::setSnapping);
     connect(mActions->importGroundTruth, &QAction::triggered, mGroundTruth, &GroundTruthController::importDialog);
     connect(mGroundTruth, &GroundTruthController::truthImported, mGroundTruthDock, &QWidget::raise);
     connect(mActions->clearGroundTruth, &QAction::triggered, mGroundTruth, &GroundTruthController::clearCurrent);
@@ -578,12 +584,9 @@ void MainWindow::dropEvent(QDropEvent *event)
 
 void MainWindow::showPreferences()
 {
+    // The dialog writes Preferences on OK; everything that depends on them follows its signals.
     PreferencesDialog dialog(this);
-    if (dialog.exec() == QDialog::Accepted) {
-        chart()->setSnapping(PreferencesDialog::snapping());
-        mDetection->setIdleParams(PreferencesDialog::newTakeParams());
-        mDocuments->applyAutosaveSettings();
-    }
+    dialog.exec();
 }
 
 void MainWindow::exportClips(bool selectedOnly)

@@ -2,7 +2,7 @@
 
 #include "analysis/detector.h"
 #include "buildinfo.h"
-
+#include "preferences.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -12,7 +12,6 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QMessageBox>
-#include <QSettings>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -20,23 +19,16 @@
 
 namespace mocapcut {
 
-namespace {
-const char *const kAutosaveKey = "autosave/intervalMinutes";
-const char *const kSnapKey = "chart/snapToExtrema";
-const char *const kNewTakeMethodKey = "detection/newTakeMethod";
-const char *const kDefaultNewTakeMethod = "changepoint";
-} // namespace
-
 PreferencesDialog::PreferencesDialog(QWidget *parent)
     : QDialog(parent)
 {
     setObjectName(QStringLiteral("preferencesDialog"));
     mAutosave = new QSpinBox(this);
     mAutosave->setRange(0, 120);
-    mAutosave->setValue(autosaveMinutes());
+    mAutosave->setValue(Preferences::instance().autosaveMinutes());
     mAutosaveLabel = new QLabel(this);
     mSnap = new QCheckBox(this);
-    mSnap->setChecked(snapping());
+    mSnap->setChecked(Preferences::instance().snapping());
     mMethodLabel = new QLabel(this);
     mMethod = new QComboBox(this);
     mMethod->setObjectName(QStringLiteral("newTakeMethod"));
@@ -66,7 +58,7 @@ void PreferencesDialog::retranslateUi()
     mMethodLabel->setBuddy(mMethod);
     mMethod->setToolTip(tr("Proposes the cuts of a take you open; a project keeps the detector it was saved with"));
     // Names are translated: rebuild the list, keeping the selection.
-    const QString selected = mMethod->count() > 0 ? mMethod->currentData().toString() : newTakeMethod();
+    const QString selected = mMethod->count() > 0 ? mMethod->currentData().toString() : Preferences::instance().newTakeMethod();
     mMethod->clear();
     for (const Detector *d : Detector::all())
         mMethod->addItem(d->displayName(), d->id());
@@ -80,47 +72,12 @@ void PreferencesDialog::changeEvent(QEvent *event)
     QDialog::changeEvent(event);
 }
 
-int PreferencesDialog::autosaveMinutes()
-{
-    return QSettings().value(QLatin1String(kAutosaveKey), 2).toInt();
-}
-
-bool PreferencesDialog::snapping()
-{
-    return QSettings().value(QLatin1String(kSnapKey), true).toBool();
-}
-
-void PreferencesDialog::setSnapping(bool on)
-{
-    QSettings().setValue(QLatin1String(kSnapKey), on);
-}
-
-QString PreferencesDialog::newTakeMethod()
-{
-    const QString id = QSettings().value(QLatin1String(kNewTakeMethodKey), QLatin1String(kDefaultNewTakeMethod)).toString();
-    if (Detector::find(id))
-        return id;
-    // An unknown id (a detector of another version): the default, or the paper's rule.
-    return Detector::find(QLatin1String(kDefaultNewTakeMethod)) ? QString::fromLatin1(kDefaultNewTakeMethod) : DetectionParams().method;
-}
-
-void PreferencesDialog::setNewTakeMethod(const QString &id)
-{
-    QSettings().setValue(QLatin1String(kNewTakeMethodKey), id);
-}
-
-DetectionParams PreferencesDialog::newTakeParams()
-{
-    DetectionParams p;
-    p.method = newTakeMethod();
-    return p;
-}
-
 void PreferencesDialog::accept()
 {
-    setNewTakeMethod(mMethod->currentData().toString());
-    QSettings().setValue(QLatin1String(kAutosaveKey), mAutosave->value());
-    setSnapping(mSnap->isChecked());
+    Preferences &preferences = Preferences::instance();
+    preferences.setNewTakeMethod(mMethod->currentData().toString());
+    preferences.setAutosaveMinutes(mAutosave->value());
+    preferences.setSnapping(mSnap->isChecked());
     QDialog::accept();
 }
 

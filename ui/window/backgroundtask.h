@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/loaderror.h"
+#include "model/loaderror.h"
 
 #include <QString>
 #include <functional>

@@ -1,6 +1,6 @@
-#include "labelmatchescommand.h"
+#include "labelmatches.h"
 
-#include "macroguard.h"
+#include "commands/macroguard.h"
 
 #include "document/project.h"
 #include "retrieval/labelsuggester.h"
@@ -30,7 +30,7 @@ LabelMatchesResult labelClips(Project &project, const std::map<int, std::map<int
                 todo.emplace_back(clip, label);
         }
         if (todo.empty())
-            continue;  // an empty macro would still leave an undo entry
+            continue;
         QString text;
         if (todo.size() == 1 || std::all_of(todo.begin(), todo.end(), [&](const auto &p) { return p.second == todo.front().second; }))
             text = QCoreApplication::translate("Commands", "Label %n clip(s) as \"%1\"", nullptr, int(todo.size()))

@@ -1,8 +1,9 @@
 #pragma once
 
-#include "document/takedata.h"
-#include "loaderror.h"
-#include "projectreader.h"
+#include "io/projectwriter.h"
+#include "model/loaderror.h"
+#include "model/projectdata.h"
+#include "model/takedata.h"
 
 #include <QByteArray>
 #include <QString>
@@ -20,9 +21,6 @@ class Project;
  * MotionDocument on its own thread. progress may be empty; returning false from
  * it cancels (error.cancelled = true).
  */
-
-/** Hex SHA-256 of a file, empty (and *error set) when it cannot be read. */
-QByteArray sha256OfFile(const QString &path, QString *error = nullptr);
 
 /**
  * Computes features for take, using the override when given and the
@@ -70,6 +68,17 @@ bool loadProject(const QString &path, LoadedProject &out, LoadError &error, cons
  * not); otherwise it is marked modified (a restored recovery).
  */
 void applyLoadedProject(Project &project, LoadedProject loaded, bool markClean = true);
+
+/**
+ * Saves project to path through ProjectWriter and, only when the file was committed,
+ * marks every take clean and sets the project's path and file stamp. On failure the
+ * project stays modified. Refuses to overwrite a file another program changed since
+ * this session read or wrote it, unless overwriteChanged (Save As, a confirmed overwrite).
+ */
+bool saveProject(Project &project, const QString &path, QString *error, bool overwriteChanged = false);
+
+/** What ProjectWriter writes for project (the takes by pointer: nothing is copied). */
+ProjectContent projectContent(const Project &project);
 
 /** Translated one-line status of a take's source for the takes dock and `project show`. */
 QString describeSourceState(const SourceInfo &source);

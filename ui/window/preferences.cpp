@@ -1,0 +1,74 @@
+#include "preferences.h"
+
+#include "analysis/detector.h"
+
+#include <QSettings>
+
+namespace mocapcut {
+
+namespace {
+const char *const kAutosaveKey = "autosave/intervalMinutes";
+const char *const kSnapKey = "chart/snapToExtrema";
+const char *const kNewTakeMethodKey = "detection/newTakeMethod";
+const char *const kDefaultNewTakeMethod = "changepoint";
+constexpr int kDefaultAutosaveMinutes = 2;
+} // namespace
+
+Preferences &Preferences::instance()
+{
+    static Preferences preferences;
+    return preferences;
+}
+
+int Preferences::autosaveMinutes() const
+{
+    return QSettings().value(QLatin1String(kAutosaveKey), kDefaultAutosaveMinutes).toInt();
+}
+
+void Preferences::setAutosaveMinutes(int minutes)
+{
+    if (minutes == autosaveMinutes())
+        return;
+    QSettings().setValue(QLatin1String(kAutosaveKey), minutes);
+    emit autosaveMinutesChanged(minutes);
+}
+
+bool Preferences::snapping() const
+{
+    return QSettings().value(QLatin1String(kSnapKey), true).toBool();
+}
+
+void Preferences::setSnapping(bool on)
+{
+    if (on == snapping())
+        return;
+    QSettings().setValue(QLatin1String(kSnapKey), on);
+    emit snappingChanged(on);
+}
+
+QString Preferences::newTakeMethod() const
+{
+    const QString id = QSettings().value(QLatin1String(kNewTakeMethodKey), QLatin1String(kDefaultNewTakeMethod)).toString();
+    if (Detector::find(id))
+        return id;
+    // An unknown id (a detector of another version): the default, or the paper's rule.
+    return Detector::find(QLatin1String(kDefaultNewTakeMethod)) ? QString::fromLatin1(kDefaultNewTakeMethod) : DetectionParams().method;
+}
+
+void Preferences::setNewTakeMethod(const QString &id)
+{
+    const QString before = newTakeMethod();
+    QSettings().setValue(QLatin1String(kNewTakeMethodKey), id);
+    const QString after = newTakeMethod();
+    if (after != before)
+        emit newTakeMethodChanged(after);
+}
+
+DetectionParams Preferences::newTakeParams() const
+{
+    DetectionParams p;
+    p.method = newTakeMethod();
+    return p;
+}
+
+} // namespace mocapcut

@@ -1,0 +1,49 @@
+#pragma once
+
+#include "model/detectionparams.h"
+
+#include <QObject>
+#include <QString>
+
+namespace mocapcut {
+
+/**
+ * The editor's preferences, stored in QSettings, with a signal per setting so that
+ * whoever depends on one (the chart's snapping, the autosave timer, the Detection
+ * panel) follows a change wherever it was made: the Preferences dialog, the chart's
+ * own Snap toggle, a test. One instance per application (instance()).
+ */
+class Preferences : public QObject {
+    Q_OBJECT
+public:
+    static Preferences &instance();
+
+    /** Minutes between autosaves; 0 = off. */
+    int autosaveMinutes() const;
+    void setAutosaveMinutes(int minutes);
+
+    /** Whether dragged cuts snap to extrema of the filtered signal. */
+    bool snapping() const;
+    void setSnapping(bool on);
+
+    /**
+     * Detector that proposes the cuts of a take opened in the editor (projects keep their
+     * own). Default: the change-point detector, which needs the fewest edits on the
+     * annotated takes (docs/EVALUATION.md); the paper's swing rule is one choice away.
+     * An id this version does not know reads as the default.
+     */
+    QString newTakeMethod() const;
+    void setNewTakeMethod(const QString &id);
+    /** Default detection parameters with newTakeMethod(). */
+    DetectionParams newTakeParams() const;
+
+signals:
+    void autosaveMinutesChanged(int minutes);
+    void snappingChanged(bool on);
+    void newTakeMethodChanged(const QString &id);
+
+private:
+    Preferences() = default;
+};
+
+} // namespace mocapcut
