@@ -1412,6 +1412,10 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
             <numerusform>接受 %n 个建议的标签</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Restore rejected cut at frame %1</source>
+        <translation>恢复第 %1 帧被拒绝的分割点</translation>
+    </message>
 </context>
 <context>
     <name>CutList</name>
@@ -1615,6 +1619,13 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>OK</source>
         <translation>正常</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectLock</name>
+    <message>
+        <source>process %1 (%2) on %3</source>
+        <translation>进程 %1（%2，主机 %3）</translation>
     </message>
 </context>
 <context>
@@ -2097,6 +2108,77 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <source>Exported clip %1 to %2</source>
         <translation>已将运动片段 %1 导出到 %2</translation>
     </message>
+    <message>
+        <source>Project Already Open</source>
+        <translation>项目已被打开</translation>
+    </message>
+    <message>
+        <source>%1 is open in another MocapCut window.</source>
+        <translation>%1 已在另一个 MocapCut 窗口中打开。</translation>
+    </message>
+    <message>
+        <source>%1 is open in another MocapCut window (%2).</source>
+        <translation>%1 已在另一个 MocapCut 窗口中打开（%2）。</translation>
+    </message>
+    <message>
+        <source>Open &amp;Read-Only</source>
+        <translation>以只读方式打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Anyway</source>
+        <translation>仍然打开(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Read-only lets you look and edit, but saving asks for a new file.
+Open Anyway lets both windows save to the same file: the last one to save wins.</source>
+        <translation>只读：可以查看和编辑，但保存时会要求另选文件。
+仍然打开：两个窗口都可以保存到同一个文件，最后保存的那个生效。</translation>
+    </message>
+    <message>
+        <source>%1 is open in another window: opened read-only</source>
+        <translation>%1 已在另一个窗口中打开：已以只读方式打开</translation>
+    </message>
+    <message>
+        <source>Choose a file name with Save As.</source>
+        <translation>请用“另存为”选择文件名。</translation>
+    </message>
+    <message>
+        <source>%1 is open read-only because another MocapCut window has it open; save it under another name.</source>
+        <translation>%1 以只读方式打开，因为另一个 MocapCut 窗口正在使用它；请用其他名称保存。</translation>
+    </message>
+    <message>
+        <source>%1 is open in another MocapCut window; close it there or choose another name.</source>
+        <translation>%1 已在另一个 MocapCut 窗口中打开；请先在那里关闭，或选择其他名称。</translation>
+    </message>
+    <message>
+        <source>&amp;Recover</source>
+        <translation>恢复(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Recovered Work</source>
+        <translation>删除恢复的内容(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Decide &amp;Later</source>
+        <translation>以后再决定(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Recover opens the work as it was when it was autosaved; save it to keep it.
+Delete Recovered Work throws the autosaved copy away; your project file stays as you last saved it.
+Decide Later keeps the autosaved copy and asks again the next time MocapCut starts.</source>
+        <translation>“恢复”打开自动保存时的工作内容；请保存以保留它。
+“删除恢复的内容”丢弃自动保存的副本；你的项目文件保持上次保存时的样子。
+“以后再决定”保留自动保存的副本，下次启动 MocapCut 时再询问。</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <source>%1 copy</source>
+        <comment>file name proposed when saving a read-only project elsewhere</comment>
+        <translation>%1 副本</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::GroundTruthController</name>
@@ -2315,10 +2397,6 @@ cuts / true</source>
         <translation>无运动序列</translation>
     </message>
     <message>
-        <source>Frame %1 / %2</source>
-        <translation>帧 %1 / %2</translation>
-    </message>
-    <message>
         <source>%1 s</source>
         <translation>%1 秒</translation>
     </message>
@@ -2349,6 +2427,19 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>三维视图不可用：%1。
 
 特征信号图、运动片段和播放功能照常可用。</translation>
+    </message>
+    <message>
+        <source>Marked a cut at frame %1</source>
+        <translation>已在第 %1 帧标记分割点</translation>
+    </message>
+    <message>
+        <source>Frame %1 of %2</source>
+        <translation>第 %1 帧，共 %2 帧</translation>
+    </message>
+    <message>
+        <source>%1 (read-only)</source>
+        <comment>window title: a project another window has open</comment>
+        <translation>%1（只读）</translation>
     </message>
 </context>
 <context>
@@ -2477,6 +2568,14 @@ The signal chart, the clips and playback work as usual.</source>
         <source>Show &amp;Ground Truth</source>
         <translation>显示真值标注(&amp;G)</translation>
     </message>
+    <message>
+        <source>&amp;Mark Cut While Watching</source>
+        <translation>边看边标记分割点(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Press M while the take plays: a confirmed cut where you saw the change (the reaction time before, see Preferences), snapped to a detected change when Snap is on</source>
+        <translation>播放时按 M：在你看到变化的位置（提前一个反应时间，见首选项）放置一个已确认的分割点；开启吸附时吸附到检测到的变化处</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MotionDocument</name>
@@ -2536,6 +2635,14 @@ The signal chart, the clips and playback work as usual.</source>
         <source>The detection parameters are unchanged.</source>
         <translation>检测参数没有变化。</translation>
     </message>
+    <message>
+        <source>Frame %1 holds no rejected candidate.</source>
+        <translation>第 %1 帧没有被拒绝的候选分割点。</translation>
+    </message>
+    <message>
+        <source>There is already a cut at frame %1.</source>
+        <translation>第 %1 帧已经有分割点。</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::PreferencesDialog</name>
@@ -2578,6 +2685,18 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Proposes the cuts of a take you open; a project keeps the detector it was saved with</source>
         <translation>为打开的运动序列提出分割点；项目保留其保存时使用的检测器</translation>
+    </message>
+    <message>
+        <source>&amp;Reaction time for M</source>
+        <translation>按 M 的反应时间(&amp;R)</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <source>M while playing puts a cut this long before the moment you press it</source>
+        <translation>播放时按 M，分割点放在按键时刻之前这么长的位置</translation>
     </message>
 </context>
 <context>
@@ -2627,16 +2746,6 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>拖动的分割点会吸附到滤波后信号的极值点（按住 Shift 可自由移动）</translation>
     </message>
     <message>
-        <source>Confirmed cut at frame %1 (%2 s)</source>
-        <translation>第 %1 帧的已确认分割点（%2 秒）</translation>
-    </message>
-    <message>
-        <source>Candidate at frame %1 (%2 s)
-%3</source>
-        <translation>第 %1 帧的候选分割点（%2 秒）
-%3</translation>
-    </message>
-    <message>
         <source>Select a cut first (click its line)</source>
         <translation>请先选择一个分割点（单击其竖线）</translation>
     </message>
@@ -2671,6 +2780,60 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Find &amp;Similar Motions (Frames %1–%2)</source>
         <translation>查找相似运动（第 %1–%2 帧）(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Show Re&amp;jected Cuts</source>
+        <translation>显示被拒绝的分割点(&amp;J)</translation>
+    </message>
+    <message>
+        <source>Mark where you deleted or dragged away a proposed cut; right-click a mark to restore the cut</source>
+        <translation>标出你删除或拖走的候选分割点的位置；右键单击标记可恢复该分割点</translation>
+    </message>
+    <message>
+        <source>Your cut: a new clip starts here
+frame %1, %2 s</source>
+        <translation>你的分割点：新片段从这里开始
+第 %1 帧，%2 秒</translation>
+    </message>
+    <message>
+        <source>the motion changes (%1× the threshold)</source>
+        <translation>动作发生变化（阈值的 %1 倍）</translation>
+    </message>
+    <message>
+        <source>the motion changes (%1× the required change)</source>
+        <translation>动作发生变化（所需变化的 %1 倍）</translation>
+    </message>
+    <message>
+        <source>the motion changes</source>
+        <translation>动作发生变化</translation>
+    </message>
+    <message>
+        <source>frame %1, %2 s; %3</source>
+        <translation>第 %1 帧，%2 秒；%3</translation>
+    </message>
+    <message>
+        <source>Confirmed cut, proposed because %1
+%2</source>
+        <translation>已确认的分割点，提出它的原因：%1
+%2</translation>
+    </message>
+    <message>
+        <source>Proposed here: %1
+%2</source>
+        <translation>在此提出：%1
+%2</translation>
+    </message>
+    <message>
+        <source>&amp;Restore Proposed Cut at Frame %1</source>
+        <translation>恢复第 %1 帧的候选分割点(&amp;R)</translation>
+    </message>
+    <message>
+        <source>the movement turns (a peak of the bone angles)</source>
+        <translation>动作在这里转折（骨骼角度的峰值）</translation>
+    </message>
+    <message>
+        <source>the movement turns (a low point of the bone angles)</source>
+        <translation>动作在这里转折（骨骼角度的低谷）</translation>
     </message>
 </context>
 <context>
@@ -2970,14 +3133,6 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>播放速度，0.1× 到 4×</translation>
     </message>
     <message>
-        <source>Current frame (type to jump)</source>
-        <translation>当前帧（输入帧号以跳转）</translation>
-    </message>
-    <message>
-        <source>/ %1</source>
-        <translation>/ %1</translation>
-    </message>
-    <message>
         <source>%1 / %2</source>
         <translation>%1 / %2</translation>
     </message>
@@ -2996,6 +3151,20 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Play (Space)</source>
         <translation>播放（空格键）</translation>
+    </message>
+    <message>
+        <source>Current frame, counted from 0 (type to jump)</source>
+        <translation>当前帧，从 0 开始计数（输入帧号以跳转）</translation>
+    </message>
+    <message>
+        <source>Frame</source>
+        <comment>transport: before the current frame number</comment>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <source>of %1</source>
+        <comment>transport: after the current frame number; %1 = number of frames</comment>
+        <translation>共 %1 帧</translation>
     </message>
 </context>
 </TS>

@@ -29,6 +29,15 @@ const Detector *Detector::find(const QString &id)
     return nullptr;
 }
 
+double minClipSeconds(const DetectionParams &params)
+{
+    if (params.minGapSeconds > 0)
+        return params.minGapSeconds;
+    if (params.method == QLatin1String("changepoint"))
+        return ChangePointSettings().minSegmentSeconds;
+    return 0.5;
+}
+
 QString describeCandidate(const Candidate &c, double frameTime)
 {
     if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String("changepoint")) {

@@ -28,6 +28,14 @@ public:
     static const Detector *find(const QString &id);
 };
 
+/**
+ * The shortest clip a detection of these parameters makes, in seconds: minGapSeconds
+ * when set, else the change-point detector's minimum segment, else half a second (the
+ * other detectors have no minimum of their own). A re-detection never proposes a
+ * candidate closer than this to a cut the user confirmed.
+ */
+double minClipSeconds(const DetectionParams &params);
+
 /** Translated one-line explanation of why a candidate was proposed (tooltips, CLI). */
 QString describeCandidate(const Candidate &c, double frameTime);
 

@@ -10,7 +10,7 @@ namespace mocapcut {
 ApplyDetectionCommand::ApplyDetectionCommand(MotionDocument *doc, std::shared_ptr<const DetectionOutput> output,
                                              QUndoCommand *parent)
     : QUndoCommand(parent), mDoc(doc), mBefore(doc->cutList()),
-      mAfter(doc->cutList().withCandidates(output ? output->candidates : CandidateList())),
+      mAfter(doc->cutListWithCandidates(output ? *output : DetectionOutput())),
       mOldOutput(doc->detection()), mNewOutput(std::move(output))
 {
     int candidates = 0;

@@ -16,6 +16,7 @@ enum class CommandId : int {
     ApplyDetection,
     SetDetectionParams,   ///< merges while a slider moves
     RemoveCutsInRange,
+    RestoreCandidate,
 };
 
 constexpr int commandId(CommandId id) { return static_cast<int>(id); }

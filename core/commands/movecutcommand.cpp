@@ -28,12 +28,17 @@ void MoveCutCommand::redo()
         mHaveOldState = true;
     }
     mDoc->doMoveCut(index, mTo);
-    if (mOldState != CutState::Confirmed)
+    if (mOldState != CutState::Confirmed) {
         mDoc->doSetCutState(index, CutState::Confirmed);
+        mRejected = mDoc->doSetRejected(mFrom, true);
+    }
 }
 
 void MoveCutCommand::undo()
 {
+    if (mRejected)
+        mDoc->doSetRejected(mFrom, false);
+    mRejected = false;
     const int index = mDoc->indexOfCut(mTo);
     mDoc->doMoveCut(index, mFrom);
     if (mOldState != CutState::Confirmed)
@@ -62,6 +67,9 @@ void MoveCutCommand::continueWith(const GestureCommand &other)
         // state back now or a candidate would stay confirmed with nothing to undo.
         if (mOldState != CutState::Confirmed)
             mDoc->doSetCutState(mDoc->indexOfCut(mFrom), mOldState);
+        if (mRejected)
+            mDoc->doSetRejected(mFrom, false);
+        mRejected = false;
         setObsolete(true);
     }
 }

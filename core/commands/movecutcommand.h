@@ -12,7 +12,8 @@ class MotionDocument;
  * id >= 0, pushes with the same id merge into this entry until setCommitted();
  * when the merged move ends where it began the entry becomes obsolete and
  * QUndoStack drops it. cancel() + QUndoStack::undo() restores the start and
- * drops the entry too (Escape during a drag).
+ * drops the entry too (Escape during a drag). Dragging a proposed cut away rejects
+ * the frame it was proposed at, so a re-detection does not propose it again.
  */
 class MoveCutCommand : public GestureCommand {
 public:
@@ -42,6 +43,7 @@ private:
     CutState mOldState = CutState::Confirmed;
     bool mCancelled = false;
     bool mHaveOldState = false;
+    bool mRejected = false; ///< redo() added mFrom to the rejected frames
 };
 
 } // namespace mocapcut

@@ -15,11 +15,16 @@ RemoveCutCommand::RemoveCutCommand(MotionDocument *doc, int frame, QUndoCommand 
 
 void RemoveCutCommand::redo()
 {
-    mRemoved = mDoc->doRemoveCut(mDoc->indexOfCut(mFrame));
+    const int index = mDoc->indexOfCut(mFrame);
+    const bool proposed = !mDoc->cut(index).isConfirmed();
+    mRemoved = mDoc->doRemoveCut(index);
+    mRejected = proposed && mDoc->doSetRejected(mFrame, true);
 }
 
 void RemoveCutCommand::undo()
 {
+    if (mRejected)
+        mDoc->doSetRejected(mFrame, false);
     mDoc->doRestoreCut(mRemoved);
 }
 

@@ -8,7 +8,10 @@ namespace mocapcut {
 
 class MotionDocument;
 
-/** Removes one cut, merging its two clips; undo restores the cut and both clips' labels and flags. */
+/**
+ * Removes one cut, merging its two clips; undo restores the cut and both clips' labels
+ * and flags. Removing a proposed cut also rejects its frame (see MotionDocument).
+ */
 class RemoveCutCommand : public QUndoCommand {
 public:
     /** frame must pass CutList::canRemove(). */
@@ -21,6 +24,7 @@ private:
     MotionDocument *mDoc;
     int mFrame;
     CutList::Removed mRemoved;
+    bool mRejected = false; ///< redo() added mFrame to the rejected frames
 };
 
 } // namespace mocapcut

@@ -15,7 +15,7 @@ SetDetectionParamsCommand::SetDetectionParamsCommand(MotionDocument *doc, const 
 {
     if (mNewOutput) {
         mBefore = doc->cutList();
-        mAfter = doc->cutList().withCandidates(mNewOutput->candidates);
+        mAfter = doc->cutListWithCandidates(*mNewOutput, params);
     }
     setText(QCoreApplication::translate("Commands", "Change detection parameters"));
 }

@@ -1,5 +1,7 @@
 #include "autosavemanager.h"
 
+#include "motiondocument.h"
+
 #include "io/projectwriter.h"
 #include "project.h"
 #include "projectio.h"
@@ -217,6 +219,9 @@ bool AutosaveManager::restore(const RecoveryInfo &info, Project &project, LoadEr
         QFile::rename(info.recoveryFile, mine);
     }
     applyLoadedProject(project, std::move(loaded), false);
+    // Every take came from the recovery, not from the project file: all are unsaved.
+    for (MotionDocument *doc : project.takes())
+        doc->markModified();
     return true;
 }
 

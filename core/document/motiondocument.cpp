@@ -9,6 +9,7 @@
 #include "commands/movecutcommand.h"
 #include "commands/removecutcommand.h"
 #include "commands/removecutsinrangecommand.h"
+#include "commands/restorecandidatecommand.h"
 #include "commands/setclipexcludedcommand.h"
 #include "commands/setcliplabelcommand.h"
 #include "commands/setdetectionparamscommand.h"
@@ -16,6 +17,7 @@
 
 #include <QFileInfo>
 #include <algorithm>
+#include <cmath>
 
 namespace mocapcut {
 
@@ -69,6 +71,21 @@ void MotionDocument::updateModified()
         mLastModified = m;
         emit modifiedChanged(m);
     }
+}
+
+int MotionDocument::rejectToleranceFrames() const
+{
+    const double ft = frameTime();
+    return ft > 0 ? std::max(1, int(std::lround(kRejectToleranceSeconds / ft))) : 1;
+}
+
+CutList MotionDocument::cutListWithCandidates(const DetectionOutput &output, const DetectionParams &params) const
+{
+    CandidateFilter filter;
+    const double ft = frameTime();
+    filter.minClipFrames = ft > 0 ? int(std::lround(minClipSeconds(params) / ft)) : 0;
+    filter.rejectToleranceFrames = rejectToleranceFrames();
+    return mData.cuts.withCandidates(output.candidates, filter);
 }
 
 // --- edit requests ------------------------------------------------------------
@@ -179,6 +196,51 @@ EditResult MotionDocument::splitClip(int frame)
         return EditResult::refused(why);
     mUndoStack.push(InsertCutCommand::split(this, frame));
     return EditResult::success();
+}
+
+EditResult MotionDocument::restoreCandidate(int rejectedFrame)
+{
+    if (!std::binary_search(rejectedFrames().begin(), rejectedFrames().end(), rejectedFrame))
+        return EditResult::refused(tr("Frame %1 holds no rejected candidate.").arg(rejectedFrame));
+    mUndoStack.push(new RestoreCandidateCommand(this, rejectedFrame));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::markCutWhileWatching(int playheadFrame, double reactionSeconds, bool snap, int *placedAt)
+{
+    const int frames = frameCount();
+    const double ft = frameTime();
+    if (frames < 2 || !(ft > 0))
+        return EditResult::refused(mData.cuts.canInsert(1));
+    int target = std::clamp(playheadFrame - int(std::lround(std::max(0.0, reactionSeconds) / ft)), 1, frames - 1);
+    if (snap) {
+        // The nearest motion change the detector saw (a proposed cut, or one of its
+        // candidates that was filtered out) within the snap distance.
+        const int reach = int(std::lround(kMarkSnapSeconds / ft));
+        int best = -1;
+        auto consider = [&](int f) {
+            if (f >= 1 && f <= frames - 1 && std::abs(f - target) <= reach
+                && (best < 0 || std::abs(f - target) < std::abs(best - target)))
+                best = f;
+        };
+        for (const Cut &c : mData.cuts.cuts())
+            if (!c.isConfirmed())
+                consider(c.frame);
+        if (mData.detection)
+            for (const Candidate &c : mData.detection->candidates)
+                consider(c.frame);
+        if (best >= 0)
+            target = best;
+    }
+    if (placedAt)
+        *placedAt = target;
+    const int existing = mData.cuts.indexOf(target);
+    if (existing >= 0) {
+        if (mData.cuts.cut(existing).isConfirmed())
+            return EditResult::refused(tr("There is already a cut at frame %1.").arg(target));
+        return confirmCuts({target});
+    }
+    return insertCut(target);
 }
 
 EditResult MotionDocument::removeCutsInRange(int first, int last)
@@ -406,6 +468,7 @@ void MotionDocument::doSetClipExcluded(int clipIndex, bool excluded)
 void MotionDocument::doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output)
 {
     emit cutsAboutToBeReplaced();
+    const bool rejectedDiffer = cuts.rejectedFrames() != mData.cuts.rejectedFrames();
     mData.cuts = std::move(cuts);
     const bool outputChanged = output != mData.detection;
     mData.detection = std::move(output);
@@ -413,7 +476,17 @@ void MotionDocument::doReplaceCuts(CutList cuts, std::shared_ptr<const Detection
     emit candidatesReplaced();
     if (outputChanged)
         emit detectionOutputChanged();
+    if (rejectedDiffer)
+        emit rejectedChanged();
     emit cutsChanged();
+}
+
+bool MotionDocument::doSetRejected(int frame, bool rejected)
+{
+    const bool changed = rejected ? mData.cuts.addRejected(frame) : mData.cuts.removeRejected(frame);
+    if (changed)
+        emit rejectedChanged();
+    return changed;
 }
 
 void MotionDocument::doSetDetectionParams(const DetectionParams &params)

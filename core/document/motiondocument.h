@@ -18,6 +18,7 @@ class SetClipLabelCommand;
 class SetClipExcludedCommand;
 class ApplyDetectionCommand;
 class SetDetectionParamsCommand;
+class RestoreCandidateCommand;
 
 /**
  * One take being segmented: its motion, analysis results, cut list with clip
@@ -43,6 +44,12 @@ class SetDetectionParamsCommand;
  *
  * After any change of cuts or clips cutsChanged() is emitted last (coarse, for
  * repainting a chart). Selection and playhead are not part of the document.
+ *
+ * Rejected candidates: removing a proposed cut, or dragging it away from the frame a
+ * detector proposed, remembers that frame (undoable, saved in the project);
+ * detection proposes nothing within rejectToleranceFrames() of it again, nor closer
+ * than the detector's minimum clip length to a confirmed cut. rejectedChanged() follows
+ * a change of the rejected frames (after the cut signals of the same edit).
  */
 class MotionDocument : public QObject {
     Q_OBJECT
@@ -79,6 +86,14 @@ public:
     /** The whole state as a value (for saving, autosave and tests). */
     const TakeData &data() const { return mData; }
 
+    /** Frames whose proposed cut the user rejected (sorted). */
+    const std::vector<int> &rejectedFrames() const { return mData.cuts.rejectedFrames(); }
+    /** How close to a rejected frame a detection may not propose a cut: 0.2 s (at least 1 frame). */
+    int rejectToleranceFrames() const;
+    static constexpr double kRejectToleranceSeconds = 0.2;
+    /** Marking while watching snaps to a proposed cut within this distance of the marked frame. */
+    static constexpr double kMarkSnapSeconds = 0.5;
+
     QUndoStack *undoStack() { return &mUndoStack; }
     const QUndoStack *undoStack() const { return &mUndoStack; }
     /** Unsaved edits: the stack is not clean, or a non-undoable change (bone map, relocate) happened. */
@@ -108,6 +123,15 @@ public:
     EditResult setClipExcluded(int clipIndex, bool excluded);
     /** Inserts a confirmed cut at frame, splitting the clip there (undo text names the clip). */
     EditResult splitClip(int frame);
+    /** Forgets the rejection of frame and proposes a cut there again (one undo entry). */
+    EditResult restoreCandidate(int rejectedFrame);
+    /**
+     * Marking while watching: a confirmed cut at playheadFrame - reactionSeconds (what the
+     * user saw when deciding to press), with snap moved to the nearest proposed cut or
+     * detected motion change within kMarkSnapSeconds. A candidate there becomes
+     * confirmed. One undo entry; *placedAt (when given) receives the cut's frame.
+     */
+    EditResult markCutWhileWatching(int playheadFrame, double reactionSeconds, bool snap, int *placedAt = nullptr);
     /** Removes every cut with first <= frame <= last, as one undo entry. */
     EditResult removeCutsInRange(int first, int last);
     /**
@@ -135,13 +159,19 @@ public:
     /** Replaces everything (load, reload, recovery); clears the undo stack. */
     void adopt(TakeData data);
     void setName(const QString &name);
+    /** The take differs from its saved file without an undo entry to show it (restored recovery). */
+    void markModified() { setExtraModified(true); }
     /** Stores the override; the caller recomputes features (see setFeatures). */
     void setBoneMapOverride(const std::optional<BoneMapNames> &names);
     /** New features (after a bone-map change); detection output is cleared. */
     void setFeatures(std::shared_ptr<const FeatureSignal> features, const QString &message = {});
 
-    /** The cut list detection would give for output, keeping confirmed cuts (no change made). */
-    CutList cutListWithCandidates(const DetectionOutput &output) const { return mData.cuts.withCandidates(output.candidates); }
+    /**
+     * The cut list detection with params would give for output, keeping confirmed cuts and
+     * leaving out rejected frames and candidates too close to a confirmed cut (no change made).
+     */
+    CutList cutListWithCandidates(const DetectionOutput &output, const DetectionParams &params) const;
+    CutList cutListWithCandidates(const DetectionOutput &output) const { return cutListWithCandidates(output, mData.params); }
     /** Runs the current detector on the features; null when there are no features or no such detector. */
     std::shared_ptr<const DetectionOutput> runDetection(const DetectionParams &params, QString *error = nullptr) const;
 
@@ -162,6 +192,7 @@ signals:
     void cutsAboutToBeReplaced();
     void cutsReplaced();
     void candidatesReplaced();
+    void rejectedChanged();
     void cutsChanged();
     void detectionParamsChanged();
     void detectionOutputChanged();
@@ -182,6 +213,7 @@ private:
     friend class SetClipExcludedCommand;
     friend class ApplyDetectionCommand;
     friend class SetDetectionParamsCommand;
+    friend class RestoreCandidateCommand;
 
     // Mutators: called by commands only; they emit the signals.
     int doInsertCut(const Cut &cut);
@@ -193,6 +225,8 @@ private:
     void doSetClipExcluded(int clipIndex, bool excluded);
     void doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output);
     void doSetDetectionParams(const DetectionParams &params);
+    /** Adds or removes a rejected frame; returns whether anything changed. */
+    bool doSetRejected(int frame, bool rejected);
 
     void setExtraModified(bool modified);
     void updateModified();

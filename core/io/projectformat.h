@@ -16,7 +16,7 @@ namespace mocapcut {
  *               "cuts": [120, 560, ...],            // frames, all user cuts
  *               "labels": ["walk", "", "kick"] } }  // optional, one per clip
  *
- * Version 2 (current): a library of takes.
+ * Version 2: a library of takes.
  *   { "format": "mocapcut-project", "formatVersion": 2, "generator": "MocapCut 0.1.0",
  *     "labels": [...],                                  // remembered vocabulary
  *     "takes": [ {
@@ -30,11 +30,15 @@ namespace mocapcut {
  *                                  "ratio": .., "score": .., "detector": "swing" } } ],
  *        "clips": [ { "label": "walk", "excluded": false }, ... ]   // cuts + 1 entries
  *     } ] }
+ *
+ * Version 3 (current): as version 2, and every take has
+ *        "rejected": [ 240, 1810, ... ]   // frames of candidates the user rejected, sorted
+ * (migrated from version 2 as an empty list).
  */
 namespace ProjectFormat {
 
 inline const char *formatName() { return "mocapcut-project"; }
-constexpr int kCurrentVersion = 2;
+constexpr int kCurrentVersion = 3;
 constexpr int kOldestVersion = 1;
 /** File name suffix of project files (without dot). */
 inline QString suffix() { return QStringLiteral("mocapcut"); }

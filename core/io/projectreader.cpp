@@ -129,11 +129,34 @@ public:
     {
         std::vector<Cut> cuts;
         std::vector<ClipAttributes> clips;
+        std::vector<int> rejected;
         if (!parseSource(o, where, projectDir, take) || !parseBoneMap(o, where, take) || !parseDetection(o, where, take)
             || !parseCuts(o, where, take.source.frameCount, cuts)
-            || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, clips))
+            || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, clips)
+            || !parseRejected(o, where, take.source.frameCount, rejected))
             return false;
         take.cuts = CutList::fromCuts(take.source.frameCount, std::move(cuts), std::move(clips));
+        take.cuts.setRejectedFrames(std::move(rejected));
+        return true;
+    }
+
+    /** "rejected": frames of candidates the user rejected, inside the recorded frame count. */
+    bool parseRejected(const QJsonObject &o, const QString &where, int frames, std::vector<int> &rejected)
+    {
+        QJsonArray json;
+        if (!getArray(o, "rejected", where, json))
+            return false;
+        rejected.reserve(static_cast<size_t>(json.size()));
+        for (int i = 0; i < json.size(); ++i) {
+            const QString rw = QStringLiteral("%1.rejected[%2]").arg(where).arg(i);
+            int frame = 0;
+            if (!getInt(json[i], rw, frame))
+                return false;
+            if (frame < 1 || frame > frames - 1)
+                return fail(rw, QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
+                                    .arg(frame).arg(frames - 1));
+            rejected.push_back(frame);
+        }
         return true;
     }
 

@@ -88,6 +88,10 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
         clips.append(clip);
     }
     take.insert(QStringLiteral("clips"), clips);
+    QJsonArray rejected;
+    for (int f : d.cuts.rejectedFrames())
+        rejected.append(f);
+    take.insert(QStringLiteral("rejected"), rejected);
     return take;
 }
 

@@ -26,6 +26,8 @@ int CutList::setFrameCount(int frameCount)
         ++dropped;
     }
     mFrameCount = frameCount;
+    mRejected.erase(std::remove_if(mRejected.begin(), mRejected.end(), [&](int f) { return f > frameCount - 1; }),
+                    mRejected.end());
     if (mFrameCount == 0) {
         dropped += cutCount();
         mCuts.clear();
@@ -215,16 +217,27 @@ void CutList::setClipAttributes(int clipIndex, const ClipAttributes &attributes)
     mClips[static_cast<size_t>(clipIndex)] = attributes;
 }
 
-CutList CutList::withCandidates(const CandidateList &candidates) const
+CutList CutList::withCandidates(const CandidateList &candidates, const CandidateFilter &filter) const
 {
     std::vector<Cut> cuts;
     cuts.reserve(mCuts.size() + candidates.size());
+    std::vector<int> confirmed;
     for (const Cut &c : mCuts)
-        if (c.isConfirmed())
+        if (c.isConfirmed()) {
             cuts.push_back(c);
-    const size_t confirmed = cuts.size();
+            confirmed.push_back(c.frame);
+        }
+    const int minGap = std::max(1, filter.minClipFrames);
+    auto nearConfirmed = [&](int frame) {
+        // The nearest confirmed cuts are the ones either side of frame.
+        const auto it = std::lower_bound(confirmed.begin(), confirmed.end(), frame);
+        if (it != confirmed.end() && *it - frame < minGap)
+            return true;
+        return it != confirmed.begin() && frame - *(it - 1) < minGap;
+    };
     for (const Candidate &cand : candidates) {
-        if (cand.frame < 1 || cand.frame > mFrameCount - 1)
+        if (cand.frame < 1 || cand.frame > mFrameCount - 1 || nearConfirmed(cand.frame)
+            || isNearRejected(cand.frame, filter.rejectToleranceFrames))
             continue;
         Cut c;
         c.frame = cand.frame;
@@ -232,22 +245,61 @@ CutList CutList::withCandidates(const CandidateList &candidates) const
         c.evidence = cand;
         cuts.push_back(c);
     }
-    // Stable sort puts a confirmed cut before a candidate on the same frame; unique keeps it.
     std::stable_sort(cuts.begin(), cuts.end(), [](const Cut &a, const Cut &b) { return a.frame < b.frame; });
     cuts.erase(std::unique(cuts.begin(), cuts.end(), [](const Cut &a, const Cut &b) { return a.frame == b.frame; }),
                cuts.end());
-    Q_UNUSED(confirmed);
 
     CutList out(mFrameCount);
     out.mCuts = std::move(cuts);
+    out.mRejected = mRejected;
     out.mClips.assign(static_cast<size_t>(out.clipCount()), ClipAttributes());
+    int lastUsed = -1;
     for (int i = 0; i < out.clipCount(); ++i) {
-        const int middle = (out.clipFirst(i) + out.clipLast(i)) / 2;
-        const int old = clipAt(middle);
-        if (old >= 0)
+        // The old clip holding most of a new clip is the one around its middle (so a
+        // boundary that shifted keeps its label), but one old clip gives its attributes
+        // to one new clip only, the first: a new cut inside a labelled clip leaves the
+        // label on the part holding the clip's start, never on both.
+        const int old = clipAt((out.clipFirst(i) + out.clipLast(i)) / 2);
+        if (old >= 0 && old != lastUsed) {
             out.mClips[static_cast<size_t>(i)] = mClips[static_cast<size_t>(old)];
+            lastUsed = old;
+        }
     }
     return out;
+}
+
+bool CutList::isNearRejected(int frame, int tolerance) const
+{
+    const auto it = std::lower_bound(mRejected.begin(), mRejected.end(), frame - std::max(0, tolerance));
+    return it != mRejected.end() && *it <= frame + std::max(0, tolerance);
+}
+
+bool CutList::addRejected(int frame)
+{
+    const auto it = std::lower_bound(mRejected.begin(), mRejected.end(), frame);
+    if (it != mRejected.end() && *it == frame)
+        return false;
+    mRejected.insert(it, frame);
+    return true;
+}
+
+bool CutList::removeRejected(int frame)
+{
+    const auto it = std::lower_bound(mRejected.begin(), mRejected.end(), frame);
+    if (it == mRejected.end() || *it != frame)
+        return false;
+    mRejected.erase(it);
+    return true;
+}
+
+void CutList::setRejectedFrames(std::vector<int> frames)
+{
+    frames.erase(std::remove_if(frames.begin(), frames.end(),
+                                [&](int f) { return f < 1 || f > mFrameCount - 1; }),
+                 frames.end());
+    std::sort(frames.begin(), frames.end());
+    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    mRejected = std::move(frames);
 }
 
 CutList CutList::fromCuts(int frameCount, std::vector<Cut> cuts, std::vector<ClipAttributes> clips)

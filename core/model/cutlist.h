@@ -8,6 +8,14 @@
 
 namespace mocapcut {
 
+/** What a detection may propose next to the user's decisions (see CutList::withCandidates()). */
+struct CandidateFilter {
+    /** No candidate closer than this to a confirmed cut (the detector's minimum clip length). */
+    int minClipFrames = 0;
+    /** No candidate within this distance of a rejected frame. */
+    int rejectToleranceFrames = 0;
+};
+
 /**
  * The cuts of one take and the attributes of the clips between them.
  *
@@ -90,10 +98,25 @@ public:
 
     /**
      * The cut list detection would give: the confirmed cuts of this list plus the
-     * candidates (those landing on a confirmed cut are dropped). Each new clip takes
-     * the attributes of the old clip containing its middle frame.
+     * candidates, except those on or closer than filter.minClipFrames to a confirmed
+     * cut and those within filter.rejectToleranceFrames of a rejected frame. Each new
+     * clip takes the attributes of the old clip containing its middle frame, but each
+     * old clip gives them to one new clip only, the first (the side holding the old
+     * clip's start); the other parts start unlabelled. Rejected frames are kept.
      */
-    CutList withCandidates(const CandidateList &candidates) const;
+    CutList withCandidates(const CandidateList &candidates, const CandidateFilter &filter = CandidateFilter()) const;
+
+    // --- rejected candidates: frames the user removed a proposed cut from --------
+    /** Sorted, unique frames; detection proposes nothing near them again. */
+    const std::vector<int> &rejectedFrames() const { return mRejected; }
+    /** Whether a rejected frame lies within tolerance frames of frame. */
+    bool isNearRejected(int frame, int tolerance) const;
+    /** Adds frame (no-op when present); returns whether it was added. */
+    bool addRejected(int frame);
+    /** Removes frame; returns whether it was there. */
+    bool removeRejected(int frame);
+    /** Replaces the rejected frames (sorted, deduplicated, frames outside the take dropped). */
+    void setRejectedFrames(std::vector<int> frames);
 
     /**
      * Builds a list from saved data. cuts may be in any order; clip attributes are
@@ -106,7 +129,7 @@ public:
 
     bool operator==(const CutList &o) const
     {
-        return mFrameCount == o.mFrameCount && mCuts == o.mCuts && mClips == o.mClips;
+        return mFrameCount == o.mFrameCount && mCuts == o.mCuts && mClips == o.mClips && mRejected == o.mRejected;
     }
     bool operator!=(const CutList &o) const { return !(*this == o); }
 
@@ -114,6 +137,7 @@ private:
     int mFrameCount = 0;
     std::vector<Cut> mCuts;
     std::vector<ClipAttributes> mClips;
+    std::vector<int> mRejected;
 };
 
 } // namespace mocapcut

@@ -356,7 +356,8 @@ private slots:
         QVERIFY(!doc.cut(0).isConfirmed());
         QVERIFY(doc.cut(2).isConfirmed());            // the confirmed cut stays (and is not doubled)
         QCOMPARE(doc.cut(1).evidence.ratio, 0.1f);    // candidates carry their evidence
-        QCOMPARE(labels(doc), (QStringList{"a", "b", "b", "c[x]", "c[x]"})); // by each new clip's middle frame
+        // By each new clip's middle frame, but a split clip's label stays with its first part only.
+        QCOMPARE(labels(doc), (QStringList{"a", "b", "", "c[x]", ""}));
         QCOMPARE(doc.detection().get(), out.get());
         QCOMPARE(doc.undoStack()->count(), 1);
         const CutList after = doc.cutList();

@@ -146,7 +146,7 @@ private slots:
         QVERIFY(!project.isModified());
         QCOMPARE(project.labelVocabulary(), (QStringList{"jumping jacks", "stand", "twist"}));
 
-        // saving writes version 2, which reads back the same
+        // saving writes the current version, which reads back the same
         QTemporaryDir tmp;
         const QString out = tmp.filePath(QStringLiteral("migrated.mocapcut"));
         QString why;
@@ -154,7 +154,7 @@ private slots:
         QCOMPARE(ProjectReader::peekVersion(out), ProjectFormat::kCurrentVersion);
         LoadedProject again;
         QVERIFY(loadProject(out, again, error));
-        QCOMPARE(again.data.formatVersion, 2);
+        QCOMPARE(again.data.formatVersion, ProjectFormat::kCurrentVersion);
         QCOMPARE(again.data.takes[0].cuts, project.take(0)->cutList());
     }
 
@@ -204,7 +204,7 @@ private slots:
 
         const QJsonObject json = QJsonDocument::fromJson(fileBytes(project.path())).object();
         QCOMPARE(json.value(QStringLiteral("format")).toString(), QStringLiteral("mocapcut-project"));
-        QCOMPARE(json.value(QStringLiteral("formatVersion")).toInt(), 2);
+        QCOMPARE(json.value(QStringLiteral("formatVersion")).toInt(), ProjectFormat::kCurrentVersion);
         QVERIFY(json.value(QStringLiteral("generator")).toString().startsWith(QStringLiteral("MocapCut ")));
         const QJsonObject src = json.value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("source")).toObject();
         QCOMPARE(src.value(QStringLiteral("relative")).toString(), QStringLiteral("13_29.bvh"));

@@ -1,9 +1,20 @@
 #include "clippalette.h"
 
-#include <QHash>
 #include <array>
 
 namespace mocapcut {
+
+quint32 labelHash(const QString &label)
+{
+    // FNV-1a over the case-folded UTF-8: the same on every machine, Qt version and run
+    // (qHash() may differ between CPUs and builds), so a label keeps its colour.
+    quint32 h = 2166136261u;
+    for (const char byte : label.trimmed().toCaseFolded().toUtf8()) {
+        h ^= static_cast<quint8>(byte);
+        h *= 16777619u;
+    }
+    return h;
+}
 
 QColor clipColor(const QString &label, int clipIndex)
 {
@@ -15,8 +26,7 @@ QColor clipColor(const QString &label, int clipIndex)
         QColor(0x6e, 0x33, 0x4a), QColor(0x4b, 0x45, 0x7a), QColor(0x2c, 0x66, 0x6a),
         QColor(0x70, 0x45, 0x2c), QColor(0x4f, 0x62, 0x2a), QColor(0x5e, 0x3a, 0x6e),
         QColor(0x3c, 0x52, 0x70)};
-    const size_t h = qHash(label.trimmed().toLower(), 0x5eed) % hues.size();
-    return hues[h];
+    return hues[labelHash(label) % hues.size()];
 }
 
 } // namespace mocapcut

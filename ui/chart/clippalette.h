@@ -6,10 +6,13 @@
 namespace mocapcut {
 
 /**
- * Colour of a clip band in the chart and of its swatch in the clip list. Clips
- * with the same label share a hue, so repeated actions are recognisable along
- * the take; unlabelled clips alternate between two neutral tones by index.
+ * Colour of a clip band in the chart and of its swatch in the clip list. The hue
+ * comes from the label text alone (labelHash()), never from the clip's position, so
+ * a label keeps its colour when clips are added, removed or reordered and from one
+ * session to the next; unlabelled clips alternate between two neutral tones by index.
  */
 QColor clipColor(const QString &label, int clipIndex);
+/** Stable hash of a label (trimmed, case-folded): FNV-1a of its UTF-8. */
+quint32 labelHash(const QString &label);
 
 } // namespace mocapcut

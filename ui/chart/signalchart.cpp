@@ -122,6 +122,10 @@ SignalChart::SignalChart(QWidget *parent)
     mSnapAction->setCheckable(true);
     mSnapAction->setChecked(true);
     connect(mSnapAction, &QAction::toggled, this, &SignalChart::setSnapping);
+    mShowRejectedAction = new QAction(this);
+    mShowRejectedAction->setObjectName(QStringLiteral("chartShowRejected"));
+    mShowRejectedAction->setCheckable(true);
+    connect(mShowRejectedAction, &QAction::toggled, this, &SignalChart::setShowRejected);
 
     // Queued: updating axes from inside the chart's own layout pass leaves stale item geometry.
     // The curves are mapped with plotRect(): a repaint before the queued update must not blit the old layer.
@@ -151,6 +155,9 @@ void SignalChart::retranslateUi()
     mRawAction->setToolTip(tr("Show the unfiltered feature signal Q"));
     mSnapAction->setText(tr("&Snap to Extrema"));
     mSnapAction->setToolTip(tr("Dragged cuts snap to extrema of the filtered signal (hold Shift to move freely)"));
+    mShowRejectedAction->setText(tr("Show Re&jected Cuts"));
+    mShowRejectedAction->setToolTip(tr("Mark where you deleted or dragged away a proposed cut; "
+                                       "right-click a mark to restore the cut"));
 }
 
 void SignalChart::changeEvent(QEvent *event)
@@ -189,6 +196,10 @@ void SignalChart::connectDocument()
         return;
     auto *d = mDocument.data();
     mConnections << connect(d, &MotionDocument::cutsChanged, this, &SignalChart::onCutsChanged);
+    mConnections << connect(d, &MotionDocument::rejectedChanged, this, [this] {
+        if (mShowRejected)
+            requestRepaint();
+    });
     mConnections << connect(d, &MotionDocument::clipLabelChanged, this, &SignalChart::requestRepaint);
     mConnections << connect(d, &MotionDocument::clipExcludedChanged, this, &SignalChart::requestRepaint);
     mConnections << connect(d, &MotionDocument::cutStateChanged, this, &SignalChart::onCutStateChanged);
@@ -412,6 +423,16 @@ void SignalChart::setSelectedClip(int index)
     if (index == mSelectedClip)
         return;
     mSelectedClip = index;
+    requestRepaint();
+}
+
+void SignalChart::setShowRejected(bool on)
+{
+    if (mShowRejected == on)
+        return;
+    mShowRejected = on;
+    if (mShowRejectedAction->isChecked() != on)
+        mShowRejectedAction->setChecked(on);
     requestRepaint();
 }
 

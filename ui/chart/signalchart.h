@@ -71,6 +71,8 @@ public:
     int hoveredCutFrame() const { return mHoverCut; }
 
     bool snapping() const { return mSnapping; }
+    /** Whether the frames of rejected candidates are drawn (and can be restored from the context menu). */
+    bool showRejected() const { return mShowRejected; }
     bool showBoneAngles() const { return mShowBones; }
     bool showRawSignal() const { return mShowRaw; }
 
@@ -97,6 +99,11 @@ public:
     QAction *boneAnglesAction() const { return mBonesAction; }
     QAction *rawSignalAction() const { return mRawAction; }
     QAction *snapAction() const { return mSnapAction; }
+    QAction *showRejectedAction() const { return mShowRejectedAction; }
+    /** The tooltip of a cut: what happened there in plain words, the detector's numbers on a second line. */
+    QString cutToolTip(int cutIndex) const;
+    /** A cut's tooltip stays this long while the mouse rests on the cut (it hides when the mouse leaves). */
+    static constexpr int kCutToolTipMs = 10 * 60 * 1000;
 
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
@@ -105,6 +112,7 @@ public slots:
     void setPlayheadFrame(int frame);
     void setSelectedClip(int index);
     void setSnapping(bool on);
+    void setShowRejected(bool on);
     void setShowBoneAngles(bool on);
     void setShowRawSignal(bool on);
     void fitAll();
@@ -146,6 +154,8 @@ protected:
     void contextMenuEvent(QContextMenuEvent *event) override;
     void leaveEvent(QEvent *event) override;
     bool event(QEvent *event) override;
+    /** Tooltip requests over a cut show the cut's tooltip (the scene would hide it: its items have none). */
+    bool viewportEvent(QEvent *event) override;
     void changeEvent(QEvent *event) override;
 
 private:
@@ -172,6 +182,11 @@ private:
     void paintCuts(QPainter *painter, const QRectF &plot, int firstFrame, int lastFrame);
     void paintSelectedRange(QPainter *painter, const QRectF &plot);
     void paintPlayhead(QPainter *painter, const QRectF &plot);
+    void paintRejected(QPainter *painter, const QRectF &plot, int firstFrame, int lastFrame);
+    /** Rejected frame whose marker is within a few pixels of x (when shown), or -1. */
+    int rejectedNear(double x) const;
+    /** Shows the tooltip of cut at pos, kept while the mouse stays on the cut. */
+    void showCutToolTip(int cutIndex, const QPoint &globalPos);
     /** The frame to scene x mapping of the current plot (xOfFrame() and the cut batches). */
     CutColumns::Mapping frameMapping() const;
     /** Visible frames whose pixels intersect the scene rect (with a margin for handles). */
@@ -193,7 +208,6 @@ private:
     void seek(int frame);
     void cancelGesture();
     void finishGesture();
-    QString cutToolTip(int cutIndex) const;
     void onClipInserted(int index);
     void onClipRemoved(int index);
 
@@ -223,6 +237,7 @@ private:
     int mSelectedCut = -1;   ///< frame of the selected cut
     int mHoverCut = -1;      ///< frame of the hovered cut
     bool mSnapping = true;
+    bool mShowRejected = false;
     bool mShowBones = false;
     bool mShowRaw = true;
     int mRangeFirst = -1;    ///< selected frame range, -1 when none
@@ -242,6 +257,7 @@ private:
     QAction *mBonesAction = nullptr;
     QAction *mRawAction = nullptr;
     QAction *mSnapAction = nullptr;
+    QAction *mShowRejectedAction = nullptr;
 };
 
 } // namespace mocapcut

@@ -7,6 +7,7 @@
 #include "document/motiondocument.h"
 
 #include <QContextMenuEvent>
+#include <QHelpEvent>
 #include <QMenu>
 #include <QToolTip>
 #include <QWheelEvent>
@@ -61,16 +62,57 @@ int SignalChart::dragTarget(double x, bool noSnap) const
     return index >= 0 ? mDocument->cutList().clampMoveTarget(index, frame) : frame;
 }
 
+int SignalChart::rejectedNear(double x) const
+{
+    if (!mDocument || !mShowRejected)
+        return -1;
+    int best = -1;
+    double bestDist = kCutHitPixels + 1;
+    for (int f : mDocument->rejectedFrames()) {
+        const double d = std::abs(xOfFrame(f) - x);
+        if (d <= kCutHitPixels && d < bestDist) {
+            best = f;
+            bestDist = d;
+        }
+    }
+    return best;
+}
+
 QString SignalChart::cutToolTip(int cutIndex) const
 {
     const Cut &c = mDocument->cut(cutIndex);
     const double t = c.frame * mDocument->frameTime();
+    if (c.isConfirmed() && c.evidence.detector.isEmpty())
+        return tr("Your cut: a new clip starts here\nframe %1, %2 s").arg(c.frame).arg(t, 0, 'f', 2);
+    // First line in plain words; the detector's own numbers on the second.
+    QString why;
+    const Candidate &e = c.evidence;
+    if (e.kind != Candidate::Kind::Score) {
+        why = e.kind == Candidate::Kind::Maximum ? tr("the movement turns (a peak of the bone angles)")
+                                                 : tr("the movement turns (a low point of the bone angles)");
+    } else if (e.detector == QLatin1String("changepoint") && e.ratio > 0) {
+        why = tr("the motion changes (%1\u00d7 the threshold)").arg(e.ratio, 0, 'f', 1);
+    } else if (e.ratio > 0) {
+        why = tr("the motion changes (%1\u00d7 the required change)").arg(e.ratio, 0, 'f', 1);
+    } else {
+        why = tr("the motion changes");
+    }
+    const QString numbers = tr("frame %1, %2 s; %3")
+                                .arg(c.frame)
+                                .arg(t, 0, 'f', 2)
+                                .arg(describeCandidate(e, mDocument->frameTime()));
     if (c.isConfirmed())
-        return tr("Confirmed cut at frame %1 (%2 s)").arg(c.frame).arg(t, 0, 'f', 2);
-    return tr("Candidate at frame %1 (%2 s)\n%3")
-        .arg(c.frame)
-        .arg(t, 0, 'f', 2)
-        .arg(describeCandidate(c.evidence, mDocument->frameTime()));
+        return tr("Confirmed cut, proposed because %1\n%2").arg(why, numbers);
+    return tr("Proposed here: %1\n%2").arg(why, numbers);
+}
+
+void SignalChart::showCutToolTip(int cutIndex, const QPoint &globalPos)
+{
+    // Kept while the mouse rests on the cut: the rectangle is the cut's hit area.
+    const QPointF scenePoint(xOfFrame(mDocument->cut(cutIndex).frame), plotRect().top());
+    const QPoint centre = mapFromScene(scenePoint);
+    const QRect area(centre.x() - int(kCutHitPixels), 0, 2 * int(kCutHitPixels) + 1, viewport()->height());
+    QToolTip::showText(globalPos, cutToolTip(cutIndex), viewport(), area, kCutToolTipMs);
 }
 
 // --- mouse ----------------------------------------------------------------------
@@ -160,8 +202,8 @@ void SignalChart::mouseMoveEvent(QMouseEvent *event)
         const int cut = cutNear(pos.x());
         if (cut >= 0) {
             hover = mDocument->cut(cut).frame;
-            if (hover != mHoverCut)
-                QToolTip::showText(event->globalPosition().toPoint(), cutToolTip(cut), this);
+            if (hover != mHoverCut || !QToolTip::isVisible())
+                showCutToolTip(cut, event->globalPosition().toPoint());
         }
     }
     if (hover < 0 && mHoverCut >= 0)
@@ -282,6 +324,19 @@ void SignalChart::leaveEvent(QEvent *event)
     QChartView::leaveEvent(event);
 }
 
+bool SignalChart::viewportEvent(QEvent *event)
+{
+    if (event->type() == QEvent::ToolTip && mDocument && mGesture == Gesture::None) {
+        auto *help = static_cast<QHelpEvent *>(event);
+        const int cut = plotRect().adjusted(0, -4, 0, 0).contains(help->pos()) ? cutNear(help->pos().x()) : -1;
+        if (cut >= 0) {
+            showCutToolTip(cut, help->globalPos());
+            return true;
+        }
+    }
+    return QChartView::viewportEvent(event);
+}
+
 // --- keyboard -------------------------------------------------------------------
 
 bool SignalChart::event(QEvent *event)
@@ -388,6 +443,9 @@ void SignalChart::contextMenuEvent(QContextMenuEvent *event)
             else
                 menu.addAction(tr("Make &Candidate"), this,
                                [this, frame] { mDocument->confirmCuts({frame}, CutState::Candidate); });
+        } else if (const int rejected = rejectedNear(x); rejected >= 0) {
+            menu.addAction(tr("&Restore Proposed Cut at Frame %1").arg(rejected), this,
+                           [this, rejected] { report(mDocument->restoreCandidate(rejected)); });
         } else {
             const int frame = frameAtClamped(x);
             menu.addAction(tr("&Insert Cut Here"), this, [this, frame] { insertCutAt(frame); });
@@ -402,6 +460,7 @@ void SignalChart::contextMenuEvent(QContextMenuEvent *event)
     menu.addAction(mRawAction);
     menu.addAction(mBonesAction);
     menu.addAction(mSnapAction);
+    menu.addAction(mShowRejectedAction);
     menu.exec(event->globalPos());
 }
 

@@ -158,6 +158,7 @@ void SignalChart::drawForeground(QPainter *painter, const QRectF &rect)
     const auto [first, last] = framesIn(rect);
     paintLabels(painter, plot, first, last);
     paintSelectedRange(painter, plot);
+    paintRejected(painter, plot, first, last);
     paintCuts(painter, plot, first, last);
     paintPlayhead(painter, plot);
     painter->restore();
@@ -251,6 +252,27 @@ void SignalChart::paintCuts(QPainter *painter, const QRectF &plot, int firstFram
         handle.lineTo(x, top + 7);
         handle.closeSubpath();
         painter->fillPath(handle, pen.color());
+    }
+}
+
+void SignalChart::paintRejected(QPainter *painter, const QRectF &plot, int firstFrame, int lastFrame)
+{
+    if (!mShowRejected)
+        return;
+    const std::vector<int> &rejected = mDocument->rejectedFrames();
+    auto it = std::lower_bound(rejected.begin(), rejected.end(), firstFrame);
+    if (it == rejected.end() || *it > lastFrame)
+        return;
+    // A dotted grey line with a cross at the bottom: where a proposed cut was turned down.
+    QPen pen(QColor(0x9a, 0xa3, 0xad), 1.0, Qt::DotLine);
+    const double top = plot.top() + kLabelStripHeight;
+    for (; it != rejected.end() && *it <= lastFrame; ++it) {
+        const double x = CutColumns::columnCentre(xOfFrame(*it));
+        painter->setPen(pen);
+        painter->drawLine(QPointF(x, top), QPointF(x, plot.bottom() - 10));
+        painter->setPen(QPen(pen.color(), 1.5));
+        painter->drawLine(QPointF(x - 4, plot.bottom() - 8), QPointF(x + 4, plot.bottom()));
+        painter->drawLine(QPointF(x + 4, plot.bottom() - 8), QPointF(x - 4, plot.bottom()));
     }
 }
 

@@ -28,6 +28,7 @@ SignalChartPanel::SignalChartPanel(QWidget *parent)
     mToolBar->addAction(mChart->rawSignalAction());
     mToolBar->addAction(mChart->boneAnglesAction());
     mToolBar->addAction(mChart->snapAction());
+    mToolBar->addAction(mChart->showRejectedAction());
     auto *spacer = new QWidget(mToolBar);
     spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
     mToolBar->addWidget(spacer);

@@ -8,9 +8,11 @@
 #include <QEvent>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -79,6 +81,11 @@ DetectionPanel::DetectionPanel(QWidget *parent)
 
     connect(mParam, &QSlider::valueChanged, this, &DetectionPanel::onSliderMoved);
     connect(mParam, &QSlider::sliderReleased, this, &DetectionPanel::onSliderReleased);
+    mParam->installEventFilter(this);
+    mGestureEnd = new QTimer(this);
+    mGestureEnd->setSingleShot(true);
+    mGestureEnd->setInterval(kGesturePauseMs);
+    connect(mGestureEnd, &QTimer::timeout, this, &DetectionPanel::finishGesture);
     connect(mCutoff, &QDoubleSpinBox::valueChanged, this, [this] {
         if (!mSyncing)
             applyParams(currentParams(), -1);
@@ -150,8 +157,8 @@ void DetectionPanel::setDocument(MotionDocument *document)
     for (const auto &c : std::as_const(mConnections))
         disconnect(c);
     mConnections.clear();
+    finishGesture();
     mDocument = document;
-    mMergeId = -1;
     if (document) {
         mConnections << connect(document, &MotionDocument::detectionParamsChanged, this, &DetectionPanel::syncFromDocument);
         mConnections << connect(document, &MotionDocument::featuresChanged, this, &DetectionPanel::syncFromDocument);
@@ -243,21 +250,49 @@ void DetectionPanel::onSliderMoved(int value)
     mParamValue->setText(QString::number(value / 100.0, 'f', 2));
     if (mSyncing || !mDocument)
         return;
-    if (mParam->isSliderDown()) {
-        // Live re-detection while dragging; all steps merge into one undo entry.
-        if (mMergeId < 0)
-            mMergeId = mDocument->newDragId();
-        applyParams(currentParams(), mMergeId);
-    } else {
-        applyParams(currentParams(), -1);
-    }
+    // Live re-detection; every step of one gesture merges into one undo entry.
+    if (mMergeId < 0)
+        mMergeId = mDocument->newDragId();
+    if (!mParam->isSliderDown())
+        mGestureEnd->start(); // wheel, keys, groove: the gesture ends at a pause (or on release)
+    applyParams(currentParams(), mMergeId);
 }
 
 void DetectionPanel::onSliderReleased()
 {
+    finishGesture();
+}
+
+void DetectionPanel::finishGesture()
+{
+    if (mGestureEnd)
+        mGestureEnd->stop();
     if (mDocument && mMergeId >= 0)
         mDocument->finishParamsChange(mMergeId);
     mMergeId = -1;
+}
+
+bool DetectionPanel::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == mParam) {
+        switch (event->type()) {
+        case QEvent::MouseButtonRelease:
+            // A press on the groove pages while held; letting go ends that gesture.
+            finishGesture();
+            break;
+        case QEvent::KeyRelease:
+            // Tapping on stays one entry; the pause after the last release ends it.
+            if (!static_cast<QKeyEvent *>(event)->isAutoRepeat() && mGestureEnd->isActive())
+                mGestureEnd->start();
+            break;
+        case QEvent::FocusOut:
+            finishGesture();
+            break;
+        default:
+            break;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 void DetectionPanel::acceptAll()

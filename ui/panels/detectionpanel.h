@@ -11,13 +11,15 @@ class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QSlider;
+class QTimer;
 QT_END_NAMESPACE
 
 namespace mocapcut {
 
 /**
  * Detection controls: method, the paper's jump parameter (a 0..1 slider that
- * re-detects live while it moves and leaves one undo entry when released),
+ * re-detects live while it moves and leaves one undo entry per gesture: a drag, a
+ * press on the groove until release, a wheel turn, a key held or tapped without pause),
  * the low-pass cutoff, "Re-detect" (keeps confirmed cuts) and "Accept all
  * candidates". All changes go through the document's requests.
  */
@@ -31,11 +33,15 @@ public:
 
     QSlider *paramSlider() const { return mParam; }
 
+    /** A wheel turn or key presses without a pause longer than this make one undo entry. */
+    static constexpr int kGesturePauseMs = 600;
+
 signals:
     void statusMessage(const QString &message);
 
 protected:
     void changeEvent(QEvent *event) override;
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void retranslateUi();
@@ -49,6 +55,8 @@ private:
     DetectionParams currentParams() const;
     void onSliderMoved(int value);
     void onSliderReleased();
+    /** The slider gesture (drag, groove press, wheel turn, held key) ended: its undo entry is complete. */
+    void finishGesture();
     void acceptAll();
 
     QPointer<MotionDocument> mDocument;
@@ -65,6 +73,7 @@ private:
     QLabel *mSummary = nullptr;
     QLabel *mProblem = nullptr;
     int mMergeId = -1;
+    QTimer *mGestureEnd = nullptr;
     bool mSyncing = false;
     DetectionParams mIdleParams;
 };

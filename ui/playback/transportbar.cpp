@@ -74,6 +74,8 @@ TransportBar::TransportBar(PlaybackController *controller, QWidget *parent)
     addButton(mLoop);
     layout->addSpacing(12);
 
+    mFrameLabel = new QLabel(this);
+    layout->addWidget(mFrameLabel);
     mFrame = new QSpinBox(this);
     mFrame->setObjectName(QStringLiteral("transportFrame"));
     mFrame->setKeyboardTracking(false);
@@ -142,7 +144,9 @@ void TransportBar::retranslateUi()
     mLoop->setToolTip(tr("Loop the selected clip while playing (L)"));
     mSpeedLabel->setText(tr("Speed"));
     mSpeed->setToolTip(tr("Playback speed, 0.1\u00d7 to 4\u00d7"));
-    mFrame->setToolTip(tr("Current frame (type to jump)"));
+    mFrame->setToolTip(tr("Current frame, counted from 0 (type to jump)"));
+    mFrameLabel->setText(tr("Frame", "transport: before the current frame number"));
+    mFrameLabel->setBuddy(mFrame);
     updateFrame(mController->currentFrame());
 }
 
@@ -173,7 +177,10 @@ void TransportBar::updateFrame(int frame)
         mFrame->setRange(0, std::max(0, frames - 1));
         mFrame->setValue(frame);
     }
-    mFrameTotal->setText(tr("/ %1").arg(std::max(0, frames - 1)));
+    // Frames are numbered from 0 and the total is the number of frames, as in the Takes
+    // list: "Frame 0 of 4593" ... "Frame 4592 of 4593".
+    mFrameTotal->setText(tr("of %1", "transport: after the current frame number; %1 = number of frames")
+                             .arg(std::max(0, frames)));
     mTime->setText(tr("%1 / %2")
                        .arg(formatTime(frame * mController->frameTime()),
                             formatTime(std::max(0, frames - 1) * mController->frameTime())));

@@ -47,6 +47,7 @@ private:
     QAction *mToStart = nullptr;
     QAction *mToEnd = nullptr;
     QAction *mLoop = nullptr;
+    QLabel *mFrameLabel = nullptr;
     QSpinBox *mFrame = nullptr;
     QLabel *mFrameTotal = nullptr;
     QLabel *mTime = nullptr;

@@ -5,6 +5,7 @@
 #include "document/project.h"
 #include "document/projectexport.h"
 #include "document/projectio.h"
+#include "document/projectlock.h"
 #include "io/clipexporter.h"
 #include "io/projectformat.h"
 #include "io/projectwriter.h"
@@ -15,7 +16,9 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QWidget>
 
 #include "preferences.h"
@@ -43,6 +46,61 @@ DocumentController::DocumentController(QWidget *dialogParent, QObject *parent)
 }
 
 DocumentController::~DocumentController() = default;
+
+QMessageBox *DocumentController::createLockQuestion(QWidget *parent, const QString &projectPath, const QString &holder)
+{
+    const QString file = QDir::toNativeSeparators(projectPath);
+    auto *box = new QMessageBox(QMessageBox::Warning, tr("Project Already Open"),
+                                holder.isEmpty() ? tr("%1 is open in another MocapCut window.").arg(file)
+                                                 : tr("%1 is open in another MocapCut window (%2).").arg(file, holder),
+                                QMessageBox::Cancel, parent);
+    box->setObjectName(QStringLiteral("lockQuestion"));
+    QPushButton *readOnly = box->addButton(tr("Open &Read-Only"), QMessageBox::AcceptRole);
+    readOnly->setObjectName(QStringLiteral("lockReadOnly"));
+    QPushButton *anyway = box->addButton(tr("Open &Anyway"), QMessageBox::DestructiveRole);
+    anyway->setObjectName(QStringLiteral("lockOpenAnyway"));
+    box->setInformativeText(tr("Read-only lets you look and edit, but saving asks for a new file.\n"
+                               "Open Anyway lets both windows save to the same file: the last one to save wins."));
+    box->setDefaultButton(readOnly);
+    return box;
+}
+
+bool DocumentController::lockProject(const QString &path, bool &readOnly)
+{
+    readOnly = false;
+    auto lock = std::make_unique<ProjectLock>(path);
+    ProjectLock::Result result = lock->tryLock();
+    if (result == ProjectLock::Result::HeldByOther) {
+        LockChoice choice = mLockChoice;
+        if (mInteractive) {
+            QMessageBox *box = createLockQuestion(mDialogParent, path, lock->holder());
+            box->exec();
+            const QString clicked = box->clickedButton() ? box->clickedButton()->objectName() : QString();
+            delete box;
+            choice = clicked == QLatin1String("lockReadOnly")     ? LockChoice::ReadOnly
+                   : clicked == QLatin1String("lockOpenAnyway") ? LockChoice::OpenAnyway
+                                                                : LockChoice::Cancel;
+        }
+        if (choice == LockChoice::Cancel)
+            return false;
+        if (choice == LockChoice::ReadOnly) {
+            readOnly = true;
+            lock.reset();
+        } else {
+            result = lock->takeOver();
+        }
+    }
+    // A folder where no lock file can be made (a read-only share) opens normally: nothing to protect.
+    releaseLock();
+    if (lock && lock->isLocked())
+        mLock = std::move(lock);
+    return true;
+}
+
+void DocumentController::releaseLock()
+{
+    mLock.reset(); // QLockFile unlocks in its destructor
+}
 
 QString DocumentController::projectFilter()
 {
@@ -102,6 +160,8 @@ bool DocumentController::newProject()
         return false;
     setCurrentDocument(nullptr);
     mProject->clear();
+    releaseLock();
+    mReadOnly = false;
     emit projectReplaced();
     return true;
 }
@@ -177,6 +237,11 @@ bool DocumentController::openTakes(const QStringList &paths)
 bool DocumentController::openProject(const QString &p)
 {
     const QString path = QFileInfo(p).absoluteFilePath();
+    bool readOnly = false;
+    if (!(mLock && mLock->projectPath() == path) && !lockProject(path, readOnly)) {
+        emit statusMessage(tr("Opening the project was cancelled"));
+        return false;
+    }
     LoadedProject loaded;
     LoadError error;
     bool cancelled = false;
@@ -194,6 +259,9 @@ bool DocumentController::openProject(const QString &p)
     const QStringList warnings = loaded.warnings;
     setCurrentDocument(nullptr);
     applyLoadedProject(*mProject, std::move(loaded));
+    mReadOnly = readOnly;
+    if (readOnly)
+        emit statusMessage(tr("%1 is open in another window: opened read-only").arg(QFileInfo(path).fileName()));
     addRecent(path);
     emit projectReplaced();
     setCurrentDocument(mProject->take(0));
@@ -223,18 +291,19 @@ bool DocumentController::openPaths(const QStringList &paths)
 
 bool DocumentController::save()
 {
-    if (mProject->path().isEmpty())
+    if (mProject->path().isEmpty() || mReadOnly)
         return saveAs();
     return saveTo(mProject->path());
 }
 
 bool DocumentController::saveAs()
 {
-    QString dir = mProject->path();
-    if (dir.isEmpty() && mProject->takeCount() > 0)
-        dir = QFileInfo(mProject->take(0)->source().absolutePath).absolutePath() + QLatin1Char('/')
-            + mProject->take(0)->name() + QLatin1Char('.') + ProjectFormat::suffix();
-    const QString path = QFileDialog::getSaveFileName(mDialogParent, tr("Save Project As"), dir, projectFilter());
+    if (!mInteractive) {
+        showError(tr("Cannot Save Project"), tr("Choose a file name with Save As."));
+        return false;
+    }
+    const QString path = QFileDialog::getSaveFileName(mDialogParent, tr("Save Project As"), proposedSavePath(),
+                                                      projectFilter());
     if (path.isEmpty())
         return false;
     QString file = path;
@@ -246,11 +315,37 @@ bool DocumentController::saveAs()
 bool DocumentController::saveTo(const QString &path, bool overwriteChanged)
 {
     QString error;
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (mReadOnly && absolute == mProject->path()) {
+        showError(tr("Cannot Save Project"),
+                  tr("%1 is open read-only because another MocapCut window has it open; save it under another name.")
+                      .arg(QDir::toNativeSeparators(absolute)));
+        return false;
+    }
+    if (!(mLock && mLock->projectPath() == absolute)) {
+        // Saving to another file: that file is ours now (unless another window has it).
+        auto lock = std::make_unique<ProjectLock>(absolute);
+        if (lock->tryLock() == ProjectLock::Result::HeldByOther) {
+            showError(tr("Cannot Save Project"),
+                      tr("%1 is open in another MocapCut window; close it there or choose another name.")
+                          .arg(QDir::toNativeSeparators(absolute)));
+            return false;
+        }
+        if (lock->isLocked()) {
+            releaseLock();
+            mLock = std::move(lock);
+        }
+    }
     if (!saveProject(*mProject, path, &error, overwriteChanged)) {
         showError(tr("Cannot Save Project"), error);
         return false;
     }
+    if (mReadOnly) {
+        mReadOnly = false;
+        emit readOnlyChanged(false);
+    }
     addRecent(path);
+    QSettings().setValue(QStringLiteral("lastProjectDir"), QFileInfo(path).absolutePath());
     emit statusMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)));
     return true;
 }
@@ -294,13 +389,9 @@ void DocumentController::offerRecovery()
     for (const RecoveryInfo &info : recoveries) {
         if (info.pid == QCoreApplication::applicationPid())
             continue;
-        const QString what = info.projectPath.isEmpty() ? tr("an untitled project")
-                                                        : QDir::toNativeSeparators(info.projectPath);
-        const auto answer = QMessageBox::question(
-            mDialogParent, tr("Recover Unsaved Work"),
-            tr("MocapCut found unsaved work from %1 (%n take(s), autosaved %2). Recover it?", nullptr, info.takeCount)
-                .arg(what, QLocale().toString(info.savedAt.toLocalTime(), QLocale::ShortFormat)),
-            QMessageBox::Yes | QMessageBox::No | QMessageBox::Ignore, QMessageBox::Yes);
+        QMessageBox *box = createRecoveryQuestion(mDialogParent, info);
+        const auto answer = static_cast<QMessageBox::StandardButton>(box->exec());
+        delete box;
         if (answer == QMessageBox::Ignore)
             continue; // ask again next time
         if (answer == QMessageBox::Yes) {
@@ -317,6 +408,46 @@ void DocumentController::offerRecovery()
         AutosaveManager::removeRecovery(info);
         break;
     }
+}
+
+QMessageBox *DocumentController::createRecoveryQuestion(QWidget *parent, const RecoveryInfo &info)
+{
+    const QString what = info.projectPath.isEmpty() ? tr("an untitled project")
+                                                    : QDir::toNativeSeparators(info.projectPath);
+    auto *box = new QMessageBox(QMessageBox::Question, tr("Recover Unsaved Work"),
+                                tr("MocapCut found unsaved work from %1 (%n take(s), autosaved %2). Recover it?",
+                                   nullptr, info.takeCount)
+                                    .arg(what, QLocale().toString(info.savedAt.toLocalTime(), QLocale::ShortFormat)),
+                                QMessageBox::Yes | QMessageBox::No | QMessageBox::Ignore, parent);
+    box->setObjectName(QStringLiteral("recoveryQuestion"));
+    box->button(QMessageBox::Yes)->setText(tr("&Recover"));
+    box->button(QMessageBox::No)->setText(tr("&Delete Recovered Work"));
+    box->button(QMessageBox::Ignore)->setText(tr("Decide &Later"));
+    box->setInformativeText(
+        tr("Recover opens the work as it was when it was autosaved; save it to keep it.\n"
+           "Delete Recovered Work throws the autosaved copy away; your project file stays as you last saved it.\n"
+           "Decide Later keeps the autosaved copy and asks again the next time MocapCut starts."));
+    box->setDefaultButton(QMessageBox::Yes);
+    return box;
+}
+
+QString DocumentController::proposedSavePath() const
+{
+    if (!mProject->path().isEmpty()) {
+        if (!mReadOnly)
+            return mProject->path();
+        // Read-only: another window has the file, so propose a sibling.
+        const QFileInfo info(mProject->path());
+        return info.dir().filePath(tr("%1 copy", "file name proposed when saving a read-only project elsewhere")
+                                       .arg(info.completeBaseName())
+                                   + QLatin1Char('.') + ProjectFormat::suffix());
+    }
+    // Never next to the take: samples and shared libraries are often read-only.
+    QString dir = QSettings().value(QStringLiteral("lastProjectDir")).toString();
+    if (dir.isEmpty() || !QFileInfo(dir).isDir())
+        dir = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    const QString name = mProject->takeCount() > 0 ? mProject->take(0)->name() : tr("untitled");
+    return QDir(dir).filePath(name + QLatin1Char('.') + ProjectFormat::suffix());
 }
 
 QString DocumentController::askExportFolder()

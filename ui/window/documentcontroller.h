@@ -3,16 +3,20 @@
 #include <QObject>
 #include <QPointer>
 #include <QStringList>
+#include <memory>
 
 QT_BEGIN_NAMESPACE
+class QMessageBox;
 class QWidget;
 QT_END_NAMESPACE
 
 namespace mocapcut {
 
 class AutosaveManager;
+struct RecoveryInfo;
 class MotionDocument;
 class Project;
+class ProjectLock;
 
 /**
  * File operations of the editor: new / open take(s) / open project / save /
@@ -31,6 +35,18 @@ public:
 
     Project *project() const { return mProject; }
     MotionDocument *currentDocument() const { return mCurrent; }
+
+    /** What to do with a project another MocapCut process has open. */
+    enum class LockChoice { ReadOnly, OpenAnyway, Cancel };
+    /** Without interaction, a locked project is opened this way (default read-only). */
+    void setLockChoice(LockChoice choice) { mLockChoice = choice; }
+    /**
+     * Opened read-only because another process has it open: Save asks for a new file
+     * (Save As) and never writes over the project.
+     */
+    bool isReadOnly() const { return mReadOnly; }
+    /** The question asked when another process has the project open. */
+    static QMessageBox *createLockQuestion(QWidget *parent, const QString &projectPath, const QString &holder);
 
     /** Without interaction (tests): no dialogs, errors go to errorOccurred, questions answer Discard. */
     void setInteractive(bool on) { mInteractive = on; }
@@ -69,6 +85,13 @@ public slots:
     void applyAutosaveSettings();
     /** At start: offers recovery files left by a crashed session. */
     void offerRecovery();
+    /**
+     * The question offerRecovery() asks: Recover (Yes), Delete (No) or Later (Ignore),
+     * each button saying what it does, and the text repeating it in words.
+     */
+    static QMessageBox *createRecoveryQuestion(QWidget *parent, const RecoveryInfo &info);
+    /** Where Save As starts: the last folder a project was opened from or saved to, else Documents. */
+    QString proposedSavePath() const;
 
 signals:
     void currentDocumentChanged(MotionDocument *doc);
@@ -77,6 +100,8 @@ signals:
     void statusMessage(const QString &message);
     /** A project was loaded or reset (window title, takes dock). */
     void projectReplaced();
+    /** The project became read-only (opened while another window has it) or writable again (saved elsewhere). */
+    void readOnlyChanged(bool readOnly);
 
 private:
     void addRecent(const QString &path);
@@ -84,12 +109,18 @@ private:
     /** overwriteChanged: the user confirmed replacing the file (Save As), even if another program changed it. */
     bool saveTo(const QString &path, bool overwriteChanged = false);
     QString askExportFolder();
+    /** Locks path for this process; asks (or uses mLockChoice) when another one has it. False: cancelled. */
+    bool lockProject(const QString &path, bool &readOnly);
+    void releaseLock();
 
     QWidget *mDialogParent;
     Project *mProject;
     QPointer<MotionDocument> mCurrent;
     AutosaveManager *mAutosave = nullptr;
     bool mInteractive = true;
+    std::unique_ptr<ProjectLock> mLock;
+    bool mReadOnly = false;
+    LockChoice mLockChoice = LockChoice::ReadOnly;
 };
 
 } // namespace mocapcut

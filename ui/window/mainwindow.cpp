@@ -62,6 +62,7 @@ MainWindow::MainWindow(QWidget *parent)
     onCurrentDocumentChanged(nullptr);
     const Preferences &preferences = Preferences::instance();
     chart()->setSnapping(preferences.snapping());
+    chart()->setShowRejected(preferences.showRejected());
     mDetection->setIdleParams(preferences.newTakeParams());
     connect(&preferences, &Preferences::snappingChanged, this, [this](bool on) { chart()->setSnapping(on); });
     connect(&preferences, &Preferences::newTakeMethodChanged, this,
@@ -213,6 +214,7 @@ void MainWindow::createMenus()
     mEditMenu->addAction(mActions->redo);
     mEditMenu->addSeparator();
     mEditMenu->addAction(mActions->insertCut);
+    mEditMenu->addAction(mActions->markCut);
     mEditMenu->addAction(mActions->deleteCut);
     mEditMenu->addAction(mActions->confirmCut);
     mEditMenu->addAction(mActions->previousCut);
@@ -234,6 +236,7 @@ void MainWindow::createMenus()
     mViewMenu->addAction(chart()->rawSignalAction());
     mViewMenu->addAction(chart()->boneAnglesAction());
     mViewMenu->addAction(chart()->snapAction());
+    mViewMenu->addAction(chart()->showRejectedAction());
     mViewMenu->addAction(mActions->showGroundTruth);
     mViewMenu->addSeparator();
     mViewMenu->addAction(mActions->frameSkeleton);
@@ -278,6 +281,7 @@ void MainWindow::connectActions()
     connect(mActions->exportClips, &QAction::triggered, this, [this] { exportClips(false); });
     connect(mActions->exportSelectedClip, &QAction::triggered, this, [this] { exportClips(true); });
     connect(mActions->insertCut, &QAction::triggered, chart(), &SignalChart::insertCutAtPlayhead);
+    connect(mActions->markCut, &QAction::triggered, this, &MainWindow::markCutWhileWatching);
     connect(mActions->deleteCut, &QAction::triggered, chart(), &SignalChart::removeSelectedCut);
     connect(mActions->confirmCut, &QAction::triggered, chart(), &SignalChart::confirmSelectedCut);
     connect(mActions->previousCut, &QAction::triggered, chart(), &SignalChart::jumpToPreviousCut);
@@ -292,6 +296,7 @@ void MainWindow::connectActions()
     connect(mActions->aboutQt, &QAction::triggered, qApp, &QApplication::aboutQt);
     connect(mActions->clearRecent, &QAction::triggered, dc, &DocumentController::clearRecentFiles);
     connect(chart()->snapAction(), &QAction::toggled, &Preferences::instance(), &Preferences::setSnapping);
+    connect(chart()->showRejectedAction(), &QAction::toggled, &Preferences::instance(), &Preferences::setShowRejected);
     connect(mActions->importGroundTruth, &QAction::triggered, mGroundTruth, &GroundTruthController::importDialog);
     connect(mGroundTruth, &GroundTruthController::truthImported, mGroundTruthDock, &QWidget::raise);
     connect(mActions->clearGroundTruth, &QAction::triggered, mGroundTruth, &GroundTruthController::clearCurrent);
@@ -307,6 +312,7 @@ void MainWindow::connectActions()
     connect(dc, &DocumentController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
     connect(dc, &DocumentController::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
     connect(dc, &DocumentController::projectReplaced, this, &MainWindow::updateTitle);
+    connect(dc, &DocumentController::readOnlyChanged, this, &MainWindow::updateTitle);
     connect(dc->project(), &Project::modifiedChanged, this, &MainWindow::updateTitle);
     connect(dc->project(), &Project::pathChanged, this, &MainWindow::updateTitle);
     connect(mTakes, &TakesView::currentTakeChanged, dc, &DocumentController::setCurrentDocument);
@@ -419,7 +425,9 @@ void MainWindow::rebuildRecentMenu()
 void MainWindow::updateTitle()
 {
     Project *p = mDocuments->project();
-    const QString name = p->path().isEmpty() ? tr("Untitled") : QFileInfo(p->path()).completeBaseName();
+    QString name = p->path().isEmpty() ? tr("Untitled") : QFileInfo(p->path()).completeBaseName();
+    if (mDocuments->isReadOnly())
+        name = tr("%1 (read-only)", "window title: a project another window has open").arg(name);
     if (mDocument)
         setWindowTitle(tr("%1[*] \u2013 %2 \u2013 MocapCut").arg(name, mDocument->name()));
     else
@@ -427,10 +435,25 @@ void MainWindow::updateTitle()
     setWindowModified(p->isModified());
 }
 
+void MainWindow::markCutWhileWatching()
+{
+    if (!mDocument)
+        return;
+    // While playing, the change the user reacted to was a reaction time ago; paused, it is
+    // where the playhead stands.
+    const double reaction = mPlayback->isPlaying() ? Preferences::instance().reactionSeconds() : 0.0;
+    int frame = -1;
+    const EditResult r = mDocument->markCutWhileWatching(mPlayback->currentFrame(), reaction, chart()->snapping(), &frame);
+    if (r.ok())
+        statusBar()->showMessage(tr("Marked a cut at frame %1").arg(frame), 3000);
+    else
+        statusBar()->showMessage(r.reason, 5000);
+}
+
 void MainWindow::updateActions()
 {
     const bool hasDoc = mDocument && mDocument->frameCount() > 0;
-    for (QAction *a : {mActions->insertCut, mActions->deleteCut, mActions->confirmCut, mActions->previousCut,
+    for (QAction *a : {mActions->insertCut, mActions->markCut, mActions->deleteCut, mActions->confirmCut, mActions->previousCut,
                        mActions->nextCut, mActions->exportClips, mActions->exportSelectedClip})
         a->setEnabled(hasDoc);
     mActions->importGroundTruth->setEnabled(hasDoc);
@@ -527,7 +550,8 @@ void MainWindow::updateStatus()
         return;
     }
     const int frame = mPlayback->currentFrame();
-    mStatusFrame->setText(tr("Frame %1 / %2").arg(frame).arg(mDocument->frameCount() - 1));
+    // The same convention as the transport and the Takes list: frames from 0, total = number of frames.
+    mStatusFrame->setText(tr("Frame %1 of %2").arg(frame).arg(mDocument->frameCount()));
     mStatusTime->setText(tr("%1 s").arg(frame * mDocument->frameTime(), 0, 'f', 3));
     const int clip = mDocument->clipAt(frame);
     if (clip >= 0) {

@@ -80,6 +80,8 @@ private:
     void showPreferences();
     void exportClips(bool selectedOnly);
     void offerAutosaveRecovery();
+    /** M: a confirmed cut at the playhead minus the reaction time (see MotionDocument::markCutWhileWatching). */
+    void markCutWhileWatching();
 
     DocumentController *mDocuments;
     PlaybackController *mPlayback;

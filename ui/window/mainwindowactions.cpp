@@ -55,7 +55,12 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     redo = undoGroup->createRedoAction(this);
     redo->setObjectName(QStringLiteral("actionRedo"));
     redo->setIcon(uiIcon("redo"));
-    redo->setShortcuts(QKeySequence::Redo);
+    // Ctrl+Y as well as the platform's own (Ctrl+Shift+Z on Linux): both are what people expect.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence &k : {QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)})
+        if (!redoKeys.contains(k))
+            redoKeys.append(k);
+    redo->setShortcuts(redoKeys);
     // Connected after QUndoGroup's own handlers, so these texts win.
     connect(undoGroup, &QUndoGroup::undoTextChanged, undo, [this](const QString &t) { setUndoText(undo, false, t); });
     connect(undoGroup, &QUndoGroup::redoTextChanged, redo, [this](const QString &t) { setUndoText(redo, true, t); });
@@ -63,6 +68,7 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     // Cut edits: menu entries for what the chart does with keys; the chart keeps the
     // keyboard shortcuts itself (they only make sense while it has focus).
     insertCut = make("actionInsertCut", "insert-cut", {});
+    markCut = make("actionMarkCut", nullptr, {QKeySequence(Qt::Key_M)});
     deleteCut = make("actionDeleteCut", "delete-cut", {});
     confirmCut = make("actionConfirmCut", "accept", {});
     previousCut = make("actionPreviousCut", "prev-cut", {QKeySequence(Qt::CTRL | Qt::Key_Left)});
@@ -101,6 +107,9 @@ void MainWindowActions::retranslate()
     setUndoText(undo, false, undo->property("commandText").toString());
     setUndoText(redo, true, redo->property("commandText").toString());
     insertCut->setText(tr("&Insert Cut at Playhead\tI"));
+    markCut->setText(tr("&Mark Cut While Watching"));
+    markCut->setToolTip(tr("Press M while the take plays: a confirmed cut where you saw the change "
+                           "(the reaction time before, see Preferences), snapped to a detected change when Snap is on"));
     deleteCut->setText(tr("&Delete Selected Cut\tDel"));
     confirmCut->setText(tr("&Confirm Selected Cut\tEnter"));
     previousCut->setText(tr("&Previous Cut"));

@@ -34,6 +34,7 @@ public:
     QAction *undo = nullptr;
     QAction *redo = nullptr;
     QAction *insertCut = nullptr;
+    QAction *markCut = nullptr; ///< M: a confirmed cut where the user saw the change (while playing)
     QAction *deleteCut = nullptr;
     QAction *confirmCut = nullptr;
     QAction *previousCut = nullptr;

@@ -9,6 +9,8 @@ namespace mocapcut {
 namespace {
 const char *const kAutosaveKey = "autosave/intervalMinutes";
 const char *const kSnapKey = "chart/snapToExtrema";
+const char *const kReactionKey = "playback/reactionSeconds";
+const char *const kShowRejectedKey = "chart/showRejected";
 const char *const kNewTakeMethodKey = "detection/newTakeMethod";
 const char *const kDefaultNewTakeMethod = "changepoint";
 constexpr int kDefaultAutosaveMinutes = 2;
@@ -31,6 +33,31 @@ void Preferences::setAutosaveMinutes(int minutes)
         return;
     QSettings().setValue(QLatin1String(kAutosaveKey), minutes);
     emit autosaveMinutesChanged(minutes);
+}
+
+double Preferences::reactionSeconds() const
+{
+    bool ok = false;
+    const double s = QSettings().value(QLatin1String(kReactionKey), kDefaultReactionSeconds).toDouble(&ok);
+    return ok && s >= 0.0 && s <= 2.0 ? s : kDefaultReactionSeconds;
+}
+
+void Preferences::setReactionSeconds(double seconds)
+{
+    if (seconds == reactionSeconds())
+        return;
+    QSettings().setValue(QLatin1String(kReactionKey), seconds);
+    emit reactionSecondsChanged(seconds);
+}
+
+bool Preferences::showRejected() const
+{
+    return QSettings().value(QLatin1String(kShowRejectedKey), false).toBool();
+}
+
+void Preferences::setShowRejected(bool on)
+{
+    QSettings().setValue(QLatin1String(kShowRejectedKey), on);
 }
 
 bool Preferences::snapping() const

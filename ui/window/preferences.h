@@ -23,6 +23,15 @@ public:
     void setAutosaveMinutes(int minutes);
 
     /** Whether dragged cuts snap to extrema of the filtered signal. */
+    /** Marking while watching: how long before the key press the user saw the change (default 0.25 s). */
+    double reactionSeconds() const;
+    void setReactionSeconds(double seconds);
+    static constexpr double kDefaultReactionSeconds = 0.25;
+
+    /** Whether the chart marks rejected candidates (its "Show Rejected Cuts" toggle, remembered). */
+    bool showRejected() const;
+    void setShowRejected(bool on);
+
     bool snapping() const;
     void setSnapping(bool on);
 
@@ -40,6 +49,7 @@ public:
 signals:
     void autosaveMinutesChanged(int minutes);
     void snappingChanged(bool on);
+    void reactionSecondsChanged(double seconds);
     void newTakeMethodChanged(const QString &id);
 
 private:

@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QDialogButtonBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -29,12 +30,20 @@ PreferencesDialog::PreferencesDialog(QWidget *parent)
     mAutosaveLabel = new QLabel(this);
     mSnap = new QCheckBox(this);
     mSnap->setChecked(Preferences::instance().snapping());
+    mReactionLabel = new QLabel(this);
+    mReaction = new QDoubleSpinBox(this);
+    mReaction->setObjectName(QStringLiteral("reactionSeconds"));
+    mReaction->setRange(0.0, 2.0);
+    mReaction->setDecimals(2);
+    mReaction->setSingleStep(0.05);
+    mReaction->setValue(Preferences::instance().reactionSeconds());
     mMethodLabel = new QLabel(this);
     mMethod = new QComboBox(this);
     mMethod->setObjectName(QStringLiteral("newTakeMethod"));
     auto *form = new QFormLayout;
     form->addRow(mAutosaveLabel, mAutosave);
     form->addRow(QString(), mSnap);
+    form->addRow(mReactionLabel, mReaction);
     form->addRow(mMethodLabel, mMethod);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -54,6 +63,10 @@ void PreferencesDialog::retranslateUi()
     mAutosave->setSpecialValueText(tr("off"));
     mAutosave->setToolTip(tr("Autosave writes a separate recovery file; your project file is never overwritten"));
     mSnap->setText(tr("&Snap dragged cuts to extrema of the filtered signal"));
+    mReactionLabel->setText(tr("&Reaction time for M"));
+    mReactionLabel->setBuddy(mReaction);
+    mReaction->setSuffix(tr(" s"));
+    mReaction->setToolTip(tr("M while playing puts a cut this long before the moment you press it"));
     mMethodLabel->setText(tr("&Detector for new takes"));
     mMethodLabel->setBuddy(mMethod);
     mMethod->setToolTip(tr("Proposes the cuts of a take you open; a project keeps the detector it was saved with"));
@@ -78,6 +91,7 @@ void PreferencesDialog::accept()
     preferences.setNewTakeMethod(mMethod->currentData().toString());
     preferences.setAutosaveMinutes(mAutosave->value());
     preferences.setSnapping(mSnap->isChecked());
+    preferences.setReactionSeconds(mReaction->value());
     QDialog::accept();
 }
 

@@ -4,6 +4,7 @@
 
 QT_BEGIN_NAMESPACE
 class QCheckBox;
+class QDoubleSpinBox;
 class QComboBox;
 class QSpinBox;
 class QLabel;
@@ -27,6 +28,8 @@ private:
     QLabel *mAutosaveLabel = nullptr;
     QSpinBox *mAutosave = nullptr;
     QCheckBox *mSnap = nullptr;
+    QLabel *mReactionLabel = nullptr;
+    QDoubleSpinBox *mReaction = nullptr;
     QLabel *mMethodLabel = nullptr;
     QComboBox *mMethod = nullptr;
 };

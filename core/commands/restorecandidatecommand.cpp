@@ -1,0 +1,44 @@
+#include "restorecandidatecommand.h"
+
+#include "commandids.h"
+#include "document/motiondocument.h"
+
+#include <QCoreApplication>
+
+namespace mocapcut {
+
+RestoreCandidateCommand::RestoreCandidateCommand(MotionDocument *doc, int frame, QUndoCommand *parent)
+    : QUndoCommand(parent), mDoc(doc)
+{
+    mCut.frame = frame;
+    mCut.state = CutState::Candidate;
+    mCut.evidence.frame = frame;
+    if (const auto &detection = doc->detection()) {
+        for (const Candidate &c : detection->candidates)
+            if (c.frame == frame)
+                mCut.evidence = c;
+    }
+    mInsert = doc->cutList().canInsert(frame).isEmpty();
+    setText(QCoreApplication::translate("Commands", "Restore rejected cut at frame %1").arg(frame));
+}
+
+void RestoreCandidateCommand::redo()
+{
+    mDoc->doSetRejected(mCut.frame, false);
+    if (mInsert)
+        mDoc->doInsertCut(mCut);
+}
+
+void RestoreCandidateCommand::undo()
+{
+    if (mInsert)
+        mDoc->doRemoveCut(mDoc->indexOfCut(mCut.frame));
+    mDoc->doSetRejected(mCut.frame, true);
+}
+
+int RestoreCandidateCommand::id() const
+{
+    return commandId(CommandId::RestoreCandidate);
+}
+
+} // namespace mocapcut

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "model/cut.h"
+
+#include <QUndoCommand>
+
+namespace mocapcut {
+
+class MotionDocument;
+
+/**
+ * Forgets that the user rejected the candidate at a frame and proposes a cut there
+ * again (with the evidence of the last detection when it still finds one there).
+ * Undo rejects the frame again and removes the restored candidate.
+ */
+class RestoreCandidateCommand : public QUndoCommand {
+public:
+    /** frame must be one of MotionDocument::rejectedFrames(). */
+    RestoreCandidateCommand(MotionDocument *doc, int frame, QUndoCommand *parent = nullptr);
+    void redo() override;
+    void undo() override;
+    int id() const override;
+
+private:
+    MotionDocument *mDoc;
+    Cut mCut;
+    bool mInsert = false; ///< no cut on the frame: a candidate is inserted
+};
+
+} // namespace mocapcut
