@@ -372,6 +372,22 @@
         <source>a root joint (%1) and a chest joint above it that carries both arms (%2)</source>
         <translation>一个根关节（%1）及其上方连接双臂的胸部关节（%2）</translation>
     </message>
+    <message>
+        <source>%1: expected [&quot;fromJoint&quot;, &quot;toJoint&quot;]</source>
+        <translation>%1：应为 [&quot;起始关节&quot;, &quot;终止关节&quot;]</translation>
+    </message>
+    <message>
+        <source>cannot read the bone map: %1</source>
+        <translation>无法读取骨骼映射：%1</translation>
+    </message>
+    <message>
+        <source>not a JSON bone map: %1</source>
+        <translation>不是 JSON 格式的骨骼映射：%1</translation>
+    </message>
+    <message>
+        <source>expected a JSON object of feature bones</source>
+        <translation>应为特征骨骼的 JSON 对象</translation>
+    </message>
 </context>
 <context>
     <name>BvhReader</name>
@@ -1299,6 +1315,10 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <source>--settings-grid is for the change-point detector (--method changepoint or all)</source>
         <translation>--settings-grid 仅用于变点检测器（--method changepoint 或 all）</translation>
     </message>
+    <message>
+        <source>Map the feature bones to the joints in this JSON file ({&quot;leftUpperArm&quot;: [&quot;LeftArm&quot;, &quot;LeftForeArm&quot;], ...}) instead of finding them from the joint names.</source>
+        <translation>将特征骨骼映射到此 JSON 文件中的关节（{&quot;leftUpperArm&quot;: [&quot;LeftArm&quot;, &quot;LeftForeArm&quot;], ...}），而不是根据关节名称查找。</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1415,6 +1435,12 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>Restore rejected cut at frame %1</source>
         <translation>恢复第 %1 帧被拒绝的分割点</translation>
+        <source>Map bones by hand</source>
+        <translation>手动映射骨骼</translation>
+    </message>
+    <message>
+        <source>Map bones automatically</source>
+        <translation>自动映射骨骼</translation>
     </message>
 </context>
 <context>
@@ -1857,6 +1883,45 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>Cannot write the recovery file %1: %2</source>
         <translation>无法写入恢复文件 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::BoneMappingDialog</name>
+    <message>
+        <source>Bone Mapping</source>
+        <translation>骨骼映射</translation>
+    </message>
+    <message>
+        <source>For each bone choose the joint nearer the root and the joint farther from it. The feature is the angle of each limb bone to the spine axis.</source>
+        <translation>为每根骨骼选择靠近根部的关节和远离根部的关节。特征是每根肢体骨骼与脊柱轴之间的夹角。</translation>
+    </message>
+    <message>
+        <source>Bone</source>
+        <translation>骨骼</translation>
+    </message>
+    <message>
+        <source>From joint</source>
+        <translation>起始关节</translation>
+    </message>
+    <message>
+        <source>To joint</source>
+        <translation>终止关节</translation>
+    </message>
+    <message>
+        <source>Preset…</source>
+        <translation>预设…</translation>
+    </message>
+    <message>
+        <source>&amp;Automatic</source>
+        <translation>自动(&amp;A)</translation>
+    </message>
+    <message>
+        <source>The map MocapCut finds from the joint names</source>
+        <translation>MocapCut 根据关节名称找到的映射</translation>
+    </message>
+    <message>
+        <source>Every bone is mapped.</source>
+        <translation>所有骨骼均已映射。</translation>
     </message>
 </context>
 <context>
@@ -2440,6 +2505,8 @@ The signal chart, the clips and playback work as usual.</source>
         <source>%1 (read-only)</source>
         <comment>window title: a project another window has open</comment>
         <translation>%1（只读）</translation>
+        <source>&amp;Take</source>
+        <translation>运动序列(&amp;T)</translation>
     </message>
 </context>
 <context>
@@ -2575,6 +2642,16 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Press M while the take plays: a confirmed cut where you saw the change (the reaction time before, see Preferences), snapped to a detected change when Snap is on</source>
         <translation>播放时按 M：在你看到变化的位置（提前一个反应时间，见首选项）放置一个已确认的分割点；开启吸附时吸附到检测到的变化处</translation>
+        <source>&amp;Bone Mapping…</source>
+        <translation>骨骼映射(&amp;B)…</translation>
+    </message>
+    <message>
+        <source>Choose the joints of the 8 limb bones and the spine axis the feature is measured on</source>
+        <translation>选择测量特征所用的 8 根肢体骨骼和脊柱轴的关节</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>键盘快捷键(&amp;K)</translation>
     </message>
 </context>
 <context>
@@ -2642,6 +2719,12 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>There is already a cut at frame %1.</source>
         <translation>第 %1 帧已经有分割点。</translation>
+        <source>The take&apos;s motion is not loaded, so its bones cannot be mapped.</source>
+        <translation>该运动序列的运动数据未加载，无法映射骨骼。</translation>
+    </message>
+    <message>
+        <source>The bone map is unchanged.</source>
+        <translation>骨骼映射未改变。</translation>
     </message>
 </context>
 <context>
@@ -2697,6 +2780,133 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>M while playing puts a cut this long before the moment you press it</source>
         <translation>播放时按 M，分割点放在按键时刻之前这么长的位置</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ShortcutsDialog</name>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>键盘快捷键</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>按键</translation>
+    </message>
+    <message>
+        <source>What it does</source>
+        <translation>作用</translation>
+    </message>
+    <message>
+        <source>Where</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source>Window</source>
+        <translation>窗口</translation>
+    </message>
+    <message>
+        <source>Signal chart</source>
+        <translation>信号图</translation>
+    </message>
+    <message>
+        <source>3D view</source>
+        <translation>三维视图</translation>
+    </message>
+    <message>
+        <source>Click</source>
+        <translation>单击</translation>
+    </message>
+    <message>
+        <source>Select the cut under the mouse, or move the playhead</source>
+        <translation>选中鼠标下的分割点，或移动播放头</translation>
+    </message>
+    <message>
+        <source>Drag a cut</source>
+        <translation>拖动分割点</translation>
+    </message>
+    <message>
+        <source>Move it (snaps to extrema of the filtered signal; Shift: no snapping)</source>
+        <translation>移动它（吸附到滤波信号的极值；按住 Shift：不吸附）</translation>
+    </message>
+    <message>
+        <source>Double-click</source>
+        <translation>双击</translation>
+    </message>
+    <message>
+        <source>Insert a cut</source>
+        <translation>插入分割点</translation>
+    </message>
+    <message>
+        <source>Shift+drag</source>
+        <translation>Shift+拖动</translation>
+    </message>
+    <message>
+        <source>Select a frame range</source>
+        <translation>选择帧范围</translation>
+    </message>
+    <message>
+        <source>Drag the background</source>
+        <translation>拖动背景</translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation>平移</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>滚轮</translation>
+    </message>
+    <message>
+        <source>Zoom around the mouse</source>
+        <translation>以鼠标为中心缩放</translation>
+    </message>
+    <message>
+        <source>Shift+Wheel</source>
+        <translation>Shift+滚轮</translation>
+    </message>
+    <message>
+        <source>Insert a cut at the playhead</source>
+        <translation>在播放头处插入分割点</translation>
+    </message>
+    <message>
+        <source>Delete the selected cut</source>
+        <translation>删除选中的分割点</translation>
+    </message>
+    <message>
+        <source>Confirm the selected cut</source>
+        <translation>确认选中的分割点</translation>
+    </message>
+    <message>
+        <source>Cancel a drag (the cut goes back), or clear the selection</source>
+        <translation>取消拖动（分割点回到原处），或清除选择</translation>
+    </message>
+    <message>
+        <source>Zoom in, out around the playhead</source>
+        <translation>以播放头为中心放大、缩小</translation>
+    </message>
+    <message>
+        <source>Show the whole take</source>
+        <translation>显示整个运动序列</translation>
+    </message>
+    <message>
+        <source>Drag</source>
+        <translation>拖动</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>环绕</translation>
+    </message>
+    <message>
+        <source>Shift+drag, middle drag</source>
+        <translation>Shift+拖动、中键拖动</translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation>缩放</translation>
+    </message>
+    <message>
+        <source>Frame the skeleton</source>
+        <translation>使骨架充满视图</translation>
     </message>
 </context>
 <context>

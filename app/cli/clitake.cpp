@@ -5,6 +5,7 @@
 #include "analysis/bonemap.h"
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
+#include "io/bonemapjson.h"
 #include "io/takereader.h"
 
 #include <QCoreApplication>
@@ -20,9 +21,10 @@ bool loadTake(const QString &path, Take &take)
     return false;
 }
 
-bool computeTakeFeatures(const QString &path, const Take &take, FeatureSignal &features)
+bool computeTakeFeatures(const QString &path, const Take &take, FeatureSignal &features,
+                         const std::optional<BoneMapNames> &boneMap)
 {
-    const BoneMapResult map = detectBoneMap(take.skeleton);
+    const BoneMapResult map = boneMap ? boneMapFromNames(take.skeleton, *boneMap) : detectBoneMap(take.skeleton);
     if (!map.ok()) {
         writeErr(QCoreApplication::translate("Cli", "%1: %2\n").arg(path, map.message));
         return false;
@@ -43,6 +45,30 @@ QString detectorIds()
         ids << d->id();
     return ids.join(QLatin1String(", "));
 }
+}
+
+void addBoneMapOption(QCommandLineParser &parser)
+{
+    parser.addOption(QCommandLineOption(QStringLiteral("bone-map"),
+                                        QCoreApplication::translate("Cli", "Map the feature bones to the joints in this JSON file "
+                                                                           "({\"leftUpperArm\": [\"LeftArm\", \"LeftForeArm\"], ...}) "
+                                                                           "instead of finding them from the joint names."),
+                                        QStringLiteral("FILE.json")));
+}
+
+int boneMapFromOptions(const QCommandLineParser &parser, std::optional<BoneMapNames> &boneMap)
+{
+    boneMap.reset();
+    if (!parser.isSet(QStringLiteral("bone-map")))
+        return ExitOk;
+    BoneMapNames names;
+    LoadError error;
+    if (!readBoneMapFile(parser.value(QStringLiteral("bone-map")), names, error)) {
+        writeErr(error.toString() + QLatin1Char('\n'));
+        return ExitBadInput;
+    }
+    boneMap = names;
+    return ExitOk;
 }
 
 void addDetectionOptions(QCommandLineParser &parser, MethodChoice methods)

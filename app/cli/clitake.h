@@ -1,11 +1,13 @@
 #pragma once
 
+#include "model/bonemap.h"
 #include "model/detectionparams.h"
 #include "model/featuresignal.h"
 #include "model/take.h"
 
 #include <QCommandLineParser>
 #include <QString>
+#include <optional>
 
 namespace mocapcut::cli {
 
@@ -16,7 +18,17 @@ bool loadTake(const QString &path, Take &take);
  * Bone map + features of a loaded take; on failure prints "file: message" on
  * stderr (the bone-map message says which bones are missing) and returns false.
  */
-bool computeTakeFeatures(const QString &path, const Take &take, FeatureSignal &features);
+bool computeTakeFeatures(const QString &path, const Take &take, FeatureSignal &features,
+                         const std::optional<BoneMapNames> &boneMap = std::nullopt);
+
+/** Adds --bone-map FILE.json (the joints of the feature bones, see io/bonemapjson.h). */
+void addBoneMapOption(QCommandLineParser &parser);
+
+/**
+ * Reads --bone-map into boneMap (left empty without the option). Returns ExitOk, or
+ * prints the file's problem and returns ExitBadInput.
+ */
+int boneMapFromOptions(const QCommandLineParser &parser, std::optional<BoneMapNames> &boneMap);
 
 /** Which --method values a command takes: one detector, or also "all" (evaluate). */
 enum class MethodChoice { One, OneOrAll };

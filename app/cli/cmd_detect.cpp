@@ -146,9 +146,19 @@ struct JobOutput {
  * different takes never interleave. readerThreads 1 when several takes run at once
  * (they already fill the cores), 0 (one per core) for one take at a time.
  */
-JobOutput detectOne(const QString &path, const DetectionParams &params, const Detector *detector, bool json, bool jsonLines,
-                    int readerThreads)
+/** What every take of one `detect` run is analysed and printed with. */
+struct DetectRequest {
+    DetectionParams params;
+    const Detector *detector = nullptr;
+    std::optional<BoneMapNames> boneMap;  ///< --bone-map, else the automatic map
+    bool json = false;
+    bool jsonLines = false;
+};
+
+JobOutput detectOne(const QString &path, const DetectRequest &request, int readerThreads)
 {
+    const DetectionParams &params = request.params;
+    const bool json = request.json, jsonLines = request.jsonLines;
     JobOutput job;
     Result r;
     r.file = path;
@@ -165,7 +175,7 @@ JobOutput detectOne(const QString &path, const DetectionParams &params, const De
     }
     r.loadMs = timer.nsecsElapsed() / 1e6;
     timer.restart();
-    const BoneMapResult map = detectBoneMap(take.skeleton);
+    const BoneMapResult map = request.boneMap ? boneMapFromNames(take.skeleton, *request.boneMap) : detectBoneMap(take.skeleton);
     if (!map.ok()) {
         job.err = QCoreApplication::translate("Cli", "%1: %2\n").arg(path, map.message);
         return job;
@@ -176,7 +186,7 @@ JobOutput detectOne(const QString &path, const DetectionParams &params, const De
         job.err = QCoreApplication::translate("Cli", "%1: %2\n").arg(path, featureError);
         return job;
     }
-    const DetectionOutput output = detector->detect(features, params);
+    const DetectionOutput output = request.detector->detect(features, params);
     r.analysisMs = timer.nsecsElapsed() / 1e6;
     r.frames = take.motion.frameCount();
     r.frameTime = take.motion.frameTime();
@@ -197,9 +207,9 @@ JobOutput detectOne(const QString &path, const DetectionParams &params, const De
  * "[k/n] name" goes to stderr in completion order; a failing take's error lines go to
  * stderr either way, before its progress line.
  */
-int runBatch(const QStringList &files, int jobs, bool progress, const DetectionParams &params, const Detector *detector,
-             bool json, bool jsonLines)
+int runBatch(const QStringList &files, int jobs, bool progress, const DetectRequest &request)
 {
+    const bool json = request.json;
     const int n = static_cast<int>(files.size());
     std::vector<std::optional<JobOutput>> results(static_cast<size_t>(n));
     QMutex mutex;
@@ -209,7 +219,7 @@ int runBatch(const QStringList &files, int jobs, bool progress, const DetectionP
     pool.setMaxThreadCount(jobs);
     for (int i = 0; i < n; ++i) {
         pool.start([&, i] {
-            JobOutput job = detectOne(files[i], params, detector, json, jsonLines, jobs == 1 ? 0 : 1);
+            JobOutput job = detectOne(files[i], request, jobs == 1 ? 0 : 1);
             QMutexLocker lock(&mutex);
             ++done;
             QString err = job.err;
@@ -260,6 +270,7 @@ public:
                                      QCoreApplication::translate("Cli", "One or more .bvh or .amc takes. A file that cannot be read is reported on stderr and skipped (exit code 2)."),
                                      QStringLiteral("FILE..."));
         addDetectionOptions(parser);
+        addBoneMapOption(parser);
         parser.addOption(QCommandLineOption(QStringLiteral("json"),
                                             QCoreApplication::translate("Cli", "Print JSON: one indented object for one file, one object per line for several.")));
         parser.addOption(QCommandLineOption(QStringLiteral("jsonl"),
@@ -292,7 +303,10 @@ public:
             if (jobs == 0)
                 jobs = std::max(1, QThread::idealThreadCount());
         }
-        return runBatch(files, jobs, progress, params, detector, json, jsonLines);
+        DetectRequest request{params, detector, std::nullopt, json, jsonLines};
+        if (const int code = boneMapFromOptions(parser, request.boneMap))
+            return code;
+        return runBatch(files, jobs, progress, request);
     }
 };
 

@@ -71,6 +71,7 @@ public:
                                             QCoreApplication::translate("Cli", "Also export clips marked \"exclude from export\".")));
         parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "Print the manifest as JSON instead of a table.")));
         addDetectionOptions(parser);
+        addBoneMapOption(parser);
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
@@ -148,7 +149,10 @@ private:
         TakeData data;
         LoadError error;
         const bool detect = cutFrames.empty() && pickFrames.empty();
-        if (!loadNewTake(QFileInfo(input).absoluteFilePath(), data, error, detect, {}, params)) {
+        std::optional<BoneMapNames> boneMap;
+        if (const int code = boneMapFromOptions(parser, boneMap))
+            return code;
+        if (!loadNewTake(QFileInfo(input).absoluteFilePath(), data, error, detect, {}, params, boneMap)) {
             writeErr(error.toString() + QLatin1Char('\n'));
             return ExitBadInput;
         }

@@ -27,6 +27,7 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("csv"),
                                             QCoreApplication::translate("Cli", "Comma-separated values with a header line (the default and only format).")));
         addDetectionOptions(parser);
+        addBoneMapOption(parser);
     }
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
@@ -40,7 +41,10 @@ public:
         if (!loadTake(path, take))
             return ExitBadInput;
         FeatureSignal features;
-        if (!computeTakeFeatures(path, take, features))
+        std::optional<BoneMapNames> boneMap;
+        if (const int code = boneMapFromOptions(parser, boneMap))
+            return code;
+        if (!computeTakeFeatures(path, take, features, boneMap))
             return ExitBadInput;
         // The filtered signal is the one the chosen detector looks at.
         const DetectionOutput output = Detector::find(params.method)->detect(features, params);

@@ -25,9 +25,9 @@ QString channelName(Channel c)
     return {};
 }
 
-QJsonObject boneMapJson(const Skeleton &skeleton)
+QJsonObject boneMapJson(const Skeleton &skeleton, const std::optional<BoneMapNames> &names)
 {
-    const BoneMapResult result = detectBoneMap(skeleton);
+    const BoneMapResult result = names ? boneMapFromNames(skeleton, *names) : detectBoneMap(skeleton);
     QJsonObject bones;
     for (int b = 0; b < kFeatureBoneCount; ++b) {
         const FeatureBone bone = static_cast<FeatureBone>(b);
@@ -61,11 +61,15 @@ public:
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A .bvh or .amc take (the .asf is found beside the .amc)."));
+        addBoneMapOption(parser);
     }
-    int run(const QCommandLineParser &, const CliContext &context) const override
+    int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
         if (context.files.size() != 1)
             return usageError(QCoreApplication::translate("Cli", "info needs exactly one FILE"));
+        std::optional<BoneMapNames> boneMap;
+        if (const int code = boneMapFromOptions(parser, boneMap))
+            return code;
         const QString path = context.files.first();
         Take take;
         if (!loadTake(path, take))
@@ -93,7 +97,7 @@ public:
         out[QStringLiteral("upAxis")] = take.upAxis == UpAxis::Z ? QStringLiteral("Z") : QStringLiteral("Y");
         out[QStringLiteral("joints")] = joints;
         out[QStringLiteral("warnings")] = QJsonArray::fromStringList(take.warnings);
-        out[QStringLiteral("boneMap")] = boneMapJson(take.skeleton);
+        out[QStringLiteral("boneMap")] = boneMapJson(take.skeleton, boneMap);
         writeOut(QJsonDocument(out).toJson(QJsonDocument::Indented));
         return ExitOk;
     }

@@ -17,6 +17,7 @@ enum class CommandId : int {
     SetDetectionParams,   ///< merges while a slider moves
     RemoveCutsInRange,
     RestoreCandidate,
+    SetBoneMap,
 };
 
 constexpr int commandId(CommandId id) { return static_cast<int>(id); }

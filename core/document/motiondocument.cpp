@@ -11,6 +11,7 @@
 #include "commands/removecutsinrangecommand.h"
 #include "commands/restorecandidatecommand.h"
 #include "commands/setclipexcludedcommand.h"
+#include "commands/setbonemapcommand.h"
 #include "commands/setcliplabelcommand.h"
 #include "commands/setdetectionparamscommand.h"
 #include "document/projectio.h"
@@ -312,6 +313,26 @@ EditResult MotionDocument::setDetectionParams(const DetectionParams &params, boo
     return EditResult::success();
 }
 
+EditResult MotionDocument::setBoneMap(const std::optional<BoneMapNames> &names)
+{
+    if (mData.take.motion.frameCount() == 0)
+        return EditResult::refused(tr("The take's motion is not loaded, so its bones cannot be mapped."));
+    if (names == mData.boneMapOverride)
+        return EditResult::refused(tr("The bone map is unchanged."));
+    BoneMapState after;
+    after.override = names;
+    after.features = featuresForTake(mData.take, names, &after.featureMessage);
+    if (!after.features)
+        return EditResult::refused(after.featureMessage);
+    const Detector *detector = Detector::find(mData.params.method);
+    if (detector)
+        after.detection = std::make_shared<const DetectionOutput>(detector->detect(*after.features, mData.params));
+    after.cuts = after.detection ? mData.cuts.withCandidates(after.detection->candidates) : mData.cuts;
+    BoneMapState before{mData.boneMapOverride, mData.features, mData.featureMessage, mData.detection, mData.cuts};
+    mUndoStack.push(new SetBoneMapCommand(this, std::move(before), std::move(after)));
+    return EditResult::success();
+}
+
 void MotionDocument::finishParamsChange(int mergeId)
 {
     if (auto *cmd = openGesture<SetDetectionParamsCommand>(
@@ -487,6 +508,16 @@ bool MotionDocument::doSetRejected(int frame, bool rejected)
     if (changed)
         emit rejectedChanged();
     return changed;
+}
+
+void MotionDocument::doSetBoneMap(const BoneMapState &state)
+{
+    mData.boneMapOverride = state.override;
+    mData.features = state.features;
+    mData.featureMessage = state.featureMessage;
+    emit boneMapOverrideChanged();
+    emit featuresChanged();
+    doReplaceCuts(state.cuts, state.detection);
 }
 
 void MotionDocument::doSetDetectionParams(const DetectionParams &params)

@@ -19,6 +19,8 @@ class SetClipExcludedCommand;
 class ApplyDetectionCommand;
 class SetDetectionParamsCommand;
 class RestoreCandidateCommand;
+class SetBoneMapCommand;
+struct BoneMapState;
 
 /**
  * One take being segmented: its motion, analysis results, cut list with clip
@@ -163,6 +165,13 @@ public:
     void markModified() { setExtraModified(true); }
     /** Stores the override; the caller recomputes features (see setFeatures). */
     void setBoneMapOverride(const std::optional<BoneMapNames> &names);
+    /**
+     * Maps the feature bones by hand (names) or automatically (nullopt), as one undo entry:
+     * recomputes the features and the candidates of the current detector; confirmed cuts and
+     * labels stay. Refused when the take has no motion, the map is unchanged, or it names
+     * joints the skeleton lacks (the reason says which).
+     */
+    EditResult setBoneMap(const std::optional<BoneMapNames> &names);
     /** New features (after a bone-map change); detection output is cleared. */
     void setFeatures(std::shared_ptr<const FeatureSignal> features, const QString &message = {});
 
@@ -214,8 +223,10 @@ private:
     friend class ApplyDetectionCommand;
     friend class SetDetectionParamsCommand;
     friend class RestoreCandidateCommand;
+    friend class SetBoneMapCommand;
 
     // Mutators: called by commands only; they emit the signals.
+    void doSetBoneMap(const BoneMapState &state);
     int doInsertCut(const Cut &cut);
     CutList::Removed doRemoveCut(int index);
     int doRestoreCut(const CutList::Removed &removed);

@@ -112,10 +112,11 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
 }
 
 bool loadNewTake(const QString &path, TakeData &out, LoadError &error, bool detect, const ProgressCallback &progress,
-                 const DetectionParams &params)
+                 const DetectionParams &params, const std::optional<BoneMapNames> &boneMapOverride)
 {
     TakeData recorded;
     recorded.params = params;
+    recorded.boneMapOverride = boneMapOverride;
     if (!loadSource(path, recorded, out, error, progress))
         return false;
     if (detect && out.detection)

@@ -41,11 +41,13 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
                 const ProgressCallback &progress = {});
 
 /**
- * A take to add to a project: reads path, computes features and, with detect,
- * starts from the detector's candidates (not an undo entry).
+ * A take to add to a project: reads path, computes features (with the bone map given,
+ * else the automatic one) and, with detect, starts from the detector's candidates (not
+ * an undo entry).
  */
 bool loadNewTake(const QString &path, TakeData &out, LoadError &error, bool detect = true,
-                 const ProgressCallback &progress = {}, const DetectionParams &params = {});
+                 const ProgressCallback &progress = {}, const DetectionParams &params = {},
+                 const std::optional<BoneMapNames> &boneMapOverride = std::nullopt);
 
 /** A project file with every take loaded (or marked missing). */
 struct LoadedProject {

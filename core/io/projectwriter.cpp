@@ -1,5 +1,6 @@
 #include "projectwriter.h"
 
+#include "bonemapjson.h"
 #include "projectformat.h"
 #include "projectreader.h"
 
@@ -45,12 +46,7 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
     src.insert(QStringLiteral("frameCount"), d.cuts.frameCount());
     take.insert(QStringLiteral("source"), src);
     if (d.boneMapOverride) {
-        QJsonObject bm;
-        for (int b = 0; b < kFeatureBoneCount; ++b) {
-            const auto &pair = (*d.boneMapOverride)[static_cast<size_t>(b)];
-            bm.insert(featureBoneId(static_cast<FeatureBone>(b)), QJsonArray{pair.first, pair.second});
-        }
-        take.insert(QStringLiteral("boneMap"), bm);
+        take.insert(QStringLiteral("boneMap"), boneMapToJson(*d.boneMapOverride));
     } else {
         take.insert(QStringLiteral("boneMap"), QJsonValue::Null);
     }

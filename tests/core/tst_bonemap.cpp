@@ -1,11 +1,15 @@
 // Bone-map detection for the naming conventions of real skeletons, on every file in
 // tests/data and on skeletons built in code; the override and the failure message.
 #include "analysis/bonemap.h"
+#include "analysis/bonemappresets.h"
+#include "io/bonemapjson.h"
 #include "io/takereader.h"
 
 #include "analysistesthelpers.h"
 
 #include <QDir>
+#include <QJsonDocument>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace mocapcut;
@@ -288,6 +292,69 @@ private slots:
         QVERIFY(!r.ok());
         QCOMPARE(r.missing, QStringList{featureBoneName(FeatureBone::LeftShin)});
         QVERIFY(r.message.contains(QStringLiteral("\"LeftAnkle\"")));
+    }
+
+    /** Each preset maps the real files of its convention completely; Mixamo's namespace prefix does not matter. */
+    void presetsMapTheirConventions_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("preset");
+        QTest::newRow("CMU/cgspeed") << QStringLiteral("/cmu/bvh/13_29.bvh") << QStringLiteral("cmu");
+        QTest::newRow("Mixamo") << QStringLiteral("/bvh/mixamo_style__bvh-python_test_freebvh.bvh") << QStringLiteral("mixamo");
+        QTest::newRow("Biovision") << QStringLiteral("/bvh/biovision_spec_example__bvhio.bvh") << QStringLiteral("biovision");
+        QTest::newRow("Poser") << QStringLiteral("/bvh/threejs_pirouette_first3frames.bvh") << QStringLiteral("poser");
+    }
+    void presetsMapTheirConventions()
+    {
+        QFETCH(QString, file);
+        QFETCH(QString, preset);
+        Take take;
+        QVERIFY(loadAny(kData + file, take));
+        const auto &presets = boneMapPresets();
+        const auto it = std::find_if(presets.begin(), presets.end(), [&](const BoneMapPreset &p) { return p.id == preset; });
+        QVERIFY(it != presets.end());
+        const BoneMapNames names = resolvePreset(take.skeleton, *it);
+        const BoneMapResult r = boneMapFromNames(take.skeleton, names);
+        QVERIFY2(r.ok(), qPrintable(r.message));
+        // The limbs agree with the automatic map (the chest joint is the preset's own choice).
+        const BoneMapResult automatic = detectBoneMap(take.skeleton);
+        for (int b = 0; b < kLimbBoneCount; ++b)
+            QVERIFY2(r.map.bones[size_t(b)] == automatic.map.bones[size_t(b)], qPrintable(featureBoneId(FeatureBone(b))));
+        // Another convention's preset names joints this skeleton lacks, and says which.
+        const BoneMapPreset &other = presets[(size_t(it - presets.begin()) + 2) % presets.size()];
+        QVERIFY(!boneMapFromNames(take.skeleton, resolvePreset(take.skeleton, other)).ok());
+    }
+
+    /** The JSON of a bone-map file round-trips, reads `info`'s output shape, and bad files name the problem. */
+    void boneMapJson()
+    {
+        Take take;
+        QVERIFY(loadAny(kData + QStringLiteral("/cmu/bvh/13_29.bvh"), take));
+        const BoneMapNames names = boneMapNames(take.skeleton, detectBoneMap(take.skeleton).map);
+        BoneMapNames back;
+        QString problem;
+        QVERIFY(boneMapFromJson(boneMapToJson(names), back, &problem));
+        QVERIFY(back == names);
+        QCOMPARE(back[size_t(FeatureBone::Central)], std::make_pair(QStringLiteral("Hips"), QStringLiteral("Spine1")));
+
+        QTemporaryDir dir;
+        auto write = [&](const QString &name, const QByteArray &bytes) {
+            QFile f(dir.filePath(name));
+            if (!f.open(QIODevice::WriteOnly))
+                return QString();
+            f.write(bytes);
+            return f.fileName();
+        };
+        LoadError error;
+        QVERIFY(readBoneMapFile(write(QStringLiteral("ok.json"), QJsonDocument(boneMapToJson(names)).toJson()), back, error));
+        QVERIFY(back == names);
+        QVERIFY(!readBoneMapFile(write(QStringLiteral("broken.json"), "{\n  \"leftUpperArm\": [\"a\",\n}"), back, error));
+        QCOMPARE(error.line, 3);
+        QVERIFY(error.toString().contains(QStringLiteral("broken.json:3")));
+        QVERIFY(!readBoneMapFile(write(QStringLiteral("short.json"), "{\"leftUpperArm\": [\"LeftArm\"]}"), back, error));
+        QVERIFY2(error.message.contains(QStringLiteral("leftUpperArm")), qPrintable(error.message));
+        QVERIFY(!readBoneMapFile(dir.filePath(QStringLiteral("missing.json")), back, error));
+        QVERIFY(error.toString().contains(QStringLiteral("missing.json")));
     }
 
     void idsAndNames()

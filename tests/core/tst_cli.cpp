@@ -177,6 +177,63 @@ private slots:
         }
     }
 
+    /** --bone-map FILE.json (info's own output, edited) changes the map for info, features, detect and export. */
+    void boneMapFile()
+    {
+        const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
+        const Run info = cli({QStringLiteral("info"), take});
+        QCOMPARE(info.exitCode, 0);
+        QJsonObject map = parseObject(info.out).value(QStringLiteral("boneMap")).toObject();
+        QJsonObject bones = map.value(QStringLiteral("bones")).toObject();
+        bones.insert(QStringLiteral("central"), QJsonObject{{QStringLiteral("from"), QStringLiteral("Hips")}, {QStringLiteral("to"), QStringLiteral("Neck1")}});
+        map.insert(QStringLiteral("bones"), bones);
+        QTemporaryDir dir;
+        QFile file(dir.filePath(QStringLiteral("neck.json")));
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(QJsonDocument(QJsonObject{{QStringLiteral("boneMap"), map}}).toJson());
+        file.close();
+        const QStringList mapArgs{QStringLiteral("--bone-map"), file.fileName()};
+
+        const Run mapped = cli(QStringList{QStringLiteral("info"), take} + mapArgs);
+        QCOMPARE(mapped.exitCode, 0);
+        const QJsonObject central = parseObject(mapped.out).value(QStringLiteral("boneMap")).toObject()
+                                        .value(QStringLiteral("bones")).toObject().value(QStringLiteral("central")).toObject();
+        QCOMPARE(central.value(QStringLiteral("to")).toString(), QStringLiteral("Neck1"));
+        QCOMPARE(parseObject(mapped.out).value(QStringLiteral("boneMap")).toObject().value(QStringLiteral("style")).toString(), QStringLiteral("override"));
+
+        const Run plain = cli({QStringLiteral("detect"), take, QStringLiteral("--json")});
+        const Run byHand = cli(QStringList{QStringLiteral("detect"), take, QStringLiteral("--json")} + mapArgs);
+        QCOMPARE(byHand.exitCode, 0);
+        QVERIFY(parseObject(plain.out).value(QStringLiteral("candidates")) != parseObject(byHand.out).value(QStringLiteral("candidates")));
+        const Run features = cli(QStringList{QStringLiteral("features"), take} + mapArgs);
+        QCOMPARE(features.exitCode, 0);
+        QVERIFY(features.out != cli({QStringLiteral("features"), take}).out);
+        const Run exported = cli(QStringList{QStringLiteral("export"), take, QStringLiteral("--out"), dir.filePath(QStringLiteral("clips"))} + mapArgs);
+        QCOMPARE(exported.exitCode, 0);
+
+        // A broken file stops every verb with its name; a joint the take lacks is named too.
+        QFile broken(dir.filePath(QStringLiteral("broken.json")));
+        QVERIFY(broken.open(QIODevice::WriteOnly));
+        broken.write("{ \"central\": ");
+        broken.close();
+        for (const QString &verb : {QStringLiteral("info"), QStringLiteral("detect"), QStringLiteral("features"), QStringLiteral("export")}) {
+            QStringList args{verb, take, QStringLiteral("--bone-map"), broken.fileName()};
+            if (verb == QLatin1String("export"))
+                args << QStringLiteral("--out") << dir.filePath(QStringLiteral("x"));
+            const Run r = cli(args);
+            QVERIFY2(r.exitCode == 2, qPrintable(verb));
+            QVERIFY2(r.err.contains("broken.json"), r.err.constData());
+        }
+        bones.insert(QStringLiteral("leftShin"), QJsonObject{{QStringLiteral("from"), QStringLiteral("LeftLeg")}, {QStringLiteral("to"), QStringLiteral("LeftAnkle")}});
+        map.insert(QStringLiteral("bones"), bones);
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(QJsonDocument(QJsonObject{{QStringLiteral("boneMap"), map}}).toJson());
+        file.close();
+        const Run missing = cli(QStringList{QStringLiteral("detect"), take} + mapArgs);
+        QCOMPARE(missing.exitCode, 2);
+        QVERIFY2(missing.err.contains("LeftAnkle"), missing.err.constData());
+    }
+
     void detectJson()
     {
         const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");

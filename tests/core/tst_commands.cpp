@@ -1,7 +1,9 @@
 #include "commands/commandids.h"
 #include "commands/macroguard.h"
 #include "commands/movecutcommand.h"
+#include "analysis/bonemappresets.h"
 #include "document/motiondocument.h"
+#include "document/projectio.h"
 #include "documenttesthelpers.h"
 
 #include <QSignalSpy>
@@ -446,6 +448,45 @@ private slots:
         QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("outer"));
         doc.undoStack()->undo();
         QCOMPARE(frames(doc), std::vector<int>{100});
+    }
+
+    /** A bone map by hand is one undo entry: features, candidates and the saved override follow; undo restores all of it. */
+    void setBoneMapIsUndoable()
+    {
+        TakeData data;
+        LoadError error;
+        QVERIFY2(loadNewTake(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), data, error, true, {}, DetectionParams{}),
+                 qPrintable(error.toString()));
+        MotionDocument doc(std::move(data));
+        QVERIFY(doc.insertCut(1500).ok());
+        const auto featuresBefore = doc.features();
+        const std::vector<int> cutsBefore = frames(doc);
+        BoneMapNames names = boneMapNames(doc.skeleton(), featuresBefore->boneMap);
+        // Swap the arms: the feature changes, so do the candidates; the confirmed cut stays.
+        std::swap(names[size_t(FeatureBone::LeftUpperArm)], names[size_t(FeatureBone::RightUpperArm)]);
+        std::swap(names[size_t(FeatureBone::LeftForearm)], names[size_t(FeatureBone::RightForearm)]);
+        names[size_t(FeatureBone::Central)].second = QStringLiteral("Neck1"); // Neck sits on Spine1
+        const int entries = doc.undoStack()->count();
+        QVERIFY(doc.setBoneMap(names).ok());
+        QCOMPARE(doc.undoStack()->count(), entries + 1);
+        QVERIFY(doc.boneMapOverride() && *doc.boneMapOverride() == names);
+        QVERIFY(doc.features() != featuresBefore);
+        QVERIFY(doc.features()->q != featuresBefore->q);
+        QVERIFY(doc.cutList().indexOf(1500) >= 0 && doc.cutList().cut(doc.cutList().indexOf(1500)).isConfirmed());
+        QVERIFY(frames(doc) != cutsBefore);
+        doc.undoStack()->undo();
+        QVERIFY(!doc.boneMapOverride());
+        QVERIFY(doc.features() == featuresBefore);
+        QCOMPARE(frames(doc), cutsBefore);
+        doc.undoStack()->redo();
+        QVERIFY(doc.boneMapOverride() && *doc.boneMapOverride() == names);
+        // Refused edits push nothing and say why.
+        QVERIFY(!doc.setBoneMap(names).ok());
+        names[size_t(FeatureBone::LeftShin)].second = QStringLiteral("NoSuchJoint");
+        const EditResult bad = doc.setBoneMap(names);
+        QVERIFY(!bad.ok());
+        QVERIFY2(bad.reason.contains(QStringLiteral("NoSuchJoint")), qPrintable(bad.reason));
+        QCOMPARE(doc.undoStack()->count(), entries + 1);
     }
 
     void modifiedFollowsCleanState()

@@ -3,25 +3,31 @@
 #include "clips/cliplistview.h"
 #include "clips/cliptablemodel.h"
 #include "document/project.h"
+#include "document/projectio.h"
 #include "panels/detectionpanel.h"
 #include "panels/takelistmodel.h"
 #include "panels/takesview.h"
 #include "playback/playbackcontroller.h"
 #include "uitestutil.h"
+#include "window/bonemappingdialog.h"
 #include "window/documentcontroller.h"
 #include "window/mainwindow.h"
 #include "window/mainwindowactions.h"
 #include "window/preferences.h"
 #include "window/preferencesdialog.h"
+#include "window/shortcutsdialog.h"
 
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFile>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoGroup>
@@ -79,6 +85,120 @@ private slots:
     }
 
     /** The slider is the paper's "Jump" for the swing rule and a "Sensitivity" for the other detectors. */
+    /** Take > Bone Mapping…: shows the automatic map, presets fill it, OK applies it as one undo entry, a bad map is refused. */
+    void boneMappingDialog()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(!w.actions()->boneMapping->isEnabled());
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc);
+        QVERIFY(w.actions()->boneMapping->isEnabled());
+        auto *takeMenu = w.menuBar()->findChild<QMenu *>(QStringLiteral("takeMenu"));
+        QVERIFY(takeMenu && takeMenu->actions().contains(w.actions()->boneMapping));
+        {
+            BoneMappingDialog dialog(doc, nullptr, &w);
+            auto *central = dialog.findChild<QComboBox *>(QStringLiteral("centralTo"));
+            auto *status = dialog.findChild<QLabel *>(QStringLiteral("boneMapStatus"));
+            QVERIFY(central && status);
+            QCOMPARE(central->currentText(), QStringLiteral("Spine1"));
+            QCOMPARE(status->text(), QStringLiteral("Every bone is mapped."));
+            // A preset of another convention names joints this skeleton lacks: OK refuses and says which.
+            QVERIFY(dialog.applyPreset(QStringLiteral("poser")));
+            QVERIFY(status->text().contains(QStringLiteral("left upper arm")));
+            dialog.accept();
+            QVERIFY(dialog.result() != QDialog::Accepted);
+            QVERIFY(!doc->boneMapOverride());
+            // The CMU preset maps everything; the chest joint is then chosen by hand.
+            QVERIFY(dialog.applyPreset(QStringLiteral("cmu")));
+            QCOMPARE(status->text(), QStringLiteral("Every bone is mapped."));
+            central->setCurrentIndex(central->findText(QStringLiteral("Neck1")));
+            QCOMPARE(dialog.currentRow(), int(FeatureBone::Central));
+            const int entries = doc->undoStack()->count();
+            dialog.accept();
+            QCOMPARE(dialog.result(), int(QDialog::Accepted));
+            QCOMPARE(doc->undoStack()->count(), entries + 1);
+            QVERIFY(doc->boneMapOverride());
+            QCOMPARE((*doc->boneMapOverride())[size_t(FeatureBone::Central)].second, QStringLiteral("Neck1"));
+        }
+        {
+            // Opening it again shows the override; "Automatic" and OK go back to no override.
+            BoneMappingDialog dialog(doc, nullptr, &w);
+            QCOMPARE(dialog.findChild<QComboBox *>(QStringLiteral("centralTo"))->currentText(), QStringLiteral("Neck1"));
+            dialog.applyAutomatic();
+            dialog.accept();
+            QVERIFY(!doc->boneMapOverride());
+        }
+        doc->undoStack()->undo();
+        QVERIFY(doc->boneMapOverride());
+        doc->undoStack()->undo();
+        QVERIFY(!doc->boneMapOverride());
+    }
+
+    /** Take > Locate Source File: a project whose take moved opens with the take missing; locating it loads the motion and keeps the cuts. */
+    void locateMovedSource()
+    {
+        QTemporaryDir dir;
+        const QString take = dir.filePath(QStringLiteral("walk.bvh"));
+        QVERIFY(QFile::copy(sampleTakePath(), take));
+        const QString projectPath = dir.filePath(QStringLiteral("p.mocapcut"));
+        {
+            Project project;
+            TakeData data;
+            LoadError error;
+            QVERIFY(loadNewTake(take, data, error, false));
+            project.addTake(std::move(data));
+            QVERIFY(project.take(0)->insertCut(1200).ok());
+            QString why;
+            QVERIFY2(saveProject(project, projectPath, &why), qPrintable(why));
+        }
+        const QString moved = dir.filePath(QStringLiteral("moved.bvh"));
+        QVERIFY(QFile::rename(take, moved));
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({projectPath}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc);
+        QCOMPARE(doc->sourceState(), SourceState::Missing);
+        QVERIFY(w.actions()->locateSource->isEnabled());
+        QVERIFY(!w.actions()->boneMapping->isEnabled());
+        QVERIFY(!w.documents()->locateSource(dir.filePath(QStringLiteral("nothing.bvh"))));
+        QCOMPARE(doc->sourceState(), SourceState::Missing);
+        QVERIFY(w.documents()->locateSource(moved));
+        QCOMPARE(doc->sourceState(), SourceState::Ok);
+        QVERIFY(doc->motion().frameCount() > 0);
+        QCOMPARE(doc->cutList().cutFrames(), std::vector<int>{1200});
+        QVERIFY(!w.actions()->locateSource->isEnabled());
+        QVERIFY(w.actions()->boneMapping->isEnabled());
+    }
+
+    /** Help > Keyboard Shortcuts lists every window action with a shortcut, as the action has it, then the gestures. */
+    void keyboardShortcutsComeFromTheActions()
+    {
+        MainWindow w;
+        const QList<QAction *> actions = w.findChildren<QAction *>();
+        ShortcutsDialog dialog(actions, &w);
+        const QList<ShortcutRow> &rows = dialog.rows();
+        int withKeys = 0;
+        for (const QAction *a : actions) {
+            if (a->shortcuts().isEmpty())
+                continue;
+            ++withKeys;
+            const QString keys = a->shortcuts().first().toString(QKeySequence::NativeText);
+            const bool listed = std::any_of(rows.begin(), rows.end(), [&](const ShortcutRow &r) { return r.keys.contains(keys); });
+            QVERIFY2(listed, qPrintable(a->objectName() + QLatin1Char(' ') + keys));
+        }
+        QVERIFY(withKeys >= 10);
+        const auto undo = std::find_if(rows.begin(), rows.end(), [](const ShortcutRow &r) { return r.keys.startsWith(QStringLiteral("Ctrl+Z")); });
+        QVERIFY(undo != rows.end());
+        QVERIFY2(!undo->what.contains(QLatin1Char('&')), qPrintable(undo->what));
+        QCOMPARE(int(rows.size()), withKeys + int(ShortcutsDialog::gestureRows().size()));
+        auto *table = dialog.findChild<QTableWidget *>(QStringLiteral("shortcutsTable"));
+        QVERIFY(table);
+        QCOMPARE(table->rowCount(), int(rows.size()));
+    }
+
     void paramLabelFollowsTheMethod()
     {
         MainWindow w;

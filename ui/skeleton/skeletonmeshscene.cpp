@@ -180,6 +180,32 @@ void SkeletonMeshScene::measure(const Skeleton &skeleton, const BoneMap &map)
     }
 }
 
+void SkeletonMeshScene::colourBones(const Skeleton &skeleton, const BoneMap &map, BoneRef highlight)
+{
+    const std::vector<int> feature = featureOfJoint(skeleton, map);
+    float neutral[3];
+    linearColor(neutralBoneColor(), neutral);
+    float bright[3];
+    linearColor(QColor(255, 236, 120), bright);
+    // The chain of the highlighted bone: every joint from `to` up to (not including) `from`.
+    std::vector<bool> onChain(static_cast<size_t>(skeleton.jointCount()), false);
+    if (highlight.isValid() && highlight.to < skeleton.jointCount()) {
+        for (int j = highlight.to; j >= 0 && j != highlight.from; j = skeleton.joint(j).parent)
+            onChain[static_cast<size_t>(j)] = true;
+    }
+    for (Bone &b : mBones) {
+        if (b.child >= skeleton.jointCount())
+            continue;
+        const int f = feature[static_cast<size_t>(b.child)];
+        if (onChain[static_cast<size_t>(b.child)])
+            std::copy(bright, bright + 3, b.color);
+        else if (f >= 0)
+            linearColor(featureBoneColor(static_cast<FeatureBone>(f)), b.color);
+        else
+            std::copy(neutral, neutral + 3, b.color);
+    }
+}
+
 void SkeletonMeshScene::buildBones(const Skeleton &skeleton, const BoneMap &map)
 {
     const std::vector<int> feature = featureOfJoint(skeleton, map);

@@ -62,6 +62,13 @@ public:
     /** Maps a point from the file's axes to the view's Y-up axes. */
     static Eigen::Vector3f toView(const Eigen::Vector3f &p, UpAxis up);
 
+    /**
+     * Colours the bones by the feature bone of map they belong to (the rest neutral); the
+     * bones from highlight.from down to highlight.to stand out (the bone-mapping dialog's
+     * current row). Takes effect with the next writePose().
+     */
+    void colourBones(const Skeleton &skeleton, const BoneMap &map, BoneRef highlight = {});
+
     /** Which feature bone each skeleton bone (by child joint) belongs to, -1 if none. */
     static std::vector<int> featureOfJoint(const Skeleton &skeleton, const BoneMap &map);
 

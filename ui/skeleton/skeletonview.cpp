@@ -228,6 +228,14 @@ void SkeletonView::clear()
     setTake(Skeleton(), nullptr, UpAxis::Y, BoneMap());
 }
 
+void SkeletonView::setBoneColours(const Skeleton &skeleton, const BoneMap &map, BoneRef highlight)
+{
+    if (!d->motion)
+        return;
+    d->scene.colourBones(skeleton, map, highlight);
+    setFrame(d->frame);
+}
+
 int SkeletonView::frame() const { return d->frame; }
 bool SkeletonView::followRoot() const { return d->followRoot; }
 bool SkeletonView::showGrid() const { return d->showGrid; }

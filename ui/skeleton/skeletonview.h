@@ -39,6 +39,11 @@ public:
     void setTake(const Skeleton &skeleton, const Motion *motion, UpAxis up, const BoneMap &map);
     /** Removes the take; only the background is drawn. */
     void clear();
+    /**
+     * Recolours the bones of the take shown (same skeleton) by map, with highlight's bones
+     * standing out; the camera stays. For a changed bone map and the bone-mapping dialog.
+     */
+    void setBoneColours(const Skeleton &skeleton, const BoneMap &map, BoneRef highlight = {});
     /** Current frame (0-based MOTION row), or -1 without a take. */
     int frame() const;
 

@@ -107,6 +107,31 @@ QString DocumentController::projectFilter()
     return tr("MocapCut projects (*.%1)").arg(ProjectFormat::suffix());
 }
 
+bool DocumentController::locateSourceDialog()
+{
+    if (!mCurrent)
+        return false;
+    const QString old = mCurrent->source().absolutePath;
+    const QString path = QFileDialog::getOpenFileName(mDialogParent, tr("Locate %1").arg(mCurrent->name()),
+                                                      QFileInfo(old).absolutePath(), takeFilter());
+    return !path.isEmpty() && locateSource(path);
+}
+
+bool DocumentController::locateSource(const QString &path)
+{
+    if (!mCurrent)
+        return false;
+    QString error;
+    if (!mCurrent->relocate(path, &error)) {
+        if (mInteractive)
+            QMessageBox::warning(mDialogParent, tr("Locate Source File"), error);
+        emit statusMessage(error);
+        return false;
+    }
+    emit statusMessage(tr("%1 now uses %2.").arg(mCurrent->name(), QDir::toNativeSeparators(path)));
+    return true;
+}
+
 QString DocumentController::takeFilter()
 {
     return tr("Motion capture takes (*.bvh *.amc);;BVH files (*.bvh);;CMU ASF/AMC (*.amc)");

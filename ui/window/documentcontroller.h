@@ -59,6 +59,15 @@ public:
     static bool isTakePath(const QString &path);
     static bool isProjectPath(const QString &path);
 
+    /**
+     * Asks for the file the current take should use now (its source is missing or changed)
+     * and relocates it; cuts and labels are kept. Returns false when cancelled or unreadable
+     * (the reader's message is shown).
+     */
+    bool locateSourceDialog();
+    /** The same without the dialog. */
+    bool locateSource(const QString &path);
+
 public slots:
     void setCurrentDocument(MotionDocument *doc);
     bool newProject();

@@ -17,10 +17,12 @@
 #include "similarity/similaritypanel.h"
 #include "skeleton/glsupport.h"
 #include "skeleton/skeletonview.h"
+#include "window/bonemappingdialog.h"
 #include "window/documentcontroller.h"
 #include "window/mainwindowactions.h"
 #include "window/preferences.h"
 #include "window/preferencesdialog.h"
+#include "window/shortcutsdialog.h"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -230,6 +232,11 @@ void MainWindow::createMenus()
     mEditMenu->addSeparator();
     mEditMenu->addAction(mActions->preferences);
 
+    mTakeMenu = menuBar()->addMenu(QString());
+    mTakeMenu->setObjectName(QStringLiteral("takeMenu"));
+    mTakeMenu->addAction(mActions->boneMapping);
+    mTakeMenu->addAction(mActions->locateSource);
+
     mViewMenu = menuBar()->addMenu(QString());
     mViewMenu->setObjectName(QStringLiteral("viewMenu"));
     mViewMenu->addAction(chart()->fitAllAction());
@@ -253,6 +260,8 @@ void MainWindow::createMenus()
 
     mHelpMenu = menuBar()->addMenu(QString());
     mHelpMenu->setObjectName(QStringLiteral("helpMenu"));
+    mHelpMenu->addAction(mActions->keyboardShortcuts);
+    mHelpMenu->addSeparator();
     mHelpMenu->addAction(mActions->about);
     mHelpMenu->addAction(mActions->aboutQt);
     rebuildRecentMenu();
@@ -287,6 +296,12 @@ void MainWindow::connectActions()
     connect(mActions->previousCut, &QAction::triggered, chart(), &SignalChart::jumpToPreviousCut);
     connect(mActions->nextCut, &QAction::triggered, chart(), &SignalChart::jumpToNextCut);
     connect(mActions->preferences, &QAction::triggered, this, &MainWindow::showPreferences);
+    connect(mActions->boneMapping, &QAction::triggered, this, &MainWindow::showBoneMapping);
+    connect(mActions->locateSource, &QAction::triggered, dc, &DocumentController::locateSourceDialog);
+    connect(mActions->keyboardShortcuts, &QAction::triggered, this, [this] {
+        ShortcutsDialog dialog(findChildren<QAction *>(), this);
+        dialog.exec();
+    });
     connect(mActions->resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
     if (mSkeleton)
         connect(mActions->frameSkeleton, &QAction::triggered, mSkeleton, &SkeletonView::frameAll);
@@ -354,6 +369,7 @@ void MainWindow::retranslateUi()
     mFileMenu->setTitle(tr("&File"));
     mRecentMenu->setTitle(tr("Open &Recent"));
     mEditMenu->setTitle(tr("&Edit"));
+    mTakeMenu->setTitle(tr("&Take"));
     mViewMenu->setTitle(tr("&View"));
     mPlaybackMenu->setTitle(tr("&Playback"));
     mHelpMenu->setTitle(tr("&Help"));
@@ -457,6 +473,8 @@ void MainWindow::updateActions()
                        mActions->nextCut, mActions->exportClips, mActions->exportSelectedClip})
         a->setEnabled(hasDoc);
     mActions->importGroundTruth->setEnabled(hasDoc);
+    mActions->boneMapping->setEnabled(mDocument && mDocument->motion().frameCount() > 0);
+    mActions->locateSource->setEnabled(mDocument && mDocument->sourceState() != SourceState::Ok);
     mActions->clearGroundTruth->setEnabled(mGroundTruth->currentTruth() != nullptr);
     for (QAction *a : mTransport->transportActions())
         a->setEnabled(hasDoc);
@@ -493,6 +511,12 @@ void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
         });
         mDocConnections << connect(doc, &MotionDocument::clipLabelChanged, this, &MainWindow::updateStatus);
         mDocConnections << connect(doc, &MotionDocument::nameChanged, this, &MainWindow::updateTitle);
+        mDocConnections << connect(doc, &MotionDocument::sourceStateChanged, this, &MainWindow::updateActions);
+        // A new bone map recolours the feature bones; the camera stays where the user put it.
+        mDocConnections << connect(doc, &MotionDocument::featuresChanged, this, [this] {
+            if (mSkeleton && mDocument && mDocument->features())
+                mSkeleton->setBoneColours(mDocument->skeleton(), mDocument->features()->boneMap);
+        });
     }
     updateActions();
     updateTitle();
@@ -604,6 +628,14 @@ void MainWindow::dropEvent(QDropEvent *event)
     event->acceptProposedAction();
     // Open after the drop returns so the drag source is not kept waiting by a progress dialog.
     QMetaObject::invokeMethod(this, [this, paths] { openPaths(paths); }, Qt::QueuedConnection);
+}
+
+void MainWindow::showBoneMapping()
+{
+    if (!mDocument || mDocument->motion().frameCount() == 0)
+        return;
+    BoneMappingDialog dialog(mDocument, mSkeleton, this);
+    dialog.exec();
 }
 
 void MainWindow::showPreferences()

@@ -78,6 +78,8 @@ private:
     void onFrameChanged(int frame);
     void selectClip(int index, bool seekToStart);
     void showPreferences();
+    /** Take > Bone Mapping… for the current take. */
+    void showBoneMapping();
     void exportClips(bool selectedOnly);
     void offerAutosaveRecovery();
     /** M: a confirmed cut at the playhead minus the reaction time (see MotionDocument::markCutWhileWatching). */
@@ -114,6 +116,7 @@ private:
     QMenu *mFileMenu = nullptr;
     QMenu *mRecentMenu = nullptr;
     QMenu *mEditMenu = nullptr;
+    QMenu *mTakeMenu = nullptr;
     QMenu *mViewMenu = nullptr;
     QMenu *mPlaybackMenu = nullptr;
     QMenu *mHelpMenu = nullptr;

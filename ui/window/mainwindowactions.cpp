@@ -76,8 +76,11 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
 
     preferences = make("actionPreferences", nullptr, QKeySequence::keyBindings(QKeySequence::Preferences));
     preferences->setMenuRole(QAction::PreferencesRole);
+    boneMapping = make("actionBoneMapping", nullptr, {});
+    locateSource = make("actionLocateSource", nullptr, {});
     resetLayout = make("actionResetLayout", nullptr, {});
     frameSkeleton = make("actionFrameSkeleton", "fit", {QKeySequence(Qt::SHIFT | Qt::Key_F)});
+    keyboardShortcuts = make("actionKeyboardShortcuts", nullptr, {});
     about = make("actionAbout", nullptr, {});
     about->setMenuRole(QAction::AboutRole);
     aboutQt = make("actionAboutQt", nullptr, {});
@@ -115,8 +118,13 @@ void MainWindowActions::retranslate()
     previousCut->setText(tr("&Previous Cut"));
     nextCut->setText(tr("&Next Cut"));
     preferences->setText(tr("Pre&ferences\u2026"));
+    boneMapping->setText(tr("&Bone Mapping\u2026"));
+    boneMapping->setToolTip(tr("Choose the joints of the 8 limb bones and the spine axis the feature is measured on"));
+    locateSource->setText(tr("&Locate Source File\u2026"));
+    locateSource->setToolTip(tr("Point a take whose file moved or changed to the file it should use; cuts and labels are kept"));
     resetLayout->setText(tr("&Reset Layout"));
     frameSkeleton->setText(tr("&Frame Skeleton"));
+    keyboardShortcuts->setText(tr("&Keyboard Shortcuts"));
     about->setText(tr("&About MocapCut"));
     aboutQt->setText(tr("About &Qt"));
     clearRecent->setText(tr("&Clear Recent Files"));

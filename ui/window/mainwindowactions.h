@@ -40,8 +40,11 @@ public:
     QAction *previousCut = nullptr;
     QAction *nextCut = nullptr;
     QAction *preferences = nullptr;
+    QAction *boneMapping = nullptr;
+    QAction *locateSource = nullptr;
     QAction *resetLayout = nullptr;
     QAction *frameSkeleton = nullptr;
+    QAction *keyboardShortcuts = nullptr;
     QAction *about = nullptr;
     QAction *aboutQt = nullptr;
     QAction *clearRecent = nullptr;

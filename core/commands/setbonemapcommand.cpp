@@ -1,0 +1,32 @@
+#include "setbonemapcommand.h"
+
+#include "commandids.h"
+#include "document/motiondocument.h"
+
+#include <QCoreApplication>
+
+namespace mocapcut {
+
+SetBoneMapCommand::SetBoneMapCommand(MotionDocument *doc, BoneMapState before, BoneMapState after, QUndoCommand *parent)
+    : QUndoCommand(parent), mDoc(doc), mBefore(std::move(before)), mAfter(std::move(after))
+{
+    setText(mAfter.override ? QCoreApplication::translate("Commands", "Map bones by hand")
+                            : QCoreApplication::translate("Commands", "Map bones automatically"));
+}
+
+void SetBoneMapCommand::redo()
+{
+    mDoc->doSetBoneMap(mAfter);
+}
+
+void SetBoneMapCommand::undo()
+{
+    mDoc->doSetBoneMap(mBefore);
+}
+
+int SetBoneMapCommand::id() const
+{
+    return commandId(CommandId::SetBoneMap);
+}
+
+} // namespace mocapcut

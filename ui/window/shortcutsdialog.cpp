@@ -1,0 +1,84 @@
+#include "shortcutsdialog.h"
+
+#include <QAction>
+#include <QDialogButtonBox>
+#include <QHeaderView>
+#include <QKeySequence>
+#include <QRegularExpression>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace mocapcut {
+
+ShortcutsDialog::ShortcutsDialog(const QList<QAction *> &actions, QWidget *parent)
+    : QDialog(parent)
+{
+    setObjectName(QStringLiteral("shortcutsDialog"));
+    setWindowTitle(tr("Keyboard Shortcuts"));
+    mRows = actionRows(actions) + gestureRows();
+    mTable = new QTableWidget(int(mRows.size()), 3, this);
+    mTable->setObjectName(QStringLiteral("shortcutsTable"));
+    mTable->setHorizontalHeaderLabels({tr("Keys"), tr("What it does"), tr("Where")});
+    mTable->verticalHeader()->hide();
+    mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+    for (int r = 0; r < mRows.size(); ++r) {
+        mTable->setItem(r, 0, new QTableWidgetItem(mRows[r].keys));
+        mTable->setItem(r, 1, new QTableWidgetItem(mRows[r].what));
+        mTable->setItem(r, 2, new QTableWidgetItem(mRows[r].where));
+    }
+    mTable->resizeColumnsToContents();
+    mTable->horizontalHeader()->setStretchLastSection(true);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(mTable);
+    layout->addWidget(buttons);
+    resize(720, 560);
+}
+
+QList<ShortcutRow> ShortcutsDialog::actionRows(const QList<QAction *> &actions)
+{
+    QList<ShortcutRow> rows;
+    for (const QAction *a : actions) {
+        if (a->shortcuts().isEmpty() || a->isSeparator())
+            continue;
+        QStringList keys;
+        for (const QKeySequence &k : a->shortcuts())
+            keys << k.toString(QKeySequence::NativeText);
+        // Menu texts carry mnemonics and sometimes a "\tKey" hint for keys the chart handles.
+        QString text = a->text().section(QLatin1Char('\t'), 0, 0);
+        text.remove(QRegularExpression(QStringLiteral("\\(&[^)]\\)"))); // "编辑(&E)"
+        text.remove(QRegularExpression(QStringLiteral("&(?!&)")));
+        text.remove(QStringLiteral("\u2026"));
+        rows.append({keys.join(QStringLiteral(", ")), text.trimmed(), tr("Window")});
+    }
+    return rows;
+}
+
+QList<ShortcutRow> ShortcutsDialog::gestureRows()
+{
+    const QString chart = tr("Signal chart");
+    const QString view = tr("3D view");
+    return {
+        {tr("Click"), tr("Select the cut under the mouse, or move the playhead"), chart},
+        {tr("Drag a cut"), tr("Move it (snaps to extrema of the filtered signal; Shift: no snapping)"), chart},
+        {tr("Double-click"), tr("Insert a cut"), chart},
+        {tr("Shift+drag"), tr("Select a frame range"), chart},
+        {tr("Drag the background"), tr("Pan"), chart},
+        {tr("Wheel"), tr("Zoom around the mouse"), chart},
+        {tr("Shift+Wheel"), tr("Pan"), chart},
+        {QStringLiteral("I, Ins"), tr("Insert a cut at the playhead"), chart},
+        {QStringLiteral("Del, Backspace"), tr("Delete the selected cut"), chart},
+        {QStringLiteral("Enter"), tr("Confirm the selected cut"), chart},
+        {QStringLiteral("Esc"), tr("Cancel a drag (the cut goes back), or clear the selection"), chart},
+        {QStringLiteral("+, -"), tr("Zoom in, out around the playhead"), chart},
+        {QStringLiteral("F"), tr("Show the whole take"), chart},
+        {tr("Drag"), tr("Orbit"), view},
+        {tr("Shift+drag, middle drag"), tr("Pan"), view},
+        {tr("Wheel"), tr("Zoom"), view},
+        {QStringLiteral("F"), tr("Frame the skeleton"), view},
+    };
+}
+
+} // namespace mocapcut
