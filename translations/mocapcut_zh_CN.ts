@@ -2243,6 +2243,16 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>%1 copy</source>
         <comment>file name proposed when saving a read-only project elsewhere</comment>
         <translation>%1 副本</translation>
+        <source>Locate %1</source>
+        <translation>定位 %1</translation>
+    </message>
+    <message>
+        <source>Locate Source File</source>
+        <translation>定位源文件</translation>
+    </message>
+    <message>
+        <source>%1 now uses %2.</source>
+        <translation>%1 现在使用 %2。</translation>
     </message>
 </context>
 <context>
@@ -2652,6 +2662,14 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>键盘快捷键(&amp;K)</translation>
+    </message>
+    <message>
+        <source>&amp;Locate Source File…</source>
+        <translation>定位源文件(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>Point a take whose file moved or changed to the file it should use; cuts and labels are kept</source>
+        <translation>为文件已移动或已更改的运动序列指定应使用的文件；分割点和标签保持不变</translation>
     </message>
 </context>
 <context>
