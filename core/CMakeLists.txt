@@ -4,7 +4,11 @@ file(GLOB_RECURSE MOCAPCUT_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(mocapcut_core STATIC ${MOCAPCUT_CORE_SOURCES})
 target_include_directories(mocapcut_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(mocapcut_core PUBLIC Qt6::Core Qt6::Gui Qt6::Concurrent Eigen3::Eigen PRIVATE OpenSSL::Crypto)
+# Assimp through pkg-config: the CMake package of Debian's libassimp-dev 5.2 names targets
+# (draco::draco) it does not define.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp>=5.2)
+target_link_libraries(mocapcut_core PUBLIC Qt6::Core Qt6::Gui Qt6::Concurrent Eigen3::Eigen PRIVATE OpenSSL::Crypto PkgConfig::ASSIMP)
 target_compile_definitions(mocapcut_core PUBLIC
   MOCAPCUT_VERSION="${PROJECT_VERSION}")
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/mocapcut_version.h @ONLY)

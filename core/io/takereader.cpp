@@ -1,5 +1,6 @@
 #include "takereader.h"
 
+#include "assimpreader.h"
 #include "sha256.h"
 
 #include <QCoreApplication>
@@ -23,11 +24,18 @@ bool readTake(const QString &path, Take &out, LoadError &error, const ProgressCa
             *sha256Hex = Sha256::hashFile(path); // empty if the file became unreadable: the caller reports it
         return true;
     }
+    if (AssimpReader::handlesSuffix(suffix)) {
+        if (!AssimpReader::readFile(path, out, error, {}, progress, limits))
+            return false;
+        if (sha256Hex)
+            *sha256Hex = Sha256::hashFile(path);
+        return true;
+    }
     error.file = path;
     if (suffix == QLatin1String("asf"))
         error.message = QCoreApplication::translate("TakeReader", "an .asf file holds only a skeleton; open one of its .amc motion files instead");
     else
-        error.message = QCoreApplication::translate("TakeReader", "unknown file type '%1'; MocapCut reads .bvh and .amc (with its .asf) files")
+        error.message = QCoreApplication::translate("TakeReader", "unknown file type '%1'; MocapCut reads .bvh, .amc (with its .asf), .fbx, .gltf, .glb and .dae files")
                             .arg(suffix.isEmpty() ? QFileInfo(path).fileName() : QStringLiteral(".") + suffix);
     return false;
 }

@@ -53,7 +53,8 @@ public:
 };
 
 /**
- * Picks the reader from the file extension (.bvh, .amc). With sha256Hex, also the hex
+ * Picks the reader from the file extension (.bvh, .amc; .fbx, .gltf, .glb, .dae through
+ * AssimpReader, first animation). With sha256Hex, also the hex
  * SHA-256 of the file (of the .amc for ASF/AMC), as sha256OfFile() would give it.
  */
 bool readTake(const QString &path, Take &out, LoadError &error,

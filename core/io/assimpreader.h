@@ -1,0 +1,36 @@
+#pragma once
+
+#include "model/loaderror.h"
+#include "model/take.h"
+#include "takereader.h"
+
+#include <QString>
+#include <QStringList>
+
+namespace mocapcut {
+
+/** Which of a file's animations becomes the take. */
+struct AssimpReadOptions {
+    int animationIndex = 0;
+};
+
+/**
+ * Reads FBX (binary and ASCII), glTF 2.0 (.gltf with its buffers, .glb) and
+ * Collada (.dae) skeleton animations through Assimp into a BVH-style Take
+ * (see AssimpSceneConverter for how nodes become joints). Positions come out in
+ * metres and Y-up whatever the file declares, so a take reads the same whichever
+ * of these formats or BVH it came in. Never throws.
+ */
+class AssimpReader {
+public:
+    static bool readFile(const QString &path, Take &out, LoadError &error,
+                         const AssimpReadOptions &options = {}, const ProgressCallback &progress = {},
+                         const ReadLimits &limits = {});
+    /** Names of the animations in the file (one take each), in file order. */
+    static bool animationNames(const QString &path, QStringList &names, LoadError &error,
+                               const ReadLimits &limits = {});
+    /** True for the extensions this reader handles (fbx, gltf, glb, dae), without the dot. */
+    static bool handlesSuffix(const QString &suffix);
+};
+
+} // namespace mocapcut

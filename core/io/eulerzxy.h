@@ -1,0 +1,28 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace mocapcut {
+
+/**
+ * Turns a sequence of rotation matrices into BVH "Zrotation Xrotation Yrotation"
+ * angles (intrinsic, R = Rz(a)·Rx(b)·Ry(c)) that stay continuous from one call to
+ * the next: of the two Euler triples of a rotation, the one nearer the previous
+ * frame is taken, each angle unwrapped by whole turns. Readers that sample
+ * rotations (quaternions, matrices) bake them with one tracker per joint so curves
+ * and later interpolation do not jump by 360°.
+ */
+class EulerZxyTracker {
+public:
+    /** Angles in radians (a, b, c) for r, continuous with the previous call. */
+    Eigen::Vector3d next(const Eigen::Matrix3d &r);
+
+private:
+    Eigen::Vector3d mPrevious = Eigen::Vector3d::Zero();
+    bool mHasPrevious = false;
+};
+
+/** Euler angles (a, b, c) with R = Rz(a)·Rx(b)·Ry(c), b in [-pi/2, pi/2]. */
+Eigen::Vector3d eulerZxy(const Eigen::Matrix3d &r);
+
+} // namespace mocapcut
