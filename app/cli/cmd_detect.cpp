@@ -113,7 +113,7 @@ QString toTable(const Result &r)
 }
 
 /**
- * Expands directories among the arguments into the .bvh and .amc files below them
+ * Expands directories among the arguments into the takes (.bvh .amc .fbx .gltf .glb .dae) below them
  * (recursively, sorted by path so the order is reproducible); files are kept as given.
  */
 QStringList expandInputs(const QStringList &args)
@@ -125,8 +125,10 @@ QStringList expandInputs(const QStringList &args)
             continue;
         }
         QStringList found;
-        QDirIterator it(arg, {QStringLiteral("*.bvh"), QStringLiteral("*.BVH"), QStringLiteral("*.amc"), QStringLiteral("*.AMC")},
-                        QDir::Files, QDirIterator::Subdirectories);
+        QStringList patterns;
+        for (const char *ext : {"bvh", "amc", "fbx", "gltf", "glb", "dae"})
+            patterns << QStringLiteral("*.") + QLatin1String(ext) << QStringLiteral("*.") + QString::fromLatin1(ext).toUpper();
+        QDirIterator it(arg, patterns, QDir::Files, QDirIterator::Subdirectories);
         while (it.hasNext())
             found << it.next();
         found.sort();
@@ -257,7 +259,7 @@ public:
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("FILE"),
-                                     QCoreApplication::translate("Cli", "One or more .bvh or .amc takes. A file that cannot be read is reported on stderr and skipped (exit code 2)."),
+                                     QCoreApplication::translate("Cli", "One or more takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or folders of them. A file that cannot be read is reported on stderr and skipped (exit code 2)."),
                                      QStringLiteral("FILE..."));
         addDetectionOptions(parser);
         parser.addOption(QCommandLineOption(QStringLiteral("json"),
@@ -278,7 +280,7 @@ public:
         const Detector *detector = Detector::find(params.method);
         const QStringList files = expandInputs(context.files);
         if (files.isEmpty())
-            return usageError(QCoreApplication::translate("Cli", "no .bvh or .amc takes found in %1").arg(context.files.join(QLatin1String(", "))));
+            return usageError(QCoreApplication::translate("Cli", "no takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) found in %1").arg(context.files.join(QLatin1String(", "))));
         const bool jsonLines = parser.isSet(QStringLiteral("jsonl")) || (parser.isSet(QStringLiteral("json")) && files.size() > 1);
         const bool json = jsonLines || parser.isSet(QStringLiteral("json"));
         int jobs = 1;

@@ -1,4 +1,4 @@
-// mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH plus a manifest.
+// mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH (or glTF) plus a manifest.
 #include "clicommand.h"
 #include "clitake.h"
 
@@ -43,13 +43,13 @@ public:
     QString name() const override { return QStringLiteral("export"); }
     QString summary() const override
     {
-        return QCoreApplication::translate("Cli", "Export clips as separate BVH files with a JSON and CSV manifest.");
+        return QCoreApplication::translate("Cli", "Export clips as separate BVH or glTF files with a JSON and CSV manifest.");
     }
     QString synopsis() const override { return QStringLiteral("PROJECT_OR_TAKE"); }
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("PROJECT_OR_TAKE"),
-                                     QCoreApplication::translate("Cli", "A project (.mocapcut): its clips as segmented. A take (.bvh, .amc): cut at --cuts, "
+                                     QCoreApplication::translate("Cli", "A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): cut at --cuts, "
                                                                         "or at the detector's candidates."));
         parser.addOption(QCommandLineOption(QStringLiteral("out"), QCoreApplication::translate("Cli", "Output folder (created if needed)."),
                                             QStringLiteral("DIR")));
@@ -69,6 +69,11 @@ public:
                                             QStringLiteral("T")));
         parser.addOption(QCommandLineOption(QStringLiteral("include-excluded"),
                                             QCoreApplication::translate("Cli", "Also export clips marked \"exclude from export\".")));
+        parser.addOption(QCommandLineOption(QStringLiteral("format"),
+                                            QCoreApplication::translate("Cli", "File format of the clips: bvh or glb (binary glTF 2.0). Default bvh."),
+                                            QStringLiteral("FORMAT"), QStringLiteral("bvh")));
+        parser.addOption(QCommandLineOption(QStringLiteral("one-file"),
+                                            QCoreApplication::translate("Cli", "With --format glb: one file per take, each clip a named animation in it.")));
         parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "Print the manifest as JSON instead of a table.")));
         addDetectionOptions(parser);
     }
@@ -86,6 +91,14 @@ public:
         options.includeExcluded = parser.isSet(QStringLiteral("include-excluded"));
         if (options.nameTemplate.trimmed().isEmpty())
             return usageError(QCoreApplication::translate("Cli", "--template must not be empty"));
+        const QString format = parser.value(QStringLiteral("format")).toLower();
+        if (format == QLatin1String("glb"))
+            options.format = ExportFormat::Glb;
+        else if (format != QLatin1String("bvh"))
+            return usageError(QCoreApplication::translate("Cli", "--format must be bvh or glb, not '%1'").arg(parser.value(QStringLiteral("format"))));
+        options.oneFilePerTake = parser.isSet(QStringLiteral("one-file"));
+        if (options.oneFilePerTake && options.format != ExportFormat::Glb)
+            return usageError(QCoreApplication::translate("Cli", "--one-file needs --format glb"));
         std::vector<int> cutFrames;
         if (parser.isSet(QStringLiteral("cuts")) && !parseFrames(parser.value(QStringLiteral("cuts")), cutFrames))
             return usageError(QCoreApplication::translate("Cli", "--cuts must be frame numbers separated by commas, not '%1'")

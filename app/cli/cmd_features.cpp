@@ -23,7 +23,7 @@ public:
     QString synopsis() const override { return QStringLiteral("FILE"); }
     void addOptions(QCommandLineParser &parser) const override
     {
-        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A .bvh or .amc take."));
+        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A take: .bvh, .amc, .fbx, .gltf, .glb or .dae."));
         parser.addOption(QCommandLineOption(QStringLiteral("csv"),
                                             QCoreApplication::translate("Cli", "Comma-separated values with a header line (the default and only format).")));
         addDetectionOptions(parser);

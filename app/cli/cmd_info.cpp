@@ -60,7 +60,7 @@ public:
     QString synopsis() const override { return QStringLiteral("FILE"); }
     void addOptions(QCommandLineParser &parser) const override
     {
-        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A .bvh or .amc take (the .asf is found beside the .amc)."));
+        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A take: .bvh, .amc (the .asf is found beside it), .fbx, .gltf, .glb or .dae."));
     }
     int run(const QCommandLineParser &, const CliContext &context) const override
     {

@@ -58,7 +58,7 @@ int main(int argc, char *argv[])
                                          QCoreApplication::translate("main", "file"));
     parser.addOption(groundTruthOption);
     parser.addPositionalArgument(QStringLiteral("files"),
-                                 QCoreApplication::translate("main", "Takes (.bvh, .amc) or a project (.mocapcut) to open."),
+                                 QCoreApplication::translate("main", "Takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or a project (.mocapcut) to open."),
                                  QStringLiteral("[files...]"));
     parser.process(app);
 

@@ -388,6 +388,10 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
         return false;
     }
     const int frames = static_cast<int>(std::llround(spanFrames)) + 1;
+    // Regular keys whose interval is a little off the snapped rate (a BVH's "0.008333") are
+    // still sampled exactly at the keys: spread the frames over the keyed span.
+    if (!conversion.ticksAreFrames && frames > 1)
+        step = (last - first) / (frames - 1);
 
     // Sample every frame.
     std::vector<AssimpKeySampler> samplers;

@@ -1,9 +1,11 @@
 #include "clipexporter.h"
 
 #include "bvhwriter.h"
+#include "gltfwriter.h"
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QHash>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -43,6 +45,11 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
         return result;
     }
     QSet<QString> used;
+    const bool glb = options.format == ExportFormat::Glb;
+    const QString suffix = glb ? QStringLiteral("glb") : QStringLiteral("bvh");
+    // One file per take: the clips of each take gathered into one list of animations.
+    QHash<const Take *, QList<GltfClip>> takeClips;
+    QHash<const Take *, QString> takeFiles;
     for (const Job &job : jobs) {
         if (job.take->motion.frameCount() == 0 || job.take->skeleton.jointCount() == 0) {
             result.error = QCoreApplication::translate("ClipExporter", "The take %1 has no motion loaded (is its source missing?).").arg(job.takeName);
@@ -53,14 +60,35 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
                                .arg(job.first).arg(job.last).arg(job.takeName).arg(job.take->motion.frameCount() - 1);
             return result;
         }
-        QString name = ClipExporter::fileName(options.nameTemplate, job.takeName, job.clipIndex, job.label, job.first, job.last);
-        const QString stem = name.chopped(4);
-        for (int n = 2; used.contains(name.toLower()); ++n)
-            name = QStringLiteral("%1_%2.bvh").arg(stem).arg(n);
-        used.insert(name.toLower());
+        const bool shared = glb && options.oneFilePerTake;
+        QString name = shared ? takeFiles.value(job.take) : QString();
+        if (name.isEmpty()) {
+            name = shared ? ClipExporter::fileName(QStringLiteral("{take}"), job.takeName, 1, QString(), 0, 0, suffix)
+                          : ClipExporter::fileName(options.nameTemplate, job.takeName, job.clipIndex, job.label, job.first, job.last, suffix);
+            const QString stem = name.chopped(suffix.size() + 1);
+            for (int n = 2; used.contains(name.toLower()); ++n)
+                name = QStringLiteral("%1_%2.%3").arg(stem).arg(n).arg(suffix);
+            used.insert(name.toLower());
+            if (shared)
+                takeFiles.insert(job.take, name);
+        }
         QString why;
         const QString path = dir.absoluteFilePath(name);
-        if (!BvhWriter::writeFile(path, job.take->skeleton, job.take->motion, job.first, job.last, &why)) {
+        QString animation;
+        bool written = true;
+        if (glb) {
+            QList<GltfClip> &clips = takeClips[job.take];
+            if (!shared)
+                clips.clear();
+            clips.append(GltfClip{job.label.trimmed().isEmpty() ? QStringLiteral("clip %1").arg(job.clipIndex) : job.label.trimmed(),
+                                  job.first, job.last});
+            animation = GltfWriter::animationNames(clips).last(); // the manifest says what the file calls it
+            if (!shared)
+                written = GltfWriter::writeFile(path, job.take->skeleton, job.take->motion, clips, &why);
+        } else {
+            written = BvhWriter::writeFile(path, job.take->skeleton, job.take->motion, job.first, job.last, &why);
+        }
+        if (!written) {
             result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
             return result;
         }
@@ -73,10 +101,21 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
         c.frames = job.last - job.first + 1;
         c.seconds = c.frames * job.take->motion.frameTime();
         c.file = name;
+        c.animation = animation;
         result.clips.append(c);
     }
+    if (glb && options.oneFilePerTake) {
+        for (auto it = takeFiles.cbegin(); it != takeFiles.cend(); ++it) {
+            QString why;
+            const QString path = dir.absoluteFilePath(it.value());
+            if (!GltfWriter::writeFile(path, it.key()->skeleton, it.key()->motion, takeClips.value(it.key()), &why)) {
+                result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
+                return result;
+            }
+        }
+    }
     if (options.writeManifest)
-        ClipExporter::writeManifest(result.clips, outDir, result);
+        ClipExporter::writeManifest(result.clips, outDir, result, options.format);
     return result;
 }
 
@@ -104,7 +143,7 @@ QString ClipExporter::sanitize(const QString &name)
 }
 
 QString ClipExporter::fileName(const QString &nameTemplate, const QString &takeName, int clipIndex, const QString &label,
-                               int start, int end)
+                               int start, int end, const QString &suffix)
 {
     static const QRegularExpression placeholder(QStringLiteral("\\{(take|index|label|start|end|frames)(?::(\\d{1,2}))?\\}"));
     QString out;
@@ -140,10 +179,11 @@ QString ClipExporter::fileName(const QString &nameTemplate, const QString &takeN
         out.remove(0, 1);
     if (out.isEmpty())
         out = QStringLiteral("clip_%1").arg(clipIndex, 2, 10, QLatin1Char('0'));
-    return out.left(200) + QStringLiteral(".bvh");
+    return out.left(200) + QLatin1Char('.') + suffix;
 }
 
-bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result)
+bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result,
+                                 ExportFormat format)
 {
     const QDir dir(outDir);
     QJsonArray array;
@@ -158,6 +198,8 @@ bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString
         o.insert(QStringLiteral("frames"), c.frames);
         o.insert(QStringLiteral("seconds"), c.seconds);
         o.insert(QStringLiteral("file"), c.file);
+        if (!c.animation.isEmpty())
+            o.insert(QStringLiteral("animation"), c.animation);
         array.append(o);
         csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8\n")
                    .arg(csvField(c.take)).arg(c.clipIndex).arg(csvField(c.label)).arg(c.start).arg(c.end).arg(c.frames)
@@ -165,6 +207,7 @@ bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString
     }
     QJsonObject root;
     root.insert(QStringLiteral("generator"), QStringLiteral("MocapCut " MOCAPCUT_VERSION));
+    root.insert(QStringLiteral("format"), format == ExportFormat::Glb ? QStringLiteral("glb") : QStringLiteral("bvh"));
     root.insert(QStringLiteral("clips"), array);
     const QList<QPair<QString, QByteArray>> files{
         {dir.absoluteFilePath(QStringLiteral("manifest.json")), QJsonDocument(root).toJson(QJsonDocument::Indented)},

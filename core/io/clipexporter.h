@@ -9,6 +9,9 @@
 
 namespace mocapcut {
 
+/** The file format of exported clips. */
+enum class ExportFormat { Bvh, Glb };
+
 /** How clips are written. */
 struct ExportOptions {
     /**
@@ -20,6 +23,12 @@ struct ExportOptions {
     QString nameTemplate = QStringLiteral("{take}_{index:02}_{label}");
     bool includeExcluded = false;   ///< also write clips flagged "exclude from export"
     bool writeManifest = true;      ///< manifest.json and manifest.csv in the output folder
+    ExportFormat format = ExportFormat::Bvh;
+    /**
+     * glTF only: one .glb per take ("{take}.glb") holding every clip as its own animation
+     * named after its label, the layout engines list as a take's animations.
+     */
+    bool oneFilePerTake = false;
 };
 
 /** One written clip, as listed in the manifest. */
@@ -32,6 +41,7 @@ struct ExportedClip {
     int frames = 0;
     double seconds = 0.0;
     QString file;           ///< file name inside the output folder
+    QString animation;      ///< glTF: the name of the clip's animation in file
 };
 
 struct ExportResult {
@@ -52,8 +62,10 @@ struct ExportSource {
 
 /**
  * Writes clips as separate BVH files through BvhWriter (same hierarchy, the
- * clip's frames, right Frames:/Frame Time:) plus a manifest in JSON and CSV
- * (take, clip index, label, start, end, frames, seconds, file).
+ * clip's frames, right Frames:/Frame Time:) or as glTF through GltfWriter (a
+ * .glb per clip, or per take with a named animation per clip), plus a manifest
+ * in JSON and CSV (take, clip index, label, start, end, frames, seconds, file;
+ * the JSON also names the format and, for glTF, each clip's animation).
  */
 class ClipExporter {
 public:
@@ -67,13 +79,14 @@ public:
     static ExportResult exportRange(const Take &take, const QString &takeName, int first, int last, const QString &label,
                                     const QString &outDir, const ExportOptions &options = {});
 
-    /** The file name (with ".bvh") for a clip; see ExportOptions::nameTemplate. */
+    /** The file name (with ".bvh" or the given suffix) for a clip; see ExportOptions::nameTemplate. */
     static QString fileName(const QString &nameTemplate, const QString &takeName, int clipIndex, const QString &label,
-                            int start, int end);
+                            int start, int end, const QString &suffix = QStringLiteral("bvh"));
     /** Replaces characters that are unsafe in file names on any platform. */
     static QString sanitize(const QString &name);
     /** Writes manifest.json and manifest.csv for clips into outDir. */
-    static bool writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result);
+    static bool writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result,
+                              ExportFormat format = ExportFormat::Bvh);
 };
 
 } // namespace mocapcut

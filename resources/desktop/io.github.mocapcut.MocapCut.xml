@@ -25,6 +25,20 @@
     <sub-class-of type="text/plain"/>
     <glob pattern="*.amc"/>
   </mime-type>
+  <mime-type type="application/x-fbx">
+    <comment>Autodesk FBX 3D scene</comment>
+    <comment xml:lang="zh_CN">Autodesk FBX 三维场景</comment>
+    <glob pattern="*.fbx"/>
+    <magic priority="50">
+      <match type="string" offset="0" value="Kaydara FBX Binary"/>
+    </magic>
+  </mime-type>
+  <mime-type type="model/vnd.collada+xml">
+    <comment>Collada 3D scene</comment>
+    <comment xml:lang="zh_CN">Collada 三维场景</comment>
+    <sub-class-of type="application/xml"/>
+    <glob pattern="*.dae"/>
+  </mime-type>
   <mime-type type="application/x-asf">
     <comment>Acclaim skeleton file (ASF)</comment>
     <comment xml:lang="zh_CN">Acclaim 骨架文件 (ASF)</comment>

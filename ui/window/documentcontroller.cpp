@@ -5,6 +5,7 @@
 #include "document/project.h"
 #include "document/projectexport.h"
 #include "document/projectio.h"
+#include "io/assimpreader.h"
 #include "io/clipexporter.h"
 #include "io/projectformat.h"
 #include "io/projectwriter.h"
@@ -51,13 +52,14 @@ QString DocumentController::projectFilter()
 
 QString DocumentController::takeFilter()
 {
-    return tr("Motion capture takes (*.bvh *.amc);;BVH files (*.bvh);;CMU ASF/AMC (*.amc)");
+    return tr("Motion capture takes (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH files (*.bvh);;CMU ASF/AMC (*.amc);;"
+              "FBX files (*.fbx);;glTF 2.0 files (*.gltf *.glb);;Collada files (*.dae)");
 }
 
 bool DocumentController::isTakePath(const QString &path)
 {
     const QString s = QFileInfo(path).suffix().toLower();
-    return s == QLatin1String("bvh") || s == QLatin1String("amc");
+    return s == QLatin1String("bvh") || s == QLatin1String("amc") || AssimpReader::handlesSuffix(s);
 }
 
 bool DocumentController::isProjectPath(const QString &path)

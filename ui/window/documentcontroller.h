@@ -39,7 +39,7 @@ public:
     QStringList recentFiles() const;
     static QString projectFilter();
     static QString takeFilter();
-    /** True for .bvh / .amc paths. */
+    /** True for the paths readTake() opens: .bvh, .amc, .fbx, .gltf, .glb, .dae. */
     static bool isTakePath(const QString &path);
     static bool isProjectPath(const QString &path);
 
