@@ -47,6 +47,16 @@
     </message>
 </context>
 <context>
+    <name>AssimpReader</name>
+    <message numerus="yes">
+        <source>%n joint(s) have no keys in the animation and keep their rest pose: %1</source>
+        <translation>
+            <numerusform>%n joint has no keys in the animation and keeps its rest pose: %1</numerusform>
+            <numerusform>%n joints have no keys in the animation and keep their rest pose: %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>BoneMap</name>
     <message numerus="yes">
         <source>Could not find %n feature bone(s) from the joint names: %1. Map them by hand: for each bone choose the joint nearer the root and the joint farther from it.

@@ -289,6 +289,75 @@
     </message>
 </context>
 <context>
+    <name>AssimpReader</name>
+    <message>
+        <source>%1 does not exist or is not a file</source>
+        <translation>%1 不存在或不是文件</translation>
+    </message>
+    <message>
+        <source>%1 is larger than %2 bytes</source>
+        <translation>%1 大于 %2 字节</translation>
+    </message>
+    <message>
+        <source>%1 is empty</source>
+        <translation>%1 是空文件</translation>
+    </message>
+    <message>
+        <source>%1 could not be read: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>unknown error</source>
+        <translation>未知错误</translation>
+    </message>
+    <message>
+        <source>%1 holds %2 animations; this take is number %3, &apos;%4&apos;</source>
+        <translation>%1 包含 %2 个动画；此运动序列是第 %3 个“%4”</translation>
+    </message>
+    <message>
+        <source>no animation in %1</source>
+        <translation>%1 中没有动画</translation>
+    </message>
+    <message>
+        <source>%1 has no animation number %2 (it holds %3)</source>
+        <translation>%1 中没有第 %2 个动画（共有 %3 个）</translation>
+    </message>
+    <message>
+        <source>the node hierarchy of %1 is deeper than %2 levels or has more than %3 nodes</source>
+        <translation>%1 的节点层级超过 %2 层或节点多于 %3 个</translation>
+    </message>
+    <message>
+        <source>the animation in %1 has keys that are not numbers or go back in time</source>
+        <translation>%1 中的动画有非数值的关键帧或时间倒退的关键帧</translation>
+    </message>
+    <message>
+        <source>no animation in %1: its animation &apos;%2&apos; moves none of its nodes</source>
+        <translation>%1 中没有动画：其动画“%2”没有移动任何节点</translation>
+    </message>
+    <message>
+        <source>the skeleton of %1 has more than %2 joints</source>
+        <translation>%1 的骨架多于 %2 个关节</translation>
+    </message>
+    <message>
+        <source>the animation in %1 has an unusable frame rate (%2 frames per second)</source>
+        <translation>%1 中的动画帧率无法使用（每秒 %2 帧）</translation>
+    </message>
+    <message>
+        <source>the animation in %1 is too long (%2 s at %3 frames per second)</source>
+        <translation>%1 中的动画过长（%2 秒，每秒 %3 帧）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n joint(s) have no keys in the animation and keep their rest pose: %1</source>
+        <translation>
+            <numerusform>%n 个关节在动画中没有关键帧，保持其静止姿态：%1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>non-uniform node scale in %1 is read as its average</source>
+        <translation>%1 中不均匀的节点缩放按其平均值读取</translation>
+    </message>
+</context>
+<context>
     <name>BoneMap</name>
     <message>
         <source>left upper arm</source>
@@ -754,10 +823,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>检测候选分割点（输出易读的表格，或用 --json / --jsonl 输出 JSON）。</translation>
     </message>
     <message>
-        <source>One or more .bvh or .amc takes. A file that cannot be read is reported on stderr and skipped (exit code 2).</source>
-        <translation>一个或多个 .bvh 或 .amc 运动序列。无法读取的文件会在 stderr 上报告并跳过（退出码 2）。</translation>
-    </message>
-    <message>
         <source>Print JSON: one indented object for one file, one object per line for several.</source>
         <translation>输出 JSON：单个文件输出一个缩进的对象，多个文件时每行一个对象。</translation>
     </message>
@@ -774,10 +839,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>以 CSV 格式输出逐帧特征：帧号、8 个骨骼夹角、Q 和滤波后的 Q（单位：度）。</translation>
     </message>
     <message>
-        <source>A .bvh or .amc take.</source>
-        <translation>一个 .bvh 或 .amc 运动序列。</translation>
-    </message>
-    <message>
         <source>Comma-separated values with a header line (the default and only format).</source>
         <translation>带表头行的逗号分隔值（默认且唯一的格式）。</translation>
     </message>
@@ -792,10 +853,6 @@ Try &apos;%1 --help&apos; for more information.
     <message>
         <source>Print a take&apos;s joints, frames, frame time, channels, warnings and bone map as JSON.</source>
         <translation>以 JSON 格式输出运动序列的关节、帧数、帧时长、通道、警告和骨骼映射。</translation>
-    </message>
-    <message>
-        <source>A .bvh or .amc take (the .asf is found beside the .amc).</source>
-        <translation>一个 .bvh 或 .amc 运动序列（.asf 文件应与 .amc 位于同一文件夹）。</translation>
     </message>
     <message>
         <source>info needs exactly one FILE</source>
@@ -966,14 +1023,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>--drag-tol 必须是以秒为单位的数字，而不是“%1”</translation>
     </message>
     <message>
-        <source>Export clips as separate BVH files with a JSON and CSV manifest.</source>
-        <translation>将运动片段导出为单独的 BVH 文件，并附带 JSON 和 CSV 清单。</translation>
-    </message>
-    <message>
-        <source>A project (.mocapcut): its clips as segmented. A take (.bvh, .amc): cut at --cuts, or at the detector&apos;s candidates.</source>
-        <translation>项目（.mocapcut）：按已分割的运动片段导出。运动序列（.bvh、.amc）：在 --cuts 指定的帧处分割，或在检测到的候选分割点处分割。</translation>
-    </message>
-    <message>
         <source>Output folder (created if needed).</source>
         <translation>输出文件夹（不存在时会自动创建）。</translation>
     </message>
@@ -1140,10 +1189,6 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <translation>并行处理 N 个运动序列（0 = 每个核心一个），每个运动序列在 stderr 上输出一行进度；结果按输入顺序排列。</translation>
     </message>
     <message>
-        <source>no .bvh or .amc takes found in %1</source>
-        <translation>在 %1 中找不到 .bvh 或 .amc 运动序列</translation>
-    </message>
-    <message>
         <source>--jobs must be a whole number from 0 to 256, not &apos;%1&apos;</source>
         <translation>--jobs 必须是 0 到 256 之间的整数，而不是“%1”</translation>
     </message>
@@ -1298,6 +1343,46 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>--settings-grid is for the change-point detector (--method changepoint or all)</source>
         <translation>--settings-grid 仅用于变点检测器（--method changepoint 或 all）</translation>
+    </message>
+    <message>
+        <source>One or more takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or folders of them. A file that cannot be read is reported on stderr and skipped (exit code 2).</source>
+        <translation>一个或多个运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）或包含它们的文件夹。无法读取的文件会在 stderr 上报告并跳过（退出码 2）。</translation>
+    </message>
+    <message>
+        <source>no takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) found in %1</source>
+        <translation>在 %1 中没有找到运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）</translation>
+    </message>
+    <message>
+        <source>Export clips as separate BVH or glTF files with a JSON and CSV manifest.</source>
+        <translation>将运动片段导出为单独的 BVH 或 glTF 文件，并附带 JSON 和 CSV 清单。</translation>
+    </message>
+    <message>
+        <source>A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): cut at --cuts, or at the detector&apos;s candidates.</source>
+        <translation>项目（.mocapcut）：按已有分割导出其运动片段。运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）：在 --cuts 处分割，或在检测器的候选点处分割。</translation>
+    </message>
+    <message>
+        <source>File format of the clips: bvh or glb (binary glTF 2.0). Default bvh.</source>
+        <translation>运动片段的文件格式：bvh 或 glb（二进制 glTF 2.0）。默认为 bvh。</translation>
+    </message>
+    <message>
+        <source>With --format glb: one file per take, each clip a named animation in it.</source>
+        <translation>配合 --format glb 使用：每个运动序列一个文件，每个运动片段是其中一个命名的动画。</translation>
+    </message>
+    <message>
+        <source>--format must be bvh or glb, not &apos;%1&apos;</source>
+        <translation>--format 必须是 bvh 或 glb，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--one-file needs --format glb</source>
+        <translation>--one-file 需要配合 --format glb 使用</translation>
+    </message>
+    <message>
+        <source>A take: .bvh, .amc, .fbx, .gltf, .glb or .dae.</source>
+        <translation>一个运动序列：.bvh、.amc、.fbx、.gltf、.glb 或 .dae。</translation>
+    </message>
+    <message>
+        <source>A take: .bvh, .amc (the .asf is found beside it), .fbx, .gltf, .glb or .dae.</source>
+        <translation>一个运动序列：.bvh、.amc（.asf 文件应位于同一文件夹）、.fbx、.gltf、.glb 或 .dae。</translation>
     </message>
 </context>
 <context>
@@ -1570,6 +1655,13 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     </message>
 </context>
 <context>
+    <name>GltfWriter</name>
+    <message>
+        <source>frames %1 to %2 are outside the take (0 to %3)</source>
+        <translation>第 %1 到 %2 帧超出了运动序列的范围（0 到 %3）</translation>
+    </message>
+</context>
+<context>
     <name>ProjectFormat</name>
     <message>
         <source>version 1 file without a “take” object</source>
@@ -1806,8 +1898,8 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <translation>.asf 文件只包含骨架；请改为打开与之对应的某个 .amc 运动文件</translation>
     </message>
     <message>
-        <source>unknown file type &apos;%1&apos;; MocapCut reads .bvh and .amc (with its .asf) files</source>
-        <translation>未知的文件类型“%1”；MocapCut 可以读取 .bvh 和 .amc（及其 .asf）文件</translation>
+        <source>unknown file type &apos;%1&apos;; MocapCut reads .bvh, .amc (with its .asf), .fbx, .gltf, .glb and .dae files</source>
+        <translation>未知的文件类型“%1”；MocapCut 可以读取 .bvh、.amc（及其 .asf）、.fbx、.gltf、.glb 和 .dae 文件</translation>
     </message>
 </context>
 <context>
@@ -1825,16 +1917,16 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <translation>语言</translation>
     </message>
     <message>
-        <source>Takes (.bvh, .amc) or a project (.mocapcut) to open.</source>
-        <translation>要打开的运动序列（.bvh、.amc）或项目（.mocapcut）。</translation>
-    </message>
-    <message>
         <source>Ground-truth JSON of the take opened first (true cuts and scores).</source>
         <translation>首个打开的运动序列的真值标注 JSON（真值分割点和评分）。</translation>
     </message>
     <message>
         <source>file</source>
         <translation>文件</translation>
+    </message>
+    <message>
+        <source>Takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or a project (.mocapcut) to open.</source>
+        <translation>要打开的运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）或项目（.mocapcut）。</translation>
     </message>
 </context>
 <context>
@@ -1974,10 +2066,6 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
         <translation>MocapCut 项目 (*.%1)</translation>
     </message>
     <message>
-        <source>Motion capture takes (*.bvh *.amc);;BVH files (*.bvh);;CMU ASF/AMC (*.amc)</source>
-        <translation>动作捕捉数据 (*.bvh *.amc);;BVH 文件 (*.bvh);;CMU ASF/AMC (*.amc)</translation>
-    </message>
-    <message>
         <source>Unsaved Changes</source>
         <translation>未保存的更改</translation>
     </message>
@@ -2096,6 +2184,10 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>Exported clip %1 to %2</source>
         <translation>已将运动片段 %1 导出到 %2</translation>
+    </message>
+    <message>
+        <source>Motion capture takes (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH files (*.bvh);;CMU ASF/AMC (*.amc);;FBX files (*.fbx);;glTF 2.0 files (*.gltf *.glb);;Collada files (*.dae)</source>
+        <translation>动作捕捉数据 (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH 文件 (*.bvh);;CMU ASF/AMC (*.amc);;FBX 文件 (*.fbx);;glTF 2.0 文件 (*.gltf *.glb);;Collada 文件 (*.dae)</translation>
     </message>
 </context>
 <context>

@@ -22,8 +22,6 @@ namespace mocapcut {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("AssimpReader", text); }
-
 /** Forwards Assimp's progress (0..1) to MocapCut's callback, which may cancel. */
 class ProgressForwarder : public Assimp::ProgressHandler {
 public:
@@ -91,15 +89,15 @@ std::unique_ptr<aiScene> importScene(Assimp::Importer &importer, const QString &
     const QFileInfo info(path);
     const QString fileName = info.fileName();
     if (!info.exists() || !info.isFile()) {
-        error.message = tr("%1 does not exist or is not a file").arg(fileName);
+        error.message = QCoreApplication::translate("AssimpReader", "%1 does not exist or is not a file").arg(fileName);
         return nullptr;
     }
     if (info.size() > limits.maxFileBytes) {
-        error.message = tr("%1 is larger than %2 bytes").arg(fileName).arg(limits.maxFileBytes);
+        error.message = QCoreApplication::translate("AssimpReader", "%1 is larger than %2 bytes").arg(fileName).arg(limits.maxFileBytes);
         return nullptr;
     }
     if (info.size() == 0) {
-        error.message = tr("%1 is empty").arg(fileName);
+        error.message = QCoreApplication::translate("AssimpReader", "%1 is empty").arg(fileName);
         return nullptr;
     }
     // One node per FBX model instead of Assimp's extra pivot nodes, and nothing the take does not use.
@@ -140,7 +138,7 @@ std::unique_ptr<aiScene> importScene(Assimp::Importer &importer, const QString &
         return nullptr;
     }
     if (!scene)
-        error.message = tr("%1 could not be read: %2").arg(fileName, why.isEmpty() ? tr("unknown error") : why);
+        error.message = QCoreApplication::translate("AssimpReader", "%1 could not be read: %2").arg(fileName, why.isEmpty() ? QCoreApplication::translate("AssimpReader", "unknown error") : why);
     return scene;
 }
 
@@ -179,7 +177,7 @@ bool AssimpReader::readFile(const QString &path, Take &out, LoadError &error, co
         return false;
     if (scene->mNumAnimations > 1) {
         const aiAnimation *a = scene->mAnimations[options.animationIndex];
-        take.warnings.prepend(tr("%1 holds %2 animations; this take is number %3, '%4'")
+        take.warnings.prepend(QCoreApplication::translate("AssimpReader", "%1 holds %2 animations; this take is number %3, '%4'")
                                   .arg(QFileInfo(path).fileName())
                                   .arg(scene->mNumAnimations)
                                   .arg(options.animationIndex + 1)

@@ -21,8 +21,6 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 /** Scenes are walked before anything is bounded by the skeleton; a real one has a few thousand nodes. */
 constexpr int kMaxSceneNodes = 1'000'000;
 
-QString tr(const char *text) { return QCoreApplication::translate("AssimpReader", text); }
-
 /** A scene node in pre-order, so parents come first and a subtree is [index, end). */
 struct SceneNode {
     const aiNode *node = nullptr;
@@ -152,12 +150,12 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
     error.file = path;
     const QString fileName = QFileInfo(path).fileName();
     if (scene.mNumAnimations == 0 || !scene.mAnimations || !scene.mRootNode) {
-        error.message = tr("no animation in %1").arg(fileName);
+        error.message = QCoreApplication::translate("AssimpReader", "no animation in %1").arg(fileName);
         return false;
     }
     if (conversion.animationIndex < 0 || conversion.animationIndex >= static_cast<int>(scene.mNumAnimations)
         || !scene.mAnimations[conversion.animationIndex]) {
-        error.message = tr("%1 has no animation number %2 (it holds %3)")
+        error.message = QCoreApplication::translate("AssimpReader", "%1 has no animation number %2 (it holds %3)")
                             .arg(fileName).arg(conversion.animationIndex + 1).arg(scene.mNumAnimations);
         return false;
     }
@@ -165,7 +163,7 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
 
     std::vector<SceneNode> nodes;
     if (!flattenScene(scene.mRootNode, limits.maxDepth, nodes)) {
-        error.message = tr("the node hierarchy of %1 is deeper than %2 levels or has more than %3 nodes")
+        error.message = QCoreApplication::translate("AssimpReader", "the node hierarchy of %1 is deeper than %2 levels or has more than %3 nodes")
                             .arg(fileName).arg(limits.maxDepth).arg(kMaxSceneNodes);
         return false;
     }
@@ -192,14 +190,14 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
         }
     }
     if (badKeys) {
-        error.message = tr("the animation in %1 has keys that are not numbers or go back in time").arg(fileName);
+        error.message = QCoreApplication::translate("AssimpReader", "the animation in %1 has keys that are not numbers or go back in time").arg(fileName);
         return false;
     }
     int animated = 0;
     for (const SceneNode &n : nodes)
         animated += n.wanted ? 1 : 0;
     if (animated == 0) {
-        error.message = tr("no animation in %1: its animation '%2' moves none of its nodes")
+        error.message = QCoreApplication::translate("AssimpReader", "no animation in %1: its animation '%2' moves none of its nodes")
                             .arg(fileName, QString::fromUtf8(animation.mName.C_Str()));
         return false;
     }
@@ -292,7 +290,7 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
         if (!n.hasWanted && !endSite)
             continue;
         if (static_cast<int>(joints.size()) >= limits.maxJoints) {
-            error.message = tr("the skeleton of %1 has more than %2 joints").arg(fileName).arg(limits.maxJoints);
+            error.message = QCoreApplication::translate("AssimpReader", "the skeleton of %1 has more than %2 joints").arg(fileName).arg(limits.maxJoints);
             return false;
         }
         Joint joint;
@@ -377,13 +375,13 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
         step = ticksPerSecond / fps;
     }
     if (!(fps >= 1.0 && fps <= 10000.0) || !(step > 0)) {
-        error.message = tr("the animation in %1 has an unusable frame rate (%2 frames per second)").arg(fileName).arg(fps);
+        error.message = QCoreApplication::translate("AssimpReader", "the animation in %1 has an unusable frame rate (%2 frames per second)").arg(fileName).arg(fps);
         return false;
     }
     const double spanFrames = anyKey ? (last - first) / step : 0.0;
     const qint64 channels = std::max(column, 1);
     if (!(spanFrames >= 0) || spanFrames + 1 > double(limits.maxFrames) || (spanFrames + 1) * double(channels) > double(limits.maxValues)) {
-        error.message = tr("the animation in %1 is too long (%2 s at %3 frames per second)")
+        error.message = QCoreApplication::translate("AssimpReader", "the animation in %1 is too long (%2 s at %3 frames per second)")
                             .arg(fileName).arg((last - first) / ticksPerSecond).arg(fps);
         return false;
     }
@@ -426,12 +424,14 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
     take.sourcePath = QFileInfo(path).absoluteFilePath();
     take.formatName = conversion.formatName;
     take.upAxis = UpAxis::Y;
-    if (!restPoseJoints.isEmpty())
-        take.warnings << QCoreApplication::translate("AssimpReader", "%n joint(s) have no keys in the animation and keep their rest pose: %1", nullptr,
-                                                     static_cast<int>(restPoseJoints.size()))
-                             .arg(restPoseJoints.mid(0, 12).join(QLatin1String(", ")));
+    if (!restPoseJoints.isEmpty()) {
+        const int count = static_cast<int>(restPoseJoints.size());
+        const QString names = restPoseJoints.mid(0, 12).join(QLatin1String(", "));
+        take.warnings << QCoreApplication::translate("AssimpReader", "%n joint(s) have no keys in the animation and keep their rest pose: %1",
+                                                     nullptr, count).arg(names);
+    }
     if (nonUniformScale)
-        take.warnings << tr("non-uniform node scale in %1 is read as its average").arg(fileName);
+        take.warnings << QCoreApplication::translate("AssimpReader", "non-uniform node scale in %1 is read as its average").arg(fileName);
     out = std::move(take);
     return true;
 }

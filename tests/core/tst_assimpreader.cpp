@@ -5,6 +5,7 @@
 #include "analysis/featureextractor.h"
 #include "analysis/forwardkinematics.h"
 #include "io/assimpreader.h"
+#include "i18n/translationmanager.h"
 #include "io/takereader.h"
 
 #include <QDir>
@@ -202,6 +203,19 @@ private slots:
         QVERIFY(!readTake(kFormats + QStringLiteral("no_animation.gltf"), take, error));
         QCOMPARE(error.message, QStringLiteral("no animation in no_animation.gltf"));
         QVERIFY(error.toString().contains(QStringLiteral("no_animation.gltf")));
+    }
+
+    void messagesInChinese()
+    {
+        TranslationManager tm;
+        QVERIFY(tm.setLanguage(QStringLiteral("zh_CN")));
+        Take take;
+        LoadError error;
+        QVERIFY(!readTake(kFormats + QStringLiteral("no_animation.gltf"), take, error));
+        QCOMPARE(error.message, QStringLiteral("no_animation.gltf 中没有动画"));
+        QVERIFY(readTake(kFormats + QStringLiteral("partial_keys.gltf"), take, error));
+        QVERIFY2(take.warnings.value(0).startsWith(QStringLiteral("1 个关节在动画中没有关键帧")), qPrintable(take.warnings.value(0)));
+        QVERIFY(tm.setLanguage(QStringLiteral("en")));
     }
 
     void animationPicker()
