@@ -196,6 +196,22 @@ private slots:
         QVERIFY(std::abs(take.motion.value(2, 0) - 0.2f) < 1e-5f);
     }
 
+    void colladaUnitsAndUpAxis()
+    {
+        // Centimetres and Z up in the file; metres and Y up in the take.
+        Take take;
+        LoadError error;
+        QVERIFY2(readTake(kFormats + QStringLiteral("z_up_cm.dae"), take, error), qPrintable(error.toString()));
+        QCOMPARE(take.formatName, QStringLiteral("Collada"));
+        QCOMPARE(take.motion.frameCount(), 3);
+        QVERIFY(std::abs(take.motion.fps() - 30.0) < 1e-9);
+        const QHash<QString, Eigen::Vector3d> p = positions(take, 2);
+        const double a = 20.0 * M_PI / 180.0; // two frames of 10 degrees about the up axis
+        QVERIFY((p.value(QStringLiteral("Hips")) - Eigen::Vector3d(0.2, 1.0, 0.0)).norm() < 1e-6);
+        QVERIFY((p.value(QStringLiteral("Spine")) - Eigen::Vector3d(0.2 + 0.1 * std::cos(a), 1.2, -0.1 * std::sin(a))).norm() < 1e-6);
+        QVERIFY((p.value(QStringLiteral("Head")) - p.value(QStringLiteral("Spine")) - Eigen::Vector3d(0, 0.3, 0)).norm() < 1e-6);
+    }
+
     void noAnimation()
     {
         Take take;
