@@ -356,6 +356,10 @@
         <source>non-uniform node scale in %1 is read as its average</source>
         <translation>%1 中不均匀的节点缩放按其平均值读取</translation>
     </message>
+    <message>
+        <source>%1 declares %2 frames per second but has keys at %3 per second; the take follows the keys</source>
+        <translation>%1 声明每秒 %2 帧，但关键帧为每秒 %3 个；运动序列按关键帧读取</translation>
+    </message>
 </context>
 <context>
     <name>BoneMap</name>

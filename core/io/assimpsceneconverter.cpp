@@ -366,9 +366,18 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
     const double ticksPerSecond = animation.mTicksPerSecond > 0 && std::isfinite(animation.mTicksPerSecond)
         ? animation.mTicksPerSecond : 25.0; // Assimp's own default when a file does not say
     double fps = 0, step = 0;
+    bool denserThanTimeMode = false;
     if (conversion.ticksAreFrames) {
         fps = snapFrameRate(ticksPerSecond);
         step = 1.0;
+        // Keys baked more often than the declared time mode (120 Hz keys in a 24 fps file)
+        // would be skipped by sampling once per frame: follow the keys then.
+        const double interval = smallestKeyInterval(sources);
+        if (interval > 0 && interval < 0.95) {
+            fps = snapFrameRate(ticksPerSecond / interval);
+            step = ticksPerSecond / fps;
+            denserThanTimeMode = true;
+        }
     } else {
         const double interval = smallestKeyInterval(sources);
         fps = interval > 0 ? snapFrameRate(ticksPerSecond / interval) : 30.0;
@@ -388,7 +397,7 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
     const int frames = static_cast<int>(std::llround(spanFrames)) + 1;
     // Regular keys whose interval is a little off the snapped rate (a BVH's "0.008333") are
     // still sampled exactly at the keys: spread the frames over the keyed span.
-    if (!conversion.ticksAreFrames && frames > 1)
+    if ((!conversion.ticksAreFrames || denserThanTimeMode) && frames > 1)
         step = (last - first) / (frames - 1);
 
     // Sample every frame.
@@ -430,6 +439,9 @@ bool AssimpSceneConverter::convert(const aiScene &scene, const QString &path, co
         take.warnings << QCoreApplication::translate("AssimpReader", "%n joint(s) have no keys in the animation and keep their rest pose: %1",
                                                      nullptr, count).arg(names);
     }
+    if (denserThanTimeMode)
+        take.warnings << QCoreApplication::translate("AssimpReader", "%1 declares %2 frames per second but has keys at %3 per second; the take follows the keys")
+                             .arg(fileName).arg(snapFrameRate(ticksPerSecond)).arg(fps);
     if (nonUniformScale)
         take.warnings << QCoreApplication::translate("AssimpReader", "non-uniform node scale in %1 is read as its average").arg(fileName);
     out = std::move(take);

@@ -5,8 +5,11 @@
 #include "analysis/featureextractor.h"
 #include "analysis/forwardkinematics.h"
 #include "io/assimpreader.h"
+#include "io/assimpsceneconverter.h"
 #include "i18n/translationmanager.h"
 #include "io/takereader.h"
+
+#include <assimp/scene.h>
 
 #include <QDir>
 #include <QFile>
@@ -54,6 +57,33 @@ double bodyHeight(const Take &take)
         hi = std::max(hi, p.y());
     }
     return hi - lo;
+}
+
+/**
+ * A two-node scene (Root > Tip) whose root turns about Y by 1 degree per key, keys every
+ * keyStep ticks at ticksPerSecond; the scene owns what is allocated here.
+ */
+std::unique_ptr<aiScene> turningScene(double ticksPerSecond, double keyStep, int keys)
+{
+    auto scene = std::make_unique<aiScene>();
+    scene->mRootNode = new aiNode("Root");
+    auto *tip = new aiNode("Tip");
+    tip->mTransformation = aiMatrix4x4(aiVector3D(1, 1, 1), aiQuaternion(), aiVector3D(1, 0, 0));
+    scene->mRootNode->addChildren(1, &tip);
+    auto *channel = new aiNodeAnim;
+    channel->mNodeName = aiString("Root");
+    channel->mNumRotationKeys = static_cast<unsigned>(keys);
+    channel->mRotationKeys = new aiQuatKey[keys];
+    for (int k = 0; k < keys; ++k)
+        channel->mRotationKeys[k] = aiQuatKey(k * keyStep, aiQuaternion(aiVector3D(0, 1, 0), float(k * M_PI / 180.0)));
+    auto *animation = new aiAnimation;
+    animation->mName = aiString("turn");
+    animation->mTicksPerSecond = ticksPerSecond;
+    animation->mNumChannels = 1;
+    animation->mChannels = new aiNodeAnim *[1]{channel};
+    scene->mNumAnimations = 1;
+    scene->mAnimations = new aiAnimation *[1]{animation};
+    return scene;
 }
 
 } // namespace
@@ -210,6 +240,50 @@ private slots:
         QVERIFY((p.value(QStringLiteral("Hips")) - Eigen::Vector3d(0.2, 1.0, 0.0)).norm() < 1e-6);
         QVERIFY((p.value(QStringLiteral("Spine")) - Eigen::Vector3d(0.2 + 0.1 * std::cos(a), 1.2, -0.1 * std::sin(a))).norm() < 1e-6);
         QVERIFY((p.value(QStringLiteral("Head")) - p.value(QStringLiteral("Spine")) - Eigen::Vector3d(0, 0.3, 0)).norm() < 1e-6);
+    }
+
+    void fbxKeysDenserThanTimeMode()
+    {
+        // A 24 fps FBX time mode with keys every 1/120 s: every key becomes a frame, with a warning.
+        const std::unique_ptr<aiScene> scene = turningScene(24.0, 0.2, 11);
+        AssimpConversion conversion;
+        conversion.ticksAreFrames = true;
+        conversion.formatName = QStringLiteral("FBX");
+        Take take;
+        LoadError error;
+        QVERIFY2(AssimpSceneConverter::convert(*scene, QStringLiteral("/x/dense.fbx"), conversion, {}, take, error),
+                 qPrintable(error.toString()));
+        QCOMPARE(take.motion.frameCount(), 11);
+        QVERIFY(std::abs(take.motion.fps() - 120.0) < 1e-9);
+        QCOMPARE(take.warnings.size(), 1);
+        QVERIFY2(take.warnings.first().contains(QStringLiteral("24")), qPrintable(take.warnings.first()));
+        // Root Yrotation (the last of Z X Y) follows the keys, one degree per frame.
+        for (int f = 0; f < 11; ++f)
+            QVERIFY(std::abs(take.motion.value(f, 5) - float(f)) < 1e-3f);
+        // The same keys in a 120 fps time mode: one frame per tick, no warning.
+        const std::unique_ptr<aiScene> plain = turningScene(120.0, 1.0, 11);
+        QVERIFY(AssimpSceneConverter::convert(*plain, QStringLiteral("/x/plain.fbx"), conversion, {}, take, error));
+        QCOMPARE(take.motion.frameCount(), 11);
+        QVERIFY(take.warnings.isEmpty());
+    }
+
+    void limitsAreEnforced()
+    {
+        const std::unique_ptr<aiScene> scene = turningScene(1000.0, 1.0, 3);
+        scene->mAnimations[0]->mChannels[0]->mRotationKeys[2].mTime = 1e12; // a corrupt key time: 1e9 s at 1000 fps
+        AssimpConversion conversion;
+        Take take;
+        LoadError error;
+        QVERIFY(!AssimpSceneConverter::convert(*scene, QStringLiteral("/x/long.gltf"), conversion, {}, take, error));
+        QVERIFY2(error.message.contains(QStringLiteral("too long")), qPrintable(error.message));
+        scene->mAnimations[0]->mChannels[0]->mRotationKeys[2].mTime = std::nan("");
+        QVERIFY(!AssimpSceneConverter::convert(*scene, QStringLiteral("/x/nan.gltf"), conversion, {}, take, error));
+        QVERIFY2(error.message.contains(QStringLiteral("not numbers")), qPrintable(error.message));
+        ReadLimits limits;
+        limits.maxJoints = 1;
+        scene->mAnimations[0]->mChannels[0]->mRotationKeys[2].mTime = 2.0;
+        QVERIFY(!AssimpSceneConverter::convert(*scene, QStringLiteral("/x/big.gltf"), conversion, limits, take, error));
+        QVERIFY2(error.message.contains(QStringLiteral("more than 1 joints")), qPrintable(error.message));
     }
 
     void noAnimation()
