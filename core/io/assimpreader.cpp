@@ -144,6 +144,23 @@ std::unique_ptr<aiScene> importScene(Assimp::Importer &importer, const QString &
 
 } // namespace
 
+AssimpConversion AssimpReader::conversionFor(const aiScene &scene, const QString &suffix)
+{
+    AssimpConversion conversion;
+    const QString s = suffix.toLower();
+    if (s == QLatin1String("fbx")) {
+        conversion.formatName = QStringLiteral("FBX");
+        conversion.ticksAreFrames = true;
+        conversion.metersPerUnit = fbxMetersPerUnit(scene);
+        conversion.toYUp = fbxAxes(scene);
+    } else if (s == QLatin1String("dae")) {
+        conversion.formatName = QStringLiteral("Collada"); // Assimp applies <unit> and <up_axis> itself
+    } else {
+        conversion.formatName = QStringLiteral("glTF");    // metres and Y-up by definition
+    }
+    return conversion;
+}
+
 bool AssimpReader::handlesSuffix(const QString &suffix)
 {
     const QString s = suffix.toLower();
@@ -159,19 +176,8 @@ bool AssimpReader::readFile(const QString &path, Take &out, LoadError &error, co
     if (!scene)
         return false;
 
-    AssimpConversion conversion;
+    AssimpConversion conversion = conversionFor(*scene, QFileInfo(path).suffix());
     conversion.animationIndex = options.animationIndex;
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == QLatin1String("fbx")) {
-        conversion.formatName = QStringLiteral("FBX");
-        conversion.ticksAreFrames = true;
-        conversion.metersPerUnit = fbxMetersPerUnit(*scene);
-        conversion.toYUp = fbxAxes(*scene);
-    } else if (suffix == QLatin1String("dae")) {
-        conversion.formatName = QStringLiteral("Collada"); // Assimp applies <unit> and <up_axis> itself
-    } else {
-        conversion.formatName = QStringLiteral("glTF");    // metres and Y-up by definition
-    }
     Take take;
     if (!AssimpSceneConverter::convert(*scene, path, conversion, limits, take, error))
         return false;

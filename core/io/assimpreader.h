@@ -1,11 +1,14 @@
 #pragma once
 
+#include "assimpsceneconverter.h"
 #include "model/loaderror.h"
 #include "model/take.h"
 #include "takereader.h"
 
 #include <QString>
 #include <QStringList>
+
+struct aiScene;
 
 namespace mocapcut {
 
@@ -29,6 +32,11 @@ public:
     /** Names of the animations in the file (one take each), in file order. */
     static bool animationNames(const QString &path, QStringList &names, LoadError &error,
                                const ReadLimits &limits = {});
+    /**
+     * What a file of this suffix declares about units, axes and time (FBX metadata;
+     * glTF is metres and Y up; Assimp applies Collada's own), for AssimpSceneConverter.
+     */
+    static AssimpConversion conversionFor(const aiScene &scene, const QString &suffix);
     /** True for the extensions this reader handles (fbx, gltf, glb, dae), without the dot. */
     static bool handlesSuffix(const QString &suffix);
 };

@@ -12,6 +12,9 @@
 #define MOCAPCUT_FUZZ_ENTRY mocapcutFuzzProject
 #include "../fuzz/fuzz_project.cpp"
 #undef MOCAPCUT_FUZZ_ENTRY
+#define MOCAPCUT_FUZZ_ENTRY mocapcutFuzzAssimp
+#include "../fuzz/fuzz_assimp.cpp"
+#undef MOCAPCUT_FUZZ_ENTRY
 
 #include <QDir>
 #include <QDirIterator>
@@ -55,7 +58,7 @@ QByteArray readAll(const QString &path)
 
 void TestFuzzRegression::replay_data()
 {
-    QTest::addColumn<int>("target");      // 0 bvh, 1 asf/amc, 2 project
+    QTest::addColumn<int>("target");      // 0 bvh, 1 asf/amc, 2 project, 3 assimp
     QTest::addColumn<QByteArray>("input");
 
     // broken/limits: the resource-limit regressions (NUL bytes, long lines).
@@ -66,7 +69,7 @@ void TestFuzzRegression::replay_data()
     const QByteArray sep(mocapcut_fuzz_asfamc::kSeparator);
 
     auto add = [](int target, const QString &path, const QByteArray &bytes) {
-        static const char *names[] = {"bvh", "asfamc", "project"};
+        static const char *names[] = {"bvh", "asfamc", "project", "assimp"};
         const QByteArray tag = QByteArray(names[target]) + ':' + QFileInfo(path).fileName().toUtf8();
         QTest::newRow(tag.constData()) << target << bytes;
     };
@@ -77,6 +80,8 @@ void TestFuzzRegression::replay_data()
         add(1, f, readAll(f));
     for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/project"))))
         add(2, f, readAll(f));
+    for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/assimp"))))
+        add(3, f, readAll(f));
     // Every broken file goes to every target (all of them must survive any bytes);
     // AMC files are also paired with the good skeleton so their motion is parsed.
     for (const QString &f : broken + projects) {
@@ -88,6 +93,13 @@ void TestFuzzRegression::replay_data()
         if (f.endsWith(QLatin1String(".asf")))
             add(1, f + QStringLiteral("+02_01.amc"), bytes + sep + goodAmc);
         add(2, f, bytes);
+        // Assimp is told to expect the file's own format (its extension) and, through the
+        // first byte of the broken file itself, some other one.
+        static const QStringList formats{QStringLiteral("fbx"), QStringLiteral("glb"), QStringLiteral("gltf"), QStringLiteral("dae")};
+        const int own = int(formats.indexOf(QFileInfo(f).suffix().toLower()));
+        if (own >= 0)
+            add(3, f + QStringLiteral("+hint"), QByteArray(1, char('0' + own)) + bytes);
+        add(3, f, bytes);
     }
 }
 
@@ -95,7 +107,7 @@ void TestFuzzRegression::replay()
 {
     QFETCH(int, target);
     QFETCH(QByteArray, input);
-    static const FuzzEntry entries[] = {mocapcutFuzzBvh, mocapcutFuzzAsfAmc, mocapcutFuzzProject};
+    static const FuzzEntry entries[] = {mocapcutFuzzBvh, mocapcutFuzzAsfAmc, mocapcutFuzzProject, mocapcutFuzzAssimp};
     QElapsedTimer timer;
     timer.start();
     // libFuzzer hands the target exactly size bytes with no terminator; so do we
@@ -112,6 +124,7 @@ void TestFuzzRegression::corporaAreThere()
     // An empty glob would make replay() pass vacuously.
     QVERIFY(filesIn(fuzz(QStringLiteral("corpus/bvh"))).size() >= 10);
     QVERIFY(filesIn(fuzz(QStringLiteral("corpus/asfamc"))).size() >= 10);
+    QVERIFY(filesIn(fuzz(QStringLiteral("corpus/assimp"))).size() >= 4);
     QVERIFY(filesIn(data(QStringLiteral("broken"))).size() >= 50);
     QVERIFY(filesIn(data(QStringLiteral("broken/limits"))).size() >= 2);
     QVERIFY(filesIn(data(QStringLiteral("projects"))).size() >= 20);
