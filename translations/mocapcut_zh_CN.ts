@@ -2195,6 +2195,37 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     </message>
 </context>
 <context>
+    <name>mocapcut::ExportFormatDialog</name>
+    <message>
+        <source>Export Format</source>
+        <translation>导出格式</translation>
+    </message>
+    <message>
+        <source>&amp;Format</source>
+        <translation>格式(&amp;F)</translation>
+    </message>
+    <message>
+        <source>BVH (.bvh)</source>
+        <translation>BVH (.bvh)</translation>
+    </message>
+    <message>
+        <source>glTF 2.0 binary (.glb)</source>
+        <translation>glTF 2.0 二进制 (.glb)</translation>
+    </message>
+    <message>
+        <source>One file per clip</source>
+        <translation>每个运动片段一个文件</translation>
+    </message>
+    <message>
+        <source>One file per take, each clip a named animation</source>
+        <translation>每个运动序列一个文件，每个运动片段为一个命名动画</translation>
+    </message>
+    <message>
+        <source>F&amp;iles</source>
+        <translation>文件(&amp;I)</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::GroundTruthController</name>
     <message>
         <source>Open a take before importing its ground truth.</source>
@@ -2486,10 +2517,6 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>导出运动片段(&amp;E)…</translation>
     </message>
     <message>
-        <source>Write every clip that is not excluded as its own BVH file</source>
-        <translation>将每个未排除的运动片段分别写成一个 BVH 文件</translation>
-    </message>
-    <message>
         <source>Export Se&amp;lected Clip…</source>
         <translation>导出所选运动片段(&amp;L)…</translation>
     </message>
@@ -2572,6 +2599,10 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Show &amp;Ground Truth</source>
         <translation>显示真值标注(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Write every clip that is not excluded as BVH or glTF files</source>
+        <translation>将所有未排除的运动片段写为 BVH 或 glTF 文件</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 #include "documentcontroller.h"
 
 #include "backgroundtask.h"
+#include "exportformatdialog.h"
 #include "document/autosavemanager.h"
 #include "document/project.h"
 #include "document/projectexport.h"
@@ -335,6 +336,9 @@ bool DocumentController::exportClipsDialog()
 {
     if (!mCurrent)
         return false;
+    ExportFormatDialog format(true, mDialogParent);
+    if (format.exec() != QDialog::Accepted)
+        return false;
     const QString dir = askExportFolder();
     return !dir.isEmpty() && exportClips(dir);
 }
@@ -345,6 +349,9 @@ bool DocumentController::exportClipDialog(int clipIndex)
         emit statusMessage(tr("Select a clip to export first"));
         return false;
     }
+    ExportFormatDialog format(false, mDialogParent);
+    if (format.exec() != QDialog::Accepted)
+        return false;
     const QString dir = askExportFolder();
     return !dir.isEmpty() && exportClip(clipIndex, dir);
 }
@@ -357,8 +364,9 @@ bool DocumentController::exportClips(const QString &outDir)
     }
     ExportResult result;
     const MotionDocument *doc = mCurrent;
+    const ExportOptions options = ExportFormatDialog::savedOptions();
     BackgroundTask::run(mDialogParent, tr("Exporting clips\u2026"), [&](const ProgressCallback &) {
-        result = exportDocument(*doc, outDir);
+        result = exportDocument(*doc, outDir, options);
         return result.ok();
     });
     if (!result.ok()) {
@@ -375,8 +383,10 @@ bool DocumentController::exportClip(int clipIndex, const QString &outDir)
     if (!mCurrent || mCurrent->motion().frameCount() == 0 || clipIndex < 0 || clipIndex >= mCurrent->clipCount())
         return false;
     const Clip clip = mCurrent->clip(clipIndex);
+    ExportOptions options = ExportFormatDialog::savedOptions();
+    options.oneFilePerTake = false;
     const ExportResult result = ClipExporter::exportRange(mCurrent->take(), mCurrent->name(), clip.first, clip.last,
-                                                          clip.label, outDir);
+                                                          clip.label, outDir, options);
     if (!result.ok()) {
         showError(tr("Export Failed"), result.error);
         return false;

@@ -91,7 +91,7 @@ void MainWindowActions::retranslate()
     save->setToolTip(tr("Save the project"));
     saveAs->setText(tr("Save &As\u2026"));
     exportClips->setText(tr("&Export Clips\u2026"));
-    exportClips->setToolTip(tr("Write every clip that is not excluded as its own BVH file"));
+    exportClips->setToolTip(tr("Write every clip that is not excluded as BVH or glTF files"));
     exportSelectedClip->setText(tr("Export Se&lected Clip\u2026"));
     importGroundTruth->setText(tr("Import &Ground Truth\u2026"));
     importGroundTruth->setToolTip(tr("Read the true cuts of the current take from a JSON file and score the cuts against them"));
