@@ -9,6 +9,7 @@
 #include "playback/playbackcontroller.h"
 #include "uitestutil.h"
 #include "window/documentcontroller.h"
+#include "window/exportformatdialog.h"
 #include "window/mainwindow.h"
 #include "window/mainwindowactions.h"
 #include "window/preferences.h"
@@ -243,6 +244,35 @@ private slots:
         QDir().mkpath(out);
         QVERIFY(w.documents()->exportClips(out));
         QVERIFY(QDir(out).entryList({QStringLiteral("*.bvh")}).size() >= 2);
+    }
+
+    /** An FBX opens like a BVH; the export dialog's glTF choice gives one .glb holding every clip. */
+    void opensFbxAndExportsOneGlb()
+    {
+        ExportFormatDialog dialog(true);
+        auto *format = dialog.findChild<QComboBox *>(QStringLiteral("exportFormat"));
+        auto *layout = dialog.findChild<QComboBox *>(QStringLiteral("exportLayout"));
+        QVERIFY(format && layout);
+        QVERIFY(!layout->isEnabled()); // BVH is the default: one motion per file
+        format->setCurrentIndex(format->findData(QStringLiteral("glb")));
+        QVERIFY(layout->isEnabled());
+        layout->setCurrentIndex(1);
+        dialog.accept();
+        QCOMPARE(ExportFormatDialog::savedOptions().format, ExportFormat::Glb);
+        QVERIFY(ExportFormatDialog::savedOptions().oneFilePerTake);
+
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/formats/cmu_13_29_first6s_blender.fbx")}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc);
+        QCOMPARE(doc->motion().frameCount(), 721);
+        QVERIFY(doc->clipCount() >= 2);
+        QTemporaryDir dir;
+        QVERIFY(w.documents()->exportClips(dir.path()));
+        QCOMPARE(QDir(dir.path()).entryList({QStringLiteral("*.glb")}), QStringList{QStringLiteral("cmu_13_29_first6s_blender.glb")});
+        QSettings().remove(QStringLiteral("export"));
+        QCOMPARE(ExportFormatDialog::savedOptions().format, ExportFormat::Bvh);
     }
 };
 

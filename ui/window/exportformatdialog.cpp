@@ -16,7 +16,7 @@ const char *const kOneFileKey = "export/oneFilePerTake";
 } // namespace
 
 ExportFormatDialog::ExportFormatDialog(bool withLayout, QWidget *parent)
-    : QDialog(parent)
+    : QDialog(parent), mWithLayout(withLayout)
 {
     setObjectName(QStringLiteral("exportFormatDialog"));
     const ExportOptions saved = savedOptions();
@@ -63,7 +63,7 @@ void ExportFormatDialog::accept()
 {
     QSettings settings;
     settings.setValue(QLatin1String(kFormatKey), mFormat->currentData().toString());
-    if (mLayout->isVisible())
+    if (mWithLayout)
         settings.setValue(QLatin1String(kOneFileKey), mLayout->currentData().toBool());
     QDialog::accept();
 }

@@ -37,6 +37,7 @@ private:
     QComboBox *mFormat = nullptr;
     QLabel *mLayoutLabel = nullptr;
     QComboBox *mLayout = nullptr;
+    bool mWithLayout = true;
 };
 
 } // namespace mocapcut
