@@ -299,6 +299,48 @@ private slots:
         QVERIFY2(QString::fromUtf8(r.err).startsWith(expected), r.err.constData());
     }
 
+    /** FBX and glTF go through every verb that reads a take; broken ones exit 2 with Assimp's reason. */
+    void fbxAndGltfTakes()
+    {
+        const QString fbx = kData + QStringLiteral("/formats/cmu_13_29_first6s_blender.fbx");
+        const QString glb = kData + QStringLiteral("/formats/cmu_13_29_first6s_blender.glb");
+        Run r = cli({QStringLiteral("info"), fbx});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject info = parseObject(r.out);
+        QCOMPARE(info.value(QStringLiteral("format")).toString(), QStringLiteral("FBX"));
+        QCOMPARE(info.value(QStringLiteral("frames")).toInt(), 721);
+        QVERIFY(info.value(QStringLiteral("boneMap")).toObject().value(QStringLiteral("ok")).toBool());
+        r = cli({QStringLiteral("detect"), QStringLiteral("--json"), glb});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(!parseObject(r.out).isEmpty());
+        r = cli({QStringLiteral("features"), glb});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.out.count('\n'), 721); // header + 720 frames
+
+        QTemporaryDir dir;
+        r = cli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--cuts"), QStringLiteral("240,480"),
+                 QStringLiteral("--format"), QStringLiteral("glb"), QStringLiteral("--one-file"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject manifest = parseObject(r.out);
+        QCOMPARE(manifest.value(QStringLiteral("format")).toString(), QStringLiteral("glb"));
+        QCOMPARE(manifest.value(QStringLiteral("clips")).toArray().size(), 3);
+        QVERIFY(QFile::exists(dir.filePath(QStringLiteral("cmu_13_29_first6s_blender.glb"))));
+        QCOMPARE(cli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--one-file")}).exitCode, 1);
+        QCOMPARE(cli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--format"), QStringLiteral("fbx")}).exitCode, 1);
+
+        const QString project = dir.filePath(QStringLiteral("p.mocapcut"));
+        QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("new"), project}).exitCode, 0);
+        QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("add"), project, fbx}).exitCode, 0);
+
+        const QString broken = kData + QStringLiteral("/broken/glb_bad_json.glb");
+        r = cli({QStringLiteral("info"), broken});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.startsWith(broken.toUtf8() + ": glb_bad_json.glb could not be read: GLTF: JSON parse error"), r.err.constData());
+        r = cli({QStringLiteral("info"), kData + QStringLiteral("/formats/no_animation.gltf")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("no animation in no_animation.gltf"), r.err.constData());
+    }
+
     void brokenBvhExitsTwoWithLocation()
     {
         // Whatever the BVH corpus holds, a truncated real take must fail with file:line:col.
