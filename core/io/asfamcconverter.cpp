@@ -11,12 +11,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadToDeg = 180.0 / kPi;
 
-/** x moved by a multiple of 2*pi to be as close as possible to reference. */
-double unwrapNear(double x, double reference)
-{
-    return x + 2.0 * kPi * std::round((reference - x) / (2.0 * kPi));
-}
-
 } // namespace
 
 Eigen::Matrix3d asfAxisRotation(int axis, double radians)
@@ -34,14 +28,7 @@ Eigen::Matrix3d asfBoneAxis(const AsfBone &bone)
 
 Eigen::Vector3d asfEulerZxy(const Eigen::Matrix3d &r)
 {
-    // R = Rz(a) Rx(b) Ry(c): R(2,1) = sin b, R(0,1) = -sin a cos b, R(1,1) = cos a cos b,
-    // R(2,0) = -cos b sin c, R(2,2) = cos b cos c.
-    const double cb = std::hypot(r(0, 1), r(1, 1));
-    const double b = std::atan2(r(2, 1), cb);
-    if (cb > 1e-9)
-        return {std::atan2(-r(0, 1), r(1, 1)), b, std::atan2(-r(2, 0), r(2, 2))};
-    // Gimbal lock: only a ± c is defined; put it all into a.
-    return {std::atan2(r(1, 0), r(0, 0)), b, 0.0};
+    return eulerZxy(r);
 }
 
 AsfAmcConverter::AsfAmcConverter(const AsfSkeleton &asf)
@@ -123,27 +110,7 @@ void AsfAmcConverter::convert(const double *values, float *row)
         }
         if (bc.rotationColumn >= 0) {
             const Eigen::Matrix3d local = bc.axis * m * bc.axis.transpose();
-            Eigen::Vector3d e = asfEulerZxy(local);
-            if (bc.hasPrevious) {
-                // Of the two Euler triples of the same rotation, take the one nearer the
-                // previous frame, each angle unwrapped, so curves and interpolation stay smooth.
-                const Eigen::Vector3d alt(e[0] + kPi, kPi - e[1], e[2] + kPi);
-                Eigen::Vector3d best = e;
-                double bestDistance = 1e300;
-                for (const Eigen::Vector3d &cand : {e, alt}) {
-                    Eigen::Vector3d u;
-                    for (int i = 0; i < 3; ++i)
-                        u[i] = unwrapNear(cand[i], bc.previous[i]);
-                    const double d = (u - bc.previous).cwiseAbs().sum();
-                    if (d < bestDistance) {
-                        bestDistance = d;
-                        best = u;
-                    }
-                }
-                e = best;
-            }
-            bc.previous = e;
-            bc.hasPrevious = true;
+            const Eigen::Vector3d e = bc.euler.next(local);
             for (int i = 0; i < 3; ++i)
                 row[bc.rotationColumn + i] = static_cast<float>(e[i] * kRadToDeg);
         }

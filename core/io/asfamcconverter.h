@@ -1,6 +1,7 @@
 #pragma once
 
 #include "asfskeleton.h"
+#include "eulerzxy.h"
 #include "model/skeleton.h"
 
 #include <Eigen/Core>
@@ -46,8 +47,7 @@ private:
         int rotationColumn = -1;   ///< first of Z/X/Y rotation channels, or -1
         Eigen::Matrix3d axis = Eigen::Matrix3d::Identity();   ///< C
         Eigen::Vector3d restOffset = Eigen::Vector3d::Zero();
-        Eigen::Vector3d previous = Eigen::Vector3d::Zero();   ///< last Z, X, Y angles (radians)
-        bool hasPrevious = false;
+        EulerZxyTracker euler;                                ///< keeps the angles continuous over frames
     };
 
     const AsfSkeleton &mAsf;
