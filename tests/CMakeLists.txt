@@ -32,6 +32,12 @@ function(mocapcut_add_qtest src group)
     target_compile_definitions(${name} PRIVATE MOCAPCUT_CLI_PATH="$<TARGET_FILE:mocapcut-cli>")
     add_dependencies(${name} mocapcut-cli)
   endif()
+  # The tests that run the import helper wait for it to build (and know its path).
+  string(FIND "${source}" "MOCAPCUT_IMPORT_PATH" uses_import)
+  if(uses_import GREATER -1)
+    target_compile_definitions(${name} PRIVATE MOCAPCUT_IMPORT_PATH="$<TARGET_FILE:mocapcut-import>")
+    add_dependencies(${name} mocapcut-import)
+  endif()
   string(FIND "${source}" "MOCAPCUT_GUI_PATH" uses_gui)
   # Without the editor (MOCAPCUT_BUILD_UI=OFF) such a test skips its editor part.
   if(uses_gui GREATER -1 AND TARGET mocapcut)

@@ -360,6 +360,18 @@
         <source>%1 declares %2 frames per second but has keys at %3 per second; the take follows the keys</source>
         <translation>%1 声明每秒 %2 帧，但关键帧为每秒 %3 个；运动序列按关键帧读取</translation>
     </message>
+    <message>
+        <source>Assimp did not finish reading %1 within %2 s; the import was stopped (it runs in a helper process)</source>
+        <translation>Assimp 未能在 %2 秒内读完 %1；已停止导入（导入在辅助进程中运行）</translation>
+    </message>
+    <message>
+        <source>Assimp crashed while reading %1; only this import was lost (FBX, glTF and Collada files are read in a helper process)</source>
+        <translation>Assimp 在读取 %1 时崩溃；只丢失了这次导入（FBX、glTF 和 Collada 文件在辅助进程中读取）</translation>
+    </message>
+    <message>
+        <source>the import helper %1 gave no take for %2 (exit code %3)</source>
+        <translation>导入辅助程序 %1 没有返回 %2 的运动序列（退出码 %3）</translation>
+    </message>
 </context>
 <context>
     <name>BoneMap</name>

@@ -4,6 +4,7 @@
 #include "buildinfo.h"
 #include "clicommand.h"
 #include "i18n/translationmanager.h"
+#include "io/assimpimportprocess.h"
 
 #include <QCoreApplication>
 #include <QGuiApplication>
@@ -68,6 +69,8 @@ int main(int argc, char *argv[])
     // parser is set up. --lang wins, else LANGUAGE/LC_ALL/LC_MESSAGES/LANG.
     mocapcut::TranslationManager translations;
     translations.setLanguage(mocapcut::TranslationManager::commandLineLanguage(QCoreApplication::arguments()));
+    // A file that crashes or hangs Assimp must not end a batch run.
+    mocapcut::AssimpImportProcess::useHelperBesideApplication();
 
     QCommandLineParser parser;
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);

@@ -1,6 +1,7 @@
 // The MocapCut editor: parses the command line, sets up the application and
 // opens the files it was given. Everything else lives in mocapcut_ui.
 #include "buildinfo.h"
+#include "io/assimpimportprocess.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "i18n/translationmanager.h"
 #include "theme.h"
@@ -43,6 +44,8 @@ int main(int argc, char *argv[])
     mocapcut::TranslationManager translations;
     translations.setLanguage(mocapcut::TranslationManager::startupLanguage(
         mocapcut::TranslationManager::languageFromArguments(QCoreApplication::arguments())));
+    // A file that crashes or hangs Assimp must cost only its import, not the editor.
+    mocapcut::AssimpImportProcess::useHelperBesideApplication();
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QCoreApplication::translate(

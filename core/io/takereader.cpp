@@ -1,5 +1,6 @@
 #include "takereader.h"
 
+#include "assimpimportprocess.h"
 #include "assimpreader.h"
 #include "sha256.h"
 
@@ -25,7 +26,10 @@ bool readTake(const QString &path, Take &out, LoadError &error, const ProgressCa
         return true;
     }
     if (AssimpReader::handlesSuffix(suffix)) {
-        if (!AssimpReader::readFile(path, out, error, {}, progress, limits))
+        const QString helper = AssimpImportProcess::helperPath();
+        const bool ok = helper.isEmpty() ? AssimpReader::readFile(path, out, error, {}, progress, limits)
+                                         : AssimpImportProcess::readFile(helper, path, out, error, {}, progress, limits);
+        if (!ok)
             return false;
         if (sha256Hex)
             *sha256Hex = Sha256::hashFile(path);
