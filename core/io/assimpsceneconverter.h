@@ -24,10 +24,10 @@ struct AssimpConversion {
 /**
  * Turns an Assimp scene and one of its animations into a BVH-style Take.
  *
- * The skeleton is the smallest node subtree holding every animated node and
- * every mesh bone; a static root with a single branch (the Blender armature
- * object, Assimp's RootNode) is folded into the placement of the real root.
- * Leaf nodes under joints without meshes become End Sites.
+ * The skeleton is the node subtree AssimpSkeletonPicker chooses (every animated
+ * node and mesh bone; static non-bone roots with one branch, such as the Blender
+ * armature object, only place it). Leaf nodes under joints without meshes become
+ * End Sites.
  *
  * As in BVH every joint has the identity rest orientation: offsets are the
  * node translations rotated into world rest axes, and a joint's channels hold
