@@ -286,6 +286,17 @@ private slots:
         QVERIFY2(error.message.contains(QStringLiteral("more than 1 joints")), qPrintable(error.message));
     }
 
+    void gltfWithExternalBuffer()
+    {
+        // A .gltf whose buffer is a .bin beside it reads like the one with the buffer inline.
+        Take inline_, external;
+        LoadError error;
+        QVERIFY(readTake(kFormats + QStringLiteral("partial_keys.gltf"), inline_, error));
+        QVERIFY2(readTake(kFormats + QStringLiteral("partial_keys_external.gltf"), external, error), qPrintable(error.toString()));
+        QCOMPARE(external.skeleton, inline_.skeleton);
+        QCOMPARE(external.motion, inline_.motion);
+    }
+
     void noAnimation()
     {
         Take take;

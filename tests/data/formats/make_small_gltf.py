@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Writes the two small hand-made glTF files of this folder (see ../PROVENANCE.md):
-no_animation.gltf (a three-node chain, no animation) and partial_keys.gltf (the same
-chain, 30 fps, keys on Hips and Head only: Spine keeps its rest pose)."""
+"""Writes the small hand-made glTF files of this folder (see ../PROVENANCE.md):
+no_animation.gltf (a three-node chain, no animation), partial_keys.gltf (the same
+chain, 30 fps, keys on Hips and Head only: Spine keeps its rest pose) and
+partial_keys_external.gltf + .bin (the same with its buffer in a separate file)."""
 import base64, json, math, struct
 
 NODES = [
@@ -12,13 +13,13 @@ NODES = [
 ]
 
 
-def gltf(animations, buffer):
+def gltf(animations, buffer, uri=None):
     doc = {"asset": {"version": "2.0", "generator": "MocapCut tests/data/formats/make_small_gltf.py"},
            "scene": 0, "scenes": [{"nodes": [0]}], "nodes": NODES}
     if animations:
         doc["animations"] = animations
         doc["buffers"] = [{"byteLength": len(buffer),
-                           "uri": "data:application/octet-stream;base64," + base64.b64encode(buffer).decode()}]
+                           "uri": uri or "data:application/octet-stream;base64," + base64.b64encode(buffer).decode()}]
         doc["bufferViews"] = [{"buffer": 0, "byteOffset": 0, "byteLength": 12},
                               {"buffer": 0, "byteOffset": 12, "byteLength": 48},
                               {"buffer": 0, "byteOffset": 60, "byteLength": 36}]
@@ -42,3 +43,5 @@ anim = [{"name": "wave", "samplers": [{"input": 0, "output": 1}, {"input": 0, "o
                       {"sampler": 0, "target": {"node": 2, "path": "rotation"}}]}]
 open('no_animation.gltf', 'w').write(gltf(None, b''))
 open('partial_keys.gltf', 'w').write(gltf(anim, buf))
+open('partial_keys_external.gltf', 'w').write(gltf(anim, buf, 'partial_keys_external.bin'))
+open('partial_keys_external.bin', 'wb').write(buf)
