@@ -1,7 +1,7 @@
 #pragma once
 
 #include "assimpreader.h"
-#include "loaderror.h"
+#include "model/loaderror.h"
 #include "model/take.h"
 #include "takereader.h"
 
