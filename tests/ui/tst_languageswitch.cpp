@@ -37,8 +37,8 @@ bool hasCjk(const QString &s)
 bool hasEnglishWords(QString s)
 {
     static const QRegularExpression ignore(QStringLiteral(
-        "MocapCut|BVH|ASF|AMC|JSON|CSV|DTW|PPCA|MMD|SHA|Hz|rad|fps|OpenGL|Qt|Shift|Ctrl|Del|Enter|Esc|Home|End|Page ?(Up|Down)|Space|"
-        "\\\\t.*$|\\(&\\w\\)|&\\w+;|\\S+\\.(bvh|amc|asf|mocapcut)|[A-Za-z]:|\\bQ\\b"));
+        "MocapCut|BVH|ASF|AMC|FBX|glTF|GLB|Collada|Assimp|JSON|CSV|DTW|PPCA|MMD|SHA|Hz|rad|fps|OpenGL|Qt|Shift|Ctrl|Del|Enter|Esc|Home|End|Page ?(Up|Down)|Space|"
+        "\\\\t.*$|\\(&\\w\\)|&\\w+;|\\S+\\.(bvh|amc|asf|fbx|gltf|glb|dae|mocapcut)|[A-Za-z]:|\\bQ\\b"));
     static const QRegularExpression tags(QStringLiteral("<[^>]*>"));
     s.remove(tags);
     s.remove(ignore);

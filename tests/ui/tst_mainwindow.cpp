@@ -258,8 +258,8 @@ private slots:
         QVERIFY(layout->isEnabled());
         layout->setCurrentIndex(1);
         dialog.accept();
-        QCOMPARE(ExportFormatDialog::savedOptions().format, ExportFormat::Glb);
-        QVERIFY(ExportFormatDialog::savedOptions().oneFilePerTake);
+        QCOMPARE(Preferences::instance().exportOptions().format, ExportFormat::Glb);
+        QVERIFY(Preferences::instance().exportOptions().oneFilePerTake);
 
         MainWindow w;
         w.documents()->setInteractive(false);
@@ -271,8 +271,8 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(w.documents()->exportClips(dir.path()));
         QCOMPARE(QDir(dir.path()).entryList({QStringLiteral("*.glb")}), QStringList{QStringLiteral("cmu_13_29_first6s_blender.glb")});
-        QSettings().remove(QStringLiteral("export"));
-        QCOMPARE(ExportFormatDialog::savedOptions().format, ExportFormat::Bvh);
+        Preferences::instance().setExportFormat(ExportFormat::Bvh, false);
+        QCOMPARE(Preferences::instance().exportOptions().format, ExportFormat::Bvh);
     }
 };
 

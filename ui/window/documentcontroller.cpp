@@ -364,7 +364,7 @@ bool DocumentController::exportClips(const QString &outDir)
     }
     ExportResult result;
     const MotionDocument *doc = mCurrent;
-    const ExportOptions options = ExportFormatDialog::savedOptions();
+    const ExportOptions options = Preferences::instance().exportOptions();
     BackgroundTask::run(mDialogParent, tr("Exporting clips\u2026"), [&](const ProgressCallback &) {
         result = exportDocument(*doc, outDir, options);
         return result.ok();
@@ -383,7 +383,7 @@ bool DocumentController::exportClip(int clipIndex, const QString &outDir)
     if (!mCurrent || mCurrent->motion().frameCount() == 0 || clipIndex < 0 || clipIndex >= mCurrent->clipCount())
         return false;
     const Clip clip = mCurrent->clip(clipIndex);
-    ExportOptions options = ExportFormatDialog::savedOptions();
+    ExportOptions options = Preferences::instance().exportOptions();
     options.oneFilePerTake = false;
     const ExportResult result = ClipExporter::exportRange(mCurrent->take(), mCurrent->name(), clip.first, clip.last,
                                                           clip.label, outDir, options);

@@ -1,25 +1,21 @@
 #include "exportformatdialog.h"
 
+#include "preferences.h"
+
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
-#include <QSettings>
 #include <QVBoxLayout>
 
 namespace mocapcut {
-
-namespace {
-const char *const kFormatKey = "export/format";
-const char *const kOneFileKey = "export/oneFilePerTake";
-} // namespace
 
 ExportFormatDialog::ExportFormatDialog(bool withLayout, QWidget *parent)
     : QDialog(parent), mWithLayout(withLayout)
 {
     setObjectName(QStringLiteral("exportFormatDialog"));
-    const ExportOptions saved = savedOptions();
+    const ExportOptions saved = Preferences::instance().exportOptions();
     mFormatLabel = new QLabel(this);
     mFormat = new QComboBox(this);
     mFormat->setObjectName(QStringLiteral("exportFormat"));
@@ -48,23 +44,11 @@ ExportFormatDialog::ExportFormatDialog(bool withLayout, QWidget *parent)
     updateLayoutEnabled();
 }
 
-ExportOptions ExportFormatDialog::savedOptions()
-{
-    QSettings settings;
-    ExportOptions options;
-    if (settings.value(QLatin1String(kFormatKey)).toString() == QLatin1String("glb")) {
-        options.format = ExportFormat::Glb;
-        options.oneFilePerTake = settings.value(QLatin1String(kOneFileKey), false).toBool();
-    }
-    return options;
-}
-
 void ExportFormatDialog::accept()
 {
-    QSettings settings;
-    settings.setValue(QLatin1String(kFormatKey), mFormat->currentData().toString());
-    if (mWithLayout)
-        settings.setValue(QLatin1String(kOneFileKey), mLayout->currentData().toBool());
+    const ExportFormat format = mFormat->currentData().toString() == QLatin1String("glb") ? ExportFormat::Glb : ExportFormat::Bvh;
+    const bool oneFile = mWithLayout ? mLayout->currentData().toBool() : Preferences::instance().exportOptions().oneFilePerTake;
+    Preferences::instance().setExportFormat(format, oneFile);
     QDialog::accept();
 }
 

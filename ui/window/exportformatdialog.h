@@ -14,16 +14,13 @@ namespace mocapcut {
 /**
  * Asks how clips are exported: BVH or binary glTF, and for glTF a file per clip or one
  * file per take with every clip as a named animation (what engines list as a character's
- * animations). The choice is remembered in QSettings for the next export.
+ * animations). The choice is kept in Preferences for the next export.
  */
 class ExportFormatDialog : public QDialog {
     Q_OBJECT
 public:
     /** withLayout = false when a single clip is exported: only the format is asked. */
     explicit ExportFormatDialog(bool withLayout, QWidget *parent = nullptr);
-
-    /** The remembered choice (BVH, a file per clip, until the user picks otherwise). */
-    static ExportOptions savedOptions();
 
     void accept() override;
 

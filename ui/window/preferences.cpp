@@ -11,6 +11,8 @@ const char *const kAutosaveKey = "autosave/intervalMinutes";
 const char *const kSnapKey = "chart/snapToExtrema";
 const char *const kNewTakeMethodKey = "detection/newTakeMethod";
 const char *const kDefaultNewTakeMethod = "changepoint";
+const char *const kExportFormatKey = "export/format";
+const char *const kExportOneFileKey = "export/oneFilePerTake";
 constexpr int kDefaultAutosaveMinutes = 2;
 } // namespace
 
@@ -69,6 +71,28 @@ DetectionParams Preferences::newTakeParams() const
     DetectionParams p;
     p.method = newTakeMethod();
     return p;
+}
+
+ExportOptions Preferences::exportOptions() const
+{
+    QSettings settings;
+    ExportOptions options;
+    if (settings.value(QLatin1String(kExportFormatKey)).toString() == QLatin1String("glb")) {
+        options.format = ExportFormat::Glb;
+        options.oneFilePerTake = settings.value(QLatin1String(kExportOneFileKey), false).toBool();
+    }
+    return options;
+}
+
+void Preferences::setExportFormat(ExportFormat format, bool oneFilePerTake)
+{
+    const ExportOptions before = exportOptions();
+    QSettings settings;
+    settings.setValue(QLatin1String(kExportFormatKey), format == ExportFormat::Glb ? QStringLiteral("glb") : QStringLiteral("bvh"));
+    settings.setValue(QLatin1String(kExportOneFileKey), oneFilePerTake);
+    const ExportOptions after = exportOptions();
+    if (after.format != before.format || after.oneFilePerTake != before.oneFilePerTake)
+        emit exportFormatChanged();
 }
 
 } // namespace mocapcut

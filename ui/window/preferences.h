@@ -1,5 +1,6 @@
 #pragma once
 
+#include "io/clipexporter.h"
 #include "model/detectionparams.h"
 
 #include <QObject>
@@ -37,10 +38,19 @@ public:
     /** Default detection parameters with newTakeMethod(). */
     DetectionParams newTakeParams() const;
 
+    /**
+     * How File > Export Clips writes: BVH (the default) or glTF, and for glTF a file per
+     * clip or one file per take with each clip a named animation. Only format and layout
+     * are stored; the other options keep their defaults.
+     */
+    ExportOptions exportOptions() const;
+    void setExportFormat(ExportFormat format, bool oneFilePerTake);
+
 signals:
     void autosaveMinutesChanged(int minutes);
     void snappingChanged(bool on);
     void newTakeMethodChanged(const QString &id);
+    void exportFormatChanged();
 
 private:
     Preferences() = default;
