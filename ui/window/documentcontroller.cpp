@@ -1,11 +1,13 @@
 #include "documentcontroller.h"
 
 #include "backgroundtask.h"
+#include "exportformatdialog.h"
 #include "document/autosavemanager.h"
 #include "document/project.h"
 #include "document/projectexport.h"
 #include "document/projectio.h"
 #include "document/projectlock.h"
+#include "io/assimpreader.h"
 #include "io/clipexporter.h"
 #include "io/projectformat.h"
 #include "io/projectwriter.h"
@@ -134,13 +136,14 @@ bool DocumentController::locateSource(const QString &path)
 
 QString DocumentController::takeFilter()
 {
-    return tr("Motion capture takes (*.bvh *.amc);;BVH files (*.bvh);;CMU ASF/AMC (*.amc)");
+    return tr("Motion capture takes (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH files (*.bvh);;CMU ASF/AMC (*.amc);;"
+              "FBX files (*.fbx);;glTF 2.0 files (*.gltf *.glb);;Collada files (*.dae)");
 }
 
 bool DocumentController::isTakePath(const QString &path)
 {
     const QString s = QFileInfo(path).suffix().toLower();
-    return s == QLatin1String("bvh") || s == QLatin1String("amc");
+    return s == QLatin1String("bvh") || s == QLatin1String("amc") || AssimpReader::handlesSuffix(s);
 }
 
 bool DocumentController::isProjectPath(const QString &path)
@@ -489,6 +492,9 @@ bool DocumentController::exportClipsDialog()
 {
     if (!mCurrent)
         return false;
+    ExportFormatDialog format(true, mDialogParent);
+    if (format.exec() != QDialog::Accepted)
+        return false;
     const QString dir = askExportFolder();
     return !dir.isEmpty() && exportClips(dir);
 }
@@ -499,6 +505,9 @@ bool DocumentController::exportClipDialog(int clipIndex)
         emit statusMessage(tr("Select a clip to export first"));
         return false;
     }
+    ExportFormatDialog format(false, mDialogParent);
+    if (format.exec() != QDialog::Accepted)
+        return false;
     const QString dir = askExportFolder();
     return !dir.isEmpty() && exportClip(clipIndex, dir);
 }
@@ -511,8 +520,9 @@ bool DocumentController::exportClips(const QString &outDir)
     }
     ExportResult result;
     const MotionDocument *doc = mCurrent;
+    const ExportOptions options = Preferences::instance().exportOptions();
     BackgroundTask::run(mDialogParent, tr("Exporting clips\u2026"), [&](const ProgressCallback &) {
-        result = exportDocument(*doc, outDir);
+        result = exportDocument(*doc, outDir, options);
         return result.ok();
     });
     if (!result.ok()) {
@@ -529,8 +539,10 @@ bool DocumentController::exportClip(int clipIndex, const QString &outDir)
     if (!mCurrent || mCurrent->motion().frameCount() == 0 || clipIndex < 0 || clipIndex >= mCurrent->clipCount())
         return false;
     const Clip clip = mCurrent->clip(clipIndex);
+    ExportOptions options = Preferences::instance().exportOptions();
+    options.oneFilePerTake = false;
     const ExportResult result = ClipExporter::exportRange(mCurrent->take(), mCurrent->name(), clip.first, clip.last,
-                                                          clip.label, outDir);
+                                                          clip.label, outDir, options);
     if (!result.ok()) {
         showError(tr("Export Failed"), result.error);
         return false;
