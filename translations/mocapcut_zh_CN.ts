@@ -1379,6 +1379,8 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>Map the feature bones to the joints in this JSON file ({&quot;leftUpperArm&quot;: [&quot;LeftArm&quot;, &quot;LeftForeArm&quot;], ...}) instead of finding them from the joint names.</source>
         <translation>将特征骨骼映射到此 JSON 文件中的关节（{&quot;leftUpperArm&quot;: [&quot;LeftArm&quot;, &quot;LeftForeArm&quot;], ...}），而不是根据关节名称查找。</translation>
+    </message>
+    <message>
         <source>One or more takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or folders of them. A file that cannot be read is reported on stderr and skipped (exit code 2).</source>
         <translation>一个或多个运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）或包含它们的文件夹。无法读取的文件会在 stderr 上报告并跳过（退出码 2）。</translation>
     </message>
@@ -1534,6 +1536,8 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>Restore rejected cut at frame %1</source>
         <translation>恢复第 %1 帧被拒绝的分割点</translation>
+    </message>
+    <message>
         <source>Map bones by hand</source>
         <translation>手动映射骨骼</translation>
     </message>
@@ -2345,6 +2349,8 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>%1 copy</source>
         <comment>file name proposed when saving a read-only project elsewhere</comment>
         <translation>%1 副本</translation>
+    </message>
+    <message>
         <source>Locate %1</source>
         <translation>定位 %1</translation>
     </message>
@@ -2355,6 +2361,8 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
     <message>
         <source>%1 now uses %2.</source>
         <translation>%1 现在使用 %2。</translation>
+    </message>
+    <message>
         <source>Motion capture takes (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH files (*.bvh);;CMU ASF/AMC (*.amc);;FBX files (*.fbx);;glTF 2.0 files (*.gltf *.glb);;Collada files (*.dae)</source>
         <translation>动作捕捉数据 (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH 文件 (*.bvh);;CMU ASF/AMC (*.amc);;FBX 文件 (*.fbx);;glTF 2.0 文件 (*.gltf *.glb);;Collada 文件 (*.dae)</translation>
     </message>
@@ -2650,6 +2658,8 @@ The signal chart, the clips and playback work as usual.</source>
         <source>%1 (read-only)</source>
         <comment>window title: a project another window has open</comment>
         <translation>%1（只读）</translation>
+    </message>
+    <message>
         <source>&amp;Take</source>
         <translation>运动序列(&amp;T)</translation>
     </message>
@@ -2783,6 +2793,8 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Press M while the take plays: a confirmed cut where you saw the change (the reaction time before, see Preferences), snapped to a detected change when Snap is on</source>
         <translation>播放时按 M：在你看到变化的位置（提前一个反应时间，见首选项）放置一个已确认的分割点；开启吸附时吸附到检测到的变化处</translation>
+    </message>
+    <message>
         <source>&amp;Bone Mapping…</source>
         <translation>骨骼映射(&amp;B)…</translation>
     </message>
@@ -2801,6 +2813,8 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Point a take whose file moved or changed to the file it should use; cuts and labels are kept</source>
         <translation>为文件已移动或已更改的运动序列指定应使用的文件；分割点和标签保持不变</translation>
+    </message>
+    <message>
         <source>Write every clip that is not excluded as BVH or glTF files</source>
         <translation>将所有未排除的运动片段写为 BVH 或 glTF 文件</translation>
     </message>
@@ -2870,6 +2884,8 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>There is already a cut at frame %1.</source>
         <translation>第 %1 帧已经有分割点。</translation>
+    </message>
+    <message>
         <source>The take&apos;s motion is not loaded, so its bones cannot be mapped.</source>
         <translation>该运动序列的运动数据未加载，无法映射骨骼。</translation>
     </message>
