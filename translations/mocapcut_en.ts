@@ -127,6 +127,20 @@
             <numerusform>%1, %n settings (%2); in-sample at %3: P %4 %, R %5 %, F1 %6 %</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1: %n candidate(s), %2 labelled clip(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n confirmed cut(s) and their clip labels from the ground truth</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>Commands</name>

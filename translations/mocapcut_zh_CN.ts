@@ -1054,20 +1054,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>--frame：%1</translation>
     </message>
     <message>
-        <source>Create and segment a project (library of takes): new, add, detect, show.</source>
-        <translation>创建并分割项目（运动序列库）：new、add、detect、show。</translation>
-    </message>
-    <message>
-        <source>new PROJECT: create an empty project file.
-add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).
-detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
-show PROJECT: print a JSON summary of takes, cuts and clips.</source>
-        <translation>new PROJECT：创建空的项目文件。
-add PROJECT TAKE...：添加运动序列（除非指定 --no-detect，否则会检测候选分割点）。
-detect PROJECT：重新检测并替换候选分割点，保留已确认的分割点。
-show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要。</translation>
-    </message>
-    <message>
         <source>The project file (.mocapcut).</source>
         <translation>项目文件（.mocapcut）。</translation>
     </message>
@@ -1082,14 +1068,6 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>new: replace an existing file.</source>
         <translation>new：替换已有的文件。</translation>
-    </message>
-    <message>
-        <source>project needs an action (new, add, detect, show) and a PROJECT file</source>
-        <translation>project 需要一个操作（new、add、detect、show）和一个 PROJECT 文件</translation>
-    </message>
-    <message>
-        <source>unknown project action &apos;%1&apos;; use new, add, detect or show</source>
-        <translation>未知的项目操作“%1”；请使用 new、add、detect 或 show</translation>
     </message>
     <message>
         <source>project new takes no TAKE arguments; use project add</source>
@@ -1298,6 +1276,112 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>--settings-grid is for the change-point detector (--method changepoint or all)</source>
         <translation>--settings-grid 仅用于变点检测器（--method changepoint 或 all）</translation>
+    </message>
+    <message>
+        <source>clip %1-%2: %3 (confidence %4)</source>
+        <translation>运动片段 %1-%2：%3（置信度 %4）</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>With --method library: the project whose curated takes (confirmed cuts, labelled clips) the proposals learn from.</source>
+        <translation>与 --method library 一起使用：提议从中学习的项目，其已整理的运动序列（已确认的分割点、带标签的运动片段）。</translation>
+    </message>
+    <message>
+        <source>--method library needs --library PROJECT</source>
+        <translation>--method library 需要 --library PROJECT</translation>
+    </message>
+    <message>
+        <source>%1: no curated take (confirmed cuts and labelled clips) to learn from; using the change-point detector</source>
+        <translation>%1：没有可供学习的已整理运动序列（已确认的分割点和带标签的运动片段）；改用变点检测器</translation>
+    </message>
+    <message>
+        <source>--method library is evaluated with --cross-validate (each take against a library of the others)</source>
+        <translation>--method library 需与 --cross-validate 一起评估（每个运动序列以其余运动序列为库）</translation>
+    </message>
+    <message>
+        <source>Create and segment a project (library of takes): new, add, detect, show, import-truth.</source>
+        <translation>创建并分割项目（运动序列库）：new、add、detect、show、import-truth。</translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT: print a JSON summary of takes, cuts and clips.
+import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列（除非指定 --no-detect，否则会检测候选分割点）。
+detect PROJECT：重新检测并替换候选分割点，保留已确认的分割点。
+show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要。
+import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割点和运动片段标签，如同手工整理。</translation>
+    </message>
+    <message>
+        <source>import-truth: directory of ground-truth JSON files named after the takes.</source>
+        <translation>import-truth：真值标注 JSON 文件所在的文件夹，文件以运动序列命名。</translation>
+    </message>
+    <message>
+        <source>project needs an action (new, add, detect, show, import-truth) and a PROJECT file</source>
+        <translation>project 需要一个操作（new、add、detect、show、import-truth）和一个 PROJECT 文件</translation>
+    </message>
+    <message>
+        <source>unknown project action &apos;%1&apos;; use new, add, detect, show or import-truth</source>
+        <translation>未知的项目操作“%1”；请使用 new、add、detect、show 或 import-truth</translation>
+    </message>
+    <message>
+        <source>the project has no curated take (confirmed cuts and labelled clips) to learn from; using the change-point detector</source>
+        <translation>项目中没有可供学习的已整理运动序列（已确认的分割点和带标签的运动片段）；改用变点检测器</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n candidate(s), %2 labelled clip(s)</source>
+        <translation>
+            <numerusform>%1：%n 个候选分割点，%2 个带标签的运动片段</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>project import-truth takes no TAKE arguments</source>
+        <translation>project import-truth 不接受 TAKE 参数</translation>
+    </message>
+    <message>
+        <source>project import-truth needs --gt-dir DIR</source>
+        <translation>project import-truth 需要 --gt-dir DIR</translation>
+    </message>
+    <message>
+        <source>%1: no such directory</source>
+        <translation>%1：文件夹不存在</translation>
+    </message>
+    <message>
+        <source>%1: does not fit take %2: %3</source>
+        <translation>%1：与运动序列 %2 不符：%3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n confirmed cut(s) and their clip labels from the ground truth</source>
+        <translation>
+            <numerusform>%1：根据真值标注设置了 %n 个已确认的分割点及其运动片段标签</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>warning: no ground truth in %1 matches a take of the project</source>
+        <translation>警告：%1 中没有与项目中运动序列对应的真值标注</translation>
+    </message>
+    <message>
+        <source>%1 %2  +-0.5 s P %3 R %4 F1 %5 (%6/%7/%8)  +-1.0 s F1 %9  edits %10 (del %11 ins %12 drag %13) vs by hand %14  mean |off| %15 s  labels known %16  unknown left unlabelled %17</source>
+        <translation>%1 %2  ±0.5 秒 P %3 R %4 F1 %5 (%6/%7/%8)  ±1.0 秒 F1 %9  编辑 %10 次（删除 %11 插入 %12 拖动 %13），手工 %14 次  平均 |偏移| %15 秒  已知标签准确率 %16  未知动作未标注比例 %17</translation>
+    </message>
+    <message>
+        <source>leave-one-take-out needs at least two annotated takes
+</source>
+        <translation>留一运动序列交叉验证至少需要两个有标注的运动序列
+</translation>
+    </message>
+    <message>
+        <source>  library: offset %1 frames, unknown above %2; cuts %3; clips %4</source>
+        <translation>  库：偏移 %1 帧，高于 %2 为未知；分割点 %3；运动片段 %4</translation>
+    </message>
+    <message>
+        <source>pooled</source>
+        <translation>合并</translation>
     </message>
 </context>
 <context>
@@ -1526,6 +1610,34 @@ show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要�
     <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>segment %1 needs integer &quot;start&quot; and &quot;end&quot;</source>
+        <translation>片段 %1 需要整数“start”和“end”</translation>
+    </message>
+    <message>
+        <source>it has no labelled &quot;segments&quot;</source>
+        <translation>其中没有带标签的“segments”</translation>
+    </message>
+    <message>
+        <source>segment %1 has no label</source>
+        <translation>片段 %1 没有标签</translation>
+    </message>
+    <message>
+        <source>segment %1 has start %2 and end %3</source>
+        <translation>片段 %1 的起点为 %2、终点为 %3</translation>
+    </message>
+    <message>
+        <source>segment %1 ends at frame %2, beyond the take&apos;s %3 frames</source>
+        <translation>片段 %1 结束于第 %2 帧，超出了运动序列的 %3 帧</translation>
+    </message>
+    <message>
+        <source>segment %1 starts at frame %2, before the previous segment ends (%3): segments must be sorted and not overlap</source>
+        <translation>片段 %1 从第 %2 帧开始，早于上一片段的结束（%3）：片段必须按顺序排列且不重叠</translation>
+    </message>
+    <message>
+        <source>cut %1 lies beyond the take&apos;s %2 frames</source>
+        <translation>分割点 %1 超出了运动序列的 %2 帧</translation>
     </message>
 </context>
 <context>

@@ -43,19 +43,22 @@ QString detectorIds()
         ids << d->id();
     return ids.join(QLatin1String(", "));
 }
+bool allowsAll(MethodChoice m) { return m == MethodChoice::OneOrAll || m == MethodChoice::OneOrAllOrLibrary; }
+bool allowsLibrary(MethodChoice m) { return m == MethodChoice::OneOrLibrary || m == MethodChoice::OneOrAllOrLibrary; }
 }
 
 void addDetectionOptions(QCommandLineParser &parser, MethodChoice methods)
 {
     const DetectionParams defaults;
-    if (methods == MethodChoice::OneOrAll)
+    const QString ids = allowsLibrary(methods) ? detectorIds() + QStringLiteral(", ") + QLatin1String(kLibraryMethod) : detectorIds();
+    if (allowsAll(methods))
         parser.addOption(QCommandLineOption(QStringLiteral("method"),
-                                            QCoreApplication::translate("Cli", "Detector to score: %1, or all (default all).").arg(detectorIds()),
+                                            QCoreApplication::translate("Cli", "Detector to score: %1, or all (default all).").arg(ids),
                                             QStringLiteral("ID"), QStringLiteral("all")));
     else
         parser.addOption(QCommandLineOption(QStringLiteral("method"),
                                             QCoreApplication::translate("Cli", "Detector to use: %1 (default %2).")
-                                                .arg(detectorIds(), defaults.method),
+                                                .arg(ids, defaults.method),
                                             QStringLiteral("ID"), defaults.method));
     parser.addOption(QCommandLineOption(QStringLiteral("param"),
                                         QCoreApplication::translate("Cli", "Detector sensitivity, 0 to 1 (default %1).").arg(defaults.param),
@@ -72,10 +75,12 @@ int detectionParamsFromOptions(const QCommandLineParser &parser, DetectionParams
 {
     params = DetectionParams();
     params.method = parser.value(QStringLiteral("method"));
-    if (methods == MethodChoice::OneOrAll && params.method == QLatin1String("all")) {
+    if (allowsAll(methods) && params.method == QLatin1String("all")) {
         params.method.clear();
+    } else if (allowsLibrary(methods) && params.method == QLatin1String(kLibraryMethod)) {
+        // the caller builds the library
     } else if (!Detector::find(params.method)) {
-        if (methods == MethodChoice::OneOrAll)
+        if (allowsAll(methods))
             return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2, all").arg(params.method, detectorIds()));
         return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2").arg(params.method, detectorIds()));
     }

@@ -18,8 +18,11 @@ bool loadTake(const QString &path, Take &take);
  */
 bool computeTakeFeatures(const QString &path, const Take &take, FeatureSignal &features);
 
-/** Which --method values a command takes: one detector, or also "all" (evaluate). */
-enum class MethodChoice { One, OneOrAll };
+/** Which --method values a command takes: one detector, also "all" (evaluate), or also "library". */
+enum class MethodChoice { One, OneOrAll, OneOrLibrary, OneOrAllOrLibrary };
+
+/** The --method of the detector learned from a project's curated takes (--library PROJECT). */
+inline constexpr const char kLibraryMethod[] = "library";
 
 /**
  * Adds --method, --param, --cutoff and --min-gap to a parser: every verb that runs a

@@ -3,10 +3,15 @@
 #include "clitake.h"
 #include "textcolumns.h"
 
+#include "analysis/bonedirections.h"
 #include "analysis/bonemap.h"
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
+#include "document/curatedlibrary.h"
+#include "document/project.h"
+#include "document/projectio.h"
 #include "io/takereader.h"
+#include "retrieval/labellibrary.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -44,6 +49,7 @@ struct Result {
     double frameTime = 0;
     DetectionParams params;
     CandidateList candidates;
+    std::optional<std::vector<ProposedClip>> clips; ///< the library detector's labelled clips
     double loadMs = 0;
     double analysisMs = 0;
 };
@@ -77,6 +83,18 @@ QJsonObject toJson(const Result &r)
     out[QStringLiteral("method")] = r.params.method;
     out[QStringLiteral("params")] = params;
     out[QStringLiteral("candidates")] = candidates;
+    if (r.clips) {
+        QJsonArray clips;
+        for (const ProposedClip &c : *r.clips) {
+            QJsonObject o;
+            o[QStringLiteral("first")] = c.first;
+            o[QStringLiteral("last")] = c.last;
+            o[QStringLiteral("label")] = c.label.isEmpty() ? QJsonValue(QJsonValue::Null) : QJsonValue(c.label);
+            o[QStringLiteral("confidence")] = tidy(c.confidence);
+            clips.append(o);
+        }
+        out[QStringLiteral("clips")] = clips;
+    }
     out[QStringLiteral("timing")] = timing;
     return out;
 }
@@ -92,6 +110,15 @@ QString toTable(const Result &r)
                        .arg(r.params.param)
                        .arg(r.params.cutoffHz)
                  + QLatin1Char('\n');
+    if (r.clips) {
+        for (const ProposedClip &c : *r.clips)
+            text += QCoreApplication::translate("Cli", "clip %1-%2: %3 (confidence %4)")
+                        .arg(c.first)
+                        .arg(c.last)
+                        .arg(c.label.isEmpty() ? QCoreApplication::translate("Cli", "unknown") : c.label)
+                        .arg(c.confidence, 0, 'f', 2)
+                    + QLatin1Char('\n');
+    }
     text += QStringLiteral("%1 %2 %3 %4 %5 %6\n")
                 .arg(cli::padToWidth(QCoreApplication::translate("Cli", "frame"), 7))
                 .arg(cli::padToWidth(QCoreApplication::translate("Cli", "time s"), 8))
@@ -146,8 +173,8 @@ struct JobOutput {
  * different takes never interleave. readerThreads 1 when several takes run at once
  * (they already fill the cores), 0 (one per core) for one take at a time.
  */
-JobOutput detectOne(const QString &path, const DetectionParams &params, const Detector *detector, bool json, bool jsonLines,
-                    int readerThreads)
+JobOutput detectOne(const QString &path, const DetectionParams &params, const Detector *detector, const LabelLibrary *library,
+                    bool json, bool jsonLines, int readerThreads)
 {
     JobOutput job;
     Result r;
@@ -176,11 +203,16 @@ JobOutput detectOne(const QString &path, const DetectionParams &params, const De
         job.err = QCoreApplication::translate("Cli", "%1: %2\n").arg(path, featureError);
         return job;
     }
-    const DetectionOutput output = detector->detect(features, params);
+    if (library) {
+        const LibraryProposal proposal = library->propose(features, computeBoneDirections(take, map.map));
+        r.candidates = libraryCandidates(proposal);
+        r.clips = proposal.clips;
+    } else {
+        r.candidates = detector->detect(features, params).candidates;
+    }
     r.analysisMs = timer.nsecsElapsed() / 1e6;
     r.frames = take.motion.frameCount();
     r.frameTime = take.motion.frameTime();
-    r.candidates = output.candidates;
     if (!json)
         job.out = toTable(r).toUtf8();
     else if (jsonLines)
@@ -198,7 +230,7 @@ JobOutput detectOne(const QString &path, const DetectionParams &params, const De
  * stderr either way, before its progress line.
  */
 int runBatch(const QStringList &files, int jobs, bool progress, const DetectionParams &params, const Detector *detector,
-             bool json, bool jsonLines)
+             const LabelLibrary *library, bool json, bool jsonLines)
 {
     const int n = static_cast<int>(files.size());
     std::vector<std::optional<JobOutput>> results(static_cast<size_t>(n));
@@ -209,7 +241,7 @@ int runBatch(const QStringList &files, int jobs, bool progress, const DetectionP
     pool.setMaxThreadCount(jobs);
     for (int i = 0; i < n; ++i) {
         pool.start([&, i] {
-            JobOutput job = detectOne(files[i], params, detector, json, jsonLines, jobs == 1 ? 0 : 1);
+            JobOutput job = detectOne(files[i], params, detector, library, json, jsonLines, jobs == 1 ? 0 : 1);
             QMutexLocker lock(&mutex);
             ++done;
             QString err = job.err;
@@ -259,7 +291,10 @@ public:
         parser.addPositionalArgument(QStringLiteral("FILE"),
                                      QCoreApplication::translate("Cli", "One or more .bvh or .amc takes. A file that cannot be read is reported on stderr and skipped (exit code 2)."),
                                      QStringLiteral("FILE..."));
-        addDetectionOptions(parser);
+        addDetectionOptions(parser, MethodChoice::OneOrLibrary);
+        parser.addOption(QCommandLineOption(QStringLiteral("library"),
+                                            QCoreApplication::translate("Cli", "With --method library: the project whose curated takes (confirmed cuts, labelled clips) the proposals learn from."),
+                                            QStringLiteral("PROJECT")));
         parser.addOption(QCommandLineOption(QStringLiteral("json"),
                                             QCoreApplication::translate("Cli", "Print JSON: one indented object for one file, one object per line for several.")));
         parser.addOption(QCommandLineOption(QStringLiteral("jsonl"),
@@ -273,8 +308,30 @@ public:
         if (context.files.isEmpty())
             return usageError(QCoreApplication::translate("Cli", "detect needs at least one FILE"));
         DetectionParams params;
-        if (const int code = detectionParamsFromOptions(parser, params))
+        if (const int code = detectionParamsFromOptions(parser, params, MethodChoice::OneOrLibrary))
             return code;
+        std::optional<LabelLibrary> library;
+        if (params.method == QLatin1String(kLibraryMethod)) {
+            if (!parser.isSet(QStringLiteral("library")))
+                return usageError(QCoreApplication::translate("Cli", "--method library needs --library PROJECT"));
+            LoadedProject loaded;
+            LoadError error;
+            if (!loadProject(QFileInfo(parser.value(QStringLiteral("library"))).absoluteFilePath(), loaded, error)) {
+                writeErr(error.toString() + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
+            Project project;
+            applyLoadedProject(project, std::move(loaded));
+            library = LabelLibrary::build(curatedTakesOf(project));
+            if (library->isEmpty()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: no curated take (confirmed cuts and labelled clips) to learn from; "
+                                                            "using the change-point detector")
+                             .arg(parser.value(QStringLiteral("library")))
+                         + QLatin1Char('\n'));
+                library.reset();
+                params.method = QStringLiteral("changepoint");
+            }
+        }
         const Detector *detector = Detector::find(params.method);
         const QStringList files = expandInputs(context.files);
         if (files.isEmpty())
@@ -292,7 +349,7 @@ public:
             if (jobs == 0)
                 jobs = std::max(1, QThread::idealThreadCount());
         }
-        return runBatch(files, jobs, progress, params, detector, json, jsonLines);
+        return runBatch(files, jobs, progress, params, detector, library ? &*library : nullptr, json, jsonLines);
     }
 };
 

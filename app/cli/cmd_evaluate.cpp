@@ -4,9 +4,11 @@
 #include "clicommand.h"
 #include "clitake.h"
 #include "evaluatecrossvalidation.h"
+#include "evaluatelibrary.h"
 #include "evaluationplot.h"
 #include "textcolumns.h"
 
+#include "analysis/bonedirections.h"
 #include "analysis/detector.h"
 #include "analysis/evaluation.h"
 
@@ -58,6 +60,7 @@ struct Options {
     QString plotPath;
     bool crossValidate = false;
     bool settingsGrid = false;
+    bool library = false; ///< --method library (leave-one-take-out only)
 };
 
 struct Job {
@@ -329,7 +332,7 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("take-dir"),
                                             QCoreApplication::translate("Cli", "Folder with the takes <take>.bvh (or .amc) for --gt-dir."),
                                             QStringLiteral("DIR")));
-        addDetectionOptions(parser, MethodChoice::OneOrAll);
+        addDetectionOptions(parser, MethodChoice::OneOrAllOrLibrary);
         parser.addOption(QCommandLineOption(QStringLiteral("tol"),
                                             QCoreApplication::translate("Cli", "Evaluate only at this tolerance in seconds (default: 0.25, 0.5 and 1.0)."),
                                             QStringLiteral("S")));
@@ -448,6 +451,8 @@ private:
     {
         if (exitCode != ExitOk)
             return exitCode; // the unreadable ground-truth file was reported while reading the folder
+        if (opt.library)
+            return crossValidateLibrary(jobs, opt);
         std::vector<AnnotatedTake> takes;
         for (const Job &job : jobs) {
             if (job.takePath.isEmpty()) {
@@ -469,11 +474,43 @@ private:
         return runCrossValidation(takes, request);
     }
 
+    /** Each annotated take against a library of the others (their truth as curated cuts and labels). */
+    static int crossValidateLibrary(const std::vector<Job> &jobs, const Options &opt)
+    {
+        std::vector<LibraryFoldTake> takes;
+        for (const Job &job : jobs) {
+            if (job.takePath.isEmpty()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: no take %1.bvh or .amc in the take folder\n").arg(job.truth.take));
+                return ExitBadInput;
+            }
+            Take motion;
+            auto features = std::make_shared<FeatureSignal>();
+            if (!loadTake(job.takePath, motion) || !computeTakeFeatures(job.takePath, motion, *features))
+                return ExitBadInput;
+            const QString why = job.truth.segmentProblem(motion.motion.frameCount());
+            if (!why.isEmpty()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(job.truth.take, why) + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
+            LibraryFoldTake t;
+            t.truth = job.truth;
+            t.directions = std::make_shared<const std::vector<float>>(computeBoneDirections(motion, features->boneMap));
+            t.features = std::move(features);
+            takes.push_back(std::move(t));
+        }
+        return runLibraryCrossValidation(takes, opt.dragTolerance, opt.json);
+    }
+
     static int readOptions(const QCommandLineParser &parser, Options &opt)
     {
-        if (const int code = detectionParamsFromOptions(parser, opt.params, MethodChoice::OneOrAll))
+        if (const int code = detectionParamsFromOptions(parser, opt.params, MethodChoice::OneOrAllOrLibrary))
             return code;
-        if (opt.params.method.isEmpty()) {
+        if (opt.params.method == QLatin1String(kLibraryMethod)) {
+            if (!parser.isSet(QStringLiteral("cross-validate")))
+                return usageError(QCoreApplication::translate("Cli", "--method library is evaluated with --cross-validate (each take against a library of the others)"));
+            opt.library = true;
+            opt.crossValidate = true;
+        } else if (opt.params.method.isEmpty()) {
             opt.detectors = Detector::all();
             opt.params.method = DetectionParams().method;  // each detector sets its own id when it runs
         } else

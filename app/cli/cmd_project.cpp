@@ -2,7 +2,11 @@
 #include "clicommand.h"
 #include "clitake.h"
 
+#include "analysis/bonedirections.h"
 #include "analysis/detector.h"
+#include "analysis/detectorsupport.h"
+#include "analysis/evaluation.h"
+#include "document/curatedlibrary.h"
 #include "document/project.h"
 #include "document/projectio.h"
 #include "io/projectreader.h"
@@ -136,9 +140,9 @@ public:
     QString name() const override { return QStringLiteral("project"); }
     QString summary() const override
     {
-        return QCoreApplication::translate("Cli", "Create and segment a project (library of takes): new, add, detect, show.");
+        return QCoreApplication::translate("Cli", "Create and segment a project (library of takes): new, add, detect, show, import-truth.");
     }
-    QString synopsis() const override { return QStringLiteral("new|add|detect|show PROJECT [TAKE...]"); }
+    QString synopsis() const override { return QStringLiteral("new|add|detect|show|import-truth PROJECT [TAKE...]"); }
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("ACTION"),
@@ -146,10 +150,14 @@ public:
                                                                  "new PROJECT: create an empty project file.\n"
                                                                  "add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).\n"
                                                                  "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
-                                                                 "show PROJECT: print a JSON summary of takes, cuts and clips."),
-                                     QStringLiteral("new|add|detect|show"));
+                                                                 "show PROJECT: print a JSON summary of takes, cuts and clips.\n"
+                                                                 "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand."),
+                                     QStringLiteral("new|add|detect|show|import-truth"));
         parser.addPositionalArgument(QStringLiteral("PROJECT"), QCoreApplication::translate("Cli", "The project file (.mocapcut)."));
-        addDetectionOptions(parser);
+        addDetectionOptions(parser, MethodChoice::OneOrLibrary);
+        parser.addOption(QCommandLineOption(QStringLiteral("gt-dir"),
+                                            QCoreApplication::translate("Cli", "import-truth: directory of ground-truth JSON files named after the takes."),
+                                            QStringLiteral("DIR")));
         parser.addOption(QCommandLineOption(QStringLiteral("take"),
                                             QCoreApplication::translate("Cli", "detect: only this take (name, file name or 1-based index)."),
                                             QStringLiteral("T")));
@@ -160,7 +168,7 @@ public:
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
         if (context.files.size() < 2)
-            return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show) and a PROJECT file"));
+            return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show, import-truth) and a PROJECT file"));
         const QString action = context.files[0];
         const QString path = QFileInfo(context.files[1]).absoluteFilePath();
         const QStringList rest = context.files.mid(2);
@@ -172,7 +180,9 @@ public:
             return detect(parser, path, rest);
         if (action == QLatin1String("show"))
             return show(path, rest);
-        return usageError(QCoreApplication::translate("Cli", "unknown project action '%1'; use new, add, detect or show").arg(action));
+        if (action == QLatin1String("import-truth"))
+            return importTruth(parser, path, rest);
+        return usageError(QCoreApplication::translate("Cli", "unknown project action '%1'; use new, add, detect, show or import-truth").arg(action));
     }
 
 private:
@@ -229,7 +239,7 @@ private:
         if (!rest.isEmpty())
             return usageError(QCoreApplication::translate("Cli", "project detect takes no TAKE arguments; use --take"));
         DetectionParams options;
-        if (const int code = detectionParamsFromOptions(parser, options))
+        if (const int code = detectionParamsFromOptions(parser, options, MethodChoice::OneOrLibrary))
             return code;
         Project project;
         if (!openProject(path, project))
@@ -237,6 +247,12 @@ private:
         QList<MotionDocument *> docs;
         if (!selectTakes(parser, project, docs))
             return ExitUsage;
+        if (options.method == QLatin1String(kLibraryMethod)) {
+            const int code = detectWithLibrary(project, docs);
+            if (project.isModified() && !save(project, path))
+                return ExitBadInput;
+            return code;
+        }
         int code = ExitOk;
         for (MotionDocument *d : std::as_const(docs)) {
             // Options given on the command line override the take's own parameters.
@@ -265,6 +281,120 @@ private:
         if (project.isModified() && !save(project, path))
             return ExitBadInput;
         return code;
+    }
+
+    /**
+     * Proposals of the project's curated takes for the selected takes without confirmed cuts:
+     * the candidates replaced, the suggested labels set on clips that have none. Without a
+     * curated take: a message and the change-point detector.
+     */
+    static int detectWithLibrary(Project &project, const QList<MotionDocument *> &docs)
+    {
+        const LabelLibrary library = LabelLibrary::build(curatedTakesOf(project));
+        if (library.isEmpty())
+            writeErr(QCoreApplication::translate("Cli", "the project has no curated take (confirmed cuts and labelled clips) to learn from; "
+                                                        "using the change-point detector")
+                     + QLatin1Char('\n'));
+        int code = ExitOk;
+        for (MotionDocument *d : docs) {
+            bool confirmed = false;
+            for (const Cut &c : d->cutList().cuts())
+                confirmed = confirmed || c.isConfirmed();
+            if (confirmed)
+                continue;
+            if (!d->features()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), d->featureMessage()) + QLatin1Char('\n'));
+                code = ExitBadInput;
+                continue;
+            }
+            if (library.isEmpty()) {
+                DetectionParams p = d->detectionParams();
+                p.method = QStringLiteral("changepoint");
+                d->setDetectionParams(p, true);
+            } else {
+                const LibraryProposal proposal = library.propose(*d->features(), computeBoneDirections(d->take(), d->features()->boneMap));
+                auto output = std::make_shared<DetectionOutput>(detectorsupport::chartOutput(*d->features(), d->detectionParams().cutoffHz));
+                output->candidates = libraryCandidates(proposal);
+                const EditResult r = d->applyDetection(output);
+                if (!r.ok()) {
+                    writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), r.reason) + QLatin1Char('\n'));
+                    code = ExitBadInput;
+                    continue;
+                }
+                for (int i = 0; i < static_cast<int>(proposal.clips.size()) && i < d->cutList().clipCount(); ++i)
+                    if (!proposal.clips[static_cast<size_t>(i)].label.isEmpty() && d->cutList().clipAttributes(i).label.isEmpty())
+                        d->setClipLabel(i, proposal.clips[static_cast<size_t>(i)].label);
+            }
+            int labelled = 0;
+            for (const ClipAttributes &a : d->cutList().allClipAttributes())
+                labelled += a.label.isEmpty() ? 0 : 1;
+            writeOut(QCoreApplication::translate("Cli", "%1: %n candidate(s), %2 labelled clip(s)", nullptr, d->cutCount())
+                         .arg(d->name()).arg(labelled)
+                     + QLatin1Char('\n'));
+        }
+        return code;
+    }
+
+    /**
+     * For every take with DIR/<take>.json: confirmed cuts at the true cuts and the clip labels
+     * from the segments. A file that does not fit its take stops the import (nothing saved).
+     */
+    static int importTruth(const QCommandLineParser &parser, const QString &path, const QStringList &rest)
+    {
+        if (!rest.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "project import-truth takes no TAKE arguments"));
+        if (!parser.isSet(QStringLiteral("gt-dir")))
+            return usageError(QCoreApplication::translate("Cli", "project import-truth needs --gt-dir DIR"));
+        const QDir dir(parser.value(QStringLiteral("gt-dir")));
+        if (!dir.exists()) {
+            writeErr(QCoreApplication::translate("Cli", "%1: no such directory").arg(dir.path()) + QLatin1Char('\n'));
+            return ExitBadInput;
+        }
+        Project project;
+        if (!openProject(path, project))
+            return ExitBadInput;
+        std::vector<std::pair<MotionDocument *, CutList>> imports;
+        for (MotionDocument *d : project.takes()) {
+            const QString base = d->source().absolutePath.isEmpty() ? d->name() : QFileInfo(d->source().absolutePath).completeBaseName();
+            const QString file = dir.filePath(base + QStringLiteral(".json"));
+            if (!QFileInfo::exists(file))
+                continue;
+            QString error;
+            const std::optional<GroundTruth> gt = GroundTruth::readFile(file, &error);
+            if (!gt) {
+                writeErr(error + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
+            CutList cuts;
+            const QString why = curatedCutsFromTruth(*gt, d->frameCount(), cuts);
+            if (!why.isEmpty()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: does not fit take %2: %3").arg(file, d->name(), why) + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
+            imports.emplace_back(d, std::move(cuts));
+        }
+        for (auto &[d, cuts] : imports) {
+            if (d->cutCount() > 0)
+                d->removeCutsInRange(0, d->frameCount());
+            for (const Cut &c : cuts.cuts()) {
+                const EditResult r = d->insertCut(c.frame);
+                if (!r.ok()) {
+                    writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), r.reason) + QLatin1Char('\n'));
+                    return ExitBadInput;
+                }
+            }
+            for (int i = 0; i < cuts.clipCount(); ++i)
+                if (d->cutList().clipAttributes(i).label != cuts.clipAttributes(i).label)
+                    d->setClipLabel(i, cuts.clipAttributes(i).label);
+            writeOut(QCoreApplication::translate("Cli", "%1: %n confirmed cut(s) and their clip labels from the ground truth", nullptr, cuts.cutCount())
+                         .arg(d->name())
+                     + QLatin1Char('\n'));
+        }
+        if (imports.empty())
+            writeErr(QCoreApplication::translate("Cli", "warning: no ground truth in %1 matches a take of the project").arg(dir.path()) + QLatin1Char('\n'));
+        if (project.isModified() && !save(project, path))
+            return ExitBadInput;
+        return ExitOk;
     }
 
     static int show(const QString &path, const QStringList &rest)

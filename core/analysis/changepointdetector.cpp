@@ -168,35 +168,69 @@ double squaredDistance(const double *x, const double *y)
 }
 
 /**
- * The Gaussian kernel of the samples into sc.gram, its bandwidth from the median
- * heuristic: k(x, y) = exp(-|x - y|^2 / (2 sigma^2)) with 2 sigma^2 = median |x - y|^2.
- * Returns 1 / median, or 0 when the pose never changes (nothing to cut).
+ * Squared distances of the samples [first, first + m) into sc.gram (m x m), and, when
+ * `pairs` is set, every pair i < j into sc.pairs.
  */
-float gaussianGram(int m, Scratch &sc)
+void squaredDistances(int first, int m, bool pairs, Scratch &sc)
 {
     const size_t um = static_cast<size_t>(m);
     sc.gram.resize(um * um);
     sc.pairs.clear();
-    sc.pairs.reserve(um * (um - 1) / 2);
+    if (pairs)
+        sc.pairs.reserve(um * (um - 1) / 2);
+    const double *base = sc.samples.data() + static_cast<size_t>(first) * kDims;
     for (int i = 0; i < m; ++i) {
-        const double *xi = sc.samples.data() + static_cast<size_t>(i) * kDims;
+        const double *xi = base + static_cast<size_t>(i) * kDims;
         sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(i)] = 0.0f;
         for (int j = i + 1; j < m; ++j) {
-            const float v = static_cast<float>(squaredDistance(xi, sc.samples.data() + static_cast<size_t>(j) * kDims));
+            const float v = static_cast<float>(squaredDistance(xi, base + static_cast<size_t>(j) * kDims));
             sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(j)] = v;
             sc.gram[static_cast<size_t>(j) * um + static_cast<size_t>(i)] = v;
-            sc.pairs.push_back(v);
+            if (pairs)
+                sc.pairs.push_back(v);
         }
     }
+}
+
+/** 1 / the median of sc.pairs, or 0 when the pose never changes (nothing to cut). */
+float inverseMedian(Scratch &sc)
+{
+    if (sc.pairs.empty())
+        return 0.0f;
     auto mid = sc.pairs.begin() + static_cast<std::ptrdiff_t>(sc.pairs.size() / 2);
     std::nth_element(sc.pairs.begin(), mid, sc.pairs.end());
     const double median = *mid;
     if (!(median > 1e-12))
         return 0.0f;
-    const float invMedian = static_cast<float>(1.0 / median);
+    return static_cast<float>(1.0 / median);
+}
+
+/** sc.gram (squared distances) becomes the Gaussian kernel exp(-d^2 / median). */
+void applyKernel(float invMedian, Scratch &sc)
+{
     for (float &v : sc.gram)
         v = std::exp(-v * invMedian);
-    return invMedian;
+}
+
+/**
+ * The bandwidth of a take longer than the analysis window: the median squared distance over
+ * every pair of `count` samples spread evenly over the take (indices round(linspace(0, m - 1,
+ * count))), so every window of the take uses the same kernel. Returns 1 / median or 0.
+ */
+float takeInverseMedian(int m, int count, Scratch &sc)
+{
+    std::vector<int> idx(static_cast<size_t>(count));
+    const double spacing = static_cast<double>(m - 1) / (count - 1);
+    for (int k = 0; k < count; ++k)
+        idx[static_cast<size_t>(k)] = static_cast<int>(std::nearbyint(k * spacing)); // half to even, as numpy
+    sc.pairs.clear();
+    sc.pairs.reserve(static_cast<size_t>(count) * static_cast<size_t>(count - 1) / 2);
+    for (int a = 0; a < count; ++a) {
+        const double *xa = sc.samples.data() + static_cast<size_t>(idx[static_cast<size_t>(a)]) * kDims;
+        for (int b = a + 1; b < count; ++b)
+            sc.pairs.push_back(static_cast<float>(squaredDistance(xa, sc.samples.data() + static_cast<size_t>(idx[static_cast<size_t>(b)]) * kDims)));
+    }
+    return inverseMedian(sc);
 }
 
 /**
@@ -204,7 +238,7 @@ float gaussianGram(int m, Scratch &sc)
  * With several scales, G is the mean of B_s K B_s^T over octave-spaced windows: the kernel
  * of the concatenated (scaled) embeddings, so a cut must pay off at every scale on average.
  */
-void windowedEmbedding(const Sampling &sp, const ChangePointSettings &settings, float invMedian, Scratch &sc)
+void windowedEmbedding(const Sampling &sp, int firstSample, const ChangePointSettings &settings, float invMedian, Scratch &sc)
 {
     const int m = sp.m;
     const size_t um = static_cast<size_t>(m);
@@ -225,10 +259,11 @@ void windowedEmbedding(const Sampling &sp, const ChangePointSettings &settings, 
             // The kernel again for this scale (sc.gram holds the running sum; after the
             // first scale's swap sc.work still holds K, so the second scale reuses it).
             for (int i = 0; i < m; ++i) {
-                const double *xi = sc.samples.data() + static_cast<size_t>(i) * kDims;
+                const double *base = sc.samples.data() + static_cast<size_t>(firstSample) * kDims;
+                const double *xi = base + static_cast<size_t>(i) * kDims;
                 float *row = sc.work.data() + static_cast<size_t>(i) * um;
                 for (int j = 0; j < m; ++j)
-                    row[j] = std::exp(-static_cast<float>(squaredDistance(xi, sc.samples.data() + static_cast<size_t>(j) * kDims)) * invMedian);
+                    row[j] = std::exp(-static_cast<float>(squaredDistance(xi, base + static_cast<size_t>(j) * kDims)) * invMedian);
             }
         }
         if (hk > 0) {
@@ -326,6 +361,20 @@ CandidateList candidatesAt(const std::vector<int> &bounds, const Sampling &sp, d
 
 } // namespace
 
+namespace {
+
+/** Segments the samples [first, first + window.m) with the take's kernel; candidates in frames. */
+CandidateList segmentWindow(const Sampling &window, int first, const ChangePointSettings &settings, float invMedian, int minLen, Scratch &sc)
+{
+    squaredDistances(first, window.m, false, sc);
+    applyKernel(invMedian, sc);
+    windowedEmbedding(window, first, settings, invMedian, sc);
+    const std::vector<int> bounds = segment(window.m, window.ts, minLen, settings.penaltySeconds, sc);
+    return candidatesAt(bounds, window, settings.penaltySeconds, sc);
+}
+
+} // namespace
+
 CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, const ChangePointSettings &settings)
 {
     Sampling sp;
@@ -335,9 +384,6 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
     sp.skip = std::min(leadingReferenceFrames(features), sp.n - 1);
     const int frames = sp.n - sp.skip;
     sp.step = std::max(1, static_cast<int>(std::lround(1.0 / (settings.analysisRateHz * features.frameTime))));
-    const int maxSamples = std::max(16, settings.maxSamples);
-    if ((frames + sp.step - 1) / sp.step > maxSamples)
-        sp.step = (frames + maxSamples - 1) / maxSamples;
     sp.m = (frames + sp.step - 1) / sp.step;
     sp.ts = sp.step * features.frameTime;
     const int minLen = std::max(1, static_cast<int>(std::lround(settings.minSegmentSeconds / sp.ts)));
@@ -346,12 +392,126 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
 
     thread_local Scratch sc;
     sampleFeatures(features, sp, settings, sc);
-    const float invMedian = gaussianGram(sp.m, sc);
+    const int window = std::max(16, settings.maxSamples);
+    if (sp.m <= window) {
+        // One exact segmentation of the whole take.
+        squaredDistances(0, sp.m, true, sc);
+        const float invMedian = inverseMedian(sc);
+        if (invMedian == 0.0f)
+            return {}; // the pose never changes: nothing to cut
+        applyKernel(invMedian, sc);
+        windowedEmbedding(sp, 0, settings, invMedian, sc);
+        const std::vector<int> bounds = segment(sp.m, sp.ts, minLen, settings.penaltySeconds, sc);
+        return candidatesAt(bounds, sp, settings.penaltySeconds, sc);
+    }
+
+    // A long take keeps the full analysis rate: overlapping windows of `window` samples, each
+    // segmented exactly with the take's one kernel; a window keeps the cuts in its middle
+    // (the penalised segmentation is local, and the overlap is longer than any clip).
+    const float invMedian = takeInverseMedian(sp.m, window, sc);
     if (invMedian == 0.0f)
-        return {}; // the pose never changes: nothing to cut
-    windowedEmbedding(sp, settings, invMedian, sc);
-    const std::vector<int> bounds = segment(sp.m, sp.ts, minLen, settings.penaltySeconds, sc);
-    return candidatesAt(bounds, sp, settings.penaltySeconds, sc);
+        return {};
+    const int overlap = std::clamp(settings.windowOverlapSamples, 0, window / 2);
+    const int hop = window - overlap;
+    std::vector<int> starts;
+    for (int s = 0; s < sp.m - window; s += hop)
+        starts.push_back(s);
+    starts.push_back(sp.m - window);
+    CandidateList out;
+    for (size_t k = 0; k < starts.size(); ++k) {
+        const int start = starts[k];
+        const bool last = k + 1 == starts.size();
+        int lo = k == 0 ? 0 : start + overlap / 2;
+        const int hi = last ? sp.m : start + window - overlap / 2;
+        if (last && k > 0)
+            lo = std::max(lo, starts[k - 1] + window - overlap / 2);
+        Sampling w = sp;
+        w.m = window;
+        w.skip = sp.skip + start * sp.step;
+        for (Candidate &c : segmentWindow(w, start, settings, invMedian, minLen, sc)) {
+            const int sample = (c.frame - sp.skip) / sp.step;
+            if (sample >= lo && sample < hi)
+                out.push_back(c);
+        }
+    }
+    return out;
+}
+
+std::vector<int> ChangePointDetector::refineCuts(const FeatureSignal &features, const std::vector<int> &cuts, const ChangePointSettings &settings,
+                                                 double windowSeconds, double radiusSeconds, double contextSeconds)
+{
+    Sampling sp;
+    sp.n = detectorsupport::angleFrameCount(features);
+    if (cuts.empty() || sp.n < 2 || !(features.frameTime > 0) || !(settings.analysisRateHz > 0))
+        return cuts;
+    sp.skip = std::min(leadingReferenceFrames(features), sp.n - 1);
+    sp.step = std::max(1, static_cast<int>(std::lround(1.0 / (settings.analysisRateHz * features.frameTime))));
+    sp.m = (sp.n - sp.skip + sp.step - 1) / sp.step;
+    sp.ts = sp.step * features.frameTime;
+    thread_local Scratch sc;
+    sampleFeatures(features, sp, settings, sc);
+    const int window = std::max(16, settings.maxSamples);
+    float invMedian = 0.0f;
+    if (sp.m <= window) {
+        squaredDistances(0, sp.m, true, sc);
+        invMedian = inverseMedian(sc);
+    } else {
+        invMedian = takeInverseMedian(sp.m, window, sc);
+    }
+    if (invMedian == 0.0f)
+        return cuts;
+    const int h = static_cast<int>(std::lround(windowSeconds / sp.ts)) / 2;
+    const int r = static_cast<int>(std::lround(radiusSeconds / sp.ts));
+    const int context = static_cast<int>(std::lround(contextSeconds / sp.ts));
+    std::vector<int> bounds{0};
+    for (int c : cuts)
+        bounds.push_back(static_cast<int>(std::lround(static_cast<double>(c - sp.skip) / sp.step)));
+    bounds.push_back(sp.m);
+    std::vector<int> out;
+    std::vector<double> prefix;
+    for (size_t k = 1; k + 1 < bounds.size(); ++k) {
+        const int c = bounds[k];
+        const int a0 = std::max(bounds[k - 1], std::max(0, c - context));
+        const int b0 = std::min(bounds[k + 1], std::min(sp.m, c + context));
+        const int n = b0 - a0;
+        const int lo = std::max(a0 + 1, c - r), hi = std::min(b0 - 1, c + r);
+        if (n < 2 || lo > hi) {
+            out.push_back(sp.skip + c * sp.step);
+            continue;
+        }
+        squaredDistances(a0, n, false, sc);
+        applyKernel(invMedian, sc);
+        if (h > 0) {
+            filterRows(sc.gram, n, h, sc.prefix);
+            filterColumns(sc.gram, n, h, sc.acc, sc.ring);
+        }
+        // 2-D prefix sums P (n + 1 x n + 1) and the diagonal's prefix D.
+        const size_t un = static_cast<size_t>(n) + 1;
+        prefix.assign(un * un, 0.0);
+        std::vector<double> diag(un, 0.0);
+        for (int i = 0; i < n; ++i) {
+            double row = 0.0;
+            for (int j = 0; j < n; ++j) {
+                row += sc.gram[static_cast<size_t>(i) * static_cast<size_t>(n) + static_cast<size_t>(j)];
+                prefix[(static_cast<size_t>(i) + 1) * un + static_cast<size_t>(j) + 1] = prefix[static_cast<size_t>(i) * un + static_cast<size_t>(j) + 1] + row;
+            }
+            diag[static_cast<size_t>(i) + 1] = diag[static_cast<size_t>(i)] + sc.gram[static_cast<size_t>(i) * static_cast<size_t>(n) + static_cast<size_t>(i)];
+        }
+        auto P = [&](int i, int j) { return prefix[static_cast<size_t>(i) * un + static_cast<size_t>(j)]; };
+        double best = std::numeric_limits<double>::infinity();
+        int bestC = c;
+        for (int cc = lo; cc <= hi; ++cc) {
+            const int l = cc - a0;
+            const double left = diag[static_cast<size_t>(l)] - P(l, l) / l;
+            const double right = (diag[static_cast<size_t>(n)] - diag[static_cast<size_t>(l)]) - (P(n, n) - P(l, n) - P(n, l) + P(l, l)) / (n - l);
+            if (left + right < best) {
+                best = left + right;
+                bestC = cc;
+            }
+        }
+        out.push_back(sp.skip + bestC * sp.step);
+    }
+    return out;
 }
 
 DetectionOutput ChangePointDetector::detect(const FeatureSignal &features, const DetectionParams &params) const

@@ -51,8 +51,17 @@ struct ChangePointSettings {
      * concatenated embeddings). Costs one more m x m buffer and box filter per scale.
      */
     int windowScales = 1;
-    /** Longer takes are analysed at a lower rate so the n x n kernel stays <= 16 MB. */
+    /**
+     * Analysis window in samples (the m x m kernel stays <= 16 MB). A longer take keeps the
+     * full analysis rate: it is segmented in windows of maxSamples samples that overlap by
+     * windowOverlapSamples, each with the take's one kernel bandwidth (the median over
+     * maxSamples samples spread evenly over the take), and each window keeps the cuts of its
+     * middle (the first from the start, the last to the end). A take of at most maxSamples
+     * samples is segmented in one piece, exactly as before.
+     */
     int maxSamples = 2048;
+    /** Overlap of the windows of a long take: 512 samples = 51 s at 10 Hz, longer than any clip. */
+    int windowOverlapSamples = 512;
 };
 
 /**
@@ -60,7 +69,8 @@ struct ChangePointSettings {
  * penalty (Harchaoui & Cappe 2007; Arlot, Celisse & Harchaoui 2019), on windowed
  * kernel mean embeddings so that periodic actions look stationary. The optimal cut
  * list for the penalised cost is found exactly by dynamic programming (O(n^2) in the
- * number of 0.1 s samples, O(n^2) memory, n <= maxSamples). Leading reference frames
+ * number of 0.1 s samples, O(n^2) memory, n <= maxSamples; longer takes in overlapping
+ * windows of maxSamples samples, so linear in the take length). Leading reference frames
  * (the cgspeed T-pose) are left out.
  *
  * DetectionParams: param (0..1, default 0.5) scales the penalty,
@@ -82,6 +92,17 @@ public:
     static ChangePointSettings settingsFor(const DetectionParams &params);
     /** Candidates for explicit settings (tests, experiments); frames are MOTION rows. */
     static CandidateList detectCuts(const FeatureSignal &features, const ChangePointSettings &settings);
+
+    /**
+     * Moves each cut c (frames, sorted) to the place within +-radiusSeconds that best splits
+     * the samples between its neighbours (the detector's segment cost), on the kernel embedded
+     * with the shorter windowSeconds, which places a cut more precisely than the detection
+     * window. The kernel is built on +-contextSeconds around each cut only (linear in the take
+     * length), with the take's bandwidth; every cut is refined against its unrefined
+     * neighbours. Returns frames on the analysis grid (skip + sample x step).
+     */
+    static std::vector<int> refineCuts(const FeatureSignal &features, const std::vector<int> &cuts, const ChangePointSettings &settings,
+                                       double windowSeconds = 1.25, double radiusSeconds = 0.5, double contextSeconds = 30.0);
 };
 
 } // namespace mocapcut

@@ -24,11 +24,26 @@ struct GroundTruth {
         int last = 0;
     };
 
+    /** A labelled frame range [start, end] of the optional "segments" array. */
+    struct Segment {
+        int start = 0;
+        int end = 0;
+        QString label;         ///< empty when the segment has no "label"
+    };
+
     QString take;              ///< "take" field, or the file's base name
     double fps = 0.0;          ///< frames per second the tolerance is converted with
     int frames = 0;            ///< frame count of the take (0 if the file does not say)
     std::vector<int> cuts;     ///< in file order
     std::vector<Window> windows;
+    std::vector<Segment> segments; ///< in file order, as written (fitsTake() checks them)
+
+    /**
+     * Whether the segments can serve as the curated cuts and labels of a take of `frameCount`
+     * frames: at least one segment, every one labelled, start <= end < frameCount, sorted and
+     * not overlapping. Returns an empty string or a translated reason.
+     */
+    QString segmentProblem(int frameCount) const;
 
     /** Parses the JSON; on failure returns nullopt and a translated reason in *error. */
     static std::optional<GroundTruth> fromJson(const QByteArray &json, QString *error = nullptr);

@@ -1,0 +1,51 @@
+#include "bonedirections.h"
+
+#include "forwardkinematics.h"
+
+#include <Eigen/Geometry>
+
+namespace mocapcut {
+
+std::vector<float> computeBoneDirections(const Take &take, const BoneMap &map)
+{
+    const Skeleton &skeleton = take.skeleton;
+    const Motion &motion = take.motion;
+    bool ok = map.isComplete() && motion.channelCount() == skeleton.channelCount();
+    for (const BoneRef &b : map.bones)
+        ok = ok && b.from < skeleton.jointCount() && b.to < skeleton.jointCount();
+    if (!ok)
+        return {};
+    std::vector<int> needed;
+    for (const BoneRef &b : map.bones) {
+        needed.push_back(b.from);
+        needed.push_back(b.to);
+    }
+    const ForwardKinematics fk(skeleton, needed);
+    const int n = motion.frameCount();
+    std::vector<float> out(static_cast<size_t>(n) * kBoneDirectionDims, 0.0f);
+    std::vector<Eigen::Vector3f> positions(static_cast<size_t>(skeleton.jointCount()), Eigen::Vector3f::Zero());
+    const BoneRef central = map.bone(FeatureBone::Central);
+    const BoneRef lt = map.bone(FeatureBone::LeftThigh), rt = map.bone(FeatureBone::RightThigh);
+    auto at = [&](int joint) { return positions[static_cast<size_t>(joint)].cast<double>(); };
+    for (int f = 0; f < n; ++f) {
+        fk.pose(motion.row(f), positions.data());
+        Eigen::Vector3d y = at(central.to) - at(central.from);
+        y = y.norm() > 0.0 ? Eigen::Vector3d(y.normalized()) : Eigen::Vector3d::UnitY();
+        Eigen::Vector3d x = at(lt.from) - at(rt.from);
+        x -= x.dot(y) * y;
+        x = x.norm() > 0.0 ? Eigen::Vector3d(x.normalized()) : Eigen::Vector3d::UnitX();
+        const Eigen::Vector3d z = x.cross(y);
+        float *row = out.data() + static_cast<size_t>(f) * kBoneDirectionDims;
+        for (int k = 0; k < kLimbBoneCount; ++k) {
+            const BoneRef b = map.bones[static_cast<size_t>(k)];
+            Eigen::Vector3d u = at(b.to) - at(b.from);
+            u = u.norm() > 0.0 ? Eigen::Vector3d(u.normalized()) : Eigen::Vector3d::Zero();
+            row[3 * k] = static_cast<float>(u.dot(x));
+            row[3 * k + 1] = static_cast<float>(u.dot(y));
+            row[3 * k + 2] = static_cast<float>(u.dot(z));
+        }
+    }
+    return out;
+}
+
+} // namespace mocapcut

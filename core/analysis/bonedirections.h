@@ -1,0 +1,23 @@
+#pragma once
+
+#include "model/bonemap.h"
+#include "model/take.h"
+
+#include <vector>
+
+namespace mocapcut {
+
+/** Floats per frame of computeBoneDirections(): 8 limb bones x 3. */
+constexpr int kBoneDirectionDims = 3 * kLimbBoneCount;
+
+/**
+ * The 8 limb bones (FeatureBone order) of every frame as unit vectors in the pelvis frame:
+ * y = the central bone, x = start of the left thigh minus start of the right thigh made
+ * orthogonal to y, z = x cross y. frameCount x 24 floats, row-major; empty when the map is
+ * incomplete or does not fit the skeleton. Unlike the bone angles they tell a twist from an
+ * arm circle (both keep the upper arms ~90 degrees from the spine); the label recognition of
+ * the library detector uses them.
+ */
+std::vector<float> computeBoneDirections(const Take &take, const BoneMap &map);
+
+} // namespace mocapcut

@@ -1,0 +1,91 @@
+#include "curatedlibrary.h"
+
+#include "motiondocument.h"
+#include "project.h"
+
+#include "analysis/bonedirections.h"
+
+#include <QCoreApplication>
+
+namespace mocapcut {
+
+bool isCurated(const MotionDocument &take)
+{
+    const CutList &cuts = take.cutList();
+    bool confirmed = false;
+    for (const Cut &c : cuts.cuts())
+        confirmed = confirmed || c.isConfirmed();
+    if (!confirmed || !take.features())
+        return false;
+    for (const ClipAttributes &a : cuts.allClipAttributes())
+        if (!a.excluded && !a.label.trimmed().isEmpty())
+            return true;
+    return false;
+}
+
+CuratedTake curatedTakeOf(const MotionDocument &take)
+{
+    CuratedTake out;
+    if (!take.features())
+        return out;
+    out.features = take.features();
+    out.directions = std::make_shared<const std::vector<float>>(computeBoneDirections(take.take(), take.features()->boneMap));
+    const CutList &cuts = take.cutList();
+    for (const Cut &c : cuts.cuts())
+        if (c.isConfirmed())
+            out.cuts.push_back(c.frame);
+    std::vector<int> firsts{0};
+    firsts.insert(firsts.end(), out.cuts.begin(), out.cuts.end());
+    for (int first : firsts) {
+        const int clip = cuts.clipAt(first);
+        const ClipAttributes &a = cuts.clipAttributes(clip);
+        out.clipLabels << (a.excluded ? QString() : a.label.trimmed());
+    }
+    return out;
+}
+
+std::vector<CuratedTake> curatedTakesOf(const Project &project, const MotionDocument *except)
+{
+    std::vector<CuratedTake> out;
+    for (const MotionDocument *d : project.takes())
+        if (d != except && isCurated(*d))
+            out.push_back(curatedTakeOf(*d));
+    return out;
+}
+
+QString curatedCutsFromTruth(const GroundTruth &truth, int frameCount, CutList &out)
+{
+    if (const QString why = truth.segmentProblem(frameCount); !why.isEmpty())
+        return why;
+    for (int c : truth.cuts)
+        if (c < 1 || c >= frameCount)
+            return QCoreApplication::translate("Evaluation", "cut %1 lies beyond the take's %2 frames").arg(c).arg(frameCount);
+    out = CutList(frameCount);
+    struct Piece {
+        int first;
+        QString label;
+    };
+    std::vector<Piece> pieces;
+    int previousEnd = -1;
+    for (const GroundTruth::Segment &s : truth.segments) {
+        if (previousEnd >= 0 && s.start > previousEnd + 1)
+            pieces.push_back({previousEnd + 1, QString()}); // an unlabelled gap
+        if (pieces.empty() || pieces.back().label != s.label)
+            pieces.push_back({s.start, s.label});
+        previousEnd = s.end;
+    }
+    if (previousEnd + 1 < frameCount)
+        pieces.push_back({previousEnd + 1, QString()});
+    for (size_t i = 1; i < pieces.size(); ++i) {
+        Cut cut;
+        cut.frame = pieces[i].first;
+        cut.state = CutState::Confirmed;
+        out.insert(cut);
+    }
+    // The first clip includes any frames before the first segment (a reference pose).
+    for (size_t i = 0; i < pieces.size(); ++i)
+        out.setClipLabel(static_cast<int>(i), pieces[i].label);
+    return {};
+}
+
+} // namespace mocapcut

@@ -1,0 +1,479 @@
+#include "labellibrary.h"
+
+#include "subsequencedtw.h"
+
+#include "analysis/bonedirections.h"
+#include "analysis/changepointdetector.h"
+#include "analysis/featureextractor.h"
+
+#include <Eigen/Core>
+#include <QtConcurrent/QtConcurrentMap>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+
+namespace mocapcut {
+
+namespace {
+
+constexpr int kDims = kBoneDirectionDims; // 24
+constexpr int kZDims = 2 * kDims;                    // standardised values + velocities
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr double kScaleFloor = 0.05;                 // as SequencePreparer::statistics
+constexpr double kVelocityFloor = 0.01;
+
+/** Where the samples of a take lie: frames skip + j x step .. + step - 1. */
+struct Grid {
+    int n = 0;
+    int skip = 0;
+    int step = 1;
+    int m = 0;
+};
+
+Grid gridOf(const FeatureSignal &f, const std::vector<float> &directions)
+{
+    Grid g;
+    g.n = std::min<int>(f.frameCount, static_cast<int>(directions.size() / kDims));
+    if (g.n < 1 || !(f.frameTime > 0))
+        return g;
+    g.skip = std::min(leadingReferenceFrames(f), g.n - 1);
+    g.step = std::max(1, static_cast<int>(std::lround(1.0 / (LabelLibrary::kRateHz * f.frameTime))));
+    g.m = (g.n - g.skip + g.step - 1) / g.step;
+    return g;
+}
+
+/** 10-Hz block means of the directions (m x 24; the last block may be partial). */
+std::vector<double> blockMeans(const std::vector<float> &directions, const Grid &g)
+{
+    std::vector<double> x(static_cast<size_t>(g.m) * kDims, 0.0);
+    for (int j = 0; j < g.m; ++j) {
+        const int a = g.skip + j * g.step, b = std::min(g.n, a + g.step);
+        double *row = x.data() + static_cast<size_t>(j) * kDims;
+        for (int fr = a; fr < b; ++fr) {
+            const float *d = directions.data() + static_cast<size_t>(fr) * kDims;
+            for (int k = 0; k < kDims; ++k)
+                row[k] += d[k];
+        }
+        for (int k = 0; k < kDims; ++k)
+            row[k] /= (b - a);
+    }
+    return x;
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t h = v.size() / 2;
+    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+/** Library-wide standardisation (as SequencePreparer): z = [(x - mean) s, w v vs]. */
+struct Standardiser {
+    double mean[kDims] = {};
+    double scale[kDims] = {};
+    double velScale[kDims] = {};
+
+    std::vector<float> apply(const std::vector<double> &x, int m) const
+    {
+        std::vector<float> z(static_cast<size_t>(m) * kZDims);
+        for (int j = 0; j < m; ++j) {
+            const int jl = std::max(0, j - 1), jr = std::min(m - 1, j + 1);
+            const double span = jr - jl;
+            for (int k = 0; k < kDims; ++k) {
+                const double v = span > 0 ? (x[static_cast<size_t>(jr) * kDims + k] - x[static_cast<size_t>(jl) * kDims + k]) / span : 0.0;
+                z[static_cast<size_t>(j) * kZDims + k] = static_cast<float>((x[static_cast<size_t>(j) * kDims + k] - mean[k]) * scale[k]);
+                z[static_cast<size_t>(j) * kZDims + kDims + k] = static_cast<float>(LabelLibrary::kVelocityWeight * v * velScale[k]);
+            }
+        }
+        return z;
+    }
+};
+
+struct LibTake {
+    int m = 0;
+    std::vector<float> z;     ///< m x 48
+    std::vector<int> label;   ///< m, -1 = unlabelled
+};
+
+} // namespace
+
+struct LabelLibrary::Data {
+    std::vector<LibTake> takes;
+    QStringList vocabulary;
+    Standardiser stats;
+    double offsetFrames = 0.0;
+    // Window index: labelled library windows every kHop samples and their mean z.
+    int n = 0;
+    std::vector<std::pair<int, int>> windows; ///< (take, start)
+    std::vector<int> windowLabel;
+    Eigen::MatrixXf windowMeans;               ///< 48 x W
+};
+
+LabelLibrary::LabelLibrary() : d(std::make_unique<Data>()) {}
+LabelLibrary::~LabelLibrary() = default;
+LabelLibrary::LabelLibrary(LabelLibrary &&) noexcept = default;
+LabelLibrary &LabelLibrary::operator=(LabelLibrary &&) noexcept = default;
+
+bool LabelLibrary::isEmpty() const { return d->windows.empty(); }
+int LabelLibrary::takeCount() const { return static_cast<int>(d->takes.size()); }
+QStringList LabelLibrary::vocabulary() const { return d->vocabulary; }
+double LabelLibrary::offsetFrames() const { return d->offsetFrames; }
+
+std::vector<int> LabelLibrary::refinedChangePoints(const FeatureSignal &take)
+{
+    const ChangePointSettings settings;
+    std::vector<int> cuts;
+    for (const Candidate &c : ChangePointDetector::detectCuts(take, settings))
+        cuts.push_back(c.frame);
+    return ChangePointDetector::refineCuts(take, cuts, settings);
+}
+
+LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const std::atomic<bool> *cancel)
+{
+    LabelLibrary lib;
+    Data &d = *lib.d;
+    struct Raw {
+        const CuratedTake *source;
+        Grid grid;
+        std::vector<double> x;
+        QStringList labels; ///< per sample
+    };
+    std::vector<Raw> raws;
+    QStringList vocabulary;
+    for (const CuratedTake &t : curated) {
+        if (!t.features || !t.directions || t.clipLabels.size() != static_cast<qsizetype>(t.cuts.size()) + 1)
+            continue;
+        Raw r;
+        r.source = &t;
+        r.grid = gridOf(*t.features, *t.directions);
+        if (r.grid.m < 2)
+            continue;
+        r.x = blockMeans(*t.directions, r.grid);
+        bool any = false;
+        for (int j = 0; j < r.grid.m; ++j) {
+            const int frame = std::min(r.grid.n - 1, r.grid.skip + j * r.grid.step + r.grid.step / 2);
+            const auto clip = std::upper_bound(t.cuts.begin(), t.cuts.end(), frame) - t.cuts.begin();
+            const QString label = t.clipLabels.at(clip).trimmed();
+            r.labels << label;
+            if (!label.isEmpty()) {
+                any = true;
+                if (!vocabulary.contains(label))
+                    vocabulary << label;
+            }
+        }
+        if (any)
+            raws.push_back(std::move(r));
+    }
+    if (raws.empty())
+        return lib;
+    vocabulary.sort();
+    d.vocabulary = vocabulary;
+
+    // [2] statistics over the labelled samples (and the steps between consecutive ones).
+    double sum[kDims] = {}, sq[kDims] = {}, dsq[kDims] = {};
+    long long count = 0, dcount = 0;
+    for (const Raw &r : raws) {
+        const double *prev = nullptr;
+        for (int j = 0; j < r.grid.m; ++j) {
+            if (r.labels.at(j).isEmpty())
+                continue;
+            const double *x = r.x.data() + static_cast<size_t>(j) * kDims;
+            for (int k = 0; k < kDims; ++k) {
+                sum[k] += x[k];
+                sq[k] += x[k] * x[k];
+                if (prev)
+                    dsq[k] += (x[k] - prev[k]) * (x[k] - prev[k]);
+            }
+            ++count;
+            if (prev)
+                ++dcount;
+            prev = x;
+        }
+    }
+    for (int k = 0; k < kDims; ++k) {
+        d.stats.mean[k] = sum[k] / count;
+        const double var = std::max(0.0, sq[k] / count - d.stats.mean[k] * d.stats.mean[k]);
+        d.stats.scale[k] = 1.0 / std::max(std::sqrt(var), kScaleFloor);
+        d.stats.velScale[k] = 1.0 / std::max(dcount > 0 ? std::sqrt(dsq[k] / dcount) : 0.0, kVelocityFloor);
+    }
+
+    for (const Raw &r : raws) {
+        LibTake t;
+        t.m = r.grid.m;
+        t.z = d.stats.apply(r.x, t.m);
+        for (int j = 0; j < t.m; ++j)
+            t.label.push_back(r.labels.at(j).isEmpty() ? -1 : static_cast<int>(vocabulary.indexOf(r.labels.at(j))));
+        d.takes.push_back(std::move(t));
+    }
+
+    // Window index for the fast path.
+    const int n = static_cast<int>(std::lround(kQuerySeconds * kRateHz)) | 1;
+    d.n = n;
+    std::vector<std::vector<float>> means;
+    for (int k = 0; k < static_cast<int>(d.takes.size()); ++k) {
+        const LibTake &t = d.takes[static_cast<size_t>(k)];
+        const int len = std::min(n, t.m);
+        std::vector<double> prefix((static_cast<size_t>(t.m) + 1) * kZDims, 0.0);
+        for (int j = 0; j < t.m; ++j)
+            for (int c = 0; c < kZDims; ++c)
+                prefix[(static_cast<size_t>(j) + 1) * kZDims + c] = prefix[static_cast<size_t>(j) * kZDims + c] + t.z[static_cast<size_t>(j) * kZDims + c];
+        for (int s = 0; s < std::max(1, t.m - n + 1); s += kHop) {
+            const int l = t.label[static_cast<size_t>(std::min(t.m - 1, s + n / 2))];
+            if (l < 0)
+                continue;
+            std::vector<float> mean(kZDims);
+            for (int c = 0; c < kZDims; ++c)
+                mean[static_cast<size_t>(c)] = static_cast<float>((prefix[static_cast<size_t>(s + len) * kZDims + c] - prefix[static_cast<size_t>(s) * kZDims + c]) / len);
+            d.windows.emplace_back(k, s);
+            d.windowLabel.push_back(l);
+            means.push_back(std::move(mean));
+        }
+    }
+    d.windowMeans.resize(kZDims, static_cast<Eigen::Index>(means.size()));
+    for (size_t w = 0; w < means.size(); ++w)
+        for (int c = 0; c < kZDims; ++c)
+            d.windowMeans(c, static_cast<Eigen::Index>(w)) = means[w][static_cast<size_t>(c)];
+
+    // [6] the cut convention: median (curated cut - nearest own proposal), proposals within 1 s.
+    std::vector<double> offsets;
+    for (const Raw &r : raws) {
+        if (cancel && cancel->load())
+            return lib;
+        const std::vector<int> cand = refinedChangePoints(*r.source->features);
+        if (cand.empty())
+            continue;
+        const double fps = 1.0 / r.source->features->frameTime;
+        for (int c : r.source->cuts) {
+            int nearest = cand.front();
+            for (int x : cand)
+                if (std::abs(x - c) < std::abs(nearest - c))
+                    nearest = x;
+            const int diff = c - nearest;
+            if (std::abs(diff) <= fps)
+                offsets.push_back(diff);
+        }
+    }
+    d.offsetFrames = median(offsets);
+    return lib;
+}
+
+LibraryProposal LabelLibrary::propose(const FeatureSignal &take, const std::vector<float> &directions, const std::atomic<bool> *cancel) const
+{
+    LibraryProposal out;
+    const Grid g = gridOf(take, directions);
+    const std::vector<int> refined = refinedChangePoints(take);
+    const int L = static_cast<int>(d->vocabulary.size());
+    if (g.m < 1) {
+        return out;
+    }
+    const int m = g.m;
+    std::vector<float> dl(static_cast<size_t>(m) * static_cast<size_t>(std::max(L, 1)), kInf);
+    if (!isEmpty()) {
+        // [1] [2] the take's samples, standardised with the library's statistics.
+        const std::vector<float> z = d->stats.apply(blockMeans(directions, g), m);
+        // [3] fast path: query windows every kHop samples; per label the kTopK library windows
+        // nearest by window mean; DTW only against the stretches around them.
+        const int n = std::min(m, d->n);
+        std::vector<int> centres;
+        for (int c = n / 2; c < std::max(n / 2 + 1, m - n / 2); c += kHop)
+            centres.push_back(c);
+        const int Q = static_cast<int>(centres.size());
+        std::vector<int> starts(static_cast<size_t>(Q));
+        Eigen::MatrixXf qmeans(kZDims, Q);
+        for (int q = 0; q < Q; ++q) {
+            const int s = std::clamp(centres[static_cast<size_t>(q)] - n / 2, 0, m - n);
+            starts[static_cast<size_t>(q)] = s;
+            for (int c = 0; c < kZDims; ++c) {
+                double acc = 0.0;
+                for (int i = 0; i < n; ++i)
+                    acc += z[static_cast<size_t>(s + i) * kZDims + c];
+                qmeans(c, q) = static_cast<float>(acc / n);
+            }
+        }
+        const Eigen::Index W = d->windowMeans.cols();
+        // |q - w|^2 = |q|^2 + |w|^2 - 2 q.w (one GEMM)
+        const Eigen::MatrixXf cross = qmeans.transpose() * d->windowMeans; // Q x W
+        const Eigen::RowVectorXf wn = d->windowMeans.colwise().squaredNorm();
+        const Eigen::VectorXf qn = qmeans.colwise().squaredNorm().transpose();
+        std::vector<std::vector<int>> windowsOfLabel(static_cast<size_t>(L));
+        for (Eigen::Index w = 0; w < W; ++w)
+            windowsOfLabel[static_cast<size_t>(d->windowLabel[static_cast<size_t>(w)])].push_back(static_cast<int>(w));
+        std::vector<float> dw(static_cast<size_t>(Q) * static_cast<size_t>(L), kInf);
+        std::vector<int> queries(static_cast<size_t>(Q));
+        std::iota(queries.begin(), queries.end(), 0);
+        auto work = [&](int q) {
+            if (cancel && cancel->load(std::memory_order_relaxed))
+                return;
+            thread_local SubsequenceDtw dtw;
+            thread_local std::vector<float> cost;
+            thread_local std::vector<int> begin;
+            const float *query = z.data() + static_cast<size_t>(starts[static_cast<size_t>(q)]) * kZDims;
+            float *row = dw.data() + static_cast<size_t>(q) * static_cast<size_t>(L);
+            std::vector<std::pair<float, int>> near;
+            for (int l = 0; l < L; ++l) {
+                const std::vector<int> &ws = windowsOfLabel[static_cast<size_t>(l)];
+                if (ws.empty())
+                    continue;
+                near.clear();
+                for (int w : ws)
+                    near.emplace_back(std::max(0.0f, qn(q) + wn(w) - 2.0f * cross(q, w)), w);
+                const int K = std::min<int>(kTopK, static_cast<int>(near.size()));
+                std::partial_sort(near.begin(), near.begin() + K, near.end());
+                for (int k = 0; k < K; ++k) {
+                    const auto [take, s] = d->windows[static_cast<size_t>(near[static_cast<size_t>(k)].second)];
+                    const LibTake &t = d->takes[static_cast<size_t>(take)];
+                    const int a = std::max(0, s - n / 2), b = std::min(t.m, s + n + n / 2);
+                    // Labelled runs of the stretch: unlabelled samples never match.
+                    for (int r0 = a; r0 < b;) {
+                        if (t.label[static_cast<size_t>(r0)] < 0) {
+                            ++r0;
+                            continue;
+                        }
+                        int r1 = r0;
+                        while (r1 < b && t.label[static_cast<size_t>(r1)] >= 0)
+                            ++r1;
+                        const int len = r1 - r0;
+                        cost.assign(static_cast<size_t>(len), kInf);
+                        begin.assign(static_cast<size_t>(len), -1);
+                        dtw.align(query, n, t.z.data() + static_cast<size_t>(r0) * kZDims, len, kZDims, cost.data(), begin.data());
+                        for (int j = 0; j < len; ++j) {
+                            const float c = cost[static_cast<size_t>(j)];
+                            if (!std::isfinite(c))
+                                continue;
+                            const int mid = (std::max(0, begin[static_cast<size_t>(j)]) + j) / 2;
+                            const int lab = t.label[static_cast<size_t>(r0 + mid)];
+                            if (lab >= 0)
+                                row[lab] = std::min(row[lab], c);
+                        }
+                        r0 = r1;
+                    }
+                }
+            }
+        };
+        QtConcurrent::blockingMap(queries, work);
+        if (cancel && cancel->load()) {
+            out.cancelled = true;
+            return out;
+        }
+        for (int t = 0; t < m; ++t) {
+            const int q = std::clamp(static_cast<int>(std::lround(static_cast<double>(t - centres.front()) / kHop)), 0, Q - 1);
+            std::copy_n(dw.data() + static_cast<size_t>(q) * static_cast<size_t>(L), L, dl.data() + static_cast<size_t>(t) * static_cast<size_t>(L));
+        }
+    }
+
+    // [5] threshold and votes.
+    std::vector<double> bestFinite;
+    std::vector<int> vote(static_cast<size_t>(m), -1);
+    std::vector<float> best(static_cast<size_t>(m), kInf);
+    for (int t = 0; t < m; ++t) {
+        const float *row = dl.data() + static_cast<size_t>(t) * static_cast<size_t>(L);
+        for (int l = 0; l < L; ++l)
+            if (row[l] < best[static_cast<size_t>(t)]) {
+                best[static_cast<size_t>(t)] = row[l];
+                vote[static_cast<size_t>(t)] = l;
+            }
+        if (std::isfinite(best[static_cast<size_t>(t)]))
+            bestFinite.push_back(best[static_cast<size_t>(t)]);
+    }
+    const double threshold = bestFinite.empty() ? 0.0 : kAcceptFactor * median(bestFinite);
+    for (int t = 0; t < m; ++t)
+        if (!(best[static_cast<size_t>(t)] <= threshold))
+            vote[static_cast<size_t>(t)] = -1;
+    out.threshold = threshold;
+
+    // Segments between the refined change points.
+    std::vector<int> edges{0};
+    for (int c : refined) {
+        const int b = static_cast<int>(std::lround(static_cast<double>(c - g.skip) / g.step));
+        if (b > edges.back() && b < m)
+            edges.push_back(b);
+    }
+    edges.push_back(m);
+    const int S = static_cast<int>(edges.size()) - 1;
+
+    // Viterbi over the segments: L labels + unknown (state L); neighbours never share a known label.
+    const int states = L + 1;
+    std::vector<double> segCost(static_cast<size_t>(S) * static_cast<size_t>(states));
+    for (int k = 0; k < S; ++k) {
+        double *c = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(states);
+        for (int l = 0; l < L; ++l) {
+            double sum = 0.0;
+            for (int t = edges[static_cast<size_t>(k)]; t < edges[static_cast<size_t>(k) + 1]; ++t)
+                sum += std::min(static_cast<double>(dl[static_cast<size_t>(t) * static_cast<size_t>(L) + static_cast<size_t>(l)]), 1e6);
+            c[l] = sum;
+        }
+        c[L] = threshold * (edges[static_cast<size_t>(k) + 1] - edges[static_cast<size_t>(k)]);
+    }
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> F(segCost.begin(), segCost.begin() + states);
+    std::vector<std::vector<int>> back;
+    for (int k = 1; k < S; ++k) {
+        std::vector<int> arg(static_cast<size_t>(states), 0);
+        std::vector<double> next(static_cast<size_t>(states));
+        for (int j = 0; j < states; ++j) {
+            double bestV = inf;
+            int bestI = 0;
+            for (int i = 0; i < states; ++i) {
+                const double v = F[static_cast<size_t>(i)] + ((i == j && j < L) ? inf : 0.0);
+                if (v < bestV) {
+                    bestV = v;
+                    bestI = i;
+                }
+            }
+            arg[static_cast<size_t>(j)] = bestI;
+            next[static_cast<size_t>(j)] = bestV + segCost[static_cast<size_t>(k) * static_cast<size_t>(states) + static_cast<size_t>(j)];
+        }
+        F = std::move(next);
+        back.push_back(std::move(arg));
+    }
+    std::vector<int> labels{static_cast<int>(std::min_element(F.begin(), F.end()) - F.begin())};
+    for (auto it = back.rbegin(); it != back.rend(); ++it)
+        labels.push_back((*it)[static_cast<size_t>(labels.back())]);
+    std::reverse(labels.begin(), labels.end());
+
+    // [6] [7] cut frames with the learned convention; clips and confidences.
+    for (int k = 1; k < S; ++k) {
+        const double f = g.skip + static_cast<double>(edges[static_cast<size_t>(k)]) * g.step + d->offsetFrames;
+        out.cuts.push_back(std::clamp(static_cast<int>(std::nearbyint(f)), 1, g.n - 1));
+    }
+    std::vector<int> fe{g.skip};
+    fe.insert(fe.end(), out.cuts.begin(), out.cuts.end());
+    fe.push_back(g.n);
+    for (int k = 0; k < S; ++k) {
+        ProposedClip c;
+        c.first = fe[static_cast<size_t>(k)];
+        c.last = fe[static_cast<size_t>(k) + 1] - 1;
+        const int l = labels[static_cast<size_t>(k)];
+        if (l < L) {
+            c.label = d->vocabulary.at(l);
+            int agree = 0;
+            const int a = edges[static_cast<size_t>(k)], b = edges[static_cast<size_t>(k) + 1];
+            for (int t = a; t < b; ++t)
+                agree += vote[static_cast<size_t>(t)] == l;
+            c.confidence = std::round(1000.0 * agree / std::max(1, b - a)) / 1000.0;
+        }
+        out.clips.push_back(c);
+    }
+    return out;
+}
+
+CandidateList libraryCandidates(const LibraryProposal &proposal)
+{
+    CandidateList out;
+    for (size_t i = 0; i < proposal.cuts.size(); ++i) {
+        Candidate c;
+        c.frame = proposal.cuts[i];
+        c.kind = Candidate::Kind::Score;
+        c.score = i + 1 < proposal.clips.size() ? static_cast<float>(proposal.clips[i + 1].confidence) : 0.0f;
+        c.detector = QStringLiteral("library");
+        out.push_back(c);
+    }
+    return out;
+}
+
+} // namespace mocapcut

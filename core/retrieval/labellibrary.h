@@ -1,0 +1,99 @@
+#pragma once
+
+#include "model/candidate.h"
+#include "model/featuresignal.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+namespace mocapcut {
+
+/**
+ * One curated take of a library: its features (bone angles, for the change points), its bone
+ * directions (for the labels) and what the user
+ * decided: the confirmed cuts and a label per clip (clipLabels.size() == cuts.size() + 1; an
+ * empty label, e.g. of an unlabelled or excluded clip, keeps the clip out of the matching).
+ */
+struct CuratedTake {
+    std::shared_ptr<const FeatureSignal> features;
+    std::shared_ptr<const std::vector<float>> directions; ///< computeBoneDirections() of the take
+    std::vector<int> cuts;   ///< frames, sorted
+    QStringList clipLabels;
+};
+
+/** A proposed clip [first, last] (frames) with its label, empty when unknown. */
+struct ProposedClip {
+    int first = 0;
+    int last = 0;
+    QString label;           ///< empty: unlike everything in the library
+    double confidence = 0.0; ///< share of the clip's windows whose own nearest label is the clip's (0 when unknown)
+};
+
+/** What the library proposes for a take. */
+struct LibraryProposal {
+    std::vector<int> cuts;          ///< frames, sorted
+    std::vector<ProposedClip> clips; ///< cuts.size() + 1 clips from the first motion frame to the end
+    double threshold = 0.0;          ///< distance above which a clip is unknown
+    bool cancelled = false;
+};
+
+/**
+ * The "learned from this project" proposals: cuts from the change-point detector refined
+ * within +-0.5 s and shifted by the library's own cut convention, labels by subsequence DTW
+ * of 2.5-s windows of the pelvis-frame bone directions against the labelled clips of the
+ * curated takes, one label per clip by a Viterbi over the clips (neighbours never share a
+ * known label), unknown when a clip matches worse than ACCEPT_FACTOR x the take's median
+ * best distance. docs/EVALUATION.md lists every setting and how it was chosen.
+ *
+ * Built once from values (a document-layer adapter turns a Project into CuratedTakes);
+ * propose() is const and thread-safe.
+ */
+class LabelLibrary {
+public:
+    /** Settings, each chosen as docs/EVALUATION.md says. */
+    static constexpr double kRateHz = 10.0;         ///< analysis rate, as the change-point detector
+    static constexpr double kQuerySeconds = 2.5;    ///< query window, = the change-point window
+    static constexpr double kVelocityWeight = 0.7;  ///< as the similarity search
+    static constexpr double kAcceptFactor = 2.0;    ///< unknown above 2 x the take's median best distance
+    static constexpr int kHop = 5;                  ///< query and library windows every 0.5 s
+    static constexpr int kTopK = 2;                 ///< library windows per label aligned by DTW
+
+    LabelLibrary();
+    ~LabelLibrary();
+    LabelLibrary(LabelLibrary &&) noexcept;
+    LabelLibrary &operator=(LabelLibrary &&) noexcept;
+
+    /** Builds the library (standardisation, window index, cut offset). */
+    static LabelLibrary build(const std::vector<CuratedTake> &takes, const std::atomic<bool> *cancel = nullptr);
+
+    /** No labelled sample: nothing to learn from (the caller falls back to the change points). */
+    bool isEmpty() const;
+    /** Curated takes with at least one labelled clip. */
+    int takeCount() const;
+    /** The sorted labels the library knows. */
+    QStringList vocabulary() const;
+    /** Median (curated cut - proposed cut) over the library's own takes, frames. */
+    double offsetFrames() const;
+
+    /** Cuts and labelled clips for a take: its features and its computeBoneDirections(). */
+    LibraryProposal propose(const FeatureSignal &take, const std::vector<float> &directions, const std::atomic<bool> *cancel = nullptr) const;
+
+    /** The change-point cuts refined (before the learned offset), frames. */
+    static std::vector<int> refinedChangePoints(const FeatureSignal &take);
+
+private:
+    struct Data;
+    std::unique_ptr<Data> d;
+};
+
+/**
+ * The proposal's cuts as candidates (kind Score, detector "library"): score = the confidence
+ * of the clip the cut starts (0 when unknown).
+ */
+CandidateList libraryCandidates(const LibraryProposal &proposal);
+
+} // namespace mocapcut

@@ -1,0 +1,75 @@
+// Proposals of the library detector ("Learned from this project") for a 10-minute take against
+// a 1-hour library (target <= 2 s on a 2-core machine), and the change-point detector on long
+// takes (overlapping windows at the full 10-Hz rate). The takes are concatenations of the
+// annotated CMU takes (tests/common/concatenatedtakes.h, as scripts/make-concatenated.sh);
+// the library is built outside the timed loop (the editor prepares it when a take is curated).
+#include "analysis/changepointdetector.h"
+#include "concatenatedtakes.h"
+#include "retrieval/labellibrary.h"
+
+#include <benchmark/benchmark.h>
+
+#include <QCoreApplication>
+
+using namespace mocapcut;
+
+namespace {
+
+const std::map<QString, testing::AnnotatedTake> &takes()
+{
+    return testing::annotatedTakes(QStringLiteral(MOCAPCUT_TEST_DATA_DIR));
+}
+
+const testing::AnnotatedTake &concatenation(double minutes)
+{
+    static std::map<double, testing::AnnotatedTake> cache;
+    auto it = cache.find(minutes);
+    if (it == cache.end())
+        it = cache.emplace(minutes, testing::concatenate(takes(), testing::concatenationParts(takes(), minutes))).first;
+    return it->second;
+}
+
+CuratedTake curated(const testing::AnnotatedTake &t)
+{
+    CuratedTake c;
+    c.features = std::make_shared<FeatureSignal>(t.features);
+    c.directions = std::make_shared<std::vector<float>>(t.directions);
+    const auto &segs = t.truth.segments;
+    c.clipLabels << segs.front().label;
+    for (size_t i = 1; i < segs.size(); ++i) {
+        c.cuts.push_back(segs[i].start);
+        c.clipLabels << segs[i].label;
+    }
+    return c;
+}
+
+void BM_ChangePointLongTake(benchmark::State &state)
+{
+    const testing::AnnotatedTake &t = concatenation(static_cast<double>(state.range(0)));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(ChangePointDetector::detectCuts(t.features, ChangePointSettings()));
+    state.counters["frames"] = t.features.frameCount;
+}
+BENCHMARK(BM_ChangePointLongTake)->Arg(16)->Arg(60)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+
+void BM_LibraryProposal10MinAgainst1Hour(benchmark::State &state)
+{
+    static const LabelLibrary library = LabelLibrary::build({curated(concatenation(60))});
+    const testing::AnnotatedTake &take = concatenation(10);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(library.propose(take.features, take.directions));
+    state.counters["takeFrames"] = take.features.frameCount;
+    state.counters["libraryFrames"] = concatenation(60).features.frameCount;
+}
+BENCHMARK(BM_LibraryProposal10MinAgainst1Hour)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,328 @@
+// The library detector ("Learned from this project"): leave-one-take-out on the annotated takes
+// against the reference numbers of the Python research implementation, and the CLI around it
+// (project import-truth, detect --method library, project detect --method library, evaluate
+// --method library --cross-validate), bad input included.
+#include "analysis/changepointdetector.h"
+#include "clirunner.h"
+#include "concatenatedtakes.h"
+#include "retrieval/labellibrary.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace mocapcut;
+using mocapcut::testing::runCli;
+
+namespace {
+
+const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
+
+CuratedTake curatedFromTruth(const testing::AnnotatedTake &t, const QString &drop = {})
+{
+    CuratedTake c;
+    c.features = std::make_shared<FeatureSignal>(t.features);
+    c.directions = std::make_shared<std::vector<float>>(t.directions);
+    const auto &segs = t.truth.segments;
+    c.clipLabels << segs.front().label;
+    for (size_t i = 1; i < segs.size(); ++i) {
+        c.cuts.push_back(segs[i].start);
+        c.clipLabels << (segs[i].label == drop ? QString() : segs[i].label);
+    }
+    return c;
+}
+
+QString joined(const std::vector<int> &v)
+{
+    QStringList s;
+    for (int x : v)
+        s << QString::number(x);
+    return s.join(QLatin1Char(' '));
+}
+
+QString take(const char *name) { return kData + QStringLiteral("/cmu/bvh/") + QLatin1String(name) + QStringLiteral(".bvh"); }
+
+/** A project of 13_29, 13_30, 14_14 (no detection) in dir; returns its path. */
+QString makeProject(const QTemporaryDir &dir, const QStringList &takes)
+{
+    const QString p = dir.filePath(QStringLiteral("lib.mocapcut"));
+    if (runCli({QStringLiteral("project"), QStringLiteral("new"), p}).exitCode != 0)
+        return {};
+    QStringList args{QStringLiteral("project"), QStringLiteral("add"), p};
+    args << takes << QStringLiteral("--no-detect");
+    if (runCli(args).exitCode != 0)
+        return {};
+    return p;
+}
+
+QJsonObject projectShow(const QString &p)
+{
+    return QJsonDocument::fromJson(runCli({QStringLiteral("project"), QStringLiteral("show"), p}).out).object();
+}
+
+} // namespace
+
+class TestLibrary : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QCOMPARE(testing::annotatedTakes(kData).size(), size_t(3)); }
+
+    /**
+     * Leave-one-take-out, library = the other two annotated takes: the cuts the Python reference
+     * (fast path) proposes, frame for frame, and its pooled scores: 13/14 cuts at +-0.5 s, 8 edits,
+     * known-frame label accuracy 0.96, every frame of the exercise no library knows
+     * (13_29's ToeTouchOneHand) left unlabelled.
+     */
+    void leaveOneTakeOut()
+    {
+        const auto &takes = testing::annotatedTakes(kData);
+        const std::map<QString, QString> expectedCuts{{QStringLiteral("13_29"), QStringLiteral("493 1393 1909 2761 3805")},
+                                                      {QStringLiteral("13_30"), QStringLiteral("229 829 1429 1933")},
+                                                      {QStringLiteral("14_14"), QStringLiteral("445 1021 1585 2269 3541")}};
+        MatchCounts cuts;
+        EditCount edits;
+        int knownRight = 0, known = 0, unknownLeft = 0, unknown = 0;
+        QString log;
+        for (const auto &[held, t] : takes) {
+            std::vector<CuratedTake> curated;
+            for (const auto &[name, other] : takes)
+                if (name != held)
+                    curated.push_back(curatedFromTruth(other));
+            const LabelLibrary library = LabelLibrary::build(curated);
+            QVERIFY(!library.isEmpty());
+            const LibraryProposal p = library.propose(t.features, t.directions);
+            QCOMPARE(p.clips.size(), p.cuts.size() + 1);
+            QCOMPARE(p.clips.front().first, 1);
+            QCOMPARE(p.clips.back().last, t.features.frameCount - 1);
+            const MatchResult r = matchCuts(t.truth, p.cuts, 0.5);
+            cuts += r.counts;
+            edits += r.editsFromCandidates(kDefaultDragToleranceSeconds);
+            std::vector<QString> truth(static_cast<size_t>(t.features.frameCount));
+            for (const auto &s : t.truth.segments)
+                for (int f = s.start; f <= s.end; ++f)
+                    truth[static_cast<size_t>(f)] = s.label;
+            for (const ProposedClip &c : p.clips) {
+                QVERIFY(c.label.isEmpty() ? c.confidence == 0.0 : (c.confidence > 0.0 && c.confidence <= 1.0));
+                for (int f = c.first; f <= c.last; ++f) {
+                    const QString &l = truth[static_cast<size_t>(f)];
+                    if (library.vocabulary().contains(l)) {
+                        ++known;
+                        knownRight += c.label == l;
+                    } else if (!l.isEmpty()) {
+                        ++unknown;
+                        unknownLeft += c.label.isEmpty();
+                    }
+                }
+            }
+            log += QStringLiteral("%1: offset %2, cuts %3; ").arg(held).arg(library.offsetFrames()).arg(joined(p.cuts));
+            QCOMPARE(joined(p.cuts), expectedCuts.at(held));
+        }
+        const double accuracy = double(knownRight) / known;
+        log += QStringLiteral("cuts %1/%2/%3, edits %4, labels %5/%6, unknown left %7/%8")
+                   .arg(cuts.matched).arg(cuts.detected).arg(cuts.truth).arg(edits.total()).arg(knownRight).arg(known).arg(unknownLeft).arg(unknown);
+        qInfo("%s", qPrintable(log));
+        QCOMPARE(cuts.matched, 13);
+        QCOMPARE(cuts.detected, 14);
+        QVERIFY2(edits.total() <= 8, qPrintable(log));
+        QVERIFY2(accuracy >= 0.95, qPrintable(log));
+        QCOMPARE(unknownLeft, unknown);
+        QCOMPARE(unknown, 780);
+    }
+
+    /** A library without a labelled clip has nothing to learn from. */
+    void emptyLibrary()
+    {
+        const auto &takes = testing::annotatedTakes(kData);
+        CuratedTake c = curatedFromTruth(takes.at(QStringLiteral("13_30")));
+        for (QString &l : c.clipLabels)
+            l.clear();
+        QVERIFY(LabelLibrary::build({c}).isEmpty());
+        QVERIFY(LabelLibrary::build({}).isEmpty());
+        QVERIFY(!LabelLibrary::build({curatedFromTruth(takes.at(QStringLiteral("13_30")))}).isEmpty());
+    }
+
+    /** Refinement only moves cuts by at most 0.5 s, on the 10-Hz grid. */
+    void refinementStaysClose()
+    {
+        const FeatureSignal &f = testing::annotatedTakes(kData).at(QStringLiteral("13_29")).features;
+        std::vector<int> cuts;
+        for (const Candidate &c : ChangePointDetector::detectCuts(f, ChangePointSettings()))
+            cuts.push_back(c.frame);
+        const std::vector<int> refined = ChangePointDetector::refineCuts(f, cuts, ChangePointSettings());
+        QCOMPARE(refined.size(), cuts.size());
+        for (size_t i = 0; i < cuts.size(); ++i) {
+            QVERIFY(std::abs(refined[i] - cuts[i]) <= 60);
+            QCOMPARE((refined[i] - 1) % 12, 0);
+        }
+    }
+
+    void importTruth()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#endif
+        QTemporaryDir dir;
+        const QString p = makeProject(dir, {take("13_29"), take("13_30")});
+        QVERIFY(!p.isEmpty());
+        const testing::CliRun r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray takes = projectShow(p).value(QStringLiteral("takes")).toArray();
+        QCOMPARE(takes.size(), 2);
+        const QJsonObject t = takes.at(1).toObject(); // 13_30
+        QCOMPARE(t.value(QStringLiteral("confirmedCuts")).toInt(), 4);
+        QStringList frames, labels;
+        for (const QJsonValue &c : t.value(QStringLiteral("cuts")).toArray())
+            frames << QString::number(c.toObject().value(QStringLiteral("frame")).toInt());
+        for (const QJsonValue &c : t.value(QStringLiteral("clips")).toArray())
+            labels << c.toObject().value(QStringLiteral("label")).toString();
+        QCOMPARE(frames.join(QLatin1Char(' ')), QStringLiteral("217 805 1417 1933"));
+        QCOMPARE(labels.join(QLatin1Char(' ')), QStringLiteral("JumpJack Twist KneeRaise Squat Jog"));
+    }
+
+    /** A ground-truth file that does not fit its take: exit 2 naming the file, the project untouched. */
+    void importTruthBadFiles_data()
+    {
+        QTest::addColumn<QByteArray>("segments");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("beyond the take") << QByteArray(R"([{"start": 1, "end": 900, "label": "A"}, {"start": 901, "end": 9000, "label": "B"}])")
+                                         << QStringLiteral("beyond the take");
+        QTest::newRow("unsorted") << QByteArray(R"([{"start": 901, "end": 2000, "label": "B"}, {"start": 1, "end": 900, "label": "A"}])")
+                                  << QStringLiteral("sorted");
+        QTest::newRow("no labels") << QByteArray(R"([{"start": 1, "end": 900}, {"start": 901, "end": 2000}])") << QStringLiteral("no label");
+        QTest::newRow("no segments") << QByteArray("[]") << QStringLiteral("segments");
+    }
+    void importTruthBadFiles()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#endif
+        QFETCH(QByteArray, segments);
+        QFETCH(QString, reason);
+        QTemporaryDir dir;
+        const QString p = makeProject(dir, {take("13_30")});
+        QVERIFY(!p.isEmpty());
+        QDir(dir.path()).mkdir(QStringLiteral("gt"));
+        const QString gt = dir.filePath(QStringLiteral("gt/13_30.json"));
+        QFile f(gt);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"take": "13_30", "fps": 120, "cuts": [901], "segments": )" + segments + "}");
+        f.close();
+        QFile before(p);
+        QVERIFY(before.open(QIODevice::ReadOnly));
+        const QByteArray saved = before.readAll();
+        before.close();
+        const testing::CliRun r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), dir.filePath(QStringLiteral("gt"))});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(r.err).contains(gt), r.err.constData());
+        QVERIFY2(QString::fromUtf8(r.err).contains(reason), r.err.constData());
+        QVERIFY(before.open(QIODevice::ReadOnly));
+        QCOMPARE(before.readAll(), saved);
+    }
+
+    /** detect --method library --json: candidates and labelled clips; project detect labels the uncurated take. */
+    void detectWithLibrary()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#endif
+        QTemporaryDir dir;
+        const QString p = makeProject(dir, {take("13_29"), take("14_14"), take("13_30")});
+        QVERIFY(!p.isEmpty());
+        // Only 13_29 and 14_14 curated: ground truth for them alone.
+        QDir(dir.path()).mkdir(QStringLiteral("gt"));
+        for (const char *t : {"13_29", "14_14"})
+            QVERIFY(QFile::copy(kData + QStringLiteral("/groundtruth/") + QLatin1String(t) + QStringLiteral(".json"),
+                                dir.filePath(QStringLiteral("gt/") + QLatin1String(t) + QStringLiteral(".json"))));
+        testing::CliRun r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), dir.filePath(QStringLiteral("gt"))});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+
+        r = runCli({QStringLiteral("detect"), take("13_30"), QStringLiteral("--method"), QStringLiteral("library"), QStringLiteral("--library"), p,
+                    QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o.value(QStringLiteral("method")).toString(), QStringLiteral("library"));
+        const QJsonArray candidates = o.value(QStringLiteral("candidates")).toArray();
+        const QJsonArray clips = o.value(QStringLiteral("clips")).toArray();
+        QCOMPARE(clips.size(), candidates.size() + 1);
+        QStringList labels;
+        for (int i = 0; i < clips.size(); ++i) {
+            const QJsonObject c = clips.at(i).toObject();
+            QVERIFY(c.contains(QStringLiteral("first")) && c.contains(QStringLiteral("last")) && c.contains(QStringLiteral("confidence")));
+            QVERIFY(c.value(QStringLiteral("label")).isString() || c.value(QStringLiteral("label")).isNull());
+            if (i > 0)
+                QCOMPARE(c.value(QStringLiteral("first")).toInt(), candidates.at(i - 1).toObject().value(QStringLiteral("frame")).toInt());
+            labels << c.value(QStringLiteral("label")).toString();
+        }
+        QVERIFY2(labels.contains(QStringLiteral("Twist")) && labels.contains(QStringLiteral("Squat")), qPrintable(labels.join(QLatin1Char(' '))));
+
+        r = runCli({QStringLiteral("project"), QStringLiteral("detect"), p, QStringLiteral("--method"), QStringLiteral("library")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray takes = projectShow(p).value(QStringLiteral("takes")).toArray();
+        // The curated takes keep their cuts; 13_30 gets candidates and labels.
+        QCOMPARE(takes.at(0).toObject().value(QStringLiteral("confirmedCuts")).toInt(), 5);
+        const QJsonObject t = takes.at(2).toObject();
+        QCOMPARE(t.value(QStringLiteral("confirmedCuts")).toInt(), 0);
+        QCOMPARE(t.value(QStringLiteral("cuts")).toArray().size(), candidates.size());
+        int labelled = 0;
+        for (const QJsonValue &c : t.value(QStringLiteral("clips")).toArray())
+            labelled += c.toObject().value(QStringLiteral("label")).toString().isEmpty() ? 0 : 1;
+        QVERIFY(labelled >= 3);
+    }
+
+    /** A library without a curated take: a clear message and the change-point detector's cuts. */
+    void libraryWithoutCuratedTake()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#endif
+        QTemporaryDir dir;
+        const QString p = makeProject(dir, {take("13_29")});
+        QVERIFY(!p.isEmpty());
+        testing::CliRun r = runCli({QStringLiteral("detect"), take("13_30"), QStringLiteral("--method"), QStringLiteral("library"), QStringLiteral("--library"), p,
+                                    QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY2(r.err.contains("no curated take") && r.err.contains("change-point detector"), r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o.value(QStringLiteral("method")).toString(), QStringLiteral("changepoint"));
+        QCOMPARE(o.value(QStringLiteral("candidates")).toArray().size(), 4);
+        QVERIFY(!o.contains(QStringLiteral("clips")));
+
+        r = runCli({QStringLiteral("detect"), take("13_30"), QStringLiteral("--method"), QStringLiteral("library")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.err.contains("--library"));
+        r = runCli({QStringLiteral("project"), QStringLiteral("detect"), p, QStringLiteral("--method"), QStringLiteral("library")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(r.err.contains("no curated take"));
+    }
+
+    /** evaluate --method library --cross-validate prints the library and changepoint rows per take and pooled. */
+    void evaluateCrossValidate()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#endif
+        const testing::CliRun r = runCli({QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"), QStringLiteral("--take-dir"),
+                                          kData + QStringLiteral("/cmu/bvh"), QStringLiteral("--method"), QStringLiteral("library"),
+                                          QStringLiteral("--cross-validate"), QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(o.value(QStringLiteral("takes")).toArray().size(), 3);
+        const QJsonObject lib = o.value(QStringLiteral("pooled")).toObject().value(QStringLiteral("library")).toObject();
+        QCOMPARE(lib.value(QStringLiteral("tol0.5")).toObject().value(QStringLiteral("matched")).toInt(), 13);
+        QVERIFY(lib.value(QStringLiteral("knownFrameAccuracy")).toDouble() >= 0.95);
+        QCOMPARE(lib.value(QStringLiteral("unknownFramesUnlabelledShare")).toDouble(), 1.0);
+        QVERIFY(o.value(QStringLiteral("pooled")).toObject().contains(QStringLiteral("changepoint")));
+        const testing::CliRun bad = runCli({QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"), QStringLiteral("--take-dir"),
+                                            kData + QStringLiteral("/cmu/bvh"), QStringLiteral("--method"), QStringLiteral("library")});
+        QCOMPARE(bad.exitCode, 1);
+        QVERIFY(bad.err.contains("--cross-validate"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestLibrary)
+#include "tst_library.moc"
