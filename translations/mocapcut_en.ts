@@ -129,16 +129,16 @@
     </message>
     <message numerus="yes">
         <source>%1: %n candidate(s), %2 labelled clip(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: %n candidate, %2 labelled clip(s)</numerusform>
+            <numerusform>%1: %n candidates, %2 labelled clip(s)</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%1: %n confirmed cut(s) and their clip labels from the ground truth</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: %n confirmed cut and its clip labels from the ground truth</numerusform>
+            <numerusform>%1: %n confirmed cuts and their clip labels from the ground truth</numerusform>
         </translation>
     </message>
 </context>
