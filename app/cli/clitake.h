@@ -30,8 +30,11 @@ void addBoneMapOption(QCommandLineParser &parser);
  */
 int boneMapFromOptions(const QCommandLineParser &parser, std::optional<BoneMapNames> &boneMap);
 
-/** Which --method values a command takes: one detector, or also "all" (evaluate). */
-enum class MethodChoice { One, OneOrAll };
+/** Which --method values a command takes: one detector, also "all" (evaluate), or also "library". */
+enum class MethodChoice { One, OneOrAll, OneOrLibrary, OneOrAllOrLibrary };
+
+/** The --method of the detector learned from a project's curated takes (--library PROJECT). */
+inline constexpr const char kLibraryMethod[] = "library";
 
 /**
  * Adds --method, --param, --cutoff and --min-gap to a parser: every verb that runs a

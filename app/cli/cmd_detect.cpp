@@ -3,10 +3,15 @@
 #include "clitake.h"
 #include "textcolumns.h"
 
+#include "analysis/bonedirections.h"
 #include "analysis/bonemap.h"
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
+#include "document/curatedlibrary.h"
+#include "document/project.h"
+#include "document/projectio.h"
 #include "io/takereader.h"
+#include "retrieval/labellibrary.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -44,6 +49,7 @@ struct Result {
     double frameTime = 0;
     DetectionParams params;
     CandidateList candidates;
+    std::optional<std::vector<ProposedClip>> clips; ///< the library detector's labelled clips
     double loadMs = 0;
     double analysisMs = 0;
 };
@@ -77,6 +83,18 @@ QJsonObject toJson(const Result &r)
     out[QStringLiteral("method")] = r.params.method;
     out[QStringLiteral("params")] = params;
     out[QStringLiteral("candidates")] = candidates;
+    if (r.clips) {
+        QJsonArray clips;
+        for (const ProposedClip &c : *r.clips) {
+            QJsonObject o;
+            o[QStringLiteral("first")] = c.first;
+            o[QStringLiteral("last")] = c.last;
+            o[QStringLiteral("label")] = c.label.isEmpty() ? QJsonValue(QJsonValue::Null) : QJsonValue(c.label);
+            o[QStringLiteral("confidence")] = tidy(c.confidence);
+            clips.append(o);
+        }
+        out[QStringLiteral("clips")] = clips;
+    }
     out[QStringLiteral("timing")] = timing;
     return out;
 }
@@ -92,6 +110,15 @@ QString toTable(const Result &r)
                        .arg(r.params.param)
                        .arg(r.params.cutoffHz)
                  + QLatin1Char('\n');
+    if (r.clips) {
+        for (const ProposedClip &c : *r.clips)
+            text += QCoreApplication::translate("Cli", "clip %1-%2: %3 (confidence %4)")
+                        .arg(c.first)
+                        .arg(c.last)
+                        .arg(c.label.isEmpty() ? QCoreApplication::translate("Cli", "unknown") : c.label)
+                        .arg(c.confidence, 0, 'f', 2)
+                    + QLatin1Char('\n');
+    }
     text += QStringLiteral("%1 %2 %3 %4 %5 %6\n")
                 .arg(cli::padToWidth(QCoreApplication::translate("Cli", "frame"), 7))
                 .arg(cli::padToWidth(QCoreApplication::translate("Cli", "time s"), 8))
@@ -155,6 +182,7 @@ struct DetectRequest {
     std::optional<BoneMapNames> boneMap;  ///< --bone-map, else the automatic map
     bool json = false;
     bool jsonLines = false;
+    const LabelLibrary *library = nullptr;  ///< --method library: the curated takes
 };
 
 JobOutput detectOne(const QString &path, const DetectRequest &request, int readerThreads)
@@ -188,11 +216,16 @@ JobOutput detectOne(const QString &path, const DetectRequest &request, int reade
         job.err = QCoreApplication::translate("Cli", "%1: %2\n").arg(path, featureError);
         return job;
     }
-    const DetectionOutput output = request.detector->detect(features, params);
+    if (request.library) {
+        const LibraryProposal proposal = request.library->propose(features, computeBoneDirections(take, map.map));
+        r.candidates = libraryCandidates(proposal);
+        r.clips = proposal.clips;
+    } else {
+        r.candidates = request.detector->detect(features, params).candidates;
+    }
     r.analysisMs = timer.nsecsElapsed() / 1e6;
     r.frames = take.motion.frameCount();
     r.frameTime = take.motion.frameTime();
-    r.candidates = output.candidates;
     if (!json)
         job.out = toTable(r).toUtf8();
     else if (jsonLines)
@@ -271,8 +304,11 @@ public:
         parser.addPositionalArgument(QStringLiteral("FILE"),
                                      QCoreApplication::translate("Cli", "One or more takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or folders of them. A file that cannot be read is reported on stderr and skipped (exit code 2)."),
                                      QStringLiteral("FILE..."));
-        addDetectionOptions(parser);
+        addDetectionOptions(parser, MethodChoice::OneOrLibrary);
         addBoneMapOption(parser);
+        parser.addOption(QCommandLineOption(QStringLiteral("library"),
+                                            QCoreApplication::translate("Cli", "With --method library: the project whose curated takes (confirmed cuts, labelled clips) the proposals learn from."),
+                                            QStringLiteral("PROJECT")));
         parser.addOption(QCommandLineOption(QStringLiteral("json"),
                                             QCoreApplication::translate("Cli", "Print JSON: one indented object for one file, one object per line for several.")));
         parser.addOption(QCommandLineOption(QStringLiteral("jsonl"),
@@ -286,8 +322,30 @@ public:
         if (context.files.isEmpty())
             return usageError(QCoreApplication::translate("Cli", "detect needs at least one FILE"));
         DetectionParams params;
-        if (const int code = detectionParamsFromOptions(parser, params))
+        if (const int code = detectionParamsFromOptions(parser, params, MethodChoice::OneOrLibrary))
             return code;
+        std::optional<LabelLibrary> library;
+        if (params.method == QLatin1String(kLibraryMethod)) {
+            if (!parser.isSet(QStringLiteral("library")))
+                return usageError(QCoreApplication::translate("Cli", "--method library needs --library PROJECT"));
+            LoadedProject loaded;
+            LoadError error;
+            if (!loadProject(QFileInfo(parser.value(QStringLiteral("library"))).absoluteFilePath(), loaded, error)) {
+                writeErr(error.toString() + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
+            Project project;
+            applyLoadedProject(project, std::move(loaded));
+            library = LabelLibrary::build(curatedTakesOf(project));
+            if (library->isEmpty()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: no curated take (confirmed cuts and labelled clips) to learn from; "
+                                                            "using the change-point detector")
+                             .arg(parser.value(QStringLiteral("library")))
+                         + QLatin1Char('\n'));
+                library.reset();
+                params.method = QStringLiteral("changepoint");
+            }
+        }
         const Detector *detector = Detector::find(params.method);
         const QStringList files = expandInputs(context.files);
         if (files.isEmpty())
@@ -305,7 +363,7 @@ public:
             if (jobs == 0)
                 jobs = std::max(1, QThread::idealThreadCount());
         }
-        DetectRequest request{params, detector, std::nullopt, json, jsonLines};
+        DetectRequest request{params, detector, std::nullopt, json, jsonLines, library ? &*library : nullptr};
         if (const int code = boneMapFromOptions(parser, request.boneMap))
             return code;
         return runBatch(files, jobs, progress, request);
