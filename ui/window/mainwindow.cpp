@@ -79,7 +79,7 @@ SignalChart *MainWindow::chart() const { return mChartPanel->chart(); }
 void MainWindow::createDocks()
 {
     // The player (3D view + transport) is a dock like every other panel, so users can
-    // rearrange all of them; the central widget is only a placeholder (see the end).
+    // rearrange all of them; the central widget is an empty zero-size widget (see the end).
     auto *player = new QWidget(this);
     player->setObjectName(QStringLiteral("player"));
     // Without a usable OpenGL 3.3 context the player keeps its transport and shows why the
@@ -159,7 +159,7 @@ void MainWindow::createDocks()
     resizeDocks({mTakesDock, mDetectionDock}, {220, 300}, Qt::Vertical);
     resizeDocks({mClipsDock, mHistoryDock}, {380, 160}, Qt::Vertical);
     // The main window needs a central widget for sensible resizing; the player dock
-    // takes the top area, so the central one is a zero-size placeholder.
+    // takes the top area, so the central one is a empty widget of size zero.
     auto *central = new QWidget(this);
     central->setObjectName(QStringLiteral("centralPlaceholder"));
     central->setMaximumSize(0, 0);
