@@ -159,7 +159,7 @@ void MainWindow::createDocks()
     resizeDocks({mTakesDock, mDetectionDock}, {220, 300}, Qt::Vertical);
     resizeDocks({mClipsDock, mHistoryDock}, {380, 160}, Qt::Vertical);
     // The main window needs a central widget for sensible resizing; the player dock
-    // takes the top area, so the central one is a empty widget of size zero.
+    // takes the top area, so the central one is an empty widget of size zero.
     auto *central = new QWidget(this);
     central->setObjectName(QStringLiteral("centralPlaceholder"));
     central->setMaximumSize(0, 0);
