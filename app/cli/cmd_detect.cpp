@@ -1,4 +1,5 @@
 // mocapcut-cli detect FILE...: cut candidates of one or more takes.
+#include "clicache.h"
 #include "clicommand.h"
 #include "clitake.h"
 #include "textcolumns.h"
@@ -7,6 +8,7 @@
 #include "analysis/bonemap.h"
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
+#include "document/cachedlibrary.h"
 #include "document/curatedlibrary.h"
 #include "document/project.h"
 #include "document/projectio.h"
@@ -309,6 +311,7 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("library"),
                                             QCoreApplication::translate("Cli", "With --method library: the project whose curated takes (confirmed cuts, labelled clips) the proposals learn from."),
                                             QStringLiteral("PROJECT")));
+        addCacheOptions(parser, false);
         parser.addOption(QCommandLineOption(QStringLiteral("json"),
                                             QCoreApplication::translate("Cli", "Print JSON: one indented object for one file, one object per line for several.")));
         parser.addOption(QCommandLineOption(QStringLiteral("jsonl"),
@@ -328,15 +331,14 @@ public:
         if (params.method == QLatin1String(kLibraryMethod)) {
             if (!parser.isSet(QStringLiteral("library")))
                 return usageError(QCoreApplication::translate("Cli", "--method library needs --library PROJECT"));
-            LoadedProject loaded;
-            LoadError error;
-            if (!loadProject(QFileInfo(parser.value(QStringLiteral("library"))).absoluteFilePath(), loaded, error)) {
-                writeErr(error.toString() + QLatin1Char('\n'));
+            // The curated takes come from the project's feature cache: none of them is parsed.
+            ProjectCacheOptions options;
+            if (const int code = cacheOptionsFromParser(parser, options))
+                return code;
+            CachedProject cache;
+            if (!openCachedForCli(QFileInfo(parser.value(QStringLiteral("library"))).absoluteFilePath(), options, cache))
                 return ExitBadInput;
-            }
-            Project project;
-            applyLoadedProject(project, std::move(loaded));
-            library = LabelLibrary::build(curatedTakesOf(project));
+            library = LabelLibrary::build(cachedCuratedTakes(cache));
             if (library->isEmpty()) {
                 writeErr(QCoreApplication::translate("Cli", "%1: no curated take (confirmed cuts and labelled clips) to learn from; "
                                                             "using the change-point detector")

@@ -1,4 +1,5 @@
 // mocapcut-cli project new|add|detect|show: segment a library of takes from scripts.
+#include "clicache.h"
 #include "clicommand.h"
 #include "clitake.h"
 
@@ -6,6 +7,7 @@
 #include "analysis/detector.h"
 #include "analysis/detectorsupport.h"
 #include "analysis/evaluation.h"
+#include "document/cachedlibrary.h"
 #include "document/curatedlibrary.h"
 #include "document/project.h"
 #include "document/projectio.h"
@@ -32,19 +34,55 @@ QString stateId(SourceState s)
     return {};
 }
 
-/** Opens P into project; prints the error and returns false when it cannot be read. */
-bool openProject(const QString &path, Project &project)
+/**
+ * Opens P into project from its feature caches (analysing the takes without one first):
+ * the takes have no motion and no features; withFeatures() puts a take's in when a verb
+ * needs them. Prints the error and returns false when the project file cannot be read.
+ */
+bool openProject(const QCommandLineParser &parser, const QString &path, Project &project, CachedProject &cache)
 {
-    LoadedProject loaded;
-    LoadError error;
-    if (!loadProject(path, loaded, error)) {
-        writeErr(error.toString() + QLatin1Char('\n'));
+    ProjectCacheOptions options;
+    if (cacheOptionsFromParser(parser, options) != ExitOk)
         return false;
-    }
-    for (const QString &w : std::as_const(loaded.warnings))
-        writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
-    applyLoadedProject(project, std::move(loaded));
+    if (!openCachedForCli(path, options, cache))
+        return false;
+    applyLoadedProject(project, cache.loaded);
     return true;
+}
+
+/**
+ * Puts the cached features of take d into it (adopt: the cuts stay, the undo stack is
+ * cleared, which a CLI run does not need); false when the take has no cache or no features.
+ * With samples, also reads the library detector's samples into *samples.
+ */
+bool withFeatures(CachedProject &cache, const Project &project, MotionDocument &d, std::shared_ptr<const LabelSamples> *samples = nullptr)
+{
+    CachedTake cached;
+    if (!readCachedParts(cache, project.indexOf(&d), CacheFeatures | (samples ? CacheLabelSamples : 0), cached) || !cached.features)
+        return false;
+    TakeData data = d.data();
+    data.features = std::move(cached.features);
+    d.adopt(std::move(data));
+    if (samples)
+        *samples = std::move(cached.labelSamples);
+    return true;
+}
+
+/** Drops the features again: a thousand takes' bone angles need not be held at once. */
+void withoutFeatures(MotionDocument &d)
+{
+    TakeData data = d.data();
+    data.features.reset();
+    data.detection.reset();
+    d.adopt(std::move(data));
+}
+
+/** The reason a take has no features, for an error line. */
+QString noFeaturesReason(const MotionDocument &d)
+{
+    if (!d.featureMessage().isEmpty())
+        return d.featureMessage();
+    return d.source().stateMessage.isEmpty() ? QCoreApplication::translate("Cli", "no bone-angle features") : d.source().stateMessage;
 }
 
 bool save(Project &project, const QString &path)
@@ -140,9 +178,9 @@ public:
     QString name() const override { return QStringLiteral("project"); }
     QString summary() const override
     {
-        return QCoreApplication::translate("Cli", "Create and segment a project (library of takes): new, add, detect, show, import-truth.");
+        return QCoreApplication::translate("Cli", "Create and segment a project (library of takes): new, add, detect, show, import-truth, cache.");
     }
-    QString synopsis() const override { return QStringLiteral("new|add|detect|show|import-truth PROJECT [TAKE...]"); }
+    QString synopsis() const override { return QStringLiteral("new|add|detect|show|import-truth|cache PROJECT [TAKE...]"); }
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("ACTION"),
@@ -151,8 +189,9 @@ public:
                                                                  "add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).\n"
                                                                  "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
                                                                  "show PROJECT: print a JSON summary of takes, cuts and clips.\n"
-                                                                 "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand."),
-                                     QStringLiteral("new|add|detect|show|import-truth"));
+                                                                 "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.\n"
+                                                                 "cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes)."),
+                                     QStringLiteral("new|add|detect|show|import-truth|cache"));
         parser.addPositionalArgument(QStringLiteral("PROJECT"), QCoreApplication::translate("Cli", "The project file (.mocapcut)."));
         addDetectionOptions(parser, MethodChoice::OneOrLibrary);
         parser.addOption(QCommandLineOption(QStringLiteral("gt-dir"),
@@ -163,12 +202,14 @@ public:
                                             QStringLiteral("T")));
         parser.addOption(QCommandLineOption(QStringLiteral("no-detect"), QCoreApplication::translate("Cli", "add: do not detect candidates.")));
         parser.addOption(QCommandLineOption(QStringLiteral("force"), QCoreApplication::translate("Cli", "new: replace an existing file.")));
+        parser.addOption(QCommandLineOption(QStringLiteral("rebuild"), QCoreApplication::translate("Cli", "cache: analyse every take again, ignoring the existing cache.")));
+        addCacheOptions(parser);
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
         if (context.files.size() < 2)
-            return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show, import-truth) and a PROJECT file"));
+            return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show, import-truth, cache) and a PROJECT file"));
         const QString action = context.files[0];
         const QString path = QFileInfo(context.files[1]).absoluteFilePath();
         const QStringList rest = context.files.mid(2);
@@ -179,10 +220,12 @@ public:
         if (action == QLatin1String("detect"))
             return detect(parser, path, rest);
         if (action == QLatin1String("show"))
-            return show(path, rest);
+            return show(parser, path, rest);
+        if (action == QLatin1String("cache"))
+            return cache(parser, path, rest);
         if (action == QLatin1String("import-truth"))
             return importTruth(parser, path, rest);
-        return usageError(QCoreApplication::translate("Cli", "unknown project action '%1'; use new, add, detect, show or import-truth").arg(action));
+        return usageError(QCoreApplication::translate("Cli", "unknown project action '%1'; use new, add, detect, show, import-truth or cache").arg(action));
     }
 
 private:
@@ -206,7 +249,8 @@ private:
         if (const int code = detectionParamsFromOptions(parser, params))
             return code;
         Project project;
-        if (!openProject(path, project))
+        CachedProject cache;
+        if (!openProject(parser, path, project, cache))
             return ExitBadInput;
         int code = ExitOk;
         for (const QString &t : takes) {
@@ -227,6 +271,13 @@ private:
             writeOut(QCoreApplication::translate("Cli", "%1: %2 frames, %n cut(s)", nullptr, data.cuts.cutCount())
                          .arg(data.name).arg(data.cuts.frameCount())
                      + QLatin1Char('\n'));
+            // Analysed once: the cache is written now, and the motion is not kept.
+            QString why;
+            if (!writeTakeCache(cacheFilePath(cache.cacheDir, data.source.sha256, boneMapKey(data.boneMapOverride)), data, &why))
+                writeErr(QCoreApplication::translate("Cli", "note: %1").arg(why) + QLatin1Char('\n'));
+            data.take = Take();
+            data.features.reset();
+            data.detection.reset();
             project.addTake(std::move(data));
         }
         if (project.isModified() && !save(project, path))
@@ -242,19 +293,26 @@ private:
         if (const int code = detectionParamsFromOptions(parser, options, MethodChoice::OneOrLibrary))
             return code;
         Project project;
-        if (!openProject(path, project))
+        CachedProject cache;
+        if (!openProject(parser, path, project, cache))
             return ExitBadInput;
         QList<MotionDocument *> docs;
         if (!selectTakes(parser, project, docs))
             return ExitUsage;
+        bool changed = false;
         if (options.method == QLatin1String(kLibraryMethod)) {
-            const int code = detectWithLibrary(project, docs);
-            if (project.isModified() && !save(project, path))
+            const int code = detectWithLibrary(project, cache, docs, changed);
+            if ((changed || project.isModified()) && !save(project, path))
                 return ExitBadInput;
             return code;
         }
         int code = ExitOk;
         for (MotionDocument *d : std::as_const(docs)) {
+            if (!withFeatures(cache, project, *d)) {
+                writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), noFeaturesReason(*d)) + QLatin1Char('\n'));
+                code = ExitBadInput;
+                continue;
+            }
             // Options given on the command line override the take's own parameters.
             DetectionParams p = d->detectionParams();
             if (parser.isSet(QStringLiteral("method")))
@@ -266,6 +324,8 @@ private:
             if (parser.isSet(QStringLiteral("min-gap")))
                 p.minGapSeconds = options.minGapSeconds;
             const EditResult r = d->setDetectionParams(p, true);
+            changed = changed || d->isModified();
+            withoutFeatures(*d);
             if (!r.ok()) {
                 writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), r.reason) + QLatin1Char('\n'));
                 code = ExitBadInput;
@@ -278,7 +338,7 @@ private:
                          .arg(d->name()).arg(d->cutCount() - candidates)
                      + QLatin1Char('\n'));
         }
-        if (project.isModified() && !save(project, path))
+        if ((changed || project.isModified()) && !save(project, path))
             return ExitBadInput;
         return code;
     }
@@ -288,9 +348,9 @@ private:
      * the candidates replaced, the suggested labels set on clips that have none. Without a
      * curated take: a message and the change-point detector.
      */
-    static int detectWithLibrary(Project &project, const QList<MotionDocument *> &docs)
+    static int detectWithLibrary(Project &project, CachedProject &cache, const QList<MotionDocument *> &docs, bool &changed)
     {
-        const LabelLibrary library = LabelLibrary::build(curatedTakesOf(project));
+        const LabelLibrary library = LabelLibrary::build(cachedCuratedTakes(cache));
         if (library.isEmpty())
             writeErr(QCoreApplication::translate("Cli", "the project has no curated take (confirmed cuts and labelled clips) to learn from; "
                                                         "using the change-point detector")
@@ -302,8 +362,9 @@ private:
                 confirmed = confirmed || c.isConfirmed();
             if (confirmed)
                 continue;
-            if (!d->features()) {
-                writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), d->featureMessage()) + QLatin1Char('\n'));
+            std::shared_ptr<const LabelSamples> samples;
+            if (!withFeatures(cache, project, *d, &samples) || !samples) {
+                writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), noFeaturesReason(*d)) + QLatin1Char('\n'));
                 code = ExitBadInput;
                 continue;
             }
@@ -312,7 +373,7 @@ private:
                 p.method = QStringLiteral("changepoint");
                 d->setDetectionParams(p, true);
             } else {
-                const LibraryProposal proposal = library.propose(*d->features(), computeBoneDirections(d->take(), d->features()->boneMap));
+                const LibraryProposal proposal = library.propose(*samples);
                 auto output = std::make_shared<DetectionOutput>(detectorsupport::chartOutput(*d->features(), d->detectionParams().cutoffHz));
                 output->candidates = libraryCandidates(proposal);
                 const EditResult r = d->applyDetection(output);
@@ -325,6 +386,8 @@ private:
                     if (!proposal.clips[static_cast<size_t>(i)].label.isEmpty() && d->cutList().clipAttributes(i).label.isEmpty())
                         d->setClipLabel(i, proposal.clips[static_cast<size_t>(i)].label);
             }
+            changed = changed || d->isModified();
+            withoutFeatures(*d);
             int labelled = 0;
             for (const ClipAttributes &a : d->cutList().allClipAttributes())
                 labelled += a.label.isEmpty() ? 0 : 1;
@@ -351,7 +414,8 @@ private:
             return ExitBadInput;
         }
         Project project;
-        if (!openProject(path, project))
+        CachedProject cache;
+        if (!openProject(parser, path, project, cache))
             return ExitBadInput;
         std::vector<std::pair<MotionDocument *, CutList>> imports;
         for (MotionDocument *d : project.takes()) {
@@ -397,15 +461,39 @@ private:
         return ExitOk;
     }
 
-    static int show(const QString &path, const QStringList &rest)
+    static int show(const QCommandLineParser &parser, const QString &path, const QStringList &rest)
     {
         if (!rest.isEmpty())
             return usageError(QCoreApplication::translate("Cli", "project show takes no TAKE arguments"));
         Project project;
-        if (!openProject(path, project))
+        CachedProject cache;
+        if (!openProject(parser, path, project, cache))
             return ExitBadInput;
         writeOut(QJsonDocument(projectSummary(project, ProjectReader::peekVersion(path))).toJson(QJsonDocument::Indented));
         return ExitOk;
+    }
+
+    /** Builds (with --rebuild: rebuilds) the feature cache of every readable take, with a progress line. */
+    static int cache(const QCommandLineParser &parser, const QString &path, const QStringList &rest)
+    {
+        if (!rest.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "project cache takes no TAKE arguments"));
+        ProjectCacheOptions options;
+        if (const int code = cacheOptionsFromParser(parser, options, parser.isSet(QStringLiteral("rebuild"))))
+            return code;
+        CachedProject cache;
+        if (!openCachedForCli(path, options, cache))
+            return ExitBadInput;
+        int cached = 0, missing = 0;
+        for (const QString &f : std::as_const(cache.cacheFiles))
+            cached += f.isEmpty() ? 0 : 1;
+        for (const TakeData &t : cache.loaded.data.takes)
+            missing += t.source.state == SourceState::Missing ? 1 : 0;
+        writeOut(QCoreApplication::translate("Cli", "%1: %n take(s), %2 with a feature cache, %3 missing, in %4", nullptr,
+                                             static_cast<int>(cache.loaded.data.takes.size()))
+                     .arg(QDir::toNativeSeparators(path)).arg(cached).arg(missing).arg(QDir::toNativeSeparators(cache.cacheDir))
+                 + QLatin1Char('\n'));
+        return cache.pending.empty() ? int(ExitOk) : int(ExitBadInput);
     }
 };
 

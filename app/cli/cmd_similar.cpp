@@ -1,8 +1,10 @@
 // mocapcut-cli similar PROJECT|FILE... --take T --range A:B [--top K] [--json]:
 // content-based retrieval of the stretches most similar to a frame range.
+#include "clicache.h"
 #include "clicommand.h"
 #include "clitake.h"
 
+#include "document/cachedlibrary.h"
 #include "document/project.h"
 #include "document/projectio.h"
 #include "retrieval/similaritysearch.h"
@@ -52,6 +54,7 @@ public:
                                             QCoreApplication::translate("Cli", "Number of matches (default 10)."), QStringLiteral("K"),
                                             QStringLiteral("10")));
         parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "Print JSON instead of a table.")));
+        addCacheOptions(parser);
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
@@ -70,7 +73,7 @@ public:
 
         // The library: a project's takes, or the given take files.
         Library lib;
-        if (const int code = loadLibrary(context.files, lib))
+        if (const int code = loadLibrary(parser, context.files, lib))
             return code;
         int queryTake = 0;
         if (parser.isSet(QStringLiteral("take"))) {
@@ -81,8 +84,9 @@ public:
         SimilarityLibrary &library = lib.library;
         QElapsedTimer timer;
         timer.start();
-        library.prepare();
-        const qint64 prepareMs = timer.restart();
+        if (!lib.prepared)
+            library.prepare();
+        const qint64 prepareMs = timer.restart() + lib.prepareMs;
         SimilaritySearch search(library);
         SearchOptions options;
         options.topK = top;
@@ -105,9 +109,11 @@ private:
         SimilarityLibrary library;
         QStringList names;
         QStringList paths;
+        bool prepared = false;   ///< a project's library comes prepared from the feature cache
+        qint64 prepareMs = 0;
     };
 
-    static int loadLibrary(const QStringList &inputs, Library &lib)
+    static int loadLibrary(const QCommandLineParser &parser, const QStringList &inputs, Library &lib)
     {
         SimilarityLibrary &library = lib.library;
         QStringList &names = lib.names;
@@ -115,20 +121,21 @@ private:
         const bool isProject = inputs.size() == 1
             && QFileInfo(inputs.first()).suffix().compare(QLatin1String("mocapcut"), Qt::CaseInsensitive) == 0;
         if (isProject) {
-            LoadedProject loaded;
-            LoadError error;
-            if (!loadProject(inputs.first(), loaded, error)) {
-                writeErr(error.toString() + QLatin1Char('\n'));
+            // The project's sequences come from the feature cache: no take is parsed.
+            ProjectCacheOptions options;
+            if (const int code = cacheOptionsFromParser(parser, options))
+                return code;
+            CachedProject cache;
+            if (!openCachedForCli(inputs.first(), options, cache))
                 return ExitBadInput;
-            }
-            for (const QString &w : std::as_const(loaded.warnings))
-                writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
-            Project project;
-            applyLoadedProject(project, std::move(loaded));
-            for (const MotionDocument *doc : project.takes()) {
-                library.addTake(doc->name(), doc->features(), doc->cutList());
-                names << doc->name();
-                paths << doc->source().absolutePath;
+            QElapsedTimer timer;
+            timer.start();
+            library = cachedSimilarityLibrary(cache);
+            lib.prepared = true;
+            lib.prepareMs = timer.elapsed();
+            for (const TakeData &t : cache.loaded.data.takes) {
+                names << t.name;
+                paths << t.source.absolutePath;
             }
         } else {
             for (const QString &path : inputs) {

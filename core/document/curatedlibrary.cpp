@@ -9,13 +9,12 @@
 
 namespace mocapcut {
 
-bool isCurated(const MotionDocument &take)
+bool isCurated(const CutList &cuts, bool hasFeatures)
 {
-    const CutList &cuts = take.cutList();
     bool confirmed = false;
     for (const Cut &c : cuts.cuts())
         confirmed = confirmed || c.isConfirmed();
-    if (!confirmed || !take.features())
+    if (!confirmed || !hasFeatures)
         return false;
     for (const ClipAttributes &a : cuts.allClipAttributes())
         if (!a.excluded && !a.label.trimmed().isEmpty())
@@ -23,14 +22,15 @@ bool isCurated(const MotionDocument &take)
     return false;
 }
 
-CuratedTake curatedTakeOf(const MotionDocument &take)
+bool isCurated(const MotionDocument &take)
 {
-    CuratedTake out;
-    if (!take.features())
-        return out;
-    out.features = take.features();
-    out.directions = std::make_shared<const std::vector<float>>(computeBoneDirections(take.take(), take.features()->boneMap));
-    const CutList &cuts = take.cutList();
+    return isCurated(take.cutList(), take.features() != nullptr);
+}
+
+void curatedCutsAndLabels(const CutList &cuts, CuratedTake &out)
+{
+    out.cuts.clear();
+    out.clipLabels.clear();
     for (const Cut &c : cuts.cuts())
         if (c.isConfirmed())
             out.cuts.push_back(c.frame);
@@ -41,6 +41,16 @@ CuratedTake curatedTakeOf(const MotionDocument &take)
         const ClipAttributes &a = cuts.clipAttributes(clip);
         out.clipLabels << (a.excluded ? QString() : a.label.trimmed());
     }
+}
+
+CuratedTake curatedTakeOf(const MotionDocument &take)
+{
+    CuratedTake out;
+    if (!take.features())
+        return out;
+    out.features = take.features();
+    out.directions = std::make_shared<const std::vector<float>>(computeBoneDirections(take.take(), take.features()->boneMap));
+    curatedCutsAndLabels(take.cutList(), out);
     return out;
 }
 

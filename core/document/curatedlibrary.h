@@ -25,6 +25,10 @@ constexpr int kMinimumCuratedTakes = 1;
  * not excluded clip.
  */
 bool isCurated(const MotionDocument &take);
+/** The same on values: a take's cut list and whether it has features (e.g. in the feature cache). */
+bool isCurated(const CutList &cuts, bool hasFeatures);
+/** The confirmed cuts and per-clip labels curatedTakeOf() takes from a cut list (features left alone). */
+void curatedCutsAndLabels(const CutList &cuts, CuratedTake &out);
 
 /**
  * A take of a project as the library sees it: its confirmed cuts, and per clip between them

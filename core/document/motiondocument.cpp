@@ -45,7 +45,7 @@ double MotionDocument::frameTime() const
 {
     if (mData.take.motion.frameTime() > 0)
         return mData.take.motion.frameTime();
-    return mData.features ? mData.features->frameTime : 0.0;
+    return mData.features ? mData.features->frameTime : mData.frameTime;
 }
 
 bool MotionDocument::isModified() const

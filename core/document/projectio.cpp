@@ -47,32 +47,13 @@ std::shared_ptr<const DetectionOutput> detectOn(const FeatureSignal *features, c
 }
 }
 
-bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, LoadError &error,
-                const ProgressCallback &progress)
+TakeData takeWithSource(const TakeData &recorded, const QString &path, const QByteArray &sha, int frames)
 {
-    Take take;
-    // Reading dominates; leave the last 10 % of the progress range to the features.
-    ProgressCallback readProgress;
-    if (progress)
-        readProgress = [&](qint64 done, qint64 total) { return progress(total > 0 ? done * 900 / total : 0, 1000); };
-    // The reader hashes the bytes it parses on a second thread, overlapped with the parse.
-    QByteArray sha;
-    if (!readTake(path, take, error, readProgress, {}, &sha))
-        return false;
-    QString hashError;
-    if (sha.isEmpty())
-        sha = sha256OfFile(path, &hashError);
-    if (sha.isEmpty()) {
-        error.file = path;
-        error.message = QCoreApplication::translate("ProjectLoader", "Cannot read %1: %2").arg(path, hashError);
-        return false;
-    }
     TakeData d;
     d.name = recorded.name.isEmpty() ? QFileInfo(path).completeBaseName() : recorded.name;
     d.params = recorded.params;
     d.boneMapOverride = recorded.boneMapOverride;
     d.cuts = recorded.cuts;
-    const int frames = take.motion.frameCount();
     QStringList changes;
     if (!recorded.source.sha256.isEmpty() && recorded.source.sha256 != sha)
         changes << QCoreApplication::translate("ProjectLoader", "its contents differ from when the project was saved (SHA-256)");
@@ -94,6 +75,31 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
                                     .arg(QDir::toNativeSeparators(d.source.absolutePath),
                                          changes.join(QCoreApplication::translate("ProjectLoader", "; ")));
     }
+    return d;
+}
+
+bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, LoadError &error,
+                const ProgressCallback &progress)
+{
+    Take take;
+    // Reading dominates; leave the last 10 % of the progress range to the features.
+    ProgressCallback readProgress;
+    if (progress)
+        readProgress = [&](qint64 done, qint64 total) { return progress(total > 0 ? done * 900 / total : 0, 1000); };
+    // The reader hashes the bytes it parses on a second thread, overlapped with the parse.
+    QByteArray sha;
+    if (!readTake(path, take, error, readProgress, {}, &sha))
+        return false;
+    QString hashError;
+    if (sha.isEmpty())
+        sha = sha256OfFile(path, &hashError);
+    if (sha.isEmpty()) {
+        error.file = path;
+        error.message = QCoreApplication::translate("ProjectLoader", "Cannot read %1: %2").arg(path, hashError);
+        return false;
+    }
+    const int frames = take.motion.frameCount();
+    TakeData d = takeWithSource(recorded, path, sha, frames);
     QString featureMessage;
     ProgressCallback featureProgress;
     if (progress)
@@ -106,6 +112,7 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
     }
     d.featureMessage = featureMessage;
     d.detection = detectOn(d.features.get(), d.params);
+    d.frameTime = take.motion.frameTime();
     d.take = std::move(take);
     out = std::move(d);
     return true;

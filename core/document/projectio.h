@@ -31,6 +31,14 @@ std::shared_ptr<const FeatureSignal> featuresForTake(const Take &take, const std
                                                      QString *message, const ProgressCallback &progress = {});
 
 /**
+ * What loadSource() makes of recorded for a source at path with this hash and frame count,
+ * before any motion or feature: the recorded cuts, labels and parameters, the source info,
+ * and the Changed state (and dropped cuts) when the hash or the frame count differ from the
+ * record. The feature cache uses it to open a take without reading it.
+ */
+TakeData takeWithSource(const TakeData &recorded, const QString &path, const QByteArray &sha, int frames);
+
+/**
  * Reads the source at path into data: take, SHA-256, features and the chart's
  * detection output for data.params. data's cuts, labels and parameters are kept;
  * cuts beyond the new frame count are dropped. Sets data.source.state to Ok, or

@@ -53,6 +53,8 @@ struct TakeData {
     DetectionParams params;
     std::optional<BoneMapNames> boneMapOverride;
     SourceInfo source;
+    /** Seconds per frame of the source as last analysed: what frameTime() says while neither motion nor features are loaded (a take opened from the feature cache). */
+    double frameTime = 0.0;
 };
 
 } // namespace mocapcut

@@ -133,6 +133,22 @@ std::vector<int> LabelLibrary::refinedChangePoints(const FeatureSignal &take)
     return ChangePointDetector::refineCuts(take, cuts, settings);
 }
 
+LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vector<float> &directions)
+{
+    LabelSamples out;
+    const Grid g = gridOf(take, directions);
+    out.n = g.n;
+    out.skip = g.skip;
+    out.step = g.step;
+    out.m = g.m;
+    out.frameTime = take.frameTime;
+    if (g.m < 1)
+        return out;
+    out.means = blockMeans(directions, g);
+    out.changePoints = refinedChangePoints(take);
+    return out;
+}
+
 LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const std::atomic<bool> *cancel)
 {
     LabelLibrary lib;
@@ -142,18 +158,29 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
         Grid grid;
         std::vector<double> x;
         QStringList labels; ///< per sample
+        double frameTime = 0.0;
+        std::vector<int> changePoints; ///< from the cached samples; computed below otherwise
+        bool cached = false;
     };
     std::vector<Raw> raws;
     QStringList vocabulary;
     for (const CuratedTake &t : curated) {
-        if (!t.features || !t.directions || t.clipLabels.size() != static_cast<qsizetype>(t.cuts.size()) + 1)
+        const bool cached = t.samples && t.samples->means.size() == static_cast<size_t>(t.samples->m) * kDims;
+        if ((!cached && (!t.features || !t.directions)) || t.clipLabels.size() != static_cast<qsizetype>(t.cuts.size()) + 1)
             continue;
         Raw r;
         r.source = &t;
-        r.grid = gridOf(*t.features, *t.directions);
-        if (r.grid.m < 2)
+        r.cached = cached;
+        if (cached) {
+            r.grid = {t.samples->n, t.samples->skip, std::max(1, t.samples->step), t.samples->m};
+            r.frameTime = t.samples->frameTime;
+        } else {
+            r.grid = gridOf(*t.features, *t.directions);
+            r.frameTime = t.features->frameTime;
+        }
+        if (r.grid.m < 2 || !(r.frameTime > 0))
             continue;
-        r.x = blockMeans(*t.directions, r.grid);
+        r.x = cached ? t.samples->means : blockMeans(*t.directions, r.grid);
         bool any = false;
         for (int j = 0; j < r.grid.m; ++j) {
             const int frame = std::min(r.grid.n - 1, r.grid.skip + j * r.grid.step + r.grid.step / 2);
@@ -202,10 +229,11 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
         d.stats.velScale[k] = 1.0 / std::max(dcount > 0 ? std::sqrt(dsq[k] / dcount) : 0.0, kVelocityFloor);
     }
 
-    for (const Raw &r : raws) {
+    for (Raw &r : raws) {
         LibTake t;
         t.m = r.grid.m;
         t.z = d.stats.apply(r.x, t.m);
+        r.x = {}; // a library of a thousand takes: do not hold both copies
         for (int j = 0; j < t.m; ++j)
             t.label.push_back(r.labels.at(j).isEmpty() ? -1 : static_cast<int>(vocabulary.indexOf(r.labels.at(j))));
         d.takes.push_back(std::move(t));
@@ -244,10 +272,10 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
     for (const Raw &r : raws) {
         if (cancel && cancel->load())
             return lib;
-        const std::vector<int> cand = refinedChangePoints(*r.source->features);
+        const std::vector<int> cand = r.cached ? r.source->samples->changePoints : refinedChangePoints(*r.source->features);
         if (cand.empty())
             continue;
-        const double fps = 1.0 / r.source->features->frameTime;
+        const double fps = 1.0 / r.frameTime;
         for (int c : r.source->cuts) {
             int nearest = cand.front();
             for (int x : cand)
@@ -264,18 +292,23 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
 
 LibraryProposal LabelLibrary::propose(const FeatureSignal &take, const std::vector<float> &directions, const std::atomic<bool> *cancel) const
 {
+    return propose(samplesOf(take, directions), cancel);
+}
+
+LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::atomic<bool> *cancel) const
+{
     LibraryProposal out;
-    const Grid g = gridOf(take, directions);
-    const std::vector<int> refined = refinedChangePoints(take);
+    const Grid g{samples.n, samples.skip, std::max(1, samples.step), samples.m};
+    const std::vector<int> &refined = samples.changePoints;
     const int L = static_cast<int>(d->vocabulary.size());
-    if (g.m < 1) {
+    if (g.m < 1 || samples.means.size() != static_cast<size_t>(g.m) * kDims) {
         return out;
     }
     const int m = g.m;
     std::vector<float> dl(static_cast<size_t>(m) * static_cast<size_t>(std::max(L, 1)), kInf);
     if (!isEmpty()) {
         // [1] [2] the take's samples, standardised with the library's statistics.
-        const std::vector<float> z = d->stats.apply(blockMeans(directions, g), m);
+        const std::vector<float> z = d->stats.apply(samples.means, m);
         // [3] fast path: query windows every kHop samples; per label the kTopK library windows
         // nearest by window mean; DTW only against the stretches around them.
         const int n = std::min(m, d->n);

@@ -13,6 +13,22 @@
 namespace mocapcut {
 
 /**
+ * What the library keeps of a take before the library-wide standardisation: the 10-Hz block
+ * means of its bone directions and its refined change points. It depends only on the take
+ * and its bone map, so the feature cache stores it and a library of a thousand curated takes
+ * is built without reading their motion.
+ */
+struct LabelSamples {
+    int n = 0;        ///< frames used (of the features and the directions)
+    int skip = 0;     ///< leading reference frames skipped
+    int step = 1;     ///< frames per sample
+    int m = 0;        ///< samples
+    double frameTime = 0.0;
+    std::vector<double> means;       ///< m x 24 (kBoneDirectionDims)
+    std::vector<int> changePoints;   ///< LabelLibrary::refinedChangePoints() of the take
+};
+
+/**
  * One curated take of a library: its features (bone angles, for the change points), its bone
  * directions (for the labels) and what the user
  * decided: the confirmed cuts and a label per clip (clipLabels.size() == cuts.size() + 1; an
@@ -21,6 +37,8 @@ namespace mocapcut {
 struct CuratedTake {
     std::shared_ptr<const FeatureSignal> features;
     std::shared_ptr<const std::vector<float>> directions; ///< computeBoneDirections() of the take
+    /** When set, used instead of features and directions (which may then be null): from the feature cache. */
+    std::shared_ptr<const LabelSamples> samples;
     std::vector<int> cuts;   ///< frames, sorted
     QStringList clipLabels;
 };
@@ -81,6 +99,11 @@ public:
 
     /** Cuts and labelled clips for a take: its features and its computeBoneDirections(). */
     LibraryProposal propose(const FeatureSignal &take, const std::vector<float> &directions, const std::atomic<bool> *cancel = nullptr) const;
+    /** The same from the take's samplesOf() (e.g. from the feature cache): no motion needed. */
+    LibraryProposal propose(const LabelSamples &samples, const std::atomic<bool> *cancel = nullptr) const;
+
+    /** What build() needs of a take (see LabelSamples); m = 0 when the take is too short or has no directions. */
+    static LabelSamples samplesOf(const FeatureSignal &take, const std::vector<float> &directions);
 
     /** The change-point cuts refined (before the learned offset), frames. */
     static std::vector<int> refinedChangePoints(const FeatureSignal &take);

@@ -13,6 +13,17 @@ void SimilarityLibrary::addTake(const QString &name, const std::shared_ptr<const
     t.cuts = cuts;
     mTakes.push_back(std::move(t));
     mFeatures.push_back(features);
+    mDownsampled.emplace_back();
+}
+
+void SimilarityLibrary::addDownsampledTake(const QString &name, FeatureSequence downsampled, const CutList &cuts)
+{
+    LibraryTake t;
+    t.name = name;
+    t.cuts = cuts;
+    mTakes.push_back(std::move(t));
+    mFeatures.push_back(nullptr);
+    mDownsampled.push_back(std::move(downsampled));
 }
 
 void SimilarityLibrary::prepare()
@@ -24,7 +35,10 @@ void SimilarityLibrary::prepare()
         const auto &f = mFeatures[static_cast<size_t>(i)];
         if (f && f->frameCount > 0)
             raw[static_cast<size_t>(i)] = mPreparer.downsample(*f);
+        else
+            raw[static_cast<size_t>(i)] = std::move(mDownsampled[static_cast<size_t>(i)]);
     });
+    mDownsampled.clear();
     std::vector<const FeatureSequence *> all;
     for (const FeatureSequence &r : raw)
         if (r.length > 0)

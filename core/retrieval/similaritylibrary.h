@@ -29,6 +29,13 @@ public:
     /** Adds a take; features may be null (the take is kept so indices match, but never matches). */
     void addTake(const QString &name, const std::shared_ptr<const FeatureSignal> &features, const CutList &cuts);
 
+    /**
+     * Adds a take by its down-sampled raw sequence (SequencePreparer::downsample() with this
+     * library's options, e.g. from the feature cache): no bone angles needed. An empty
+     * sequence never matches.
+     */
+    void addDownsampledTake(const QString &name, FeatureSequence downsampled, const CutList &cuts);
+
     /** Down-samples and normalises every take (both cores); call after the last addTake(). */
     void prepare();
 
@@ -41,6 +48,7 @@ private:
     SequencePreparer mPreparer;
     std::vector<LibraryTake> mTakes;
     std::vector<std::shared_ptr<const FeatureSignal>> mFeatures;
+    std::vector<FeatureSequence> mDownsampled; ///< per take; used when its features are null
     FeatureStats mStats;
 };
 

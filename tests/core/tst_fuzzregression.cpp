@@ -15,6 +15,9 @@
 #define MOCAPCUT_FUZZ_ENTRY mocapcutFuzzAssimp
 #include "../fuzz/fuzz_assimp.cpp"
 #undef MOCAPCUT_FUZZ_ENTRY
+#define MOCAPCUT_FUZZ_ENTRY mocapcutFuzzFeatureCache
+#include "../fuzz/fuzz_featurecache.cpp"
+#undef MOCAPCUT_FUZZ_ENTRY
 
 #include <QDir>
 #include <QDirIterator>
@@ -58,7 +61,7 @@ QByteArray readAll(const QString &path)
 
 void TestFuzzRegression::replay_data()
 {
-    QTest::addColumn<int>("target");      // 0 bvh, 1 asf/amc, 2 project, 3 assimp
+    QTest::addColumn<int>("target");      // 0 bvh, 1 asf/amc, 2 project, 3 assimp, 4 feature cache
     QTest::addColumn<QByteArray>("input");
 
     // broken/limits: the resource-limit regressions (NUL bytes, long lines).
@@ -69,7 +72,7 @@ void TestFuzzRegression::replay_data()
     const QByteArray sep(mocapcut_fuzz_asfamc::kSeparator);
 
     auto add = [](int target, const QString &path, const QByteArray &bytes) {
-        static const char *names[] = {"bvh", "asfamc", "project", "assimp"};
+        static const char *names[] = {"bvh", "asfamc", "project", "assimp", "featurecache"};
         const QByteArray tag = QByteArray(names[target]) + ':' + QFileInfo(path).fileName().toUtf8();
         QTest::newRow(tag.constData()) << target << bytes;
     };
@@ -82,6 +85,18 @@ void TestFuzzRegression::replay_data()
         add(2, f, readAll(f));
     for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/assimp"))))
         add(3, f, readAll(f));
+    for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/featurecache")))) {
+        const QByteArray bytes = readAll(f);
+        add(4, f, bytes);
+        // Every cut of a good file (truncations) and a byte flipped in each part.
+        for (qsizetype n = 0; n < bytes.size(); n += std::max<qsizetype>(1, bytes.size() / 61))
+            add(4, f + QStringLiteral("+truncated%1").arg(n), bytes.left(n));
+        for (qsizetype at = 0; at < bytes.size(); at += std::max<qsizetype>(1, bytes.size() / 37)) {
+            QByteArray flipped = bytes;
+            flipped[at] = char(flipped[at] ^ 0x5a);
+            add(4, f + QStringLiteral("+flip%1").arg(at), flipped);
+        }
+    }
     // Every broken file goes to every target (all of them must survive any bytes);
     // AMC files are also paired with the good skeleton so their motion is parsed.
     for (const QString &f : broken + projects) {
@@ -100,6 +115,7 @@ void TestFuzzRegression::replay_data()
         if (own >= 0)
             add(3, f + QStringLiteral("+hint"), QByteArray(1, char('0' + own)) + bytes);
         add(3, f, bytes);
+        add(4, f, bytes);
     }
 }
 
@@ -107,7 +123,8 @@ void TestFuzzRegression::replay()
 {
     QFETCH(int, target);
     QFETCH(QByteArray, input);
-    static const FuzzEntry entries[] = {mocapcutFuzzBvh, mocapcutFuzzAsfAmc, mocapcutFuzzProject, mocapcutFuzzAssimp};
+    static const FuzzEntry entries[] = {mocapcutFuzzBvh, mocapcutFuzzAsfAmc, mocapcutFuzzProject, mocapcutFuzzAssimp,
+                                        mocapcutFuzzFeatureCache};
     QElapsedTimer timer;
     timer.start();
     // libFuzzer hands the target exactly size bytes with no terminator; so do we
@@ -125,6 +142,7 @@ void TestFuzzRegression::corporaAreThere()
     QVERIFY(filesIn(fuzz(QStringLiteral("corpus/bvh"))).size() >= 10);
     QVERIFY(filesIn(fuzz(QStringLiteral("corpus/asfamc"))).size() >= 10);
     QVERIFY(filesIn(fuzz(QStringLiteral("corpus/assimp"))).size() >= 4);
+    QVERIFY(filesIn(fuzz(QStringLiteral("corpus/featurecache"))).size() >= 2);
     QVERIFY(filesIn(data(QStringLiteral("broken"))).size() >= 50);
     QVERIFY(filesIn(data(QStringLiteral("broken/limits"))).size() >= 2);
     QVERIFY(filesIn(data(QStringLiteral("projects"))).size() >= 20);

@@ -1,0 +1,71 @@
+#include "clicache.h"
+
+#include "clicommand.h"
+
+#include <QCoreApplication>
+#include <QThread>
+
+namespace mocapcut::cli {
+
+void addCacheOptions(QCommandLineParser &parser, bool withJobs)
+{
+    parser.addOption(QCommandLineOption(QStringLiteral("cache-location"),
+                                        QCoreApplication::translate("Cli", "Where the feature cache lives: 'project' (PROJECT.mocapcut-cache next to the project, the default) or 'user' (the user's cache folder)."),
+                                        QStringLiteral("WHERE")));
+    if (withJobs)
+        parser.addOption(QCommandLineOption(QStringLiteral("jobs"),
+                                            QCoreApplication::translate("Cli", "Analyse N takes in parallel when their feature cache is missing or stale (0 = one per core, the default)."),
+                                            QStringLiteral("N")));
+}
+
+int cacheOptionsFromParser(const QCommandLineParser &parser, ProjectCacheOptions &options, bool rebuild)
+{
+    options.location = cacheLocationSetting();
+    if (parser.isSet(QStringLiteral("cache-location"))) {
+        const QString where = parser.value(QStringLiteral("cache-location"));
+        if (where == QLatin1String("project"))
+            options.location = CacheLocation::BesideProject;
+        else if (where == QLatin1String("user"))
+            options.location = CacheLocation::UserCache;
+        else
+            return usageError(QCoreApplication::translate("Cli", "--cache-location must be 'project' or 'user', not '%1'").arg(where));
+    }
+    if (parser.isSet(QStringLiteral("jobs"))) {
+        bool ok = false;
+        const int jobs = parser.value(QStringLiteral("jobs")).toInt(&ok);
+        if (!ok || jobs < 0 || jobs > 256)
+            return usageError(QCoreApplication::translate("Cli", "--jobs must be a whole number from 0 to 256, not '%1'")
+                                  .arg(parser.value(QStringLiteral("jobs"))));
+        options.jobs = jobs;
+    }
+    options.rebuild = rebuild;
+    options.log = [](const QString &text) { writeErr(QCoreApplication::translate("Cli", "note: %1").arg(text) + QLatin1Char('\n')); };
+    return ExitOk;
+}
+
+bool openCachedForCli(const QString &path, const ProjectCacheOptions &options, CachedProject &out)
+{
+    LoadError error;
+    if (!openCachedProject(path, options, out, error)) {
+        writeErr(error.toString() + QLatin1Char('\n'));
+        return false;
+    }
+    if (!out.pending.empty()) {
+        const int jobs = options.jobs > 0 ? options.jobs : std::max(1, QThread::idealThreadCount());
+        writeErr(QCoreApplication::translate("Cli", "analysing %n take(s) without a feature cache (%1 at a time)", nullptr,
+                                             static_cast<int>(out.pending.size()))
+                     .arg(jobs)
+                 + QLatin1Char('\n'));
+        analyseCachedTakes(out, [](int done, int total, const QString &name) {
+            // One line, rewritten: a thousand takes should not scroll a thousand lines.
+            writeErr(QCoreApplication::translate("Cli", "\r[%1/%2] %3").arg(done).arg(total).arg(name));
+            if (done == total)
+                writeErr(QStringLiteral("\n"));
+        });
+    }
+    for (const QString &w : std::as_const(out.loaded.warnings))
+        writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
+    return true;
+}
+
+} // namespace mocapcut::cli

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "document/projectcache.h"
+
+#include <QCommandLineParser>
+
+namespace mocapcut::cli {
+
+/** Adds --cache-location project|user and, with withJobs, --jobs N (the verbs that open a project from its caches). */
+void addCacheOptions(QCommandLineParser &parser, bool withJobs = true);
+
+/** Reads those options (and rebuild) into options; ExitOk or a usage error. */
+int cacheOptionsFromParser(const QCommandLineParser &parser, ProjectCacheOptions &options, bool rebuild = false);
+
+/**
+ * Opens path from its caches and analyses the takes without one (a progress line on stderr
+ * while it does), printing notes and warnings on stderr. false when the project file
+ * cannot be read (message printed).
+ */
+bool openCachedForCli(const QString &path, const ProjectCacheOptions &options, CachedProject &out);
+
+} // namespace mocapcut::cli

@@ -1,0 +1,70 @@
+#pragma once
+
+#include "projectio.h"
+#include "takecache.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <atomic>
+#include <functional>
+#include <vector>
+
+namespace mocapcut {
+
+/** How a project uses its feature caches. */
+struct ProjectCacheOptions {
+    CacheLocation location = CacheLocation::BesideProject;
+    int jobs = 0;          ///< takes analysed in parallel; 0 = one per core
+    bool rebuild = false;  ///< ignore existing caches: analyse every readable take again
+    /** Untranslated notes for the log (a stale or broken cache being rebuilt); may be empty. Called on the caller's thread. */
+    std::function<void(const QString &)> log;
+};
+
+/**
+ * A project opened from its feature caches: the takes as values without motion or
+ * features (TakeData::frameTime and the source state from the cache), and per take the
+ * cache file to read features from.
+ */
+struct CachedProject {
+    LoadedProject loaded;
+    QString cacheDir;
+    ProjectCacheOptions options;
+    QStringList cacheFiles;    ///< per take: a checked cache file, empty when there is none (yet)
+    std::vector<int> pending;  ///< takes whose source is readable but whose cache is missing, stale or broken
+};
+
+/**
+ * Reads the project file and, per take, the header of its cache: no motion is parsed. A
+ * source whose size and time match the cache's record is trusted; one that differs is
+ * hashed (not parsed) and the cache of that hash used when there is one. A take without a
+ * usable cache goes to pending (analyseCachedTakes() builds it); a missing source with a
+ * cache still has its frame time and features. Fails only when the project file is unreadable.
+ */
+bool openCachedProject(const QString &path, const ProjectCacheOptions &options, CachedProject &out, LoadError &error);
+
+/**
+ * Progress of analyseCachedTakes(): takes done, of total, and the name of the one that just
+ * finished. Called from worker threads, one call at a time.
+ */
+using CacheProgress = std::function<void(int done, int total, const QString &name)>;
+
+/**
+ * Parses the pending takes (jobs at a time), writes their caches and updates their values
+ * (state, frames, hash; the motion is dropped again). A source that cannot be read becomes
+ * Missing with the reader's message. Stops early when cancel becomes true (the rest stays
+ * pending). Returns the number of caches written.
+ */
+int analyseCachedTakes(CachedProject &project, const CacheProgress &progress = {}, const std::atomic<bool> *cancel = nullptr);
+
+/** openCachedProject() then analyseCachedTakes(): every readable take has a cache. */
+bool loadCachedProject(const QString &path, const ProjectCacheOptions &options, CachedProject &out, LoadError &error,
+                       const CacheProgress &progress = {});
+
+/**
+ * Reads parts of take index's cache (see CachePart). false with a note in the log when it
+ * has none or it turned out broken (the take then goes back to pending).
+ */
+bool readCachedParts(CachedProject &project, int index, int parts, CachedTake &out);
+
+} // namespace mocapcut

@@ -1,0 +1,384 @@
+// The feature cache: the container (round trip, truncated, foreign, other version, damaged),
+// a take's cache against the values computed from its motion, and a project opened from its
+// caches (fresh, touched, changed, broken cache, missing source) giving what parsing gives.
+#include "documenttesthelpers.h"
+
+#include "analysis/bonedirections.h"
+#include "document/cachedlibrary.h"
+#include "document/curatedlibrary.h"
+#include "document/project.h"
+#include "document/projectcache.h"
+#include "document/projectlibrary.h"
+#include "io/featurecachefile.h"
+#include "io/projectwriter.h"
+#include "retrieval/similaritysearch.h"
+
+#include <QDateTime>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace mocapcut;
+using namespace mocapcut::testing;
+
+namespace {
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+bool writeAll(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
+}
+
+FeatureCacheHeader sampleHeader()
+{
+    FeatureCacheHeader h;
+    h.sourceSha256 = QByteArray(64, 'a');
+    h.boneMapKey = QByteArrayLiteral("auto");
+    h.sourcePath = QStringLiteral("/takes/walk.bvh");
+    h.sourceSize = 12345;
+    h.sourceModifiedMs = 1700000000000;
+    h.frameCount = 3;
+    h.frameTime = 1.0 / 120;
+    return h;
+}
+
+QByteArray sampleFile()
+{
+    FeatureCacheWriter w;
+    w.addSection(1, featurecache::pack(std::vector<float>{1.f, 2.f, 3.f}));
+    w.addSection(7, QByteArrayLiteral("seven"));
+    return w.toBytes(sampleHeader());
+}
+
+/** A project in dir with copies of two CMU takes (so the test may touch, change and delete them). */
+QString makeProject(const QTemporaryDir &dir, QStringList &sources)
+{
+    ProjectData data;
+    std::vector<TakeData> takes;
+    for (const char *name : {"13_29", "14_20"}) {
+        const QString copy = dir.filePath(QString::fromLatin1(name) + QStringLiteral(".bvh"));
+        QFile::copy(dataPath(QStringLiteral("cmu/bvh/%1.bvh").arg(QLatin1String(name))), copy);
+        sources << copy;
+        TakeData t;
+        LoadError e;
+        if (!loadNewTake(copy, t, e, true))
+            qFatal("%s", qPrintable(e.toString()));
+        takes.push_back(std::move(t));
+    }
+    // The first take is curated: confirmed cuts, labelled clips.
+    TakeData &first = takes[0];
+    first.cuts = CutList(first.cuts.frameCount());
+    for (int f : {469, 1213, 1921}) {
+        Cut c;
+        c.frame = f;
+        c.state = CutState::Confirmed;
+        first.cuts.insert(c);
+    }
+    const QStringList labels{QStringLiteral("JumpJack"), QStringLiteral("Twist"), QStringLiteral("ArmCircle"), QStringLiteral("Squat")};
+    for (int i = 0; i < labels.size(); ++i)
+        first.cuts.setClipLabel(i, labels[i]);
+    ProjectContent content;
+    for (const TakeData &t : takes)
+        content.takes.push_back(&t);
+    const QString path = dir.filePath(QStringLiteral("lib.mocapcut"));
+    QString why;
+    if (!ProjectWriter::writeFile(content, path, &why))
+        qFatal("%s", qPrintable(why));
+    return path;
+}
+
+} // namespace
+
+class TestFeatureCache : public QObject {
+    Q_OBJECT
+private slots:
+    void containerRoundTrip()
+    {
+        FeatureCacheReader r;
+        QString why;
+        QVERIFY2(r.openBytes(sampleFile(), &why), qPrintable(why));
+        QCOMPARE(r.header(), sampleHeader());
+        QByteArray s1, s7;
+        QVERIFY(r.section(1, s1, &why));
+        std::vector<float> v;
+        QVERIFY(featurecache::unpack(s1, v));
+        QCOMPARE(v, (std::vector<float>{1.f, 2.f, 3.f}));
+        QVERIFY(r.section(7, s7, &why));
+        QCOMPARE(s7, QByteArrayLiteral("seven"));
+        QVERIFY(!r.hasSection(2));
+        QVERIFY(!r.section(2, s7, &why));
+    }
+
+    void truncatedIsRefused()
+    {
+        const QByteArray bytes = sampleFile();
+        for (qsizetype n = 0; n < bytes.size(); ++n) {
+            FeatureCacheReader r;
+            QString why;
+            QVERIFY2(!r.openBytes(bytes.left(n), &why), qPrintable(QString::number(n)));
+            QVERIFY(!why.isEmpty());
+        }
+        // Bytes appended: the recorded size no longer matches either.
+        FeatureCacheReader r;
+        QString why;
+        QVERIFY(!r.openBytes(bytes + "x", &why));
+        QVERIFY2(why.contains(QLatin1String("size")), qPrintable(why));
+    }
+
+    void foreignAndOtherVersionsAreRefused()
+    {
+        QString why;
+        FeatureCacheReader r;
+        QVERIFY(!r.openBytes(readAll(dataPath(QStringLiteral("cmu/bvh/13_30.bvh"))), &why));
+        QVERIFY2(why.contains(QLatin1String("not a MocapCut feature cache")), qPrintable(why));
+        QByteArray newer = sampleFile();
+        newer[8] = char(featurecache::kVersion + 1);
+        QVERIFY(!r.openBytes(newer, &why));
+        QVERIFY2(why.contains(QLatin1String("version")), qPrintable(why));
+    }
+
+    void damagedBytesAreCaught()
+    {
+        const QByteArray bytes = sampleFile();
+        // Every single flipped byte is caught: by the magic, version, size, header digest or a section digest.
+        for (qsizetype at = 0; at < bytes.size(); ++at) {
+            QByteArray damaged = bytes;
+            damaged[at] = char(damaged[at] ^ 0x01);
+            FeatureCacheReader r;
+            QString why;
+            bool ok = r.openBytes(damaged, &why);
+            QByteArray s;
+            if (ok)
+                ok = r.section(1, s, &why) && r.section(7, s, &why);
+            QVERIFY2(!ok, qPrintable(QStringLiteral("flip at %1 not caught").arg(at)));
+        }
+    }
+
+    void takeCacheMatchesComputedValues()
+    {
+        QTemporaryDir dir;
+        TakeData t;
+        LoadError e;
+        QVERIFY2(loadNewTake(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), t, e), qPrintable(e.toString()));
+        const QString file = cacheFilePath(dir.path(), t.source.sha256, boneMapKey(std::nullopt));
+        QString why;
+        QVERIFY2(writeTakeCache(file, t, &why), qPrintable(why));
+        CachedTake c;
+        QVERIFY2(readTakeCache(file, t.source.sha256, "auto", CacheFeatures | CacheSequence | CacheLabelSamples, c, &why), qPrintable(why));
+        QCOMPARE(c.header.frameCount, 4593);
+        QCOMPARE(c.header.frameTime, t.take.motion.frameTime());
+        QVERIFY(c.features);
+        QCOMPARE(c.features->angles, t.features->angles);
+        QCOMPARE(c.features->q, t.features->q);
+        QVERIFY(c.features->boneMap == t.features->boneMap);
+        const FeatureSequence seq = SequencePreparer().downsample(*t.features);
+        QCOMPARE(c.sequence.values, seq.values);
+        QCOMPARE(c.sequence.step, seq.step);
+        QCOMPARE(c.sequence.firstFrame, seq.firstFrame);
+        const LabelSamples ls = LabelLibrary::samplesOf(*t.features, computeBoneDirections(t.take, t.features->boneMap));
+        QVERIFY(c.labelSamples);
+        QCOMPARE(c.labelSamples->means, ls.means);
+        QCOMPARE(c.labelSamples->changePoints, ls.changePoints);
+        QCOMPARE(c.labelSamples->m, ls.m);
+        // Another source or another bone map: the same file is not theirs.
+        QVERIFY(!readTakeCache(file, QByteArray(64, 'b'), "auto", CacheHeaderOnly, c, &why));
+        QVERIFY(!readTakeCache(file, t.source.sha256, "0123456789abcdef", CacheHeaderOnly, c, &why));
+        QVERIFY2(why.contains(QLatin1String("another")), qPrintable(why));
+    }
+
+    void projectOpensFromCacheAsWhenParsed()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        QStringList notes;
+        ProjectCacheOptions options;
+        options.log = [&](const QString &n) { notes << n; };
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(openCachedProject(path, options, cp, e));
+        QCOMPARE(cp.pending.size(), size_t(2)); // no cache yet
+        QCOMPARE(analyseCachedTakes(cp), 2);
+        QVERIFY(cp.pending.empty());
+
+        CachedProject again;
+        QVERIFY(openCachedProject(path, options, again, e));
+        QVERIFY(again.pending.empty());
+        QVERIFY(notes.isEmpty());
+        LoadedProject parsed;
+        QVERIFY(loadProject(path, parsed, e));
+        for (size_t i = 0; i < 2; ++i) {
+            const TakeData &c = again.loaded.data.takes[i];
+            const TakeData &p = parsed.data.takes[i];
+            QVERIFY(c.take.motion.frameCount() == 0); // nothing parsed
+            QCOMPARE(c.source, p.source);
+            QCOMPARE(c.cuts, p.cuts);
+            QCOMPARE(c.frameTime, p.take.motion.frameTime());
+        }
+
+        // Similarity search from the caches finds what it finds on the parsed project.
+        Project project;
+        applyLoadedProject(project, std::move(parsed));
+        const SimilarityLibrary fromParse = similarityLibraryOf(project);
+        const SimilarityLibrary fromCache = cachedSimilarityLibrary(again);
+        SearchOptions so;
+        const SimilarityQuery q{0, 500, 900};
+        const auto a = SimilaritySearch(fromParse).run(q, so);
+        const auto b = SimilaritySearch(fromCache).run(q, so);
+        QVERIFY(!a.empty());
+        QCOMPARE(b.size(), a.size());
+        for (size_t i = 0; i < a.size(); ++i) {
+            QCOMPARE(b[i].take, a[i].take);
+            QCOMPARE(b[i].first, a[i].first);
+            QCOMPARE(b[i].last, a[i].last);
+            QCOMPARE(b[i].distance, a[i].distance);
+        }
+
+        // The library detector from the cached samples proposes what it proposes from the motion.
+        const LabelLibrary libParse = LabelLibrary::build(curatedTakesOf(project, project.take(1)));
+        const LabelLibrary libCache = LabelLibrary::build(cachedCuratedTakes(again, 1));
+        QVERIFY(!libParse.isEmpty());
+        QCOMPARE(libCache.vocabulary(), libParse.vocabulary());
+        QCOMPARE(libCache.offsetFrames(), libParse.offsetFrames());
+        const MotionDocument *target = project.take(1);
+        const LibraryProposal pa = libParse.propose(*target->features(), computeBoneDirections(target->take(), target->features()->boneMap));
+        CachedTake samples;
+        QVERIFY(readCachedParts(again, 1, CacheLabelSamples, samples));
+        const LibraryProposal pb = libCache.propose(*samples.labelSamples);
+        QCOMPARE(pb.cuts, pa.cuts);
+        QCOMPARE(pb.clips.size(), pa.clips.size());
+        for (size_t i = 0; i < pa.clips.size(); ++i)
+            QCOMPARE(pb.clips[i].label, pa.clips[i].label);
+    }
+
+    void touchedSourceIsHashedNotParsed()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        // A new modification time, the same bytes.
+        QFile f(sources[0]);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QVERIFY(f.setFileTime(QDateTime::currentDateTime().addSecs(60), QFileDevice::FileModificationTime));
+        f.close();
+        CachedProject again;
+        QVERIFY(openCachedProject(path, {}, again, e));
+        QVERIFY(again.pending.empty());
+        QCOMPARE(again.loaded.data.takes[0].source.state, SourceState::Ok);
+        // ... and the cache now records the new time.
+        CachedTake c;
+        QVERIFY(readTakeCache(again.cacheFiles[0], again.loaded.data.takes[0].source.sha256, "auto", CacheHeaderOnly, c, nullptr));
+        qint64 size = 0, modified = 0;
+        QVERIFY(sourceStamp(sources[0], size, modified));
+        QCOMPARE(c.header.sourceModifiedMs, modified);
+    }
+
+    void changedSourceIsAnalysedAgain()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        // Other bytes: the second take replaced by a shorter one.
+        QVERIFY(QFile::remove(sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), sources[1]));
+        CachedProject again;
+        QVERIFY(openCachedProject(path, {}, again, e));
+        QCOMPARE(again.pending, std::vector<int>{1});
+        QCOMPARE(analyseCachedTakes(again), 1);
+        const TakeData &t = again.loaded.data.takes[1];
+        QCOMPARE(t.source.state, SourceState::Changed);
+        QCOMPARE(t.cuts.frameCount(), 2466);
+        QVERIFY(!again.loaded.warnings.isEmpty());
+    }
+
+    void brokenCacheIsRebuiltWithANote()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        const QString file = cp.cacheFiles[0];
+        const QByteArray good = readAll(file);
+        QStringList notes;
+        ProjectCacheOptions options;
+        options.log = [&](const QString &n) { notes << n; };
+        // Truncated: caught when the header is read.
+        QVERIFY(writeAll(file, good.left(good.size() / 2)));
+        CachedProject again;
+        QVERIFY(openCachedProject(path, options, again, e));
+        QCOMPARE(again.pending, std::vector<int>{0});
+        QCOMPARE(notes.size(), 1);
+        QVERIFY2(notes[0].contains(QLatin1String("rebuilt")), qPrintable(notes[0]));
+        QCOMPARE(analyseCachedTakes(again), 1);
+        QCOMPARE(readAll(file).size(), good.size());
+        // A damaged feature section: caught when it is read, and the take goes back to pending.
+        QByteArray damaged = good;
+        damaged[damaged.size() - 100] = char(damaged[damaged.size() - 100] ^ 0x10);
+        QVERIFY(writeAll(file, damaged));
+        notes.clear();
+        CachedProject third;
+        QVERIFY(openCachedProject(path, options, third, e));
+        QVERIFY(third.pending.empty());
+        CachedTake c;
+        QVERIFY(!readCachedParts(third, 0, CacheFeatures | CacheSequence | CacheLabelSamples, c));
+        QCOMPARE(third.pending, std::vector<int>{0});
+        QCOMPARE(notes.size(), 1);
+        // A foreign file under the cache's name.
+        QVERIFY(writeAll(file, readAll(sources[0]).left(4096)));
+        CachedProject fourth;
+        QVERIFY(openCachedProject(path, options, fourth, e));
+        QCOMPARE(fourth.pending, std::vector<int>{0});
+    }
+
+    void missingSourceOpensFromCache()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        QVERIFY(QFile::remove(sources[0]));
+        CachedProject again;
+        QVERIFY(openCachedProject(path, {}, again, e));
+        QVERIFY(again.pending.empty());
+        const TakeData &t = again.loaded.data.takes[0];
+        QCOMPARE(t.source.state, SourceState::Missing);
+        QCOMPARE(t.cuts.cutCount(), 3);
+        QCOMPARE(t.frameTime, 0.0083333); // as the file says
+        CachedTake c;
+        QVERIFY(readCachedParts(again, 0, CacheFeatures, c));
+        QCOMPARE(c.features->frameCount, 4593);
+        // Without its cache either, it is missing as before (cuts kept, no features).
+        QVERIFY(QFile::remove(again.cacheFiles[0]));
+        CachedProject third;
+        QVERIFY(openCachedProject(path, {}, third, e));
+        QVERIFY(third.cacheFiles[0].isEmpty());
+        QCOMPARE(third.loaded.data.takes[0].source.state, SourceState::Missing);
+        QCOMPARE(third.loaded.data.takes[0].cuts.cutCount(), 3);
+    }
+
+    void userCacheLocationIsShared()
+    {
+        const QString a = featureCacheDir(QStringLiteral("/x/a.mocapcut"), CacheLocation::UserCache);
+        QCOMPARE(a, featureCacheDir(QStringLiteral("/y/b.mocapcut"), CacheLocation::UserCache));
+        QCOMPARE(featureCacheDir(QStringLiteral("/x/a.mocapcut"), CacheLocation::BesideProject), QStringLiteral("/x/a.mocapcut-cache"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFeatureCache)
+#include "tst_featurecache.moc"
