@@ -151,6 +151,20 @@
             <numerusform>%1: %n confirmed cuts and their clip labels from the ground truth</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>analysing %n take(s) without a feature cache (%1 at a time)</source>
+        <translation>
+            <numerusform>analysing %n take without a feature cache (%1 at a time)</numerusform>
+            <numerusform>analysing %n takes without a feature cache (%1 at a time)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n take(s), %2 with a feature cache, %3 missing, in %4</source>
+        <translation>
+            <numerusform>%1: %n take, %2 with a feature cache, %3 missing, in %4</numerusform>
+            <numerusform>%1: %n takes, %2 with a feature cache, %3 missing, in %4</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>Commands</name>

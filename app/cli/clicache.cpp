@@ -52,13 +52,12 @@ bool openCachedForCli(const QString &path, const ProjectCacheOptions &options, C
     }
     if (!out.pending.empty()) {
         const int jobs = options.jobs > 0 ? options.jobs : std::max(1, QThread::idealThreadCount());
-        writeErr(QCoreApplication::translate("Cli", "analysing %n take(s) without a feature cache (%1 at a time)", nullptr,
-                                             static_cast<int>(out.pending.size()))
-                     .arg(jobs)
+        const int pending = static_cast<int>(out.pending.size());
+        writeErr(QCoreApplication::translate("Cli", "analysing %n take(s) without a feature cache (%1 at a time)", nullptr, pending).arg(jobs)
                  + QLatin1Char('\n'));
         analyseCachedTakes(out, [](int done, int total, const QString &name) {
             // One line, rewritten: a thousand takes should not scroll a thousand lines.
-            writeErr(QCoreApplication::translate("Cli", "\r[%1/%2] %3").arg(done).arg(total).arg(name));
+            writeErr(QStringLiteral("\r[%1/%2] %3").arg(done).arg(total).arg(name));
             if (done == total)
                 writeErr(QStringLiteral("\n"));
         });

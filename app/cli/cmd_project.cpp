@@ -489,8 +489,8 @@ private:
             cached += f.isEmpty() ? 0 : 1;
         for (const TakeData &t : cache.loaded.data.takes)
             missing += t.source.state == SourceState::Missing ? 1 : 0;
-        writeOut(QCoreApplication::translate("Cli", "%1: %n take(s), %2 with a feature cache, %3 missing, in %4", nullptr,
-                                             static_cast<int>(cache.loaded.data.takes.size()))
+        const int takes = static_cast<int>(cache.loaded.data.takes.size());
+        writeOut(QCoreApplication::translate("Cli", "%1: %n take(s), %2 with a feature cache, %3 missing, in %4", nullptr, takes)
                      .arg(QDir::toNativeSeparators(path)).arg(cached).arg(missing).arg(QDir::toNativeSeparators(cache.cacheDir))
                  + QLatin1Char('\n'));
         return cache.pending.empty() ? int(ExitOk) : int(ExitBadInput);

@@ -218,6 +218,15 @@ bool loadCachedProject(const QString &path, const ProjectCacheOptions &options, 
     return true;
 }
 
+bool peekCachedParts(const CachedProject &project, int index, int parts, CachedTake &out)
+{
+    const QString file = project.cacheFiles.value(index);
+    if (file.isEmpty())
+        return false;
+    const TakeData &t = project.loaded.data.takes[static_cast<size_t>(index)];
+    return readTakeCache(file, t.source.sha256, boneMapKey(t.boneMapOverride), parts, out, nullptr);
+}
+
 bool readCachedParts(CachedProject &project, int index, int parts, CachedTake &out)
 {
     const QString file = project.cacheFiles.value(index);
@@ -225,8 +234,7 @@ bool readCachedParts(CachedProject &project, int index, int parts, CachedTake &o
         return false;
     const TakeData &t = project.loaded.data.takes[static_cast<size_t>(index)];
     QString why;
-    if (readTakeCache(file, t.source.sha256.isEmpty() ? QByteArray() : t.source.sha256, boneMapKey(t.boneMapOverride), parts, out,
-                      &why))
+    if (readTakeCache(file, t.source.sha256, boneMapKey(t.boneMapOverride), parts, out, &why))
         return true;
     note(project.options, QStringLiteral("feature cache %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(file), why));
     project.cacheFiles[index].clear();

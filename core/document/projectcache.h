@@ -67,4 +67,7 @@ bool loadCachedProject(const QString &path, const ProjectCacheOptions &options, 
  */
 bool readCachedParts(CachedProject &project, int index, int parts, CachedTake &out);
 
+/** readCachedParts() without the bookkeeping on failure: safe to call from several threads at once. */
+bool peekCachedParts(const CachedProject &project, int index, int parts, CachedTake &out);
+
 } // namespace mocapcut

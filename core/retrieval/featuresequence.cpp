@@ -88,7 +88,13 @@ FeatureStats SequencePreparer::statistics(const std::vector<const FeatureSequenc
 
 FeatureSequence SequencePreparer::normalise(const FeatureSequence &raw, const FeatureStats &stats) const
 {
-    FeatureSequence out = raw;
+    // Field by field: copying raw's values only to replace them costs a thousand-take library
+    // a page fault per 4 KB for nothing.
+    FeatureSequence out;
+    out.length = raw.length;
+    out.firstFrame = raw.firstFrame;
+    out.step = raw.step;
+    out.frameCount = raw.frameCount;
     out.dims = mOptions.velocity ? 2 * kLimbBoneCount : kLimbBoneCount;
     out.values.assign(static_cast<size_t>(out.length) * static_cast<size_t>(out.dims), 0.0f);
     for (int s = 0; s < raw.length; ++s) {

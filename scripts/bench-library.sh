@@ -1,0 +1,53 @@
+#!/bin/sh
+# The library benchmark (docs/PERFORMANCE.md): for each N, a library of N takes of
+# 5,000-10,000 frames made by make-library.sh (in ROOT/lib-N, default /work/lib-N; kept
+# outside the repository), its feature cache built and its annotated takes curated
+# (import-truth) once, then, on the warm cache, time and peak memory of:
+#   open      mocapcut-cli project cache P       (project file + every take's cache header)
+#   show      mocapcut-cli project show P        (the JSON listing)
+#   similar   mocapcut-cli similar P --take take-0002 --range 1000:1400 (whole library)
+#   library   mocapcut-cli detect NEW --method library --library P (one new take, 13_31)
+#   editor    the editor opening P to a usable window (build/app/mocapcut --open-benchmark)
+#
+#   scripts/bench-library.sh [N...]        (default 10 100 1000)
+set -e
+cd "$(dirname "$0")/.."
+ROOT="${LIBRARY_ROOT:-/work}"
+CLI="${MOCAPCUT_CLI:-build/app/mocapcut-cli}"
+GUI="${MOCAPCUT_GUI:-build/app/mocapcut}"
+NEW="tests/data/cmu/bvh/13_31.bvh"
+[ -x "$CLI" ] || { echo "bench-library.sh: build $CLI first" >&2; exit 1; }
+[ $# -gt 0 ] || set -- 10 100 1000
+
+measure() { # label, command...: prints "N  label  wall s  CPU s  peak MB"
+  label="$1"; shift
+  /usr/bin/time -f '%e %U %S %M' -o /tmp/bench-library.time "$@" > /tmp/bench-library.out 2>/tmp/bench-library.err || {
+    echo "bench-library.sh: $label failed:" >&2; cat /tmp/bench-library.err >&2; exit 1; }
+  read -r secs user sys kb < /tmp/bench-library.time
+  printf '%-6s %-8s %7.2f s %7.2f s %6d MB\n' "$N" "$label" "$secs" "$(echo "$user + $sys" | bc)" "$((kb / 1024))"
+}
+
+# Wall time depends on what else the machine runs; CPU time (user + system) is the figure to compare.
+printf '%-6s %-8s %9s %9s %9s\n' "N" "step" "wall" "CPU" "peak"
+for N in "$@"; do
+  DIR="$ROOT/lib-$N"
+  P="$DIR/library.mocapcut"
+  [ -f "$P" ] || scripts/make-library.sh "$N" "$DIR" >&2
+  if [ ! -f "$DIR/.curated" ]; then
+    "$CLI" project cache "$P" >&2
+    "$CLI" project import-truth "$P" --gt-dir "$DIR/truth" > /dev/null
+    touch "$DIR/.curated"
+  fi
+  "$CLI" project cache "$P" > /dev/null 2>&1 # warm the page cache
+  measure open "$CLI" project cache "$P"
+  measure show "$CLI" project show "$P"
+  measure similar "$CLI" similar "$P" --take take-0002 --range 1000:1400 --json
+  measure library "$CLI" detect "$NEW" --method library --library "$P"
+  if [ -x "$GUI" ] && command -v xvfb-run > /dev/null; then
+    H=$(mktemp -d)
+    HOME=$H XDG_CONFIG_HOME=$H/c XDG_DATA_HOME=$H/d XDG_CACHE_HOME=$H/k \
+      measure editor xvfb-run -a -s "-screen 0 1600x1000x24" "$GUI" --open-benchmark "$P"
+    grep -h "usable" /tmp/bench-library.out /tmp/bench-library.err | sed "s/^/$N       /" || true
+    rm -rf "$H"
+  fi
+done
