@@ -7,7 +7,8 @@
 #   show      mocapcut-cli project show P        (the JSON listing)
 #   similar   mocapcut-cli similar P --take take-0002 --range 1000:1400 (whole library)
 #   library   mocapcut-cli detect NEW --method library --library P (one new take, 13_31)
-#   editor    the editor opening P to a usable window (build/app/mocapcut --open-benchmark)
+#   editor    the editor opening P (MOCAPCUT_OPEN_BENCHMARK=1 build/app/mocapcut P, under xvfb-run): it
+#             prints when the window is usable and when the first take's motion is in
 #
 #   scripts/bench-library.sh [N...]        (default 10 100 1000)
 set -e
@@ -45,9 +46,9 @@ for N in "$@"; do
   measure library "$CLI" detect "$NEW" --method library --library "$P"
   if [ -x "$GUI" ] && command -v xvfb-run > /dev/null; then
     H=$(mktemp -d)
-    HOME=$H XDG_CONFIG_HOME=$H/c XDG_DATA_HOME=$H/d XDG_CACHE_HOME=$H/k \
-      measure editor xvfb-run -a -s "-screen 0 1600x1000x24" "$GUI" --open-benchmark "$P"
-    grep -h "usable" /tmp/bench-library.out /tmp/bench-library.err | sed "s/^/$N       /" || true
+    HOME=$H XDG_CONFIG_HOME=$H/c XDG_DATA_HOME=$H/d XDG_CACHE_HOME=$H/k MOCAPCUT_OPEN_BENCHMARK=1 \
+      measure editor xvfb-run -a -s "-screen 0 1600x1000x24" "$GUI" "$P"
+    grep -h "usable\|shown" /tmp/bench-library.out /tmp/bench-library.err | sed "s/^/$N       editor: /" || true
     rm -rf "$H"
   fi
 done

@@ -1,16 +1,24 @@
 // The MocapCut editor: parses the command line, sets up the application and
 // opens the files it was given. Everything else lives in mocapcut_ui.
 #include "buildinfo.h"
+#include "document/motiondocument.h"
+#include "document/takeloader.h"
 #include "io/assimpimportprocess.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "i18n/translationmanager.h"
 #include "theme.h"
+#include "window/documentcontroller.h"
 #include "window/mainwindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QTimer>
+
+#include <cstdio>
+
+#include <sys/resource.h>
 
 namespace {
 
@@ -25,10 +33,34 @@ bool onlyPrints(int argc, char *argv[])
     return false;
 }
 
+long peakMegabytes()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024;
+}
+
+/**
+ * MOCAPCUT_OPEN_BENCHMARK=1 (scripts/bench-library.sh): prints when the window is usable
+ * after opening the files (the event loop is back) and when the first take's motion is in,
+ * with the peak memory, then quits.
+ */
+void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinceStart)
+{
+    QTimer::singleShot(0, &window, [&window, &sinceStart] {
+        std::fprintf(stderr, "usable after %lld ms, peak %ld MB\n", static_cast<long long>(sinceStart.elapsed()), peakMegabytes());
+        window.documents()->takeLoader()->waitForIdle();
+        std::fprintf(stderr, "first take shown after %lld ms, peak %ld MB\n", static_cast<long long>(sinceStart.elapsed()), peakMegabytes());
+        QCoreApplication::quit();
+    });
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
 {
+    QElapsedTimer sinceStart;
+    sinceStart.start();
     if (onlyPrints(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
@@ -70,11 +102,14 @@ int main(int argc, char *argv[])
     window.show();
     const QStringList files = parser.positionalArguments();
     const QString groundTruth = parser.value(groundTruthOption);
+    const bool benchmark = qEnvironmentVariableIntValue("MOCAPCUT_OPEN_BENCHMARK") == 1;
     if (!files.isEmpty())
-        QTimer::singleShot(0, &window, [&window, files, groundTruth] {
+        QTimer::singleShot(0, &window, [&window, files, groundTruth, benchmark, &sinceStart] {
             // Opening runs a modal progress loop, so the take is current once openPaths returns.
             if (window.openPaths(files) && !groundTruth.isEmpty())
                 window.groundTruth()->importFile(groundTruth);
+            if (benchmark)
+                reportOpenBenchmark(window, sinceStart);
         });
     return app.exec();
 }

@@ -2,6 +2,7 @@
 
 #include "motiondocument.h"
 #include "project.h"
+#include "takecache.h"
 
 #include "analysis/bonedirections.h"
 
@@ -22,9 +23,17 @@ bool isCurated(const CutList &cuts, bool hasFeatures)
     return false;
 }
 
+namespace {
+/** A take opened from the feature cache and not shown yet has its features there. */
+bool hasCachedFeatures(const MotionDocument &take)
+{
+    return !take.features() && !take.data().featureCacheFile.isEmpty() && take.featureMessage().isEmpty();
+}
+} // namespace
+
 bool isCurated(const MotionDocument &take)
 {
-    return isCurated(take.cutList(), take.features() != nullptr);
+    return isCurated(take.cutList(), take.features() != nullptr || hasCachedFeatures(take));
 }
 
 void curatedCutsAndLabels(const CutList &cuts, CuratedTake &out)
@@ -46,6 +55,15 @@ void curatedCutsAndLabels(const CutList &cuts, CuratedTake &out)
 CuratedTake curatedTakeOf(const MotionDocument &take)
 {
     CuratedTake out;
+    if (hasCachedFeatures(take)) {
+        // The library detector's samples from the cache: no motion read, no forward kinematics.
+        CachedTake cached;
+        if (readTakeCache(take.data().featureCacheFile, take.source().sha256, boneMapKey(take.boneMapOverride()),
+                          CacheLabelSamples, cached, nullptr))
+            out.samples = std::move(cached.labelSamples);
+        curatedCutsAndLabels(take.cutList(), out);
+        return out;
+    }
     if (!take.features())
         return out;
     out.features = take.features();

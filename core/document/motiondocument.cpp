@@ -354,6 +354,36 @@ void MotionDocument::adopt(TakeData data)
     updateModified();
 }
 
+void MotionDocument::attachContent(Take take, std::shared_ptr<const FeatureSignal> features,
+                                   std::shared_ptr<const DetectionOutput> detection, const QString &featureMessage)
+{
+    emit aboutToReset();
+    if (mData.frameTime <= 0)
+        mData.frameTime = take.motion.frameTime();
+    mData.take = std::move(take);
+    if (features) {
+        mData.features = std::move(features);
+        mData.detection = std::move(detection);
+    }
+    mData.featureMessage = featureMessage;
+    emit reset();
+    emit cutsChanged();
+    emit featuresChanged();
+    emit detectionOutputChanged();
+    emit sourceStateChanged();
+}
+
+void MotionDocument::releaseMotion()
+{
+    if (!isMotionLoaded())
+        return;
+    emit aboutToReset();
+    mData.take = Take();
+    emit reset();
+    emit cutsChanged();
+    emit sourceStateChanged();
+}
+
 bool MotionDocument::relocate(const QString &newPath, QString *error)
 {
     TakeData fresh;

@@ -160,6 +160,20 @@ public:
     void applyRelocation(TakeData fresh);
     /** Replaces everything (load, reload, recovery); clears the undo stack. */
     void adopt(TakeData data);
+    /**
+     * Whether the take's motion is in memory. A take opened from the feature cache has none
+     * until it is shown (TakeLoader reads it on a worker thread).
+     */
+    bool isMotionLoaded() const { return mData.take.motion.frameCount() > 0; }
+    /**
+     * Puts in the motion (and features, chart detection) read for a take opened without it;
+     * cuts, labels, undo stack and modified state stay as they are. Reset signals, then
+     * featuresChanged(), detectionOutputChanged() and sourceStateChanged().
+     */
+    void attachContent(Take take, std::shared_ptr<const FeatureSignal> features,
+                       std::shared_ptr<const DetectionOutput> detection, const QString &featureMessage);
+    /** Drops the motion again (memory budget); features, cuts and undo stack stay. Reset signals. */
+    void releaseMotion();
     void setName(const QString &name);
     /** The take differs from its saved file without an undo entry to show it (restored recovery). */
     void markModified() { setExtraModified(true); }

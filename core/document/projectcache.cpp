@@ -23,8 +23,9 @@ void note(const ProjectCacheOptions &options, const QString &text)
         options.log(text);
 }
 
-/** Where a take's source is: the relative path first, then the absolute one (as loadProject). */
-QString existingSource(const QString &projectDir, const TakeData &recorded)
+} // namespace
+
+QString existingSourceOf(const QString &projectDir, const TakeData &recorded)
 {
     QStringList candidates;
     if (!recorded.source.relativePath.isEmpty())
@@ -35,6 +36,13 @@ QString existingSource(const QString &projectDir, const TakeData &recorded)
         if (QFileInfo(p).isFile())
             return p;
     return {};
+}
+
+namespace {
+
+QString existingSource(const QString &projectDir, const TakeData &recorded)
+{
+    return existingSourceOf(projectDir, recorded);
 }
 
 QString missingMessage(const TakeData &recorded)
@@ -124,6 +132,7 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         } else {
             out.pending.push_back(i);
         }
+        recorded.featureCacheFile = file;
         out.cacheFiles << file;
     }
     return true;
@@ -202,6 +211,7 @@ int analyseCachedTakes(CachedProject &project, const CacheProgress &progress, co
         if (!r.warning.isEmpty())
             project.loaded.warnings << r.warning;
         written += r.written ? 1 : 0;
+        r.data.featureCacheFile = r.file;
         project.loaded.data.takes[static_cast<size_t>(index)] = std::move(r.data);
         project.cacheFiles[index] = r.file;
     }
@@ -238,6 +248,7 @@ bool readCachedParts(CachedProject &project, int index, int parts, CachedTake &o
         return true;
     note(project.options, QStringLiteral("feature cache %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(file), why));
     project.cacheFiles[index].clear();
+    project.loaded.data.takes[static_cast<size_t>(index)].featureCacheFile.clear();
     if (t.source.state != SourceState::Missing)
         project.pending.push_back(index);
     return false;

@@ -12,6 +12,9 @@
 
 namespace mocapcut {
 
+/** Where take's source is now: its relative path from projectDir first, then its absolute one; empty when neither exists. */
+QString existingSourceOf(const QString &projectDir, const TakeData &take);
+
 /** How a project uses its feature caches. */
 struct ProjectCacheOptions {
     CacheLocation location = CacheLocation::BesideProject;

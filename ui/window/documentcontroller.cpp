@@ -6,7 +6,9 @@
 #include "document/project.h"
 #include "document/projectexport.h"
 #include "document/projectio.h"
+#include "document/projectcache.h"
 #include "document/projectlock.h"
+#include "document/takeloader.h"
 #include "io/assimpreader.h"
 #include "io/clipexporter.h"
 #include "io/projectformat.h"
@@ -45,6 +47,7 @@ DocumentController::DocumentController(QWidget *dialogParent, QObject *parent)
         if (!mCurrent || mProject->indexOf(mCurrent) < 0)
             setCurrentDocument(mProject->take(0));
     });
+    setUpTakeLoader();
 }
 
 DocumentController::~DocumentController() = default;
@@ -134,6 +137,25 @@ bool DocumentController::locateSource(const QString &path)
     return true;
 }
 
+void DocumentController::setUpTakeLoader()
+{
+    mLoader = new TakeLoader(mProject, this);
+    connect(this, &DocumentController::currentDocumentChanged, mLoader, &TakeLoader::show);
+    connect(mLoader, &TakeLoader::loadingStarted, this, [this](MotionDocument *doc) {
+        emit statusMessage(tr("Reading %1\u2026").arg(doc->name()));
+    });
+    connect(mLoader, &TakeLoader::loadingFinished, this, [this](MotionDocument *doc) {
+        emit statusMessage(tr("%1: %n frame(s)", nullptr, doc->frameCount()).arg(doc->name()));
+    });
+    connect(mLoader, &TakeLoader::loadFailed, this, [this](MotionDocument *, const QString &message) { emit statusMessage(message); });
+    connect(mLoader, &TakeLoader::analysisProgress, this, [this](int done, int total) {
+        emit statusMessage(tr("Analysing takes for the feature cache: %1 of %2").arg(done).arg(total));
+    });
+    connect(mLoader, &TakeLoader::analysisFinished, this, [this](int written) {
+        emit statusMessage(tr("Feature cache: %n take(s) analysed", nullptr, written));
+    });
+}
+
 QString DocumentController::takeFilter()
 {
     return tr("Motion capture takes (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH files (*.bvh);;CMU ASF/AMC (*.amc);;"
@@ -187,6 +209,7 @@ bool DocumentController::newProject()
     if (!maybeSave())
         return false;
     setCurrentDocument(nullptr);
+    mLoader->clear();
     mProject->clear();
     releaseLock();
     mReadOnly = false;
@@ -234,9 +257,17 @@ bool DocumentController::openTakes(const QStringList &paths)
         LoadError error;
         bool cancelled = false;
         const DetectionParams params = Preferences::instance().newTakeParams(); // read here, not on the worker
+        // A take added to a saved project gets its feature cache now: analysed once.
+        const QString cacheDir = mProject->path().isEmpty() ? QString() : featureCacheDir(mProject->path(), cacheLocationSetting());
         const bool ok = BackgroundTask::run(
             mDialogParent, tr("Reading %1\u2026").arg(QFileInfo(path).fileName()),
-            [&](const ProgressCallback &progress) { return loadNewTake(path, data, error, true, progress, params); },
+            [&](const ProgressCallback &progress) {
+                if (!loadNewTake(path, data, error, true, progress, params))
+                    return false;
+                if (!cacheDir.isEmpty())
+                    writeTakeCache(cacheFilePath(cacheDir, data.source.sha256, boneMapKey(data.boneMapOverride)), data, nullptr);
+                return true;
+            },
             &cancelled);
         if (cancelled || error.cancelled) {
             emit statusMessage(tr("Loading %1 was cancelled").arg(QFileInfo(path).fileName()));
@@ -270,12 +301,20 @@ bool DocumentController::openProject(const QString &p)
         emit statusMessage(tr("Opening the project was cancelled"));
         return false;
     }
-    LoadedProject loaded;
+    // From the feature caches: the project file and a header per take, no motion (TakeLoader
+    // reads a take's motion when it is shown and analyses the takes without a cache).
+    CachedProject cache;
     LoadError error;
     bool cancelled = false;
+    ProjectCacheOptions cacheOptions;
+    cacheOptions.location = cacheLocationSetting();
+    QStringList notes;
+    cacheOptions.log = [&notes](const QString &n) { notes << n; };
     const bool ok = BackgroundTask::run(
         mDialogParent, tr("Opening %1\u2026").arg(QFileInfo(path).fileName()),
-        [&](const ProgressCallback &progress) { return loadProject(path, loaded, error, progress); }, &cancelled);
+        [&](const ProgressCallback &) { return openCachedProject(path, cacheOptions, cache, error); }, &cancelled);
+    for (const QString &n : std::as_const(notes))
+        qInfo("%s", qPrintable(n));
     if (cancelled || error.cancelled) {
         emit statusMessage(tr("Opening the project was cancelled"));
         return false;
@@ -284,9 +323,11 @@ bool DocumentController::openProject(const QString &p)
         showError(tr("Cannot Open Project"), error.toString());
         return false;
     }
-    const QStringList warnings = loaded.warnings;
+    const QStringList warnings = cache.loaded.warnings;
     setCurrentDocument(nullptr);
-    applyLoadedProject(*mProject, std::move(loaded));
+    mLoader->clear();
+    applyLoadedProject(*mProject, cache.loaded);
+    mLoader->adoptCache(std::move(cache));
     mReadOnly = readOnly;
     if (readOnly)
         emit statusMessage(tr("%1 is open in another window: opened read-only").arg(QFileInfo(path).fileName()));

@@ -17,6 +17,7 @@ struct RecoveryInfo;
 class MotionDocument;
 class Project;
 class ProjectLock;
+class TakeLoader;
 
 /**
  * File operations of the editor: new / open take(s) / open project / save /
@@ -34,6 +35,8 @@ public:
     ~DocumentController() override;
 
     Project *project() const { return mProject; }
+    /** Reads the motion of lazily opened takes (see TakeLoader). */
+    TakeLoader *takeLoader() const { return mLoader; }
     MotionDocument *currentDocument() const { return mCurrent; }
 
     /** What to do with a project another MocapCut process has open. */
@@ -121,11 +124,13 @@ private:
     /** Locks path for this process; asks (or uses mLockChoice) when another one has it. False: cancelled. */
     bool lockProject(const QString &path, bool &readOnly);
     void releaseLock();
+    void setUpTakeLoader();
 
     QWidget *mDialogParent;
     Project *mProject;
     QPointer<MotionDocument> mCurrent;
     AutosaveManager *mAutosave = nullptr;
+    TakeLoader *mLoader = nullptr;  ///< reads a take's motion when it is shown (lazy takes)
     bool mInteractive = true;
     std::unique_ptr<ProjectLock> mLock;
     bool mReadOnly = false;

@@ -2,6 +2,8 @@
 
 #include "analysis/detector.h"
 #include "buildinfo.h"
+#include "document/takecache.h"
+#include "document/takeloader.h"
 #include "preferences.h"
 
 #include <QApplication>
@@ -40,11 +42,22 @@ PreferencesDialog::PreferencesDialog(QWidget *parent)
     mMethodLabel = new QLabel(this);
     mMethod = new QComboBox(this);
     mMethod->setObjectName(QStringLiteral("newTakeMethod"));
+    mCacheLabel = new QLabel(this);
+    mCacheLocation = new QComboBox(this);
+    mCacheLocation->setObjectName(QStringLiteral("cacheLocation"));
+    mBudgetLabel = new QLabel(this);
+    mBudget = new QSpinBox(this);
+    mBudget->setObjectName(QStringLiteral("motionBudget"));
+    mBudget->setRange(64, 65536);
+    mBudget->setSingleStep(256);
+    mBudget->setValue(TakeLoader::motionBudgetMbSetting());
     auto *form = new QFormLayout;
     form->addRow(mAutosaveLabel, mAutosave);
     form->addRow(QString(), mSnap);
     form->addRow(mReactionLabel, mReaction);
     form->addRow(mMethodLabel, mMethod);
+    form->addRow(mCacheLabel, mCacheLocation);
+    form->addRow(mBudgetLabel, mBudget);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -76,6 +89,21 @@ void PreferencesDialog::retranslateUi()
     for (const Detector *d : Detector::all())
         mMethod->addItem(d->displayName(), d->id());
     mMethod->setCurrentIndex(std::max(0, mMethod->findData(selected)));
+    mCacheLabel->setText(tr("&Feature cache"));
+    mCacheLabel->setBuddy(mCacheLocation);
+    const int location = mCacheLocation->count() > 0 ? mCacheLocation->currentIndex()
+                                                      : (cacheLocationSetting() == CacheLocation::UserCache ? 1 : 0);
+    mCacheLocation->clear();
+    mCacheLocation->addItem(tr("Next to the project file"));
+    mCacheLocation->addItem(tr("In my cache folder"));
+    mCacheLocation->setCurrentIndex(location);
+    mCacheLocation->setToolTip(tr("Where the bone angles of every take are kept so that a large project opens, lists and searches "
+                                  "without reading its takes; takes the next opened project has no cache for are analysed once"));
+    mBudgetLabel->setText(tr("&Motion kept in memory"));
+    mBudgetLabel->setBuddy(mBudget);
+    mBudget->setSuffix(tr(" MB"));
+    mBudget->setToolTip(tr("The motion of the takes you looked at last stays in memory up to this much; "
+                           "older ones are read again when you show them"));
 }
 
 void PreferencesDialog::changeEvent(QEvent *event)
@@ -92,6 +120,8 @@ void PreferencesDialog::accept()
     preferences.setAutosaveMinutes(mAutosave->value());
     preferences.setSnapping(mSnap->isChecked());
     preferences.setReactionSeconds(mReaction->value());
+    setCacheLocationSetting(mCacheLocation->currentIndex() == 1 ? CacheLocation::UserCache : CacheLocation::BesideProject);
+    TakeLoader::setMotionBudgetMbSetting(mBudget->value());
     QDialog::accept();
 }
 

@@ -32,6 +32,10 @@ private:
     QDoubleSpinBox *mReaction = nullptr;
     QLabel *mMethodLabel = nullptr;
     QComboBox *mMethod = nullptr;
+    QLabel *mCacheLabel = nullptr;
+    QComboBox *mCacheLocation = nullptr;
+    QLabel *mBudgetLabel = nullptr;
+    QSpinBox *mBudget = nullptr;
 };
 
 /** The About box: version, Qt version, licences and the CMU acknowledgement. */

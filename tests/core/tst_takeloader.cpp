@@ -1,0 +1,263 @@
+// Lazy takes: a project opened from its feature caches holds no motion; TakeLoader reads a
+// take when it is shown, keeps the last few within the budget, gives a missing source its
+// cached chart, and analyses takes without a cache in the background.
+#include "documenttesthelpers.h"
+
+#include "document/curatedlibrary.h"
+#include "document/project.h"
+#include "document/projectlibrary.h"
+#include "document/projectcache.h"
+#include "document/takeloader.h"
+#include "io/projectwriter.h"
+#include "retrieval/similaritysearch.h"
+
+#include <QDir>
+#include <QFile>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace mocapcut;
+using namespace mocapcut::testing;
+
+namespace {
+
+/** A project of three CMU takes (copies, so they can be deleted) in dir; with cache, its feature cache built. */
+QString makeProject(const QTemporaryDir &dir, QStringList &sources, bool cache)
+{
+    std::vector<TakeData> takes;
+    for (const char *name : {"13_29", "13_30", "14_20"}) {
+        const QString copy = dir.filePath(QString::fromLatin1(name) + QStringLiteral(".bvh"));
+        QFile::copy(dataPath(QStringLiteral("cmu/bvh/%1.bvh").arg(QLatin1String(name))), copy);
+        sources << copy;
+        TakeData t;
+        LoadError e;
+        if (!loadNewTake(copy, t, e, true))
+            qFatal("%s", qPrintable(e.toString()));
+        takes.push_back(std::move(t));
+    }
+    ProjectContent content;
+    for (const TakeData &t : takes)
+        content.takes.push_back(&t);
+    const QString path = dir.filePath(QStringLiteral("lib.mocapcut"));
+    QString why;
+    if (!ProjectWriter::writeFile(content, path, &why))
+        qFatal("%s", qPrintable(why));
+    if (cache) {
+        CachedProject cp;
+        LoadError e;
+        loadCachedProject(path, {}, cp, e);
+    }
+    return path;
+}
+
+/** Opens path into project as the editor does. */
+void open(const QString &path, Project &project, TakeLoader &loader)
+{
+    CachedProject cache;
+    LoadError e;
+    QVERIFY(openCachedProject(path, {}, cache, e));
+    applyLoadedProject(project, cache.loaded);
+    loader.adoptCache(std::move(cache));
+}
+
+} // namespace
+
+class TestTakeLoader : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void init() { QSettings().clear(); }
+
+    void showReadsOnlyTheShownTake()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        Project project;
+        TakeLoader loader(&project);
+        open(path, project, loader);
+        QCOMPARE(project.takeCount(), 3);
+        for (const MotionDocument *d : project.takes()) {
+            QVERIFY(!d->isMotionLoaded());
+            QVERIFY(d->frameCount() > 0);
+            QCOMPARE(d->frameTime(), 0.0083333); // from the cache, before any motion
+        }
+        QSignalSpy finished(&loader, &TakeLoader::loadingFinished);
+        MotionDocument *first = project.take(0);
+        QSignalSpy resets(first, &MotionDocument::reset);
+        loader.show(first);
+        QVERIFY(loader.isLoading(first));
+        loader.waitForIdle();
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(resets.count(), 1);
+        QVERIFY(first->isMotionLoaded());
+        QCOMPARE(first->motion().frameCount(), 4593);
+        QVERIFY(first->features());
+        QVERIFY(first->detection());
+        QVERIFY(!first->isModified()); // reading the motion is not an edit
+        QVERIFY(!project.take(1)->isMotionLoaded());
+        QVERIFY(!project.take(2)->isMotionLoaded());
+    }
+
+    void editsSurviveTheRead()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        Project project;
+        TakeLoader loader(&project);
+        open(path, project, loader);
+        MotionDocument *doc = project.take(1);
+        loader.show(doc);
+        // The user cuts while the motion is still being read.
+        QVERIFY(doc->insertCut(1000).ok());
+        loader.waitForIdle();
+        QVERIFY(doc->isMotionLoaded());
+        QVERIFY(doc->indexOfCut(1000) >= 0);
+        QVERIFY(doc->isModified());
+        QVERIFY(doc->undoStack()->canUndo());
+    }
+
+    void budgetDropsTheLeastRecentlyShown()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        TakeLoader::setKeptTakesSetting(1);
+        Project project;
+        TakeLoader loader(&project);
+        open(path, project, loader);
+        for (int i = 0; i < 3; ++i) {
+            loader.show(project.take(i));
+            loader.waitForIdle();
+        }
+        // Shown: take 2; kept besides it: take 1; dropped: take 0 (its cuts and features stay).
+        QVERIFY(project.take(2)->isMotionLoaded());
+        QVERIFY(project.take(1)->isMotionLoaded());
+        QVERIFY(!project.take(0)->isMotionLoaded());
+        QVERIFY(project.take(0)->features());
+        QCOMPARE(loader.motionBytes(), qint64(project.take(1)->motion().data().size() + project.take(2)->motion().data().size()) * 4);
+        // A budget smaller than one take keeps only the shown one.
+        TakeLoader::setMotionBudgetMbSetting(1);
+        loader.show(project.take(0));
+        loader.waitForIdle();
+        QVERIFY(project.take(0)->isMotionLoaded());
+        QVERIFY(!project.take(1)->isMotionLoaded());
+        QVERIFY(!project.take(2)->isMotionLoaded());
+    }
+
+    void missingSourceShowsTheCachedChart()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        QVERIFY(QFile::remove(sources[1]));
+        Project project;
+        TakeLoader loader(&project);
+        open(path, project, loader);
+        MotionDocument *doc = project.take(1);
+        QCOMPARE(doc->sourceState(), SourceState::Missing);
+        loader.show(doc);
+        loader.waitForIdle();
+        QVERIFY(!doc->isMotionLoaded());
+        QVERIFY(doc->features());
+        QCOMPARE(doc->features()->frameCount, 2466);
+        QVERIFY(doc->detection());
+        // Locate brings the motion back, as before.
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), sources[1]));
+        QVERIFY(doc->relocate(sources[1]));
+        QVERIFY(doc->isMotionLoaded());
+        QCOMPARE(doc->sourceState(), SourceState::Ok);
+    }
+
+    void takesWithoutACacheAreAnalysedInTheBackground()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, false);
+        Project project;
+        TakeLoader loader(&project);
+        QSignalSpy progress(&loader, &TakeLoader::analysisProgress);
+        QSignalSpy done(&loader, &TakeLoader::analysisFinished);
+        open(path, project, loader);
+        QVERIFY(loader.isAnalysing());
+        loader.waitForIdle();
+        QCOMPARE(done.count(), 1);
+        QCOMPARE(done.first().first().toInt(), 3);
+        QCOMPARE(progress.count(), 3);
+        QCOMPARE(QDir(featureCacheDir(path, CacheLocation::BesideProject)).entryList(QDir::Files).size(), 3);
+        for (const MotionDocument *d : project.takes()) {
+            QVERIFY(!d->isMotionLoaded()); // analysed, not kept
+            QCOMPARE(d->frameTime(), 0.0083333);
+        }
+        // Next time the project opens with nothing to analyse.
+        Project again;
+        TakeLoader second(&again);
+        open(path, again, second);
+        QVERIFY(!second.isAnalysing());
+    }
+
+    void libraryWorkUsesTheCacheOfTakesNotShown()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        LoadedProject parsed;
+        LoadError e;
+        QVERIFY(loadProject(path, parsed, e));
+        Project full;
+        applyLoadedProject(full, std::move(parsed));
+        Project lazy;
+        TakeLoader loader(&lazy);
+        open(path, lazy, loader);
+        // Curate take 0 in both (confirmed cuts, labels), as the user would.
+        for (Project *p : {&full, &lazy}) {
+            MotionDocument *d = p->take(0);
+            QVERIFY(d->insertCut(469).ok());
+            QVERIFY(d->insertCut(1213).ok());
+            QVERIFY(d->setClipLabel(0, QStringLiteral("JumpJack")).ok());
+            QVERIFY(d->setClipLabel(1, QStringLiteral("Twist")).ok());
+        }
+        QVERIFY(!lazy.take(0)->isMotionLoaded());
+        const SearchOptions so;
+        const auto a = SimilaritySearch(similarityLibraryOf(full)).run({0, 500, 900}, so);
+        const auto b = SimilaritySearch(similarityLibraryOf(lazy)).run({0, 500, 900}, so);
+        QVERIFY(!a.empty());
+        QCOMPARE(b.size(), a.size());
+        for (size_t i = 0; i < a.size(); ++i) {
+            QCOMPARE(b[i].take, a[i].take);
+            QCOMPARE(b[i].first, a[i].first);
+            QCOMPARE(b[i].distance, a[i].distance);
+        }
+        QVERIFY(isCurated(*lazy.take(0)));
+        const std::vector<CuratedTake> fromFull = curatedTakesOf(full);
+        const std::vector<CuratedTake> fromLazy = curatedTakesOf(lazy);
+        QCOMPARE(fromLazy.size(), size_t(1));
+        QVERIFY(fromLazy[0].samples);
+        QCOMPARE(fromLazy[0].cuts, fromFull[0].cuts);
+        QCOMPARE(LabelLibrary::build(fromLazy).vocabulary(), LabelLibrary::build(fromFull).vocabulary());
+        QVERIFY(!lazy.take(0)->isMotionLoaded()); // none of it read the motion
+    }
+
+    void replacingTheProjectCancelsTheAnalysis()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, false);
+        Project project;
+        TakeLoader loader(&project);
+        QSignalSpy done(&loader, &TakeLoader::analysisFinished);
+        open(path, project, loader);
+        loader.clear(); // what opening another project does first
+        project.clear();
+        QCoreApplication::processEvents();
+        QVERIFY(!loader.isAnalysing());
+        QCOMPARE(done.count(), 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTakeLoader)
+#include "tst_takeloader.moc"
