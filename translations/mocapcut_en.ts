@@ -291,6 +291,20 @@
             <numerusform>Exported %n clips to %1</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1: %n frame(s)</source>
+        <translation>
+            <numerusform>%1: %n frame</numerusform>
+            <numerusform>%1: %n frames</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Feature cache: %n take(s) analysed</source>
+        <translation>
+            <numerusform>Feature cache: %n take analysed</numerusform>
+            <numerusform>Feature cache: %n takes analysed</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::GroundTruthController</name>

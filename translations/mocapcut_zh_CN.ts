@@ -2101,6 +2101,13 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     </message>
 </context>
 <context>
+    <name>TakeLoader</name>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+</context>
+<context>
     <name>TakeReader</name>
     <message>
         <source>an .asf file holds only a skeleton; open one of its .amc motion files instead</source>
@@ -2519,6 +2526,22 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
     <message>
         <source>Motion capture takes (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH files (*.bvh);;CMU ASF/AMC (*.amc);;FBX files (*.fbx);;glTF 2.0 files (*.gltf *.glb);;Collada files (*.dae)</source>
         <translation>动作捕捉数据 (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH 文件 (*.bvh);;CMU ASF/AMC (*.amc);;FBX 文件 (*.fbx);;glTF 2.0 文件 (*.gltf *.glb);;Collada 文件 (*.dae)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n frame(s)</source>
+        <translation>
+            <numerusform>%1：%n 帧</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Analysing takes for the feature cache: %1 of %2</source>
+        <translation>正在为特征缓存分析运动序列：第 %1 个，共 %2 个</translation>
+    </message>
+    <message numerus="yes">
+        <source>Feature cache: %n take(s) analysed</source>
+        <translation>
+            <numerusform>特征缓存：已分析 %n 个运动序列</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3101,6 +3124,34 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>M while playing puts a cut this long before the moment you press it</source>
         <translation>播放时按 M，分割点放在按键时刻之前这么长的位置</translation>
+    </message>
+    <message>
+        <source>&amp;Feature cache</source>
+        <translation>特征缓存(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Next to the project file</source>
+        <translation>项目文件旁边</translation>
+    </message>
+    <message>
+        <source>In my cache folder</source>
+        <translation>我的缓存文件夹</translation>
+    </message>
+    <message>
+        <source>&amp;Motion kept in memory</source>
+        <translation>内存中保留的运动数据(&amp;M)</translation>
+    </message>
+    <message>
+        <source> MB</source>
+        <translation> MB</translation>
+    </message>
+    <message>
+        <source>The motion of the takes you looked at last stays in memory up to this much; older ones are read again when you show them</source>
+        <translation>最近查看的运动序列的运动数据最多在内存中保留这么多；更早的会在再次显示时重新读取</translation>
+    </message>
+    <message>
+        <source>Where the bone angles of every take are kept, so that a large project opens, lists and searches without reading its takes. Takes without a cache are analysed once, in the background.</source>
+        <translation>每个运动序列的骨骼夹角保存的位置，使大型项目无需读取运动序列即可打开、列出和检索。没有缓存的运动序列会在后台分析一次。</translation>
     </message>
 </context>
 <context>

@@ -45,12 +45,16 @@ long peakMegabytes()
  * after opening the files (the event loop is back) and when the first take's motion is in,
  * with the peak memory, then quits.
  */
-void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinceStart)
+void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinceStart, qint64 openStartedMs)
 {
-    QTimer::singleShot(0, &window, [&window, &sinceStart] {
-        std::fprintf(stderr, "usable after %lld ms, peak %ld MB\n", static_cast<long long>(sinceStart.elapsed()), peakMegabytes());
+    QTimer::singleShot(0, &window, [&window, &sinceStart, openStartedMs] {
+        const qint64 usable = sinceStart.elapsed();
+        std::fprintf(stderr, "usable %lld ms after the open began (%lld ms after start-up), peak %ld MB\n",
+                     static_cast<long long>(usable - openStartedMs), static_cast<long long>(usable), peakMegabytes());
         window.documents()->takeLoader()->waitForIdle();
-        std::fprintf(stderr, "first take shown after %lld ms, peak %ld MB\n", static_cast<long long>(sinceStart.elapsed()), peakMegabytes());
+        const qint64 shown = sinceStart.elapsed();
+        std::fprintf(stderr, "first take's motion shown %lld ms after the open began, peak %ld MB\n",
+                     static_cast<long long>(shown - openStartedMs), peakMegabytes());
         QCoreApplication::quit();
     });
 }
@@ -105,11 +109,12 @@ int main(int argc, char *argv[])
     const bool benchmark = qEnvironmentVariableIntValue("MOCAPCUT_OPEN_BENCHMARK") == 1;
     if (!files.isEmpty())
         QTimer::singleShot(0, &window, [&window, files, groundTruth, benchmark, &sinceStart] {
+            const qint64 openStarted = sinceStart.elapsed();
             // Opening runs a modal progress loop, so the take is current once openPaths returns.
             if (window.openPaths(files) && !groundTruth.isEmpty())
                 window.groundTruth()->importFile(groundTruth);
             if (benchmark)
-                reportOpenBenchmark(window, sinceStart);
+                reportOpenBenchmark(window, sinceStart, openStarted);
         });
     return app.exec();
 }

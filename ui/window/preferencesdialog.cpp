@@ -97,8 +97,8 @@ void PreferencesDialog::retranslateUi()
     mCacheLocation->addItem(tr("Next to the project file"));
     mCacheLocation->addItem(tr("In my cache folder"));
     mCacheLocation->setCurrentIndex(location);
-    mCacheLocation->setToolTip(tr("Where the bone angles of every take are kept so that a large project opens, lists and searches "
-                                  "without reading its takes; takes the next opened project has no cache for are analysed once"));
+    mCacheLocation->setToolTip(tr("Where the bone angles of every take are kept, so that a large project opens, lists and searches "
+                                  "without reading its takes. Takes without a cache are analysed once, in the background."));
     mBudgetLabel->setText(tr("&Motion kept in memory"));
     mBudgetLabel->setBuddy(mBudget);
     mBudget->setSuffix(tr(" MB"));
