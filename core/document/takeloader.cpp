@@ -220,6 +220,14 @@ qint64 TakeLoader::motionBytes() const
     return bytes;
 }
 
+void TakeLoader::waitForLoad(const MotionDocument *doc)
+{
+    while (QFutureWatcher<Loaded> *w = mLoading.value(doc)) {
+        w->waitForFinished();
+        QCoreApplication::processEvents(); // deliver finished() so the result is applied
+    }
+}
+
 void TakeLoader::waitForIdle()
 {
     while (!mLoading.isEmpty() || mAnalysis.isRunning()) {

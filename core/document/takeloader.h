@@ -48,6 +48,8 @@ public:
     bool isAnalysing() const { return mAnalysis.isRunning(); }
     /** Bytes of motion held by the project's takes now. */
     qint64 motionBytes() const;
+    /** Blocks until the read of doc (if one runs) finished and was applied (export of a take just shown). */
+    void waitForLoad(const MotionDocument *doc);
     /** Blocks until every running read and the analysis finished (tests, benchmarks). */
     void waitForIdle();
 

@@ -90,7 +90,8 @@ private slots:
         QSignalSpy resets(first, &MotionDocument::reset);
         loader.show(first);
         QVERIFY(loader.isLoading(first));
-        loader.waitForIdle();
+        loader.waitForLoad(first);
+        QVERIFY(!loader.isLoading(first));
         QCOMPARE(finished.count(), 1);
         QCOMPARE(resets.count(), 1);
         QVERIFY(first->isMotionLoaded());

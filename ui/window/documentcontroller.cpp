@@ -555,6 +555,8 @@ bool DocumentController::exportClipDialog(int clipIndex)
 
 bool DocumentController::exportClips(const QString &outDir)
 {
+    if (mCurrent)
+        mLoader->waitForLoad(mCurrent); // shown a moment ago: its motion may be on its way
     if (!mCurrent || mCurrent->motion().frameCount() == 0) {
         showError(tr("Cannot Export"), tr("The take's motion is not loaded (source missing)."));
         return false;
@@ -577,6 +579,8 @@ bool DocumentController::exportClips(const QString &outDir)
 
 bool DocumentController::exportClip(int clipIndex, const QString &outDir)
 {
+    if (mCurrent)
+        mLoader->waitForLoad(mCurrent);
     if (!mCurrent || mCurrent->motion().frameCount() == 0 || clipIndex < 0 || clipIndex >= mCurrent->clipCount())
         return false;
     const Clip clip = mCurrent->clip(clipIndex);
