@@ -153,6 +153,16 @@
     </message>
 </context>
 <context>
+    <name>ClipExporter</name>
+    <message numerus="yes">
+        <source>The folder %1 already holds %n file(s) this export would replace, such as %2.</source>
+        <translation>
+            <numerusform>The folder %1 already holds %n file this export would replace, such as %2.</numerusform>
+            <numerusform>The folder %1 already holds %n files this export would replace, such as %2.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>Commands</name>
     <message numerus="yes">
         <source>Detect cuts (%n candidate(s))</source>
@@ -275,6 +285,27 @@
         <translation>
             <numerusform>Exported %n clip to %1</numerusform>
             <numerusform>Exported %n clips to %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… and %n more</numerusform>
+            <numerusform>… and %n more</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The folder %1 already holds %n file(s) this export would write. Replace them?</source>
+        <translation>
+            <numerusform>The folder %1 already holds %n file this export would write. Replace it?</numerusform>
+            <numerusform>The folder %1 already holds %n files this export would write. Replace them?</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n clip(s) of %1 take(s) to %2</source>
+        <translation>
+            <numerusform>Exported %n clip of %1 take(s) to %2</numerusform>
+            <numerusform>Exported %n clips of %1 take(s) to %2</numerusform>
         </translation>
     </message>
 </context>

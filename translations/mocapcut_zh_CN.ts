@@ -1079,10 +1079,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>同时导出标记为“导出时排除”的运动片段。</translation>
     </message>
     <message>
-        <source>Print the manifest as JSON instead of a table.</source>
-        <translation>以 JSON 而不是表格输出清单。</translation>
-    </message>
-    <message>
         <source>export needs exactly one PROJECT_OR_TAKE</source>
         <translation>export 只需要一个 PROJECT_OR_TAKE</translation>
     </message>
@@ -1504,6 +1500,18 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <source>pooled</source>
         <translation>合并</translation>
     </message>
+    <message>
+        <source>Replace clip files that already exist in the output folder (without it, export refuses and writes nothing).</source>
+        <translation>替换输出文件夹中已存在的片段文件（不加此选项时，导出会拒绝并且不写入任何文件）。</translation>
+    </message>
+    <message>
+        <source>Print the folder&apos;s manifest as JSON instead of a table (it lists every clip exported into the folder).</source>
+        <translation>以 JSON 输出该文件夹的清单而不是表格（清单列出导出到该文件夹的所有运动片段）。</translation>
+    </message>
+    <message>
+        <source>%1 Nothing was written; pass --overwrite to replace them.</source>
+        <translation>%1 未写入任何文件；如要替换，请加上 --overwrite。</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1516,16 +1524,22 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <translation>运动序列 %1 没有加载运动数据（源文件是否缺失？）。</translation>
     </message>
     <message>
-        <source>Frames %1 to %2 are not inside the take %3 (0 to %4).</source>
-        <translation>第 %1 帧到第 %2 帧不在运动序列 %3 的范围内（0 到 %4）。</translation>
-    </message>
-    <message>
         <source>Cannot write %1: %2</source>
         <translation>无法写入 %1：%2</translation>
     </message>
     <message>
         <source>The source of %1 is missing: %2</source>
         <translation>%1 的源文件缺失：%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>The folder %1 already holds %n file(s) this export would replace, such as %2.</source>
+        <translation>
+            <numerusform>文件夹 %1 中已有 %n 个本次导出会替换的文件，例如 %2。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Frames %1 to %2 are not inside the take %3 (0 to %4).</source>
+        <translation>第 %1 帧到第 %2 帧不在运动序列 %3 的范围内（0 到 %4）。</translation>
     </message>
 </context>
 <context>
@@ -2147,6 +2161,13 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     </message>
 </context>
 <context>
+    <name>mocapcut::ChartOverview</name>
+    <message>
+        <source>The whole take: the box is the part the chart shows. Drag the box to pan, click to jump there.</source>
+        <translation>整个运动序列：方框是图表当前显示的部分。拖动方框可平移，点击可跳转到该处。</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::ClipTableModel</name>
     <message numerus="yes">
         <source>Clip %1: frames %2–%3 (%n frames, %4 s)</source>
@@ -2478,6 +2499,51 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>Motion capture takes (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH files (*.bvh);;CMU ASF/AMC (*.amc);;FBX files (*.fbx);;glTF 2.0 files (*.gltf *.glb);;Collada files (*.dae)</source>
         <translation>动作捕捉数据 (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH 文件 (*.bvh);;CMU ASF/AMC (*.amc);;FBX 文件 (*.fbx);;glTF 2.0 文件 (*.gltf *.glb);;Collada 文件 (*.dae)</translation>
     </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>……以及另外 %n 个</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Replace Files?</source>
+        <translation>替换文件？</translation>
+    </message>
+    <message numerus="yes">
+        <source>The folder %1 already holds %n file(s) this export would write. Replace them?</source>
+        <translation>
+            <numerusform>文件夹 %1 中已有 %n 个本次导出要写入的文件。要替换它们吗？</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Replace</source>
+        <translation>替换(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Nothing exported: the folder already holds those files</source>
+        <translation>未导出：文件夹中已有这些文件</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n clip(s) of %1 take(s) to %2</source>
+        <translation>
+            <numerusform>已将 %1 个运动序列的 %n 个运动片段导出到 %2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ExportFolderDialog</name>
+    <message>
+        <source>&amp;Export Here</source>
+        <translation>导出到此处(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Folder:</source>
+        <translation>文件夹：</translation>
+    </message>
+    <message>
+        <source>Cannot create the folder %1.</source>
+        <translation>无法创建文件夹 %1。</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::ExportFormatDialog</name>
@@ -2775,6 +2841,18 @@ The signal chart, the clips and playback work as usual.</source>
         <source>&amp;Take</source>
         <translation>运动序列(&amp;T)</translation>
     </message>
+    <message>
+        <source>P&amp;anels</source>
+        <translation>面板(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Selected: cut %1 of %2 at frame %3 (confirmed)</source>
+        <translation>已选：第 %1 个分割点（共 %2 个），位于第 %3 帧（已确认）</translation>
+    </message>
+    <message>
+        <source>Selected: cut %1 of %2 at frame %3 (candidate)</source>
+        <translation>已选：第 %1 个分割点（共 %2 个），位于第 %3 帧（候选）</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MainWindowActions</name>
@@ -2929,6 +3007,18 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Write every clip that is not excluded as BVH or glTF files</source>
         <translation>将所有未排除的运动片段写为 BVH 或 glTF 文件</translation>
+    </message>
+    <message>
+        <source>Write the selected clip (or the one under the playhead) as a BVH file</source>
+        <translation>将所选运动片段（或播放头所在的片段）写为 BVH 文件</translation>
+    </message>
+    <message>
+        <source>Export &amp;All Takes…</source>
+        <translation>导出全部运动序列(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Write every clip of every take in the project that is not excluded, with one manifest</source>
+        <translation>将项目中每个运动序列的未排除片段全部写出，并附一份清单</translation>
     </message>
 </context>
 <context>
@@ -3465,6 +3555,14 @@ frame %1, %2 s</source>
     <message>
         <source>Query: %1, frames %2–%3 (%4 s)</source>
         <translation>查询：%1，第 %2–%3 帧（%4 秒）</translation>
+    </message>
+    <message>
+        <source>These matches are for %1, frames %2–%3; press Find similar to search for the new selection.</source>
+        <translation>这些匹配结果属于 %1 的第 %2–%3 帧；按“查找相似”可搜索新的选择。</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
     </message>
 </context>
 <context>

@@ -1,14 +1,55 @@
 #include "theme.h"
 
 #include <QApplication>
+#include <QPainter>
 #include <QPalette>
+#include <QProxyStyle>
 #include <QStyleFactory>
+#include <QStyleOption>
 
 namespace mocapcut {
 
+namespace {
+
+/**
+ * Fusion outlines check boxes with the window colour darkened, which on a dark palette is
+ * about 1.1:1 against the background: an unchecked box disappears. This redraws the outline
+ * in a colour with at least 3:1 (WCAG 2.1 §1.4.11) against the window and base colours;
+ * QCommonStyle draws item-view check boxes through the same primitive.
+ */
+class EditorStyle : public QProxyStyle {
+public:
+    EditorStyle()
+        : QProxyStyle(QStyleFactory::create(QStringLiteral("Fusion")))
+    {
+    }
+
+    void drawPrimitive(PrimitiveElement element, const QStyleOption *option, QPainter *painter,
+                       const QWidget *widget) const override
+    {
+        QProxyStyle::drawPrimitive(element, option, painter, widget);
+        if (element != PE_IndicatorCheckBox)
+            return;
+        painter->save();
+        painter->setRenderHint(QPainter::Antialiasing, false);
+        painter->setBrush(Qt::NoBrush);
+        const bool enabled = option->state & State_Enabled;
+        painter->setPen(enabled ? indicatorBorderColor() : option->palette.color(QPalette::Disabled, QPalette::WindowText));
+        painter->drawRect(option->rect.adjusted(0, 0, -1, -1));
+        painter->restore();
+    }
+};
+
+} // namespace
+
+QColor indicatorBorderColor()
+{
+    return QColor(0x8a, 0x90, 0x99);
+}
+
 void applyEditorTheme(QApplication &app)
 {
-    app.setStyle(QStyleFactory::create(QStringLiteral("Fusion")));
+    app.setStyle(new EditorStyle);
     QPalette p;
     const QColor window(0x2b, 0x2d, 0x31);
     const QColor base(0x1f, 0x21, 0x24);

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <QtGlobal>
+#include <QColor>
 
 QT_BEGIN_NAMESPACE
 class QApplication;
@@ -14,5 +14,8 @@ namespace mocapcut {
  * screen, plus a little styling for dock titles and tables.
  */
 void applyEditorTheme(QApplication &app);
+
+/** Outline of check boxes and other indicators: at least 3:1 against the window and base colours. */
+QColor indicatorBorderColor();
 
 } // namespace mocapcut

@@ -69,12 +69,17 @@ public:
                                             QStringLiteral("T")));
         parser.addOption(QCommandLineOption(QStringLiteral("include-excluded"),
                                             QCoreApplication::translate("Cli", "Also export clips marked \"exclude from export\".")));
+        parser.addOption(QCommandLineOption(QStringLiteral("overwrite"),
+                                            QCoreApplication::translate("Cli", "Replace clip files that already exist in the output folder "
+                                                                               "(without it, export refuses and writes nothing).")));
         parser.addOption(QCommandLineOption(QStringLiteral("format"),
                                             QCoreApplication::translate("Cli", "File format of the clips: bvh or glb (binary glTF 2.0). Default bvh."),
                                             QStringLiteral("FORMAT"), QStringLiteral("bvh")));
         parser.addOption(QCommandLineOption(QStringLiteral("one-file"),
                                             QCoreApplication::translate("Cli", "With --format glb: one file per take, each clip a named animation in it.")));
-        parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "Print the manifest as JSON instead of a table.")));
+        parser.addOption(QCommandLineOption(QStringLiteral("json"),
+                                            QCoreApplication::translate("Cli", "Print the folder's manifest as JSON instead of a table "
+                                                                               "(it lists every clip exported into the folder).")));
         addDetectionOptions(parser);
         addBoneMapOption(parser);
     }
@@ -90,6 +95,7 @@ public:
         ExportOptions options;
         options.nameTemplate = parser.value(QStringLiteral("template"));
         options.includeExcluded = parser.isSet(QStringLiteral("include-excluded"));
+        options.overwrite = parser.isSet(QStringLiteral("overwrite"));
         if (options.nameTemplate.trimmed().isEmpty())
             return usageError(QCoreApplication::translate("Cli", "--template must not be empty"));
         const QString format = parser.value(QStringLiteral("format")).toLower();
@@ -206,6 +212,11 @@ private:
             result = ClipExporter::exportRange(doc->take(), doc->name(), pick.first, pick.last, pick.label, outDir, options);
         } else {
             result = exportProject(project, outDir, options);
+        }
+        if (!result.conflicts.isEmpty()) {
+            writeErr(QCoreApplication::translate("Cli", "%1 Nothing was written; pass --overwrite to replace them.").arg(result.error)
+                     + QLatin1Char('\n'));
+            return ExitUsage;
         }
         if (!result.ok()) {
             writeErr(result.error + QLatin1Char('\n'));

@@ -5,6 +5,8 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QHash>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -44,12 +46,14 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
         result.error = QCoreApplication::translate("ClipExporter", "Cannot create the folder %1.").arg(QDir::toNativeSeparators(outDir));
         return result;
     }
-    QSet<QString> used;
     const bool glb = options.format == ExportFormat::Glb;
+    const bool shared = glb && options.oneFilePerTake;
     const QString suffix = glb ? QStringLiteral("glb") : QStringLiteral("bvh");
-    // One file per take: the clips of each take gathered into one list of animations.
-    QHash<const Take *, QList<GltfClip>> takeClips;
-    QHash<const Take *, QString> takeFiles;
+    // Plan every file name first: nothing is written when the export would replace a file the
+    // caller has not agreed to replace.
+    QSet<QString> used;
+    QStringList names;                    // per job
+    QHash<const Take *, QString> takeFiles; // one file per take: its name
     for (const Job &job : jobs) {
         if (job.take->motion.frameCount() == 0 || job.take->skeleton.jointCount() == 0) {
             result.error = QCoreApplication::translate("ClipExporter", "The take %1 has no motion loaded (is its source missing?).").arg(job.takeName);
@@ -60,7 +64,6 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
                                .arg(job.first).arg(job.last).arg(job.takeName).arg(job.take->motion.frameCount() - 1);
             return result;
         }
-        const bool shared = glb && options.oneFilePerTake;
         QString name = shared ? takeFiles.value(job.take) : QString();
         if (name.isEmpty()) {
             name = shared ? ClipExporter::fileName(QStringLiteral("{take}"), job.takeName, 1, QString(), 0, 0, suffix)
@@ -72,6 +75,29 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
             if (shared)
                 takeFiles.insert(job.take, name);
         }
+        names.append(name);
+    }
+    QList<ExportedClip> kept;  // manifest entries of earlier exports into this folder
+    if (options.writeManifest && !ClipExporter::readManifest(outDir, kept))
+        result.conflicts.append(QStringLiteral("manifest.json"));
+    QSet<QString> checked;
+    for (const QString &name : std::as_const(names))
+        if (!checked.contains(name) && QFileInfo::exists(dir.absoluteFilePath(name))) {
+            result.conflicts.append(name);
+            checked.insert(name);
+        }
+    if (!result.conflicts.isEmpty() && !options.overwrite) {
+        result.error = QCoreApplication::translate("ClipExporter", "The folder %1 already holds %n file(s) this export would replace, such as %2.",
+                                                   nullptr, int(result.conflicts.size()))
+                           .arg(QDir::toNativeSeparators(dir.absolutePath()), result.conflicts.first());
+        return result;
+    }
+    result.conflicts.clear();
+    // One file per take: the clips of each take gathered into one list of animations.
+    QHash<const Take *, QList<GltfClip>> takeClips;
+    for (qsizetype k = 0; k < jobs.size(); ++k) {
+        const Job &job = jobs[k];
+        const QString &name = names[k];
         QString why;
         const QString path = dir.absoluteFilePath(name);
         QString animation;
@@ -102,9 +128,10 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
         c.seconds = c.frames * job.take->motion.frameTime();
         c.file = name;
         c.animation = animation;
+        c.format = suffix;
         result.clips.append(c);
     }
-    if (glb && options.oneFilePerTake) {
+    if (shared) {
         for (auto it = takeFiles.cbegin(); it != takeFiles.cend(); ++it) {
             QString why;
             const QString path = dir.absoluteFilePath(it.value());
@@ -114,8 +141,15 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
             }
         }
     }
-    if (options.writeManifest)
-        ClipExporter::writeManifest(result.clips, outDir, result, options.format);
+    if (options.writeManifest) {
+        // Merge: earlier entries stay unless this run rewrote their file or the file is gone.
+        QList<ExportedClip> merged;
+        for (const ExportedClip &c : std::as_const(kept))
+            if (!used.contains(c.file.toLower()) && QFileInfo::exists(dir.absoluteFilePath(c.file)))
+                merged.append(c);
+        merged.append(result.clips);
+        ClipExporter::writeManifest(merged, outDir, result);
+    }
     return result;
 }
 
@@ -182,8 +216,7 @@ QString ClipExporter::fileName(const QString &nameTemplate, const QString &takeN
     return out.left(200) + QLatin1Char('.') + suffix;
 }
 
-bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result,
-                                 ExportFormat format)
+bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result)
 {
     const QDir dir(outDir);
     QJsonArray array;
@@ -200,6 +233,7 @@ bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString
         o.insert(QStringLiteral("file"), c.file);
         if (!c.animation.isEmpty())
             o.insert(QStringLiteral("animation"), c.animation);
+        o.insert(QStringLiteral("format"), c.format);
         array.append(o);
         csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8\n")
                    .arg(csvField(c.take)).arg(c.clipIndex).arg(csvField(c.label)).arg(c.start).arg(c.end).arg(c.frames)
@@ -207,7 +241,12 @@ bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString
     }
     QJsonObject root;
     root.insert(QStringLiteral("generator"), QStringLiteral("MocapCut " MOCAPCUT_VERSION));
-    root.insert(QStringLiteral("format"), format == ExportFormat::Glb ? QStringLiteral("glb") : QStringLiteral("bvh"));
+    // The folder's format; "mixed" when BVH and glTF exports share it (each clip names its own).
+    QString format = clips.isEmpty() ? QStringLiteral("bvh") : clips.first().format;
+    for (const ExportedClip &c : clips)
+        if (c.format != format)
+            format = QStringLiteral("mixed");
+    root.insert(QStringLiteral("format"), format);
     root.insert(QStringLiteral("clips"), array);
     const QList<QPair<QString, QByteArray>> files{
         {dir.absoluteFilePath(QStringLiteral("manifest.json")), QJsonDocument(root).toJson(QJsonDocument::Indented)},
@@ -221,6 +260,39 @@ bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString
     }
     result.manifestJson = files[0].first;
     result.manifestCsv = files[1].first;
+    return true;
+}
+
+bool ClipExporter::readManifest(const QString &outDir, QList<ExportedClip> &clips)
+{
+    clips.clear();
+    QFile f(QDir(outDir).absoluteFilePath(QStringLiteral("manifest.json")));
+    if (!f.exists())
+        return true;
+    if (!f.open(QIODevice::ReadOnly))
+        return false;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll());
+    const QJsonObject root = doc.object();
+    if (!root.value(QStringLiteral("generator")).toString().startsWith(QLatin1String("MocapCut")) || !root.value(QStringLiteral("clips")).isArray())
+        return false;
+    for (const QJsonValue &v : root.value(QStringLiteral("clips")).toArray()) {
+        const QJsonObject o = v.toObject();
+        ExportedClip c;
+        c.take = o.value(QStringLiteral("take")).toString();
+        c.clipIndex = o.value(QStringLiteral("clipIndex")).toInt();
+        c.label = o.value(QStringLiteral("label")).toString();
+        c.start = o.value(QStringLiteral("start")).toInt();
+        c.end = o.value(QStringLiteral("end")).toInt();
+        c.frames = o.value(QStringLiteral("frames")).toInt();
+        c.seconds = o.value(QStringLiteral("seconds")).toDouble();
+        c.file = o.value(QStringLiteral("file")).toString();
+        c.animation = o.value(QStringLiteral("animation")).toString();
+        c.format = o.value(QStringLiteral("format")).toString(root.value(QStringLiteral("format")).toString(QStringLiteral("bvh")));
+        // A file name from the manifest must stay inside the folder.
+        if (c.file.isEmpty() || c.file.contains(QLatin1Char('/')) || c.file.contains(QLatin1Char('\\')))
+            continue;
+        clips.append(c);
+    }
     return true;
 }
 

@@ -5,6 +5,7 @@
 
 #include <QList>
 #include <QString>
+#include <QStringList>
 #include <vector>
 
 namespace mocapcut {
@@ -29,6 +30,12 @@ struct ExportOptions {
      * named after its label, the layout engines list as a take's animations.
      */
     bool oneFilePerTake = false;
+    /**
+     * Replace clip files that already exist in the output folder. When false (the default) an
+     * export that would replace a file writes nothing and lists the files in
+     * ExportResult::conflicts, so the caller can ask (GUI) or refuse (CLI without --overwrite).
+     */
+    bool overwrite = false;
 };
 
 /** One written clip, as listed in the manifest. */
@@ -42,6 +49,7 @@ struct ExportedClip {
     double seconds = 0.0;
     QString file;           ///< file name inside the output folder
     QString animation;      ///< glTF: the name of the clip's animation in file
+    QString format = QStringLiteral("bvh"); ///< "bvh" or "glb"
 };
 
 struct ExportResult {
@@ -49,6 +57,8 @@ struct ExportResult {
     QList<ExportedClip> clips;     ///< what was written (also on partial failure)
     QString manifestJson;          ///< absolute paths of the manifests, when written
     QString manifestCsv;
+    /** Files in the output folder the export would have replaced (only when options.overwrite is off). */
+    QStringList conflicts;
 
     bool ok() const { return error.isEmpty(); }
 };
@@ -65,7 +75,12 @@ struct ExportSource {
  * clip's frames, right Frames:/Frame Time:) or as glTF through GltfWriter (a
  * .glb per clip, or per take with a named animation per clip), plus a manifest
  * in JSON and CSV (take, clip index, label, start, end, frames, seconds, file;
- * the JSON also names the format and, for glTF, each clip's animation).
+ * the JSON also names each clip's format and, for glTF, its animation).
+ *
+ * The manifest is merged: manifest.json / manifest.csv describe every clip file in the folder,
+ * so exporting a second take into the same folder keeps the first take's entries. An entry is
+ * replaced only when its file is written again; entries whose file was deleted are dropped. A
+ * manifest.json that is not a MocapCut manifest counts as a conflict (see ExportOptions::overwrite).
  */
 class ClipExporter {
 public:
@@ -84,9 +99,13 @@ public:
                             int start, int end, const QString &suffix = QStringLiteral("bvh"));
     /** Replaces characters that are unsafe in file names on any platform. */
     static QString sanitize(const QString &name);
-    /** Writes manifest.json and manifest.csv for clips into outDir. */
-    static bool writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result,
-                              ExportFormat format = ExportFormat::Bvh);
+    /** Writes manifest.json and manifest.csv for clips into outDir (replacing them; see the class note on merging). */
+    static bool writeManifest(const QList<ExportedClip> &clips, const QString &outDir, ExportResult &result);
+    /**
+     * The entries of the MocapCut manifest.json in outDir. False when the file exists but is not a
+     * MocapCut manifest; true with no entries when there is none.
+     */
+    static bool readManifest(const QString &outDir, QList<ExportedClip> &clips);
 };
 
 } // namespace mocapcut

@@ -5,7 +5,9 @@
 #include "io/clipexporter.h"
 #include "io/takereader.h"
 
+#include <QDateTime>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -150,6 +152,73 @@ private slots:
         QVERIFY2(r.ok(), qPrintable(r.error));
         QCOMPARE(r.clips.size(), 2 + otherClips);
         QCOMPARE(r.clips.last().take, QStringLiteral("14_14"));
+    }
+
+    /** A second export into the same folder asks before replacing and keeps the other take's manifest entries. */
+    void exportIntoUsedFolder()
+    {
+        MotionDocument a(mTake);
+        QVERIFY(a.insertCut(2000).ok());
+        MotionDocument b(mTake);
+        QVERIFY(b.insertCut(1000).ok());
+        b.setName(QStringLiteral("other"));
+        QTemporaryDir tmp;
+        QVERIFY(exportDocument(a, tmp.path()).ok());
+        const ExportResult rb = exportDocument(b, tmp.path());
+        QVERIFY2(rb.ok(), qPrintable(rb.error));
+        QList<ExportedClip> manifest;
+        QVERIFY(ClipExporter::readManifest(tmp.path(), manifest));
+        QCOMPARE(manifest.size(), 4);  // 13_29's two clips are still listed
+        QCOMPARE(manifest.first().take, QStringLiteral("13_29"));
+        QCOMPARE(manifest.last().take, QStringLiteral("other"));
+        QFile csv(tmp.filePath(QStringLiteral("manifest.csv")));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        QCOMPARE(csv.readAll().count('\n'), 5);
+
+        // the same take again: refused, nothing touched
+        const QDateTime before = QFileInfo(tmp.filePath(QStringLiteral("13_29_01.bvh"))).lastModified();
+        QFile::resize(tmp.filePath(QStringLiteral("13_29_02.bvh")), 10);
+        const ExportResult again = exportDocument(a, tmp.path());
+        QVERIFY(!again.ok());
+        QCOMPARE(again.conflicts, QStringList({QStringLiteral("13_29_01.bvh"), QStringLiteral("13_29_02.bvh")}));
+        QVERIFY2(again.error.contains(QStringLiteral("13_29_01.bvh")), qPrintable(again.error));
+        QCOMPARE(QFileInfo(tmp.filePath(QStringLiteral("13_29_02.bvh"))).size(), 10);
+        QCOMPARE(QFileInfo(tmp.filePath(QStringLiteral("13_29_01.bvh"))).lastModified(), before);
+
+        ExportOptions replace;
+        replace.overwrite = true;
+        const ExportResult forced = exportDocument(a, tmp.path(), replace);
+        QVERIFY2(forced.ok(), qPrintable(forced.error));
+        QVERIFY(QFileInfo(tmp.filePath(QStringLiteral("13_29_02.bvh"))).size() > 10);
+        QVERIFY(ClipExporter::readManifest(tmp.path(), manifest));
+        QCOMPARE(manifest.size(), 4);  // replaced entries, not duplicated ones
+        QCOMPARE(manifest.first().take, QStringLiteral("other"));
+
+        // a foreign manifest.json is a file the export would replace
+        QTemporaryDir foreign;
+        QFile m(foreign.filePath(QStringLiteral("manifest.json")));
+        QVERIFY(m.open(QIODevice::WriteOnly));
+        m.write("{\"mine\": true}");
+        m.close();
+        QCOMPARE(exportDocument(b, foreign.path()).conflicts, QStringList{QStringLiteral("manifest.json")});
+
+        // glTF clips beside BVH ones: each entry names its format, the folder's is "mixed"
+        ExportOptions glb;
+        glb.format = ExportFormat::Glb;
+        glb.oneFilePerTake = true;
+        const ExportResult rg = exportDocument(b, tmp.path(), glb);
+        QVERIFY2(rg.ok(), qPrintable(rg.error));
+        QVERIFY(ClipExporter::readManifest(tmp.path(), manifest));
+        QCOMPARE(manifest.size(), 6);
+        QCOMPARE(manifest.first().format, QStringLiteral("bvh"));
+        QCOMPARE(manifest.last().format, QStringLiteral("glb"));
+        QCOMPARE(manifest.last().file, QStringLiteral("other.glb"));
+        QVERIFY(!manifest.last().animation.isEmpty());
+        QFile mixed(rg.manifestJson);
+        QVERIFY(mixed.open(QIODevice::ReadOnly));
+        QCOMPARE(QJsonDocument::fromJson(mixed.readAll()).object().value(QStringLiteral("format")).toString(), QStringLiteral("mixed"));
+        // the same glTF layout again asks first too (its one file per take exists)
+        QCOMPARE(exportDocument(b, tmp.path(), glb).conflicts, QStringList{QStringLiteral("other.glb")});
     }
 
     /** Pick a frame of an unsegmented take, export just its clip. */

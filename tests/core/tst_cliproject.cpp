@@ -3,6 +3,7 @@
 #include "io/takereader.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -119,6 +120,22 @@ private slots:
         QVERIFY(QFile::exists(out + QStringLiteral("/13_29-001.bvh")));
         QVERIFY(QFile::exists(out + QStringLiteral("/14_14-002.bvh")));
         QVERIFY(QFile::exists(out + QStringLiteral("/manifest.csv")));
+        // again into the same folder: refused unless --overwrite, nothing written
+        QFile::resize(out + QStringLiteral("/13_29-001.bvh"), 5);
+        r = cli({"export", p, "--out", out, "--template", "{take}-{index:03}"});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("13_29-001.bvh") && r.err.contains("--overwrite"), r.err.constData());
+        QCOMPARE(QFileInfo(out + QStringLiteral("/13_29-001.bvh")).size(), 5);
+        r = cli({"export", p, "--out", out, "--template", "{take}-{index:03}", "--overwrite"});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(QFileInfo(out + QStringLiteral("/13_29-001.bvh")).size() > 5);
+        // one take at a time into one folder: the manifest keeps the other take's entries
+        const QString perTake = tmp.filePath(QStringLiteral("per-take"));
+        QCOMPARE(cli({"export", p, "--out", perTake, "--take", "13_29"}).code, 0);
+        QCOMPARE(cli({"export", p, "--out", perTake, "--take", "14_14"}).code, 0);
+        const QJsonArray merged = QJsonDocument::fromJson(fileBytes(perTake + QStringLiteral("/manifest.json"))).object().value(QStringLiteral("clips")).toArray();
+        QCOMPARE(merged.size(), 1 + cuts + 1);
+        QCOMPARE(merged.first().toObject().value(QStringLiteral("take")).toString(), QStringLiteral("13_29"));
 
         // errors
         QCOMPARE(cli({"project", "frobnicate", p}).code, 1);

@@ -64,6 +64,8 @@ private slots:
     void cancelStops();
     void labelAllMatches();
     void suggestAndAccept();
+    void resultsGoStaleWhenQueryChanges();
+    void framesColumnIsNotCut();
 
 private:
     std::shared_ptr<const FeatureSignal> m1329, m1330, m1414;
@@ -190,6 +192,62 @@ void TestSimilarityPanel::suggestAndAccept()
         QCOMPARE(project.take(s.take)->clip(s.clip).label, i + 1 == suggestions.size() ? QString() : s.label);
     }
     QCOMPARE(project.take(1)->undoStack()->count(), suggestions.size() > 1 ? 1 : 0);
+}
+
+void TestSimilarityPanel::resultsGoStaleWhenQueryChanges()
+{
+    Project project;
+    project.addTake(takeData("13_29", m1329, {469, 1213, 1921, 2701, 3805}, {}));
+    project.addTake(takeData("14_14", m1414, {457, 1045, 1609, 2281, 3577}, {}));
+    SimilarityPanel panel;
+    panel.setProject(&project);
+    panel.setQuery(0, 1, 468);
+    panel.findSimilar();
+    QVERIFY(waitIdle(panel));
+    QVERIFY(!panel.matches().empty());
+    QVERIFY(!panel.resultsStale());
+    auto *progress = panel.findChild<QLabel *>(QStringLiteral("similarityProgress"));
+    QVERIFY(progress);
+    QVERIFY(!progress->text().contains(QStringLiteral("1–468")));
+    panel.setQuery(0, 469, 1212);  // another clip selected
+    QVERIFY(panel.resultsStale());
+    QVERIFY2(progress->text().contains(QStringLiteral("13_29")) && progress->text().contains(QStringLiteral("1–468")),
+             qPrintable(progress->text()));
+    auto *results = panel.findChild<QTreeWidget *>(QStringLiteral("similarityResults"));
+    QCOMPARE(results->topLevelItem(0)->foreground(0).color(), panel.palette().color(QPalette::Disabled, QPalette::Text));
+    panel.setQuery(0, 1, 468);  // back to the query the list answers
+    QVERIFY(!panel.resultsStale());
+    panel.setQuery(1, 1, 456);
+    QVERIFY(panel.resultsStale());
+    panel.findSimilar();
+    QVERIFY(waitIdle(panel));
+    QVERIFY(!panel.resultsStale());
+    QVERIFY(!progress->text().contains(QStringLiteral("1–468")));
+}
+
+void TestSimilarityPanel::framesColumnIsNotCut()
+{
+    Project project;
+    project.addTake(takeData("13_29", m1329, {}, {}));
+    project.addTake(takeData("14_14", m1414, {}, {}));
+    SimilarityPanel panel;
+    panel.setProject(&project);
+    panel.resize(380, 420);  // the width of the clips column in the default layout
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    panel.setQuery(0, 1, 120);  // one jumping jack: its matches hold several cycles
+    panel.findSimilar();
+    QVERIFY(waitIdle(panel));
+    auto *results = panel.findChild<QTreeWidget *>(QStringLiteral("similarityResults"));
+    QVERIFY(results->topLevelItemCount() > 0);
+    QCoreApplication::processEvents();
+    for (int c = 0; c < 3; ++c) {
+        int widest = 0;
+        for (int r = 0; r < results->topLevelItemCount(); ++r)
+            widest = std::max(widest, results->fontMetrics().horizontalAdvance(results->topLevelItem(r)->text(c)));
+        QVERIFY2(results->columnWidth(c) >= widest, qPrintable(QStringLiteral("column %1: %2 < %3").arg(c).arg(results->columnWidth(c)).arg(widest)));
+    }
+    QVERIFY(results->height() >= results->fontMetrics().height() * 6);
 }
 
 QTEST_MAIN(TestSimilarityPanel)

@@ -480,6 +480,7 @@ void SignalChart::selectCut(int frame)
     updateColumns(mSelectedCut, mSelectedCut);
     mSelectedCut = frame;
     updateColumns(frame, frame);
+    emit selectedCutChanged(frame);
 }
 
 void SignalChart::seek(int frame)
@@ -501,6 +502,8 @@ void SignalChart::onCutMoved(int index, int from, int to)
     const int after = index + 1 < cuts.cutCount() ? cuts.cut(index + 1).frame : mDocument->frameCount();
     updateLabelStrip(before, after);
     mStripHandled = true;
+    if (mSelectedCut == to)
+        emit selectedCutChanged(to);
 }
 
 void SignalChart::onCutStateChanged(int index)

@@ -130,6 +130,8 @@ signals:
     void playheadScrubbed(int frame);
     /** The user clicked a clip band. */
     void clipSelected(int index);
+    /** The selected cut changed or moved: its frame, or -1 when none is selected. */
+    void selectedCutChanged(int frame);
     /** An edit was refused or something worth a status-bar note happened. */
     void statusMessage(const QString &message);
     void visibleRangeChanged(double first, double last);

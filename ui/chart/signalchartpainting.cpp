@@ -2,6 +2,7 @@
 // lines, the selected range and the playhead, and the strips a change dirties.
 // A repaint only looks at the clips and cuts inside the exposed rect, so the
 // strip repaint of a drag step is O(cuts in the strip), not O(cuts).
+#include "chartcolors.h"
 #include "clippalette.h"
 #include "document/motiondocument.h"
 #include "signalchart.h"
@@ -15,13 +16,7 @@
 namespace mocapcut {
 
 namespace {
-const QColor kPanel(0x23, 0x25, 0x29);
-const QColor kPlot(0x1b, 0x1d, 0x21);
-const QColor kCandidate(0xf2, 0xb1, 0x3a);
-const QColor kConfirmed(0xee, 0xf0, 0xf3);
-const QColor kPlayhead(0xff, 0x4f, 0x4f);
-const QColor kSelection(0x4f, 0xb0, 0xff);
-const QColor kRange(0x9e, 0xe6, 0xc4);
+using namespace chartcolors;
 /** Half-width of the widest mark drawn at a column (playhead head, cut handle, pens). */
 constexpr double kStripMargin = 8.0;
 
@@ -40,14 +35,6 @@ QPen cutPen(bool confirmed, bool hot)
     return pen;
 }
 
-/** top composited over an opaque bottom: opaque fills take the raster engine's memfill path. */
-QColor over(const QColor &top, const QColor &bottom)
-{
-    const double a = top.alphaF();
-    return QColor::fromRgbF(float(top.redF() * a + bottom.redF() * (1 - a)),
-                            float(top.greenF() * a + bottom.greenF() * (1 - a)),
-                            float(top.blueF() * a + bottom.blueF() * (1 - a)));
-}
 } // namespace
 
 CutColumns::Mapping SignalChart::frameMapping() const
@@ -126,18 +113,17 @@ void SignalChart::paintBands(QPainter *painter, const QRectF &plot, int firstFra
         if (x1 <= x0)
             continue;
         const ClipAttributes &attr = cuts.clipAttributes(i);
-        QColor c = clipColor(attr.label, i);
-        c.setAlpha(attr.excluded ? 70 : 150);
-        c = over(c, kPlot);
-        if (i == mSelectedClip) {
-            QColor s = kSelection;
-            s.setAlpha(40);
-            c = over(s, c);
-        }
         const QRect band(x0, rows.top(), x1 - x0, rows.height());
-        painter->fillRect(band, c);
+        painter->fillRect(band, bandColor(attr.label, i, attr.excluded, i == mSelectedClip));
         if (attr.excluded)
             painter->fillRect(band, QBrush(QColor(0, 0, 0, 90), Qt::BDiagPattern));
+        if (i == mSelectedClip) {
+            // A frame in the selection colour: the tint alone is too faint to find the selected clip.
+            const int edge = 2;
+            const int top = rows.top() + kLabelStripHeight;
+            painter->fillRect(QRect(x0, top, x1 - x0, edge), kSelection);
+            painter->fillRect(QRect(x0, rows.bottom() - edge + 1, x1 - x0, edge), kSelection);
+        }
     }
     painter->restore();
 }
@@ -185,7 +171,9 @@ void SignalChart::paintLabels(QPainter *painter, const QRectF &plot, int firstFr
         const ClipAttributes &attr = cuts.clipAttributes(i);
         QColor swatch = clipColor(attr.label, i).lighter(170);
         if (i == mSelectedClip) {
-            painter->fillRect(QRectF(x0, strip.top(), x1 - x0, strip.height()), QColor(0x4f, 0xb0, 0xff, 90));
+            QColor tint = kSelection;
+            tint.setAlpha(90);
+            painter->fillRect(QRectF(x0, strip.top(), x1 - x0, strip.height()), tint);
             swatch = QColor(0xff, 0xff, 0xff);
         }
         painter->fillRect(QRectF(x0, strip.bottom() - 3, x1 - x0, 3), clipColor(attr.label, i).lighter(140));
@@ -237,13 +225,23 @@ void SignalChart::paintCuts(QPainter *painter, const QRectF &plot, int firstFram
         painter->drawLines(mColumns.confirmed().data(), int(mColumns.confirmed().size()));
         painter->translate(-1, 0);
     }
-    // The selected and the hovered cut on top, thicker, with a handle: the grab point.
-    for (int frame : {mHoverCut, selected == mHoverCut ? -1 : selected}) {
+    // The hovered and the selected cut on top, thicker, with a handle: the grab point. The
+    // selected one is in the selection colour with a filled handle; a hovered one keeps its
+    // own colour with a glow and an open handle, so the two never look alike.
+    for (int frame : {mHoverCut == selected ? -1 : mHoverCut, selected}) {
         const int index = frame >= firstFrame && frame <= lastFrame ? mDocument->indexOfCut(frame) : -1;
         if (index < 0)
             continue;
-        const QPen pen = cutPen(mDocument->cut(index).isConfirmed(), true);
+        const bool isSelected = frame == selected;
+        QPen pen = cutPen(mDocument->cut(index).isConfirmed(), true);
+        if (isSelected)
+            pen.setColor(kSelection);
         const double x = CutColumns::columnCentre(xOfFrame(frame));
+        if (!isSelected) {
+            QColor glow = pen.color();
+            glow.setAlpha(70);
+            painter->fillRect(QRectF(x - 4, top, 8, plot.bottom() - top), glow);
+        }
         painter->setPen(pen);
         painter->drawLine(QPointF(x, top), QPointF(x, plot.bottom()));
         QPainterPath handle;
@@ -251,7 +249,13 @@ void SignalChart::paintCuts(QPainter *painter, const QRectF &plot, int firstFram
         handle.lineTo(x + 5, top);
         handle.lineTo(x, top + 7);
         handle.closeSubpath();
-        painter->fillPath(handle, pen.color());
+        if (isSelected) {
+            painter->fillPath(handle, pen.color());
+        } else {
+            QPen outline(pen.color());
+            outline.setCosmetic(true);
+            painter->strokePath(handle, outline);
+        }
     }
 }
 

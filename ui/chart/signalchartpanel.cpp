@@ -1,5 +1,6 @@
 #include "signalchartpanel.h"
 
+#include "chartoverview.h"
 #include "icons.h"
 #include "signalchart.h"
 
@@ -39,6 +40,8 @@ SignalChartPanel::SignalChartPanel(QWidget *parent)
     layout->setSpacing(0);
     layout->addWidget(mToolBar);
     layout->addWidget(mChart, 1);
+    mOverview = new ChartOverview(mChart, this);
+    layout->addWidget(mOverview);
     retranslateUi();
 }
 

@@ -9,6 +9,7 @@ QT_END_NAMESPACE
 
 namespace mocapcut {
 
+class ChartOverview;
 class SignalChart;
 
 /** The chart dock's contents: a slim tool row (fit, curves, snapping, legend) above the chart. */
@@ -18,6 +19,8 @@ public:
     explicit SignalChartPanel(QWidget *parent = nullptr);
     SignalChart *chart() const { return mChart; }
     QToolBar *toolBar() const { return mToolBar; }
+    /** The overview strip under the chart (visible while the chart is zoomed in). */
+    ChartOverview *overview() const { return mOverview; }
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -27,6 +30,7 @@ private:
     SignalChart *mChart;
     QToolBar *mToolBar;
     QLabel *mLegend;
+    ChartOverview *mOverview = nullptr;
 };
 
 } // namespace mocapcut

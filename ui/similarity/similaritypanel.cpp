@@ -53,6 +53,13 @@ SimilarityPanel::SimilarityPanel(QWidget *parent)
     mResults->setRootIsDecorated(false);
     mResults->setUniformRowHeights(true);
     mResults->header()->setStretchLastSection(true);
+    // Distance, take and frames are short and must be read whole; the clip column takes the rest.
+    for (int c = 0; c < 3; ++c)
+        mResults->header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    // A few rows stay visible even when the dock shares its column with others.
+    mResults->setMinimumHeight(mResults->fontMetrics().height() * 4);
+    mProgress->setObjectName(QStringLiteral("similarityProgress"));
+    mProgress->setWordWrap(true);
 
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(mQueryLabel);
@@ -117,6 +124,8 @@ void SimilarityPanel::setQuery(int takeIndex, int first, int last)
     mQueryTake = takeIndex;
     mQueryFirst = first;
     mQueryLast = last;
+    mStale = !mMatches.empty() && !mShowingSuggestions
+        && (takeIndex != mResultTake || first != mResultFirst || last != mResultLast);
     retranslateUi();
     updateButtons();
 }
@@ -142,6 +151,10 @@ void SimilarityPanel::findSimilar()
     const quint64 generation = ++mGeneration;
     mMatches.clear();
     mShowingSuggestions = false;
+    mStale = false;
+    mResultTake = mQueryTake;
+    mResultFirst = mQueryFirst;
+    mResultLast = mQueryLast;
     showMatches();
     SearchOptions options;
     options.topK = mTop->value();
@@ -168,7 +181,8 @@ void SimilarityPanel::findSimilar()
         return SimilaritySearch(*library).run(query, options, onTake, flag.get());
     }));
     mBusy = true;
-    mProgress->setText(tr("Searching %n take(s)…", nullptr, mLibrary->takeCount()));
+    const int takes = mLibrary->takeCount();
+    setProgress([takes] { return tr("Searching %n take(s)…", nullptr, takes); });
     emit busyChanged(true);
     updateButtons();
 }
@@ -187,7 +201,7 @@ void SimilarityPanel::addTakeMatches(quint64 generation, const std::vector<Simil
     std::sort(mMatches.begin(), mMatches.end());
     if (static_cast<int>(mMatches.size()) > mTop->value())
         mMatches.resize(static_cast<size_t>(mTop->value()));
-    mProgress->setText(tr("Searched %1 of %n take(s)…", nullptr, total).arg(done));
+    setProgress([done, total] { return tr("Searched %1 of %n take(s)…", nullptr, total).arg(done); });
     showMatches();
 }
 
@@ -198,8 +212,10 @@ void SimilarityPanel::onSearchFinished()
     if (!cancelled)
         mMatches = mSearchWatcher.result();
     showMatches();
-    mProgress->setText(cancelled ? tr("Search cancelled; %n match(es) so far.", nullptr, static_cast<int>(mMatches.size()))
-                                 : tr("%n match(es).", nullptr, static_cast<int>(mMatches.size())));
+    const int found = static_cast<int>(mMatches.size());
+    setProgress([cancelled, found] {
+        return cancelled ? tr("Search cancelled; %n match(es) so far.", nullptr, found) : tr("%n match(es).", nullptr, found);
+    });
     emit busyChanged(false);
     updateButtons();
 }
@@ -264,7 +280,7 @@ void SimilarityPanel::suggestLabels()
     const auto flag = mCancelFlag;
     mSuggestWatcher.setFuture(QtConcurrent::run([library, flag] { return LabelSuggester(*library).suggest({}, flag.get()); }));
     mBusy = true;
-    mProgress->setText(tr("Comparing unlabelled clips with labelled ones…"));
+    setProgress([] { return tr("Comparing unlabelled clips with labelled ones…"); });
     emit busyChanged(true);
     updateButtons();
 }
@@ -275,8 +291,12 @@ void SimilarityPanel::onSuggestFinished()
     mSuggestions = mSuggestWatcher.result();
     mShowingSuggestions = true;
     showSuggestions();
-    mProgress->setText(mCancelFlag && mCancelFlag->load() ? tr("Suggestions cancelled.")
-                                                          : tr("%n suggestion(s); check the ones to accept.", nullptr, static_cast<int>(mSuggestions.size())));
+    mStale = false;
+    const bool cancelled = mCancelFlag && mCancelFlag->load();
+    const int suggested = static_cast<int>(mSuggestions.size());
+    setProgress([cancelled, suggested] {
+        return cancelled ? tr("Suggestions cancelled.") : tr("%n suggestion(s); check the ones to accept.", nullptr, suggested);
+    });
     emit busyChanged(false);
     updateButtons();
 }
@@ -313,7 +333,33 @@ void SimilarityPanel::acceptSuggestions()
     emit message(tr("Accepted %n suggested label(s).", nullptr, r.clipsLabelled));
     mSuggestions.clear();
     mShowingSuggestions = false;
+    setProgress({});
     showMatches();
+}
+
+void SimilarityPanel::setProgress(std::function<QString()> text)
+{
+    mProgressText = std::move(text);
+    updateStaleNote();
+}
+
+void SimilarityPanel::updateStaleNote()
+{
+    QString text = mProgressText ? mProgressText() : QString();
+    if (mStale) {
+        const MotionDocument *doc = mProject ? mProject->take(mResultTake) : nullptr;
+        const QString note = tr("These matches are for %1, frames %2–%3; press Find similar to search for the new selection.")
+                                 .arg(doc ? doc->name() : QString())
+                                 .arg(mResultFirst)
+                                 .arg(mResultLast);
+        text = text.isEmpty() ? note : tr("%1 %2").arg(text, note);
+    }
+    mProgress->setText(text);
+    // Stale rows are drawn in the disabled colour, but stay clickable.
+    const QColor colour = palette().color(mStale ? QPalette::Disabled : QPalette::Active, QPalette::Text);
+    for (int r = 0; r < mResults->topLevelItemCount(); ++r)
+        for (int c = 0; c < mResults->columnCount(); ++c)
+            mResults->topLevelItem(r)->setForeground(c, colour);
 }
 
 void SimilarityPanel::updateButtons()
@@ -358,6 +404,7 @@ void SimilarityPanel::retranslateUi()
         showSuggestions();
     else
         showMatches();
+    updateStaleNote();
 }
 
 } // namespace mocapcut

@@ -8,6 +8,7 @@
 #include <QWidget>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -47,6 +48,8 @@ public:
     bool isSearching() const;
     /** Matches listed now, best first. */
     const std::vector<SimilarityMatch> &matches() const { return mMatches; }
+    /** The listed matches are for another query than the current one (it changed after the search). */
+    bool resultsStale() const { return mStale; }
     /** Suggestions listed now. */
     const std::vector<LabelSuggestion> &suggestions() const { return mSuggestions; }
 
@@ -82,11 +85,19 @@ private:
     void onSuggestFinished();
     void onItemActivated(QTreeWidgetItem *item);
     std::shared_ptr<SimilarityLibrary> snapshot() const;
+    /** Sets the progress line; text is called again on a language change. */
+    void setProgress(std::function<QString()> text);
+    void updateStaleNote();
 
     QPointer<Project> mProject;
     int mQueryTake = -1;
     int mQueryFirst = 0;
     int mQueryLast = -1;
+    int mResultTake = -1;  ///< the query the listed matches answer
+    int mResultFirst = 0;
+    int mResultLast = -1;
+    bool mStale = false;
+    std::function<QString()> mProgressText;
 
     QLabel *mQueryLabel;
     QLabel *mTopLabel;

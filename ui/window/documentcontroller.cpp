@@ -1,6 +1,7 @@
 #include "documentcontroller.h"
 
 #include "backgroundtask.h"
+#include "exportfolderdialog.h"
 #include "exportformatdialog.h"
 #include "document/autosavemanager.h"
 #include "document/project.h"
@@ -481,11 +482,58 @@ QString DocumentController::proposedSavePath() const
 QString DocumentController::askExportFolder()
 {
     QSettings settings;
-    const QString dir = QFileDialog::getExistingDirectory(mDialogParent, tr("Export Clips To"),
-                                                          settings.value(QStringLiteral("lastExportDir")).toString());
+    ExportFolderDialog dialog(mDialogParent, tr("Export Clips To"), settings.value(QStringLiteral("lastExportDir")).toString());
+    if (dialog.exec() != QDialog::Accepted)
+        return QString();
+    const QString dir = dialog.folder();
     if (!dir.isEmpty())
         settings.setValue(QStringLiteral("lastExportDir"), dir);
     return dir;
+}
+
+bool DocumentController::confirmOverwrite(const QString &folder, const QStringList &files)
+{
+    if (mOverwriteQuestion)
+        return mOverwriteQuestion(folder, files);
+    if (!mInteractive)
+        return false;
+    constexpr int kShown = 8;
+    QStringList shown = files.mid(0, kShown);
+    if (files.size() > kShown)
+        shown << tr("\u2026 and %n more", nullptr, int(files.size() - kShown));
+    QMessageBox box(QMessageBox::Question, tr("Replace Files?"),
+                    tr("The folder %1 already holds %n file(s) this export would write. Replace them?", nullptr, int(files.size()))
+                        .arg(QDir::toNativeSeparators(folder)),
+                    QMessageBox::NoButton, mDialogParent);
+    box.setInformativeText(shown.join(QLatin1Char('\n')));
+    QPushButton *replace = box.addButton(tr("&Replace"), QMessageBox::DestructiveRole);
+    box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(QMessageBox::Cancel);
+    box.exec();
+    return box.clickedButton() == replace;
+}
+
+bool DocumentController::runExport(const QString &outDir, ExportOptions options,
+                                   const std::function<ExportResult(const ExportOptions &)> &job, ExportResult &result)
+{
+    for (;;) {
+        BackgroundTask::run(mDialogParent, tr("Exporting clips\u2026"), [&](const ProgressCallback &) {
+            result = job(options);
+            return result.ok();
+        });
+        if (result.conflicts.isEmpty() || options.overwrite)
+            break;
+        if (!confirmOverwrite(outDir, result.conflicts)) {
+            emit statusMessage(tr("Nothing exported: the folder already holds those files"));
+            return false;
+        }
+        options.overwrite = true;
+    }
+    if (!result.ok()) {
+        showError(tr("Export Failed"), result.error);
+        return false;
+    }
+    return true;
 }
 
 bool DocumentController::exportClipsDialog()
@@ -497,6 +545,17 @@ bool DocumentController::exportClipsDialog()
         return false;
     const QString dir = askExportFolder();
     return !dir.isEmpty() && exportClips(dir);
+}
+
+bool DocumentController::exportProjectDialog()
+{
+    if (mProject->takeCount() == 0)
+        return false;
+    ExportFormatDialog format(true, mDialogParent);
+    if (format.exec() != QDialog::Accepted)
+        return false;
+    const QString dir = askExportFolder();
+    return !dir.isEmpty() && exportProject(dir);
 }
 
 bool DocumentController::exportClipDialog(int clipIndex)
@@ -520,16 +579,25 @@ bool DocumentController::exportClips(const QString &outDir)
     }
     ExportResult result;
     const MotionDocument *doc = mCurrent;
-    const ExportOptions options = Preferences::instance().exportOptions();
-    BackgroundTask::run(mDialogParent, tr("Exporting clips\u2026"), [&](const ProgressCallback &) {
-        result = exportDocument(*doc, outDir, options);
-        return result.ok();
-    });
-    if (!result.ok()) {
-        showError(tr("Export Failed"), result.error);
+    if (!runExport(outDir, Preferences::instance().exportOptions(),
+                   [&](const ExportOptions &options) { return exportDocument(*doc, outDir, options); }, result))
         return false;
-    }
     emit statusMessage(tr("Exported %n clip(s) to %1", nullptr, int(result.clips.size()))
+                           .arg(QDir::toNativeSeparators(outDir)));
+    return true;
+}
+
+bool DocumentController::exportProject(const QString &outDir)
+{
+    if (mProject->takeCount() == 0)
+        return false;
+    ExportResult result;
+    const Project *project = mProject;
+    if (!runExport(outDir, Preferences::instance().exportOptions(),
+                   [&](const ExportOptions &options) { return mocapcut::exportProject(*project, outDir, options); }, result))
+        return false;
+    emit statusMessage(tr("Exported %n clip(s) of %1 take(s) to %2", nullptr, int(result.clips.size()))
+                           .arg(mProject->takeCount())
                            .arg(QDir::toNativeSeparators(outDir)));
     return true;
 }
@@ -539,14 +607,14 @@ bool DocumentController::exportClip(int clipIndex, const QString &outDir)
     if (!mCurrent || mCurrent->motion().frameCount() == 0 || clipIndex < 0 || clipIndex >= mCurrent->clipCount())
         return false;
     const Clip clip = mCurrent->clip(clipIndex);
-    ExportOptions options = Preferences::instance().exportOptions();
-    options.oneFilePerTake = false;
-    const ExportResult result = ClipExporter::exportRange(mCurrent->take(), mCurrent->name(), clip.first, clip.last,
-                                                          clip.label, outDir, options);
-    if (!result.ok()) {
-        showError(tr("Export Failed"), result.error);
+    const MotionDocument *doc = mCurrent;
+    ExportResult result;
+    ExportOptions single = Preferences::instance().exportOptions();
+    single.oneFilePerTake = false; // one clip: its own file
+    if (!runExport(outDir, single, [&](const ExportOptions &options) {
+            return ClipExporter::exportRange(doc->take(), doc->name(), clip.first, clip.last, clip.label, outDir, options);
+        }, result))
         return false;
-    }
     emit statusMessage(tr("Exported clip %1 to %2")
                            .arg(clipIndex + 1)
                            .arg(QDir::toNativeSeparators(outDir + QLatin1Char('/')

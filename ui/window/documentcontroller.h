@@ -3,6 +3,7 @@
 #include <QObject>
 #include <QPointer>
 #include <QStringList>
+#include <functional>
 #include <memory>
 
 QT_BEGIN_NAMESPACE
@@ -14,6 +15,8 @@ namespace mocapcut {
 
 class AutosaveManager;
 struct RecoveryInfo;
+struct ExportOptions;
+struct ExportResult;
 class MotionDocument;
 class Project;
 class ProjectLock;
@@ -51,6 +54,12 @@ public:
     /** Without interaction (tests): no dialogs, errors go to errorOccurred, questions answer Discard. */
     void setInteractive(bool on) { mInteractive = on; }
     bool isInteractive() const { return mInteractive; }
+    /**
+     * Asked before an export replaces files in its folder (folder, the file names); true replaces
+     * them. The default asks with a message box; without interaction the answer is no.
+     */
+    using OverwriteQuestion = std::function<bool(const QString &folder, const QStringList &files)>;
+    void setOverwriteQuestion(OverwriteQuestion question) { mOverwriteQuestion = std::move(question); }
 
     QStringList recentFiles() const;
     static QString projectFilter();
@@ -88,8 +97,11 @@ public slots:
     bool exportClipsDialog();
     /** Exports one clip of the current take (asks for a folder). */
     bool exportClipDialog(int clipIndex);
+    /** Exports every clip of every take of the project (asks for a folder). */
+    bool exportProjectDialog();
     bool exportClips(const QString &outDir);
     bool exportClip(int clipIndex, const QString &outDir);
+    bool exportProject(const QString &outDir);
     /** Applies the autosave interval from Preferences (0 minutes = off); follows its changes. */
     void applyAutosaveSettings();
     /** At start: offers recovery files left by a crashed session. */
@@ -121,6 +133,10 @@ private:
     /** Locks path for this process; asks (or uses mLockChoice) when another one has it. False: cancelled. */
     bool lockProject(const QString &path, bool &readOnly);
     void releaseLock();
+    bool confirmOverwrite(const QString &folder, const QStringList &files);
+    /** Runs job on a worker thread; asks before it replaces files and runs it again with overwrite on "Replace". */
+    bool runExport(const QString &outDir, ExportOptions options,
+                   const std::function<ExportResult(const ExportOptions &)> &job, ExportResult &result);
 
     QWidget *mDialogParent;
     Project *mProject;
@@ -130,6 +146,7 @@ private:
     std::unique_ptr<ProjectLock> mLock;
     bool mReadOnly = false;
     LockChoice mLockChoice = LockChoice::ReadOnly;
+    OverwriteQuestion mOverwriteQuestion;
 };
 
 } // namespace mocapcut

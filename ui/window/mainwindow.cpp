@@ -29,12 +29,14 @@
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoGroup>
 #include <QUndoView>
 #include <QVBoxLayout>
@@ -151,13 +153,15 @@ void MainWindow::createDocks()
     splitDockWidget(mTakesDock, mDetectionDock, Qt::Vertical);
     splitDockWidget(mClipsDock, mHistoryDock, Qt::Vertical);
     tabifyDockWidget(mDetectionDock, mGroundTruthDock);
-    tabifyDockWidget(mHistoryDock, mSimilarityDock);
+    // With the clips (the taller half of the right column), so its results have room.
+    tabifyDockWidget(mClipsDock, mSimilarityDock);
+    mClipsDock->raise();
     mHistoryDock->raise();
     mDetectionDock->raise();
     resizeDocks({mTakesDock, mClipsDock}, {300, 380}, Qt::Horizontal);
     resizeDocks({mChartDock}, {330}, Qt::Vertical);
     resizeDocks({mTakesDock, mDetectionDock}, {220, 300}, Qt::Vertical);
-    resizeDocks({mClipsDock, mHistoryDock}, {380, 160}, Qt::Vertical);
+    resizeDocks({mClipsDock, mHistoryDock}, {440, 110}, Qt::Vertical);
     // The main window needs a central widget for sensible resizing; the player dock
     // takes the top area, so the central one is an empty widget of size zero.
     auto *central = new QWidget(this);
@@ -186,7 +190,20 @@ void MainWindow::createToolBar()
     mToolBar->addAction(mActions->previousCut);
     mToolBar->addAction(mActions->nextCut);
     mToolBar->addSeparator();
-    mToolBar->addAction(mActions->exportClips);
+    // Export: a click exports the current take; the arrow offers the selected clip and all takes.
+    auto *exportButton = new QToolButton(mToolBar);
+    exportButton->setObjectName(QStringLiteral("exportToolButton"));
+    exportButton->setDefaultAction(mActions->exportClips);
+    exportButton->setPopupMode(QToolButton::MenuButtonPopup);
+    exportButton->setToolButtonStyle(mToolBar->toolButtonStyle());
+    connect(mToolBar, &QToolBar::toolButtonStyleChanged, exportButton, &QToolButton::setToolButtonStyle);
+    auto *exportMenu = new QMenu(exportButton);
+    exportMenu->setObjectName(QStringLiteral("exportMenu"));
+    exportMenu->addAction(mActions->exportClips);
+    exportMenu->addAction(mActions->exportSelectedClip);
+    exportMenu->addAction(mActions->exportAllTakes);
+    exportButton->setMenu(exportMenu);
+    mToolBar->addWidget(exportButton);
 }
 
 void MainWindow::createMenus()
@@ -204,6 +221,7 @@ void MainWindow::createMenus()
     mFileMenu->addSeparator();
     mFileMenu->addAction(mActions->exportClips);
     mFileMenu->addAction(mActions->exportSelectedClip);
+    mFileMenu->addAction(mActions->exportAllTakes);
     mFileMenu->addSeparator();
     mFileMenu->addAction(mActions->importGroundTruth);
     mFileMenu->addAction(mActions->clearGroundTruth);
@@ -248,8 +266,11 @@ void MainWindow::createMenus()
     mViewMenu->addSeparator();
     mViewMenu->addAction(mActions->frameSkeleton);
     mViewMenu->addSeparator();
-    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mGroundTruthDock, mHistoryDock})
-        mViewMenu->addAction(d->toggleViewAction());
+    mPanelsMenu = mViewMenu->addMenu(QString());
+    mPanelsMenu->setObjectName(QStringLiteral("panelsMenu"));
+    for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mGroundTruthDock, mHistoryDock,
+                           mSimilarityDock})
+        mPanelsMenu->addAction(d->toggleViewAction());
     mViewMenu->addAction(mActions->resetLayout);
     mViewMenu->addSeparator();
     mViewMenu->addMenu(new LanguageMenu(mViewMenu)); // retranslates itself
@@ -273,6 +294,9 @@ void MainWindow::createStatusBar()
     mStatusTime = new QLabel(this);
     mStatusClip = new QLabel(this);
     mStatusClip->setMinimumWidth(180);
+    mStatusCut = new QLabel(this);
+    mStatusCut->setObjectName(QStringLiteral("statusCut"));
+    statusBar()->addPermanentWidget(mStatusCut);
     statusBar()->addPermanentWidget(mStatusClip);
     statusBar()->addPermanentWidget(mStatusFrame);
     statusBar()->addPermanentWidget(mStatusTime);
@@ -289,6 +313,9 @@ void MainWindow::connectActions()
     connect(mActions->quit, &QAction::triggered, this, &QWidget::close);
     connect(mActions->exportClips, &QAction::triggered, this, [this] { exportClips(false); });
     connect(mActions->exportSelectedClip, &QAction::triggered, this, [this] { exportClips(true); });
+    connect(mActions->exportAllTakes, &QAction::triggered, dc, &DocumentController::exportProjectDialog);
+    connect(dc->project(), &Project::takeAdded, this, &MainWindow::updateActions);
+    connect(dc->project(), &Project::takeRemoved, this, &MainWindow::updateActions);
     connect(mActions->insertCut, &QAction::triggered, chart(), &SignalChart::insertCutAtPlayhead);
     connect(mActions->markCut, &QAction::triggered, this, &MainWindow::markCutWhileWatching);
     connect(mActions->deleteCut, &QAction::triggered, chart(), &SignalChart::removeSelectedCut);
@@ -340,6 +367,7 @@ void MainWindow::connectActions()
     connect(mPlayback, &PlaybackController::frameChanged, this, &MainWindow::onFrameChanged);
     connect(chart(), &SignalChart::playheadScrubbed, mPlayback, &PlaybackController::setFrame);
     connect(chart(), &SignalChart::clipSelected, this, [this](int i) { selectClip(i, false); });
+    connect(chart(), &SignalChart::selectedCutChanged, this, &MainWindow::updateCutStatus);
     // A frame range selected on the chart is a similarity query just as a selected clip is.
     connect(chart(), &SignalChart::rangeSelected, this, [this](int first, int last) {
         if (mDocument)
@@ -371,6 +399,7 @@ void MainWindow::retranslateUi()
     mEditMenu->setTitle(tr("&Edit"));
     mTakeMenu->setTitle(tr("&Take"));
     mViewMenu->setTitle(tr("&View"));
+    mPanelsMenu->setTitle(tr("P&anels"));
     mPlaybackMenu->setTitle(tr("&Playback"));
     mHelpMenu->setTitle(tr("&Help"));
     mToolBar->setWindowTitle(tr("Main Toolbar"));
@@ -473,6 +502,7 @@ void MainWindow::updateActions()
                        mActions->nextCut, mActions->exportClips, mActions->exportSelectedClip})
         a->setEnabled(hasDoc);
     mActions->importGroundTruth->setEnabled(hasDoc);
+    mActions->exportAllTakes->setEnabled(mDocuments->project()->takeCount() > 0);
     mActions->boneMapping->setEnabled(mDocument && mDocument->motion().frameCount() > 0);
     mActions->locateSource->setEnabled(mDocument && mDocument->sourceState() != SourceState::Ok);
     mActions->clearGroundTruth->setEnabled(mGroundTruth->currentTruth() != nullptr);
@@ -563,8 +593,24 @@ void MainWindow::onFrameChanged(int frame)
     updateStatus();
 }
 
+void MainWindow::updateCutStatus()
+{
+    if (!mStatusCut)
+        return;
+    const int frame = mDocument ? chart()->selectedCutFrame() : -1;
+    const int index = frame >= 0 ? mDocument->indexOfCut(frame) : -1;
+    if (index < 0) {
+        mStatusCut->clear();
+        return;
+    }
+    const bool confirmed = mDocument->cut(index).isConfirmed();
+    mStatusCut->setText(confirmed ? tr("Selected: cut %1 of %2 at frame %3 (confirmed)").arg(index + 1).arg(mDocument->cutCount()).arg(frame)
+                                  : tr("Selected: cut %1 of %2 at frame %3 (candidate)").arg(index + 1).arg(mDocument->cutCount()).arg(frame));
+}
+
 void MainWindow::updateStatus()
 {
+    updateCutStatus();
     if (!mStatusFrame)
         return;
     if (!mDocument || mDocument->frameCount() == 0) {

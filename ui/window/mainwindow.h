@@ -73,6 +73,8 @@ private:
     void rebuildRecentMenu();
     void updateTitle();
     void updateStatus();
+    /** The status bar names the cut selected on the chart. */
+    void updateCutStatus();
     void updateActions();
     void onCurrentDocumentChanged(MotionDocument *doc);
     void onFrameChanged(int frame);
@@ -118,12 +120,14 @@ private:
     QMenu *mEditMenu = nullptr;
     QMenu *mTakeMenu = nullptr;
     QMenu *mViewMenu = nullptr;
+    QMenu *mPanelsMenu = nullptr;  ///< View ▸ Panels: show or hide each dock
     QMenu *mPlaybackMenu = nullptr;
     QMenu *mHelpMenu = nullptr;
     QToolBar *mToolBar = nullptr;
     QLabel *mStatusFrame = nullptr;
     QLabel *mStatusTime = nullptr;
     QLabel *mStatusClip = nullptr;
+    QLabel *mStatusCut = nullptr;
     QList<QMetaObject::Connection> mDocConnections;
 };
 

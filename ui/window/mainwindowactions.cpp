@@ -40,6 +40,7 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     saveAs = make("actionSaveAs", nullptr, QKeySequence::keyBindings(QKeySequence::SaveAs));
     exportClips = make("actionExportClips", "export", {QKeySequence(Qt::CTRL | Qt::Key_E)});
     exportSelectedClip = make("actionExportSelectedClip", nullptr, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E)});
+    exportAllTakes = make("actionExportAllTakes", nullptr, {QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E)});
     importGroundTruth = make("actionImportGroundTruth", nullptr, {});
     clearGroundTruth = make("actionClearGroundTruth", nullptr, {});
     showGroundTruth = make("actionShowGroundTruth", nullptr, {});
@@ -102,6 +103,9 @@ void MainWindowActions::retranslate()
     exportClips->setText(tr("&Export Clips\u2026"));
     exportClips->setToolTip(tr("Write every clip that is not excluded as BVH or glTF files"));
     exportSelectedClip->setText(tr("Export Se&lected Clip\u2026"));
+    exportSelectedClip->setToolTip(tr("Write the selected clip (or the one under the playhead) as a BVH file"));
+    exportAllTakes->setText(tr("Export &All Takes\u2026"));
+    exportAllTakes->setToolTip(tr("Write every clip of every take in the project that is not excluded, with one manifest"));
     importGroundTruth->setText(tr("Import &Ground Truth\u2026"));
     importGroundTruth->setToolTip(tr("Read the true cuts of the current take from a JSON file and score the cuts against them"));
     clearGroundTruth->setText(tr("Forget Ground &Truth"));

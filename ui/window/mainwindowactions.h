@@ -27,6 +27,7 @@ public:
     QAction *saveAs = nullptr;
     QAction *exportClips = nullptr;
     QAction *exportSelectedClip = nullptr;
+    QAction *exportAllTakes = nullptr;  ///< every take of the project into one folder
     QAction *importGroundTruth = nullptr;
     QAction *clearGroundTruth = nullptr;
     QAction *showGroundTruth = nullptr; ///< checkable: the chart's true-cut row
