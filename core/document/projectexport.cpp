@@ -2,7 +2,11 @@
 
 #include "project.h"
 
+#include "io/takereader.h"
+
 #include <QCoreApplication>
+
+#include <deque>
 
 namespace mocapcut {
 
@@ -13,22 +17,51 @@ ExportResult missingSource(const MotionDocument &doc)
     r.error = QCoreApplication::translate("ClipExporter", "The source of %1 is missing: %2").arg(doc.name(), doc.source().stateMessage);
     return r;
 }
+
+/**
+ * The take of doc with its motion: its own, or (a take opened from the feature cache and not
+ * shown) read from its source into storage. False with out.error.
+ */
+bool takeWithMotion(const MotionDocument &doc, std::deque<Take> &storage, const Take *&take, ExportResult &out)
+{
+    take = &doc.take();
+    if (doc.isMotionLoaded())
+        return true;
+    storage.emplace_back();
+    LoadError e;
+    if (!readTake(doc.source().absolutePath, storage.back(), e)) {
+        out.error = e.toString();
+        return false;
+    }
+    take = &storage.back();
+    return true;
 }
+} // namespace
 
 ExportResult exportDocument(const MotionDocument &doc, const QString &outDir, const ExportOptions &options)
 {
     if (doc.sourceState() == SourceState::Missing)
         return missingSource(doc);
-    return ClipExporter::exportTake(doc.take(), doc.name(), doc.cutList(), outDir, options);
+    std::deque<Take> storage;
+    const Take *take = nullptr;
+    ExportResult failed;
+    if (!takeWithMotion(doc, storage, take, failed))
+        return failed;
+    return ClipExporter::exportTake(*take, doc.name(), doc.cutList(), outDir, options);
 }
 
 ExportResult exportProject(const Project &project, const QString &outDir, const ExportOptions &options)
 {
     std::vector<ExportSource> sources;
+    std::deque<Take> storage; // stable addresses for the ExportSources
     for (const MotionDocument *doc : project.takes()) {
         if (doc->sourceState() == SourceState::Missing)
             return missingSource(*doc);
-        sources.push_back(ExportSource{&doc->take(), doc->name(), &doc->cutList()});
+        const Take *take = nullptr;
+        ExportResult failed;
+        if (!takeWithMotion(*doc, storage, take, failed))
+            return failed;
+        sources.push_back(ExportSource{take, doc->name(), &doc->cutList()});
     }
     return ClipExporter::exportTakes(sources, outDir, options);
 }

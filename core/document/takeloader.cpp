@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QSettings>
+#include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace mocapcut {
@@ -84,6 +85,10 @@ void TakeLoader::adoptCache(CachedProject cache)
 
 void TakeLoader::finishAnalysis()
 {
+    if (mHolds > 0) {
+        QTimer::singleShot(100, this, &TakeLoader::finishAnalysis);
+        return;
+    }
     // Nothing to apply after clear() (the project was replaced) or a cancelled run.
     if (mAnalysed.isEmpty() || mAnalysis.future().resultCount() == 0)
         return;
@@ -126,12 +131,7 @@ void TakeLoader::show(MotionDocument *doc)
     auto *watcher = new QFutureWatcher<Loaded>(this);
     mLoading.insert(doc, watcher);
     QPointer<MotionDocument> guard(doc);
-    connect(watcher, &QFutureWatcher<Loaded>::finished, this, [this, guard, watcher] {
-        mLoading.remove(guard.data());
-        if (guard)
-            finishLoad(guard, watcher);
-        watcher->deleteLater();
-    });
+    connect(watcher, &QFutureWatcher<Loaded>::finished, this, [this, guard, watcher] { onLoadFinished(guard, watcher); });
     emit loadingStarted(doc);
     watcher->setFuture(QtConcurrent::run([recorded, source, cacheFile, dir, cancel]() {
         Loaded out;
@@ -163,6 +163,28 @@ void TakeLoader::show(MotionDocument *doc)
         }
         return out;
     }));
+}
+
+void TakeLoader::onLoadFinished(const QPointer<MotionDocument> &doc, QFutureWatcher<Loaded> *watcher)
+{
+    const QPointer<QFutureWatcher<Loaded>> alive(watcher);
+    if (mHolds > 0) {
+        // An export reads the takes right now: apply this read afterwards (unless clear() dropped it).
+        QTimer::singleShot(100, this, [this, doc, alive] {
+            if (alive)
+                onLoadFinished(doc, alive);
+        });
+        return;
+    }
+    for (auto it = mLoading.begin(); it != mLoading.end();) {
+        if (it.value() == watcher)
+            it = mLoading.erase(it);
+        else
+            ++it;
+    }
+    if (doc)
+        finishLoad(doc, watcher);
+    watcher->deleteLater();
 }
 
 void TakeLoader::finishLoad(MotionDocument *doc, QFutureWatcher<Loaded> *watcher)
@@ -222,7 +244,7 @@ qint64 TakeLoader::motionBytes() const
 
 void TakeLoader::waitForLoad(const MotionDocument *doc)
 {
-    while (QFutureWatcher<Loaded> *w = mLoading.value(doc)) {
+    while (mHolds == 0 && QFutureWatcher<Loaded> *w = mLoading.value(doc)) {
         w->waitForFinished();
         QCoreApplication::processEvents(); // deliver finished() so the result is applied
     }
@@ -230,7 +252,7 @@ void TakeLoader::waitForLoad(const MotionDocument *doc)
 
 void TakeLoader::waitForIdle()
 {
-    while (!mLoading.isEmpty() || mAnalysis.isRunning()) {
+    while (mHolds == 0 && !mLoading.isEmpty() || mAnalysis.isRunning()) {
         for (QFutureWatcher<Loaded> *w : std::as_const(mLoading))
             w->waitForFinished();
         mAnalysis.waitForFinished();

@@ -53,6 +53,20 @@ public:
     /** Blocks until every running read and the analysis finished (tests, benchmarks). */
     void waitForIdle();
 
+    /**
+     * While a Hold exists, finished reads and analyses wait to be applied, so that a worker
+     * (an export) may read the project's takes and cut lists without them changing.
+     */
+    class Hold {
+    public:
+        explicit Hold(TakeLoader *loader) : mLoader(loader) { ++mLoader->mHolds; }
+        ~Hold() { --mLoader->mHolds; }
+        Hold(const Hold &) = delete;
+        Hold &operator=(const Hold &) = delete;
+    private:
+        TakeLoader *mLoader;
+    };
+
     static int keptTakesSetting();
     static void setKeptTakesSetting(int takes);
     static int motionBudgetMbSetting();
@@ -75,6 +89,7 @@ private:
         QString cacheFile;  ///< written when the take had none
         LoadError error;
     };
+    void onLoadFinished(const QPointer<MotionDocument> &doc, QFutureWatcher<Loaded> *watcher);
     void finishLoad(MotionDocument *doc, QFutureWatcher<Loaded> *watcher);
     void finishAnalysis();
     void applyBudget(MotionDocument *keep);
@@ -89,6 +104,7 @@ private:
     std::shared_ptr<std::atomic<bool>> mCancel;
     QFutureWatcher<CachedProject> mAnalysis;
     QList<QPointer<MotionDocument>> mAnalysed; ///< the pending takes being analysed, in order
+    int mHolds = 0;
 };
 
 } // namespace mocapcut
