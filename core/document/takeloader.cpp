@@ -244,15 +244,16 @@ qint64 TakeLoader::motionBytes() const
 
 void TakeLoader::waitForLoad(const MotionDocument *doc)
 {
-    while (mHolds == 0 && QFutureWatcher<Loaded> *w = mLoading.value(doc)) {
-        w->waitForFinished();
+    // Held (an export runs): the read would not be applied, so do not wait for it.
+    while (mHolds == 0 && mLoading.contains(doc)) {
+        mLoading.value(doc)->waitForFinished();
         QCoreApplication::processEvents(); // deliver finished() so the result is applied
     }
 }
 
 void TakeLoader::waitForIdle()
 {
-    while (mHolds == 0 && !mLoading.isEmpty() || mAnalysis.isRunning()) {
+    while (mHolds == 0 && (!mLoading.isEmpty() || mAnalysis.isRunning())) {
         for (QFutureWatcher<Loaded> *w : std::as_const(mLoading))
             w->waitForFinished();
         mAnalysis.waitForFinished();

@@ -5,6 +5,7 @@
 
 #include "document/curatedlibrary.h"
 #include "document/project.h"
+#include "document/projectexport.h"
 #include "document/projectlibrary.h"
 #include "document/projectcache.h"
 #include "document/takeloader.h"
@@ -241,6 +242,29 @@ private slots:
         QCOMPARE(fromLazy[0].cuts, fromFull[0].cuts);
         QCOMPARE(LabelLibrary::build(fromLazy).vocabulary(), LabelLibrary::build(fromFull).vocabulary());
         QVERIFY(!lazy.take(0)->isMotionLoaded()); // none of it read the motion
+    }
+
+    void exportReadsTheTakesNotShown()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        Project project;
+        TakeLoader loader(&project);
+        open(path, project, loader);
+        loader.show(project.take(0));
+        loader.waitForIdle();
+        int clips = 0;
+        for (const MotionDocument *d : project.takes())
+            clips += d->clipCount();
+        const QString out = dir.filePath(QStringLiteral("clips"));
+        const ExportResult r = exportProject(project, out, ExportOptions());
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.clips.size(), clips);
+        // The exported frames are the takes' own: a clip of the last take has its frame count.
+        const MotionDocument *last = project.take(2);
+        QVERIFY(!last->isMotionLoaded()); // read for the export only
+        QCOMPARE(r.clips.last().frames, last->clip(last->clipCount() - 1).frameCount());
     }
 
     void replacingTheProjectCancelsTheAnalysis()
