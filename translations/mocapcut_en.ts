@@ -151,6 +151,13 @@
             <numerusform>%1: %n confirmed cuts and their clip labels from the ground truth</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 has %n animation(s); --animation %2 is not one of them</source>
+        <translation>
+            <numerusform>%1 has %n animation; --animation %2 is not one of them</numerusform>
+            <numerusform>%1 has %n animations; --animation %2 is not one of them</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -306,6 +313,13 @@
         <translation>
             <numerusform>Exported %n clip of %1 take(s) to %2</numerusform>
             <numerusform>Exported %n clips of %1 take(s) to %2</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 holds %n animation(s); each is a take of its own</source>
+        <translation>
+            <numerusform>%1 holds %n animation; each is a take of its own</numerusform>
+            <numerusform>%1 holds %n animations; each is a take of its own</numerusform>
         </translation>
     </message>
 </context>

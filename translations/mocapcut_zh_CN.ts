@@ -1512,6 +1512,20 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <source>%1 Nothing was written; pass --overwrite to replace them.</source>
         <translation>%1 未写入任何文件；如要替换，请加上 --overwrite。</translation>
     </message>
+    <message>
+        <source>Which animation of an FBX, glTF or Collada file is the take (0-based, default 0; `info` lists them).</source>
+        <translation>FBX、glTF 或 Collada 文件中的哪一个动画作为运动序列（从 0 开始，默认 0；`info` 会列出它们）。</translation>
+    </message>
+    <message>
+        <source>--animation must be an animation number (0, 1, ...), not &apos;%1&apos;</source>
+        <translation>--animation 必须是动画编号（0、1、……），而不是“%1”</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 has %n animation(s); --animation %2 is not one of them</source>
+        <translation>
+            <numerusform>%1 有 %n 个动画；--animation %2 不在其中</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -2005,6 +2019,10 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     <message>
         <source>cannot upgrade from format version %1: %2</source>
         <translation>无法从格式版本 %1 升级：%2</translation>
+    </message>
+    <message>
+        <source>negative animation index %1</source>
+        <translation>动画编号 %1 为负数</translation>
     </message>
 </context>
 <context>
@@ -2527,6 +2545,16 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>Exported %n clip(s) of %1 take(s) to %2</source>
         <translation>
             <numerusform>已将 %1 个运动序列的 %n 个运动片段导出到 %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 holds %n animation(s); each is a take of its own</source>
+        <translation>
+            <numerusform>%1 包含 %n 个动画；每个动画是一个单独的运动序列</numerusform>
         </translation>
     </message>
 </context>

@@ -12,13 +12,31 @@
 
 namespace mocapcut::cli {
 
-bool loadTake(const QString &path, Take &take)
+bool loadTake(const QString &path, Take &take, int animation)
 {
     LoadError error;
-    if (readTake(path, take, error))
+    if (readTake(path, take, error, {}, {}, nullptr, animation))
         return true;
     writeErr(error.toString() + QLatin1Char('\n'));
     return false;
+}
+
+void addAnimationOption(QCommandLineParser &parser)
+{
+    parser.addOption(QCommandLineOption(QStringLiteral("animation"),
+                                        QCoreApplication::translate("Cli", "Which animation of an FBX, glTF or Collada file is the take "
+                                                                           "(0-based, default 0; `info` lists them)."),
+                                        QStringLiteral("N"), QStringLiteral("0")));
+}
+
+int animationFromOptions(const QCommandLineParser &parser, int &animation)
+{
+    bool ok = false;
+    animation = parser.value(QStringLiteral("animation")).toInt(&ok);
+    if (!ok || animation < 0)
+        return usageError(QCoreApplication::translate("Cli", "--animation must be an animation number (0, 1, ...), not '%1'")
+                              .arg(parser.value(QStringLiteral("animation"))));
+    return ExitOk;
 }
 
 bool computeTakeFeatures(const QString &path, const Take &take, FeatureSignal &features,

@@ -11,8 +11,14 @@
 
 namespace mocapcut::cli {
 
-/** Reads a take; on failure prints LoadError::toString() on stderr and returns false. */
-bool loadTake(const QString &path, Take &take);
+/** Reads a take (animation: which of the file's animations); on failure prints LoadError::toString() on stderr and returns false. */
+bool loadTake(const QString &path, Take &take, int animation = 0);
+
+/** Adds --animation N (which animation of an FBX, glTF or Collada file is the take; 0-based). */
+void addAnimationOption(QCommandLineParser &parser);
+
+/** Reads --animation into animation (0 without it). Returns ExitOk, or prints a usage error and returns ExitUsage. */
+int animationFromOptions(const QCommandLineParser &parser, int &animation);
 
 /**
  * Bone map + features of a loaded take; on failure prints "file: message" on

@@ -183,6 +183,7 @@ struct DetectRequest {
     bool json = false;
     bool jsonLines = false;
     const LabelLibrary *library = nullptr;  ///< --method library: the curated takes
+    int animation = 0;                      ///< --animation: which animation of each file
 };
 
 JobOutput detectOne(const QString &path, const DetectRequest &request, int readerThreads)
@@ -199,7 +200,7 @@ JobOutput detectOne(const QString &path, const DetectRequest &request, int reade
     LoadError loadError;
     ReadLimits limits;
     limits.maxThreads = readerThreads;
-    if (!readTake(path, take, loadError, {}, limits)) {
+    if (!readTake(path, take, loadError, {}, limits, nullptr, request.animation)) {
         job.err = loadError.toString() + QLatin1Char('\n');
         return job;
     }
@@ -306,6 +307,7 @@ public:
                                      QStringLiteral("FILE..."));
         addDetectionOptions(parser, MethodChoice::OneOrLibrary);
         addBoneMapOption(parser);
+        addAnimationOption(parser);
         parser.addOption(QCommandLineOption(QStringLiteral("library"),
                                             QCoreApplication::translate("Cli", "With --method library: the project whose curated takes (confirmed cuts, labelled clips) the proposals learn from."),
                                             QStringLiteral("PROJECT")));
@@ -365,6 +367,8 @@ public:
         }
         DetectRequest request{params, detector, std::nullopt, json, jsonLines, library ? &*library : nullptr};
         if (const int code = boneMapFromOptions(parser, request.boneMap))
+            return code;
+        if (const int code = animationFromOptions(parser, request.animation))
             return code;
         return runBatch(files, jobs, progress, request);
     }

@@ -82,6 +82,7 @@ public:
                                                                                "(it lists every clip exported into the folder).")));
         addDetectionOptions(parser);
         addBoneMapOption(parser);
+        addAnimationOption(parser);
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
@@ -171,7 +172,10 @@ private:
         std::optional<BoneMapNames> boneMap;
         if (const int code = boneMapFromOptions(parser, boneMap))
             return code;
-        if (!loadNewTake(QFileInfo(input).absoluteFilePath(), data, error, detect, {}, params, boneMap)) {
+        int animation = 0;
+        if (const int code = animationFromOptions(parser, animation))
+            return code;
+        if (!loadNewTake(QFileInfo(input).absoluteFilePath(), data, error, detect, {}, params, boneMap, animation)) {
             writeErr(error.toString() + QLatin1Char('\n'));
             return ExitBadInput;
         }

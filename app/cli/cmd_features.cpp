@@ -28,6 +28,7 @@ public:
                                             QCoreApplication::translate("Cli", "Comma-separated values with a header line (the default and only format).")));
         addDetectionOptions(parser);
         addBoneMapOption(parser);
+        addAnimationOption(parser);
     }
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
@@ -36,9 +37,12 @@ public:
         DetectionParams params;
         if (const int code = detectionParamsFromOptions(parser, params))
             return code;
+        int animation = 0;
+        if (const int code = animationFromOptions(parser, animation))
+            return code;
         const QString path = context.files.first();
         Take take;
-        if (!loadTake(path, take))
+        if (!loadTake(path, take, animation))
             return ExitBadInput;
         FeatureSignal features;
         std::optional<BoneMapNames> boneMap;

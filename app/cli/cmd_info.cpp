@@ -3,6 +3,7 @@
 #include "clitake.h"
 
 #include "analysis/bonemap.h"
+#include "io/takereader.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
@@ -62,6 +63,7 @@ public:
     {
         parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A take: .bvh, .amc (the .asf is found beside it), .fbx, .gltf, .glb or .dae."));
         addBoneMapOption(parser);
+        addAnimationOption(parser);
     }
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
@@ -70,9 +72,22 @@ public:
         std::optional<BoneMapNames> boneMap;
         if (const int code = boneMapFromOptions(parser, boneMap))
             return code;
+        int animation = 0;
+        if (const int code = animationFromOptions(parser, animation))
+            return code;
         const QString path = context.files.first();
+        QStringList animations;
+        LoadError listError;
+        if (!takeAnimations(path, animations, listError)) {
+            writeErr(listError.toString() + QLatin1Char('\n'));
+            return ExitBadInput;
+        }
+        if (animation >= animations.size())
+            return usageError(QCoreApplication::translate("Cli", "%1 has %n animation(s); --animation %2 is not one of them", nullptr,
+                                                          int(animations.size()))
+                                  .arg(path).arg(animation));
         Take take;
-        if (!loadTake(path, take))
+        if (!loadTake(path, take, animation))
             return ExitBadInput;
 
         QJsonArray joints;
@@ -98,6 +113,13 @@ public:
         out[QStringLiteral("joints")] = joints;
         out[QStringLiteral("warnings")] = QJsonArray::fromStringList(take.warnings);
         out[QStringLiteral("boneMap")] = boneMapJson(take.skeleton, boneMap);
+        // Every animation of the file is a take of its own (in a project and with --animation).
+        QJsonArray animationList;
+        for (int a = 0; a < animations.size(); ++a)
+            animationList.append(QJsonObject{{QStringLiteral("index"), a}, {QStringLiteral("name"), animations[a]},
+                                             {QStringLiteral("take"), takeDisplayName(path, animations, a)}});
+        out[QStringLiteral("animation")] = animation;
+        out[QStringLiteral("animations")] = animationList;
         writeOut(QJsonDocument(out).toJson(QJsonDocument::Indented));
         return ExitOk;
     }

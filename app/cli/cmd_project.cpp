@@ -211,23 +211,30 @@ private:
         int code = ExitOk;
         for (const QString &t : takes) {
             const QString abs = QFileInfo(t).absoluteFilePath();
-            if (project.indexOfSource(abs) >= 0) {
-                writeErr(QCoreApplication::translate("Cli", "%1: already in the project, skipped").arg(t) + QLatin1Char('\n'));
-                continue;
-            }
-            TakeData data;
+            // One take per animation of the file; the ones already in the project are skipped.
+            bool skipped = false;
+            const auto wanted = [&](int animation) {
+                const bool isNew = project.indexOfSource(abs, animation) < 0;
+                skipped = skipped || !isNew;
+                return isNew;
+            };
+            std::vector<TakeData> added;
             LoadError error;
-            if (!loadNewTake(abs, data, error, !parser.isSet(QStringLiteral("no-detect")), {}, params)) {
+            if (!loadNewTakes(abs, added, error, !parser.isSet(QStringLiteral("no-detect")), {}, params, std::nullopt, wanted)) {
                 writeErr(error.toString() + QLatin1Char('\n'));
                 code = ExitBadInput;
                 continue;
             }
-            if (!data.features)
-                writeErr(QCoreApplication::translate("Cli", "warning: %1: %2").arg(t, data.featureMessage) + QLatin1Char('\n'));
-            writeOut(QCoreApplication::translate("Cli", "%1: %2 frames, %n cut(s)", nullptr, data.cuts.cutCount())
-                         .arg(data.name).arg(data.cuts.frameCount())
-                     + QLatin1Char('\n'));
-            project.addTake(std::move(data));
+            if (skipped)
+                writeErr(QCoreApplication::translate("Cli", "%1: already in the project, skipped").arg(t) + QLatin1Char('\n'));
+            for (TakeData &data : added) {
+                if (!data.features)
+                    writeErr(QCoreApplication::translate("Cli", "warning: %1: %2").arg(data.name, data.featureMessage) + QLatin1Char('\n'));
+                writeOut(QCoreApplication::translate("Cli", "%1: %2 frames, %n cut(s)", nullptr, data.cuts.cutCount())
+                             .arg(data.name).arg(data.cuts.frameCount())
+                         + QLatin1Char('\n'));
+                project.addTake(std::move(data));
+            }
         }
         if (project.isModified() && !save(project, path))
             return ExitBadInput;

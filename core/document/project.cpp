@@ -34,10 +34,10 @@ int Project::indexOf(const MotionDocument *doc) const
     return -1;
 }
 
-int Project::indexOfSource(const QString &absolutePath) const
+int Project::indexOfSource(const QString &absolutePath, int animation) const
 {
     for (int i = 0; i < mTakes.size(); ++i)
-        if (mTakes[i]->source().absolutePath == absolutePath)
+        if (mTakes[i]->source().absolutePath == absolutePath && mTakes[i]->source().animation == animation)
             return i;
     return -1;
 }

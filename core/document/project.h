@@ -40,8 +40,8 @@ public:
     MotionDocument *take(int index) const { return mTakes.value(index); }
     const QList<MotionDocument *> &takes() const { return mTakes; }
     int indexOf(const MotionDocument *doc) const;
-    /** Index of the take whose source absolute path is path, or -1. */
-    int indexOfSource(const QString &absolutePath) const;
+    /** The take read from animation of the file at absolutePath, or -1. */
+    int indexOfSource(const QString &absolutePath, int animation = 0) const;
 
     /** Adds a take (the project takes ownership) at the end; returns its index. */
     int addTake(MotionDocument *doc);

@@ -57,7 +57,7 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
         readProgress = [&](qint64 done, qint64 total) { return progress(total > 0 ? done * 900 / total : 0, 1000); };
     // The reader hashes the bytes it parses on a second thread, overlapped with the parse.
     QByteArray sha;
-    if (!readTake(path, take, error, readProgress, {}, &sha))
+    if (!readTake(path, take, error, readProgress, {}, &sha, recorded.source.animation))
         return false;
     QString hashError;
     if (sha.isEmpty())
@@ -86,6 +86,7 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
         changes << QCoreApplication::translate("ProjectLoader", "%n cut(s) beyond its last frame were dropped", nullptr, dropped);
     d.source.absolutePath = QFileInfo(path).absoluteFilePath();
     d.source.relativePath = recorded.source.relativePath;
+    d.source.animation = recorded.source.animation;
     d.source.sha256 = sha;
     d.source.frameCount = frames;
     if (!changes.isEmpty()) {
@@ -112,15 +113,40 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
 }
 
 bool loadNewTake(const QString &path, TakeData &out, LoadError &error, bool detect, const ProgressCallback &progress,
-                 const DetectionParams &params, const std::optional<BoneMapNames> &boneMapOverride)
+                 const DetectionParams &params, const std::optional<BoneMapNames> &boneMapOverride, int animation)
 {
     TakeData recorded;
     recorded.params = params;
     recorded.boneMapOverride = boneMapOverride;
+    recorded.source.animation = animation;
     if (!loadSource(path, recorded, out, error, progress))
         return false;
     if (detect && out.detection)
         out.cuts = out.cuts.withCandidates(out.detection->candidates);
+    return true;
+}
+
+bool loadNewTakes(const QString &path, std::vector<TakeData> &out, LoadError &error, bool detect,
+                  const ProgressCallback &progress, const DetectionParams &params,
+                  const std::optional<BoneMapNames> &boneMapOverride, const std::function<bool(int)> &wanted)
+{
+    out.clear();
+    QStringList names;
+    if (!takeAnimations(path, names, error))
+        return false;
+    const qint64 total = qint64(names.size()) * 1000;
+    for (int a = 0; a < names.size(); ++a) {
+        if (wanted && !wanted(a))
+            continue;
+        ProgressCallback animationProgress;
+        if (progress)
+            animationProgress = [&, a](qint64 done, qint64 all) { return progress(a * 1000 + (all > 0 ? done * 1000 / all : 0), total); };
+        TakeData data;
+        if (!loadNewTake(path, data, error, detect, animationProgress, params, boneMapOverride, a))
+            return false;
+        data.name = takeDisplayName(path, names, a);
+        out.push_back(std::move(data));
+    }
     return true;
 }
 

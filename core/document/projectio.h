@@ -8,6 +8,7 @@
 #include <QByteArray>
 #include <QString>
 #include <QStringList>
+#include <functional>
 #include <vector>
 
 namespace mocapcut {
@@ -47,7 +48,17 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
  */
 bool loadNewTake(const QString &path, TakeData &out, LoadError &error, bool detect = true,
                  const ProgressCallback &progress = {}, const DetectionParams &params = {},
-                 const std::optional<BoneMapNames> &boneMapOverride = std::nullopt);
+                 const std::optional<BoneMapNames> &boneMapOverride = std::nullopt, int animation = 0);
+
+/**
+ * Every take of path, one per animation (FBX, glTF and Collada files may hold several; BVH and
+ * ASF/AMC one), as loadNewTake gives them, named "file – animation" when there are several.
+ * wanted (when set) says which animation indices to load. False at the first one that fails.
+ */
+bool loadNewTakes(const QString &path, std::vector<TakeData> &out, LoadError &error, bool detect = true,
+                  const ProgressCallback &progress = {}, const DetectionParams &params = {},
+                  const std::optional<BoneMapNames> &boneMapOverride = std::nullopt,
+                  const std::function<bool(int)> &wanted = {});
 
 /** A project file with every take loaded (or marked missing). */
 struct LoadedProject {

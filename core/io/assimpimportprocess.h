@@ -32,7 +32,11 @@ public:
                          const AssimpReadOptions &options = {}, const ProgressCallback &progress = {},
                          const ReadLimits &limits = {}, int timeoutMs = 0);
 
-    /** The helper's main: arguments FILE [--animation N] [--lang CODE]; returns the exit code. */
+    /** The names of path's animations, read by helper (as AssimpReader::animationNames). */
+    static bool animationNames(const QString &helper, const QString &path, QStringList &names, LoadError &error,
+                               const ReadLimits &limits = {});
+
+    /** The helper's main: arguments FILE [--animation N | --list-animations] [--lang CODE]; returns the exit code. */
     static int runHelper(const QStringList &arguments);
 };
 

@@ -174,6 +174,13 @@ public:
             || !getInt(src, "frameCount", srcWhere, take.source.frameCount))
             return false;
         take.source.sha256 = sha.toLatin1();
+        if (src.contains(QLatin1String("animation"))) {
+            if (!getInt(src, "animation", srcWhere, take.source.animation))
+                return false;
+            if (take.source.animation < 0)
+                return fail(srcWhere + QStringLiteral(".animation"),
+                            QCoreApplication::translate("ProjectReader", "negative animation index %1").arg(take.source.animation));
+        }
         if (take.source.frameCount < 0)
             return fail(srcWhere + QStringLiteral(".frameCount"),
                         QCoreApplication::translate("ProjectReader", "negative frame count %1").arg(take.source.frameCount));

@@ -44,6 +44,8 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
     src.insert(QStringLiteral("absolute"), abs);
     src.insert(QStringLiteral("sha256"), QString::fromLatin1(d.source.sha256));
     src.insert(QStringLiteral("frameCount"), d.cuts.frameCount());
+    if (d.source.animation > 0)
+        src.insert(QStringLiteral("animation"), d.source.animation);
     take.insert(QStringLiteral("source"), src);
     if (d.boneMapOverride) {
         take.insert(QStringLiteral("boneMap"), boneMapToJson(*d.boneMapOverride));

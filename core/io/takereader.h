@@ -5,6 +5,7 @@
 
 #include <QByteArray>
 #include <QString>
+#include <QStringList>
 
 namespace mocapcut {
 
@@ -54,11 +55,22 @@ public:
 
 /**
  * Picks the reader from the file extension (.bvh, .amc; .fbx, .gltf, .glb, .dae through
- * AssimpReader, first animation). With sha256Hex, also the hex
- * SHA-256 of the file (of the .amc for ASF/AMC), as sha256OfFile() would give it.
+ * AssimpReader, in its helper process when one is set). animation picks one of the file's
+ * animations (see takeAnimations; BVH and ASF/AMC have only animation 0). With sha256Hex, also
+ * the hex SHA-256 of the file (of the .amc for ASF/AMC), as sha256OfFile() would give it.
  */
 bool readTake(const QString &path, Take &out, LoadError &error,
               const ProgressCallback &progress = {}, const ReadLimits &limits = {},
-              QByteArray *sha256Hex = nullptr);
+              QByteArray *sha256Hex = nullptr, int animation = 0);
+
+/**
+ * The names of the animations in path, one take each, in file order: one (empty) name for BVH
+ * and ASF/AMC; for FBX, glTF and Collada the names the file gives them (possibly empty or
+ * repeated). False with error filled when the file cannot be read or holds no animation.
+ */
+bool takeAnimations(const QString &path, QStringList &names, LoadError &error, const ReadLimits &limits = {});
+
+/** The display name of animation index of a file with names (all of them): the file's base name, plus the animation's name when there are several. */
+QString takeDisplayName(const QString &path, const QStringList &names, int index);
 
 } // namespace mocapcut

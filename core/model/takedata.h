@@ -28,13 +28,15 @@ struct SourceInfo {
     QString relativePath;   ///< relative to the project file (as saved); may be empty
     QByteArray sha256;      ///< hex, of the file as last loaded or saved
     int frameCount = 0;     ///< as last loaded or saved
+    /** Which of the file's animations is the take (FBX, glTF and Collada files may hold several). */
+    int animation = 0;
     SourceState state = SourceState::Ok;
     QString stateMessage;   ///< translated detail for Missing/Changed ("file not found: ...")
 
     bool operator==(const SourceInfo &o) const
     {
         return absolutePath == o.absolutePath && relativePath == o.relativePath && sha256 == o.sha256
-            && frameCount == o.frameCount && state == o.state;
+            && frameCount == o.frameCount && animation == o.animation && state == o.state;
     }
 };
 

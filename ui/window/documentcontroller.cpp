@@ -20,6 +20,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSet>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QWidget>
@@ -226,18 +227,22 @@ bool DocumentController::openTakes(const QStringList &paths)
     MotionDocument *last = nullptr;
     for (const QString &p : paths) {
         const QString path = QFileInfo(p).absoluteFilePath();
-        const int existing = mProject->indexOfSource(path);
-        if (existing >= 0) {
-            last = mProject->take(existing);
-            continue;
-        }
-        TakeData data;
+        if (const int existing = mProject->indexOfSource(path); existing >= 0)
+            last = mProject->take(existing); // shown again if nothing new comes of the file
+        // One take per animation of the file (FBX, glTF and Collada may hold several); those
+        // already in the project are not read again.
+        QSet<int> present; // gathered here: the worker must not touch the project
+        for (const MotionDocument *doc : mProject->takes())
+            if (doc->source().absolutePath == path)
+                present.insert(doc->source().animation);
+        const auto wanted = [present](int animation) { return !present.contains(animation); };
+        std::vector<TakeData> takes;
         LoadError error;
         bool cancelled = false;
         const DetectionParams params = Preferences::instance().newTakeParams(); // read here, not on the worker
         const bool ok = BackgroundTask::run(
             mDialogParent, tr("Reading %1\u2026").arg(QFileInfo(path).fileName()),
-            [&](const ProgressCallback &progress) { return loadNewTake(path, data, error, true, progress, params); },
+            [&](const ProgressCallback &progress) { return loadNewTakes(path, takes, error, true, progress, params, std::nullopt, wanted); },
             &cancelled);
         if (cancelled || error.cancelled) {
             emit statusMessage(tr("Loading %1 was cancelled").arg(QFileInfo(path).fileName()));
@@ -247,16 +252,27 @@ bool DocumentController::openTakes(const QStringList &paths)
             showError(tr("Cannot Open Take"), error.toString());
             continue;
         }
-        const QStringList warnings = data.take.warnings;
-        const QString featureMessage = data.featureMessage;
-        const int index = mProject->addTake(std::move(data));
-        last = mProject->take(index);
-        addRecent(path);
-        any = true;
-        if (!featureMessage.isEmpty())
-            showError(tr("Bone Map Incomplete"), featureMessage);
-        else if (!warnings.isEmpty())
-            emit statusMessage(warnings.join(QLatin1Char(' ')));
+        MotionDocument *firstOfFile = nullptr; // shown: a file's first animation, not its last
+        for (TakeData &data : takes) {
+            const QStringList warnings = data.take.warnings;
+            const QString featureMessage = data.featureMessage;
+            const QString name = data.name;
+            MotionDocument *doc = mProject->take(mProject->addTake(std::move(data)));
+            if (!firstOfFile)
+                firstOfFile = doc;
+            any = true;
+            if (!featureMessage.isEmpty())
+                showError(tr("Bone Map Incomplete"), takes.size() > 1 ? tr("%1: %2").arg(name, featureMessage) : featureMessage);
+            else if (!warnings.isEmpty())
+                emit statusMessage(warnings.join(QLatin1Char(' ')));
+        }
+        if (firstOfFile) {
+            last = firstOfFile;
+            addRecent(path);
+            if (takes.size() > 1)
+                emit statusMessage(tr("%1 holds %n animation(s); each is a take of its own", nullptr, int(takes.size()))
+                                       .arg(QFileInfo(path).fileName()));
+        }
     }
     if (last)
         setCurrentDocument(last);
