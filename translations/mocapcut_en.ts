@@ -152,6 +152,13 @@
         </translation>
     </message>
     <message numerus="yes">
+        <source>%1 has %n animation(s); --animation %2 is not one of them</source>
+        <translation>
+            <numerusform>%1 has %n animation; --animation %2 is not one of them</numerusform>
+            <numerusform>%1 has %n animations; --animation %2 is not one of them</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
         <source>analysing %n take(s) without a feature cache (%1 at a time)</source>
         <translation>
             <numerusform>analysing %n take without a feature cache (%1 at a time)</numerusform>
@@ -320,6 +327,13 @@
         <translation>
             <numerusform>Exported %n clip of %1 take(s) to %2</numerusform>
             <numerusform>Exported %n clips of %1 take(s) to %2</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 holds %n animation(s); each is a take of its own</source>
+        <translation>
+            <numerusform>%1 holds %n animation; each is a take of its own</numerusform>
+            <numerusform>%1 holds %n animations; each is a take of its own</numerusform>
         </translation>
     </message>
     <message numerus="yes">

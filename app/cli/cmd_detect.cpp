@@ -185,6 +185,7 @@ struct DetectRequest {
     bool json = false;
     bool jsonLines = false;
     const LabelLibrary *library = nullptr;  ///< --method library: the curated takes
+    int animation = 0;                      ///< --animation: which animation of each file
 };
 
 JobOutput detectOne(const QString &path, const DetectRequest &request, int readerThreads)
@@ -201,7 +202,7 @@ JobOutput detectOne(const QString &path, const DetectRequest &request, int reade
     LoadError loadError;
     ReadLimits limits;
     limits.maxThreads = readerThreads;
-    if (!readTake(path, take, loadError, {}, limits)) {
+    if (!readTake(path, take, loadError, {}, limits, nullptr, request.animation)) {
         job.err = loadError.toString() + QLatin1Char('\n');
         return job;
     }
@@ -308,6 +309,7 @@ public:
                                      QStringLiteral("FILE..."));
         addDetectionOptions(parser, MethodChoice::OneOrLibrary);
         addBoneMapOption(parser);
+        addAnimationOption(parser);
         parser.addOption(QCommandLineOption(QStringLiteral("library"),
                                             QCoreApplication::translate("Cli", "With --method library: the project whose curated takes (confirmed cuts, labelled clips) the proposals learn from."),
                                             QStringLiteral("PROJECT")));
@@ -367,6 +369,8 @@ public:
         }
         DetectRequest request{params, detector, std::nullopt, json, jsonLines, library ? &*library : nullptr};
         if (const int code = boneMapFromOptions(parser, request.boneMap))
+            return code;
+        if (const int code = animationFromOptions(parser, request.animation))
             return code;
         return runBatch(files, jobs, progress, request);
     }

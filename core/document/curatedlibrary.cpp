@@ -58,7 +58,7 @@ CuratedTake curatedTakeOf(const MotionDocument &take)
     if (hasCachedFeatures(take)) {
         // The library detector's samples from the cache: no motion read, no forward kinematics.
         CachedTake cached;
-        if (readTakeCache(take.data().featureCacheFile, take.source().sha256, boneMapKey(take.boneMapOverride()),
+        if (readTakeCache(take.data().featureCacheFile, take.source().sha256, cacheKeyOf(take.data()),
                           CacheLabelSamples, cached, nullptr))
             out.samples = std::move(cached.labelSamples);
         curatedCutsAndLabels(take.cutList(), out);

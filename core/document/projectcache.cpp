@@ -86,7 +86,7 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
     for (int i = 0; i < count; ++i) {
         TakeData &recorded = loaded.data.takes[static_cast<size_t>(i)];
         const QString source = existingSource(dir, recorded);
-        const QByteArray key = boneMapKey(recorded.boneMapOverride);
+        const QByteArray key = cacheKeyOf(recorded);
         CachedTake cached;
         QString file;
         QByteArray sha;
@@ -169,7 +169,7 @@ int analyseCachedTakes(CachedProject &project, const CacheProgress &progress, co
         LoadError e;
         const ProgressCallback keepGoing = [cancel](qint64, qint64) { return !(cancel && cancel->load()); };
         if (loadSource(source, recorded, fresh, e, keepGoing)) {
-            r.file = cacheFilePath(project.cacheDir, fresh.source.sha256, boneMapKey(fresh.boneMapOverride));
+            r.file = cacheFilePath(project.cacheDir, fresh.source.sha256, cacheKeyOf(fresh));
             QString why;
             r.written = writeTakeCache(r.file, fresh, &why);
             if (!r.written) {
@@ -234,7 +234,7 @@ bool peekCachedParts(const CachedProject &project, int index, int parts, CachedT
     if (file.isEmpty())
         return false;
     const TakeData &t = project.loaded.data.takes[static_cast<size_t>(index)];
-    return readTakeCache(file, t.source.sha256, boneMapKey(t.boneMapOverride), parts, out, nullptr);
+    return readTakeCache(file, t.source.sha256, cacheKeyOf(t), parts, out, nullptr);
 }
 
 bool readCachedParts(CachedProject &project, int index, int parts, CachedTake &out)
@@ -244,7 +244,7 @@ bool readCachedParts(CachedProject &project, int index, int parts, CachedTake &o
         return false;
     const TakeData &t = project.loaded.data.takes[static_cast<size_t>(index)];
     QString why;
-    if (readTakeCache(file, t.source.sha256, boneMapKey(t.boneMapOverride), parts, out, &why))
+    if (readTakeCache(file, t.source.sha256, cacheKeyOf(t), parts, out, &why))
         return true;
     note(project.options, QStringLiteral("feature cache %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(file), why));
     project.cacheFiles[index].clear();

@@ -29,7 +29,7 @@ bool takeWithMotion(const MotionDocument &doc, std::deque<Take> &storage, const 
         return true;
     storage.emplace_back();
     LoadError e;
-    if (!readTake(doc.source().absolutePath, storage.back(), e)) {
+    if (!readTake(doc.source().absolutePath, storage.back(), e, {}, {}, nullptr, doc.source().animation)) {
         out.error = e.toString();
         return false;
     }

@@ -28,7 +28,7 @@ SimilarityLibrary similarityLibraryOf(const Project &project, SequenceOptions op
         const MotionDocument *doc = docs[i];
         if (doc->features() || doc->data().featureCacheFile.isEmpty() || !defaultRate)
             continue;
-        cached[static_cast<size_t>(i)] = {doc->data().featureCacheFile, doc->source().sha256, boneMapKey(doc->boneMapOverride()), {}, false};
+        cached[static_cast<size_t>(i)] = {doc->data().featureCacheFile, doc->source().sha256, cacheKeyOf(doc->data()), {}, false};
         lazy.push_back(i);
     }
     QtConcurrent::blockingMap(lazy, [&cached](int i) {

@@ -227,6 +227,12 @@ QByteArray boneMapKey(const std::optional<BoneMapNames> &boneMapOverride)
     return h.resultHex().left(16);
 }
 
+QByteArray cacheKeyOf(const TakeData &take)
+{
+    const QByteArray key = boneMapKey(take.boneMapOverride);
+    return take.source.animation > 0 ? key + "-a" + QByteArray::number(take.source.animation) : key;
+}
+
 QString cacheFilePath(const QString &dir, const QByteArray &sha256, const QByteArray &mapKey)
 {
     return QDir(dir).filePath(QString::fromLatin1(sha256 + '-' + mapKey) + QStringLiteral(".mcfc"));
@@ -246,7 +252,7 @@ bool writeTakeCache(const QString &file, const TakeData &data, QString *why)
 {
     FeatureCacheHeader h;
     h.sourceSha256 = data.source.sha256;
-    h.boneMapKey = boneMapKey(data.boneMapOverride);
+    h.boneMapKey = cacheKeyOf(data);
     h.sourcePath = data.source.absolutePath;
     sourceStamp(h.sourcePath, h.sourceSize, h.sourceModifiedMs);
     h.frameCount = data.take.motion.frameCount();

@@ -53,7 +53,12 @@ void setCacheLocationSetting(CacheLocation location);
 
 /** Hex key of a bone map: "auto" for the automatic one, else a digest of the override's joint names. */
 QByteArray boneMapKey(const std::optional<BoneMapNames> &boneMapOverride);
-/** dir/SHA-MAPKEY.mcfc */
+/**
+ * The key of a take's cache besides its source's SHA-256: boneMapKey() of its override, and
+ * the animation when the file holds several (each is a take of its own, same SHA-256).
+ */
+QByteArray cacheKeyOf(const TakeData &take);
+/** dir/SHA-KEY.mcfc */
 QString cacheFilePath(const QString &dir, const QByteArray &sha256, const QByteArray &mapKey);
 
 /**

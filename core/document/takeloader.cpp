@@ -139,7 +139,7 @@ void TakeLoader::show(MotionDocument *doc)
             // A missing source: the chart from the cache (features and the detector's output).
             CachedTake cached;
             QString why;
-            if (!readTakeCache(cacheFile, recorded.source.sha256, boneMapKey(recorded.boneMapOverride), CacheFeatures, cached, &why)
+            if (!readTakeCache(cacheFile, recorded.source.sha256, cacheKeyOf(recorded), CacheFeatures, cached, &why)
                 || !cached.features) {
                 out.error.message = why;
                 return out;
@@ -157,7 +157,7 @@ void TakeLoader::show(MotionDocument *doc)
         out.ok = true;
         if (cacheFile.isEmpty() && !dir.isEmpty()) {
             // Analysed once: a take without a cache gets one now.
-            const QString file = cacheFilePath(dir, out.data.source.sha256, boneMapKey(out.data.boneMapOverride));
+            const QString file = cacheFilePath(dir, out.data.source.sha256, cacheKeyOf(out.data));
             if (writeTakeCache(file, out.data, nullptr))
                 out.cacheFile = file;
         }
