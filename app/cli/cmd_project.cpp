@@ -313,9 +313,10 @@ private:
                 d->setDetectionParams(p, true);
             } else {
                 const LibraryProposal proposal = library.propose(*d->features(), computeBoneDirections(d->take(), d->features()->boneMap));
-                auto output = std::make_shared<DetectionOutput>(detectorsupport::chartOutput(*d->features(), d->detectionParams().cutoffHz));
-                output->candidates = libraryCandidates(proposal);
-                const EditResult r = d->applyDetection(output);
+                // As in the editor: method "library", the labels also kept as suggestions.
+                DetectionParams p = d->detectionParams();
+                p.method = QString::fromLatin1(kLibraryMethodId);
+                const EditResult r = d->applyProposal(proposalOutput(*d->features(), p.cutoffHz, proposal), proposalSuggestions(proposal), p);
                 if (!r.ok()) {
                     writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), r.reason) + QLatin1Char('\n'));
                     code = ExitBadInput;

@@ -6,6 +6,7 @@
 #include "swingdetector.h"
 
 #include <QCoreApplication>
+#include <cmath>
 
 namespace mocapcut {
 
@@ -29,11 +30,30 @@ const Detector *Detector::find(const QString &id)
     return nullptr;
 }
 
+std::vector<DetectionMethod> detectionMethods()
+{
+    std::vector<DetectionMethod> out;
+    for (const Detector *d : Detector::all())
+        out.push_back({d->id(), d->displayName(), false});
+    out.push_back({QString::fromLatin1(kLibraryMethodId), detectionMethodName(QString::fromLatin1(kLibraryMethodId)), true});
+    return out;
+}
+
+QString detectionMethodName(const QString &id)
+{
+    if (id == QLatin1String(kLibraryMethodId))
+        return QCoreApplication::translate("Detector", "Learned from this project");
+    if (const Detector *d = Detector::find(id))
+        return d->displayName();
+    return id;
+}
+
 double minClipSeconds(const DetectionParams &params)
 {
     if (params.minGapSeconds > 0)
         return params.minGapSeconds;
-    if (params.method == QLatin1String("changepoint"))
+    // The library's cuts are refined change points: the same minimum clip.
+    if (params.method == QLatin1String("changepoint") || params.method == QLatin1String(kLibraryMethodId))
         return ChangePointSettings().minSegmentSeconds;
     return 0.5;
 }
@@ -58,6 +78,13 @@ QString describeCandidate(const Candidate &c, double frameTime)
             .arg(c.frame * frameTime, 0, 'f', 2)
             .arg(c.score, 0, 'f', 1)
             .arg(c.param, 0, 'f', 1);
+    }
+    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String(kLibraryMethodId)) {
+        return QCoreApplication::translate("Detector", "learned from this project at %1 s: the movement changes here, and the cut sits "
+                                                       "where the curated takes put theirs; the clip it starts matches the curated clips "
+                                                       "with confidence %2 %")
+            .arg(c.frame * frameTime, 0, 'f', 2)
+            .arg(std::lround(c.score * 100.0f));
     }
     if (c.kind == Candidate::Kind::Score) {
         return QCoreApplication::translate("Detector", "%1 at %2 s; score %3")

@@ -29,6 +29,26 @@ public:
 };
 
 /**
+ * Id of the method "Learned from this project" (the library detector, retrieval/labellibrary):
+ * not a Detector, because it needs the project's curated takes besides the take's features; the
+ * document layer runs it (document/libraryproposer, document/curatedlibrary).
+ */
+inline constexpr char kLibraryMethodId[] = "library";
+
+/** One entry of the editor's detection-method choice. */
+struct DetectionMethod {
+    QString id;
+    QString displayName;             ///< translated
+    bool learnsFromProject = false;  ///< the library method: needs curated takes in the project
+};
+
+/** The choices of the method menus: every registered detector, then the library method. */
+std::vector<DetectionMethod> detectionMethods();
+
+/** Translated name of a method id (a detector or the library); the id itself when unknown. */
+QString detectionMethodName(const QString &id);
+
+/**
  * The shortest clip a detection of these parameters makes, in seconds: minGapSeconds
  * when set, else the change-point detector's minimum segment, else half a second (the
  * other detectors have no minimum of their own). A re-detection never proposes a

@@ -4,23 +4,77 @@
 #include "project.h"
 
 #include "analysis/bonedirections.h"
+#include "analysis/detector.h"
+#include "analysis/detectorsupport.h"
 
 #include <QCoreApplication>
+
+#include <algorithm>
 
 namespace mocapcut {
 
 bool isCurated(const MotionDocument &take)
 {
-    const CutList &cuts = take.cutList();
-    bool confirmed = false;
-    for (const Cut &c : cuts.cuts())
-        confirmed = confirmed || c.isConfirmed();
-    if (!confirmed || !take.features())
+    if (!take.features())
         return false;
-    for (const ClipAttributes &a : cuts.allClipAttributes())
-        if (!a.excluded && !a.label.trimmed().isEmpty())
-            return true;
-    return false;
+    const CutList &cuts = take.cutList();
+    // The clips the library sees: between confirmed cuts, labelled from their first frame.
+    int labelled = 0;
+    bool confirmed = false;
+    auto count = [&](int first) {
+        const ClipAttributes &a = cuts.clipAttributes(cuts.clipAt(first));
+        labelled += !a.excluded && !a.label.trimmed().isEmpty() ? 1 : 0;
+    };
+    if (cuts.clipCount() > 0)
+        count(0);
+    for (const Cut &c : cuts.cuts()) {
+        if (c.isConfirmed()) {
+            confirmed = true;
+            count(c.frame);
+        }
+    }
+    return confirmed && labelled >= kMinimumLabelledClips;
+}
+
+int curatedTakeCount(const Project &project)
+{
+    int n = 0;
+    for (const MotionDocument *d : project.takes())
+        n += isCurated(*d) ? 1 : 0;
+    return n;
+}
+
+std::shared_ptr<const DetectionOutput> libraryOutputOf(const FeatureSignal &features, double cutoffHz, const CutList &cuts)
+{
+    auto out = std::make_shared<DetectionOutput>(detectorsupport::chartOutput(features, cutoffHz));
+    for (const Cut &c : cuts.cuts()) {
+        if (c.isConfirmed())
+            continue;
+        Candidate e = c.evidence;
+        e.frame = c.frame;
+        if (e.detector.isEmpty()) {
+            e.kind = Candidate::Kind::Score;
+            e.detector = QString::fromLatin1(kLibraryMethodId);
+        }
+        out->candidates.push_back(e);
+    }
+    return out;
+}
+
+std::shared_ptr<const DetectionOutput> proposalOutput(const FeatureSignal &features, double cutoffHz, const LibraryProposal &proposal)
+{
+    auto out = std::make_shared<DetectionOutput>(detectorsupport::chartOutput(features, cutoffHz));
+    out->candidates = libraryCandidates(proposal);
+    return out;
+}
+
+SuggestedLabels proposalSuggestions(const LibraryProposal &proposal)
+{
+    SuggestedLabels out;
+    for (const ProposedClip &c : proposal.clips)
+        if (!c.label.isEmpty() && c.last >= c.first)
+            out.push_back({c.first, c.last, c.label, std::clamp(c.confidence, 0.0, 1.0)});
+    return out;
 }
 
 CuratedTake curatedTakeOf(const MotionDocument &take)

@@ -2,10 +2,12 @@
 
 #include "analysis/evaluation.h"
 #include "model/cutlist.h"
+#include "model/suggestedlabel.h"
 #include "retrieval/labellibrary.h"
 
 #include <QString>
 
+#include <memory>
 #include <vector>
 
 namespace mocapcut {
@@ -14,17 +16,28 @@ class MotionDocument;
 class Project;
 
 /**
- * Fewest curated takes a project needs before new takes get the library detector: one take
- * with a confirmed cut and a labelled clip (the unknown threshold is relative to the new take,
- * so one take is enough; more takes, more subjects, better labels).
+ * Fewest curated takes a project needs before new takes get the library detector: one (the
+ * unknown threshold is relative to the new take, so one take is enough; more takes, more
+ * subjects, better labels).
  */
 constexpr int kMinimumCuratedTakes = 1;
 
 /**
- * Whether a take counts as curated: at least one confirmed cut and at least one labelled,
- * not excluded clip.
+ * Fewest labelled clips (between confirmed cuts) that make a take curated: two, so the library
+ * tells at least two motions apart and has a cut whose placement it can learn. With a single
+ * label every motion resembling it would be proposed as it.
+ */
+constexpr int kMinimumLabelledClips = 2;
+
+/**
+ * Whether a take counts as curated: at least one confirmed cut and at least
+ * kMinimumLabelledClips labelled, not excluded clips between its confirmed cuts (the clips
+ * curatedTakeOf() gives the library).
  */
 bool isCurated(const MotionDocument &take);
+
+/** How many takes of the project are curated. */
+int curatedTakeCount(const Project &project);
 
 /**
  * A take of a project as the library sees it: its confirmed cuts, and per clip between them
@@ -36,6 +49,19 @@ CuratedTake curatedTakeOf(const MotionDocument &take);
 
 /** The curated takes of a project (in project order), leaving out `except` (the take to propose for). */
 std::vector<CuratedTake> curatedTakesOf(const Project &project, const MotionDocument *except = nullptr);
+
+/**
+ * The chart output of a take whose method is "library": Q low-passed at cutoffHz, and as
+ * candidates the evidence of the cut list's proposed (not confirmed) cuts, so a changed
+ * low-pass or bone map keeps the library's proposals.
+ */
+std::shared_ptr<const DetectionOutput> libraryOutputOf(const FeatureSignal &features, double cutoffHz, const CutList &cuts);
+
+/** The chart output of a library proposal: Q low-passed at cutoffHz and the proposal's cuts as candidates. */
+std::shared_ptr<const DetectionOutput> proposalOutput(const FeatureSignal &features, double cutoffHz, const LibraryProposal &proposal);
+
+/** The proposal's labelled clips as suggestions (unknown clips suggest nothing). */
+SuggestedLabels proposalSuggestions(const LibraryProposal &proposal);
 
 /**
  * The cut list a ground truth describes, as if curated by hand: confirmed cuts where the

@@ -2,6 +2,7 @@
 
 #include "analysis/detector.h"
 #include "commands/applydetectioncommand.h"
+#include "commands/applyproposalcommand.h"
 #include "commands/commandids.h"
 #include "commands/confirmcutscommand.h"
 #include "commands/insertcutcommand.h"
@@ -14,6 +15,7 @@
 #include "commands/setbonemapcommand.h"
 #include "commands/setcliplabelcommand.h"
 #include "commands/setdetectionparamscommand.h"
+#include "document/curatedlibrary.h"
 #include "document/projectio.h"
 
 #include <QFileInfo>
@@ -267,10 +269,77 @@ std::shared_ptr<const DetectionOutput> MotionDocument::runDetection(const Detect
     if (!mData.features)
         return fail(mData.featureMessage.isEmpty() ? tr("This take has no features to detect cuts on.")
                                                    : mData.featureMessage);
+    // The library's proposals need the project; here they stay as they are and only the
+    // chart's signal follows the parameters (LibraryProposer recomputes the proposals).
+    if (params.method == QLatin1String(kLibraryMethodId))
+        return libraryOutputOf(*mData.features, params.cutoffHz, mData.cuts);
     const Detector *detector = Detector::find(params.method);
     if (!detector)
         return fail(tr("Unknown detection method \u201c%1\u201d.").arg(params.method));
     return std::make_shared<const DetectionOutput>(detector->detect(*mData.features, params));
+}
+
+const SuggestedLabel *MotionDocument::suggestionFor(int clipIndex) const
+{
+    if (clipIndex < 0 || clipIndex >= clipCount() || mData.suggestions.empty())
+        return nullptr;
+    return dominantSuggestion(mData.suggestions, mData.cuts.clipFirst(clipIndex), mData.cuts.clipLast(clipIndex));
+}
+
+int MotionDocument::pendingSuggestionCount() const
+{
+    int n = 0;
+    for (int i = 0; i < clipCount() && !mData.suggestions.empty(); ++i)
+        n += mData.cuts.clipAttributes(i).label.isEmpty() && suggestionFor(i) ? 1 : 0;
+    return n;
+}
+
+EditResult MotionDocument::acceptSuggestion(int clipIndex)
+{
+    if (QString why = mData.cuts.checkClipIndex(clipIndex); !why.isEmpty())
+        return EditResult::refused(why);
+    const SuggestedLabel *s = suggestionFor(clipIndex);
+    if (!s)
+        return EditResult::refused(tr("Clip %1 has no suggested label.").arg(clipIndex + 1));
+    if (!mData.cuts.clipAttributes(clipIndex).label.isEmpty())
+        return EditResult::refused(tr("Clip %1 already has a label; a suggestion never replaces it.").arg(clipIndex + 1));
+    auto *cmd = new SetClipLabelCommand(this, clipIndex, s->label);
+    cmd->setText(tr("Accept suggested label \u201c%1\u201d for clip %2").arg(s->label).arg(clipIndex + 1));
+    mUndoStack.push(cmd);
+    return EditResult::success();
+}
+
+EditResult MotionDocument::acceptAllSuggestions()
+{
+    const int n = pendingSuggestionCount();
+    if (n == 0)
+        return EditResult::refused(tr("No clip without a label has a suggested label."));
+    MacroGuard guard(&mUndoStack, tr("Accept %n suggested label(s)", nullptr, n));
+    for (int i = 0; i < clipCount(); ++i)
+        if (mData.cuts.clipAttributes(i).label.isEmpty())
+            if (const SuggestedLabel *s = suggestionFor(i))
+                mUndoStack.push(new SetClipLabelCommand(this, i, s->label));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::applyProposal(std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
+                                         const DetectionParams &params)
+{
+    if (!output)
+        return EditResult::refused(tr("There is no detection result to apply."));
+    if (mData.cuts.frameCount() < 2)
+        return EditResult::refused(mData.cuts.canInsert(1));
+    // Suggestions must lie inside the take, sorted and apart (dominantSuggestion() relies on it).
+    const int frames = frameCount();
+    SuggestedLabels clean;
+    for (SuggestedLabel &g : suggestions) {
+        g.first = std::max(g.first, clean.empty() ? 0 : clean.back().last + 1);
+        g.last = std::min(g.last, frames - 1);
+        if (g.first <= g.last && !g.label.trimmed().isEmpty())
+            clean.push_back(std::move(g));
+    }
+    mUndoStack.push(new ApplyProposalCommand(this, std::move(output), std::move(clean), params));
+    return EditResult::success();
 }
 
 EditResult MotionDocument::applyDetection()
@@ -327,6 +396,8 @@ EditResult MotionDocument::setBoneMap(const std::optional<BoneMapNames> &names)
     const Detector *detector = Detector::find(mData.params.method);
     if (detector)
         after.detection = std::make_shared<const DetectionOutput>(detector->detect(*after.features, mData.params));
+    else if (mData.params.method == QLatin1String(kLibraryMethodId))
+        after.detection = libraryOutputOf(*after.features, mData.params.cutoffHz, mData.cuts);
     after.cuts = after.detection ? mData.cuts.withCandidates(after.detection->candidates) : mData.cuts;
     BoneMapState before{mData.boneMapOverride, mData.features, mData.featureMessage, mData.detection, mData.cuts};
     mUndoStack.push(new SetBoneMapCommand(this, std::move(before), std::move(after)));
@@ -518,6 +589,17 @@ void MotionDocument::doSetBoneMap(const BoneMapState &state)
     emit boneMapOverrideChanged();
     emit featuresChanged();
     doReplaceCuts(state.cuts, state.detection);
+}
+
+void MotionDocument::doApplyProposal(const CutList &cuts, std::shared_ptr<const DetectionOutput> output,
+                                     const DetectionParams &params, const SuggestedLabels &suggestions)
+{
+    doSetDetectionParams(params);
+    doReplaceCuts(cuts, std::move(output));
+    if (suggestions != mData.suggestions) {
+        mData.suggestions = suggestions;
+        emit suggestionsChanged();
+    }
 }
 
 void MotionDocument::doSetDetectionParams(const DetectionParams &params)

@@ -20,6 +20,7 @@ class ApplyDetectionCommand;
 class SetDetectionParamsCommand;
 class RestoreCandidateCommand;
 class SetBoneMapCommand;
+class ApplyProposalCommand;
 struct BoneMapState;
 
 /**
@@ -85,6 +86,15 @@ public:
     const std::optional<BoneMapNames> &boneMapOverride() const { return mData.boneMapOverride; }
     const SourceInfo &source() const { return mData.source; }
     SourceState sourceState() const { return mData.source.state; }
+    /** Label suggestions of the library detector, by frame range (see SuggestedLabel). */
+    const SuggestedLabels &suggestions() const { return mData.suggestions; }
+    /**
+     * The suggestion shown for a clip: the one covering more than half of its frames, or
+     * nullptr. Shown only while the clip has no label (a typed label always wins).
+     */
+    const SuggestedLabel *suggestionFor(int clipIndex) const;
+    /** Clips without a label that have a suggestion (what "Accept All" would label). */
+    int pendingSuggestionCount() const;
     /** The whole state as a value (for saving, autosave and tests). */
     const TakeData &data() const { return mData; }
 
@@ -150,6 +160,18 @@ public:
     EditResult setDetectionParams(const DetectionParams &params, bool redetect = true, int mergeId = -1);
     void finishParamsChange(int mergeId);
 
+    /** Labels clip with its suggestion (one undo entry); refused when it has a label or no suggestion. */
+    EditResult acceptSuggestion(int clipIndex);
+    /** Labels every unlabelled clip that has a suggestion, as one undo entry; labels never change. */
+    EditResult acceptAllSuggestions();
+    /**
+     * The library detector's proposal (computed elsewhere, e.g. on a worker thread): candidates
+     * from output (confirmed cuts, labels and rejected frames kept, as applyDetection()), the
+     * label suggestions replaced and the parameters set (method "library"), as one undo entry.
+     */
+    EditResult applyProposal(std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
+                             const DetectionParams &params);
+
     // --- non-undoable state changes (mark the document modified) -------------
     /** Uses another file for the take (after "Locate…"); cuts are kept, clamped to its length. */
     bool relocate(const QString &newPath, QString *error = nullptr);
@@ -205,6 +227,8 @@ signals:
     void cutsChanged();
     void detectionParamsChanged();
     void detectionOutputChanged();
+    /** The label suggestions were replaced (after the cut signals of the same edit). */
+    void suggestionsChanged();
     void featuresChanged();
     void boneMapOverrideChanged();
     void sourceStateChanged();
@@ -224,6 +248,7 @@ private:
     friend class SetDetectionParamsCommand;
     friend class RestoreCandidateCommand;
     friend class SetBoneMapCommand;
+    friend class ApplyProposalCommand;
 
     // Mutators: called by commands only; they emit the signals.
     void doSetBoneMap(const BoneMapState &state);
@@ -236,6 +261,8 @@ private:
     void doSetClipExcluded(int clipIndex, bool excluded);
     void doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output);
     void doSetDetectionParams(const DetectionParams &params);
+    void doApplyProposal(const CutList &cuts, std::shared_ptr<const DetectionOutput> output, const DetectionParams &params,
+                         const SuggestedLabels &suggestions);
     /** Adds or removes a rejected frame; returns whether anything changed. */
     bool doSetRejected(int frame, bool rejected);
 

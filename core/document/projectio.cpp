@@ -2,6 +2,7 @@
 
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
+#include "curatedlibrary.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
 #include "io/sha256.h"
@@ -12,6 +13,8 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+
+#include <algorithm>
 
 namespace mocapcut {
 
@@ -36,10 +39,13 @@ std::shared_ptr<const FeatureSignal> featuresForTake(const Take &take, const std
 }
 
 namespace {
-std::shared_ptr<const DetectionOutput> detectOn(const FeatureSignal *features, const DetectionParams &params)
+std::shared_ptr<const DetectionOutput> detectOn(const FeatureSignal *features, const DetectionParams &params, const CutList &cuts)
 {
     if (!features)
         return nullptr;
+    // The library's proposals were saved with the take; the chart shows them as they are.
+    if (params.method == QLatin1String(kLibraryMethodId))
+        return libraryOutputOf(*features, params.cutoffHz, cuts);
     const Detector *detector = Detector::find(params.method);
     if (!detector)
         return nullptr;
@@ -82,6 +88,10 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
     if (d.cuts.frameCount() == 0 && recorded.source.frameCount == 0)
         d.cuts = CutList(frames);
     const int dropped = d.cuts.setFrameCount(frames);
+    // Suggestions beyond a shorter source go; one reaching past its end is clipped to it.
+    for (const SuggestedLabel &g : recorded.suggestions)
+        if (g.first <= frames - 1)
+            d.suggestions.push_back({g.first, std::min(g.last, frames - 1), g.label, g.confidence});
     if (dropped > 0)
         changes << QCoreApplication::translate("ProjectLoader", "%n cut(s) beyond its last frame were dropped", nullptr, dropped);
     d.source.absolutePath = QFileInfo(path).absoluteFilePath();
@@ -105,7 +115,7 @@ bool loadSource(const QString &path, const TakeData &recorded, TakeData &out, Lo
         return false;
     }
     d.featureMessage = featureMessage;
-    d.detection = detectOn(d.features.get(), d.params);
+    d.detection = detectOn(d.features.get(), d.params, d.cuts);
     d.take = std::move(take);
     out = std::move(d);
     return true;

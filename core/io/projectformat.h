@@ -31,14 +31,20 @@ namespace mocapcut {
  *        "clips": [ { "label": "walk", "excluded": false }, ... ]   // cuts + 1 entries
  *     } ] }
  *
- * Version 3 (current): as version 2, and every take has
+ * Version 3: as version 2, and every take has
  *        "rejected": [ 240, 1810, ... ]   // frames of candidates the user rejected, sorted
  * (migrated from version 2 as an empty list).
+ *
+ * Version 4 (current): as version 3, and every take has
+ *        "suggestions": [ { "first": 0, "last": 811, "label": "JumpJack", "confidence": 0.94 }, ... ]
+ *        // labels the project's curated takes suggest (detection method "library"), by frame
+ *        // range, sorted and not overlapping; not labels until the user accepts them
+ * (migrated from version 3 as an empty list).
  */
 namespace ProjectFormat {
 
 inline const char *formatName() { return "mocapcut-project"; }
-constexpr int kCurrentVersion = 3;
+constexpr int kCurrentVersion = 4;
 constexpr int kOldestVersion = 1;
 /** File name suffix of project files (without dot). */
 inline QString suffix() { return QStringLiteral("mocapcut"); }

@@ -133,7 +133,8 @@ public:
         if (!parseSource(o, where, projectDir, take) || !parseBoneMap(o, where, take) || !parseDetection(o, where, take)
             || !parseCuts(o, where, take.source.frameCount, cuts)
             || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, clips)
-            || !parseRejected(o, where, take.source.frameCount, rejected))
+            || !parseRejected(o, where, take.source.frameCount, rejected)
+            || !parseSuggestions(o, where, take.source.frameCount, take.suggestions))
             return false;
         take.cuts = CutList::fromCuts(take.source.frameCount, std::move(cuts), std::move(clips));
         take.cuts.setRejectedFrames(std::move(rejected));
@@ -156,6 +157,38 @@ public:
                 return fail(rw, QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
                                     .arg(frame).arg(frames - 1));
             rejected.push_back(frame);
+        }
+        return true;
+    }
+
+    /** "suggestions": label suggestions by frame range, inside the take, sorted, not overlapping. */
+    bool parseSuggestions(const QJsonObject &o, const QString &where, int frames, SuggestedLabels &out)
+    {
+        QJsonArray json;
+        if (!getArray(o, "suggestions", where, json))
+            return false;
+        out.reserve(static_cast<size_t>(json.size()));
+        for (int i = 0; i < json.size(); ++i) {
+            const QString sw = QStringLiteral("%1.suggestions[%2]").arg(where).arg(i);
+            if (!json[i].isObject())
+                return fail(sw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), json[i]));
+            const QJsonObject s = json[i].toObject();
+            SuggestedLabel g;
+            if (!getInt(s, "first", sw, g.first) || !getInt(s, "last", sw, g.last) || !getString(s, "label", sw, g.label)
+                || !getNumber(s, "confidence", sw, g.confidence))
+                return false;
+            if (g.first < 0 || g.last < g.first || g.last > frames - 1)
+                return fail(sw, QCoreApplication::translate("ProjectReader", "frames %1\u2013%2 are not a range inside the take (frames 0 to %3)")
+                                    .arg(g.first).arg(g.last).arg(frames - 1));
+            if (!out.empty() && g.first <= out.back().last)
+                return fail(sw, QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous suggestion, which ends at frame %2")
+                                    .arg(g.first).arg(out.back().last));
+            if (g.label.trimmed().isEmpty())
+                return fail(sw + QStringLiteral(".label"), QCoreApplication::translate("ProjectReader", "a suggestion needs a label"));
+            if (g.confidence < 0.0 || g.confidence > 1.0)
+                return fail(sw + QStringLiteral(".confidence"),
+                            QCoreApplication::translate("ProjectReader", "%1 is not between 0 and 1").arg(g.confidence));
+            out.push_back(g);
         }
         return true;
     }

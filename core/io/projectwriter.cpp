@@ -88,6 +88,16 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
     for (int f : d.cuts.rejectedFrames())
         rejected.append(f);
     take.insert(QStringLiteral("rejected"), rejected);
+    QJsonArray suggestions;
+    for (const SuggestedLabel &g : d.suggestions) {
+        QJsonObject o;
+        o.insert(QStringLiteral("first"), g.first);
+        o.insert(QStringLiteral("last"), g.last);
+        o.insert(QStringLiteral("label"), g.label);
+        o.insert(QStringLiteral("confidence"), g.confidence);
+        suggestions.append(o);
+    }
+    take.insert(QStringLiteral("suggestions"), suggestions);
     return take;
 }
 

@@ -4,6 +4,7 @@
 #include "cutlist.h"
 #include "detectionparams.h"
 #include "featuresignal.h"
+#include "suggestedlabel.h"
 #include "take.h"
 
 #include <QByteArray>
@@ -53,6 +54,8 @@ struct TakeData {
     DetectionParams params;
     std::optional<BoneMapNames> boneMapOverride;
     SourceInfo source;
+    /** Labels the project's curated takes suggest (detection method "library"); saved with the take. */
+    SuggestedLabels suggestions;
 };
 
 } // namespace mocapcut

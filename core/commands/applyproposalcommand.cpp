@@ -1,0 +1,44 @@
+#include "applyproposalcommand.h"
+
+#include "commandids.h"
+#include "document/motiondocument.h"
+
+#include <QCoreApplication>
+
+namespace mocapcut {
+
+ApplyProposalCommand::ApplyProposalCommand(MotionDocument *doc, std::shared_ptr<const DetectionOutput> output,
+                                           SuggestedLabels suggestions, const DetectionParams &params, QUndoCommand *parent)
+    : QUndoCommand(parent)
+    , mDoc(doc)
+    , mBeforeCuts(doc->cutList())
+    , mAfterCuts(doc->cutListWithCandidates(output ? *output : DetectionOutput(), params))
+    , mBeforeOutput(doc->detection())
+    , mAfterOutput(std::move(output))
+    , mBeforeSuggestions(doc->suggestions())
+    , mAfterSuggestions(std::move(suggestions))
+    , mBeforeParams(doc->detectionParams())
+    , mAfterParams(params)
+{
+    int candidates = 0;
+    for (const Cut &c : mAfterCuts.cuts())
+        candidates += c.isConfirmed() ? 0 : 1;
+    setText(QCoreApplication::translate("Commands", "Learn from this project (%n candidate(s))", nullptr, candidates));
+}
+
+void ApplyProposalCommand::redo()
+{
+    mDoc->doApplyProposal(mAfterCuts, mAfterOutput, mAfterParams, mAfterSuggestions);
+}
+
+void ApplyProposalCommand::undo()
+{
+    mDoc->doApplyProposal(mBeforeCuts, mBeforeOutput, mBeforeParams, mBeforeSuggestions);
+}
+
+int ApplyProposalCommand::id() const
+{
+    return commandId(CommandId::ApplyProposal);
+}
+
+} // namespace mocapcut

@@ -1,0 +1,41 @@
+#pragma once
+
+#include "model/cutlist.h"
+#include "model/detectionparams.h"
+#include "model/featuresignal.h"
+#include "model/suggestedlabel.h"
+
+#include <QUndoCommand>
+#include <memory>
+
+namespace mocapcut {
+
+class MotionDocument;
+
+/**
+ * The library detector's proposal for a take: its candidates replace the old ones (confirmed
+ * cuts, labels and rejected frames kept, as ApplyDetectionCommand), its label suggestions
+ * replace the old suggestions and the detection method becomes "library". Stores everything
+ * before and after, so undo restores exactly what was there; one entry.
+ */
+class ApplyProposalCommand : public QUndoCommand {
+public:
+    ApplyProposalCommand(MotionDocument *doc, std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
+                         const DetectionParams &params, QUndoCommand *parent = nullptr);
+    void redo() override;
+    void undo() override;
+    int id() const override;
+
+private:
+    MotionDocument *mDoc;
+    CutList mBeforeCuts;
+    CutList mAfterCuts;
+    std::shared_ptr<const DetectionOutput> mBeforeOutput;
+    std::shared_ptr<const DetectionOutput> mAfterOutput;
+    SuggestedLabels mBeforeSuggestions;
+    SuggestedLabels mAfterSuggestions;
+    DetectionParams mBeforeParams;
+    DetectionParams mAfterParams;
+};
+
+} // namespace mocapcut

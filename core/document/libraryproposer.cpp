@@ -1,0 +1,502 @@
+#include "libraryproposer.h"
+
+#include "curatedlibrary.h"
+#include "motiondocument.h"
+#include "project.h"
+
+#include "analysis/bonedirections.h"
+#include "analysis/detector.h"
+#include "retrieval/labellibrary.h"
+
+#include <QtConcurrent>
+
+#include <algorithm>
+#include <optional>
+
+namespace mocapcut {
+
+/** What the library is built from, compared to notice that the curated content changed. */
+struct LibraryProposer::CuratedKey {
+    const MotionDocument *doc = nullptr;
+    const FeatureSignal *features = nullptr;
+    std::vector<int> cuts;
+    QStringList labels;
+
+    bool operator==(const CuratedKey &o) const
+    {
+        return doc == o.doc && features == o.features && cuts == o.cuts && labels == o.labels;
+    }
+};
+
+/**
+ * The inputs of one background run, copied on the GUI thread. The takes' motion is read
+ * through pointers: stopAndWait() keeps them alive and unchanged while the job runs.
+ */
+struct LibraryProposer::Job {
+    struct Source {
+        const Take *take = nullptr;
+        std::shared_ptr<const FeatureSignal> features;
+        std::shared_ptr<const std::vector<float>> directions; ///< null: compute
+    };
+    struct Target {
+        QPointer<MotionDocument> doc;
+        Source source;
+        int curatedIndex = -1; ///< the target is curated itself: its own library leaves it out
+    };
+    std::vector<Source> curated;
+    std::vector<CuratedTake> curatedTakes; ///< cuts and labels; features/directions filled by the worker
+    std::vector<Target> targets;
+    std::shared_ptr<const LabelLibrary> library; ///< null: build
+    std::vector<CuratedKey> keys;
+    std::atomic<bool> cancel{false};
+    std::atomic<int> done{0};
+    int total = 0;
+};
+
+struct LibraryProposer::Result {
+    std::shared_ptr<const LabelLibrary> library;
+    std::vector<std::shared_ptr<const std::vector<float>>> curatedDirections;
+    std::vector<std::shared_ptr<const std::vector<float>>> targetDirections;
+    std::vector<std::optional<LibraryProposal>> proposals; ///< per target; empty when not computed
+};
+
+LibraryProposer::LibraryProposer(Project *project, QObject *parent)
+    : QObject(parent)
+    , mProject(project)
+{
+    mDebounce.setSingleShot(true);
+    mDebounce.setInterval(kDebounceMs);
+    connect(&mDebounce, &QTimer::timeout, this, &LibraryProposer::checkLibrary);
+    mPoll.setInterval(100);
+    connect(&mPoll, &QTimer::timeout, this, [this] {
+        if (!mJob)
+            return;
+        const int done = mJob->done.load(std::memory_order_relaxed);
+        if (done != mProgressDone || mJob->total != mProgressTotal) {
+            mProgressDone = done;
+            mProgressTotal = mJob->total;
+            emit progressChanged(mProgressDone, mProgressTotal);
+        }
+    });
+    connect(&mWatcher, &QFutureWatcher<std::shared_ptr<Result>>::finished, this, &LibraryProposer::jobFinished);
+    for (MotionDocument *d : project->takes())
+        watch(d);
+    connect(project, &Project::takeAdded, this, [this](int index) {
+        watch(mProject->take(index));
+        // Loading a project adds its takes one by one; they are the baseline, not a change
+        // (unless an edit before is still waiting to be checked).
+        if (!mDebounce.isActive())
+            mBaseline = curatedKeys();
+    });
+    connect(project, &Project::takeAboutToBeRemoved, this, [this](int index) {
+        const MotionDocument *doc = mProject->take(index);
+        stopAndWait();
+        mDirections.erase(doc);
+        mQueue.erase(std::remove_if(mQueue.begin(), mQueue.end(), [doc](const QPointer<MotionDocument> &p) { return !p || p == doc; }),
+                     mQueue.end());
+    });
+    connect(project, &Project::takeRemoved, this, [this] {
+        if (mProject->takeCount() == 0) {
+            // The project was closed or cleared: nothing to learn from, nothing to wait for.
+            mDebounce.stop();
+            mBaseline.clear();
+            mQueue.clear();
+            updateBusy();
+            return;
+        }
+        curatedContentMayHaveChanged();
+    });
+    mBaseline = curatedKeys();
+}
+
+LibraryProposer::~LibraryProposer()
+{
+    stopAndWait();
+}
+
+void LibraryProposer::watch(MotionDocument *doc)
+{
+    if (!doc)
+        return;
+    connect(doc, &MotionDocument::cutsChanged, this, &LibraryProposer::curatedContentMayHaveChanged);
+    connect(doc, &MotionDocument::featuresChanged, this, &LibraryProposer::curatedContentMayHaveChanged);
+    connect(doc, &MotionDocument::aboutToReset, this, [this, doc] {
+        // The worker may be reading this take's motion: let it finish before the motion goes.
+        if (mJob) {
+            bool reads = false;
+            for (const Job::Target &t : mJob->targets)
+                reads = reads || t.doc == doc;
+            for (const CuratedKey &k : mJob->keys)
+                reads = reads || k.doc == doc;
+            if (reads)
+                stopAndWait();
+        }
+    });
+    connect(doc, &MotionDocument::reset, this, &LibraryProposer::curatedContentMayHaveChanged);
+}
+
+int LibraryProposer::curatedTakeCount() const
+{
+    return mocapcut::curatedTakeCount(*mProject);
+}
+
+bool LibraryProposer::hasLibrary() const
+{
+    return curatedTakeCount() >= kMinimumCuratedTakes;
+}
+
+bool LibraryProposer::isBusy() const
+{
+    return mBusy;
+}
+
+bool LibraryProposer::isIdle() const
+{
+    return !mJob && !mDebounce.isActive() && mQueue.empty();
+}
+
+std::vector<LibraryProposer::CuratedKey> LibraryProposer::curatedKeys() const
+{
+    std::vector<CuratedKey> keys;
+    for (const MotionDocument *d : mProject->takes()) {
+        if (!isCurated(*d))
+            continue;
+        CuratedKey k;
+        k.doc = d;
+        k.features = d->features().get();
+        const CutList &cuts = d->cutList();
+        // As curatedTakeOf(): each clip between confirmed cuts labelled from its first frame.
+        auto labelAt = [&cuts](int frame) {
+            const ClipAttributes &a = cuts.clipAttributes(cuts.clipAt(frame));
+            return a.excluded ? QString() : a.label.trimmed();
+        };
+        k.labels << labelAt(0);
+        for (const Cut &c : cuts.cuts()) {
+            if (!c.isConfirmed())
+                continue;
+            k.cuts.push_back(c.frame);
+            k.labels << labelAt(c.frame);
+        }
+        keys.push_back(std::move(k));
+    }
+    return keys;
+}
+
+bool LibraryProposer::refreshesAutomatically(const MotionDocument &doc) const
+{
+    if (!doc.features() || doc.frameCount() < 2 || isCurated(doc))
+        return false;
+    const QString &method = doc.detectionParams().method;
+    if (method == QLatin1String(kLibraryMethodId))
+        return true;
+    if (method != QLatin1String("changepoint"))
+        return false; // the user chose another detector for this take
+    for (const Cut &c : doc.cutList().cuts())
+        if (c.isConfirmed())
+            return false;
+    for (const ClipAttributes &a : doc.cutList().allClipAttributes())
+        if (!a.label.isEmpty())
+            return false;
+    return true;
+}
+
+void LibraryProposer::curatedContentMayHaveChanged()
+{
+    mDebounce.start();
+    updateBusy();
+}
+
+void LibraryProposer::checkLibrary()
+{
+    std::vector<CuratedKey> keys = curatedKeys();
+    if (keys == mBaseline) {
+        updateBusy();
+        return;
+    }
+    const bool had = !mBaseline.empty();
+    mBaseline = std::move(keys);
+    if (!hasLibrary()) {
+        if (had)
+            emit message(tr("The project has no curated take any more; the other takes keep their proposals."));
+        updateBusy();
+        return;
+    }
+    bool any = false;
+    for (MotionDocument *d : mProject->takes()) {
+        if (refreshesAutomatically(*d)) {
+            enqueue(d);
+            any = true;
+        }
+    }
+    if (any)
+        startJob(); // cancels older work: it learned from what the curated takes were
+    else
+        updateBusy();
+}
+
+bool LibraryProposer::propose(MotionDocument *doc)
+{
+    if (!doc || mProject->indexOf(doc) < 0)
+        return false;
+    if (!doc->features()) {
+        emit message(doc->featureMessage().isEmpty() ? tr("%1 has no features to learn proposals for.").arg(doc->name())
+                                                     : doc->featureMessage());
+        return false;
+    }
+    int others = 0;
+    for (const MotionDocument *d : mProject->takes())
+        others += d != doc && isCurated(*d) ? 1 : 0;
+    if (others < kMinimumCuratedTakes) {
+        emit message(tr("The project has no curated take to learn from yet (a take with confirmed cuts and at least %1 "
+                        "labelled clips); %2 uses the change-point detector.")
+                         .arg(kMinimumLabelledClips)
+                         .arg(doc->name()));
+        DetectionParams p = doc->detectionParams();
+        p.method = QStringLiteral("changepoint");
+        if (p != doc->detectionParams())
+            doc->setDetectionParams(p, true);
+        else
+            doc->applyDetection();
+        return false;
+    }
+    enqueue(doc);
+    startJob();
+    return true;
+}
+
+void LibraryProposer::takeOpened(MotionDocument *doc)
+{
+    if (!doc || !doc->features() || mProject->indexOf(doc) < 0)
+        return;
+    for (const Cut &c : doc->cutList().cuts())
+        if (c.isConfirmed())
+            return;
+    if (!hasLibrary())
+        return; // the change-point candidates it was opened with stay
+    enqueue(doc);
+    startJob();
+}
+
+void LibraryProposer::enqueue(MotionDocument *doc)
+{
+    for (const QPointer<MotionDocument> &p : mQueue)
+        if (p == doc)
+            return;
+    mQueue.emplace_back(doc);
+}
+
+void LibraryProposer::cancel()
+{
+    mDebounce.stop();
+    if (mJob) {
+        mUserCancelled = true;
+        mJob->cancel.store(true);
+    }
+    mQueue.clear();
+    updateBusy();
+}
+
+void LibraryProposer::resetBaseline()
+{
+    stopAndWait();
+    mDebounce.stop();
+    mQueue.clear();
+    mBaseline = curatedKeys();
+    updateBusy();
+}
+
+void LibraryProposer::stopAndWait()
+{
+    if (!mJob)
+        return;
+    mJob->cancel.store(true);
+    mWatcher.waitForFinished();
+}
+
+void LibraryProposer::startJob()
+{
+    mQueue.erase(std::remove_if(mQueue.begin(), mQueue.end(), [](const QPointer<MotionDocument> &p) { return !p; }), mQueue.end());
+    if (mJob) {
+        // Learned from an older state, or for fewer takes: start again when it has stopped.
+        mJob->cancel.store(true);
+        updateBusy();
+        return;
+    }
+    if (mQueue.empty() || !hasLibrary()) {
+        mQueue.clear();
+        updateBusy();
+        return;
+    }
+    auto job = std::make_shared<Job>();
+    job->keys = curatedKeys();
+    auto sourceOf = [this](const MotionDocument *d) {
+        Job::Source s;
+        s.take = &d->take();
+        s.features = d->features();
+        const auto it = mDirections.find(d);
+        if (it != mDirections.end() && it->second.features.lock() == s.features)
+            s.directions = it->second.values;
+        return s;
+    };
+    for (const CuratedKey &k : job->keys) {
+        job->curated.push_back(sourceOf(k.doc));
+        CuratedTake c;
+        c.cuts = k.cuts;
+        c.clipLabels = k.labels;
+        job->curatedTakes.push_back(std::move(c));
+    }
+    for (const QPointer<MotionDocument> &p : mQueue) {
+        if (!p->features())
+            continue;
+        Job::Target t;
+        t.doc = p;
+        t.source = sourceOf(p);
+        for (size_t i = 0; i < job->keys.size(); ++i)
+            if (job->keys[i].doc == p)
+                t.curatedIndex = static_cast<int>(i);
+        job->targets.push_back(std::move(t));
+    }
+    if (mLibrary && mLibraryKeys == job->keys)
+        job->library = mLibrary;
+    for (const Job::Source &s : job->curated)
+        job->total += s.directions ? 0 : 1;
+    for (const Job::Target &t : job->targets)
+        job->total += (t.source.directions ? 0 : 1) + 1;
+    job->total += job->library ? 0 : 1;
+    mJob = job;
+    mUserCancelled = false;
+    mProgressDone = 0;
+    mProgressTotal = job->total;
+    setBusy(true);
+    emit progressChanged(0, mProgressTotal);
+    mWatcher.setFuture(QtConcurrent::run([job] { return runJob(job); }));
+    mPoll.start();
+}
+
+void LibraryProposer::jobFinished()
+{
+    mPoll.stop();
+    const std::shared_ptr<Job> job = std::move(mJob);
+    mJob.reset();
+    if (!job)
+        return;
+    const std::shared_ptr<Result> result = mWatcher.result();
+    // What the worker computed stays useful whatever happens next: the directions of the
+    // takes (until their features change) and the library (until the curated content does).
+    for (size_t i = 0; i < job->curated.size() && result && i < result->curatedDirections.size(); ++i)
+        if (result->curatedDirections[i] && mProject->indexOf(job->keys[i].doc) >= 0)
+            mDirections[job->keys[i].doc] = {job->curated[i].features, result->curatedDirections[i]};
+    for (size_t i = 0; i < job->targets.size() && result && i < result->targetDirections.size(); ++i)
+        if (result->targetDirections[i] && job->targets[i].doc)
+            mDirections[job->targets[i].doc.data()] = {job->targets[i].source.features, result->targetDirections[i]};
+    if (result && result->library) {
+        mLibrary = result->library;
+        mLibraryKeys = job->keys;
+    }
+    if (mUserCancelled) {
+        mUserCancelled = false;
+        mQueue.clear();
+        emit message(tr("Learning from this project was cancelled; the takes keep the proposals they had."));
+        setBusy(false);
+        updateBusy();
+        return;
+    }
+    int applied = 0;
+    const bool current = job->keys == curatedKeys();
+    for (size_t i = 0; current && result && i < job->targets.size(); ++i) {
+        MotionDocument *doc = job->targets[i].doc;
+        const std::optional<LibraryProposal> &proposal = result->proposals[i];
+        if (!doc || !proposal || proposal->cancelled || doc->features() != job->targets[i].source.features)
+            continue; // stays queued when it is still there
+        DetectionParams params = doc->detectionParams();
+        params.method = QString::fromLatin1(kLibraryMethodId);
+        const EditResult r = doc->applyProposal(proposalOutput(*doc->features(), params.cutoffHz, *proposal),
+                                                proposalSuggestions(*proposal), params);
+        mQueue.erase(std::remove(mQueue.begin(), mQueue.end(), QPointer<MotionDocument>(doc)), mQueue.end());
+        if (!r.ok()) {
+            emit message(tr("%1: %2").arg(doc->name(), r.reason));
+            continue;
+        }
+        ++applied;
+        emit proposalApplied(doc);
+    }
+    if (applied > 0)
+        emit message(tr("Proposed cuts and labels for %n take(s), learned from %1.", nullptr, applied)
+                         .arg(tr("%n curated take(s)", nullptr, static_cast<int>(job->keys.size()))));
+    // Takes still queued (the curated content or a take changed meanwhile): learn again.
+    if (!mQueue.empty()) {
+        startJob();
+        return;
+    }
+    setBusy(false);
+    updateBusy();
+}
+
+void LibraryProposer::setBusy(bool busy)
+{
+    if (busy == mBusy)
+        return;
+    mBusy = busy;
+    if (!busy) {
+        mProgressDone = 0;
+        mProgressTotal = 0;
+        emit progressChanged(0, 0);
+    }
+    emit busyChanged(busy);
+}
+
+void LibraryProposer::updateBusy()
+{
+    setBusy(mJob != nullptr);
+}
+
+std::shared_ptr<LibraryProposer::Result> LibraryProposer::runJob(const std::shared_ptr<Job> &job)
+{
+    auto out = std::make_shared<LibraryProposer::Result>();
+    const std::atomic<bool> *cancel = &job->cancel;
+    auto step = [&] { job->done.fetch_add(1, std::memory_order_relaxed); };
+    auto directionsOf = [&](const LibraryProposer::Job::Source &s) {
+        if (s.directions)
+            return s.directions;
+        step();
+        return std::shared_ptr<const std::vector<float>>(
+            std::make_shared<const std::vector<float>>(computeBoneDirections(*s.take, s.features->boneMap)));
+    };
+    out->curatedDirections.resize(job->curated.size());
+    for (size_t i = 0; i < job->curated.size(); ++i) {
+        if (cancel->load())
+            return out;
+        out->curatedDirections[i] = directionsOf(job->curated[i]);
+        job->curatedTakes[i].features = job->curated[i].features;
+        job->curatedTakes[i].directions = out->curatedDirections[i];
+    }
+    out->library = job->library;
+    if (!out->library) {
+        auto built = std::make_shared<LabelLibrary>(LabelLibrary::build(job->curatedTakes, cancel));
+        if (cancel->load())
+            return out;
+        out->library = std::move(built);
+        step();
+    }
+    out->targetDirections.resize(job->targets.size());
+    out->proposals.resize(job->targets.size());
+    for (size_t i = 0; i < job->targets.size(); ++i) {
+        if (cancel->load())
+            return out;
+        const LibraryProposer::Job::Target &t = job->targets[i];
+        out->targetDirections[i] = directionsOf(t.source);
+        if (t.curatedIndex >= 0) {
+            // A curated take asking for proposals learns from the others only.
+            std::vector<CuratedTake> others = job->curatedTakes;
+            others.erase(others.begin() + t.curatedIndex);
+            const LabelLibrary own = LabelLibrary::build(others, cancel);
+            out->proposals[i] = own.propose(*t.source.features, *out->targetDirections[i], cancel);
+        } else {
+            out->proposals[i] = out->library->propose(*t.source.features, *out->targetDirections[i], cancel);
+        }
+        step();
+    }
+    return out;
+}
+
+} // namespace mocapcut
