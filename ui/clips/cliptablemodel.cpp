@@ -4,6 +4,9 @@
 #include "document/motiondocument.h"
 
 #include <QColor>
+#include <QFont>
+
+#include <cmath>
 
 namespace mocapcut {
 
@@ -37,8 +40,13 @@ void ClipTableModel::setDocument(MotionDocument *document)
             renumberFrom(i);
         });
         mConnections << connect(d, &MotionDocument::clipRangeChanged, this, [this](int i) {
+            // The label column too: which suggestion a clip shows depends on its frames.
             if (!mResetting && i >= 0 && i < rowCount())
-                emit dataChanged(index(i, StartColumn), index(i, DurationColumn));
+                emit dataChanged(index(i, LabelColumn), index(i, DurationColumn));
+        });
+        mConnections << connect(d, &MotionDocument::suggestionsChanged, this, [this] {
+            if (!mResetting && rowCount() > 0)
+                emit dataChanged(index(0, LabelColumn), index(rowCount() - 1, LabelColumn));
         });
         mConnections << connect(d, &MotionDocument::clipLabelChanged, this, [this](int i) {
             if (!mResetting && i >= 0 && i < rowCount())
@@ -97,11 +105,30 @@ QVariant ClipTableModel::data(const QModelIndex &index, int role) const
     const int row = index.row();
     const Clip clip = mDocument->clip(row);
     const double frameTime = mDocument->frameTime();
+    // A suggestion is shown only while the clip has no label: a typed label always wins.
+    const SuggestedLabel *suggestion = clip.label.isEmpty() ? mDocument->suggestionFor(row) : nullptr;
+    const bool showsSuggestion = suggestion && index.column() == LabelColumn;
     switch (role) {
+    case SuggestedLabelRole:
+        return suggestion ? QVariant(suggestion->label) : QVariant();
+    case SuggestionConfidenceRole:
+        return suggestion ? QVariant(suggestion->confidence) : QVariant();
+    case Qt::FontRole:
+        if (showsSuggestion) {
+            QFont f;
+            f.setItalic(true);
+            return f;
+        }
+        return {};
     case Qt::DisplayRole:
         switch (index.column()) {
         case IndexColumn: return row + 1;
-        case LabelColumn: return clip.label;
+        case LabelColumn:
+            if (suggestion)
+                return tr("%1 (suggested, %2 %)", "a label the project's curated takes suggest, and its confidence")
+                    .arg(suggestion->label)
+                    .arg(std::lround(suggestion->confidence * 100.0));
+            return clip.label;
         case StartColumn: return clip.first;
         case EndColumn: return clip.last;
         case DurationColumn: return QString::number(clip.frameCount() * frameTime, 'f', 2);
@@ -120,7 +147,7 @@ QVariant ClipTableModel::data(const QModelIndex &index, int role) const
             return clipColor(clip.label, row).lighter(150);
         return {};
     case Qt::ForegroundRole:
-        if (clip.excluded)
+        if (clip.excluded || showsSuggestion)
             return QColor(0x80, 0x84, 0x8a);
         return {};
     case Qt::TextAlignmentRole:
@@ -129,12 +156,20 @@ QVariant ClipTableModel::data(const QModelIndex &index, int role) const
         if (index.column() == ExcludeColumn)
             return int(Qt::AlignCenter);
         return int(Qt::AlignRight | Qt::AlignVCenter);
-    case Qt::ToolTipRole:
-        return tr("Clip %1: frames %2\u2013%3 (%n frames, %4 s)", nullptr, clip.frameCount())
-            .arg(row + 1)
-            .arg(clip.first)
-            .arg(clip.last)
-            .arg(clip.frameCount() * frameTime, 0, 'f', 2);
+    case Qt::ToolTipRole: {
+        const QString range = tr("Clip %1: frames %2\u2013%3 (%n frames, %4 s)", nullptr, clip.frameCount())
+                                  .arg(row + 1)
+                                  .arg(clip.first)
+                                  .arg(clip.last)
+                                  .arg(clip.frameCount() * frameTime, 0, 'f', 2);
+        if (!showsSuggestion)
+            return range;
+        return range + QLatin1Char('\n')
+            + tr("Suggested from the project's curated takes: \u201c%1\u201d, confidence %2 %. "
+                 "Accept it, or type another label.")
+                  .arg(suggestion->label)
+                  .arg(std::lround(suggestion->confidence * 100.0));
+    }
     default:
         return {};
     }

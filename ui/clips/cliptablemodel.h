@@ -22,6 +22,12 @@ class ClipTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
     enum Column { IndexColumn, LabelColumn, StartColumn, EndColumn, DurationColumn, ExcludeColumn, ColumnCount };
+    /**
+     * Data roles beyond Qt's: the label the library suggests for a clip without a label
+     * (QString, invalid when none) and its confidence (double, 0..1). The label column shows
+     * such a suggestion greyed and in italics, never as the clip's label (EditRole stays empty).
+     */
+    enum Role { SuggestedLabelRole = Qt::UserRole + 1, SuggestionConfidenceRole };
 
     explicit ClipTableModel(QObject *parent = nullptr);
     ~ClipTableModel() override;

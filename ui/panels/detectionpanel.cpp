@@ -1,6 +1,7 @@
 #include "detectionpanel.h"
 
 #include "analysis/detector.h"
+#include "document/libraryproposer.h"
 #include "icons.h"
 
 #include <QComboBox>
@@ -91,12 +92,24 @@ DetectionPanel::DetectionPanel(QWidget *parent)
             applyParams(currentParams(), -1);
     });
     connect(mMethod, &QComboBox::currentIndexChanged, this, [this] {
-        if (!mSyncing)
-            applyParams(currentParams(), -1);
+        if (mSyncing)
+            return;
+        if (mDocument && mProposer && mMethod->currentData().toString() == QLatin1String(kLibraryMethodId)) {
+            // In the background; the combo shows the take's method until the proposal lands
+            // (or the change-point detector, when the project has nothing to learn from).
+            mProposer->propose(mDocument);
+            syncFromDocument();
+            return;
+        }
+        applyParams(currentParams(), -1);
     });
     connect(mRedetect, &QPushButton::clicked, this, [this] {
         if (!mDocument)
             return;
+        if (mProposer && mDocument->detectionParams().method == QLatin1String(kLibraryMethodId)) {
+            mProposer->propose(mDocument);
+            return;
+        }
         const EditResult r = mDocument->applyDetection();
         if (!r.ok())
             emit statusMessage(r.reason);
@@ -123,8 +136,16 @@ void DetectionPanel::retranslateUi()
         const QSignalBlocker block(mMethod);
         const QString current = mMethod->currentData().toString();
         mMethod->clear();
-        for (const Detector *d : Detector::all())
-            mMethod->addItem(d->displayName(), d->id());
+        for (const DetectionMethod &m : detectionMethods()) {
+            if (m.learnsFromProject && !mProposer)
+                continue;
+            mMethod->addItem(m.displayName, m.id);
+            if (m.learnsFromProject)
+                mMethod->setItemData(mMethod->count() - 1,
+                                     tr("Cuts and labels learned from the takes of this project you curated "
+                                        "(confirmed cuts and labelled clips)"),
+                                     Qt::ToolTipRole);
+        }
         const int i = mMethod->findData(current);
         mMethod->setCurrentIndex(i >= 0 ? i : 0);
     }
@@ -132,9 +153,19 @@ void DetectionPanel::retranslateUi()
     updateSummary();
 }
 
+void DetectionPanel::setLibraryProposer(LibraryProposer *proposer)
+{
+    mProposer = proposer;
+    retranslateUi(); // offers the library method
+    syncFromDocument();
+}
+
 void DetectionPanel::updateParamLabel()
 {
-    if (mMethod->currentData().toString() == QLatin1String("swing")) {
+    if (mMethod->currentData().toString() == QLatin1String(kLibraryMethodId)) {
+        mParamLabel->setText(tr("&Sensitivity"));
+        mParam->setToolTip(tr("Not used: the library learns where to cut from the curated takes"));
+    } else if (mMethod->currentData().toString() == QLatin1String("swing")) {
         mParamLabel->setText(tr("&Jump"));
         mParam->setToolTip(tr("The paper's jump parameter: an extremum becomes a candidate when its smaller "
                               "swing is at most this fraction of the larger one (0.5 works best)"));
@@ -164,6 +195,7 @@ void DetectionPanel::setDocument(MotionDocument *document)
         mConnections << connect(document, &MotionDocument::featuresChanged, this, &DetectionPanel::syncFromDocument);
         mConnections << connect(document, &MotionDocument::reset, this, &DetectionPanel::syncFromDocument);
         mConnections << connect(document, &MotionDocument::cutsChanged, this, &DetectionPanel::updateSummary);
+        mConnections << connect(document, &MotionDocument::suggestionsChanged, this, &DetectionPanel::updateSummary);
     }
     syncFromDocument();
 }
@@ -177,6 +209,8 @@ void DetectionPanel::syncFromDocument()
     mAcceptAll->setEnabled(mDocument != nullptr);
     if (mDocument) {
         showParams(mDocument->detectionParams());
+        if (mDocument->detectionParams().method == QLatin1String(kLibraryMethodId))
+            mParam->setEnabled(false);
         mProblem->setText(mDocument->featureMessage());
         mProblem->setVisible(!mDocument->featureMessage().isEmpty());
     } else {
@@ -218,10 +252,14 @@ void DetectionPanel::updateSummary()
     for (const Cut &c : mDocument->cutList().cuts())
         candidates += c.isConfirmed() ? 0 : 1;
     const int confirmed = mDocument->cutCount() - candidates;
-    mSummary->setText(tr("%1 \u00b7 %2 \u00b7 %3", "candidates, confirmed, clips")
+    QString summary = tr("%1 \u00b7 %2 \u00b7 %3", "candidates, confirmed, clips")
                           .arg(tr("%n candidate(s)", nullptr, candidates),
                                tr("%n confirmed", nullptr, confirmed),
-                               tr("%n clip(s)", nullptr, mDocument->clipCount())));
+                               tr("%n clip(s)", nullptr, mDocument->clipCount()));
+    if (const int suggested = mDocument->pendingSuggestionCount(); suggested > 0)
+        summary = tr("%1 \u00b7 %2", "the summary, then the number of suggested labels")
+                      .arg(summary, tr("%n suggested label(s)", nullptr, suggested));
+    mSummary->setText(summary);
     mAcceptAll->setEnabled(candidates > 0);
 }
 

@@ -16,12 +16,18 @@ QT_END_NAMESPACE
 
 namespace mocapcut {
 
+class LibraryProposer;
+
 /**
  * Detection controls: method, the paper's jump parameter (a 0..1 slider that
  * re-detects live while it moves and leaves one undo entry per gesture: a drag, a
  * press on the groove until release, a wheel turn, a key held or tapped without pause),
  * the low-pass cutoff, "Re-detect" (keeps confirmed cuts) and "Accept all
  * candidates". All changes go through the document's requests.
+ *
+ * "Learned from this project" (the library method) is computed by the LibraryProposer in the
+ * background: choosing it or pressing Re-detect asks the proposer; the slider does not apply
+ * (the library learns its settings from the curated takes), the low-pass only changes the chart.
  */
 class DetectionPanel : public QWidget {
     Q_OBJECT
@@ -30,6 +36,8 @@ public:
     void setDocument(MotionDocument *document);
     /** What the (disabled) controls show while no take is open: the settings a new take will get. */
     void setIdleParams(const DetectionParams &params);
+    /** Where the library method's proposals come from (may be null: the method is not offered). */
+    void setLibraryProposer(LibraryProposer *proposer);
 
     QSlider *paramSlider() const { return mParam; }
 
@@ -76,6 +84,7 @@ private:
     QTimer *mGestureEnd = nullptr;
     bool mSyncing = false;
     DetectionParams mIdleParams;
+    QPointer<LibraryProposer> mProposer;
 };
 
 } // namespace mocapcut

@@ -252,6 +252,7 @@ bool DocumentController::openTakes(const QStringList &paths)
         last = mProject->take(index);
         addRecent(path);
         any = true;
+        emit takeOpened(last);
         if (!featureMessage.isEmpty())
             showError(tr("Bone Map Incomplete"), featureMessage);
         else if (!warnings.isEmpty())

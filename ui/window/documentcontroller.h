@@ -104,6 +104,8 @@ public slots:
 
 signals:
     void currentDocumentChanged(MotionDocument *doc);
+    /** The user added a take to the project (openTakes()), with the candidates of the new-take detector. */
+    void takeOpened(MotionDocument *doc);
     void recentFilesChanged();
     void errorOccurred(const QString &message);
     void statusMessage(const QString &message);

@@ -4,7 +4,9 @@
 #include "chart/signalchartpanel.h"
 #include "chart/truthmarkers.h"
 #include "clips/cliplistview.h"
+#include "clips/clipspanel.h"
 #include "clips/labeldelegate.h"
+#include "document/libraryproposer.h"
 #include "document/project.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "groundtruth/groundtruthpanel.h"
@@ -19,6 +21,7 @@
 #include "skeleton/skeletonview.h"
 #include "window/bonemappingdialog.h"
 #include "window/documentcontroller.h"
+#include "window/libraryprogress.h"
 #include "window/mainwindowactions.h"
 #include "window/preferences.h"
 #include "window/preferencesdialog.h"
@@ -47,6 +50,7 @@ MainWindow::MainWindow(QWidget *parent)
     , mDocuments(new DocumentController(this, this))
     , mPlayback(new PlaybackController(this))
     , mActions(new MainWindowActions(mDocuments->project()->undoGroup(), this))
+    , mProposer(new LibraryProposer(mDocuments->project(), this))
 {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowIcon(uiIcon("app"));
@@ -72,7 +76,11 @@ MainWindow::MainWindow(QWidget *parent)
     QMetaObject::invokeMethod(this, &MainWindow::offerAutosaveRecovery, Qt::QueuedConnection);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // Its worker reads the takes' motion: stop it before the project deletes them.
+    delete mProposer;
+}
 
 SignalChart *MainWindow::chart() const { return mChartPanel->chart(); }
 
@@ -117,10 +125,11 @@ void MainWindow::createDocks()
     mTakesDock = makeDock("takesDock", mTakes, Qt::LeftDockWidgetArea);
     mDetection = new DetectionPanel(this);
     mDetectionDock = makeDock("detectionDock", mDetection, Qt::LeftDockWidgetArea);
-    mClipList = new ClipListView(this);
+    mClipsPanel = new ClipsPanel(this);
+    mClipList = mClipsPanel->view();
     mClipList->labelDelegate()->setVocabularyProvider(
         [this] { return mDocuments->project()->labelVocabulary(); });
-    mClipsDock = makeDock("clipsDock", mClipList, Qt::RightDockWidgetArea);
+    mClipsDock = makeDock("clipsDock", mClipsPanel, Qt::RightDockWidgetArea);
     mUndoView = new QUndoView(mDocuments->project()->undoGroup(), this);
     mUndoView->setObjectName(QStringLiteral("undoView"));
     mHistoryDock = makeDock("historyDock", mUndoView, Qt::RightDockWidgetArea);
@@ -273,6 +282,7 @@ void MainWindow::createStatusBar()
     mStatusTime = new QLabel(this);
     mStatusClip = new QLabel(this);
     mStatusClip->setMinimumWidth(180);
+    statusBar()->addPermanentWidget(new LibraryProgress(mProposer, this));
     statusBar()->addPermanentWidget(mStatusClip);
     statusBar()->addPermanentWidget(mStatusFrame);
     statusBar()->addPermanentWidget(mStatusTime);
@@ -336,6 +346,12 @@ void MainWindow::connectActions()
     connect(chart(), &SignalChart::statusMessage, this, status);
     connect(mClipList, &ClipListView::statusMessage, this, status);
     connect(mDetection, &DetectionPanel::statusMessage, this, status);
+    connect(mClipsPanel, &ClipsPanel::statusMessage, this, status);
+    // New takes learn from the project's curated takes; an opened project shows what was saved.
+    mDetection->setLibraryProposer(mProposer);
+    connect(dc, &DocumentController::takeOpened, mProposer, &LibraryProposer::takeOpened);
+    connect(dc, &DocumentController::projectReplaced, mProposer, &LibraryProposer::resetBaseline);
+    connect(mProposer, &LibraryProposer::message, this, status);
 
     connect(mPlayback, &PlaybackController::frameChanged, this, &MainWindow::onFrameChanged);
     connect(chart(), &SignalChart::playheadScrubbed, mPlayback, &PlaybackController::setFrame);
@@ -487,7 +503,7 @@ void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
     mDocConnections.clear();
     mDocument = doc;
     chart()->setDocument(doc);
-    mClipList->setDocument(doc);
+    mClipsPanel->setDocument(doc);
     mDetection->setDocument(doc);
     mTakes->setCurrentDocument(doc);
     mGroundTruth->setCurrentDocument(doc);

@@ -13,6 +13,8 @@ QT_END_NAMESPACE
 namespace mocapcut {
 
 class ClipListView;
+class ClipsPanel;
+class LibraryProposer;
 class DetectionPanel;
 class DocumentController;
 class GroundTruthController;
@@ -44,6 +46,9 @@ public:
     MainWindowActions *actions() const { return mActions; }
     SignalChart *chart() const;
     ClipListView *clipList() const { return mClipList; }
+    ClipsPanel *clipsPanel() const { return mClipsPanel; }
+    /** Keeps the library detector's proposals of the project's takes up to date. */
+    LibraryProposer *libraryProposer() const { return mProposer; }
     /** The 3D view, or null when this machine has no usable OpenGL 3.3 (a note is shown instead). */
     SkeletonView *skeletonView() const { return mSkeleton; }
     DetectionPanel *detectionPanel() const { return mDetection; }
@@ -96,6 +101,8 @@ private:
     TransportBar *mTransport = nullptr;
     SignalChartPanel *mChartPanel = nullptr;
     ClipListView *mClipList = nullptr;
+    ClipsPanel *mClipsPanel = nullptr;
+    LibraryProposer *mProposer = nullptr;
     DetectionPanel *mDetection = nullptr;
     TakesView *mTakes = nullptr;
     QUndoView *mUndoView = nullptr;
