@@ -375,18 +375,10 @@ private:
             imports.emplace_back(d, std::move(cuts));
         }
         for (auto &[d, cuts] : imports) {
-            if (d->cutCount() > 0)
-                d->removeCutsInRange(0, d->frameCount());
-            for (const Cut &c : cuts.cuts()) {
-                const EditResult r = d->insertCut(c.frame);
-                if (!r.ok()) {
-                    writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), r.reason) + QLatin1Char('\n'));
-                    return ExitBadInput;
-                }
+            if (const QString why = applyCuratedCuts(*d, cuts); !why.isEmpty()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), why) + QLatin1Char('\n'));
+                return ExitBadInput;
             }
-            for (int i = 0; i < cuts.clipCount(); ++i)
-                if (d->cutList().clipAttributes(i).label != cuts.clipAttributes(i).label)
-                    d->setClipLabel(i, cuts.clipAttributes(i).label);
             writeOut(QCoreApplication::translate("Cli", "%1: %n confirmed cut(s) and their clip labels from the ground truth", nullptr, cuts.cutCount())
                          .arg(d->name())
                      + QLatin1Char('\n'));

@@ -4,6 +4,7 @@
 #include "project.h"
 
 #include "analysis/bonedirections.h"
+#include "commands/macroguard.h"
 #include "analysis/detector.h"
 #include "analysis/detectorsupport.h"
 
@@ -139,6 +140,24 @@ QString curatedCutsFromTruth(const GroundTruth &truth, int frameCount, CutList &
     // The first clip includes any frames before the first segment (a reference pose).
     for (size_t i = 0; i < pieces.size(); ++i)
         out.setClipLabel(static_cast<int>(i), pieces[i].label);
+    return {};
+}
+
+QString applyCuratedCuts(MotionDocument &take, const CutList &curated)
+{
+    if (curated.frameCount() != take.frameCount())
+        return QCoreApplication::translate("Evaluation", "the curated cuts are for %1 frames, the take has %2")
+            .arg(curated.frameCount())
+            .arg(take.frameCount());
+    MacroGuard guard(take.undoStack(), QCoreApplication::translate("Commands", "Curate %1 from its ground truth").arg(take.name()));
+    if (take.cutCount() > 0)
+        take.removeCutsInRange(0, take.frameCount());
+    for (const Cut &c : curated.cuts())
+        if (const EditResult r = take.insertCut(c.frame); !r.ok())
+            return r.reason;
+    for (int i = 0; i < curated.clipCount(); ++i)
+        if (take.cutList().clipAttributes(i).label != curated.clipAttributes(i).label)
+            take.setClipLabel(i, curated.clipAttributes(i).label);
     return {};
 }
 

@@ -71,4 +71,11 @@ SuggestedLabels proposalSuggestions(const LibraryProposal &proposal);
  */
 QString curatedCutsFromTruth(const GroundTruth &truth, int frameCount, CutList &out);
 
+/**
+ * Makes take's cuts and labels those of `curated` (from curatedCutsFromTruth()), as if curated
+ * by hand: every cut removed, the curated cuts inserted as confirmed cuts, the clips labelled;
+ * one undo entry. Returns an empty string or the translated reason an edit was refused.
+ */
+QString applyCuratedCuts(MotionDocument &take, const CutList &curated);
+
 } // namespace mocapcut

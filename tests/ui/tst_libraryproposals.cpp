@@ -1,0 +1,317 @@
+// The library detector in the editor, on the annotated CMU takes of tests/data: a take added
+// to a project that holds curated takes (curated as `project import-truth` does) gets the
+// library's candidates and suggested labels, shown as suggestions in the clip list; accepting
+// one or all is exact under undo/redo and never replaces a typed label; curating another take
+// changes the proposals without a restart; no curated take gives a message and the change
+// points; cancel keeps what the take had; a saved project shows its suggestions again.
+#include "analysis/evaluation.h"
+#include "clips/cliplistview.h"
+#include "clips/clipspanel.h"
+#include "clips/cliptablemodel.h"
+#include "document/curatedlibrary.h"
+#include "document/libraryproposer.h"
+#include "document/project.h"
+#include "document/projectio.h"
+#include "panels/detectionpanel.h"
+#include "uitestutil.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace mocapcut;
+
+namespace {
+
+constexpr int kTimeoutMs = 120000; // FK, library and proposals of 20-40 s takes on a busy 2-core machine
+
+QString take(const char *name) { return QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/") + QLatin1String(name) + QStringLiteral(".bvh"); }
+QString truth(const char *name) { return QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/groundtruth/") + QLatin1String(name) + QStringLiteral(".json"); }
+
+/** A take as the editor adds it: read, features, the change-point candidates. */
+MotionDocument *addTake(Project &project, const char *name)
+{
+    TakeData data;
+    LoadError error;
+    DetectionParams params;
+    params.method = QStringLiteral("changepoint");
+    if (!loadNewTake(take(name), data, error, true, {}, params))
+        qFatal("cannot load %s: %s", name, qPrintable(error.toString()));
+    return project.take(project.addTake(std::move(data)));
+}
+
+/** What `project import-truth` does to a take: confirmed cuts and labels from its ground truth. */
+bool curate(MotionDocument *doc, const char *name)
+{
+    QString error;
+    const std::optional<GroundTruth> gt = GroundTruth::readFile(truth(name), &error);
+    CutList cuts;
+    if (!gt || !curatedCutsFromTruth(*gt, doc->frameCount(), cuts).isEmpty())
+        return false;
+    return applyCuratedCuts(*doc, cuts).isEmpty();
+}
+
+/** The label the clip containing frame shows as a suggestion in the clip list (empty: none). */
+QString suggestedAt(const ClipTableModel &model, const MotionDocument &doc, int frame)
+{
+    return model.data(model.index(doc.clipAt(frame), ClipTableModel::LabelColumn), ClipTableModel::SuggestedLabelRole).toString();
+}
+
+QStringList labels(const MotionDocument &doc)
+{
+    QStringList out;
+    for (int i = 0; i < doc.clipCount(); ++i)
+        out << doc.clip(i).label;
+    return out;
+}
+
+/** Frames in the middle of 13_30's segments and their true labels. */
+const std::vector<std::pair<int, QString>> &middlesOf1330()
+{
+    static const std::vector<std::pair<int, QString>> m{{108, QStringLiteral("JumpJack")}, {510, QStringLiteral("Twist")},
+                                                         {1110, QStringLiteral("KneeRaise")}, {1674, QStringLiteral("Squat")},
+                                                         {2200, QStringLiteral("Jog")}};
+    return m;
+}
+
+} // namespace
+
+class TestLibraryProposals : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { qRegisterMetaType<MotionDocument *>(); }
+
+    void newTakeLearnsFromCuratedTakes()
+    {
+        Project project;
+        LibraryProposer proposer(&project);
+        proposer.setDebounceInterval(50);
+        MotionDocument *t1329 = addTake(project, "13_29");
+        QVERIFY(curate(t1329, "13_29"));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+        QCOMPARE(proposer.curatedTakeCount(), 1);
+
+        // The user adds 13_30: the change-point candidates it came with become the library's.
+        MotionDocument *doc = addTake(project, "13_30");
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("changepoint"));
+        QSignalSpy applied(&proposer, &LibraryProposer::proposalApplied);
+        QSignalSpy busy(&proposer, &LibraryProposer::busyChanged);
+        proposer.takeOpened(doc);
+        QVERIFY(proposer.isBusy());
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+        QCOMPARE(applied.count(), 1);
+        QVERIFY(busy.count() >= 2); // on, then off
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
+        QCOMPARE(doc->undoStack()->count(), 1);
+        QVERIFY(doc->cutCount() >= 3);
+        for (const Cut &c : doc->cutList().cuts()) {
+            QVERIFY(!c.isConfirmed());
+            QCOMPARE(c.evidence.detector, QStringLiteral("library"));
+        }
+        QVERIFY(doc->detection() && !doc->detection()->filtered.empty());
+
+        // The clip list shows them as suggestions: greyed, italic, with confidence, not as labels.
+        ClipsPanel panel;
+        panel.setDocument(doc);
+        const ClipTableModel &model = *panel.view()->clipModel();
+        // 13_29 knows 4 of 13_30's 5 exercises (not Jog): each suggested where the truth has it.
+        for (const auto &[frame, label] : middlesOf1330()) {
+            if (label == QLatin1String("Jog"))
+                QVERIFY(suggestedAt(model, *doc, frame) != label);
+            else
+                QCOMPARE(suggestedAt(model, *doc, frame), label);
+        }
+        const int twist = doc->clipAt(510);
+        const QModelIndex cell = model.index(twist, ClipTableModel::LabelColumn);
+        QVERIFY(model.data(cell, Qt::DisplayRole).toString().startsWith(QStringLiteral("Twist (suggested, ")));
+        QVERIFY(model.data(cell, Qt::FontRole).value<QFont>().italic());
+        QVERIFY(model.data(cell, Qt::ForegroundRole).isValid());
+        QCOMPARE(model.data(cell, Qt::EditRole).toString(), QString()); // editing starts from no label
+        const double confidence = model.data(cell, ClipTableModel::SuggestionConfidenceRole).toDouble();
+        QVERIFY(confidence > 0.5 && confidence <= 1.0);
+        QVERIFY(labels(*doc).join(QString()).isEmpty());
+        QVERIFY(!panel.findChild<QWidget *>(QStringLiteral("suggestionBar"))->isHidden());
+
+        // Accept one (the selected clip): one undo entry, exact undo and redo.
+        const int entries = doc->undoStack()->count();
+        panel.view()->setCurrentClip(twist);
+        QVERIFY(panel.acceptSuggestionAction()->isEnabled());
+        panel.acceptSuggestionAction()->trigger();
+        QCOMPARE(doc->undoStack()->count(), entries + 1);
+        QCOMPARE(doc->clip(twist).label, QStringLiteral("Twist"));
+        QCOMPARE(model.data(cell, Qt::DisplayRole).toString(), QStringLiteral("Twist"));
+        QVERIFY(!model.data(cell, Qt::FontRole).isValid());
+        doc->undoStack()->undo();
+        QCOMPARE(doc->clip(twist).label, QString());
+        QCOMPARE(suggestedAt(model, *doc, 510), QStringLiteral("Twist"));
+        doc->undoStack()->redo();
+        QCOMPARE(doc->clip(twist).label, QStringLiteral("Twist"));
+
+        // A label the user types (through the list) is never overwritten by Accept All.
+        const int squat = doc->clipAt(1674);
+        QVERIFY(panel.view()->clipModel()->setData(model.index(squat, ClipTableModel::LabelColumn), QStringLiteral("deep squat")));
+        QCOMPARE(suggestedAt(model, *doc, 1674), QString()); // hidden behind the typed label
+        const QStringList beforeAll = labels(*doc);
+        const int beforeAllEntries = doc->undoStack()->count();
+        QVERIFY(panel.acceptAllSuggestionsAction()->isEnabled());
+        panel.acceptAllSuggestionsAction()->trigger();
+        QCOMPARE(doc->undoStack()->count(), beforeAllEntries + 1); // one entry for all
+        QCOMPARE(doc->clip(squat).label, QStringLiteral("deep squat"));
+        QCOMPARE(doc->clip(twist).label, QStringLiteral("Twist"));
+        QCOMPARE(doc->clip(doc->clipAt(108)).label, QStringLiteral("JumpJack"));
+        QCOMPARE(doc->pendingSuggestionCount(), 0);
+        QVERIFY(panel.findChild<QWidget *>(QStringLiteral("suggestionBar"))->isHidden());
+        const QStringList afterAll = labels(*doc);
+        doc->undoStack()->undo();
+        QCOMPARE(labels(*doc), beforeAll);
+        doc->undoStack()->redo();
+        QCOMPARE(labels(*doc), afterAll);
+        doc->undoStack()->undo(); // back to: Twist accepted, "deep squat" typed
+
+        // Curating another take (14_14, which knows Jog) improves 13_30's proposals: no restart.
+        const SuggestedLabels from1329 = doc->suggestions();
+        const int beforeRefresh = doc->undoStack()->index();
+        MotionDocument *t1414 = addTake(project, "14_14");
+        QVERIFY(curate(t1414, "14_14"));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && applied.count() == 2, kTimeoutMs);
+        QCOMPARE(proposer.curatedTakeCount(), 2);
+        QCOMPARE(doc->undoStack()->index(), beforeRefresh + 1); // the refresh is an undo entry of 13_30
+        QVERIFY(doc->suggestions() != from1329);
+        QCOMPARE(suggestedAt(model, *doc, 2200), QStringLiteral("Jog"));
+        for (const auto &[frame, label] : middlesOf1330()) {
+            const QString shown = doc->clip(doc->clipAt(frame)).label.isEmpty() ? suggestedAt(model, *doc, frame)
+                                                                                 : doc->clip(doc->clipAt(frame)).label;
+            QCOMPARE(shown, frame == 1674 ? QStringLiteral("deep squat") : label);
+        }
+        QCOMPARE(doc->clip(doc->clipAt(1674)).label, QStringLiteral("deep squat")); // still the user's
+        doc->undoStack()->undo(); // the refresh undone: the earlier proposals, exactly
+        QCOMPARE(doc->suggestions(), from1329);
+        doc->undoStack()->redo();
+        QCOMPARE(suggestedAt(model, *doc, 2200), QStringLiteral("Jog"));
+
+        // A take with a detector the user chose is left alone by the refresh.
+        QCOMPARE(t1329->detectionParams().method, QStringLiteral("changepoint"));
+    }
+
+    void noCuratedTakeFallsBackToChangePoints()
+    {
+        Project project;
+        LibraryProposer proposer(&project);
+        proposer.setDebounceInterval(50);
+        MotionDocument *doc = addTake(project, "13_30");
+        // Two labels but no confirmed cut: not curated.
+        QVERIFY(doc->setClipLabel(0, QStringLiteral("JumpJack")).ok());
+        QVERIFY(doc->setClipLabel(1, QStringLiteral("Twist")).ok());
+        MotionDocument *other = addTake(project, "13_29");
+        QVERIFY(!proposer.hasLibrary());
+        proposer.takeOpened(other);
+        QTRY_VERIFY(proposer.isIdle());
+        QCOMPARE(other->detectionParams().method, QStringLiteral("changepoint"));
+
+        DetectionParams swing = other->detectionParams();
+        swing.method = QStringLiteral("swing");
+        QVERIFY(other->setDetectionParams(swing, true).ok());
+        QSignalSpy message(&proposer, &LibraryProposer::message);
+        QVERIFY(!proposer.propose(other));
+        QCOMPARE(message.count(), 1);
+        const QString text = message.first().first().toString();
+        QVERIFY2(text.contains(QStringLiteral("no curated take")) && text.contains(QStringLiteral("change-point detector")), qPrintable(text));
+        QCOMPARE(other->detectionParams().method, QStringLiteral("changepoint"));
+        for (const Cut &c : other->cutList().cuts())
+            QCOMPARE(c.evidence.detector, QStringLiteral("changepoint"));
+        QVERIFY(other->suggestions().empty());
+    }
+
+    void cancelKeepsWhatTheTakeHad()
+    {
+        Project project;
+        LibraryProposer proposer(&project);
+        QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+        proposer.resetBaseline();
+        MotionDocument *doc = addTake(project, "13_30");
+        const CutList before = doc->cutList();
+        QSignalSpy message(&proposer, &LibraryProposer::message);
+        proposer.takeOpened(doc);
+        QVERIFY(proposer.isBusy());
+        proposer.cancel();
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && !proposer.isBusy(), kTimeoutMs);
+        QCOMPARE(message.count(), 1);
+        QVERIFY(message.first().first().toString().contains(QStringLiteral("cancelled")));
+        QCOMPARE(doc->cutList(), before);
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("changepoint"));
+        QVERIFY(doc->suggestions().empty());
+        QCOMPARE(doc->undoStack()->count(), 0);
+    }
+
+    /** Saved, reopened: the suggestions are back and nothing is proposed again. */
+    void reopenedProjectShowsItsSuggestions()
+    {
+        QTemporaryDir tmp;
+        const QString path = tmp.filePath(QStringLiteral("library.mocapcut"));
+        SuggestedLabels saved;
+        CutList savedCuts;
+        {
+            Project project;
+            LibraryProposer proposer(&project);
+            QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+            MotionDocument *doc = addTake(project, "13_30");
+            proposer.takeOpened(doc);
+            QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+            QVERIFY(!doc->suggestions().empty());
+            saved = doc->suggestions();
+            savedCuts = doc->cutList();
+            QString why;
+            QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        }
+        Project reopened;
+        LibraryProposer proposer(&reopened);
+        proposer.setDebounceInterval(50);
+        LoadedProject loaded;
+        LoadError error;
+        QVERIFY2(loadProject(path, loaded, error), qPrintable(error.toString()));
+        applyLoadedProject(reopened, std::move(loaded));
+        proposer.resetBaseline();
+        MotionDocument *doc = reopened.take(1);
+        QCOMPARE(doc->suggestions(), saved);
+        QCOMPARE(doc->cutList(), savedCuts);
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
+        QVERIFY(doc->detection() && doc->detection()->candidates.size() == size_t(savedCuts.cutCount()));
+        ClipTableModel model;
+        model.setDocument(doc);
+        QCOMPARE(suggestedAt(model, *doc, 510), QStringLiteral("Twist"));
+        QTest::qWait(200); // longer than the debounce: nothing is re-proposed
+        QVERIFY(proposer.isIdle());
+        QCOMPARE(doc->undoStack()->count(), 0);
+        QVERIFY(!reopened.isModified());
+    }
+
+    /** The method combo offers the library; choosing it proposes in the background. */
+    void detectionPanelOffersTheLibrary()
+    {
+        Project project;
+        LibraryProposer proposer(&project);
+        QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+        proposer.resetBaseline();
+        MotionDocument *doc = addTake(project, "13_30");
+        DetectionPanel panel;
+        panel.setLibraryProposer(&proposer);
+        panel.setDocument(doc);
+        auto *combo = panel.findChild<QComboBox *>(QStringLiteral("detectionMethod"));
+        const int library = combo->findData(QStringLiteral("library"));
+        QVERIFY(library >= 0);
+        QCOMPARE(combo->itemText(library), QStringLiteral("Learned from this project"));
+        combo->setCurrentIndex(library);
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
+        QCOMPARE(combo->currentData().toString(), QStringLiteral("library"));
+        QVERIFY(!panel.paramSlider()->isEnabled()); // the library learns where to cut
+        QVERIFY(panel.findChild<QLabel *>(QStringLiteral("detectionSummary"))->text().contains(QStringLiteral("suggested label")));
+    }
+};
+
+QTEST_MAIN(TestLibraryProposals)
+#include "tst_libraryproposals.moc"
