@@ -196,6 +196,13 @@
             <numerusform>Accept %n suggested labels</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Learn from this project (%n candidate(s))</source>
+        <translation>
+            <numerusform>Learn from this project (%n candidate)</numerusform>
+            <numerusform>Learn from this project (%n candidates)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>CutList</name>
@@ -238,6 +245,16 @@
     </message>
 </context>
 <context>
+    <name>mocapcut::ClipsPanel</name>
+    <message numerus="yes">
+        <source>%n clip(s) with a suggested label, learned from this project</source>
+        <translation>
+            <numerusform>%n clip with a suggested label, learned from this project</numerusform>
+            <numerusform>%n clips with a suggested label, learned from this project</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::DetectionPanel</name>
     <message numerus="yes">
         <source>%n candidate(s)</source>
@@ -258,6 +275,13 @@
         <translation>
             <numerusform>%n clip</numerusform>
             <numerusform>%n clips</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n suggested label(s)</source>
+        <translation>
+            <numerusform>%n suggested label</numerusform>
+            <numerusform>%n suggested labels</numerusform>
         </translation>
     </message>
 </context>
@@ -295,6 +319,33 @@
         <translation>
             <numerusform>%1: %n true cut</numerusform>
             <numerusform>%1: %n true cuts</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::LibraryProposer</name>
+    <message numerus="yes">
+        <source>Proposed cuts and labels for %n take(s), learned from %1.</source>
+        <translation>
+            <numerusform>Proposed cuts and labels for %n take, learned from %1.</numerusform>
+            <numerusform>Proposed cuts and labels for %n takes, learned from %1.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n curated take(s)</source>
+        <translation>
+            <numerusform>%n curated take</numerusform>
+            <numerusform>%n curated takes</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MotionDocument</name>
+    <message numerus="yes">
+        <source>Accept %n suggested label(s)</source>
+        <translation>
+            <numerusform>Accept %n suggested label</numerusform>
+            <numerusform>Accept %n suggested labels</numerusform>
         </translation>
     </message>
 </context>

@@ -1629,6 +1629,16 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <source>Map bones automatically</source>
         <translation>自动映射骨骼</translation>
     </message>
+    <message numerus="yes">
+        <source>Learn from this project (%n candidate(s))</source>
+        <translation>
+            <numerusform>从本项目学习（%n 个候选分割点）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Curate %1 from its ground truth</source>
+        <translation>根据真值整理 %1</translation>
+    </message>
 </context>
 <context>
     <name>CutList</name>
@@ -1705,6 +1715,14 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <source>PCA-SVD (Barbič et al. 2004)</source>
         <translation>PCA-SVD（Barbič 等，2004）</translation>
     </message>
+    <message>
+        <source>Learned from this project</source>
+        <translation>从本项目学习</translation>
+    </message>
+    <message>
+        <source>learned from this project at %1 s: the movement changes here, and the cut sits where the curated takes put theirs; the clip it starts matches the curated clips with confidence %2 %</source>
+        <translation>于 %1 秒从本项目学习：运动在此发生变化，分割点位于已整理运动序列放置分割点的位置；由此开始的运动片段与已整理运动片段匹配的置信度为 %2 %</translation>
+    </message>
 </context>
 <context>
     <name>Evaluation</name>
@@ -1767,6 +1785,10 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     <message>
         <source>cut %1 lies beyond the take&apos;s %2 frames</source>
         <translation>分割点 %1 超出了运动序列的 %2 帧</translation>
+    </message>
+    <message>
+        <source>the curated cuts are for %1 frames, the take has %2</source>
+        <translation>已整理的分割点针对 %1 帧，而运动序列有 %2 帧</translation>
     </message>
 </context>
 <context>
@@ -1992,6 +2014,18 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <source>cannot upgrade from format version %1: %2</source>
         <translation>无法从格式版本 %1 升级：%2</translation>
     </message>
+    <message>
+        <source>frames %1–%2 are not a range inside the take (frames 0 to %3)</source>
+        <translation>第 %1–%2 帧不是运动序列内的范围（第 0 帧到第 %3 帧）</translation>
+    </message>
+    <message>
+        <source>frame %1 is not after the previous suggestion, which ends at frame %2</source>
+        <translation>第 %1 帧不在上一个建议之后（上一个建议结束于第 %2 帧）</translation>
+    </message>
+    <message>
+        <source>a suggestion needs a label</source>
+        <translation>建议必须带有标签</translation>
+    </message>
 </context>
 <context>
     <name>ProjectWriter</name>
@@ -2190,6 +2224,40 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <source>Leave this clip out of the export</source>
         <translation>导出时不包含此运动片段</translation>
     </message>
+    <message>
+        <source>%1 (suggested, %2 %)</source>
+        <comment>a label the project&apos;s curated takes suggest, and its confidence</comment>
+        <translation>%1（建议，%2 %）</translation>
+    </message>
+    <message>
+        <source>Suggested from the project&apos;s curated takes: “%1”, confidence %2 %. Accept it, or type another label.</source>
+        <translation>根据本项目已整理的运动序列建议：“%1”，置信度 %2 %。可以接受它，或输入其他标签。</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ClipsPanel</name>
+    <message>
+        <source>&amp;Accept</source>
+        <translation>接受(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Give the selected clip its suggested label (a label you typed is never replaced)</source>
+        <translation>把所选运动片段的建议标签设为它的标签（你输入的标签永远不会被替换）</translation>
+    </message>
+    <message>
+        <source>Accept A&amp;ll</source>
+        <translation>全部接受(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Give every clip without a label its suggested label, as one undo step</source>
+        <translation>为每个没有标签的运动片段设上建议标签，作为一次撤销步骤</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s) with a suggested label, learned from this project</source>
+        <translation>
+            <numerusform>%n 个运动片段有从本项目学习到的建议标签</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::DetectionPanel</name>
@@ -2263,6 +2331,25 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     <message>
         <source>Higher proposes more cuts, lower fewer (0.5 is the evaluated default): it scales the change-point penalty, PPCA&apos;s peak rise and PCA-SVD&apos;s threshold</source>
         <translation>越高提出的分割点越多，越低越少（0.5 为经过评估的默认值）：它缩放变点检测的惩罚、PPCA 的峰值升幅和 PCA-SVD 的阈值</translation>
+    </message>
+    <message>
+        <source>Cuts and labels learned from the takes of this project you curated (confirmed cuts and labelled clips)</source>
+        <translation>从你在本项目中整理过的运动序列（已确认的分割点和已标注的运动片段）学习分割点和标签</translation>
+    </message>
+    <message>
+        <source>Not used: the library learns where to cut from the curated takes</source>
+        <translation>不使用：从已整理的运动序列中学习在何处分割</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <comment>the summary, then the number of suggested labels</comment>
+        <translation>%1 · %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n suggested label(s)</source>
+        <translation>
+            <numerusform>%n 个建议标签</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2645,6 +2732,56 @@ cuts / true</source>
     </message>
 </context>
 <context>
+    <name>mocapcut::LibraryProgress</name>
+    <message>
+        <source>Learning from this project…</source>
+        <translation>正在从本项目学习…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Stop learning proposals; the takes keep the ones they have</source>
+        <translation>停止学习建议；各运动序列保留已有的建议</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::LibraryProposer</name>
+    <message>
+        <source>The project has no curated take any more; the other takes keep their proposals.</source>
+        <translation>项目中已没有整理过的运动序列；其他运动序列保留它们的建议。</translation>
+    </message>
+    <message>
+        <source>%1 has no features to learn proposals for.</source>
+        <translation>%1 没有可用于学习建议的特征。</translation>
+    </message>
+    <message>
+        <source>The project has no curated take to learn from yet (a take with confirmed cuts and at least %1 labelled clips); %2 uses the change-point detector.</source>
+        <translation>项目中还没有可供学习的已整理运动序列（有已确认分割点且至少有 %1 个已标注运动片段的运动序列）；%2 使用变点检测器。</translation>
+    </message>
+    <message>
+        <source>Learning from this project was cancelled; the takes keep the proposals they had.</source>
+        <translation>已取消从本项目学习；各运动序列保留原有的建议。</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Proposed cuts and labels for %n take(s), learned from %1.</source>
+        <translation>
+            <numerusform>已为 %n 个运动序列给出从 %1 学习到的分割点和标签。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n curated take(s)</source>
+        <translation>
+            <numerusform>%n 个已整理运动序列</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::MainWindow</name>
     <message>
         <source>&amp;File</source>
@@ -3004,6 +3141,28 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>The bone map is unchanged.</source>
         <translation>骨骼映射未改变。</translation>
+    </message>
+    <message>
+        <source>Clip %1 has no suggested label.</source>
+        <translation>运动片段 %1 没有建议标签。</translation>
+    </message>
+    <message>
+        <source>Clip %1 already has a label; a suggestion never replaces it.</source>
+        <translation>运动片段 %1 已有标签；建议永远不会替换它。</translation>
+    </message>
+    <message>
+        <source>Accept suggested label “%1” for clip %2</source>
+        <translation>接受运动片段 %2 的建议标签“%1”</translation>
+    </message>
+    <message>
+        <source>No clip without a label has a suggested label.</source>
+        <translation>没有哪个无标签的运动片段有建议标签。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Accept %n suggested label(s)</source>
+        <translation>
+            <numerusform>接受 %n 个建议标签</numerusform>
+        </translation>
     </message>
 </context>
 <context>
