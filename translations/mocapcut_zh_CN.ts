@@ -2237,16 +2237,8 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
 <context>
     <name>mocapcut::ClipsPanel</name>
     <message>
-        <source>&amp;Accept</source>
-        <translation>接受(&amp;A)</translation>
-    </message>
-    <message>
         <source>Give the selected clip its suggested label (a label you typed is never replaced)</source>
         <translation>把所选运动片段的建议标签设为它的标签（你输入的标签永远不会被替换）</translation>
-    </message>
-    <message>
-        <source>Accept A&amp;ll</source>
-        <translation>全部接受(&amp;L)</translation>
     </message>
     <message>
         <source>Give every clip without a label its suggested label, as one undo step</source>
@@ -2257,6 +2249,16 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <translation>
             <numerusform>%n 个运动片段有从本项目学习到的建议标签</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <comment>a suggested label</comment>
+        <translation>接受</translation>
+    </message>
+    <message>
+        <source>Accept All</source>
+        <comment>suggested labels</comment>
+        <translation>全部接受</translation>
     </message>
 </context>
 <context>

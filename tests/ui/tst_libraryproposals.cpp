@@ -14,11 +14,15 @@
 #include "document/projectio.h"
 #include "panels/detectionpanel.h"
 #include "uitestutil.h"
+#include "window/documentcontroller.h"
+#include "window/mainwindow.h"
 
 #include <QAction>
 #include <QComboBox>
 #include <QLabel>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -287,6 +291,38 @@ private slots:
         QVERIFY(proposer.isIdle());
         QCOMPARE(doc->undoStack()->count(), 0);
         QVERIFY(!reopened.isModified());
+    }
+
+    /** The editor: opening a curated project and a new take shows the new take's suggestions. */
+    void editorProposesForAnAddedTake()
+    {
+        QTemporaryDir tmp;
+        const QString path = tmp.filePath(QStringLiteral("curated.mocapcut"));
+        {
+            Project project;
+            QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+            QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+            QString why;
+            QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        }
+        QSettings().remove(QStringLiteral("detection/newTakeMethod")); // the default: change points
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({path}));
+        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle(), kTimeoutMs);
+        QCOMPARE(w.documents()->project()->take(0)->undoStack()->count(), 0); // opening re-proposes nothing
+        QVERIFY(w.openPaths({take("13_30")}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QCOMPARE(doc->name(), QStringLiteral("13_30"));
+        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle() && doc->detectionParams().method == QLatin1String("library"), kTimeoutMs);
+        const ClipTableModel &model = *w.clipList()->clipModel();
+        for (const auto &[frame, label] : middlesOf1330())
+            QCOMPARE(suggestedAt(model, *doc, frame), label);
+        QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("learned from 2 curated take")), qPrintable(w.statusBar()->currentMessage()));
+        auto *combo = w.detectionPanel()->findChild<QComboBox *>(QStringLiteral("detectionMethod"));
+        QCOMPARE(combo->currentData().toString(), QStringLiteral("library"));
+        // The curated takes keep the detector they had.
+        QCOMPARE(w.documents()->project()->take(0)->detectionParams().method, QStringLiteral("changepoint"));
     }
 
     /** The method combo offers the library; choosing it proposes in the background. */
