@@ -261,6 +261,7 @@ bool DocumentController::openTakes(const QStringList &paths)
             if (!firstOfFile)
                 firstOfFile = doc;
             any = true;
+            emit takeOpened(doc);
             if (!featureMessage.isEmpty())
                 showError(tr("Bone Map Incomplete"), takes.size() > 1 ? tr("%1: %2").arg(name, featureMessage) : featureMessage);
             else if (!warnings.isEmpty())
