@@ -244,7 +244,7 @@ std::vector<std::pair<int, int>> withoutFrames(const FeatureSequence &seq, const
 
 } // namespace
 
-QueryPeriod SimilaritySearch::queryPeriod(const std::vector<float> &query, const SearchOptions &options) const
+CyclePeriod SimilaritySearch::queryPeriod(const std::vector<float> &query, const SearchOptions &options) const
 {
     int dims = 0;
     for (int t = 0; t < mLibrary.takeCount() && dims == 0; ++t)
@@ -491,7 +491,7 @@ std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<flo
     shared.subQuery = query.data();
     shared.subN = static_cast<int>(query.size()) / dims;
     if (shared.subsequence && options.cyclic) {
-        const QueryPeriod period = queryPeriod(query, options);
+        const CyclePeriod period = queryPeriod(query, options);
         if (period.isCyclic(options.minPeriodicity, options.minPeriodContrast)) {
             shared.cyclic = true;
             shared.subQuery += static_cast<size_t>((shared.subN - period.period) / 2) * static_cast<size_t>(dims);

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "queryperiod.h"
+#include "analysis/cycleperiod.h"
 #include "similaritylibrary.h"
 
 #include <QString>
@@ -78,7 +78,7 @@ struct SimilarityMatch {
  * sample, the best alignment of the whole query ending there and its start; matches are
  * then picked best first, skipping any that overlaps a better one by more than
  * maxOverlap. A match may be half to twice as long as the query. A query that repeats
- * (autocorrelation peak, QueryPeriod) is searched by one period from its middle, and a
+ * (autocorrelation peak, CyclePeriod) is searched by one period from its middle, and a
  * match grows into a run while the period before or after it also matches (cost within
  * runExtendRatio of the seed), so four jumping jacks find a stretch of two and one of
  * ten alike, each as a single match with its mean cost per period.
@@ -122,7 +122,7 @@ public:
      * The period the Subsequence method finds in a query sequence (isCyclic() tells
      * whether it searches by one period), for options.cyclic and its thresholds.
      */
-    QueryPeriod queryPeriod(const std::vector<float> &query, const SearchOptions &options = {}) const;
+    CyclePeriod queryPeriod(const std::vector<float> &query, const SearchOptions &options = {}) const;
 
 private:
     const SimilarityLibrary &mLibrary;

@@ -13,7 +13,7 @@
 #include "retrieval/bandeddtw.h"
 #include "retrieval/labelsuggester.h"
 #include "retrieval/queryenvelope.h"
-#include "retrieval/queryperiod.h"
+#include "analysis/cycleperiod.h"
 #include "retrieval/similaritysearch.h"
 #include "retrieval/subsequencedtw.h"
 
@@ -476,7 +476,7 @@ void TestSimilarity::periodOfSyntheticAndRealQueries()
     for (int t = 0; t < n; ++t)
         for (int d = 0; d < dims; ++d)
             x[size_t(t * dims + d)] = (d < 2 ? float(std::sin(2 * M_PI * t / 11.0 + d)) : 0.0f) + float(rng.generateDouble() * 0.1);
-    const QueryPeriod p = detectPeriod(x.data(), n, dims, dims, 3, n / 2);
+    const CyclePeriod p = detectPeriod(x.data(), n, dims, dims, 3, n / 2);
     QCOMPARE(p.period, 11);
     QVERIFY(p.isCyclic(0.5f, 0.5f));
     // A ramp has no period.
@@ -491,7 +491,7 @@ void TestSimilarity::periodOfSyntheticAndRealQueries()
     for (const auto &[take, segments] : mTruth)
         for (const Segment &s : segments) {
             const std::vector<float> q = search.querySequence({takeIndex(take), s.start, s.end});
-            const QueryPeriod qp = search.queryPeriod(q);
+            const CyclePeriod qp = search.queryPeriod(q);
             const bool c = qp.isCyclic(SearchOptions{}.minPeriodicity, SearchOptions{}.minPeriodContrast);
             qInfo("%s %s %d-%d: period %d samples (%.2f s), r %.2f, dip %.2f%s", qPrintable(take), qPrintable(s.label), s.start, s.end,
                   qp.period, qp.period / 12.0, double(qp.strength), double(qp.dip), c ? " cyclic" : "");
@@ -499,7 +499,7 @@ void TestSimilarity::periodOfSyntheticAndRealQueries()
             ++total;
         }
     const std::vector<float> jj = search.querySequence({takeIndex(QStringLiteral("13_29")), 1, 468});
-    const QueryPeriod jp = search.queryPeriod(jj);
+    const CyclePeriod jp = search.queryPeriod(jj);
     QVERIFY(jp.isCyclic(SearchOptions{}.minPeriodicity, SearchOptions{}.minPeriodContrast));
     QVERIFY2(jp.period >= 9 && jp.period <= 15, qPrintable(QString::number(jp.period)));  // ~1 s per jumping jack
     QVERIFY2(cyclic >= total / 2, qPrintable(QStringLiteral("%1 of %2 cyclic").arg(cyclic).arg(total)));
@@ -547,7 +547,7 @@ void TestSimilarity::jumpingJacksFindJumpingJacks()
     SimilaritySearch search(mLibrary);
     const int q = takeIndex(QStringLiteral("13_29"));
     const std::vector<float> qs = search.querySequence({q, 1, 468});
-    const QueryPeriod period = search.queryPeriod(qs);
+    const CyclePeriod period = search.queryPeriod(qs);
     qInfo("query period %d samples (%.2f s), r %.2f", period.period, period.period / 12.0, double(period.strength));
     auto ranking = [&](SearchMethod method, std::vector<SimilarityMatch> &matches, QString &error) {
         SearchOptions options;

@@ -1,4 +1,4 @@
-#include "queryperiod.h"
+#include "cycleperiod.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 namespace mocapcut {
 
-QueryPeriod detectPeriod(const float *query, int n, int dims, int usedDims, int minLag, int maxLag)
+CyclePeriod detectPeriod(const float *query, int n, int dims, int usedDims, int minLag, int maxLag)
 {
-    QueryPeriod out;
+    CyclePeriod out;
     usedDims = std::clamp(usedDims, 1, std::max(1, dims));
     minLag = std::max(2, minLag);
     maxLag = std::min(maxLag, n - 2);
