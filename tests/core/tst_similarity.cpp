@@ -3,6 +3,7 @@
 // stretches (precision at K, both search methods, three query protocols), progressive
 // results, cancellation, "label all matches" and "suggest labels".
 #include "analysis/bonemap.h"
+#include "analysis/cycleperiod.h"
 #include "analysis/featureextractor.h"
 #include "document/labelmatches.h"
 #include "document/project.h"
@@ -13,7 +14,6 @@
 #include "retrieval/bandeddtw.h"
 #include "retrieval/labelsuggester.h"
 #include "retrieval/queryenvelope.h"
-#include "analysis/cycleperiod.h"
 #include "retrieval/similaritysearch.h"
 #include "retrieval/subsequencedtw.h"
 

@@ -1,0 +1,263 @@
+#include "loopfinder.h"
+
+#include "cycleperiod.h"
+#include "featureextractor.h"
+#include "posedistance.h"
+
+#include <QCoreApplication>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mocapcut {
+
+namespace {
+
+/** Per-frame terms of one coarse grid frame, prefix-summed along the grid. */
+struct FrameTerms {
+    double a = 0, b = 0, norm = 0;
+};
+
+/** Frame-pair terms of one lag's diagonal, prefix-summed along the grid. */
+struct PairTerms {
+    double dot = 0, cross = 0, vertical = 0;
+};
+
+/** The clip's median frame-to-frame pose distance (clouds indices [from, to]). */
+double medianStep(const PoseClouds &clouds, int from, int to)
+{
+    std::vector<double> steps;
+    steps.reserve(static_cast<size_t>(std::max(0, to - from)));
+    for (int f = from; f < to; ++f)
+        steps.push_back(clouds.distance(f, f + 1));
+    if (steps.empty())
+        return 0.0;
+    const auto mid = steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2);
+    std::nth_element(steps.begin(), mid, steps.end());
+    return *mid;
+}
+
+/** Root-relative joint positions of clouds frames [from, from + n*step), one every `step` frames (n x 3*points). */
+std::vector<float> coarsePositions(const PoseClouds &clouds, int from, int step, int n)
+{
+    const size_t dims = static_cast<size_t>(clouds.pointCount()) * 3;
+    std::vector<float> out(static_cast<size_t>(std::max(0, n)) * dims);
+    for (int u = 0; u < n; ++u) {
+        const float *x = clouds.coordinates(from + u * step);
+        std::copy(x, x + dims, out.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(u) * dims));
+    }
+    return out;
+}
+
+/** Box-averaged bone angles of frames [from, to], one sample per `step` frames (n x 8). */
+std::vector<float> coarseAngles(const FeatureSignal &features, int from, int to, int step, int &n)
+{
+    n = (to - from + 1) / step;
+    std::vector<float> out(static_cast<size_t>(std::max(0, n)) * kLimbBoneCount, 0.0f);
+    for (int u = 0; u < n; ++u) {
+        float *dst = out.data() + static_cast<size_t>(u) * kLimbBoneCount;
+        for (int k = 0; k < step; ++k)
+            for (size_t d = 0; d < kLimbBoneCount; ++d)
+                dst[d] += features.angle(from + u * step + k, static_cast<int>(d));
+        for (size_t d = 0; d < kLimbBoneCount; ++d)
+            dst[d] /= static_cast<float>(step);
+    }
+    return out;
+}
+
+/**
+ * The search of one candidate period over clouds: per cycle count the coarse optimum of
+ * the seam metric on the grid, refined at full frame rate. Owns the grid's buffers, sized
+ * once, so the loops over lags and starts do not allocate.
+ */
+class SeamSearch {
+public:
+    SeamSearch(const PoseClouds &clouds, int sLo, int sHi, int step, int half)
+        : mClouds(clouds), mSLo(sLo), mSHi(sHi), mStep(step), mHalf(half),
+          mBase(sLo % step), mGridCount((clouds.frameCount() - 1 - sLo % step) / step + 1),
+          mFramePrefix(static_cast<size_t>(mGridCount) + 1), mPairPrefix(static_cast<size_t>(mGridCount) + 1)
+    {
+        for (int u = 0; u < mGridCount; ++u) {
+            AlignmentSums s;
+            clouds.frameTerms(mBase + u * step, true, s);
+            const FrameTerms &prev = mFramePrefix[static_cast<size_t>(u)];
+            mFramePrefix[static_cast<size_t>(u) + 1] = {prev.a + s.pa, prev.b + s.pb, prev.norm + s.pNorm};
+        }
+    }
+
+    /** The best loop of k cycles of `cycle` frames (loop.last < loop.first when none fits). */
+    LoopCandidate search(double cycle, int k)
+    {
+        LoopCandidate best{k, 0, -1, std::numeric_limits<double>::infinity()};
+        const int frames = mClouds.frameCount();
+        const int clipFrames = mSHi - mSLo + 1;
+        const double slack = cycle / 3.0;  // a loop of k cycles is k periods +- a third of one
+        const int lMin = std::max(2, static_cast<int>(std::ceil(k * cycle - slack)));
+        const int lMax = std::min({clipFrames, frames - 1 - mSLo, static_cast<int>(std::floor(k * cycle + slack))});
+        if (lMin > lMax)
+            return best;
+        double bestCost = std::numeric_limits<double>::infinity();
+        int bestU = -1, bestLag = 0;
+        const double points = mClouds.pointCount();
+        for (int lag = (lMin + mStep - 1) / mStep; lag * mStep <= lMax; ++lag) {
+            const int length = lag * mStep;
+            const int lastStart = mSHi - length + 1;  // the loop ends inside the clip
+            if (frames - 1 - mBase - length < 0 || lastStart < mSLo)
+                continue;
+            const int uMax = (frames - 1 - mBase - length) / mStep;  // last grid frame whose partner is in the clouds
+            for (int u = 0; u <= uMax; ++u) {
+                double dot, cross, vertical;
+                mClouds.crossTerms(mBase + u * mStep, mBase + u * mStep + length, dot, cross, vertical);
+                const PairTerms &prev = mPairPrefix[static_cast<size_t>(u)];
+                mPairPrefix[static_cast<size_t>(u) + 1] = {prev.dot + dot, prev.cross + cross, prev.vertical + vertical};
+            }
+            const int uLast = std::min(uMax, (lastStart - mBase) / mStep);
+            for (int u = (mSLo - mBase) / mStep; u <= uLast; ++u) {
+                const int k0 = std::max(-mHalf, -u), k1 = std::min(mHalf, uMax - u);
+                const size_t a = static_cast<size_t>(u + k0), b = static_cast<size_t>(u + k1 + 1);
+                const size_t qa = a + static_cast<size_t>(lag), qb = b + static_cast<size_t>(lag);
+                AlignmentSums s;
+                s.points = double(k1 - k0 + 1) * points;
+                s.dot = mPairPrefix[b].dot - mPairPrefix[a].dot;
+                s.cross = mPairPrefix[b].cross - mPairPrefix[a].cross;
+                s.vertical = mPairPrefix[b].vertical - mPairPrefix[a].vertical;
+                s.pa = mFramePrefix[b].a - mFramePrefix[a].a;
+                s.pb = mFramePrefix[b].b - mFramePrefix[a].b;
+                s.pNorm = mFramePrefix[b].norm - mFramePrefix[a].norm;
+                s.qa = mFramePrefix[qb].a - mFramePrefix[qa].a;
+                s.qb = mFramePrefix[qb].b - mFramePrefix[qa].b;
+                s.qNorm = mFramePrefix[qb].norm - mFramePrefix[qa].norm;
+                const double cost = s.alignedMeanSquare();
+                if (cost < bestCost) {
+                    bestCost = cost;
+                    bestU = u;
+                    bestLag = lag;
+                }
+            }
+        }
+        if (bestU < 0)
+            return best;
+        // Full frame rate around the coarse optimum (the same metric, sampled finer).
+        const int s0 = mBase + bestU * mStep, l0 = bestLag * mStep;
+        for (int s = std::max(mSLo, s0 - mStep + 1); s <= s0 + mStep - 1; ++s) {
+            for (int length = std::max(lMin, l0 - mStep + 1); length <= std::min(lMax, l0 + mStep - 1); ++length) {
+                if (s + length - 1 > mSHi || s + length >= frames)
+                    continue;
+                const double metric = mClouds.distance(s, s + length, mHalf, mStep);
+                if (metric < best.seamMetric) {
+                    best.first = s;
+                    best.last = s + length - 1;
+                    best.seamMetric = metric;
+                }
+            }
+        }
+        return best;
+    }
+
+private:
+    const PoseClouds &mClouds;
+    const int mSLo, mSHi, mStep, mHalf, mBase, mGridCount;
+    std::vector<FrameTerms> mFramePrefix;
+    std::vector<PairTerms> mPairPrefix;
+};
+
+} // namespace
+
+LoopProposal findLoop(const Take &take, const FeatureSignal &features, int first, int last, const LoopOptions &options)
+{
+    LoopProposal out;
+    const Motion &motion = take.motion;
+    const int n = motion.frameCount();
+    if (n == 0 || first < 0 || last >= n || last <= first) {
+        out.reason = QCoreApplication::translate("LoopFinder", "Frames %1-%2 are not a range inside the take (0-%3).")
+                         .arg(first).arg(last).arg(n - 1);
+        return out;
+    }
+    if (features.frameCount != n || features.angles.size() != static_cast<size_t>(n) * kLimbBoneCount) {
+        out.reason = QCoreApplication::translate("LoopFinder", "The take has no bone-angle features to find its cycles in.");
+        return out;
+    }
+    const QString noCycle = QCoreApplication::translate("LoopFinder", "No repeating cycle found in frames %1-%2.").arg(first).arg(last);
+    // A leading T-pose frame is not part of any cycle (see leadingReferenceFrames()).
+    const int reference = leadingReferenceFrames(features);
+    const int lo = std::max(first, std::min(reference, last - 1));
+    const double frameTime = motion.frameTime() > 0 ? motion.frameTime() : 1.0 / 120.0;
+    const int step = std::max(1, static_cast<int>(std::lround(1.0 / (frameTime * options.sampleRate))));
+    const int half = std::max(1, static_cast<int>(std::lround(options.windowSeconds / 2.0 / (step * frameTime))));
+    const int reach = half * step;
+
+    // The windows around the seam may look a little past the clip (the frame after the
+    // loop's last one is compared with its first), never at the reference frame.
+    PoseClouds clouds;
+    const int cloudFirst = std::max(std::min(reference, lo), lo - reach);
+    clouds.build(take.skeleton, motion, take.upAxis, cloudFirst, std::min(n - 1, last + 1 + reach));
+    const int sLo = clouds.indexOf(lo);
+    const int sHi = clouds.indexOf(last);
+    out.medianStep = medianStep(clouds, sLo, sHi);
+    out.naiveSeamJump = clouds.distance(sHi, sLo);
+
+    // Candidate periods: the cycle finder on the bone angles (rotation-invariant, what the
+    // similarity search uses) and on the root-relative joint positions (which also see
+    // movements that keep the limb-to-spine angles, such as a twist of the trunk). A peak
+    // may lie up to two thirds into the clip: two cycles are enough to loop one.
+    const int minLag = std::max(2, static_cast<int>(std::ceil(options.minPeriodSeconds / (step * frameTime))));
+    const int maxLagCap = static_cast<int>(std::floor(options.maxPeriodSeconds / (step * frameTime)));
+    std::vector<CyclePeriod> periods;
+    int coarseCount = 0;
+    {
+        const std::vector<float> angles = coarseAngles(features, lo, last, step, coarseCount);
+        const int maxLag = std::min(maxLagCap, 2 * coarseCount / 3);
+        periods.push_back(detectPeriod(angles.data(), coarseCount, kLimbBoneCount, kLimbBoneCount, minLag, maxLag));
+        const int dims = 3 * clouds.pointCount();
+        const std::vector<float> positions = coarsePositions(clouds, sLo, step, coarseCount);
+        periods.push_back(detectPeriod(positions.data(), coarseCount, dims, dims, minLag, maxLag));
+    }
+    SeamSearch search(clouds, sLo, sHi, step, half);
+    const int clipFrames = sHi - sLo + 1;
+    for (const CyclePeriod &period : periods) {
+        out.periodicity = std::max(out.periodicity, period.strength);
+        if (!period.isCyclic(options.minPeriodicity, options.minPeriodContrast))
+            continue;
+        const double cycle = double(period.period) * step;
+        const int kLast = options.cycles > 0 ? options.cycles
+                                             : std::min(options.maxCycles, static_cast<int>(std::floor((clipFrames + cycle / 3.0) / cycle)));
+        for (int k = options.cycles > 0 ? options.cycles : 1; k <= kLast; ++k) {
+            LoopCandidate c = search.search(cycle, k);
+            if (c.last < c.first)
+                continue;
+            c.first += cloudFirst;
+            c.last += cloudFirst;
+            c.periodFrames = cycle;
+            out.candidates.push_back(c);
+        }
+    }
+    if (out.candidates.empty()) {
+        out.reason = noCycle;
+        if (options.cycles > 0 && out.periodicity > 0)
+            out.reason = QCoreApplication::translate("LoopFinder", "Frames %1-%2 are too short for %n cycle(s).", nullptr, options.cycles)
+                             .arg(first).arg(last);
+        return out;
+    }
+    std::sort(out.candidates.begin(), out.candidates.end(), [](const LoopCandidate &a, const LoopCandidate &b) {
+        return a.frameCount() != b.frameCount() ? a.frameCount() < b.frameCount() : a.seamMetric < b.seamMetric;
+    });
+
+    // The longest loop whose seam is nearly as smooth as the smoothest one.
+    double smoothest = std::numeric_limits<double>::infinity();
+    for (const LoopCandidate &c : out.candidates)
+        smoothest = std::min(smoothest, c.seamMetric);
+    const LoopCandidate *chosen = nullptr;
+    for (const LoopCandidate &c : out.candidates)
+        if (c.seamMetric <= options.preferLongerWithin * smoothest + 1e-12)
+            chosen = &c;
+    out.found = true;
+    out.first = chosen->first;
+    out.last = chosen->last;
+    out.cycles = chosen->cycles;
+    out.periodFrames = chosen->periodFrames;
+    out.seamMetric = chosen->seamMetric;
+    out.seamJump = clouds.distance(clouds.indexOf(out.last), clouds.indexOf(out.first));
+    return out;
+}
+
+} // namespace mocapcut
