@@ -69,8 +69,8 @@ def main():
             by_label.setdefault(s['label'], []).append(r['periodicity'])
         cyclic = {l for l, v in by_label.items() if min(v) >= a.min_periodicity}
     print('| take | frames | label | cyclic | periodicity | loop | cycles | seam / median | blended seam / median '
-          '(largest blend step) | naive seam / median | ms |')
-    print('|---|---|---|---|---|---|---|---|---|---|---|')
+          '(largest blend step) | naive seam / median |')
+    print('|---|---|---|---|---|---|---|---|---|---|')
     ok = n_cyc = refused = n_non = naive_ok = blend_ok = 0
     for take, s, r in rows:
         is_cyc = s['label'] in cyclic
@@ -91,7 +91,7 @@ def main():
             n_non += 1
             refused += 0 if r['found'] else 1
         print(f"| {take} | {s['start']}-{s['end']} | {s['label']} | {'yes' if is_cyc else 'no'} | {r['periodicity']:.2f} | "
-              f"{loop} | {cycles} | {seam} | {blended} | {r['naiveSeamRatio']:.1f} | {r['ms']} |")
+              f"{loop} | {cycles} | {seam} | {blended} | {r['naiveSeamRatio']:.1f} |")
     print()
     print(f'cyclic labels: {", ".join(sorted(cyclic))}')
     print(f'cyclic segments with seam <= {a.target}x median: {ok}/{n_cyc}'
