@@ -40,12 +40,16 @@ def main():
                    help='a label is cyclic when all its segments have an autocorrelation peak of at least this')
     p.add_argument('--cycles', type=int, default=0, help='pass --cycles K to the CLI')
     p.add_argument('--blend', type=int, default=12, help='frames of the seam blend measured beside the raw seam (0: none)')
+    p.add_argument('--exhaustive', action='store_true',
+                   help='also the smallest raw seam any loop of >= 0.3 s in the segment has (slow)')
     p.add_argument('truth', nargs='*')
     a = p.parse_args()
     files = a.truth or sorted(glob.glob(os.path.join(ROOT, 'tests', 'data', 'groundtruth', '*.json')))
     extra = ['--cycles', str(a.cycles)] if a.cycles > 0 else []
     if a.blend > 0:
         extra += ['--blend', str(a.blend)]
+    if a.exhaustive:
+        extra += ['--exhaustive']
     rows = []
     for f in files:
         gt = json.load(open(f))
@@ -69,9 +73,9 @@ def main():
             by_label.setdefault(s['label'], []).append(r['periodicity'])
         cyclic = {l for l, v in by_label.items() if min(v) >= a.min_periodicity}
     print('| take | frames | label | cyclic | periodicity | loop | cycles | seam / median | blended seam / median '
-          '(largest blend step) | naive seam / median |')
-    print('|---|---|---|---|---|---|---|---|---|---|')
-    ok = n_cyc = refused = n_non = naive_ok = blend_ok = 0
+          '(largest blend step) | naive seam / median |' + (' smallest possible raw seam / median |' if a.exhaustive else ''))
+    print('|---|---|---|---|---|---|---|---|---|---|' + ('---|' if a.exhaustive else ''))
+    ok = n_cyc = refused = n_non = naive_ok = blend_ok = blend_seam_ok = 0
     for take, s, r in rows:
         is_cyc = s['label'] in cyclic
         if r['found']:
@@ -87,17 +91,19 @@ def main():
             ok += 1 if r['found'] and r['seamRatio'] <= a.target else 0
             naive_ok += 1 if r['naiveSeamRatio'] <= a.target else 0
             blend_ok += 1 if b and max(b['seamRatio'], b['largestStepRatio']) <= a.target else 0
+            blend_seam_ok += 1 if b and b['seamRatio'] <= a.target else 0
         else:
             n_non += 1
             refused += 0 if r['found'] else 1
         print(f"| {take} | {s['start']}-{s['end']} | {s['label']} | {'yes' if is_cyc else 'no'} | {r['periodicity']:.2f} | "
-              f"{loop} | {cycles} | {seam} | {blended} | {r['naiveSeamRatio']:.1f} |")
+              f"{loop} | {cycles} | {seam} | {blended} | {r['naiveSeamRatio']:.1f} |" + (f" {r['smallestSeamRatio']:.2f} |" if a.exhaustive else ''))
     print()
     print(f'cyclic labels: {", ".join(sorted(cyclic))}')
     print(f'cyclic segments with seam <= {a.target}x median: {ok}/{n_cyc}'
           f' ({100.0 * ok / max(1, n_cyc):.0f} %); naive loops: {naive_ok}/{n_cyc}')
     if a.blend > 0:
-        print(f'with the {a.blend}-frame seam blend, seam and every blended step <= {a.target}x median: {blend_ok}/{n_cyc}'
+        print(f'with the {a.blend}-frame seam blend, seam <= {a.target}x median: {blend_seam_ok}/{n_cyc}'
+              f' ({100.0 * blend_seam_ok / max(1, n_cyc):.0f} %); seam and every blended step: {blend_ok}/{n_cyc}'
               f' ({100.0 * blend_ok / max(1, n_cyc):.0f} %)')
     print(f'non-cyclic segments refused: {refused}/{n_non}')
     return 0

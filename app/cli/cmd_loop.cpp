@@ -66,6 +66,8 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("blend"),
                                             QCoreApplication::translate("Cli", "Also measure the seam after easing the loop's last N frames into its first (as export's seam blend does)."),
                                             QStringLiteral("N")));
+        parser.addOption(QCommandLineOption(QStringLiteral("exhaustive"),
+                                            QCoreApplication::translate("Cli", "Also report the smallest seam jump of any loop of at least 0.3 s inside the range (every start and length; slow, for evaluation).")));
         parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "Print JSON instead of text.")));
         addDetectionOptions(parser);
         addBoneMapOption(parser);
@@ -145,8 +147,9 @@ public:
         const LoopProposal loop = findLoop(doc->take(), *doc->features(), first, last, options);
         const qint64 ms = timer.elapsed();
         const BlendedSeam blended = loop.found && blend > 0 ? measureBlend(doc->take(), loop, blend) : BlendedSeam();
+        const double smallest = parser.isSet(QStringLiteral("exhaustive")) ? smallestSeamJump(doc->take(), first, last) : -1.0;
         if (parser.isSet(QStringLiteral("json")))
-            printJson(*doc, clipNumber, label, first, last, loop, blended, ms);
+            printJson(*doc, clipNumber, label, first, last, loop, blended, smallest, ms);
         else
             printText(loop, blended);
         return ExitOk;
@@ -176,6 +179,25 @@ private:
         for (int f = n - 1 - out.frames; f < n - 1; ++f)
             out.largestStep = std::max(out.largestStep, clouds.distance(f, f + 1));
         return out;
+    }
+
+    /**
+     * The smallest pose distance last -> first over every loop [s, e] inside frames
+     * [first, last] at least 0.3 s long: what any choice of raw frames could reach.
+     */
+    static double smallestSeamJump(const Take &take, int first, int last)
+    {
+        PoseClouds clouds;
+        clouds.build(take.skeleton, take.motion, take.upAxis, std::max(1, first), last);
+        const int minLength = std::max(2, static_cast<int>(std::lround(0.3 / std::max(1e-3, take.motion.frameTime()))));
+        double best = -1;
+        for (int s = 0; s < clouds.frameCount(); ++s)
+            for (int e = s + minLength - 1; e < clouds.frameCount(); ++e) {
+                const double d = clouds.distance(e, s);
+                if (best < 0 || d < best)
+                    best = d;
+            }
+        return best;
     }
 
     static int loadProjectInput(const QString &input, Project &project)
@@ -233,7 +255,7 @@ private:
     }
 
     static void printJson(const MotionDocument &doc, int clipNumber, const QString &label, int first, int last,
-                          const LoopProposal &loop, const BlendedSeam &blended, qint64 ms)
+                          const LoopProposal &loop, const BlendedSeam &blended, double smallest, qint64 ms)
     {
         QJsonObject root{{QStringLiteral("take"), doc.name()},
                          {QStringLiteral("file"), doc.source().absolutePath},
@@ -245,6 +267,8 @@ private:
                          {QStringLiteral("naiveSeamJump"), tidy(loop.naiveSeamJump)},
                          {QStringLiteral("naiveSeamRatio"), tidy(loop.naiveSeamRatio())},
                          {QStringLiteral("ms"), ms}};
+        if (smallest >= 0)
+            root.insert(QStringLiteral("smallestSeamRatio"), tidy(loop.medianStep > 0 ? smallest / loop.medianStep : 0.0));
         if (clipNumber > 0) {
             root.insert(QStringLiteral("clip"), clipNumber);
             root.insert(QStringLiteral("label"), label);
