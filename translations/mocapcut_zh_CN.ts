@@ -1504,6 +1504,100 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <source>pooled</source>
         <translation>合并</translation>
     </message>
+    <message>
+        <source>Find the whole number of cycles inside a clip whose seam (last frame to first frame) is smoothest.</source>
+        <translation>在运动片段中找出接缝（最后一帧接回第一帧）最平滑的整数个周期。</translation>
+    </message>
+    <message>
+        <source>A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): its clips as the detector cuts them.</source>
+        <translation>项目（.mocapcut）：使用其已分割的运动片段。运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）：使用检测器分割出的运动片段。</translation>
+    </message>
+    <message>
+        <source>Project only: the take the clip is in (name, file name or 1-based index; default the first).</source>
+        <translation>仅用于项目：运动片段所在的运动序列（名称、文件名或从 1 开始的序号；默认第一个）。</translation>
+    </message>
+    <message>
+        <source>The clip to loop (1-based, as the clip list numbers them).</source>
+        <translation>要做成循环的运动片段（从 1 开始，与运动片段列表中的编号一致）。</translation>
+    </message>
+    <message>
+        <source>Instead of --clip: loop inside frames A to B (0-based, inclusive).</source>
+        <translation>代替 --clip：在第 A 帧到第 B 帧（从 0 开始，含两端）之内寻找循环。</translation>
+    </message>
+    <message>
+        <source>Whole cycles the loop spans (default: the longest loop whose seam is nearly the smoothest).</source>
+        <translation>循环包含的整周期数（默认：接缝接近最平滑的循环中最长的一个）。</translation>
+    </message>
+    <message>
+        <source>Also measure the seam after easing the loop&apos;s last N frames into its first (as export&apos;s seam blend does).</source>
+        <translation>同时测量把循环的最后 N 帧平滑过渡到第一帧之后的接缝（与导出时的接缝混合相同）。</translation>
+    </message>
+    <message>
+        <source>Also report the smallest seam jump of any loop of at least 0.3 s inside the range (every start and length; slow, for evaluation).</source>
+        <translation>同时报告该范围内任意不短于 0.3 秒的循环所能达到的最小接缝跳变（遍历所有起点和长度；较慢，用于评估）。</translation>
+    </message>
+    <message>
+        <source>Print JSON instead of text.</source>
+        <translation>输出 JSON 而不是文本。</translation>
+    </message>
+    <message>
+        <source>loop needs exactly one TAKE_OR_PROJECT</source>
+        <translation>loop 需要且只需要一个 TAKE_OR_PROJECT</translation>
+    </message>
+    <message>
+        <source>loop needs either --clip N or --range A:B</source>
+        <translation>loop 需要 --clip N 或 --range A:B 之一</translation>
+    </message>
+    <message>
+        <source>--clip must be a clip number from 1, not &apos;%1&apos;</source>
+        <translation>--clip 必须是从 1 开始的运动片段编号，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--range must be A:B with 0 &lt;= A &lt; B, not &apos;%1&apos;</source>
+        <translation>--range 必须是满足 0 &lt;= A &lt; B 的 A:B，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--cycles must be a positive number, not &apos;%1&apos;</source>
+        <translation>--cycles 必须是正数，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--blend must be a positive number of frames, not &apos;%1&apos;</source>
+        <translation>--blend 必须是正的帧数，而不是“%1”</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: there is no clip %2; take &apos;%3&apos; has %n clip(s)</source>
+        <translation>
+            <numerusform>%1：没有运动片段 %2；运动序列“%3”共有 %n 个运动片段</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: frames %2-%3 are not inside the take (0-%4)</source>
+        <translation>%1：第 %2-%3 帧不在运动序列范围内（0-%4）</translation>
+    </message>
+    <message>
+        <source>%1: the project has no takes</source>
+        <translation>%1：项目中没有运动序列</translation>
+    </message>
+    <message>
+        <source>%1: the project has no take &apos;%2&apos;</source>
+        <translation>%1：项目中没有运动序列“%2”</translation>
+    </message>
+    <message numerus="yes">
+        <source>loop: frames %1-%2 (%3 frames, %n cycle(s))</source>
+        <translation>
+            <numerusform>循环：第 %1-%2 帧（%3 帧，%n 个周期）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>seam jump: %1x the median frame-to-frame change (the clip as cut: %2x)</source>
+        <translation>接缝跳变：帧间变化中位数的 %1 倍（按原样分割的运动片段：%2 倍）</translation>
+    </message>
+    <message numerus="yes">
+        <source>with a %n-frame seam blend: %1x (largest step in the blend %2x)</source>
+        <translation>
+            <numerusform>使用 %n 帧接缝混合后：%1 倍（混合区间内最大的帧间变化为 %2 倍）</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1819,6 +1913,27 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     <message>
         <source>frames %1 to %2 are outside the take (0 to %3)</source>
         <translation>第 %1 到 %2 帧超出了运动序列的范围（0 到 %3）</translation>
+    </message>
+</context>
+<context>
+    <name>LoopFinder</name>
+    <message>
+        <source>Frames %1-%2 are not a range inside the take (0-%3).</source>
+        <translation>第 %1-%2 帧不是运动序列内的有效范围（0-%3）。</translation>
+    </message>
+    <message>
+        <source>The take has no bone-angle features to find its cycles in.</source>
+        <translation>该运动序列没有可用于寻找周期的骨骼夹角特征。</translation>
+    </message>
+    <message>
+        <source>No repeating cycle found in frames %1-%2.</source>
+        <translation>在第 %1-%2 帧中没有找到重复的周期。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Frames %1-%2 are too short for %n cycle(s).</source>
+        <translation>
+            <numerusform>第 %1-%2 帧太短，容不下 %n 个周期。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
