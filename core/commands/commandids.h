@@ -18,6 +18,7 @@ enum class CommandId : int {
     RemoveCutsInRange,
     RestoreCandidate,
     SetBoneMap,
+    SetClipLoop,
 };
 
 constexpr int commandId(CommandId id) { return static_cast<int>(id); }

@@ -11,6 +11,7 @@
 #include "commands/removecutsinrangecommand.h"
 #include "commands/restorecandidatecommand.h"
 #include "commands/setclipexcludedcommand.h"
+#include "commands/setcliploopcommand.h"
 #include "commands/setbonemapcommand.h"
 #include "commands/setcliplabelcommand.h"
 #include "commands/setdetectionparamscommand.h"
@@ -188,6 +189,23 @@ EditResult MotionDocument::setClipExcluded(int clipIndex, bool excluded)
         return EditResult::refused(excluded ? tr("Clip %1 is already excluded.").arg(clipIndex + 1)
                                             : tr("Clip %1 is already included.").arg(clipIndex + 1));
     mUndoStack.push(new SetClipExcludedCommand(this, clipIndex, excluded));
+    return EditResult::success();
+}
+
+EditResult MotionDocument::setClipLoop(int clipIndex, const LoopRange &loop)
+{
+    if (QString why = mData.cuts.checkClipIndex(clipIndex); !why.isEmpty())
+        return EditResult::refused(why);
+    const Clip c = mData.cuts.clip(clipIndex);
+    if (loop.isSet() && (loop.first < c.first || loop.last > c.last))
+        return EditResult::refused(tr("Frames %1-%2 are not inside clip %3 (frames %4-%5).")
+                                       .arg(loop.first).arg(loop.last).arg(clipIndex + 1).arg(c.first).arg(c.last));
+    if (!loop.isSet() && (loop.first >= 0 || loop.last >= 0))
+        return EditResult::refused(tr("A loop needs at least two frames."));
+    if (c.loop == loop)
+        return EditResult::refused(loop.isSet() ? tr("Clip %1 already loops over these frames.").arg(clipIndex + 1)
+                                                : tr("Clip %1 has no loop.").arg(clipIndex + 1));
+    mUndoStack.push(new SetClipLoopCommand(this, clipIndex, loop));
     return EditResult::success();
 }
 
@@ -433,6 +451,8 @@ CutList::Removed MotionDocument::doRemoveCut(int index)
         emit clipLabelChanged(index);
     if (after.excluded != before.excluded)
         emit clipExcludedChanged(index);
+    if (after.loop != before.loop)
+        emit clipLoopChanged(index);
     emit cutsChanged();
     return removed;
 }
@@ -451,6 +471,8 @@ int MotionDocument::doRestoreCut(const CutList::Removed &removed)
         emit clipLabelChanged(index);
     if (removed.left.excluded != before.excluded)
         emit clipExcludedChanged(index);
+    if (removed.left.loop != before.loop)
+        emit clipLoopChanged(index);
     emit cutsChanged();
     return index;
 }
@@ -483,6 +505,13 @@ void MotionDocument::doSetClipExcluded(int clipIndex, bool excluded)
 {
     mData.cuts.setClipExcluded(clipIndex, excluded);
     emit clipExcludedChanged(clipIndex);
+    emit cutsChanged();
+}
+
+void MotionDocument::doSetClipLoop(int clipIndex, const LoopRange &loop)
+{
+    mData.cuts.setClipLoop(clipIndex, loop);
+    emit clipLoopChanged(clipIndex);
     emit cutsChanged();
 }
 

@@ -16,6 +16,7 @@ class MoveCutCommand;
 class ConfirmCutsCommand;
 class SetClipLabelCommand;
 class SetClipExcludedCommand;
+class SetClipLoopCommand;
 class ApplyDetectionCommand;
 class SetDetectionParamsCommand;
 class RestoreCandidateCommand;
@@ -37,7 +38,7 @@ struct BoneMapState;
  *                   cutInserted(i), clipInserted(i+1), clipRangeChanged(i)
  *                   (clip i is split into i and i+1; both keep its label)
  *  - remove cut i:  cutAboutToBeRemoved(i), clipAboutToBeRemoved(i+1), [change],
- *                   cutRemoved(i), clipRemoved(i+1), clipRangeChanged(i), clipLabelChanged(i), clipExcludedChanged(i)
+ *                   cutRemoved(i), clipRemoved(i+1), clipRangeChanged(i), clipLabelChanged(i), clipExcludedChanged(i), clipLoopChanged(i)
  *  - move cut i:    [change], cutMoved(i, from, to), clipRangeChanged(i), clipRangeChanged(i+1)
  *                   (a cut never passes its neighbours, so indices do not change)
  *  - wholesale replacement (detection, parameter change with redetect):
@@ -123,6 +124,12 @@ public:
     EditResult confirmCuts(const QList<int> &frames, CutState state = CutState::Confirmed);
     EditResult setClipLabel(int clipIndex, const QString &label);
     EditResult setClipExcluded(int clipIndex, bool excluded);
+    /**
+     * Makes frames [loop.first, loop.last] of the clip its loop (export writes them), or
+     * clears it with an unset range. Refused unless the range lies inside the clip and
+     * spans at least two frames.
+     */
+    EditResult setClipLoop(int clipIndex, const LoopRange &loop);
     /** Inserts a confirmed cut at frame, splitting the clip there (undo text names the clip). */
     EditResult splitClip(int frame);
     /** Forgets the rejection of frame and proposes a cut there again (one undo entry). */
@@ -198,6 +205,7 @@ signals:
     void clipRangeChanged(int index);
     void clipLabelChanged(int index);
     void clipExcludedChanged(int index);
+    void clipLoopChanged(int index);
     void cutsAboutToBeReplaced();
     void cutsReplaced();
     void candidatesReplaced();
@@ -220,6 +228,7 @@ private:
     friend class ConfirmCutsCommand;
     friend class SetClipLabelCommand;
     friend class SetClipExcludedCommand;
+    friend class SetClipLoopCommand;
     friend class ApplyDetectionCommand;
     friend class SetDetectionParamsCommand;
     friend class RestoreCandidateCommand;
@@ -234,6 +243,7 @@ private:
     void doSetCutState(int index, CutState state);
     void doSetClipLabel(int clipIndex, const QString &label);
     void doSetClipExcluded(int clipIndex, bool excluded);
+    void doSetClipLoop(int clipIndex, const LoopRange &loop);
     void doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output);
     void doSetDetectionParams(const DetectionParams &params);
     /** Adds or removes a rejected frame; returns whether anything changed. */

@@ -75,12 +75,43 @@ bool migrate2to3(QJsonObject &root, QString *error)
     return true;
 }
 
+/** v3 -> v4: clips may have a loop range; a version 3 file has none. */
+bool migrate3to4(QJsonObject &root, QString *error)
+{
+    Q_UNUSED(error);
+    const QJsonValue takesValue = root.value(QStringLiteral("takes"));
+    root.insert(QStringLiteral("formatVersion"), 4);
+    if (!takesValue.isArray())
+        return true; // the reader reports it with its position
+    QJsonArray takes = takesValue.toArray();
+    for (int i = 0; i < takes.size(); ++i) {
+        if (!takes[i].isObject())
+            continue;
+        QJsonObject take = takes[i].toObject();
+        const QJsonValue clipsValue = take.value(QStringLiteral("clips"));
+        if (!clipsValue.isArray())
+            continue; // optional; a wrong type is reported by the reader
+        QJsonArray clips = clipsValue.toArray();
+        for (int c = 0; c < clips.size(); ++c) {
+            if (!clips[c].isObject())
+                continue;
+            QJsonObject clip = clips[c].toObject();
+            clip.insert(QStringLiteral("loop"), QJsonValue::Null);
+            clips[c] = clip;
+        }
+        take.insert(QStringLiteral("clips"), clips);
+        takes[i] = take;
+    }
+    root.insert(QStringLiteral("takes"), takes);
+    return true;
+}
+
 } // namespace
 
 bool migrate(QJsonObject &root, int fromVersion, QString *error)
 {
     // steps[i] upgrades version i + 1 to i + 2. Append new steps; never edit old ones.
-    static const std::vector<std::function<bool(QJsonObject &, QString *)>> steps{migrate1to2, migrate2to3};
+    static const std::vector<std::function<bool(QJsonObject &, QString *)>> steps{migrate1to2, migrate2to3, migrate3to4};
     for (int v = fromVersion; v < kCurrentVersion; ++v) {
         if (!steps[static_cast<size_t>(v - 1)](root, error))
             return false;

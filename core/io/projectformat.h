@@ -31,14 +31,18 @@ namespace mocapcut {
  *        "clips": [ { "label": "walk", "excluded": false }, ... ]   // cuts + 1 entries
  *     } ] }
  *
- * Version 3 (current): as version 2, and every take has
+ * Version 3: as version 2, and every take has
  *        "rejected": [ 240, 1810, ... ]   // frames of candidates the user rejected, sorted
  * (migrated from version 2 as an empty list).
+ *
+ * Version 4 (current): as version 3, and every clip entry has
+ *        "loop": null | { "first": F, "last": L }   // Make Loop: take frames, inclusive
+ * (migrated from version 3 as null: no clip loops).
  */
 namespace ProjectFormat {
 
 inline const char *formatName() { return "mocapcut-project"; }
-constexpr int kCurrentVersion = 3;
+constexpr int kCurrentVersion = 4;
 constexpr int kOldestVersion = 1;
 /** File name suffix of project files (without dot). */
 inline QString suffix() { return QStringLiteral("mocapcut"); }

@@ -132,7 +132,7 @@ public:
         std::vector<int> rejected;
         if (!parseSource(o, where, projectDir, take) || !parseBoneMap(o, where, take) || !parseDetection(o, where, take)
             || !parseCuts(o, where, take.source.frameCount, cuts)
-            || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, clips)
+            || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, take.source.frameCount, clips)
             || !parseRejected(o, where, take.source.frameCount, rejected))
             return false;
         take.cuts = CutList::fromCuts(take.source.frameCount, std::move(cuts), std::move(clips));
@@ -294,8 +294,26 @@ public:
         return true;
     }
 
-    /** "clips": one entry per clip when present (label, excluded). */
-    bool parseClips(const QJsonObject &o, const QString &where, int clipCount, std::vector<ClipAttributes> &clips)
+    /** A clip's "loop": null, or {"first", "last"} frames inside the take with first < last. */
+    bool parseLoop(const QJsonObject &clip, const QString &where, int frames, LoopRange &loop)
+    {
+        const QJsonValue v = clip.value(QStringLiteral("loop"));
+        if (v.isUndefined() || v.isNull())
+            return true;
+        QJsonObject o;
+        if (!getObject(clip, "loop", where, o))
+            return false;
+        const QString lw = where + QStringLiteral(".loop");
+        if (!getInt(o, "first", lw, loop.first) || !getInt(o, "last", lw, loop.last))
+            return false;
+        if (loop.first < 0 || loop.last <= loop.first || loop.last > frames - 1)
+            return fail(lw, QCoreApplication::translate("ProjectReader", "frames %1-%2 are not a loop inside the take (frames 0-%3)")
+                                .arg(loop.first).arg(loop.last).arg(frames - 1));
+        return true;
+    }
+
+    /** "clips": one entry per clip when present (label, excluded, loop). */
+    bool parseClips(const QJsonObject &o, const QString &where, int clipCount, int frames, std::vector<ClipAttributes> &clips)
     {
         QJsonArray clipsJson;
         if (!getArray(o, "clips", where, clipsJson, true))
@@ -311,7 +329,8 @@ public:
                     return fail(kw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), clipsJson[i]));
                 ClipAttributes a;
                 if (!getString(clipsJson[i].toObject(), "label", kw, a.label, true)
-                    || !getBool(clipsJson[i].toObject(), "excluded", kw, a.excluded, true))
+                    || !getBool(clipsJson[i].toObject(), "excluded", kw, a.excluded, true)
+                    || !parseLoop(clipsJson[i].toObject(), kw, frames, a.loop))
                     return false;
                 clips.push_back(a);
             }

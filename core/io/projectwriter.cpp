@@ -81,6 +81,9 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
         QJsonObject clip;
         clip.insert(QStringLiteral("label"), a.label);
         clip.insert(QStringLiteral("excluded"), a.excluded);
+        clip.insert(QStringLiteral("loop"), a.loop.isSet() ? QJsonValue(QJsonObject{{QStringLiteral("first"), a.loop.first},
+                                                                                   {QStringLiteral("last"), a.loop.last}})
+                                                           : QJsonValue(QJsonValue::Null));
         clips.append(clip);
     }
     take.insert(QStringLiteral("clips"), clips);

@@ -4,12 +4,29 @@
 
 namespace mocapcut {
 
+/**
+ * The frames of a clip that play as a seamless loop (Make Loop): take frames [first, last],
+ * whole cycles whose last frame flows into the first. Export writes these frames instead of
+ * the clip's while they lie inside the clip; a cut moved into them makes export fall back to
+ * the whole clip (the range is kept, so moving the cut back restores it).
+ */
+struct LoopRange {
+    int first = -1;
+    int last = -1;
+
+    bool isSet() const { return first >= 0 && last > first; }
+    int frameCount() const { return isSet() ? last - first + 1 : 0; }
+    bool operator==(const LoopRange &o) const { return first == o.first && last == o.last; }
+    bool operator!=(const LoopRange &o) const { return !(*this == o); }
+};
+
 /** What the user says about a clip; travels with the clip when cuts move. */
 struct ClipAttributes {
     QString label;          ///< free text ("walk", "kick"); may be empty
     bool excluded = false;  ///< left out of export
+    LoopRange loop;         ///< unset unless the user made the clip a loop
 
-    bool operator==(const ClipAttributes &o) const { return label == o.label && excluded == o.excluded; }
+    bool operator==(const ClipAttributes &o) const { return label == o.label && excluded == o.excluded && loop == o.loop; }
     bool operator!=(const ClipAttributes &o) const { return !(*this == o); }
 };
 
@@ -23,13 +40,16 @@ struct Clip {
     int last = -1;          ///< last frame, inclusive
     QString label;
     bool excluded = false;
+    LoopRange loop;         ///< as set by the user; see hasLoop()
 
     int frameCount() const { return last - first + 1; }
+    /** The loop range is set and lies inside the clip (what export honours). */
+    bool hasLoop() const { return loop.isSet() && loop.first >= first && loop.last <= last; }
     bool contains(int frame) const { return frame >= first && frame <= last; }
     bool operator==(const Clip &o) const
     {
         return index == o.index && first == o.first && last == o.last && label == o.label
-            && excluded == o.excluded;
+            && excluded == o.excluded && loop == o.loop;
     }
 };
 

@@ -87,6 +87,7 @@ Clip CutList::clip(int clipIndex) const
     const ClipAttributes &a = clipAttributes(clipIndex);
     c.label = a.label;
     c.excluded = a.excluded;
+    c.loop = a.loop;
     return c;
 }
 
@@ -210,6 +211,11 @@ void CutList::setClipLabel(int clipIndex, const QString &label)
 void CutList::setClipExcluded(int clipIndex, bool excluded)
 {
     mClips[static_cast<size_t>(clipIndex)].excluded = excluded;
+}
+
+void CutList::setClipLoop(int clipIndex, const LoopRange &loop)
+{
+    mClips[static_cast<size_t>(clipIndex)].loop = loop;
 }
 
 void CutList::setClipAttributes(int clipIndex, const ClipAttributes &attributes)

@@ -94,6 +94,7 @@ public:
     void setEvidence(int index, const Candidate &evidence);
     void setClipLabel(int clipIndex, const QString &label);
     void setClipExcluded(int clipIndex, bool excluded);
+    void setClipLoop(int clipIndex, const LoopRange &loop);
     void setClipAttributes(int clipIndex, const ClipAttributes &attributes);
 
     /**

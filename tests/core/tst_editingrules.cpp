@@ -168,7 +168,7 @@ private slots:
         QFile f(path);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
-        QCOMPARE(root.value(QStringLiteral("formatVersion")).toInt(), 3);
+        QCOMPARE(root.value(QStringLiteral("formatVersion")).toInt(), ProjectFormat::kCurrentVersion);
         QCOMPARE(root.value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("rejected")).toArray(),
                  (QJsonArray{600, 2400}));
         ProjectData data;
