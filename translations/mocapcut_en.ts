@@ -361,6 +361,16 @@
     </message>
 </context>
 <context>
+    <name>mocapcut::MakeLoopDialog</name>
+    <message numerus="yes">
+        <source>Loop: frames %1-%2 (%3 s, %n cycle(s)).</source>
+        <translation>
+            <numerusform>Loop: frames %1-%2 (%3 s, %n cycle).</numerusform>
+            <numerusform>Loop: frames %1-%2 (%3 s, %n cycles).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::SimilarityPanel</name>
     <message numerus="yes">
         <source>Searching %n take(s)…</source>

@@ -1606,6 +1606,14 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <source>%1 Nothing was written; pass --overwrite to replace them.</source>
         <translation>%1 未写入任何文件；如要替换，请加上 --overwrite。</translation>
     </message>
+    <message>
+        <source>Clips with a loop range: ease the loop&apos;s last N frames into its first so it repeats seamlessly (default 0, off).</source>
+        <translation>有循环范围的运动片段：把循环的最后 N 帧平滑过渡到第一帧，使其无缝重复（默认 0，关闭）。</translation>
+    </message>
+    <message>
+        <source>--seam-blend must be a number of frames, 0 or more, not &apos;%1&apos;</source>
+        <translation>--seam-blend 必须是不小于 0 的帧数，而不是“%1”</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1736,6 +1744,14 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     <message>
         <source>Map bones automatically</source>
         <translation>自动映射骨骼</translation>
+    </message>
+    <message>
+        <source>Loop clip %1 over frames %2-%3</source>
+        <translation>将运动片段 %1 的循环设为第 %2-%3 帧</translation>
+    </message>
+    <message>
+        <source>Clear the loop of clip %1</source>
+        <translation>清除运动片段 %1 的循环</translation>
     </message>
 </context>
 <context>
@@ -2120,6 +2136,10 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     <message>
         <source>cannot upgrade from format version %1: %2</source>
         <translation>无法从格式版本 %1 升级：%2</translation>
+    </message>
+    <message>
+        <source>frames %1-%2 are not a loop inside the take (frames 0-%3)</source>
+        <translation>第 %1-%2 帧不是运动序列内的循环（第 0-%3 帧）</translation>
     </message>
 </context>
 <context>
@@ -2968,6 +2988,10 @@ The signal chart, the clips and playback work as usual.</source>
         <source>Selected: cut %1 of %2 at frame %3 (candidate)</source>
         <translation>已选：第 %1 个分割点（共 %2 个），位于第 %3 帧（候选）</translation>
     </message>
+    <message>
+        <source>&amp;Clip</source>
+        <translation>运动片段(&amp;C)</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MainWindowActions</name>
@@ -3137,6 +3161,62 @@ The signal chart, the clips and playback work as usual.</source>
     </message>
 </context>
 <context>
+    <name>mocapcut::MakeLoopController</name>
+    <message>
+        <source>Make &amp;Loop…</source>
+        <translation>制作循环(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>Trim the clip to the whole cycles whose last frame flows best into the first, for a seamless loop</source>
+        <translation>把运动片段裁剪为最后一帧与第一帧衔接最好的整数个周期，得到无缝循环</translation>
+    </message>
+    <message>
+        <source>Clip %1 now loops over frames %2-%3.</source>
+        <translation>运动片段 %1 现在循环播放第 %2-%3 帧。</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MakeLoopDialog</name>
+    <message>
+        <source>Make Loop</source>
+        <translation>制作循环</translation>
+    </message>
+    <message>
+        <source>Clip %1 (frames %2-%3%4): the whole cycles whose last frame flows best into the first. The chart shows the range and the player loops it.</source>
+        <translation>运动片段 %1（第 %2-%3 帧%4）：最后一帧与第一帧衔接最好的整数个周期。信号图显示该范围，播放器循环播放它。</translation>
+    </message>
+    <message>
+        <source>, %1</source>
+        <translation>，%1</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <source>Whole cycles in the loop; Automatic takes the longest loop whose seam is nearly the smoothest</source>
+        <translation>循环中的整周期数；“自动”选取接缝接近最平滑的循环中最长的一个</translation>
+    </message>
+    <message>
+        <source>&amp;Cycles:</source>
+        <translation>周期数(&amp;C)：</translation>
+    </message>
+    <message>
+        <source>&amp;Make Loop</source>
+        <translation>制作循环(&amp;M)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loop: frames %1-%2 (%3 s, %n cycle(s)).</source>
+        <translation>
+            <numerusform>循环：第 %1-%2 帧（%3 秒，%n 个周期）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Seam jump: %1x the clip&apos;s median frame-to-frame change (the clip as cut: %2x).</source>
+        <translation>接缝跳变：该运动片段帧间变化中位数的 %1 倍（按原样分割的运动片段：%2 倍）。</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::MotionDocument</name>
     <message>
         <source>No cuts selected.</source>
@@ -3209,6 +3289,22 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>The bone map is unchanged.</source>
         <translation>骨骼映射未改变。</translation>
+    </message>
+    <message>
+        <source>Frames %1-%2 are not inside clip %3 (frames %4-%5).</source>
+        <translation>第 %1-%2 帧不在运动片段 %3（第 %4-%5 帧）之内。</translation>
+    </message>
+    <message>
+        <source>A loop needs at least two frames.</source>
+        <translation>循环至少需要两帧。</translation>
+    </message>
+    <message>
+        <source>Clip %1 already loops over these frames.</source>
+        <translation>运动片段 %1 已经循环播放这些帧。</translation>
+    </message>
+    <message>
+        <source>Clip %1 has no loop.</source>
+        <translation>运动片段 %1 没有循环。</translation>
     </message>
 </context>
 <context>

@@ -77,6 +77,9 @@ public:
                                             QStringLiteral("FORMAT"), QStringLiteral("bvh")));
         parser.addOption(QCommandLineOption(QStringLiteral("one-file"),
                                             QCoreApplication::translate("Cli", "With --format glb: one file per take, each clip a named animation in it.")));
+        parser.addOption(QCommandLineOption(QStringLiteral("seam-blend"),
+                                            QCoreApplication::translate("Cli", "Clips with a loop range: ease the loop's last N frames into its first so it repeats seamlessly (default 0, off)."),
+                                            QStringLiteral("N"), QStringLiteral("0")));
         parser.addOption(QCommandLineOption(QStringLiteral("json"),
                                             QCoreApplication::translate("Cli", "Print the folder's manifest as JSON instead of a table "
                                                                                "(it lists every clip exported into the folder).")));
@@ -104,6 +107,11 @@ public:
         else if (format != QLatin1String("bvh"))
             return usageError(QCoreApplication::translate("Cli", "--format must be bvh or glb, not '%1'").arg(parser.value(QStringLiteral("format"))));
         options.oneFilePerTake = parser.isSet(QStringLiteral("one-file"));
+        bool okBlend = false;
+        options.seamBlendFrames = parser.value(QStringLiteral("seam-blend")).toInt(&okBlend);
+        if (!okBlend || options.seamBlendFrames < 0)
+            return usageError(QCoreApplication::translate("Cli", "--seam-blend must be a number of frames, 0 or more, not '%1'")
+                                  .arg(parser.value(QStringLiteral("seam-blend"))));
         if (options.oneFilePerTake && options.format != ExportFormat::Glb)
             return usageError(QCoreApplication::translate("Cli", "--one-file needs --format glb"));
         std::vector<int> cutFrames;

@@ -2,6 +2,7 @@
 
 #include "bvhwriter.h"
 #include "gltfwriter.h"
+#include "seamblend.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -15,6 +16,8 @@
 #include <QSaveFile>
 #include <QSet>
 
+#include <map>
+
 namespace mocapcut {
 
 namespace {
@@ -26,6 +29,7 @@ struct Job {
     QString label;
     int first;
     int last;
+    bool loop = false;  ///< [first, last] is the clip's loop range
 };
 
 QString csvField(const QString &s)
@@ -54,6 +58,9 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
     QSet<QString> used;
     QStringList names;                    // per job
     QHash<const Take *, QString> takeFiles; // one file per take: its name
+    // One file per take with blended loops: the take's frames followed by each blended loop,
+    // whose animation points at its own appended frames.
+    std::map<const Take *, Motion> takeMotions;
     for (const Job &job : jobs) {
         if (job.take->motion.frameCount() == 0 || job.take->skeleton.jointCount() == 0) {
             result.error = QCoreApplication::translate("ClipExporter", "The take %1 has no motion loaded (is its source missing?).").arg(job.takeName);
@@ -102,15 +109,34 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
         const QString path = dir.absoluteFilePath(name);
         QString animation;
         bool written = true;
+        const int blend = job.loop ? options.seamBlendFrames : 0;
+        // A blended loop is its own motion; everything else is a range of the take's.
+        Motion blended;
+        if (blend > 0)
+            blended = loopWithSeamBlend(*job.take, job.first, job.last, blend);
         if (glb) {
             QList<GltfClip> &clips = takeClips[job.take];
             if (!shared)
                 clips.clear();
-            clips.append(GltfClip{job.label.trimmed().isEmpty() ? QStringLiteral("clip %1").arg(job.clipIndex) : job.label.trimmed(),
-                                  job.first, job.last});
+            const QString clipName = job.label.trimmed().isEmpty() ? QStringLiteral("clip %1").arg(job.clipIndex) : job.label.trimmed();
+            if (blend > 0 && shared) {
+                auto it = takeMotions.find(job.take);
+                if (it == takeMotions.end())
+                    it = takeMotions.emplace(job.take, job.take->motion).first;
+                Motion &m = it->second;
+                const int at = m.frameCount();
+                std::vector<float> data = m.data();
+                data.insert(data.end(), blended.data().begin(), blended.data().end());
+                m.assign(std::move(data), at + blended.frameCount(), m.channelCount(), m.frameTime());
+                clips.append(GltfClip{clipName, at, at + blended.frameCount() - 1});
+            } else {
+                clips.append(GltfClip{clipName, blend > 0 ? 0 : job.first, blend > 0 ? blended.frameCount() - 1 : job.last});
+            }
             animation = GltfWriter::animationNames(clips).last(); // the manifest says what the file calls it
             if (!shared)
-                written = GltfWriter::writeFile(path, job.take->skeleton, job.take->motion, clips, &why);
+                written = GltfWriter::writeFile(path, job.take->skeleton, blend > 0 ? blended : job.take->motion, clips, &why);
+        } else if (blend > 0) {
+            written = BvhWriter::writeFile(path, job.take->skeleton, blended, &why);
         } else {
             written = BvhWriter::writeFile(path, job.take->skeleton, job.take->motion, job.first, job.last, &why);
         }
@@ -129,13 +155,17 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
         c.file = name;
         c.animation = animation;
         c.format = suffix;
+        c.loop = job.loop;
+        c.seamBlendFrames = blend > 0 ? std::min(blend, (c.frames - 1) / 2) : 0;  // as loopWithSeamBlend() clamps it
         result.clips.append(c);
     }
     if (shared) {
         for (auto it = takeFiles.cbegin(); it != takeFiles.cend(); ++it) {
             QString why;
             const QString path = dir.absoluteFilePath(it.value());
-            if (!GltfWriter::writeFile(path, it.key()->skeleton, it.key()->motion, takeClips.value(it.key()), &why)) {
+            const auto blended = takeMotions.find(it.key());
+            const Motion &motion = blended != takeMotions.end() ? blended->second : it.key()->motion;
+            if (!GltfWriter::writeFile(path, it.key()->skeleton, motion, takeClips.value(it.key()), &why)) {
                 result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
                 return result;
             }
@@ -159,7 +189,11 @@ void addClips(QList<Job> &jobs, const Take &take, const QString &name, const Cut
         const ClipAttributes &a = cuts.clipAttributes(i);
         if (a.excluded && !options.includeExcluded)
             continue;
-        jobs.append(Job{&take, name, i + 1, a.label, cuts.clipFirst(i), cuts.clipLast(i)});
+        const Clip clip = cuts.clip(i);
+        if (clip.hasLoop())
+            jobs.append(Job{&take, name, i + 1, a.label, clip.loop.first, clip.loop.last, true});
+        else
+            jobs.append(Job{&take, name, i + 1, a.label, clip.first, clip.last, false});
     }
 }
 
@@ -234,6 +268,8 @@ bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString
         if (!c.animation.isEmpty())
             o.insert(QStringLiteral("animation"), c.animation);
         o.insert(QStringLiteral("format"), c.format);
+        o.insert(QStringLiteral("loop"), c.loop);
+        o.insert(QStringLiteral("seamBlendFrames"), c.seamBlendFrames);
         array.append(o);
         csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8\n")
                    .arg(csvField(c.take)).arg(c.clipIndex).arg(csvField(c.label)).arg(c.start).arg(c.end).arg(c.frames)
@@ -287,6 +323,8 @@ bool ClipExporter::readManifest(const QString &outDir, QList<ExportedClip> &clip
         c.seconds = o.value(QStringLiteral("seconds")).toDouble();
         c.file = o.value(QStringLiteral("file")).toString();
         c.animation = o.value(QStringLiteral("animation")).toString();
+        c.loop = o.value(QStringLiteral("loop")).toBool();
+        c.seamBlendFrames = o.value(QStringLiteral("seamBlendFrames")).toInt();
         c.format = o.value(QStringLiteral("format")).toString(root.value(QStringLiteral("format")).toString(QStringLiteral("bvh")));
         // A file name from the manifest must stay inside the folder.
         if (c.file.isEmpty() || c.file.contains(QLatin1Char('/')) || c.file.contains(QLatin1Char('\\')))
@@ -314,7 +352,15 @@ ExportResult ClipExporter::exportTakes(const std::vector<ExportSource> &takes, c
 ExportResult ClipExporter::exportRange(const Take &take, const QString &takeName, int first, int last, const QString &label,
                                        const QString &outDir, const ExportOptions &options)
 {
-    return run({Job{&take, takeName, 1, label, first, last}}, outDir, options);
+    return run({Job{&take, takeName, 1, label, first, last, false}}, outDir, options);
+}
+
+ExportResult ClipExporter::exportClip(const Take &take, const QString &takeName, const Clip &clip, const QString &outDir,
+                                      const ExportOptions &options)
+{
+    const bool loop = clip.hasLoop();
+    return run({Job{&take, takeName, 1, clip.label, loop ? clip.loop.first : clip.first, loop ? clip.loop.last : clip.last, loop}},
+               outDir, options);
 }
 
 } // namespace mocapcut

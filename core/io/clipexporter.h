@@ -36,6 +36,12 @@ struct ExportOptions {
      * ExportResult::conflicts, so the caller can ask (GUI) or refuse (CLI without --overwrite).
      */
     bool overwrite = false;
+    /**
+     * Frames of seam blend on clips that have a loop range (0 = off): the loop's last frames
+     * are eased into the frames that lead into its first one (loopWithSeamBlend()), so the
+     * file plays seamlessly on repeat. Clips without a loop are written as they are.
+     */
+    int seamBlendFrames = 0;
 };
 
 /** One written clip, as listed in the manifest. */
@@ -50,6 +56,8 @@ struct ExportedClip {
     QString file;           ///< file name inside the output folder
     QString animation;      ///< glTF: the name of the clip's animation in file
     QString format = QStringLiteral("bvh"); ///< "bvh" or "glb"
+    bool loop = false;      ///< start/end are the clip's loop range, not the whole clip
+    int seamBlendFrames = 0;///< frames of seam blend written (loops only)
 };
 
 struct ExportResult {
@@ -81,6 +89,9 @@ struct ExportSource {
  * so exporting a second take into the same folder keeps the first take's entries. An entry is
  * replaced only when its file is written again; entries whose file was deleted are dropped. A
  * manifest.json that is not a MocapCut manifest counts as a conflict (see ExportOptions::overwrite).
+ *
+ * A clip with a loop range inside it (Clip::hasLoop()) is written as that range; its manifest
+ * entry says "loop": true and how many frames of seam blend it got ("seamBlendFrames").
  */
 class ClipExporter {
 public:
@@ -93,6 +104,9 @@ public:
     /** Just frames [first, last] (e.g. a picked clip), with its own manifest entry. */
     static ExportResult exportRange(const Take &take, const QString &takeName, int first, int last, const QString &label,
                                     const QString &outDir, const ExportOptions &options = {});
+    /** One clip (numbered 1, as exportRange() does): its loop range when it has one inside it (Clip::hasLoop()), else the whole clip. */
+    static ExportResult exportClip(const Take &take, const QString &takeName, const Clip &clip, const QString &outDir,
+                                   const ExportOptions &options = {});
 
     /** The file name (with ".bvh" or the given suffix) for a clip; see ExportOptions::nameTemplate. */
     static QString fileName(const QString &nameTemplate, const QString &takeName, int clipIndex, const QString &label,

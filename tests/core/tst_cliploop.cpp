@@ -1,13 +1,19 @@
 // A clip's loop range (Make Loop): the undoable edit (redo -> undo -> redo, refusals,
 // signals), what happens when cuts move, the project file (saved, read back, version 3
-// files migrate without loops, a broken loop is refused with its position).
+// files migrate without loops, a broken loop is refused with its position), and export
+// (BVH and glTF write the loop's frames, optionally seam-blended, and the manifest says so).
 #include "document/project.h"
 #include "document/projectio.h"
 #include "documenttesthelpers.h"
+#include "io/clipexporter.h"
 #include "io/projectformat.h"
 #include "io/projectreader.h"
+#include "io/seamblend.h"
+#include "io/takereader.h"
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -134,6 +140,80 @@ private slots:
         QVERIFY(data.takes.at(0).cuts.clip(1).excluded);
         QVERIFY(!data.takes.at(0).cuts.clip(1).loop.isSet());
         QCOMPARE(data.takes.at(0).cuts.rejectedFrames(), std::vector<int>{120});
+    }
+
+    void exportWritesTheLoop_data()
+    {
+        QTest::addColumn<int>("format");
+        QTest::addColumn<bool>("oneFile");
+        QTest::addColumn<int>("blend");
+        QTest::newRow("bvh") << int(ExportFormat::Bvh) << false << 0;
+        QTest::newRow("bvh, seam blend") << int(ExportFormat::Bvh) << false << 12;
+        QTest::newRow("glb, seam blend") << int(ExportFormat::Glb) << false << 12;
+        QTest::newRow("glb one file, seam blend") << int(ExportFormat::Glb) << true << 12;
+    }
+
+    void exportWritesTheLoop()
+    {
+        QFETCH(int, format);
+        QFETCH(bool, oneFile);
+        QFETCH(int, blend);
+        Take take;
+        LoadError error;
+        QVERIFY2(readTake(mocapcut::testing::dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), take, error), qPrintable(error.toString()));
+        // The jumping jacks (frames 0-468) loop over 272-404; the twists after them do not.
+        CutList cuts(take.motion.frameCount());
+        Cut cut;
+        cut.frame = 469;
+        cuts.insert(cut);
+        cut.frame = 1213;
+        cuts.insert(cut);
+        cuts.setClipLoop(0, {272, 404});
+        cuts.setClipLoop(1, {100, 200});  // outside clip 2 (a cut moved): ignored
+        QTemporaryDir out;
+        ExportOptions options;
+        options.format = ExportFormat(format);
+        options.oneFilePerTake = oneFile;
+        options.seamBlendFrames = blend;
+        const ExportResult r = ClipExporter::exportTake(take, QStringLiteral("13_29"), cuts, out.path(), options);
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.clips.size(), 3);
+        QCOMPARE(r.clips[0].start, 272);
+        QCOMPARE(r.clips[0].end, 404);
+        QCOMPARE(r.clips[0].frames, 133);
+        QVERIFY(r.clips[0].loop);
+        QCOMPARE(r.clips[0].seamBlendFrames, blend);
+        QCOMPARE(r.clips[1].start, 469);
+        QVERIFY(!r.clips[1].loop);
+        QFile manifest(r.manifestJson);
+        QVERIFY(manifest.open(QIODevice::ReadOnly));
+        const QJsonObject m = QJsonDocument::fromJson(manifest.readAll()).object();
+        const QJsonArray list = m.value(QStringLiteral("clips")).toArray();
+        QVERIFY(list.at(0).toObject().value(QStringLiteral("loop")).toBool());
+        QCOMPARE(list.at(0).toObject().value(QStringLiteral("seamBlendFrames")).toInt(), blend);
+        QVERIFY(!list.at(1).toObject().value(QStringLiteral("loop")).toBool());
+        QCOMPARE(list.at(1).toObject().value(QStringLiteral("seamBlendFrames")).toInt(), 0);
+        // The manifest is merged with later exports: the loop fields survive being read back.
+        QList<ExportedClip> back;
+        QVERIFY(ClipExporter::readManifest(out.path(), back));
+        QVERIFY(back.at(0).loop);
+        QCOMPARE(back.at(0).seamBlendFrames, blend);
+
+        QVERIFY(QFileInfo::exists(QDir(out.path()).filePath(r.clips[0].file)));
+        if (options.format != ExportFormat::Bvh)
+            return;  // glTF files are read back through Assimp in tst_gltfwriter; the frames are the same
+        // Read the loop back: the loop's frames, the last ones blended when asked.
+        Take written;
+        QVERIFY2(readTake(QDir(out.path()).filePath(r.clips[0].file), written, error), qPrintable(error.toString()));
+        QCOMPARE(written.motion.frameCount(), 133);
+        const Motion expected = loopWithSeamBlend(take, 272, 404, blend);
+        for (int f : {0, 60, 120, 132})
+            for (int c = 0; c < expected.channelCount(); ++c)
+                QVERIFY(std::abs(written.motion.value(f, c) - expected.value(f, c)) < 1e-3f);
+        bool lastBlended = false;
+        for (int c = 0; c < expected.channelCount(); ++c)
+            lastBlended = lastBlended || std::abs(written.motion.value(132, c) - take.motion.value(404, c)) > 1e-3f;
+        QCOMPARE(lastBlended, blend > 0);
     }
 
     void brokenLoopIsRefused_data()

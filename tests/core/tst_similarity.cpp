@@ -901,7 +901,7 @@ void TestSimilarity::suggestLabels()
         for (const Segment &s : mTruth[n]) {
             if (s.start > 1)
                 cuts.push_back(Cut{s.start, CutState::Confirmed, {}});
-            attrs.push_back({n == QLatin1String("13_30") ? QString() : s.label, false});
+            attrs.push_back({n == QLatin1String("13_30") ? QString() : s.label, false, {}});
         }
         library.addTake(n, fs, CutList::fromCuts(fs->frameCount, cuts, attrs));
     }

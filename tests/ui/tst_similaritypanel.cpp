@@ -44,7 +44,7 @@ TakeData takeData(const char *name, const std::shared_ptr<const FeatureSignal> &
         c.push_back(Cut{f, CutState::Confirmed, {}});
     std::vector<ClipAttributes> attrs;
     for (int i = 0; i <= int(cuts.size()); ++i)
-        attrs.push_back({labels.value(i), false});
+        attrs.push_back({labels.value(i), false, {}});
     d.cuts = CutList::fromCuts(fs->frameCount, c, attrs);
     return d;
 }
