@@ -612,7 +612,7 @@ bool DocumentController::exportClip(int clipIndex, const QString &outDir)
     ExportOptions single = Preferences::instance().exportOptions();
     single.oneFilePerTake = false; // one clip: its own file
     if (!runExport(outDir, single, [&](const ExportOptions &options) {
-            return ClipExporter::exportRange(doc->take(), doc->name(), clip.first, clip.last, clip.label, outDir, options);
+            return ClipExporter::exportClip(doc->take(), doc->name(), clip, outDir, options);
         }, result))
         return false;
     emit statusMessage(tr("Exported clip %1 to %2")

@@ -5,6 +5,7 @@
 #include "chart/truthmarkers.h"
 #include "clips/cliplistview.h"
 #include "clips/labeldelegate.h"
+#include "clips/makeloopcontroller.h"
 #include "document/project.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "groundtruth/groundtruthpanel.h"
@@ -123,6 +124,7 @@ void MainWindow::createDocks()
     mClipList->labelDelegate()->setVocabularyProvider(
         [this] { return mDocuments->project()->labelVocabulary(); });
     mClipsDock = makeDock("clipsDock", mClipList, Qt::RightDockWidgetArea);
+    mMakeLoop = new MakeLoopController(chart(), mPlayback, mClipList, this);
     mUndoView = new QUndoView(mDocuments->project()->undoGroup(), this);
     mUndoView->setObjectName(QStringLiteral("undoView"));
     mHistoryDock = makeDock("historyDock", mUndoView, Qt::RightDockWidgetArea);
@@ -255,6 +257,10 @@ void MainWindow::createMenus()
     mTakeMenu->addAction(mActions->boneMapping);
     mTakeMenu->addAction(mActions->locateSource);
 
+    mClipMenu = menuBar()->addMenu(QString());
+    mClipMenu->setObjectName(QStringLiteral("clipMenu"));
+    mClipMenu->addAction(mMakeLoop->action());
+
     mViewMenu = menuBar()->addMenu(QString());
     mViewMenu->setObjectName(QStringLiteral("viewMenu"));
     mViewMenu->addAction(chart()->fitAllAction());
@@ -362,6 +368,7 @@ void MainWindow::connectActions()
     auto status = [this](const QString &m) { statusBar()->showMessage(m, 6000); };
     connect(chart(), &SignalChart::statusMessage, this, status);
     connect(mClipList, &ClipListView::statusMessage, this, status);
+    connect(mMakeLoop, &MakeLoopController::statusMessage, this, status);
     connect(mDetection, &DetectionPanel::statusMessage, this, status);
 
     connect(mPlayback, &PlaybackController::frameChanged, this, &MainWindow::onFrameChanged);
@@ -398,6 +405,8 @@ void MainWindow::retranslateUi()
     mRecentMenu->setTitle(tr("Open &Recent"));
     mEditMenu->setTitle(tr("&Edit"));
     mTakeMenu->setTitle(tr("&Take"));
+    mClipMenu->setTitle(tr("&Clip"));
+    mMakeLoop->retranslate();
     mViewMenu->setTitle(tr("&View"));
     mPanelsMenu->setTitle(tr("P&anels"));
     mPlaybackMenu->setTitle(tr("&Playback"));
@@ -518,6 +527,7 @@ void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
     mDocument = doc;
     chart()->setDocument(doc);
     mClipList->setDocument(doc);
+    mMakeLoop->setDocument(doc);
     mDetection->setDocument(doc);
     mTakes->setCurrentDocument(doc);
     mGroundTruth->setCurrentDocument(doc);

@@ -13,6 +13,7 @@ QT_END_NAMESPACE
 namespace mocapcut {
 
 class ClipListView;
+class MakeLoopController;
 class DetectionPanel;
 class DocumentController;
 class GroundTruthController;
@@ -98,6 +99,7 @@ private:
     TransportBar *mTransport = nullptr;
     SignalChartPanel *mChartPanel = nullptr;
     ClipListView *mClipList = nullptr;
+    MakeLoopController *mMakeLoop = nullptr;
     DetectionPanel *mDetection = nullptr;
     TakesView *mTakes = nullptr;
     QUndoView *mUndoView = nullptr;
@@ -119,6 +121,7 @@ private:
     QMenu *mRecentMenu = nullptr;
     QMenu *mEditMenu = nullptr;
     QMenu *mTakeMenu = nullptr;
+    QMenu *mClipMenu = nullptr;
     QMenu *mViewMenu = nullptr;
     QMenu *mPanelsMenu = nullptr;  ///< View ▸ Panels: show or hide each dock
     QMenu *mPlaybackMenu = nullptr;

@@ -1,0 +1,49 @@
+#pragma once
+
+#include "analysis/loopfinder.h"
+#include "model/clip.h"
+
+#include <QDialog>
+
+class QLabel;
+class QSpinBox;
+class QDialogButtonBox;
+
+namespace mocapcut {
+
+class MotionDocument;
+
+/**
+ * "Make Loop…": proposes the loop of one clip (findLoop()) and lets the user change the
+ * number of cycles. Every proposal is announced through previewChanged() so the window
+ * can show it on the chart and play it as a loop in the 3D view while the dialog is open;
+ * accepting it is the caller's undoable edit (MotionDocument::setClipLoop()).
+ */
+class MakeLoopDialog : public QDialog {
+    Q_OBJECT
+public:
+    MakeLoopDialog(const MotionDocument &document, int clipIndex, QWidget *parent = nullptr);
+
+    /** The proposed loop (unset when the clip has none to propose). */
+    LoopRange range() const;
+    const LoopProposal &proposal() const { return mProposal; }
+
+signals:
+    /** A new proposal, frames [first, last] of the take; (-1, -1) when there is none. */
+    void previewChanged(int first, int last);
+
+protected:
+    void showEvent(QShowEvent *event) override;
+
+private:
+    void propose();
+
+    const MotionDocument &mDocument;
+    int mClip;
+    LoopProposal mProposal;
+    QLabel *mSummary;
+    QSpinBox *mCycles;
+    QDialogButtonBox *mButtons;
+};
+
+} // namespace mocapcut
