@@ -19,6 +19,7 @@ enum class CommandId : int {
     RestoreCandidate,
     SetBoneMap,
     ApplyProposal,
+    SetClipLoop,
 };
 
 constexpr int commandId(CommandId id) { return static_cast<int>(id); }

@@ -16,6 +16,7 @@ class MoveCutCommand;
 class ConfirmCutsCommand;
 class SetClipLabelCommand;
 class SetClipExcludedCommand;
+class SetClipLoopCommand;
 class ApplyDetectionCommand;
 class SetDetectionParamsCommand;
 class RestoreCandidateCommand;
@@ -38,7 +39,7 @@ struct BoneMapState;
  *                   cutInserted(i), clipInserted(i+1), clipRangeChanged(i)
  *                   (clip i is split into i and i+1; both keep its label)
  *  - remove cut i:  cutAboutToBeRemoved(i), clipAboutToBeRemoved(i+1), [change],
- *                   cutRemoved(i), clipRemoved(i+1), clipRangeChanged(i), clipLabelChanged(i), clipExcludedChanged(i)
+ *                   cutRemoved(i), clipRemoved(i+1), clipRangeChanged(i), clipLabelChanged(i), clipExcludedChanged(i), clipLoopChanged(i)
  *  - move cut i:    [change], cutMoved(i, from, to), clipRangeChanged(i), clipRangeChanged(i+1)
  *                   (a cut never passes its neighbours, so indices do not change)
  *  - wholesale replacement (detection, parameter change with redetect):
@@ -133,6 +134,12 @@ public:
     EditResult confirmCuts(const QList<int> &frames, CutState state = CutState::Confirmed);
     EditResult setClipLabel(int clipIndex, const QString &label);
     EditResult setClipExcluded(int clipIndex, bool excluded);
+    /**
+     * Makes frames [loop.first, loop.last] of the clip its loop (export writes them), or
+     * clears it with an unset range. Refused unless the range lies inside the clip and
+     * spans at least two frames.
+     */
+    EditResult setClipLoop(int clipIndex, const LoopRange &loop);
     /** Inserts a confirmed cut at frame, splitting the clip there (undo text names the clip). */
     EditResult splitClip(int frame);
     /** Forgets the rejection of frame and proposes a cut there again (one undo entry). */
@@ -220,6 +227,7 @@ signals:
     void clipRangeChanged(int index);
     void clipLabelChanged(int index);
     void clipExcludedChanged(int index);
+    void clipLoopChanged(int index);
     void cutsAboutToBeReplaced();
     void cutsReplaced();
     void candidatesReplaced();
@@ -244,6 +252,7 @@ private:
     friend class ConfirmCutsCommand;
     friend class SetClipLabelCommand;
     friend class SetClipExcludedCommand;
+    friend class SetClipLoopCommand;
     friend class ApplyDetectionCommand;
     friend class SetDetectionParamsCommand;
     friend class RestoreCandidateCommand;
@@ -259,6 +268,7 @@ private:
     void doSetCutState(int index, CutState state);
     void doSetClipLabel(int clipIndex, const QString &label);
     void doSetClipExcluded(int clipIndex, bool excluded);
+    void doSetClipLoop(int clipIndex, const LoopRange &loop);
     void doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output);
     void doSetDetectionParams(const DetectionParams &params);
     void doApplyProposal(const CutList &cuts, std::shared_ptr<const DetectionOutput> output, const DetectionParams &params,

@@ -6,6 +6,7 @@
 #include "clips/cliplistview.h"
 #include "clips/clipspanel.h"
 #include "clips/labeldelegate.h"
+#include "clips/makeloopcontroller.h"
 #include "document/libraryproposer.h"
 #include "document/project.h"
 #include "groundtruth/groundtruthcontroller.h"
@@ -132,6 +133,7 @@ void MainWindow::createDocks()
     mClipList->labelDelegate()->setVocabularyProvider(
         [this] { return mDocuments->project()->labelVocabulary(); });
     mClipsDock = makeDock("clipsDock", mClipsPanel, Qt::RightDockWidgetArea);
+    mMakeLoop = new MakeLoopController(chart(), mPlayback, mClipList, this);
     mUndoView = new QUndoView(mDocuments->project()->undoGroup(), this);
     mUndoView->setObjectName(QStringLiteral("undoView"));
     mHistoryDock = makeDock("historyDock", mUndoView, Qt::RightDockWidgetArea);
@@ -264,6 +266,10 @@ void MainWindow::createMenus()
     mTakeMenu->addAction(mActions->boneMapping);
     mTakeMenu->addAction(mActions->locateSource);
 
+    mClipMenu = menuBar()->addMenu(QString());
+    mClipMenu->setObjectName(QStringLiteral("clipMenu"));
+    mClipMenu->addAction(mMakeLoop->action());
+
     mViewMenu = menuBar()->addMenu(QString());
     mViewMenu->setObjectName(QStringLiteral("viewMenu"));
     mViewMenu->addAction(chart()->fitAllAction());
@@ -372,6 +378,7 @@ void MainWindow::connectActions()
     auto status = [this](const QString &m) { statusBar()->showMessage(m, 6000); };
     connect(chart(), &SignalChart::statusMessage, this, status);
     connect(mClipList, &ClipListView::statusMessage, this, status);
+    connect(mMakeLoop, &MakeLoopController::statusMessage, this, status);
     connect(mDetection, &DetectionPanel::statusMessage, this, status);
     connect(mClipsPanel, &ClipsPanel::statusMessage, this, status);
     // New takes learn from the project's curated takes; an opened project shows what was saved.
@@ -414,6 +421,8 @@ void MainWindow::retranslateUi()
     mRecentMenu->setTitle(tr("Open &Recent"));
     mEditMenu->setTitle(tr("&Edit"));
     mTakeMenu->setTitle(tr("&Take"));
+    mClipMenu->setTitle(tr("&Clip"));
+    mMakeLoop->retranslate();
     mViewMenu->setTitle(tr("&View"));
     mPanelsMenu->setTitle(tr("P&anels"));
     mPlaybackMenu->setTitle(tr("&Playback"));
@@ -534,6 +543,7 @@ void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
     mDocument = doc;
     chart()->setDocument(doc);
     mClipsPanel->setDocument(doc);
+    mMakeLoop->setDocument(doc);
     mDetection->setDocument(doc);
     mTakes->setCurrentDocument(doc);
     mGroundTruth->setCurrentDocument(doc);

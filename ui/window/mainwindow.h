@@ -15,6 +15,7 @@ namespace mocapcut {
 class ClipListView;
 class ClipsPanel;
 class LibraryProposer;
+class MakeLoopController;
 class DetectionPanel;
 class DocumentController;
 class GroundTruthController;
@@ -105,6 +106,7 @@ private:
     ClipListView *mClipList = nullptr;
     ClipsPanel *mClipsPanel = nullptr;
     LibraryProposer *mProposer = nullptr;
+    MakeLoopController *mMakeLoop = nullptr;
     DetectionPanel *mDetection = nullptr;
     TakesView *mTakes = nullptr;
     QUndoView *mUndoView = nullptr;
@@ -126,6 +128,7 @@ private:
     QMenu *mRecentMenu = nullptr;
     QMenu *mEditMenu = nullptr;
     QMenu *mTakeMenu = nullptr;
+    QMenu *mClipMenu = nullptr;
     QMenu *mViewMenu = nullptr;
     QMenu *mPanelsMenu = nullptr;  ///< View ▸ Panels: show or hide each dock
     QMenu *mPlaybackMenu = nullptr;
