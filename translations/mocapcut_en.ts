@@ -158,6 +158,27 @@
             <numerusform>%1 has %n animations; --animation %2 is not one of them</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1: there is no clip %2; take &apos;%3&apos; has %n clip(s)</source>
+        <translation>
+            <numerusform>%1: there is no clip %2; take &apos;%3&apos; has %n clip</numerusform>
+            <numerusform>%1: there is no clip %2; take &apos;%3&apos; has %n clips</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>loop: frames %1-%2 (%3 frames, %n cycle(s))</source>
+        <translation>
+            <numerusform>loop: frames %1-%2 (%3 frames, %n cycle)</numerusform>
+            <numerusform>loop: frames %1-%2 (%3 frames, %n cycles)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>with a %n-frame seam blend: %1x (largest step in the blend %2x)</source>
+        <translation>
+            <numerusform>with a %n-frame seam blend: %1x (largest step in the blend %2x)</numerusform>
+            <numerusform>with a %n-frame seam blend: %1x (largest step in the blend %2x)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -228,6 +249,16 @@
         <translation>
             <numerusform>There is no clip %1 (the take has %n clip).</numerusform>
             <numerusform>There is no clip %1 (the take has %n clips).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>LoopFinder</name>
+    <message numerus="yes">
+        <source>Frames %1-%2 are too short for %n cycle(s).</source>
+        <translation>
+            <numerusform>Frames %1-%2 are too short for %n cycle.</numerusform>
+            <numerusform>Frames %1-%2 are too short for %n cycles.</numerusform>
         </translation>
     </message>
 </context>
@@ -381,6 +412,16 @@
         <translation>
             <numerusform>%n curated take</numerusform>
             <numerusform>%n curated takes</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MakeLoopDialog</name>
+    <message numerus="yes">
+        <source>Loop: frames %1-%2 (%3 s, %n cycle(s)).</source>
+        <translation>
+            <numerusform>Loop: frames %1-%2 (%3 s, %n cycle).</numerusform>
+            <numerusform>Loop: frames %1-%2 (%3 s, %n cycles).</numerusform>
         </translation>
     </message>
 </context>

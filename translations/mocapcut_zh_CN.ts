@@ -1526,6 +1526,108 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
             <numerusform>%1 有 %n 个动画；--animation %2 不在其中</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Clips with a loop range: ease the loop&apos;s last N frames into its first so it repeats seamlessly (default 0, off).</source>
+        <translation>有循环范围的运动片段：把循环的最后 N 帧平滑过渡到第一帧，使其无缝重复（默认 0，关闭）。</translation>
+    </message>
+    <message>
+        <source>--seam-blend must be a number of frames, 0 or more, not &apos;%1&apos;</source>
+        <translation>--seam-blend 必须是不小于 0 的帧数，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>Find the whole number of cycles inside a clip whose seam (last frame to first frame) is smoothest.</source>
+        <translation>在运动片段中找出接缝（最后一帧接回第一帧）最平滑的整数个周期。</translation>
+    </message>
+    <message>
+        <source>A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): its clips as the detector cuts them.</source>
+        <translation>项目（.mocapcut）：使用其已分割的运动片段。运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）：使用检测器分割出的运动片段。</translation>
+    </message>
+    <message>
+        <source>Project only: the take the clip is in (name, file name or 1-based index; default the first).</source>
+        <translation>仅用于项目：运动片段所在的运动序列（名称、文件名或从 1 开始的序号；默认第一个）。</translation>
+    </message>
+    <message>
+        <source>The clip to loop (1-based, as the clip list numbers them).</source>
+        <translation>要做成循环的运动片段（从 1 开始，与运动片段列表中的编号一致）。</translation>
+    </message>
+    <message>
+        <source>Instead of --clip: loop inside frames A to B (0-based, inclusive).</source>
+        <translation>代替 --clip：在第 A 帧到第 B 帧（从 0 开始，含两端）之内寻找循环。</translation>
+    </message>
+    <message>
+        <source>Whole cycles the loop spans (default: the longest loop whose seam is nearly the smoothest).</source>
+        <translation>循环包含的整周期数（默认：接缝接近最平滑的循环中最长的一个）。</translation>
+    </message>
+    <message>
+        <source>Also measure the seam after easing the loop&apos;s last N frames into its first (as export&apos;s seam blend does).</source>
+        <translation>同时测量把循环的最后 N 帧平滑过渡到第一帧之后的接缝（与导出时的接缝混合相同）。</translation>
+    </message>
+    <message>
+        <source>Also report the smallest seam jump of any loop of at least 0.3 s inside the range (every start and length; slow, for evaluation).</source>
+        <translation>同时报告该范围内任意不短于 0.3 秒的循环所能达到的最小接缝跳变（遍历所有起点和长度；较慢，用于评估）。</translation>
+    </message>
+    <message>
+        <source>Print JSON instead of text.</source>
+        <translation>输出 JSON 而不是文本。</translation>
+    </message>
+    <message>
+        <source>loop needs exactly one TAKE_OR_PROJECT</source>
+        <translation>loop 需要且只需要一个 TAKE_OR_PROJECT</translation>
+    </message>
+    <message>
+        <source>loop needs either --clip N or --range A:B</source>
+        <translation>loop 需要 --clip N 或 --range A:B 之一</translation>
+    </message>
+    <message>
+        <source>--clip must be a clip number from 1, not &apos;%1&apos;</source>
+        <translation>--clip 必须是从 1 开始的运动片段编号，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--range must be A:B with 0 &lt;= A &lt; B, not &apos;%1&apos;</source>
+        <translation>--range 必须是满足 0 &lt;= A &lt; B 的 A:B，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--cycles must be a positive number, not &apos;%1&apos;</source>
+        <translation>--cycles 必须是正数，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--blend must be a positive number of frames, not &apos;%1&apos;</source>
+        <translation>--blend 必须是正的帧数，而不是“%1”</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: there is no clip %2; take &apos;%3&apos; has %n clip(s)</source>
+        <translation>
+            <numerusform>%1：没有运动片段 %2；运动序列“%3”共有 %n 个运动片段</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: frames %2-%3 are not inside the take (0-%4)</source>
+        <translation>%1：第 %2-%3 帧不在运动序列范围内（0-%4）</translation>
+    </message>
+    <message>
+        <source>%1: the project has no takes</source>
+        <translation>%1：项目中没有运动序列</translation>
+    </message>
+    <message>
+        <source>%1: the project has no take &apos;%2&apos;</source>
+        <translation>%1：项目中没有运动序列“%2”</translation>
+    </message>
+    <message numerus="yes">
+        <source>loop: frames %1-%2 (%3 frames, %n cycle(s))</source>
+        <translation>
+            <numerusform>循环：第 %1-%2 帧（%3 帧，%n 个周期）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>seam jump: %1x the median frame-to-frame change (the clip as cut: %2x)</source>
+        <translation>接缝跳变：帧间变化中位数的 %1 倍（按原样分割的运动片段：%2 倍）</translation>
+    </message>
+    <message numerus="yes">
+        <source>with a %n-frame seam blend: %1x (largest step in the blend %2x)</source>
+        <translation>
+            <numerusform>使用 %n 帧接缝混合后：%1 倍（混合区间内最大的帧间变化为 %2 倍）</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1666,6 +1768,14 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     <message>
         <source>Curate %1 from its ground truth</source>
         <translation>根据真值整理 %1</translation>
+    </message>
+    <message>
+        <source>Loop clip %1 over frames %2-%3</source>
+        <translation>将运动片段 %1 的循环设为第 %2-%3 帧</translation>
+    </message>
+    <message>
+        <source>Clear the loop of clip %1</source>
+        <translation>清除运动片段 %1 的循环</translation>
     </message>
 </context>
 <context>
@@ -1872,6 +1982,27 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     </message>
 </context>
 <context>
+    <name>LoopFinder</name>
+    <message>
+        <source>Frames %1-%2 are not a range inside the take (0-%3).</source>
+        <translation>第 %1-%2 帧不是运动序列内的有效范围（0-%3）。</translation>
+    </message>
+    <message>
+        <source>The take has no bone-angle features to find its cycles in.</source>
+        <translation>该运动序列没有可用于寻找周期的骨骼夹角特征。</translation>
+    </message>
+    <message>
+        <source>No repeating cycle found in frames %1-%2.</source>
+        <translation>在第 %1-%2 帧中没有找到重复的周期。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Frames %1-%2 are too short for %n cycle(s).</source>
+        <translation>
+            <numerusform>第 %1-%2 帧太短，容不下 %n 个周期。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ProjectFormat</name>
     <message>
         <source>version 1 file without a “take” object</source>
@@ -2057,6 +2188,10 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     <message>
         <source>a suggestion needs a label</source>
         <translation>建议必须带有标签</translation>
+    </message>
+    <message>
+        <source>frames %1-%2 are not a loop inside the take (frames 0-%3)</source>
+        <translation>第 %1-%2 帧不是运动序列内的循环（第 0-%3 帧）</translation>
     </message>
 </context>
 <context>
@@ -3020,6 +3155,10 @@ The signal chart, the clips and playback work as usual.</source>
         <source>Selected: cut %1 of %2 at frame %3 (candidate)</source>
         <translation>已选：第 %1 个分割点（共 %2 个），位于第 %3 帧（候选）</translation>
     </message>
+    <message>
+        <source>&amp;Clip</source>
+        <translation>运动片段(&amp;C)</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MainWindowActions</name>
@@ -3189,6 +3328,62 @@ The signal chart, the clips and playback work as usual.</source>
     </message>
 </context>
 <context>
+    <name>mocapcut::MakeLoopController</name>
+    <message>
+        <source>Make &amp;Loop…</source>
+        <translation>制作循环(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>Trim the clip to the whole cycles whose last frame flows best into the first, for a seamless loop</source>
+        <translation>把运动片段裁剪为最后一帧与第一帧衔接最好的整数个周期，得到无缝循环</translation>
+    </message>
+    <message>
+        <source>Clip %1 now loops over frames %2-%3.</source>
+        <translation>运动片段 %1 现在循环播放第 %2-%3 帧。</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MakeLoopDialog</name>
+    <message>
+        <source>Make Loop</source>
+        <translation>制作循环</translation>
+    </message>
+    <message>
+        <source>Clip %1 (frames %2-%3%4): the whole cycles whose last frame flows best into the first. The chart shows the range and the player loops it.</source>
+        <translation>运动片段 %1（第 %2-%3 帧%4）：最后一帧与第一帧衔接最好的整数个周期。信号图显示该范围，播放器循环播放它。</translation>
+    </message>
+    <message>
+        <source>, %1</source>
+        <translation>，%1</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <source>Whole cycles in the loop; Automatic takes the longest loop whose seam is nearly the smoothest</source>
+        <translation>循环中的整周期数；“自动”选取接缝接近最平滑的循环中最长的一个</translation>
+    </message>
+    <message>
+        <source>&amp;Cycles:</source>
+        <translation>周期数(&amp;C)：</translation>
+    </message>
+    <message>
+        <source>&amp;Make Loop</source>
+        <translation>制作循环(&amp;M)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loop: frames %1-%2 (%3 s, %n cycle(s)).</source>
+        <translation>
+            <numerusform>循环：第 %1-%2 帧（%3 秒，%n 个周期）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Seam jump: %1x the clip&apos;s median frame-to-frame change (the clip as cut: %2x).</source>
+        <translation>接缝跳变：该运动片段帧间变化中位数的 %1 倍（按原样分割的运动片段：%2 倍）。</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::MotionDocument</name>
     <message>
         <source>No cuts selected.</source>
@@ -3283,6 +3478,22 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>
             <numerusform>接受 %n 个建议标签</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Frames %1-%2 are not inside clip %3 (frames %4-%5).</source>
+        <translation>第 %1-%2 帧不在运动片段 %3（第 %4-%5 帧）之内。</translation>
+    </message>
+    <message>
+        <source>A loop needs at least two frames.</source>
+        <translation>循环至少需要两帧。</translation>
+    </message>
+    <message>
+        <source>Clip %1 already loops over these frames.</source>
+        <translation>运动片段 %1 已经循环播放这些帧。</translation>
+    </message>
+    <message>
+        <source>Clip %1 has no loop.</source>
+        <translation>运动片段 %1 没有循环。</translation>
     </message>
 </context>
 <context>
