@@ -159,17 +159,24 @@
         </translation>
     </message>
     <message numerus="yes">
-        <source>analysing %n take(s) without a feature cache (%1 at a time)</source>
+        <source>%1: there is no clip %2; take &apos;%3&apos; has %n clip(s)</source>
         <translation>
-            <numerusform>analysing %n take without a feature cache (%1 at a time)</numerusform>
-            <numerusform>analysing %n takes without a feature cache (%1 at a time)</numerusform>
+            <numerusform>%1: there is no clip %2; take &apos;%3&apos; has %n clip</numerusform>
+            <numerusform>%1: there is no clip %2; take &apos;%3&apos; has %n clips</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <source>%1: %n take(s), %2 with a feature cache, %3 missing, in %4</source>
+        <source>loop: frames %1-%2 (%3 frames, %n cycle(s))</source>
         <translation>
-            <numerusform>%1: %n take, %2 with a feature cache, %3 missing, in %4</numerusform>
-            <numerusform>%1: %n takes, %2 with a feature cache, %3 missing, in %4</numerusform>
+            <numerusform>loop: frames %1-%2 (%3 frames, %n cycle)</numerusform>
+            <numerusform>loop: frames %1-%2 (%3 frames, %n cycles)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>with a %n-frame seam blend: %1x (largest step in the blend %2x)</source>
+        <translation>
+            <numerusform>with a %n-frame seam blend: %1x (largest step in the blend %2x)</numerusform>
+            <numerusform>with a %n-frame seam blend: %1x (largest step in the blend %2x)</numerusform>
         </translation>
     </message>
 </context>
@@ -227,6 +234,13 @@
             <numerusform>Accept %n suggested labels</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Learn from this project (%n candidate(s))</source>
+        <translation>
+            <numerusform>Learn from this project (%n candidate)</numerusform>
+            <numerusform>Learn from this project (%n candidates)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>CutList</name>
@@ -235,6 +249,16 @@
         <translation>
             <numerusform>There is no clip %1 (the take has %n clip).</numerusform>
             <numerusform>There is no clip %1 (the take has %n clips).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>LoopFinder</name>
+    <message numerus="yes">
+        <source>Frames %1-%2 are too short for %n cycle(s).</source>
+        <translation>
+            <numerusform>Frames %1-%2 are too short for %n cycle.</numerusform>
+            <numerusform>Frames %1-%2 are too short for %n cycles.</numerusform>
         </translation>
     </message>
 </context>
@@ -269,6 +293,16 @@
     </message>
 </context>
 <context>
+    <name>mocapcut::ClipsPanel</name>
+    <message numerus="yes">
+        <source>%n clip(s) with a suggested label, learned from this project</source>
+        <translation>
+            <numerusform>%n clip with a suggested label, learned from this project</numerusform>
+            <numerusform>%n clips with a suggested label, learned from this project</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::DetectionPanel</name>
     <message numerus="yes">
         <source>%n candidate(s)</source>
@@ -289,6 +323,13 @@
         <translation>
             <numerusform>%n clip</numerusform>
             <numerusform>%n clips</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n suggested label(s)</source>
+        <translation>
+            <numerusform>%n suggested label</numerusform>
+            <numerusform>%n suggested labels</numerusform>
         </translation>
     </message>
 </context>
@@ -336,20 +377,6 @@
             <numerusform>%1 holds %n animations; each is a take of its own</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>%1: %n frame(s)</source>
-        <translation>
-            <numerusform>%1: %n frame</numerusform>
-            <numerusform>%1: %n frames</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>Feature cache: %n take(s) analysed</source>
-        <translation>
-            <numerusform>Feature cache: %n take analysed</numerusform>
-            <numerusform>Feature cache: %n takes analysed</numerusform>
-        </translation>
-    </message>
 </context>
 <context>
     <name>mocapcut::GroundTruthController</name>
@@ -368,6 +395,43 @@
         <translation>
             <numerusform>%1: %n true cut</numerusform>
             <numerusform>%1: %n true cuts</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::LibraryProposer</name>
+    <message numerus="yes">
+        <source>Proposed cuts and labels for %n take(s), learned from %1.</source>
+        <translation>
+            <numerusform>Proposed cuts and labels for %n take, learned from %1.</numerusform>
+            <numerusform>Proposed cuts and labels for %n takes, learned from %1.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n curated take(s)</source>
+        <translation>
+            <numerusform>%n curated take</numerusform>
+            <numerusform>%n curated takes</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MakeLoopDialog</name>
+    <message numerus="yes">
+        <source>Loop: frames %1-%2 (%3 s, %n cycle(s)).</source>
+        <translation>
+            <numerusform>Loop: frames %1-%2 (%3 s, %n cycle).</numerusform>
+            <numerusform>Loop: frames %1-%2 (%3 s, %n cycles).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MotionDocument</name>
+    <message numerus="yes">
+        <source>Accept %n suggested label(s)</source>
+        <translation>
+            <numerusform>Accept %n suggested label</numerusform>
+            <numerusform>Accept %n suggested labels</numerusform>
         </translation>
     </message>
 </context>

@@ -1419,8 +1419,32 @@ Try &apos;%1 --help&apos; for more information.
         <translation>--method library 需与 --cross-validate 一起评估（每个运动序列以其余运动序列为库）</translation>
     </message>
     <message>
+        <source>Create and segment a project (library of takes): new, add, detect, show, import-truth.</source>
+        <translation>创建并分割项目（运动序列库）：new、add、detect、show、import-truth。</translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT: print a JSON summary of takes, cuts and clips.
+import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列（除非指定 --no-detect，否则会检测候选分割点）。
+detect PROJECT：重新检测并替换候选分割点，保留已确认的分割点。
+show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要。
+import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割点和运动片段标签，如同手工整理。</translation>
+    </message>
+    <message>
         <source>import-truth: directory of ground-truth JSON files named after the takes.</source>
         <translation>import-truth：真值标注 JSON 文件所在的文件夹，文件以运动序列命名。</translation>
+    </message>
+    <message>
+        <source>project needs an action (new, add, detect, show, import-truth) and a PROJECT file</source>
+        <translation>project 需要一个操作（new、add、detect、show、import-truth）和一个 PROJECT 文件</translation>
+    </message>
+    <message>
+        <source>unknown project action &apos;%1&apos;; use new, add, detect, show or import-truth</source>
+        <translation>未知的项目操作“%1”；请使用 new、add、detect、show 或 import-truth</translation>
     </message>
     <message>
         <source>the project has no curated take (confirmed cuts and labelled clips) to learn from; using the change-point detector</source>
@@ -1503,69 +1527,105 @@ Try &apos;%1 --help&apos; for more information.
         </translation>
     </message>
     <message>
-        <source>Where the feature cache lives: &apos;project&apos; (PROJECT.mocapcut-cache next to the project, the default) or &apos;user&apos; (the user&apos;s cache folder).</source>
-        <translation>特征缓存的位置：“project”（项目旁的 PROJECT.mocapcut-cache，默认）或“user”（用户的缓存文件夹）。</translation>
+        <source>Clips with a loop range: ease the loop&apos;s last N frames into its first so it repeats seamlessly (default 0, off).</source>
+        <translation>有循环范围的运动片段：把循环的最后 N 帧平滑过渡到第一帧，使其无缝重复（默认 0，关闭）。</translation>
     </message>
     <message>
-        <source>Analyse N takes in parallel when their feature cache is missing or stale (0 = one per core, the default).</source>
-        <translation>特征缓存缺失或过期时，并行分析 N 个运动序列（0 = 每个核心一个，默认）。</translation>
+        <source>--seam-blend must be a number of frames, 0 or more, not &apos;%1&apos;</source>
+        <translation>--seam-blend 必须是不小于 0 的帧数，而不是“%1”</translation>
     </message>
     <message>
-        <source>--cache-location must be &apos;project&apos; or &apos;user&apos;, not &apos;%1&apos;</source>
-        <translation>--cache-location 必须是“project”或“user”，而不是“%1”</translation>
+        <source>Find the whole number of cycles inside a clip whose seam (last frame to first frame) is smoothest.</source>
+        <translation>在运动片段中找出接缝（最后一帧接回第一帧）最平滑的整数个周期。</translation>
     </message>
     <message>
-        <source>note: %1</source>
-        <translation>提示：%1</translation>
+        <source>A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): its clips as the detector cuts them.</source>
+        <translation>项目（.mocapcut）：使用其已分割的运动片段。运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）：使用检测器分割出的运动片段。</translation>
+    </message>
+    <message>
+        <source>Project only: the take the clip is in (name, file name or 1-based index; default the first).</source>
+        <translation>仅用于项目：运动片段所在的运动序列（名称、文件名或从 1 开始的序号；默认第一个）。</translation>
+    </message>
+    <message>
+        <source>The clip to loop (1-based, as the clip list numbers them).</source>
+        <translation>要做成循环的运动片段（从 1 开始，与运动片段列表中的编号一致）。</translation>
+    </message>
+    <message>
+        <source>Instead of --clip: loop inside frames A to B (0-based, inclusive).</source>
+        <translation>代替 --clip：在第 A 帧到第 B 帧（从 0 开始，含两端）之内寻找循环。</translation>
+    </message>
+    <message>
+        <source>Whole cycles the loop spans (default: the longest loop whose seam is nearly the smoothest).</source>
+        <translation>循环包含的整周期数（默认：接缝接近最平滑的循环中最长的一个）。</translation>
+    </message>
+    <message>
+        <source>Also measure the seam after easing the loop&apos;s last N frames into its first (as export&apos;s seam blend does).</source>
+        <translation>同时测量把循环的最后 N 帧平滑过渡到第一帧之后的接缝（与导出时的接缝混合相同）。</translation>
+    </message>
+    <message>
+        <source>Also report the smallest seam jump of any loop of at least 0.3 s inside the range (every start and length; slow, for evaluation).</source>
+        <translation>同时报告该范围内任意不短于 0.3 秒的循环所能达到的最小接缝跳变（遍历所有起点和长度；较慢，用于评估）。</translation>
+    </message>
+    <message>
+        <source>Print JSON instead of text.</source>
+        <translation>输出 JSON 而不是文本。</translation>
+    </message>
+    <message>
+        <source>loop needs exactly one TAKE_OR_PROJECT</source>
+        <translation>loop 需要且只需要一个 TAKE_OR_PROJECT</translation>
+    </message>
+    <message>
+        <source>loop needs either --clip N or --range A:B</source>
+        <translation>loop 需要 --clip N 或 --range A:B 之一</translation>
+    </message>
+    <message>
+        <source>--clip must be a clip number from 1, not &apos;%1&apos;</source>
+        <translation>--clip 必须是从 1 开始的运动片段编号，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--range must be A:B with 0 &lt;= A &lt; B, not &apos;%1&apos;</source>
+        <translation>--range 必须是满足 0 &lt;= A &lt; B 的 A:B，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--cycles must be a positive number, not &apos;%1&apos;</source>
+        <translation>--cycles 必须是正数，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--blend must be a positive number of frames, not &apos;%1&apos;</source>
+        <translation>--blend 必须是正的帧数，而不是“%1”</translation>
     </message>
     <message numerus="yes">
-        <source>analysing %n take(s) without a feature cache (%1 at a time)</source>
+        <source>%1: there is no clip %2; take &apos;%3&apos; has %n clip(s)</source>
         <translation>
-            <numerusform>正在分析 %n 个没有特征缓存的运动序列（每次 %1 个）</numerusform>
+            <numerusform>%1：没有运动片段 %2；运动序列“%3”共有 %n 个运动片段</numerusform>
         </translation>
     </message>
     <message>
-        <source>no bone-angle features</source>
-        <translation>没有骨骼夹角特征</translation>
+        <source>%1: frames %2-%3 are not inside the take (0-%4)</source>
+        <translation>%1：第 %2-%3 帧不在运动序列范围内（0-%4）</translation>
     </message>
     <message>
-        <source>Create and segment a project (library of takes): new, add, detect, show, import-truth, cache.</source>
-        <translation>创建并分割项目（运动序列库）：new、add、detect、show、import-truth、cache。</translation>
+        <source>%1: the project has no takes</source>
+        <translation>%1：项目中没有运动序列</translation>
     </message>
     <message>
-        <source>new PROJECT: create an empty project file.
-add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).
-detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
-show PROJECT: print a JSON summary of takes, cuts and clips.
-import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
-cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).</source>
-        <translation>new PROJECT：创建空的项目文件。
-add PROJECT TAKE...：添加运动序列（除非指定 --no-detect，否则会检测候选分割点）。
-detect PROJECT：重新检测并替换候选分割点，保留已确认的分割点。
-show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要。
-import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割点和运动片段标签，如同手工整理。
-cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不是运动序列文件）。</translation>
-    </message>
-    <message>
-        <source>cache: analyse every take again, ignoring the existing cache.</source>
-        <translation>cache：忽略现有缓存，重新分析每个运动序列。</translation>
-    </message>
-    <message>
-        <source>project needs an action (new, add, detect, show, import-truth, cache) and a PROJECT file</source>
-        <translation>project 需要一个操作（new、add、detect、show、import-truth、cache）和一个 PROJECT 文件</translation>
-    </message>
-    <message>
-        <source>unknown project action &apos;%1&apos;; use new, add, detect, show, import-truth or cache</source>
-        <translation>未知的项目操作“%1”；请使用 new、add、detect、show、import-truth 或 cache</translation>
-    </message>
-    <message>
-        <source>project cache takes no TAKE arguments</source>
-        <translation>project cache 不接受 TAKE 参数</translation>
+        <source>%1: the project has no take &apos;%2&apos;</source>
+        <translation>%1：项目中没有运动序列“%2”</translation>
     </message>
     <message numerus="yes">
-        <source>%1: %n take(s), %2 with a feature cache, %3 missing, in %4</source>
+        <source>loop: frames %1-%2 (%3 frames, %n cycle(s))</source>
         <translation>
-            <numerusform>%1：%n 个运动序列，%2 个有特征缓存，%3 个缺失，缓存位于 %4</numerusform>
+            <numerusform>循环：第 %1-%2 帧（%3 帧，%n 个周期）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>seam jump: %1x the median frame-to-frame change (the clip as cut: %2x)</source>
+        <translation>接缝跳变：帧间变化中位数的 %1 倍（按原样分割的运动片段：%2 倍）</translation>
+    </message>
+    <message numerus="yes">
+        <source>with a %n-frame seam blend: %1x (largest step in the blend %2x)</source>
+        <translation>
+            <numerusform>使用 %n 帧接缝混合后：%1 倍（混合区间内最大的帧间变化为 %2 倍）</numerusform>
         </translation>
     </message>
 </context>
@@ -1699,6 +1759,24 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>Map bones automatically</source>
         <translation>自动映射骨骼</translation>
     </message>
+    <message numerus="yes">
+        <source>Learn from this project (%n candidate(s))</source>
+        <translation>
+            <numerusform>从本项目学习（%n 个候选分割点）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Curate %1 from its ground truth</source>
+        <translation>根据真值整理 %1</translation>
+    </message>
+    <message>
+        <source>Loop clip %1 over frames %2-%3</source>
+        <translation>将运动片段 %1 的循环设为第 %2-%3 帧</translation>
+    </message>
+    <message>
+        <source>Clear the loop of clip %1</source>
+        <translation>清除运动片段 %1 的循环</translation>
+    </message>
 </context>
 <context>
     <name>CutList</name>
@@ -1775,6 +1853,14 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>PCA-SVD (Barbič et al. 2004)</source>
         <translation>PCA-SVD（Barbič 等，2004）</translation>
     </message>
+    <message>
+        <source>Learned from this project</source>
+        <translation>从本项目学习</translation>
+    </message>
+    <message>
+        <source>learned from this project at %1 s: the movement changes here, and the cut sits where the curated takes put theirs; the clip it starts matches the curated clips with confidence %2 %</source>
+        <translation>于 %1 秒从本项目学习：运动在此发生变化，分割点位于已整理运动序列放置分割点的位置；由此开始的运动片段与已整理运动片段匹配的置信度为 %2 %</translation>
+    </message>
 </context>
 <context>
     <name>Evaluation</name>
@@ -1838,6 +1924,10 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>cut %1 lies beyond the take&apos;s %2 frames</source>
         <translation>分割点 %1 超出了运动序列的 %2 帧</translation>
     </message>
+    <message>
+        <source>the curated cuts are for %1 frames, the take has %2</source>
+        <translation>已整理的分割点针对 %1 帧，而运动序列有 %2 帧</translation>
+    </message>
 </context>
 <context>
     <name>EvaluationPlot</name>
@@ -1889,6 +1979,27 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     <message>
         <source>frames %1 to %2 are outside the take (0 to %3)</source>
         <translation>第 %1 到 %2 帧超出了运动序列的范围（0 到 %3）</translation>
+    </message>
+</context>
+<context>
+    <name>LoopFinder</name>
+    <message>
+        <source>Frames %1-%2 are not a range inside the take (0-%3).</source>
+        <translation>第 %1-%2 帧不是运动序列内的有效范围（0-%3）。</translation>
+    </message>
+    <message>
+        <source>The take has no bone-angle features to find its cycles in.</source>
+        <translation>该运动序列没有可用于寻找周期的骨骼夹角特征。</translation>
+    </message>
+    <message>
+        <source>No repeating cycle found in frames %1-%2.</source>
+        <translation>在第 %1-%2 帧中没有找到重复的周期。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Frames %1-%2 are too short for %n cycle(s).</source>
+        <translation>
+            <numerusform>第 %1-%2 帧太短，容不下 %n 个周期。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2066,6 +2177,22 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>negative animation index %1</source>
         <translation>动画编号 %1 为负数</translation>
     </message>
+    <message>
+        <source>frames %1–%2 are not a range inside the take (frames 0 to %3)</source>
+        <translation>第 %1–%2 帧不是运动序列内的范围（第 0 帧到第 %3 帧）</translation>
+    </message>
+    <message>
+        <source>frame %1 is not after the previous suggestion, which ends at frame %2</source>
+        <translation>第 %1 帧不在上一个建议之后（上一个建议结束于第 %2 帧）</translation>
+    </message>
+    <message>
+        <source>a suggestion needs a label</source>
+        <translation>建议必须带有标签</translation>
+    </message>
+    <message>
+        <source>frames %1-%2 are not a loop inside the take (frames 0-%3)</source>
+        <translation>第 %1-%2 帧不是运动序列内的循环（第 0-%3 帧）</translation>
+    </message>
 </context>
 <context>
     <name>ProjectWriter</name>
@@ -2130,13 +2257,6 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     <message>
         <source>The range is too short to search for: select at least %1 frames.</source>
         <translation>范围太短，无法检索：请至少选择 %1 帧。</translation>
-    </message>
-</context>
-<context>
-    <name>TakeLoader</name>
-    <message>
-        <source>Cannot read %1: %2</source>
-        <translation>无法读取 %1：%2</translation>
     </message>
 </context>
 <context>
@@ -2278,6 +2398,42 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>Leave this clip out of the export</source>
         <translation>导出时不包含此运动片段</translation>
     </message>
+    <message>
+        <source>%1 (suggested, %2 %)</source>
+        <comment>a label the project&apos;s curated takes suggest, and its confidence</comment>
+        <translation>%1（建议，%2 %）</translation>
+    </message>
+    <message>
+        <source>Suggested from the project&apos;s curated takes: “%1”, confidence %2 %. Accept it, or type another label.</source>
+        <translation>根据本项目已整理的运动序列建议：“%1”，置信度 %2 %。可以接受它，或输入其他标签。</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ClipsPanel</name>
+    <message>
+        <source>Accept</source>
+        <comment>a suggested label</comment>
+        <translation>接受</translation>
+    </message>
+    <message>
+        <source>Give the selected clip its suggested label (a label you typed is never replaced)</source>
+        <translation>把所选运动片段的建议标签设为它的标签（你输入的标签永远不会被替换）</translation>
+    </message>
+    <message>
+        <source>Accept All</source>
+        <comment>suggested labels</comment>
+        <translation>全部接受</translation>
+    </message>
+    <message>
+        <source>Give every clip without a label its suggested label, as one undo step</source>
+        <translation>为每个没有标签的运动片段设上建议标签，作为一次撤销步骤</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s) with a suggested label, learned from this project</source>
+        <translation>
+            <numerusform>%n 个运动片段有从本项目学习到的建议标签</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::DetectionPanel</name>
@@ -2351,6 +2507,25 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     <message>
         <source>Higher proposes more cuts, lower fewer (0.5 is the evaluated default): it scales the change-point penalty, PPCA&apos;s peak rise and PCA-SVD&apos;s threshold</source>
         <translation>越高提出的分割点越多，越低越少（0.5 为经过评估的默认值）：它缩放变点检测的惩罚、PPCA 的峰值升幅和 PCA-SVD 的阈值</translation>
+    </message>
+    <message>
+        <source>Cuts and labels learned from the takes of this project you curated (confirmed cuts and labelled clips)</source>
+        <translation>从你在本项目中整理过的运动序列（已确认的分割点和已标注的运动片段）学习分割点和标签</translation>
+    </message>
+    <message>
+        <source>Not used: the library learns where to cut from the curated takes</source>
+        <translation>不使用：从已整理的运动序列中学习在何处分割</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <comment>the summary, then the number of suggested labels</comment>
+        <translation>%1 · %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n suggested label(s)</source>
+        <translation>
+            <numerusform>%n 个建议标签</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2606,22 +2781,6 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
             <numerusform>%1 包含 %n 个动画；每个动画是一个单独的运动序列</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>%1: %n frame(s)</source>
-        <translation>
-            <numerusform>%1：%n 帧</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Analysing takes for the feature cache: %1 of %2</source>
-        <translation>正在为特征缓存分析运动序列：第 %1 个，共 %2 个</translation>
-    </message>
-    <message numerus="yes">
-        <source>Feature cache: %n take(s) analysed</source>
-        <translation>
-            <numerusform>特征缓存：已分析 %n 个运动序列</numerusform>
-        </translation>
-    </message>
 </context>
 <context>
     <name>mocapcut::ExportFolderDialog</name>
@@ -2804,6 +2963,56 @@ cuts / true</source>
     </message>
 </context>
 <context>
+    <name>mocapcut::LibraryProgress</name>
+    <message>
+        <source>Learning from this project…</source>
+        <translation>正在从本项目学习…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Stop learning proposals; the takes keep the ones they have</source>
+        <translation>停止学习建议；各运动序列保留已有的建议</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::LibraryProposer</name>
+    <message>
+        <source>The project has no curated take any more; the other takes keep their proposals.</source>
+        <translation>项目中已没有整理过的运动序列；其他运动序列保留它们的建议。</translation>
+    </message>
+    <message>
+        <source>%1 has no features to learn proposals for.</source>
+        <translation>%1 没有可用于学习建议的特征。</translation>
+    </message>
+    <message>
+        <source>The project has no curated take to learn from yet (a take with confirmed cuts and at least %1 labelled clips); %2 uses the change-point detector.</source>
+        <translation>项目中还没有可供学习的已整理运动序列（有已确认分割点且至少有 %1 个已标注运动片段的运动序列）；%2 使用变点检测器。</translation>
+    </message>
+    <message>
+        <source>Learning from this project was cancelled; the takes keep the proposals they had.</source>
+        <translation>已取消从本项目学习；各运动序列保留原有的建议。</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Proposed cuts and labels for %n take(s), learned from %1.</source>
+        <translation>
+            <numerusform>已为 %n 个运动序列给出从 %1 学习到的分割点和标签。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n curated take(s)</source>
+        <translation>
+            <numerusform>%n 个已整理运动序列</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::MainWindow</name>
     <message>
         <source>&amp;File</source>
@@ -2945,6 +3154,10 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Selected: cut %1 of %2 at frame %3 (candidate)</source>
         <translation>已选：第 %1 个分割点（共 %2 个），位于第 %3 帧（候选）</translation>
+    </message>
+    <message>
+        <source>&amp;Clip</source>
+        <translation>运动片段(&amp;C)</translation>
     </message>
 </context>
 <context>
@@ -3115,6 +3328,62 @@ The signal chart, the clips and playback work as usual.</source>
     </message>
 </context>
 <context>
+    <name>mocapcut::MakeLoopController</name>
+    <message>
+        <source>Make &amp;Loop…</source>
+        <translation>制作循环(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>Trim the clip to the whole cycles whose last frame flows best into the first, for a seamless loop</source>
+        <translation>把运动片段裁剪为最后一帧与第一帧衔接最好的整数个周期，得到无缝循环</translation>
+    </message>
+    <message>
+        <source>Clip %1 now loops over frames %2-%3.</source>
+        <translation>运动片段 %1 现在循环播放第 %2-%3 帧。</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::MakeLoopDialog</name>
+    <message>
+        <source>Make Loop</source>
+        <translation>制作循环</translation>
+    </message>
+    <message>
+        <source>Clip %1 (frames %2-%3%4): the whole cycles whose last frame flows best into the first. The chart shows the range and the player loops it.</source>
+        <translation>运动片段 %1（第 %2-%3 帧%4）：最后一帧与第一帧衔接最好的整数个周期。信号图显示该范围，播放器循环播放它。</translation>
+    </message>
+    <message>
+        <source>, %1</source>
+        <translation>，%1</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <source>Whole cycles in the loop; Automatic takes the longest loop whose seam is nearly the smoothest</source>
+        <translation>循环中的整周期数；“自动”选取接缝接近最平滑的循环中最长的一个</translation>
+    </message>
+    <message>
+        <source>&amp;Cycles:</source>
+        <translation>周期数(&amp;C)：</translation>
+    </message>
+    <message>
+        <source>&amp;Make Loop</source>
+        <translation>制作循环(&amp;M)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loop: frames %1-%2 (%3 s, %n cycle(s)).</source>
+        <translation>
+            <numerusform>循环：第 %1-%2 帧（%3 秒，%n 个周期）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Seam jump: %1x the clip&apos;s median frame-to-frame change (the clip as cut: %2x).</source>
+        <translation>接缝跳变：该运动片段帧间变化中位数的 %1 倍（按原样分割的运动片段：%2 倍）。</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::MotionDocument</name>
     <message>
         <source>No cuts selected.</source>
@@ -3188,6 +3457,44 @@ The signal chart, the clips and playback work as usual.</source>
         <source>The bone map is unchanged.</source>
         <translation>骨骼映射未改变。</translation>
     </message>
+    <message>
+        <source>Clip %1 has no suggested label.</source>
+        <translation>运动片段 %1 没有建议标签。</translation>
+    </message>
+    <message>
+        <source>Clip %1 already has a label; a suggestion never replaces it.</source>
+        <translation>运动片段 %1 已有标签；建议永远不会替换它。</translation>
+    </message>
+    <message>
+        <source>Accept suggested label “%1” for clip %2</source>
+        <translation>接受运动片段 %2 的建议标签“%1”</translation>
+    </message>
+    <message>
+        <source>No clip without a label has a suggested label.</source>
+        <translation>没有哪个无标签的运动片段有建议标签。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Accept %n suggested label(s)</source>
+        <translation>
+            <numerusform>接受 %n 个建议标签</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Frames %1-%2 are not inside clip %3 (frames %4-%5).</source>
+        <translation>第 %1-%2 帧不在运动片段 %3（第 %4-%5 帧）之内。</translation>
+    </message>
+    <message>
+        <source>A loop needs at least two frames.</source>
+        <translation>循环至少需要两帧。</translation>
+    </message>
+    <message>
+        <source>Clip %1 already loops over these frames.</source>
+        <translation>运动片段 %1 已经循环播放这些帧。</translation>
+    </message>
+    <message>
+        <source>Clip %1 has no loop.</source>
+        <translation>运动片段 %1 没有循环。</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::PreferencesDialog</name>
@@ -3242,34 +3549,6 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>M while playing puts a cut this long before the moment you press it</source>
         <translation>播放时按 M，分割点放在按键时刻之前这么长的位置</translation>
-    </message>
-    <message>
-        <source>&amp;Feature cache</source>
-        <translation>特征缓存(&amp;F)</translation>
-    </message>
-    <message>
-        <source>Next to the project file</source>
-        <translation>项目文件旁边</translation>
-    </message>
-    <message>
-        <source>In my cache folder</source>
-        <translation>我的缓存文件夹</translation>
-    </message>
-    <message>
-        <source>Where the bone angles of every take are kept, so that a large project opens, lists and searches without reading its takes. Takes without a cache are analysed once, in the background.</source>
-        <translation>每个运动序列的骨骼夹角保存的位置，使大型项目无需读取运动序列即可打开、列出和检索。没有缓存的运动序列会在后台分析一次。</translation>
-    </message>
-    <message>
-        <source>&amp;Motion kept in memory</source>
-        <translation>内存中保留的运动数据(&amp;M)</translation>
-    </message>
-    <message>
-        <source> MB</source>
-        <translation> MB</translation>
-    </message>
-    <message>
-        <source>The motion of the takes you looked at last stays in memory up to this much; older ones are read again when you show them</source>
-        <translation>最近查看的运动序列的运动数据最多在内存中保留这么多；更早的会在再次显示时重新读取</translation>
     </message>
 </context>
 <context>

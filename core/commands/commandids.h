@@ -18,6 +18,8 @@ enum class CommandId : int {
     RemoveCutsInRange,
     RestoreCandidate,
     SetBoneMap,
+    ApplyProposal,
+    SetClipLoop,
 };
 
 constexpr int commandId(CommandId id) { return static_cast<int>(id); }

@@ -16,10 +16,12 @@ class MoveCutCommand;
 class ConfirmCutsCommand;
 class SetClipLabelCommand;
 class SetClipExcludedCommand;
+class SetClipLoopCommand;
 class ApplyDetectionCommand;
 class SetDetectionParamsCommand;
 class RestoreCandidateCommand;
 class SetBoneMapCommand;
+class ApplyProposalCommand;
 struct BoneMapState;
 
 /**
@@ -37,7 +39,7 @@ struct BoneMapState;
  *                   cutInserted(i), clipInserted(i+1), clipRangeChanged(i)
  *                   (clip i is split into i and i+1; both keep its label)
  *  - remove cut i:  cutAboutToBeRemoved(i), clipAboutToBeRemoved(i+1), [change],
- *                   cutRemoved(i), clipRemoved(i+1), clipRangeChanged(i), clipLabelChanged(i), clipExcludedChanged(i)
+ *                   cutRemoved(i), clipRemoved(i+1), clipRangeChanged(i), clipLabelChanged(i), clipExcludedChanged(i), clipLoopChanged(i)
  *  - move cut i:    [change], cutMoved(i, from, to), clipRangeChanged(i), clipRangeChanged(i+1)
  *                   (a cut never passes its neighbours, so indices do not change)
  *  - wholesale replacement (detection, parameter change with redetect):
@@ -85,6 +87,15 @@ public:
     const std::optional<BoneMapNames> &boneMapOverride() const { return mData.boneMapOverride; }
     const SourceInfo &source() const { return mData.source; }
     SourceState sourceState() const { return mData.source.state; }
+    /** Label suggestions of the library detector, by frame range (see SuggestedLabel). */
+    const SuggestedLabels &suggestions() const { return mData.suggestions; }
+    /**
+     * The suggestion shown for a clip: the one covering more than half of its frames, or
+     * nullptr. Shown only while the clip has no label (a typed label always wins).
+     */
+    const SuggestedLabel *suggestionFor(int clipIndex) const;
+    /** Clips without a label that have a suggestion (what "Accept All" would label). */
+    int pendingSuggestionCount() const;
     /** The whole state as a value (for saving, autosave and tests). */
     const TakeData &data() const { return mData; }
 
@@ -123,6 +134,12 @@ public:
     EditResult confirmCuts(const QList<int> &frames, CutState state = CutState::Confirmed);
     EditResult setClipLabel(int clipIndex, const QString &label);
     EditResult setClipExcluded(int clipIndex, bool excluded);
+    /**
+     * Makes frames [loop.first, loop.last] of the clip its loop (export writes them), or
+     * clears it with an unset range. Refused unless the range lies inside the clip and
+     * spans at least two frames.
+     */
+    EditResult setClipLoop(int clipIndex, const LoopRange &loop);
     /** Inserts a confirmed cut at frame, splitting the clip there (undo text names the clip). */
     EditResult splitClip(int frame);
     /** Forgets the rejection of frame and proposes a cut there again (one undo entry). */
@@ -149,6 +166,18 @@ public:
      */
     EditResult setDetectionParams(const DetectionParams &params, bool redetect = true, int mergeId = -1);
     void finishParamsChange(int mergeId);
+
+    /** Labels clip with its suggestion (one undo entry); refused when it has a label or no suggestion. */
+    EditResult acceptSuggestion(int clipIndex);
+    /** Labels every unlabelled clip that has a suggestion, as one undo entry; labels never change. */
+    EditResult acceptAllSuggestions();
+    /**
+     * The library detector's proposal (computed elsewhere, e.g. on a worker thread): candidates
+     * from output (confirmed cuts, labels and rejected frames kept, as applyDetection()), the
+     * label suggestions replaced and the parameters set (method "library"), as one undo entry.
+     */
+    EditResult applyProposal(std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
+                             const DetectionParams &params);
 
     // --- non-undoable state changes (mark the document modified) -------------
     /** Uses another file for the take (after "Locate…"); cuts are kept, clamped to its length. */
@@ -212,6 +241,7 @@ signals:
     void clipRangeChanged(int index);
     void clipLabelChanged(int index);
     void clipExcludedChanged(int index);
+    void clipLoopChanged(int index);
     void cutsAboutToBeReplaced();
     void cutsReplaced();
     void candidatesReplaced();
@@ -219,6 +249,8 @@ signals:
     void cutsChanged();
     void detectionParamsChanged();
     void detectionOutputChanged();
+    /** The label suggestions were replaced (after the cut signals of the same edit). */
+    void suggestionsChanged();
     void featuresChanged();
     void boneMapOverrideChanged();
     void sourceStateChanged();
@@ -234,10 +266,12 @@ private:
     friend class ConfirmCutsCommand;
     friend class SetClipLabelCommand;
     friend class SetClipExcludedCommand;
+    friend class SetClipLoopCommand;
     friend class ApplyDetectionCommand;
     friend class SetDetectionParamsCommand;
     friend class RestoreCandidateCommand;
     friend class SetBoneMapCommand;
+    friend class ApplyProposalCommand;
 
     // Mutators: called by commands only; they emit the signals.
     void doSetBoneMap(const BoneMapState &state);
@@ -248,8 +282,11 @@ private:
     void doSetCutState(int index, CutState state);
     void doSetClipLabel(int clipIndex, const QString &label);
     void doSetClipExcluded(int clipIndex, bool excluded);
+    void doSetClipLoop(int clipIndex, const LoopRange &loop);
     void doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output);
     void doSetDetectionParams(const DetectionParams &params);
+    void doApplyProposal(const CutList &cuts, std::shared_ptr<const DetectionOutput> output, const DetectionParams &params,
+                         const SuggestedLabels &suggestions);
     /** Adds or removes a rejected frame; returns whether anything changed. */
     bool doSetRejected(int frame, bool rejected);
 

@@ -132,8 +132,9 @@ public:
         std::vector<int> rejected;
         if (!parseSource(o, where, projectDir, take) || !parseBoneMap(o, where, take) || !parseDetection(o, where, take)
             || !parseCuts(o, where, take.source.frameCount, cuts)
-            || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, clips)
-            || !parseRejected(o, where, take.source.frameCount, rejected))
+            || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, take.source.frameCount, clips)
+            || !parseRejected(o, where, take.source.frameCount, rejected)
+            || !parseSuggestions(o, where, take.source.frameCount, take.suggestions))
             return false;
         take.cuts = CutList::fromCuts(take.source.frameCount, std::move(cuts), std::move(clips));
         take.cuts.setRejectedFrames(std::move(rejected));
@@ -156,6 +157,38 @@ public:
                 return fail(rw, QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
                                     .arg(frame).arg(frames - 1));
             rejected.push_back(frame);
+        }
+        return true;
+    }
+
+    /** "suggestions": label suggestions by frame range, inside the take, sorted, not overlapping. */
+    bool parseSuggestions(const QJsonObject &o, const QString &where, int frames, SuggestedLabels &out)
+    {
+        QJsonArray json;
+        if (!getArray(o, "suggestions", where, json))
+            return false;
+        out.reserve(static_cast<size_t>(json.size()));
+        for (int i = 0; i < json.size(); ++i) {
+            const QString sw = QStringLiteral("%1.suggestions[%2]").arg(where).arg(i);
+            if (!json[i].isObject())
+                return fail(sw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), json[i]));
+            const QJsonObject s = json[i].toObject();
+            SuggestedLabel g;
+            if (!getInt(s, "first", sw, g.first) || !getInt(s, "last", sw, g.last) || !getString(s, "label", sw, g.label)
+                || !getNumber(s, "confidence", sw, g.confidence))
+                return false;
+            if (g.first < 0 || g.last < g.first || g.last > frames - 1)
+                return fail(sw, QCoreApplication::translate("ProjectReader", "frames %1\u2013%2 are not a range inside the take (frames 0 to %3)")
+                                    .arg(g.first).arg(g.last).arg(frames - 1));
+            if (!out.empty() && g.first <= out.back().last)
+                return fail(sw, QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous suggestion, which ends at frame %2")
+                                    .arg(g.first).arg(out.back().last));
+            if (g.label.trimmed().isEmpty())
+                return fail(sw + QStringLiteral(".label"), QCoreApplication::translate("ProjectReader", "a suggestion needs a label"));
+            if (g.confidence < 0.0 || g.confidence > 1.0)
+                return fail(sw + QStringLiteral(".confidence"),
+                            QCoreApplication::translate("ProjectReader", "%1 is not between 0 and 1").arg(g.confidence));
+            out.push_back(g);
         }
         return true;
     }
@@ -301,8 +334,26 @@ public:
         return true;
     }
 
-    /** "clips": one entry per clip when present (label, excluded). */
-    bool parseClips(const QJsonObject &o, const QString &where, int clipCount, std::vector<ClipAttributes> &clips)
+    /** A clip's "loop": null, or {"first", "last"} frames inside the take with first < last. */
+    bool parseLoop(const QJsonObject &clip, const QString &where, int frames, LoopRange &loop)
+    {
+        const QJsonValue v = clip.value(QStringLiteral("loop"));
+        if (v.isUndefined() || v.isNull())
+            return true;
+        QJsonObject o;
+        if (!getObject(clip, "loop", where, o))
+            return false;
+        const QString lw = where + QStringLiteral(".loop");
+        if (!getInt(o, "first", lw, loop.first) || !getInt(o, "last", lw, loop.last))
+            return false;
+        if (loop.first < 0 || loop.last <= loop.first || loop.last > frames - 1)
+            return fail(lw, QCoreApplication::translate("ProjectReader", "frames %1-%2 are not a loop inside the take (frames 0-%3)")
+                                .arg(loop.first).arg(loop.last).arg(frames - 1));
+        return true;
+    }
+
+    /** "clips": one entry per clip when present (label, excluded, loop). */
+    bool parseClips(const QJsonObject &o, const QString &where, int clipCount, int frames, std::vector<ClipAttributes> &clips)
     {
         QJsonArray clipsJson;
         if (!getArray(o, "clips", where, clipsJson, true))
@@ -318,7 +369,8 @@ public:
                     return fail(kw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), clipsJson[i]));
                 ClipAttributes a;
                 if (!getString(clipsJson[i].toObject(), "label", kw, a.label, true)
-                    || !getBool(clipsJson[i].toObject(), "excluded", kw, a.excluded, true))
+                    || !getBool(clipsJson[i].toObject(), "excluded", kw, a.excluded, true)
+                    || !parseLoop(clipsJson[i].toObject(), kw, frames, a.loop))
                     return false;
                 clips.push_back(a);
             }

@@ -83,6 +83,9 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
         QJsonObject clip;
         clip.insert(QStringLiteral("label"), a.label);
         clip.insert(QStringLiteral("excluded"), a.excluded);
+        clip.insert(QStringLiteral("loop"), a.loop.isSet() ? QJsonValue(QJsonObject{{QStringLiteral("first"), a.loop.first},
+                                                                                   {QStringLiteral("last"), a.loop.last}})
+                                                           : QJsonValue(QJsonValue::Null));
         clips.append(clip);
     }
     take.insert(QStringLiteral("clips"), clips);
@@ -90,6 +93,16 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
     for (int f : d.cuts.rejectedFrames())
         rejected.append(f);
     take.insert(QStringLiteral("rejected"), rejected);
+    QJsonArray suggestions;
+    for (const SuggestedLabel &g : d.suggestions) {
+        QJsonObject o;
+        o.insert(QStringLiteral("first"), g.first);
+        o.insert(QStringLiteral("last"), g.last);
+        o.insert(QStringLiteral("label"), g.label);
+        o.insert(QStringLiteral("confidence"), g.confidence);
+        suggestions.append(o);
+    }
+    take.insert(QStringLiteral("suggestions"), suggestions);
     return take;
 }
 

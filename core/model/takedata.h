@@ -4,6 +4,7 @@
 #include "cutlist.h"
 #include "detectionparams.h"
 #include "featuresignal.h"
+#include "suggestedlabel.h"
 #include "take.h"
 
 #include <QByteArray>
@@ -59,6 +60,8 @@ struct TakeData {
     double frameTime = 0.0;
     /** The take's feature-cache file when the project was opened from its caches (see document/takecache.h); may be empty. */
     QString featureCacheFile;
+    /** Labels the project's curated takes suggest (detection method "library"); saved with the take. */
+    SuggestedLabels suggestions;
 };
 
 } // namespace mocapcut

@@ -293,6 +293,7 @@ bool DocumentController::openTakes(const QStringList &paths)
             if (!firstOfFile)
                 firstOfFile = doc;
             any = true;
+            emit takeOpened(doc);
             if (!featureMessage.isEmpty())
                 showError(tr("Bone Map Incomplete"), takes.size() > 1 ? tr("%1: %2").arg(name, featureMessage) : featureMessage);
             else if (!warnings.isEmpty())
@@ -678,7 +679,7 @@ bool DocumentController::exportClip(int clipIndex, const QString &outDir)
     single.oneFilePerTake = false; // one clip: its own file
     const TakeLoader::Hold hold(mLoader);
     if (!runExport(outDir, single, [&](const ExportOptions &options) {
-            return ClipExporter::exportRange(doc->take(), doc->name(), clip.first, clip.last, clip.label, outDir, options);
+            return ClipExporter::exportClip(doc->take(), doc->name(), clip, outDir, options);
         }, result))
         return false;
     emit statusMessage(tr("Exported clip %1 to %2")

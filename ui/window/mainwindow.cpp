@@ -4,7 +4,10 @@
 #include "chart/signalchartpanel.h"
 #include "chart/truthmarkers.h"
 #include "clips/cliplistview.h"
+#include "clips/clipspanel.h"
 #include "clips/labeldelegate.h"
+#include "clips/makeloopcontroller.h"
+#include "document/libraryproposer.h"
 #include "document/project.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "groundtruth/groundtruthpanel.h"
@@ -19,6 +22,7 @@
 #include "skeleton/skeletonview.h"
 #include "window/bonemappingdialog.h"
 #include "window/documentcontroller.h"
+#include "window/libraryprogress.h"
 #include "window/mainwindowactions.h"
 #include "window/preferences.h"
 #include "window/preferencesdialog.h"
@@ -49,6 +53,7 @@ MainWindow::MainWindow(QWidget *parent)
     , mDocuments(new DocumentController(this, this))
     , mPlayback(new PlaybackController(this))
     , mActions(new MainWindowActions(mDocuments->project()->undoGroup(), this))
+    , mProposer(new LibraryProposer(mDocuments->project(), this))
 {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowIcon(uiIcon("app"));
@@ -74,7 +79,11 @@ MainWindow::MainWindow(QWidget *parent)
     QMetaObject::invokeMethod(this, &MainWindow::offerAutosaveRecovery, Qt::QueuedConnection);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // Its worker reads the takes' motion: stop it before the project deletes them.
+    delete mProposer;
+}
 
 SignalChart *MainWindow::chart() const { return mChartPanel->chart(); }
 
@@ -119,10 +128,12 @@ void MainWindow::createDocks()
     mTakesDock = makeDock("takesDock", mTakes, Qt::LeftDockWidgetArea);
     mDetection = new DetectionPanel(this);
     mDetectionDock = makeDock("detectionDock", mDetection, Qt::LeftDockWidgetArea);
-    mClipList = new ClipListView(this);
+    mClipsPanel = new ClipsPanel(this);
+    mClipList = mClipsPanel->view();
     mClipList->labelDelegate()->setVocabularyProvider(
         [this] { return mDocuments->project()->labelVocabulary(); });
-    mClipsDock = makeDock("clipsDock", mClipList, Qt::RightDockWidgetArea);
+    mClipsDock = makeDock("clipsDock", mClipsPanel, Qt::RightDockWidgetArea);
+    mMakeLoop = new MakeLoopController(chart(), mPlayback, mClipList, this);
     mUndoView = new QUndoView(mDocuments->project()->undoGroup(), this);
     mUndoView->setObjectName(QStringLiteral("undoView"));
     mHistoryDock = makeDock("historyDock", mUndoView, Qt::RightDockWidgetArea);
@@ -255,6 +266,10 @@ void MainWindow::createMenus()
     mTakeMenu->addAction(mActions->boneMapping);
     mTakeMenu->addAction(mActions->locateSource);
 
+    mClipMenu = menuBar()->addMenu(QString());
+    mClipMenu->setObjectName(QStringLiteral("clipMenu"));
+    mClipMenu->addAction(mMakeLoop->action());
+
     mViewMenu = menuBar()->addMenu(QString());
     mViewMenu->setObjectName(QStringLiteral("viewMenu"));
     mViewMenu->addAction(chart()->fitAllAction());
@@ -294,6 +309,7 @@ void MainWindow::createStatusBar()
     mStatusTime = new QLabel(this);
     mStatusClip = new QLabel(this);
     mStatusClip->setMinimumWidth(180);
+    statusBar()->addPermanentWidget(new LibraryProgress(mProposer, this));
     mStatusCut = new QLabel(this);
     mStatusCut->setObjectName(QStringLiteral("statusCut"));
     statusBar()->addPermanentWidget(mStatusCut);
@@ -362,7 +378,14 @@ void MainWindow::connectActions()
     auto status = [this](const QString &m) { statusBar()->showMessage(m, 6000); };
     connect(chart(), &SignalChart::statusMessage, this, status);
     connect(mClipList, &ClipListView::statusMessage, this, status);
+    connect(mMakeLoop, &MakeLoopController::statusMessage, this, status);
     connect(mDetection, &DetectionPanel::statusMessage, this, status);
+    connect(mClipsPanel, &ClipsPanel::statusMessage, this, status);
+    // New takes learn from the project's curated takes; an opened project shows what was saved.
+    mDetection->setLibraryProposer(mProposer);
+    connect(dc, &DocumentController::takeOpened, mProposer, &LibraryProposer::takeOpened);
+    connect(dc, &DocumentController::projectReplaced, mProposer, &LibraryProposer::resetBaseline);
+    connect(mProposer, &LibraryProposer::message, this, status);
 
     connect(mPlayback, &PlaybackController::frameChanged, this, &MainWindow::onFrameChanged);
     connect(chart(), &SignalChart::playheadScrubbed, mPlayback, &PlaybackController::setFrame);
@@ -398,6 +421,8 @@ void MainWindow::retranslateUi()
     mRecentMenu->setTitle(tr("Open &Recent"));
     mEditMenu->setTitle(tr("&Edit"));
     mTakeMenu->setTitle(tr("&Take"));
+    mClipMenu->setTitle(tr("&Clip"));
+    mMakeLoop->retranslate();
     mViewMenu->setTitle(tr("&View"));
     mPanelsMenu->setTitle(tr("P&anels"));
     mPlaybackMenu->setTitle(tr("&Playback"));
@@ -517,7 +542,8 @@ void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
     mDocConnections.clear();
     mDocument = doc;
     chart()->setDocument(doc);
-    mClipList->setDocument(doc);
+    mClipsPanel->setDocument(doc);
+    mMakeLoop->setDocument(doc);
     mDetection->setDocument(doc);
     mTakes->setCurrentDocument(doc);
     mGroundTruth->setCurrentDocument(doc);

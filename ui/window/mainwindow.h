@@ -13,6 +13,9 @@ QT_END_NAMESPACE
 namespace mocapcut {
 
 class ClipListView;
+class ClipsPanel;
+class LibraryProposer;
+class MakeLoopController;
 class DetectionPanel;
 class DocumentController;
 class GroundTruthController;
@@ -44,6 +47,9 @@ public:
     MainWindowActions *actions() const { return mActions; }
     SignalChart *chart() const;
     ClipListView *clipList() const { return mClipList; }
+    ClipsPanel *clipsPanel() const { return mClipsPanel; }
+    /** Keeps the library detector's proposals of the project's takes up to date. */
+    LibraryProposer *libraryProposer() const { return mProposer; }
     /** The 3D view, or null when this machine has no usable OpenGL 3.3 (a note is shown instead). */
     SkeletonView *skeletonView() const { return mSkeleton; }
     DetectionPanel *detectionPanel() const { return mDetection; }
@@ -98,6 +104,9 @@ private:
     TransportBar *mTransport = nullptr;
     SignalChartPanel *mChartPanel = nullptr;
     ClipListView *mClipList = nullptr;
+    ClipsPanel *mClipsPanel = nullptr;
+    LibraryProposer *mProposer = nullptr;
+    MakeLoopController *mMakeLoop = nullptr;
     DetectionPanel *mDetection = nullptr;
     TakesView *mTakes = nullptr;
     QUndoView *mUndoView = nullptr;
@@ -119,6 +128,7 @@ private:
     QMenu *mRecentMenu = nullptr;
     QMenu *mEditMenu = nullptr;
     QMenu *mTakeMenu = nullptr;
+    QMenu *mClipMenu = nullptr;
     QMenu *mViewMenu = nullptr;
     QMenu *mPanelsMenu = nullptr;  ///< View ▸ Panels: show or hide each dock
     QMenu *mPlaybackMenu = nullptr;
