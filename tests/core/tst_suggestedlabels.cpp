@@ -1,6 +1,6 @@
 // Suggested labels (the library detector's): which clip shows which suggestion, accepting one
 // or all as undo entries that never replace a typed label, the proposal as one undo entry,
-// and the project file (format version 4: saved, read back, migrated from 3, bad input refused).
+// and the project file (format version 4 and later: saved, read back, migrated from 3, bad input refused).
 #include "analysis/detector.h"
 #include "document/project.h"
 #include "document/projectio.h"
@@ -174,7 +174,7 @@ private slots:
         QString why;
         QVERIFY2(saveProject(project, path, &why), qPrintable(why));
         const QJsonObject root = readJson(path);
-        QCOMPARE(root.value(QStringLiteral("formatVersion")).toInt(), 4);
+        QCOMPARE(root.value(QStringLiteral("formatVersion")).toInt(), ProjectFormat::kCurrentVersion);
         const QJsonArray saved = root.value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("suggestions")).toArray();
         QCOMPARE(saved.size(), 3);
         QCOMPARE(saved.at(1).toObject().value(QStringLiteral("label")).toString(), QStringLiteral("run"));
