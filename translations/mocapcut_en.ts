@@ -179,6 +179,20 @@
             <numerusform>with a %n-frame seam blend: %1x (largest step in the blend %2x)</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>analysing %n take(s) without a feature cache (%1 at a time)</source>
+        <translation>
+            <numerusform>analysing %n take without a feature cache (%1 at a time)</numerusform>
+            <numerusform>analysing %n takes without a feature cache (%1 at a time)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n take(s), %2 with a feature cache, %3 missing, in %4</source>
+        <translation>
+            <numerusform>%1: %n take, %2 with a feature cache, %3 missing, in %4</numerusform>
+            <numerusform>%1: %n takes, %2 with a feature cache, %3 missing, in %4</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -375,6 +389,20 @@
         <translation>
             <numerusform>%1 holds %n animation; each is a take of its own</numerusform>
             <numerusform>%1 holds %n animations; each is a take of its own</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n frame(s)</source>
+        <translation>
+            <numerusform>%1: %n frame</numerusform>
+            <numerusform>%1: %n frames</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Feature cache: %n take(s) analysed</source>
+        <translation>
+            <numerusform>Feature cache: %n take analysed</numerusform>
+            <numerusform>Feature cache: %n takes analysed</numerusform>
         </translation>
     </message>
 </context>

@@ -1419,32 +1419,8 @@ Try &apos;%1 --help&apos; for more information.
         <translation>--method library 需与 --cross-validate 一起评估（每个运动序列以其余运动序列为库）</translation>
     </message>
     <message>
-        <source>Create and segment a project (library of takes): new, add, detect, show, import-truth.</source>
-        <translation>创建并分割项目（运动序列库）：new、add、detect、show、import-truth。</translation>
-    </message>
-    <message>
-        <source>new PROJECT: create an empty project file.
-add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).
-detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
-show PROJECT: print a JSON summary of takes, cuts and clips.
-import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.</source>
-        <translation>new PROJECT：创建空的项目文件。
-add PROJECT TAKE...：添加运动序列（除非指定 --no-detect，否则会检测候选分割点）。
-detect PROJECT：重新检测并替换候选分割点，保留已确认的分割点。
-show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要。
-import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割点和运动片段标签，如同手工整理。</translation>
-    </message>
-    <message>
         <source>import-truth: directory of ground-truth JSON files named after the takes.</source>
         <translation>import-truth：真值标注 JSON 文件所在的文件夹，文件以运动序列命名。</translation>
-    </message>
-    <message>
-        <source>project needs an action (new, add, detect, show, import-truth) and a PROJECT file</source>
-        <translation>project 需要一个操作（new、add、detect、show、import-truth）和一个 PROJECT 文件</translation>
-    </message>
-    <message>
-        <source>unknown project action &apos;%1&apos;; use new, add, detect, show or import-truth</source>
-        <translation>未知的项目操作“%1”；请使用 new、add、detect、show 或 import-truth</translation>
     </message>
     <message>
         <source>the project has no curated take (confirmed cuts and labelled clips) to learn from; using the change-point detector</source>
@@ -1626,6 +1602,72 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
         <source>with a %n-frame seam blend: %1x (largest step in the blend %2x)</source>
         <translation>
             <numerusform>使用 %n 帧接缝混合后：%1 倍（混合区间内最大的帧间变化为 %2 倍）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Where the feature cache lives: &apos;project&apos; (PROJECT.mocapcut-cache next to the project, the default) or &apos;user&apos; (the user&apos;s cache folder).</source>
+        <translation>特征缓存的位置：“project”（项目旁的 PROJECT.mocapcut-cache，默认）或“user”（用户的缓存文件夹）。</translation>
+    </message>
+    <message>
+        <source>Analyse N takes in parallel when their feature cache is missing or stale (0 = one per core, the default).</source>
+        <translation>特征缓存缺失或过期时，并行分析 N 个运动序列（0 = 每个核心一个，默认）。</translation>
+    </message>
+    <message>
+        <source>--cache-location must be &apos;project&apos; or &apos;user&apos;, not &apos;%1&apos;</source>
+        <translation>--cache-location 必须是“project”或“user”，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>note: %1</source>
+        <translation>提示：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>analysing %n take(s) without a feature cache (%1 at a time)</source>
+        <translation>
+            <numerusform>正在分析 %n 个没有特征缓存的运动序列（每次 %1 个）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>no bone-angle features</source>
+        <translation>没有骨骼夹角特征</translation>
+    </message>
+    <message>
+        <source>Create and segment a project (library of takes): new, add, detect, show, import-truth, cache.</source>
+        <translation>创建并分割项目（运动序列库）：new、add、detect、show、import-truth、cache。</translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT: print a JSON summary of takes, cuts and clips.
+import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
+cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列（除非指定 --no-detect，否则会检测候选分割点）。
+detect PROJECT：重新检测并替换候选分割点，保留已确认的分割点。
+show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要。
+import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割点和运动片段标签，如同手工整理。
+cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不是运动序列文件）。</translation>
+    </message>
+    <message>
+        <source>cache: analyse every take again, ignoring the existing cache.</source>
+        <translation>cache：忽略现有缓存，重新分析每个运动序列。</translation>
+    </message>
+    <message>
+        <source>project needs an action (new, add, detect, show, import-truth, cache) and a PROJECT file</source>
+        <translation>project 需要一个操作（new、add、detect、show、import-truth、cache）和一个 PROJECT 文件</translation>
+    </message>
+    <message>
+        <source>unknown project action &apos;%1&apos;; use new, add, detect, show, import-truth or cache</source>
+        <translation>未知的项目操作“%1”；请使用 new、add、detect、show、import-truth 或 cache</translation>
+    </message>
+    <message>
+        <source>project cache takes no TAKE arguments</source>
+        <translation>project cache 不接受 TAKE 参数</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n take(s), %2 with a feature cache, %3 missing, in %4</source>
+        <translation>
+            <numerusform>%1：%n 个运动序列，%2 个有特征缓存，%3 个缺失，缓存位于 %4</numerusform>
         </translation>
     </message>
 </context>
@@ -2260,6 +2302,13 @@ import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割�
     </message>
 </context>
 <context>
+    <name>TakeLoader</name>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+</context>
+<context>
     <name>TakeReader</name>
     <message>
         <source>an .asf file holds only a skeleton; open one of its .amc motion files instead</source>
@@ -2779,6 +2828,22 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>%1 holds %n animation(s); each is a take of its own</source>
         <translation>
             <numerusform>%1 包含 %n 个动画；每个动画是一个单独的运动序列</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n frame(s)</source>
+        <translation>
+            <numerusform>%1：%n 帧</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Analysing takes for the feature cache: %1 of %2</source>
+        <translation>正在为特征缓存分析运动序列：第 %1 个，共 %2 个</translation>
+    </message>
+    <message numerus="yes">
+        <source>Feature cache: %n take(s) analysed</source>
+        <translation>
+            <numerusform>特征缓存：已分析 %n 个运动序列</numerusform>
         </translation>
     </message>
 </context>
@@ -3549,6 +3614,34 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>M while playing puts a cut this long before the moment you press it</source>
         <translation>播放时按 M，分割点放在按键时刻之前这么长的位置</translation>
+    </message>
+    <message>
+        <source>&amp;Feature cache</source>
+        <translation>特征缓存(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Next to the project file</source>
+        <translation>项目文件旁边</translation>
+    </message>
+    <message>
+        <source>In my cache folder</source>
+        <translation>我的缓存文件夹</translation>
+    </message>
+    <message>
+        <source>Where the bone angles of every take are kept, so that a large project opens, lists and searches without reading its takes. Takes without a cache are analysed once, in the background.</source>
+        <translation>每个运动序列的骨骼夹角保存的位置，使大型项目无需读取运动序列即可打开、列出和检索。没有缓存的运动序列会在后台分析一次。</translation>
+    </message>
+    <message>
+        <source>&amp;Motion kept in memory</source>
+        <translation>内存中保留的运动数据(&amp;M)</translation>
+    </message>
+    <message>
+        <source> MB</source>
+        <translation> MB</translation>
+    </message>
+    <message>
+        <source>The motion of the takes you looked at last stays in memory up to this much; older ones are read again when you show them</source>
+        <translation>最近查看的运动序列的运动数据最多在内存中保留这么多；更早的会在再次显示时重新读取</translation>
     </message>
 </context>
 <context>
