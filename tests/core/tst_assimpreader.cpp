@@ -101,6 +101,8 @@ private slots:
         // key, so the FBX take has one row more, a copy of the last (checked below).
         QTest::newRow("fbx") << QStringLiteral("cmu_13_29_first6s_blender.fbx") << 721 << QStringLiteral("FBX");
         QTest::newRow("glb") << QStringLiteral("cmu_13_29_first6s_blender.glb") << 720 << QStringLiteral("glTF");
+        // Z up and centimetres (UpAxis 2, UnitScaleFactor 100): the same take once normalised.
+        QTest::newRow("fbx z-up cm") << QStringLiteral("cmu_13_29_first6s_blender_zup.fbx") << 721 << QStringLiteral("FBX");
     }
 
     void matchesBvh()

@@ -220,8 +220,10 @@ private slots:
             MotionDocument *d = p->take(0);
             QVERIFY(d->insertCut(469).ok());
             QVERIFY(d->insertCut(1213).ok());
+            // Two labelled clips, each starting at a confirmed cut (or the take's start): the
+            // minimum a curated take needs; candidates may lie between them.
             QVERIFY(d->setClipLabel(0, QStringLiteral("JumpJack")).ok());
-            QVERIFY(d->setClipLabel(1, QStringLiteral("Twist")).ok());
+            QVERIFY(d->setClipLabel(d->cutList().clipAt(469), QStringLiteral("Twist")).ok());
         }
         QVERIFY(!lazy.take(0)->isMotionLoaded());
         const SearchOptions so;
