@@ -55,62 +55,48 @@ bool migrate1to2(QJsonObject &root, QString *error)
     return true;
 }
 
-/** v2 -> v3: takes remember rejected candidates; a version 2 file rejected none. */
-bool migrate2to3(QJsonObject &root, QString *error)
+/**
+ * Sets formatVersion to version and applies upgrade to every take object of root (the steps
+ * from version 2 on add per-take fields). Entries that are not objects, or takes that are not
+ * an array, are left for the reader, which reports them with their position.
+ */
+bool upgradeTakes(QJsonObject &root, int version, const std::function<void(QJsonObject &)> &upgrade)
 {
-    Q_UNUSED(error);
     const QJsonValue takesValue = root.value(QStringLiteral("takes"));
-    root.insert(QStringLiteral("formatVersion"), 3);
+    root.insert(QStringLiteral("formatVersion"), version);
     if (!takesValue.isArray())
-        return true; // the reader reports it with its position
+        return true;
     QJsonArray takes = takesValue.toArray();
     for (int i = 0; i < takes.size(); ++i) {
         if (!takes[i].isObject())
-            continue; // the reader reports it with its position
+            continue;
         QJsonObject take = takes[i].toObject();
-        take.insert(QStringLiteral("rejected"), QJsonArray());
+        upgrade(take);
         takes[i] = take;
     }
     root.insert(QStringLiteral("takes"), takes);
     return true;
+}
+
+/** v2 -> v3: takes remember rejected candidates; a version 2 file rejected none. */
+bool migrate2to3(QJsonObject &root, QString *)
+{
+    return upgradeTakes(root, 3, [](QJsonObject &take) { take.insert(QStringLiteral("rejected"), QJsonArray()); });
 }
 
 /** v3 -> v4: takes keep the label suggestions of the library detector; a version 3 file had none. */
-bool migrate3to4(QJsonObject &root, QString *error)
+bool migrate3to4(QJsonObject &root, QString *)
 {
-    Q_UNUSED(error);
-    const QJsonValue takesValue = root.value(QStringLiteral("takes"));
-    root.insert(QStringLiteral("formatVersion"), 4);
-    if (!takesValue.isArray())
-        return true; // the reader reports it with its position
-    QJsonArray takes = takesValue.toArray();
-    for (int i = 0; i < takes.size(); ++i) {
-        if (!takes[i].isObject())
-            continue;
-        QJsonObject take = takes[i].toObject();
-        take.insert(QStringLiteral("suggestions"), QJsonArray());
-        takes[i] = take;
-    }
-    root.insert(QStringLiteral("takes"), takes);
-    return true;
+    return upgradeTakes(root, 4, [](QJsonObject &take) { take.insert(QStringLiteral("suggestions"), QJsonArray()); });
 }
 
 /** v4 -> v5: clips may have a loop range; a version 4 file has none. */
-bool migrate4to5(QJsonObject &root, QString *error)
+bool migrate4to5(QJsonObject &root, QString *)
 {
-    Q_UNUSED(error);
-    const QJsonValue takesValue = root.value(QStringLiteral("takes"));
-    root.insert(QStringLiteral("formatVersion"), 5);
-    if (!takesValue.isArray())
-        return true; // the reader reports it with its position
-    QJsonArray takes = takesValue.toArray();
-    for (int i = 0; i < takes.size(); ++i) {
-        if (!takes[i].isObject())
-            continue;
-        QJsonObject take = takes[i].toObject();
+    return upgradeTakes(root, 5, [](QJsonObject &take) {
         const QJsonValue clipsValue = take.value(QStringLiteral("clips"));
         if (!clipsValue.isArray())
-            continue; // optional; a wrong type is reported by the reader
+            return; // optional; a wrong type is reported by the reader
         QJsonArray clips = clipsValue.toArray();
         for (int c = 0; c < clips.size(); ++c) {
             if (!clips[c].isObject())
@@ -120,10 +106,7 @@ bool migrate4to5(QJsonObject &root, QString *error)
             clips[c] = clip;
         }
         take.insert(QStringLiteral("clips"), clips);
-        takes[i] = take;
-    }
-    root.insert(QStringLiteral("takes"), takes);
-    return true;
+    });
 }
 
 } // namespace
