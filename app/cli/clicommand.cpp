@@ -1,7 +1,9 @@
 #include "clicommand.h"
 
 #include <QCoreApplication>
+
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 
 namespace mocapcut::cli {
@@ -63,7 +65,14 @@ int usageError(const QString &message)
 
 double tidy(double value)
 {
-    return QString::number(value, 'g', 7).toDouble();
+    // The value QString::number(value, 'g', 7) prints, read back; without the QString
+    // (listing a thousand takes tidies every clip's length).
+    char text[40];
+    const auto printed = std::to_chars(text, text + sizeof text, value, std::chars_format::general, 7);
+    double out = value;
+    if (printed.ec == std::errc())
+        std::from_chars(text, printed.ptr, out);
+    return out;
 }
 
 } // namespace mocapcut::cli

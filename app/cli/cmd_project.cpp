@@ -11,15 +11,13 @@
 #include "document/curatedlibrary.h"
 #include "document/project.h"
 #include "document/projectio.h"
+#include "io/jsontextwriter.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
 
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 
 namespace mocapcut::cli {
 namespace {
@@ -118,59 +116,114 @@ bool selectTakes(const QCommandLineParser &parser, const Project &project, QList
     return true;
 }
 
-QJsonObject projectSummary(const Project &project, int formatVersion)
+/** MotionDocument::frameTime() of a take that is not in a Project (no motion read). */
+double frameTimeOf(const TakeData &t)
 {
-    QJsonArray takes;
-    for (const MotionDocument *d : project.takes()) {
-        QJsonObject t;
-        t[QStringLiteral("name")] = d->name();
-        QJsonObject src;
-        src[QStringLiteral("path")] = d->source().absolutePath;
-        src[QStringLiteral("state")] = stateId(d->sourceState());
-        if (!d->source().stateMessage.isEmpty())
-            src[QStringLiteral("message")] = d->source().stateMessage;
-        src[QStringLiteral("sha256")] = QString::fromLatin1(d->source().sha256);
-        t[QStringLiteral("source")] = src;
-        t[QStringLiteral("frames")] = d->frameCount();
-        t[QStringLiteral("frameTime")] = d->frameTime();
-        QJsonObject det;
-        det[QStringLiteral("method")] = d->detectionParams().method;
-        det[QStringLiteral("param")] = d->detectionParams().param;
-        det[QStringLiteral("cutoffHz")] = d->detectionParams().cutoffHz;
-        det[QStringLiteral("minGapSeconds")] = d->detectionParams().minGapSeconds;
-        t[QStringLiteral("detection")] = det;
-        QJsonArray cuts;
+    if (t.take.motion.frameTime() > 0)
+        return t.take.motion.frameTime();
+    return t.features ? t.features->frameTime : t.frameTime;
+}
+
+/**
+ * Writes the JSON summary of `project show` to stdout as it goes (JsonTextWriter): the text
+ * QJsonDocument would make of the same objects, keys in its (sorted) order. From the takes
+ * as read (no Project of a thousand documents is built only to be listed).
+ */
+void writeProjectSummary(const LoadedProject &project)
+{
+    JsonTextWriter w([](const QByteArray &text) { writeOut(text); });
+    w.beginObject();
+    w.key(QLatin1String("formatVersion"));
+    w.value(project.data.formatVersion);
+    w.key(QLatin1String("labels"));
+    w.beginArray();
+    std::vector<const CutList *> cuts;
+    for (const TakeData &t : project.data.takes)
+        cuts.push_back(&t.cuts);
+    for (const QString &label : labelVocabularyOf(cuts, project.data.extraLabels))
+        w.value(label);
+    w.endArray();
+    w.key(QLatin1String("path"));
+    w.value(project.path);
+    w.key(QLatin1String("takes"));
+    w.beginArray();
+    for (const TakeData &d : project.data.takes) {
+        w.beginObject();
+        w.key(QLatin1String("clips"));
+        w.beginArray();
+        const double frameTime = frameTimeOf(d);
+        for (int i = 0; i < d.cuts.clipCount(); ++i) {
+            const Clip c = d.cuts.clip(i);
+            w.beginObject();
+            w.key(QLatin1String("end"));
+            w.value(c.last);
+            w.key(QLatin1String("excluded"));
+            w.value(c.excluded);
+            w.key(QLatin1String("frames"));
+            w.value(c.frameCount());
+            w.key(QLatin1String("index"));
+            w.value(c.index + 1);
+            w.key(QLatin1String("label"));
+            w.value(c.label);
+            w.key(QLatin1String("seconds"));
+            w.value(tidy(c.frameCount() * frameTime));
+            w.key(QLatin1String("start"));
+            w.value(c.first);
+            w.endObject();
+        }
+        w.endArray();
         int confirmed = 0;
-        for (const Cut &c : d->cutList().cuts()) {
-            QJsonObject o;
-            o[QStringLiteral("frame")] = c.frame;
-            o[QStringLiteral("state")] = c.isConfirmed() ? QStringLiteral("confirmed") : QStringLiteral("candidate");
+        for (const Cut &c : d.cuts.cuts())
             confirmed += c.isConfirmed() ? 1 : 0;
-            cuts.append(o);
+        w.key(QLatin1String("confirmedCuts"));
+        w.value(confirmed);
+        w.key(QLatin1String("cuts"));
+        w.beginArray();
+        for (const Cut &c : d.cuts.cuts()) {
+            w.beginObject();
+            w.key(QLatin1String("frame"));
+            w.value(c.frame);
+            w.key(QLatin1String("state"));
+            w.value(c.isConfirmed() ? QLatin1String("confirmed") : QLatin1String("candidate"));
+            w.endObject();
         }
-        t[QStringLiteral("cuts")] = cuts;
-        t[QStringLiteral("confirmedCuts")] = confirmed;
-        QJsonArray clips;
-        for (const Clip &c : d->cutList().clips()) {
-            QJsonObject o;
-            o[QStringLiteral("index")] = c.index + 1;
-            o[QStringLiteral("start")] = c.first;
-            o[QStringLiteral("end")] = c.last;
-            o[QStringLiteral("frames")] = c.frameCount();
-            o[QStringLiteral("seconds")] = tidy(c.frameCount() * d->frameTime());
-            o[QStringLiteral("label")] = c.label;
-            o[QStringLiteral("excluded")] = c.excluded;
-            clips.append(o);
+        w.endArray();
+        const DetectionParams &p = d.params;
+        w.key(QLatin1String("detection"));
+        w.beginObject();
+        w.key(QLatin1String("cutoffHz"));
+        w.value(p.cutoffHz);
+        w.key(QLatin1String("method"));
+        w.value(p.method);
+        w.key(QLatin1String("minGapSeconds"));
+        w.value(p.minGapSeconds);
+        w.key(QLatin1String("param"));
+        w.value(p.param);
+        w.endObject();
+        w.key(QLatin1String("frameTime"));
+        w.value(frameTime);
+        w.key(QLatin1String("frames"));
+        w.value(d.cuts.frameCount());
+        w.key(QLatin1String("name"));
+        w.value(d.name);
+        w.key(QLatin1String("source"));
+        w.beginObject();
+        if (!d.source.stateMessage.isEmpty()) {
+            w.key(QLatin1String("message"));
+            w.value(d.source.stateMessage);
         }
-        t[QStringLiteral("clips")] = clips;
-        takes.append(t);
+        w.key(QLatin1String("path"));
+        w.value(d.source.absolutePath);
+        w.key(QLatin1String("sha256"));
+        w.value(QLatin1String(d.source.sha256));
+        w.key(QLatin1String("state"));
+        w.value(stateId(d.source.state));
+        w.endObject();
+        w.endObject();
     }
-    QJsonObject out;
-    out[QStringLiteral("path")] = project.path();
-    out[QStringLiteral("formatVersion")] = formatVersion;
-    out[QStringLiteral("labels")] = QJsonArray::fromStringList(project.labelVocabulary());
-    out[QStringLiteral("takes")] = takes;
-    return out;
+    w.endArray();
+    w.endObject();
+    w.flush();
 }
 
 class ProjectCommand : public CliCommand {
@@ -465,11 +518,14 @@ private:
     {
         if (!rest.isEmpty())
             return usageError(QCoreApplication::translate("Cli", "project show takes no TAKE arguments"));
-        Project project;
+        ProjectCacheOptions options;
+        if (cacheOptionsFromParser(parser, options) != ExitOk)
+            return ExitBadInput; // as every verb that opens a project
         CachedProject cache;
-        if (!openProject(parser, path, project, cache))
+        if (!openCachedForCli(path, options, cache))
             return ExitBadInput;
-        writeOut(QJsonDocument(projectSummary(project, ProjectReader::peekVersion(path))).toJson(QJsonDocument::Indented));
+        // formatVersion is the file's before migration (what ProjectReader::peekVersion() says).
+        writeProjectSummary(cache.loaded);
         return ExitOk;
     }
 

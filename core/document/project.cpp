@@ -107,7 +107,7 @@ void Project::setModified()
     updateModified();
 }
 
-QStringList Project::labelVocabulary() const
+QStringList labelVocabularyOf(const std::vector<const CutList *> &cuts, const QStringList &extraLabels)
 {
     QSet<QString> seen;
     QStringList out;
@@ -117,10 +117,10 @@ QStringList Project::labelVocabulary() const
             out.append(l);
         }
     };
-    for (const MotionDocument *d : mTakes)
-        for (const ClipAttributes &a : d->cutList().allClipAttributes())
+    for (const CutList *c : cuts)
+        for (const ClipAttributes &a : c->allClipAttributes())
             add(a.label);
-    for (const QString &l : mExtraLabels)
+    for (const QString &l : extraLabels)
         add(l);
     std::sort(out.begin(), out.end(), [](const QString &a, const QString &b) {
         // Case-insensitive so "kick" and "Run" sort as a person expects in any locale.
@@ -128,6 +128,15 @@ QStringList Project::labelVocabulary() const
         return c != 0 ? c < 0 : a < b;
     });
     return out;
+}
+
+QStringList Project::labelVocabulary() const
+{
+    std::vector<const CutList *> cuts;
+    cuts.reserve(static_cast<size_t>(mTakes.size()));
+    for (const MotionDocument *d : mTakes)
+        cuts.push_back(&d->cutList());
+    return labelVocabularyOf(cuts, mExtraLabels);
 }
 
 void Project::setExtraLabels(const QStringList &labels)

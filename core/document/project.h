@@ -9,6 +9,7 @@
 #include <QStringList>
 #include <QUndoGroup>
 #include <memory>
+#include <vector>
 
 namespace mocapcut {
 
@@ -87,5 +88,8 @@ private:
     bool mProjectModified = false;
     bool mLastModified = false;
 };
+
+/** Project::labelVocabulary() of cut lists not (yet) in a Project (a listing read from the feature cache). */
+QStringList labelVocabularyOf(const std::vector<const CutList *> &cuts, const QStringList &extraLabels);
 
 } // namespace mocapcut

@@ -1,7 +1,9 @@
 #include "projectcache.h"
 
+#include "io/filestamp.h"
 #include "io/projectreader.h"
 #include "io/sha256.h"
+#include "io/sourceindex.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -25,25 +27,33 @@ void note(const ProjectCacheOptions &options, const QString &text)
 
 } // namespace
 
-QString existingSourceOf(const QString &projectDir, const TakeData &recorded)
+SourceFile locateSource(const QString &projectDir, const TakeData &recorded)
 {
-    QStringList candidates;
+    QString candidates[2];
+    int count = 0;
     if (!recorded.source.relativePath.isEmpty())
-        candidates << QDir::cleanPath(QDir(projectDir).absoluteFilePath(recorded.source.relativePath));
-    if (!recorded.source.absolutePath.isEmpty() && !candidates.contains(recorded.source.absolutePath))
-        candidates << recorded.source.absolutePath;
-    for (const QString &p : std::as_const(candidates))
-        if (QFileInfo(p).isFile())
-            return p;
+        candidates[count++] = QDir::cleanPath(QDir(projectDir).absoluteFilePath(recorded.source.relativePath));
+    if (!recorded.source.absolutePath.isEmpty() && (count == 0 || candidates[0] != recorded.source.absolutePath))
+        candidates[count++] = recorded.source.absolutePath;
+    for (int i = 0; i < count; ++i) {
+        FileStamp stamp;
+        if (regularFileStamp(candidates[i], stamp))
+            return SourceFile{candidates[i], stamp.size, stamp.modifiedMs};
+    }
     return {};
 }
 
-namespace {
-
-QString existingSource(const QString &projectDir, const TakeData &recorded)
+QString existingSourceOf(const QString &projectDir, const TakeData &recorded)
 {
-    return existingSourceOf(projectDir, recorded);
+    return locateSource(projectDir, recorded).path;
 }
+
+QString sourceIndexPath(const QString &cacheDir)
+{
+    return QDir(cacheDir).filePath(QStringLiteral("sources.index"));
+}
+
+namespace {
 
 QString missingMessage(const TakeData &recorded)
 {
@@ -51,23 +61,43 @@ QString missingMessage(const TakeData &recorded)
         .arg(QDir::toNativeSeparators(recorded.source.absolutePath));
 }
 
-/** The header of a cache file, or false with the reason noted (a file that is not there is not worth a note). */
-bool header(const CachedProject &p, const QString &file, const QByteArray &sha, const QByteArray &key, CachedTake &out)
+/**
+ * The header of a cache file, or false with the reason in *noteText (a file that is not
+ * there is not worth a note). Safe on any thread.
+ */
+bool header(const QString &file, const QByteArray &sha, const QByteArray &key, CachedTake &out, QString *noteText)
 {
-    if (!QFileInfo::exists(file))
-        return false;
     QString why;
     if (readTakeCache(file, sha, key, CacheHeaderOnly, out, &why))
         return true;
-    note(p.options, QStringLiteral("feature cache %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(file), why));
+    // Asked only after a failed open: most takes' caches are there.
+    if (QFileInfo::exists(file))
+        *noteText = QStringLiteral("feature cache %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(file), why);
     return false;
 }
 
-bool stampMatches(const FeatureCacheHeader &h, const QString &source)
+bool header(const CachedProject &p, const QString &file, const QByteArray &sha, const QByteArray &key, CachedTake &out)
 {
-    qint64 size = -1, modified = -1;
-    return sourceStamp(source, size, modified) && QFileInfo(h.sourcePath) == QFileInfo(source) && size == h.sourceSize
-        && modified == h.sourceModifiedMs;
+    QString text;
+    const bool ok = header(file, sha, key, out, &text);
+    if (!text.isEmpty())
+        note(p.options, text);
+    return ok;
+}
+
+/** What openCachedProject() learns of a take without deciding anything: its source now and its recorded cache's header. */
+struct Probe {
+    SourceFile source;
+    QString recordedFile;    ///< the cache of the recorded hash (empty when there is none to try)
+    bool recordedGood = false;
+    CachedTake cached;       ///< its header
+    QString note;
+};
+
+bool stampMatches(const FeatureCacheHeader &h, const SourceFile &source)
+{
+    return source.size == h.sourceSize && source.modifiedMs == h.sourceModifiedMs
+        && (h.sourcePath == source.path || QFileInfo(h.sourcePath) == QFileInfo(source.path));
 }
 
 } // namespace
@@ -82,46 +112,78 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         return false;
     out.cacheDir = featureCacheDir(loaded.path, options.location);
     const QString dir = QFileInfo(loaded.path).absolutePath();
+    // Read on the first source whose stamp differs from its cache's (most opens never need it).
+    SourceIndex index;
+    bool indexRead = false;
+    const QString indexPath = sourceIndexPath(out.cacheDir);
+    auto sourceIndex = [&]() -> SourceIndex & {
+        if (!indexRead) {
+            QString why;
+            if (!index.load(indexPath, &why))
+                note(options, QStringLiteral("source index %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(indexPath), why));
+            indexRead = true;
+        }
+        return index;
+    };
     const int count = static_cast<int>(loaded.data.takes.size());
+    // Stat every source and read every recorded cache's header on both cores (a thousand
+    // small files), then decide take by take on this thread.
+    std::vector<Probe> probes(static_cast<size_t>(count));
+    std::vector<int> indices(static_cast<size_t>(count));
+    std::iota(indices.begin(), indices.end(), 0);
+    QtConcurrent::blockingMap(indices, [&](int i) {
+        const TakeData &recorded = loaded.data.takes[static_cast<size_t>(i)];
+        Probe &probe = probes[static_cast<size_t>(i)];
+        probe.source = locateSource(dir, recorded);
+        if (options.rebuild || recorded.source.sha256.isEmpty())
+            return;
+        probe.recordedFile = cacheFilePath(out.cacheDir, recorded.source.sha256, cacheKeyOf(recorded));
+        probe.recordedGood = header(probe.recordedFile, recorded.source.sha256, cacheKeyOf(recorded), probe.cached, &probe.note);
+    });
+    out.cacheFiles.reserve(count);
     for (int i = 0; i < count; ++i) {
         TakeData &recorded = loaded.data.takes[static_cast<size_t>(i)];
-        const QString source = existingSource(dir, recorded);
+        Probe &probe = probes[static_cast<size_t>(i)];
+        if (!probe.note.isEmpty())
+            note(options, probe.note);
+        const SourceFile &source = probe.source;
         const QByteArray key = cacheKeyOf(recorded);
-        CachedTake cached;
+        CachedTake &cached = probe.cached;
         QString file;
         QByteArray sha;
-        QString tried;      // the file looked at first, and whether its header was good
-        bool triedGood = false;
-        if (!options.rebuild && !recorded.source.sha256.isEmpty()) {
-            const QString f = cacheFilePath(out.cacheDir, recorded.source.sha256, key);
-            tried = f;
-            triedGood = header(out, f, recorded.source.sha256, key, cached);
-            if (triedGood) {
-                if (source.isEmpty() || stampMatches(cached.header, source)) {
-                    file = f;
-                    sha = recorded.source.sha256;
-                }
-            }
+        const QString &tried = probe.recordedFile; // the file looked at first, and whether its header was good
+        const bool triedGood = probe.recordedGood;
+        if (triedGood && (!source.exists() || stampMatches(cached.header, source))) {
+            file = tried;
+            sha = recorded.source.sha256;
         }
-        if (!options.rebuild && file.isEmpty() && !source.isEmpty()) {
-            // Touched, copied or changed: hashing is ~100x cheaper than parsing.
-            sha = sha256OfFile(source);
+        if (!options.rebuild && file.isEmpty() && source.exists()) {
+            // Touched, copied or changed since its recorded cache was made. The source index
+            // knows the hash of what it is now if an earlier open hashed it; else hash it
+            // (~100x cheaper than parsing) and remember.
+            sha = sourceIndex().lookUp(source.path, source.size, source.modifiedMs);
+            if (sha.isEmpty()) {
+                sha = sha256OfFile(source.path);
+                ++out.hashedSources;
+                if (!sha.isEmpty())
+                    index.record(source.path, source.size, source.modifiedMs, sha);
+            }
             const QString f = sha.isEmpty() ? QString() : cacheFilePath(out.cacheDir, sha, key);
             if (!f.isEmpty() && (f == tried ? triedGood : header(out, f, sha, key, cached))) {
                 QString why;
-                if (!restampTakeCache(f, source, &why))
-                    note(options, QStringLiteral("feature cache %1: cannot record the new time of %2: %3").arg(f, source, why));
+                if (!stampMatches(cached.header, source) && !restampTakeCache(f, source.path, &why))
+                    note(options, QStringLiteral("feature cache %1: cannot record the new time of %2: %3").arg(f, source.path, why));
                 file = f;
             }
         }
-        if (!file.isEmpty() && !source.isEmpty()) {
-            TakeData d = takeWithSource(recorded, source, sha, cached.header.frameCount);
+        if (!file.isEmpty() && source.exists()) {
+            TakeData d = takeWithSource(recorded, source.path, sha, cached.header.frameCount);
             d.frameTime = cached.header.frameTime;
             d.featureMessage = cached.header.featureMessage;
             if (d.source.state == SourceState::Changed)
                 loaded.warnings << d.source.stateMessage;
             recorded = std::move(d);
-        } else if (source.isEmpty()) {
+        } else if (!source.exists()) {
             recorded.source.state = SourceState::Missing;
             recorded.source.stateMessage = missingMessage(recorded);
             loaded.warnings << recorded.source.stateMessage;
@@ -134,6 +196,11 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         }
         recorded.featureCacheFile = file;
         out.cacheFiles << file;
+    }
+    if (index.isModified()) {
+        QString why;
+        if (!index.save(indexPath, &why))
+            note(options, QStringLiteral("source index: %1").arg(why));
     }
     return true;
 }
@@ -164,7 +231,7 @@ int analyseCachedTakes(CachedProject &project, const CacheProgress &progress, co
             return;
         Result &r = results[static_cast<size_t>(slot)];
         const TakeData &recorded = project.loaded.data.takes[static_cast<size_t>(project.pending[static_cast<size_t>(slot)])];
-        const QString source = existingSource(dir, recorded);
+        const QString source = existingSourceOf(dir, recorded);
         TakeData fresh;
         LoadError e;
         const ProgressCallback keepGoing = [cancel](qint64, qint64) { return !(cancel && cancel->load()); };

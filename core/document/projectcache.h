@@ -12,8 +12,20 @@
 
 namespace mocapcut {
 
-/** Where take's source is now: its relative path from projectDir first, then its absolute one; empty when neither exists. */
+/** A take's source file as found on disk now. */
+struct SourceFile {
+    QString path;            ///< empty when there is none
+    qint64 size = -1;
+    qint64 modifiedMs = -1;  ///< ms since the epoch
+    bool exists() const { return !path.isEmpty(); }
+};
+
+/** Where take's source is now: its relative path from projectDir first, then its absolute one; none when neither exists. */
+SourceFile locateSource(const QString &projectDir, const TakeData &take);
+/** locateSource()'s path: empty when the source is not there. */
 QString existingSourceOf(const QString &projectDir, const TakeData &take);
+/** The source index of a cache folder (see io/sourceindex.h). */
+QString sourceIndexPath(const QString &cacheDir);
 
 /** How a project uses its feature caches. */
 struct ProjectCacheOptions {
@@ -35,12 +47,19 @@ struct CachedProject {
     ProjectCacheOptions options;
     QStringList cacheFiles;    ///< per take: a checked cache file, empty when there is none (yet)
     std::vector<int> pending;  ///< takes whose source is readable but whose cache is missing, stale or broken
+    /**
+     * Sources hashed while opening: those whose size or time matched neither their cache's
+     * record nor the source index's. 0 on an open after nothing changed on disk.
+     */
+    int hashedSources = 0;
 };
 
 /**
  * Reads the project file and, per take, the header of its cache: no motion is parsed. A
  * source whose size and time match the cache's record is trusted; one that differs is
- * hashed (not parsed) and the cache of that hash used when there is one. A take without a
+ * looked up in the cache folder's source index, else hashed (not parsed, and recorded in
+ * the index so the next open does not hash it again), and the cache of that hash used when
+ * there is one. A take without a
  * usable cache goes to pending (analyseCachedTakes() builds it); a missing source with a
  * cache still has its frame time and features. Fails only when the project file is unreadable.
  */

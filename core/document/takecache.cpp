@@ -2,10 +2,10 @@
 
 #include "analysis/bonedirections.h"
 #include "io/bonemapjson.h"
+#include "io/filestamp.h"
 #include "io/sha256.h"
 
 #include <QDataStream>
-#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -71,7 +71,7 @@ bool sequenceFromBytes(const QByteArray &bytes, double sampleRate, FeatureSequen
         *why = QStringLiteral("short sequence section");
         return false;
     }
-    QDataStream s(bytes.left(kSequenceFixedBytes));
+    QDataStream s(QByteArray::fromRawData(bytes.constData(), kSequenceFixedBytes));
     s.setByteOrder(QDataStream::LittleEndian);
     double rate = 0.0;
     qint32 dims = 0, length = 0, first = 0, step = 0, frames = 0;
@@ -80,7 +80,8 @@ bool sequenceFromBytes(const QByteArray &bytes, double sampleRate, FeatureSequen
         *why = QStringLiteral("sequence sampled at %1 Hz, not %2 Hz").arg(rate).arg(sampleRate);
         return false;
     }
-    if (!featurecache::unpack(bytes.mid(kSequenceFixedBytes), seq.values) || dims != kLimbBoneCount || length < 0
+    if (!featurecache::unpack(bytes.constData() + kSequenceFixedBytes, bytes.size() - kSequenceFixedBytes, seq.values)
+        || dims != kLimbBoneCount || length < 0
         || seq.values.size() != static_cast<size_t>(length) * static_cast<size_t>(dims) || step < 1 || first < 0
         || frames < 0) {
         *why = QStringLiteral("inconsistent sequence section");
@@ -123,7 +124,8 @@ bool labelSamplesFromBytes(const QByteArray &bytes, const FeatureCacheHeader &h,
     }
     const qint64 used = s.device()->pos();
     if (s.status() != QDataStream::Ok || n < 0 || n > h.frameCount || skip < 0 || step < 1 || m < 0 || m > n
-        || !featurecache::unpack(bytes.mid(used), l.means) || l.means.size() != static_cast<size_t>(m) * kBoneDirectionDims) {
+        || !featurecache::unpack(bytes.constData() + used, bytes.size() - used, l.means)
+        || l.means.size() != static_cast<size_t>(m) * kBoneDirectionDims) {
         *why = QStringLiteral("inconsistent library samples");
         return false;
     }
@@ -240,11 +242,11 @@ QString cacheFilePath(const QString &dir, const QByteArray &sha256, const QByteA
 
 bool sourceStamp(const QString &path, qint64 &size, qint64 &modifiedMs)
 {
-    const QFileInfo info(path);
-    if (!info.isFile())
+    FileStamp stamp;
+    if (!regularFileStamp(path, stamp))
         return false;
-    size = info.size();
-    modifiedMs = info.lastModified().toMSecsSinceEpoch();
+    size = stamp.size;
+    modifiedMs = stamp.modifiedMs;
     return true;
 }
 

@@ -10,6 +10,7 @@
 #include <QSaveFile>
 
 #include <algorithm>
+#include <cstring>
 
 namespace mocapcut {
 
@@ -17,6 +18,7 @@ namespace {
 
 constexpr qint64 kPrologueBytes = 8 + 4 + 4 + 8;
 constexpr qint64 kDigestBytes = 32;
+constexpr qint64 kFirstReadBytes = 2048;
 
 QByteArray digestOf(const QByteArray &bytes)
 {
@@ -103,7 +105,9 @@ FeatureCacheReader::~FeatureCacheReader() = default;
 bool FeatureCacheReader::open(const QString &path, QString *why)
 {
     auto file = std::make_unique<QFile>(path);
-    if (!file->open(QIODevice::ReadOnly)) {
+    // Unbuffered: the header comes in one read() and a section straight into its buffer;
+    // QFile's own 16 KB buffer would be allocated and filled for every one of a thousand files.
+    if (!file->open(QIODevice::ReadOnly | QIODevice::Unbuffered)) {
         if (why)
             *why = file->errorString();
         return false;
@@ -131,15 +135,18 @@ bool FeatureCacheReader::readHeader(QString *why)
     mEntries.clear();
     mHeader = FeatureCacheHeader();
     mSize = mDevice->size();
-    const QByteArray prologue = mDevice->read(kPrologueBytes);
-    if (prologue.size() < kPrologueBytes)
+    // One read, into this stack buffer, for the prologue and nearly always the whole header
+    // (a few hundred bytes); no allocation unless the header is larger.
+    char first[kFirstReadBytes];
+    const qint64 got = mDevice->read(first, std::min<qint64>(mSize, kFirstReadBytes));
+    if (got < kPrologueBytes)
         return fail(QStringLiteral("truncated (%1 bytes)").arg(mSize));
-    if (!prologue.startsWith(QByteArray::fromRawData(featurecache::kMagic, sizeof featurecache::kMagic)))
+    if (std::memcmp(first, featurecache::kMagic, sizeof featurecache::kMagic) != 0)
         return fail(QStringLiteral("not a MocapCut feature cache"));
     quint32 version = 0, headerBytes = 0;
     quint64 total = 0;
     {
-        QDataStream s(prologue.mid(sizeof featurecache::kMagic));
+        QDataStream s(QByteArray::fromRawData(first + sizeof featurecache::kMagic, kPrologueBytes - sizeof featurecache::kMagic));
         s.setByteOrder(QDataStream::LittleEndian);
         s >> version >> headerBytes >> total;
     }
@@ -149,10 +156,17 @@ bool FeatureCacheReader::readHeader(QString *why)
         return fail(QStringLiteral("size %1 bytes, the header says %2 (truncated or appended to)").arg(mSize).arg(total));
     if (headerBytes > featurecache::kMaxHeaderBytes || kPrologueBytes + headerBytes + kDigestBytes > mSize)
         return fail(QStringLiteral("header size %1 does not fit the file").arg(headerBytes));
-    const QByteArray block = mDevice->read(headerBytes);
-    const QByteArray digest = mDevice->read(kDigestBytes);
-    if (block.size() != static_cast<qsizetype>(headerBytes) || digest.size() != kDigestBytes)
-        return fail(QStringLiteral("truncated header"));
+    const qint64 needed = kPrologueBytes + headerBytes + kDigestBytes;
+    QByteArray larger;
+    const char *head = first;
+    if (got < needed) {
+        larger = QByteArray(first, got) + mDevice->read(needed - got);
+        if (larger.size() < needed)
+            return fail(QStringLiteral("truncated header"));
+        head = larger.constData();
+    }
+    const QByteArray block = QByteArray::fromRawData(head + kPrologueBytes, headerBytes);
+    const QByteArray digest = QByteArray::fromRawData(head + kPrologueBytes + headerBytes, kDigestBytes);
     if (digestOf(block) != digest)
         return fail(QStringLiteral("header checksum mismatch"));
     QDataStream s(block);

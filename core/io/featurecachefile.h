@@ -66,17 +66,23 @@ QByteArray pack(const std::vector<T> &values)
     return QByteArray(reinterpret_cast<const char *>(values.data()), static_cast<qsizetype>(values.size() * sizeof(T)));
 }
 
-/** The inverse of pack(); false when the byte count is not a whole number of values. */
+/** The inverse of pack() for size bytes at data; false when they are not a whole number of values. */
+template <typename T>
+bool unpack(const char *data, qsizetype size, std::vector<T> &values)
+{
+    static_assert(std::is_arithmetic_v<T>);
+    if (size < 0 || size % static_cast<qsizetype>(sizeof(T)) != 0)
+        return false;
+    values.resize(static_cast<size_t>(size) / sizeof(T));
+    if (!values.empty())
+        std::memcpy(values.data(), data, static_cast<size_t>(size));
+    return true;
+}
+
 template <typename T>
 bool unpack(const QByteArray &bytes, std::vector<T> &values)
 {
-    static_assert(std::is_arithmetic_v<T>);
-    if (bytes.size() % static_cast<qsizetype>(sizeof(T)) != 0)
-        return false;
-    values.resize(static_cast<size_t>(bytes.size()) / sizeof(T));
-    if (!values.empty())
-        std::memcpy(values.data(), bytes.constData(), static_cast<size_t>(bytes.size()));
-    return true;
+    return unpack(bytes.constData(), bytes.size(), values);
 }
 
 } // namespace featurecache

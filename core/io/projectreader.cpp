@@ -399,6 +399,15 @@ bool ProjectReader::readFile(const QString &path, ProjectData &out, LoadError &e
         error.message = QCoreApplication::translate("ProjectReader", "The project file is too large (%1 MB).").arg(f.size() / (1024 * 1024));
         return false;
     }
+    // Mapped, not read: a library's project file is megabytes, and readAll() would grow a
+    // buffer for it step by step; the mapping shares the page cache's pages.
+    const qint64 size = f.size();
+    if (uchar *mapped = size > 0 ? f.map(0, size) : nullptr) {
+        const bool ok = readData(QByteArray::fromRawData(reinterpret_cast<const char *>(mapped), size), path,
+                                 QFileInfo(path).absolutePath(), out, error);
+        f.unmap(mapped);
+        return ok;
+    }
     const QByteArray data = f.readAll();
     return readData(data, path, QFileInfo(path).absolutePath(), out, error);
 }

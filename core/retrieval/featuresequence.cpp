@@ -53,31 +53,56 @@ FeatureSequence SequencePreparer::downsample(const FeatureSignal &features) cons
     return out;
 }
 
-FeatureStats SequencePreparer::statistics(const std::vector<const FeatureSequence *> &raw)
+SequenceSums SequenceSums::of(const FeatureSequence &seq)
 {
-    FeatureStats stats;
-    std::array<double, kLimbBoneCount> sum{}, sum2{}, vsum2{};
-    double count = 0, vcount = 0;
-    for (const FeatureSequence *seq : raw) {
-        for (int s = 0; s < seq->length; ++s) {
-            const float *x = seq->sample(s);
-            for (int d = 0; d < kLimbBoneCount; ++d) {
-                sum[static_cast<size_t>(d)] += x[d];
-                sum2[static_cast<size_t>(d)] += double(x[d]) * x[d];
-            }
-            count += 1;
-            if (s > 0) {
-                const float *p = seq->sample(s - 1);
-                for (int d = 0; d < kLimbBoneCount; ++d)
-                    vsum2[static_cast<size_t>(d)] += double(x[d] - p[d]) * (x[d] - p[d]);
-                vcount += 1;
-            }
+    SequenceSums out;
+    for (int s = 0; s < seq.length; ++s) {
+        const float *x = seq.sample(s);
+        for (int d = 0; d < kLimbBoneCount; ++d) {
+            out.sum[static_cast<size_t>(d)] += x[d];
+            out.sum2[static_cast<size_t>(d)] += double(x[d]) * x[d];
+        }
+        out.count += 1;
+        if (s > 0) {
+            const float *p = seq.sample(s - 1);
+            for (int d = 0; d < kLimbBoneCount; ++d)
+                out.vsum2[static_cast<size_t>(d)] += double(x[d] - p[d]) * (x[d] - p[d]);
+            out.vcount += 1;
         }
     }
+    return out;
+}
+
+void SequenceSums::add(const SequenceSums &o)
+{
     for (size_t d = 0; d < kLimbBoneCount; ++d) {
-        const double mean = count > 0 ? sum[d] / count : 0.0;
-        const double var = count > 0 ? std::max(0.0, sum2[d] / count - mean * mean) : 0.0;
-        const double vvar = vcount > 0 ? vsum2[d] / vcount : 0.0;
+        sum[d] += o.sum[d];
+        sum2[d] += o.sum2[d];
+        vsum2[d] += o.vsum2[d];
+    }
+    count += o.count;
+    vcount += o.vcount;
+}
+
+FeatureStats SequencePreparer::statistics(const std::vector<const FeatureSequence *> &raw)
+{
+    std::vector<SequenceSums> perTake;
+    perTake.reserve(raw.size());
+    for (const FeatureSequence *seq : raw)
+        perTake.push_back(SequenceSums::of(*seq));
+    return statistics(perTake);
+}
+
+FeatureStats SequencePreparer::statistics(const std::vector<SequenceSums> &perTake)
+{
+    SequenceSums all;
+    for (const SequenceSums &t : perTake)
+        all.add(t);
+    FeatureStats stats;
+    for (size_t d = 0; d < kLimbBoneCount; ++d) {
+        const double mean = all.count > 0 ? all.sum[d] / all.count : 0.0;
+        const double var = all.count > 0 ? std::max(0.0, all.sum2[d] / all.count - mean * mean) : 0.0;
+        const double vvar = all.vcount > 0 ? all.vsum2[d] / all.vcount : 0.0;
         // A dimension that never moves must not blow up into noise: floor the deviation.
         stats.mean[d] = static_cast<float>(mean);
         stats.scale[d] = static_cast<float>(1.0 / std::max(std::sqrt(var), 0.05));
@@ -88,15 +113,21 @@ FeatureStats SequencePreparer::statistics(const std::vector<const FeatureSequenc
 
 FeatureSequence SequencePreparer::normalise(const FeatureSequence &raw, const FeatureStats &stats) const
 {
-    // Field by field: copying raw's values only to replace them costs a thousand-take library
-    // a page fault per 4 KB for nothing.
     FeatureSequence out;
+    normaliseInto(raw, stats, out);
+    return out;
+}
+
+void SequencePreparer::normaliseInto(const FeatureSequence &raw, const FeatureStats &stats, FeatureSequence &out) const
+{
+    // Field by field into out's own buffer: a copy of raw's values only to replace them
+    // would cost a page fault per 4 KB for nothing.
     out.length = raw.length;
     out.firstFrame = raw.firstFrame;
     out.step = raw.step;
     out.frameCount = raw.frameCount;
-    out.dims = mOptions.velocity ? 2 * kLimbBoneCount : kLimbBoneCount;
-    out.values.assign(static_cast<size_t>(out.length) * static_cast<size_t>(out.dims), 0.0f);
+    out.dims = normalisedDims();
+    out.values.resize(static_cast<size_t>(out.length) * static_cast<size_t>(out.dims));
     for (int s = 0; s < raw.length; ++s) {
         const float *x = raw.sample(s);
         float *dst = out.values.data() + static_cast<size_t>(s) * static_cast<size_t>(out.dims);
@@ -112,7 +143,6 @@ FeatureSequence SequencePreparer::normalise(const FeatureSequence &raw, const Fe
         for (int d = 0; d < kLimbBoneCount; ++d)
             dst[kLimbBoneCount + d] = (next[d] - prev[d]) * inv * stats.velScale[static_cast<size_t>(d)] * mOptions.velocityWeight;
     }
-    return out;
 }
 
 } // namespace mocapcut

@@ -37,6 +37,22 @@ struct SequenceOptions {
     float velocityWeight = 0.7f;  ///< weight of the (normalised) velocity dimensions
 };
 
+/**
+ * What statistics() needs of one take's raw sequence: sums of the angles, their squares and
+ * their squared steps. Summed per take (on any thread) and then over the takes in order, so
+ * a library gets the same statistics however its takes were read.
+ */
+struct SequenceSums {
+    std::array<double, kLimbBoneCount> sum{};
+    std::array<double, kLimbBoneCount> sum2{};
+    std::array<double, kLimbBoneCount> vsum2{};
+    double count = 0;   ///< samples
+    double vcount = 0;  ///< steps between consecutive samples
+
+    static SequenceSums of(const FeatureSequence &raw);
+    void add(const SequenceSums &other);
+};
+
 /** Per-dimension mean and scale over a library (so every take is normalised alike). */
 struct FeatureStats {
     std::array<float, kLimbBoneCount> mean{};
@@ -61,8 +77,14 @@ public:
     FeatureSequence downsample(const FeatureSignal &features) const;
     /** Means and scales of the angles and their velocities over raw sequences. */
     static FeatureStats statistics(const std::vector<const FeatureSequence *> &raw);
+    /** The same from each take's sums, added in order. */
+    static FeatureStats statistics(const std::vector<SequenceSums> &perTake);
     /** Normalised sequence (dims 8, or 16 with velocities) from a raw one. */
     FeatureSequence normalise(const FeatureSequence &raw, const FeatureStats &stats) const;
+    /** The same into out, reusing its buffer (a search normalises take after take into one). */
+    void normaliseInto(const FeatureSequence &raw, const FeatureStats &stats, FeatureSequence &out) const;
+    /** Values per sample of a normalised sequence: 8 angles, and their velocities when asked for. */
+    int normalisedDims() const { return mOptions.velocity ? 2 * kLimbBoneCount : kLimbBoneCount; }
 
 private:
     SequenceOptions mOptions;

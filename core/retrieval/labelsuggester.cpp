@@ -16,7 +16,7 @@ std::vector<LabelSuggestion> LabelSuggester::suggest(const SuggestOptions &optio
     bool anyLabelled = false;
     for (int t = 0; t < mLibrary.takeCount(); ++t) {
         const LibraryTake &take = mLibrary.take(t);
-        if (take.sequence.length == 0)
+        if (take.raw.length == 0)
             continue;
         for (int c = 0; c < take.cuts.clipCount(); ++c) {
             if (take.cuts.clipAttributes(c).label.isEmpty())
@@ -39,7 +39,7 @@ std::vector<LabelSuggestion> LabelSuggester::suggest(const SuggestOptions &optio
         if (cancel && cancel->load(std::memory_order_relaxed))
             break;
         const LibraryTake &take = mLibrary.take(p.take);
-        const FeatureSequence &seq = take.sequence;
+        const FeatureSequence &seq = take.raw; // its step is the normalised sequence's
         // The centre of the clip, at most queryMaxSeconds long.
         const int first = take.cuts.clipFirst(p.clip), last = take.cuts.clipLast(p.clip);
         const int frames = last - first + 1;

@@ -28,27 +28,43 @@ void SimilarityLibrary::addDownsampledTake(const QString &name, FeatureSequence 
 
 void SimilarityLibrary::prepare()
 {
+    if (mFeatures.size() != mTakes.size())
+        return; // prepared already
     std::vector<int> indices(mTakes.size());
     std::iota(indices.begin(), indices.end(), 0);
-    std::vector<FeatureSequence> raw(mTakes.size());
+    std::vector<SequenceSums> sums(mTakes.size());
     QtConcurrent::blockingMap(indices, [&](int i) {
         const auto &f = mFeatures[static_cast<size_t>(i)];
+        FeatureSequence &raw = mTakes[static_cast<size_t>(i)].raw;
         if (f && f->frameCount > 0)
-            raw[static_cast<size_t>(i)] = mPreparer.downsample(*f);
+            raw = mPreparer.downsample(*f);
         else
-            raw[static_cast<size_t>(i)] = std::move(mDownsampled[static_cast<size_t>(i)]);
+            raw = std::move(mDownsampled[static_cast<size_t>(i)]);
+        sums[static_cast<size_t>(i)] = SequenceSums::of(raw);
     });
     mDownsampled.clear();
-    std::vector<const FeatureSequence *> all;
-    for (const FeatureSequence &r : raw)
-        if (r.length > 0)
-            all.push_back(&r);
-    mStats = SequencePreparer::statistics(all);
-    QtConcurrent::blockingMap(indices, [&](int i) {
-        const FeatureSequence &r = raw[static_cast<size_t>(i)];
-        if (r.length > 0)
-            mTakes[static_cast<size_t>(i)].sequence = mPreparer.normalise(r, mStats);
-    });
+    mFeatures.clear();
+    mStats = SequencePreparer::statistics(sums);
+}
+
+int SimilarityLibrary::dims() const
+{
+    for (const LibraryTake &t : mTakes)
+        if (t.raw.length > 0)
+            return mPreparer.normalisedDims();
+    return 0;
+}
+
+void SimilarityLibrary::sequence(int index, FeatureSequence &out) const
+{
+    mPreparer.normaliseInto(mTakes[static_cast<size_t>(index)].raw, mStats, out);
+}
+
+FeatureSequence SimilarityLibrary::sequence(int index) const
+{
+    FeatureSequence out;
+    sequence(index, out);
+    return out;
 }
 
 } // namespace mocapcut

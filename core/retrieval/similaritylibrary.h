@@ -10,17 +10,27 @@
 
 namespace mocapcut {
 
-/** One take as the search sees it: name, clips and the prepared feature sequence. */
+/** One take as the search sees it: name, clips and its down-sampled feature sequence. */
 struct LibraryTake {
     QString name;
     CutList cuts;                    ///< clip ranges and labels at the time the library was built
-    FeatureSequence sequence;        ///< empty (length 0) when the take has no features
+    /**
+     * The raw down-sampled angles (dims 8); length 0 when the take has no features. Its
+     * length, step and frames are those of the normalised sequence (SimilarityLibrary::sequence()).
+     */
+    FeatureSequence raw;
 };
 
 /**
- * A snapshot of the takes to search, prepared once (down-sampled, normalised with
- * common statistics). Being a value, it can be searched on worker threads while the
- * user keeps editing the project.
+ * A snapshot of the takes to search, prepared once (down-sampled, statistics over the
+ * library). Being a value, it can be searched on worker threads while the user keeps
+ * editing the project.
+ *
+ * It keeps each take's raw sequence only: the normalised one (with velocities, twice the
+ * size) is made from it when a search reaches the take, into a buffer the search reuses.
+ * A library of a thousand takes so holds 32 MB instead of 96 MB, and what it does not hold
+ * it never touches: on a machine where a first-touched page costs 10 us that was most of
+ * a search.
  */
 class SimilarityLibrary {
 public:
@@ -36,11 +46,16 @@ public:
      */
     void addDownsampledTake(const QString &name, FeatureSequence downsampled, const CutList &cuts);
 
-    /** Down-samples and normalises every take (both cores); call after the last addTake(). */
+    /** Down-samples every take and computes the library's statistics (both cores); call after the last addTake(). */
     void prepare();
 
     int takeCount() const { return static_cast<int>(mTakes.size()); }
     const LibraryTake &take(int index) const { return mTakes[static_cast<size_t>(index)]; }
+    /** Values per sample of the normalised sequences; 0 when no take has features. */
+    int dims() const;
+    /** Take index's normalised sequence into out, reusing out's buffer (length 0 when the take has no features). */
+    void sequence(int index, FeatureSequence &out) const;
+    FeatureSequence sequence(int index) const;
     const FeatureStats &stats() const { return mStats; }
     const SequencePreparer &preparer() const { return mPreparer; }
 

@@ -246,9 +246,7 @@ std::vector<std::pair<int, int>> withoutFrames(const FeatureSequence &seq, const
 
 CyclePeriod SimilaritySearch::queryPeriod(const std::vector<float> &query, const SearchOptions &options) const
 {
-    int dims = 0;
-    for (int t = 0; t < mLibrary.takeCount() && dims == 0; ++t)
-        dims = mLibrary.take(t).sequence.dims;
+    const int dims = mLibrary.dims();
     if (dims == 0 || query.size() % static_cast<size_t>(dims) != 0)
         return {};
     const int n = static_cast<int>(query.size()) / dims;
@@ -265,7 +263,7 @@ std::vector<float> SimilaritySearch::querySequence(const SimilarityQuery &query,
     };
     if (query.take < 0 || query.take >= mLibrary.takeCount())
         return fail(QCoreApplication::translate("Similarity", "There is no take %1.").arg(query.take + 1));
-    const FeatureSequence &seq = mLibrary.take(query.take).sequence;
+    const FeatureSequence seq = mLibrary.sequence(query.take);
     if (seq.length == 0)
         return fail(QCoreApplication::translate("Similarity", "Take %1 has no bone-angle features.").arg(mLibrary.take(query.take).name));
     if (query.first < 0 || query.last < query.first || query.last >= seq.frameCount)
@@ -319,8 +317,9 @@ struct SearchShared {
 /** The search of one take of the library, on a worker thread. */
 class TakeSearch {
 public:
-    TakeSearch(SearchShared &shared, const LibraryTake &take, int takeIndex)
-        : mShared(shared), mOptions(shared.options), mTake(take), mSeq(take.sequence), mTakeIndex(takeIndex)
+    /** seq: the take's normalised sequence. */
+    TakeSearch(SearchShared &shared, const LibraryTake &take, const FeatureSequence &seq, int takeIndex)
+        : mShared(shared), mOptions(shared.options), mTake(take), mSeq(seq), mTakeIndex(takeIndex)
         , mBest(shared.topK, shared.options.maxOverlap)
         , mQueryHere(shared.options.excludeQuery && takeIndex == shared.queryTake)
     {
@@ -472,9 +471,7 @@ std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<flo
                                                            const ResultCallback &onTake,
                                                            const std::atomic<bool> *cancel) const
 {
-    int dims = 0;
-    for (int t = 0; t < mLibrary.takeCount() && dims == 0; ++t)
-        dims = mLibrary.take(t).sequence.dims;
+    const int dims = mLibrary.dims();
     if (dims == 0 || query.size() < static_cast<size_t>(2 * dims) || query.size() % static_cast<size_t>(dims) != 0)
         return {};
     SearchShared shared(options);
@@ -514,7 +511,19 @@ std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<flo
     int done = 0;
     const int total = static_cast<int>(takes.size());
     QtConcurrent::blockingMap(takes, [&](int takeIndex) {
-        TakeSearch search(shared, mLibrary.take(takeIndex), takeIndex);
+        // Normalised here, into a buffer each pool thread keeps: nothing new is touched per take.
+        thread_local FeatureSequence normalised;
+        const LibraryTake &take = mLibrary.take(takeIndex);
+        // A take none of whose clips the filter accepts (label suggestions search the labelled
+        // ones only) is not worth normalising.
+        bool anyClip = !options.clipFilter;
+        for (int c = 0; !anyClip && c < take.cuts.clipCount(); ++c)
+            anyClip = options.clipFilter(takeIndex, c);
+        if (take.raw.length > 0 && anyClip && !shared.cancelled())
+            mLibrary.sequence(takeIndex, normalised);
+        else
+            normalised.length = 0;
+        TakeSearch search(shared, take, normalised, takeIndex);
         const TakeBest &best = search.run();
         QMutexLocker lock(&mutex);
         merged.insert(merged.end(), best.items().begin(), best.items().end());

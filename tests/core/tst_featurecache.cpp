@@ -10,11 +10,15 @@
 #include "document/projectcache.h"
 #include "document/projectlibrary.h"
 #include "io/featurecachefile.h"
+#include "io/filestamp.h"
+#include "io/sha256.h"
+#include "io/sourceindex.h"
 #include "io/projectwriter.h"
 #include "retrieval/similaritysearch.h"
 
 #include <QDateTime>
 #include <QFile>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -301,6 +305,143 @@ private slots:
         QCOMPARE(t.source.state, SourceState::Changed);
         QCOMPARE(t.cuts.frameCount(), 2466);
         QVERIFY(!again.loaded.warnings.isEmpty());
+    }
+
+    /** A source that changed is hashed on the first open after the change, and never again (the source index knows it). */
+    void changedSourceIsHashedOnceThenNotAgain()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        CachedProject unchanged;
+        QVERIFY(openCachedProject(path, {}, unchanged, e));
+        QCOMPARE(unchanged.hashedSources, 0);
+        // Other bytes under the second take's name; the project still records the old hash.
+        QVERIFY(QFile::remove(sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), sources[1]));
+        CachedProject first;
+        QVERIFY(openCachedProject(path, {}, first, e));
+        QCOMPARE(first.hashedSources, 1);
+        QCOMPARE(first.pending, std::vector<int>{1});
+        QCOMPARE(analyseCachedTakes(first), 1);
+        for (int open = 0; open < 2; ++open) {
+            CachedProject again;
+            QVERIFY(openCachedProject(path, {}, again, e));
+            QCOMPARE(again.hashedSources, 0);
+            QVERIFY(again.pending.empty());
+            const TakeData &t = again.loaded.data.takes[1];
+            QCOMPARE(t.source.state, SourceState::Changed);
+            QCOMPARE(t.cuts.frameCount(), 2466);
+            QCOMPARE(t.source.sha256, sha256OfFile(sources[1]));
+            QCOMPARE(again.loaded.data.takes[1].source.sha256 != cp.loaded.data.takes[1].source.sha256, true);
+        }
+        // Changed again: hashed (and analysed) once more, then known.
+        QVERIFY(QFile::remove(sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_31.bvh")), sources[1]));
+        CachedProject third;
+        QVERIFY(openCachedProject(path, {}, third, e));
+        QCOMPARE(third.hashedSources, 1);
+        QCOMPARE(analyseCachedTakes(third), 1);
+        CachedProject fourth;
+        QVERIFY(openCachedProject(path, {}, fourth, e));
+        QCOMPARE(fourth.hashedSources, 0);
+        QVERIFY(fourth.pending.empty());
+        QCOMPARE(fourth.loaded.data.takes[1].source.sha256, sha256OfFile(sources[1]));
+    }
+
+    /** Touched (same bytes, new time): hashed once, the cache restamped, not hashed on the next open. */
+    void touchedSourceIsHashedOnce()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        QFile f(sources[0]);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QVERIFY(f.setFileTime(QDateTime::currentDateTime().addSecs(120), QFileDevice::FileModificationTime));
+        f.close();
+        CachedProject first;
+        QVERIFY(openCachedProject(path, {}, first, e));
+        QCOMPARE(first.hashedSources, 1);
+        QVERIFY(first.pending.empty());
+        CachedProject second;
+        QVERIFY(openCachedProject(path, {}, second, e));
+        QCOMPARE(second.hashedSources, 0);
+        QCOMPARE(second.loaded.data.takes[0].source.state, SourceState::Ok);
+    }
+
+    /** A damaged source index is a note and an empty index (hash again), never a wrong hash. */
+    void damagedSourceIndexIsIgnored()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        QVERIFY(QFile::remove(sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), sources[1]));
+        CachedProject first;
+        QVERIFY(openCachedProject(path, {}, first, e));
+        analyseCachedTakes(first);
+        const QString indexFile = sourceIndexPath(first.cacheDir);
+        QByteArray bytes = readAll(indexFile);
+        QVERIFY(bytes.size() > 40);
+        SourceIndex index;
+        QString why;
+        QVERIFY2(index.loadBytes(bytes, &why), qPrintable(why));
+        QCOMPARE(index.size(), 2); // both takes were hashed once: the first open found no cache
+        FileStamp now;
+        QVERIFY(regularFileStamp(sources[1], now));
+        QCOMPARE(index.lookUp(sources[1], now.size, now.modifiedMs), sha256OfFile(sources[1]));
+        QVERIFY(index.lookUp(sources[1], now.size + 1, now.modifiedMs).isEmpty()); // another size: not trusted
+        // Every flipped byte is caught by the checksum (or the magic).
+        for (qsizetype at = 0; at < bytes.size(); ++at) {
+            QByteArray damaged = bytes;
+            damaged[at] = char(damaged[at] ^ 0x04);
+            SourceIndex d;
+            QVERIFY2(!d.loadBytes(damaged, &why), qPrintable(QString::number(at)));
+            QCOMPARE(d.size(), 0);
+        }
+        bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 0x04);
+        QVERIFY(writeAll(indexFile, bytes));
+        QStringList notes;
+        ProjectCacheOptions options;
+        options.log = [&](const QString &n) { notes << n; };
+        CachedProject again;
+        QVERIFY(openCachedProject(path, options, again, e));
+        QCOMPARE(again.hashedSources, 1);
+        QVERIFY(again.pending.empty()); // the cache of the new content is found through the hash
+        QCOMPARE(notes.size(), 1);
+        QVERIFY2(notes[0].contains(QLatin1String("source index")), qPrintable(notes[0]));
+        // ... and the rewritten index serves the next open.
+        CachedProject third;
+        QVERIFY(openCachedProject(path, {}, third, e));
+        QCOMPARE(third.hashedSources, 0);
+    }
+
+    /** regularFileStamp() counts the time as QFileInfo does: stamps recorded by either compare equal. */
+    void fileStampMatchesQFileInfo()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("t.bvh"));
+        QVERIFY(writeAll(file, "x"));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QVERIFY(f.setFileTime(QDateTime::fromMSecsSinceEpoch(1700000000123), QFileDevice::FileModificationTime));
+        f.close();
+        FileStamp stamp;
+        QVERIFY(regularFileStamp(file, stamp));
+        QCOMPARE(stamp.size, qint64(1));
+        QCOMPARE(stamp.modifiedMs, QFileInfo(file).lastModified().toMSecsSinceEpoch());
+        QCOMPARE(stamp.modifiedMs, qint64(1700000000123));
+        QVERIFY(!regularFileStamp(dir.path(), stamp));         // a folder
+        QVERIFY(!regularFileStamp(dir.filePath(QStringLiteral("none")), stamp));
     }
 
     void brokenCacheIsRebuiltWithANote()

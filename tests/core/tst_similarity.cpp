@@ -358,7 +358,7 @@ void TestSimilarity::lowerBoundOnRealWindows()
     SimilaritySearch search(mLibrary);
     const int t = takeIndex(QStringLiteral("13_29"));
     const std::vector<float> q = search.querySequence({t, 1, 240});
-    const FeatureSequence &seq = mLibrary.take(takeIndex(QStringLiteral("14_14"))).sequence;
+    const FeatureSequence seq = mLibrary.sequence(takeIndex(QStringLiteral("14_14")));
     const int dims = seq.dims, n = int(q.size()) / dims;
     BandedDtw dtw;
     for (int m : {n / 2, n, n * 3 / 2}) {
@@ -507,8 +507,7 @@ void TestSimilarity::periodOfSyntheticAndRealQueries()
 
 void TestSimilarity::sequencePreparation()
 {
-    const LibraryTake &t = mLibrary.take(takeIndex(QStringLiteral("13_29")));
-    const FeatureSequence &seq = t.sequence;
+    const FeatureSequence seq = mLibrary.sequence(takeIndex(QStringLiteral("13_29")));
     QCOMPARE(seq.step, 10);        // 120 fps -> 12 Hz
     QCOMPARE(seq.firstFrame, 1);   // the cgspeed T-pose frame is skipped
     QCOMPARE(seq.dims, 16);        // 8 angles + 8 velocities
@@ -520,7 +519,7 @@ void TestSimilarity::sequencePreparation()
     std::vector<double> sum(8), sum2(8);
     double count = 0;
     for (int i = 0; i < mLibrary.takeCount(); ++i) {
-        const FeatureSequence &s = mLibrary.take(i).sequence;
+        const FeatureSequence s = mLibrary.sequence(i);
         for (int k = 0; k < s.length; ++k)
             for (int d = 0; d < 8; ++d) {
                 sum[size_t(d)] += s.sample(k)[d];

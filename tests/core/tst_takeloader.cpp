@@ -190,7 +190,7 @@ private slots:
         QCOMPARE(done.count(), 1);
         QCOMPARE(done.first().first().toInt(), 3);
         QCOMPARE(progress.count(), 3);
-        QCOMPARE(QDir(featureCacheDir(path, CacheLocation::BesideProject)).entryList(QDir::Files).size(), 3);
+        QCOMPARE(QDir(featureCacheDir(path, CacheLocation::BesideProject)).entryList({QStringLiteral("*.mcfc")}, QDir::Files).size(), 3);
         for (const MotionDocument *d : project.takes()) {
             QVERIFY(!d->isMotionLoaded()); // analysed, not kept
             QCOMPARE(d->frameTime(), 0.0083333);
