@@ -462,6 +462,15 @@ void MotionDocument::attachContent(Take take, std::shared_ptr<const FeatureSigna
     emit sourceStateChanged();
 }
 
+void MotionDocument::attachFeatures(std::shared_ptr<const FeatureSignal> features,
+                                    std::shared_ptr<const DetectionOutput> detection)
+{
+    mData.features = std::move(features);
+    mData.detection = std::move(detection);
+    emit featuresChanged();
+    emit detectionOutputChanged();
+}
+
 void MotionDocument::releaseMotion()
 {
     if (!isMotionLoaded())

@@ -201,6 +201,12 @@ public:
      */
     void attachContent(Take take, std::shared_ptr<const FeatureSignal> features,
                        std::shared_ptr<const DetectionOutput> detection, const QString &featureMessage);
+    /**
+     * Puts in features and the chart's detection output read for a take without motion (its
+     * feature cache, shown while the motion loads). Motion, cuts, undo stack and modified
+     * state stay: no reset, only featuresChanged() and detectionOutputChanged().
+     */
+    void attachFeatures(std::shared_ptr<const FeatureSignal> features, std::shared_ptr<const DetectionOutput> detection);
     /** Drops the motion again (memory budget); features, cuts and undo stack stay. Reset signals. */
     void releaseMotion();
     void setName(const QString &name);

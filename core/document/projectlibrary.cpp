@@ -3,48 +3,79 @@
 #include "project.h"
 #include "takecache.h"
 
+#include <QMutex>
 #include <QtConcurrent/QtConcurrentMap>
-
-#include <numeric>
 
 namespace mocapcut {
 
-SimilarityLibrary similarityLibraryOf(const Project &project, SequenceOptions options)
+SimilarityLibraryInputs similarityLibraryInputsOf(const Project &project, SequenceOptions options)
 {
-    // Takes opened from the feature cache and not shown yet have no features: their cached
-    // down-sampled sequence stands in (same values), read on both cores.
-    struct Cached {
-        QString file;
-        QByteArray sha;
-        QByteArray key;
-        CachedTake take;
-        bool ok = false;
-    };
-    const QList<MotionDocument *> &docs = project.takes();
-    std::vector<Cached> cached(static_cast<size_t>(docs.size()));
-    std::vector<int> lazy;
-    const bool defaultRate = options.sampleRate == SequenceOptions().sampleRate;
-    for (int i = 0; i < docs.size(); ++i) {
-        const MotionDocument *doc = docs[i];
-        if (doc->features() || doc->data().featureCacheFile.isEmpty() || !defaultRate)
-            continue;
-        cached[static_cast<size_t>(i)] = {doc->data().featureCacheFile, doc->source().sha256, cacheKeyOf(doc->data()), {}, false};
-        lazy.push_back(i);
+    SimilarityLibraryInputs in;
+    in.options = options;
+    in.takes.reserve(static_cast<size_t>(project.takeCount()));
+    for (const MotionDocument *doc : project.takes()) {
+        SimilarityLibraryInputs::Take t;
+        t.name = doc->name();
+        t.cuts = doc->cutList();
+        t.features = doc->features();
+        if (!t.features) {
+            t.cacheFile = doc->data().featureCacheFile;
+            t.sha256 = doc->source().sha256;
+            t.cacheKey = cacheKeyOf(doc->data());
+        }
+        in.takes.push_back(std::move(t));
     }
-    QtConcurrent::blockingMap(lazy, [&cached](int i) {
-        Cached &c = cached[static_cast<size_t>(i)];
-        c.ok = readTakeCache(c.file, c.sha, c.key, CacheSequence, c.take, nullptr);
+    return in;
+}
+
+bool buildSimilarityLibrary(const SimilarityLibraryInputs &inputs, SimilarityLibrary &out, const LibraryBuildProgress &progress,
+                            const std::atomic<bool> *cancel)
+{
+    const bool defaultRate = inputs.options.sampleRate == SequenceOptions().sampleRate;
+    std::vector<int> lazy;
+    for (int i = 0; i < static_cast<int>(inputs.takes.size()); ++i)
+        if (!inputs.takes[static_cast<size_t>(i)].features && !inputs.takes[static_cast<size_t>(i)].cacheFile.isEmpty() && defaultRate)
+            lazy.push_back(i);
+    std::vector<FeatureSequence> cached(inputs.takes.size());
+    std::vector<char> ok(inputs.takes.size(), 0);
+    QMutex progressMutex;
+    int done = 0;
+    const int total = static_cast<int>(lazy.size());
+    QtConcurrent::blockingMap(lazy, [&](int i) {
+        if (cancel && cancel->load(std::memory_order_relaxed))
+            return;
+        const SimilarityLibraryInputs::Take &t = inputs.takes[static_cast<size_t>(i)];
+        CachedTake c;
+        if (readTakeCache(t.cacheFile, t.sha256, t.cacheKey, CacheSequence, c, nullptr)) {
+            cached[static_cast<size_t>(i)] = std::move(c.sequence);
+            ok[static_cast<size_t>(i)] = 1;
+        }
+        if (progress) {
+            QMutexLocker lock(&progressMutex);
+            progress(++done, total);
+        }
     });
-    SimilarityLibrary library(options);
-    for (int i = 0; i < docs.size(); ++i) {
-        const MotionDocument *doc = docs[i];
-        Cached &c = cached[static_cast<size_t>(i)];
-        if (c.ok)
-            library.addDownsampledTake(doc->name(), std::move(c.take.sequence), doc->cutList());
+    if (cancel && cancel->load())
+        return false;
+    SimilarityLibrary library(inputs.options);
+    for (size_t i = 0; i < inputs.takes.size(); ++i) {
+        const SimilarityLibraryInputs::Take &t = inputs.takes[i];
+        if (ok[i])
+            library.addDownsampledTake(t.name, std::move(cached[i]), t.cuts);
         else
-            library.addTake(doc->name(), doc->features(), doc->cutList());
+            library.addTake(t.name, t.features, t.cuts);
     }
     library.prepare();
+    if (cancel && cancel->load())
+        return false;
+    out = std::move(library);
+    return true;
+}
+
+SimilarityLibrary similarityLibraryOf(const Project &project, SequenceOptions options)
+{
+    SimilarityLibrary library(options);
+    buildSimilarityLibrary(similarityLibraryInputsOf(project, options), library);
     return library;
 }
 

@@ -21,6 +21,22 @@ qint64 motionBytesOf(const MotionDocument *doc)
 {
     return static_cast<qint64>(doc->motion().data().size() * sizeof(float));
 }
+
+/**
+ * The chart of a take from its feature cache: the bone angles, Q and what the take's detector
+ * makes of them (the candidates' signal). False with *why when the cache has no features.
+ */
+bool cachedChart(const TakeData &recorded, const QString &cacheFile, std::shared_ptr<const FeatureSignal> &features,
+                 std::shared_ptr<const DetectionOutput> &detection, QString *why)
+{
+    CachedTake cached;
+    if (!readTakeCache(cacheFile, recorded.source.sha256, cacheKeyOf(recorded), CacheFeatures, cached, why) || !cached.features)
+        return false;
+    features = cached.features;
+    if (const Detector *d = Detector::find(recorded.params.method))
+        detection = std::make_shared<const DetectionOutput>(d->detect(*features, recorded.params));
+    return true;
+}
 } // namespace
 
 TakeLoader::TakeLoader(Project *project, QObject *parent)
@@ -125,6 +141,17 @@ void TakeLoader::show(MotionDocument *doc)
     const bool needsCachedFeatures = source.isEmpty() && !doc->features() && !cacheFile.isEmpty();
     if (mLoading.contains(doc) || (!needsMotion && !needsCachedFeatures))
         return;
+    if (needsMotion && !doc->features() && !cacheFile.isEmpty() && mHolds == 0) {
+        // The chart at once, from the cache (a few hundred KB, a millisecond or two), while the
+        // motion is read: the take is not blank for the half second that takes.
+        std::shared_ptr<const FeatureSignal> features;
+        std::shared_ptr<const DetectionOutput> detection;
+        QString why;
+        if (cachedChart(doc->data(), cacheFile, features, detection, &why))
+            doc->attachFeatures(std::move(features), std::move(detection));
+        else
+            emit note(QStringLiteral("feature cache %1: %2; the chart waits for the motion").arg(cacheFile, why));
+    }
     const TakeData recorded = doc->data(); // no motion: a cheap copy
     const QString dir = mCacheDir;
     const std::shared_ptr<std::atomic<bool>> cancel = mCancel;
@@ -137,18 +164,8 @@ void TakeLoader::show(MotionDocument *doc)
         Loaded out;
         if (source.isEmpty()) {
             // A missing source: the chart from the cache (features and the detector's output).
-            CachedTake cached;
-            QString why;
-            if (!readTakeCache(cacheFile, recorded.source.sha256, cacheKeyOf(recorded), CacheFeatures, cached, &why)
-                || !cached.features) {
-                out.error.message = why;
-                return out;
-            }
             out.data = recorded;
-            out.data.features = cached.features;
-            if (const Detector *d = Detector::find(recorded.params.method))
-                out.data.detection = std::make_shared<const DetectionOutput>(d->detect(*cached.features, recorded.params));
-            out.ok = true;
+            out.ok = cachedChart(recorded, cacheFile, out.data.features, out.data.detection, &out.error.message);
             return out;
         }
         const ProgressCallback keepGoing = [cancel](qint64, qint64) { return !cancel->load(); };

@@ -19,8 +19,9 @@ class Project;
 
 /**
  * Lazy takes for the editor. A project opened from its feature caches has takes without
- * motion; TakeLoader reads a take's motion on a worker thread when it is shown (the takes of
- * a missing source get their cached features instead, for the chart), keeps the last few
+ * motion; TakeLoader reads a take's motion on a worker thread when it is shown, and puts the
+ * cached features in at once so the chart is drawn while the motion loads (the takes of a
+ * missing source get only those), keeps the last few
  * shown takes in memory within a budget and drops the rest, and analyses the takes without
  * a cache in the background (all cores, cancelled when the project is replaced) so that the
  * library-wide work finds them next time.
@@ -41,7 +42,11 @@ public:
     void adoptCache(CachedProject cache);
     /** Cancels the work of the previous project and forgets it (the project is replaced). */
     void clear();
-    /** The take the user looks at now: reads what it lacks, then applies the memory budget. */
+    /**
+     * The take the user looks at now: reads what it lacks, then applies the memory budget. A
+     * take without features gets its cached ones before this returns (the chart has its curves
+     * when it first paints); the motion follows, loadingFinished() says when.
+     */
     void show(MotionDocument *doc);
 
     bool isLoading(const MotionDocument *doc) const { return mLoading.contains(doc); }

@@ -1,7 +1,7 @@
 // The feature cache: the container (round trip, truncated, foreign, other version, damaged),
 // a take's cache against the values computed from its motion, and a project opened from its
 // caches (fresh, touched, changed, broken cache, missing source) giving what parsing gives.
-#include "documenttesthelpers.h"
+#include "cachedprojecthelpers.h"
 
 #include "analysis/bonedirections.h"
 #include "document/cachedlibrary.h"
@@ -13,7 +13,6 @@
 #include "io/filestamp.h"
 #include "io/sha256.h"
 #include "io/sourceindex.h"
-#include "io/projectwriter.h"
 #include "retrieval/similaritysearch.h"
 
 #include <QDateTime>
@@ -60,41 +59,12 @@ QByteArray sampleFile()
     return w.toBytes(sampleHeader());
 }
 
-/** A project in dir with copies of two CMU takes (so the test may touch, change and delete them). */
+/** A project in dir with copies of 13_29 (curated: confirmed cuts, labelled clips) and 14_20. */
 QString makeProject(const QTemporaryDir &dir, QStringList &sources)
 {
-    ProjectData data;
-    std::vector<TakeData> takes;
-    for (const char *name : {"13_29", "14_20"}) {
-        const QString copy = dir.filePath(QString::fromLatin1(name) + QStringLiteral(".bvh"));
-        QFile::copy(dataPath(QStringLiteral("cmu/bvh/%1.bvh").arg(QLatin1String(name))), copy);
-        sources << copy;
-        TakeData t;
-        LoadError e;
-        if (!loadNewTake(copy, t, e, true))
-            qFatal("%s", qPrintable(e.toString()));
-        takes.push_back(std::move(t));
-    }
-    // The first take is curated: confirmed cuts, labelled clips.
-    TakeData &first = takes[0];
-    first.cuts = CutList(first.cuts.frameCount());
-    for (int f : {469, 1213, 1921}) {
-        Cut c;
-        c.frame = f;
-        c.state = CutState::Confirmed;
-        first.cuts.insert(c);
-    }
-    const QStringList labels{QStringLiteral("JumpJack"), QStringLiteral("Twist"), QStringLiteral("ArmCircle"), QStringLiteral("Squat")};
-    for (int i = 0; i < labels.size(); ++i)
-        first.cuts.setClipLabel(i, labels[i]);
-    ProjectContent content;
-    for (const TakeData &t : takes)
-        content.takes.push_back(&t);
-    const QString path = dir.filePath(QStringLiteral("lib.mocapcut"));
-    QString why;
-    if (!ProjectWriter::writeFile(content, path, &why))
-        qFatal("%s", qPrintable(why));
-    return path;
+    TakeProjectSetup setup;
+    setup.curateFirst = true;
+    return makeTakeProject(dir, {"13_29", "14_20"}, sources, setup);
 }
 
 } // namespace

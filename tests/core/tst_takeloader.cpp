@@ -1,7 +1,7 @@
 // Lazy takes: a project opened from its feature caches holds no motion; TakeLoader reads a
 // take when it is shown, keeps the last few within the budget, gives a missing source its
 // cached chart, and analyses takes without a cache in the background.
-#include "documenttesthelpers.h"
+#include "cachedprojecthelpers.h"
 
 #include "document/curatedlibrary.h"
 #include "document/project.h"
@@ -9,7 +9,6 @@
 #include "document/projectlibrary.h"
 #include "document/projectcache.h"
 #include "document/takeloader.h"
-#include "io/projectwriter.h"
 #include "retrieval/similaritysearch.h"
 
 #include <QDir>
@@ -28,30 +27,9 @@ namespace {
 /** A project of three CMU takes (copies, so they can be deleted) in dir; with cache, its feature cache built. */
 QString makeProject(const QTemporaryDir &dir, QStringList &sources, bool cache)
 {
-    std::vector<TakeData> takes;
-    for (const char *name : {"13_29", "13_30", "14_20"}) {
-        const QString copy = dir.filePath(QString::fromLatin1(name) + QStringLiteral(".bvh"));
-        QFile::copy(dataPath(QStringLiteral("cmu/bvh/%1.bvh").arg(QLatin1String(name))), copy);
-        sources << copy;
-        TakeData t;
-        LoadError e;
-        if (!loadNewTake(copy, t, e, true))
-            qFatal("%s", qPrintable(e.toString()));
-        takes.push_back(std::move(t));
-    }
-    ProjectContent content;
-    for (const TakeData &t : takes)
-        content.takes.push_back(&t);
-    const QString path = dir.filePath(QStringLiteral("lib.mocapcut"));
-    QString why;
-    if (!ProjectWriter::writeFile(content, path, &why))
-        qFatal("%s", qPrintable(why));
-    if (cache) {
-        CachedProject cp;
-        LoadError e;
-        loadCachedProject(path, {}, cp, e);
-    }
-    return path;
+    TakeProjectSetup setup;
+    setup.buildCache = cache;
+    return makeTakeProject(dir, {"13_29", "13_30", "14_20"}, sources, setup);
 }
 
 /** Opens path into project as the editor does. */
@@ -102,6 +80,35 @@ private slots:
         QVERIFY(!first->isModified()); // reading the motion is not an edit
         QVERIFY(!project.take(1)->isMotionLoaded());
         QVERIFY(!project.take(2)->isMotionLoaded());
+    }
+
+    /** Shown, a take has its cached chart data at once; the motion arrives later with the same values. */
+    void showPutsTheCachedChartInBeforeTheMotion()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        Project project;
+        TakeLoader loader(&project);
+        open(path, project, loader);
+        MotionDocument *doc = project.take(1);
+        QVERIFY(!doc->features());
+        QSignalSpy finished(&loader, &TakeLoader::loadingFinished);
+        loader.show(doc);
+        QVERIFY(loader.isLoading(doc)); // the motion is still on its way ...
+        QVERIFY(!doc->isMotionLoaded());
+        QCOMPARE(finished.count(), 0);
+        QVERIFY(doc->features());        // ... and the chart has its data
+        QCOMPARE(doc->features()->frameCount, 2466);
+        QVERIFY(doc->detection());
+        QCOMPARE(int(doc->detection()->filtered.size()), 2466);
+        const std::vector<float> cachedQ = doc->features()->q;
+        const std::vector<float> cachedFiltered = doc->detection()->filtered;
+        loader.waitForIdle();
+        QCOMPARE(finished.count(), 1);
+        QVERIFY(doc->isMotionLoaded());
+        QCOMPARE(doc->features()->q, cachedQ); // what the parse computes
+        QCOMPARE(doc->detection()->filtered, cachedFiltered);
     }
 
     void editsSurviveTheRead()

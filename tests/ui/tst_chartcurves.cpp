@@ -1,11 +1,18 @@
-// ChartCurves: the signal chart's own curve painting (Qt Charts only keeps the legend).
+// ChartCurves: the signal chart's own curve painting (Qt Charts only keeps the legend), and
+// the editor's chart drawing a lazy take's curves from the feature cache before its motion.
+#include "cachedprojecthelpers.h"
+
 #include "chart/chartcurves.h"
+#include "document/project.h"
+#include "document/takeloader.h"
 #include "featurepalette.h"
 #include "chart/signalchart.h"
 #include "signalcharttestutil.h"
 
 #include <QImage>
 #include <QPainter>
+#include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
 #include <cstdlib>
 #include <utility>
@@ -38,6 +45,26 @@ ChartCurves redCurve(const QList<QPointF> &points)
     c.points = points;
     return curves;
 }
+
+/** Pixel columns of the chart's plot that show colour somewhere, and the plot's width. */
+std::pair<int, int> columnsWith(SignalChart &chart, const QColor &colour)
+{
+    const QImage img = chart.grab().toImage();
+    const QRect plot = chart.plotRect().toAlignedRect().adjusted(2, SignalChart::kLabelStripHeight + 2, -2, -2);
+    int columns = 0;
+    for (int x = plot.left(); x <= plot.right(); ++x)
+        for (int y = plot.top(); y <= plot.bottom(); ++y) {
+            const QColor c = img.pixelColor(x, y);
+            if (std::abs(c.red() - colour.red()) < 24 && std::abs(c.green() - colour.green()) < 24
+                && std::abs(c.blue() - colour.blue()) < 24) {
+                ++columns;
+                break;
+            }
+        }
+    return {columns, plot.width()};
+}
+
+const QColor kFilteredCurve(0x4f, 0xb0, 0xff);
 
 QImage paint(const ChartCurves &curves, const QRectF &plot, double x0, double x1, double y0, double y1)
 {
@@ -104,22 +131,8 @@ private slots:
     void chartDrawsItsCurves()
     {
         QVERIFY(setUp());
-        const auto columnsWith = [&](const QColor &colour) {
-            const QImage img = mChart->grab().toImage();
-            const QRect plot = mChart->plotRect().toAlignedRect().adjusted(2, SignalChart::kLabelStripHeight + 2, -2, -2);
-            int columns = 0;
-            for (int x = plot.left(); x <= plot.right(); ++x)
-                for (int y = plot.top(); y <= plot.bottom(); ++y) {
-                    const QColor c = img.pixelColor(x, y);
-                    if (std::abs(c.red() - colour.red()) < 24 && std::abs(c.green() - colour.green()) < 24
-                        && std::abs(c.blue() - colour.blue()) < 24) {
-                        ++columns;
-                        break;
-                    }
-                }
-            return std::pair<int, int>(columns, plot.width());
-        };
-        const auto [filtered, width] = columnsWith(QColor(0x4f, 0xb0, 0xff));
+        const auto columnsWith = [&](const QColor &colour) { return ::columnsWith(*mChart, colour); };
+        const auto [filtered, width] = columnsWith(kFilteredCurve);
         QVERIFY2(filtered >= width * 95 / 100, qPrintable(QStringLiteral("%1 of %2 columns").arg(filtered).arg(width)));
         const QColor bone = featureBoneColor(FeatureBone::LeftThigh);
         const int before = columnsWith(bone).first;
@@ -129,6 +142,49 @@ private slots:
         mChart->setShowBoneAngles(false);
         QVERIFY(columnsWith(bone).first <= before + width / 20);
         tearDown();
+    }
+
+    /**
+     * A take opened from the feature cache is shown with its curves while its motion is still
+     * being read (TakeLoader puts the cached features in first); the motion changes nothing
+     * of what is drawn.
+     */
+    void lazyTakeIsDrawnFromTheCacheWhileItsMotionLoads()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QTemporaryDir dir;
+        QStringList sources;
+        testing::TakeProjectSetup setup;
+        setup.buildCache = true;
+        const QString path = testing::makeTakeProject(dir, {"13_29", "14_20"}, sources, setup);
+        Project project;
+        TakeLoader loader(&project);
+        CachedProject cache;
+        LoadError e;
+        QVERIFY(openCachedProject(path, {}, cache, e));
+        applyLoadedProject(project, cache.loaded);
+        loader.adoptCache(std::move(cache));
+        SignalChart chart;
+        chart.resize(1400, 320);
+        chart.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&chart));
+        MotionDocument *doc = project.take(0);
+        chart.setDocument(doc);
+        const auto [before, width] = columnsWith(chart, kFilteredCurve);
+        QVERIFY2(before < width / 20, qPrintable(QStringLiteral("%1 of %2 columns before the take is shown").arg(before).arg(width)));
+        loader.show(doc);
+        {
+            const TakeLoader::Hold hold(&loader); // a finished read now waits: what is drawn comes from the cache
+            QCoreApplication::processEvents();
+            QVERIFY(loader.isLoading(doc));
+            QVERIFY(!doc->isMotionLoaded());
+            const int whileLoading = columnsWith(chart, kFilteredCurve).first;
+            QVERIFY2(whileLoading >= width * 95 / 100, qPrintable(QStringLiteral("%1 of %2 columns while loading").arg(whileLoading).arg(width)));
+        }
+        loader.waitForIdle();
+        QVERIFY(doc->isMotionLoaded());
+        const int loaded = columnsWith(chart, kFilteredCurve).first;
+        QVERIFY2(loaded >= width * 95 / 100, qPrintable(QStringLiteral("%1 of %2 columns loaded").arg(loaded).arg(width)));
     }
 };
 

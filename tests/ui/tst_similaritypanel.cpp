@@ -1,9 +1,13 @@
 // The "Similar Motions" panel on real takes: the list fills while the search runs, clicking a
 // match asks to open that take at that range, Cancel stops, "Label all matches" and
-// "Suggest labels" / "Accept checked" push one undo macro per take.
+// "Suggest labels" / "Accept checked" push one undo macro per take; the library of takes
+// opened from the feature cache is built by the job, with its progress in the status bar.
+#include "cachedprojecthelpers.h"
+
 #include "analysis/bonemap.h"
 #include "analysis/featureextractor.h"
 #include "document/project.h"
+#include "document/projectlibrary.h"
 #include "io/takereader.h"
 #include "similarity/similaritypanel.h"
 
@@ -12,7 +16,11 @@
 #include <QLineEdit>
 #include <QSpinBox>
 #include <QPushButton>
+#include <QSemaphore>
 #include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QThreadPool>
 #include <QTreeWidget>
 #include <QtTest>
 #include "timelimits.h"
@@ -66,6 +74,7 @@ private slots:
     void suggestAndAccept();
     void resultsGoStaleWhenQueryChanges();
     void framesColumnIsNotCut();
+    void lazyTakesLibraryIsBuiltByTheJob();
 
 private:
     std::shared_ptr<const FeatureSignal> m1329, m1330, m1414;
@@ -248,6 +257,63 @@ void TestSimilarityPanel::framesColumnIsNotCut()
         QVERIFY2(results->columnWidth(c) >= widest, qPrintable(QStringLiteral("column %1: %2 < %3").arg(c).arg(results->columnWidth(c)).arg(widest)));
     }
     QVERIFY(results->height() >= results->fontMetrics().height() * 6);
+}
+
+void TestSimilarityPanel::lazyTakesLibraryIsBuiltByTheJob()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QTemporaryDir dir;
+    QStringList sources;
+    testing::TakeProjectSetup setup;
+    setup.buildCache = true;
+    const QString path = testing::makeTakeProject(dir, {"13_29", "14_14", "13_30"}, sources, setup);
+    CachedProject cache;
+    LoadError e;
+    QVERIFY(openCachedProject(path, {}, cache, e));
+    Project project;
+    applyLoadedProject(project, cache.loaded);
+    for (const MotionDocument *d : project.takes())
+        QVERIFY(!d->features()); // as the editor opens a library: the sequences are in the cache only
+    SimilarityPanel panel;
+    panel.setProject(&project);
+    QSignalSpy messages(&panel, &SimilarityPanel::message);
+    panel.setQuery(0, 1, 468);
+    panel.findSimilar();
+    // Back at once: reading the cache is the job's, not the GUI thread's.
+    QVERIFY(panel.isSearching());
+    QVERIFY(!panel.library());
+    QVERIFY(waitIdle(panel));
+    QVERIFY(panel.library());
+    QCOMPARE(panel.library()->takeCount(), 3);
+    bool allRead = false;
+    for (const QList<QVariant> &m : std::as_const(messages))
+        allRead = allRead || m.at(0).toString().contains(QStringLiteral("3 of 3"));
+    QVERIFY2(allRead, "the status bar heard of the library's progress");
+    // The matches of the library built in one go on this thread.
+    SearchOptions options;
+    options.topK = panel.findChild<QSpinBox *>()->value();
+    const auto expected = SimilaritySearch(similarityLibraryOf(project)).run({0, 1, 468}, options);
+    QVERIFY(!expected.empty());
+    QCOMPARE(panel.matches().size(), expected.size());
+    for (size_t i = 0; i < expected.size(); ++i) {
+        QCOMPARE(panel.matches()[i].take, expected[i].take);
+        QCOMPARE(panel.matches()[i].first, expected[i].first);
+        QCOMPARE(panel.matches()[i].distance, expected[i].distance);
+    }
+    // Cancelled before the job could start (the pool's threads held until then): nothing
+    // listed, and the panel says so.
+    QThreadPool *pool = QThreadPool::globalInstance();
+    QSemaphore held;
+    const int threads = pool->maxThreadCount();
+    for (int i = 0; i < threads; ++i)
+        pool->start([&held] { held.acquire(); });
+    panel.setQuery(1, 1, 456);
+    panel.findSimilar();
+    panel.cancel();
+    held.release(threads);
+    QVERIFY(waitIdle(panel));
+    QVERIFY(panel.matches().empty());
+    QVERIFY(panel.findChild<QLabel *>(QStringLiteral("similarityProgress"))->text().contains(QStringLiteral("cancelled")));
 }
 
 QTEST_MAIN(TestSimilarityPanel)

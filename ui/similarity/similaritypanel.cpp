@@ -137,18 +137,63 @@ bool SimilarityPanel::isSearching() const
     return mBusy;
 }
 
-std::shared_ptr<SimilarityLibrary> SimilarityPanel::snapshot() const
+bool SimilarityPanel::beginJob()
 {
-    return std::make_shared<SimilarityLibrary>(similarityLibraryOf(*mProject));
+    if (!mProject)
+        return false;
+    // Values only (names, cut lists, shared features, cache files): the job reads the rest.
+    mInputs = std::make_shared<const SimilarityLibraryInputs>(similarityLibraryInputsOf(*mProject));
+    mCancelFlag = std::make_shared<std::atomic<bool>>(false);
+    ++mGeneration;
+    mLastBuildStep = -1;
+    return true;
+}
+
+LibraryBuildProgress SimilarityPanel::buildProgress(quint64 generation)
+{
+    QPointer<SimilarityPanel> self(this);
+    return [self, generation](int done, int total) {
+        // At most twenty updates however many takes: each one is a queued call and a repaint.
+        const int step = total > 0 ? done * 20 / total : 20;
+        QMetaObject::invokeMethod(
+            self.data(), [self, generation, done, total, step] {
+                if (self && step != self->mLastBuildStep) {
+                    self->mLastBuildStep = step;
+                    self->showBuildProgress(generation, done, total);
+                }
+            },
+            Qt::QueuedConnection);
+    };
+}
+
+void SimilarityPanel::showBuildProgress(quint64 generation, int done, int total)
+{
+    if (generation != mGeneration)
+        return;
+    const auto text = [done, total] { return tr("Reading the feature cache: %1 of %n take(s)…", nullptr, total).arg(done); };
+    setProgress(text);
+    emit message(text());
+}
+
+std::function<void(std::shared_ptr<const SimilarityLibrary>)> SimilarityPanel::libraryReady(quint64 generation)
+{
+    QPointer<SimilarityPanel> self(this);
+    return [self, generation](std::shared_ptr<const SimilarityLibrary> library) {
+        QMetaObject::invokeMethod(
+            self.data(), [self, generation, library] {
+                // Before any match of the job arrives (same thread, queued in order): the list names takes from it.
+                if (self && generation == self->mGeneration)
+                    self->mLibrary = library;
+            },
+            Qt::QueuedConnection);
+    };
 }
 
 void SimilarityPanel::findSimilar()
 {
-    if (!mProject || mQueryTake < 0 || isSearching())
+    if (!mProject || mQueryTake < 0 || isSearching() || !beginJob())
         return;
-    mLibrary = snapshot();
-    mCancelFlag = std::make_shared<std::atomic<bool>>(false);
-    const quint64 generation = ++mGeneration;
+    const quint64 generation = mGeneration;
     mMatches.clear();
     mShowingSuggestions = false;
     mStale = false;
@@ -158,12 +203,6 @@ void SimilarityPanel::findSimilar()
     showMatches();
     SearchOptions options;
     options.topK = mTop->value();
-    QString why;
-    SimilaritySearch probe(*mLibrary);
-    if (probe.querySequence({mQueryTake, mQueryFirst, mQueryLast}, &why).empty()) {
-        emit message(why);
-        return;
-    }
     // Each finished take is posted to the GUI thread, so the list fills while the search runs.
     QPointer<SimilarityPanel> self(this);
     auto onTake = [self, generation](int, const std::vector<SimilarityMatch> &m, int done, int total) {
@@ -174,14 +213,23 @@ void SimilarityPanel::findSimilar()
             },
             Qt::QueuedConnection);
     };
-    const auto library = mLibrary;
+    const auto inputs = mInputs;
     const auto flag = mCancelFlag;
     const SimilarityQuery query{mQueryTake, mQueryFirst, mQueryLast};
-    mSearchWatcher.setFuture(QtConcurrent::run([library, flag, query, options, onTake] {
-        return SimilaritySearch(*library).run(query, options, onTake, flag.get());
+    const auto progress = buildProgress(generation);
+    const auto ready = libraryReady(generation);
+    mSearchWatcher.setFuture(QtConcurrent::run([inputs, flag, query, options, onTake, progress, ready] {
+        SearchJob job;
+        auto library = std::make_shared<SimilarityLibrary>();
+        if (!buildSimilarityLibrary(*inputs, *library, progress, flag.get()))
+            return job;
+        job.library = library;
+        ready(library);
+        job.matches = SimilaritySearch(*library).run(query, options, onTake, flag.get(), &job.error);
+        return job;
     }));
     mBusy = true;
-    const int takes = mLibrary->takeCount();
+    const int takes = static_cast<int>(mInputs->takes.size());
     setProgress([takes] { return tr("Searching %n take(s)…", nullptr, takes); });
     emit busyChanged(true);
     updateButtons();
@@ -209,13 +257,23 @@ void SimilarityPanel::onSearchFinished()
 {
     mBusy = false;
     const bool cancelled = mCancelFlag && mCancelFlag->load();
+    const SearchJob job = mSearchWatcher.result();
+    if (job.library)
+        mLibrary = job.library;
     if (!cancelled)
-        mMatches = mSearchWatcher.result();
+        mMatches = job.matches;
     showMatches();
     const int found = static_cast<int>(mMatches.size());
-    setProgress([cancelled, found] {
-        return cancelled ? tr("Search cancelled; %n match(es) so far.", nullptr, found) : tr("%n match(es).", nullptr, found);
-    });
+    if (!cancelled && !job.error.isEmpty()) {
+        // The query itself was refused (a range too short, a take without features).
+        const QString error = job.error;
+        setProgress([error] { return error; });
+        emit message(error);
+    } else {
+        setProgress([cancelled, found] {
+            return cancelled ? tr("Search cancelled; %n match(es) so far.", nullptr, found) : tr("%n match(es).", nullptr, found);
+        });
+    }
     emit busyChanged(false);
     updateButtons();
 }
@@ -271,14 +329,22 @@ void SimilarityPanel::labelAllMatches()
 
 void SimilarityPanel::suggestLabels()
 {
-    if (!mProject || isSearching())
+    if (!mProject || isSearching() || !beginJob())
         return;
-    mLibrary = snapshot();
-    mCancelFlag = std::make_shared<std::atomic<bool>>(false);
-    ++mGeneration;
-    const auto library = mLibrary;
+    const auto inputs = mInputs;
     const auto flag = mCancelFlag;
-    mSuggestWatcher.setFuture(QtConcurrent::run([library, flag] { return LabelSuggester(*library).suggest({}, flag.get()); }));
+    const auto progress = buildProgress(mGeneration);
+    const auto ready = libraryReady(mGeneration);
+    mSuggestWatcher.setFuture(QtConcurrent::run([inputs, flag, progress, ready] {
+        SuggestJob job;
+        auto library = std::make_shared<SimilarityLibrary>();
+        if (!buildSimilarityLibrary(*inputs, *library, progress, flag.get()))
+            return job;
+        job.library = library;
+        ready(library);
+        job.suggestions = LabelSuggester(*library).suggest({}, flag.get());
+        return job;
+    }));
     mBusy = true;
     setProgress([] { return tr("Comparing unlabelled clips with labelled ones…"); });
     emit busyChanged(true);
@@ -288,7 +354,10 @@ void SimilarityPanel::suggestLabels()
 void SimilarityPanel::onSuggestFinished()
 {
     mBusy = false;
-    mSuggestions = mSuggestWatcher.result();
+    SuggestJob job = mSuggestWatcher.result();
+    if (job.library)
+        mLibrary = job.library;
+    mSuggestions = std::move(job.suggestions);
     mShowingSuggestions = true;
     showSuggestions();
     mStale = false;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/projectlibrary.h"
 #include "retrieval/labelsuggester.h"
 #include "retrieval/similaritysearch.h"
 
@@ -29,6 +30,11 @@ class Project;
  * their distance as they arrive, can be cancelled, and offers "Label all matches as …"
  * and "Suggest labels". It knows nothing of the main window: the window tells it the
  * query (setQuery) and opens a take at a range when matchActivated() is emitted.
+ *
+ * The library a search or a suggestion run needs is built by the same worker job (reading
+ * the cached sequences of the takes not shown, half a second for a thousand takes): the
+ * panel gathers only the takes' values on the GUI thread, reports the build's progress
+ * through message() and can cancel it like the search.
  */
 class SimilarityPanel : public QWidget {
     Q_OBJECT
@@ -52,6 +58,8 @@ public:
     bool resultsStale() const { return mStale; }
     /** Suggestions listed now. */
     const std::vector<LabelSuggestion> &suggestions() const { return mSuggestions; }
+    /** The library the listed results refer to; null until a job has built one. */
+    const SimilarityLibrary *library() const { return mLibrary.get(); }
 
 public slots:
     /** Starts a search for the current query (replaces the list). */
@@ -84,7 +92,12 @@ private:
     void onSearchFinished();
     void onSuggestFinished();
     void onItemActivated(QTreeWidgetItem *item);
-    std::shared_ptr<SimilarityLibrary> snapshot() const;
+    /** Starts a job: gathers the project's takes here, a new cancel flag and generation; false without a project. */
+    bool beginJob();
+    /** What a job posts while it builds its library (progress) and when the library is ready. */
+    LibraryBuildProgress buildProgress(quint64 generation);
+    std::function<void(std::shared_ptr<const SimilarityLibrary>)> libraryReady(quint64 generation);
+    void showBuildProgress(quint64 generation, int done, int total);
     /** Sets the progress line; text is called again on a language change. */
     void setProgress(std::function<QString()> text);
     void updateStaleNote();
@@ -111,15 +124,28 @@ private:
     QPushButton *mSuggest;
     QPushButton *mAccept;
 
+    /** What a job gives back: the library it built (null when cancelled first), its results, a failed query's reason. */
+    struct SearchJob {
+        std::shared_ptr<const SimilarityLibrary> library;
+        std::vector<SimilarityMatch> matches;
+        QString error;
+    };
+    struct SuggestJob {
+        std::shared_ptr<const SimilarityLibrary> library;
+        std::vector<LabelSuggestion> suggestions;
+    };
+
     std::vector<SimilarityMatch> mMatches;
     std::vector<LabelSuggestion> mSuggestions;
-    std::shared_ptr<SimilarityLibrary> mLibrary;  ///< snapshot the running job reads
+    std::shared_ptr<const SimilarityLibrary> mLibrary;  ///< what the listed results refer to
+    std::shared_ptr<const SimilarityLibraryInputs> mInputs; ///< what the running job builds its library from
     std::shared_ptr<std::atomic<bool>> mCancelFlag;
     quint64 mGeneration = 0;
+    int mLastBuildStep = -1; ///< the last progress step shown (in twentieths)
     bool mShowingSuggestions = false;
     bool mBusy = false;  ///< a search or suggestion job runs or its results are not handled yet
-    QFutureWatcher<std::vector<SimilarityMatch>> mSearchWatcher;
-    QFutureWatcher<std::vector<LabelSuggestion>> mSuggestWatcher;
+    QFutureWatcher<SearchJob> mSearchWatcher;
+    QFutureWatcher<SuggestJob> mSuggestWatcher;
 };
 
 } // namespace mocapcut
