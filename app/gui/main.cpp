@@ -1,6 +1,7 @@
 // The MocapCut editor: parses the command line, sets up the application and
 // opens the files it was given. Everything else lives in mocapcut_ui.
 #include "buildinfo.h"
+#include "document/project.h"
 #include "document/motiondocument.h"
 #include "document/takeloader.h"
 #include "io/assimpimportprocess.h"
@@ -59,6 +60,26 @@ void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinc
     });
 }
 
+/**
+ * MOCAPCUT_EXPORT_BENCHMARK=DIR (docs/PERFORMANCE.md): once the project is open, Export All
+ * Takes into DIR without the questions, print the time and the peak memory, then quit.
+ */
+void runExportBenchmark(mocapcut::MainWindow &window, const QString &outDir)
+{
+    QTimer::singleShot(0, &window, [&window, outDir] {
+        mocapcut::DocumentController *documents = window.documents();
+        documents->setInteractive(false);
+        QElapsedTimer timer;
+        timer.start();
+        const long before = peakMegabytes();
+        const bool ok = documents->exportProject(outDir);
+        std::fprintf(stderr, "export of %d take(s) %s in %lld ms, peak %ld MB (%ld MB before the export)\n",
+                     documents->project()->takeCount(), ok ? "written" : "FAILED", static_cast<long long>(timer.elapsed()),
+                     peakMegabytes(), before);
+        QCoreApplication::quit();
+    });
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -107,14 +128,17 @@ int main(int argc, char *argv[])
     const QStringList files = parser.positionalArguments();
     const QString groundTruth = parser.value(groundTruthOption);
     const bool benchmark = qEnvironmentVariableIntValue("MOCAPCUT_OPEN_BENCHMARK") == 1;
+    const QString exportBenchmark = qEnvironmentVariable("MOCAPCUT_EXPORT_BENCHMARK");
     if (!files.isEmpty())
-        QTimer::singleShot(0, &window, [&window, files, groundTruth, benchmark, &sinceStart] {
+        QTimer::singleShot(0, &window, [&window, files, groundTruth, benchmark, exportBenchmark, &sinceStart] {
             const qint64 openStarted = sinceStart.elapsed();
             // Opening runs a modal progress loop, so the take is current once openPaths returns.
             if (window.openPaths(files) && !groundTruth.isEmpty())
                 window.groundTruth()->importFile(groundTruth);
             if (benchmark)
                 reportOpenBenchmark(window, sinceStart, openStarted);
+            else if (!exportBenchmark.isEmpty())
+                runExportBenchmark(window, exportBenchmark);
         });
     return app.exec();
 }
