@@ -1,4 +1,5 @@
 // mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH (or glTF) plus a manifest.
+#include "clicache.h"
 #include "clicommand.h"
 #include "clitake.h"
 
@@ -86,6 +87,7 @@ public:
         addDetectionOptions(parser);
         addBoneMapOption(parser);
         addAnimationOption(parser);
+        addCacheOptions(parser);
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
@@ -142,15 +144,15 @@ private:
     {
         if (!cutFrames.empty())
             return usageError(QCoreApplication::translate("Cli", "--cuts is for a take; a project exports its own cuts"));
-        LoadedProject loaded;
-        LoadError error;
-        if (!loadProject(input, loaded, error)) {
-            writeErr(error.toString() + QLatin1Char('\n'));
+        // From the feature cache, as the editor opens it: the takes' motion is read one take at a
+        // time by the export (a library does not fit in memory at once).
+        ProjectCacheOptions cacheOptions;
+        if (cacheOptionsFromParser(parser, cacheOptions) != ExitOk)
             return ExitBadInput;
-        }
-        for (const QString &w : std::as_const(loaded.warnings))
-            writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
-        applyLoadedProject(project, std::move(loaded));
+        CachedProject cache;
+        if (!openCachedForCli(QFileInfo(input).absoluteFilePath(), cacheOptions, cache))
+            return ExitBadInput;
+        applyLoadedProject(project, std::move(cache.loaded));
         if (parser.isSet(QStringLiteral("take"))) {
             const QString want = parser.value(QStringLiteral("take"));
             bool isIndex = false;

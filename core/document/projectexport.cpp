@@ -6,8 +6,6 @@
 
 #include <QCoreApplication>
 
-#include <deque>
-
 namespace mocapcut {
 
 namespace {
@@ -18,23 +16,27 @@ ExportResult missingSource(const MotionDocument &doc)
     return r;
 }
 
-/**
- * The take of doc with its motion: its own, or (a take opened from the feature cache and not
- * shown) read from its source into storage. False with out.error.
- */
-bool takeWithMotion(const MotionDocument &doc, std::deque<Take> &storage, const Take *&take, ExportResult &out)
+/** The export source of doc: its own motion, or (a take opened from the feature cache and not shown) a reader of its source. */
+ExportSource sourceOf(const MotionDocument &doc)
 {
-    take = &doc.take();
-    if (doc.isMotionLoaded())
-        return true;
-    storage.emplace_back();
-    LoadError e;
-    if (!readTake(doc.source().absolutePath, storage.back(), e, {}, {}, nullptr, doc.source().animation)) {
-        out.error = e.toString();
-        return false;
+    ExportSource s;
+    s.name = doc.name();
+    s.cuts = &doc.cutList();
+    if (doc.isMotionLoaded()) {
+        s.take = &doc.take();
+        return s;
     }
-    take = &storage.back();
-    return true;
+    const QString path = doc.source().absolutePath;
+    const int animation = doc.source().animation;
+    s.load = [path, animation](Take &take, QString *error) {
+        LoadError e;
+        if (readTake(path, take, e, {}, {}, nullptr, animation))
+            return true;
+        if (error)
+            *error = e.toString();
+        return false;
+    };
+    return s;
 }
 } // namespace
 
@@ -42,28 +44,20 @@ ExportResult exportDocument(const MotionDocument &doc, const QString &outDir, co
 {
     if (doc.sourceState() == SourceState::Missing)
         return missingSource(doc);
-    std::deque<Take> storage;
-    const Take *take = nullptr;
-    ExportResult failed;
-    if (!takeWithMotion(doc, storage, take, failed))
-        return failed;
-    return ClipExporter::exportTake(*take, doc.name(), doc.cutList(), outDir, options);
+    return ClipExporter::exportTakes({sourceOf(doc)}, outDir, options);
 }
 
-ExportResult exportProject(const Project &project, const QString &outDir, const ExportOptions &options)
+ExportResult exportProject(const Project &project, const QString &outDir, const ExportOptions &options,
+                           const ExportProgress &progress)
 {
     std::vector<ExportSource> sources;
-    std::deque<Take> storage; // stable addresses for the ExportSources
+    sources.reserve(static_cast<size_t>(project.takeCount()));
     for (const MotionDocument *doc : project.takes()) {
         if (doc->sourceState() == SourceState::Missing)
             return missingSource(*doc);
-        const Take *take = nullptr;
-        ExportResult failed;
-        if (!takeWithMotion(*doc, storage, take, failed))
-            return failed;
-        sources.push_back(ExportSource{take, doc->name(), &doc->cutList()});
+        sources.push_back(sourceOf(*doc));
     }
-    return ClipExporter::exportTakes(sources, outDir, options);
+    return ClipExporter::exportTakes(sources, outDir, options, progress);
 }
 
 } // namespace mocapcut

@@ -16,14 +16,13 @@
 #include <QSaveFile>
 #include <QSet>
 
-#include <map>
 
 namespace mocapcut {
 
 namespace {
 
 struct Job {
-    const Take *take;
+    int source;         ///< index into the sources
     QString takeName;
     int clipIndex;
     QString label;
@@ -42,7 +41,27 @@ QString csvField(const QString &s)
     return QLatin1Char('"') + q + QLatin1Char('"');
 }
 
-ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOptions &options)
+QString noMotionMessage(const QString &takeName)
+{
+    return QCoreApplication::translate("ClipExporter", "The take %1 has no motion loaded (is its source missing?).").arg(takeName);
+}
+
+/** Frames of a source as the plan sees them: its motion's, or its cut list's for a take still to be read. */
+int plannedFrames(const ExportSource &s)
+{
+    if (s.take)
+        return s.take->motion.frameCount();
+    return s.cuts ? s.cuts->frameCount() : 0;
+}
+
+QString rangeMessage(const Job &job, int frames)
+{
+    return QCoreApplication::translate("ClipExporter", "Frames %1 to %2 are not inside the take %3 (0 to %4).")
+        .arg(job.first).arg(job.last).arg(job.takeName).arg(frames - 1);
+}
+
+ExportResult run(const std::vector<ExportSource> &sources, const QList<Job> &jobs, const QString &outDir,
+                 const ExportOptions &options, const ExportProgress &progress = {})
 {
     ExportResult result;
     QDir dir(outDir);
@@ -53,25 +72,24 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
     const bool glb = options.format == ExportFormat::Glb;
     const bool shared = glb && options.oneFilePerTake;
     const QString suffix = glb ? QStringLiteral("glb") : QStringLiteral("bvh");
-    // Plan every file name first: nothing is written when the export would replace a file the
-    // caller has not agreed to replace.
+    // Plan every file name first, from the frame counts alone (a take not in memory is read only
+    // when its turn comes): nothing is written when the export would replace a file the caller
+    // has not agreed to replace.
     QSet<QString> used;
-    QStringList names;                    // per job
-    QHash<const Take *, QString> takeFiles; // one file per take: its name
-    // One file per take with blended loops: the take's frames followed by each blended loop,
-    // whose animation points at its own appended frames.
-    std::map<const Take *, Motion> takeMotions;
+    QStringList names;                 // per job
+    QHash<int, QString> takeFiles;     // one file per take: its name, by source
     for (const Job &job : jobs) {
-        if (job.take->motion.frameCount() == 0 || job.take->skeleton.jointCount() == 0) {
-            result.error = QCoreApplication::translate("ClipExporter", "The take %1 has no motion loaded (is its source missing?).").arg(job.takeName);
+        const ExportSource &source = sources[static_cast<size_t>(job.source)];
+        if (source.take ? (source.take->motion.frameCount() == 0 || source.take->skeleton.jointCount() == 0) : !source.load) {
+            result.error = noMotionMessage(job.takeName);
             return result;
         }
-        if (job.first < 0 || job.last >= job.take->motion.frameCount() || job.first > job.last) {
-            result.error = QCoreApplication::translate("ClipExporter", "Frames %1 to %2 are not inside the take %3 (0 to %4).")
-                               .arg(job.first).arg(job.last).arg(job.takeName).arg(job.take->motion.frameCount() - 1);
+        const int frames = plannedFrames(source);
+        if (job.first < 0 || job.last >= frames || job.first > job.last) {
+            result.error = rangeMessage(job, frames);
             return result;
         }
-        QString name = shared ? takeFiles.value(job.take) : QString();
+        QString name = shared ? takeFiles.value(job.source) : QString();
         if (name.isEmpty()) {
             name = shared ? ClipExporter::fileName(QStringLiteral("{take}"), job.takeName, 1, QString(), 0, 0, suffix)
                           : ClipExporter::fileName(options.nameTemplate, job.takeName, job.clipIndex, job.label, job.first, job.last, suffix);
@@ -80,7 +98,7 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
                 name = QStringLiteral("%1_%2.%3").arg(stem).arg(n).arg(suffix);
             used.insert(name.toLower());
             if (shared)
-                takeFiles.insert(job.take, name);
+                takeFiles.insert(job.source, name);
         }
         names.append(name);
     }
@@ -100,90 +118,136 @@ ExportResult run(const QList<Job> &jobs, const QString &outDir, const ExportOpti
         return result;
     }
     result.conflicts.clear();
-    // One file per take: the clips of each take gathered into one list of animations.
-    QHash<const Take *, QList<GltfClip>> takeClips;
-    for (qsizetype k = 0; k < jobs.size(); ++k) {
-        const Job &job = jobs[k];
-        const QString &name = names[k];
-        QString why;
-        const QString path = dir.absoluteFilePath(name);
-        QString animation;
-        bool written = true;
-        const int blend = job.loop ? options.seamBlendFrames : 0;
-        // A blended loop is its own motion; everything else is a range of the take's.
-        Motion blended;
-        if (blend > 0)
-            blended = loopWithSeamBlend(*job.take, job.first, job.last, blend);
-        if (glb) {
-            QList<GltfClip> &clips = takeClips[job.take];
-            if (!shared)
-                clips.clear();
-            const QString clipName = job.label.trimmed().isEmpty() ? QStringLiteral("clip %1").arg(job.clipIndex) : job.label.trimmed();
-            if (blend > 0 && shared) {
-                auto it = takeMotions.find(job.take);
-                if (it == takeMotions.end())
-                    it = takeMotions.emplace(job.take, job.take->motion).first;
-                Motion &m = it->second;
-                const int at = m.frameCount();
-                std::vector<float> data = m.data();
-                data.insert(data.end(), blended.data().begin(), blended.data().end());
-                m.assign(std::move(data), at + blended.frameCount(), m.channelCount(), m.frameTime());
-                clips.append(GltfClip{clipName, at, at + blended.frameCount() - 1});
-            } else {
-                clips.append(GltfClip{clipName, blend > 0 ? 0 : job.first, blend > 0 ? blended.frameCount() - 1 : job.last});
-            }
-            animation = GltfWriter::animationNames(clips).last(); // the manifest says what the file calls it
-            if (!shared)
-                written = GltfWriter::writeFile(path, job.take->skeleton, blend > 0 ? blended : job.take->motion, clips, &why);
-        } else if (blend > 0) {
-            written = BvhWriter::writeFile(path, job.take->skeleton, blended, &why);
-        } else {
-            written = BvhWriter::writeFile(path, job.take->skeleton, job.take->motion, job.first, job.last, &why);
-        }
-        if (!written) {
-            result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
-            return result;
-        }
-        ExportedClip c;
-        c.take = job.takeName;
-        c.clipIndex = job.clipIndex;
-        c.label = job.label;
-        c.start = job.first;
-        c.end = job.last;
-        c.frames = job.last - job.first + 1;
-        c.seconds = c.frames * job.take->motion.frameTime();
-        c.file = name;
-        c.animation = animation;
-        c.format = suffix;
-        c.loop = job.loop;
-        c.seamBlendFrames = blend > 0 ? std::min(blend, (c.frames - 1) / 2) : 0;  // as loopWithSeamBlend() clamps it
-        result.clips.append(c);
-    }
-    if (shared) {
-        for (auto it = takeFiles.cbegin(); it != takeFiles.cend(); ++it) {
-            QString why;
-            const QString path = dir.absoluteFilePath(it.value());
-            const auto blended = takeMotions.find(it.key());
-            const Motion &motion = blended != takeMotions.end() ? blended->second : it.key()->motion;
-            if (!GltfWriter::writeFile(path, it.key()->skeleton, motion, takeClips.value(it.key()), &why)) {
-                result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
-                return result;
-            }
-        }
-    }
-    if (options.writeManifest) {
+
+    // Take by take: a take not in memory is read, its clips written, and its motion dropped
+    // before the next one is read, so a library's export holds one such take at a time.
+    const auto writeManifest = [&] {
+        if (!options.writeManifest)
+            return;
         // Merge: earlier entries stay unless this run rewrote their file or the file is gone.
         QList<ExportedClip> merged;
         for (const ExportedClip &c : std::as_const(kept))
             if (!used.contains(c.file.toLower()) && QFileInfo::exists(dir.absoluteFilePath(c.file)))
                 merged.append(c);
         merged.append(result.clips);
-        ClipExporter::writeManifest(merged, outDir, result);
+        ExportResult written;
+        if (!ClipExporter::writeManifest(merged, outDir, written) && result.error.isEmpty())
+            result.error = written.error;
+        result.manifestJson = written.manifestJson;
+        result.manifestCsv = written.manifestCsv;
+    };
+    const int sourceCount = static_cast<int>(sources.size());
+    qsizetype next = 0; // the first job of the current source
+    Take loaded;
+    for (int si = 0; si < sourceCount; ++si) {
+        const qsizetype begin = next;
+        while (next < jobs.size() && jobs[next].source == si)
+            ++next;
+        const ExportSource &source = sources[static_cast<size_t>(si)];
+        const Take *take = source.take;
+        if (begin < next && !take) {
+            loaded = Take(); // the previous take's motion goes before this one's comes in
+            QString why;
+            if (!source.load(loaded, &why)) {
+                result.error = QCoreApplication::translate("ClipExporter", "Cannot read %1: %2").arg(source.name, why);
+                writeManifest();
+                return result;
+            }
+            take = &loaded;
+            if (take->motion.frameCount() == 0 || take->skeleton.jointCount() == 0) {
+                result.error = noMotionMessage(source.name);
+                writeManifest();
+                return result;
+            }
+        }
+        // One file per take: the clips of the take gathered into one list of animations; a
+        // blended loop appends its frames to the take's.
+        QList<GltfClip> takeClips;
+        Motion takeMotion;
+        bool takeMotionBlended = false;
+        for (qsizetype k = begin; k < next; ++k) {
+            const Job &job = jobs[k];
+            const QString &name = names[k];
+            if (job.last >= take->motion.frameCount()) {
+                // The source read now is shorter than its cut list says (it changed on disk).
+                result.error = rangeMessage(job, take->motion.frameCount());
+                writeManifest();
+                return result;
+            }
+            QString why;
+            const QString path = dir.absoluteFilePath(name);
+            QString animation;
+            bool written = true;
+            const int blend = job.loop ? options.seamBlendFrames : 0;
+            // A blended loop is its own motion; everything else is a range of the take's.
+            Motion blended;
+            if (blend > 0)
+                blended = loopWithSeamBlend(*take, job.first, job.last, blend);
+            if (glb) {
+                if (!shared)
+                    takeClips.clear();
+                const QString clipName = job.label.trimmed().isEmpty() ? QStringLiteral("clip %1").arg(job.clipIndex) : job.label.trimmed();
+                if (blend > 0 && shared) {
+                    if (!takeMotionBlended) {
+                        takeMotion = take->motion;
+                        takeMotionBlended = true;
+                    }
+                    const int at = takeMotion.frameCount();
+                    std::vector<float> data = takeMotion.data();
+                    data.insert(data.end(), blended.data().begin(), blended.data().end());
+                    takeMotion.assign(std::move(data), at + blended.frameCount(), takeMotion.channelCount(), takeMotion.frameTime());
+                    takeClips.append(GltfClip{clipName, at, at + blended.frameCount() - 1});
+                } else {
+                    takeClips.append(GltfClip{clipName, blend > 0 ? 0 : job.first, blend > 0 ? blended.frameCount() - 1 : job.last});
+                }
+                animation = GltfWriter::animationNames(takeClips).last(); // the manifest says what the file calls it
+                if (!shared)
+                    written = GltfWriter::writeFile(path, take->skeleton, blend > 0 ? blended : take->motion, takeClips, &why);
+            } else if (blend > 0) {
+                written = BvhWriter::writeFile(path, take->skeleton, blended, &why);
+            } else {
+                written = BvhWriter::writeFile(path, take->skeleton, take->motion, job.first, job.last, &why);
+            }
+            if (!written) {
+                result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
+                writeManifest();
+                return result;
+            }
+            ExportedClip c;
+            c.take = job.takeName;
+            c.clipIndex = job.clipIndex;
+            c.label = job.label;
+            c.start = job.first;
+            c.end = job.last;
+            c.frames = job.last - job.first + 1;
+            c.seconds = c.frames * take->motion.frameTime();
+            c.file = name;
+            c.animation = animation;
+            c.format = suffix;
+            c.loop = job.loop;
+            c.seamBlendFrames = blend > 0 ? std::min(blend, (c.frames - 1) / 2) : 0;  // as loopWithSeamBlend() clamps it
+            result.clips.append(c);
+        }
+        if (shared && begin < next) {
+            QString why;
+            const QString path = dir.absoluteFilePath(takeFiles.value(si));
+            if (!GltfWriter::writeFile(path, take->skeleton, takeMotionBlended ? takeMotion : take->motion, takeClips, &why)) {
+                result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
+                writeManifest();
+                return result;
+            }
+        }
+        if (progress && !progress(si + 1, sourceCount) && si + 1 < sourceCount) {
+            result.cancelled = true;
+            break;
+        }
     }
+    loaded = Take();
+    writeManifest();
     return result;
 }
 
-void addClips(QList<Job> &jobs, const Take &take, const QString &name, const CutList &cuts, const ExportOptions &options)
+void addClips(QList<Job> &jobs, int source, const QString &name, const CutList &cuts, const ExportOptions &options)
 {
     for (int i = 0; i < cuts.clipCount(); ++i) {
         const ClipAttributes &a = cuts.clipAttributes(i);
@@ -191,9 +255,9 @@ void addClips(QList<Job> &jobs, const Take &take, const QString &name, const Cut
             continue;
         const Clip clip = cuts.clip(i);
         if (clip.hasLoop())
-            jobs.append(Job{&take, name, i + 1, a.label, clip.loop.first, clip.loop.last, true});
+            jobs.append(Job{source, name, i + 1, a.label, clip.loop.first, clip.loop.last, true});
         else
-            jobs.append(Job{&take, name, i + 1, a.label, clip.first, clip.last, false});
+            jobs.append(Job{source, name, i + 1, a.label, clip.first, clip.last, false});
     }
 }
 
@@ -337,29 +401,30 @@ bool ClipExporter::readManifest(const QString &outDir, QList<ExportedClip> &clip
 ExportResult ClipExporter::exportTake(const Take &take, const QString &takeName, const CutList &cuts,
                                       const QString &outDir, const ExportOptions &options)
 {
-    return exportTakes({ExportSource{&take, takeName, &cuts}}, outDir, options);
+    return exportTakes({ExportSource{&take, takeName, &cuts, {}}}, outDir, options);
 }
 
 ExportResult ClipExporter::exportTakes(const std::vector<ExportSource> &takes, const QString &outDir,
-                                       const ExportOptions &options)
+                                       const ExportOptions &options, const ExportProgress &progress)
 {
     QList<Job> jobs;
-    for (const ExportSource &source : takes)
-        addClips(jobs, *source.take, source.name, *source.cuts, options);
-    return run(jobs, outDir, options);
+    for (size_t i = 0; i < takes.size(); ++i)
+        addClips(jobs, static_cast<int>(i), takes[i].name, *takes[i].cuts, options);
+    return run(takes, jobs, outDir, options, progress);
 }
 
 ExportResult ClipExporter::exportRange(const Take &take, const QString &takeName, int first, int last, const QString &label,
                                        const QString &outDir, const ExportOptions &options)
 {
-    return run({Job{&take, takeName, 1, label, first, last, false}}, outDir, options);
+    return run({ExportSource{&take, takeName, nullptr, {}}}, {Job{0, takeName, 1, label, first, last, false}}, outDir, options);
 }
 
 ExportResult ClipExporter::exportClip(const Take &take, const QString &takeName, const Clip &clip, const QString &outDir,
                                       const ExportOptions &options)
 {
     const bool loop = clip.hasLoop();
-    return run({Job{&take, takeName, 1, clip.label, loop ? clip.loop.first : clip.first, loop ? clip.loop.last : clip.last, loop}},
+    return run({ExportSource{&take, takeName, nullptr, {}}},
+               {Job{0, takeName, 1, clip.label, loop ? clip.loop.first : clip.first, loop ? clip.loop.last : clip.last, loop}},
                outDir, options);
 }
 

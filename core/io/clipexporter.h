@@ -6,6 +6,8 @@
 #include <QList>
 #include <QString>
 #include <QStringList>
+
+#include <functional>
 #include <vector>
 
 namespace mocapcut {
@@ -67,16 +69,27 @@ struct ExportResult {
     QString manifestCsv;
     /** Files in the output folder the export would have replaced (only when options.overwrite is off). */
     QStringList conflicts;
+    /** The progress callback stopped the export: clips (and the manifest) hold what was written until then. */
+    bool cancelled = false;
 
     bool ok() const { return error.isEmpty(); }
 };
 
-/** A take to export: its motion, name and cuts (not owned). */
+/**
+ * A take to export: its motion, name and cuts (not owned), or, for a take whose motion is
+ * not in memory (opened from the feature cache and not shown), how to read it: take null
+ * and load set. Such a take is read when its turn comes and dropped after its clips.
+ */
 struct ExportSource {
     const Take *take = nullptr;
     QString name;
     const CutList *cuts = nullptr;
+    /** Reads the take; false with a translated *error. */
+    std::function<bool(Take &take, QString *error)> load;
 };
+
+/** Takes exported so far, of total (after each take); returning false stops the export. */
+using ExportProgress = std::function<bool(int done, int total)>;
 
 /**
  * Writes clips as separate BVH files through BvhWriter (same hierarchy, the
@@ -98,9 +111,13 @@ public:
     /** Every clip of cuts (not excluded unless options say so). */
     static ExportResult exportTake(const Take &take, const QString &takeName, const CutList &cuts,
                                    const QString &outDir, const ExportOptions &options = {});
-    /** Several takes into one folder, one manifest (a project's export). */
+    /**
+     * Several takes into one folder, one manifest (a project's export), take by take: a take
+     * to be read is read, written and dropped before the next. When progress says stop, or a
+     * take cannot be read or written, the manifest lists what was written until then.
+     */
     static ExportResult exportTakes(const std::vector<ExportSource> &takes, const QString &outDir,
-                                    const ExportOptions &options = {});
+                                    const ExportOptions &options = {}, const ExportProgress &progress = {});
     /** Just frames [first, last] (e.g. a picked clip), with its own manifest entry. */
     static ExportResult exportRange(const Take &take, const QString &takeName, int first, int last, const QString &label,
                                     const QString &outDir, const ExportOptions &options = {});

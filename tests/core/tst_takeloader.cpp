@@ -276,6 +276,53 @@ private slots:
         QCOMPARE(r.clips.last().frames, last->clip(last->clipCount() - 1).frameCount());
     }
 
+    /**
+     * Export All Takes of a lazy project goes take by take: when a take is done its clips are
+     * all written and the next take's none (its motion is read only then), the progress hears
+     * of every take, and stopping after the first leaves its clips and a manifest of them only.
+     */
+    void exportGoesTakeByTakeAndStops()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        Project project;
+        TakeLoader loader(&project);
+        open(path, project, loader);
+        const QString out = dir.filePath(QStringLiteral("clips"));
+        ExportOptions options;
+        options.nameTemplate = QStringLiteral("{take}_{index:02}");
+        const auto filesOf = [&](int take) {
+            return QDir(out).entryList({project.take(take)->name() + QStringLiteral("_*.bvh")}, QDir::Files).size();
+        };
+        QList<int> reported;
+        bool inOrder = true;
+        const ExportResult r = exportProject(project, out, options, [&](int done, int total) {
+            reported << done;
+            inOrder = inOrder && total == 3 && filesOf(done - 1) == project.take(done - 1)->clipCount()
+                && (done == total || filesOf(done) == 0);
+            return true;
+        });
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QVERIFY(!r.cancelled);
+        QCOMPARE(reported, (QList<int>{1, 2, 3}));
+        QVERIFY(inOrder);
+        for (const MotionDocument *d : project.takes())
+            QVERIFY(!d->isMotionLoaded()); // read for the export, and dropped
+
+        const QString stopped = dir.filePath(QStringLiteral("stopped"));
+        const ExportResult s = exportProject(project, stopped, options, [](int, int) { return false; });
+        QVERIFY2(s.ok(), qPrintable(s.error));
+        QVERIFY(s.cancelled);
+        QCOMPARE(s.clips.size(), project.take(0)->clipCount());
+        QCOMPARE(QDir(stopped).entryList({QStringLiteral("*.bvh")}, QDir::Files).size(), project.take(0)->clipCount());
+        QList<ExportedClip> manifest;
+        QVERIFY(ClipExporter::readManifest(stopped, manifest));
+        QCOMPARE(manifest.size(), project.take(0)->clipCount());
+        for (const ExportedClip &c : std::as_const(manifest))
+            QCOMPARE(c.take, project.take(0)->name());
+    }
+
     void replacingTheProjectCancelsTheAnalysis()
     {
         QTemporaryDir dir;

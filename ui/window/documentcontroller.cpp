@@ -572,12 +572,12 @@ bool DocumentController::confirmOverwrite(const QString &folder, const QStringLi
     return box.clickedButton() == replace;
 }
 
-bool DocumentController::runExport(const QString &outDir, ExportOptions options,
-                                   const std::function<ExportResult(const ExportOptions &)> &job, ExportResult &result)
+bool DocumentController::runExport(const QString &outDir, ExportOptions options, const ExportJob &job, ExportResult &result)
 {
     for (;;) {
-        BackgroundTask::run(mDialogParent, tr("Exporting clips\u2026"), [&](const ProgressCallback &) {
-            result = job(options);
+        BackgroundTask::run(mDialogParent, tr("Exporting clips\u2026"), [&](const ProgressCallback &progress) {
+            // Take by take: the progress bar follows the takes written, and Cancel stops after the current one.
+            result = job(options, [&progress](int done, int total) { return progress(done, total); });
             return result.ok();
         });
         if (result.conflicts.isEmpty() || options.overwrite)
@@ -590,6 +590,11 @@ bool DocumentController::runExport(const QString &outDir, ExportOptions options,
     }
     if (!result.ok()) {
         showError(tr("Export Failed"), result.error);
+        return false;
+    }
+    if (result.cancelled) {
+        emit statusMessage(tr("Export cancelled: %n clip(s) written to %1 before it stopped", nullptr, int(result.clips.size()))
+                               .arg(QDir::toNativeSeparators(outDir)));
         return false;
     }
     return true;
@@ -642,7 +647,7 @@ bool DocumentController::exportClips(const QString &outDir)
     const MotionDocument *doc = mCurrent;
     const TakeLoader::Hold hold(mLoader); // no take changes while the worker reads it
     if (!runExport(outDir, Preferences::instance().exportOptions(),
-                   [&](const ExportOptions &options) { return exportDocument(*doc, outDir, options); }, result))
+                   [&](const ExportOptions &options, const ExportProgress &) { return exportDocument(*doc, outDir, options); }, result))
         return false;
     emit statusMessage(tr("Exported %n clip(s) to %1", nullptr, int(result.clips.size()))
                            .arg(QDir::toNativeSeparators(outDir)));
@@ -655,10 +660,14 @@ bool DocumentController::exportProject(const QString &outDir)
         return false;
     ExportResult result;
     const Project *project = mProject;
-    // Takes not shown are read for the export on the worker; none changes meanwhile.
+    // Takes not shown are read for the export on the worker, one at a time, and dropped again;
+    // none of the project's takes changes meanwhile.
     const TakeLoader::Hold hold(mLoader);
     if (!runExport(outDir, Preferences::instance().exportOptions(),
-                   [&](const ExportOptions &options) { return mocapcut::exportProject(*project, outDir, options); }, result))
+                   [&](const ExportOptions &options, const ExportProgress &progress) {
+                       return mocapcut::exportProject(*project, outDir, options, progress);
+                   },
+                   result))
         return false;
     emit statusMessage(tr("Exported %n clip(s) of %1 take(s) to %2", nullptr, int(result.clips.size()))
                            .arg(mProject->takeCount())
@@ -678,7 +687,7 @@ bool DocumentController::exportClip(int clipIndex, const QString &outDir)
     ExportOptions single = Preferences::instance().exportOptions();
     single.oneFilePerTake = false; // one clip: its own file
     const TakeLoader::Hold hold(mLoader);
-    if (!runExport(outDir, single, [&](const ExportOptions &options) {
+    if (!runExport(outDir, single, [&](const ExportOptions &options, const ExportProgress &) {
             return ClipExporter::exportClip(doc->take(), doc->name(), clip, outDir, options);
         }, result))
         return false;

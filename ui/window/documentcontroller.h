@@ -140,9 +140,13 @@ private:
     void releaseLock();
     void setUpTakeLoader();
     bool confirmOverwrite(const QString &folder, const QStringList &files);
-    /** Runs job on a worker thread; asks before it replaces files and runs it again with overwrite on "Replace". */
-    bool runExport(const QString &outDir, ExportOptions options,
-                   const std::function<ExportResult(const ExportOptions &)> &job, ExportResult &result);
+    /** An export on the worker thread: its options, and the progress it reports take by take (false = stop). */
+    using ExportJob = std::function<ExportResult(const ExportOptions &, const std::function<bool(int done, int total)> &)>;
+    /**
+     * Runs job on a worker thread behind a progress dialog with Cancel; asks before it replaces
+     * files and runs it again with overwrite on "Replace". False when it failed or was cancelled.
+     */
+    bool runExport(const QString &outDir, ExportOptions options, const ExportJob &job, ExportResult &result);
 
     QWidget *mDialogParent;
     Project *mProject;
