@@ -8,7 +8,11 @@
 #   similar   mocapcut-cli similar P --take take-0002 --range 1000:1400 (whole library)
 #   library   mocapcut-cli detect NEW --method library --library P (one new take, 13_31)
 #   editor    the editor opening P (MOCAPCUT_OPEN_BENCHMARK=1 build/app/mocapcut P, under xvfb-run): it
-#             prints when the window is usable and when the first take's motion is in
+#             prints when the window is usable, whether the first take's chart is drawn by then
+#             (from the feature cache) and when its motion is in
+#   export    with BENCH_EXPORT=1 and N <= 100: the editor's Export All Takes of P into a fresh
+#             folder (MOCAPCUT_EXPORT_BENCHMARK), its time and peak memory, and the CLI's
+#             mocapcut-cli export P (both write every clip: 0.5 GB at N = 100)
 #
 #   scripts/bench-library.sh [N...]        (default 10 100 1000)
 set -e
@@ -48,7 +52,20 @@ for N in "$@"; do
     H=$(mktemp -d)
     HOME=$H XDG_CONFIG_HOME=$H/c XDG_DATA_HOME=$H/d XDG_CACHE_HOME=$H/k MOCAPCUT_OPEN_BENCHMARK=1 \
       measure editor xvfb-run -a -s "-screen 0 1600x1000x24" "$GUI" "$P"
-    grep -h "usable\|shown" /tmp/bench-library.out /tmp/bench-library.err | sed "s/^/$N       editor: /" || true
+    grep -h "usable\|shown\|chart" /tmp/bench-library.out /tmp/bench-library.err | sed "s/^/$N       editor: /" || true
     rm -rf "$H"
+  fi
+  if [ "${BENCH_EXPORT:-0}" = 1 ] && [ "$N" -le 100 ]; then
+    OUT=$(mktemp -d)
+    measure export-cli "$CLI" export "$P" --out "$OUT/cli"
+    if [ -x "$GUI" ] && command -v xvfb-run > /dev/null; then
+      H=$(mktemp -d)
+      mkdir -p "$OUT/gui"
+      HOME=$H XDG_CONFIG_HOME=$H/c XDG_DATA_HOME=$H/d XDG_CACHE_HOME=$H/k MOCAPCUT_EXPORT_BENCHMARK="$OUT/gui" \
+        measure export xvfb-run -a -s "-screen 0 1600x1000x24" "$GUI" "$P"
+      grep -h "export of" /tmp/bench-library.out /tmp/bench-library.err | sed "s/^/$N       editor: /" || true
+      rm -rf "$H"
+    fi
+    rm -rf "$OUT"
   fi
 done

@@ -405,6 +405,13 @@
             <numerusform>Feature cache: %n takes analysed</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Export cancelled: %n clip(s) written to %1 before it stopped</source>
+        <translation>
+            <numerusform>Export cancelled: %n clip written to %1 before it stopped</numerusform>
+            <numerusform>Export cancelled: %n clips written to %1 before it stopped</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::GroundTruthController</name>
@@ -519,6 +526,13 @@
         <translation>
             <numerusform>%1–%2 (%n cycle)</numerusform>
             <numerusform>%1–%2 (%n cycles)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Reading the feature cache: %1 of %n take(s)…</source>
+        <translation>
+            <numerusform>Reading the feature cache: %1 of %n take…</numerusform>
+            <numerusform>Reading the feature cache: %1 of %n takes…</numerusform>
         </translation>
     </message>
 </context>

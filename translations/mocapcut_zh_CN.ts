@@ -1699,6 +1699,10 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>Frames %1 to %2 are not inside the take %3 (0 to %4).</source>
         <translation>第 %1 帧到第 %2 帧不在运动序列 %3 的范围内（0 到 %4）。</translation>
     </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
 </context>
 <context>
     <name>ClipPicker</name>
@@ -2844,6 +2848,12 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>Feature cache: %n take(s) analysed</source>
         <translation>
             <numerusform>特征缓存：已分析 %n 个运动序列</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Export cancelled: %n clip(s) written to %1 before it stopped</source>
+        <translation>
+            <numerusform>导出已取消：停止前已将 %n 个运动片段写入 %1</numerusform>
         </translation>
     </message>
 </context>
@@ -4056,6 +4066,12 @@ frame %1, %2 s</source>
     <message>
         <source>%1 %2</source>
         <translation>%1 %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reading the feature cache: %1 of %n take(s)…</source>
+        <translation>
+            <numerusform>正在读取特征缓存：%1 / %n 个运动序列…</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -43,8 +43,8 @@ long peakMegabytes()
 
 /**
  * MOCAPCUT_OPEN_BENCHMARK=1 (scripts/bench-library.sh): prints when the window is usable
- * after opening the files (the event loop is back) and when the first take's motion is in,
- * with the peak memory, then quits.
+ * after opening the files (the event loop is back), whether the first take's chart is drawn
+ * by then, and when its motion is in, with the peak memory, then quits.
  */
 void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinceStart, qint64 openStartedMs)
 {
@@ -52,6 +52,10 @@ void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinc
         const qint64 usable = sinceStart.elapsed();
         std::fprintf(stderr, "usable %lld ms after the open began (%lld ms after start-up), peak %ld MB\n",
                      static_cast<long long>(usable - openStartedMs), static_cast<long long>(usable), peakMegabytes());
+        const mocapcut::MotionDocument *doc = window.documents()->currentDocument();
+        if (doc && !doc->isMotionLoaded())
+            std::fprintf(stderr, "first take's chart %s while its motion loads\n",
+                         doc->features() ? "drawn from the feature cache" : "EMPTY");
         window.documents()->takeLoader()->waitForIdle();
         const qint64 shown = sinceStart.elapsed();
         std::fprintf(stderr, "first take's motion shown %lld ms after the open began, peak %ld MB\n",

@@ -1,10 +1,12 @@
 // libFuzzer target: the feature-cache reader (container prologue, header, section table,
-// section digests, then the meaning of every section) on arbitrary bytes. A cache file is
-// never trusted: whatever the bytes, it is read or refused with a reason, never a crash.
+// section digests, then the meaning of every section) on arbitrary bytes, and the cache
+// folder's source index on the same bytes. Neither file is ever trusted: whatever the
+// bytes, it is read or refused with a reason, never a crash.
 #include "fuzz_common.h"
 
 #include "analysis/bonedirections.h"
 #include "document/takecache.h"
+#include "io/sourceindex.h"
 
 #include <QByteArray>
 #include <QString>
@@ -13,6 +15,14 @@ extern "C" int MOCAPCUT_FUZZ_ENTRY(const uint8_t *data, size_t size)
 {
     using namespace mocapcut;
     const QByteArray bytes = QByteArray::fromRawData(reinterpret_cast<const char *>(data), qsizetype(size));
+    {
+        SourceIndex index;
+        QString why;
+        if (!index.loadBytes(bytes, &why) && (why.isEmpty() || index.size() != 0))
+            __builtin_trap(); // refused: with a reason, and nothing kept
+        if (index.size() > SourceIndex::kMaxEntries)
+            __builtin_trap();
+    }
     CachedTake cached;
     QString why;
     if (!readTakeCacheBytes(bytes, {}, {}, CacheFeatures | CacheSequence | CacheLabelSamples, cached, &why)) {
