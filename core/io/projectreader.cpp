@@ -32,68 +32,101 @@ void lineColumn(const QByteArray &data, int offset, int &line, int &column)
     }
 }
 
+/**
+ * Where in the file the parser is ("takes[3].cuts[7].frame"), made into text only when a
+ * message needs it: a project of a thousand takes has tens of thousands of fields, and
+ * formatting each one's path would cost more than reading it. Refers to its parent, so it
+ * lives on the stack of the function that reads that part.
+ */
+class Where {
+public:
+    /** A fixed text ("root"). */
+    Where(const QString &text) : mText(text) {}
+    /** key[index] at the top ("takes[3]"). */
+    Where(const char *key, int index) : mKey(key), mIndex(index) {}
+    /** parent.key, or parent.key[index]. */
+    Where(const Where &parent, const char *key, int index = -1) : mParent(&parent), mKey(key), mIndex(index) {}
+
+    QString toString() const
+    {
+        QString s = mParent ? mParent->toString() + QLatin1Char('.') : mText;
+        if (mKey)
+            s += QLatin1String(mKey);
+        if (mIndex >= 0)
+            s += QStringLiteral("[%1]").arg(mIndex);
+        return s;
+    }
+
+private:
+    const Where *mParent = nullptr;
+    QString mText;
+    const char *mKey = nullptr;
+    int mIndex = -1;
+};
+
 /** Walks the JSON tree and remembers where it is for messages. */
 class Parser {
 public:
     QString error;
 
+    bool fail(const Where &where, const QString &what) { return fail(where.toString(), what); }
     bool fail(const QString &where, const QString &what)
     {
         error = QCoreApplication::translate("ProjectReader", "%1: %2").arg(where, what);
         return false;
     }
 
-    bool getObject(const QJsonObject &o, const char *key, const QString &where, QJsonObject &out, bool optional = false)
+    bool getObject(const QJsonObject &o, const char *key, const Where &where, QJsonObject &out, bool optional = false)
     {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isObject())
-            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), v));
+            return fail(Where(where, key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), v));
         out = v.toObject();
         return true;
     }
-    bool getArray(const QJsonObject &o, const char *key, const QString &where, QJsonArray &out, bool optional = false)
+    bool getArray(const QJsonObject &o, const char *key, const Where &where, QJsonArray &out, bool optional = false)
     {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isArray())
-            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an array"), v));
+            return fail(Where(where, key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an array"), v));
         out = v.toArray();
         return true;
     }
-    bool getString(const QJsonObject &o, const char *key, const QString &where, QString &out, bool optional = false)
+    bool getString(const QJsonObject &o, const char *key, const Where &where, QString &out, bool optional = false)
     {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isString())
-            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "a string"), v));
+            return fail(Where(where, key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "a string"), v));
         out = v.toString();
         return true;
     }
-    bool getBool(const QJsonObject &o, const char *key, const QString &where, bool &out, bool optional = false)
+    bool getBool(const QJsonObject &o, const char *key, const Where &where, bool &out, bool optional = false)
     {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isBool())
-            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "true or false"), v));
+            return fail(Where(where, key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "true or false"), v));
         out = v.toBool();
         return true;
     }
-    bool getNumber(const QJsonObject &o, const char *key, const QString &where, double &out, bool optional = false)
+    bool getNumber(const QJsonObject &o, const char *key, const Where &where, double &out, bool optional = false)
     {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isDouble() || !std::isfinite(v.toDouble()))
-            return fail(where + QLatin1Char('.') + QLatin1String(key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "a number"), v));
+            return fail(Where(where, key), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "a number"), v));
         out = v.toDouble();
         return true;
     }
-    bool getInt(const QJsonValue &v, const QString &where, int &out)
+    bool getInt(const QJsonValue &v, const Where &where, int &out)
     {
         const double d = v.toDouble();
         if (!v.isDouble() || d != std::floor(d) || d < -2147483647.0 || d > 2147483647.0)
@@ -101,9 +134,9 @@ public:
         out = static_cast<int>(d);
         return true;
     }
-    bool getInt(const QJsonObject &o, const char *key, const QString &where, int &out)
+    bool getInt(const QJsonObject &o, const char *key, const Where &where, int &out)
     {
-        return getInt(o.value(QLatin1String(key)), where + QLatin1Char('.') + QLatin1String(key), out);
+        return getInt(o.value(QLatin1String(key)), Where(where, key), out);
     }
 
     static QString typeName(const QJsonValue &v)
@@ -125,7 +158,7 @@ public:
             .arg(QCoreApplication::translate("ProjectReader", expected), typeName(v));
     }
 
-    bool parseTake(const QJsonObject &o, const QString &where, const QString &projectDir, TakeData &take)
+    bool parseTake(const QJsonObject &o, const Where &where, const QString &projectDir, TakeData &take)
     {
         std::vector<Cut> cuts;
         std::vector<ClipAttributes> clips;
@@ -142,14 +175,14 @@ public:
     }
 
     /** "rejected": frames of candidates the user rejected, inside the recorded frame count. */
-    bool parseRejected(const QJsonObject &o, const QString &where, int frames, std::vector<int> &rejected)
+    bool parseRejected(const QJsonObject &o, const Where &where, int frames, std::vector<int> &rejected)
     {
         QJsonArray json;
         if (!getArray(o, "rejected", where, json))
             return false;
         rejected.reserve(static_cast<size_t>(json.size()));
         for (int i = 0; i < json.size(); ++i) {
-            const QString rw = QStringLiteral("%1.rejected[%2]").arg(where).arg(i);
+            const Where rw(where, "rejected", i);
             int frame = 0;
             if (!getInt(json[i], rw, frame))
                 return false;
@@ -162,14 +195,14 @@ public:
     }
 
     /** "suggestions": label suggestions by frame range, inside the take, sorted, not overlapping. */
-    bool parseSuggestions(const QJsonObject &o, const QString &where, int frames, SuggestedLabels &out)
+    bool parseSuggestions(const QJsonObject &o, const Where &where, int frames, SuggestedLabels &out)
     {
         QJsonArray json;
         if (!getArray(o, "suggestions", where, json))
             return false;
         out.reserve(static_cast<size_t>(json.size()));
         for (int i = 0; i < json.size(); ++i) {
-            const QString sw = QStringLiteral("%1.suggestions[%2]").arg(where).arg(i);
+            const Where sw(where, "suggestions", i);
             if (!json[i].isObject())
                 return fail(sw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), json[i]));
             const QJsonObject s = json[i].toObject();
@@ -184,9 +217,9 @@ public:
                 return fail(sw, QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous suggestion, which ends at frame %2")
                                     .arg(g.first).arg(out.back().last));
             if (g.label.trimmed().isEmpty())
-                return fail(sw + QStringLiteral(".label"), QCoreApplication::translate("ProjectReader", "a suggestion needs a label"));
+                return fail(Where(sw, "label"), QCoreApplication::translate("ProjectReader", "a suggestion needs a label"));
             if (g.confidence < 0.0 || g.confidence > 1.0)
-                return fail(sw + QStringLiteral(".confidence"),
+                return fail(Where(sw, "confidence"),
                             QCoreApplication::translate("ProjectReader", "%1 is not between 0 and 1").arg(g.confidence));
             out.push_back(g);
         }
@@ -194,12 +227,12 @@ public:
     }
 
     /** "name" and "source": where the take's file is and what it was when saved. */
-    bool parseSource(const QJsonObject &o, const QString &where, const QString &projectDir, TakeData &take)
+    bool parseSource(const QJsonObject &o, const Where &where, const QString &projectDir, TakeData &take)
     {
         QJsonObject src;
         if (!getString(o, "name", where, take.name, true) || !getObject(o, "source", where, src))
             return false;
-        const QString srcWhere = where + QStringLiteral(".source");
+        const Where srcWhere(where, "source");
         QString sha;
         if (!getString(src, "relative", srcWhere, take.source.relativePath, true)
             || !getString(src, "absolute", srcWhere, take.source.absolutePath, true)
@@ -211,11 +244,11 @@ public:
             if (!getInt(src, "animation", srcWhere, take.source.animation))
                 return false;
             if (take.source.animation < 0)
-                return fail(srcWhere + QStringLiteral(".animation"),
+                return fail(Where(srcWhere, "animation"),
                             QCoreApplication::translate("ProjectReader", "negative animation index %1").arg(take.source.animation));
         }
         if (take.source.frameCount < 0)
-            return fail(srcWhere + QStringLiteral(".frameCount"),
+            return fail(Where(srcWhere, "frameCount"),
                         QCoreApplication::translate("ProjectReader", "negative frame count %1").arg(take.source.frameCount));
         if (take.source.relativePath.isEmpty() && take.source.absolutePath.isEmpty())
             return fail(srcWhere, QCoreApplication::translate("ProjectReader", "no source path"));
@@ -227,7 +260,7 @@ public:
     }
 
     /** "boneMap": the user's override, or null for the automatic map. */
-    bool parseBoneMap(const QJsonObject &o, const QString &where, TakeData &take)
+    bool parseBoneMap(const QJsonObject &o, const Where &where, TakeData &take)
     {
         const QJsonValue bm = o.value(QStringLiteral("boneMap"));
         if (bm.isObject()) {
@@ -237,47 +270,47 @@ public:
                 const QString id = featureBoneId(static_cast<FeatureBone>(b));
                 const QJsonArray pair = m.value(id).toArray();
                 if (pair.size() != 2 || !pair[0].isString() || !pair[1].isString())
-                    return fail(where + QStringLiteral(".boneMap.") + id,
+                    return fail(Where(where, "boneMap").toString() + QLatin1Char('.') + id,
                                 QCoreApplication::translate("ProjectReader", "expected [\"fromJoint\", \"toJoint\"]"));
                 names[static_cast<size_t>(b)] = {pair[0].toString(), pair[1].toString()};
             }
             take.boneMapOverride = names;
         } else if (!bm.isNull() && !bm.isUndefined()) {
-            return fail(where + QStringLiteral(".boneMap"), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object or null"), bm));
+            return fail(Where(where, "boneMap"), typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object or null"), bm));
         }
         return true;
     }
 
     /** "detection": method and parameters. */
-    bool parseDetection(const QJsonObject &o, const QString &where, TakeData &take)
+    bool parseDetection(const QJsonObject &o, const Where &where, TakeData &take)
     {
         QJsonObject det;
         if (!getObject(o, "detection", where, det, true))
             return false;
-        const QString detWhere = where + QStringLiteral(".detection");
+        const Where detWhere(where, "detection");
         if (!getString(det, "method", detWhere, take.params.method, true)
             || !getNumber(det, "param", detWhere, take.params.param, true)
             || !getNumber(det, "cutoffHz", detWhere, take.params.cutoffHz, true)
             || !getNumber(det, "minGapSeconds", detWhere, take.params.minGapSeconds, true))
             return false;
         if (take.params.param < 0.0 || take.params.param > 1.0)
-            return fail(detWhere + QStringLiteral(".param"),
+            return fail(Where(detWhere, "param"),
                         QCoreApplication::translate("ProjectReader", "%1 is not between 0 and 1").arg(take.params.param));
         if (take.params.cutoffHz <= 0.0)
-            return fail(detWhere + QStringLiteral(".cutoffHz"),
+            return fail(Where(detWhere, "cutoffHz"),
                         QCoreApplication::translate("ProjectReader", "%1 Hz is not above 0").arg(take.params.cutoffHz));
         return true;
     }
 
     /** "cuts": sorted, unique, inside the recorded frame count. */
-    bool parseCuts(const QJsonObject &o, const QString &where, int frames, std::vector<Cut> &cuts)
+    bool parseCuts(const QJsonObject &o, const Where &where, int frames, std::vector<Cut> &cuts)
     {
         QJsonArray cutsJson;
         if (!getArray(o, "cuts", where, cutsJson))
             return false;
         cuts.reserve(static_cast<size_t>(cutsJson.size()));
         for (int i = 0; i < cutsJson.size(); ++i) {
-            const QString cw = QStringLiteral("%1.cuts[%2]").arg(where).arg(i);
+            const Where cw(where, "cuts", i);
             if (!cutsJson[i].isObject())
                 return fail(cw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), cutsJson[i]));
             const QJsonObject c = cutsJson[i].toObject();
@@ -290,14 +323,14 @@ public:
             else if (state == QLatin1String("candidate"))
                 cut.state = CutState::Candidate;
             else
-                return fail(cw + QStringLiteral(".state"),
+                return fail(Where(cw, "state"),
                             QCoreApplication::translate("ProjectReader", "expected \"confirmed\" or \"candidate\", found \"%1\"").arg(state));
             if (cut.frame < 1 || cut.frame > frames - 1)
-                return fail(cw + QStringLiteral(".frame"),
+                return fail(Where(cw, "frame"),
                             QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
                                 .arg(cut.frame).arg(frames - 1));
             if (!cuts.empty() && cut.frame <= cuts.back().frame)
-                return fail(cw + QStringLiteral(".frame"),
+                return fail(Where(cw, "frame"),
                             QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)")
                                 .arg(cut.frame).arg(cuts.back().frame));
             if (!parseEvidence(c, cw, cut))
@@ -308,13 +341,13 @@ public:
     }
 
     /** A cut's "evidence" (why a detector proposed it); absent for cuts the user made. */
-    bool parseEvidence(const QJsonObject &c, const QString &cw, Cut &cut)
+    bool parseEvidence(const QJsonObject &c, const Where &cw, Cut &cut)
     {
         QJsonObject ev;
         if (!getObject(c, "evidence", cw, ev, true))
             return false;
         if (!ev.isEmpty()) {
-            const QString ew = cw + QStringLiteral(".evidence");
+            const Where ew(cw, "evidence");
             QString kind;
             double sl = 0, sr = 0, ratio = 0, score = 0, param = 0;
             cut.evidence.frame = cut.frame;
@@ -335,7 +368,7 @@ public:
     }
 
     /** A clip's "loop": null, or {"first", "last"} frames inside the take with first < last. */
-    bool parseLoop(const QJsonObject &clip, const QString &where, int frames, LoopRange &loop)
+    bool parseLoop(const QJsonObject &clip, const Where &where, int frames, LoopRange &loop)
     {
         const QJsonValue v = clip.value(QStringLiteral("loop"));
         if (v.isUndefined() || v.isNull())
@@ -343,7 +376,7 @@ public:
         QJsonObject o;
         if (!getObject(clip, "loop", where, o))
             return false;
-        const QString lw = where + QStringLiteral(".loop");
+        const Where lw(where, "loop");
         if (!getInt(o, "first", lw, loop.first) || !getInt(o, "last", lw, loop.last))
             return false;
         if (loop.first < 0 || loop.last <= loop.first || loop.last > frames - 1)
@@ -353,18 +386,18 @@ public:
     }
 
     /** "clips": one entry per clip when present (label, excluded, loop). */
-    bool parseClips(const QJsonObject &o, const QString &where, int clipCount, int frames, std::vector<ClipAttributes> &clips)
+    bool parseClips(const QJsonObject &o, const Where &where, int clipCount, int frames, std::vector<ClipAttributes> &clips)
     {
         QJsonArray clipsJson;
         if (!getArray(o, "clips", where, clipsJson, true))
             return false;
         if (o.contains(QStringLiteral("clips"))) {
             if (clipsJson.size() != clipCount)
-                return fail(where + QStringLiteral(".clips"),
+                return fail(Where(where, "clips"),
                             QCoreApplication::translate("ProjectReader", "%1 entries for %n clip(s)", nullptr, clipCount)
                                 .arg(clipsJson.size()));
             for (int i = 0; i < clipsJson.size(); ++i) {
-                const QString kw = QStringLiteral("%1.clips[%2]").arg(where).arg(i);
+                const Where kw(where, "clips", i);
                 if (!clipsJson[i].isObject())
                     return fail(kw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), clipsJson[i]));
                 ClipAttributes a;
@@ -474,7 +507,7 @@ bool ProjectReader::readData(const QByteArray &data, const QString &displayName,
             out.extraLabels.append(l.toString());
     out.takes.reserve(static_cast<size_t>(takes.size()));
     for (int i = 0; i < takes.size(); ++i) {
-        const QString where = QStringLiteral("takes[%1]").arg(i);
+        const Where where("takes", i);
         if (!takes[i].isObject()) {
             p.fail(where, p.typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), takes[i]));
             error.message = p.error;
