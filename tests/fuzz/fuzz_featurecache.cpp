@@ -2,20 +2,63 @@
 // section digests, then the meaning of every section) on arbitrary bytes, and the cache
 // folder's source index on the same bytes. Neither file is ever trusted: whatever the
 // bytes, it is read or refused with a reason, never a crash.
+//
+// Random bytes almost never get past the container's SHA-256 digests, so an input that does
+// not start with the cache's magic ('M') is taken apart instead: a header (frame count, a
+// frame time from a table, with or without a feature message) and sections (id byte, 16-bit
+// length, bytes), put into a valid container by FeatureCacheWriter and then read. That way
+// the fuzzer reaches the meaning of the sections (bone map, sequence, library samples) too.
 #include "fuzz_common.h"
 
 #include "analysis/bonedirections.h"
 #include "document/takecache.h"
+#include "io/featurecachefile.h"
 #include "io/sourceindex.h"
 
 #include <QByteArray>
 #include <QString>
 
+#include <cstring>
+
+namespace {
+
+/** The valid container of a header and sections described by data (see the file comment). */
+QByteArray wrapped(const uint8_t *data, size_t size)
+{
+    using namespace mocapcut;
+    FeatureCacheHeader h;
+    h.sourceSha256 = QByteArray(64, 'a');
+    h.boneMapKey = QByteArrayLiteral("auto");
+    size_t at = 0;
+    auto byte = [&]() -> uint8_t { return at < size ? data[at++] : 0; };
+    qint32 frames = 0;
+    for (int i = 0; i < 4; ++i)
+        frames = qint32(quint32(frames) | (quint32(byte()) << (8 * i)));
+    h.frameCount = frames;
+    static const double kFrameTimes[] = {1.0 / 120, 1.0 / 30, 0.0, -1.0, 11.0, 1e-300};
+    h.frameTime = kFrameTimes[byte() % (sizeof kFrameTimes / sizeof kFrameTimes[0])];
+    if (byte() & 1)
+        h.featureMessage = QStringLiteral("no features");
+    FeatureCacheWriter writer;
+    while (at < size) {
+        const quint32 id = byte() % 8;
+        const size_t length = size_t(byte()) | (size_t(byte()) << 8);
+        const size_t n = std::min(length, size - std::min(at, size));
+        writer.addSection(id, QByteArray(reinterpret_cast<const char *>(data + at), qsizetype(n)));
+        at += n;
+    }
+    return writer.toBytes(h);
+}
+
+} // namespace
+
 extern "C" int MOCAPCUT_FUZZ_ENTRY(const uint8_t *data, size_t size)
 {
     using namespace mocapcut;
-    const QByteArray bytes = QByteArray::fromRawData(reinterpret_cast<const char *>(data), qsizetype(size));
-    {
+    const bool raw = size > 0 && data[0] == 'M';
+    const QByteArray bytes = raw ? QByteArray::fromRawData(reinterpret_cast<const char *>(data), qsizetype(size))
+                                 : wrapped(data + (size > 0 ? 1 : 0), size > 0 ? size - 1 : 0);
+    if (raw) {
         SourceIndex index;
         QString why;
         if (!index.loadBytes(bytes, &why) && (why.isEmpty() || index.size() != 0))
