@@ -12,6 +12,17 @@
 
 namespace mocapcut::cli {
 
+bool parseFrameRange(const QString &text, int &first, int &last, bool singleFrameOk)
+{
+    const QStringList parts = text.split(QLatin1Char(':'));
+    if (parts.size() != 2)
+        return false;
+    bool okA = false, okB = false;
+    first = parts[0].trimmed().toInt(&okA);
+    last = parts[1].trimmed().toInt(&okB);
+    return okA && okB && first >= 0 && (singleFrameOk ? last >= first : last > first);
+}
+
 bool loadTake(const QString &path, Take &take, int animation)
 {
     LoadError error;

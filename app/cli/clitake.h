@@ -11,6 +11,12 @@
 
 namespace mocapcut::cli {
 
+/**
+ * Reads --range "A:B" (0-based inclusive frames, 0 <= A, and A < B, or A <= B with
+ * singleFrameOk); false when the text is not such a range.
+ */
+bool parseFrameRange(const QString &text, int &first, int &last, bool singleFrameOk = false);
+
 /** Reads a take (animation: which of the file's animations); on failure prints LoadError::toString() on stderr and returns false. */
 bool loadTake(const QString &path, Take &take, int animation = 0);
 

@@ -1,5 +1,6 @@
 // mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH (or glTF) plus a manifest.
 #include "clicommand.h"
+#include "cliproject.h"
 #include "clitake.h"
 
 #include "document/clippicker.h"
@@ -7,7 +8,6 @@
 #include "document/projectexport.h"
 #include "document/projectio.h"
 #include "io/clipexporter.h"
-#include "io/projectformat.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -30,12 +30,6 @@ bool parseFrames(const QString &text, std::vector<int> &out)
         out.push_back(f);
     }
     return !out.empty();
-}
-
-bool isProjectFile(const QString &path)
-{
-    return path.endsWith(QLatin1Char('.') + ProjectFormat::suffix(), Qt::CaseInsensitive)
-        || path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive);
 }
 
 class ExportCommand : public CliCommand {
@@ -142,26 +136,13 @@ private:
     {
         if (!cutFrames.empty())
             return usageError(QCoreApplication::translate("Cli", "--cuts is for a take; a project exports its own cuts"));
-        LoadedProject loaded;
-        LoadError error;
-        if (!loadProject(input, loaded, error)) {
-            writeErr(error.toString() + QLatin1Char('\n'));
-            return ExitBadInput;
-        }
-        for (const QString &w : std::as_const(loaded.warnings))
-            writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
-        applyLoadedProject(project, std::move(loaded));
+        if (const int code = loadProjectFile(input, project))
+            return code;
         if (parser.isSet(QStringLiteral("take"))) {
             const QString want = parser.value(QStringLiteral("take"));
-            bool isIndex = false;
-            const int index = want.toInt(&isIndex);
-            for (int i = project.takeCount() - 1; i >= 0; --i) {
-                const MotionDocument *d = project.take(i);
-                const bool match = (isIndex && index == i + 1) || d->name() == want
-                    || QFileInfo(d->source().absolutePath).fileName() == want;
-                if (!match)
+            for (int i = project.takeCount() - 1; i >= 0; --i)
+                if (!takeMatches(*project.take(i), i, want))
                     project.removeTake(i);
-            }
             if (project.takeCount() == 0)
                 return usageError(QCoreApplication::translate("Cli", "the project has no take '%1'").arg(want));
         }

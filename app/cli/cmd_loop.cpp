@@ -1,13 +1,13 @@
 // mocapcut-cli loop TAKE_OR_PROJECT [--take T] (--clip N | --range A:B) [--cycles K] [--json]:
 // the whole number of cycles inside a clip whose seam (last frame -> first frame) is smoothest.
 #include "clicommand.h"
+#include "cliproject.h"
 #include "clitake.h"
 
 #include "analysis/loopfinder.h"
 #include "analysis/posedistance.h"
 #include "document/project.h"
 #include "document/projectio.h"
-#include "io/projectformat.h"
 #include "io/seamblend.h"
 
 #include <QCoreApplication>
@@ -19,24 +19,6 @@
 
 namespace mocapcut::cli {
 namespace {
-
-bool isProjectFile(const QString &path)
-{
-    return path.endsWith(QLatin1Char('.') + ProjectFormat::suffix(), Qt::CaseInsensitive)
-        || path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive);
-}
-
-/** Reads "A:B" (inclusive frames). */
-bool parseRange(const QString &text, int &first, int &last)
-{
-    const QStringList parts = text.split(QLatin1Char(':'));
-    if (parts.size() != 2)
-        return false;
-    bool okA = false, okB = false;
-    first = parts[0].trimmed().toInt(&okA);
-    last = parts[1].trimmed().toInt(&okB);
-    return okA && okB && first >= 0 && last > first;
-}
 
 class LoopCommand : public CliCommand {
 public:
@@ -86,7 +68,7 @@ public:
             clipNumber = parser.value(QStringLiteral("clip")).toInt(&ok);
             if (!ok || clipNumber < 1)
                 return usageError(QCoreApplication::translate("Cli", "--clip must be a clip number from 1, not '%1'").arg(parser.value(QStringLiteral("clip"))));
-        } else if (!parseRange(parser.value(QStringLiteral("range")), first, last)) {
+        } else if (!parseFrameRange(parser.value(QStringLiteral("range")), first, last)) {
             return usageError(QCoreApplication::translate("Cli", "--range must be A:B with 0 <= A < B, not '%1'").arg(parser.value(QStringLiteral("range"))));
         }
         LoopOptions options;
@@ -109,7 +91,7 @@ public:
 
         const QString input = context.files[0];
         Project project;
-        const int loaded = isProjectFile(input) ? loadProjectInput(input, project) : loadTakeInput(parser, input, params, project);
+        const int loaded = isProjectFile(input) ? loadProjectFile(input, project) : loadTakeInput(parser, input, params, project);
         if (loaded != ExitOk)
             return loaded;
         const MotionDocument *doc = pickTake(parser, project, input);
@@ -200,20 +182,6 @@ private:
         return best;
     }
 
-    static int loadProjectInput(const QString &input, Project &project)
-    {
-        LoadedProject loaded;
-        LoadError error;
-        if (!loadProject(input, loaded, error)) {
-            writeErr(error.toString() + QLatin1Char('\n'));
-            return ExitBadInput;
-        }
-        for (const QString &w : std::as_const(loaded.warnings))
-            writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
-        applyLoadedProject(project, std::move(loaded));
-        return ExitOk;
-    }
-
     /** A take file: its clips are the detector's (as export cuts a take). */
     static int loadTakeInput(const QCommandLineParser &parser, const QString &input, const DetectionParams &params, Project &project)
     {
@@ -243,13 +211,8 @@ private:
         if (!parser.isSet(QStringLiteral("take")))
             return project.take(0);
         const QString want = parser.value(QStringLiteral("take"));
-        bool isIndex = false;
-        const int index = want.toInt(&isIndex);
-        for (int i = 0; i < project.takeCount(); ++i) {
-            const MotionDocument *d = project.take(i);
-            if ((isIndex && index == i + 1) || d->name() == want || QFileInfo(d->source().absolutePath).fileName() == want)
-                return d;
-        }
+        if (const int i = findTake(project, want); i >= 0)
+            return project.take(i);
         writeErr(QCoreApplication::translate("Cli", "%1: the project has no take '%2'").arg(input, want) + QLatin1Char('\n'));
         return nullptr;
     }
@@ -264,6 +227,7 @@ private:
                          {QStringLiteral("found"), loop.found},
                          {QStringLiteral("periodicity"), tidy(loop.periodicity)},
                          {QStringLiteral("medianStep"), tidy(loop.medianStep)},
+                         {QStringLiteral("medianMetricStep"), tidy(loop.medianMetricStep)},
                          {QStringLiteral("naiveSeamJump"), tidy(loop.naiveSeamJump)},
                          {QStringLiteral("naiveSeamRatio"), tidy(loop.naiveSeamRatio())},
                          {QStringLiteral("ms"), ms}};

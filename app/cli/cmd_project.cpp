@@ -1,6 +1,7 @@
 // mocapcut-cli project new|add|detect|show: segment a library of takes from scripts.
 #include "clicache.h"
 #include "clicommand.h"
+#include "cliproject.h"
 #include "clitake.h"
 
 #include "analysis/bonedirections.h"
@@ -103,14 +104,9 @@ bool selectTakes(const QCommandLineParser &parser, const Project &project, QList
         return true;
     }
     const QString want = parser.value(QStringLiteral("take"));
-    bool isIndex = false;
-    const int index = want.toInt(&isIndex);
-    for (int i = 0; i < project.takeCount(); ++i) {
-        MotionDocument *d = project.take(i);
-        if ((isIndex && index == i + 1) || d->name() == want || QFileInfo(d->source().absolutePath).fileName() == want
-            || d->source().absolutePath == QFileInfo(want).absoluteFilePath())
-            out << d;
-    }
+    for (int i = 0; i < project.takeCount(); ++i)
+        if (takeMatches(*project.take(i), i, want))
+            out << project.take(i);
     if (out.isEmpty()) {
         usageError(QCoreApplication::translate("Cli", "the project has no take '%1'").arg(want));
         return false;

@@ -21,18 +21,6 @@
 namespace mocapcut::cli {
 namespace {
 
-/** Reads "A:B" (inclusive frames). */
-bool parseRange(const QString &text, int &first, int &last)
-{
-    const QStringList parts = text.split(QLatin1Char(':'));
-    if (parts.size() != 2)
-        return false;
-    bool okA = false, okB = false;
-    first = parts[0].trimmed().toInt(&okA);
-    last = parts[1].trimmed().toInt(&okB);
-    return okA && okB && first >= 0 && last >= first;
-}
-
 class SimilarCommand : public CliCommand {
 public:
     QString name() const override { return QStringLiteral("similar"); }
@@ -64,7 +52,7 @@ public:
         if (!parser.isSet(QStringLiteral("range")))
             return usageError(QCoreApplication::translate("Cli", "similar needs --range A:B"));
         int first = 0, last = 0;
-        if (!parseRange(parser.value(QStringLiteral("range")), first, last))
+        if (!parseFrameRange(parser.value(QStringLiteral("range")), first, last, true))
             return usageError(QCoreApplication::translate("Cli", "--range must be A:B with 0 <= A <= B, not '%1'").arg(parser.value(QStringLiteral("range"))));
         bool okTop = false;
         const int top = parser.value(QStringLiteral("top")).toInt(&okTop);

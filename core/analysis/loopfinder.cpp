@@ -23,13 +23,17 @@ struct PairTerms {
     double dot = 0, cross = 0, vertical = 0;
 };
 
-/** The clip's median frame-to-frame pose distance (clouds indices [from, to]). */
-double medianStep(const PoseClouds &clouds, int from, int to)
+/**
+ * The clip's median frame-to-frame distance (clouds indices [from, to]) by the metric of
+ * PoseClouds::distance() with these window arguments (halfWindow 0: the single-frame pose
+ * distance the seam jump uses; the search's window: the unit of its seam metric).
+ * steps is the caller's buffer, reused.
+ */
+double medianStep(const PoseClouds &clouds, int from, int to, int halfWindow, int step, std::vector<double> &steps)
 {
-    std::vector<double> steps;
-    steps.reserve(static_cast<size_t>(std::max(0, to - from)));
+    steps.clear();
     for (int f = from; f < to; ++f)
-        steps.push_back(clouds.distance(f, f + 1));
+        steps.push_back(clouds.distance(f, f + 1, halfWindow, step));
     if (steps.empty())
         return 0.0;
     const auto mid = steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2);
@@ -193,7 +197,10 @@ LoopProposal findLoop(const Take &take, const FeatureSignal &features, int first
     clouds.build(take.skeleton, motion, take.upAxis, cloudFirst, std::min(n - 1, last + 1 + reach));
     const int sLo = clouds.indexOf(lo);
     const int sHi = clouds.indexOf(last);
-    out.medianStep = medianStep(clouds, sLo, sHi);
+    std::vector<double> steps;
+    steps.reserve(static_cast<size_t>(std::max(0, sHi - sLo)));
+    out.medianStep = medianStep(clouds, sLo, sHi, 0, 1, steps);
+    out.medianMetricStep = medianStep(clouds, sLo, sHi, half, step, steps);
     out.naiveSeamJump = clouds.distance(sHi, sLo);
 
     // Candidate periods: the cycle finder on the bone angles (rotation-invariant, what the
@@ -214,9 +221,13 @@ LoopProposal findLoop(const Take &take, const FeatureSignal &features, int first
     }
     SeamSearch search(clouds, sLo, sHi, step, half);
     const int clipFrames = sHi - sLo + 1;
-    for (const CyclePeriod &period : periods) {
+    for (size_t p = 0; p < periods.size(); ++p) {
+        const CyclePeriod &period = periods[p];
         out.periodicity = std::max(out.periodicity, period.strength);
         if (!period.isCyclic(options.minPeriodicity, options.minPeriodContrast))
+            continue;
+        // Both finders often agree: the same period would give the same candidates twice.
+        if (p > 0 && periods[0].period == period.period && periods[0].isCyclic(options.minPeriodicity, options.minPeriodContrast))
             continue;
         const double cycle = double(period.period) * step;
         const int kLast = options.cycles > 0 ? options.cycles
@@ -228,7 +239,12 @@ LoopProposal findLoop(const Take &take, const FeatureSignal &features, int first
             c.first += cloudFirst;
             c.last += cloudFirst;
             c.periodFrames = cycle;
-            out.candidates.push_back(c);
+            // Two near-equal periods can lead to the same loop: list it once.
+            const bool known = std::any_of(out.candidates.begin(), out.candidates.end(), [&](const LoopCandidate &o) {
+                return o.first == c.first && o.last == c.last;
+            });
+            if (!known)
+                out.candidates.push_back(c);
         }
     }
     if (out.candidates.empty()) {
@@ -242,13 +258,15 @@ LoopProposal findLoop(const Take &take, const FeatureSignal &features, int first
         return a.frameCount() != b.frameCount() ? a.frameCount() < b.frameCount() : a.seamMetric < b.seamMetric;
     });
 
-    // The longest loop whose seam is nearly as smooth as the smoothest one.
+    // The longest loop whose seam is at most preferLongerWithinSteps frame steps rougher than
+    // the smoothest one (candidates are sorted by length: the last one that qualifies).
     double smoothest = std::numeric_limits<double>::infinity();
     for (const LoopCandidate &c : out.candidates)
         smoothest = std::min(smoothest, c.seamMetric);
+    const double margin = options.cycles > 0 ? 0.0 : options.preferLongerWithinSteps * out.medianMetricStep;
     const LoopCandidate *chosen = nullptr;
     for (const LoopCandidate &c : out.candidates)
-        if (c.seamMetric <= options.preferLongerWithin * smoothest + 1e-12)
+        if (c.seamMetric <= smoothest + margin + 1e-12)
             chosen = &c;
     out.found = true;
     out.first = chosen->first;

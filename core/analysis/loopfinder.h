@@ -18,10 +18,14 @@ struct LoopOptions {
     float minPeriodicity = 0.5f;     ///< autocorrelation peak that makes a clip cyclic (CyclePeriod::isCyclic)
     float minPeriodContrast = 0.3f;  ///< ... and how far it must rise above the dip before it
     /**
-     * With cycles == 0: the longest loop whose seam metric is within this factor of the
-     * smoothest one is proposed (more cycles keep more of the performance's variety).
+     * With cycles == 0: the longest loop whose seam metric exceeds the smoothest
+     * loop's by at most this many of the clip's median frame-to-frame steps (the same windowed
+     * metric between consecutive frames) is proposed. An additive margin in the motion's own
+     * unit, not a factor of the smallest cost: a seam that is worse by less than one frame's
+     * change cannot be told apart, whether the smoothest seam is very good or poor, and more
+     * cycles keep more of the performance's variety.
      */
-    double preferLongerWithin = 1.25;
+    double preferLongerWithinSteps = 1.0;
     int maxCycles = 32;              ///< with cycles == 0: most cycles tried (bounds the time on long clips)
 };
 
@@ -48,6 +52,7 @@ struct LoopProposal {
     double seamMetric = 0;       ///< transition metric of the seam, what the search minimises
     double seamJump = 0;         ///< pose distance last -> first (heading-aligned RMS joint distance)
     double medianStep = 0;       ///< the clip's median frame-to-frame pose distance, same measure
+    double medianMetricStep = 0; ///< the clip's median seam metric between consecutive frames (the unit of preferLongerWithinSteps)
     double naiveSeamJump = 0;    ///< pose distance of the clip's own last frame -> its first frame
     std::vector<LoopCandidate> candidates;  ///< the best loop per candidate period and cycle count, shortest first
 

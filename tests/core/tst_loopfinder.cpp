@@ -114,6 +114,44 @@ private slots:
         QVERIFY(tooMany.reason.contains(QStringLiteral("too short")));
     }
 
+    void automaticCycleCount_data()
+    {
+        QTest::addColumn<QString>("take");
+        QTest::addColumn<int>("first");
+        QTest::addColumn<int>("last");
+        QTest::addColumn<int>("cycles");
+        // 13_29's jumping jacks repeat so evenly that two cycles cost 0.7 frame steps more
+        // than the smoothest single one; its squats drift (two cycles: +14 steps).
+        QTest::newRow("13_29 JumpJack") << "13_29" << 1 << 468 << 2;
+        QTest::newRow("13_29 Squat") << "13_29" << 3805 << 4592 << 1;
+    }
+
+    void automaticCycleCount()
+    {
+        QFETCH(QString, take);
+        QFETCH(int, first);
+        QFETCH(int, last);
+        QFETCH(int, cycles);
+        const Loaded &l = cmu(qPrintable(take));
+        const LoopProposal loop = findLoop(l.take, l.features, first, last);
+        QVERIFY2(loop.found, qPrintable(loop.reason));
+        QCOMPARE(loop.cycles, cycles);
+        QVERIFY(loop.medianMetricStep > 0);
+        // The rule: the longest loop within one median step (of the seam metric) of the smoothest.
+        double smoothest = loop.seamMetric;
+        for (const LoopCandidate &c : loop.candidates)
+            smoothest = std::min(smoothest, c.seamMetric);
+        QVERIFY(loop.seamMetric <= smoothest + LoopOptions().preferLongerWithinSteps * loop.medianMetricStep + 1e-9);
+        for (const LoopCandidate &c : loop.candidates)
+            if (c.frameCount() > loop.frameCount())
+                QVERIFY2(c.seamMetric > smoothest + loop.medianMetricStep,
+                         qPrintable(QStringLiteral("%1 cycles, metric %2, smoothest %3, step %4")
+                                        .arg(c.cycles).arg(c.seamMetric).arg(smoothest).arg(loop.medianMetricStep)));
+        // Each candidate period is searched once: no two candidates are the same loop.
+        for (size_t i = 1; i < loop.candidates.size(); ++i)
+            QVERIFY(loop.candidates[i].first != loop.candidates[i - 1].first || loop.candidates[i].last != loop.candidates[i - 1].last);
+    }
+
     void refusesTwoActions()
     {
         // The second half of the one-hand toe touches and the first half of the knee raises.

@@ -70,7 +70,9 @@ private slots:
         dialog.findChild<QSpinBox *>(QStringLiteral("loopCycles"))->setValue(3);
         QCOMPARE(preview.count(), 2);
         QCOMPARE(dialog.proposal().cycles, 3);
-        QVERIFY(dialog.range().frameCount() > 2 * range.frameCount());
+        const double period = dialog.proposal().periodFrames;
+        QVERIFY(std::abs(dialog.range().frameCount() - 3 * period) <= period / 3.0 + 1);
+        QVERIFY(dialog.range().frameCount() > range.frameCount());
 
         MakeLoopDialog mixed(*doc, 2);
         QSignalSpy mixedPreview(&mixed, &MakeLoopDialog::previewChanged);

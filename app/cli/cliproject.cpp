@@ -1,0 +1,51 @@
+#include "cliproject.h"
+
+#include "clicommand.h"
+
+#include "document/project.h"
+#include "document/projectio.h"
+#include "io/projectformat.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
+namespace mocapcut::cli {
+
+bool isProjectFile(const QString &path)
+{
+    return path.endsWith(QLatin1Char('.') + ProjectFormat::suffix(), Qt::CaseInsensitive)
+        || path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive);
+}
+
+int loadProjectFile(const QString &path, Project &project)
+{
+    LoadedProject loaded;
+    LoadError error;
+    if (!loadProject(path, loaded, error)) {
+        writeErr(error.toString() + QLatin1Char('\n'));
+        return ExitBadInput;
+    }
+    for (const QString &w : std::as_const(loaded.warnings))
+        writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
+    applyLoadedProject(project, std::move(loaded));
+    return ExitOk;
+}
+
+bool takeMatches(const MotionDocument &take, int index, const QString &want)
+{
+    bool isIndex = false;
+    const int number = want.toInt(&isIndex);
+    const QString &path = take.source().absolutePath;
+    return (isIndex && number == index + 1) || take.name() == want || QFileInfo(path).fileName() == want
+        || (!path.isEmpty() && path == QFileInfo(want).absoluteFilePath());
+}
+
+int findTake(const Project &project, const QString &want)
+{
+    for (int i = 0; i < project.takeCount(); ++i)
+        if (takeMatches(*project.take(i), i, want))
+            return i;
+    return -1;
+}
+
+} // namespace mocapcut::cli

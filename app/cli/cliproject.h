@@ -1,0 +1,30 @@
+#pragma once
+
+#include <QString>
+
+namespace mocapcut {
+class MotionDocument;
+class Project;
+} // namespace mocapcut
+
+namespace mocapcut::cli {
+
+/** Whether a verb's input names a project (.mocapcut or .json) rather than a take file. */
+bool isProjectFile(const QString &path);
+
+/**
+ * Reads the project file into project (its takes with their cuts, labels and loops), printing
+ * its warnings on stderr. Returns ExitOk, or prints the file's problem and returns ExitBadInput.
+ */
+int loadProjectFile(const QString &path, Project &project);
+
+/**
+ * Whether take number index (0-based) of a project is the one --take names: its name, its
+ * file name or path, or its 1-based index. Every verb with --take matches the same way.
+ */
+bool takeMatches(const MotionDocument &take, int index, const QString &want);
+
+/** The index of the first take --take names, or -1. */
+int findTake(const Project &project, const QString &want);
+
+} // namespace mocapcut::cli
