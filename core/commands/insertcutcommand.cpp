@@ -25,14 +25,18 @@ InsertCutCommand *InsertCutCommand::split(MotionDocument *doc, int frame)
 
 void InsertCutCommand::redo()
 {
+    if (!mHaveSplit) {
+        mSplit = mDoc->cutList().clipAttributes(mDoc->clipAt(mCut.frame));
+        mHaveSplit = true;
+    }
     mDoc->doInsertCut(mCut);
 }
 
 void InsertCutCommand::undo()
 {
-    // The merge on remove may have changed the left clip's label only if the halves differ;
-    // after an insert both halves are copies, so removing gives back the original attributes.
-    mDoc->doRemoveCut(mDoc->indexOfCut(mCut.frame));
+    // Removing the cut merges by CutList::remove()'s rule, which cannot bring back a loop range
+    // the cut cleared: the clip gets its own attributes back.
+    mDoc->doRemoveCut(mDoc->indexOfCut(mCut.frame), &mSplit);
 }
 
 int InsertCutCommand::id() const

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/clip.h"
 #include "model/cut.h"
 
 #include <QUndoCommand>
@@ -9,7 +10,9 @@ namespace mocapcut {
 class MotionDocument;
 
 /**
- * Inserts one cut, splitting the clip it falls into (both halves keep the label).
+ * Inserts one cut, splitting the clip it falls into (both halves keep the label; a loop range
+ * stays with the half holding it, and is cleared when the cut falls inside it). Undo gives the
+ * clip back exactly as it was, loop range included.
  * "Split clip" is the same edit offered from the clip list: split() gives it that name.
  */
 class InsertCutCommand : public QUndoCommand {
@@ -25,6 +28,8 @@ public:
 private:
     MotionDocument *mDoc;
     Cut mCut;
+    ClipAttributes mSplit;  ///< the attributes of the clip the cut splits, before it
+    bool mHaveSplit = false;
 };
 
 } // namespace mocapcut

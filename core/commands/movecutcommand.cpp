@@ -25,6 +25,8 @@ void MoveCutCommand::redo()
     const int index = mDoc->indexOfCut(mFrom);
     if (!mHaveOldState) {
         mOldState = mDoc->cut(index).state;
+        mOldLoops[0] = mDoc->cutList().clipAttributes(index).loop;
+        mOldLoops[1] = mDoc->cutList().clipAttributes(index + 1).loop;
         mHaveOldState = true;
     }
     mDoc->doMoveCut(index, mTo);
@@ -41,10 +43,23 @@ void MoveCutCommand::undo()
     mRejected = false;
     const int index = mDoc->indexOfCut(mTo);
     mDoc->doMoveCut(index, mFrom);
+    restoreFittingLoops(index);  // every loop fits where the cut was
     if (mOldState != CutState::Confirmed)
         mDoc->doSetCutState(index, mOldState);
     if (mCancelled)
         setObsolete(true);
+}
+
+void MoveCutCommand::restoreFittingLoops(int index)
+{
+    const CutList &cuts = mDoc->cutList();
+    for (int side = 0; side < 2; ++side) {
+        const int clip = index + side;
+        const LoopRange &old = mOldLoops[side];
+        const LoopRange want = old.fitsIn(cuts.clipFirst(clip), cuts.clipLast(clip)) ? old : LoopRange();
+        if (cuts.clipAttributes(clip).loop != want)
+            mDoc->doSetClipLoop(clip, want);
+    }
 }
 
 int MoveCutCommand::id() const
@@ -62,6 +77,9 @@ void MoveCutCommand::continueWith(const GestureCommand &other)
     // The other command has already been applied by push(); it moved the cut on from mTo.
     mTo = static_cast<const MoveCutCommand &>(other).mTo;
     updateText();
+    // The other step cleared the loops that did not fit where it moved the cut from; judge
+    // this entry's loops by where the cut is now.
+    restoreFittingLoops(mDoc->indexOfCut(mTo));
     if (mTo == mFrom) {
         // Back where it began: the stack deletes this entry without undo(), so put the
         // state back now or a candidate would stay confirmed with nothing to undo.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gesturecommand.h"
+#include "model/clip.h"
 #include "model/cut.h"
 
 namespace mocapcut {
@@ -14,6 +15,11 @@ class MotionDocument;
  * QUndoStack drops it. cancel() + QUndoStack::undo() restores the start and
  * drops the entry too (Escape during a drag). Dragging a proposed cut away rejects
  * the frame it was proposed at, so a re-detection does not propose it again.
+ *
+ * A loop range of the clips beside the cut that no longer lies inside its clip is cleared
+ * (CutList::move()) in this entry. While a drag merges, the entry keeps the two clips' loop
+ * ranges from its start and puts back each one that fits again, so the outcome depends only
+ * on where the cut ends; undo restores them.
  */
 class MoveCutCommand : public GestureCommand {
 public:
@@ -36,6 +42,8 @@ protected:
 
 private:
     void updateText();
+    /** Clips index and index + 1 get the loops they had at the start that fit their frames now. */
+    void restoreFittingLoops(int index);
 
     MotionDocument *mDoc;
     int mFrom;
@@ -43,6 +51,7 @@ private:
     CutState mOldState = CutState::Confirmed;
     bool mCancelled = false;
     bool mHaveOldState = false;
+    LoopRange mOldLoops[2];  ///< the loop ranges of the clips left and right of the cut before the move
     bool mRejected = false; ///< redo() added mFrom to the rejected frames
 };
 

@@ -25,14 +25,19 @@ RestoreCandidateCommand::RestoreCandidateCommand(MotionDocument *doc, int frame,
 void RestoreCandidateCommand::redo()
 {
     mDoc->doSetRejected(mCut.frame, false);
-    if (mInsert)
+    if (mInsert) {
+        if (!mHaveSplit) {
+            mSplit = mDoc->cutList().clipAttributes(mDoc->clipAt(mCut.frame));
+            mHaveSplit = true;
+        }
         mDoc->doInsertCut(mCut);
+    }
 }
 
 void RestoreCandidateCommand::undo()
 {
     if (mInsert)
-        mDoc->doRemoveCut(mDoc->indexOfCut(mCut.frame));
+        mDoc->doRemoveCut(mDoc->indexOfCut(mCut.frame), &mSplit);
     mDoc->doSetRejected(mCut.frame, true);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/clip.h"
 #include "model/cut.h"
 
 #include <QUndoCommand>
@@ -25,6 +26,8 @@ private:
     MotionDocument *mDoc;
     Cut mCut;
     bool mInsert = false; ///< no cut on the frame: a candidate is inserted
+    ClipAttributes mSplit;  ///< the attributes of the clip the candidate splits (undo restores them)
+    bool mHaveSplit = false;
 };
 
 } // namespace mocapcut

@@ -17,6 +17,7 @@
 #include "commands/setcliplabelcommand.h"
 #include "commands/setdetectionparamscommand.h"
 #include "document/curatedlibrary.h"
+#include "document/loopnotice.h"
 #include "document/projectio.h"
 
 #include <QFileInfo>
@@ -101,24 +102,32 @@ EditResult MotionDocument::insertCut(int frame)
     Cut cut;
     cut.frame = frame;
     cut.state = CutState::Confirmed;
+    const int clip = clipAt(frame);
+    const LoopNotice before = LoopNotice::of(mData.cuts, clip, clip);
     mUndoStack.push(new InsertCutCommand(this, cut));
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts, clip, clip + 1)));
 }
 
 EditResult MotionDocument::removeCut(int frame)
 {
     if (QString why = mData.cuts.canRemove(frame); !why.isEmpty())
         return EditResult::refused(why);
+    const int index = mData.cuts.indexOf(frame);
+    const LoopNotice before = LoopNotice::of(mData.cuts, index, index + 1);
     mUndoStack.push(new RemoveCutCommand(this, frame));
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts, index, index)));
 }
 
 EditResult MotionDocument::moveCut(int fromFrame, int toFrame, int dragId)
 {
     if (QString why = mData.cuts.canMove(fromFrame, toFrame); !why.isEmpty())
         return EditResult::refused(why);
+    // The clips beside the cut: the only ones whose loop range a move can clear (or, in a
+    // drag, keep again).
+    const int index = mData.cuts.indexOf(fromFrame);
+    const LoopNotice before = LoopNotice::of(mData.cuts, index, index + 1);
     mUndoStack.push(new MoveCutCommand(this, fromFrame, toFrame, dragId));
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts, index, index + 1)));
 }
 
 namespace {
@@ -215,16 +224,20 @@ EditResult MotionDocument::splitClip(int frame)
 {
     if (QString why = mData.cuts.canInsert(frame); !why.isEmpty())
         return EditResult::refused(why);
+    const int clip = clipAt(frame);
+    const LoopNotice before = LoopNotice::of(mData.cuts, clip, clip);
     mUndoStack.push(InsertCutCommand::split(this, frame));
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts, clip, clip + 1)));
 }
 
 EditResult MotionDocument::restoreCandidate(int rejectedFrame)
 {
     if (!std::binary_search(rejectedFrames().begin(), rejectedFrames().end(), rejectedFrame))
         return EditResult::refused(tr("Frame %1 holds no rejected candidate.").arg(rejectedFrame));
+    const int clip = clipAt(rejectedFrame);
+    const LoopNotice before = LoopNotice::of(mData.cuts, clip, clip);
     mUndoStack.push(new RestoreCandidateCommand(this, rejectedFrame));
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts, clip, clip + 1)));
 }
 
 EditResult MotionDocument::markCutWhileWatching(int playheadFrame, double reactionSeconds, bool snap, int *placedAt)
@@ -273,8 +286,9 @@ EditResult MotionDocument::removeCutsInRange(int first, int last)
         delete cmd;
         return EditResult::refused(tr("There are no cuts between frames %1 and %2.").arg(first).arg(last));
     }
+    const LoopNotice before = LoopNotice::of(mData.cuts);
     mUndoStack.push(cmd);
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts)));
 }
 
 std::shared_ptr<const DetectionOutput> MotionDocument::runDetection(const DetectionParams &params, QString *error) const
@@ -356,8 +370,9 @@ EditResult MotionDocument::applyProposal(std::shared_ptr<const DetectionOutput> 
         if (g.first <= g.last && !g.label.trimmed().isEmpty())
             clean.push_back(std::move(g));
     }
+    const LoopNotice before = LoopNotice::of(mData.cuts);
     mUndoStack.push(new ApplyProposalCommand(this, std::move(output), std::move(clean), params));
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts)));
 }
 
 EditResult MotionDocument::applyDetection()
@@ -375,8 +390,9 @@ EditResult MotionDocument::applyDetection(std::shared_ptr<const DetectionOutput>
         return EditResult::refused(tr("There is no detection result to apply."));
     if (mData.cuts.frameCount() < 2)
         return EditResult::refused(mData.cuts.canInsert(1));
+    const LoopNotice before = LoopNotice::of(mData.cuts);
     mUndoStack.push(new ApplyDetectionCommand(this, std::move(output)));
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts)));
 }
 
 EditResult MotionDocument::setDetectionParams(const DetectionParams &params, bool redetect, int mergeId)
@@ -396,8 +412,9 @@ EditResult MotionDocument::setDetectionParams(const DetectionParams &params, boo
     } else if (params == mData.params) {
         return EditResult::refused(tr("The detection parameters are unchanged."));
     }
+    const LoopNotice before = LoopNotice::of(mData.cuts);
     mUndoStack.push(new SetDetectionParamsCommand(this, params, std::move(output), mergeId));
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts)));
 }
 
 EditResult MotionDocument::setBoneMap(const std::optional<BoneMapNames> &names)
@@ -418,8 +435,9 @@ EditResult MotionDocument::setBoneMap(const std::optional<BoneMapNames> &names)
         after.detection = libraryOutputOf(*after.features, mData.params.cutoffHz, mData.cuts);
     after.cuts = after.detection ? mData.cuts.withCandidates(after.detection->candidates) : mData.cuts;
     BoneMapState before{mData.boneMapOverride, mData.features, mData.featureMessage, mData.detection, mData.cuts};
+    const LoopNotice loopsBefore = LoopNotice::of(mData.cuts);
     mUndoStack.push(new SetBoneMapCommand(this, std::move(before), std::move(after)));
-    return EditResult::success();
+    return EditResult::success(LoopNotice::notice(loopsBefore, LoopNotice::of(mData.cuts)));
 }
 
 void MotionDocument::finishParamsChange(int mergeId)
@@ -528,22 +546,27 @@ void MotionDocument::setFeatures(std::shared_ptr<const FeatureSignal> features, 
 int MotionDocument::doInsertCut(const Cut &cut)
 {
     const int index = mData.cuts.lowerBound(cut.frame);
+    const LoopRange loopBefore = mData.cuts.clipAttributes(index).loop;
     emit cutAboutToBeInserted(index);
     emit clipAboutToBeInserted(index + 1);
     mData.cuts.insert(cut);
     emit cutInserted(index);
     emit clipInserted(index + 1);
     emit clipRangeChanged(index);
+    if (mData.cuts.clipAttributes(index).loop != loopBefore)
+        emit clipLoopChanged(index);
     emit cutsChanged();
     return index;
 }
 
-CutList::Removed MotionDocument::doRemoveCut(int index)
+CutList::Removed MotionDocument::doRemoveCut(int index, const ClipAttributes *merged)
 {
     emit cutAboutToBeRemoved(index);
     emit clipAboutToBeRemoved(index + 1);
     const ClipAttributes before = mData.cuts.clipAttributes(index);
     CutList::Removed removed = mData.cuts.remove(index);
+    if (merged)
+        mData.cuts.setClipAttributes(index, *merged);
     const ClipAttributes &after = mData.cuts.clipAttributes(index);
     emit cutRemoved(index);
     emit clipRemoved(index + 1);
@@ -581,10 +604,15 @@ int MotionDocument::doRestoreCut(const CutList::Removed &removed)
 void MotionDocument::doMoveCut(int index, int toFrame)
 {
     const int from = mData.cuts.cut(index).frame;
+    const LoopRange left = mData.cuts.clipAttributes(index).loop, right = mData.cuts.clipAttributes(index + 1).loop;
     mData.cuts.move(index, toFrame);
     emit cutMoved(index, from, toFrame);
     emit clipRangeChanged(index);
     emit clipRangeChanged(index + 1);
+    if (mData.cuts.clipAttributes(index).loop != left)
+        emit clipLoopChanged(index);
+    if (mData.cuts.clipAttributes(index + 1).loop != right)
+        emit clipLoopChanged(index + 1);
     emit cutsChanged();
 }
 

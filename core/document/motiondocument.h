@@ -36,11 +36,13 @@ struct BoneMapState;
  * QAbstractItemModel calls of a cut model and a clip model:
  *
  *  - insert cut i:  cutAboutToBeInserted(i), clipAboutToBeInserted(i+1), [change],
- *                   cutInserted(i), clipInserted(i+1), clipRangeChanged(i)
- *                   (clip i is split into i and i+1; both keep its label)
+ *                   cutInserted(i), clipInserted(i+1), clipRangeChanged(i), [clipLoopChanged(i)]
+ *                   (clip i is split into i and i+1; both keep its label, the loop range
+ *                   stays with the half holding it)
  *  - remove cut i:  cutAboutToBeRemoved(i), clipAboutToBeRemoved(i+1), [change],
  *                   cutRemoved(i), clipRemoved(i+1), clipRangeChanged(i), clipLabelChanged(i), clipExcludedChanged(i), clipLoopChanged(i)
- *  - move cut i:    [change], cutMoved(i, from, to), clipRangeChanged(i), clipRangeChanged(i+1)
+ *  - move cut i:    [change], cutMoved(i, from, to), clipRangeChanged(i), clipRangeChanged(i+1),
+ *                   [clipLoopChanged(i)], [clipLoopChanged(i+1)]
  *                   (a cut never passes its neighbours, so indices do not change)
  *  - wholesale replacement (detection, parameter change with redetect):
  *                   cutsAboutToBeReplaced(), [change], cutsReplaced(), candidatesReplaced()
@@ -48,6 +50,11 @@ struct BoneMapState;
  *
  * After any change of cuts or clips cutsChanged() is emitted last (coarse, for
  * repainting a chart). Selection and playhead are not part of the document.
+ *
+ * Loop ranges follow the cut edits (see CutList): a cut edit that leaves a clip's loop range
+ * outside the clip clears it in the same undo entry, and the request's EditResult::notice
+ * names the clip (undo restores both exactly). During a drag the entry keeps the loops the
+ * clips had when it began, so one that fits again when the cut moves back is kept.
  *
  * Rejected candidates: removing a proposed cut, or dragging it away from the frame a
  * detector proposed, remembers that frame (undoable, saved in the project);
@@ -276,7 +283,8 @@ private:
     // Mutators: called by commands only; they emit the signals.
     void doSetBoneMap(const BoneMapState &state);
     int doInsertCut(const Cut &cut);
-    CutList::Removed doRemoveCut(int index);
+    /** merged: the attributes the merged clip gets instead of CutList::remove()'s rule (undo of an insert). */
+    CutList::Removed doRemoveCut(int index, const ClipAttributes *merged = nullptr);
     int doRestoreCut(const CutList::Removed &removed);
     void doMoveCut(int index, int toFrame);
     void doSetCutState(int index, CutState state);

@@ -334,7 +334,7 @@ public:
         return true;
     }
 
-    /** A clip's "loop": null, or {"first", "last"} frames inside the take with first < last. */
+    /** A clip's "loop": null, or {"first", "last"} frames inside the take with first < last, and optionally "cycles". */
     bool parseLoop(const QJsonObject &clip, const QString &where, int frames, LoopRange &loop)
     {
         const QJsonValue v = clip.value(QStringLiteral("loop"));
@@ -346,6 +346,13 @@ public:
         const QString lw = where + QStringLiteral(".loop");
         if (!getInt(o, "first", lw, loop.first) || !getInt(o, "last", lw, loop.last))
             return false;
+        // "cycles" is optional (files that predate it, or a range set by hand): 0 = not known.
+        if (o.contains(QStringLiteral("cycles"))) {
+            if (!getInt(o, "cycles", lw, loop.cycles))
+                return false;
+            if (loop.cycles < 0)
+                return fail(lw + QStringLiteral(".cycles"), QCoreApplication::translate("ProjectReader", "%1 is not a number of cycles").arg(loop.cycles));
+        }
         if (loop.first < 0 || loop.last <= loop.first || loop.last > frames - 1)
             return fail(lw, QCoreApplication::translate("ProjectReader", "frames %1-%2 are not a loop inside the take (frames 0-%3)")
                                 .arg(loop.first).arg(loop.last).arg(frames - 1));

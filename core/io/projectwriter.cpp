@@ -83,9 +83,14 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
         QJsonObject clip;
         clip.insert(QStringLiteral("label"), a.label);
         clip.insert(QStringLiteral("excluded"), a.excluded);
-        clip.insert(QStringLiteral("loop"), a.loop.isSet() ? QJsonValue(QJsonObject{{QStringLiteral("first"), a.loop.first},
-                                                                                   {QStringLiteral("last"), a.loop.last}})
-                                                           : QJsonValue(QJsonValue::Null));
+        QJsonValue loop(QJsonValue::Null);
+        if (a.loop.isSet()) {
+            QJsonObject o{{QStringLiteral("first"), a.loop.first}, {QStringLiteral("last"), a.loop.last}};
+            if (a.loop.cycles > 0)
+                o.insert(QStringLiteral("cycles"), a.loop.cycles);
+            loop = o;
+        }
+        clip.insert(QStringLiteral("loop"), loop);
         clips.append(clip);
     }
     take.insert(QStringLiteral("clips"), clips);

@@ -7,16 +7,21 @@ namespace mocapcut {
 /**
  * The frames of a clip that play as a seamless loop (Make Loop): take frames [first, last],
  * whole cycles whose last frame flows into the first. Export writes these frames instead of
- * the clip's while they lie inside the clip; a cut moved into them makes export fall back to
- * the whole clip (the range is kept, so moving the cut back restores it).
+ * the clip's. A loop range always lies inside its clip: the cut edits keep it with the clip
+ * that holds its frames and clear it when a cut lands inside it (see CutList).
  */
 struct LoopRange {
     int first = -1;
     int last = -1;
+    int cycles = 0;  ///< whole cycles it spans, as Make Loop found them; 0 when not known
 
     bool isSet() const { return first >= 0 && last > first; }
     int frameCount() const { return isSet() ? last - first + 1 : 0; }
-    bool operator==(const LoopRange &o) const { return first == o.first && last == o.last; }
+    /** Set and inside frames [clipFirst, clipLast]. */
+    bool fitsIn(int clipFirst, int clipLast) const { return isSet() && first >= clipFirst && last <= clipLast; }
+    /** The same frames (the cycle count aside). */
+    bool sameFrames(const LoopRange &o) const { return first == o.first && last == o.last; }
+    bool operator==(const LoopRange &o) const { return first == o.first && last == o.last && cycles == o.cycles; }
     bool operator!=(const LoopRange &o) const { return !(*this == o); }
 };
 
@@ -44,7 +49,7 @@ struct Clip {
 
     int frameCount() const { return last - first + 1; }
     /** The loop range is set and lies inside the clip (what export honours). */
-    bool hasLoop() const { return loop.isSet() && loop.first >= first && loop.last <= last; }
+    bool hasLoop() const { return loop.fitsIn(first, last); }
     bool contains(int frame) const { return frame >= first && frame <= last; }
     bool operator==(const Clip &o) const
     {

@@ -26,6 +26,9 @@ int CutList::setFrameCount(int frameCount)
         ++dropped;
     }
     mFrameCount = frameCount;
+    // A loop running past the shorter take's end no longer fits its (last) clip.
+    if (!mClips.empty() && mClips.back().loop.isSet() && mClips.back().loop.last > frameCount - 1)
+        mClips.back().loop = LoopRange();
     mRejected.erase(std::remove_if(mRejected.begin(), mRejected.end(), [&](int f) { return f > frameCount - 1; }),
                     mRejected.end());
     if (mFrameCount == 0) {
@@ -158,9 +161,17 @@ int CutList::insert(const Cut &cut)
     const int index = lowerBound(cut.frame);
     assert(index >= cutCount() || mCuts[static_cast<size_t>(index)].frame != cut.frame);
     mCuts.insert(mCuts.begin() + index, cut);
-    // Clip `index` is split; the new right half (index + 1) copies its attributes.
+    // Clip `index` is split; the new right half (index + 1) copies its attributes, except the
+    // loop: it stays with the half that holds its frames, and neither keeps a loop the cut
+    // falls inside (its seam would be in the other clip).
     const ClipAttributes attrs = mClips[static_cast<size_t>(index)];
     mClips.insert(mClips.begin() + index + 1, attrs);
+    ClipAttributes &left = mClips[static_cast<size_t>(index)];
+    ClipAttributes &right = mClips[static_cast<size_t>(index) + 1];
+    if (!left.loop.fitsIn(clipFirst(index), clipLast(index)))
+        left.loop = LoopRange();
+    if (!right.loop.fitsIn(clipFirst(index + 1), clipLast(index + 1)))
+        right.loop = LoopRange();
     return index;
 }
 
@@ -174,6 +185,8 @@ CutList::Removed CutList::remove(int index)
     if (merged.label.isEmpty())
         merged.label = r.right.label;
     merged.excluded = r.left.excluded && r.right.excluded;
+    if (!merged.loop.isSet())
+        merged.loop = r.right.loop;  // it lies inside the merged clip too
     mCuts.erase(mCuts.begin() + index);
     mClips.erase(mClips.begin() + index + 1);
     mClips[static_cast<size_t>(index)] = merged;
@@ -191,6 +204,11 @@ int CutList::restore(const Removed &removed)
 void CutList::move(int index, int frame)
 {
     mCuts[static_cast<size_t>(index)].frame = frame;
+    for (int clip : {index, index + 1}) {
+        LoopRange &loop = mClips[static_cast<size_t>(clip)].loop;
+        if (loop.isSet() && !loop.fitsIn(clipFirst(clip), clipLast(clip)))
+            loop = LoopRange();
+    }
 }
 
 void CutList::setState(int index, CutState state)
@@ -268,8 +286,17 @@ CutList CutList::withCandidates(const CandidateList &candidates, const Candidate
         const int old = clipAt((out.clipFirst(i) + out.clipLast(i)) / 2);
         if (old >= 0 && old != lastUsed) {
             out.mClips[static_cast<size_t>(i)] = mClips[static_cast<size_t>(old)];
+            out.mClips[static_cast<size_t>(i)].loop = LoopRange();
             lastUsed = old;
         }
+    }
+    // A loop goes with its frames: to the new clip that holds it whole, if one does.
+    for (const ClipAttributes &a : mClips) {
+        if (!a.loop.isSet())
+            continue;
+        const int i = out.clipAt(a.loop.first);
+        if (i >= 0 && a.loop.last <= out.clipLast(i) && !out.mClips[static_cast<size_t>(i)].loop.isSet())
+            out.mClips[static_cast<size_t>(i)].loop = a.loop;
     }
     return out;
 }
@@ -322,6 +349,11 @@ CutList CutList::fromCuts(int frameCount, std::vector<Cut> cuts, std::vector<Cli
         out.mClips = std::move(clips);
     else
         out.mClips.assign(static_cast<size_t>(out.clipCount()), ClipAttributes());
+    for (int i = 0; i < out.clipCount(); ++i) {
+        LoopRange &loop = out.mClips[static_cast<size_t>(i)].loop;
+        if (loop.isSet() && !loop.fitsIn(out.clipFirst(i), out.clipLast(i)))
+            loop = LoopRange();
+    }
     return out;
 }
 
@@ -340,6 +372,12 @@ bool CutList::isValid(QString *why) const
             return fail(QStringLiteral("cut %1 at frame %2 out of range").arg(i).arg(f));
         if (i > 0 && mCuts[i - 1].frame >= f)
             return fail(QStringLiteral("cut %1 at frame %2 not after frame %3").arg(i).arg(f).arg(mCuts[i - 1].frame));
+    }
+    for (int i = 0; i < clipCount(); ++i) {
+        const LoopRange &loop = mClips[static_cast<size_t>(i)].loop;
+        if (loop.isSet() && !loop.fitsIn(clipFirst(i), clipLast(i)))
+            return fail(QStringLiteral("loop %1-%2 of clip %3 outside frames %4-%5")
+                            .arg(loop.first).arg(loop.last).arg(i).arg(clipFirst(i)).arg(clipLast(i)));
     }
     return true;
 }

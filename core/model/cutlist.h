@@ -21,7 +21,9 @@ struct CandidateFilter {
  *
  * Invariants (checked by isValid()): cuts are sorted, unique and in
  * 1 ... frameCount-1; there is exactly one ClipAttributes per clip, i.e.
- * cutCount()+1 of them (0 clips when frameCount is 0). Clip i is
+ * cutCount()+1 of them (0 clips when frameCount is 0); a clip's loop range, when
+ * set, lies inside the clip (every mutator that changes clip ranges keeps it so,
+ * except setClipLoop(), whose caller validates). Clip i is
  * [i == 0 ? 0 : cut(i-1).frame, i == cutCount() ? frameCount-1 : cut(i).frame - 1].
  *
  * Lookups are O(log n) binary searches. Inserting or removing one cut is a
@@ -72,12 +74,16 @@ public:
     int clampMoveTarget(int index, int frame) const;
 
     // --- mutators (no validation; commands validate first) -------------------
-    /** Inserts a cut and splits the clip it falls into; both halves keep its attributes. Returns the cut index. */
+    /**
+     * Inserts a cut and splits the clip it falls into; both halves keep its label and export
+     * flag, its loop range stays with the half that holds it (neither keeps it when the cut is
+     * inside it). Returns the cut index.
+     */
     int insert(const Cut &cut);
     /**
      * Removes cut index and merges the clips on either side into the left one.
      * The merged clip keeps the left clip's attributes, or the right clip's label
-     * when the left one had none; excluded only if both were. Returns what it
+     * and loop range when the left one had none; excluded only if both were. Returns what it
      * needs to undo: the removed cut and the attributes of both clips.
      */
     struct Removed {
@@ -88,7 +94,10 @@ public:
     Removed remove(int index);
     /** Undo of remove(): reinserts the cut and restores both clips' attributes. Returns the cut index. */
     int restore(const Removed &removed);
-    /** Moves cut index to frame (must stay between its neighbours). */
+    /**
+     * Moves cut index to frame (must stay between its neighbours). A loop range of the two
+     * clips beside it that no longer lies inside its clip is cleared.
+     */
     void move(int index, int frame);
     void setState(int index, CutState state);
     void setEvidence(int index, const Candidate &evidence);
@@ -103,7 +112,8 @@ public:
      * cut and those within filter.rejectToleranceFrames of a rejected frame. Each new
      * clip takes the attributes of the old clip containing its middle frame, but each
      * old clip gives them to one new clip only, the first (the side holding the old
-     * clip's start); the other parts start unlabelled. Rejected frames are kept.
+     * clip's start); the other parts start unlabelled. A loop range goes to the new clip
+     * that holds all its frames (none when a cut falls inside it). Rejected frames are kept.
      */
     CutList withCandidates(const CandidateList &candidates, const CandidateFilter &filter = CandidateFilter()) const;
 
@@ -121,7 +131,8 @@ public:
 
     /**
      * Builds a list from saved data. cuts may be in any order; clip attributes are
-     * matched by position when their count is cutCount()+1, otherwise defaults.
+     * matched by position when their count is cutCount()+1, otherwise defaults. A loop
+     * range outside its clip is dropped.
      */
     static CutList fromCuts(int frameCount, std::vector<Cut> cuts, std::vector<ClipAttributes> clips = {});
 

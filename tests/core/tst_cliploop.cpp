@@ -1,5 +1,6 @@
 // A clip's loop range (Make Loop): the undoable edit (redo -> undo -> redo, refusals,
-// signals), what happens when cuts move, the project file (saved, read back, version 3
+// signals), what cut edits do to it (cleared in the same entry when it no longer fits, kept
+// with the clip holding it, undo exact, the notice naming the clip), the project file (saved, read back, version 3
 // files migrate without loops, a broken loop is refused with its position), and export
 // (BVH and glTF write the loop's frames, optionally seam-blended, and the manifest says so).
 #include "document/project.h"
@@ -66,22 +67,170 @@ private slots:
         QCOMPARE(doc.undoStack()->count(), 1);
     }
 
-    void cutsMovingIntoTheLoop()
+    void movingACutIntoTheLoopClearsItInTheSameEntry()
     {
         MotionDocument doc(syntheticTake(1000, {300, 700}));
-        QVERIFY(doc.setClipLoop(1, {350, 600}).ok());
-        // Dragging the clip's end into the loop: the range is kept, export ignores it.
-        QVERIFY(doc.moveCut(700, 500).ok());
-        QCOMPARE(doc.clip(1).loop, (LoopRange{350, 600}));
-        QVERIFY(!doc.clip(1).hasLoop());
-        doc.undoStack()->undo();
-        QVERIFY(doc.clip(1).hasLoop());
-        // Removing the cut before it merges the clip into the left one, which keeps its own (no) loop.
+        const LoopRange loop{350, 600, 2};
+        QVERIFY(doc.setClipLoop(1, loop).ok());
+        const CutList before = doc.cutList();
+        const int entries = doc.undoStack()->count();
         QSignalSpy loops(&doc, &MotionDocument::clipLoopChanged);
-        QVERIFY(doc.removeCut(300).ok());
-        QVERIFY(!doc.clip(0).loop.isSet());
+        // Dragging the clip's end into the loop: the loop goes, in the move's own entry.
+        const EditResult r = doc.moveCut(700, 500);
+        QVERIFY(r.ok());
+        QVERIFY2(r.notice.contains(QStringLiteral("The loop of clip 2 (frames 350\u2013600) no longer fits")), qPrintable(r.notice));
+        QCOMPARE(r.message(), r.notice);
+        QVERIFY(!doc.clip(1).loop.isSet());
+        QCOMPARE(doc.undoStack()->count(), entries + 1);
+        QCOMPARE(loops.count(), 1);
+        QCOMPARE(loops.at(0).at(0).toInt(), 1);
+        const CutList after = doc.cutList();
         doc.undoStack()->undo();
-        QCOMPARE(doc.clip(1).loop, (LoopRange{350, 600}));
+        QCOMPARE(doc.cutList(), before);  // the cut and the loop, cycles included
+        QCOMPARE(doc.clip(1).loop, loop);
+        doc.undoStack()->redo();
+        QCOMPARE(doc.cutList(), after);
+        doc.undoStack()->undo();
+        // A move that leaves the loop inside its clip keeps it and says nothing.
+        const EditResult keep = doc.moveCut(700, 650);
+        QVERIFY(keep.ok());
+        QVERIFY(keep.notice.isEmpty());
+        QCOMPARE(doc.clip(1).loop, loop);
+        // The start of the clip moved into the loop from the left.
+        QVERIFY(doc.moveCut(300, 400).ok());
+        QVERIFY(!doc.clip(1).loop.isSet());
+    }
+
+    void aDragJudgesTheLoopWhereItEnds()
+    {
+        MotionDocument doc(syntheticTake(1000, {300, 700}));
+        const LoopRange loop{350, 600, 1};
+        QVERIFY(doc.setClipLoop(1, loop).ok());
+        const CutList before = doc.cutList();
+        const int entries = doc.undoStack()->count();
+        const int drag = doc.newDragId();
+        EditResult r = doc.moveCut(700, 550, drag);
+        QVERIFY(r.notice.contains(QStringLiteral("was cleared")));
+        QVERIFY(!doc.clip(1).loop.isSet());
+        // Out of the loop again in the same drag: the loop is back.
+        r = doc.moveCut(550, 650, drag);
+        QVERIFY2(r.notice.contains(QStringLiteral("The loop of clip 2 (frames 350\u2013600) fits inside the clip again")), qPrintable(r.notice));
+        QCOMPARE(doc.clip(1).loop, loop);
+        r = doc.moveCut(650, 580, drag);
+        QVERIFY(!doc.clip(1).loop.isSet());
+        doc.finishDrag(drag);
+        QCOMPARE(doc.undoStack()->count(), entries + 1);  // one entry for the whole drag
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        // A drag into the loop and back to where it began leaves no entry and the loop as it was.
+        const int back = doc.newDragId();
+        QVERIFY(doc.moveCut(700, 500, back).ok());
+        QVERIFY(doc.moveCut(500, 700, back).ok());
+        doc.finishDrag(back);
+        QCOMPARE(doc.undoStack()->index(), entries);
+        QCOMPARE(doc.cutList(), before);
+        // Escape during a drag into the loop puts both back.
+        const int cancelled = doc.newDragId();
+        QVERIFY(doc.moveCut(700, 400, cancelled).ok());
+        doc.cancelDrag(cancelled);
+        QCOMPARE(doc.undoStack()->index(), entries);
+        QCOMPARE(doc.cutList(), before);
+    }
+
+    void aCutInsertedKeepsTheLoopWithItsHalf()
+    {
+        MotionDocument doc(syntheticTake(1000, {300, 700}));
+        const LoopRange loop{350, 600, 2};
+        QVERIFY(doc.setClipLoop(1, loop).ok());
+        const CutList before = doc.cutList();
+        // Before the loop: the right half holds it, the left half has none.
+        EditResult r = doc.insertCut(320);
+        QVERIFY(r.ok());
+        QVERIFY(r.notice.isEmpty());
+        QVERIFY(!doc.clip(1).loop.isSet());
+        QCOMPARE(doc.clip(2).loop, loop);
+        QVERIFY(doc.clip(2).hasLoop());
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        // After it: the left half keeps it.
+        QVERIFY(doc.splitClip(650).ok());
+        QCOMPARE(doc.clip(1).loop, loop);
+        QVERIFY(!doc.clip(2).loop.isSet());
+        doc.undoStack()->undo();
+        // Inside it: neither half keeps it, and undo gives the clip its loop back.
+        r = doc.insertCut(400);
+        QVERIFY2(r.notice.contains(QStringLiteral("clip 2 (frames 350\u2013600)")), qPrintable(r.notice));
+        QVERIFY(!doc.clip(1).loop.isSet());
+        QVERIFY(!doc.clip(2).loop.isSet());
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        doc.undoStack()->redo();
+        QVERIFY(!doc.clip(1).loop.isSet());
+    }
+
+    void removingACutMergesTheLoops()
+    {
+        MotionDocument doc(syntheticTake(1000, {300, 700}));
+        QVERIFY(doc.setClipLoop(1, {350, 600, 1}).ok());
+        const CutList before = doc.cutList();
+        // The merged clip holds the right clip's loop when the left one has none.
+        EditResult r = doc.removeCut(300);
+        QVERIFY(r.ok());
+        QVERIFY(r.notice.isEmpty());
+        QCOMPARE(doc.clip(0).loop, (LoopRange{350, 600, 1}));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), before);
+        // Two loops cannot both stay: the left clip's wins, the notice names the other.
+        QVERIFY(doc.setClipLoop(0, {50, 250, 3}).ok());
+        const CutList two = doc.cutList();
+        r = doc.removeCut(300);
+        QVERIFY2(r.notice.contains(QStringLiteral("clip 2 (frames 350\u2013600)")), qPrintable(r.notice));
+        QCOMPARE(doc.clip(0).loop, (LoopRange{50, 250, 3}));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), two);
+        // Removing every cut in a range: one entry, one notice for the loops it dropped.
+        QVERIFY(doc.setClipLoop(2, {750, 900, 1}).ok());
+        const CutList three = doc.cutList();
+        r = doc.removeCutsInRange(0, 999);
+        QVERIFY2(r.notice.startsWith(QStringLiteral("2 loop range")) && r.notice.contains(QStringLiteral("no longer fit")), qPrintable(r.notice));
+        QCOMPARE(doc.clip(0).loop, (LoopRange{50, 250, 3}));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cutList(), three);
+    }
+
+    void detectionKeepsLoopsWithTheirFrames()
+    {
+        // Re-detection replaces the candidates: a loop goes to the new clip that holds it.
+        CutList cuts = CutList::fromCuts(1000, {Cut{300, CutState::Candidate, {}}, Cut{700, CutState::Candidate, {}}});
+        cuts.setClipLoop(1, {350, 600, 2});
+        CandidateList moved;
+        for (int f : {320, 800}) {
+            Candidate c;
+            c.frame = f;
+            moved.push_back(c);
+        }
+        const CutList kept = cuts.withCandidates(moved);
+        QCOMPARE(kept.clipCount(), 3);
+        QCOMPARE(kept.clip(1).loop, (LoopRange{350, 600, 2}));
+        QVERIFY(kept.isValid());
+        CandidateList inside;
+        Candidate c;
+        c.frame = 500;
+        inside.push_back(c);
+        const CutList dropped = cuts.withCandidates(inside);
+        for (const Clip &clip : dropped.clips())
+            QVERIFY(!clip.loop.isSet());
+        // A loop outside its clip (a file edited by hand) is dropped when the list is built.
+        const CutList loaded = CutList::fromCuts(1000, {Cut{300, CutState::Confirmed, {}}},
+                                                 {ClipAttributes{QString(), false, {100, 400, 1}}, ClipAttributes{QString(), false, {400, 900, 1}}});
+        QVERIFY(!loaded.clip(0).loop.isSet());
+        QCOMPARE(loaded.clip(1).loop, (LoopRange{400, 900, 1}));
+        QVERIFY(loaded.isValid());
+        CutList broken = loaded;
+        broken.setClipLoop(0, {100, 400});
+        QString why;
+        QVERIFY(!broken.isValid(&why));
+        QVERIFY2(why.contains(QStringLiteral("loop 100-400 of clip 0")), qPrintable(why));
     }
 
     void savedAndReadBack()
@@ -90,7 +239,7 @@ private slots:
         const QString path = tmp.filePath(QStringLiteral("loops.mocapcut"));
         Project project;
         project.addTake(syntheticTake(1000, {300, 700}));
-        QVERIFY(project.take(0)->setClipLoop(1, {350, 600}).ok());
+        QVERIFY(project.take(0)->setClipLoop(1, {350, 600, 2}).ok());
         QString why;
         QVERIFY2(saveProject(project, path, &why), qPrintable(why));
         QFile f(path);
@@ -99,12 +248,12 @@ private slots:
         QCOMPARE(root.value(QStringLiteral("formatVersion")).toInt(), 5); // loops came with version 5
         const QJsonArray clips = root.value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("clips")).toArray();
         QCOMPARE(clips.at(1).toObject().value(QStringLiteral("loop")).toObject(),
-                 (QJsonObject{{QStringLiteral("first"), 350}, {QStringLiteral("last"), 600}}));
+                 (QJsonObject{{QStringLiteral("first"), 350}, {QStringLiteral("last"), 600}, {QStringLiteral("cycles"), 2}}));
         QVERIFY(clips.at(0).toObject().value(QStringLiteral("loop")).isNull());
         ProjectData data;
         LoadError error;
         QVERIFY2(ProjectReader::readFile(path, data, error), qPrintable(error.toString()));
-        QCOMPARE(data.takes.at(0).cuts.clip(1).loop, (LoopRange{350, 600}));
+        QCOMPARE(data.takes.at(0).cuts.clip(1).loop, (LoopRange{350, 600, 2}));
         QCOMPARE(data.takes.at(0).cuts, project.take(0)->cutList());
     }
 
@@ -169,7 +318,7 @@ private slots:
         cut.frame = 1213;
         cuts.insert(cut);
         cuts.setClipLoop(0, {272, 404});
-        cuts.setClipLoop(1, {100, 200});  // outside clip 2 (a cut moved): ignored
+        cuts.setClipLoop(1, {100, 200});  // outside clip 2 (set past the document's checks): ignored
         QTemporaryDir out;
         ExportOptions options;
         options.format = ExportFormat(format);
@@ -225,6 +374,10 @@ private slots:
         QTest::newRow("backwards") << QJsonValue(QJsonObject{{"first", 600}, {"last", 400}}) << "frames 600-400 are not a loop";
         QTest::newRow("no last") << QJsonValue(QJsonObject{{"first", 400}}) << "takes[0].clips[1].loop.last";
         QTest::newRow("not an object") << QJsonValue(12) << "takes[0].clips[1].loop";
+        QTest::newRow("negative cycles") << QJsonValue(QJsonObject{{"first", 400}, {"last", 600}, {"cycles", -2}})
+                                         << "takes[0].clips[1].loop.cycles: -2 is not a number of cycles";
+        QTest::newRow("cycles not a number") << QJsonValue(QJsonObject{{"first", 400}, {"last", 600}, {"cycles", "two"}})
+                                             << "takes[0].clips[1].loop.cycles";
     }
 
     void brokenLoopIsRefused()

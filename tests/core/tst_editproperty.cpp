@@ -1,7 +1,8 @@
 // Property test: thousands of random edits on a real take. After every
-// step the invariants hold and a mirror kept up to date only from the document's
-// fine-grained signals (as an item model would be) equals the document; undoing
-// everything restores every intermediate state exactly, redoing everything the end.
+// step the invariants hold (a loop range always inside its clip) and a mirror kept up to
+// date only from the document's fine-grained signals (as an item model would be: cuts,
+// clips and their loop ranges) equals the document; undoing everything restores every
+// intermediate state exactly, loop ranges included, redoing everything the end.
 
 #include "document/motiondocument.h"
 #include "document/projectio.h"
@@ -22,6 +23,7 @@ class Mirror : public QObject {
 public:
     std::vector<int> cuts;
     int clips = 0;
+    std::vector<LoopRange> loops;  ///< per clip, as clipInserted / clipRemoved / clipLoopChanged say
     QString error;
 
     explicit Mirror(MotionDocument *d)
@@ -47,11 +49,18 @@ public:
             if (i < 0 || i > clips)
                 return fail(QStringLiteral("clipInserted(%1) out of range").arg(i));
             ++clips;
+            loops.insert(loops.begin() + i, mDoc->clip(i).loop);
         });
         connect(d, &MotionDocument::clipRemoved, this, [this](int i) {
             if (i < 0 || i >= clips)
                 return fail(QStringLiteral("clipRemoved(%1) out of range").arg(i));
             --clips;
+            loops.erase(loops.begin() + i);
+        });
+        connect(d, &MotionDocument::clipLoopChanged, this, [this](int i) {
+            if (i < 0 || i >= static_cast<int>(loops.size()))
+                return fail(QStringLiteral("clipLoopChanged(%1) out of range").arg(i));
+            loops[static_cast<size_t>(i)] = mDoc->clip(i).loop;
         });
         connect(d, &MotionDocument::cutsReplaced, this, &Mirror::rebuild);
         connect(d, &MotionDocument::reset, this, &Mirror::rebuild);
@@ -60,6 +69,9 @@ public:
     {
         cuts = mDoc->cutList().cutFrames();
         clips = mDoc->clipCount();
+        loops.clear();
+        for (int i = 0; i < clips; ++i)
+            loops.push_back(mDoc->clip(i).loop);
     }
 
 private:
@@ -82,6 +94,11 @@ QString checkInvariants(const MotionDocument &doc, const Mirror &mirror)
         return QStringLiteral("signal mirror has %1 cuts, document %2").arg(mirror.cuts.size()).arg(doc.cutCount());
     if (mirror.clips != doc.clipCount())
         return QStringLiteral("signal mirror has %1 clips, document %2").arg(mirror.clips).arg(doc.clipCount());
+    for (int i = 0; i < doc.clipCount(); ++i)
+        if (mirror.loops[static_cast<size_t>(i)] != doc.clip(i).loop)
+            return QStringLiteral("signal mirror has loop %1-%2 for clip %3, document %4-%5")
+                .arg(mirror.loops[static_cast<size_t>(i)].first).arg(mirror.loops[static_cast<size_t>(i)].last).arg(i)
+                .arg(doc.clip(i).loop.first).arg(doc.clip(i).loop.last);
     // clips tile the take without gaps
     int next = 0;
     for (int i = 0; i < doc.clipCount(); ++i) {
@@ -120,6 +137,7 @@ private slots:
         const int frames = mTake.cuts.frameCount();
         int pushed = 0;
         int refused = 0;
+        int loopsCleared = 0;  // cut edits that cleared a loop range (their notice says so)
         QElapsedTimer timer;
         timer.start();
         for (int seq = 0; seq < 60; ++seq) {
@@ -134,7 +152,7 @@ private slots:
                 const int someCut = n > 0 ? doc.cut(static_cast<int>(rng.bounded(n))).frame : anyFrame;
                 const int someClip = static_cast<int>(rng.bounded(doc.clipCount() + 1)) - (rng.bounded(10) == 0 ? 1 : 0);
                 EditResult r;
-                switch (rng.bounded(11)) {
+                switch (rng.bounded(13)) {
                 case 0: case 1:
                     r = doc.insertCut(anyFrame);
                     break;
@@ -193,7 +211,24 @@ private slots:
                 case 10:
                     r = doc.applyDetection();
                     break;
+                case 11: case 12: {
+                    // Loop ranges, so that cut edits keep meeting them: mostly a range inside a
+                    // clip (some reaching its ends), sometimes a clear or an invalid one.
+                    const int clip = std::clamp(someClip, 0, doc.clipCount() - 1);
+                    const Clip c = doc.clip(clip);
+                    LoopRange loop;
+                    if (rng.bounded(6) != 0 && c.frameCount() >= 2) {
+                        loop.first = c.first + static_cast<int>(rng.bounded(c.frameCount() / 2 + 1));
+                        loop.last = rng.bounded(4) == 0 ? c.last : loop.first + 1 + static_cast<int>(rng.bounded(std::max(1, c.last - loop.first)));
+                        loop.last = std::min(loop.last, c.last + (rng.bounded(10) == 0 ? 5 : 0));
+                        loop.cycles = static_cast<int>(rng.bounded(4));
+                    }
+                    r = doc.setClipLoop(clip, loop);
+                    break;
                 }
+                }
+                if (r.ok() && r.notice.contains(QStringLiteral("cleared")))
+                    ++loopsCleared;
                 const QString bad = checkInvariants(doc, mirror);
                 QVERIFY2(bad.isEmpty(), qPrintable(QStringLiteral("sequence %1 step %2: %3").arg(seq).arg(step).arg(bad)));
                 if (!r.ok()) {
@@ -235,7 +270,8 @@ private slots:
             QCOMPARE(doc.cutList(), end);
             QCOMPARE(doc.detectionParams(), endParams);
         }
-        qInfo("%d edits applied, %d refused, %lld ms", pushed, refused, timer.elapsed());
+        qInfo("%d edits applied, %d refused, %d cleared a loop range, %lld ms", pushed, refused, loopsCleared, timer.elapsed());
+        QVERIFY(loopsCleared > 50);
         QVERIFY(pushed > 4000);
         QVERIFY(refused > 200);
     }

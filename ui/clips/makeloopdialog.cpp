@@ -52,7 +52,7 @@ MakeLoopDialog::MakeLoopDialog(const MotionDocument &document, int clipIndex, QW
 
 LoopRange MakeLoopDialog::range() const
 {
-    return mProposal.found ? LoopRange{mProposal.first, mProposal.last} : LoopRange{};
+    return mProposal.found ? LoopRange{mProposal.first, mProposal.last, mProposal.cycles} : LoopRange{};
 }
 
 void MakeLoopDialog::showEvent(QShowEvent *event)
