@@ -6,6 +6,7 @@
 
 #include <QAbstractItemModelTester>
 #include <QCompleter>
+#include <QIcon>
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QTest>
@@ -35,6 +36,48 @@ private slots:
     {
         mView.reset();
         mDoc.reset();
+    }
+
+    /** The loop column shows a clip's loop range, follows the document's loop signals and explains itself. */
+    void loopColumnShowsTheLoopRange()
+    {
+        ClipTableModel *m = mView->clipModel();
+        int row = 0;
+        while (row + 1 < mDoc->clipCount() && (row == 0 || mDoc->clip(row).frameCount() < 100))
+            ++row;  // a clip with room for a loop, not the first (its neighbour shows none)
+        const Clip c = mDoc->clip(row);
+        QVERIFY(c.frameCount() >= 100);
+        const LoopRange loop{c.first + 10, c.first + 60, 2};
+        const QModelIndex cell = m->index(row, ClipTableModel::LoopColumn);
+        QVERIFY(m->data(cell).toString().isEmpty());
+        QVERIFY(!m->data(cell, ClipTableModel::LoopRangeRole).isValid());
+        QVERIFY(m->data(cell, Qt::ToolTipRole).toString().contains(QStringLiteral("No loop range")));
+        QSignalSpy changed(m, &QAbstractItemModel::dataChanged);
+        QVERIFY(mDoc->setClipLoop(row, loop).ok());
+        bool loopCellChanged = false;
+        for (const QList<QVariant> &args : std::as_const(changed)) {
+            const QModelIndex a = args.at(0).toModelIndex(), b = args.at(1).toModelIndex();
+            loopCellChanged = loopCellChanged || (a.row() <= row && b.row() >= row && a.column() <= ClipTableModel::LoopColumn
+                                                  && b.column() >= ClipTableModel::LoopColumn);
+        }
+        QVERIFY(loopCellChanged);
+        const QString text = m->data(cell).toString();
+        QVERIFY2(text.startsWith(QStringLiteral("%1\u2013%2 (2 cycle").arg(loop.first).arg(loop.last)), qPrintable(text));
+        QCOMPARE(m->data(cell, ClipTableModel::LoopRangeRole).toPoint(), QPoint(loop.first, loop.last));
+        QVERIFY(!m->data(cell, Qt::DecorationRole).value<QIcon>().isNull());
+        const QString tip = m->data(cell, Qt::ToolTipRole).toString();
+        QVERIFY2(tip.contains(QStringLiteral("Loop range of clip %1: frames %2\u2013%3").arg(row + 1).arg(loop.first).arg(loop.last)), qPrintable(tip));
+        QVERIFY(tip.contains(QStringLiteral("Export writes these frames")));
+        QVERIFY(m->data(m->index(row - 1, ClipTableModel::LoopColumn)).toString().isEmpty());
+        QCOMPARE(m->headerData(ClipTableModel::LoopColumn, Qt::Horizontal).toString(), QStringLiteral("Loop"));
+        // A cut moved into the loop clears it, and the row says so at once.
+        QVERIFY(mDoc->moveCut(c.last + 1, loop.first + 20).ok());
+        QVERIFY(m->data(cell).toString().isEmpty());
+        mDoc->undoStack()->undo();
+        QVERIFY(m->data(cell).toString().startsWith(QString::number(loop.first)));
+        // A loop without a known cycle count shows its frames alone.
+        QVERIFY(mDoc->setClipLoop(row, {loop.first, loop.last, 0}).ok());
+        QCOMPARE(m->data(cell).toString(), QStringLiteral("%1\u2013%2").arg(loop.first).arg(loop.last));
     }
 
     void rowsFollowTheDocument()

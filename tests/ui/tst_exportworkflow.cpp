@@ -1,18 +1,24 @@
-// Exporting from the editor: all takes of a project, asking before replacing files, a new folder typed by name.
+// Exporting from the editor: all takes of a project, asking before replacing files, a new folder typed by name,
+// the export dialog's seam blend of loops.
 #include "document/project.h"
 #include "io/clipexporter.h"
 #include "uitestutil.h"
 #include "window/documentcontroller.h"
 #include "window/exportfolderdialog.h"
+#include "window/exportformatdialog.h"
+#include "window/preferences.h"
+#include "io/takereader.h"
 #include "window/mainwindow.h"
 #include "window/mainwindowactions.h"
 
+#include <QCheckBox>
 #include <QDir>
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -100,6 +106,86 @@ private slots:
         QFile::resize(first, 3);
         QVERIFY(!w.documents()->exportClips(out));
         QCOMPARE(QFileInfo(first).size(), 3);
+    }
+
+    /**
+     * The export dialog's seam blend: off by default (12 frames when turned on), remembered, and
+     * given to the same export as `export --seam-blend N`: the loop's last frames differ from a
+     * raw export, the rest does not, and the manifest names the blend.
+     */
+    void seamBlendOptionReachesTheFiles()
+    {
+        {
+            ExportFormatDialog dialog(true);
+            auto *blend = dialog.findChild<QCheckBox *>(QStringLiteral("exportSeamBlend"));
+            auto *frames = dialog.findChild<QSpinBox *>(QStringLiteral("exportSeamBlendFrames"));
+            QVERIFY(blend && frames);
+            QVERIFY(!blend->isChecked());
+            QCOMPARE(frames->value(), 12);
+            QVERIFY(!frames->isEnabled());
+            QVERIFY(frames->suffix().contains(QStringLiteral("frame")));
+            dialog.accept();
+        }
+        QCOMPARE(Preferences::instance().exportOptions().seamBlendFrames, 0);
+
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc);
+        doc->removeCutsInRange(1, doc->frameCount() - 1);
+        QVERIFY(doc->insertCut(469).ok());
+        QVERIFY(doc->setClipLoop(0, {272, 404, 1}).ok());  // the jumping jacks' loop
+        QTemporaryDir dir;
+        const QString raw = dir.filePath(QStringLiteral("raw")), blended = dir.filePath(QStringLiteral("blended"));
+        QVERIFY(w.documents()->exportClips(raw));
+
+        {
+            ExportFormatDialog dialog(true);
+            auto *blend = dialog.findChild<QCheckBox *>(QStringLiteral("exportSeamBlend"));
+            auto *frames = dialog.findChild<QSpinBox *>(QStringLiteral("exportSeamBlendFrames"));
+            blend->setChecked(true);
+            QVERIFY(frames->isEnabled());
+            dialog.accept();
+        }
+        QCOMPARE(Preferences::instance().exportOptions().seamBlendFrames, 12);
+        {
+            ExportFormatDialog again(true);  // remembered
+            QVERIFY(again.findChild<QCheckBox *>(QStringLiteral("exportSeamBlend"))->isChecked());
+            QCOMPARE(again.findChild<QSpinBox *>(QStringLiteral("exportSeamBlendFrames"))->value(), 12);
+        }
+        QVERIFY(w.documents()->exportClips(blended));
+
+        QList<ExportedClip> rawClips, blendedClips;
+        QVERIFY(ClipExporter::readManifest(raw, rawClips));
+        QVERIFY(ClipExporter::readManifest(blended, blendedClips));
+        QCOMPARE(rawClips.size(), 2);
+        QCOMPARE(blendedClips.size(), 2);
+        QVERIFY(blendedClips[0].loop);
+        QCOMPARE(blendedClips[0].seamBlendFrames, 12);
+        QCOMPARE(rawClips[0].seamBlendFrames, 0);
+        QCOMPARE(blendedClips[1].seamBlendFrames, 0);  // no loop range: written as it is
+        QFile manifest(QDir(blended).filePath(QStringLiteral("manifest.json")));
+        QVERIFY(manifest.open(QIODevice::ReadOnly));
+        QVERIFY(manifest.readAll().contains("\"seamBlendFrames\": 12"));
+
+        Take a, b;
+        LoadError error;
+        QVERIFY2(readTake(QDir(raw).filePath(rawClips[0].file), a, error), qPrintable(error.toString()));
+        QVERIFY2(readTake(QDir(blended).filePath(blendedClips[0].file), b, error), qPrintable(error.toString()));
+        QCOMPARE(a.motion.frameCount(), 133);
+        QCOMPARE(b.motion.frameCount(), 133);
+        auto differs = [&](int frame) {
+            for (int c = 0; c < a.motion.channelCount(); ++c)
+                if (std::abs(a.motion.value(frame, c) - b.motion.value(frame, c)) > 1e-3f)
+                    return true;
+            return false;
+        };
+        QVERIFY(differs(132));   // the last frame is eased into the one before the first
+        QVERIFY(differs(125));
+        QVERIFY(!differs(120));  // before the 12 blended frames nothing changed
+        QVERIFY(!differs(0));
+        Preferences::instance().setExportSeamBlend(false, 12);
     }
 
     /** The folder dialog takes the name of a folder that does not exist yet and creates it. */

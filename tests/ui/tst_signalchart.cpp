@@ -1,3 +1,4 @@
+#include "chart/loopbrackets.h"
 #include "signalcharttestutil.h"
 
 #include <QSignalSpy>
@@ -13,6 +14,47 @@ class TestSignalChart : public QObject, SignalChartFixture {
 private slots:
     void init() { QVERIFY(setUp()); }
     void cleanup() { tearDown(); }
+
+    /** A clip's loop range is a bracket (and a tint) inside the clip, with a tooltip; a drag into it says it cleared it. */
+    void loopRangeIsShownAndCutEditsReportClearingIt()
+    {
+        const int i = roomyCut();
+        const int first = mDoc->cut(i).frame, last = mDoc->cut(i + 1).frame - 1;
+        const LoopRange loop{first + (last - first) / 4, first + (last - first) * 3 / 4, 1};
+        QVERIFY(mDoc->setClipLoop(i + 1, loop).ok());
+        QCoreApplication::processEvents();
+        CutColumns::Mapping map;
+        map.first = 0;
+        map.left = mChart->xOfFrame(0);
+        map.pixelsPerFrame = mChart->xOfFrame(1) - mChart->xOfFrame(0);
+        const double mid = mChart->xOfFrame((loop.first + loop.last) / 2.0);
+        QCOMPARE(LoopBrackets::clipAt(mDoc->cutList(), map, mid), i + 1);
+        QCOMPARE(LoopBrackets::clipAt(mDoc->cutList(), map, mChart->xOfFrame(first + 2)), -1);  // the clip, not its loop
+        QVERIFY(LoopBrackets::toolTip(mDoc->cutList(), i + 1, mDoc->frameTime())
+                    .contains(QStringLiteral("Loop range of clip %1: frames %2\u2013%3").arg(i + 2).arg(loop.first).arg(loop.last)));
+        // The bracket's bar is drawn in the loop colour inside the loop and nowhere else in its strip.
+        const QRectF strip = LoopBrackets::strip(mChart->plotRect(), SignalChart::kLabelStripHeight);
+        const QImage shot = vp()->grab().toImage();
+        const auto colourAt = [&](double frame) {
+            const QPoint p = mChart->mapFromScene(QPointF(mChart->xOfFrame(frame), strip.top() + 1));
+            return shot.pixelColor(p);
+        };
+        QCOMPARE(colourAt((loop.first + loop.last) / 2.0).rgb(), LoopBrackets::color().rgb());
+        QVERIFY(colourAt(first + 2).rgb() != LoopBrackets::color().rgb());
+        QVERIFY(colourAt(loop.last + 5).rgb() != LoopBrackets::color().rgb());
+        // Dragging the clip's end into the loop: the loop goes in the drag's one entry, the status bar names the clip.
+        QSignalSpy status(mChart.get(), &SignalChart::statusMessage);
+        const int before = mDoc->undoStack()->count();
+        drag(last + 1, (loop.first + loop.last) / 2);
+        QCOMPARE(mDoc->undoStack()->count(), before + 1);
+        QVERIFY(!mDoc->clip(i + 1).loop.isSet());
+        bool named = false;
+        for (const QList<QVariant> &args : std::as_const(status))
+            named = named || args.at(0).toString().contains(QStringLiteral("The loop of clip %1").arg(i + 2));
+        QVERIFY(named);
+        mDoc->undoStack()->undo();
+        QCOMPARE(mDoc->clip(i + 1).loop, loop);
+    }
 
     void seriesAreReduced()
     {

@@ -561,8 +561,9 @@ void SignalChart::setRange(int first, int last)
 
 bool SignalChart::report(const EditResult &result)
 {
-    if (!result.ok())
-        emit statusMessage(result.reason);
+    // A refusal says why; an applied edit may say what else it did (a loop range cleared).
+    if (!result.message().isEmpty())
+        emit statusMessage(result.message());
     return result.ok();
 }
 

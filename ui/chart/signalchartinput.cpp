@@ -5,6 +5,7 @@
 
 #include "analysis/detector.h"
 #include "document/motiondocument.h"
+#include "loopbrackets.h"
 
 #include <QContextMenuEvent>
 #include <QHelpEvent>
@@ -161,9 +162,9 @@ void SignalChart::mouseMoveEvent(QMouseEvent *event)
             if (r.ok()) {
                 mDragFrame = target;
                 seek(target);
-            } else {
-                emit statusMessage(r.reason);
             }
+            if (!r.message().isEmpty())
+                emit statusMessage(r.message());
         }
         return;
     }
@@ -206,7 +207,15 @@ void SignalChart::mouseMoveEvent(QMouseEvent *event)
                 showCutToolTip(cut, event->globalPosition().toPoint());
         }
     }
-    if (hover < 0 && mHoverCut >= 0)
+    // The bracket of a clip's loop range says what it is.
+    const QRectF loopStrip = LoopBrackets::strip(plotRect(), kLabelStripHeight);
+    const int loopClip = hover < 0 && mDocument && loopStrip.adjusted(0, -2, 0, 2).contains(pos)
+        ? LoopBrackets::clipAt(mDocument->cutList(), frameMapping(), pos.x())
+        : -1;
+    if (loopClip >= 0)
+        QToolTip::showText(event->globalPosition().toPoint(), LoopBrackets::toolTip(mDocument->cutList(), loopClip, mDocument->frameTime()),
+                           viewport(), loopStrip.toAlignedRect(), kCutToolTipMs);
+    else if (hover < 0 && mHoverCut >= 0)
         QToolTip::hideText();
     if (hover != mHoverCut) {
         updateColumns(mHoverCut, mHoverCut);

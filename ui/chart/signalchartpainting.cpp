@@ -5,6 +5,7 @@
 #include "chartcolors.h"
 #include "clippalette.h"
 #include "document/motiondocument.h"
+#include "loopbrackets.h"
 #include "signalchart.h"
 
 #include <QPainter>
@@ -125,6 +126,7 @@ void SignalChart::paintBands(QPainter *painter, const QRectF &plot, int firstFra
             painter->fillRect(QRect(x0, rows.bottom() - edge + 1, x1 - x0, edge), kSelection);
         }
     }
+    LoopBrackets::paintTint(painter, cuts, frameMapping(), plot, firstFrame, lastFrame);
     painter->restore();
 }
 
@@ -143,6 +145,10 @@ void SignalChart::drawForeground(QPainter *painter, const QRectF &rect)
     painter->setClipRect(plot.adjusted(-1, -1, 1, 1), Qt::IntersectClip);
     const auto [first, last] = framesIn(rect);
     paintLabels(painter, plot, first, last);
+    QFont loopFont = font();
+    loopFont.setPointSizeF(loopFont.pointSizeF() * 0.85);
+    LoopBrackets::paintBrackets(painter, mDocument->cutList(), frameMapping(), LoopBrackets::strip(plot, kLabelStripHeight), first, last,
+                                loopFont);
     paintSelectedRange(painter, plot);
     paintRejected(painter, plot, first, last);
     paintCuts(painter, plot, first, last);

@@ -1,10 +1,13 @@
 #include "cliptablemodel.h"
 
 #include "chart/clippalette.h"
+#include "chart/loopbrackets.h"
 #include "document/motiondocument.h"
+#include "icons.h"
 
 #include <QColor>
 #include <QFont>
+#include <QPoint>
 
 #include <cmath>
 
@@ -55,6 +58,10 @@ void ClipTableModel::setDocument(MotionDocument *document)
         mConnections << connect(d, &MotionDocument::clipExcludedChanged, this, [this](int i) {
             if (!mResetting && i >= 0 && i < rowCount())
                 emit dataChanged(index(i, IndexColumn), index(i, ExcludeColumn));
+        });
+        mConnections << connect(d, &MotionDocument::clipLoopChanged, this, [this](int i) {
+            if (!mResetting && i >= 0 && i < rowCount())
+                emit dataChanged(index(i, LoopColumn), index(i, LoopColumn));
         });
         mConnections << connect(d, &MotionDocument::cutsAboutToBeReplaced, this, &ClipTableModel::beginReset);
         mConnections << connect(d, &MotionDocument::cutsReplaced, this, &ClipTableModel::endReset);
@@ -108,7 +115,11 @@ QVariant ClipTableModel::data(const QModelIndex &index, int role) const
     // A suggestion is shown only while the clip has no label: a typed label always wins.
     const SuggestedLabel *suggestion = clip.label.isEmpty() ? mDocument->suggestionFor(row) : nullptr;
     const bool showsSuggestion = suggestion && index.column() == LabelColumn;
+    // Only a loop inside the clip counts (export writes it); the document keeps it so.
+    const bool loops = clip.hasLoop();
     switch (role) {
+    case LoopRangeRole:
+        return loops ? QVariant(QPoint(clip.loop.first, clip.loop.last)) : QVariant();
     case SuggestedLabelRole:
         return suggestion ? QVariant(suggestion->label) : QVariant();
     case SuggestionConfidenceRole:
@@ -132,6 +143,14 @@ QVariant ClipTableModel::data(const QModelIndex &index, int role) const
         case StartColumn: return clip.first;
         case EndColumn: return clip.last;
         case DurationColumn: return QString::number(clip.frameCount() * frameTime, 'f', 2);
+        case LoopColumn:
+            if (!loops)
+                return {};
+            if (clip.loop.cycles > 0)
+                return tr("%1\u2013%2 (%n cycle(s))", "a clip's loop range: first and last frame, whole cycles", clip.loop.cycles)
+                    .arg(clip.loop.first)
+                    .arg(clip.loop.last);
+            return tr("%1\u2013%2", "a clip's loop range: first and last frame").arg(clip.loop.first).arg(clip.loop.last);
         default: return {};
         }
     case Qt::EditRole:
@@ -145,6 +164,8 @@ QVariant ClipTableModel::data(const QModelIndex &index, int role) const
     case Qt::DecorationRole:
         if (index.column() == IndexColumn)
             return clipColor(clip.label, row).lighter(150);
+        if (index.column() == LoopColumn && loops)
+            return uiIcon("loop");
         return {};
     case Qt::ForegroundRole:
         if (clip.excluded || showsSuggestion)
@@ -155,8 +176,15 @@ QVariant ClipTableModel::data(const QModelIndex &index, int role) const
             return int(Qt::AlignLeft | Qt::AlignVCenter);
         if (index.column() == ExcludeColumn)
             return int(Qt::AlignCenter);
+        if (index.column() == LoopColumn)
+            return int(Qt::AlignLeft | Qt::AlignVCenter);
         return int(Qt::AlignRight | Qt::AlignVCenter);
     case Qt::ToolTipRole: {
+        if (index.column() == LoopColumn) {
+            if (!loops)
+                return tr("No loop range: export writes the whole clip. Clip \u25b8 Make Loop\u2026 finds one.");
+            return LoopBrackets::toolTip(mDocument->cutList(), row, frameTime);
+        }
         const QString range = tr("Clip %1: frames %2\u2013%3 (%n frames, %4 s)", nullptr, clip.frameCount())
                                   .arg(row + 1)
                                   .arg(clip.first)
@@ -186,6 +214,7 @@ QVariant ClipTableModel::headerData(int section, Qt::Orientation orientation, in
         case StartColumn: return tr("Start");
         case EndColumn: return tr("End");
         case DurationColumn: return tr("Duration (s)");
+        case LoopColumn: return tr("Loop");
         case ExcludeColumn: return tr("Exclude");
         default: return {};
         }
@@ -194,6 +223,7 @@ QVariant ClipTableModel::headerData(int section, Qt::Orientation orientation, in
         switch (section) {
         case StartColumn: return tr("First frame of the clip");
         case EndColumn: return tr("Last frame of the clip (inclusive)");
+        case LoopColumn: return tr("The frames export writes as a seamless loop (Clip \u25b8 Make Loop\u2026)");
         case ExcludeColumn: return tr("Leave this clip out of the export");
         default: return {};
         }

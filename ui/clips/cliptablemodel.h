@@ -21,13 +21,15 @@ class MotionDocument;
 class ClipTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { IndexColumn, LabelColumn, StartColumn, EndColumn, DurationColumn, ExcludeColumn, ColumnCount };
+    enum Column { IndexColumn, LabelColumn, StartColumn, EndColumn, DurationColumn, LoopColumn, ExcludeColumn, ColumnCount };
     /**
      * Data roles beyond Qt's: the label the library suggests for a clip without a label
      * (QString, invalid when none) and its confidence (double, 0..1). The label column shows
      * such a suggestion greyed and in italics, never as the clip's label (EditRole stays empty).
+     * LoopRangeRole: the clip's loop range as QPoint(first, last), invalid when it has none
+     * (the loop column shows "272–404 (2 cycles)" with a loop icon).
      */
-    enum Role { SuggestedLabelRole = Qt::UserRole + 1, SuggestionConfidenceRole };
+    enum Role { SuggestedLabelRole = Qt::UserRole + 1, SuggestionConfidenceRole, LoopRangeRole };
 
     explicit ClipTableModel(QObject *parent = nullptr);
     ~ClipTableModel() override;

@@ -111,8 +111,8 @@ DetectionPanel::DetectionPanel(QWidget *parent)
             return;
         }
         const EditResult r = mDocument->applyDetection();
-        if (!r.ok())
-            emit statusMessage(r.reason);
+        if (!r.message().isEmpty())
+            emit statusMessage(r.message());
     });
     connect(mAcceptAll, &QPushButton::clicked, this, &DetectionPanel::acceptAll);
 
@@ -277,10 +277,10 @@ void DetectionPanel::applyParams(const DetectionParams &params, int mergeId)
     if (!mDocument || params == mDocument->detectionParams())
         return;
     const EditResult r = mDocument->setDetectionParams(params, true, mergeId);
-    if (!r.ok()) {
-        emit statusMessage(r.reason);
+    if (!r.message().isEmpty())
+        emit statusMessage(r.message());
+    if (!r.ok())
         syncFromDocument(); // show the settings the document kept, not the refused ones
-    }
 }
 
 void DetectionPanel::onSliderMoved(int value)

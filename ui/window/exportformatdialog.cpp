@@ -2,11 +2,14 @@
 
 #include "preferences.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QEvent>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 namespace mocapcut {
@@ -28,15 +31,36 @@ ExportFormatDialog::ExportFormatDialog(bool withLayout, QWidget *parent)
     mLayout->addItem(QString(), false);
     mLayout->addItem(QString(), true);
     mLayout->setCurrentIndex(saved.oneFilePerTake ? 1 : 0);
+    // Seam blend: off by default, the frame count kept while it is off.
+    const Preferences &prefs = Preferences::instance();
+    mSeamBlend = new QCheckBox(this);
+    mSeamBlend->setObjectName(QStringLiteral("exportSeamBlend"));
+    mSeamBlend->setChecked(prefs.exportSeamBlend());
+    mSeamBlendFrames = new QSpinBox(this);
+    mSeamBlendFrames->setObjectName(QStringLiteral("exportSeamBlendFrames"));
+    mSeamBlendFrames->setRange(1, 240);
+    mSeamBlendFrames->setValue(prefs.exportSeamBlendFrames());
+    mSeamBlendNote = new QLabel(this);
+    mSeamBlendNote->setWordWrap(true);
+    mSeamBlendNote->setEnabled(false);  // greyed: an explanation, not a control
+    auto *blendRow = new QHBoxLayout;
+    blendRow->addWidget(mSeamBlend);
+    blendRow->addWidget(mSeamBlendFrames);
+    blendRow->addStretch(1);
     auto *form = new QFormLayout;
     form->addRow(mFormatLabel, mFormat);
     form->addRow(mLayoutLabel, mLayout);
+    form->addRow(blendRow);
+    form->addRow(mSeamBlendNote);
     mLayoutLabel->setVisible(withLayout);
     mLayout->setVisible(withLayout);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(mFormat, &QComboBox::currentIndexChanged, this, &ExportFormatDialog::updateLayoutEnabled);
+    connect(mSeamBlend, &QCheckBox::toggled, mSeamBlendFrames, &QWidget::setEnabled);
+    connect(mSeamBlendFrames, &QSpinBox::valueChanged, this, &ExportFormatDialog::updateBlendSuffix);
+    mSeamBlendFrames->setEnabled(mSeamBlend->isChecked());
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(buttons);
@@ -49,6 +73,7 @@ void ExportFormatDialog::accept()
     const ExportFormat format = mFormat->currentData().toString() == QLatin1String("glb") ? ExportFormat::Glb : ExportFormat::Bvh;
     const bool oneFile = mWithLayout ? mLayout->currentData().toBool() : Preferences::instance().exportOptions().oneFilePerTake;
     Preferences::instance().setExportFormat(format, oneFile);
+    Preferences::instance().setExportSeamBlend(mSeamBlend->isChecked(), mSeamBlendFrames->value());
     QDialog::accept();
 }
 
@@ -56,6 +81,12 @@ void ExportFormatDialog::updateLayoutEnabled()
 {
     // BVH holds one motion per file: the layout choice is glTF's.
     mLayout->setEnabled(mFormat->currentData().toString() == QLatin1String("glb"));
+}
+
+void ExportFormatDialog::updateBlendSuffix()
+{
+    // The unit after the number, singular or plural as the number wants.
+    mSeamBlendFrames->setSuffix(tr(" frame(s)", "after the seam blend's frame count", mSeamBlendFrames->value()));
 }
 
 void ExportFormatDialog::retranslateUi()
@@ -69,6 +100,10 @@ void ExportFormatDialog::retranslateUi()
     mLayoutLabel->setBuddy(mLayout);
     mLayout->setItemText(0, tr("One file per clip"));
     mLayout->setItemText(1, tr("One file per take, each clip a named animation"));
+    mSeamBlend->setText(tr("&Blend loop seams over"));
+    updateBlendSuffix();
+    mSeamBlendNote->setText(tr("Clips with a loop range (Clip \u25b8 Make Loop\u2026): their last frames are eased into the "
+                               "frames before the first, so the file plays seamlessly on repeat. The manifest names the blend."));
 }
 
 void ExportFormatDialog::changeEvent(QEvent *event)

@@ -5,8 +5,10 @@
 #include <QDialog>
 
 QT_BEGIN_NAMESPACE
+class QCheckBox;
 class QComboBox;
 class QLabel;
+class QSpinBox;
 QT_END_NAMESPACE
 
 namespace mocapcut {
@@ -14,7 +16,9 @@ namespace mocapcut {
 /**
  * Asks how clips are exported: BVH or binary glTF, and for glTF a file per clip or one
  * file per take with every clip as a named animation (what engines list as a character's
- * animations). The choice is kept in Preferences for the next export.
+ * animations); and whether clips with a loop range get their seam blended over N frames
+ * (what `mocapcut-cli export --seam-blend N` does). The choices are kept in Preferences
+ * for the next export.
  */
 class ExportFormatDialog : public QDialog {
     Q_OBJECT
@@ -30,10 +34,14 @@ protected:
 private:
     void retranslateUi();
     void updateLayoutEnabled();
+    void updateBlendSuffix();
     QLabel *mFormatLabel = nullptr;
     QComboBox *mFormat = nullptr;
     QLabel *mLayoutLabel = nullptr;
     QComboBox *mLayout = nullptr;
+    QCheckBox *mSeamBlend = nullptr;
+    QSpinBox *mSeamBlendFrames = nullptr;
+    QLabel *mSeamBlendNote = nullptr;
     bool mWithLayout = true;
 };
 

@@ -514,7 +514,9 @@ void MainWindow::markCutWhileWatching()
     const double reaction = mPlayback->isPlaying() ? Preferences::instance().reactionSeconds() : 0.0;
     int frame = -1;
     const EditResult r = mDocument->markCutWhileWatching(mPlayback->currentFrame(), reaction, chart()->snapping(), &frame);
-    if (r.ok())
+    if (r.ok() && !r.notice.isEmpty())
+        statusBar()->showMessage(r.notice, 6000);  // the cut cleared a loop range: worth more than the frame
+    else if (r.ok())
         statusBar()->showMessage(tr("Marked a cut at frame %1").arg(frame), 3000);
     else
         statusBar()->showMessage(r.reason, 5000);

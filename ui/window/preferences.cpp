@@ -15,6 +15,8 @@ const char *const kNewTakeMethodKey = "detection/newTakeMethod";
 const char *const kDefaultNewTakeMethod = "changepoint";
 const char *const kExportFormatKey = "export/format";
 const char *const kExportOneFileKey = "export/oneFilePerTake";
+const char *const kExportSeamBlendKey = "export/seamBlend";
+const char *const kExportSeamBlendFramesKey = "export/seamBlendFrames";
 constexpr int kDefaultAutosaveMinutes = 2;
 } // namespace
 
@@ -108,7 +110,27 @@ ExportOptions Preferences::exportOptions() const
         options.format = ExportFormat::Glb;
         options.oneFilePerTake = settings.value(QLatin1String(kExportOneFileKey), false).toBool();
     }
+    options.seamBlendFrames = exportSeamBlend() ? exportSeamBlendFrames() : 0;
     return options;
+}
+
+bool Preferences::exportSeamBlend() const
+{
+    return QSettings().value(QLatin1String(kExportSeamBlendKey), false).toBool();
+}
+
+int Preferences::exportSeamBlendFrames() const
+{
+    bool ok = false;
+    const int frames = QSettings().value(QLatin1String(kExportSeamBlendFramesKey), kDefaultSeamBlendFrames).toInt(&ok);
+    return ok && frames > 0 ? frames : kDefaultSeamBlendFrames;  // a hand-edited setting of 0 or text reads as the default
+}
+
+void Preferences::setExportSeamBlend(bool on, int frames)
+{
+    QSettings settings;
+    settings.setValue(QLatin1String(kExportSeamBlendKey), on);
+    settings.setValue(QLatin1String(kExportSeamBlendFramesKey), frames > 0 ? frames : kDefaultSeamBlendFrames);
 }
 
 void Preferences::setExportFormat(ExportFormat format, bool oneFilePerTake)

@@ -49,11 +49,18 @@ public:
 
     /**
      * How File > Export Clips writes: BVH (the default) or glTF, and for glTF a file per
-     * clip or one file per take with each clip a named animation. Only format and layout
-     * are stored; the other options keep their defaults.
+     * clip or one file per take with each clip a named animation; the seam blend of clips
+     * with a loop range (ExportOptions::seamBlendFrames, 0 while it is off). Only these are
+     * stored; the other options keep their defaults.
      */
     ExportOptions exportOptions() const;
     void setExportFormat(ExportFormat format, bool oneFilePerTake);
+    /** Whether export blends loop seams (off by default), and over how many frames (kept while off). */
+    bool exportSeamBlend() const;
+    int exportSeamBlendFrames() const;
+    void setExportSeamBlend(bool on, int frames);
+    /** The seam blend's frames until the user picks others: 0.1 s at 120 fps. */
+    static constexpr int kDefaultSeamBlendFrames = 12;
 
 signals:
     void autosaveMinutesChanged(int minutes);
