@@ -267,12 +267,46 @@
     </message>
 </context>
 <context>
+    <name>LoopBrackets</name>
+    <message numerus="yes">
+        <source>Loop %1–%2, %n cycle(s)</source>
+        <translation>
+            <numerusform>Loop %1–%2, %n cycle</numerusform>
+            <numerusform>Loop %1–%2, %n cycles</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Loop range of clip %1: frames %2–%3, %n whole cycle(s), %4 s. Export writes these frames, so the file plays seamlessly on repeat.</source>
+        <translation>
+            <numerusform>Loop range of clip %1: frames %2–%3, %n whole cycle, %4 s. Export writes these frames, so the file plays seamlessly on repeat.</numerusform>
+            <numerusform>Loop range of clip %1: frames %2–%3, %n whole cycles, %4 s. Export writes these frames, so the file plays seamlessly on repeat.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>LoopFinder</name>
     <message numerus="yes">
         <source>Frames %1-%2 are too short for %n cycle(s).</source>
         <translation>
             <numerusform>Frames %1-%2 are too short for %n cycle.</numerusform>
             <numerusform>Frames %1-%2 are too short for %n cycles.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>LoopNotice</name>
+    <message numerus="yes">
+        <source>%n loop range(s) no longer fit inside their clips and were cleared; Undo brings them back.</source>
+        <translation>
+            <numerusform>%n loop range no longer fits inside its clip and was cleared; Undo brings it back.</numerusform>
+            <numerusform>%n loop ranges no longer fit inside their clips and were cleared; Undo brings them back.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n loop range(s) fit inside their clips again and are kept.</source>
+        <translation>
+            <numerusform>%n loop range fits inside its clip again and is kept.</numerusform>
+            <numerusform>%n loop ranges fit inside their clips again and are kept.</numerusform>
         </translation>
     </message>
 </context>
@@ -303,6 +337,14 @@
         <translation>
             <numerusform>Clip %1: frames %2–%3 (%n frame, %4 s)</numerusform>
             <numerusform>Clip %1: frames %2–%3 (%n frames, %4 s)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1–%2 (%n cycle(s))</source>
+        <comment>a clip&apos;s loop range: first and last frame, whole cycles</comment>
+        <translation>
+            <numerusform>%1–%2 (%n cycle)</numerusform>
+            <numerusform>%1–%2 (%n cycles)</numerusform>
         </translation>
     </message>
 </context>
@@ -403,6 +445,17 @@
         <translation>
             <numerusform>Feature cache: %n take analysed</numerusform>
             <numerusform>Feature cache: %n takes analysed</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ExportFormatDialog</name>
+    <message numerus="yes">
+        <source> frame(s)</source>
+        <comment>after the seam blend&apos;s frame count</comment>
+        <translation>
+            <numerusform> frame</numerusform>
+            <numerusform> frames</numerusform>
         </translation>
     </message>
 </context>

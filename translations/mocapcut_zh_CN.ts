@@ -2024,6 +2024,29 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     </message>
 </context>
 <context>
+    <name>LoopBrackets</name>
+    <message numerus="yes">
+        <source>Loop %1–%2, %n cycle(s)</source>
+        <translation>
+            <numerusform>循环 %1–%2，%n 个周期</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Loop %1–%2</source>
+        <translation>循环 %1–%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loop range of clip %1: frames %2–%3, %n whole cycle(s), %4 s. Export writes these frames, so the file plays seamlessly on repeat.</source>
+        <translation>
+            <numerusform>运动片段 %1 的循环范围：第 %2–%3 帧，%n 个完整周期，%4 秒。导出时写出这些帧，使文件可以无缝重复播放。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Loop range of clip %1: frames %2–%3, %4 s. Export writes these frames, so the file plays seamlessly on repeat.</source>
+        <translation>运动片段 %1 的循环范围：第 %2–%3 帧，%4 秒。导出时写出这些帧，使文件可以无缝重复播放。</translation>
+    </message>
+</context>
+<context>
     <name>LoopFinder</name>
     <message>
         <source>Frames %1-%2 are not a range inside the take (0-%3).</source>
@@ -2041,6 +2064,29 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>Frames %1-%2 are too short for %n cycle(s).</source>
         <translation>
             <numerusform>第 %1-%2 帧太短，容不下 %n 个周期。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>LoopNotice</name>
+    <message>
+        <source>The loop of clip %1 (frames %2–%3) no longer fits inside the clip and was cleared; Undo brings it back.</source>
+        <translation>运动片段 %1 的循环（第 %2–%3 帧）已不在该运动片段之内，已被清除；撤销可以恢复它。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n loop range(s) no longer fit inside their clips and were cleared; Undo brings them back.</source>
+        <translation>
+            <numerusform>%n 个循环范围已不在其运动片段之内，已被清除；撤销可以恢复它们。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The loop of clip %1 (frames %2–%3) fits inside the clip again and is kept.</source>
+        <translation>运动片段 %1 的循环（第 %2–%3 帧）重新位于该运动片段之内，予以保留。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n loop range(s) fit inside their clips again and are kept.</source>
+        <translation>
+            <numerusform>%n 个循环范围重新位于其运动片段之内，予以保留。</numerusform>
         </translation>
     </message>
 </context>
@@ -2234,6 +2280,10 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     <message>
         <source>frames %1-%2 are not a loop inside the take (frames 0-%3)</source>
         <translation>第 %1-%2 帧不是运动序列内的循环（第 0-%3 帧）</translation>
+    </message>
+    <message>
+        <source>%1 is not a number of cycles</source>
+        <translation>%1 不是有效的周期数</translation>
     </message>
 </context>
 <context>
@@ -2455,6 +2505,30 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     <message>
         <source>Suggested from the project&apos;s curated takes: “%1”, confidence %2 %. Accept it, or type another label.</source>
         <translation>根据本项目已整理的运动序列建议：“%1”，置信度 %2 %。可以接受它，或输入其他标签。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1–%2 (%n cycle(s))</source>
+        <comment>a clip&apos;s loop range: first and last frame, whole cycles</comment>
+        <translation>
+            <numerusform>%1–%2（%n 个周期）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1–%2</source>
+        <comment>a clip&apos;s loop range: first and last frame</comment>
+        <translation>%1–%2</translation>
+    </message>
+    <message>
+        <source>No loop range: export writes the whole clip. Clip ▸ Make Loop… finds one.</source>
+        <translation>没有循环范围：导出时写出整个运动片段。运动片段 ▸ 制作循环… 可以找出一个。</translation>
+    </message>
+    <message>
+        <source>Loop</source>
+        <translation>循环</translation>
+    </message>
+    <message>
+        <source>The frames export writes as a seamless loop (Clip ▸ Make Loop…)</source>
+        <translation>导出时作为无缝循环写出的帧（运动片段 ▸ 制作循环…）</translation>
     </message>
 </context>
 <context>
@@ -2891,6 +2965,21 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
     <message>
         <source>F&amp;iles</source>
         <translation>文件(&amp;I)</translation>
+    </message>
+    <message numerus="yes">
+        <source> frame(s)</source>
+        <comment>after the seam blend&apos;s frame count</comment>
+        <translation>
+            <numerusform> 帧</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Blend loop seams over</source>
+        <translation>混合循环接缝(&amp;B)，持续</translation>
+    </message>
+    <message>
+        <source>Clips with a loop range (Clip ▸ Make Loop…): their last frames are eased into the frames before the first, so the file plays seamlessly on repeat. The manifest names the blend.</source>
+        <translation>有循环范围的运动片段（运动片段 ▸ 制作循环…）：把最后几帧平滑过渡到第一帧之前的帧，使文件可以无缝重复播放。清单中会注明混合帧数。</translation>
     </message>
 </context>
 <context>
