@@ -339,14 +339,6 @@
             <numerusform>Clip %1: frames %2–%3 (%n frames, %4 s)</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>%1–%2 (%n cycle(s))</source>
-        <comment>a clip&apos;s loop range: first and last frame, whole cycles</comment>
-        <translation>
-            <numerusform>%1–%2 (%n cycle)</numerusform>
-            <numerusform>%1–%2 (%n cycles)</numerusform>
-        </translation>
-    </message>
 </context>
 <context>
     <name>mocapcut::ClipsPanel</name>

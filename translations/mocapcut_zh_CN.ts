@@ -2506,13 +2506,6 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>Suggested from the project&apos;s curated takes: “%1”, confidence %2 %. Accept it, or type another label.</source>
         <translation>根据本项目已整理的运动序列建议：“%1”，置信度 %2 %。可以接受它，或输入其他标签。</translation>
     </message>
-    <message numerus="yes">
-        <source>%1–%2 (%n cycle(s))</source>
-        <comment>a clip&apos;s loop range: first and last frame, whole cycles</comment>
-        <translation>
-            <numerusform>%1–%2（%n 个周期）</numerusform>
-        </translation>
-    </message>
     <message>
         <source>%1–%2</source>
         <comment>a clip&apos;s loop range: first and last frame</comment>
@@ -2529,6 +2522,11 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     <message>
         <source>The frames export writes as a seamless loop (Clip ▸ Make Loop…)</source>
         <translation>导出时作为无缝循环写出的帧（运动片段 ▸ 制作循环…）</translation>
+    </message>
+    <message>
+        <source>%1–%2 ×%3</source>
+        <comment>a clip&apos;s loop range: first and last frame, times its whole cycles</comment>
+        <translation>%1–%2 ×%3</translation>
     </message>
 </context>
 <context>

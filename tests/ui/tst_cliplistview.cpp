@@ -62,11 +62,11 @@ private slots:
         }
         QVERIFY(loopCellChanged);
         const QString text = m->data(cell).toString();
-        QVERIFY2(text.startsWith(QStringLiteral("%1\u2013%2 (2 cycle").arg(loop.first).arg(loop.last)), qPrintable(text));
+        QCOMPARE(text, QStringLiteral("%1\u2013%2 \u00d72").arg(loop.first).arg(loop.last));
         QCOMPARE(m->data(cell, ClipTableModel::LoopRangeRole).toPoint(), QPoint(loop.first, loop.last));
         QVERIFY(!m->data(cell, Qt::DecorationRole).value<QIcon>().isNull());
         const QString tip = m->data(cell, Qt::ToolTipRole).toString();
-        QVERIFY2(tip.contains(QStringLiteral("Loop range of clip %1: frames %2\u2013%3").arg(row + 1).arg(loop.first).arg(loop.last)), qPrintable(tip));
+        QVERIFY2(tip.contains(QStringLiteral("Loop range of clip %1: frames %2\u2013%3, 2 whole cycle").arg(row + 1).arg(loop.first).arg(loop.last)), qPrintable(tip));
         QVERIFY(tip.contains(QStringLiteral("Export writes these frames")));
         QVERIFY(m->data(m->index(row - 1, ClipTableModel::LoopColumn)).toString().isEmpty());
         QCOMPARE(m->headerData(ClipTableModel::LoopColumn, Qt::Horizontal).toString(), QStringLiteral("Loop"));

@@ -146,10 +146,12 @@ QVariant ClipTableModel::data(const QModelIndex &index, int role) const
         case LoopColumn:
             if (!loops)
                 return {};
+            // Short, beside the label in a narrow panel: "180–451 ×2"; the tooltip says it in words.
             if (clip.loop.cycles > 0)
-                return tr("%1\u2013%2 (%n cycle(s))", "a clip's loop range: first and last frame, whole cycles", clip.loop.cycles)
+                return tr("%1\u2013%2 \u00d7%3", "a clip's loop range: first and last frame, times its whole cycles")
                     .arg(clip.loop.first)
-                    .arg(clip.loop.last);
+                    .arg(clip.loop.last)
+                    .arg(clip.loop.cycles);
             return tr("%1\u2013%2", "a clip's loop range: first and last frame").arg(clip.loop.first).arg(clip.loop.last);
         default: return {};
         }

@@ -27,7 +27,7 @@ public:
      * (QString, invalid when none) and its confidence (double, 0..1). The label column shows
      * such a suggestion greyed and in italics, never as the clip's label (EditRole stays empty).
      * LoopRangeRole: the clip's loop range as QPoint(first, last), invalid when it has none
-     * (the loop column shows "272–404 (2 cycles)" with a loop icon).
+     * (the loop column shows "272–404 ×2", frames and whole cycles, with a loop icon).
      */
     enum Role { SuggestedLabelRole = Qt::UserRole + 1, SuggestionConfidenceRole, LoopRangeRole };
 
