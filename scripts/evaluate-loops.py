@@ -11,7 +11,12 @@ label is one of --cyclic (default: the labels every one of whose segments has a 
 autocorrelation peak, see --min-periodicity); the summary line gives the share of cyclic
 segments whose seam is within --target x the median, and the non-cyclic ones refused.
 
-Usage: scripts/evaluate-loops.py [--cli build/app/mocapcut-cli] [--bvh DIR] GT.json...
+With --cycle-costs, also a second table: for every cyclic segment, how much rougher the best
+loop of each cycle count K is than the smoothest loop, in the segment's median frame-to-frame
+steps of the same windowed seam metric (the unit of the finder's "Automatic" rule, which takes
+the longest loop within one step), and the K it chose.
+
+Usage: scripts/evaluate-loops.py [--cli build/app/mocapcut-cli] [--bvh DIR] [--cycle-costs] GT.json...
 (default: tests/data/groundtruth/*.json with the takes of tests/data/cmu/bvh).
 """
 import argparse
@@ -42,6 +47,8 @@ def main():
     p.add_argument('--blend', type=int, default=12, help='frames of the seam blend measured beside the raw seam (0: none)')
     p.add_argument('--exhaustive', action='store_true',
                    help='also the smallest raw seam any loop of >= 0.3 s in the segment has (slow)')
+    p.add_argument('--cycle-costs', action='store_true',
+                   help='also the extra seam cost of each cycle count, in median frame steps')
     p.add_argument('truth', nargs='*')
     a = p.parse_args()
     files = a.truth or sorted(glob.glob(os.path.join(ROOT, 'tests', 'data', 'groundtruth', '*.json')))
@@ -106,7 +113,24 @@ def main():
               f' ({100.0 * blend_seam_ok / max(1, n_cyc):.0f} %); seam and every blended step: {blend_ok}/{n_cyc}'
               f' ({100.0 * blend_ok / max(1, n_cyc):.0f} %)')
     print(f'non-cyclic segments refused: {refused}/{n_non}')
+    if a.cycle_costs:
+        print_cycle_costs([(t, s, r) for t, s, r in rows if s['label'] in cyclic and r['found']])
     return 0
+
+
+def print_cycle_costs(rows):
+    """Seam metric of the best loop per cycle count minus the smallest, in median metric steps."""
+    print()
+    print('| take | frames | label | chosen K | extra seam cost of K cycles (median frame steps): K=1, 2, 3, ... |')
+    print('|---|---|---|---|---|')
+    for take, s, r in rows:
+        best = {}
+        for c in r['candidates']:
+            best[c['cycles']] = min(best.get(c['cycles'], float('inf')), c['seamMetric'])
+        smallest = min(best.values())
+        step = r['medianMetricStep'] or 1.0
+        costs = ', '.join(f'{(best[k] - smallest) / step:.2f}' for k in sorted(best))
+        print(f"| {take} | {s['start']}-{s['end']} | {s['label']} | {r['loop']['cycles']} | {costs} |")
 
 
 if __name__ == '__main__':
