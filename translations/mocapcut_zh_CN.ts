@@ -3643,6 +3643,14 @@ The signal chart, the clips and playback work as usual.</source>
         <source>The motion of the takes you looked at last stays in memory up to this much; older ones are read again when you show them</source>
         <translation>最近查看的运动序列的运动数据最多在内存中保留这么多；更早的会在再次显示时重新读取</translation>
     </message>
+    <message>
+        <source>&amp;Learn from curated takes: new takes of a project arrive cut and labelled</source>
+        <translation>从已整理的运动序列学习(&amp;L)：项目中新加入的运动序列自带分割点和标签</translation>
+    </message>
+    <message>
+        <source>In a project with a curated take (confirmed cuts and labelled clips), a take you add gets the cuts and suggested labels learned from it, and curating a take renews the proposals of the others</source>
+        <translation>在含有已整理运动序列（已确认的分割点和带标签的运动片段）的项目中，新加入的运动序列会得到从中学到的分割点和建议标签；整理一个运动序列会更新其他运动序列的提议</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::ShortcutsDialog</name>
@@ -3906,6 +3914,11 @@ frame %1, %2 s</source>
     <message>
         <source>the movement turns (a low point of the bone angles)</source>
         <translation>动作在这里转折（骨骼角度的低谷）</translation>
+    </message>
+    <message>
+        <source>%1 %2?</source>
+        <comment>clip number and the label suggested for it</comment>
+        <translation>%1 %2？</translation>
     </message>
 </context>
 <context>

@@ -160,6 +160,14 @@ QJsonObject projectSummary(const Project &project, int formatVersion)
             o[QStringLiteral("seconds")] = tidy(c.frameCount() * d->frameTime());
             o[QStringLiteral("label")] = c.label;
             o[QStringLiteral("excluded")] = c.excluded;
+            // The library detector's suggestion for the clip, also once a label is set, so a
+            // script can tell accepted suggestions from labels typed by hand.
+            if (const SuggestedLabel *s = dominantSuggestion(d->suggestions(), c.first, c.last)) {
+                QJsonObject suggestion;
+                suggestion[QStringLiteral("label")] = s->label;
+                suggestion[QStringLiteral("confidence")] = tidy(s->confidence);
+                o[QStringLiteral("suggestion")] = suggestion;
+            }
             clips.append(o);
         }
         t[QStringLiteral("clips")] = clips;

@@ -220,6 +220,10 @@ void LibraryProposer::checkLibrary()
     }
     const bool had = !mBaseline.empty();
     mBaseline = std::move(keys);
+    if (!mAutomatic) {
+        updateBusy();
+        return;
+    }
     if (!hasLibrary()) {
         if (had)
             emit message(tr("The project has no curated take any more; the other takes keep their proposals."));
@@ -276,10 +280,15 @@ void LibraryProposer::takeOpened(MotionDocument *doc)
     for (const Cut &c : doc->cutList().cuts())
         if (c.isConfirmed())
             return;
-    if (!hasLibrary())
+    if (!mAutomatic || !hasLibrary())
         return; // the change-point candidates it was opened with stay
     enqueue(doc);
     startJob();
+}
+
+void LibraryProposer::setAutomatic(bool on)
+{
+    mAutomatic = on;
 }
 
 void LibraryProposer::enqueue(MotionDocument *doc)

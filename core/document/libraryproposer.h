@@ -50,6 +50,14 @@ public:
 
     void setDebounceInterval(int ms) { mDebounce.setInterval(ms); }
 
+    /**
+     * Whether added takes and curation edits bring proposals on their own (the editor's
+     * "Learn from curated takes" preference, on by default). Off: only propose() (the user
+     * choosing the detector, Re-detect) proposes; what the takes have stays.
+     */
+    void setAutomatic(bool on);
+    bool isAutomatic() const { return mAutomatic; }
+
     /** Curated takes of the project now. */
     int curatedTakeCount() const;
     /** At least kMinimumCuratedTakes curated takes. */
@@ -119,6 +127,7 @@ private:
         std::shared_ptr<const std::vector<float>> values;
     };
     std::map<const MotionDocument *, Directions> mDirections;
+    bool mAutomatic = true;
     bool mUserCancelled = false;
     bool mBusy = false;
     int mProgressDone = 0;

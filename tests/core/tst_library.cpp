@@ -268,10 +268,25 @@ private slots:
         const QJsonObject t = takes.at(2).toObject();
         QCOMPARE(t.value(QStringLiteral("confirmedCuts")).toInt(), 0);
         QCOMPARE(t.value(QStringLiteral("cuts")).toArray().size(), candidates.size());
-        int labelled = 0;
-        for (const QJsonValue &c : t.value(QStringLiteral("clips")).toArray())
-            labelled += c.toObject().value(QStringLiteral("label")).toString().isEmpty() ? 0 : 1;
+        int labelled = 0, suggested = 0;
+        for (const QJsonValue &v : t.value(QStringLiteral("clips")).toArray()) {
+            const QJsonObject c = v.toObject();
+            const QString label = c.value(QStringLiteral("label")).toString();
+            labelled += label.isEmpty() ? 0 : 1;
+            // project show names each clip's suggestion; the label project detect set is it.
+            if (c.contains(QStringLiteral("suggestion"))) {
+                const QJsonObject s = c.value(QStringLiteral("suggestion")).toObject();
+                QCOMPARE(s.value(QStringLiteral("label")).toString(), label);
+                const double confidence = s.value(QStringLiteral("confidence")).toDouble(-1);
+                QVERIFY2(confidence > 0 && confidence <= 1, qPrintable(QString::number(confidence)));
+                ++suggested;
+            }
+        }
         QVERIFY(labelled >= 3);
+        QCOMPARE(suggested, labelled);
+        // Curated takes: labels typed (imported), never suggested.
+        for (const QJsonValue &v : takes.at(0).toObject().value(QStringLiteral("clips")).toArray())
+            QVERIFY(!v.toObject().contains(QStringLiteral("suggestion")));
     }
 
     /** A library without a curated take: a clear message and the change-point detector's cuts. */

@@ -5,6 +5,7 @@
 // changes the proposals without a restart; no curated take gives a message and the change
 // points; cancel keeps what the take had; a saved project shows its suggestions again.
 #include "analysis/evaluation.h"
+#include "chart/signalchart.h"
 #include "clips/cliplistview.h"
 #include "clips/clipspanel.h"
 #include "clips/cliptablemodel.h"
@@ -16,6 +17,7 @@
 #include "uitestutil.h"
 #include "window/documentcontroller.h"
 #include "window/mainwindow.h"
+#include "window/preferences.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -321,8 +323,50 @@ private slots:
         QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("learned from 2 curated take")), qPrintable(w.statusBar()->currentMessage()));
         auto *combo = w.detectionPanel()->findChild<QComboBox *>(QStringLiteral("detectionMethod"));
         QCOMPARE(combo->currentData().toString(), QStringLiteral("library"));
+        // The chart's label strip shows them too, with a question mark, until one is accepted.
+        const int twist = doc->clipAt(510);
+        QCOMPARE(w.chart()->clipStripText(twist), QStringLiteral("%1 Twist?").arg(twist + 1));
+        QVERIFY(doc->acceptSuggestion(twist).ok());
+        QCOMPARE(w.chart()->clipStripText(twist), QStringLiteral("%1 Twist").arg(twist + 1));
+        doc->undoStack()->undo();
+        QCOMPARE(w.chart()->clipStripText(twist), QStringLiteral("%1 Twist?").arg(twist + 1));
         // The curated takes keep the detector they had.
         QCOMPARE(w.documents()->project()->take(0)->detectionParams().method, QStringLiteral("changepoint"));
+    }
+
+    /** With "Learn from curated takes" off, an added take keeps the new-take detector's cuts. */
+    void learningCanBeTurnedOff()
+    {
+        QTemporaryDir tmp;
+        const QString path = tmp.filePath(QStringLiteral("curated.mocapcut"));
+        {
+            Project project;
+            QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+            QString why;
+            QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        }
+        QSettings().remove(QStringLiteral("detection/newTakeMethod"));
+        Preferences::instance().setLearnFromProject(false);
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(!w.libraryProposer()->isAutomatic());
+        QVERIFY(w.openPaths({path}));
+        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle(), kTimeoutMs);
+        QVERIFY(w.openPaths({take("13_30")}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QCOMPARE(doc->name(), QStringLiteral("13_30"));
+        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle(), kTimeoutMs);
+        QTest::qWait(200);
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("changepoint"));
+        QVERIFY(doc->suggestions().empty());
+        // Turned on again (the Preferences dialog's checkbox): the next added take learns.
+        Preferences::instance().setLearnFromProject(true);
+        QVERIFY(w.libraryProposer()->isAutomatic());
+        QVERIFY(w.openPaths({take("14_14")}));
+        MotionDocument *next = w.documents()->currentDocument();
+        QCOMPARE(next->name(), QStringLiteral("14_14"));
+        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle() && next->detectionParams().method == QLatin1String("library"), kTimeoutMs);
+        QVERIFY(!next->suggestions().empty());
     }
 
     /** The method combo offers the library; choosing it proposes in the background. */

@@ -201,6 +201,7 @@ void SignalChart::connectDocument()
             requestRepaint();
     });
     mConnections << connect(d, &MotionDocument::clipLabelChanged, this, &SignalChart::requestRepaint);
+    mConnections << connect(d, &MotionDocument::suggestionsChanged, this, &SignalChart::requestRepaint);
     mConnections << connect(d, &MotionDocument::clipExcludedChanged, this, &SignalChart::requestRepaint);
     mConnections << connect(d, &MotionDocument::cutStateChanged, this, &SignalChart::onCutStateChanged);
     mConnections << connect(d, &MotionDocument::cutMoved, this, &SignalChart::onCutMoved);

@@ -65,6 +65,11 @@ public:
 
     int playheadFrame() const { return mPlayhead; }
     int selectedClip() const { return mSelectedClip; }
+    /**
+     * What the label strip shows over a clip: its number and label; an unlabelled clip with a
+     * suggestion of the library detector shows it with a question mark (drawn in grey italics).
+     */
+    QString clipStripText(int clipIndex) const;
     /** Frame of the selected cut, or -1. */
     int selectedCutFrame() const;
     /** Frame of the cut under the mouse, or -1. */

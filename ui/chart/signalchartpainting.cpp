@@ -161,6 +161,9 @@ void SignalChart::paintLabels(QPainter *painter, const QRectF &plot, int firstFr
     labelFont.setPointSizeF(labelFont.pointSizeF() * 0.9);
     painter->setFont(labelFont);
     const QFontMetricsF fm(labelFont);
+    QFont suggestionFont = labelFont;
+    suggestionFont.setItalic(true);
+    const QFontMetricsF suggestionMetrics(suggestionFont);
     for (int i = std::max(0, mDocument->clipAt(firstFrame)); i < count; ++i) {
         const int first = i == 0 ? 0 : cuts.cut(i - 1).frame;
         if (first > lastFrame)
@@ -179,14 +182,29 @@ void SignalChart::paintLabels(QPainter *painter, const QRectF &plot, int firstFr
         painter->fillRect(QRectF(x0, strip.bottom() - 3, x1 - x0, 3), clipColor(attr.label, i).lighter(140));
         const double avail = x1 - x0 - 8;
         if (avail > 10) {
-            const QString text = attr.label.isEmpty() ? QString::number(i + 1)
-                                                      : tr("%1 %2").arg(i + 1).arg(attr.label);
-            painter->setPen(attr.excluded ? QColor(0x80, 0x80, 0x80) : swatch);
-            const QString elided = fm.elidedText(text, Qt::ElideRight, avail);
+            // An unlabelled clip shows the library's suggestion as the Clips list does: grey
+            // italics with a question mark, so it never reads as a label the user set.
+            const SuggestedLabel *suggestion = attr.label.isEmpty() ? mDocument->suggestionFor(i) : nullptr;
+            const QString text = clipStripText(i);
+            painter->setPen(attr.excluded || suggestion ? QColor(0x9a, 0x9a, 0x9a) : swatch);
+            painter->setFont(suggestion ? suggestionFont : labelFont);
+            const QString elided = (suggestion ? suggestionMetrics : fm).elidedText(text, Qt::ElideRight, avail);
             painter->drawText(QRectF(x0 + 4, strip.top(), avail, strip.height() - 3),
                               Qt::AlignVCenter | Qt::AlignLeft, elided);
         }
     }
+}
+
+QString SignalChart::clipStripText(int clipIndex) const
+{
+    if (!mDocument || clipIndex < 0 || clipIndex >= mDocument->clipCount())
+        return {};
+    const QString &label = mDocument->cutList().clipAttributes(clipIndex).label;
+    if (!label.isEmpty())
+        return tr("%1 %2").arg(clipIndex + 1).arg(label);
+    if (const SuggestedLabel *suggestion = mDocument->suggestionFor(clipIndex))
+        return tr("%1 %2?", "clip number and the label suggested for it").arg(clipIndex + 1).arg(suggestion->label);
+    return QString::number(clipIndex + 1);
 }
 
 void SignalChart::paintSelectedRange(QPainter *painter, const QRectF &plot)

@@ -76,6 +76,8 @@ MainWindow::MainWindow(QWidget *parent)
     connect(&preferences, &Preferences::snappingChanged, this, [this](bool on) { chart()->setSnapping(on); });
     connect(&preferences, &Preferences::newTakeMethodChanged, this,
             [this] { mDetection->setIdleParams(Preferences::instance().newTakeParams()); });
+    mProposer->setAutomatic(preferences.learnFromProject());
+    connect(&preferences, &Preferences::learnFromProjectChanged, mProposer, &LibraryProposer::setAutomatic);
     QMetaObject::invokeMethod(this, &MainWindow::offerAutosaveRecovery, Qt::QueuedConnection);
 }
 

@@ -13,6 +13,7 @@ const char *const kReactionKey = "playback/reactionSeconds";
 const char *const kShowRejectedKey = "chart/showRejected";
 const char *const kNewTakeMethodKey = "detection/newTakeMethod";
 const char *const kDefaultNewTakeMethod = "changepoint";
+const char *const kLearnFromProjectKey = "detection/learnFromProject";
 const char *const kExportFormatKey = "export/format";
 const char *const kExportOneFileKey = "export/oneFilePerTake";
 constexpr int kDefaultAutosaveMinutes = 2;
@@ -91,6 +92,19 @@ void Preferences::setNewTakeMethod(const QString &id)
     const QString after = newTakeMethod();
     if (after != before)
         emit newTakeMethodChanged(after);
+}
+
+bool Preferences::learnFromProject() const
+{
+    return QSettings().value(QLatin1String(kLearnFromProjectKey), true).toBool();
+}
+
+void Preferences::setLearnFromProject(bool on)
+{
+    if (on == learnFromProject())
+        return;
+    QSettings().setValue(QLatin1String(kLearnFromProjectKey), on);
+    emit learnFromProjectChanged(on);
 }
 
 DetectionParams Preferences::newTakeParams() const

@@ -44,6 +44,13 @@ public:
      */
     QString newTakeMethod() const;
     void setNewTakeMethod(const QString &id);
+    /**
+     * Whether a take added to a project with curated takes gets the proposals learned from
+     * them, and curating a take renews the others' (default on). Off: new takes keep
+     * newTakeMethod()'s candidates; "Learned from this project" stays one choice away.
+     */
+    bool learnFromProject() const;
+    void setLearnFromProject(bool on);
     /** Default detection parameters with newTakeMethod(). */
     DetectionParams newTakeParams() const;
 
@@ -60,6 +67,7 @@ signals:
     void snappingChanged(bool on);
     void reactionSecondsChanged(double seconds);
     void newTakeMethodChanged(const QString &id);
+    void learnFromProjectChanged(bool on);
     void exportFormatChanged();
 
 private:

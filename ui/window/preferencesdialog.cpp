@@ -42,6 +42,9 @@ PreferencesDialog::PreferencesDialog(QWidget *parent)
     mMethodLabel = new QLabel(this);
     mMethod = new QComboBox(this);
     mMethod->setObjectName(QStringLiteral("newTakeMethod"));
+    mLearn = new QCheckBox(this);
+    mLearn->setObjectName(QStringLiteral("learnFromProject"));
+    mLearn->setChecked(Preferences::instance().learnFromProject());
     mCacheLabel = new QLabel(this);
     mCacheLocation = new QComboBox(this);
     mCacheLocation->setObjectName(QStringLiteral("cacheLocation"));
@@ -56,6 +59,7 @@ PreferencesDialog::PreferencesDialog(QWidget *parent)
     form->addRow(QString(), mSnap);
     form->addRow(mReactionLabel, mReaction);
     form->addRow(mMethodLabel, mMethod);
+    form->addRow(QString(), mLearn);
     form->addRow(mCacheLabel, mCacheLocation);
     form->addRow(mBudgetLabel, mBudget);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
@@ -89,6 +93,9 @@ void PreferencesDialog::retranslateUi()
     for (const Detector *d : Detector::all())
         mMethod->addItem(d->displayName(), d->id());
     mMethod->setCurrentIndex(std::max(0, mMethod->findData(selected)));
+    mLearn->setText(tr("&Learn from curated takes: new takes of a project arrive cut and labelled"));
+    mLearn->setToolTip(tr("In a project with a curated take (confirmed cuts and labelled clips), a take you add gets the cuts "
+                          "and suggested labels learned from it, and curating a take renews the proposals of the others"));
     mCacheLabel->setText(tr("&Feature cache"));
     mCacheLabel->setBuddy(mCacheLocation);
     const int location = mCacheLocation->count() > 0 ? mCacheLocation->currentIndex()
@@ -117,6 +124,7 @@ void PreferencesDialog::accept()
 {
     Preferences &preferences = Preferences::instance();
     preferences.setNewTakeMethod(mMethod->currentData().toString());
+    preferences.setLearnFromProject(mLearn->isChecked());
     preferences.setAutosaveMinutes(mAutosave->value());
     preferences.setSnapping(mSnap->isChecked());
     preferences.setReactionSeconds(mReaction->value());

@@ -32,6 +32,7 @@ private:
     QDoubleSpinBox *mReaction = nullptr;
     QLabel *mMethodLabel = nullptr;
     QComboBox *mMethod = nullptr;
+    QCheckBox *mLearn = nullptr;
     QLabel *mCacheLabel = nullptr;
     QComboBox *mCacheLocation = nullptr;
     QLabel *mBudgetLabel = nullptr;
