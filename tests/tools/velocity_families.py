@@ -23,6 +23,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 spec = importlib.util.spec_from_file_location('score_cuts', os.path.join(HERE, 'score_cuts.py'))
 score_cuts = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(score_cuts)
+# The kernel box filter and the exact penalised DP: the reference implementation's.
+sys.path.insert(0, os.path.join(HERE, 'libraryref'))
+from mocaplib import box, segment  # noqa: E402
 
 
 def angles(cli, take):
@@ -50,38 +53,6 @@ def features(th, frame_time, kind, weight, first=1):
         a = np.array([np.convolve(np.abs(v)[:, j], k, mode='same') for j in range(v.shape[1])]).T
         f = np.hstack([x, weight * a])
     return f, step, ts, first
-
-
-def box(K, h):
-    m = len(K)
-    c = np.vstack([np.zeros(m), K.cumsum(0)])
-    lo, hi = np.maximum(np.arange(m) - h, 0), np.minimum(np.arange(m) + h + 1, m)
-    T = (c[hi] - c[lo]) / (hi - lo)[:, None]
-    c = np.hstack([np.zeros((m, 1)), T.cumsum(1)])
-    return (c[:, hi] - c[:, lo]) / (hi - lo)[None, :]
-
-
-def segment(G, ts, penalty, min_len):
-    m = len(G)
-    P = np.zeros((m + 1, m + 1))
-    P[1:, 1:] = G.cumsum(0).cumsum(1)
-    D = np.concatenate([[0], np.diag(G).cumsum()])
-    F = np.full(m + 1, np.inf)
-    F[0] = -penalty
-    arg = np.zeros(m + 1, int)
-    for b in range(min_len, m + 1):
-        a = np.concatenate([[0], np.arange(min_len, b - min_len + 1)])
-        a = a[a <= b - min_len]
-        S = P[b, b] - P[a, b] - P[b, a] + P[a, a]
-        cost = F[a] + ts * (D[b] - D[a] - S / (b - a)) + penalty
-        k = np.argmin(cost)
-        F[b], arg[b] = cost[k], a[k]
-    cuts, b = [], m
-    while b > 0:
-        b = arg[b]
-        if b > 0:
-            cuts.append(b)
-    return sorted(cuts)
 
 
 def grid(kind, takes, truths):
