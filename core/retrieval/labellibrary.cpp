@@ -483,12 +483,16 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         c.last = fe[static_cast<size_t>(k) + 1] - 1;
         const int l = labels[static_cast<size_t>(k)];
         if (l < L) {
-            c.label = d->vocabulary.at(l);
             int agree = 0;
             const int a = edges[static_cast<size_t>(k)], b = edges[static_cast<size_t>(k) + 1];
             for (int t = a; t < b; ++t)
                 agree += vote[static_cast<size_t>(t)] == l;
-            c.confidence = std::round(1000.0 * agree / std::max(1, b - a)) / 1000.0;
+            // A label no window of the clip has as its own nearest one is only the least bad
+            // of the clip's sums (a clip mixing other motions): unknown, never a guess.
+            if (agree > 0) {
+                c.label = d->vocabulary.at(l);
+                c.confidence = std::round(1000.0 * agree / std::max(1, b - a)) / 1000.0;
+            }
         }
         out.clips.push_back(c);
     }

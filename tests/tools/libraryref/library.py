@@ -261,7 +261,7 @@ class LibraryDetector:
         clips = []
         for i, l in enumerate(lab):
             a, b = edges[i], edges[i + 1]
-            known = l < L
+            known = l < L and bool(np.any(votes[a:b] == l))   # no supporting window: unknown
             clips.append({'first': fe[i], 'last': fe[i + 1] - 1, 'label': self.vocab[l] if known else None,
                           'confidence': round(float(np.mean(votes[a:b] == l)), 3) if known else 0.0})
         return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'step': step}
