@@ -289,6 +289,37 @@ private slots:
             QVERIFY(!v.toObject().contains(QStringLiteral("suggestion")));
     }
 
+    /**
+     * A label needs a window of the clip that has it as its own nearest label: on the unlabelled
+     * 13_31 (never annotated), against the three annotated takes, the Viterbi's least bad label
+     * for frames 1993-2376 has none, so the clip is unknown; every labelled clip has confidence > 0.
+     */
+    void unsupportedLabelIsUnknown()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#endif
+        QTemporaryDir dir;
+        const QString p = makeProject(dir, {take("13_29"), take("13_30"), take("14_14")});
+        QVERIFY(!p.isEmpty());
+        testing::CliRun r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        r = runCli({QStringLiteral("detect"), take("13_31"), QStringLiteral("--method"), QStringLiteral("library"), QStringLiteral("--library"), p,
+                    QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray clips = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray();
+        QVERIFY(clips.size() >= 4);
+        bool sawUnknownAt2100 = false;
+        for (const QJsonValue &v : clips) {
+            const QJsonObject c = v.toObject();
+            const bool labelled = c.value(QStringLiteral("label")).isString();
+            QCOMPARE(c.value(QStringLiteral("confidence")).toDouble() > 0, labelled);
+            if (c.value(QStringLiteral("first")).toInt() <= 2100 && c.value(QStringLiteral("last")).toInt() >= 2100)
+                sawUnknownAt2100 = !labelled;
+        }
+        QVERIFY(sawUnknownAt2100);
+    }
+
     /** A library without a curated take: a clear message and the change-point detector's cuts. */
     void libraryWithoutCuratedTake()
     {
