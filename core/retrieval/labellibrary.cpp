@@ -488,8 +488,14 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
             for (int t = a; t < b; ++t)
                 agree += vote[static_cast<size_t>(t)] == l;
             // A label no window of the clip has as its own nearest one is only the least bad
-            // of the clip's sums (a clip mixing other motions): unknown, never a guess.
-            if (agree > 0) {
+            // of the clip's sums (a clip mixing other motions): unknown, never a guess. So is
+            // one hardly nearer than the next label (kDistinctRatio).
+            const double *cost = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(states);
+            double other = inf;
+            for (int j = 0; j < L; ++j)
+                if (j != l)
+                    other = std::min(other, cost[j]);
+            if (agree > 0 && !(cost[l] > kDistinctRatio * other)) {
                 c.label = d->vocabulary.at(l);
                 c.confidence = std::round(1000.0 * agree / std::max(1, b - a)) / 1000.0;
             }

@@ -77,6 +77,12 @@ public:
     static constexpr double kQuerySeconds = 2.5;    ///< query window, = the change-point window
     static constexpr double kVelocityWeight = 0.7;  ///< as the similarity search
     static constexpr double kAcceptFactor = 2.0;    ///< unknown above 2 x the take's median best distance
+    /**
+     * A clip keeps its label only when its summed distance to it is at most this share of its
+     * distance to every other label: an exercise the library does not know tends to be about
+     * as far from several labels, a known one clearly nearer to its own.
+     */
+    static constexpr double kDistinctRatio = 0.95;
     static constexpr int kHop = 5;                  ///< query and library windows every 0.5 s
     static constexpr int kTopK = 2;                 ///< library windows per label aligned by DTW
 

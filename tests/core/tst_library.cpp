@@ -12,6 +12,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -28,7 +29,7 @@ CuratedTake curatedFromTruth(const testing::AnnotatedTake &t, const QString &dro
     c.features = std::make_shared<FeatureSignal>(t.features);
     c.directions = std::make_shared<std::vector<float>>(t.directions);
     const auto &segs = t.truth.segments;
-    c.clipLabels << segs.front().label;
+    c.clipLabels << (segs.front().label == drop ? QString() : segs.front().label);
     for (size_t i = 1; i < segs.size(); ++i) {
         c.cuts.push_back(segs[i].start);
         c.clipLabels << (segs[i].label == drop ? QString() : segs[i].label);
@@ -132,6 +133,65 @@ private slots:
         QVERIFY2(accuracy >= 0.95, qPrintable(log));
         QCOMPARE(unknownLeft, unknown);
         QCOMPARE(unknown, 780);
+    }
+
+    /**
+     * Exercises the library does not know: every label of each held-out take that the other two
+     * takes know is dropped from the library in turn (16 runs). The dropped frames left
+     * unlabelled, pooled, and the known-frame accuracy: the Python reference's 8833/10930 and
+     * 0.962 (evaluate.py unknown --fast).
+     */
+    void dropOneLabel()
+    {
+        const auto &takes = testing::annotatedTakes(kData);
+        int droppedLeft = 0, dropped = 0, knownRight = 0, known = 0, runs = 0;
+        QString log;
+        for (const auto &[held, t] : takes) {
+            QSet<QString> libraryLabels;
+            for (const auto &[name, other] : takes)
+                if (name != held)
+                    for (const auto &s : other.truth.segments)
+                        libraryLabels.insert(s.label);
+            QSet<QString> heldLabels;
+            for (const auto &s : t.truth.segments)
+                heldLabels.insert(s.label);
+            std::vector<QString> truth(static_cast<size_t>(t.features.frameCount));
+            for (const auto &s : t.truth.segments)
+                for (int f = s.start; f <= s.end; ++f)
+                    truth[static_cast<size_t>(f)] = s.label;
+            for (const QString &drop : heldLabels & libraryLabels) {
+                std::vector<CuratedTake> curated;
+                for (const auto &[name, other] : takes)
+                    if (name != held)
+                        curated.push_back(curatedFromTruth(other, drop));
+                const LabelLibrary library = LabelLibrary::build(curated);
+                QVERIFY(!library.vocabulary().contains(drop));
+                const LibraryProposal p = library.propose(t.features, t.directions);
+                int left = 0, all = 0;
+                for (const ProposedClip &c : p.clips)
+                    for (int f = c.first; f <= c.last; ++f) {
+                        const QString &l = truth[static_cast<size_t>(f)];
+                        if (l == drop) {
+                            ++all;
+                            left += c.label.isEmpty();
+                        } else if (library.vocabulary().contains(l)) {
+                            ++known;
+                            knownRight += c.label == l;
+                        }
+                    }
+                droppedLeft += left;
+                dropped += all;
+                ++runs;
+                log += QStringLiteral("%1 without %2: %3/%4; ").arg(held, drop).arg(left).arg(all);
+            }
+        }
+        log += QStringLiteral("pooled %1/%2, known %3/%4").arg(droppedLeft).arg(dropped).arg(knownRight).arg(known);
+        qInfo("%s", qPrintable(log));
+        QCOMPARE(runs, 16);
+        QVERIFY2(double(droppedLeft) / dropped >= 0.8, qPrintable(log));
+        QVERIFY2(double(knownRight) / known >= 0.95, qPrintable(log));
+        QCOMPARE(droppedLeft, 8833);
+        QCOMPARE(dropped, 10930);
     }
 
     /** A library without a labelled clip has nothing to learn from. */

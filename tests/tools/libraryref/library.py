@@ -35,6 +35,7 @@ SCALE_FLOOR, VEL_FLOOR = 0.05, 0.01   # as SequencePreparer::statistics
 FAST = False
 HOP = 5                 # 0.5 s = the protocol tolerance
 TOP_K = 2               # per label
+DISTINCT = 0.95        # a clip keeps its label when its distance to it <= 0.95 x to any other
 
 
 def sample_labels(gt, first, step, m, n_frames, drop=()):
@@ -262,6 +263,9 @@ class LibraryDetector:
         for i, l in enumerate(lab):
             a, b = edges[i], edges[i + 1]
             known = l < L and bool(np.any(votes[a:b] == l))   # no supporting window: unknown
+            if known and L > 1:                                # hardly nearer than another label: unknown
+                mm = np.minimum(dl[a:b], 1e6).sum(0)
+                known = mm[l] <= DISTINCT * np.delete(mm, l).min()
             clips.append({'first': fe[i], 'last': fe[i + 1] - 1, 'label': self.vocab[l] if known else None,
                           'confidence': round(float(np.mean(votes[a:b] == l)), 3) if known else 0.0})
         return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'step': step}
