@@ -12,6 +12,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -28,7 +29,7 @@ CuratedTake curatedFromTruth(const testing::AnnotatedTake &t, const QString &dro
     c.features = std::make_shared<FeatureSignal>(t.features);
     c.directions = std::make_shared<std::vector<float>>(t.directions);
     const auto &segs = t.truth.segments;
-    c.clipLabels << segs.front().label;
+    c.clipLabels << (segs.front().label == drop ? QString() : segs.front().label);
     for (size_t i = 1; i < segs.size(); ++i) {
         c.cuts.push_back(segs[i].start);
         c.clipLabels << (segs[i].label == drop ? QString() : segs[i].label);
@@ -132,6 +133,65 @@ private slots:
         QVERIFY2(accuracy >= 0.95, qPrintable(log));
         QCOMPARE(unknownLeft, unknown);
         QCOMPARE(unknown, 780);
+    }
+
+    /**
+     * Exercises the library does not know: every label of each held-out take that the other two
+     * takes know is dropped from the library in turn (16 runs). The dropped frames left
+     * unlabelled, pooled, and the known-frame accuracy: the Python reference's 8833/10930 and
+     * 0.962 (evaluate.py unknown --fast).
+     */
+    void dropOneLabel()
+    {
+        const auto &takes = testing::annotatedTakes(kData);
+        int droppedLeft = 0, dropped = 0, knownRight = 0, known = 0, runs = 0;
+        QString log;
+        for (const auto &[held, t] : takes) {
+            QSet<QString> libraryLabels;
+            for (const auto &[name, other] : takes)
+                if (name != held)
+                    for (const auto &s : other.truth.segments)
+                        libraryLabels.insert(s.label);
+            QSet<QString> heldLabels;
+            for (const auto &s : t.truth.segments)
+                heldLabels.insert(s.label);
+            std::vector<QString> truth(static_cast<size_t>(t.features.frameCount));
+            for (const auto &s : t.truth.segments)
+                for (int f = s.start; f <= s.end; ++f)
+                    truth[static_cast<size_t>(f)] = s.label;
+            for (const QString &drop : heldLabels & libraryLabels) {
+                std::vector<CuratedTake> curated;
+                for (const auto &[name, other] : takes)
+                    if (name != held)
+                        curated.push_back(curatedFromTruth(other, drop));
+                const LabelLibrary library = LabelLibrary::build(curated);
+                QVERIFY(!library.vocabulary().contains(drop));
+                const LibraryProposal p = library.propose(t.features, t.directions);
+                int left = 0, all = 0;
+                for (const ProposedClip &c : p.clips)
+                    for (int f = c.first; f <= c.last; ++f) {
+                        const QString &l = truth[static_cast<size_t>(f)];
+                        if (l == drop) {
+                            ++all;
+                            left += c.label.isEmpty();
+                        } else if (library.vocabulary().contains(l)) {
+                            ++known;
+                            knownRight += c.label == l;
+                        }
+                    }
+                droppedLeft += left;
+                dropped += all;
+                ++runs;
+                log += QStringLiteral("%1 without %2: %3/%4; ").arg(held, drop).arg(left).arg(all);
+            }
+        }
+        log += QStringLiteral("pooled %1/%2, known %3/%4").arg(droppedLeft).arg(dropped).arg(knownRight).arg(known);
+        qInfo("%s", qPrintable(log));
+        QCOMPARE(runs, 16);
+        QVERIFY2(double(droppedLeft) / dropped >= 0.8, qPrintable(log));
+        QVERIFY2(double(knownRight) / known >= 0.95, qPrintable(log));
+        QCOMPARE(droppedLeft, 8833);
+        QCOMPARE(dropped, 10930);
     }
 
     /** A library without a labelled clip has nothing to learn from. */
@@ -268,10 +328,56 @@ private slots:
         const QJsonObject t = takes.at(2).toObject();
         QCOMPARE(t.value(QStringLiteral("confirmedCuts")).toInt(), 0);
         QCOMPARE(t.value(QStringLiteral("cuts")).toArray().size(), candidates.size());
-        int labelled = 0;
-        for (const QJsonValue &c : t.value(QStringLiteral("clips")).toArray())
-            labelled += c.toObject().value(QStringLiteral("label")).toString().isEmpty() ? 0 : 1;
+        int labelled = 0, suggested = 0;
+        for (const QJsonValue &v : t.value(QStringLiteral("clips")).toArray()) {
+            const QJsonObject c = v.toObject();
+            const QString label = c.value(QStringLiteral("label")).toString();
+            labelled += label.isEmpty() ? 0 : 1;
+            // project show names each clip's suggestion; the label project detect set is it.
+            if (c.contains(QStringLiteral("suggestion"))) {
+                const QJsonObject s = c.value(QStringLiteral("suggestion")).toObject();
+                QCOMPARE(s.value(QStringLiteral("label")).toString(), label);
+                const double confidence = s.value(QStringLiteral("confidence")).toDouble(-1);
+                QVERIFY2(confidence > 0 && confidence <= 1, qPrintable(QString::number(confidence)));
+                ++suggested;
+            }
+        }
         QVERIFY(labelled >= 3);
+        QCOMPARE(suggested, labelled);
+        // Curated takes: labels typed (imported), never suggested.
+        for (const QJsonValue &v : takes.at(0).toObject().value(QStringLiteral("clips")).toArray())
+            QVERIFY(!v.toObject().contains(QStringLiteral("suggestion")));
+    }
+
+    /**
+     * A label needs a window of the clip that has it as its own nearest label: on the unlabelled
+     * 13_31 (never annotated), against the three annotated takes, the Viterbi's least bad label
+     * for frames 1993-2376 has none, so the clip is unknown; every labelled clip has confidence > 0.
+     */
+    void unsupportedLabelIsUnknown()
+    {
+#ifndef MOCAPCUT_CLI_PATH
+        QSKIP("mocapcut-cli is not built");
+#endif
+        QTemporaryDir dir;
+        const QString p = makeProject(dir, {take("13_29"), take("13_30"), take("14_14")});
+        QVERIFY(!p.isEmpty());
+        testing::CliRun r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        r = runCli({QStringLiteral("detect"), take("13_31"), QStringLiteral("--method"), QStringLiteral("library"), QStringLiteral("--library"), p,
+                    QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray clips = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray();
+        QVERIFY(clips.size() >= 4);
+        bool sawUnknownAt2100 = false;
+        for (const QJsonValue &v : clips) {
+            const QJsonObject c = v.toObject();
+            const bool labelled = c.value(QStringLiteral("label")).isString();
+            QCOMPARE(c.value(QStringLiteral("confidence")).toDouble() > 0, labelled);
+            if (c.value(QStringLiteral("first")).toInt() <= 2100 && c.value(QStringLiteral("last")).toInt() >= 2100)
+                sawUnknownAt2100 = !labelled;
+        }
+        QVERIFY(sawUnknownAt2100);
     }
 
     /** A library without a curated take: a clear message and the change-point detector's cuts. */
