@@ -1,6 +1,7 @@
 // mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH (or glTF) plus a manifest.
 #include "clicache.h"
 #include "clicommand.h"
+#include "cliproject.h"
 #include "clitake.h"
 
 #include "document/clippicker.h"
@@ -8,7 +9,6 @@
 #include "document/projectexport.h"
 #include "document/projectio.h"
 #include "io/clipexporter.h"
-#include "io/projectformat.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -31,12 +31,6 @@ bool parseFrames(const QString &text, std::vector<int> &out)
         out.push_back(f);
     }
     return !out.empty();
-}
-
-bool isProjectFile(const QString &path)
-{
-    return path.endsWith(QLatin1Char('.') + ProjectFormat::suffix(), Qt::CaseInsensitive)
-        || path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive);
 }
 
 class ExportCommand : public CliCommand {
@@ -155,15 +149,9 @@ private:
         applyLoadedProject(project, std::move(cache.loaded));
         if (parser.isSet(QStringLiteral("take"))) {
             const QString want = parser.value(QStringLiteral("take"));
-            bool isIndex = false;
-            const int index = want.toInt(&isIndex);
-            for (int i = project.takeCount() - 1; i >= 0; --i) {
-                const MotionDocument *d = project.take(i);
-                const bool match = (isIndex && index == i + 1) || d->name() == want
-                    || QFileInfo(d->source().absolutePath).fileName() == want;
-                if (!match)
+            for (int i = project.takeCount() - 1; i >= 0; --i)
+                if (!takeMatches(*project.take(i), i, want))
                     project.removeTake(i);
-            }
             if (project.takeCount() == 0)
                 return usageError(QCoreApplication::translate("Cli", "the project has no take '%1'").arg(want));
         }

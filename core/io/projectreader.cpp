@@ -367,7 +367,7 @@ public:
         return true;
     }
 
-    /** A clip's "loop": null, or {"first", "last"} frames inside the take with first < last. */
+    /** A clip's "loop": null, or {"first", "last"} frames inside the take with first < last, and optionally "cycles". */
     bool parseLoop(const QJsonObject &clip, const Where &where, int frames, LoopRange &loop)
     {
         const QJsonValue v = clip.value(QStringLiteral("loop"));
@@ -379,6 +379,13 @@ public:
         const Where lw(where, "loop");
         if (!getInt(o, "first", lw, loop.first) || !getInt(o, "last", lw, loop.last))
             return false;
+        // "cycles" is optional (files that predate it, or a range set by hand): 0 = not known.
+        if (o.contains(QStringLiteral("cycles"))) {
+            if (!getInt(o, "cycles", lw, loop.cycles))
+                return false;
+            if (loop.cycles < 0)
+                return fail(Where(lw, "cycles"), QCoreApplication::translate("ProjectReader", "%1 is not a number of cycles").arg(loop.cycles));
+        }
         if (loop.first < 0 || loop.last <= loop.first || loop.last > frames - 1)
             return fail(lw, QCoreApplication::translate("ProjectReader", "frames %1-%2 are not a loop inside the take (frames 0-%3)")
                                 .arg(loop.first).arg(loop.last).arg(frames - 1));

@@ -201,6 +201,7 @@ void SignalChart::connectDocument()
             requestRepaint();
     });
     mConnections << connect(d, &MotionDocument::clipLabelChanged, this, &SignalChart::requestRepaint);
+    mConnections << connect(d, &MotionDocument::suggestionsChanged, this, &SignalChart::requestRepaint);
     mConnections << connect(d, &MotionDocument::clipExcludedChanged, this, &SignalChart::requestRepaint);
     mConnections << connect(d, &MotionDocument::cutStateChanged, this, &SignalChart::onCutStateChanged);
     mConnections << connect(d, &MotionDocument::cutMoved, this, &SignalChart::onCutMoved);
@@ -561,8 +562,9 @@ void SignalChart::setRange(int first, int last)
 
 bool SignalChart::report(const EditResult &result)
 {
-    if (!result.ok())
-        emit statusMessage(result.reason);
+    // A refusal says why; an applied edit may say what else it did (a loop range cleared).
+    if (!result.message().isEmpty())
+        emit statusMessage(result.message());
     return result.ok();
 }
 

@@ -13,8 +13,11 @@ const char *const kReactionKey = "playback/reactionSeconds";
 const char *const kShowRejectedKey = "chart/showRejected";
 const char *const kNewTakeMethodKey = "detection/newTakeMethod";
 const char *const kDefaultNewTakeMethod = "changepoint";
+const char *const kLearnFromProjectKey = "detection/learnFromProject";
 const char *const kExportFormatKey = "export/format";
 const char *const kExportOneFileKey = "export/oneFilePerTake";
+const char *const kExportSeamBlendKey = "export/seamBlend";
+const char *const kExportSeamBlendFramesKey = "export/seamBlendFrames";
 constexpr int kDefaultAutosaveMinutes = 2;
 } // namespace
 
@@ -93,6 +96,19 @@ void Preferences::setNewTakeMethod(const QString &id)
         emit newTakeMethodChanged(after);
 }
 
+bool Preferences::learnFromProject() const
+{
+    return QSettings().value(QLatin1String(kLearnFromProjectKey), true).toBool();
+}
+
+void Preferences::setLearnFromProject(bool on)
+{
+    if (on == learnFromProject())
+        return;
+    QSettings().setValue(QLatin1String(kLearnFromProjectKey), on);
+    emit learnFromProjectChanged(on);
+}
+
 DetectionParams Preferences::newTakeParams() const
 {
     DetectionParams p;
@@ -108,7 +124,27 @@ ExportOptions Preferences::exportOptions() const
         options.format = ExportFormat::Glb;
         options.oneFilePerTake = settings.value(QLatin1String(kExportOneFileKey), false).toBool();
     }
+    options.seamBlendFrames = exportSeamBlend() ? exportSeamBlendFrames() : 0;
     return options;
+}
+
+bool Preferences::exportSeamBlend() const
+{
+    return QSettings().value(QLatin1String(kExportSeamBlendKey), false).toBool();
+}
+
+int Preferences::exportSeamBlendFrames() const
+{
+    bool ok = false;
+    const int frames = QSettings().value(QLatin1String(kExportSeamBlendFramesKey), kDefaultSeamBlendFrames).toInt(&ok);
+    return ok && frames > 0 ? frames : kDefaultSeamBlendFrames;  // a hand-edited setting of 0 or text reads as the default
+}
+
+void Preferences::setExportSeamBlend(bool on, int frames)
+{
+    QSettings settings;
+    settings.setValue(QLatin1String(kExportSeamBlendKey), on);
+    settings.setValue(QLatin1String(kExportSeamBlendFramesKey), frames > 0 ? frames : kDefaultSeamBlendFrames);
 }
 
 void Preferences::setExportFormat(ExportFormat format, bool oneFilePerTake)

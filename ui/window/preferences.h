@@ -44,22 +44,37 @@ public:
      */
     QString newTakeMethod() const;
     void setNewTakeMethod(const QString &id);
+    /**
+     * Whether a take added to a project with curated takes gets the proposals learned from
+     * them, and curating a take renews the others' (default on). Off: new takes keep
+     * newTakeMethod()'s candidates; "Learned from this project" stays one choice away.
+     */
+    bool learnFromProject() const;
+    void setLearnFromProject(bool on);
     /** Default detection parameters with newTakeMethod(). */
     DetectionParams newTakeParams() const;
 
     /**
      * How File > Export Clips writes: BVH (the default) or glTF, and for glTF a file per
-     * clip or one file per take with each clip a named animation. Only format and layout
-     * are stored; the other options keep their defaults.
+     * clip or one file per take with each clip a named animation; the seam blend of clips
+     * with a loop range (ExportOptions::seamBlendFrames, 0 while it is off). Only these are
+     * stored; the other options keep their defaults.
      */
     ExportOptions exportOptions() const;
     void setExportFormat(ExportFormat format, bool oneFilePerTake);
+    /** Whether export blends loop seams (off by default), and over how many frames (kept while off). */
+    bool exportSeamBlend() const;
+    int exportSeamBlendFrames() const;
+    void setExportSeamBlend(bool on, int frames);
+    /** The seam blend's frames until the user picks others: 0.1 s at 120 fps. */
+    static constexpr int kDefaultSeamBlendFrames = 12;
 
 signals:
     void autosaveMinutesChanged(int minutes);
     void snappingChanged(bool on);
     void reactionSecondsChanged(double seconds);
     void newTakeMethodChanged(const QString &id);
+    void learnFromProjectChanged(bool on);
     void exportFormatChanged();
 
 private:
