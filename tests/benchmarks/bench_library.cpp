@@ -3,9 +3,16 @@
 // takes (overlapping windows at the full 10-Hz rate). The takes are concatenations of the
 // annotated CMU takes (tests/common/concatenatedtakes.h, as scripts/make-concatenated.sh);
 // the library is built outside the timed loop (the editor prepares it when a take is curated).
+// Also: what showing a take opened from the feature cache costs the GUI thread before its
+// motion is read (its chart from the cache).
 #include "analysis/changepointdetector.h"
+#include "analysis/detector.h"
 #include "concatenatedtakes.h"
+#include "document/projectio.h"
+#include "document/takecache.h"
 #include "retrieval/labellibrary.h"
+
+#include <QTemporaryDir>
 
 #include <benchmark/benchmark.h>
 
@@ -62,6 +69,38 @@ void BM_LibraryProposal10MinAgainst1Hour(benchmark::State &state)
     state.counters["libraryFrames"] = concatenation(60).features.frameCount;
 }
 BENCHMARK(BM_LibraryProposal10MinAgainst1Hour)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
+
+/**
+ * TakeLoader::show() of a take without motion: its cached features (bone angles, Q, bone map;
+ * section digests checked) and the swing detector's output on them, on the GUI thread. The
+ * take is CMU 14_20 (10,000 frames is the longest take of the library benchmark; 14_20 has 5,998).
+ */
+void BM_CachedChartOfATake(benchmark::State &state)
+{
+    static QTemporaryDir dir;
+    static TakeData take;
+    static QString file;
+    if (file.isEmpty()) {
+        LoadError e;
+        if (!loadNewTake(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/14_20.bvh"), take, e)) {
+            state.SkipWithError("cannot read 14_20");
+            return;
+        }
+        file = cacheFilePath(dir.path(), take.source.sha256, cacheKeyOf(take));
+        if (!writeTakeCache(file, take, nullptr)) {
+            state.SkipWithError("cannot write the cache");
+            return;
+        }
+    }
+    const Detector *detector = Detector::find(take.params.method);
+    for (auto _ : state) {
+        CachedTake cached;
+        readTakeCache(file, take.source.sha256, cacheKeyOf(take), CacheFeatures, cached, nullptr);
+        benchmark::DoNotOptimize(detector->detect(*cached.features, take.params));
+    }
+    state.counters["frames"] = take.features ? take.features->frameCount : 0;
+}
+BENCHMARK(BM_CachedChartOfATake)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 } // namespace
 

@@ -256,6 +256,7 @@ void SimilarityPanel::addTakeMatches(quint64 generation, const std::vector<Simil
 void SimilarityPanel::onSearchFinished()
 {
     mBusy = false;
+    mInputs.reset(); // the job's copy of the takes is not needed any more
     const bool cancelled = mCancelFlag && mCancelFlag->load();
     const SearchJob job = mSearchWatcher.result();
     if (job.library)
@@ -354,6 +355,7 @@ void SimilarityPanel::suggestLabels()
 void SimilarityPanel::onSuggestFinished()
 {
     mBusy = false;
+    mInputs.reset();
     SuggestJob job = mSuggestWatcher.result();
     if (job.library)
         mLibrary = job.library;
