@@ -3,6 +3,7 @@
 #include <QFile>
 
 #include <openssl/evp.h>
+#include <openssl/opensslv.h>
 
 namespace mocapcut {
 
@@ -11,11 +12,31 @@ void Sha256::ContextDeleter::operator()(evp_md_ctx_st *context) const
     EVP_MD_CTX_free(context);
 }
 
+namespace {
+/**
+ * SHA-256 fetched from the provider once. With EVP_sha256() every EVP_DigestInit_ex() looks
+ * the implementation up again (a lock and a table lookup), which for the few hundred bytes of
+ * a cache header cost more than the hashing; opening a library hashes a thousand of them.
+ */
+const EVP_MD *sha256Method()
+{
+#if OPENSSL_VERSION_MAJOR >= 3
+    static const EVP_MD *const method = [] {
+        const EVP_MD *fetched = EVP_MD_fetch(nullptr, "SHA256", nullptr);
+        return fetched ? fetched : EVP_sha256();
+    }();
+    return method;
+#else
+    return EVP_sha256();
+#endif
+}
+} // namespace
+
 Sha256::Sha256()
     : mContext(EVP_MD_CTX_new())
 {
     // Allocation failure of a few hundred bytes is not recoverable anywhere else either.
-    if (!mContext || EVP_DigestInit_ex(mContext.get(), EVP_sha256(), nullptr) != 1)
+    if (!mContext || EVP_DigestInit_ex(mContext.get(), sha256Method(), nullptr) != 1)
         qFatal("OpenSSL could not set up SHA-256");
 }
 

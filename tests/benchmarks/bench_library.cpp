@@ -73,7 +73,7 @@ BENCHMARK(BM_LibraryProposal10MinAgainst1Hour)->Unit(benchmark::kMillisecond)->I
 /**
  * TakeLoader::show() of a take without motion: its cached features (bone angles, Q, bone map;
  * section digests checked) and the swing detector's output on them, on the GUI thread. The
- * take is CMU 14_20 (10,000 frames is the longest take of the library benchmark; 14_20 has 5,998).
+ * take is CMU 14_20 (4,645 frames; the library benchmark's takes have 5,000-10,000).
  */
 void BM_CachedChartOfATake(benchmark::State &state)
 {
