@@ -1,4 +1,5 @@
 // mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH (or glTF) plus a manifest.
+#include "clicache.h"
 #include "clicommand.h"
 #include "cliproject.h"
 #include "clitake.h"
@@ -80,6 +81,7 @@ public:
         addDetectionOptions(parser);
         addBoneMapOption(parser);
         addAnimationOption(parser);
+        addCacheOptions(parser);
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
@@ -136,8 +138,15 @@ private:
     {
         if (!cutFrames.empty())
             return usageError(QCoreApplication::translate("Cli", "--cuts is for a take; a project exports its own cuts"));
-        if (const int code = loadProjectFile(input, project))
-            return code;
+        // From the feature cache, as the editor opens it: the takes' motion is read one take at a
+        // time by the export (a library does not fit in memory at once).
+        ProjectCacheOptions cacheOptions;
+        if (cacheOptionsFromParser(parser, cacheOptions) != ExitOk)
+            return ExitBadInput;
+        CachedProject cache;
+        if (!openCachedForCli(QFileInfo(input).absoluteFilePath(), cacheOptions, cache))
+            return ExitBadInput;
+        applyLoadedProject(project, std::move(cache.loaded));
         if (parser.isSet(QStringLiteral("take"))) {
             const QString want = parser.value(QStringLiteral("take"));
             for (int i = project.takeCount() - 1; i >= 0; --i)

@@ -1,6 +1,7 @@
 // The MocapCut editor: parses the command line, sets up the application and
 // opens the files it was given. Everything else lives in mocapcut_ui.
 #include "buildinfo.h"
+#include "document/project.h"
 #include "document/motiondocument.h"
 #include "document/takeloader.h"
 #include "io/assimpimportprocess.h"
@@ -42,8 +43,8 @@ long peakMegabytes()
 
 /**
  * MOCAPCUT_OPEN_BENCHMARK=1 (scripts/bench-library.sh): prints when the window is usable
- * after opening the files (the event loop is back) and when the first take's motion is in,
- * with the peak memory, then quits.
+ * after opening the files (the event loop is back), whether the first take's chart is drawn
+ * by then, and when its motion is in, with the peak memory, then quits.
  */
 void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinceStart, qint64 openStartedMs)
 {
@@ -51,10 +52,34 @@ void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinc
         const qint64 usable = sinceStart.elapsed();
         std::fprintf(stderr, "usable %lld ms after the open began (%lld ms after start-up), peak %ld MB\n",
                      static_cast<long long>(usable - openStartedMs), static_cast<long long>(usable), peakMegabytes());
+        const mocapcut::MotionDocument *doc = window.documents()->currentDocument();
+        if (doc && !doc->isMotionLoaded())
+            std::fprintf(stderr, "first take's chart %s while its motion loads\n",
+                         doc->features() ? "drawn from the feature cache" : "EMPTY");
         window.documents()->takeLoader()->waitForIdle();
         const qint64 shown = sinceStart.elapsed();
         std::fprintf(stderr, "first take's motion shown %lld ms after the open began, peak %ld MB\n",
                      static_cast<long long>(shown - openStartedMs), peakMegabytes());
+        QCoreApplication::quit();
+    });
+}
+
+/**
+ * MOCAPCUT_EXPORT_BENCHMARK=DIR (docs/PERFORMANCE.md): once the project is open, Export All
+ * Takes into DIR without the questions, print the time and the peak memory, then quit.
+ */
+void runExportBenchmark(mocapcut::MainWindow &window, const QString &outDir)
+{
+    QTimer::singleShot(0, &window, [&window, outDir] {
+        mocapcut::DocumentController *documents = window.documents();
+        documents->setInteractive(false);
+        QElapsedTimer timer;
+        timer.start();
+        const long before = peakMegabytes();
+        const bool ok = documents->exportProject(outDir);
+        std::fprintf(stderr, "export of %d take(s) %s in %lld ms, peak %ld MB (%ld MB before the export)\n",
+                     documents->project()->takeCount(), ok ? "written" : "FAILED", static_cast<long long>(timer.elapsed()),
+                     peakMegabytes(), before);
         QCoreApplication::quit();
     });
 }
@@ -107,14 +132,17 @@ int main(int argc, char *argv[])
     const QStringList files = parser.positionalArguments();
     const QString groundTruth = parser.value(groundTruthOption);
     const bool benchmark = qEnvironmentVariableIntValue("MOCAPCUT_OPEN_BENCHMARK") == 1;
+    const QString exportBenchmark = qEnvironmentVariable("MOCAPCUT_EXPORT_BENCHMARK");
     if (!files.isEmpty())
-        QTimer::singleShot(0, &window, [&window, files, groundTruth, benchmark, &sinceStart] {
+        QTimer::singleShot(0, &window, [&window, files, groundTruth, benchmark, exportBenchmark, &sinceStart] {
             const qint64 openStarted = sinceStart.elapsed();
             // Opening runs a modal progress loop, so the take is current once openPaths returns.
             if (window.openPaths(files) && !groundTruth.isEmpty())
                 window.groundTruth()->importFile(groundTruth);
             if (benchmark)
                 reportOpenBenchmark(window, sinceStart, openStarted);
+            else if (!exportBenchmark.isEmpty())
+                runExportBenchmark(window, exportBenchmark);
         });
     return app.exec();
 }

@@ -1,7 +1,7 @@
 // The feature cache: the container (round trip, truncated, foreign, other version, damaged),
 // a take's cache against the values computed from its motion, and a project opened from its
 // caches (fresh, touched, changed, broken cache, missing source) giving what parsing gives.
-#include "documenttesthelpers.h"
+#include "cachedprojecthelpers.h"
 
 #include "analysis/bonedirections.h"
 #include "document/cachedlibrary.h"
@@ -10,11 +10,14 @@
 #include "document/projectcache.h"
 #include "document/projectlibrary.h"
 #include "io/featurecachefile.h"
-#include "io/projectwriter.h"
+#include "io/filestamp.h"
+#include "io/sha256.h"
+#include "io/sourceindex.h"
 #include "retrieval/similaritysearch.h"
 
 #include <QDateTime>
 #include <QFile>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -56,41 +59,12 @@ QByteArray sampleFile()
     return w.toBytes(sampleHeader());
 }
 
-/** A project in dir with copies of two CMU takes (so the test may touch, change and delete them). */
+/** A project in dir with copies of 13_29 (curated: confirmed cuts, labelled clips) and 14_20. */
 QString makeProject(const QTemporaryDir &dir, QStringList &sources)
 {
-    ProjectData data;
-    std::vector<TakeData> takes;
-    for (const char *name : {"13_29", "14_20"}) {
-        const QString copy = dir.filePath(QString::fromLatin1(name) + QStringLiteral(".bvh"));
-        QFile::copy(dataPath(QStringLiteral("cmu/bvh/%1.bvh").arg(QLatin1String(name))), copy);
-        sources << copy;
-        TakeData t;
-        LoadError e;
-        if (!loadNewTake(copy, t, e, true))
-            qFatal("%s", qPrintable(e.toString()));
-        takes.push_back(std::move(t));
-    }
-    // The first take is curated: confirmed cuts, labelled clips.
-    TakeData &first = takes[0];
-    first.cuts = CutList(first.cuts.frameCount());
-    for (int f : {469, 1213, 1921}) {
-        Cut c;
-        c.frame = f;
-        c.state = CutState::Confirmed;
-        first.cuts.insert(c);
-    }
-    const QStringList labels{QStringLiteral("JumpJack"), QStringLiteral("Twist"), QStringLiteral("ArmCircle"), QStringLiteral("Squat")};
-    for (int i = 0; i < labels.size(); ++i)
-        first.cuts.setClipLabel(i, labels[i]);
-    ProjectContent content;
-    for (const TakeData &t : takes)
-        content.takes.push_back(&t);
-    const QString path = dir.filePath(QStringLiteral("lib.mocapcut"));
-    QString why;
-    if (!ProjectWriter::writeFile(content, path, &why))
-        qFatal("%s", qPrintable(why));
-    return path;
+    TakeProjectSetup setup;
+    setup.curateFirst = true;
+    return makeTakeProject(dir, {"13_29", "14_20"}, sources, setup);
 }
 
 } // namespace
@@ -301,6 +275,143 @@ private slots:
         QCOMPARE(t.source.state, SourceState::Changed);
         QCOMPARE(t.cuts.frameCount(), 2466);
         QVERIFY(!again.loaded.warnings.isEmpty());
+    }
+
+    /** A source that changed is hashed on the first open after the change, and never again (the source index knows it). */
+    void changedSourceIsHashedOnceThenNotAgain()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        CachedProject unchanged;
+        QVERIFY(openCachedProject(path, {}, unchanged, e));
+        QCOMPARE(unchanged.hashedSources, 0);
+        // Other bytes under the second take's name; the project still records the old hash.
+        QVERIFY(QFile::remove(sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), sources[1]));
+        CachedProject first;
+        QVERIFY(openCachedProject(path, {}, first, e));
+        QCOMPARE(first.hashedSources, 1);
+        QCOMPARE(first.pending, std::vector<int>{1});
+        QCOMPARE(analyseCachedTakes(first), 1);
+        for (int open = 0; open < 2; ++open) {
+            CachedProject again;
+            QVERIFY(openCachedProject(path, {}, again, e));
+            QCOMPARE(again.hashedSources, 0);
+            QVERIFY(again.pending.empty());
+            const TakeData &t = again.loaded.data.takes[1];
+            QCOMPARE(t.source.state, SourceState::Changed);
+            QCOMPARE(t.cuts.frameCount(), 2466);
+            QCOMPARE(t.source.sha256, sha256OfFile(sources[1]));
+            QCOMPARE(again.loaded.data.takes[1].source.sha256 != cp.loaded.data.takes[1].source.sha256, true);
+        }
+        // Changed again: hashed (and analysed) once more, then known.
+        QVERIFY(QFile::remove(sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_31.bvh")), sources[1]));
+        CachedProject third;
+        QVERIFY(openCachedProject(path, {}, third, e));
+        QCOMPARE(third.hashedSources, 1);
+        QCOMPARE(analyseCachedTakes(third), 1);
+        CachedProject fourth;
+        QVERIFY(openCachedProject(path, {}, fourth, e));
+        QCOMPARE(fourth.hashedSources, 0);
+        QVERIFY(fourth.pending.empty());
+        QCOMPARE(fourth.loaded.data.takes[1].source.sha256, sha256OfFile(sources[1]));
+    }
+
+    /** Touched (same bytes, new time): hashed once, the cache restamped, not hashed on the next open. */
+    void touchedSourceIsHashedOnce()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        QFile f(sources[0]);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QVERIFY(f.setFileTime(QDateTime::currentDateTime().addSecs(120), QFileDevice::FileModificationTime));
+        f.close();
+        CachedProject first;
+        QVERIFY(openCachedProject(path, {}, first, e));
+        QCOMPARE(first.hashedSources, 1);
+        QVERIFY(first.pending.empty());
+        CachedProject second;
+        QVERIFY(openCachedProject(path, {}, second, e));
+        QCOMPARE(second.hashedSources, 0);
+        QCOMPARE(second.loaded.data.takes[0].source.state, SourceState::Ok);
+    }
+
+    /** A damaged source index is a note and an empty index (hash again), never a wrong hash. */
+    void damagedSourceIndexIsIgnored()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources);
+        CachedProject cp;
+        LoadError e;
+        QVERIFY(loadCachedProject(path, {}, cp, e));
+        QVERIFY(QFile::remove(sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), sources[1]));
+        CachedProject first;
+        QVERIFY(openCachedProject(path, {}, first, e));
+        analyseCachedTakes(first);
+        const QString indexFile = sourceIndexPath(first.cacheDir);
+        QByteArray bytes = readAll(indexFile);
+        QVERIFY(bytes.size() > 40);
+        SourceIndex index;
+        QString why;
+        QVERIFY2(index.loadBytes(bytes, &why), qPrintable(why));
+        QCOMPARE(index.size(), 2); // both takes were hashed once: the first open found no cache
+        FileStamp now;
+        QVERIFY(regularFileStamp(sources[1], now));
+        QCOMPARE(index.lookUp(sources[1], now.size, now.modifiedMs), sha256OfFile(sources[1]));
+        QVERIFY(index.lookUp(sources[1], now.size + 1, now.modifiedMs).isEmpty()); // another size: not trusted
+        // Every flipped byte is caught by the checksum (or the magic).
+        for (qsizetype at = 0; at < bytes.size(); ++at) {
+            QByteArray damaged = bytes;
+            damaged[at] = char(damaged[at] ^ 0x04);
+            SourceIndex d;
+            QVERIFY2(!d.loadBytes(damaged, &why), qPrintable(QString::number(at)));
+            QCOMPARE(d.size(), 0);
+        }
+        bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 0x04);
+        QVERIFY(writeAll(indexFile, bytes));
+        QStringList notes;
+        ProjectCacheOptions options;
+        options.log = [&](const QString &n) { notes << n; };
+        CachedProject again;
+        QVERIFY(openCachedProject(path, options, again, e));
+        QCOMPARE(again.hashedSources, 1);
+        QVERIFY(again.pending.empty()); // the cache of the new content is found through the hash
+        QCOMPARE(notes.size(), 1);
+        QVERIFY2(notes[0].contains(QLatin1String("source index")), qPrintable(notes[0]));
+        // ... and the rewritten index serves the next open.
+        CachedProject third;
+        QVERIFY(openCachedProject(path, {}, third, e));
+        QCOMPARE(third.hashedSources, 0);
+    }
+
+    /** regularFileStamp() counts the time as QFileInfo does: stamps recorded by either compare equal. */
+    void fileStampMatchesQFileInfo()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("t.bvh"));
+        QVERIFY(writeAll(file, "x"));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QVERIFY(f.setFileTime(QDateTime::fromMSecsSinceEpoch(1700000000123), QFileDevice::FileModificationTime));
+        f.close();
+        FileStamp stamp;
+        QVERIFY(regularFileStamp(file, stamp));
+        QCOMPARE(stamp.size, qint64(1));
+        QCOMPARE(stamp.modifiedMs, QFileInfo(file).lastModified().toMSecsSinceEpoch());
+        QCOMPARE(stamp.modifiedMs, qint64(1700000000123));
+        QVERIFY(!regularFileStamp(dir.path(), stamp));         // a folder
+        QVERIFY(!regularFileStamp(dir.filePath(QStringLiteral("none")), stamp));
     }
 
     void brokenCacheIsRebuiltWithANote()

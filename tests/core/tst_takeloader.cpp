@@ -1,7 +1,7 @@
 // Lazy takes: a project opened from its feature caches holds no motion; TakeLoader reads a
 // take when it is shown, keeps the last few within the budget, gives a missing source its
 // cached chart, and analyses takes without a cache in the background.
-#include "documenttesthelpers.h"
+#include "cachedprojecthelpers.h"
 
 #include "document/curatedlibrary.h"
 #include "document/project.h"
@@ -9,7 +9,6 @@
 #include "document/projectlibrary.h"
 #include "document/projectcache.h"
 #include "document/takeloader.h"
-#include "io/projectwriter.h"
 #include "retrieval/similaritysearch.h"
 
 #include <QDir>
@@ -28,30 +27,9 @@ namespace {
 /** A project of three CMU takes (copies, so they can be deleted) in dir; with cache, its feature cache built. */
 QString makeProject(const QTemporaryDir &dir, QStringList &sources, bool cache)
 {
-    std::vector<TakeData> takes;
-    for (const char *name : {"13_29", "13_30", "14_20"}) {
-        const QString copy = dir.filePath(QString::fromLatin1(name) + QStringLiteral(".bvh"));
-        QFile::copy(dataPath(QStringLiteral("cmu/bvh/%1.bvh").arg(QLatin1String(name))), copy);
-        sources << copy;
-        TakeData t;
-        LoadError e;
-        if (!loadNewTake(copy, t, e, true))
-            qFatal("%s", qPrintable(e.toString()));
-        takes.push_back(std::move(t));
-    }
-    ProjectContent content;
-    for (const TakeData &t : takes)
-        content.takes.push_back(&t);
-    const QString path = dir.filePath(QStringLiteral("lib.mocapcut"));
-    QString why;
-    if (!ProjectWriter::writeFile(content, path, &why))
-        qFatal("%s", qPrintable(why));
-    if (cache) {
-        CachedProject cp;
-        LoadError e;
-        loadCachedProject(path, {}, cp, e);
-    }
-    return path;
+    TakeProjectSetup setup;
+    setup.buildCache = cache;
+    return makeTakeProject(dir, {"13_29", "13_30", "14_20"}, sources, setup);
 }
 
 /** Opens path into project as the editor does. */
@@ -102,6 +80,35 @@ private slots:
         QVERIFY(!first->isModified()); // reading the motion is not an edit
         QVERIFY(!project.take(1)->isMotionLoaded());
         QVERIFY(!project.take(2)->isMotionLoaded());
+    }
+
+    /** Shown, a take has its cached chart data at once; the motion arrives later with the same values. */
+    void showPutsTheCachedChartInBeforeTheMotion()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        Project project;
+        TakeLoader loader(&project);
+        open(path, project, loader);
+        MotionDocument *doc = project.take(1);
+        QVERIFY(!doc->features());
+        QSignalSpy finished(&loader, &TakeLoader::loadingFinished);
+        loader.show(doc);
+        QVERIFY(loader.isLoading(doc)); // the motion is still on its way ...
+        QVERIFY(!doc->isMotionLoaded());
+        QCOMPARE(finished.count(), 0);
+        QVERIFY(doc->features());        // ... and the chart has its data
+        QCOMPARE(doc->features()->frameCount, 2466);
+        QVERIFY(doc->detection());
+        QCOMPARE(int(doc->detection()->filtered.size()), 2466);
+        const std::vector<float> cachedQ = doc->features()->q;
+        const std::vector<float> cachedFiltered = doc->detection()->filtered;
+        loader.waitForIdle();
+        QCOMPARE(finished.count(), 1);
+        QVERIFY(doc->isMotionLoaded());
+        QCOMPARE(doc->features()->q, cachedQ); // what the parse computes
+        QCOMPARE(doc->detection()->filtered, cachedFiltered);
     }
 
     void editsSurviveTheRead()
@@ -190,7 +197,7 @@ private slots:
         QCOMPARE(done.count(), 1);
         QCOMPARE(done.first().first().toInt(), 3);
         QCOMPARE(progress.count(), 3);
-        QCOMPARE(QDir(featureCacheDir(path, CacheLocation::BesideProject)).entryList(QDir::Files).size(), 3);
+        QCOMPARE(QDir(featureCacheDir(path, CacheLocation::BesideProject)).entryList({QStringLiteral("*.mcfc")}, QDir::Files).size(), 3);
         for (const MotionDocument *d : project.takes()) {
             QVERIFY(!d->isMotionLoaded()); // analysed, not kept
             QCOMPARE(d->frameTime(), 0.0083333);
@@ -267,6 +274,53 @@ private slots:
         const MotionDocument *last = project.take(2);
         QVERIFY(!last->isMotionLoaded()); // read for the export only
         QCOMPARE(r.clips.last().frames, last->clip(last->clipCount() - 1).frameCount());
+    }
+
+    /**
+     * Export All Takes of a lazy project goes take by take: when a take is done its clips are
+     * all written and the next take's none (its motion is read only then), the progress hears
+     * of every take, and stopping after the first leaves its clips and a manifest of them only.
+     */
+    void exportGoesTakeByTakeAndStops()
+    {
+        QTemporaryDir dir;
+        QStringList sources;
+        const QString path = makeProject(dir, sources, true);
+        Project project;
+        TakeLoader loader(&project);
+        open(path, project, loader);
+        const QString out = dir.filePath(QStringLiteral("clips"));
+        ExportOptions options;
+        options.nameTemplate = QStringLiteral("{take}_{index:02}");
+        const auto filesOf = [&](int take) {
+            return QDir(out).entryList({project.take(take)->name() + QStringLiteral("_*.bvh")}, QDir::Files).size();
+        };
+        QList<int> reported;
+        bool inOrder = true;
+        const ExportResult r = exportProject(project, out, options, [&](int done, int total) {
+            reported << done;
+            inOrder = inOrder && total == 3 && filesOf(done - 1) == project.take(done - 1)->clipCount()
+                && (done == total || filesOf(done) == 0);
+            return true;
+        });
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QVERIFY(!r.cancelled);
+        QCOMPARE(reported, (QList<int>{1, 2, 3}));
+        QVERIFY(inOrder);
+        for (const MotionDocument *d : project.takes())
+            QVERIFY(!d->isMotionLoaded()); // read for the export, and dropped
+
+        const QString stopped = dir.filePath(QStringLiteral("stopped"));
+        const ExportResult s = exportProject(project, stopped, options, [](int, int) { return false; });
+        QVERIFY2(s.ok(), qPrintable(s.error));
+        QVERIFY(s.cancelled);
+        QCOMPARE(s.clips.size(), project.take(0)->clipCount());
+        QCOMPARE(QDir(stopped).entryList({QStringLiteral("*.bvh")}, QDir::Files).size(), project.take(0)->clipCount());
+        QList<ExportedClip> manifest;
+        QVERIFY(ClipExporter::readManifest(stopped, manifest));
+        QCOMPARE(manifest.size(), project.take(0)->clipCount());
+        for (const ExportedClip &c : std::as_const(manifest))
+            QCOMPARE(c.take, project.take(0)->name());
     }
 
     void replacingTheProjectCancelsTheAnalysis()
