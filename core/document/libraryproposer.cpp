@@ -19,13 +19,19 @@ namespace mocapcut {
 /** What the library is built from, compared to notice that the curated content changed. */
 struct LibraryProposer::CuratedKey {
     const MotionDocument *doc = nullptr;
-    const FeatureSignal *features = nullptr;
+    // What the take's features are, not where they are held: the same source and bone map give
+    // the same features whether they come from the cache or from the motion read later, so a
+    // lazy take's motion arriving does not re-propose the others.
+    QByteArray sha256;
+    QByteArray mapKey;
+    bool readable = false; ///< features in memory or a feature cache to read them from
     std::vector<int> cuts;
     QStringList labels;
 
     bool operator==(const CuratedKey &o) const
     {
-        return doc == o.doc && features == o.features && cuts == o.cuts && labels == o.labels;
+        return doc == o.doc && sha256 == o.sha256 && mapKey == o.mapKey && readable == o.readable && cuts == o.cuts
+            && labels == o.labels;
     }
 };
 
@@ -168,7 +174,9 @@ std::vector<LibraryProposer::CuratedKey> LibraryProposer::curatedKeys() const
             continue;
         CuratedKey k;
         k.doc = d;
-        k.features = d->features().get();
+        k.sha256 = d->source().sha256;
+        k.mapKey = cacheKeyOf(d->data());
+        k.readable = d->features() != nullptr || !d->data().featureCacheFile.isEmpty();
         const CutList &cuts = d->cutList();
         // As curatedTakeOf(): each clip between confirmed cuts labelled from its first frame.
         auto labelAt = [&cuts](int frame) {
