@@ -62,6 +62,13 @@ bool withFeatures(CachedProject &cache, const Project &project, MotionDocument &
     TakeData data = d.data();
     data.features = std::move(cached.features);
     d.adopt(std::move(data));
+    if (samples && cached.labelSamples && !cached.labelSamples->hasSplitPoints) {
+        // A cache written before split points were kept: compute them from its features.
+        auto s = std::make_shared<LabelSamples>(*cached.labelSamples);
+        s->splitPoints = LabelLibrary::refinedChangePoints(*d.features(), LabelLibrary::kSplitPenaltyRatio);
+        s->hasSplitPoints = true;
+        cached.labelSamples = std::move(s);
+    }
     if (samples)
         *samples = std::move(cached.labelSamples);
     return true;

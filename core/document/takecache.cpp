@@ -141,6 +141,39 @@ bool labelSamplesFromBytes(const QByteArray &bytes, const FeatureCacheHeader &h,
     return true;
 }
 
+QByteArray framesBytes(const std::vector<int> &frames)
+{
+    return streamBytes([&](QDataStream &s) {
+        s << quint32(frames.size());
+        for (int c : frames)
+            s << qint32(c);
+    });
+}
+
+bool framesFromBytes(const QByteArray &bytes, const FeatureCacheHeader &h, std::vector<int> &frames, QString *why)
+{
+    QDataStream s(bytes);
+    s.setByteOrder(QDataStream::LittleEndian);
+    quint32 count = 0;
+    s >> count;
+    if (s.status() != QDataStream::Ok || count > static_cast<quint32>(std::max(0, h.frameCount))
+        || bytes.size() != 4 + 4 * static_cast<qint64>(count)) {
+        *why = QStringLiteral("inconsistent split points");
+        return false;
+    }
+    frames.resize(count);
+    for (int &c : frames) {
+        qint32 v = 0;
+        s >> v;
+        if (v < 0 || v >= h.frameCount) {
+            *why = QStringLiteral("split point out of range");
+            return false;
+        }
+        c = v;
+    }
+    return true;
+}
+
 bool readFrom(FeatureCacheReader &reader, const QByteArray &sha256, const QByteArray &mapKey, int parts, CachedTake &out,
               QString *why)
 {
@@ -186,6 +219,13 @@ bool readFrom(FeatureCacheReader &reader, const QByteArray &sha256, const QByteA
         QByteArray bytes;
         auto l = std::make_shared<LabelSamples>();
         if (!reader.section(cachesection::kLabelSamples, bytes, &reason) || !labelSamplesFromBytes(bytes, h, *l, &reason)) {
+            if (why)
+                *why = reason;
+            return false;
+        }
+        l->hasSplitPoints = reader.hasSection(cachesection::kSplitPoints);
+        if (l->hasSplitPoints
+            && (!reader.section(cachesection::kSplitPoints, bytes, &reason) || !framesFromBytes(bytes, h, l->splitPoints, &reason))) {
             if (why)
                 *why = reason;
             return false;
@@ -267,7 +307,9 @@ bool writeTakeCache(const QString &file, const TakeData &data, QString *why)
         const SequencePreparer preparer;
         writer.addSection(cachesection::kSequence, sequenceBytes(preparer.downsample(*f), preparer.options().sampleRate));
         const std::vector<float> directions = computeBoneDirections(data.take, f->boneMap);
-        writer.addSection(cachesection::kLabelSamples, labelSamplesBytes(LabelLibrary::samplesOf(*f, directions)));
+        const LabelSamples samples = LabelLibrary::samplesOf(*f, directions);
+        writer.addSection(cachesection::kLabelSamples, labelSamplesBytes(samples));
+        writer.addSection(cachesection::kSplitPoints, framesBytes(samples.splitPoints));
     } else {
         // Never empty for a take without features: that is how a reader tells the two apart.
         h.featureMessage = data.featureMessage.isEmpty() ? QStringLiteral("no features") : data.featureMessage;
@@ -303,7 +345,7 @@ bool restampTakeCache(const QString &file, const QString &sourcePath, QString *w
     }
     FeatureCacheWriter writer;
     for (quint32 id : {cachesection::kAngles, cachesection::kQ, cachesection::kBoneMap, cachesection::kSequence,
-                       cachesection::kLabelSamples}) {
+                       cachesection::kLabelSamples, cachesection::kSplitPoints}) {
         QByteArray bytes;
         if (!reader.hasSection(id))
             continue;

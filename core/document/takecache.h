@@ -32,6 +32,7 @@ constexpr quint32 kQ = 2;            ///< float frameCount
 constexpr quint32 kBoneMap = 3;      ///< the resolved BoneMap (joint indices, style)
 constexpr quint32 kSequence = 4;     ///< SequencePreparer::downsample() at the default options
 constexpr quint32 kLabelSamples = 5; ///< LabelLibrary::samplesOf()
+constexpr quint32 kSplitPoints = 6;  ///< LabelSamples::splitPoints (absent in older caches)
 }
 
 /** Which parts of a cache file to read besides the header. */

@@ -124,9 +124,10 @@ int LabelLibrary::takeCount() const { return static_cast<int>(d->takes.size()); 
 QStringList LabelLibrary::vocabulary() const { return d->vocabulary; }
 double LabelLibrary::offsetFrames() const { return d->offsetFrames; }
 
-std::vector<int> LabelLibrary::refinedChangePoints(const FeatureSignal &take)
+std::vector<int> LabelLibrary::refinedChangePoints(const FeatureSignal &take, double penaltyRatio)
 {
-    const ChangePointSettings settings;
+    ChangePointSettings settings;
+    settings.penaltySeconds *= penaltyRatio;
     std::vector<int> cuts;
     for (const Candidate &c : ChangePointDetector::detectCuts(take, settings))
         cuts.push_back(c.frame);
@@ -146,6 +147,7 @@ LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vecto
         return out;
     out.means = blockMeans(directions, g);
     out.changePoints = refinedChangePoints(take);
+    out.splitPoints = refinedChangePoints(take, kSplitPenaltyRatio);
     return out;
 }
 
@@ -267,7 +269,7 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
         for (int c = 0; c < kZDims; ++c)
             d.windowMeans(c, static_cast<Eigen::Index>(w)) = means[w][static_cast<size_t>(c)];
 
-    // [6] the cut convention: median (curated cut - nearest own proposal), proposals within 1 s.
+    // [7] the cut convention: median (curated cut - nearest own proposal), proposals within 1 s.
     std::vector<double> offsets;
     for (const Raw &r : raws) {
         if (cancel && cancel->load())
@@ -399,7 +401,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         }
     }
 
-    // [5] threshold and votes.
+    // [6] threshold and votes.
     std::vector<double> bestFinite;
     std::vector<int> vote(static_cast<size_t>(m), -1);
     std::vector<float> best(static_cast<size_t>(m), kInf);
@@ -420,13 +422,74 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
     out.threshold = threshold;
 
     // Segments between the refined change points.
+    auto toSample = [&](int frame) { return static_cast<int>(std::lround(static_cast<double>(frame - g.skip) / g.step)); };
     std::vector<int> edges{0};
     for (int c : refined) {
-        const int b = static_cast<int>(std::lround(static_cast<double>(c - g.skip) / g.step));
+        const int b = toSample(c);
         if (b > edges.back() && b < m)
             edges.push_back(b);
     }
     edges.push_back(m);
+
+    // A clip of samples [a, b) keeps known label l when a window of it votes for l and its
+    // summed distance to l is at most kDistinctRatio x its distance to every other label.
+    auto sums = [&](int a, int b, std::vector<double> &s) {
+        s.assign(static_cast<size_t>(L), 0.0);
+        for (int t = a; t < b; ++t)
+            for (int l = 0; l < L; ++l)
+                s[static_cast<size_t>(l)] += std::min(static_cast<double>(dl[static_cast<size_t>(t) * static_cast<size_t>(L) + static_cast<size_t>(l)]), 1e6);
+    };
+    auto keepsLabel = [&](int a, int b, int l, const std::vector<double> &s) {
+        if (l < 0 || l >= L || std::none_of(vote.begin() + a, vote.begin() + b, [l](int v) { return v == l; }))
+            return false;
+        double other = std::numeric_limits<double>::infinity();
+        for (int j = 0; j < L; ++j)
+            if (j != l)
+                other = std::min(other, s[static_cast<size_t>(j)]);
+        return !(s[static_cast<size_t>(l)] > kDistinctRatio * other);
+    };
+
+    // [5] Split a clip at the split candidates at least a minimum clip from its ends: each
+    // piece takes its nearest label, equal neighbours join; where that label changes the clip
+    // is cut if every part keeps its label by the rule above.
+    if (samples.hasSplitPoints && L > 1 && !samples.splitPoints.empty()) {
+        const ChangePointSettings cp;
+        const int minClip = std::max(1, static_cast<int>(std::lround(cp.minSegmentSeconds * kRateHz)));
+        std::vector<int> splits;
+        for (int c : samples.splitPoints)
+            splits.push_back(toSample(c));
+        std::sort(splits.begin(), splits.end());
+        std::vector<int> split{0};
+        std::vector<double> s;
+        for (size_t k = 0; k + 1 < edges.size(); ++k) {
+            const int a = edges[k], b = edges[k + 1];
+            std::vector<int> pieces{a};
+            for (int w : splits)
+                if (w >= a + minClip && w <= b - minClip && w > pieces.back())
+                    pieces.push_back(w);
+            pieces.push_back(b);
+            std::vector<int> partEdges{a}, partLabels;
+            for (size_t p = 0; p + 1 < pieces.size(); ++p) {
+                sums(pieces[p], pieces[p + 1], s);
+                const int l = static_cast<int>(std::min_element(s.begin(), s.end()) - s.begin());
+                if (!partLabels.empty() && partLabels.back() == l)
+                    continue;
+                if (!partLabels.empty())
+                    partEdges.push_back(pieces[p]);
+                partLabels.push_back(l);
+            }
+            partEdges.push_back(b);
+            bool all = partLabels.size() > 1;
+            for (size_t p = 0; all && p < partLabels.size(); ++p) {
+                sums(partEdges[p], partEdges[p + 1], s);
+                all = keepsLabel(partEdges[p], partEdges[p + 1], partLabels[p], s);
+            }
+            if (all)
+                split.insert(split.end(), partEdges.begin() + 1, partEdges.end() - 1);
+            split.push_back(b);
+        }
+        edges = std::move(split);
+    }
     const int S = static_cast<int>(edges.size()) - 1;
 
     // Viterbi over the segments: L labels + unknown (state L); neighbours never share a known label.
@@ -469,7 +532,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         labels.push_back((*it)[static_cast<size_t>(labels.back())]);
     std::reverse(labels.begin(), labels.end());
 
-    // [6] [7] cut frames with the learned convention; clips and confidences.
+    // [7] [8] cut frames with the learned convention; clips and confidences.
     for (int k = 1; k < S; ++k) {
         const double f = g.skip + static_cast<double>(edges[static_cast<size_t>(k)]) * g.step + d->offsetFrames;
         out.cuts.push_back(std::clamp(static_cast<int>(std::nearbyint(f)), 1, g.n - 1));
@@ -491,11 +554,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
             // of the clip's sums (a clip mixing other motions): unknown, never a guess. So is
             // one hardly nearer than the next label (kDistinctRatio).
             const double *cost = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(states);
-            double other = inf;
-            for (int j = 0; j < L; ++j)
-                if (j != l)
-                    other = std::min(other, cost[j]);
-            if (agree > 0 && !(cost[l] > kDistinctRatio * other)) {
+            if (keepsLabel(a, b, l, std::vector<double>(cost, cost + L))) {
                 c.label = d->vocabulary.at(l);
                 c.confidence = std::round(1000.0 * agree / std::max(1, b - a)) / 1000.0;
             }

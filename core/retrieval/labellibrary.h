@@ -26,6 +26,10 @@ struct LabelSamples {
     double frameTime = 0.0;
     std::vector<double> means;       ///< m x 24 (kBoneDirectionDims)
     std::vector<int> changePoints;   ///< LabelLibrary::refinedChangePoints() of the take
+    /** refinedChangePoints(take, kSplitPenaltyRatio): where a clip may be split (see propose()). */
+    std::vector<int> splitPoints;
+    /** False for samples from a cache written before split points were kept: propose() then does not split. */
+    bool hasSplitPoints = true;
 };
 
 /**
@@ -61,7 +65,8 @@ struct LibraryProposal {
 
 /**
  * The "learned from this project" proposals: cuts from the change-point detector refined
- * within +-0.5 s and shifted by the library's own cut convention, labels by subsequence DTW
+ * within +-0.5 s, clips split where the library recognises two exercises at a change point
+ * of half the penalty, shifted by the library's own cut convention, labels by subsequence DTW
  * of 2.5-s windows of the pelvis-frame bone directions against the labelled clips of the
  * curated takes, one label per clip by a Viterbi over the clips (neighbours never share a
  * known label), unknown when a clip matches worse than ACCEPT_FACTOR x the take's median
@@ -83,6 +88,13 @@ public:
      * as far from several labels, a known one clearly nearer to its own.
      */
     static constexpr double kDistinctRatio = 0.95;
+    /**
+     * Split candidates are the change points at this share of the detector's penalty. A clip
+     * between two change points is split at them where its parts are two exercises the
+     * library knows (each keeps its label by the rules above), so a cut the change points
+     * missed at the full penalty is still proposed.
+     */
+    static constexpr double kSplitPenaltyRatio = 0.5;
     static constexpr int kHop = 5;                  ///< query and library windows every 0.5 s
     static constexpr int kTopK = 2;                 ///< library windows per label aligned by DTW
 
@@ -111,8 +123,8 @@ public:
     /** What build() needs of a take (see LabelSamples); m = 0 when the take is too short or has no directions. */
     static LabelSamples samplesOf(const FeatureSignal &take, const std::vector<float> &directions);
 
-    /** The change-point cuts refined (before the learned offset), frames. */
-    static std::vector<int> refinedChangePoints(const FeatureSignal &take);
+    /** The change-point cuts refined (before the learned offset), frames; penaltyRatio scales the penalty. */
+    static std::vector<int> refinedChangePoints(const FeatureSignal &take, double penaltyRatio = 1.0);
 
 private:
     struct Data;

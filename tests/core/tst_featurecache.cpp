@@ -159,7 +159,30 @@ private slots:
         QVERIFY(c.labelSamples);
         QCOMPARE(c.labelSamples->means, ls.means);
         QCOMPARE(c.labelSamples->changePoints, ls.changePoints);
+        QVERIFY(c.labelSamples->hasSplitPoints);
+        QCOMPARE(c.labelSamples->splitPoints, ls.splitPoints);
+        QVERIFY(ls.splitPoints.size() > ls.changePoints.size());
         QCOMPARE(c.labelSamples->m, ls.m);
+        {
+            // A cache written before split points were kept (no such section) still reads, without them.
+            FeatureCacheReader reader;
+            QVERIFY2(reader.open(file, &why), qPrintable(why));
+            FeatureCacheWriter older;
+            for (quint32 id : {cachesection::kAngles, cachesection::kQ, cachesection::kBoneMap, cachesection::kSequence,
+                               cachesection::kLabelSamples}) {
+                QByteArray bytes;
+                QVERIFY2(reader.section(id, bytes, &why), qPrintable(why));
+                older.addSection(id, std::move(bytes));
+            }
+            const QString olderFile = dir.filePath(QStringLiteral("older.cache"));
+            QVERIFY2(older.writeFile(olderFile, reader.header(), &why), qPrintable(why));
+            CachedTake o;
+            QVERIFY2(readTakeCache(olderFile, t.source.sha256, "auto", CacheLabelSamples, o, &why), qPrintable(why));
+            QVERIFY(o.labelSamples);
+            QVERIFY(!o.labelSamples->hasSplitPoints);
+            QVERIFY(o.labelSamples->splitPoints.empty());
+            QCOMPARE(o.labelSamples->changePoints, ls.changePoints);
+        }
         // Another source or another bone map: the same file is not theirs.
         QVERIFY(!readTakeCache(file, QByteArray(64, 'b'), "auto", CacheHeaderOnly, c, &why));
         QVERIFY(!readTakeCache(file, t.source.sha256, "0123456789abcdef", CacheHeaderOnly, c, &why));

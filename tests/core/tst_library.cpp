@@ -37,6 +37,17 @@ CuratedTake curatedFromTruth(const testing::AnnotatedTake &t, const QString &dro
     return c;
 }
 
+/** The library of every annotated take but held, curated from its ground truth. */
+template<typename Takes>
+LabelLibrary libraryWithout(const Takes &takes, const QString &held)
+{
+    std::vector<CuratedTake> curated;
+    for (const auto &[name, other] : takes)
+        if (name != held)
+            curated.push_back(curatedFromTruth(other));
+    return LabelLibrary::build(curated);
+}
+
 QString joined(const std::vector<int> &v)
 {
     QStringList s;
@@ -90,11 +101,7 @@ private slots:
         int knownRight = 0, known = 0, unknownLeft = 0, unknown = 0;
         QString log;
         for (const auto &[held, t] : takes) {
-            std::vector<CuratedTake> curated;
-            for (const auto &[name, other] : takes)
-                if (name != held)
-                    curated.push_back(curatedFromTruth(other));
-            const LabelLibrary library = LabelLibrary::build(curated);
+            const LabelLibrary library = libraryWithout(takes, held);
             QVERIFY(!library.isEmpty());
             const LibraryProposal p = library.propose(t.features, t.directions);
             QCOMPARE(p.clips.size(), p.cuts.size() + 1);
@@ -133,6 +140,54 @@ private slots:
         QVERIFY2(accuracy >= 0.95, qPrintable(log));
         QCOMPARE(unknownLeft, unknown);
         QCOMPARE(unknown, 780);
+    }
+
+    /**
+     * A cut the change points miss at the full penalty is still proposed where the library knows
+     * the exercises on both sides: each held-out take's change point nearest a true cut (within
+     * 1 s) is removed in turn. With the split step 10 of the 13 come back within 0.5 s, at the
+     * frames the Python reference gives (/usr/bin/python3 tests/tools/libraryref/evaluate.py
+     * missed --fast); the three that do not border 13_29's unknown toe touches (split parts must
+     * both be known) or are another motion by the recognition. Without it none comes back.
+     */
+    void missedChangePointIsSplit()
+    {
+        const auto &takes = testing::annotatedTakes(kData);
+        QStringList recovered;
+        int removed = 0, without = 0;
+        for (const auto &[held, t] : takes) {
+            const LabelLibrary library = libraryWithout(takes, held);
+            const LabelSamples full = LabelLibrary::samplesOf(t.features, t.directions);
+            QVERIFY(full.hasSplitPoints);
+            QVERIFY(full.splitPoints.size() >= full.changePoints.size());
+            const int fps = static_cast<int>(std::lround(1.0 / t.features.frameTime));
+            for (int cut : t.truth.cuts) {
+                auto near = std::min_element(full.changePoints.begin(), full.changePoints.end(),
+                                             [cut](int a, int b) { return std::abs(a - cut) < std::abs(b - cut); });
+                if (near == full.changePoints.end() || std::abs(*near - cut) > fps)
+                    continue;
+                ++removed;
+                LabelSamples s = full;
+                s.changePoints.erase(s.changePoints.begin() + (near - full.changePoints.begin()));
+                for (const bool split : {true, false}) {
+                    s.hasSplitPoints = split;
+                    const LibraryProposal p = library.propose(s);
+                    QCOMPARE(p.clips.size(), p.cuts.size() + 1);
+                    for (int x : p.cuts)
+                        if (std::abs(x - cut) <= fps / 2) {
+                            if (split)
+                                recovered << QStringLiteral("%1:%2").arg(held).arg(x);
+                            else
+                                ++without;
+                        }
+                }
+            }
+        }
+        qInfo("removed %d change points; recovered %s", removed, qPrintable(recovered.join(QLatin1Char(' '))));
+        QCOMPARE(removed, 13);
+        QCOMPARE(recovered.join(QLatin1Char(' ')), QStringLiteral("13_29:493 13_29:3805 13_30:229 13_30:829 13_30:1429 13_30:1933 "
+                                                                   "14_14:445 14_14:1021 14_14:1597 14_14:2269"));
+        QCOMPARE(without, 0);
     }
 
     /**

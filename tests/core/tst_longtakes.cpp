@@ -96,7 +96,7 @@ private slots:
     /**
      * The library detector on long takes: each annotated take repeated to the length, its library
      * the other two. 16 min and 1 h stay within 0.05 F1 (+-0.5 s) of 2.6 min (the Python
-     * reference: 0.859, 0.843, 0.840).
+     * reference at 2.6 min: the same 70/85/85, F1 0.824; 16 min 0.806, 1 h 0.803).
      */
     void libraryKeepsAccuracy()
     {

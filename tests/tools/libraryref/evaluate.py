@@ -3,6 +3,8 @@
 
   /usr/bin/python3 evaluate.py loto [--fast]     # cut P/R/F1, edits, frame labels, per take + pooled
   /usr/bin/python3 evaluate.py unknown [--fast]  # drop one label from the library at a time
+  /usr/bin/python3 evaluate.py missed [--fast]   # a change point removed: does the split step find the cut?
+  /usr/bin/python3 evaluate.py penalties [--fast]  # leave-one-take-out at other change-point penalties
   /usr/bin/python3 evaluate.py long              # changepoint on concatenations 2.6 / 16 / 60 min
   /usr/bin/python3 evaluate.py long-library [--exact]  # library detector, held-out take repeated
                                                  # to 2.6 / 16 / 60 min (fast path by default)
@@ -127,7 +129,7 @@ def loto(verbose=True):
             print(f'   cuts {out["cuts"]}  true {gt["cuts"]}')
             print('   clips ' + ' | '.join(f"{c['first']}-{c['last']} {c['label']} {c['confidence']:.2f}" for c in out['clips']))
     kr, kn, ur, un = (sum(x[i] for x in lab) for i in range(4))
-    le, ns = sum(x[4] for x in lab), sum(x[5] for x in lab)
+    le, ns = sum(x[4] for x in lab), sum(x[6] for x in lab)
     print(f'POOLED library   {fmt_cut(rows_lib)}')
     print(f'POOLED changept  {fmt_cut(rows_cp)}')
     ed = sum(r['edits']['total'] for r in rows_lib)
@@ -204,6 +206,49 @@ def long_library(minutes=(2.7, 16, 60)):
               f'known-frame accuracy {kr / kn:.3f}, unknown unlabelled {ur / max(un, 1):.3f}  [{time.time() - t0:.0f}s]', flush=True)
 
 
+def missed():
+    """Each held-out take's change point nearest a true cut (within 1 s) removed in turn: is the
+    cut still proposed within 0.5 s, with the split step [5] and without?"""
+    names = ml.ANNOTATED
+    found, n = {True: [], False: []}, 0
+    shipped = lib.SPLIT_RATIO
+    for held in names:
+        det = lib.LibraryDetector(curated([t for t in names if t != held]))
+        th, ft = ml.features(held)
+        gt = ml.ground_truth(held)
+        full = lib.LibraryDetector.cut_candidates(th, ft)
+        for c in gt['cuts']:
+            near = min(full, key=lambda f: abs(f - c))
+            if abs(near - c) > 1.0 / ft:
+                continue
+            n += 1
+            for split in (True, False):
+                lib.SPLIT_RATIO = shipped if split else 1.0
+                det.cut_candidates = lambda th_, ft_, r=1.0, near=near: [
+                    x for x in lib.LibraryDetector.cut_candidates(th_, ft_, r) if not (r == 1.0 and x == near)]
+                out = det.propose(th, ft, rec_features(held))
+                found[split] += [f'{held}:{x}' for x in out['cuts'] if abs(x - c) <= 0.5 / ft]
+    lib.SPLIT_RATIO = shipped
+    print(f'removed {n} change points; recovered with the split step {len(found[True])}: {" ".join(found[True])}; '
+          f'without {len(found[False])}')
+
+
+def penalties(values=(0.2, 0.35, 0.5, 0.7, 1.0)):
+    """Leave-one-take-out with the change-point penalty moved off its shipped value (a take
+    where the change points over- or under-segment), with and without the split step [5]."""
+    import contextlib, io
+    shipped = lib.CP_PENALTY, lib.SPLIT_RATIO
+    for p in values:
+        for ratio in (1.0, shipped[1]):
+            lib.CP_PENALTY, lib.SPLIT_RATIO = p, ratio
+            buf = io.StringIO()
+            with contextlib.redirect_stdout(buf):
+                loto(verbose=False)
+            pooled = [l for l in buf.getvalue().splitlines() if l.startswith('POOLED')]
+            print(f'penalty {p:4} split {"on " if ratio < 1 else "off"}: {pooled[0][17:]} | {pooled[2][15:]}', flush=True)
+    lib.CP_PENALTY, lib.SPLIT_RATIO = shipped
+
+
 if __name__ == '__main__':
     what = sys.argv[1] if len(sys.argv) > 1 else 'loto'
     if '--fast' in sys.argv:
@@ -212,6 +257,10 @@ if __name__ == '__main__':
         loto()
     elif what == 'unknown':
         unknown()
+    elif what == 'missed':
+        missed()
+    elif what == 'penalties':
+        penalties()
     elif what == 'long':
         long_takes()
     elif what == 'long-library':

@@ -3,7 +3,7 @@
 
 From curated takes (confirmed cuts + labelled clips) it proposes, for a new take, cut candidates
 and a label with a confidence for each proposed clip (None = unknown). docs/EVALUATION.md
-describes the algorithm; the steps are marked [1]..[7] below.
+describes the algorithm; the steps are marked [1]..[8] below.
 
     det = LibraryDetector([(angles, frame_time, gt, rec), ...])      # the curated takes
     out = det.propose(angles, frame_time, rec)                         # a new take
@@ -36,6 +36,8 @@ FAST = False
 HOP = 5                 # 0.5 s = the protocol tolerance
 TOP_K = 2               # per label
 DISTINCT = 0.95        # a clip keeps its label when its distance to it <= 0.95 x to any other
+SPLIT_RATIO = 0.5       # [5] split candidates: the change points at this share of the penalty
+MIN_CLIP_SAMPLES = 15   # the change-point detector's minimum clip (1.5 s at 10 Hz)
 
 
 def sample_labels(gt, first, step, m, n_frames, drop=()):
@@ -118,7 +120,7 @@ class LibraryDetector:
         for t in self.takes:
             t['z'] = self.std(t['x'])
             t['lab'] = np.array([self.vocab.index(l) if l is not None else -1 for l in t['labels']])
-        self.offset_frames = self._cut_offset()                                 # [6]
+        self.offset_frames = self._cut_offset()                                 # [7]
 
     # --- [3] label distances ------------------------------------------------------------
     def label_distances(self, z):
@@ -199,12 +201,12 @@ class LibraryDetector:
 
     # --- [4] change points ----------------------------------------------------------------
     @staticmethod
-    def cut_candidates(th, ft):
-        cuts = ml.changepoint(th, ft, penalty=CP_PENALTY)   # long-take fix inside (mode='windows')
+    def cut_candidates(th, ft, penalty_ratio=1.0):
+        cuts = ml.changepoint(th, ft, penalty=CP_PENALTY * penalty_ratio)   # long-take fix inside (mode='windows')
         return ml.refine_cuts(th, ft, cuts) if REFINE else cuts
 
     def _cut_offset(self):
-        """[6] Cut offset convention, frames: median of (curated cut - nearest candidate) over
+        """[7] Cut offset convention, frames: median of (curated cut - nearest candidate) over
         the library takes' own cuts, candidates within +-1 s."""
         offs = []
         for t in self.takes:
@@ -215,6 +217,36 @@ class LibraryDetector:
                     if abs(d) <= 1.0 / t['ft']:
                         offs.append(d)
         return float(np.median(offs)) if offs else 0.0
+
+    def _known(self, dl, votes, a, b, l):
+        """A clip [a, b) keeps label l when a window of it votes for l and its summed distance to
+        l is at most DISTINCT x its distance to every other label."""
+        L = len(self.vocab)
+        if l >= L or not np.any(votes[a:b] == l):
+            return False
+        mm = np.minimum(dl[a:b], 1e6).sum(0)
+        return L == 1 or mm[l] <= DISTINCT * np.delete(mm, l).min()
+
+    def _split(self, edges, dl, votes, split_bounds):
+        """[5] Inside each clip, the split candidates at least a minimum clip from its ends cut it
+        into pieces; each piece takes its nearest label (summed distance) and equal neighbours
+        join. The clip is split where that label changes when every part keeps its label by the
+        rule of [6]: two exercises the library knows get a cut even where the change points at
+        the full penalty missed it."""
+        L = len(self.vocab)
+        out = [edges[0]]
+        for a, b in zip(edges[:-1], edges[1:]):
+            inner = [w for w in split_bounds if a + MIN_CLIP_SAMPLES <= w <= b - MIN_CLIP_SAMPLES]
+            if inner and L > 1:
+                pe = [a] + inner + [b]
+                lab = [int(np.minimum(dl[p:q], 1e6).sum(0).argmin()) for p, q in zip(pe[:-1], pe[1:])]
+                keep = [k for k in range(1, len(lab)) if lab[k] != lab[k - 1]]
+                e2 = [a] + [pe[k] for k in keep] + [b]
+                l2 = [lab[0]] + [lab[k] for k in keep]
+                if keep and all(self._known(dl, votes, p, q, l) for p, q, l in zip(e2[:-1], e2[1:], l2)):
+                    out += e2[1:-1]
+            out.append(b)
+        return out
 
     # --- proposals -------------------------------------------------------------------------
     def propose(self, th, ft, rec=None):
@@ -231,7 +263,10 @@ class LibraryDetector:
         cand = self.cut_candidates(th, ft)
         bounds = sorted({int(round((c - 1) / step)) for c in cand} - {0, m})
         edges = [0] + [b for b in bounds if 0 < b < m] + [m]
-        # [5] labels: Viterbi over segments; cost of label l = sum of d_l over the segment's
+        if SPLIT_RATIO < 1:
+            splits = sorted({int(round((c - 1) / step)) for c in self.cut_candidates(th, ft, SPLIT_RATIO)})
+            edges = self._split(edges, dl, votes, splits)
+        # [6] labels: Viterbi over segments; cost of label l = sum of d_l over the segment's
         # samples, of unknown (state L) = threshold x samples; with NEIGHBOURS 'differ'
         # neighbours may not share a known label (the change-point cut says the motion changed)
         L = len(self.vocab)
@@ -255,17 +290,14 @@ class LibraryDetector:
             keep = [k for k in range(1, len(lab)) if lab[k] != lab[k - 1] or lab[k] == L]
             edges = [0] + [edges[k] for k in keep] + [m]
             lab = [lab[0]] + [lab[k] for k in keep]
-        # [6] cut frames with the library's offset convention; [7] clips and confidences
+        # [7] cut frames with the library's offset convention; [8] clips and confidences
         shift = self.offset_frames if USE_OFFSET else 0.0
         cuts = [min(max(int(round(1 + e * step + shift)), 1), len(th) - 1) for e in edges[1:-1]]
         fe = [1] + cuts + [len(th)]
         clips = []
         for i, l in enumerate(lab):
             a, b = edges[i], edges[i + 1]
-            known = l < L and bool(np.any(votes[a:b] == l))   # no supporting window: unknown
-            if known and L > 1:                                # hardly nearer than another label: unknown
-                mm = np.minimum(dl[a:b], 1e6).sum(0)
-                known = mm[l] <= DISTINCT * np.delete(mm, l).min()
+            known = self._known(dl, votes, a, b, l)   # no supporting window, or hardly nearer: unknown
             clips.append({'first': fe[i], 'last': fe[i + 1] - 1, 'label': self.vocab[l] if known else None,
                           'confidence': round(float(np.mean(votes[a:b] == l)), 3) if known else 0.0})
         return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'step': step}
