@@ -2502,11 +2502,6 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <translation>导出时不包含此运动片段</translation>
     </message>
     <message>
-        <source>%1 (suggested, %2 %)</source>
-        <comment>a label the project&apos;s curated takes suggest, and its confidence</comment>
-        <translation>%1（建议，%2 %）</translation>
-    </message>
-    <message>
         <source>Suggested from the project&apos;s curated takes: “%1”, confidence %2 %. Accept it, or type another label.</source>
         <translation>根据本项目已整理的运动序列建议：“%1”，置信度 %2 %。可以接受它，或输入其他标签。</translation>
     </message>
@@ -2531,6 +2526,11 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>%1–%2 ×%3</source>
         <comment>a clip&apos;s loop range: first and last frame, times its whole cycles</comment>
         <translation>%1–%2 ×%3</translation>
+    </message>
+    <message>
+        <source>%1? %2 %</source>
+        <comment>a label the project&apos;s curated takes suggest (shown in grey italics), and its confidence</comment>
+        <translation>%1？%2 %</translation>
     </message>
 </context>
 <context>

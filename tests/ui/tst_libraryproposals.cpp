@@ -133,7 +133,7 @@ private slots:
         }
         const int twist = doc->clipAt(510);
         const QModelIndex cell = model.index(twist, ClipTableModel::LabelColumn);
-        QVERIFY(model.data(cell, Qt::DisplayRole).toString().startsWith(QStringLiteral("Twist (suggested, ")));
+        QVERIFY(model.data(cell, Qt::DisplayRole).toString().startsWith(QStringLiteral("Twist? ")));
         QVERIFY(model.data(cell, Qt::FontRole).value<QFont>().italic());
         QVERIFY(model.data(cell, Qt::ForegroundRole).isValid());
         QCOMPARE(model.data(cell, Qt::EditRole).toString(), QString()); // editing starts from no label

@@ -135,8 +135,10 @@ QVariant ClipTableModel::data(const QModelIndex &index, int role) const
         switch (index.column()) {
         case IndexColumn: return row + 1;
         case LabelColumn:
+            // Short, as on the chart's label strip ("Twist?"), so the label fits a narrow panel
+            // beside the Loop column; the tooltip says it in words.
             if (suggestion)
-                return tr("%1 (suggested, %2 %)", "a label the project's curated takes suggest, and its confidence")
+                return tr("%1? %2 %", "a label the project's curated takes suggest (shown in grey italics), and its confidence")
                     .arg(suggestion->label)
                     .arg(std::lround(suggestion->confidence * 100.0));
             return clip.label;
