@@ -2289,6 +2289,10 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>%1 is not a number of cycles</source>
         <translation>%1 不是有效的周期数</translation>
     </message>
+    <message>
+        <source>%1: the loop %2–%3 of clip %4 lies outside the clip (frames %5–%6) and was dropped.</source>
+        <translation>%1：片段 %4 的循环范围 %2–%3 超出了该片段（第 %5–%6 帧），已被丢弃。</translation>
+    </message>
 </context>
 <context>
     <name>ProjectWriter</name>

@@ -110,6 +110,7 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
     loaded.path = QFileInfo(path).absoluteFilePath();
     if (!ProjectReader::readFile(loaded.path, loaded.data, error))
         return false;
+    loaded.warnings << loaded.data.notes;
     out.cacheDir = featureCacheDir(loaded.path, options.location);
     const QString dir = QFileInfo(loaded.path).absolutePath();
     // Read on the first source whose stamp differs from its cache's (most opens never need it).

@@ -173,6 +173,7 @@ bool loadProject(const QString &path, LoadedProject &out, LoadError &error, cons
     out.path = QFileInfo(path).absoluteFilePath();
     if (!ProjectReader::readFile(out.path, out.data, error))
         return false;
+    out.warnings << out.data.notes;
     const QString dir = QFileInfo(out.path).absolutePath();
     const qint64 total = static_cast<qint64>(out.data.takes.size()) * 1000;
     for (size_t i = 0; i < out.data.takes.size(); ++i) {

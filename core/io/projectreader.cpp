@@ -68,6 +68,7 @@ private:
 class Parser {
 public:
     QString error;
+    QStringList notes; ///< ProjectData::notes
 
     bool fail(const Where &where, const QString &what) { return fail(where.toString(), what); }
     bool fail(const QString &where, const QString &what)
@@ -169,8 +170,23 @@ public:
             || !parseRejected(o, where, take.source.frameCount, rejected)
             || !parseSuggestions(o, where, take.source.frameCount, take.suggestions))
             return false;
+        std::vector<LoopRange> loops;
+        for (const ClipAttributes &a : clips)
+            loops.push_back(a.loop);
         take.cuts = CutList::fromCuts(take.source.frameCount, std::move(cuts), std::move(clips));
         take.cuts.setRejectedFrames(std::move(rejected));
+        // A loop must lie inside its clip (export writes it from the clip); a file from an
+        // older build may hold one that does not. The take still opens; the user is told.
+        for (int i = 0; i < static_cast<int>(loops.size()) && i < take.cuts.clipCount(); ++i)
+            if (loops[static_cast<size_t>(i)].isSet() && !take.cuts.clipAttributes(i).loop.isSet())
+                notes << QCoreApplication::translate("ProjectReader", "%1: the loop %2\u2013%3 of clip %4 lies outside the clip "
+                                                                      "(frames %5\u2013%6) and was dropped.")
+                             .arg(take.name)
+                             .arg(loops[static_cast<size_t>(i)].first)
+                             .arg(loops[static_cast<size_t>(i)].last)
+                             .arg(i + 1)
+                             .arg(take.cuts.clipFirst(i))
+                             .arg(take.cuts.clipLast(i));
         return true;
     }
 
@@ -527,6 +543,7 @@ bool ProjectReader::readData(const QByteArray &data, const QString &displayName,
         }
         out.takes.push_back(std::move(take));
     }
+    out.notes = p.notes;
     return true;
 }
 

@@ -18,6 +18,8 @@ struct ProjectData {
     QString generator;
     std::vector<TakeData> takes;
     QStringList extraLabels;      ///< remembered label vocabulary
+    /** Translated: what the reader had to drop to open the file (a loop outside its clip). */
+    QStringList notes;
 };
 
 /**

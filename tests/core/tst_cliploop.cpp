@@ -291,6 +291,38 @@ private slots:
         QCOMPARE(data.takes.at(0).cuts.rejectedFrames(), std::vector<int>{120});
     }
 
+    void loopOutsideItsClipIsDroppedWithANote()
+    {
+        // A file written by hand or by an older build: clip 1's loop runs past its end (cut at 300).
+        QJsonObject take{{"name", "t"},
+                         {"source", QJsonObject{{"relative", "t.bvh"}, {"absolute", ""}, {"sha256", ""}, {"frameCount", 1000}}},
+                         {"boneMap", QJsonValue::Null},
+                         {"cuts", QJsonArray{QJsonObject{{"frame", 300}, {"state", "confirmed"}}}},
+                         {"clips", QJsonArray{QJsonObject{{"label", "walk"}, {"excluded", false},
+                                                          {"loop", QJsonObject{{"first", 100}, {"last", 400}}}},
+                                              QJsonObject{{"label", "jog"}, {"excluded", false},
+                                                          {"loop", QJsonObject{{"first", 400}, {"last", 900}}}}}},
+                         {"rejected", QJsonArray()}, {"suggestions", QJsonArray()}};
+        QJsonObject root{{"format", "mocapcut-project"}, {"formatVersion", 5}, {"generator", "MocapCut 0.1.0"},
+                         {"labels", QJsonArray()}, {"takes", QJsonArray{take}}};
+        QTemporaryDir tmp;
+        QFile f(tmp.filePath(QStringLiteral("outside.mocapcut")));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(root).toJson());
+        f.close();
+        ProjectData data;
+        LoadError error;
+        QVERIFY2(ProjectReader::readFile(f.fileName(), data, error), qPrintable(error.toString()));
+        QVERIFY(!data.takes.at(0).cuts.clip(0).loop.isSet());
+        QCOMPARE(data.takes.at(0).cuts.clip(1).loop, (LoopRange{400, 900, 0}));
+        QCOMPARE(data.notes.size(), 1);
+        QCOMPARE(data.notes.front(), QStringLiteral("t: the loop 100\u2013400 of clip 1 lies outside the clip (frames 0\u2013299) and was dropped."));
+        // Opening the project says so with the other load warnings (the source is missing too).
+        LoadedProject loaded;
+        QVERIFY2(loadProject(f.fileName(), loaded, error), qPrintable(error.toString()));
+        QVERIFY2(loaded.warnings.contains(data.notes.front()), qPrintable(loaded.warnings.join(QLatin1Char('|'))));
+    }
+
     void exportWritesTheLoop_data()
     {
         QTest::addColumn<int>("format");
