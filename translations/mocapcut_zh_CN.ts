@@ -3548,6 +3548,22 @@ The signal chart, the clips and playback work as usual.</source>
         <source>Seam jump: %1x the clip&apos;s median frame-to-frame change (the clip as cut: %2x).</source>
         <translation>接缝跳变：该运动片段帧间变化中位数的 %1 倍（按原样分割的运动片段：%2 倍）。</translation>
     </message>
+    <message>
+        <source>Cycles</source>
+        <translation>周期数</translation>
+    </message>
+    <message>
+        <source>Length (s)</source>
+        <translation>时长（秒）</translation>
+    </message>
+    <message>
+        <source>Seam cost</source>
+        <translation>接缝代价</translation>
+    </message>
+    <message>
+        <source>What the search minimises: how the motion over a short window either side of the seam differs, in the clip&apos;s median frame-to-frame steps (lower is smoother). Automatic takes the longest loop within one step of the smoothest.</source>
+        <translation>搜索所最小化的量：接缝两侧短时间窗内的运动差异，以该片段逐帧变化的中位步长为单位（越低越平滑）。“自动”选择与最平滑者相差不超过一个步长的最长循环。</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MotionDocument</name>

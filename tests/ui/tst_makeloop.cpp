@@ -20,6 +20,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTest>
 #include <QTimer>
 #include <QUndoStack>
@@ -73,6 +74,28 @@ private slots:
         const double period = dialog.proposal().periodFrames;
         QVERIFY(std::abs(dialog.range().frameCount() - 3 * period) <= period / 3.0 + 1);
         QVERIFY(dialog.range().frameCount() > range.frameCount());
+        // The table of cycle counts: one row per count tried, the proposal's selected; choosing
+        // a row chooses its count.
+        auto *table = dialog.findChild<QTableWidget *>(QStringLiteral("loopCandidates"));
+        QVERIFY(table && table->isVisible());
+        QVERIFY(table->rowCount() >= 3);
+        auto selectedCycles = [&] {
+            const QList<QTableWidgetItem *> items = table->selectedItems();
+            return items.isEmpty() ? -1 : items.front()->data(Qt::UserRole).toInt();
+        };
+        QCOMPARE(selectedCycles(), 3);
+        int oneCycleRow = -1;
+        for (int row = 0; row < table->rowCount(); ++row) {
+            QVERIFY(table->item(row, 2)->text().toDouble() > 0.0); // seam in median steps
+            if (table->item(row, 0)->text() == QLatin1String("1"))
+                oneCycleRow = row;
+        }
+        QVERIFY(oneCycleRow >= 0);
+        table->selectRow(oneCycleRow);
+        QCOMPARE(dialog.findChild<QSpinBox *>(QStringLiteral("loopCycles"))->value(), 1);
+        QCOMPARE(dialog.proposal().cycles, 1);
+        QCOMPARE(preview.count(), 3);
+        QCOMPARE(selectedCycles(), 1);
 
         MakeLoopDialog mixed(*doc, 2);
         QSignalSpy mixedPreview(&mixed, &MakeLoopDialog::previewChanged);
@@ -81,6 +104,7 @@ private slots:
         QCOMPARE(mixedPreview.at(0).at(0).toInt(), -1);
         QVERIFY(!mixed.findChild<QDialogButtonBox *>()->button(QDialogButtonBox::Ok)->isEnabled());
         QVERIFY(mixed.findChild<QLabel *>(QStringLiteral("loopSummary"))->text().contains(QStringLiteral("No repeating cycle found")));
+        QVERIFY(!mixed.findChild<QTableWidget *>(QStringLiteral("loopCandidates"))->isVisible());
     }
 
     void clipMenuMakesTheLoop()

@@ -8,6 +8,7 @@
 class QLabel;
 class QSpinBox;
 class QDialogButtonBox;
+class QTableWidget;
 
 namespace mocapcut {
 
@@ -15,7 +16,8 @@ class MotionDocument;
 
 /**
  * "Make Loop…": proposes the loop of one clip (findLoop()) and lets the user change the
- * number of cycles. Every proposal is announced through previewChanged() so the window
+ * number of cycles, with a table of the best loop of every cycle count tried (its length
+ * and seam) to compare them; choosing a row chooses its count. Every proposal is announced through previewChanged() so the window
  * can show it on the chart and play it as a loop in the 3D view while the dialog is open;
  * accepting it is the caller's undoable edit (MotionDocument::setClipLoop()).
  */
@@ -37,12 +39,17 @@ protected:
 
 private:
     void propose();
+    /** The table: the best loop per cycle count of the automatic search. */
+    void fillCandidates();
+    /** Selects the table row of the current proposal's cycle count (no signal loop). */
+    void selectCandidateRow();
 
     const MotionDocument &mDocument;
     int mClip;
     LoopProposal mProposal;
     QLabel *mSummary;
     QSpinBox *mCycles;
+    QTableWidget *mCandidates;
     QDialogButtonBox *mButtons;
 };
 
