@@ -90,6 +90,11 @@ extern "C" int MOCAPCUT_FUZZ_ENTRY(const uint8_t *data, size_t size)
         for (int c : l->changePoints)
             if (c < 0 || c >= h.frameCount)
                 __builtin_trap();
+        if (!l->hasSplitPoints && !l->splitPoints.empty())
+            __builtin_trap(); // a cache without the section has none
+        for (int c : l->splitPoints)
+            if (c < 0 || c >= h.frameCount)
+                __builtin_trap();
     }
     return 0;
 }
