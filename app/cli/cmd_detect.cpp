@@ -220,7 +220,7 @@ JobOutput detectOne(const QString &path, const DetectRequest &request, int reade
         return job;
     }
     if (request.library) {
-        const LibraryProposal proposal = request.library->propose(features, computeBoneDirections(take, map.map));
+        const LibraryProposal proposal = request.library->propose(features, computeBoneDirections(take, map.map), restBoneLengths(take, map.map));
         r.candidates = libraryCandidates(proposal);
         r.clips = proposal.clips;
     } else {

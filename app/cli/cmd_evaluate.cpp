@@ -495,6 +495,7 @@ private:
             LibraryFoldTake t;
             t.truth = job.truth;
             t.directions = std::make_shared<const std::vector<float>>(computeBoneDirections(motion, features->boneMap));
+            t.boneLengths = restBoneLengths(motion, features->boneMap);
             t.features = std::move(features);
             takes.push_back(std::move(t));
         }

@@ -129,6 +129,7 @@ int runLibraryCrossValidation(const std::vector<LibraryFoldTake> &takes, double 
             CuratedTake c;
             c.features = takes[k].features;
             c.directions = takes[k].directions;
+            c.boneLengths = takes[k].boneLengths;
             // The true cuts and labels, as if curated by hand (clip 0 takes the first segment's label).
             const std::vector<GroundTruth::Segment> &segs = takes[k].truth.segments;
             c.clipLabels << (segs.empty() ? QString() : segs.front().label);
@@ -141,7 +142,7 @@ int runLibraryCrossValidation(const std::vector<LibraryFoldTake> &takes, double 
         }
         const LabelLibrary library = LabelLibrary::build(curated);
         const LibraryFoldTake &t = takes[held];
-        const LibraryProposal proposal = library.propose(*t.features, *t.directions);
+        const LibraryProposal proposal = library.propose(*t.features, *t.directions, t.boneLengths);
 
         Scores lib;
         scoreCuts(t.truth, proposal.cuts, dragTol, lib);
@@ -186,14 +187,14 @@ int runLibraryCrossValidation(const std::vector<LibraryFoldTake> &takes, double 
         text += row(t.truth.take, QStringLiteral("library"), lib) + QLatin1Char('\n');
         text += row(t.truth.take, QStringLiteral("changepoint"), cp) + QLatin1Char('\n');
         text += QCoreApplication::translate("Cli", "  library: offset %1 frames, unknown above %2; cuts %3; clips %4")
-                    .arg(library.offsetFrames(), 0, 'f', 1)
+                    .arg(proposal.offsetFrames, 0, 'f', 1)
                     .arg(proposal.threshold, 0, 'f', 2)
                     .arg(cuts.join(QLatin1Char(' ')), clips.join(QStringLiteral(" | ")))
                 + QLatin1Char('\n');
         perTake.append(QJsonObject{{QStringLiteral("take"), t.truth.take},
                                    {QStringLiteral("library"), toJson(lib)},
                                    {QStringLiteral("changepoint"), toJson(cp)},
-                                   {QStringLiteral("offsetFrames"), library.offsetFrames()},
+                                   {QStringLiteral("offsetFrames"), proposal.offsetFrames},
                                    {QStringLiteral("threshold"), proposal.threshold},
                                    {QStringLiteral("cuts"), QJsonArray::fromVariantList([&] {
                                         QVariantList v;

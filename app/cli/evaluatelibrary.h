@@ -13,6 +13,7 @@ struct LibraryFoldTake {
     GroundTruth truth;
     std::shared_ptr<const FeatureSignal> features;
     std::shared_ptr<const std::vector<float>> directions;
+    std::vector<float> boneLengths; ///< restBoneLengths()
 };
 
 /**

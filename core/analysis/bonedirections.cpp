@@ -6,21 +6,49 @@
 
 namespace mocapcut {
 
-std::vector<float> computeBoneDirections(const Take &take, const BoneMap &map)
+namespace {
+
+bool mapFits(const Take &take, const BoneMap &map)
 {
-    const Skeleton &skeleton = take.skeleton;
-    const Motion &motion = take.motion;
-    bool ok = map.isComplete() && motion.channelCount() == skeleton.channelCount();
+    bool ok = map.isComplete() && take.motion.channelCount() == take.skeleton.channelCount();
     for (const BoneRef &b : map.bones)
-        ok = ok && b.from < skeleton.jointCount() && b.to < skeleton.jointCount();
-    if (!ok)
-        return {};
+        ok = ok && b.from < take.skeleton.jointCount() && b.to < take.skeleton.jointCount();
+    return ok;
+}
+
+std::vector<int> jointsOf(const BoneMap &map)
+{
     std::vector<int> needed;
     for (const BoneRef &b : map.bones) {
         needed.push_back(b.from);
         needed.push_back(b.to);
     }
-    const ForwardKinematics fk(skeleton, needed);
+    return needed;
+}
+
+} // namespace
+
+std::vector<float> restBoneLengths(const Take &take, const BoneMap &map)
+{
+    if (!mapFits(take, map))
+        return {};
+    const ForwardKinematics fk(take.skeleton, jointsOf(map));
+    const std::vector<float> rest(static_cast<size_t>(take.skeleton.channelCount()), 0.0f);
+    std::vector<Eigen::Vector3d> positions(static_cast<size_t>(take.skeleton.jointCount()), Eigen::Vector3d::Zero());
+    fk.pose(rest.data(), positions.data());
+    std::vector<float> out;
+    for (const BoneRef &b : map.bones)
+        out.push_back(static_cast<float>((positions[static_cast<size_t>(b.to)] - positions[static_cast<size_t>(b.from)]).norm()));
+    return out;
+}
+
+std::vector<float> computeBoneDirections(const Take &take, const BoneMap &map)
+{
+    const Skeleton &skeleton = take.skeleton;
+    const Motion &motion = take.motion;
+    if (!mapFits(take, map))
+        return {};
+    const ForwardKinematics fk(skeleton, jointsOf(map));
     const int n = motion.frameCount();
     std::vector<float> out(static_cast<size_t>(n) * kBoneDirectionDims, 0.0f);
     std::vector<Eigen::Vector3f> positions(static_cast<size_t>(skeleton.jointCount()), Eigen::Vector3f::Zero());

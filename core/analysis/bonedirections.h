@@ -20,4 +20,12 @@ constexpr int kBoneDirectionDims = 3 * kLimbBoneCount;
  */
 std::vector<float> computeBoneDirections(const Take &take, const BoneMap &map);
 
+/**
+ * The lengths of the 9 feature bones (FeatureBone order) in the skeleton's rest pose (every
+ * channel 0), in the file's units; empty when the map does not fit the skeleton. The same
+ * performer's takes share a skeleton, so these tell performers apart: the library detector
+ * learns each performer's cut convention from their own curated takes.
+ */
+std::vector<float> restBoneLengths(const Take &take, const BoneMap &map);
+
 } // namespace mocapcut

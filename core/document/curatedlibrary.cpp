@@ -123,6 +123,7 @@ CuratedTake curatedTakeOf(const MotionDocument &take)
         return out;
     out.features = take.features();
     out.directions = std::make_shared<const std::vector<float>>(computeBoneDirections(take.take(), take.features()->boneMap));
+    out.boneLengths = restBoneLengths(take.take(), take.features()->boneMap);
     curatedCutsAndLabels(take.cutList(), out);
     return out;
 }

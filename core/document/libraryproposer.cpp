@@ -505,6 +505,7 @@ std::shared_ptr<LibraryProposer::Result> LibraryProposer::runJob(const std::shar
         out->curatedDirections[i] = directionsOf(job->curated[i]);
         job->curatedTakes[i].features = job->curated[i].features;
         job->curatedTakes[i].directions = out->curatedDirections[i];
+        job->curatedTakes[i].boneLengths = restBoneLengths(*job->curated[i].take, job->curated[i].features->boneMap);
     }
     out->library = job->library;
     if (!out->library) {
@@ -521,14 +522,15 @@ std::shared_ptr<LibraryProposer::Result> LibraryProposer::runJob(const std::shar
             return out;
         const LibraryProposer::Job::Target &t = job->targets[i];
         out->targetDirections[i] = directionsOf(t.source);
+        const std::vector<float> lengths = restBoneLengths(*t.source.take, t.source.features->boneMap);
         if (t.curatedIndex >= 0) {
             // A curated take asking for proposals learns from the others only.
             std::vector<CuratedTake> others = job->curatedTakes;
             others.erase(others.begin() + t.curatedIndex);
             const LabelLibrary own = LabelLibrary::build(others, cancel);
-            out->proposals[i] = own.propose(*t.source.features, *out->targetDirections[i], cancel);
+            out->proposals[i] = own.propose(*t.source.features, *out->targetDirections[i], lengths, cancel);
         } else {
-            out->proposals[i] = out->library->propose(*t.source.features, *out->targetDirections[i], cancel);
+            out->proposals[i] = out->library->propose(*t.source.features, *out->targetDirections[i], lengths, cancel);
         }
         step();
     }

@@ -13,6 +13,8 @@
 #include <QSettings>
 #include <QStandardPaths>
 
+#include <cmath>
+
 namespace mocapcut {
 
 namespace {
@@ -174,6 +176,20 @@ bool framesFromBytes(const QByteArray &bytes, const FeatureCacheHeader &h, std::
     return true;
 }
 
+bool boneLengthsFromBytes(const QByteArray &bytes, std::vector<float> &lengths, QString *why)
+{
+    if (!featurecache::unpack(bytes, lengths) || lengths.size() != static_cast<size_t>(kFeatureBoneCount)) {
+        *why = QStringLiteral("inconsistent bone lengths");
+        return false;
+    }
+    for (float v : lengths)
+        if (!(std::isfinite(v) && v >= 0.0f)) {
+            *why = QStringLiteral("bone length out of range");
+            return false;
+        }
+    return true;
+}
+
 bool readFrom(FeatureCacheReader &reader, const QByteArray &sha256, const QByteArray &mapKey, int parts, CachedTake &out,
               QString *why)
 {
@@ -222,6 +238,13 @@ bool readFrom(FeatureCacheReader &reader, const QByteArray &sha256, const QByteA
             if (why)
                 *why = reason;
             return false;
+        }
+        if (reader.hasSection(cachesection::kBoneLengths)) {
+            if (!reader.section(cachesection::kBoneLengths, bytes, &reason) || !boneLengthsFromBytes(bytes, l->boneLengths, &reason)) {
+                if (why)
+                    *why = reason;
+                return false;
+            }
         }
         l->hasSplitPoints = reader.hasSection(cachesection::kSplitPoints);
         if (l->hasSplitPoints
@@ -307,9 +330,11 @@ bool writeTakeCache(const QString &file, const TakeData &data, QString *why)
         const SequencePreparer preparer;
         writer.addSection(cachesection::kSequence, sequenceBytes(preparer.downsample(*f), preparer.options().sampleRate));
         const std::vector<float> directions = computeBoneDirections(data.take, f->boneMap);
-        const LabelSamples samples = LabelLibrary::samplesOf(*f, directions);
+        const LabelSamples samples = LabelLibrary::samplesOf(*f, directions, restBoneLengths(data.take, f->boneMap));
         writer.addSection(cachesection::kLabelSamples, labelSamplesBytes(samples));
         writer.addSection(cachesection::kSplitPoints, framesBytes(samples.splitPoints));
+        if (!samples.boneLengths.empty())
+            writer.addSection(cachesection::kBoneLengths, featurecache::pack(samples.boneLengths));
     } else {
         // Never empty for a take without features: that is how a reader tells the two apart.
         h.featureMessage = data.featureMessage.isEmpty() ? QStringLiteral("no features") : data.featureMessage;
@@ -345,7 +370,7 @@ bool restampTakeCache(const QString &file, const QString &sourcePath, QString *w
     }
     FeatureCacheWriter writer;
     for (quint32 id : {cachesection::kAngles, cachesection::kQ, cachesection::kBoneMap, cachesection::kSequence,
-                       cachesection::kLabelSamples, cachesection::kSplitPoints}) {
+                       cachesection::kLabelSamples, cachesection::kSplitPoints, cachesection::kBoneLengths}) {
         QByteArray bytes;
         if (!reader.hasSection(id))
             continue;

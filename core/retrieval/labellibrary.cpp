@@ -100,6 +100,12 @@ struct LibTake {
     std::vector<int> label;   ///< m, -1 = unlabelled
 };
 
+/** A curated take's cut convention: (curated cut - nearest own proposal) and who performed it. */
+struct TakeConvention {
+    std::vector<float> boneLengths;
+    std::vector<double> offsets;
+};
+
 } // namespace
 
 struct LabelLibrary::Data {
@@ -107,6 +113,7 @@ struct LabelLibrary::Data {
     QStringList vocabulary;
     Standardiser stats;
     double offsetFrames = 0.0;
+    std::vector<TakeConvention> conventions;
     // Window index: labelled library windows every kHop samples and their mean z.
     int n = 0;
     std::vector<std::pair<int, int>> windows; ///< (take, start)
@@ -124,6 +131,28 @@ int LabelLibrary::takeCount() const { return static_cast<int>(d->takes.size()); 
 QStringList LabelLibrary::vocabulary() const { return d->vocabulary; }
 double LabelLibrary::offsetFrames() const { return d->offsetFrames; }
 
+bool LabelLibrary::samePerformer(const std::vector<float> &a, const std::vector<float> &b)
+{
+    if (a.empty() || a.size() != b.size())
+        return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (!(std::abs(a[i] - b[i]) <= kSamePerformerTolerance * std::max(a[i], b[i])))
+            return false;
+    return true;
+}
+
+double LabelLibrary::offsetFramesFor(const std::vector<float> &boneLengths, bool *same) const
+{
+    std::vector<double> own;
+    for (const TakeConvention &c : d->conventions)
+        if (samePerformer(c.boneLengths, boneLengths))
+            own.insert(own.end(), c.offsets.begin(), c.offsets.end());
+    const bool use = static_cast<int>(own.size()) >= kMinPerformerOffsets;
+    if (same)
+        *same = use;
+    return use ? median(own) : d->offsetFrames;
+}
+
 std::vector<int> LabelLibrary::refinedChangePoints(const FeatureSignal &take, double penaltyRatio)
 {
     ChangePointSettings settings;
@@ -134,9 +163,10 @@ std::vector<int> LabelLibrary::refinedChangePoints(const FeatureSignal &take, do
     return ChangePointDetector::refineCuts(take, cuts, settings);
 }
 
-LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vector<float> &directions)
+LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vector<float> &directions, const std::vector<float> &boneLengths)
 {
     LabelSamples out;
+    out.boneLengths = boneLengths;
     const Grid g = gridOf(take, directions);
     out.n = g.n;
     out.skip = g.skip;
@@ -269,32 +299,38 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
         for (int c = 0; c < kZDims; ++c)
             d.windowMeans(c, static_cast<Eigen::Index>(w)) = means[w][static_cast<size_t>(c)];
 
-    // [7] the cut convention: median (curated cut - nearest own proposal), proposals within 1 s.
+    // [7] the cut convention: median (curated cut - nearest own proposal), proposals within 1 s,
+    // over the whole library and per performer (restBoneLengths()).
     std::vector<double> offsets;
     for (const Raw &r : raws) {
         if (cancel && cancel->load())
             return lib;
+        TakeConvention convention;
+        convention.boneLengths = r.cached ? r.source->samples->boneLengths : r.source->boneLengths;
         const std::vector<int> cand = r.cached ? r.source->samples->changePoints : refinedChangePoints(*r.source->features);
-        if (cand.empty())
-            continue;
         const double fps = 1.0 / r.frameTime;
         for (int c : r.source->cuts) {
+            if (cand.empty())
+                break;
             int nearest = cand.front();
             for (int x : cand)
                 if (std::abs(x - c) < std::abs(nearest - c))
                     nearest = x;
             const int diff = c - nearest;
             if (std::abs(diff) <= fps)
-                offsets.push_back(diff);
+                convention.offsets.push_back(diff);
         }
+        offsets.insert(offsets.end(), convention.offsets.begin(), convention.offsets.end());
+        d.conventions.push_back(std::move(convention));
     }
     d.offsetFrames = median(offsets);
     return lib;
 }
 
-LibraryProposal LabelLibrary::propose(const FeatureSignal &take, const std::vector<float> &directions, const std::atomic<bool> *cancel) const
+LibraryProposal LabelLibrary::propose(const FeatureSignal &take, const std::vector<float> &directions, const std::vector<float> &boneLengths,
+                                      const std::atomic<bool> *cancel) const
 {
-    return propose(samplesOf(take, directions), cancel);
+    return propose(samplesOf(take, directions, boneLengths), cancel);
 }
 
 LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::atomic<bool> *cancel) const
@@ -532,9 +568,10 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         labels.push_back((*it)[static_cast<size_t>(labels.back())]);
     std::reverse(labels.begin(), labels.end());
 
-    // [7] [8] cut frames with the learned convention; clips and confidences.
+    // [7] [8] cut frames with the learned convention (the performer's when known); clips and confidences.
+    out.offsetFrames = offsetFramesFor(samples.boneLengths, &out.samePerformer);
     for (int k = 1; k < S; ++k) {
-        const double f = g.skip + static_cast<double>(edges[static_cast<size_t>(k)]) * g.step + d->offsetFrames;
+        const double f = g.skip + static_cast<double>(edges[static_cast<size_t>(k)]) * g.step + out.offsetFrames;
         out.cuts.push_back(std::clamp(static_cast<int>(std::nearbyint(f)), 1, g.n - 1));
     }
     std::vector<int> fe{g.skip};

@@ -30,6 +30,8 @@ struct LabelSamples {
     std::vector<int> splitPoints;
     /** False for samples from a cache written before split points were kept: propose() then does not split. */
     bool hasSplitPoints = true;
+    /** restBoneLengths() of the take: who performed it (empty when not known, e.g. an older cache). */
+    std::vector<float> boneLengths;
 };
 
 /**
@@ -45,6 +47,8 @@ struct CuratedTake {
     std::shared_ptr<const LabelSamples> samples;
     std::vector<int> cuts;   ///< frames, sorted
     QStringList clipLabels;
+    /** restBoneLengths() of the take, when samples is not set (empty: the performer is not known). */
+    std::vector<float> boneLengths;
 };
 
 /** A proposed clip [first, last] (frames) with its label, empty when unknown. */
@@ -60,13 +64,16 @@ struct LibraryProposal {
     std::vector<int> cuts;          ///< frames, sorted
     std::vector<ProposedClip> clips; ///< cuts.size() + 1 clips from the first motion frame to the end
     double threshold = 0.0;          ///< distance above which a clip is unknown
+    double offsetFrames = 0.0;       ///< the cut convention applied (the performer's or the library's)
+    bool samePerformer = false;      ///< offsetFrames came from curated takes of the take's performer
     bool cancelled = false;
 };
 
 /**
  * The "learned from this project" proposals: cuts from the change-point detector refined
  * within +-0.5 s, clips split where the library recognises two exercises at a change point
- * of half the penalty, shifted by the library's own cut convention, labels by subsequence DTW
+ * of half the penalty, shifted by the cut convention of the performer's curated takes (or
+ * of the whole library), labels by subsequence DTW
  * of 2.5-s windows of the pelvis-frame bone directions against the labelled clips of the
  * curated takes, one label per clip by a Viterbi over the clips (neighbours never share a
  * known label), unknown when a clip matches worse than ACCEPT_FACTOR x the take's median
@@ -95,6 +102,17 @@ public:
      * missed at the full penalty is still proposed.
      */
     static constexpr double kSplitPenaltyRatio = 0.5;
+    /**
+     * Two takes are of the same performer when every feature bone's rest length differs by at
+     * most this share (the takes of one performer share a skeleton; different people differ by
+     * a few per cent). Not tuned on scores.
+     */
+    static constexpr double kSamePerformerTolerance = 0.01;
+    /**
+     * The performer's own cut convention is used once their curated takes give this many
+     * offsets (about one take's cuts); otherwise the whole library's. Not tuned on scores.
+     */
+    static constexpr int kMinPerformerOffsets = 3;
     static constexpr int kHop = 5;                  ///< query and library windows every 0.5 s
     static constexpr int kTopK = 2;                 ///< library windows per label aligned by DTW
 
@@ -114,14 +132,20 @@ public:
     QStringList vocabulary() const;
     /** Median (curated cut - proposed cut) over the library's own takes, frames. */
     double offsetFrames() const;
+    /** The convention for a take of a performer with these restBoneLengths(): the median over their curated takes, or offsetFrames(). */
+    double offsetFramesFor(const std::vector<float> &boneLengths, bool *samePerformer = nullptr) const;
+    /** Whether two restBoneLengths() are of the same performer (kSamePerformerTolerance); false when either is empty. */
+    static bool samePerformer(const std::vector<float> &a, const std::vector<float> &b);
 
-    /** Cuts and labelled clips for a take: its features and its computeBoneDirections(). */
-    LibraryProposal propose(const FeatureSignal &take, const std::vector<float> &directions, const std::atomic<bool> *cancel = nullptr) const;
+    /** Cuts and labelled clips for a take: its features, computeBoneDirections() and restBoneLengths() (may be empty). */
+    LibraryProposal propose(const FeatureSignal &take, const std::vector<float> &directions, const std::vector<float> &boneLengths,
+                            const std::atomic<bool> *cancel = nullptr) const;
     /** The same from the take's samplesOf() (e.g. from the feature cache): no motion needed. */
     LibraryProposal propose(const LabelSamples &samples, const std::atomic<bool> *cancel = nullptr) const;
 
     /** What build() needs of a take (see LabelSamples); m = 0 when the take is too short or has no directions. */
-    static LabelSamples samplesOf(const FeatureSignal &take, const std::vector<float> &directions);
+    static LabelSamples samplesOf(const FeatureSignal &take, const std::vector<float> &directions,
+                                  const std::vector<float> &boneLengths = {});
 
     /** The change-point cuts refined (before the learned offset), frames; penaltyRatio scales the penalty. */
     static std::vector<int> refinedChangePoints(const FeatureSignal &take, double penaltyRatio = 1.0);

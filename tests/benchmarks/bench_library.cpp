@@ -41,6 +41,7 @@ CuratedTake curated(const testing::AnnotatedTake &t)
     CuratedTake c;
     c.features = std::make_shared<FeatureSignal>(t.features);
     c.directions = std::make_shared<std::vector<float>>(t.directions);
+    c.boneLengths = t.boneLengths;
     const auto &segs = t.truth.segments;
     c.clipLabels << segs.front().label;
     for (size_t i = 1; i < segs.size(); ++i) {
@@ -64,7 +65,7 @@ void BM_LibraryProposal10MinAgainst1Hour(benchmark::State &state)
     static const LabelLibrary library = LabelLibrary::build({curated(concatenation(60))});
     const testing::AnnotatedTake &take = concatenation(10);
     for (auto _ : state)
-        benchmark::DoNotOptimize(library.propose(take.features, take.directions));
+        benchmark::DoNotOptimize(library.propose(take.features, take.directions, take.boneLengths));
     state.counters["takeFrames"] = take.features.frameCount;
     state.counters["libraryFrames"] = concatenation(60).features.frameCount;
 }

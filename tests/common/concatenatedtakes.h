@@ -21,6 +21,7 @@ namespace mocapcut::testing {
 struct AnnotatedTake {
     FeatureSignal features;
     std::vector<float> directions; ///< computeBoneDirections()
+    std::vector<float> boneLengths; ///< restBoneLengths()
     GroundTruth truth;
 };
 
@@ -45,6 +46,7 @@ inline const std::map<QString, AnnotatedTake> &annotatedTakes(const QString &dat
                 continue;
             }
             a.directions = computeBoneDirections(take, map.map);
+            a.boneLengths = restBoneLengths(take, map.map);
             a.truth = *gt;
             m[QLatin1String(t)] = std::move(a);
         }
@@ -86,6 +88,7 @@ inline AnnotatedTake concatenate(const std::map<QString, AnnotatedTake> &takes, 
     const FeatureSignal &first = takes.at(parts[0]).features;
     out.features.frameTime = first.frameTime;
     out.features.boneMap = first.boneMap;
+    out.boneLengths = takes.at(parts[0]).boneLengths; // the performer of the first part
     out.features.angles.assign(first.angles.begin(), first.angles.begin() + kLimbBoneCount);
     out.features.q.assign(first.q.begin(), first.q.begin() + 1);
     const bool directions = !takes.at(parts[0]).directions.empty();

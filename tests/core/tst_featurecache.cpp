@@ -155,7 +155,8 @@ private slots:
         QCOMPARE(c.sequence.values, seq.values);
         QCOMPARE(c.sequence.step, seq.step);
         QCOMPARE(c.sequence.firstFrame, seq.firstFrame);
-        const LabelSamples ls = LabelLibrary::samplesOf(*t.features, computeBoneDirections(t.take, t.features->boneMap));
+        const LabelSamples ls = LabelLibrary::samplesOf(*t.features, computeBoneDirections(t.take, t.features->boneMap),
+                                                        restBoneLengths(t.take, t.features->boneMap));
         QVERIFY(c.labelSamples);
         QCOMPARE(c.labelSamples->means, ls.means);
         QCOMPARE(c.labelSamples->changePoints, ls.changePoints);
@@ -163,6 +164,8 @@ private slots:
         QCOMPARE(c.labelSamples->splitPoints, ls.splitPoints);
         QVERIFY(ls.splitPoints.size() > ls.changePoints.size());
         QCOMPARE(c.labelSamples->m, ls.m);
+        QCOMPARE(c.labelSamples->boneLengths, ls.boneLengths);
+        QCOMPARE(int(ls.boneLengths.size()), kFeatureBoneCount);
         {
             // A cache written before split points were kept (no such section) still reads, without them.
             FeatureCacheReader reader;
@@ -182,6 +185,7 @@ private slots:
             QVERIFY(!o.labelSamples->hasSplitPoints);
             QVERIFY(o.labelSamples->splitPoints.empty());
             QCOMPARE(o.labelSamples->changePoints, ls.changePoints);
+            QVERIFY(o.labelSamples->boneLengths.empty()); // the performer is not known
         }
         // Another source or another bone map: the same file is not theirs.
         QVERIFY(!readTakeCache(file, QByteArray(64, 'b'), "auto", CacheHeaderOnly, c, &why));
@@ -244,7 +248,8 @@ private slots:
         QCOMPARE(libCache.vocabulary(), libParse.vocabulary());
         QCOMPARE(libCache.offsetFrames(), libParse.offsetFrames());
         const MotionDocument *target = project.take(1);
-        const LibraryProposal pa = libParse.propose(*target->features(), computeBoneDirections(target->take(), target->features()->boneMap));
+        const LibraryProposal pa = libParse.propose(*target->features(), computeBoneDirections(target->take(), target->features()->boneMap),
+                                                    restBoneLengths(target->take(), target->features()->boneMap));
         CachedTake samples;
         QVERIFY(readCachedParts(again, 1, CacheLabelSamples, samples));
         const LibraryProposal pb = libCache.propose(*samples.labelSamples);

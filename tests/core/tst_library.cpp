@@ -28,6 +28,7 @@ CuratedTake curatedFromTruth(const testing::AnnotatedTake &t, const QString &dro
     CuratedTake c;
     c.features = std::make_shared<FeatureSignal>(t.features);
     c.directions = std::make_shared<std::vector<float>>(t.directions);
+    c.boneLengths = t.boneLengths;
     const auto &segs = t.truth.segments;
     c.clipLabels << (segs.front().label == drop ? QString() : segs.front().label);
     for (size_t i = 1; i < segs.size(); ++i) {
@@ -86,15 +87,17 @@ private slots:
 
     /**
      * Leave-one-take-out, library = the other two annotated takes: the cuts the Python reference
-     * (fast path) proposes, frame for frame, and its pooled scores: 13/14 cuts at +-0.5 s, 8 edits,
+     * (fast path) proposes, frame for frame, and its pooled scores: 13/14 cuts at +-0.5 s, 7 edits,
      * known-frame label accuracy 0.96, every frame of the exercise no library knows
-     * (13_29's ToeTouchOneHand) left unlabelled.
+     * (13_29's ToeTouchOneHand) left unlabelled. 13_29 and 13_30 get the cut convention of the
+     * other's performer (subject 13, -24 frames); 14_14, whose performer the library lacks, the
+     * library's (-24); without bone lengths a take gets the library's (-12 for 13_29 and 13_30).
      */
     void leaveOneTakeOut()
     {
         const auto &takes = testing::annotatedTakes(kData);
-        const std::map<QString, QString> expectedCuts{{QStringLiteral("13_29"), QStringLiteral("493 1393 1909 2761 3805")},
-                                                      {QStringLiteral("13_30"), QStringLiteral("229 829 1429 1933")},
+        const std::map<QString, QString> expectedCuts{{QStringLiteral("13_29"), QStringLiteral("481 1381 1897 2749 3793")},
+                                                      {QStringLiteral("13_30"), QStringLiteral("217 817 1417 1921")},
                                                       {QStringLiteral("14_14"), QStringLiteral("445 1021 1585 2269 3541")}};
         MatchCounts cuts;
         EditCount edits;
@@ -103,7 +106,7 @@ private slots:
         for (const auto &[held, t] : takes) {
             const LabelLibrary library = libraryWithout(takes, held);
             QVERIFY(!library.isEmpty());
-            const LibraryProposal p = library.propose(t.features, t.directions);
+            const LibraryProposal p = library.propose(t.features, t.directions, t.boneLengths);
             QCOMPARE(p.clips.size(), p.cuts.size() + 1);
             QCOMPARE(p.clips.front().first, 1);
             QCOMPARE(p.clips.back().last, t.features.frameCount - 1);
@@ -127,8 +130,14 @@ private slots:
                     }
                 }
             }
-            log += QStringLiteral("%1: offset %2, cuts %3; ").arg(held).arg(library.offsetFrames()).arg(joined(p.cuts));
+            log += QStringLiteral("%1: offset %2 (library %3), cuts %4; ").arg(held).arg(p.offsetFrames).arg(library.offsetFrames()).arg(joined(p.cuts));
             QCOMPARE(joined(p.cuts), expectedCuts.at(held));
+            QCOMPARE(p.samePerformer, held != QLatin1String("14_14"));
+            QCOMPARE(p.offsetFrames, -24.0);
+            const LibraryProposal anonymous = library.propose(t.features, t.directions, {});
+            QVERIFY(!anonymous.samePerformer);
+            QCOMPARE(anonymous.offsetFrames, library.offsetFrames());
+            QCOMPARE(library.offsetFrames(), held == QLatin1String("14_14") ? -24.0 : -12.0);
         }
         const double accuracy = double(knownRight) / known;
         log += QStringLiteral("cuts %1/%2/%3, edits %4, labels %5/%6, unknown left %7/%8")
@@ -136,7 +145,7 @@ private slots:
         qInfo("%s", qPrintable(log));
         QCOMPARE(cuts.matched, 13);
         QCOMPARE(cuts.detected, 14);
-        QVERIFY2(edits.total() <= 8, qPrintable(log));
+        QVERIFY2(edits.total() == 7, qPrintable(log));
         QVERIFY2(accuracy >= 0.95, qPrintable(log));
         QCOMPARE(unknownLeft, unknown);
         QCOMPARE(unknown, 780);
@@ -157,7 +166,7 @@ private slots:
         int removed = 0, without = 0;
         for (const auto &[held, t] : takes) {
             const LabelLibrary library = libraryWithout(takes, held);
-            const LabelSamples full = LabelLibrary::samplesOf(t.features, t.directions);
+            const LabelSamples full = LabelLibrary::samplesOf(t.features, t.directions, t.boneLengths);
             QVERIFY(full.hasSplitPoints);
             QVERIFY(full.splitPoints.size() >= full.changePoints.size());
             const int fps = static_cast<int>(std::lround(1.0 / t.features.frameTime));
@@ -185,7 +194,7 @@ private slots:
         }
         qInfo("removed %d change points; recovered %s", removed, qPrintable(recovered.join(QLatin1Char(' '))));
         QCOMPARE(removed, 13);
-        QCOMPARE(recovered.join(QLatin1Char(' ')), QStringLiteral("13_29:493 13_29:3805 13_30:229 13_30:829 13_30:1429 13_30:1933 "
+        QCOMPARE(recovered.join(QLatin1Char(' ')), QStringLiteral("13_29:481 13_29:3793 13_30:217 13_30:817 13_30:1417 13_30:1921 "
                                                                    "14_14:445 14_14:1021 14_14:1597 14_14:2269"));
         QCOMPARE(without, 0);
     }
@@ -193,8 +202,8 @@ private slots:
     /**
      * Exercises the library does not know: every label of each held-out take that the other two
      * takes know is dropped from the library in turn (16 runs). The dropped frames left
-     * unlabelled, pooled, and the known-frame accuracy: the Python reference's 8833/10930 and
-     * 0.962 (evaluate.py unknown --fast).
+     * unlabelled, pooled, and the known-frame accuracy: the Python reference's 8869/10930 and
+     * 0.965 (evaluate.py unknown --fast).
      */
     void dropOneLabel()
     {
@@ -221,7 +230,7 @@ private slots:
                         curated.push_back(curatedFromTruth(other, drop));
                 const LabelLibrary library = LabelLibrary::build(curated);
                 QVERIFY(!library.vocabulary().contains(drop));
-                const LibraryProposal p = library.propose(t.features, t.directions);
+                const LibraryProposal p = library.propose(t.features, t.directions, t.boneLengths);
                 int left = 0, all = 0;
                 for (const ProposedClip &c : p.clips)
                     for (int f = c.first; f <= c.last; ++f) {
@@ -245,7 +254,7 @@ private slots:
         QCOMPARE(runs, 16);
         QVERIFY2(double(droppedLeft) / dropped >= 0.8, qPrintable(log));
         QVERIFY2(double(knownRight) / known >= 0.95, qPrintable(log));
-        QCOMPARE(droppedLeft, 8833);
+        QCOMPARE(droppedLeft, 8869);
         QCOMPARE(dropped, 10930);
     }
 

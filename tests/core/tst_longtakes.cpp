@@ -96,7 +96,7 @@ private slots:
     /**
      * The library detector on long takes: each annotated take repeated to the length, its library
      * the other two. 16 min and 1 h stay within 0.05 F1 (+-0.5 s) of 2.6 min (the Python
-     * reference at 2.6 min: the same 70/85/85, F1 0.824; 16 min 0.806, 1 h 0.803).
+     * reference at 2.6 min: the same 71/85/85, F1 0.835; 16 min 0.821, 1 h 0.819).
      */
     void libraryKeepsAccuracy()
     {
@@ -112,6 +112,7 @@ private slots:
                     CuratedTake c;
                     c.features = std::make_shared<FeatureSignal>(t.features);
                     c.directions = std::make_shared<std::vector<float>>(t.directions);
+                    c.boneLengths = t.boneLengths;
                     c.clipLabels << t.truth.segments.front().label;
                     for (size_t i = 1; i < t.truth.segments.size(); ++i) {
                         c.cuts.push_back(t.truth.segments[i].start);
@@ -121,7 +122,7 @@ private slots:
                 }
                 const LabelLibrary library = LabelLibrary::build(curated);
                 const testing::AnnotatedTake t = testing::concatenate(takes, testing::concatenationParts(takes, minutes, {held}));
-                pooled += matchCuts(t.truth, library.propose(t.features, t.directions).cuts, 0.5).counts;
+                pooled += matchCuts(t.truth, library.propose(t.features, t.directions, t.boneLengths).cuts, 0.5).counts;
             }
             return pooled;
         };

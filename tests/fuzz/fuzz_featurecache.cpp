@@ -18,6 +18,7 @@
 #include <QByteArray>
 #include <QString>
 
+#include <cmath>
 #include <cstring>
 
 namespace {
@@ -94,6 +95,11 @@ extern "C" int MOCAPCUT_FUZZ_ENTRY(const uint8_t *data, size_t size)
             __builtin_trap(); // a cache without the section has none
         for (int c : l->splitPoints)
             if (c < 0 || c >= h.frameCount)
+                __builtin_trap();
+        if (!l->boneLengths.empty() && l->boneLengths.size() != size_t(kFeatureBoneCount))
+            __builtin_trap();
+        for (float v : l->boneLengths)
+            if (!(v >= 0.0f) || !std::isfinite(v))
                 __builtin_trap();
     }
     return 0;

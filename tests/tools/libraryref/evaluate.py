@@ -20,6 +20,7 @@ import time
 
 import numpy as np
 
+import fk
 import library as lib
 import mocaplib as ml
 
@@ -39,7 +40,7 @@ def rec_features(take):
 
 
 def curated(names):
-    return [(*ml.features(t), ml.ground_truth(t), rec_features(t)) for t in names]
+    return [(*ml.features(t), ml.ground_truth(t), rec_features(t), fk.rest_lengths(t)) for t in names]
 
 
 def label_scores(gt, clips, n, known):
@@ -107,7 +108,7 @@ def loto(verbose=True):
         det = lib.LibraryDetector(curated([t for t in names if t != held]))
         th, ft = ml.features(held)
         gt = ml.ground_truth(held)
-        out = det.propose(th, ft, rec_features(held))
+        out = det.propose(th, ft, rec_features(held), fk.rest_lengths(held))
         rl = cut_row(gt, out['cuts'])
         rc = cut_row(gt, ml.changepoint(th, ft))
         rows_lib.append(rl)
@@ -117,19 +118,19 @@ def loto(verbose=True):
         le = label_edits(gt, out['clips'], len(th))
         lab.append((*ls, le, len(gt['segments'])))
         details[held] = {'cuts': out['cuts'], 'true': gt['cuts'], 'threshold': out['threshold'],
-                         'offset_frames': det.offset_frames,
+                         'offset_frames': out['offset'],
                          'clips': [(c['first'], c['last'], c['label'], c['confidence']) for c in out['clips']]}
         if verbose:
             print(f'{held}: library  {fmt_cut([rl])}')
             print(f'{held}: changept {fmt_cut([rc])}')
             kr, kn, ur, un = ls
             print(f'{held}: labels known {kr}/{kn} = {kr / max(kn, 1):.3f}; unknown left unlabelled {ur}/{un}; '
-                  f'relabels {le}/{len(gt["segments"])}; thr {out["threshold"]:.2f} offset {det.offset_frames:+.0f} fr; '
+                  f'relabels {le}/{len(gt["segments"])}; thr {out["threshold"]:.2f} offset {out["offset"]:+.0f} fr; '
                   f'{time.time() - t0:.1f}s')
             print(f'   cuts {out["cuts"]}  true {gt["cuts"]}')
             print('   clips ' + ' | '.join(f"{c['first']}-{c['last']} {c['label']} {c['confidence']:.2f}" for c in out['clips']))
     kr, kn, ur, un = (sum(x[i] for x in lab) for i in range(4))
-    le, ns = sum(x[4] for x in lab), sum(x[6] for x in lab)
+    le, ns = sum(x[4] for x in lab), sum(x[5] for x in lab)
     print(f'POOLED library   {fmt_cut(rows_lib)}')
     print(f'POOLED changept  {fmt_cut(rows_cp)}')
     ed = sum(r['edits']['total'] for r in rows_lib)
@@ -151,7 +152,7 @@ def unknown(verbose=True):
         libl = {s['label'] for t in libnames for s in ml.ground_truth(t)['segments']}
         for L in sorted({s['label'] for s in gt['segments']} & libl):
             det = lib.LibraryDetector(curated(libnames), drop=(L,))
-            out = det.propose(th, ft, rec_features(held))
+            out = det.propose(th, ft, rec_features(held), fk.rest_lengths(held))
             kr, kn, ur, un = label_scores(gt, out['clips'], len(th), set(det.vocab))
             # the naturally unknown labels of the held-out take count too, but report the dropped one
             truth = ml.frame_labels(gt, len(th))
@@ -198,7 +199,7 @@ def long_library(minutes=(2.7, 16, 60)):
             det = lib.LibraryDetector(curated([t for t in names if t != held]))
             parts = ml.concatenation_parts([held], mins)
             th, ft, gt, rec = ml.concatenate(parts, rec_features)
-            out = det.propose(th, ft, rec)
+            out = det.propose(th, ft, rec, fk.rest_lengths(held))
             rows.append(cut_row(gt, out['cuts']))
             lab += label_scores(gt, out['clips'], len(th), set(det.vocab))
         kr, kn, ur, un = lab
@@ -226,7 +227,7 @@ def missed():
                 lib.SPLIT_RATIO = shipped if split else 1.0
                 det.cut_candidates = lambda th_, ft_, r=1.0, near=near: [
                     x for x in lib.LibraryDetector.cut_candidates(th_, ft_, r) if not (r == 1.0 and x == near)]
-                out = det.propose(th, ft, rec_features(held))
+                out = det.propose(th, ft, rec_features(held), fk.rest_lengths(held))
                 found[split] += [f'{held}:{x}' for x in out['cuts'] if abs(x - c) <= 0.5 / ft]
     lib.SPLIT_RATIO = shipped
     print(f'removed {n} change points; recovered with the split step {len(found[True])}: {" ".join(found[True])}; '

@@ -102,6 +102,14 @@ def directions(take):
     return d
 
 
+def rest_lengths(take):
+    """The rest-pose lengths (every channel 0) of the 8 limb bones and the spine: who performed
+    the take (the takes of one performer share a skeleton)."""
+    joints, data = parse(os.path.join(ml.TAKE_DIR, take + '.bvh'))
+    P = positions(joints, np.zeros((1, data.shape[1])))
+    return np.array([np.linalg.norm(P[b][0] - P[a][0]) for a, b in BONES + [('Hips', 'Spine1')]])
+
+
 def check_angles(take):
     """Max |angle(bone, spine) - CLI angle| in degrees, to validate the FK (spine = Hips->Spine1
     may differ from the product's Root->Chest, so this is a sanity check of the shape)."""

@@ -37,6 +37,9 @@ HOP = 5                 # 0.5 s = the protocol tolerance
 TOP_K = 2               # per label
 DISTINCT = 0.95        # a clip keeps its label when its distance to it <= 0.95 x to any other
 SPLIT_RATIO = 0.5       # [5] split candidates: the change points at this share of the penalty
+SAME_PERFORMER = 0.01   # [7] same performer: every rest bone length within 1 %
+MIN_PERFORMER_OFFSETS = 3   # [7] the performer's own convention from this many curated offsets
+PER_PERFORMER = True    # [7] False: the whole library's convention for every take
 MIN_CLIP_SAMPLES = 15   # the change-point detector's minimum clip (1.5 s at 10 Hz)
 
 
@@ -112,9 +115,10 @@ class LibraryDetector:
         for item in curated:
             th, ft, gt = item[:3]
             rec = item[3] if len(item) > 3 else th
+            lengths = item[4] if len(item) > 4 else None
             x, step = ml.block_means(rec, ft, RATE_HZ)                        # [1]
             labs = sample_labels(gt, 1, step, len(x), len(th), drop)
-            self.takes.append({'x': x, 'labels': labs, 'gt': gt, 'th': th, 'ft': ft})
+            self.takes.append({'x': x, 'labels': labs, 'gt': gt, 'th': th, 'ft': ft, 'lengths': lengths})
         self.std = Standardiser([t['x'][[l is not None for l in t['labels']]] for t in self.takes])
         self.vocab = sorted({l for t in self.takes for l in t['labels'] if l is not None})
         for t in self.takes:
@@ -207,16 +211,32 @@ class LibraryDetector:
 
     def _cut_offset(self):
         """[7] Cut offset convention, frames: median of (curated cut - nearest candidate) over
-        the library takes' own cuts, candidates within +-1 s."""
+        the library takes' own cuts, candidates within +-1 s; each take's list is kept for the
+        per-performer convention (offset_for)."""
         offs = []
         for t in self.takes:
             cand = self.cut_candidates(t['th'], t['ft'])
+            t['offsets'] = []
             for c in t['gt']['cuts']:
                 if cand:
                     d = c - min(cand, key=lambda f: abs(f - c))
                     if abs(d) <= 1.0 / t['ft']:
-                        offs.append(d)
+                        t['offsets'].append(d)
+            offs += t['offsets']
         return float(np.median(offs)) if offs else 0.0
+
+    @staticmethod
+    def same_performer(a, b):
+        return (a is not None and b is not None and len(a) == len(b)
+                and bool(np.all(np.abs(np.asarray(a) - b) <= SAME_PERFORMER * np.maximum(a, b))))
+
+    def offset_for(self, lengths):
+        """[7] The performer's convention (their curated takes' offsets, when at least
+        MIN_PERFORMER_OFFSETS) or the whole library's."""
+        own = [d for t in self.takes if self.same_performer(t['lengths'], lengths) for d in t['offsets']]
+        if PER_PERFORMER and len(own) >= MIN_PERFORMER_OFFSETS:
+            return float(np.median(own))
+        return self.offset_frames
 
     def _known(self, dl, votes, a, b, l):
         """A clip [a, b) keeps label l when a window of it votes for l and its summed distance to
@@ -249,7 +269,7 @@ class LibraryDetector:
         return out
 
     # --- proposals -------------------------------------------------------------------------
-    def propose(self, th, ft, rec=None):
+    def propose(self, th, ft, rec=None, lengths=None):
         """Returns {'cuts': [frame], 'clips': [{'first','last','label','confidence'}], 'dl',
         'threshold', 'step'}."""
         x, step = ml.block_means(th if rec is None else rec, ft, RATE_HZ)      # [1]
@@ -291,7 +311,7 @@ class LibraryDetector:
             edges = [0] + [edges[k] for k in keep] + [m]
             lab = [lab[0]] + [lab[k] for k in keep]
         # [7] cut frames with the library's offset convention; [8] clips and confidences
-        shift = self.offset_frames if USE_OFFSET else 0.0
+        shift = self.offset_for(lengths) if USE_OFFSET else 0.0
         cuts = [min(max(int(round(1 + e * step + shift)), 1), len(th) - 1) for e in edges[1:-1]]
         fe = [1] + cuts + [len(th)]
         clips = []
@@ -300,7 +320,7 @@ class LibraryDetector:
             known = self._known(dl, votes, a, b, l)   # no supporting window, or hardly nearer: unknown
             clips.append({'first': fe[i], 'last': fe[i + 1] - 1, 'label': self.vocab[l] if known else None,
                           'confidence': round(float(np.mean(votes[a:b] == l)), 3) if known else 0.0})
-        return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'step': step}
+        return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'step': step, 'offset': shift}
 
 
 def clip_frame_labels(clips, n):
