@@ -5,11 +5,21 @@
 #include "document/motiondocument.h"
 #include "document/projectio.h"
 
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QObject>
 #include <QStringList>
 #include <QTest>
 
 namespace mocapcut::testing {
+
+/** Writes root to path as JSON (a hand-made project file for the reader's tests); false when it cannot. */
+inline bool writeJsonFile(const QString &path, const QJsonObject &root)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(QJsonDocument(root).toJson()) > 0;
+}
 
 /** A document over a take of frameCount frames with cuts at the given frames (candidates when asked). */
 inline TakeData syntheticTake(int frameCount, const std::vector<int> &cuts = {}, CutState state = CutState::Confirmed)

@@ -277,13 +277,11 @@ private slots:
         QVERIFY(clips.at(1).toObject().value(QStringLiteral("loop")).isNull());
 
         QTemporaryDir tmp;
-        QFile f(tmp.filePath(QStringLiteral("v3.mocapcut")));
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(QJsonDocument(v3).toJson());
-        f.close();
+        const QString file = tmp.filePath(QStringLiteral("v3.mocapcut"));
+        QVERIFY(testing::writeJsonFile(file, v3));
         ProjectData data;
         LoadError error;
-        QVERIFY2(ProjectReader::readFile(f.fileName(), data, error), qPrintable(error.toString()));
+        QVERIFY2(ProjectReader::readFile(file, data, error), qPrintable(error.toString()));
         QCOMPARE(data.formatVersion, 3);
         QCOMPARE(data.takes.at(0).cuts.clip(1).label, QStringLiteral("jog"));
         QVERIFY(data.takes.at(0).cuts.clip(1).excluded);
@@ -306,20 +304,18 @@ private slots:
         QJsonObject root{{"format", "mocapcut-project"}, {"formatVersion", 5}, {"generator", "MocapCut 0.1.0"},
                          {"labels", QJsonArray()}, {"takes", QJsonArray{take}}};
         QTemporaryDir tmp;
-        QFile f(tmp.filePath(QStringLiteral("outside.mocapcut")));
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(QJsonDocument(root).toJson());
-        f.close();
+        const QString file = tmp.filePath(QStringLiteral("outside.mocapcut"));
+        QVERIFY(testing::writeJsonFile(file, root));
         ProjectData data;
         LoadError error;
-        QVERIFY2(ProjectReader::readFile(f.fileName(), data, error), qPrintable(error.toString()));
+        QVERIFY2(ProjectReader::readFile(file, data, error), qPrintable(error.toString()));
         QVERIFY(!data.takes.at(0).cuts.clip(0).loop.isSet());
         QCOMPARE(data.takes.at(0).cuts.clip(1).loop, (LoopRange{400, 900, 0}));
         QCOMPARE(data.notes.size(), 1);
         QCOMPARE(data.notes.front(), QStringLiteral("t: the loop 100\u2013400 of clip 1 lies outside the clip (frames 0\u2013299) and was dropped."));
         // Opening the project says so with the other load warnings (the source is missing too).
         LoadedProject loaded;
-        QVERIFY2(loadProject(f.fileName(), loaded, error), qPrintable(error.toString()));
+        QVERIFY2(loadProject(file, loaded, error), qPrintable(error.toString()));
         QVERIFY2(loaded.warnings.contains(data.notes.front()), qPrintable(loaded.warnings.join(QLatin1Char('|'))));
     }
 
@@ -427,13 +423,11 @@ private slots:
         QJsonObject root{{"format", "mocapcut-project"}, {"formatVersion", 5}, {"generator", "MocapCut 0.1.0"},
                          {"labels", QJsonArray()}, {"takes", QJsonArray{take}}};
         QTemporaryDir tmp;
-        QFile f(tmp.filePath(QStringLiteral("bad.mocapcut")));
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(QJsonDocument(root).toJson());
-        f.close();
+        const QString file = tmp.filePath(QStringLiteral("bad.mocapcut"));
+        QVERIFY(testing::writeJsonFile(file, root));
         ProjectData data;
         LoadError error;
-        QVERIFY(!ProjectReader::readFile(f.fileName(), data, error));
+        QVERIFY(!ProjectReader::readFile(file, data, error));
         QVERIFY2(error.message.contains(message), qPrintable(error.toString()));
     }
 };

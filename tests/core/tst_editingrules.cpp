@@ -194,15 +194,13 @@ private slots:
         QCOMPARE(root.value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("rejected")).toArray(),
                  QJsonArray());
         QTemporaryDir tmp;
-        QFile f(tmp.filePath(QStringLiteral("v2.mocapcut")));
+        const QString file = tmp.filePath(QStringLiteral("v2.mocapcut"));
         root.insert(QStringLiteral("formatVersion"), 2);
         root.insert(QStringLiteral("takes"), QJsonArray{take});
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(QJsonDocument(root).toJson());
-        f.close();
+        QVERIFY(testing::writeJsonFile(file, root));
         ProjectData data;
         LoadError error;
-        QVERIFY2(ProjectReader::readFile(f.fileName(), data, error), qPrintable(error.toString()));
+        QVERIFY2(ProjectReader::readFile(file, data, error), qPrintable(error.toString()));
         QCOMPARE(data.formatVersion, 2);
         QVERIFY(data.takes.at(0).cuts.rejectedFrames().empty());
         QCOMPARE(data.takes.at(0).cuts.clip(0).label, QStringLiteral("walk"));
