@@ -32,6 +32,16 @@ QString makeProject(const QTemporaryDir &dir, QStringList &sources, bool cache)
     return makeTakeProject(dir, {"13_29", "13_30", "14_20"}, sources, setup);
 }
 
+/** A project from makeProject() with the document and loader the editor keeps for it (not opened yet). */
+struct LazyProject {
+    QTemporaryDir dir;
+    QStringList sources;
+    QString path;
+    Project project;
+    TakeLoader loader;
+    explicit LazyProject(bool cache = true) : path(makeProject(dir, sources, cache)), loader(&project) {}
+};
+
 /** Opens path into project as the editor does. */
 void open(const QString &path, Project &project, TakeLoader &loader)
 {
@@ -52,11 +62,8 @@ private slots:
 
     void showReadsOnlyTheShownTake()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources, true);
-        Project project;
-        TakeLoader loader(&project);
+        LazyProject lazy;
+        auto &[dir, sources, path, project, loader] = lazy;
         open(path, project, loader);
         QCOMPARE(project.takeCount(), 3);
         for (const MotionDocument *d : project.takes()) {
@@ -85,11 +92,8 @@ private slots:
     /** Shown, a take has its cached chart data at once; the motion arrives later with the same values. */
     void showPutsTheCachedChartInBeforeTheMotion()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources, true);
-        Project project;
-        TakeLoader loader(&project);
+        LazyProject lazy;
+        auto &[dir, sources, path, project, loader] = lazy;
         open(path, project, loader);
         MotionDocument *doc = project.take(1);
         QVERIFY(!doc->features());
@@ -113,11 +117,8 @@ private slots:
 
     void editsSurviveTheRead()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources, true);
-        Project project;
-        TakeLoader loader(&project);
+        LazyProject lazy;
+        auto &[dir, sources, path, project, loader] = lazy;
         open(path, project, loader);
         MotionDocument *doc = project.take(1);
         loader.show(doc);
@@ -160,12 +161,9 @@ private slots:
 
     void missingSourceShowsTheCachedChart()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources, true);
+        LazyProject lazy;
+        auto &[dir, sources, path, project, loader] = lazy;
         QVERIFY(QFile::remove(sources[1]));
-        Project project;
-        TakeLoader loader(&project);
         open(path, project, loader);
         MotionDocument *doc = project.take(1);
         QCOMPARE(doc->sourceState(), SourceState::Missing);
@@ -184,11 +182,8 @@ private slots:
 
     void takesWithoutACacheAreAnalysedInTheBackground()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources, false);
-        Project project;
-        TakeLoader loader(&project);
+        LazyProject lazy(false);
+        auto &[dir, sources, path, project, loader] = lazy;
         QSignalSpy progress(&loader, &TakeLoader::analysisProgress);
         QSignalSpy done(&loader, &TakeLoader::analysisFinished);
         open(path, project, loader);
@@ -255,11 +250,8 @@ private slots:
 
     void exportReadsTheTakesNotShown()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources, true);
-        Project project;
-        TakeLoader loader(&project);
+        LazyProject lazy;
+        auto &[dir, sources, path, project, loader] = lazy;
         open(path, project, loader);
         loader.show(project.take(0));
         loader.waitForIdle();
@@ -283,12 +275,10 @@ private slots:
      */
     void exportGoesTakeByTakeAndStops()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources, true);
-        Project project;
-        TakeLoader loader(&project);
-        open(path, project, loader);
+        LazyProject lazy;
+        Project &project = lazy.project; // captured below: a structured binding cannot be (C++17)
+        open(lazy.path, project, lazy.loader);
+        const QTemporaryDir &dir = lazy.dir;
         const QString out = dir.filePath(QStringLiteral("clips"));
         ExportOptions options;
         options.nameTemplate = QStringLiteral("{take}_{index:02}");
@@ -325,11 +315,8 @@ private slots:
 
     void replacingTheProjectCancelsTheAnalysis()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources, false);
-        Project project;
-        TakeLoader loader(&project);
+        LazyProject lazy(false);
+        auto &[dir, sources, path, project, loader] = lazy;
         QSignalSpy done(&loader, &TakeLoader::analysisFinished);
         open(path, project, loader);
         loader.clear(); // what opening another project does first
