@@ -363,24 +363,40 @@ CandidateList candidatesAt(const std::vector<int> &bounds, const Sampling &sp, d
 
 namespace {
 
-/** Segments the samples [first, first + window.m) with the take's kernel; candidates in frames. */
-CandidateList segmentWindow(const Sampling &window, int first, const ChangePointSettings &settings, float invMedian, int minLen, Scratch &sc)
+/** One segmentation per penalty of the embedding in sc; candidates in frames. */
+std::vector<CandidateList> segmentAt(const Sampling &sp, int minLen, const std::vector<double> &penalties, Scratch &sc)
+{
+    std::vector<CandidateList> out;
+    for (double pen : penalties)
+        out.push_back(candidatesAt(segment(sp.m, sp.ts, minLen, pen, sc), sp, pen, sc));
+    return out;
+}
+
+/** Segments the samples [first, first + window.m) with the take's kernel, at each penalty; candidates in frames. */
+std::vector<CandidateList> segmentWindow(const Sampling &window, int first, const ChangePointSettings &settings, float invMedian, int minLen,
+                                         const std::vector<double> &penalties, Scratch &sc)
 {
     squaredDistances(first, window.m, false, sc);
     applyKernel(invMedian, sc);
     windowedEmbedding(window, first, settings, invMedian, sc);
-    const std::vector<int> bounds = segment(window.m, window.ts, minLen, settings.penaltySeconds, sc);
-    return candidatesAt(bounds, window, settings.penaltySeconds, sc);
+    return segmentAt(window, minLen, penalties, sc);
 }
 
 } // namespace
 
 CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, const ChangePointSettings &settings)
 {
+    return detectCutsAtPenalties(features, settings, {settings.penaltySeconds}).front();
+}
+
+std::vector<CandidateList> ChangePointDetector::detectCutsAtPenalties(const FeatureSignal &features, const ChangePointSettings &settings,
+                                                                      const std::vector<double> &penalties)
+{
+    const std::vector<CandidateList> none(penalties.size());
     Sampling sp;
     sp.n = detectorsupport::angleFrameCount(features);
-    if (sp.n < 2 || !(features.frameTime > 0) || !(settings.analysisRateHz > 0))
-        return {};
+    if (penalties.empty() || sp.n < 2 || !(features.frameTime > 0) || !(settings.analysisRateHz > 0))
+        return none;
     sp.skip = std::min(leadingReferenceFrames(features), sp.n - 1);
     const int frames = sp.n - sp.skip;
     sp.step = std::max(1, static_cast<int>(std::lround(1.0 / (settings.analysisRateHz * features.frameTime))));
@@ -388,7 +404,7 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
     sp.ts = sp.step * features.frameTime;
     const int minLen = std::max(1, static_cast<int>(std::lround(settings.minSegmentSeconds / sp.ts)));
     if (sp.m < 2 * minLen)
-        return {};
+        return none;
 
     thread_local Scratch sc;
     sampleFeatures(features, sp, settings, sc);
@@ -398,11 +414,10 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
         squaredDistances(0, sp.m, true, sc);
         const float invMedian = inverseMedian(sc);
         if (invMedian == 0.0f)
-            return {}; // the pose never changes: nothing to cut
+            return none; // the pose never changes: nothing to cut
         applyKernel(invMedian, sc);
         windowedEmbedding(sp, 0, settings, invMedian, sc);
-        const std::vector<int> bounds = segment(sp.m, sp.ts, minLen, settings.penaltySeconds, sc);
-        return candidatesAt(bounds, sp, settings.penaltySeconds, sc);
+        return segmentAt(sp, minLen, penalties, sc);
     }
 
     // A long take keeps the full analysis rate: overlapping windows of `window` samples, each
@@ -410,14 +425,14 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
     // (the penalised segmentation is local, and the overlap is longer than any clip).
     const float invMedian = takeInverseMedian(sp.m, window, sc);
     if (invMedian == 0.0f)
-        return {};
+        return none;
     const int overlap = std::clamp(settings.windowOverlapSamples, 0, window / 2);
     const int hop = window - overlap;
     std::vector<int> starts;
     for (int s = 0; s < sp.m - window; s += hop)
         starts.push_back(s);
     starts.push_back(sp.m - window);
-    CandidateList out;
+    std::vector<CandidateList> out(penalties.size());
     for (size_t k = 0; k < starts.size(); ++k) {
         const int start = starts[k];
         const bool last = k + 1 == starts.size();
@@ -428,11 +443,13 @@ CandidateList ChangePointDetector::detectCuts(const FeatureSignal &features, con
         Sampling w = sp;
         w.m = window;
         w.skip = sp.skip + start * sp.step;
-        for (Candidate &c : segmentWindow(w, start, settings, invMedian, minLen, sc)) {
-            const int sample = (c.frame - sp.skip) / sp.step;
-            if (sample >= lo && sample < hi)
-                out.push_back(c);
-        }
+        const std::vector<CandidateList> cuts = segmentWindow(w, start, settings, invMedian, minLen, penalties, sc);
+        for (size_t p = 0; p < cuts.size(); ++p)
+            for (const Candidate &c : cuts[p]) {
+                const int sample = (c.frame - sp.skip) / sp.step;
+                if (sample >= lo && sample < hi)
+                    out[p].push_back(c);
+            }
     }
     return out;
 }

@@ -92,6 +92,12 @@ public:
     static ChangePointSettings settingsFor(const DetectionParams &params);
     /** Candidates for explicit settings (tests, experiments); frames are MOTION rows. */
     static CandidateList detectCuts(const FeatureSignal &features, const ChangePointSettings &settings);
+    /**
+     * detectCuts() at each of several penalties (seconds; settings.penaltySeconds is ignored):
+     * the kernel and the embeddings are built once, only the segmentation runs per penalty.
+     */
+    static std::vector<CandidateList> detectCutsAtPenalties(const FeatureSignal &features, const ChangePointSettings &settings,
+                                                            const std::vector<double> &penalties);
 
     /**
      * Moves each cut c (frames, sorted) to the place within +-radiusSeconds that best splits

@@ -153,14 +153,30 @@ double LabelLibrary::offsetFramesFor(const std::vector<float> &boneLengths, bool
     return use ? median(own) : d->offsetFrames;
 }
 
+namespace {
+
+/** The change points of take at each share of the shipped penalty, each refined. */
+std::vector<std::vector<int>> refinedAt(const FeatureSignal &take, const std::vector<double> &penaltyRatios)
+{
+    const ChangePointSettings settings;
+    std::vector<double> penalties;
+    for (double r : penaltyRatios)
+        penalties.push_back(settings.penaltySeconds * r);
+    std::vector<std::vector<int>> out;
+    for (const CandidateList &list : ChangePointDetector::detectCutsAtPenalties(take, settings, penalties)) {
+        std::vector<int> cuts;
+        for (const Candidate &c : list)
+            cuts.push_back(c.frame);
+        out.push_back(ChangePointDetector::refineCuts(take, cuts, settings));
+    }
+    return out;
+}
+
+} // namespace
+
 std::vector<int> LabelLibrary::refinedChangePoints(const FeatureSignal &take, double penaltyRatio)
 {
-    ChangePointSettings settings;
-    settings.penaltySeconds *= penaltyRatio;
-    std::vector<int> cuts;
-    for (const Candidate &c : ChangePointDetector::detectCuts(take, settings))
-        cuts.push_back(c.frame);
-    return ChangePointDetector::refineCuts(take, cuts, settings);
+    return refinedAt(take, {penaltyRatio}).front();
 }
 
 LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vector<float> &directions, const std::vector<float> &boneLengths)
@@ -176,8 +192,9 @@ LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vecto
     if (g.m < 1)
         return out;
     out.means = blockMeans(directions, g);
-    out.changePoints = refinedChangePoints(take);
-    out.splitPoints = refinedChangePoints(take, kSplitPenaltyRatio);
+    std::vector<std::vector<int>> points = refinedAt(take, {1.0, kSplitPenaltyRatio}); // one kernel for both
+    out.changePoints = std::move(points[0]);
+    out.splitPoints = std::move(points[1]);
     return out;
 }
 
