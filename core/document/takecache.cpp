@@ -97,13 +97,46 @@ bool sequenceFromBytes(const QByteArray &bytes, double sampleRate, FeatureSequen
     return true;
 }
 
+/** A frame list as the cache keeps it: a count, then the frames (qint32). */
+void writeFrames(QDataStream &s, const std::vector<int> &frames)
+{
+    s << quint32(frames.size());
+    for (int c : frames)
+        s << qint32(c);
+}
+
+/** What writeFrames() wrote, each frame inside the take; false (why set) otherwise. */
+bool readFrames(QDataStream &s, const FeatureCacheHeader &h, std::vector<int> &frames, const char *what, QString *why)
+{
+    quint32 count = 0;
+    s >> count;
+    if (s.status() != QDataStream::Ok || count > static_cast<quint32>(std::max(0, h.frameCount))) {
+        *why = QStringLiteral("inconsistent %1").arg(QLatin1String(what));
+        return false;
+    }
+    frames.resize(count);
+    for (int &c : frames) {
+        qint32 v = 0;
+        s >> v;
+        c = v;
+    }
+    if (s.status() != QDataStream::Ok) {
+        *why = QStringLiteral("inconsistent %1").arg(QLatin1String(what));
+        return false;
+    }
+    for (int c : frames)
+        if (c < 0 || c >= h.frameCount) {
+            *why = QStringLiteral("%1 out of range").arg(QLatin1String(what));
+            return false;
+        }
+    return true;
+}
+
 QByteArray labelSamplesBytes(const LabelSamples &l)
 {
     return streamBytes([&](QDataStream &s) {
-        s << qint32(l.n) << qint32(l.skip) << qint32(l.step) << qint32(l.m) << l.frameTime
-          << quint32(l.changePoints.size());
-        for (int c : l.changePoints)
-            s << qint32(c);
+        s << qint32(l.n) << qint32(l.skip) << qint32(l.step) << qint32(l.m) << l.frameTime;
+        writeFrames(s, l.changePoints);
     }) + featurecache::pack(l.means);
 }
 
@@ -112,18 +145,9 @@ bool labelSamplesFromBytes(const QByteArray &bytes, const FeatureCacheHeader &h,
     QDataStream s(bytes);
     s.setByteOrder(QDataStream::LittleEndian);
     qint32 n = 0, skip = 0, step = 0, m = 0;
-    quint32 count = 0;
-    s >> n >> skip >> step >> m >> l.frameTime >> count;
-    if (s.status() != QDataStream::Ok || count > static_cast<quint32>(std::max(0, h.frameCount))) {
-        *why = QStringLiteral("inconsistent library samples");
+    s >> n >> skip >> step >> m >> l.frameTime;
+    if (!readFrames(s, h, l.changePoints, "library sample change points", why))
         return false;
-    }
-    l.changePoints.resize(count);
-    for (int &c : l.changePoints) {
-        qint32 v = 0;
-        s >> v;
-        c = v;
-    }
     const qint64 used = s.device()->pos();
     if (s.status() != QDataStream::Ok || n < 0 || n > h.frameCount || skip < 0 || step < 1 || m < 0 || m > n
         || !featurecache::unpack(bytes.constData() + used, bytes.size() - used, l.means)
@@ -131,11 +155,6 @@ bool labelSamplesFromBytes(const QByteArray &bytes, const FeatureCacheHeader &h,
         *why = QStringLiteral("inconsistent library samples");
         return false;
     }
-    for (int c : l.changePoints)
-        if (c < 0 || c >= h.frameCount) {
-            *why = QStringLiteral("library sample change point out of range");
-            return false;
-        }
     l.n = n;
     l.skip = skip;
     l.step = step;
@@ -145,33 +164,18 @@ bool labelSamplesFromBytes(const QByteArray &bytes, const FeatureCacheHeader &h,
 
 QByteArray framesBytes(const std::vector<int> &frames)
 {
-    return streamBytes([&](QDataStream &s) {
-        s << quint32(frames.size());
-        for (int c : frames)
-            s << qint32(c);
-    });
+    return streamBytes([&](QDataStream &s) { writeFrames(s, frames); });
 }
 
 bool framesFromBytes(const QByteArray &bytes, const FeatureCacheHeader &h, std::vector<int> &frames, QString *why)
 {
     QDataStream s(bytes);
     s.setByteOrder(QDataStream::LittleEndian);
-    quint32 count = 0;
-    s >> count;
-    if (s.status() != QDataStream::Ok || count > static_cast<quint32>(std::max(0, h.frameCount))
-        || bytes.size() != 4 + 4 * static_cast<qint64>(count)) {
+    if (!readFrames(s, h, frames, "split points", why))
+        return false;
+    if (!s.atEnd()) {
         *why = QStringLiteral("inconsistent split points");
         return false;
-    }
-    frames.resize(count);
-    for (int &c : frames) {
-        qint32 v = 0;
-        s >> v;
-        if (v < 0 || v >= h.frameCount) {
-            *why = QStringLiteral("split point out of range");
-            return false;
-        }
-        c = v;
     }
     return true;
 }
