@@ -65,7 +65,7 @@ bool withFeatures(CachedProject &cache, const Project &project, MotionDocument &
     if (samples && cached.labelSamples && !cached.labelSamples->hasSplitPoints) {
         // A cache written before split points were kept: compute them from its features.
         auto s = std::make_shared<LabelSamples>(*cached.labelSamples);
-        s->splitPoints = LabelLibrary::refinedChangePoints(*d.features(), LabelLibrary::kSplitPenaltyRatio);
+        s->splitPoints = LabelLibrary::changePoints(*d.features(), LabelLibrary::kSplitPenaltyRatio);
         s->hasSplitPoints = true;
         cached.labelSamples = std::move(s);
     }

@@ -98,17 +98,6 @@ public:
      */
     static std::vector<CandidateList> detectCutsAtPenalties(const FeatureSignal &features, const ChangePointSettings &settings,
                                                             const std::vector<double> &penalties);
-
-    /**
-     * Moves each cut c (frames, sorted) to the place within +-radiusSeconds that best splits
-     * the samples between its neighbours (the detector's segment cost), on the kernel embedded
-     * with the shorter windowSeconds, which places a cut more precisely than the detection
-     * window. The kernel is built on +-contextSeconds around each cut only (linear in the take
-     * length), with the take's bandwidth; every cut is refined against its unrefined
-     * neighbours. Returns frames on the analysis grid (skip + sample x step).
-     */
-    static std::vector<int> refineCuts(const FeatureSignal &features, const std::vector<int> &cuts, const ChangePointSettings &settings,
-                                       double windowSeconds = 1.25, double radiusSeconds = 0.5, double contextSeconds = 30.0);
 };
 
 } // namespace mocapcut

@@ -52,7 +52,7 @@ namespace featurecache {
 
 constexpr char kMagic[8] = {'M', 'C', 'F', 'E', 'A', 'T', 'C', '\n'};
 /** Bump when the meaning of a section changes: older files are then rebuilt, never misread. */
-constexpr quint32 kVersion = 1;
+constexpr quint32 kVersion = 2;
 constexpr int kMaxSections = 32;
 constexpr qint64 kMaxHeaderBytes = 1 << 20;
 constexpr qint64 kMaxSectionBytes = qint64(1) << 31;

@@ -98,12 +98,8 @@ struct LibTake {
     int m = 0;
     std::vector<float> z;     ///< m x 48
     std::vector<int> label;   ///< m, -1 = unlabelled
-};
-
-/** A curated take's cut convention: (curated cut - nearest own proposal) and who performed it. */
-struct TakeConvention {
-    std::vector<float> boneLengths;
-    std::vector<double> offsets;
+    std::vector<float> boneLengths; ///< who performed it (empty: not known)
+    std::vector<double> cutOffsets; ///< curated cut - nearest change point (within 1 s), frames
 };
 
 } // namespace
@@ -112,8 +108,6 @@ struct LabelLibrary::Data {
     std::vector<LibTake> takes;
     QStringList vocabulary;
     Standardiser stats;
-    double offsetFrames = 0.0;
-    std::vector<TakeConvention> conventions;
     // Window index: labelled library windows every kHop samples and their mean z.
     int n = 0;
     std::vector<std::pair<int, int>> windows; ///< (take, start)
@@ -129,7 +123,6 @@ LabelLibrary &LabelLibrary::operator=(LabelLibrary &&) noexcept = default;
 bool LabelLibrary::isEmpty() const { return d->windows.empty(); }
 int LabelLibrary::takeCount() const { return static_cast<int>(d->takes.size()); }
 QStringList LabelLibrary::vocabulary() const { return d->vocabulary; }
-double LabelLibrary::offsetFrames() const { return d->offsetFrames; }
 
 bool LabelLibrary::samePerformer(const std::vector<float> &a, const std::vector<float> &b)
 {
@@ -144,19 +137,38 @@ bool LabelLibrary::samePerformer(const std::vector<float> &a, const std::vector<
 double LabelLibrary::offsetFramesFor(const std::vector<float> &boneLengths, bool *same) const
 {
     std::vector<double> own;
-    for (const TakeConvention &c : d->conventions)
-        if (samePerformer(c.boneLengths, boneLengths))
-            own.insert(own.end(), c.offsets.begin(), c.offsets.end());
-    const bool use = static_cast<int>(own.size()) >= kMinPerformerOffsets;
+    for (const LibTake &t : d->takes)
+        if (samePerformer(t.boneLengths, boneLengths))
+            own.insert(own.end(), t.cutOffsets.begin(), t.cutOffsets.end());
     if (same)
-        *same = use;
-    return use ? median(own) : d->offsetFrames;
+        *same = !own.empty();
+    return shrunkOffset(own);
+}
+
+double LabelLibrary::shrunkOffset(const std::vector<double> &offsets)
+{
+    const int k = static_cast<int>(offsets.size());
+    if (k < 2)
+        return 0.0;
+    const double med = median(offsets);
+    if (med == 0.0)
+        return 0.0;
+    double mean = 0.0;
+    for (double o : offsets)
+        mean += o;
+    mean /= k;
+    double squares = 0.0;
+    for (double o : offsets)
+        squares += (o - mean) * (o - mean);
+    // Standard error of the median of k normal samples: sqrt(pi / 2) x s / sqrt(k).
+    const double se = 1.2533 * std::sqrt(squares / (k - 1) / k);
+    return med * std::max(0.0, 1.0 - (se * se) / (med * med));
 }
 
 namespace {
 
-/** The change points of take at each share of the shipped penalty, each refined. */
-std::vector<std::vector<int>> refinedAt(const FeatureSignal &take, const std::vector<double> &penaltyRatios)
+/** The change points of take at each share of the shipped penalty (one kernel for all). */
+std::vector<std::vector<int>> changePointsAt(const FeatureSignal &take, const std::vector<double> &penaltyRatios)
 {
     const ChangePointSettings settings;
     std::vector<double> penalties;
@@ -167,16 +179,16 @@ std::vector<std::vector<int>> refinedAt(const FeatureSignal &take, const std::ve
         std::vector<int> cuts;
         for (const Candidate &c : list)
             cuts.push_back(c.frame);
-        out.push_back(ChangePointDetector::refineCuts(take, cuts, settings));
+        out.push_back(std::move(cuts));
     }
     return out;
 }
 
 } // namespace
 
-std::vector<int> LabelLibrary::refinedChangePoints(const FeatureSignal &take, double penaltyRatio)
+std::vector<int> LabelLibrary::changePoints(const FeatureSignal &take, double penaltyRatio)
 {
-    return refinedAt(take, {penaltyRatio}).front();
+    return changePointsAt(take, {penaltyRatio}).front();
 }
 
 LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vector<float> &directions, const std::vector<float> &boneLengths)
@@ -192,7 +204,7 @@ LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vecto
     if (g.m < 1)
         return out;
     out.means = blockMeans(directions, g);
-    std::vector<std::vector<int>> points = refinedAt(take, {1.0, kSplitPenaltyRatio}); // one kernel for both
+    std::vector<std::vector<int>> points = changePointsAt(take, {1.0, kSplitPenaltyRatio});
     out.changePoints = std::move(points[0]);
     out.splitPoints = std::move(points[1]);
     return out;
@@ -283,6 +295,7 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
         t.m = r.grid.m;
         t.z = d.stats.apply(r.x, t.m);
         r.x = {}; // a library of a thousand takes: do not hold both copies
+        t.boneLengths = r.cached ? r.source->samples->boneLengths : r.source->boneLengths;
         for (int j = 0; j < t.m; ++j)
             t.label.push_back(r.labels.at(j).isEmpty() ? -1 : static_cast<int>(vocabulary.indexOf(r.labels.at(j))));
         d.takes.push_back(std::move(t));
@@ -316,15 +329,13 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
         for (int c = 0; c < kZDims; ++c)
             d.windowMeans(c, static_cast<Eigen::Index>(w)) = means[w][static_cast<size_t>(c)];
 
-    // [7] the cut convention: median (curated cut - nearest own proposal), proposals within 1 s,
-    // over the whole library and per performer (restBoneLengths()).
-    std::vector<double> offsets;
-    for (const Raw &r : raws) {
+    // [7] the cut convention of each curated take: (curated cut - nearest change point), change
+    // points within 1 s; offsetFramesFor() pools them per performer.
+    for (size_t k = 0; k < raws.size(); ++k) {
         if (cancel && cancel->load())
             return lib;
-        TakeConvention convention;
-        convention.boneLengths = r.cached ? r.source->samples->boneLengths : r.source->boneLengths;
-        const std::vector<int> cand = r.cached ? r.source->samples->changePoints : refinedChangePoints(*r.source->features);
+        const Raw &r = raws[k];
+        const std::vector<int> cand = r.cached ? r.source->samples->changePoints : changePoints(*r.source->features);
         const double fps = 1.0 / r.frameTime;
         for (int c : r.source->cuts) {
             if (cand.empty())
@@ -335,12 +346,9 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
                     nearest = x;
             const int diff = c - nearest;
             if (std::abs(diff) <= fps)
-                convention.offsets.push_back(diff);
+                d.takes[k].cutOffsets.push_back(diff);
         }
-        offsets.insert(offsets.end(), convention.offsets.begin(), convention.offsets.end());
-        d.conventions.push_back(std::move(convention));
     }
-    d.offsetFrames = median(offsets);
     return lib;
 }
 
@@ -354,7 +362,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
 {
     LibraryProposal out;
     const Grid g{samples.n, samples.skip, std::max(1, samples.step), samples.m};
-    const std::vector<int> &refined = samples.changePoints;
+    const std::vector<int> &changePoints = samples.changePoints;
     const int L = static_cast<int>(d->vocabulary.size());
     if (g.m < 1 || samples.means.size() != static_cast<size_t>(g.m) * kDims) {
         return out;
@@ -388,10 +396,17 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         const Eigen::MatrixXf cross = qmeans.transpose() * d->windowMeans; // Q x W
         const Eigen::RowVectorXf wn = d->windowMeans.colwise().squaredNorm();
         const Eigen::VectorXf qn = qmeans.colwise().squaredNorm().transpose();
-        std::vector<std::vector<int>> windowsOfLabel(static_cast<size_t>(L));
-        for (Eigen::Index w = 0; w < W; ++w)
-            windowsOfLabel[static_cast<size_t>(d->windowLabel[static_cast<size_t>(w)])].push_back(static_cast<int>(w));
-        std::vector<float> dw(static_cast<size_t>(Q) * static_cast<size_t>(L), kInf);
+        // Windows per label and group: 0 = takes of the take's own performer, 1 = the others.
+        std::vector<char> ownTake(d->takes.size(), 0);
+        bool anyOwn = false;
+        for (size_t k = 0; k < d->takes.size(); ++k)
+            anyOwn |= (ownTake[k] = samePerformer(d->takes[k].boneLengths, samples.boneLengths));
+        std::vector<std::vector<int>> windowsOfLabel(static_cast<size_t>(2 * L));
+        for (Eigen::Index w = 0; w < W; ++w) {
+            const int group = ownTake[static_cast<size_t>(d->windows[static_cast<size_t>(w)].first)] ? 0 : 1;
+            windowsOfLabel[static_cast<size_t>(2 * d->windowLabel[static_cast<size_t>(w)] + group)].push_back(static_cast<int>(w));
+        }
+        std::vector<float> dw2(static_cast<size_t>(Q) * static_cast<size_t>(2 * L), kInf);
         std::vector<int> queries(static_cast<size_t>(Q));
         std::iota(queries.begin(), queries.end(), 0);
         auto work = [&](int q) {
@@ -401,10 +416,11 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
             thread_local std::vector<float> cost;
             thread_local std::vector<int> begin;
             const float *query = z.data() + static_cast<size_t>(starts[static_cast<size_t>(q)]) * kZDims;
-            float *row = dw.data() + static_cast<size_t>(q) * static_cast<size_t>(L);
+            float *row2 = dw2.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L);
             std::vector<std::pair<float, int>> near;
-            for (int l = 0; l < L; ++l) {
-                const std::vector<int> &ws = windowsOfLabel[static_cast<size_t>(l)];
+            for (int lg = 0; lg < 2 * L; ++lg) {
+                const std::vector<int> &ws = windowsOfLabel[static_cast<size_t>(lg)];
+                float *row = row2 + (lg % 2) * L;
                 if (ws.empty())
                     continue;
                 near.clear();
@@ -448,6 +464,28 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
             out.cancelled = true;
             return out;
         }
+        // Distances to other performers' takes are larger for every motion; scale them by how
+        // much larger they are on this take (median nearest other / median nearest own).
+        double gap = 1.0;
+        if (anyOwn) {
+            std::vector<double> own, other;
+            for (int q = 0; q < Q; ++q) {
+                const float *r = dw2.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L);
+                const float o = *std::min_element(r, r + L), x = *std::min_element(r + L, r + 2 * L);
+                if (std::isfinite(o) && std::isfinite(x)) {
+                    own.push_back(o);
+                    other.push_back(x);
+                }
+            }
+            if (!own.empty() && median(own) > 0)
+                gap = std::max(1.0, median(other) / median(own));
+        }
+        std::vector<float> dw(static_cast<size_t>(Q) * static_cast<size_t>(L), kInf);
+        for (int q = 0; q < Q; ++q)
+            for (int l = 0; l < L; ++l) {
+                const float *r = dw2.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L);
+                dw[static_cast<size_t>(q) * L + l] = std::min(r[l], static_cast<float>(gap) * r[L + l]);
+            }
         for (int t = 0; t < m; ++t) {
             const int q = std::clamp(static_cast<int>(std::lround(static_cast<double>(t - centres.front()) / kHop)), 0, Q - 1);
             std::copy_n(dw.data() + static_cast<size_t>(q) * static_cast<size_t>(L), L, dl.data() + static_cast<size_t>(t) * static_cast<size_t>(L));
@@ -474,10 +512,10 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
             vote[static_cast<size_t>(t)] = -1;
     out.threshold = threshold;
 
-    // Segments between the refined change points.
+    // Segments between the change points.
     auto toSample = [&](int frame) { return static_cast<int>(std::lround(static_cast<double>(frame - g.skip) / g.step)); };
     std::vector<int> edges{0};
-    for (int c : refined) {
+    for (int c : changePoints) {
         const int b = toSample(c);
         if (b > edges.back() && b < m)
             edges.push_back(b);

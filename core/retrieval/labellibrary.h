@@ -25,8 +25,8 @@ struct LabelSamples {
     int m = 0;        ///< samples
     double frameTime = 0.0;
     std::vector<double> means;       ///< m x 24 (kBoneDirectionDims)
-    std::vector<int> changePoints;   ///< LabelLibrary::refinedChangePoints() of the take
-    /** refinedChangePoints(take, kSplitPenaltyRatio): where a clip may be split (see propose()). */
+    std::vector<int> changePoints;   ///< LabelLibrary::changePoints() of the take
+    /** changePoints(take, kSplitPenaltyRatio): where a clip may be split (see propose()). */
     std::vector<int> splitPoints;
     /** False for samples from a cache written before split points were kept: propose() then does not split. */
     bool hasSplitPoints = true;
@@ -64,20 +64,21 @@ struct LibraryProposal {
     std::vector<int> cuts;          ///< frames, sorted
     std::vector<ProposedClip> clips; ///< cuts.size() + 1 clips from the first motion frame to the end
     double threshold = 0.0;          ///< distance above which a clip is unknown
-    double offsetFrames = 0.0;       ///< the cut convention applied (the performer's or the library's)
-    bool samePerformer = false;      ///< offsetFrames came from curated takes of the take's performer
+    double offsetFrames = 0.0;       ///< the cut convention applied (the performer's, shrunk; 0 for a new performer)
+    bool samePerformer = false;      ///< the library holds curated takes of the take's performer
     bool cancelled = false;
 };
 
 /**
- * The "learned from this project" proposals: cuts from the change-point detector refined
- * within +-0.5 s, clips split where the library recognises two exercises at a change point
- * of half the penalty, shifted by the cut convention of the performer's curated takes (or
- * of the whole library), labels by subsequence DTW
- * of 2.5-s windows of the pelvis-frame bone directions against the labelled clips of the
- * curated takes, one label per clip by a Viterbi over the clips (neighbours never share a
- * known label), unknown when a clip matches worse than ACCEPT_FACTOR x the take's median
- * best distance. docs/EVALUATION.md lists every setting and how it was chosen.
+ * The "learned from this project" proposals: cuts from the change-point detector, clips split
+ * where the library recognises two exercises at a change point of half the penalty, shifted
+ * by the cut convention of the performer's own curated takes (shrunk towards no shift while
+ * few cuts support it), labels by subsequence DTW of 2.5-s windows of the pelvis-frame bone
+ * directions against the labelled clips of the curated takes (distances to other performers'
+ * takes scaled by how much further they lie on this take), one label per clip by a Viterbi
+ * over the clips (neighbours never share a known label), unknown when a clip matches worse
+ * than kAcceptFactor x the take's median best distance. docs/EVALUATION.md lists every
+ * setting and how it was chosen.
  *
  * Built once from values (a document-layer adapter turns a Project into CuratedTakes);
  * propose() is const and thread-safe.
@@ -108,11 +109,6 @@ public:
      * a few per cent). Not tuned on scores.
      */
     static constexpr double kSamePerformerTolerance = 0.01;
-    /**
-     * The performer's own cut convention is used once their curated takes give this many
-     * offsets (about one take's cuts); otherwise the whole library's. Not tuned on scores.
-     */
-    static constexpr int kMinPerformerOffsets = 3;
     static constexpr int kHop = 5;                  ///< query and library windows every 0.5 s
     static constexpr int kTopK = 2;                 ///< library windows per label aligned by DTW
 
@@ -130,10 +126,18 @@ public:
     int takeCount() const;
     /** The sorted labels the library knows. */
     QStringList vocabulary() const;
-    /** Median (curated cut - proposed cut) over the library's own takes, frames. */
-    double offsetFrames() const;
-    /** The convention for a take of a performer with these restBoneLengths(): the median over their curated takes, or offsetFrames(). */
+    /**
+     * The cut convention for a take of a performer with these restBoneLengths(): shrunkOffset()
+     * of (curated cut - nearest change point) over their curated takes; 0 when there are none
+     * (another performer's convention is not theirs).
+     */
     double offsetFramesFor(const std::vector<float> &boneLengths, bool *samePerformer = nullptr) const;
+    /**
+     * The median of offsets shrunk towards 0 by its own uncertainty: median x max(0, 1 - se^2 /
+     * median^2), se the standard error of the median. A convention that one or two takes barely
+     * support is noise at the +-0.5 s scale and gives (almost) no shift; 0 below two offsets.
+     */
+    static double shrunkOffset(const std::vector<double> &offsets);
     /** Whether two restBoneLengths() are of the same performer (kSamePerformerTolerance); false when either is empty. */
     static bool samePerformer(const std::vector<float> &a, const std::vector<float> &b);
 
@@ -147,8 +151,8 @@ public:
     static LabelSamples samplesOf(const FeatureSignal &take, const std::vector<float> &directions,
                                   const std::vector<float> &boneLengths = {});
 
-    /** The change-point cuts refined (before the learned offset), frames; penaltyRatio scales the penalty. */
-    static std::vector<int> refinedChangePoints(const FeatureSignal &take, double penaltyRatio = 1.0);
+    /** The change-point cuts (before the learned offset), frames; penaltyRatio scales the shipped penalty. */
+    static std::vector<int> changePoints(const FeatureSignal &take, double penaltyRatio = 1.0);
 
 private:
     struct Data;

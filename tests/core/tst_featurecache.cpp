@@ -246,7 +246,6 @@ private slots:
         const LabelLibrary libCache = LabelLibrary::build(cachedCuratedTakes(again, 1));
         QVERIFY(!libParse.isEmpty());
         QCOMPARE(libCache.vocabulary(), libParse.vocabulary());
-        QCOMPARE(libCache.offsetFrames(), libParse.offsetFrames());
         const MotionDocument *target = project.take(1);
         const LibraryProposal pa = libParse.propose(*target->features(), computeBoneDirections(target->take(), target->features()->boneMap),
                                                     restBoneLengths(target->take(), target->features()->boneMap));

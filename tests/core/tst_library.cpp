@@ -87,18 +87,20 @@ private slots:
 
     /**
      * Leave-one-take-out, library = the other two annotated takes: the cuts the Python reference
-     * (fast path) proposes, frame for frame, and its pooled scores: 13/14 cuts at +-0.5 s, 7 edits,
-     * known-frame label accuracy 0.96, every frame of the exercise no library knows
-     * (13_29's ToeTouchOneHand) left unlabelled. 13_29 and 13_30 get the cut convention of the
-     * other's performer (subject 13, -24 frames); 14_14, whose performer the library lacks, the
-     * library's (-24); without bone lengths a take gets the library's (-12 for 13_29 and 13_30).
+     * (fast path) proposes, frame for frame, and its pooled scores: 13/14 cuts at +-0.5 s (the
+     * change points' own), 10 edits, known-frame label accuracy 0.914, every frame of the
+     * exercise no library knows (13_29's ToeTouchOneHand) left unlabelled. 13_29 gets the cut
+     * convention of 13_30 (the same performer; median -36 frames over 4 cuts, shrunk to -33.5);
+     * 13_30 none (13_29's offsets scatter too much to support one); 14_14, whose performer the
+     * library lacks, none; nor does a take without bone lengths.
      */
     void leaveOneTakeOut()
     {
         const auto &takes = testing::annotatedTakes(kData);
-        const std::map<QString, QString> expectedCuts{{QStringLiteral("13_29"), QStringLiteral("481 1381 1897 2749 3793")},
-                                                      {QStringLiteral("13_30"), QStringLiteral("217 817 1417 1921")},
-                                                      {QStringLiteral("14_14"), QStringLiteral("445 1021 1585 2269 3541")}};
+        const std::map<QString, QString> expectedCuts{{QStringLiteral("13_29"), QStringLiteral("471 1311 1863 2715 3747")},
+                                                      {QStringLiteral("13_30"), QStringLiteral("253 853 1429 1969")},
+                                                      {QStringLiteral("14_14"), QStringLiteral("493 1033 1633 2281 3589")}};
+        const std::map<QString, int> expectedOffsets{{QStringLiteral("13_29"), -34}, {QStringLiteral("13_30"), 0}, {QStringLiteral("14_14"), 0}};
         MatchCounts cuts;
         EditCount edits;
         int knownRight = 0, known = 0, unknownLeft = 0, unknown = 0;
@@ -130,14 +132,13 @@ private slots:
                     }
                 }
             }
-            log += QStringLiteral("%1: offset %2 (library %3), cuts %4; ").arg(held).arg(p.offsetFrames).arg(library.offsetFrames()).arg(joined(p.cuts));
+            log += QStringLiteral("%1: offset %2, cuts %3; ").arg(held).arg(p.offsetFrames).arg(joined(p.cuts));
             QCOMPARE(joined(p.cuts), expectedCuts.at(held));
             QCOMPARE(p.samePerformer, held != QLatin1String("14_14"));
-            QCOMPARE(p.offsetFrames, -24.0);
+            QCOMPARE(qRound(p.offsetFrames), expectedOffsets.at(held));
             const LibraryProposal anonymous = library.propose(t.features, t.directions, {});
             QVERIFY(!anonymous.samePerformer);
-            QCOMPARE(anonymous.offsetFrames, library.offsetFrames());
-            QCOMPARE(library.offsetFrames(), held == QLatin1String("14_14") ? -24.0 : -12.0);
+            QCOMPARE(anonymous.offsetFrames, 0.0);
         }
         const double accuracy = double(knownRight) / known;
         log += QStringLiteral("cuts %1/%2/%3, edits %4, labels %5/%6, unknown left %7/%8")
@@ -145,8 +146,9 @@ private slots:
         qInfo("%s", qPrintable(log));
         QCOMPARE(cuts.matched, 13);
         QCOMPARE(cuts.detected, 14);
-        QVERIFY2(edits.total() == 7, qPrintable(log));
-        QVERIFY2(accuracy >= 0.95, qPrintable(log));
+        QVERIFY2(edits.total() == 10, qPrintable(log));
+        QVERIFY2(accuracy >= 0.90, qPrintable(log));
+        QCOMPARE(knownRight, 9987);
         QCOMPARE(unknownLeft, unknown);
         QCOMPARE(unknown, 780);
     }
@@ -194,16 +196,16 @@ private slots:
         }
         qInfo("removed %d change points; recovered %s", removed, qPrintable(recovered.join(QLatin1Char(' '))));
         QCOMPARE(removed, 13);
-        QCOMPARE(recovered.join(QLatin1Char(' ')), QStringLiteral("13_29:481 13_29:3793 13_30:217 13_30:817 13_30:1417 13_30:1921 "
-                                                                   "14_14:445 14_14:1021 14_14:1597 14_14:2269"));
+        QCOMPARE(recovered.join(QLatin1Char(' ')), QStringLiteral("13_29:471 13_29:3759 13_30:253 13_30:853 13_30:1429 "
+                                                                   "14_14:493 14_14:1033 14_14:1633 14_14:2257 14_14:3529"));
         QCOMPARE(without, 0);
     }
 
     /**
      * Exercises the library does not know: every label of each held-out take that the other two
      * takes know is dropped from the library in turn (16 runs). The dropped frames left
-     * unlabelled, pooled, and the known-frame accuracy: the Python reference's 8869/10930 and
-     * 0.965 (evaluate.py unknown --fast).
+     * unlabelled, pooled, and the known-frame accuracy: the Python reference's 9035/10930 and
+     * 0.941 (evaluate.py unknown --fast).
      */
     void dropOneLabel()
     {
@@ -253,8 +255,9 @@ private slots:
         qInfo("%s", qPrintable(log));
         QCOMPARE(runs, 16);
         QVERIFY2(double(droppedLeft) / dropped >= 0.8, qPrintable(log));
-        QVERIFY2(double(knownRight) / known >= 0.95, qPrintable(log));
-        QCOMPARE(droppedLeft, 8869);
+        QVERIFY2(double(knownRight) / known >= 0.93, qPrintable(log));
+        QCOMPARE(droppedLeft, 9035);
+        QCOMPARE(knownRight, 45511);
         QCOMPARE(dropped, 10930);
     }
 
@@ -268,21 +271,6 @@ private slots:
         QVERIFY(LabelLibrary::build({c}).isEmpty());
         QVERIFY(LabelLibrary::build({}).isEmpty());
         QVERIFY(!LabelLibrary::build({curatedFromTruth(takes.at(QStringLiteral("13_30")))}).isEmpty());
-    }
-
-    /** Refinement only moves cuts by at most 0.5 s, on the 10-Hz grid. */
-    void refinementStaysClose()
-    {
-        const FeatureSignal &f = testing::annotatedTakes(kData).at(QStringLiteral("13_29")).features;
-        std::vector<int> cuts;
-        for (const Candidate &c : ChangePointDetector::detectCuts(f, ChangePointSettings()))
-            cuts.push_back(c.frame);
-        const std::vector<int> refined = ChangePointDetector::refineCuts(f, cuts, ChangePointSettings());
-        QCOMPARE(refined.size(), cuts.size());
-        for (size_t i = 0; i < cuts.size(); ++i) {
-            QVERIFY(std::abs(refined[i] - cuts[i]) <= 60);
-            QCOMPARE((refined[i] - 1) % 12, 0);
-        }
     }
 
     void importTruth()
@@ -414,9 +402,11 @@ private slots:
     }
 
     /**
-     * A label needs a window of the clip that has it as its own nearest label: on the unlabelled
-     * 13_31 (never annotated), against the three annotated takes, the Viterbi's least bad label
-     * for frames 1993-2376 has none, so the clip is unknown; every labelled clip has confidence > 0.
+     * A clip keeps a label only when the label is its own (a window votes for it, and it is
+     * distinctly nearer than any other): on the unlabelled 13_31 (never annotated), against the
+     * three annotated takes, the last clip (from frame 2418: arm circles that turn into jumping
+     * jacks) gets the Viterbi's JumpJack only because its neighbour holds ArmCircle, so it is
+     * unknown; every labelled clip has confidence > 0.
      */
     void unsupportedLabelIsUnknown()
     {
@@ -433,15 +423,15 @@ private slots:
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonArray clips = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray();
         QVERIFY(clips.size() >= 4);
-        bool sawUnknownAt2100 = false;
+        bool sawUnknownAt2700 = false;
         for (const QJsonValue &v : clips) {
             const QJsonObject c = v.toObject();
             const bool labelled = c.value(QStringLiteral("label")).isString();
             QCOMPARE(c.value(QStringLiteral("confidence")).toDouble() > 0, labelled);
-            if (c.value(QStringLiteral("first")).toInt() <= 2100 && c.value(QStringLiteral("last")).toInt() >= 2100)
-                sawUnknownAt2100 = !labelled;
+            if (c.value(QStringLiteral("first")).toInt() <= 2700 && c.value(QStringLiteral("last")).toInt() >= 2700)
+                sawUnknownAt2700 = !labelled;
         }
-        QVERIFY(sawUnknownAt2100);
+        QVERIFY(sawUnknownAt2700);
     }
 
     /** A library without a curated take: a clear message and the change-point detector's cuts. */
@@ -484,7 +474,7 @@ private slots:
         QCOMPARE(o.value(QStringLiteral("takes")).toArray().size(), 3);
         const QJsonObject lib = o.value(QStringLiteral("pooled")).toObject().value(QStringLiteral("library")).toObject();
         QCOMPARE(lib.value(QStringLiteral("tol0.5")).toObject().value(QStringLiteral("matched")).toInt(), 13);
-        QVERIFY(lib.value(QStringLiteral("knownFrameAccuracy")).toDouble() >= 0.95);
+        QVERIFY(lib.value(QStringLiteral("knownFrameAccuracy")).toDouble() >= 0.90);
         QCOMPARE(lib.value(QStringLiteral("unknownFramesUnlabelledShare")).toDouble(), 1.0);
         QVERIFY(o.value(QStringLiteral("pooled")).toObject().contains(QStringLiteral("changepoint")));
         const testing::CliRun bad = runCli({QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"), QStringLiteral("--take-dir"),

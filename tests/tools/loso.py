@@ -1,0 +1,227 @@
+#!/usr/bin/env python3
+"""Held-out estimates of the library detector through the product's own CLI.
+
+For each fold, a project is curated from the library takes with `project import-truth`, the
+held-out take is proposed with `detect --method library --library P --json` (and with
+`detect --method changepoint --json` alongside) and scored as docs/EVALUATION.md says: cuts
+with tests/tools/score_cuts.py (+-0.5 s, cut windows honoured), edits (delete / insert / drag
+of a matched cut more than 0.1 s from its true cut and outside its window), frame labels.
+
+  loso.py [--folds subject|take] [--json] [--keep DIR]
+
+--folds subject (default): leave one performer out (every take of the subject is held out
+together, the library is the other subjects' takes). --folds take: leave one take out (the
+other takes of its performer stay in the library, as for a project's next take).
+
+Environment: MOCAPCUT_CLI (default build/app/mocapcut-cli), MOCAPCUT_DATA (default tests/data).
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import score_cuts  # noqa: E402
+
+CLI = os.environ.get('MOCAPCUT_CLI', os.path.join(HERE, '..', '..', 'build', 'app', 'mocapcut-cli'))
+DATA = os.environ.get('MOCAPCUT_DATA', os.path.join(HERE, '..', 'data'))
+GT_DIR = os.path.join(DATA, 'groundtruth')
+TAKES = {
+    '13_29': 'cmu/bvh/13_29.bvh',
+    '13_30': 'cmu/bvh/13_30.bvh',
+    '14_14': 'cmu/bvh/14_14.bvh',
+    '86_09': 'cmu/asf_amc/86_09.amc',
+}
+
+
+def subject(take):
+    return take.split('_')[0]
+
+
+def run(args):
+    p = subprocess.run([CLI] + args, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError('mocapcut-cli %s: exit %d\n%s' % (' '.join(args), p.returncode, p.stderr))
+    return p.stdout
+
+
+def ground_truth(take):
+    with open(os.path.join(GT_DIR, take + '.json')) as f:
+        return json.load(f)
+
+
+def curate(workdir, library, drop=None):
+    """A project holding the library takes, curated from their ground truth (label drop left unlabelled)."""
+    gt_dir = os.path.join(workdir, 'gt')
+    os.makedirs(gt_dir, exist_ok=True)
+    for t in library:
+        gt = ground_truth(t)
+        gt['segments'] = [s for s in gt['segments'] if s['label'] != drop]  # a gap: an unlabelled clip
+        with open(os.path.join(gt_dir, t + '.json'), 'w') as f:
+            json.dump(gt, f)
+    project = os.path.join(workdir, 'library.mocapcut')
+    run(['project', 'new', project, '--force'])
+    run(['project', 'add', project, '--no-detect'] + [os.path.join(DATA, TAKES[t]) for t in library])
+    run(['project', 'import-truth', project, '--gt-dir', gt_dir])
+    return project
+
+
+def detect(take, method, project=None):
+    args = ['detect', os.path.join(DATA, TAKES[take]), '--method', method, '--json']
+    if project:
+        args += ['--library', project]
+    return json.loads(run(args))
+
+
+def frame_labels_truth(gt):
+    labels = [None] * gt['frames']
+    for s in gt['segments']:
+        for f in range(s['start'], s['end'] + 1):
+            if 0 <= f < len(labels):
+                labels[f] = s['label']
+    return labels
+
+
+def frame_labels_proposed(det, n):
+    labels = [None] * n
+    for c in det.get('clips', []):
+        for f in range(c['first'], min(n, c['last'] + 1)):
+            labels[f] = c.get('label') or None
+    return labels
+
+
+def cut_frames(det):
+    return score_cuts.load_frames(det)
+
+
+def edits(gt, dets, tol=0.5, drag_tol=0.1):
+    """(deletes, inserts, drags) to turn dets into the true cuts."""
+    fps = float(gt['fps'])
+    windows = {w['cut']: (w['window_first'], w['window_last']) for w in gt.get('cut_windows', [])}
+    pairs = []
+    for ci, cut in enumerate(gt['cuts']):
+        lo, hi = windows.get(cut, (cut, cut))
+        for di, d in enumerate(dets):
+            dist = max(lo - d, d - hi, 0)
+            if dist <= tol * fps:
+                pairs.append((abs(d - cut), dist, ci, di))
+    pairs.sort()
+    used_c, used_d, drags = set(), set(), 0
+    for off, _, ci, di in pairs:
+        if ci in used_c or di in used_d:
+            continue
+        used_c.add(ci)
+        used_d.add(di)
+        cut = gt['cuts'][ci]
+        lo, hi = windows.get(cut, (cut - drag_tol * fps, cut + drag_tol * fps))
+        if not (min(lo, cut - drag_tol * fps) <= dets[di] <= max(hi, cut + drag_tol * fps)):
+            drags += 1
+    return len(dets) - len(used_d), len(gt['cuts']) - len(used_c), drags
+
+
+def score_take(take, det, vocabulary):
+    gt = ground_truth(take)
+    dets = cut_frames(det)
+    m, nd, nt, offsets = score_cuts.match(gt, dets, 0.5)
+    d, i, g = edits(gt, dets)
+    truth = frame_labels_truth(gt)
+    proposed = frame_labels_proposed(det, len(truth))
+    known = [f for f, l in enumerate(truth) if l is not None and l in vocabulary]
+    unknown = [f for f, l in enumerate(truth) if l is not None and l not in vocabulary]
+    return {
+        'take': take, 'matched': m, 'detected': nd, 'true': nt,
+        'deletes': d, 'inserts': i, 'drags': g, 'byHand': nt,
+        'knownFrames': len(known), 'knownRight': sum(1 for f in known if proposed[f] == truth[f]),
+        'unknownFrames': len(unknown), 'unknownLeft': sum(1 for f in unknown if proposed[f] is None),
+        'cuts': dets, 'trueCuts': gt['cuts'],
+    }
+
+
+def folds(kind):
+    takes = sorted(TAKES)
+    if kind == 'take':
+        return [([t], [u for u in takes if u != t]) for t in takes]
+    subjects = sorted({subject(t) for t in takes})
+    return [([t for t in takes if subject(t) == s], [t for t in takes if subject(t) != s]) for s in subjects]
+
+
+def vocabulary_of(library):
+    return {s['label'] for t in library for s in ground_truth(t)['segments']}
+
+
+def prf(m, nd, nt):
+    p = m / nd if nd else 0.0
+    r = m / nt if nt else 0.0
+    return p, r, (2 * p * r / (p + r) if p + r else 0.0)
+
+
+def pooled(rows):
+    keys = ('matched', 'detected', 'true', 'deletes', 'inserts', 'drags', 'byHand',
+            'knownFrames', 'knownRight', 'unknownFrames', 'unknownLeft')
+    return {k: sum(r[k] for r in rows) for k in keys}
+
+
+def line(name, r):
+    p, rc, f = prf(r['matched'], r['detected'], r['true'])
+    kn = '%.3f (%d/%d)' % (r['knownRight'] / r['knownFrames'], r['knownRight'], r['knownFrames']) if r['knownFrames'] else '-'
+    un = '%.3f (%d/%d)' % (r['unknownLeft'] / r['unknownFrames'], r['unknownLeft'], r['unknownFrames']) if r['unknownFrames'] else '-'
+    e = r['deletes'] + r['inserts'] + r['drags']
+    return '%-22s P %.3f R %.3f F1 %.3f (%d/%d/%d)  edits %d (%d/%d/%d) vs %d  labels %s  unknown left %s' % (
+        name, p, rc, f, r['matched'], r['detected'], r['true'], e, r['deletes'], r['inserts'], r['drags'], r['byHand'], kn, un)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--folds', choices=('subject', 'take'), default='subject')
+    ap.add_argument('--json', action='store_true')
+    ap.add_argument('--keep', help='keep the fold projects in this directory')
+    ap.add_argument('--drop', action='store_true',
+                    help='each label of a held-out take that the library knows left unlabelled in the library in turn: '
+                         'the frames of the dropped label are the unknown ones')
+    args = ap.parse_args()
+    work = args.keep or tempfile.mkdtemp(prefix='mocapcut-loso-')
+    if args.drop:
+        rows = []
+        for k, (held, library) in enumerate(folds(args.folds)):
+            vocab = vocabulary_of(library)
+            for take in held:
+                for label in sorted({s['label'] for s in ground_truth(take)['segments']} & vocab):
+                    project = curate(os.path.join(work, 'fold%d-%s-%s' % (k, take, label)), library, drop=label)
+                    r = score_take(take, detect(take, 'library', project), vocab - {label})
+                    r['dropped'] = label
+                    rows.append(r)
+                    print(line('%s drop %s' % (take, label), r))
+        for s in sorted({subject(r['take']) for r in rows}):
+            print(line('subject %s' % s, pooled([r for r in rows if subject(r['take']) == s])))
+        print(line('pooled', pooled(rows)))
+        if not args.keep:
+            shutil.rmtree(work, ignore_errors=True)
+        return
+    results = {'library': [], 'changepoint': []}
+    for k, (held, library) in enumerate(folds(args.folds)):
+        project = curate(os.path.join(work, 'fold%d' % k), library)
+        vocab = vocabulary_of(library)
+        for take in held:
+            results['library'].append(score_take(take, detect(take, 'library', project), vocab))
+            results['changepoint'].append(score_take(take, detect(take, 'changepoint'), set()))
+    if args.json:
+        print(json.dumps({m: {'takes': rows, 'pooled': pooled(rows)} for m, rows in results.items()}, indent=1))
+    else:
+        for method, rows in results.items():
+            for r in rows:
+                print(line('%s %s' % (r['take'], method), r), ' cuts', ' '.join(map(str, r['cuts'])))
+        for s in sorted({subject(r['take']) for r in results['library']}):
+            for method, rows in results.items():
+                print(line('subject %s %s' % (s, method), pooled([r for r in rows if subject(r['take']) == s])))
+        for method, rows in results.items():
+            print(line('pooled %s' % method, pooled(rows)))
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == '__main__':
+    main()
