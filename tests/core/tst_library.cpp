@@ -5,6 +5,7 @@
 #include "analysis/changepointdetector.h"
 #include "clirunner.h"
 #include "concatenatedtakes.h"
+#include "curatedtakes.h"
 #include "retrieval/labellibrary.h"
 
 #include <QDir>
@@ -17,26 +18,12 @@
 #include <QTest>
 
 using namespace mocapcut;
+using mocapcut::testing::curatedFromTruth;
 using mocapcut::testing::runCli;
 
 namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
-
-CuratedTake curatedFromTruth(const testing::AnnotatedTake &t, const QString &drop = {})
-{
-    CuratedTake c;
-    c.features = std::make_shared<FeatureSignal>(t.features);
-    c.directions = std::make_shared<std::vector<float>>(t.directions);
-    c.boneLengths = t.boneLengths;
-    const auto &segs = t.truth.segments;
-    c.clipLabels << (segs.front().label == drop ? QString() : segs.front().label);
-    for (size_t i = 1; i < segs.size(); ++i) {
-        c.cuts.push_back(segs[i].start);
-        c.clipLabels << (segs[i].label == drop ? QString() : segs[i].label);
-    }
-    return c;
-}
 
 /** The library of every annotated take but held, curated from its ground truth. */
 template<typename Takes>

@@ -7,7 +7,7 @@ held-out take is proposed with `detect --method library --library P --json` (and
 with tests/tools/score_cuts.py (+-0.5 s, cut windows honoured), edits (delete / insert / drag
 of a matched cut more than 0.1 s from its true cut and outside its window), frame labels.
 
-  loso.py [--folds subject|take] [--json] [--keep DIR]
+  loso.py [--folds subject|take] [--json] [--keep DIR] [--drop | --detectors]
 
 --folds subject (default): leave one performer out (every take of the subject is held out
 together, the library is the other subjects' takes). --folds take: leave one take out (the
@@ -174,6 +174,44 @@ def line(name, r):
         name, p, rc, f, r['matched'], r['detected'], r['true'], e, r['deletes'], r['inserts'], r['drags'], r['byHand'], kn, un)
 
 
+DETECTORS = ('swing', 'pcasvd', 'ppca', 'changepoint')
+PARAMS = tuple(round(0.05 * k, 2) for k in range(1, 20))
+
+
+def detectors_nested(kind):
+    """Every detector with its sensitivity chosen inside each fold (best pooled F1 on the
+    training takes at +-0.5 s; held-out counts averaged over the tied sensitivities)."""
+    takes = sorted(TAKES)
+    rows = {}
+    for method in DETECTORS:
+        scored = {}
+        for param in PARAMS:
+            out = run(['detect', '--method', method, '--param', str(param), '--jsonl'] + [os.path.join(DATA, TAKES[t]) for t in takes])
+            for t, text in zip(takes, out.splitlines()):
+                scored[(param, t)] = score_take(t, json.loads(text), set())
+        held_rows = []
+        for held, train in folds(kind):
+            def f1(param):
+                r = pooled([scored[(param, t)] for t in train])
+                return prf(r['matched'], r['detected'], r['true'])[2]
+            best = max(f1(p) for p in PARAMS)
+            tied = [p for p in PARAMS if abs(f1(p) - best) < 1e-12]
+            for t in held:
+                avg = {k: sum(scored[(p, t)][k] for p in tied) / len(tied)
+                       for k in ('matched', 'detected', 'true', 'deletes', 'inserts', 'drags', 'byHand')}
+                avg.update(take=t, knownFrames=0, knownRight=0, unknownFrames=0, unknownLeft=0, chosen=tied)
+                held_rows.append(avg)
+        rows[method] = held_rows
+    return rows
+
+
+def line_counts(name, r):
+    p, rc, f = prf(r['matched'], r['detected'], r['true'])
+    e = r['deletes'] + r['inserts'] + r['drags']
+    return '%-26s P %.3f R %.3f F1 %.3f (%.1f/%.1f/%d)  edits %.1f (%.1f/%.1f/%.1f) vs %d' % (
+        name, p, rc, f, r['matched'], r['detected'], r['true'], e, r['deletes'], r['inserts'], r['drags'], r['byHand'])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--folds', choices=('subject', 'take'), default='subject')
@@ -182,7 +220,18 @@ def main():
     ap.add_argument('--drop', action='store_true',
                     help='each label of a held-out take that the library knows left unlabelled in the library in turn: '
                          'the frames of the dropped label are the unknown ones')
+    ap.add_argument('--detectors', action='store_true',
+                    help='the four detectors without a library, each sensitivity chosen inside the folds')
     args = ap.parse_args()
+    if args.detectors:
+        rows = detectors_nested(args.folds)
+        for method, held in rows.items():
+            for r in held:
+                print(line_counts('%s %s' % (r['take'], method), r), ' chosen', ' '.join(map(str, r['chosen'])))
+            for s in sorted({subject(r['take']) for r in held}):
+                print(line_counts('subject %s %s' % (s, method), pooled([r for r in held if subject(r['take']) == s])))
+            print(line_counts('pooled %s' % method, pooled(held)))
+        return
     work = args.keep or tempfile.mkdtemp(prefix='mocapcut-loso-')
     if args.drop:
         rows = []

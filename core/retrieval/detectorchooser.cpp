@@ -1,0 +1,144 @@
+#include "detectorchooser.h"
+
+#include "analysis/changepointdetector.h"
+#include "analysis/detector.h"
+#include "analysis/evaluation.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mocapcut {
+
+QString DetectorChoice::explanation() const
+{
+    if (heldOutTakes == 0)
+        return QCoreApplication::translate("DetectorChooser", "Change points: no curated takes to compare the detectors on yet.");
+    if (method == QLatin1String("library"))
+        return QCoreApplication::translate("DetectorChooser", "Learned from this project: %1 edits per take vs %2 for change points, on %n curated take(s).",
+                                           nullptr, heldOutTakes)
+            .arg(libraryEdits, 0, 'f', 1)
+            .arg(changepointEdits, 0, 'f', 1);
+    return QCoreApplication::translate("DetectorChooser",
+                                       "Change points (sensitivity %1): %2 edits per take vs %3 learned from this project, on %n curated take(s).",
+                                       nullptr, heldOutTakes)
+        .arg(param, 0, 'f', 2)
+        .arg(changepointEdits, 0, 'f', 1)
+        .arg(libraryEdits, 0, 'f', 1);
+}
+
+int DetectorChooser::edits(const std::vector<int> &proposed, const std::vector<int> &curated, double fps, int frameCount)
+{
+    GroundTruth truth;
+    truth.fps = fps;
+    truth.frames = frameCount;
+    truth.cuts = curated;
+    return matchCuts(truth, proposed, 0.5).editsFromCandidates(kDefaultDragToleranceSeconds).total();
+}
+
+namespace {
+
+constexpr size_t kShipped = 2; // kSensitivities[2] = 0.5, the detector's default
+
+double frameTimeOf(const CuratedTake &t)
+{
+    return t.samples ? t.samples->frameTime : (t.features ? t.features->frameTime : 0.0);
+}
+
+int frameCountOf(const CuratedTake &t)
+{
+    return t.samples ? t.samples->n : (t.features ? t.features->frameCount : 0);
+}
+
+/** The change points of t at each sensitivity; only the shipped one when t has no features. */
+std::vector<std::vector<int>> changePointsOf(const CuratedTake &t)
+{
+    constexpr size_t count = std::size(DetectorChooser::kSensitivities);
+    std::vector<std::vector<int>> out(count);
+    if (!t.features) {
+        for (size_t s = 0; s < count; ++s)
+            if (s == kShipped && t.samples)
+                out[s] = t.samples->changePoints;
+        return out;
+    }
+    const ChangePointSettings settings;
+    std::vector<double> penalties;
+    for (double p : DetectorChooser::kSensitivities) {
+        DetectionParams params;
+        params.param = p;
+        penalties.push_back(ChangePointDetector::settingsFor(params).penaltySeconds);
+    }
+    const std::vector<CandidateList> lists = ChangePointDetector::detectCutsAtPenalties(*t.features, settings, penalties);
+    for (size_t s = 0; s < lists.size() && s < count; ++s)
+        for (const Candidate &c : lists[s])
+            out[s].push_back(c.frame);
+    return out;
+}
+
+} // namespace
+
+DetectorChoice DetectorChooser::choose(const std::vector<CuratedTake> &curated, const std::atomic<bool> *cancel)
+{
+    DetectorChoice choice;
+    std::vector<size_t> usable;
+    for (size_t i = 0; i < curated.size(); ++i)
+        if (frameTimeOf(curated[i]) > 0 && frameCountOf(curated[i]) > 1)
+            usable.push_back(i);
+    if (usable.size() < 2)
+        return choice;
+    // Held out: at most kMaxHeldOutTakes, spread evenly over the curated takes.
+    std::vector<size_t> heldOut;
+    const size_t n = std::min<size_t>(usable.size(), kMaxHeldOutTakes);
+    for (size_t k = 0; k < n; ++k)
+        heldOut.push_back(usable[k * usable.size() / n]);
+
+    constexpr size_t sensitivities = std::size(kSensitivities);
+    std::vector<long long> cpEdits(sensitivities, 0);
+    std::vector<bool> cpMeasured(sensitivities, true);
+    long long libEdits = 0, cuts = 0;
+    for (size_t i : heldOut) {
+        if (cancel && cancel->load())
+            return DetectorChoice{QStringLiteral("changepoint"), 0.5, 0, 0.0, 0.0, 0.0, true};
+        const CuratedTake &t = curated[i];
+        const double fps = 1.0 / frameTimeOf(t);
+        const int frames = frameCountOf(t);
+        cuts += static_cast<long long>(t.cuts.size());
+        const std::vector<std::vector<int>> cp = changePointsOf(t);
+        for (size_t s = 0; s < sensitivities; ++s) {
+            if (!t.features && s != kShipped)
+                cpMeasured[s] = false;
+            cpEdits[s] += edits(cp[s], t.cuts, fps, frames);
+        }
+        std::vector<CuratedTake> others;
+        others.reserve(curated.size() - 1);
+        for (size_t j = 0; j < curated.size(); ++j)
+            if (j != i)
+                others.push_back(curated[j]);
+        const LabelLibrary library = LabelLibrary::build(others, cancel);
+        LibraryProposal proposal;
+        if (!library.isEmpty()) {
+            if (t.samples)
+                proposal = library.propose(*t.samples, cancel);
+            else if (t.features && t.directions)
+                proposal = library.propose(*t.features, *t.directions, t.boneLengths, cancel);
+        }
+        // An empty library proposes the change points, as the detector falls back to them.
+        libEdits += edits(library.isEmpty() ? cp[kShipped] : proposal.cuts, t.cuts, fps, frames);
+    }
+    size_t best = kShipped;
+    for (size_t s = 0; s < sensitivities; ++s)
+        if (cpMeasured[s] && cpEdits[s] < cpEdits[best])
+            best = s;
+    const double held = static_cast<double>(heldOut.size());
+    choice.heldOutTakes = static_cast<int>(heldOut.size());
+    choice.param = kSensitivities[best];
+    choice.changepointEdits = cpEdits[best] / held;
+    choice.libraryEdits = libEdits / held;
+    choice.byHand = cuts / held;
+    choice.method = libEdits <= cpEdits[best] ? QStringLiteral("library") : QStringLiteral("changepoint");
+    return choice;
+}
+
+} // namespace mocapcut
