@@ -118,16 +118,22 @@ def loto(verbose=True):
         le = label_edits(gt, out['clips'], len(th))
         lab.append((*ls, le, len(gt['segments'])))
         details[held] = {'cuts': out['cuts'], 'true': gt['cuts'], 'threshold': out['threshold'],
-                         'offset_frames': out['offset'],
+                         'offset_frames': out['offset'], 'same_performer': out['same_performer'],
+                         'gap': out['gap'],
                          'clips': [(c['first'], c['last'], c['label'], c['confidence']) for c in out['clips']]}
         if verbose:
             print(f'{held}: library  {fmt_cut([rl])}')
             print(f'{held}: changept {fmt_cut([rc])}')
             kr, kn, ur, un = ls
             print(f'{held}: labels known {kr}/{kn} = {kr / max(kn, 1):.3f}; unknown left unlabelled {ur}/{un}; '
-                  f'relabels {le}/{len(gt["segments"])}; thr {out["threshold"]:.2f} offset {out["offset"]:+.0f} fr; '
+                  f'relabels {le}/{len(gt["segments"])}; thr {out["threshold"]:.2f} offset {out["offset"] + 0.0:+.1f} fr '
+                  f'(own performer in the library: {out["same_performer"]}; gap {out["gap"]:.3f}); '
                   f'{time.time() - t0:.1f}s')
             print(f'   cuts {out["cuts"]}  true {gt["cuts"]}')
+            own = [d for t in det.takes if det.same_performer(t['lengths'], fk.rest_lengths(held)) for d in t['offsets']]
+            print('   cut offsets (curated - nearest change point) of the library takes: '
+                  + '; '.join(f"{n} {t['offsets']}" for n, t in zip([x for x in names if x != held], det.takes))
+                  + f'; pooled for the performer {len(own)} -> {out["offset"] + 0.0:.3f}')
             print('   clips ' + ' | '.join(f"{c['first']}-{c['last']} {c['label']} {c['confidence']:.2f}" for c in out['clips']))
     kr, kn, ur, un = (sum(x[i] for x in lab) for i in range(4))
     le, ns = sum(x[4] for x in lab), sum(x[5] for x in lab)
@@ -164,26 +170,25 @@ def unknown(verbose=True):
             tot += (kr, kn, du, dn)
             if verbose:
               print(f'{held} without {L:16s}: dropped frames unlabelled {du}/{dn} = {du / dn:.3f}; '
-                  f'known accuracy {kr / kn:.3f}; cuts ±0.5 {rc[0.5][0]}/{rc[0.5][1]}/{rc[0.5][2]}; thr {out["threshold"]:.2f}',
+                  f'known accuracy {kr / kn:.3f}; cuts ±0.5 {rc[0.5][0]}/{rc[0.5][1]}/{rc[0.5][2]}; thr {out["threshold"]:.2f}; '
+                  f'proposed {" ".join(map(str, out["cuts"]))}',
                   flush=True)
     kr, kn, du, dn = tot
     print(f'POOLED drop-one-label: unknown frames left unlabelled {du / dn:.3f} ({int(du)}/{int(dn)}); '
           f'known-frame accuracy {kr / kn:.3f}; cuts {fmt_cut(rows)}')
 
 
-def long_takes(minutes=(2.7, 16, 60), modes=('capped', 'windows', 'windows+refine')):
+def long_takes(minutes=(2.7, 16, 60), modes=('capped', 'windows')):
     """changepoint on concatenations of the three annotated takes (T-pose rows dropped, cuts where
-    the label changes): as shipped (2,048-sample cap), with the overlapping-window fix, and with
-    the fix plus the library detector's cut refinement."""
+    the label changes): with the old 2,048-sample cap and with the overlapping-window fix (what
+    the product and the library detector use)."""
     names = list(ml.ANNOTATED)
     for mode in modes:
         for mins in minutes:
             parts = ml.concatenation_parts(names, mins)
             th, ft, gt = ml.concatenate(parts)
             t0 = time.time()
-            cuts = ml.changepoint(th, ft, mode=mode.split('+')[0])
-            if mode.endswith('refine'):
-                cuts = ml.refine_cuts(th, ft, cuts)
+            cuts = ml.changepoint(th, ft, mode=mode)
             r = cut_row(gt, cuts)
             print(f'changepoint {mode:15s} {len(th) * ft / 60:5.1f} min ({len(parts)} takes, {len(gt["cuts"])} cuts): '
                   f'{fmt_cut([r])}  [{time.time() - t0:.0f}s]', flush=True)

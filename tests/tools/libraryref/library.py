@@ -5,15 +5,19 @@ From curated takes (confirmed cuts + labelled clips) it proposes, for a new take
 and a label with a confidence for each proposed clip (None = unknown). docs/EVALUATION.md
 describes the algorithm; the steps are marked [1]..[8] below.
 
-    det = LibraryDetector([(angles, frame_time, gt, rec), ...])      # the curated takes
-    out = det.propose(angles, frame_time, rec)                         # a new take
+    det = LibraryDetector([(angles, frame_time, gt, rec, lengths), ...])   # the curated takes
+    out = det.propose(angles, frame_time, rec, lengths)                      # a new take
     out['cuts'], out['clips'] = [frame], [{'first', 'last', 'label', 'confidence'}]
 
 angles: frames x 8 bone angles (radians, what `mocapcut-cli features` prints), used by the
 change-point part; rec: frames x D recognition features (fk.directions: the 8 limb bones as unit
 vectors in the pelvis frame, D = 24; the angles work too, worse). gt: {'cuts', 'segments' with
-'start', 'end', 'label'} in BVH frames (frame 0 = T-pose, never labelled).
+'start', 'end', 'label'} in BVH frames (frame 0 = T-pose, never labelled). lengths: the rest-pose
+bone lengths (fk.rest_lengths), who performed the take: the label distances [3] and the cut
+convention [7] depend on which library takes are of the take's own performer.
 """
+import math
+
 import numpy as np
 
 import mocaplib as ml
@@ -23,8 +27,7 @@ RATE_HZ = 10.0          # analysis rate (as the change-point detector and the si
 QUERY_SECONDS = 2.5     # query window = the change-point embedding window (one slow cycle)
 VELOCITY_WEIGHT = 0.7   # as SequencePreparer (similarity search); not tuned here
 ACCEPT_FACTOR = 2.0     # unknown when a clip matches > 2 x the take's typical best distance
-REFINE = True           # re-locate each cut with the window/2 = 1.25 s embedding within +-0.5 s
-USE_OFFSET = True       # shift cuts by the library's median (curated - proposed) offset
+USE_OFFSET = True       # [7] shift cuts by the performer's (shrunk) cut convention
 NEIGHBOURS = 'differ'   # 'merge': neighbours with the same known label become one clip (the cut
                         # is dropped); 'differ': neighbours may not share a known label
 CP_PENALTY = 0.35       # the change-point detector's penalty (its shipped default)
@@ -34,12 +37,10 @@ SCALE_FLOOR, VEL_FLOOR = 0.05, 0.01   # as SequencePreparer::statistics
 # window mean. FAST = False is the exact computation (every window, every library sample).
 FAST = False
 HOP = 5                 # 0.5 s = the protocol tolerance
-TOP_K = 2               # per label
+TOP_K = 2               # per label and performer group (own performer's takes / the others')
 DISTINCT = 0.95        # a clip keeps its label when its distance to it <= 0.95 x to any other
 SPLIT_RATIO = 0.5       # [5] split candidates: the change points at this share of the penalty
-SAME_PERFORMER = 0.01   # [7] same performer: every rest bone length within 1 %
-MIN_PERFORMER_OFFSETS = 3   # [7] the performer's own convention from this many curated offsets
-PER_PERFORMER = True    # [7] False: the whole library's convention for every take
+SAME_PERFORMER = 0.01   # [3] [7] same performer: every rest bone length within 1 %
 MIN_CLIP_SAMPLES = 15   # the change-point detector's minimum clip (1.5 s at 10 Hz)
 
 
@@ -111,6 +112,7 @@ class LibraryDetector:
     library (to simulate exercises the library does not know)."""
 
     def __init__(self, curated, drop=()):
+        """item[4] (optional): fk.rest_lengths of the take, who performed it (None: not known)."""
         self.takes = []
         for item in curated:
             th, ft, gt = item[:3]
@@ -118,25 +120,31 @@ class LibraryDetector:
             lengths = item[4] if len(item) > 4 else None
             x, step = ml.block_means(rec, ft, RATE_HZ)                        # [1]
             labs = sample_labels(gt, 1, step, len(x), len(th), drop)
+            if len(x) < 2 or all(l is None for l in labs):
+                continue                  # as LabelLibrary::build: nothing to learn from it
             self.takes.append({'x': x, 'labels': labs, 'gt': gt, 'th': th, 'ft': ft, 'lengths': lengths})
         self.std = Standardiser([t['x'][[l is not None for l in t['labels']]] for t in self.takes])
         self.vocab = sorted({l for t in self.takes for l in t['labels'] if l is not None})
         for t in self.takes:
             t['z'] = self.std(t['x'])
             t['lab'] = np.array([self.vocab.index(l) if l is not None else -1 for l in t['labels']])
-        self.offset_frames = self._cut_offset()                                 # [7]
+        self._cut_offsets()                                                     # [7]
 
     # --- [3] label distances ------------------------------------------------------------
-    def label_distances(self, z):
-        """dl[t, l]: best normalised DTW distance of the window centred on sample t to a library
-        stretch whose middle sample is labelled l (inf when none)."""
+    def label_distances(self, z, lengths=None):
+        """(dl, gap): dl[t, l] the best normalised DTW distance of the window centred on sample
+        t to a library stretch whose middle sample is labelled l (inf when none),
+        performer-aware: the distances to the takes of the take's own performer (lengths,
+        fk.rest_lengths) and to the others' are found apart and combined by combine_groups()."""
         if FAST:
-            return self.label_distances_fast(z)
+            return self.label_distances_fast(z, lengths)
         m = len(z)
         n = min(m, int(round(QUERY_SECONDS * RATE_HZ)) | 1)   # odd, so windows are centred
         starts = np.clip(np.arange(m) - n // 2, 0, m - n)
-        dl = np.full((m, len(self.vocab)), np.inf)
-        for t in self.takes:
+        own = self._own_takes(lengths)
+        d2 = np.full((m, 2, len(self.vocab)), np.inf)
+        for t, mine in zip(self.takes, own):
+            g = 0 if mine else 1
             D = ml.sq_dists(z, t['z'])
             D[:, t['lab'] < 0] = np.inf       # unlabelled / dropped library samples never match
             cost, begin = subsequence_dtw(D, starts, n)
@@ -144,8 +152,29 @@ class LibraryDetector:
             mid = np.where(ok, (np.maximum(begin, 0) + np.arange(len(t['z']))[None]) // 2, 0)
             labm = np.where(ok, t['lab'][mid], -1)
             for l in range(len(self.vocab)):
-                dl[:, l] = np.minimum(dl[:, l], np.where(labm == l, cost, np.inf).min(1))
-        return dl
+                d2[:, g, l] = np.minimum(d2[:, g, l], np.where(labm == l, cost, np.inf).min(1))
+        return self.combine_groups(d2, any(own))
+
+    def _own_takes(self, lengths):
+        """Per library take: is it of the take's performer (same_performer)?"""
+        return [self.same_performer(t['lengths'], lengths) for t in self.takes]
+
+    @staticmethod
+    def combine_groups(d2, any_own):
+        """[3] d2[q, g, l]: distances of query q to label l in the takes of the take's own
+        performer (g = 0) and of the others (g = 1). Other performers' takes lie further for
+        every motion; they are scaled by gap = max(1, median over queries of the nearest
+        other-performer label / median of the nearest own-performer label), over the queries
+        where both are finite (the windows every HOP samples of the fast path, every sample's
+        in the exact one; 1 when no library take is the performer's): dl = min(own, gap x
+        other). Returns (dl, gap)."""
+        gap = 1.0
+        if any_own:
+            o, x = d2[:, 0].min(1), d2[:, 1].min(1)
+            both = np.isfinite(o) & np.isfinite(x)
+            if both.any() and np.median(o[both]) > 0:
+                gap = max(1.0, float(np.median(x[both]) / np.median(o[both])))
+        return np.minimum(d2[:, 0], gap * d2[:, 1]), gap
 
     def _window_index(self, n):
         """Library windows every HOP samples: (take, start) and their mean feature vector."""
@@ -154,66 +183,71 @@ class LibraryDetector:
             where, desc = [], []
             for k, t in enumerate(self.takes):
                 c = np.vstack([np.zeros((1, t['z'].shape[1])), t['z'].cumsum(0)])
-                for s in range(0, max(1, len(t['z']) - n + 1), HOP):
-                    if t['lab'][min(len(t['z']) - 1, s + n // 2)] >= 0:
+                mk = len(t['z'])
+                w = min(n, mk)
+                for s in range(0, max(1, mk - n + 1), HOP):
+                    if t['lab'][min(mk - 1, s + n // 2)] >= 0:
                         where.append((k, s))
-                        desc.append((c[s + n] - c[s]) / n)
+                        desc.append((c[s + w] - c[s]) / w)
             self._widx, self._wdesc, self._widx_key = where, np.array(desc), key
         return self._widx, self._wdesc
 
-    def label_distances_fast(self, z):
+    def label_distances_fast(self, z, lengths=None):
         """The fast path: windows every HOP samples (each sample takes the distances of the
         window centred nearest to it); for each window, subsequence DTW only against the
-        library stretches [s - n/2, s + 3n/2) around the TOP_K library windows of each label
-        whose mean feature vector is nearest to the query window's."""
+        library stretches [s - n/2, s + 3n/2) around the TOP_K library windows of each (label,
+        group) whose mean feature vector is nearest to the query window's; group 0 = takes of
+        the take's performer, 1 = the others (combine_groups)."""
         m = len(z)
         n = min(m, int(round(QUERY_SECONDS * RATE_HZ)) | 1)
         where, desc = self._window_index(n)
+        own = self._own_takes(lengths)
         centres = np.arange(n // 2, max(n // 2 + 1, m - n // 2), HOP)
         starts = np.clip(centres - n // 2, 0, m - n)
         c = np.vstack([np.zeros((1, z.shape[1])), z.cumsum(0)])
         qdesc = (c[starts + n] - c[starts]) / n
         dd = ml.sq_dists(qdesc, desc)
         wl = np.array([self.takes[k]['lab'][min(len(self.takes[k]['z']) - 1, s + n // 2)] for k, s in where])
-        top = []
-        for l in range(len(self.vocab)):
-            idx = np.flatnonzero(wl == l)
-            if len(idx) == 0:
-                continue
-            K = min(TOP_K, len(idx))
-            top.append(idx[np.argpartition(dd[:, idx], K - 1, axis=1)[:, :K]])
-        top = np.hstack(top)
-        dw = np.full((len(starts), len(self.vocab)), np.inf)
-        for q, s0 in enumerate(starts):
-            qz = z[s0:s0 + n]
-            for w in top[q]:
-                k, s = where[w]
-                t = self.takes[k]
-                a, b = max(0, s - n // 2), min(len(t['z']), s + n + n // 2)
-                D = ml.sq_dists(qz, t['z'][a:b])
-                D[:, t['lab'][a:b] < 0] = np.inf
-                cost, begin = subsequence_dtw(D, [0], n)
-                ok = np.isfinite(cost[0])
-                if not ok.any():
+        wg = np.array([0 if own[k] else 1 for k, s in where])
+        L = len(self.vocab)
+        d2 = np.full((len(starts), 2, L), np.inf)
+        for l in range(L):
+            for g in (0, 1):
+                idx = np.flatnonzero((wl == l) & (wg == g))
+                if len(idx) == 0:
                     continue
-                mid = (np.maximum(begin[0], 0) + np.arange(b - a)) // 2
-                labm = np.where(ok, t['lab'][a:b][mid], -1)
-                for l in np.unique(labm[labm >= 0]):
-                    dw[q, l] = min(dw[q, l], cost[0][labm == l].min())
+                K = min(TOP_K, len(idx))
+                top = idx[np.argpartition(dd[:, idx], K - 1, axis=1)[:, :K]]
+                for q, s0 in enumerate(starts):
+                    qz = z[s0:s0 + n]
+                    for w in top[q]:
+                        k, s = where[w]
+                        t = self.takes[k]
+                        a, b = max(0, s - n // 2), min(len(t['z']), s + n + n // 2)
+                        D = ml.sq_dists(qz, t['z'][a:b])
+                        D[:, t['lab'][a:b] < 0] = np.inf
+                        cost, begin = subsequence_dtw(D, [0], n)
+                        ok = np.isfinite(cost[0])
+                        if not ok.any():
+                            continue
+                        mid = (np.maximum(begin[0], 0) + np.arange(b - a)) // 2
+                        labm = np.where(ok, t['lab'][a:b][mid], -1)
+                        for j in np.unique(labm[labm >= 0]):
+                            d2[q, g, j] = min(d2[q, g, j], cost[0][labm == j].min())
+        dw, gap = self.combine_groups(d2, any(own))
         near = np.clip(np.round((np.arange(m) - centres[0]) / HOP).astype(int), 0, len(centres) - 1)
-        return dw[near]
+        return dw[near], gap
 
     # --- [4] change points ----------------------------------------------------------------
     @staticmethod
     def cut_candidates(th, ft, penalty_ratio=1.0):
-        cuts = ml.changepoint(th, ft, penalty=CP_PENALTY * penalty_ratio)   # long-take fix inside (mode='windows')
-        return ml.refine_cuts(th, ft, cuts) if REFINE else cuts
+        """The change points (frames) at penalty_ratio x the shipped penalty, as they are."""
+        return ml.changepoint(th, ft, penalty=CP_PENALTY * penalty_ratio)   # long-take fix inside (mode='windows')
 
-    def _cut_offset(self):
-        """[7] Cut offset convention, frames: median of (curated cut - nearest candidate) over
-        the library takes' own cuts, candidates within +-1 s; each take's list is kept for the
-        per-performer convention (offset_for)."""
-        offs = []
+    def _cut_offsets(self):
+        """[7] Each library take's cut convention, frames: (curated cut - nearest change point)
+        for each of its cuts with a change point within +-1 s; offset_for() pools them per
+        performer."""
         for t in self.takes:
             cand = self.cut_candidates(t['th'], t['ft'])
             t['offsets'] = []
@@ -222,21 +256,32 @@ class LibraryDetector:
                     d = c - min(cand, key=lambda f: abs(f - c))
                     if abs(d) <= 1.0 / t['ft']:
                         t['offsets'].append(d)
-            offs += t['offsets']
-        return float(np.median(offs)) if offs else 0.0
 
     @staticmethod
     def same_performer(a, b):
-        return (a is not None and b is not None and len(a) == len(b)
+        """Every rest bone length within SAME_PERFORMER; False when either is unknown / empty."""
+        return (a is not None and b is not None and len(a) > 0 and len(a) == len(b)
                 and bool(np.all(np.abs(np.asarray(a) - b) <= SAME_PERFORMER * np.maximum(a, b))))
 
+    @staticmethod
+    def shrunk_offset(offsets):
+        """median x max(0, 1 - se^2 / median^2), se = 1.2533 x s / sqrt(k) the standard error of
+        the median (s the sample deviation, ddof 1); 0 below two offsets or at median 0."""
+        k = len(offsets)
+        if k < 2:
+            return 0.0
+        med = float(np.median(offsets))
+        if med == 0.0:
+            return 0.0
+        se = 1.2533 * float(np.std(offsets, ddof=1)) / np.sqrt(k)
+        return med * max(0.0, 1.0 - se * se / (med * med))
+
     def offset_for(self, lengths):
-        """[7] The performer's convention (their curated takes' offsets, when at least
-        MIN_PERFORMER_OFFSETS) or the whole library's."""
+        """[7] The performer's convention: shrunk_offset() of the offsets of their curated takes
+        (0 when the library has none of the performer; another performer's is not theirs).
+        Returns (offset frames, whether the library has curated cuts of the performer)."""
         own = [d for t in self.takes if self.same_performer(t['lengths'], lengths) for d in t['offsets']]
-        if PER_PERFORMER and len(own) >= MIN_PERFORMER_OFFSETS:
-            return float(np.median(own))
-        return self.offset_frames
+        return self.shrunk_offset(own), bool(own)
 
     def _known(self, dl, votes, a, b, l):
         """A clip [a, b) keeps label l when a window of it votes for l and its summed distance to
@@ -270,11 +315,12 @@ class LibraryDetector:
 
     # --- proposals -------------------------------------------------------------------------
     def propose(self, th, ft, rec=None, lengths=None):
-        """Returns {'cuts': [frame], 'clips': [{'first','last','label','confidence'}], 'dl',
-        'threshold', 'step'}."""
+        """lengths: fk.rest_lengths of the take (None: the performer is not known). Returns
+        {'cuts': [frame], 'clips': [{'first','last','label','confidence'}], 'dl', 'threshold',
+        'step', 'offset' (frames), 'same_performer', 'gap'}."""
         x, step = ml.block_means(th if rec is None else rec, ft, RATE_HZ)      # [1]
         m = len(x)
-        dl = self.label_distances(self.std(x))                                  # [2] [3]
+        dl, gap = self.label_distances(self.std(x), lengths)                    # [2] [3]
         best = dl.min(1)
         fin = np.isfinite(best)
         threshold = ACCEPT_FACTOR * float(np.median(best[fin])) if fin.any() else 0.0
@@ -310,8 +356,10 @@ class LibraryDetector:
             keep = [k for k in range(1, len(lab)) if lab[k] != lab[k - 1] or lab[k] == L]
             edges = [0] + [edges[k] for k in keep] + [m]
             lab = [lab[0]] + [lab[k] for k in keep]
-        # [7] cut frames with the library's offset convention; [8] clips and confidences
-        shift = self.offset_for(lengths) if USE_OFFSET else 0.0
+        # [7] cut frames with the performer's cut convention; [8] clips and confidences
+        shift, same_performer = self.offset_for(lengths)
+        if not USE_OFFSET:
+            shift = 0.0
         cuts = [min(max(int(round(1 + e * step + shift)), 1), len(th) - 1) for e in edges[1:-1]]
         fe = [1] + cuts + [len(th)]
         clips = []
@@ -319,8 +367,14 @@ class LibraryDetector:
             a, b = edges[i], edges[i + 1]
             known = self._known(dl, votes, a, b, l)   # no supporting window, or hardly nearer: unknown
             clips.append({'first': fe[i], 'last': fe[i + 1] - 1, 'label': self.vocab[l] if known else None,
-                          'confidence': round(float(np.mean(votes[a:b] == l)), 3) if known else 0.0})
-        return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'step': step, 'offset': shift}
+                          'confidence': confidence(int(np.sum(votes[a:b] == l)), b - a) if known else 0.0})
+        return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'step': step, 'offset': shift,
+                'same_performer': same_performer, 'gap': gap}
+
+
+def confidence(agree, n):
+    """agree / n to 3 decimals, halves away from 0 (std::round)."""
+    return math.floor(1000.0 * agree / max(1, n) + 0.5) / 1000.0
 
 
 def clip_frame_labels(clips, n):

@@ -7,7 +7,6 @@
                      median bandwidth, box-filtered kernel embeddings, exact penalised DP),
                      with the old 2,048-sample cap (mode='capped') or the long-take fix
                      (mode='windows': full 10 Hz rate, overlapping 2,048-sample windows)
-- refine_cuts():     re-locate each cut within +-0.5 s on the half-window (1.25 s) embedding
 - concatenate():     long takes made of annotated takes (T-pose rows dropped, cuts where the
                      label changes), at the feature level
 """
@@ -261,37 +260,3 @@ def concatenation_parts(takes, minutes, frame_time=1.0 / 120):
         if abs(total * frame_time - minutes * 60) < abs(sum(lengths[u] for u in seq[:best]) * frame_time - minutes * 60):
             best = k
     return seq[:best]
-
-
-def refine_cuts(th, frame_time, cuts, window_s=1.25, radius_s=0.5, velocity_seconds=0.3, rate_hz=10.0,
-                first=1, context_s=30.0):
-    """Re-locate each cut c between its neighbours a < c < b: c' in [c - radius, c + radius]
-    minimising cost(a, c') + cost(c', b) (the detector's segment cost) on the kernel embedded
-    with the shorter window_s. The kernel is built on +-context_s around each cut only, so the
-    cost is linear in the take length (neighbours farther away are clipped to the context)."""
-    if not cuts:
-        return []
-    x, step = block_means(th, frame_time, rate_hz, first=first)
-    ts = step * frame_time
-    f = speed_features(x, ts, velocity_seconds)
-    inv = 1.0 / median_sq_dist(f)
-    h = int(round(window_s / ts)) // 2
-    r = int(round(radius_s / ts))
-    ctx = int(round(context_s / ts))
-    cs = [int(round((c - first) / step)) for c in cuts]
-    b = [0] + cs + [len(f)]
-    out = []
-    for k in range(1, len(b) - 1):
-        lo_c, hi_c = max(0, b[k] - ctx), min(len(f), b[k] + ctx)
-        a0, b0 = max(b[k - 1], lo_c), min(b[k + 1], hi_c)
-        sub = f[a0:b0]
-        G = box(np.exp(-sq_dists(sub, sub) * inv), h)
-        n = len(G)
-        P = np.zeros((n + 1, n + 1))
-        P[1:, 1:] = G.cumsum(0).cumsum(1)
-        D = np.concatenate([[0], np.diag(G).cumsum()])
-        c = np.arange(max(a0 + 1, b[k] - r), min(b0 - 1, b[k] + r) + 1) - a0
-        left = D[c] - P[c, c] / c
-        right = (D[n] - D[c]) - (P[n, n] - P[c, n] - P[n, c] + P[c, c]) / (n - c)
-        out.append(first + (a0 + int(c[np.argmin(left + right)])) * step)
-    return out
