@@ -110,11 +110,17 @@ void addDetectionOptions(QCommandLineParser &parser, MethodChoice methods)
         parser.addOption(QCommandLineOption(QStringLiteral("method"),
                                             QCoreApplication::translate("Cli", "Detector to score: %1, or all (default all).").arg(ids),
                                             QStringLiteral("ID"), QStringLiteral("all")));
+    else if (allowsLibrary(methods))
+        parser.addOption(QCommandLineOption(QStringLiteral("method"),
+                                            QCoreApplication::translate("Cli", "Detector to use: %1 (default %2; with --library, the one "
+                                                                               "the project's curated takes favour).")
+                                                .arg(ids, QLatin1String(kDefaultMethod)),
+                                            QStringLiteral("ID"), QLatin1String(kDefaultMethod)));
     else
         parser.addOption(QCommandLineOption(QStringLiteral("method"),
                                             QCoreApplication::translate("Cli", "Detector to use: %1 (default %2).")
-                                                .arg(ids, defaults.method),
-                                            QStringLiteral("ID"), defaults.method));
+                                                .arg(ids, QLatin1String(kDefaultMethod)),
+                                            QStringLiteral("ID"), QLatin1String(kDefaultMethod)));
     parser.addOption(QCommandLineOption(QStringLiteral("param"),
                                         QCoreApplication::translate("Cli", "Detector sensitivity, 0 to 1 (default %1).").arg(defaults.param),
                                         QStringLiteral("P"), QString::number(defaults.param)));

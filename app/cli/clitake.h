@@ -47,6 +47,8 @@ enum class MethodChoice { One, OneOrAll, OneOrLibrary, OneOrAllOrLibrary };
 
 /** The --method of the detector learned from a project's curated takes (--library PROJECT). */
 inline constexpr const char kLibraryMethod[] = "library";
+/** The detector of detect, export, loop and features without --method: the one with the fewest edits held out (docs/EVALUATION.md). */
+inline constexpr const char kDefaultMethod[] = "changepoint";
 
 /**
  * Adds --method, --param, --cutoff and --min-gap to a parser: every verb that runs a

@@ -13,6 +13,7 @@
 #include "document/project.h"
 #include "document/projectio.h"
 #include "io/takereader.h"
+#include "retrieval/detectorchooser.h"
 #include "retrieval/labellibrary.h"
 
 #include <QCoreApplication>
@@ -330,7 +331,9 @@ public:
         if (const int code = detectionParamsFromOptions(parser, params, MethodChoice::OneOrLibrary))
             return code;
         std::optional<LabelLibrary> library;
-        if (params.method == QLatin1String(kLibraryMethod)) {
+        std::vector<CuratedTake> curated;
+        const bool automatic = !parser.isSet(QStringLiteral("method")) && parser.isSet(QStringLiteral("library"));
+        if (params.method == QLatin1String(kLibraryMethod) || automatic) {
             if (!parser.isSet(QStringLiteral("library")))
                 return usageError(QCoreApplication::translate("Cli", "--method library needs --library PROJECT"));
             // The curated takes come from the project's feature cache: none of them is parsed.
@@ -340,7 +343,18 @@ public:
             CachedProject cache;
             if (!openCachedForCli(QFileInfo(parser.value(QStringLiteral("library"))).absoluteFilePath(), options, cache))
                 return ExitBadInput;
-            library = LabelLibrary::build(cachedCuratedTakes(cache));
+            curated = cachedCuratedTakes(cache);
+            if (automatic) {
+                // No --method: the detector the project's curated takes favour (leave-one-take-out).
+                const DetectorChoice choice = DetectorChooser::choose(curated);
+                writeErr(choice.explanation() + QLatin1Char('\n'));
+                params.method = choice.method;
+                if (!parser.isSet(QStringLiteral("param")))
+                    params.param = choice.param;
+            }
+        }
+        if (params.method == QLatin1String(kLibraryMethod)) {
+            library = LabelLibrary::build(curated);
             if (library->isEmpty()) {
                 writeErr(QCoreApplication::translate("Cli", "%1: no curated take (confirmed cuts and labelled clips) to learn from; "
                                                             "using the change-point detector")

@@ -186,15 +186,13 @@ int runLibraryCrossValidation(const std::vector<LibraryFoldTake> &takes, double 
         }
         text += row(t.truth.take, QStringLiteral("library"), lib) + QLatin1Char('\n');
         text += row(t.truth.take, QStringLiteral("changepoint"), cp) + QLatin1Char('\n');
-        text += QCoreApplication::translate("Cli", "  library: offset %1 frames, unknown above %2; cuts %3; clips %4")
-                    .arg(proposal.offsetFrames, 0, 'f', 1)
+        text += QCoreApplication::translate("Cli", "  library: unknown above %1; cuts %2; clips %3")
                     .arg(proposal.threshold, 0, 'f', 2)
                     .arg(cuts.join(QLatin1Char(' ')), clips.join(QStringLiteral(" | ")))
                 + QLatin1Char('\n');
         perTake.append(QJsonObject{{QStringLiteral("take"), t.truth.take},
                                    {QStringLiteral("library"), toJson(lib)},
                                    {QStringLiteral("changepoint"), toJson(cp)},
-                                   {QStringLiteral("offsetFrames"), proposal.offsetFrames},
                                    {QStringLiteral("threshold"), proposal.threshold},
                                    {QStringLiteral("cuts"), QJsonArray::fromVariantList([&] {
                                         QVariantList v;

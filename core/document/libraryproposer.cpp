@@ -1,5 +1,7 @@
 #include "libraryproposer.h"
 
+#include "retrieval/detectorchooser.h"
+
 #include "curatedlibrary.h"
 #include "motiondocument.h"
 #include "project.h"
@@ -53,11 +55,14 @@ struct LibraryProposer::Job {
         QPointer<MotionDocument> doc;
         Source source;
         int curatedIndex = -1; ///< the target is curated itself: its own library leaves it out
+        bool automatic = true; ///< proposed on its own (added, learned again), not chosen by the user: the Automatic choice applies
     };
     std::vector<Source> curated;
     std::vector<CuratedTake> curatedTakes; ///< cuts and labels; features/directions filled by the worker
     std::vector<Target> targets;
     std::shared_ptr<const LabelLibrary> library; ///< null: build
+    std::optional<DetectorChoice> choice;        ///< empty: choose (a target is automatic)
+    bool choose = false;
     std::vector<CuratedKey> keys;
     std::atomic<bool> cancel{false};
     std::atomic<int> done{0};
@@ -69,6 +74,7 @@ struct LibraryProposer::Result {
     std::vector<std::shared_ptr<const std::vector<float>>> curatedDirections;
     std::vector<std::shared_ptr<const std::vector<float>>> targetDirections;
     std::vector<std::optional<LibraryProposal>> proposals; ///< per target; empty when not computed
+    std::optional<DetectorChoice> choice;
 };
 
 LibraryProposer::LibraryProposer(Project *project, QObject *parent)
@@ -277,6 +283,8 @@ bool LibraryProposer::propose(MotionDocument *doc)
         return false;
     }
     enqueue(doc);
+    if (std::find(mExplicit.begin(), mExplicit.end(), doc) == mExplicit.end())
+        mExplicit.emplace_back(doc);
     startJob();
     return true;
 }
@@ -385,6 +393,16 @@ void LibraryProposer::startJob()
     }
     if (mLibrary && mLibraryKeys == job->keys)
         job->library = mLibrary;
+    // The Automatic choice is for takes that have not used the library yet: one the library
+    // proposed keeps it when it learns again, one the user asked it for (propose()) gets it.
+    for (Job::Target &t : job->targets)
+        t.automatic = std::find(mExplicit.begin(), mExplicit.end(), t.doc) == mExplicit.end()
+            && t.doc->detectionParams().method != QLatin1String(kLibraryMethodId);
+    const bool anyAutomatic = std::any_of(job->targets.begin(), job->targets.end(), [](const Job::Target &t) { return t.automatic; });
+    if (mChoice && mChoiceKeys == job->keys)
+        job->choice = mChoice;
+    else
+        job->choose = anyAutomatic;
     for (const Job::Source &s : job->curated)
         job->total += s.directions ? 0 : 1;
     for (const Job::Target &t : job->targets)
@@ -428,6 +446,11 @@ void LibraryProposer::jobFinished()
         updateBusy();
         return;
     }
+    if (result && result->choice && !result->choice->cancelled) {
+        mChoice = result->choice;
+        mChoiceKeys = job->keys;
+    }
+    const std::optional<DetectorChoice> choice = job->choice ? job->choice : (result ? result->choice : std::nullopt);
     int applied = 0;
     const bool current = job->keys == curatedKeys();
     for (size_t i = 0; current && result && i < job->targets.size(); ++i) {
@@ -435,6 +458,18 @@ void LibraryProposer::jobFinished()
         const std::optional<LibraryProposal> &proposal = result->proposals[i];
         if (!doc || !proposal || proposal->cancelled || doc->features() != job->targets[i].source.features)
             continue; // stays queued when it is still there
+        mExplicit.erase(std::remove(mExplicit.begin(), mExplicit.end(), QPointer<MotionDocument>(doc)), mExplicit.end());
+        if (job->targets[i].automatic && choice && choice->method != QLatin1String(kLibraryMethodId)) {
+            // Automatic: the change points needed fewer edits on this project's curated takes.
+            mQueue.erase(std::remove(mQueue.begin(), mQueue.end(), QPointer<MotionDocument>(doc)), mQueue.end());
+            DetectionParams params = doc->detectionParams();
+            params.method = choice->method;
+            params.param = choice->param;
+            const EditResult r = params != doc->detectionParams() ? doc->setDetectionParams(params, true) : EditResult{};
+            if (!r.ok())
+                emit message(tr("%1: %2").arg(doc->name(), r.reason));
+            continue;
+        }
         DetectionParams params = doc->detectionParams();
         params.method = QString::fromLatin1(kLibraryMethodId);
         const EditResult r = doc->applyProposal(proposalOutput(*doc->features(), params.cutoffHz, *proposal),
@@ -447,9 +482,14 @@ void LibraryProposer::jobFinished()
         ++applied;
         emit proposalApplied(doc);
     }
+    QStringList text;
     if (applied > 0)
-        emit message(tr("Proposed cuts and labels for %n take(s), learned from %1.", nullptr, applied)
-                         .arg(tr("%n curated take(s)", nullptr, static_cast<int>(job->keys.size()))));
+        text << tr("Proposed cuts and labels for %n take(s), learned from %1.", nullptr, applied)
+                    .arg(tr("%n curated take(s)", nullptr, static_cast<int>(job->keys.size())));
+    if (choice && std::any_of(job->targets.begin(), job->targets.end(), [](const Job::Target &t) { return t.automatic; }))
+        text << tr("Automatic detector: %1").arg(choice->explanation());
+    if (!text.isEmpty())
+        emit message(text.join(QLatin1Char(' ')));
     // Takes still queued (the curated content or a take changed meanwhile): learn again.
     if (!mQueue.empty()) {
         startJob();
@@ -514,6 +554,11 @@ std::shared_ptr<LibraryProposer::Result> LibraryProposer::runJob(const std::shar
             return out;
         out->library = std::move(built);
         step();
+    }
+    if (job->choose) {
+        out->choice = DetectorChooser::choose(job->curatedTakes, cancel);
+        if (cancel->load())
+            return out;
     }
     out->targetDirections.resize(job->targets.size());
     out->proposals.resize(job->targets.size());

@@ -6,9 +6,12 @@
 #include <QStringList>
 #include <QTimer>
 
+#include "retrieval/detectorchooser.h"
+
 #include <atomic>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace mocapcut {
@@ -67,6 +70,11 @@ public:
     bool isBusy() const;
     /** Nothing running, nothing waiting (no debounce, no queued take): tests wait for this. */
     bool isIdle() const;
+    /**
+     * The Automatic detector's last decision (DetectorChooser: leave-one-take-out over the
+     * curated takes), made when a take was proposed on its own; empty before the first.
+     */
+    std::optional<DetectorChoice> choice() const { return mChoice; }
     /** Progress of the running work: steps done and the total (0 when idle). */
     int progressDone() const { return mProgressDone; }
     int progressTotal() const { return mProgressTotal; }
@@ -121,6 +129,10 @@ private:
     std::shared_ptr<Job> mJob;               ///< the running job (null when idle)
     std::shared_ptr<const LabelLibrary> mLibrary;
     std::vector<CuratedKey> mLibraryKeys;    ///< what mLibrary was built from
+    std::optional<DetectorChoice> mChoice;
+    std::vector<CuratedKey> mChoiceKeys;     ///< what mChoice was measured on
+    /** Takes the user asked the library for (propose()): the Automatic choice does not apply to them. */
+    std::vector<QPointer<MotionDocument>> mExplicit;
     /** Bone directions per take, valid while the take has the same features. */
     struct Directions {
         std::weak_ptr<const FeatureSignal> features;

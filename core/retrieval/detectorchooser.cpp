@@ -15,7 +15,9 @@ namespace mocapcut {
 QString DetectorChoice::explanation() const
 {
     if (heldOutTakes == 0)
-        return QCoreApplication::translate("DetectorChooser", "Change points: no curated takes to compare the detectors on yet.");
+        return method == QLatin1String("library")
+            ? QCoreApplication::translate("DetectorChooser", "Learned from this project (too few curated takes to compare the detectors on yet).")
+            : QCoreApplication::translate("DetectorChooser", "Change points: no curated take to learn from yet.");
     if (method == QLatin1String("library"))
         return QCoreApplication::translate("DetectorChooser", "Learned from this project: %1 edits per take vs %2 for change points, on %n curated take(s).",
                                            nullptr, heldOutTakes)
@@ -86,8 +88,12 @@ DetectorChoice DetectorChooser::choose(const std::vector<CuratedTake> &curated, 
     for (size_t i = 0; i < curated.size(); ++i)
         if (frameTimeOf(curated[i]) > 0 && frameCountOf(curated[i]) > 1)
             usable.push_back(i);
-    if (usable.size() < 2)
+    if (usable.size() < 2) {
+        // Nothing to hold out: the library when there is a take to learn from, as without a choice.
+        if (!usable.empty())
+            choice.method = QStringLiteral("library");
         return choice;
+    }
     // Held out: at most kMaxHeldOutTakes, spread evenly over the curated takes.
     std::vector<size_t> heldOut;
     const size_t n = std::min<size_t>(usable.size(), kMaxHeldOutTakes);

@@ -34,7 +34,8 @@ struct DetectorChoice {
  * of kSensitivities (only the shipped one for a take known from its cached samples alone);
  * the library is chosen when its total edits are no more than those of the best change-point
  * sensitivity (on a tie its label suggestions are the difference), else the change points at
- * that sensitivity. Fewer than two curated takes: the change points at the shipped sensitivity.
+ * that sensitivity. With one curated take there is nothing to hold out: the library (as
+ * without a choice); with none, the change points.
  */
 class DetectorChooser {
 public:

@@ -99,7 +99,6 @@ struct LibTake {
     std::vector<float> z;     ///< m x 48
     std::vector<int> label;   ///< m, -1 = unlabelled
     std::vector<float> boneLengths; ///< who performed it (empty: not known)
-    std::vector<double> cutOffsets; ///< curated cut - nearest change point (within 1 s), frames
 };
 
 } // namespace
@@ -132,37 +131,6 @@ bool LabelLibrary::samePerformer(const std::vector<float> &a, const std::vector<
         if (!(std::abs(a[i] - b[i]) <= kSamePerformerTolerance * std::max(a[i], b[i])))
             return false;
     return true;
-}
-
-double LabelLibrary::offsetFramesFor(const std::vector<float> &boneLengths, bool *same) const
-{
-    std::vector<double> own;
-    for (const LibTake &t : d->takes)
-        if (samePerformer(t.boneLengths, boneLengths))
-            own.insert(own.end(), t.cutOffsets.begin(), t.cutOffsets.end());
-    if (same)
-        *same = !own.empty();
-    return shrunkOffset(own);
-}
-
-double LabelLibrary::shrunkOffset(const std::vector<double> &offsets)
-{
-    const int k = static_cast<int>(offsets.size());
-    if (k < 2)
-        return 0.0;
-    const double med = median(offsets);
-    if (med == 0.0)
-        return 0.0;
-    double mean = 0.0;
-    for (double o : offsets)
-        mean += o;
-    mean /= k;
-    double squares = 0.0;
-    for (double o : offsets)
-        squares += (o - mean) * (o - mean);
-    // Standard error of the median of k normal samples: sqrt(pi / 2) x s / sqrt(k).
-    const double se = 1.2533 * std::sqrt(squares / (k - 1) / k);
-    return med * std::max(0.0, 1.0 - (se * se) / (med * med));
 }
 
 namespace {
@@ -291,6 +259,8 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
     }
 
     for (Raw &r : raws) {
+        if (cancel && cancel->load())
+            return lib; // the caller discards a cancelled build
         LibTake t;
         t.m = r.grid.m;
         t.z = d.stats.apply(r.x, t.m);
@@ -329,26 +299,6 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
         for (int c = 0; c < kZDims; ++c)
             d.windowMeans(c, static_cast<Eigen::Index>(w)) = means[w][static_cast<size_t>(c)];
 
-    // [7] the cut convention of each curated take: (curated cut - nearest change point), change
-    // points within 1 s; offsetFramesFor() pools them per performer.
-    for (size_t k = 0; k < raws.size(); ++k) {
-        if (cancel && cancel->load())
-            return lib;
-        const Raw &r = raws[k];
-        const std::vector<int> cand = r.cached ? r.source->samples->changePoints : changePoints(*r.source->features);
-        const double fps = 1.0 / r.frameTime;
-        for (int c : r.source->cuts) {
-            if (cand.empty())
-                break;
-            int nearest = cand.front();
-            for (int x : cand)
-                if (std::abs(x - c) < std::abs(nearest - c))
-                    nearest = x;
-            const int diff = c - nearest;
-            if (std::abs(diff) <= fps)
-                d.takes[k].cutOffsets.push_back(diff);
-        }
-    }
     return lib;
 }
 
@@ -369,6 +319,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
     }
     const int m = g.m;
     std::vector<float> dl(static_cast<size_t>(m) * static_cast<size_t>(std::max(L, 1)), kInf);
+    bool anyOwn = false; // the library holds takes of this take's performer
     if (!isEmpty()) {
         // [1] [2] the take's samples, standardised with the library's statistics.
         const std::vector<float> z = d->stats.apply(samples.means, m);
@@ -398,7 +349,6 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         const Eigen::VectorXf qn = qmeans.colwise().squaredNorm().transpose();
         // Windows per label and group: 0 = takes of the take's own performer, 1 = the others.
         std::vector<char> ownTake(d->takes.size(), 0);
-        bool anyOwn = false;
         for (size_t k = 0; k < d->takes.size(); ++k)
             anyOwn |= (ownTake[k] = samePerformer(d->takes[k].boneLengths, samples.boneLengths));
         std::vector<std::vector<int>> windowsOfLabel(static_cast<size_t>(2 * L));
@@ -623,10 +573,10 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         labels.push_back((*it)[static_cast<size_t>(labels.back())]);
     std::reverse(labels.begin(), labels.end());
 
-    // [7] [8] cut frames with the learned convention (the performer's when known); clips and confidences.
-    out.offsetFrames = offsetFramesFor(samples.boneLengths, &out.samePerformer);
+    // [7] cut frames, clips and confidences.
+    out.samePerformer = anyOwn;
     for (int k = 1; k < S; ++k) {
-        const double f = g.skip + static_cast<double>(edges[static_cast<size_t>(k)]) * g.step + out.offsetFrames;
+        const double f = g.skip + static_cast<double>(edges[static_cast<size_t>(k)]) * g.step;
         out.cuts.push_back(std::clamp(static_cast<int>(std::nearbyint(f)), 1, g.n - 1));
     }
     std::vector<int> fe{g.skip};

@@ -14,7 +14,7 @@ namespace mocapcut {
 
 /**
  * What the library keeps of a take before the library-wide standardisation: the 10-Hz block
- * means of its bone directions and its refined change points. It depends only on the take
+ * means of its bone directions and its change points. It depends only on the take
  * and its bone map, so the feature cache stores it and a library of a thousand curated takes
  * is built without reading their motion.
  */
@@ -64,16 +64,14 @@ struct LibraryProposal {
     std::vector<int> cuts;          ///< frames, sorted
     std::vector<ProposedClip> clips; ///< cuts.size() + 1 clips from the first motion frame to the end
     double threshold = 0.0;          ///< distance above which a clip is unknown
-    double offsetFrames = 0.0;       ///< the cut convention applied (the performer's, shrunk; 0 for a new performer)
     bool samePerformer = false;      ///< the library holds curated takes of the take's performer
     bool cancelled = false;
 };
 
 /**
  * The "learned from this project" proposals: cuts from the change-point detector, clips split
- * where the library recognises two exercises at a change point of half the penalty, shifted
- * by the cut convention of the performer's own curated takes (shrunk towards no shift while
- * few cuts support it), labels by subsequence DTW of 2.5-s windows of the pelvis-frame bone
+ * where the library recognises two exercises at a change point of half the penalty, labels by
+ * subsequence DTW of 2.5-s windows of the pelvis-frame bone
  * directions against the labelled clips of the curated takes (distances to other performers'
  * takes scaled by how much further they lie on this take), one label per clip by a Viterbi
  * over the clips (neighbours never share a known label), unknown when a clip matches worse
@@ -117,7 +115,7 @@ public:
     LabelLibrary(LabelLibrary &&) noexcept;
     LabelLibrary &operator=(LabelLibrary &&) noexcept;
 
-    /** Builds the library (standardisation, window index, cut offset). */
+    /** Builds the library (standardisation, window index). */
     static LabelLibrary build(const std::vector<CuratedTake> &takes, const std::atomic<bool> *cancel = nullptr);
 
     /** No labelled sample: nothing to learn from (the caller falls back to the change points). */
@@ -126,18 +124,6 @@ public:
     int takeCount() const;
     /** The sorted labels the library knows. */
     QStringList vocabulary() const;
-    /**
-     * The cut convention for a take of a performer with these restBoneLengths(): shrunkOffset()
-     * of (curated cut - nearest change point) over their curated takes; 0 when there are none
-     * (another performer's convention is not theirs).
-     */
-    double offsetFramesFor(const std::vector<float> &boneLengths, bool *samePerformer = nullptr) const;
-    /**
-     * The median of offsets shrunk towards 0 by its own uncertainty: median x max(0, 1 - se^2 /
-     * median^2), se the standard error of the median. A convention that one or two takes barely
-     * support is noise at the +-0.5 s scale and gives (almost) no shift; 0 below two offsets.
-     */
-    static double shrunkOffset(const std::vector<double> &offsets);
     /** Whether two restBoneLengths() are of the same performer (kSamePerformerTolerance); false when either is empty. */
     static bool samePerformer(const std::vector<float> &a, const std::vector<float> &b);
 
@@ -151,7 +137,7 @@ public:
     static LabelSamples samplesOf(const FeatureSignal &take, const std::vector<float> &directions,
                                   const std::vector<float> &boneLengths = {});
 
-    /** The change-point cuts (before the learned offset), frames; penaltyRatio scales the shipped penalty. */
+    /** The change-point cuts, frames; penaltyRatio scales the shipped penalty. */
     static std::vector<int> changePoints(const FeatureSignal &take, double penaltyRatio = 1.0);
 
 private:

@@ -237,8 +237,8 @@ private slots:
     void detectJson()
     {
         const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
-        const Run r = cli({QStringLiteral("detect"), take, QStringLiteral("--json"), QStringLiteral("--param"), QStringLiteral("0.4"),
-                           QStringLiteral("--cutoff"), QStringLiteral("1.5")});
+        const Run r = cli({QStringLiteral("detect"), take, QStringLiteral("--method"), QStringLiteral("swing"), QStringLiteral("--json"),
+                           QStringLiteral("--param"), QStringLiteral("0.4"), QStringLiteral("--cutoff"), QStringLiteral("1.5")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.err.isEmpty());
         const QJsonObject o = parseObject(r.out);

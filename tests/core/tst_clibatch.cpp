@@ -82,8 +82,10 @@ private slots:
         const QStringList files{kData + QStringLiteral("/cmu/bvh/13_29.bvh"), kData + QStringLiteral("/broken/amc_nan.amc"),
                                 kData + QStringLiteral("/cmu/bvh/13_30.bvh"), kData + QStringLiteral("/cmu/asf_amc/02_05.amc"),
                                 kData + QStringLiteral("/cmu/bvh/14_14.bvh")};
-        const Run sequential = cli(QStringList{QStringLiteral("detect"), QStringLiteral("--jsonl")} + files);
-        const Run batch = cli(QStringList{QStringLiteral("detect"), QStringLiteral("--jsonl"), QStringLiteral("--jobs"), jobs} + files);
+        // The swing rule: many candidates per take, so a result out of order cannot pass.
+        const Run sequential = cli(QStringList{QStringLiteral("detect"), QStringLiteral("--method"), QStringLiteral("swing"), QStringLiteral("--jsonl")} + files);
+        const Run batch = cli(QStringList{QStringLiteral("detect"), QStringLiteral("--method"), QStringLiteral("swing"), QStringLiteral("--jsonl"),
+                                          QStringLiteral("--jobs"), jobs} + files);
         QCOMPARE(sequential.exitCode, 2);
         QCOMPARE(batch.exitCode, 2); // a file failed, the others were processed
         const QList<QJsonObject> expected = jsonLines(sequential.out);

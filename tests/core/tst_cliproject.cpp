@@ -104,6 +104,7 @@ private slots:
             TakeData d;
             LoadError error;
             DetectionParams params;
+            params.method = QStringLiteral("changepoint"); // the CLI's default
             params.param = 0.4;
             params.cutoffHz = 1.5;
             QVERIFY(loadNewTake(b, d, error, true, {}, params));

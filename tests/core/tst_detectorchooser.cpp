@@ -41,23 +41,26 @@ private slots:
               c.byHand, qPrintable(c.explanation()));
         QCOMPARE(c.heldOutTakes, 3);
         QCOMPARE(c.byHand, 14.0 / 3);
-        QCOMPARE(qRound(c.libraryEdits * 3), 10);
+        QCOMPARE(qRound(c.libraryEdits * 3), 11);      // the change points at the shipped sensitivity (0.5), plus labels
+        QCOMPARE(qRound(c.changepointEdits * 3), 10);  // sensitivity 0.3 saves a drag
+        QCOMPARE(c.param, 0.3);
         QCOMPARE(c.method == QLatin1String("library"), c.libraryEdits <= c.changepointEdits);
-        QCOMPARE(c.method, QStringLiteral("library")); // 10 edits, as the change points at sensitivity 0.3: the labels decide
-        QVERIFY(c.changepointEdits <= 11.0 / 3 + 1e-9); // the shipped sensitivity needs 11; the chosen one no more
+        QCOMPARE(c.method, QStringLiteral("changepoint"));
         QVERIFY(c.explanation().contains(QStringLiteral("on 3 curated take")));
         QVERIFY(!c.cancelled);
     }
 
-    /** One curated take gives nothing to hold out: the change points at the shipped sensitivity. */
+    /** One curated take gives nothing to hold out: the library learns from it; none: the change points. */
     void oneTakeIsNotEvidence()
     {
         const auto &takes = testing::annotatedTakes(kData);
-        const DetectorChoice c = DetectorChooser::choose({curatedFromTruth(takes.begin()->second)});
-        QCOMPARE(c.method, QStringLiteral("changepoint"));
-        QCOMPARE(c.param, 0.5);
-        QCOMPARE(c.heldOutTakes, 0);
-        QVERIFY(c.explanation().contains(QStringLiteral("no curated takes")));
+        const DetectorChoice one = DetectorChooser::choose({curatedFromTruth(takes.begin()->second)});
+        QCOMPARE(one.method, QStringLiteral("library"));
+        QCOMPARE(one.heldOutTakes, 0);
+        QVERIFY(one.explanation().contains(QStringLiteral("too few")));
+        const DetectorChoice none = DetectorChooser::choose({});
+        QCOMPARE(none.method, QStringLiteral("changepoint"));
+        QCOMPARE(none.param, 0.5);
     }
 
     void cancels()

@@ -74,20 +74,17 @@ private slots:
 
     /**
      * Leave-one-take-out, library = the other two annotated takes: the cuts the Python reference
-     * (fast path) proposes, frame for frame, and its pooled scores: 13/14 cuts at +-0.5 s (the
-     * change points' own), 10 edits, known-frame label accuracy 0.914, every frame of the
-     * exercise no library knows (13_29's ToeTouchOneHand) left unlabelled. 13_29 gets the cut
-     * convention of 13_30 (the same performer; median -36 frames over 4 cuts, shrunk to -33.5);
-     * 13_30 none (13_29's offsets scatter too much to support one); 14_14, whose performer the
-     * library lacks, none; nor does a take without bone lengths.
+     * (fast path) proposes, frame for frame (the change points' own), and its pooled scores:
+     * 13/14 cuts at +-0.5 s, 11 edits, known-frame label accuracy 0.911, every frame of the
+     * exercise no library knows (13_29's ToeTouchOneHand) left unlabelled. 13_29 and 13_30 find
+     * their performer in the library, 14_14 and a take without bone lengths do not.
      */
     void leaveOneTakeOut()
     {
         const auto &takes = testing::annotatedTakes(kData);
-        const std::map<QString, QString> expectedCuts{{QStringLiteral("13_29"), QStringLiteral("471 1311 1863 2715 3747")},
+        const std::map<QString, QString> expectedCuts{{QStringLiteral("13_29"), QStringLiteral("505 1345 1897 2749 3781")},
                                                       {QStringLiteral("13_30"), QStringLiteral("253 853 1429 1969")},
                                                       {QStringLiteral("14_14"), QStringLiteral("493 1033 1633 2281 3589")}};
-        const std::map<QString, int> expectedOffsets{{QStringLiteral("13_29"), -34}, {QStringLiteral("13_30"), 0}, {QStringLiteral("14_14"), 0}};
         MatchCounts cuts;
         EditCount edits;
         int knownRight = 0, known = 0, unknownLeft = 0, unknown = 0;
@@ -119,13 +116,11 @@ private slots:
                     }
                 }
             }
-            log += QStringLiteral("%1: offset %2, cuts %3; ").arg(held).arg(p.offsetFrames).arg(joined(p.cuts));
+            log += QStringLiteral("%1: cuts %2; ").arg(held).arg(joined(p.cuts));
             QCOMPARE(joined(p.cuts), expectedCuts.at(held));
             QCOMPARE(p.samePerformer, held != QLatin1String("14_14"));
-            QCOMPARE(qRound(p.offsetFrames), expectedOffsets.at(held));
             const LibraryProposal anonymous = library.propose(t.features, t.directions, {});
             QVERIFY(!anonymous.samePerformer);
-            QCOMPARE(anonymous.offsetFrames, 0.0);
         }
         const double accuracy = double(knownRight) / known;
         log += QStringLiteral("cuts %1/%2/%3, edits %4, labels %5/%6, unknown left %7/%8")
@@ -133,9 +128,9 @@ private slots:
         qInfo("%s", qPrintable(log));
         QCOMPARE(cuts.matched, 13);
         QCOMPARE(cuts.detected, 14);
-        QVERIFY2(edits.total() == 10, qPrintable(log));
+        QVERIFY2(edits.total() == 11, qPrintable(log));
         QVERIFY2(accuracy >= 0.90, qPrintable(log));
-        QCOMPARE(knownRight, 9987);
+        QCOMPARE(knownRight, 9953);
         QCOMPARE(unknownLeft, unknown);
         QCOMPARE(unknown, 780);
     }
@@ -183,7 +178,7 @@ private slots:
         }
         qInfo("removed %d change points; recovered %s", removed, qPrintable(recovered.join(QLatin1Char(' '))));
         QCOMPARE(removed, 13);
-        QCOMPARE(recovered.join(QLatin1Char(' ')), QStringLiteral("13_29:471 13_29:3759 13_30:253 13_30:853 13_30:1429 "
+        QCOMPARE(recovered.join(QLatin1Char(' ')), QStringLiteral("13_29:505 13_29:3793 13_30:253 13_30:853 13_30:1429 "
                                                                    "14_14:493 14_14:1033 14_14:1633 14_14:2257 14_14:3529"));
         QCOMPARE(without, 0);
     }
@@ -191,8 +186,8 @@ private slots:
     /**
      * Exercises the library does not know: every label of each held-out take that the other two
      * takes know is dropped from the library in turn (16 runs). The dropped frames left
-     * unlabelled, pooled, and the known-frame accuracy: the Python reference's 9035/10930 and
-     * 0.941 (evaluate.py unknown --fast).
+     * unlabelled, pooled, and the known-frame accuracy: the Python reference's 9001/10930 and
+     * 0.938 (evaluate.py unknown --fast).
      */
     void dropOneLabel()
     {
@@ -243,8 +238,8 @@ private slots:
         QCOMPARE(runs, 16);
         QVERIFY2(double(droppedLeft) / dropped >= 0.8, qPrintable(log));
         QVERIFY2(double(knownRight) / known >= 0.93, qPrintable(log));
-        QCOMPARE(droppedLeft, 9035);
-        QCOMPARE(knownRight, 45511);
+        QCOMPARE(droppedLeft, 9001);
+        QCOMPARE(knownRight, 45375);
         QCOMPARE(dropped, 10930);
     }
 

@@ -178,26 +178,28 @@ private slots:
         QCOMPARE(labels(*doc), afterAll);
         doc->undoStack()->undo(); // back to: Twist accepted, "deep squat" typed
 
-        // Curating another take (14_14, which knows Jog) improves 13_30's proposals: no restart.
-        const SuggestedLabels from1329 = doc->suggestions();
+        // Curating another take (14_14) renews 13_30's proposals: no restart. 14_14 jogs, but it
+        // is another performer: on 13_30's own scale (the performer gap) that is not enough.
         const int beforeRefresh = doc->undoStack()->index();
         MotionDocument *t1414 = addTake(project, "14_14");
         QVERIFY(curate(t1414, "14_14"));
         QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && applied.count() == 2, kTimeoutMs);
         QCOMPARE(proposer.curatedTakeCount(), 2);
         QCOMPARE(doc->undoStack()->index(), beforeRefresh + 1); // the refresh is an undo entry of 13_30
-        QVERIFY(doc->suggestions() != from1329);
-        QCOMPARE(suggestedAt(model, *doc, 2200), QStringLiteral("Jog"));
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("library")); // a take on the library stays on it
+        QVERIFY(suggestedAt(model, *doc, 2200) != QStringLiteral("Jog"));
         for (const auto &[frame, label] : middlesOf1330()) {
+            if (label == QLatin1String("Jog"))
+                continue;
             const QString shown = doc->clip(doc->clipAt(frame)).label.isEmpty() ? suggestedAt(model, *doc, frame)
                                                                                  : doc->clip(doc->clipAt(frame)).label;
             QCOMPARE(shown, frame == 1674 ? QStringLiteral("deep squat") : label);
         }
         QCOMPARE(doc->clip(doc->clipAt(1674)).label, QStringLiteral("deep squat")); // still the user's
-        doc->undoStack()->undo(); // the refresh undone: the earlier proposals, exactly
-        QCOMPARE(doc->suggestions(), from1329);
+        const SuggestedLabels refreshed = doc->suggestions();
+        doc->undoStack()->undo(); // the refresh undone, then redone: exactly
         doc->undoStack()->redo();
-        QCOMPARE(suggestedAt(model, *doc, 2200), QStringLiteral("Jog"));
+        QCOMPARE(doc->suggestions(), refreshed);
 
         // A take with a detector the user chose is left alone by the refresh.
         QCOMPARE(t1329->detectionParams().method, QStringLiteral("changepoint"));
@@ -303,7 +305,6 @@ private slots:
         {
             Project project;
             QVERIFY(curate(addTake(project, "13_29"), "13_29"));
-            QVERIFY(curate(addTake(project, "14_14"), "14_14"));
             QString why;
             QVERIFY2(saveProject(project, path, &why), qPrintable(why));
         }
@@ -316,11 +317,13 @@ private slots:
         QVERIFY(w.openPaths({take("13_30")}));
         MotionDocument *doc = w.documents()->currentDocument();
         QCOMPARE(doc->name(), QStringLiteral("13_30"));
+        // One curated take: nothing to compare the detectors on, the library learns from it.
         QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle() && doc->detectionParams().method == QLatin1String("library"), kTimeoutMs);
         const ClipTableModel &model = *w.clipList()->clipModel();
         for (const auto &[frame, label] : middlesOf1330())
-            QCOMPARE(suggestedAt(model, *doc, frame), label);
-        QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("learned from 2 curated take")), qPrintable(w.statusBar()->currentMessage()));
+            if (label != QLatin1String("Jog")) // 13_29 does not jog
+                QCOMPARE(suggestedAt(model, *doc, frame), label);
+        QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("learned from 1 curated take")), qPrintable(w.statusBar()->currentMessage()));
         auto *combo = w.detectionPanel()->findChild<QComboBox *>(QStringLiteral("detectionMethod"));
         QCOMPARE(combo->currentData().toString(), QStringLiteral("library"));
         // The chart's label strip shows them too, with a question mark, until one is accepted.
@@ -332,6 +335,35 @@ private slots:
         QCOMPARE(w.chart()->clipStripText(twist), QStringLiteral("%1 Twist?").arg(twist + 1));
         // The curated takes keep the detector they had.
         QCOMPARE(w.documents()->project()->take(0)->detectionParams().method, QStringLiteral("changepoint"));
+    }
+
+    /**
+     * Automatic with two curated takes: each held out from the other decides between the
+     * library and the change points, the added take gets the winner and the status bar says why.
+     */
+    void automaticChoosesFromCuratedTakes()
+    {
+        Project project;
+        LibraryProposer proposer(&project);
+        proposer.setDebounceInterval(50);
+        QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+        QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+        QSignalSpy messages(&proposer, &LibraryProposer::message);
+        MotionDocument *doc = addTake(project, "13_30");
+        proposer.takeOpened(doc);
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && proposer.choice(), kTimeoutMs);
+        const DetectorChoice choice = *proposer.choice();
+        QCOMPARE(choice.heldOutTakes, 2);
+        QCOMPARE(doc->detectionParams().method, choice.method);
+        if (choice.method == QLatin1String("changepoint"))
+            QCOMPARE(doc->detectionParams().param, choice.param);
+        QVERIFY(!messages.isEmpty());
+        QVERIFY(messages.last().at(0).toString().endsWith(LibraryProposer::tr("Automatic detector: %1").arg(choice.explanation())));
+        // The user's explicit choice of the library is always honoured.
+        QVERIFY(proposer.propose(doc));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
     }
 
     /** With "Learn from curated takes" off, an added take keeps the new-take detector's cuts. */

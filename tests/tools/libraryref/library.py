@@ -27,7 +27,7 @@ RATE_HZ = 10.0          # analysis rate (as the change-point detector and the si
 QUERY_SECONDS = 2.5     # query window = the change-point embedding window (one slow cycle)
 VELOCITY_WEIGHT = 0.7   # as SequencePreparer (similarity search); not tuned here
 ACCEPT_FACTOR = 2.0     # unknown when a clip matches > 2 x the take's typical best distance
-USE_OFFSET = True       # [7] shift cuts by the performer's (shrunk) cut convention
+USE_OFFSET = False      # [7] True: shift cuts by the performer's (shrunk) cut convention, a research option (the C++ does not shift: it lost true cuts)
 NEIGHBOURS = 'differ'   # 'merge': neighbours with the same known label become one clip (the cut
                         # is dropped); 'differ': neighbours may not share a known label
 CP_PENALTY = 0.35       # the change-point detector's penalty (its shipped default)
