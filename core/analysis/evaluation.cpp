@@ -1,5 +1,7 @@
 #include "evaluation.h"
 
+#include "groundtruthcheck.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -101,6 +103,13 @@ std::optional<GroundTruth> GroundTruth::fromJson(const QByteArray &json, QString
         seg.label = so.value(QStringLiteral("label")).toString();
         gt.segments.push_back(seg);
     }
+    // A file that contradicts itself is refused whole: scoring or curating from it would be wrong.
+    for (const QString &problem : {cutWindowProblem(gt), segmentOrderProblem(gt.segments)}) {
+        if (!problem.isEmpty()) {
+            setError(error, problem);
+            return std::nullopt;
+        }
+    }
     return gt;
 }
 
@@ -108,22 +117,15 @@ QString GroundTruth::segmentProblem(int frameCount) const
 {
     if (segments.empty())
         return QCoreApplication::translate("Evaluation", "it has no labelled \"segments\"");
-    int previousEnd = -1;
     for (size_t i = 0; i < segments.size(); ++i) {
         const Segment &s = segments[i];
         const int n = static_cast<int>(i) + 1;
         if (s.label.trimmed().isEmpty())
             return QCoreApplication::translate("Evaluation", "segment %1 has no label").arg(n);
-        if (s.start < 0 || s.end < s.start)
-            return QCoreApplication::translate("Evaluation", "segment %1 has start %2 and end %3").arg(n).arg(s.start).arg(s.end);
         if (s.end >= frameCount)
             return QCoreApplication::translate("Evaluation", "segment %1 ends at frame %2, beyond the take's %3 frames").arg(n).arg(s.end).arg(frameCount);
-        if (s.start <= previousEnd)
-            return QCoreApplication::translate("Evaluation", "segment %1 starts at frame %2, before the previous segment ends (%3): segments must be sorted and not overlap")
-                .arg(n).arg(s.start).arg(previousEnd);
-        previousEnd = s.end;
     }
-    return {};
+    return segmentOrderProblem(segments);
 }
 
 std::optional<GroundTruth> GroundTruth::readFile(const QString &path, QString *error)

@@ -45,7 +45,10 @@ struct GroundTruth {
      */
     QString segmentProblem(int frameCount) const;
 
-    /** Parses the JSON; on failure returns nullopt and a translated reason in *error. */
+    /**
+     * Parses the JSON and checks it against itself (cutWindowProblem(), segmentOrderProblem());
+     * on failure returns nullopt and a translated reason in *error.
+     */
     static std::optional<GroundTruth> fromJson(const QByteArray &json, QString *error = nullptr);
     /** Reads and parses a file; the error names the file. */
     static std::optional<GroundTruth> readFile(const QString &path, QString *error = nullptr);

@@ -5,6 +5,7 @@
 #include "analysis/detector.h"
 #include "analysis/evaluation.h"
 #include "detectortesthelpers.h"
+#include "scorecutsrunner.h"
 
 #include <QDir>
 #include <QFile>
@@ -18,15 +19,11 @@
 #include <QTest>
 
 using namespace mocapcut;
+using mocapcut::testing::runScoreCuts;
 
 namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
-
-QString scoreCutsScript()
-{
-    return QStringLiteral(MOCAPCUT_SOURCE_DIR "/tests/tools/score_cuts.py");
-}
 
 QByteArray gtJson(const std::vector<int> &cuts, double fps, const std::vector<GroundTruth::Window> &windows)
 {
@@ -60,26 +57,6 @@ bool writeFile(const QString &path, const QByteArray &data)
 {
     QFile f(path);
     return f.open(QIODevice::WriteOnly) && f.write(data) == data.size();
-}
-
-/** Runs score_cuts.py with args and --json; returns the parsed output (empty object on failure). */
-QJsonObject runScoreCuts(const QStringList &args, QString *why)
-{
-    // The system interpreter first: version-manager shims on PATH can take a second to start.
-    QString python = QStandardPaths::findExecutable(QStringLiteral("python3"), {QStringLiteral("/usr/bin"), QStringLiteral("/bin")});
-    if (python.isEmpty())
-        python = QStandardPaths::findExecutable(QStringLiteral("python3"));
-    if (python.isEmpty()) {
-        *why = QStringLiteral("python3 not found");
-        return {};
-    }
-    QProcess p;
-    p.start(python, QStringList{scoreCutsScript()} + args + QStringList{QStringLiteral("--json")});
-    if (!p.waitForFinished(30000) || p.exitCode() != 0) {
-        *why = QString::fromUtf8(p.readAllStandardError());
-        return {};
-    }
-    return QJsonDocument::fromJson(p.readAllStandardOutput()).object();
 }
 
 void compareTotals(const MatchCounts &mine, const QJsonObject &theirs)
@@ -137,6 +114,18 @@ private slots:
         QTest::newRow("negative cut") << QByteArray(R"({"fps": 120, "cuts": [-3]})");
         QTest::newRow("inverted window")
             << QByteArray(R"({"fps": 120, "cuts": [5], "cut_windows": [{"cut": 5, "window_first": 9, "window_last": 2}]})");
+        QTest::newRow("window beside its cut")
+            << QByteArray(R"({"fps": 120, "cuts": [5], "cut_windows": [{"cut": 5, "window_first": 6, "window_last": 9}]})");
+        QTest::newRow("window of no cut")
+            << QByteArray(R"({"fps": 120, "cuts": [5], "cut_windows": [{"cut": 7, "window_first": 6, "window_last": 9}]})");
+        QTest::newRow("two windows, one cut")
+            << QByteArray(R"({"fps": 120, "cuts": [5], "cut_windows": [{"cut": 5, "window_first": 1, "window_last": 9},
+                                                                      {"cut": 5, "window_first": 2, "window_last": 8}]})");
+        QTest::newRow("overlapping segments")
+            << QByteArray(R"({"fps": 120, "cuts": [5], "segments": [{"start": 0, "end": 5}, {"start": 5, "end": 9}]})");
+        QTest::newRow("segments out of order")
+            << QByteArray(R"({"fps": 120, "cuts": [5], "segments": [{"start": 5, "end": 9}, {"start": 0, "end": 4}]})");
+        QTest::newRow("reversed segment") << QByteArray(R"({"fps": 120, "cuts": [5], "segments": [{"start": 9, "end": 5}]})");
     }
     void rejectsBadGroundTruth()
     {
