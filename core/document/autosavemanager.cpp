@@ -1,5 +1,6 @@
 #include "autosavemanager.h"
 
+#include "autosavesession.h"
 #include "motiondocument.h"
 
 #include "io/projectwriter.h"
@@ -129,9 +130,10 @@ void AutosaveManager::setRecoveryDirectory(const QString &dir)
 
 QString AutosaveManager::recoveryFileFor(const QString &projectPath, qint64 pid)
 {
-    // Untitled projects get one file per process so two sessions do not collide.
-    const QByteArray key = projectPath.isEmpty() ? QByteArray("untitled-") + QByteArray::number(pid)
-                                                 : QDir::cleanPath(projectPath).toUtf8();
+    // One file per process: two windows on one project (read-only, or opened anyway) each keep
+    // their own work, and neither replaces or deletes the other's.
+    const QByteArray project = projectPath.isEmpty() ? QByteArray("untitled") : QDir::cleanPath(projectPath).toUtf8();
+    const QByteArray key = project + '-' + QByteArray::number(pid);
     const QByteArray hash = QCryptographicHash::hash(key, QCryptographicHash::Sha1).toHex();
     return recoveryDirectory() + QLatin1Char('/') + QString::fromLatin1(hash) + QLatin1String(kSuffix);
 }
@@ -152,6 +154,7 @@ bool AutosaveManager::saveNow()
         emit failed(mLastError);
         return false;
     }
+    AutosaveSession::holdForThisProcess(recoveryDirectory()); // before the file: it says the writer lives
     // No project directory: every source is written with its absolute path only.
     QJsonObject root = ProjectWriter::toJson(projectContent(*mProject), QString());
     QJsonObject recovery;
@@ -197,7 +200,8 @@ QList<RecoveryInfo> AutosaveManager::findRecoveries()
         info.savedAt = QDateTime::fromString(rec.value(QStringLiteral("savedAt")).toString(), Qt::ISODateWithMs);
         info.pid = static_cast<qint64>(rec.value(QStringLiteral("pid")).toDouble());
         info.takeCount = static_cast<int>(root.value(QStringLiteral("takes")).toArray().size());
-        if (info.pid == QCoreApplication::applicationPid())
+        // A running MocapCut's safety net is not ours to offer or delete.
+        if (info.pid == QCoreApplication::applicationPid() || AutosaveSession::isWriterRunning(dir.absolutePath(), info.pid))
             continue;
         out.append(info);
     }
@@ -211,8 +215,9 @@ bool AutosaveManager::restore(const RecoveryInfo &info, Project &project, LoadEr
     if (!loadProject(info.recoveryFile, loaded, error))
         return false;
     loaded.path = info.projectPath;
-    // An untitled recovery is named after the process that wrote it; hand it to this
-    // process so its AutosaveManager replaces it and removes it after a save.
+    // A recovery is named after the process that wrote it; hand it to this process so its
+    // AutosaveManager replaces it and removes it after a save.
+    AutosaveSession::holdForThisProcess(recoveryDirectory());
     const QString mine = recoveryFileFor(info.projectPath, QCoreApplication::applicationPid());
     if (mine != info.recoveryFile) {
         QFile::remove(mine);

@@ -29,10 +29,11 @@ struct RecoveryInfo {
  * saved (becomes unmodified) or closed cleanly (discard()).
  *
  * Recovery files live in recoveryDirectory() (default
- * QStandardPaths::AppLocalDataLocation + "/recovery"), named after a hash of
- * the project path: "<sha1>.mocapcut-recovery". They are project JSON with an
- * extra "recovery" object (projectPath, savedAt, pid) and absolute source paths.
- * Writes go through QSaveFile.
+ * QStandardPaths::AppLocalDataLocation + "/recovery"), one per process and project,
+ * named after a hash of the project path and the process id: "<sha1>.mocapcut-recovery".
+ * They are project JSON with an extra "recovery" object (projectPath, savedAt, pid) and
+ * absolute source paths. Writes go through QSaveFile. A process that writes one holds its
+ * AutosaveSession lock, so other processes leave its files alone.
  */
 class AutosaveManager : public QObject {
     Q_OBJECT
@@ -61,14 +62,14 @@ public:
     static QString recoveryFileFor(const QString &projectPath, qint64 pid);
 
     /**
-     * Recovery files on disk, newest first, except those this process is
-     * writing itself. Offer them at start-up.
+     * Recovery files on disk whose writer is gone (crashed or killed), newest first: not
+     * those of this process nor of another MocapCut that still runs. Offer them at start-up.
      */
     static QList<RecoveryInfo> findRecoveries();
     /**
      * Loads a recovery into project (its path set to the original project path,
      * marked modified so the user saves it). The recovery file stays (renamed to
-     * this process's name for untitled projects) until the project is saved, so a
+     * this process's name; saveNow() then records this process as its writer) until the project is saved, so a
      * second crash before the next autosave loses nothing. Loads the takes on the
      * calling thread.
      */

@@ -1,4 +1,5 @@
 #include "document/autosavemanager.h"
+#include "document/autosavesession.h"
 #include "document/project.h"
 #include "documenttesthelpers.h"
 #include "io/projectwriter.h"
@@ -6,6 +7,8 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLockFile>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -18,6 +21,40 @@ QByteArray fileBytes(const QString &path)
 {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/** Rewrites the "recovery" object's pid of a recovery file, as if that process had written it. */
+bool setWriterPid(const QString &recoveryFile, qint64 pid)
+{
+    QJsonObject root = QJsonDocument::fromJson(fileBytes(recoveryFile)).object();
+    QJsonObject rec = root.value(QStringLiteral("recovery")).toObject();
+    rec.insert(QStringLiteral("pid"), pid);
+    root.insert(QStringLiteral("recovery"), rec);
+    QFile f(recoveryFile);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(QJsonDocument(root).toJson()) > 0;
+}
+
+/**
+ * The session lock another running process (pid, program name) would hold: a QLockFile's
+ * own content (so host and boot ids are right) with that process's pid and name.
+ */
+bool writeSessionLockOf(const QString &recoveryDir, qint64 pid, const QByteArray &program)
+{
+    const QString path = AutosaveSession::lockPathFor(recoveryDir, pid);
+    QByteArray content;
+    {
+        QLockFile model(path + QStringLiteral(".model"));
+        if (!model.tryLock(0))
+            return false;
+        content = fileBytes(path + QStringLiteral(".model"));
+    }
+    QList<QByteArray> lines = content.split('\n');
+    if (lines.size() < 3)
+        return false;
+    lines[0] = QByteArray::number(pid);
+    lines[1] = program;
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(lines.join('\n')) > 0;
 }
 }
 
@@ -163,6 +200,64 @@ private slots:
         QVERIFY(saveProject(restored, projectPath, &why));
         QVERIFY(AutosaveManager::findRecoveries().isEmpty());
         QVERIFY(!QFile::exists(recoveryFile));
+    }
+
+    /** Two processes on one project (read-only, Open Anyway) write two recovery files. */
+    void eachProcessHasItsOwnRecoveryFile()
+    {
+        const QString project = mWork.filePath(QStringLiteral("shared.mocapcut"));
+        QVERIFY(AutosaveManager::recoveryFileFor(project, 100) != AutosaveManager::recoveryFileFor(project, 101));
+        QVERIFY(AutosaveManager::recoveryFileFor(QString(), 100) != AutosaveManager::recoveryFileFor(QString(), 101));
+    }
+
+    /**
+     * A recovery file whose writer still runs is neither offered nor deleted by another process;
+     * once the writer is gone (its session lock stale), it is offered.
+     */
+    void aRunningWritersRecoveryIsNotOffered()
+    {
+        QProcess writer; // stands in for another MocapCut: a process that is alive
+        writer.start(QStringLiteral("sleep"), {QStringLiteral("60")});
+        QVERIFY(writer.waitForStarted());
+        const qint64 pid = writer.processId();
+        QString file;
+        {
+            Project project;
+            project.addTake(syntheticTake(300, {100}));
+            AutosaveManager autosave(&project);
+            autosave.setEnabled(false);
+            QVERIFY(autosave.saveNow());
+            file = AutosaveManager::recoveryFileFor(QString(), pid);
+            QVERIFY(QFile::rename(autosave.recoveryFile(), file));
+        }
+        QVERIFY(setWriterPid(file, pid));
+        QVERIFY(writeSessionLockOf(mRecovery.path(), pid, "sleep"));
+        QVERIFY(AutosaveSession::isWriterRunning(mRecovery.path(), pid));
+        QVERIFY(AutosaveManager::findRecoveries().isEmpty());
+        QVERIFY(QFile::exists(file));
+
+        writer.kill(); // the writer crashes: its lock is stale, its work is offered
+        QVERIFY(writer.waitForFinished());
+        QVERIFY(!AutosaveSession::isWriterRunning(mRecovery.path(), pid));
+        const QList<RecoveryInfo> found = AutosaveManager::findRecoveries();
+        QCOMPARE(found.size(), 1);
+        QCOMPARE(found[0].recoveryFile, file);
+        QVERIFY(!QFile::exists(AutosaveSession::lockPathFor(mRecovery.path(), pid)));
+    }
+
+    /** While this process has written a recovery, its session lock says so to every other process. */
+    void writingHoldsTheSessionLock()
+    {
+        Project project;
+        project.addTake(syntheticTake(300, {100}));
+        AutosaveManager autosave(&project);
+        autosave.setEnabled(false);
+        QVERIFY(autosave.saveNow());
+        QLockFile other(AutosaveSession::lockPathFor(mRecovery.path(), QCoreApplication::applicationPid()));
+        other.setStaleLockTime(0);
+        QVERIFY(!other.tryLock(0));
+        QCOMPARE(other.error(), QLockFile::LockFailedError);
+        autosave.discard();
     }
 
     void untitledRecoveryIsHandedOver()
