@@ -4,9 +4,11 @@
 
 #include "document/project.h"
 #include "document/projectio.h"
+#include "document/projectlock.h"
 #include "io/projectformat.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFileInfo>
 
 namespace mocapcut::cli {
@@ -46,6 +48,18 @@ int findTake(const Project &project, const QString &want)
         if (takeMatches(*project.take(i), i, want))
             return i;
     return -1;
+}
+
+int lockForWriting(ProjectLock &lock)
+{
+    if (lock.tryLock() != ProjectLock::Result::HeldByOther)
+        return ExitOk;
+    const QString file = QDir::toNativeSeparators(lock.projectPath());
+    const QString holder = lock.holder();
+    writeErr((holder.isEmpty() ? QCoreApplication::translate("Cli", "%1 is open in MocapCut; close it there first (the file was not changed)").arg(file)
+                               : QCoreApplication::translate("Cli", "%1 is open in MocapCut (%2); close it there first (the file was not changed)").arg(file, holder))
+             + QLatin1Char('\n'));
+    return ExitBadInput;
 }
 
 } // namespace mocapcut::cli

@@ -5,6 +5,7 @@
 namespace mocapcut {
 class MotionDocument;
 class Project;
+class ProjectLock;
 } // namespace mocapcut
 
 namespace mocapcut::cli {
@@ -26,5 +27,13 @@ bool takeMatches(const MotionDocument &take, int index, const QString &want);
 
 /** The index of the first take --take names, or -1. */
 int findTake(const Project &project, const QString &want);
+
+/**
+ * Takes the editor's lock of a project a verb is about to write; it is held until lock is
+ * destroyed. Returns ExitOk, or prints who holds the project open and returns ExitBadInput
+ * before anything is written. A folder where no lock file can be made is written unlocked,
+ * as the editor opens it.
+ */
+int lockForWriting(ProjectLock &lock);
 
 } // namespace mocapcut::cli

@@ -12,6 +12,7 @@
 #include "document/curatedlibrary.h"
 #include "document/project.h"
 #include "document/projectio.h"
+#include "document/projectlock.h"
 #include "io/jsontextwriter.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
@@ -280,6 +281,12 @@ public:
         const QString action = context.files[0];
         const QString path = QFileInfo(context.files[1]).absoluteFilePath();
         const QStringList rest = context.files.mid(2);
+        // The actions that write the project or its cache wait for no editor to have it open.
+        ProjectLock lock(path);
+        const QStringList writers{QStringLiteral("new"), QStringLiteral("add"), QStringLiteral("detect"), QStringLiteral("import-truth"), QStringLiteral("cache")};
+        if (writers.contains(action))
+            if (const int code = lockForWriting(lock))
+                return code;
         if (action == QLatin1String("new"))
             return create(parser, path, rest);
         if (action == QLatin1String("add"))
