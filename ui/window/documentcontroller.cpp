@@ -72,10 +72,10 @@ QMessageBox *DocumentController::createLockQuestion(QWidget *parent, const QStri
     return box;
 }
 
-bool DocumentController::lockProject(const QString &path, bool &readOnly)
+bool DocumentController::lockProject(const QString &path, std::unique_ptr<ProjectLock> &lock, bool &readOnly)
 {
     readOnly = false;
-    auto lock = std::make_unique<ProjectLock>(path);
+    lock = std::make_unique<ProjectLock>(path);
     ProjectLock::Result result = lock->tryLock();
     if (result == ProjectLock::Result::HeldByOther) {
         LockChoice choice = mLockChoice;
@@ -98,10 +98,14 @@ bool DocumentController::lockProject(const QString &path, bool &readOnly)
         }
     }
     // A folder where no lock file can be made (a read-only share) opens normally: nothing to protect.
-    releaseLock();
-    if (lock && lock->isLocked())
-        mLock = std::move(lock);
+    if (lock && !lock->isLocked())
+        lock.reset();
     return true;
+}
+
+void DocumentController::adoptLock(std::unique_ptr<ProjectLock> lock)
+{
+    mLock = std::move(lock); // the old one unlocks in its destructor
 }
 
 void DocumentController::releaseLock()
@@ -316,7 +320,11 @@ bool DocumentController::openProject(const QString &p)
 {
     const QString path = QFileInfo(p).absoluteFilePath();
     bool readOnly = false;
-    if (!(mLock && mLock->projectPath() == path) && !lockProject(path, readOnly)) {
+    // The new project's lock replaces the open one's only once it has opened: a file that
+    // fails to open leaves the open project locked and holds no lock of its own.
+    const bool alreadyLocked = mLock && mLock->projectPath() == path;
+    std::unique_ptr<ProjectLock> lock;
+    if (!alreadyLocked && !lockProject(path, lock, readOnly)) {
         emit statusMessage(tr("Opening the project was cancelled"));
         return false;
     }
@@ -339,6 +347,7 @@ bool DocumentController::openProject(const QString &p)
         return false;
     }
     if (!ok) {
+        lock.reset(); // not even while the message is up: the file did not open
         showError(tr("Cannot Open Project"), error.toString());
         return false;
     }
@@ -347,6 +356,8 @@ bool DocumentController::openProject(const QString &p)
     mLoader->clear();
     applyLoadedProject(*mProject, cache.loaded);
     mLoader->adoptCache(std::move(cache));
+    if (!alreadyLocked)
+        adoptLock(std::move(lock));
     mReadOnly = readOnly;
     if (readOnly)
         emit statusMessage(tr("%1 is open in another window: opened read-only").arg(QFileInfo(path).fileName()));
@@ -410,24 +421,23 @@ bool DocumentController::saveTo(const QString &path, bool overwriteChanged)
                       .arg(QDir::toNativeSeparators(absolute)));
         return false;
     }
+    std::unique_ptr<ProjectLock> lock;
     if (!(mLock && mLock->projectPath() == absolute)) {
-        // Saving to another file: that file is ours now (unless another window has it).
-        auto lock = std::make_unique<ProjectLock>(absolute);
+        // Saving to another file: that file is ours once saved (unless another window has it).
+        lock = std::make_unique<ProjectLock>(absolute);
         if (lock->tryLock() == ProjectLock::Result::HeldByOther) {
             showError(tr("Cannot Save Project"),
                       tr("%1 is open in another MocapCut window; close it there or choose another name.")
                           .arg(QDir::toNativeSeparators(absolute)));
             return false;
         }
-        if (lock->isLocked()) {
-            releaseLock();
-            mLock = std::move(lock);
-        }
     }
     if (!saveProject(*mProject, path, &error, overwriteChanged)) {
         showError(tr("Cannot Save Project"), error);
-        return false;
+        return false; // the project stays where it was, and so does its lock
     }
+    if (lock && lock->isLocked())
+        adoptLock(std::move(lock));
     if (mReadOnly) {
         mReadOnly = false;
         emit readOnlyChanged(false);
@@ -483,19 +493,35 @@ void DocumentController::offerRecovery()
         if (answer == QMessageBox::Ignore)
             continue; // ask again next time
         if (answer == QMessageBox::Yes) {
-            LoadError error;
-            setCurrentDocument(nullptr);
-            if (AutosaveManager::restore(info, *mProject, error)) {
-                emit projectReplaced();
-                setCurrentDocument(mProject->take(0));
-            } else {
-                showError(tr("Cannot Recover"), error.toString());
-                continue;
-            }
+            if (recover(info))
+                break;
+            continue; // not recovered: the file stays for next time
         }
         AutosaveManager::removeRecovery(info);
         break;
     }
+}
+
+bool DocumentController::recover(const RecoveryInfo &info)
+{
+    // The recovered project is open from now on: it is locked as Open Project locks it.
+    std::unique_ptr<ProjectLock> lock;
+    bool readOnly = false;
+    if (!info.projectPath.isEmpty() && !lockProject(info.projectPath, lock, readOnly))
+        return false;
+    LoadError error;
+    setCurrentDocument(nullptr);
+    if (!AutosaveManager::restore(info, *mProject, error)) {
+        showError(tr("Cannot Recover"), error.toString());
+        return false;
+    }
+    adoptLock(std::move(lock));
+    mReadOnly = readOnly;
+    // The recovery names its writer: from now on that is this process, so no other window offers it.
+    mAutosave->saveNow();
+    emit projectReplaced();
+    setCurrentDocument(mProject->take(0));
+    return true;
 }
 
 QMessageBox *DocumentController::createRecoveryQuestion(QWidget *parent, const RecoveryInfo &info)

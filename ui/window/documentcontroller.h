@@ -110,6 +110,11 @@ public slots:
     /** At start: offers recovery files left by a crashed session. */
     void offerRecovery();
     /**
+     * Opens a recovery file as the project (offerRecovery()'s Recover): locks its project file
+     * as openProject() does, asking when another window has it. False when cancelled or unreadable.
+     */
+    bool recover(const RecoveryInfo &info);
+    /**
      * The question offerRecovery() asks: Recover (Yes), Delete (No) or Later (Ignore),
      * each button saying what it does, and the text repeating it in words.
      */
@@ -135,8 +140,13 @@ private:
     /** overwriteChanged: the user confirmed replacing the file (Save As), even if another program changed it. */
     bool saveTo(const QString &path, bool overwriteChanged = false);
     QString askExportFolder();
-    /** Locks path for this process; asks (or uses mLockChoice) when another one has it. False: cancelled. */
-    bool lockProject(const QString &path, bool &readOnly);
+    /**
+     * Takes path's lock into lock; asks (or uses mLockChoice) when another process has it (read-only:
+     * no lock). False: cancelled. The open project keeps its own lock until adoptLock().
+     */
+    bool lockProject(const QString &path, std::unique_ptr<ProjectLock> &lock, bool &readOnly);
+    /** The project now open is the one lock belongs to: gives up the previous project's lock. */
+    void adoptLock(std::unique_ptr<ProjectLock> lock);
     void releaseLock();
     void setUpTakeLoader();
     bool confirmOverwrite(const QString &folder, const QStringList &files);
