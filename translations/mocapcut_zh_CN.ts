@@ -1670,6 +1670,14 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
             <numerusform>%1：%n 个运动序列，%2 个有特征缓存，%3 个缺失，缓存位于 %4</numerusform>
         </translation>
     </message>
+    <message>
+        <source>%1 is open in MocapCut; close it there first (the file was not changed)</source>
+        <translation>%1 已在 MocapCut 中打开；请先在那里关闭它（文件未更改）</translation>
+    </message>
+    <message>
+        <source>%1 is open in MocapCut (%2); close it there first (the file was not changed)</source>
+        <translation>%1 已在 MocapCut 中打开（%2）；请先在那里关闭它（文件未更改）</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1973,6 +1981,18 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     <message>
         <source>the curated cuts are for %1 frames, the take has %2</source>
         <translation>已整理的分割点针对 %1 帧，而运动序列有 %2 帧</translation>
+    </message>
+    <message>
+        <source>cut %1: window %2–%3 names a cut that is not in &quot;cuts&quot;</source>
+        <translation>分割点 %1：窗口 %2–%3 所属的分割点不在“cuts”中</translation>
+    </message>
+    <message>
+        <source>cut %1: window %2–%3 does not contain it</source>
+        <translation>分割点 %1：窗口 %2–%3 不包含它</translation>
+    </message>
+    <message>
+        <source>cut %1 has more than one window</source>
+        <translation>分割点 %1 有不止一个窗口</translation>
     </message>
 </context>
 <context>
