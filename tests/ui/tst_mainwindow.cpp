@@ -200,6 +200,55 @@ private slots:
         QCOMPARE(table->rowCount(), int(rows.size()));
     }
 
+    /**
+     * The table says what a key does, not what it would undo now ("Undo", never "Undo Insert
+     * cut"), lists no key a keyboard lacks (X11's F14 Undo), and Save As has Ctrl+Shift+S on
+     * every platform (Qt's binding is empty on plain X11).
+     */
+    void keyboardShortcutsNameTheKeysNotTheCommand()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        QVERIFY(w.documents()->currentDocument()->insertCut(1234).ok());
+        QVERIFY(w.actions()->undo->text().size() > QStringLiteral("&Undo").size()); // the menu names the command
+        QVERIFY(w.actions()->saveAs->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
+        ShortcutsDialog dialog(w.findChildren<QAction *>(), &w);
+        bool undoListed = false;
+        for (const ShortcutRow &r : dialog.rows()) {
+            QVERIFY2(!r.keys.contains(QStringLiteral("F14")), qPrintable(r.keys));
+            if (r.keys.startsWith(QStringLiteral("Ctrl+Z"))) {
+                QCOMPARE(r.what, QStringLiteral("Undo"));
+                undoListed = true;
+            }
+        }
+        QVERIFY(undoListed);
+    }
+
+    /** Left/Right on the focused sensitivity slider move the slider; elsewhere they step the playhead. */
+    void aFocusedSliderKeepsItsArrowKeys()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.playback()->setFrame(100);
+        QSlider *slider = w.detectionPanel()->paramSlider();
+        slider->setValue((slider->minimum() + slider->maximum()) / 2);
+        const int value = slider->value();
+        slider->setFocus();
+        QTest::keyClick(slider, Qt::Key_Right);
+        QCOMPARE(w.playback()->currentFrame(), 100);
+        QVERIFY(slider->value() > value);
+        QTest::keyClick(slider, Qt::Key_Left);
+        QCOMPARE(slider->value(), value);
+        QCOMPARE(w.playback()->currentFrame(), 100);
+        w.chart()->setFocus();
+        QTest::keyClick(w.chart(), Qt::Key_Right);
+        QCOMPARE(w.playback()->currentFrame(), 101);
+    }
+
     void paramLabelFollowsTheMethod()
     {
         MainWindow w;

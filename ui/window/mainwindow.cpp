@@ -27,6 +27,7 @@
 #include "window/preferences.h"
 #include "window/preferencesdialog.h"
 #include "window/shortcutsdialog.h"
+#include "window/sliderkeysfilter.h"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -60,6 +61,7 @@ MainWindow::MainWindow(QWidget *parent)
     setAcceptDrops(true);
     setDockNestingEnabled(true);
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks | QMainWindow::AllowTabbedDocks);
+    qApp->installEventFilter(new SliderKeysFilter(this));
     createDocks();
     createToolBar();
     createMenus();

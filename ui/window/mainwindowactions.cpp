@@ -14,6 +14,8 @@ namespace {
 void setUndoText(QAction *action, bool redo, const QString &command)
 {
     action->setProperty("commandText", command);
+    // What the action is, without the command it would undo now (Help > Keyboard Shortcuts).
+    action->setProperty("shortcutName", redo ? MainWindowActions::tr("&Redo") : MainWindowActions::tr("&Undo"));
     if (command.isEmpty())
         action->setText(redo ? MainWindowActions::tr("&Redo") : MainWindowActions::tr("&Undo"));
     else
@@ -37,7 +39,11 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     openTakes = make("actionOpenTakes", "open-take", QKeySequence::keyBindings(QKeySequence::Open));
     openProject = make("actionOpenProject", "open-project", {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O)});
     save = make("actionSave", "save", QKeySequence::keyBindings(QKeySequence::Save));
-    saveAs = make("actionSaveAs", nullptr, QKeySequence::keyBindings(QKeySequence::SaveAs));
+    // Qt's Save As binding is empty on plain X11 (no desktop theme): Ctrl+Shift+S everywhere.
+    QList<QKeySequence> saveAsKeys = QKeySequence::keyBindings(QKeySequence::SaveAs);
+    if (!saveAsKeys.contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)))
+        saveAsKeys.append(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    saveAs = make("actionSaveAs", nullptr, saveAsKeys);
     exportClips = make("actionExportClips", "export", {QKeySequence(Qt::CTRL | Qt::Key_E)});
     exportSelectedClip = make("actionExportSelectedClip", nullptr, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E)});
     exportAllTakes = make("actionExportAllTakes", nullptr, {QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E)});

@@ -44,10 +44,19 @@ QList<ShortcutRow> ShortcutsDialog::actionRows(const QList<QAction *> &actions)
         if (a->shortcuts().isEmpty() || a->isSeparator())
             continue;
         QStringList keys;
-        for (const QKeySequence &k : a->shortcuts())
+        for (const QKeySequence &k : a->shortcuts()) {
+            // X11's Undo and Redo bindings include F14 (the Sun keyboard's Undo key): no keyboard today has it.
+            const int key = k[0].key();
+            if (key >= Qt::Key_F13 && key <= Qt::Key_F35)
+                continue;
             keys << k.toString(QKeySequence::NativeText);
-        // Menu texts carry mnemonics and sometimes a "\tKey" hint for keys the chart handles.
-        QString text = a->text().section(QLatin1Char('\t'), 0, 0);
+        }
+        if (keys.isEmpty())
+            continue;
+        // Menu texts carry mnemonics and sometimes a "\tKey" hint for keys the chart handles;
+        // Undo and Redo name the command they would undo, which is not what the key does.
+        const QVariant name = a->property("shortcutName");
+        QString text = (name.isValid() ? name.toString() : a->text()).section(QLatin1Char('\t'), 0, 0);
         text.remove(QRegularExpression(QStringLiteral("\\(&[^)]\\)"))); // "编辑(&E)"
         text.remove(QRegularExpression(QStringLiteral("&(?!&)")));
         text.remove(QStringLiteral("\u2026"));
