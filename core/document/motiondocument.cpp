@@ -433,7 +433,8 @@ EditResult MotionDocument::setBoneMap(const std::optional<BoneMapNames> &names)
         after.detection = std::make_shared<const DetectionOutput>(detector->detect(*after.features, mData.params));
     else if (mData.params.method == QLatin1String(kLibraryMethodId))
         after.detection = libraryOutputOf(*after.features, mData.params.cutoffHz, mData.cuts);
-    after.cuts = after.detection ? mData.cuts.withCandidates(after.detection->candidates) : mData.cuts;
+    // The same rules as a re-detection: no cut at a rejected frame, none too close to a confirmed one.
+    after.cuts = after.detection ? cutListWithCandidates(*after.detection) : mData.cuts;
     BoneMapState before{mData.boneMapOverride, mData.features, mData.featureMessage, mData.detection, mData.cuts};
     const LoopNotice loopsBefore = LoopNotice::of(mData.cuts);
     mUndoStack.push(new SetBoneMapCommand(this, std::move(before), std::move(after)));

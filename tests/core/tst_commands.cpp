@@ -489,6 +489,29 @@ private slots:
         QCOMPARE(doc.undoStack()->count(), entries + 1);
     }
 
+    /** A new bone map proposes as re-detection does: a candidate the user removed stays away, none lands beside a confirmed cut. */
+    void setBoneMapKeepsRejectedCandidatesAway()
+    {
+        TakeData data;
+        LoadError error;
+        QVERIFY2(loadNewTake(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), data, error, true, {}, DetectionParams{}),
+                 qPrintable(error.toString()));
+        MotionDocument doc(std::move(data));
+        QVERIFY(doc.cutCount() >= 2);
+        const int rejected = doc.cut(0).frame;
+        QVERIFY(!doc.cut(0).isConfirmed());
+        QVERIFY(doc.removeCut(rejected).ok());
+        QCOMPARE(doc.rejectedFrames(), std::vector<int>{rejected});
+        const int confirmedNear = doc.cut(0).frame + 5; // a confirmed cut 5 frames from a candidate
+        QVERIFY(doc.insertCut(confirmedNear).ok());
+        // The same bones, named by hand: the same features and candidates as before.
+        const BoneMapNames names = boneMapNames(doc.skeleton(), doc.features()->boneMap);
+        QVERIFY(doc.setBoneMap(names).ok());
+        QVERIFY2(doc.cutList().indexOf(rejected) < 0, "the rejected candidate came back");
+        QCOMPARE(doc.cutList().indexOf(confirmedNear - 5), -1);
+        QVERIFY(doc.cutList().cut(doc.cutList().indexOf(confirmedNear)).isConfirmed());
+    }
+
     void modifiedFollowsCleanState()
     {
         MotionDocument doc(syntheticTake(1000));
