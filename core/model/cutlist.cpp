@@ -241,6 +241,46 @@ void CutList::setClipAttributes(int clipIndex, const ClipAttributes &attributes)
     mClips[static_cast<size_t>(clipIndex)] = attributes;
 }
 
+namespace {
+
+/**
+ * Which new clip inherits the attributes (label, export flag) of which old clip when a cut
+ * list is replaced: each old clip gives them to one new clip, the one holding most of its
+ * frames, and each new clip takes them from one old clip. Pairs are taken by the frames they
+ * share, largest first (ties: the earlier new clip), so a label lands on the piece that holds
+ * most of the labelled frames and a boundary that shifted keeps the labels on both sides.
+ */
+std::vector<std::pair<int, int>> attributeHeirs(const CutList &before, const CutList &after)
+{
+    struct Overlap {
+        int frames, newClip, oldClip;
+    };
+    std::vector<Overlap> overlaps;
+    // Both lists partition the same frames, so the overlapping pairs are found in one sweep.
+    int n = 0;
+    for (int o = 0; o < before.clipCount(); ++o) {
+        const int first = before.clipFirst(o), last = before.clipLast(o);
+        while (n < after.clipCount() && after.clipLast(n) < first)
+            ++n;
+        for (int k = n; k < after.clipCount() && after.clipFirst(k) <= last; ++k)
+            overlaps.push_back({std::min(last, after.clipLast(k)) - std::max(first, after.clipFirst(k)) + 1, k, o});
+    }
+    std::stable_sort(overlaps.begin(), overlaps.end(), [](const Overlap &a, const Overlap &b) {
+        return a.frames != b.frames ? a.frames > b.frames : a.newClip < b.newClip;
+    });
+    std::vector<char> oldUsed(static_cast<size_t>(before.clipCount()), 0), newUsed(static_cast<size_t>(after.clipCount()), 0);
+    std::vector<std::pair<int, int>> heirs;
+    for (const Overlap &p : overlaps) {
+        if (oldUsed[static_cast<size_t>(p.oldClip)] || newUsed[static_cast<size_t>(p.newClip)])
+            continue;
+        oldUsed[static_cast<size_t>(p.oldClip)] = newUsed[static_cast<size_t>(p.newClip)] = 1;
+        heirs.emplace_back(p.oldClip, p.newClip);
+    }
+    return heirs;
+}
+
+} // namespace
+
 CutList CutList::withCandidates(const CandidateList &candidates, const CandidateFilter &filter) const
 {
     std::vector<Cut> cuts;
@@ -277,18 +317,9 @@ CutList CutList::withCandidates(const CandidateList &candidates, const Candidate
     out.mCuts = std::move(cuts);
     out.mRejected = mRejected;
     out.mClips.assign(static_cast<size_t>(out.clipCount()), ClipAttributes());
-    int lastUsed = -1;
-    for (int i = 0; i < out.clipCount(); ++i) {
-        // The old clip holding most of a new clip is the one around its middle (so a
-        // boundary that shifted keeps its label), but one old clip gives its attributes
-        // to one new clip only, the first: a new cut inside a labelled clip leaves the
-        // label on the part holding the clip's start, never on both.
-        const int old = clipAt((out.clipFirst(i) + out.clipLast(i)) / 2);
-        if (old >= 0 && old != lastUsed) {
-            out.mClips[static_cast<size_t>(i)] = mClips[static_cast<size_t>(old)];
-            out.mClips[static_cast<size_t>(i)].loop = LoopRange();
-            lastUsed = old;
-        }
+    for (const auto &[oldClip, newClip] : attributeHeirs(*this, out)) {
+        out.mClips[static_cast<size_t>(newClip)] = mClips[static_cast<size_t>(oldClip)];
+        out.mClips[static_cast<size_t>(newClip)].loop = LoopRange();
     }
     // A loop goes with its frames: to the new clip that holds it whole, if one does.
     for (const ClipAttributes &a : mClips) {

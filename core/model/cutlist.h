@@ -109,10 +109,10 @@ public:
     /**
      * The cut list detection would give: the confirmed cuts of this list plus the
      * candidates, except those on or closer than filter.minClipFrames to a confirmed
-     * cut and those within filter.rejectToleranceFrames of a rejected frame. Each new
-     * clip takes the attributes of the old clip containing its middle frame, but each
-     * old clip gives them to one new clip only, the first (the side holding the old
-     * clip's start); the other parts start unlabelled. A loop range goes to the new clip
+     * cut and those within filter.rejectToleranceFrames of a rejected frame. Each old
+     * clip gives its attributes (label, export flag) to one new clip, the one holding most
+     * of its frames; each new clip takes them from one old clip (pairs by shared frames,
+     * largest first); the other parts start unlabelled. A loop range goes to the new clip
      * that holds all its frames (none when a cut falls inside it). Rejected frames are kept.
      */
     CutList withCandidates(const CandidateList &candidates, const CandidateFilter &filter = CandidateFilter()) const;

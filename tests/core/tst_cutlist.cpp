@@ -156,9 +156,40 @@ private slots:
         QCOMPARE(out.cutFrames(), (std::vector<int>{100, 300, 700, 999}));
         QVERIFY(out.cut(1).isConfirmed());  // the confirmed 300 wins over the candidate
         QVERIFY(!out.cut(0).isConfirmed());
-        QCOMPARE(out.clip(0).label, QStringLiteral("a"));  // [0,99] middle 49 in old clip 0
-        QCOMPARE(out.clip(2).label, QStringLiteral("b"));  // [300,699] middle 499 in old clip 1
-        QCOMPARE(out.clip(3).label, QStringLiteral("c"));  // [700,998]
+        QCOMPARE(out.clip(0).label, QString());             // [0,99]: 100 of a's 300 frames
+        QCOMPARE(out.clip(1).label, QStringLiteral("a"));  // [100,299]: the other 200
+        QCOMPARE(out.clip(2).label, QStringLiteral("b"));  // [300,699]: all of b (and 100 of c)
+        QCOMPARE(out.clip(3).label, QStringLiteral("c"));  // [700,998]: 299 of c's 400
+        QCOMPARE(out.clip(4).label, QString());
+    }
+
+    /** A label goes to the piece holding most of the labelled frames, wherever the new cuts fall. */
+    void redetectionGivesTheLabelToTheLargerPiece()
+    {
+        CutList l(2000);
+        l.insert(confirmed(505));
+        l.insert(candidate(1213));
+        l.setClipLabel(1, QStringLiteral("Twist")); // 505-1212
+        CandidateList cands;
+        for (int f : {421, 600, 1213}) {
+            Candidate c;
+            c.frame = f;
+            cands.push_back(c);
+        }
+        const CutList out = l.withCandidates(cands); // clips 0-420, 421-504, 505-599, 600-1212, 1213-
+        QCOMPARE(out.cutFrames(), (std::vector<int>{421, 505, 600, 1213}));
+        QCOMPARE(out.clip(2).label, QString());
+        QCOMPARE(out.clip(3).label, QStringLiteral("Twist"));
+        // A boundary that moved keeps the labels on both sides.
+        CutList two(1000);
+        two.insert(candidate(500));
+        two.setClipLabel(0, QStringLiteral("walk"));
+        two.setClipLabel(1, QStringLiteral("run"));
+        Candidate moved;
+        moved.frame = 700;
+        const CutList shifted = two.withCandidates({moved});
+        QCOMPARE(shifted.clip(0).label, QStringLiteral("walk"));
+        QCOMPARE(shifted.clip(1).label, QStringLiteral("run"));
     }
 
     void setFrameCountDropsCuts()

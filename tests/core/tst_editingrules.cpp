@@ -232,14 +232,14 @@ private slots:
         QCOMPARE(candidateFrames(doc), (std::vector<int>{1180, 2000}));
     }
 
-    void aLabelStaysWithTheSideHoldingTheClipStart()
+    void aLabelGoesToThePieceHoldingMostOfTheClip()
     {
         MotionDocument doc(syntheticTake(3000, {1000}));
         QVERIFY(doc.setClipLabel(1, QStringLiteral("kick")).ok());
         QVERIFY(doc.applyDetection(outputWith({1500, 2500})).ok());
         QCOMPARE(doc.clipCount(), 4);
-        QCOMPARE(doc.clip(1).label, QStringLiteral("kick")); // 1000..1499 holds the clip's start
-        QCOMPARE(doc.clip(2).label, QString());
+        QCOMPARE(doc.clip(1).label, QString());
+        QCOMPARE(doc.clip(2).label, QStringLiteral("kick")); // 1500..2499: 1000 of its 2000 frames
         QCOMPARE(doc.clip(3).label, QString());
         doc.undoStack()->undo();
         QCOMPARE(doc.clipCount(), 2);
