@@ -27,6 +27,28 @@ QString &recoveryDirOverride()
     return dir;
 }
 const char *kSuffix = ".mocapcut-recovery";
+
+/**
+ * Moves the recovery file from to to, recording this process as its writer, so that no other
+ * MocapCut offers it while this one runs. A file that cannot be rewritten is moved as it is.
+ */
+void claimRecovery(const QString &from, const QString &to)
+{
+    QJsonObject root;
+    if (QFile in(from); in.open(QIODevice::ReadOnly))
+        root = QJsonDocument::fromJson(in.readAll()).object();
+    QJsonObject recovery = root.value(QStringLiteral("recovery")).toObject();
+    recovery.insert(QStringLiteral("pid"), QCoreApplication::applicationPid());
+    root.insert(QStringLiteral("recovery"), recovery);
+    const QByteArray json = QJsonDocument(root).toJson(QJsonDocument::Compact);
+    QSaveFile out(to);
+    if (root.contains(QStringLiteral("takes")) && out.open(QIODevice::WriteOnly) && out.write(json) == json.size() && out.commit()) {
+        QFile::remove(from);
+        return;
+    }
+    QFile::remove(to);
+    QFile::rename(from, to);
+}
 }
 
 AutosaveManager::AutosaveManager(Project *project, QObject *parent)
@@ -216,13 +238,11 @@ bool AutosaveManager::restore(const RecoveryInfo &info, Project &project, LoadEr
         return false;
     loaded.path = info.projectPath;
     // A recovery is named after the process that wrote it; hand it to this process so its
-    // AutosaveManager replaces it and removes it after a save.
+    // AutosaveManager replaces it and removes it after a save, and other windows leave it alone.
     AutosaveSession::holdForThisProcess(recoveryDirectory());
     const QString mine = recoveryFileFor(info.projectPath, QCoreApplication::applicationPid());
-    if (mine != info.recoveryFile) {
-        QFile::remove(mine);
-        QFile::rename(info.recoveryFile, mine);
-    }
+    if (mine != info.recoveryFile)
+        claimRecovery(info.recoveryFile, mine);
     applyLoadedProject(project, std::move(loaded), false);
     // Every take came from the recovery, not from the project file: all are unsaved.
     for (MotionDocument *doc : project.takes())

@@ -69,7 +69,7 @@ public:
     /**
      * Loads a recovery into project (its path set to the original project path,
      * marked modified so the user saves it). The recovery file stays (renamed to
-     * this process's name; saveNow() then records this process as its writer) until the project is saved, so a
+     * this process's name and recording this process as its writer) until the project is saved, so a
      * second crash before the next autosave loses nothing. Loads the takes on the
      * calling thread.
      */

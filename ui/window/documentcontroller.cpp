@@ -512,13 +512,12 @@ bool DocumentController::recover(const RecoveryInfo &info)
     LoadError error;
     setCurrentDocument(nullptr);
     if (!AutosaveManager::restore(info, *mProject, error)) {
+        lock.reset();
         showError(tr("Cannot Recover"), error.toString());
         return false;
     }
     adoptLock(std::move(lock));
     mReadOnly = readOnly;
-    // The recovery names its writer: from now on that is this process, so no other window offers it.
-    mAutosave->saveNow();
     emit projectReplaced();
     setCurrentDocument(mProject->take(0));
     return true;
