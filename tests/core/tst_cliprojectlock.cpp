@@ -3,6 +3,7 @@
 // project or its cache refuses with exit 2, names the holder and leaves the file unchanged;
 // `project show` still reads it, and once the lock is given up the same action goes through.
 #include "clirunner.h"
+#include "documenttesthelpers.h"
 #include "document/projectlock.h"
 
 #include <QCoreApplication>
@@ -17,12 +18,6 @@ using mocapcut::testing::runCli;
 namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
-
-QByteArray fileBytes(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
 
 } // namespace
 
@@ -61,7 +56,7 @@ private slots:
     void writersRefuseWhileTheProjectIsOpen()
     {
         QFETCH(QStringList, args);
-        const QByteArray before = fileBytes(mProject);
+        const QByteArray before = testing::readFileBytes(mProject);
         const QString cacheFolder = mProject + QStringLiteral("-cache");
         const bool hadCache = QFileInfo::exists(cacheFolder);
         {
@@ -72,7 +67,7 @@ private slots:
             const QString err = QString::fromUtf8(r.err);
             QVERIFY2(err.contains(QStringLiteral("open.mocapcut is open in MocapCut (process %1").arg(QCoreApplication::applicationPid())), qPrintable(err));
             QVERIFY2(err.contains(QStringLiteral("the file was not changed")), qPrintable(err));
-            QCOMPARE(fileBytes(mProject), before);
+            QCOMPARE(testing::readFileBytes(mProject), before);
             QCOMPARE(QFileInfo::exists(cacheFolder), hadCache);
             QVERIFY(editor.isLocked()); // the CLI did not take the editor's lock away
             // Reading is fine while it is open.

@@ -6,6 +6,7 @@
 // and leave the project file as it was.
 #include "analysis/evaluation.h"
 #include "clirunner.h"
+#include "documenttesthelpers.h"
 #include "scorecutsrunner.h"
 
 #include <QDir>
@@ -26,12 +27,6 @@ const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
 const QString kTruth = kData + QStringLiteral("/groundtruth/subject86/86_09.json");
 const QString kTake = kData + QStringLiteral("/cmu/asf_amc/86_09.amc");
 
-QByteArray fileBytes(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
 bool writeBytes(const QString &path, const QByteArray &data)
 {
     QFile f(path);
@@ -40,7 +35,7 @@ bool writeBytes(const QString &path, const QByteArray &data)
 
 QJsonObject realTruth()
 {
-    return QJsonDocument::fromJson(fileBytes(kTruth)).object();
+    return QJsonDocument::fromJson(testing::readFileBytes(kTruth)).object();
 }
 
 /** The real file with element index of array key replaced by edit(element). */
@@ -198,13 +193,13 @@ private slots:
              QStringLiteral("--cross-validate")},
             {QStringLiteral("project"), QStringLiteral("import-truth"), mProject, QStringLiteral("--gt-dir"), gtDir},
         };
-        const QByteArray before = fileBytes(mProject);
+        const QByteArray before = testing::readFileBytes(mProject);
         for (const QStringList &args : verbs) {
             const testing::CliRun r = runCli(args);
             QVERIFY2(r.exitCode == 2, qPrintable(args.join(QLatin1Char(' ')) + QStringLiteral(": exit ") + QString::number(r.exitCode)));
             QVERIFY2(QString::fromUtf8(r.err).contains(message), qPrintable(args.first() + QStringLiteral(": ") + QString::fromUtf8(r.err)));
         }
-        QCOMPARE(fileBytes(mProject), before);
+        QCOMPARE(testing::readFileBytes(mProject), before);
     }
 };
 

@@ -22,12 +22,6 @@ using namespace mocapcut::testing;
 
 namespace {
 
-QByteArray fileBytes(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
 /** Whether some process (this one included) holds path's project lock. */
 bool isLockedByAnyone(const QString &path)
 {
@@ -70,7 +64,7 @@ private:
             return {};
         const QString crashed = AutosaveManager::recoveryFileFor(path, 999999);
         QFile::remove(crashed);
-        QJsonObject root = QJsonDocument::fromJson(fileBytes(autosave.recoveryFile())).object();
+        QJsonObject root = QJsonDocument::fromJson(testing::readFileBytes(autosave.recoveryFile())).object();
         QJsonObject rec = root.value(QStringLiteral("recovery")).toObject();
         rec.insert(QStringLiteral("pid"), 999999);
         root.insert(QStringLiteral("recovery"), rec);
@@ -95,7 +89,7 @@ private slots:
     {
         const QString path = mWork.filePath(QStringLiteral("open.mocapcut"));
         QVERIFY(saveSmallProject(path));
-        const QByteArray bytes = fileBytes(path);
+        const QByteArray bytes = testing::readFileBytes(path);
         const QString broken = mWork.filePath(QStringLiteral("truncated.mocapcut"));
         QFile out(broken);
         QVERIFY(out.open(QIODevice::WriteOnly));
@@ -143,7 +137,7 @@ private slots:
         const QString mine = AutosaveManager::recoveryFileFor(path, QCoreApplication::applicationPid());
         QVERIFY(QFile::exists(mine));
         QVERIFY(!QFile::exists(info.recoveryFile));
-        const QJsonObject rec = QJsonDocument::fromJson(fileBytes(mine)).object().value(QStringLiteral("recovery")).toObject();
+        const QJsonObject rec = QJsonDocument::fromJson(testing::readFileBytes(mine)).object().value(QStringLiteral("recovery")).toObject();
         QCOMPARE(qint64(rec.value(QStringLiteral("pid")).toDouble()), QCoreApplication::applicationPid());
         QVERIFY(editor.newProject());
         QVERIFY(!isLockedByAnyone(path));
@@ -163,9 +157,9 @@ private slots:
         QVERIFY(editor.recover(info));
         QVERIFY(editor.isReadOnly());
         QVERIFY(otherWindow.isLocked());
-        const QByteArray before = fileBytes(path);
+        const QByteArray before = testing::readFileBytes(path);
         QVERIFY(!editor.save()); // never over the other window's file
-        QCOMPARE(fileBytes(path), before);
+        QCOMPARE(testing::readFileBytes(path), before);
         editor.project()->clear(); // nothing to save on the way out
     }
 };
