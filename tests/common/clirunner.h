@@ -37,4 +37,18 @@ inline CliRun runCli(const QStringList &args)
     return r;
 }
 
+/** `project new PROJECT` then `project add PROJECT TAKES… --no-detect`; false (with the CLI's message) when either fails. */
+inline bool makeCliProject(const QString &project, const QStringList &takes)
+{
+    for (const QStringList &args : {QStringList{QStringLiteral("project"), QStringLiteral("new"), project},
+                                    QStringList{QStringLiteral("project"), QStringLiteral("add"), project} + takes + QStringList{QStringLiteral("--no-detect")}}) {
+        const CliRun r = runCli(args);
+        if (r.exitCode != 0) {
+            qWarning("mocapcut-cli %s: %s", qPrintable(args.join(QLatin1Char(' '))), r.err.constData());
+            return false;
+        }
+    }
+    return true;
+}
+
 } // namespace mocapcut::testing

@@ -39,8 +39,7 @@ private slots:
         mTake = mDir.filePath(QStringLiteral("02_01.amc"));
         QVERIFY(QFile::copy(kData + QStringLiteral("/cmu/asf_amc/02_01.amc"), mTake));
         QVERIFY(QFile::copy(kData + QStringLiteral("/cmu/asf_amc/02.asf"), mDir.filePath(QStringLiteral("02.asf"))));
-        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("new"), mProject}).exitCode, 0);
-        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("add"), mProject, mTake, QStringLiteral("--no-detect")}).exitCode, 0);
+        QVERIFY(testing::makeCliProject(mProject, {mTake}));
         QVERIFY(QDir().mkpath(mDir.filePath(QStringLiteral("gt"))));
     }
 

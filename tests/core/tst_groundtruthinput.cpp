@@ -66,9 +66,7 @@ private slots:
 #endif
         QVERIFY(mDir.isValid());
         mProject = mDir.filePath(QStringLiteral("p86.mocapcut"));
-        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("new"), mProject}).exitCode, 0);
-        const testing::CliRun add = runCli({QStringLiteral("project"), QStringLiteral("add"), mProject, kTake, QStringLiteral("--no-detect")});
-        QVERIFY2(add.exitCode == 0, add.err.constData());
+        QVERIFY(testing::makeCliProject(mProject, {kTake}));
     }
 
     void realFileIsRead()
