@@ -1,5 +1,6 @@
 #include "autosavemanager.h"
 
+#include "autosavesession.h"
 #include "motiondocument.h"
 
 #include "io/projectwriter.h"
@@ -26,6 +27,28 @@ QString &recoveryDirOverride()
     return dir;
 }
 const char *kSuffix = ".mocapcut-recovery";
+
+/**
+ * Moves the recovery file from to to, recording this process as its writer, so that no other
+ * MocapCut offers it while this one runs. A file that cannot be rewritten is moved as it is.
+ */
+void claimRecovery(const QString &from, const QString &to)
+{
+    QJsonObject root;
+    if (QFile in(from); in.open(QIODevice::ReadOnly))
+        root = QJsonDocument::fromJson(in.readAll()).object();
+    QJsonObject recovery = root.value(QStringLiteral("recovery")).toObject();
+    recovery.insert(QStringLiteral("pid"), QCoreApplication::applicationPid());
+    root.insert(QStringLiteral("recovery"), recovery);
+    const QByteArray json = QJsonDocument(root).toJson(QJsonDocument::Compact);
+    QSaveFile out(to);
+    if (root.contains(QStringLiteral("takes")) && out.open(QIODevice::WriteOnly) && out.write(json) == json.size() && out.commit()) {
+        QFile::remove(from);
+        return;
+    }
+    QFile::remove(to);
+    QFile::rename(from, to);
+}
 }
 
 AutosaveManager::AutosaveManager(Project *project, QObject *parent)
@@ -129,9 +152,10 @@ void AutosaveManager::setRecoveryDirectory(const QString &dir)
 
 QString AutosaveManager::recoveryFileFor(const QString &projectPath, qint64 pid)
 {
-    // Untitled projects get one file per process so two sessions do not collide.
-    const QByteArray key = projectPath.isEmpty() ? QByteArray("untitled-") + QByteArray::number(pid)
-                                                 : QDir::cleanPath(projectPath).toUtf8();
+    // One file per process: two windows on one project (read-only, or opened anyway) each keep
+    // their own work, and neither replaces or deletes the other's.
+    const QByteArray project = projectPath.isEmpty() ? QByteArray("untitled") : QDir::cleanPath(projectPath).toUtf8();
+    const QByteArray key = project + '-' + QByteArray::number(pid);
     const QByteArray hash = QCryptographicHash::hash(key, QCryptographicHash::Sha1).toHex();
     return recoveryDirectory() + QLatin1Char('/') + QString::fromLatin1(hash) + QLatin1String(kSuffix);
 }
@@ -152,6 +176,7 @@ bool AutosaveManager::saveNow()
         emit failed(mLastError);
         return false;
     }
+    AutosaveSession::holdForThisProcess(recoveryDirectory()); // before the file: it says the writer lives
     // No project directory: every source is written with its absolute path only.
     QJsonObject root = ProjectWriter::toJson(projectContent(*mProject), QString());
     QJsonObject recovery;
@@ -197,7 +222,8 @@ QList<RecoveryInfo> AutosaveManager::findRecoveries()
         info.savedAt = QDateTime::fromString(rec.value(QStringLiteral("savedAt")).toString(), Qt::ISODateWithMs);
         info.pid = static_cast<qint64>(rec.value(QStringLiteral("pid")).toDouble());
         info.takeCount = static_cast<int>(root.value(QStringLiteral("takes")).toArray().size());
-        if (info.pid == QCoreApplication::applicationPid())
+        // A running MocapCut's safety net is not ours to offer or delete.
+        if (info.pid == QCoreApplication::applicationPid() || AutosaveSession::isWriterRunning(dir.absolutePath(), info.pid))
             continue;
         out.append(info);
     }
@@ -211,13 +237,12 @@ bool AutosaveManager::restore(const RecoveryInfo &info, Project &project, LoadEr
     if (!loadProject(info.recoveryFile, loaded, error))
         return false;
     loaded.path = info.projectPath;
-    // An untitled recovery is named after the process that wrote it; hand it to this
-    // process so its AutosaveManager replaces it and removes it after a save.
+    // A recovery is named after the process that wrote it; hand it to this process so its
+    // AutosaveManager replaces it and removes it after a save, and other windows leave it alone.
+    AutosaveSession::holdForThisProcess(recoveryDirectory());
     const QString mine = recoveryFileFor(info.projectPath, QCoreApplication::applicationPid());
-    if (mine != info.recoveryFile) {
-        QFile::remove(mine);
-        QFile::rename(info.recoveryFile, mine);
-    }
+    if (mine != info.recoveryFile)
+        claimRecovery(info.recoveryFile, mine);
     applyLoadedProject(project, std::move(loaded), false);
     // Every take came from the recovery, not from the project file: all are unsaved.
     for (MotionDocument *doc : project.takes())
