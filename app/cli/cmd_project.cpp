@@ -1,8 +1,9 @@
-// mocapcut-cli project new|add|detect|show: segment a library of takes from scripts.
+// mocapcut-cli project new|add|detect|show|import-truth|cache|stats: segment a library of takes from scripts.
 #include "clicache.h"
 #include "clicommand.h"
 #include "cliproject.h"
 #include "clitake.h"
+#include "projectstats.h"
 
 #include "analysis/bonedirections.h"
 #include "analysis/detector.h"
@@ -240,25 +241,49 @@ void writeProjectSummary(const LoadedProject &project)
     w.flush();
 }
 
+/**
+ * The library of the project's curated takes (read from their caches); without one, says so on
+ * stderr and gives an empty library (the change points then stay, as in `project detect`).
+ */
+LabelLibrary libraryOrMessage(CachedProject &cache)
+{
+    LabelLibrary library = LabelLibrary::build(cachedCuratedTakes(cache));
+    if (library.isEmpty())
+        writeErr(QCoreApplication::translate("Cli", "the project has no curated take (confirmed cuts and labelled clips) to learn from; "
+                                                    "using the change-point detector")
+                 + QLatin1Char('\n'));
+    return library;
+}
+
+/** The library's proposal for a take just read (motion and features in memory), as the editor makes it. */
+EditResult proposeWithLibrary(const LabelLibrary &library, MotionDocument &doc)
+{
+    const BoneMap &map = doc.features()->boneMap;
+    const LibraryProposal proposal = library.propose(*doc.features(), computeBoneDirections(doc.take(), map), restBoneLengths(doc.take(), map));
+    return applyLibraryProposal(doc, proposal);
+}
+
 class ProjectCommand : public CliCommand {
 public:
     QString name() const override { return QStringLiteral("project"); }
     QString summary() const override
     {
-        return QCoreApplication::translate("Cli", "Create and segment a project (library of takes): new, add, detect, show, import-truth, cache.");
+        return QCoreApplication::translate("Cli", "Create and segment a project (library of takes): new, add, detect, show, import-truth, cache, stats.");
     }
-    QString synopsis() const override { return QStringLiteral("new|add|detect|show|import-truth|cache PROJECT [TAKE...]"); }
+    QString synopsis() const override { return QStringLiteral("new|add|detect|show|import-truth|cache|stats PROJECT [TAKE...]"); }
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("ACTION"),
                                      QCoreApplication::translate("Cli",
                                                                  "new PROJECT: create an empty project file.\n"
-                                                                 "add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).\n"
+                                                                 "add PROJECT TAKE...: add takes, proposed by the project's detector (learned from its curated takes once it has one, "
+                                                                 "else the change points; --method chooses another, --no-detect none).\n"
                                                                  "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
                                                                  "show PROJECT: print a JSON summary of takes, cuts and clips.\n"
                                                                  "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.\n"
-                                                                 "cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes)."),
-                                     QStringLiteral("new|add|detect|show|import-truth|cache"));
+                                                                 "cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).\n"
+                                                                 "stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted."),
+                                     QStringLiteral("new|add|detect|show|import-truth|cache|stats"));
         parser.addPositionalArgument(QStringLiteral("PROJECT"), QCoreApplication::translate("Cli", "The project file (.mocapcut)."));
         addDetectionOptions(parser, MethodChoice::OneOrLibrary);
         parser.addOption(QCommandLineOption(QStringLiteral("gt-dir"),
@@ -270,13 +295,14 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("no-detect"), QCoreApplication::translate("Cli", "add: do not detect candidates.")));
         parser.addOption(QCommandLineOption(QStringLiteral("force"), QCoreApplication::translate("Cli", "new: replace an existing file.")));
         parser.addOption(QCommandLineOption(QStringLiteral("rebuild"), QCoreApplication::translate("Cli", "cache: analyse every take again, ignoring the existing cache.")));
+        parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "stats: print JSON instead of a table.")));
         addCacheOptions(parser);
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
         if (context.files.size() < 2)
-            return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show, import-truth, cache) and a PROJECT file"));
+            return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show, import-truth, cache, stats) and a PROJECT file"));
         const QString action = context.files[0];
         const QString path = QFileInfo(context.files[1]).absoluteFilePath();
         const QStringList rest = context.files.mid(2);
@@ -292,7 +318,12 @@ public:
             return cache(parser, path, rest);
         if (action == QLatin1String("import-truth"))
             return importTruth(parser, path, rest);
-        return usageError(QCoreApplication::translate("Cli", "unknown project action '%1'; use new, add, detect, show, import-truth or cache").arg(action));
+        if (action == QLatin1String("stats")) {
+            if (!rest.isEmpty())
+                return usageError(QCoreApplication::translate("Cli", "project stats takes no TAKE arguments"));
+            return printProposalStats(path, parser.isSet(QStringLiteral("json")));
+        }
+        return usageError(QCoreApplication::translate("Cli", "unknown project action '%1'; use new, add, detect, show, import-truth, cache or stats").arg(action));
     }
 
 private:
@@ -313,12 +344,20 @@ private:
         if (takes.isEmpty())
             return usageError(QCoreApplication::translate("Cli", "project add needs at least one TAKE"));
         DetectionParams params;
-        if (const int code = detectionParamsFromOptions(parser, params))
+        if (const int code = detectionParamsFromOptions(parser, params, MethodChoice::OneOrLibrary))
             return code;
         Project project;
         CachedProject cache;
         if (!openProject(parser, path, project, cache))
             return ExitBadInput;
+        // The detector the editor gives an added take; --method chooses another.
+        const QString method = parser.isSet(QStringLiteral("method")) ? params.method
+                                                                      : detectorForNewTake(curatedTakeCount(project), QStringLiteral("changepoint"));
+        std::optional<LabelLibrary> library;
+        if (method == QLatin1String(kLibraryMethodId) && !parser.isSet(QStringLiteral("no-detect")))
+            library = libraryOrMessage(cache);
+        // Read with the change points when the library proposes: its proposal replaces them.
+        params.method = method == QLatin1String(kLibraryMethodId) ? QStringLiteral("changepoint") : method;
         int code = ExitOk;
         for (const QString &t : takes) {
             const QString abs = QFileInfo(t).absoluteFilePath();
@@ -341,17 +380,22 @@ private:
             for (TakeData &data : added) {
                 if (!data.features)
                     writeErr(QCoreApplication::translate("Cli", "warning: %1: %2").arg(data.name, data.featureMessage) + QLatin1Char('\n'));
-                writeOut(QCoreApplication::translate("Cli", "%1: %2 frames, %n cut(s)", nullptr, data.cuts.cutCount())
-                             .arg(data.name).arg(data.cuts.frameCount())
-                         + QLatin1Char('\n'));
                 // Analysed once: the cache is written now, and the motion is not kept.
                 QString why;
                 if (!writeTakeCache(cacheFilePath(cache.cacheDir, data.source.sha256, cacheKeyOf(data)), data, &why))
                     writeErr(QCoreApplication::translate("Cli", "note: %1").arg(why) + QLatin1Char('\n'));
-                data.take = Take();
-                data.features.reset();
-                data.detection.reset();
-                project.addTake(std::move(data));
+                MotionDocument *doc = project.take(project.addTake(std::move(data)));
+                if (library && !library->isEmpty() && doc->features())
+                    if (const EditResult r = proposeWithLibrary(*library, *doc); !r.ok())
+                        writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(doc->name(), r.reason) + QLatin1Char('\n'));
+                writeOut(QCoreApplication::translate("Cli", "%1: %2 frames, %n cut(s)", nullptr, doc->cutCount())
+                             .arg(doc->name()).arg(doc->frameCount())
+                         + QLatin1Char('\n'));
+                TakeData kept = doc->data();
+                kept.take = Take();
+                kept.features.reset();
+                kept.detection.reset();
+                doc->adopt(std::move(kept));
             }
         }
         if (project.isModified() && !save(project, path))
@@ -424,11 +468,7 @@ private:
      */
     static int detectWithLibrary(Project &project, CachedProject &cache, const QList<MotionDocument *> &docs, bool &changed)
     {
-        const LabelLibrary library = LabelLibrary::build(cachedCuratedTakes(cache));
-        if (library.isEmpty())
-            writeErr(QCoreApplication::translate("Cli", "the project has no curated take (confirmed cuts and labelled clips) to learn from; "
-                                                        "using the change-point detector")
-                     + QLatin1Char('\n'));
+        const LabelLibrary library = libraryOrMessage(cache);
         int code = ExitOk;
         for (MotionDocument *d : docs) {
             bool confirmed = false;
@@ -449,9 +489,7 @@ private:
             } else {
                 const LibraryProposal proposal = library.propose(*samples);
                 // As in the editor: method "library", the labels also kept as suggestions.
-                DetectionParams p = d->detectionParams();
-                p.method = QString::fromLatin1(kLibraryMethodId);
-                const EditResult r = d->applyProposal(proposalOutput(*d->features(), p.cutoffHz, proposal), proposalSuggestions(proposal), p);
+                const EditResult r = applyLibraryProposal(*d, proposal);
                 if (!r.ok()) {
                     writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), r.reason) + QLatin1Char('\n'));
                     code = ExitBadInput;

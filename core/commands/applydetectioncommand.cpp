@@ -11,7 +11,8 @@ ApplyDetectionCommand::ApplyDetectionCommand(MotionDocument *doc, std::shared_pt
                                              QUndoCommand *parent)
     : QUndoCommand(parent), mDoc(doc), mBefore(doc->cutList()),
       mAfter(doc->cutListWithCandidates(output ? *output : DetectionOutput())),
-      mOldOutput(doc->detection()), mNewOutput(std::move(output))
+      mOldOutput(doc->detection()), mNewOutput(std::move(output)),
+      mOldProposal(doc->proposal()), mNewProposal(doc->proposalAfter(mAfter, doc->detectionParams().method))
 {
     int candidates = 0;
     for (const Cut &c : mAfter.cuts())
@@ -22,11 +23,13 @@ ApplyDetectionCommand::ApplyDetectionCommand(MotionDocument *doc, std::shared_pt
 void ApplyDetectionCommand::redo()
 {
     mDoc->doReplaceCuts(mAfter, mNewOutput);
+    mDoc->doSetProposal(mNewProposal);
 }
 
 void ApplyDetectionCommand::undo()
 {
     mDoc->doReplaceCuts(mBefore, mOldOutput);
+    mDoc->doSetProposal(mOldProposal);
 }
 
 int ApplyDetectionCommand::id() const

@@ -2,6 +2,7 @@
 
 #include "model/cutlist.h"
 #include "model/featuresignal.h"
+#include "model/proposalrecord.h"
 
 #include <QUndoCommand>
 #include <memory>
@@ -12,8 +13,9 @@ class MotionDocument;
 
 /**
  * Replaces the candidates with a detector's output and keeps the confirmed cuts.
- * Stores the whole cut list before and after (labels and flags included), so
- * undo restores exactly what was there; one entry however many cuts change.
+ * Stores the whole cut list before and after (labels and flags included), and the
+ * proposal record, so undo restores exactly what was there; one entry however many
+ * cuts change.
  */
 class ApplyDetectionCommand : public QUndoCommand {
 public:
@@ -32,6 +34,8 @@ private:
     CutList mAfter;
     std::shared_ptr<const DetectionOutput> mOldOutput;
     std::shared_ptr<const DetectionOutput> mNewOutput;
+    ProposalRecord mOldProposal;
+    ProposalRecord mNewProposal;
 };
 
 } // namespace mocapcut

@@ -19,6 +19,8 @@ ApplyProposalCommand::ApplyProposalCommand(MotionDocument *doc, std::shared_ptr<
     , mAfterSuggestions(std::move(suggestions))
     , mBeforeParams(doc->detectionParams())
     , mAfterParams(params)
+    , mBeforeProposal(doc->proposal())
+    , mAfterProposal(ProposalRecord::ofCandidates(params.method, mAfterCuts, mAfterSuggestions, doc->frameTime()))
 {
     int candidates = 0;
     for (const Cut &c : mAfterCuts.cuts())
@@ -29,11 +31,13 @@ ApplyProposalCommand::ApplyProposalCommand(MotionDocument *doc, std::shared_ptr<
 void ApplyProposalCommand::redo()
 {
     mDoc->doApplyProposal(mAfterCuts, mAfterOutput, mAfterParams, mAfterSuggestions);
+    mDoc->doSetProposal(mAfterProposal);
 }
 
 void ApplyProposalCommand::undo()
 {
     mDoc->doApplyProposal(mBeforeCuts, mBeforeOutput, mBeforeParams, mBeforeSuggestions);
+    mDoc->doSetProposal(mBeforeProposal);
 }
 
 int ApplyProposalCommand::id() const

@@ -3,6 +3,7 @@
 #include "model/cutlist.h"
 #include "model/detectionparams.h"
 #include "model/featuresignal.h"
+#include "model/proposalrecord.h"
 #include "model/suggestedlabel.h"
 
 #include <QUndoCommand>
@@ -15,7 +16,8 @@ class MotionDocument;
 /**
  * The library detector's proposal for a take: its candidates replace the old ones (confirmed
  * cuts, labels and rejected frames kept, as ApplyDetectionCommand), its label suggestions
- * replace the old suggestions and the detection method becomes "library". Stores everything
+ * replace the old suggestions, the proposal record becomes this proposal (its candidates and
+ * suggestions) and the detection method becomes "library". Stores everything
  * before and after, so undo restores exactly what was there; one entry.
  */
 class ApplyProposalCommand : public QUndoCommand {
@@ -36,6 +38,8 @@ private:
     SuggestedLabels mAfterSuggestions;
     DetectionParams mBeforeParams;
     DetectionParams mAfterParams;
+    ProposalRecord mBeforeProposal;
+    ProposalRecord mAfterProposal;
 };
 
 } // namespace mocapcut

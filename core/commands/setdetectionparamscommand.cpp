@@ -11,11 +11,12 @@ SetDetectionParamsCommand::SetDetectionParamsCommand(MotionDocument *doc, const 
                                                      std::shared_ptr<const DetectionOutput> output, int mergeId,
                                                      QUndoCommand *parent)
     : GestureCommand(mergeId, parent), mDoc(doc), mOld(doc->detectionParams()), mNew(params),
-      mOldOutput(doc->detection()), mNewOutput(std::move(output))
+      mOldOutput(doc->detection()), mNewOutput(std::move(output)), mOldProposal(doc->proposal()), mNewProposal(doc->proposal())
 {
     if (mNewOutput) {
         mBefore = doc->cutList();
         mAfter = doc->cutListWithCandidates(*mNewOutput, params);
+        mNewProposal = doc->proposalAfter(*mAfter, params.method);
     }
     setText(QCoreApplication::translate("Commands", "Change detection parameters"));
 }
@@ -25,12 +26,14 @@ void SetDetectionParamsCommand::redo()
     mDoc->doSetDetectionParams(mNew);
     if (mAfter)
         mDoc->doReplaceCuts(*mAfter, mNewOutput);
+    mDoc->doSetProposal(mNewProposal);
 }
 
 void SetDetectionParamsCommand::undo()
 {
     if (mBefore)
         mDoc->doReplaceCuts(*mBefore, mOldOutput);
+    mDoc->doSetProposal(mOldProposal);
     mDoc->doSetDetectionParams(mOld);
 }
 
@@ -52,11 +55,13 @@ void SetDetectionParamsCommand::continueWith(const GestureCommand &other)
         mAfter = o->mAfter;
         mNewOutput = o->mNewOutput;
     }
+    mNewProposal = o->mNewProposal;
     if (mNew == mOld && (!mAfter || *mAfter == *mBefore)) {
         // Nothing changed overall; the stack deletes the entry without undo(), so the
-        // detection output the chart shows must go back too.
+        // detection output the chart shows and the proposal record must go back too.
         if (mAfter)
             mDoc->doReplaceCuts(*mBefore, mOldOutput);
+        mDoc->doSetProposal(mOldProposal);
         setObsolete(true);
     }
 }

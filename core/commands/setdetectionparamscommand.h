@@ -4,6 +4,7 @@
 #include "model/cutlist.h"
 #include "model/detectionparams.h"
 #include "model/featuresignal.h"
+#include "model/proposalrecord.h"
 
 #include <memory>
 #include <optional>
@@ -14,7 +15,8 @@ class MotionDocument;
 
 /**
  * Changes the detection method/parameters and, when given a detector output,
- * replaces the candidates in the same entry (confirmed cuts kept). With a
+ * replaces the candidates (confirmed cuts kept) and the proposal record in the same
+ * entry. With a
  * merge id >= 0, consecutive pushes with the same id merge (a slider drag is one
  * entry) until setCommitted(); undo restores parameters and cuts exactly.
  */
@@ -40,6 +42,8 @@ private:
     std::optional<CutList> mAfter;
     std::shared_ptr<const DetectionOutput> mOldOutput;
     std::shared_ptr<const DetectionOutput> mNewOutput;
+    ProposalRecord mOldProposal;
+    ProposalRecord mNewProposal;
 };
 
 } // namespace mocapcut

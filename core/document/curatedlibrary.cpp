@@ -45,6 +45,20 @@ int curatedTakeCount(const Project &project)
     return n;
 }
 
+QString detectorForNewTake(int curatedTakes, const QString &fallback)
+{
+    return curatedTakes >= kMinimumCuratedTakes ? QString::fromLatin1(kLibraryMethodId) : fallback;
+}
+
+EditResult applyLibraryProposal(MotionDocument &take, const LibraryProposal &proposal)
+{
+    if (!take.features())
+        return EditResult::refused(take.featureMessage());
+    DetectionParams params = take.detectionParams();
+    params.method = QString::fromLatin1(kLibraryMethodId);
+    return take.applyProposal(proposalOutput(*take.features(), params.cutoffHz, proposal), proposalSuggestions(proposal), params);
+}
+
 std::shared_ptr<const DetectionOutput> libraryOutputOf(const FeatureSignal &features, double cutoffHz, const CutList &cuts)
 {
     auto out = std::make_shared<DetectionOutput>(detectorsupport::chartOutput(features, cutoffHz));

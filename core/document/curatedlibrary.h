@@ -1,6 +1,7 @@
 #pragma once
 
 #include "analysis/evaluation.h"
+#include "editresult.h"
 #include "model/cutlist.h"
 #include "model/suggestedlabel.h"
 #include "retrieval/labellibrary.h"
@@ -42,6 +43,22 @@ void curatedCutsAndLabels(const CutList &cuts, CuratedTake &out);
 
 /** How many takes of the project are curated. */
 int curatedTakeCount(const Project &project);
+
+/**
+ * The detector that proposes the cuts of a take added to a project with curatedTakes curated
+ * takes: the library detector ("Learned from this project", kLibraryMethodId) once there are
+ * kMinimumCuratedTakes, else fallback (the editor's "Detector for new takes"; the change points
+ * by default). The one rule the editor (LibraryProposer::takeOpened()) and `mocapcut-cli
+ * project add` both follow.
+ */
+QString detectorForNewTake(int curatedTakes, const QString &fallback);
+
+/**
+ * Applies the library's proposal to a take with features, as one undo entry: its cuts as
+ * candidates, its labelled clips as suggestions, method "library" (MotionDocument::applyProposal(),
+ * which also records it as the take's proposal).
+ */
+EditResult applyLibraryProposal(MotionDocument &take, const LibraryProposal &proposal);
 
 /**
  * A take of a project as the library sees it: its confirmed cuts, and per clip between them

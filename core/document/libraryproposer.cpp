@@ -288,8 +288,8 @@ void LibraryProposer::takeOpened(MotionDocument *doc)
     for (const Cut &c : doc->cutList().cuts())
         if (c.isConfirmed())
             return;
-    if (!mAutomatic || !hasLibrary())
-        return; // the change-point candidates it was opened with stay
+    if (!mAutomatic || detectorForNewTake(curatedTakeCount(), doc->detectionParams().method) != QLatin1String(kLibraryMethodId))
+        return; // the candidates of "Detector for new takes" it was opened with stay
     enqueue(doc);
     startJob();
 }
@@ -435,10 +435,7 @@ void LibraryProposer::jobFinished()
         const std::optional<LibraryProposal> &proposal = result->proposals[i];
         if (!doc || !proposal || proposal->cancelled || doc->features() != job->targets[i].source.features)
             continue; // stays queued when it is still there
-        DetectionParams params = doc->detectionParams();
-        params.method = QString::fromLatin1(kLibraryMethodId);
-        const EditResult r = doc->applyProposal(proposalOutput(*doc->features(), params.cutoffHz, *proposal),
-                                                proposalSuggestions(*proposal), params);
+        const EditResult r = applyLibraryProposal(*doc, *proposal);
         mQueue.erase(std::remove(mQueue.begin(), mQueue.end(), QPointer<MotionDocument>(doc)), mQueue.end());
         if (!r.ok()) {
             emit message(tr("%1: %2").arg(doc->name(), r.reason));

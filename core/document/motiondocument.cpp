@@ -698,6 +698,21 @@ void MotionDocument::doApplyProposal(const CutList &cuts, std::shared_ptr<const 
     }
 }
 
+void MotionDocument::doSetProposal(const ProposalRecord &proposal)
+{
+    if (proposal == mData.proposal)
+        return;
+    mData.proposal = proposal;
+    emit proposalChanged();
+}
+
+ProposalRecord MotionDocument::proposalAfter(const CutList &after, const QString &method) const
+{
+    if (!Detector::find(method))
+        return mData.proposal;
+    return ProposalRecord::ofCandidates(method, after, {}, frameTime());
+}
+
 void MotionDocument::doSetDetectionParams(const DetectionParams &params)
 {
     if (params == mData.params)

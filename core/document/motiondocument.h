@@ -103,6 +103,14 @@ public:
     const SuggestedLabel *suggestionFor(int clipIndex) const;
     /** Clips without a label that have a suggestion (what "Accept All" would label). */
     int pendingSuggestionCount() const;
+    /**
+     * What the last detection run proposed for the take before the user's edits (the detector,
+     * its candidates, its label suggestions): set when a detector's candidates replace the
+     * take's (applyDetection(), setDetectionParams() with redetect, applyProposal(), and
+     * loadNewTake()), in the same undo entry; cut and label edits never change it. Unset for a
+     * take that was never proposed for (added without detection, an older project).
+     */
+    const ProposalRecord &proposal() const { return mData.proposal; }
     /** The whole state as a value (for saving, autosave and tests). */
     const TakeData &data() const { return mData; }
 
@@ -264,6 +272,8 @@ signals:
     void detectionOutputChanged();
     /** The label suggestions were replaced (after the cut signals of the same edit). */
     void suggestionsChanged();
+    /** proposal() was replaced (a detection run, or its undo; after the cut signals of the same edit). */
+    void proposalChanged();
     void featuresChanged();
     void boneMapOverrideChanged();
     void sourceStateChanged();
@@ -301,6 +311,13 @@ private:
     void doSetDetectionParams(const DetectionParams &params);
     void doApplyProposal(const CutList &cuts, std::shared_ptr<const DetectionOutput> output, const DetectionParams &params,
                          const SuggestedLabels &suggestions);
+    void doSetProposal(const ProposalRecord &proposal);
+    /**
+     * The record of a detection with method that leaves `after` on the take: its candidates when
+     * method is a detector of its own; the current record for "library", whose proposals come
+     * through applyProposal() (runDetection() only redraws its chart from the cuts there are).
+     */
+    ProposalRecord proposalAfter(const CutList &after, const QString &method) const;
     /** Adds or removes a rejected frame; returns whether anything changed. */
     bool doSetRejected(int frame, bool rejected);
 

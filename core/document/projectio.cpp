@@ -60,6 +60,7 @@ TakeData takeWithSource(const TakeData &recorded, const QString &path, const QBy
     d.params = recorded.params;
     d.boneMapOverride = recorded.boneMapOverride;
     d.cuts = recorded.cuts;
+    d.proposal = recorded.proposal; // what was proposed then, even for a changed source
     QStringList changes;
     if (!recorded.source.sha256.isEmpty() && recorded.source.sha256 != sha)
         changes << QCoreApplication::translate("ProjectLoader", "its contents differ from when the project was saved (SHA-256)");
@@ -138,8 +139,12 @@ bool loadNewTake(const QString &path, TakeData &out, LoadError &error, bool dete
     recorded.source.animation = animation;
     if (!loadSource(path, recorded, out, error, progress))
         return false;
-    if (detect && out.detection)
+    if (detect && out.detection) {
         out.cuts = out.cuts.withCandidates(out.detection->candidates);
+        // The library's proposal needs the project: it is recorded when it is applied.
+        if (Detector::find(out.params.method))
+            out.proposal = ProposalRecord::ofCandidates(out.params.method, out.cuts, {}, out.frameTime);
+    }
     return true;
 }
 

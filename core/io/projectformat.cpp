@@ -109,12 +109,18 @@ bool migrate4to5(QJsonObject &root, QString *)
     });
 }
 
+/** v5 -> v6: takes keep what was proposed for them; a version 5 file kept no record. */
+bool migrate5to6(QJsonObject &root, QString *)
+{
+    return upgradeTakes(root, 6, [](QJsonObject &take) { take.insert(QStringLiteral("proposal"), QJsonValue::Null); });
+}
+
 } // namespace
 
 bool migrate(QJsonObject &root, int fromVersion, QString *error)
 {
     // steps[i] upgrades version i + 1 to i + 2. Append new steps; never edit old ones.
-    static const std::vector<std::function<bool(QJsonObject &, QString *)>> steps{migrate1to2, migrate2to3, migrate3to4, migrate4to5};
+    static const std::vector<std::function<bool(QJsonObject &, QString *)>> steps{migrate1to2, migrate2to3, migrate3to4, migrate4to5, migrate5to6};
     for (int v = fromVersion; v < kCurrentVersion; ++v) {
         if (!steps[static_cast<size_t>(v - 1)](root, error))
             return false;

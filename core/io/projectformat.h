@@ -41,14 +41,21 @@ namespace mocapcut {
  *        // range, sorted and not overlapping; not labels until the user accepts them
  * (migrated from version 3 as an empty list).
  *
- * Version 5 (current): as version 4, and every clip entry has
+ * Version 5: as version 4, and every clip entry has
  *        "loop": null | { "first": F, "last": L }   // Make Loop: take frames, inclusive
  * (migrated from version 4 as null: no clip loops).
+ *
+ * Version 6 (current): as version 5, and every take has
+ *        "proposal": null | { "method": "library", "frameTime": 0.008333,
+ *                             "cuts": [ 493, 1033, ... ],           // proposed cut frames, sorted
+ *                             "labels": [ { "first": 0, "last": 492, "label": "JumpJack", "confidence": 0.94 }, ... ] }
+ *        // what the last detection run proposed before the user's edits (ProposalRecord)
+ * (migrated from version 5 as null: no record, so no proposal statistics for the take).
  */
 namespace ProjectFormat {
 
 inline const char *formatName() { return "mocapcut-project"; }
-constexpr int kCurrentVersion = 5;
+constexpr int kCurrentVersion = 6;
 constexpr int kOldestVersion = 1;
 /** File name suffix of project files (without dot). */
 inline QString suffix() { return QStringLiteral("mocapcut"); }

@@ -168,7 +168,8 @@ public:
             || !parseCuts(o, where, take.source.frameCount, cuts)
             || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, take.source.frameCount, clips)
             || !parseRejected(o, where, take.source.frameCount, rejected)
-            || !parseSuggestions(o, where, take.source.frameCount, take.suggestions))
+            || !parseSuggestions(o, "suggestions", where, take.source.frameCount, take.suggestions)
+            || !parseProposal(o, where, take.source.frameCount, take.proposal))
             return false;
         std::vector<LoopRange> loops;
         for (const ClipAttributes &a : clips)
@@ -210,15 +211,18 @@ public:
         return true;
     }
 
-    /** "suggestions": label suggestions by frame range, inside the take, sorted, not overlapping. */
-    bool parseSuggestions(const QJsonObject &o, const Where &where, int frames, SuggestedLabels &out)
+    /**
+     * "suggestions" (or a proposal's "labels", key): label suggestions by frame range, inside the
+     * take, sorted, not overlapping.
+     */
+    bool parseSuggestions(const QJsonObject &o, const char *key, const Where &where, int frames, SuggestedLabels &out)
     {
         QJsonArray json;
-        if (!getArray(o, "suggestions", where, json))
+        if (!getArray(o, key, where, json))
             return false;
         out.reserve(static_cast<size_t>(json.size()));
         for (int i = 0; i < json.size(); ++i) {
-            const Where sw(where, "suggestions", i);
+            const Where sw(where, key, i);
             if (!json[i].isObject())
                 return fail(sw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), json[i]));
             const QJsonObject s = json[i].toObject();
@@ -238,6 +242,40 @@ public:
                 return fail(Where(sw, "confidence"),
                             QCoreApplication::translate("ProjectReader", "%1 is not between 0 and 1").arg(g.confidence));
             out.push_back(g);
+        }
+        return true;
+    }
+
+    /** "proposal": null, or what the last detection run proposed (method, frame time, sorted cuts inside the take, labels). */
+    bool parseProposal(const QJsonObject &o, const Where &where, int frames, ProposalRecord &out)
+    {
+        const QJsonValue v = o.value(QStringLiteral("proposal"));
+        if (v.isNull() || v.isUndefined())
+            return true;
+        QJsonObject p;
+        if (!getObject(o, "proposal", where, p))
+            return false;
+        const Where pw(where, "proposal");
+        QJsonArray cuts;
+        if (!getString(p, "method", pw, out.method) || !getNumber(p, "frameTime", pw, out.frameTime) || !getArray(p, "cuts", pw, cuts)
+            || !parseSuggestions(p, "labels", pw, frames, out.labels))
+            return false;
+        if (out.method.isEmpty())
+            return fail(Where(pw, "method"), QCoreApplication::translate("ProjectReader", "a proposal needs the detector that made it"));
+        if (!(out.frameTime > 0.0))
+            return fail(Where(pw, "frameTime"), QCoreApplication::translate("ProjectReader", "%1 s is not a frame time").arg(out.frameTime));
+        for (int i = 0; i < cuts.size(); ++i) {
+            const Where cw(pw, "cuts", i);
+            int frame = 0;
+            if (!getInt(cuts[i], cw, frame))
+                return false;
+            if (frame < 1 || frame > frames - 1)
+                return fail(cw, QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
+                                    .arg(frame).arg(frames - 1));
+            if (!out.cuts.empty() && frame <= out.cuts.back())
+                return fail(cw, QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)")
+                                    .arg(frame).arg(out.cuts.back()));
+            out.cuts.push_back(frame);
         }
         return true;
     }

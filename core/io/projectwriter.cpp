@@ -32,6 +32,34 @@ QString kindName(Candidate::Kind k)
     }
     return QStringLiteral("maximum");
 }
+
+/** "first", "last", "label", "confidence" of each suggestion (also the proposal record's labels). */
+QJsonArray suggestionsToJson(const SuggestedLabels &labels)
+{
+    QJsonArray out;
+    for (const SuggestedLabel &g : labels) {
+        QJsonObject o;
+        o.insert(QStringLiteral("first"), g.first);
+        o.insert(QStringLiteral("last"), g.last);
+        o.insert(QStringLiteral("label"), g.label);
+        o.insert(QStringLiteral("confidence"), g.confidence);
+        out.append(o);
+    }
+    return out;
+}
+
+QJsonValue proposalToJson(const ProposalRecord &p)
+{
+    if (!p.isSet())
+        return QJsonValue::Null;
+    QJsonArray cuts;
+    for (int f : p.cuts)
+        cuts.append(f);
+    return QJsonObject{{QStringLiteral("method"), p.method},
+                       {QStringLiteral("frameTime"), p.frameTime},
+                       {QStringLiteral("cuts"), cuts},
+                       {QStringLiteral("labels"), suggestionsToJson(p.labels)}};
+}
 }
 
 QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectDir)
@@ -98,16 +126,8 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
     for (int f : d.cuts.rejectedFrames())
         rejected.append(f);
     take.insert(QStringLiteral("rejected"), rejected);
-    QJsonArray suggestions;
-    for (const SuggestedLabel &g : d.suggestions) {
-        QJsonObject o;
-        o.insert(QStringLiteral("first"), g.first);
-        o.insert(QStringLiteral("last"), g.last);
-        o.insert(QStringLiteral("label"), g.label);
-        o.insert(QStringLiteral("confidence"), g.confidence);
-        suggestions.append(o);
-    }
-    take.insert(QStringLiteral("suggestions"), suggestions);
+    take.insert(QStringLiteral("suggestions"), suggestionsToJson(d.suggestions));
+    take.insert(QStringLiteral("proposal"), proposalToJson(d.proposal));
     return take;
 }
 

@@ -4,6 +4,7 @@
 #include "cutlist.h"
 #include "detectionparams.h"
 #include "featuresignal.h"
+#include "proposalrecord.h"
 #include "suggestedlabel.h"
 #include "take.h"
 
@@ -62,6 +63,8 @@ struct TakeData {
     QString featureCacheFile;
     /** Labels the project's curated takes suggest (detection method "library"); saved with the take. */
     SuggestedLabels suggestions;
+    /** What the last detection run proposed, before the user's edits (saved with the take; may be unset). */
+    ProposalRecord proposal;
 };
 
 } // namespace mocapcut
