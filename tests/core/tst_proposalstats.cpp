@@ -99,7 +99,7 @@ private slots:
         QCOMPARE(proposed.method, QStringLiteral("changepoint"));
         QVERIFY(!proposed.cuts.empty());
         QCOMPARE(proposed.cuts, doc->cutList().cutFrames());
-        QVERIFY(qAbs(proposed.frameTime - 1.0 / 120.0) < 1e-9);
+        QVERIFY(qAbs(proposed.frameTime - 1.0 / 120.0) < 1e-6); // the BVH says 0.008333
 
         // Curating by hand: every kind of edit, then undo all and redo all.
         QVERIFY(doc->moveCut(proposed.cuts[0], proposed.cuts[0] + 30).ok());

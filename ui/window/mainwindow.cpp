@@ -16,6 +16,7 @@
 #include "panels/detectionpanel.h"
 #include "panels/takesview.h"
 #include "playback/playbackcontroller.h"
+#include "proposals/proposalstatsdialog.h"
 #include "playback/transportbar.h"
 #include "similarity/similaritypanel.h"
 #include "skeleton/glsupport.h"
@@ -283,6 +284,8 @@ void MainWindow::createMenus()
     mViewMenu->addSeparator();
     mViewMenu->addAction(mActions->frameSkeleton);
     mViewMenu->addSeparator();
+    mViewMenu->addAction(mActions->proposalStats);
+    mViewMenu->addSeparator();
     mPanelsMenu = mViewMenu->addMenu(QString());
     mPanelsMenu->setObjectName(QStringLiteral("panelsMenu"));
     for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mGroundTruthDock, mHistoryDock,
@@ -348,6 +351,15 @@ void MainWindow::connectActions()
         dialog.exec();
     });
     connect(mActions->resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
+    connect(mActions->proposalStats, &QAction::triggered, this, [this, dc] {
+        if (!mProposalStats) {
+            mProposalStats = new ProposalStatsDialog(dc->project(), this);
+            connect(mProposalStats, &ProposalStatsDialog::takeActivated, dc, &DocumentController::setCurrentDocument);
+        }
+        mProposalStats->show();
+        mProposalStats->raise();
+        mProposalStats->activateWindow();
+    });
     if (mSkeleton)
         connect(mActions->frameSkeleton, &QAction::triggered, mSkeleton, &SkeletonView::frameAll);
     else

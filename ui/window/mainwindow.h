@@ -15,6 +15,7 @@ namespace mocapcut {
 class ClipListView;
 class ClipsPanel;
 class LibraryProposer;
+class ProposalStatsDialog;
 class MakeLoopController;
 class DetectionPanel;
 class DocumentController;
@@ -123,6 +124,7 @@ private:
     QAction *mFindSimilarAction = nullptr;
     TruthMarkers *mTruthMarkers = nullptr;
     QDockWidget *mGroundTruthDock = nullptr;
+    QPointer<ProposalStatsDialog> mProposalStats; ///< made when first shown
 
     QMenu *mFileMenu = nullptr;
     QMenu *mRecentMenu = nullptr;

@@ -80,6 +80,7 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     boneMapping = make("actionBoneMapping", nullptr, {});
     locateSource = make("actionLocateSource", nullptr, {});
     resetLayout = make("actionResetLayout", nullptr, {});
+    proposalStats = make("actionProposalStats", nullptr, {});
     frameSkeleton = make("actionFrameSkeleton", "fit", {QKeySequence(Qt::SHIFT | Qt::Key_F)});
     keyboardShortcuts = make("actionKeyboardShortcuts", nullptr, {});
     about = make("actionAbout", nullptr, {});
@@ -127,6 +128,8 @@ void MainWindowActions::retranslate()
     locateSource->setText(tr("&Locate Source File\u2026"));
     locateSource->setToolTip(tr("Point a take whose file moved or changed to the file it should use; cuts and labels are kept"));
     resetLayout->setText(tr("&Reset Layout"));
+    proposalStats->setText(tr("How the Pr&oposals Did\u2026"));
+    proposalStats->setToolTip(tr("Per take and pooled: how far the detectors' proposals were from the takes you curated"));
     frameSkeleton->setText(tr("&Frame Skeleton"));
     keyboardShortcuts->setText(tr("&Keyboard Shortcuts"));
     about->setText(tr("&About MocapCut"));

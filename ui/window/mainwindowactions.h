@@ -44,6 +44,7 @@ public:
     QAction *boneMapping = nullptr;
     QAction *locateSource = nullptr;
     QAction *resetLayout = nullptr;
+    QAction *proposalStats = nullptr; ///< View ▸ How the Proposals Did (ProposalStatsDialog)
     QAction *frameSkeleton = nullptr;
     QAction *keyboardShortcuts = nullptr;
     QAction *about = nullptr;

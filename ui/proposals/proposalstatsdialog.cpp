@@ -1,0 +1,172 @@
+#include "proposalstatsdialog.h"
+
+#include "analysis/detector.h"
+#include "document/project.h"
+#include "document/proposalstats.h"
+
+#include <QDialogButtonBox>
+#include <QEvent>
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace mocapcut {
+
+namespace {
+enum Column { TakeColumn, MethodColumn, ProposedColumn, CuratedColumn, KeptColumn, MovedColumn, DeletedColumn,
+              InsertedColumn, EditsColumn, ByHandColumn, LabelsColumn, ColumnCount };
+}
+
+ProposalStatsDialog::ProposalStatsDialog(Project *project, QWidget *parent)
+    : QDialog(parent)
+    , mProject(project)
+{
+    setObjectName(QStringLiteral("proposalStatsDialog"));
+    mSummary = new QLabel(this);
+    mSummary->setObjectName(QStringLiteral("proposalStatsSummary"));
+    mSummary->setWordWrap(true);
+    mTable = new QTableWidget(0, ColumnCount, this);
+    mTable->setObjectName(QStringLiteral("proposalStatsTable"));
+    mTable->verticalHeader()->hide();
+    mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+    mNote = new QLabel(this);
+    mNote->setWordWrap(true);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(mSummary);
+    layout->addWidget(mTable, 1);
+    layout->addWidget(mNote);
+    layout->addWidget(buttons);
+    resize(980, 460);
+
+    mRefresh.setSingleShot(true);
+    mRefresh.setInterval(150);
+    connect(&mRefresh, &QTimer::timeout, this, &ProposalStatsDialog::refresh);
+    connect(mTable, &QTableWidget::cellDoubleClicked, this, [this](int row) {
+        const QTableWidgetItem *item = mTable->item(row, TakeColumn);
+        const int index = item ? item->data(Qt::UserRole).toInt() : -1;
+        if (mProject && index >= 0 && index < mProject->takeCount())
+            emit takeActivated(mProject->take(index));
+    });
+    for (MotionDocument *d : project->takes())
+        watch(d);
+    connect(project, &Project::takeAdded, this, [this](int index) {
+        watch(mProject->take(index));
+        scheduleRefresh();
+    });
+    connect(project, &Project::takeRemoved, this, &ProposalStatsDialog::scheduleRefresh);
+    retranslate();
+}
+
+void ProposalStatsDialog::watch(MotionDocument *doc)
+{
+    if (!doc)
+        return;
+    connect(doc, &MotionDocument::cutsChanged, this, &ProposalStatsDialog::scheduleRefresh);
+    connect(doc, &MotionDocument::proposalChanged, this, &ProposalStatsDialog::scheduleRefresh);
+    connect(doc, &MotionDocument::nameChanged, this, &ProposalStatsDialog::scheduleRefresh);
+}
+
+void ProposalStatsDialog::scheduleRefresh()
+{
+    // Hidden, nothing to redraw: showEvent() refreshes.
+    if (isVisible())
+        mRefresh.start();
+}
+
+void ProposalStatsDialog::showEvent(QShowEvent *event)
+{
+    refresh();
+    QDialog::showEvent(event);
+}
+
+void ProposalStatsDialog::fillRow(int row, const QString &take, const QString &method, const ProposalEdits *e, bool pooled)
+{
+    const QString dash = QStringLiteral("\u2013");
+    auto number = [&](int v) { return e ? QString::number(v) : dash; };
+    const QStringList cells{take,
+                            method,
+                            e ? QString::number(e->proposedCuts) : dash,
+                            number(e ? e->curatedCuts : 0),
+                            number(e ? e->matched : 0),
+                            number(e ? e->moved : 0),
+                            number(e ? e->deleted : 0),
+                            number(e ? e->inserted : 0),
+                            number(e ? e->edits() : 0),
+                            number(e ? e->byHand() : 0),
+                            e ? tr("%1 of %2").arg(e->labelsAccepted).arg(e->labelsProposed) : dash};
+    for (int c = 0; c < ColumnCount; ++c) {
+        auto *item = new QTableWidgetItem(cells[c]);
+        if (c >= ProposedColumn)
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        if (pooled) {
+            QFont f = item->font();
+            f.setBold(true);
+            item->setFont(f);
+        }
+        mTable->setItem(row, c, item);
+    }
+}
+
+void ProposalStatsDialog::refresh()
+{
+    if (!mProject)
+        return;
+    const ProjectProposalStats stats = proposalStatsOf(*mProject);
+    mTable->setRowCount(static_cast<int>(stats.takes.size()) + 1);
+    int row = 0;
+    for (const TakeProposalStats &t : stats.takes) {
+        fillRow(row, t.take, detectionMethodName(t.method), t.curated ? &t.edits : nullptr, false);
+        if (!t.curated) {
+            mTable->item(row, ProposedColumn)->setText(QString::number(t.edits.proposedCuts));
+            mTable->item(row, CuratedColumn)->setText(tr("not curated yet"));
+            for (int c = 0; c < ColumnCount; ++c)
+                mTable->item(row, c)->setForeground(palette().brush(QPalette::Disabled, QPalette::Text));
+        }
+        // The take's index in the project, for double-click (names need not be unique).
+        for (int i = 0; i < mProject->takeCount(); ++i)
+            if (mProject->take(i)->name() == t.take && mProject->take(i)->proposal().method == t.method)
+                mTable->item(row, TakeColumn)->setData(Qt::UserRole, i);
+        ++row;
+    }
+    fillRow(row, tr("Pooled"), tr("%n curated take(s)", nullptr, stats.curatedTakes), &stats.pooled, true);
+    mTable->resizeColumnsToContents();
+
+    const ProposalEdits &p = stats.pooled;
+    if (stats.curatedTakes == 0)
+        mSummary->setText(tr("No take with a proposal is curated yet. A take counts once it has a confirmed cut and at "
+                             "least two labelled clips; then its proposal is compared with what you made of it."));
+    else
+        mSummary->setText(tr("On %n curated take(s), the proposals needed %1 edits where cutting by hand takes %2 "
+                             "(kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); %8 of %9 "
+                             "proposed labels were accepted.", nullptr, stats.curatedTakes)
+                              .arg(p.edits()).arg(p.byHand()).arg(p.matched).arg(p.proposedCuts).arg(p.moved)
+                              .arg(p.deleted).arg(p.inserted).arg(p.labelsAccepted).arg(p.labelsProposed));
+    QString note = tr("Kept: a proposed cut within 0.5 s of a curated cut (nearest first, one to one); moved: kept but more "
+                      "than 0.1 s away; edits = deleted + inserted + moved; by hand = the curated cuts. A proposed label is "
+                      "accepted when the curated clip holding most of its frames has that label.");
+    if (stats.takesWithoutRecord > 0)
+        note += QLatin1Char(' ') + tr("%n take(s) have no recorded proposal (added without detection, or saved by an older MocapCut).",
+                                      nullptr, stats.takesWithoutRecord);
+    mNote->setText(note);
+}
+
+void ProposalStatsDialog::retranslate()
+{
+    setWindowTitle(tr("How the Proposals Did"));
+    mTable->setHorizontalHeaderLabels({tr("Take"), tr("Detector"), tr("Proposed"), tr("Curated"), tr("Kept"), tr("Moved"),
+                                       tr("Deleted"), tr("Inserted"), tr("Edits"), tr("By hand"), tr("Labels accepted")});
+    refresh();
+}
+
+void ProposalStatsDialog::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QDialog::changeEvent(event);
+}
+
+} // namespace mocapcut

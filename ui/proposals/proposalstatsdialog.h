@@ -1,0 +1,54 @@
+#pragma once
+
+#include <QDialog>
+#include <QPointer>
+#include <QTimer>
+
+QT_BEGIN_NAMESPACE
+class QLabel;
+class QTableWidget;
+QT_END_NAMESPACE
+
+namespace mocapcut {
+
+class MotionDocument;
+class Project;
+struct ProposalEdits;
+
+/**
+ * View ▸ How the Proposals Did: per take of the project that kept its proposal, how far the
+ * proposal was from what the user curated (cuts kept, moved, deleted, inserted; edits against
+ * cutting by hand; labels accepted), and the curated takes pooled (document/proposalstats.h,
+ * the numbers of `mocapcut-cli project stats`). Takes not curated yet are listed greyed,
+ * unscored. Follows the project live: any edit, added or removed take refreshes it.
+ */
+class ProposalStatsDialog : public QDialog {
+    Q_OBJECT
+public:
+    explicit ProposalStatsDialog(Project *project, QWidget *parent = nullptr);
+
+    /** Recomputes and redraws at once (normally a moment after the last change). */
+    void refresh();
+
+signals:
+    /** A row was double-clicked: show that take. */
+    void takeActivated(MotionDocument *doc);
+
+protected:
+    void changeEvent(QEvent *event) override;
+    void showEvent(QShowEvent *event) override;
+
+private:
+    void watch(MotionDocument *doc);
+    void scheduleRefresh();
+    void retranslate();
+    void fillRow(int row, const QString &take, const QString &method, const ProposalEdits *edits, bool pooled);
+
+    QPointer<Project> mProject;
+    QLabel *mSummary = nullptr;
+    QTableWidget *mTable = nullptr;
+    QLabel *mNote = nullptr;
+    QTimer mRefresh;
+};
+
+} // namespace mocapcut
