@@ -193,6 +193,27 @@
             <numerusform>%1: %n takes, %2 with a feature cache, %3 missing, in %4</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n take(s)</source>
+        <translation>
+            <numerusform>%n take</numerusform>
+            <numerusform>%n takes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Not curated yet, so not scored (%n take(s)): %1</source>
+        <translation>
+            <numerusform>Not curated yet, so not scored (%n take): %1</numerusform>
+            <numerusform>Not curated yet, so not scored (%n takes): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s) without a recorded proposal (added without detection, or by an older MocapCut).</source>
+        <translation>
+            <numerusform>%n take without a recorded proposal (added without detection, or by an older MocapCut).</numerusform>
+            <numerusform>%n takes without a recorded proposal (added without detection, or by an older MocapCut).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -512,6 +533,30 @@
         <translation>
             <numerusform>Accept %n suggested label</numerusform>
             <numerusform>Accept %n suggested labels</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ProposalStatsDialog</name>
+    <message numerus="yes">
+        <source>%n curated take(s)</source>
+        <translation>
+            <numerusform>%n curated take</numerusform>
+            <numerusform>%n curated takes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>On %n curated take(s), the proposals needed %1 edits where cutting by hand takes %2 (kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); %8 of %9 proposed labels were accepted.</source>
+        <translation>
+            <numerusform>On %n curated take, the proposals needed %1 edits where cutting by hand takes %2 (kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); %8 of %9 proposed labels were accepted.</numerusform>
+            <numerusform>On %n curated takes, the proposals needed %1 edits where cutting by hand takes %2 (kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); %8 of %9 proposed labels were accepted.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s) have no recorded proposal (added without detection, or saved by an older MocapCut).</source>
+        <translation>
+            <numerusform>%n take has no recorded proposal (added without detection, or saved by an older MocapCut).</numerusform>
+            <numerusform>%n takes have no recorded proposal (added without detection, or saved by an older MocapCut).</numerusform>
         </translation>
     </message>
 </context>

@@ -1631,34 +1631,8 @@ Try &apos;%1 --help&apos; for more information.
         <translation>没有骨骼夹角特征</translation>
     </message>
     <message>
-        <source>Create and segment a project (library of takes): new, add, detect, show, import-truth, cache.</source>
-        <translation>创建并分割项目（运动序列库）：new、add、detect、show、import-truth、cache。</translation>
-    </message>
-    <message>
-        <source>new PROJECT: create an empty project file.
-add PROJECT TAKE...: add takes (detecting candidates unless --no-detect).
-detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
-show PROJECT: print a JSON summary of takes, cuts and clips.
-import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
-cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).</source>
-        <translation>new PROJECT：创建空的项目文件。
-add PROJECT TAKE...：添加运动序列（除非指定 --no-detect，否则会检测候选分割点）。
-detect PROJECT：重新检测并替换候选分割点，保留已确认的分割点。
-show PROJECT：以 JSON 输出运动序列、分割点和运动片段的摘要。
-import-truth PROJECT --gt-dir DIR：根据真值标注设置已确认的分割点和运动片段标签，如同手工整理。
-cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不是运动序列文件）。</translation>
-    </message>
-    <message>
         <source>cache: analyse every take again, ignoring the existing cache.</source>
         <translation>cache：忽略现有缓存，重新分析每个运动序列。</translation>
-    </message>
-    <message>
-        <source>project needs an action (new, add, detect, show, import-truth, cache) and a PROJECT file</source>
-        <translation>project 需要一个操作（new、add、detect、show、import-truth、cache）和一个 PROJECT 文件</translation>
-    </message>
-    <message>
-        <source>unknown project action &apos;%1&apos;; use new, add, detect, show, import-truth or cache</source>
-        <translation>未知的项目操作“%1”；请使用 new、add、detect、show、import-truth 或 cache</translation>
     </message>
     <message>
         <source>project cache takes no TAKE arguments</source>
@@ -1668,6 +1642,96 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
         <source>%1: %n take(s), %2 with a feature cache, %3 missing, in %4</source>
         <translation>
             <numerusform>%1：%n 个运动序列，%2 个有特征缓存，%3 个缺失，缓存位于 %4</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Create and segment a project (library of takes): new, add, detect, show, import-truth, cache, stats.</source>
+        <translation>创建并分割项目（运动序列库）：new、add、detect、show、import-truth、cache、stats。</translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes, proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT: print a JSON summary of takes, cuts and clips.
+import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
+cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
+stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列，由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
+detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
+show PROJECT：输出运动序列、分割点和运动片段的 JSON 摘要。
+import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理。
+cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
+stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
+    </message>
+    <message>
+        <source>stats: print JSON instead of a table.</source>
+        <translation>stats：输出 JSON 而不是表格。</translation>
+    </message>
+    <message>
+        <source>project needs an action (new, add, detect, show, import-truth, cache, stats) and a PROJECT file</source>
+        <translation>project 需要一个操作（new、add、detect、show、import-truth、cache、stats）和一个 PROJECT 文件</translation>
+    </message>
+    <message>
+        <source>project stats takes no TAKE arguments</source>
+        <translation>project stats 不接受 TAKE 参数</translation>
+    </message>
+    <message>
+        <source>unknown project action &apos;%1&apos;; use new, add, detect, show, import-truth, cache or stats</source>
+        <translation>未知的项目操作“%1”；请使用 new、add、detect、show、import-truth、cache 或 stats</translation>
+    </message>
+    <message>
+        <source>take</source>
+        <translation>运动序列</translation>
+    </message>
+    <message>
+        <source>proposed</source>
+        <translation>提议</translation>
+    </message>
+    <message>
+        <source>curated</source>
+        <translation>已整理</translation>
+    </message>
+    <message>
+        <source>kept</source>
+        <translation>保留</translation>
+    </message>
+    <message>
+        <source>moved</source>
+        <translation>移动</translation>
+    </message>
+    <message>
+        <source>deleted</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>inserted</source>
+        <translation>插入</translation>
+    </message>
+    <message>
+        <source>labels</source>
+        <translation>标签</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s)</source>
+        <translation>
+            <numerusform>%n 个运动序列</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>kept: proposed cuts within 0.5 s of a curated cut; moved: of those, more than 0.1 s away; edits = deleted + inserted + moved; by hand = the curated cuts; labels: accepted / proposed.</source>
+        <translation>保留：与已整理分割点相距 0.5 秒以内的提议分割点；移动：其中相距超过 0.1 秒的；编辑 = 删除 + 插入 + 移动；手工 = 已整理的分割点数；标签：接受数 / 提议数。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Not curated yet, so not scored (%n take(s)): %1</source>
+        <translation>
+            <numerusform>尚未整理，因此未评分（%n 个运动序列）：%1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s) without a recorded proposal (added without detection, or by an older MocapCut).</source>
+        <translation>
+            <numerusform>%n 个运动序列没有记录的提议（添加时未检测，或由旧版 MocapCut 添加）。</numerusform>
         </translation>
     </message>
 </context>
@@ -2292,6 +2356,14 @@ cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、sim
     <message>
         <source>%1: the loop %2–%3 of clip %4 lies outside the clip (frames %5–%6) and was dropped.</source>
         <translation>%1：片段 %4 的循环范围 %2–%3 超出了该片段（第 %5–%6 帧），已被丢弃。</translation>
+    </message>
+    <message>
+        <source>a proposal needs the detector that made it</source>
+        <translation>提议需要注明提出它的检测器</translation>
+    </message>
+    <message>
+        <source>%1 s is not a frame time</source>
+        <translation>%1 秒不是有效的帧时长</translation>
     </message>
 </context>
 <context>
@@ -3492,6 +3564,14 @@ The signal chart, the clips and playback work as usual.</source>
         <source>Write every clip of every take in the project that is not excluded, with one manifest</source>
         <translation>将项目中每个运动序列的未排除片段全部写出，并附一份清单</translation>
     </message>
+    <message>
+        <source>How the Pr&amp;oposals Did…</source>
+        <translation>提议的表现(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Per take and pooled: how far the detectors&apos; proposals were from the takes you curated</source>
+        <translation>逐个运动序列及合并统计：检测器的提议与你整理的结果相差多远</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MakeLoopController</name>
@@ -3767,6 +3847,95 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>In a project with a curated take (confirmed cuts and labelled clips), a take you add gets the cuts and suggested labels learned from it, and curating a take renews the proposals of the others</source>
         <translation>在含有已整理运动序列（已确认的分割点和带标签的运动片段）的项目中，新加入的运动序列会得到从中学到的分割点和建议标签；整理一个运动序列会更新其他运动序列的提议</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ProposalStatsDialog</name>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>not curated yet</source>
+        <translation>尚未整理</translation>
+    </message>
+    <message>
+        <source>Pooled</source>
+        <translation>合并</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n curated take(s)</source>
+        <translation>
+            <numerusform>%n 个已整理的运动序列</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No take with a proposal is curated yet. A take counts once it has a confirmed cut and at least two labelled clips; then its proposal is compared with what you made of it.</source>
+        <translation>还没有已整理的带提议的运动序列。运动序列有一个已确认的分割点和至少两个带标签的运动片段后即计入，其提议将与你整理的结果比较。</translation>
+    </message>
+    <message numerus="yes">
+        <source>On %n curated take(s), the proposals needed %1 edits where cutting by hand takes %2 (kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); %8 of %9 proposed labels were accepted.</source>
+        <translation>
+            <numerusform>在 %n 个已整理的运动序列上，提议需要 %1 次编辑，而手工分割需要 %2 次（%4 个提议分割点保留了 %3 个，其中 %5 个被移动；删除 %6 个，插入 %7 个）；%9 个提议标签中接受了 %8 个。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Kept: a proposed cut within 0.5 s of a curated cut (nearest first, one to one); moved: kept but more than 0.1 s away; edits = deleted + inserted + moved; by hand = the curated cuts. A proposed label is accepted when the curated clip holding most of its frames has that label.</source>
+        <translation>保留：与已整理分割点相距 0.5 秒以内的提议分割点（最近者优先，一一对应）；移动：保留但相距超过 0.1 秒；编辑 = 删除 + 插入 + 移动；手工 = 已整理的分割点数。若包含提议片段大部分帧的已整理运动片段带有相同标签，则该提议标签算作接受。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s) have no recorded proposal (added without detection, or saved by an older MocapCut).</source>
+        <translation>
+            <numerusform>%n 个运动序列没有记录的提议（添加时未检测，或由旧版 MocapCut 保存）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>How the Proposals Did</source>
+        <translation>提议的表现</translation>
+    </message>
+    <message>
+        <source>Take</source>
+        <translation>运动序列</translation>
+    </message>
+    <message>
+        <source>Detector</source>
+        <translation>检测器</translation>
+    </message>
+    <message>
+        <source>Proposed</source>
+        <translation>提议</translation>
+    </message>
+    <message>
+        <source>Curated</source>
+        <translation>已整理</translation>
+    </message>
+    <message>
+        <source>Kept</source>
+        <translation>保留</translation>
+    </message>
+    <message>
+        <source>Moved</source>
+        <translation>移动</translation>
+    </message>
+    <message>
+        <source>Deleted</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Inserted</source>
+        <translation>插入</translation>
+    </message>
+    <message>
+        <source>Edits</source>
+        <translation>编辑</translation>
+    </message>
+    <message>
+        <source>By hand</source>
+        <translation>手工</translation>
+    </message>
+    <message>
+        <source>Labels accepted</source>
+        <translation>接受的标签</translation>
     </message>
 </context>
 <context>
