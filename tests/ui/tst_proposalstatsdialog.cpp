@@ -1,0 +1,96 @@
+// View ▸ How the Proposals Did: per take and pooled, the numbers of document/proposalstats on
+// real takes (13_29 and 13_30 proposed by the change points, 13_29 curated from its ground
+// truth), following edits live; the window's action opens it.
+#include "analysis/evaluation.h"
+#include "document/curatedlibrary.h"
+#include "document/project.h"
+#include "document/projectio.h"
+#include "document/proposalstats.h"
+#include "proposals/proposalstatsdialog.h"
+#include "window/documentcontroller.h"
+#include "window/mainwindow.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QTableWidget>
+#include <QTest>
+
+using namespace mocapcut;
+
+namespace {
+
+MotionDocument *addTake(Project &project, const char *name)
+{
+    TakeData data;
+    LoadError error;
+    DetectionParams params;
+    params.method = QStringLiteral("changepoint");
+    if (!loadNewTake(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/") + QLatin1String(name) + QStringLiteral(".bvh"), data, error,
+                     true, {}, params))
+        qFatal("cannot load %s: %s", name, qPrintable(error.toString()));
+    return project.take(project.addTake(std::move(data)));
+}
+
+bool curate(MotionDocument *doc, const char *name)
+{
+    const std::optional<GroundTruth> gt =
+        GroundTruth::readFile(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/groundtruth/") + QLatin1String(name) + QStringLiteral(".json"));
+    CutList cuts;
+    return gt && curatedCutsFromTruth(*gt, doc->frameCount(), cuts).isEmpty() && applyCuratedCuts(*doc, cuts).isEmpty();
+}
+
+QString cell(const QTableWidget *t, int row, int column) { return t->item(row, column) ? t->item(row, column)->text() : QString(); }
+
+} // namespace
+
+class TestProposalStatsDialog : public QObject {
+    Q_OBJECT
+
+private slots:
+    void showsTheProjectsNumbers()
+    {
+        Project project;
+        MotionDocument *a = addTake(project, "13_29");
+        addTake(project, "13_30");
+        QVERIFY(curate(a, "13_29"));
+        ProposalStatsDialog dialog(&project);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        auto *table = dialog.findChild<QTableWidget *>(QStringLiteral("proposalStatsTable"));
+        QVERIFY(table);
+        QCOMPARE(table->rowCount(), 3); // 13_29, 13_30 (not curated), pooled
+        const ProjectProposalStats stats = proposalStatsOf(project);
+        const ProposalEdits &e = stats.takes[0].edits;
+        QCOMPARE(cell(table, 0, 0), QStringLiteral("13_29"));
+        QCOMPARE(cell(table, 0, 2), QString::number(e.proposedCuts));
+        QCOMPARE(cell(table, 0, 4), QString::number(e.matched));
+        QCOMPARE(cell(table, 0, 5), QString::number(e.moved));
+        QCOMPARE(cell(table, 0, 8), QString::number(e.edits()));
+        QCOMPARE(cell(table, 0, 9), QStringLiteral("5"));
+        QCOMPARE(e.edits(), 6); // 13_29's change points: 1 delete, 1 insert, 4 drags (docs/EVALUATION.md)
+        QCOMPARE(cell(table, 1, 0), QStringLiteral("13_30"));
+        QCOMPARE(cell(table, 1, 3), QStringLiteral("not curated yet"));
+        QCOMPARE(cell(table, 2, 8), QStringLiteral("6"));
+        QVERIFY(dialog.findChild<QLabel *>(QStringLiteral("proposalStatsSummary"))->text().contains(QStringLiteral("6 edits")));
+
+        // Curating the second take and undoing it: the view follows.
+        MotionDocument *b = project.take(1);
+        QVERIFY(curate(b, "13_30"));
+        QTRY_COMPARE(cell(table, 1, 8), QString::number(proposalStatsOf(project).takes[1].edits.edits()));
+        QCOMPARE(cell(table, 2, 9), QStringLiteral("9"));
+        b->undoStack()->undo();
+        QTRY_COMPARE(cell(table, 1, 3), QStringLiteral("not curated yet"));
+    }
+
+    void windowActionOpensIt()
+    {
+        MainWindow w;
+        QAction *action = w.findChild<QAction *>(QStringLiteral("actionProposalStats"));
+        QVERIFY(action);
+        action->trigger();
+        QTRY_VERIFY(w.findChild<ProposalStatsDialog *>() && w.findChild<ProposalStatsDialog *>()->isVisible());
+    }
+};
+
+QTEST_MAIN(TestProposalStatsDialog)
+#include "tst_proposalstatsdialog.moc"
