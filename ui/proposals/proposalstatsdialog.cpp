@@ -31,6 +31,9 @@ ProposalStatsDialog::ProposalStatsDialog(Project *project, QWidget *parent)
     mTable->verticalHeader()->hide();
     mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+    // The numbers as wide as they need, the detector's name takes the rest.
+    mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mTable->horizontalHeader()->setSectionResizeMode(MethodColumn, QHeaderView::Stretch);
     mNote = new QLabel(this);
     mNote->setWordWrap(true);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
@@ -40,7 +43,7 @@ ProposalStatsDialog::ProposalStatsDialog(Project *project, QWidget *parent)
     layout->addWidget(mTable, 1);
     layout->addWidget(mNote);
     layout->addWidget(buttons);
-    resize(980, 460);
+    resize(1040, 420);
 
     mRefresh.setSingleShot(true);
     mRefresh.setInterval(150);
@@ -97,7 +100,7 @@ void ProposalStatsDialog::fillRow(int row, const QString &take, const QString &m
                             number(e ? e->inserted : 0),
                             number(e ? e->edits() : 0),
                             number(e ? e->byHand() : 0),
-                            e ? tr("%1 of %2").arg(e->labelsAccepted).arg(e->labelsProposed) : dash};
+                            e && e->labelsProposed > 0 ? tr("%1 of %2").arg(e->labelsAccepted).arg(e->labelsProposed) : dash};
     for (int c = 0; c < ColumnCount; ++c) {
         auto *item = new QTableWidgetItem(cells[c]);
         if (c >= ProposedColumn)
@@ -133,7 +136,6 @@ void ProposalStatsDialog::refresh()
         ++row;
     }
     fillRow(row, tr("Pooled"), tr("%n curated take(s)", nullptr, stats.curatedTakes), &stats.pooled, true);
-    mTable->resizeColumnsToContents();
 
     const ProposalEdits &p = stats.pooled;
     if (stats.curatedTakes == 0)
