@@ -31,12 +31,14 @@ TakeProposalStats proposalStatsOf(const TakeData &take)
 ProjectProposalStats proposalStatsOf(const std::vector<const TakeData *> &takes)
 {
     ProjectProposalStats out;
-    for (const TakeData *t : takes) {
+    for (size_t i = 0; i < takes.size(); ++i) {
+        const TakeData *t = takes[i];
         if (!t->proposal.isSet()) {
             ++out.takesWithoutRecord;
             continue;
         }
         out.takes.push_back(proposalStatsOf(*t));
+        out.takes.back().index = static_cast<int>(i);
         if (out.takes.back().curated) {
             out.pooled += out.takes.back().edits;
             ++out.curatedTakes;

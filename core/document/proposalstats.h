@@ -12,6 +12,7 @@ class Project;
 
 /** How the proposal of one take did (see countProposalEdits()). */
 struct TakeProposalStats {
+    int index = -1;               ///< of the take in the list (the project) it was scored in
     QString take;                 ///< the take's name
     QString method;               ///< the detector that proposed
     double fps = 0.0;             ///< of the take when proposed: the tolerances' frames

@@ -50,7 +50,8 @@ ProposalStatsDialog::ProposalStatsDialog(Project *project, QWidget *parent)
     connect(&mRefresh, &QTimer::timeout, this, &ProposalStatsDialog::refresh);
     connect(mTable, &QTableWidget::cellDoubleClicked, this, [this](int row) {
         const QTableWidgetItem *item = mTable->item(row, TakeColumn);
-        const int index = item ? item->data(Qt::UserRole).toInt() : -1;
+        const QVariant take = item ? item->data(Qt::UserRole) : QVariant(); // none on the pooled row
+        const int index = take.isValid() ? take.toInt() : -1;
         if (mProject && index >= 0 && index < mProject->takeCount())
             emit takeActivated(mProject->take(index));
     });
@@ -130,9 +131,7 @@ void ProposalStatsDialog::refresh()
                 mTable->item(row, c)->setForeground(palette().brush(QPalette::Disabled, QPalette::Text));
         }
         // The take's index in the project, for double-click (names need not be unique).
-        for (int i = 0; i < mProject->takeCount(); ++i)
-            if (mProject->take(i)->name() == t.take && mProject->take(i)->proposal().method == t.method)
-                mTable->item(row, TakeColumn)->setData(Qt::UserRole, i);
+        mTable->item(row, TakeColumn)->setData(Qt::UserRole, t.index);
         ++row;
     }
     fillRow(row, tr("Pooled"), tr("%n curated take(s)", nullptr, stats.curatedTakes), &stats.pooled, true);
