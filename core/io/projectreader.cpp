@@ -191,6 +191,21 @@ public:
         return true;
     }
 
+    /**
+     * A cut frame inside a take of `frames` frames (1 to frames - 1) and, when previous >= 0,
+     * after the previous cut (sorted and unique): the cuts, the rejected frames, a proposal's cuts.
+     */
+    bool checkCutFrame(const Where &where, int frame, int frames, int previous = -1)
+    {
+        if (frame < 1 || frame > frames - 1)
+            return fail(where, QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
+                                   .arg(frame).arg(frames - 1));
+        if (previous >= 0 && frame <= previous)
+            return fail(where, QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)")
+                                   .arg(frame).arg(previous));
+        return true;
+    }
+
     /** "rejected": frames of candidates the user rejected, inside the recorded frame count. */
     bool parseRejected(const QJsonObject &o, const Where &where, int frames, std::vector<int> &rejected)
     {
@@ -201,11 +216,8 @@ public:
         for (int i = 0; i < json.size(); ++i) {
             const Where rw(where, "rejected", i);
             int frame = 0;
-            if (!getInt(json[i], rw, frame))
+            if (!getInt(json[i], rw, frame) || !checkCutFrame(rw, frame, frames))
                 return false;
-            if (frame < 1 || frame > frames - 1)
-                return fail(rw, QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
-                                    .arg(frame).arg(frames - 1));
             rejected.push_back(frame);
         }
         return true;
@@ -267,14 +279,8 @@ public:
         for (int i = 0; i < cuts.size(); ++i) {
             const Where cw(pw, "cuts", i);
             int frame = 0;
-            if (!getInt(cuts[i], cw, frame))
+            if (!getInt(cuts[i], cw, frame) || !checkCutFrame(cw, frame, frames, out.cuts.empty() ? -1 : out.cuts.back()))
                 return false;
-            if (frame < 1 || frame > frames - 1)
-                return fail(cw, QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
-                                    .arg(frame).arg(frames - 1));
-            if (!out.cuts.empty() && frame <= out.cuts.back())
-                return fail(cw, QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)")
-                                    .arg(frame).arg(out.cuts.back()));
             out.cuts.push_back(frame);
         }
         return true;
@@ -379,15 +385,7 @@ public:
             else
                 return fail(Where(cw, "state"),
                             QCoreApplication::translate("ProjectReader", "expected \"confirmed\" or \"candidate\", found \"%1\"").arg(state));
-            if (cut.frame < 1 || cut.frame > frames - 1)
-                return fail(Where(cw, "frame"),
-                            QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
-                                .arg(cut.frame).arg(frames - 1));
-            if (!cuts.empty() && cut.frame <= cuts.back().frame)
-                return fail(Where(cw, "frame"),
-                            QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)")
-                                .arg(cut.frame).arg(cuts.back().frame));
-            if (!parseEvidence(c, cw, cut))
+            if (!checkCutFrame(Where(cw, "frame"), cut.frame, frames, cuts.empty() ? -1 : cuts.back().frame) || !parseEvidence(c, cw, cut))
                 return false;
             cuts.push_back(cut);
         }
