@@ -19,11 +19,12 @@ struct BoneMapState {
     QString featureMessage;
     std::shared_ptr<const DetectionOutput> detection;
     CutList cuts;                                      ///< confirmed cuts kept, candidates from detection
+    ProposalRecord proposal;                           ///< what the detection on these features proposed
 };
 
 /**
  * Maps the feature bones to other joints (or back to the automatic map): features,
- * chart signal and candidates follow; confirmed cuts and labels stay. Undo restores
+ * chart signal, candidates and the proposal record follow; confirmed cuts and labels stay. Undo restores
  * the previous map and everything computed from it exactly.
  */
 class SetBoneMapCommand : public QUndoCommand {

@@ -434,7 +434,8 @@ EditResult MotionDocument::setBoneMap(const std::optional<BoneMapNames> &names)
     else if (mData.params.method == QLatin1String(kLibraryMethodId))
         after.detection = libraryOutputOf(*after.features, mData.params.cutoffHz, mData.cuts);
     after.cuts = after.detection ? mData.cuts.withCandidates(after.detection->candidates) : mData.cuts;
-    BoneMapState before{mData.boneMapOverride, mData.features, mData.featureMessage, mData.detection, mData.cuts};
+    after.proposal = after.detection ? proposalAfter(after.cuts, mData.params.method) : mData.proposal;
+    BoneMapState before{mData.boneMapOverride, mData.features, mData.featureMessage, mData.detection, mData.cuts, mData.proposal};
     const LoopNotice loopsBefore = LoopNotice::of(mData.cuts);
     mUndoStack.push(new SetBoneMapCommand(this, std::move(before), std::move(after)));
     return EditResult::success(LoopNotice::notice(loopsBefore, LoopNotice::of(mData.cuts)));
@@ -685,6 +686,7 @@ void MotionDocument::doSetBoneMap(const BoneMapState &state)
     emit boneMapOverrideChanged();
     emit featuresChanged();
     doReplaceCuts(state.cuts, state.detection);
+    doSetProposal(state.proposal);
 }
 
 void MotionDocument::doApplyProposal(const CutList &cuts, std::shared_ptr<const DetectionOutput> output,

@@ -106,8 +106,8 @@ public:
     /**
      * What the last detection run proposed for the take before the user's edits (the detector,
      * its candidates, its label suggestions): set when a detector's candidates replace the
-     * take's (applyDetection(), setDetectionParams() with redetect, applyProposal(), and
-     * loadNewTake()), in the same undo entry; cut and label edits never change it. Unset for a
+     * take's (applyDetection(), setDetectionParams() with redetect, applyProposal(), setBoneMap()
+     * and loadNewTake()), in the same undo entry; cut and label edits never change it. Unset for a
      * take that was never proposed for (added without detection, an older project).
      */
     const ProposalRecord &proposal() const { return mData.proposal; }
