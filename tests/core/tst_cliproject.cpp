@@ -99,11 +99,14 @@ private slots:
         QCOMPARE(t1.value(QStringLiteral("clips")).toArray().size(), cuts + 1);
         QCOMPARE(t1.value(QStringLiteral("detection")).toObject().value(QStringLiteral("param")).toDouble(), 0.4);
         QCOMPARE(t1.value(QStringLiteral("detection")).toObject().value(QStringLiteral("cutoffHz")).toDouble(), 1.5);
-        // the CLI's result matches the core detector on the same take
+        // the CLI's result matches the core detector on the same take (a take added to a project
+        // without curated takes gets the change points, as in the editor)
+        QCOMPARE(t1.value(QStringLiteral("detection")).toObject().value(QStringLiteral("method")).toString(), QStringLiteral("changepoint"));
         {
             TakeData d;
             LoadError error;
             DetectionParams params;
+            params.method = QStringLiteral("changepoint");
             params.param = 0.4;
             params.cutoffHz = 1.5;
             QVERIFY(loadNewTake(b, d, error, true, {}, params));

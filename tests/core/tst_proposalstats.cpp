@@ -147,6 +147,26 @@ private slots:
         QCOMPARE(doc->proposal().method, QStringLiteral("changepoint"));
         doc->undoStack()->undo();
         QCOMPARE(doc->proposal(), proposed);
+
+        // A slider drag is one entry: its undo gives the record before the drag; a drag back to
+        // where it began leaves no entry and the record it began with.
+        const int entries = doc->undoStack()->count();
+        for (double param : {0.8, 0.2}) {
+            p.param = param;
+            QVERIFY(doc->setDetectionParams(p, true, 7).ok());
+        }
+        doc->finishParamsChange(7);
+        QVERIFY(doc->proposal() != proposed);
+        doc->undoStack()->undo();
+        QCOMPARE(doc->proposal(), proposed);
+        const double start = doc->detectionParams().param;
+        for (double param : {0.8, start}) {
+            p.param = param;
+            QVERIFY(doc->setDetectionParams(p, true, 8).ok());
+        }
+        doc->finishParamsChange(8);
+        QCOMPARE(doc->proposal(), proposed);
+        QCOMPARE(doc->undoStack()->index(), entries - 1);
     }
 
     /** A library proposal records its candidates and labelled clips; undo gives back the record before. */
