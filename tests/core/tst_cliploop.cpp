@@ -245,7 +245,7 @@ private slots:
         QFile f(path);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
-        QCOMPARE(root.value(QStringLiteral("formatVersion")).toInt(), 5); // loops came with version 5
+        QVERIFY(root.value(QStringLiteral("formatVersion")).toInt() >= 5); // loops came with version 5
         const QJsonArray clips = root.value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("clips")).toArray();
         QCOMPARE(clips.at(1).toObject().value(QStringLiteral("loop")).toObject(),
                  (QJsonObject{{QStringLiteral("first"), 350}, {QStringLiteral("last"), 600}, {QStringLiteral("cycles"), 2}}));

@@ -8,6 +8,7 @@
 #include "document/curatedlibrary.h"
 #include "document/project.h"
 #include "document/proposalstats.h"
+#include "io/projectformat.h"
 #include "io/projectreader.h"
 
 #include <QJsonArray>
@@ -225,7 +226,7 @@ private slots:
         QVERIFY2(saveProject(project, v5, &why), qPrintable(why));
         ProjectData again;
         QVERIFY(ProjectReader::readFile(v5, again, error));
-        QCOMPARE(again.formatVersion, 6);
+        QCOMPARE(again.formatVersion, ProjectFormat::kCurrentVersion);
         QVERIFY(!again.takes[0].proposal.isSet());
     }
 
