@@ -435,7 +435,8 @@ EditResult MotionDocument::setBoneMap(const std::optional<BoneMapNames> &names)
         after.detection = libraryOutputOf(*after.features, mData.params.cutoffHz, mData.cuts);
     // The same rules as a re-detection: no cut at a rejected frame, none too close to a confirmed one.
     after.cuts = after.detection ? cutListWithCandidates(*after.detection) : mData.cuts;
-    BoneMapState before{mData.boneMapOverride, mData.features, mData.featureMessage, mData.detection, mData.cuts};
+    after.proposal = after.detection ? proposalAfter(after.cuts, mData.params.method) : mData.proposal;
+    BoneMapState before{mData.boneMapOverride, mData.features, mData.featureMessage, mData.detection, mData.cuts, mData.proposal};
     const LoopNotice loopsBefore = LoopNotice::of(mData.cuts);
     mUndoStack.push(new SetBoneMapCommand(this, std::move(before), std::move(after)));
     return EditResult::success(LoopNotice::notice(loopsBefore, LoopNotice::of(mData.cuts)));
@@ -686,6 +687,7 @@ void MotionDocument::doSetBoneMap(const BoneMapState &state)
     emit boneMapOverrideChanged();
     emit featuresChanged();
     doReplaceCuts(state.cuts, state.detection);
+    doSetProposal(state.proposal);
 }
 
 void MotionDocument::doApplyProposal(const CutList &cuts, std::shared_ptr<const DetectionOutput> output,
@@ -697,6 +699,21 @@ void MotionDocument::doApplyProposal(const CutList &cuts, std::shared_ptr<const 
         mData.suggestions = suggestions;
         emit suggestionsChanged();
     }
+}
+
+void MotionDocument::doSetProposal(const ProposalRecord &proposal)
+{
+    if (proposal == mData.proposal)
+        return;
+    mData.proposal = proposal;
+    emit proposalChanged();
+}
+
+ProposalRecord MotionDocument::proposalAfter(const CutList &after, const QString &method) const
+{
+    if (!Detector::find(method))
+        return mData.proposal;
+    return ProposalRecord::ofCandidates(method, after, {}, frameTime());
 }
 
 void MotionDocument::doSetDetectionParams(const DetectionParams &params)

@@ -168,7 +168,8 @@ public:
             || !parseCuts(o, where, take.source.frameCount, cuts)
             || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, take.source.frameCount, clips)
             || !parseRejected(o, where, take.source.frameCount, rejected)
-            || !parseSuggestions(o, where, take.source.frameCount, take.suggestions))
+            || !parseSuggestions(o, "suggestions", where, take.source.frameCount, take.suggestions)
+            || !parseProposal(o, where, take.source.frameCount, take.proposal))
             return false;
         std::vector<LoopRange> loops;
         for (const ClipAttributes &a : clips)
@@ -190,6 +191,21 @@ public:
         return true;
     }
 
+    /**
+     * A cut frame inside a take of `frames` frames (1 to frames - 1) and, when previous >= 0,
+     * after the previous cut (sorted and unique): the cuts, the rejected frames, a proposal's cuts.
+     */
+    bool checkCutFrame(const Where &where, int frame, int frames, int previous = -1)
+    {
+        if (frame < 1 || frame > frames - 1)
+            return fail(where, QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
+                                   .arg(frame).arg(frames - 1));
+        if (previous >= 0 && frame <= previous)
+            return fail(where, QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)")
+                                   .arg(frame).arg(previous));
+        return true;
+    }
+
     /** "rejected": frames of candidates the user rejected, inside the recorded frame count. */
     bool parseRejected(const QJsonObject &o, const Where &where, int frames, std::vector<int> &rejected)
     {
@@ -200,25 +216,25 @@ public:
         for (int i = 0; i < json.size(); ++i) {
             const Where rw(where, "rejected", i);
             int frame = 0;
-            if (!getInt(json[i], rw, frame))
+            if (!getInt(json[i], rw, frame) || !checkCutFrame(rw, frame, frames))
                 return false;
-            if (frame < 1 || frame > frames - 1)
-                return fail(rw, QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
-                                    .arg(frame).arg(frames - 1));
             rejected.push_back(frame);
         }
         return true;
     }
 
-    /** "suggestions": label suggestions by frame range, inside the take, sorted, not overlapping. */
-    bool parseSuggestions(const QJsonObject &o, const Where &where, int frames, SuggestedLabels &out)
+    /**
+     * "suggestions" (or a proposal's "labels", key): label suggestions by frame range, inside the
+     * take, sorted, not overlapping.
+     */
+    bool parseSuggestions(const QJsonObject &o, const char *key, const Where &where, int frames, SuggestedLabels &out)
     {
         QJsonArray json;
-        if (!getArray(o, "suggestions", where, json))
+        if (!getArray(o, key, where, json))
             return false;
         out.reserve(static_cast<size_t>(json.size()));
         for (int i = 0; i < json.size(); ++i) {
-            const Where sw(where, "suggestions", i);
+            const Where sw(where, key, i);
             if (!json[i].isObject())
                 return fail(sw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), json[i]));
             const QJsonObject s = json[i].toObject();
@@ -238,6 +254,34 @@ public:
                 return fail(Where(sw, "confidence"),
                             QCoreApplication::translate("ProjectReader", "%1 is not between 0 and 1").arg(g.confidence));
             out.push_back(g);
+        }
+        return true;
+    }
+
+    /** "proposal": null, or what the last detection run proposed (method, frame time, sorted cuts inside the take, labels). */
+    bool parseProposal(const QJsonObject &o, const Where &where, int frames, ProposalRecord &out)
+    {
+        const QJsonValue v = o.value(QStringLiteral("proposal"));
+        if (v.isNull() || v.isUndefined())
+            return true;
+        QJsonObject p;
+        if (!getObject(o, "proposal", where, p))
+            return false;
+        const Where pw(where, "proposal");
+        QJsonArray cuts;
+        if (!getString(p, "method", pw, out.method) || !getNumber(p, "frameTime", pw, out.frameTime) || !getArray(p, "cuts", pw, cuts)
+            || !parseSuggestions(p, "labels", pw, frames, out.labels))
+            return false;
+        if (out.method.isEmpty())
+            return fail(Where(pw, "method"), QCoreApplication::translate("ProjectReader", "a proposal needs the detector that made it"));
+        if (!(out.frameTime > 0.0))
+            return fail(Where(pw, "frameTime"), QCoreApplication::translate("ProjectReader", "%1 s is not a frame time").arg(out.frameTime));
+        for (int i = 0; i < cuts.size(); ++i) {
+            const Where cw(pw, "cuts", i);
+            int frame = 0;
+            if (!getInt(cuts[i], cw, frame) || !checkCutFrame(cw, frame, frames, out.cuts.empty() ? -1 : out.cuts.back()))
+                return false;
+            out.cuts.push_back(frame);
         }
         return true;
     }
@@ -341,15 +385,7 @@ public:
             else
                 return fail(Where(cw, "state"),
                             QCoreApplication::translate("ProjectReader", "expected \"confirmed\" or \"candidate\", found \"%1\"").arg(state));
-            if (cut.frame < 1 || cut.frame > frames - 1)
-                return fail(Where(cw, "frame"),
-                            QCoreApplication::translate("ProjectReader", "frame %1 is outside the take (cuts go from frame 1 to %2)")
-                                .arg(cut.frame).arg(frames - 1));
-            if (!cuts.empty() && cut.frame <= cuts.back().frame)
-                return fail(Where(cw, "frame"),
-                            QCoreApplication::translate("ProjectReader", "frame %1 is not after the previous cut at frame %2 (cuts must be sorted and unique)")
-                                .arg(cut.frame).arg(cuts.back().frame));
-            if (!parseEvidence(c, cw, cut))
+            if (!checkCutFrame(Where(cw, "frame"), cut.frame, frames, cuts.empty() ? -1 : cuts.back().frame) || !parseEvidence(c, cw, cut))
                 return false;
             cuts.push_back(cut);
         }
