@@ -288,6 +288,23 @@
     </message>
 </context>
 <context>
+    <name>DetectorChooser</name>
+    <message numerus="yes">
+        <source>Learned from this project: %1 edits per take vs %2 for change points, on %n curated take(s).</source>
+        <translation>
+            <numerusform>Learned from this project: %1 edits per take vs %2 for change points, on %n curated take.</numerusform>
+            <numerusform>Learned from this project: %1 edits per take vs %2 for change points, on %n curated takes.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Change points (sensitivity %1): %2 edits per take vs %3 learned from this project, on %n curated take(s).</source>
+        <translation>
+            <numerusform>Change points (sensitivity %1): %2 edits per take vs %3 learned from this project, on %n curated take.</numerusform>
+            <numerusform>Change points (sensitivity %1): %2 edits per take vs %3 learned from this project, on %n curated takes.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>LoopBrackets</name>
     <message numerus="yes">
         <source>Loop %1–%2, %n cycle(s)</source>

@@ -1469,10 +1469,6 @@ Try &apos;%1 --help&apos; for more information.
 </translation>
     </message>
     <message>
-        <source>  library: offset %1 frames, unknown above %2; cuts %3; clips %4</source>
-        <translation>  库：偏移 %1 帧，高于 %2 为未知；分割点 %3；运动片段 %4</translation>
-    </message>
-    <message>
         <source>pooled</source>
         <translation>合并</translation>
     </message>
@@ -1742,6 +1738,14 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
             <numerusform>%n 个运动序列没有记录的提议（添加时未检测，或由旧版 MocapCut 添加）。</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Detector to use: %1 (default %2; with --library, the one the project&apos;s curated takes favour).</source>
+        <translation>使用的检测方法：%1（默认 %2；指定 --library 时，使用项目中已整理的运动序列更适合的检测方法）。</translation>
+    </message>
+    <message>
+        <source>  library: unknown above %1; cuts %2; clips %3</source>
+        <translation>  学习检测：距离高于 %1 为未知；分割点 %2；运动片段 %3</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1978,6 +1982,29 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>learned from this project at %1 s: the movement changes here, and the cut sits where the curated takes put theirs; the clip it starts matches the curated clips with confidence %2 %</source>
         <translation>于 %1 秒从本项目学习：运动在此发生变化，分割点位于已整理运动序列放置分割点的位置；由此开始的运动片段与已整理运动片段匹配的置信度为 %2 %</translation>
+    </message>
+</context>
+<context>
+    <name>DetectorChooser</name>
+    <message>
+        <source>Learned from this project (too few curated takes to compare the detectors on yet).</source>
+        <translation>从本项目学习（已整理的运动序列太少，尚无法比较检测方法）。</translation>
+    </message>
+    <message>
+        <source>Change points: no curated take to learn from yet.</source>
+        <translation>变点检测：还没有可供学习的已整理运动序列。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Learned from this project: %1 edits per take vs %2 for change points, on %n curated take(s).</source>
+        <translation>
+            <numerusform>从本项目学习：每个运动序列 %1 次编辑，变点检测为 %2 次，基于 %n 个已整理的运动序列。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Change points (sensitivity %1): %2 edits per take vs %3 learned from this project, on %n curated take(s).</source>
+        <translation>
+            <numerusform>变点检测（灵敏度 %1）：每个运动序列 %2 次编辑，从本项目学习为 %3 次，基于 %n 个已整理的运动序列。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3268,6 +3295,10 @@ cuts / true</source>
         <translation>
             <numerusform>%n 个已整理运动序列</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Automatic detector: %1</source>
+        <translation>自动检测器：%1</translation>
     </message>
 </context>
 <context>

@@ -17,6 +17,7 @@
 #include "io/jsontextwriter.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
+#include "retrieval/detectorchooser.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -358,8 +359,16 @@ private:
         if (!openProject(parser, path, project, cache))
             return ExitBadInput;
         // The detector the editor gives an added take; --method chooses another.
-        const QString method = parser.isSet(QStringLiteral("method")) ? params.method
-                                                                      : detectorForNewTake(curatedTakeCount(project), QStringLiteral("changepoint"));
+        QString method = parser.isSet(QStringLiteral("method")) ? params.method
+                                                                : detectorForNewTake(curatedTakeCount(project), QStringLiteral("changepoint"));
+        if (!parser.isSet(QStringLiteral("method")) && !parser.isSet(QStringLiteral("no-detect")) && curatedTakeCount(project) >= 2) {
+            // Automatic: the detector the curated takes favour, each held out from the others.
+            const DetectorChoice choice = DetectorChooser::choose(cachedCuratedTakes(cache));
+            writeErr(choice.explanation() + QLatin1Char('\n'));
+            method = choice.method;
+            if (!parser.isSet(QStringLiteral("param")))
+                params.param = choice.param;
+        }
         std::optional<LabelLibrary> library;
         if (method == QLatin1String(kLibraryMethodId) && !parser.isSet(QStringLiteral("no-detect")))
             library = libraryOrMessage(cache);

@@ -79,7 +79,8 @@ private slots:
 
     /**
      * 13_29 and 14_14 added to an empty project (change points), curated from their ground
-     * truth; 13_30 added then (learned from the two), curated too: every take scored.
+     * truth; 13_30 added then with the library (learned from the two), curated too: every take
+     * scored.
      */
     void addThenImportTruthIsACuration()
     {
@@ -91,7 +92,8 @@ private slots:
         QVERIFY2(r.exitCode == 0, r.err.constData());
         r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), truth});
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        r = runCli({QStringLiteral("project"), QStringLiteral("add"), p, take("13_30")});
+        // The user asks for the library (without --method the Automatic choice decides, below).
+        r = runCli({QStringLiteral("project"), QStringLiteral("add"), p, take("13_30"), QStringLiteral("--method"), QStringLiteral("library")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
 
         // Before 13_30 is curated: listed apart, not pooled.
@@ -161,6 +163,16 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         for (const char *word : {"13_29", "13_30", "14_14", "library", "changepoint", "pooled", "by hand"})
             QVERIFY2(r.out.contains(word), r.out.constData());
+
+        // Without --method, a take added to a project with curated takes gets the Automatic
+        // choice (leave-one-take-out over them), and stderr says why.
+        r = runCli({QStringLiteral("project"), QStringLiteral("add"), p, take("13_31")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY2(r.err.contains("edits per take") && r.err.contains("on 3 curated take"), r.err.constData());
+        const QJsonArray added = statsJson(p).value(QStringLiteral("uncurated")).toArray();
+        QCOMPARE(added.size(), 1);
+        QCOMPARE(added[0].toObject().value(QStringLiteral("method")).toString(),
+                 r.err.startsWith("Learned from this project") ? QStringLiteral("library") : QStringLiteral("changepoint"));
     }
 
     /** Takes added without detection have no record; bad input exits 2 (a file) or 1 (arguments). */

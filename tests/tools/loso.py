@@ -49,8 +49,12 @@ def run(args):
     return p.stdout
 
 
+# 86_09 lives apart: the folder-level evaluations pair groundtruth/*.json with cmu/bvh, and it is ASF/AMC.
+GT_FILES = {'86_09': 'subject86/86_09.json'}
+
+
 def ground_truth(take):
-    with open(os.path.join(GT_DIR, take + '.json')) as f:
+    with open(os.path.join(GT_DIR, GT_FILES.get(take, take + '.json'))) as f:
         return json.load(f)
 
 
