@@ -1403,10 +1403,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>未知</translation>
     </message>
     <message>
-        <source>With --method library: the project whose curated takes (confirmed cuts, labelled clips) the proposals learn from.</source>
-        <translation>与 --method library 一起使用：提议从中学习的项目，其已整理的运动序列（已确认的分割点、带标签的运动片段）。</translation>
-    </message>
-    <message>
         <source>--method library needs --library PROJECT</source>
         <translation>--method library 需要 --library PROJECT</translation>
     </message>
@@ -1745,6 +1741,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>  library: unknown above %1; cuts %2; clips %3</source>
         <translation>  学习检测：距离高于 %1 为未知；分割点 %2；运动片段 %3</translation>
+    </message>
+    <message>
+        <source>The project whose curated takes (confirmed cuts, labelled clips) the proposals learn from: with --method library, or without --method to use the detector they favour.</source>
+        <translation>提议从中学习的项目，其已整理的运动序列（已确认的分割点、带标签的运动片段）：与 --method library 一起使用，或不指定 --method 以使用它们更适合的检测方法。</translation>
     </message>
 </context>
 <context>

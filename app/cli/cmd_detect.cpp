@@ -312,7 +312,7 @@ public:
         addBoneMapOption(parser);
         addAnimationOption(parser);
         parser.addOption(QCommandLineOption(QStringLiteral("library"),
-                                            QCoreApplication::translate("Cli", "With --method library: the project whose curated takes (confirmed cuts, labelled clips) the proposals learn from."),
+                                            QCoreApplication::translate("Cli", "The project whose curated takes (confirmed cuts, labelled clips) the proposals learn from: with --method library, or without --method to use the detector they favour."),
                                             QStringLiteral("PROJECT")));
         addCacheOptions(parser, false);
         parser.addOption(QCommandLineOption(QStringLiteral("json"),
