@@ -291,10 +291,6 @@
 <context>
     <name>AssimpReader</name>
     <message>
-        <source>%1 does not exist or is not a file</source>
-        <translation>%1 不存在或不是文件</translation>
-    </message>
-    <message>
         <source>%1 is larger than %2 bytes</source>
         <translation>%1 大于 %2 字节</translation>
     </message>
@@ -2457,6 +2453,13 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>Cancel</source>
         <translation>取消</translation>
+    </message>
+</context>
+<context>
+    <name>RegularFile</name>
+    <message>
+        <source>%1 does not exist or is not a file</source>
+        <translation>%1 不存在或不是文件</translation>
     </message>
 </context>
 <context>

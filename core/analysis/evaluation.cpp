@@ -2,6 +2,8 @@
 
 #include "groundtruthcheck.h"
 
+#include "model/regularfile.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -130,6 +132,10 @@ QString GroundTruth::segmentProblem(int frameCount) const
 
 std::optional<GroundTruth> GroundTruth::readFile(const QString &path, QString *error)
 {
+    if (const QString why = notRegularFileReason(path); !why.isEmpty()) {
+        setError(error, QStringLiteral("%1: %2").arg(path, why));
+        return std::nullopt;
+    }
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
         setError(error, QCoreApplication::translate("Evaluation", "%1: cannot open: %2").arg(path, file.errorString()));

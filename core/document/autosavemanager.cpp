@@ -7,6 +7,8 @@
 #include "project.h"
 #include "projectio.h"
 
+#include "model/regularfile.h"
+
 #include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QDir>
@@ -35,7 +37,7 @@ const char *kSuffix = ".mocapcut-recovery";
 void claimRecovery(const QString &from, const QString &to)
 {
     QJsonObject root;
-    if (QFile in(from); in.open(QIODevice::ReadOnly))
+    if (QFile in(from); isRegularFile(from) && in.open(QIODevice::ReadOnly))
         root = QJsonDocument::fromJson(in.readAll()).object();
     QJsonObject recovery = root.value(QStringLiteral("recovery")).toObject();
     recovery.insert(QStringLiteral("pid"), QCoreApplication::applicationPid());
@@ -210,7 +212,7 @@ QList<RecoveryInfo> AutosaveManager::findRecoveries()
     const QStringList files = dir.entryList({QStringLiteral("*") + QLatin1String(kSuffix)}, QDir::Files);
     for (const QString &name : files) {
         QFile f(dir.absoluteFilePath(name));
-        if (!f.open(QIODevice::ReadOnly))
+        if (!isRegularFile(f.fileName()) || !f.open(QIODevice::ReadOnly))
             continue;
         const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
         const QJsonObject rec = root.value(QStringLiteral("recovery")).toObject();

@@ -4,6 +4,8 @@
 #include "asfamcconverter.h"
 #include "asfparser.h"
 
+#include "model/regularfile.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -48,6 +50,11 @@ QString findAsfBeside(const QString &amcPath)
 bool readWholeFile(QFile &file, const ReadLimits &limits, QByteArray &data, LoadError &error)
 {
     const QString path = file.fileName();
+    if (const QString why = notRegularFileReason(path); !why.isEmpty()) {
+        error.file = path;
+        error.message = why;
+        return false;
+    }
     if (!file.open(QIODevice::ReadOnly)) {
         error.file = path;
         error.message = QCoreApplication::translate("AsfAmcReader", "cannot open the file: %1").arg(file.errorString());

@@ -2,6 +2,8 @@
 
 #include "assimpsceneconverter.h"
 
+#include "model/regularfile.h"
+
 #include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <assimp/ProgressHandler.hpp>
@@ -88,8 +90,8 @@ std::unique_ptr<aiScene> importScene(Assimp::Importer &importer, const QString &
     error.file = path;
     const QFileInfo info(path);
     const QString fileName = info.fileName();
-    if (!info.exists() || !info.isFile()) {
-        error.message = QCoreApplication::translate("AssimpReader", "%1 does not exist or is not a file").arg(fileName);
+    if (const QString why = notRegularFileReason(path); !why.isEmpty()) {
+        error.message = why;
         return nullptr;
     }
     if (info.size() > limits.maxFileBytes) {

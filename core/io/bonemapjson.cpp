@@ -1,5 +1,7 @@
 #include "bonemapjson.h"
 
+#include "model/regularfile.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QJsonArray>
@@ -50,6 +52,10 @@ bool readBoneMapFile(const QString &path, BoneMapNames &names, LoadError &error)
 {
     error = LoadError();
     error.file = path;
+    if (const QString why = notRegularFileReason(path); !why.isEmpty()) {
+        error.message = why;
+        return false;
+    }
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
         error.message = QCoreApplication::translate("BoneMap", "cannot read the bone map: %1").arg(f.errorString());

@@ -3,6 +3,8 @@
 #include "sha256.h"
 #include "takereader.h"
 
+#include "model/regularfile.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -556,6 +558,10 @@ bool BvhReader::readFile(const QString &path, Take &out, LoadError &error,
     if (sha256Hex)
         sha256Hex->clear();
     error.file = path;
+    if (const QString why = notRegularFileReason(path); !why.isEmpty()) {
+        error.message = why;
+        return false;
+    }
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
         error.message = QCoreApplication::translate("BvhReader", "cannot open the file: %1").arg(file.errorString());

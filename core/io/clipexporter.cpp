@@ -4,6 +4,8 @@
 #include "gltfwriter.h"
 #include "seamblend.h"
 
+#include "model/regularfile.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -369,7 +371,7 @@ bool ClipExporter::readManifest(const QString &outDir, QList<ExportedClip> &clip
     QFile f(QDir(outDir).absoluteFilePath(QStringLiteral("manifest.json")));
     if (!f.exists())
         return true;
-    if (!f.open(QIODevice::ReadOnly))
+    if (!isRegularFile(f.fileName()) || !f.open(QIODevice::ReadOnly))
         return false;
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll());
     const QJsonObject root = doc.object();

@@ -2,6 +2,8 @@
 
 #include "sha256.h"
 
+#include "model/regularfile.h"
+
 #include <QBuffer>
 #include <QDataStream>
 #include <QDir>
@@ -104,6 +106,11 @@ FeatureCacheReader::~FeatureCacheReader() = default;
 
 bool FeatureCacheReader::open(const QString &path, QString *why)
 {
+    if (const QString reason = notRegularFileReason(path); !reason.isEmpty()) {
+        if (why)
+            *why = reason;
+        return false;
+    }
     auto file = std::make_unique<QFile>(path);
     // Unbuffered: the header comes in one read() and a section straight into its buffer;
     // QFile's own 16 KB buffer would be allocated and filled for every one of a thousand files.

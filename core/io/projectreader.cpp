@@ -2,6 +2,8 @@
 
 #include "projectformat.h"
 
+#include "model/regularfile.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -482,6 +484,10 @@ bool ProjectReader::readFile(const QString &path, ProjectData &out, LoadError &e
         error.message = QCoreApplication::translate("ProjectReader", "The project file does not exist.");
         return false;
     }
+    if (const QString why = notRegularFileReason(path); !why.isEmpty()) {
+        error.message = why;
+        return false;
+    }
     if (!f.open(QIODevice::ReadOnly)) {
         error.message = QCoreApplication::translate("ProjectReader", "Cannot open the project file: %1").arg(f.errorString());
         return false;
@@ -586,7 +592,7 @@ bool ProjectReader::readData(const QByteArray &data, const QString &displayName,
 int ProjectReader::peekVersion(const QString &path)
 {
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
+    if (!isRegularFile(path) || !f.open(QIODevice::ReadOnly))
         return 0;
     const QJsonDocument doc = QJsonDocument::fromJson(f.read(qint64(512) * 1024 * 1024));
     const QJsonObject root = doc.object();

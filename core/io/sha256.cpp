@@ -1,5 +1,7 @@
 #include "sha256.h"
 
+#include "model/regularfile.h"
+
 #include <QFile>
 
 #include <openssl/evp.h>
@@ -58,6 +60,11 @@ QByteArray Sha256::result()
 
 QByteArray Sha256::hashFile(const QString &path, QString *error)
 {
+    if (const QString why = notRegularFileReason(path); !why.isEmpty()) {
+        if (error)
+            *error = why;
+        return {};
+    }
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
         if (error)

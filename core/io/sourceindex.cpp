@@ -2,6 +2,8 @@
 
 #include "sha256.h"
 
+#include "model/regularfile.h"
+
 #include <QDataStream>
 #include <QDir>
 #include <QFile>
@@ -31,6 +33,11 @@ bool SourceIndex::load(const QString &path, QString *why)
     QFile f(path);
     if (!f.exists())
         return true;
+    if (const QString reason = notRegularFileReason(path); !reason.isEmpty()) {
+        if (why)
+            *why = reason;
+        return false;
+    }
     if (!f.open(QIODevice::ReadOnly) || f.size() > kMaxFileBytes) {
         if (why)
             *why = f.isOpen() ? QStringLiteral("%1 bytes").arg(f.size()) : f.errorString();
