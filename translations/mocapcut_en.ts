@@ -450,13 +450,6 @@
         </translation>
     </message>
     <message numerus="yes">
-        <source>Exported %n clip(s) of %1 take(s) to %2</source>
-        <translation>
-            <numerusform>Exported %n clip of %1 take(s) to %2</numerusform>
-            <numerusform>Exported %n clips of %1 take(s) to %2</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>%1 holds %n animation(s); each is a take of its own</source>
         <translation>
             <numerusform>%1 holds %n animation; each is a take of its own</numerusform>
@@ -482,6 +475,20 @@
         <translation>
             <numerusform>Export cancelled: %n clip written to %1 before it stopped</numerusform>
             <numerusform>Export cancelled: %n clips written to %1 before it stopped</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s)</source>
+        <translation>
+            <numerusform>%n clip</numerusform>
+            <numerusform>%n clips</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s)</source>
+        <translation>
+            <numerusform>%n take</numerusform>
+            <numerusform>%n takes</numerusform>
         </translation>
     </message>
 </context>

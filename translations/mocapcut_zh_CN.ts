@@ -2671,11 +2671,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>把所选运动片段的建议标签设为它的标签（你输入的标签永远不会被替换）</translation>
     </message>
     <message>
-        <source>Accept All</source>
-        <comment>suggested labels</comment>
-        <translation>全部接受</translation>
-    </message>
-    <message>
         <source>Give every clip without a label its suggested label, as one undo step</source>
         <translation>为每个没有标签的运动片段设上建议标签，作为一次撤销步骤</translation>
     </message>
@@ -2684,6 +2679,11 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>
             <numerusform>%n 个运动片段有从本项目学习到的建议标签</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Accept All Labels</source>
+        <comment>suggested labels</comment>
+        <translation>全部接受建议标签</translation>
     </message>
 </context>
 <context>
@@ -2715,10 +2715,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>Run the detector again; confirmed cuts are kept</source>
         <translation>重新运行检测；已确认的分割点会保留</translation>
-    </message>
-    <message>
-        <source>&amp;Accept All</source>
-        <translation>全部确认(&amp;A)</translation>
     </message>
     <message>
         <source>Confirm every candidate cut</source>
@@ -2777,6 +2773,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>
             <numerusform>%n 个建议标签</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>&amp;Accept All Cuts</source>
+        <translation>全部确认分割点(&amp;A)</translation>
     </message>
 </context>
 <context>
@@ -3016,12 +3016,6 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>Nothing exported: the folder already holds those files</source>
         <translation>未导出：文件夹中已有这些文件</translation>
     </message>
-    <message numerus="yes">
-        <source>Exported %n clip(s) of %1 take(s) to %2</source>
-        <translation>
-            <numerusform>已将 %1 个运动序列的 %n 个运动片段导出到 %2</numerusform>
-        </translation>
-    </message>
     <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
@@ -3052,6 +3046,27 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>Export cancelled: %n clip(s) written to %1 before it stopped</source>
         <translation>
             <numerusform>导出已取消：停止前已将 %n 个运动片段写入 %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>manifest.json is merged, not replaced: clips it lists from other exports stay listed.</source>
+        <translation>manifest.json 会被合并而不是替换：其中列出的其他导出的运动片段仍会保留。</translation>
+    </message>
+    <message>
+        <source>Exported %1 of %2 to %3</source>
+        <extracomment>%1 is &quot;N clips&quot;, %2 &quot;M takes&quot;, %3 the folder</extracomment>
+        <translation>已将 %2 中的 %1 导出到 %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s)</source>
+        <translation>
+            <numerusform>%n 个运动片段</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s)</source>
+        <translation>
+            <numerusform>%n 个运动序列</numerusform>
         </translation>
     </message>
 </context>
@@ -3895,12 +3910,16 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>最近查看的运动序列的运动数据最多在内存中保留这么多；更早的会在再次显示时重新读取</translation>
     </message>
     <message>
-        <source>&amp;Learn from curated takes: new takes of a project arrive cut and labelled</source>
-        <translation>从已整理的运动序列学习(&amp;L)：项目中新加入的运动序列自带分割点和标签</translation>
-    </message>
-    <message>
         <source>In a project with a curated take (confirmed cuts and labelled clips), a take you add gets the cuts and suggested labels learned from it, and curating a take renews the proposals of the others</source>
         <translation>在含有已整理运动序列（已确认的分割点和带标签的运动片段）的项目中，新加入的运动序列会得到从中学到的分割点和建议标签；整理一个运动序列会更新其他运动序列的提议</translation>
+    </message>
+    <message>
+        <source>&amp;Learn from curated takes</source>
+        <translation>从已整理的运动序列学习(&amp;L)</translation>
+    </message>
+    <message>
+        <source>New takes of a project arrive cut and labelled.</source>
+        <translation>项目中新加入的运动序列自带分割点和标签。</translation>
     </message>
 </context>
 <context>
@@ -4382,7 +4401,7 @@ frame %1, %2 s</source>
     </message>
     <message>
         <source>Label all matches</source>
-        <translation>为所有匹配结果加标签</translation>
+        <translation>为全部匹配加标签</translation>
     </message>
     <message>
         <source>Suggest labels</source>

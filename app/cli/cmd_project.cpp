@@ -396,6 +396,7 @@ private:
             for (TakeData &data : added) {
                 if (!data.features)
                     writeErr(QCoreApplication::translate("Cli", "warning: %1: %2").arg(data.name, data.featureMessage) + QLatin1Char('\n'));
+                data.name = project.uniqueTakeName(data.name, data.source.absolutePath);
                 // Analysed once: the cache is written now, and the motion is not kept.
                 QString why;
                 if (!writeTakeCache(cacheFilePath(cache.cacheDir, data.source.sha256, cacheKeyOf(data)), data, &why))

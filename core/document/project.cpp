@@ -1,5 +1,6 @@
 #include "project.h"
 
+#include <QFileInfo>
 #include <QSet>
 #include <algorithm>
 
@@ -40,6 +41,25 @@ int Project::indexOfSource(const QString &absolutePath, int animation) const
         if (mTakes[i]->source().absolutePath == absolutePath && mTakes[i]->source().animation == animation)
             return i;
     return -1;
+}
+
+QString Project::uniqueTakeName(const QString &name, const QString &sourcePath) const
+{
+    QSet<QString> used;
+    for (const MotionDocument *doc : mTakes)
+        used.insert(doc->name());
+    if (!used.contains(name))
+        return name;
+    const QString format = QFileInfo(sourcePath).suffix().toUpper();
+    const QString tagged = format.isEmpty() ? name : QStringLiteral("%1 (%2)").arg(name, format);
+    if (!used.contains(tagged))
+        return tagged;
+    for (int n = 2;; ++n) {
+        const QString numbered = format.isEmpty() ? QStringLiteral("%1 (%2)").arg(name).arg(n)
+                                                  : QStringLiteral("%1 (%2 %3)").arg(name, format).arg(n);
+        if (!used.contains(numbered))
+            return numbered;
+    }
 }
 
 int Project::addTake(MotionDocument *doc)

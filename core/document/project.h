@@ -44,6 +44,11 @@ public:
     /** The take read from animation of the file at absolutePath, or -1. */
     int indexOfSource(const QString &absolutePath, int animation = 0) const;
 
+    /**
+     * name for a new take read from sourcePath, told apart from the takes already here: the
+     * FBX and GLB copies of one take are "walk" and "walk (GLB)", a third "walk (GLB 2)".
+     */
+    QString uniqueTakeName(const QString &name, const QString &sourcePath) const;
     /** Adds a take (the project takes ownership) at the end; returns its index. */
     int addTake(MotionDocument *doc);
     int addTake(TakeData data) { return addTake(new MotionDocument(std::move(data))); }

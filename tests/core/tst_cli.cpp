@@ -388,6 +388,10 @@ private slots:
         const QString project = dir.filePath(QStringLiteral("p.mocapcut"));
         QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("new"), project}).exitCode, 0);
         QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("add"), project, fbx}).exitCode, 0);
+        // The GLB copy of the same take is told apart from the FBX one by its format.
+        r = cli({QStringLiteral("project"), QStringLiteral("add"), project, glb, QStringLiteral("--no-detect")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.startsWith("cmu_13_29_first6s_blender (GLB): "), r.out.constData());
 
         const QString broken = kData + QStringLiteral("/broken/glb_bad_json.glb");
         r = cli({QStringLiteral("info"), broken});

@@ -231,14 +231,21 @@ private slots:
 
     void aLabelKeepsItsColour()
     {
-        // From the text alone (FNV-1a of the case-folded label picks one of the hues):
-        // the same in every clip, session and machine.
+        // From the text (FNV-1a of the case-folded label picks the hue it prefers): the same
+        // in every clip, whatever its position.
         QCOMPARE(labelHash(QStringLiteral("walk")), labelHash(QStringLiteral(" Walk ")));
         const QColor walk = clipColor(QStringLiteral("walk"), 0);
-        QCOMPARE(walk, QColor(0x5e, 0x3a, 0x6e));
+        QCOMPARE(clipColor(QStringLiteral(" Walk "), 3), walk);
         for (int i : {1, 2, 7, 100})
             QCOMPARE(clipColor(QStringLiteral("walk"), i), walk);
         QVERIFY(clipColor(QString(), 0) != clipColor(QString(), 1)); // unlabelled clips alternate
+        // Twist and KneeRaise prefer the same hue; the labels of a take still all differ.
+        QCOMPARE(labelHash(QStringLiteral("Twist")) % 10, labelHash(QStringLiteral("KneeRaise")) % 10);
+        QSet<QRgb> colours;
+        for (const char *label : {"JumpJack", "Twist", "ArmCircle", "ToeTouchOneHand", "KneeRaise", "Squat"})
+            colours.insert(clipColor(QString::fromLatin1(label), 0).rgb());
+        QCOMPARE(colours.size(), 6);
+        QCOMPARE(clipColor(QStringLiteral("KneeRaise"), 5), clipColor(QStringLiteral("KneeRaise"), 0));
     }
 
     // --- frame numbers -------------------------------------------------------------
@@ -301,7 +308,11 @@ private slots:
     void saveAsStartsInTheLastProjectFolderOrDocuments()
     {
         QSettings().remove(QStringLiteral("lastProjectDir"));
-        QTemporaryDir tmp;
+        QTemporaryDir tmp, home;
+        const QByteArray oldHome = qgetenv("HOME");
+        qputenv("HOME", QFile::encodeName(home.path()));
+        const auto restoreHome = qScopeGuard([&] { qputenv("HOME", oldHome); });
+        QVERIFY(QDir(home.path()).mkpath(QStringLiteral("Documents")));
         {
             DocumentController c(nullptr);
             c.setInteractive(false);
@@ -319,6 +330,27 @@ private slots:
         c.setInteractive(false);
         QVERIFY(c.openTakes({sampleTakePath()}));
         QCOMPARE(QFileInfo(c.proposedSavePath()).absolutePath(), QFileInfo(tmp.path()).absoluteFilePath());
+    }
+
+    /** A fresh home without a Documents folder: the take's folder, never the working folder. */
+    void saveAsWithoutDocumentsStartsBesideTheTake()
+    {
+        QSettings().remove(QStringLiteral("lastProjectDir"));
+        QTemporaryDir home, takes;
+        const QByteArray oldHome = qgetenv("HOME");
+        qputenv("HOME", QFile::encodeName(home.path()));
+        const auto restoreHome = qScopeGuard([&] { qputenv("HOME", oldHome); });
+        QVERIFY(!QFileInfo(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)).isDir());
+        const QString take = takes.filePath(QStringLiteral("13_29.bvh"));
+        QVERIFY(QFile::copy(sampleTakePath(), take));
+        QString proposed;
+        {
+            DocumentController c(nullptr);
+            c.setInteractive(false);
+            QVERIFY(c.openTakes({take}));
+            proposed = c.proposedSavePath();
+        }
+        QCOMPARE(QFileInfo(proposed).absolutePath(), QFileInfo(takes.path()).absoluteFilePath());
     }
 
     // --- marking while watching --------------------------------------------------------

@@ -1,5 +1,7 @@
 #include "clippalette.h"
 
+#include <QHash>
+
 #include <array>
 
 namespace mocapcut {
@@ -26,7 +28,24 @@ QColor clipColor(const QString &label, int clipIndex)
         QColor(0x6e, 0x33, 0x4a), QColor(0x4b, 0x45, 0x7a), QColor(0x2c, 0x66, 0x6a),
         QColor(0x70, 0x45, 0x2c), QColor(0x4f, 0x62, 0x2a), QColor(0x5e, 0x3a, 0x6e),
         QColor(0x3c, 0x52, 0x70)};
-    return hues[labelHash(label) % hues.size()];
+    // Each label seen in this run claims a hue: its hash's, or the next one no other label has,
+    // so up to ten labels never share a colour (Twist and KneeRaise hash to the same hue). A
+    // project's labels come in the same order every time it opens, so they keep their colours.
+    static QHash<QString, int> claimed;
+    static std::array<bool, hues.size()> taken{};
+    const QString key = label.trimmed().toCaseFolded();
+    auto it = claimed.constFind(key);
+    if (it == claimed.constEnd()) {
+        const int preferred = static_cast<int>(labelHash(key) % hues.size());
+        int hue = preferred;
+        for (size_t step = 0; step < hues.size() && taken[static_cast<size_t>(hue)]; ++step)
+            hue = (hue + 1) % static_cast<int>(hues.size());
+        if (taken[static_cast<size_t>(hue)])
+            hue = preferred; // more than ten labels: colours repeat
+        taken[static_cast<size_t>(hue)] = true;
+        it = claimed.insert(key, hue);
+    }
+    return hues[static_cast<size_t>(*it)];
 }
 
 } // namespace mocapcut

@@ -6,6 +6,9 @@
 #include <QEvent>
 #include <QHeaderView>
 #include <QItemSelectionModel>
+#include <QTimer>
+
+#include <algorithm>
 
 namespace mocapcut {
 
@@ -31,8 +34,13 @@ ClipListView::ClipListView(QWidget *parent)
     h->setHighlightSections(false);
     h->setStretchLastSection(false);
     h->setSectionResizeMode(QHeaderView::ResizeToContents);
-    h->setSectionResizeMode(ClipTableModel::LabelColumn, QHeaderView::Stretch);
+    // Not Stretch: a stretched column gets only what the others leave, and a narrow panel then
+    // shows "ToeTouc…"; the label column is fitted to its labels instead (fitLabelColumn).
+    h->setSectionResizeMode(ClipTableModel::LabelColumn, QHeaderView::Interactive);
     h->setMinimumSectionSize(36);
+    connect(mModel, &QAbstractItemModel::modelReset, this, &ClipListView::scheduleFitLabelColumn);
+    connect(mModel, &QAbstractItemModel::rowsInserted, this, &ClipListView::scheduleFitLabelColumn);
+    connect(mModel, &QAbstractItemModel::dataChanged, this, &ClipListView::scheduleFitLabelColumn);
     connect(this, &QAbstractItemView::doubleClicked, this, &ClipListView::onDoubleClicked);
     connect(selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex &current, const QModelIndex &) { onCurrentRowChanged(current); });
@@ -40,6 +48,35 @@ ClipListView::ClipListView(QWidget *parent)
 }
 
 ClipListView::~ClipListView() = default;
+
+void ClipListView::resizeEvent(QResizeEvent *event)
+{
+    QTableView::resizeEvent(event);
+    fitLabelColumn();
+}
+
+void ClipListView::scheduleFitLabelColumn()
+{
+    // Once per event-loop turn: a re-detection changes hundreds of rows in one go.
+    if (mFitPending)
+        return;
+    mFitPending = true;
+    QTimer::singleShot(0, this, [this] {
+        mFitPending = false;
+        fitLabelColumn();
+    });
+}
+
+void ClipListView::fitLabelColumn()
+{
+    QHeaderView *h = horizontalHeader();
+    int others = 0;
+    for (int c = 0; c < h->count(); ++c)
+        if (c != ClipTableModel::LabelColumn && !h->isSectionHidden(c))
+            others += h->sectionSize(c);
+    const int wanted = std::max(sizeHintForColumn(ClipTableModel::LabelColumn), h->sectionSizeHint(ClipTableModel::LabelColumn));
+    h->resizeSection(ClipTableModel::LabelColumn, std::max(wanted, viewport()->width() - others));
+}
 
 void ClipListView::setDocument(MotionDocument *document)
 {

@@ -37,14 +37,20 @@ signals:
 
 protected:
     void changeEvent(QEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
+    /** The label column as wide as its longest label, or all the width the others leave. */
+    void fitLabelColumn();
+    void scheduleFitLabelColumn();
+
     void onDoubleClicked(const QModelIndex &index);
     void onCurrentRowChanged(const QModelIndex &current);
 
     ClipTableModel *mModel = nullptr;
     LabelDelegate *mLabelDelegate = nullptr;
     bool mSyncing = false;
+    bool mFitPending = false;
 };
 
 } // namespace mocapcut

@@ -88,7 +88,7 @@ void ClipsPanel::retranslateUi()
 {
     mAcceptOne->setText(tr("Accept", "a suggested label"));
     mAcceptOne->setToolTip(tr("Give the selected clip its suggested label (a label you typed is never replaced)"));
-    mAcceptAll->setText(tr("Accept All", "suggested labels"));
+    mAcceptAll->setText(tr("Accept All Labels", "suggested labels"));
     mAcceptAll->setToolTip(tr("Give every clip without a label its suggested label, as one undo step"));
     updateSuggestions();
 }

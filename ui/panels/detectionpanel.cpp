@@ -69,6 +69,10 @@ DetectionPanel::DetectionPanel(QWidget *parent)
     mSummary->setWordWrap(true);
     mProblem = new QLabel(this);
     mProblem->setWordWrap(true);
+    // At most three lines, the whole text in the tooltip: a long bone-map warning must not
+    // push the panel's controls apart (and the saved layout then keep that height).
+    mProblem->setMaximumHeight(3 * mProblem->fontMetrics().lineSpacing() + 2);
+    mProblem->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     mProblem->setStyleSheet(QStringLiteral("color: #f2b13a;"));
     mProblem->hide();
 
@@ -130,7 +134,7 @@ void DetectionPanel::retranslateUi()
     mCutoff->setToolTip(tr("Cutoff frequency of the zero-phase low-pass filter applied to Q"));
     mRedetect->setText(tr("&Re-detect"));
     mRedetect->setToolTip(tr("Run the detector again; confirmed cuts are kept"));
-    mAcceptAll->setText(tr("&Accept All"));
+    mAcceptAll->setText(tr("&Accept All Cuts"));
     mAcceptAll->setToolTip(tr("Confirm every candidate cut"));
     {
         const QSignalBlocker block(mMethod);
@@ -212,6 +216,7 @@ void DetectionPanel::syncFromDocument()
         if (mDocument->detectionParams().method == QLatin1String(kLibraryMethodId))
             mParam->setEnabled(false);
         mProblem->setText(mDocument->featureMessage());
+        mProblem->setToolTip(mDocument->featureMessage());
         mProblem->setVisible(!mDocument->featureMessage().isEmpty());
     } else {
         showParams(mIdleParams);

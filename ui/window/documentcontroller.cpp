@@ -292,6 +292,7 @@ bool DocumentController::openTakes(const QStringList &paths)
         for (TakeData &data : takes) {
             const QStringList warnings = data.take.warnings;
             const QString featureMessage = data.featureMessage;
+            data.name = mProject->uniqueTakeName(data.name, data.source.absolutePath);
             const QString name = data.name;
             MotionDocument *doc = mProject->take(mProject->addTake(std::move(data)));
             if (!firstOfFile)
@@ -555,10 +556,23 @@ QString DocumentController::proposedSavePath() const
                                        .arg(info.completeBaseName())
                                    + QLatin1Char('.') + ProjectFormat::suffix());
     }
-    // Never next to the take: samples and shared libraries are often read-only.
-    QString dir = QSettings().value(QStringLiteral("lastProjectDir")).toString();
-    if (dir.isEmpty() || !QFileInfo(dir).isDir())
-        dir = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    // The folder projects were last saved in, else Documents, else the take's folder when it
+    // can be written (samples and shared libraries often cannot), else home: never the
+    // process's working folder, where a file dialog given a folder that does not exist starts.
+    QStringList folders{QSettings().value(QStringLiteral("lastProjectDir")).toString(),
+                        QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)};
+    if (mProject->takeCount() > 0 && !mProject->take(0)->source().absolutePath.isEmpty()) {
+        const QString takeDir = QFileInfo(mProject->take(0)->source().absolutePath).absolutePath();
+        if (QFileInfo(takeDir).isWritable())
+            folders << takeDir;
+    }
+    folders << QDir::homePath();
+    QString dir = QDir::homePath();
+    for (const QString &f : std::as_const(folders))
+        if (!f.isEmpty() && QFileInfo(f).isDir()) {
+            dir = f;
+            break;
+        }
     const QString name = mProject->takeCount() > 0 ? mProject->take(0)->name() : tr("untitled");
     return QDir(dir).filePath(name + QLatin1Char('.') + ProjectFormat::suffix());
 }
@@ -589,7 +603,8 @@ bool DocumentController::confirmOverwrite(const QString &folder, const QStringLi
                     tr("The folder %1 already holds %n file(s) this export would write. Replace them?", nullptr, int(files.size()))
                         .arg(QDir::toNativeSeparators(folder)),
                     QMessageBox::NoButton, mDialogParent);
-    box.setInformativeText(shown.join(QLatin1Char('\n')));
+    box.setInformativeText(shown.join(QLatin1Char('\n')) + QLatin1String("\n\n")
+                           + tr("manifest.json is merged, not replaced: clips it lists from other exports stay listed."));
     QPushButton *replace = box.addButton(tr("&Replace"), QMessageBox::DestructiveRole);
     box.addButton(QMessageBox::Cancel);
     box.setDefaultButton(QMessageBox::Cancel);
@@ -694,9 +709,11 @@ bool DocumentController::exportProject(const QString &outDir)
                    },
                    result))
         return false;
-    emit statusMessage(tr("Exported %n clip(s) of %1 take(s) to %2", nullptr, int(result.clips.size()))
-                           .arg(mProject->takeCount())
-                           .arg(QDir::toNativeSeparators(outDir)));
+    //: %1 is "N clips", %2 "M takes", %3 the folder
+    emit statusMessage(tr("Exported %1 of %2 to %3")
+                           .arg(tr("%n clip(s)", nullptr, int(result.clips.size())),
+                                tr("%n take(s)", nullptr, mProject->takeCount()),
+                                QDir::toNativeSeparators(outDir)));
     return true;
 }
 

@@ -8,6 +8,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QStyle>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QDialogButtonBox>
@@ -45,6 +46,12 @@ PreferencesDialog::PreferencesDialog(QWidget *parent)
     mLearn = new QCheckBox(this);
     mLearn->setObjectName(QStringLiteral("learnFromProject"));
     mLearn->setChecked(Preferences::instance().learnFromProject());
+    // The explanation wraps under the checkbox (a checkbox's own text never wraps, and in
+    // Chinese it ran into the dialog's edge).
+    mLearnHint = new QLabel(this);
+    mLearnHint->setWordWrap(true);
+    mLearnHint->setIndent(mLearn->style()->pixelMetric(QStyle::PM_IndicatorWidth) + mLearn->style()->pixelMetric(QStyle::PM_CheckBoxLabelSpacing));
+    mLearnHint->setForegroundRole(QPalette::PlaceholderText);
     mCacheLabel = new QLabel(this);
     mCacheLocation = new QComboBox(this);
     mCacheLocation->setObjectName(QStringLiteral("cacheLocation"));
@@ -60,6 +67,7 @@ PreferencesDialog::PreferencesDialog(QWidget *parent)
     form->addRow(mReactionLabel, mReaction);
     form->addRow(mMethodLabel, mMethod);
     form->addRow(QString(), mLearn);
+    form->addRow(QString(), mLearnHint);
     form->addRow(mCacheLabel, mCacheLocation);
     form->addRow(mBudgetLabel, mBudget);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
@@ -93,7 +101,8 @@ void PreferencesDialog::retranslateUi()
     for (const Detector *d : Detector::all())
         mMethod->addItem(d->displayName(), d->id());
     mMethod->setCurrentIndex(std::max(0, mMethod->findData(selected)));
-    mLearn->setText(tr("&Learn from curated takes: new takes of a project arrive cut and labelled"));
+    mLearn->setText(tr("&Learn from curated takes"));
+    mLearnHint->setText(tr("New takes of a project arrive cut and labelled."));
     mLearn->setToolTip(tr("In a project with a curated take (confirmed cuts and labelled clips), a take you add gets the cuts "
                           "and suggested labels learned from it, and curating a take renews the proposals of the others"));
     mCacheLabel->setText(tr("&Feature cache"));

@@ -33,6 +33,7 @@ private:
     QLabel *mMethodLabel = nullptr;
     QComboBox *mMethod = nullptr;
     QCheckBox *mLearn = nullptr;
+    QLabel *mLearnHint = nullptr;
     QLabel *mCacheLabel = nullptr;
     QComboBox *mCacheLocation = nullptr;
     QLabel *mBudgetLabel = nullptr;
