@@ -94,6 +94,17 @@ struct Standardiser {
     }
 };
 
+/** Squared distance between the mean of query window q and each library window's mean. */
+struct WindowPrefilter {
+    const Eigen::MatrixXf &cross;     ///< query means^T x window means (Q x W)
+    const Eigen::RowVectorXf &windowNorms;
+    float queryNorm;
+    int q;
+
+    // |q - w|^2 = |q|^2 + |w|^2 - 2 q.w
+    float squaredDistance(int w) const { return std::max(0.0f, queryNorm + windowNorms(w) - 2.0f * cross(q, w)); }
+};
+
 struct LibTake {
     int m = 0;
     std::vector<float> z;     ///< m x 48
@@ -112,6 +123,13 @@ struct LabelLibrary::Data {
     std::vector<std::pair<int, int>> windows; ///< (take, start)
     std::vector<int> windowLabel;
     Eigen::MatrixXf windowMeans;               ///< 48 x W
+
+    void indexWindows();
+    std::vector<std::vector<int>> windowsByLabelAndPerformer(const std::vector<float> &boneLengths, bool &anyOwn) const;
+    void alignQuery(const float *query, int queryLength, const std::vector<std::vector<int>> &windowsOf,
+                    const WindowPrefilter &prefilter, float *row) const;
+    bool labelDistances(const LabelSamples &samples, const Grid &g, const std::atomic<bool> *cancel,
+                        std::vector<float> &distance, bool &anyOwn) const;
 };
 
 LabelLibrary::LabelLibrary() : d(std::make_unique<Data>()) {}
@@ -178,26 +196,27 @@ LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vecto
     return out;
 }
 
-LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const std::atomic<bool> *cancel)
+namespace {
+
+/** A curated take's samples and their labels, before the library-wide standardisation. */
+struct RawTake {
+    const CuratedTake *source = nullptr;
+    Grid grid;
+    std::vector<double> x;
+    QStringList labels; ///< per sample
+    double frameTime = 0.0;
+    bool cached = false;
+};
+
+/** The usable curated takes (at least one labelled sample each) and the labels they use. */
+std::vector<RawTake> rawTakes(const std::vector<CuratedTake> &curated, QStringList &vocabulary)
 {
-    LabelLibrary lib;
-    Data &d = *lib.d;
-    struct Raw {
-        const CuratedTake *source;
-        Grid grid;
-        std::vector<double> x;
-        QStringList labels; ///< per sample
-        double frameTime = 0.0;
-        std::vector<int> changePoints; ///< from the cached samples; computed below otherwise
-        bool cached = false;
-    };
-    std::vector<Raw> raws;
-    QStringList vocabulary;
+    std::vector<RawTake> raws;
     for (const CuratedTake &t : curated) {
         const bool cached = t.samples && t.samples->means.size() == static_cast<size_t>(t.samples->m) * kDims;
         if ((!cached && (!t.features || !t.directions)) || t.clipLabels.size() != static_cast<qsizetype>(t.cuts.size()) + 1)
             continue;
-        Raw r;
+        RawTake r;
         r.source = &t;
         r.cached = cached;
         if (cached) {
@@ -225,15 +244,15 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
         if (any)
             raws.push_back(std::move(r));
     }
-    if (raws.empty())
-        return lib;
-    vocabulary.sort();
-    d.vocabulary = vocabulary;
+    return raws;
+}
 
-    // [2] statistics over the labelled samples (and the steps between consecutive ones).
+/** Step 2's statistics over the labelled samples (and the steps between consecutive ones). */
+Standardiser standardiserOver(const std::vector<RawTake> &raws)
+{
     double sum[kDims] = {}, sq[kDims] = {}, dsq[kDims] = {};
     long long count = 0, dcount = 0;
-    for (const Raw &r : raws) {
+    for (const RawTake &r : raws) {
         const double *prev = nullptr;
         for (int j = 0; j < r.grid.m; ++j) {
             if (r.labels.at(j).isEmpty())
@@ -251,32 +270,25 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
             prev = x;
         }
     }
+    Standardiser stats;
     for (int k = 0; k < kDims; ++k) {
-        d.stats.mean[k] = sum[k] / count;
-        const double var = std::max(0.0, sq[k] / count - d.stats.mean[k] * d.stats.mean[k]);
-        d.stats.scale[k] = 1.0 / std::max(std::sqrt(var), kScaleFloor);
-        d.stats.velScale[k] = 1.0 / std::max(dcount > 0 ? std::sqrt(dsq[k] / dcount) : 0.0, kVelocityFloor);
+        stats.mean[k] = sum[k] / count;
+        const double var = std::max(0.0, sq[k] / count - stats.mean[k] * stats.mean[k]);
+        stats.scale[k] = 1.0 / std::max(std::sqrt(var), kScaleFloor);
+        stats.velScale[k] = 1.0 / std::max(dcount > 0 ? std::sqrt(dsq[k] / dcount) : 0.0, kVelocityFloor);
     }
+    return stats;
+}
 
-    for (Raw &r : raws) {
-        if (cancel && cancel->load())
-            return lib; // the caller discards a cancelled build
-        LibTake t;
-        t.m = r.grid.m;
-        t.z = d.stats.apply(r.x, t.m);
-        r.x = {}; // a library of a thousand takes: do not hold both copies
-        t.boneLengths = r.cached ? r.source->samples->boneLengths : r.source->boneLengths;
-        for (int j = 0; j < t.m; ++j)
-            t.label.push_back(r.labels.at(j).isEmpty() ? -1 : static_cast<int>(vocabulary.indexOf(r.labels.at(j))));
-        d.takes.push_back(std::move(t));
-    }
+} // namespace
 
-    // Window index for the fast path.
-    const int n = static_cast<int>(std::lround(kQuerySeconds * kRateHz)) | 1;
-    d.n = n;
+/** The window index of step 3's fast path: labelled windows of n samples every kHop, and their mean z. */
+void LabelLibrary::Data::indexWindows()
+{
+    n = static_cast<int>(std::lround(kQuerySeconds * kRateHz)) | 1;
     std::vector<std::vector<float>> means;
-    for (int k = 0; k < static_cast<int>(d.takes.size()); ++k) {
-        const LibTake &t = d.takes[static_cast<size_t>(k)];
+    for (int k = 0; k < static_cast<int>(takes.size()); ++k) {
+        const LibTake &t = takes[static_cast<size_t>(k)];
         const int len = std::min(n, t.m);
         std::vector<double> prefix((static_cast<size_t>(t.m) + 1) * kZDims, 0.0);
         for (int j = 0; j < t.m; ++j)
@@ -289,16 +301,41 @@ LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const 
             std::vector<float> mean(kZDims);
             for (int c = 0; c < kZDims; ++c)
                 mean[static_cast<size_t>(c)] = static_cast<float>((prefix[static_cast<size_t>(s + len) * kZDims + c] - prefix[static_cast<size_t>(s) * kZDims + c]) / len);
-            d.windows.emplace_back(k, s);
-            d.windowLabel.push_back(l);
+            windows.emplace_back(k, s);
+            windowLabel.push_back(l);
             means.push_back(std::move(mean));
         }
     }
-    d.windowMeans.resize(kZDims, static_cast<Eigen::Index>(means.size()));
+    windowMeans.resize(kZDims, static_cast<Eigen::Index>(means.size()));
     for (size_t w = 0; w < means.size(); ++w)
         for (int c = 0; c < kZDims; ++c)
-            d.windowMeans(c, static_cast<Eigen::Index>(w)) = means[w][static_cast<size_t>(c)];
+            windowMeans(c, static_cast<Eigen::Index>(w)) = means[w][static_cast<size_t>(c)];
+}
 
+LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const std::atomic<bool> *cancel)
+{
+    LabelLibrary lib;
+    Data &d = *lib.d;
+    QStringList vocabulary;
+    std::vector<RawTake> raws = rawTakes(curated, vocabulary);
+    if (raws.empty())
+        return lib;
+    vocabulary.sort();
+    d.vocabulary = vocabulary;
+    d.stats = standardiserOver(raws);
+    for (RawTake &r : raws) {
+        if (cancel && cancel->load())
+            return lib; // the caller discards a cancelled build
+        LibTake t;
+        t.m = r.grid.m;
+        t.z = d.stats.apply(r.x, t.m);
+        r.x = {}; // a library of a thousand takes: do not hold both copies
+        t.boneLengths = r.cached ? r.source->samples->boneLengths : r.source->boneLengths;
+        for (int j = 0; j < t.m; ++j)
+            t.label.push_back(r.labels.at(j).isEmpty() ? -1 : static_cast<int>(vocabulary.indexOf(r.labels.at(j))));
+        d.takes.push_back(std::move(t));
+    }
+    d.indexWindows();
     return lib;
 }
 
@@ -308,298 +345,403 @@ LibraryProposal LabelLibrary::propose(const FeatureSignal &take, const std::vect
     return propose(samplesOf(take, directions, boneLengths), cancel);
 }
 
-LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::atomic<bool> *cancel) const
+namespace {
+
+/** The sample of a frame on grid g (rounded). */
+int sampleOf(const Grid &g, int frame)
 {
-    LibraryProposal out;
-    const Grid g{samples.n, samples.skip, std::max(1, samples.step), samples.m};
-    const std::vector<int> &changePoints = samples.changePoints;
-    const int L = static_cast<int>(d->vocabulary.size());
-    if (g.m < 1 || samples.means.size() != static_cast<size_t>(g.m) * kDims) {
-        return out;
-    }
-    const int m = g.m;
-    std::vector<float> dl(static_cast<size_t>(m) * static_cast<size_t>(std::max(L, 1)), kInf);
-    bool anyOwn = false; // the library holds takes of this take's performer
-    if (!isEmpty()) {
-        // [1] [2] the take's samples, standardised with the library's statistics.
-        const std::vector<float> z = d->stats.apply(samples.means, m);
-        // [3] fast path: query windows every kHop samples; per label the kTopK library windows
-        // nearest by window mean; DTW only against the stretches around them.
-        const int n = std::min(m, d->n);
-        std::vector<int> centres;
-        for (int c = n / 2; c < std::max(n / 2 + 1, m - n / 2); c += kHop)
-            centres.push_back(c);
-        const int Q = static_cast<int>(centres.size());
-        std::vector<int> starts(static_cast<size_t>(Q));
-        Eigen::MatrixXf qmeans(kZDims, Q);
-        for (int q = 0; q < Q; ++q) {
-            const int s = std::clamp(centres[static_cast<size_t>(q)] - n / 2, 0, m - n);
-            starts[static_cast<size_t>(q)] = s;
-            for (int c = 0; c < kZDims; ++c) {
-                double acc = 0.0;
-                for (int i = 0; i < n; ++i)
-                    acc += z[static_cast<size_t>(s + i) * kZDims + c];
-                qmeans(c, q) = static_cast<float>(acc / n);
-            }
-        }
-        const Eigen::Index W = d->windowMeans.cols();
-        // |q - w|^2 = |q|^2 + |w|^2 - 2 q.w (one GEMM)
-        const Eigen::MatrixXf cross = qmeans.transpose() * d->windowMeans; // Q x W
-        const Eigen::RowVectorXf wn = d->windowMeans.colwise().squaredNorm();
-        const Eigen::VectorXf qn = qmeans.colwise().squaredNorm().transpose();
-        // Windows per label and group: 0 = takes of the take's own performer, 1 = the others.
-        std::vector<char> ownTake(d->takes.size(), 0);
-        for (size_t k = 0; k < d->takes.size(); ++k)
-            anyOwn |= (ownTake[k] = samePerformer(d->takes[k].boneLengths, samples.boneLengths));
-        std::vector<std::vector<int>> windowsOfLabel(static_cast<size_t>(2 * L));
-        for (Eigen::Index w = 0; w < W; ++w) {
-            const int group = ownTake[static_cast<size_t>(d->windows[static_cast<size_t>(w)].first)] ? 0 : 1;
-            windowsOfLabel[static_cast<size_t>(2 * d->windowLabel[static_cast<size_t>(w)] + group)].push_back(static_cast<int>(w));
-        }
-        std::vector<float> dw2(static_cast<size_t>(Q) * static_cast<size_t>(2 * L), kInf);
-        std::vector<int> queries(static_cast<size_t>(Q));
-        std::iota(queries.begin(), queries.end(), 0);
-        auto work = [&](int q) {
-            if (cancel && cancel->load(std::memory_order_relaxed))
-                return;
-            thread_local SubsequenceDtw dtw;
-            thread_local std::vector<float> cost;
-            thread_local std::vector<int> begin;
-            const float *query = z.data() + static_cast<size_t>(starts[static_cast<size_t>(q)]) * kZDims;
-            float *row2 = dw2.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L);
-            std::vector<std::pair<float, int>> near;
-            for (int lg = 0; lg < 2 * L; ++lg) {
-                const std::vector<int> &ws = windowsOfLabel[static_cast<size_t>(lg)];
-                float *row = row2 + (lg % 2) * L;
-                if (ws.empty())
-                    continue;
-                near.clear();
-                for (int w : ws)
-                    near.emplace_back(std::max(0.0f, qn(q) + wn(w) - 2.0f * cross(q, w)), w);
-                const int K = std::min<int>(kTopK, static_cast<int>(near.size()));
-                std::partial_sort(near.begin(), near.begin() + K, near.end());
-                for (int k = 0; k < K; ++k) {
-                    const auto [take, s] = d->windows[static_cast<size_t>(near[static_cast<size_t>(k)].second)];
-                    const LibTake &t = d->takes[static_cast<size_t>(take)];
-                    const int a = std::max(0, s - n / 2), b = std::min(t.m, s + n + n / 2);
-                    // Labelled runs of the stretch: unlabelled samples never match.
-                    for (int r0 = a; r0 < b;) {
-                        if (t.label[static_cast<size_t>(r0)] < 0) {
-                            ++r0;
-                            continue;
-                        }
-                        int r1 = r0;
-                        while (r1 < b && t.label[static_cast<size_t>(r1)] >= 0)
-                            ++r1;
-                        const int len = r1 - r0;
-                        cost.assign(static_cast<size_t>(len), kInf);
-                        begin.assign(static_cast<size_t>(len), -1);
-                        dtw.align(query, n, t.z.data() + static_cast<size_t>(r0) * kZDims, len, kZDims, cost.data(), begin.data());
-                        for (int j = 0; j < len; ++j) {
-                            const float c = cost[static_cast<size_t>(j)];
-                            if (!std::isfinite(c))
-                                continue;
-                            const int mid = (std::max(0, begin[static_cast<size_t>(j)]) + j) / 2;
-                            const int lab = t.label[static_cast<size_t>(r0 + mid)];
-                            if (lab >= 0)
-                                row[lab] = std::min(row[lab], c);
-                        }
-                        r0 = r1;
-                    }
-                }
-            }
-        };
-        QtConcurrent::blockingMap(queries, work);
-        if (cancel && cancel->load()) {
-            out.cancelled = true;
-            return out;
-        }
-        // Distances to other performers' takes are larger for every motion; scale them by how
-        // much larger they are on this take (median nearest other / median nearest own).
-        double gap = 1.0;
-        if (anyOwn) {
-            std::vector<double> own, other;
-            for (int q = 0; q < Q; ++q) {
-                const float *r = dw2.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L);
-                const float o = *std::min_element(r, r + L), x = *std::min_element(r + L, r + 2 * L);
-                if (std::isfinite(o) && std::isfinite(x)) {
-                    own.push_back(o);
-                    other.push_back(x);
-                }
-            }
-            if (!own.empty() && median(own) > 0)
-                gap = std::max(1.0, median(other) / median(own));
-        }
-        std::vector<float> dw(static_cast<size_t>(Q) * static_cast<size_t>(L), kInf);
-        for (int q = 0; q < Q; ++q)
-            for (int l = 0; l < L; ++l) {
-                const float *r = dw2.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L);
-                dw[static_cast<size_t>(q) * L + l] = std::min(r[l], static_cast<float>(gap) * r[L + l]);
-            }
-        for (int t = 0; t < m; ++t) {
-            const int q = std::clamp(static_cast<int>(std::lround(static_cast<double>(t - centres.front()) / kHop)), 0, Q - 1);
-            std::copy_n(dw.data() + static_cast<size_t>(q) * static_cast<size_t>(L), L, dl.data() + static_cast<size_t>(t) * static_cast<size_t>(L));
-        }
+    return static_cast<int>(std::lround(static_cast<double>(frame - g.skip) / g.step));
+}
+
+/**
+ * Step 3's result and step 6's rules over it: per sample and label the distance of the take's
+ * window there to the label (kInf: nothing matched), each sample's vote (its nearest label
+ * within the unknown threshold, else -1) and the threshold.
+ */
+struct LabelEvidence {
+    int m = 0;
+    int labels = 0;
+    std::vector<float> distance; ///< m x max(labels, 1), row-major
+    std::vector<int> vote;       ///< m
+    double threshold = 0.0;
+    bool ownPerformer = false;   ///< the library holds takes of this take's performer
+
+    double clipped(int t, int l) const
+    {
+        return std::min(static_cast<double>(distance[static_cast<size_t>(t) * static_cast<size_t>(labels) + static_cast<size_t>(l)]), 1e6);
     }
 
-    // [6] threshold and votes.
-    std::vector<double> bestFinite;
-    std::vector<int> vote(static_cast<size_t>(m), -1);
-    std::vector<float> best(static_cast<size_t>(m), kInf);
-    for (int t = 0; t < m; ++t) {
-        const float *row = dl.data() + static_cast<size_t>(t) * static_cast<size_t>(L);
-        for (int l = 0; l < L; ++l)
-            if (row[l] < best[static_cast<size_t>(t)]) {
-                best[static_cast<size_t>(t)] = row[l];
-                vote[static_cast<size_t>(t)] = l;
-            }
-        if (std::isfinite(best[static_cast<size_t>(t)]))
-            bestFinite.push_back(best[static_cast<size_t>(t)]);
-    }
-    const double threshold = bestFinite.empty() ? 0.0 : kAcceptFactor * median(bestFinite);
-    for (int t = 0; t < m; ++t)
-        if (!(best[static_cast<size_t>(t)] <= threshold))
-            vote[static_cast<size_t>(t)] = -1;
-    out.threshold = threshold;
-
-    // Segments between the change points.
-    auto toSample = [&](int frame) { return static_cast<int>(std::lround(static_cast<double>(frame - g.skip) / g.step)); };
-    std::vector<int> edges{0};
-    for (int c : changePoints) {
-        const int b = toSample(c);
-        if (b > edges.back() && b < m)
-            edges.push_back(b);
-    }
-    edges.push_back(m);
-
-    // A clip of samples [a, b) keeps known label l when a window of it votes for l and its
-    // summed distance to l is at most kDistinctRatio x its distance to every other label.
-    auto sums = [&](int a, int b, std::vector<double> &s) {
-        s.assign(static_cast<size_t>(L), 0.0);
+    /** Summed distance of samples [a, b) to each label. */
+    void sums(int a, int b, std::vector<double> &s) const
+    {
+        s.assign(static_cast<size_t>(labels), 0.0);
         for (int t = a; t < b; ++t)
-            for (int l = 0; l < L; ++l)
-                s[static_cast<size_t>(l)] += std::min(static_cast<double>(dl[static_cast<size_t>(t) * static_cast<size_t>(L) + static_cast<size_t>(l)]), 1e6);
-    };
-    auto keepsLabel = [&](int a, int b, int l, const std::vector<double> &s) {
-        if (l < 0 || l >= L || std::none_of(vote.begin() + a, vote.begin() + b, [l](int v) { return v == l; }))
+            for (int l = 0; l < labels; ++l)
+                s[static_cast<size_t>(l)] += clipped(t, l);
+    }
+
+    /**
+     * A clip of samples [a, b) with label sums s keeps known label l when a sample of it votes for
+     * l and its summed distance to l is at most kDistinctRatio x its distance to every other label.
+     */
+    bool keepsLabel(int a, int b, int l, const std::vector<double> &s) const
+    {
+        if (l < 0 || l >= labels || std::none_of(vote.begin() + a, vote.begin() + b, [l](int v) { return v == l; }))
             return false;
         double other = std::numeric_limits<double>::infinity();
-        for (int j = 0; j < L; ++j)
+        for (int j = 0; j < labels; ++j)
             if (j != l)
                 other = std::min(other, s[static_cast<size_t>(j)]);
-        return !(s[static_cast<size_t>(l)] > kDistinctRatio * other);
-    };
-
-    // [5] Split a clip at the split candidates at least a minimum clip from its ends: each
-    // piece takes its nearest label, equal neighbours join; where that label changes the clip
-    // is cut if every part keeps its label by the rule above.
-    if (samples.hasSplitPoints && L > 1 && !samples.splitPoints.empty()) {
-        const ChangePointSettings cp;
-        const int minClip = std::max(1, static_cast<int>(std::lround(cp.minSegmentSeconds * kRateHz)));
-        std::vector<int> splits;
-        for (int c : samples.splitPoints)
-            splits.push_back(toSample(c));
-        std::sort(splits.begin(), splits.end());
-        std::vector<int> split{0};
-        std::vector<double> s;
-        for (size_t k = 0; k + 1 < edges.size(); ++k) {
-            const int a = edges[k], b = edges[k + 1];
-            std::vector<int> pieces{a};
-            for (int w : splits)
-                if (w >= a + minClip && w <= b - minClip && w > pieces.back())
-                    pieces.push_back(w);
-            pieces.push_back(b);
-            std::vector<int> partEdges{a}, partLabels;
-            for (size_t p = 0; p + 1 < pieces.size(); ++p) {
-                sums(pieces[p], pieces[p + 1], s);
-                const int l = static_cast<int>(std::min_element(s.begin(), s.end()) - s.begin());
-                if (!partLabels.empty() && partLabels.back() == l)
-                    continue;
-                if (!partLabels.empty())
-                    partEdges.push_back(pieces[p]);
-                partLabels.push_back(l);
-            }
-            partEdges.push_back(b);
-            bool all = partLabels.size() > 1;
-            for (size_t p = 0; all && p < partLabels.size(); ++p) {
-                sums(partEdges[p], partEdges[p + 1], s);
-                all = keepsLabel(partEdges[p], partEdges[p + 1], partLabels[p], s);
-            }
-            if (all)
-                split.insert(split.end(), partEdges.begin() + 1, partEdges.end() - 1);
-            split.push_back(b);
-        }
-        edges = std::move(split);
+        return !(s[static_cast<size_t>(l)] > LabelLibrary::kDistinctRatio * other);
     }
-    const int S = static_cast<int>(edges.size()) - 1;
 
-    // Viterbi over the segments: L labels + unknown (state L); neighbours never share a known label.
-    const int states = L + 1;
-    std::vector<double> segCost(static_cast<size_t>(S) * static_cast<size_t>(states));
-    for (int k = 0; k < S; ++k) {
-        double *c = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(states);
-        for (int l = 0; l < L; ++l) {
-            double sum = 0.0;
-            for (int t = edges[static_cast<size_t>(k)]; t < edges[static_cast<size_t>(k) + 1]; ++t)
-                sum += std::min(static_cast<double>(dl[static_cast<size_t>(t) * static_cast<size_t>(L) + static_cast<size_t>(l)]), 1e6);
-            c[l] = sum;
+    /** Step 6's threshold (kAcceptFactor x the median best distance) and the votes under it. */
+    void castVotes()
+    {
+        std::vector<double> bestFinite;
+        vote.assign(static_cast<size_t>(m), -1);
+        std::vector<float> best(static_cast<size_t>(m), kInf);
+        for (int t = 0; t < m; ++t) {
+            const float *row = distance.data() + static_cast<size_t>(t) * static_cast<size_t>(labels);
+            for (int l = 0; l < labels; ++l)
+                if (row[l] < best[static_cast<size_t>(t)]) {
+                    best[static_cast<size_t>(t)] = row[l];
+                    vote[static_cast<size_t>(t)] = l;
+                }
+            if (std::isfinite(best[static_cast<size_t>(t)]))
+                bestFinite.push_back(best[static_cast<size_t>(t)]);
         }
-        c[L] = threshold * (edges[static_cast<size_t>(k) + 1] - edges[static_cast<size_t>(k)]);
+        threshold = bestFinite.empty() ? 0.0 : LabelLibrary::kAcceptFactor * median(bestFinite);
+        for (int t = 0; t < m; ++t)
+            if (!(best[static_cast<size_t>(t)] <= threshold))
+                vote[static_cast<size_t>(t)] = -1;
+    }
+};
+
+/** The query windows of step 3: n samples every kHop, their start samples and mean z (48 x Q). */
+struct QueryWindows {
+    std::vector<int> centres;
+    std::vector<int> starts;
+    Eigen::MatrixXf means;
+};
+
+QueryWindows queryWindows(const std::vector<float> &z, int m, int n)
+{
+    QueryWindows w;
+    for (int c = n / 2; c < std::max(n / 2 + 1, m - n / 2); c += LabelLibrary::kHop)
+        w.centres.push_back(c);
+    const int count = static_cast<int>(w.centres.size());
+    w.starts.resize(static_cast<size_t>(count));
+    w.means.resize(kZDims, count);
+    for (int q = 0; q < count; ++q) {
+        const int s = std::clamp(w.centres[static_cast<size_t>(q)] - n / 2, 0, m - n);
+        w.starts[static_cast<size_t>(q)] = s;
+        for (int c = 0; c < kZDims; ++c) {
+            double acc = 0.0;
+            for (int i = 0; i < n; ++i)
+                acc += z[static_cast<size_t>(s + i) * kZDims + c];
+            w.means(c, q) = static_cast<float>(acc / n);
+        }
+    }
+    return w;
+}
+
+/**
+ * The performer gap of step 3: median over the query windows of the nearest other-performer
+ * distance / the nearest own one, at least 1 (1 when either group has no finite distance).
+ * nearest holds per query window 2 x L distances: own labels, then the others'.
+ */
+double performerGap(const std::vector<float> &nearest, int queries, int labels)
+{
+    std::vector<double> own, other;
+    for (int q = 0; q < queries; ++q) {
+        const float *r = nearest.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * labels);
+        const float o = *std::min_element(r, r + labels), x = *std::min_element(r + labels, r + 2 * labels);
+        if (std::isfinite(o) && std::isfinite(x)) {
+            own.push_back(o);
+            other.push_back(x);
+        }
+    }
+    if (own.empty() || !(median(own) > 0))
+        return 1.0;
+    return std::max(1.0, median(other) / median(own));
+}
+
+/** Step 4: the clips between the change points, as sample edges 0 = e0 < e1 < ... < m. */
+std::vector<int> clipEdges(const std::vector<int> &changePoints, const Grid &g)
+{
+    std::vector<int> edges{0};
+    for (int c : changePoints) {
+        const int b = sampleOf(g, c);
+        if (b > edges.back() && b < g.m)
+            edges.push_back(b);
+    }
+    edges.push_back(g.m);
+    return edges;
+}
+
+/**
+ * Step 5: each clip is cut at the split candidates at least a minimum clip from its ends into
+ * pieces; each piece takes its nearest label, equal neighbours join; where that label changes
+ * the clip is cut if every part keeps its label.
+ */
+std::vector<int> splitWhereTwoExercises(const std::vector<int> &edges, const std::vector<int> &splitPoints, const Grid &g,
+                                        const LabelEvidence &evidence)
+{
+    const ChangePointSettings cp;
+    const int minClip = std::max(1, static_cast<int>(std::lround(cp.minSegmentSeconds * LabelLibrary::kRateHz)));
+    std::vector<int> splits;
+    for (int c : splitPoints)
+        splits.push_back(sampleOf(g, c));
+    std::sort(splits.begin(), splits.end());
+    std::vector<int> split{0};
+    std::vector<double> s;
+    for (size_t k = 0; k + 1 < edges.size(); ++k) {
+        const int a = edges[k], b = edges[k + 1];
+        std::vector<int> pieces{a};
+        for (int w : splits)
+            if (w >= a + minClip && w <= b - minClip && w > pieces.back())
+                pieces.push_back(w);
+        pieces.push_back(b);
+        std::vector<int> partEdges{a}, partLabels;
+        for (size_t p = 0; p + 1 < pieces.size(); ++p) {
+            evidence.sums(pieces[p], pieces[p + 1], s);
+            const int l = static_cast<int>(std::min_element(s.begin(), s.end()) - s.begin());
+            if (!partLabels.empty() && partLabels.back() == l)
+                continue;
+            if (!partLabels.empty())
+                partEdges.push_back(pieces[p]);
+            partLabels.push_back(l);
+        }
+        partEdges.push_back(b);
+        bool all = partLabels.size() > 1;
+        for (size_t p = 0; all && p < partLabels.size(); ++p) {
+            evidence.sums(partEdges[p], partEdges[p + 1], s);
+            all = evidence.keepsLabel(partEdges[p], partEdges[p + 1], partLabels[p], s);
+        }
+        if (all)
+            split.insert(split.end(), partEdges.begin() + 1, partEdges.end() - 1);
+        split.push_back(b);
+    }
+    return split;
+}
+
+/**
+ * Step 6: a label per clip (the states: the L labels, then unknown = L) by a Viterbi over the
+ * clips between edges; a clip costs its summed distance to the label, unknown costs the
+ * threshold per sample; neighbours never share a known label. segCost gets each clip's costs.
+ */
+std::vector<int> viterbiLabels(const std::vector<int> &edges, const LabelEvidence &evidence, std::vector<double> &segCost)
+{
+    const int L = evidence.labels;
+    const int S = static_cast<int>(edges.size()) - 1;
+    const int states = L + 1;
+    segCost.assign(static_cast<size_t>(S) * static_cast<size_t>(states), 0.0);
+    std::vector<double> s;
+    for (int k = 0; k < S; ++k) {
+        evidence.sums(edges[static_cast<size_t>(k)], edges[static_cast<size_t>(k) + 1], s);
+        double *c = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(states);
+        std::copy(s.begin(), s.end(), c);
+        c[L] = evidence.threshold * (edges[static_cast<size_t>(k) + 1] - edges[static_cast<size_t>(k)]);
     }
     const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> F(segCost.begin(), segCost.begin() + states);
+    std::vector<double> total(segCost.begin(), segCost.begin() + states);
     std::vector<std::vector<int>> back;
     for (int k = 1; k < S; ++k) {
         std::vector<int> arg(static_cast<size_t>(states), 0);
         std::vector<double> next(static_cast<size_t>(states));
         for (int j = 0; j < states; ++j) {
-            double bestV = inf;
-            int bestI = 0;
+            double bestValue = inf;
+            int bestState = 0;
             for (int i = 0; i < states; ++i) {
-                const double v = F[static_cast<size_t>(i)] + ((i == j && j < L) ? inf : 0.0);
-                if (v < bestV) {
-                    bestV = v;
-                    bestI = i;
+                const double v = total[static_cast<size_t>(i)] + ((i == j && j < L) ? inf : 0.0);
+                if (v < bestValue) {
+                    bestValue = v;
+                    bestState = i;
                 }
             }
-            arg[static_cast<size_t>(j)] = bestI;
-            next[static_cast<size_t>(j)] = bestV + segCost[static_cast<size_t>(k) * static_cast<size_t>(states) + static_cast<size_t>(j)];
+            arg[static_cast<size_t>(j)] = bestState;
+            next[static_cast<size_t>(j)] = bestValue + segCost[static_cast<size_t>(k) * static_cast<size_t>(states) + static_cast<size_t>(j)];
         }
-        F = std::move(next);
+        total = std::move(next);
         back.push_back(std::move(arg));
     }
-    std::vector<int> labels{static_cast<int>(std::min_element(F.begin(), F.end()) - F.begin())};
+    std::vector<int> labels{static_cast<int>(std::min_element(total.begin(), total.end()) - total.begin())};
     for (auto it = back.rbegin(); it != back.rend(); ++it)
         labels.push_back((*it)[static_cast<size_t>(labels.back())]);
     std::reverse(labels.begin(), labels.end());
+    return labels;
+}
 
-    // [7] cut frames, clips and confidences.
-    out.samePerformer = anyOwn;
+} // namespace
+
+/** Per label (2 x L slots: label l of the take's own performer at 2l, of the others at 2l + 1) the library windows. */
+std::vector<std::vector<int>> LabelLibrary::Data::windowsByLabelAndPerformer(const std::vector<float> &boneLengths, bool &anyOwn) const
+{
+    const int L = static_cast<int>(vocabulary.size());
+    std::vector<char> ownTake(takes.size(), 0);
+    anyOwn = false;
+    for (size_t k = 0; k < takes.size(); ++k)
+        anyOwn |= (ownTake[k] = LabelLibrary::samePerformer(takes[k].boneLengths, boneLengths));
+    std::vector<std::vector<int>> out(static_cast<size_t>(2 * L));
+    for (Eigen::Index w = 0; w < windowMeans.cols(); ++w) {
+        const int group = ownTake[static_cast<size_t>(windows[static_cast<size_t>(w)].first)] ? 0 : 1;
+        out[static_cast<size_t>(2 * windowLabel[static_cast<size_t>(w)] + group)].push_back(static_cast<int>(w));
+    }
+    return out;
+}
+
+/**
+ * Step 3 for one query window: per label and performer group, the kTopK library windows
+ * nearest by window mean (prefilter) aligned by subsequence
+ * DTW against the labelled runs of the stretch around them; row gets the least cost per label
+ * (own labels, then the others').
+ */
+void LabelLibrary::Data::alignQuery(const float *query, int queryLength, const std::vector<std::vector<int>> &windowsOf,
+                                    const WindowPrefilter &prefilter, float *row) const
+{
+    const int L = static_cast<int>(vocabulary.size());
+    thread_local SubsequenceDtw dtw;
+    thread_local std::vector<float> cost;
+    thread_local std::vector<int> begin;
+    std::vector<std::pair<float, int>> near;
+    for (int lg = 0; lg < 2 * L; ++lg) {
+        const std::vector<int> &ws = windowsOf[static_cast<size_t>(lg)];
+        float *labelRow = row + (lg % 2) * L;
+        if (ws.empty())
+            continue;
+        near.clear();
+        for (int w : ws)
+            near.emplace_back(prefilter.squaredDistance(w), w);
+        const int K = std::min<int>(kTopK, static_cast<int>(near.size()));
+        std::partial_sort(near.begin(), near.begin() + K, near.end());
+        for (int k = 0; k < K; ++k) {
+            const auto [take, s] = windows[static_cast<size_t>(near[static_cast<size_t>(k)].second)];
+            const LibTake &t = takes[static_cast<size_t>(take)];
+            const int a = std::max(0, s - queryLength / 2), b = std::min(t.m, s + queryLength + queryLength / 2);
+            // Labelled runs of the stretch: unlabelled samples never match.
+            for (int r0 = a; r0 < b;) {
+                if (t.label[static_cast<size_t>(r0)] < 0) {
+                    ++r0;
+                    continue;
+                }
+                int r1 = r0;
+                while (r1 < b && t.label[static_cast<size_t>(r1)] >= 0)
+                    ++r1;
+                const int len = r1 - r0;
+                cost.assign(static_cast<size_t>(len), kInf);
+                begin.assign(static_cast<size_t>(len), -1);
+                dtw.align(query, queryLength, t.z.data() + static_cast<size_t>(r0) * kZDims, len, kZDims, cost.data(), begin.data());
+                for (int j = 0; j < len; ++j) {
+                    const float c = cost[static_cast<size_t>(j)];
+                    if (!std::isfinite(c))
+                        continue;
+                    const int mid = (std::max(0, begin[static_cast<size_t>(j)]) + j) / 2;
+                    const int lab = t.label[static_cast<size_t>(r0 + mid)];
+                    if (lab >= 0)
+                        labelRow[lab] = std::min(labelRow[lab], c);
+                }
+                r0 = r1;
+            }
+        }
+    }
+}
+
+/**
+ * Steps 1-3: the take's samples standardised with the library's statistics, query windows
+ * every kHop samples, their distance to every label (own performer's takes and, scaled by the
+ * performer gap, the others'), spread to the samples nearest each window's centre.
+ * False when cancelled.
+ */
+bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid &g, const std::atomic<bool> *cancel,
+                                        std::vector<float> &distance, bool &anyOwn) const
+{
+    const int L = static_cast<int>(vocabulary.size());
+    const int m = g.m;
+    const std::vector<float> z = stats.apply(samples.means, m);
+    const int queryLength = std::min(m, n);
+    const QueryWindows qw = queryWindows(z, m, queryLength);
+    const int Q = static_cast<int>(qw.centres.size());
+    const Eigen::MatrixXf cross = qw.means.transpose() * windowMeans; // one GEMM for every query and window
+    const Eigen::RowVectorXf wn = windowMeans.colwise().squaredNorm();
+    const Eigen::VectorXf qn = qw.means.colwise().squaredNorm().transpose();
+    const std::vector<std::vector<int>> windowsOf = windowsByLabelAndPerformer(samples.boneLengths, anyOwn);
+    std::vector<float> nearest(static_cast<size_t>(Q) * static_cast<size_t>(2 * L), kInf);
+    std::vector<int> queries(static_cast<size_t>(Q));
+    std::iota(queries.begin(), queries.end(), 0);
+    QtConcurrent::blockingMap(queries, [&](int q) {
+        if (cancel && cancel->load(std::memory_order_relaxed))
+            return;
+        const WindowPrefilter prefilter{cross, wn, qn(q), q};
+        alignQuery(z.data() + static_cast<size_t>(qw.starts[static_cast<size_t>(q)]) * kZDims, queryLength, windowsOf, prefilter,
+                   nearest.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L));
+    });
+    if (cancel && cancel->load())
+        return false;
+    // Distances to other performers' takes are larger for every motion; scale them by how
+    // much larger they are on this take (median nearest other / median nearest own).
+    const double gap = anyOwn ? performerGap(nearest, Q, L) : 1.0;
+    std::vector<float> perQuery(static_cast<size_t>(Q) * static_cast<size_t>(L), kInf);
+    for (int q = 0; q < Q; ++q)
+        for (int l = 0; l < L; ++l) {
+            const float *r = nearest.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L);
+            perQuery[static_cast<size_t>(q) * L + l] = std::min(r[l], static_cast<float>(gap) * r[L + l]);
+        }
+    for (int t = 0; t < m; ++t) {
+        const int q = std::clamp(static_cast<int>(std::lround(static_cast<double>(t - qw.centres.front()) / kHop)), 0, Q - 1);
+        std::copy_n(perQuery.data() + static_cast<size_t>(q) * static_cast<size_t>(L), L, distance.data() + static_cast<size_t>(t) * static_cast<size_t>(L));
+    }
+    return true;
+}
+
+LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::atomic<bool> *cancel) const
+{
+    LibraryProposal out;
+    const Grid g{samples.n, samples.skip, std::max(1, samples.step), samples.m};
+    const int L = static_cast<int>(d->vocabulary.size());
+    if (g.m < 1 || samples.means.size() != static_cast<size_t>(g.m) * kDims)
+        return out;
+    LabelEvidence evidence;
+    evidence.m = g.m;
+    evidence.labels = L;
+    evidence.distance.assign(static_cast<size_t>(g.m) * static_cast<size_t>(std::max(L, 1)), kInf);
+    if (!isEmpty() && !d->labelDistances(samples, g, cancel, evidence.distance, evidence.ownPerformer)) {
+        out.cancelled = true;
+        return out;
+    }
+    evidence.castVotes();
+    out.threshold = evidence.threshold;
+
+    std::vector<int> edges = clipEdges(samples.changePoints, g);
+    if (samples.hasSplitPoints && L > 1 && !samples.splitPoints.empty())
+        edges = splitWhereTwoExercises(edges, samples.splitPoints, g, evidence);
+    std::vector<double> segCost;
+    const std::vector<int> labels = viterbiLabels(edges, evidence, segCost);
+
+    // Step 8: cut frames, clips and confidences.
+    const int S = static_cast<int>(edges.size()) - 1;
+    out.samePerformer = evidence.ownPerformer;
     for (int k = 1; k < S; ++k) {
         const double f = g.skip + static_cast<double>(edges[static_cast<size_t>(k)]) * g.step;
         out.cuts.push_back(std::clamp(static_cast<int>(std::nearbyint(f)), 1, g.n - 1));
     }
-    std::vector<int> fe{g.skip};
-    fe.insert(fe.end(), out.cuts.begin(), out.cuts.end());
-    fe.push_back(g.n);
+    std::vector<int> frameEdges{g.skip};
+    frameEdges.insert(frameEdges.end(), out.cuts.begin(), out.cuts.end());
+    frameEdges.push_back(g.n);
     for (int k = 0; k < S; ++k) {
         ProposedClip c;
-        c.first = fe[static_cast<size_t>(k)];
-        c.last = fe[static_cast<size_t>(k) + 1] - 1;
+        c.first = frameEdges[static_cast<size_t>(k)];
+        c.last = frameEdges[static_cast<size_t>(k) + 1] - 1;
         const int l = labels[static_cast<size_t>(k)];
-        if (l < L) {
-            int agree = 0;
-            const int a = edges[static_cast<size_t>(k)], b = edges[static_cast<size_t>(k) + 1];
-            for (int t = a; t < b; ++t)
-                agree += vote[static_cast<size_t>(t)] == l;
-            // A label no window of the clip has as its own nearest one is only the least bad
-            // of the clip's sums (a clip mixing other motions): unknown, never a guess. So is
-            // one hardly nearer than the next label (kDistinctRatio).
-            const double *cost = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(states);
-            if (keepsLabel(a, b, l, std::vector<double>(cost, cost + L))) {
-                c.label = d->vocabulary.at(l);
-                c.confidence = std::round(1000.0 * agree / std::max(1, b - a)) / 1000.0;
-            }
+        const int a = edges[static_cast<size_t>(k)], b = edges[static_cast<size_t>(k) + 1];
+        // A label no sample of the clip has as its own nearest one is only the least bad of the
+        // clip's sums (a clip mixing other motions): unknown, never a guess. So is one hardly
+        // nearer than the next label (kDistinctRatio).
+        const double *cost = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(L + 1);
+        if (l < L && evidence.keepsLabel(a, b, l, std::vector<double>(cost, cost + L))) {
+            const int agree = static_cast<int>(std::count(evidence.vote.begin() + a, evidence.vote.begin() + b, l));
+            c.label = d->vocabulary.at(l);
+            c.confidence = std::round(1000.0 * agree / std::max(1, b - a)) / 1000.0;
         }
         out.clips.push_back(c);
     }
