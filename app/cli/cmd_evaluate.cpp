@@ -1,4 +1,4 @@
-// mocapcut-cli evaluate: detection accuracy against human segmentations (DESIGN section 3),
+// mocapcut-cli evaluate: detection accuracy against human segmentations (the protocol of docs/EVALUATION.md),
 // the same numbers as ../shared/tools/score_cuts.py, plus timing and the edits a user needs
 // to reach the ground truth.
 #include "clicommand.h"

@@ -9,7 +9,7 @@
 namespace mocapcut {
 
 /**
- * Human segmentation of one take (DESIGN section 3): the frames where the action
+ * Human segmentation of one take (docs/EVALUATION.md): the frames where the action
  * label changes, optionally with the transition window an annotator marked around
  * each cut. Same JSON as ../shared/tools/score_cuts.py reads:
  * {"take", "fps" (or "frameTime"), "frames", "cuts": [frame, ...],
@@ -129,7 +129,7 @@ struct MatchResult {
  */
 MatchResult matchCuts(const GroundTruth &truth, std::vector<int> detections, double toleranceSeconds);
 
-/** The protocol's tolerances (DESIGN section 3): +-0.25 s, +-0.5 s (headline), +-1.0 s. */
+/** The protocol's tolerances (docs/EVALUATION.md): +-0.25 s, +-0.5 s (headline), +-1.0 s. */
 constexpr std::array<double, 3> kEvaluationTolerances{0.25, 0.5, 1.0};
 
 /**

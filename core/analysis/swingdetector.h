@@ -8,7 +8,7 @@
 namespace mocapcut {
 
 /**
- * The paper's candidate rule (Xiao et al. 2008, DESIGN section 2 step 8) on the
+ * The paper's candidate rule (Xiao et al. 2008, the last step of its section 2; docs/EVALUATION.md, "swing") on the
  * extrema of a filtered signal (from findExtrema(), so they alternate). At each extremum swingLeft/Right =
  * |value - value of the nearest opposite extremum| on that side; it is a
  * candidate when min(swingLeft, swingRight) <= param * max(swingLeft, swingRight)

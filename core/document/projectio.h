@@ -16,7 +16,7 @@ namespace mocapcut {
 class Project;
 
 /**
- * Loading is a factory (DESIGN §5): these functions parse everything into plain
+ * Loading is a factory (docs/ARCHITECTURE.md, "Values, and who builds them"): these functions parse everything into plain
  * values and touch no QObject, so they can run on a worker thread
  * (QtConcurrent::run); the caller then swaps the result into a Project or
  * MotionDocument on its own thread. progress may be empty; returning false from

@@ -9,7 +9,7 @@
 
 namespace mocapcut {
 
-/** Hard limits every reader enforces before allocating (see DESIGN §5). */
+/** Hard limits every reader enforces before allocating (docs/FORMATS.md lists them). */
 struct ReadLimits {
     qint64 maxFileBytes = qint64(4) * 1024 * 1024 * 1024; ///< 4 GiB
     int maxJoints = 1024;

@@ -1,4 +1,4 @@
-// Evaluation protocol (DESIGN section 3): ground-truth reading, one-to-one nearest-first
+// Evaluation protocol (docs/EVALUATION.md): ground-truth reading, one-to-one nearest-first
 // matching, P/R/F1/offset, edits to reach the ground truth. The matching must agree with
 // the reference tool tests/tools/score_cuts.py (a verbatim copy of ../shared/tools/score_cuts.py),
 // which is run through QProcess when python3 exists.

@@ -378,7 +378,7 @@ void TestSkeletonView::paintTiming()
     qInfo("SkeletonView 800x600, 2 ghosts: %.2f ms per displayed frame (setFrame to frameSwapped), "
           "%.2f ms paintGL+glFinish wall (%.2f ms process CPU time, all threads), %.3f ms CPU on the GUI thread inside paintGL",
           wallMs, renderMs, renderCpuMs, cpuMs / frames);
-    // Reported, not asserted (DESIGN: benchmarks are not timed tests); the
+    // Reported, not asserted (benchmarks are not timed tests: docs/PERFORMANCE.md); the
     // target is < 16.7 ms for 60 fps on an idle 2-core machine.
     QVERIFY(renderCpuMs > 0.0);
     mView->setGhostFrames(-1, -1);
