@@ -28,7 +28,19 @@ fi
 # Two jobs at most: the machine is shared.
 nice cmake --build "$BUILD" --target "fuzz_$TARGET" -j2
 mkdir -p "$BUILD/corpus/$TARGET" "$BUILD/artifacts/$TARGET"
+EXTRA=""
+if [ "$TARGET" = assimp ]; then
+  # Assimp (not instrumented) aborts, crashes and leaks on some inputs by itself: in fork mode a
+  # child that dies only leaves its input in the artifacts and the run goes on; leaks whose
+  # allocation passes through libassimp are suppressed. tests/fuzz/triage.py then sorts the
+  # artifacts into Assimp's faults (kept as a corpus for tst_fuzzregression) and ours.
+  EXTRA="-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1"
+  export LSAN_OPTIONS="suppressions=$(pwd)/tests/fuzz/assimp.supp:print_suppressions=0"
+fi
 # shellcheck disable=SC2086
 nice "$BUILD/tests/fuzz/fuzz_$TARGET" "$BUILD/corpus/$TARGET" $SEEDS \
   -max_len=16384 -rss_limit_mb=2048 -malloc_limit_mb=512 -timeout=10 -max_total_time="$SECONDS_TO_RUN" \
-  -print_final_stats=1 -artifact_prefix="$BUILD/artifacts/$TARGET/"
+  -print_final_stats=1 -artifact_prefix="$BUILD/artifacts/$TARGET/" $EXTRA
+if [ "$TARGET" = assimp ] && [ -n "$(ls "$BUILD/artifacts/$TARGET")" ]; then
+  python3 tests/fuzz/triage.py "$BUILD/tests/fuzz/fuzz_$TARGET" "$BUILD/artifacts/$TARGET" --keep-assimp "$BUILD/assimp-crashes"
+fi

@@ -368,6 +368,10 @@
         <source>the import helper %1 gave no take for %2 (exit code %3)</source>
         <translation>导入辅助程序 %1 没有返回 %2 的运动序列（退出码 %3）</translation>
     </message>
+    <message>
+        <source>the animation in %1 would be %2 frames sampled from only %3 keys per channel</source>
+        <translation>%1 中的动画每个通道只有 %3 个关键帧，却要采样成 %2 帧</translation>
+    </message>
 </context>
 <context>
     <name>BoneMap</name>

@@ -225,6 +225,7 @@ bool planFrames(const aiAnimation &animation, const JointPlan &plan, const Assim
 {
     double last = 0;
     bool anyKey = false;
+    qint64 mostKeys = 0;
     auto span = [&](double a, double b) {
         grid.first = anyKey ? std::min(grid.first, a) : a;
         last = anyKey ? std::max(last, b) : b;
@@ -233,6 +234,7 @@ bool planFrames(const aiAnimation &animation, const JointPlan &plan, const Assim
     for (const JointSource &s : plan.sources) {
         if (!s.channel)
             continue;
+        mostKeys = std::max<qint64>(mostKeys, std::max(s.channel->mNumPositionKeys, s.channel->mNumRotationKeys));
         if (s.channel->mNumPositionKeys)
             span(s.channel->mPositionKeys[0].mTime, s.channel->mPositionKeys[s.channel->mNumPositionKeys - 1].mTime);
         if (s.channel->mNumRotationKeys)
@@ -265,6 +267,16 @@ bool planFrames(const aiAnimation &animation, const JointPlan &plan, const Assim
     if (!(spanFrames >= 0) || spanFrames + 1 > double(limits.maxFrames) || (spanFrames + 1) * channels > double(limits.maxValues)) {
         error.message = QCoreApplication::translate("AssimpReader", "the animation in %1 is too long (%2 s at %3 frames per second)")
                             .arg(fileName).arg((last - grid.first) / grid.ticksPerSecond).arg(grid.fps);
+        return false;
+    }
+    // A few keys hours apart would be sampled into millions of frames (a 4-KB file asked for 10
+    // million): a take has at most kMaxFramesPerKey frames per key of its densest channel, or
+    // kFramesAlwaysAllowed (a hand-keyed clip of sparse keys stays readable).
+    constexpr double kMaxFramesPerKey = 100.0;
+    constexpr double kFramesAlwaysAllowed = 100000.0;
+    if (spanFrames + 1 > std::max(kFramesAlwaysAllowed, kMaxFramesPerKey * double(mostKeys))) {
+        error.message = QCoreApplication::translate("AssimpReader", "the animation in %1 would be %2 frames sampled from only %3 keys per channel")
+                            .arg(fileName).arg(std::llround(spanFrames) + 1).arg(mostKeys);
         return false;
     }
     grid.frames = static_cast<int>(std::llround(spanFrames)) + 1;

@@ -12,6 +12,7 @@
 #include <assimp/scene.h>
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QTest>
@@ -360,6 +361,28 @@ private slots:
         if (QFileInfo(kBroken + file).size() > 0)
             QVERIFY2(error.message.contains(QStringLiteral(" could not be read: ")) && error.message.size() > file.size() + 30,
                      qPrintable(error.message));
+    }
+
+    /** Files Assimp reads that MocapCut refuses, with its own reason. */
+    void refusedAfterAssimp_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("fuzz_sparse_keys.gltf") << QStringLiteral("fuzz_sparse_keys.gltf")
+                                               << QStringLiteral("would be 10356445 frames sampled from only 3 keys per channel");
+    }
+
+    void refusedAfterAssimp()
+    {
+        QFETCH(QString, file);
+        QFETCH(QString, reason);
+        QElapsedTimer clock;
+        clock.start();
+        Take take;
+        LoadError error;
+        QVERIFY(!readTake(kBroken + file, take, error));
+        QVERIFY2(error.message.contains(reason), qPrintable(error.message));
+        QVERIFY2(clock.elapsed() < 2000, "refused before sampling a frame");
     }
 
     void everyBrokenFileHasARow()

@@ -19,6 +19,8 @@
 #include "../fuzz/fuzz_featurecache.cpp"
 #undef MOCAPCUT_FUZZ_ENTRY
 
+#include "io/assimpimportprocess.h"
+
 #include <QDir>
 #include <QDirIterator>
 #include <QElapsedTimer>
@@ -34,6 +36,7 @@ private slots:
     void replay_data();
     void replay();
     void corporaAreThere();
+    void assimpCrashesCostOnlyTheirImport();
 
 private:
     static QStringList filesIn(const QString &dir)
@@ -146,6 +149,31 @@ void TestFuzzRegression::corporaAreThere()
     QVERIFY(filesIn(data(QStringLiteral("broken"))).size() >= 50);
     QVERIFY(filesIn(data(QStringLiteral("broken/limits"))).size() >= 2);
     QVERIFY(filesIn(data(QStringLiteral("projects"))).size() >= 20);
+}
+
+/**
+ * The inputs fuzz_assimp found that crash, abort or hang Assimp itself (tests/fuzz/triage.py
+ * sorted them out; they are never fed to Assimp in this process). Through the import helper each
+ * costs only its import: a failed read with a message, never a crash of ours.
+ */
+void TestFuzzRegression::assimpCrashesCostOnlyTheirImport()
+{
+#ifndef MOCAPCUT_IMPORT_PATH
+    QSKIP("built without the import helper");
+#else
+    const QStringList files = filesIn(fuzz(QStringLiteral("assimp-crashes")));
+    QVERIFY(!files.isEmpty());
+    for (const QString &f : files) {
+        mocapcut::Take take;
+        mocapcut::LoadError error;
+        const bool ok = mocapcut::AssimpImportProcess::readFile(QStringLiteral(MOCAPCUT_IMPORT_PATH), f, take, error, {}, {}, {},
+                                                                mocapcut::testing::timeLimitMs(20000));
+        QVERIFY2(!ok, qPrintable(f));
+        QVERIFY2(!error.message.isEmpty(), qPrintable(f));
+        if (QFileInfo(f).fileName().startsWith(QLatin1String("crash-")))
+            QVERIFY2(error.message.contains(QLatin1String("crashed while reading")), qPrintable(f + QLatin1String(": ") + error.message));
+    }
+#endif
 }
 
 QTEST_GUILESS_MAIN(TestFuzzRegression)
