@@ -1,4 +1,4 @@
-// mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH (or glTF) plus a manifest.
+// mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH (or glTF, FBX) plus a manifest.
 #include "clicache.h"
 #include "clicommand.h"
 #include "cliproject.h"
@@ -38,7 +38,7 @@ public:
     QString name() const override { return QStringLiteral("export"); }
     QString summary() const override
     {
-        return QCoreApplication::translate("Cli", "Export clips as separate BVH or glTF files with a JSON and CSV manifest.");
+        return QCoreApplication::translate("Cli", "Export clips as separate BVH, glTF or FBX files with a JSON and CSV manifest.");
     }
     QString synopsis() const override { return QStringLiteral("PROJECT_OR_TAKE"); }
     void addOptions(QCommandLineParser &parser) const override
@@ -68,10 +68,10 @@ public:
                                             QCoreApplication::translate("Cli", "Replace clip files that already exist in the output folder "
                                                                                "(without it, export refuses and writes nothing).")));
         parser.addOption(QCommandLineOption(QStringLiteral("format"),
-                                            QCoreApplication::translate("Cli", "File format of the clips: bvh or glb (binary glTF 2.0). Default bvh."),
+                                            QCoreApplication::translate("Cli", "File format of the clips: bvh, glb (binary glTF 2.0) or fbx (binary FBX 7.4). Default bvh."),
                                             QStringLiteral("FORMAT"), QStringLiteral("bvh")));
         parser.addOption(QCommandLineOption(QStringLiteral("one-file"),
-                                            QCoreApplication::translate("Cli", "With --format glb: one file per take, each clip a named animation in it.")));
+                                            QCoreApplication::translate("Cli", "With --format glb or fbx: one file per take, each clip a named animation in it.")));
         parser.addOption(QCommandLineOption(QStringLiteral("seam-blend"),
                                             QCoreApplication::translate("Cli", "Clips with a loop range: ease the loop's last N frames into its first so it repeats seamlessly (default 0, off)."),
                                             QStringLiteral("N"), QStringLiteral("0")));
@@ -101,16 +101,18 @@ public:
         const QString format = parser.value(QStringLiteral("format")).toLower();
         if (format == QLatin1String("glb"))
             options.format = ExportFormat::Glb;
+        else if (format == QLatin1String("fbx"))
+            options.format = ExportFormat::Fbx;
         else if (format != QLatin1String("bvh"))
-            return usageError(QCoreApplication::translate("Cli", "--format must be bvh or glb, not '%1'").arg(parser.value(QStringLiteral("format"))));
+            return usageError(QCoreApplication::translate("Cli", "--format must be bvh, glb or fbx, not '%1'").arg(parser.value(QStringLiteral("format"))));
         options.oneFilePerTake = parser.isSet(QStringLiteral("one-file"));
         bool okBlend = false;
         options.seamBlendFrames = parser.value(QStringLiteral("seam-blend")).toInt(&okBlend);
         if (!okBlend || options.seamBlendFrames < 0)
             return usageError(QCoreApplication::translate("Cli", "--seam-blend must be a number of frames, 0 or more, not '%1'")
                                   .arg(parser.value(QStringLiteral("seam-blend"))));
-        if (options.oneFilePerTake && options.format != ExportFormat::Glb)
-            return usageError(QCoreApplication::translate("Cli", "--one-file needs --format glb"));
+        if (options.oneFilePerTake && options.format == ExportFormat::Bvh)
+            return usageError(QCoreApplication::translate("Cli", "--one-file needs --format glb or fbx"));
         std::vector<int> cutFrames;
         if (parser.isSet(QStringLiteral("cuts")) && !parseFrames(parser.value(QStringLiteral("cuts")), cutFrames))
             return usageError(QCoreApplication::translate("Cli", "--cuts must be frame numbers separated by commas, not '%1'")

@@ -1,6 +1,7 @@
 #include "clipexporter.h"
 
 #include "bvhwriter.h"
+#include "fbxwriter.h"
 #include "gltfwriter.h"
 #include "seamblend.h"
 
@@ -71,9 +72,16 @@ ExportResult run(const std::vector<ExportSource> &sources, const QList<Job> &job
         result.error = QCoreApplication::translate("ClipExporter", "Cannot create the folder %1.").arg(QDir::toNativeSeparators(outDir));
         return result;
     }
-    const bool glb = options.format == ExportFormat::Glb;
-    const bool shared = glb && options.oneFilePerTake;
-    const QString suffix = glb ? QStringLiteral("glb") : QStringLiteral("bvh");
+    // glTF and FBX hold named animations, so a file may gather several clips; BVH holds one motion.
+    const bool fbx = options.format == ExportFormat::Fbx;
+    const bool animations = options.format == ExportFormat::Glb || fbx;
+    const bool shared = animations && options.oneFilePerTake;
+    const QString suffix = fbx ? QStringLiteral("fbx") : animations ? QStringLiteral("glb") : QStringLiteral("bvh");
+    const auto writeAnimations = [fbx](const QString &path, const Take &take, const Motion &motion,
+                                       const QList<AnimationClip> &clips, QString *why) {
+        return fbx ? FbxWriter::writeFile(path, take.skeleton, motion, clips, why)
+                   : GltfWriter::writeFile(path, take.skeleton, motion, clips, why);
+    };
     // Plan every file name first, from the frame counts alone (a take not in memory is read only
     // when its turn comes): nothing is written when the export would replace a file the caller
     // has not agreed to replace.
@@ -164,7 +172,7 @@ ExportResult run(const std::vector<ExportSource> &sources, const QList<Job> &job
         }
         // One file per take: the clips of the take gathered into one list of animations; a
         // blended loop appends its frames to the take's.
-        QList<GltfClip> takeClips;
+        QList<AnimationClip> takeClips;
         Motion takeMotion;
         bool takeMotionBlended = false;
         for (qsizetype k = begin; k < next; ++k) {
@@ -185,10 +193,12 @@ ExportResult run(const std::vector<ExportSource> &sources, const QList<Job> &job
             Motion blended;
             if (blend > 0)
                 blended = loopWithSeamBlend(*take, job.first, job.last, blend);
-            if (glb) {
+            if (animations) {
                 if (!shared)
                     takeClips.clear();
-                const QString clipName = job.label.trimmed().isEmpty() ? QStringLiteral("clip %1").arg(job.clipIndex) : job.label.trimmed();
+                // FBX names: the label with the characters file names reject replaced, as in the file name.
+                const QString label = fbx ? ClipExporter::sanitize(job.label.trimmed()) : job.label.trimmed();
+                const QString clipName = label.isEmpty() ? (fbx ? QStringLiteral("clip_%1") : QStringLiteral("clip %1")).arg(job.clipIndex) : label;
                 if (blend > 0 && shared) {
                     if (!takeMotionBlended) {
                         takeMotion = take->motion;
@@ -198,13 +208,14 @@ ExportResult run(const std::vector<ExportSource> &sources, const QList<Job> &job
                     std::vector<float> data = takeMotion.data();
                     data.insert(data.end(), blended.data().begin(), blended.data().end());
                     takeMotion.assign(std::move(data), at + blended.frameCount(), takeMotion.channelCount(), takeMotion.frameTime());
-                    takeClips.append(GltfClip{clipName, at, at + blended.frameCount() - 1});
+                    takeClips.append(AnimationClip{clipName, at, at + blended.frameCount() - 1});
                 } else {
-                    takeClips.append(GltfClip{clipName, blend > 0 ? 0 : job.first, blend > 0 ? blended.frameCount() - 1 : job.last});
+                    takeClips.append(AnimationClip{clipName, blend > 0 ? 0 : job.first, blend > 0 ? blended.frameCount() - 1 : job.last});
                 }
-                animation = GltfWriter::animationNames(takeClips).last(); // the manifest says what the file calls it
+                // The manifest says what the file calls it.
+                animation = (fbx ? FbxWriter::animationNames(takeClips) : GltfWriter::animationNames(takeClips)).last();
                 if (!shared)
-                    written = GltfWriter::writeFile(path, take->skeleton, blend > 0 ? blended : take->motion, takeClips, &why);
+                    written = writeAnimations(path, *take, blend > 0 ? blended : take->motion, takeClips, &why);
             } else if (blend > 0) {
                 written = BvhWriter::writeFile(path, take->skeleton, blended, &why);
             } else {
@@ -233,7 +244,7 @@ ExportResult run(const std::vector<ExportSource> &sources, const QList<Job> &job
         if (shared && begin < next) {
             QString why;
             const QString path = dir.absoluteFilePath(takeFiles.value(si));
-            if (!GltfWriter::writeFile(path, take->skeleton, takeMotionBlended ? takeMotion : take->motion, takeClips, &why)) {
+            if (!writeAnimations(path, *take, takeMotionBlended ? takeMotion : take->motion, takeClips, &why)) {
                 result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
                 writeManifest();
                 return result;

@@ -13,12 +13,12 @@
 namespace mocapcut {
 
 /** The file format of exported clips. */
-enum class ExportFormat { Bvh, Glb };
+enum class ExportFormat { Bvh, Glb, Fbx };
 
 /** How clips are written. */
 struct ExportOptions {
     /**
-     * File name (without ".bvh") from placeholders: {take}, {index} (1-based),
+     * File name (without ".bvh", ".glb" or ".fbx") from placeholders: {take}, {index} (1-based),
      * {index:NN} (zero-padded to NN digits), {label}, {start}, {end}, {frames}.
      * Characters unsafe in file names are replaced by '_'; an empty label leaves no
      * dangling separator; names that would collide get "_2", "_3", ...
@@ -28,8 +28,9 @@ struct ExportOptions {
     bool writeManifest = true;      ///< manifest.json and manifest.csv in the output folder
     ExportFormat format = ExportFormat::Bvh;
     /**
-     * glTF only: one .glb per take ("{take}.glb") holding every clip as its own animation
-     * named after its label, the layout engines list as a take's animations.
+     * glTF and FBX: one file per take ("{take}.glb", "{take}.fbx") holding every clip as its
+     * own animation (FBX: animation stack) named after its label, the layout engines list as
+     * a take's animations. BVH ignores it.
      */
     bool oneFilePerTake = false;
     /**
@@ -56,8 +57,8 @@ struct ExportedClip {
     int frames = 0;
     double seconds = 0.0;
     QString file;           ///< file name inside the output folder
-    QString animation;      ///< glTF: the name of the clip's animation in file
-    QString format = QStringLiteral("bvh"); ///< "bvh" or "glb"
+    QString animation;      ///< glTF, FBX: the name of the clip's animation (FBX: animation stack) in file
+    QString format = QStringLiteral("bvh"); ///< "bvh", "glb" or "fbx"
     bool loop = false;      ///< start/end are the clip's loop range, not the whole clip
     int seamBlendFrames = 0;///< frames of seam blend written (loops only)
 };
@@ -93,10 +94,11 @@ using ExportProgress = std::function<bool(int done, int total)>;
 
 /**
  * Writes clips as separate BVH files through BvhWriter (same hierarchy, the
- * clip's frames, right Frames:/Frame Time:) or as glTF through GltfWriter (a
- * .glb per clip, or per take with a named animation per clip), plus a manifest
- * in JSON and CSV (take, clip index, label, start, end, frames, seconds, file;
- * the JSON also names each clip's format and, for glTF, its animation).
+ * clip's frames, right Frames:/Frame Time:), as glTF through GltfWriter or as FBX
+ * through FbxWriter (a file per clip, or per take with a named animation per clip;
+ * FBX names are the labels with the characters file names reject replaced), plus a
+ * manifest in JSON and CSV (take, clip index, label, start, end, frames, seconds, file;
+ * the JSON also names each clip's format and, for glTF and FBX, its animation).
  *
  * The manifest is merged: manifest.json / manifest.csv describe every clip file in the folder,
  * so exporting a second take into the same folder keeps the first take's entries. An entry is

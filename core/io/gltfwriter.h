@@ -1,5 +1,6 @@
 #pragma once
 
+#include "animationclip.h"
 #include "model/motion.h"
 #include "model/skeleton.h"
 
@@ -11,11 +12,7 @@
 namespace mocapcut {
 
 /** One animation of an exported glTF file: frames [first, last] of the take, under a name. */
-struct GltfClip {
-    QString name;
-    int first = 0;
-    int last = 0;
-};
+using GltfClip = AnimationClip;
 
 /**
  * Writes a take's skeleton and clips as binary glTF 2.0 (.glb) for game engines

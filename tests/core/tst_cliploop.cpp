@@ -328,6 +328,8 @@ private slots:
         QTest::newRow("bvh, seam blend") << int(ExportFormat::Bvh) << false << 12;
         QTest::newRow("glb, seam blend") << int(ExportFormat::Glb) << false << 12;
         QTest::newRow("glb one file, seam blend") << int(ExportFormat::Glb) << true << 12;
+        QTest::newRow("fbx, seam blend") << int(ExportFormat::Fbx) << false << 12;
+        QTest::newRow("fbx one file, seam blend") << int(ExportFormat::Fbx) << true << 12;
     }
 
     void exportWritesTheLoop()
@@ -378,7 +380,7 @@ private slots:
 
         QVERIFY(QFileInfo::exists(QDir(out.path()).filePath(r.clips[0].file)));
         if (options.format != ExportFormat::Bvh)
-            return;  // glTF files are read back through Assimp in tst_gltfwriter; the frames are the same
+            return;  // glTF and FBX files are read back through Assimp in tst_gltfwriter and tst_fbxwriter
         // Read the loop back: the loop's frames, the last ones blended when asked.
         Take written;
         QVERIFY2(readTake(QDir(out.path()).filePath(r.clips[0].file), written, error), qPrintable(error.toString()));

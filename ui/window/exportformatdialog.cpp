@@ -24,7 +24,8 @@ ExportFormatDialog::ExportFormatDialog(bool withLayout, QWidget *parent)
     mFormat->setObjectName(QStringLiteral("exportFormat"));
     mFormat->addItem(QString(), QStringLiteral("bvh"));
     mFormat->addItem(QString(), QStringLiteral("glb"));
-    mFormat->setCurrentIndex(saved.format == ExportFormat::Glb ? 1 : 0);
+    mFormat->addItem(QString(), QStringLiteral("fbx"));
+    mFormat->setCurrentIndex(saved.format == ExportFormat::Glb ? 1 : saved.format == ExportFormat::Fbx ? 2 : 0);
     mLayoutLabel = new QLabel(this);
     mLayout = new QComboBox(this);
     mLayout->setObjectName(QStringLiteral("exportLayout"));
@@ -70,7 +71,10 @@ ExportFormatDialog::ExportFormatDialog(bool withLayout, QWidget *parent)
 
 void ExportFormatDialog::accept()
 {
-    const ExportFormat format = mFormat->currentData().toString() == QLatin1String("glb") ? ExportFormat::Glb : ExportFormat::Bvh;
+    const QString chosen = mFormat->currentData().toString();
+    const ExportFormat format = chosen == QLatin1String("glb")   ? ExportFormat::Glb
+                                : chosen == QLatin1String("fbx") ? ExportFormat::Fbx
+                                                                 : ExportFormat::Bvh;
     const bool oneFile = mWithLayout ? mLayout->currentData().toBool() : Preferences::instance().exportOptions().oneFilePerTake;
     Preferences::instance().setExportFormat(format, oneFile);
     Preferences::instance().setExportSeamBlend(mSeamBlend->isChecked(), mSeamBlendFrames->value());
@@ -79,8 +83,8 @@ void ExportFormatDialog::accept()
 
 void ExportFormatDialog::updateLayoutEnabled()
 {
-    // BVH holds one motion per file: the layout choice is glTF's.
-    mLayout->setEnabled(mFormat->currentData().toString() == QLatin1String("glb"));
+    // BVH holds one motion per file: the layout choice is glTF's and FBX's.
+    mLayout->setEnabled(mFormat->currentData().toString() != QLatin1String("bvh"));
 }
 
 void ExportFormatDialog::updateBlendSuffix()
@@ -96,6 +100,7 @@ void ExportFormatDialog::retranslateUi()
     mFormatLabel->setBuddy(mFormat);
     mFormat->setItemText(0, tr("BVH (.bvh)"));
     mFormat->setItemText(1, tr("glTF 2.0 binary (.glb)"));
+    mFormat->setItemText(2, tr("FBX 7.4 binary (.fbx)"));
     mLayoutLabel->setText(tr("F&iles"));
     mLayoutLabel->setBuddy(mLayout);
     mLayout->setItemText(0, tr("One file per clip"));

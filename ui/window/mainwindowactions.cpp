@@ -108,7 +108,7 @@ void MainWindowActions::retranslate()
     save->setToolTip(tr("Save the project"));
     saveAs->setText(tr("Save &As\u2026"));
     exportClips->setText(tr("&Export Clips\u2026"));
-    exportClips->setToolTip(tr("Write every clip that is not excluded as BVH or glTF files"));
+    exportClips->setToolTip(tr("Write every clip that is not excluded as BVH, glTF or FBX files"));
     exportSelectedClip->setText(tr("Export Se&lected Clip\u2026"));
     exportSelectedClip->setToolTip(tr("Write the selected clip (or the one under the playhead) as a BVH file"));
     exportAllTakes->setText(tr("Export &All Takes\u2026"));

@@ -120,8 +120,9 @@ ExportOptions Preferences::exportOptions() const
 {
     QSettings settings;
     ExportOptions options;
-    if (settings.value(QLatin1String(kExportFormatKey)).toString() == QLatin1String("glb")) {
-        options.format = ExportFormat::Glb;
+    const QString format = settings.value(QLatin1String(kExportFormatKey)).toString();
+    if (format == QLatin1String("glb") || format == QLatin1String("fbx")) {
+        options.format = format == QLatin1String("glb") ? ExportFormat::Glb : ExportFormat::Fbx;
         options.oneFilePerTake = settings.value(QLatin1String(kExportOneFileKey), false).toBool();
     }
     options.seamBlendFrames = exportSeamBlend() ? exportSeamBlendFrames() : 0;
@@ -151,7 +152,9 @@ void Preferences::setExportFormat(ExportFormat format, bool oneFilePerTake)
 {
     const ExportOptions before = exportOptions();
     QSettings settings;
-    settings.setValue(QLatin1String(kExportFormatKey), format == ExportFormat::Glb ? QStringLiteral("glb") : QStringLiteral("bvh"));
+    settings.setValue(QLatin1String(kExportFormatKey), format == ExportFormat::Glb   ? QStringLiteral("glb")
+                                                       : format == ExportFormat::Fbx ? QStringLiteral("fbx")
+                                                                                     : QStringLiteral("bvh"));
     settings.setValue(QLatin1String(kExportOneFileKey), oneFilePerTake);
     const ExportOptions after = exportOptions();
     if (after.format != before.format || after.oneFilePerTake != before.oneFilePerTake)

@@ -1,0 +1,406 @@
+#include "fbxwriter.h"
+
+#include "eulerxyz.h"
+#include "fbxbinary.h"
+
+#include <Eigen/Geometry>
+#include <QCoreApplication>
+#include <QHash>
+#include <QSaveFile>
+#include <QSet>
+
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+namespace mocapcut {
+
+namespace {
+
+constexpr std::int64_t kTicksPerSecond = 46186158000; // FBX time ("KTime") units per second
+constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr int kCustomTimeMode = 14;
+// Linear interpolation with the tangent flags Blender's exporter writes (auto, generic clamp progressive).
+constexpr std::int32_t kKeyFlags = (1 << 2) | (1 << 8) | (1 << 13) | (1 << 14);
+const char *const kCreator = "MocapCut " MOCAPCUT_VERSION;
+
+/** A name with its FBX class, as binary FBX stores object names: "name\x00\x01Class". */
+QByteArray nameClass(const QString &name, const char *cls)
+{
+    QByteArray out = name.toUtf8();
+    out.append('\0');
+    out.append('\1');
+    out.append(cls);
+    return out;
+}
+
+/** One Properties70 entry: P: name, type, label, flags, then the caller's values. */
+FbxNode &property(FbxNode &props, const char *name, const char *type, const char *label, const char *flags = "")
+{
+    return props.child("P").addString(name).addString(type).addString(label).addString(flags);
+}
+
+FbxNode &vector3(FbxNode &p, const Eigen::Vector3d &v)
+{
+    return p.addDouble(v.x()).addDouble(v.y()).addDouble(v.z());
+}
+
+/** FBX's time mode for a frame rate, and the rate it stands for (the file's own when custom). */
+struct TimeMode {
+    int mode = kCustomTimeMode;
+    double fps = 0;
+};
+
+TimeMode timeModeFor(double fps)
+{
+    // The non-drop-frame modes of FbxTime::EMode; a BVH's "0.008333" is 120 within 1e-4.
+    static const struct {
+        double fps;
+        int mode;
+    } modes[] = {{120, 1}, {100, 2}, {60, 3}, {50, 4}, {48, 5}, {30, 6}, {30 / 1.001, 9}, {25, 10}, {24, 11},
+                 {24 / 1.001, 13}, {96, 15}, {72, 16}, {60 / 1.001, 17}, {120 / 1.001, 18}};
+    for (const auto &m : modes)
+        if (std::abs(fps - m.fps) <= 1e-4 * m.fps)
+            return {m.mode, m.fps};
+    return {kCustomTimeMode, fps};
+}
+
+/** A joint's local rotation in one row: its rotation channels composed in file order. */
+Eigen::Quaterniond rowRotation(const Joint &joint, const float *row)
+{
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    for (size_t c = 0; c < joint.channels.size(); ++c)
+        if (isRotation(joint.channels[c]))
+            q = q * Eigen::Quaterniond(Eigen::AngleAxisd(row[joint.firstChannel + static_cast<int>(c)] * kDegToRad,
+                                                         Eigen::Vector3d::Unit(channelAxis(joint.channels[c]))));
+    return q;
+}
+
+/** Position channels replace the offset components they name (as forward kinematics reads them). */
+Eigen::Vector3d rowTranslation(const Joint &joint, const float *row)
+{
+    Eigen::Vector3d t = joint.offset;
+    for (size_t c = 0; c < joint.channels.size(); ++c)
+        if (!isRotation(joint.channels[c]))
+            t[channelAxis(joint.channels[c])] = row[joint.firstChannel + static_cast<int>(c)];
+    return t;
+}
+
+bool hasPositionChannel(const Joint &joint)
+{
+    for (Channel c : joint.channels)
+        if (!isRotation(c))
+            return true;
+    return false;
+}
+
+/** The document under construction: the Objects and Connections records and the object ids. */
+class FbxScene {
+public:
+    FbxScene(FbxNode &objects, FbxNode &connections) : mObjects(objects), mConnections(connections) {}
+
+    std::int64_t newId() { return mNextId++; }
+    FbxNode &object(const char *type, std::int64_t id, const QByteArray &name, const char *subclass)
+    {
+        ++mCounts[type];
+        return mObjects.child(type).addInt64(id).addString(name).addString(subclass);
+    }
+    void connect(std::int64_t child, std::int64_t parent) { mConnections.child("C").addString("OO").addInt64(child).addInt64(parent); }
+    void connect(std::int64_t child, std::int64_t parent, const char *property)
+    {
+        mConnections.child("C").addString("OP").addInt64(child).addInt64(parent).addString(property);
+    }
+    int count(const char *type) const { return mCounts.value(type); }
+
+private:
+    FbxNode &mObjects;
+    FbxNode &mConnections;
+    std::int64_t mNextId = 1000000; // 0 is the scene's root node
+    QHash<QByteArray, int> mCounts;
+};
+
+/** An animation curve of one value over a clip; one that never changes keeps its first and last key. */
+void addCurve(FbxScene &scene, std::int64_t curveNode, const char *channel, const std::vector<std::int64_t> &times,
+              const std::vector<float> &values)
+{
+    const std::int64_t id = scene.newId();
+    FbxNode &curve = scene.object("AnimationCurve", id, nameClass(QString(), "AnimCurve"), "");
+    bool constant = true;
+    for (float v : values)
+        constant = constant && v == values.front();
+    std::vector<std::int64_t> keyTimes = times;
+    std::vector<float> keyValues = values;
+    if (constant && times.size() > 2) {
+        keyTimes = {times.front(), times.back()};
+        keyValues = {values.front(), values.front()};
+    }
+    curve.child("Default").addDouble(values.front());
+    curve.child("KeyVer").addInt32(4008);
+    curve.child("KeyTime").addArray(keyTimes);
+    curve.child("KeyValueFloat").addArray(keyValues);
+    curve.child("KeyAttrFlags").addArray(std::vector<std::int32_t>{kKeyFlags});
+    curve.child("KeyAttrDataFloat").addArray(std::vector<float>{0.0f, 0.0f, 9.419963346924634e-30f, 0.0f});
+    curve.child("KeyAttrRefCount").addArray(std::vector<std::int32_t>{static_cast<std::int32_t>(keyTimes.size())});
+    scene.connect(id, curveNode, channel);
+}
+
+/** A "T" or "R" curve node on a model: three curves of per-frame values (x, y, z interleaved). */
+void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const char *name, const char *modelProperty,
+                  const std::vector<std::int64_t> &times, const std::vector<float> &xyz)
+{
+    const std::int64_t id = scene.newId();
+    FbxNode &node = scene.object("AnimationCurveNode", id, nameClass(QString::fromLatin1(name), "AnimCurveNode"), "");
+    FbxNode &props = node.child("Properties70");
+    static const char *const channels[] = {"d|X", "d|Y", "d|Z"};
+    for (int a = 0; a < 3; ++a)
+        property(props, channels[a], "Number", "", "A").addDouble(xyz[static_cast<size_t>(a)]);
+    scene.connect(id, layer);
+    scene.connect(id, model, modelProperty);
+    const size_t frames = times.size();
+    std::vector<float> values(frames);
+    for (int a = 0; a < 3; ++a) {
+        for (size_t f = 0; f < frames; ++f)
+            values[f] = xyz[f * 3 + static_cast<size_t>(a)];
+        addCurve(scene, id, channels[a], times, values);
+    }
+}
+
+void addHeader(std::deque<FbxNode> &top)
+{
+    FbxNode &header = top.emplace_back("FBXHeaderExtension");
+    header.child("FBXHeaderVersion").addInt32(1003);
+    header.child("FBXVersion").addInt32(7400);
+    header.child("EncryptionType").addInt32(0);
+    // A fixed creation time: the FBX SDK checks the footer against it and the file id (see fbxbinary).
+    FbxNode &stamp = header.child("CreationTimeStamp");
+    for (const auto &[field, value] : std::initializer_list<std::pair<const char *, int>>{
+             {"Version", 1000}, {"Year", 1970}, {"Month", 1}, {"Day", 1}, {"Hour", 10}, {"Minute", 0}, {"Second", 0}, {"Millisecond", 0}})
+        stamp.child(field).addInt32(value);
+    header.child("Creator").addString(kCreator);
+    FbxNode &info = header.child("SceneInfo").addString(nameClass(QStringLiteral("GlobalInfo"), "SceneInfo")).addString("UserData");
+    info.child("Type").addString("UserData");
+    info.child("Version").addInt32(100);
+    FbxNode &meta = info.child("MetaData");
+    meta.child("Version").addInt32(100);
+    for (const char *field : {"Title", "Subject", "Author", "Keywords", "Revision", "Comment"})
+        meta.child(field).addString("");
+    FbxNode &props = info.child("Properties70");
+    property(props, "Original", "Compound", "");
+    property(props, "Original|ApplicationVendor", "KString", "").addString("MocapCut");
+    property(props, "Original|ApplicationName", "KString", "").addString("MocapCut");
+    property(props, "Original|ApplicationVersion", "KString", "").addString(MOCAPCUT_VERSION);
+    property(props, "Original|DateTime_GMT", "DateTime", "").addString("01/01/1970 10:00:00.000");
+    property(props, "LastSaved", "Compound", "");
+    property(props, "LastSaved|ApplicationVendor", "KString", "").addString("MocapCut");
+    property(props, "LastSaved|ApplicationName", "KString", "").addString("MocapCut");
+    property(props, "LastSaved|ApplicationVersion", "KString", "").addString(MOCAPCUT_VERSION);
+    property(props, "LastSaved|DateTime_GMT", "DateTime", "").addString("01/01/1970 10:00:00.000");
+
+    static const unsigned char fileId[16] = {0x28, 0xb3, 0x2a, 0xeb, 0xb6, 0x24, 0xcc, 0xc2,
+                                             0xbf, 0xc8, 0xb0, 0x2a, 0xa9, 0x2b, 0xfc, 0xf1};
+    top.emplace_back("FileId").addRaw(QByteArray(reinterpret_cast<const char *>(fileId), sizeof fileId));
+    top.emplace_back("CreationTime").addString("1970-01-01 10:00:00:000");
+    top.emplace_back("Creator").addString(kCreator);
+}
+
+void addGlobalSettings(std::deque<FbxNode> &top, const TimeMode &time, std::int64_t longest)
+{
+    FbxNode &settings = top.emplace_back("GlobalSettings");
+    settings.child("Version").addInt32(1000);
+    FbxNode &props = settings.child("Properties70");
+    // Y up, Z front, X right: MocapCut's own axes, and the FBX SDK's default.
+    for (const auto &[name, value] : std::initializer_list<std::pair<const char *, int>>{
+             {"UpAxis", 1}, {"UpAxisSign", 1}, {"FrontAxis", 2}, {"FrontAxisSign", 1}, {"CoordAxis", 0}, {"CoordAxisSign", 1},
+             {"OriginalUpAxis", 1}, {"OriginalUpAxisSign", 1}})
+        property(props, name, "int", "Integer").addInt32(value);
+    // One unit is 100 cm: the take's lengths are written as they are, in metres as glTF has them.
+    property(props, "UnitScaleFactor", "double", "Number").addDouble(100.0);
+    property(props, "OriginalUnitScaleFactor", "double", "Number").addDouble(100.0);
+    property(props, "AmbientColor", "ColorRGB", "Color").addDouble(0).addDouble(0).addDouble(0);
+    property(props, "DefaultCamera", "KString", "").addString("Producer Perspective");
+    property(props, "TimeMode", "enum", "").addInt32(time.mode);
+    property(props, "TimeSpanStart", "KTime", "Time").addInt64(0);
+    property(props, "TimeSpanStop", "KTime", "Time").addInt64(longest);
+    property(props, "CustomFrameRate", "double", "Number").addDouble(time.fps);
+}
+
+void addDocuments(std::deque<FbxNode> &top, const QString &activeStack)
+{
+    FbxNode &documents = top.emplace_back("Documents");
+    documents.child("Count").addInt32(1);
+    FbxNode &document = documents.child("Document").addInt64(999999).addString("Scene").addString("Scene");
+    FbxNode &props = document.child("Properties70");
+    property(props, "SourceObject", "object", "");
+    property(props, "ActiveAnimStackName", "KString", "").addString(activeStack);
+    document.child("RootNode").addInt64(0);
+    top.emplace_back("References");
+}
+
+void addDefinitions(FbxNode &definitions, const FbxScene &scene)
+{
+    static const char *const types[] = {"Model", "NodeAttribute", "AnimationStack", "AnimationLayer", "AnimationCurveNode", "AnimationCurve"};
+    int total = 1;
+    for (const char *t : types)
+        total += scene.count(t);
+    definitions.child("Version").addInt32(100);
+    definitions.child("Count").addInt32(total);
+    definitions.child("ObjectType").addString("GlobalSettings").child("Count").addInt32(1);
+    for (const char *t : types)
+        if (scene.count(t) > 0)
+            definitions.child("ObjectType").addString(t).child("Count").addInt32(scene.count(t));
+}
+
+QString outsideMessage(const AnimationClip &clip, const Motion &motion)
+{
+    return QCoreApplication::translate("FbxWriter", "frames %1 to %2 are outside the take (0 to %3)")
+        .arg(clip.first).arg(clip.last).arg(motion.frameCount() - 1);
+}
+
+} // namespace
+
+QStringList FbxWriter::animationNames(const QList<AnimationClip> &clips)
+{
+    QStringList out;
+    QSet<QString> used;
+    for (int i = 0; i < clips.size(); ++i) {
+        QString name = clips[i].name.trimmed();
+        if (name.isEmpty())
+            name = QStringLiteral("clip_%1").arg(i + 1);
+        const QString base = name;
+        for (int n = 2; used.contains(name); ++n)
+            name = QStringLiteral("%1_%2").arg(base).arg(n);
+        used.insert(name);
+        out << name;
+    }
+    return out;
+}
+
+QByteArray FbxWriter::toFbx(const Skeleton &skeleton, const Motion &motion, const QList<AnimationClip> &clips, QString *error)
+{
+    for (const AnimationClip &c : clips) {
+        if (c.first < 0 || c.last >= motion.frameCount() || c.first > c.last) {
+            if (error)
+                *error = outsideMessage(c, motion);
+            return {};
+        }
+    }
+    if (skeleton.jointCount() == 0 || !(motion.frameTime() > 0)) {
+        if (error)
+            *error = QCoreApplication::translate("FbxWriter", "the take has no skeleton or no frame rate");
+        return {};
+    }
+    const TimeMode time = timeModeFor(motion.fps());
+    const QStringList names = animationNames(clips);
+    auto ticksAt = [&](int frame) { return std::llround(double(frame) * double(kTicksPerSecond) / time.fps); };
+    std::int64_t longest = 0;
+    for (const AnimationClip &c : clips)
+        longest = std::max<std::int64_t>(longest, ticksAt(c.last - c.first));
+
+    std::deque<FbxNode> top;
+    addHeader(top);
+    addGlobalSettings(top, time, longest > 0 ? longest : kTicksPerSecond);
+    addDocuments(top, names.value(0));
+    FbxNode &definitions = top.emplace_back("Definitions");
+    FbxNode &objects = top.emplace_back("Objects");
+    FbxNode &connections = top.emplace_back("Connections");
+    FbxScene scene(objects, connections);
+
+    std::vector<std::int64_t> models(static_cast<size_t>(skeleton.jointCount()));
+    for (int j = 0; j < skeleton.jointCount(); ++j) {
+        const Joint &joint = skeleton.joint(j);
+        const std::int64_t attribute = scene.newId();
+        const std::int64_t model = scene.newId();
+        models[static_cast<size_t>(j)] = model;
+        FbxNode &limb = scene.object("NodeAttribute", attribute, nameClass(joint.name, "NodeAttribute"), "LimbNode");
+        limb.child("TypeFlags").addString("Skeleton");
+        FbxNode &node = scene.object("Model", model, nameClass(joint.name, "Model"), "LimbNode");
+        node.child("Version").addInt32(232);
+        FbxNode &props = node.child("Properties70");
+        const bool animated = !joint.isEndSite && !clips.isEmpty();
+        const bool translated = animated && hasPositionChannel(joint);
+        // The rest pose: the joint at its offset, unrotated, as in BVH.
+        vector3(property(props, "Lcl Translation", "Lcl Translation", "", translated ? "A+" : "A"), joint.offset);
+        vector3(property(props, "Lcl Rotation", "Lcl Rotation", "", animated ? "A+" : "A"), Eigen::Vector3d::Zero());
+        vector3(property(props, "Lcl Scaling", "Lcl Scaling", "", "A"), Eigen::Vector3d::Ones());
+        property(props, "DefaultAttributeIndex", "int", "Integer").addInt32(0);
+        property(props, "InheritType", "enum", "").addInt32(1);
+        node.child("MultiLayer").addInt32(0);
+        node.child("MultiTake").addInt32(0);
+        node.child("Shading").addBool(true);
+        node.child("Culling").addString("CullingOff");
+        scene.connect(model, joint.parent >= 0 ? models[static_cast<size_t>(joint.parent)] : 0);
+        scene.connect(attribute, model);
+    }
+
+    FbxNode &takes = top.emplace_back("Takes");
+    takes.child("Current").addString(names.value(0));
+    for (int i = 0; i < clips.size(); ++i) {
+        const AnimationClip &clip = clips[i];
+        const int frames = clip.last - clip.first + 1;
+        std::vector<std::int64_t> times(static_cast<size_t>(frames));
+        for (int f = 0; f < frames; ++f)
+            times[static_cast<size_t>(f)] = ticksAt(f);
+        // A one-frame clip still lasts a frame: importers drop a stack that starts where it stops.
+        const std::int64_t stop = frames > 1 ? times.back() : ticksAt(1);
+        const std::int64_t stack = scene.newId();
+        FbxNode &stackProps = scene.object("AnimationStack", stack, nameClass(names[i], "AnimStack"), "").child("Properties70");
+        for (const char *p : {"LocalStart", "ReferenceStart"})
+            property(stackProps, p, "KTime", "Time").addInt64(0);
+        for (const char *p : {"LocalStop", "ReferenceStop"})
+            property(stackProps, p, "KTime", "Time").addInt64(stop);
+        // The layer is named as its stack, so Blender calls the action "<armature>|<clip>".
+        const std::int64_t layer = scene.newId();
+        scene.object("AnimationLayer", layer, nameClass(names[i], "AnimLayer"), "");
+        scene.connect(layer, stack);
+
+        std::vector<float> xyz(static_cast<size_t>(frames) * 3);
+        for (int j = 0; j < skeleton.jointCount(); ++j) {
+            const Joint &joint = skeleton.joint(j);
+            if (joint.isEndSite)
+                continue;
+            if (hasPositionChannel(joint)) {
+                for (int f = 0; f < frames; ++f) {
+                    const Eigen::Vector3d t = rowTranslation(joint, motion.row(clip.first + f));
+                    for (int a = 0; a < 3; ++a)
+                        xyz[static_cast<size_t>(f) * 3 + static_cast<size_t>(a)] = static_cast<float>(t[a]);
+                }
+                addCurveNode(scene, layer, models[static_cast<size_t>(j)], "T", "Lcl Translation", times, xyz);
+            }
+            // Every joint gets rotation curves, constant ones for joints without rotation channels,
+            // so importers see a keyed skeleton rather than joints left at their rest pose.
+            EulerXyzTracker tracker;
+            for (int f = 0; f < frames; ++f) {
+                const Eigen::Vector3d e = tracker.next(rowRotation(joint, motion.row(clip.first + f)).toRotationMatrix()) * kRadToDeg;
+                for (int a = 0; a < 3; ++a)
+                    xyz[static_cast<size_t>(f) * 3 + static_cast<size_t>(a)] = static_cast<float>(e[a]);
+            }
+            addCurveNode(scene, layer, models[static_cast<size_t>(j)], "R", "Lcl Rotation", times, xyz);
+        }
+
+        FbxNode &take = takes.child("Take").addString(names[i]);
+        take.child("FileName").addString(names[i] + QStringLiteral(".tak"));
+        take.child("LocalTime").addInt64(0).addInt64(stop);
+        take.child("ReferenceTime").addInt64(0).addInt64(stop);
+    }
+    addDefinitions(definitions, scene);
+    return encodeFbxBinary(top, error);
+}
+
+bool FbxWriter::writeFile(const QString &path, const Skeleton &skeleton, const Motion &motion,
+                          const QList<AnimationClip> &clips, QString *error)
+{
+    const QByteArray data = toFbx(skeleton, motion, clips, error);
+    if (data.isEmpty())
+        return false;
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(data) != data.size() || !f.commit()) {
+        if (error)
+            *error = f.errorString();
+        return false;
+    }
+    return true;
+}
+
+} // namespace mocapcut

@@ -1,0 +1,461 @@
+// Tests of the FBX clip export: files written by FbxWriter (directly and through ClipExporter)
+// are read back by Assimp (readTake, and the mocapcut-import helper) and must give the source
+// take's joint positions and bone angles at every frame, for every take in tests/data, in both
+// layouts, with loop ranges and seam blends; their size is compared with the GLB of the same
+// clips, and they name their animation stacks as the file names are sanitised.
+#include "analysis/bonemap.h"
+#include "analysis/featureextractor.h"
+#include "analysis/forwardkinematics.h"
+#include "io/assimpimportprocess.h"
+#include "io/assimpreader.h"
+#include "io/clipexporter.h"
+#include "io/fbxwriter.h"
+#include "io/gltfwriter.h"
+#include "io/seamblend.h"
+#include "io/takereader.h"
+
+#include <QDir>
+#include <QDirIterator>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QtEndian>
+#include <cmath>
+#include <cstring>
+
+using namespace mocapcut;
+
+namespace {
+
+const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
+const QString kShortTake = kData + QStringLiteral("/formats/cmu_13_29_first6s.bvh");
+/** Round trips export at most this many frames of a take (the longest CMU takes have 4000+). */
+constexpr int kMaxFrames = 1500;
+
+/**
+ * The size an FBX of a clip may have next to the GLB of the same clip. Every FBX curve keeps
+ * its own key times (int64 ticks, about 5 bytes a key after zlib: an arithmetic sequence that
+ * deflate cannot shrink), so an animated joint costs three times 5 + 3.7 bytes a frame
+ * against the GLB's 16 (measured 1.31x to 1.72x on full-body 120 Hz takes); a file also has
+ * records a tiny GLB does not: a model, a node attribute, curve nodes and curves per joint,
+ * some 2 KB a joint (measured 1.5 KB on a 23-joint take of 2 frames), and 8 KB of header and
+ * definitions.
+ */
+bool sizeIsReasonable(qint64 fbx, qint64 glb, int joints)
+{
+    return double(fbx) < 1.8 * double(glb) + 2500.0 * joints + 8192.0;
+}
+
+std::vector<Eigen::Vector3d> pose(const Take &take, int frame)
+{
+    std::vector<Eigen::Vector3d> p(static_cast<size_t>(take.skeleton.jointCount()));
+    ForwardKinematics(take.skeleton).pose(take.motion.row(frame), p.data());
+    return p;
+}
+
+/** The largest distance of a joint from the first root in frame 0: the tolerance's yardstick. */
+double sizeOf(const Take &take)
+{
+    const std::vector<Eigen::Vector3d> p = pose(take, 0);
+    double size = 0;
+    for (const Eigen::Vector3d &q : p)
+        size = std::max(size, (q - p.front()).norm());
+    return size > 0 ? size : 1.0;
+}
+
+struct Difference {
+    double distance = 0;     ///< largest joint distance, in take units
+    double angle = 0;        ///< largest bone-angle difference, degrees
+    bool anglesCompared = false;
+    QString missingJoint;
+};
+
+/**
+ * A root that never moves and carries one branch: the FBX reader folds such a node (a
+ * Collada "Scene" node, Blender's armature object) into the placement of the skeleton.
+ */
+bool isStaticWrapper(const Take &take, int j)
+{
+    const Joint &joint = take.skeleton.joint(j);
+    if (joint.parent >= 0 || take.skeleton.children(j).size() != 1)
+        return false;
+    for (size_t c = 0; c < joint.channels.size(); ++c)
+        for (int f = 1; f < take.motion.frameCount(); ++f)
+            if (take.motion.value(f, joint.firstChannel + int(c)) != take.motion.value(0, joint.firstChannel + int(c)))
+                return false;
+    return true;
+}
+
+/** Compares back (a re-imported clip) with frames [first, first + frames of back) of source, joint by name. */
+Difference compare(const Take &source, int first, const Take &back)
+{
+    Difference d;
+    std::vector<int> match(static_cast<size_t>(source.skeleton.jointCount()));
+    for (int j = 0; j < source.skeleton.jointCount(); ++j) {
+        match[static_cast<size_t>(j)] = back.skeleton.indexOf(source.skeleton.joint(j).name);
+        if (match[static_cast<size_t>(j)] < 0 && !isStaticWrapper(source, j)) {
+            d.missingJoint = source.skeleton.joint(j).name;
+            return d;
+        }
+    }
+    for (int f = 0; f < back.motion.frameCount(); ++f) {
+        const std::vector<Eigen::Vector3d> want = pose(source, first + f);
+        const std::vector<Eigen::Vector3d> got = pose(back, f);
+        for (int j = 0; j < source.skeleton.jointCount(); ++j)
+            if (match[static_cast<size_t>(j)] >= 0)
+                d.distance = std::max(d.distance, (got[static_cast<size_t>(match[static_cast<size_t>(j)])] - want[static_cast<size_t>(j)]).norm());
+    }
+    FeatureSignal a, b;
+    if (!computeFeatures(source, detectBoneMap(source.skeleton).map, a))
+        return d; // no limbs found (a toy skeleton): the joint positions say it all
+    if (!computeFeatures(back, detectBoneMap(back.skeleton).map, b)) {
+        d.angle = 1e300;
+        return d;
+    }
+    d.anglesCompared = true;
+    for (int f = 0; f < back.motion.frameCount(); ++f)
+        for (int k = 0; k < kLimbBoneCount; ++k)
+            d.angle = std::max(d.angle, std::abs(double(a.angle(first + f, k)) - b.angle(f, k)) * 180.0 / M_PI);
+    return d;
+}
+
+/** Every take in tests/data that MocapCut reads, by path relative to it. */
+QStringList everyTake()
+{
+    QStringList out;
+    QDirIterator it(kData, {QStringLiteral("*.bvh"), QStringLiteral("*.amc"), QStringLiteral("*.fbx"), QStringLiteral("*.glb"),
+                            QStringLiteral("*.gltf"), QStringLiteral("*.dae")},
+                    QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString path = QDir(kData).relativeFilePath(it.next());
+        if (!path.startsWith(QLatin1String("broken/")))
+            out << path;
+    }
+    out.sort();
+    return out;
+}
+
+CutList threeClips(int frames)
+{
+    CutList cuts(frames);
+    for (int f : {240, 480}) {
+        Cut c;
+        c.frame = f;
+        cuts.insert(c);
+    }
+    cuts.setClipLabel(0, QStringLiteral("jumping jacks"));
+    cuts.setClipLabel(1, QStringLiteral("twist/turn"));
+    cuts.setClipLabel(2, QStringLiteral("twist:turn")); // sanitised to the same name: distinct stack names
+    return cuts;
+}
+
+/**
+ * Walks the records of a binary FBX 7.4 file in [begin, end), checking that every record's
+ * end offset lies inside its parent and that a parent's children end with a null record
+ * exactly at its end. Collects the top-level record names; false with *why.
+ */
+bool walkRecords(const QByteArray &data, qsizetype begin, qsizetype end, int depth, QStringList *names, QString *why)
+{
+    qsizetype pos = begin;
+    while (pos + 13 <= end) {
+        quint32 header[3];
+        std::memcpy(header, data.constData() + pos, 12);
+        const quint32 recordEnd = qFromLittleEndian(header[0]);
+        const quint32 propertyBytes = qFromLittleEndian(header[2]);
+        const int nameLength = quint8(data[pos + 12]);
+        if (recordEnd == 0 && nameLength == 0) {
+            if (pos + 13 == end && depth > 0)
+                return true; // the null record that closes a list of children
+            *why = QStringLiteral("null record at %1, inside %2..%3").arg(pos).arg(begin).arg(end);
+            return false;
+        }
+        const qsizetype children = pos + 13 + nameLength + propertyBytes;
+        if (recordEnd > quint32(end) || qsizetype(recordEnd) < children) {
+            *why = QStringLiteral("record at %1 ends at %2, outside %3..%4").arg(pos).arg(recordEnd).arg(children).arg(end);
+            return false;
+        }
+        if (depth == 0 && names)
+            names->append(QString::fromLatin1(data.mid(pos + 13, nameLength)));
+        if (qsizetype(recordEnd) > children && !walkRecords(data, children, recordEnd, depth + 1, nullptr, why))
+            return false;
+        pos = recordEnd;
+    }
+    if (pos != end || depth > 0) {
+        *why = QStringLiteral("records stop at %1 without a null record, not at %2").arg(pos).arg(end);
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+class TestFbxWriter : public QObject {
+    Q_OBJECT
+
+private slots:
+    void roundTripEveryTake_data()
+    {
+        QTest::addColumn<QString>("file");
+        const QStringList takes = everyTake();
+        QVERIFY2(takes.size() >= 25, qPrintable(takes.join(QLatin1Char(' '))));
+        for (const QString &t : takes)
+            QTest::newRow(qPrintable(t)) << t;
+    }
+
+    void roundTripEveryTake()
+    {
+        QFETCH(QString, file);
+        Take source;
+        LoadError error;
+        if (!readTake(kData + QLatin1Char('/') + file, source, error)) {
+            // Only the files made to have nothing to read are allowed to fail.
+            QVERIFY2(file.endsWith(QLatin1String("no_animation.gltf")), qPrintable(error.toString()));
+            QSKIP("no animation to export");
+        }
+        const int last = std::min(source.motion.frameCount(), kMaxFrames) - 1;
+        const QList<AnimationClip> clips{AnimationClip{QStringLiteral("take"), 0, last}};
+        QTemporaryDir tmp;
+        const QString fbx = tmp.filePath(QStringLiteral("take.fbx"));
+        QString why;
+        QVERIFY2(FbxWriter::writeFile(fbx, source.skeleton, source.motion, clips, &why), qPrintable(why));
+
+        Take back;
+        if (last == 0)
+            QEXPECT_FAIL("", "Assimp 5.2.5 reads no animation from a stack keyed at a single time (Blender reads it)", Abort);
+        QVERIFY2(readTake(fbx, back, error), qPrintable(error.toString()));
+        QCOMPARE(back.formatName, QStringLiteral("FBX"));
+        QCOMPARE(back.motion.frameCount(), last + 1);
+        QVERIFY2(std::abs(back.motion.frameTime() - source.motion.frameTime()) < 1e-4 * source.motion.frameTime(),
+                 qPrintable(QString::number(back.motion.frameTime())));
+        // Every joint is keyed, so no "joints have no keys" warning; one animation, so no "holds N animations".
+        QVERIFY2(back.warnings.isEmpty(), qPrintable(back.warnings.join(QLatin1Char('|'))));
+        const Difference d = compare(source, 0, back);
+        QVERIFY2(d.missingJoint.isEmpty(), qPrintable(d.missingJoint));
+        const double size = sizeOf(source);
+        const qint64 fbxBytes = QFileInfo(fbx).size();
+        const qint64 glbBytes = GltfWriter::toGlb(source.skeleton, source.motion, clips).size();
+        qInfo("%s: %d joints, %d frames, FBX %lld bytes = %.3f x GLB; max joint distance %.3g of %.3g, max bone-angle difference %s",
+              qPrintable(file), source.skeleton.jointCount(), last + 1, fbxBytes, double(fbxBytes) / double(glbBytes), d.distance, size,
+              d.anglesCompared ? qPrintable(QStringLiteral("%1 deg").arg(d.angle, 0, 'f', 5)) : "(no bone map)");
+        QVERIFY2(d.distance < 1e-4 * size, qPrintable(QString::number(d.distance)));
+        QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
+        QVERIFY2(sizeIsReasonable(fbxBytes, glbBytes, source.skeleton.jointCount()), qPrintable(QStringLiteral("%1 vs %2").arg(fbxBytes).arg(glbBytes)));
+    }
+
+    void jointNamesAreKept()
+    {
+        Take source;
+        LoadError error;
+        QVERIFY(readTake(kData + QStringLiteral("/bvh/mixamo_style__bvh-python_test_freebvh.bvh"), source, error));
+        QVERIFY(source.skeleton.indexOf(QStringLiteral("mixamorig:Hips")) >= 0);
+        QTemporaryDir tmp;
+        const QString fbx = tmp.filePath(QStringLiteral("m.fbx"));
+        QString why;
+        QVERIFY2(FbxWriter::writeFile(fbx, source.skeleton, source.motion, {AnimationClip{QString(), 0, 9}}, &why), qPrintable(why));
+        Take back;
+        QVERIFY2(readTake(fbx, back, error), qPrintable(error.toString()));
+        for (const Joint &j : source.skeleton.joints())
+            QVERIFY2(back.skeleton.indexOf(j.name) >= 0, qPrintable(j.name));
+        QStringList names;
+        QVERIFY(AssimpReader::animationNames(fbx, names, error));
+        QCOMPARE(names, QStringList{QStringLiteral("clip_1")}); // an unnamed clip
+    }
+
+    void readByTheImportHelper()
+    {
+#ifdef MOCAPCUT_IMPORT_PATH
+        Take source;
+        LoadError error;
+        QVERIFY(readTake(kShortTake, source, error));
+        QTemporaryDir tmp;
+        const QString fbx = tmp.filePath(QStringLiteral("h.fbx"));
+        QString why;
+        QVERIFY2(FbxWriter::writeFile(fbx, source.skeleton, source.motion, {AnimationClip{QStringLiteral("all"), 100, 399}}, &why),
+                 qPrintable(why));
+        Take back;
+        QVERIFY2(AssimpImportProcess::readFile(QStringLiteral(MOCAPCUT_IMPORT_PATH), fbx, back, error), qPrintable(error.toString()));
+        QCOMPARE(back.motion.frameCount(), 300);
+        const Difference d = compare(source, 100, back);
+        QVERIFY(d.anglesCompared);
+        QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
+#else
+        QSKIP("built without the import helper");
+#endif
+    }
+
+    void oneFilePerTake()
+    {
+        Take source;
+        LoadError error;
+        QVERIFY(readTake(kShortTake, source, error));
+        QTemporaryDir tmp;
+        ExportOptions options;
+        options.format = ExportFormat::Fbx;
+        options.oneFilePerTake = true;
+        const ExportResult r = ClipExporter::exportTake(source, QStringLiteral("13_29"), threeClips(source.motion.frameCount()),
+                                                        tmp.path(), options);
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.clips.size(), 3);
+        for (const ExportedClip &c : r.clips) {
+            QCOMPARE(c.file, QStringLiteral("13_29.fbx"));
+            QCOMPARE(c.format, QStringLiteral("fbx"));
+        }
+        // Labels sanitised as in the file names; repeats made distinct.
+        const QStringList expected{QStringLiteral("jumping_jacks"), QStringLiteral("twist_turn"), QStringLiteral("twist_turn_2")};
+        const QString file = tmp.filePath(QStringLiteral("13_29.fbx"));
+        QStringList names;
+        QVERIFY2(AssimpReader::animationNames(file, names, error), qPrintable(error.toString()));
+        QCOMPARE(names, expected);
+        for (int i = 0; i < r.clips.size(); ++i) {
+            QCOMPARE(r.clips[i].animation, expected[i]);
+            Take back;
+            QVERIFY2(readTake(file, back, error, {}, {}, nullptr, i), qPrintable(error.toString()));
+            QCOMPARE(back.motion.frameCount(), r.clips[i].frames);
+            const Difference d = compare(source, r.clips[i].start, back);
+            QVERIFY(d.anglesCompared);
+            QVERIFY2(d.distance < 1e-4 * sizeOf(source), qPrintable(QString::number(d.distance)));
+            QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
+        }
+        QFile json(r.manifestJson);
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonObject manifest = QJsonDocument::fromJson(json.readAll()).object();
+        QCOMPARE(manifest.value(QStringLiteral("format")).toString(), QStringLiteral("fbx"));
+        QCOMPARE(manifest.value(QStringLiteral("clips")).toArray().at(2).toObject().value(QStringLiteral("animation")).toString(),
+                 QStringLiteral("twist_turn_2"));
+        // One file holding the three clips, next to the GLB holding them.
+        QList<AnimationClip> clips;
+        for (const ExportedClip &c : r.clips)
+            clips.append(AnimationClip{c.animation, c.start, c.end});
+        const qint64 glb = GltfWriter::toGlb(source.skeleton, source.motion, clips).size();
+        QVERIFY2(sizeIsReasonable(QFileInfo(file).size(), glb, source.skeleton.jointCount()), qPrintable(QStringLiteral("%1 vs %2").arg(QFileInfo(file).size()).arg(glb)));
+    }
+
+    void loopsAndSeamBlend_data()
+    {
+        QTest::addColumn<bool>("oneFile");
+        QTest::addColumn<int>("blend");
+        QTest::newRow("file per clip") << false << 0;
+        QTest::newRow("file per clip, seam blend") << false << 12;
+        QTest::newRow("one file, seam blend") << true << 12;
+    }
+
+    void loopsAndSeamBlend()
+    {
+        QFETCH(bool, oneFile);
+        QFETCH(int, blend);
+        Take take;
+        LoadError error;
+        QVERIFY(readTake(kData + QStringLiteral("/cmu/bvh/13_29.bvh"), take, error));
+        // The jumping jacks (frames 0-468) loop over 272-404; the twists after them do not.
+        CutList cuts(take.motion.frameCount());
+        for (int f : {469, 1213}) {
+            Cut cut;
+            cut.frame = f;
+            cuts.insert(cut);
+        }
+        cuts.setClipLabel(0, QStringLiteral("jumping jacks"));
+        cuts.setClipLoop(0, {272, 404});
+        QTemporaryDir out;
+        ExportOptions options;
+        options.format = ExportFormat::Fbx;
+        options.oneFilePerTake = oneFile;
+        options.seamBlendFrames = blend;
+        const ExportResult r = ClipExporter::exportTake(take, QStringLiteral("13_29"), cuts, out.path(), options);
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.clips.size(), 3);
+        QVERIFY(r.clips[0].loop);
+        QCOMPARE(r.clips[0].start, 272);
+        QCOMPARE(r.clips[0].frames, 133);
+        QCOMPARE(r.clips[0].seamBlendFrames, blend);
+        // The loop as written: its frames, the last ones eased into those before its first.
+        Take expected;
+        expected.skeleton = take.skeleton;
+        expected.motion = loopWithSeamBlend(take, 272, 404, blend);
+        Take back;
+        QVERIFY2(readTake(out.filePath(r.clips[0].file), back, error, {}, {}, nullptr, 0), qPrintable(error.toString()));
+        QCOMPARE(back.motion.frameCount(), 133);
+        const Difference d = compare(expected, 0, back);
+        QVERIFY(d.anglesCompared);
+        QVERIFY2(d.distance < 1e-4 * sizeOf(take), qPrintable(QString::number(d.distance)));
+        QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
+        // With a blend the last frame is no longer the take's frame 404.
+        const Difference raw = compare(take, 272, back);
+        QCOMPARE(raw.angle > 0.5, blend > 0);
+        // The clip after it is the take's own frames.
+        Take second;
+        QVERIFY2(readTake(out.filePath(r.clips[1].file), second, error, {}, {}, nullptr, oneFile ? 1 : 0), qPrintable(error.toString()));
+        QCOMPARE(second.motion.frameCount(), r.clips[1].frames);
+        QVERIFY2(compare(take, r.clips[1].start, second).angle < 0.01, "second clip");
+    }
+
+    void recordsAreWellFormed()
+    {
+        Take source;
+        LoadError error;
+        QVERIFY(readTake(kShortTake, source, error));
+        const QList<AnimationClip> clips{AnimationClip{QStringLiteral("a"), 0, 99}, AnimationClip{QStringLiteral("b"), 100, 100}};
+        QString why;
+        const QByteArray data = FbxWriter::toFbx(source.skeleton, source.motion, clips, &why);
+        QVERIFY2(!data.isEmpty(), qPrintable(why));
+        QVERIFY(data.startsWith(QByteArray("Kaydara FBX Binary  \0\x1a\0", 23)));
+        quint32 version = 0;
+        std::memcpy(&version, data.constData() + 23, 4);
+        QCOMPARE(qFromLittleEndian(version), 7400u);
+        QVERIFY(data.endsWith(QByteArray::fromHex("f85a8c6adef5d97eece90ce3758f290b")));
+        // The records end with a null record, followed by the 160-odd byte footer.
+        const qsizetype footer = data.indexOf(QByteArray::fromHex("fabcab09d0c8d466b176fb831cf7267e"));
+        QVERIFY(footer > 27);
+        QStringList top;
+        QVERIFY2(walkRecords(data, 27, footer - 13, 0, &top, &why), qPrintable(why));
+        QCOMPARE(top, (QStringList{QStringLiteral("FBXHeaderExtension"), QStringLiteral("FileId"), QStringLiteral("CreationTime"),
+                                   QStringLiteral("Creator"), QStringLiteral("GlobalSettings"), QStringLiteral("Documents"),
+                                   QStringLiteral("References"), QStringLiteral("Definitions"), QStringLiteral("Objects"),
+                                   QStringLiteral("Connections"), QStringLiteral("Takes")}));
+        // The same input gives the same bytes (no clock in the file).
+        QCOMPARE(FbxWriter::toFbx(source.skeleton, source.motion, clips), data);
+        // A single-frame clip is still a stack of its own.
+        QTemporaryDir tmp;
+        QFile f(tmp.filePath(QStringLiteral("two.fbx")));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(data);
+        f.close();
+        QStringList names;
+        QVERIFY2(AssimpReader::animationNames(f.fileName(), names, error), qPrintable(error.toString()));
+        QCOMPARE(names, (QStringList{QStringLiteral("a"), QStringLiteral("b")}));
+    }
+
+    void badInputGivesAClearError()
+    {
+        Take source;
+        LoadError error;
+        QVERIFY(readTake(kShortTake, source, error));
+        QTemporaryDir tmp;
+        QString why;
+        // A folder that does not exist.
+        QVERIFY(!FbxWriter::writeFile(tmp.filePath(QStringLiteral("no/such/folder/x.fbx")), source.skeleton, source.motion,
+                                      {AnimationClip{QStringLiteral("a"), 0, 9}}, &why));
+        QVERIFY(!why.isEmpty());
+        QVERIFY(!QFileInfo::exists(tmp.filePath(QStringLiteral("no"))));
+        // Frames outside the take.
+        QVERIFY(!FbxWriter::writeFile(tmp.filePath(QStringLiteral("x.fbx")), source.skeleton, source.motion,
+                                      {AnimationClip{QStringLiteral("a"), 700, 800}}, &why));
+        QCOMPARE(why, QStringLiteral("frames 700 to 800 are outside the take (0 to 719)"));
+        QVERIFY(!QFileInfo::exists(tmp.filePath(QStringLiteral("x.fbx"))));
+        // Through the exporter: a folder in the way of the clip file is named in the error.
+        QVERIFY(QDir(tmp.path()).mkpath(QStringLiteral("out/13_29_01_jumping_jacks.fbx")));
+        ExportOptions options;
+        options.format = ExportFormat::Fbx;
+        options.overwrite = true;
+        const ExportResult r = ClipExporter::exportTake(source, QStringLiteral("13_29"), threeClips(source.motion.frameCount()),
+                                                        tmp.filePath(QStringLiteral("out")), options);
+        QVERIFY(!r.ok());
+        const QString path = QDir::toNativeSeparators(tmp.filePath(QStringLiteral("out/13_29_01_jumping_jacks.fbx")));
+        QVERIFY2(r.error.startsWith(QStringLiteral("Cannot write %1: ").arg(path)), qPrintable(r.error));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFbxWriter)
+#include "tst_fbxwriter.moc"
