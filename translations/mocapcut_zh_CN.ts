@@ -1363,28 +1363,8 @@ Try &apos;%1 --help&apos; for more information.
         <translation>在 %1 中没有找到运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）</translation>
     </message>
     <message>
-        <source>Export clips as separate BVH or glTF files with a JSON and CSV manifest.</source>
-        <translation>将运动片段导出为单独的 BVH 或 glTF 文件，并附带 JSON 和 CSV 清单。</translation>
-    </message>
-    <message>
         <source>A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): cut at --cuts, or at the detector&apos;s candidates.</source>
         <translation>项目（.mocapcut）：按已有分割导出其运动片段。运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）：在 --cuts 处分割，或在检测器的候选点处分割。</translation>
-    </message>
-    <message>
-        <source>File format of the clips: bvh or glb (binary glTF 2.0). Default bvh.</source>
-        <translation>运动片段的文件格式：bvh 或 glb（二进制 glTF 2.0）。默认为 bvh。</translation>
-    </message>
-    <message>
-        <source>With --format glb: one file per take, each clip a named animation in it.</source>
-        <translation>配合 --format glb 使用：每个运动序列一个文件，每个运动片段是其中一个命名的动画。</translation>
-    </message>
-    <message>
-        <source>--format must be bvh or glb, not &apos;%1&apos;</source>
-        <translation>--format 必须是 bvh 或 glb，而不是“%1”</translation>
-    </message>
-    <message>
-        <source>--one-file needs --format glb</source>
-        <translation>--one-file 需要配合 --format glb 使用</translation>
     </message>
     <message>
         <source>A take: .bvh, .amc, .fbx, .gltf, .glb or .dae.</source>
@@ -1746,6 +1726,26 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>The project whose curated takes (confirmed cuts, labelled clips) the proposals learn from: with --method library, or without --method to use the detector they favour.</source>
         <translation>提议从中学习的项目，其已整理的运动序列（已确认的分割点、带标签的运动片段）：与 --method library 一起使用，或不指定 --method 以使用它们更适合的检测方法。</translation>
     </message>
+    <message>
+        <source>Export clips as separate BVH, glTF or FBX files with a JSON and CSV manifest.</source>
+        <translation>将运动片段导出为单独的 BVH、glTF 或 FBX 文件，并附带 JSON 和 CSV 清单。</translation>
+    </message>
+    <message>
+        <source>File format of the clips: bvh, glb (binary glTF 2.0) or fbx (binary FBX 7.4). Default bvh.</source>
+        <translation>运动片段的文件格式：bvh、glb（二进制 glTF 2.0）或 fbx（二进制 FBX 7.4）。默认为 bvh。</translation>
+    </message>
+    <message>
+        <source>With --format glb or fbx: one file per take, each clip a named animation in it.</source>
+        <translation>配合 --format glb 或 fbx 使用：每个运动序列一个文件，每个运动片段是其中一个命名的动画。</translation>
+    </message>
+    <message>
+        <source>--format must be bvh, glb or fbx, not &apos;%1&apos;</source>
+        <translation>--format 必须是 bvh、glb 或 fbx，而不是“%1”</translation>
+    </message>
+    <message>
+        <source>--one-file needs --format glb or fbx</source>
+        <translation>--one-file 需要配合 --format glb 或 fbx 使用</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -2103,6 +2103,21 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>dashed: true cuts, grey band: ±%1 s;  filled dot: candidate matched, hollow: extra</source>
         <translation>虚线：真值分割点，灰色带：±%1 秒；实心点：已匹配的候选分割点，空心点：多余的候选分割点</translation>
+    </message>
+</context>
+<context>
+    <name>FbxWriter</name>
+    <message>
+        <source>the file would be larger than 4 GiB, more than FBX 7.4 can address</source>
+        <translation>文件将超过 4 GiB，超出 FBX 7.4 能够寻址的范围</translation>
+    </message>
+    <message>
+        <source>frames %1 to %2 are outside the take (0 to %3)</source>
+        <translation>第 %1 到 %2 帧超出了运动序列的范围（0 到 %3）</translation>
+    </message>
+    <message>
+        <source>the take has no skeleton or no frame rate</source>
+        <translation>运动序列没有骨架或没有帧率</translation>
     </message>
 </context>
 <context>
@@ -3134,6 +3149,10 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>Clips with a loop range (Clip ▸ Make Loop…): their last frames are eased into the frames before the first, so the file plays seamlessly on repeat. The manifest names the blend.</source>
         <translation>有循环范围的运动片段（运动片段 ▸ 制作循环…）：把最后几帧平滑过渡到第一帧之前的帧，使文件可以无缝重复播放。清单中会注明混合帧数。</translation>
     </message>
+    <message>
+        <source>FBX 7.4 binary (.fbx)</source>
+        <translation>FBX 7.4 二进制 (.fbx)</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::GroundTruthController</name>
@@ -3622,10 +3641,6 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>为文件已移动或已更改的运动序列指定应使用的文件；分割点和标签保持不变</translation>
     </message>
     <message>
-        <source>Write every clip that is not excluded as BVH or glTF files</source>
-        <translation>将所有未排除的运动片段写为 BVH 或 glTF 文件</translation>
-    </message>
-    <message>
         <source>Write the selected clip (or the one under the playhead) as a BVH file</source>
         <translation>将所选运动片段（或播放头所在的片段）写为 BVH 文件</translation>
     </message>
@@ -3644,6 +3659,10 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Per take and pooled: how far the detectors&apos; proposals were from the takes you curated</source>
         <translation>逐个运动序列及合并统计：检测器的提议与你整理的结果相差多远</translation>
+    </message>
+    <message>
+        <source>Write every clip that is not excluded as BVH, glTF or FBX files</source>
+        <translation>将所有未排除的运动片段写为 BVH、glTF 或 FBX 文件</translation>
     </message>
 </context>
 <context>
