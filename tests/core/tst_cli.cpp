@@ -383,7 +383,25 @@ private slots:
         QCOMPARE(manifest.value(QStringLiteral("clips")).toArray().size(), 3);
         QVERIFY(QFile::exists(dir.filePath(QStringLiteral("cmu_13_29_first6s_blender.glb"))));
         QCOMPARE(cli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--one-file")}).exitCode, 1);
-        QCOMPARE(cli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--format"), QStringLiteral("fbx")}).exitCode, 1);
+        r = cli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--format"), QStringLiteral("obj")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("--format must be bvh, glb or fbx, not 'obj'"), r.err.constData());
+        // FBX: the same clips, one file, an animation stack per clip named after the clip.
+        QTemporaryDir fbxDir;
+        r = cli({QStringLiteral("export"), glb, QStringLiteral("--out"), fbxDir.path(), QStringLiteral("--cuts"), QStringLiteral("240,480"),
+                 QStringLiteral("--format"), QStringLiteral("fbx"), QStringLiteral("--one-file"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject fbxManifest = parseObject(r.out);
+        QCOMPARE(fbxManifest.value(QStringLiteral("format")).toString(), QStringLiteral("fbx"));
+        QCOMPARE(fbxManifest.value(QStringLiteral("clips")).toArray().size(), 3);
+        QCOMPARE(fbxManifest.value(QStringLiteral("clips")).toArray().at(1).toObject().value(QStringLiteral("animation")).toString(),
+                 QStringLiteral("clip_2"));
+        const QString oneFbx = fbxDir.filePath(QStringLiteral("cmu_13_29_first6s_blender.fbx"));
+        r = cli({QStringLiteral("info"), oneFbx, QStringLiteral("--animation"), QStringLiteral("2")});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(parseObject(r.out).value(QStringLiteral("frames")).toInt(), 240);
+        r = cli({QStringLiteral("export"), QStringLiteral("--help")});
+        QVERIFY2(r.out.simplified().contains("bvh, glb (binary glTF 2.0) or fbx (binary FBX 7.4)"), r.out.constData()); // the help lists the format
 
         const QString project = dir.filePath(QStringLiteral("p.mocapcut"));
         QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("new"), project}).exitCode, 0);

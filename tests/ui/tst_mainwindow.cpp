@@ -443,6 +443,40 @@ private slots:
         Preferences::instance().setExportFormat(ExportFormat::Bvh, false);
         QCOMPARE(Preferences::instance().exportOptions().format, ExportFormat::Bvh);
     }
+
+    /** The export dialog offers FBX, with the layout choice; the editor's export then writes .fbx files. */
+    void exportsFbxFromTheDialog()
+    {
+        {
+            ExportFormatDialog dialog(true);
+            auto *format = dialog.findChild<QComboBox *>(QStringLiteral("exportFormat"));
+            auto *layout = dialog.findChild<QComboBox *>(QStringLiteral("exportLayout"));
+            QVERIFY(format && layout);
+            const int fbx = format->findData(QStringLiteral("fbx"));
+            QVERIFY(fbx >= 0);
+            QCOMPARE(format->itemText(fbx), QStringLiteral("FBX 7.4 binary (.fbx)"));
+            format->setCurrentIndex(fbx);
+            QVERIFY(layout->isEnabled());
+            layout->setCurrentIndex(0); // a file per clip
+            dialog.accept();
+        }
+        QCOMPARE(Preferences::instance().exportOptions().format, ExportFormat::Fbx);
+        QVERIFY(!Preferences::instance().exportOptions().oneFilePerTake);
+        {
+            ExportFormatDialog again(true); // remembered
+            QCOMPARE(again.findChild<QComboBox *>(QStringLiteral("exportFormat"))->currentData().toString(), QStringLiteral("fbx"));
+        }
+
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/formats/cmu_13_29_first6s.bvh")}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc && doc->clipCount() >= 2);
+        QTemporaryDir dir;
+        QVERIFY(w.documents()->exportClips(dir.path()));
+        QCOMPARE(QDir(dir.path()).entryList({QStringLiteral("*.fbx")}).size(), doc->clipCount());
+        Preferences::instance().setExportFormat(ExportFormat::Bvh, false);
+    }
 };
 
 QTEST_MAIN(TestMainWindow)
