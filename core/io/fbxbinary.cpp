@@ -134,7 +134,9 @@ void FbxNode::addArrayBytes(char type, quint32 count, const QByteArray &raw)
     appendLittle<quint32>(mProperties, count);
     if (raw.size() > kCompressAbove) {
         // qCompress() puts the uncompressed length (big-endian) before the zlib stream FBX wants.
-        const QByteArray zlib = qCompress(raw, 9).mid(4);
+        // Level 1, as Blender's exporter: key times and float values barely compress further
+        // (level 9: 0.4 % smaller files, twice the export time, on the clips of CMU 13_29).
+        const QByteArray zlib = qCompress(raw, 1).mid(4);
         appendLittle<quint32>(mProperties, 1);
         appendLittle<quint32>(mProperties, quint32(zlib.size()));
         mProperties.append(zlib);

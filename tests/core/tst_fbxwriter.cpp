@@ -39,7 +39,8 @@ constexpr int kMaxFrames = 1500;
  * The size an FBX of a clip may have next to the GLB of the same clip. Every FBX curve keeps
  * its own key times (int64 ticks, about 5 bytes a key after zlib: an arithmetic sequence that
  * deflate cannot shrink), so an animated joint costs three times 5 + 3.7 bytes a frame
- * against the GLB's 16 (measured 1.31x to 1.72x on full-body 120 Hz takes); a file also has
+ * against the GLB's 16 (measured 1.32x on 1500-frame CMU BVH takes to 2.2x on a 173-frame
+ * ASF/AMC one); a file also has
  * records a tiny GLB does not: a model, a node attribute, curve nodes and curves per joint,
  * some 2 KB a joint (measured 1.5 KB on a 23-joint take of 2 frames), and 8 KB of header and
  * definitions.
