@@ -111,6 +111,29 @@ private slots:
         }
     }
 
+    void jointNamesAreKept()
+    {
+        // Mixamo's namespaced names ("mixamorig:Hips") come out as the bone names.
+        Take mixamo;
+        LoadError error;
+        QVERIFY(readTake(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/bvh/mixamo_style__bvh-python_test_freebvh.bvh"), mixamo, error));
+        QTemporaryDir tmp;
+        const QString file = tmp.filePath(QStringLiteral("mixamo.fbx"));
+        QString why;
+        QVERIFY2(FbxWriter::writeFile(file, mixamo.skeleton, mixamo.motion, {AnimationClip{QStringLiteral("walk"), 0, 29}}, &why),
+                 qPrintable(why));
+        const QJsonObject blender = importWithBlender(mBlender, file, {}, &why);
+        QVERIFY2(!blender.isEmpty(), qPrintable(why));
+        const QJsonArray bones = blender.value(QStringLiteral("armatures")).toArray().at(0).toObject().value(QStringLiteral("bones")).toArray();
+        QCOMPARE(bones.size(), mixamo.skeleton.jointCount());
+        QVERIFY(bones.contains(QStringLiteral("mixamorig:Hips")));
+        for (const Joint &j : mixamo.skeleton.joints())
+            QVERIFY2(bones.contains(j.name), qPrintable(j.name));
+        const QJsonArray actions = blender.value(QStringLiteral("actions")).toArray();
+        QCOMPARE(actions.size(), 1);
+        QCOMPARE(actions.at(0).toObject().value(QStringLiteral("last")).toDouble() - actions.at(0).toObject().value(QStringLiteral("first")).toDouble(), 29.0);
+    }
+
     void bonesFollowTheTake()
     {
         // One clip, frames 480-719; Blender puts the bone heads where forward kinematics puts the joints,
