@@ -37,10 +37,14 @@ if [ "$TARGET" = assimp ]; then
   EXTRA="-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1"
   export LSAN_OPTIONS="suppressions=$(pwd)/tests/fuzz/assimp.supp:print_suppressions=0"
 fi
+STATUS=0
 # shellcheck disable=SC2086
 nice "$BUILD/tests/fuzz/fuzz_$TARGET" "$BUILD/corpus/$TARGET" $SEEDS \
   -max_len=16384 -rss_limit_mb=2048 -malloc_limit_mb=512 -timeout=10 -max_total_time="$SECONDS_TO_RUN" \
-  -print_final_stats=1 -artifact_prefix="$BUILD/artifacts/$TARGET/" $EXTRA
+  -print_final_stats=1 -artifact_prefix="$BUILD/artifacts/$TARGET/" $EXTRA || STATUS=$?
+# In fork mode the fuzzer exits 1 when any child found something: the triage says whose it was.
 if [ "$TARGET" = assimp ] && [ -n "$(ls "$BUILD/artifacts/$TARGET")" ]; then
   python3 tests/fuzz/triage.py "$BUILD/tests/fuzz/fuzz_$TARGET" "$BUILD/artifacts/$TARGET" --keep-assimp "$BUILD/assimp-crashes"
+  exit $?
 fi
+exit $STATUS

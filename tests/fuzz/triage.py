@@ -22,9 +22,12 @@ import subprocess
 import sys
 
 FRAME = re.compile(r'^\s*#\d+ 0x[0-9a-f]+ in (?P<func>.*?) (?P<where>\S+)$|^\s*#\d+ 0x[0-9a-f]+ +\((?P<module>[^)+]+)')
-RUNTIME = ('__sanitizer', 'libclang_rt', 'compiler-rt', 'sanitizer_common', 'asan_', 'ubsan_', 'lsan_', 'libc.so', 'libc-',
-           'libstdc++', 'libgcc_s', 'libFuzzer', 'fuzzer::', '__libc_', '__GI_', '/libc/', 'abort', 'raise',
-           '__assert', 'operator new', 'malloc', 'calloc', 'realloc')
+# Frames that only report or deliver the fault: the sanitizers and libFuzzer, libc (abort, raise,
+# its string functions and ASan's interceptors of them), libstdc++ and the allocator.
+RUNTIME = ('__sanitizer', 'libclang_rt', 'compiler-rt', 'sanitizer_common', 'asan_', 'ubsan_', 'lsan_', '__asan',
+           '__interceptor_', 'libc.so', 'libc-', 'nptl/', 'signal/', 'stdlib/', 'string/', 'libstdc++', 'libgcc_s',
+           'libFuzzer', 'fuzzer::', '__libc_', '__GI_', '/libc/', 'abort', 'raise', '__assert', 'operator new',
+           'malloc', 'calloc', 'realloc', ' in str', ' in mem', ' in wcs')
 EXTENSIONS = ['fbx', 'glb', 'gltf', 'dae']  # the fuzz_assimp format byte, modulo 4
 
 
