@@ -5,6 +5,7 @@
 #include "clitake.h"
 
 #include "document/clippicker.h"
+#include "document/libraryclips.h"
 #include "document/project.h"
 #include "document/projectexport.h"
 #include "document/projectio.h"
@@ -62,6 +63,10 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("take"),
                                             QCoreApplication::translate("Cli", "Project only: export just this take (name, file name or 1-based index)."),
                                             QStringLiteral("T")));
+        parser.addOption(QCommandLineOption(QStringLiteral("label"),
+                                            QCoreApplication::translate("Cli", "Project only: export just the clips with this label, from every take (or --take's); case is ignored. "
+                                                                               "A clip marked \"exclude from export\" is exported too when it has the label."),
+                                            QStringLiteral("L")));
         parser.addOption(QCommandLineOption(QStringLiteral("include-excluded"),
                                             QCoreApplication::translate("Cli", "Also export clips marked \"exclude from export\".")));
         parser.addOption(QCommandLineOption(QStringLiteral("overwrite"),
@@ -166,6 +171,8 @@ private:
     {
         if (parser.isSet(QStringLiteral("take")))
             return usageError(QCoreApplication::translate("Cli", "--take is for a project"));
+        if (parser.isSet(QStringLiteral("label")))
+            return usageError(QCoreApplication::translate("Cli", "--label is for a project"));
         TakeData data;
         LoadError error;
         const bool detect = cutFrames.empty() && pickFrames.empty();
@@ -202,6 +209,8 @@ private:
                                const QString &outDir, const ExportOptions &options)
     {
         ExportResult result;
+        if (!pickFrames.empty() && parser.isSet(QStringLiteral("label")))
+            return usageError(QCoreApplication::translate("Cli", "--frame and --label each choose the clips: give one of them"));
         if (!pickFrames.empty()) {
             if (project.takeCount() != 1)
                 return usageError(QCoreApplication::translate("Cli", "--frame needs a single take; use --take"));
@@ -214,6 +223,12 @@ private:
                 return ExitBadInput;
             }
             result = ClipExporter::exportRange(doc->take(), doc->name(), pick.first, pick.last, pick.label, outDir, options);
+        } else if (parser.isSet(QStringLiteral("label"))) {
+            const QString label = parser.value(QStringLiteral("label")).trimmed();
+            const std::vector<LibraryClip> clips = findLibraryClips(project, label);
+            if (label.isEmpty() || clips.empty())
+                return usageError(QCoreApplication::translate("Cli", "the project has no clip labelled '%1'").arg(label));
+            result = exportLibraryClips(project, clips, outDir, options);
         } else {
             result = exportProject(project, outDir, options);
         }

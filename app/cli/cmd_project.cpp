@@ -1,8 +1,9 @@
-// mocapcut-cli project new|add|detect|show|import-truth|cache|stats: segment a library of takes from scripts.
+// mocapcut-cli project new|add|detect|show|clips|import-truth|cache|stats: segment a library of takes from scripts.
 #include "clicache.h"
 #include "clicommand.h"
 #include "cliproject.h"
 #include "clitake.h"
+#include "projectclips.h"
 #include "projectstats.h"
 
 #include "analysis/bonedirections.h"
@@ -270,9 +271,9 @@ public:
     QString name() const override { return QStringLiteral("project"); }
     QString summary() const override
     {
-        return QCoreApplication::translate("Cli", "Create and segment a project (library of takes): new, add, detect, show, import-truth, cache, stats.");
+        return QCoreApplication::translate("Cli", "Create and segment a project (library of takes): new, add, detect, show, clips, import-truth, cache, stats.");
     }
-    QString synopsis() const override { return QStringLiteral("new|add|detect|show|import-truth|cache|stats PROJECT [TAKE...]"); }
+    QString synopsis() const override { return QStringLiteral("new|add|detect|show|clips|import-truth|cache|stats PROJECT [TAKE...]"); }
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("ACTION"),
@@ -282,10 +283,11 @@ public:
                                                                  "else the change points; --method chooses another, --no-detect none).\n"
                                                                  "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
                                                                  "show PROJECT: print a JSON summary of takes, cuts and clips.\n"
+                                                                 "clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.\n"
                                                                  "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.\n"
                                                                  "cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).\n"
                                                                  "stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted."),
-                                     QStringLiteral("new|add|detect|show|import-truth|cache|stats"));
+                                     QStringLiteral("new|add|detect|show|clips|import-truth|cache|stats"));
         parser.addPositionalArgument(QStringLiteral("PROJECT"), QCoreApplication::translate("Cli", "The project file (.mocapcut)."));
         addDetectionOptions(parser, MethodChoice::OneOrLibrary);
         parser.addOption(QCommandLineOption(QStringLiteral("gt-dir"),
@@ -297,14 +299,17 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("no-detect"), QCoreApplication::translate("Cli", "add: do not detect candidates.")));
         parser.addOption(QCommandLineOption(QStringLiteral("force"), QCoreApplication::translate("Cli", "new: replace an existing file.")));
         parser.addOption(QCommandLineOption(QStringLiteral("rebuild"), QCoreApplication::translate("Cli", "cache: analyse every take again, ignoring the existing cache.")));
-        parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "stats: print JSON instead of a table.")));
+        parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "stats, clips: print JSON instead of a table.")));
+        parser.addOption(QCommandLineOption(QStringLiteral("label"),
+                                            QCoreApplication::translate("Cli", "clips: only the clips with this label (case is ignored)."),
+                                            QStringLiteral("L")));
         addCacheOptions(parser);
     }
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
         if (context.files.size() < 2)
-            return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show, import-truth, cache, stats) and a PROJECT file"));
+            return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show, clips, import-truth, cache, stats) and a PROJECT file"));
         const QString action = context.files[0];
         const QString path = QFileInfo(context.files[1]).absoluteFilePath();
         const QStringList rest = context.files.mid(2);
@@ -322,6 +327,8 @@ public:
             return detect(parser, path, rest);
         if (action == QLatin1String("show"))
             return show(parser, path, rest);
+        if (action == QLatin1String("clips"))
+            return clips(parser, path, rest);
         if (action == QLatin1String("cache"))
             return cache(parser, path, rest);
         if (action == QLatin1String("import-truth"))
@@ -331,7 +338,7 @@ public:
                 return usageError(QCoreApplication::translate("Cli", "project stats takes no TAKE arguments"));
             return printProposalStats(path, parser.isSet(QStringLiteral("json")));
         }
-        return usageError(QCoreApplication::translate("Cli", "unknown project action '%1'; use new, add, detect, show, import-truth, cache or stats").arg(action));
+        return usageError(QCoreApplication::translate("Cli", "unknown project action '%1'; use new, add, detect, show, clips, import-truth, cache or stats").arg(action));
     }
 
 private:
@@ -596,6 +603,20 @@ private:
         // formatVersion is the file's before migration (what ProjectReader::peekVersion() says).
         writeProjectSummary(cache.loaded);
         return ExitOk;
+    }
+
+    /** The labelled clips across the takes (--label: with that label), from the cut lists and the caches' frame times. */
+    static int clips(const QCommandLineParser &parser, const QString &path, const QStringList &rest)
+    {
+        if (!rest.isEmpty())
+            return usageError(QCoreApplication::translate("Cli", "project clips takes no TAKE arguments; use --label"));
+        ProjectCacheOptions options;
+        if (cacheOptionsFromParser(parser, options) != ExitOk)
+            return ExitBadInput;
+        CachedProject cache;
+        if (!openCachedForCli(path, options, cache))
+            return ExitBadInput;
+        return printLibraryClips(cache.loaded, parser.value(QStringLiteral("label")), parser.isSet(QStringLiteral("json")));
     }
 
     /** Builds (with --rebuild: rebuilds) the feature cache of every readable take, with a progress line. */

@@ -6,6 +6,7 @@
 #include "swingdetector.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <cmath>
 
 namespace mocapcut {
@@ -100,6 +101,23 @@ QString describeCandidate(const Candidate &c, double frameTime)
         .arg(c.swingRight, 0, 'f', 2)
         .arg(c.ratio, 0, 'f', 2)
         .arg(c.param, 0, 'f', 2);
+}
+
+double candidateConfidence(const Candidate &c)
+{
+    // Evidence that is a multiple of what the detector requires (ratio >= 1 at a proposed cut).
+    const auto margin = [](double multiple) { return multiple > 1.0 ? 1.0 - 1.0 / multiple : 0.0; };
+    if (c.detector.isEmpty())
+        return 0.0;
+    if (c.kind != Candidate::Kind::Score)
+        return c.param > 0.0f ? std::clamp(1.0 - double(c.ratio) / double(c.param), 0.0, 1.0) : 0.0;
+    if (c.detector == QLatin1String(kLibraryMethodId))
+        return std::clamp(double(c.score), 0.0, 1.0);
+    if (c.detector == QLatin1String("changepoint") || c.detector == QLatin1String("ppca"))
+        return margin(c.ratio);
+    if (c.detector == QLatin1String("pcasvd"))
+        return c.param > 0.0f ? margin(double(c.score) / double(c.param)) : 0.0;
+    return std::clamp(double(c.score), 0.0, 1.0);
 }
 
 } // namespace mocapcut

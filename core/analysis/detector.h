@@ -59,4 +59,12 @@ double minClipSeconds(const DetectionParams &params);
 /** Translated one-line explanation of why a candidate was proposed (tooltips, CLI). */
 QString describeCandidate(const Candidate &c, double frameTime);
 
+/**
+ * How sure the detector was of a candidate, 0..1, for ordering a review least sure first: the
+ * learned detector's confidence as it is; for the others, how far the evidence clears the
+ * detector's own threshold (1 - threshold / evidence; the swing rule: 1 - ratio / param), so a
+ * cut that barely made it is near 0. A candidate without evidence (restored by hand) is 0.
+ */
+double candidateConfidence(const Candidate &c);
+
 } // namespace mocapcut

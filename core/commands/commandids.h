@@ -20,6 +20,7 @@ enum class CommandId : int {
     SetBoneMap,
     ApplyProposal,
     SetClipLoop,
+    DismissSuggestion,
 };
 
 constexpr int commandId(CommandId id) { return static_cast<int>(id); }

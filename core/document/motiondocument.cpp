@@ -5,6 +5,7 @@
 #include "commands/applyproposalcommand.h"
 #include "commands/commandids.h"
 #include "commands/confirmcutscommand.h"
+#include "commands/dismisssuggestioncommand.h"
 #include "commands/insertcutcommand.h"
 #include "commands/macroguard.h"
 #include "commands/movecutcommand.h"
@@ -338,6 +339,19 @@ EditResult MotionDocument::acceptSuggestion(int clipIndex)
     auto *cmd = new SetClipLabelCommand(this, clipIndex, s->label);
     cmd->setText(tr("Accept suggested label \u201c%1\u201d for clip %2").arg(s->label).arg(clipIndex + 1));
     mUndoStack.push(cmd);
+    return EditResult::success();
+}
+
+EditResult MotionDocument::dismissSuggestion(int clipIndex)
+{
+    if (QString why = mData.cuts.checkClipIndex(clipIndex); !why.isEmpty())
+        return EditResult::refused(why);
+    const SuggestedLabel *s = suggestionFor(clipIndex);
+    if (!s)
+        return EditResult::refused(tr("Clip %1 has no suggested label.").arg(clipIndex + 1));
+    if (!mData.cuts.clipAttributes(clipIndex).label.isEmpty())
+        return EditResult::refused(tr("Clip %1 already has a label; its suggestion is not shown.").arg(clipIndex + 1));
+    mUndoStack.push(new DismissSuggestionCommand(this, *s));
     return EditResult::success();
 }
 
@@ -699,6 +713,14 @@ void MotionDocument::doApplyProposal(const CutList &cuts, std::shared_ptr<const 
         mData.suggestions = suggestions;
         emit suggestionsChanged();
     }
+}
+
+void MotionDocument::doSetSuggestions(const SuggestedLabels &suggestions)
+{
+    if (suggestions == mData.suggestions)
+        return;
+    mData.suggestions = suggestions;
+    emit suggestionsChanged();
 }
 
 void MotionDocument::doSetProposal(const ProposalRecord &proposal)

@@ -22,6 +22,7 @@ class SetDetectionParamsCommand;
 class RestoreCandidateCommand;
 class SetBoneMapCommand;
 class ApplyProposalCommand;
+class DismissSuggestionCommand;
 struct BoneMapState;
 
 /**
@@ -187,6 +188,11 @@ public:
     /** Labels every unlabelled clip that has a suggestion, as one undo entry; labels never change. */
     EditResult acceptAllSuggestions();
     /**
+     * Dismisses the suggestion shown for clip (one undo entry): the take forgets it, so the clip
+     * shows none and Accept All skips it. Refused when the clip has a label or no suggestion.
+     */
+    EditResult dismissSuggestion(int clipIndex);
+    /**
      * The library detector's proposal (computed elsewhere, e.g. on a worker thread): candidates
      * from output (confirmed cuts, labels and rejected frames kept, as applyDetection()), the
      * label suggestions replaced and the parameters set (method "library"), as one undo entry.
@@ -295,6 +301,7 @@ private:
     friend class RestoreCandidateCommand;
     friend class SetBoneMapCommand;
     friend class ApplyProposalCommand;
+    friend class DismissSuggestionCommand;
 
     // Mutators: called by commands only; they emit the signals.
     void doSetBoneMap(const BoneMapState &state);
@@ -312,6 +319,7 @@ private:
     void doApplyProposal(const CutList &cuts, std::shared_ptr<const DetectionOutput> output, const DetectionParams &params,
                          const SuggestedLabels &suggestions);
     void doSetProposal(const ProposalRecord &proposal);
+    void doSetSuggestions(const SuggestedLabels &suggestions);
     /**
      * The record of a detection with method that leaves `after` on the take: its candidates when
      * method is a detector of its own; the current record for "library", whose proposals come

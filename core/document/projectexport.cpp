@@ -1,10 +1,14 @@
 #include "projectexport.h"
 
+#include "libraryclips.h"
 #include "project.h"
 
 #include "io/takereader.h"
 
 #include <QCoreApplication>
+#include <deque>
+#include <map>
+#include <set>
 
 namespace mocapcut {
 
@@ -58,6 +62,36 @@ ExportResult exportProject(const Project &project, const QString &outDir, const 
         sources.push_back(sourceOf(*doc));
     }
     return ClipExporter::exportTakes(sources, outDir, options, progress);
+}
+
+ExportResult exportLibraryClips(const Project &project, const std::vector<LibraryClip> &selection, const QString &outDir,
+                                const ExportOptions &options, const ExportProgress &progress)
+{
+    std::map<int, std::set<int>> wanted; // take → its selected clips, in take order
+    for (const LibraryClip &c : selection)
+        if (c.take >= 0 && c.take < project.takeCount() && c.clip >= 0 && c.clip < project.take(c.take)->clipCount())
+            wanted[c.take].insert(c.clip);
+    // Each take's cut list with only the selected clips left for export: the exporter's own
+    // rule (skip excluded clips) then writes the selection with the take's numbering.
+    std::deque<CutList> marked;
+    std::vector<ExportSource> sources;
+    for (const auto &[take, clips] : wanted) {
+        const MotionDocument &doc = *project.take(take);
+        if (doc.sourceState() == SourceState::Missing)
+            return missingSource(doc);
+        CutList cuts = doc.cutList();
+        for (int i = 0; i < cuts.clipCount(); ++i)
+            cuts.setClipExcluded(i, clips.count(i) == 0);
+        marked.push_back(std::move(cuts));
+        ExportSource s = sourceOf(doc);
+        s.cuts = &marked.back();
+        sources.push_back(std::move(s));
+    }
+    if (sources.empty())
+        return ExportResult();
+    ExportOptions selected = options;
+    selected.includeExcluded = false;
+    return ClipExporter::exportTakes(sources, outDir, selected, progress);
 }
 
 } // namespace mocapcut

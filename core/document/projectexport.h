@@ -2,10 +2,13 @@
 
 #include "io/clipexporter.h"
 
+#include <vector>
+
 namespace mocapcut {
 
 class MotionDocument;
 class Project;
+struct LibraryClip;
 
 /** Every clip of one take (not excluded unless options say so); a missing source is an error. */
 ExportResult exportDocument(const MotionDocument &doc, const QString &outDir, const ExportOptions &options = {});
@@ -19,5 +22,16 @@ ExportResult exportDocument(const MotionDocument &doc, const QString &outDir, co
  */
 ExportResult exportProject(const Project &project, const QString &outDir, const ExportOptions &options = {},
                            const ExportProgress &progress = {});
+
+/**
+ * Just the clips of a selection (as findLibraryClips() gives them: take and clip index) into
+ * one folder, one manifest, through the project's export: each clip keeps its number in its
+ * take ({index}), a loop clip is written as its loop, and a selected clip marked "exclude from
+ * export" is written too (it was asked for by name). The takes of the selection are read one
+ * at a time; a missing source among them is an error (nothing is written). An empty selection
+ * writes nothing.
+ */
+ExportResult exportLibraryClips(const Project &project, const std::vector<LibraryClip> &selection, const QString &outDir,
+                                const ExportOptions &options = {}, const ExportProgress &progress = {});
 
 } // namespace mocapcut

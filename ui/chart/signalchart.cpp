@@ -474,6 +474,11 @@ int SignalChart::selectedCutFrame() const
     return mDocument && mSelectedCut >= 0 && mDocument->indexOfCut(mSelectedCut) >= 0 ? mSelectedCut : -1;
 }
 
+void SignalChart::setSelectedCutFrame(int frame)
+{
+    selectCut(mDocument && frame >= 0 && mDocument->indexOfCut(frame) >= 0 ? frame : -1);
+}
+
 void SignalChart::selectCut(int frame)
 {
     if (frame == mSelectedCut)

@@ -116,6 +116,8 @@ public:
 public slots:
     void setPlayheadFrame(int frame);
     void setSelectedClip(int index);
+    /** Selects the cut at frame (as a click on it does; -1 or a frame without a cut: none). */
+    void setSelectedCutFrame(int frame);
     void setSnapping(bool on);
     void setShowRejected(bool on);
     void setShowBoneAngles(bool on);

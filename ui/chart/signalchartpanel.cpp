@@ -45,6 +45,12 @@ SignalChartPanel::SignalChartPanel(QWidget *parent)
     retranslateUi();
 }
 
+void SignalChartPanel::addBanner(QWidget *banner)
+{
+    auto *layout = static_cast<QVBoxLayout *>(this->layout());
+    layout->insertWidget(layout->indexOf(mChart), banner);
+}
+
 void SignalChartPanel::retranslateUi()
 {
     // Legend for what the chart's lines mean (the series legend covers the curves).

@@ -21,6 +21,8 @@ public:
     QToolBar *toolBar() const { return mToolBar; }
     /** The overview strip under the chart (visible while the chart is zoomed in). */
     ChartOverview *overview() const { return mOverview; }
+    /** Puts a strip (e.g. the review bar) between the tool row and the chart; it shows and hides itself. */
+    void addBanner(QWidget *banner);
 
 protected:
     void changeEvent(QEvent *event) override;

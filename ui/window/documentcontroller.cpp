@@ -4,6 +4,7 @@
 #include "exportfolderdialog.h"
 #include "exportformatdialog.h"
 #include "document/autosavemanager.h"
+#include "document/libraryclips.h"
 #include "document/project.h"
 #include "document/projectexport.h"
 #include "document/projectio.h"
@@ -714,6 +715,35 @@ bool DocumentController::exportProject(const QString &outDir)
                            .arg(tr("%n clip(s)", nullptr, int(result.clips.size())),
                                 tr("%n take(s)", nullptr, mProject->takeCount()),
                                 QDir::toNativeSeparators(outDir)));
+    return true;
+}
+
+bool DocumentController::exportLibraryClipsDialog(const std::vector<LibraryClip> &clips)
+{
+    if (clips.empty())
+        return false;
+    ExportFormatDialog format(true, mDialogParent);
+    if (format.exec() != QDialog::Accepted)
+        return false;
+    const QString dir = askExportFolder();
+    return !dir.isEmpty() && exportLibraryClips(clips, dir);
+}
+
+bool DocumentController::exportLibraryClips(const std::vector<LibraryClip> &clips, const QString &outDir)
+{
+    if (clips.empty())
+        return false;
+    ExportResult result;
+    const Project *project = mProject;
+    // As the project's export: takes not shown are read on the worker one at a time.
+    const TakeLoader::Hold hold(mLoader);
+    if (!runExport(outDir, Preferences::instance().exportOptions(),
+                   [&](const ExportOptions &options, const ExportProgress &progress) {
+                       return mocapcut::exportLibraryClips(*project, clips, outDir, options, progress);
+                   },
+                   result))
+        return false;
+    emit statusMessage(tr("Exported %n clip(s) to %1", nullptr, int(result.clips.size())).arg(QDir::toNativeSeparators(outDir)));
     return true;
 }
 

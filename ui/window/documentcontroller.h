@@ -5,6 +5,7 @@
 #include <QStringList>
 #include <functional>
 #include <memory>
+#include <vector>
 
 QT_BEGIN_NAMESPACE
 class QMessageBox;
@@ -12,6 +13,8 @@ class QWidget;
 QT_END_NAMESPACE
 
 namespace mocapcut {
+
+struct LibraryClip;
 
 class AutosaveManager;
 struct RecoveryInfo;
@@ -105,6 +108,9 @@ public slots:
     bool exportClips(const QString &outDir);
     bool exportClip(int clipIndex, const QString &outDir);
     bool exportProject(const QString &outDir);
+    /** Exports the given clips of the project's takes, e.g. every "JumpJack" (asks for format and folder). */
+    bool exportLibraryClipsDialog(const std::vector<LibraryClip> &clips);
+    bool exportLibraryClips(const std::vector<LibraryClip> &clips, const QString &outDir);
     /** Applies the autosave interval from Preferences (0 minutes = off); follows its changes. */
     void applyAutosaveSettings();
     /** At start: offers recovery files left by a crashed session. */

@@ -13,10 +13,13 @@
 #include "groundtruth/groundtruthpanel.h"
 #include "icons.h"
 #include "languagemenu.h"
+#include "library/libraryclipsdialog.h"
 #include "panels/detectionpanel.h"
 #include "panels/takesview.h"
 #include "playback/playbackcontroller.h"
 #include "proposals/proposalstatsdialog.h"
+#include "review/reviewbar.h"
+#include "review/reviewcontroller.h"
 #include "playback/transportbar.h"
 #include "similarity/similaritypanel.h"
 #include "skeleton/glsupport.h"
@@ -139,6 +142,8 @@ void MainWindow::createDocks()
         [this] { return mDocuments->project()->labelVocabulary(); });
     mClipsDock = makeDock("clipsDock", mClipsPanel, Qt::RightDockWidgetArea);
     mMakeLoop = new MakeLoopController(chart(), mPlayback, mClipList, this);
+    mReview = new ReviewController(chart(), mPlayback, this);
+    mChartPanel->addBanner(mReview->bar());
     mUndoView = new QUndoView(mDocuments->project()->undoGroup(), this);
     mUndoView->setObjectName(QStringLiteral("undoView"));
     mHistoryDock = makeDock("historyDock", mUndoView, Qt::RightDockWidgetArea);
@@ -263,11 +268,17 @@ void MainWindow::createMenus()
         mSimilarityDock->raise();
         mSimilarity->findSimilar();
     });
+    mFindClipsAction = mEditMenu->addAction(QString());
+    mFindClipsAction->setObjectName(QStringLiteral("findClipsByLabel"));
+    mFindClipsAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
+    connect(mFindClipsAction, &QAction::triggered, this, &MainWindow::showLibraryClips);
     mEditMenu->addSeparator();
     mEditMenu->addAction(mActions->preferences);
 
     mTakeMenu = menuBar()->addMenu(QString());
     mTakeMenu->setObjectName(QStringLiteral("takeMenu"));
+    mTakeMenu->addAction(mReview->action());
+    mTakeMenu->addSeparator();
     mTakeMenu->addAction(mActions->boneMapping);
     mTakeMenu->addAction(mActions->locateSource);
 
@@ -395,6 +406,7 @@ void MainWindow::connectActions()
     connect(chart(), &SignalChart::statusMessage, this, status);
     connect(mClipList, &ClipListView::statusMessage, this, status);
     connect(mMakeLoop, &MakeLoopController::statusMessage, this, status);
+    connect(mReview, &ReviewController::statusMessage, this, status);
     connect(mDetection, &DetectionPanel::statusMessage, this, status);
     connect(mClipsPanel, &ClipsPanel::statusMessage, this, status);
     // New takes learn from the project's curated takes; an opened project shows what was saved.
@@ -439,6 +451,7 @@ void MainWindow::retranslateUi()
     mTakeMenu->setTitle(tr("&Take"));
     mClipMenu->setTitle(tr("&Clip"));
     mMakeLoop->retranslate();
+    mReview->retranslate();
     mViewMenu->setTitle(tr("&View"));
     mPanelsMenu->setTitle(tr("P&anels"));
     mPlaybackMenu->setTitle(tr("&Playback"));
@@ -453,6 +466,8 @@ void MainWindow::retranslateUi()
     mGroundTruthDock->setWindowTitle(tr("Ground Truth"));
     mSimilarityDock->setWindowTitle(tr("Similar Motions"));
     mFindSimilarAction->setText(tr("Find Similar Motions"));
+    mFindClipsAction->setText(tr("Find Clips by &Label\u2026"));
+    mFindClipsAction->setToolTip(tr("List every clip of the project with a label, across all takes: show, play or export them"));
     mUndoView->setEmptyLabel(tr("<opened take>"));
     if (mGlNote)
         mGlNote->setText(tr("The 3D view is not available: %1.\n\nThe signal chart, the clips and playback work as usual.")
@@ -538,6 +553,49 @@ void MainWindow::markCutWhileWatching()
         statusBar()->showMessage(r.reason, 5000);
 }
 
+LibraryClipsDialog *MainWindow::libraryClipsDialog() const
+{
+    return mLibraryClips;
+}
+
+void MainWindow::showLibraryClips()
+{
+    if (!mLibraryClips) {
+        mLibraryClips = new LibraryClipsDialog(mDocuments->project(), this);
+        connect(mLibraryClips, &LibraryClipsDialog::clipActivated, this, [this](int take, int clip) { showLibraryClip(take, clip, false); });
+        connect(mLibraryClips, &LibraryClipsDialog::playRequested, this, [this](int take, int clip) { showLibraryClip(take, clip, true); });
+        connect(mLibraryClips, &LibraryClipsDialog::exportRequested, mDocuments, &DocumentController::exportLibraryClipsDialog);
+    }
+    // The label of the clip being looked at is the likeliest question ("all of these").
+    if (mLibraryClips->label().isEmpty() && mDocument) {
+        const int clip = chart()->selectedClip() >= 0 ? chart()->selectedClip() : mDocument->clipAt(mPlayback->currentFrame());
+        if (clip >= 0)
+            mLibraryClips->setLabel(mDocument->clip(clip).label);
+    }
+    mLibraryClips->refresh();
+    mLibraryClips->show();
+    mLibraryClips->raise();
+    mLibraryClips->activateWindow();
+}
+
+void MainWindow::showLibraryClip(int take, int clip, bool play)
+{
+    MotionDocument *doc = mDocuments->project()->take(take);
+    if (!doc)
+        return;
+    if (doc != mDocument)
+        mDocuments->setCurrentDocument(doc);
+    if (clip < 0 || clip >= doc->clipCount())
+        return;
+    selectClip(clip, true);
+    const Clip c = doc->clip(clip);
+    const int first = c.hasLoop() ? c.loop.first : c.first;
+    const int last = c.hasLoop() ? c.loop.last : c.last;
+    chart()->setVisibleRange(first - 0.1 * c.frameCount(), last + 0.1 * c.frameCount());
+    if (play)
+        mPlayback->playRange(first, last); // what export writes: the loop range when there is one
+}
+
 void MainWindow::updateActions()
 {
     const bool hasDoc = mDocument && mDocument->frameCount() > 0;
@@ -546,6 +604,7 @@ void MainWindow::updateActions()
         a->setEnabled(hasDoc);
     mActions->importGroundTruth->setEnabled(hasDoc);
     mActions->exportAllTakes->setEnabled(mDocuments->project()->takeCount() > 0);
+    mFindClipsAction->setEnabled(mDocuments->project()->takeCount() > 0);
     mActions->boneMapping->setEnabled(mDocument && mDocument->motion().frameCount() > 0);
     mActions->locateSource->setEnabled(mDocument && mDocument->sourceState() != SourceState::Ok);
     mActions->clearGroundTruth->setEnabled(mGroundTruth->currentTruth() != nullptr);
@@ -562,6 +621,7 @@ void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
     chart()->setDocument(doc);
     mClipsPanel->setDocument(doc);
     mMakeLoop->setDocument(doc);
+    mReview->setDocument(doc);
     mDetection->setDocument(doc);
     mTakes->setCurrentDocument(doc);
     mGroundTruth->setCurrentDocument(doc);

@@ -14,6 +14,7 @@ namespace mocapcut {
 
 class ClipListView;
 class ClipsPanel;
+class LibraryClipsDialog;
 class LibraryProposer;
 class ProposalStatsDialog;
 class MakeLoopController;
@@ -25,6 +26,7 @@ class SimilarityPanel;
 class MainWindowActions;
 class MotionDocument;
 class PlaybackController;
+class ReviewController;
 class SignalChart;
 class SignalChartPanel;
 class SkeletonView;
@@ -58,6 +60,11 @@ public:
     GroundTruthController *groundTruth() const { return mGroundTruth; }
     GroundTruthPanel *groundTruthPanel() const { return mGroundTruthPanel; }
     TruthMarkers *truthMarkers() const { return mTruthMarkers; }
+    /** Take ▸ Review Proposals. */
+    ReviewController *reviewController() const { return mReview; }
+    /** Edit ▸ Find Clips by Label (null until first shown). */
+    LibraryClipsDialog *libraryClipsDialog() const;
+    QAction *findClipsAction() const { return mFindClipsAction; }
 
     /** Opens files given on the command line or dropped on the window. */
     bool openPaths(const QStringList &paths);
@@ -93,6 +100,9 @@ private:
     void offerAutosaveRecovery();
     /** M: a confirmed cut at the playhead minus the reaction time (see MotionDocument::markCutWhileWatching). */
     void markCutWhileWatching();
+    /** Edit ▸ Find Clips by Label: the clips of every take with a label; picking one shows (or plays) it here. */
+    void showLibraryClips();
+    void showLibraryClip(int take, int clip, bool play);
 
     DocumentController *mDocuments;
     PlaybackController *mPlayback;
@@ -108,6 +118,7 @@ private:
     ClipsPanel *mClipsPanel = nullptr;
     LibraryProposer *mProposer = nullptr;
     MakeLoopController *mMakeLoop = nullptr;
+    ReviewController *mReview = nullptr;
     DetectionPanel *mDetection = nullptr;
     TakesView *mTakes = nullptr;
     QUndoView *mUndoView = nullptr;
@@ -125,6 +136,8 @@ private:
     TruthMarkers *mTruthMarkers = nullptr;
     QDockWidget *mGroundTruthDock = nullptr;
     QPointer<ProposalStatsDialog> mProposalStats; ///< made when first shown
+    QAction *mFindClipsAction = nullptr;          ///< Edit ▸ Find Clips by Label
+    QPointer<LibraryClipsDialog> mLibraryClips;   ///< made when first shown
 
     QMenu *mFileMenu = nullptr;
     QMenu *mRecentMenu = nullptr;

@@ -69,6 +69,7 @@ QList<ShortcutRow> ShortcutsDialog::gestureRows()
 {
     const QString chart = tr("Signal chart");
     const QString view = tr("3D view");
+    const QString review = tr("Reviewing proposals");
     return {
         {tr("Click"), tr("Select the cut under the mouse, or move the playhead"), chart},
         {tr("Drag a cut"), tr("Move it (snaps to extrema of the filtered signal; Shift: no snapping)"), chart},
@@ -87,6 +88,13 @@ QList<ShortcutRow> ShortcutsDialog::gestureRows()
         {tr("Shift+drag, middle drag"), tr("Pan"), view},
         {tr("Wheel"), tr("Zoom"), view},
         {QStringLiteral("F"), tr("Frame the skeleton"), view},
+        {QStringLiteral("A"), tr("Accept the proposal (confirm the cut, accept the label) and go on"), review},
+        {QStringLiteral("R"), tr("Reject the proposal (delete the cut, dismiss the label) and go on"), review},
+        {QStringLiteral("←, →"), tr("Nudge the cut by a frame"), review},
+        {QStringLiteral("Shift+←, Shift+→"), tr("Nudge the cut by 10 frames"), review},
+        {QStringLiteral("N"), tr("Go on to the next proposal without deciding"), review},
+        {QStringLiteral("Shift+N"), tr("Go back to the previous proposal"), review},
+        {QStringLiteral("Esc"), tr("End the review"), review},
     };
 }
 

@@ -1,0 +1,33 @@
+#include "dismisssuggestioncommand.h"
+
+#include "commandids.h"
+#include "document/motiondocument.h"
+
+#include <QCoreApplication>
+#include <algorithm>
+
+namespace mocapcut {
+
+DismissSuggestionCommand::DismissSuggestionCommand(MotionDocument *doc, const SuggestedLabel &suggestion, QUndoCommand *parent)
+    : QUndoCommand(parent), mDoc(doc), mBefore(doc->suggestions()), mAfter(doc->suggestions())
+{
+    mAfter.erase(std::remove(mAfter.begin(), mAfter.end(), suggestion), mAfter.end());
+    setText(QCoreApplication::translate("Commands", "Dismiss suggested label \u201c%1\u201d").arg(suggestion.label));
+}
+
+void DismissSuggestionCommand::redo()
+{
+    mDoc->doSetSuggestions(mAfter);
+}
+
+void DismissSuggestionCommand::undo()
+{
+    mDoc->doSetSuggestions(mBefore);
+}
+
+int DismissSuggestionCommand::id() const
+{
+    return commandId(CommandId::DismissSuggestion);
+}
+
+} // namespace mocapcut
