@@ -214,6 +214,20 @@
             <numerusform>%n takes without a recorded proposal (added without detection, or by an older MocapCut).</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n labelled clip(s) in %1</source>
+        <translation>
+            <numerusform>%n labelled clip in %1</numerusform>
+            <numerusform>%n labelled clips in %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s) labelled “%1” in %2</source>
+        <translation>
+            <numerusform>%n clip labelled “%1” in %2</numerusform>
+            <numerusform>%n clips labelled “%1” in %2</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -524,6 +538,47 @@
     </message>
 </context>
 <context>
+    <name>mocapcut::LibraryClipsDialog</name>
+    <message numerus="yes">
+        <source>&amp;Export %n Selected…</source>
+        <translation>
+            <numerusform>&amp;Export %n Selected…</numerusform>
+            <numerusform>&amp;Export %n Selected…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n labelled clip(s)</source>
+        <translation>
+            <numerusform>%n labelled clip</numerusform>
+            <numerusform>%n labelled clips</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s) labelled “%1”</source>
+        <translation>
+            <numerusform>%n clip labelled “%1”</numerusform>
+            <numerusform>%n clips labelled “%1”</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s)</source>
+        <translation>
+            <numerusform>%n take</numerusform>
+            <numerusform>%n takes</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::LibraryClipsModel</name>
+    <message numerus="yes">
+        <source>%1–%2, %n cycle(s)</source>
+        <translation>
+            <numerusform>%1–%2, %n cycle</numerusform>
+            <numerusform>%1–%2, %n cycles</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::LibraryProposer</name>
     <message numerus="yes">
         <source>Proposed cuts and labels for %n take(s), learned from %1.</source>
@@ -581,6 +636,16 @@
         <translation>
             <numerusform>%n take has no recorded proposal (added without detection, or saved by an older MocapCut).</numerusform>
             <numerusform>%n takes have no recorded proposal (added without detection, or saved by an older MocapCut).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ReviewController</name>
+    <message numerus="yes">
+        <source>Review ended: %1 accepted, %2 rejected, %3 nudged of %n proposal(s)</source>
+        <translation>
+            <numerusform>Review ended: %1 accepted, %2 rejected, %3 nudged of %n proposal</numerusform>
+            <numerusform>Review ended: %1 accepted, %2 rejected, %3 nudged of %n proposals</numerusform>
         </translation>
     </message>
 </context>

@@ -209,9 +209,9 @@ void LibraryClipsDialog::retranslateUi()
     for (const LibraryClip &c : mModel->clips())
         takes.insert(c.take);
     const int n = mModel->rowCount();
-    const QString inTakes = tr("in %n take(s)", nullptr, int(takes.size()));
-    mSummary->setText(label().isEmpty() ? tr("%n labelled clip(s)", nullptr, n) + QLatin1Char(' ') + inTakes
-                                        : tr("%n clip(s) labelled \u201c%1\u201d", nullptr, n).arg(label()) + QLatin1Char(' ') + inTakes);
+    const QString clips = label().isEmpty() ? tr("%n labelled clip(s)", nullptr, n) : tr("%n clip(s) labelled \u201c%1\u201d", nullptr, n).arg(label());
+    //: "3 clips labelled “JumpJack”" in "2 takes"
+    mSummary->setText(tr("%1 in %2").arg(clips, tr("%n take(s)", nullptr, int(takes.size()))));
     mModel->retranslate();
     updateButtons();
 }

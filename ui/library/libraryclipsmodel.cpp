@@ -38,7 +38,7 @@ QVariant LibraryClipsModel::data(const QModelIndex &index, int role) const
     if (role == Qt::TextAlignmentRole && index.column() != TakeColumn && index.column() != LabelColumn && index.column() != LoopColumn)
         return int(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && c.excluded)
-        return tr("Marked \u201cexclude from export\u201d in its take; Export Selected writes it all the same");
+        return tr("Excluded from export in its take; Export Selected writes it all the same");
     if (role != Qt::DisplayRole)
         return {};
     switch (index.column()) {
