@@ -138,18 +138,34 @@ void LibraryClipsDialog::rebuildLabels()
 void LibraryClipsDialog::refresh()
 {
     mRefresh->stop();
-    // Keep the selection on the same clips across a refresh (an edit elsewhere re-lists them).
+    std::vector<LibraryClip> clips = mProject ? findLibraryClips(*mProject, label()) : std::vector<LibraryClip>();
+    // Showing a clip makes its take current, which is an undo-group change too: nothing to re-list.
+    if (clips == mModel->clips()) {
+        retranslateUi();
+        return;
+    }
+    // Keep the selection and the current row on the same clips across a refresh (an edit elsewhere re-lists them).
     std::set<std::pair<int, int>> selected;
     for (const LibraryClip &c : selectedClips())
         selected.insert({c.take, c.clip});
-    mModel->setClips(mProject ? findLibraryClips(*mProject, label()) : std::vector<LibraryClip>());
+    const int currentRow = currentSourceRow();
+    const std::pair<int, int> current = currentRow >= 0 ? std::pair(mModel->clipAt(currentRow).take, mModel->clipAt(currentRow).clip)
+                                                        : std::pair(-1, -1);
+    mModel->setClips(std::move(clips));
     QItemSelection keep;
-    for (int r = 0; r < mModel->rowCount(); ++r)
-        if (selected.count({mModel->clipAt(r).take, mModel->clipAt(r).clip}))
+    QModelIndex keepCurrent;
+    for (int r = 0; r < mModel->rowCount(); ++r) {
+        const std::pair<int, int> key(mModel->clipAt(r).take, mModel->clipAt(r).clip);
+        if (selected.count(key))
             keep.select(mProxy->mapFromSource(mModel->index(r, 0)), mProxy->mapFromSource(mModel->index(r, LibraryClipsModel::ColumnCount - 1)));
+        if (key == current)
+            keepCurrent = mProxy->mapFromSource(mModel->index(r, 0));
+    }
     {
         const QSignalBlocker block(mView->selectionModel());
         mView->selectionModel()->select(keep, QItemSelectionModel::ClearAndSelect);
+        if (keepCurrent.isValid())
+            mView->selectionModel()->setCurrentIndex(keepCurrent, QItemSelectionModel::NoUpdate);
     }
     mView->resizeColumnsToContents();
     retranslateUi();
