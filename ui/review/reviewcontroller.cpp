@@ -111,8 +111,9 @@ void ReviewController::start()
         if (!mSession->isFinished())
             showCurrent();
     });
-    // A reload replaces the take's cuts: the queue no longer describes it.
+    // A reload replaces the take's cuts, a removed take is gone: the queue no longer describes it.
     mSessionConnections << connect(mDocument, &MotionDocument::aboutToReset, this, &ReviewController::end);
+    mSessionConnections << connect(mDocument, &QObject::destroyed, this, &ReviewController::end);
     qApp->installEventFilter(this);
     mBar->show();
     emit activeChanged(true);
@@ -150,7 +151,7 @@ void ReviewController::report(const QString &reason)
 
 void ReviewController::accept()
 {
-    if (!mSession)
+    if (!mSession || !mDocument)
         return;
     report(mSession->accept().message());
     showCurrent();
@@ -158,7 +159,7 @@ void ReviewController::accept()
 
 void ReviewController::reject()
 {
-    if (!mSession)
+    if (!mSession || !mDocument)
         return;
     report(mSession->reject().message());
     showCurrent();
@@ -182,7 +183,7 @@ void ReviewController::previous()
 
 void ReviewController::nudge(int delta)
 {
-    if (!mSession)
+    if (!mSession || !mDocument)
         return;
     report(mSession->nudge(delta).message());
     showCurrent();
@@ -207,6 +208,10 @@ void ReviewController::showCurrent()
 {
     if (!mSession)
         return;
+    if (!mDocument) {
+        end();
+        return;
+    }
     if (mSession->isFinished()) {
         end();
         return;

@@ -71,7 +71,7 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
-    /** The review's own key, or 0 (the key goes on as usual). */
+    /** Whether the key is one of the review's while it runs (it then never reaches the window's shortcuts). */
     bool handlesKey(const QKeyEvent *key, QObject *target) const;
     void handleKey(const QKeyEvent *key);
     /** Shows the current item (chart, player, bar), or ends the review after the last one. */
