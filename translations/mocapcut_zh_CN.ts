@@ -1625,40 +1625,8 @@ Try &apos;%1 --help&apos; for more information.
         <translation>%1 已在 MocapCut 中打开（%2）；请先在那里关闭它（文件未更改）</translation>
     </message>
     <message>
-        <source>Create and segment a project (library of takes): new, add, detect, show, import-truth, cache, stats.</source>
-        <translation>创建并分割项目（运动序列库）：new、add、detect、show、import-truth、cache、stats。</translation>
-    </message>
-    <message>
-        <source>new PROJECT: create an empty project file.
-add PROJECT TAKE...: add takes, proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
-detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
-show PROJECT: print a JSON summary of takes, cuts and clips.
-import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
-cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
-stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
-        <translation>new PROJECT：创建空的项目文件。
-add PROJECT TAKE...：添加运动序列，由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
-detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
-show PROJECT：输出运动序列、分割点和运动片段的 JSON 摘要。
-import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理。
-cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
-stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
-    </message>
-    <message>
-        <source>stats: print JSON instead of a table.</source>
-        <translation>stats：输出 JSON 而不是表格。</translation>
-    </message>
-    <message>
-        <source>project needs an action (new, add, detect, show, import-truth, cache, stats) and a PROJECT file</source>
-        <translation>project 需要一个操作（new、add、detect、show、import-truth、cache、stats）和一个 PROJECT 文件</translation>
-    </message>
-    <message>
         <source>project stats takes no TAKE arguments</source>
         <translation>project stats 不接受 TAKE 参数</translation>
-    </message>
-    <message>
-        <source>unknown project action &apos;%1&apos;; use new, add, detect, show, import-truth, cache or stats</source>
-        <translation>未知的项目操作“%1”；请使用 new、add、detect、show、import-truth、cache 或 stats</translation>
     </message>
     <message>
         <source>take</source>
@@ -1745,6 +1713,108 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>--one-file needs --format glb or fbx</source>
         <translation>--one-file 需要配合 --format glb 或 fbx 使用</translation>
+    </message>
+    <message>
+        <source>Project only: export just the clips with this label, from every take (or --take&apos;s); case is ignored. A clip marked &quot;exclude from export&quot; is exported too when it has the label.</source>
+        <translation>仅用于项目：只导出带此标签的片段，来自所有运动序列（或 --take 指定的运动序列）；不区分大小写。带该标签且标为“导出时排除”的片段也会导出。</translation>
+    </message>
+    <message>
+        <source>--label is for a project</source>
+        <translation>--label 用于项目</translation>
+    </message>
+    <message>
+        <source>--frame and --label each choose the clips: give one of them</source>
+        <translation>--frame 和 --label 都用于选择片段：只能给出其中一个</translation>
+    </message>
+    <message>
+        <source>the project has no clip labelled &apos;%1&apos;</source>
+        <translation>项目中没有标签为“%1”的片段</translation>
+    </message>
+    <message>
+        <source>Create and segment a project (library of takes): new, add, detect, show, clips, import-truth, cache, stats.</source>
+        <translation>创建并分割项目（运动序列库）：new、add、detect、show、clips、import-truth、cache、stats。</translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes, proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT: print a JSON summary of takes, cuts and clips.
+clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.
+import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
+cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
+stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列，由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
+detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
+show PROJECT：输出运动序列、分割点和运动片段的 JSON 摘要。
+clips PROJECT [--label L] [--json]：所有运动序列中标签为 L 的片段（不带 --label 时为所有已标注的片段）：运动序列、帧范围、时长、循环。
+import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理。
+cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
+stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
+    </message>
+    <message>
+        <source>stats, clips: print JSON instead of a table.</source>
+        <translation>stats、clips：输出 JSON 而不是表格。</translation>
+    </message>
+    <message>
+        <source>clips: only the clips with this label (case is ignored).</source>
+        <translation>clips：只列出带此标签的片段（不区分大小写）。</translation>
+    </message>
+    <message>
+        <source>project needs an action (new, add, detect, show, clips, import-truth, cache, stats) and a PROJECT file</source>
+        <translation>project 需要一个操作（new、add、detect、show、clips、import-truth、cache、stats）和一个 PROJECT 文件</translation>
+    </message>
+    <message>
+        <source>unknown project action &apos;%1&apos;; use new, add, detect, show, clips, import-truth, cache or stats</source>
+        <translation>未知的项目操作“%1”；请使用 new、add、detect、show、clips、import-truth、cache 或 stats</translation>
+    </message>
+    <message>
+        <source>project clips takes no TAKE arguments; use --label</source>
+        <translation>project clips 不接受 TAKE 参数；请使用 --label</translation>
+    </message>
+    <message>
+        <source>clip</source>
+        <translation>片段</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>帧范围</translation>
+    </message>
+    <message>
+        <source>length</source>
+        <translation>时长</translation>
+    </message>
+    <message>
+        <source>loop</source>
+        <translation>循环</translation>
+    </message>
+    <message>
+        <source>excluded</source>
+        <translation>排除</translation>
+    </message>
+    <message>
+        <source>label</source>
+        <translation>标签</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n labelled clip(s) in %1</source>
+        <translation>
+            <numerusform>%1中共有 %n 个已标注的片段</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s) labelled “%1” in %2</source>
+        <translation>
+            <numerusform>%2中共有 %n 个标签为“%1”的片段</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1898,6 +1968,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>Clear the loop of clip %1</source>
         <translation>清除运动片段 %1 的循环</translation>
+    </message>
+    <message>
+        <source>Dismiss suggested label “%1”</source>
+        <translation>忽略建议标签“%1”</translation>
     </message>
 </context>
 <context>
@@ -2479,6 +2553,21 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>%1 does not exist or is not a file</source>
         <translation>%1 不存在或不是文件</translation>
+    </message>
+</context>
+<context>
+    <name>ReviewSession</name>
+    <message>
+        <source>The review is finished.</source>
+        <translation>审阅已结束。</translation>
+    </message>
+    <message>
+        <source>Only a cut can be nudged; this is a label.</source>
+        <translation>只能微调分割点；这是一个标签。</translation>
+    </message>
+    <message>
+        <source>This cut is no longer there.</source>
+        <translation>这个分割点已经不存在。</translation>
     </message>
 </context>
 <context>
@@ -3289,6 +3378,119 @@ cuts / true</source>
     </message>
 </context>
 <context>
+    <name>mocapcut::LibraryClipsDialog</name>
+    <message numerus="yes">
+        <source>&amp;Export %n Selected…</source>
+        <translation>
+            <numerusform>导出所选的 %n 个(&amp;E)…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Export Selected…</source>
+        <translation>导出所选(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Clips by Label</source>
+        <translation>按标签查找片段</translation>
+    </message>
+    <message>
+        <source>&amp;Label:</source>
+        <translation>标签(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>every labelled clip</source>
+        <translation>所有已标注的片段</translation>
+    </message>
+    <message>
+        <source>&amp;Play</source>
+        <translation>播放(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Show the clip in its take and play it (its loop, when it has one)</source>
+        <translation>在其运动序列中显示该片段并播放（有循环时播放循环）</translation>
+    </message>
+    <message>
+        <source>Write the selected clips through the project&apos;s export: one folder, one manifest</source>
+        <translation>通过项目的导出写出所选片段：一个文件夹，一个清单</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n labelled clip(s)</source>
+        <translation>
+            <numerusform>%n 个已标注的片段</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s) labelled “%1”</source>
+        <translation>
+            <numerusform>%n 个标签为“%1”的片段</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 in %2</source>
+        <extracomment>&quot;3 clips labelled “JumpJack”&quot; in &quot;2 takes&quot;</extracomment>
+        <translation>%1，分布在 %2中</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s)</source>
+        <translation>
+            <numerusform>%n 个运动序列</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::LibraryClipsModel</name>
+    <message>
+        <source>Excluded from export in its take; Export Selected writes it all the same</source>
+        <translation>在其运动序列中标为导出时排除；“导出所选”仍会写出它</translation>
+    </message>
+    <message>
+        <source>%1–%2</source>
+        <translation>%1–%2</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1–%2, %n cycle(s)</source>
+        <translation>
+            <numerusform>%1–%2，%n 个周期</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 (excluded)</source>
+        <translation>%1（排除）</translation>
+    </message>
+    <message>
+        <source>Take</source>
+        <translation>运动序列</translation>
+    </message>
+    <message>
+        <source>Clip</source>
+        <translation>片段</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>帧范围</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>时长</translation>
+    </message>
+    <message>
+        <source>Loop</source>
+        <translation>循环</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>标签</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::LibraryProgress</name>
     <message>
         <source>Learning from this project…</source>
@@ -3488,6 +3690,14 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>&amp;Clip</source>
         <translation>运动片段(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Find Clips by &amp;Label…</source>
+        <translation>按标签查找片段(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>List every clip of the project with a label, across all takes: show, play or export them</source>
+        <translation>列出项目所有运动序列中带某个标签的片段：显示、播放或导出它们</translation>
     </message>
 </context>
 <context>
@@ -3849,6 +4059,10 @@ The signal chart, the clips and playback work as usual.</source>
         <source>Clip %1 has no loop.</source>
         <translation>运动片段 %1 没有循环。</translation>
     </message>
+    <message>
+        <source>Clip %1 already has a label; its suggestion is not shown.</source>
+        <translation>片段 %1 已有标签；它的建议不显示。</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::PreferencesDialog</name>
@@ -4035,6 +4249,94 @@ The signal chart, the clips and playback work as usual.</source>
     </message>
 </context>
 <context>
+    <name>mocapcut::ReviewBar</name>
+    <message>
+        <source>Reviewing %1 of %2</source>
+        <translation>正在审阅第 %1 个，共 %2 个</translation>
+    </message>
+    <message>
+        <source>confidence %1 %</source>
+        <translation>置信度 %1 %</translation>
+    </message>
+    <message>
+        <source>How sure the detector was: the learned detector&apos;s confidence, or how far the evidence clears the detector&apos;s threshold. The review shows the least confident first.</source>
+        <translation>检测方法有多确定：“从本项目学习”的置信度，或证据超过检测方法阈值的程度。审阅时置信度最低的在前。</translation>
+    </message>
+    <message>
+        <source>A accept · R reject · ←/→ nudge (Shift: 10 frames) · N next · Esc end</source>
+        <translation>A 接受 · R 拒绝 · ←/→ 微调（Shift：10 帧） · N 下一个 · Esc 结束</translation>
+    </message>
+    <message>
+        <source>A accept · R reject · N next · Esc end</source>
+        <translation>A 接受 · R 拒绝 · N 下一个 · Esc 结束</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>接受</translation>
+    </message>
+    <message>
+        <source>Confirm the cut, or accept the label, and go on (A)</source>
+        <translation>确认分割点或接受标签，然后继续（A）</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>拒绝</translation>
+    </message>
+    <message>
+        <source>Delete the cut, or dismiss the label, and go on (R)</source>
+        <translation>删除分割点或忽略标签，然后继续（R）</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>下一个</translation>
+    </message>
+    <message>
+        <source>Go on without deciding (N; Shift+N goes back)</source>
+        <translation>不作决定，继续下一个（N；Shift+N 返回上一个）</translation>
+    </message>
+    <message>
+        <source>End Review</source>
+        <translation>结束审阅</translation>
+    </message>
+    <message>
+        <source>Stop reviewing (Esc); what you decided stays</source>
+        <translation>停止审阅（Esc）；已作的决定保留</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::ReviewController</name>
+    <message>
+        <source>&amp;Review Proposals</source>
+        <translation>审阅提议(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Step through the take&apos;s proposed cuts and labels, least confident first: A accepts, R rejects, the arrows nudge a cut, N goes on</source>
+        <translation>逐个审阅运动序列的候选分割点和建议标签，置信度最低的在前：A 接受，R 拒绝，方向键微调分割点，N 继续</translation>
+    </message>
+    <message>
+        <source>Nothing to review: the take has no proposed cut and no suggested label</source>
+        <translation>没有需要审阅的内容：该运动序列没有候选分割点，也没有建议标签</translation>
+    </message>
+    <message numerus="yes">
+        <source>Review ended: %1 accepted, %2 rejected, %3 nudged of %n proposal(s)</source>
+        <translation>
+            <numerusform>审阅结束：共 %n 个提议，接受 %1 个，拒绝 %2 个，微调 %3 个</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cut nudged to frame %1 (%2 s)</source>
+        <translation>分割点已微调到第 %1 帧（%2 秒）</translation>
+    </message>
+    <message>
+        <source>Proposed cut at frame %1 (%2 s)</source>
+        <translation>第 %1 帧（%2 秒）处的候选分割点</translation>
+    </message>
+    <message>
+        <source>Suggested label “%1” for clip %2 (frames %3–%4)</source>
+        <translation>片段 %2（第 %3–%4 帧）的建议标签“%1”</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::ShortcutsDialog</name>
     <message>
         <source>Keyboard Shortcuts</source>
@@ -4159,6 +4461,38 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Frame the skeleton</source>
         <translation>使骨架充满视图</translation>
+    </message>
+    <message>
+        <source>Reviewing proposals</source>
+        <translation>审阅提议</translation>
+    </message>
+    <message>
+        <source>Accept the proposal (confirm the cut, accept the label) and go on</source>
+        <translation>接受当前提议（确认分割点、接受标签）并继续</translation>
+    </message>
+    <message>
+        <source>Reject the proposal (delete the cut, dismiss the label) and go on</source>
+        <translation>拒绝当前提议（删除分割点、忽略标签）并继续</translation>
+    </message>
+    <message>
+        <source>Nudge the cut by a frame</source>
+        <translation>把分割点微调一帧</translation>
+    </message>
+    <message>
+        <source>Nudge the cut by 10 frames</source>
+        <translation>把分割点微调 10 帧</translation>
+    </message>
+    <message>
+        <source>Go on to the next proposal without deciding</source>
+        <translation>不作决定，继续下一个提议</translation>
+    </message>
+    <message>
+        <source>Go back to the previous proposal</source>
+        <translation>返回上一个提议</translation>
+    </message>
+    <message>
+        <source>End the review</source>
+        <translation>结束审阅</translation>
     </message>
 </context>
 <context>
