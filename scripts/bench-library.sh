@@ -1,7 +1,8 @@
 #!/bin/sh
 # The library benchmark (docs/PERFORMANCE.md): for each N, a library of N takes of
 # 5,000-10,000 frames made by make-library.sh (in ROOT/lib-N, default /work/lib-N; kept
-# outside the repository), its feature cache built and its annotated takes curated
+# outside the repository; above 5,000 takes, or with LIBRARY_FRAMES=MIN-MAX, short takes of
+# 600-1,200 frames in ROOT/lib-N-MIN-MAX), its feature cache built and its annotated takes curated
 # (import-truth) once, then, on the warm cache, time and peak memory of:
 #   open      mocapcut-cli project cache P       (project file + every take's cache header)
 #   show      mocapcut-cli project show P        (the JSON listing)
@@ -9,7 +10,8 @@
 #   library   mocapcut-cli detect NEW --method library --library P (one new take, 13_31)
 #   editor    the editor opening P (MOCAPCUT_OPEN_BENCHMARK=1 build/app/mocapcut P, under xvfb-run): it
 #             prints when the window is usable, whether the first take's chart is drawn by then
-#             (from the feature cache) and when its motion is in
+#             (from the feature cache) and when its motion is in, then the time to switch to
+#             other takes (chart and motion shown) and the Takes panel's filter over every take
 #   export    with BENCH_EXPORT=1 and N <= 100: the editor's Export All Takes of P into a fresh
 #             folder (MOCAPCUT_EXPORT_BENCHMARK), its time and peak memory, and the CLI's
 #             mocapcut-cli export P (both write every clip: 0.5 GB at N = 100)
@@ -35,9 +37,17 @@ measure() { # label, command...: prints "N  label  wall s  CPU s  peak MB"
 # Wall time depends on what else the machine runs; CPU time (user + system) is the figure to compare.
 printf '%-6s %-8s %9s %9s %9s\n' "N" "step" "wall" "CPU" "peak"
 for N in "$@"; do
-  DIR="$ROOT/lib-$N"
-  P="$DIR/library.mocapcut"
-  [ -f "$P" ] || scripts/make-library.sh "$N" "$DIR" >&2
+  FRAMES="${LIBRARY_FRAMES:-}"
+  [ -n "$FRAMES" ] || [ "$N" -le 5000 ] || FRAMES=600-1200
+  if [ -n "$FRAMES" ]; then
+    DIR="$ROOT/lib-$N-$FRAMES"
+    P="$DIR/library.mocapcut"
+    [ -f "$P" ] || scripts/make-library.sh "$N" "$DIR" 10 "${FRAMES%-*}" "${FRAMES#*-}" >&2
+  else
+    DIR="$ROOT/lib-$N"
+    P="$DIR/library.mocapcut"
+    [ -f "$P" ] || scripts/make-library.sh "$N" "$DIR" >&2
+  fi
   if [ ! -f "$DIR/.curated" ]; then
     "$CLI" project cache "$P" >&2
     "$CLI" project import-truth "$P" --gt-dir "$DIR/truth" > /dev/null
@@ -52,7 +62,7 @@ for N in "$@"; do
     H=$(mktemp -d)
     HOME=$H XDG_CONFIG_HOME=$H/c XDG_DATA_HOME=$H/d XDG_CACHE_HOME=$H/k MOCAPCUT_OPEN_BENCHMARK=1 \
       measure editor xvfb-run -a -s "-screen 0 1600x1000x24" "$GUI" "$P"
-    grep -h "usable\|shown\|chart" /tmp/bench-library.out /tmp/bench-library.err | sed "s/^/$N       editor: /" || true
+    grep -h "usable\|shown\|chart\|switch\|filter" /tmp/bench-library.out /tmp/bench-library.err | sed "s/^/$N       editor: /" || true
     rm -rf "$H"
   fi
   if [ "${BENCH_EXPORT:-0}" = 1 ] && [ "$N" -le 100 ]; then

@@ -715,4 +715,15 @@
         </translation>
     </message>
 </context>
+<context>
+    <name>mocapcut::TakesPanel</name>
+    <message numerus="yes">
+        <source>%1 of %Ln take(s) curated (%2 %)</source>
+        <comment>the Takes panel&apos;s progress</comment>
+        <translation>
+            <numerusform>%1 of %Ln take curated (%2 %)</numerusform>
+            <numerusform>%1 of %Ln takes curated (%2 %)</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

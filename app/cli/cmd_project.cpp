@@ -15,12 +15,15 @@
 #include "document/project.h"
 #include "document/projectio.h"
 #include "document/projectlock.h"
+#include "document/takefilter.h"
+#include "document/takesummary.h"
 #include "io/jsontextwriter.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
 #include "retrieval/detectorchooser.h"
 
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
 
@@ -131,13 +134,25 @@ double frameTimeOf(const TakeData &t)
     return t.features ? t.features->frameTime : t.frameTime;
 }
 
+const char *curationId(CurationState s)
+{
+    switch (s) {
+    case CurationState::Curated: return "curated";
+    case CurationState::Proposed: return "proposed";
+    case CurationState::Uncurated: break;
+    }
+    return "uncurated";
+}
+
 /**
  * Writes the JSON summary of `project show` to stdout as it goes (JsonTextWriter): the text
  * QJsonDocument would make of the same objects, keys in its (sorted) order. From the takes
- * as read (no Project of a thousand documents is built only to be listed).
+ * as read (no Project of a thousand documents is built only to be listed). Only the takes
+ * the filter matches are listed (the Takes panel's rule); the labels are the whole project's.
  */
-void writeProjectSummary(const LoadedProject &project)
+void writeProjectSummary(const CachedProject &cache, const TakeFilter &filter)
 {
+    const LoadedProject &project = cache.loaded;
     JsonTextWriter w([](const QByteArray &text) { writeOut(text); });
     w.beginObject();
     w.key(QLatin1String("formatVersion"));
@@ -154,7 +169,12 @@ void writeProjectSummary(const LoadedProject &project)
     w.value(project.path);
     w.key(QLatin1String("takes"));
     w.beginArray();
-    for (const TakeData &d : project.data.takes) {
+    for (size_t t = 0; t < project.data.takes.size(); ++t) {
+        const TakeData &d = project.data.takes[t];
+        const bool cached = t < static_cast<size_t>(cache.cacheFiles.size()) && !cache.cacheFiles[static_cast<qsizetype>(t)].isEmpty();
+        const TakeSummary summary = summarizeTake(d, d.features != nullptr || cached);
+        if (!filter.isEmpty() && !filter.matches(summary))
+            continue;
         w.beginObject();
         w.key(QLatin1String("clips"));
         w.beginArray();
@@ -190,11 +210,17 @@ void writeProjectSummary(const LoadedProject &project)
             w.endObject();
         }
         w.endArray();
+        if (summary.confidence >= 0.0) {
+            w.key(QLatin1String("confidence"));
+            w.value(tidy(summary.confidence));
+        }
         int confirmed = 0;
         for (const Cut &c : d.cuts.cuts())
             confirmed += c.isConfirmed() ? 1 : 0;
         w.key(QLatin1String("confirmedCuts"));
         w.value(confirmed);
+        w.key(QLatin1String("curation"));
+        w.value(QLatin1String(curationId(summary.curation)));
         w.key(QLatin1String("cuts"));
         w.beginArray();
         for (const Cut &c : d.cuts.cuts()) {
@@ -218,6 +244,10 @@ void writeProjectSummary(const LoadedProject &project)
         w.key(QLatin1String("param"));
         w.value(p.param);
         w.endObject();
+        if (d.editedMs > 0) {
+            w.key(QLatin1String("edited"));
+            w.value(QDateTime::fromMSecsSinceEpoch(d.editedMs).toUTC().toString(Qt::ISODateWithMs));
+        }
         w.key(QLatin1String("frameTime"));
         w.value(frameTime);
         w.key(QLatin1String("frames"));
@@ -282,7 +312,7 @@ public:
                                                                  "add PROJECT TAKE...: add takes, proposed by the project's detector (learned from its curated takes once it has one, "
                                                                  "else the change points; --method chooses another, --no-detect none).\n"
                                                                  "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
-                                                                 "show PROJECT: print a JSON summary of takes, cuts and clips.\n"
+                                                                 "show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.\n"
                                                                  "clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.\n"
                                                                  "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.\n"
                                                                  "cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).\n"
@@ -296,6 +326,10 @@ public:
         parser.addOption(QCommandLineOption(QStringLiteral("take"),
                                             QCoreApplication::translate("Cli", "detect: only this take (name, file name or 1-based index)."),
                                             QStringLiteral("T")));
+        parser.addOption(QCommandLineOption(QStringLiteral("filter"),
+                                            QCoreApplication::translate("Cli", "show: only the takes the editor's take filter shows for TEXT (every word matches the name, "
+                                                                               "the source path or a clip label, or is a state: curated, uncurated, proposed, missing, changed)."),
+                                            QStringLiteral("TEXT")));
         parser.addOption(QCommandLineOption(QStringLiteral("no-detect"), QCoreApplication::translate("Cli", "add: do not detect candidates.")));
         parser.addOption(QCommandLineOption(QStringLiteral("force"), QCoreApplication::translate("Cli", "new: replace an existing file.")));
         parser.addOption(QCommandLineOption(QStringLiteral("rebuild"), QCoreApplication::translate("Cli", "cache: analyse every take again, ignoring the existing cache.")));
@@ -601,7 +635,7 @@ private:
         if (!openCachedForCli(path, options, cache))
             return ExitBadInput;
         // formatVersion is the file's before migration (what ProjectReader::peekVersion() says).
-        writeProjectSummary(cache.loaded);
+        writeProjectSummary(cache, TakeFilter(parser.value(QStringLiteral("filter"))));
         return ExitOk;
     }
 

@@ -9,6 +9,7 @@
 #include "i18n/translationmanager.h"
 #include "theme.h"
 #include "window/documentcontroller.h"
+#include "panels/takesview.h"
 #include "window/mainwindow.h"
 
 #include <QApplication>
@@ -42,9 +43,44 @@ long peakMegabytes()
 }
 
 /**
+ * The rest of the open benchmark: switching to takes spread over the project (the chart from
+ * the feature cache once the event loop is back, then the motion), and the Takes panel's
+ * filter over every take (a label, a state, cleared again).
+ */
+void reportSwitchAndFilter(mocapcut::MainWindow &window)
+{
+    mocapcut::DocumentController *documents = window.documents();
+    mocapcut::Project *project = documents->project();
+    const int n = project->takeCount();
+    for (int i : {n / 4, n / 2, (3 * n) / 4, n - 1}) {
+        mocapcut::MotionDocument *doc = project->take(i);
+        if (!doc || doc == documents->currentDocument())
+            continue;
+        QElapsedTimer t;
+        t.start();
+        documents->setCurrentDocument(doc);
+        QCoreApplication::processEvents();
+        const qint64 chart = t.elapsed();
+        documents->takeLoader()->waitForIdle();
+        QCoreApplication::processEvents();
+        std::fprintf(stderr, "switch to %s: chart %s after %lld ms, motion shown after %lld ms\n", qPrintable(doc->name()),
+                     doc->features() ? "drawn" : "EMPTY", static_cast<long long>(chart), static_cast<long long>(t.elapsed()));
+    }
+    for (const QString &text : {QStringLiteral("JumpJack"), QStringLiteral("uncurated"), QString()}) {
+        QElapsedTimer t;
+        t.start();
+        window.takesView()->setFilterText(text);
+        std::fprintf(stderr, "filter \"%s\" over %d takes: %d shown in %.1f ms\n", qPrintable(text), n,
+                     window.takesView()->model()->rowCount(), double(t.nsecsElapsed()) / 1e6);
+    }
+    std::fprintf(stderr, "after switching and filtering, peak %ld MB\n", peakMegabytes());
+}
+
+/**
  * MOCAPCUT_OPEN_BENCHMARK=1 (scripts/bench-library.sh): prints when the window is usable
  * after opening the files (the event loop is back), whether the first take's chart is drawn
- * by then, and when its motion is in, with the peak memory, then quits.
+ * by then, and when its motion is in, with the peak memory; then switches takes and filters
+ * (reportSwitchAndFilter()), then quits.
  */
 void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinceStart, qint64 openStartedMs)
 {
@@ -60,6 +96,7 @@ void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinc
         const qint64 shown = sinceStart.elapsed();
         std::fprintf(stderr, "first take's motion shown %lld ms after the open began, peak %ld MB\n",
                      static_cast<long long>(shown - openStartedMs), peakMegabytes());
+        reportSwitchAndFilter(window);
         QCoreApplication::quit();
     });
 }

@@ -21,8 +21,10 @@
 #include "document/loopnotice.h"
 #include "document/projectio.h"
 
+#include <QDateTime>
 #include <QFileInfo>
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 namespace mocapcut {
@@ -31,6 +33,21 @@ MotionDocument::MotionDocument(QObject *parent)
     : QObject(parent)
 {
     connect(&mUndoStack, &QUndoStack::cleanChanged, this, &MotionDocument::updateModified);
+    connect(&mUndoStack, &QUndoStack::indexChanged, this, &MotionDocument::noteEdited);
+}
+
+void MotionDocument::noteEdited(int index)
+{
+    // The command pushed or redone (index went up or stayed: a merge), or the one undone.
+    const int last = std::exchange(mLastUndoIndex, index);
+    const QUndoCommand *acted = index >= last ? (index > 0 ? mUndoStack.command(index - 1) : nullptr)
+                                              : mUndoStack.command(index);
+    // The library's proposals are applied by the machine, not the curator: they are not an edit
+    // ("last edited" tells a curator which takes someone worked on), nor is clearing the stack.
+    if (!acted || acted->id() == commandId(CommandId::ApplyProposal))
+        return;
+    mData.editedMs = QDateTime::currentMSecsSinceEpoch();
+    emit editedChanged();
 }
 
 MotionDocument::MotionDocument(TakeData data, QObject *parent)

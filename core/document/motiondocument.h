@@ -114,6 +114,8 @@ public:
     const ProposalRecord &proposal() const { return mData.proposal; }
     /** The whole state as a value (for saving, autosave and tests). */
     const TakeData &data() const { return mData; }
+    /** When the user last edited the take (ms since the epoch, UTC; 0 = never): TakeData::editedMs. */
+    qint64 editedMs() const { return mData.editedMs; }
 
     /** Frames whose proposed cut the user rejected (sorted). */
     const std::vector<int> &rejectedFrames() const { return mData.cuts.rejectedFrames(); }
@@ -287,6 +289,8 @@ signals:
     void aboutToReset();
     void reset();
     void modifiedChanged(bool modified);
+    /** editedMs() changed: an undo entry was pushed, undone or redone (not the library's proposals). */
+    void editedChanged();
 
 private:
     friend class InsertCutCommand;
@@ -331,10 +335,12 @@ private:
 
     void setExtraModified(bool modified);
     void updateModified();
+    void noteEdited(int index);
 
     TakeData mData;
     QUndoStack mUndoStack;
     int mLastDragId = 0;
+    int mLastUndoIndex = 0;  ///< the stack's index at the last indexChanged (noteEdited())
     bool mExtraModified = false;
     bool mLastModified = false;
 };

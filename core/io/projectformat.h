@@ -51,6 +51,8 @@ namespace mocapcut {
  *                             "labels": [ { "first": 0, "last": 492, "label": "JumpJack", "confidence": 0.94 }, ... ] }
  *        // what the last detection run proposed before the user's edits (ProposalRecord)
  * (migrated from version 5 as null: no record, so no proposal statistics for the take).
+ * A take may also have (any version from 2 on; absent = never edited, what older files read as)
+ *        "edited": "2026-12-24T01:02:03.456Z"   // when the user last edited its cuts or labels, UTC
  */
 namespace ProjectFormat {
 

@@ -5,6 +5,7 @@
 #include "model/regularfile.h"
 
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -171,7 +172,7 @@ public:
             || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, take.source.frameCount, clips)
             || !parseRejected(o, where, take.source.frameCount, rejected)
             || !parseSuggestions(o, "suggestions", where, take.source.frameCount, take.suggestions)
-            || !parseProposal(o, where, take.source.frameCount, take.proposal))
+            || !parseProposal(o, where, take.source.frameCount, take.proposal) || !parseEdited(o, where, take.editedMs))
             return false;
         std::vector<LoopRange> loops;
         for (const ClipAttributes &a : clips)
@@ -285,6 +286,23 @@ public:
                 return false;
             out.cuts.push_back(frame);
         }
+        return true;
+    }
+
+    /** "edited" (optional): when the user last edited the take, ISO 8601 in UTC ("2026-12-24T01:02:03.456Z"). */
+    bool parseEdited(const QJsonObject &o, const Where &where, qint64 &out)
+    {
+        QString text;
+        if (!getString(o, "edited", where, text, true))
+            return false;
+        if (text.isEmpty())
+            return true;
+        const QDateTime t = QDateTime::fromString(text, Qt::ISODateWithMs);
+        if (!t.isValid())
+            return fail(Where(where, "edited"),
+                        QCoreApplication::translate("ProjectReader", "\u201c%1\u201d is not a date and time (ISO 8601, such as 2026-12-24T01:02:03Z)")
+                            .arg(text.left(40)));
+        out = t.toMSecsSinceEpoch();
         return true;
     }
 

@@ -128,6 +128,8 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
     take.insert(QStringLiteral("rejected"), rejected);
     take.insert(QStringLiteral("suggestions"), suggestionsToJson(d.suggestions));
     take.insert(QStringLiteral("proposal"), proposalToJson(d.proposal));
+    if (d.editedMs > 0)
+        take.insert(QStringLiteral("edited"), QDateTime::fromMSecsSinceEpoch(d.editedMs).toUTC().toString(Qt::ISODateWithMs));
     return take;
 }
 

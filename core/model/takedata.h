@@ -65,6 +65,8 @@ struct TakeData {
     SuggestedLabels suggestions;
     /** What the last detection run proposed, before the user's edits (saved with the take; may be unset). */
     ProposalRecord proposal;
+    /** When the user last edited the take (an undo entry, its undo or redo), ms since the epoch in UTC; 0 = never. Saved with the take. */
+    qint64 editedMs = 0;
 };
 
 } // namespace mocapcut

@@ -225,7 +225,9 @@ private slots:
         QVERIFY(AutosaveManager::restore(info, restored, error));
         TakeListModel model;
         model.setProject(&restored);
-        QCOMPARE(model.data(model.index(0, TakeListModel::StateColumn)).toString(), QStringLiteral("modified"));
+        // Modified: the name's star (the State column says where curation stands).
+        QVERIFY(model.data(model.index(0, TakeListModel::NameColumn)).toString().endsWith(QLatin1String(" *")));
+        QVERIFY(model.summary(0).modified);
         AutosaveManager(&restored).discard();
     }
 

@@ -369,8 +369,8 @@ private slots:
         w.documents()->setCurrentDocument(b);
         QCOMPARE(p->undoGroup()->activeStack(), b->undoStack());
         QCOMPARE(b->undoStack()->count(), 1);
-        QCOMPARE(w.takesView()->takeModel()->data(w.takesView()->takeModel()->index(0, TakeListModel::StateColumn)).toString(),
-                 TakeListModel::tr("modified"));
+        QVERIFY(w.takesView()->takeModel()->data(w.takesView()->takeModel()->index(0, TakeListModel::NameColumn)).toString().endsWith(
+            QLatin1String(" *")));
     }
 
     void detectionSliderIsOneUndoEntry()

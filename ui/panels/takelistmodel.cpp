@@ -1,7 +1,11 @@
 #include "takelistmodel.h"
 
+#include "document/takefilter.h"
+
 #include <QColor>
-#include <QFileInfo>
+#include <QDateTime>
+#include <QLocale>
+#include <cmath>
 
 namespace mocapcut {
 
@@ -19,15 +23,36 @@ void TakeListModel::setProject(Project *project)
     if (project) {
         connect(project, &Project::takeAboutToBeAdded, this, [this](int i) { beginInsertRows({}, i, i); });
         connect(project, &Project::takeAdded, this, [this](int i) {
-            watch(mProject->take(i));
+            MotionDocument *doc = mProject->take(i);
+            mRows.insert(mRows.begin() + i, summarizeTake(*doc));
+            watch(doc);
             endInsertRows();
+            emit summariesChanged();
         });
-        connect(project, &Project::takeAboutToBeRemoved, this, [this](int i) { beginRemoveRows({}, i, i); });
-        connect(project, &Project::takeRemoved, this, [this](int) { endRemoveRows(); });
+        connect(project, &Project::takeAboutToBeRemoved, this, [this](int i) {
+            beginRemoveRows({}, i, i);
+            mRows.erase(mRows.begin() + i);
+        });
+        connect(project, &Project::takeRemoved, this, [this](int) {
+            endRemoveRows();
+            emit summariesChanged();
+        });
         for (MotionDocument *doc : project->takes())
             watch(doc);
     }
+    rebuild();
     endResetModel();
+    emit summariesChanged();
+}
+
+void TakeListModel::rebuild()
+{
+    mRows.clear();
+    if (!mProject)
+        return;
+    mRows.reserve(static_cast<size_t>(mProject->takeCount()));
+    for (const MotionDocument *doc : mProject->takes())
+        mRows.push_back(summarizeTake(*doc));
 }
 
 void TakeListModel::watch(MotionDocument *doc)
@@ -39,14 +64,20 @@ void TakeListModel::watch(MotionDocument *doc)
     connect(doc, &MotionDocument::cutsChanged, this, changed);
     connect(doc, &MotionDocument::sourceStateChanged, this, changed);
     connect(doc, &MotionDocument::modifiedChanged, this, changed);
+    connect(doc, &MotionDocument::proposalChanged, this, changed);
+    connect(doc, &MotionDocument::featuresChanged, this, changed);
+    connect(doc, &MotionDocument::editedChanged, this, changed);
     connect(doc, &MotionDocument::reset, this, changed);
 }
 
 void TakeListModel::rowChanged(MotionDocument *doc)
 {
     const int row = mProject ? mProject->indexOf(doc) : -1;
-    if (row >= 0)
-        emit dataChanged(index(row, 0), index(row, ColumnCount - 1));
+    if (row < 0 || row >= static_cast<int>(mRows.size()))
+        return;
+    mRows[static_cast<size_t>(row)] = summarizeTake(*doc);
+    emit dataChanged(index(row, 0), index(row, ColumnCount - 1));
+    emit summariesChanged();
 }
 
 MotionDocument *TakeListModel::document(int row) const
@@ -56,7 +87,7 @@ MotionDocument *TakeListModel::document(int row) const
 
 int TakeListModel::rowCount(const QModelIndex &parent) const
 {
-    return parent.isValid() || !mProject ? 0 : mProject->takeCount();
+    return parent.isValid() ? 0 : static_cast<int>(mRows.size());
 }
 
 int TakeListModel::columnCount(const QModelIndex &parent) const
@@ -64,42 +95,75 @@ int TakeListModel::columnCount(const QModelIndex &parent) const
     return parent.isValid() ? 0 : ColumnCount;
 }
 
-QString TakeListModel::stateText(const MotionDocument *doc)
+QString TakeListModel::stateText(const TakeSummary &take)
 {
-    switch (doc->sourceState()) {
-    case SourceState::Missing: return tr("missing");
-    case SourceState::Changed: return tr("changed");
+    switch (take.source) {
+    case SourceState::Missing: return TakeFilter::stateName(TakeFilter::State::Missing);
+    case SourceState::Changed: return TakeFilter::stateName(TakeFilter::State::Changed);
     case SourceState::Ok: break;
     }
-    return doc->isModified() ? tr("modified") : QString();
+    switch (take.curation) {
+    case CurationState::Curated: return TakeFilter::stateName(TakeFilter::State::Curated);
+    case CurationState::Proposed: return TakeFilter::stateName(TakeFilter::State::Proposed);
+    case CurationState::Uncurated: break;
+    }
+    return TakeFilter::stateName(TakeFilter::State::Uncurated);
+}
+
+QString TakeListModel::confidenceText(const TakeSummary &take)
+{
+    if (take.confidence < 0.0)
+        return {};
+    return tr("%1 %", "a proposal's confidence in percent").arg(std::lround(take.confidence * 100.0));
+}
+
+int TakeListModel::stateRank(const TakeSummary &s)
+{
+    if (s.source != SourceState::Ok)
+        return 0;
+    switch (s.curation) {
+    case CurationState::Uncurated: return 1;
+    case CurationState::Proposed: return 2;
+    case CurationState::Curated: return 3;
+    }
+    return 1;
 }
 
 QVariant TakeListModel::data(const QModelIndex &index, int role) const
 {
-    const MotionDocument *doc = index.isValid() ? document(index.row()) : nullptr;
-    if (!doc)
+    if (!index.isValid() || index.row() >= static_cast<int>(mRows.size()))
         return {};
+    const TakeSummary &s = mRows[static_cast<size_t>(index.row())];
     switch (role) {
     case Qt::DisplayRole:
         switch (index.column()) {
-        case NameColumn: return doc->isModified() ? tr("%1 *").arg(doc->name()) : doc->name();
-        case FramesColumn: return doc->frameCount();
-        case ClipsColumn: return doc->clipCount();
-        case StateColumn: return stateText(doc);
+        case NameColumn: return s.modified ? tr("%1 *").arg(s.name) : s.name;
+        case FramesColumn: return s.frames;
+        case ClipsColumn: return s.clips;
+        case StateColumn: return stateText(s);
+        case ConfidenceColumn: return confidenceText(s);
+        case EditedColumn:
+            return s.editedMs > 0 ? QLocale().toString(QDateTime::fromMSecsSinceEpoch(s.editedMs), QLocale::ShortFormat)
+                                  : QString();
         default: return {};
         }
     case Qt::ToolTipRole: {
+        const MotionDocument *doc = document(index.row());
+        if (!doc)
+            return {};
         QString tip = doc->source().absolutePath;
         if (!doc->source().stateMessage.isEmpty())
             tip = tr("%1\n%2").arg(tip, doc->source().stateMessage);
+        if (!s.labels.isEmpty())
+            tip = tr("%1\nLabels: %2", "tooltip of a take: its path, then its clip labels").arg(tip, s.labels.join(tr(", ")));
         return tip;
     }
     case Qt::ForegroundRole:
-        if (index.column() == StateColumn && doc->sourceState() != SourceState::Ok)
+        if (index.column() == StateColumn && s.source != SourceState::Ok)
             return QColor(0xf2, 0xb1, 0x3a);
         return {};
     case Qt::TextAlignmentRole:
-        if (index.column() == FramesColumn || index.column() == ClipsColumn)
+        if (index.column() == FramesColumn || index.column() == ClipsColumn || index.column() == ConfidenceColumn)
             return int(Qt::AlignRight | Qt::AlignVCenter);
         return {};
     default:
@@ -109,13 +173,28 @@ QVariant TakeListModel::data(const QModelIndex &index, int role) const
 
 QVariant TakeListModel::headerData(int section, Qt::Orientation orientation, int role) const
 {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    if (orientation != Qt::Horizontal)
+        return {};
+    if (role == Qt::ToolTipRole) {
+        switch (section) {
+        case StateColumn:
+            return tr("Curated: confirmed cuts and at least two labelled clips. Proposed: a detector's proposal awaits review. "
+                      "Missing or changed: the source file.");
+        case ConfidenceColumn:
+            return tr("The least confident label the take's proposal suggested (0 % when it recognised nothing).");
+        case EditedColumn: return tr("When someone last edited the take's cuts or labels.");
+        default: return {};
+        }
+    }
+    if (role != Qt::DisplayRole)
         return {};
     switch (section) {
     case NameColumn: return tr("Take");
     case FramesColumn: return tr("Frames");
     case ClipsColumn: return tr("Clips");
     case StateColumn: return tr("State");
+    case ConfidenceColumn: return tr("Confidence");
+    case EditedColumn: return tr("Edited");
     default: return {};
     }
 }

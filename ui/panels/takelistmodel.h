@@ -1,40 +1,56 @@
 #pragma once
 
 #include "document/project.h"
+#include "document/takesummary.h"
 
 #include <QAbstractTableModel>
 #include <QPointer>
+#include <vector>
 
 namespace mocapcut {
 
 /**
- * The project's takes as table rows: name, frames, clips and state (missing /
- * changed / modified). Rows follow Project's add/remove signals; cells follow
- * each document's name, cut, source and modified signals.
+ * The project's takes as table rows: name, frames, clips, state (curated / proposed /
+ * uncurated, or a source problem), the proposal's confidence and when the take was last
+ * edited. Each row keeps the take's TakeSummary, refreshed when the document signals a
+ * change, so filtering and sorting thousands of takes reads no document. Rows follow
+ * Project's add/remove signals.
  */
 class TakeListModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { NameColumn, FramesColumn, ClipsColumn, StateColumn, ColumnCount };
+    enum Column { NameColumn, FramesColumn, ClipsColumn, StateColumn, ConfidenceColumn, EditedColumn, ColumnCount };
 
     explicit TakeListModel(QObject *parent = nullptr);
     void setProject(Project *project);
     Project *project() const { return mProject; }
     MotionDocument *document(int row) const;
+    /** The summary of the take in row (valid rows only). */
+    const TakeSummary &summary(int row) const { return mRows[static_cast<size_t>(row)]; }
 
     int rowCount(const QModelIndex &parent = {}) const override;
     int columnCount(const QModelIndex &parent = {}) const override;
     QVariant data(const QModelIndex &index, int role = Qt::DisplayRole) const override;
     QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
 
-    /** Translated state text of a take ("missing", "changed", "modified" or empty). */
-    static QString stateText(const MotionDocument *doc);
+    /** Translated state text of a take: its source problem ("missing", "changed") or its curation state. */
+    static QString stateText(const TakeSummary &take);
+    /** The order the State column sorts in: source problems, uncurated, proposed, curated (the takes that need work first). */
+    static int stateRank(const TakeSummary &take);
+    /** "62 %", or empty without a proposal. */
+    static QString confidenceText(const TakeSummary &take);
+
+signals:
+    /** A row's summary changed (or rows came or went): the progress line recounts. */
+    void summariesChanged();
 
 private:
     void watch(MotionDocument *doc);
     void rowChanged(MotionDocument *doc);
+    void rebuild();
 
     QPointer<Project> mProject;
+    std::vector<TakeSummary> mRows;
 };
 
 } // namespace mocapcut

@@ -1,30 +1,52 @@
 #include "takesview.h"
 
+#include "takefilterproxy.h"
 #include "takelistmodel.h"
 
 #include <QEvent>
 #include <QHeaderView>
+#include <QStyle>
+#include <algorithm>
 
 namespace mocapcut {
 
 TakesView::TakesView(QWidget *parent)
     : QTreeView(parent)
     , mModel(new TakeListModel(this))
+    , mProxy(new TakeFilterProxy(mModel, this))
 {
     setObjectName(QStringLiteral("takesView"));
-    setModel(mModel);
+    setModel(mProxy);
     setRootIsDecorated(false);
     setUniformRowHeights(true);
     setAlternatingRowColors(true);
     setSelectionMode(QAbstractItemView::SingleSelection);
     setSelectionBehavior(QAbstractItemView::SelectRows);
+    // Unsorted (project order) until the user clicks a header.
+    header()->setSortIndicator(-1, Qt::AscendingOrder);
+    setSortingEnabled(true);
     header()->setStretchLastSection(false);
-    header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // Sized once from the header texts and a typical value: sizing to contents would measure
+    // thousands of rows on every change.
+    header()->setSectionResizeMode(QHeaderView::Interactive);
     header()->setSectionResizeMode(TakeListModel::NameColumn, QHeaderView::Stretch);
+    const QFontMetrics fm(font());
+    auto fit = [&](int column, const QString &sample) {
+        const QString title = mModel->headerData(column, Qt::Horizontal).toString();
+        header()->resizeSection(column, std::max(fm.horizontalAdvance(sample), fm.horizontalAdvance(title)) + 3 * fm.averageCharWidth()
+                                            + style()->pixelMetric(QStyle::PM_HeaderMarkSize));
+    };
+    fit(TakeListModel::FramesColumn, QStringLiteral("000000"));
+    fit(TakeListModel::ClipsColumn, QStringLiteral("000"));
+    fit(TakeListModel::StateColumn, TakeFilter::stateName(TakeFilter::State::Uncurated));
+    fit(TakeListModel::ConfidenceColumn, QStringLiteral("100 %"));
+    fit(TakeListModel::EditedColumn, QStringLiteral("00/00/00 00:00"));
     connect(selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex &current) {
-                if (!mSyncing && current.isValid())
-                    emit currentTakeChanged(mModel->document(current.row()));
+                if (mSyncing || !current.isValid())
+                    return;
+                mCurrent = mModel->document(mProxy->mapToSource(current).row());
+                emit currentTakeChanged(mCurrent);
             });
 }
 
@@ -33,15 +55,39 @@ void TakesView::setProject(Project *project)
     mModel->setProject(project);
 }
 
+void TakesView::setFilterText(const QString &text)
+{
+    // Filtering may hide the current take; it stays current in the editor and is selected
+    // again when the filter shows it.
+    mSyncing = true;
+    mProxy->setFilterText(text);
+    mSyncing = false;
+    setCurrentDocument(mCurrent);
+}
+
+MotionDocument *TakesView::nextTakeToReview() const
+{
+    std::vector<int> shown;
+    shown.reserve(static_cast<size_t>(mProxy->rowCount()));
+    for (int r = 0; r < mProxy->rowCount(); ++r)
+        shown.push_back(mProxy->mapToSource(mProxy->index(r, 0)).row());
+    const int current = mModel->project() && mCurrent ? mModel->project()->indexOf(mCurrent) : -1;
+    const int next = mocapcut::nextTakeToReview([this](int row) -> const TakeSummary & { return mModel->summary(row); }, shown, current);
+    return next >= 0 ? mModel->document(next) : nullptr;
+}
+
 void TakesView::setCurrentDocument(MotionDocument *doc)
 {
+    mCurrent = doc;
     const int row = mModel->project() && doc ? mModel->project()->indexOf(doc) : -1;
+    const QModelIndex shown = row >= 0 ? mProxy->mapFromSource(mModel->index(row, 0)) : QModelIndex();
     mSyncing = true;
-    if (row >= 0)
-        selectionModel()->setCurrentIndex(mModel->index(row, 0),
-                                          QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
-    else
+    if (shown.isValid()) {
+        selectionModel()->setCurrentIndex(shown, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        scrollTo(shown);
+    } else {
         selectionModel()->clear();
+    }
     mSyncing = false;
 }
 

@@ -1,17 +1,19 @@
 #pragma once
 
+#include <QPointer>
 #include <QTreeView>
 
 namespace mocapcut {
 
 class MotionDocument;
 class Project;
+class TakeFilterProxy;
 class TakeListModel;
 
 /**
- * The takes of the project. Choosing a row makes that take current
- * (currentTakeChanged); each take keeps its own undo stack, so switching takes
- * never loses history.
+ * The takes of the project, filtered and sortable (click a column header). Choosing a row
+ * makes that take current (currentTakeChanged); each take keeps its own undo stack, so
+ * switching takes never loses history.
  */
 class TakesView : public QTreeView {
     Q_OBJECT
@@ -19,9 +21,17 @@ public:
     explicit TakesView(QWidget *parent = nullptr);
     void setProject(Project *project);
     TakeListModel *takeModel() const { return mModel; }
+    TakeFilterProxy *filterProxy() const { return mProxy; }
+
+    /**
+     * The take "Next Take to Review" goes to from the current one, among the takes the filter
+     * shows (nextTakeToReview()); null when none is left.
+     */
+    MotionDocument *nextTakeToReview() const;
 
 public slots:
     void setCurrentDocument(MotionDocument *doc);
+    void setFilterText(const QString &text);
 
 signals:
     void currentTakeChanged(MotionDocument *doc);
@@ -31,6 +41,8 @@ protected:
 
 private:
     TakeListModel *mModel;
+    TakeFilterProxy *mProxy;
+    QPointer<MotionDocument> mCurrent;  ///< the editor's current take, even while the filter hides it
     bool mSyncing = false;
 };
 

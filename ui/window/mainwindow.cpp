@@ -15,6 +15,8 @@
 #include "languagemenu.h"
 #include "library/libraryclipsdialog.h"
 #include "panels/detectionpanel.h"
+#include "panels/takefilterproxy.h"
+#include "panels/takespanel.h"
 #include "panels/takesview.h"
 #include "playback/playbackcontroller.h"
 #include "proposals/proposalstatsdialog.h"
@@ -131,9 +133,10 @@ void MainWindow::createDocks()
     mPlayerDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
     mChartPanel = new SignalChartPanel(this);
     mChartDock = makeDock("signalChartDock", mChartPanel, Qt::BottomDockWidgetArea);
-    mTakes = new TakesView(this);
+    mTakesPanel = new TakesPanel(this);
+    mTakes = mTakesPanel->view();
     mTakes->setProject(mDocuments->project());
-    mTakesDock = makeDock("takesDock", mTakes, Qt::LeftDockWidgetArea);
+    mTakesDock = makeDock("takesDock", mTakesPanel, Qt::LeftDockWidgetArea);
     mDetection = new DetectionPanel(this);
     mDetectionDock = makeDock("detectionDock", mDetection, Qt::LeftDockWidgetArea);
     mClipsPanel = new ClipsPanel(this);
@@ -281,6 +284,8 @@ void MainWindow::createMenus()
     mTakeMenu->addSeparator();
     mTakeMenu->addAction(mActions->boneMapping);
     mTakeMenu->addAction(mActions->locateSource);
+    mTakeMenu->addSeparator();
+    mTakeMenu->addAction(mActions->nextTakeToReview);
 
     mClipMenu = menuBar()->addMenu(QString());
     mClipMenu->setObjectName(QStringLiteral("clipMenu"));
@@ -401,6 +406,15 @@ void MainWindow::connectActions()
     connect(dc->project(), &Project::modifiedChanged, this, &MainWindow::updateTitle);
     connect(dc->project(), &Project::pathChanged, this, &MainWindow::updateTitle);
     connect(mTakes, &TakesView::currentTakeChanged, dc, &DocumentController::setCurrentDocument);
+    connect(mActions->nextTakeToReview, &QAction::triggered, this, [this] {
+        if (MotionDocument *next = mTakes->nextTakeToReview())
+            mDocuments->setCurrentDocument(next);
+        else
+            statusBar()->showMessage(mTakes->filterProxy()->filterText().trimmed().isEmpty()
+                                         ? tr("No take is left to review: every take is curated or its file is missing.")
+                                         : tr("No take the filter shows is left to review."),
+                                     6000);
+    });
 
     auto status = [this](const QString &m) { statusBar()->showMessage(m, 6000); };
     connect(chart(), &SignalChart::statusMessage, this, status);

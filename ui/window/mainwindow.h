@@ -30,6 +30,7 @@ class ReviewController;
 class SignalChart;
 class SignalChartPanel;
 class SkeletonView;
+class TakesPanel;
 class TakesView;
 class TransportBar;
 class TruthMarkers;
@@ -57,6 +58,7 @@ public:
     SkeletonView *skeletonView() const { return mSkeleton; }
     DetectionPanel *detectionPanel() const { return mDetection; }
     TakesView *takesView() const { return mTakes; }
+    TakesPanel *takesPanel() const { return mTakesPanel; }
     GroundTruthController *groundTruth() const { return mGroundTruth; }
     GroundTruthPanel *groundTruthPanel() const { return mGroundTruthPanel; }
     TruthMarkers *truthMarkers() const { return mTruthMarkers; }
@@ -120,7 +122,8 @@ private:
     MakeLoopController *mMakeLoop = nullptr;
     ReviewController *mReview = nullptr;
     DetectionPanel *mDetection = nullptr;
-    TakesView *mTakes = nullptr;
+    TakesPanel *mTakesPanel = nullptr;
+    TakesView *mTakes = nullptr;  ///< the panel's list
     QUndoView *mUndoView = nullptr;
     QDockWidget *mPlayerDock = nullptr;
     QDockWidget *mChartDock = nullptr;

@@ -85,6 +85,7 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     preferences->setMenuRole(QAction::PreferencesRole);
     boneMapping = make("actionBoneMapping", nullptr, {});
     locateSource = make("actionLocateSource", nullptr, {});
+    nextTakeToReview = make("actionNextTakeToReview", nullptr, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N)});
     resetLayout = make("actionResetLayout", nullptr, {});
     proposalStats = make("actionProposalStats", nullptr, {});
     frameSkeleton = make("actionFrameSkeleton", "fit", {QKeySequence(Qt::SHIFT | Qt::Key_F)});
@@ -133,6 +134,8 @@ void MainWindowActions::retranslate()
     boneMapping->setToolTip(tr("Choose the joints of the 8 limb bones and the spine axis the feature is measured on"));
     locateSource->setText(tr("&Locate Source File\u2026"));
     locateSource->setToolTip(tr("Point a take whose file moved or changed to the file it should use; cuts and labels are kept"));
+    nextTakeToReview->setText(tr("Next Take to &Review"));
+    nextTakeToReview->setToolTip(tr("Go to the next take that is not curated, least confident proposal first (among the takes the filter shows)"));
     resetLayout->setText(tr("&Reset Layout"));
     proposalStats->setText(tr("How the Pr&oposals Did\u2026"));
     proposalStats->setToolTip(tr("Per take and pooled: how far the detectors' proposals were from the takes you curated"));

@@ -43,6 +43,7 @@ public:
     QAction *preferences = nullptr;
     QAction *boneMapping = nullptr;
     QAction *locateSource = nullptr;
+    QAction *nextTakeToReview = nullptr; ///< Take ▸ Next Take to Review: the next uncurated take, least confident first
     QAction *resetLayout = nullptr;
     QAction *proposalStats = nullptr; ///< View ▸ How the Proposals Did (ProposalStatsDialog)
     QAction *frameSkeleton = nullptr;

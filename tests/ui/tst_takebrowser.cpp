@@ -1,0 +1,195 @@
+// The Takes panel as a take browser, on CMU takes: the filter box hides and shows rows (the
+// current take stays current), the progress line counts curated takes, columns sort (ties in
+// project order), rows follow the project's add, remove and rename, and Take ▸ Next Take to
+// Review walks the uncurated takes least confident first, among the takes the filter shows.
+#include "document/curatedlibrary.h"
+#include "document/project.h"
+#include "document/projectio.h"
+#include "document/takefilter.h"
+#include "i18n/translationmanager.h"
+#include "panels/takefilterproxy.h"
+#include "panels/takelistmodel.h"
+#include "panels/takespanel.h"
+#include "panels/takesview.h"
+#include "uitestutil.h"
+#include "window/documentcontroller.h"
+#include "window/mainwindow.h"
+#include "window/mainwindowactions.h"
+#include "window/preferences.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QMenu>
+#include <QStatusBar>
+#include <QLineEdit>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTest>
+
+using namespace mocapcut;
+using namespace mocapcut::uitest;
+
+namespace {
+
+/** A CMU take proposed by the change points; with confidence >= 0, a library proposal whose least sure label has it. */
+TakeData proposedTake(const QString &name, double confidence)
+{
+    TakeData d;
+    LoadError error;
+    DetectionParams params;
+    params.method = QStringLiteral("changepoint");
+    if (!loadNewTake(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/") + name + QStringLiteral(".bvh"), d, error, true, {}, params))
+        qFatal("%s", qPrintable(error.toString()));
+    if (confidence >= 0.0) {
+        d.proposal.method = QStringLiteral("library");
+        d.proposal.labels = {{0, 300, QStringLiteral("Squat"), 0.95}, {301, 700, QStringLiteral("Jog"), confidence}};
+    }
+    return d;
+}
+
+/** Labels two clips between confirmed cuts: the take becomes curated (isCurated()). */
+void curate(MotionDocument &doc)
+{
+    QVERIFY(doc.confirmCuts({doc.cut(0).frame, doc.cut(1).frame}).ok());
+    QVERIFY(doc.setClipLabel(0, QStringLiteral("JumpJack")).ok());
+    QVERIFY(doc.setClipLabel(1, QStringLiteral("Twist")).ok());
+    QVERIFY(isCurated(doc));
+}
+
+QStringList shownNames(const TakesView &view)
+{
+    QStringList names;
+    const QAbstractItemModel *m = view.model();
+    for (int r = 0; r < m->rowCount(); ++r)
+        names << m->index(r, TakeListModel::NameColumn).data().toString();
+    return names;
+}
+
+} // namespace
+
+class TestTakeBrowser : public QObject {
+    Q_OBJECT
+    TranslationManager mTranslations;  // English plurals ("1 take", "3 takes")
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("MocapCutTest"));
+        QCoreApplication::setApplicationName(QStringLiteral("tst_takebrowser"));
+        QSettings().clear();
+        QVERIFY(mTranslations.setLanguage(QStringLiteral("en")));
+    }
+
+    void filterProgressAndSort()
+    {
+        Project project;
+        project.addTake(proposedTake(QStringLiteral("13_29"), 0.7));  // 4593 frames
+        project.addTake(proposedTake(QStringLiteral("13_30"), 0.2));  // 2466
+        project.addTake(proposedTake(QStringLiteral("14_14"), -1.0));
+        TakesPanel panel;
+        panel.view()->setProject(&project);
+        QCOMPARE(panel.progressText(), QStringLiteral("0 of 3 takes curated (0 %)"));
+        curate(*project.take(1));
+        QCOMPARE(panel.progressText(), QStringLiteral("1 of 3 takes curated (33 %)"));
+        QTRY_COMPARE(panel.findChild<QLabel *>(QStringLiteral("takeProgress"))->text(), panel.progressText());
+        QCOMPARE(project.take(1)->cutCount() > 1, true);
+        const TakeListModel *model = panel.view()->takeModel();
+        QCOMPARE(model->data(model->index(1, TakeListModel::StateColumn)).toString(), QStringLiteral("curated"));
+        QCOMPARE(model->data(model->index(0, TakeListModel::StateColumn)).toString(), QStringLiteral("proposed"));
+        QCOMPARE(model->data(model->index(0, TakeListModel::ConfidenceColumn)).toString(), QStringLiteral("70 %"));
+        QCOMPARE(model->data(model->index(2, TakeListModel::ConfidenceColumn)).toString(), QStringLiteral("0 %"));
+        QVERIFY(!model->data(model->index(1, TakeListModel::EditedColumn)).toString().isEmpty());
+        QVERIFY(model->data(model->index(0, TakeListModel::EditedColumn)).toString().isEmpty());
+
+        // The filter box: every word must match.
+        panel.view()->setCurrentDocument(project.take(1));
+        QTest::keyClicks(panel.filterEdit(), QStringLiteral("uncurated"));
+        QCOMPARE(shownNames(*panel.view()), (QStringList{QStringLiteral("13_29"), QStringLiteral("14_14")}));
+        QCOMPARE(panel.progressText(), QStringLiteral("1 of 3 takes curated (33 %) \u00b7 2 shown"));
+        QVERIFY(!panel.view()->currentIndex().isValid());  // 13_30 is hidden, not replaced
+        panel.filterEdit()->setText(QStringLiteral("twist"));
+        QCOMPARE(shownNames(*panel.view()), QStringList{QStringLiteral("13_30 *")});
+        panel.filterEdit()->clear();
+        QCOMPARE(shownNames(*panel.view()).size(), 3);
+        // The current take is selected again once the filter shows it.
+        QCOMPARE(panel.view()->currentIndex().row(), 1);
+
+        // Sorting: frames ascending puts 13_30 (2466 frames) before 13_29 (4593).
+        panel.view()->sortByColumn(TakeListModel::FramesColumn, Qt::AscendingOrder);
+        QStringList byFrames = shownNames(*panel.view());
+        QVERIFY2(byFrames.indexOf(QStringLiteral("13_30 *")) < byFrames.indexOf(QStringLiteral("13_29")), qPrintable(byFrames.join(',')));
+        panel.view()->sortByColumn(TakeListModel::ConfidenceColumn, Qt::AscendingOrder);
+        QCOMPARE(shownNames(*panel.view()).first(), QStringLiteral("14_14"));  // 0 % (nothing labelled)
+        panel.view()->sortByColumn(TakeListModel::StateColumn, Qt::DescendingOrder);
+        QCOMPARE(shownNames(*panel.view()).first(), QStringLiteral("13_30 *"));  // curated last ascending, first descending
+
+        // Rows follow renames (a rename is an unsaved change: the star), additions and removals, also while filtered and sorted.
+        panel.filterEdit()->setText(QStringLiteral("walk"));
+        QCOMPARE(shownNames(*panel.view()), QStringList{});
+        project.take(2)->setName(QStringLiteral("walk-14_14"));
+        QCOMPARE(shownNames(*panel.view()), QStringList{QStringLiteral("walk-14_14 *")});
+        project.addTake(proposedTake(QStringLiteral("14_20"), 0.5));
+        project.take(3)->setName(QStringLiteral("walk-14_20"));
+        QCOMPARE(shownNames(*panel.view()).size(), 2);
+        project.removeTake(2);
+        QCOMPARE(shownNames(*panel.view()), QStringList{QStringLiteral("walk-14_20 *")});
+        QCOMPARE(panel.progressText(), QStringLiteral("1 of 3 takes curated (33 %) \u00b7 1 shown"));
+    }
+
+    void nextTakeToReviewInTheWindow()
+    {
+        Preferences::instance().setLearnFromProject(false);  // no re-proposal from a worker thread while the test runs
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        Project *p = w.documents()->project();
+        p->addTake(proposedTake(QStringLiteral("13_29"), 0.7));
+        p->addTake(proposedTake(QStringLiteral("13_30"), 0.2));
+        p->addTake(proposedTake(QStringLiteral("14_14"), 0.9));
+        p->addTake(proposedTake(QStringLiteral("14_20"), 0.2));
+        curate(*p->take(3));
+        QAction *next = w.actions()->nextTakeToReview;
+        QCOMPARE(next->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+        QVERIFY(w.findChild<QMenu *>(QStringLiteral("takeMenu"))->actions().contains(next));
+        // 13_30 (20 %), 13_29 (70 %), 14_14 (90 %); 14_20 is curated.
+        QStringList visited;
+        for (int i = 0; i < 4; ++i) {
+            next->trigger();
+            QVERIFY(w.documents()->currentDocument());
+            visited << w.documents()->currentDocument()->name();
+            QCOMPARE(w.takesView()->currentIndex().data().toString().remove(QStringLiteral(" *")), visited.last());
+        }
+        QCOMPARE(visited, (QStringList{QStringLiteral("13_30"), QStringLiteral("13_29"), QStringLiteral("14_14"), QStringLiteral("13_30")}));
+        // Among what the filter shows.
+        w.takesPanel()->filterEdit()->setText(QStringLiteral("14_"));
+        next->trigger();
+        QCOMPARE(w.documents()->currentDocument()->name(), QStringLiteral("14_14"));
+        next->trigger();  // the only one left is current
+        QCOMPARE(w.documents()->currentDocument()->name(), QStringLiteral("14_14"));
+        QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("filter")));
+    }
+
+    /** In Chinese the State column and the filter use the Chinese words (the English ones still filter). */
+    void chineseStateWords()
+    {
+        QVERIFY(mTranslations.setLanguage(QStringLiteral("zh_CN")));
+        Project project;
+        project.addTake(proposedTake(QStringLiteral("13_29"), 0.7));
+        project.addTake(proposedTake(QStringLiteral("13_30"), 0.2));
+        curate(*project.take(1));
+        TakesPanel panel;
+        panel.view()->setProject(&project);
+        const QString curated = TakeFilter::stateName(TakeFilter::State::Curated);
+        QVERIFY2(curated != QStringLiteral("curated"), qPrintable(curated));
+        QCOMPARE(panel.view()->takeModel()->data(panel.view()->takeModel()->index(1, TakeListModel::StateColumn)).toString(), curated);
+        panel.filterEdit()->setText(curated);
+        QCOMPARE(shownNames(*panel.view()), QStringList{QStringLiteral("13_30 *")});
+        panel.filterEdit()->setText(QStringLiteral("proposed"));
+        QCOMPARE(shownNames(*panel.view()), QStringList{QStringLiteral("13_29")});
+        QVERIFY2(panel.progressText().startsWith(QStringLiteral("2 个运动序列中已整理 1 个")), qPrintable(panel.progressText()));
+        QVERIFY(mTranslations.setLanguage(QStringLiteral("en")));
+    }
+};
+
+QTEST_MAIN(TestTakeBrowser)
+#include "tst_takebrowser.moc"
