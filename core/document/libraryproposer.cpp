@@ -99,11 +99,21 @@ LibraryProposer::LibraryProposer(Project *project, QObject *parent)
     for (MotionDocument *d : project->takes())
         watch(d);
     connect(project, &Project::takeAdded, this, [this](int index) {
-        watch(mProject->take(index));
+        MotionDocument *doc = mProject->take(index);
+        watch(doc);
         // Loading a project adds its takes one by one; they are the baseline, not a change
-        // (unless an edit before is still waiting to be checked).
-        if (!mDebounce.isActive())
+        // (unless an edit before is still waiting to be checked). Takes are added at the end,
+        // so the baseline (in project order) grows by the new take's key: recomputing every
+        // take's key per added take made opening 10,000 takes quadratic.
+        if (mDebounce.isActive())
+            return;
+        if (index != mProject->takeCount() - 1) {
             mBaseline = curatedKeys();
+            return;
+        }
+        CuratedKey k;
+        if (curatedKeyOf(*doc, k))
+            mBaseline.push_back(std::move(k));
     });
     connect(project, &Project::takeAboutToBeRemoved, this, [this](int index) {
         const MotionDocument *doc = mProject->take(index);
@@ -172,31 +182,37 @@ bool LibraryProposer::isIdle() const
     return !mJob && !mDebounce.isActive() && mQueue.empty();
 }
 
+bool LibraryProposer::curatedKeyOf(const MotionDocument &d, CuratedKey &k)
+{
+    if (!isCurated(d))
+        return false;
+    k.doc = &d;
+    k.sha256 = d.source().sha256;
+    k.mapKey = cacheKeyOf(d.data());
+    k.readable = d.features() != nullptr || !d.data().featureCacheFile.isEmpty();
+    const CutList &cuts = d.cutList();
+    // As curatedTakeOf(): each clip between confirmed cuts labelled from its first frame.
+    auto labelAt = [&cuts](int frame) {
+        const ClipAttributes &a = cuts.clipAttributes(cuts.clipAt(frame));
+        return a.excluded ? QString() : a.label.trimmed();
+    };
+    k.labels << labelAt(0);
+    for (const Cut &c : cuts.cuts()) {
+        if (!c.isConfirmed())
+            continue;
+        k.cuts.push_back(c.frame);
+        k.labels << labelAt(c.frame);
+    }
+    return true;
+}
+
 std::vector<LibraryProposer::CuratedKey> LibraryProposer::curatedKeys() const
 {
     std::vector<CuratedKey> keys;
     for (const MotionDocument *d : mProject->takes()) {
-        if (!isCurated(*d))
-            continue;
         CuratedKey k;
-        k.doc = d;
-        k.sha256 = d->source().sha256;
-        k.mapKey = cacheKeyOf(d->data());
-        k.readable = d->features() != nullptr || !d->data().featureCacheFile.isEmpty();
-        const CutList &cuts = d->cutList();
-        // As curatedTakeOf(): each clip between confirmed cuts labelled from its first frame.
-        auto labelAt = [&cuts](int frame) {
-            const ClipAttributes &a = cuts.clipAttributes(cuts.clipAt(frame));
-            return a.excluded ? QString() : a.label.trimmed();
-        };
-        k.labels << labelAt(0);
-        for (const Cut &c : cuts.cuts()) {
-            if (!c.isConfirmed())
-                continue;
-            k.cuts.push_back(c.frame);
-            k.labels << labelAt(c.frame);
-        }
-        keys.push_back(std::move(k));
+        if (curatedKeyOf(*d, k))
+            keys.push_back(std::move(k));
     }
     return keys;
 }

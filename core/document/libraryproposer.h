@@ -110,6 +110,8 @@ private:
     void curatedContentMayHaveChanged();
     void checkLibrary();
     std::vector<CuratedKey> curatedKeys() const;
+    /** The key of one take; false when it is not curated. */
+    static bool curatedKeyOf(const MotionDocument &doc, CuratedKey &key);
     /** A take the library refreshes on its own: not curated, and method library or no user decision yet. */
     bool refreshesAutomatically(const MotionDocument &doc) const;
     void enqueue(MotionDocument *doc);

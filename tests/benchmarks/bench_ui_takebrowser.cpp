@@ -3,7 +3,8 @@
 // the rest proposed by the library with suggested labels and their confidences). Measures,
 // in ms: listing the project in the panel (TakeListModel::setProject), filtering (text,
 // label, state, two words, clearing the filter), sorting by a column, the progress line and
-// "Next Take to Review". Target: filtering 10,000 takes <= 100 ms.
+// "Next Take to Review" (the Time column; set-up is not timed). Target: filtering 10,000
+// takes <= 100 ms.
 //   QT_QPA_PLATFORM=offscreen build/tests/bench_ui_takebrowser
 #include "document/project.h"
 #include "document/takesummary.h"
@@ -73,9 +74,10 @@ Library &library()
     return l;
 }
 
+/** The measured step only (the set-up around it is not timed): the benchmark's Time column. */
 void report(benchmark::State &state, double ms)
 {
-    state.counters["ms"] = benchmark::Counter(ms, benchmark::Counter::kAvgIterations);
+    state.SetIterationTime(ms / 1000.0);
 }
 
 void BM_ListProject(benchmark::State &state)
@@ -155,17 +157,17 @@ void BM_NextTakeToReview(benchmark::State &state)
 
 } // namespace
 
-BENCHMARK(BM_ListProject)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_Filter, name, "take-01")->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK_CAPTURE(BM_Filter, label, "jumpjack")->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK_CAPTURE(BM_Filter, folder, "subject14")->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK_CAPTURE(BM_Filter, state, "uncurated")->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK_CAPTURE(BM_Filter, twoWords, "curated twist")->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK_CAPTURE(BM_Filter, nothing, "zzz")->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK(BM_ClearFilter)->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK_CAPTURE(BM_Sort, confidence, int(TakeListModel::ConfidenceColumn))->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK_CAPTURE(BM_Sort, name, int(TakeListModel::NameColumn))->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK(BM_NextTakeToReview)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_ListProject)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_Filter, name, "take-01")->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
+BENCHMARK_CAPTURE(BM_Filter, label, "jumpjack")->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
+BENCHMARK_CAPTURE(BM_Filter, folder, "subject14")->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
+BENCHMARK_CAPTURE(BM_Filter, state, "uncurated")->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
+BENCHMARK_CAPTURE(BM_Filter, twoWords, "curated twist")->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
+BENCHMARK_CAPTURE(BM_Filter, nothing, "zzz")->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
+BENCHMARK(BM_ClearFilter)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
+BENCHMARK_CAPTURE(BM_Sort, confidence, int(TakeListModel::ConfidenceColumn))->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(5);
+BENCHMARK_CAPTURE(BM_Sort, name, int(TakeListModel::NameColumn))->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(5);
+BENCHMARK(BM_NextTakeToReview)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
 
 int main(int argc, char **argv)
 {
