@@ -6,7 +6,7 @@
 # (import-truth) once, then, on the warm cache, time and peak memory of:
 #   open      mocapcut-cli project cache P       (project file + every take's cache header)
 #   show      mocapcut-cli project show P        (the JSON listing)
-#   similar   mocapcut-cli similar P --take take-0002 --range 1000:1400 (whole library)
+#   similar   mocapcut-cli similar P --take take-0002 --range 1000:1400 (whole library; 100:400 for short takes)
 #   library   mocapcut-cli detect NEW --method library --library P (one new take, 13_31)
 #   editor    the editor opening P (MOCAPCUT_OPEN_BENCHMARK=1 build/app/mocapcut P, under xvfb-run): it
 #             prints when the window is usable, whether the first take's chart is drawn by then
@@ -56,7 +56,10 @@ for N in "$@"; do
   "$CLI" project cache "$P" > /dev/null 2>&1 # warm the page cache
   measure open "$CLI" project cache "$P"
   measure show "$CLI" project show "$P"
-  measure similar "$CLI" similar "$P" --take take-0002 --range 1000:1400 --json
+  # Frames 1000-1400 of take-0002 (a short take: frames 100-400).
+  RANGE=1000:1400
+  [ -z "$FRAMES" ] || RANGE=100:400
+  measure similar "$CLI" similar "$P" --take take-0002 --range "$RANGE" --json
   measure library "$CLI" detect "$NEW" --method library --library "$P"
   if [ -x "$GUI" ] && command -v xvfb-run > /dev/null; then
     H=$(mktemp -d)

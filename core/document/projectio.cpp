@@ -61,6 +61,7 @@ TakeData takeWithSource(const TakeData &recorded, const QString &path, const QBy
     d.boneMapOverride = recorded.boneMapOverride;
     d.cuts = recorded.cuts;
     d.proposal = recorded.proposal; // what was proposed then, even for a changed source
+    d.editedMs = recorded.editedMs;
     QStringList changes;
     if (!recorded.source.sha256.isEmpty() && recorded.source.sha256 != sha)
         changes << QCoreApplication::translate("ProjectLoader", "its contents differ from when the project was saved (SHA-256)");

@@ -218,6 +218,10 @@ private slots:
         QVERIFY2(ProjectReader::readFile(path, read, loadError), qPrintable(loadError.toString()));
         QCOMPARE(read.takes[3].editedMs, mProject.take(3)->editedMs());
         QCOMPARE(read.takes[0].editedMs, 0);  // never edited: no "edited" key
+        // Opening the project (the takes re-read from their sources) keeps it.
+        LoadedProject loaded;
+        QVERIFY2(loadProject(path, loaded, loadError), qPrintable(loadError.toString()));
+        QCOMPARE(loaded.data.takes[3].editedMs, mProject.take(3)->editedMs());
         QJsonObject root = QJsonDocument::fromJson(readFileBytes(path)).object();
         QJsonArray takes = root.value(QStringLiteral("takes")).toArray();
         QVERIFY(!takes[0].toObject().contains(QStringLiteral("edited")));
@@ -258,6 +262,11 @@ private slots:
         QCOMPARE(names(QStringLiteral("uncurated")), QStringList{QStringLiteral("14_20:uncurated")});
         QCOMPARE(names(QStringLiteral("14_2 curated")), QStringList{});
         QCOMPARE(names(QString()).size(), 3);
+        // import-truth edited the curated takes (as if by hand): `project show` says when.
+        const QJsonArray takes = QJsonDocument::fromJson(runCli({QStringLiteral("project"), QStringLiteral("show"), p}).out)
+                                     .object().value(QStringLiteral("takes")).toArray();
+        QVERIFY(QDateTime::fromString(takes[0].toObject().value(QStringLiteral("edited")).toString(), Qt::ISODateWithMs).isValid());
+        QVERIFY(!takes[2].toObject().contains(QStringLiteral("edited")));
 #endif
     }
 };
