@@ -117,6 +117,17 @@ QString TakeListModel::confidenceText(const TakeSummary &take)
     return tr("%1 %", "a proposal's confidence in percent").arg(std::lround(take.confidence * 100.0));
 }
 
+QString TakeListModel::editedText(qint64 editedMs)
+{
+    if (editedMs <= 0)
+        return {};
+    // Today's edits by the time, older ones by the date: short enough for a narrow column.
+    const QDateTime t = QDateTime::fromMSecsSinceEpoch(editedMs);
+    if (t.date() == QDate::currentDate())
+        return QLocale().toString(t.time(), QLocale::ShortFormat);
+    return QLocale().toString(t.date(), QLocale::ShortFormat);
+}
+
 int TakeListModel::stateRank(const TakeSummary &s)
 {
     if (s.source != SourceState::Ok)
@@ -142,12 +153,12 @@ QVariant TakeListModel::data(const QModelIndex &index, int role) const
         case ClipsColumn: return s.clips;
         case StateColumn: return stateText(s);
         case ConfidenceColumn: return confidenceText(s);
-        case EditedColumn:
-            return s.editedMs > 0 ? QLocale().toString(QDateTime::fromMSecsSinceEpoch(s.editedMs), QLocale::ShortFormat)
-                                  : QString();
+        case EditedColumn: return editedText(s.editedMs);
         default: return {};
         }
     case Qt::ToolTipRole: {
+        if (index.column() == EditedColumn && s.editedMs > 0)
+            return QLocale().toString(QDateTime::fromMSecsSinceEpoch(s.editedMs), QLocale::LongFormat);
         const MotionDocument *doc = document(index.row());
         if (!doc)
             return {};

@@ -37,6 +37,8 @@ public:
     static QString stateText(const TakeSummary &take);
     /** The order the State column sorts in: source problems, uncurated, proposed, curated (the takes that need work first). */
     static int stateRank(const TakeSummary &take);
+    /** When a take was last edited, short: the time for today, else the date (the tooltip has both). */
+    static QString editedText(qint64 editedMs);
     /** "62 %", or empty without a proposal. */
     static QString confidenceText(const TakeSummary &take);
 

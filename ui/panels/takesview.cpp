@@ -5,7 +5,6 @@
 
 #include <QEvent>
 #include <QHeaderView>
-#include <QStyle>
 #include <algorithm>
 
 namespace mocapcut {
@@ -25,22 +24,24 @@ TakesView::TakesView(QWidget *parent)
     // Unsorted (project order) until the user clicks a header.
     header()->setSortIndicator(-1, Qt::AscendingOrder);
     setSortingEnabled(true);
-    header()->setStretchLastSection(false);
     // Sized once from the header texts and a typical value: sizing to contents would measure
-    // thousands of rows on every change.
+    // thousands of rows on every change. The last column takes what is left; a narrow dock
+    // scrolls sideways rather than squeezing the names.
     header()->setSectionResizeMode(QHeaderView::Interactive);
-    header()->setSectionResizeMode(TakeListModel::NameColumn, QHeaderView::Stretch);
+    header()->setStretchLastSection(true);
+    header()->setMinimumSectionSize(24);
     const QFontMetrics fm(font());
     auto fit = [&](int column, const QString &sample) {
         const QString title = mModel->headerData(column, Qt::Horizontal).toString();
-        header()->resizeSection(column, std::max(fm.horizontalAdvance(sample), fm.horizontalAdvance(title)) + 3 * fm.averageCharWidth()
-                                            + style()->pixelMetric(QStyle::PM_HeaderMarkSize));
+        // Room for the sort arrow beside the title.
+        header()->resizeSection(column, std::max(fm.horizontalAdvance(sample), fm.horizontalAdvance(title) + fm.height())
+                                            + 2 * fm.averageCharWidth());
     };
-    fit(TakeListModel::FramesColumn, QStringLiteral("000000"));
-    fit(TakeListModel::ClipsColumn, QStringLiteral("000"));
+    fit(TakeListModel::NameColumn, QStringLiteral("take-00000 *"));
+    fit(TakeListModel::FramesColumn, QStringLiteral("00000"));
+    fit(TakeListModel::ClipsColumn, QStringLiteral("00"));
     fit(TakeListModel::StateColumn, TakeFilter::stateName(TakeFilter::State::Uncurated));
     fit(TakeListModel::ConfidenceColumn, QStringLiteral("100 %"));
-    fit(TakeListModel::EditedColumn, QStringLiteral("00/00/00 00:00"));
     connect(selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex &current) {
                 if (mSyncing || !current.isValid())

@@ -182,9 +182,9 @@ void MainWindow::createDocks()
     mClipsDock->raise();
     mHistoryDock->raise();
     mDetectionDock->raise();
-    resizeDocks({mTakesDock, mClipsDock}, {300, 380}, Qt::Horizontal);
+    resizeDocks({mTakesDock, mClipsDock}, {380, 380}, Qt::Horizontal);
     resizeDocks({mChartDock}, {330}, Qt::Vertical);
-    resizeDocks({mTakesDock, mDetectionDock}, {220, 300}, Qt::Vertical);
+    resizeDocks({mTakesDock, mDetectionDock}, {300, 220}, Qt::Vertical);
     resizeDocks({mClipsDock, mHistoryDock}, {440, 110}, Qt::Vertical);
     // The main window needs a central widget for sensible resizing; the player dock
     // takes the top area, so the central one is an empty widget of size zero.
