@@ -172,9 +172,12 @@ void writeProjectSummary(const CachedProject &cache, const TakeFilter &filter)
     for (size_t t = 0; t < project.data.takes.size(); ++t) {
         const TakeData &d = project.data.takes[t];
         const bool cached = t < static_cast<size_t>(cache.cacheFiles.size()) && !cache.cacheFiles[static_cast<qsizetype>(t)].isEmpty();
-        const TakeSummary summary = summarizeTake(d, d.features != nullptr || cached);
-        if (!filter.isEmpty() && !filter.matches(summary))
+        const bool hasFeatures = d.features != nullptr || cached;
+        // The whole summary (labels, the text words are looked up in) only when filtering.
+        if (!filter.isEmpty() && !filter.matches(summarizeTake(d, hasFeatures)))
             continue;
+        const CurationState curation = curationStateOf(d, hasFeatures);
+        const double confidence = proposalConfidence(d.proposal);
         w.beginObject();
         w.key(QLatin1String("clips"));
         w.beginArray();
@@ -210,9 +213,9 @@ void writeProjectSummary(const CachedProject &cache, const TakeFilter &filter)
             w.endObject();
         }
         w.endArray();
-        if (summary.confidence >= 0.0) {
+        if (confidence >= 0.0) {
             w.key(QLatin1String("confidence"));
-            w.value(tidy(summary.confidence));
+            w.value(tidy(confidence));
         }
         int confirmed = 0;
         for (const Cut &c : d.cuts.cuts())
@@ -220,7 +223,7 @@ void writeProjectSummary(const CachedProject &cache, const TakeFilter &filter)
         w.key(QLatin1String("confirmedCuts"));
         w.value(confirmed);
         w.key(QLatin1String("curation"));
-        w.value(QLatin1String(curationId(summary.curation)));
+        w.value(QLatin1String(curationId(curation)));
         w.key(QLatin1String("cuts"));
         w.beginArray();
         for (const Cut &c : d.cuts.cuts()) {

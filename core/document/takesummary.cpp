@@ -40,6 +40,13 @@ int nextTakeToReview(const std::function<const TakeSummary &(int)> &takes, const
     return *(here + 1);
 }
 
+CurationState curationStateOf(const TakeData &data, bool hasFeatures)
+{
+    if (isCurated(data.cuts, hasFeatures))
+        return CurationState::Curated;
+    return data.proposal.isSet() ? CurationState::Proposed : CurationState::Uncurated;
+}
+
 TakeSummary summarizeTake(const TakeData &data, bool hasFeatures, bool modified)
 {
     TakeSummary s;
@@ -50,10 +57,7 @@ TakeSummary summarizeTake(const TakeData &data, bool hasFeatures, bool modified)
         if (!label.isEmpty() && !s.labels.contains(label))
             s.labels << label;
     }
-    if (isCurated(data.cuts, hasFeatures))
-        s.curation = CurationState::Curated;
-    else if (data.proposal.isSet())
-        s.curation = CurationState::Proposed;
+    s.curation = curationStateOf(data, hasFeatures);
     s.source = data.source.state;
     s.modified = modified;
     s.frames = data.cuts.frameCount();

@@ -58,6 +58,9 @@ struct TakeSummary {
  */
 int nextTakeToReview(const std::function<const TakeSummary &(int)> &takes, const std::vector<int> &candidates, int current);
 
+/** A take's curation state from its values (hasFeatures as for isCurated()). */
+CurationState curationStateOf(const TakeData &data, bool hasFeatures);
+
 /** The summary of a take's values; hasFeatures as for isCurated() (features in memory or in the feature cache). */
 TakeSummary summarizeTake(const TakeData &data, bool hasFeatures, bool modified = false);
 /** The summary of a document (isCurated(doc), its modified state). */
