@@ -24,7 +24,10 @@ bool isCurated(const CutList &cuts, bool hasFeatures)
     bool confirmed = false;
     auto count = [&](int first) {
         const ClipAttributes &a = cuts.clipAttributes(cuts.clipAt(first));
-        labelled += !a.excluded && !a.label.trimmed().isEmpty() ? 1 : 0;
+        // Any non-space character (as !trimmed().isEmpty(), without a copy per clip: this runs
+        // for every take of a 10,000-take project when it opens and when it is listed).
+        const bool hasLabel = std::any_of(a.label.begin(), a.label.end(), [](QChar ch) { return !ch.isSpace(); });
+        labelled += !a.excluded && hasLabel ? 1 : 0;
     };
     if (cuts.clipCount() > 0)
         count(0);
