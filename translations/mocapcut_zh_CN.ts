@@ -1735,24 +1735,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>创建并分割项目（运动序列库）：new、add、detect、show、clips、import-truth、cache、stats。</translation>
     </message>
     <message>
-        <source>new PROJECT: create an empty project file.
-add PROJECT TAKE...: add takes, proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
-detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
-show PROJECT: print a JSON summary of takes, cuts and clips.
-clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.
-import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
-cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
-stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
-        <translation>new PROJECT：创建空的项目文件。
-add PROJECT TAKE...：添加运动序列，由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
-detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
-show PROJECT：输出运动序列、分割点和运动片段的 JSON 摘要。
-clips PROJECT [--label L] [--json]：所有运动序列中标签为 L 的片段（不带 --label 时为所有已标注的片段）：运动序列、帧范围、时长、循环。
-import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理。
-cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
-stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
-    </message>
-    <message>
         <source>stats, clips: print JSON instead of a table.</source>
         <translation>stats、clips：输出 JSON 而不是表格。</translation>
     </message>
@@ -1815,6 +1797,28 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>
             <numerusform>%2中共有 %n 个标签为“%1”的片段</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes, proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.
+clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.
+import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
+cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
+stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列，由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
+detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
+show PROJECT [--filter TEXT]：输出运动序列、分割点和运动片段的 JSON 摘要。
+clips PROJECT [--label L] [--json]：所有运动序列中标签为 L 的片段（不带 --label 时为所有已标注的片段）：运动序列、帧范围、时长、循环。
+import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理。
+cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
+stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
+    </message>
+    <message>
+        <source>show: only the takes the editor&apos;s take filter shows for TEXT (every word matches the name, the source path or a clip label, or is a state: curated, uncurated, proposed, missing, changed).</source>
+        <translation>show：只列出编辑器的运动序列筛选对 TEXT 显示的运动序列（每个词语须匹配名称、源文件路径或运动片段标签，或为状态：curated、uncurated、proposed、missing、changed）。</translation>
     </message>
 </context>
 <context>
@@ -2501,6 +2505,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>%1 s is not a frame time</source>
         <translation>%1 秒不是有效的帧时长</translation>
     </message>
+    <message>
+        <source>“%1” is not a date and time (ISO 8601, such as 2026-12-24T01:02:03Z)</source>
+        <translation>“%1”不是日期和时间（ISO 8601，例如 2026-12-24T01:02:03Z）</translation>
+    </message>
 </context>
 <context>
     <name>ProjectWriter</name>
@@ -2587,6 +2595,33 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>The range is too short to search for: select at least %1 frames.</source>
         <translation>范围太短，无法检索：请至少选择 %1 帧。</translation>
+    </message>
+</context>
+<context>
+    <name>TakeFilter</name>
+    <message>
+        <source>curated</source>
+        <translation>已整理</translation>
+    </message>
+    <message>
+        <source>uncurated</source>
+        <translation>未整理</translation>
+    </message>
+    <message>
+        <source>proposed</source>
+        <translation>已提议</translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation>缺失</translation>
+    </message>
+    <message>
+        <source>changed</source>
+        <translation>已更改</translation>
+    </message>
+    <message>
+        <source>modified</source>
+        <translation>已修改</translation>
     </message>
 </context>
 <context>
@@ -3699,6 +3734,14 @@ The signal chart, the clips and playback work as usual.</source>
         <source>List every clip of the project with a label, across all takes: show, play or export them</source>
         <translation>列出项目所有运动序列中带某个标签的片段：显示、播放或导出它们</translation>
     </message>
+    <message>
+        <source>No take is left to review: every take is curated or its file is missing.</source>
+        <translation>没有待审核的运动序列：每个运动序列都已整理或其文件缺失。</translation>
+    </message>
+    <message>
+        <source>No take the filter shows is left to review.</source>
+        <translation>筛选出的运动序列中没有待审核的。</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MainWindowActions</name>
@@ -3873,6 +3916,14 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Write every clip that is not excluded as BVH, glTF or FBX files</source>
         <translation>将所有未排除的运动片段写为 BVH、glTF 或 FBX 文件</translation>
+    </message>
+    <message>
+        <source>Next Take to &amp;Review</source>
+        <translation>下一个待审核的运动序列(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Go to the next take that is not curated, least confident proposal first (among the takes the filter shows)</source>
+        <translation>转到下一个尚未整理的运动序列，提议置信度最低的优先（在筛选出的运动序列中）</translation>
     </message>
 </context>
 <context>
@@ -4843,18 +4894,6 @@ frame %1, %2 s</source>
 <context>
     <name>mocapcut::TakeListModel</name>
     <message>
-        <source>missing</source>
-        <translation>缺失</translation>
-    </message>
-    <message>
-        <source>changed</source>
-        <translation>已更改</translation>
-    </message>
-    <message>
-        <source>modified</source>
-        <translation>已修改</translation>
-    </message>
-    <message>
         <source>%1 *</source>
         <translation>%1 *</translation>
     </message>
@@ -4879,6 +4918,69 @@ frame %1, %2 s</source>
     <message>
         <source>State</source>
         <translation>状态</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <comment>a proposal&apos;s confidence in percent</comment>
+        <translation>%1%</translation>
+    </message>
+    <message>
+        <source>%1
+Labels: %2</source>
+        <comment>tooltip of a take: its path, then its clip labels</comment>
+        <translation>%1
+标签：%2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>、</translation>
+    </message>
+    <message>
+        <source>Curated: confirmed cuts and at least two labelled clips. Proposed: a detector&apos;s proposal awaits review. Missing or changed: the source file.</source>
+        <translation>已整理：有已确认的分割点和至少两个带标签的运动片段。已提议：检测方法的提议等待审核。缺失或已更改：指源文件。</translation>
+    </message>
+    <message>
+        <source>The least confident label the take&apos;s proposal suggested (0 % when it recognised nothing).</source>
+        <translation>该运动序列的提议中最不确定的标签的置信度（什么都没有识别出时为 0%）。</translation>
+    </message>
+    <message>
+        <source>When someone last edited the take&apos;s cuts or labels.</source>
+        <translation>最后一次编辑该运动序列的分割点或标签的时间。</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>置信度</translation>
+    </message>
+    <message>
+        <source>Edited</source>
+        <translation>编辑时间</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::TakesPanel</name>
+    <message numerus="yes">
+        <source>%1 of %Ln take(s) curated (%2 %)</source>
+        <comment>the Takes panel&apos;s progress</comment>
+        <translation>
+            <numerusform>%Ln 个运动序列中已整理 %1 个（%2%）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 · %2 shown</source>
+        <comment>progress, then how many takes the filter shows</comment>
+        <translation>%1 · 筛选出 %2 个</translation>
+    </message>
+    <message>
+        <source>Filter: name, folder, label, or a state (curated, uncurated, proposed)</source>
+        <translation>筛选：名称、文件夹、标签，或状态（已整理、未整理、已提议）</translation>
+    </message>
+    <message>
+        <source>Every word must match: a take&apos;s name, its file&apos;s path or a clip label contains it, or it names the take&apos;s state (%1). &quot;Quoted words&quot; match as one text.</source>
+        <translation>每个词语都须匹配：运动序列的名称、文件路径或某个运动片段标签包含该词语，或该词语是运动序列的状态（%1）。“用引号括起的词语”作为一段文字匹配。</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>、</translation>
     </message>
 </context>
 <context>
