@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 cmake_minimum_required(VERSION 3.21)
 project(MocapCut VERSION 0.1.0 DESCRIPTION "Interactive segmentation of motion-capture takes" LANGUAGES CXX)
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # mocapcut-import: the helper process that lets Assimp read FBX/glTF/Collada files, so a file
 # that crashes or hangs Assimp does not take the editor or a CLI batch with it.
 add_executable(mocapcut-import ${CMAKE_CURRENT_SOURCE_DIR}/import/main.cpp)

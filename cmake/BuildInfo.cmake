@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Script mode (cmake -P): writes the build identification source OUT from the
 # template IN, with the current git commit. Run on every build by the
 # mocapcut_buildinfo target; configure_file only touches OUT when its content

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # mocapcut_core: everything that is not a widget. Sources are picked up per
 # folder so each concern (io, model, analysis, document, commands) stays in its own files.
 file(GLOB_RECURSE MOCAPCUT_CORE_SOURCES CONFIGURE_DEPENDS

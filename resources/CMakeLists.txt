@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Desktop integration and the bundled sample take.
 install(FILES desktop/io.github.mocapcut.MocapCut.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES desktop/io.github.mocapcut.MocapCut.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The library benchmark (docs/PERFORMANCE.md): for each N, a library of N takes of
 # 5,000-10,000 frames made by make-library.sh (in ROOT/lib-N, default /work/lib-N; kept
 # outside the repository; above 5,000 takes, or with LIBRARY_FRAMES=MIN-MAX, short takes of

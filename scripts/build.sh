@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Configures and builds MocapCut into ./build (Ninja, ccache when present).
 # Extra arguments go to the CMake configure step.
 set -e

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fails when an #include breaks the layering of docs/ARCHITECTURE.md:
 #   model <- io, analysis <- retrieval <- document/commands <- ui <- app
 # (io and analysis know only model; retrieval knows model and analysis; document and

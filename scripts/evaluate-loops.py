@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Loop finder on the annotated segments of the CMU takes (docs/EVALUATION.md, "Loops").
 
 For every segment of every ground-truth file, runs

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds one libFuzzer target (tests/fuzz, clang++ with ASan+UBSan, in build-fuzz/) and runs
 # it niced for a while on its seed corpus; new inputs go to build-fuzz/corpus/TARGET, findings
 # to build-fuzz/artifacts/TARGET/ (see tests/fuzz/README.md for what a finding becomes).

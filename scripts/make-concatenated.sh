@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds long takes with ground truth by concatenating the annotated CMU takes of tests/data
 # (13_29, 13_30, 14_14), for measuring detectors on long takes (docs/EVALUATION.md):
 # - whole takes in a rotating order (13_29 13_30 14_14, then 13_30 14_14 13_29, then

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Makes a test library of N distinct takes for the library benchmarks (docs/PERFORMANCE.md):
 # DIR/take-0001.bvh ... with MIN_FRAMES-MAX_FRAMES frames each (default 5,000-10,000; the
 # 10,000-take library of short takes uses 600-1,200), cut from the CMU takes in tests/data

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds a long BVH take for the performance measurements (docs/PERFORMANCE.md) by
 # repeating the MOTION rows of a real CMU take: the hierarchy is the take's own,
 # frame 0 (the T-pose) appears once, then rows 1..n-1 repeat until FRAMES rows.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs what is missing, builds, and runs MocapCut on the bundled sample take.
 set -e
 cd "$(dirname "$0")/.."

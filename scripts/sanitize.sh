@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the core library, the CLI and every core test with AddressSanitizer +
 # UndefinedBehaviorSanitizer (MOCAPCUT_SANITIZE=ON) in a separate build dir and
 # runs the core test suite (CTest label "core"), fuzz regressions included.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian 12 packages MocapCut needs to build, test and run.
 # Idempotent: only missing packages are installed. Run as root (or via sudo).
 set -e

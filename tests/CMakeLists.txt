@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every tests/<group>/tst_<unit>.cpp is one Qt Test executable registered with CTest.
 #   core/  links mocapcut_core, runs without a display
 #   ui/    links mocapcut_ui, runs on the offscreen platform

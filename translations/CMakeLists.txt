@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Translations.
 #
 # lupdate scans every source of core/, ui/ and app/ (globbed, so a new file is never missed)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "languagemenu.h"
 
 #include "i18n/translationmanager.h"

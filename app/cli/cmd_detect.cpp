@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli detect FILE...: cut candidates of one or more takes.
 #include "clicache.h"
 #include "clicommand.h"

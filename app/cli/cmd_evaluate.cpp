@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli evaluate: detection accuracy against human segmentations (the protocol of docs/EVALUATION.md),
 // the same numbers as ../shared/tools/score_cuts.py, plus timing and the edits a user needs
 // to reach the ground truth.

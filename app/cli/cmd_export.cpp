@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli export PROJECT_OR_TAKE --out DIR: every clip as its own BVH (or glTF, FBX) plus a manifest.
 #include "clicache.h"
 #include "clicommand.h"

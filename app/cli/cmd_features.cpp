@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli features FILE --csv: the per-frame bone-angle features.
 #include "clicommand.h"
 #include "clitake.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli info FILE: the structure of a take as JSON.
 #include "clicommand.h"
 #include "clitake.h"

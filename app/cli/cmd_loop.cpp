@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli loop TAKE_OR_PROJECT [--take T] (--clip N | --range A:B) [--cycles K] [--json]:
 // the whole number of cycles inside a clip whose seam (last frame -> first frame) is smoothest.
 #include "clicommand.h"

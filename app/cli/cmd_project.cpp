@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli project new|add|detect|show|clips|import-truth|cache|stats: segment a library of takes from scripts.
 #include "clicache.h"
 #include "clicommand.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli similar PROJECT|FILE... --take T --range A:B [--top K] [--json]:
 // content-based retrieval of the stretches most similar to a frame range.
 #include "clicache.h"

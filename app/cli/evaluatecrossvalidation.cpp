@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli evaluate --cross-validate: what a setting chosen on annotated takes scores on a
 // take it was not chosen on (core/analysis/crossvalidation.h says why this is the honest number).
 #include "evaluatecrossvalidation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli evaluate --method library --cross-validate: the library detector on takes it has
 // not seen (each held-out take's library is the other annotated takes).
 #include "evaluatelibrary.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli: batch front end of MocapCut. Subcommands live in cmd_<name>.cpp and
 // register themselves (see clicommand.h); this file only parses the global options
 // and dispatches, so adding a subcommand never touches it.

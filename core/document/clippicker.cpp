@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "clippicker.h"
 
 #include "analysis/detector.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "motiondocument.h"
 
 #include "analysis/detector.h"

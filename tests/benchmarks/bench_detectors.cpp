@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Detection cost of every registered detector (swing rule, PCA-SVD, PPCA, kernel change
 // points) and of the change-point detector's multi-scale option (windowScales = 3) on
 // precomputed features, as the editor reruns it while a slider moves: per clip (the real

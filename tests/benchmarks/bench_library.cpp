@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Proposals of the library detector ("Learned from this project") for a 10-minute take against
 // a 1-hour library (target <= 2 s on a 2-core machine), and the change-point detector on long
 // takes (overlapping windows at the full 10-Hz rate). The takes are concatenations of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Loop finder speed: findLoop() on the arm circles of CMU 14_14 (frames 2281-3576, 120 fps),
 // a clip of the first N seconds of them (argument: seconds; 10 s is the figure the issue
 // asks for, <= 50 ms). Counters: cpu_ms (CPU time per call, the figure to compare on a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Peak memory (at most ~3x the float32 channel data) of loading a take and
 // computing its features and candidates, as the editor does when it opens a take.
 // Not a Google Benchmark loop: one process, one load, so getrusage(RUSAGE_SELF).ru_maxrss

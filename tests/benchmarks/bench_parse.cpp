@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parse throughput of the BVH reader: a ~100,000-frame take built in memory
 // from the rows of CMU 14_20, parsed on one core and on all cores, next to a bare
 // std::from_chars scan of the same numbers (the practical upper bound).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's pipeline on a 100,000-frame take built from CMU 14_20: FK + features,
 // filter + extrema + rule, parse -> candidates, and re-detection on 432,000 frames
 // (an hour at 120 fps, must stay <= 16 ms).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Project save/load and clip export: a library of the five CMU BVH takes in
 // tests/data with their detected cuts and labels, the same with thousands of cuts, and
 // clip export of 13_29 and of a 100,000-frame take (14_20 repeated, built in /tmp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `mocapcut-cli project stats` on a library of 1,000 curated takes (target <= 1 s): reading the
 // project file and scoring every take's proposal record against its curated cuts and labels
 // (document/proposalstats), with no motion and no feature cache. The project is made here, as

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Scaling (no quadratic steps). Every benchmark runs over a grid of take
 // lengths (10k, 100k, 432k frames) and/or cut counts (100 ... 10,000) and asks Google
 // Benchmark to fit the complexity (SetComplexityN + Complexity()), so the "_BigO" line of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Similar-motion search speed: a 20-take library of 5,000-frame takes (120 fps) built from
 // the real CMU takes, queried with a 2-second clip (jumping jacks of 13_29). Wall-clock time
 // (the search uses every core through QtConcurrent) and, since the machine is shared, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Signal chart redraw cost for takes of 10k, 100k and 432k frames (one hour at
 // 120 fps), fit-all, 1600x320, bone angles shown, a cut every ~2.4 s:
 // - BM_ChartZoomRedraw: a full redraw after zoom/pan (reduce + replace + paint);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Opening a take in the editor (a 432k-frame take <= 3 s, with a progress bar),
 // the chart's min/max reduction for 10k -> 432k frames, and the SkeletonView's paint
 // time. Run it under xvfb-run (the main window holds an OpenGL view):

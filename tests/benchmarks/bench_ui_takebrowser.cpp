@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Takes panel at library scale: 10,000 takes of 600-1,200 frames (as
 // scripts/make-library.sh makes them: one round in ten curated with eight labelled clips,
 // the rest proposed by the library with suggested labels and their confidences). Measures,

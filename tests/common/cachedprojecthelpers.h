@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // A project of copied CMU takes on disk, for the tests of the feature cache, the lazy

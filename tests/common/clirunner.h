@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Runs the built mocapcut-cli for end-to-end tests, with English messages whatever
 // the machine's locale (the CLI follows LANGUAGE/LC_*/LANG).

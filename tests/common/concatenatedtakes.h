@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Long takes made of the annotated CMU takes, at the feature level, exactly as
 // scripts/make-concatenated.sh builds them as BVH: whole takes in a rotating order

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Helpers for the detector / evaluation tests: load a real take's features, make
 // synthetic bone-angle signals with a known change.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Runs the reference scorer tests/tools/score_cuts.py (a verbatim copy of
 // ../shared/tools/score_cuts.py) so tests can compare MocapCut's matching with it.

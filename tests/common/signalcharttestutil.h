@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The signal-chart widget tests' fixture (header-only): the sample take in a
 // shown 1400x320 chart, and mouse helpers in frame coordinates.

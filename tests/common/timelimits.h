@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Time limits of tests that assert speed ("rejected quickly", "cancels promptly").
 // Instrumented builds (MOCAPCUT_SANITIZE: ASan + UBSan) run several times slower, so

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the CMU ASF/AMC reader: the conversion into BVH-style joints is checked
 // against an independent Acclaim forward kinematics written here from the ASF
 // spec (bone frames W_b = W_parent * C_parent^-1 * C_b * M_b, bone end =

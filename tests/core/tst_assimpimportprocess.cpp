@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the FBX/glTF import helper process: it gives the same take and the same errors
 // as reading in process, and a helper that crashes or hangs costs only that import.
 #include "i18n/translationmanager.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the FBX / glTF / Collada reader (Assimp): the Blender exports of a CMU BVH must
 // reproduce that BVH's bone angles and joint positions at every frame; other files open
 // with the right messages; broken files give Assimp's message and the file name.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bone-map detection for the naming conventions of real skeletons, on every file in
 // tests/data and on skeletons built in code; the override and the failure message.
 #include "analysis/bonemap.h"

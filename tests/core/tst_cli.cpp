@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end tests of mocapcut-cli: runs the built executable with QProcess on real
 // takes and checks exit codes, JSON/CSV structure and error reporting.
 #include <QJsonArray>

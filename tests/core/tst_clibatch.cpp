@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli detect --jobs N: a library processed in parallel gives the same
 // results as one by one, in input order, with a progress line per take on stderr;
 // a failing file is reported and skipped and never stops the batch.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mocapcut-cli loop end to end: a clip of a project segmented by the ground truth gives a
 // loop of whole cycles in JSON, a clip of two actions is refused with the reason, and a
 // bad take or clip is a clear error with exit code 2 (a bad option value: 1).

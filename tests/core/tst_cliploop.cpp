@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A clip's loop range (Make Loop): the undoable edit (redo -> undo -> redo, refusals,
 // signals), what cut edits do to it (cleared in the same entry when it no longer fits, kept
 // with the clip holding it, undo exact, the notice naming the clip), the project file (saved, read back, version 3

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end: mocapcut-cli project new|add|detect|show and export.
 #include "documenttesthelpers.h"
 #include "io/takereader.h"

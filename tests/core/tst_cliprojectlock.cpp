@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The CLI and the editor share the project lock: while another process holds it (here this
 // test process, for the mocapcut-cli it starts), every `project` action that writes the
 // project or its cache refuses with exit 2, names the holder and leaves the file unchanged;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end: `project add` proposes with the project's detector and records it, `project
 // import-truth` curates, `project stats` scores the proposals; the counts agree with the
 // protocol recomputed here from the cut lists it reports.

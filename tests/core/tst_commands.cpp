@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands/commandids.h"
 #include "commands/macroguard.h"
 #include "commands/movecutcommand.h"

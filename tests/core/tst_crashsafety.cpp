@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Crash safety of project saving and autosave.
 //
 // The test binary doubles as the child process: started with --save-child it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Leave-one-take-out cross-validation (core/analysis/crossvalidation.h) and
 // mocapcut-cli evaluate --cross-validate on the annotated CMU takes.
 #include "analysis/changepointdetector.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The "Automatic" detector choice: leave-one-take-out over a project's curated takes decides
 // between the change points and the library, on the annotated CMU takes.
 #include "concatenatedtakes.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PCA-SVD and PPCA (Barbic et al. 2004) and the kernel change-point detector: synthetic signals with
 // a known change, frame-rate independence, and floors on the real annotated CMU takes
 // that the fixed defaults reach (docs/EVALUATION.md has the full table).

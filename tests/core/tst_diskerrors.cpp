@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Saving when the disk says no: a read-only folder, a full
 // filesystem, and the source take replaced on disk while the project is open.
 // Every case: a specific message (path + reason) that went through translate(),

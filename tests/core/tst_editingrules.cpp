@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the user decided stays decided: rejected candidates, confirmed cuts and labels
 // survive re-detection; parameter gestures, marking while watching and the project lock.
 #include "analysis/detector.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Property test: thousands of random edits on a real take. After every
 // step the invariants hold (a loop range always inside its clip) and a mirror kept up to
 // date only from the document's fine-grained signals (as an item model would be: cuts,

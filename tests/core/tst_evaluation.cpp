@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Evaluation protocol (docs/EVALUATION.md): ground-truth reading, one-to-one nearest-first
 // matching, P/R/F1/offset, edits to reach the ground truth. The matching must agree with
 // the reference tool tests/tools/score_cuts.py (a verbatim copy of ../shared/tools/score_cuts.py),

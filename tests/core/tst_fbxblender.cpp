@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FBX export read by Blender's own importer (Blender 3.4's io_scene_fbx), through
 // tests/tools/fbx_blender_import.py: one action per clip with the clip's frame count, the
 // joints as bones of one armature, and the bone heads where MocapCut's forward kinematics

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the FBX clip export: files written by FbxWriter (directly and through ClipExporter)
 // are read back by Assimp (readTake, and the mocapcut-import helper) and must give the source
 // take's joint positions and bone angles at every frame, for every take in tests/data, in both

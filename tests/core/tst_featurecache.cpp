@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The feature cache: the container (round trip, truncated, foreign, other version, damaged),
 // a take's cache against the values computed from its motion, and a project opened from its
 // caches (fresh, touched, changed, broken cache, missing source) giving what parsing gives.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's bone-angle features: known poses, invariants on real takes, the
 // two-thread path, progress and cancellation, the leading T-pose frame.
 #include "analysis/featureextractor.h"

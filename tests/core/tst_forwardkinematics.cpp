@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Forward kinematics against Blender's importer, bone-length invariants and
 // hand-built rotations for every channel order.
 #include "analysis/forwardkinematics.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs every libFuzzer target's entry point (tests/fuzz/fuzz_*.cpp, compiled here
 // as plain functions) over its seed corpus and every file of tests/data/broken
 // and tests/data/projects, so CI replays the fuzz findings without clang. A

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the glTF (.glb) clip export: files written by GltfWriter through ClipExporter
 // are read back by Assimp (AssimpReader) and must give the source take's joint positions
 // and bone angles at every frame, in both layouts (a file per clip, a file per take).

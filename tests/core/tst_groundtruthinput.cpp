@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Ground truth with cut windows (CMU 86_09, another lab's annotation) through every CLI verb
 // that reads ground truth: `evaluate` (one take and folder mode) and `project import-truth`.
 // A real file is scored as score_cuts.py scores it (a detection inside a cut's window matches

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // JsonTextWriter (core/io/jsontextwriter.h) must write what QJsonDocument::toJson(Indented)
 // writes for the same values: `project show` switched to it, and scripts parse and diff
 // that output.

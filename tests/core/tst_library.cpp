@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The library detector ("Learned from this project"): leave-one-take-out on the annotated takes
 // against the reference numbers of the Python research implementation, and the CLI around it
 // (project import-truth, detect --method library, project detect --method library, evaluate

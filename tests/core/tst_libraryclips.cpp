@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Clips across the library: a project of three CMU takes curated from their ground truth
 // (`project import-truth`). `project clips --label JumpJack` lists exactly the JumpJack clips
 // `project show` lists, ignoring case, with take, frames, length and loop; without --label

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The change-point detector on long takes: overlapping windows at the full analysis rate keep
 // its accuracy at any length (measured on concatenations of the annotated takes), and a take
 // shorter than one window is segmented exactly as before.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The loop finder (core/analysis/loopfinder, posedistance) and the seam blend (core/io/seamblend)
 // on the annotated CMU takes: cyclic segments give a loop of whole cycles inside the clip
 // whose seam is far smoother than the segment's own (and, eased by the export's seam

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of files holding several animations (a glTF per take with a named animation per clip,
 // as MocapCut itself exports them; FBX and Collada files can do the same): each animation is a
 // take of its own, read alone, added to a project one take each, and found again from the

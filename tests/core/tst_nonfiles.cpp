@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Paths that are not regular files: a symbolic link to /dev/zero (read forever), a FIFO (open()
 // blocks until a writer comes), a Unix socket and a directory. Every reader and every place that
 // opens a take, project, cache, bone map or ground-truth file refuses them at once with

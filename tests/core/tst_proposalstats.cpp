@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The proposal record of a take (what a detector proposed before the user's edits) and the
 // statistics of how it did once the take is curated: saved and reopened, untouched by cut and
 // label edits and by undo, replaced by a new detection run, absent from older projects.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Sha256 (core/io/sha256.h) must give exactly QCryptographicHash's SHA-256: projects
 // saved before it replaced QCryptographicHash store those digests, and a different
 // value would mark every take of them as "changed".

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Similar-motion retrieval (core/retrieval): banded and subsequence DTW against brute-force
 // versions, the LB_Keogh bound, period detection, retrieval of the annotated CMU exercise
 // stretches (precision at K, both search methods, three query protocols), progressive

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Suggested labels (the library detector's): which clip shows which suggestion, accepting one
 // or all as undo entries that never replace a typed label, the proposal as one undo entry,
 // and the project file (format version 4 and later: saved, read back, migrated from 3, bad input refused).

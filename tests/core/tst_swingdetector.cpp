@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Filter, extrema and the paper's swing rule on synthetic signals with known answers.
 #include "analysis/detector.h"
 #include "analysis/extrema.h"

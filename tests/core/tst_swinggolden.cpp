@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's detector on real takes: golden candidates of CMU 13_29 with the
 // default parameters, 30 vs 120 fps of the same take, and the candidate JSON of the
 // annotated takes for ../shared/tools/score_cuts.py (written to the build dir).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The take browser's rules on real CMU takes: a take's curation state and proposal confidence,
 // the filter (name, source path, clip label, state words, quoted text, every word must match),
 // "Next Take to Review" (uncurated, least confident first), the "last edited" time (set by the

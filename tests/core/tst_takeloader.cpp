@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Lazy takes: a project opened from its feature caches holds no motion; TakeLoader reads a
 // take when it is shown, keeps the last few within the budget, gives a missing source its
 // cached chart, and analyses takes without a cache in the background.

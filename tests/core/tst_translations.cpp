@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Translations: the committed .ts files are what lupdate would produce from today's sources,
 // zh_CN is complete and keeps every placeholder, the catalogues are embedded, and a real
 // reader error comes out in Chinese once the zh_CN translator is installed.

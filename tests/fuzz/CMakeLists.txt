@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer targets (configure with -DMOCAPCUT_FUZZ=ON and clang++, see README.md).
 # The top-level CMakeLists instruments every target with
 # -fsanitize=fuzzer-no-link,address,undefined when MOCAPCUT_FUZZ is on; only these

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: the ASF parser, the ASF->BVH converter and the AMC parser,
 // through their in-memory entry points (AsfParser::parse, AmcParser::parse).
 // Input: ASF text, then a line "%%AMC%%", then AMC text (see kSeparator). Without

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: Assimp's parse of arbitrary bytes, then AssimpSceneConverter on whatever
 // scene Assimp accepts. The first byte picks the format Assimp is told to expect
 // ('0' FBX, '1' GLB, '2' glTF, '3' Collada, other bytes modulo 4); the rest is the file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: BvhReader::readData on arbitrary bytes.
 // Build and run: see tests/fuzz/README.md.
 #include "fuzz_common.h"

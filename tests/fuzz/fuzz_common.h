@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // Shared by the libFuzzer targets and tests/core/tst_fuzzregression.cpp, which

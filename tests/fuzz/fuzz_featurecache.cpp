@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: the feature-cache reader (container prologue, header, section table,
 // section digests, then the meaning of every section) on arbitrary bytes, and the cache
 // folder's source index on the same bytes. Neither file is ever trusted: whatever the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: ProjectReader::readData (JSON parse, version check,
 // migrations, per-field validation) on arbitrary bytes.
 #include "fuzz_common.h"

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Writes the ASF+AMC seeds of fuzz_asfamc (corpus/asfamc): an ASF, the line
 '%%AMC%%', then the header and first frames of an AMC (kept small so libFuzzer's
 -max_len does not cut them). Sources: tests/data/cmu/asf_amc and the broken

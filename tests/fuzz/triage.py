@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Sorts a fuzz run's findings into MocapCut's own and Assimp's.
 
   triage.py FUZZ_BINARY ARTIFACT_DIR [--keep-assimp DIR]

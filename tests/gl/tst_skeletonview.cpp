@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Smoke and looks test of the 3D skeleton view; needs an X server with OpenGL
 // 3.3 (CTest runs it under xvfb-run, where Mesa's llvmpipe provides it).
 #include "featurepalette.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Imports an FBX file with Blender's own FBX importer and prints what it made of it as one
 # JSON line prefixed "MOCAPCUT-JSON ": the operator's result, the scene frame rate, every
 # action (name, first and last keyed frame, number of F-curves), every armature's bones

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Held-out estimates of the library detector through the product's own CLI.
 
 For each fold, a project is curated from the library takes with `project import-truth`, the

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Nested leave-one-subject-out of the library detector's two settings chosen on scores.
 
 The unknown factor (kAcceptFactor) and the distinct-label ratio (kDistinctRatio) are re-chosen

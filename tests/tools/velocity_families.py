@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Held-out comparison of the change-point detector's velocity features (docs/EVALUATION.md).
 
 Re-implements the change-point detector of core/analysis/changepointdetector.cpp in numpy

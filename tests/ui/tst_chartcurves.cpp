@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ChartCurves: the signal chart's own curve painting (Qt Charts only keeps the legend), and
 // the editor's chart drawing a lazy take's curves from the feature cache before its motion.
 #include "cachedprojecthelpers.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The overview strip under the zoomed chart: the whole take, the visible window as a box,
 // cuts as ticks; clicking jumps, dragging the box pans.
 #include "chart/chartcolors.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "clips/cliplistview.h"
 #include "clips/cliptablemodel.h"
 #include "clips/labeldelegate.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Readability of the dark theme: check boxes, cut lines and the selection reach a non-text
 // contrast of 3:1 against what they are drawn on (WCAG 2.1 §1.4.11), measured on the colours
 // the style and the chart paint; a hovered cut looks different from the selected one; the

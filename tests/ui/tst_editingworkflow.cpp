@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The editing workflow as a new user meets it: undo keys and slider gestures, rejected
 // cuts on the chart, the recovery question, frame numbers, cut tooltips, where Save As
 // starts, marking while watching and one project in one window.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Exporting from the editor: all takes of a project, asking before replacing files, a new folder typed by name,
 // the export dialog's seam blend of loops.
 #include "document/project.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Ground truth in the editor: import, marker row on the chart, live scores.
 #include "analysis/evaluation.h"
 #include "chart/signalchart.h"

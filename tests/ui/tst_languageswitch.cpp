@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runtime language switch of the whole editor: build the MainWindow in English, pick
 // 中文 (简体) from View ▸ Language, and check that menus, docks, actions, the chart, the
 // status bar, Qt's own buttons and a reader error are Chinese; then back to English.

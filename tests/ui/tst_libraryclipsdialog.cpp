@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Edit ▸ Find Clips by Label on three CMU takes curated from their ground truth: the dialog
 // starts with the label of the clip under the playhead, lists every clip with it across the
 // takes, ignores case, follows an edit made while it is open, and a row shows its clip in its

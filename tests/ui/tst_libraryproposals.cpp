@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The library detector in the editor, on the annotated CMU takes of tests/data: a take added
 // to a project that holds curated takes (curated as `project import-truth` does) gets the
 // library's candidates and suggested labels, shown as suggestions in the clip list; accepting

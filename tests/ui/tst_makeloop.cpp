@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // "Make Loop…" in the editor: the dialog proposes the loop of a clip of jumping jacks on
 // the real take (and refuses a clip of two actions), previews it on the chart and as a loop
 // in the player, and accepting it is one undoable edit; the action is in the Clip menu.

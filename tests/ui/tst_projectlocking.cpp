@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // "One project, one writer" in the editor's file operations: the lock is taken only once a
 // project has opened (a file that fails to open leaves the open project locked and holds no
 // lock), a recovered project is locked at once, and given up only when the project is

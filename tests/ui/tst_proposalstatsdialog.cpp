@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // View ▸ How the Proposals Did: per take and pooled, the numbers of document/proposalstats on
 // real takes (13_29 and 13_30 proposed by the change points, 13_29 curated from its ground
 // truth), following edits live; the window's action opens it.

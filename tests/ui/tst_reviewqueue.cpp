@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The review queue of a take (Take ▸ Review Proposals) on a real proposal: 13_30 proposed by
 // the library learned from 13_29 curated from its ground truth (as `project add` does once a
 // project has a curated take), so it has candidate cuts with confidences and suggested labels.

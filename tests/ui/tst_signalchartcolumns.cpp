@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CutColumns: the per-pixel-column batching of the chart's cut lines.
 #include "chart/cutcolumns.h"
 #include "model/cutlist.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SignalChart: Shift+drag range selection (the query of "find similar motions"),
 // its interplay with clip selection, cut drags and Escape, and the strip
 // repainting of a drag (partial repaints add up to what a full repaint shows,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window's wiring of the chart's range selection: a Shift+drag on the
 // chart becomes the similarity query, "Find similar motions" from the chart
 // searches it, and opening a match selects its range on the chart.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The "Similar Motions" panel on real takes: the list fills while the search runs, clicking a
 // match asks to open that take at that range, Cancel stops, "Label all matches" and
 // "Suggest labels" / "Accept checked" push one undo macro per take; the library of takes

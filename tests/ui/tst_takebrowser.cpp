@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Takes panel as a take browser, on CMU takes: the filter box hides and shows rows (the
 // current take stays current), the progress line counts curated takes, columns sort (ties in
 // project order), rows follow the project's add, remove and rename, and Take ▸ Next Take to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a user reads in the main window: every visible text of the window and its docks is
 // translated under zh_CN (after a session's worth of dynamic texts), every dock is in
 // View ▸ Panels, and the Similar Motions results have room in the default layout.

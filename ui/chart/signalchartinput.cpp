@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mouse, keyboard and context-menu handling of the signal chart: hit testing
 // and the gestures (drag a cut, scrub, pan, select a range), apart from the
 // document wiring (signalchart.cpp) and the painting (signalchartpainting.cpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Painting of the signal chart: bands, the cached curve layer, labels, cut
 // lines, the selected range and the playhead, and the strips a change dirties.
 // A repaint only looks at the clips and cuts inside the exposed rect, so the

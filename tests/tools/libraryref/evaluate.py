@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Leave-one-take-out evaluation of the `library` detector and of `changepoint`.
 
   /usr/bin/python3 evaluate.py loto [--fast]     # cut P/R/F1, edits, frame labels, per take + pooled

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Minimal BVH forward kinematics (numpy) for the recognition-feature experiment: the 8 limb
 bones as unit vectors in the pelvis frame (x = hip line made orthogonal to the spine, y = spine
 Hips -> Spine1, z = x cross y), 24 numbers per frame. Handles any rotation channel order."""

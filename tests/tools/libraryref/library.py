@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The `library` detector, reference implementation (numpy).
 
 From curated takes (confirmed cuts + labelled clips) it proposes, for a new take, cut candidates

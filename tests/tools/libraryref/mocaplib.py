@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Shared pieces of the library-detector reference implementation (numpy only).
 
 - features():        the 8 bone angles per frame from `mocapcut-cli features --csv`, cached (.npz)
