@@ -164,6 +164,12 @@ void TestFuzzRegression::assimpCrashesCostOnlyTheirImport()
 #else
     const QStringList files = filesIn(fuzz(QStringLiteral("assimp-crashes")));
     QVERIFY(!files.isEmpty());
+    // In the ASan build the helper is instrumented too: ASan would catch Assimp's SEGV, print
+    // its report and exit 1, where a release helper dies of the signal. Let the signal through,
+    // so both builds see what a user's helper does (the variable means nothing without ASan).
+    const QByteArray asanOptions = qgetenv("ASAN_OPTIONS");
+    qputenv("ASAN_OPTIONS", asanOptions + (asanOptions.isEmpty() ? "" : ":") + "handle_segv=0:handle_sigbus=0:handle_abort=0");
+    const auto restore = qScopeGuard([&] { qputenv("ASAN_OPTIONS", asanOptions); });
     for (const QString &f : files) {
         mocapcut::Take take;
         mocapcut::LoadError error;
