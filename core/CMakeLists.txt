@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # mocapcut_core: everything that is not a widget. Sources are picked up per
-# folder so each concern (io, model, analysis, document, commands) stays in its own files.
+# folder so each concern (io, model, analysis, retrieval, document, commands, project, library)
+# stays in its own files.
 file(GLOB_RECURSE MOCAPCUT_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(mocapcut_core STATIC ${MOCAPCUT_CORE_SOURCES})

@@ -1,10 +1,10 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Fails when an #include breaks the layering of docs/ARCHITECTURE.md:
-#   model <- io, analysis <- retrieval <- document/commands <- ui <- app
+#   model <- io, analysis <- retrieval <- document/commands <- project <- library <- ui <- app
 # (io and analysis know only model; retrieval knows model and analysis; document and
-# commands are one layer and know everything in core; i18n stands alone; nothing in
-# core includes ui or app; ui includes core and ui only).
+# commands are one layer above them; project knows the document; library knows the
+# project; i18n stands alone; nothing in core includes ui or app; ui includes core and ui only).
 # Prints every offending include as file:line: and exits 1 when there is one.
 set -e
 cd "$(dirname "$0")/.."
@@ -12,7 +12,7 @@ exec python3 - "$@" <<'EOF'
 import os, re, sys
 
 ROOTS = {'core': 'core', 'ui': 'ui'}
-CORE_DIRS = {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'i18n'}
+CORE_DIRS = {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'project', 'library', 'i18n'}
 # What each core folder may include besides itself ('' = core's top level: build info).
 ALLOWED = {
     'model': {'model', ''},
@@ -21,6 +21,8 @@ ALLOWED = {
     'retrieval': {'model', 'analysis', 'retrieval', ''},
     'document': {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'i18n', ''},
     'commands': {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'i18n', ''},
+    'project': {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'project', 'i18n', ''},
+    'library': {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'project', 'library', 'i18n', ''},
     'i18n': {'i18n', ''},
     '': {''},
 }

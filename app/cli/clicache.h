@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "document/projectcache.h"
+#include "project/projectcache.h"
 
 #include <QCommandLineParser>
 

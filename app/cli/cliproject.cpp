@@ -4,8 +4,8 @@
 #include "clicommand.h"
 
 #include "document/project.h"
-#include "document/projectio.h"
-#include "document/projectlock.h"
+#include "project/projectio.h"
+#include "project/projectlock.h"
 #include "io/projectformat.h"
 
 #include <QCoreApplication>

@@ -6,10 +6,10 @@
 #include "clitake.h"
 
 #include "document/clippicker.h"
-#include "document/libraryclips.h"
+#include "project/libraryclips.h"
 #include "document/project.h"
-#include "document/projectexport.h"
-#include "document/projectio.h"
+#include "project/projectexport.h"
+#include "project/projectio.h"
 #include "io/clipexporter.h"
 
 #include <QCoreApplication>

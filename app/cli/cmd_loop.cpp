@@ -8,7 +8,7 @@
 #include "analysis/loopfinder.h"
 #include "analysis/posedistance.h"
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "io/seamblend.h"
 
 #include <QCoreApplication>

@@ -5,9 +5,9 @@
 #include "clicommand.h"
 #include "clitake.h"
 
-#include "document/cachedlibrary.h"
+#include "library/cachedlibrary.h"
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "retrieval/similaritysearch.h"
 
 #include <QCoreApplication>

@@ -4,8 +4,8 @@
 #include "clicommand.h"
 #include "textcolumns.h"
 
-#include "document/libraryclips.h"
-#include "document/projectio.h"
+#include "project/libraryclips.h"
+#include "project/projectio.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>

@@ -12,7 +12,7 @@ namespace mocapcut::cli {
 /**
  * `mocapcut-cli project clips PROJECT [--label L] [--json]`: every clip labelled L across the
  * project's takes (every labelled clip without --label), with its take, range, duration and
- * loop (document/libraryclips.h), from the cut lists alone. Returns an ExitCode.
+ * loop (project/libraryclips.h), from the cut lists alone. Returns an ExitCode.
  */
 int printLibraryClips(const LoadedProject &project, const QString &label, bool json);
 

@@ -4,7 +4,7 @@
 #include "clicommand.h"
 #include "textcolumns.h"
 
-#include "document/proposalstats.h"
+#include "library/proposalstats.h"
 #include "io/projectreader.h"
 
 #include <QCoreApplication>

@@ -7,7 +7,7 @@ namespace mocapcut::cli {
 
 /**
  * `mocapcut-cli project stats PROJECT [--json]`: how the proposals did on the curated takes
- * (document/proposalstats.h), per take and pooled, from the project file alone (no motion,
+ * (library/proposalstats.h), per take and pooled, from the project file alone (no motion,
  * no feature cache). Returns an ExitCode.
  */
 int printProposalStats(const QString &projectPath, bool json);

@@ -4,7 +4,7 @@
 #include "buildinfo.h"
 #include "document/project.h"
 #include "document/motiondocument.h"
-#include "document/takeloader.h"
+#include "project/takeloader.h"
 #include "io/assimpimportprocess.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "i18n/translationmanager.h"

@@ -32,7 +32,7 @@ public:
 /**
  * Id of the method "Learned from this project" (the library detector, retrieval/labellibrary):
  * not a Detector, because it needs the project's curated takes besides the take's features; the
- * document layer runs it (document/libraryproposer, document/curatedlibrary).
+ * library layer runs it (library/libraryproposer, library/curatedlibrary).
  */
 inline constexpr char kLibraryMethodId[] = "library";
 

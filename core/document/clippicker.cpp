@@ -2,7 +2,7 @@
 #include "clippicker.h"
 
 #include "analysis/detector.h"
-#include "motiondocument.h"
+#include "document/motiondocument.h"
 
 #include <QCoreApplication>
 #include <algorithm>

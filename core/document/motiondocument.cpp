@@ -18,9 +18,9 @@
 #include "commands/setbonemapcommand.h"
 #include "commands/setcliplabelcommand.h"
 #include "commands/setdetectionparamscommand.h"
-#include "document/curatedlibrary.h"
+#include "document/libraryoutput.h"
 #include "document/loopnotice.h"
-#include "document/projectio.h"
+#include "document/takesource.h"
 
 #include <QDateTime>
 #include <QFileInfo>

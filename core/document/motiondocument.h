@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "editresult.h"
+#include "document/editresult.h"
 #include "model/takedata.h"
 
 #include <QList>
@@ -68,7 +68,7 @@ class MotionDocument : public QObject {
     Q_OBJECT
 public:
     explicit MotionDocument(QObject *parent = nullptr);
-    /** Adopts data built by a loader (see document/projectio.h). */
+    /** Adopts data built by a loader (see document/takesource.h and project/projectio.h). */
     explicit MotionDocument(TakeData data, QObject *parent = nullptr);
     ~MotionDocument() override;
 

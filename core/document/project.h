@@ -2,7 +2,7 @@
 #pragma once
 
 #include "model/projectdata.h"
-#include "motiondocument.h"
+#include "document/motiondocument.h"
 
 #include <QList>
 #include <QObject>

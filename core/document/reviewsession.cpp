@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "reviewsession.h"
 
-#include "motiondocument.h"
+#include "document/motiondocument.h"
 
 #include "analysis/detector.h"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "editresult.h"
+#include "document/editresult.h"
 #include "model/suggestedlabel.h"
 
 #include <QString>

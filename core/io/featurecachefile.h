@@ -46,7 +46,7 @@ struct FeatureCacheHeader {
  * foreign or damaged file is never trusted; it reads only the sections it needs, so listing
  * a thousand takes touches a few hundred bytes of each.
  *
- * The container knows nothing of features: core/document/takecache gives the sections
+ * The container knows nothing of features: core/project/takecache gives the sections
  * their meaning.
  */
 namespace featurecache {

@@ -60,7 +60,7 @@ struct TakeData {
     SourceInfo source;
     /** Seconds per frame of the source as last analysed: what frameTime() says while neither motion nor features are loaded (a take opened from the feature cache). */
     double frameTime = 0.0;
-    /** The take's feature-cache file when the project was opened from its caches (see document/takecache.h); may be empty. */
+    /** The take's feature-cache file when the project was opened from its caches (see project/takecache.h); may be empty. */
     QString featureCacheFile;
     /** Labels the project's curated takes suggest (detection method "library"); saved with the take. */
     SuggestedLabels suggestions;

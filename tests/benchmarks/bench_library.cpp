@@ -9,8 +9,8 @@
 #include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
 #include "concatenatedtakes.h"
-#include "document/projectio.h"
-#include "document/takecache.h"
+#include "project/projectio.h"
+#include "project/takecache.h"
 #include "retrieval/labellibrary.h"
 
 #include <QTemporaryDir>

@@ -4,8 +4,8 @@
 // clip export of 13_29 and of a 100,000-frame take (14_20 repeated, built in /tmp).
 #include "document/motiondocument.h"
 #include "document/project.h"
-#include "document/projectexport.h"
-#include "document/projectio.h"
+#include "project/projectexport.h"
+#include "project/projectio.h"
 #include "io/clipexporter.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `mocapcut-cli project stats` on a library of 1,000 curated takes (target <= 1 s): reading the
 // project file and scoring every take's proposal record against its curated cuts and labels
-// (document/proposalstats), with no motion and no feature cache. The project is made here, as
+// (library/proposalstats), with no motion and no feature cache. The project is made here, as
 // scripts/make-library.sh makes its takes: 5,000-10,000 frames at 120 fps, a cut about every 6 s,
 // each proposal a few frames to a second off the curated cuts, with a missed and an extra cut
 // and a label per clip. MOCAPCUT_STATS_PROJECT=PATH keeps the file there, to time the CLI on it:
 //   MOCAPCUT_STATS_PROJECT=/tmp/stats-1000.mocapcut build/tests/bench_projectstats
 //   time build/app/mocapcut-cli project stats /tmp/stats-1000.mocapcut --json > /dev/null
-#include "document/proposalstats.h"
+#include "library/proposalstats.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
 

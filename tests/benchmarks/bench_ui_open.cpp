@@ -12,7 +12,7 @@
 #include "chart/signalchart.h"
 #include "document/motiondocument.h"
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "io/sha256.h"
 #include "io/takereader.h"
 #include "skeleton/skeletonview.h"

@@ -8,7 +8,7 @@
 // takes <= 100 ms.
 //   QT_QPA_PLATFORM=offscreen build/tests/bench_ui_takebrowser
 #include "document/project.h"
-#include "document/takesummary.h"
+#include "library/takesummary.h"
 #include "panels/takefilterproxy.h"
 #include "panels/takelistmodel.h"
 #include "panels/takespanel.h"

@@ -6,7 +6,7 @@
 
 #include "documenttesthelpers.h"
 
-#include "document/projectcache.h"
+#include "project/projectcache.h"
 #include "io/projectwriter.h"
 
 #include <QFile>

@@ -4,7 +4,7 @@
 // Shared by the document/commands/project tests. Header-only.
 
 #include "document/motiondocument.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 
 #include <QFile>
 #include <QJsonDocument>

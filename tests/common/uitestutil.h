@@ -3,7 +3,7 @@
 // Helpers for the widget tests of mocapcut_ui (header-only).
 
 #include "document/motiondocument.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 
 #include <QApplication>
 #include <QMouseEvent>

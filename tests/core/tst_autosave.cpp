@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "document/autosavemanager.h"
-#include "document/autosavesession.h"
+#include "project/autosavemanager.h"
+#include "project/autosavesession.h"
 #include "document/project.h"
 #include "documenttesthelpers.h"
 #include "io/projectwriter.h"

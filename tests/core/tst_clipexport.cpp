@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "document/clippicker.h"
 #include "document/project.h"
-#include "document/projectexport.h"
+#include "project/projectexport.h"
 #include "documenttesthelpers.h"
 #include "io/clipexporter.h"
 #include "io/takereader.h"

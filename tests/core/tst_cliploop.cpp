@@ -5,7 +5,7 @@
 // files migrate without loops, a broken loop is refused with its position), and export
 // (BVH and glTF write the loop's frames, optionally seam-blended, and the manifest says so).
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "documenttesthelpers.h"
 #include "io/clipexporter.h"
 #include "io/projectformat.h"

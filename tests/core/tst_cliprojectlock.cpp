@@ -5,7 +5,7 @@
 // `project show` still reads it, and once the lock is given up the same action goes through.
 #include "clirunner.h"
 #include "documenttesthelpers.h"
-#include "document/projectlock.h"
+#include "project/projectlock.h"
 
 #include <QCoreApplication>
 #include <QDir>

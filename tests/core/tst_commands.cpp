@@ -4,7 +4,7 @@
 #include "commands/movecutcommand.h"
 #include "analysis/bonemappresets.h"
 #include "document/motiondocument.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "documenttesthelpers.h"
 
 #include <QSignalSpy>

@@ -7,10 +7,10 @@
 // The parent kills the child with SIGKILL at random, seeded moments inside the
 // write window of a save (while QSaveFile's temporary file is open, seen through
 // /proc/<pid>/fd) and checks what is left on disk.
-#include "document/autosavemanager.h"
+#include "project/autosavemanager.h"
 #include "document/motiondocument.h"
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
 #include "io/sha256.h"

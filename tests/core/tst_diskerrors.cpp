@@ -9,7 +9,7 @@
 // folder is made with chmod and the disk-full case is skipped with the reason.
 #include "document/motiondocument.h"
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "io/amcparser.h"
 #include "io/asfamcconverter.h"
 #include "io/asfparser.h"

@@ -2,10 +2,10 @@
 // What the user decided stays decided: rejected candidates, confirmed cuts and labels
 // survive re-detection; parameter gestures, marking while watching and the project lock.
 #include "analysis/detector.h"
-#include "document/autosavemanager.h"
+#include "project/autosavemanager.h"
 #include "document/project.h"
-#include "document/projectio.h"
-#include "document/projectlock.h"
+#include "project/projectio.h"
+#include "project/projectlock.h"
 #include "documenttesthelpers.h"
 #include "io/projectformat.h"
 #include "io/projectreader.h"

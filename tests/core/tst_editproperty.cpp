@@ -6,7 +6,7 @@
 // intermediate state exactly, loop ranges included, redoing everything the end.
 
 #include "document/motiondocument.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "documenttesthelpers.h"
 #include "timelimits.h"
 

@@ -8,9 +8,9 @@
 #include "clirunner.h"
 #include "documenttesthelpers.h"
 
-#include "document/libraryclips.h"
+#include "project/libraryclips.h"
 #include "document/project.h"
-#include "document/projectexport.h"
+#include "project/projectexport.h"
 #include "io/clipexporter.h"
 
 #include <QDir>

@@ -4,7 +4,7 @@
 // take of its own, read alone, added to a project one take each, and found again from the
 // project file by its animation number.
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "io/assimpimportprocess.h"
 #include "io/gltfwriter.h"
 #include "io/projectreader.h"

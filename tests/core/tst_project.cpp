@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "analysis/bonemap.h"
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "documenttesthelpers.h"
 #include "io/bvhwriter.h"
 #include "io/projectformat.h"

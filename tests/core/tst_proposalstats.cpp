@@ -6,9 +6,9 @@
 
 #include "analysis/evaluation.h"
 #include "analysis/proposaledits.h"
-#include "document/curatedlibrary.h"
+#include "library/curatedlibrary.h"
 #include "document/project.h"
-#include "document/proposalstats.h"
+#include "library/proposalstats.h"
 #include "io/projectformat.h"
 #include "io/projectreader.h"
 

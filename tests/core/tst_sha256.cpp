@@ -2,7 +2,7 @@
 // Sha256 (core/io/sha256.h) must give exactly QCryptographicHash's SHA-256: projects
 // saved before it replaced QCryptographicHash store those digests, and a different
 // value would mark every take of them as "changed".
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "io/sha256.h"
 #include "io/takereader.h"
 

@@ -4,7 +4,7 @@
 // and the project file (format version 4 and later: saved, read back, migrated from 3, bad input refused).
 #include "analysis/detector.h"
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "documenttesthelpers.h"
 #include "io/projectformat.h"
 #include "io/projectreader.h"

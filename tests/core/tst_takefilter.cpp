@@ -8,11 +8,11 @@
 #include "documenttesthelpers.h"
 
 #include "analysis/evaluation.h"
-#include "document/curatedlibrary.h"
+#include "library/curatedlibrary.h"
 #include "document/project.h"
-#include "document/projectio.h"
-#include "document/takefilter.h"
-#include "document/takesummary.h"
+#include "project/projectio.h"
+#include "library/takefilter.h"
+#include "library/takesummary.h"
 #include "io/projectreader.h"
 
 #include <QDateTime>

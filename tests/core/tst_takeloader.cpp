@@ -4,12 +4,12 @@
 // cached chart, and analyses takes without a cache in the background.
 #include "cachedprojecthelpers.h"
 
-#include "document/curatedlibrary.h"
+#include "library/curatedlibrary.h"
 #include "document/project.h"
-#include "document/projectexport.h"
-#include "document/projectlibrary.h"
-#include "document/projectcache.h"
-#include "document/takeloader.h"
+#include "project/projectexport.h"
+#include "library/projectlibrary.h"
+#include "project/projectcache.h"
+#include "project/takeloader.h"
 #include "retrieval/similaritysearch.h"
 
 #include <QDir>

@@ -12,7 +12,7 @@
 #include "fuzz_common.h"
 
 #include "analysis/bonedirections.h"
-#include "document/takecache.h"
+#include "project/takecache.h"
 #include "io/featurecachefile.h"
 #include "io/sourceindex.h"
 

@@ -5,7 +5,7 @@
 
 #include "chart/chartcurves.h"
 #include "document/project.h"
-#include "document/takeloader.h"
+#include "project/takeloader.h"
 #include "featurepalette.h"
 #include "chart/signalchart.h"
 #include "signalcharttestutil.h"

@@ -4,10 +4,10 @@
 // starts, marking while watching and one project in one window.
 #include "chart/clippalette.h"
 #include "chart/signalchart.h"
-#include "document/autosavemanager.h"
+#include "project/autosavemanager.h"
 #include "document/project.h"
-#include "document/projectio.h"
-#include "document/projectlock.h"
+#include "project/projectio.h"
+#include "project/projectlock.h"
 #include "panels/detectionpanel.h"
 #include "panels/takelistmodel.h"
 #include "playback/playbackcontroller.h"

@@ -6,9 +6,9 @@
 // writes just the selected clips through the window's export.
 #include "analysis/evaluation.h"
 #include "chart/signalchart.h"
-#include "document/curatedlibrary.h"
+#include "library/curatedlibrary.h"
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "i18n/translationmanager.h"
 #include "io/clipexporter.h"
 #include "library/libraryclipsdialog.h"

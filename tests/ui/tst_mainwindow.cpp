@@ -4,7 +4,7 @@
 #include "clips/cliplistview.h"
 #include "clips/cliptablemodel.h"
 #include "document/project.h"
-#include "document/projectio.h"
+#include "project/projectio.h"
 #include "panels/detectionpanel.h"
 #include "panels/takelistmodel.h"
 #include "panels/takesview.h"

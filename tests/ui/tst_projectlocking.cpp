@@ -4,10 +4,10 @@
 // lock), a recovered project is locked at once, and given up only when the project is
 // closed. Another process is simulated by a second ProjectLock of this process (QLockFile
 // treats it as held by someone else).
-#include "document/autosavemanager.h"
+#include "project/autosavemanager.h"
 #include "document/project.h"
-#include "document/projectio.h"
-#include "document/projectlock.h"
+#include "project/projectio.h"
+#include "project/projectlock.h"
 #include "documenttesthelpers.h"
 #include "window/documentcontroller.h"
 

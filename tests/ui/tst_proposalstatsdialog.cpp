@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// View ▸ How the Proposals Did: per take and pooled, the numbers of document/proposalstats on
+// View ▸ How the Proposals Did: per take and pooled, the numbers of library/proposalstats on
 // real takes (13_29 and 13_30 proposed by the change points, 13_29 curated from its ground
 // truth), following edits live; the window's action opens it.
 #include "analysis/evaluation.h"
-#include "document/curatedlibrary.h"
+#include "library/curatedlibrary.h"
 #include "document/project.h"
-#include "document/projectio.h"
-#include "document/proposalstats.h"
+#include "project/projectio.h"
+#include "library/proposalstats.h"
 #include "proposals/proposalstatsdialog.h"
 #include "window/documentcontroller.h"
 #include "window/mainwindow.h"

@@ -8,7 +8,7 @@
 #include "analysis/bonemap.h"
 #include "analysis/featureextractor.h"
 #include "document/project.h"
-#include "document/projectlibrary.h"
+#include "library/projectlibrary.h"
 #include "io/takereader.h"
 #include "similarity/similaritypanel.h"
 

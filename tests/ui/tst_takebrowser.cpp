@@ -3,10 +3,10 @@
 // current take stays current), the progress line counts curated takes, columns sort (ties in
 // project order), rows follow the project's add, remove and rename, and Take ▸ Next Take to
 // Review walks the uncurated takes least confident first, among the takes the filter shows.
-#include "document/curatedlibrary.h"
+#include "library/curatedlibrary.h"
 #include "document/project.h"
-#include "document/projectio.h"
-#include "document/takefilter.h"
+#include "project/projectio.h"
+#include "library/takefilter.h"
 #include "i18n/translationmanager.h"
 #include "panels/takefilterproxy.h"
 #include "panels/takelistmodel.h"

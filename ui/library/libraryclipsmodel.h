@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "document/libraryclips.h"
+#include "project/libraryclips.h"
 
 #include <QAbstractTableModel>
 

@@ -2,7 +2,7 @@
 #include "detectionpanel.h"
 
 #include "analysis/detector.h"
-#include "document/libraryproposer.h"
+#include "library/libraryproposer.h"
 #include "icons.h"
 
 #include <QComboBox>

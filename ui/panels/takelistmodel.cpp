@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "takelistmodel.h"
 
-#include "document/takefilter.h"
+#include "library/takefilter.h"
 
 #include <QColor>
 #include <QDateTime>

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "document/project.h"
-#include "document/takesummary.h"
+#include "library/takesummary.h"
 
 #include <QAbstractTableModel>
 #include <QPointer>

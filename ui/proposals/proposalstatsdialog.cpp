@@ -3,7 +3,7 @@
 
 #include "analysis/detector.h"
 #include "document/project.h"
-#include "document/proposalstats.h"
+#include "library/proposalstats.h"
 
 #include <QDialogButtonBox>
 #include <QEvent>

@@ -19,7 +19,7 @@ struct ProposalEdits;
 /**
  * View ▸ How the Proposals Did: per take of the project that kept its proposal, how far the
  * proposal was from what the user curated (cuts kept, moved, deleted, inserted; edits against
- * cutting by hand; labels accepted), and the curated takes pooled (document/proposalstats.h,
+ * cutting by hand; labels accepted), and the curated takes pooled (library/proposalstats.h,
  * the numbers of `mocapcut-cli project stats`). Takes not curated yet are listed greyed,
  * unscored. Follows the project live: any edit, added or removed take refreshes it.
  */

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "similaritypanel.h"
 
-#include "document/labelmatches.h"
+#include "library/labelmatches.h"
 #include "document/project.h"
-#include "document/projectlibrary.h"
+#include "library/projectlibrary.h"
 
 #include <QEvent>
 #include <QHBoxLayout>

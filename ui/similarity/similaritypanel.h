@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "document/projectlibrary.h"
+#include "library/projectlibrary.h"
 #include "retrieval/labelsuggester.h"
 #include "retrieval/similaritysearch.h"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "libraryprogress.h"
 
-#include "document/libraryproposer.h"
+#include "library/libraryproposer.h"
 
 #include <QEvent>
 #include <QHBoxLayout>

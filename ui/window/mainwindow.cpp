@@ -8,7 +8,7 @@
 #include "clips/clipspanel.h"
 #include "clips/labeldelegate.h"
 #include "clips/makeloopcontroller.h"
-#include "document/libraryproposer.h"
+#include "library/libraryproposer.h"
 #include "document/project.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "groundtruth/groundtruthpanel.h"

@@ -3,8 +3,8 @@
 
 #include "analysis/detector.h"
 #include "buildinfo.h"
-#include "document/takecache.h"
-#include "document/takeloader.h"
+#include "project/takecache.h"
+#include "project/takeloader.h"
 #include "preferences.h"
 
 #include <QApplication>

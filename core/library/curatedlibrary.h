@@ -2,7 +2,8 @@
 #pragma once
 
 #include "analysis/evaluation.h"
-#include "editresult.h"
+#include "document/editresult.h"
+#include "document/libraryoutput.h"
 #include "model/cutlist.h"
 #include "model/suggestedlabel.h"
 #include "retrieval/labellibrary.h"
@@ -71,13 +72,6 @@ CuratedTake curatedTakeOf(const MotionDocument &take);
 
 /** The curated takes of a project (in project order), leaving out `except` (the take to propose for). */
 std::vector<CuratedTake> curatedTakesOf(const Project &project, const MotionDocument *except = nullptr);
-
-/**
- * The chart output of a take whose method is "library": Q low-passed at cutoffHz, and as
- * candidates the evidence of the cut list's proposed (not confirmed) cuts, so a changed
- * low-pass or bone map keeps the library's proposals.
- */
-std::shared_ptr<const DetectionOutput> libraryOutputOf(const FeatureSignal &features, double cutoffHz, const CutList &cuts);
 
 /** The chart output of a library proposal: Q low-passed at cutoffHz and the proposal's cuts as candidates. */
 std::shared_ptr<const DetectionOutput> proposalOutput(const FeatureSignal &features, double cutoffHz, const LibraryProposal &proposal);

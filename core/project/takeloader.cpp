@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "takeloader.h"
 
-#include "project.h"
+#include "document/project.h"
 
 #include "analysis/detector.h"
 

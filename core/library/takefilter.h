@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "takesummary.h"
+#include "library/takesummary.h"
 
 #include <QString>
 #include <vector>

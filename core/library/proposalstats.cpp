@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "proposalstats.h"
 
-#include "curatedlibrary.h"
-#include "project.h"
+#include "library/curatedlibrary.h"
+#include "document/project.h"
 
 namespace mocapcut {
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "curatedlibrary.h"
 
-#include "motiondocument.h"
-#include "project.h"
-#include "takecache.h"
+#include "document/motiondocument.h"
+#include "document/project.h"
+#include "project/takecache.h"
 
 #include "analysis/bonedirections.h"
 #include "commands/macroguard.h"
@@ -61,23 +61,6 @@ EditResult applyLibraryProposal(MotionDocument &take, const LibraryProposal &pro
     DetectionParams params = take.detectionParams();
     params.method = QString::fromLatin1(kLibraryMethodId);
     return take.applyProposal(proposalOutput(*take.features(), params.cutoffHz, proposal), proposalSuggestions(proposal), params);
-}
-
-std::shared_ptr<const DetectionOutput> libraryOutputOf(const FeatureSignal &features, double cutoffHz, const CutList &cuts)
-{
-    auto out = std::make_shared<DetectionOutput>(detectorsupport::chartOutput(features, cutoffHz));
-    for (const Cut &c : cuts.cuts()) {
-        if (c.isConfirmed())
-            continue;
-        Candidate e = c.evidence;
-        e.frame = c.frame;
-        if (e.detector.isEmpty()) {
-            e.kind = Candidate::Kind::Score;
-            e.detector = QString::fromLatin1(kLibraryMethodId);
-        }
-        out->candidates.push_back(e);
-    }
-    return out;
 }
 
 std::shared_ptr<const DetectionOutput> proposalOutput(const FeatureSignal &features, double cutoffHz, const LibraryProposal &proposal)

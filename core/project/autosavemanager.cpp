@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "autosavemanager.h"
 
-#include "autosavesession.h"
-#include "motiondocument.h"
+#include "project/autosavesession.h"
+#include "document/motiondocument.h"
 
 #include "io/projectwriter.h"
-#include "project.h"
-#include "projectio.h"
+#include "document/project.h"
+#include "project/projectio.h"
 
 #include "model/regularfile.h"
 

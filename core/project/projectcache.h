@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "projectio.h"
-#include "takecache.h"
+#include "project/projectio.h"
+#include "project/takecache.h"
 
 #include <QString>
 #include <QStringList>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "takesummary.h"
 
-#include "curatedlibrary.h"
-#include "motiondocument.h"
+#include "library/curatedlibrary.h"
+#include "document/motiondocument.h"
 
 #include <QFileInfo>
 #include <algorithm>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "projectlibrary.h"
 
-#include "project.h"
-#include "takecache.h"
+#include "document/project.h"
+#include "project/takecache.h"
 
 #include <QMutex>
 #include <QtConcurrent/QtConcurrentMap>

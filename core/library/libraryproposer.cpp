@@ -3,10 +3,10 @@
 
 #include "retrieval/detectorchooser.h"
 
-#include "curatedlibrary.h"
-#include "motiondocument.h"
-#include "project.h"
-#include "takecache.h"
+#include "library/curatedlibrary.h"
+#include "document/motiondocument.h"
+#include "document/project.h"
+#include "project/takecache.h"
 
 #include "analysis/bonedirections.h"
 #include "analysis/detector.h"

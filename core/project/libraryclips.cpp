@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "libraryclips.h"
 
-#include "project.h"
+#include "document/project.h"
 
 #include "model/takedata.h"
 

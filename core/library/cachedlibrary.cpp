@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cachedlibrary.h"
 
-#include "curatedlibrary.h"
+#include "library/curatedlibrary.h"
 
 #include <QtConcurrent/QtConcurrentMap>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "projectexport.h"
 
-#include "libraryclips.h"
-#include "project.h"
+#include "project/libraryclips.h"
+#include "document/project.h"
 
 #include "io/takereader.h"
 
