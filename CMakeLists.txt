@@ -24,6 +24,14 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# LLVM's linker when it is there (scripts/setup-deps.sh installs it): it links a test
+# executable (65 MB with debug info, static core and UI libraries) about four times faster
+# than GNU ld, and the build links over a hundred of them.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=lld" MOCAPCUT_HAVE_LLD)
+if(MOCAPCUT_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
 if(MOCAPCUT_WERROR)
   add_compile_options(-Werror)
 endif()

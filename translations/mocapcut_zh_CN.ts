@@ -2670,6 +2670,13 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     </message>
 </context>
 <context>
+    <name>mocapcut::AnalysisProgress</name>
+    <message>
+        <source>Analysing takes for the feature cache: %1 of %2</source>
+        <translation>正在为特征缓存分析运动序列：第 %1 个，共 %2 个</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::AutosaveManager</name>
     <message>
         <source>Cannot create the recovery folder %1.</source>
@@ -3174,10 +3181,6 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <translation>
             <numerusform>%1：%n 帧</numerusform>
         </translation>
-    </message>
-    <message>
-        <source>Analysing takes for the feature cache: %1 of %2</source>
-        <translation>正在为特征缓存分析运动序列：第 %1 个，共 %2 个</translation>
     </message>
     <message numerus="yes">
         <source>Feature cache: %n take(s) analysed</source>

@@ -152,15 +152,43 @@ EditResult ReviewSession::nudge(int delta)
         return EditResult::refused(QCoreApplication::translate("ReviewSession", "This cut is no longer there."));
     const int from = it.frame;
     const ReviewOutcome before = outcome(index);
+    if (mNudge.item != index) {
+        finishNudge();
+        mNudge.gesture = mDoc->newDragId();
+        mNudge.item = index;
+    }
+    const int entriesBefore = mDoc->undoStack()->index();
     mPushing = true;
-    const EditResult result = mDoc->moveCut(from, from + delta);
+    const EditResult result = mDoc->moveCut(from, from + delta, mNudge.gesture);
     mPushing = false;
     if (!result.ok())
         return result;
     it.frame = from + delta;
+    const int entries = mDoc->undoStack()->index();
+    // Nudges of one item in a row are one gesture, so they merge into one undo entry. A new
+    // entry (the first nudge, or the stack refused to merge) starts the gesture's record.
+    if (entries > entriesBefore) {
+        mNudge.frameBefore = from;
+        mNudge.outcomeBefore = before;
+    } else if (entries < entriesBefore) {
+        // Nudged back to where the gesture began: the stack dropped the entry, as for a drag.
+        mOutcomes[size_t(index)] = mNudge.outcomeBefore;
+        mSteps.erase(std::remove_if(mSteps.begin(), mSteps.end(), [entries](const Step &s) { return s.undoIndex > entries; }),
+                     mSteps.end());
+        mUndoIndex = entries;
+        mNudge = {};
+        return result;
+    }
     mOutcomes[size_t(index)] = ReviewOutcome::Moved;
-    record(index, from, before);
+    record(index, mNudge.frameBefore, mNudge.outcomeBefore);
     return result;
+}
+
+void ReviewSession::finishNudge()
+{
+    if (mNudge.gesture >= 0)
+        mDoc->finishDrag(mNudge.gesture);
+    mNudge = {};
 }
 
 void ReviewSession::next()
@@ -173,6 +201,7 @@ void ReviewSession::previous()
 {
     for (int i = std::min(mCurrent, count()) - 1; i >= 0; --i) {
         if (isPending(i) || outcome(i) == ReviewOutcome::Moved) {
+            finishNudge();
             mCurrent = i;
             return;
         }
@@ -186,6 +215,7 @@ void ReviewSession::restart()
 
 void ReviewSession::goToPending(int from)
 {
+    finishNudge();
     mCurrent = from;
     while (mCurrent < count() && !isPending(mCurrent))
         ++mCurrent;
@@ -218,6 +248,8 @@ void ReviewSession::syncToUndoIndex(int index)
 {
     if (mPushing || index == mUndoIndex)
         return;
+    // Any other move of the stack (an undo, another edit) ends a run of nudges.
+    finishNudge();
     const QUndoStack *stack = mDoc->undoStack();
     // Entries of the session that another edit has replaced no longer exist.
     mSteps.erase(std::remove_if(mSteps.begin(), mSteps.end(),

@@ -33,7 +33,8 @@ enum class ReviewOutcome { Open, Accepted, Rejected, Moved };
  *    (acceptSuggestion()); then on to the next item;
  *  - reject(): a cut is deleted (removeCut(), which remembers the rejected frame), a
  *    suggestion dismissed (dismissSuggestion()); then on to the next item;
- *  - nudge(delta): the cut moves by delta frames (moveCut(); it is confirmed there);
+ *  - nudge(delta): the cut moves by delta frames (moveCut(); it is confirmed there); nudges
+ *    of one item in a row are one undo entry, like a drag;
  *  - next() / previous(): goes on without deciding.
  *
  * So a take whose proposals are right costs one accept() per proposal. Items the user settled
@@ -97,6 +98,8 @@ private:
     void record(int item, int frameBefore, ReviewOutcome before);
     bool stepApplied(const Step &step, int undoIndex) const;
     void goToPending(int from);
+    /** Ends the current run of nudges: the next nudge starts a new undo entry. */
+    void finishNudge();
 
     MotionDocument *mDoc;
     std::vector<ReviewItem> mItems;
@@ -105,6 +108,14 @@ private:
     int mCurrent = 0;
     int mUndoIndex = 0;
     bool mPushing = false;  ///< a request of the session is on its way onto the stack
+    /** The run of nudges on one item that merges into one undo entry (a drag gesture of the document). */
+    struct NudgeRun {
+        int gesture = -1;
+        int item = -1;
+        int frameBefore = 0;                           ///< the cut's frame before the run
+        ReviewOutcome outcomeBefore = ReviewOutcome::Open; ///< the item's outcome before the run
+    };
+    NudgeRun mNudge;
 };
 
 } // namespace mocapcut

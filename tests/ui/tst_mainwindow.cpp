@@ -5,6 +5,7 @@
 #include "clips/cliptablemodel.h"
 #include "document/project.h"
 #include "project/projectio.h"
+#include "project/takeloader.h"
 #include "panels/detectionpanel.h"
 #include "panels/takelistmodel.h"
 #include "panels/takesview.h"
@@ -28,6 +29,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -286,6 +288,56 @@ private slots:
         for (QDockWidget *d : w.findChildren<QDockWidget *>())
             QVERIFY(!d->objectName().isEmpty());
         QVERIFY(!w.saveState().isEmpty());
+    }
+
+    /** A layout saved by this build comes back; one saved before the docks changed does not. */
+    void savedLayoutOfAnOlderBuildIsNotRestored()
+    {
+        QSettings settings;
+        QByteArray hiddenTakes;
+        {
+            MainWindow w;
+            w.show();
+            auto *takes = w.findChild<QDockWidget *>(QStringLiteral("takesDock"));
+            QVERIFY(takes && takes->isVisible());
+            takes->hide();
+            QVERIFY(w.close());
+            hiddenTakes = w.saveState(); // what a build without a layout version saved
+        }
+        {
+            MainWindow w; // restores what close() saved
+            w.show();
+            QVERIFY(!w.findChild<QDockWidget *>(QStringLiteral("takesDock"))->isVisible());
+        }
+        settings.setValue(QStringLiteral("mainWindow/state"), hiddenTakes);
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(w.findChild<QDockWidget *>(QStringLiteral("takesDock"))->isVisible());
+        }
+        settings.remove(QStringLiteral("mainWindow/state"));
+    }
+
+    /** The feature-cache analysis shows its progress beside the messages, never over them. */
+    void analysisProgressLeavesTheMessagesAlone()
+    {
+        MainWindow w;
+        w.show();
+        auto *progress = w.findChild<QWidget *>(QStringLiteral("analysisProgress"));
+        QVERIFY(progress);
+        QVERIFY(!progress->isVisible());
+        TakeLoader *loader = w.documents()->takeLoader();
+        w.statusBar()->showMessage(QStringLiteral("Saved library.mocapcut"), 6000);
+        emit loader->analysisProgress(312, 1000);
+        QVERIFY(progress->isVisible());
+        const QList<QLabel *> labels = progress->findChildren<QLabel *>();
+        QCOMPARE(labels.size(), 1);
+        QCOMPARE(labels.first()->text(), QStringLiteral("Analysing takes for the feature cache: 312 of 1,000"));
+        emit loader->analysisProgress(313, 1000);
+        QCOMPARE(w.statusBar()->currentMessage(), QStringLiteral("Saved library.mocapcut"));
+        emit loader->analysisFinished(1000);
+        QVERIFY(!progress->isVisible());
+        QCOMPARE(w.statusBar()->currentMessage(), QStringLiteral("Feature cache: 1000 take(s) analysed"));
     }
 
     void opensSampleTakeThroughTheLoader()

@@ -200,7 +200,7 @@ private slots:
         }
         QCOMPARE(s->current(), skipped);
         QCOMPARE(doc->undoStack()->count(), entries);
-        const int cut = s->item(s->current()).frame;
+        int cut = s->item(s->current()).frame;
         QCOMPARE(review->bar()->itemText(), QStringLiteral("Proposed cut at frame %1 (%2 s)").arg(cut).arg(cut / 120.0, 0, 'f', 2));
         QVERIFY(review->bar()->confidenceText().startsWith(QStringLiteral("confidence ")));
         // The player loops one second either side of it; the chart is centred on it.
@@ -213,28 +213,59 @@ private slots:
         QVERIFY2(std::abs(centre - cut) < 1.0 || cut < 3 * second || cut > doc->frameCount() - 3 * second, qPrintable(QString::number(centre)));
         QCOMPARE(w.chart()->selectedCutFrame(), cut);
 
-        // Right, Right, Shift+Right: the cut moves 12 frames, three undo entries.
+        // Right, Right, Shift+Right, Left: the cut moves 11 frames in one undo entry (nudges of
+        // one cut in a row are one gesture, like a drag).
         key(w, Qt::Key_Right);
         key(w, Qt::Key_Right);
         key(w, Qt::Key_Right, Qt::ShiftModifier);
         QCOMPARE(doc->indexOfCut(cut), -1);
         QVERIFY(doc->indexOfCut(cut + 12) >= 0);
         QVERIFY(doc->cut(doc->indexOfCut(cut + 12)).isConfirmed());
-        QCOMPARE(doc->undoStack()->count(), entries + 3);
+        QCOMPARE(doc->undoStack()->count(), entries + 1);
         QCOMPARE(review->bar()->itemText(), QStringLiteral("Cut nudged to frame %1 (%2 s)").arg(cut + 12).arg((cut + 12) / 120.0, 0, 'f', 2));
         key(w, Qt::Key_Left);
         QVERIFY(doc->indexOfCut(cut + 11) >= 0);
+        QCOMPARE(doc->undoStack()->count(), entries + 1);
         QCOMPARE(player->rangeFirst(), std::max(0, cut + 11 - second));
 
-        // Undo takes the last nudge back, one frame.
+        // Undo takes the whole run back: the cut is the candidate it was, still to review.
+        const int nudged = s->current();
         doc->undoStack()->undo();
-        QVERIFY(doc->indexOfCut(cut + 12) >= 0);
-        QCOMPARE(s->item(s->current()).frame, cut + 12);
+        QVERIFY(doc->indexOfCut(cut) >= 0);
+        QVERIFY(!doc->cut(doc->indexOfCut(cut)).isConfirmed());
+        QCOMPARE(s->current(), nudged);
+        QCOMPARE(s->item(nudged).frame, cut);
+        QCOMPARE(s->outcome(nudged), ReviewOutcome::Open);
+        QVERIFY(s->isPending(nudged));
+
+        // Nudged there and back leaves no entry and the candidate as it was.
+        key(w, Qt::Key_Right);
+        key(w, Qt::Key_Left);
+        QCOMPARE(doc->undoStack()->index(), entries);
+        QVERIFY(!doc->cut(doc->indexOfCut(cut)).isConfirmed());
+        QCOMPARE(s->outcome(nudged), ReviewOutcome::Open);
+
+        // A run that ends with N is closed: nudging after coming back is a new entry.
+        key(w, Qt::Key_Right, Qt::ShiftModifier);
+        QCOMPARE(doc->undoStack()->index(), entries + 1);
+        key(w, Qt::Key_N);
+        key(w, Qt::Key_N, Qt::ShiftModifier);
+        QCOMPARE(s->current(), nudged);
+        key(w, Qt::Key_Right, Qt::ShiftModifier);
+        QCOMPARE(doc->undoStack()->index(), entries + 2);
+        QVERIFY(doc->indexOfCut(cut + 20) >= 0);
+        doc->undoStack()->undo();
+        QVERIFY(doc->indexOfCut(cut + 10) >= 0);
+        QCOMPARE(s->item(s->current()).frame, cut + 10);
+        cut += 10;
+        // The review stands on the nudged cut again (its outcome says so).
+        QCOMPARE(s->current(), nudged);
+        QCOMPARE(s->outcome(nudged), ReviewOutcome::Moved);
 
         // R on the nudged cut deletes it, and the review goes on.
         const int current = s->current();
         key(w, Qt::Key_R);
-        QCOMPARE(doc->indexOfCut(cut + 12), -1);
+        QCOMPARE(doc->indexOfCut(cut), -1);
         QVERIFY(s->current() > current);
         QCOMPARE(s->outcome(current), ReviewOutcome::Rejected);
 

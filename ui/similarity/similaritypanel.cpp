@@ -172,8 +172,9 @@ void SimilarityPanel::showBuildProgress(quint64 generation, int done, int total)
     if (generation != mGeneration)
         return;
     const auto text = [done, total] { return tr("Reading the feature cache: %1 of %n take(s)…", nullptr, total).arg(done); };
+    // Shown in the panel only: repeated as status messages, a long build would keep every
+    // other message off the status bar.
     setProgress(text);
-    emit message(text());
 }
 
 std::function<void(std::shared_ptr<const SimilarityLibrary>)> SimilarityPanel::libraryReady(quint64 generation)

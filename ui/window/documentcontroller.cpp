@@ -156,9 +156,8 @@ void DocumentController::setUpTakeLoader()
         emit statusMessage(tr("%1: %n frame(s)", nullptr, doc->frameCount()).arg(doc->name()));
     });
     connect(mLoader, &TakeLoader::loadFailed, this, [this](MotionDocument *, const QString &message) { emit statusMessage(message); });
-    connect(mLoader, &TakeLoader::analysisProgress, this, [this](int done, int total) {
-        emit statusMessage(tr("Analysing takes for the feature cache: %1 of %2").arg(done).arg(total));
-    });
+    // The analysis's progress has its own place in the status bar (AnalysisProgress): as
+    // messages, its updates would hide every other message for as long as it runs.
     connect(mLoader, &TakeLoader::analysisFinished, this, [this](int written) {
         emit statusMessage(tr("Feature cache: %n take(s) analysed", nullptr, written));
     });

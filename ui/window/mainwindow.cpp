@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mainwindow.h"
 
+#include "analysisprogress.h"
 #include "chart/signalchart.h"
 #include "chart/signalchartpanel.h"
 #include "chart/truthmarkers.h"
@@ -75,7 +76,7 @@ MainWindow::MainWindow(QWidget *parent)
     createStatusBar();
     connectActions();
     retranslateUi();
-    mDefaultState = saveState();
+    mDefaultState = saveState(kLayoutVersion);
     restoreLayout();
     onCurrentDocumentChanged(nullptr);
     const Preferences &preferences = Preferences::instance();
@@ -334,6 +335,9 @@ void MainWindow::createStatusBar()
     mStatusClip = new QLabel(this);
     mStatusClip->setMinimumWidth(180);
     statusBar()->addPermanentWidget(new LibraryProgress(mProposer, this));
+    auto *analysis = new AnalysisProgress(mDocuments->takeLoader(), this);
+    connect(mDocuments, &DocumentController::projectReplaced, analysis, &AnalysisProgress::reset);
+    statusBar()->addPermanentWidget(analysis);
     mStatusCut = new QLabel(this);
     mStatusCut->setObjectName(QStringLiteral("statusCut"));
     statusBar()->addPermanentWidget(mStatusCut);
@@ -508,12 +512,14 @@ void MainWindow::restoreLayout()
         resize(avail.size().boundedTo(QSize(1920, 1200)));
         move(avail.topLeft());
     }
-    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+    // A layout saved by a build with other docks (or other default sizes) is ignored: the
+    // default arrangement is better than a stale one that squeezes the newer docks.
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kLayoutVersion);
 }
 
 void MainWindow::resetLayout()
 {
-    restoreState(mDefaultState);
+    restoreState(mDefaultState, kLayoutVersion);
     for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mGroundTruthDock, mHistoryDock, mSimilarityDock})
         d->show();
 }
@@ -766,7 +772,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
     mPlayback->pause();
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+    settings.setValue(QStringLiteral("mainWindow/state"), saveState(kLayoutVersion));
     event->accept();
 }
 

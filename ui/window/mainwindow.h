@@ -79,6 +79,12 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
+    /**
+     * The dock layout's version in the saved settings: raise it when docks are added or their
+     * default sizes change, so that a layout saved before is not restored over the new default.
+     */
+    static constexpr int kLayoutVersion = 2;
+
     void createDocks();
     void createMenus();
     void createToolBar();
