@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "eulercontinuity.h"
+
 #include <Eigen/Core>
 
 namespace mocapcut {
+
+/** Euler angles (a, b, c) with R = Rz(c)·Ry(b)·Rx(a), b in [-pi/2, pi/2]. */
+Eigen::Vector3d eulerXyz(const Eigen::Matrix3d &r);
 
 /**
  * Turns a sequence of rotation matrices into FBX's default Euler angles (eEulerXYZ:
@@ -12,17 +17,6 @@ namespace mocapcut {
  * each angle unwrapped by whole turns, so curves do not jump by 360° and importers
  * that interpolate the curves between keys stay on the captured path.
  */
-class EulerXyzTracker {
-public:
-    /** Angles in radians (a, b, c) about X, Y, Z for r, continuous with the previous call. */
-    Eigen::Vector3d next(const Eigen::Matrix3d &r);
-
-private:
-    Eigen::Vector3d mPrevious = Eigen::Vector3d::Zero();
-    bool mHasPrevious = false;
-};
-
-/** Euler angles (a, b, c) with R = Rz(c)·Ry(b)·Rx(a), b in [-pi/2, pi/2]. */
-Eigen::Vector3d eulerXyz(const Eigen::Matrix3d &r);
+using EulerXyzTracker = ContinuousEuler<eulerXyz>;
 
 } // namespace mocapcut

@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "eulercontinuity.h"
+
 #include <Eigen/Core>
 
 namespace mocapcut {
+
+/** Euler angles (a, b, c) with R = Rz(a)·Rx(b)·Ry(c), b in [-pi/2, pi/2]. */
+Eigen::Vector3d eulerZxy(const Eigen::Matrix3d &r);
 
 /**
  * Turns a sequence of rotation matrices into BVH "Zrotation Xrotation Yrotation"
@@ -13,17 +18,6 @@ namespace mocapcut {
  * rotations (quaternions, matrices) bake them with one tracker per joint so curves
  * and later interpolation do not jump by 360°.
  */
-class EulerZxyTracker {
-public:
-    /** Angles in radians (a, b, c) for r, continuous with the previous call. */
-    Eigen::Vector3d next(const Eigen::Matrix3d &r);
-
-private:
-    Eigen::Vector3d mPrevious = Eigen::Vector3d::Zero();
-    bool mHasPrevious = false;
-};
-
-/** Euler angles (a, b, c) with R = Rz(a)·Rx(b)·Ry(c), b in [-pi/2, pi/2]. */
-Eigen::Vector3d eulerZxy(const Eigen::Matrix3d &r);
+using EulerZxyTracker = ContinuousEuler<eulerZxy>;
 
 } // namespace mocapcut

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "fbxwriter.h"
 
+#include "channelpose.h"
+#include "curvekeyreduction.h"
 #include "eulerxyz.h"
 #include "fbxbinary.h"
 
@@ -10,6 +12,7 @@
 #include <QSaveFile>
 #include <QSet>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -20,11 +23,13 @@ namespace mocapcut {
 namespace {
 
 constexpr std::int64_t kTicksPerSecond = 46186158000; // FBX time ("KTime") units per second
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr int kCustomTimeMode = 14;
 // Linear interpolation with the tangent flags Blender's exporter writes (auto, generic clamp progressive).
 constexpr std::int32_t kKeyFlags = (1 << 2) | (1 << 8) | (1 << 13) | (1 << 14);
+// See keyToleranceFor().
+constexpr double kKeyToleranceDegrees = 0.001;
+constexpr double kKeyToleranceOfSize = 1e-5;
 const char *const kCreator = "MocapCut " MOCAPCUT_VERSION;
 
 /** A name with its FBX class, as binary FBX stores object names: "name\x00\x01Class". */
@@ -68,33 +73,9 @@ TimeMode timeModeFor(double fps)
     return {kCustomTimeMode, fps};
 }
 
-/** A joint's local rotation in one row: its rotation channels composed in file order. */
-Eigen::Quaterniond rowRotation(const Joint &joint, const float *row)
+std::int64_t ticksAt(int frame, const TimeMode &time)
 {
-    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-    for (size_t c = 0; c < joint.channels.size(); ++c)
-        if (isRotation(joint.channels[c]))
-            q = q * Eigen::Quaterniond(Eigen::AngleAxisd(row[joint.firstChannel + static_cast<int>(c)] * kDegToRad,
-                                                         Eigen::Vector3d::Unit(channelAxis(joint.channels[c]))));
-    return q;
-}
-
-/** Position channels replace the offset components they name (as forward kinematics reads them). */
-Eigen::Vector3d rowTranslation(const Joint &joint, const float *row)
-{
-    Eigen::Vector3d t = joint.offset;
-    for (size_t c = 0; c < joint.channels.size(); ++c)
-        if (!isRotation(joint.channels[c]))
-            t[channelAxis(joint.channels[c])] = row[joint.firstChannel + static_cast<int>(c)];
-    return t;
-}
-
-bool hasPositionChannel(const Joint &joint)
-{
-    for (Channel c : joint.channels)
-        if (!isRotation(c))
-            return true;
-    return false;
+    return std::llround(double(frame) * double(kTicksPerSecond) / time.fps);
 }
 
 /** The document under construction: the Objects and Connections records and the object ids. */
@@ -122,22 +103,27 @@ private:
     QHash<QByteArray, int> mCounts;
 };
 
-/** An animation curve of one value over a clip; one that never changes keeps its first and last key. */
-void addCurve(FbxScene &scene, std::int64_t curveNode, const char *channel, const std::vector<std::int64_t> &times,
-              const std::vector<float> &values)
+/** The times of a clip's frames in FBX ticks, from 0 at its first frame. */
+struct ClipTimes {
+    std::vector<std::int64_t> ticks; ///< per frame
+    std::int64_t stop = 0;           ///< the stack's end: the last frame, or one frame on for a single-frame clip
+};
+
+/** An animation curve of one component over a clip, keyed at the given frames. */
+void addCurve(FbxScene &scene, std::int64_t curveNode, const char *channel, const ClipTimes &times,
+              const std::vector<int> &keyFrames, const std::vector<Eigen::Vector3f> &values, int component)
 {
     const std::int64_t id = scene.newId();
     FbxNode &curve = scene.object("AnimationCurve", id, nameClass(QString(), "AnimCurve"), "");
-    bool constant = true;
-    for (float v : values)
-        constant = constant && v == values.front();
-    std::vector<std::int64_t> keyTimes = times;
-    std::vector<float> keyValues = values;
-    if (constant && times.size() > 2) {
-        keyTimes = {times.front(), times.back()};
-        keyValues = {values.front(), values.front()};
+    std::vector<std::int64_t> keyTimes;
+    std::vector<float> keyValues;
+    keyTimes.reserve(keyFrames.size());
+    keyValues.reserve(keyFrames.size());
+    for (int f : keyFrames) {
+        keyTimes.push_back(times.ticks[static_cast<size_t>(f)]);
+        keyValues.push_back(values[static_cast<size_t>(f)][component]);
     }
-    curve.child("Default").addDouble(values.front());
+    curve.child("Default").addDouble(keyValues.front());
     curve.child("KeyVer").addInt32(4008);
     curve.child("KeyTime").addArray(keyTimes);
     curve.child("KeyValueFloat").addArray(keyValues);
@@ -147,24 +133,42 @@ void addCurve(FbxScene &scene, std::int64_t curveNode, const char *channel, cons
     scene.connect(id, curveNode, channel);
 }
 
-/** A "T" or "R" curve node on a model: three curves of per-frame values (x, y, z interleaved). */
+bool isConstant(const std::vector<Eigen::Vector3f> &values, int component)
+{
+    for (const Eigen::Vector3f &v : values)
+        if (v[component] != values.front()[component])
+            return false;
+    return true;
+}
+
+/**
+ * A "T" or "R" curve node on a model, with a curve per component that changes over the clip
+ * (keyed at keyFrames, which the reduction chose for the three together). A component that
+ * stays at the model's own value (rest) gets no curve, as Blender's exporter leaves such curves
+ * out: importers take the model's property for it. One that stays at another value keeps its
+ * first and last key. A node keeps at least one curve, so importers see the joint as keyed.
+ */
 void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const char *name, const char *modelProperty,
-                  const std::vector<std::int64_t> &times, const std::vector<float> &xyz)
+                  const Eigen::Vector3d &rest, const ClipTimes &times, const std::vector<Eigen::Vector3f> &values,
+                  const std::vector<int> &keyFrames)
 {
     const std::int64_t id = scene.newId();
     FbxNode &node = scene.object("AnimationCurveNode", id, nameClass(QString::fromLatin1(name), "AnimCurveNode"), "");
     FbxNode &props = node.child("Properties70");
     static const char *const channels[] = {"d|X", "d|Y", "d|Z"};
     for (int a = 0; a < 3; ++a)
-        property(props, channels[a], "Number", "", "A").addDouble(xyz[static_cast<size_t>(a)]);
+        property(props, channels[a], "Number", "", "A").addDouble(values.front()[a]);
     scene.connect(id, layer);
     scene.connect(id, model, modelProperty);
-    const size_t frames = times.size();
-    std::vector<float> values(frames);
+    const std::vector<int> ends = keyFrames.size() > 1 ? std::vector<int>{keyFrames.front(), keyFrames.back()} : keyFrames;
+    int written = 0;
     for (int a = 0; a < 3; ++a) {
-        for (size_t f = 0; f < frames; ++f)
-            values[f] = xyz[f * 3 + static_cast<size_t>(a)];
-        addCurve(scene, id, channels[a], times, values);
+        const bool constant = isConstant(values, a);
+        const bool atRest = constant && double(values.front()[a]) == rest[a];
+        if (atRest && (written > 0 || a < 2))
+            continue;
+        addCurve(scene, id, channels[a], times, constant ? ends : keyFrames, values, a);
+        ++written;
     }
 }
 
@@ -259,6 +263,131 @@ QString outsideMessage(const AnimationClip &clip, const Motion &motion)
         .arg(clip.first).arg(clip.last).arg(motion.frameCount() - 1);
 }
 
+/** Why the clips cannot be written from this take, or an empty string. */
+QString unwritableReason(const Skeleton &skeleton, const Motion &motion, const QList<AnimationClip> &clips)
+{
+    for (const AnimationClip &c : clips)
+        if (c.first < 0 || c.last >= motion.frameCount() || c.first > c.last)
+            return outsideMessage(c, motion);
+    if (skeleton.jointCount() == 0 || !(motion.frameTime() > 0))
+        return QCoreApplication::translate("FbxWriter", "the take has no skeleton or no frame rate");
+    return {};
+}
+
+/** How far the reduction lets a dropped key's value be from the frame's own. */
+struct KeyTolerance {
+    double degrees = 0;
+    double length = 0; ///< in the take's units
+};
+
+/**
+ * Rotations within a thousandth of a degree per joint: an 8-joint chain from the hips to a
+ * hand then stays well within the 0.01° that the bone angles read back are held to, and the
+ * hand within 0.001 of a 26-unit body. Translations within a hundred-thousandth of the
+ * skeleton's size, as float values already round them at that scale.
+ */
+KeyTolerance keyToleranceFor(const Skeleton &skeleton)
+{
+    std::vector<Eigen::Vector3d> world(static_cast<size_t>(skeleton.jointCount()));
+    double size = 0;
+    for (int j = 0; j < skeleton.jointCount(); ++j) {
+        const Joint &joint = skeleton.joint(j);
+        world[static_cast<size_t>(j)] = joint.offset + (joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Eigen::Vector3d::Zero());
+        size = std::max(size, (world[static_cast<size_t>(j)] - world.front()).norm());
+    }
+    return {kKeyToleranceDegrees, (size > 0 ? size : 1.0) * kKeyToleranceOfSize};
+}
+
+/** One LimbNode model (with its skeleton node attribute) per joint, at its offset and unrotated; their ids. */
+std::vector<std::int64_t> addSkeleton(FbxScene &scene, const Skeleton &skeleton, bool animated)
+{
+    std::vector<std::int64_t> models(static_cast<size_t>(skeleton.jointCount()));
+    for (int j = 0; j < skeleton.jointCount(); ++j) {
+        const Joint &joint = skeleton.joint(j);
+        const std::int64_t attribute = scene.newId();
+        const std::int64_t model = scene.newId();
+        models[static_cast<size_t>(j)] = model;
+        FbxNode &limb = scene.object("NodeAttribute", attribute, nameClass(joint.name, "NodeAttribute"), "LimbNode");
+        limb.child("TypeFlags").addString("Skeleton");
+        FbxNode &node = scene.object("Model", model, nameClass(joint.name, "Model"), "LimbNode");
+        node.child("Version").addInt32(232);
+        FbxNode &props = node.child("Properties70");
+        const bool keyed = animated && !joint.isEndSite;
+        const bool translated = keyed && hasPositionChannel(joint);
+        // The rest pose: the joint at its offset, unrotated, as in BVH.
+        vector3(property(props, "Lcl Translation", "Lcl Translation", "", translated ? "A+" : "A"), joint.offset);
+        vector3(property(props, "Lcl Rotation", "Lcl Rotation", "", keyed ? "A+" : "A"), Eigen::Vector3d::Zero());
+        vector3(property(props, "Lcl Scaling", "Lcl Scaling", "", "A"), Eigen::Vector3d::Ones());
+        property(props, "DefaultAttributeIndex", "int", "Integer").addInt32(0);
+        property(props, "InheritType", "enum", "").addInt32(1);
+        node.child("MultiLayer").addInt32(0);
+        node.child("MultiTake").addInt32(0);
+        node.child("Shading").addBool(true);
+        node.child("Culling").addString("CullingOff");
+        scene.connect(model, joint.parent >= 0 ? models[static_cast<size_t>(joint.parent)] : 0);
+        scene.connect(attribute, model);
+    }
+    return models;
+}
+
+ClipTimes clipTimes(const AnimationClip &clip, const TimeMode &time)
+{
+    ClipTimes out;
+    const int frames = clip.last - clip.first + 1;
+    out.ticks.resize(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f)
+        out.ticks[static_cast<size_t>(f)] = ticksAt(f, time);
+    // A one-frame clip still lasts a frame: importers drop a stack that starts where it stops.
+    out.stop = frames > 1 ? out.ticks.back() : ticksAt(1, time);
+    return out;
+}
+
+/** An animation stack from 0 to stop with its one layer, both named name; the layer's id. */
+std::int64_t addStack(FbxScene &scene, const QString &name, std::int64_t stop)
+{
+    const std::int64_t stack = scene.newId();
+    FbxNode &stackProps = scene.object("AnimationStack", stack, nameClass(name, "AnimStack"), "").child("Properties70");
+    for (const char *p : {"LocalStart", "ReferenceStart"})
+        property(stackProps, p, "KTime", "Time").addInt64(0);
+    for (const char *p : {"LocalStop", "ReferenceStop"})
+        property(stackProps, p, "KTime", "Time").addInt64(stop);
+    // The layer is named as its stack, so Blender calls the action "<armature>|<clip>".
+    const std::int64_t layer = scene.newId();
+    scene.object("AnimationLayer", layer, nameClass(name, "AnimLayer"), "");
+    scene.connect(layer, stack);
+    return layer;
+}
+
+/** A joint's curves over a clip: "T" for position channels, "R" always (constant for a joint without rotation channels). */
+void addJointCurves(FbxScene &scene, std::int64_t layer, std::int64_t model, const Joint &joint, const Motion &motion,
+                    const AnimationClip &clip, const ClipTimes &times, const KeyTolerance &tolerance)
+{
+    const size_t frames = times.ticks.size();
+    std::vector<Eigen::Vector3f> values(frames);
+    if (hasPositionChannel(joint)) {
+        for (size_t f = 0; f < frames; ++f)
+            values[f] = channelTranslation(joint, motion.row(clip.first + static_cast<int>(f))).cast<float>();
+        addCurveNode(scene, layer, model, "T", "Lcl Translation", joint.offset, times, values,
+                     translationKeyFrames(values, tolerance.length));
+    }
+    // Joints without rotation channels get a rotation curve too, so importers see a keyed
+    // skeleton rather than joints left at their rest pose.
+    EulerXyzTracker tracker;
+    for (size_t f = 0; f < frames; ++f)
+        values[f] = (tracker.next(channelRotation(joint, motion.row(clip.first + static_cast<int>(f))).toRotationMatrix())
+                     * kRadToDeg).cast<float>();
+    addCurveNode(scene, layer, model, "R", "Lcl Rotation", Eigen::Vector3d::Zero(), times, values,
+                 rotationKeyFrames(values, tolerance.degrees));
+}
+
+void addTake(FbxNode &takes, const QString &name, std::int64_t stop)
+{
+    FbxNode &take = takes.child("Take").addString(name);
+    take.child("FileName").addString(name + QStringLiteral(".tak"));
+    take.child("LocalTime").addInt64(0).addInt64(stop);
+    take.child("ReferenceTime").addInt64(0).addInt64(stop);
+}
+
 } // namespace
 
 QStringList FbxWriter::animationNames(const QList<AnimationClip> &clips)
@@ -280,24 +409,17 @@ QStringList FbxWriter::animationNames(const QList<AnimationClip> &clips)
 
 QByteArray FbxWriter::toFbx(const Skeleton &skeleton, const Motion &motion, const QList<AnimationClip> &clips, QString *error)
 {
-    for (const AnimationClip &c : clips) {
-        if (c.first < 0 || c.last >= motion.frameCount() || c.first > c.last) {
-            if (error)
-                *error = outsideMessage(c, motion);
-            return {};
-        }
-    }
-    if (skeleton.jointCount() == 0 || !(motion.frameTime() > 0)) {
+    const QString reason = unwritableReason(skeleton, motion, clips);
+    if (!reason.isEmpty()) {
         if (error)
-            *error = QCoreApplication::translate("FbxWriter", "the take has no skeleton or no frame rate");
+            *error = reason;
         return {};
     }
     const TimeMode time = timeModeFor(motion.fps());
     const QStringList names = animationNames(clips);
-    auto ticksAt = [&](int frame) { return std::llround(double(frame) * double(kTicksPerSecond) / time.fps); };
     std::int64_t longest = 0;
     for (const AnimationClip &c : clips)
-        longest = std::max<std::int64_t>(longest, ticksAt(c.last - c.first));
+        longest = std::max<std::int64_t>(longest, ticksAt(c.last - c.first, time));
 
     std::deque<FbxNode> top;
     addHeader(top);
@@ -307,83 +429,18 @@ QByteArray FbxWriter::toFbx(const Skeleton &skeleton, const Motion &motion, cons
     FbxNode &objects = top.emplace_back("Objects");
     FbxNode &connections = top.emplace_back("Connections");
     FbxScene scene(objects, connections);
-
-    std::vector<std::int64_t> models(static_cast<size_t>(skeleton.jointCount()));
-    for (int j = 0; j < skeleton.jointCount(); ++j) {
-        const Joint &joint = skeleton.joint(j);
-        const std::int64_t attribute = scene.newId();
-        const std::int64_t model = scene.newId();
-        models[static_cast<size_t>(j)] = model;
-        FbxNode &limb = scene.object("NodeAttribute", attribute, nameClass(joint.name, "NodeAttribute"), "LimbNode");
-        limb.child("TypeFlags").addString("Skeleton");
-        FbxNode &node = scene.object("Model", model, nameClass(joint.name, "Model"), "LimbNode");
-        node.child("Version").addInt32(232);
-        FbxNode &props = node.child("Properties70");
-        const bool animated = !joint.isEndSite && !clips.isEmpty();
-        const bool translated = animated && hasPositionChannel(joint);
-        // The rest pose: the joint at its offset, unrotated, as in BVH.
-        vector3(property(props, "Lcl Translation", "Lcl Translation", "", translated ? "A+" : "A"), joint.offset);
-        vector3(property(props, "Lcl Rotation", "Lcl Rotation", "", animated ? "A+" : "A"), Eigen::Vector3d::Zero());
-        vector3(property(props, "Lcl Scaling", "Lcl Scaling", "", "A"), Eigen::Vector3d::Ones());
-        property(props, "DefaultAttributeIndex", "int", "Integer").addInt32(0);
-        property(props, "InheritType", "enum", "").addInt32(1);
-        node.child("MultiLayer").addInt32(0);
-        node.child("MultiTake").addInt32(0);
-        node.child("Shading").addBool(true);
-        node.child("Culling").addString("CullingOff");
-        scene.connect(model, joint.parent >= 0 ? models[static_cast<size_t>(joint.parent)] : 0);
-        scene.connect(attribute, model);
-    }
+    const std::vector<std::int64_t> models = addSkeleton(scene, skeleton, !clips.isEmpty());
 
     FbxNode &takes = top.emplace_back("Takes");
     takes.child("Current").addString(names.value(0));
+    const KeyTolerance tolerance = keyToleranceFor(skeleton);
     for (int i = 0; i < clips.size(); ++i) {
-        const AnimationClip &clip = clips[i];
-        const int frames = clip.last - clip.first + 1;
-        std::vector<std::int64_t> times(static_cast<size_t>(frames));
-        for (int f = 0; f < frames; ++f)
-            times[static_cast<size_t>(f)] = ticksAt(f);
-        // A one-frame clip still lasts a frame: importers drop a stack that starts where it stops.
-        const std::int64_t stop = frames > 1 ? times.back() : ticksAt(1);
-        const std::int64_t stack = scene.newId();
-        FbxNode &stackProps = scene.object("AnimationStack", stack, nameClass(names[i], "AnimStack"), "").child("Properties70");
-        for (const char *p : {"LocalStart", "ReferenceStart"})
-            property(stackProps, p, "KTime", "Time").addInt64(0);
-        for (const char *p : {"LocalStop", "ReferenceStop"})
-            property(stackProps, p, "KTime", "Time").addInt64(stop);
-        // The layer is named as its stack, so Blender calls the action "<armature>|<clip>".
-        const std::int64_t layer = scene.newId();
-        scene.object("AnimationLayer", layer, nameClass(names[i], "AnimLayer"), "");
-        scene.connect(layer, stack);
-
-        std::vector<float> xyz(static_cast<size_t>(frames) * 3);
-        for (int j = 0; j < skeleton.jointCount(); ++j) {
-            const Joint &joint = skeleton.joint(j);
-            if (joint.isEndSite)
-                continue;
-            if (hasPositionChannel(joint)) {
-                for (int f = 0; f < frames; ++f) {
-                    const Eigen::Vector3d t = rowTranslation(joint, motion.row(clip.first + f));
-                    for (int a = 0; a < 3; ++a)
-                        xyz[static_cast<size_t>(f) * 3 + static_cast<size_t>(a)] = static_cast<float>(t[a]);
-                }
-                addCurveNode(scene, layer, models[static_cast<size_t>(j)], "T", "Lcl Translation", times, xyz);
-            }
-            // Every joint gets rotation curves, constant ones for joints without rotation channels,
-            // so importers see a keyed skeleton rather than joints left at their rest pose.
-            EulerXyzTracker tracker;
-            for (int f = 0; f < frames; ++f) {
-                const Eigen::Vector3d e = tracker.next(rowRotation(joint, motion.row(clip.first + f)).toRotationMatrix()) * kRadToDeg;
-                for (int a = 0; a < 3; ++a)
-                    xyz[static_cast<size_t>(f) * 3 + static_cast<size_t>(a)] = static_cast<float>(e[a]);
-            }
-            addCurveNode(scene, layer, models[static_cast<size_t>(j)], "R", "Lcl Rotation", times, xyz);
-        }
-
-        FbxNode &take = takes.child("Take").addString(names[i]);
-        take.child("FileName").addString(names[i] + QStringLiteral(".tak"));
-        take.child("LocalTime").addInt64(0).addInt64(stop);
-        take.child("ReferenceTime").addInt64(0).addInt64(stop);
+        const ClipTimes times = clipTimes(clips[i], time);
+        const std::int64_t layer = addStack(scene, names[i], times.stop);
+        for (int j = 0; j < skeleton.jointCount(); ++j)
+            if (!skeleton.joint(j).isEndSite)
+                addJointCurves(scene, layer, models[static_cast<size_t>(j)], skeleton.joint(j), motion, clips[i], times, tolerance);
+        addTake(takes, names[i], times.stop);
     }
     addDefinitions(definitions, scene);
     return encodeFbxBinary(top, error);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "gltfwriter.h"
 
+#include "channelpose.h"
+
 #include <Eigen/Geometry>
 #include <QCoreApplication>
 #include <QJsonArray>
@@ -17,7 +19,6 @@ namespace mocapcut {
 namespace {
 
 constexpr int kFloat = 5126;       // glTF componentType FLOAT
-constexpr double kDegToRad = M_PI / 180.0;
 
 /** The binary chunk under construction, with one bufferView + accessor per array. */
 class BinaryBuilder {
@@ -58,35 +59,6 @@ private:
     QJsonArray mAccessors;
 };
 
-/** A joint's local rotation in one row: its rotation channels composed in file order. */
-Eigen::Quaterniond rowRotation(const Joint &joint, const float *row)
-{
-    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-    for (size_t c = 0; c < joint.channels.size(); ++c)
-        if (isRotation(joint.channels[c]))
-            q = q * Eigen::Quaterniond(Eigen::AngleAxisd(row[joint.firstChannel + static_cast<int>(c)] * kDegToRad,
-                                                         Eigen::Vector3d::Unit(channelAxis(joint.channels[c]))));
-    return q;
-}
-
-/** Position channels replace the offset components they name (as forward kinematics reads them). */
-Eigen::Vector3d rowTranslation(const Joint &joint, const float *row)
-{
-    Eigen::Vector3d t = joint.offset;
-    for (size_t c = 0; c < joint.channels.size(); ++c)
-        if (!isRotation(joint.channels[c]))
-            t[channelAxis(joint.channels[c])] = row[joint.firstChannel + static_cast<int>(c)];
-    return t;
-}
-
-bool hasChannel(const Joint &joint, bool rotation)
-{
-    for (Channel c : joint.channels)
-        if (isRotation(c) == rotation)
-            return true;
-    return false;
-}
-
 QJsonArray vec(const Eigen::Vector3d &v) { return {v.x(), v.y(), v.z()}; }
 
 QJsonObject animation(const Skeleton &skeleton, const Motion &motion, const GltfClip &clip, const QString &name,
@@ -116,12 +88,12 @@ QJsonObject animation(const Skeleton &skeleton, const Motion &motion, const Gltf
     };
     for (int j = 0; j < skeleton.jointCount(); ++j) {
         const Joint &joint = skeleton.joint(j);
-        if (hasChannel(joint, true)) {
+        if (hasRotationChannel(joint)) {
             std::vector<float> q;
             q.reserve(static_cast<size_t>(frames) * 4);
             Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
             for (int f = clip.first; f <= clip.last; ++f) {
-                Eigen::Quaterniond r = rowRotation(joint, motion.row(f));
+                Eigen::Quaterniond r = channelRotation(joint, motion.row(f));
                 if (r.dot(previous) < 0) // the same rotation, on the side that interpolates the short way
                     r.coeffs() = -r.coeffs();
                 previous = r;
@@ -129,11 +101,11 @@ QJsonObject animation(const Skeleton &skeleton, const Motion &motion, const Gltf
             }
             addTrack(j, "rotation", q, "VEC4");
         }
-        if (hasChannel(joint, false)) {
+        if (hasPositionChannel(joint)) {
             std::vector<float> t;
             t.reserve(static_cast<size_t>(frames) * 3);
             for (int f = clip.first; f <= clip.last; ++f) {
-                const Eigen::Vector3d p = rowTranslation(joint, motion.row(f));
+                const Eigen::Vector3d p = channelTranslation(joint, motion.row(f));
                 t.insert(t.end(), {float(p.x()), float(p.y()), float(p.z())});
             }
             addTrack(j, "translation", t, "VEC3");

@@ -225,8 +225,6 @@ private slots:
         QVERIFY2(FbxWriter::writeFile(fbx, source.skeleton, source.motion, clips, &why), qPrintable(why));
 
         Take back;
-        if (last == 0)
-            QEXPECT_FAIL("", "Assimp 5.2.5 reads no animation from a stack keyed at a single time (Blender reads it)", Abort);
         QVERIFY2(readTake(fbx, back, error), qPrintable(error.toString()));
         QCOMPARE(back.formatName, QStringLiteral("FBX"));
         QCOMPARE(back.motion.frameCount(), last + 1);

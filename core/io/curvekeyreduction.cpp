@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "curvekeyreduction.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <functional>
+
+namespace mocapcut {
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+// A segment is checked frame by frame, so a long still stretch costs its length squared:
+// cap the gap between keys (a key every 4 s at 120 fps costs almost nothing).
+constexpr int kMaxGap = 512;
+
+/** Greedy scan: keys at 0 and n - 1, and wherever extending the current segment stops fitting. */
+std::vector<int> keepWhile(int n, const std::function<bool(int from, int to)> &fits)
+{
+    std::vector<int> keys;
+    if (n <= 0)
+        return keys;
+    keys.push_back(0);
+    int from = 0;
+    int to = 1;
+    while (to < n - 1) {
+        if (to + 1 - from <= kMaxGap && fits(from, to + 1)) {
+            ++to;
+        } else {
+            keys.push_back(to);
+            from = to;
+            to = from + 1;
+        }
+    }
+    if (n > 1)
+        keys.push_back(n - 1);
+    return keys;
+}
+
+Eigen::Vector3d toDouble(const Eigen::Vector3f &v) { return v.cast<double>(); }
+
+} // namespace
+
+Eigen::Matrix3d rotationOfEulerXyzDegrees(const Eigen::Vector3d &degrees)
+{
+    const Eigen::Vector3d r = degrees * kDegToRad;
+    return (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY())
+            * Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+}
+
+std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &eulerDegrees, double toleranceDegrees)
+{
+    const int n = static_cast<int>(eulerDegrees.size());
+    std::vector<Eigen::Quaterniond> q(eulerDegrees.size());
+    for (size_t f = 0; f < q.size(); ++f)
+        q[f] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(toDouble(eulerDegrees[f])));
+    const double tolerance = toleranceDegrees * kDegToRad;
+    return keepWhile(n, [&](int from, int to) {
+        const Eigen::Vector3d a = toDouble(eulerDegrees[static_cast<size_t>(from)]);
+        const Eigen::Vector3d b = toDouble(eulerDegrees[static_cast<size_t>(to)]);
+        const Eigen::Quaterniond &qa = q[static_cast<size_t>(from)];
+        Eigen::Quaterniond qb = q[static_cast<size_t>(to)];
+        if (qa.dot(qb) < 0) // both importers interpolate the short way
+            qb.coeffs() = -qb.coeffs();
+        for (int f = from + 1; f < to; ++f) {
+            const double t = double(f - from) / double(to - from);
+            const Eigen::Vector3d e = a + t * (b - a);
+            if ((e - toDouble(eulerDegrees[static_cast<size_t>(f)])).cwiseAbs().maxCoeff() > toleranceDegrees)
+                return false;
+            const Eigen::Quaterniond &want = q[static_cast<size_t>(f)];
+            if (qa.slerp(t, qb).angularDistance(want) > tolerance)
+                return false;
+            Eigen::Quaterniond linear;
+            linear.coeffs() = (1 - t) * qa.coeffs() + t * qb.coeffs();
+            if (linear.normalized().angularDistance(want) > tolerance)
+                return false;
+        }
+        return true;
+    });
+}
+
+std::vector<int> translationKeyFrames(const std::vector<Eigen::Vector3f> &positions, double tolerance)
+{
+    return keepWhile(static_cast<int>(positions.size()), [&](int from, int to) {
+        const Eigen::Vector3d a = toDouble(positions[static_cast<size_t>(from)]);
+        const Eigen::Vector3d b = toDouble(positions[static_cast<size_t>(to)]);
+        for (int f = from + 1; f < to; ++f) {
+            const double t = double(f - from) / double(to - from);
+            if ((a + t * (b - a) - toDouble(positions[static_cast<size_t>(f)])).cwiseAbs().maxCoeff() > tolerance)
+                return false;
+        }
+        return true;
+    });
+}
+
+} // namespace mocapcut

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace mocapcut {
+
+/**
+ * Key reduction for animation curves that importers interpolate linearly between keys
+ * (FBX as Blender, Assimp and the FBX SDK read it): of a joint's per-frame values the
+ * frames to keep as keys so that every dropped frame is reproduced within a tolerance.
+ * The first and last frame are always kept, so the curves span the clip. The three
+ * components of a node share their key frames, because importers take the union of
+ * the key times of a curve node (Assimp) or of a bone (Blender) and evaluate every
+ * curve there: with shared keys what they rebuild is exactly what is checked here.
+ * Deterministic: a greedy scan that extends each segment while it still fits.
+ */
+
+/**
+ * Keys for XYZ Euler angles in degrees (FBX's eEulerXYZ, R = Rz·Ry·Rx), kept continuous.
+ * A dropped frame fits when, at its fraction between the neighbouring keys, each of
+ * these is within toleranceDegrees of the frame's rotation: the angles interpolated
+ * linearly (per component), the rotation slerped between the keys' rotations (Assimp
+ * turns the keys into quaternions and MocapCut's reader slerps between them) and the
+ * one interpolated linearly as a quaternion and normalised (Blender's F-curves).
+ */
+std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &eulerDegrees, double toleranceDegrees);
+
+/** Keys for translations: every component of a dropped frame within tolerance of linear interpolation. */
+std::vector<int> translationKeyFrames(const std::vector<Eigen::Vector3f> &positions, double tolerance);
+
+/** The rotation of XYZ Euler angles in degrees, X applied first (R = Rz(c)·Ry(b)·Rx(a)). */
+Eigen::Matrix3d rotationOfEulerXyzDegrees(const Eigen::Vector3d &degrees);
+
+} // namespace mocapcut
