@@ -50,24 +50,31 @@ Eigen::Matrix3d rotationOfEulerXyzDegrees(const Eigen::Vector3d &degrees)
         .toRotationMatrix();
 }
 
-std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &eulerDegrees, double toleranceDegrees)
+std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &exact, double toleranceDegrees,
+                                   const std::vector<Eigen::Vector3f> *written)
 {
-    const int n = static_cast<int>(eulerDegrees.size());
-    std::vector<Eigen::Quaterniond> q(eulerDegrees.size());
-    for (size_t f = 0; f < q.size(); ++f)
-        q[f] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(toDouble(eulerDegrees[f])));
+    const std::vector<Eigen::Vector3f> &keys = written ? *written : exact;
+    const int n = static_cast<int>(exact.size());
+    auto quaternions = [](const std::vector<Eigen::Vector3f> &angles) {
+        std::vector<Eigen::Quaterniond> q(angles.size());
+        for (size_t f = 0; f < q.size(); ++f)
+            q[f] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(toDouble(angles[f])));
+        return q;
+    };
+    const std::vector<Eigen::Quaterniond> q = quaternions(exact);
+    const std::vector<Eigen::Quaterniond> qKeys = written ? quaternions(keys) : q;
     const double tolerance = toleranceDegrees * kDegToRad;
     return keepWhile(n, [&](int from, int to) {
-        const Eigen::Vector3d a = toDouble(eulerDegrees[static_cast<size_t>(from)]);
-        const Eigen::Vector3d b = toDouble(eulerDegrees[static_cast<size_t>(to)]);
-        const Eigen::Quaterniond &qa = q[static_cast<size_t>(from)];
-        Eigen::Quaterniond qb = q[static_cast<size_t>(to)];
+        const Eigen::Vector3d a = toDouble(keys[static_cast<size_t>(from)]);
+        const Eigen::Vector3d b = toDouble(keys[static_cast<size_t>(to)]);
+        const Eigen::Quaterniond &qa = qKeys[static_cast<size_t>(from)];
+        Eigen::Quaterniond qb = qKeys[static_cast<size_t>(to)];
         if (qa.dot(qb) < 0) // both importers interpolate the short way
             qb.coeffs() = -qb.coeffs();
         for (int f = from + 1; f < to; ++f) {
             const double t = double(f - from) / double(to - from);
             const Eigen::Vector3d e = a + t * (b - a);
-            if ((e - toDouble(eulerDegrees[static_cast<size_t>(f)])).cwiseAbs().maxCoeff() > toleranceDegrees)
+            if ((e - toDouble(exact[static_cast<size_t>(f)])).cwiseAbs().maxCoeff() > toleranceDegrees)
                 return false;
             const Eigen::Quaterniond &want = q[static_cast<size_t>(f)];
             if (qa.slerp(t, qb).angularDistance(want) > tolerance)
@@ -81,18 +88,29 @@ std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &eulerDegr
     });
 }
 
-std::vector<int> translationKeyFrames(const std::vector<Eigen::Vector3f> &positions, double tolerance)
+std::vector<int> translationKeyFrames(const std::vector<Eigen::Vector3f> &exact, double tolerance,
+                                      const std::vector<Eigen::Vector3f> *written)
 {
-    return keepWhile(static_cast<int>(positions.size()), [&](int from, int to) {
-        const Eigen::Vector3d a = toDouble(positions[static_cast<size_t>(from)]);
-        const Eigen::Vector3d b = toDouble(positions[static_cast<size_t>(to)]);
+    const std::vector<Eigen::Vector3f> &keys = written ? *written : exact;
+    return keepWhile(static_cast<int>(exact.size()), [&](int from, int to) {
+        const Eigen::Vector3d a = toDouble(keys[static_cast<size_t>(from)]);
+        const Eigen::Vector3d b = toDouble(keys[static_cast<size_t>(to)]);
         for (int f = from + 1; f < to; ++f) {
             const double t = double(f - from) / double(to - from);
-            if ((a + t * (b - a) - toDouble(positions[static_cast<size_t>(f)])).cwiseAbs().maxCoeff() > tolerance)
+            if ((a + t * (b - a) - toDouble(exact[static_cast<size_t>(f)])).cwiseAbs().maxCoeff() > tolerance)
                 return false;
         }
         return true;
     });
+}
+
+std::vector<Eigen::Vector3f> quantized(const std::vector<Eigen::Vector3f> &values, double step)
+{
+    std::vector<Eigen::Vector3f> out(values.size());
+    for (size_t f = 0; f < values.size(); ++f)
+        for (int a = 0; a < 3; ++a)
+            out[f][a] = static_cast<float>(std::round(double(values[f][a]) / step) * step);
+    return out;
 }
 
 } // namespace mocapcut

@@ -19,17 +19,28 @@ namespace mocapcut {
  */
 
 /**
- * Keys for XYZ Euler angles in degrees (FBX's eEulerXYZ, R = Rz·Ry·Rx), kept continuous.
- * A dropped frame fits when, at its fraction between the neighbouring keys, each of
- * these is within toleranceDegrees of the frame's rotation: the angles interpolated
- * linearly (per component), the rotation slerped between the keys' rotations (Assimp
- * turns the keys into quaternions and MocapCut's reader slerps between them) and the
- * one interpolated linearly as a quaternion and normalised (Blender's F-curves).
+ * Keys for XYZ Euler angles in degrees (FBX's eEulerXYZ, R = Rz·Ry·Rx), kept continuous:
+ * exact are the frames' own angles, written the values the file holds for them (exact
+ * rounded, see quantized(); the same as exact when not given). A dropped frame fits when,
+ * at its fraction between the neighbouring keys' written values, each of these is within
+ * toleranceDegrees of the frame's exact rotation: the angles interpolated linearly (per
+ * component), the rotation slerped between the keys' rotations (Assimp turns the keys
+ * into quaternions and MocapCut's reader slerps between them) and the one interpolated
+ * linearly as a quaternion and normalised (Blender's F-curves).
  */
-std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &eulerDegrees, double toleranceDegrees);
+std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &exact, double toleranceDegrees,
+                                   const std::vector<Eigen::Vector3f> *written = nullptr);
 
 /** Keys for translations: every component of a dropped frame within tolerance of linear interpolation. */
-std::vector<int> translationKeyFrames(const std::vector<Eigen::Vector3f> &positions, double tolerance);
+std::vector<int> translationKeyFrames(const std::vector<Eigen::Vector3f> &exact, double tolerance,
+                                      const std::vector<Eigen::Vector3f> *written = nullptr);
+
+/**
+ * values rounded to multiples of step (a power of two): float values with their low
+ * mantissa bits zero, which zlib stores in about two thirds of the bytes (FBX key values
+ * of CMU takes: 2.4 bytes a value at a step of 1/1024 instead of 3.5).
+ */
+std::vector<Eigen::Vector3f> quantized(const std::vector<Eigen::Vector3f> &values, double step);
 
 /** The rotation of XYZ Euler angles in degrees, X applied first (R = Rz(c)·Ry(b)·Rx(a)). */
 Eigen::Matrix3d rotationOfEulerXyzDegrees(const Eigen::Vector3d &degrees);

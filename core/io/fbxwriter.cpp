@@ -28,8 +28,9 @@ constexpr int kCustomTimeMode = 14;
 // Linear interpolation with the tangent flags Blender's exporter writes (auto, generic clamp progressive).
 constexpr std::int32_t kKeyFlags = (1 << 2) | (1 << 8) | (1 << 13) | (1 << 14);
 // See keyToleranceFor().
-constexpr double kKeyToleranceDegrees = 0.001;
+constexpr double kKeyToleranceDegrees = 0.004;
 constexpr double kKeyToleranceOfSize = 1e-5;
+constexpr double kDegreeStep = 1.0 / 512.0;
 const char *const kCreator = "MocapCut " MOCAPCUT_VERSION;
 
 /** A name with its FBX class, as binary FBX stores object names: "name\x00\x01Class". */
@@ -277,14 +278,18 @@ QString unwritableReason(const Skeleton &skeleton, const Motion &motion, const Q
 /** How far the reduction lets a dropped key's value be from the frame's own. */
 struct KeyTolerance {
     double degrees = 0;
-    double length = 0; ///< in the take's units
+    double length = 0;     ///< in the take's units
+    double degreeStep = 0; ///< key values are rounded to multiples of these (powers of two)
+    double lengthStep = 0;
 };
 
 /**
- * Rotations within a thousandth of a degree per joint: an 8-joint chain from the hips to a
- * hand then stays well within the 0.01° that the bone angles read back are held to, and the
- * hand within 0.001 of a 26-unit body. Translations within a hundred-thousandth of the
- * skeleton's size, as float values already round them at that scale.
+ * Rotations within 0.004° per joint (key values rounded to 1/512°, at most 0.001° off, the
+ * rest of the budget for dropped keys): the bone angles read back stay within the 0.01°
+ * MocapCut holds its round trips to (0.007° at worst over tests/data, where the errors of a
+ * chain of joints add up). Mocap is too noisy at this scale for much reduction (about a
+ * fifth of the keys go, mostly on still or slow joints); the rounding saves more, a third of
+ * the value bytes. Translations within a hundred-thousandth of the skeleton's size.
  */
 KeyTolerance keyToleranceFor(const Skeleton &skeleton)
 {
@@ -295,7 +300,13 @@ KeyTolerance keyToleranceFor(const Skeleton &skeleton)
         world[static_cast<size_t>(j)] = joint.offset + (joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Eigen::Vector3d::Zero());
         size = std::max(size, (world[static_cast<size_t>(j)] - world.front()).norm());
     }
-    return {kKeyToleranceDegrees, (size > 0 ? size : 1.0) * kKeyToleranceOfSize};
+    KeyTolerance t;
+    t.degrees = kKeyToleranceDegrees;
+    t.length = (size > 0 ? size : 1.0) * kKeyToleranceOfSize;
+    t.degreeStep = kDegreeStep;
+    // The largest power of two that is at most the tolerance: values move by at most half of it.
+    t.lengthStep = std::ldexp(1.0, static_cast<int>(std::floor(std::log2(t.length))));
+    return t;
 }
 
 /** One LimbNode model (with its skeleton node attribute) per joint, at its offset and unrotated; their ids. */
@@ -363,21 +374,23 @@ void addJointCurves(FbxScene &scene, std::int64_t layer, std::int64_t model, con
                     const AnimationClip &clip, const ClipTimes &times, const KeyTolerance &tolerance)
 {
     const size_t frames = times.ticks.size();
-    std::vector<Eigen::Vector3f> values(frames);
+    std::vector<Eigen::Vector3f> exact(frames);
     if (hasPositionChannel(joint)) {
         for (size_t f = 0; f < frames; ++f)
-            values[f] = channelTranslation(joint, motion.row(clip.first + static_cast<int>(f))).cast<float>();
-        addCurveNode(scene, layer, model, "T", "Lcl Translation", joint.offset, times, values,
-                     translationKeyFrames(values, tolerance.length));
+            exact[f] = channelTranslation(joint, motion.row(clip.first + static_cast<int>(f))).cast<float>();
+        const std::vector<Eigen::Vector3f> written = quantized(exact, tolerance.lengthStep);
+        addCurveNode(scene, layer, model, "T", "Lcl Translation", joint.offset, times, written,
+                     translationKeyFrames(exact, tolerance.length, &written));
     }
     // Joints without rotation channels get a rotation curve too, so importers see a keyed
     // skeleton rather than joints left at their rest pose.
     EulerXyzTracker tracker;
     for (size_t f = 0; f < frames; ++f)
-        values[f] = (tracker.next(channelRotation(joint, motion.row(clip.first + static_cast<int>(f))).toRotationMatrix())
-                     * kRadToDeg).cast<float>();
-    addCurveNode(scene, layer, model, "R", "Lcl Rotation", Eigen::Vector3d::Zero(), times, values,
-                 rotationKeyFrames(values, tolerance.degrees));
+        exact[f] = (tracker.next(channelRotation(joint, motion.row(clip.first + static_cast<int>(f))).toRotationMatrix())
+                    * kRadToDeg).cast<float>();
+    const std::vector<Eigen::Vector3f> written = quantized(exact, tolerance.degreeStep);
+    addCurveNode(scene, layer, model, "R", "Lcl Rotation", Eigen::Vector3d::Zero(), times, written,
+                 rotationKeyFrames(exact, tolerance.degrees, &written));
 }
 
 void addTake(FbxNode &takes, const QString &name, std::int64_t stop)

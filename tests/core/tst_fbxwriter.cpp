@@ -36,19 +36,26 @@ const QString kShortTake = kData + QStringLiteral("/formats/cmu_13_29_first6s.bv
 /** Round trips export at most this many frames of a take (the longest CMU takes have 4000+). */
 constexpr int kMaxFrames = 1500;
 
+/** The size the FBX export is held to, next to the GLB of the same clips. */
+constexpr double kTargetRatio = 1.2;
 /**
- * The size an FBX of a clip may have next to the GLB of the same clip. Every FBX curve keeps
- * its own key times (int64 ticks, about 5 bytes a key after zlib: an arithmetic sequence that
- * deflate cannot shrink), so an animated joint costs three times 5 + 3.7 bytes a frame
- * against the GLB's 16 (measured 1.32x on 1500-frame CMU BVH takes to 2.2x on a 173-frame
- * ASF/AMC one); a file also has
- * records a tiny GLB does not: a model, a node attribute, curve nodes and curves per joint,
- * some 2 KB a joint (measured 1.5 KB on a 23-joint take of 2 frames), and 8 KB of header and
- * definitions.
+ * Only the takes of 1500 frames or more meet kTargetRatio as a whole (every CMU take here,
+ * 1.11-1.18x); shorter ones have the same per-frame cost but a fixed overhead that no
+ * encoding choice within FBX removes: the header and definitions, a model, node attribute
+ * and curve node per joint and some 360 bytes of records per curve, 45-80 KB for a 38-joint
+ * skeleton against a few KB of JSON in the GLB (1.21-1.25x at 720 frames, 1.9x at 173, 5-7x
+ * for the toy takes of 1-4 frames). What every take meets: its FBX beyond that fixed overhead
+ * (measured as the FBX of one-frame clips of the take) under kTargetRatio times the GLB.
  */
-bool sizeIsReasonable(qint64 fbx, qint64 glb, int joints)
+constexpr int kFramesForTargetRatio = 1500;
+
+/** The FBX bytes of the same skeleton with clips of one frame each: what the clips cost before their keys. */
+qint64 fixedOverhead(const Take &take, int clips = 1)
 {
-    return double(fbx) < 1.8 * double(glb) + 2500.0 * joints + 8192.0;
+    QList<AnimationClip> oneFrame;
+    for (int i = 0; i < clips; ++i)
+        oneFrame.append(AnimationClip{QStringLiteral("clip"), 0, 0});
+    return FbxWriter::toFbx(take.skeleton, take.motion, oneFrame).size();
 }
 
 std::vector<Eigen::Vector3d> pose(const Take &take, int frame)
@@ -237,12 +244,18 @@ private slots:
         const double size = sizeOf(source);
         const qint64 fbxBytes = QFileInfo(fbx).size();
         const qint64 glbBytes = GltfWriter::toGlb(source.skeleton, source.motion, clips).size();
-        qInfo("%s: %d joints, %d frames, FBX %lld bytes = %.3f x GLB; max joint distance %.3g of %.3g, max bone-angle difference %s",
-              qPrintable(file), source.skeleton.jointCount(), last + 1, fbxBytes, double(fbxBytes) / double(glbBytes), d.distance, size,
+        const qint64 fixedBytes = fixedOverhead(source);
+        const double ratio = double(fbxBytes) / double(glbBytes);
+        const double perFrameRatio = double(fbxBytes - fixedBytes) / double(glbBytes);
+        qInfo("%s: %d joints, %d frames, FBX %lld bytes = %.3f x GLB (%lld bytes fixed, the rest %.3f x GLB); "
+              "max joint distance %.3g of %.3g, max bone-angle difference %s",
+              qPrintable(file), source.skeleton.jointCount(), last + 1, fbxBytes, ratio, fixedBytes, perFrameRatio, d.distance, size,
               d.anglesCompared ? qPrintable(QStringLiteral("%1 deg").arg(d.angle, 0, 'f', 5)) : "(no bone map)");
         QVERIFY2(d.distance < 1e-4 * size, qPrintable(QString::number(d.distance)));
         QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
-        QVERIFY2(sizeIsReasonable(fbxBytes, glbBytes, source.skeleton.jointCount()), qPrintable(QStringLiteral("%1 vs %2").arg(fbxBytes).arg(glbBytes)));
+        QVERIFY2(perFrameRatio < kTargetRatio, qPrintable(QStringLiteral("%1 (%2 fixed) vs %3: %4").arg(fbxBytes).arg(fixedBytes).arg(glbBytes).arg(perFrameRatio)));
+        if (last + 1 >= kFramesForTargetRatio)
+            QVERIFY2(ratio < kTargetRatio, qPrintable(QStringLiteral("%1 vs %2: %3").arg(fbxBytes).arg(glbBytes).arg(ratio)));
     }
 
     void jointNamesAreKept()
@@ -329,8 +342,13 @@ private slots:
         QList<AnimationClip> clips;
         for (const ExportedClip &c : r.clips)
             clips.append(AnimationClip{c.animation, c.start, c.end});
+        // Three stacks of 240 frames: the fixed overhead of each stack's curves is paid three times.
         const qint64 glb = GltfWriter::toGlb(source.skeleton, source.motion, clips).size();
-        QVERIFY2(sizeIsReasonable(QFileInfo(file).size(), glb, source.skeleton.jointCount()), qPrintable(QStringLiteral("%1 vs %2").arg(QFileInfo(file).size()).arg(glb)));
+        const qint64 fbx = QFileInfo(file).size();
+        const qint64 fixed = fixedOverhead(source, 3);
+        qInfo("three clips in one file: FBX %lld bytes (%lld fixed), GLB %lld: %.3f x, beyond the fixed overhead %.3f x", fbx, fixed, glb,
+              double(fbx) / double(glb), double(fbx - fixed) / double(glb));
+        QVERIFY2(double(fbx - fixed) < kTargetRatio * double(glb), qPrintable(QStringLiteral("%1 vs %2").arg(fbx).arg(glb)));
     }
 
     void loopsAndSeamBlend_data()
