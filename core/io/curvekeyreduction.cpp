@@ -11,9 +11,10 @@ namespace mocapcut {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-// A segment is checked frame by frame, so a long still stretch costs its length squared:
-// cap the gap between keys (a key every 4 s at 120 fps costs almost nothing).
-constexpr int kMaxGap = 512;
+// Growing a segment re-checks its frames, so a long still stretch costs its length squared:
+// cap the gap between keys. On CMU 13_29 (bench_export) a cap of 512 made the reduction five
+// times slower (196 ms against 37) for a file 0.03 % smaller.
+constexpr int kMaxGap = 64;
 
 /** Greedy scan: keys at 0 and n - 1, and wherever extending the current segment stops fitting. */
 std::vector<int> keepWhile(int n, const std::function<bool(int from, int to)> &fits)
