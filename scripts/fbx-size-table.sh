@@ -22,8 +22,8 @@ find tests/data -type f \( -name '*.bvh' -o -name '*.amc' -o -name '*.fbx' -o -n
   fi
   glb=$(cat "$TMP"/glb/*.glb | wc -c)
   fbx=$(cat "$TMP"/fbx/*.fbx | wc -c)
-  info=$("$CLI" info "$take" --json 2>/dev/null || true)
-  frames=$(printf '%s' "$info" | python3 -c 'import json,sys; d=json.load(sys.stdin); print(d.get("frames","?"))' 2>/dev/null || echo '?')
-  joints=$(printf '%s' "$info" | python3 -c 'import json,sys; d=json.load(sys.stdin); print(d.get("joints","?"))' 2>/dev/null || echo '?')
+  info=$("$CLI" info "$take" 2>/dev/null || true)
+  frames=$(printf '%s' "$info" | python3 -c 'import json,sys; print(json.load(sys.stdin)["frames"])' 2>/dev/null || echo '?')
+  joints=$(printf '%s' "$info" | python3 -c 'import json,sys; print(len(json.load(sys.stdin)["joints"]))' 2>/dev/null || echo '?')
   printf '%-58s %6s %6s %10d %10d %6.3f\n' "${take#tests/data/}" "$frames" "$joints" "$glb" "$fbx" "$(awk "BEGIN { print $fbx / $glb }")"
 done

@@ -17,11 +17,13 @@ namespace mocapcut {
  * Unreal and Blender: one LimbNode model per joint (End Sites included, so importers see
  * where the last bones end) with a skeleton node attribute, placed at its offset with the
  * identity rest rotation as in BVH, and no mesh, skin or blend shape. Each clip is an
- * animation stack (with one layer of the same name) sampled at every frame at the take's
- * frame rate: per joint with rotation channels an "R" curve node (its channels composed in
- * file order, as forward kinematics does, written as FBX's default XYZ Euler angles kept
- * continuous), per joint with position channels a "T" curve node, linear keys starting at
- * time 0 in each stack. A curve that does not change over a clip gets two keys.
+ * animation stack (with one layer of the same name) at the take's frame rate: per joint an
+ * "R" curve node (its channels composed in file order, as forward kinematics does, written
+ * as FBX's default XYZ Euler angles kept continuous), per joint with position channels a
+ * "T" curve node, linear keys starting at time 0 in each stack. Keys are reduced: only the
+ * frames that linear interpolation (of the angles, or slerped, or of the quaternions) does
+ * not rebuild within 0.004° are kept, the first and last always (see curvekeyreduction.h),
+ * with angles rounded to 1/512°. A curve that stays at the joint's rest value is left out.
  *
  * The file declares Y up, Z front, X right (right-handed), the frame rate (one of FBX's
  * time modes, else a custom rate) and a unit of one metre (UnitScaleFactor 100): lengths
