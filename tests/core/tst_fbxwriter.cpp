@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the FBX clip export: files written by FbxWriter (directly and through ClipExporter)
 // are read back by Assimp (readTake, and the mocapcut-import helper) and must give the source
-// take's joint positions and bone angles at every frame, for every take in tests/data, in both
-// layouts, with loop ranges and seam blends; their size is compared with the GLB of the same
-// clips, and they name their animation stacks as the file names are sanitised.
+// take's joint positions and bone angles at every frame (bone angles within 0.01°, after the
+// writer's key reduction), for every take in tests/data, in both layouts, with loop ranges and
+// seam blends; their size is compared with the GLB of the same clips, and they name their
+// animation stacks as the file names are sanitised.
 #include "analysis/bonemap.h"
 #include "analysis/featureextractor.h"
 #include "analysis/forwardkinematics.h"
@@ -42,9 +43,9 @@ constexpr double kTargetRatio = 1.2;
  * Only the takes of 1500 frames or more meet kTargetRatio as a whole (every CMU take here,
  * 1.11-1.18x); shorter ones have the same per-frame cost but a fixed overhead that no
  * encoding choice within FBX removes: the header and definitions, a model, node attribute
- * and curve node per joint and some 360 bytes of records per curve, 45-80 KB for a 38-joint
- * skeleton against a few KB of JSON in the GLB (1.21-1.25x at 720 frames, 1.9x at 173, 5-7x
- * for the toy takes of 1-4 frames). What every take meets: its FBX beyond that fixed overhead
+ * and curve node per joint and some 390 bytes of records per curve, 56-81 KB for a 31- to
+ * 38-joint skeleton against a few KB of JSON in the GLB (1.21-1.25x at 720 frames, 1.9x at
+ * 173, 5-7x for the toy takes of 1-4 frames), and 64-bit key times in every curve. What every take meets: its FBX beyond that fixed overhead
  * (measured as the FBX of one-frame clips of the take) under kTargetRatio times the GLB.
  */
 constexpr int kFramesForTargetRatio = 1500;
