@@ -145,9 +145,10 @@ bool isConstant(const std::vector<Eigen::Vector3f> &values, int component)
 /**
  * A "T" or "R" curve node on a model, with a curve per component that changes over the clip
  * (keyed at keyFrames, which the reduction chose for the three together). A component that
- * stays at the model's own value (rest) gets no curve, as Blender's exporter leaves such curves
- * out: importers take the model's property for it. One that stays at another value keeps its
- * first and last key. A node keeps at least one curve, so importers see the joint as keyed.
+ * stays at 0 where the model's rest value is 0 too gets no curve, as Blender's exporter leaves
+ * constant curves out: importers take the rest value for it. One that stays at another value
+ * keeps its first and last key. A node keeps at least one curve (Blender's exporter notes that
+ * Unreal mishandles unkeyed bones under keyed ones), so importers see the joint as keyed.
  */
 void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const char *name, const char *modelProperty,
                   const Eigen::Vector3d &rest, const ClipTimes &times, const std::vector<Eigen::Vector3f> &values,
@@ -165,7 +166,9 @@ void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const
     int written = 0;
     for (int a = 0; a < 3; ++a) {
         const bool constant = isConstant(values, a);
-        const bool atRest = constant && double(values.front()[a]) == rest[a];
+        // Only at a rest value of 0, where importers agree whether they fill a missing component
+        // with the model's value or with 0.
+        const bool atRest = constant && values.front()[a] == 0.0f && rest[a] == 0.0;
         if (atRest && (written > 0 || a < 2))
             continue;
         addCurve(scene, id, channels[a], times, constant ? ends : keyFrames, values, a);

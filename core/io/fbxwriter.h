@@ -23,7 +23,7 @@ namespace mocapcut {
  * "T" curve node, linear keys starting at time 0 in each stack. Keys are reduced: only the
  * frames that linear interpolation (of the angles, or slerped, or of the quaternions) does
  * not rebuild within 0.004° are kept, the first and last always (see curvekeyreduction.h),
- * with angles rounded to 1/512°. A curve that stays at the joint's rest value is left out.
+ * with angles rounded to 1/512°. A curve that stays at 0, the joint's rest value, is left out.
  *
  * The file declares Y up, Z front, X right (right-handed), the frame rate (one of FBX's
  * time modes, else a custom rate) and a unit of one metre (UnitScaleFactor 100): lengths

@@ -35,22 +35,24 @@ const Take &longTake()
 
 QList<AnimationClip> wholeTake(const Take &take) { return {AnimationClip{QStringLiteral("all"), 0, take.motion.frameCount() - 1}}; }
 
-void fbx(benchmark::State &state)
+/** Writes the take as one clip with write, as often as the benchmark asks; the file's size as a counter. */
+void writeAs(benchmark::State &state, QByteArray (*write)(const Take &, const QList<AnimationClip> &))
 {
     const Take &take = longTake();
     qint64 bytes = 0;
     for (auto _ : state)
-        bytes = FbxWriter::toFbx(take.skeleton, take.motion, wholeTake(take)).size();
+        bytes = write(take, wholeTake(take)).size();
     state.counters["bytes"] = double(bytes);
+}
+
+void fbx(benchmark::State &state)
+{
+    writeAs(state, [](const Take &t, const QList<AnimationClip> &clips) { return FbxWriter::toFbx(t.skeleton, t.motion, clips); });
 }
 
 void glb(benchmark::State &state)
 {
-    const Take &take = longTake();
-    qint64 bytes = 0;
-    for (auto _ : state)
-        bytes = GltfWriter::toGlb(take.skeleton, take.motion, wholeTake(take)).size();
-    state.counters["bytes"] = double(bytes);
+    writeAs(state, [](const Take &t, const QList<AnimationClip> &clips) { return GltfWriter::toGlb(t.skeleton, t.motion, clips); });
 }
 
 void rotationKeyReduction(benchmark::State &state)
