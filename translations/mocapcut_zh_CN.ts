@@ -907,10 +907,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>要运行的命令（见下文）。</translation>
     </message>
     <message>
-        <source>Inspect motion-capture takes (BVH, ASF/AMC), detect cut candidates and dump bone-angle features.</source>
-        <translation>查看动作捕捉运动序列（BVH、ASF/AMC），检测候选分割点，并导出骨骼夹角特征。</translation>
-    </message>
-    <message>
         <source>no command given</source>
         <translation>没有指定命令</translation>
     </message>
@@ -1355,26 +1351,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>将特征骨骼映射到此 JSON 文件中的关节（{&quot;leftUpperArm&quot;: [&quot;LeftArm&quot;, &quot;LeftForeArm&quot;], ...}），而不是根据关节名称查找。</translation>
     </message>
     <message>
-        <source>One or more takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or folders of them. A file that cannot be read is reported on stderr and skipped (exit code 2).</source>
-        <translation>一个或多个运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）或包含它们的文件夹。无法读取的文件会在 stderr 上报告并跳过（退出码 2）。</translation>
-    </message>
-    <message>
-        <source>no takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) found in %1</source>
-        <translation>在 %1 中没有找到运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）</translation>
-    </message>
-    <message>
-        <source>A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): cut at --cuts, or at the detector&apos;s candidates.</source>
-        <translation>项目（.mocapcut）：按已有分割导出其运动片段。运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）：在 --cuts 处分割，或在检测器的候选点处分割。</translation>
-    </message>
-    <message>
-        <source>A take: .bvh, .amc, .fbx, .gltf, .glb or .dae.</source>
-        <translation>一个运动序列：.bvh、.amc、.fbx、.gltf、.glb 或 .dae。</translation>
-    </message>
-    <message>
-        <source>A take: .bvh, .amc (the .asf is found beside it), .fbx, .gltf, .glb or .dae.</source>
-        <translation>一个运动序列：.bvh、.amc（.asf 文件应位于同一文件夹）、.fbx、.gltf、.glb 或 .dae。</translation>
-    </message>
-    <message>
         <source>clip %1-%2: %3 (confidence %4)</source>
         <translation>运动片段 %1-%2：%3（置信度 %4）</translation>
     </message>
@@ -1485,10 +1461,6 @@ Try &apos;%1 --help&apos; for more information.
     <message>
         <source>Find the whole number of cycles inside a clip whose seam (last frame to first frame) is smoothest.</source>
         <translation>在运动片段中找出接缝（最后一帧接回第一帧）最平滑的整数个周期。</translation>
-    </message>
-    <message>
-        <source>A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): its clips as the detector cuts them.</source>
-        <translation>项目（.mocapcut）：使用其已分割的运动片段。运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）：使用检测器分割出的运动片段。</translation>
     </message>
     <message>
         <source>Project only: the take the clip is in (name, file name or 1-based index; default the first).</source>
@@ -1707,10 +1679,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>配合 --format glb 或 fbx 使用：每个运动序列一个文件，每个运动片段是其中一个命名的动画。</translation>
     </message>
     <message>
-        <source>--format must be bvh, glb or fbx, not &apos;%1&apos;</source>
-        <translation>--format 必须是 bvh、glb 或 fbx，而不是“%1”</translation>
-    </message>
-    <message>
         <source>--one-file needs --format glb or fbx</source>
         <translation>--one-file 需要配合 --format glb 或 fbx 使用</translation>
     </message>
@@ -1819,6 +1787,38 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>show: only the takes the editor&apos;s take filter shows for TEXT (every word matches the name, the source path or a clip label, or is a state: curated, uncurated, proposed, missing, changed).</source>
         <translation>show：只列出编辑器的运动序列筛选对 TEXT 显示的运动序列（每个词语须匹配名称、源文件路径或运动片段标签，或为状态：curated、uncurated、proposed、missing、changed）。</translation>
+    </message>
+    <message>
+        <source>One or more takes (%1) or folders of them. A file that cannot be read is reported on stderr and skipped (exit code 2).</source>
+        <translation>一个或多个运动序列（%1）或包含它们的文件夹。无法读取的文件会在 stderr 上报告并跳过（退出码 2）。</translation>
+    </message>
+    <message>
+        <source>no takes (%1) found in %2</source>
+        <translation>在 %2 中没有找到运动序列（%1）</translation>
+    </message>
+    <message>
+        <source>A project (.mocapcut): its clips as segmented. A take (%1): cut at --cuts, or at the detector&apos;s candidates.</source>
+        <translation>项目（.mocapcut）：按已有分割导出其运动片段。运动序列（%1）：在 --cuts 处分割，或在检测器的候选点处分割。</translation>
+    </message>
+    <message>
+        <source>--format must be one of %1, not &apos;%2&apos;</source>
+        <translation>--format 必须是 %1 之一，而不是“%2”</translation>
+    </message>
+    <message>
+        <source>A take: %1.</source>
+        <translation>一个运动序列：%1。</translation>
+    </message>
+    <message>
+        <source>A take: %1 (the .asf of an .amc is found beside it).</source>
+        <translation>一个运动序列：%1（.amc 的 .asf 文件应位于同一文件夹）。</translation>
+    </message>
+    <message>
+        <source>A project (.mocapcut): its clips as segmented. A take (%1): its clips as the detector cuts them.</source>
+        <translation>项目（.mocapcut）：使用其已分割的运动片段。运动序列（%1）：使用检测器分割出的运动片段。</translation>
+    </message>
+    <message>
+        <source>Inspect motion-capture takes (%1), detect cut candidates and dump bone-angle features.</source>
+        <translation>查看动作捕捉运动序列（%1），检测候选分割点，并导出骨骼夹角特征。</translation>
     </message>
 </context>
 <context>
@@ -2061,6 +2061,30 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>learned from this project at %1 s: the movement changes here, and the cut sits where the curated takes put theirs; the clip it starts matches the curated clips with confidence %2 %</source>
         <translation>于 %1 秒从本项目学习：运动在此发生变化，分割点位于已整理运动序列放置分割点的位置；由此开始的运动片段与已整理运动片段匹配的置信度为 %2 %</translation>
     </message>
+    <message>
+        <source>&amp;Sensitivity</source>
+        <translation>灵敏度(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Higher proposes more cuts, lower fewer (0.5 is the evaluated default): it scales the change-point penalty, PPCA&apos;s peak rise and PCA-SVD&apos;s threshold</source>
+        <translation>越高提出的分割点越多，越低越少（0.5 为经过评估的默认值）：它缩放变点检测的惩罚、PPCA 的峰值升幅和 PCA-SVD 的阈值</translation>
+    </message>
+    <message>
+        <source>Cuts and labels learned from the takes of this project you curated (confirmed cuts and labelled clips)</source>
+        <translation>从你在本项目中整理过的运动序列（已确认的分割点和已标注的运动片段）学习分割点和标签</translation>
+    </message>
+    <message>
+        <source>Not used: the library learns where to cut from the curated takes</source>
+        <translation>不使用：从已整理的运动序列中学习在何处分割</translation>
+    </message>
+    <message>
+        <source>&amp;Jump</source>
+        <translation>跳变参数(&amp;J)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s jump parameter: an extremum becomes a candidate when its smaller swing is at most this fraction of the larger one (0.5 works best)</source>
+        <translation>论文中的信号跳变检测参数：当极值点较小一侧的振幅不超过较大一侧振幅的这一比例时，该极值点成为候选分割点（取 0.5 效果最好）</translation>
+    </message>
 </context>
 <context>
     <name>DetectorChooser</name>
@@ -2181,6 +2205,21 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>dashed: true cuts, grey band: ±%1 s;  filled dot: candidate matched, hollow: extra</source>
         <translation>虚线：真值分割点，灰色带：±%1 秒；实心点：已匹配的候选分割点，空心点：多余的候选分割点</translation>
+    </message>
+</context>
+<context>
+    <name>ExportFormat</name>
+    <message>
+        <source>BVH (.bvh)</source>
+        <translation>BVH (.bvh)</translation>
+    </message>
+    <message>
+        <source>glTF 2.0 binary (.glb)</source>
+        <translation>glTF 2.0 二进制 (.glb)</translation>
+    </message>
+    <message>
+        <source>FBX 7.4 binary (.fbx)</source>
+        <translation>FBX 7.4 二进制 (.fbx)</translation>
     </message>
 </context>
 <context>
@@ -2625,6 +2664,33 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     </message>
 </context>
 <context>
+    <name>TakeFormat</name>
+    <message>
+        <source>BVH files</source>
+        <translation>BVH 文件</translation>
+    </message>
+    <message>
+        <source>CMU ASF/AMC</source>
+        <translation>CMU ASF/AMC</translation>
+    </message>
+    <message>
+        <source>FBX files</source>
+        <translation>FBX 文件</translation>
+    </message>
+    <message>
+        <source>glTF 2.0 files</source>
+        <translation>glTF 2.0 文件</translation>
+    </message>
+    <message>
+        <source>Collada files</source>
+        <translation>Collada 文件</translation>
+    </message>
+    <message>
+        <source>Motion capture takes (%1)</source>
+        <translation>动作捕捉数据 (%1)</translation>
+    </message>
+</context>
+<context>
     <name>TakeLoader</name>
     <message>
         <source>Cannot read %1: %2</source>
@@ -2638,8 +2704,8 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>.asf 文件只包含骨架；请改为打开与之对应的某个 .amc 运动文件</translation>
     </message>
     <message>
-        <source>unknown file type &apos;%1&apos;; MocapCut reads .bvh, .amc (with its .asf), .fbx, .gltf, .glb and .dae files</source>
-        <translation>未知的文件类型“%1”；MocapCut 可以读取 .bvh、.amc（及其 .asf）、.fbx、.gltf、.glb 和 .dae 文件</translation>
+        <source>unknown file type &apos;%1&apos;; MocapCut reads %2 files</source>
+        <translation>未知的文件类型“%1”；MocapCut 可以读取 %2 文件</translation>
     </message>
 </context>
 <context>
@@ -2665,8 +2731,8 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>文件</translation>
     </message>
     <message>
-        <source>Takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or a project (.mocapcut) to open.</source>
-        <translation>要打开的运动序列（.bvh、.amc、.fbx、.gltf、.glb、.dae）或项目（.mocapcut）。</translation>
+        <source>Takes (%1) or a project (.mocapcut) to open.</source>
+        <translation>要打开的运动序列（%1）或项目（.mocapcut）。</translation>
     </message>
 </context>
 <context>
@@ -2843,14 +2909,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>方法(&amp;M)</translation>
     </message>
     <message>
-        <source>&amp;Jump</source>
-        <translation>跳变参数(&amp;J)</translation>
-    </message>
-    <message>
-        <source>The paper&apos;s jump parameter: an extremum becomes a candidate when its smaller swing is at most this fraction of the larger one (0.5 works best)</source>
-        <translation>论文中的信号跳变检测参数：当极值点较小一侧的振幅不超过较大一侧振幅的这一比例时，该极值点成为候选分割点（取 0.5 效果最好）</translation>
-    </message>
-    <message>
         <source>&amp;Low-pass</source>
         <translation>低通滤波(&amp;L)</translation>
     </message>
@@ -2896,22 +2954,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>
             <numerusform>%n 个运动片段</numerusform>
         </translation>
-    </message>
-    <message>
-        <source>&amp;Sensitivity</source>
-        <translation>灵敏度(&amp;S)</translation>
-    </message>
-    <message>
-        <source>Higher proposes more cuts, lower fewer (0.5 is the evaluated default): it scales the change-point penalty, PPCA&apos;s peak rise and PCA-SVD&apos;s threshold</source>
-        <translation>越高提出的分割点越多，越低越少（0.5 为经过评估的默认值）：它缩放变点检测的惩罚、PPCA 的峰值升幅和 PCA-SVD 的阈值</translation>
-    </message>
-    <message>
-        <source>Cuts and labels learned from the takes of this project you curated (confirmed cuts and labelled clips)</source>
-        <translation>从你在本项目中整理过的运动序列（已确认的分割点和已标注的运动片段）学习分割点和标签</translation>
-    </message>
-    <message>
-        <source>Not used: the library learns where to cut from the curated takes</source>
-        <translation>不使用：从已整理的运动序列中学习在何处分割</translation>
     </message>
     <message>
         <source>%1 · %2</source>
@@ -3138,10 +3180,6 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <source>%1 now uses %2.</source>
         <translation>%1 现在使用 %2。</translation>
     </message>
-    <message>
-        <source>Motion capture takes (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH files (*.bvh);;CMU ASF/AMC (*.amc);;FBX files (*.fbx);;glTF 2.0 files (*.gltf *.glb);;Collada files (*.dae)</source>
-        <translation>动作捕捉数据 (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH 文件 (*.bvh);;CMU ASF/AMC (*.amc);;FBX 文件 (*.fbx);;glTF 2.0 文件 (*.gltf *.glb);;Collada 文件 (*.dae)</translation>
-    </message>
     <message numerus="yes">
         <source>… and %n more</source>
         <translation>
@@ -3242,14 +3280,6 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <translation>格式(&amp;F)</translation>
     </message>
     <message>
-        <source>BVH (.bvh)</source>
-        <translation>BVH (.bvh)</translation>
-    </message>
-    <message>
-        <source>glTF 2.0 binary (.glb)</source>
-        <translation>glTF 2.0 二进制 (.glb)</translation>
-    </message>
-    <message>
         <source>One file per clip</source>
         <translation>每个运动片段一个文件</translation>
     </message>
@@ -3275,10 +3305,6 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
     <message>
         <source>Clips with a loop range (Clip ▸ Make Loop…): their last frames are eased into the frames before the first, so the file plays seamlessly on repeat. The manifest names the blend.</source>
         <translation>有循环范围的运动片段（运动片段 ▸ 制作循环…）：把最后几帧平滑过渡到第一帧之前的帧，使文件可以无缝重复播放。清单中会注明混合帧数。</translation>
-    </message>
-    <message>
-        <source>FBX 7.4 binary (.fbx)</source>
-        <translation>FBX 7.4 二进制 (.fbx)</translation>
     </message>
 </context>
 <context>

@@ -106,7 +106,7 @@ int boneMapFromOptions(const QCommandLineParser &parser, std::optional<BoneMapNa
 void addDetectionOptions(QCommandLineParser &parser, MethodChoice methods)
 {
     const DetectionParams defaults;
-    const QString ids = allowsLibrary(methods) ? detectorIds() + QStringLiteral(", ") + QLatin1String(kLibraryMethod) : detectorIds();
+    const QString ids = allowsLibrary(methods) ? detectorIds() + QStringLiteral(", ") + QLatin1String(kLibraryMethodId) : detectorIds();
     if (allowsAll(methods))
         parser.addOption(QCommandLineOption(QStringLiteral("method"),
                                             QCoreApplication::translate("Cli", "Detector to score: %1, or all (default all).").arg(ids),
@@ -139,7 +139,7 @@ int detectionParamsFromOptions(const QCommandLineParser &parser, DetectionParams
     params.method = parser.value(QStringLiteral("method"));
     if (allowsAll(methods) && params.method == QLatin1String("all")) {
         params.method.clear();
-    } else if (allowsLibrary(methods) && params.method == QLatin1String(kLibraryMethod)) {
+    } else if (allowsLibrary(methods) && params.method == QLatin1String(kLibraryMethodId)) {
         // the caller builds the library
     } else if (!Detector::find(params.method)) {
         if (allowsAll(methods))

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "analysis/changepointdetector.h"
+#include "analysis/detector.h"
 #include "model/bonemap.h"
 #include "model/detectionparams.h"
 #include "model/featuresignal.h"
@@ -46,10 +48,8 @@ int boneMapFromOptions(const QCommandLineParser &parser, std::optional<BoneMapNa
 /** Which --method values a command takes: one detector, also "all" (evaluate), or also "library". */
 enum class MethodChoice { One, OneOrAll, OneOrLibrary, OneOrAllOrLibrary };
 
-/** The --method of the detector learned from a project's curated takes (--library PROJECT). */
-inline constexpr const char kLibraryMethod[] = "library";
 /** The detector of detect, export, loop and features without --method: the one with the fewest edits held out (docs/EVALUATION.md). */
-inline constexpr const char kDefaultMethod[] = "changepoint";
+inline constexpr const char *kDefaultMethod = ChangePointDetector::kId;
 
 /**
  * Adds --method, --param, --cutoff and --min-gap to a parser: every verb that runs a

@@ -7,12 +7,14 @@
 
 #include "analysis/bonedirections.h"
 #include "analysis/bonemap.h"
+#include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
 #include "analysis/featureextractor.h"
 #include "library/cachedlibrary.h"
 #include "library/curatedlibrary.h"
 #include "document/project.h"
 #include "project/projectio.h"
+#include "io/takeformat.h"
 #include "io/takereader.h"
 #include "retrieval/detectorchooser.h"
 #include "retrieval/labellibrary.h"
@@ -144,7 +146,7 @@ QString toTable(const Result &r)
 }
 
 /**
- * Expands directories among the arguments into the takes (.bvh .amc .fbx .gltf .glb .dae) below them
+ * Expands directories among the arguments into the takes (every TakeFormat suffix) below them
  * (recursively, sorted by path so the order is reproducible); files are kept as given.
  */
 QStringList expandInputs(const QStringList &args)
@@ -157,8 +159,8 @@ QStringList expandInputs(const QStringList &args)
         }
         QStringList found;
         QStringList patterns;
-        for (const char *ext : {"bvh", "amc", "fbx", "gltf", "glb", "dae"})
-            patterns << QStringLiteral("*.") + QLatin1String(ext) << QStringLiteral("*.") + QString::fromLatin1(ext).toUpper();
+        for (const QString &suffix : takeSuffixes())
+            patterns << QStringLiteral("*.") + suffix << QStringLiteral("*.") + suffix.toUpper();
         QDirIterator it(arg, patterns, QDir::Files, QDirIterator::Subdirectories);
         while (it.hasNext())
             found << it.next();
@@ -307,7 +309,7 @@ public:
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("FILE"),
-                                     QCoreApplication::translate("Cli", "One or more takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or folders of them. A file that cannot be read is reported on stderr and skipped (exit code 2)."),
+                                     QCoreApplication::translate("Cli", "One or more takes (%1) or folders of them. A file that cannot be read is reported on stderr and skipped (exit code 2).").arg(takeSuffixList()),
                                      QStringLiteral("FILE..."));
         addDetectionOptions(parser, MethodChoice::OneOrLibrary);
         addBoneMapOption(parser);
@@ -334,7 +336,7 @@ public:
         std::optional<LabelLibrary> library;
         std::vector<CuratedTake> curated;
         const bool automatic = !parser.isSet(QStringLiteral("method")) && parser.isSet(QStringLiteral("library"));
-        if (params.method == QLatin1String(kLibraryMethod) || automatic) {
+        if (params.method == QLatin1String(kLibraryMethodId) || automatic) {
             if (!parser.isSet(QStringLiteral("library")))
                 return usageError(QCoreApplication::translate("Cli", "--method library needs --library PROJECT"));
             // The curated takes come from the project's feature cache: none of them is parsed.
@@ -354,7 +356,7 @@ public:
                     params.param = choice.param;
             }
         }
-        if (params.method == QLatin1String(kLibraryMethod)) {
+        if (params.method == QLatin1String(kLibraryMethodId)) {
             library = LabelLibrary::build(curated);
             if (library->isEmpty()) {
                 writeErr(QCoreApplication::translate("Cli", "%1: no curated take (confirmed cuts and labelled clips) to learn from; "
@@ -362,13 +364,13 @@ public:
                              .arg(parser.value(QStringLiteral("library")))
                          + QLatin1Char('\n'));
                 library.reset();
-                params.method = QStringLiteral("changepoint");
+                params.method = QString::fromLatin1(ChangePointDetector::kId);
             }
         }
         const Detector *detector = Detector::find(params.method);
         const QStringList files = expandInputs(context.files);
         if (files.isEmpty())
-            return usageError(QCoreApplication::translate("Cli", "no takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) found in %1").arg(context.files.join(QLatin1String(", "))));
+            return usageError(QCoreApplication::translate("Cli", "no takes (%1) found in %2").arg(takeSuffixList(), context.files.join(QLatin1String(", "))));
         const bool jsonLines = parser.isSet(QStringLiteral("jsonl")) || (parser.isSet(QStringLiteral("json")) && files.size() > 1);
         const bool json = jsonLines || parser.isSet(QStringLiteral("json"));
         int jobs = 1;

@@ -11,6 +11,7 @@
 
 #include "analysis/bonedirections.h"
 #include "analysis/detector.h"
+#include "analysis/swingdetector.h"
 #include "analysis/evaluation.h"
 
 #include <QCoreApplication>
@@ -285,7 +286,7 @@ bool writePlot(const std::vector<TakeRun> &runs, const GroundTruth &gt, const Op
     for (const TakeRun &run : runs) {
         if (run.take != gt.take)
             continue;
-        if (!signal || run.method == QLatin1String("swing")) {
+        if (!signal || run.method == QLatin1String(SwingDetector::kId)) {
             signal = &run.filtered;
             frameTime = run.frameTime;
         }
@@ -507,7 +508,7 @@ private:
     {
         if (const int code = detectionParamsFromOptions(parser, opt.params, MethodChoice::OneOrAllOrLibrary))
             return code;
-        if (opt.params.method == QLatin1String(kLibraryMethod)) {
+        if (opt.params.method == QLatin1String(kLibraryMethodId)) {
             if (!parser.isSet(QStringLiteral("cross-validate")))
                 return usageError(QCoreApplication::translate("Cli", "--method library is evaluated with --cross-validate (each take against a library of the others)"));
             opt.library = true;

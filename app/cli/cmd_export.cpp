@@ -11,6 +11,8 @@
 #include "project/projectexport.h"
 #include "project/projectio.h"
 #include "io/clipexporter.h"
+#include "io/exportformats.h"
+#include "io/takeformat.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -46,8 +48,9 @@ public:
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("PROJECT_OR_TAKE"),
-                                     QCoreApplication::translate("Cli", "A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): cut at --cuts, "
-                                                                        "or at the detector's candidates."));
+                                     QCoreApplication::translate("Cli", "A project (.mocapcut): its clips as segmented. A take (%1): cut at --cuts, "
+                                                                        "or at the detector's candidates.")
+                                         .arg(takeSuffixList()));
         parser.addOption(QCommandLineOption(QStringLiteral("out"), QCoreApplication::translate("Cli", "Output folder (created if needed)."),
                                             QStringLiteral("DIR")));
         parser.addOption(QCommandLineOption(QStringLiteral("cuts"),
@@ -104,20 +107,18 @@ public:
         options.overwrite = parser.isSet(QStringLiteral("overwrite"));
         if (options.nameTemplate.trimmed().isEmpty())
             return usageError(QCoreApplication::translate("Cli", "--template must not be empty"));
-        const QString format = parser.value(QStringLiteral("format")).toLower();
-        if (format == QLatin1String("glb"))
-            options.format = ExportFormat::Glb;
-        else if (format == QLatin1String("fbx"))
-            options.format = ExportFormat::Fbx;
-        else if (format != QLatin1String("bvh"))
-            return usageError(QCoreApplication::translate("Cli", "--format must be bvh, glb or fbx, not '%1'").arg(parser.value(QStringLiteral("format"))));
+        const std::optional<ExportFormat> format = exportFormatById(parser.value(QStringLiteral("format")).toLower());
+        if (!format)
+            return usageError(QCoreApplication::translate("Cli", "--format must be one of %1, not '%2'")
+                                  .arg(exportFormatIds(), parser.value(QStringLiteral("format"))));
+        options.format = *format;
         options.oneFilePerTake = parser.isSet(QStringLiteral("one-file"));
         bool okBlend = false;
         options.seamBlendFrames = parser.value(QStringLiteral("seam-blend")).toInt(&okBlend);
         if (!okBlend || options.seamBlendFrames < 0)
             return usageError(QCoreApplication::translate("Cli", "--seam-blend must be a number of frames, 0 or more, not '%1'")
                                   .arg(parser.value(QStringLiteral("seam-blend"))));
-        if (options.oneFilePerTake && options.format == ExportFormat::Bvh)
+        if (options.oneFilePerTake && !exportFormatInfo(options.format).severalAnimations)
             return usageError(QCoreApplication::translate("Cli", "--one-file needs --format glb or fbx"));
         std::vector<int> cutFrames;
         if (parser.isSet(QStringLiteral("cuts")) && !parseFrames(parser.value(QStringLiteral("cuts")), cutFrames))

@@ -5,6 +5,7 @@
 
 #include "analysis/bonemap.h"
 #include "analysis/detector.h"
+#include "io/takeformat.h"
 
 #include <QCoreApplication>
 #include <cmath>
@@ -24,7 +25,7 @@ public:
     QString synopsis() const override { return QStringLiteral("FILE"); }
     void addOptions(QCommandLineParser &parser) const override
     {
-        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A take: .bvh, .amc, .fbx, .gltf, .glb or .dae."));
+        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A take: %1.").arg(takeSuffixList()));
         parser.addOption(QCommandLineOption(QStringLiteral("csv"),
                                             QCoreApplication::translate("Cli", "Comma-separated values with a header line (the default and only format).")));
         addDetectionOptions(parser);

@@ -4,6 +4,7 @@
 #include "clitake.h"
 
 #include "analysis/bonemap.h"
+#include "io/takeformat.h"
 #include "io/takereader.h"
 
 #include <QCoreApplication>
@@ -62,7 +63,7 @@ public:
     QString synopsis() const override { return QStringLiteral("FILE"); }
     void addOptions(QCommandLineParser &parser) const override
     {
-        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A take: .bvh, .amc (the .asf is found beside it), .fbx, .gltf, .glb or .dae."));
+        parser.addPositionalArgument(QStringLiteral("FILE"), QCoreApplication::translate("Cli", "A take: %1 (the .asf of an .amc is found beside it).").arg(takeSuffixList()));
         addBoneMapOption(parser);
         addAnimationOption(parser);
     }

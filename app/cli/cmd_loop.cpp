@@ -10,6 +10,7 @@
 #include "document/project.h"
 #include "project/projectio.h"
 #include "io/seamblend.h"
+#include "io/takeformat.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -32,8 +33,9 @@ public:
     void addOptions(QCommandLineParser &parser) const override
     {
         parser.addPositionalArgument(QStringLiteral("TAKE_OR_PROJECT"),
-                                     QCoreApplication::translate("Cli", "A project (.mocapcut): its clips as segmented. A take (.bvh, .amc, .fbx, .gltf, .glb, .dae): "
-                                                                        "its clips as the detector cuts them."));
+                                     QCoreApplication::translate("Cli", "A project (.mocapcut): its clips as segmented. A take (%1): "
+                                                                        "its clips as the detector cuts them.")
+                                         .arg(takeSuffixList()));
         parser.addOption(QCommandLineOption(QStringLiteral("take"),
                                             QCoreApplication::translate("Cli", "Project only: the take the clip is in (name, file name or 1-based index; default the first)."),
                                             QStringLiteral("T")));

@@ -8,6 +8,7 @@
 #include "projectstats.h"
 
 #include "analysis/bonedirections.h"
+#include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
 #include "analysis/detectorsupport.h"
 #include "analysis/evaluation.h"
@@ -145,6 +146,122 @@ const char *curationId(CurationState s)
     return "uncurated";
 }
 
+/** One clip of a take in `project show`: its range, label, and the library's suggestion for it. */
+void writeClipSummary(JsonTextWriter &w, const Clip &c, double frameTime, const SuggestedLabels &suggestions)
+{
+    w.beginObject();
+    w.key(QLatin1String("end"));
+    w.value(c.last);
+    w.key(QLatin1String("excluded"));
+    w.value(c.excluded);
+    w.key(QLatin1String("frames"));
+    w.value(c.frameCount());
+    w.key(QLatin1String("index"));
+    w.value(c.index + 1);
+    w.key(QLatin1String("label"));
+    w.value(c.label);
+    w.key(QLatin1String("seconds"));
+    w.value(tidy(c.frameCount() * frameTime));
+    w.key(QLatin1String("start"));
+    w.value(c.first);
+    // The library detector's suggestion for the clip, also once a label is set, so a
+    // script can tell accepted suggestions from labels typed by hand.
+    if (const SuggestedLabel *g = dominantSuggestion(suggestions, c.first, c.last)) {
+        w.key(QLatin1String("suggestion"));
+        w.beginObject();
+        w.key(QLatin1String("confidence"));
+        w.value(tidy(g->confidence));
+        w.key(QLatin1String("label"));
+        w.value(g->label);
+        w.endObject();
+    }
+    w.endObject();
+}
+
+void writeCutsSummary(JsonTextWriter &w, const CutList &cuts)
+{
+    w.beginArray();
+    for (const Cut &c : cuts.cuts()) {
+        w.beginObject();
+        w.key(QLatin1String("frame"));
+        w.value(c.frame);
+        w.key(QLatin1String("state"));
+        w.value(c.isConfirmed() ? QLatin1String("confirmed") : QLatin1String("candidate"));
+        w.endObject();
+    }
+    w.endArray();
+}
+
+void writeDetectionSummary(JsonTextWriter &w, const DetectionParams &p)
+{
+    w.beginObject();
+    w.key(QLatin1String("cutoffHz"));
+    w.value(p.cutoffHz);
+    w.key(QLatin1String("method"));
+    w.value(p.method);
+    w.key(QLatin1String("minGapSeconds"));
+    w.value(p.minGapSeconds);
+    w.key(QLatin1String("param"));
+    w.value(p.param);
+    w.endObject();
+}
+
+void writeSourceSummary(JsonTextWriter &w, const TakeData &d)
+{
+    w.beginObject();
+    if (!d.source.stateMessage.isEmpty()) {
+        w.key(QLatin1String("message"));
+        w.value(d.source.stateMessage);
+    }
+    w.key(QLatin1String("path"));
+    w.value(d.source.absolutePath);
+    w.key(QLatin1String("sha256"));
+    w.value(QLatin1String(d.source.sha256));
+    w.key(QLatin1String("state"));
+    w.value(stateId(d.source.state));
+    w.endObject();
+}
+
+/** One take of `project show`, keys in QJsonDocument's (sorted) order. */
+void writeTakeSummary(JsonTextWriter &w, const TakeData &d, bool hasFeatures)
+{
+    w.beginObject();
+    w.key(QLatin1String("clips"));
+    w.beginArray();
+    const double frameTime = frameTimeOf(d);
+    for (int i = 0; i < d.cuts.clipCount(); ++i)
+        writeClipSummary(w, d.cuts.clip(i), frameTime, d.suggestions);
+    w.endArray();
+    if (const double confidence = proposalConfidence(d.proposal); confidence >= 0.0) {
+        w.key(QLatin1String("confidence"));
+        w.value(tidy(confidence));
+    }
+    int confirmed = 0;
+    for (const Cut &c : d.cuts.cuts())
+        confirmed += c.isConfirmed() ? 1 : 0;
+    w.key(QLatin1String("confirmedCuts"));
+    w.value(confirmed);
+    w.key(QLatin1String("curation"));
+    w.value(QLatin1String(curationId(curationStateOf(d, hasFeatures))));
+    w.key(QLatin1String("cuts"));
+    writeCutsSummary(w, d.cuts);
+    w.key(QLatin1String("detection"));
+    writeDetectionSummary(w, d.params);
+    if (d.editedMs > 0) {
+        w.key(QLatin1String("edited"));
+        w.value(QDateTime::fromMSecsSinceEpoch(d.editedMs).toUTC().toString(Qt::ISODateWithMs));
+    }
+    w.key(QLatin1String("frameTime"));
+    w.value(frameTime);
+    w.key(QLatin1String("frames"));
+    w.value(d.cuts.frameCount());
+    w.key(QLatin1String("name"));
+    w.value(d.name);
+    w.key(QLatin1String("source"));
+    writeSourceSummary(w, d);
+    w.endObject();
+}
+
 /**
  * Writes the JSON summary of `project show` to stdout as it goes (JsonTextWriter): the text
  * QJsonDocument would make of the same objects, keys in its (sorted) order. From the takes
@@ -177,101 +294,7 @@ void writeProjectSummary(const CachedProject &cache, const TakeFilter &filter)
         // The whole summary (labels, the text words are looked up in) only when filtering.
         if (!filter.isEmpty() && !filter.matches(summarizeTake(d, hasFeatures)))
             continue;
-        const CurationState curation = curationStateOf(d, hasFeatures);
-        const double confidence = proposalConfidence(d.proposal);
-        w.beginObject();
-        w.key(QLatin1String("clips"));
-        w.beginArray();
-        const double frameTime = frameTimeOf(d);
-        for (int i = 0; i < d.cuts.clipCount(); ++i) {
-            const Clip c = d.cuts.clip(i);
-            w.beginObject();
-            w.key(QLatin1String("end"));
-            w.value(c.last);
-            w.key(QLatin1String("excluded"));
-            w.value(c.excluded);
-            w.key(QLatin1String("frames"));
-            w.value(c.frameCount());
-            w.key(QLatin1String("index"));
-            w.value(c.index + 1);
-            w.key(QLatin1String("label"));
-            w.value(c.label);
-            w.key(QLatin1String("seconds"));
-            w.value(tidy(c.frameCount() * frameTime));
-            w.key(QLatin1String("start"));
-            w.value(c.first);
-            // The library detector's suggestion for the clip, also once a label is set, so a
-            // script can tell accepted suggestions from labels typed by hand.
-            if (const SuggestedLabel *g = dominantSuggestion(d.suggestions, c.first, c.last)) {
-                w.key(QLatin1String("suggestion"));
-                w.beginObject();
-                w.key(QLatin1String("confidence"));
-                w.value(tidy(g->confidence));
-                w.key(QLatin1String("label"));
-                w.value(g->label);
-                w.endObject();
-            }
-            w.endObject();
-        }
-        w.endArray();
-        if (confidence >= 0.0) {
-            w.key(QLatin1String("confidence"));
-            w.value(tidy(confidence));
-        }
-        int confirmed = 0;
-        for (const Cut &c : d.cuts.cuts())
-            confirmed += c.isConfirmed() ? 1 : 0;
-        w.key(QLatin1String("confirmedCuts"));
-        w.value(confirmed);
-        w.key(QLatin1String("curation"));
-        w.value(QLatin1String(curationId(curation)));
-        w.key(QLatin1String("cuts"));
-        w.beginArray();
-        for (const Cut &c : d.cuts.cuts()) {
-            w.beginObject();
-            w.key(QLatin1String("frame"));
-            w.value(c.frame);
-            w.key(QLatin1String("state"));
-            w.value(c.isConfirmed() ? QLatin1String("confirmed") : QLatin1String("candidate"));
-            w.endObject();
-        }
-        w.endArray();
-        const DetectionParams &p = d.params;
-        w.key(QLatin1String("detection"));
-        w.beginObject();
-        w.key(QLatin1String("cutoffHz"));
-        w.value(p.cutoffHz);
-        w.key(QLatin1String("method"));
-        w.value(p.method);
-        w.key(QLatin1String("minGapSeconds"));
-        w.value(p.minGapSeconds);
-        w.key(QLatin1String("param"));
-        w.value(p.param);
-        w.endObject();
-        if (d.editedMs > 0) {
-            w.key(QLatin1String("edited"));
-            w.value(QDateTime::fromMSecsSinceEpoch(d.editedMs).toUTC().toString(Qt::ISODateWithMs));
-        }
-        w.key(QLatin1String("frameTime"));
-        w.value(frameTime);
-        w.key(QLatin1String("frames"));
-        w.value(d.cuts.frameCount());
-        w.key(QLatin1String("name"));
-        w.value(d.name);
-        w.key(QLatin1String("source"));
-        w.beginObject();
-        if (!d.source.stateMessage.isEmpty()) {
-            w.key(QLatin1String("message"));
-            w.value(d.source.stateMessage);
-        }
-        w.key(QLatin1String("path"));
-        w.value(d.source.absolutePath);
-        w.key(QLatin1String("sha256"));
-        w.value(QLatin1String(d.source.sha256));
-        w.key(QLatin1String("state"));
-        w.value(stateId(d.source.state));
-        w.endObject();
-        w.endObject();
+        writeTakeSummary(w, d, hasFeatures);
     }
     w.endArray();
     w.endObject();
@@ -405,7 +428,7 @@ private:
             return ExitBadInput;
         // The detector the editor gives an added take; --method chooses another.
         QString method = parser.isSet(QStringLiteral("method")) ? params.method
-                                                                : detectorForNewTake(curatedTakeCount(project), QStringLiteral("changepoint"));
+                                                                : detectorForNewTake(curatedTakeCount(project), QString::fromLatin1(ChangePointDetector::kId));
         if (!parser.isSet(QStringLiteral("method")) && !parser.isSet(QStringLiteral("no-detect")) && curatedTakeCount(project) >= 2) {
             // Automatic: the detector the curated takes favour, each held out from the others.
             const DetectorChoice choice = DetectorChooser::choose(cachedCuratedTakes(cache));
@@ -418,7 +441,7 @@ private:
         if (method == QLatin1String(kLibraryMethodId) && !parser.isSet(QStringLiteral("no-detect")))
             library = libraryOrMessage(cache);
         // Read with the change points when the library proposes: its proposal replaces them.
-        params.method = method == QLatin1String(kLibraryMethodId) ? QStringLiteral("changepoint") : method;
+        params.method = method == QLatin1String(kLibraryMethodId) ? QString::fromLatin1(ChangePointDetector::kId) : method;
         int code = ExitOk;
         for (const QString &t : takes) {
             const QString abs = QFileInfo(t).absoluteFilePath();
@@ -480,7 +503,7 @@ private:
         if (!selectTakes(parser, project, docs))
             return ExitUsage;
         bool changed = false;
-        if (options.method == QLatin1String(kLibraryMethod)) {
+        if (options.method == QLatin1String(kLibraryMethodId)) {
             const int code = detectWithLibrary(project, cache, docs, changed);
             if ((changed || project.isModified()) && !save(project, path))
                 return ExitBadInput;
@@ -546,7 +569,7 @@ private:
             }
             if (library.isEmpty()) {
                 DetectionParams p = d->detectionParams();
-                p.method = QStringLiteral("changepoint");
+                p.method = QString::fromLatin1(ChangePointDetector::kId);
                 d->setDetectionParams(p, true);
             } else {
                 const LibraryProposal proposal = library.propose(*samples);

@@ -241,12 +241,12 @@ int runCrossValidation(const std::vector<AnnotatedTake> &takes, const CrossValid
         return usageError(QCoreApplication::translate("Cli", "--cross-validate needs at least two annotated takes (use --gt-dir)"));
     std::vector<Report> reports;
     const bool hasChangePoint = std::any_of(request.detectors.begin(), request.detectors.end(),
-                                            [](const Detector *d) { return d->id() == QLatin1String("changepoint"); });
+                                            [](const Detector *d) { return d->id() == QLatin1String(ChangePointDetector::kId); });
     if (request.settingsGrid && !hasChangePoint)
         return usageError(QCoreApplication::translate("Cli", "--settings-grid is for the change-point detector (--method changepoint or all)"));
     for (const Detector *d : request.detectors) {
         reports.push_back(makeReport(d->id(), QStringLiteral("sensitivity"), sensitivitySettings(d, request.params), takes, request.toleranceSeconds));
-        if (request.settingsGrid && d->id() == QLatin1String("changepoint"))
+        if (request.settingsGrid && d->id() == QLatin1String(ChangePointDetector::kId))
             reports.push_back(makeReport(d->id(), QStringLiteral("settings"), changePointSettings(request.params), takes, request.toleranceSeconds));
     }
     if (request.json)

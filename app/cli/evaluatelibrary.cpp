@@ -186,14 +186,14 @@ int runLibraryCrossValidation(const std::vector<LibraryFoldTake> &takes, double 
                                          {QStringLiteral("confidence"), c.confidence}});
         }
         text += row(t.truth.take, QStringLiteral("library"), lib) + QLatin1Char('\n');
-        text += row(t.truth.take, QStringLiteral("changepoint"), cp) + QLatin1Char('\n');
+        text += row(t.truth.take, QString::fromLatin1(ChangePointDetector::kId), cp) + QLatin1Char('\n');
         text += QCoreApplication::translate("Cli", "  library: unknown above %1; cuts %2; clips %3")
                     .arg(proposal.threshold, 0, 'f', 2)
                     .arg(cuts.join(QLatin1Char(' ')), clips.join(QStringLiteral(" | ")))
                 + QLatin1Char('\n');
         perTake.append(QJsonObject{{QStringLiteral("take"), t.truth.take},
                                    {QStringLiteral("library"), toJson(lib)},
-                                   {QStringLiteral("changepoint"), toJson(cp)},
+                                   {QString::fromLatin1(ChangePointDetector::kId), toJson(cp)},
                                    {QStringLiteral("threshold"), proposal.threshold},
                                    {QStringLiteral("cuts"), QJsonArray::fromVariantList([&] {
                                         QVariantList v;
@@ -204,13 +204,13 @@ int runLibraryCrossValidation(const std::vector<LibraryFoldTake> &takes, double 
                                    {QStringLiteral("clips"), clipArray}});
     }
     text += row(QCoreApplication::translate("Cli", "pooled"), QStringLiteral("library"), pooledLibrary) + QLatin1Char('\n');
-    text += row(QCoreApplication::translate("Cli", "pooled"), QStringLiteral("changepoint"), pooledChangePoint) + QLatin1Char('\n');
+    text += row(QCoreApplication::translate("Cli", "pooled"), QString::fromLatin1(ChangePointDetector::kId), pooledChangePoint) + QLatin1Char('\n');
     if (json) {
         QJsonObject o{{QStringLiteral("method"), QStringLiteral("library")},
                       {QStringLiteral("crossValidation"), QStringLiteral("leave-one-take-out")},
                       {QStringLiteral("takes"), perTake},
                       {QStringLiteral("pooled"), QJsonObject{{QStringLiteral("library"), toJson(pooledLibrary)},
-                                                             {QStringLiteral("changepoint"), toJson(pooledChangePoint)}}}};
+                                                             {QString::fromLatin1(ChangePointDetector::kId), toJson(pooledChangePoint)}}}};
         writeOut(QJsonDocument(o).toJson(QJsonDocument::Indented));
     } else {
         writeOut(text);

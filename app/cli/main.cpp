@@ -6,6 +6,7 @@
 #include "clicommand.h"
 #include "i18n/translationmanager.h"
 #include "io/assimpimportprocess.h"
+#include "io/takeformat.h"
 
 #include <QCoreApplication>
 #include <QGuiApplication>
@@ -86,7 +87,7 @@ int main(int argc, char *argv[])
     // errors are ignored here and reported by the second pass.
     parser.addPositionalArgument(QStringLiteral("command"), QCoreApplication::translate("Cli", "The command to run (see below)."),
                                  QStringLiteral("<command> [options]"));
-    parser.setApplicationDescription(QCoreApplication::translate("Cli", "Inspect motion-capture takes (BVH, ASF/AMC), detect cut candidates and dump bone-angle features.")
+    parser.setApplicationDescription(QCoreApplication::translate("Cli", "Inspect motion-capture takes (%1), detect cut candidates and dump bone-angle features.").arg(mocapcut::takeFormatNames())
                                      + QStringLiteral("\n\n") + commandList() + QLatin1Char('\n') + exitCodeHelp());
     parser.parse(QCoreApplication::arguments());
     const QStringList first = parser.positionalArguments();

@@ -6,6 +6,7 @@
 #include "document/motiondocument.h"
 #include "project/takeloader.h"
 #include "io/assimpimportprocess.h"
+#include "io/takeformat.h"
 #include "groundtruth/groundtruthcontroller.h"
 #include "i18n/translationmanager.h"
 #include "theme.h"
@@ -160,7 +161,7 @@ int main(int argc, char *argv[])
                                          QCoreApplication::translate("main", "file"));
     parser.addOption(groundTruthOption);
     parser.addPositionalArgument(QStringLiteral("files"),
-                                 QCoreApplication::translate("main", "Takes (.bvh, .amc, .fbx, .gltf, .glb, .dae) or a project (.mocapcut) to open."),
+                                 QCoreApplication::translate("main", "Takes (%1) or a project (.mocapcut) to open.").arg(mocapcut::takeSuffixList()),
                                  QStringLiteral("[files...]"));
     parser.process(app);
 

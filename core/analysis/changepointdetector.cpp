@@ -98,12 +98,34 @@ struct Scratch {
 
 QString ChangePointDetector::id() const
 {
-    return QStringLiteral("changepoint");
+    return QLatin1String(kId);
 }
 
 QString ChangePointDetector::displayName() const
 {
     return QCoreApplication::translate("Detector", "Kernel change points (bone angles)");
+}
+
+double ChangePointDetector::minimumClipSeconds() const
+{
+    return ChangePointSettings().minSegmentSeconds;
+}
+
+QString ChangePointDetector::describeCandidate(const Candidate &c, double frameTime) const
+{
+    if (c.kind != Candidate::Kind::Score)
+        return Detector::describeCandidate(c, frameTime);
+    return QCoreApplication::translate("Detector", "movement changes at %1 s: pose distributions before and after differ by MMD\u00b2 %2; the cut saves %3\u00d7 the penalty (%4 s)")
+        .arg(c.frame * frameTime, 0, 'f', 2)
+        .arg(c.score, 0, 'f', 3)
+        .arg(c.ratio, 0, 'f', 2)
+        .arg(c.param, 0, 'f', 2);
+}
+
+double ChangePointDetector::confidence(const Candidate &c) const
+{
+    // ratio: the cost the cut saves, in penalties (>= 1 at every kept cut).
+    return c.kind == Candidate::Kind::Score ? marginOver(c.ratio) : Detector::confidence(c);
 }
 
 ChangePointSettings ChangePointDetector::settingsFor(const DetectionParams &params)
@@ -354,7 +376,7 @@ CandidateList candidatesAt(const std::vector<int> &bounds, const Sampling &sp, d
         cand.score = static_cast<float>(std::max(0.0, mmd2));
         cand.ratio = static_cast<float>(pen > 0 ? gain / pen : 0.0);
         cand.param = static_cast<float>(pen);
-        cand.detector = QStringLiteral("changepoint");
+        cand.detector = QLatin1String(ChangePointDetector::kId);
         out.push_back(cand);
     }
     return out;

@@ -85,9 +85,13 @@ struct ChangePointSettings {
  */
 class ChangePointDetector : public Detector {
 public:
+    static constexpr char kId[] = "changepoint";
     QString id() const override;
     QString displayName() const override;
     DetectionOutput detect(const FeatureSignal &features, const DetectionParams &params) const override;
+    double minimumClipSeconds() const override;
+    QString describeCandidate(const Candidate &c, double frameTime) const override;
+    double confidence(const Candidate &c) const override;
 
     /** Settings a detection run uses for these parameters. */
     static ChangePointSettings settingsFor(const DetectionParams &params);

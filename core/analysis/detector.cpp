@@ -32,62 +32,24 @@ const Detector *Detector::find(const QString &id)
     return nullptr;
 }
 
-std::vector<DetectionMethod> detectionMethods()
+QString Detector::paramLabel() const
 {
-    std::vector<DetectionMethod> out;
-    for (const Detector *d : Detector::all())
-        out.push_back({d->id(), d->displayName(), false});
-    out.push_back({QString::fromLatin1(kLibraryMethodId), detectionMethodName(QString::fromLatin1(kLibraryMethodId)), true});
-    return out;
+    return QCoreApplication::translate("Detector", "&Sensitivity");
 }
 
-QString detectionMethodName(const QString &id)
+QString Detector::paramToolTip() const
 {
-    if (id == QLatin1String(kLibraryMethodId))
-        return QCoreApplication::translate("Detector", "Learned from this project");
-    if (const Detector *d = Detector::find(id))
-        return d->displayName();
-    return id;
+    return QCoreApplication::translate("Detector", "Higher proposes more cuts, lower fewer (0.5 is the evaluated default): it scales the "
+                                                   "change-point penalty, PPCA's peak rise and PCA-SVD's threshold");
 }
 
-double minClipSeconds(const DetectionParams &params)
+double Detector::minimumClipSeconds() const
 {
-    if (params.minGapSeconds > 0)
-        return params.minGapSeconds;
-    // The library's cuts are refined change points: the same minimum clip.
-    if (params.method == QLatin1String("changepoint") || params.method == QLatin1String(kLibraryMethodId))
-        return ChangePointSettings().minSegmentSeconds;
     return 0.5;
 }
 
-QString describeCandidate(const Candidate &c, double frameTime)
+QString Detector::describeCandidate(const Candidate &c, double frameTime) const
 {
-    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String("changepoint")) {
-        return QCoreApplication::translate("Detector", "movement changes at %1 s: pose distributions before and after differ by MMD\u00b2 %2; the cut saves %3\u00d7 the penalty (%4 s)")
-            .arg(c.frame * frameTime, 0, 'f', 2)
-            .arg(c.score, 0, 'f', 3)
-            .arg(c.ratio, 0, 'f', 2)
-            .arg(c.param, 0, 'f', 2);
-    }
-    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String("ppca")) {
-        return QCoreApplication::translate("Detector", "PPCA at %1 s: the next frames fit the model of the clip so far badly; Mahalanobis distance rose %2 over its valley (%3\u00d7 the required rise)")
-            .arg(c.frame * frameTime, 0, 'f', 2)
-            .arg(c.score, 0, 'g', 3)
-            .arg(c.ratio, 0, 'f', 2);
-    }
-    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String("pcasvd")) {
-        return QCoreApplication::translate("Detector", "PCA-SVD at %1 s: the projection error of the clip's low-dimensional fit grows faster than before, %2 standard deviations above its mean rate (a cut needs %3)")
-            .arg(c.frame * frameTime, 0, 'f', 2)
-            .arg(c.score, 0, 'f', 1)
-            .arg(c.param, 0, 'f', 1);
-    }
-    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String(kLibraryMethodId)) {
-        return QCoreApplication::translate("Detector", "learned from this project at %1 s: the movement changes here, and the cut sits "
-                                                       "where the curated takes put theirs; the clip it starts matches the curated clips "
-                                                       "with confidence %2 %")
-            .arg(c.frame * frameTime, 0, 'f', 2)
-            .arg(std::lround(c.score * 100.0f));
-    }
     if (c.kind == Candidate::Kind::Score) {
         return QCoreApplication::translate("Detector", "%1 at %2 s; score %3")
             .arg(c.detector)
@@ -104,21 +66,134 @@ QString describeCandidate(const Candidate &c, double frameTime)
         .arg(c.param, 0, 'f', 2);
 }
 
-double candidateConfidence(const Candidate &c)
+double Detector::confidence(const Candidate &c) const
 {
-    // Evidence that is a multiple of what the detector requires (ratio >= 1 at a proposed cut).
-    const auto margin = [](double multiple) { return multiple > 1.0 ? 1.0 - 1.0 / multiple : 0.0; };
-    if (c.detector.isEmpty())
-        return 0.0;
     if (c.kind != Candidate::Kind::Score)
         return c.param > 0.0f ? std::clamp(1.0 - double(c.ratio) / double(c.param), 0.0, 1.0) : 0.0;
-    if (c.detector == QLatin1String(kLibraryMethodId))
-        return std::clamp(double(c.score), 0.0, 1.0);
-    if (c.detector == QLatin1String("changepoint") || c.detector == QLatin1String("ppca"))
-        return margin(c.ratio);
-    if (c.detector == QLatin1String("pcasvd"))
-        return c.param > 0.0f ? margin(double(c.score) / double(c.param)) : 0.0;
     return std::clamp(double(c.score), 0.0, 1.0);
+}
+
+double Detector::marginOver(double multiple)
+{
+    return multiple > 1.0 ? 1.0 - 1.0 / multiple : 0.0;
+}
+
+namespace {
+
+/** The library method: not a Detector (it needs the project's curated takes), but a choice beside them. */
+DetectionMethod libraryMethod()
+{
+    DetectionMethod m;
+    m.id = QString::fromLatin1(kLibraryMethodId);
+    m.displayName = QCoreApplication::translate("Detector", "Learned from this project");
+    m.toolTip = QCoreApplication::translate("Detector", "Cuts and labels learned from the takes of this project you curated "
+                                                        "(confirmed cuts and labelled clips)");
+    m.paramLabel = QCoreApplication::translate("Detector", "&Sensitivity");
+    m.paramToolTip = QCoreApplication::translate("Detector", "Not used: the library learns where to cut from the curated takes");
+    m.usesParam = false;
+    m.learnsFromProject = true;
+    return m;
+}
+
+DetectionMethod methodOf(const Detector &d)
+{
+    DetectionMethod m;
+    m.id = d.id();
+    m.displayName = d.displayName();
+    m.paramLabel = d.paramLabel();
+    m.paramToolTip = d.paramToolTip();
+    return m;
+}
+
+/** The library's cuts are refined change points: they share the change-point detector's minimum clip. */
+double libraryMinimumClipSeconds()
+{
+    return ChangePointDetector().minimumClipSeconds();
+}
+
+} // namespace
+
+std::vector<DetectionMethod> detectionMethods()
+{
+    std::vector<DetectionMethod> out;
+    for (const Detector *d : Detector::all())
+        out.push_back(methodOf(*d));
+    out.push_back(libraryMethod());
+    return out;
+}
+
+std::optional<DetectionMethod> detectionMethod(const QString &id)
+{
+    if (id == QLatin1String(kLibraryMethodId))
+        return libraryMethod();
+    if (const Detector *d = Detector::find(id))
+        return methodOf(*d);
+    return std::nullopt;
+}
+
+QString detectionMethodName(const QString &id)
+{
+    if (id == QLatin1String(kLibraryMethodId))
+        return libraryMethod().displayName;
+    if (const Detector *d = Detector::find(id))
+        return d->displayName();
+    return id;
+}
+
+double minClipSeconds(const DetectionParams &params)
+{
+    if (params.minGapSeconds > 0)
+        return params.minGapSeconds;
+    if (params.method == QLatin1String(kLibraryMethodId))
+        return libraryMinimumClipSeconds();
+    if (const Detector *d = Detector::find(params.method))
+        return d->minimumClipSeconds();
+    return 0.5;
+}
+
+namespace {
+
+/** Explains a candidate of the library method (which is no Detector). */
+QString describeLibraryCandidate(const Candidate &c, double frameTime)
+{
+    return QCoreApplication::translate("Detector", "learned from this project at %1 s: the movement changes here, and the cut sits "
+                                                   "where the curated takes put theirs; the clip it starts matches the curated clips "
+                                                   "with confidence %2 %")
+        .arg(c.frame * frameTime, 0, 'f', 2)
+        .arg(std::lround(c.score * 100.0f));
+}
+
+/** Explains and rates candidates whose detector id is unknown (restored by hand, or of another version). */
+class UnknownDetector : public Detector {
+public:
+    QString id() const override { return {}; }
+    QString displayName() const override { return {}; }
+    DetectionOutput detect(const FeatureSignal &, const DetectionParams &) const override { return {}; }
+};
+
+const Detector &detectorOf(const Candidate &c)
+{
+    static const UnknownDetector unknown;
+    const Detector *d = Detector::find(c.detector);
+    return d ? *d : unknown;
+}
+
+} // namespace
+
+QString describeCandidate(const Candidate &c, double frameTime)
+{
+    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String(kLibraryMethodId))
+        return describeLibraryCandidate(c, frameTime);
+    return detectorOf(c).describeCandidate(c, frameTime);
+}
+
+double candidateConfidence(const Candidate &c)
+{
+    if (c.detector.isEmpty())
+        return 0.0;
+    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String(kLibraryMethodId))
+        return std::clamp(double(c.score), 0.0, 1.0);
+    return detectorOf(c).confidence(c);
 }
 
 } // namespace mocapcut

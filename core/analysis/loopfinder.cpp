@@ -166,90 +166,143 @@ private:
     std::vector<PairTerms> mPairPrefix;
 };
 
+/** The coarse grid of the search: one sample every `step` frames, seam windows of +-halfWindow samples. */
+struct SearchGrid {
+    int step = 1;
+    int halfWindow = 1;
+    int reach() const { return halfWindow * step; } ///< frames a window reaches on each side
+};
+
+SearchGrid searchGrid(double frameTime, const LoopOptions &options)
+{
+    SearchGrid grid;
+    grid.step = std::max(1, static_cast<int>(std::lround(1.0 / (frameTime * options.sampleRate))));
+    grid.halfWindow = std::max(1, static_cast<int>(std::lround(options.windowSeconds / 2.0 / (grid.step * frameTime))));
+    return grid;
+}
+
+/** Why frames [first, last] of the take cannot be searched (translated), or empty. */
+QString rangeProblem(const Motion &motion, const FeatureSignal &features, int first, int last)
+{
+    const int frames = motion.frameCount();
+    if (frames == 0 || first < 0 || last >= frames || last <= first)
+        return QCoreApplication::translate("LoopFinder", "Frames %1-%2 are not a range inside the take (0-%3).")
+            .arg(first).arg(last).arg(frames - 1);
+    if (features.frameCount != frames || features.angles.size() != static_cast<size_t>(frames) * kLimbBoneCount)
+        return QCoreApplication::translate("LoopFinder", "The take has no bone-angle features to find its cycles in.");
+    return {};
+}
+
+/**
+ * Candidate periods (grid samples): the cycle finder on the bone angles (rotation-invariant, what
+ * the similarity search uses) and on the root-relative joint positions (which also see movements
+ * that keep the limb-to-spine angles, such as a twist of the trunk) of frames [lo, last] (clouds
+ * index sLo = frame lo). A peak may lie up to two thirds into the clip: two cycles are enough to loop one.
+ */
+std::vector<CyclePeriod> candidatePeriods(const FeatureSignal &features, const PoseClouds &clouds, int lo, int last, int sLo,
+                                          const SearchGrid &grid, double frameTime, const LoopOptions &options)
+{
+    const double sampleSeconds = grid.step * frameTime;
+    const int minLag = std::max(2, static_cast<int>(std::ceil(options.minPeriodSeconds / sampleSeconds)));
+    const int maxLagCap = static_cast<int>(std::floor(options.maxPeriodSeconds / sampleSeconds));
+    int samples = 0;
+    const std::vector<float> angles = coarseAngles(features, lo, last, grid.step, samples);
+    const int maxLag = std::min(maxLagCap, 2 * samples / 3);
+    const int dims = 3 * clouds.pointCount();
+    const std::vector<float> positions = coarsePositions(clouds, sLo, grid.step, samples);
+    return {detectPeriod(angles.data(), samples, kLimbBoneCount, kLimbBoneCount, minLag, maxLag),
+            detectPeriod(positions.data(), samples, dims, dims, minLag, maxLag)};
+}
+
+/**
+ * The best loop of each whole number of cycles of each cyclic period (options.cycles of them
+ * when set), as take frames (clouds index + cloudFirst), each loop once.
+ */
+std::vector<LoopCandidate> wholeCycleLoops(SeamSearch &search, const std::vector<CyclePeriod> &periods, int clipFrames,
+                                           int cloudFirst, const SearchGrid &grid, const LoopOptions &options)
+{
+    std::vector<LoopCandidate> loops;
+    const auto cyclic = [&](const CyclePeriod &period) { return period.isCyclic(options.minPeriodicity, options.minPeriodContrast); };
+    for (size_t index = 0; index < periods.size(); ++index) {
+        const CyclePeriod &period = periods[index];
+        if (!cyclic(period))
+            continue;
+        // Both finders often agree: the same period would give the same candidates twice.
+        if (index > 0 && periods[0].period == period.period && cyclic(periods[0]))
+            continue;
+        const double cycle = double(period.period) * grid.step;
+        const int lastCycles = options.cycles > 0 ? options.cycles
+                                                  : std::min(options.maxCycles, static_cast<int>(std::floor((clipFrames + cycle / 3.0) / cycle)));
+        for (int cycles = options.cycles > 0 ? options.cycles : 1; cycles <= lastCycles; ++cycles) {
+            LoopCandidate loop = search.search(cycle, cycles);
+            if (loop.last < loop.first)
+                continue;
+            loop.first += cloudFirst;
+            loop.last += cloudFirst;
+            loop.periodFrames = cycle;
+            // Two near-equal periods can lead to the same loop: list it once.
+            const bool known = std::any_of(loops.begin(), loops.end(), [&](const LoopCandidate &other) {
+                return other.first == loop.first && other.last == loop.last;
+            });
+            if (!known)
+                loops.push_back(loop);
+        }
+    }
+    return loops;
+}
+
+/**
+ * The longest loop whose seam is at most `margin` rougher than the smoothest one; loops sorted by
+ * length (the last one that qualifies). Not empty.
+ */
+const LoopCandidate &chooseLoop(const std::vector<LoopCandidate> &loops, double margin)
+{
+    double smoothest = std::numeric_limits<double>::infinity();
+    for (const LoopCandidate &loop : loops)
+        smoothest = std::min(smoothest, loop.seamMetric);
+    const LoopCandidate *chosen = &loops.front();
+    for (const LoopCandidate &loop : loops)
+        if (loop.seamMetric <= smoothest + margin + 1e-12)
+            chosen = &loop;
+    return *chosen;
+}
+
 } // namespace
 
 LoopProposal findLoop(const Take &take, const FeatureSignal &features, int first, int last, const LoopOptions &options)
 {
     LoopProposal out;
     const Motion &motion = take.motion;
-    const int n = motion.frameCount();
-    if (n == 0 || first < 0 || last >= n || last <= first) {
-        out.reason = QCoreApplication::translate("LoopFinder", "Frames %1-%2 are not a range inside the take (0-%3).")
-                         .arg(first).arg(last).arg(n - 1);
+    out.reason = rangeProblem(motion, features, first, last);
+    if (!out.reason.isEmpty())
         return out;
-    }
-    if (features.frameCount != n || features.angles.size() != static_cast<size_t>(n) * kLimbBoneCount) {
-        out.reason = QCoreApplication::translate("LoopFinder", "The take has no bone-angle features to find its cycles in.");
-        return out;
-    }
-    const QString noCycle = QCoreApplication::translate("LoopFinder", "No repeating cycle found in frames %1-%2.").arg(first).arg(last);
+    const int frames = motion.frameCount();
     // A leading T-pose frame is not part of any cycle (see leadingReferenceFrames()).
     const int reference = leadingReferenceFrames(features);
     const int lo = std::max(first, std::min(reference, last - 1));
     const double frameTime = motion.frameTime() > 0 ? motion.frameTime() : 1.0 / 120.0;
-    const int step = std::max(1, static_cast<int>(std::lround(1.0 / (frameTime * options.sampleRate))));
-    const int half = std::max(1, static_cast<int>(std::lround(options.windowSeconds / 2.0 / (step * frameTime))));
-    const int reach = half * step;
+    const SearchGrid grid = searchGrid(frameTime, options);
 
     // The windows around the seam may look a little past the clip (the frame after the
     // loop's last one is compared with its first), never at the reference frame.
     PoseClouds clouds;
-    const int cloudFirst = std::max(std::min(reference, lo), lo - reach);
-    clouds.build(take.skeleton, motion, take.upAxis, cloudFirst, std::min(n - 1, last + 1 + reach));
+    const int cloudFirst = std::max(std::min(reference, lo), lo - grid.reach());
+    clouds.build(take.skeleton, motion, take.upAxis, cloudFirst, std::min(frames - 1, last + 1 + grid.reach()));
     const int sLo = clouds.indexOf(lo);
     const int sHi = clouds.indexOf(last);
     std::vector<double> steps;
     steps.reserve(static_cast<size_t>(std::max(0, sHi - sLo)));
     out.medianStep = medianStep(clouds, sLo, sHi, 0, 1, steps);
-    out.medianMetricStep = medianStep(clouds, sLo, sHi, half, step, steps);
+    out.medianMetricStep = medianStep(clouds, sLo, sHi, grid.halfWindow, grid.step, steps);
     out.naiveSeamJump = clouds.distance(sHi, sLo);
 
-    // Candidate periods: the cycle finder on the bone angles (rotation-invariant, what the
-    // similarity search uses) and on the root-relative joint positions (which also see
-    // movements that keep the limb-to-spine angles, such as a twist of the trunk). A peak
-    // may lie up to two thirds into the clip: two cycles are enough to loop one.
-    const int minLag = std::max(2, static_cast<int>(std::ceil(options.minPeriodSeconds / (step * frameTime))));
-    const int maxLagCap = static_cast<int>(std::floor(options.maxPeriodSeconds / (step * frameTime)));
-    std::vector<CyclePeriod> periods;
-    int coarseCount = 0;
-    {
-        const std::vector<float> angles = coarseAngles(features, lo, last, step, coarseCount);
-        const int maxLag = std::min(maxLagCap, 2 * coarseCount / 3);
-        periods.push_back(detectPeriod(angles.data(), coarseCount, kLimbBoneCount, kLimbBoneCount, minLag, maxLag));
-        const int dims = 3 * clouds.pointCount();
-        const std::vector<float> positions = coarsePositions(clouds, sLo, step, coarseCount);
-        periods.push_back(detectPeriod(positions.data(), coarseCount, dims, dims, minLag, maxLag));
-    }
-    SeamSearch search(clouds, sLo, sHi, step, half);
-    const int clipFrames = sHi - sLo + 1;
-    for (size_t p = 0; p < periods.size(); ++p) {
-        const CyclePeriod &period = periods[p];
+    const std::vector<CyclePeriod> periods = candidatePeriods(features, clouds, lo, last, sLo, grid, frameTime, options);
+    for (const CyclePeriod &period : periods)
         out.periodicity = std::max(out.periodicity, period.strength);
-        if (!period.isCyclic(options.minPeriodicity, options.minPeriodContrast))
-            continue;
-        // Both finders often agree: the same period would give the same candidates twice.
-        if (p > 0 && periods[0].period == period.period && periods[0].isCyclic(options.minPeriodicity, options.minPeriodContrast))
-            continue;
-        const double cycle = double(period.period) * step;
-        const int kLast = options.cycles > 0 ? options.cycles
-                                             : std::min(options.maxCycles, static_cast<int>(std::floor((clipFrames + cycle / 3.0) / cycle)));
-        for (int k = options.cycles > 0 ? options.cycles : 1; k <= kLast; ++k) {
-            LoopCandidate c = search.search(cycle, k);
-            if (c.last < c.first)
-                continue;
-            c.first += cloudFirst;
-            c.last += cloudFirst;
-            c.periodFrames = cycle;
-            // Two near-equal periods can lead to the same loop: list it once.
-            const bool known = std::any_of(out.candidates.begin(), out.candidates.end(), [&](const LoopCandidate &o) {
-                return o.first == c.first && o.last == c.last;
-            });
-            if (!known)
-                out.candidates.push_back(c);
-        }
-    }
+    SeamSearch search(clouds, sLo, sHi, grid.step, grid.halfWindow);
+    out.candidates = wholeCycleLoops(search, periods, sHi - sLo + 1, cloudFirst, grid, options);
     if (out.candidates.empty()) {
-        out.reason = noCycle;
+        out.reason = QCoreApplication::translate("LoopFinder", "No repeating cycle found in frames %1-%2.").arg(first).arg(last);
         if (options.cycles > 0 && out.periodicity > 0)
             out.reason = QCoreApplication::translate("LoopFinder", "Frames %1-%2 are too short for %n cycle(s).", nullptr, options.cycles)
                              .arg(first).arg(last);
@@ -258,23 +311,15 @@ LoopProposal findLoop(const Take &take, const FeatureSignal &features, int first
     std::sort(out.candidates.begin(), out.candidates.end(), [](const LoopCandidate &a, const LoopCandidate &b) {
         return a.frameCount() != b.frameCount() ? a.frameCount() < b.frameCount() : a.seamMetric < b.seamMetric;
     });
-
-    // The longest loop whose seam is at most preferLongerWithinSteps frame steps rougher than
-    // the smoothest one (candidates are sorted by length: the last one that qualifies).
-    double smoothest = std::numeric_limits<double>::infinity();
-    for (const LoopCandidate &c : out.candidates)
-        smoothest = std::min(smoothest, c.seamMetric);
+    // With automatic cycles, a longer loop is worth a seam up to preferLongerWithinSteps frame steps rougher.
     const double margin = options.cycles > 0 ? 0.0 : options.preferLongerWithinSteps * out.medianMetricStep;
-    const LoopCandidate *chosen = nullptr;
-    for (const LoopCandidate &c : out.candidates)
-        if (c.seamMetric <= smoothest + margin + 1e-12)
-            chosen = &c;
+    const LoopCandidate &chosen = chooseLoop(out.candidates, margin);
     out.found = true;
-    out.first = chosen->first;
-    out.last = chosen->last;
-    out.cycles = chosen->cycles;
-    out.periodFrames = chosen->periodFrames;
-    out.seamMetric = chosen->seamMetric;
+    out.first = chosen.first;
+    out.last = chosen.last;
+    out.cycles = chosen.cycles;
+    out.periodFrames = chosen.periodFrames;
+    out.seamMetric = chosen.seamMetric;
     out.seamJump = clouds.distance(clouds.indexOf(out.last), clouds.indexOf(out.first));
     return out;
 }

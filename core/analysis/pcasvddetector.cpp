@@ -31,12 +31,30 @@ Vec eigenvalues(const detectorsupport::AngleMoments &m)
 
 QString PcaSvdDetector::id() const
 {
-    return QStringLiteral("pcasvd");
+    return QLatin1String(kId);
 }
 
 QString PcaSvdDetector::displayName() const
 {
     return QCoreApplication::translate("Detector", "PCA-SVD (Barbi\u010d et al. 2004)");
+}
+
+QString PcaSvdDetector::describeCandidate(const Candidate &c, double frameTime) const
+{
+    if (c.kind != Candidate::Kind::Score)
+        return Detector::describeCandidate(c, frameTime);
+    return QCoreApplication::translate("Detector", "PCA-SVD at %1 s: the projection error of the clip's low-dimensional fit grows faster than before, %2 standard deviations above its mean rate (a cut needs %3)")
+        .arg(c.frame * frameTime, 0, 'f', 2)
+        .arg(c.score, 0, 'f', 1)
+        .arg(c.param, 0, 'f', 1);
+}
+
+double PcaSvdDetector::confidence(const Candidate &c) const
+{
+    // score: standard deviations above the mean rate; param: the ones a cut needs.
+    if (c.kind != Candidate::Kind::Score)
+        return Detector::confidence(c);
+    return c.param > 0.0f ? marginOver(double(c.score) / double(c.param)) : 0.0;
 }
 
 PcaSvdSettings PcaSvdDetector::settingsFor(const DetectionParams &params)
@@ -112,7 +130,7 @@ CandidateList PcaSvdDetector::detectCuts(const FeatureSignal &features, const Pc
         c.score = static_cast<float>(z);
         c.ratio = static_cast<float>(settings.kSigma > 0 ? z / settings.kSigma : 0.0);
         c.param = static_cast<float>(settings.kSigma);
-        c.detector = QStringLiteral("pcasvd");
+        c.detector = QLatin1String(kId);
         out.push_back(c);
         start = found;
     }

@@ -43,9 +43,12 @@ struct PcaSvdSettings {
  */
 class PcaSvdDetector : public Detector {
 public:
+    static constexpr char kId[] = "pcasvd";
     QString id() const override;
     QString displayName() const override;
     DetectionOutput detect(const FeatureSignal &features, const DetectionParams &params) const override;
+    QString describeCandidate(const Candidate &c, double frameTime) const override;
+    double confidence(const Candidate &c) const override;
 
     static PcaSvdSettings settingsFor(const DetectionParams &params);
     /** Candidates for explicit settings (tests, experiments); frames are MOTION rows. */

@@ -53,12 +53,28 @@ Mat ppcaInverse(const AngleMoments &model, double energy, Vec *mean)
 
 QString PpcaDetector::id() const
 {
-    return QStringLiteral("ppca");
+    return QLatin1String(kId);
 }
 
 QString PpcaDetector::displayName() const
 {
     return QCoreApplication::translate("Detector", "PPCA (Barbi\u010d et al. 2004)");
+}
+
+QString PpcaDetector::describeCandidate(const Candidate &c, double frameTime) const
+{
+    if (c.kind != Candidate::Kind::Score)
+        return Detector::describeCandidate(c, frameTime);
+    return QCoreApplication::translate("Detector", "PPCA at %1 s: the next frames fit the model of the clip so far badly; Mahalanobis distance rose %2 over its valley (%3\u00d7 the required rise)")
+        .arg(c.frame * frameTime, 0, 'f', 2)
+        .arg(c.score, 0, 'g', 3)
+        .arg(c.ratio, 0, 'f', 2);
+}
+
+double PpcaDetector::confidence(const Candidate &c) const
+{
+    // ratio: the rise over the valley, in required rises.
+    return c.kind == Candidate::Kind::Score ? marginOver(c.ratio) : Detector::confidence(c);
 }
 
 PpcaSettings PpcaDetector::settingsFor(const DetectionParams &params)
@@ -130,7 +146,7 @@ CandidateList PpcaDetector::detectCuts(const FeatureSignal &features, const Ppca
         c.score = static_cast<float>(h[static_cast<size_t>(found)] - valley);
         c.ratio = static_cast<float>(rise > 0 ? c.score / rise : 0.0);
         c.param = static_cast<float>(rise);
-        c.detector = QStringLiteral("ppca");
+        c.detector = QLatin1String(kId);
         out.push_back(c);
         start = c.frame;
     }

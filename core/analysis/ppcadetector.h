@@ -42,9 +42,12 @@ struct PpcaSettings {
  */
 class PpcaDetector : public Detector {
 public:
+    static constexpr char kId[] = "ppca";
     QString id() const override;
     QString displayName() const override;
     DetectionOutput detect(const FeatureSignal &features, const DetectionParams &params) const override;
+    QString describeCandidate(const Candidate &c, double frameTime) const override;
+    double confidence(const Candidate &c) const override;
 
     static PpcaSettings settingsFor(const DetectionParams &params);
     static CandidateList detectCuts(const FeatureSignal &features, const PpcaSettings &settings);

@@ -32,19 +32,30 @@ void applySwingRule(const std::vector<Extremum> &extrema, double param, int fram
         c.swingRight = swingRight;
         c.ratio = lo / hi;
         c.param = static_cast<float>(param);
-        c.detector = QStringLiteral("swing");
+        c.detector = QLatin1String(SwingDetector::kId);
         out.push_back(c);
     }
 }
 
 QString SwingDetector::id() const
 {
-    return QStringLiteral("swing");
+    return QLatin1String(kId);
 }
 
 QString SwingDetector::displayName() const
 {
     return QCoreApplication::translate("Detector", "Swing ratio (Xiao et al. 2008)");
+}
+
+QString SwingDetector::paramLabel() const
+{
+    return QCoreApplication::translate("Detector", "&Jump");
+}
+
+QString SwingDetector::paramToolTip() const
+{
+    return QCoreApplication::translate("Detector", "The paper's jump parameter: an extremum becomes a candidate when its smaller "
+                                                   "swing is at most this fraction of the larger one (0.5 works best)");
 }
 
 void SwingDetector::detectInto(const FeatureSignal &features, const DetectionParams &params,

@@ -34,9 +34,12 @@ void applySwingRule(const std::vector<Extremum> &extrema, double param, int fram
  */
 class SwingDetector : public Detector {
 public:
+    static constexpr char kId[] = "swing";
     QString id() const override;
     QString displayName() const override;
     DetectionOutput detect(const FeatureSignal &features, const DetectionParams &params) const override;
+    QString paramLabel() const override;
+    QString paramToolTip() const override;
 
     /**
      * Same, reusing out's buffers (no allocation when rerun on a signal of the same

@@ -164,12 +164,6 @@ AssimpConversion AssimpReader::conversionFor(const aiScene &scene, const QString
     return conversion;
 }
 
-bool AssimpReader::handlesSuffix(const QString &suffix)
-{
-    const QString s = suffix.toLower();
-    return s == QLatin1String("fbx") || s == QLatin1String("gltf") || s == QLatin1String("glb") || s == QLatin1String("dae");
-}
-
 bool AssimpReader::readFile(const QString &path, Take &out, LoadError &error, const AssimpReadOptions &options,
                             const ProgressCallback &progress, const ReadLimits &limits)
 {

@@ -38,8 +38,6 @@ public:
      * glTF is metres and Y up; Assimp applies Collada's own), for AssimpSceneConverter.
      */
     static AssimpConversion conversionFor(const aiScene &scene, const QString &suffix);
-    /** True for the extensions this reader handles (fbx, gltf, glb, dae), without the dot. */
-    static bool handlesSuffix(const QString &suffix);
 };
 
 } // namespace mocapcut

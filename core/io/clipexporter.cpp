@@ -1,10 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "clipexporter.h"
 
-#include "bvhwriter.h"
-#include "fbxwriter.h"
-#include "gltfwriter.h"
-#include "seamblend.h"
+#include "clipexportsteps.h"
 
 #include "model/regularfile.h"
 
@@ -25,15 +22,7 @@ namespace mocapcut {
 
 namespace {
 
-struct Job {
-    int source;         ///< index into the sources
-    QString takeName;
-    int clipIndex;
-    QString label;
-    int first;
-    int last;
-    bool loop = false;  ///< [first, last] is the clip's loop range
-};
+using clipexport::Job;
 
 QString csvField(const QString &s)
 {
@@ -45,25 +34,26 @@ QString csvField(const QString &s)
     return QLatin1Char('"') + q + QLatin1Char('"');
 }
 
-QString noMotionMessage(const QString &takeName)
+/** The first job of each source and one past its last (jobs are in source order). */
+std::vector<std::pair<qsizetype, qsizetype>> jobRanges(const QList<Job> &jobs, int sourceCount)
 {
-    return QCoreApplication::translate("ClipExporter", "The take %1 has no motion loaded (is its source missing?).").arg(takeName);
+    std::vector<std::pair<qsizetype, qsizetype>> ranges;
+    qsizetype next = 0;
+    for (int source = 0; source < sourceCount; ++source) {
+        const qsizetype begin = next;
+        while (next < jobs.size() && jobs[next].source == source)
+            ++next;
+        ranges.emplace_back(begin, next);
+    }
+    return ranges;
 }
 
-/** Frames of a source as the plan sees them: its motion's, or its cut list's for a take still to be read. */
-int plannedFrames(const ExportSource &s)
-{
-    if (s.take)
-        return s.take->motion.frameCount();
-    return s.cuts ? s.cuts->frameCount() : 0;
-}
-
-QString rangeMessage(const Job &job, int frames)
-{
-    return QCoreApplication::translate("ClipExporter", "Frames %1 to %2 are not inside the take %3 (0 to %4).")
-        .arg(job.first).arg(job.last).arg(job.takeName).arg(frames - 1);
-}
-
+/**
+ * The steps of clipexport (clipexportsteps.h): plan every file name, refuse when a file would be
+ * replaced without leave, then take by take: a take not in memory is read, its clips written,
+ * and its motion dropped before the next one is read, so a library's export holds one such take
+ * at a time. The manifest is written last, also when a take fails or progress stops the export.
+ */
 ExportResult run(const std::vector<ExportSource> &sources, const QList<Job> &jobs, const QString &outDir,
                  const ExportOptions &options, const ExportProgress &progress = {})
 {
@@ -73,191 +63,45 @@ ExportResult run(const std::vector<ExportSource> &sources, const QList<Job> &job
         result.error = QCoreApplication::translate("ClipExporter", "Cannot create the folder %1.").arg(QDir::toNativeSeparators(outDir));
         return result;
     }
-    // glTF and FBX hold named animations, so a file may gather several clips; BVH holds one motion.
-    const bool fbx = options.format == ExportFormat::Fbx;
-    const bool animations = options.format == ExportFormat::Glb || fbx;
-    const bool shared = animations && options.oneFilePerTake;
-    const QString suffix = fbx ? QStringLiteral("fbx") : animations ? QStringLiteral("glb") : QStringLiteral("bvh");
-    const auto writeAnimations = [fbx](const QString &path, const Take &take, const Motion &motion,
-                                       const QList<AnimationClip> &clips, QString *why) {
-        return fbx ? FbxWriter::writeFile(path, take.skeleton, motion, clips, why)
-                   : GltfWriter::writeFile(path, take.skeleton, motion, clips, why);
-    };
-    // Plan every file name first, from the frame counts alone (a take not in memory is read only
-    // when its turn comes): nothing is written when the export would replace a file the caller
-    // has not agreed to replace.
-    QSet<QString> used;
-    QStringList names;                 // per job
-    QHash<int, QString> takeFiles;     // one file per take: its name, by source
-    for (const Job &job : jobs) {
-        const ExportSource &source = sources[static_cast<size_t>(job.source)];
-        if (source.take ? (source.take->motion.frameCount() == 0 || source.take->skeleton.jointCount() == 0) : !source.load) {
-            result.error = noMotionMessage(job.takeName);
-            return result;
-        }
-        const int frames = plannedFrames(source);
-        if (job.first < 0 || job.last >= frames || job.first > job.last) {
-            result.error = rangeMessage(job, frames);
-            return result;
-        }
-        QString name = shared ? takeFiles.value(job.source) : QString();
-        if (name.isEmpty()) {
-            name = shared ? ClipExporter::fileName(QStringLiteral("{take}"), job.takeName, 1, QString(), 0, 0, suffix)
-                          : ClipExporter::fileName(options.nameTemplate, job.takeName, job.clipIndex, job.label, job.first, job.last, suffix);
-            const QString stem = name.chopped(suffix.size() + 1);
-            for (int n = 2; used.contains(name.toLower()); ++n)
-                name = QStringLiteral("%1_%2.%3").arg(stem).arg(n).arg(suffix);
-            used.insert(name.toLower());
-            if (shared)
-                takeFiles.insert(job.source, name);
-        }
-        names.append(name);
-    }
-    QList<ExportedClip> kept;  // manifest entries of earlier exports into this folder
-    if (options.writeManifest && !ClipExporter::readManifest(outDir, kept))
-        result.conflicts.append(QStringLiteral("manifest.json"));
-    QSet<QString> checked;
-    for (const QString &name : std::as_const(names))
-        if (!checked.contains(name) && QFileInfo::exists(dir.absoluteFilePath(name))) {
-            result.conflicts.append(name);
-            checked.insert(name);
-        }
-    if (!result.conflicts.isEmpty() && !options.overwrite) {
-        result.error = QCoreApplication::translate("ClipExporter", "The folder %1 already holds %n file(s) this export would replace, such as %2.",
-                                                   nullptr, int(result.conflicts.size()))
-                           .arg(QDir::toNativeSeparators(dir.absolutePath()), result.conflicts.first());
+    const clipexport::FileLayout layout = clipexport::fileLayout(options);
+    clipexport::FilePlan plan;
+    result.error = clipexport::planFiles(sources, jobs, options, layout, plan);
+    if (!result.ok())
+        return result;
+    QList<ExportedClip> kept; // manifest entries of earlier exports into this folder
+    const bool manifestReadable = !options.writeManifest || ClipExporter::readManifest(outDir, kept);
+    const QStringList conflicts = clipexport::conflictsOf(dir, plan, manifestReadable);
+    if (!conflicts.isEmpty() && !options.overwrite) {
+        result.conflicts = conflicts;
+        result.error = clipexport::conflictMessage(dir, conflicts);
         return result;
     }
-    result.conflicts.clear();
 
-    // Take by take: a take not in memory is read, its clips written, and its motion dropped
-    // before the next one is read, so a library's export holds one such take at a time.
-    const auto writeManifest = [&] {
-        if (!options.writeManifest)
-            return;
-        // Merge: earlier entries stay unless this run rewrote their file or the file is gone.
-        QList<ExportedClip> merged;
-        for (const ExportedClip &c : std::as_const(kept))
-            if (!used.contains(c.file.toLower()) && QFileInfo::exists(dir.absoluteFilePath(c.file)))
-                merged.append(c);
-        merged.append(result.clips);
-        ExportResult written;
-        if (!ClipExporter::writeManifest(merged, outDir, written) && result.error.isEmpty())
-            result.error = written.error;
-        result.manifestJson = written.manifestJson;
-        result.manifestCsv = written.manifestCsv;
-    };
     const int sourceCount = static_cast<int>(sources.size());
-    qsizetype next = 0; // the first job of the current source
+    const auto ranges = jobRanges(jobs, sourceCount);
     Take loaded;
-    for (int si = 0; si < sourceCount; ++si) {
-        const qsizetype begin = next;
-        while (next < jobs.size() && jobs[next].source == si)
-            ++next;
-        const ExportSource &source = sources[static_cast<size_t>(si)];
-        const Take *take = source.take;
-        if (begin < next && !take) {
-            loaded = Take(); // the previous take's motion goes before this one's comes in
-            QString why;
-            if (!source.load(loaded, &why)) {
-                result.error = QCoreApplication::translate("ClipExporter", "Cannot read %1: %2").arg(source.name, why);
-                writeManifest();
-                return result;
-            }
-            take = &loaded;
-            if (take->motion.frameCount() == 0 || take->skeleton.jointCount() == 0) {
-                result.error = noMotionMessage(source.name);
-                writeManifest();
-                return result;
-            }
+    for (int source = 0; source < sourceCount; ++source) {
+        const auto [begin, end] = ranges[static_cast<size_t>(source)];
+        if (begin < end) {
+            const Take *take = clipexport::takeOf(sources[static_cast<size_t>(source)], loaded, result.error);
+            if (take)
+                result.error = clipexport::writeTakeClips(*take, jobs, begin, end, plan, dir, options, layout, result.clips);
+            if (!result.ok())
+                break;
         }
-        // One file per take: the clips of the take gathered into one list of animations; a
-        // blended loop appends its frames to the take's.
-        QList<AnimationClip> takeClips;
-        Motion takeMotion;
-        bool takeMotionBlended = false;
-        for (qsizetype k = begin; k < next; ++k) {
-            const Job &job = jobs[k];
-            const QString &name = names[k];
-            if (job.last >= take->motion.frameCount()) {
-                // The source read now is shorter than its cut list says (it changed on disk).
-                result.error = rangeMessage(job, take->motion.frameCount());
-                writeManifest();
-                return result;
-            }
-            QString why;
-            const QString path = dir.absoluteFilePath(name);
-            QString animation;
-            bool written = true;
-            const int blend = job.loop ? options.seamBlendFrames : 0;
-            // A blended loop is its own motion; everything else is a range of the take's.
-            Motion blended;
-            if (blend > 0)
-                blended = loopWithSeamBlend(*take, job.first, job.last, blend);
-            if (animations) {
-                if (!shared)
-                    takeClips.clear();
-                // FBX names: the label with the characters file names reject replaced, as in the file name.
-                const QString label = fbx ? ClipExporter::sanitize(job.label.trimmed()) : job.label.trimmed();
-                const QString clipName = label.isEmpty() ? (fbx ? QStringLiteral("clip_%1") : QStringLiteral("clip %1")).arg(job.clipIndex) : label;
-                if (blend > 0 && shared) {
-                    if (!takeMotionBlended) {
-                        takeMotion = take->motion;
-                        takeMotionBlended = true;
-                    }
-                    const int at = takeMotion.frameCount();
-                    std::vector<float> data = takeMotion.data();
-                    data.insert(data.end(), blended.data().begin(), blended.data().end());
-                    takeMotion.assign(std::move(data), at + blended.frameCount(), takeMotion.channelCount(), takeMotion.frameTime());
-                    takeClips.append(AnimationClip{clipName, at, at + blended.frameCount() - 1});
-                } else {
-                    takeClips.append(AnimationClip{clipName, blend > 0 ? 0 : job.first, blend > 0 ? blended.frameCount() - 1 : job.last});
-                }
-                // The manifest says what the file calls it.
-                animation = (fbx ? FbxWriter::animationNames(takeClips) : GltfWriter::animationNames(takeClips)).last();
-                if (!shared)
-                    written = writeAnimations(path, *take, blend > 0 ? blended : take->motion, takeClips, &why);
-            } else if (blend > 0) {
-                written = BvhWriter::writeFile(path, take->skeleton, blended, &why);
-            } else {
-                written = BvhWriter::writeFile(path, take->skeleton, take->motion, job.first, job.last, &why);
-            }
-            if (!written) {
-                result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
-                writeManifest();
-                return result;
-            }
-            ExportedClip c;
-            c.take = job.takeName;
-            c.clipIndex = job.clipIndex;
-            c.label = job.label;
-            c.start = job.first;
-            c.end = job.last;
-            c.frames = job.last - job.first + 1;
-            c.seconds = c.frames * take->motion.frameTime();
-            c.file = name;
-            c.animation = animation;
-            c.format = suffix;
-            c.loop = job.loop;
-            c.seamBlendFrames = blend > 0 ? std::min(blend, (c.frames - 1) / 2) : 0;  // as loopWithSeamBlend() clamps it
-            result.clips.append(c);
-        }
-        if (shared && begin < next) {
-            QString why;
-            const QString path = dir.absoluteFilePath(takeFiles.value(si));
-            if (!writeAnimations(path, *take, takeMotionBlended ? takeMotion : take->motion, takeClips, &why)) {
-                result.error = QCoreApplication::translate("ClipExporter", "Cannot write %1: %2").arg(QDir::toNativeSeparators(path), why);
-                writeManifest();
-                return result;
-            }
-        }
-        if (progress && !progress(si + 1, sourceCount) && si + 1 < sourceCount) {
+        if (progress && !progress(source + 1, sourceCount) && source + 1 < sourceCount) {
             result.cancelled = true;
             break;
         }
     }
     loaded = Take();
-    writeManifest();
+    if (options.writeManifest) {
+        ExportResult written;
+        if (!ClipExporter::writeManifest(clipexport::mergedManifest(kept, result.clips, plan.used, dir), outDir, written) && result.ok())
+            result.error = written.error;
+        result.manifestJson = written.manifestJson;
+        result.manifestCsv = written.manifestCsv;
+    }
     return result;
 }
 

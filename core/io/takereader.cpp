@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "takereader.h"
 
-#include "assimpimportprocess.h"
-#include "assimpreader.h"
-#include "sha256.h"
+#include "takeformat.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -18,8 +16,8 @@ void unknownType(const QString &path, const QString &suffix, LoadError &error)
     if (suffix == QLatin1String("asf"))
         error.message = QCoreApplication::translate("TakeReader", "an .asf file holds only a skeleton; open one of its .amc motion files instead");
     else
-        error.message = QCoreApplication::translate("TakeReader", "unknown file type '%1'; MocapCut reads .bvh, .amc (with its .asf), .fbx, .gltf, .glb and .dae files")
-                            .arg(suffix.isEmpty() ? QFileInfo(path).fileName() : QStringLiteral(".") + suffix);
+        error.message = QCoreApplication::translate("TakeReader", "unknown file type '%1'; MocapCut reads %2 files")
+                            .arg(suffix.isEmpty() ? QFileInfo(path).fileName() : QStringLiteral(".") + suffix, takeSuffixList());
 }
 
 } // namespace
@@ -31,29 +29,12 @@ bool readTake(const QString &path, Take &out, LoadError &error, const ProgressCa
     if (sha256Hex)
         sha256Hex->clear();
     const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == QLatin1String("bvh"))
-        return BvhReader::readFile(path, out, error, progress, limits, sha256Hex);
-    if (suffix == QLatin1String("amc")) {
-        if (!AsfAmcReader::readFile(path, QString(), out, error, progress, limits))
-            return false;
-        if (sha256Hex)
-            *sha256Hex = Sha256::hashFile(path); // empty if the file became unreadable: the caller reports it
-        return true;
+    const TakeFormat *format = TakeFormat::forSuffix(suffix);
+    if (!format) {
+        unknownType(path, suffix, error);
+        return false;
     }
-    if (AssimpReader::handlesSuffix(suffix)) {
-        const QString helper = AssimpImportProcess::helperPath();
-        AssimpReadOptions options;
-        options.animationIndex = animation;
-        const bool ok = helper.isEmpty() ? AssimpReader::readFile(path, out, error, options, progress, limits)
-                                         : AssimpImportProcess::readFile(helper, path, out, error, options, progress, limits);
-        if (!ok)
-            return false;
-        if (sha256Hex)
-            *sha256Hex = Sha256::hashFile(path);
-        return true;
-    }
-    unknownType(path, suffix, error);
-    return false;
+    return format->read(path, out, error, TakeReadRequest{progress, limits, sha256Hex, animation});
 }
 
 bool takeAnimations(const QString &path, QStringList &names, LoadError &error, const ReadLimits &limits)
@@ -61,17 +42,12 @@ bool takeAnimations(const QString &path, QStringList &names, LoadError &error, c
     error = LoadError();
     names.clear();
     const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == QLatin1String("bvh") || suffix == QLatin1String("amc")) {
-        names << QString();
-        return true;
-    }
-    if (!AssimpReader::handlesSuffix(suffix)) {
+    const TakeFormat *format = TakeFormat::forSuffix(suffix);
+    if (!format) {
         unknownType(path, suffix, error);
         return false;
     }
-    const QString helper = AssimpImportProcess::helperPath();
-    if (!(helper.isEmpty() ? AssimpReader::animationNames(path, names, error, limits)
-                           : AssimpImportProcess::animationNames(helper, path, names, error, limits)))
+    if (!format->animationNames(path, names, error, limits))
         return false;
     if (names.isEmpty()) {
         error.file = path;

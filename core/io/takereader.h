@@ -55,8 +55,8 @@ public:
 };
 
 /**
- * Picks the reader from the file extension (.bvh, .amc; .fbx, .gltf, .glb, .dae through
- * AssimpReader, in its helper process when one is set). animation picks one of the file's
+ * Picks the reader from the file extension (the TakeFormat registry, takeformat.h: .bvh, .amc;
+ * .fbx, .gltf, .glb, .dae through AssimpReader, in its helper process when one is set). animation picks one of the file's
  * animations (see takeAnimations; BVH and ASF/AMC have only animation 0). With sha256Hex, also
  * the hex SHA-256 of the file (of the .amc for ASF/AMC), as sha256OfFile() would give it.
  */

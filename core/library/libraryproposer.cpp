@@ -9,6 +9,7 @@
 #include "project/takecache.h"
 
 #include "analysis/bonedirections.h"
+#include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
 #include "retrieval/labellibrary.h"
 
@@ -225,7 +226,7 @@ bool LibraryProposer::refreshesAutomatically(const MotionDocument &doc) const
     const QString &method = doc.detectionParams().method;
     if (method == QLatin1String(kLibraryMethodId))
         return true;
-    if (method != QLatin1String("changepoint"))
+    if (method != QLatin1String(ChangePointDetector::kId))
         return false; // the user chose another detector for this take
     for (const Cut &c : doc.cutList().cuts())
         if (c.isConfirmed())
@@ -292,7 +293,7 @@ bool LibraryProposer::propose(MotionDocument *doc)
                          .arg(kMinimumLabelledClips)
                          .arg(doc->name()));
         DetectionParams p = doc->detectionParams();
-        p.method = QStringLiteral("changepoint");
+        p.method = QString::fromLatin1(ChangePointDetector::kId);
         if (p != doc->detectionParams())
             doc->setDetectionParams(p, true);
         else

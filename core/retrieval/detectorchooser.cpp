@@ -16,10 +16,10 @@ namespace mocapcut {
 QString DetectorChoice::explanation() const
 {
     if (heldOutTakes == 0)
-        return method == QLatin1String("library")
+        return method == QLatin1String(kLibraryMethodId)
             ? QCoreApplication::translate("DetectorChooser", "Learned from this project (too few curated takes to compare the detectors on yet).")
             : QCoreApplication::translate("DetectorChooser", "Change points: no curated take to learn from yet.");
-    if (method == QLatin1String("library"))
+    if (method == QLatin1String(kLibraryMethodId))
         return QCoreApplication::translate("DetectorChooser", "Learned from this project: %1 edits per take vs %2 for change points, on %n curated take(s).",
                                            nullptr, heldOutTakes)
             .arg(libraryEdits, 0, 'f', 1)
@@ -92,7 +92,7 @@ DetectorChoice DetectorChooser::choose(const std::vector<CuratedTake> &curated, 
     if (usable.size() < 2) {
         // Nothing to hold out: the library when there is a take to learn from, as without a choice.
         if (!usable.empty())
-            choice.method = QStringLiteral("library");
+            choice.method = QString::fromLatin1(kLibraryMethodId);
         return choice;
     }
     // Held out: at most kMaxHeldOutTakes, spread evenly over the curated takes.
@@ -107,7 +107,7 @@ DetectorChoice DetectorChooser::choose(const std::vector<CuratedTake> &curated, 
     long long libEdits = 0, cuts = 0;
     for (size_t i : heldOut) {
         if (cancel && cancel->load())
-            return DetectorChoice{QStringLiteral("changepoint"), 0.5, 0, 0.0, 0.0, 0.0, true};
+            return DetectorChoice{QString::fromLatin1(ChangePointDetector::kId), 0.5, 0, 0.0, 0.0, 0.0, true};
         const CuratedTake &t = curated[i];
         const double fps = 1.0 / frameTimeOf(t);
         const int frames = frameCountOf(t);
@@ -144,7 +144,7 @@ DetectorChoice DetectorChooser::choose(const std::vector<CuratedTake> &curated, 
     choice.changepointEdits = cpEdits[best] / held;
     choice.libraryEdits = libEdits / held;
     choice.byHand = cuts / held;
-    choice.method = libEdits <= cpEdits[best] ? QStringLiteral("library") : QStringLiteral("changepoint");
+    choice.method = libEdits <= cpEdits[best] ? QString::fromLatin1(kLibraryMethodId) : QString::fromLatin1(ChangePointDetector::kId);
     return choice;
 }
 

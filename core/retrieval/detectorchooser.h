@@ -3,6 +3,8 @@
 
 #include "labellibrary.h"
 
+#include "analysis/changepointdetector.h"
+
 #include <QString>
 
 #include <atomic>
@@ -17,7 +19,7 @@ namespace mocapcut {
  * held out from the library in turn.
  */
 struct DetectorChoice {
-    QString method = QStringLiteral("changepoint"); ///< "changepoint" or "library"
+    QString method = QString::fromLatin1(ChangePointDetector::kId); ///< "changepoint" or "library"
     double param = 0.5;           ///< the change-point sensitivity chosen (with method changepoint)
     int heldOutTakes = 0;         ///< curated takes the choice was measured on
     double libraryEdits = 0.0;    ///< edits per take from the library's proposals

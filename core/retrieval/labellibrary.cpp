@@ -757,7 +757,7 @@ CandidateList libraryCandidates(const LibraryProposal &proposal)
         c.frame = proposal.cuts[i];
         c.kind = Candidate::Kind::Score;
         c.score = i + 1 < proposal.clips.size() ? static_cast<float>(proposal.clips[i + 1].confidence) : 0.0f;
-        c.detector = QStringLiteral("library");
+        c.detector = QString::fromLatin1(kLibraryMethodId);
         out.push_back(c);
     }
     return out;

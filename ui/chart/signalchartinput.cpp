@@ -4,6 +4,7 @@
 // document wiring (signalchart.cpp) and the painting (signalchartpainting.cpp).
 #include "signalchart.h"
 
+#include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
 #include "document/motiondocument.h"
 #include "loopbrackets.h"
@@ -92,7 +93,7 @@ QString SignalChart::cutToolTip(int cutIndex) const
     if (e.kind != Candidate::Kind::Score) {
         why = e.kind == Candidate::Kind::Maximum ? tr("the movement turns (a peak of the bone angles)")
                                                  : tr("the movement turns (a low point of the bone angles)");
-    } else if (e.detector == QLatin1String("changepoint") && e.ratio > 0) {
+    } else if (e.detector == QLatin1String(ChangePointDetector::kId) && e.ratio > 0) {
         why = tr("the motion changes (%1\u00d7 the threshold)").arg(e.ratio, 0, 'f', 1);
     } else if (e.ratio > 0) {
         why = tr("the motion changes (%1\u00d7 the required change)").arg(e.ratio, 0, 'f', 1);

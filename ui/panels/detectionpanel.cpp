@@ -145,11 +145,8 @@ void DetectionPanel::retranslateUi()
             if (m.learnsFromProject && !mProposer)
                 continue;
             mMethod->addItem(m.displayName, m.id);
-            if (m.learnsFromProject)
-                mMethod->setItemData(mMethod->count() - 1,
-                                     tr("Cuts and labels learned from the takes of this project you curated "
-                                        "(confirmed cuts and labelled clips)"),
-                                     Qt::ToolTipRole);
+            if (!m.toolTip.isEmpty())
+                mMethod->setItemData(mMethod->count() - 1, m.toolTip, Qt::ToolTipRole);
         }
         const int i = mMethod->findData(current);
         mMethod->setCurrentIndex(i >= 0 ? i : 0);
@@ -167,18 +164,11 @@ void DetectionPanel::setLibraryProposer(LibraryProposer *proposer)
 
 void DetectionPanel::updateParamLabel()
 {
-    if (mMethod->currentData().toString() == QLatin1String(kLibraryMethodId)) {
-        mParamLabel->setText(tr("&Sensitivity"));
-        mParam->setToolTip(tr("Not used: the library learns where to cut from the curated takes"));
-    } else if (mMethod->currentData().toString() == QLatin1String("swing")) {
-        mParamLabel->setText(tr("&Jump"));
-        mParam->setToolTip(tr("The paper's jump parameter: an extremum becomes a candidate when its smaller "
-                              "swing is at most this fraction of the larger one (0.5 works best)"));
-    } else {
-        mParamLabel->setText(tr("&Sensitivity"));
-        mParam->setToolTip(tr("Higher proposes more cuts, lower fewer (0.5 is the evaluated default): it scales the "
-                              "change-point penalty, PPCA's peak rise and PCA-SVD's threshold"));
-    }
+    const std::optional<DetectionMethod> method = detectionMethod(mMethod->currentData().toString());
+    if (!method)
+        return; // the combo holds only registered methods; it is never empty
+    mParamLabel->setText(method->paramLabel);
+    mParam->setToolTip(method->paramToolTip);
 }
 
 void DetectionPanel::changeEvent(QEvent *event)
@@ -214,7 +204,7 @@ void DetectionPanel::syncFromDocument()
     mAcceptAll->setEnabled(mDocument != nullptr);
     if (mDocument) {
         showParams(mDocument->detectionParams());
-        if (mDocument->detectionParams().method == QLatin1String(kLibraryMethodId))
+        if (const std::optional<DetectionMethod> method = detectionMethod(mDocument->detectionParams().method); method && !method->usesParam)
             mParam->setEnabled(false);
         mProblem->setText(mDocument->featureMessage());
         mProblem->setToolTip(mDocument->featureMessage());

@@ -12,7 +12,7 @@
 #include "project/projectcache.h"
 #include "project/projectlock.h"
 #include "project/takeloader.h"
-#include "io/assimpreader.h"
+#include "io/takeformat.h"
 #include "io/clipexporter.h"
 #include "io/projectformat.h"
 #include "io/projectwriter.h"
@@ -165,14 +165,12 @@ void DocumentController::setUpTakeLoader()
 
 QString DocumentController::takeFilter()
 {
-    return tr("Motion capture takes (*.bvh *.amc *.fbx *.gltf *.glb *.dae);;BVH files (*.bvh);;CMU ASF/AMC (*.amc);;"
-              "FBX files (*.fbx);;glTF 2.0 files (*.gltf *.glb);;Collada files (*.dae)");
+    return takeNameFilter();
 }
 
 bool DocumentController::isTakePath(const QString &path)
 {
-    const QString s = QFileInfo(path).suffix().toLower();
-    return s == QLatin1String("bvh") || s == QLatin1String("amc") || AssimpReader::handlesSuffix(s);
+    return TakeFormat::forPath(path) != nullptr;
 }
 
 bool DocumentController::isProjectPath(const QString &path)

@@ -71,7 +71,7 @@ public:
     QStringList recentFiles() const;
     static QString projectFilter();
     static QString takeFilter();
-    /** True for the paths readTake() opens: .bvh, .amc, .fbx, .gltf, .glb, .dae. */
+    /** True for the paths readTake() opens (a registered TakeFormat reads them). */
     static bool isTakePath(const QString &path);
     static bool isProjectPath(const QString &path);
 

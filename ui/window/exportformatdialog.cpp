@@ -3,6 +3,8 @@
 
 #include "preferences.h"
 
+#include "io/exportformats.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -23,10 +25,9 @@ ExportFormatDialog::ExportFormatDialog(bool withLayout, QWidget *parent)
     mFormatLabel = new QLabel(this);
     mFormat = new QComboBox(this);
     mFormat->setObjectName(QStringLiteral("exportFormat"));
-    mFormat->addItem(QString(), QStringLiteral("bvh"));
-    mFormat->addItem(QString(), QStringLiteral("glb"));
-    mFormat->addItem(QString(), QStringLiteral("fbx"));
-    mFormat->setCurrentIndex(saved.format == ExportFormat::Glb ? 1 : saved.format == ExportFormat::Fbx ? 2 : 0);
+    for (const ExportFormatInfo &format : exportFormats())
+        mFormat->addItem(format.dialogName, format.id);
+    mFormat->setCurrentIndex(std::max(0, mFormat->findData(exportFormatInfo(saved.format).id)));
     mLayoutLabel = new QLabel(this);
     mLayout = new QComboBox(this);
     mLayout->setObjectName(QStringLiteral("exportLayout"));
@@ -72,10 +73,7 @@ ExportFormatDialog::ExportFormatDialog(bool withLayout, QWidget *parent)
 
 void ExportFormatDialog::accept()
 {
-    const QString chosen = mFormat->currentData().toString();
-    const ExportFormat format = chosen == QLatin1String("glb")   ? ExportFormat::Glb
-                                : chosen == QLatin1String("fbx") ? ExportFormat::Fbx
-                                                                 : ExportFormat::Bvh;
+    const ExportFormat format = exportFormatById(mFormat->currentData().toString()).value_or(ExportFormat::Bvh);
     const bool oneFile = mWithLayout ? mLayout->currentData().toBool() : Preferences::instance().exportOptions().oneFilePerTake;
     Preferences::instance().setExportFormat(format, oneFile);
     Preferences::instance().setExportSeamBlend(mSeamBlend->isChecked(), mSeamBlendFrames->value());
@@ -84,8 +82,9 @@ void ExportFormatDialog::accept()
 
 void ExportFormatDialog::updateLayoutEnabled()
 {
-    // BVH holds one motion per file: the layout choice is glTF's and FBX's.
-    mLayout->setEnabled(mFormat->currentData().toString() != QLatin1String("bvh"));
+    // BVH holds one motion per file: the layout choice is for the formats that hold named animations.
+    const std::optional<ExportFormat> format = exportFormatById(mFormat->currentData().toString());
+    mLayout->setEnabled(format && exportFormatInfo(*format).severalAnimations);
 }
 
 void ExportFormatDialog::updateBlendSuffix()
@@ -99,9 +98,9 @@ void ExportFormatDialog::retranslateUi()
     setWindowTitle(tr("Export Format"));
     mFormatLabel->setText(tr("&Format"));
     mFormatLabel->setBuddy(mFormat);
-    mFormat->setItemText(0, tr("BVH (.bvh)"));
-    mFormat->setItemText(1, tr("glTF 2.0 binary (.glb)"));
-    mFormat->setItemText(2, tr("FBX 7.4 binary (.fbx)"));
+    const std::vector<ExportFormatInfo> formats = exportFormats();
+    for (int i = 0; i < mFormat->count() && i < int(formats.size()); ++i)
+        mFormat->setItemText(i, formats[size_t(i)].dialogName);
     mLayoutLabel->setText(tr("F&iles"));
     mLayoutLabel->setBuddy(mLayout);
     mLayout->setItemText(0, tr("One file per clip"));

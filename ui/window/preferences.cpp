@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "preferences.h"
 
+#include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
+#include "io/exportformats.h"
 
 #include <QSettings>
 
@@ -13,7 +15,7 @@ const char *const kSnapKey = "chart/snapToExtrema";
 const char *const kReactionKey = "playback/reactionSeconds";
 const char *const kShowRejectedKey = "chart/showRejected";
 const char *const kNewTakeMethodKey = "detection/newTakeMethod";
-const char *const kDefaultNewTakeMethod = "changepoint";
+const char *const kDefaultNewTakeMethod = ChangePointDetector::kId;
 const char *const kLearnFromProjectKey = "detection/learnFromProject";
 const char *const kExportFormatKey = "export/format";
 const char *const kExportOneFileKey = "export/oneFilePerTake";
@@ -122,9 +124,10 @@ ExportOptions Preferences::exportOptions() const
     QSettings settings;
     ExportOptions options;
     const QString format = settings.value(QLatin1String(kExportFormatKey)).toString();
-    if (format == QLatin1String("glb") || format == QLatin1String("fbx")) {
-        options.format = format == QLatin1String("glb") ? ExportFormat::Glb : ExportFormat::Fbx;
-        options.oneFilePerTake = settings.value(QLatin1String(kExportOneFileKey), false).toBool();
+    if (const std::optional<ExportFormat> saved = exportFormatById(format)) {
+        options.format = *saved;
+        if (exportFormatInfo(*saved).severalAnimations)
+            options.oneFilePerTake = settings.value(QLatin1String(kExportOneFileKey), false).toBool();
     }
     options.seamBlendFrames = exportSeamBlend() ? exportSeamBlendFrames() : 0;
     return options;
@@ -153,9 +156,7 @@ void Preferences::setExportFormat(ExportFormat format, bool oneFilePerTake)
 {
     const ExportOptions before = exportOptions();
     QSettings settings;
-    settings.setValue(QLatin1String(kExportFormatKey), format == ExportFormat::Glb   ? QStringLiteral("glb")
-                                                       : format == ExportFormat::Fbx ? QStringLiteral("fbx")
-                                                                                     : QStringLiteral("bvh"));
+    settings.setValue(QLatin1String(kExportFormatKey), exportFormatInfo(format).id);
     settings.setValue(QLatin1String(kExportOneFileKey), oneFilePerTake);
     const ExportOptions after = exportOptions();
     if (after.format != before.format || after.oneFilePerTake != before.oneFilePerTake)
