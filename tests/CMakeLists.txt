@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Every tests/<group>/tst_<unit>.cpp is one Qt Test executable registered with CTest.
 #   core/  links mocapcut_core, runs without a display
+#   cli/   the end-to-end tests of mocapcut-cli (through common/clirunner.h); like core/
 #   ui/    links mocapcut_ui, runs on the offscreen platform
 #   gl/    links mocapcut_ui, needs an X server: run under xvfb-run when available
 # Benchmarks (benchmarks/bench_*.cpp) are built but are not tests.
@@ -9,7 +10,7 @@ find_program(XVFB_RUN xvfb-run)
 function(mocapcut_add_qtest src group)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  if(group STREQUAL "core")
+  if(group STREQUAL "core" OR group STREQUAL "cli")
     target_link_libraries(${name} PRIVATE mocapcut_core Qt6::Test)
   else()
     target_link_libraries(${name} PRIVATE mocapcut_ui Qt6::Test)
@@ -58,8 +59,8 @@ function(mocapcut_add_qtest src group)
   set_tests_properties(${name} PROPERTIES LABELS ${group} TIMEOUT 600)
 endfunction()
 
-foreach(group core ui gl)
-  if(group STREQUAL "core" OR TARGET mocapcut_ui)
+foreach(group core cli ui gl)
+  if(group STREQUAL "core" OR group STREQUAL "cli" OR TARGET mocapcut_ui)
     file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/tst_*.cpp)
     foreach(t ${tests})
       mocapcut_add_qtest(${t} ${group})

@@ -5,6 +5,7 @@
 
 #include "document/motiondocument.h"
 #include "project/projectio.h"
+#include "filebytes.h"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -20,13 +21,6 @@ inline bool writeJsonFile(const QString &path, const QJsonObject &root)
 {
     QFile f(path);
     return f.open(QIODevice::WriteOnly) && f.write(QJsonDocument(root).toJson()) > 0;
-}
-
-/** The bytes of a file (empty when it cannot be read): to check that a file was left unchanged. */
-inline QByteArray readFileBytes(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
 /** A document over a take of frameCount frames with cuts at the given frames (candidates when asked). */

@@ -18,12 +18,6 @@ using namespace mocapcut;
 using namespace mocapcut::testing;
 
 namespace {
-QByteArray fileBytes(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
 /** Rewrites the "recovery" object's pid of a recovery file, as if that process had written it. */
 bool setWriterPid(const QString &recoveryFile, qint64 pid)
 {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "bvhsamples.h"
+#include "filebytes.h"
 #include "io/takereader.h"
 #include "timelimits.h"
 
@@ -29,12 +30,13 @@ QString dataPath(const QString &relative)
     return QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/") + relative;
 }
 
-QByteArray fileBytes(const QString &relative)
+/** A sample under tests/data that the tests below cannot do without. */
+QByteArray sampleBytes(const QString &relative)
 {
-    QFile f(dataPath(relative));
-    if (!f.open(QIODevice::ReadOnly))
-        qFatal("cannot read %s", qPrintable(f.fileName()));
-    return f.readAll();
+    const QString path = dataPath(relative);
+    if (!QFileInfo(path).isReadable())
+        qFatal("cannot read %s", qPrintable(path));
+    return testing::fileBytes(path);
 }
 
 bool load(const QByteArray &bytes, Take &take, LoadError &error, const ReadLimits &limits = {})
@@ -254,7 +256,7 @@ private slots:
 
         // The same bytes through readData report the same place under the display name.
         LoadError dataError;
-        QVERIFY(!BvhReader::readData(fileBytes(QStringLiteral("broken/") + file), QStringLiteral("x.bvh"), take, dataError));
+        QVERIFY(!BvhReader::readData(sampleBytes(QStringLiteral("broken/") + file), QStringLiteral("x.bvh"), take, dataError));
         QCOMPARE(dataError.line, line);
         QCOMPARE(dataError.column, column);
         QCOMPARE(dataError.message, error.message);
@@ -298,7 +300,7 @@ private slots:
     void variants_data()
     {
         QTest::addColumn<QByteArray>("text");
-        const QByteArray base = fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh"));
+        const QByteArray base = sampleBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh"));
         const QByteArray lf = lfOnly(base);
         QTest::newRow("LF only") << lf;
         QByteArray cr = lf;
@@ -359,7 +361,7 @@ private slots:
     void variants()
     {
         QFETCH(QByteArray, text);
-        static const Take reference = mustLoad(fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")));
+        static const Take reference = mustLoad(sampleBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")));
         QCOMPARE(reference.motion.frameCount(), 524);
         Take take;
         LoadError error;
@@ -382,7 +384,7 @@ private slots:
     void framesMismatchWarns()
     {
         QFETCH(int, declared);
-        QByteArray text = fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh"));
+        QByteArray text = sampleBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh"));
         text.replace("Frames: 524", "Frames: " + QByteArray::number(declared));
         QElapsedTimer timer;
         timer.start();
@@ -430,7 +432,7 @@ private slots:
 
     void rotationOrdersPerJoint()
     {
-        Take take = mustLoad(fileBytes(QStringLiteral("bvh/rotation_first_root__pybvh.bvh")));
+        Take take = mustLoad(sampleBytes(QStringLiteral("bvh/rotation_first_root__pybvh.bvh")));
         using C = Channel;
         QCOMPARE(take.skeleton.joint(0).channels,
                  (std::vector<C>{C::Zrotation, C::Xrotation, C::Yrotation, C::Xposition, C::Yposition, C::Zposition}));
@@ -442,7 +444,7 @@ private slots:
 
     void exponentsAreExact()
     {
-        Take take = mustLoad(fileBytes(QStringLiteral("bvh/threejs_pirouette_first3frames.bvh")));
+        Take take = mustLoad(sampleBytes(QStringLiteral("bvh/threejs_pirouette_first3frames.bvh")));
         QCOMPARE(take.skeleton.joint(0).channels.size(), size_t(3)); // root without position channels
         QCOMPARE(take.motion.value(0, 9), 9.27476E-16f);
         QCOMPARE(take.motion.value(1, 12), 7.65152999999998E-14f);
@@ -492,7 +494,7 @@ private slots:
 
     void numbersIgnoreTheLocale()
     {
-        const QByteArray text = fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh"));
+        const QByteArray text = sampleBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh"));
         const Take reference = mustLoad(text);
         const char *names[] = {"de_DE.UTF-8", "de_DE.utf8", "de_DE"};
         const char *active = nullptr;
@@ -551,7 +553,7 @@ private slots:
 
     void progressIsReportedInParallel()
     {
-        const QByteArray big = repeatedTake(fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")), 64);
+        const QByteArray big = repeatedTake(sampleBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")), 64);
         QList<qint64> done;
         Take take;
         LoadError error;
@@ -580,7 +582,7 @@ private slots:
     {
         QFETCH(int, threads);
         QFETCH(int, stopAtCall);
-        const QByteArray big = repeatedTake(fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")), 64);
+        const QByteArray big = repeatedTake(sampleBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")), 64);
         QVERIFY(big.size() > 20 << 20);
         ReadLimits limits;
         limits.maxThreads = threads;
@@ -600,7 +602,7 @@ private slots:
     {
         int frames = 0;
         QByteArray rows;
-        const QByteArray big = repeatedTake(fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")), 64, &frames, &rows);
+        const QByteArray big = repeatedTake(sampleBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")), 64, &frames, &rows);
         ReadLimits one;
         one.maxThreads = 1;
         ReadLimits four;
@@ -611,7 +613,7 @@ private slots:
         QCOMPARE(single.motion.frameCount(), frames);
         QVERIFY(parallel.motion == single.motion);
         QVERIFY(parallel4.motion == single.motion);
-        const Take base = mustLoad(fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")));
+        const Take base = mustLoad(sampleBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")));
         const size_t perCopy = base.motion.data().size();
         for (int copy : {0, 31, 63})
             QVERIFY(std::equal(base.motion.data().begin(), base.motion.data().end(),
@@ -636,7 +638,7 @@ private slots:
     {
         QFETCH(double, where);
         int frames = 0;
-        QByteArray big = repeatedTake(fileBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")), 64, &frames);
+        QByteArray big = repeatedTake(sampleBytes(QStringLiteral("bvh/cgspeed_cmu_12_01_walk__pybvh.bvh")), 64, &frames);
         qsizetype at = big.indexOf(' ', qsizetype(big.size() * where)) + 1;
         big.insert(at, "oops");
         const int line = lineOfOffset(big, at);
@@ -663,7 +665,7 @@ private slots:
 
     void limitsAreEnforced()
     {
-        const QByteArray text = fileBytes(QStringLiteral("bvh/rotation_first_root__pybvh.bvh"));
+        const QByteArray text = sampleBytes(QStringLiteral("bvh/rotation_first_root__pybvh.bvh"));
         ReadLimits limits;
         limits.maxFrames = 3;
         Take take;
@@ -689,8 +691,8 @@ private slots:
     {
         // Thousands of damaged copies of real files: every one must either load or give
         // an error with a position; run under -DMOCAPCUT_SANITIZE=ON this also checks memory.
-        const QByteArray sources[] = {fileBytes(QStringLiteral("bvh/biovision_spec_example__bvhio.bvh")),
-                                      fileBytes(QStringLiteral("bvh/rotation_first_root__pybvh.bvh")),
+        const QByteArray sources[] = {sampleBytes(QStringLiteral("bvh/biovision_spec_example__bvhio.bvh")),
+                                      sampleBytes(QStringLiteral("bvh/rotation_first_root__pybvh.bvh")),
                                       bvhsamples::mixedLayouts()};
         static const char alphabet[] = "{}\r\n\t 0123456789.-+eE:abcXYZ\0\xEF\xBB\xBF";
         QRandomGenerator rng(2026);

@@ -7,6 +7,7 @@
 #include "document/project.h"
 #include "project/projectio.h"
 #include "documenttesthelpers.h"
+#include "undoroundtrip.h"
 #include "io/clipexporter.h"
 #include "io/projectformat.h"
 #include "io/projectreader.h"
@@ -34,20 +35,16 @@ private slots:
     {
         MotionDocument doc(syntheticTake(1000, {300, 700}));
         QSignalSpy loops(&doc, &MotionDocument::clipLoopChanged);
-        QVERIFY(doc.setClipLoop(1, {350, 600}).ok());
+        QVERIFY(testing::checkUndoRoundTrip(doc, [&] { return doc.setClipLoop(1, {350, 600}); }).ok);
         QCOMPARE(doc.clip(1).loop, (LoopRange{350, 600}));
         QVERIFY(doc.clip(1).hasLoop());
-        QCOMPARE(loops.count(), 1);
-        QCOMPARE(loops.at(0).at(0).toInt(), 1);
+        QCOMPARE(loops.count(), 3);  // set, undone, redone
+        for (const QList<QVariant> &args : loops)
+            QCOMPARE(args.at(0).toInt(), 1);
         QCOMPARE(doc.undoStack()->count(), 1);
         QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Loop clip 2 over frames 350-600"));
-        doc.undoStack()->undo();
-        QVERIFY(!doc.clip(1).loop.isSet());
-        doc.undoStack()->redo();
-        QCOMPARE(doc.clip(1).loop, (LoopRange{350, 600}));
-        QCOMPARE(loops.count(), 3);
         // Clearing is an edit too.
-        QVERIFY(doc.setClipLoop(1, {}).ok());
+        QVERIFY(testing::checkUndoRoundTrip(doc, [&] { return doc.setClipLoop(1, {}); }).ok);
         QVERIFY(!doc.clip(1).loop.isSet());
         QCOMPARE(doc.undoStack()->text(1), QStringLiteral("Clear the loop of clip 2"));
         doc.undoStack()->undo();

@@ -6,6 +6,7 @@
 #include "document/motiondocument.h"
 #include "project/projectio.h"
 #include "documenttesthelpers.h"
+#include "undoroundtrip.h"
 
 #include <QSignalSpy>
 #include <QTest>
@@ -38,29 +39,33 @@ private slots:
     {
         MotionDocument doc(syntheticTake(1000, {200, 600}));
         label(doc, {QStringLiteral("a"), QStringLiteral("b"), QStringLiteral("c")});
-        SignalLog log(&doc);
-        QSignalSpy inserted(&doc, &MotionDocument::cutInserted);
-        const CutList before = doc.cutList();
-
-        QVERIFY(doc.insertCut(400).ok());
-        QCOMPARE(inserted.count(), 1);
-        QCOMPARE(inserted.at(0).at(0).toInt(), 1);
-        QCOMPARE(log.take(), (QStringList{"cutAboutToBeInserted(1)", "clipAboutToBeInserted(2)", "cutInserted(1)",
-                                          "clipInserted(2)", "clipRangeChanged(1)"}));
+        const UndoRoundTrip trip = checkUndoRoundTrip(doc, [&] { return doc.insertCut(400); });
+        QVERIFY(trip.ok);
+        QCOMPARE(trip.editSignals, (QStringList{"cutAboutToBeInserted(1)", "clipAboutToBeInserted(2)", "cutInserted(1)",
+                                                "clipInserted(2)", "clipRangeChanged(1)"}));
+        QCOMPARE(trip.undoSignals, (QStringList{"cutAboutToBeRemoved(1)", "clipAboutToBeRemoved(2)", "cutRemoved(1)",
+                                                "clipRemoved(2)", "clipRangeChanged(1)"}));
+        QCOMPARE(trip.redoSignals, trip.editSignals);
         QCOMPARE(frames(doc), (std::vector<int>{200, 400, 600}));
         QCOMPARE(labels(doc), (QStringList{"a", "b", "b", "c"}));
         QVERIFY(doc.cut(1).isConfirmed());
         QCOMPARE(doc.undoStack()->count(), 1);
         QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Insert cut at frame 400"));
-        const CutList after = doc.cutList();
+    }
 
-        doc.undoStack()->undo();
-        QCOMPARE(log.take(), (QStringList{"cutAboutToBeRemoved(1)", "clipAboutToBeRemoved(2)", "cutRemoved(1)",
-                                          "clipRemoved(2)", "clipRangeChanged(1)"}));
-        QCOMPARE(doc.cutList(), before);
-        doc.undoStack()->redo();
-        QCOMPARE(doc.cutList(), after);
-        QCOMPARE(log.take().size(), 5);
+    /** The round-trip check itself fails when undo leaves something of the edit behind. */
+    void undoRoundTripCatchesWhatUndoMisses()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}));
+        // The rename is not an undo entry: after undo the saved form still has the new name.
+        QEXPECT_FAIL("", "the rename outlives the undo", Continue);
+        const UndoRoundTrip trip = checkUndoRoundTrip(doc, [&] {
+            const EditResult r = doc.insertCut(400);
+            doc.setName(QStringLiteral("renamed"));
+            return r;
+        });
+        QVERIFY(!trip.ok);
+        QCOMPARE(frames(doc), (std::vector<int>{200, 600}));  // it stopped after the undo
     }
 
     void invalidEditsPushNothing_data()
@@ -128,48 +133,36 @@ private slots:
         label(doc, {QString(), QStringLiteral("kick"), QStringLiteral("c")});
         QVERIFY(doc.setClipExcluded(0, true).ok());
         doc.undoStack()->clear();
-        const CutList before = doc.cutList();
-        SignalLog log(&doc);
+        QCOMPARE(labels(doc), (QStringList{"[x]", "kick", "c"}));
 
-        QVERIFY(doc.removeCut(200).ok());
+        const UndoRoundTrip trip = checkUndoRoundTrip(doc, [&] { return doc.removeCut(200); });
+        QVERIFY(trip.ok);
         // left was unlabelled and excluded, right "kick" and included -> merged "kick", included
         QCOMPARE(labels(doc), (QStringList{"kick", "c"}));
-        QCOMPARE(log.take(), (QStringList{"cutAboutToBeRemoved(0)", "clipAboutToBeRemoved(1)", "cutRemoved(0)",
-                                          "clipRemoved(1)", "clipRangeChanged(0)", "clipLabelChanged(0)",
-                                          "clipExcludedChanged(0)"}));
-        const CutList after = doc.cutList();
-        doc.undoStack()->undo();
-        QCOMPARE(doc.cutList(), before);
-        QCOMPARE(labels(doc), (QStringList{"[x]", "kick", "c"}));
-        QCOMPARE(log.take(), (QStringList{"cutAboutToBeInserted(0)", "clipAboutToBeInserted(1)", "cutInserted(0)",
-                                          "clipInserted(1)", "clipRangeChanged(0)", "clipLabelChanged(0)",
-                                          "clipExcludedChanged(0)"}));
-        doc.undoStack()->redo();
-        QCOMPARE(doc.cutList(), after);
+        QCOMPARE(trip.editSignals, (QStringList{"cutAboutToBeRemoved(0)", "clipAboutToBeRemoved(1)", "cutRemoved(0)",
+                                                "clipRemoved(1)", "clipRangeChanged(0)", "clipLabelChanged(0)",
+                                                "clipExcludedChanged(0)"}));
+        QCOMPARE(trip.undoSignals, (QStringList{"cutAboutToBeInserted(0)", "clipAboutToBeInserted(1)", "cutInserted(0)",
+                                                "clipInserted(1)", "clipRangeChanged(0)", "clipLabelChanged(0)",
+                                                "clipExcludedChanged(0)"}));
     }
 
     void moveCutConfirmsAndKeepsLabels()
     {
         MotionDocument doc(syntheticTake(1000, {200, 600}, CutState::Candidate));
         label(doc, {QStringLiteral("a"), QStringLiteral("b"), QStringLiteral("c")});
-        const CutList before = doc.cutList();
-        SignalLog log(&doc);
-        QVERIFY(doc.moveCut(600, 650).ok());
-        QCOMPARE(log.take(), (QStringList{"cutMoved(1,600,650)", "clipRangeChanged(1)", "clipRangeChanged(2)",
-                                          "cutStateChanged(1)"}));
+        QVERIFY(!doc.cut(1).isConfirmed());
+        const UndoRoundTrip trip = checkUndoRoundTrip(doc, [&] { return doc.moveCut(600, 650); });
+        QVERIFY(trip.ok);
+        QCOMPARE(trip.editSignals, (QStringList{"cutMoved(1,600,650)", "clipRangeChanged(1)", "clipRangeChanged(2)",
+                                                "cutStateChanged(1)"}));
+        QCOMPARE(trip.undoSignals, (QStringList{"cutMoved(1,650,600)", "clipRangeChanged(1)", "clipRangeChanged(2)",
+                                                "cutStateChanged(1)"}));
         QCOMPARE(frames(doc), (std::vector<int>{200, 650}));
         QVERIFY(doc.cut(1).isConfirmed());
         QVERIFY(!doc.cut(0).isConfirmed());
         QCOMPARE(labels(doc), (QStringList{"a", "b", "c"}));
         QCOMPARE(doc.clip(1).last, 649);
-        const CutList after = doc.cutList();
-        doc.undoStack()->undo();
-        QCOMPARE(log.take(), (QStringList{"cutMoved(1,650,600)", "clipRangeChanged(1)", "clipRangeChanged(2)",
-                                          "cutStateChanged(1)"}));
-        QCOMPARE(doc.cutList(), before);
-        QVERIFY(!doc.cut(1).isConfirmed());
-        doc.undoStack()->redo();
-        QCOMPARE(doc.cutList(), after);
     }
 
     void dragMergesIntoOneEntry()
@@ -252,21 +245,13 @@ private slots:
         MotionDocument doc(syntheticTake(1000, {200, 600, 800}, CutState::Candidate));
         QVERIFY(doc.confirmCuts({600}).ok());
         doc.undoStack()->clear();
-        const CutList before = doc.cutList();
-        QSignalSpy spy(&doc, &MotionDocument::cutStateChanged);
-        QVERIFY(doc.confirmCuts({800, 200, 600}).ok());
-        QCOMPARE(spy.count(), 2);  // 600 was already confirmed
-        QCOMPARE(spy.at(0).at(0).toInt(), 0);
-        QCOMPARE(spy.at(1).at(0).toInt(), 2);
+        const UndoRoundTrip trip = checkUndoRoundTrip(doc, [&] { return doc.confirmCuts({800, 200, 600}); });
+        QVERIFY(trip.ok);
+        // 600 was already confirmed
+        QCOMPARE(trip.editSignals.filter(QStringLiteral("cutStateChanged")), (QStringList{"cutStateChanged(0)", "cutStateChanged(2)"}));
         for (int i = 0; i < 3; ++i)
             QVERIFY(doc.cut(i).isConfirmed());
         QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Confirm 3 cut(s)"));
-        const CutList after = doc.cutList();
-        doc.undoStack()->undo();
-        QCOMPARE(doc.cutList(), before);
-        QVERIFY(doc.cut(1).isConfirmed());
-        doc.undoStack()->redo();
-        QCOMPARE(doc.cutList(), after);
         // and back to candidates
         QVERIFY(doc.confirmCuts({200}, CutState::Candidate).ok());
         QVERIFY(!doc.cut(0).isConfirmed());
@@ -275,62 +260,72 @@ private slots:
     void setClipLabelAndExcluded()
     {
         MotionDocument doc(syntheticTake(1000, {200, 600}));
-        const CutList before = doc.cutList();
-        QSignalSpy labelSpy(&doc, &MotionDocument::clipLabelChanged);
-        QSignalSpy exclSpy(&doc, &MotionDocument::clipExcludedChanged);
-        QVERIFY(doc.setClipLabel(1, QStringLiteral("  walk ")).ok());
+        const UndoRoundTrip label = checkUndoRoundTrip(doc, [&] { return doc.setClipLabel(1, QStringLiteral("  walk ")); });
+        QVERIFY(label.ok);
         QCOMPARE(doc.clip(1).label, QStringLiteral("walk"));  // trimmed
-        QCOMPARE(labelSpy.count(), 1);
-        QCOMPARE(labelSpy.at(0).at(0).toInt(), 1);
-        QVERIFY(doc.setClipExcluded(2, true).ok());
-        QCOMPARE(exclSpy.count(), 1);
-        QCOMPARE(exclSpy.at(0).at(0).toInt(), 2);
+        QCOMPARE(label.editSignals, QStringList{"clipLabelChanged(1)"});
+        QCOMPARE(label.undoSignals, QStringList{"clipLabelChanged(1)"});
+        const UndoRoundTrip exclude = checkUndoRoundTrip(doc, [&] { return doc.setClipExcluded(2, true); });
+        QVERIFY(exclude.ok);
+        QCOMPARE(exclude.editSignals, QStringList{"clipExcludedChanged(2)"});
+        QCOMPARE(exclude.undoSignals, QStringList{"clipExcludedChanged(2)"});
         QVERIFY(doc.clip(2).excluded);
-        const CutList after = doc.cutList();
-        doc.undoStack()->undo();
-        QVERIFY(!doc.clip(2).excluded);
-        doc.undoStack()->undo();
-        QCOMPARE(doc.cutList(), before);
-        QCOMPARE(labelSpy.count(), 2);
-        doc.undoStack()->redo();
-        doc.undoStack()->redo();
-        QCOMPARE(doc.cutList(), after);
+        QCOMPARE(doc.clip(1).label, QStringLiteral("walk"));
+    }
+
+    /** The clip-value commands (one template) name the clip and the value in their undo text, and never merge. */
+    void clipValueUndoTexts()
+    {
+        MotionDocument doc(syntheticTake(1000, {200, 600}));
+        QVERIFY(doc.setClipLabel(0, QStringLiteral("walk")).ok());
+        QVERIFY(doc.setClipLabel(0, QStringLiteral("run")).ok());  // the same clip again: its own entry
+        QVERIFY(doc.setClipLabel(0, QString()).ok());
+        QVERIFY(doc.setClipExcluded(2, true).ok());
+        QVERIFY(doc.setClipExcluded(2, false).ok());
+        QVERIFY(doc.setClipLoop(1, {300, 500}).ok());
+        QVERIFY(doc.setClipLoop(1, {}).ok());
+        const QStringList expected{QStringLiteral("Label clip 1 \u201cwalk\u201d"), QStringLiteral("Label clip 1 \u201crun\u201d"),
+                                   QStringLiteral("Clear label of clip 1"), QStringLiteral("Exclude clip 3 from export"),
+                                   QStringLiteral("Include clip 3 in export"), QStringLiteral("Loop clip 2 over frames 300-500"),
+                                   QStringLiteral("Clear the loop of clip 2")};
+        QCOMPARE(doc.undoStack()->count(), int(expected.size()));
+        for (int i = 0; i < doc.undoStack()->count(); ++i)
+            QCOMPARE(doc.undoStack()->text(i), expected[i]);
+        QCOMPARE(doc.undoStack()->command(0)->id(), commandId(CommandId::SetClipLabel));
+        QCOMPARE(doc.undoStack()->command(3)->id(), commandId(CommandId::SetClipExcluded));
+        QCOMPARE(doc.undoStack()->command(5)->id(), commandId(CommandId::SetClipLoop));
+        // Undo walks back through every value: the label of clip 1 was "walk" before "run".
+        doc.undoStack()->setIndex(2);
+        QCOMPARE(doc.clip(0).label, QStringLiteral("run"));
+        doc.undoStack()->setIndex(1);
+        QCOMPARE(doc.clip(0).label, QStringLiteral("walk"));
+        doc.undoStack()->setIndex(0);
+        QVERIFY(doc.clip(0).label.isEmpty());
     }
 
     void splitClip()
     {
         MotionDocument doc(syntheticTake(1000, {200, 600}));
         label(doc, {QStringLiteral("a"), QStringLiteral("b"), QStringLiteral("c")});
-        const CutList before = doc.cutList();
-        SignalLog log(&doc);
-        QVERIFY(doc.splitClip(300).ok());
+        const UndoRoundTrip trip = checkUndoRoundTrip(doc, [&] { return doc.splitClip(300); });
+        QVERIFY(trip.ok);
         QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Split clip 2 at frame 300"));
         QCOMPARE(labels(doc), (QStringList{"a", "b", "b", "c"}));
-        QCOMPARE(log.take().first(), QStringLiteral("cutAboutToBeInserted(1)"));
-        const CutList after = doc.cutList();
-        doc.undoStack()->undo();
-        QCOMPARE(doc.cutList(), before);
-        doc.undoStack()->redo();
-        QCOMPARE(doc.cutList(), after);
+        QCOMPARE(trip.editSignals.first(), QStringLiteral("cutAboutToBeInserted(1)"));
     }
 
     void removeCutsInRange()
     {
         MotionDocument doc(syntheticTake(1000, {100, 200, 300, 400, 500}));
         label(doc, {"a", "b", "c", "d", "e", "f"});
-        const CutList before = doc.cutList();
-        QSignalSpy removed(&doc, &MotionDocument::cutRemoved);
-        QVERIFY(doc.removeCutsInRange(400, 150).ok());  // reversed range is accepted
-        QCOMPARE(removed.count(), 3);
+        // A reversed range is accepted.
+        const UndoRoundTrip trip = checkUndoRoundTrip(doc, [&] { return doc.removeCutsInRange(400, 150); });
+        QVERIFY(trip.ok);
+        QCOMPARE(trip.editSignals.filter(QStringLiteral("cutRemoved")).size(), 3);
         QCOMPARE(frames(doc), (std::vector<int>{100, 500}));
         QCOMPARE(labels(doc), (QStringList{"a", "b", "f"}));
         QCOMPARE(doc.undoStack()->count(), 1);
         QCOMPARE(doc.undoStack()->text(0), QStringLiteral("Remove 3 cut(s) between frames 150 and 400"));
-        const CutList after = doc.cutList();
-        doc.undoStack()->undo();
-        QCOMPARE(doc.cutList(), before);
-        doc.undoStack()->redo();
-        QCOMPARE(doc.cutList(), after);
     }
 
     void applyDetectionKeepsConfirmed()
@@ -340,7 +335,6 @@ private slots:
         label(doc, {"a", "b", "c"});
         QVERIFY(doc.setClipExcluded(2, true).ok());
         doc.undoStack()->clear();
-        const CutList before = doc.cutList();
         auto out = std::make_shared<DetectionOutput>();
         out->filtered.assign(1000, 1.0f);
         for (int f : {100, 450, 600, 900}) {
@@ -350,11 +344,11 @@ private slots:
             c.ratio = 0.1f;
             out->candidates.push_back(c);
         }
-        SignalLog log(&doc);
         QSignalSpy outputSpy(&doc, &MotionDocument::detectionOutputChanged);
-        QVERIFY(doc.applyDetection(out).ok());
-        QCOMPARE(log.take(), (QStringList{"cutsAboutToBeReplaced", "cutsReplaced", "candidatesReplaced"}));
-        QCOMPARE(outputSpy.count(), 1);
+        const UndoRoundTrip trip = checkUndoRoundTrip(doc, [&] { return doc.applyDetection(out); });
+        QVERIFY(trip.ok);
+        QCOMPARE(trip.editSignals, (QStringList{"cutsAboutToBeReplaced", "cutsReplaced", "candidatesReplaced"}));
+        QCOMPARE(outputSpy.count(), 3);  // applied, undone, redone
         QCOMPARE(frames(doc), (std::vector<int>{100, 450, 600, 900}));
         QVERIFY(!doc.cut(0).isConfirmed());
         QVERIFY(doc.cut(2).isConfirmed());            // the confirmed cut stays (and is not doubled)
@@ -363,12 +357,10 @@ private slots:
         QCOMPARE(labels(doc), (QStringList{"a", "b", "", "c[x]", ""}));
         QCOMPARE(doc.detection().get(), out.get());
         QCOMPARE(doc.undoStack()->count(), 1);
-        const CutList after = doc.cutList();
-        doc.undoStack()->undo();
-        QCOMPARE(doc.cutList(), before);
+        doc.undoStack()->undo();  // the chart's detection output goes with it (not in the project file)
         QVERIFY(!doc.detection());
         doc.undoStack()->redo();
-        QCOMPARE(doc.cutList(), after);
+        QCOMPARE(doc.detection().get(), out.get());
     }
 
     void setDetectionParamsMergesWhileSliding()
@@ -468,7 +460,7 @@ private slots:
         std::swap(names[size_t(FeatureBone::LeftForearm)], names[size_t(FeatureBone::RightForearm)]);
         names[size_t(FeatureBone::Central)].second = QStringLiteral("Neck1"); // Neck sits on Spine1
         const int entries = doc.undoStack()->count();
-        QVERIFY(doc.setBoneMap(names).ok());
+        QVERIFY(checkUndoRoundTrip(doc, [&] { return doc.setBoneMap(names); }).ok);
         QCOMPARE(doc.undoStack()->count(), entries + 1);
         QVERIFY(doc.boneMapOverride() && *doc.boneMapOverride() == names);
         QVERIFY(doc.features() != featuresBefore);

@@ -11,7 +11,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QFile>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -20,15 +19,12 @@
 
 using namespace mocapcut;
 
+using mocapcut::testing::CliRun;
+using mocapcut::testing::runCli;
+
 namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
-
-/** mocapcut-cli in English (labels and messages checked here are translated). */
-testing::CliRun cli(const QStringList &args)
-{
-    return testing::runCli(args);
-}
 
 QStringList folderArgs()
 {
@@ -157,10 +153,8 @@ private slots:
      */
     void cliCrossValidation()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#else
-        const testing::CliRun run = cli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
+        REQUIRE_CLI();
+        const CliRun run = runCli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
                                             << QStringLiteral("--json"));
         QCOMPARE(run.exitCode, 0);
         const QJsonObject out = QJsonDocument::fromJson(run.out).object();
@@ -205,7 +199,6 @@ private slots:
         qInfo("changepoint: in-sample F1 %.3f, leave-one-take-out F1 (ties averaged) %.3f",
               m.value(QStringLiteral("inSample")).toObject().value(QStringLiteral("f1")).toDouble(),
               m.value(QStringLiteral("heldOutTiesAveraged")).toObject().value(QStringLiteral("f1")).toDouble());
-#endif
     }
 
     /**
@@ -214,10 +207,8 @@ private slots:
      */
     void cliSettingsGrid()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#else
-        const testing::CliRun run = cli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
+        REQUIRE_CLI();
+        const CliRun run = runCli(folderArgs() << QStringLiteral("--method") << QStringLiteral("changepoint") << QStringLiteral("--cross-validate")
                                             << QStringLiteral("--settings-grid") << QStringLiteral("--json"));
         QCOMPARE(run.exitCode, 0);
         const QJsonArray methods = QJsonDocument::fromJson(run.out).object().value(QStringLiteral("crossValidation")).toArray();
@@ -264,24 +255,21 @@ private slots:
         qInfo("changepoint settings grid: leave-one-take-out P %.3f R %.3f F1 %.3f (ties averaged)",
               tied.value(QStringLiteral("precision")).toDouble(), tied.value(QStringLiteral("recall")).toDouble(),
               tied.value(QStringLiteral("f1")).toDouble());
-#endif
     }
 
     /** Usage and input errors say what is wrong and run no folds. */
     void cliErrors()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#else
-        testing::CliRun r = cli(folderArgs() << QStringLiteral("--settings-grid"));
+        REQUIRE_CLI();
+        CliRun r = runCli(folderArgs() << QStringLiteral("--settings-grid"));
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("--settings-grid needs --cross-validate"), r.err.constData());
-        r = cli(folderArgs() << QStringLiteral("--cross-validate") << QStringLiteral("--settings-grid") << QStringLiteral("--method")
+        r = runCli(folderArgs() << QStringLiteral("--cross-validate") << QStringLiteral("--settings-grid") << QStringLiteral("--method")
                              << QStringLiteral("ppca"));
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("--settings-grid is for the change-point detector"), r.err.constData());
-        r = cli({QStringLiteral("evaluate"), QStringLiteral("--gt"), kData + QStringLiteral("/groundtruth/13_29.json"),
-                 QStringLiteral("--cross-validate"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
+        r = runCli({QStringLiteral("evaluate"), QStringLiteral("--gt"), kData + QStringLiteral("/groundtruth/13_29.json"),
+                    QStringLiteral("--cross-validate"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("at least two annotated takes"), r.err.constData());
         // A broken ground-truth file in the folder stops the run instead of folding over fewer takes.
@@ -294,12 +282,11 @@ private slots:
         QVERIFY(broken.open(QIODevice::WriteOnly));
         broken.write("{\"take\": \"14_14\", \"fps\": 120, \"cuts\": [12, \"x\"]}");
         broken.close();
-        r = cli({QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), dir.path(), QStringLiteral("--take-dir"), kData + QStringLiteral("/cmu/bvh"),
-                 QStringLiteral("--cross-validate"), QStringLiteral("--method"), QStringLiteral("changepoint")});
+        r = runCli({QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), dir.path(), QStringLiteral("--take-dir"), kData + QStringLiteral("/cmu/bvh"),
+                    QStringLiteral("--cross-validate"), QStringLiteral("--method"), QStringLiteral("changepoint")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("14_14.json"), r.err.constData());
         QVERIFY2(r.out.isEmpty(), r.out.constData());
-#endif
     }
 };
 

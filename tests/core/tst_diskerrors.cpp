@@ -28,19 +28,15 @@
 #include <QtTest>
 
 #include <unistd.h>
+#include "filebytes.h"
 #include "timelimits.h"
 
 using namespace mocapcut;
+using mocapcut::testing::fileBytes;
 
 namespace {
 
 QString dataFile(const QString &rel) { return QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/") + rel; }
-
-QByteArray fileBytes(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
 
 /**
  * Marks every translate() call, so a test can

@@ -5,6 +5,7 @@
 // which is run through QProcess when python3 exists.
 #include "analysis/detector.h"
 #include "analysis/evaluation.h"
+#include "clirunner.h"
 #include "detectortesthelpers.h"
 #include "scorecutsrunner.h"
 
@@ -14,7 +15,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -325,20 +325,16 @@ private slots:
     /** mocapcut-cli evaluate --json (folder mode) reports the same pooled counts as the library, and --plot writes a PNG. */
     void cliEvaluate()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#else
+        REQUIRE_CLI();
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const QString png = dir.filePath(QStringLiteral("chart.png"));
-        QProcess p;
-        p.start(QStringLiteral(MOCAPCUT_CLI_PATH),
-                {QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"), QStringLiteral("--take-dir"),
-                 kData + QStringLiteral("/cmu/bvh"), QStringLiteral("--method"), QStringLiteral("changepoint"), QStringLiteral("--json"),
-                 QStringLiteral("--plot"), png});
-        QVERIFY(p.waitForFinished(60000));
-        QCOMPARE(p.exitCode(), 0);
-        const QJsonObject out = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        const testing::CliRun run = testing::runCli(
+            {QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"), QStringLiteral("--take-dir"),
+             kData + QStringLiteral("/cmu/bvh"), QStringLiteral("--method"), QStringLiteral("changepoint"), QStringLiteral("--json"),
+             QStringLiteral("--plot"), png});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        const QJsonObject out = QJsonDocument::fromJson(run.out).object();
         const QJsonArray pooled = out.value(QStringLiteral("pooled")).toArray();
         QCOMPARE(pooled.size(), 1);
         const QJsonArray scores = pooled.at(0).toObject().value(QStringLiteral("scores")).toArray();
@@ -371,15 +367,11 @@ private slots:
         QVERIFY(chart.width() >= 800 && chart.height() >= 300);
 
         // Usage errors: no ground truth, unknown method.
-        QProcess bad;
-        bad.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("evaluate"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
-        QVERIFY(bad.waitForFinished(30000));
-        QCOMPARE(bad.exitCode(), 1);
-        bad.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("evaluate"), QStringLiteral("--gt"), kData + QStringLiteral("/groundtruth/13_29.json"),
-                                                       QStringLiteral("--method"), QStringLiteral("nonsense"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
-        QVERIFY(bad.waitForFinished(30000));
-        QCOMPARE(bad.exitCode(), 1);
-#endif
+        QCOMPARE(testing::runCli({QStringLiteral("evaluate"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")}).exitCode, 1);
+        QCOMPARE(testing::runCli({QStringLiteral("evaluate"), QStringLiteral("--gt"), kData + QStringLiteral("/groundtruth/13_29.json"),
+                                  QStringLiteral("--method"), QStringLiteral("nonsense"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")})
+                     .exitCode,
+                 1);
     }
 };
 

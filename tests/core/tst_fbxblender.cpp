@@ -8,6 +8,7 @@
 #include "io/clipexporter.h"
 #include "io/fbxwriter.h"
 #include "io/takereader.h"
+#include "takecomparison.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -48,16 +49,7 @@ QJsonObject importWithBlender(const QString &blender, const QString &file, const
 
 CutList threeClips(int frames)
 {
-    CutList cuts(frames);
-    for (int f : {240, 480}) {
-        Cut c;
-        c.frame = f;
-        cuts.insert(c);
-    }
-    cuts.setClipLabel(0, QStringLiteral("jumping jacks"));
-    cuts.setClipLabel(1, QStringLiteral("twist"));
-    cuts.setClipLabel(2, QStringLiteral("twist"));
-    return cuts;
+    return testing::threeClips(frames, {QStringLiteral("jumping jacks"), QStringLiteral("twist"), QStringLiteral("twist")});
 }
 
 } // namespace
@@ -151,8 +143,7 @@ private slots:
         double worst = 0;
         int compared = 0;
         for (int f : {0, 150}) {
-            std::vector<Eigen::Vector3d> p(static_cast<size_t>(mSource.skeleton.jointCount()));
-            ForwardKinematics(mSource.skeleton).pose(mSource.motion.row(480 + f), p.data());
+            const std::vector<Eigen::Vector3d> p = testing::pose(mSource, 480 + f);
             const QJsonObject at = heads.value(QString::number(f)).toObject();
             for (int j = 0; j < mSource.skeleton.jointCount(); ++j) {
                 const QJsonArray h = at.value(mSource.skeleton.joint(j).name).toArray();

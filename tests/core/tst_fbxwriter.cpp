@@ -15,6 +15,7 @@
 #include "io/gltfwriter.h"
 #include "io/seamblend.h"
 #include "io/takereader.h"
+#include "takecomparison.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -29,6 +30,9 @@
 #include <cstring>
 
 using namespace mocapcut;
+using mocapcut::testing::compareTakes;
+using mocapcut::testing::pose;
+using mocapcut::testing::TakeDifference;
 
 namespace {
 
@@ -59,13 +63,6 @@ qint64 fixedOverhead(const Take &take, int clips = 1)
     return FbxWriter::toFbx(take.skeleton, take.motion, oneFrame).size();
 }
 
-std::vector<Eigen::Vector3d> pose(const Take &take, int frame)
-{
-    std::vector<Eigen::Vector3d> p(static_cast<size_t>(take.skeleton.jointCount()));
-    ForwardKinematics(take.skeleton).pose(take.motion.row(frame), p.data());
-    return p;
-}
-
 /** The largest distance of a joint from the first root in frame 0: the tolerance's yardstick. */
 double sizeOf(const Take &take)
 {
@@ -74,62 +71,6 @@ double sizeOf(const Take &take)
     for (const Eigen::Vector3d &q : p)
         size = std::max(size, (q - p.front()).norm());
     return size > 0 ? size : 1.0;
-}
-
-struct Difference {
-    double distance = 0;     ///< largest joint distance, in take units
-    double angle = 0;        ///< largest bone-angle difference, degrees
-    bool anglesCompared = false;
-    QString missingJoint;
-};
-
-/**
- * A root that never moves and carries one branch: the FBX reader folds such a node (a
- * Collada "Scene" node, Blender's armature object) into the placement of the skeleton.
- */
-bool isStaticWrapper(const Take &take, int j)
-{
-    const Joint &joint = take.skeleton.joint(j);
-    if (joint.parent >= 0 || take.skeleton.children(j).size() != 1)
-        return false;
-    for (size_t c = 0; c < joint.channels.size(); ++c)
-        for (int f = 1; f < take.motion.frameCount(); ++f)
-            if (take.motion.value(f, joint.firstChannel + int(c)) != take.motion.value(0, joint.firstChannel + int(c)))
-                return false;
-    return true;
-}
-
-/** Compares back (a re-imported clip) with frames [first, first + frames of back) of source, joint by name. */
-Difference compare(const Take &source, int first, const Take &back)
-{
-    Difference d;
-    std::vector<int> match(static_cast<size_t>(source.skeleton.jointCount()));
-    for (int j = 0; j < source.skeleton.jointCount(); ++j) {
-        match[static_cast<size_t>(j)] = back.skeleton.indexOf(source.skeleton.joint(j).name);
-        if (match[static_cast<size_t>(j)] < 0 && !isStaticWrapper(source, j)) {
-            d.missingJoint = source.skeleton.joint(j).name;
-            return d;
-        }
-    }
-    for (int f = 0; f < back.motion.frameCount(); ++f) {
-        const std::vector<Eigen::Vector3d> want = pose(source, first + f);
-        const std::vector<Eigen::Vector3d> got = pose(back, f);
-        for (int j = 0; j < source.skeleton.jointCount(); ++j)
-            if (match[static_cast<size_t>(j)] >= 0)
-                d.distance = std::max(d.distance, (got[static_cast<size_t>(match[static_cast<size_t>(j)])] - want[static_cast<size_t>(j)]).norm());
-    }
-    FeatureSignal a, b;
-    if (!computeFeatures(source, detectBoneMap(source.skeleton).map, a))
-        return d; // no limbs found (a toy skeleton): the joint positions say it all
-    if (!computeFeatures(back, detectBoneMap(back.skeleton).map, b)) {
-        d.angle = 1e300;
-        return d;
-    }
-    d.anglesCompared = true;
-    for (int f = 0; f < back.motion.frameCount(); ++f)
-        for (int k = 0; k < kLimbBoneCount; ++k)
-            d.angle = std::max(d.angle, std::abs(double(a.angle(first + f, k)) - b.angle(f, k)) * 180.0 / M_PI);
-    return d;
 }
 
 /** Every take in tests/data that MocapCut reads, by path relative to it. */
@@ -148,18 +89,10 @@ QStringList everyTake()
     return out;
 }
 
+/** "twist/turn" and "twist:turn" are sanitised to the same name: the stacks still get distinct names. */
 CutList threeClips(int frames)
 {
-    CutList cuts(frames);
-    for (int f : {240, 480}) {
-        Cut c;
-        c.frame = f;
-        cuts.insert(c);
-    }
-    cuts.setClipLabel(0, QStringLiteral("jumping jacks"));
-    cuts.setClipLabel(1, QStringLiteral("twist/turn"));
-    cuts.setClipLabel(2, QStringLiteral("twist:turn")); // sanitised to the same name: distinct stack names
-    return cuts;
+    return testing::threeClips(frames, {QStringLiteral("jumping jacks"), QStringLiteral("twist/turn"), QStringLiteral("twist:turn")});
 }
 
 /**
@@ -240,7 +173,7 @@ private slots:
                  qPrintable(QString::number(back.motion.frameTime())));
         // Every joint is keyed, so no "joints have no keys" warning; one animation, so no "holds N animations".
         QVERIFY2(back.warnings.isEmpty(), qPrintable(back.warnings.join(QLatin1Char('|'))));
-        const Difference d = compare(source, 0, back);
+        const TakeDifference d = compareTakes(source, 0, back);
         QVERIFY2(d.missingJoint.isEmpty(), qPrintable(d.missingJoint));
         const double size = sizeOf(source);
         const qint64 fbxBytes = QFileInfo(fbx).size();
@@ -292,7 +225,7 @@ private slots:
         Take back;
         QVERIFY2(AssimpImportProcess::readFile(QStringLiteral(MOCAPCUT_IMPORT_PATH), fbx, back, error), qPrintable(error.toString()));
         QCOMPARE(back.motion.frameCount(), 300);
-        const Difference d = compare(source, 100, back);
+        const TakeDifference d = compareTakes(source, 100, back);
         QVERIFY(d.anglesCompared);
         QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
 #else
@@ -328,7 +261,7 @@ private slots:
             Take back;
             QVERIFY2(readTake(file, back, error, {}, {}, nullptr, i), qPrintable(error.toString()));
             QCOMPARE(back.motion.frameCount(), r.clips[i].frames);
-            const Difference d = compare(source, r.clips[i].start, back);
+            const TakeDifference d = compareTakes(source, r.clips[i].start, back);
             QVERIFY(d.anglesCompared);
             QVERIFY2(d.distance < 1e-4 * sizeOf(source), qPrintable(QString::number(d.distance)));
             QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
@@ -396,18 +329,18 @@ private slots:
         Take back;
         QVERIFY2(readTake(out.filePath(r.clips[0].file), back, error, {}, {}, nullptr, 0), qPrintable(error.toString()));
         QCOMPARE(back.motion.frameCount(), 133);
-        const Difference d = compare(expected, 0, back);
+        const TakeDifference d = compareTakes(expected, 0, back);
         QVERIFY(d.anglesCompared);
         QVERIFY2(d.distance < 1e-4 * sizeOf(take), qPrintable(QString::number(d.distance)));
         QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
         // With a blend the last frame is no longer the take's frame 404.
-        const Difference raw = compare(take, 272, back);
+        const TakeDifference raw = compareTakes(take, 272, back);
         QCOMPARE(raw.angle > 0.5, blend > 0);
         // The clip after it is the take's own frames.
         Take second;
         QVERIFY2(readTake(out.filePath(r.clips[1].file), second, error, {}, {}, nullptr, oneFile ? 1 : 0), qPrintable(error.toString()));
         QCOMPARE(second.motion.frameCount(), r.clips[1].frames);
-        QVERIFY2(compare(take, r.clips[1].start, second).angle < 0.01, "second clip");
+        QVERIFY2(compareTakes(take, r.clips[1].start, second).angle < 0.01, "second clip");
     }
 
     void recordsAreWellFormed()

@@ -27,12 +27,6 @@ using namespace mocapcut::testing;
 
 namespace {
 
-QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
 bool writeAll(const QString &path, const QByteArray &bytes)
 {
     QFile f(path);
@@ -110,7 +104,7 @@ private slots:
     {
         QString why;
         FeatureCacheReader r;
-        QVERIFY(!r.openBytes(readAll(dataPath(QStringLiteral("cmu/bvh/13_30.bvh"))), &why));
+        QVERIFY(!r.openBytes(fileBytes(dataPath(QStringLiteral("cmu/bvh/13_30.bvh"))), &why));
         QVERIFY2(why.contains(QLatin1String("not a MocapCut feature cache")), qPrintable(why));
         QByteArray newer = sampleFile();
         newer[8] = char(featurecache::kVersion + 1);
@@ -388,7 +382,7 @@ private slots:
         QVERIFY(openCachedProject(path, {}, first, e));
         analyseCachedTakes(first);
         const QString indexFile = sourceIndexPath(first.cacheDir);
-        QByteArray bytes = readAll(indexFile);
+        QByteArray bytes = fileBytes(indexFile);
         QVERIFY(bytes.size() > 40);
         SourceIndex index;
         QString why;
@@ -451,7 +445,7 @@ private slots:
         LoadError e;
         QVERIFY(loadCachedProject(path, {}, cp, e));
         const QString file = cp.cacheFiles[0];
-        const QByteArray good = readAll(file);
+        const QByteArray good = fileBytes(file);
         QStringList notes;
         ProjectCacheOptions options;
         options.log = [&](const QString &n) { notes << n; };
@@ -463,7 +457,7 @@ private slots:
         QCOMPARE(notes.size(), 1);
         QVERIFY2(notes[0].contains(QLatin1String("rebuilt")), qPrintable(notes[0]));
         QCOMPARE(analyseCachedTakes(again), 1);
-        QCOMPARE(readAll(file).size(), good.size());
+        QCOMPARE(fileBytes(file).size(), good.size());
         // A damaged feature section: caught when it is read, and the take goes back to pending.
         QByteArray damaged = good;
         damaged[damaged.size() - 100] = char(damaged[damaged.size() - 100] ^ 0x10);
@@ -477,7 +471,7 @@ private slots:
         QCOMPARE(third.pending, std::vector<int>{0});
         QCOMPARE(notes.size(), 1);
         // A foreign file under the cache's name.
-        QVERIFY(writeAll(file, readAll(sources[0]).left(4096)));
+        QVERIFY(writeAll(file, fileBytes(sources[0]).left(4096)));
         CachedProject fourth;
         QVERIFY(openCachedProject(path, options, fourth, e));
         QCOMPARE(fourth.pending, std::vector<int>{0});

@@ -27,6 +27,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QtTest>
+#include "filebytes.h"
 #include "timelimits.h"
 
 using FuzzEntry = int (*)(const uint8_t *, size_t);
@@ -53,16 +54,6 @@ private:
     static QString fuzz(const QString &rel) { return QStringLiteral(MOCAPCUT_SOURCE_DIR "/tests/fuzz/") + rel; }
 };
 
-namespace {
-QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return QByteArray();
-    return f.readAll();
-}
-} // namespace
-
 void TestFuzzRegression::replay_data()
 {
     QTest::addColumn<int>("target");      // 0 bvh, 1 asf/amc, 2 project, 3 assimp, 4 feature cache
@@ -71,8 +62,8 @@ void TestFuzzRegression::replay_data()
     // broken/limits: the resource-limit regressions (NUL bytes, long lines).
     const QStringList broken = filesIn(data(QStringLiteral("broken"))) + filesIn(data(QStringLiteral("broken/limits")));
     const QStringList projects = filesIn(data(QStringLiteral("projects")));
-    const QByteArray goodAsf = readAll(data(QStringLiteral("cmu/asf_amc/02.asf")));
-    const QByteArray goodAmc = readAll(data(QStringLiteral("cmu/asf_amc/02_01.amc")));
+    const QByteArray goodAsf = mocapcut::testing::fileBytes(data(QStringLiteral("cmu/asf_amc/02.asf")));
+    const QByteArray goodAmc = mocapcut::testing::fileBytes(data(QStringLiteral("cmu/asf_amc/02_01.amc")));
     const QByteArray sep(mocapcut_fuzz_asfamc::kSeparator);
 
     auto add = [](int target, const QString &path, const QByteArray &bytes) {
@@ -82,15 +73,15 @@ void TestFuzzRegression::replay_data()
     };
     // Every corpus seed goes to its own target.
     for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/bvh"))))
-        add(0, f, readAll(f));
+        add(0, f, mocapcut::testing::fileBytes(f));
     for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/asfamc"))))
-        add(1, f, readAll(f));
+        add(1, f, mocapcut::testing::fileBytes(f));
     for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/project"))))
-        add(2, f, readAll(f));
+        add(2, f, mocapcut::testing::fileBytes(f));
     for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/assimp"))))
-        add(3, f, readAll(f));
+        add(3, f, mocapcut::testing::fileBytes(f));
     for (const QString &f : filesIn(fuzz(QStringLiteral("corpus/featurecache")))) {
-        const QByteArray bytes = readAll(f);
+        const QByteArray bytes = mocapcut::testing::fileBytes(f);
         add(4, f, bytes);
         // Every cut of a good file (truncations) and a byte flipped in each part.
         for (qsizetype n = 0; n < bytes.size(); n += std::max<qsizetype>(1, bytes.size() / 61))
@@ -104,7 +95,7 @@ void TestFuzzRegression::replay_data()
     // Every broken file goes to every target (all of them must survive any bytes);
     // AMC files are also paired with the good skeleton so their motion is parsed.
     for (const QString &f : broken + projects) {
-        const QByteArray bytes = readAll(f);
+        const QByteArray bytes = mocapcut::testing::fileBytes(f);
         add(0, f, bytes);
         add(1, f, bytes);
         if (f.endsWith(QLatin1String(".amc")))

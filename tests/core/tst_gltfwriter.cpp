@@ -9,6 +9,7 @@
 #include "io/clipexporter.h"
 #include "io/gltfwriter.h"
 #include "io/takereader.h"
+#include "takecomparison.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -20,58 +21,17 @@
 #include <cstring>
 
 using namespace mocapcut;
+using mocapcut::testing::compareTakes;
+using mocapcut::testing::TakeDifference;
 
 namespace {
 
 const QString kTake = QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/formats/cmu_13_29_first6s.bvh");
 
-std::vector<Eigen::Vector3d> pose(const Take &take, int frame)
-{
-    std::vector<Eigen::Vector3d> p(static_cast<size_t>(take.skeleton.jointCount()));
-    ForwardKinematics(take.skeleton).pose(take.motion.row(frame), p.data());
-    return p;
-}
-
-struct Difference {
-    double distance = 0; ///< largest joint distance, in take units
-    double angle = 0;    ///< largest bone-angle difference, degrees
-};
-
-/** Compares back (a re-imported clip) with frames [first, first + frames) of source, joint by name. */
-Difference compare(const Take &source, int first, const Take &back)
-{
-    Difference d;
-    for (int f = 0; f < back.motion.frameCount(); ++f) {
-        const std::vector<Eigen::Vector3d> want = pose(source, first + f);
-        const std::vector<Eigen::Vector3d> got = pose(back, f);
-        for (int j = 0; j < source.skeleton.jointCount(); ++j) {
-            const int k = back.skeleton.indexOf(source.skeleton.joint(j).name);
-            if (k < 0)
-                return {1e300, 1e300};
-            d.distance = std::max(d.distance, (got[static_cast<size_t>(k)] - want[static_cast<size_t>(j)]).norm());
-        }
-    }
-    FeatureSignal a, b;
-    if (!computeFeatures(source, detectBoneMap(source.skeleton).map, a) || !computeFeatures(back, detectBoneMap(back.skeleton).map, b))
-        return {1e300, 1e300};
-    for (int f = 0; f < back.motion.frameCount(); ++f)
-        for (int k = 0; k < kLimbBoneCount; ++k)
-            d.angle = std::max(d.angle, std::abs(double(a.angle(first + f, k)) - b.angle(f, k)) * 180.0 / M_PI);
-    return d;
-}
-
+/** Repeated labels: the animations still get distinct names. */
 CutList threeClips(int frames)
 {
-    CutList cuts(frames);
-    for (int f : {240, 480}) {
-        Cut c;
-        c.frame = f;
-        cuts.insert(c);
-    }
-    cuts.setClipLabel(0, QStringLiteral("jumping jacks"));
-    cuts.setClipLabel(1, QStringLiteral("twist"));
-    cuts.setClipLabel(2, QStringLiteral("twist")); // repeated label: distinct animation names
-    return cuts;
+    return testing::threeClips(frames, {QStringLiteral("jumping jacks"), QStringLiteral("twist"), QStringLiteral("twist")});
 }
 
 } // namespace
@@ -101,7 +61,9 @@ private slots:
             QCOMPARE(back.formatName, QStringLiteral("glTF"));
             QCOMPARE(back.motion.frameCount(), c.frames);
             QVERIFY(std::abs(back.motion.frameTime() - source.motion.frameTime()) < 1e-6); // the BVH says 0.008333, glTF reads 1/120
-            const Difference d = compare(source, c.start, back);
+            const TakeDifference d = compareTakes(source, c.start, back);
+            QVERIFY2(d.missingJoint.isEmpty(), qPrintable(d.missingJoint));
+            QVERIFY(d.anglesCompared);
             qInfo("%s: %d frames, max joint distance %.3g, max bone-angle difference %.5f deg",
                   qPrintable(c.file), c.frames, d.distance, d.angle);
             QVERIFY2(d.distance < 1e-4 * height, qPrintable(QString::number(d.distance)));
@@ -138,7 +100,9 @@ private slots:
             pick.animationIndex = i;
             QVERIFY2(AssimpReader::readFile(tmp.filePath(QStringLiteral("13_29.glb")), back, error, pick), qPrintable(error.toString()));
             QCOMPARE(back.motion.frameCount(), r.clips[i].frames);
-            const Difference d = compare(source, r.clips[i].start, back);
+            const TakeDifference d = compareTakes(source, r.clips[i].start, back);
+            QVERIFY2(d.missingJoint.isEmpty(), qPrintable(d.missingJoint));
+            QVERIFY(d.anglesCompared);
             QVERIFY2(d.distance < 1e-4 * 25.98, qPrintable(QString::number(d.distance)));
             QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
         }

@@ -36,7 +36,7 @@ bool writeBytes(const QString &path, const QByteArray &data)
 
 QJsonObject realTruth()
 {
-    return QJsonDocument::fromJson(testing::readFileBytes(kTruth)).object();
+    return QJsonDocument::fromJson(testing::fileBytes(kTruth)).object();
 }
 
 /** The real file with element index of array key replaced by edit(element). */
@@ -62,9 +62,7 @@ private:
 private slots:
     void initTestCase()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         QVERIFY(mDir.isValid());
         mProject = mDir.filePath(QStringLiteral("p86.mocapcut"));
         QVERIFY(testing::makeCliProject(mProject, {kTake}));
@@ -192,13 +190,13 @@ private slots:
              QStringLiteral("--cross-validate")},
             {QStringLiteral("project"), QStringLiteral("import-truth"), mProject, QStringLiteral("--gt-dir"), gtDir},
         };
-        const QByteArray before = testing::readFileBytes(mProject);
+        const QByteArray before = testing::fileBytes(mProject);
         for (const QStringList &args : verbs) {
             const testing::CliRun r = runCli(args);
             QVERIFY2(r.exitCode == 2, qPrintable(args.join(QLatin1Char(' ')) + QStringLiteral(": exit ") + QString::number(r.exitCode)));
             QVERIFY2(QString::fromUtf8(r.err).contains(message), qPrintable(args.first() + QStringLiteral(": ") + QString::fromUtf8(r.err)));
         }
-        QCOMPARE(testing::readFileBytes(mProject), before);
+        QCOMPARE(testing::fileBytes(mProject), before);
     }
 };
 

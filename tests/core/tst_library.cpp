@@ -258,9 +258,7 @@ private slots:
 
     void importTruth()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         QTemporaryDir dir;
         const QString p = makeProject(dir, {take("13_29"), take("13_30")});
         QVERIFY(!p.isEmpty());
@@ -293,9 +291,7 @@ private slots:
     }
     void importTruthBadFiles()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         QFETCH(QByteArray, segments);
         QFETCH(QString, reason);
         QTemporaryDir dir;
@@ -322,9 +318,7 @@ private slots:
     /** detect --method library --json: candidates and labelled clips; project detect labels the uncurated take. */
     void detectWithLibrary()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         QTemporaryDir dir;
         const QString p = makeProject(dir, {take("13_29"), take("14_14"), take("13_30")});
         QVERIFY(!p.isEmpty());
@@ -393,9 +387,7 @@ private slots:
      */
     void unsupportedLabelIsUnknown()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         QTemporaryDir dir;
         const QString p = makeProject(dir, {take("13_29"), take("13_30"), take("14_14")});
         QVERIFY(!p.isEmpty());
@@ -420,9 +412,7 @@ private slots:
     /** A library without a curated take: a clear message and the change-point detector's cuts. */
     void libraryWithoutCuratedTake()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         QTemporaryDir dir;
         const QString p = makeProject(dir, {take("13_29")});
         QVERIFY(!p.isEmpty());
@@ -446,9 +436,7 @@ private slots:
     /** evaluate --method library --cross-validate prints the library and changepoint rows per take and pooled. */
     void evaluateCrossValidate()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         const testing::CliRun r = runCli({QStringLiteral("evaluate"), QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth"), QStringLiteral("--take-dir"),
                                           kData + QStringLiteral("/cmu/bvh"), QStringLiteral("--method"), QStringLiteral("library"),
                                           QStringLiteral("--cross-validate"), QStringLiteral("--json")});

@@ -88,9 +88,7 @@ class TestLibraryClips : public QObject {
 private slots:
     void initTestCase()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         QVERIFY(mDir.isValid());
         mProject = mDir.filePath(QStringLiteral("library.mocapcut"));
         QStringList takes;

@@ -10,8 +10,9 @@
 #include "io/projectreader.h"
 #include "io/takereader.h"
 
+#include "clirunner.h"
+
 #include <QFile>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -153,22 +154,14 @@ private slots:
 
     void cliInfoListsTheAnimations()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#else
-        QProcess cli;
-        cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("info"), mGlb, QStringLiteral("--animation"), QStringLiteral("1")});
-        QVERIFY(cli.waitForFinished(60'000));
-        QCOMPARE(cli.exitCode(), 0);
-        const QByteArray out = cli.readAllStandardOutput();
-        QVERIFY2(out.contains("\"frames\": 250"), out.constData());
-        QVERIFY2(out.contains("\"take\": \"moves \u2013 Turn\""), out.constData());
-        cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("info"), mGlb, QStringLiteral("--animation"), QStringLiteral("7")});
-        QVERIFY(cli.waitForFinished(60'000));
-        QCOMPARE(cli.exitCode(), 1);
-        const QByteArray err = cli.readAllStandardError();
-        QVERIFY2(err.contains("3 animation"), err.constData());
-#endif
+        REQUIRE_CLI();
+        const testing::CliRun second = testing::runCli({QStringLiteral("info"), mGlb, QStringLiteral("--animation"), QStringLiteral("1")});
+        QVERIFY2(second.exitCode == 0, second.err.constData());
+        QVERIFY2(second.out.contains("\"frames\": 250"), second.out.constData());
+        QVERIFY2(second.out.contains("\"take\": \"moves \u2013 Turn\""), second.out.constData());
+        const testing::CliRun missing = testing::runCli({QStringLiteral("info"), mGlb, QStringLiteral("--animation"), QStringLiteral("7")});
+        QCOMPARE(missing.exitCode, 1);
+        QVERIFY2(missing.err.contains("3 animation"), missing.err.constData());
     }
 };
 

@@ -20,11 +20,6 @@ using namespace mocapcut;
 using namespace mocapcut::testing;
 
 namespace {
-QByteArray fileBytes(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
 QString projectsDir() { return dataPath(QStringLiteral("projects")); }
 
 /** Copies a CMU take into dir and returns its path. */

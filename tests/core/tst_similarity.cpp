@@ -23,7 +23,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QRandomGenerator>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -34,9 +33,12 @@
 #include <map>
 #include <set>
 #include <thread>
+#include "clirunner.h"
 #include "timelimits.h"
 
 using namespace mocapcut;
+using mocapcut::testing::CliRun;
+using mocapcut::testing::runCli;
 
 namespace {
 
@@ -931,20 +933,13 @@ void TestSimilarity::suggestLabels()
 
 void TestSimilarity::cliSimilar()
 {
-#ifndef MOCAPCUT_CLI_PATH
-    QSKIP("mocapcut-cli is not built");
-#else
+    REQUIRE_CLI();
     const QString dir = QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/");
-    QProcess cli;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("LANG"), QStringLiteral("C"));
-    cli.setProcessEnvironment(env);
-    cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), dir + QStringLiteral("14_14.bvh"),
-                                                 QStringLiteral("--take"), QStringLiteral("13_29"), QStringLiteral("--range"),
-                                                 QStringLiteral("1:468"), QStringLiteral("--top"), QStringLiteral("3"), QStringLiteral("--json")});
-    QVERIFY(cli.waitForFinished(30000));
-    QCOMPARE(cli.exitCode(), 0);
-    const QJsonObject root = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
+    const CliRun run = runCli({QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), dir + QStringLiteral("14_14.bvh"),
+                               QStringLiteral("--take"), QStringLiteral("13_29"), QStringLiteral("--range"), QStringLiteral("1:468"),
+                               QStringLiteral("--top"), QStringLiteral("3"), QStringLiteral("--json")});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const QJsonObject root = QJsonDocument::fromJson(run.out).object();
     const QJsonArray matches = root.value(QStringLiteral("matches")).toArray();
     QCOMPARE(matches.size(), 3);
     const QJsonObject best = matches.first().toObject();
@@ -976,12 +971,11 @@ void TestSimilarity::cliSimilar()
         const QString path = work.filePath(QStringLiteral("exercises.mocapcut"));
         QString why;
         QVERIFY2(saveProject(project, path, &why), qPrintable(why));
-        cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), path, QStringLiteral("--take"), QStringLiteral("13_30"),
-                                                     QStringLiteral("--range"), QStringLiteral("1:216"), QStringLiteral("--top"),
-                                                     QStringLiteral("3"), QStringLiteral("--json")});
-        QVERIFY(cli.waitForFinished(30000));
-        QCOMPARE(cli.exitCode(), 0);
-        const QJsonArray found = QJsonDocument::fromJson(cli.readAllStandardOutput()).object().value(QStringLiteral("matches")).toArray();
+        const CliRun inProject = runCli({QStringLiteral("similar"), path, QStringLiteral("--take"), QStringLiteral("13_30"),
+                                         QStringLiteral("--range"), QStringLiteral("1:216"), QStringLiteral("--top"), QStringLiteral("3"),
+                                         QStringLiteral("--json")});
+        QVERIFY2(inProject.exitCode == 0, inProject.err.constData());
+        const QJsonArray found = QJsonDocument::fromJson(inProject.out).object().value(QStringLiteral("matches")).toArray();
         QCOMPARE(found.size(), 3);
         QStringList firstTwo;
         for (int i = 0; i < 2; ++i) {
@@ -994,16 +988,9 @@ void TestSimilarity::cliSimilar()
         QCOMPARE(firstTwo, (QStringList{QStringLiteral("13_29"), QStringLiteral("14_14")}));
     }
     // Usage errors exit 1, unreadable input 2.
-    cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), QStringLiteral("--range"), QStringLiteral("9:3")});
-    QVERIFY(cli.waitForFinished(30000));
-    QCOMPARE(cli.exitCode(), 1);
-    cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), QStringLiteral("--range"), QStringLiteral("1:5000")});
-    QVERIFY(cli.waitForFinished(30000));
-    QCOMPARE(cli.exitCode(), 2);
-    cli.start(QStringLiteral(MOCAPCUT_CLI_PATH), {QStringLiteral("similar"), dir + QStringLiteral("nope.bvh"), QStringLiteral("--range"), QStringLiteral("1:50")});
-    QVERIFY(cli.waitForFinished(30000));
-    QCOMPARE(cli.exitCode(), 2);
-#endif
+    QCOMPARE(runCli({QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), QStringLiteral("--range"), QStringLiteral("9:3")}).exitCode, 1);
+    QCOMPARE(runCli({QStringLiteral("similar"), dir + QStringLiteral("13_29.bvh"), QStringLiteral("--range"), QStringLiteral("1:5000")}).exitCode, 2);
+    QCOMPARE(runCli({QStringLiteral("similar"), dir + QStringLiteral("nope.bvh"), QStringLiteral("--range"), QStringLiteral("1:50")}).exitCode, 2);
 }
 
 QTEST_GUILESS_MAIN(TestSimilarity)

@@ -6,6 +6,7 @@
 #include "document/project.h"
 #include "project/projectio.h"
 #include "documenttesthelpers.h"
+#include "undoroundtrip.h"
 #include "io/projectformat.h"
 #include "io/projectreader.h"
 
@@ -94,24 +95,17 @@ private slots:
     {
         MotionDocument doc(syntheticTake(3000, {400}));
         QVERIFY(doc.setClipLabel(0, QStringLiteral("typed")).ok());
-        const TakeData before = doc.data();
+        QVERIFY(doc.suggestions().empty());
         QSignalSpy suggestions(&doc, &MotionDocument::suggestionsChanged);
         const int entries = doc.undoStack()->count();
-        QVERIFY(doc.applyProposal(libraryOutput({1000, 2000}), threeSuggestions(), libraryParams()).ok());
+        // Undo gives back the cuts, the (no) suggestions and the method before: the saved form.
+        QVERIFY(testing::checkUndoRoundTrip(doc, [&] { return doc.applyProposal(libraryOutput({1000, 2000}), threeSuggestions(), libraryParams()); }).ok);
         QCOMPARE(doc.undoStack()->count(), entries + 1);
-        QCOMPARE(suggestions.count(), 1);
+        QCOMPARE(suggestions.count(), 3);  // applied, undone, redone
         QCOMPARE(doc.detectionParams().method, QStringLiteral("library"));
         QCOMPARE(doc.cutList().cutFrames(), (std::vector<int>{400, 1000, 2000}));
         QCOMPARE(doc.suggestions(), threeSuggestions());
         QCOMPARE(doc.clip(0).label, QStringLiteral("typed")); // the confirmed cut and the typed label stay
-        doc.undoStack()->undo();
-        QCOMPARE(doc.cutList(), before.cuts);
-        QVERIFY(doc.suggestions().empty());
-        QCOMPARE(doc.detectionParams(), before.params);
-        doc.undoStack()->redo();
-        QCOMPARE(doc.suggestions(), threeSuggestions());
-        QCOMPARE(doc.detectionParams().method, QStringLiteral("library"));
-        QCOMPARE(doc.cutList().cutFrames(), (std::vector<int>{400, 1000, 2000}));
         // Suggestions outside the take or overlapping are clipped, not trusted.
         QVERIFY(doc.applyProposal(libraryOutput({1000}), {{0, 1500, QStringLiteral("a"), 1.0}, {1200, 9000, QStringLiteral("b"), 0.5}},
                                   libraryParams()).ok());
@@ -127,16 +121,14 @@ private slots:
         QCOMPARE(doc.suggestionFor(1)->label, QStringLiteral("run"));
 
         const int entries = doc.undoStack()->count();
-        QVERIFY(doc.acceptSuggestion(1).ok());
+        QVERIFY(testing::checkUndoRoundTrip(doc, [&] { return doc.acceptSuggestion(1); }).ok);
         QCOMPARE(doc.undoStack()->count(), entries + 1);
         QCOMPARE(labels(doc), (QStringList{QString(), QStringLiteral("run"), QString()}));
-        QVERIFY(doc.undoStack()->undoText().contains(QStringLiteral("run")));
+        QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("Accept suggested label \u201crun\u201d for clip 2"));
         QCOMPARE(doc.pendingSuggestionCount(), 2);
         doc.undoStack()->undo();
-        QCOMPARE(labels(doc), (QStringList{QString(), QString(), QString()}));
         QCOMPARE(doc.pendingSuggestionCount(), 3); // the suggestion is back
         doc.undoStack()->redo();
-        QCOMPARE(labels(doc), (QStringList{QString(), QStringLiteral("run"), QString()}));
 
         // A label the user typed: the suggestion is hidden and never applied over it.
         QVERIFY(doc.setClipLabel(2, QStringLiteral("my kick")).ok());
@@ -145,7 +137,7 @@ private slots:
         QVERIFY2(refused.reason.contains(QStringLiteral("never replaces")), qPrintable(refused.reason));
         QVERIFY(!doc.acceptSuggestion(1).ok()); // accepted already: it has a label now
         const int beforeAll = doc.undoStack()->count();
-        QVERIFY(doc.acceptAllSuggestions().ok());
+        QVERIFY(testing::checkUndoRoundTrip(doc, [&] { return doc.acceptAllSuggestions(); }).ok);
         QCOMPARE(doc.undoStack()->count(), beforeAll + 1); // one entry
         QCOMPARE(labels(doc), (QStringList{QStringLiteral("walk"), QStringLiteral("run"), QStringLiteral("my kick")}));
         QCOMPARE(doc.pendingSuggestionCount(), 0);

@@ -223,7 +223,7 @@ private slots:
         LoadedProject loaded;
         QVERIFY2(loadProject(path, loaded, loadError), qPrintable(loadError.toString()));
         QCOMPARE(loaded.data.takes[3].editedMs, mProject.take(3)->editedMs());
-        QJsonObject root = QJsonDocument::fromJson(readFileBytes(path)).object();
+        QJsonObject root = QJsonDocument::fromJson(fileBytes(path)).object();
         QJsonArray takes = root.value(QStringLiteral("takes")).toArray();
         QVERIFY(!takes[0].toObject().contains(QStringLiteral("edited")));
         QVERIFY(takes[3].toObject().value(QStringLiteral("edited")).toString().endsWith(QLatin1Char('Z')));
@@ -239,9 +239,7 @@ private slots:
 
     void cliShowFilters()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#else
+        REQUIRE_CLI();
         QTemporaryDir dir;
         const QString p = dir.filePath(QStringLiteral("lib.mocapcut"));
         // 13_29 and 13_30 have ground truth (curated by import-truth), 14_20 has none.
@@ -268,7 +266,6 @@ private slots:
                                      .object().value(QStringLiteral("takes")).toArray();
         QVERIFY(QDateTime::fromString(takes[0].toObject().value(QStringLiteral("edited")).toString(), Qt::ISODateWithMs).isValid());
         QVERIFY(!takes[2].toObject().contains(QStringLiteral("edited")));
-#endif
     }
 };
 

@@ -4,6 +4,7 @@
 // reader error comes out in Chinese once the zh_CN translator is installed.
 #include "i18n/translationmanager.h"
 #include "io/takereader.h"
+#include "clirunner.h"
 
 #include <QDir>
 #include <QFile>
@@ -525,30 +526,21 @@ void TstTranslations::cliSpeaksChinese_data()
 
 void TstTranslations::cliSpeaksChinese()
 {
-#ifndef MOCAPCUT_CLI_PATH
-    QSKIP("mocapcut-cli is not built");
-#else
+    REQUIRE_CLI();
     QFETCH(QStringList, args);
     QFETCH(QString, lang);
     QFETCH(bool, chinese);
     if (!QFileInfo::exists(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/broken/binary_garbage.bvh")))
         QSKIP("the broken corpus has no binary_garbage.bvh");
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.remove(QStringLiteral("LC_ALL"));
-    env.remove(QStringLiteral("LC_MESSAGES"));
-    env.remove(QStringLiteral("LANGUAGE"));
-    env.insert(QStringLiteral("LANG"), lang);
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(MOCAPCUT_CLI_PATH), args);
-    QVERIFY(p.waitForFinished(30000));
-    QCOMPARE(p.exitCode(), 2);
-    const QString err = QString::fromUtf8(p.readAllStandardError());
+    testing::CliOptions options;
+    options.env = {{QStringLiteral("LANG"), lang}};  // and no LANGUAGE, LC_ALL or LC_MESSAGES
+    const testing::CliRun run = testing::runCli(args, options);
+    QCOMPARE(run.exitCode, 2);
+    const QString err = QString::fromUtf8(run.err);
     QVERIFY2(err.contains(QStringLiteral("binary_garbage.bvh:1:1: ")), qPrintable(err)); // file:line:col stays ASCII
     QVERIFY2(cjk().match(err).hasMatch() == chinese, qPrintable(err));
     if (chinese)
         QVERIFY2(err.contains(QStringLiteral("HIERARCHY")), qPrintable(err));   // the keyword is not translated
-#endif
 }
 
 void TstTranslations::switchingEmitsAndRestores()

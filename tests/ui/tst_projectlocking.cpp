@@ -65,7 +65,7 @@ private:
             return {};
         const QString crashed = AutosaveManager::recoveryFileFor(path, 999999);
         QFile::remove(crashed);
-        QJsonObject root = QJsonDocument::fromJson(testing::readFileBytes(autosave.recoveryFile())).object();
+        QJsonObject root = QJsonDocument::fromJson(testing::fileBytes(autosave.recoveryFile())).object();
         QJsonObject rec = root.value(QStringLiteral("recovery")).toObject();
         rec.insert(QStringLiteral("pid"), 999999);
         root.insert(QStringLiteral("recovery"), rec);
@@ -90,7 +90,7 @@ private slots:
     {
         const QString path = mWork.filePath(QStringLiteral("open.mocapcut"));
         QVERIFY(saveSmallProject(path));
-        const QByteArray bytes = testing::readFileBytes(path);
+        const QByteArray bytes = testing::fileBytes(path);
         const QString broken = mWork.filePath(QStringLiteral("truncated.mocapcut"));
         QFile out(broken);
         QVERIFY(out.open(QIODevice::WriteOnly));
@@ -138,7 +138,7 @@ private slots:
         const QString mine = AutosaveManager::recoveryFileFor(path, QCoreApplication::applicationPid());
         QVERIFY(QFile::exists(mine));
         QVERIFY(!QFile::exists(info.recoveryFile));
-        const QJsonObject rec = QJsonDocument::fromJson(testing::readFileBytes(mine)).object().value(QStringLiteral("recovery")).toObject();
+        const QJsonObject rec = QJsonDocument::fromJson(testing::fileBytes(mine)).object().value(QStringLiteral("recovery")).toObject();
         QCOMPARE(qint64(rec.value(QStringLiteral("pid")).toDouble()), QCoreApplication::applicationPid());
         QVERIFY(editor.newProject());
         QVERIFY(!isLockedByAnyone(path));
@@ -158,9 +158,9 @@ private slots:
         QVERIFY(editor.recover(info));
         QVERIFY(editor.isReadOnly());
         QVERIFY(otherWindow.isLocked());
-        const QByteArray before = testing::readFileBytes(path);
+        const QByteArray before = testing::fileBytes(path);
         QVERIFY(!editor.save()); // never over the other window's file
-        QCOMPARE(testing::readFileBytes(path), before);
+        QCOMPARE(testing::fileBytes(path), before);
         editor.project()->clear(); // nothing to save on the way out
     }
 };

@@ -73,9 +73,7 @@ class TestCliProjectStats : public QObject {
 private slots:
     void initTestCase()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
     }
 
     /**

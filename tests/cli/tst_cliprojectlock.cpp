@@ -32,9 +32,7 @@ private:
 private slots:
     void initTestCase()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         QVERIFY(mDir.isValid());
         mProject = mDir.filePath(QStringLiteral("open.mocapcut"));
         mTake = mDir.filePath(QStringLiteral("02_01.amc"));
@@ -56,7 +54,7 @@ private slots:
     void writersRefuseWhileTheProjectIsOpen()
     {
         QFETCH(QStringList, args);
-        const QByteArray before = testing::readFileBytes(mProject);
+        const QByteArray before = testing::fileBytes(mProject);
         const QString cacheFolder = mProject + QStringLiteral("-cache");
         const bool hadCache = QFileInfo::exists(cacheFolder);
         {
@@ -67,7 +65,7 @@ private slots:
             const QString err = QString::fromUtf8(r.err);
             QVERIFY2(err.contains(QStringLiteral("open.mocapcut is open in MocapCut (process %1").arg(QCoreApplication::applicationPid())), qPrintable(err));
             QVERIFY2(err.contains(QStringLiteral("the file was not changed")), qPrintable(err));
-            QCOMPARE(testing::readFileBytes(mProject), before);
+            QCOMPARE(testing::fileBytes(mProject), before);
             QCOMPARE(QFileInfo::exists(cacheFolder), hadCache);
             QVERIFY(editor.isLocked()); // the CLI did not take the editor's lock away
             // Reading is fine while it is open.

@@ -1,22 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// End-to-end tests of mocapcut-cli: runs the built executable with QProcess on real
+// End-to-end tests of mocapcut-cli: runs the built executable (clirunner.h) on real
 // takes and checks exit codes, JSON/CSV structure and error reporting.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include "clirunner.h"
 
+using mocapcut::testing::CliRun;
+using mocapcut::testing::runCli;
+
 namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
-
-using Run = mocapcut::testing::CliRun;
-Run cli(const QStringList &args) { return mocapcut::testing::runCli(args); }
 
 QJsonObject parseObject(const QByteArray &bytes)
 {
@@ -34,27 +33,25 @@ class TestCli : public QObject {
 private slots:
     void initTestCase()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
     }
 
     void versionAndHelp()
     {
-        Run r = cli({QStringLiteral("--version")});
+        CliRun r = runCli({QStringLiteral("--version")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(QRegularExpression(QStringLiteral("^mocapcut-cli \\d+\\.\\d+\\.\\d+ \\((?:[0-9a-f]{7,}(?:-modified)?|unknown), \\w+\\)\\n$")).match(QString::fromUtf8(r.out)).hasMatch());
-        r = cli({QStringLiteral("--help")});
+        r = runCli({QStringLiteral("--help")});
         QCOMPARE(r.exitCode, 0);
         for (const char *command : {"info", "detect", "features"})
             QVERIFY2(r.out.contains(command), command);
         QVERIFY(r.out.contains("--lang"));
-        r = cli({QStringLiteral("detect"), QStringLiteral("--help")});
+        r = runCli({QStringLiteral("detect"), QStringLiteral("--help")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains("--cutoff"));
         QVERIFY(r.out.contains("--jsonl"));
         // --lang is accepted (and stored for translations) anywhere before the command.
-        r = cli({QStringLiteral("--lang"), QStringLiteral("zh_CN"), QStringLiteral("--version")});
+        r = runCli({QStringLiteral("--lang"), QStringLiteral("zh_CN"), QStringLiteral("--version")});
         QCOMPARE(r.exitCode, 0);
     }
 
@@ -62,8 +59,8 @@ private slots:
     {
         // Same usage error in English (LANG=C) and with --lang zh_CN: same exit code, other text.
         const QStringList args{QStringLiteral("detect"), QStringLiteral("--param"), QStringLiteral("3"), QStringLiteral("x.bvh")};
-        const Run en = cli(args);
-        const Run zh = cli(QStringList{QStringLiteral("--lang"), QStringLiteral("zh_CN")} + args);
+        const CliRun en = runCli(args);
+        const CliRun zh = runCli(QStringList{QStringLiteral("--lang"), QStringLiteral("zh_CN")} + args);
         QCOMPARE(en.exitCode, 1);
         QCOMPARE(zh.exitCode, 1);
         QVERIFY(en.err.contains("--param must be a number from 0 to 1"));
@@ -75,8 +72,8 @@ private slots:
     {
         // The candidate table's header is translated; in a terminal a Chinese character is
         // two columns wide, so the header must be padded by display width to stay above the numbers.
-        const Run zh = cli({QStringLiteral("--lang"), QStringLiteral("zh_CN"), QStringLiteral("detect"),
-                            kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
+        const CliRun zh = runCli({QStringLiteral("--lang"), QStringLiteral("zh_CN"), QStringLiteral("detect"),
+                                  kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
         QCOMPARE(zh.exitCode, 0);
         const QStringList lines = QString::fromUtf8(zh.out).split(QLatin1Char('\n'));
         QVERIFY(lines.size() > 3);
@@ -112,7 +109,7 @@ private slots:
     void badUsageExitsOne()
     {
         QFETCH(QStringList, args);
-        const Run r = cli(args);
+        const CliRun r = runCli(args);
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.out.isEmpty());
         QVERIFY(r.err.startsWith("mocapcut-cli: "));
@@ -121,7 +118,7 @@ private slots:
     void infoOnCmuTake()
     {
         const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
-        const Run r = cli({QStringLiteral("info"), take});
+        const CliRun r = runCli({QStringLiteral("info"), take});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject o = parseObject(r.out);
         QCOMPARE(o.value(QStringLiteral("file")).toString(), take);
@@ -155,7 +152,7 @@ private slots:
 
     void infoOnAsfAmc()
     {
-        const Run r = cli({QStringLiteral("info"), kData + QStringLiteral("/cmu/asf_amc/02_01.amc")});
+        const CliRun r = runCli({QStringLiteral("info"), kData + QStringLiteral("/cmu/asf_amc/02_01.amc")});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject o = parseObject(r.out);
         QCOMPARE(o.value(QStringLiteral("format")).toString(), QStringLiteral("ASF/AMC"));
@@ -168,7 +165,7 @@ private slots:
     void infoReportsMissingBones()
     {
         // A Z-up single-frame skeleton: whatever the bone map finds, every bone has from/to or an error.
-        const Run r = cli({QStringLiteral("info"), kData + QStringLiteral("/bvh/threejs_pirouette_first3frames.bvh")});
+        const CliRun r = runCli({QStringLiteral("info"), kData + QStringLiteral("/bvh/threejs_pirouette_first3frames.bvh")});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject bones = parseObject(r.out).value(QStringLiteral("boneMap")).toObject().value(QStringLiteral("bones")).toObject();
         QCOMPARE(bones.size(), 9);
@@ -182,7 +179,7 @@ private slots:
     void boneMapFile()
     {
         const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
-        const Run info = cli({QStringLiteral("info"), take});
+        const CliRun info = runCli({QStringLiteral("info"), take});
         QCOMPARE(info.exitCode, 0);
         QJsonObject map = parseObject(info.out).value(QStringLiteral("boneMap")).toObject();
         QJsonObject bones = map.value(QStringLiteral("bones")).toObject();
@@ -195,21 +192,21 @@ private slots:
         file.close();
         const QStringList mapArgs{QStringLiteral("--bone-map"), file.fileName()};
 
-        const Run mapped = cli(QStringList{QStringLiteral("info"), take} + mapArgs);
+        const CliRun mapped = runCli(QStringList{QStringLiteral("info"), take} + mapArgs);
         QCOMPARE(mapped.exitCode, 0);
         const QJsonObject central = parseObject(mapped.out).value(QStringLiteral("boneMap")).toObject()
                                         .value(QStringLiteral("bones")).toObject().value(QStringLiteral("central")).toObject();
         QCOMPARE(central.value(QStringLiteral("to")).toString(), QStringLiteral("Neck1"));
         QCOMPARE(parseObject(mapped.out).value(QStringLiteral("boneMap")).toObject().value(QStringLiteral("style")).toString(), QStringLiteral("override"));
 
-        const Run plain = cli({QStringLiteral("detect"), take, QStringLiteral("--json")});
-        const Run byHand = cli(QStringList{QStringLiteral("detect"), take, QStringLiteral("--json")} + mapArgs);
+        const CliRun plain = runCli({QStringLiteral("detect"), take, QStringLiteral("--json")});
+        const CliRun byHand = runCli(QStringList{QStringLiteral("detect"), take, QStringLiteral("--json")} + mapArgs);
         QCOMPARE(byHand.exitCode, 0);
         QVERIFY(parseObject(plain.out).value(QStringLiteral("candidates")) != parseObject(byHand.out).value(QStringLiteral("candidates")));
-        const Run features = cli(QStringList{QStringLiteral("features"), take} + mapArgs);
+        const CliRun features = runCli(QStringList{QStringLiteral("features"), take} + mapArgs);
         QCOMPARE(features.exitCode, 0);
-        QVERIFY(features.out != cli({QStringLiteral("features"), take}).out);
-        const Run exported = cli(QStringList{QStringLiteral("export"), take, QStringLiteral("--out"), dir.filePath(QStringLiteral("clips"))} + mapArgs);
+        QVERIFY(features.out != runCli({QStringLiteral("features"), take}).out);
+        const CliRun exported = runCli(QStringList{QStringLiteral("export"), take, QStringLiteral("--out"), dir.filePath(QStringLiteral("clips"))} + mapArgs);
         QCOMPARE(exported.exitCode, 0);
 
         // A broken file stops every verb with its name; a joint the take lacks is named too.
@@ -221,7 +218,7 @@ private slots:
             QStringList args{verb, take, QStringLiteral("--bone-map"), broken.fileName()};
             if (verb == QLatin1String("export"))
                 args << QStringLiteral("--out") << dir.filePath(QStringLiteral("x"));
-            const Run r = cli(args);
+            const CliRun r = runCli(args);
             QVERIFY2(r.exitCode == 2, qPrintable(verb));
             QVERIFY2(r.err.contains("broken.json"), r.err.constData());
         }
@@ -230,7 +227,7 @@ private slots:
         QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
         file.write(QJsonDocument(QJsonObject{{QStringLiteral("boneMap"), map}}).toJson());
         file.close();
-        const Run missing = cli(QStringList{QStringLiteral("detect"), take} + mapArgs);
+        const CliRun missing = runCli(QStringList{QStringLiteral("detect"), take} + mapArgs);
         QCOMPARE(missing.exitCode, 2);
         QVERIFY2(missing.err.contains("LeftAnkle"), missing.err.constData());
     }
@@ -238,8 +235,8 @@ private slots:
     void detectJson()
     {
         const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
-        const Run r = cli({QStringLiteral("detect"), take, QStringLiteral("--method"), QStringLiteral("swing"), QStringLiteral("--json"),
-                           QStringLiteral("--param"), QStringLiteral("0.4"), QStringLiteral("--cutoff"), QStringLiteral("1.5")});
+        const CliRun r = runCli({QStringLiteral("detect"), take, QStringLiteral("--method"), QStringLiteral("swing"), QStringLiteral("--json"),
+                                 QStringLiteral("--param"), QStringLiteral("0.4"), QStringLiteral("--cutoff"), QStringLiteral("1.5")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.err.isEmpty());
         const QJsonObject o = parseObject(r.out);
@@ -275,15 +272,15 @@ private slots:
             QVERIFY(ratio <= 0.4 + 1e-6);
         }
         // A smaller param proposes no more candidates (the rule only gets stricter).
-        const Run strict = cli({QStringLiteral("detect"), take, QStringLiteral("--json"), QStringLiteral("--param"), QStringLiteral("0.1"),
-                                QStringLiteral("--cutoff"), QStringLiteral("1.5")});
+        const CliRun strict = runCli({QStringLiteral("detect"), take, QStringLiteral("--json"), QStringLiteral("--param"), QStringLiteral("0.1"),
+                                      QStringLiteral("--cutoff"), QStringLiteral("1.5")});
         QCOMPARE(strict.exitCode, 0);
         QVERIFY(parseObject(strict.out).value(QStringLiteral("candidates")).toArray().size() < candidates.size());
     }
 
     void detectTable()
     {
-        const Run r = cli({QStringLiteral("detect"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
+        const CliRun r = runCli({QStringLiteral("detect"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.startsWith("13_29.bvh: 4593 frames"));
         QVERIFY(r.out.count('\n') > 5);
@@ -294,7 +291,7 @@ private slots:
         const QString good1 = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
         const QString good2 = kData + QStringLiteral("/cmu/asf_amc/02_05.amc");
         const QString broken = kData + QStringLiteral("/broken/amc_nan.amc");
-        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--jsonl"), good1, broken, good2});
+        const CliRun r = runCli({QStringLiteral("detect"), QStringLiteral("--jsonl"), good1, broken, good2});
         QCOMPARE(r.exitCode, 2);
         const QList<QByteArray> lines = r.out.trimmed().split('\n');
         QCOMPARE(lines.size(), 2);
@@ -307,7 +304,7 @@ private slots:
 
     void featuresCsv()
     {
-        const Run r = cli({QStringLiteral("features"), kData + QStringLiteral("/cmu/bvh/13_29.bvh"), QStringLiteral("--csv")});
+        const CliRun r = runCli({QStringLiteral("features"), kData + QStringLiteral("/cmu/bvh/13_29.bvh"), QStringLiteral("--csv")});
         QCOMPARE(r.exitCode, 0);
         const QList<QByteArray> lines = r.out.trimmed().split('\n');
         QCOMPARE(lines.size(), 4593 + 1);
@@ -350,7 +347,7 @@ private slots:
         QVERIFY(QFile::copy(kData + QStringLiteral("/cmu/asf_amc/02.asf"), dir.filePath(QStringLiteral("02.asf"))));
         const QString amc = dir.filePath(QStringLiteral("02_99.amc"));
         QVERIFY(QFile::copy(kData + QStringLiteral("/broken/amc_letters_in_number.amc"), amc));
-        const Run r = cli({command, amc});
+        const CliRun r = runCli({command, amc});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.out.isEmpty());
         const QString expected = QStringLiteral("%1:%2:%3: ").arg(amc).arg(line).arg(column);
@@ -362,35 +359,35 @@ private slots:
     {
         const QString fbx = kData + QStringLiteral("/formats/cmu_13_29_first6s_blender.fbx");
         const QString glb = kData + QStringLiteral("/formats/cmu_13_29_first6s_blender.glb");
-        Run r = cli({QStringLiteral("info"), fbx});
+        CliRun r = runCli({QStringLiteral("info"), fbx});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject info = parseObject(r.out);
         QCOMPARE(info.value(QStringLiteral("format")).toString(), QStringLiteral("FBX"));
         QCOMPARE(info.value(QStringLiteral("frames")).toInt(), 721);
         QVERIFY(info.value(QStringLiteral("boneMap")).toObject().value(QStringLiteral("ok")).toBool());
-        r = cli({QStringLiteral("detect"), QStringLiteral("--json"), glb});
+        r = runCli({QStringLiteral("detect"), QStringLiteral("--json"), glb});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(!parseObject(r.out).isEmpty());
-        r = cli({QStringLiteral("features"), glb});
+        r = runCli({QStringLiteral("features"), glb});
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(r.out.count('\n'), 721); // header + 720 frames
 
         QTemporaryDir dir;
-        r = cli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--cuts"), QStringLiteral("240,480"),
-                 QStringLiteral("--format"), QStringLiteral("glb"), QStringLiteral("--one-file"), QStringLiteral("--json")});
+        r = runCli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--cuts"), QStringLiteral("240,480"),
+                    QStringLiteral("--format"), QStringLiteral("glb"), QStringLiteral("--one-file"), QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject manifest = parseObject(r.out);
         QCOMPARE(manifest.value(QStringLiteral("format")).toString(), QStringLiteral("glb"));
         QCOMPARE(manifest.value(QStringLiteral("clips")).toArray().size(), 3);
         QVERIFY(QFile::exists(dir.filePath(QStringLiteral("cmu_13_29_first6s_blender.glb"))));
-        QCOMPARE(cli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--one-file")}).exitCode, 1);
-        r = cli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--format"), QStringLiteral("obj")});
+        QCOMPARE(runCli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--one-file")}).exitCode, 1);
+        r = runCli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--format"), QStringLiteral("obj")});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("--format must be one of bvh, glb, fbx, not 'obj'"), r.err.constData());
         // FBX: the same clips, one file, an animation stack per clip named after the clip.
         QTemporaryDir fbxDir;
-        r = cli({QStringLiteral("export"), glb, QStringLiteral("--out"), fbxDir.path(), QStringLiteral("--cuts"), QStringLiteral("240,480"),
-                 QStringLiteral("--format"), QStringLiteral("fbx"), QStringLiteral("--one-file"), QStringLiteral("--json")});
+        r = runCli({QStringLiteral("export"), glb, QStringLiteral("--out"), fbxDir.path(), QStringLiteral("--cuts"), QStringLiteral("240,480"),
+                    QStringLiteral("--format"), QStringLiteral("fbx"), QStringLiteral("--one-file"), QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject fbxManifest = parseObject(r.out);
         QCOMPARE(fbxManifest.value(QStringLiteral("format")).toString(), QStringLiteral("fbx"));
@@ -398,25 +395,25 @@ private slots:
         QCOMPARE(fbxManifest.value(QStringLiteral("clips")).toArray().at(1).toObject().value(QStringLiteral("animation")).toString(),
                  QStringLiteral("clip_2"));
         const QString oneFbx = fbxDir.filePath(QStringLiteral("cmu_13_29_first6s_blender.fbx"));
-        r = cli({QStringLiteral("info"), oneFbx, QStringLiteral("--animation"), QStringLiteral("2")});
+        r = runCli({QStringLiteral("info"), oneFbx, QStringLiteral("--animation"), QStringLiteral("2")});
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(parseObject(r.out).value(QStringLiteral("frames")).toInt(), 240);
-        r = cli({QStringLiteral("export"), QStringLiteral("--help")});
+        r = runCli({QStringLiteral("export"), QStringLiteral("--help")});
         QVERIFY2(r.out.simplified().contains("bvh, glb (binary glTF 2.0) or fbx (binary FBX 7.4)"), r.out.constData()); // the help lists the format
 
         const QString project = dir.filePath(QStringLiteral("p.mocapcut"));
-        QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("new"), project}).exitCode, 0);
-        QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("add"), project, fbx}).exitCode, 0);
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("new"), project}).exitCode, 0);
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("add"), project, fbx}).exitCode, 0);
         // The GLB copy of the same take is told apart from the FBX one by its format.
-        r = cli({QStringLiteral("project"), QStringLiteral("add"), project, glb, QStringLiteral("--no-detect")});
+        r = runCli({QStringLiteral("project"), QStringLiteral("add"), project, glb, QStringLiteral("--no-detect")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.startsWith("cmu_13_29_first6s_blender (GLB): "), r.out.constData());
 
         const QString broken = kData + QStringLiteral("/broken/glb_bad_json.glb");
-        r = cli({QStringLiteral("info"), broken});
+        r = runCli({QStringLiteral("info"), broken});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.startsWith(broken.toUtf8() + ": glb_bad_json.glb could not be read: GLTF: JSON parse error"), r.err.constData());
-        r = cli({QStringLiteral("info"), kData + QStringLiteral("/formats/no_animation.gltf")});
+        r = runCli({QStringLiteral("info"), kData + QStringLiteral("/formats/no_animation.gltf")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("no animation in no_animation.gltf"), r.err.constData());
     }
@@ -434,7 +431,7 @@ private slots:
         QVERIFY(out.open(QIODevice::WriteOnly));
         out.write(text);
         out.close();
-        const Run r = cli({QStringLiteral("info"), path});
+        const CliRun r = runCli({QStringLiteral("info"), path});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(QRegularExpression(QStringLiteral("^%1:\\d+:\\d+: .+\\n$").arg(QRegularExpression::escape(path)))
                      .match(QString::fromUtf8(r.err)).hasMatch(),
@@ -443,7 +440,7 @@ private slots:
 
     void missingFileExitsTwo()
     {
-        const Run r = cli({QStringLiteral("info"), kData + QStringLiteral("/does_not_exist.bvh")});
+        const CliRun r = runCli({QStringLiteral("info"), kData + QStringLiteral("/does_not_exist.bvh")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.startsWith((kData + QStringLiteral("/does_not_exist.bvh: ")).toUtf8()));
     }

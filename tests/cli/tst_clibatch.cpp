@@ -7,19 +7,18 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include "clirunner.h"
 
+using mocapcut::testing::CliRun;
+using mocapcut::testing::runCli;
+
 namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
-
-using Run = mocapcut::testing::CliRun;
-Run cli(const QStringList &args) { return mocapcut::testing::runCli(args); }
 
 QList<QJsonObject> jsonLines(const QByteArray &out)
 {
@@ -64,9 +63,7 @@ class TestCliBatch : public QObject {
 private slots:
     void initTestCase()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
     }
 
     void sameResultsInInputOrder_data()
@@ -84,9 +81,9 @@ private slots:
                                 kData + QStringLiteral("/cmu/bvh/13_30.bvh"), kData + QStringLiteral("/cmu/asf_amc/02_05.amc"),
                                 kData + QStringLiteral("/cmu/bvh/14_14.bvh")};
         // The swing rule: many candidates per take, so a result out of order cannot pass.
-        const Run sequential = cli(QStringList{QStringLiteral("detect"), QStringLiteral("--method"), QStringLiteral("swing"), QStringLiteral("--jsonl")} + files);
-        const Run batch = cli(QStringList{QStringLiteral("detect"), QStringLiteral("--method"), QStringLiteral("swing"), QStringLiteral("--jsonl"),
-                                          QStringLiteral("--jobs"), jobs} + files);
+        const CliRun sequential = runCli(QStringList{QStringLiteral("detect"), QStringLiteral("--method"), QStringLiteral("swing"), QStringLiteral("--jsonl")} + files);
+        const CliRun batch = runCli(QStringList{QStringLiteral("detect"), QStringLiteral("--method"), QStringLiteral("swing"), QStringLiteral("--jsonl"),
+                                                QStringLiteral("--jobs"), jobs} + files);
         QCOMPARE(sequential.exitCode, 2);
         QCOMPARE(batch.exitCode, 2); // a file failed, the others were processed
         const QList<QJsonObject> expected = jsonLines(sequential.out);
@@ -125,7 +122,7 @@ private slots:
         QVERIFY(broken.open(QIODevice::WriteOnly));
         broken.write("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n");
         broken.close();
-        const Run r = cli({QStringLiteral("detect"), dir.path(), QStringLiteral("--jobs"), QStringLiteral("2"), QStringLiteral("--jsonl")});
+        const CliRun r = runCli({QStringLiteral("detect"), dir.path(), QStringLiteral("--jobs"), QStringLiteral("2"), QStringLiteral("--jsonl")});
         QCOMPARE(r.exitCode, 2);
         const QList<QJsonObject> got = jsonLines(r.out);
         QCOMPARE(got.size(), 2); // a.bvh fails, notes.txt is not a take
@@ -138,8 +135,8 @@ private slots:
 
     void allGoodExitsZero()
     {
-        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--jobs"), QStringLiteral("2"), QStringLiteral("--jsonl"),
-                           kData + QStringLiteral("/cmu/bvh/13_29.bvh"), kData + QStringLiteral("/cmu/bvh/13_31.bvh")});
+        const CliRun r = runCli({QStringLiteral("detect"), QStringLiteral("--jobs"), QStringLiteral("2"), QStringLiteral("--jsonl"),
+                                 kData + QStringLiteral("/cmu/bvh/13_29.bvh"), kData + QStringLiteral("/cmu/bvh/13_31.bvh")});
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(jsonLines(r.out).size(), 2);
         QCOMPARE(progressLines(r.err).size(), 2);
@@ -148,8 +145,8 @@ private slots:
     void tableOutput()
     {
         const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
-        const Run sequential = cli({QStringLiteral("detect"), take, take});
-        const Run batch = cli({QStringLiteral("detect"), QStringLiteral("--jobs"), QStringLiteral("2"), take, take});
+        const CliRun sequential = runCli({QStringLiteral("detect"), take, take});
+        const CliRun batch = runCli({QStringLiteral("detect"), QStringLiteral("--jobs"), QStringLiteral("2"), take, take});
         QCOMPARE(batch.exitCode, 0);
         // Same table apart from the timing line.
         static const QRegularExpression timing(QStringLiteral("load [0-9.]+ ms, analysis [0-9.]+ ms"));
@@ -166,7 +163,7 @@ private slots:
     void badJobs()
     {
         QFETCH(QString, value);
-        const Run r = cli({QStringLiteral("detect"), QStringLiteral("--jobs"), value, kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
+        const CliRun r = runCli({QStringLiteral("detect"), QStringLiteral("--jobs"), value, kData + QStringLiteral("/cmu/bvh/13_29.bvh")});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("--jobs"));
         QVERIFY(r.out.isEmpty());

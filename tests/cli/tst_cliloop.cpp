@@ -9,10 +9,12 @@
 
 #include "clirunner.h"
 
+using mocapcut::testing::CliRun;
+using mocapcut::testing::runCli;
+
 namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
-mocapcut::testing::CliRun cli(const QStringList &args) { return mocapcut::testing::runCli(args); }
 
 } // namespace
 
@@ -21,24 +23,22 @@ class TestCliLoop : public QObject {
 private slots:
     void initTestCase()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
         QVERIFY(mDir.isValid());
         mProject = mDir.filePath(QStringLiteral("exercises.mocapcut"));
-        QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("new"), mProject}).exitCode, 0);
-        QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("add"), mProject, kData + QStringLiteral("/cmu/bvh/13_29.bvh"),
-                      QStringLiteral("--no-detect")}).exitCode, 0);
-        QCOMPARE(cli({QStringLiteral("project"), QStringLiteral("import-truth"), mProject, QStringLiteral("--gt-dir"),
-                      kData + QStringLiteral("/groundtruth")}).exitCode, 0);
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("new"), mProject}).exitCode, 0);
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("add"), mProject, kData + QStringLiteral("/cmu/bvh/13_29.bvh"),
+                         QStringLiteral("--no-detect")}).exitCode, 0);
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("import-truth"), mProject, QStringLiteral("--gt-dir"),
+                         kData + QStringLiteral("/groundtruth")}).exitCode, 0);
     }
 
     void loopOfAClip()
     {
         // Clip 1 is the jumping jacks (frames 0-468, the T-pose frame 0 included).
-        const auto r = cli({QStringLiteral("loop"), mProject, QStringLiteral("--take"), QStringLiteral("13_29"),
-                            QStringLiteral("--clip"), QStringLiteral("1"), QStringLiteral("--blend"), QStringLiteral("12"),
-                            QStringLiteral("--json")});
+        const auto r = runCli({QStringLiteral("loop"), mProject, QStringLiteral("--take"), QStringLiteral("13_29"),
+                               QStringLiteral("--clip"), QStringLiteral("1"), QStringLiteral("--blend"), QStringLiteral("12"),
+                               QStringLiteral("--json")});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o.value(QStringLiteral("label")).toString(), QStringLiteral("JumpJack"));
@@ -50,37 +50,37 @@ private slots:
         QVERIFY(o.value(QStringLiteral("seamRatio")).toDouble() * 5 < o.value(QStringLiteral("naiveSeamRatio")).toDouble());
         QVERIFY(o.value(QStringLiteral("blend")).toObject().value(QStringLiteral("seamRatio")).toDouble() <= 1.5);
         // --cycles fixes the count.
-        const auto three = cli({QStringLiteral("loop"), mProject, QStringLiteral("--clip"), QStringLiteral("1"),
-                                QStringLiteral("--cycles"), QStringLiteral("3"), QStringLiteral("--json")});
+        const auto three = runCli({QStringLiteral("loop"), mProject, QStringLiteral("--clip"), QStringLiteral("1"),
+                                   QStringLiteral("--cycles"), QStringLiteral("3"), QStringLiteral("--json")});
         QCOMPARE(three.exitCode, 0);
         QCOMPARE(QJsonDocument::fromJson(three.out).object().value(QStringLiteral("loop")).toObject().value(QStringLiteral("cycles")).toInt(), 3);
     }
 
     void refusal()
     {
-        const auto r = cli({QStringLiteral("loop"), kData + QStringLiteral("/cmu/bvh/13_29.bvh"), QStringLiteral("--range"),
-                            QStringLiteral("2310:3252")});
+        const auto r = runCli({QStringLiteral("loop"), kData + QStringLiteral("/cmu/bvh/13_29.bvh"), QStringLiteral("--range"),
+                               QStringLiteral("2310:3252")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains("No repeating cycle found in frames 2310-3252."), r.out.constData());
     }
 
     void errors()
     {
-        auto r = cli({QStringLiteral("loop"), mProject, QStringLiteral("--take"), QStringLiteral("nope"), QStringLiteral("--clip"), QStringLiteral("1")});
+        auto r = runCli({QStringLiteral("loop"), mProject, QStringLiteral("--take"), QStringLiteral("nope"), QStringLiteral("--clip"), QStringLiteral("1")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("the project has no take 'nope'"), r.err.constData());
-        r = cli({QStringLiteral("loop"), mProject, QStringLiteral("--clip"), QStringLiteral("99")});
+        r = runCli({QStringLiteral("loop"), mProject, QStringLiteral("--clip"), QStringLiteral("99")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("there is no clip 99; take '13_29' has 6 clip"), r.err.constData());
-        r = cli({QStringLiteral("loop"), kData + QStringLiteral("/cmu/bvh/13_29.bvh"), QStringLiteral("--range"), QStringLiteral("10:99999")});
+        r = runCli({QStringLiteral("loop"), kData + QStringLiteral("/cmu/bvh/13_29.bvh"), QStringLiteral("--range"), QStringLiteral("10:99999")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("not inside the take"));
-        r = cli({QStringLiteral("loop"), mProject, QStringLiteral("--clip"), QStringLiteral("0")});
+        r = runCli({QStringLiteral("loop"), mProject, QStringLiteral("--clip"), QStringLiteral("0")});
         QCOMPARE(r.exitCode, 1);
-        r = cli({QStringLiteral("loop"), mProject});
+        r = runCli({QStringLiteral("loop"), mProject});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("--clip N or --range A:B"));
-        r = cli({QStringLiteral("loop"), kData + QStringLiteral("/does-not-exist.bvh"), QStringLiteral("--clip"), QStringLiteral("1")});
+        r = runCli({QStringLiteral("loop"), kData + QStringLiteral("/does-not-exist.bvh"), QStringLiteral("--clip"), QStringLiteral("1")});
         QCOMPARE(r.exitCode, 2);
     }
 

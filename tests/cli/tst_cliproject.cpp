@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end: mocapcut-cli project new|add|detect|show and export.
+#include "clirunner.h"
 #include "documenttesthelpers.h"
 #include "io/takereader.h"
 
@@ -8,56 +9,18 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
 using namespace mocapcut;
 using namespace mocapcut::testing;
 
-namespace {
-struct Run {
-    int code = -1;
-    QByteArray out;
-    QByteArray err;
-};
-Run cli(const QStringList &args)
-{
-    Run r;
-#ifdef MOCAPCUT_CLI_PATH
-    QProcess p;
-    p.setProgram(QStringLiteral(MOCAPCUT_CLI_PATH));
-    p.setArguments(args);
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("LANGUAGE"), QStringLiteral("en"));
-    env.insert(QStringLiteral("LC_ALL"), QStringLiteral("C.UTF-8"));
-    p.setProcessEnvironment(env);
-    p.start();
-    if (!p.waitForFinished(60000))
-        return r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-#else
-    Q_UNUSED(args);
-#endif
-    return r;
-}
-QByteArray fileBytes(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-}
-
 class TestCliProject : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase()
     {
-#ifndef MOCAPCUT_CLI_PATH
-        QSKIP("mocapcut-cli is not built");
-#endif
+        REQUIRE_CLI();
     }
 
     void projectWorkflow()
@@ -66,22 +29,22 @@ private slots:
         const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
         const QString a = dataPath(QStringLiteral("cmu/bvh/13_29.bvh"));
         const QString b = dataPath(QStringLiteral("cmu/bvh/14_14.bvh"));
-        Run r = cli({"project", "new", p});
-        QCOMPARE(r.code, 0);
+        CliRun r = runCli({"project", "new", p});
+        QCOMPARE(r.exitCode, 0);
         QVERIFY(QFile::exists(p));
-        r = cli({"project", "new", p});
-        QCOMPARE(r.code, 2);
+        r = runCli({"project", "new", p});
+        QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("use --force"));
-        QCOMPARE(cli({"project", "new", p, "--force"}).code, 0);
+        QCOMPARE(runCli({"project", "new", p, "--force"}).exitCode, 0);
 
-        r = cli({"project", "add", p, a, b, "--no-detect"});
-        QVERIFY2(r.code == 0, r.err.constData());
-        r = cli({"project", "add", p, a});
-        QCOMPARE(r.code, 0);
+        r = runCli({"project", "add", p, a, b, "--no-detect"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        r = runCli({"project", "add", p, a});
+        QCOMPARE(r.exitCode, 0);
         QVERIFY(r.err.contains("already in the project"));
 
-        r = cli({"project", "show", p});
-        QCOMPARE(r.code, 0);
+        r = runCli({"project", "show", p});
+        QCOMPARE(r.exitCode, 0);
         QJsonObject show = QJsonDocument::fromJson(r.out).object();
         QJsonArray takes = show.value(QStringLiteral("takes")).toArray();
         QCOMPARE(takes.size(), 2);
@@ -89,9 +52,9 @@ private slots:
         QCOMPARE(takes[0].toObject().value(QStringLiteral("frames")).toInt(), 4593);
         QCOMPARE(takes[0].toObject().value(QStringLiteral("source")).toObject().value(QStringLiteral("state")).toString(), QStringLiteral("ok"));
 
-        r = cli({"project", "detect", p, "--take", "14_14", "--param", "0.4", "--cutoff", "1.5"});
-        QVERIFY2(r.code == 0, r.err.constData());
-        show = QJsonDocument::fromJson(cli({"project", "show", p}).out).object();
+        r = runCli({"project", "detect", p, "--take", "14_14", "--param", "0.4", "--cutoff", "1.5"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        show = QJsonDocument::fromJson(runCli({"project", "show", p}).out).object();
         takes = show.value(QStringLiteral("takes")).toArray();
         QCOMPARE(takes[0].toObject().value(QStringLiteral("cuts")).toArray().size(), 0);  // not selected
         const QJsonObject t1 = takes[1].toObject();
@@ -117,8 +80,8 @@ private slots:
 
         // export the project
         const QString out = tmp.filePath(QStringLiteral("out"));
-        r = cli({"export", p, "--out", out, "--template", "{take}-{index:03}"});
-        QVERIFY2(r.code == 0, r.err.constData());
+        r = runCli({"export", p, "--out", out, "--template", "{take}-{index:03}"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonArray manifest = QJsonDocument::fromJson(fileBytes(out + QStringLiteral("/manifest.json"))).object().value(QStringLiteral("clips")).toArray();
         QCOMPARE(manifest.size(), 1 + cuts + 1);
         QVERIFY(QFile::exists(out + QStringLiteral("/13_29-001.bvh")));
@@ -126,40 +89,40 @@ private slots:
         QVERIFY(QFile::exists(out + QStringLiteral("/manifest.csv")));
         // again into the same folder: refused unless --overwrite, nothing written
         QFile::resize(out + QStringLiteral("/13_29-001.bvh"), 5);
-        r = cli({"export", p, "--out", out, "--template", "{take}-{index:03}"});
-        QCOMPARE(r.code, 1);
+        r = runCli({"export", p, "--out", out, "--template", "{take}-{index:03}"});
+        QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("13_29-001.bvh") && r.err.contains("--overwrite"), r.err.constData());
         QCOMPARE(QFileInfo(out + QStringLiteral("/13_29-001.bvh")).size(), 5);
-        r = cli({"export", p, "--out", out, "--template", "{take}-{index:03}", "--overwrite"});
-        QVERIFY2(r.code == 0, r.err.constData());
+        r = runCli({"export", p, "--out", out, "--template", "{take}-{index:03}", "--overwrite"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
         QVERIFY(QFileInfo(out + QStringLiteral("/13_29-001.bvh")).size() > 5);
         // one take at a time into one folder: the manifest keeps the other take's entries
         const QString perTake = tmp.filePath(QStringLiteral("per-take"));
-        QCOMPARE(cli({"export", p, "--out", perTake, "--take", "13_29"}).code, 0);
-        QCOMPARE(cli({"export", p, "--out", perTake, "--take", "14_14"}).code, 0);
+        QCOMPARE(runCli({"export", p, "--out", perTake, "--take", "13_29"}).exitCode, 0);
+        QCOMPARE(runCli({"export", p, "--out", perTake, "--take", "14_14"}).exitCode, 0);
         const QJsonArray merged = QJsonDocument::fromJson(fileBytes(perTake + QStringLiteral("/manifest.json"))).object().value(QStringLiteral("clips")).toArray();
         QCOMPARE(merged.size(), 1 + cuts + 1);
         QCOMPARE(merged.first().toObject().value(QStringLiteral("take")).toString(), QStringLiteral("13_29"));
 
         // errors
-        QCOMPARE(cli({"project", "frobnicate", p}).code, 1);
-        QCOMPARE(cli({"project", "show"}).code, 1);
-        QCOMPARE(cli({"project", "detect", p, "--take", "nope"}).code, 1);
-        QCOMPARE(cli({"project", "detect", p, "--param", "3"}).code, 1);
-        r = cli({"project", "show", tmp.filePath(QStringLiteral("missing.mocapcut"))});
-        QCOMPARE(r.code, 2);
+        QCOMPARE(runCli({"project", "frobnicate", p}).exitCode, 1);
+        QCOMPARE(runCli({"project", "show"}).exitCode, 1);
+        QCOMPARE(runCli({"project", "detect", p, "--take", "nope"}).exitCode, 1);
+        QCOMPARE(runCli({"project", "detect", p, "--param", "3"}).exitCode, 1);
+        r = runCli({"project", "show", tmp.filePath(QStringLiteral("missing.mocapcut"))});
+        QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("does not exist"));
-        r = cli({"project", "add", p, tmp.filePath(QStringLiteral("nope.bvh"))});
-        QCOMPARE(r.code, 2);
+        r = runCli({"project", "add", p, tmp.filePath(QStringLiteral("nope.bvh"))});
+        QCOMPARE(r.exitCode, 2);
     }
 
     void brokenAndNewerProjects()
     {
-        Run r = cli({"project", "show", dataPath(QStringLiteral("projects/broken_cuts_unsorted.mocapcut"))});
-        QCOMPARE(r.code, 2);
+        CliRun r = runCli({"project", "show", dataPath(QStringLiteral("projects/broken_cuts_unsorted.mocapcut"))});
+        QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("takes[0].cuts[1].frame"), r.err.constData());
-        r = cli({"project", "show", dataPath(QStringLiteral("projects/broken_not_json.mocapcut"))});
-        QCOMPARE(r.code, 2);
+        r = runCli({"project", "show", dataPath(QStringLiteral("projects/broken_not_json.mocapcut"))});
+        QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("broken_not_json.mocapcut:4:"), r.err.constData());
 
         QTemporaryDir tmp;
@@ -167,15 +130,15 @@ private slots:
         QVERIFY(QFile::copy(dataPath(QStringLiteral("projects/newer_version.mocapcut")), newer));
         QFile::setPermissions(newer, QFile::ReadOwner | QFile::WriteOwner);
         const QByteArray before = fileBytes(newer);
-        r = cli({"project", "add", newer, dataPath(QStringLiteral("cmu/bvh/13_29.bvh"))});
-        QCOMPARE(r.code, 2);
+        r = runCli({"project", "add", newer, dataPath(QStringLiteral("cmu/bvh/13_29.bvh"))});
+        QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("newer MocapCut"));
-        QCOMPARE(cli({"project", "new", newer, "--force"}).code, 2);
+        QCOMPARE(runCli({"project", "new", newer, "--force"}).exitCode, 2);
         QCOMPARE(fileBytes(newer), before);
 
         // v1 still opens
-        r = cli({"project", "show", dataPath(QStringLiteral("projects/v1_single_take.mocapcut"))});
-        QCOMPARE(r.code, 0);
+        r = runCli({"project", "show", dataPath(QStringLiteral("projects/v1_single_take.mocapcut"))});
+        QCOMPARE(r.exitCode, 0);
         const QJsonObject show = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(show.value(QStringLiteral("formatVersion")).toInt(), 1);
         QCOMPARE(show.value(QStringLiteral("takes")).toArray()[0].toObject().value(QStringLiteral("clips")).toArray()[1].toObject()
@@ -186,8 +149,8 @@ private slots:
     {
         QTemporaryDir tmp;
         const QString take = dataPath(QStringLiteral("cmu/bvh/13_29.bvh"));
-        Run r = cli({"export", take, "--out", tmp.path(), "--cuts", "1200,300", "--json"});
-        QVERIFY2(r.code == 0, r.err.constData());
+        CliRun r = runCli({"export", take, "--out", tmp.path(), "--cuts", "1200,300", "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonArray clips = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray();
         QCOMPARE(clips.size(), 3);
         QCOMPARE(clips[1].toObject().value(QStringLiteral("start")).toInt(), 300);
@@ -201,18 +164,18 @@ private slots:
 
         // pick a frame: only its clip
         QTemporaryDir tmp2;
-        r = cli({"export", take, "--out", tmp2.path(), "--frame", "700", "--json"});
-        QVERIFY2(r.code == 0, r.err.constData());
+        r = runCli({"export", take, "--out", tmp2.path(), "--frame", "700", "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonArray one = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray();
         QCOMPARE(one.size(), 1);
         QVERIFY(one[0].toObject().value(QStringLiteral("start")).toInt() <= 700);
         QVERIFY(one[0].toObject().value(QStringLiteral("end")).toInt() >= 700);
 
-        QCOMPARE(cli({"export", take, "--out", tmp.path(), "--cuts", "0,12"}).code, 1);
-        QCOMPARE(cli({"export", take, "--out", tmp.path(), "--cuts", "a,b"}).code, 1);
-        QCOMPARE(cli({"export", take}).code, 1);
-        QCOMPARE(cli({"export", take, "--out", tmp.path(), "--frame", "99999"}).code, 1);
-        QCOMPARE(cli({"export", tmp.filePath(QStringLiteral("none.bvh")), "--out", tmp.path()}).code, 2);
+        QCOMPARE(runCli({"export", take, "--out", tmp.path(), "--cuts", "0,12"}).exitCode, 1);
+        QCOMPARE(runCli({"export", take, "--out", tmp.path(), "--cuts", "a,b"}).exitCode, 1);
+        QCOMPARE(runCli({"export", take}).exitCode, 1);
+        QCOMPARE(runCli({"export", take, "--out", tmp.path(), "--frame", "99999"}).exitCode, 1);
+        QCOMPARE(runCli({"export", tmp.filePath(QStringLiteral("none.bvh")), "--out", tmp.path()}).exitCode, 2);
     }
 };
 
