@@ -15,9 +15,9 @@ class InsertCutCommand;
 class RemoveCutCommand;
 class MoveCutCommand;
 class ConfirmCutsCommand;
-class SetClipLabelCommand;
-class SetClipExcludedCommand;
-class SetClipLoopCommand;
+struct ClipLabelField;
+struct ClipExcludedField;
+struct ClipLoopField;
 class ApplyDetectionCommand;
 class SetDetectionParamsCommand;
 class RestoreCandidateCommand;
@@ -298,9 +298,9 @@ private:
     friend class RemoveCutCommand;
     friend class MoveCutCommand;
     friend class ConfirmCutsCommand;
-    friend class SetClipLabelCommand;
-    friend class SetClipExcludedCommand;
-    friend class SetClipLoopCommand;
+    friend struct ClipLabelField;     // SetClipLabelCommand
+    friend struct ClipExcludedField;  // SetClipExcludedCommand
+    friend struct ClipLoopField;      // SetClipLoopCommand
     friend class ApplyDetectionCommand;
     friend class SetDetectionParamsCommand;
     friend class RestoreCandidateCommand;
