@@ -101,16 +101,13 @@ EditResult ReviewSession::accept()
         return EditResult::refused(QCoreApplication::translate("ReviewSession", "The review is finished."));
     const int index = mCurrent;
     const ReviewItem &it = item(index);
-    const ReviewOutcome before = outcome(index);
     EditResult result;
     if (isPending(index)) {
-        mPushing = true;
-        result = it.kind == ReviewItem::Kind::Cut ? mDoc->confirmCuts({it.frame}) : mDoc->acceptSuggestion(clipOfLabel(index));
-        mPushing = false;
+        result = decide(index, ReviewOutcome::Accepted, [&] {
+            return it.kind == ReviewItem::Kind::Cut ? mDoc->confirmCuts({it.frame}) : mDoc->acceptSuggestion(clipOfLabel(index));
+        });
         if (!result.ok())
             return result;
-        mOutcomes[size_t(index)] = ReviewOutcome::Accepted;
-        record(index, it.frame, before);
     }
     // A cut the user already settled (nudged into place) is kept as it is.
     goToPending(index + 1);
@@ -123,18 +120,15 @@ EditResult ReviewSession::reject()
         return EditResult::refused(QCoreApplication::translate("ReviewSession", "The review is finished."));
     const int index = mCurrent;
     const ReviewItem &it = item(index);
-    const ReviewOutcome before = outcome(index);
     EditResult result;
     // A nudged cut is confirmed but still this item's: rejecting it deletes it.
     const bool hasCut = it.kind == ReviewItem::Kind::Cut && mDoc->indexOfCut(it.frame) >= 0;
     if (hasCut || isPending(index)) {
-        mPushing = true;
-        result = it.kind == ReviewItem::Kind::Cut ? mDoc->removeCut(it.frame) : mDoc->dismissSuggestion(clipOfLabel(index));
-        mPushing = false;
+        result = decide(index, ReviewOutcome::Rejected, [&] {
+            return it.kind == ReviewItem::Kind::Cut ? mDoc->removeCut(it.frame) : mDoc->dismissSuggestion(clipOfLabel(index));
+        });
         if (!result.ok())
             return result;
-        mOutcomes[size_t(index)] = ReviewOutcome::Rejected;
-        record(index, it.frame, before);
     }
     goToPending(index + 1);
     return result;
@@ -219,6 +213,19 @@ void ReviewSession::goToPending(int from)
     mCurrent = from;
     while (mCurrent < count() && !isPending(mCurrent))
         ++mCurrent;
+}
+
+EditResult ReviewSession::decide(int itemIndex, ReviewOutcome decided, const std::function<EditResult()> &request)
+{
+    const ReviewOutcome before = outcome(itemIndex);
+    mPushing = true;
+    const EditResult result = request();
+    mPushing = false;
+    if (result.ok()) {
+        mOutcomes[size_t(itemIndex)] = decided;
+        record(itemIndex, item(itemIndex).frame, before);
+    }
+    return result;
 }
 
 void ReviewSession::record(int itemIndex, int frameBefore, ReviewOutcome before)

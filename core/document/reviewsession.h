@@ -5,6 +5,7 @@
 #include "model/suggestedlabel.h"
 
 #include <QString>
+#include <functional>
 #include <vector>
 
 namespace mocapcut {
@@ -95,6 +96,11 @@ private:
         ReviewOutcome outcomeBefore = ReviewOutcome::Open;
         ReviewOutcome outcomeAfter = ReviewOutcome::Open;
     };
+    /**
+     * Runs request (the document edit of an accept or a reject) as the session's own push and,
+     * when the document takes it, gives the item its decided outcome and records the step.
+     */
+    EditResult decide(int item, ReviewOutcome decided, const std::function<EditResult()> &request);
     void record(int item, int frameBefore, ReviewOutcome before);
     bool stepApplied(const Step &step, int undoIndex) const;
     void goToPending(int from);
