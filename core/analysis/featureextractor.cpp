@@ -20,7 +20,8 @@ constexpr int kParallelThreshold = 20000;
 constexpr int kProgressStep = 4096;
 // Frames per parallel work item: small enough that a core slowed down by other
 // processes does not hold the others up (a fixed half each did), large enough that
-// the pool's per-item cost (~µs) is noise against ~3 ms of FK per item.
+// the pool's per-item cost is noise against the item's FK (docs/PERFORMANCE.md,
+// "Measurements behind the code").
 constexpr int kChunkFrames = 2048;
 
 /** Features for frames [first, last); returns false when cancelled. */

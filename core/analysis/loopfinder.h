@@ -79,8 +79,8 @@ struct LoopProposal {
  * accumulated along each lag's diagonal, then refines the best start and length of each
  * cycle count at full frame rate.
  *
- * Allocates its buffers once per call; the search loops do not allocate. A 10-s clip at
- * 120 fps takes a few milliseconds (bench_loopfinder).
+ * Allocates its buffers once per call; the search loops do not allocate (its time on a
+ * 10-s clip: bench_loopfinder, docs/PERFORMANCE.md, "Measurements behind the code").
  */
 LoopProposal findLoop(const Take &take, const FeatureSignal &features, int first, int last,
                       const LoopOptions &options = {});

@@ -12,7 +12,8 @@ namespace mocapcut {
 namespace {
 
 // Up to this sigma (in frames) the exact sampled Gaussian is used: it is cheap
-// there (at most 2 * 40 + 1 taps, ~4 ms for 432,000 frames) and the recursive
+// there (at most 2 * 40 + 1 taps; docs/PERFORMANCE.md, "Measurements behind the
+// code") and the recursive
 // approximation is least accurate for small sigmas (up to 9 % off at the cutoff
 // for sigma < 1 frame). The defaults (2 Hz) give sigma = 2 frames at 30 fps and
 // 8 at 120 fps, so both rates get the same exact Gaussian.

@@ -171,7 +171,8 @@ bool resizeRows(std::vector<float> &data, qint64 rows, int channels)
     try {
 #ifdef __linux__
         // For big takes, ask for transparent huge pages before the vector first touches
-        // the memory: 2 MB pages cut the page faults, which cost as much as parsing here.
+        // the memory: 2 MB pages cut the number of page faults, a large part of reading a
+        // big take (docs/PERFORMANCE.md, "Measurements behind the code").
         if (n > data.capacity() && n * sizeof(float) >= (size_t(8) << 20)) {
             std::vector<float> bigger;
             bigger.reserve(n);

@@ -485,9 +485,9 @@ bool parseBvh(const char *data, qint64 size, const QString &displayName, Take &o
  * sequential, the parse uses every core, so on two cores they overlap instead of
  * adding up. It reads the file through its own descriptor into one buffer rather
  * than the parser's mapping: touching the mapped pages a third time (the parser's
- * row count and parse passes each fault them in and drop them) cost 0.8 s of page
- * faults for 325 MB here, copying from the page cache costs ~0.1 s, and the
- * resident set does not grow.
+ * row count and parse passes each fault them in and drop them) costs several times
+ * more in page faults than copying from the page cache, and the resident set does
+ * not grow (docs/PERFORMANCE.md, "Measurements behind the code").
  */
 class FileHasher {
 public:

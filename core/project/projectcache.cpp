@@ -162,7 +162,8 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         if (!options.rebuild && file.isEmpty() && source.exists()) {
             // Touched, copied or changed since its recorded cache was made. The source index
             // knows the hash of what it is now if an earlier open hashed it; else hash it
-            // (~100x cheaper than parsing) and remember.
+            // (far cheaper than parsing: docs/PERFORMANCE.md, "Measurements behind the
+            // code") and remember.
             sha = sourceIndex().lookUp(source.path, source.size, source.modifiedMs);
             if (sha.isEmpty()) {
                 sha = sha256OfFile(source.path);

@@ -18,7 +18,8 @@ void ChartCurves::paint(QPainter *painter, const QRectF &plot, double xMin, doub
             continue;
         // Separate segments (point pairs), as Qt Charts draws solid lines: a min/max-reduced
         // curve reverses direction at every pixel column, and stroking it as one polyline
-        // (joins, then filling the self-overlapping outline) cost 170 ms at 432k frames.
+        // (joins, then filling the self-overlapping outline) is far too slow for a zoom step
+        // (docs/PERFORMANCE.md, section 5).
         const qsizetype n = c.points.size();
         mMapped.resize(2 * (n - 1));
         QPointF *out = mMapped.data();

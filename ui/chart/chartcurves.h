@@ -18,10 +18,10 @@ namespace mocapcut {
  * The signal chart's curves, drawn with QPainter::drawPolyline instead of by Qt Charts.
  *
  * Qt Charts rebuilds every line series' stroked hover shape (QPainterPathStroker, with
- * its joins) on each update: for ~3,000 points per curve that was 25-35 ms of every zoom
- * or pan step, almost all of it. The QLineSeries stay, empty, for the legend; the points
- * (frame, value) live here and are painted into SceneLayer's cache with the same pens,
- * clipped to the plot area, in the order of the series (later curves on top).
+ * its joins) on each update: for ~3,000 points per curve that was almost all of every zoom
+ * or pan step (docs/PERFORMANCE.md, section 5). The QLineSeries stay, empty, for the
+ * legend; the points (frame, value) live here and are painted into SceneLayer's cache with
+ * the same pens, clipped to the plot area, in the order of the series (later curves on top).
  */
 class ChartCurves {
 public:

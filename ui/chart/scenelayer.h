@@ -17,7 +17,7 @@ namespace mocapcut {
  *
  * The curves only change on zoom, pan, resize or new signals; without the
  * cache every cut drag step re-stroked 9 antialiased curves of ~3,000 points
- * (half of a drag step's instructions at 432k frames). The owner invalidates
+ * (docs/PERFORMANCE.md, "Measurements behind the code"). The owner invalidates
  * it when the series change and whenever the scene reports a change.
  */
 class SceneLayer {

@@ -25,7 +25,8 @@ constexpr double kStripMargin = 8.0;
 /**
  * Pen of a cut line. The batched (not hot) lines are 1 px cosmetic pens: the raster
  * engine's fast cosmetic stroker only takes widths <= 1, wider or dashed-and-wide
- * pens go through the general stroker, ~20x the cost with 1,400 lines on screen.
+ * pens go through the general stroker, many times the cost with a long take's cuts on
+ * screen (docs/PERFORMANCE.md, "Measurements behind the code").
  */
 QPen cutPen(bool confirmed, bool hot)
 {

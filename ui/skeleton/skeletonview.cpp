@@ -47,8 +47,9 @@ QVector3D toQt(const Eigen::Vector3f &v) { return QVector3D(v.x(), v.y(), v.z())
 
 /**
  * Multisampling for the view: 4x on a GPU, none on software OpenGL, where 4x MSAA
- * tripled the CPU time per frame (80 vs 28 ms on llvmpipe) and scrubbing fell far
- * below 60 fps. The setting "skeletonView/samples" (0-16) overrides the choice.
+ * tripled the CPU time per frame and scrubbing fell far below 60 fps
+ * (docs/PERFORMANCE.md, "Measurements behind the code"). The setting
+ * "skeletonView/samples" (0-16) overrides the choice.
  * Probed once per process with a throw-away context (GUI thread, like glsupport).
  */
 int preferredSamples()

@@ -354,9 +354,10 @@ bool DocumentController::openProject(const QString &p)
     const QStringList warnings = cache.loaded.warnings;
     setCurrentDocument(nullptr);
     mLoader->clear();
-    // With every take cached the takes' values move into the documents (a copy of 10,000
-    // takes cost ~30 ms and their memory twice: the loader then needs only the project's
-    // path); takes still to analyse are read from the cache's copy.
+    // With every take cached the takes' values move into the documents (a copy of a large
+    // library is time on the way to a usable window and holds its memory twice: the loader
+    // then needs only the project's path); takes still to analyse are read from the cache's
+    // copy.
     if (cache.pending.empty()) {
         LoadedProject loaded = std::move(cache.loaded);
         cache.loaded.path = loaded.path;
