@@ -2,6 +2,7 @@
 # Every tests/<group>/tst_<unit>.cpp is one Qt Test executable registered with CTest.
 #   core/  links mocapcut_core, runs without a display
 #   cli/   the end-to-end tests of mocapcut-cli (through common/clirunner.h); like core/
+#          (labelled both cli and core)
 #   ui/    links mocapcut_ui, runs on the offscreen platform
 #   gl/    links mocapcut_ui, needs an X server: run under xvfb-run when available
 # Benchmarks (benchmarks/bench_*.cpp) are built but are not tests.
@@ -56,7 +57,12 @@ function(mocapcut_add_qtest src group)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   endif()
-  set_tests_properties(${name} PROPERTIES LABELS ${group} TIMEOUT 600)
+  # The CLI tests also carry "core": the sanitizer step (scripts/sanitize.sh) runs label core.
+  if(group STREQUAL "cli")
+    set_tests_properties(${name} PROPERTIES LABELS "core;cli" TIMEOUT 600)
+  else()
+    set_tests_properties(${name} PROPERTIES LABELS ${group} TIMEOUT 600)
+  endif()
 endfunction()
 
 foreach(group core cli ui gl)
