@@ -74,6 +74,11 @@ foreach(group core cli ui gl)
   endif()
 endforeach()
 
+# The include layering of docs/ARCHITECTURE.md as a test: an include across layers, between ui
+# families out of their order, or of a file the repository does not have fails a plain ctest.
+add_test(NAME check_layers COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
+set_tests_properties(check_layers PROPERTIES LABELS core TIMEOUT 60)
+
 # lupdate's inputs (translations/CMakeLists.txt) for the tests that check the .ts files.
 foreach(t tst_translations tst_languageswitch)
   if(TARGET ${t})
