@@ -278,6 +278,7 @@ void TestSimilarityPanel::lazyTakesLibraryIsBuiltByTheJob()
     SimilarityPanel panel;
     panel.setProject(&project);
     QSignalSpy messages(&panel, &SimilarityPanel::message);
+    QSignalSpy progress(&panel, &SimilarityPanel::cacheReadProgress);
     panel.setQuery(0, 1, 468);
     panel.findSimilar();
     // Back at once: reading the cache is the job's, not the GUI thread's.
@@ -286,10 +287,14 @@ void TestSimilarityPanel::lazyTakesLibraryIsBuiltByTheJob()
     QVERIFY(waitIdle(panel));
     QVERIFY(panel.library());
     QCOMPARE(panel.library()->takeCount(), 3);
+    // The panel reported reading every take's cache ("3 of 3"); the status bar is left to other
+    // messages (a long build would otherwise keep them off it).
     bool allRead = false;
+    for (const QList<QVariant> &p : std::as_const(progress))
+        allRead = allRead || (p.at(0).toInt() == 3 && p.at(1).toInt() == 3);
+    QVERIFY2(allRead, "the panel heard of the library's progress");
     for (const QList<QVariant> &m : std::as_const(messages))
-        allRead = allRead || m.at(0).toString().contains(QStringLiteral("3 of 3"));
-    QVERIFY2(allRead, "the status bar heard of the library's progress");
+        QVERIFY2(!m.at(0).toString().contains(QStringLiteral("Reading the feature cache")), qPrintable(m.at(0).toString()));
     // The matches of the library built in one go on this thread.
     SearchOptions options;
     options.topK = panel.findChild<QSpinBox *>()->value();

@@ -175,6 +175,7 @@ void SimilarityPanel::showBuildProgress(quint64 generation, int done, int total)
     // Shown in the panel only: repeated as status messages, a long build would keep every
     // other message off the status bar.
     setProgress(text);
+    emit cacheReadProgress(done, total);
 }
 
 std::function<void(std::shared_ptr<const SimilarityLibrary>)> SimilarityPanel::libraryReady(quint64 generation)

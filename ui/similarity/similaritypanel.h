@@ -80,6 +80,11 @@ signals:
     void busyChanged(bool busy);
     /** One line for the status bar (translated). */
     void message(const QString &text);
+    /**
+     * Reading the feature cache for the library: done of total takes. The panel shows it in its
+     * own progress line; it is not a status-bar message (a long build would keep others off).
+     */
+    void cacheReadProgress(int done, int total);
 
 protected:
     void changeEvent(QEvent *event) override;
