@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "labellibrary.h"
 
+#include "labelevidence.h"
+#include "recognitioncuts.h"
 #include "subsequencedtw.h"
 
 #include "analysis/bonedirections.h"
@@ -64,15 +66,6 @@ std::vector<double> blockMeans(const std::vector<float> &directions, const Grid 
     return x;
 }
 
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    const size_t h = v.size() / 2;
-    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-}
-
 /** Library-wide standardisation (as SequencePreparer): z = [(x - mean) s, w v vs]. */
 struct Standardiser {
     double mean[kDims] = {};
@@ -130,7 +123,7 @@ struct LabelLibrary::Data {
     void alignQuery(const float *query, int queryLength, const std::vector<std::vector<int>> &windowsOf,
                     const WindowPrefilter &prefilter, float *row) const;
     bool labelDistances(const LabelSamples &samples, const Grid &g, const std::atomic<bool> *cancel,
-                        std::vector<float> &distance, bool &anyOwn) const;
+                        std::vector<float> &distance, bool &anyOwn, std::vector<char> &ownLabel) const;
 };
 
 LabelLibrary::LabelLibrary() : d(std::make_unique<Data>()) {}
@@ -354,71 +347,6 @@ int sampleOf(const Grid &g, int frame)
     return static_cast<int>(std::lround(static_cast<double>(frame - g.skip) / g.step));
 }
 
-/**
- * Step 3's result and step 6's rules over it: per sample and label the distance of the take's
- * window there to the label (kInf: nothing matched), each sample's vote (its nearest label
- * within the unknown threshold, else -1) and the threshold.
- */
-struct LabelEvidence {
-    int m = 0;
-    int labels = 0;
-    std::vector<float> distance; ///< m x max(labels, 1), row-major
-    std::vector<int> vote;       ///< m
-    double threshold = 0.0;
-    bool ownPerformer = false;   ///< the library holds takes of this take's performer
-
-    double clipped(int t, int l) const
-    {
-        return std::min(static_cast<double>(distance[static_cast<size_t>(t) * static_cast<size_t>(labels) + static_cast<size_t>(l)]), 1e6);
-    }
-
-    /** Summed distance of samples [a, b) to each label. */
-    void sums(int a, int b, std::vector<double> &s) const
-    {
-        s.assign(static_cast<size_t>(labels), 0.0);
-        for (int t = a; t < b; ++t)
-            for (int l = 0; l < labels; ++l)
-                s[static_cast<size_t>(l)] += clipped(t, l);
-    }
-
-    /**
-     * A clip of samples [a, b) with label sums s keeps known label l when a sample of it votes for
-     * l and its summed distance to l is at most kDistinctRatio x its distance to every other label.
-     */
-    bool keepsLabel(int a, int b, int l, const std::vector<double> &s) const
-    {
-        if (l < 0 || l >= labels || std::none_of(vote.begin() + a, vote.begin() + b, [l](int v) { return v == l; }))
-            return false;
-        double other = std::numeric_limits<double>::infinity();
-        for (int j = 0; j < labels; ++j)
-            if (j != l)
-                other = std::min(other, s[static_cast<size_t>(j)]);
-        return !(s[static_cast<size_t>(l)] > LabelLibrary::kDistinctRatio * other);
-    }
-
-    /** Step 6's threshold (kAcceptFactor x the median best distance) and the votes under it. */
-    void castVotes()
-    {
-        std::vector<double> bestFinite;
-        vote.assign(static_cast<size_t>(m), -1);
-        std::vector<float> best(static_cast<size_t>(m), kInf);
-        for (int t = 0; t < m; ++t) {
-            const float *row = distance.data() + static_cast<size_t>(t) * static_cast<size_t>(labels);
-            for (int l = 0; l < labels; ++l)
-                if (row[l] < best[static_cast<size_t>(t)]) {
-                    best[static_cast<size_t>(t)] = row[l];
-                    vote[static_cast<size_t>(t)] = l;
-                }
-            if (std::isfinite(best[static_cast<size_t>(t)]))
-                bestFinite.push_back(best[static_cast<size_t>(t)]);
-        }
-        threshold = bestFinite.empty() ? 0.0 : LabelLibrary::kAcceptFactor * median(bestFinite);
-        for (int t = 0; t < m; ++t)
-            if (!(best[static_cast<size_t>(t)] <= threshold))
-                vote[static_cast<size_t>(t)] = -1;
-    }
-};
-
 /** The query windows of step 3: n samples every kHop, their start samples and mean z (48 x Q). */
 struct QueryWindows {
     std::vector<int> centres;
@@ -463,9 +391,9 @@ double performerGap(const std::vector<float> &nearest, int queries, int labels)
             other.push_back(x);
         }
     }
-    if (own.empty() || !(median(own) > 0))
+    if (own.empty() || !(medianOf(own) > 0))
         return 1.0;
-    return std::max(1.0, median(other) / median(own));
+    return std::max(1.0, medianOf(other) / medianOf(own));
 }
 
 /** Step 4: the clips between the change points, as sample edges 0 = e0 < e1 < ... < m. */
@@ -481,6 +409,13 @@ std::vector<int> clipEdges(const std::vector<int> &changePoints, const Grid &g)
     return edges;
 }
 
+/** The change-point detector's minimum clip, in samples: the shortest part a split may leave. */
+int minimumClipSamples()
+{
+    const ChangePointSettings cp;
+    return std::max(1, static_cast<int>(std::lround(cp.minSegmentSeconds * LabelLibrary::kRateHz)));
+}
+
 /**
  * Step 5: each clip is cut at the split candidates at least a minimum clip from its ends into
  * pieces; each piece takes its nearest label, equal neighbours join; where that label changes
@@ -489,8 +424,7 @@ std::vector<int> clipEdges(const std::vector<int> &changePoints, const Grid &g)
 std::vector<int> splitWhereTwoExercises(const std::vector<int> &edges, const std::vector<int> &splitPoints, const Grid &g,
                                         const LabelEvidence &evidence)
 {
-    const ChangePointSettings cp;
-    const int minClip = std::max(1, static_cast<int>(std::lround(cp.minSegmentSeconds * LabelLibrary::kRateHz)));
+    const int minClip = minimumClipSamples();
     std::vector<int> splits;
     for (int c : splitPoints)
         splits.push_back(sampleOf(g, c));
@@ -529,8 +463,10 @@ std::vector<int> splitWhereTwoExercises(const std::vector<int> &edges, const std
 
 /**
  * Step 6: a label per clip (the states: the L labels, then unknown = L) by a Viterbi over the
- * clips between edges; a clip costs its summed distance to the label, unknown costs the
- * threshold per sample; neighbours never share a known label. segCost gets each clip's costs.
+ * clips between edges; a clip costs its summed LabelEvidence::cost() for the label (each sample's
+ * distance, at most the threshold), unknown costs the threshold per sample; neighbours never
+ * share a known label. segCost gets each clip's costs. Whether a clip keeps its label is
+ * decided afterwards, by keepsLabel() on these costs.
  */
 std::vector<int> viterbiLabels(const std::vector<int> &edges, const LabelEvidence &evidence, std::vector<double> &segCost)
 {
@@ -540,7 +476,7 @@ std::vector<int> viterbiLabels(const std::vector<int> &edges, const LabelEvidenc
     segCost.assign(static_cast<size_t>(S) * static_cast<size_t>(states), 0.0);
     std::vector<double> s;
     for (int k = 0; k < S; ++k) {
-        evidence.sums(edges[static_cast<size_t>(k)], edges[static_cast<size_t>(k) + 1], s);
+        evidence.costs(edges[static_cast<size_t>(k)], edges[static_cast<size_t>(k) + 1], s);
         double *c = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(states);
         std::copy(s.begin(), s.end(), c);
         c[L] = evidence.threshold * (edges[static_cast<size_t>(k) + 1] - edges[static_cast<size_t>(k)]);
@@ -655,7 +591,7 @@ void LabelLibrary::Data::alignQuery(const float *query, int queryLength, const s
  * False when cancelled.
  */
 bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid &g, const std::atomic<bool> *cancel,
-                                        std::vector<float> &distance, bool &anyOwn) const
+                                        std::vector<float> &distance, bool &anyOwn, std::vector<char> &ownLabel) const
 {
     const int L = static_cast<int>(vocabulary.size());
     const int m = g.m;
@@ -667,6 +603,9 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     const Eigen::RowVectorXf wn = windowMeans.colwise().squaredNorm();
     const Eigen::VectorXf qn = qw.means.colwise().squaredNorm().transpose();
     const std::vector<std::vector<int>> windowsOf = windowsByLabelAndPerformer(samples.boneLengths, anyOwn);
+    ownLabel.assign(static_cast<size_t>(L), 0);
+    for (int l = 0; l < L; ++l)
+        ownLabel[static_cast<size_t>(l)] = !windowsOf[static_cast<size_t>(2 * l)].empty();
     std::vector<float> nearest(static_cast<size_t>(Q) * static_cast<size_t>(2 * L), kInf);
     std::vector<int> queries(static_cast<size_t>(Q));
     std::iota(queries.begin(), queries.end(), 0);
@@ -706,7 +645,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
     evidence.m = g.m;
     evidence.labels = L;
     evidence.distance.assign(static_cast<size_t>(g.m) * static_cast<size_t>(std::max(L, 1)), kInf);
-    if (!isEmpty() && !d->labelDistances(samples, g, cancel, evidence.distance, evidence.ownPerformer)) {
+    if (!isEmpty() && !d->labelDistances(samples, g, cancel, evidence.distance, evidence.ownPerformer, evidence.ownLabel)) {
         out.cancelled = true;
         return out;
     }
@@ -716,6 +655,8 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
     std::vector<int> edges = clipEdges(samples.changePoints, g);
     if (samples.hasSplitPoints && L > 1 && !samples.splitPoints.empty())
         edges = splitWhereTwoExercises(edges, samples.splitPoints, g, evidence);
+    if (evidence.ownPerformer && L > 1)
+        edges = cutWhereRecognitionChanges(edges, evidence, minimumClipSamples()).edges;
     std::vector<double> segCost;
     const std::vector<int> labels = viterbiLabels(edges, evidence, segCost);
 

@@ -71,7 +71,8 @@ struct LibraryProposal {
 
 /**
  * The "learned from this project" proposals: cuts from the change-point detector, clips split
- * where the library recognises two exercises at a change point of half the penalty, labels by
+ * where the library recognises two exercises at a change point of half the penalty and, with
+ * the performer's own curated takes, where the recognised exercise changes (recognitioncuts.h), labels by
  * subsequence DTW of 2.5-s windows of the pelvis-frame bone
  * directions against the labelled clips of the curated takes (distances to other performers'
  * takes scaled by how much further they lie on this take), one label per clip by a Viterbi

@@ -42,11 +42,11 @@ private slots:
               c.byHand, qPrintable(c.explanation()));
         QCOMPARE(c.heldOutTakes, 3);
         QCOMPARE(c.byHand, 14.0 / 3);
-        QCOMPARE(qRound(c.libraryEdits * 3), 11);      // the change points at the shipped sensitivity (0.5), plus labels
+        QCOMPARE(qRound(c.libraryEdits * 3), 10);      // the change points at the shipped sensitivity (0.5), 13_29's recognition cut, labels
         QCOMPARE(qRound(c.changepointEdits * 3), 10);  // sensitivity 0.3 saves a drag
         QCOMPARE(c.param, 0.3);
         QCOMPARE(c.method == QLatin1String("library"), c.libraryEdits <= c.changepointEdits);
-        QCOMPARE(c.method, QStringLiteral("changepoint"));
+        QCOMPARE(c.method, QStringLiteral("library"));  // a tie goes to the library, for its labels
         QVERIFY(c.explanation().contains(QStringLiteral("on 3 curated take")));
         QVERIFY(!c.cancelled);
     }

@@ -75,15 +75,17 @@ private slots:
 
     /**
      * Leave-one-take-out, library = the other two annotated takes: the cuts the Python reference
-     * (fast path) proposes, frame for frame (the change points' own), and its pooled scores:
-     * 13/14 cuts at +-0.5 s, 11 edits, known-frame label accuracy 0.911, every frame of the
-     * exercise no library knows (13_29's ToeTouchOneHand) left unlabelled. 13_29 and 13_30 find
-     * their performer in the library, 14_14 and a take without bone lengths do not.
+     * (fast path) proposes, frame for frame, and its pooled scores: 14/14 cuts at +-0.5 s, 10
+     * edits, known-frame label accuracy 0.918, every frame of the exercise no library knows
+     * (13_29's ToeTouchOneHand) left unlabelled. The cuts are the change points' but one: in
+     * 13_29 the recognition cut at 1165 (Twist -> ArmCircle, true 1213) replaces the change point
+     * at 1345, 1.1 s late. 13_29 and 13_30 find their performer in the library, 14_14 and a take
+     * without bone lengths do not.
      */
     void leaveOneTakeOut()
     {
         const auto &takes = testing::annotatedTakes(kData);
-        const std::map<QString, QString> expectedCuts{{QStringLiteral("13_29"), QStringLiteral("505 1345 1897 2749 3781")},
+        const std::map<QString, QString> expectedCuts{{QStringLiteral("13_29"), QStringLiteral("505 1165 1897 2749 3781")},
                                                       {QStringLiteral("13_30"), QStringLiteral("253 853 1429 1969")},
                                                       {QStringLiteral("14_14"), QStringLiteral("493 1033 1633 2281 3589")}};
         MatchCounts cuts;
@@ -127,11 +129,11 @@ private slots:
         log += QStringLiteral("cuts %1/%2/%3, edits %4, labels %5/%6, unknown left %7/%8")
                    .arg(cuts.matched).arg(cuts.detected).arg(cuts.truth).arg(edits.total()).arg(knownRight).arg(known).arg(unknownLeft).arg(unknown);
         qInfo("%s", qPrintable(log));
-        QCOMPARE(cuts.matched, 13);
+        QCOMPARE(cuts.matched, 14);
         QCOMPARE(cuts.detected, 14);
-        QVERIFY2(edits.total() == 11, qPrintable(log));
+        QVERIFY2(edits.total() == 10, qPrintable(log));
         QVERIFY2(accuracy >= 0.90, qPrintable(log));
-        QCOMPARE(knownRight, 9953);
+        QCOMPARE(knownRight, 10037);
         QCOMPARE(unknownLeft, unknown);
         QCOMPARE(unknown, 780);
     }
@@ -142,13 +144,14 @@ private slots:
      * 1 s) is removed in turn. With the split step 10 of the 13 come back within 0.5 s, at the
      * frames the Python reference gives (/usr/bin/python3 tests/tools/libraryref/evaluate.py
      * missed --fast); the three that do not border 13_29's unknown toe touches (split parts must
-     * both be known) or are another motion by the recognition. Without it none comes back.
+     * both be known) or are another motion by the recognition. Without the split step the
+     * recognition cuts alone bring back 3, all in 13_30, whose performer's 13_29 is in the library.
      */
     void missedChangePointIsSplit()
     {
         const auto &takes = testing::annotatedTakes(kData);
-        QStringList recovered;
-        int removed = 0, without = 0;
+        QStringList recovered, recoveredWithout;
+        int removed = 0;
         for (const auto &[held, t] : takes) {
             const LabelLibrary library = libraryWithout(takes, held);
             const LabelSamples full = LabelLibrary::samplesOf(t.features, t.directions, t.boneLengths);
@@ -172,16 +175,17 @@ private slots:
                             if (split)
                                 recovered << QStringLiteral("%1:%2").arg(held).arg(x);
                             else
-                                ++without;
+                                recoveredWithout << QStringLiteral("%1:%2").arg(held).arg(x);
                         }
                 }
             }
         }
-        qInfo("removed %d change points; recovered %s", removed, qPrintable(recovered.join(QLatin1Char(' '))));
+        qInfo("removed %d change points; recovered %s; without the split step %s", removed, qPrintable(recovered.join(QLatin1Char(' '))),
+              qPrintable(recoveredWithout.join(QLatin1Char(' '))));
         QCOMPARE(removed, 13);
         QCOMPARE(recovered.join(QLatin1Char(' ')), QStringLiteral("13_29:505 13_29:3793 13_30:253 13_30:853 13_30:1429 "
                                                                    "14_14:493 14_14:1033 14_14:1633 14_14:2257 14_14:3529"));
-        QCOMPARE(without, 0);
+        QCOMPARE(recoveredWithout.join(QLatin1Char(' ')), QStringLiteral("13_30:241 13_30:781 13_30:1381"));
     }
 
     /**
@@ -240,7 +244,7 @@ private slots:
         QVERIFY2(double(droppedLeft) / dropped >= 0.8, qPrintable(log));
         QVERIFY2(double(knownRight) / known >= 0.93, qPrintable(log));
         QCOMPARE(droppedLeft, 9001);
-        QCOMPARE(knownRight, 45375);
+        QCOMPARE(knownRight, 45579);
         QCOMPARE(dropped, 10930);
     }
 
@@ -380,10 +384,10 @@ private slots:
 
     /**
      * A clip keeps a label only when the label is its own (a window votes for it, and it is
-     * distinctly nearer than any other): on the unlabelled 13_31 (never annotated), against the
-     * three annotated takes, the last clip (from frame 2418: arm circles that turn into jumping
-     * jacks) gets the Viterbi's JumpJack only because its neighbour holds ArmCircle, so it is
-     * unknown; every labelled clip has confidence > 0.
+     * distinctly nearer than any other): on the unlabelled 14_20 (never annotated), against the
+     * three annotated takes, the clips of its middle (frames 1753-3624) are near none of their
+     * labels distinctly enough and stay unknown, with confidence 0; every labelled clip has
+     * confidence > 0.
      */
     void unsupportedLabelIsUnknown()
     {
@@ -393,20 +397,20 @@ private slots:
         QVERIFY(!p.isEmpty());
         testing::CliRun r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), kData + QStringLiteral("/groundtruth")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        r = runCli({QStringLiteral("detect"), take("13_31"), QStringLiteral("--method"), QStringLiteral("library"), QStringLiteral("--library"), p,
+        r = runCli({QStringLiteral("detect"), take("14_20"), QStringLiteral("--method"), QStringLiteral("library"), QStringLiteral("--library"), p,
                     QStringLiteral("--json")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonArray clips = QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray();
         QVERIFY(clips.size() >= 4);
-        bool sawUnknownAt2700 = false;
+        int unknownMiddle = 0;
         for (const QJsonValue &v : clips) {
             const QJsonObject c = v.toObject();
             const bool labelled = c.value(QStringLiteral("label")).isString();
             QCOMPARE(c.value(QStringLiteral("confidence")).toDouble() > 0, labelled);
-            if (c.value(QStringLiteral("first")).toInt() <= 2700 && c.value(QStringLiteral("last")).toInt() >= 2700)
-                sawUnknownAt2700 = !labelled;
+            if (c.value(QStringLiteral("first")).toInt() >= 1753 && c.value(QStringLiteral("last")).toInt() <= 3624 && !labelled)
+                ++unknownMiddle;
         }
-        QVERIFY(sawUnknownAt2700);
+        QCOMPARE(unknownMiddle, 3);
     }
 
     /** A library without a curated take: a clear message and the change-point detector's cuts. */
@@ -444,7 +448,7 @@ private slots:
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         QCOMPARE(o.value(QStringLiteral("takes")).toArray().size(), 3);
         const QJsonObject lib = o.value(QStringLiteral("pooled")).toObject().value(QStringLiteral("library")).toObject();
-        QCOMPARE(lib.value(QStringLiteral("tol0.5")).toObject().value(QStringLiteral("matched")).toInt(), 13);
+        QCOMPARE(lib.value(QStringLiteral("tol0.5")).toObject().value(QStringLiteral("matched")).toInt(), 14);
         QVERIFY(lib.value(QStringLiteral("knownFrameAccuracy")).toDouble() >= 0.90);
         QCOMPARE(lib.value(QStringLiteral("unknownFramesUnlabelledShare")).toDouble(), 1.0);
         QVERIFY(o.value(QStringLiteral("pooled")).toObject().contains(QStringLiteral("changepoint")));

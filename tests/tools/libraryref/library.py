@@ -314,6 +314,73 @@ class LibraryDetector:
             out.append(b)
         return out
 
+    def own_labels(self, lengths, n):
+        """Per label: does a library window of the take's own performer (every HOP samples,
+        labelled at its middle, as _window_index) carry it?"""
+        own = self._own_takes(lengths)
+        where, _ = self._window_index(n)
+        flags = [False] * len(self.vocab)
+        for k, s in where:
+            if own[k]:
+                t = self.takes[k]
+                flags[int(t['lab'][min(len(t['z']) - 1, s + n // 2)])] = True
+        return flags
+
+    def _recognition_cuts(self, edges, dl, votes, threshold, own_label):
+        """[5b] Inside each clip, the split into two parts of different nearest labels whose
+        summed costs (each sample's distance, at most the threshold) are least, each part at least
+        a minimum clip; the clip is cut there when both parts keep their labels by [6]'s rule on
+        those costs and one of the two labels is the performer's own; the parts are split again.
+        A change point next to such a cut whose two sides keep one label is dropped."""
+        L = len(self.vocab)
+        cost = np.minimum(np.minimum(dl, 1e6), threshold)
+        P = np.vstack([np.zeros((1, L)), np.cumsum(cost, 0)])
+
+        def sums(a, b):
+            return P[b] - P[a]
+
+        def keeps(a, b, l):
+            mm = sums(a, b)
+            return bool(np.any(votes[a:b] == l)) and mm[l] <= DISTINCT * np.delete(mm, l).min()
+
+        def split(a, b, out):
+            if b - a < 2 * MIN_CLIP_SAMPLES:
+                return
+            best = None
+            for t in range(a + MIN_CLIP_SAMPLES, b - MIN_CLIP_SAMPLES + 1):
+                l1, l2 = int(sums(a, t).argmin()), int(sums(t, b).argmin())
+                if l1 == l2:
+                    continue
+                c = sums(a, t)[l1] + sums(t, b)[l2]
+                if best is None or c < best[0]:
+                    best = (c, t, l1, l2)
+            if best is None:
+                return
+            _, t, l1, l2 = best
+            if not (own_label[l1] or own_label[l2]) or not keeps(a, t, l1) or not keeps(t, b, l2):
+                return
+            split(a, t, out)
+            out.append(t)
+            split(t, b, out)
+
+        rec, cut = [], [edges[0]]
+        for a, b in zip(edges[:-1], edges[1:]):
+            inside = []
+            split(a, b, inside)
+            rec += inside
+            cut += inside + [b]
+        if not rec:
+            return edges
+        kept = [cut[0]]
+        for k in range(1, len(cut) - 1):
+            e, before, after = cut[k], kept[-1], cut[k + 1]
+            if e not in rec and (before in rec or after in rec):
+                l = int(sums(before, e).argmin())
+                if int(sums(e, after).argmin()) == l and keeps(before, e, l) and keeps(e, after, l):
+                    continue
+            kept.append(e)
+        return kept + [cut[-1]]
+
     # --- proposals -------------------------------------------------------------------------
     def propose(self, th, ft, rec=None, lengths=None):
         """lengths: fk.rest_lengths of the take (None: the performer is not known). Returns
@@ -333,11 +400,14 @@ class LibraryDetector:
         if SPLIT_RATIO < 1:
             splits = sorted({int(round((c - 1) / step)) for c in self.cut_candidates(th, ft, SPLIT_RATIO)})
             edges = self._split(edges, dl, votes, splits)
-        # [6] labels: Viterbi over segments; cost of label l = sum of d_l over the segment's
-        # samples, of unknown (state L) = threshold x samples; with NEIGHBOURS 'differ'
+        if any(self._own_takes(lengths)) and len(self.vocab) > 1:                   # [5b]
+            own_label = self.own_labels(lengths, min(m, int(round(QUERY_SECONDS * RATE_HZ)) | 1))
+            edges = self._recognition_cuts(edges, dl, votes, threshold, own_label)
+        # [6] labels: Viterbi over segments; cost of label l = sum of d_l (at most the threshold)
+        # over the segment's samples, of unknown (state L) = threshold x samples; with NEIGHBOURS 'differ'
         # neighbours may not share a known label (the change-point cut says the motion changed)
         L = len(self.vocab)
-        segc = [np.append(np.minimum(dl[a:b], 1e6).sum(0), threshold * (b - a))
+        segc = [np.append(np.minimum(np.minimum(dl[a:b], 1e6), threshold).sum(0), threshold * (b - a))
                 for a, b in zip(edges[:-1], edges[1:])]
         F = segc[0].copy()
         back = []
@@ -366,7 +436,7 @@ class LibraryDetector:
         clips = []
         for i, l in enumerate(lab):
             a, b = edges[i], edges[i + 1]
-            known = self._known(dl, votes, a, b, l)   # no supporting window, or hardly nearer: unknown
+            known = self._known(np.minimum(dl, threshold), votes, a, b, l)   # no supporting window, or hardly nearer: unknown
             clips.append({'first': fe[i], 'last': fe[i + 1] - 1, 'label': self.vocab[l] if known else None,
                           'confidence': confidence(int(np.sum(votes[a:b] == l)), b - a) if known else 0.0})
         return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'step': step, 'offset': shift,

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <vector>
+
+namespace mocapcut {
+
+/**
+ * The library detector's label evidence for one take (docs/EVALUATION.md, "The library
+ * detector", steps 3 and 6): per 10-Hz sample and label the distance of the take's window there
+ * to the label (infinity: nothing matched), each sample's vote (its nearest label within the
+ * unknown threshold, else -1) and the threshold, with the rules that turn sums of it into labels.
+ */
+struct LabelEvidence {
+    int m = 0;
+    int labels = 0;
+    std::vector<float> distance; ///< m x max(labels, 1), row-major
+    std::vector<int> vote;       ///< m
+    double threshold = 0.0;      ///< the unknown threshold: kAcceptFactor x the median best distance
+    bool ownPerformer = false;   ///< the library holds takes of this take's performer
+    std::vector<char> ownLabel;  ///< per label: the performer's own curated takes have it
+
+    /** Distance of sample t to label l, at most 1e6 (so sums of unmatched samples stay finite). */
+    double at(int t, int l) const;
+    /**
+     * The cost of explaining sample t by label l: its distance, at most the threshold, which is
+     * what the sample costs as unknown. A window straddling two exercises is far from every
+     * label; capped, it cannot outweigh the samples that do match.
+     */
+    double cost(int t, int l) const;
+
+    /** Summed distance of samples [a, b) to each label (s gets labels values). */
+    void sums(int a, int b, std::vector<double> &s) const;
+    /** Summed cost() of samples [a, b) for each label. */
+    void costs(int a, int b, std::vector<double> &s) const;
+
+    /**
+     * Whether a clip of samples [a, b) with label sums s keeps known label l: a sample of it
+     * votes for l and its sum for l is at most kDistinctRatio x its sum for every other label.
+     */
+    bool keepsLabel(int a, int b, int l, const std::vector<double> &s) const;
+
+    /** Sets the threshold (kAcceptFactor x the median best distance) and the votes under it. */
+    void castVotes();
+};
+
+/** The median of v (the mean of the two middle values for an even count); 0 when v is empty. */
+double medianOf(std::vector<double> v);
+
+} // namespace mocapcut
