@@ -11,6 +11,9 @@ target_include_directories(mocapcut_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CM
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp>=5.2)
 target_link_libraries(mocapcut_core PUBLIC Qt6::Core Qt6::Gui Qt6::Concurrent Eigen3::Eigen PRIVATE OpenSSL::Crypto PkgConfig::ASSIMP)
+# Every QString in core is built from an explicit encoding (QStringLiteral, QLatin1String,
+# fromUtf8): a bare char literal does not convert silently.
+target_compile_definitions(mocapcut_core PRIVATE QT_NO_CAST_FROM_ASCII)
 target_compile_definitions(mocapcut_core PUBLIC
   MOCAPCUT_VERSION="${PROJECT_VERSION}")
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/mocapcut_version.h @ONLY)
