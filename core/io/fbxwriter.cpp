@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <deque>
 #include <vector>
 
@@ -247,6 +248,12 @@ void addDocuments(std::deque<FbxNode> &top, const QString &activeStack)
     top.emplace_back("References");
 }
 
+/**
+ * The object counts, and the Model template: the property values of every joint's model but
+ * its translation. Rotation and scaling are the FBX SDK's own defaults; the inherit type
+ * (RSrs, as Blender's exporter writes for bones) makes no difference to a skeleton without
+ * scaling, so an importer that ignores templates gets the same pose.
+ */
 void addDefinitions(FbxNode &definitions, const FbxScene &scene)
 {
     static const char *const types[] = {"Model", "NodeAttribute", "AnimationStack", "AnimationLayer", "AnimationCurveNode", "AnimationCurve"};
@@ -256,9 +263,19 @@ void addDefinitions(FbxNode &definitions, const FbxScene &scene)
     definitions.child("Version").addInt32(100);
     definitions.child("Count").addInt32(total);
     definitions.child("ObjectType").addString("GlobalSettings").child("Count").addInt32(1);
-    for (const char *t : types)
-        if (scene.count(t) > 0)
-            definitions.child("ObjectType").addString(t).child("Count").addInt32(scene.count(t));
+    for (const char *t : types) {
+        if (scene.count(t) == 0)
+            continue;
+        FbxNode &type = definitions.child("ObjectType").addString(t);
+        type.child("Count").addInt32(scene.count(t));
+        if (std::strcmp(t, "Model") != 0)
+            continue;
+        FbxNode &props = type.child("PropertyTemplate").addString("FbxNode").child("Properties70");
+        vector3(property(props, "Lcl Translation", "Lcl Translation", "", "A"), Eigen::Vector3d::Zero());
+        vector3(property(props, "Lcl Rotation", "Lcl Rotation", "", "A"), Eigen::Vector3d::Zero());
+        vector3(property(props, "Lcl Scaling", "Lcl Scaling", "", "A"), Eigen::Vector3d::Ones());
+        property(props, "InheritType", "enum", "").addInt32(1);
+    }
 }
 
 QString outsideMessage(const AnimationClip &clip, const Motion &motion)
@@ -312,7 +329,14 @@ KeyTolerance keyToleranceFor(const Skeleton &skeleton)
     return t;
 }
 
-/** One LimbNode model (with its skeleton node attribute) per joint, at its offset and unrotated; their ids. */
+/**
+ * One LimbNode model (with its skeleton node attribute) per joint, at its offset and unrotated; their ids.
+ * A model lists only the properties that differ from the Model template addDefinitions() writes
+ * (as Blender's exporter does): its translation, and the default attribute index Blender's
+ * exporter notes the FBX SDK wants set. The node attribute is unnamed (its model carries the
+ * joint's name), and the records Blender's exporter adds with fixed values (MultiLayer,
+ * MultiTake, Shading, Culling) are left out: every importer reads them as optional.
+ */
 std::vector<std::int64_t> addSkeleton(FbxScene &scene, const Skeleton &skeleton, bool animated)
 {
     std::vector<std::int64_t> models(static_cast<size_t>(skeleton.jointCount()));
@@ -321,23 +345,16 @@ std::vector<std::int64_t> addSkeleton(FbxScene &scene, const Skeleton &skeleton,
         const std::int64_t attribute = scene.newId();
         const std::int64_t model = scene.newId();
         models[static_cast<size_t>(j)] = model;
-        FbxNode &limb = scene.object("NodeAttribute", attribute, nameClass(joint.name, "NodeAttribute"), "LimbNode");
+        FbxNode &limb = scene.object("NodeAttribute", attribute, nameClass(QString(), "NodeAttribute"), "LimbNode");
         limb.child("TypeFlags").addString("Skeleton");
         FbxNode &node = scene.object("Model", model, nameClass(joint.name, "Model"), "LimbNode");
         node.child("Version").addInt32(232);
         FbxNode &props = node.child("Properties70");
-        const bool keyed = animated && !joint.isEndSite;
-        const bool translated = keyed && hasPositionChannel(joint);
-        // The rest pose: the joint at its offset, unrotated, as in BVH.
-        vector3(property(props, "Lcl Translation", "Lcl Translation", "", translated ? "A+" : "A"), joint.offset);
-        vector3(property(props, "Lcl Rotation", "Lcl Rotation", "", keyed ? "A+" : "A"), Eigen::Vector3d::Zero());
-        vector3(property(props, "Lcl Scaling", "Lcl Scaling", "", "A"), Eigen::Vector3d::Ones());
+        const bool translated = animated && !joint.isEndSite && hasPositionChannel(joint);
+        // The rest pose: the joint at its offset, unrotated (the template's rotation), as in BVH.
+        if (translated || !joint.offset.isZero())
+            vector3(property(props, "Lcl Translation", "Lcl Translation", "", translated ? "A+" : "A"), joint.offset);
         property(props, "DefaultAttributeIndex", "int", "Integer").addInt32(0);
-        property(props, "InheritType", "enum", "").addInt32(1);
-        node.child("MultiLayer").addInt32(0);
-        node.child("MultiTake").addInt32(0);
-        node.child("Shading").addBool(true);
-        node.child("Culling").addString("CullingOff");
         scene.connect(model, joint.parent >= 0 ? models[static_cast<size_t>(joint.parent)] : 0);
         scene.connect(attribute, model);
     }

@@ -63,6 +63,24 @@ qint64 fixedOverhead(const Take &take, int clips = 1)
     return FbxWriter::toFbx(take.skeleton, take.motion, oneFrame).size();
 }
 
+/**
+ * With MOCAPCUT_FBX_KEEP_DIR set, the FBX written from a take and the GLB of the same clip are
+ * copied there (named after the take), for tests/tools/fbx_size_breakdown.py to show where
+ * their bytes go.
+ */
+void keepForInspection(const QString &fbx, const QString &take, const QByteArray &glb)
+{
+    const QString dir = qEnvironmentVariable("MOCAPCUT_FBX_KEEP_DIR");
+    if (dir.isEmpty() || !QDir().mkpath(dir))
+        return;
+    const QString base = QDir(dir).filePath(QString(take).replace(QLatin1Char('/'), QLatin1Char('_')));
+    QFile::remove(base + QStringLiteral(".fbx"));
+    QFile::copy(fbx, base + QStringLiteral(".fbx"));
+    QFile out(base + QStringLiteral(".glb"));
+    if (out.open(QIODevice::WriteOnly))
+        out.write(glb);
+}
+
 /** The largest distance of a joint from the first root in frame 0: the tolerance's yardstick. */
 double sizeOf(const Take &take)
 {
@@ -179,6 +197,7 @@ private slots:
         const qint64 fbxBytes = QFileInfo(fbx).size();
         const qint64 glbBytes = GltfWriter::toGlb(source.skeleton, source.motion, clips).size();
         const qint64 fixedBytes = fixedOverhead(source);
+        keepForInspection(fbx, file, GltfWriter::toGlb(source.skeleton, source.motion, clips));
         const double ratio = double(fbxBytes) / double(glbBytes);
         const double perFrameRatio = double(fbxBytes - fixedBytes) / double(glbBytes);
         qInfo("%s: %d joints, %d frames, FBX %lld bytes = %.3f x GLB (%lld bytes fixed, the rest %.3f x GLB); "
