@@ -3,8 +3,10 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 
 namespace mocapcut {
 
@@ -40,6 +42,49 @@ std::vector<int> keepWhile(int n, const std::function<bool(int from, int to)> &f
 }
 
 Eigen::Vector3d toDouble(const Eigen::Vector3f &v) { return v.cast<double>(); }
+
+bool isConstant(const std::vector<Eigen::Vector3f> &values, int component)
+{
+    for (const Eigen::Vector3f &v : values)
+        if (v[component] != values.front()[component])
+            return false;
+    return true;
+}
+
+/** One curve's keys: every dropped frame of the component within tolerance of linear interpolation. */
+std::vector<int> componentKeys(const std::vector<Eigen::Vector3f> &exact, const std::vector<Eigen::Vector3f> &written,
+                               int component, double tolerance)
+{
+    const int n = static_cast<int>(exact.size());
+    if (n > 1 && isConstant(written, component))
+        return {0, n - 1};
+    return keepWhile(n, [&](int from, int to) {
+        const double a = written[static_cast<size_t>(from)][component];
+        const double b = written[static_cast<size_t>(to)][component];
+        for (int f = from + 1; f < to; ++f) {
+            const double t = double(f - from) / double(to - from);
+            if (std::abs(a + t * (b - a) - double(exact[static_cast<size_t>(f)][component])) > tolerance)
+                return false;
+        }
+        return true;
+    });
+}
+
+/** A curve's value at every frame, its keys' written values interpolated linearly between them. */
+std::vector<double> evaluated(const std::vector<int> &keys, const std::vector<Eigen::Vector3f> &written, int component)
+{
+    std::vector<double> out(written.size());
+    for (size_t k = 0; k + 1 < keys.size(); ++k) {
+        const int from = keys[k], to = keys[k + 1];
+        const double a = written[static_cast<size_t>(from)][component];
+        const double b = written[static_cast<size_t>(to)][component];
+        for (int f = from; f <= to; ++f)
+            out[static_cast<size_t>(f)] = a + double(f - from) / double(to - from) * (b - a);
+    }
+    if (keys.size() == 1)
+        out[0] = written[0][component];
+    return out;
+}
 
 } // namespace
 
@@ -87,6 +132,99 @@ std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &exact, do
         }
         return true;
     });
+}
+
+CurveKeyFrames rotationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &exact, double toleranceDegrees,
+                                         const std::vector<Eigen::Vector3f> *written)
+{
+    const std::vector<Eigen::Vector3f> &values = written ? *written : exact;
+    const int n = static_cast<int>(exact.size());
+    CurveKeyFrames keys;
+    for (int c = 0; c < 3; ++c)
+        keys[static_cast<size_t>(c)] = componentKeys(exact, values, c, toleranceDegrees);
+    if (n < 3)
+        return keys;
+    std::vector<Eigen::Quaterniond> want(static_cast<size_t>(n));
+    for (int f = 0; f < n; ++f)
+        want[static_cast<size_t>(f)] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(toDouble(exact[static_cast<size_t>(f)])));
+    const double tolerance = toleranceDegrees * kDegToRad;
+    // Each pass adds every frame that fails as a key of all three curves; a frame that is a key
+    // of all three is its written value, so the passes end.
+    for (;;) {
+        std::array<std::vector<double>, 3> curve;
+        std::vector<char> keyCount(static_cast<size_t>(n), 0);
+        for (int c = 0; c < 3; ++c) {
+            curve[static_cast<size_t>(c)] = evaluated(keys[static_cast<size_t>(c)], values, c);
+            for (int f : keys[static_cast<size_t>(c)])
+                ++keyCount[static_cast<size_t>(f)];
+        }
+        std::vector<Eigen::Quaterniond> rebuilt(static_cast<size_t>(n));
+        for (int f = 0; f < n; ++f)
+            rebuilt[static_cast<size_t>(f)] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(
+                Eigen::Vector3d(curve[0][static_cast<size_t>(f)], curve[1][static_cast<size_t>(f)], curve[2][static_cast<size_t>(f)])));
+        // A failing frame becomes a key of the curve that is furthest from its exact angle there
+        // and is not a key there yet.
+        std::array<std::vector<int>, 3> failing;
+        int previous = 0; // the last time of the union before f
+        for (int f = 1; f < n - 1; ++f) {
+            const size_t i = static_cast<size_t>(f);
+            if (keyCount[i] == 3) {
+                previous = f;
+                continue;
+            }
+            bool fails = rebuilt[i].angularDistance(want[i]) > tolerance;
+            for (int c = 0; c < 3 && !fails; ++c)
+                fails = std::abs(curve[static_cast<size_t>(c)][i] - double(exact[i][c])) > toleranceDegrees;
+            if (!fails && keyCount[i] == 0) {
+                int next = f + 1;
+                while (keyCount[static_cast<size_t>(next)] == 0)
+                    ++next;
+                const Eigen::Quaterniond &qa = rebuilt[static_cast<size_t>(previous)];
+                Eigen::Quaterniond qb = rebuilt[static_cast<size_t>(next)];
+                if (qa.dot(qb) < 0)
+                    qb.coeffs() = -qb.coeffs();
+                const double t = double(f - previous) / double(next - previous);
+                Eigen::Quaterniond linear;
+                linear.coeffs() = (1 - t) * qa.coeffs() + t * qb.coeffs();
+                fails = qa.slerp(t, qb).angularDistance(want[i]) > tolerance || linear.normalized().angularDistance(want[i]) > tolerance;
+            }
+            if (fails) {
+                int worst = -1;
+                double worstError = -1;
+                for (int c = 0; c < 3; ++c) {
+                    const std::vector<int> &k = keys[static_cast<size_t>(c)];
+                    if (std::binary_search(k.begin(), k.end(), f))
+                        continue;
+                    const double e = std::abs(curve[static_cast<size_t>(c)][i] - double(exact[i][c]));
+                    if (e > worstError) {
+                        worstError = e;
+                        worst = c;
+                    }
+                }
+                failing[static_cast<size_t>(worst)].push_back(f);
+            }
+            if (keyCount[i] > 0)
+                previous = f;
+        }
+        if (failing[0].empty() && failing[1].empty() && failing[2].empty())
+            return keys;
+        for (size_t c = 0; c < 3; ++c) {
+            std::vector<int> merged;
+            merged.reserve(keys[c].size() + failing[c].size());
+            std::set_union(keys[c].begin(), keys[c].end(), failing[c].begin(), failing[c].end(), std::back_inserter(merged));
+            keys[c] = std::move(merged);
+        }
+    }
+}
+
+CurveKeyFrames translationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &exact, double tolerance,
+                                            const std::vector<Eigen::Vector3f> *written)
+{
+    const std::vector<Eigen::Vector3f> &values = written ? *written : exact;
+    CurveKeyFrames keys;
+    for (int c = 0; c < 3; ++c)
+        keys[static_cast<size_t>(c)] = componentKeys(exact, values, c, tolerance);
+    return keys;
 }
 
 std::vector<int> translationKeyFrames(const std::vector<Eigen::Vector3f> &exact, double tolerance,

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <vector>
 
 namespace mocapcut {
@@ -30,6 +31,32 @@ namespace mocapcut {
  */
 std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &exact, double toleranceDegrees,
                                    const std::vector<Eigen::Vector3f> *written = nullptr);
+
+/** Key frames for each of the three curves of a node, each sorted and starting at 0. */
+using CurveKeyFrames = std::array<std::vector<int>, 3>;
+
+/**
+ * Keys for XYZ Euler angles in degrees as rotationKeyFrames(), but each curve keeps its own:
+ * a component that moves slowly or not at all needs fewer keys than the one that moves
+ * most. Importers then evaluate every curve at the union of the node's key times, so what
+ * is checked, at every frame that is not a key of all three curves, is what each of them
+ * rebuilds: the rotation of the three curves interpolated linearly (the FBX SDK, and the
+ * values Blender and Assimp take at the union's times) within toleranceDegrees of the exact
+ * one, each angle within toleranceDegrees too, and between two times of the union the
+ * rotation slerped (Assimp, MocapCut's reader) and the one of the normalised linear
+ * quaternion (Blender's F-curves). Where that fails the frame becomes a key of every curve,
+ * until nothing fails. A curve whose written value is the same at every frame keeps only
+ * the first and last.
+ */
+CurveKeyFrames rotationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &exact, double toleranceDegrees,
+                                         const std::vector<Eigen::Vector3f> *written = nullptr);
+
+/**
+ * Keys for translations, each curve its own: linear interpolation is per component in
+ * every importer, so each curve only has to hold its own frames within tolerance.
+ */
+CurveKeyFrames translationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &exact, double tolerance,
+                                            const std::vector<Eigen::Vector3f> *written = nullptr);
 
 /** Keys for translations: every component of a dropped frame within tolerance of linear interpolation. */
 std::vector<int> translationKeyFrames(const std::vector<Eigen::Vector3f> &exact, double tolerance,

@@ -29,7 +29,7 @@ constexpr int kCustomTimeMode = 14;
 // Linear interpolation with the tangent flags Blender's exporter writes (auto, generic clamp progressive).
 constexpr std::int32_t kKeyFlags = (1 << 2) | (1 << 8) | (1 << 13) | (1 << 14);
 // See keyToleranceFor().
-constexpr double kKeyToleranceDegrees = 0.004;
+constexpr double kKeyToleranceDegrees = 0.002;
 constexpr double kKeyToleranceOfSize = 1e-5;
 constexpr double kDegreeStep = 1.0 / 512.0;
 const char *const kCreator = "MocapCut " MOCAPCUT_VERSION;
@@ -153,7 +153,7 @@ bool isConstant(const std::vector<Eigen::Vector3f> &values, int component)
  */
 void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const char *name, const char *modelProperty,
                   const Eigen::Vector3d &rest, const ClipTimes &times, const std::vector<Eigen::Vector3f> &values,
-                  const std::vector<int> &keyFrames)
+                  const CurveKeyFrames &keyFrames)
 {
     const std::int64_t id = scene.newId();
     FbxNode &node = scene.object("AnimationCurveNode", id, nameClass(QString::fromLatin1(name), "AnimCurveNode"), "");
@@ -163,7 +163,6 @@ void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const
         property(props, channels[a], "Number", "", "A").addDouble(values.front()[a]);
     scene.connect(id, layer);
     scene.connect(id, model, modelProperty);
-    const std::vector<int> ends = keyFrames.size() > 1 ? std::vector<int>{keyFrames.front(), keyFrames.back()} : keyFrames;
     int written = 0;
     for (int a = 0; a < 3; ++a) {
         const bool constant = isConstant(values, a);
@@ -172,7 +171,7 @@ void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const
         const bool atRest = constant && values.front()[a] == 0.0f && rest[a] == 0.0;
         if (atRest && (written > 0 || a < 2))
             continue;
-        addCurve(scene, id, channels[a], times, constant ? ends : keyFrames, values, a);
+        addCurve(scene, id, channels[a], times, keyFrames[static_cast<size_t>(a)], values, a);
         ++written;
     }
 }
@@ -400,7 +399,7 @@ void addJointCurves(FbxScene &scene, std::int64_t layer, std::int64_t model, con
             exact[f] = channelTranslation(joint, motion.row(clip.first + static_cast<int>(f))).cast<float>();
         const std::vector<Eigen::Vector3f> written = quantized(exact, tolerance.lengthStep);
         addCurveNode(scene, layer, model, "T", "Lcl Translation", joint.offset, times, written,
-                     translationKeyFrames(exact, tolerance.length, &written));
+                     translationKeyFramesPerCurve(exact, tolerance.length, &written));
     }
     // Joints without rotation channels get a rotation curve too, so importers see a keyed
     // skeleton rather than joints left at their rest pose.
@@ -410,7 +409,7 @@ void addJointCurves(FbxScene &scene, std::int64_t layer, std::int64_t model, con
                     * kRadToDeg).cast<float>();
     const std::vector<Eigen::Vector3f> written = quantized(exact, tolerance.degreeStep);
     addCurveNode(scene, layer, model, "R", "Lcl Rotation", Eigen::Vector3d::Zero(), times, written,
-                 rotationKeyFrames(exact, tolerance.degrees, &written));
+                 rotationKeyFramesPerCurve(exact, tolerance.degrees, &written));
 }
 
 void addTake(FbxNode &takes, const QString &name, std::int64_t stop)
