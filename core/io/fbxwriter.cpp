@@ -13,6 +13,7 @@
 #include <QSet>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -135,24 +136,19 @@ void addCurve(FbxScene &scene, std::int64_t curveNode, const char *channel, cons
     scene.connect(id, curveNode, channel);
 }
 
-bool isConstant(const std::vector<Eigen::Vector3f> &values, int component)
-{
-    for (const Eigen::Vector3f &v : values)
-        if (v[component] != values.front()[component])
-            return false;
-    return true;
-}
+/** Per component of a curve node: whether it stays at the model's own value in every clip of the file. */
+using StillComponents = std::array<bool, 3>;
 
 /**
- * A "T" or "R" curve node on a model, with a curve per component that changes over the clip
- * (keyed at keyFrames, which the reduction chose for the three together). A component that
- * stays at 0 where the model's rest value is 0 too gets no curve, as Blender's exporter leaves
- * constant curves out: importers take the rest value for it. One that stays at another value
- * keeps its first and last key. A node keeps at least one curve (Blender's exporter notes that
- * Unreal mishandles unkeyed bones under keyed ones), so importers see the joint as keyed.
+ * A "T" or "R" curve node on a model, with a curve per component (keyed at its own frames,
+ * see rotationKeyFramesPerCurve()) but those that stay at 0, the model's own value, in every
+ * clip of the file: importers take the model's value for a missing curve (Blender takes the
+ * one it last set, from another stack, hence every clip). A node keeps at least one curve
+ * (Blender's exporter notes that Unreal mishandles unkeyed bones under keyed ones, and
+ * MocapCut's reader warns about joints without keys), so importers see the joint as keyed.
  */
 void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const char *name, const char *modelProperty,
-                  const Eigen::Vector3d &rest, const ClipTimes &times, const std::vector<Eigen::Vector3f> &values,
+                  const StillComponents &still, const ClipTimes &times, const std::vector<Eigen::Vector3f> &values,
                   const CurveKeyFrames &keyFrames)
 {
     const std::int64_t id = scene.newId();
@@ -165,11 +161,7 @@ void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const
     scene.connect(id, model, modelProperty);
     int written = 0;
     for (int a = 0; a < 3; ++a) {
-        const bool constant = isConstant(values, a);
-        // Only at a rest value of 0, where importers agree whether they fill a missing component
-        // with the model's value or with 0.
-        const bool atRest = constant && values.front()[a] == 0.0f && rest[a] == 0.0;
-        if (atRest && (written > 0 || a < 2))
+        if (still[static_cast<size_t>(a)] && (written > 0 || a < 2))
             continue;
         addCurve(scene, id, channels[a], times, keyFrames[static_cast<size_t>(a)], values, a);
         ++written;
@@ -388,28 +380,60 @@ std::int64_t addStack(FbxScene &scene, const QString &name, std::int64_t stop)
     return layer;
 }
 
-/** A joint's curves over a clip: "T" for position channels, "R" always (constant for a joint without rotation channels). */
-void addJointCurves(FbxScene &scene, std::int64_t layer, std::int64_t model, const Joint &joint, const Motion &motion,
-                    const AnimationClip &clip, const ClipTimes &times, const KeyTolerance &tolerance)
+/** A joint's values over a clip, per frame: as the take has them, and as the file holds them (rounded). */
+struct Track {
+    std::vector<Eigen::Vector3f> exact;
+    std::vector<Eigen::Vector3f> written;
+};
+
+/** A joint's translation (empty without position channels) and XYZ Euler angles in degrees over a clip. */
+struct JointTracks {
+    Track translation;
+    Track rotation;
+};
+
+JointTracks jointTracks(const Joint &joint, const Motion &motion, const AnimationClip &clip, const KeyTolerance &tolerance)
 {
-    const size_t frames = times.ticks.size();
-    std::vector<Eigen::Vector3f> exact(frames);
+    const size_t frames = static_cast<size_t>(clip.last - clip.first + 1);
+    JointTracks out;
     if (hasPositionChannel(joint)) {
+        out.translation.exact.resize(frames);
         for (size_t f = 0; f < frames; ++f)
-            exact[f] = channelTranslation(joint, motion.row(clip.first + static_cast<int>(f))).cast<float>();
-        const std::vector<Eigen::Vector3f> written = quantized(exact, tolerance.lengthStep);
-        addCurveNode(scene, layer, model, "T", "Lcl Translation", joint.offset, times, written,
-                     translationKeyFramesPerCurve(exact, tolerance.length, &written));
+            out.translation.exact[f] = channelTranslation(joint, motion.row(clip.first + static_cast<int>(f))).cast<float>();
+        out.translation.written = quantized(out.translation.exact, tolerance.lengthStep);
     }
     // Joints without rotation channels get a rotation curve too, so importers see a keyed
     // skeleton rather than joints left at their rest pose.
     EulerXyzTracker tracker;
+    out.rotation.exact.resize(frames);
     for (size_t f = 0; f < frames; ++f)
-        exact[f] = (tracker.next(channelRotation(joint, motion.row(clip.first + static_cast<int>(f))).toRotationMatrix())
-                    * kRadToDeg).cast<float>();
-    const std::vector<Eigen::Vector3f> written = quantized(exact, tolerance.degreeStep);
-    addCurveNode(scene, layer, model, "R", "Lcl Rotation", Eigen::Vector3d::Zero(), times, written,
-                 rotationKeyFramesPerCurve(exact, tolerance.degrees, &written));
+        out.rotation.exact[f] = (tracker.next(channelRotation(joint, motion.row(clip.first + static_cast<int>(f))).toRotationMatrix())
+                                 * kRadToDeg).cast<float>();
+    out.rotation.written = quantized(out.rotation.exact, tolerance.degreeStep);
+    return out;
+}
+
+/** Clears the components of still that the track moves away from rest (a component rest gives 0 for). */
+void keepStill(StillComponents &still, const Track &track, const Eigen::Vector3d &rest)
+{
+    for (int a = 0; a < 3; ++a)
+        for (const Eigen::Vector3f &v : track.written)
+            if (v[a] != 0.0f || rest[a] != 0.0)
+                still[static_cast<size_t>(a)] = false;
+}
+
+/** A joint's curves over a clip: "T" for position channels, "R" always. */
+void addJointCurves(FbxScene &scene, std::int64_t layer, std::int64_t model, const JointTracks &tracks,
+                    const StillComponents &stillTranslation, const StillComponents &stillRotation, const ClipTimes &times,
+                    const KeyTolerance &tolerance)
+{
+    const Track &t = tracks.translation;
+    if (!t.exact.empty())
+        addCurveNode(scene, layer, model, "T", "Lcl Translation", stillTranslation, times, t.written,
+                     translationKeyFramesPerCurve(t.exact, tolerance.length, &t.written));
+    const Track &r = tracks.rotation;
+    addCurveNode(scene, layer, model, "R", "Lcl Rotation", stillRotation, times, r.written,
+                 rotationKeyFramesPerCurve(r.exact, tolerance.degrees, &r.written));
 }
 
 void addTake(FbxNode &takes, const QString &name, std::int64_t stop)
@@ -466,12 +490,27 @@ QByteArray FbxWriter::toFbx(const Skeleton &skeleton, const Motion &motion, cons
     FbxNode &takes = top.emplace_back("Takes");
     takes.child("Current").addString(names.value(0));
     const KeyTolerance tolerance = keyToleranceFor(skeleton);
+    const size_t joints = static_cast<size_t>(skeleton.jointCount());
+    std::vector<std::vector<JointTracks>> tracks(static_cast<size_t>(clips.size()), std::vector<JointTracks>(joints));
+    std::vector<StillComponents> stillTranslation(joints, {true, true, true});
+    std::vector<StillComponents> stillRotation(joints, {true, true, true});
+    for (int i = 0; i < clips.size(); ++i)
+        for (size_t j = 0; j < joints; ++j) {
+            const Joint &joint = skeleton.joint(static_cast<int>(j));
+            if (joint.isEndSite)
+                continue;
+            JointTracks &t = tracks[static_cast<size_t>(i)][j];
+            t = jointTracks(joint, motion, clips[i], tolerance);
+            keepStill(stillTranslation[j], t.translation, joint.offset);
+            keepStill(stillRotation[j], t.rotation, Eigen::Vector3d::Zero());
+        }
     for (int i = 0; i < clips.size(); ++i) {
         const ClipTimes times = clipTimes(clips[i], time);
         const std::int64_t layer = addStack(scene, names[i], times.stop);
-        for (int j = 0; j < skeleton.jointCount(); ++j)
-            if (!skeleton.joint(j).isEndSite)
-                addJointCurves(scene, layer, models[static_cast<size_t>(j)], skeleton.joint(j), motion, clips[i], times, tolerance);
+        for (size_t j = 0; j < joints; ++j)
+            if (!skeleton.joint(static_cast<int>(j)).isEndSite)
+                addJointCurves(scene, layer, models[j], tracks[static_cast<size_t>(i)][j], stillTranslation[j], stillRotation[j], times,
+                               tolerance);
         addTake(takes, names[i], times.stop);
     }
     addDefinitions(definitions, scene);
