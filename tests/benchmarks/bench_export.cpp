@@ -73,7 +73,8 @@ void rotationKeyReduction(benchmark::State &state)
         keys = 0;
         for (const std::vector<Eigen::Vector3f> &c : curves) {
             const std::vector<Eigen::Vector3f> written = quantized(c, 1.0 / 512.0);
-            keys += rotationKeyFrames(c, 0.004, &written).size();
+            for (const std::vector<int> &k : rotationKeyFramesPerCurve(c, 0.002, &written))
+                keys += k.size();
         }
     }
     state.counters["keys"] = double(keys);
