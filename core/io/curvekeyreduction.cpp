@@ -96,44 +96,6 @@ Eigen::Matrix3d rotationOfEulerXyzDegrees(const Eigen::Vector3d &degrees)
         .toRotationMatrix();
 }
 
-std::vector<int> rotationKeyFrames(const std::vector<Eigen::Vector3f> &exact, double toleranceDegrees,
-                                   const std::vector<Eigen::Vector3f> *written)
-{
-    const std::vector<Eigen::Vector3f> &keys = written ? *written : exact;
-    const int n = static_cast<int>(exact.size());
-    auto quaternions = [](const std::vector<Eigen::Vector3f> &angles) {
-        std::vector<Eigen::Quaterniond> q(angles.size());
-        for (size_t f = 0; f < q.size(); ++f)
-            q[f] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(toDouble(angles[f])));
-        return q;
-    };
-    const std::vector<Eigen::Quaterniond> q = quaternions(exact);
-    const std::vector<Eigen::Quaterniond> qKeys = written ? quaternions(keys) : q;
-    const double tolerance = toleranceDegrees * kDegToRad;
-    return keepWhile(n, [&](int from, int to) {
-        const Eigen::Vector3d a = toDouble(keys[static_cast<size_t>(from)]);
-        const Eigen::Vector3d b = toDouble(keys[static_cast<size_t>(to)]);
-        const Eigen::Quaterniond &qa = qKeys[static_cast<size_t>(from)];
-        Eigen::Quaterniond qb = qKeys[static_cast<size_t>(to)];
-        if (qa.dot(qb) < 0) // both importers interpolate the short way
-            qb.coeffs() = -qb.coeffs();
-        for (int f = from + 1; f < to; ++f) {
-            const double t = double(f - from) / double(to - from);
-            const Eigen::Vector3d e = a + t * (b - a);
-            if ((e - toDouble(exact[static_cast<size_t>(f)])).cwiseAbs().maxCoeff() > toleranceDegrees)
-                return false;
-            const Eigen::Quaterniond &want = q[static_cast<size_t>(f)];
-            if (qa.slerp(t, qb).angularDistance(want) > tolerance)
-                return false;
-            Eigen::Quaterniond linear;
-            linear.coeffs() = (1 - t) * qa.coeffs() + t * qb.coeffs();
-            if (linear.normalized().angularDistance(want) > tolerance)
-                return false;
-        }
-        return true;
-    });
-}
-
 CurveKeyFrames rotationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &exact, double toleranceDegrees,
                                          const std::vector<Eigen::Vector3f> *written)
 {
@@ -148,8 +110,8 @@ CurveKeyFrames rotationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &exa
     for (int f = 0; f < n; ++f)
         want[static_cast<size_t>(f)] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(toDouble(exact[static_cast<size_t>(f)])));
     const double tolerance = toleranceDegrees * kDegToRad;
-    // Each pass adds every frame that fails as a key of all three curves; a frame that is a key
-    // of all three is its written value, so the passes end.
+    // Each pass adds a key at every frame that fails; a frame that is a key of all three curves
+    // is not checked again (it holds its written values), so the passes end.
     for (;;) {
         std::array<std::vector<double>, 3> curve;
         std::vector<char> keyCount(static_cast<size_t>(n), 0);
@@ -225,22 +187,6 @@ CurveKeyFrames translationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &
     for (int c = 0; c < 3; ++c)
         keys[static_cast<size_t>(c)] = componentKeys(exact, values, c, tolerance);
     return keys;
-}
-
-std::vector<int> translationKeyFrames(const std::vector<Eigen::Vector3f> &exact, double tolerance,
-                                      const std::vector<Eigen::Vector3f> *written)
-{
-    const std::vector<Eigen::Vector3f> &keys = written ? *written : exact;
-    return keepWhile(static_cast<int>(exact.size()), [&](int from, int to) {
-        const Eigen::Vector3d a = toDouble(keys[static_cast<size_t>(from)]);
-        const Eigen::Vector3d b = toDouble(keys[static_cast<size_t>(to)]);
-        for (int f = from + 1; f < to; ++f) {
-            const double t = double(f - from) / double(to - from);
-            if ((a + t * (b - a) - toDouble(exact[static_cast<size_t>(f)])).cwiseAbs().maxCoeff() > tolerance)
-                return false;
-        }
-        return true;
-    });
 }
 
 std::vector<Eigen::Vector3f> quantized(const std::vector<Eigen::Vector3f> &values, double step)
