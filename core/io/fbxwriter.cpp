@@ -241,9 +241,10 @@ void addDocuments(std::deque<FbxNode> &top, const QString &activeStack)
 
 /**
  * The object counts, and the Model template: the property values of every joint's model but
- * its translation. Rotation and scaling are the FBX SDK's own defaults; the inherit type
- * (RSrs, as Blender's exporter writes for bones) makes no difference to a skeleton without
- * scaling, so an importer that ignores templates gets the same pose.
+ * its translation. Rotation and scaling are the FBX SDK's own defaults; the default attribute
+ * index (the model's one node attribute) is the value Blender's exporter writes into every
+ * model, noting that the FBX SDK's own default (-1) is invalid; the inherit type (RSrs, as
+ * Blender's exporter writes for bones) makes no difference to a skeleton without scaling.
  */
 void addDefinitions(FbxNode &definitions, const FbxScene &scene)
 {
@@ -265,6 +266,7 @@ void addDefinitions(FbxNode &definitions, const FbxScene &scene)
         vector3(property(props, "Lcl Translation", "Lcl Translation", "", "A"), Eigen::Vector3d::Zero());
         vector3(property(props, "Lcl Rotation", "Lcl Rotation", "", "A"), Eigen::Vector3d::Zero());
         vector3(property(props, "Lcl Scaling", "Lcl Scaling", "", "A"), Eigen::Vector3d::Ones());
+        property(props, "DefaultAttributeIndex", "int", "Integer").addInt32(0);
         property(props, "InheritType", "enum", "").addInt32(1);
     }
 }
@@ -323,8 +325,7 @@ KeyTolerance keyToleranceFor(const Skeleton &skeleton)
 /**
  * One LimbNode model (with its skeleton node attribute) per joint, at its offset and unrotated; their ids.
  * A model lists only the properties that differ from the Model template addDefinitions() writes
- * (as Blender's exporter does): its translation, and the default attribute index Blender's
- * exporter notes the FBX SDK wants set. The node attribute is unnamed (its model carries the
+ * (as Blender's exporter does): its translation. The node attribute is unnamed (its model carries the
  * joint's name), and the records Blender's exporter adds with fixed values (MultiLayer,
  * MultiTake, Shading, Culling) are left out: every importer reads them as optional.
  */
@@ -345,7 +346,6 @@ std::vector<std::int64_t> addSkeleton(FbxScene &scene, const Skeleton &skeleton,
         // The rest pose: the joint at its offset, unrotated (the template's rotation), as in BVH.
         if (translated || !joint.offset.isZero())
             vector3(property(props, "Lcl Translation", "Lcl Translation", "", translated ? "A+" : "A"), joint.offset);
-        property(props, "DefaultAttributeIndex", "int", "Integer").addInt32(0);
         scene.connect(model, joint.parent >= 0 ? models[static_cast<size_t>(joint.parent)] : 0);
         scene.connect(attribute, model);
     }
