@@ -20,6 +20,7 @@
 #include <QDir>
 #include <QDirIterator>
 #include <QFile>
+#include <QHash>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -43,16 +44,60 @@ constexpr int kMaxFrames = 1500;
 
 /** The size the FBX export is held to, next to the GLB of the same clips. */
 constexpr double kTargetRatio = 1.2;
+
 /**
- * Only the takes of 1500 frames or more meet kTargetRatio as a whole (every CMU take here,
- * 1.11-1.18x); shorter ones have the same per-frame cost but a fixed overhead that no
- * encoding choice within FBX removes: the header and definitions, a model, node attribute
- * and curve node per joint and some 390 bytes of records per curve, 56-81 KB for a 31- to
- * 38-joint skeleton against a few KB of JSON in the GLB (1.21-1.25x at 720 frames, 1.9x at
- * 173, 5-7x for the toy takes of 1-4 frames), and 64-bit key times in every curve. What every take meets: its FBX beyond that fixed overhead
- * (measured as the FBX of one-frame clips of the take) under kTargetRatio times the GLB.
+ * The files that stay above kTargetRatio times their GLB, and the bound each is held to
+ * instead: its measured ratio rounded up by about 1 %. An FBX is its key arrays (KeyTime and
+ * KeyValueFloat, zlib-compressed: 0.80-1.06 times the GLB's key data for the takes here,
+ * since every curve keeps its own 64-bit key times) and records around them that the GLB has
+ * no counterpart of: per joint a model, a node attribute and their connections (about 350
+ * bytes), per clip and keyed joint a curve node (276 bytes, 96 of connections) and per curve
+ * 340 bytes of records beside its keys (Default, KeyVer, KeyAttrFlags, KeyAttrDataFloat,
+ * KeyAttrRefCount, the FBX SDK's and Blender's own writers write every one) and a 47-byte
+ * connection, and per file 4.3 KB (header, global settings, definitions, documents): 63 KB
+ * for a 38-joint CMU skeleton with one clip, against a few hundred bytes of JSON per joint in
+ * the GLB. A take stays above kTargetRatio when those records weigh more than 1.2 minus its
+ * key ratio times the GLB (tests/tools/fbx_size_breakdown.py --objects shows both); for the
+ * toy takes (1-69 frames) the records alone are 1.6-6.6 times the GLB.
  */
-constexpr int kFramesForTargetRatio = 1500;
+const QHash<QString, double> kMeasuredBounds{
+    // 2-4 frames of 3-25 joints: 10-44 KB of records, the GLB 1.7-9.2 KB in all.
+    {QStringLiteral("bvh/biovision_spec_example__bvhio.bvh"), 5.26},
+    {QStringLiteral("bvh/full_precision_frame_time__pybvh.bvh"), 6.82},
+    {QStringLiteral("bvh/rotation_first_root__pybvh.bvh"), 6.12},
+    {QStringLiteral("bvh/threejs_pirouette_first3frames.bvh"), 4.96},
+    {QStringLiteral("formats/partial_keys.gltf"), 5.01},
+    {QStringLiteral("formats/partial_keys_external.gltf"), 5.01},
+    {QStringLiteral("formats/z_up_cm.dae"), 4.68},
+    // One frame of 29 joints: 36 KB of records, a 9.9 KB GLB.
+    {QStringLiteral("bvh/single_frame__pybvh_standard_skeleton.bvh"), 3.74},
+    // 21 and 40 frames of 17 and 11 joints: 24 and 23 KB of records, 12 and 11 KB GLBs.
+    {QStringLiteral("formats/animation_with_skeleton.fbx"), 2.06},
+    {QStringLiteral("formats/huesitos.fbx"), 2.63},
+    // 69 frames of 70 joints: 119 KB of records, an 85 KB GLB.
+    {QStringLiteral("bvh/mixamo_style__bvh-python_test_freebvh.bvh"), 1.92},
+    // 270 frames, 30 joints: 50 KB of records where 1.2x would leave 38 KB.
+    {QStringLiteral("bvh/sfu_0005_Walking001__bvhtodeepmimic.bvh"), 1.31},
+    // 343 and 173 frames of CMU ASF/AMC: key arrays 1.06x the GLB, so 1.2x would leave 25 and
+    // 14 KB for the 64 KB of records.
+    {QStringLiteral("cmu/asf_amc/02_01.amc"), 1.44},
+    {QStringLiteral("cmu/asf_amc/02_03.amc"), 1.74},
+};
+
+/** Checks ratio against kTargetRatio, or the measured bound of what does not meet it (which must still not meet it). */
+bool withinSizeBound(const QString &what, double ratio, double measuredBound, QString *why)
+{
+    if (measuredBound <= 0) {
+        *why = QStringLiteral("%1: %2 x GLB, above %3").arg(what).arg(ratio).arg(kTargetRatio);
+        return ratio < kTargetRatio;
+    }
+    if (ratio < kTargetRatio) {
+        *why = QStringLiteral("%1 now meets %2 x GLB (%3): take its measured bound out").arg(what).arg(kTargetRatio).arg(ratio);
+        return false;
+    }
+    *why = QStringLiteral("%1: %2 x GLB, above its measured %3").arg(what).arg(ratio).arg(measuredBound);
+    return ratio < measuredBound;
+}
 
 /** The FBX bytes of the same skeleton with clips of one frame each: what the clips cost before their keys. */
 qint64 fixedOverhead(const Take &take, int clips = 1)
@@ -207,8 +252,52 @@ private slots:
         QVERIFY2(d.distance < 1e-4 * size, qPrintable(QString::number(d.distance)));
         QVERIFY2(d.angle < 0.01, qPrintable(QString::number(d.angle)));
         QVERIFY2(perFrameRatio < kTargetRatio, qPrintable(QStringLiteral("%1 (%2 fixed) vs %3: %4").arg(fbxBytes).arg(fixedBytes).arg(glbBytes).arg(perFrameRatio)));
-        if (last + 1 >= kFramesForTargetRatio)
-            QVERIFY2(ratio < kTargetRatio, qPrintable(QStringLiteral("%1 vs %2: %3").arg(fbxBytes).arg(glbBytes).arg(ratio)));
+        QVERIFY2(withinSizeBound(file, ratio, kMeasuredBounds.value(file), &why), qPrintable(why));
+    }
+
+    /** Takes cut where the detector cuts them, every clip a stack of one file, next to the GLB of the same clips. */
+    void severalClipsInOneFile_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QList<int>>("cuts");
+        QTest::addColumn<double>("measuredBound");
+        QTest::newRow("13_29, 6 clips") << QStringLiteral("cmu/bvh/13_29.bvh") << QList<int>{505, 1345, 1897, 2749, 3781} << 0.0;
+        QTest::newRow("13_30, 5 clips") << QStringLiteral("cmu/bvh/13_30.bvh") << QList<int>{253, 853, 1429, 1969} << 0.0;
+        // Each clip pays its curves' records (43 KB of the 64 KB above): 1854 frames in three clips, 1.225x.
+        QTest::newRow("02_05, 3 clips") << QStringLiteral("cmu/asf_amc/02_05.amc") << QList<int>{1080, 1644} << 1.24;
+        // 720 frames in two clips, 1.267x.
+        QTest::newRow("13_29 first 6 s, 2 clips") << QStringLiteral("formats/cmu_13_29_first6s.bvh") << QList<int>{469} << 1.28;
+    }
+
+    void severalClipsInOneFile()
+    {
+        QFETCH(QString, file);
+        QFETCH(QList<int>, cuts);
+        QFETCH(double, measuredBound);
+        Take source;
+        LoadError error;
+        QVERIFY2(readTake(kData + QLatin1Char('/') + file, source, error), qPrintable(error.toString()));
+        QList<AnimationClip> clips;
+        int first = 0;
+        for (int cut : cuts + QList<int>{source.motion.frameCount()}) {
+            clips.append(AnimationClip{QStringLiteral("clip"), first, cut - 1});
+            first = cut;
+        }
+        QString why;
+        const QByteArray fbx = FbxWriter::toFbx(source.skeleton, source.motion, clips, &why);
+        QVERIFY2(!fbx.isEmpty(), qPrintable(why));
+        QTemporaryDir tmp;
+        QFile out(tmp.filePath(QStringLiteral("clips.fbx")));
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(fbx);
+        out.close();
+        QStringList names;
+        QVERIFY2(AssimpReader::animationNames(out.fileName(), names, error), qPrintable(error.toString()));
+        QCOMPARE(names.size(), clips.size());
+        const qint64 glb = GltfWriter::toGlb(source.skeleton, source.motion, clips).size();
+        const double ratio = double(fbx.size()) / double(glb);
+        qInfo("%s: %lld clips, FBX %lld bytes, GLB %lld: %.3f x", qPrintable(file), qint64(clips.size()), qint64(fbx.size()), glb, ratio);
+        QVERIFY2(withinSizeBound(QString::fromLatin1(QTest::currentDataTag()), ratio, measuredBound, &why), qPrintable(why));
     }
 
     void jointNamesAreKept()
@@ -295,13 +384,16 @@ private slots:
         QList<AnimationClip> clips;
         for (const ExportedClip &c : r.clips)
             clips.append(AnimationClip{c.animation, c.start, c.end});
-        // Three stacks of 240 frames: the fixed overhead of each stack's curves is paid three times.
+        // Three stacks of 240 frames, each paying its curves' records (43 KB, see kMeasuredBounds)
+        // against the 132 KB of GLB a clip: 1.380x.
         const qint64 glb = GltfWriter::toGlb(source.skeleton, source.motion, clips).size();
         const qint64 fbx = QFileInfo(file).size();
         const qint64 fixed = fixedOverhead(source, 3);
         qInfo("three clips in one file: FBX %lld bytes (%lld fixed), GLB %lld: %.3f x, beyond the fixed overhead %.3f x", fbx, fixed, glb,
               double(fbx) / double(glb), double(fbx - fixed) / double(glb));
         QVERIFY2(double(fbx - fixed) < kTargetRatio * double(glb), qPrintable(QStringLiteral("%1 vs %2").arg(fbx).arg(glb)));
+        QString why;
+        QVERIFY2(withinSizeBound(QStringLiteral("three clips"), double(fbx) / double(glb), 1.40, &why), qPrintable(why));
     }
 
     void loopsAndSeamBlend_data()
