@@ -297,12 +297,16 @@ struct KeyTolerance {
 };
 
 /**
- * Rotations within 0.004° per joint (key values rounded to 1/512°, at most 0.001° off, the
- * rest of the budget for dropped keys): the bone angles read back stay within the 0.01°
- * MocapCut holds its round trips to (0.007° at worst over tests/data, where the errors of a
- * chain of joints add up). Mocap is too noisy at this scale for much reduction (about a
- * fifth of the keys go, mostly on still or slow joints); the rounding saves more, a third of
- * the value bytes. Translations within a hundred-thousandth of the skeleton's size.
+ * Rotations within 0.002° per joint (key values rounded to 1/512°, at most 0.001° off, the
+ * rest of the budget for dropped keys). Each curve keeps its own keys, so the frames it drops
+ * come close to the tolerance, where keys shared by the three curves of a node left most of
+ * them far below it: at 0.002° the bone angles read back are within 0.005° and the joints
+ * within 8·10⁻⁵ of the skeleton's size over tests/data (the errors of a chain of joints add
+ * up; MocapCut holds its round trips to 0.01° and 10⁻⁴), about 28 % of the keys go (CMU
+ * 13_29) and the files are 1-7 % smaller than with shared keys at 0.004° (which left the
+ * bone angles within 0.007°). The rounding
+ * saves a third of the value bytes. Translations within a hundred-thousandth of the
+ * skeleton's size.
  */
 KeyTolerance keyToleranceFor(const Skeleton &skeleton)
 {

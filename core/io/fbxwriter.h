@@ -20,10 +20,13 @@ namespace mocapcut {
  * animation stack (with one layer of the same name) at the take's frame rate: per joint an
  * "R" curve node (its channels composed in file order, as forward kinematics does, written
  * as FBX's default XYZ Euler angles kept continuous), per joint with position channels a
- * "T" curve node, linear keys starting at time 0 in each stack. Keys are reduced: only the
- * frames that linear interpolation (of the angles, or slerped, or of the quaternions) does
- * not rebuild within 0.004° are kept, the first and last always (see curvekeyreduction.h),
- * with angles rounded to 1/512°. A curve that stays at 0, the joint's rest value, is left out.
+ * "T" curve node, linear keys starting at time 0 in each stack. Keys are reduced: each curve
+ * keeps only the frames that importers, interpolating linearly (the angles, or slerped, or
+ * the quaternions) at the union of the node's key times, do not rebuild within 0.002°
+ * without, the first and last always (see curvekeyreduction.h), with angles rounded to
+ * 1/512°. A curve that stays at 0, the joint's rest value, in every clip is left out. Models
+ * list only what differs from the Model template in the file's definitions (their
+ * translation).
  *
  * The file declares Y up, Z front, X right (right-handed), the frame rate (one of FBX's
  * time modes, else a custom rate) and a unit of one metre (UnitScaleFactor 100): lengths
