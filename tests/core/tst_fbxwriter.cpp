@@ -47,18 +47,19 @@ constexpr double kTargetRatio = 1.2;
 
 /**
  * The files that stay above kTargetRatio times their GLB, and the bound each is held to
- * instead: its measured ratio rounded up by about 1 %. An FBX is its key arrays (KeyTime and
- * KeyValueFloat, zlib-compressed: 0.80-1.06 times the GLB's key data for the takes here,
- * since every curve keeps its own 64-bit key times) and records around them that the GLB has
- * no counterpart of: per joint a model, a node attribute and their connections (about 350
- * bytes), per clip and keyed joint a curve node (276 bytes, 96 of connections) and per curve
- * 340 bytes of records beside its keys (Default, KeyVer, KeyAttrFlags, KeyAttrDataFloat,
- * KeyAttrRefCount, the FBX SDK's and Blender's own writers write every one) and a 47-byte
- * connection, and per file 4.3 KB (header, global settings, definitions, documents): 63 KB
- * for a 38-joint CMU skeleton with one clip, against a few hundred bytes of JSON per joint in
- * the GLB. A take stays above kTargetRatio when those records weigh more than 1.2 minus its
- * key ratio times the GLB (tests/tools/fbx_size_breakdown.py --objects shows both); for the
- * toy takes (1-69 frames) the records alone are 1.6-6.6 times the GLB.
+ * instead: its measured ratio rounded up by about 1 %. An FBX is its key arrays (KeyTime
+ * and KeyValueFloat, zlib-compressed: 0.81-1.06 times the whole GLB for the takes of 173
+ * frames or more, since every curve keeps its own 64-bit key times) and records around them
+ * that the GLB has no counterpart of: per joint a model, a node attribute and their
+ * connections (about 400 bytes), per clip and keyed joint a curve node (276 bytes, 96 of
+ * connections) and per curve 340 bytes of records beside its keys (Default, KeyVer,
+ * KeyAttrFlags, KeyAttrDataFloat, KeyAttrRefCount: the FBX SDK's and Blender's own writers
+ * write every one) and a 47-byte connection, and per file 4.3 KB (header, global settings,
+ * definitions, documents): 63 KB for a 38-joint CMU skeleton with one clip, 43 KB more for
+ * each further clip, against a few hundred bytes of JSON per joint in the GLB. A take stays
+ * above kTargetRatio when those records weigh more than 1.2 minus its key ratio times the
+ * GLB (tests/tools/fbx_size_breakdown.py --objects shows both); for the toy takes (1-69
+ * frames) the records alone are 1.4-6.6 times the GLB.
  */
 const QHash<QString, double> kMeasuredBounds{
     // 2-4 frames of 3-25 joints: 10-44 KB of records, the GLB 1.7-9.2 KB in all.
