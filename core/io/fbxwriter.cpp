@@ -304,9 +304,8 @@ struct KeyTolerance {
  * within 8·10⁻⁵ of the skeleton's size over tests/data (the errors of a chain of joints add
  * up; MocapCut holds its round trips to 0.01° and 10⁻⁴), about 28 % of the keys go (CMU
  * 13_29) and the files are 1-7 % smaller than with shared keys at 0.004° (which left the
- * bone angles within 0.007°). The rounding
- * saves a third of the value bytes. Translations within a hundred-thousandth of the
- * skeleton's size.
+ * bone angles within 0.007°). The rounding saves a third of the value bytes. Translations
+ * within a hundred-thousandth of the skeleton's size.
  */
 KeyTolerance keyToleranceFor(const Skeleton &skeleton)
 {
@@ -494,28 +493,30 @@ QByteArray FbxWriter::toFbx(const Skeleton &skeleton, const Motion &motion, cons
     FbxNode &takes = top.emplace_back("Takes");
     takes.child("Current").addString(names.value(0));
     const KeyTolerance tolerance = keyToleranceFor(skeleton);
-    const size_t joints = static_cast<size_t>(skeleton.jointCount());
-    std::vector<std::vector<JointTracks>> tracks(static_cast<size_t>(clips.size()), std::vector<JointTracks>(joints));
-    std::vector<StillComponents> stillTranslation(joints, {true, true, true});
-    std::vector<StillComponents> stillRotation(joints, {true, true, true});
-    for (int i = 0; i < clips.size(); ++i)
-        for (size_t j = 0; j < joints; ++j) {
-            const Joint &joint = skeleton.joint(static_cast<int>(j));
-            if (joint.isEndSite)
-                continue;
-            JointTracks &t = tracks[static_cast<size_t>(i)][j];
-            t = jointTracks(joint, motion, clips[i], tolerance);
-            keepStill(stillTranslation[j], t.translation, joint.offset);
-            keepStill(stillRotation[j], t.rotation, Eigen::Vector3d::Zero());
-        }
+    std::vector<ClipTimes> times;
+    std::vector<std::int64_t> layers;
     for (int i = 0; i < clips.size(); ++i) {
-        const ClipTimes times = clipTimes(clips[i], time);
-        const std::int64_t layer = addStack(scene, names[i], times.stop);
-        for (size_t j = 0; j < joints; ++j)
-            if (!skeleton.joint(static_cast<int>(j)).isEndSite)
-                addJointCurves(scene, layer, models[j], tracks[static_cast<size_t>(i)][j], stillTranslation[j], stillRotation[j], times,
-                               tolerance);
-        addTake(takes, names[i], times.stop);
+        times.push_back(clipTimes(clips[i], time));
+        layers.push_back(addStack(scene, names[i], times.back().stop));
+        addTake(takes, names[i], times.back().stop);
+    }
+    // Joint by joint, so only one joint's tracks are held (for every clip, to find the curves
+    // that stay at rest in all of them).
+    for (int j = 0; j < skeleton.jointCount(); ++j) {
+        const Joint &joint = skeleton.joint(j);
+        if (joint.isEndSite)
+            continue;
+        StillComponents stillTranslation{true, true, true};
+        StillComponents stillRotation{true, true, true};
+        std::vector<JointTracks> tracks;
+        for (const AnimationClip &clip : clips) {
+            tracks.push_back(jointTracks(joint, motion, clip, tolerance));
+            keepStill(stillTranslation, tracks.back().translation, joint.offset);
+            keepStill(stillRotation, tracks.back().rotation, Eigen::Vector3d::Zero());
+        }
+        for (size_t i = 0; i < tracks.size(); ++i)
+            addJointCurves(scene, layers[i], models[static_cast<size_t>(j)], tracks[i], stillTranslation, stillRotation, times[i],
+                           tolerance);
     }
     addDefinitions(definitions, scene);
     return encodeFbxBinary(top, error);
