@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "projectcache.h"
 
+#include "io/cacheheaderindex.h"
 #include "io/filestamp.h"
 #include "io/projectreader.h"
 #include "io/sha256.h"
@@ -54,6 +55,11 @@ QString sourceIndexPath(const QString &cacheDir)
     return QDir(cacheDir).filePath(QStringLiteral("sources.index"));
 }
 
+QString headerIndexPath(const QString &cacheDir)
+{
+    return QDir(cacheDir).filePath(QStringLiteral("headers.index"));
+}
+
 namespace {
 
 QString missingMessage(const TakeData &recorded)
@@ -62,28 +68,75 @@ QString missingMessage(const TakeData &recorded)
         .arg(QDir::toNativeSeparators(recorded.source.absolutePath));
 }
 
+/** What a header look-up found out for the header index: the file's identity when its header was read from the file itself. */
+struct HeaderRead {
+    bool fromFile = false; ///< read from the file (then worth recording), not found in the index
+    CacheFileIdentity identity;
+};
+
 /**
  * The header of a cache file, or false with the reason in *noteText (a file that is not
- * there is not worth a note). Safe on any thread.
+ * there is not worth a note): from the header index while the file is the one indexed,
+ * else from the file. Safe on any thread (the index is only read).
  */
-bool header(const QString &file, const QByteArray &sha, const QByteArray &key, CachedTake &out, QString *noteText)
+bool header(const CacheHeaderIndex &index, const QString &file, const QByteArray &sha, const QByteArray &key, CachedTake &out,
+            QString *noteText, HeaderRead &read)
 {
-    QString why;
-    if (readTakeCache(file, sha, key, CacheHeaderOnly, out, &why))
+    read = HeaderRead();
+    CacheFileIdentity before;
+    if (!cacheFileIdentity(file, before))
+        return false; // most takes' caches are there; a missing one is rebuilt without a note
+    const QString name = QFileInfo(file).fileName();
+    if (const FeatureCacheHeader *h = index.lookUp(name, before); h && h->sourceSha256 == sha && h->boneMapKey == key) {
+        out = CachedTake();
+        out.header = *h;
         return true;
-    // Asked only after a failed open: most takes' caches are there.
-    if (QFileInfo::exists(file))
+    }
+    QString why;
+    if (!readTakeCache(file, sha, key, CacheHeaderOnly, out, &why)) {
         *noteText = QStringLiteral("feature cache %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(file), why);
-    return false;
+        return false;
+    }
+    // Recorded only when the file was not replaced while it was read.
+    CacheFileIdentity after;
+    read.fromFile = cacheFileIdentity(file, after) && after == before;
+    read.identity = before;
+    return true;
 }
 
-bool header(const CachedProject &p, const QString &file, const QByteArray &sha, const QByteArray &key, CachedTake &out)
+bool header(CachedProject &p, CacheHeaderIndex &index, const QString &file, const QByteArray &sha, const QByteArray &key,
+            CachedTake &out)
 {
     QString text;
-    const bool ok = header(file, sha, key, out, &text);
+    HeaderRead read;
+    const bool ok = header(index, file, sha, key, out, &text, read);
     if (!text.isEmpty())
         note(p.options, text);
+    if (ok && read.fromFile) {
+        index.record(QFileInfo(file).fileName(), read.identity, out.header);
+        ++p.headersRead;
+    }
     return ok;
+}
+
+/** The cache folder's header index; empty (with a note) when it cannot be used. */
+CacheHeaderIndex loadHeaderIndex(const QString &cacheDir, const ProjectCacheOptions &options)
+{
+    CacheHeaderIndex index;
+    QString why;
+    const QString path = headerIndexPath(cacheDir);
+    if (!index.load(path, &why))
+        note(options, QStringLiteral("cache header index %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(path), why));
+    return index;
+}
+
+void saveHeaderIndex(const CacheHeaderIndex &index, const QString &cacheDir, const ProjectCacheOptions &options)
+{
+    if (!index.isModified())
+        return;
+    QString why;
+    if (!index.save(headerIndexPath(cacheDir), &why))
+        note(options, QStringLiteral("cache header index: %1").arg(why));
 }
 
 /** What openCachedProject() learns of a take without deciding anything: its source now and its recorded cache's header. */
@@ -92,6 +145,7 @@ struct Probe {
     QString recordedFile;    ///< the cache of the recorded hash (empty when there is none to try)
     bool recordedGood = false;
     CachedTake cached;       ///< its header
+    HeaderRead read;         ///< for the header index
     QString note;
 };
 
@@ -128,8 +182,11 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         return index;
     };
     const int count = static_cast<int>(loaded.data.takes.size());
-    // Stat every source and read every recorded cache's header on both cores (a thousand
-    // small files), then decide take by take on this thread.
+    // The recorded caches' headers come from one index file while their files are the ones
+    // indexed (a stat each instead of opening and reading 10,000 small files).
+    CacheHeaderIndex headers = loadHeaderIndex(out.cacheDir, options);
+    // Stat every source and look up every recorded cache's header on both cores, then
+    // decide take by take on this thread.
     std::vector<Probe> probes(static_cast<size_t>(count));
     std::vector<int> indices(static_cast<size_t>(count));
     std::iota(indices.begin(), indices.end(), 0);
@@ -140,7 +197,8 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         if (options.rebuild || recorded.source.sha256.isEmpty())
             return;
         probe.recordedFile = cacheFilePath(out.cacheDir, recorded.source.sha256, cacheKeyOf(recorded));
-        probe.recordedGood = header(probe.recordedFile, recorded.source.sha256, cacheKeyOf(recorded), probe.cached, &probe.note);
+        probe.recordedGood = header(headers, probe.recordedFile, recorded.source.sha256, cacheKeyOf(recorded), probe.cached,
+                                    &probe.note, probe.read);
     });
     out.cacheFiles.reserve(count);
     for (int i = 0; i < count; ++i) {
@@ -148,6 +206,10 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         Probe &probe = probes[static_cast<size_t>(i)];
         if (!probe.note.isEmpty())
             note(options, probe.note);
+        if (probe.recordedGood && probe.read.fromFile) {
+            headers.record(QFileInfo(probe.recordedFile).fileName(), probe.read.identity, probe.cached.header);
+            ++out.headersRead;
+        }
         const SourceFile &source = probe.source;
         const QByteArray key = cacheKeyOf(recorded);
         CachedTake &cached = probe.cached;
@@ -172,7 +234,7 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
                     index.record(source.path, source.size, source.modifiedMs, sha);
             }
             const QString f = sha.isEmpty() ? QString() : cacheFilePath(out.cacheDir, sha, key);
-            if (!f.isEmpty() && (f == tried ? triedGood : header(out, f, sha, key, cached))) {
+            if (!f.isEmpty() && (f == tried ? triedGood : header(out, headers, f, sha, key, cached))) {
                 QString why;
                 if (!stampMatches(cached.header, source) && !restampTakeCache(f, source.path, &why))
                     note(options, QStringLiteral("feature cache %1: cannot record the new time of %2: %3").arg(f, source.path, why));
@@ -205,6 +267,7 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         if (!index.save(indexPath, &why))
             note(options, QStringLiteral("source index: %1").arg(why));
     }
+    saveHeaderIndex(headers, out.cacheDir, options);
     return true;
 }
 
@@ -222,6 +285,8 @@ int analyseCachedTakes(CachedProject &project, const CacheProgress &progress, co
         QString file;
         QString warning;
         QString note;
+        HeaderRead read; ///< the written file's header, for the header index
+        CachedTake writtenHeader;
     };
     std::vector<Result> results(project.pending.size());
     std::vector<int> order(project.pending.size());
@@ -245,6 +310,9 @@ int analyseCachedTakes(CachedProject &project, const CacheProgress &progress, co
             if (!r.written) {
                 r.note = QStringLiteral("cannot write the feature cache of %1: %2").arg(source, why);
                 r.file.clear();
+            } else {
+                QString unused;
+                header(CacheHeaderIndex(), r.file, fresh.source.sha256, cacheKeyOf(fresh), r.writtenHeader, &unused, r.read);
             }
             if (fresh.source.state == SourceState::Changed)
                 r.warning = fresh.source.stateMessage;
@@ -269,6 +337,7 @@ int analyseCachedTakes(CachedProject &project, const CacheProgress &progress, co
     });
     int written = 0;
     std::vector<int> still;
+    CacheHeaderIndex headers = loadHeaderIndex(project.cacheDir, project.options);
     for (size_t s = 0; s < results.size(); ++s) {
         Result &r = results[s];
         const int index = project.pending[s];
@@ -281,11 +350,14 @@ int analyseCachedTakes(CachedProject &project, const CacheProgress &progress, co
         if (!r.warning.isEmpty())
             project.loaded.warnings << r.warning;
         written += r.written ? 1 : 0;
+        if (r.written && r.read.fromFile)
+            headers.record(QFileInfo(r.file).fileName(), r.read.identity, r.writtenHeader.header);
         r.data.featureCacheFile = r.file;
         project.loaded.data.takes[static_cast<size_t>(index)] = std::move(r.data);
         project.cacheFiles[index] = r.file;
     }
     project.pending = std::move(still);
+    saveHeaderIndex(headers, project.cacheDir, project.options);
     return written;
 }
 

@@ -27,6 +27,8 @@ SourceFile locateSource(const QString &projectDir, const TakeData &take);
 QString existingSourceOf(const QString &projectDir, const TakeData &take);
 /** The source index of a cache folder (see io/sourceindex.h). */
 QString sourceIndexPath(const QString &cacheDir);
+/** The header index of a cache folder (see io/cacheheaderindex.h). */
+QString headerIndexPath(const QString &cacheDir);
 
 /** How a project uses its feature caches. */
 struct ProjectCacheOptions {
@@ -53,10 +55,18 @@ struct CachedProject {
      * record nor the source index's. 0 on an open after nothing changed on disk.
      */
     int hashedSources = 0;
+    /**
+     * Cache headers read from their files while opening: those the cache folder's header
+     * index (headers.index) did not hold for the file as it is now. 0 on an open after
+     * nothing changed on disk.
+     */
+    int headersRead = 0;
 };
 
 /**
- * Reads the project file and, per take, the header of its cache: no motion is parsed. A
+ * Reads the project file and, per take, the header of its cache (from the cache folder's
+ * header index while the cache file is the one indexed, else from the file, then indexed):
+ * no motion is parsed. A
  * source whose size and time match the cache's record is trusted; one that differs is
  * looked up in the cache folder's source index, else hashed (not parsed, and recorded in
  * the index so the next open does not hash it again), and the cache of that hash used when
