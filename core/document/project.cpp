@@ -63,7 +63,7 @@ QString Project::uniqueTakeName(const QString &name, const QString &sourcePath) 
     }
 }
 
-int Project::addTake(MotionDocument *doc)
+int Project::appendTake(MotionDocument *doc)
 {
     const int index = static_cast<int>(mTakes.size());
     emit takeAboutToBeAdded(index);
@@ -76,15 +76,36 @@ int Project::addTake(MotionDocument *doc)
     connect(doc, &MotionDocument::reset, this, &Project::labelVocabularyChanged);
     mProjectModified = true;
     emit takeAdded(index);
+    return index;
+}
+
+int Project::addTake(MotionDocument *doc)
+{
+    const int index = appendTake(doc);
     emit labelVocabularyChanged();
     updateModified();
     return index;
 }
 
-void Project::removeTake(int index)
+void Project::addTakes(std::vector<TakeData> takes)
 {
-    if (index < 0 || index >= mTakes.size())
+    if (takes.empty())
         return;
+    const int first = static_cast<int>(mTakes.size());
+    const int last = first + static_cast<int>(takes.size()) - 1;
+    mTakes.reserve(last + 1);
+    mBatch = true;
+    emit takesAboutToBeAdded(first, last);
+    for (TakeData &t : takes)
+        appendTake(new MotionDocument(std::move(t)));
+    mBatch = false;
+    emit takesAdded(first, last);
+    emit labelVocabularyChanged();
+    updateModified();
+}
+
+void Project::dropTake(int index)
+{
     emit takeAboutToBeRemoved(index);
     MotionDocument *doc = mTakes.takeAt(index);
     mUndoGroup.removeStack(doc->undoStack());
@@ -92,14 +113,29 @@ void Project::removeTake(int index)
     delete doc;
     mProjectModified = true;
     emit takeRemoved(index);
+}
+
+void Project::removeTake(int index)
+{
+    if (index < 0 || index >= mTakes.size())
+        return;
+    dropTake(index);
     emit labelVocabularyChanged();
     updateModified();
 }
 
 void Project::clear()
 {
-    while (!mTakes.isEmpty())
-        removeTake(static_cast<int>(mTakes.size()) - 1);
+    if (!mTakes.isEmpty()) {
+        const int last = static_cast<int>(mTakes.size()) - 1;
+        mBatch = true;
+        emit takesAboutToBeRemoved(0, last);
+        // From the end: each removal is then O(1).
+        while (!mTakes.isEmpty())
+            dropTake(static_cast<int>(mTakes.size()) - 1);
+        mBatch = false;
+        emit takesRemoved(0, last);
+    }
     mExtraLabels.clear();
     setPath(QString());
     mProjectModified = false;

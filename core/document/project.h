@@ -53,10 +53,21 @@ public:
     /** Adds a take (the project takes ownership) at the end; returns its index. */
     int addTake(MotionDocument *doc);
     int addTake(TakeData data) { return addTake(new MotionDocument(std::move(data))); }
+    /**
+     * Adds takes at the end in one batch (opening a project): takesAboutToBeAdded(), then
+     * per take takeAboutToBeAdded() and takeAdded() as addTake() does, then takesAdded();
+     * the label vocabulary and the modified state are announced once, not per take.
+     */
+    void addTakes(std::vector<TakeData> takes);
     /** Removes and deletes take index (not undoable; marks the project modified). */
     void removeTake(int index);
-    /** Removes everything and resets path and modified state. */
+    /**
+     * Removes everything and resets path and modified state: the takes go as one batch
+     * (takesAboutToBeRemoved() ... takesRemoved() around the per-take signals).
+     */
     void clear();
+    /** Between takesAboutToBeAdded() and takesAdded(), or takesAboutToBeRemoved() and takesRemoved(). */
+    bool isChangingTakesInBatch() const { return mBatch; }
 
     /** All stacks of the project, for the Edit menu (the UI sets the active stack). */
     QUndoGroup *undoGroup() { return &mUndoGroup; }
@@ -80,11 +91,25 @@ signals:
     void takeAdded(int index);
     void takeAboutToBeRemoved(int index);
     void takeRemoved(int index);
+    /**
+     * A batch of takes first..last is about to be added or removed (addTakes(), clear()).
+     * The per-take signals still follow, take by take; a listener that handles the batch
+     * as a whole (one model reset instead of a row insert per take) ignores them while
+     * isChangingTakesInBatch().
+     */
+    void takesAboutToBeAdded(int first, int last);
+    void takesAdded(int first, int last);
+    void takesAboutToBeRemoved(int first, int last);
+    void takesRemoved(int first, int last);
     void modifiedChanged(bool modified);
     void labelVocabularyChanged();
 
 private:
     void updateModified();
+    /** addTake() without the project-wide announcements (label vocabulary, modified state). */
+    int appendTake(MotionDocument *doc);
+    /** removeTake() without them. */
+    void dropTake(int index);
 
     QString mPath;
     DiskStamp mDiskStamp;
@@ -93,6 +118,7 @@ private:
     QStringList mExtraLabels;
     bool mProjectModified = false;
     bool mLastModified = false;
+    bool mBatch = false;
 };
 
 /** Project::labelVocabulary() of cut lists not (yet) in a Project (a listing read from the feature cache). */

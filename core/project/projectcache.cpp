@@ -14,6 +14,7 @@
 #include <QThread>
 #include <QThreadPool>
 #include <QtConcurrent/QtConcurrentMap>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <numeric>
 
@@ -119,14 +120,23 @@ bool header(CachedProject &p, CacheHeaderIndex &index, const QString &file, cons
     return ok;
 }
 
-/** The cache folder's header index; empty (with a note) when it cannot be used. */
-CacheHeaderIndex loadHeaderIndex(const QString &cacheDir, const ProjectCacheOptions &options)
+/** The cache folder's header index; empty (with the reason in *noteText) when it cannot be used. Safe on any thread. */
+CacheHeaderIndex loadHeaderIndex(const QString &cacheDir, QString *noteText)
 {
     CacheHeaderIndex index;
     QString why;
     const QString path = headerIndexPath(cacheDir);
     if (!index.load(path, &why))
-        note(options, QStringLiteral("cache header index %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(path), why));
+        *noteText = QStringLiteral("cache header index %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(path), why);
+    return index;
+}
+
+CacheHeaderIndex loadHeaderIndex(const QString &cacheDir, const ProjectCacheOptions &options)
+{
+    QString text;
+    CacheHeaderIndex index = loadHeaderIndex(cacheDir, &text);
+    if (!text.isEmpty())
+        note(options, text);
     return index;
 }
 
@@ -163,10 +173,17 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
     out.options = options;
     LoadedProject &loaded = out.loaded;
     loaded.path = QFileInfo(path).absoluteFilePath();
-    if (!ProjectReader::readFile(loaded.path, loaded.data, error))
-        return false;
-    loaded.warnings << loaded.data.notes;
     out.cacheDir = featureCacheDir(loaded.path, options.location);
+    // The cache folder's header index does not depend on the project file: read it on
+    // another core while the project file is parsed.
+    QString headerIndexNote;
+    QFuture<CacheHeaderIndex> headerIndex =
+        QtConcurrent::run([dir = out.cacheDir, &headerIndexNote] { return loadHeaderIndex(dir, &headerIndexNote); });
+    if (!ProjectReader::readFile(loaded.path, loaded.data, error)) {
+        headerIndex.waitForFinished();
+        return false;
+    }
+    loaded.warnings << loaded.data.notes;
     const QString dir = QFileInfo(loaded.path).absolutePath();
     // Read on the first source whose stamp differs from its cache's (most opens never need it).
     SourceIndex index;
@@ -184,7 +201,9 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
     const int count = static_cast<int>(loaded.data.takes.size());
     // The recorded caches' headers come from one index file while their files are the ones
     // indexed (a stat each instead of opening and reading 10,000 small files).
-    CacheHeaderIndex headers = loadHeaderIndex(out.cacheDir, options);
+    CacheHeaderIndex headers = headerIndex.result();
+    if (!headerIndexNote.isEmpty())
+        note(options, headerIndexNote);
     // Stat every source and look up every recorded cache's header on both cores, then
     // decide take by take on this thread.
     std::vector<Probe> probes(static_cast<size_t>(count));

@@ -74,8 +74,7 @@ bool loadProject(const QString &path, LoadedProject &out, LoadError &error, cons
 void applyLoadedProject(Project &project, LoadedProject loaded, bool markClean)
 {
     project.clear();
-    for (TakeData &t : loaded.data.takes)
-        project.addTake(std::move(t));
+    project.addTakes(std::move(loaded.data.takes));
     project.setExtraLabels(loaded.data.extraLabels);
     project.setPath(loaded.path);
     project.setDiskStamp(fileStampOf(loaded.path));

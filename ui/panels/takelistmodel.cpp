@@ -22,8 +22,32 @@ void TakeListModel::setProject(Project *project)
         mProject->disconnect(this);
     mProject = project;
     if (project) {
-        connect(project, &Project::takeAboutToBeAdded, this, [this](int i) { beginInsertRows({}, i, i); });
+        // A batch (opening or closing a project) is one model reset: 10,000 row inserts
+        // through the sorting and filtering proxy cost more than the takes themselves.
+        connect(project, &Project::takesAboutToBeAdded, this, [this] { beginResetModel(); });
+        connect(project, &Project::takesAdded, this, [this](int first, int last) {
+            mRows.reserve(static_cast<size_t>(last) + 1);
+            for (int i = first; i <= last; ++i) {
+                MotionDocument *doc = mProject->take(i);
+                mRows.insert(mRows.begin() + i, summarizeTake(*doc));
+                watch(doc);
+            }
+            endResetModel();
+            emit summariesChanged();
+        });
+        connect(project, &Project::takesAboutToBeRemoved, this, [this] { beginResetModel(); });
+        connect(project, &Project::takesRemoved, this, [this](int first, int last) {
+            mRows.erase(mRows.begin() + first, mRows.begin() + last + 1);
+            endResetModel();
+            emit summariesChanged();
+        });
+        connect(project, &Project::takeAboutToBeAdded, this, [this](int i) {
+            if (!mProject->isChangingTakesInBatch())
+                beginInsertRows({}, i, i);
+        });
         connect(project, &Project::takeAdded, this, [this](int i) {
+            if (mProject->isChangingTakesInBatch())
+                return;
             MotionDocument *doc = mProject->take(i);
             mRows.insert(mRows.begin() + i, summarizeTake(*doc));
             watch(doc);
@@ -31,10 +55,14 @@ void TakeListModel::setProject(Project *project)
             emit summariesChanged();
         });
         connect(project, &Project::takeAboutToBeRemoved, this, [this](int i) {
+            if (mProject->isChangingTakesInBatch())
+                return;
             beginRemoveRows({}, i, i);
             mRows.erase(mRows.begin() + i);
         });
         connect(project, &Project::takeRemoved, this, [this](int) {
+            if (mProject->isChangingTakesInBatch())
+                return;
             endRemoveRows();
             emit summariesChanged();
         });
