@@ -494,6 +494,29 @@ public:
 
 } // namespace
 
+namespace {
+
+/** The JSON of data, or false with error set (the line and column of a syntax error). */
+bool parseJson(const QByteArray &data, QJsonDocument &doc, LoadError &error)
+{
+    QJsonParseError pe;
+    doc = QJsonDocument::fromJson(data, &pe);
+    if (pe.error != QJsonParseError::NoError) {
+        lineColumn(data, pe.offset, error.line, error.column);
+        error.message = QCoreApplication::translate("ProjectReader", "not valid JSON: %1").arg(pe.errorString());
+        return false;
+    }
+    return true;
+}
+
+/**
+ * The project in doc (taken: its tree is freed as the takes are read); false with
+ * error.message set.
+ */
+bool readDocument(QJsonDocument doc, const QString &projectDir, ProjectData &out, LoadError &error);
+
+} // namespace
+
 bool ProjectReader::readFile(const QString &path, ProjectData &out, LoadError &error)
 {
     error = LoadError();
@@ -518,16 +541,22 @@ bool ProjectReader::readFile(const QString &path, ProjectData &out, LoadError &e
     }
     // Mapped, not read: a library's project file is megabytes, and readAll() would grow a
     // buffer for it step by step; the mapping shares the page cache's pages.
+    // Unmapped once parsed: the tree holds copies of its strings, and the takes are read from
+    // the tree with the file's pages no longer counted in the editor's memory.
     const qint64 size = f.size();
     if (uchar *mapped = size > 0 ? f.map(0, size) : nullptr) {
-        const bool ok = readData(QByteArray::fromRawData(reinterpret_cast<const char *>(mapped), size), path,
-                                 QFileInfo(path).absolutePath(), out, error);
+        error = LoadError();
+        error.file = path;
+        out = ProjectData();
+        QJsonDocument doc;
+        const bool parsed = parseJson(QByteArray::fromRawData(reinterpret_cast<const char *>(mapped), size), doc, error);
         f.unmap(mapped);
-        return ok;
+        return parsed && readDocument(std::move(doc), QFileInfo(path).absolutePath(), out, error);
     }
     const QByteArray data = f.readAll();
     return readData(data, path, QFileInfo(path).absolutePath(), out, error);
 }
+
 
 bool ProjectReader::readData(const QByteArray &data, const QString &displayName, const QString &projectDir,
                              ProjectData &out, LoadError &error)
@@ -535,18 +564,23 @@ bool ProjectReader::readData(const QByteArray &data, const QString &displayName,
     error = LoadError();
     error.file = displayName;
     out = ProjectData();
-    QJsonParseError pe;
-    const QJsonDocument doc = QJsonDocument::fromJson(data, &pe);
-    if (pe.error != QJsonParseError::NoError) {
-        lineColumn(data, pe.offset, error.line, error.column);
-        error.message = QCoreApplication::translate("ProjectReader", "not valid JSON: %1").arg(pe.errorString());
-        return false;
-    }
+    QJsonDocument doc;
+    return parseJson(data, doc, error) && readDocument(std::move(doc), projectDir, out, error);
+}
+
+namespace {
+
+bool readDocument(QJsonDocument doc, const QString &projectDir, ProjectData &out, LoadError &error)
+{
     if (!doc.isObject()) {
         error.message = QCoreApplication::translate("ProjectReader", "not a MocapCut project (the file is not a JSON object)");
         return false;
     }
     QJsonObject root = doc.object();
+    // The tree of a large project is several times the file's size: it is freed take by take
+    // below as the takes are parsed, which needs root (then the takes array) to be its only
+    // owner, or each change would copy the whole tree.
+    doc = QJsonDocument();
     if (root.value(QStringLiteral("format")).toString() != QLatin1String(ProjectFormat::formatName())) {
         error.message = QCoreApplication::translate("ProjectReader", "not a MocapCut project (\"format\" is not \"%1\")")
                             .arg(QLatin1String(ProjectFormat::formatName()));
@@ -589,23 +623,29 @@ bool ProjectReader::readData(const QByteArray &data, const QString &displayName,
     for (const QJsonValue &l : labels)
         if (l.isString() && !l.toString().isEmpty())
             out.extraLabels.append(l.toString());
+    root.remove(QStringLiteral("takes")); // takes is now the only owner of its elements
     out.takes.reserve(static_cast<size_t>(takes.size()));
     for (int i = 0; i < takes.size(); ++i) {
         const Where where("takes", i);
-        if (!takes[i].isObject()) {
-            p.fail(where, p.typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), takes[i]));
+        const QJsonValue value = takes.at(i);
+        if (!value.isObject()) {
+            p.fail(where, p.typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), value));
             error.message = p.error;
             return false;
         }
         // Parsed in place: moving a TakeData into the vector cost as much as a third of parsing it.
-        if (!p.parseTake(takes[i].toObject(), where, projectDir, out.takes.emplace_back())) {
+        if (!p.parseTake(value.toObject(), where, projectDir, out.takes.emplace_back())) {
             error.message = p.error;
             return false;
         }
+        // The take's subtree goes now, so its memory serves the takes parsed next.
+        takes.replace(i, QJsonValue());
     }
     out.notes = p.notes;
     return true;
 }
+
+} // namespace
 
 int ProjectReader::peekVersion(const QString &path)
 {
