@@ -94,6 +94,13 @@ bool CacheHeaderIndex::load(const QString &path, QString *why)
             *why = f.isOpen() ? QStringLiteral("%1 bytes").arg(f.size()) : f.errorString();
         return false;
     }
+    // Mapped, not read: the entries are copied out of it, so the file's bytes need no buffer of their own.
+    const qint64 size = f.size();
+    if (uchar *mapped = size > 0 ? f.map(0, size) : nullptr) {
+        const bool ok = loadBytes(QByteArray::fromRawData(reinterpret_cast<const char *>(mapped), size), why);
+        f.unmap(mapped);
+        return ok;
+    }
     return loadBytes(f.readAll(), why);
 }
 
