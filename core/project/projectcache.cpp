@@ -72,6 +72,7 @@ QString missingMessage(const TakeData &recorded)
 /** What a header look-up found out for the header index: the file's identity when its header was read from the file itself. */
 struct HeaderRead {
     bool fromFile = false; ///< read from the file (then worth recording), not found in the index
+    bool missing = false;  ///< no file there (its entry, if any, can go)
     CacheFileIdentity identity;
 };
 
@@ -85,8 +86,10 @@ bool header(const CacheHeaderIndex &index, const QString &file, const QByteArray
 {
     read = HeaderRead();
     CacheFileIdentity before;
-    if (!cacheFileIdentity(file, before))
+    if (!cacheFileIdentity(file, before)) {
+        read.missing = true;
         return false; // most takes' caches are there; a missing one is rebuilt without a note
+    }
     const QString name = QFileInfo(file).fileName();
     if (const FeatureCacheHeader *h = index.lookUp(name, before); h && h->sourceSha256 == sha && h->boneMapKey == key) {
         out = CachedTake();
@@ -116,6 +119,8 @@ bool header(CachedProject &p, CacheHeaderIndex &index, const QString &file, cons
     if (ok && read.fromFile) {
         index.record(QFileInfo(file).fileName(), read.identity, out.header);
         ++p.headersRead;
+    } else if (read.missing) {
+        index.forget(QFileInfo(file).fileName());
     }
     return ok;
 }
@@ -228,6 +233,8 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         if (probe.recordedGood && probe.read.fromFile) {
             headers.record(QFileInfo(probe.recordedFile).fileName(), probe.read.identity, probe.cached.header);
             ++out.headersRead;
+        } else if (probe.read.missing) {
+            headers.forget(QFileInfo(probe.recordedFile).fileName()); // the cache folder was cleaned: the index follows
         }
         const SourceFile &source = probe.source;
         const QByteArray key = cacheKeyOf(recorded);

@@ -82,6 +82,23 @@ private slots:
         QVERIFY(openCachedProject(path, {}, again, e));
         QCOMPARE(again.headersRead, 0);
         compareOpens(again, first);
+
+        // A deleted cache file's entry goes with it: the rebuilt file is read once, then indexed.
+        CacheHeaderIndex before;
+        QVERIFY(before.load(indexFile));
+        QCOMPARE(before.size(), 2);
+        QVERIFY(QFile::remove(first.cacheFiles[0]));
+        CachedProject deleted;
+        QVERIFY(openCachedProject(path, {}, deleted, e));
+        QCOMPARE(deleted.pending, std::vector<int>{0});
+        CacheHeaderIndex after;
+        QVERIFY(after.load(indexFile));
+        QCOMPARE(after.size(), 1);
+        QCOMPARE(analyseCachedTakes(deleted), 1);
+        CachedProject rebuilt;
+        QVERIFY(openCachedProject(path, {}, rebuilt, e));
+        QCOMPARE(rebuilt.headersRead, 0);
+        compareOpens(rebuilt, first);
     }
 
     void staleEntryFallsBackToTheFile()
