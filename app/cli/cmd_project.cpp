@@ -150,29 +150,20 @@ const char *curationId(CurationState s)
 void writeClipSummary(JsonTextWriter &w, const Clip &c, double frameTime, const SuggestedLabels &suggestions)
 {
     w.beginObject();
-    w.key(QLatin1String("end"));
-    w.value(c.last);
-    w.key(QLatin1String("excluded"));
-    w.value(c.excluded);
-    w.key(QLatin1String("frames"));
-    w.value(c.frameCount());
-    w.key(QLatin1String("index"));
-    w.value(c.index + 1);
-    w.key(QLatin1String("label"));
-    w.value(c.label);
-    w.key(QLatin1String("seconds"));
-    w.value(tidy(c.frameCount() * frameTime));
-    w.key(QLatin1String("start"));
-    w.value(c.first);
+    w.member(QLatin1String("end"), c.last);
+    w.member(QLatin1String("excluded"), c.excluded);
+    w.member(QLatin1String("frames"), c.frameCount());
+    w.member(QLatin1String("index"), c.index + 1);
+    w.member(QLatin1String("label"), c.label);
+    w.member(QLatin1String("seconds"), tidy(c.frameCount() * frameTime));
+    w.member(QLatin1String("start"), c.first);
     // The library detector's suggestion for the clip, also once a label is set, so a
     // script can tell accepted suggestions from labels typed by hand.
     if (const SuggestedLabel *g = dominantSuggestion(suggestions, c.first, c.last)) {
         w.key(QLatin1String("suggestion"));
         w.beginObject();
-        w.key(QLatin1String("confidence"));
-        w.value(tidy(g->confidence));
-        w.key(QLatin1String("label"));
-        w.value(g->label);
+        w.member(QLatin1String("confidence"), tidy(g->confidence));
+        w.member(QLatin1String("label"), g->label);
         w.endObject();
     }
     w.endObject();
@@ -183,10 +174,8 @@ void writeCutsSummary(JsonTextWriter &w, const CutList &cuts)
     w.beginArray();
     for (const Cut &c : cuts.cuts()) {
         w.beginObject();
-        w.key(QLatin1String("frame"));
-        w.value(c.frame);
-        w.key(QLatin1String("state"));
-        w.value(c.isConfirmed() ? QLatin1String("confirmed") : QLatin1String("candidate"));
+        w.member(QLatin1String("frame"), c.frame);
+        w.member(QLatin1String("state"), c.isConfirmed() ? QLatin1String("confirmed") : QLatin1String("candidate"));
         w.endObject();
     }
     w.endArray();
@@ -195,30 +184,21 @@ void writeCutsSummary(JsonTextWriter &w, const CutList &cuts)
 void writeDetectionSummary(JsonTextWriter &w, const DetectionParams &p)
 {
     w.beginObject();
-    w.key(QLatin1String("cutoffHz"));
-    w.value(p.cutoffHz);
-    w.key(QLatin1String("method"));
-    w.value(p.method);
-    w.key(QLatin1String("minGapSeconds"));
-    w.value(p.minGapSeconds);
-    w.key(QLatin1String("param"));
-    w.value(p.param);
+    w.member(QLatin1String("cutoffHz"), p.cutoffHz);
+    w.member(QLatin1String("method"), p.method);
+    w.member(QLatin1String("minGapSeconds"), p.minGapSeconds);
+    w.member(QLatin1String("param"), p.param);
     w.endObject();
 }
 
 void writeSourceSummary(JsonTextWriter &w, const TakeData &d)
 {
     w.beginObject();
-    if (!d.source.stateMessage.isEmpty()) {
-        w.key(QLatin1String("message"));
-        w.value(d.source.stateMessage);
-    }
-    w.key(QLatin1String("path"));
-    w.value(d.source.absolutePath);
-    w.key(QLatin1String("sha256"));
-    w.value(QLatin1String(d.source.sha256));
-    w.key(QLatin1String("state"));
-    w.value(stateId(d.source.state));
+    if (!d.source.stateMessage.isEmpty())
+        w.member(QLatin1String("message"), d.source.stateMessage);
+    w.member(QLatin1String("path"), d.source.absolutePath);
+    w.member(QLatin1String("sha256"), QLatin1String(d.source.sha256));
+    w.member(QLatin1String("state"), stateId(d.source.state));
     w.endObject();
 }
 
@@ -233,30 +213,23 @@ void writeTakeSummary(JsonTextWriter &w, const TakeData &d, bool hasFeatures)
         writeClipSummary(w, d.cuts.clip(i), frameTime, d.suggestions);
     w.endArray();
     if (const double confidence = proposalConfidence(d.proposal); confidence >= 0.0) {
-        w.key(QLatin1String("confidence"));
-        w.value(tidy(confidence));
+        w.member(QLatin1String("confidence"), tidy(confidence));
     }
     int confirmed = 0;
     for (const Cut &c : d.cuts.cuts())
         confirmed += c.isConfirmed() ? 1 : 0;
-    w.key(QLatin1String("confirmedCuts"));
-    w.value(confirmed);
-    w.key(QLatin1String("curation"));
-    w.value(QLatin1String(curationId(curationStateOf(d, hasFeatures))));
+    w.member(QLatin1String("confirmedCuts"), confirmed);
+    w.member(QLatin1String("curation"), QLatin1String(curationId(curationStateOf(d, hasFeatures))));
     w.key(QLatin1String("cuts"));
     writeCutsSummary(w, d.cuts);
     w.key(QLatin1String("detection"));
     writeDetectionSummary(w, d.params);
     if (d.editedMs > 0) {
-        w.key(QLatin1String("edited"));
-        w.value(QDateTime::fromMSecsSinceEpoch(d.editedMs).toUTC().toString(Qt::ISODateWithMs));
+        w.member(QLatin1String("edited"), QDateTime::fromMSecsSinceEpoch(d.editedMs).toUTC().toString(Qt::ISODateWithMs));
     }
-    w.key(QLatin1String("frameTime"));
-    w.value(frameTime);
-    w.key(QLatin1String("frames"));
-    w.value(d.cuts.frameCount());
-    w.key(QLatin1String("name"));
-    w.value(d.name);
+    w.member(QLatin1String("frameTime"), frameTime);
+    w.member(QLatin1String("frames"), d.cuts.frameCount());
+    w.member(QLatin1String("name"), d.name);
     w.key(QLatin1String("source"));
     writeSourceSummary(w, d);
     w.endObject();
@@ -273,8 +246,7 @@ void writeProjectSummary(const CachedProject &cache, const TakeFilter &filter)
     const LoadedProject &project = cache.loaded;
     JsonTextWriter w([](const QByteArray &text) { writeOut(text); });
     w.beginObject();
-    w.key(QLatin1String("formatVersion"));
-    w.value(project.data.formatVersion);
+    w.member(QLatin1String("formatVersion"), project.data.formatVersion);
     w.key(QLatin1String("labels"));
     w.beginArray();
     std::vector<const CutList *> cuts;
@@ -283,8 +255,7 @@ void writeProjectSummary(const CachedProject &cache, const TakeFilter &filter)
     for (const QString &label : labelVocabularyOf(cuts, project.data.extraLabels))
         w.value(label);
     w.endArray();
-    w.key(QLatin1String("path"));
-    w.value(project.path);
+    w.member(QLatin1String("path"), project.path);
     w.key(QLatin1String("takes"));
     w.beginArray();
     for (size_t t = 0; t < project.data.takes.size(); ++t) {

@@ -45,6 +45,13 @@ public:
     /** Non-finite numbers are written as null, as QJsonDocument does. */
     void value(double d);
     void null();
+    /** key(name), then value(v): one member of an object, as most members are written. */
+    template <typename T>
+    void member(QLatin1String name, const T &v)
+    {
+        key(name);
+        value(v);
+    }
 
     /** The text so far (without a sink); complete once the outermost container has ended. */
     const QByteArray &text() const { return mOut; }

@@ -8,15 +8,12 @@
 #include <QTest>
 
 #include "clirunner.h"
+#include "documenttesthelpers.h"
 
 using mocapcut::testing::CliRun;
+using mocapcut::testing::dataPath;
+using mocapcut::testing::makeCliProject;
 using mocapcut::testing::runCli;
-
-namespace {
-
-const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
-
-} // namespace
 
 class TestCliLoop : public QObject {
     Q_OBJECT
@@ -26,11 +23,9 @@ private slots:
         REQUIRE_CLI();
         QVERIFY(mDir.isValid());
         mProject = mDir.filePath(QStringLiteral("exercises.mocapcut"));
-        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("new"), mProject}).exitCode, 0);
-        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("add"), mProject, kData + QStringLiteral("/cmu/bvh/13_29.bvh"),
-                         QStringLiteral("--no-detect")}).exitCode, 0);
+        QVERIFY(makeCliProject(mProject, {dataPath(QStringLiteral("cmu/bvh/13_29.bvh"))}));
         QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("import-truth"), mProject, QStringLiteral("--gt-dir"),
-                         kData + QStringLiteral("/groundtruth")}).exitCode, 0);
+                         dataPath(QStringLiteral("groundtruth"))}).exitCode, 0);
     }
 
     void loopOfAClip()
@@ -58,7 +53,7 @@ private slots:
 
     void refusal()
     {
-        const auto r = runCli({QStringLiteral("loop"), kData + QStringLiteral("/cmu/bvh/13_29.bvh"), QStringLiteral("--range"),
+        const auto r = runCli({QStringLiteral("loop"), dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), QStringLiteral("--range"),
                                QStringLiteral("2310:3252")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains("No repeating cycle found in frames 2310-3252."), r.out.constData());
@@ -72,7 +67,7 @@ private slots:
         r = runCli({QStringLiteral("loop"), mProject, QStringLiteral("--clip"), QStringLiteral("99")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("there is no clip 99; take '13_29' has 6 clip"), r.err.constData());
-        r = runCli({QStringLiteral("loop"), kData + QStringLiteral("/cmu/bvh/13_29.bvh"), QStringLiteral("--range"), QStringLiteral("10:99999")});
+        r = runCli({QStringLiteral("loop"), dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), QStringLiteral("--range"), QStringLiteral("10:99999")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("not inside the take"));
         r = runCli({QStringLiteral("loop"), mProject, QStringLiteral("--clip"), QStringLiteral("0")});
@@ -80,7 +75,7 @@ private slots:
         r = runCli({QStringLiteral("loop"), mProject});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("--clip N or --range A:B"));
-        r = runCli({QStringLiteral("loop"), kData + QStringLiteral("/does-not-exist.bvh"), QStringLiteral("--clip"), QStringLiteral("1")});
+        r = runCli({QStringLiteral("loop"), dataPath(QStringLiteral("does-not-exist.bvh")), QStringLiteral("--clip"), QStringLiteral("1")});
         QCOMPARE(r.exitCode, 2);
     }
 

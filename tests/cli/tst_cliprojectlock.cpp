@@ -14,13 +14,8 @@
 #include <QTest>
 
 using namespace mocapcut;
+using mocapcut::testing::dataPath;
 using mocapcut::testing::runCli;
-
-namespace {
-
-const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
-
-} // namespace
 
 class TestCliProjectLock : public QObject {
     Q_OBJECT
@@ -36,8 +31,8 @@ private slots:
         QVERIFY(mDir.isValid());
         mProject = mDir.filePath(QStringLiteral("open.mocapcut"));
         mTake = mDir.filePath(QStringLiteral("02_01.amc"));
-        QVERIFY(QFile::copy(kData + QStringLiteral("/cmu/asf_amc/02_01.amc"), mTake));
-        QVERIFY(QFile::copy(kData + QStringLiteral("/cmu/asf_amc/02.asf"), mDir.filePath(QStringLiteral("02.asf"))));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/asf_amc/02_01.amc")), mTake));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/asf_amc/02.asf")), mDir.filePath(QStringLiteral("02.asf"))));
         QVERIFY(testing::makeCliProject(mProject, {mTake}));
         QVERIFY(QDir().mkpath(mDir.filePath(QStringLiteral("gt"))));
     }
@@ -45,7 +40,7 @@ private slots:
     void writersRefuseWhileTheProjectIsOpen_data()
     {
         QTest::addColumn<QStringList>("args");
-        QTest::newRow("add") << QStringList{QStringLiteral("add"), mProject, kData + QStringLiteral("/cmu/asf_amc/02_03.amc")};
+        QTest::newRow("add") << QStringList{QStringLiteral("add"), mProject, dataPath(QStringLiteral("cmu/asf_amc/02_03.amc"))};
         QTest::newRow("detect") << QStringList{QStringLiteral("detect"), mProject};
         QTest::newRow("import-truth") << QStringList{QStringLiteral("import-truth"), mProject, QStringLiteral("--gt-dir"), mDir.filePath(QStringLiteral("gt"))};
         QTest::newRow("cache") << QStringList{QStringLiteral("cache"), mProject};

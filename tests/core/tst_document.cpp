@@ -2,6 +2,7 @@
 #include "document/clippicker.h"
 #include "document/project.h"
 #include "documenttesthelpers.h"
+#include "undoroundtrip.h"
 
 #include <QSignalSpy>
 #include <QTest>
@@ -144,7 +145,8 @@ private slots:
 
         // undoing back to clean makes the project clean again
         project.markSaved();
-        QVERIFY(project.take(0)->insertCut(70).ok());
+        MotionDocument &first = *project.take(0);
+        QVERIFY(checkUndoRoundTrip(first, [&] { return first.insertCut(70); }).ok);
         QVERIFY(project.isModified());
         project.take(0)->undoStack()->undo();
         QVERIFY(!project.isModified());

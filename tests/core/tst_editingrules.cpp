@@ -7,6 +7,7 @@
 #include "project/projectio.h"
 #include "project/projectlock.h"
 #include "documenttesthelpers.h"
+#include "undoroundtrip.h"
 #include "io/projectformat.h"
 #include "io/projectreader.h"
 
@@ -67,7 +68,7 @@ private slots:
         MotionDocument doc(syntheticTake(3000));
         QVERIFY(doc.applyDetection(outputWith({600, 1200, 2400})).ok());
         QCOMPARE(candidateFrames(doc), (std::vector<int>{600, 1200, 2400}));
-        QVERIFY(doc.removeCut(1200).ok());
+        QVERIFY(checkUndoRoundTrip(doc, [&] { return doc.removeCut(1200); }).ok);
         QCOMPARE(doc.rejectedFrames(), std::vector<int>{1200});
         // The same detection again, and one that moved the candidate by 10 frames (< 0.2 s): neither brings it back.
         QVERIFY(doc.applyDetection(outputWith({600, 1200, 2400})).ok());
@@ -77,17 +78,11 @@ private slots:
         // Farther away than the tolerance is a different change.
         QVERIFY(doc.applyDetection(outputWith({600, 1200 + doc.rejectToleranceFrames() + 1, 2400})).ok());
         QCOMPARE(candidateFrames(doc).size(), size_t(3));
-        // Undo back to before the delete: no rejection, the candidate is back; redo -> undo -> redo.
+        // Undo back, through the detections, to before the delete: no rejection, the candidate is back.
         while (doc.undoStack()->index() > 1)
             doc.undoStack()->undo();
         QVERIFY(doc.rejectedFrames().empty());
         QCOMPARE(candidateFrames(doc), (std::vector<int>{600, 1200, 2400}));
-        doc.undoStack()->redo();
-        QCOMPARE(doc.rejectedFrames(), std::vector<int>{1200});
-        doc.undoStack()->undo();
-        QVERIFY(doc.rejectedFrames().empty());
-        doc.undoStack()->redo();
-        QCOMPARE(doc.rejectedFrames(), std::vector<int>{1200});
     }
 
     void removingAConfirmedCutRejectsNothing()
@@ -101,21 +96,19 @@ private slots:
     {
         MotionDocument doc(syntheticTake(3000));
         QVERIFY(doc.applyDetection(outputWith({600, 1200, 2400})).ok());
-        const int drag = doc.newDragId();
-        QVERIFY(doc.moveCut(1200, 1300, drag).ok());
-        QVERIFY(doc.moveCut(1300, 1500, drag).ok());
-        doc.finishDrag(drag);
-        QCOMPARE(doc.undoStack()->count(), 2);
+        // The whole drag is one undo entry, its rejection included.
+        QVERIFY(checkUndoRoundTrip(doc, [&] {
+                    const int drag = doc.newDragId();
+                    if (const EditResult first = doc.moveCut(1200, 1300, drag); !first.ok())
+                        return first;
+                    const EditResult last = doc.moveCut(1300, 1500, drag);
+                    doc.finishDrag(drag);
+                    return last;
+                }).ok);
         QCOMPARE(doc.rejectedFrames(), std::vector<int>{1200});
         QVERIFY(doc.applyDetection(outputWith({600, 1200, 2400})).ok());
         QCOMPARE(candidateFrames(doc), (std::vector<int>{600, 2400}));
         QVERIFY(doc.cut(doc.indexOfCut(1500)).isConfirmed());
-        doc.undoStack()->undo(); // the detection
-        doc.undoStack()->undo(); // the drag
-        QVERIFY(doc.rejectedFrames().empty());
-        QCOMPARE(candidateFrames(doc), (std::vector<int>{600, 1200, 2400}));
-        doc.undoStack()->redo();
-        QCOMPARE(doc.rejectedFrames(), std::vector<int>{1200});
 
         // A drag that comes back to where it began rejects nothing and leaves no entry.
         MotionDocument back(syntheticTake(3000));
@@ -140,15 +133,10 @@ private slots:
         QVERIFY(doc.applyDetection(outputWith({600, 1200})).ok());
         QVERIFY(doc.removeCut(600).ok());
         QVERIFY(!doc.restoreCandidate(700).ok()); // not rejected
-        QVERIFY(doc.restoreCandidate(600).ok());
+        QVERIFY(checkUndoRoundTrip(doc, [&] { return doc.restoreCandidate(600); }).ok);
         QVERIFY(doc.rejectedFrames().empty());
         QCOMPARE(candidateFrames(doc), (std::vector<int>{600, 1200}));
         QCOMPARE(doc.cut(0).evidence.detector, QStringLiteral("changepoint")); // the last detection's evidence
-        doc.undoStack()->undo();
-        QCOMPARE(doc.rejectedFrames(), std::vector<int>{600});
-        QCOMPARE(candidateFrames(doc), std::vector<int>{1200});
-        doc.undoStack()->redo();
-        QCOMPARE(candidateFrames(doc), (std::vector<int>{600, 1200}));
         // A restored frame is proposed by the next detection again.
         QVERIFY(doc.applyDetection(outputWith({600, 1200})).ok());
         QCOMPARE(candidateFrames(doc), (std::vector<int>{600, 1200}));
@@ -237,14 +225,11 @@ private slots:
     {
         MotionDocument doc(syntheticTake(3000, {1000}));
         QVERIFY(doc.setClipLabel(1, QStringLiteral("kick")).ok());
-        QVERIFY(doc.applyDetection(outputWith({1500, 2500})).ok());
+        QVERIFY(checkUndoRoundTrip(doc, [&] { return doc.applyDetection(outputWith({1500, 2500})); }).ok);
         QCOMPARE(doc.clipCount(), 4);
         QCOMPARE(doc.clip(1).label, QString());
         QCOMPARE(doc.clip(2).label, QStringLiteral("kick")); // 1500..2499: 1000 of its 2000 frames
         QCOMPARE(doc.clip(3).label, QString());
-        doc.undoStack()->undo();
-        QCOMPARE(doc.clipCount(), 2);
-        QCOMPARE(doc.clip(1).label, QStringLiteral("kick"));
     }
 
     // --- a parameter gesture is one undo entry --------------------------------------
@@ -252,20 +237,24 @@ private slots:
     void aParameterGestureIsOneEntry()
     {
         MotionDocument doc(syntheticTake(3000));
-        DetectionParams start = doc.detectionParams();
+        const DetectionParams start = doc.detectionParams();
         const int gesture = doc.newDragId();
-        for (double v : {0.55, 0.60, 0.65}) {
-            DetectionParams p = start;
-            p.param = v;
-            QVERIFY(doc.setDetectionParams(p, false, gesture).ok());
-        }
-        doc.finishParamsChange(gesture);
-        QCOMPARE(doc.undoStack()->count(), 1);
+        QVERIFY(checkUndoRoundTrip(doc, [&] {
+                    EditResult r;
+                    for (double v : {0.55, 0.60, 0.65}) {
+                        DetectionParams p = start;
+                        p.param = v;
+                        if (r = doc.setDetectionParams(p, false, gesture); !r.ok())
+                            break;
+                    }
+                    doc.finishParamsChange(gesture);
+                    return r;
+                }).ok);
         QCOMPARE(doc.detectionParams().param, 0.65);
         // The next gesture is its own entry, even with the same id after the end.
         DetectionParams p = start;
         p.param = 0.7;
-        QVERIFY(doc.setDetectionParams(p, false, gesture).ok());
+        QVERIFY(checkUndoRoundTrip(doc, [&] { return doc.setDetectionParams(p, false, gesture); }).ok);
         QCOMPARE(doc.undoStack()->count(), 2);
         doc.undoStack()->undo();
         doc.undoStack()->undo();
@@ -289,10 +278,9 @@ private slots:
     {
         MotionDocument doc(syntheticTake(3000));
         int at = -1;
-        QVERIFY(doc.markCutWhileWatching(1000, 0.25, false, &at).ok());
+        QVERIFY(checkUndoRoundTrip(doc, [&] { return doc.markCutWhileWatching(1000, 0.25, false, &at); }).ok);
         QCOMPARE(at, 970); // 0.25 s at 120 fps
         QVERIFY(doc.cut(doc.indexOfCut(970)).isConfirmed());
-        QCOMPARE(doc.undoStack()->count(), 1);
         // Twice at the same moment: refused, no second entry.
         QVERIFY(!doc.markCutWhileWatching(1000, 0.25, false).ok());
         QCOMPARE(doc.undoStack()->count(), 1);
@@ -308,21 +296,16 @@ private slots:
         const int before = doc.cutCount();
         int at = -1;
         // 970 is 40 frames (0.33 s) from the candidate at 930: it is confirmed, no new cut.
-        QVERIFY(doc.markCutWhileWatching(1000, 0.25, true, &at).ok());
+        QVERIFY(checkUndoRoundTrip(doc, [&] { return doc.markCutWhileWatching(1000, 0.25, true, &at); }).ok);
         QCOMPARE(at, 930);
         QCOMPARE(doc.cutCount(), before);
         QVERIFY(doc.cut(doc.indexOfCut(930)).isConfirmed());
-        QCOMPARE(doc.undoStack()->count(), 2);
         // Nothing within 0.5 s: the cut goes where the user reacted.
         QVERIFY(doc.markCutWhileWatching(1600, 0.25, true, &at).ok());
         QCOMPARE(at, 1570);
         // Snap off: no snapping even next to a candidate.
         QVERIFY(doc.markCutWhileWatching(2040, 0.25, false, &at).ok());
         QCOMPARE(at, 2010);
-        doc.undoStack()->undo();
-        doc.undoStack()->undo();
-        doc.undoStack()->undo();
-        QVERIFY(!doc.cut(doc.indexOfCut(930)).isConfirmed());
     }
 
     // --- recovery ------------------------------------------------------------------

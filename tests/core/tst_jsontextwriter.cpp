@@ -116,6 +116,24 @@ private slots:
         QCOMPARE(viaWriter(o), QJsonDocument(o).toJson(QJsonDocument::Indented));
     }
 
+    /** member(key, value) writes what key(key) then value(value) write, for each kind of value. */
+    void memberIsKeyThenValue()
+    {
+        JsonTextWriter w;
+        w.beginObject();
+        w.member(QLatin1String("b"), true);
+        w.member(QLatin1String("d"), 0.25);
+        w.member(QLatin1String("i"), 7);
+        w.member(QLatin1String("l"), QLatin1String("latin"));
+        w.member(QLatin1String("n"), qint64(1) << 40);
+        w.member(QLatin1String("s"), QStringLiteral("text"));
+        w.endObject();
+        const QJsonObject o{{QStringLiteral("b"), true}, {QStringLiteral("d"), 0.25}, {QStringLiteral("i"), 7},
+                            {QStringLiteral("l"), QStringLiteral("latin")}, {QStringLiteral("n"), qint64(1) << 40},
+                            {QStringLiteral("s"), QStringLiteral("text")}};
+        QCOMPARE(w.text(), QJsonDocument(o).toJson(QJsonDocument::Indented));
+    }
+
     /** Every UTF-16 code unit alone (control characters, quotes, lone surrogates), and surrogate pairs. */
     void everyCodeUnitIsEscapedAsQtDoes()
     {

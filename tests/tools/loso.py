@@ -103,10 +103,16 @@ def cut_frames(det):
     return score_cuts.load_frames(det)
 
 
-def edits(gt, dets, tol=0.5, drag_tol=0.1):
-    """(deletes, inserts, drags) to turn dets into the true cuts."""
+def cut_windows(gt):
+    """{true cut: (window_first, window_last)} for the cuts the ground truth gives a window."""
+    return {w['cut']: (w['window_first'], w['window_last']) for w in gt.get('cut_windows', [])}
+
+
+def matched_pairs(gt, dets, tol=0.5):
+    """The one-to-one nearest-first matching of detections to true cuts (+-tol s, windows
+    honoured): {true cut index: detection index}."""
     fps = float(gt['fps'])
-    windows = {w['cut']: (w['window_first'], w['window_last']) for w in gt.get('cut_windows', [])}
+    windows = cut_windows(gt)
     pairs = []
     for ci, cut in enumerate(gt['cuts']):
         lo, hi = windows.get(cut, (cut, cut))
@@ -115,17 +121,27 @@ def edits(gt, dets, tol=0.5, drag_tol=0.1):
             if dist <= tol * fps:
                 pairs.append((abs(d - cut), dist, ci, di))
     pairs.sort()
-    used_c, used_d, drags = set(), set(), 0
-    for off, _, ci, di in pairs:
-        if ci in used_c or di in used_d:
+    matched, used_d = {}, set()
+    for _, _, ci, di in pairs:
+        if ci in matched or di in used_d:
             continue
-        used_c.add(ci)
+        matched[ci] = di
         used_d.add(di)
+    return matched
+
+
+def edits(gt, dets, tol=0.5, drag_tol=0.1):
+    """(deletes, inserts, drags) to turn dets into the true cuts."""
+    fps = float(gt['fps'])
+    windows = cut_windows(gt)
+    matched = matched_pairs(gt, dets, tol)
+    drags = 0
+    for ci, di in matched.items():
         cut = gt['cuts'][ci]
         lo, hi = windows.get(cut, (cut - drag_tol * fps, cut + drag_tol * fps))
         if not (min(lo, cut - drag_tol * fps) <= dets[di] <= max(hi, cut + drag_tol * fps)):
             drags += 1
-    return len(dets) - len(used_d), len(gt['cuts']) - len(used_c), drags
+    return len(dets) - len(matched), len(gt['cuts']) - len(matched), drags
 
 
 def score_take(take, det, vocabulary):

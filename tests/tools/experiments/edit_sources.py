@@ -35,32 +35,11 @@ sys.path.insert(0, os.path.join(HERE, '..'))
 import loso  # noqa: E402
 
 
-def matched_pairs(gt, dets, tol=0.5):
-    """The one-to-one nearest-first matching of score_cuts.py: {true cut index: detection index}."""
-    fps = float(gt['fps'])
-    windows = {w['cut']: (w['window_first'], w['window_last']) for w in gt.get('cut_windows', [])}
-    pairs = []
-    for ci, cut in enumerate(gt['cuts']):
-        lo, hi = windows.get(cut, (cut, cut))
-        for di, d in enumerate(dets):
-            dist = max(lo - d, d - hi, 0)
-            if dist <= tol * fps:
-                pairs.append((abs(d - cut), ci, di))
-    pairs.sort()
-    used_c, used_d = {}, set()
-    for _, ci, di in pairs:
-        if ci in used_c or di in used_d:
-            continue
-        used_c[ci] = di
-        used_d.add(di)
-    return used_c, windows
-
-
 def edits_of(take, det, changepoints, vocabulary):
     gt = loso.ground_truth(take)
     fps = float(gt['fps'])
     dets = loso.cut_frames(det)
-    pairs, windows = matched_pairs(gt, dets)
+    pairs, windows = loso.matched_pairs(gt, dets), loso.cut_windows(gt)
     rows = []
     src = lambda d: 'cp' if d in changepoints else 'lib'  # noqa: E731
     for ci, cut in enumerate(gt['cuts']):
