@@ -18,8 +18,14 @@ option(MOCAPCUT_BUILD_TESTS "Build the tests" ON)
 option(MOCAPCUT_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(MOCAPCUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+include(cmake/Precompiled.cmake)
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+if(CCACHE_PROGRAM AND MOCAPCUT_PCH)
+  # ccache caches a compile that uses a precompiled header only with this sloppiness: it cannot
+  # see the #defines and time macros inside the header (no source of ours uses __DATE__ or
+  # __TIME__). Given here rather than by the build scripts, so that every build of the tree gets it.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${CCACHE_PROGRAM})
+elseif(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 

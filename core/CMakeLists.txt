@@ -16,6 +16,7 @@ target_link_libraries(mocapcut_core PUBLIC Qt6::Core Qt6::Gui Qt6::Concurrent Ei
 target_compile_definitions(mocapcut_core PRIVATE QT_NO_CAST_FROM_ASCII)
 target_compile_definitions(mocapcut_core PUBLIC
   MOCAPCUT_VERSION="${PROJECT_VERSION}")
+mocapcut_precompile(mocapcut_core core.h)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/mocapcut_version.h @ONLY)
 
 # Build identification (commit, build type, compiler) for About and --version,

@@ -23,11 +23,15 @@ built=$(date +%s)
 # QTEST_FUNCTION_TIMEOUT: Qt Test aborts a test function after 5 minutes; under ASan on a
 # machine busy with other work tst_crashsafety's 60 kill-while-saving rounds can take longer;
 # ctest's own limit per test (600 s, tests/CMakeLists.txt) still applies.
+# MOCAPCUT_CRASH_KILLS: tst_crashsafety kills 20 saving children here instead of 60; every
+# child runs the same save code, which the sanitizers check from the first one on, and the
+# normal build's run of the suite keeps the 60 that test the crash safety itself.
 # halt_on_error: the first report fails the test; leaks are not checked (Qt keeps
 # process-lifetime singletons that LeakSanitizer would report).
 ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1}" \
 UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
 QTEST_FUNCTION_TIMEOUT="${QTEST_FUNCTION_TIMEOUT:-1200000}" \
+MOCAPCUT_CRASH_KILLS="${MOCAPCUT_CRASH_KILLS:-20}" \
   ctest --test-dir "$BUILD_DIR" -L core --output-on-failure --parallel "$JOBS"
 done_=$(date +%s)
 echo "sanitizer step: build $((built - start)) s, tests $((done_ - built)) s"

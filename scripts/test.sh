@@ -6,8 +6,15 @@ cd "$(dirname "$0")/.."
 ./scripts/setup-deps.sh
 # The include layering of docs/ARCHITECTURE.md, before spending minutes on a build.
 ./scripts/check-layers.sh
-./scripts/build.sh
 BUILD_DIR="${MOCAPCUT_BUILD_DIR:-build}"
+# CI (CI=true, a fresh clone) keeps line tables only (-g1): what a backtrace of a failed test
+# needs (function, file, line), and it compiles and links faster than -g (docs/PERFORMANCE.md,
+# "Build and CI time"). A developer's build keeps the full debug information of scripts/build.sh.
+if [ "${CI:-}" = true ] && [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
+  ./scripts/build.sh -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
+else
+  ./scripts/build.sh
+fi
 ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)"
 # ASan + UBSan build of the core suite (fuzz regressions included) in build-asan; it prints
 # its own build and test times. MOCAPCUT_SANITIZE_STEP=0 skips it for a quick local run.

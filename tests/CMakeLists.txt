@@ -8,13 +8,30 @@
 # Benchmarks (benchmarks/bench_*.cpp) are built but are not tests.
 find_program(XVFB_RUN xvfb-run)
 
+# cmake/pch/tests.h precompiled once for the tests that link the core and once for those that
+# link the widgets (each test then reuses it: the same libraries give the same flags).
+if(MOCAPCUT_PCH)
+  add_library(mocapcut_pch_coretests OBJECT ${MOCAPCUT_PCH_DIR}/empty.cpp)
+  set_target_properties(mocapcut_pch_coretests PROPERTIES AUTOMOC OFF)
+  target_link_libraries(mocapcut_pch_coretests PRIVATE mocapcut_core Qt6::Test)
+  mocapcut_precompile(mocapcut_pch_coretests tests.h)
+  if(TARGET mocapcut_ui)
+    add_library(mocapcut_pch_uitests OBJECT ${MOCAPCUT_PCH_DIR}/empty.cpp)
+    set_target_properties(mocapcut_pch_uitests PROPERTIES AUTOMOC OFF)
+    target_link_libraries(mocapcut_pch_uitests PRIVATE mocapcut_ui Qt6::Test)
+    mocapcut_precompile(mocapcut_pch_uitests tests.h)
+  endif()
+endif()
+
 function(mocapcut_add_qtest src group)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   if(group STREQUAL "core" OR group STREQUAL "cli")
     target_link_libraries(${name} PRIVATE mocapcut_core Qt6::Test)
+    mocapcut_reuse_precompiled(${name} mocapcut_pch_coretests)
   else()
     target_link_libraries(${name} PRIVATE mocapcut_ui Qt6::Test)
+    mocapcut_reuse_precompiled(${name} mocapcut_pch_uitests)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   target_compile_definitions(${name} PRIVATE
@@ -24,7 +41,8 @@ function(mocapcut_add_qtest src group)
     MOCAPCUT_CMAKE_COMMAND="${CMAKE_COMMAND}")
   if(MOCAPCUT_SANITIZE)
     # ASan + UBSan run code ~3-10x slower: tests scale their time limits (timelimits.h).
-    target_compile_definitions(${name} PRIVATE MOCAPCUT_TIME_FACTOR=10)
+    # MOCAPCUT_SANITIZED: a test may leave out rows that run no code its other rows do not.
+    target_compile_definitions(${name} PRIVATE MOCAPCUT_TIME_FACTOR=10 MOCAPCUT_SANITIZED)
   endif()
   # Only the tests that run the CLI or the editor wait for them to build (and know their path).
   file(READ ${src} source)
@@ -108,6 +126,9 @@ if(MOCAPCUT_BUILD_BENCHMARKS)
     target_link_libraries(${name} PRIVATE mocapcut_core benchmark::benchmark)
     if(name MATCHES "^bench_ui_")
       target_link_libraries(${name} PRIVATE mocapcut_ui)
+      mocapcut_reuse_precompiled(${name} mocapcut_ui)
+    else()
+      mocapcut_reuse_precompiled(${name} mocapcut_core)
     endif()
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
     target_compile_definitions(${name} PRIVATE MOCAPCUT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

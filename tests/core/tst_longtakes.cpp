@@ -15,6 +15,21 @@ namespace {
 
 const QString kData = QStringLiteral(MOCAPCUT_TEST_DATA_DIR);
 
+/**
+ * The lengths past one analysis window that the tests score. An hour goes through the same
+ * windows (first, middle, last) and the same library steps as 16 minutes, only more of them, so
+ * the sanitizer build (scripts/sanitize.sh), where the hour takes most of this test's minutes,
+ * scores 16 minutes only; the normal build scores both.
+ */
+std::vector<double> longMinutes()
+{
+#ifdef MOCAPCUT_SANITIZED
+    return {16.0};
+#else
+    return {16.0, 60.0};
+#endif
+}
+
 std::vector<int> framesOf(const CandidateList &c)
 {
     std::vector<int> f;
@@ -73,8 +88,8 @@ private slots:
     void longTakesKeepAccuracy_data()
     {
         QTest::addColumn<double>("minutes");
-        QTest::newRow("16 min") << 16.0;
-        QTest::newRow("1 h") << 60.0;
+        for (double minutes : longMinutes())
+            QTest::newRow(minutes == 60.0 ? "1 h" : "16 min") << minutes;
     }
     void longTakesKeepAccuracy()
     {
@@ -137,7 +152,10 @@ private slots:
         };
         QString log;
         std::vector<double> f1;
-        for (double minutes : {2.7, 16.0, 60.0}) {
+        std::vector<double> lengths{2.7};
+        for (double minutes : longMinutes())
+            lengths.push_back(minutes);
+        for (double minutes : lengths) {
             const MatchCounts c = score(minutes);
             f1.push_back(c.f1());
             log += QStringLiteral("%1 min: %2/%3/%4 F1 %5 (change points %6/%7); ")
@@ -147,7 +165,8 @@ private slots:
         }
         qInfo("library, held-out take repeated: %s", qPrintable(log));
         QVERIFY2(f1[0] >= 0.7, qPrintable(log));
-        QVERIFY2(f1[1] >= f1[0] - 0.05 && f1[2] >= f1[0] - 0.05, qPrintable(log));
+        for (size_t i = 1; i < f1.size(); ++i)
+            QVERIFY2(f1[i] >= f1[0] - 0.05, qPrintable(log));
     }
 };
 
