@@ -7,10 +7,11 @@ cd "$(dirname "$0")/.."
 # The include layering of docs/ARCHITECTURE.md, before spending minutes on a build.
 ./scripts/check-layers.sh
 BUILD_DIR="${MOCAPCUT_BUILD_DIR:-build}"
-# CI (CI=true, a fresh clone) keeps line tables only (-g1): what a backtrace of a failed test
-# needs (function, file, line), and it compiles and links faster than -g (docs/PERFORMANCE.md,
-# "Build and CI time"). A developer's build keeps the full debug information of scripts/build.sh.
-if [ "${CI:-}" = true ] && [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
+# A build dir this script creates (a fresh clone, as in CI) keeps line tables only (-g1): what
+# a backtrace of a failed test needs (function, file, line), and it compiles and links faster
+# than -g (docs/PERFORMANCE.md, "Build and CI time"). A build dir made by scripts/build.sh keeps
+# its full debug information.
+if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
   ./scripts/build.sh -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 else
   ./scripts/build.sh
