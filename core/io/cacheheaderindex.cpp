@@ -1,16 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cacheheaderindex.h"
 
-#include "sha256.h"
-
-#include "model/regularfile.h"
+#include "indexfile.h"
 
 #include <QDataStream>
 #include <QDateTime>
-#include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 
 #ifdef Q_OS_UNIX
 #include <sys/stat.h>
@@ -20,16 +16,8 @@ namespace mocapcut {
 
 namespace {
 constexpr char kMagic[8] = {'M', 'C', 'H', 'D', 'R', 'I', 'X', '\n'};
-constexpr quint32 kVersion = 1;
-constexpr qint64 kDigestBytes = 32;
 constexpr qint64 kMaxFileBytes = qint64(512) * 1024 * 1024;
-
-QByteArray digestOf(const char *data, qint64 size)
-{
-    Sha256 h;
-    h.addData(data, size);
-    return h.result();
-}
+const indexfile::Format kFormat{kMagic, 1, static_cast<quint32>(CacheHeaderIndex::kMaxEntries), "cache header index"};
 
 QDataStream &operator<<(QDataStream &s, const CacheFileIdentity &f)
 {
@@ -81,27 +69,7 @@ bool CacheHeaderIndex::load(const QString &path, QString *why)
 {
     mEntries.clear();
     mModified = false;
-    QFile f(path);
-    if (!f.exists())
-        return true;
-    if (const QString reason = notRegularFileReason(path); !reason.isEmpty()) {
-        if (why)
-            *why = reason;
-        return false;
-    }
-    if (!f.open(QIODevice::ReadOnly) || f.size() > kMaxFileBytes) {
-        if (why)
-            *why = f.isOpen() ? QStringLiteral("%1 bytes").arg(f.size()) : f.errorString();
-        return false;
-    }
-    // Mapped, not read: the entries are copied out of it, so the file's bytes need no buffer of their own.
-    const qint64 size = f.size();
-    if (uchar *mapped = size > 0 ? f.map(0, size) : nullptr) {
-        const bool ok = loadBytes(QByteArray::fromRawData(reinterpret_cast<const char *>(mapped), size), why);
-        f.unmap(mapped);
-        return ok;
-    }
-    return loadBytes(f.readAll(), why);
+    return indexfile::read(path, kMaxFileBytes, why, [this](const QByteArray &bytes, QString *reason) { return loadBytes(bytes, reason); });
 }
 
 bool CacheHeaderIndex::loadBytes(const QByteArray &bytes, QString *why)
@@ -114,21 +82,12 @@ bool CacheHeaderIndex::loadBytes(const QByteArray &bytes, QString *why)
             *why = reason;
         return false;
     };
-    const qint64 fixed = sizeof kMagic + 8;
-    if (bytes.size() < fixed + kDigestBytes || !bytes.startsWith(QByteArray::fromRawData(kMagic, sizeof kMagic)))
-        return fail(QStringLiteral("not a MocapCut cache header index"));
-    const qint64 body = bytes.size() - kDigestBytes;
-    if (digestOf(bytes.constData(), body) != bytes.right(kDigestBytes))
-        return fail(QStringLiteral("checksum mismatch"));
-    QDataStream s(QByteArray::fromRawData(bytes.constData() + sizeof kMagic, body - qint64(sizeof kMagic)));
-    s.setVersion(QDataStream::Qt_6_0);
-    s.setByteOrder(QDataStream::LittleEndian);
-    quint32 version = 0, count = 0;
-    s >> version >> count;
-    if (version != kVersion)
-        return fail(QStringLiteral("format version %1, expected %2").arg(version).arg(kVersion));
-    if (count > static_cast<quint32>(kMaxEntries))
-        return fail(QStringLiteral("%1 entries").arg(count));
+    QByteArray entries;
+    quint32 count = 0;
+    if (!indexfile::open(bytes, kFormat, entries, count, why))
+        return false;
+    QDataStream s(entries);
+    indexfile::prepare(s);
     mEntries.reserve(static_cast<qsizetype>(count));
     for (quint32 i = 0; i < count; ++i) {
         QString name;
@@ -145,35 +104,15 @@ bool CacheHeaderIndex::loadBytes(const QByteArray &bytes, QString *why)
 
 QByteArray CacheHeaderIndex::toBytes() const
 {
-    QByteArray out(kMagic, sizeof kMagic);
-    {
-        QDataStream s(&out, QIODevice::WriteOnly | QIODevice::Append);
-        s.setVersion(QDataStream::Qt_6_0);
-        s.setByteOrder(QDataStream::LittleEndian);
-        s << kVersion << quint32(mEntries.size());
-        for (auto it = mEntries.cbegin(); it != mEntries.cend(); ++it)
-            s << it.key() << it->file << it->header;
-    }
-    out += digestOf(out.constData(), out.size());
-    return out;
+    indexfile::Writer w(kFormat, quint32(mEntries.size()));
+    for (auto it = mEntries.cbegin(); it != mEntries.cend(); ++it)
+        w.stream() << it.key() << it->file << it->header;
+    return w.sealed();
 }
 
 bool CacheHeaderIndex::save(const QString &path, QString *why) const
 {
-    const QString dir = QFileInfo(path).absolutePath();
-    if (!QDir().mkpath(dir)) {
-        if (why)
-            *why = QStringLiteral("cannot create the folder %1").arg(dir);
-        return false;
-    }
-    QSaveFile f(path);
-    const QByteArray bytes = toBytes();
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-        if (why)
-            *why = QStringLiteral("cannot write %1: %2").arg(path, f.errorString());
-        return false;
-    }
-    return true;
+    return indexfile::save(path, toBytes(), why);
 }
 
 const FeatureCacheHeader *CacheHeaderIndex::lookUp(const QString &fileName, const CacheFileIdentity &identity) const

@@ -1,50 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sourceindex.h"
 
-#include "sha256.h"
-
-#include "model/regularfile.h"
+#include "indexfile.h"
 
 #include <QDataStream>
-#include <QDir>
-#include <QFile>
-#include <QFileInfo>
-#include <QSaveFile>
 
 namespace mocapcut {
 
 namespace {
 constexpr char kMagic[8] = {'M', 'C', 'S', 'R', 'C', 'I', 'X', '\n'};
-constexpr quint32 kVersion = 1;
-constexpr qint64 kDigestBytes = 32;
 constexpr qint64 kMaxFileBytes = qint64(256) * 1024 * 1024;
-
-QByteArray digestOf(const char *data, qint64 size)
-{
-    Sha256 h;
-    h.addData(data, size);
-    return h.result();
-}
+const indexfile::Format kFormat{kMagic, 1, static_cast<quint32>(SourceIndex::kMaxEntries), "source index"};
 } // namespace
 
 bool SourceIndex::load(const QString &path, QString *why)
 {
     mEntries.clear();
     mModified = false;
-    QFile f(path);
-    if (!f.exists())
-        return true;
-    if (const QString reason = notRegularFileReason(path); !reason.isEmpty()) {
-        if (why)
-            *why = reason;
-        return false;
-    }
-    if (!f.open(QIODevice::ReadOnly) || f.size() > kMaxFileBytes) {
-        if (why)
-            *why = f.isOpen() ? QStringLiteral("%1 bytes").arg(f.size()) : f.errorString();
-        return false;
-    }
-    return loadBytes(f.readAll(), why);
+    return indexfile::read(path, kMaxFileBytes, why, [this](const QByteArray &bytes, QString *reason) { return loadBytes(bytes, reason); });
 }
 
 bool SourceIndex::loadBytes(const QByteArray &bytes, QString *why)
@@ -57,21 +30,12 @@ bool SourceIndex::loadBytes(const QByteArray &bytes, QString *why)
             *why = reason;
         return false;
     };
-    const qint64 fixed = sizeof kMagic + 4;
-    if (bytes.size() < fixed + kDigestBytes || !bytes.startsWith(QByteArray::fromRawData(kMagic, sizeof kMagic)))
-        return fail(QStringLiteral("not a MocapCut source index"));
-    const qint64 body = bytes.size() - kDigestBytes;
-    if (digestOf(bytes.constData(), body) != bytes.right(kDigestBytes))
-        return fail(QStringLiteral("checksum mismatch"));
-    QDataStream s(QByteArray::fromRawData(bytes.constData() + sizeof kMagic, body - qint64(sizeof kMagic)));
-    s.setVersion(QDataStream::Qt_6_0);
-    s.setByteOrder(QDataStream::LittleEndian);
-    quint32 version = 0, count = 0;
-    s >> version >> count;
-    if (version != kVersion)
-        return fail(QStringLiteral("format version %1, expected %2").arg(version).arg(kVersion));
-    if (count > static_cast<quint32>(kMaxEntries))
-        return fail(QStringLiteral("%1 entries").arg(count));
+    QByteArray entries;
+    quint32 count = 0;
+    if (!indexfile::open(bytes, kFormat, entries, count, why))
+        return false;
+    QDataStream s(entries);
+    indexfile::prepare(s);
     mEntries.reserve(static_cast<qsizetype>(count));
     for (quint32 i = 0; i < count; ++i) {
         QString path;
@@ -88,35 +52,15 @@ bool SourceIndex::loadBytes(const QByteArray &bytes, QString *why)
 
 QByteArray SourceIndex::toBytes() const
 {
-    QByteArray out(kMagic, sizeof kMagic);
-    {
-        QDataStream s(&out, QIODevice::WriteOnly | QIODevice::Append);
-        s.setVersion(QDataStream::Qt_6_0);
-        s.setByteOrder(QDataStream::LittleEndian);
-        s << kVersion << quint32(mEntries.size());
-        for (auto it = mEntries.cbegin(); it != mEntries.cend(); ++it)
-            s << it.key() << it->size << it->modifiedMs << it->sha256;
-    }
-    out += digestOf(out.constData(), out.size());
-    return out;
+    indexfile::Writer w(kFormat, quint32(mEntries.size()));
+    for (auto it = mEntries.cbegin(); it != mEntries.cend(); ++it)
+        w.stream() << it.key() << it->size << it->modifiedMs << it->sha256;
+    return w.sealed();
 }
 
 bool SourceIndex::save(const QString &path, QString *why) const
 {
-    const QString dir = QFileInfo(path).absolutePath();
-    if (!QDir().mkpath(dir)) {
-        if (why)
-            *why = QStringLiteral("cannot create the folder %1").arg(dir);
-        return false;
-    }
-    QSaveFile f(path);
-    const QByteArray bytes = toBytes();
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-        if (why)
-            *why = QStringLiteral("cannot write %1: %2").arg(path, f.errorString());
-        return false;
-    }
-    return true;
+    return indexfile::save(path, toBytes(), why);
 }
 
 QByteArray SourceIndex::lookUp(const QString &absolutePath, qint64 size, qint64 modifiedMs) const
