@@ -28,14 +28,6 @@ double LabelEvidence::cost(int t, int l) const
     return std::min(at(t, l), threshold);
 }
 
-void LabelEvidence::sums(int a, int b, std::vector<double> &s) const
-{
-    s.assign(static_cast<size_t>(labels), 0.0);
-    for (int t = a; t < b; ++t)
-        for (int l = 0; l < labels; ++l)
-            s[static_cast<size_t>(l)] += at(t, l);
-}
-
 void LabelEvidence::costs(int a, int b, std::vector<double> &s) const
 {
     s.assign(static_cast<size_t>(labels), 0.0);

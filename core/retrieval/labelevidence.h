@@ -29,13 +29,11 @@ struct LabelEvidence {
      */
     double cost(int t, int l) const;
 
-    /** Summed distance of samples [a, b) to each label (s gets labels values). */
-    void sums(int a, int b, std::vector<double> &s) const;
-    /** Summed cost() of samples [a, b) for each label. */
+    /** Summed cost() of samples [a, b) for each label (s gets labels values): what steps 5, 5b and 6 compare. */
     void costs(int a, int b, std::vector<double> &s) const;
 
     /**
-     * Whether a clip of samples [a, b) with label sums s keeps known label l: a sample of it
+     * Whether a clip of samples [a, b) with summed costs s keeps known label l: a sample of it
      * votes for l and its sum for l is at most kDistinctRatio x its sum for every other label.
      */
     bool keepsLabel(int a, int b, int l, const std::vector<double> &s) const;

@@ -418,8 +418,8 @@ int minimumClipSamples()
 
 /**
  * Step 5: each clip is cut at the split candidates at least a minimum clip from its ends into
- * pieces; each piece takes its nearest label, equal neighbours join; where that label changes
- * the clip is cut if every part keeps its label.
+ * pieces; each piece takes its cheapest label (summed LabelEvidence::cost(), as steps 5b and 6),
+ * equal neighbours join; where that label changes the clip is cut if every part keeps its label.
  */
 std::vector<int> splitWhereTwoExercises(const std::vector<int> &edges, const std::vector<int> &splitPoints, const Grid &g,
                                         const LabelEvidence &evidence)
@@ -440,7 +440,7 @@ std::vector<int> splitWhereTwoExercises(const std::vector<int> &edges, const std
         pieces.push_back(b);
         std::vector<int> partEdges{a}, partLabels;
         for (size_t p = 0; p + 1 < pieces.size(); ++p) {
-            evidence.sums(pieces[p], pieces[p + 1], s);
+            evidence.costs(pieces[p], pieces[p + 1], s);
             const int l = static_cast<int>(std::min_element(s.begin(), s.end()) - s.begin());
             if (!partLabels.empty() && partLabels.back() == l)
                 continue;
@@ -451,7 +451,7 @@ std::vector<int> splitWhereTwoExercises(const std::vector<int> &edges, const std
         partEdges.push_back(b);
         bool all = partLabels.size() > 1;
         for (size_t p = 0; all && p < partLabels.size(); ++p) {
-            evidence.sums(partEdges[p], partEdges[p + 1], s);
+            evidence.costs(partEdges[p], partEdges[p + 1], s);
             all = evidence.keepsLabel(partEdges[p], partEdges[p + 1], partLabels[p], s);
         }
         if (all)

@@ -295,7 +295,7 @@ class LibraryDetector:
 
     def _split(self, edges, dl, votes, split_bounds):
         """[5] Inside each clip, the split candidates at least a minimum clip from its ends cut it
-        into pieces; each piece takes its nearest label (summed distance) and equal neighbours
+        into pieces; each piece takes its cheapest label (summed costs, as [5b]) and equal neighbours
         join. The clip is split where that label changes when every part keeps its label by the
         rule of [6]: two exercises the library knows get a cut even where the change points at
         the full penalty missed it."""
@@ -399,7 +399,7 @@ class LibraryDetector:
         edges = [0] + [b for b in bounds if 0 < b < m] + [m]
         if SPLIT_RATIO < 1:
             splits = sorted({int(round((c - 1) / step)) for c in self.cut_candidates(th, ft, SPLIT_RATIO)})
-            edges = self._split(edges, dl, votes, splits)
+            edges = self._split(edges, np.minimum(dl, threshold), votes, splits)   # capped costs, as [5b] and [6]
         if any(self._own_takes(lengths)) and len(self.vocab) > 1:                   # [5b]
             own_label = self.own_labels(lengths, min(m, int(round(QUERY_SECONDS * RATE_HZ)) | 1))
             edges = self._recognition_cuts(edges, dl, votes, threshold, own_label)
