@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Proposals of the library detector ("Learned from this project") for a 10-minute take against
-// a 1-hour library (target <= 2 s on a 2-core machine), and the change-point detector on long
+// a 1-hour library, as one curated take and as 200 curated takes of 18 s (target <= 2 s on a
+// 2-core machine), and the change-point detector on long
 // takes (overlapping windows at the full 10-Hz rate). The takes are concatenations of the
 // annotated CMU takes (tests/common/concatenatedtakes.h, as scripts/make-concatenated.sh);
 // the library is built outside the timed loop (the editor prepares it when a take is curated).
@@ -52,6 +53,40 @@ CuratedTake curated(const testing::AnnotatedTake &t)
     return c;
 }
 
+/** Frames [first, first + count) of t as a take of its own, its segments clipped to them. */
+testing::AnnotatedTake slice(const testing::AnnotatedTake &t, int first, int count)
+{
+    testing::AnnotatedTake out;
+    out.features.frameTime = t.features.frameTime;
+    out.features.boneMap = t.features.boneMap;
+    out.features.frameCount = count;
+    const auto rows = [&](const std::vector<float> &v, int width) {
+        return std::vector<float>(v.begin() + static_cast<std::ptrdiff_t>(first) * width, v.begin() + static_cast<std::ptrdiff_t>(first + count) * width);
+    };
+    out.features.angles = rows(t.features.angles, kLimbBoneCount);
+    out.features.q = rows(t.features.q, 1);
+    out.directions = rows(t.directions, kBoneDirectionDims);
+    out.boneLengths = t.boneLengths;
+    for (const GroundTruth::Segment &seg : t.truth.segments)
+        if (seg.end >= first && seg.start < first + count)
+            out.truth.segments.push_back({std::max(seg.start, first) - first, std::min(seg.end, first + count - 1) - first, seg.label});
+    return out;
+}
+
+/** The 1-hour concatenation as 200 curated takes of about 18 s each. */
+std::vector<CuratedTake> twoHundredTakes()
+{
+    const testing::AnnotatedTake &hour = concatenation(60);
+    constexpr int kTakes = 200;
+    std::vector<CuratedTake> out;
+    for (int k = 0; k < kTakes; ++k) {
+        const int a = static_cast<int>(static_cast<long long>(hour.features.frameCount) * k / kTakes);
+        const int b = static_cast<int>(static_cast<long long>(hour.features.frameCount) * (k + 1) / kTakes);
+        out.push_back(curated(slice(hour, a, b - a)));
+    }
+    return out;
+}
+
 void BM_ChangePointLongTake(benchmark::State &state)
 {
     const testing::AnnotatedTake &t = concatenation(static_cast<double>(state.range(0)));
@@ -71,6 +106,17 @@ void BM_LibraryProposal10MinAgainst1Hour(benchmark::State &state)
     state.counters["libraryFrames"] = concatenation(60).features.frameCount;
 }
 BENCHMARK(BM_LibraryProposal10MinAgainst1Hour)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
+
+void BM_LibraryProposal10MinAgainst200Takes(benchmark::State &state)
+{
+    static const LabelLibrary library = LabelLibrary::build(twoHundredTakes());
+    const testing::AnnotatedTake &take = concatenation(10);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(library.propose(take.features, take.directions, take.boneLengths));
+    state.counters["takeFrames"] = take.features.frameCount;
+    state.counters["libraryTakes"] = library.takeCount();
+}
+BENCHMARK(BM_LibraryProposal10MinAgainst200Takes)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
 
 /**
  * TakeLoader::show() of a take without motion: its cached features (bone angles, Q, bone map;
