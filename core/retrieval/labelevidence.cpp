@@ -20,7 +20,8 @@ double medianOf(std::vector<double> v)
 
 double LabelEvidence::at(int t, int l) const
 {
-    return std::min(static_cast<double>(distance[static_cast<size_t>(t) * static_cast<size_t>(labels) + static_cast<size_t>(l)]), 1e6);
+    const size_t row = static_cast<size_t>(t) * static_cast<size_t>(labels);
+    return std::min(static_cast<double>(distance[row + static_cast<size_t>(l)]), 1e6);
 }
 
 double LabelEvidence::cost(int t, int l) const
@@ -40,33 +41,35 @@ bool LabelEvidence::keepsLabel(int a, int b, int l, const std::vector<double> &s
 {
     if (l < 0 || l >= labels || std::none_of(vote.begin() + a, vote.begin() + b, [l](int v) { return v == l; }))
         return false;
+    const double own = s[static_cast<size_t>(l)];
     double other = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < labels; ++j)
-        if (j != l)
-            other = std::min(other, s[static_cast<size_t>(j)]);
-    return !(s[static_cast<size_t>(l)] > LabelLibrary::kDistinctRatio * other);
+    for (size_t j = 0; j < s.size(); ++j)
+        if (j != static_cast<size_t>(l))
+            other = std::min(other, s[j]);
+    return !(own > LabelLibrary::kDistinctRatio * other);
 }
 
 void LabelEvidence::castVotes()
 {
     constexpr float kInf = std::numeric_limits<float>::infinity();
+    const size_t samples = static_cast<size_t>(m), width = static_cast<size_t>(labels);
     std::vector<double> bestFinite;
-    vote.assign(static_cast<size_t>(m), -1);
-    std::vector<float> best(static_cast<size_t>(m), kInf);
-    for (int t = 0; t < m; ++t) {
-        const float *row = distance.data() + static_cast<size_t>(t) * static_cast<size_t>(labels);
+    vote.assign(samples, -1);
+    std::vector<float> best(samples, kInf);
+    for (size_t t = 0; t < samples; ++t) {
+        const float *row = distance.data() + t * width;
         for (int l = 0; l < labels; ++l)
-            if (row[l] < best[static_cast<size_t>(t)]) {
-                best[static_cast<size_t>(t)] = row[l];
-                vote[static_cast<size_t>(t)] = l;
+            if (row[l] < best[t]) {
+                best[t] = row[l];
+                vote[t] = l;
             }
-        if (std::isfinite(best[static_cast<size_t>(t)]))
-            bestFinite.push_back(best[static_cast<size_t>(t)]);
+        if (std::isfinite(best[t]))
+            bestFinite.push_back(best[t]);
     }
     threshold = bestFinite.empty() ? 0.0 : LabelLibrary::kAcceptFactor * medianOf(bestFinite);
-    for (int t = 0; t < m; ++t)
-        if (!(best[static_cast<size_t>(t)] <= threshold))
-            vote[static_cast<size_t>(t)] = -1;
+    for (size_t t = 0; t < samples; ++t)
+        if (!(best[t] <= threshold))
+            vote[t] = -1;
 }
 
 } // namespace mocapcut
