@@ -7,10 +7,16 @@
 # each kind of object (a Model, NodeAttribute, AnimationCurveNode or AnimationCurve with all
 # its records), of its connections, and of the records outside Objects, per object and in
 # all, with the key data (KeyTime, KeyValueFloat) apart from what a curve costs without it.
+# With --keys: how many keys the curves keep of their clips' frames, what a key costs in the
+# compressed arrays (its time and its value apart), and how far the angles stray from a
+# straight line over three frames (half their second difference, at the frames kept with both
+# neighbours): when that is well above the writer's tolerance, no key can go.
 #
-#   python3 tests/tools/fbx_size_breakdown.py FILE.fbx [--depth N] [--objects]
+#   python3 tests/tools/fbx_size_breakdown.py FILE.fbx [--depth N] [--objects | --keys]
+import array
 import struct
 import sys
+import zlib
 from collections import defaultdict
 
 
@@ -26,6 +32,10 @@ def main():
         args.remove("--objects")
         data = open(args[0], "rb").read()
         objects(data)
+        return
+    if "--keys" in args:
+        args.remove("--keys")
+        keys(open(args[0], "rb").read(), args[0])
         return
     sizes = defaultdict(int)
     counts = defaultdict(int)
@@ -90,6 +100,51 @@ def objects(data):
         n = count.get(key, 0)
         each = f"{size / n:7.0f}" if n else " " * 7
         print(f"{size:10d} {100.0 * size / total:6.2f}% {n if n else '':>6} {each}  {key}" + (" (without its key arrays)" if key == "AnimationCurve" else ""))
+
+
+def array_property(data, pos):
+    """(decoded bytes, bytes in the file) of the array property at pos (type code, count, encoding, length)."""
+    _count, encoding, length = struct.unpack_from("<III", data, pos + 1)
+    stored = data[pos + 13:pos + 13 + length]
+    return (zlib.decompress(stored) if encoding else stored), length
+
+
+def keys(data, path):
+    total = len(data)
+    curves = []  # (times, values, bytes of the time array, bytes of the value array)
+    for name, start, end, children in top_records(data, 27, total):
+        if name != "Objects":
+            continue
+        for kind, ostart, oend, ochildren in top_records(data, children, end):
+            if kind != "AnimationCurve":
+                continue
+            arrays = {}
+            for field, fstart, _fend, fchildren in top_records(data, ochildren, oend):
+                if field in ("KeyTime", "KeyValueFloat"):
+                    arrays[field] = array_property(data, fstart + 13 + len(field))
+            curves.append((array.array("q", arrays["KeyTime"][0]), array.array("f", arrays["KeyValueFloat"][0]),
+                           arrays["KeyTime"][1], arrays["KeyValueFloat"][1]))
+    if not curves:
+        print(f"{path}: no animation curves")
+        return
+    # Every curve keys its clip's first and last frame, so its span in frames is its clip's length.
+    step = min((t[i + 1] - t[i] for t, _v, _tb, _vb in curves for i in range(len(t) - 1)), default=0)
+    possible = sum((t[-1] - t[0]) // step + 1 if step else 1 for t, _v, _tb, _vb in curves)
+    kept = sum(len(t) for t, _v, _tb, _vb in curves)
+    time_bytes = sum(tb for _t, _v, tb, _vb in curves)
+    value_bytes = sum(vb for _t, _v, _tb, vb in curves)
+    bends = sorted(abs(v[i - 1] + v[i + 1] - 2 * v[i]) / 2
+                   for t, v, _tb, _vb in curves for i in range(1, len(t) - 1)
+                   if t[i] - t[i - 1] == step and t[i + 1] - t[i] == step)
+    print(f"{path}: {total} bytes, {len(curves)} curves")
+    print(f"  keys kept: {kept} of {possible} frames ({100.0 * kept / possible:.1f} %)")
+    print(f"  key arrays: {time_bytes + value_bytes} bytes ({100.0 * (time_bytes + value_bytes) / total:.1f} % of the file), "
+          f"per key {time_bytes / kept:.2f} bytes of time and {value_bytes / kept:.2f} of value")
+    if bends:
+        def at(q):
+            return bends[min(len(bends) - 1, int(q * len(bends)))]
+        print(f"  off the line through both neighbours (half the second difference, {len(bends)} frames): "
+              f"median {at(0.5):.4g}, 10th percentile {at(0.1):.4g}, 90th {at(0.9):.4g} (degrees for rotations)")
 
 
 def records(data, pos, end, path, depth, sizes, counts):
