@@ -29,6 +29,7 @@
 #include <QtEndian>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace mocapcut;
 using mocapcut::testing::compareTakes;
@@ -48,18 +49,24 @@ constexpr double kTargetRatio = 1.2;
 /**
  * The files that stay above kTargetRatio times their GLB, and the bound each is held to
  * instead: its measured ratio rounded up by about 1 %. An FBX is its key arrays (KeyTime
- * and KeyValueFloat, zlib-compressed: 0.81-1.06 times the whole GLB for the takes of 173
- * frames or more, since every curve keeps its own 64-bit key times) and records around them
- * that the GLB has no counterpart of: per joint a model, a node attribute and their
- * connections (about 400 bytes), per clip and keyed joint a curve node (276 bytes, 96 of
- * connections) and per curve 340 bytes of records beside its keys (Default, KeyVer,
- * KeyAttrFlags, KeyAttrDataFloat, KeyAttrRefCount: the FBX SDK's and Blender's own writers
- * write every one) and a 47-byte connection, and per file 4.3 KB (header, global settings,
- * definitions, documents): 63 KB for a 38-joint CMU skeleton with one clip, 43 KB more for
- * each further clip, against a few hundred bytes of JSON per joint in the GLB. A take stays
- * above kTargetRatio when those records weigh more than 1.2 minus its key ratio times the
- * GLB (tests/tools/fbx_size_breakdown.py --objects shows both); for the toy takes (1-69
- * frames) the records alone are 1.4-6.6 times the GLB.
+ * and KeyValueFloat, zlib-compressed) and records around them that the GLB has no
+ * counterpart of: per joint a model, a node attribute and their connections (about 400
+ * bytes), per clip and keyed joint a curve node (276 bytes, 96 of connections) and per curve
+ * 340 bytes of records beside its keys (Default, KeyVer, KeyAttrFlags, KeyAttrDataFloat,
+ * KeyAttrRefCount: the FBX SDK's and Blender's own writers write every one) and a 47-byte
+ * connection, and per file 4.3 KB (header, global settings, definitions, documents): 63 KB
+ * for a 38-joint CMU skeleton with one clip, 43 KB more for each further clip, against a few
+ * hundred bytes of JSON per joint in the GLB. A take stays above kTargetRatio when those
+ * records weigh more than 1.2 minus its key ratio times the GLB.
+ *
+ * The key arrays of these short takes cannot shrink enough to make room: their angles stray
+ * from the line through their neighbouring frames by a median 0.05-0.09 degrees (0.007-0.011
+ * for the tenth of the frames straying least), far beyond the 0.002 degrees a dropped key may
+ * be off, so their moving curves keep 97-98 % of the frames; every key costs 5.1-5.3 bytes
+ * of 64-bit time (frame ticks, which zlib barely shrinks at any level or strategy) and 2.5-2.8
+ * of value, where the GLB stores 16 bytes of quaternion per joint and frame and one shared
+ * time. tests/tools/fbx_size_breakdown.py shows both (--keys, --objects) on the files
+ * MOCAPCUT_FBX_KEEP_DIR keeps; docs/FORMATS.md has the figures.
  */
 const QHash<QString, double> kMeasuredBounds{
     // 2-4 frames of 3-25 joints: 10-44 KB of records, the GLB 1.7-9.2 KB in all.
@@ -77,10 +84,13 @@ const QHash<QString, double> kMeasuredBounds{
     {QStringLiteral("formats/huesitos.fbx"), 2.63},
     // 69 frames of 70 joints: 119 KB of records, an 85 KB GLB.
     {QStringLiteral("bvh/mixamo_style__bvh-python_test_freebvh.bvh"), 1.92},
-    // 270 frames, 30 joints: 50 KB of records where 1.2x would leave 38 KB.
+    // 270 frames, 30 joints: key arrays 0.89x the GLB (90 % of the frames kept), so 1.2x would
+    // leave 38 KB for 50 KB of records; without even the records Blender's importer does not
+    // read (Default, KeyVer, the curve nodes' d|X/Y/Z, the models' Version, the scene info:
+    // 10 KB) the file would still be 1.21x.
     {QStringLiteral("bvh/sfu_0005_Walking001__bvhtodeepmimic.bvh"), 1.31},
-    // 343 and 173 frames of CMU ASF/AMC: key arrays 1.06x the GLB, so 1.2x would leave 25 and
-    // 14 KB for the 64 KB of records.
+    // 343 and 173 frames of CMU ASF/AMC: key arrays 1.06x the GLB (90-91 % of the frames kept),
+    // so 1.2x would leave 25 and 14 KB for the 64 KB of records.
     {QStringLiteral("cmu/asf_amc/02_01.amc"), 1.44},
     {QStringLiteral("cmu/asf_amc/02_03.amc"), 1.74},
 };
@@ -195,6 +205,42 @@ bool walkRecords(const QByteArray &data, qsizetype begin, qsizetype end, int dep
         return false;
     }
     return true;
+}
+
+/** The KeyTime arrays of every record in [begin, end) and below, in file order. */
+void collectKeyTimes(const QByteArray &data, qsizetype begin, qsizetype end, std::vector<std::vector<qint64>> &out)
+{
+    qsizetype pos = begin;
+    while (pos + 13 <= end) {
+        quint32 header[3];
+        std::memcpy(header, data.constData() + pos, 12);
+        const qsizetype recordEnd = qFromLittleEndian(header[0]);
+        const int nameLength = quint8(data[pos + 12]);
+        if (recordEnd == 0 && nameLength == 0)
+            return;
+        const qsizetype properties = pos + 13 + nameLength;
+        if (data.mid(pos + 13, nameLength) == "KeyTime" && data[properties] == 'l') {
+            quint32 array[3]; // count, encoding, stored length
+            std::memcpy(array, data.constData() + properties + 1, 12);
+            const quint32 count = qFromLittleEndian(array[0]);
+            QByteArray bytes = data.mid(properties + 13, qFromLittleEndian(array[2]));
+            if (qFromLittleEndian(array[1]) == 1) {
+                QByteArray sized(4, '\0'); // qUncompress() wants the length first, big-endian
+                qToBigEndian(quint32(count * 8), sized.data());
+                bytes = qUncompress(sized + bytes);
+            }
+            std::vector<qint64> times(count);
+            if (bytes.size() == qsizetype(count * 8))
+                std::memcpy(times.data(), bytes.constData(), bytes.size());
+            for (qint64 &t : times)
+                t = qFromLittleEndian(t);
+            out.push_back(std::move(times));
+        }
+        const qsizetype children = properties + qFromLittleEndian(header[2]);
+        if (recordEnd > children)
+            collectKeyTimes(data, children, recordEnd, out);
+        pos = recordEnd;
+    }
 }
 
 } // namespace
@@ -386,7 +432,8 @@ private slots:
         for (const ExportedClip &c : r.clips)
             clips.append(AnimationClip{c.animation, c.start, c.end});
         // Three stacks of 240 frames, each paying its curves' records (43 KB, see kMeasuredBounds)
-        // against the 132 KB of GLB a clip: 1.380x.
+        // against the 132 KB of GLB a clip: 1.380x. What is not those records (the keys of 240
+        // frames a clip) is already 1.13x the GLB, so no encoding of the records brings this to 1.2x.
         const qint64 glb = GltfWriter::toGlb(source.skeleton, source.motion, clips).size();
         const qint64 fbx = QFileInfo(file).size();
         const qint64 fixed = fixedOverhead(source, 3);
@@ -489,6 +536,40 @@ private slots:
         QStringList names;
         QVERIFY2(AssimpReader::animationNames(f.fileName(), names, error), qPrintable(error.toString()));
         QCOMPARE(names, (QStringList{QStringLiteral("a"), QStringLiteral("b")}));
+    }
+
+    /**
+     * Every key lies exactly on a frame of its stack, from 0: importers keep key times as
+     * they are (Blender makes keyframes at the frames ticks * rate / 46186158000 gives, so a
+     * key a few ticks off its frame would be a sub-frame keyframe and the action a fraction
+     * of a frame longer), even though key times rounded to multiples of 2^16 ticks would
+     * compress to 3 bytes a key instead of 5.
+     */
+    void keyTimesLieOnFrames()
+    {
+        Take source;
+        LoadError error;
+        QVERIFY(readTake(kShortTake, source, error));
+        const QList<AnimationClip> clips{AnimationClip{QStringLiteral("a"), 0, 468}, AnimationClip{QStringLiteral("b"), 469, 719}};
+        QString why;
+        const QByteArray data = FbxWriter::toFbx(source.skeleton, source.motion, clips, &why);
+        QVERIFY2(!data.isEmpty(), qPrintable(why));
+        std::vector<std::vector<qint64>> curves;
+        collectKeyTimes(data, 27, data.size(), curves);
+        QVERIFY(curves.size() > 100);
+        constexpr qint64 kTicksPerFrame = 46186158000 / 120; // the take is at 120 fps, FBX time mode 1
+        int inFirst = 0;
+        for (const std::vector<qint64> &times : curves) {
+            QVERIFY(!times.empty());
+            QCOMPARE(times.front(), qint64(0));
+            for (qint64 t : times)
+                QVERIFY2(t % kTicksPerFrame == 0, qPrintable(QString::number(t)));
+            // Each curve spans its clip: the last frame is a key.
+            const qint64 last = times.back() / kTicksPerFrame;
+            QVERIFY2(last == 468 || last == 250, qPrintable(QString::number(last)));
+            inFirst += last == 468;
+        }
+        QCOMPARE(inFirst * 2, int(curves.size()));
     }
 
     void badInputGivesAClearError()
