@@ -128,14 +128,19 @@ def keys(data, path):
         print(f"{path}: no animation curves")
         return
     # Every curve keys its clip's first and last frame, so its span in frames is its clip's length.
+    # Frames are step ticks apart, give or take the tick a custom frame rate rounds away.
     step = min((t[i + 1] - t[i] for t, _v, _tb, _vb in curves for i in range(len(t) - 1)), default=0)
-    possible = sum((t[-1] - t[0]) // step + 1 if step else 1 for t, _v, _tb, _vb in curves)
+
+    def frames(ticks):
+        return round(ticks / step) if step else 0
+
+    possible = sum(frames(t[-1] - t[0]) + 1 for t, _v, _tb, _vb in curves)
     kept = sum(len(t) for t, _v, _tb, _vb in curves)
     time_bytes = sum(tb for _t, _v, tb, _vb in curves)
     value_bytes = sum(vb for _t, _v, _tb, vb in curves)
     bends = sorted(abs(v[i - 1] + v[i + 1] - 2 * v[i]) / 2
                    for t, v, _tb, _vb in curves for i in range(1, len(t) - 1)
-                   if t[i] - t[i - 1] == step and t[i + 1] - t[i] == step)
+                   if frames(t[i] - t[i - 1]) == 1 and frames(t[i + 1] - t[i]) == 1)
     print(f"{path}: {total} bytes, {len(curves)} curves")
     print(f"  keys kept: {kept} of {possible} frames ({100.0 * kept / possible:.1f} %)")
     print(f"  key arrays: {time_bytes + value_bytes} bytes ({100.0 * (time_bytes + value_bytes) / total:.1f} % of the file), "
