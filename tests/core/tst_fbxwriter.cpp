@@ -60,7 +60,7 @@ constexpr double kTargetRatio = 1.2;
  * records weigh more than 1.2 minus its key ratio times the GLB.
  *
  * The key arrays of these short takes cannot shrink enough to make room: their angles stray
- * from the line through their neighbouring frames by a median 0.05-0.09 degrees (0.007-0.011
+ * from the line through their neighbouring frames by a median 0.05-0.09 degrees (0.009-0.015
  * for the tenth of the frames straying least), far beyond the 0.002 degrees a dropped key may
  * be off, so their moving curves keep 97-98 % of the frames; every key costs 5.1-5.3 bytes
  * of 64-bit time (frame ticks, which zlib barely shrinks at any level or strategy) and 2.5-2.8

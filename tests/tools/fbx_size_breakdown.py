@@ -8,9 +8,9 @@
 # its records), of its connections, and of the records outside Objects, per object and in
 # all, with the key data (KeyTime, KeyValueFloat) apart from what a curve costs without it.
 # With --keys: how many keys the curves keep of their clips' frames, what a key costs in the
-# compressed arrays (its time and its value apart), and how far the angles stray from a
-# straight line over three frames (half their second difference, at the frames kept with both
-# neighbours): when that is well above the writer's tolerance, no key can go.
+# compressed arrays (its time and its value apart), and how far the rotation angles stray
+# from a straight line over three frames (half their second difference, at the frames kept
+# with both neighbours): when that is well above the writer's tolerance, no key can go.
 #
 #   python3 tests/tools/fbx_size_breakdown.py FILE.fbx [--depth N] [--objects | --keys]
 import array
@@ -109,21 +109,49 @@ def array_property(data, pos):
     return (zlib.decompress(stored) if encoding else stored), length
 
 
+def object_id_and_name(data, start, kind):
+    """The id (first property, 'L') and the name (second, 'S', before its \\x00\\x01Class) of an object record."""
+    pos = start + 13 + len(kind)
+    if data[pos] != ord("L"):
+        return None, ""
+    oid = struct.unpack_from("<q", data, pos + 1)[0]
+    pos += 9
+    if data[pos] != ord("S"):
+        return oid, ""
+    length = struct.unpack_from("<I", data, pos + 1)[0]
+    return oid, data[pos + 5:pos + 5 + length].split(b"\x00")[0].decode("utf-8", "replace")
+
+
 def keys(data, path):
     total = len(data)
-    curves = []  # (times, values, bytes of the time array, bytes of the value array)
+    curves = []  # (id, times, values, bytes of the time array, bytes of the value array)
+    node_names = {}  # curve node id -> "R", "T", "S"...
+    parent = {}  # child id -> parent id, from the connections
     for name, start, end, children in top_records(data, 27, total):
+        if name == "Connections":
+            for _c, cstart, _cend, _cc in top_records(data, children, end):
+                pos = cstart + 14
+                kind_length = struct.unpack_from("<I", data, pos + 1)[0]
+                pos += 5 + kind_length
+                child, = struct.unpack_from("<q", data, pos + 1)
+                owner, = struct.unpack_from("<q", data, pos + 10)
+                parent.setdefault(child, owner)
         if name != "Objects":
             continue
         for kind, ostart, oend, ochildren in top_records(data, children, end):
+            if kind == "AnimationCurveNode":
+                oid, node_name = object_id_and_name(data, ostart, kind)
+                node_names[oid] = node_name
             if kind != "AnimationCurve":
                 continue
             arrays = {}
             for field, fstart, _fend, fchildren in top_records(data, ochildren, oend):
                 if field in ("KeyTime", "KeyValueFloat"):
                     arrays[field] = array_property(data, fstart + 13 + len(field))
-            curves.append((array.array("q", arrays["KeyTime"][0]), array.array("f", arrays["KeyValueFloat"][0]),
-                           arrays["KeyTime"][1], arrays["KeyValueFloat"][1]))
+            curves.append((object_id_and_name(data, ostart, kind)[0], array.array("q", arrays["KeyTime"][0]),
+                           array.array("f", arrays["KeyValueFloat"][0]), arrays["KeyTime"][1], arrays["KeyValueFloat"][1]))
+    rotations = [(t, v) for cid, t, v, _tb, _vb in curves if node_names.get(parent.get(cid)) == "R"]
+    curves = [(t, v, tb, vb) for _cid, t, v, tb, vb in curves]
     if not curves:
         print(f"{path}: no animation curves")
         return
@@ -139,7 +167,7 @@ def keys(data, path):
     time_bytes = sum(tb for _t, _v, tb, _vb in curves)
     value_bytes = sum(vb for _t, _v, _tb, vb in curves)
     bends = sorted(abs(v[i - 1] + v[i + 1] - 2 * v[i]) / 2
-                   for t, v, _tb, _vb in curves for i in range(1, len(t) - 1)
+                   for t, v in rotations for i in range(1, len(t) - 1)
                    if frames(t[i] - t[i - 1]) == 1 and frames(t[i + 1] - t[i]) == 1)
     print(f"{path}: {total} bytes, {len(curves)} curves")
     print(f"  keys kept: {kept} of {possible} frames ({100.0 * kept / possible:.1f} %)")
@@ -148,8 +176,8 @@ def keys(data, path):
     if bends:
         def at(q):
             return bends[min(len(bends) - 1, int(q * len(bends)))]
-        print(f"  off the line through both neighbours (half the second difference, {len(bends)} frames): "
-              f"median {at(0.5):.4g}, 10th percentile {at(0.1):.4g}, 90th {at(0.9):.4g} (degrees for rotations)")
+        print(f"  rotation angles off the line through both neighbours (half the second difference, {len(bends)} "
+              f"frames of {len(rotations)} curves): median {at(0.5):.4g}°, 10th percentile {at(0.1):.4g}°, 90th {at(0.9):.4g}°")
 
 
 def records(data, pos, end, path, depth, sizes, counts):
