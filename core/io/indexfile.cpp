@@ -68,7 +68,7 @@ bool open(const QByteArray &bytes, const Format &format, QByteArray &entries, qu
     head >> version >> count;
     if (version != format.version)
         return fail(QStringLiteral("format version %1, expected %2").arg(version).arg(format.version));
-    if (count > format.maxEntries)
+    if (count > kMaxEntries)
         return fail(QStringLiteral("%1 entries").arg(count));
     entries = QByteArray::fromRawData(bytes.constData() + kHeadBytes, body - kHeadBytes);
     return true;
@@ -91,6 +91,21 @@ QByteArray Writer::sealed()
     mStream.setDevice(nullptr); // flushes: the bytes are complete
     mBytes += digestOf(mBytes.constData(), mBytes.size());
     return mBytes;
+}
+
+bool finished(const QDataStream &stream, quint32 read, quint32 count, QString *why)
+{
+    if (read < count || stream.status() != QDataStream::Ok) {
+        if (why)
+            *why = QStringLiteral("unreadable entry %1").arg(read);
+        return false;
+    }
+    if (!stream.atEnd()) {
+        if (why)
+            *why = QStringLiteral("trailing bytes");
+        return false;
+    }
+    return true;
 }
 
 bool save(const QString &path, const QByteArray &bytes, QString *why)

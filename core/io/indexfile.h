@@ -17,11 +17,14 @@ namespace mocapcut {
  */
 namespace indexfile {
 
-/** Magic bytes, version and the most entries a file may claim: what tells one index from another. */
+/** The most entries an index file may claim: a damaged count is refused before anything is reserved. */
+constexpr quint32 kMaxEntries = 1000000;
+
+/** Magic bytes, version and size limit: what tells one index from another. */
 struct Format {
     const char *magic; ///< 8 bytes
     quint32 version;
-    quint32 maxEntries;
+    qint64 maxFileBytes;
     const char *what;  ///< e.g. "source index", for "not a MocapCut source index"
 };
 
@@ -57,6 +60,9 @@ private:
 
 /** Writes bytes to path atomically (QSaveFile), creating its folder. */
 bool save(const QString &path, const QByteArray &bytes, QString *why);
+
+/** false with why set to "unreadable entry i" or "trailing bytes" when the entries' stream did not end cleanly after count of them. */
+bool finished(const QDataStream &stream, quint32 read, quint32 count, QString *why);
 
 } // namespace indexfile
 } // namespace mocapcut

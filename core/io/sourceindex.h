@@ -1,12 +1,25 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "io/keyedindex.h"
+
 #include <QByteArray>
-#include <QHash>
 #include <QString>
 #include <QtGlobal>
 
 namespace mocapcut {
+
+/** What the source index holds per path, and how it is written. */
+struct SourceIndexCodec {
+    struct Entry {
+        qint64 size = -1;
+        qint64 modifiedMs = -1;
+        QByteArray sha256; ///< hex
+    };
+    static const indexfile::Format format;
+    static void write(QDataStream &s, const Entry &e);
+    static void read(QDataStream &s, Entry &e);
+};
 
 /**
  * What each source take was when it was last hashed: its size, modification time and
@@ -21,34 +34,11 @@ namespace mocapcut {
  * when size and time both still match. Saving replaces it atomically (QSaveFile); two
  * processes saving at once lose one's new entries, which costs a hash next time, no more.
  */
-class SourceIndex {
+class SourceIndex : public indexfile::KeyedIndex<SourceIndexCodec> {
 public:
-    struct Entry {
-        qint64 size = -1;
-        qint64 modifiedMs = -1;
-        QByteArray sha256; ///< hex
-    };
-
-    /** Reads path; false with *why when it is there but cannot be used (the index is then empty). A missing file is an empty index. */
-    bool load(const QString &path, QString *why = nullptr);
-    /** The same from bytes (tests, the fuzz corpus). */
-    bool loadBytes(const QByteArray &bytes, QString *why = nullptr);
-    /** Writes the index through QSaveFile, creating the folder; false with *why. */
-    bool save(const QString &path, QString *why = nullptr) const;
-    QByteArray toBytes() const;
-
     /** The hash recorded for the file at absolutePath when its size and time are still these; empty otherwise. */
     QByteArray lookUp(const QString &absolutePath, qint64 size, qint64 modifiedMs) const;
     void record(const QString &absolutePath, qint64 size, qint64 modifiedMs, const QByteArray &sha256);
-    int size() const { return static_cast<int>(mEntries.size()); }
-    /** Entries recorded since load(). */
-    bool isModified() const { return mModified; }
-
-    static constexpr int kMaxEntries = 1000000;
-
-private:
-    QHash<QString, Entry> mEntries;
-    bool mModified = false;
 };
 
 } // namespace mocapcut

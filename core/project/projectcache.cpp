@@ -73,7 +73,7 @@ QString missingMessage(const TakeData &recorded)
 struct HeaderRead {
     bool fromFile = false; ///< read from the file (then worth recording), not found in the index
     bool missing = false;  ///< no file there (its entry, if any, can go)
-    CacheFileIdentity identity;
+    FileIdentity identity;
 };
 
 /**
@@ -85,8 +85,8 @@ bool header(const CacheHeaderIndex &index, const QString &file, const QByteArray
             QString *noteText, HeaderRead &read)
 {
     read = HeaderRead();
-    CacheFileIdentity before;
-    if (!cacheFileIdentity(file, before)) {
+    FileIdentity before;
+    if (!regularFileIdentity(file, before)) {
         read.missing = true;
         return false; // most takes' caches are there; a missing one is rebuilt without a note
     }
@@ -102,8 +102,8 @@ bool header(const CacheHeaderIndex &index, const QString &file, const QByteArray
         return false;
     }
     // Recorded only when the file was not replaced while it was read.
-    CacheFileIdentity after;
-    read.fromFile = cacheFileIdentity(file, after) && after == before;
+    FileIdentity after;
+    read.fromFile = regularFileIdentity(file, after) && after == before;
     read.identity = before;
     return true;
 }

@@ -5,8 +5,10 @@
 // takes and what reads them (header-only).
 
 #include "documenttesthelpers.h"
+#include "filebytes.h"
 
 #include "project/projectcache.h"
+#include "io/featurecachefile.h"
 #include "io/projectwriter.h"
 
 #include <QFile>
@@ -73,6 +75,77 @@ inline QString makeTakeProject(const QTemporaryDir &dir, std::initializer_list<c
             qFatal("cannot build the feature cache of %s: %s", qPrintable(path), qPrintable(e.toString()));
     }
     return path;
+}
+
+/** dir/lib.mocapcut over copies of 13_29 (curated, as TakeProjectSetup::curateFirst) and 14_20: the project the cache tests open, damage and open again. */
+inline QString makeCuratedPairProject(const QTemporaryDir &dir, QStringList &sources)
+{
+    TakeProjectSetup setup;
+    setup.curateFirst = true;
+    return makeTakeProject(dir, {"13_29", "14_20"}, sources, setup);
+}
+
+/**
+ * The curated pair project (makeCuratedPairProject()) in a folder of its own, opened once with
+ * loadCachedProject(): its caches, header index and source index are on disk. qFatal()s when
+ * that fails, as makeTakeProject() does.
+ */
+struct CachedPairProject {
+    QTemporaryDir dir;
+    QStringList sources; ///< the copied takes, in the project's order
+    QString path;        ///< the project file
+    CachedProject cached; ///< what the first open gave
+    LoadError error;     ///< for the test's own opens
+    CachedPairProject() : path(makeCuratedPairProject(dir, sources))
+    {
+        if (!loadCachedProject(path, {}, cached, error))
+            qFatal("cannot open %s from its caches: %s", qPrintable(path), qPrintable(error.toString()));
+    }
+};
+
+/** A header as a feature cache holds it, with a value in every field. */
+inline FeatureCacheHeader sampleCacheHeader()
+{
+    FeatureCacheHeader h;
+    h.sourceSha256 = QByteArray(64, 'a');
+    h.boneMapKey = QByteArrayLiteral("auto");
+    h.sourcePath = QStringLiteral("/takes/walk.bvh");
+    h.sourceSize = 12345;
+    h.sourceModifiedMs = 1700000000000;
+    h.frameCount = 3;
+    h.frameTime = 1.0 / 120;
+    return h;
+}
+
+/** Options for openCachedProject() whose log keeps the notes an open writes (a damaged cache or index is one). */
+struct NoteLog {
+    QStringList notes;
+    ProjectCacheOptions options;
+    NoteLog()
+    {
+        options.log = [this](const QString &n) { notes << n; };
+    }
+    NoteLog(const NoteLog &) = delete;
+    NoteLog &operator=(const NoteLog &) = delete;
+};
+
+/**
+ * The first offset of bytes (an index file) at which one flipped bit is read back by
+ * Index::loadBytes() as good or leaves entries behind; -1 when every damaged copy is refused
+ * and leaves the index empty, as the checksum (or the magic) must.
+ */
+template <typename Index>
+qsizetype firstUncaughtFlip(const QByteArray &bytes)
+{
+    for (qsizetype at = 0; at < bytes.size(); ++at) {
+        QByteArray damaged = bytes;
+        damaged[at] = char(damaged[at] ^ 0x04);
+        Index index;
+        QString why;
+        if (index.loadBytes(damaged, &why) || index.size() != 0)
+            return at;
+    }
+    return -1;
 }
 
 } // namespace mocapcut::testing

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The one way the tests read a whole file.
+// The one way the tests read and replace a whole file.
 #include <QByteArray>
 #include <QFile>
 #include <QString>
@@ -12,6 +12,13 @@ inline QByteArray fileBytes(const QString &path)
 {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/** Replaces the file at path with bytes (a truncated, damaged or foreign file where a test wants one); false when it cannot. */
+inline bool writeFileBytes(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
 }
 
 } // namespace mocapcut::testing

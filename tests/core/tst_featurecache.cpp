@@ -27,39 +27,12 @@ using namespace mocapcut::testing;
 
 namespace {
 
-bool writeAll(const QString &path, const QByteArray &bytes)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
-}
-
-FeatureCacheHeader sampleHeader()
-{
-    FeatureCacheHeader h;
-    h.sourceSha256 = QByteArray(64, 'a');
-    h.boneMapKey = QByteArrayLiteral("auto");
-    h.sourcePath = QStringLiteral("/takes/walk.bvh");
-    h.sourceSize = 12345;
-    h.sourceModifiedMs = 1700000000000;
-    h.frameCount = 3;
-    h.frameTime = 1.0 / 120;
-    return h;
-}
-
 QByteArray sampleFile()
 {
     FeatureCacheWriter w;
     w.addSection(1, featurecache::pack(std::vector<float>{1.f, 2.f, 3.f}));
     w.addSection(7, QByteArrayLiteral("seven"));
-    return w.toBytes(sampleHeader());
-}
-
-/** A project in dir with copies of 13_29 (curated: confirmed cuts, labelled clips) and 14_20. */
-QString makeProject(const QTemporaryDir &dir, QStringList &sources)
-{
-    TakeProjectSetup setup;
-    setup.curateFirst = true;
-    return makeTakeProject(dir, {"13_29", "14_20"}, sources, setup);
+    return w.toBytes(sampleCacheHeader());
 }
 
 } // namespace
@@ -72,7 +45,7 @@ private slots:
         FeatureCacheReader r;
         QString why;
         QVERIFY2(r.openBytes(sampleFile(), &why), qPrintable(why));
-        QCOMPARE(r.header(), sampleHeader());
+        QCOMPARE(r.header(), sampleCacheHeader());
         QByteArray s1, s7;
         QVERIFY(r.section(1, s1, &why));
         std::vector<float> v;
@@ -192,21 +165,19 @@ private slots:
     {
         QTemporaryDir dir;
         QStringList sources;
-        const QString path = makeProject(dir, sources);
-        QStringList notes;
-        ProjectCacheOptions options;
-        options.log = [&](const QString &n) { notes << n; };
+        const QString path = makeCuratedPairProject(dir, sources);
+        NoteLog log;
         CachedProject cp;
         LoadError e;
-        QVERIFY(openCachedProject(path, options, cp, e));
+        QVERIFY(openCachedProject(path, log.options, cp, e));
         QCOMPARE(cp.pending.size(), size_t(2)); // no cache yet
         QCOMPARE(analyseCachedTakes(cp), 2);
         QVERIFY(cp.pending.empty());
 
         CachedProject again;
-        QVERIFY(openCachedProject(path, options, again, e));
+        QVERIFY(openCachedProject(path, log.options, again, e));
         QVERIFY(again.pending.empty());
-        QVERIFY(notes.isEmpty());
+        QVERIFY(log.notes.isEmpty());
         LoadedProject parsed;
         QVERIFY(loadProject(path, parsed, e));
         for (size_t i = 0; i < 2; ++i) {
@@ -255,42 +226,32 @@ private slots:
 
     void touchedSourceIsHashedNotParsed()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources);
-        CachedProject cp;
-        LoadError e;
-        QVERIFY(loadCachedProject(path, {}, cp, e));
+        CachedPairProject project;
         // A new modification time, the same bytes.
-        QFile f(sources[0]);
+        QFile f(project.sources[0]);
         QVERIFY(f.open(QIODevice::ReadWrite));
         QVERIFY(f.setFileTime(QDateTime::currentDateTime().addSecs(60), QFileDevice::FileModificationTime));
         f.close();
         CachedProject again;
-        QVERIFY(openCachedProject(path, {}, again, e));
+        QVERIFY(openCachedProject(project.path, {}, again, project.error));
         QVERIFY(again.pending.empty());
         QCOMPARE(again.loaded.data.takes[0].source.state, SourceState::Ok);
         // ... and the cache now records the new time.
         CachedTake c;
         QVERIFY(readTakeCache(again.cacheFiles[0], again.loaded.data.takes[0].source.sha256, "auto", CacheHeaderOnly, c, nullptr));
         qint64 size = 0, modified = 0;
-        QVERIFY(sourceStamp(sources[0], size, modified));
+        QVERIFY(sourceStamp(project.sources[0], size, modified));
         QCOMPARE(c.header.sourceModifiedMs, modified);
     }
 
     void changedSourceIsAnalysedAgain()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources);
-        CachedProject cp;
-        LoadError e;
-        QVERIFY(loadCachedProject(path, {}, cp, e));
+        CachedPairProject project;
         // Other bytes: the second take replaced by a shorter one.
-        QVERIFY(QFile::remove(sources[1]));
-        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), sources[1]));
+        QVERIFY(QFile::remove(project.sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), project.sources[1]));
         CachedProject again;
-        QVERIFY(openCachedProject(path, {}, again, e));
+        QVERIFY(openCachedProject(project.path, {}, again, project.error));
         QCOMPARE(again.pending, std::vector<int>{1});
         QCOMPARE(analyseCachedTakes(again), 1);
         const TakeData &t = again.loaded.data.takes[1];
@@ -302,67 +263,57 @@ private slots:
     /** A source that changed is hashed on the first open after the change, and never again (the source index knows it). */
     void changedSourceIsHashedOnceThenNotAgain()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources);
-        CachedProject cp;
-        LoadError e;
-        QVERIFY(loadCachedProject(path, {}, cp, e));
+        CachedPairProject project;
         CachedProject unchanged;
-        QVERIFY(openCachedProject(path, {}, unchanged, e));
+        QVERIFY(openCachedProject(project.path, {}, unchanged, project.error));
         QCOMPARE(unchanged.hashedSources, 0);
         // Other bytes under the second take's name; the project still records the old hash.
-        QVERIFY(QFile::remove(sources[1]));
-        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), sources[1]));
+        QVERIFY(QFile::remove(project.sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), project.sources[1]));
         CachedProject first;
-        QVERIFY(openCachedProject(path, {}, first, e));
+        QVERIFY(openCachedProject(project.path, {}, first, project.error));
         QCOMPARE(first.hashedSources, 1);
         QCOMPARE(first.pending, std::vector<int>{1});
         QCOMPARE(analyseCachedTakes(first), 1);
         for (int open = 0; open < 2; ++open) {
             CachedProject again;
-            QVERIFY(openCachedProject(path, {}, again, e));
+            QVERIFY(openCachedProject(project.path, {}, again, project.error));
             QCOMPARE(again.hashedSources, 0);
             QVERIFY(again.pending.empty());
             const TakeData &t = again.loaded.data.takes[1];
             QCOMPARE(t.source.state, SourceState::Changed);
             QCOMPARE(t.cuts.frameCount(), 2466);
-            QCOMPARE(t.source.sha256, sha256OfFile(sources[1]));
-            QCOMPARE(again.loaded.data.takes[1].source.sha256 != cp.loaded.data.takes[1].source.sha256, true);
+            QCOMPARE(t.source.sha256, sha256OfFile(project.sources[1]));
+            QCOMPARE(again.loaded.data.takes[1].source.sha256 != project.cached.loaded.data.takes[1].source.sha256, true);
         }
         // Changed again: hashed (and analysed) once more, then known.
-        QVERIFY(QFile::remove(sources[1]));
-        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_31.bvh")), sources[1]));
+        QVERIFY(QFile::remove(project.sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_31.bvh")), project.sources[1]));
         CachedProject third;
-        QVERIFY(openCachedProject(path, {}, third, e));
+        QVERIFY(openCachedProject(project.path, {}, third, project.error));
         QCOMPARE(third.hashedSources, 1);
         QCOMPARE(analyseCachedTakes(third), 1);
         CachedProject fourth;
-        QVERIFY(openCachedProject(path, {}, fourth, e));
+        QVERIFY(openCachedProject(project.path, {}, fourth, project.error));
         QCOMPARE(fourth.hashedSources, 0);
         QVERIFY(fourth.pending.empty());
-        QCOMPARE(fourth.loaded.data.takes[1].source.sha256, sha256OfFile(sources[1]));
+        QCOMPARE(fourth.loaded.data.takes[1].source.sha256, sha256OfFile(project.sources[1]));
     }
 
     /** Touched (same bytes, new time): hashed once, the cache restamped, not hashed on the next open. */
     void touchedSourceIsHashedOnce()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources);
-        CachedProject cp;
-        LoadError e;
-        QVERIFY(loadCachedProject(path, {}, cp, e));
-        QFile f(sources[0]);
+        CachedPairProject project;
+        QFile f(project.sources[0]);
         QVERIFY(f.open(QIODevice::ReadWrite));
         QVERIFY(f.setFileTime(QDateTime::currentDateTime().addSecs(120), QFileDevice::FileModificationTime));
         f.close();
         CachedProject first;
-        QVERIFY(openCachedProject(path, {}, first, e));
+        QVERIFY(openCachedProject(project.path, {}, first, project.error));
         QCOMPARE(first.hashedSources, 1);
         QVERIFY(first.pending.empty());
         CachedProject second;
-        QVERIFY(openCachedProject(path, {}, second, e));
+        QVERIFY(openCachedProject(project.path, {}, second, project.error));
         QCOMPARE(second.hashedSources, 0);
         QCOMPARE(second.loaded.data.takes[0].source.state, SourceState::Ok);
     }
@@ -370,16 +321,11 @@ private slots:
     /** A damaged source index is a note and an empty index (hash again), never a wrong hash. */
     void damagedSourceIndexIsIgnored()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources);
-        CachedProject cp;
-        LoadError e;
-        QVERIFY(loadCachedProject(path, {}, cp, e));
-        QVERIFY(QFile::remove(sources[1]));
-        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), sources[1]));
+        CachedPairProject project;
+        QVERIFY(QFile::remove(project.sources[1]));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), project.sources[1]));
         CachedProject first;
-        QVERIFY(openCachedProject(path, {}, first, e));
+        QVERIFY(openCachedProject(project.path, {}, first, project.error));
         analyseCachedTakes(first);
         const QString indexFile = sourceIndexPath(first.cacheDir);
         QByteArray bytes = fileBytes(indexFile);
@@ -389,31 +335,23 @@ private slots:
         QVERIFY2(index.loadBytes(bytes, &why), qPrintable(why));
         QCOMPARE(index.size(), 2); // both takes were hashed once: the first open found no cache
         FileStamp now;
-        QVERIFY(regularFileStamp(sources[1], now));
-        QCOMPARE(index.lookUp(sources[1], now.size, now.modifiedMs), sha256OfFile(sources[1]));
-        QVERIFY(index.lookUp(sources[1], now.size + 1, now.modifiedMs).isEmpty()); // another size: not trusted
+        QVERIFY(regularFileStamp(project.sources[1], now));
+        QCOMPARE(index.lookUp(project.sources[1], now.size, now.modifiedMs), sha256OfFile(project.sources[1]));
+        QVERIFY(index.lookUp(project.sources[1], now.size + 1, now.modifiedMs).isEmpty()); // another size: not trusted
         // Every flipped byte is caught by the checksum (or the magic).
-        for (qsizetype at = 0; at < bytes.size(); ++at) {
-            QByteArray damaged = bytes;
-            damaged[at] = char(damaged[at] ^ 0x04);
-            SourceIndex d;
-            QVERIFY2(!d.loadBytes(damaged, &why), qPrintable(QString::number(at)));
-            QCOMPARE(d.size(), 0);
-        }
+        QCOMPARE(firstUncaughtFlip<SourceIndex>(bytes), qsizetype(-1));
         bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 0x04);
-        QVERIFY(writeAll(indexFile, bytes));
-        QStringList notes;
-        ProjectCacheOptions options;
-        options.log = [&](const QString &n) { notes << n; };
+        QVERIFY(writeFileBytes(indexFile, bytes));
+        NoteLog log;
         CachedProject again;
-        QVERIFY(openCachedProject(path, options, again, e));
+        QVERIFY(openCachedProject(project.path, log.options, again, project.error));
         QCOMPARE(again.hashedSources, 1);
         QVERIFY(again.pending.empty()); // the cache of the new content is found through the hash
-        QCOMPARE(notes.size(), 1);
-        QVERIFY2(notes[0].contains(QLatin1String("source index")), qPrintable(notes[0]));
+        QCOMPARE(log.notes.size(), 1);
+        QVERIFY2(log.notes[0].contains(QLatin1String("source index")), qPrintable(log.notes[0]));
         // ... and the rewritten index serves the next open.
         CachedProject third;
-        QVERIFY(openCachedProject(path, {}, third, e));
+        QVERIFY(openCachedProject(project.path, {}, third, project.error));
         QCOMPARE(third.hashedSources, 0);
     }
 
@@ -422,7 +360,7 @@ private slots:
     {
         QTemporaryDir dir;
         const QString file = dir.filePath(QStringLiteral("t.bvh"));
-        QVERIFY(writeAll(file, "x"));
+        QVERIFY(writeFileBytes(file, "x"));
         QFile f(file);
         QVERIFY(f.open(QIODevice::ReadWrite));
         QVERIFY(f.setFileTime(QDateTime::fromMSecsSinceEpoch(1700000000123), QFileDevice::FileModificationTime));
@@ -438,56 +376,44 @@ private slots:
 
     void brokenCacheIsRebuiltWithANote()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources);
-        CachedProject cp;
-        LoadError e;
-        QVERIFY(loadCachedProject(path, {}, cp, e));
-        const QString file = cp.cacheFiles[0];
+        CachedPairProject project;
+        const QString file = project.cached.cacheFiles[0];
         const QByteArray good = fileBytes(file);
-        QStringList notes;
-        ProjectCacheOptions options;
-        options.log = [&](const QString &n) { notes << n; };
+        NoteLog log;
         // Truncated: caught when the header is read.
-        QVERIFY(writeAll(file, good.left(good.size() / 2)));
+        QVERIFY(writeFileBytes(file, good.left(good.size() / 2)));
         CachedProject again;
-        QVERIFY(openCachedProject(path, options, again, e));
+        QVERIFY(openCachedProject(project.path, log.options, again, project.error));
         QCOMPARE(again.pending, std::vector<int>{0});
-        QCOMPARE(notes.size(), 1);
-        QVERIFY2(notes[0].contains(QLatin1String("rebuilt")), qPrintable(notes[0]));
+        QCOMPARE(log.notes.size(), 1);
+        QVERIFY2(log.notes[0].contains(QLatin1String("rebuilt")), qPrintable(log.notes[0]));
         QCOMPARE(analyseCachedTakes(again), 1);
         QCOMPARE(fileBytes(file).size(), good.size());
         // A damaged feature section: caught when it is read, and the take goes back to pending.
         QByteArray damaged = good;
         damaged[damaged.size() - 100] = char(damaged[damaged.size() - 100] ^ 0x10);
-        QVERIFY(writeAll(file, damaged));
-        notes.clear();
+        QVERIFY(writeFileBytes(file, damaged));
+        log.notes.clear();
         CachedProject third;
-        QVERIFY(openCachedProject(path, options, third, e));
+        QVERIFY(openCachedProject(project.path, log.options, third, project.error));
         QVERIFY(third.pending.empty());
         CachedTake c;
         QVERIFY(!readCachedParts(third, 0, CacheFeatures | CacheSequence | CacheLabelSamples, c));
         QCOMPARE(third.pending, std::vector<int>{0});
-        QCOMPARE(notes.size(), 1);
+        QCOMPARE(log.notes.size(), 1);
         // A foreign file under the cache's name.
-        QVERIFY(writeAll(file, fileBytes(sources[0]).left(4096)));
+        QVERIFY(writeFileBytes(file, fileBytes(project.sources[0]).left(4096)));
         CachedProject fourth;
-        QVERIFY(openCachedProject(path, options, fourth, e));
+        QVERIFY(openCachedProject(project.path, log.options, fourth, project.error));
         QCOMPARE(fourth.pending, std::vector<int>{0});
     }
 
     void missingSourceOpensFromCache()
     {
-        QTemporaryDir dir;
-        QStringList sources;
-        const QString path = makeProject(dir, sources);
-        CachedProject cp;
-        LoadError e;
-        QVERIFY(loadCachedProject(path, {}, cp, e));
-        QVERIFY(QFile::remove(sources[0]));
+        CachedPairProject project;
+        QVERIFY(QFile::remove(project.sources[0]));
         CachedProject again;
-        QVERIFY(openCachedProject(path, {}, again, e));
+        QVERIFY(openCachedProject(project.path, {}, again, project.error));
         QVERIFY(again.pending.empty());
         const TakeData &t = again.loaded.data.takes[0];
         QCOMPARE(t.source.state, SourceState::Missing);
@@ -499,7 +425,7 @@ private slots:
         // Without its cache either, it is missing as before (cuts kept, no features).
         QVERIFY(QFile::remove(again.cacheFiles[0]));
         CachedProject third;
-        QVERIFY(openCachedProject(path, {}, third, e));
+        QVERIFY(openCachedProject(project.path, {}, third, project.error));
         QVERIFY(third.cacheFiles[0].isEmpty());
         QCOMPARE(third.loaded.data.takes[0].source.state, SourceState::Missing);
         QCOMPARE(third.loaded.data.takes[0].cuts.cutCount(), 3);
