@@ -1,12 +1,16 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Fails when an #include breaks the layering of docs/ARCHITECTURE.md:
-#   model <- io, analysis <- retrieval <- document/commands <- project <- library <- ui <- app
-# (io and analysis know only model; retrieval knows model and analysis; document and
-# commands are one layer above them; project knows the document; library knows the
-# project; i18n stands alone; nothing in core includes ui or app; ui includes core and ui only),
-# when a ui family includes a family it must not (UI_ALLOWED below), and when a quoted include
-# names no file of the repository (nor a header the build generates).
+#   model <- io, analysis <- retrieval <- commands <- document <- project <- library <- ui <- app
+# (io and analysis know only model; retrieval knows model and analysis; the commands know
+# the take they edit only as EditableTake, and the document, which creates them, knows them;
+# project knows the document; library knows the project; i18n stands alone; nothing in core
+# includes ui or app; ui includes core and ui only),
+# when a ui family includes a family it must not (UI_ALLOWED below), when a quoted include
+# names no file of the repository (nor a header the build generates), and when files of core
+# include each other in a circle: headers that include each other, or files of two folders
+# that do (a header and its source count as one: a.cpp including b.h while b.cpp includes
+# a.h is such a circle).
 # Prints every offending include as file:line: and exits 1 when there is one.
 set -e
 cd "$(dirname "$0")/.."
@@ -20,7 +24,7 @@ ALLOWED = {
     'analysis': {'model', 'analysis', ''},
     'retrieval': {'model', 'analysis', 'retrieval', ''},
     'document': {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'i18n', ''},
-    'commands': {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'i18n', ''},
+    'commands': {'model', 'io', 'analysis', 'retrieval', 'commands', 'i18n', ''},
     'project': {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'project', 'i18n', ''},
     'library': {'model', 'io', 'analysis', 'retrieval', 'document', 'commands', 'project', 'library', 'i18n', ''},
     'i18n': {'i18n', ''},
@@ -50,6 +54,8 @@ GENERATED = re.compile(r'(^mocapcut_version\.h$|\.moc$|^moc_.*\.cpp$|^ui_.*\.h$)
 SEARCH = {'core': ('core',), 'ui': ('core', 'ui'), 'app': ('core', 'ui'), 'tests': ('core', 'ui', 'tests/common')}
 include = re.compile(r'^\s*#\s*include\s*([<"])([^">]+)[">]')
 problems = []
+# The includes between files of core: file -> {file it includes: 'file:line'}.
+core_includes = {}
 
 
 def layer_of(path):
@@ -105,6 +111,71 @@ for top in ('core', 'ui', 'app', 'tests'):
                     tkind, tfolder = layer_of(target)
                     if not allowed(kind, folder, tkind, tfolder):
                         problems.append(f'{src}:{lineno}: {kind}/{folder} must not include {target}')
+                    if kind == 'core' and tkind == 'core':
+                        core_includes.setdefault(src, {}).setdefault(target, f'{src}:{lineno}')
+
+
+def circles(edges):
+    """The strongly connected components of more than one node (Tarjan), each sorted."""
+    index, low, stack, on_stack, found = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(edges.get(v, {})):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    sys.setrecursionlimit(10000)
+    for v in sorted(edges):
+        if v not in index:
+            visit(v)
+    return found
+
+
+def report_circles(edges, describe):
+    """A problem per circle of edges that describe(circle) names (None: allowed)."""
+    for component in circles(edges):
+        what = describe(component)
+        if what:
+            members = set(component)
+            lines = [at for node in component for target, at in sorted(edges[node].items()) if target in members]
+            problems.append(f'{lines[0]}: {what} include each other: {", ".join(component)} (at {", ".join(lines)})')
+
+
+# Headers in a circle: one of them always sees the other half-declared.
+headers = {f: {t: at for t, at in ts.items() if t.endswith('.h')} for f, ts in core_includes.items() if f.endswith('.h')}
+report_circles(headers, lambda component: 'headers of core')
+# Units (a header and its source) of two folders in a circle: those folders are not layered.
+# A circle within one folder (a registry's source including the classes it lists) is allowed.
+units = {}
+for src, targets in core_includes.items():
+    for target, at in targets.items():
+        unit, tunit = os.path.splitext(src)[0], os.path.splitext(target)[0]
+        if unit != tunit:
+            units.setdefault(unit, {}).setdefault(tunit, at)
+
+
+def across_folders(component):
+    folders = sorted({layer_of(unit)[1] for unit in component})
+    return 'files of core/' + ' and core/'.join(folders) if len(folders) > 1 else None
+
+
+report_circles(units, across_folders)
 
 for p in problems:
     print(p)

@@ -2,13 +2,13 @@
 #include "applydetectioncommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-ApplyDetectionCommand::ApplyDetectionCommand(MotionDocument *doc, std::shared_ptr<const DetectionOutput> output,
+ApplyDetectionCommand::ApplyDetectionCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output,
                                              QUndoCommand *parent)
     : QUndoCommand(parent), mDoc(doc), mBefore(doc->cutList()),
       mAfter(doc->cutListWithCandidates(output ? *output : DetectionOutput())),

@@ -10,7 +10,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * Replaces the candidates with a detector's output and keeps the confirmed cuts.
@@ -20,7 +20,7 @@ class MotionDocument;
  */
 class ApplyDetectionCommand : public QUndoCommand {
 public:
-    ApplyDetectionCommand(MotionDocument *doc, std::shared_ptr<const DetectionOutput> output,
+    ApplyDetectionCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output,
                           QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
@@ -30,7 +30,7 @@ public:
     const CutList &after() const { return mAfter; }
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     CutList mBefore;
     CutList mAfter;
     std::shared_ptr<const DetectionOutput> mOldOutput;

@@ -2,13 +2,13 @@
 #include "applyproposalcommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-ApplyProposalCommand::ApplyProposalCommand(MotionDocument *doc, std::shared_ptr<const DetectionOutput> output,
+ApplyProposalCommand::ApplyProposalCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output,
                                            SuggestedLabels suggestions, const DetectionParams &params, QUndoCommand *parent)
     : QUndoCommand(parent)
     , mDoc(doc)

@@ -12,7 +12,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * The library detector's proposal for a take: its candidates replace the old ones (confirmed
@@ -23,14 +23,14 @@ class MotionDocument;
  */
 class ApplyProposalCommand : public QUndoCommand {
 public:
-    ApplyProposalCommand(MotionDocument *doc, std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
+    ApplyProposalCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
                          const DetectionParams &params, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
     int id() const override;
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     CutList mBeforeCuts;
     CutList mAfterCuts;
     std::shared_ptr<const DetectionOutput> mBeforeOutput;

@@ -2,13 +2,13 @@
 #include "confirmcutscommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-ConfirmCutsCommand::ConfirmCutsCommand(MotionDocument *doc, std::vector<int> frames, CutState state, QUndoCommand *parent)
+ConfirmCutsCommand::ConfirmCutsCommand(EditableTake *doc, std::vector<int> frames, CutState state, QUndoCommand *parent)
     : QUndoCommand(parent), mDoc(doc), mFrames(std::move(frames)), mState(state)
 {
     const int n = static_cast<int>(mFrames.size());

@@ -8,20 +8,20 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /** Sets the state of several cuts (accepting candidates, or turning cuts back into candidates). */
 class ConfirmCutsCommand : public QUndoCommand {
 public:
     /** Every frame must hold a cut. */
-    ConfirmCutsCommand(MotionDocument *doc, std::vector<int> frames, CutState state = CutState::Confirmed,
+    ConfirmCutsCommand(EditableTake *doc, std::vector<int> frames, CutState state = CutState::Confirmed,
                        QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
     int id() const override;
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     std::vector<int> mFrames;
     std::vector<CutState> mOldStates;
     CutState mState;

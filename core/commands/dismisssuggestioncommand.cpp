@@ -2,14 +2,14 @@
 #include "dismisssuggestioncommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 #include <algorithm>
 
 namespace mocapcut {
 
-DismissSuggestionCommand::DismissSuggestionCommand(MotionDocument *doc, const SuggestedLabel &suggestion, QUndoCommand *parent)
+DismissSuggestionCommand::DismissSuggestionCommand(EditableTake *doc, const SuggestedLabel &suggestion, QUndoCommand *parent)
     : QUndoCommand(parent), mDoc(doc), mBefore(doc->suggestions()), mAfter(doc->suggestions())
 {
     mAfter.erase(std::remove(mAfter.begin(), mAfter.end(), suggestion), mAfter.end());

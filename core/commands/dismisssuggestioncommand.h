@@ -7,7 +7,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * Dismisses one label suggestion of the library detector: the suggestion is removed from the
@@ -16,13 +16,13 @@ class MotionDocument;
 class DismissSuggestionCommand : public QUndoCommand {
 public:
     /** suggestion must be one of doc's suggestions. */
-    DismissSuggestionCommand(MotionDocument *doc, const SuggestedLabel &suggestion, QUndoCommand *parent = nullptr);
+    DismissSuggestionCommand(EditableTake *doc, const SuggestedLabel &suggestion, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
     int id() const override;
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     SuggestedLabels mBefore;
     SuggestedLabels mAfter;
 };

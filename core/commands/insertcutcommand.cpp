@@ -2,19 +2,19 @@
 #include "insertcutcommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-InsertCutCommand::InsertCutCommand(MotionDocument *doc, const Cut &cut, QUndoCommand *parent)
+InsertCutCommand::InsertCutCommand(EditableTake *doc, const Cut &cut, QUndoCommand *parent)
     : QUndoCommand(parent), mDoc(doc), mCut(cut)
 {
     setText(QCoreApplication::translate("Commands", "Insert cut at frame %1").arg(cut.frame));
 }
 
-InsertCutCommand *InsertCutCommand::split(MotionDocument *doc, int frame)
+InsertCutCommand *InsertCutCommand::split(EditableTake *doc, int frame)
 {
     Cut cut;
     cut.frame = frame;

@@ -8,7 +8,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * Inserts one cut, splitting the clip it falls into (both halves keep the label; a loop range
@@ -19,15 +19,15 @@ class MotionDocument;
 class InsertCutCommand : public QUndoCommand {
 public:
     /** cut.frame must pass CutList::canInsert(). */
-    InsertCutCommand(MotionDocument *doc, const Cut &cut, QUndoCommand *parent = nullptr);
+    InsertCutCommand(EditableTake *doc, const Cut &cut, QUndoCommand *parent = nullptr);
     /** A confirmed cut at frame, named "Split clip N at frame F" in the undo history. */
-    static InsertCutCommand *split(MotionDocument *doc, int frame);
+    static InsertCutCommand *split(EditableTake *doc, int frame);
     void redo() override;
     void undo() override;
     int id() const override;
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     Cut mCut;
     ClipAttributes mSplit;  ///< the attributes of the clip the cut splits, before it
     bool mHaveSplit = false;

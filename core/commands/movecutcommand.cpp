@@ -2,13 +2,13 @@
 #include "movecutcommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-MoveCutCommand::MoveCutCommand(MotionDocument *doc, int fromFrame, int toFrame, int dragId, QUndoCommand *parent)
+MoveCutCommand::MoveCutCommand(EditableTake *doc, int fromFrame, int toFrame, int dragId, QUndoCommand *parent)
     : GestureCommand(dragId, parent), mDoc(doc), mFrom(fromFrame), mTo(toFrame)
 {
     updateText();

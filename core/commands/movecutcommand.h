@@ -7,7 +7,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * Moves a cut between its neighbours; the cut becomes confirmed. With a drag
@@ -25,7 +25,7 @@ class MotionDocument;
 class MoveCutCommand : public GestureCommand {
 public:
     /** fromFrame must hold a cut and toFrame pass CutList::canMove(). */
-    MoveCutCommand(MotionDocument *doc, int fromFrame, int toFrame, int dragId = -1,
+    MoveCutCommand(EditableTake *doc, int fromFrame, int toFrame, int dragId = -1,
                    QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
@@ -46,7 +46,7 @@ private:
     /** Clips index and index + 1 get the loops they had at the start that fit their frames now. */
     void restoreFittingLoops(int index);
 
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     int mFrom;
     int mTo;
     CutState mOldState = CutState::Confirmed;

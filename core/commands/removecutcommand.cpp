@@ -2,13 +2,13 @@
 #include "removecutcommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-RemoveCutCommand::RemoveCutCommand(MotionDocument *doc, int frame, QUndoCommand *parent)
+RemoveCutCommand::RemoveCutCommand(EditableTake *doc, int frame, QUndoCommand *parent)
     : QUndoCommand(parent), mDoc(doc), mFrame(frame)
 {
     setText(QCoreApplication::translate("Commands", "Remove cut at frame %1").arg(frame));

@@ -7,7 +7,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * Removes one cut, merging its two clips; undo restores the cut and both clips' labels
@@ -16,13 +16,13 @@ class MotionDocument;
 class RemoveCutCommand : public QUndoCommand {
 public:
     /** frame must pass CutList::canRemove(). */
-    RemoveCutCommand(MotionDocument *doc, int frame, QUndoCommand *parent = nullptr);
+    RemoveCutCommand(EditableTake *doc, int frame, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
     int id() const override;
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     int mFrame;
     CutList::Removed mRemoved;
     bool mRejected = false; ///< redo() added mFrame to the rejected frames

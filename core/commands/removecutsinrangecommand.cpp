@@ -2,14 +2,14 @@
 #include "removecutsinrangecommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 #include "removecutcommand.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-RemoveCutsInRangeCommand::RemoveCutsInRangeCommand(MotionDocument *doc, int first, int last, QUndoCommand *parent)
+RemoveCutsInRangeCommand::RemoveCutsInRangeCommand(EditableTake *doc, int first, int last, QUndoCommand *parent)
     : QUndoCommand(parent)
 {
     const CutList &cuts = doc->cutList();

@@ -5,7 +5,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * Removes every cut with first <= frame <= last as one entry: a compound of one
@@ -14,7 +14,7 @@ class MotionDocument;
  */
 class RemoveCutsInRangeCommand : public QUndoCommand {
 public:
-    RemoveCutsInRangeCommand(MotionDocument *doc, int first, int last, QUndoCommand *parent = nullptr);
+    RemoveCutsInRangeCommand(EditableTake *doc, int first, int last, QUndoCommand *parent = nullptr);
     int id() const override;
     /** How many cuts it removes (0 means there is nothing to push). */
     int removedCount() const { return childCount(); }

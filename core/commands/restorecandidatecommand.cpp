@@ -2,13 +2,13 @@
 #include "restorecandidatecommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-RestoreCandidateCommand::RestoreCandidateCommand(MotionDocument *doc, int frame, QUndoCommand *parent)
+RestoreCandidateCommand::RestoreCandidateCommand(EditableTake *doc, int frame, QUndoCommand *parent)
     : QUndoCommand(parent), mDoc(doc)
 {
     mCut.frame = frame;

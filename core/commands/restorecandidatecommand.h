@@ -8,7 +8,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * Forgets that the user rejected the candidate at a frame and proposes a cut there
@@ -17,14 +17,14 @@ class MotionDocument;
  */
 class RestoreCandidateCommand : public QUndoCommand {
 public:
-    /** frame must be one of MotionDocument::rejectedFrames(). */
-    RestoreCandidateCommand(MotionDocument *doc, int frame, QUndoCommand *parent = nullptr);
+    /** frame must be one of the take's rejected frames (CutList::rejectedFrames()). */
+    RestoreCandidateCommand(EditableTake *doc, int frame, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
     int id() const override;
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     Cut mCut;
     bool mInsert = false; ///< no cut on the frame: a candidate is inserted
     ClipAttributes mSplit;  ///< the attributes of the clip the candidate splits (undo restores them)

@@ -2,13 +2,13 @@
 #include "setbonemapcommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-SetBoneMapCommand::SetBoneMapCommand(MotionDocument *doc, BoneMapState before, BoneMapState after, QUndoCommand *parent)
+SetBoneMapCommand::SetBoneMapCommand(EditableTake *doc, BoneMapState before, BoneMapState after, QUndoCommand *parent)
     : QUndoCommand(parent), mDoc(doc), mBefore(std::move(before)), mAfter(std::move(after))
 {
     setText(mAfter.override ? QCoreApplication::translate("Commands", "Map bones by hand")

@@ -11,7 +11,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /** What a take's features are under one bone map: computed before the push, swapped in by redo/undo. */
 struct BoneMapState {
@@ -30,13 +30,13 @@ struct BoneMapState {
  */
 class SetBoneMapCommand : public QUndoCommand {
 public:
-    SetBoneMapCommand(MotionDocument *doc, BoneMapState before, BoneMapState after, QUndoCommand *parent = nullptr);
+    SetBoneMapCommand(EditableTake *doc, BoneMapState before, BoneMapState after, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
     int id() const override;
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     BoneMapState mBefore;
     BoneMapState mAfter;
 };

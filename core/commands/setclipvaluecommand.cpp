@@ -1,18 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "setclipvaluecommand.h"
 
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-QString ClipLabelField::get(const MotionDocument &doc, int clipIndex)
+QString ClipLabelField::get(const EditableTake &doc, int clipIndex)
 {
     return doc.clip(clipIndex).label;
 }
 
-void ClipLabelField::set(MotionDocument &doc, int clipIndex, const QString &label)
+void ClipLabelField::set(EditableTake &doc, int clipIndex, const QString &label)
 {
     doc.doSetClipLabel(clipIndex, label);
 }
@@ -24,12 +24,12 @@ QString ClipLabelField::text(int clipIndex, const QString &label)
     return QCoreApplication::translate("Commands", "Label clip %1 \u201c%2\u201d").arg(clipIndex + 1).arg(label);
 }
 
-bool ClipExcludedField::get(const MotionDocument &doc, int clipIndex)
+bool ClipExcludedField::get(const EditableTake &doc, int clipIndex)
 {
     return doc.clip(clipIndex).excluded;
 }
 
-void ClipExcludedField::set(MotionDocument &doc, int clipIndex, const bool &excluded)
+void ClipExcludedField::set(EditableTake &doc, int clipIndex, const bool &excluded)
 {
     doc.doSetClipExcluded(clipIndex, excluded);
 }
@@ -41,12 +41,12 @@ QString ClipExcludedField::text(int clipIndex, const bool &excluded)
     return QCoreApplication::translate("Commands", "Include clip %1 in export").arg(clipIndex + 1);
 }
 
-LoopRange ClipLoopField::get(const MotionDocument &doc, int clipIndex)
+LoopRange ClipLoopField::get(const EditableTake &doc, int clipIndex)
 {
     return doc.clip(clipIndex).loop;
 }
 
-void ClipLoopField::set(MotionDocument &doc, int clipIndex, const LoopRange &loop)
+void ClipLoopField::set(EditableTake &doc, int clipIndex, const LoopRange &loop)
 {
     doc.doSetClipLoop(clipIndex, loop);
 }

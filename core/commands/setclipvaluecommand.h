@@ -10,7 +10,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * Sets one value of one clip (its label, its export flag, its loop range). The commands differ
@@ -20,8 +20,8 @@ class MotionDocument;
  *     struct Field {
  *         using Value = ...;
  *         static constexpr CommandId id = ...;
- *         static Value get(const MotionDocument &doc, int clipIndex);
- *         static void set(MotionDocument &doc, int clipIndex, const Value &value); // emits the signals
+ *         static Value get(const EditableTake &doc, int clipIndex);
+ *         static void set(EditableTake &doc, int clipIndex, const Value &value); // emits the signals
  *         static QString text(int clipIndex, const Value &value);                 // the undo text
  *     };
  *
@@ -33,7 +33,7 @@ class SetClipValueCommand : public QUndoCommand {
 public:
     using Value = typename Field::Value;
 
-    SetClipValueCommand(MotionDocument *doc, int clipIndex, Value value, QUndoCommand *parent = nullptr)
+    SetClipValueCommand(EditableTake *doc, int clipIndex, Value value, QUndoCommand *parent = nullptr)
         : QUndoCommand(Field::text(clipIndex, value), parent), mDoc(doc), mClip(clipIndex),
           mOld(Field::get(*doc, clipIndex)), mNew(std::move(value))
     {
@@ -44,7 +44,7 @@ public:
     int id() const override { return commandId(Field::id); }
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     int mClip;
     Value mOld;
     Value mNew;
@@ -54,8 +54,8 @@ private:
 struct ClipLabelField {
     using Value = QString;
     static constexpr CommandId id = CommandId::SetClipLabel;
-    static Value get(const MotionDocument &doc, int clipIndex);
-    static void set(MotionDocument &doc, int clipIndex, const Value &label);
+    static Value get(const EditableTake &doc, int clipIndex);
+    static void set(EditableTake &doc, int clipIndex, const Value &label);
     static QString text(int clipIndex, const Value &label);
 };
 
@@ -63,8 +63,8 @@ struct ClipLabelField {
 struct ClipExcludedField {
     using Value = bool;
     static constexpr CommandId id = CommandId::SetClipExcluded;
-    static Value get(const MotionDocument &doc, int clipIndex);
-    static void set(MotionDocument &doc, int clipIndex, const Value &excluded);
+    static Value get(const EditableTake &doc, int clipIndex);
+    static void set(EditableTake &doc, int clipIndex, const Value &excluded);
     static QString text(int clipIndex, const Value &excluded);
 };
 
@@ -72,8 +72,8 @@ struct ClipExcludedField {
 struct ClipLoopField {
     using Value = LoopRange;
     static constexpr CommandId id = CommandId::SetClipLoop;
-    static Value get(const MotionDocument &doc, int clipIndex);
-    static void set(MotionDocument &doc, int clipIndex, const Value &loop);
+    static Value get(const EditableTake &doc, int clipIndex);
+    static void set(EditableTake &doc, int clipIndex, const Value &loop);
     static QString text(int clipIndex, const Value &loop);
 };
 

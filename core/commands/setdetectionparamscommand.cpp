@@ -2,13 +2,13 @@
 #include "setdetectionparamscommand.h"
 
 #include "commandids.h"
-#include "document/motiondocument.h"
+#include "editabletake.h"
 
 #include <QCoreApplication>
 
 namespace mocapcut {
 
-SetDetectionParamsCommand::SetDetectionParamsCommand(MotionDocument *doc, const DetectionParams &params,
+SetDetectionParamsCommand::SetDetectionParamsCommand(EditableTake *doc, const DetectionParams &params,
                                                      std::shared_ptr<const DetectionOutput> output, int mergeId,
                                                      QUndoCommand *parent)
     : GestureCommand(mergeId, parent), mDoc(doc), mOld(doc->detectionParams()), mNew(params),

@@ -12,7 +12,7 @@
 
 namespace mocapcut {
 
-class MotionDocument;
+class EditableTake;
 
 /**
  * Changes the detection method/parameters and, when given a detector output,
@@ -23,7 +23,7 @@ class MotionDocument;
  */
 class SetDetectionParamsCommand : public GestureCommand {
 public:
-    SetDetectionParamsCommand(MotionDocument *doc, const DetectionParams &params,
+    SetDetectionParamsCommand(EditableTake *doc, const DetectionParams &params,
                               std::shared_ptr<const DetectionOutput> output = nullptr, int mergeId = -1,
                               QUndoCommand *parent = nullptr);
     void redo() override;
@@ -36,7 +36,7 @@ protected:
     void continueWith(const GestureCommand &other) override;
 
 private:
-    MotionDocument *mDoc;
+    EditableTake *mDoc;
     DetectionParams mOld;
     DetectionParams mNew;
     std::optional<CutList> mBefore;   ///< set when candidates are replaced

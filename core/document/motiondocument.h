@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "commands/editabletake.h"
 #include "document/editresult.h"
 #include "model/takedata.h"
 
@@ -10,21 +11,6 @@
 #include <memory>
 
 namespace mocapcut {
-
-class InsertCutCommand;
-class RemoveCutCommand;
-class MoveCutCommand;
-class ConfirmCutsCommand;
-struct ClipLabelField;
-struct ClipExcludedField;
-struct ClipLoopField;
-class ApplyDetectionCommand;
-class SetDetectionParamsCommand;
-class RestoreCandidateCommand;
-class SetBoneMapCommand;
-class ApplyProposalCommand;
-class DismissSuggestionCommand;
-struct BoneMapState;
 
 /**
  * One take being segmented: its motion, analysis results, cut list with clip
@@ -63,8 +49,12 @@ struct BoneMapState;
  * detection proposes nothing within rejectToleranceFrames() of it again, nor closer
  * than the detector's minimum clip length to a confirmed cut. rejectedChanged() follows
  * a change of the rejected frames (after the cut signals of the same edit).
+ *
+ * The undo commands (core/commands) edit the take through EditableTake, which the document
+ * implements privately: the request methods create the commands, which call the mutators
+ * there; nothing else can.
  */
-class MotionDocument : public QObject {
+class MotionDocument final : public QObject, private EditableTake {
     Q_OBJECT
 public:
     explicit MotionDocument(QObject *parent = nullptr);
@@ -79,8 +69,8 @@ public:
     const Motion &motion() const { return mData.take.motion; }
     /** Frame count of the cut list: the motion's, or the recorded one when the source is missing. */
     int frameCount() const { return mData.cuts.frameCount(); }
-    double frameTime() const;
-    const CutList &cutList() const { return mData.cuts; }
+    double frameTime() const override;
+    const CutList &cutList() const override { return mData.cuts; }
     int cutCount() const { return mData.cuts.cutCount(); }
     const Cut &cut(int index) const { return mData.cuts.cut(index); }
     int clipCount() const { return mData.cuts.clipCount(); }
@@ -90,14 +80,14 @@ public:
     /** Cut at exactly frame, -1 if none. O(log n). */
     int indexOfCut(int frame) const { return mData.cuts.indexOf(frame); }
     const std::shared_ptr<const FeatureSignal> &features() const { return mData.features; }
-    const std::shared_ptr<const DetectionOutput> &detection() const { return mData.detection; }
+    const std::shared_ptr<const DetectionOutput> &detection() const override { return mData.detection; }
     const QString &featureMessage() const { return mData.featureMessage; }
-    const DetectionParams &detectionParams() const { return mData.params; }
+    const DetectionParams &detectionParams() const override { return mData.params; }
     const std::optional<BoneMapNames> &boneMapOverride() const { return mData.boneMapOverride; }
     const SourceInfo &source() const { return mData.source; }
     SourceState sourceState() const { return mData.source.state; }
     /** Label suggestions of the library detector, by frame range (see SuggestedLabel). */
-    const SuggestedLabels &suggestions() const { return mData.suggestions; }
+    const SuggestedLabels &suggestions() const override { return mData.suggestions; }
     /**
      * The suggestion shown for a clip: the one covering more than half of its frames, or
      * nullptr. Shown only while the clip has no label (a typed label always wins).
@@ -112,7 +102,7 @@ public:
      * and loadNewTake()), in the same undo entry; cut and label edits never change it. Unset for a
      * take that was never proposed for (added without detection, an older project).
      */
-    const ProposalRecord &proposal() const { return mData.proposal; }
+    const ProposalRecord &proposal() const override { return mData.proposal; }
     /** The whole state as a value (for saving, autosave and tests). */
     const TakeData &data() const { return mData; }
     /** When the user last edited the take (ms since the epoch, UTC; 0 = never): TakeData::editedMs. */
@@ -252,7 +242,7 @@ public:
      * The cut list detection with params would give for output, keeping confirmed cuts and
      * leaving out rejected frames and candidates too close to a confirmed cut (no change made).
      */
-    CutList cutListWithCandidates(const DetectionOutput &output, const DetectionParams &params) const;
+    CutList cutListWithCandidates(const DetectionOutput &output, const DetectionParams &params) const override;
     CutList cutListWithCandidates(const DetectionOutput &output) const { return cutListWithCandidates(output, mData.params); }
     /** Runs the current detector on the features; null when there are no features or no such detector. */
     std::shared_ptr<const DetectionOutput> runDetection(const DetectionParams &params, QString *error = nullptr) const;
@@ -294,45 +284,24 @@ signals:
     void editedChanged();
 
 private:
-    friend class InsertCutCommand;
-    friend class RemoveCutCommand;
-    friend class MoveCutCommand;
-    friend class ConfirmCutsCommand;
-    friend struct ClipLabelField;     // SetClipLabelCommand
-    friend struct ClipExcludedField;  // SetClipExcludedCommand
-    friend struct ClipLoopField;      // SetClipLoopCommand
-    friend class ApplyDetectionCommand;
-    friend class SetDetectionParamsCommand;
-    friend class RestoreCandidateCommand;
-    friend class SetBoneMapCommand;
-    friend class ApplyProposalCommand;
-    friend class DismissSuggestionCommand;
-
-    // Mutators: called by commands only; they emit the signals.
-    void doSetBoneMap(const BoneMapState &state);
-    int doInsertCut(const Cut &cut);
-    /** merged: the attributes the merged clip gets instead of CutList::remove()'s rule (undo of an insert). */
-    CutList::Removed doRemoveCut(int index, const ClipAttributes *merged = nullptr);
-    int doRestoreCut(const CutList::Removed &removed);
-    void doMoveCut(int index, int toFrame);
-    void doSetCutState(int index, CutState state);
-    void doSetClipLabel(int clipIndex, const QString &label);
-    void doSetClipExcluded(int clipIndex, bool excluded);
-    void doSetClipLoop(int clipIndex, const LoopRange &loop);
-    void doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output);
-    void doSetDetectionParams(const DetectionParams &params);
+    // EditableTake's mutators, for the commands only; they emit the signals.
+    void doSetBoneMap(const BoneMapState &state) override;
+    int doInsertCut(const Cut &cut) override;
+    CutList::Removed doRemoveCut(int index, const ClipAttributes *merged = nullptr) override;
+    int doRestoreCut(const CutList::Removed &removed) override;
+    void doMoveCut(int index, int toFrame) override;
+    void doSetCutState(int index, CutState state) override;
+    void doSetClipLabel(int clipIndex, const QString &label) override;
+    void doSetClipExcluded(int clipIndex, bool excluded) override;
+    void doSetClipLoop(int clipIndex, const LoopRange &loop) override;
+    void doReplaceCuts(CutList cuts, std::shared_ptr<const DetectionOutput> output) override;
+    void doSetDetectionParams(const DetectionParams &params) override;
     void doApplyProposal(const CutList &cuts, std::shared_ptr<const DetectionOutput> output, const DetectionParams &params,
-                         const SuggestedLabels &suggestions);
-    void doSetProposal(const ProposalRecord &proposal);
-    void doSetSuggestions(const SuggestedLabels &suggestions);
-    /**
-     * The record of a detection with method that leaves `after` on the take: its candidates when
-     * method is a detector of its own; the current record for "library", whose proposals come
-     * through applyProposal() (runDetection() only redraws its chart from the cuts there are).
-     */
-    ProposalRecord proposalAfter(const CutList &after, const QString &method) const;
-    /** Adds or removes a rejected frame; returns whether anything changed. */
-    bool doSetRejected(int frame, bool rejected);
+                         const SuggestedLabels &suggestions) override;
+    void doSetProposal(const ProposalRecord &proposal) override;
+    void doSetSuggestions(const SuggestedLabels &suggestions) override;
+    ProposalRecord proposalAfter(const CutList &after, const QString &method) const override;
+    bool doSetRejected(int frame, bool rejected) override;
 
     void setExtraModified(bool modified);
     void updateModified();
