@@ -65,8 +65,8 @@ std::vector<float> computeBoneDirections(const Take &take, const BoneMap &map)
         x = x.norm() > 0.0 ? Eigen::Vector3d(x.normalized()) : Eigen::Vector3d::UnitX();
         const Eigen::Vector3d z = x.cross(y);
         float *row = out.data() + static_cast<size_t>(f) * kBoneDirectionDims;
-        for (int k = 0; k < kLimbBoneCount; ++k) {
-            const BoneRef b = map.bones[static_cast<size_t>(k)];
+        for (size_t k = 0; k < kLimbBoneCount; ++k) {
+            const BoneRef b = map.bones[k];
             Eigen::Vector3d u = at(b.to) - at(b.from);
             u = u.norm() > 0.0 ? Eigen::Vector3d(u.normalized()) : Eigen::Vector3d::Zero();
             row[3 * k] = static_cast<float>(u.dot(x));

@@ -414,10 +414,11 @@ BoneMapResult boneMapFromNames(const Skeleton &skeleton,
     BoneMapResult result;
     result.map.style = QStringLiteral("override");
     QStringList problems;
-    for (int b = 0; b < kFeatureBoneCount; ++b) {
+    for (size_t b = 0; b < names.size(); ++b) {
         const auto bone = static_cast<FeatureBone>(b);
-        const int from = skeleton.indexOf(names[static_cast<size_t>(b)].first);
-        const int to = skeleton.indexOf(names[static_cast<size_t>(b)].second);
+        const auto &[fromName, toName] = names[b];
+        const int from = skeleton.indexOf(fromName);
+        const int to = skeleton.indexOf(toName);
         BoneRef ref{from, to};
         if (ref.isValid()) {
             result.map.bone(bone) = ref;
@@ -426,13 +427,13 @@ BoneMapResult boneMapFromNames(const Skeleton &skeleton,
         result.missing << featureBoneName(bone);
         if (from < 0)
             problems << QCoreApplication::translate("BoneMap", "%1: there is no joint \"%2\"")
-                            .arg(featureBoneName(bone), names[static_cast<size_t>(b)].first);
+                            .arg(featureBoneName(bone), fromName);
         if (to < 0)
             problems << QCoreApplication::translate("BoneMap", "%1: there is no joint \"%2\"")
-                            .arg(featureBoneName(bone), names[static_cast<size_t>(b)].second);
+                            .arg(featureBoneName(bone), toName);
         if (from >= 0 && from == to)
             problems << QCoreApplication::translate("BoneMap", "%1: both ends are the joint \"%2\"")
-                            .arg(featureBoneName(bone), names[static_cast<size_t>(b)].first);
+                            .arg(featureBoneName(bone), fromName);
     }
     if (!result.missing.isEmpty())
         result.message = QCoreApplication::translate(

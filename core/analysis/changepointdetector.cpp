@@ -17,12 +17,12 @@ namespace {
 constexpr int kDims = 2 * kLimbBoneCount; // 8 angles + 8 scaled angular velocities
 
 /** Sum of G over the square block [a, b) x [a, b) (G symmetric, row-major m x m). */
-double blockSum(const std::vector<float> &g, int m, int a, int b)
+double blockSum(const std::vector<float> &g, size_t m, size_t a, size_t b)
 {
     double s = 0.0;
-    for (int i = a; i < b; ++i) {
-        const float *row = g.data() + static_cast<size_t>(i) * static_cast<size_t>(m);
-        for (int j = a; j < b; ++j)
+    for (size_t i = a; i < b; ++i) {
+        const float *row = g.data() + i * m;
+        for (size_t j = a; j < b; ++j)
             s += row[j];
     }
     return s;
@@ -32,16 +32,16 @@ double blockSum(const std::vector<float> &g, int m, int a, int b)
  * Box filter of every row of the m x m matrix, window [j - h, j + h] truncated at
  * the edges (mean of the samples that exist).
  */
-void filterRows(std::vector<float> &g, int m, int h, std::vector<double> &prefix)
+void filterRows(std::vector<float> &g, size_t m, size_t h, std::vector<double> &prefix)
 {
-    prefix.assign(static_cast<size_t>(m) + 1, 0.0);
-    for (int i = 0; i < m; ++i) {
-        float *row = g.data() + static_cast<size_t>(i) * static_cast<size_t>(m);
-        for (int j = 0; j < m; ++j)
-            prefix[static_cast<size_t>(j) + 1] = prefix[static_cast<size_t>(j)] + row[j];
-        for (int j = 0; j < m; ++j) {
-            const int lo = std::max(0, j - h), hi = std::min(m, j + h + 1);
-            row[j] = static_cast<float>((prefix[static_cast<size_t>(hi)] - prefix[static_cast<size_t>(lo)]) / (hi - lo));
+    prefix.assign(m + 1, 0.0);
+    for (size_t i = 0; i < m; ++i) {
+        float *row = g.data() + i * m;
+        for (size_t j = 0; j < m; ++j)
+            prefix[j + 1] = prefix[j] + row[j];
+        for (size_t j = 0; j < m; ++j) {
+            const size_t lo = j > h ? j - h : 0, hi = std::min(m, j + h + 1);
+            row[j] = static_cast<float>((prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo));
         }
     }
 }
@@ -50,34 +50,33 @@ void filterRows(std::vector<float> &g, int m, int h, std::vector<double> &prefix
  * The same box filter down every column, in place: a running sum of the rows in the
  * window, with the overwritten original rows kept in a ring of h + 1 rows.
  */
-void filterColumns(std::vector<float> &g, int m, int h, std::vector<double> &acc, std::vector<float> &ring)
+void filterColumns(std::vector<float> &g, size_t m, size_t h, std::vector<double> &acc, std::vector<float> &ring)
 {
-    const size_t um = static_cast<size_t>(m);
-    const int ringRows = h + 1;
-    acc.assign(um, 0.0);
-    ring.resize(static_cast<size_t>(ringRows) * um);
-    for (int r = 0; r < std::min(m, h + 1); ++r) {
-        const float *row = g.data() + static_cast<size_t>(r) * um;
-        for (size_t j = 0; j < um; ++j)
+    const size_t ringRows = h + 1;
+    acc.assign(m, 0.0);
+    ring.resize(ringRows * m);
+    for (size_t r = 0; r < std::min(m, h + 1); ++r) {
+        const float *row = g.data() + r * m;
+        for (size_t j = 0; j < m; ++j)
             acc[j] += row[j];
     }
-    for (int i = 0; i < m; ++i) {
+    for (size_t i = 0; i < m; ++i) {
         if (i > 0 && i + h < m) {
-            const float *add = g.data() + static_cast<size_t>(i + h) * um; // not overwritten yet
-            for (size_t j = 0; j < um; ++j)
+            const float *add = g.data() + (i + h) * m; // not overwritten yet
+            for (size_t j = 0; j < m; ++j)
                 acc[j] += add[j];
         }
-        float *slot = ring.data() + static_cast<size_t>(i % ringRows) * um;
-        if (i - h - 1 >= 0) {
+        float *slot = ring.data() + (i % ringRows) * m;
+        if (i > h) {
             // Row i - h - 1 lives in the slot row i is about to take.
-            for (size_t j = 0; j < um; ++j)
+            for (size_t j = 0; j < m; ++j)
                 acc[j] -= slot[j];
         }
-        float *row = g.data() + static_cast<size_t>(i) * um;
+        float *row = g.data() + i * m;
         std::copy(row, row + m, slot);
-        const int lo = std::max(0, i - h), hi = std::min(m, i + h + 1);
-        const double inv = 1.0 / (hi - lo);
-        for (size_t j = 0; j < um; ++j)
+        const size_t lo = i > h ? i - h : 0, hi = std::min(m, i + h + 1);
+        const double inv = 1.0 / static_cast<double>(hi - lo);
+        for (size_t j = 0; j < m; ++j)
             row[j] = static_cast<float>(acc[j] * inv);
     }
 }
@@ -91,7 +90,7 @@ struct Scratch {
     std::vector<double> acc;
     std::vector<float> ring;
     std::vector<double> s, f, diag, rowPrefix;
-    std::vector<int> arg;
+    std::vector<size_t> arg;
 };
 
 } // namespace
@@ -194,21 +193,20 @@ double squaredDistance(const double *x, const double *y)
  * Squared distances of the samples [first, first + m) into sc.gram (m x m), and, when
  * `pairs` is set, every pair i < j into sc.pairs.
  */
-void squaredDistances(int first, int m, bool pairs, Scratch &sc)
+void squaredDistances(size_t first, size_t m, bool pairs, Scratch &sc)
 {
-    const size_t um = static_cast<size_t>(m);
-    sc.gram.resize(um * um);
+    sc.gram.resize(m * m);
     sc.pairs.clear();
     if (pairs)
-        sc.pairs.reserve(um * (um - 1) / 2);
-    const double *base = sc.samples.data() + static_cast<size_t>(first) * kDims;
-    for (int i = 0; i < m; ++i) {
-        const double *xi = base + static_cast<size_t>(i) * kDims;
-        sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(i)] = 0.0f;
-        for (int j = i + 1; j < m; ++j) {
-            const float v = static_cast<float>(squaredDistance(xi, base + static_cast<size_t>(j) * kDims));
-            sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(j)] = v;
-            sc.gram[static_cast<size_t>(j) * um + static_cast<size_t>(i)] = v;
+        sc.pairs.reserve(m * (m - 1) / 2);
+    const double *base = sc.samples.data() + first * kDims;
+    for (size_t i = 0; i < m; ++i) {
+        const double *xi = base + i * kDims;
+        sc.gram[i * m + i] = 0.0f;
+        for (size_t j = i + 1; j < m; ++j) {
+            const float v = static_cast<float>(squaredDistance(xi, base + j * kDims));
+            sc.gram[i * m + j] = v;
+            sc.gram[j * m + i] = v;
             if (pairs)
                 sc.pairs.push_back(v);
         }
@@ -240,18 +238,18 @@ void applyKernel(float invMedian, Scratch &sc)
  * every pair of `count` samples spread evenly over the take (indices round(linspace(0, m - 1,
  * count))), so every window of the take uses the same kernel. Returns 1 / median or 0.
  */
-float takeInverseMedian(int m, int count, Scratch &sc)
+float takeInverseMedian(size_t m, size_t count, Scratch &sc)
 {
-    std::vector<int> idx(static_cast<size_t>(count));
-    const double spacing = static_cast<double>(m - 1) / (count - 1);
-    for (int k = 0; k < count; ++k)
-        idx[static_cast<size_t>(k)] = static_cast<int>(std::nearbyint(k * spacing)); // half to even, as numpy
+    std::vector<size_t> idx(count);
+    const double spacing = static_cast<double>(m - 1) / static_cast<double>(count - 1);
+    for (size_t k = 0; k < count; ++k)
+        idx[k] = static_cast<size_t>(std::nearbyint(static_cast<double>(k) * spacing)); // half to even, as numpy
     sc.pairs.clear();
-    sc.pairs.reserve(static_cast<size_t>(count) * static_cast<size_t>(count - 1) / 2);
-    for (int a = 0; a < count; ++a) {
-        const double *xa = sc.samples.data() + static_cast<size_t>(idx[static_cast<size_t>(a)]) * kDims;
-        for (int b = a + 1; b < count; ++b)
-            sc.pairs.push_back(static_cast<float>(squaredDistance(xa, sc.samples.data() + static_cast<size_t>(idx[static_cast<size_t>(b)]) * kDims)));
+    sc.pairs.reserve(count * (count - 1) / 2);
+    for (size_t a = 0; a < count; ++a) {
+        const double *xa = sc.samples.data() + idx[a] * kDims;
+        for (size_t b = a + 1; b < count; ++b)
+            sc.pairs.push_back(static_cast<float>(squaredDistance(xa, sc.samples.data() + idx[b] * kDims)));
     }
     return inverseMedian(sc);
 }
@@ -261,10 +259,9 @@ float takeInverseMedian(int m, int count, Scratch &sc)
  * With several scales, G is the mean of B_s K B_s^T over octave-spaced windows: the kernel
  * of the concatenated (scaled) embeddings, so a cut must pay off at every scale on average.
  */
-void windowedEmbedding(const Sampling &sp, int firstSample, const ChangePointSettings &settings, float invMedian, Scratch &sc)
+void windowedEmbedding(const Sampling &sp, size_t firstSample, const ChangePointSettings &settings, float invMedian, Scratch &sc)
 {
-    const int m = sp.m;
-    const size_t um = static_cast<size_t>(m);
+    const size_t m = static_cast<size_t>(sp.m);
     const int scales = std::max(1, settings.windowScales);
     if (scales == 1) {
         const int h = std::max(0, static_cast<int>(std::lround(settings.windowSeconds / sp.ts)) / 2);
@@ -281,12 +278,12 @@ void windowedEmbedding(const Sampling &sp, int firstSample, const ChangePointSet
         if (k > 1) {
             // The kernel again for this scale (sc.gram holds the running sum; after the
             // first scale's swap sc.work still holds K, so the second scale reuses it).
-            for (int i = 0; i < m; ++i) {
-                const double *base = sc.samples.data() + static_cast<size_t>(firstSample) * kDims;
-                const double *xi = base + static_cast<size_t>(i) * kDims;
-                float *row = sc.work.data() + static_cast<size_t>(i) * um;
-                for (int j = 0; j < m; ++j)
-                    row[j] = std::exp(-static_cast<float>(squaredDistance(xi, base + static_cast<size_t>(j) * kDims)) * invMedian);
+            const double *base = sc.samples.data() + firstSample * kDims;
+            for (size_t i = 0; i < m; ++i) {
+                const double *xi = base + i * kDims;
+                float *row = sc.work.data() + i * m;
+                for (size_t j = 0; j < m; ++j)
+                    row[j] = std::exp(-static_cast<float>(squaredDistance(xi, base + j * kDims)) * invMedian);
             }
         }
         if (hk > 0) {
@@ -295,9 +292,9 @@ void windowedEmbedding(const Sampling &sp, int firstSample, const ChangePointSet
         }
         if (k == 0) {
             sc.gram.swap(sc.work);
-            sc.work.resize(um * um);
+            sc.work.resize(m * m);
         } else {
-            for (size_t i = 0; i < um * um; ++i)
+            for (size_t i = 0; i < m * m; ++i)
                 sc.gram[i] += sc.work[i];
         }
     }
@@ -312,48 +309,48 @@ void windowedEmbedding(const Sampling &sp, int firstSample, const ChangePointSet
  * block sum, kept incrementally per a as b grows (O(m^2) time, O(m) extra memory).
  * Returns the segment bounds 0, c1, ..., m.
  */
-std::vector<int> segment(int m, double ts, int minLen, double pen, Scratch &sc)
+std::vector<int> segment(size_t m, double ts, size_t minLen, double pen, Scratch &sc)
 {
-    const size_t um = static_cast<size_t>(m);
     const double inf = std::numeric_limits<double>::infinity();
-    sc.s.assign(um + 1, 0.0);
-    sc.f.assign(um + 1, inf);
-    sc.arg.assign(um + 1, 0);
-    sc.diag.assign(um + 1, 0.0);
-    sc.rowPrefix.assign(um + 1, 0.0);
-    for (int i = 0; i < m; ++i)
-        sc.diag[static_cast<size_t>(i) + 1] = sc.diag[static_cast<size_t>(i)] + sc.gram[static_cast<size_t>(i) * um + static_cast<size_t>(i)];
+    sc.s.assign(m + 1, 0.0);
+    sc.f.assign(m + 1, inf);
+    sc.arg.assign(m + 1, 0);
+    sc.diag.assign(m + 1, 0.0);
+    sc.rowPrefix.assign(m + 1, 0.0);
+    for (size_t i = 0; i < m; ++i)
+        sc.diag[i + 1] = sc.diag[i] + sc.gram[i * m + i];
     sc.f[0] = -pen;
-    for (int b = 1; b <= m; ++b) {
-        const float *g = sc.gram.data() + static_cast<size_t>(b - 1) * um; // row b-1 = column b-1
-        for (int i = 0; i < b - 1; ++i)
-            sc.rowPrefix[static_cast<size_t>(i) + 1] = sc.rowPrefix[static_cast<size_t>(i)] + g[i];
-        const double total = sc.rowPrefix[static_cast<size_t>(b) - 1];
+    for (size_t b = 1; b <= m; ++b) {
+        const float *g = sc.gram.data() + (b - 1) * m; // row b-1 = column b-1
+        for (size_t i = 0; i + 1 < b; ++i)
+            sc.rowPrefix[i + 1] = sc.rowPrefix[i] + g[i];
+        const double total = sc.rowPrefix[b - 1];
         const double gbb = g[b - 1];
-        for (int a = 0; a < b; ++a)
-            sc.s[static_cast<size_t>(a)] += 2.0 * (total - sc.rowPrefix[static_cast<size_t>(a)]) + gbb;
+        for (size_t a = 0; a < b; ++a)
+            sc.s[a] += 2.0 * (total - sc.rowPrefix[a]) + gbb;
         double best = inf;
-        int bestA = 0;
-        for (int a = 0; a <= b - minLen; ++a) {
+        size_t bestA = 0;
+        for (size_t a = 0; a + minLen <= b; ++a) {
             if (a != 0 && a < minLen)
                 continue;
-            const double fa = sc.f[static_cast<size_t>(a)];
+            const double fa = sc.f[a];
             if (fa == inf)
                 continue;
-            const double cost = ts * ((sc.diag[static_cast<size_t>(b)] - sc.diag[static_cast<size_t>(a)]) - sc.s[static_cast<size_t>(a)] / (b - a));
+            const double cost = ts * ((sc.diag[b] - sc.diag[a]) - sc.s[a] / static_cast<double>(b - a));
             const double v = fa + cost + pen;
             if (v < best) {
                 best = v;
                 bestA = a;
             }
         }
-        sc.f[static_cast<size_t>(b)] = best;
-        sc.arg[static_cast<size_t>(b)] = bestA;
+        sc.f[b] = best;
+        sc.arg[b] = bestA;
     }
-    std::vector<int> bounds{m};
-    for (int b = m; b > 0;) {
-        b = sc.arg[static_cast<size_t>(b)];
-        bounds.push_back(b);
+    // Sample indices back in the int frames the candidates are counted in.
+    std::vector<int> bounds{static_cast<int>(m)};
+    for (size_t b = m; b > 0;) {
+        b = sc.arg[b];
+        bounds.push_back(static_cast<int>(b));
     }
     std::reverse(bounds.begin(), bounds.end());
     return bounds;

@@ -15,21 +15,23 @@ CyclePeriod detectPeriod(const float *query, int n, int dims, int usedDims, int 
     maxLag = std::min(maxLag, n - 2);
     if (n < 4 || dims <= 0 || maxLag < minLag)
         return out;
-    const size_t ud = static_cast<size_t>(usedDims);
-    std::vector<double> x(static_cast<size_t>(n) * ud);
+    // Validated above: every count and lag is positive from here on, so they index as size_t.
+    const size_t frames = static_cast<size_t>(n), stride = static_cast<size_t>(dims), ud = static_cast<size_t>(usedDims);
+    const size_t firstLag = static_cast<size_t>(minLag), lastLag = static_cast<size_t>(maxLag);
+    std::vector<double> x(frames * ud);
     for (size_t d = 0; d < ud; ++d) {
         double mean = 0;
-        for (int t = 0; t < n; ++t)
-            mean += query[static_cast<size_t>(t) * static_cast<size_t>(dims) + d];
+        for (size_t t = 0; t < frames; ++t)
+            mean += query[t * stride + d];
         mean /= n;
-        for (int t = 0; t < n; ++t)
-            x[static_cast<size_t>(t) * ud + d] = query[static_cast<size_t>(t) * static_cast<size_t>(dims) + d] - mean;
+        for (size_t t = 0; t < frames; ++t)
+            x[t * ud + d] = query[t * stride + d] - mean;
     }
-    auto r = [&](int lag) {
+    auto r = [&](size_t lag) {
         double xy = 0, xx = 0, yy = 0;
-        for (int t = 0; t + lag < n; ++t) {
-            const double *a = x.data() + static_cast<size_t>(t) * ud;
-            const double *b = x.data() + static_cast<size_t>(t + lag) * ud;
+        for (size_t t = 0; t + lag < frames; ++t) {
+            const double *a = x.data() + t * ud;
+            const double *b = x.data() + (t + lag) * ud;
             for (size_t d = 0; d < ud; ++d) {
                 xy += a[d] * b[d];
                 xx += a[d] * a[d];
@@ -38,16 +40,16 @@ CyclePeriod detectPeriod(const float *query, int n, int dims, int usedDims, int 
         }
         return xx > 0 && yy > 0 ? xy / std::sqrt(xx * yy) : 0.0;
     };
-    const int last = std::min(maxLag + 1, n - 2);
-    std::vector<double> ac(static_cast<size_t>(last) + 1, 0.0);
-    for (int lag = 1; lag <= last; ++lag)
-        ac[static_cast<size_t>(lag)] = r(lag);
-    std::vector<int> peaks;
+    const size_t last = std::min(lastLag + 1, frames - 2);
+    std::vector<double> ac(last + 1, 0.0);
+    for (size_t lag = 1; lag <= last; ++lag)
+        ac[lag] = r(lag);
+    std::vector<size_t> peaks;
     double best = -1;
-    for (int lag = minLag; lag <= maxLag; ++lag) {
-        const double v = ac[static_cast<size_t>(lag)];
-        const bool rising = v > ac[static_cast<size_t>(lag - 1)];
-        const bool notFalling = lag + 1 > last || v >= ac[static_cast<size_t>(lag + 1)];
+    for (size_t lag = firstLag; lag <= lastLag; ++lag) {
+        const double v = ac[lag];
+        const bool rising = v > ac[lag - 1];
+        const bool notFalling = lag + 1 > last || v >= ac[lag + 1];
         if (rising && notFalling) {
             peaks.push_back(lag);
             best = std::max(best, v);
@@ -55,11 +57,11 @@ CyclePeriod detectPeriod(const float *query, int n, int dims, int usedDims, int 
     }
     if (peaks.empty() || best <= 0)
         return out;
-    for (int lag : peaks) {
-        if (ac[static_cast<size_t>(lag)] >= 0.85 * best) {
-            out.period = lag;
-            out.strength = static_cast<float>(ac[static_cast<size_t>(lag)]);
-            out.dip = static_cast<float>(*std::min_element(ac.begin() + 1, ac.begin() + lag));
+    for (size_t lag : peaks) {
+        if (ac[lag] >= 0.85 * best) {
+            out.period = static_cast<int>(lag);
+            out.strength = static_cast<float>(ac[lag]);
+            out.dip = static_cast<float>(*std::min_element(ac.begin() + 1, ac.begin() + static_cast<std::ptrdiff_t>(lag)));
             break;
         }
     }

@@ -166,16 +166,16 @@ MatchResult matchCuts(const GroundTruth &truth, std::vector<int> detections, dou
         windowOf[w.cut] = {w.first, w.last};
 
     // (|det - cut|, distance to window, cut index, detection index): the same sort key as the tool.
-    std::vector<std::tuple<long long, long long, int, int>> pairs;
-    for (int ci = 0; ci < static_cast<int>(truth.cuts.size()); ++ci) {
-        const int cut = truth.cuts[static_cast<size_t>(ci)];
+    std::vector<std::tuple<long long, long long, size_t, size_t>> pairs;
+    for (size_t ci = 0; ci < truth.cuts.size(); ++ci) {
+        const int cut = truth.cuts[ci];
         int lo = cut, hi = cut;
         if (auto it = windowOf.find(cut); it != windowOf.end()) {
             lo = it->second.first;
             hi = it->second.second;
         }
-        for (int di = 0; di < static_cast<int>(detections.size()); ++di) {
-            const long long d = detections[static_cast<size_t>(di)];
+        for (size_t di = 0; di < detections.size(); ++di) {
+            const long long d = detections[di];
             const long long dist = std::max({lo - d, d - hi, 0LL});
             if (static_cast<double>(dist) <= tol)
                 pairs.emplace_back(std::llabs(d - cut), dist, ci, di);
@@ -187,13 +187,13 @@ MatchResult matchCuts(const GroundTruth &truth, std::vector<int> detections, dou
     std::vector<char> usedCut(truth.cuts.size(), 0), usedDet(detections.size(), 0);
     for (const auto &[off, dist, ci, di] : pairs) {
         (void)dist;
-        if (usedCut[static_cast<size_t>(ci)] || usedDet[static_cast<size_t>(di)])
+        if (usedCut[ci] || usedDet[di])
             continue;
-        usedCut[static_cast<size_t>(ci)] = 1;
-        usedDet[static_cast<size_t>(di)] = 1;
+        usedCut[ci] = 1;
+        usedDet[di] = 1;
         CutMatch m;
-        m.detected = detections[static_cast<size_t>(di)];
-        m.truth = truth.cuts[static_cast<size_t>(ci)];
+        m.detected = detections[di];
+        m.truth = truth.cuts[ci];
         m.offsetSeconds = static_cast<double>(off) / fps;
         r.matches.push_back(m);
         r.counts.sumAbsOffsetSeconds += m.offsetSeconds;

@@ -46,15 +46,13 @@ bool computeRange(const ForwardKinematics &fk, const Motion &motion, const BoneM
         }
         fk.pose(motion.row(f), positions);
         // Double for the dot products: acos is steep near 0 and pi.
-        const Eigen::Vector3d c = (positions[static_cast<size_t>(central.to)]
-                                   - positions[static_cast<size_t>(central.from)]).cast<double>();
+        const Eigen::Vector3d c = (positions[central.to] - positions[central.from]).cast<double>();
         const double cn = c.norm();
         float *angles = out.angles.data() + static_cast<size_t>(f) * kLimbBoneCount;
         double sum = 0.0;
-        for (int k = 0; k < kLimbBoneCount; ++k) {
-            const BoneRef b = map.bones[static_cast<size_t>(k)];
-            const Eigen::Vector3d v = (positions[static_cast<size_t>(b.to)]
-                                       - positions[static_cast<size_t>(b.from)]).cast<double>();
+        for (size_t k = 0; k < kLimbBoneCount; ++k) {
+            const BoneRef b = map.bones[k];
+            const Eigen::Vector3d v = (positions[b.to] - positions[b.from]).cast<double>();
             const double denom = v.norm() * cn;
             double theta = 0.0;
             if (denom > 0.0)

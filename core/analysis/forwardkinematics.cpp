@@ -30,9 +30,9 @@ void ForwardKinematics::build(const std::vector<int> *needed)
                 mOps[static_cast<size_t>(k)].active = true;
         }
     }
-    for (int j = 0; j < n; ++j) {
-        const Joint &joint = mSkeleton.joint(j);
-        JointOps &op = mOps[static_cast<size_t>(j)];
+    for (size_t j = 0; j < mOps.size(); ++j) {
+        const Joint &joint = mSkeleton.joints()[j];
+        JointOps &op = mOps[j];
         op.parent = joint.parent;
         for (int a = 0; a < 3; ++a)
             op.offset[a] = joint.offset[a];

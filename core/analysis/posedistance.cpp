@@ -60,31 +60,32 @@ void PoseClouds::build(const Skeleton &skeleton, const Motion &motion, UpAxis up
     mFirst = first;
     mFrames = std::max(0, last - first + 1);
     mPoints = skeleton.jointCount();
-    mCoords.assign(static_cast<size_t>(mFrames) * 3 * static_cast<size_t>(mPoints), 0.0f);
-    mSumA.assign(static_cast<size_t>(mFrames), 0.0);
-    mSumB.assign(static_cast<size_t>(mFrames), 0.0);
-    mNorm.assign(static_cast<size_t>(mFrames), 0.0);
-    if (mFrames == 0 || mPoints == 0)
+    const size_t frames = static_cast<size_t>(mFrames), points = static_cast<size_t>(mPoints);
+    mCoords.assign(frames * 3 * points, 0.0f);
+    mSumA.assign(frames, 0.0);
+    mSumB.assign(frames, 0.0);
+    mNorm.assign(frames, 0.0);
+    if (frames == 0 || points == 0)
         return;
     // The file's vertical axis (Y or Z) is v; the other two span the ground plane.
     const int vAxis = up == UpAxis::Z ? 2 : 1;
     const int aAxis = 0;
     const int bAxis = up == UpAxis::Z ? 1 : 2;
     const ForwardKinematics fk(skeleton);
-    std::vector<Eigen::Vector3f> pose(static_cast<size_t>(mPoints));
+    std::vector<Eigen::Vector3f> pose(points);
     // Heights are kept relative to the first frame's root: the metric has no vertical
     // translation, so a common offset changes nothing but the size of the sums.
     fk.pose(motion.row(first), pose.data());
     const float floor = pose[0][vAxis];
-    for (int f = 0; f < mFrames; ++f) {
-        fk.pose(motion.row(first + f), pose.data());
+    for (size_t f = 0; f < frames; ++f) {
+        fk.pose(motion.row(first + static_cast<int>(f)), pose.data());
         const Eigen::Vector3f root = pose[0];
-        float *a = mCoords.data() + static_cast<size_t>(f) * 3 * static_cast<size_t>(mPoints);
-        float *b = a + mPoints;
-        float *v = b + mPoints;
+        float *a = mCoords.data() + f * 3 * points;
+        float *b = a + points;
+        float *v = b + points;
         double sa = 0, sb = 0, norm = 0;
-        for (int p = 0; p < mPoints; ++p) {
-            const Eigen::Vector3f &x = pose[static_cast<size_t>(p)];
+        for (size_t p = 0; p < points; ++p) {
+            const Eigen::Vector3f &x = pose[p];
             a[p] = x[aAxis] - root[aAxis];
             b[p] = x[bAxis] - root[bAxis];
             v[p] = x[vAxis] - floor;
@@ -92,9 +93,9 @@ void PoseClouds::build(const Skeleton &skeleton, const Motion &motion, UpAxis up
             sb += b[p];
             norm += double(a[p]) * a[p] + double(b[p]) * b[p] + double(v[p]) * v[p];
         }
-        mSumA[static_cast<size_t>(f)] = sa;
-        mSumB[static_cast<size_t>(f)] = sb;
-        mNorm[static_cast<size_t>(f)] = norm;
+        mSumA[f] = sa;
+        mSumB[f] = sb;
+        mNorm[f] = norm;
     }
 }
 

@@ -137,12 +137,12 @@ private:
             return fail(t[0].column, QCoreApplication::translate("AsfAmcReader", "unknown bone '%1'; the skeleton does not define it")
                                          .arg(asfTokenText(first)));
         }
-        const int b = found->second;
-        const AsfBone &bone = mAsf.bones[static_cast<size_t>(b)];
-        if (mSeenInFrame[static_cast<size_t>(b)] == mFrameIndex)
+        const size_t b = static_cast<size_t>(found->second);
+        const AsfBone &bone = mAsf.bones[b];
+        if (mSeenInFrame[b] == mFrameIndex)
             return fail(t[0].column, QCoreApplication::translate("AsfAmcReader", "bone '%1' appears twice in frame %2")
                                          .arg(asfTokenText(first)).arg(mFrameNumber));
-        mSeenInFrame[static_cast<size_t>(b)] = mFrameIndex;
+        mSeenInFrame[b] = mFrameIndex;
         const int dofCount = static_cast<int>(bone.dofs.size());
         const int valueCount = static_cast<int>(t.size()) - 1;
         if (valueCount != dofCount)

@@ -178,16 +178,16 @@ bool BvhWriter::write(QIODevice &device, const Skeleton &skeleton, const Motion 
     // Rows go through one reused buffer, flushed about every 1 MB; no allocation per row.
     constexpr size_t flushAt = size_t(1) << 20;
     constexpr size_t maxChars = 16; // the longest shortest float ("-1.1754944e-38") + a separator
-    const int channels = motion.channelCount();
-    std::vector<char> buffer(flushAt + static_cast<size_t>(channels) * maxChars + 2);
+    const size_t channels = static_cast<size_t>(motion.channelCount());
+    std::vector<char> buffer(flushAt + channels * maxChars + 2);
     char *const start = buffer.data();
     char *p = start;
     for (int f = firstFrame; f <= lastFrame; ++f) {
         const float *row = motion.row(f);
-        for (int c = 0; c < channels; ++c) {
+        for (size_t c = 0; c < channels; ++c) {
             if (c > 0)
                 *p++ = ' ';
-            p = std::to_chars(p, p + maxChars, identity ? row[c] : row[columns[static_cast<size_t>(c)]]).ptr;
+            p = std::to_chars(p, p + maxChars, identity ? row[c] : row[columns[c]]).ptr;
         }
         *p++ = '\n';
         if (static_cast<size_t>(p - start) >= flushAt) {

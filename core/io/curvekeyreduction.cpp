@@ -43,7 +43,7 @@ std::vector<int> keepWhile(int n, const std::function<bool(int from, int to)> &f
 
 Eigen::Vector3d toDouble(const Eigen::Vector3f &v) { return v.cast<double>(); }
 
-bool isConstant(const std::vector<Eigen::Vector3f> &values, int component)
+bool isConstant(const std::vector<Eigen::Vector3f> &values, Eigen::Index component)
 {
     for (const Eigen::Vector3f &v : values)
         if (v[component] != values.front()[component])
@@ -53,7 +53,7 @@ bool isConstant(const std::vector<Eigen::Vector3f> &values, int component)
 
 /** One curve's keys: every dropped frame of the component within tolerance of linear interpolation. */
 std::vector<int> componentKeys(const std::vector<Eigen::Vector3f> &exact, const std::vector<Eigen::Vector3f> &written,
-                               int component, double tolerance)
+                               Eigen::Index component, double tolerance)
 {
     const int n = static_cast<int>(exact.size());
     if (n > 1 && isConstant(written, component))
@@ -71,7 +71,7 @@ std::vector<int> componentKeys(const std::vector<Eigen::Vector3f> &exact, const 
 }
 
 /** A curve's value at every frame, its keys' written values interpolated linearly between them. */
-std::vector<double> evaluated(const std::vector<int> &keys, const std::vector<Eigen::Vector3f> &written, int component)
+std::vector<double> evaluated(const std::vector<int> &keys, const std::vector<Eigen::Vector3f> &written, Eigen::Index component)
 {
     std::vector<double> out(written.size());
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
@@ -102,28 +102,27 @@ CurveKeyFrames rotationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &exa
     const std::vector<Eigen::Vector3f> &values = written ? *written : exact;
     const int n = static_cast<int>(exact.size());
     CurveKeyFrames keys;
-    for (int c = 0; c < 3; ++c)
-        keys[static_cast<size_t>(c)] = componentKeys(exact, values, c, toleranceDegrees);
+    for (size_t c = 0; c < keys.size(); ++c)
+        keys[c] = componentKeys(exact, values, c, toleranceDegrees);
     if (n < 3)
         return keys;
-    std::vector<Eigen::Quaterniond> want(static_cast<size_t>(n));
-    for (int f = 0; f < n; ++f)
-        want[static_cast<size_t>(f)] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(toDouble(exact[static_cast<size_t>(f)])));
+    std::vector<Eigen::Quaterniond> want(exact.size());
+    for (size_t f = 0; f < exact.size(); ++f)
+        want[f] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(toDouble(exact[f])));
     const double tolerance = toleranceDegrees * kDegToRad;
     // Each pass adds a key at every frame that fails; a frame that is a key of all three curves
     // is not checked again (it holds its written values), so the passes end.
     for (;;) {
         std::array<std::vector<double>, 3> curve;
-        std::vector<char> keyCount(static_cast<size_t>(n), 0);
-        for (int c = 0; c < 3; ++c) {
-            curve[static_cast<size_t>(c)] = evaluated(keys[static_cast<size_t>(c)], values, c);
-            for (int f : keys[static_cast<size_t>(c)])
+        std::vector<char> keyCount(exact.size(), 0);
+        for (size_t c = 0; c < curve.size(); ++c) {
+            curve[c] = evaluated(keys[c], values, c);
+            for (int f : keys[c])
                 ++keyCount[static_cast<size_t>(f)];
         }
-        std::vector<Eigen::Quaterniond> rebuilt(static_cast<size_t>(n));
-        for (int f = 0; f < n; ++f)
-            rebuilt[static_cast<size_t>(f)] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(
-                Eigen::Vector3d(curve[0][static_cast<size_t>(f)], curve[1][static_cast<size_t>(f)], curve[2][static_cast<size_t>(f)])));
+        std::vector<Eigen::Quaterniond> rebuilt(exact.size());
+        for (size_t f = 0; f < exact.size(); ++f)
+            rebuilt[f] = Eigen::Quaterniond(rotationOfEulerXyzDegrees(Eigen::Vector3d(curve[0][f], curve[1][f], curve[2][f])));
         // A failing frame becomes a key of the curve that is furthest from its exact angle there
         // and is not a key there yet.
         std::array<std::vector<int>, 3> failing;
@@ -135,8 +134,8 @@ CurveKeyFrames rotationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &exa
                 continue;
             }
             bool fails = rebuilt[i].angularDistance(want[i]) > tolerance;
-            for (int c = 0; c < 3 && !fails; ++c)
-                fails = std::abs(curve[static_cast<size_t>(c)][i] - double(exact[i][c])) > toleranceDegrees;
+            for (size_t c = 0; c < curve.size() && !fails; ++c)
+                fails = std::abs(curve[c][i] - double(exact[i][c])) > toleranceDegrees;
             if (!fails && keyCount[i] == 0) {
                 int next = f + 1;
                 while (keyCount[static_cast<size_t>(next)] == 0)
@@ -151,19 +150,19 @@ CurveKeyFrames rotationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &exa
                 fails = qa.slerp(t, qb).angularDistance(want[i]) > tolerance || linear.normalized().angularDistance(want[i]) > tolerance;
             }
             if (fails) {
-                int worst = -1;
+                size_t worst = 0;
                 double worstError = -1;
-                for (int c = 0; c < 3; ++c) {
-                    const std::vector<int> &k = keys[static_cast<size_t>(c)];
+                for (size_t c = 0; c < keys.size(); ++c) {
+                    const std::vector<int> &k = keys[c];
                     if (std::binary_search(k.begin(), k.end(), f))
                         continue;
-                    const double e = std::abs(curve[static_cast<size_t>(c)][i] - double(exact[i][c]));
+                    const double e = std::abs(curve[c][i] - double(exact[i][c]));
                     if (e > worstError) {
                         worstError = e;
                         worst = c;
                     }
                 }
-                failing[static_cast<size_t>(worst)].push_back(f);
+                failing[worst].push_back(f);
             }
             if (keyCount[i] > 0)
                 previous = f;
@@ -184,8 +183,8 @@ CurveKeyFrames translationKeyFramesPerCurve(const std::vector<Eigen::Vector3f> &
 {
     const std::vector<Eigen::Vector3f> &values = written ? *written : exact;
     CurveKeyFrames keys;
-    for (int c = 0; c < 3; ++c)
-        keys[static_cast<size_t>(c)] = componentKeys(exact, values, c, tolerance);
+    for (size_t c = 0; c < keys.size(); ++c)
+        keys[c] = componentKeys(exact, values, c, tolerance);
     return keys;
 }
 

@@ -114,7 +114,7 @@ struct ClipTimes {
 
 /** An animation curve of one component over a clip, keyed at the given frames. */
 void addCurve(FbxScene &scene, std::int64_t curveNode, const char *channel, const ClipTimes &times,
-              const std::vector<int> &keyFrames, const std::vector<Eigen::Vector3f> &values, int component)
+              const std::vector<int> &keyFrames, const std::vector<Eigen::Vector3f> &values, Eigen::Index component)
 {
     const std::int64_t id = scene.newId();
     FbxNode &curve = scene.object("AnimationCurve", id, nameClass(QString(), "AnimCurve"), "");
@@ -160,10 +160,10 @@ void addCurveNode(FbxScene &scene, std::int64_t layer, std::int64_t model, const
     scene.connect(id, layer);
     scene.connect(id, model, modelProperty);
     int written = 0;
-    for (int a = 0; a < 3; ++a) {
-        if (still[static_cast<size_t>(a)] && (written > 0 || a < 2))
+    for (size_t a = 0; a < still.size(); ++a) {
+        if (still[a] && (written > 0 || a < 2))
             continue;
-        addCurve(scene, id, channels[a], times, keyFrames[static_cast<size_t>(a)], values, a);
+        addCurve(scene, id, channels[a], times, keyFrames[a], values, a);
         ++written;
     }
 }
@@ -419,10 +419,10 @@ JointTracks jointTracks(const Joint &joint, const Motion &motion, const Animatio
 /** Clears the components of still that the track moves away from rest (a component rest gives 0 for). */
 void keepStill(StillComponents &still, const Track &track, const Eigen::Vector3d &rest)
 {
-    for (int a = 0; a < 3; ++a)
+    for (size_t a = 0; a < still.size(); ++a)
         for (const Eigen::Vector3f &v : track.written)
             if (v[a] != 0.0f || rest[a] != 0.0)
-                still[static_cast<size_t>(a)] = false;
+                still[a] = false;
 }
 
 /** A joint's curves over a clip: "T" for position channels, "R" always. */

@@ -66,8 +66,8 @@ QJsonObject animation(const Skeleton &skeleton, const Motion &motion, const Gltf
 {
     const int frames = clip.last - clip.first + 1;
     std::vector<float> times(static_cast<size_t>(frames));
-    for (int f = 0; f < frames; ++f)
-        times[static_cast<size_t>(f)] = static_cast<float>(f * motion.frameTime());
+    for (size_t f = 0; f < times.size(); ++f)
+        times[f] = static_cast<float>(static_cast<double>(f) * motion.frameTime());
     QJsonArray tMin{double(times.front())}, tMax{double(times.back())};
     const int input = bin.addFloats(times, "SCALAR", frames, &tMin, &tMax);
 

@@ -183,12 +183,12 @@ public:
         // A loop must lie inside its clip (export writes it from the clip); a file from an
         // older build may hold one that does not. The take still opens; the user is told.
         for (int i = 0; i < static_cast<int>(loops.size()) && i < take.cuts.clipCount(); ++i)
-            if (loops[static_cast<size_t>(i)].isSet() && !take.cuts.clipAttributes(i).loop.isSet())
+            if (const LoopRange &loop = loops[static_cast<size_t>(i)]; loop.isSet() && !take.cuts.clipAttributes(i).loop.isSet())
                 notes << QCoreApplication::translate("ProjectReader", "%1: the loop %2\u2013%3 of clip %4 lies outside the clip "
                                                                       "(frames %5\u2013%6) and was dropped.")
                              .arg(take.name)
-                             .arg(loops[static_cast<size_t>(i)].first)
-                             .arg(loops[static_cast<size_t>(i)].last)
+                             .arg(loop.first)
+                             .arg(loop.last)
                              .arg(i + 1)
                              .arg(take.cuts.clipFirst(i))
                              .arg(take.cuts.clipLast(i));
@@ -347,13 +347,13 @@ public:
         if (bm.isObject()) {
             BoneMapNames names;
             const QJsonObject m = bm.toObject();
-            for (int b = 0; b < kFeatureBoneCount; ++b) {
+            for (size_t b = 0; b < names.size(); ++b) {
                 const QString id = featureBoneId(static_cast<FeatureBone>(b));
                 const QJsonArray pair = m.value(id).toArray();
                 if (pair.size() != 2 || !pair[0].isString() || !pair[1].isString())
                     return fail(Where(where, "boneMap").toString() + QLatin1Char('.') + id,
                                 QCoreApplication::translate("ProjectReader", "expected [\"fromJoint\", \"toJoint\"]"));
-                names[static_cast<size_t>(b)] = {pair[0].toString(), pair[1].toString()};
+                names[b] = {pair[0].toString(), pair[1].toString()};
             }
             take.boneMapOverride = names;
         } else if (!bm.isNull() && !bm.isUndefined()) {

@@ -10,18 +10,17 @@ namespace mocapcut {
 void ExtremaSnapper::setSignal(const std::vector<float> &v)
 {
     mExtrema.clear();
-    const int n = static_cast<int>(v.size());
-    int i = 1;
-    while (i < n - 1) {
+    size_t i = 1;
+    while (i + 1 < v.size()) {
         // Extend over a plateau of equal values starting at i.
-        int j = i;
-        while (j + 1 < n - 1 && v[static_cast<size_t>(j + 1)] == v[static_cast<size_t>(i)])
+        size_t j = i;
+        while (j + 2 < v.size() && v[j + 1] == v[i])
             ++j;
-        const float left = v[static_cast<size_t>(i - 1)];
-        const float right = v[static_cast<size_t>(j + 1)];
-        const float here = v[static_cast<size_t>(i)];
+        const float left = v[i - 1];
+        const float right = v[j + 1];
+        const float here = v[i];
         if ((here > left && here > right) || (here < left && here < right))
-            mExtrema.push_back((i + j) / 2);
+            mExtrema.push_back(static_cast<int>((i + j) / 2));
         i = j + 1;
     }
 }

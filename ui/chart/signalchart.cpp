@@ -98,10 +98,10 @@ SignalChart::SignalChart(QWidget *parent)
     };
     mRawSeries = makeSeries(QColor(0x7d, 0x84, 0x90), 1.0);
     mFilteredSeries = makeSeries(QColor(0x4f, 0xb0, 0xff), 2.2);
-    for (int b = 0; b < kLimbBoneCount; ++b) {
+    for (size_t b = 0; b < mBoneSeries.size(); ++b) {
         QColor c = featureBoneColor(static_cast<FeatureBone>(b));
-        mBoneSeries[static_cast<size_t>(b)] = makeSeries(c, 1.0);
-        mBoneSeries[static_cast<size_t>(b)]->setVisible(false);
+        mBoneSeries[b] = makeSeries(c, 1.0);
+        mBoneSeries[b]->setVisible(false);
     }
 
     mFitAction = new QAction(this);
@@ -145,8 +145,8 @@ void SignalChart::retranslateUi()
 {
     mRawSeries->setName(tr("Q"));
     mFilteredSeries->setName(tr("Q filtered"));
-    for (int b = 0; b < kLimbBoneCount; ++b)
-        mBoneSeries[static_cast<size_t>(b)]->setName(featureBoneName(static_cast<FeatureBone>(b)));
+    for (size_t b = 0; b < mBoneSeries.size(); ++b)
+        mBoneSeries[b]->setName(featureBoneName(static_cast<FeatureBone>(b)));
     mAxisY->setTitleText(tr("rad"));
     mFitAction->setText(tr("&Fit All"));
     mFitAction->setToolTip(tr("Show the whole take (F)"));
@@ -251,11 +251,11 @@ void SignalChart::rebuildSignals()
     if (mDocument) {
         if (const auto &f = mDocument->features()) {
             q = f->q;
-            for (int b = 0; b < kLimbBoneCount; ++b) {
-                auto &v = bones[static_cast<size_t>(b)];
+            for (size_t b = 0; b < bones.size(); ++b) {
+                auto &v = bones[b];
                 v.resize(static_cast<size_t>(f->frameCount));
-                for (int i = 0; i < f->frameCount; ++i)
-                    v[static_cast<size_t>(i)] = f->angle(i, b);
+                for (size_t i = 0; i < v.size(); ++i)
+                    v[i] = f->angle(int(i), int(b));
             }
         }
         if (const auto &d = mDocument->detection())
@@ -264,8 +264,8 @@ void SignalChart::rebuildSignals()
     mSnapper.setSignal(filtered);
     mFilteredReducer.setValues(std::move(filtered));
     mRawReducer.setValues(std::move(q));
-    for (int b = 0; b < kLimbBoneCount; ++b)
-        mBoneReducers[static_cast<size_t>(b)].setValues(std::move(bones[static_cast<size_t>(b)]));
+    for (size_t b = 0; b < bones.size(); ++b)
+        mBoneReducers[b].setValues(std::move(bones[b]));
     updateYRange();
     updateSeries();
 }
@@ -339,8 +339,8 @@ void SignalChart::updateSeries()
     };
     feed(0, mRawReducer, mShowRaw);
     feed(1, mFilteredReducer, true);
-    for (int i = 0; i < kLimbBoneCount; ++i)
-        feed(2 + i, mBoneReducers[static_cast<size_t>(i)], mShowBones);
+    for (size_t i = 0; i < mBoneReducers.size(); ++i)
+        feed(2 + int(i), mBoneReducers[i], mShowBones);
     requestRepaint();
     emit visibleRangeChanged(a, b);
 }

@@ -316,9 +316,10 @@ void SimilarityPanel::onItemActivated(QTreeWidgetItem *item)
         }
         return;
     }
-    if (i >= 0 && i < static_cast<int>(mMatches.size()))
-        emit matchActivated(mMatches[static_cast<size_t>(i)].take, mMatches[static_cast<size_t>(i)].first,
-                            mMatches[static_cast<size_t>(i)].last);
+    if (i >= 0 && i < static_cast<int>(mMatches.size())) {
+        const auto &match = mMatches[static_cast<size_t>(i)];
+        emit matchActivated(match.take, match.first, match.last);
+    }
 }
 
 void SimilarityPanel::labelAllMatches()

@@ -37,26 +37,26 @@ BoneMappingDialog::BoneMappingDialog(MotionDocument *document, SkeletonView *pre
     grid->addWidget(new QLabel(tr("Bone"), this), 0, 0);
     grid->addWidget(new QLabel(tr("From joint"), this), 0, 1);
     grid->addWidget(new QLabel(tr("To joint"), this), 0, 2);
-    for (int b = 0; b < kFeatureBoneCount; ++b) {
+    for (size_t b = 0; b < mFrom.size(); ++b) {
+        const int row = static_cast<int>(b);
         const auto bone = static_cast<FeatureBone>(b);
         auto *label = new QLabel(featureBoneName(bone), this);
-        mFrom[static_cast<size_t>(b)] = new QComboBox(this);
-        mTo[static_cast<size_t>(b)] = new QComboBox(this);
-        for (QComboBox *combo : {mFrom[static_cast<size_t>(b)], mTo[static_cast<size_t>(b)]}) {
+        QComboBox *from = mFrom[b] = new QComboBox(this);
+        QComboBox *to = mTo[b] = new QComboBox(this);
+        for (QComboBox *combo : {from, to}) {
             combo->addItems(joints);
-            combo->setObjectName(QStringLiteral("%1%2").arg(featureBoneId(bone), combo == mFrom[static_cast<size_t>(b)]
-                                                                                     ? QStringLiteral("From") : QStringLiteral("To")));
+            combo->setObjectName(QStringLiteral("%1%2").arg(featureBoneId(bone), combo == from ? QStringLiteral("From") : QStringLiteral("To")));
             combo->installEventFilter(this);
-            connect(combo, &QComboBox::currentIndexChanged, this, [this, b] {
-                mCurrentRow = b;
+            connect(combo, &QComboBox::currentIndexChanged, this, [this, row] {
+                mCurrentRow = row;
                 updateStatus();
                 updatePreview();
             });
         }
-        label->setBuddy(mFrom[static_cast<size_t>(b)]);
-        grid->addWidget(label, b + 1, 0);
-        grid->addWidget(mFrom[static_cast<size_t>(b)], b + 1, 1);
-        grid->addWidget(mTo[static_cast<size_t>(b)], b + 1, 2);
+        label->setBuddy(from);
+        grid->addWidget(label, row + 1, 0);
+        grid->addWidget(from, row + 1, 1);
+        grid->addWidget(to, row + 1, 2);
     }
 
     mPreset = new QComboBox(this);
@@ -192,9 +192,9 @@ bool BoneMappingDialog::eventFilter(QObject *watched, QEvent *event)
 {
     // The row whose combo box has the focus is the one the 3D view highlights.
     if (event->type() == QEvent::FocusIn) {
-        for (int b = 0; b < kFeatureBoneCount; ++b)
-            if (watched == mFrom[static_cast<size_t>(b)] || watched == mTo[static_cast<size_t>(b)])
-                setCurrentRow(b);
+        for (size_t b = 0; b < mFrom.size(); ++b)
+            if (watched == mFrom[b] || watched == mTo[b])
+                setCurrentRow(static_cast<int>(b));
     }
     return QDialog::eventFilter(watched, event);
 }
