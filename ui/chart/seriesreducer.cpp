@@ -63,13 +63,12 @@ void SeriesReducer::rangeMinMax(int begin, int end, int &minIndex, int &maxIndex
     // Greedy decomposition of the aligned middle into the largest aligned blocks.
     int b = alignedBegin / kBaseBlock;
     const int e = alignedEnd / kBaseBlock;
-    const int levels = static_cast<int>(mMin.size());
     while (b < e) {
-        int k = 0;
-        while (k + 1 < levels && (b & ((2 << k) - 1)) == 0 && b + (2 << k) <= e)
+        size_t k = 0; // the level: blocks of kBaseBlock << k samples
+        while (k + 1 < mMin.size() && (b & ((2 << k) - 1)) == 0 && b + (2 << k) <= e)
             ++k;
         const size_t j = static_cast<size_t>(b >> k);
-        consider(mMin[static_cast<size_t>(k)][j], mMax[static_cast<size_t>(k)][j]);
+        consider(mMin[k][j], mMax[k][j]);
         b += 1 << k;
     }
 }
