@@ -2393,6 +2393,13 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     </message>
 </context>
 <context>
+    <name>ProjectPrefetch</name>
+    <message>
+        <source>the project file was already read ahead and handed over</source>
+        <translation>项目文件已经预先读取并交出</translation>
+    </message>
+</context>
+<context>
     <name>ProjectReader</name>
     <message>
         <source>%1: %2</source>

@@ -4,6 +4,8 @@
 #include "buildinfo.h"
 #include "document/project.h"
 #include "document/motiondocument.h"
+#include "project/projectprefetch.h"
+#include "project/takecache.h"
 #include "project/takeloader.h"
 #include "io/assimpimportprocess.h"
 #include "io/takeformat.h"
@@ -42,6 +44,15 @@ long peakMegabytes()
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return usage.ru_maxrss / 1024;
+}
+
+/** User + system time of the process so far (every thread), in ms: what to compare on a shared machine. */
+long long cpuMilliseconds()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const auto ms = [](const timeval &t) { return static_cast<long long>(t.tv_sec) * 1000 + t.tv_usec / 1000; };
+    return ms(usage.ru_utime) + ms(usage.ru_stime);
 }
 
 /**
@@ -88,8 +99,9 @@ void reportOpenBenchmark(mocapcut::MainWindow &window, const QElapsedTimer &sinc
 {
     QTimer::singleShot(0, &window, [&window, &sinceStart, openStartedMs] {
         const qint64 usable = sinceStart.elapsed();
-        std::fprintf(stderr, "usable %lld ms after the open began (%lld ms after start-up), peak %ld MB\n",
-                     static_cast<long long>(usable - openStartedMs), static_cast<long long>(usable), peakMegabytes());
+        std::fprintf(stderr, "usable %lld ms after the open began (%lld ms after start-up, %lld ms of CPU), peak %ld MB\n",
+                     static_cast<long long>(usable - openStartedMs), static_cast<long long>(usable), cpuMilliseconds(),
+                     peakMegabytes());
         const mocapcut::MotionDocument *doc = window.documents()->currentDocument();
         if (doc && !doc->isMotionLoaded())
             std::fprintf(stderr, "first take's chart %s while its motion loads\n",
@@ -165,10 +177,22 @@ int main(int argc, char *argv[])
                                  QStringLiteral("[files...]"));
     parser.process(app);
 
+    const QStringList files = parser.positionalArguments();
+    // The first project on the command line is read on a worker thread while the window is
+    // built and shown: both take a few hundred milliseconds for a large library.
+    std::unique_ptr<mocapcut::ProjectPrefetch> prefetch;
+    for (const QString &f : files)
+        if (mocapcut::DocumentController::isProjectPath(f)) {
+            mocapcut::ProjectCacheOptions options;
+            options.location = mocapcut::cacheLocationSetting();
+            prefetch = std::make_unique<mocapcut::ProjectPrefetch>(f, options);
+            break;
+        }
+
     mocapcut::applyEditorTheme(app);
     mocapcut::MainWindow window;
+    window.documents()->setPrefetch(std::move(prefetch));
     window.show();
-    const QStringList files = parser.positionalArguments();
     const QString groundTruth = parser.value(groundTruthOption);
     const bool benchmark = qEnvironmentVariableIntValue("MOCAPCUT_OPEN_BENCHMARK") == 1;
     const QString exportBenchmark = qEnvironmentVariable("MOCAPCUT_EXPORT_BENCHMARK");

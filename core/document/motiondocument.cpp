@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "motiondocument.h"
 
+#include "document/project.h"
+
 #include "analysis/detector.h"
 #include "commands/applydetectioncommand.h"
 #include "commands/applyproposalcommand.h"
@@ -35,8 +37,15 @@ MotionDocument::MotionDocument(QObject *parent)
     connect(&mUndoStack, &QUndoStack::indexChanged, this, &MotionDocument::noteEdited);
 }
 
+void MotionDocument::announce(TakeChange change)
+{
+    if (mProject)
+        mProject->relayTakeChange(this, change);
+}
+
 void MotionDocument::noteEdited(int index)
 {
+    announce(TakeChange::History);
     // The command pushed or redone (index went up or stayed: a merge), or the one undone.
     const int last = std::exchange(mLastUndoIndex, index);
     const QUndoCommand *acted = index >= last ? (index > 0 ? mUndoStack.command(index - 1) : nullptr)
@@ -46,6 +55,7 @@ void MotionDocument::noteEdited(int index)
     if (!acted || acted->id() == commandId(CommandId::ApplyProposal))
         return;
     mData.editedMs = QDateTime::currentMSecsSinceEpoch();
+    announce(TakeChange::Edited);
     emit editedChanged();
 }
 
@@ -91,6 +101,7 @@ void MotionDocument::updateModified()
     const bool m = isModified();
     if (m != mLastModified) {
         mLastModified = m;
+        announce(TakeChange::Modified);
         emit modifiedChanged(m);
     }
 }
@@ -488,7 +499,9 @@ void MotionDocument::adopt(TakeData data)
     mUndoStack.clear();
     mData = std::move(data);
     mExtraModified = false;
+    announce(TakeChange::Reset);
     emit reset();
+    announce(TakeChange::Cuts);
     emit cutsChanged();
     updateModified();
 }
@@ -505,10 +518,14 @@ void MotionDocument::attachContent(Take take, std::shared_ptr<const FeatureSigna
         mData.detection = std::move(detection);
     }
     mData.featureMessage = featureMessage;
+    announce(TakeChange::Reset);
     emit reset();
+    announce(TakeChange::Cuts);
     emit cutsChanged();
+    announce(TakeChange::Features);
     emit featuresChanged();
     emit detectionOutputChanged();
+    announce(TakeChange::SourceState);
     emit sourceStateChanged();
 }
 
@@ -517,6 +534,7 @@ void MotionDocument::attachFeatures(std::shared_ptr<const FeatureSignal> feature
 {
     mData.features = std::move(features);
     mData.detection = std::move(detection);
+    announce(TakeChange::Features);
     emit featuresChanged();
     emit detectionOutputChanged();
 }
@@ -527,8 +545,11 @@ void MotionDocument::releaseMotion()
         return;
     emit aboutToReset();
     mData.take = Take();
+    announce(TakeChange::Reset);
     emit reset();
+    announce(TakeChange::Cuts);
     emit cutsChanged();
+    announce(TakeChange::SourceState);
     emit sourceStateChanged();
 }
 
@@ -551,8 +572,11 @@ void MotionDocument::applyRelocation(TakeData fresh)
     // Undo entries refer to frames of the old source; after relocation they may be invalid.
     mUndoStack.clear();
     mData = std::move(fresh);
+    announce(TakeChange::Reset);
     emit reset();
+    announce(TakeChange::Cuts);
     emit cutsChanged();
+    announce(TakeChange::SourceState);
     emit sourceStateChanged();
     setExtraModified(true);
 }
@@ -562,6 +586,7 @@ void MotionDocument::setName(const QString &name)
     if (name == mData.name)
         return;
     mData.name = name;
+    announce(TakeChange::Name);
     emit nameChanged();
     setExtraModified(true);
 }
@@ -578,6 +603,7 @@ void MotionDocument::setFeatures(std::shared_ptr<const FeatureSignal> features, 
     mData.features = std::move(features);
     mData.featureMessage = message;
     mData.detection.reset();
+    announce(TakeChange::Features);
     emit featuresChanged();
     emit detectionOutputChanged();
 }
@@ -596,6 +622,7 @@ int MotionDocument::doInsertCut(const Cut &cut)
     emit clipRangeChanged(index);
     if (mData.cuts.clipAttributes(index).loop != loopBefore)
         emit clipLoopChanged(index);
+    announce(TakeChange::Cuts);
     emit cutsChanged();
     return index;
 }
@@ -612,12 +639,15 @@ CutList::Removed MotionDocument::doRemoveCut(int index, const ClipAttributes *me
     emit cutRemoved(index);
     emit clipRemoved(index + 1);
     emit clipRangeChanged(index);
-    if (after.label != before.label)
+    if (after.label != before.label) {
+        announce(TakeChange::ClipLabel);
         emit clipLabelChanged(index);
+    }
     if (after.excluded != before.excluded)
         emit clipExcludedChanged(index);
     if (after.loop != before.loop)
         emit clipLoopChanged(index);
+    announce(TakeChange::Cuts);
     emit cutsChanged();
     return removed;
 }
@@ -632,12 +662,15 @@ int MotionDocument::doRestoreCut(const CutList::Removed &removed)
     emit cutInserted(index);
     emit clipInserted(index + 1);
     emit clipRangeChanged(index);
-    if (removed.left.label != before.label)
+    if (removed.left.label != before.label) {
+        announce(TakeChange::ClipLabel);
         emit clipLabelChanged(index);
+    }
     if (removed.left.excluded != before.excluded)
         emit clipExcludedChanged(index);
     if (removed.left.loop != before.loop)
         emit clipLoopChanged(index);
+    announce(TakeChange::Cuts);
     emit cutsChanged();
     return index;
 }
@@ -654,6 +687,7 @@ void MotionDocument::doMoveCut(int index, int toFrame)
         emit clipLoopChanged(index);
     if (mData.cuts.clipAttributes(index + 1).loop != right)
         emit clipLoopChanged(index + 1);
+    announce(TakeChange::Cuts);
     emit cutsChanged();
 }
 
@@ -661,13 +695,16 @@ void MotionDocument::doSetCutState(int index, CutState state)
 {
     mData.cuts.setState(index, state);
     emit cutStateChanged(index);
+    announce(TakeChange::Cuts);
     emit cutsChanged();
 }
 
 void MotionDocument::doSetClipLabel(int clipIndex, const QString &label)
 {
     mData.cuts.setClipLabel(clipIndex, label);
+    announce(TakeChange::ClipLabel);
     emit clipLabelChanged(clipIndex);
+    announce(TakeChange::Cuts);
     emit cutsChanged();
 }
 
@@ -675,6 +712,7 @@ void MotionDocument::doSetClipExcluded(int clipIndex, bool excluded)
 {
     mData.cuts.setClipExcluded(clipIndex, excluded);
     emit clipExcludedChanged(clipIndex);
+    announce(TakeChange::Cuts);
     emit cutsChanged();
 }
 
@@ -682,6 +720,7 @@ void MotionDocument::doSetClipLoop(int clipIndex, const LoopRange &loop)
 {
     mData.cuts.setClipLoop(clipIndex, loop);
     emit clipLoopChanged(clipIndex);
+    announce(TakeChange::Cuts);
     emit cutsChanged();
 }
 
@@ -692,12 +731,14 @@ void MotionDocument::doReplaceCuts(CutList cuts, std::shared_ptr<const Detection
     mData.cuts = std::move(cuts);
     const bool outputChanged = output != mData.detection;
     mData.detection = std::move(output);
+    announce(TakeChange::CutsReplaced);
     emit cutsReplaced();
     emit candidatesReplaced();
     if (outputChanged)
         emit detectionOutputChanged();
     if (rejectedDiffer)
         emit rejectedChanged();
+    announce(TakeChange::Cuts);
     emit cutsChanged();
 }
 
@@ -715,6 +756,7 @@ void MotionDocument::doSetBoneMap(const BoneMapState &state)
     mData.features = state.features;
     mData.featureMessage = state.featureMessage;
     emit boneMapOverrideChanged();
+    announce(TakeChange::Features);
     emit featuresChanged();
     doReplaceCuts(state.cuts, state.detection);
     doSetProposal(state.proposal);
@@ -744,6 +786,7 @@ void MotionDocument::doSetProposal(const ProposalRecord &proposal)
     if (proposal == mData.proposal)
         return;
     mData.proposal = proposal;
+    announce(TakeChange::Proposal);
     emit proposalChanged();
 }
 

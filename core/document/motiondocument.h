@@ -12,6 +12,28 @@
 
 namespace mocapcut {
 
+class Project;
+
+/**
+ * A change of a take that its project reports for every take through one signal
+ * (Project::takeChanged()), so that a view of all the takes (the Takes list, autosave)
+ * needs one connection per project, not several per take. Each matches the document's
+ * signal of the same name; History is any change of the take's undo stack index.
+ */
+enum class TakeChange {
+    Name,         ///< nameChanged()
+    Cuts,         ///< cutsChanged()
+    ClipLabel,    ///< clipLabelChanged()
+    CutsReplaced, ///< cutsReplaced()
+    Reset,        ///< reset()
+    SourceState,  ///< sourceStateChanged()
+    Modified,     ///< modifiedChanged()
+    Proposal,     ///< proposalChanged()
+    Features,     ///< featuresChanged()
+    Edited,       ///< editedChanged()
+    History       ///< the undo stack's index changed (a push, undo, redo, or clearing it)
+};
+
 /**
  * One take being segmented: its motion, analysis results, cut list with clip
  * attributes, detection method and parameters, bone-map override, source state
@@ -284,6 +306,11 @@ signals:
     void editedChanged();
 
 private:
+    friend class Project; // sets mProject while the take is one of its takes
+
+    /** Tells the project (before the document's own signal, as its connections once came first). */
+    void announce(TakeChange change);
+
     // EditableTake's mutators, for the commands only; they emit the signals.
     void doSetBoneMap(const BoneMapState &state) override;
     int doInsertCut(const Cut &cut) override;
@@ -309,6 +336,7 @@ private:
 
     TakeData mData;
     QUndoStack mUndoStack;
+    Project *mProject = nullptr;  ///< the project holding the take, which announce() tells
     int mLastDragId = 0;
     int mLastUndoIndex = 0;  ///< the stack's index at the last indexChanged (noteEdited())
     bool mExtraModified = false;

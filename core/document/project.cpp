@@ -17,6 +17,8 @@ Project::~Project()
     // Documents are children, but delete them while the undo group still exists.
     const QList<MotionDocument *> takes = mTakes;
     mTakes.clear();
+    for (MotionDocument *doc : takes)
+        doc->mProject = nullptr; // a project being destroyed has nothing to tell
     qDeleteAll(takes);
 }
 
@@ -70,13 +72,23 @@ int Project::appendTake(MotionDocument *doc)
     doc->setParent(this);
     mTakes.append(doc);
     mUndoGroup.addStack(doc->undoStack());
-    connect(doc, &MotionDocument::modifiedChanged, this, &Project::updateModified);
-    connect(doc, &MotionDocument::clipLabelChanged, this, &Project::labelVocabularyChanged);
-    connect(doc, &MotionDocument::cutsReplaced, this, &Project::labelVocabularyChanged);
-    connect(doc, &MotionDocument::reset, this, &Project::labelVocabularyChanged);
+    // No connection per take: the document tells its project (relayTakeChange()).
+    doc->mProject = this;
     mProjectModified = true;
     emit takeAdded(index);
     return index;
+}
+
+void Project::relayTakeChange(MotionDocument *take, TakeChange change)
+{
+    switch (change) {
+    case TakeChange::Modified: updateModified(); break;
+    case TakeChange::ClipLabel:
+    case TakeChange::CutsReplaced:
+    case TakeChange::Reset: emit labelVocabularyChanged(); break;
+    default: break;
+    }
+    emit takeChanged(take, change);
 }
 
 int Project::addTake(MotionDocument *doc)
@@ -109,7 +121,7 @@ void Project::dropTake(int index)
     emit takeAboutToBeRemoved(index);
     MotionDocument *doc = mTakes.takeAt(index);
     mUndoGroup.removeStack(doc->undoStack());
-    doc->disconnect(this);
+    doc->mProject = nullptr;
     delete doc;
     mProjectModified = true;
     emit takeRemoved(index);

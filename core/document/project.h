@@ -103,8 +103,16 @@ signals:
     void takesRemoved(int first, int last);
     void modifiedChanged(bool modified);
     void labelVocabularyChanged();
+    /**
+     * Something changed in one of the takes (see TakeChange): for views of every take, one
+     * connection instead of several per take. Comes before the document's own signal.
+     */
+    void takeChanged(mocapcut::MotionDocument *take, mocapcut::TakeChange change);
 
 private:
+    friend class MotionDocument; // relayTakeChange()
+    /** A take's change (MotionDocument::announce()): the project's own bookkeeping, then takeChanged(). */
+    void relayTakeChange(MotionDocument *take, TakeChange change);
     void updateModified();
     /** addTake() without the project-wide announcements (label vocabulary, modified state). */
     int appendTake(MotionDocument *doc);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "projectreader.h"
 
+#include "flatjson.h"
 #include "projectformat.h"
 
 #include "model/regularfile.h"
@@ -68,9 +69,31 @@ private:
     int mIndex = -1;
 };
 
-/** Walks the JSON tree and remembers where it is for messages. */
+/** The JSON types of QJsonDocument's tree. */
+struct QtJson {
+    using Object = QJsonObject;
+    using Array = QJsonArray;
+    using Value = QJsonValue;
+};
+
+/** The JSON types of a FlatJsonTree: one value type plays all three parts. */
+struct FlatJson {
+    using Object = FlatJsonValue;
+    using Array = FlatJsonValue;
+    using Value = FlatJsonValue;
+};
+
+/**
+ * Walks a JSON tree (QJsonDocument's or a FlatJsonTree's: the same rules for both) and
+ * remembers where it is for messages.
+ */
+template <class Json>
 class Parser {
 public:
+    using Object = typename Json::Object;
+    using Array = typename Json::Array;
+    using Value = typename Json::Value;
+
     QString error;
     QStringList notes; ///< ProjectData::notes
 
@@ -81,9 +104,9 @@ public:
         return false;
     }
 
-    bool getObject(const QJsonObject &o, const char *key, const Where &where, QJsonObject &out, bool optional = false)
+    bool getObject(const Object &o, const char *key, const Where &where, Object &out, bool optional = false)
     {
-        const QJsonValue v = o.value(QLatin1String(key));
+        const Value v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isObject())
@@ -91,9 +114,9 @@ public:
         out = v.toObject();
         return true;
     }
-    bool getArray(const QJsonObject &o, const char *key, const Where &where, QJsonArray &out, bool optional = false)
+    bool getArray(const Object &o, const char *key, const Where &where, Array &out, bool optional = false)
     {
-        const QJsonValue v = o.value(QLatin1String(key));
+        const Value v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isArray())
@@ -101,9 +124,9 @@ public:
         out = v.toArray();
         return true;
     }
-    bool getString(const QJsonObject &o, const char *key, const Where &where, QString &out, bool optional = false)
+    bool getString(const Object &o, const char *key, const Where &where, QString &out, bool optional = false)
     {
-        const QJsonValue v = o.value(QLatin1String(key));
+        const Value v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isString())
@@ -111,9 +134,9 @@ public:
         out = v.toString();
         return true;
     }
-    bool getBool(const QJsonObject &o, const char *key, const Where &where, bool &out, bool optional = false)
+    bool getBool(const Object &o, const char *key, const Where &where, bool &out, bool optional = false)
     {
-        const QJsonValue v = o.value(QLatin1String(key));
+        const Value v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isBool())
@@ -121,9 +144,9 @@ public:
         out = v.toBool();
         return true;
     }
-    bool getNumber(const QJsonObject &o, const char *key, const Where &where, double &out, bool optional = false)
+    bool getNumber(const Object &o, const char *key, const Where &where, double &out, bool optional = false)
     {
-        const QJsonValue v = o.value(QLatin1String(key));
+        const Value v = o.value(QLatin1String(key));
         if (v.isUndefined() && optional)
             return true;
         if (!v.isDouble() || !std::isfinite(v.toDouble()))
@@ -131,7 +154,7 @@ public:
         out = v.toDouble();
         return true;
     }
-    bool getInt(const QJsonValue &v, const Where &where, int &out)
+    bool getInt(const Value &v, const Where &where, int &out)
     {
         const double d = v.toDouble();
         if (!v.isDouble() || d != std::floor(d) || d < -2147483647.0 || d > 2147483647.0)
@@ -139,12 +162,12 @@ public:
         out = static_cast<int>(d);
         return true;
     }
-    bool getInt(const QJsonObject &o, const char *key, const Where &where, int &out)
+    bool getInt(const Object &o, const char *key, const Where &where, int &out)
     {
         return getInt(o.value(QLatin1String(key)), Where(where, key), out);
     }
 
-    static QString typeName(const QJsonValue &v)
+    static QString typeName(const Value &v)
     {
         switch (v.type()) {
         case QJsonValue::Null: return QStringLiteral("null");
@@ -157,13 +180,13 @@ public:
         }
         return QCoreApplication::translate("ProjectReader", "nothing");
     }
-    QString typeMessage(const char *expected, const QJsonValue &v)
+    QString typeMessage(const char *expected, const Value &v)
     {
         return QCoreApplication::translate("ProjectReader", "expected %1, found %2")
             .arg(QCoreApplication::translate("ProjectReader", expected), typeName(v));
     }
 
-    bool parseTake(const QJsonObject &o, const Where &where, const QString &projectDir, TakeData &take)
+    bool parseTake(const Object &o, const Where &where, const QString &projectDir, TakeData &take)
     {
         std::vector<Cut> cuts;
         std::vector<ClipAttributes> clips;
@@ -211,9 +234,9 @@ public:
     }
 
     /** "rejected": frames of candidates the user rejected, inside the recorded frame count. */
-    bool parseRejected(const QJsonObject &o, const Where &where, int frames, std::vector<int> &rejected)
+    bool parseRejected(const Object &o, const Where &where, int frames, std::vector<int> &rejected)
     {
-        QJsonArray json;
+        Array json;
         if (!getArray(o, "rejected", where, json))
             return false;
         rejected.reserve(static_cast<size_t>(json.size()));
@@ -231,9 +254,9 @@ public:
      * "suggestions" (or a proposal's "labels", key): label suggestions by frame range, inside the
      * take, sorted, not overlapping.
      */
-    bool parseSuggestions(const QJsonObject &o, const char *key, const Where &where, int frames, SuggestedLabels &out)
+    bool parseSuggestions(const Object &o, const char *key, const Where &where, int frames, SuggestedLabels &out)
     {
-        QJsonArray json;
+        Array json;
         if (!getArray(o, key, where, json))
             return false;
         out.reserve(static_cast<size_t>(json.size()));
@@ -241,7 +264,7 @@ public:
             const Where sw(where, key, i);
             if (!json[i].isObject())
                 return fail(sw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), json[i]));
-            const QJsonObject s = json[i].toObject();
+            const Object s = json[i].toObject();
             SuggestedLabel g;
             if (!getInt(s, "first", sw, g.first) || !getInt(s, "last", sw, g.last) || !getString(s, "label", sw, g.label)
                 || !getNumber(s, "confidence", sw, g.confidence))
@@ -263,16 +286,16 @@ public:
     }
 
     /** "proposal": null, or what the last detection run proposed (method, frame time, sorted cuts inside the take, labels). */
-    bool parseProposal(const QJsonObject &o, const Where &where, int frames, ProposalRecord &out)
+    bool parseProposal(const Object &o, const Where &where, int frames, ProposalRecord &out)
     {
-        const QJsonValue v = o.value(QStringLiteral("proposal"));
+        const Value v = o.value(QStringLiteral("proposal"));
         if (v.isNull() || v.isUndefined())
             return true;
-        QJsonObject p;
+        Object p;
         if (!getObject(o, "proposal", where, p))
             return false;
         const Where pw(where, "proposal");
-        QJsonArray cuts;
+        Array cuts;
         if (!getString(p, "method", pw, out.method) || !getNumber(p, "frameTime", pw, out.frameTime) || !getArray(p, "cuts", pw, cuts)
             || !parseSuggestions(p, "labels", pw, frames, out.labels))
             return false;
@@ -291,7 +314,7 @@ public:
     }
 
     /** "edited" (optional): when the user last edited the take, ISO 8601 in UTC ("2026-12-24T01:02:03.456Z"). */
-    bool parseEdited(const QJsonObject &o, const Where &where, qint64 &out)
+    bool parseEdited(const Object &o, const Where &where, qint64 &out)
     {
         QString text;
         if (!getString(o, "edited", where, text, true))
@@ -308,9 +331,9 @@ public:
     }
 
     /** "name" and "source": where the take's file is and what it was when saved. */
-    bool parseSource(const QJsonObject &o, const Where &where, const QString &projectDir, TakeData &take)
+    bool parseSource(const Object &o, const Where &where, const QString &projectDir, TakeData &take)
     {
-        QJsonObject src;
+        Object src;
         if (!getString(o, "name", where, take.name, true) || !getObject(o, "source", where, src))
             return false;
         const Where srcWhere(where, "source");
@@ -341,15 +364,15 @@ public:
     }
 
     /** "boneMap": the user's override, or null for the automatic map. */
-    bool parseBoneMap(const QJsonObject &o, const Where &where, TakeData &take)
+    bool parseBoneMap(const Object &o, const Where &where, TakeData &take)
     {
-        const QJsonValue bm = o.value(QStringLiteral("boneMap"));
+        const Value bm = o.value(QStringLiteral("boneMap"));
         if (bm.isObject()) {
             BoneMapNames names;
-            const QJsonObject m = bm.toObject();
+            const Object m = bm.toObject();
             for (size_t b = 0; b < names.size(); ++b) {
                 const QString id = featureBoneId(static_cast<FeatureBone>(b));
-                const QJsonArray pair = m.value(id).toArray();
+                const Array pair = m.value(id).toArray();
                 if (pair.size() != 2 || !pair[0].isString() || !pair[1].isString())
                     return fail(Where(where, "boneMap").toString() + QLatin1Char('.') + id,
                                 QCoreApplication::translate("ProjectReader", "expected [\"fromJoint\", \"toJoint\"]"));
@@ -363,9 +386,9 @@ public:
     }
 
     /** "detection": method and parameters. */
-    bool parseDetection(const QJsonObject &o, const Where &where, TakeData &take)
+    bool parseDetection(const Object &o, const Where &where, TakeData &take)
     {
-        QJsonObject det;
+        Object det;
         if (!getObject(o, "detection", where, det, true))
             return false;
         const Where detWhere(where, "detection");
@@ -384,9 +407,9 @@ public:
     }
 
     /** "cuts": sorted, unique, inside the recorded frame count. */
-    bool parseCuts(const QJsonObject &o, const Where &where, int frames, std::vector<Cut> &cuts)
+    bool parseCuts(const Object &o, const Where &where, int frames, std::vector<Cut> &cuts)
     {
-        QJsonArray cutsJson;
+        Array cutsJson;
         if (!getArray(o, "cuts", where, cutsJson))
             return false;
         cuts.reserve(static_cast<size_t>(cutsJson.size()));
@@ -394,7 +417,7 @@ public:
             const Where cw(where, "cuts", i);
             if (!cutsJson[i].isObject())
                 return fail(cw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), cutsJson[i]));
-            const QJsonObject c = cutsJson[i].toObject();
+            const Object c = cutsJson[i].toObject();
             Cut cut;
             QString state;
             if (!getInt(c, "frame", cw, cut.frame) || !getString(c, "state", cw, state))
@@ -414,9 +437,9 @@ public:
     }
 
     /** A cut's "evidence" (why a detector proposed it); absent for cuts the user made. */
-    bool parseEvidence(const QJsonObject &c, const Where &cw, Cut &cut)
+    bool parseEvidence(const Object &c, const Where &cw, Cut &cut)
     {
-        QJsonObject ev;
+        Object ev;
         if (!getObject(c, "evidence", cw, ev, true))
             return false;
         if (!ev.isEmpty()) {
@@ -441,12 +464,12 @@ public:
     }
 
     /** A clip's "loop": null, or {"first", "last"} frames inside the take with first < last, and optionally "cycles". */
-    bool parseLoop(const QJsonObject &clip, const Where &where, int frames, LoopRange &loop)
+    bool parseLoop(const Object &clip, const Where &where, int frames, LoopRange &loop)
     {
-        const QJsonValue v = clip.value(QStringLiteral("loop"));
+        const Value v = clip.value(QStringLiteral("loop"));
         if (v.isUndefined() || v.isNull())
             return true;
-        QJsonObject o;
+        Object o;
         if (!getObject(clip, "loop", where, o))
             return false;
         const Where lw(where, "loop");
@@ -466,9 +489,9 @@ public:
     }
 
     /** "clips": one entry per clip when present (label, excluded, loop). */
-    bool parseClips(const QJsonObject &o, const Where &where, int clipCount, int frames, std::vector<ClipAttributes> &clips)
+    bool parseClips(const Object &o, const Where &where, int clipCount, int frames, std::vector<ClipAttributes> &clips)
     {
-        QJsonArray clipsJson;
+        Array clipsJson;
         if (!getArray(o, "clips", where, clipsJson, true))
             return false;
         if (o.contains(QStringLiteral("clips"))) {
@@ -515,6 +538,16 @@ bool parseJson(const QByteArray &data, QJsonDocument &doc, LoadError &error)
  */
 bool readDocument(QJsonDocument doc, const QString &projectDir, ProjectData &out, LoadError &error);
 
+/**
+ * The project in [data, data + size) read without QJsonDocument: the root's members one by
+ * one and each take as a FlatJsonTree of its own (reused), converted and dropped before the
+ * next. Only a file of the current format version with "format" and "formatVersion" before
+ * "takes" (as ProjectWriter writes them) is read this way; false for anything else and for
+ * anything wrong, and the caller reads the text with QJsonDocument instead (readDocument(),
+ * which says what is wrong). The same Parser reads both trees, so both give the same takes.
+ */
+bool readFlat(const char *data, qsizetype size, const QString &projectDir, ProjectData &out);
+
 } // namespace
 
 bool ProjectReader::readFile(const QString &path, ProjectData &out, LoadError &error)
@@ -548,10 +581,16 @@ bool ProjectReader::readFile(const QString &path, ProjectData &out, LoadError &e
         error = LoadError();
         error.file = path;
         out = ProjectData();
+        const QString projectDir = QFileInfo(path).absolutePath();
+        if (readFlat(reinterpret_cast<const char *>(mapped), size, projectDir, out)) {
+            f.unmap(mapped);
+            return true;
+        }
+        out = ProjectData();
         QJsonDocument doc;
         const bool parsed = parseJson(QByteArray::fromRawData(reinterpret_cast<const char *>(mapped), size), doc, error);
         f.unmap(mapped);
-        return parsed && readDocument(std::move(doc), QFileInfo(path).absolutePath(), out, error);
+        return parsed && readDocument(std::move(doc), projectDir, out, error);
     }
     const QByteArray data = f.readAll();
     return readData(data, path, QFileInfo(path).absolutePath(), out, error);
@@ -560,6 +599,17 @@ bool ProjectReader::readFile(const QString &path, ProjectData &out, LoadError &e
 
 bool ProjectReader::readData(const QByteArray &data, const QString &displayName, const QString &projectDir,
                              ProjectData &out, LoadError &error)
+{
+    error = LoadError();
+    error.file = displayName;
+    out = ProjectData();
+    if (readFlat(data.constData(), data.size(), projectDir, out))
+        return true;
+    return readDataWithQJsonDocument(data, displayName, projectDir, out, error);
+}
+
+bool ProjectReader::readDataWithQJsonDocument(const QByteArray &data, const QString &displayName, const QString &projectDir,
+                                              ProjectData &out, LoadError &error)
 {
     error = LoadError();
     error.file = displayName;
@@ -586,7 +636,7 @@ bool readDocument(QJsonDocument doc, const QString &projectDir, ProjectData &out
                             .arg(QLatin1String(ProjectFormat::formatName()));
         return false;
     }
-    Parser p;
+    Parser<QtJson> p;
     int version = 0;
     if (!p.getInt(root, "formatVersion", QStringLiteral("root"), version)) {
         error.message = p.error;
@@ -641,6 +691,98 @@ bool readDocument(QJsonDocument doc, const QString &projectDir, ProjectData &out
         // The take's subtree goes now, so its memory serves the takes parsed next.
         takes.replace(i, QJsonValue());
     }
+    out.notes = p.notes;
+    return true;
+}
+
+} // namespace
+
+namespace {
+
+bool readFlat(const char *data, qsizetype size, const QString &projectDir, ProjectData &out)
+{
+    const char *pos = FlatJsonTree::skipSpace(data, data + size);
+    const char *const end = data + size;
+    if (pos >= end || *pos != '{')
+        return false;
+    ++pos;
+    FlatJsonTree tree;
+    Parser<FlatJson> p;
+    bool formatSeen = false, versionSeen = false, takesSeen = false;
+    QStringList keys;
+    while (true) {
+        pos = FlatJsonTree::skipSpace(pos, end);
+        QString key;
+        if (pos >= end || *pos != '"' || !FlatJsonTree::parseString(pos, end, key) || keys.contains(key))
+            return false;
+        keys << key;
+        pos = FlatJsonTree::skipSpace(pos, end);
+        if (pos >= end || *pos != ':')
+            return false;
+        ++pos;
+        if (key == QLatin1String("takes")) {
+            if (!formatSeen || !versionSeen)
+                return false;
+            pos = FlatJsonTree::skipSpace(pos, end);
+            if (pos >= end || *pos != '[')
+                return false;
+            ++pos;
+            pos = FlatJsonTree::skipSpace(pos, end);
+            if (pos < end && *pos == ']') {
+                ++pos;
+            } else {
+                for (int i = 0;; ++i) {
+                    if (!tree.parse(pos, end) || !tree.root().isObject())
+                        return false;
+                    // Parsed in place: moving a TakeData into the vector costs a third of parsing it.
+                    if (!p.parseTake(tree.root(), Where("takes", i), projectDir, out.takes.emplace_back()))
+                        return false;
+                    pos = FlatJsonTree::skipSpace(pos, end);
+                    if (pos < end && *pos == ',') {
+                        ++pos;
+                        continue;
+                    }
+                    if (pos >= end || *pos != ']')
+                        return false;
+                    ++pos;
+                    break;
+                }
+            }
+            takesSeen = true;
+        } else {
+            if (!tree.parse(pos, end))
+                return false;
+            const FlatJsonValue v = tree.root();
+            if (key == QLatin1String("format")) {
+                if (v.toString() != QLatin1String(ProjectFormat::formatName()))
+                    return false;
+                formatSeen = true;
+            } else if (key == QLatin1String("formatVersion")) {
+                if (!p.getInt(v, QStringLiteral("root"), out.formatVersion) || out.formatVersion != ProjectFormat::kCurrentVersion)
+                    return false;
+                versionSeen = true;
+            } else if (key == QLatin1String("generator")) {
+                out.generator = v.toString();
+            } else if (key == QLatin1String("labels")) {
+                if (!v.isArray())
+                    return false;
+                for (int i = 0; i < v.size(); ++i)
+                    if (v[i].isString() && !v[i].toString().isEmpty())
+                        out.extraLabels.append(v[i].toString());
+            }
+        }
+        pos = FlatJsonTree::skipSpace(pos, end);
+        if (pos < end && *pos == ',') {
+            ++pos;
+            continue;
+        }
+        if (pos >= end || *pos != '}')
+            return false;
+        ++pos;
+        break;
+    }
+    if (FlatJsonTree::skipSpace(pos, end) != end || !formatSeen || !versionSeen || !takesSeen)
+        return false;
     out.notes = p.notes;
     return true;
 }

@@ -24,6 +24,14 @@ public:
      */
     static bool readData(const QByteArray &data, const QString &displayName, const QString &projectDir,
                          ProjectData &out, LoadError &error);
+    /**
+     * readData() through QJsonDocument alone. readData() and readFile() read a file of the
+     * current format version with a FlatJsonTree per take instead (no tree of the whole file)
+     * and fall back to this for anything else; both give the same result, which the tests
+     * check on mutated files.
+     */
+    static bool readDataWithQJsonDocument(const QByteArray &data, const QString &displayName, const QString &projectDir,
+                                          ProjectData &out, LoadError &error);
     /** formatVersion of a project file, 0 when it is not one (used to refuse overwriting newer files). */
     static int peekVersion(const QString &path);
 };

@@ -97,17 +97,12 @@ void AutosaveManager::watchProject()
 {
     if (!mProject)
         return;
-    auto watchTake = [this](int index) {
-        MotionDocument *doc = mProject->take(index);
-        connect(doc->undoStack(), &QUndoStack::indexChanged, this, &AutosaveManager::onEdited);
-        connect(doc, &MotionDocument::reset, this, &AutosaveManager::onEdited);
-    };
-    for (int i = 0; i < mProject->takeCount(); ++i)
-        watchTake(i);
-    connect(mProject, &Project::takeAdded, this, [this, watchTake](int i) {
-        watchTake(i);
-        onEdited();
+    // Every take's edits (its undo stack moving) and reloads through one connection.
+    connect(mProject, &Project::takeChanged, this, [this](MotionDocument *, TakeChange change) {
+        if (change == TakeChange::History || change == TakeChange::Reset)
+            onEdited();
     });
+    connect(mProject, &Project::takeAdded, this, &AutosaveManager::onEdited);
     connect(mProject, &Project::takeRemoved, this, &AutosaveManager::onEdited);
     connect(mProject, &Project::modifiedChanged, this, &AutosaveManager::onModifiedChanged);
     connect(mProject, &Project::pathChanged, this, &AutosaveManager::onPathChanged);

@@ -2,13 +2,15 @@
 // Adding and removing a project's takes as one batch (opening and closing a project): the
 // project's batch signals around the per-take ones, the Takes model's one reset instead of a
 // row insert or removal per take, its rows and summaries, and the rows of single adds and
-// removes as before.
+// removes as before; every change of a take reaching the project's one shared signal, the
+// project's own state and the Takes model's row (no connection per take).
 #include "document/project.h"
 #include "panels/takefilterproxy.h"
 #include "panels/takelistmodel.h"
 #include "document/takesource.h"
 #include "project/projectio.h"
 
+#include <QSet>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -159,6 +161,117 @@ private slots:
         QCOMPARE(removed.count(), 0);
         QCOMPARE(model.rowCount(), 0);
         QCOMPARE(proxy.rowCount(), 0);
+    }
+
+    /**
+     * Each kind of change of any take (not only the current one) comes through
+     * Project::takeChanged() with its take, before the document's own signal, and the Takes
+     * model's row, the modified state and the label vocabulary follow.
+     */
+    void everyChangeOfATakeReachesTheProjectAndItsRow()
+    {
+        Project project;
+        TakeListModel model;
+        model.setProject(&project);
+        project.addTakes(takesNamed({QStringLiteral("walk"), QStringLiteral("jump"), QStringLiteral("kick")}));
+        project.markSaved();
+        MotionDocument *doc = project.take(1);
+        QStringList order;
+        connect(&project, &Project::takeChanged, this, [&](MotionDocument *take, TakeChange change) {
+            order << QStringLiteral("project %1 %2").arg(project.indexOf(take)).arg(int(change));
+        });
+        connect(doc, &MotionDocument::cutsChanged, this, [&] { order << QStringLiteral("doc cuts"); });
+        connect(doc, &MotionDocument::nameChanged, this, [&] { order << QStringLiteral("doc name"); });
+        QSignalSpy rows(&model, &QAbstractItemModel::dataChanged);
+        QSignalSpy modified(&project, &Project::modifiedChanged);
+        QSignalSpy vocabulary(&project, &Project::labelVocabularyChanged);
+        auto changedRows = [&] {
+            QSet<int> out;
+            for (const QList<QVariant> &args : std::as_const(rows))
+                out << args.at(0).value<QModelIndex>().row();
+            rows.clear();
+            return out;
+        };
+        auto kinds = [&] {
+            QList<int> out;
+            for (const QString &o : std::as_const(order))
+                if (o.startsWith(QLatin1String("project 1 ")))
+                    out << o.section(QLatin1Char(' '), 2).toInt();
+            return out;
+        };
+
+        // A rename (not undoable: it modifies the take by itself).
+        doc->setName(QStringLiteral("hop"));
+        QCOMPARE(order, QStringList({QStringLiteral("project 1 %1").arg(int(TakeChange::Name)), QStringLiteral("doc name"),
+                                     QStringLiteral("project 1 %1").arg(int(TakeChange::Modified))}));
+        QCOMPARE(changedRows(), QSet<int>{1});
+        QCOMPARE(model.summary(1).name, QStringLiteral("hop"));
+        QVERIFY(model.summary(1).modified);
+        QCOMPARE(modified.count(), 1);
+        // Saved: every take says so, the project is clean.
+        order.clear();
+        project.markSaved();
+        QVERIFY(!project.isModified());
+        QVERIFY(!model.summary(1).modified);
+        QCOMPARE(modified.count(), 2);
+        modified.clear();
+        changedRows();
+
+        // An edit: the cut, the undo stack, the first modification and the edit time, in one go.
+        order.clear();
+        const int clipsBefore = model.summary(1).clips;
+        // A frame where a cut can go (not on or beside one the take has).
+        auto insertCutNear = [](MotionDocument *take, int frame) {
+            for (int f = frame; f < take->frameCount() - 1; ++f)
+                if (take->insertCut(f).ok())
+                    return true;
+            return false;
+        };
+        const int frame = doc->frameCount() / 2;
+        QVERIFY(insertCutNear(doc, frame));
+        const QList<int> edit = kinds();
+        for (TakeChange c : {TakeChange::Cuts, TakeChange::History, TakeChange::Modified, TakeChange::Edited})
+            QVERIFY2(edit.contains(int(c)), qPrintable(order.join(QLatin1String(", "))));
+        QVERIFY(order.indexOf(QStringLiteral("project 1 %1").arg(int(TakeChange::Cuts))) < order.indexOf(QStringLiteral("doc cuts")));
+        QCOMPARE(changedRows(), QSet<int>{1});
+        QCOMPARE(model.summary(1).clips, clipsBefore + 1);
+        QVERIFY(model.summary(1).editedMs > 0);
+        QCOMPARE(modified.count(), 1);
+        QVERIFY(project.isModified());
+
+        // A label: the vocabulary is announced, the row's labels follow.
+        vocabulary.clear();
+        order.clear();
+        QVERIFY(doc->setClipLabel(0, QStringLiteral("Hopscotch")).ok());
+        QVERIFY(kinds().contains(int(TakeChange::ClipLabel)));
+        QVERIFY(vocabulary.count() >= 1);
+        QVERIFY(project.labelVocabulary().contains(QStringLiteral("Hopscotch")));
+        QVERIFY(changedRows().contains(1));
+        QVERIFY(model.summary(1).labels.contains(QStringLiteral("Hopscotch")));
+
+        // Undo back to the saved state: the project is clean again, the row shows it.
+        order.clear();
+        doc->undoStack()->undo();
+        doc->undoStack()->undo();
+        QVERIFY(kinds().contains(int(TakeChange::History)));
+        QVERIFY(!project.isModified());
+        QCOMPARE(modified.count(), 2);
+        QCOMPARE(model.summary(1).clips, clipsBefore);
+        QVERIFY(!model.summary(1).labels.contains(QStringLiteral("Hopscotch")));
+
+        // Another take's change reaches the model's row of that take, and only that one.
+        changedRows();
+        QVERIFY(insertCutNear(project.take(2), frame));
+        QCOMPARE(changedRows(), QSet<int>{2});
+        QCOMPARE(model.summary(2).clips, clipsBefore + 1);
+
+        // A removed take reports nothing any more; the others still do, at their new rows.
+        project.removeTake(0);
+        order.clear();
+        QVERIFY(insertCutNear(project.take(1), frame / 2)); // was row 2
+        QVERIFY(changedRows().contains(1));
+        QCOMPARE(model.summary(1).clips, clipsBefore + 2);
+        QVERIFY(order.first().startsWith(QLatin1String("project 1 ")));
     }
 
     void openingAProjectIsOneBatch()

@@ -30,7 +30,6 @@ void TakeListModel::setProject(Project *project)
             for (int i = first; i <= last; ++i) {
                 MotionDocument *doc = mProject->take(i);
                 mRows.insert(mRows.begin() + i, summarizeTake(*doc));
-                watch(doc);
             }
             endResetModel();
             emit summariesChanged();
@@ -50,7 +49,6 @@ void TakeListModel::setProject(Project *project)
                 return;
             MotionDocument *doc = mProject->take(i);
             mRows.insert(mRows.begin() + i, summarizeTake(*doc));
-            watch(doc);
             endInsertRows();
             emit summariesChanged();
         });
@@ -66,8 +64,8 @@ void TakeListModel::setProject(Project *project)
             endRemoveRows();
             emit summariesChanged();
         });
-        for (MotionDocument *doc : project->takes())
-            watch(doc);
+        // Every take's changes through one connection (not eight per take).
+        connect(project, &Project::takeChanged, this, &TakeListModel::takeChanged);
     }
     rebuild();
     endResetModel();
@@ -84,19 +82,24 @@ void TakeListModel::rebuild()
         mRows.push_back(summarizeTake(*doc));
 }
 
-void TakeListModel::watch(MotionDocument *doc)
+void TakeListModel::takeChanged(MotionDocument *doc, TakeChange change)
 {
-    if (!doc)
+    // Mid-batch the rows are not the takes yet; the batch's end rebuilds them.
+    if (mProject && mProject->isChangingTakesInBatch())
         return;
-    auto changed = [this, doc] { rowChanged(doc); };
-    connect(doc, &MotionDocument::nameChanged, this, changed);
-    connect(doc, &MotionDocument::cutsChanged, this, changed);
-    connect(doc, &MotionDocument::sourceStateChanged, this, changed);
-    connect(doc, &MotionDocument::modifiedChanged, this, changed);
-    connect(doc, &MotionDocument::proposalChanged, this, changed);
-    connect(doc, &MotionDocument::featuresChanged, this, changed);
-    connect(doc, &MotionDocument::editedChanged, this, changed);
-    connect(doc, &MotionDocument::reset, this, changed);
+    switch (change) {
+    case TakeChange::Name:
+    case TakeChange::Cuts:
+    case TakeChange::SourceState:
+    case TakeChange::Modified:
+    case TakeChange::Proposal:
+    case TakeChange::Features:
+    case TakeChange::Edited:
+    case TakeChange::Reset: rowChanged(doc); break;
+    case TakeChange::ClipLabel:
+    case TakeChange::CutsReplaced:
+    case TakeChange::History: break; // cutsChanged() follows, or nothing a row shows changed
+    }
 }
 
 void TakeListModel::rowChanged(MotionDocument *doc)

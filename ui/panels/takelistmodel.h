@@ -48,7 +48,8 @@ signals:
     void summariesChanged();
 
 private:
-    void watch(MotionDocument *doc);
+    /** One of the project's takes changed: its row follows what it shows. */
+    void takeChanged(MotionDocument *doc, TakeChange change);
     void rowChanged(MotionDocument *doc);
     void rebuild();
 

@@ -56,23 +56,13 @@ ProposalStatsDialog::ProposalStatsDialog(Project *project, QWidget *parent)
         if (mProject && index >= 0 && index < mProject->takeCount())
             emit takeActivated(mProject->take(index));
     });
-    for (MotionDocument *d : project->takes())
-        watch(d);
-    connect(project, &Project::takeAdded, this, [this](int index) {
-        watch(mProject->take(index));
-        scheduleRefresh();
+    connect(project, &Project::takeChanged, this, [this](MotionDocument *, TakeChange change) {
+        if (change == TakeChange::Cuts || change == TakeChange::Proposal || change == TakeChange::Name)
+            scheduleRefresh();
     });
+    connect(project, &Project::takeAdded, this, &ProposalStatsDialog::scheduleRefresh);
     connect(project, &Project::takeRemoved, this, &ProposalStatsDialog::scheduleRefresh);
     retranslate();
-}
-
-void ProposalStatsDialog::watch(MotionDocument *doc)
-{
-    if (!doc)
-        return;
-    connect(doc, &MotionDocument::cutsChanged, this, &ProposalStatsDialog::scheduleRefresh);
-    connect(doc, &MotionDocument::proposalChanged, this, &ProposalStatsDialog::scheduleRefresh);
-    connect(doc, &MotionDocument::nameChanged, this, &ProposalStatsDialog::scheduleRefresh);
 }
 
 void ProposalStatsDialog::scheduleRefresh()

@@ -40,7 +40,6 @@ protected:
     void showEvent(QShowEvent *event) override;
 
 private:
-    void watch(MotionDocument *doc);
     void scheduleRefresh();
     void retranslate();
     void fillRow(int row, const QString &take, const QString &method, const ProposalEdits *edits, bool pooled);

@@ -11,6 +11,7 @@
 #include "project/projectio.h"
 #include "project/projectcache.h"
 #include "project/projectlock.h"
+#include "project/projectprefetch.h"
 #include "project/takeloader.h"
 #include "io/takeformat.h"
 #include "io/clipexporter.h"
@@ -103,6 +104,11 @@ bool DocumentController::lockProject(const QString &path, std::unique_ptr<Projec
     if (lock && !lock->isLocked())
         lock.reset();
     return true;
+}
+
+void DocumentController::setPrefetch(std::unique_ptr<ProjectPrefetch> prefetch)
+{
+    mPrefetch = std::move(prefetch);
 }
 
 void DocumentController::adoptLock(std::unique_ptr<ProjectLock> lock)
@@ -337,9 +343,18 @@ bool DocumentController::openProject(const QString &p)
     cacheOptions.location = cacheLocationSetting();
     QStringList notes;
     cacheOptions.log = [&notes](const QString &n) { notes << n; };
+    // The file read ahead (the command line's project) is this read when it is the same file
+    // and cache: the window was built while it ran. Any other open drops it.
+    std::unique_ptr<ProjectPrefetch> prefetch = std::move(mPrefetch);
+    if (prefetch && !prefetch->matches(path, cacheOptions.location))
+        prefetch.reset();
     const bool ok = BackgroundTask::run(
         mDialogParent, tr("Opening %1\u2026").arg(QFileInfo(path).fileName()),
-        [&](const ProgressCallback &) { return openCachedProject(path, cacheOptions, cache, error); }, &cancelled);
+        [&](const ProgressCallback &) {
+            return prefetch ? prefetch->take(cache, error, notes) : openCachedProject(path, cacheOptions, cache, error);
+        },
+        &cancelled);
+    prefetch.reset();
     for (const QString &n : std::as_const(notes))
         qInfo("%s", qPrintable(n));
     if (cancelled || error.cancelled) {

@@ -24,6 +24,7 @@ struct ExportResult;
 class MotionDocument;
 class Project;
 class ProjectLock;
+class ProjectPrefetch;
 class TakeLoader;
 
 /**
@@ -83,6 +84,13 @@ public:
     bool locateSourceDialog();
     /** The same without the dialog. */
     bool locateSource(const QString &path);
+
+    /**
+     * A project file already being read ahead (the editor's command line): an open of the
+     * same file with the same cache location takes its result instead of reading it again.
+     * Used once; dropped with the next project open or the controller.
+     */
+    void setPrefetch(std::unique_ptr<ProjectPrefetch> prefetch);
 
 public slots:
     void setCurrentDocument(MotionDocument *doc);
@@ -172,6 +180,7 @@ private:
     TakeLoader *mLoader = nullptr;  ///< reads a take's motion when it is shown (lazy takes)
     bool mInteractive = true;
     std::unique_ptr<ProjectLock> mLock;
+    std::unique_ptr<ProjectPrefetch> mPrefetch;
     bool mReadOnly = false;
     LockChoice mLockChoice = LockChoice::ReadOnly;
     OverwriteQuestion mOverwriteQuestion;
