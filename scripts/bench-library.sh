@@ -10,7 +10,7 @@
 #   similar   mocapcut-cli similar P --take take-0002 --range 1000:1400 (whole library; 100:400 for short takes)
 #   library   mocapcut-cli detect NEW --method library --library P (one new take, 13_31)
 #   editor    the editor opening P (MOCAPCUT_OPEN_BENCHMARK=1 build/app/mocapcut P, under xvfb-run): it
-#             prints when the window is usable, whether the first take's chart is drawn by then
+#             prints when the window is usable (and the CPU time used by then), whether the first take's chart is drawn by then
 #             (from the feature cache) and when its motion is in, then the time to switch to
 #             other takes (chart and motion shown) and the Takes panel's filter over every take
 #   export    with BENCH_EXPORT=1 and N <= 100: the editor's Export All Takes of P into a fresh

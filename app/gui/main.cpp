@@ -91,7 +91,7 @@ void reportSwitchAndFilter(mocapcut::MainWindow &window)
 
 /**
  * MOCAPCUT_OPEN_BENCHMARK=1 (scripts/bench-library.sh): prints when the window is usable
- * after opening the files (the event loop is back), whether the first take's chart is drawn
+ * after opening the files (the event loop is back) and the CPU time used by then, whether the first take's chart is drawn
  * by then, and when its motion is in, with the peak memory; then switches takes and filters
  * (reportSwitchAndFilter()), then quits.
  */
