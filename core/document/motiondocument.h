@@ -308,7 +308,7 @@ signals:
 private:
     friend class Project; // sets mProject while the take is one of its takes
 
-    /** Tells the project (before the document's own signal, as its connections once came first). */
+    /** Tells the project, before the document's own signal: the project's bookkeeping and its listeners come before the views of this take. */
     void announce(TakeChange change);
 
     // EditableTake's mutators, for the commands only; they emit the signals.
