@@ -3125,12 +3125,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>仍然打开(&amp;A)</translation>
     </message>
     <message>
-        <source>Read-only lets you look and edit, but saving asks for a new file.
-Open Anyway lets both windows save to the same file: the last one to save wins.</source>
-        <translation>只读：可以查看和编辑，但保存时会要求另选文件。
-仍然打开：两个窗口都可以保存到同一个文件，最后保存的那个生效。</translation>
-    </message>
-    <message>
         <source>%1 is open in another window: opened read-only</source>
         <translation>%1 已在另一个窗口中打开：已以只读方式打开</translation>
     </message>
@@ -3259,6 +3253,12 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
         <translation>
             <numerusform>%n 个运动序列</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Read-only lets you look and edit, but saving asks for a new file.
+Open Anyway lets both windows save to the same file; the other window keeps the lock, and a window whose file the other saved meanwhile is told so and saves under a new name.</source>
+        <translation>只读：可以查看和编辑，但保存时会要求另选文件。
+仍然打开：两个窗口都可以保存到同一个文件；锁仍由另一个窗口持有，若文件已被另一个窗口保存过，本窗口保存时会收到提示并需另存为新文件。</translation>
     </message>
 </context>
 <context>

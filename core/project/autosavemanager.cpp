@@ -181,6 +181,11 @@ bool AutosaveManager::saveNow()
     recovery.insert(QStringLiteral("projectPath"), mProject->path());
     recovery.insert(QStringLiteral("savedAt"), QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
     recovery.insert(QStringLiteral("pid"), QCoreApplication::applicationPid());
+    const FileStamp stamp = mProject->diskStamp();
+    if (stamp.size >= 0) {
+        recovery.insert(QStringLiteral("projectSize"), static_cast<double>(stamp.size));
+        recovery.insert(QStringLiteral("projectModifiedMs"), static_cast<double>(stamp.modifiedMs));
+    }
     root.insert(QStringLiteral("recovery"), recovery);
     QSaveFile file(path);
     const QByteArray json = QJsonDocument(root).toJson(QJsonDocument::Compact);
@@ -219,6 +224,10 @@ QList<RecoveryInfo> AutosaveManager::findRecoveries()
         info.projectPath = rec.value(QStringLiteral("projectPath")).toString();
         info.savedAt = QDateTime::fromString(rec.value(QStringLiteral("savedAt")).toString(), Qt::ISODateWithMs);
         info.pid = static_cast<qint64>(rec.value(QStringLiteral("pid")).toDouble());
+        if (rec.contains(QStringLiteral("projectSize"))) {
+            info.projectStamp.size = static_cast<qint64>(rec.value(QStringLiteral("projectSize")).toDouble());
+            info.projectStamp.modifiedMs = static_cast<qint64>(rec.value(QStringLiteral("projectModifiedMs")).toDouble(-1));
+        }
         info.takeCount = static_cast<int>(root.value(QStringLiteral("takes")).toArray().size());
         // A running MocapCut's safety net is not ours to offer or delete.
         if (info.pid == QCoreApplication::applicationPid() || AutosaveSession::isWriterRunning(dir.absolutePath(), info.pid))
@@ -242,6 +251,10 @@ bool AutosaveManager::restore(const RecoveryInfo &info, Project &project, LoadEr
     if (mine != info.recoveryFile)
         claimRecovery(info.recoveryFile, mine);
     applyLoadedProject(project, std::move(loaded), false);
+    // The file as the crashed session knew it: if a program changed it since, saving the
+    // recovered work over it is refused (Save As keeps both), as it would have been there.
+    if (info.projectStamp.size >= 0)
+        project.setDiskStamp(info.projectStamp);
     // Every take came from the recovery, not from the project file: all are unsaved.
     for (MotionDocument *doc : project.takes())
         doc->markModified();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "model/loaderror.h"
+#include "model/projectdata.h"
 
 #include <QDateTime>
 #include <QList>
@@ -21,6 +22,11 @@ struct RecoveryInfo {
     QDateTime savedAt;      ///< when it was written (UTC)
     int takeCount = 0;
     qint64 pid = 0;         ///< process that wrote it
+    /**
+     * The project file as the writer last read or saved it (size -1: not recorded, or no file
+     * yet): a save after the recovery refuses to replace a file changed since then.
+     */
+    FileStamp projectStamp;
 };
 
 /**

@@ -2,7 +2,6 @@
 #include "projectlock.h"
 
 #include <QCoreApplication>
-#include <QFile>
 #include <QFileInfo>
 #include <QLockFile>
 
@@ -31,18 +30,6 @@ ProjectLock::Result ProjectLock::tryLock()
     if (mLock->tryLock(0))
         return Result::Locked;
     return mLock->error() == QLockFile::LockFailedError ? Result::HeldByOther : Result::Failed;
-}
-
-ProjectLock::Result ProjectLock::takeOver()
-{
-    if (mLock->isLocked())
-        return Result::Locked;
-    mLock->removeStaleLockFile();
-    if (mLock->tryLock(0))
-        return Result::Locked;
-    // removeStaleLockFile() only removes locks it can prove stale; the user said to go ahead.
-    QFile::remove(lockPathFor(mProjectPath));
-    return mLock->tryLock(0) ? Result::Locked : Result::Failed;
 }
 
 bool ProjectLock::isLocked() const

@@ -14,7 +14,8 @@ namespace mocapcut {
  * "One project, one window": a QLockFile next to the project file
  * ("<project>.lock") held while a MocapCut process has the project open.
  * A lock left behind by a process that no longer runs (a crash, kill -9) is
- * stale and taken over silently; a live one is reported with who holds it.
+ * stale and taken over silently; a live one is reported with who holds it and
+ * never taken from it (a window that opens the project anyway holds no lock).
  */
 class ProjectLock {
 public:
@@ -31,8 +32,6 @@ public:
 
     /** Takes the lock unless a live process holds it. */
     Result tryLock();
-    /** "Open anyway": removes the other process's lock file and takes the lock. */
-    Result takeOver();
     bool isLocked() const;
     void unlock();
 

@@ -197,6 +197,56 @@ private slots:
         QVERIFY(!QFile::exists(recoveryFile));
     }
 
+    /**
+     * The project file changed after the crashed session last saw it (the command-line tool
+     * added a take): saving the recovered work over it is refused, as it would have been in
+     * that session; Save As (overwriteChanged) still writes.
+     */
+    void aRecoveryNeverOverwritesAFileChangedSince()
+    {
+        const QString projectPath = mWork.filePath(QStringLiteral("changed.mocapcut"));
+        QString recoveryFile;
+        {
+            auto *project = new Project;
+            TakeData d;
+            LoadError error;
+            QVERIFY(loadNewTake(mTake, d, error));
+            project->addTake(std::move(d));
+            QString why;
+            QVERIFY(saveProject(*project, projectPath, &why));
+            auto *autosave = new AutosaveManager(project);
+            QVERIFY(project->take(0)->insertCut(1234).ok());
+            QVERIFY(autosave->saveNow());
+            recoveryFile = autosave->recoveryFile();
+            QVERIFY(setWriterPid(recoveryFile, 999998));
+            autosave->setEnabled(false);
+            autosave->disconnect();
+            project->disconnect(autosave);
+            delete autosave; // without discard(): as after a crash
+            // Another program rewrites the project file meanwhile (a second take).
+            TakeData more;
+            QVERIFY(loadNewTake(mTake, more, error));
+            project->addTake(std::move(more));
+            QVERIFY(saveProject(*project, projectPath, &why, true));
+            delete project;
+        }
+        const QList<RecoveryInfo> found = AutosaveManager::findRecoveries();
+        QCOMPARE(found.size(), 1);
+        QVERIFY(found[0].projectStamp.size > 0);
+        Project restored;
+        LoadError error;
+        QVERIFY2(AutosaveManager::restore(found[0], restored, error), qPrintable(error.toString()));
+        AutosaveManager autosave(&restored);
+        QString why;
+        QVERIFY(!saveProject(restored, projectPath, &why));
+        QVERIFY2(why.contains(QStringLiteral("another program changed the file")), qPrintable(why));
+        LoadedProject onDisk;
+        QVERIFY(loadProject(projectPath, onDisk, error));
+        QCOMPARE(onDisk.data.takes.size(), size_t(2)); // the other program's take is still there
+        QVERIFY(saveProject(restored, projectPath, &why, true));
+        QVERIFY(!QFile::exists(recoveryFile));
+    }
+
     /** Two processes on one project (read-only, Open Anyway) write two recovery files. */
     void eachProcessHasItsOwnRecoveryFile()
     {

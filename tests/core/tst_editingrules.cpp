@@ -342,10 +342,6 @@ private slots:
         ProjectLock second(project);
         QCOMPARE(second.tryLock(), ProjectLock::Result::HeldByOther);
         QVERIFY2(second.holder().contains(QString::number(QCoreApplication::applicationPid())), qPrintable(second.holder()));
-        QCOMPARE(second.takeOver(), ProjectLock::Result::Locked);
-        second.unlock();
-        // first's file was taken over and is gone: QLockFile says so when it lets go.
-        QTest::ignoreMessage(QtWarningMsg, QRegularExpression(QStringLiteral("Could not remove our own lock file")));
         first.unlock();
         QVERIFY(!QFile::exists(ProjectLock::lockPathFor(project)));
 

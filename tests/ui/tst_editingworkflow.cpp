@@ -425,6 +425,24 @@ private slots:
         third.setLockChoice(DocumentController::LockChoice::OpenAnyway);
         QVERIFY(third.openProject(path));
         QVERIFY(!third.isReadOnly());
+        // Open Anyway saves to the file but leaves first its lock: closing third does not unlock
+        // first's project (the command-line tool keeps refusing while first has it open).
+        QVERIFY(third.project()->take(0)->insertCut(2345).ok());
+        QVERIFY(third.save());
+        {
+            ProjectLock probe(path);
+            QCOMPARE(probe.tryLock(), ProjectLock::Result::HeldByOther);
+        }
+        QVERIFY(third.newProject());
+        QVERIFY(QFile::exists(ProjectLock::lockPathFor(path)));
+        {
+            ProjectLock probe(path);
+            QCOMPARE(probe.tryLock(), ProjectLock::Result::HeldByOther);
+            QVERIFY2(probe.holder().contains(QString::number(QCoreApplication::applicationPid())), qPrintable(probe.holder()));
+        }
+        // first's next save is refused: third saved the file meanwhile.
+        QVERIFY(first.project()->take(0)->insertCut(3456).ok());
+        QVERIFY(!first.save());
         DocumentController fourth(nullptr);
         fourth.setInteractive(false);
         fourth.setLockChoice(DocumentController::LockChoice::Cancel);
@@ -437,8 +455,6 @@ private slots:
             buttons << stripMnemonic(b->text());
         QVERIFY2(buttons.contains(QStringLiteral("Open Read-Only")) && buttons.contains(QStringLiteral("Open Anyway")),
                  qPrintable(buttons.join(QLatin1Char('|'))));
-        // first's lock file was taken over by third: QLockFile says so when first lets go.
-        QTest::ignoreMessage(QtWarningMsg, QRegularExpression(QStringLiteral("Could not remove our own lock file")));
     }
 
 private:

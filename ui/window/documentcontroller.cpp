@@ -70,17 +70,17 @@ QMessageBox *DocumentController::createLockQuestion(QWidget *parent, const QStri
     QPushButton *anyway = box->addButton(tr("Open &Anyway"), QMessageBox::DestructiveRole);
     anyway->setObjectName(QStringLiteral("lockOpenAnyway"));
     box->setInformativeText(tr("Read-only lets you look and edit, but saving asks for a new file.\n"
-                               "Open Anyway lets both windows save to the same file: the last one to save wins."));
+                               "Open Anyway lets both windows save to the same file; the other window keeps the lock, "
+                               "and a window whose file the other saved meanwhile is told so and saves under a new name."));
     box->setDefaultButton(readOnly);
     return box;
 }
 
-bool DocumentController::lockProject(const QString &path, std::unique_ptr<ProjectLock> &lock, bool &readOnly)
+bool DocumentController::lockProject(const QString &path, std::unique_ptr<ProjectLock> &lock, Access &access)
 {
-    readOnly = false;
+    access = Access::Owner;
     lock = std::make_unique<ProjectLock>(path);
-    ProjectLock::Result result = lock->tryLock();
-    if (result == ProjectLock::Result::HeldByOther) {
+    if (lock->tryLock() == ProjectLock::Result::HeldByOther) {
         LockChoice choice = mLockChoice;
         if (mInteractive) {
             QMessageBox *box = createLockQuestion(mDialogParent, path, lock->holder());
@@ -93,17 +93,19 @@ bool DocumentController::lockProject(const QString &path, std::unique_ptr<Projec
         }
         if (choice == LockChoice::Cancel)
             return false;
-        if (choice == LockChoice::ReadOnly) {
-            readOnly = true;
-            lock.reset();
-        } else {
-            result = lock->takeOver();
-        }
+        access = choice == LockChoice::ReadOnly ? Access::ReadOnly : Access::Shared;
+        lock.reset();
     }
     // A folder where no lock file can be made (a read-only share) opens normally: nothing to protect.
     if (lock && !lock->isLocked())
         lock.reset();
     return true;
+}
+
+void DocumentController::setAccess(const QString &path, Access access)
+{
+    mReadOnly = access == Access::ReadOnly;
+    mSharedPath = access == Access::Shared ? QFileInfo(path).absoluteFilePath() : QString();
 }
 
 void DocumentController::setPrefetch(std::unique_ptr<ProjectPrefetch> prefetch)
@@ -223,7 +225,7 @@ bool DocumentController::newProject()
     mLoader->clear();
     mProject->clear();
     releaseLock();
-    mReadOnly = false;
+    setAccess(QString(), Access::Owner);
     emit projectReplaced();
     return true;
 }
@@ -325,12 +327,12 @@ bool DocumentController::openTakes(const QStringList &paths)
 bool DocumentController::openProject(const QString &p)
 {
     const QString path = QFileInfo(p).absoluteFilePath();
-    bool readOnly = false;
+    Access access = Access::Owner;
     // The new project's lock replaces the open one's only once it has opened: a file that
     // fails to open leaves the open project locked and holds no lock of its own.
     const bool alreadyLocked = mLock && mLock->projectPath() == path;
     std::unique_ptr<ProjectLock> lock;
-    if (!alreadyLocked && !lockProject(path, lock, readOnly)) {
+    if (!alreadyLocked && !lockProject(path, lock, access)) {
         emit statusMessage(tr("Opening the project was cancelled"));
         return false;
     }
@@ -383,8 +385,8 @@ bool DocumentController::openProject(const QString &p)
     mLoader->adoptCache(std::move(cache));
     if (!alreadyLocked)
         adoptLock(std::move(lock));
-    mReadOnly = readOnly;
-    if (readOnly)
+    setAccess(path, access);
+    if (mReadOnly)
         emit statusMessage(tr("%1 is open in another window: opened read-only").arg(QFileInfo(path).fileName()));
     addRecent(path);
     emit projectReplaced();
@@ -450,7 +452,7 @@ bool DocumentController::saveTo(const QString &path, bool overwriteChanged)
     if (!(mLock && mLock->projectPath() == absolute)) {
         // Saving to another file: that file is ours once saved (unless another window has it).
         lock = std::make_unique<ProjectLock>(absolute);
-        if (lock->tryLock() == ProjectLock::Result::HeldByOther) {
+        if (lock->tryLock() == ProjectLock::Result::HeldByOther && absolute != mSharedPath) {
             showError(tr("Cannot Save Project"),
                       tr("%1 is open in another MocapCut window; close it there or choose another name.")
                           .arg(QDir::toNativeSeparators(absolute)));
@@ -461,8 +463,10 @@ bool DocumentController::saveTo(const QString &path, bool overwriteChanged)
         showError(tr("Cannot Save Project"), error);
         return false; // the project stays where it was, and so does its lock
     }
-    if (lock && lock->isLocked())
+    if (lock && lock->isLocked()) {
         adoptLock(std::move(lock));
+        mSharedPath.clear(); // the other window let go: this one holds the project now
+    }
     if (mReadOnly) {
         mReadOnly = false;
         emit readOnlyChanged(false);
@@ -531,8 +535,8 @@ bool DocumentController::recover(const RecoveryInfo &info)
 {
     // The recovered project is open from now on: it is locked as Open Project locks it.
     std::unique_ptr<ProjectLock> lock;
-    bool readOnly = false;
-    if (!info.projectPath.isEmpty() && !lockProject(info.projectPath, lock, readOnly))
+    Access access = Access::Owner;
+    if (!info.projectPath.isEmpty() && !lockProject(info.projectPath, lock, access))
         return false;
     LoadError error;
     setCurrentDocument(nullptr);
@@ -542,7 +546,7 @@ bool DocumentController::recover(const RecoveryInfo &info)
         return false;
     }
     adoptLock(std::move(lock));
-    mReadOnly = readOnly;
+    setAccess(info.projectPath, access);
     emit projectReplaced();
     setCurrentDocument(mProject->take(0));
     return true;

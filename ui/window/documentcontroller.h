@@ -155,11 +155,19 @@ private:
     /** overwriteChanged: the user confirmed replacing the file (Save As), even if another program changed it. */
     bool saveTo(const QString &path, bool overwriteChanged = false);
     QString askExportFolder();
+    /** How a project another window holds is opened here. */
+    enum class Access {
+        Owner,    ///< this window holds the lock (or no lock file can be made there)
+        ReadOnly, ///< no lock; saving asks for another file
+        Shared    ///< "Open Anyway": no lock, the other window keeps it; saving to the file is allowed
+    };
     /**
-     * Takes path's lock into lock; asks (or uses mLockChoice) when another process has it (read-only:
-     * no lock). False: cancelled. The open project keeps its own lock until adoptLock().
+     * Takes path's lock into lock; asks (or uses mLockChoice) when another process has it (read-only
+     * and shared: no lock). False: cancelled. The open project keeps its own lock until adoptLock().
      */
-    bool lockProject(const QString &path, std::unique_ptr<ProjectLock> &lock, bool &readOnly);
+    bool lockProject(const QString &path, std::unique_ptr<ProjectLock> &lock, Access &access);
+    /** mReadOnly and mSharedPath for a project opened with access at path. */
+    void setAccess(const QString &path, Access access);
     /** The project now open is the one lock belongs to: gives up the previous project's lock. */
     void adoptLock(std::unique_ptr<ProjectLock> lock);
     void releaseLock();
@@ -182,6 +190,12 @@ private:
     std::unique_ptr<ProjectLock> mLock;
     std::unique_ptr<ProjectPrefetch> mPrefetch;
     bool mReadOnly = false;
+    /**
+     * The project file opened with Open Anyway: its lock stays with the window that holds it (so
+     * closing this one never unlocks the other's project, and the command-line tool keeps
+     * refusing), yet saving here goes to it; once the other window lets go, a save takes the lock.
+     */
+    QString mSharedPath;
     LockChoice mLockChoice = LockChoice::ReadOnly;
     OverwriteQuestion mOverwriteQuestion;
 };
