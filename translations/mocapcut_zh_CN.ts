@@ -903,10 +903,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>消息的语言，例如 en 或 zh_CN。</translation>
     </message>
     <message>
-        <source>The command to run (see below).</source>
-        <translation>要运行的命令（见下文）。</translation>
-    </message>
-    <message>
         <source>no command given</source>
         <translation>没有指定命令</translation>
     </message>
@@ -1819,6 +1815,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>Inspect motion-capture takes (%1), detect cut candidates and dump bone-angle features.</source>
         <translation>查看动作捕捉运动序列（%1），检测候选分割点，并导出骨骼夹角特征。</translation>
+    </message>
+    <message>
+        <source>The command to run (listed under Commands above).</source>
+        <translation>要运行的命令（见上方“命令”列表）。</translation>
     </message>
 </context>
 <context>
@@ -4771,7 +4771,7 @@ frame %1, %2 s</source>
     </message>
     <message>
         <source>Frames</source>
-        <translation>帧数</translation>
+        <translation>帧范围</translation>
     </message>
     <message>
         <source>Clip</source>
