@@ -2605,8 +2605,16 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
 <context>
     <name>RegularFile</name>
     <message>
-        <source>%1 does not exist or is not a file</source>
-        <translation>%1 不存在或不是文件</translation>
+        <source>%1 does not exist</source>
+        <translation>%1 不存在</translation>
+    </message>
+    <message>
+        <source>%1 is a folder, not a file</source>
+        <translation>%1 是文件夹，不是文件</translation>
+    </message>
+    <message>
+        <source>%1 is not a regular file (a device, a pipe or a socket)</source>
+        <translation>%1 不是普通文件（是设备、管道或套接字）</translation>
     </message>
 </context>
 <context>

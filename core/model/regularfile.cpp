@@ -18,8 +18,13 @@ QString notRegularFileReason(const QString &path)
 {
     if (isRegularFile(path))
         return QString();
-    const QString name = QFileInfo(path).fileName().isEmpty() ? path : QFileInfo(path).fileName();
-    return QCoreApplication::translate("RegularFile", "%1 does not exist or is not a file").arg(name);
+    const QFileInfo info(path);
+    const QString name = info.fileName().isEmpty() ? path : info.fileName();
+    if (!info.exists())
+        return QCoreApplication::translate("RegularFile", "%1 does not exist").arg(name);
+    if (info.isDir())
+        return QCoreApplication::translate("RegularFile", "%1 is a folder, not a file").arg(name);
+    return QCoreApplication::translate("RegularFile", "%1 is not a regular file (a device, a pipe or a socket)").arg(name);
 }
 
 } // namespace mocapcut

@@ -11,8 +11,9 @@ namespace mocapcut {
  * forever, a FIFO blocks open() until a writer appears, and a directory or socket cannot be
  * read at all, so they are refused before a byte is read.
  *
- * Returns the translated reason ("take.bvh does not exist or is not a file"), or an empty
- * string when the path may be opened.
+ * Returns the translated reason ("take.bvh does not exist", "take.bvh is a folder, not a
+ * file", "take.bvh is not a regular file (a device, a pipe or a socket)"), or an empty string
+ * when the path may be opened.
  */
 QString notRegularFileReason(const QString &path);
 

@@ -731,7 +731,7 @@ private slots:
         const QString path = dataPath(QStringLiteral("bvh/does_not_exist.bvh"));
         QVERIFY(!BvhReader::readFile(path, take, error));
         QVERIFY(error.toString().startsWith(path));
-        QCOMPARE(error.message, QStringLiteral("does_not_exist.bvh does not exist or is not a file"));
+        QCOMPARE(error.message, QStringLiteral("does_not_exist.bvh does not exist"));
     }
 };
 

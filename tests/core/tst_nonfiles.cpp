@@ -2,7 +2,7 @@
 // Paths that are not regular files: a symbolic link to /dev/zero (read forever), a FIFO (open()
 // blocks until a writer comes), a Unix socket and a directory. Every reader and every place that
 // opens a take, project, cache, bone map or ground-truth file refuses them at once with
-// "NAME does not exist or is not a file", before reading a byte; the CLI exits 2 with it.
+// "NAME is a folder, not a file" / "NAME is not a regular file (...)", before reading a byte; the CLI exits 2 with it.
 #include "analysis/evaluation.h"
 #include "io/bonemapjson.h"
 #include "io/featurecachefile.h"
@@ -91,9 +91,13 @@ class TestNonFiles : public QObject {
         QTest::newRow("directory") << int(Kind::Directory);
     }
 
+    /** The message names the file and what it is instead (the current row's kind). */
     static void verifyRefused(const QString &message, const QString &name)
     {
-        QVERIFY2(message.contains(name + QLatin1String(" does not exist or is not a file")), qPrintable(message));
+        QFETCH(int, kind);
+        const QString expected = Kind(kind) == Kind::Directory ? name + QLatin1String(" is a folder, not a file")
+                                                               : name + QLatin1String(" is not a regular file (a device, a pipe or a socket)");
+        QVERIFY2(message.contains(expected), qPrintable(message));
     }
 
 private slots:
