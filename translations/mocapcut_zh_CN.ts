@@ -726,6 +726,10 @@
         <source>the last line of the file is longer than %1; the file is damaged or not a BVH file</source>
         <translation>文件最后一行超过 %1；文件已损坏或不是 BVH 文件</translation>
     </message>
+    <message>
+        <source>the file ends in the middle of a value of frame %1 (&apos;%2&apos;); it is truncated</source>
+        <translation>文件在第 %1 帧的一个数值中间结束（“%2”）；文件不完整</translation>
+    </message>
 </context>
 <context>
     <name>BvhWriter</name>

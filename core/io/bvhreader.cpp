@@ -386,6 +386,12 @@ QString motionMessage(const MotionError &e, int channels, qint64 frameLimit, con
         return QCoreApplication::translate("BvhReader", "frame %1 has more than the %2 values the hierarchy defines").arg(e.frame).arg(channels);
     case MotionError::Kind::NotANumber: {
         const QString token = excerpt(e.pos, end);
+        const char *tokenEnd = e.pos;
+        while (tokenEnd < end && !isSpace(*tokenEnd))
+            ++tokenEnd;
+        if (tokenEnd >= end) // the last bytes are the start of a number: cut off mid-value
+            return QCoreApplication::translate("BvhReader", "the file ends in the middle of a value of frame %1 ('%2'); it is truncated")
+                .arg(e.frame).arg(token);
         if (token.contains(QLatin1Char(',')))
             return QCoreApplication::translate("BvhReader", "expected a number in frame %1, found '%2' (BVH numbers use a decimal point, not a comma)")
                 .arg(e.frame).arg(token);

@@ -232,6 +232,31 @@ private slots:
         QTest::newRow("too_many_joints.bvh") << "too_many_joints.bvh" << 4098 << 2 << QStringLiteral("more than 1024 joints");
     }
 
+    /** A file cut off inside a value ("-" of "-12.5", as `head -c` leaves it) says it is truncated. */
+    void aValueCutOffAtTheEndSaysTruncated()
+    {
+        QFile source(dataPath(QStringLiteral("broken/truncated_motion_row.bvh")));
+        QVERIFY(source.open(QIODevice::ReadOnly));
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("cut.bvh"));
+        QFile cut(path);
+        QVERIFY(cut.open(QIODevice::WriteOnly));
+        cut.write(source.readAll() + " -");
+        cut.close();
+        Take take;
+        LoadError error;
+        QVERIFY(!BvhReader::readFile(path, take, error));
+        QVERIFY2(error.message.contains(QStringLiteral("the file ends in the middle of a value of frame 2 ('-'); it is truncated")),
+                 qPrintable(error.message));
+        QCOMPARE(error.line, 21);
+        // The same bad value with more text after it is a wrong value, not a cut-off file.
+        QVERIFY(cut.open(QIODevice::WriteOnly | QIODevice::Append));
+        cut.write(" 5.0\n");
+        cut.close();
+        QVERIFY(!BvhReader::readFile(path, take, error));
+        QVERIFY2(error.message.contains(QStringLiteral("expected a number in frame 2, found '-'")), qPrintable(error.message));
+    }
+
     void brokenFiles()
     {
         QFETCH(QString, file);
