@@ -24,6 +24,7 @@
 #include "io/projectwriter.h"
 #include "retrieval/detectorchooser.h"
 
+#include <algorithm>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
@@ -551,9 +552,15 @@ private:
                     code = ExitBadInput;
                     continue;
                 }
-                for (int i = 0; i < static_cast<int>(proposal.clips.size()) && i < d->cutList().clipCount(); ++i)
-                    if (!proposal.clips[static_cast<size_t>(i)].label.isEmpty() && d->cutList().clipAttributes(i).label.isEmpty())
-                        d->setClipLabel(i, proposal.clips[static_cast<size_t>(i)].label);
+                // A label the user dismissed for a clip is not set on it either.
+                const DismissedSuggestions &dismissed = d->dismissedSuggestions();
+                for (int i = 0; i < static_cast<int>(proposal.clips.size()) && i < d->cutList().clipCount(); ++i) {
+                    const QString &label = proposal.clips[static_cast<size_t>(i)].label;
+                    const DismissedSuggestion clipLabel{d->cutList().clipFirst(i), d->cutList().clipLast(i), label};
+                    if (!label.isEmpty() && d->cutList().clipAttributes(i).label.isEmpty()
+                        && !std::binary_search(dismissed.begin(), dismissed.end(), clipLabel))
+                        d->setClipLabel(i, label);
+                }
             }
             changed = changed || d->isModified();
             withoutFeatures(*d);

@@ -14,10 +14,12 @@ ApplyProposalCommand::ApplyProposalCommand(EditableTake *doc, std::shared_ptr<co
     , mDoc(doc)
     , mBeforeCuts(doc->cutList())
     , mAfterCuts(doc->cutListWithCandidates(output ? *output : DetectionOutput(), params))
+    , mBeforeDismissed(doc->dismissedSuggestions())
+    , mAfterDismissed(carryDismissals(mBeforeDismissed, mBeforeCuts, mAfterCuts))
     , mBeforeOutput(doc->detection())
     , mAfterOutput(std::move(output))
     , mBeforeSuggestions(doc->suggestions())
-    , mAfterSuggestions(std::move(suggestions))
+    , mAfterSuggestions(withoutDismissed(std::move(suggestions), mAfterDismissed, mAfterCuts))
     , mBeforeParams(doc->detectionParams())
     , mAfterParams(params)
     , mBeforeProposal(doc->proposal())
@@ -31,12 +33,14 @@ ApplyProposalCommand::ApplyProposalCommand(EditableTake *doc, std::shared_ptr<co
 
 void ApplyProposalCommand::redo()
 {
+    mDoc->doSetDismissedSuggestions(mAfterDismissed);
     mDoc->doApplyProposal(mAfterCuts, mAfterOutput, mAfterParams, mAfterSuggestions);
     mDoc->doSetProposal(mAfterProposal);
 }
 
 void ApplyProposalCommand::undo()
 {
+    mDoc->doSetDismissedSuggestions(mBeforeDismissed);
     mDoc->doApplyProposal(mBeforeCuts, mBeforeOutput, mBeforeParams, mBeforeSuggestions);
     mDoc->doSetProposal(mBeforeProposal);
 }

@@ -17,8 +17,10 @@ class EditableTake;
 /**
  * The library detector's proposal for a take: its candidates replace the old ones (confirmed
  * cuts, labels and rejected frames kept, as ApplyDetectionCommand), its label suggestions
- * replace the old suggestions, the proposal record becomes this proposal (its candidates and
- * suggestions) and the detection method becomes "library". Stores everything
+ * replace the old suggestions, except those the user dismissed for a clip (the dismissals that
+ * still hold move to the clip holding most of their frames after the new cuts; see
+ * carryDismissals()), the proposal record becomes this proposal (its candidates and the
+ * suggestions applied) and the detection method becomes "library". Stores everything
  * before and after, so undo restores exactly what was there; one entry.
  */
 class ApplyProposalCommand : public QUndoCommand {
@@ -33,6 +35,8 @@ private:
     EditableTake *mDoc;
     CutList mBeforeCuts;
     CutList mAfterCuts;
+    DismissedSuggestions mBeforeDismissed;
+    DismissedSuggestions mAfterDismissed;
     std::shared_ptr<const DetectionOutput> mBeforeOutput;
     std::shared_ptr<const DetectionOutput> mAfterOutput;
     SuggestedLabels mBeforeSuggestions;

@@ -9,20 +9,30 @@
 
 namespace mocapcut {
 
-DismissSuggestionCommand::DismissSuggestionCommand(EditableTake *doc, const SuggestedLabel &suggestion, QUndoCommand *parent)
-    : QUndoCommand(parent), mDoc(doc), mBefore(doc->suggestions()), mAfter(doc->suggestions())
+DismissSuggestionCommand::DismissSuggestionCommand(EditableTake *doc, int clipIndex, const SuggestedLabel &suggestion,
+                                                   QUndoCommand *parent)
+    : QUndoCommand(parent)
+    , mDoc(doc)
+    , mBefore(doc->suggestions())
+    , mAfter(doc->suggestions())
+    , mDismissedBefore(doc->dismissedSuggestions())
+    , mDismissedAfter(doc->dismissedSuggestions())
 {
     mAfter.erase(std::remove(mAfter.begin(), mAfter.end(), suggestion), mAfter.end());
+    const Clip clip = doc->clip(clipIndex);
+    addDismissal(mDismissedAfter, {clip.first, clip.last, suggestion.label});
     setText(QCoreApplication::translate("Commands", "Dismiss suggested label \u201c%1\u201d").arg(suggestion.label));
 }
 
 void DismissSuggestionCommand::redo()
 {
+    mDoc->doSetDismissedSuggestions(mDismissedAfter);
     mDoc->doSetSuggestions(mAfter);
 }
 
 void DismissSuggestionCommand::undo()
 {
+    mDoc->doSetDismissedSuggestions(mDismissedBefore);
     mDoc->doSetSuggestions(mBefore);
 }
 

@@ -11,12 +11,14 @@ class EditableTake;
 
 /**
  * Dismisses one label suggestion of the library detector: the suggestion is removed from the
- * take (so its clip shows none and Accept All skips it); undo puts it back where it was.
+ * take (so its clip shows none and Accept All skips it) and the take remembers it was dismissed
+ * for the clip (a renewal of the proposals does not suggest it there again); undo puts the
+ * suggestion back where it was and forgets the dismissal.
  */
 class DismissSuggestionCommand : public QUndoCommand {
 public:
-    /** suggestion must be one of doc's suggestions. */
-    DismissSuggestionCommand(EditableTake *doc, const SuggestedLabel &suggestion, QUndoCommand *parent = nullptr);
+    /** suggestion must be one of doc's suggestions, the one shown for clipIndex. */
+    DismissSuggestionCommand(EditableTake *doc, int clipIndex, const SuggestedLabel &suggestion, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
     int id() const override;
@@ -25,6 +27,8 @@ private:
     EditableTake *mDoc;
     SuggestedLabels mBefore;
     SuggestedLabels mAfter;
+    DismissedSuggestions mDismissedBefore;
+    DismissedSuggestions mDismissedAfter;
 };
 
 } // namespace mocapcut

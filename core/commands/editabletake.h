@@ -31,6 +31,7 @@ public:
     virtual const std::shared_ptr<const DetectionOutput> &detection() const = 0;
     virtual const DetectionParams &detectionParams() const = 0;
     virtual const SuggestedLabels &suggestions() const = 0;
+    virtual const DismissedSuggestions &dismissedSuggestions() const = 0;
     virtual const ProposalRecord &proposal() const = 0;
     /** The cut list detection with params would give for output (see MotionDocument). */
     virtual CutList cutListWithCandidates(const DetectionOutput &output, const DetectionParams &params) const = 0;
@@ -63,6 +64,7 @@ public:
                                  const SuggestedLabels &suggestions) = 0;
     virtual void doSetProposal(const ProposalRecord &proposal) = 0;
     virtual void doSetSuggestions(const SuggestedLabels &suggestions) = 0;
+    virtual void doSetDismissedSuggestions(const DismissedSuggestions &dismissed) = 0;
     /** Adds or removes a rejected frame; returns whether anything changed. */
     virtual bool doSetRejected(int frame, bool rejected) = 0;
 

@@ -378,7 +378,7 @@ EditResult MotionDocument::dismissSuggestion(int clipIndex)
         return EditResult::refused(tr("Clip %1 has no suggested label.").arg(clipIndex + 1));
     if (!mData.cuts.clipAttributes(clipIndex).label.isEmpty())
         return EditResult::refused(tr("Clip %1 already has a label; its suggestion is not shown.").arg(clipIndex + 1));
-    mUndoStack.push(new DismissSuggestionCommand(this, *s));
+    mUndoStack.push(new DismissSuggestionCommand(this, clipIndex, *s));
     return EditResult::success();
 }
 
@@ -779,6 +779,11 @@ void MotionDocument::doSetSuggestions(const SuggestedLabels &suggestions)
         return;
     mData.suggestions = suggestions;
     emit suggestionsChanged();
+}
+
+void MotionDocument::doSetDismissedSuggestions(const DismissedSuggestions &dismissed)
+{
+    mData.dismissed = dismissed;
 }
 
 void MotionDocument::doSetProposal(const ProposalRecord &proposal)

@@ -111,6 +111,11 @@ public:
     /** Label suggestions of the library detector, by frame range (see SuggestedLabel). */
     const SuggestedLabels &suggestions() const override { return mData.suggestions; }
     /**
+     * The label suggestions the user dismissed, by clip (see DismissedSuggestion): applyProposal()
+     * leaves them out of the suggestions it applies while they hold.
+     */
+    const DismissedSuggestions &dismissedSuggestions() const override { return mData.dismissed; }
+    /**
      * The suggestion shown for a clip: the one covering more than half of its frames, or
      * nullptr. Shown only while the clip has no label (a typed label always wins).
      */
@@ -327,6 +332,7 @@ private:
                          const SuggestedLabels &suggestions) override;
     void doSetProposal(const ProposalRecord &proposal) override;
     void doSetSuggestions(const SuggestedLabels &suggestions) override;
+    void doSetDismissedSuggestions(const DismissedSuggestions &dismissed) override;
     ProposalRecord proposalAfter(const CutList &after, const QString &method) const override;
     bool doSetRejected(int frame, bool rejected) override;
 

@@ -72,6 +72,10 @@ TakeData takeWithSource(const TakeData &recorded, const QString &path, const QBy
     for (const SuggestedLabel &g : recorded.suggestions)
         if (g.first <= frames - 1)
             d.suggestions.push_back({g.first, std::min(g.last, frames - 1), g.label, g.confidence});
+    // Dismissals by clip frames: one past a shorter source's end no longer names its clip.
+    for (const DismissedSuggestion &g : recorded.dismissed)
+        if (g.last <= frames - 1)
+            d.dismissed.push_back(g);
     if (dropped > 0)
         changes << QCoreApplication::translate("ProjectLoader", "%n cut(s) beyond its last frame were dropped", nullptr, dropped);
     d.source.absolutePath = QFileInfo(path).absoluteFilePath();

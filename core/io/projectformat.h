@@ -54,6 +54,10 @@ namespace mocapcut {
  * (migrated from version 5 as null: no record, so no proposal statistics for the take).
  * A take may also have (any version from 2 on; absent = never edited, what older files read as)
  *        "edited": "2026-12-24T01:02:03.456Z"   // when the user last edited its cuts or labels, UTC
+ * and (any version from 2 on; absent = none dismissed, what older files read as; written only when not empty)
+ *        "dismissed": [ { "first": 1200, "last": 1391, "label": "JumpJack" }, ... ]
+ *        // label suggestions the user dismissed: the frames of the clip and the label, sorted by
+ *        // first, last, label; renewed proposals do not suggest that label for that clip again
  */
 namespace ProjectFormat {
 

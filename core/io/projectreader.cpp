@@ -196,6 +196,7 @@ public:
             || !parseClips(o, where, take.source.frameCount > 0 ? static_cast<int>(cuts.size()) + 1 : 0, take.source.frameCount, clips)
             || !parseRejected(o, where, take.source.frameCount, rejected)
             || !parseSuggestions(o, "suggestions", where, take.source.frameCount, take.suggestions)
+            || !parseDismissed(o, where, take.source.frameCount, take.dismissed)
             || !parseProposal(o, where, take.source.frameCount, take.proposal) || !parseEdited(o, where, take.editedMs))
             return false;
         std::vector<LoopRange> loops;
@@ -281,6 +282,33 @@ public:
                 return fail(Where(sw, "confidence"),
                             QCoreApplication::translate("ProjectReader", "%1 is not between 0 and 1").arg(g.confidence));
             out.push_back(g);
+        }
+        return true;
+    }
+
+    /**
+     * "dismissed" (optional, absent = none): label suggestions the user dismissed, each the
+     * frames of its clip and the label, inside the take; kept sorted and unique.
+     */
+    bool parseDismissed(const QJsonObject &o, const Where &where, int frames, DismissedSuggestions &out)
+    {
+        QJsonArray json;
+        if (!getArray(o, "dismissed", where, json, true))
+            return false;
+        for (int i = 0; i < json.size(); ++i) {
+            const Where dw(where, "dismissed", i);
+            if (!json[i].isObject())
+                return fail(dw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), json[i]));
+            const QJsonObject s = json[i].toObject();
+            DismissedSuggestion d;
+            if (!getInt(s, "first", dw, d.first) || !getInt(s, "last", dw, d.last) || !getString(s, "label", dw, d.label))
+                return false;
+            if (d.first < 0 || d.last < d.first || d.last > frames - 1)
+                return fail(dw, QCoreApplication::translate("ProjectReader", "frames %1\u2013%2 are not a range inside the take (frames 0 to %3)")
+                                    .arg(d.first).arg(d.last).arg(frames - 1));
+            if (d.label.trimmed().isEmpty())
+                return fail(Where(dw, "label"), QCoreApplication::translate("ProjectReader", "a suggestion needs a label"));
+            addDismissal(out, d);
         }
         return true;
     }

@@ -128,6 +128,12 @@ QJsonObject ProjectWriter::takeToJson(const TakeData &d, const QString &projectD
         rejected.append(f);
     take.insert(QStringLiteral("rejected"), rejected);
     take.insert(QStringLiteral("suggestions"), suggestionsToJson(d.suggestions));
+    if (!d.dismissed.empty()) {
+        QJsonArray dismissed;
+        for (const DismissedSuggestion &g : d.dismissed)
+            dismissed.append(QJsonObject{{QStringLiteral("first"), g.first}, {QStringLiteral("last"), g.last}, {QStringLiteral("label"), g.label}});
+        take.insert(QStringLiteral("dismissed"), dismissed);
+    }
     take.insert(QStringLiteral("proposal"), proposalToJson(d.proposal));
     if (d.editedMs > 0)
         take.insert(QStringLiteral("edited"), QDateTime::fromMSecsSinceEpoch(d.editedMs).toUTC().toString(Qt::ISODateWithMs));

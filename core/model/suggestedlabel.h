@@ -6,6 +6,8 @@
 
 namespace mocapcut {
 
+class CutList;
+
 /**
  * A label the project's curated takes suggest for the frames [first, last] of a take, with
  * its confidence (0..1). A suggestion is not a label: it is shown beside the clip it covers
@@ -34,5 +36,48 @@ using SuggestedLabels = std::vector<SuggestedLabel>;
  * of them; nullptr otherwise. O(log n).
  */
 const SuggestedLabel *dominantSuggestion(const SuggestedLabels &suggestions, int first, int last);
+
+/**
+ * A label suggestion the user dismissed, for the clip of frames [first, last]: renewed
+ * proposals do not suggest that label for that clip again. It holds while a clip without a
+ * label has exactly these frames; a renewal that moves the candidate cuts around it carries
+ * it to the clip holding most of its frames (carryDismissals()). Labelling the clip, or
+ * moving, adding or removing a cut around it, ends it (the next renewal drops it).
+ */
+struct DismissedSuggestion {
+    int first = 0;
+    int last = 0;
+    QString label;
+
+    bool operator==(const DismissedSuggestion &o) const { return first == o.first && last == o.last && label == o.label; }
+    bool operator!=(const DismissedSuggestion &o) const { return !(*this == o); }
+    bool operator<(const DismissedSuggestion &o) const
+    {
+        return first != o.first ? first < o.first : last != o.last ? last < o.last : label < o.label;
+    }
+};
+
+/** Sorted (operator<), unique. Several labels may be dismissed for one clip. */
+using DismissedSuggestions = std::vector<DismissedSuggestion>;
+
+/** Adds d to dismissed, keeping it sorted and unique. */
+void addDismissal(DismissedSuggestions &dismissed, const DismissedSuggestion &d);
+
+/** Whether d holds on cuts: a clip without a label has exactly its frames. */
+bool dismissalHolds(const DismissedSuggestion &d, const CutList &cuts);
+
+/**
+ * The dismissals that hold on `before`, each moved to the clip of `after` that holds most of
+ * its frames (dropped when that clip has a label): what a renewal of the proposals that turns
+ * the cut list before into after keeps. Sorted, unique.
+ */
+DismissedSuggestions carryDismissals(const DismissedSuggestions &dismissed, const CutList &before, const CutList &after);
+
+/**
+ * suggestions without the dismissed ones: for each dismissal that holds on cuts whose clip
+ * the suggestion shown for it has the dismissed label, that suggestion loses the clip's frames
+ * (what it covers outside the clip stays). Stays sorted and not overlapping.
+ */
+SuggestedLabels withoutDismissed(SuggestedLabels suggestions, const DismissedSuggestions &dismissed, const CutList &cuts);
 
 } // namespace mocapcut

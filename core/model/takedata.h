@@ -64,6 +64,8 @@ struct TakeData {
     QString featureCacheFile;
     /** Labels the project's curated takes suggest (detection method "library"); saved with the take. */
     SuggestedLabels suggestions;
+    /** Label suggestions the user dismissed, by clip: renewed proposals leave them out (saved with the take). */
+    DismissedSuggestions dismissed;
     /** What the last detection run proposed, before the user's edits (saved with the take; may be unset). */
     ProposalRecord proposal;
     /** When the user last edited the take (an undo entry, its undo or redo), ms since the epoch in UTC; 0 = never. Saved with the take. */
