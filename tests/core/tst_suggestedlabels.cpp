@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Suggested labels (the library detector's): which clip shows which suggestion, accepting one
 // or all as undo entries that never replace a typed label, the proposal as one undo entry,
-// and the project file (format version 4 and later: saved, read back, migrated from 3, bad input refused).
+// and the project file (format version 4 and later: saved, read back, migrated from 3, bad input refused);
+// a dismissed suggestion stays dismissed for its clip when the proposals are renewed, and in the file.
 #include "analysis/detector.h"
 #include "document/project.h"
 #include "project/projectio.h"
@@ -9,6 +10,7 @@
 #include "undoroundtrip.h"
 #include "io/projectformat.h"
 #include "io/projectreader.h"
+#include "io/projectwriter.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -252,6 +254,116 @@ private slots:
         LoadError error;
         QVERIFY(!ProjectReader::readFile(path, data, error));
         QVERIFY2(error.message.contains(message), qPrintable(error.toString()));
+    }
+
+    /**
+     * A dismissed suggestion is not proposed again for its clip: a renewal leaves that label out
+     * (the clip holding most of the dismissed frames after new cuts), other labels still come,
+     * and labelling the clip or cutting inside it ends the dismissal. Each step undoes exactly.
+     */
+    void dismissedSuggestionIsNotProposedAgain()
+    {
+        MotionDocument doc(syntheticTake(3000));
+        QVERIFY(doc.applyProposal(libraryOutput({1000, 2000}), threeSuggestions(), libraryParams()).ok());
+        QVERIFY(doc.dismissedSuggestions().empty());
+        QVERIFY(testing::checkUndoRoundTrip(doc, [&] { return doc.dismissSuggestion(1); }).ok);
+        QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("Dismiss suggested label \u201crun\u201d"));
+        QCOMPARE(doc.suggestionFor(1), nullptr);
+        QCOMPARE(doc.dismissedSuggestions(), (DismissedSuggestions{{1000, 1999, QStringLiteral("run")}}));
+
+        // The renewal moves the candidate cut at 1000 to 1010 and suggests "run" again for the clip.
+        const SuggestedLabels renewed{{0, 1009, QStringLiteral("walk"), 0.9}, {1010, 1999, QStringLiteral("run"), 0.8},
+                                      {2000, 2999, QStringLiteral("kick"), 0.5}};
+        QVERIFY(testing::checkUndoRoundTrip(doc, [&] { return doc.applyProposal(libraryOutput({1010, 2000}), renewed, libraryParams()); }).ok);
+        QCOMPARE(doc.cutList().cutFrames(), (std::vector<int>{1010, 2000}));
+        QCOMPARE(doc.suggestionFor(1), nullptr);
+        QCOMPARE(doc.pendingSuggestionCount(), 2);
+        QCOMPARE(doc.suggestionFor(0)->label, QStringLiteral("walk"));
+        QCOMPARE(doc.dismissedSuggestions(), (DismissedSuggestions{{1010, 1999, QStringLiteral("run")}}));
+        QCOMPARE(doc.proposal().labels.size(), size_t(2)); // the record holds what was shown
+
+        // A suggestion spanning the clip and the next: it keeps the next clip, not this one.
+        QVERIFY(doc.applyProposal(libraryOutput({1010, 2000}), {{1010, 2999, QStringLiteral("run"), 0.7}}, libraryParams()).ok());
+        QCOMPARE(doc.suggestions(), (SuggestedLabels{{2000, 2999, QStringLiteral("run"), 0.7}}));
+        QCOMPARE(doc.suggestionFor(1), nullptr);
+        QCOMPARE(doc.suggestionFor(2)->label, QStringLiteral("run"));
+
+        // Another label for the clip is suggested.
+        QVERIFY(doc.applyProposal(libraryOutput({1010, 2000}), {{1010, 1999, QStringLiteral("jog"), 0.6}}, libraryParams()).ok());
+        QCOMPARE(doc.suggestionFor(1)->label, QStringLiteral("jog"));
+        doc.undoStack()->undo();
+
+        // Undoing the dismissal forgets it: the next renewal suggests "run" again.
+        MotionDocument undone(syntheticTake(3000));
+        QVERIFY(undone.applyProposal(libraryOutput({1000, 2000}), threeSuggestions(), libraryParams()).ok());
+        QVERIFY(undone.dismissSuggestion(1).ok());
+        undone.undoStack()->undo();
+        QVERIFY(undone.dismissedSuggestions().empty());
+        QVERIFY(undone.applyProposal(libraryOutput({1010, 2000}), renewed, libraryParams()).ok());
+        QCOMPARE(undone.suggestionFor(1)->label, QStringLiteral("run"));
+
+        // Labelling the clip ends the dismissal: cleared again, the next renewal may suggest "run".
+        {
+            MotionDocument labelled(doc.data());
+            QVERIFY(labelled.setClipLabel(1, QStringLiteral("mine")).ok());
+            QVERIFY(labelled.applyProposal(libraryOutput({1010, 2000}), renewed, libraryParams()).ok());
+            QVERIFY(labelled.dismissedSuggestions().empty());
+            QVERIFY(labelled.setClipLabel(1, QString()).ok());
+            QVERIFY(labelled.applyProposal(libraryOutput({1010, 2000}), renewed, libraryParams()).ok());
+            QCOMPARE(labelled.suggestionFor(1)->label, QStringLiteral("run"));
+        }
+        // A cut inside the clip ends it too.
+        {
+            MotionDocument cut(doc.data());
+            QVERIFY(cut.insertCut(1500).ok());
+            QVERIFY(cut.applyProposal(libraryOutput({1010, 2000}), renewed, libraryParams()).ok());
+            QVERIFY(cut.dismissedSuggestions().empty());
+            QCOMPARE(cut.suggestionFor(cut.clipAt(1200))->label, QStringLiteral("run"));
+        }
+    }
+
+    /** Dismissals are saved with the take ("dismissed") and read back identically; files without the key have none. */
+    void dismissalRoundTripsThroughTheProjectFile()
+    {
+        QTemporaryDir tmp;
+        const QString path = tmp.filePath(QStringLiteral("dismissed.mocapcut"));
+        Project project;
+        project.addTake(syntheticTake(3000));
+        MotionDocument *doc = project.take(0);
+        QVERIFY(doc->applyProposal(libraryOutput({1000, 2000}), threeSuggestions(), libraryParams()).ok());
+        QCOMPARE(ProjectWriter::takeToJson(doc->data(), QString()).contains(QStringLiteral("dismissed")), false);
+        QVERIFY(doc->dismissSuggestion(2).ok());
+        QVERIFY(doc->dismissSuggestion(1).ok());
+        QString why;
+        QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        const QJsonArray saved =
+            readJson(path).value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("dismissed")).toArray();
+        QCOMPARE(saved, (QJsonArray{QJsonObject{{"first", 1000}, {"last", 1999}, {"label", "run"}},
+                                    QJsonObject{{"first", 2000}, {"last", 2999}, {"label", "kick"}}}));
+
+        ProjectData data;
+        LoadError error;
+        QVERIFY2(ProjectReader::readFile(path, data, error), qPrintable(error.toString()));
+        const TakeData &back = data.takes.at(0);
+        QCOMPARE(back.dismissed, doc->dismissedSuggestions());
+        QCOMPARE(ProjectWriter::takeToJson(back, QString()), ProjectWriter::takeToJson(doc->data(), QString()));
+        // Reopened, a renewal still leaves the dismissed labels out.
+        MotionDocument reopened(back);
+        QVERIFY(reopened.applyProposal(libraryOutput({1000, 2000}), threeSuggestions(), libraryParams()).ok());
+        QCOMPARE(reopened.pendingSuggestionCount(), 1);
+        QCOMPARE(reopened.suggestionFor(0)->label, QStringLiteral("walk"));
+
+        // A dismissal outside the take is refused with its position.
+        QJsonObject root = readJson(path);
+        QJsonArray takes = root.value(QStringLiteral("takes")).toArray();
+        QJsonObject take = takes.at(0).toObject();
+        take.insert(QStringLiteral("dismissed"), QJsonArray{QJsonObject{{"first", 2000}, {"last", 3000}, {"label", "kick"}}});
+        takes[0] = take;
+        root.insert(QStringLiteral("takes"), takes);
+        writeJson(path, root);
+        QVERIFY(!ProjectReader::readFile(path, data, error));
+        QVERIFY2(error.message.contains(QStringLiteral("takes[0].dismissed[0]: frames 2000\u20133000 are not a range inside the take")),
+                 qPrintable(error.toString()));
     }
 
     /** The library method in the method list, named in words; a re-detect keeps its proposals. */
