@@ -290,16 +290,16 @@ public:
      * "dismissed" (optional, absent = none): label suggestions the user dismissed, each the
      * frames of its clip and the label, inside the take; kept sorted and unique.
      */
-    bool parseDismissed(const QJsonObject &o, const Where &where, int frames, DismissedSuggestions &out)
+    bool parseDismissed(const Object &o, const Where &where, int frames, DismissedSuggestions &out)
     {
-        QJsonArray json;
+        Array json;
         if (!getArray(o, "dismissed", where, json, true))
             return false;
         for (int i = 0; i < json.size(); ++i) {
             const Where dw(where, "dismissed", i);
             if (!json[i].isObject())
                 return fail(dw, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an object"), json[i]));
-            const QJsonObject s = json[i].toObject();
+            const Object s = json[i].toObject();
             DismissedSuggestion d;
             if (!getInt(s, "first", dw, d.first) || !getInt(s, "last", dw, d.last) || !getString(s, "label", dw, d.label))
                 return false;

@@ -70,7 +70,7 @@ bool sameValue(const FlatJsonValue &flat, const QJsonValue &expected, QString &w
 /**
  * A project of the current format with every field the reader knows: a bone-map override,
  * evidence, labels (one in Chinese, one with escapes), a loop, rejected frames, suggestions,
- * a proposal, the edit time, a second take without a name and with a relative path only.
+ * dismissed suggestions, a proposal, the edit time, a second take without a name and with a relative path only.
  */
 QByteArray richProject()
 {
@@ -246,6 +246,7 @@ private slots:
         QCOMPARE(t.cuts.clipAttributes(0).loop.cycles, 2);
         QCOMPARE(t.cuts.cut(0).evidence.swingLeft, 12.5f);
         QCOMPARE(t.proposal.labels.size(), size_t(1));
+        QCOMPARE(t.dismissed, (DismissedSuggestions{{120, 299, QStringLiteral("Wave")}, {300, 499, QStringLiteral("Kick")}}));
         QCOMPARE(t.source.animation, 1);
         QVERIFY(t.boneMapOverride.has_value());
         QCOMPARE(fast.data.takes[1].source.absolutePath, QStringLiteral("/project/sub/b c.bvh"));
