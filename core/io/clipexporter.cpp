@@ -281,8 +281,11 @@ ExportResult ClipExporter::exportClip(const Take &take, const QString &takeName,
                                       const ExportOptions &options)
 {
     const bool loop = clip.hasLoop();
+    // Numbered as the take's clip list and exportTake() number it, so a clip exported on its own
+    // gets the same file name and manifest entry as in a whole-take export.
+    const int number = clip.index >= 0 ? clip.index + 1 : 1;
     return run({ExportSource{&take, takeName, nullptr, {}}},
-               {Job{0, takeName, 1, clip.label, loop ? clip.loop.first : clip.first, loop ? clip.loop.last : clip.last, loop}},
+               {Job{0, takeName, number, clip.label, loop ? clip.loop.first : clip.first, loop ? clip.loop.last : clip.last, loop}},
                outDir, options);
 }
 

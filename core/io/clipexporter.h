@@ -124,7 +124,10 @@ public:
     /** Just frames [first, last] (e.g. a picked clip), with its own manifest entry. */
     static ExportResult exportRange(const Take &take, const QString &takeName, int first, int last, const QString &label,
                                     const QString &outDir, const ExportOptions &options = {});
-    /** One clip (numbered 1, as exportRange() does): its loop range when it has one inside it (Clip::hasLoop()), else the whole clip. */
+    /**
+     * One clip, numbered as in its take (Clip::index + 1, as exportTake() numbers it; 1 for a clip
+     * without an index): its loop range when it has one inside it (Clip::hasLoop()), else the whole clip.
+     */
     static ExportResult exportClip(const Take &take, const QString &takeName, const Clip &clip, const QString &outDir,
                                    const ExportOptions &options = {});
 

@@ -15,6 +15,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
+
 using namespace mocapcut;
 using namespace mocapcut::testing;
 
@@ -220,6 +222,58 @@ private slots:
         QCOMPARE(QJsonDocument::fromJson(mixed.readAll()).object().value(QStringLiteral("format")).toString(), QStringLiteral("mixed"));
         // the same glTF layout again asks first too (its one file per take exists)
         QCOMPARE(exportDocument(b, tmp.path(), glb).conflicts, QStringList{QStringLiteral("other.glb")});
+    }
+
+    /**
+     * One clip exported on its own keeps its number in the take: clip k is written as "{take}_0k_…"
+     * with clipIndex k in both manifests, the name a whole-take export gives it.
+     */
+    void singleClipKeepsItsNumber()
+    {
+        MotionDocument doc(mTake);
+        for (int f = 300; f < 3000; f += 300)
+            QVERIFY(doc.insertCut(f).ok());
+        QVERIFY(doc.clipCount() >= 9);
+        QVERIFY(doc.setClipLabel(6, QStringLiteral("wave hand")).ok());
+        QTemporaryDir tmp;
+        const ExportResult r = ClipExporter::exportClip(doc.take(), doc.name(), doc.clip(6), tmp.path());
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.clips.size(), 1);
+        QCOMPARE(r.clips[0].clipIndex, 7);
+        QCOMPARE(r.clips[0].file, QStringLiteral("13_29_07_wave_hand.bvh"));
+        QCOMPARE(r.clips[0].start, doc.clip(6).first);
+        QCOMPARE(r.clips[0].end, doc.clip(6).last);
+        QVERIFY(QFileInfo::exists(tmp.filePath(QStringLiteral("13_29_07_wave_hand.bvh"))));
+        QFile json(r.manifestJson);
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonArray clips = QJsonDocument::fromJson(json.readAll()).object().value(QStringLiteral("clips")).toArray();
+        QCOMPARE(clips.size(), 1);
+        QCOMPARE(clips[0].toObject().value(QStringLiteral("clipIndex")).toInt(), 7);
+        QFile csv(r.manifestCsv);
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        QVERIFY(QString::fromUtf8(csv.readAll()).contains(QStringLiteral("\n13_29,7,wave hand,")));
+        // the same name as the whole take's export gives the clip
+        QTemporaryDir whole;
+        const ExportResult all = exportDocument(doc, whole.path());
+        QVERIFY2(all.ok(), qPrintable(all.error));
+        QCOMPARE(all.clips[6].file, r.clips[0].file);
+
+        // Unlabelled clips 8 and then 9 into the same folder: two files, nothing to replace.
+        const ExportResult r8 = ClipExporter::exportClip(doc.take(), doc.name(), doc.clip(7), tmp.path());
+        QVERIFY2(r8.ok(), qPrintable(r8.error));
+        const ExportResult r9 = ClipExporter::exportClip(doc.take(), doc.name(), doc.clip(8), tmp.path());
+        QVERIFY2(r9.ok(), qPrintable(r9.error));
+        QVERIFY(r9.conflicts.isEmpty());
+        QCOMPARE(r8.clips[0].file, QStringLiteral("13_29_08.bvh"));
+        QCOMPARE(r9.clips[0].file, QStringLiteral("13_29_09.bvh"));
+        QList<ExportedClip> manifest;
+        QVERIFY(ClipExporter::readManifest(tmp.path(), manifest));
+        QCOMPARE(manifest.size(), 3);
+        QList<int> indices;
+        for (const ExportedClip &c : manifest)
+            indices << c.clipIndex;
+        std::sort(indices.begin(), indices.end());
+        QCOMPARE(indices, (QList<int>{7, 8, 9}));
     }
 
     /** Pick a frame of an unsegmented take, export just its clip. */

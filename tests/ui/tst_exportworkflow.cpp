@@ -27,6 +27,8 @@
 #include <QTimer>
 #include <QToolButton>
 
+#include <algorithm>
+
 using namespace mocapcut;
 using namespace mocapcut::uitest;
 
@@ -60,6 +62,45 @@ private slots:
         QVERIFY(button->menu()->actions().contains(w.actions()->exportSelectedClip));
         QVERIFY(w.openPaths({sampleTakePath()}));
         QVERIFY(all->isEnabled());
+    }
+
+    /**
+     * Export Selected Clip writes the clip under its number in the take (file name and manifest), so
+     * clips 8 and 9 exported one after the other into one folder are two files, nothing to replace.
+     */
+    void selectedClipKeepsItsNumber()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc);
+        doc->removeCutsInRange(1, doc->frameCount() - 1);
+        for (int f = 300; f < 3000; f += 300)
+            QVERIFY(doc->insertCut(f).ok());
+        QVERIFY(doc->setClipLabel(6, QStringLiteral("wave hand")).ok());
+        QStringList asked;
+        w.documents()->setOverwriteQuestion([&](const QString &, const QStringList &files) {
+            asked += files;
+            return false;
+        });
+        QTemporaryDir dir;
+        QVERIFY(w.documents()->exportClip(6, dir.path()));
+        QVERIFY(w.documents()->exportClip(7, dir.path()));
+        QVERIFY(w.documents()->exportClip(8, dir.path()));
+        QVERIFY(asked.isEmpty());
+        QList<ExportedClip> manifest;
+        QVERIFY(ClipExporter::readManifest(dir.path(), manifest));
+        QCOMPARE(manifest.size(), 3);
+        std::sort(manifest.begin(), manifest.end(), [](const ExportedClip &a, const ExportedClip &b) { return a.clipIndex < b.clipIndex; });
+        QCOMPARE(manifest[0].clipIndex, 7);
+        QCOMPARE(QFileInfo(manifest[0].file).completeBaseName(), QStringLiteral("13_29_07_wave_hand"));
+        QCOMPARE(manifest[1].clipIndex, 8);
+        QCOMPARE(QFileInfo(manifest[1].file).completeBaseName(), QStringLiteral("13_29_08"));
+        QCOMPARE(manifest[2].clipIndex, 9);
+        QCOMPARE(QFileInfo(manifest[2].file).completeBaseName(), QStringLiteral("13_29_09"));
+        for (const ExportedClip &c : manifest)
+            QVERIFY(QFileInfo::exists(dir.filePath(c.file)));
     }
 
     /** Every take into one folder; a second export asks before replacing anything. */
