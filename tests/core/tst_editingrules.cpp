@@ -3,6 +3,7 @@
 // survive re-detection; parameter gestures, marking while watching and the project lock.
 #include "analysis/detector.h"
 #include "project/autosavemanager.h"
+#include "document/cutdrag.h"
 #include "document/project.h"
 #include "project/projectio.h"
 #include "project/projectlock.h"
@@ -21,6 +22,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+
+#include <cmath>
 
 using namespace mocapcut;
 using namespace mocapcut::testing;
@@ -205,6 +208,49 @@ private slots:
         g.close();
         QVERIFY(!ProjectReader::readFile(g.fileName(), data, error));
         QVERIFY2(error.message.contains(QStringLiteral("takes[0].rejected[0]")), qPrintable(error.toString()));
+    }
+
+    // --- a dragged cut keeps the minimum clip on both sides --------------------------
+
+    /**
+     * A drag stops the detector's minimum clip (the distance re-detection keeps from a confirmed
+     * cut) short of a neighbour, not one frame short: the cut at 667 dragged past the one at 821
+     * stops at 821 - minimum, and no clip of a frame is left.
+     */
+    void aDraggedCutKeepsTheMinimumClipOnBothSides()
+    {
+        MotionDocument doc(syntheticTake(3000, {400, 667, 821}));
+        const int minClip = CutDrag::minClipFrames(doc);
+        QCOMPARE(minClip, int(std::lround(minClipSeconds(doc.detectionParams()) / doc.frameTime())));
+        QCOMPARE(minClip, 60); // the swing rule's 0.5 s at 120 fps
+        const int i = doc.indexOfCut(667);
+        QCOMPARE(CutDrag::clampTarget(doc, i, 900), 821 - minClip);
+        QCOMPARE(CutDrag::clampTarget(doc, i, 820), 821 - minClip);
+        QCOMPARE(CutDrag::clampTarget(doc, i, 300), 400 + minClip);
+        QCOMPARE(CutDrag::clampTarget(doc, i, 700), 700); // room enough: where the mouse is
+        QVERIFY(doc.moveCut(667, CutDrag::clampTarget(doc, i, 900)).ok());
+        QCOMPARE(doc.clip(i + 1).frameCount(), minClip);
+        // The take's ends count as neighbours.
+        QCOMPARE(CutDrag::clampTarget(doc, 0, 1), minClip);
+        QCOMPARE(CutDrag::clampTarget(doc, 2, 2999), 3000 - minClip);
+        // A parameter of the detection that sets the minimum sets it for drags too.
+        DetectionParams p = doc.detectionParams();
+        p.minGapSeconds = 1.0;
+        QVERIFY(doc.setDetectionParams(p, false).ok());
+        QCOMPARE(CutDrag::minClipFrames(doc), 120);
+        QCOMPARE(CutDrag::clampTarget(doc, 2, 2999), 3000 - 120);
+        // A cut already closer than that to a neighbour may stay, and move away, but not come closer.
+        CutList tight = CutList::fromCuts(100, {});
+        for (int f : {20, 25, 60}) {
+            Cut c;
+            c.frame = f;
+            c.state = CutState::Confirmed;
+            tight.insert(c);
+        }
+        QCOMPARE(CutDrag::clampTarget(tight, 1, 21, 10), 25);
+        QCOMPARE(CutDrag::clampTarget(tight, 1, 40, 10), 40);
+        QCOMPARE(CutDrag::clampTarget(tight, 1, 59, 10), 50);
+        QCOMPARE(CutDrag::clampTarget(tight, 1, 59, 1), tight.clampMoveTarget(1, 59)); // 1: anywhere between the neighbours
     }
 
     // --- confirmed cuts and labels survive detection ------------------------------

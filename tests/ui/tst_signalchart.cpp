@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "analysis/detector.h"
 #include "chart/loopbrackets.h"
+#include "document/cutdrag.h"
 #include "signalcharttestutil.h"
 
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
 #include <QWheelEvent>
+
+#include <cmath>
 
 using namespace mocapcut;
 using namespace mocapcut::uitest;
@@ -82,6 +86,30 @@ private slots:
         mDoc->undoStack()->undo();
         QCOMPARE(mDoc->cut(i).frame, from);
         QCOMPARE(mDoc->undoStack()->index(), before);
+    }
+
+    /**
+     * Dragging a cut past its neighbour stops the editing rules' minimum clip short of it (not one
+     * frame short), on either side: no clip of a frame or two is left behind.
+     */
+    void dragStopsAMinimumClipBeforeTheNeighbour()
+    {
+        const int minClip = CutDrag::minClipFrames(*mDoc);
+        QVERIFY2(minClip > 2, qPrintable(QString::number(minClip)));
+        QCOMPARE(minClip, int(std::lround(minClipSeconds(mDoc->detectionParams()) / mDoc->frameTime())));
+        const int i = roomyCut();
+        const int from = mDoc->cut(i).frame;
+        const int next = mDoc->cut(i + 1).frame, previous = mDoc->cut(i - 1).frame;
+        const int cuts = mDoc->cutCount();
+        drag(from, next + 40);
+        QCOMPARE(mDoc->cutCount(), cuts);
+        QCOMPARE(mDoc->cut(i).frame, next - minClip);
+        QCOMPARE(mDoc->clip(i + 1).frameCount(), minClip);
+        QCOMPARE(mDoc->cut(i + 1).frame, next);
+        drag(next - minClip, previous - 40);
+        QCOMPARE(mDoc->cut(i).frame, previous + minClip);
+        QCOMPARE(mDoc->clip(i).frameCount(), minClip);
+        QCOMPARE(mDoc->cut(i - 1).frame, previous);
     }
 
     void dragBackToStartLeavesNoEntry()

@@ -6,6 +6,7 @@
 
 #include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
+#include "document/cutdrag.h"
 #include "document/motiondocument.h"
 #include "loopbrackets.h"
 
@@ -62,7 +63,8 @@ int SignalChart::dragTarget(double x, bool noSnap) const
         frame = mSnapper.snap(frame, tol);
     }
     const int index = mDocument->indexOfCut(mDragFrame);
-    return index >= 0 ? mDocument->cutList().clampMoveTarget(index, frame) : frame;
+    // Every clip keeps the editing rules' minimum length: the cut stops short of its neighbours.
+    return index >= 0 ? CutDrag::clampTarget(*mDocument, index, frame) : frame;
 }
 
 int SignalChart::rejectedNear(double x) const
