@@ -3838,18 +3838,6 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <source>&amp;Insert Cut at Playhead	I</source>
-        <translation>在播放头处插入分割点(&amp;I)	I</translation>
-    </message>
-    <message>
-        <source>&amp;Delete Selected Cut	Del</source>
-        <translation>删除所选分割点(&amp;D)	Del</translation>
-    </message>
-    <message>
-        <source>&amp;Confirm Selected Cut	Enter</source>
-        <translation>确认所选分割点(&amp;C)	Enter</translation>
-    </message>
-    <message>
         <source>&amp;Previous Cut</source>
         <translation>上一个分割点(&amp;P)</translation>
     </message>
@@ -3972,6 +3960,18 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Go to the next take that is not curated, least confident proposal first (among the takes the filter shows)</source>
         <translation>转到下一个尚未整理的运动序列，提议置信度最低的优先（在筛选出的运动序列中）</translation>
+    </message>
+    <message>
+        <source>&amp;Insert Cut at Playhead</source>
+        <translation>在播放头处插入分割点(&amp;I)</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Selected Cut</source>
+        <translation>删除所选分割点(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Confirm Selected Cut</source>
+        <translation>确认所选分割点(&amp;C)</translation>
     </message>
 </context>
 <context>
@@ -4516,18 +4516,6 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Shift+Wheel</source>
         <translation>Shift+滚轮</translation>
-    </message>
-    <message>
-        <source>Insert a cut at the playhead</source>
-        <translation>在播放头处插入分割点</translation>
-    </message>
-    <message>
-        <source>Delete the selected cut</source>
-        <translation>删除选中的分割点</translation>
-    </message>
-    <message>
-        <source>Confirm the selected cut</source>
-        <translation>确认选中的分割点</translation>
     </message>
     <message>
         <source>Cancel a drag (the cut goes back), or clear the selection</source>

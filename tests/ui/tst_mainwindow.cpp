@@ -19,11 +19,14 @@
 #include "window/preferences.h"
 #include "window/preferencesdialog.h"
 #include "window/shortcutsdialog.h"
+#include "skeleton/skeletonview.h"
 
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
+#include <QApplication>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
@@ -250,6 +253,91 @@ private slots:
         w.chart()->setFocus();
         QTest::keyClick(w.chart(), Qt::Key_Right);
         QCOMPARE(w.playback()->currentFrame(), 101);
+    }
+
+    /**
+     * The Edit menu's cut shortcuts work wherever the focus is in the window: with the 3D player
+     * focused, I and Ins insert a cut at the playhead, Enter confirms the selected cut, Del and
+     * Backspace delete it. A focused text field (the clip label editor) keeps I, Backspace, Del
+     * and Enter for typing: the cuts stay as they are and Enter commits the label.
+     */
+    void cutShortcutsWorkWhereverTheFocusIs()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc);
+        QCOMPARE(w.actions()->insertCut->shortcuts(), (QList<QKeySequence>{QKeySequence(Qt::Key_I), QKeySequence(Qt::Key_Insert)}));
+        QCOMPARE(w.actions()->deleteCut->shortcuts().first(), QKeySequence(Qt::Key_Delete));
+        QCOMPARE(w.actions()->confirmCut->shortcuts().first(), QKeySequence(Qt::Key_Return));
+        int candidate = -1;
+        for (const Cut &c : doc->cutList().cuts())
+            if (!c.isConfirmed() && candidate < 0)
+                candidate = c.frame;
+        QVERIFY(candidate > 0);
+        int free = 1000;
+        while (doc->indexOfCut(free) >= 0 || doc->indexOfCut(free + 500) >= 0)
+            ++free;
+
+        // The 3D view, or where it would be without OpenGL (offscreen): the note, made focusable.
+        QWidget *player = w.skeletonView();
+        if (!player) {
+            player = w.findChild<QWidget *>(QStringLiteral("skeletonUnavailable"));
+            QVERIFY(player);
+            player->setFocusPolicy(Qt::StrongFocus);
+        }
+        player->setFocus();
+        QCOMPARE(QApplication::focusWidget(), player);
+        const int cuts = doc->cutCount();
+        w.playback()->setFrame(free);
+        QTest::keyClick(player, Qt::Key_I);
+        QVERIFY(doc->indexOfCut(free) >= 0);
+        QVERIFY(doc->cut(doc->indexOfCut(free)).isConfirmed());
+        w.playback()->setFrame(free + 500);
+        QTest::keyClick(player, Qt::Key_Insert);
+        QVERIFY(doc->indexOfCut(free + 500) >= 0);
+        QCOMPARE(doc->cutCount(), cuts + 2);
+        w.chart()->setSelectedCutFrame(candidate);
+        QTest::keyClick(player, Qt::Key_Return);
+        QVERIFY(doc->cut(doc->indexOfCut(candidate)).isConfirmed());
+        QTest::keyClick(player, Qt::Key_Delete);
+        QCOMPARE(doc->indexOfCut(candidate), -1);
+        w.chart()->setSelectedCutFrame(free);
+        QTest::keyClick(player, Qt::Key_Backspace);
+        QCOMPARE(doc->indexOfCut(free), -1);
+        QCOMPARE(doc->cutCount(), cuts);
+        QCOMPARE(QApplication::focusWidget(), player);
+
+        // The label editor keeps the keys: typing, Backspace, Del, and Enter to commit.
+        const int clip = doc->clipAt(free + 500);
+        w.chart()->setSelectedCutFrame(free + 500);
+        ClipListView *list = w.clipList();
+        QVERIFY(list->isVisible());
+        const QModelIndex idx = list->clipModel()->index(clip, ClipTableModel::LabelColumn);
+        list->setCurrentIndex(idx);
+        list->edit(idx);
+        auto *editor = list->findChild<QLineEdit *>(QStringLiteral("clipLabelEditor"));
+        QVERIFY(editor);
+        editor->setFocus();
+        QCOMPARE(QApplication::focusWidget(), editor);
+        QTest::keyClicks(editor, QStringLiteral("kicks"));
+        QTest::keyClick(editor, Qt::Key_Backspace);
+        QTest::keyClick(editor, Qt::Key_Home);
+        QTest::keyClick(editor, Qt::Key_Delete);
+        QTest::keyClick(editor, Qt::Key_I);
+        QTest::keyClick(editor, Qt::Key_Insert);
+        QCOMPARE(editor->text(), QStringLiteral("iick"));
+        QCOMPARE(doc->cutCount(), cuts);
+        QVERIFY(doc->indexOfCut(free + 500) >= 0);
+        QSignalSpy confirmed(w.actions()->confirmCut, &QAction::triggered);
+        QTest::keyClick(editor, Qt::Key_Return);
+        QTRY_COMPARE(doc->clip(clip).label, QStringLiteral("iick"));
+        QCOMPARE(confirmed.size(), 0);
+        QCOMPARE(doc->cutCount(), cuts);
+        QVERIFY(doc->indexOfCut(free + 500) >= 0);
     }
 
     void paramLabelFollowsTheMethod()

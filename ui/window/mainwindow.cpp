@@ -36,6 +36,7 @@
 #include "window/preferencesdialog.h"
 #include "window/shortcutsdialog.h"
 #include "window/sliderkeysfilter.h"
+#include "window/textfieldkeysfilter.h"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -70,6 +71,7 @@ MainWindow::MainWindow(QWidget *parent)
     setDockNestingEnabled(true);
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks | QMainWindow::AllowTabbedDocks);
     qApp->installEventFilter(new SliderKeysFilter(this));
+    qApp->installEventFilter(new TextFieldKeysFilter(this));
     createDocks();
     createToolBar();
     createMenus();

@@ -73,12 +73,12 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     connect(undoGroup, &QUndoGroup::undoTextChanged, undo, [this](const QString &t) { setUndoText(undo, false, t); });
     connect(undoGroup, &QUndoGroup::redoTextChanged, redo, [this](const QString &t) { setUndoText(redo, true, t); });
 
-    // Cut edits: menu entries for what the chart does with keys; the chart keeps the
-    // keyboard shortcuts itself (they only make sense while it has focus).
-    insertCut = make("actionInsertCut", "insert-cut", {});
+    // Cut edits: window-wide, wherever the focus is (the chart, the 3D player, the clip list);
+    // a focused text field keeps I, Del, Backspace and Enter for typing (TextFieldKeysFilter).
+    insertCut = make("actionInsertCut", "insert-cut", {QKeySequence(Qt::Key_I), QKeySequence(Qt::Key_Insert)});
     markCut = make("actionMarkCut", nullptr, {QKeySequence(Qt::Key_M)});
-    deleteCut = make("actionDeleteCut", "delete-cut", {});
-    confirmCut = make("actionConfirmCut", "accept", {});
+    deleteCut = make("actionDeleteCut", "delete-cut", {QKeySequence(Qt::Key_Delete), QKeySequence(Qt::Key_Backspace)});
+    confirmCut = make("actionConfirmCut", "accept", {QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)});
     previousCut = make("actionPreviousCut", "prev-cut", {QKeySequence(Qt::CTRL | Qt::Key_Left)});
     nextCut = make("actionNextCut", "next-cut", {QKeySequence(Qt::CTRL | Qt::Key_Right)});
 
@@ -122,12 +122,12 @@ void MainWindowActions::retranslate()
     quit->setText(tr("&Quit"));
     setUndoText(undo, false, undo->property("commandText").toString());
     setUndoText(redo, true, redo->property("commandText").toString());
-    insertCut->setText(tr("&Insert Cut at Playhead\tI"));
+    insertCut->setText(tr("&Insert Cut at Playhead"));
     markCut->setText(tr("&Mark Cut While Watching"));
     markCut->setToolTip(tr("Press M while the take plays: a confirmed cut where you saw the change "
                            "(the reaction time before, see Preferences), snapped to a detected change when Snap is on"));
-    deleteCut->setText(tr("&Delete Selected Cut\tDel"));
-    confirmCut->setText(tr("&Confirm Selected Cut\tEnter"));
+    deleteCut->setText(tr("&Delete Selected Cut"));
+    confirmCut->setText(tr("&Confirm Selected Cut"));
     previousCut->setText(tr("&Previous Cut"));
     nextCut->setText(tr("&Next Cut"));
     preferences->setText(tr("Pre&ferences\u2026"));

@@ -54,7 +54,7 @@ QList<ShortcutRow> ShortcutsDialog::actionRows(const QList<QAction *> &actions)
         }
         if (keys.isEmpty())
             continue;
-        // Menu texts carry mnemonics and sometimes a "\tKey" hint for keys the chart handles;
+        // Menu texts carry mnemonics (and may carry a "\tKey" hint);
         // Undo and Redo name the command they would undo, which is not what the key does.
         const QVariant name = a->property("shortcutName");
         QString text = (name.isValid() ? name.toString() : a->text()).section(QLatin1Char('\t'), 0, 0);
@@ -79,9 +79,6 @@ QList<ShortcutRow> ShortcutsDialog::gestureRows()
         {tr("Drag the background"), tr("Pan"), chart},
         {tr("Wheel"), tr("Zoom around the mouse"), chart},
         {tr("Shift+Wheel"), tr("Pan"), chart},
-        {QStringLiteral("I, Ins"), tr("Insert a cut at the playhead"), chart},
-        {QStringLiteral("Del, Backspace"), tr("Delete the selected cut"), chart},
-        {QStringLiteral("Enter"), tr("Confirm the selected cut"), chart},
         {QStringLiteral("Esc"), tr("Cancel a drag (the cut goes back), or clear the selection"), chart},
         {QStringLiteral("+, -"), tr("Zoom in, out around the playhead"), chart},
         {QStringLiteral("F"), tr("Show the whole take"), chart},
