@@ -29,6 +29,31 @@ bool setWriterPid(const QString &recoveryFile, qint64 pid)
     return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(QJsonDocument(root).toJson()) > 0;
 }
 
+/** The sample take in a new project saved at path, with its autosave: how every crash test starts. */
+bool startSavedProject(const QString &take, const QString &path, Project *&project, AutosaveManager *&autosave)
+{
+    project = new Project;
+    TakeData d;
+    LoadError error;
+    QString why;
+    if (!loadNewTake(take, d, error))
+        return false;
+    project->addTake(std::move(d));
+    if (!saveProject(*project, path, &why))
+        return false;
+    autosave = new AutosaveManager(project);
+    return true;
+}
+
+/** "Crash": the autosave goes without discard(), so its recovery file stays as a crash leaves it. */
+void abandonAutosave(Project *project, AutosaveManager *autosave)
+{
+    autosave->setEnabled(false);
+    autosave->disconnect();
+    project->disconnect(autosave);
+    delete autosave;
+}
+
 /**
  * The session lock another running process (pid, program name) would hold: a QLockFile's
  * own content (so host and boot ids are right) with that process's pid and name.
@@ -135,14 +160,9 @@ private slots:
         CutList expected;
         QString recoveryFile;
         {
-            auto *project = new Project;
-            TakeData d;
-            LoadError error;
-            QVERIFY(loadNewTake(mTake, d, error));
-            project->addTake(std::move(d));
-            QString why;
-            QVERIFY(saveProject(*project, projectPath, &why));
-            auto *autosave = new AutosaveManager(project);
+            Project *project = nullptr;
+            AutosaveManager *autosave = nullptr;
+            QVERIFY(startSavedProject(mTake, projectPath, project, autosave));
             MotionDocument *doc = project->take(0);
             QVERIFY(doc->insertCut(1234).ok());
             QVERIFY(doc->setClipLabel(doc->clipAt(1234), QStringLiteral("recovered label")).ok());
@@ -150,22 +170,9 @@ private slots:
             QVERIFY(autosave->saveNow());
             expected = doc->cutList();
             recoveryFile = autosave->recoveryFile();
-            // "crash": nothing is closed cleanly; the objects are leaked on purpose, but the
-            // recovery must not be written by this process id, so rewrite its pid.
-            QFile f(recoveryFile);
-            QVERIFY(f.open(QIODevice::ReadOnly));
-            QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
-            f.close();
-            QJsonObject rec = root.value(QStringLiteral("recovery")).toObject();
-            rec.insert(QStringLiteral("pid"), 999999);
-            root.insert(QStringLiteral("recovery"), rec);
-            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-            f.write(QJsonDocument(root).toJson());
-            f.close();
-            autosave->setEnabled(false);
-            autosave->disconnect();
-            project->disconnect(autosave);
-            delete autosave;  // without discard(): the file stays as after a crash
+            // The recovery must not be written by this process id (its own is never offered).
+            QVERIFY(setWriterPid(recoveryFile, 999999));
+            abandonAutosave(project, autosave);
             delete project;
         }
         QVERIFY(QFile::exists(recoveryFile));
@@ -207,24 +214,18 @@ private slots:
         const QString projectPath = mWork.filePath(QStringLiteral("changed.mocapcut"));
         QString recoveryFile;
         {
-            auto *project = new Project;
-            TakeData d;
-            LoadError error;
-            QVERIFY(loadNewTake(mTake, d, error));
-            project->addTake(std::move(d));
-            QString why;
-            QVERIFY(saveProject(*project, projectPath, &why));
-            auto *autosave = new AutosaveManager(project);
+            Project *project = nullptr;
+            AutosaveManager *autosave = nullptr;
+            QVERIFY(startSavedProject(mTake, projectPath, project, autosave));
             QVERIFY(project->take(0)->insertCut(1234).ok());
             QVERIFY(autosave->saveNow());
             recoveryFile = autosave->recoveryFile();
             QVERIFY(setWriterPid(recoveryFile, 999998));
-            autosave->setEnabled(false);
-            autosave->disconnect();
-            project->disconnect(autosave);
-            delete autosave; // without discard(): as after a crash
+            abandonAutosave(project, autosave);
             // Another program rewrites the project file meanwhile (a second take).
             TakeData more;
+            LoadError error;
+            QString why;
             QVERIFY(loadNewTake(mTake, more, error));
             project->addTake(std::move(more));
             QVERIFY(saveProject(*project, projectPath, &why, true));
