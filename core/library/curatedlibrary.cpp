@@ -33,10 +33,13 @@ bool isCurated(const CutList &cuts, bool hasFeatures)
     if (cuts.clipCount() > 0)
         count(0);
     for (const Cut &c : cuts.cuts()) {
-        if (c.isConfirmed()) {
-            confirmed = true;
-            count(c.frame);
-        }
+        // A candidate left means the review is not finished: the clips between confirmed cuts may
+        // still hold a boundary the user would confirm, and the proposal's score would count the
+        // candidate as deleted.
+        if (!c.isConfirmed())
+            return false;
+        confirmed = true;
+        count(c.frame);
     }
     return confirmed && labelled >= kMinimumLabelledClips;
 }

@@ -33,9 +33,9 @@ constexpr int kMinimumCuratedTakes = 1;
 constexpr int kMinimumLabelledClips = 2;
 
 /**
- * Whether a take counts as curated: at least one confirmed cut and at least
- * kMinimumLabelledClips labelled, not excluded clips between its confirmed cuts (the clips
- * curatedTakeOf() gives the library).
+ * Whether a take counts as curated: every cut confirmed (no candidate left to review), at least
+ * one cut, and at least kMinimumLabelledClips labelled, not excluded clips between its cuts (the
+ * clips curatedTakeOf() gives the library).
  */
 bool isCurated(const MotionDocument &take);
 /** The same on values: a take's cut list and whether it has features (e.g. in the feature cache). */

@@ -223,8 +223,15 @@ private slots:
             MotionDocument *d = p->take(0);
             QVERIFY(d->insertCut(469).ok());
             QVERIFY(d->insertCut(1213).ok());
-            // Two labelled clips, each starting at a confirmed cut (or the take's start): the
-            // minimum a curated take needs; candidates may lie between them.
+            // The detector's candidates rejected (a take with one left is still under review)
+            QList<int> candidates;
+            for (const Cut &c : d->cutList().cuts())
+                if (!c.isConfirmed())
+                    candidates << c.frame;
+            for (int frame : candidates)
+                QVERIFY(d->removeCut(frame).ok());
+            // and two labelled clips, each starting at a confirmed cut (or the take's start): the
+            // minimum a curated take needs.
             QVERIFY(d->setClipLabel(0, QStringLiteral("JumpJack")).ok());
             QVERIFY(d->setClipLabel(d->cutList().clipAt(469), QStringLiteral("Twist")).ok());
         }

@@ -48,12 +48,21 @@ TakeData proposedTake(const QString &name, double confidence)
     return d;
 }
 
-/** Labels two clips between confirmed cuts: the take becomes curated (isCurated()). */
+/**
+ * Confirms every cut and labels two clips: the take becomes curated (isCurated()); with one
+ * candidate left unreviewed it is not.
+ */
 void curate(MotionDocument &doc)
 {
-    QVERIFY(doc.confirmCuts({doc.cut(0).frame, doc.cut(1).frame}).ok());
     QVERIFY(doc.setClipLabel(0, QStringLiteral("JumpJack")).ok());
     QVERIFY(doc.setClipLabel(1, QStringLiteral("Twist")).ok());
+    QList<int> frames;
+    for (const Cut &c : doc.cutList().cuts())
+        frames << c.frame;
+    QVERIFY(frames.size() >= 2);
+    QVERIFY(doc.confirmCuts(frames.mid(0, frames.size() - 1)).ok());
+    QVERIFY(!isCurated(doc)); // the last candidate still waits for review
+    QVERIFY(doc.confirmCuts({frames.last()}).ok());
     QVERIFY(isCurated(doc));
 }
 
