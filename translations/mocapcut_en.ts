@@ -228,6 +228,13 @@
             <numerusform>%n clips labelled “%1” in %2</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>hint: move the missing file(s) back, or give the take(s) their new place: &quot;source&quot; in the project file, or Take ▸ Locate Source File… in the editor (%n take(s) without a source file)</source>
+        <translation>
+            <numerusform>hint: move the missing file back, or give the take its new place: &quot;source&quot; in the project file, or Take ▸ Locate Source File… in the editor (%n take without a source file)</numerusform>
+            <numerusform>hint: move the missing files back, or give the takes their new place: &quot;source&quot; in the project file, or Take ▸ Locate Source File… in the editor (%n takes without a source file)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -359,6 +366,44 @@
         <translation>
             <numerusform>%n loop range fits inside its clip again and is kept.</numerusform>
             <numerusform>%n loop ranges fit inside their clips again and are kept.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>OpenFailureReport</name>
+    <message numerus="yes">
+        <source>%n file(s) could not be opened:</source>
+        <translation>
+            <numerusform>%n file could not be opened:</numerusform>
+            <numerusform>%n files could not be opened:</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) opened with problems:</source>
+        <translation>
+            <numerusform>%n file opened with problems:</numerusform>
+            <numerusform>%n files opened with problems:</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) could not be opened</source>
+        <translation>
+            <numerusform>%n file could not be opened</numerusform>
+            <numerusform>%n files could not be opened</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n opened with problems</source>
+        <translation>
+            <numerusform>%n opened with problems</numerusform>
+            <numerusform>%n opened with problems</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more (Show Details)</source>
+        <translation>
+            <numerusform>… and %n more (Show Details)</numerusform>
+            <numerusform>… and %n more (Show Details)</numerusform>
         </translation>
     </message>
 </context>
@@ -503,6 +548,13 @@
         <translation>
             <numerusform>%n take</numerusform>
             <numerusform>%n takes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Take ▸ Locate Source File… points a take to the file it should use now (%n take(s) without a source file).</source>
+        <translation>
+            <numerusform>Take ▸ Locate Source File… points a take to the file it should use now (%n take without a source file).</numerusform>
+            <numerusform>Take ▸ Locate Source File… points a take to the file it should use now (%n takes without a source file).</numerusform>
         </translation>
     </message>
 </context>

@@ -1824,6 +1824,35 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>The command to run (listed under Commands above).</source>
         <translation>要运行的命令（见上方“命令”列表）。</translation>
     </message>
+    <message numerus="yes">
+        <source>hint: move the missing file(s) back, or give the take(s) their new place: &quot;source&quot; in the project file, or Take ▸ Locate Source File… in the editor (%n take(s) without a source file)</source>
+        <translation>
+            <numerusform>提示：把缺失的文件移回原处，或告诉运动序列文件的新位置：修改项目文件中的 &quot;source&quot;，或在编辑器中使用“运动序列 ▸ 定位源文件…”（%n 个运动序列没有源文件）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: skipped: its source file is missing</source>
+        <translation>%1：已跳过：源文件缺失</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <comment>detect table: a maximum of the signal</comment>
+        <translation>极大</translation>
+    </message>
+    <message>
+        <source>min</source>
+        <comment>detect table: a minimum of the signal</comment>
+        <translation>极小</translation>
+    </message>
+    <message>
+        <source>score</source>
+        <comment>detect table: a cut scored by a detector</comment>
+        <translation>得分</translation>
+    </message>
+    <message>
+        <source>skipped: its source file is missing</source>
+        <translation>已跳过：源文件缺失</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1839,10 +1868,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>Cannot write %1: %2</source>
         <translation>无法写入 %1：%2</translation>
     </message>
-    <message>
-        <source>The source of %1 is missing: %2</source>
-        <translation>%1 的源文件缺失：%2</translation>
-    </message>
     <message numerus="yes">
         <source>The folder %1 already holds %n file(s) this export would replace, such as %2.</source>
         <translation>
@@ -1856,6 +1881,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>Cannot read %1: %2</source>
         <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>The source of %1 is missing (%2); nothing was exported.</source>
+        <translation>%1 的源文件缺失（%2）；未导出任何内容。</translation>
     </message>
 </context>
 <context>
@@ -2342,6 +2371,61 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     </message>
 </context>
 <context>
+    <name>OpenFailureReport</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) could not be opened:</source>
+        <translation>
+            <numerusform>%n 个文件无法打开：</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) opened with problems:</source>
+        <translation>
+            <numerusform>%n 个文件已打开，但有问题：</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1; %2:</source>
+        <extracomment>%1 is &quot;N files could not be opened&quot;, %2 &quot;M opened with problems&quot;</extracomment>
+        <translation>%1；%2：</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) could not be opened</source>
+        <translation>
+            <numerusform>%n 个文件无法打开</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n opened with problems</source>
+        <translation>
+            <numerusform>%n 个已打开但有问题</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 (opened)</source>
+        <comment>a take that opened with a warning</comment>
+        <translation>%1（已打开）</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more (Show Details)</source>
+        <translation>
+            <numerusform>… 另有 %n 个（见“显示详细信息”）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Some Files Did Not Open</source>
+        <translation>部分文件未能打开</translation>
+    </message>
+    <message>
+        <source>Files Opened With Problems</source>
+        <translation>文件已打开，但有问题</translation>
+    </message>
+</context>
+<context>
     <name>ProjectFormat</name>
     <message>
         <source>version 1 file without a “take” object</source>
@@ -2381,12 +2465,12 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>无法读取 %1：%2</translation>
     </message>
     <message>
-        <source>%1 was not found; its cuts are kept. Use Locate… to point to the file.</source>
-        <translation>找不到 %1；其分割点已保留。请使用“定位…”指定该文件。</translation>
-    </message>
-    <message>
         <source>OK</source>
         <translation>正常</translation>
+    </message>
+    <message>
+        <source>%1 was not found; its cuts are kept.</source>
+        <translation>找不到 %1；其分割点已保留。</translation>
     </message>
 </context>
 <context>
@@ -2428,10 +2512,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>a number</source>
         <translation>数字</translation>
-    </message>
-    <message>
-        <source>an integer</source>
-        <translation>整数</translation>
     </message>
     <message>
         <source>nothing</source>
@@ -2558,6 +2638,56 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>“%1” is not a date and time (ISO 8601, such as 2026-12-24T01:02:03Z)</source>
         <translation>“%1”不是日期和时间（ISO 8601，例如 2026-12-24T01:02:03Z）</translation>
+    </message>
+    <message>
+        <source>proposed cut %1</source>
+        <translation>提议的第 %1 个分割点</translation>
+    </message>
+    <message>
+        <source>cut %1</source>
+        <translation>第 %1 个分割点</translation>
+    </message>
+    <message>
+        <source>clip %1</source>
+        <translation>第 %1 个运动片段</translation>
+    </message>
+    <message>
+        <source>rejected cut %1</source>
+        <translation>第 %1 个被拒绝的分割点</translation>
+    </message>
+    <message>
+        <source>label suggestion %1</source>
+        <translation>第 %1 个建议标签</translation>
+    </message>
+    <message>
+        <source>proposed label %1</source>
+        <translation>提议的第 %1 个标签</translation>
+    </message>
+    <message>
+        <source>dismissed suggestion %1</source>
+        <translation>第 %1 个已忽略的建议</translation>
+    </message>
+    <message>
+        <source>take %1</source>
+        <translation>第 %1 个运动序列</translation>
+    </message>
+    <message>
+        <source>%1: %2 (%3)</source>
+        <translation>%1：%2（%3）</translation>
+    </message>
+    <message>
+        <source>%1: %2: %3 (%4)</source>
+        <extracomment>%1 the take (its file), %2 the place in the take (&quot;cut 2 frame&quot;), %3 what is wrong, %4 the place in the file</extracomment>
+        <translation>%1：%2：%3（%4）</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <comment>a take&apos;s name and its source file</comment>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>a whole number</source>
+        <translation>整数</translation>
     </message>
 </context>
 <context>
@@ -2775,10 +2905,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
 <context>
     <name>mocapcut::BoneMappingDialog</name>
     <message>
-        <source>Bone Mapping</source>
-        <translation>骨骼映射</translation>
-    </message>
-    <message>
         <source>For each bone choose the joint nearer the root and the joint farther from it. The feature is the angle of each limb bone to the spine axis.</source>
         <translation>为每根骨骼选择靠近根部的关节和远离根部的关节。特征是每根肢体骨骼与脊柱轴之间的夹角。</translation>
     </message>
@@ -2809,6 +2935,19 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>Every bone is mapped.</source>
         <translation>所有骨骼均已映射。</translation>
+    </message>
+    <message>
+        <source>Bone Mapping – %1</source>
+        <extracomment>%1 is the take&apos;s file name</extracomment>
+        <translation>骨骼映射 – %1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; (%2)</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;（%2）</translation>
     </message>
 </context>
 <context>
@@ -3049,10 +3188,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>无法打开文件</translation>
     </message>
     <message>
-        <source>%1: not a BVH, AMC or MocapCut project file</source>
-        <translation>%1：不是 BVH、AMC 或 MocapCut 项目文件</translation>
-    </message>
-    <message>
         <source>Save Project As</source>
         <translation>项目另存为</translation>
     </message>
@@ -3271,6 +3406,16 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
 Open Anyway lets both windows save to the same file; the other window keeps the lock, and a window whose file the other saved meanwhile is told so and saves under a new name.</source>
         <translation>只读：可以查看和编辑，但保存时会要求另选文件。
 仍然打开：两个窗口都可以保存到同一个文件；锁仍由另一个窗口持有，若文件已被另一个窗口保存过，本窗口保存时会收到提示并需另存为新文件。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Take ▸ Locate Source File… points a take to the file it should use now (%n take(s) without a source file).</source>
+        <translation>
+            <numerusform>用“运动序列 ▸ 定位源文件…”把运动序列指向它现在应使用的文件（%n 个运动序列没有源文件）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: not a take (%2) or a MocapCut project</source>
+        <translation>%1：不是运动序列（%2），也不是 MocapCut 项目</translation>
     </message>
 </context>
 <context>
@@ -3972,6 +4117,22 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>&amp;Confirm Selected Cut</source>
         <translation>确认所选分割点(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Close Project</source>
+        <translation>关闭项目(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Close the project (asking to save its changes) and leave the window empty</source>
+        <translation>关闭项目（有更改时先询问是否保存），窗口回到空白状态</translation>
+    </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation>用户指南(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Read the user guide: every panel, gesture and shortcut, and the command-line tool</source>
+        <translation>阅读用户指南：每个面板、手势和快捷键，以及命令行工具</translation>
     </message>
 </context>
 <context>
@@ -5118,6 +5279,19 @@ Labels: %2</source>
         <source>of %1</source>
         <comment>transport: after the current frame number; %1 = number of frames</comment>
         <translation>共 %1 帧</translation>
+    </message>
+</context>
+<context>
+    <name>mocapcut::UserGuideWindow</name>
+    <message>
+        <source>MocapCut User Guide</source>
+        <translation>MocapCut 用户指南</translation>
+    </message>
+    <message>
+        <source>The user guide is not installed here. It is USER-GUIDE.md in MocapCut&apos;s folder of documents (share/doc/mocapcut); looked in:
+%1</source>
+        <translation>此处未安装用户指南。它是 MocapCut 文档文件夹（share/doc/mocapcut）中的 USER-GUIDE.zh_CN.md；已查找：
+%1</translation>
     </message>
 </context>
 </TS>

@@ -2,6 +2,7 @@
 #include "clicache.h"
 
 #include "clicommand.h"
+#include "cliproject.h"
 
 #include <QCoreApplication>
 #include <QThread>
@@ -63,8 +64,7 @@ bool openCachedForCli(const QString &path, const ProjectCacheOptions &options, C
                 writeErr(QStringLiteral("\n"));
         });
     }
-    for (const QString &w : std::as_const(out.loaded.warnings))
-        writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
+    printLoadWarnings(out.loaded);
     return true;
 }
 

@@ -3,6 +3,7 @@
 
 #include "clicommand.h"
 
+#include "document/motiondocument.h"
 #include "document/project.h"
 #include "project/projectio.h"
 #include "project/projectlock.h"
@@ -28,10 +29,26 @@ int loadProjectFile(const QString &path, Project &project)
         writeErr(error.toString() + QLatin1Char('\n'));
         return ExitBadInput;
     }
-    for (const QString &w : std::as_const(loaded.warnings))
-        writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
+    printLoadWarnings(loaded);
     applyLoadedProject(project, std::move(loaded));
     return ExitOk;
+}
+
+void printLoadWarnings(const LoadedProject &loaded)
+{
+    for (const QString &w : std::as_const(loaded.warnings))
+        writeErr(QCoreApplication::translate("Cli", "warning: %1").arg(w) + QLatin1Char('\n'));
+    if (const int missing = missingSourceCount(loaded.data.takes))
+        writeErr(QCoreApplication::translate("Cli", "hint: move the missing file(s) back, or give the take(s) their new place: "
+                                                    "\"source\" in the project file, or Take \u25b8 Locate Source File\u2026 in the editor "
+                                                    "(%n take(s) without a source file)",
+                                             nullptr, missing)
+                 + QLatin1Char('\n'));
+}
+
+QString missingSourceError(const MotionDocument &take)
+{
+    return QCoreApplication::translate("Cli", "%1: skipped: its source file is missing").arg(take.name());
 }
 
 bool takeMatches(const MotionDocument &take, int index, const QString &want)

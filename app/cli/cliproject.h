@@ -4,6 +4,7 @@
 #include <QString>
 
 namespace mocapcut {
+struct LoadedProject;
 class MotionDocument;
 class Project;
 class ProjectLock;
@@ -19,6 +20,18 @@ bool isProjectFile(const QString &path);
  * its warnings on stderr. Returns ExitOk, or prints the file's problem and returns ExitBadInput.
  */
 int loadProjectFile(const QString &path, Project &project);
+
+/**
+ * Prints a project's load warnings on stderr ("warning: ..."), then, when takes have no source
+ * file, once what to do about it.
+ */
+void printLoadWarnings(const LoadedProject &loaded);
+
+/**
+ * The error of a verb that needs the motion of a take whose source is missing: short, since
+ * the load warning above has already named the file and what to do.
+ */
+QString missingSourceError(const MotionDocument &take);
 
 /**
  * Whether take number index (0-based) of a project is the one --take names: its name, its

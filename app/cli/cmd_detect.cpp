@@ -49,6 +49,23 @@ QString kindId(Candidate::Kind kind)
     return {};
 }
 
+/** The kind in the table, in the language of the messages (the JSON keeps kindId()). */
+QString kindName(Candidate::Kind kind)
+{
+    switch (kind) {
+    case Candidate::Kind::Maximum: return QCoreApplication::translate("Cli", "max", "detect table: a maximum of the signal");
+    case Candidate::Kind::Minimum: return QCoreApplication::translate("Cli", "min", "detect table: a minimum of the signal");
+    case Candidate::Kind::Score: return QCoreApplication::translate("Cli", "score", "detect table: a cut scored by a detector");
+    }
+    return {};
+}
+
+/** Only the swing rule's extrema have swings: a scored cut (change points, PCA, the library) has none. */
+bool hasSwings(const Candidate &c)
+{
+    return c.kind != Candidate::Kind::Score;
+}
+
 struct Result {
     QString file;
     int frames = 0;
@@ -68,8 +85,10 @@ QJsonObject toJson(const Result &r)
         o[QStringLiteral("frame")] = c.frame;
         o[QStringLiteral("time")] = tidy(c.frame * r.frameTime);
         o[QStringLiteral("kind")] = kindId(c.kind);
-        o[QStringLiteral("swingLeft")] = tidy(c.swingLeft);
-        o[QStringLiteral("swingRight")] = tidy(c.swingRight);
+        if (hasSwings(c)) {
+            o[QStringLiteral("swingLeft")] = tidy(c.swingLeft);
+            o[QStringLiteral("swingRight")] = tidy(c.swingRight);
+        }
         o[QStringLiteral("ratio")] = tidy(c.ratio);
         if (c.kind == Candidate::Kind::Score)
             o[QStringLiteral("score")] = tidy(c.score);
@@ -132,13 +151,14 @@ QString toTable(const Result &r)
                 .arg(cli::padToWidth(QCoreApplication::translate("Cli", "swing L"), 8))
                 .arg(cli::padToWidth(QCoreApplication::translate("Cli", "swing R"), 8))
                 .arg(cli::padToWidth(QCoreApplication::translate("Cli", "ratio"), 6));
+    const QString noSwing = QStringLiteral("%1").arg(QStringLiteral("\u2014"), 8);
     for (const Candidate &c : r.candidates)
         text += QStringLiteral("%1 %2 %3 %4 %5 %6\n")
                     .arg(c.frame, 7)
                     .arg(c.frame * r.frameTime, 8, 'f', 3)
-                    .arg(kindId(c.kind), 5)
-                    .arg(c.swingLeft, 8, 'f', 3)
-                    .arg(c.swingRight, 8, 'f', 3)
+                    .arg(cli::padToWidth(kindName(c.kind), 5))
+                    .arg(hasSwings(c) ? QStringLiteral("%1").arg(c.swingLeft, 8, 'f', 3) : noSwing)
+                    .arg(hasSwings(c) ? QStringLiteral("%1").arg(c.swingRight, 8, 'f', 3) : noSwing)
                     .arg(c.ratio, 6, 'f', 3);
     text += QCoreApplication::translate("Cli", "load %1 ms, analysis %2 ms").arg(r.loadMs, 0, 'f', 1).arg(r.analysisMs, 0, 'f', 1)
             + QLatin1Char('\n');

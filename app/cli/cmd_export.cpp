@@ -221,7 +221,7 @@ private:
             if (!pick.ok())
                 return usageError(QCoreApplication::translate("Cli", "--frame: %1").arg(pick.reason));
             if (doc->sourceState() == SourceState::Missing) {
-                writeErr(doc->source().stateMessage + QLatin1Char('\n'));
+                writeErr(missingSourceError(*doc) + QLatin1Char('\n'));
                 return ExitBadInput;
             }
             result = ClipExporter::exportRange(doc->take(), doc->name(), pick.first, pick.last, pick.label, outDir, options);

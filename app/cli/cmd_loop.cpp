@@ -101,7 +101,7 @@ public:
         if (!doc)
             return ExitBadInput;
         if (doc->sourceState() == SourceState::Missing) {
-            writeErr(doc->source().stateMessage + QLatin1Char('\n'));
+            writeErr(missingSourceError(*doc) + QLatin1Char('\n'));
             return ExitBadInput;
         }
         if (!doc->features()) {

@@ -98,6 +98,8 @@ QString noFeaturesReason(const MotionDocument &d)
 {
     if (!d.featureMessage().isEmpty())
         return d.featureMessage();
+    if (d.sourceState() == SourceState::Missing)
+        return QCoreApplication::translate("Cli", "skipped: its source file is missing");
     return d.source().stateMessage.isEmpty() ? QCoreApplication::translate("Cli", "no bone-angle features") : d.source().stateMessage;
 }
 

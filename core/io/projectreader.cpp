@@ -15,6 +15,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonParseError>
+#include <QScopeGuard>
 #include <cmath>
 
 namespace mocapcut {
@@ -62,7 +63,52 @@ public:
         return s;
     }
 
+    /** The take this is in ("takes[3]..." gives 3), or -1 outside the takes. */
+    int takeIndex() const
+    {
+        if (mParent)
+            return mParent->takeIndex();
+        return mKey && qstrcmp(mKey, "takes") == 0 ? mIndex : -1;
+    }
+
+    /**
+     * The part below the take in words, for the user: "cut 2 frame", "clip 3 loop cycles",
+     * "source frameCount" (an item of a list by its number from 1, a field by its key in the
+     * file). Empty for the take itself.
+     */
+    QString inWords() const
+    {
+        if (!mParent)
+            return QString();
+        // "proposed cut 2", not "proposal proposed cut 2".
+        const bool saysParent = mIndex >= 0 && mParent->mIndex < 0 && mParent->mKey && qstrcmp(mParent->mKey, "proposal") == 0;
+        const Where *parent = saysParent ? mParent->mParent : mParent;
+        const QString above = parent ? parent->inWords() : QString();
+        const QString self = mIndex >= 0 ? itemInWords(mParent->mKey, mKey, mIndex) : QLatin1String(mKey);
+        return above.isEmpty() ? self : above + QLatin1Char(' ') + self;
+    }
+
 private:
+    static QString itemInWords(const char *parentKey, const char *key, int index)
+    {
+        const auto is = [](const char *a, const char *b) { return a && qstrcmp(a, b) == 0; };
+        const int n = index + 1;
+        if (is(key, "cuts"))
+            return is(parentKey, "proposal") ? QCoreApplication::translate("ProjectReader", "proposed cut %1").arg(n)
+                                             : QCoreApplication::translate("ProjectReader", "cut %1").arg(n);
+        if (is(key, "clips"))
+            return QCoreApplication::translate("ProjectReader", "clip %1").arg(n);
+        if (is(key, "rejected"))
+            return QCoreApplication::translate("ProjectReader", "rejected cut %1").arg(n);
+        if (is(key, "suggestions"))
+            return QCoreApplication::translate("ProjectReader", "label suggestion %1").arg(n);
+        if (is(key, "labels"))
+            return QCoreApplication::translate("ProjectReader", "proposed label %1").arg(n);
+        if (is(key, "dismissed"))
+            return QCoreApplication::translate("ProjectReader", "dismissed suggestion %1").arg(n);
+        return QStringLiteral("%1 %2").arg(QLatin1String(key)).arg(n);
+    }
+
     const Where *mParent = nullptr;
     QString mText;
     const char *mKey = nullptr;
@@ -96,12 +142,42 @@ public:
 
     QString error;
     QStringList notes; ///< ProjectData::notes
+    const TakeData *mTake = nullptr; ///< the take being read, for messages
 
-    bool fail(const Where &where, const QString &what) { return fail(where.toString(), what); }
+    /**
+     * Inside a take the message names the take (its source file, and its name when that is not
+     * the file's) and the place in words before what is wrong, the place in the file after it:
+     * "walk.bvh: cut 2 frame: expected a whole number, found 1.5 (takes[0].cuts[1].frame)".
+     */
+    bool fail(const Where &where, const QString &what)
+    {
+        const int take = where.takeIndex();
+        if (take < 0)
+            return fail(where.toString(), what);
+        const QString label = mTake ? takeLabel(*mTake, take) : QCoreApplication::translate("ProjectReader", "take %1").arg(take + 1);
+        const QString words = where.inWords();
+        error = words.isEmpty()
+            ? QCoreApplication::translate("ProjectReader", "%1: %2 (%3)").arg(label, what, where.toString())
+            //: %1 the take (its file), %2 the place in the take ("cut 2 frame"), %3 what is wrong, %4 the place in the file
+            : QCoreApplication::translate("ProjectReader", "%1: %2: %3 (%4)").arg(label, words, what, where.toString());
+        return false;
+    }
     bool fail(const QString &where, const QString &what)
     {
         error = QCoreApplication::translate("ProjectReader", "%1: %2").arg(where, what);
         return false;
+    }
+
+    /** The take a message is about: "walk.bvh", or "walk_2 (walk.bvh)" when its name is not the file's. */
+    static QString takeLabel(const TakeData &take, int index)
+    {
+        const QString path = take.source.absolutePath.isEmpty() ? take.source.relativePath : take.source.absolutePath;
+        const QFileInfo file(path);
+        if (path.isEmpty())
+            return take.name.isEmpty() ? QCoreApplication::translate("ProjectReader", "take %1").arg(index + 1) : take.name;
+        if (take.name.isEmpty() || take.name == file.completeBaseName())
+            return file.fileName();
+        return QCoreApplication::translate("ProjectReader", "%1 (%2)", "a take's name and its source file").arg(take.name, file.fileName());
     }
 
     bool getObject(const Object &o, const char *key, const Where &where, Object &out, bool optional = false)
@@ -158,7 +234,7 @@ public:
     {
         const double d = v.toDouble();
         if (!v.isDouble() || d != std::floor(d) || d < -2147483647.0 || d > 2147483647.0)
-            return fail(where, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "an integer"), v));
+            return fail(where, typeMessage(QT_TRANSLATE_NOOP("ProjectReader", "a whole number"), v));
         out = static_cast<int>(d);
         return true;
     }
@@ -188,6 +264,9 @@ public:
 
     bool parseTake(const Object &o, const Where &where, const QString &projectDir, TakeData &take)
     {
+        // Messages name the take from what is read of it so far.
+        mTake = &take;
+        const auto forget = qScopeGuard([this] { mTake = nullptr; });
         std::vector<Cut> cuts;
         std::vector<ClipAttributes> clips;
         std::vector<int> rejected;
@@ -401,8 +480,9 @@ public:
             for (size_t b = 0; b < names.size(); ++b) {
                 const QString id = featureBoneId(static_cast<FeatureBone>(b));
                 const Array pair = m.value(id).toArray();
+                const QByteArray key = id.toLatin1();
                 if (pair.size() != 2 || !pair[0].isString() || !pair[1].isString())
-                    return fail(Where(where, "boneMap").toString() + QLatin1Char('.') + id,
+                    return fail(Where(Where(where, "boneMap"), key.constData()),
                                 QCoreApplication::translate("ProjectReader", "expected [\"fromJoint\", \"toJoint\"]"));
                 names[b] = {pair[0].toString(), pair[1].toString()};
             }

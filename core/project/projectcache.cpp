@@ -65,8 +65,7 @@ namespace {
 
 QString missingMessage(const TakeData &recorded)
 {
-    return QCoreApplication::translate("ProjectLoader", "%1 was not found; its cuts are kept. Use Locate\u2026 to point to the file.")
-        .arg(QDir::toNativeSeparators(recorded.source.absolutePath));
+    return missingSourceMessage(recorded.source.absolutePath);
 }
 
 /** What a header look-up found out for the header index: the file's identity when its header was read from the file itself. */

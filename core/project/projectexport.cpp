@@ -7,6 +7,7 @@
 #include "io/takereader.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <deque>
 #include <map>
 #include <set>
@@ -17,7 +18,8 @@ namespace {
 ExportResult missingSource(const MotionDocument &doc)
 {
     ExportResult r;
-    r.error = QCoreApplication::translate("ClipExporter", "The source of %1 is missing: %2").arg(doc.name(), doc.source().stateMessage);
+    r.error = QCoreApplication::translate("ClipExporter", "The source of %1 is missing (%2); nothing was exported.")
+                  .arg(doc.name(), QDir::toNativeSeparators(doc.source().absolutePath));
     return r;
 }
 

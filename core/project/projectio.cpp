@@ -63,8 +63,7 @@ bool loadProject(const QString &path, LoadedProject &out, LoadError &error, cons
                 recorded.source.stateMessage = QCoreApplication::translate("ProjectLoader", "%1 cannot be read: %2")
                                                    .arg(QDir::toNativeSeparators(recorded.source.absolutePath), lastError.toString());
             else
-                recorded.source.stateMessage = QCoreApplication::translate("ProjectLoader", "%1 was not found; its cuts are kept. Use Locate\u2026 to point to the file.")
-                                                   .arg(QDir::toNativeSeparators(recorded.source.absolutePath));
+                recorded.source.stateMessage = missingSourceMessage(recorded.source.absolutePath);
             out.warnings << recorded.source.stateMessage;
         }
     }
@@ -117,6 +116,16 @@ bool saveProject(Project &project, const QString &path, QString *error, bool ove
     project.setDiskStamp(fileStampOf(abs));
     project.markSaved();
     return true;
+}
+
+QString missingSourceMessage(const QString &absolutePath)
+{
+    return QCoreApplication::translate("ProjectLoader", "%1 was not found; its cuts are kept.").arg(QDir::toNativeSeparators(absolutePath));
+}
+
+int missingSourceCount(const std::vector<TakeData> &takes)
+{
+    return static_cast<int>(std::count_if(takes.begin(), takes.end(), [](const TakeData &t) { return t.source.state == SourceState::Missing; }));
 }
 
 QString describeSourceState(const SourceInfo &source)

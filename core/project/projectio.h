@@ -55,6 +55,16 @@ bool saveProject(Project &project, const QString &path, QString *error, bool ove
 /** What ProjectWriter writes for project (the takes by pointer: nothing is copied). */
 ProjectContent projectContent(const Project &project);
 
+/**
+ * The warning for a take whose source file is not there: "PATH was not found; its cuts are
+ * kept." What to do about it is the front end's to say (the editor's Locate Source File, the
+ * command line's own advice), once for all the missing takes.
+ */
+QString missingSourceMessage(const QString &absolutePath);
+
+/** How many of the takes have no source file (SourceState::Missing). */
+int missingSourceCount(const std::vector<TakeData> &takes);
+
 /** Translated one-line status of a take's source for the takes dock and `project show`. */
 QString describeSourceState(const SourceInfo &source);
 

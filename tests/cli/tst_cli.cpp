@@ -278,6 +278,39 @@ private slots:
         QVERIFY(parseObject(strict.out).value(QStringLiteral("candidates")).toArray().size() < candidates.size());
     }
 
+    /**
+     * Swings belong to the swing rule's extrema: the other detectors' scored cuts have none, so
+     * the table shows a dash and the JSON leaves them out; the kind column is in the language of
+     * the messages (the JSON keeps its ids).
+     */
+    void detectSwingsOnlyForTheSwingRule()
+    {
+        const QString take = kData + QStringLiteral("/cmu/bvh/13_29.bvh");
+        CliRun r = runCli({QStringLiteral("detect"), take, QStringLiteral("--method"), QStringLiteral("changepoint"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray candidates = parseObject(r.out).value(QStringLiteral("candidates")).toArray();
+        QVERIFY(candidates.size() >= 3);
+        for (const QJsonValue &v : candidates) {
+            const QJsonObject c = v.toObject();
+            QCOMPARE(c.value(QStringLiteral("kind")).toString(), QStringLiteral("score"));
+            QVERIFY(!c.contains(QStringLiteral("swingLeft")) && !c.contains(QStringLiteral("swingRight")));
+            QVERIFY(c.value(QStringLiteral("score")).isDouble() && c.value(QStringLiteral("ratio")).isDouble());
+        }
+        r = runCli({QStringLiteral("detect"), take, QStringLiteral("--method"), QStringLiteral("changepoint")});
+        QCOMPARE(r.exitCode, 0);
+        const QList<QByteArray> rows = r.out.split('\n');
+        QVERIFY(rows.size() > 3);
+        QVERIFY2(rows[2].contains("score") && rows[2].count("\u2014") == 2 && !rows[2].contains("0.000"), r.out.constData());
+        r = runCli({QStringLiteral("detect"), take, QStringLiteral("--method"), QStringLiteral("swing")});
+        QVERIFY2(!r.out.contains("\u2014") && r.out.split('\n')[2].contains('.'), r.out.constData());
+
+        const CliRun zh = runCli({QStringLiteral("--lang"), QStringLiteral("zh_CN"), QStringLiteral("detect"), take,
+                                  QStringLiteral("--method"), QStringLiteral("changepoint")});
+        QCOMPARE(zh.exitCode, 0);
+        const QString row = QString::fromUtf8(zh.out.split('\n')[2]);
+        QVERIFY2(!row.contains(QStringLiteral("score")) && row.contains(QStringLiteral("\u5f97\u5206")), qPrintable(row));
+    }
+
     void detectTable()
     {
         const CliRun r = runCli({QStringLiteral("detect"), kData + QStringLiteral("/cmu/bvh/13_29.bvh")});

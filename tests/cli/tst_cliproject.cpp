@@ -4,6 +4,7 @@
 #include "documenttesthelpers.h"
 #include "io/takereader.h"
 
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -116,10 +117,40 @@ private slots:
         QCOMPARE(r.exitCode, 2);
     }
 
+    /**
+     * A take whose source is missing: each verb warns once, hints once what to do from a shell
+     * (not the editor's "Use Locate…" alone), and its own error does not repeat the warning.
+     */
+    void aMissingSourceIsSaidOnce()
+    {
+        QTemporaryDir tmp;
+        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
+        const QString walk = tmp.filePath(QStringLiteral("walk.bvh"));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), walk));
+        QCOMPARE(runCli({"project", "new", p}).exitCode, 0);
+        QCOMPARE(runCli({"project", "add", p, walk}).exitCode, 0);
+        QVERIFY(QFile::remove(walk));
+        QDir(p + QStringLiteral("-cache")).removeRecursively();
+        const QList<QStringList> verbs{{"project", "show", p},
+                                       {"project", "detect", p},
+                                       {"loop", p, "--take", "walk", "--clip", "1"},
+                                       {"export", p, "--out", tmp.filePath(QStringLiteral("out"))}};
+        for (const QStringList &verb : verbs) {
+            const CliRun r = runCli(verb);
+            const QByteArray what = verb.join(QLatin1Char(' ')).toUtf8() + ":\n" + r.err;
+            QCOMPARE(r.err.count("was not found"), 1);
+            QVERIFY2(r.err.count("hint: ") == 1 && r.err.contains("move the missing file back"), what.constData());
+            QVERIFY2(!r.err.contains("Use Locate"), what.constData());
+        }
+        QCOMPARE(runCli({"loop", p, "--take", "walk", "--clip", "1"}).err.count("walk: skipped: its source file is missing"), 1);
+    }
+
     void brokenAndNewerProjects()
     {
         CliRun r = runCli({"project", "show", dataPath(QStringLiteral("projects/broken_cuts_unsorted.mocapcut"))});
         QCOMPARE(r.exitCode, 2);
+        // The take by its file, what is wrong, and where in the file.
+        QVERIFY2(r.err.contains("13_29.bvh: cut 2 frame: frame 420 is not after the previous cut at frame 1310"), r.err.constData());
         QVERIFY2(r.err.contains("takes[0].cuts[1].frame"), r.err.constData());
         r = runCli({"project", "show", dataPath(QStringLiteral("projects/broken_not_json.mocapcut"))});
         QCOMPARE(r.exitCode, 2);

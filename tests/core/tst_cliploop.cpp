@@ -398,14 +398,14 @@ private slots:
         QTest::addColumn<QJsonValue>("loop");
         QTest::addColumn<QString>("message");
         QTest::newRow("past the take") << QJsonValue(QJsonObject{{"first", 400}, {"last", 1000}})
-                                       << "takes[0].clips[1].loop: frames 400-1000 are not a loop inside the take (frames 0-999)";
+                                       << "t.bvh: clip 2 loop: frames 400-1000 are not a loop inside the take (frames 0-999) (takes[0].clips[1].loop)";
         QTest::newRow("backwards") << QJsonValue(QJsonObject{{"first", 600}, {"last", 400}}) << "frames 600-400 are not a loop";
-        QTest::newRow("no last") << QJsonValue(QJsonObject{{"first", 400}}) << "takes[0].clips[1].loop.last";
-        QTest::newRow("not an object") << QJsonValue(12) << "takes[0].clips[1].loop";
+        QTest::newRow("no last") << QJsonValue(QJsonObject{{"first", 400}}) << "t.bvh: clip 2 loop last: expected a whole number, found nothing (takes[0].clips[1].loop.last)";
+        QTest::newRow("not an object") << QJsonValue(12) << "t.bvh: clip 2 loop: expected an object, found 12 (takes[0].clips[1].loop)";
         QTest::newRow("negative cycles") << QJsonValue(QJsonObject{{"first", 400}, {"last", 600}, {"cycles", -2}})
-                                         << "takes[0].clips[1].loop.cycles: -2 is not a number of cycles";
+                                         << "t.bvh: clip 2 loop cycles: -2 is not a number of cycles (takes[0].clips[1].loop.cycles)";
         QTest::newRow("cycles not a number") << QJsonValue(QJsonObject{{"first", 400}, {"last", 600}, {"cycles", "two"}})
-                                             << "takes[0].clips[1].loop.cycles";
+                                             << "t.bvh: clip 2 loop cycles: expected a whole number, found \"two\" (takes[0].clips[1].loop.cycles)";
     }
 
     void brokenLoopIsRefused()

@@ -2,6 +2,7 @@
 #include <QDir>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -110,6 +111,30 @@ private slots:
         QFile readme(installed(QStringLiteral("share/mocapcut/samples/README.md")));
         QVERIFY(readme.open(QIODevice::ReadOnly));
         QVERIFY(readme.readAll().contains("mocap.cs.cmu.edu"));
+    }
+
+    /** Help > User Guide reads these: both languages, and every screenshot each one shows. */
+    void userGuideIsInstalled_data()
+    {
+        QTest::addColumn<QString>("guide");
+        QTest::newRow("en") << QStringLiteral("USER-GUIDE.md");
+        QTest::newRow("zh_CN") << QStringLiteral("USER-GUIDE.zh_CN.md");
+    }
+    void userGuideIsInstalled()
+    {
+        QFETCH(QString, guide);
+        const QDir docs(installed(QStringLiteral("share/doc/mocapcut")));
+        QFile f(docs.filePath(guide));
+        QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(f.fileName()));
+        const QString text = QString::fromUtf8(f.readAll());
+        QVERIFY(text.contains(QStringLiteral("mocapcut-cli")));
+        static const QRegularExpression image(QStringLiteral(R"(!\[[^\]]*\]\(([^)\s]+\.png)\))"));
+        int images = 0;
+        for (auto it = image.globalMatch(text); it.hasNext(); ++images) {
+            const QString png = it.next().captured(1);
+            QVERIFY2(QFileInfo(docs.filePath(png)).size() > 0, qPrintable(png));
+        }
+        QVERIFY(images >= 5);
     }
 };
 

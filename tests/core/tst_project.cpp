@@ -11,6 +11,9 @@
 
 #include <QCryptographicHash>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -46,26 +49,26 @@ private slots:
         QTest::newRow("truncated") << "broken_truncated" << "not valid JSON" << 0;
         QTest::newRow("root array") << "broken_root_array" << "not a JSON object" << 0;
         QTest::newRow("wrong format") << "broken_wrong_format" << "\"format\" is not \"mocapcut-project\"" << 0;
-        QTest::newRow("version missing") << "broken_version_missing" << "root.formatVersion: expected an integer, found nothing" << 0;
-        QTest::newRow("version string") << "broken_version_string" << "root.formatVersion: expected an integer, found \"2\"" << 0;
+        QTest::newRow("version missing") << "broken_version_missing" << "root.formatVersion: expected a whole number, found nothing" << 0;
+        QTest::newRow("version string") << "broken_version_string" << "root.formatVersion: expected a whole number, found \"2\"" << 0;
         QTest::newRow("version zero") << "broken_version_zero" << "unknown format version 0" << 0;
         QTest::newRow("takes not array") << "broken_takes_not_array" << "root.takes: expected an array" << 0;
-        QTest::newRow("take not object") << "broken_take_not_object" << "takes[0]: expected an object, found \"13_29.bvh\"" << 0;
-        QTest::newRow("source missing") << "broken_source_missing" << "takes[0].source: expected an object, found nothing" << 0;
-        QTest::newRow("source no path") << "broken_source_no_path" << "takes[0].source: no source path" << 0;
-        QTest::newRow("frame count negative") << "broken_frame_count_negative" << "takes[0].source.frameCount: negative frame count -4" << 0;
-        QTest::newRow("cuts unsorted") << "broken_cuts_unsorted" << "takes[0].cuts[1].frame: frame 420 is not after the previous cut at frame 1310" << 0;
-        QTest::newRow("cut duplicate") << "broken_cut_duplicate" << "takes[0].cuts[1].frame: frame 420 is not after" << 0;
-        QTest::newRow("cut out of range") << "broken_cut_out_of_range" << "takes[0].cuts[1].frame: frame 4593 is outside the take (cuts go from frame 1 to 4592)" << 0;
-        QTest::newRow("cut zero") << "broken_cut_zero" << "takes[0].cuts[0].frame: frame 0 is outside the take" << 0;
-        QTest::newRow("cut not integer") << "broken_cut_not_integer" << "takes[0].cuts[0].frame: expected an integer, found 420.5" << 0;
-        QTest::newRow("cut frame string") << "broken_cut_frame_string" << "takes[0].cuts[0].frame: expected an integer, found \"420\"" << 0;
-        QTest::newRow("cut bad state") << "broken_cut_bad_state" << "takes[0].cuts[0].state: expected \"confirmed\" or \"candidate\", found \"maybe\"" << 0;
-        QTest::newRow("clips count") << "broken_clips_count" << "takes[0].clips: 2 entries for 3 clip(s)" << 0;
-        QTest::newRow("clip excluded type") << "broken_clip_excluded_type" << "takes[0].clips[2].excluded: expected true or false, found \"yes\"" << 0;
-        QTest::newRow("param out of range") << "broken_param_out_of_range" << "takes[0].detection.param: 1.5 is not between 0 and 1" << 0;
-        QTest::newRow("cutoff zero") << "broken_cutoff_zero" << "takes[0].detection.cutoffHz: 0 Hz is not above 0" << 0;
-        QTest::newRow("bone map incomplete") << "broken_bonemap_incomplete" << "takes[0].boneMap.leftForearm: expected [\"fromJoint\", \"toJoint\"]" << 0;
+        QTest::newRow("take not object") << "broken_take_not_object" << "take 1: expected an object, found \"13_29.bvh\" (takes[0])" << 0;
+        QTest::newRow("source missing") << "broken_source_missing" << "13_29: source: expected an object, found nothing (takes[0].source)" << 0;
+        QTest::newRow("source no path") << "broken_source_no_path" << "13_29: source: no source path (takes[0].source)" << 0;
+        QTest::newRow("frame count negative") << "broken_frame_count_negative" << "13_29.bvh: source frameCount: negative frame count -4 (takes[0].source.frameCount)" << 0;
+        QTest::newRow("cuts unsorted") << "broken_cuts_unsorted" << "13_29.bvh: cut 2 frame: frame 420 is not after the previous cut at frame 1310" << 0;
+        QTest::newRow("cut duplicate") << "broken_cut_duplicate" << "13_29.bvh: cut 2 frame: frame 420 is not after" << 0;
+        QTest::newRow("cut out of range") << "broken_cut_out_of_range" << "13_29.bvh: cut 2 frame: frame 4593 is outside the take (cuts go from frame 1 to 4592) (takes[0].cuts[1].frame)" << 0;
+        QTest::newRow("cut zero") << "broken_cut_zero" << "13_29.bvh: cut 1 frame: frame 0 is outside the take" << 0;
+        QTest::newRow("cut not integer") << "broken_cut_not_integer" << "13_29.bvh: cut 1 frame: expected a whole number, found 420.5 (takes[0].cuts[0].frame)" << 0;
+        QTest::newRow("cut frame string") << "broken_cut_frame_string" << "13_29.bvh: cut 1 frame: expected a whole number, found \"420\" (takes[0].cuts[0].frame)" << 0;
+        QTest::newRow("cut bad state") << "broken_cut_bad_state" << "13_29.bvh: cut 1 state: expected \"confirmed\" or \"candidate\", found \"maybe\" (takes[0].cuts[0].state)" << 0;
+        QTest::newRow("clips count") << "broken_clips_count" << "13_29.bvh: clips: 2 entries for 3 clip(s) (takes[0].clips)" << 0;
+        QTest::newRow("clip excluded type") << "broken_clip_excluded_type" << "13_29.bvh: clip 3 excluded: expected true or false, found \"yes\" (takes[0].clips[2].excluded)" << 0;
+        QTest::newRow("param out of range") << "broken_param_out_of_range" << "13_29.bvh: detection param: 1.5 is not between 0 and 1 (takes[0].detection.param)" << 0;
+        QTest::newRow("cutoff zero") << "broken_cutoff_zero" << "13_29.bvh: detection cutoffHz: 0 Hz is not above 0 (takes[0].detection.cutoffHz)" << 0;
+        QTest::newRow("bone map incomplete") << "broken_bonemap_incomplete" << "13_29.bvh: boneMap leftForearm: expected [\"fromJoint\", \"toJoint\"] (takes[0].boneMap.leftForearm)" << 0;
         QTest::newRow("v1 without take") << "broken_v1_no_take" << "cannot upgrade from format version 1: version 1 file without a \u201ctake\u201d object" << 0;
         QTest::newRow("newer version") << "newer_version" << "saved by a newer MocapCut (MocapCut 9.0.0, format version 99)" << 0;
         QTest::newRow("does not exist") << "no_such_file" << "does not exist" << 0;
@@ -92,6 +95,57 @@ private slots:
         LoadError error2;
         QVERIFY(!loadProject(path, loaded, error2));
         QCOMPARE(error2.message, error.message);
+    }
+
+    /**
+     * A broken take of a project of several is named by its file (and its name, when that is not
+     * the file's), then the place in words, what is wrong, and the place in the file.
+     */
+    void anErrorNamesItsTake()
+    {
+        QJsonObject root = QJsonDocument::fromJson(fileBytes(projectsDir() + QStringLiteral("/broken_cut_not_integer.mocapcut"))).object();
+        QJsonArray takes = root.value(QStringLiteral("takes")).toArray();
+        QJsonObject good = takes.at(0).toObject();
+        QJsonArray cuts = good.value(QStringLiteral("cuts")).toArray();
+        QJsonObject first = cuts.at(0).toObject();
+        first.insert(QStringLiteral("frame"), 420);
+        cuts.replace(0, first);
+        good.insert(QStringLiteral("cuts"), cuts);
+        QJsonObject walk = good;
+        walk.insert(QStringLiteral("name"), QStringLiteral("walk_2"));
+        QJsonObject source = walk.value(QStringLiteral("source")).toObject();
+        source.insert(QStringLiteral("relative"), QStringLiteral("takes/walk.bvh"));
+        walk.insert(QStringLiteral("source"), source);
+        QJsonObject second = cuts.at(1).toObject();
+        second.insert(QStringLiteral("frame"), 1.5);
+        cuts.replace(1, second);
+        walk.insert(QStringLiteral("cuts"), cuts);
+        root.insert(QStringLiteral("takes"), QJsonArray{good, walk});
+        const QByteArray bytes = QJsonDocument(root).toJson();
+
+        ProjectData data;
+        LoadError error;
+        QVERIFY(!ProjectReader::readData(bytes, QStringLiteral("library.mocapcut"), QStringLiteral("/p"), data, error));
+        QCOMPARE(error.toString(),
+                 QStringLiteral("library.mocapcut: walk_2 (walk.bvh): cut 2 frame: expected a whole number, found 1.5 (takes[1].cuts[1].frame)"));
+        // The same through QJsonDocument alone (the reader's fast path hands broken files to it).
+        LoadError slow;
+        QVERIFY(!ProjectReader::readDataWithQJsonDocument(bytes, QStringLiteral("library.mocapcut"), QStringLiteral("/p"), data, slow));
+        QCOMPARE(slow.message, error.message);
+
+        // Named as its file when the name is the file's; a proposal's cut is a proposed cut.
+        walk.insert(QStringLiteral("name"), QStringLiteral("walk"));
+        walk.insert(QStringLiteral("cuts"), good.value(QStringLiteral("cuts")));
+        walk.insert(QStringLiteral("proposal"), QJsonObject{{"method", "changepoint"}, {"frameTime", 0.01}, {"cuts", QJsonArray{400, 20000}}, {"labels", QJsonArray()}});
+        // The current format (an older one's migration sets the proposal to null) has all of its lists.
+        for (QJsonObject *t : {&good, &walk})
+            for (const char *list : {"rejected", "suggestions"})
+                t->insert(QLatin1String(list), QJsonArray());
+        root.insert(QStringLiteral("formatVersion"), ProjectFormat::kCurrentVersion);
+        root.insert(QStringLiteral("takes"), QJsonArray{good, walk});
+        QVERIFY(!ProjectReader::readData(QJsonDocument(root).toJson(), QStringLiteral("library.mocapcut"), QStringLiteral("/p"), data, error));
+        QVERIFY2(error.message.startsWith(QStringLiteral("walk.bvh: proposed cut 2: frame 20000 is outside the take")), qPrintable(error.message));
+        QVERIFY2(error.message.endsWith(QStringLiteral("(takes[1].proposal.cuts[1])")), qPrintable(error.message));
     }
 
     void newerVersionIsNeverOverwritten()

@@ -225,15 +225,15 @@ private slots:
             return QJsonObject{{"first", first}, {"last", last}, {"label", label}, {"confidence", confidence}};
         };
         QTest::newRow("beyond the take") << QJsonArray{one(0, 1000, "walk", 0.5)}
-                                         << "takes[0].suggestions[0]: frames 0\u20131000 are not a range inside the take (frames 0 to 999)";
-        QTest::newRow("reversed") << QJsonArray{one(500, 400, "walk", 0.5)} << "takes[0].suggestions[0]: frames 500\u2013400";
+                                         << "t.bvh: label suggestion 1: frames 0\u20131000 are not a range inside the take (frames 0 to 999) (takes[0].suggestions[0])";
+        QTest::newRow("reversed") << QJsonArray{one(500, 400, "walk", 0.5)} << "t.bvh: label suggestion 1: frames 500\u2013400";
         QTest::newRow("overlapping") << QJsonArray{one(0, 500, "walk", 0.5), one(400, 900, "run", 0.5)}
-                                     << "takes[0].suggestions[1]: frame 400 is not after the previous suggestion, which ends at frame 500";
-        QTest::newRow("no label") << QJsonArray{one(0, 500, " ", 0.5)} << "takes[0].suggestions[0].label: a suggestion needs a label";
-        QTest::newRow("confidence") << QJsonArray{one(0, 500, "walk", 1.5)} << "takes[0].suggestions[0].confidence: 1.5 is not between 0 and 1";
-        QTest::newRow("not an object") << QJsonArray{3} << "takes[0].suggestions[0]: expected an object, found 3";
+                                     << "t.bvh: label suggestion 2: frame 400 is not after the previous suggestion, which ends at frame 500 (takes[0].suggestions[1])";
+        QTest::newRow("no label") << QJsonArray{one(0, 500, " ", 0.5)} << "t.bvh: label suggestion 1 label: a suggestion needs a label (takes[0].suggestions[0].label)";
+        QTest::newRow("confidence") << QJsonArray{one(0, 500, "walk", 1.5)} << "t.bvh: label suggestion 1 confidence: 1.5 is not between 0 and 1 (takes[0].suggestions[0].confidence)";
+        QTest::newRow("not an object") << QJsonArray{3} << "t.bvh: label suggestion 1: expected an object, found 3 (takes[0].suggestions[0])";
         QTest::newRow("frame text") << QJsonArray{QJsonObject{{"first", "0"}, {"last", 10}, {"label", "x"}, {"confidence", 0.5}}}
-                                    << "takes[0].suggestions[0].first: expected an integer";
+                                    << "t.bvh: label suggestion 1 first: expected a whole number, found \"0\" (takes[0].suggestions[0].first)";
     }
     void badSuggestionsAreRefused()
     {
@@ -362,7 +362,7 @@ private slots:
         root.insert(QStringLiteral("takes"), takes);
         writeJson(path, root);
         QVERIFY(!ProjectReader::readFile(path, data, error));
-        QVERIFY2(error.message.contains(QStringLiteral("takes[0].dismissed[0]: frames 2000\u20133000 are not a range inside the take")),
+        QVERIFY2(error.message.contains(QStringLiteral("synthetic.bvh: dismissed suggestion 1: frames 2000\u20133000 are not a range inside the take")),
                  qPrintable(error.toString()));
     }
 

@@ -19,6 +19,7 @@
 #include "window/preferences.h"
 #include "window/preferencesdialog.h"
 #include "window/shortcutsdialog.h"
+#include "window/userguide.h"
 #include "skeleton/skeletonview.h"
 
 #include <QComboBox>
@@ -36,6 +37,7 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTextBrowser>
 #include <QTest>
 #include <QUndoGroup>
 #include <QUndoStack>
@@ -106,6 +108,11 @@ private slots:
         QVERIFY(takeMenu && takeMenu->actions().contains(w.actions()->boneMapping));
         {
             BoneMappingDialog dialog(doc, nullptr, &w);
+            // It names the file it maps: several takes may be open.
+            QCOMPARE(dialog.windowTitle(), QStringLiteral("Bone Mapping \u2013 13_29.bvh"));
+            auto *heading = dialog.findChild<QLabel *>(QStringLiteral("boneMappingTake"));
+            QVERIFY(heading && heading->text().contains(QStringLiteral("13_29.bvh")));
+            QCOMPARE(heading->toolTip(), QDir::toNativeSeparators(sampleTakePath()));
             auto *central = dialog.findChild<QComboBox *>(QStringLiteral("centralTo"));
             auto *status = dialog.findChild<QLabel *>(QStringLiteral("boneMapStatus"));
             QVERIFY(central && status);
@@ -489,6 +496,34 @@ private slots:
         QVERIFY2(errors.first().at(0).toString().contains(QStringLiteral("broken.bvh")),
                  qPrintable(errors.first().at(0).toString()));
         QVERIFY(!w.documents()->currentDocument());
+    }
+
+    /** Help ▸ User Guide shows the guide of the current language, found where the build (or the installation) put it. */
+    void userGuideIsFoundAndShown()
+    {
+        const QString english = UserGuideWindow::findGuide(QStringLiteral("en"));
+        QVERIFY2(english.endsWith(QStringLiteral("/share/doc/mocapcut/USER-GUIDE.md")), qPrintable(english));
+        const QString chinese = UserGuideWindow::findGuide(QStringLiteral("zh_CN"));
+        QVERIFY2(chinese.endsWith(QStringLiteral("/share/doc/mocapcut/USER-GUIDE.zh_CN.md")), qPrintable(chinese));
+        // A language without a guide of its own reads the English one.
+        QCOMPARE(UserGuideWindow::findGuide(QStringLiteral("xx")), english);
+        QCOMPARE(QFileInfo(english).size(), QFileInfo(QStringLiteral(MOCAPCUT_SOURCE_DIR "/docs/USER-GUIDE.md")).size());
+
+        MainWindow w;
+        auto *helpMenu = w.menuBar()->findChild<QMenu *>(QStringLiteral("helpMenu"));
+        QVERIFY(helpMenu && helpMenu->actions().contains(w.actions()->userGuide));
+        QVERIFY(w.actions()->userGuide->shortcuts().contains(QKeySequence(Qt::Key_F1)));
+        QVERIFY(w.actions()->closeProject->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_W)));
+        w.actions()->userGuide->trigger();
+        auto *guide = w.findChild<UserGuideWindow *>(QStringLiteral("userGuide"));
+        QVERIFY(guide && guide->isVisible());
+        QCOMPARE(guide->guidePath(), english);
+        // Rendered, not shown as Markdown source: headings lose their '#', the screenshots load.
+        const QString text = guide->browser()->toPlainText();
+        QVERIFY2(text.contains(QStringLiteral("The command line")) && !text.contains(QStringLiteral("## ")), qPrintable(text.left(300)));
+        const QVariant image = guide->browser()->document()->resource(QTextDocument::ImageResource, QUrl(QStringLiteral("screenshot-editor.png")));
+        QVERIFY(image.isValid());
+        guide->close();
     }
 
     void twoTakesKeepTheirOwnHistory()

@@ -11,7 +11,12 @@
 #include "documenttesthelpers.h"
 #include "window/documentcontroller.h"
 
+#include <QApplication>
 #include <QFile>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTimer>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QStandardPaths>
@@ -119,6 +124,55 @@ private slots:
         // Closing the project gives its lock up.
         QVERIFY(editor.newProject());
         QVERIFY(!isLockedByAnyone(path));
+    }
+
+    /** File ▸ Close Project: asks before changes are lost, then gives the lock up and leaves no project. */
+    void closeProjectReleasesTheLock()
+    {
+        const QString path = mWork.filePath(QStringLiteral("closed.mocapcut"));
+        QVERIFY(saveSmallProject(path));
+        DocumentController editor(nullptr);
+        QVERIFY(editor.openProject(path));
+        QVERIFY(isLockedByAnyone(path));
+        QVERIFY(editor.project()->take(0)->insertCut(50).ok());
+        QVERIFY(editor.project()->isModified());
+
+        // Modified: the question quitting asks; Cancel keeps the project open and locked.
+        QStringList asked;
+        const auto answer = [&asked](QMessageBox::StandardButton button) {
+            QTimer::singleShot(0, [&asked, button] {
+                auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+                QVERIFY(box);
+                asked << box->windowTitle();
+                box->button(button)->click();
+            });
+        };
+        answer(QMessageBox::Cancel);
+        QVERIFY(!editor.closeProject());
+        QCOMPARE(asked, QStringList{QStringLiteral("Unsaved Changes")});
+        QCOMPARE(editor.project()->path(), path);
+        QVERIFY(isLockedByAnyone(path));
+
+        // Discard: closed, unlocked, nothing left of it; the file is as it was saved.
+        const QByteArray saved = testing::fileBytes(path);
+        QSignalSpy replaced(&editor, &DocumentController::projectReplaced);
+        answer(QMessageBox::Discard);
+        QVERIFY(editor.closeProject());
+        QCOMPARE(asked.size(), 2);
+        QCOMPARE(replaced.count(), 1);
+        QCOMPARE(editor.project()->takeCount(), 0);
+        QVERIFY(editor.project()->path().isEmpty());
+        QVERIFY(!editor.project()->isModified());
+        QVERIFY(!editor.currentDocument());
+        QVERIFY2(!isLockedByAnyone(path), "Close Project kept the lock");
+        QVERIFY(!QFile::exists(ProjectLock::lockPathFor(path)));
+        QCOMPARE(testing::fileBytes(path), saved);
+
+        // Another window can now have it as its own.
+        DocumentController second(nullptr);
+        second.setInteractive(false);
+        QVERIFY(second.openProject(path));
+        QVERIFY(!second.isReadOnly());
     }
 
     void aRecoveredProjectIsLockedAtOnce()

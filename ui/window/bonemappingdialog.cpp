@@ -8,7 +8,9 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QEvent>
+#include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -23,8 +25,20 @@ BoneMappingDialog::BoneMappingDialog(MotionDocument *document, SkeletonView *pre
     : QDialog(parent), mDocument(document), mPreview(preview)
 {
     setObjectName(QStringLiteral("boneMappingDialog"));
-    setWindowTitle(tr("Bone Mapping"));
+    // Named by the take's file: several takes may be open, and the file is what the map is of.
+    const QString path = mDocument->source().absolutePath;
+    const QString file = path.isEmpty() ? mDocument->name() : QFileInfo(path).fileName();
+    //: %1 is the take's file name
+    setWindowTitle(tr("Bone Mapping \u2013 %1").arg(file));
     const Skeleton &skeleton = mDocument->skeleton();
+    const bool sameName = path.isEmpty() || QFileInfo(path).completeBaseName() == mDocument->name();
+    auto *heading = new QLabel(sameName ? tr("<b>%1</b>").arg(file.toHtmlEscaped())
+                                        //: %1 the take's name, %2 its file
+                                        : tr("<b>%1</b> (%2)").arg(mDocument->name().toHtmlEscaped(), file.toHtmlEscaped()),
+                               this);
+    heading->setObjectName(QStringLiteral("boneMappingTake"));
+    heading->setToolTip(QDir::toNativeSeparators(path));
+    heading->setTextFormat(Qt::RichText);
     QStringList joints;
     for (const Joint &j : skeleton.joints())
         joints << j.name;
@@ -87,6 +101,7 @@ BoneMappingDialog::BoneMappingDialog(MotionDocument *document, SkeletonView *pre
     connect(buttons, &QDialogButtonBox::rejected, this, &BoneMappingDialog::reject);
 
     auto *layout = new QVBoxLayout(this);
+    layout->addWidget(heading);
     layout->addWidget(intro);
     layout->addLayout(tools);
     layout->addLayout(grid);

@@ -39,6 +39,21 @@ constexpr int kMaxRecent = 10;
 const char *const kRecentKey = "recentFiles";
 } // namespace
 
+class DocumentController::OpenBatch {
+public:
+    explicit OpenBatch(DocumentController *controller) : mController(controller) { ++mController->mOpenBatchDepth; }
+    ~OpenBatch()
+    {
+        if (--mController->mOpenBatchDepth == 0)
+            mController->showOpenFailures();
+    }
+    OpenBatch(const OpenBatch &) = delete;
+    OpenBatch &operator=(const OpenBatch &) = delete;
+
+private:
+    DocumentController *mController;
+};
+
 DocumentController::DocumentController(QWidget *dialogParent, QObject *parent)
     : QObject(parent)
     , mDialogParent(dialogParent)
@@ -202,6 +217,25 @@ void DocumentController::showError(const QString &title, const QString &message)
         QMessageBox::warning(mDialogParent, title, message);
 }
 
+void DocumentController::reportOpenFailure(const OpenFailureReport::Entry &entry)
+{
+    emit errorOccurred(entry.message);
+    mOpenFailures.add(entry);
+    if (mOpenBatchDepth == 0)
+        showOpenFailures();
+}
+
+void DocumentController::showOpenFailures()
+{
+    if (mInteractive && !mOpenFailures.isEmpty()) {
+        QMessageBox *box = mOpenFailures.createMessageBox(mDialogParent);
+        mOpenFailures.clear(); // before exec(): an open started meanwhile starts its own report
+        box->exec();
+        delete box;
+    }
+    mOpenFailures.clear();
+}
+
 bool DocumentController::maybeSave()
 {
     if (!mProject->isModified())
@@ -218,6 +252,11 @@ bool DocumentController::maybeSave()
 }
 
 bool DocumentController::newProject()
+{
+    return closeProject();
+}
+
+bool DocumentController::closeProject()
 {
     if (!maybeSave())
         return false;
@@ -257,6 +296,7 @@ bool DocumentController::openProjectDialog()
 
 bool DocumentController::openTakes(const QStringList &paths)
 {
+    const OpenBatch batch(this);
     bool any = false;
     MotionDocument *last = nullptr;
     for (const QString &p : paths) {
@@ -292,7 +332,7 @@ bool DocumentController::openTakes(const QStringList &paths)
             break;
         }
         if (!ok) {
-            showError(tr("Cannot Open Take"), error.toString());
+            reportOpenFailure({path, tr("Cannot Open Take"), error.toString()});
             continue;
         }
         MotionDocument *firstOfFile = nullptr; // shown: a file's first animation, not its last
@@ -307,7 +347,8 @@ bool DocumentController::openTakes(const QStringList &paths)
             any = true;
             emit takeOpened(doc);
             if (!featureMessage.isEmpty())
-                showError(tr("Bone Map Incomplete"), takes.size() > 1 ? tr("%1: %2").arg(name, featureMessage) : featureMessage);
+                reportOpenFailure({path, tr("Bone Map Incomplete"),
+                                   tr("%1: %2").arg(takes.size() > 1 ? name : QDir::toNativeSeparators(path), featureMessage), true});
             else if (!warnings.isEmpty())
                 emit statusMessage(warnings.join(QLatin1Char(' ')));
         }
@@ -365,10 +406,14 @@ bool DocumentController::openProject(const QString &p)
     }
     if (!ok) {
         lock.reset(); // not even while the message is up: the file did not open
-        showError(tr("Cannot Open Project"), error.toString());
+        reportOpenFailure({path, tr("Cannot Open Project"), error.toString()});
         return false;
     }
-    const QStringList warnings = cache.loaded.warnings;
+    QStringList warnings = cache.loaded.warnings;
+    // What to do about missing files is said once, after the list of them.
+    if (const int missing = missingSourceCount(cache.loaded.data.takes))
+        warnings << tr("Take \u25b8 Locate Source File\u2026 points a take to the file it should use now "
+                       "(%n take(s) without a source file).", nullptr, missing);
     setCurrentDocument(nullptr);
     mLoader->clear();
     // With every take cached the takes' values move into the documents (a copy of a large
@@ -392,12 +437,13 @@ bool DocumentController::openProject(const QString &p)
     emit projectReplaced();
     setCurrentDocument(mProject->take(0));
     if (!warnings.isEmpty())
-        showError(tr("Project Opened With Warnings"), warnings.join(QLatin1Char('\n')));
+        reportOpenFailure({path, tr("Project Opened With Warnings"), warnings.join(QLatin1Char('\n')), true});
     return true;
 }
 
 bool DocumentController::openPaths(const QStringList &paths)
 {
+    const OpenBatch batch(this);
     QStringList takes;
     bool ok = false;
     for (const QString &p : paths) {
@@ -407,11 +453,13 @@ bool DocumentController::openPaths(const QStringList &paths)
         } else if (isTakePath(p)) {
             takes << p;
         } else {
-            showError(tr("Cannot Open File"), tr("%1: not a BVH, AMC or MocapCut project file").arg(p));
+            reportOpenFailure({p, tr("Cannot Open File"),
+                               tr("%1: not a take (%2) or a MocapCut project").arg(QDir::toNativeSeparators(p), takeFormatNames())});
         }
     }
     if (!takes.isEmpty())
         ok = openTakes(takes) || ok;
+    mOpenFailures.orderBy(paths);
     return ok;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "openfailurereport.h"
+
 #include <QObject>
 #include <QPointer>
 #include <QStringList>
@@ -31,7 +33,8 @@ class TakeLoader;
  * File operations of the editor: new / open take(s) / open project / save /
  * save as, recent files, the current take and the questions asked before
  * unsaved work is lost. Loading runs on a worker thread (BackgroundTask) so
- * the window stays responsive; errors are shown with the reader's message.
+ * the window stays responsive; errors are shown with the reader's message, those of files
+ * opened together in one message once the readable ones are open (OpenFailureReport).
  *
  * Kept out of MainWindow so the window only wires widgets together.
  */
@@ -94,14 +97,23 @@ public:
 
 public slots:
     void setCurrentDocument(MotionDocument *doc);
+    /** Closes the project (Save / Discard / Cancel first when it has changes) and starts an empty untitled one. */
     bool newProject();
+    /**
+     * File ▸ Close Project: asks to save changes as quitting does, then closes the project,
+     * gives up its lock and leaves the window empty. False when cancelled.
+     */
+    bool closeProject();
     /** Asks for take files and adds them to the project. */
     bool openTakesDialog();
     bool openProjectDialog();
     /** Adds takes (BVH/AMC) to the project; a take already in it becomes current. */
     bool openTakes(const QStringList &paths);
     bool openProject(const QString &path);
-    /** Dispatches by extension: projects open, takes are added. */
+    /**
+     * Dispatches by extension: projects open, takes are added. The files that cannot be read
+     * are reported together in one message after the others have opened.
+     */
     bool openPaths(const QStringList &paths);
     bool save();
     bool saveAs();
@@ -150,8 +162,13 @@ signals:
     void readOnlyChanged(bool readOnly);
 
 private:
+    /** While one lives, open failures are gathered and shown together when the last one goes. */
+    class OpenBatch;
     void addRecent(const QString &path);
     void showError(const QString &title, const QString &message);
+    /** An open that failed (or opened with a warning): shown at once, or at the end of the batch. */
+    void reportOpenFailure(const OpenFailureReport::Entry &entry);
+    void showOpenFailures();
     /** overwriteChanged: the user confirmed replacing the file (Save As), even if another program changed it. */
     bool saveTo(const QString &path, bool overwriteChanged = false);
     QString askExportFolder();
@@ -198,6 +215,8 @@ private:
     QString mSharedPath;
     LockChoice mLockChoice = LockChoice::ReadOnly;
     OverwriteQuestion mOverwriteQuestion;
+    OpenFailureReport mOpenFailures; ///< of the open batch under way
+    int mOpenBatchDepth = 0;
 };
 
 } // namespace mocapcut

@@ -37,6 +37,7 @@
 #include "window/shortcutsdialog.h"
 #include "window/sliderkeysfilter.h"
 #include "window/textfieldkeysfilter.h"
+#include "window/userguide.h"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -246,6 +247,7 @@ void MainWindow::createMenus()
     mFileMenu->addSeparator();
     mFileMenu->addAction(mActions->save);
     mFileMenu->addAction(mActions->saveAs);
+    mFileMenu->addAction(mActions->closeProject);
     mFileMenu->addSeparator();
     mFileMenu->addAction(mActions->exportClips);
     mFileMenu->addAction(mActions->exportSelectedClip);
@@ -323,6 +325,7 @@ void MainWindow::createMenus()
 
     mHelpMenu = menuBar()->addMenu(QString());
     mHelpMenu->setObjectName(QStringLiteral("helpMenu"));
+    mHelpMenu->addAction(mActions->userGuide);
     mHelpMenu->addAction(mActions->keyboardShortcuts);
     mHelpMenu->addSeparator();
     mHelpMenu->addAction(mActions->about);
@@ -356,6 +359,8 @@ void MainWindow::connectActions()
     connect(mActions->openProject, &QAction::triggered, dc, &DocumentController::openProjectDialog);
     connect(mActions->save, &QAction::triggered, dc, &DocumentController::save);
     connect(mActions->saveAs, &QAction::triggered, dc, &DocumentController::saveAs);
+    connect(mActions->closeProject, &QAction::triggered, dc, &DocumentController::closeProject);
+    connect(dc, &DocumentController::projectReplaced, this, &MainWindow::updateActions);
     connect(mActions->quit, &QAction::triggered, this, &QWidget::close);
     connect(mActions->exportClips, &QAction::triggered, this, [this] { exportClips(false); });
     connect(mActions->exportSelectedClip, &QAction::triggered, this, [this] { exportClips(true); });
@@ -375,6 +380,7 @@ void MainWindow::connectActions()
         ShortcutsDialog dialog(findChildren<QAction *>(), this);
         dialog.exec();
     });
+    connect(mActions->userGuide, &QAction::triggered, this, &MainWindow::showUserGuide);
     connect(mActions->resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
     connect(mActions->proposalStats, &QAction::triggered, this, [this, dc] {
         if (!mProposalStats) {
@@ -627,6 +633,7 @@ void MainWindow::updateActions()
         a->setEnabled(hasDoc);
     mActions->importGroundTruth->setEnabled(hasDoc);
     mActions->exportAllTakes->setEnabled(mDocuments->project()->takeCount() > 0);
+    mActions->closeProject->setEnabled(mDocuments->project()->takeCount() > 0 || !mDocuments->project()->path().isEmpty());
     mFindClipsAction->setEnabled(mDocuments->project()->takeCount() > 0);
     mActions->boneMapping->setEnabled(mDocument && mDocument->motion().frameCount() > 0);
     mActions->locateSource->setEnabled(mDocument && mDocument->sourceState() != SourceState::Ok);
@@ -809,6 +816,17 @@ void MainWindow::showBoneMapping()
         return;
     BoneMappingDialog dialog(mDocument, mSkeleton, this);
     dialog.exec();
+}
+
+UserGuideWindow *MainWindow::showUserGuide()
+{
+    if (!mUserGuide)
+        mUserGuide = new UserGuideWindow(this);
+    mUserGuide->showGuide();
+    mUserGuide->show();
+    mUserGuide->raise();
+    mUserGuide->activateWindow();
+    return mUserGuide;
 }
 
 void MainWindow::showPreferences()

@@ -35,6 +35,7 @@ class TakesPanel;
 class TakesView;
 class TransportBar;
 class TruthMarkers;
+class UserGuideWindow;
 
 /**
  * The editor window. It only builds and wires components: file operations
@@ -68,6 +69,9 @@ public:
     /** Edit ▸ Find Clips by Label (null until first shown). */
     LibraryClipsDialog *libraryClipsDialog() const;
     QAction *findClipsAction() const { return mFindClipsAction; }
+
+    /** Help ▸ User Guide: the guide of the current language in a window of its own (made when first shown). */
+    UserGuideWindow *showUserGuide();
 
     /** Opens files given on the command line or dropped on the window. */
     bool openPaths(const QStringList &paths);
@@ -148,6 +152,7 @@ private:
     QPointer<ProposalStatsDialog> mProposalStats; ///< made when first shown
     QAction *mFindClipsAction = nullptr;          ///< Edit ▸ Find Clips by Label
     QPointer<LibraryClipsDialog> mLibraryClips;   ///< made when first shown
+    QPointer<UserGuideWindow> mUserGuide;         ///< made when first shown
 
     QMenu *mFileMenu = nullptr;
     QMenu *mRecentMenu = nullptr;

@@ -45,6 +45,14 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     if (!saveAsKeys.contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)))
         saveAsKeys.append(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     saveAs = make("actionSaveAs", nullptr, saveAsKeys);
+    // As Save As: the platform's keys where it has them, and the common ones everywhere.
+    const auto withKey = [](QKeySequence::StandardKey standard, const QKeySequence &common) {
+        QList<QKeySequence> keys = QKeySequence::keyBindings(standard);
+        if (!keys.contains(common))
+            keys.append(common);
+        return keys;
+    };
+    closeProject = make("actionCloseProject", nullptr, withKey(QKeySequence::Close, QKeySequence(Qt::CTRL | Qt::Key_W)));
     exportClips = make("actionExportClips", "export", {QKeySequence(Qt::CTRL | Qt::Key_E)});
     exportSelectedClip = make("actionExportSelectedClip", nullptr, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E)});
     exportAllTakes = make("actionExportAllTakes", nullptr, {QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E)});
@@ -91,6 +99,7 @@ MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     proposalStats = make("actionProposalStats", nullptr, {});
     frameSkeleton = make("actionFrameSkeleton", "fit", {QKeySequence(Qt::SHIFT | Qt::Key_F)});
     keyboardShortcuts = make("actionKeyboardShortcuts", nullptr, {});
+    userGuide = make("actionUserGuide", nullptr, withKey(QKeySequence::HelpContents, QKeySequence(Qt::Key_F1)));
     about = make("actionAbout", nullptr, {});
     about->setMenuRole(QAction::AboutRole);
     aboutQt = make("actionAboutQt", nullptr, {});
@@ -109,6 +118,8 @@ void MainWindowActions::retranslate()
     save->setText(tr("&Save"));
     save->setToolTip(tr("Save the project"));
     saveAs->setText(tr("Save &As\u2026"));
+    closeProject->setText(tr("&Close Project"));
+    closeProject->setToolTip(tr("Close the project (asking to save its changes) and leave the window empty"));
     exportClips->setText(tr("&Export Clips\u2026"));
     exportClips->setToolTip(tr("Write every clip that is not excluded as BVH, glTF or FBX files"));
     exportSelectedClip->setText(tr("Export Se&lected Clip\u2026"));
@@ -142,6 +153,8 @@ void MainWindowActions::retranslate()
     proposalStats->setToolTip(tr("Per take and pooled: how far the detectors' proposals were from the takes you curated"));
     frameSkeleton->setText(tr("&Frame Skeleton"));
     keyboardShortcuts->setText(tr("&Keyboard Shortcuts"));
+    userGuide->setText(tr("&User Guide"));
+    userGuide->setToolTip(tr("Read the user guide: every panel, gesture and shortcut, and the command-line tool"));
     about->setText(tr("&About MocapCut"));
     aboutQt->setText(tr("About &Qt"));
     clearRecent->setText(tr("&Clear Recent Files"));

@@ -26,6 +26,7 @@ public:
     QAction *openProject = nullptr;
     QAction *save = nullptr;
     QAction *saveAs = nullptr;
+    QAction *closeProject = nullptr; ///< File ▸ Close Project: back to the empty window
     QAction *exportClips = nullptr;
     QAction *exportSelectedClip = nullptr;
     QAction *exportAllTakes = nullptr;  ///< every take of the project into one folder
@@ -49,6 +50,7 @@ public:
     QAction *proposalStats = nullptr; ///< View ▸ How the Proposals Did (ProposalStatsDialog)
     QAction *frameSkeleton = nullptr;
     QAction *keyboardShortcuts = nullptr;
+    QAction *userGuide = nullptr; ///< Help ▸ User Guide (UserGuideWindow)
     QAction *about = nullptr;
     QAction *aboutQt = nullptr;
     QAction *clearRecent = nullptr;
