@@ -412,7 +412,7 @@ bool DocumentController::openProject(const QString &p)
     QStringList warnings = cache.loaded.warnings;
     // What to do about missing files is said once, after the list of them.
     if (const int missing = missingSourceCount(cache.loaded.data.takes))
-        warnings << tr("Take \u25b8 Locate Source File\u2026 points a take to the file it should use now "
+        warnings << QString() << tr("Take \u25b8 Locate Source File\u2026 points a take to the file it should use now "
                        "(%n take(s) without a source file).", nullptr, missing);
     setCurrentDocument(nullptr);
     mLoader->clear();
