@@ -37,6 +37,8 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QScrollBar>
+#include <QTextBlock>
 #include <QTextBrowser>
 #include <QTest>
 #include <QUndoGroup>
@@ -523,6 +525,11 @@ private slots:
         QVERIFY2(text.contains(QStringLiteral("The command line")) && !text.contains(QStringLiteral("## ")), qPrintable(text.left(300)));
         const QVariant image = guide->browser()->document()->resource(QTextDocument::ImageResource, QUrl(QStringLiteral("screenshot-editor.png")));
         QVERIFY(image.isValid());
+        // A link to a heading of the guide goes to it (Qt's Markdown gives headings no anchors).
+        QCOMPARE(guide->browser()->verticalScrollBar()->value(), 0);
+        guide->browser()->setSource(QUrl(QStringLiteral("#browse-a-library")));
+        QTRY_VERIFY(guide->browser()->verticalScrollBar()->value() > 0);
+        QCOMPARE(guide->browser()->textCursor().block().text(), QStringLiteral("Browse a library"));
         guide->close();
     }
 

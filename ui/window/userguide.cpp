@@ -10,7 +10,10 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QStandardPaths>
+#include <QAbstractTextDocumentLayout>
+#include <QTextBlock>
 #include <QTextBrowser>
 #include <QVBoxLayout>
 
@@ -39,6 +42,43 @@ public:
         if (!image.isNull() && image.width() > width)
             return image.scaledToWidth(width, Qt::SmoothTransformation);
         return image.isNull() ? resource : QVariant(image);
+    }
+
+protected:
+    /** Links to a heading ("#browse-a-library", "EVALUATION.md#loops-of-cyclic-clips") go to it. */
+    void doSetSource(const QUrl &name, QTextDocument::ResourceType type) override
+    {
+        QTextBrowser::doSetSource(name, type);
+        if (name.hasFragment())
+            scrollToHeading(name.fragment(QUrl::FullyDecoded));
+    }
+
+private:
+    /** GitHub's anchor of a heading: lower case, punctuation dropped, spaces as dashes. */
+    static QString headingAnchor(const QString &heading)
+    {
+        QString anchor;
+        for (const QChar c : heading.trimmed().toLower()) {
+            if (c.isLetterOrNumber() || c == QLatin1Char('-') || c == QLatin1Char('_'))
+                anchor += c;
+            else if (c.isSpace())
+                anchor += QLatin1Char('-');
+        }
+        return anchor;
+    }
+
+    /** Qt's Markdown reader gives headings no anchors: the heading is found by its text. */
+    void scrollToHeading(const QString &anchor)
+    {
+        for (QTextBlock block = document()->begin(); block.isValid(); block = block.next()) {
+            if (block.blockFormat().headingLevel() == 0 || headingAnchor(block.text()) != anchor)
+                continue;
+            QTextCursor cursor(block);
+            setTextCursor(cursor);
+            // The heading at the top of the view, not just somewhere on it.
+            verticalScrollBar()->setValue(int(document()->documentLayout()->blockBoundingRect(block).top()));
+            return;
+        }
     }
 };
 
