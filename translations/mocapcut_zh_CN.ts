@@ -848,7 +848,7 @@ Try &apos;%1 --help&apos; for more information.
     </message>
     <message>
         <source>ratio</source>
-        <translation>振幅比</translation>
+        <translation>比值</translation>
     </message>
     <message>
         <source>load %1 ms, analysis %2 ms</source>
