@@ -307,6 +307,13 @@
             <numerusform>There is no clip %1 (the take has %n clips).</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>A clip keeps at least %n frame(s) (the detection&apos;s minimum clip): the cut can go as far as frame %1.</source>
+        <translation>
+            <numerusform>A clip keeps at least %n frame (the detection&apos;s minimum clip): the cut can go as far as frame %1.</numerusform>
+            <numerusform>A clip keeps at least %n frames (the detection&apos;s minimum clip): the cut can go as far as frame %1.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>DetectorChooser</name>

@@ -2039,6 +2039,12 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
             <numerusform>没有运动片段 %1（该运动序列共有 %n 个运动片段）。</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>A clip keeps at least %n frame(s) (the detection&apos;s minimum clip): the cut can go as far as frame %1.</source>
+        <translation>
+            <numerusform>每个片段至少保留 %n 帧（检测的最短片段）：此分割点最远只能移到第 %1 帧。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>Detector</name>

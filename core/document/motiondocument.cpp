@@ -106,6 +106,24 @@ void MotionDocument::updateModified()
     }
 }
 
+namespace {
+/** minClipSeconds() of params in frames of frameTime, at least 1. */
+int minClipFramesOf(const DetectionParams &params, double frameTime)
+{
+    return frameTime > 0 ? std::max(1, int(std::lround(minClipSeconds(params) / frameTime))) : 1;
+}
+} // namespace
+
+int MotionDocument::minClipFrames() const
+{
+    return minClipFramesOf(detectionParams(), frameTime());
+}
+
+int MotionDocument::clampMoveTarget(int index, int frame) const
+{
+    return mData.cuts.clampMoveTarget(index, frame, minClipFrames());
+}
+
 int MotionDocument::rejectToleranceFrames() const
 {
     const double ft = frameTime();
@@ -115,8 +133,7 @@ int MotionDocument::rejectToleranceFrames() const
 CutList MotionDocument::cutListWithCandidates(const DetectionOutput &output, const DetectionParams &params) const
 {
     CandidateFilter filter;
-    const double ft = frameTime();
-    filter.minClipFrames = ft > 0 ? int(std::lround(minClipSeconds(params) / ft)) : 0;
+    filter.minClipFrames = minClipFramesOf(params, frameTime());
     filter.rejectToleranceFrames = rejectToleranceFrames();
     return mData.cuts.withCandidates(output.candidates, filter);
 }
@@ -148,7 +165,7 @@ EditResult MotionDocument::removeCut(int frame)
 
 EditResult MotionDocument::moveCut(int fromFrame, int toFrame, int dragId)
 {
-    if (QString why = mData.cuts.canMove(fromFrame, toFrame); !why.isEmpty())
+    if (QString why = mData.cuts.canMove(fromFrame, toFrame, minClipFrames()); !why.isEmpty())
         return EditResult::refused(why);
     // The clips beside the cut: the only ones whose loop range a move can clear (or, in a
     // drag, keep again).

@@ -72,6 +72,10 @@ enum class TakeChange {
  * than the detector's minimum clip length to a confirmed cut. rejectedChanged() follows
  * a change of the rejected frames (after the cut signals of the same edit).
  *
+ * Moving a cut (a drag, a nudge, any moveCut()) keeps that same minimum clip length,
+ * minClipFrames(), on both sides of the cut: clampMoveTarget() says where a move may go and
+ * moveCut() refuses any other target. Inserting a cut only needs a free frame inside the take.
+ *
  * The undo commands (core/commands) edit the take through EditableTake, which the document
  * implements privately: the request methods create the commands, which call the mutators
  * there; nothing else can.
@@ -140,6 +144,13 @@ public:
     /** How close to a rejected frame a detection may not propose a cut: 0.2 s (at least 1 frame). */
     int rejectToleranceFrames() const;
     static constexpr double kRejectToleranceSeconds = 0.2;
+    /**
+     * The shortest clip a move of a cut leaves, in frames (at least 1): minClipSeconds() of
+     * detectionParams(), the distance a re-detection keeps its candidates from a confirmed cut.
+     */
+    int minClipFrames() const;
+    /** Nearest frame to frame that cut index may move to (CutList::clampMoveTarget() with minClipFrames()). */
+    int clampMoveTarget(int index, int frame) const;
     /** Marking while watching snaps to a proposed cut within this distance of the marked frame. */
     static constexpr double kMarkSnapSeconds = 0.5;
 
@@ -155,7 +166,8 @@ public:
     EditResult insertCut(int frame);
     EditResult removeCut(int frame);
     /**
-     * Moves the cut at fromFrame to toFrame (it becomes confirmed). With dragId >= 0
+     * Moves the cut at fromFrame to toFrame (it becomes confirmed); refused unless toFrame is
+     * where clampMoveTarget() lets it go (a drag or a nudge clamps first). With dragId >= 0
      * consecutive moves of the same drag merge into one undo entry until
      * finishDrag(dragId); a drag ending where it began leaves no entry.
      */

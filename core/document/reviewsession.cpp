@@ -153,11 +153,14 @@ EditResult ReviewSession::nudge(int delta)
     }
     const int entriesBefore = mDoc->undoStack()->index();
     mPushing = true;
-    const EditResult result = mDoc->moveCut(from, from + delta, mNudge.gesture);
+    // A nudge towards a neighbour stops at the minimum clip, as a drag does; a cut already there
+    // is refused with the document's reason.
+    const int target = mDoc->clampMoveTarget(mDoc->indexOfCut(from), from + delta);
+    const EditResult result = mDoc->moveCut(from, target != from ? target : from + delta, mNudge.gesture);
     mPushing = false;
     if (!result.ok())
         return result;
-    it.frame = from + delta;
+    it.frame = target;
     const int entries = mDoc->undoStack()->index();
     // Nudges of one item in a row are one gesture, so they merge into one undo entry. A new
     // entry (the first nudge, or the stack refused to merge) starts the gesture's record.

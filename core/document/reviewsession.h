@@ -34,8 +34,9 @@ enum class ReviewOutcome { Open, Accepted, Rejected, Moved };
  *    (acceptSuggestion()); then on to the next item;
  *  - reject(): a cut is deleted (removeCut(), which remembers the rejected frame), a
  *    suggestion dismissed (dismissSuggestion()); then on to the next item;
- *  - nudge(delta): the cut moves by delta frames (moveCut(); it is confirmed there); nudges
- *    of one item in a row are one undo entry, like a drag;
+ *  - nudge(delta): the cut moves by delta frames (moveCut(); it is confirmed there), stopping
+ *    the minimum clip short of a neighbour as a drag does; nudges of one item in a row are
+ *    one undo entry, like a drag;
  *  - next() / previous(): goes on without deciding.
  *
  * So a take whose proposals are right costs one accept() per proposal. Items the user settled
@@ -73,7 +74,11 @@ public:
 
     EditResult accept();
     EditResult reject();
-    /** Moves the current cut by delta frames (refused for a label, or past a neighbour). */
+    /**
+     * Moves the current cut by delta frames, or as far as the minimum clip from a neighbour
+     * allows (MotionDocument::clampMoveTarget()); refused for a label, or when the cut cannot move
+     * that way at all.
+     */
     EditResult nudge(int delta);
     /** Goes on to the next pending item (finished after the last). */
     void next();

@@ -123,7 +123,7 @@ QString CutList::canRemove(int frame) const
     return {};
 }
 
-QString CutList::canMove(int fromFrame, int toFrame) const
+QString CutList::canMove(int fromFrame, int toFrame, int minClipFrames) const
 {
     const int index = indexOf(fromFrame);
     if (index < 0)
@@ -133,12 +133,16 @@ QString CutList::canMove(int fromFrame, int toFrame) const
             .arg(toFrame).arg(mFrameCount - 1);
     if (toFrame != fromFrame && hasCut(toFrame))
         return QCoreApplication::translate("CutList", "There is already a cut at frame %1.").arg(toFrame);
-    if (index > 0 && toFrame < mCuts[static_cast<size_t>(index - 1)].frame)
-        return QCoreApplication::translate("CutList", "A cut cannot pass the cut at frame %1.")
-            .arg(mCuts[static_cast<size_t>(index - 1)].frame);
-    if (index + 1 < cutCount() && toFrame > mCuts[static_cast<size_t>(index + 1)].frame)
-        return QCoreApplication::translate("CutList", "A cut cannot pass the cut at frame %1.")
-            .arg(mCuts[static_cast<size_t>(index + 1)].frame);
+    if (index > 0 && toFrame < cut(index - 1).frame)
+        return QCoreApplication::translate("CutList", "A cut cannot pass the cut at frame %1.").arg(cut(index - 1).frame);
+    if (index + 1 < cutCount() && toFrame > cut(index + 1).frame)
+        return QCoreApplication::translate("CutList", "A cut cannot pass the cut at frame %1.").arg(cut(index + 1).frame);
+    const int nearest = clampMoveTarget(index, toFrame, minClipFrames);
+    const int shortest = std::max(1, minClipFrames); // a plain variable: lupdate reads no call as the count
+    if (nearest != toFrame)
+        return QCoreApplication::translate("CutList", "A clip keeps at least %n frame(s) (the detection's minimum clip): the cut can go as far as frame %1.",
+                                           nullptr, shortest)
+            .arg(nearest);
     return {};
 }
 
@@ -150,11 +154,20 @@ QString CutList::checkClipIndex(int clipIndex) const
     return {};
 }
 
-int CutList::clampMoveTarget(int index, int frame) const
+int CutList::clampMoveTarget(int index, int frame, int minClipFrames) const
 {
-    const int lo = index > 0 ? mCuts[static_cast<size_t>(index - 1)].frame + 1 : 1;
-    const int hi = index + 1 < cutCount() ? mCuts[static_cast<size_t>(index + 1)].frame - 1 : mFrameCount - 1;
-    return std::clamp(frame, lo, std::max(lo, hi));
+    if (index < 0 || index >= cutCount())
+        return frame;
+    // Clip index runs from the previous cut (or frame 0) up to this cut, clip index + 1 from this
+    // cut up to the next one (or the take's end): both keep at least gap frames, or as many as
+    // they have now when that is fewer.
+    const int gap = std::max(1, minClipFrames);
+    const int current = cut(index).frame;
+    const int previous = index > 0 ? cut(index - 1).frame : 0;
+    const int next = index + 1 < cutCount() ? cut(index + 1).frame : mFrameCount;
+    const int lo = std::min(std::max(1, previous + gap), current);
+    const int hi = std::max(std::min(mFrameCount - 1, next - gap), current);
+    return std::clamp(frame, lo, hi);
 }
 
 int CutList::insert(const Cut &cut)

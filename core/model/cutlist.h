@@ -68,11 +68,19 @@ public:
     /** Reasons an edit is invalid (translated), empty when it is fine. */
     QString canInsert(int frame) const;
     QString canRemove(int frame) const;
-    /** Moving keeps the cut between its neighbours, so its index never changes. */
-    QString canMove(int fromFrame, int toFrame) const;
+    /**
+     * Moving keeps the cut between its neighbours, so its index never changes, and leaves the
+     * clips on both sides at least minClipFrames long (see clampMoveTarget()).
+     */
+    QString canMove(int fromFrame, int toFrame, int minClipFrames) const;
     QString checkClipIndex(int clipIndex) const;
-    /** Nearest frame in the open interval between the neighbours of cut index (for drags). */
-    int clampMoveTarget(int index, int frame) const;
+    /**
+     * Nearest frame to frame that cut index may move to: the clips on either side (from frame 0
+     * and to the take's end for the first and last cut) keep at least minClipFrames (at least 1)
+     * frames. A cut already closer than that to a neighbour may stay where it is and move away,
+     * but not come closer. frame itself when index is not a cut.
+     */
+    int clampMoveTarget(int index, int frame, int minClipFrames) const;
 
     // --- mutators (no validation; commands validate first) -------------------
     /**

@@ -127,7 +127,7 @@ BENCHMARK(BM_ChartZoomRedraw)->Arg(10'000)->Arg(100'000)->Arg(432'000)->Unit(ben
 {
     MotionDocument &doc = *fx.doc;
     const int target = frame + (step % 40 < 20 ? 2 : -2);
-    if (doc.moveCut(frame, doc.cutList().clampMoveTarget(index, target), dragId).ok())
+    if (doc.moveCut(frame, doc.clampMoveTarget(index, target), dragId).ok())
         frame = doc.cut(index).frame;
     fx.chart.setPlayheadFrame(frame); // the chart seeks to the dragged cut
     if (fullRepaint)

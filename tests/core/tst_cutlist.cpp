@@ -92,16 +92,25 @@ private slots:
         l.insert(confirmed(20));
         l.insert(confirmed(50));
         l.insert(confirmed(80));
-        QVERIFY(l.canMove(50, 21).isEmpty());
-        QVERIFY(l.canMove(50, 79).isEmpty());
-        QVERIFY(!l.canMove(50, 20).isEmpty());   // onto a cut
-        QVERIFY(!l.canMove(50, 10).isEmpty());   // past a neighbour
-        QVERIFY(!l.canMove(50, 100).isEmpty());  // out of range
-        QVERIFY(!l.canMove(51, 60).isEmpty());   // no cut there
-        QCOMPARE(l.clampMoveTarget(1, 5), 21);
-        QCOMPARE(l.clampMoveTarget(1, 95), 79);
-        QCOMPARE(l.clampMoveTarget(2, 200), 99);
-        QCOMPARE(l.clampMoveTarget(0, -3), 1);
+        QVERIFY(l.canMove(50, 21, 1).isEmpty());
+        QVERIFY(l.canMove(50, 79, 1).isEmpty());
+        QVERIFY(!l.canMove(50, 20, 1).isEmpty());   // onto a cut
+        QVERIFY(!l.canMove(50, 10, 1).isEmpty());   // past a neighbour
+        QVERIFY(!l.canMove(50, 100, 1).isEmpty());  // out of range
+        QVERIFY(!l.canMove(51, 60, 1).isEmpty());   // no cut there
+        QCOMPARE(l.clampMoveTarget(1, 5, 1), 21);
+        QCOMPARE(l.clampMoveTarget(1, 95, 1), 79);
+        QCOMPARE(l.clampMoveTarget(2, 200, 1), 99);
+        QCOMPARE(l.clampMoveTarget(0, -3, 1), 1);
+        QCOMPARE(l.clampMoveTarget(3, 40, 1), 40); // not a cut: where asked
+        // With a minimum clip the cut stops that far from its neighbours, and canMove() says how far it may go.
+        QCOMPARE(l.clampMoveTarget(1, 75, 10), 70);
+        QCOMPARE(l.clampMoveTarget(1, 25, 10), 30);
+        QCOMPARE(l.clampMoveTarget(2, 99, 10), 90);
+        QVERIFY(l.canMove(50, 70, 10).isEmpty());
+        const QString tooClose = l.canMove(50, 75, 10);
+        QVERIFY2(tooClose.contains(QStringLiteral("frame 70")), qPrintable(tooClose));
+        QVERIFY2(tooClose.contains(QStringLiteral("at least 10 frame")), qPrintable(tooClose));
     }
 
     void insertSplitsKeepingLabel()

@@ -3,8 +3,8 @@
 // survive re-detection; parameter gestures, marking while watching and the project lock.
 #include "analysis/detector.h"
 #include "project/autosavemanager.h"
-#include "document/cutdrag.h"
 #include "document/project.h"
+#include "document/reviewsession.h"
 #include "project/projectio.h"
 #include "project/projectlock.h"
 #include "documenttesthelpers.h"
@@ -210,36 +210,53 @@ private slots:
         QVERIFY2(error.message.contains(QStringLiteral("takes[0].rejected[0]")), qPrintable(error.toString()));
     }
 
-    // --- a dragged cut keeps the minimum clip on both sides --------------------------
+    // --- a moved cut keeps the minimum clip on both sides ---------------------------
 
     /**
-     * A drag stops the detector's minimum clip (the distance re-detection keeps from a confirmed
-     * cut) short of a neighbour, not one frame short: the cut at 667 dragged past the one at 821
-     * stops at 821 - minimum, and no clip of a frame is left.
+     * A move stops the detector's minimum clip (the distance re-detection keeps from a confirmed
+     * cut) short of a neighbour, not one frame short: the cut at 667 moved towards the one at 821
+     * may go to 821 - minimum and no further, whoever asks (a drag clamps with clampMoveTarget(),
+     * moveCut() refuses the rest), so no clip of a frame is left.
      */
-    void aDraggedCutKeepsTheMinimumClipOnBothSides()
+    void aMovedCutKeepsTheMinimumClipOnBothSides()
     {
         MotionDocument doc(syntheticTake(3000, {400, 667, 821}));
-        const int minClip = CutDrag::minClipFrames(doc);
+        const int minClip = doc.minClipFrames();
         QCOMPARE(minClip, int(std::lround(minClipSeconds(doc.detectionParams()) / doc.frameTime())));
         QCOMPARE(minClip, 60); // the swing rule's 0.5 s at 120 fps
         const int i = doc.indexOfCut(667);
-        QCOMPARE(CutDrag::clampTarget(doc, i, 900), 821 - minClip);
-        QCOMPARE(CutDrag::clampTarget(doc, i, 820), 821 - minClip);
-        QCOMPARE(CutDrag::clampTarget(doc, i, 300), 400 + minClip);
-        QCOMPARE(CutDrag::clampTarget(doc, i, 700), 700); // room enough: where the mouse is
-        QVERIFY(doc.moveCut(667, CutDrag::clampTarget(doc, i, 900)).ok());
+        QCOMPARE(doc.clampMoveTarget(i, 900), 821 - minClip);
+        QCOMPARE(doc.clampMoveTarget(i, 820), 821 - minClip);
+        QCOMPARE(doc.clampMoveTarget(i, 300), 400 + minClip);
+        QCOMPARE(doc.clampMoveTarget(i, 700), 700); // room enough: where asked
+        // One frame closer is refused, with where the cut may go, and leaves no undo entry.
+        const EditResult tooClose = doc.moveCut(667, 821 - minClip + 1);
+        QVERIFY(!tooClose.ok());
+        QVERIFY2(tooClose.reason.contains(QStringLiteral("frame %1").arg(821 - minClip)), qPrintable(tooClose.reason));
+        QVERIFY2(tooClose.reason.contains(QStringLiteral("at least %1 frame").arg(minClip)), qPrintable(tooClose.reason));
+        QCOMPARE(doc.undoStack()->count(), 0);
+        QVERIFY(doc.moveCut(667, doc.clampMoveTarget(i, 900)).ok());
         QCOMPARE(doc.clip(i + 1).frameCount(), minClip);
         // The take's ends count as neighbours.
-        QCOMPARE(CutDrag::clampTarget(doc, 0, 1), minClip);
-        QCOMPARE(CutDrag::clampTarget(doc, 2, 2999), 3000 - minClip);
-        // A parameter of the detection that sets the minimum sets it for drags too.
+        QCOMPARE(doc.clampMoveTarget(0, 1), minClip);
+        QCOMPARE(doc.clampMoveTarget(2, 2999), 3000 - minClip);
+        QVERIFY(!doc.moveCut(821, 2999).ok());
+        QVERIFY(doc.moveCut(821, 3000 - minClip).ok());
+        // A parameter of the detection that sets the minimum sets it for moves too.
         DetectionParams p = doc.detectionParams();
         p.minGapSeconds = 1.0;
         QVERIFY(doc.setDetectionParams(p, false).ok());
-        QCOMPARE(CutDrag::minClipFrames(doc), 120);
-        QCOMPARE(CutDrag::clampTarget(doc, 2, 2999), 3000 - 120);
-        // A cut already closer than that to a neighbour may stay, and move away, but not come closer.
+        QCOMPARE(doc.minClipFrames(), 120);
+        QCOMPARE(doc.clampMoveTarget(0, 1), 120);
+        // A cut already closer than that to a neighbour (here: the end) may stay and move away, not come closer.
+        QCOMPARE(doc.clampMoveTarget(2, 2999), 3000 - minClip);
+        QVERIFY(doc.moveCut(3000 - minClip, 3000 - 130).ok());
+        QVERIFY(!doc.moveCut(3000 - 130, 3000 - 110).ok());
+        QCOMPARE(doc.cut(2).frame, 3000 - 130);
+        // Inserting is not held to the minimum: a cut goes wherever a frame is free.
+        QVERIFY(doc.insertCut(405).ok());
+        QCOMPARE(doc.clip(1).frameCount(), 5);
+
         CutList tight = CutList::fromCuts(100, {});
         for (int f : {20, 25, 60}) {
             Cut c;
@@ -247,10 +264,41 @@ private slots:
             c.state = CutState::Confirmed;
             tight.insert(c);
         }
-        QCOMPARE(CutDrag::clampTarget(tight, 1, 21, 10), 25);
-        QCOMPARE(CutDrag::clampTarget(tight, 1, 40, 10), 40);
-        QCOMPARE(CutDrag::clampTarget(tight, 1, 59, 10), 50);
-        QCOMPARE(CutDrag::clampTarget(tight, 1, 59, 1), tight.clampMoveTarget(1, 59)); // 1: anywhere between the neighbours
+        QCOMPARE(tight.clampMoveTarget(1, 21, 10), 25);
+        QCOMPARE(tight.clampMoveTarget(1, 40, 10), 40);
+        QCOMPARE(tight.clampMoveTarget(1, 59, 10), 50);
+        QCOMPARE(tight.clampMoveTarget(1, 59, 1), 59); // 1: anywhere between the neighbours
+    }
+
+    /**
+     * The review's arrow keys nudge a cut by the same rule: towards a neighbour 70 frames away
+     * (minimum 60) a nudge of 10 stops at the minimum, the next one is refused with the reason,
+     * one away still moves; all of it one undo entry.
+     */
+    void aNudgedCutKeepsTheMinimumClip()
+    {
+        MotionDocument doc(syntheticTake(3000, {1000, 1070}, CutState::Candidate));
+        QCOMPARE(doc.minClipFrames(), 60);
+        ReviewSession review(&doc);
+        QCOMPARE(review.count(), 2);
+        const int item = review.current();
+        QCOMPARE(review.item(item).frame, 1000);
+        QVERIFY(review.nudge(5).ok());
+        QCOMPARE(doc.cut(0).frame, 1005);
+        QVERIFY(review.nudge(10).ok()); // Shift+Right: as far as the minimum allows
+        QCOMPARE(doc.cut(0).frame, 1010);
+        QCOMPARE(review.item(item).frame, 1010);
+        QCOMPARE(review.outcome(item), ReviewOutcome::Moved);
+        const EditResult refused = review.nudge(1);
+        QVERIFY(!refused.ok());
+        QVERIFY2(refused.reason.contains(QStringLiteral("frame 1010")), qPrintable(refused.reason));
+        QCOMPARE(doc.cut(0).frame, 1010);
+        QCOMPARE(review.item(item).frame, 1010);
+        QVERIFY(review.nudge(-1).ok());
+        QCOMPARE(doc.cut(0).frame, 1009);
+        QCOMPARE(doc.undoStack()->count(), 1);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cut(0).frame, 1000);
     }
 
     // --- confirmed cuts and labels survive detection ------------------------------

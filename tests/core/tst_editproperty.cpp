@@ -169,7 +169,7 @@ private slots:
                         int to = at + static_cast<int>(rng.bounded(41)) - 20;
                         if (m == moves - 1 && rng.bounded(4) == 0)
                             to = someCut;
-                        to = doc.cutList().clampMoveTarget(doc.indexOfCut(at), to);
+                        to = doc.clampMoveTarget(doc.indexOfCut(at), to);
                         if (doc.moveCut(at, to, drag).ok())
                             at = to;
                     }

@@ -13,6 +13,8 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <algorithm>
+
 using namespace mocapcut;
 using namespace mocapcut::uitest;
 
@@ -44,10 +46,13 @@ private slots:
     {
         ClipTableModel *m = mView->clipModel();
         int row = 0;
-        while (row + 1 < mDoc->clipCount() && (row == 0 || mDoc->clip(row).frameCount() < 100))
-            ++row;  // a clip with room for a loop, not the first (its neighbour shows none)
+        // A clip with room for a loop and for its first cut to move 20 frames into it (a move keeps
+        // the minimum clip), not the first (its neighbour shows none).
+        const int room = std::max(100, 20 + mDoc->minClipFrames());
+        while (row + 1 < mDoc->clipCount() && (row == 0 || mDoc->clip(row).frameCount() < room))
+            ++row;
         const Clip c = mDoc->clip(row);
-        QVERIFY(c.frameCount() >= 100);
+        QVERIFY(c.frameCount() >= room);
         const LoopRange loop{c.first + 10, c.first + 60, 2};
         const QModelIndex cell = m->index(row, ClipTableModel::LoopColumn);
         QVERIFY(m->data(cell).toString().isEmpty());
@@ -72,7 +77,7 @@ private slots:
         QVERIFY(m->data(m->index(row - 1, ClipTableModel::LoopColumn)).toString().isEmpty());
         QCOMPARE(m->headerData(ClipTableModel::LoopColumn, Qt::Horizontal).toString(), QStringLiteral("Loop"));
         // A cut moved into the loop clears it, and the row says so at once.
-        QVERIFY(mDoc->moveCut(c.last + 1, loop.first + 20).ok());
+        QVERIFY(mDoc->moveCut(c.first, loop.first + 10).ok());
         QVERIFY(m->data(cell).toString().isEmpty());
         mDoc->undoStack()->undo();
         QVERIFY(m->data(cell).toString().startsWith(QString::number(loop.first)));
@@ -86,10 +91,15 @@ private slots:
         ClipTableModel *m = mView->clipModel();
         QCOMPARE(m->rowCount(), mDoc->clipCount());
         QCOMPARE(m->columnCount(), int(ClipTableModel::ColumnCount));
-        const Clip c = mDoc->clip(1);
-        QCOMPARE(m->data(m->index(1, ClipTableModel::StartColumn)).toInt(), c.first);
-        QCOMPARE(m->data(m->index(1, ClipTableModel::EndColumn)).toInt(), c.last);
-        QCOMPARE(m->data(m->index(1, ClipTableModel::DurationColumn)).toString(),
+        // A clip with room for a cut in its middle to move 3 frames (a move keeps the minimum clip).
+        int row = 1;
+        while (row + 1 < mDoc->clipCount() && mDoc->clip(row).frameCount() < 2 * mDoc->minClipFrames() + 6)
+            ++row;
+        const Clip c = mDoc->clip(row);
+        QVERIFY(c.frameCount() >= 2 * mDoc->minClipFrames() + 6);
+        QCOMPARE(m->data(m->index(row, ClipTableModel::StartColumn)).toInt(), c.first);
+        QCOMPARE(m->data(m->index(row, ClipTableModel::EndColumn)).toInt(), c.last);
+        QCOMPARE(m->data(m->index(row, ClipTableModel::DurationColumn)).toString(),
                  QString::number(c.frameCount() * mDoc->frameTime(), 'f', 2));
 
         QSignalSpy inserted(m, &QAbstractItemModel::rowsInserted);
@@ -98,12 +108,12 @@ private slots:
         const int frame = (c.first + c.last) / 2;
         QVERIFY(mDoc->insertCut(frame).ok());
         QCOMPARE(inserted.count(), 1);
-        QCOMPARE(inserted.first().at(1).toInt(), 2);
+        QCOMPARE(inserted.first().at(1).toInt(), row + 1);
         QCOMPARE(m->rowCount(), mDoc->clipCount());
-        QCOMPARE(m->data(m->index(2, ClipTableModel::StartColumn)).toInt(), frame);
+        QCOMPARE(m->data(m->index(row + 1, ClipTableModel::StartColumn)).toInt(), frame);
         QVERIFY(mDoc->moveCut(frame, frame + 3).ok());
         QVERIFY(changed.count() > 0);
-        QCOMPARE(m->data(m->index(2, ClipTableModel::StartColumn)).toInt(), frame + 3);
+        QCOMPARE(m->data(m->index(row + 1, ClipTableModel::StartColumn)).toInt(), frame + 3);
         mDoc->undoStack()->undo();
         mDoc->undoStack()->undo();
         QCOMPARE(removed.count(), 1);

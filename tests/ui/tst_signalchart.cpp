@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "analysis/detector.h"
 #include "chart/loopbrackets.h"
-#include "document/cutdrag.h"
 #include "signalcharttestutil.h"
 
 #include <QSignalSpy>
@@ -94,7 +93,7 @@ private slots:
      */
     void dragStopsAMinimumClipBeforeTheNeighbour()
     {
-        const int minClip = CutDrag::minClipFrames(*mDoc);
+        const int minClip = mDoc->minClipFrames();
         QVERIFY2(minClip > 2, qPrintable(QString::number(minClip)));
         QCOMPARE(minClip, int(std::lround(minClipSeconds(mDoc->detectionParams()) / mDoc->frameTime())));
         const int i = roomyCut();

@@ -6,7 +6,6 @@
 
 #include "analysis/changepointdetector.h"
 #include "analysis/detector.h"
-#include "document/cutdrag.h"
 #include "document/motiondocument.h"
 #include "loopbrackets.h"
 
@@ -64,7 +63,7 @@ int SignalChart::dragTarget(double x, bool noSnap) const
     }
     const int index = mDocument->indexOfCut(mDragFrame);
     // Every clip keeps the editing rules' minimum length: the cut stops short of its neighbours.
-    return index >= 0 ? CutDrag::clampTarget(*mDocument, index, frame) : frame;
+    return mDocument->clampMoveTarget(index, frame);
 }
 
 int SignalChart::rejectedNear(double x) const
