@@ -169,17 +169,52 @@ bool stampMatches(const FeatureCacheHeader &h, const SourceFile &source)
         && (h.sourcePath == source.path || QFileInfo(h.sourcePath) == QFileInfo(source.path));
 }
 
-} // namespace
+/**
+ * The cache folder's source index, read on the first look-up: only a source whose stamp differs
+ * from its cache's needs it, and most opens have none. Saved at the end when it learnt a hash.
+ */
+class LazySourceIndex {
+public:
+    LazySourceIndex(const QString &cacheDir, const ProjectCacheOptions &options)
+        : mPath(sourceIndexPath(cacheDir)), mOptions(options)
+    {
+    }
 
-bool openCachedProject(const QString &path, const ProjectCacheOptions &options, CachedProject &out, LoadError &error)
+    SourceIndex &index()
+    {
+        if (!mRead) {
+            QString why;
+            if (!mIndex.load(mPath, &why))
+                note(mOptions, QStringLiteral("source index %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(mPath), why));
+            mRead = true;
+        }
+        return mIndex;
+    }
+
+    void saveIfModified()
+    {
+        QString why;
+        if (mIndex.isModified() && !mIndex.save(mPath, &why))
+            note(mOptions, QStringLiteral("source index: %1").arg(why));
+    }
+
+private:
+    SourceIndex mIndex;
+    bool mRead = false;
+    QString mPath;
+    const ProjectCacheOptions &mOptions;
+};
+
+/**
+ * Reads the project file into out (its path, cache folder and the reader's notes) and the cache
+ * folder's header index into headers: the index does not depend on the project file, so it is
+ * read on another core while the project file parses.
+ */
+bool readProjectAndHeaderIndex(const QString &path, CachedProject &out, CacheHeaderIndex &headers, LoadError &error)
 {
-    out = CachedProject();
-    out.options = options;
     LoadedProject &loaded = out.loaded;
     loaded.path = QFileInfo(path).absoluteFilePath();
-    out.cacheDir = featureCacheDir(loaded.path, options.location);
-    // The cache folder's header index does not depend on the project file: read it on
-    // another core while the project file is parsed.
+    out.cacheDir = featureCacheDir(loaded.path, out.options.location);
     QString headerIndexNote;
     QFuture<CacheHeaderIndex> headerIndex =
         QtConcurrent::run([dir = out.cacheDir, &headerIndexNote] { return loadHeaderIndex(dir, &headerIndexNote); });
@@ -188,110 +223,152 @@ bool openCachedProject(const QString &path, const ProjectCacheOptions &options, 
         return false;
     }
     loaded.warnings << loaded.data.notes;
-    const QString dir = QFileInfo(loaded.path).absolutePath();
-    // Read on the first source whose stamp differs from its cache's (most opens never need it).
-    SourceIndex index;
-    bool indexRead = false;
-    const QString indexPath = sourceIndexPath(out.cacheDir);
-    auto sourceIndex = [&]() -> SourceIndex & {
-        if (!indexRead) {
-            QString why;
-            if (!index.load(indexPath, &why))
-                note(options, QStringLiteral("source index %1: %2; it will be rebuilt").arg(QDir::toNativeSeparators(indexPath), why));
-            indexRead = true;
-        }
-        return index;
-    };
-    const int count = static_cast<int>(loaded.data.takes.size());
-    // The recorded caches' headers come from one index file while their files are the ones
-    // indexed (a stat each instead of opening and reading 10,000 small files).
-    CacheHeaderIndex headers = headerIndex.result();
+    headers = headerIndex.result();
     if (!headerIndexNote.isEmpty())
-        note(options, headerIndexNote);
-    // Stat every source and look up every recorded cache's header on both cores, then
-    // decide take by take on this thread.
-    std::vector<Probe> probes(static_cast<size_t>(count));
-    std::vector<int> indices(static_cast<size_t>(count));
-    std::iota(indices.begin(), indices.end(), 0);
-    QtConcurrent::blockingMap(indices, [&](int i) {
-        const TakeData &recorded = loaded.data.takes[static_cast<size_t>(i)];
-        Probe &probe = probes[static_cast<size_t>(i)];
+        note(out.options, headerIndexNote);
+    return true;
+}
+
+/**
+ * Stats every take's source and looks up its recorded cache's header, on both cores: the
+ * headers come from the one index file while their files are the ones indexed (a stat each
+ * instead of opening and reading 10,000 small files). Decides nothing and changes nothing.
+ */
+std::vector<Probe> probeTakes(const CachedProject &out, const CacheHeaderIndex &headers)
+{
+    const std::vector<TakeData> &takes = out.loaded.data.takes;
+    const QString dir = QFileInfo(out.loaded.path).absolutePath();
+    std::vector<Probe> probes(takes.size());
+    std::vector<size_t> indices(takes.size());
+    std::iota(indices.begin(), indices.end(), size_t(0));
+    QtConcurrent::blockingMap(indices, [&](size_t i) {
+        const TakeData &recorded = takes[i];
+        Probe &probe = probes[i];
         probe.source = locateSource(dir, recorded);
-        if (options.rebuild || recorded.source.sha256.isEmpty())
+        if (out.options.rebuild || recorded.source.sha256.isEmpty())
             return;
         probe.recordedFile = cacheFilePath(out.cacheDir, recorded.source.sha256, cacheKeyOf(recorded));
         probe.recordedGood = header(headers, probe.recordedFile, recorded.source.sha256, cacheKeyOf(recorded), probe.cached,
                                     &probe.note, probe.read);
     });
-    out.cacheFiles.reserve(count);
-    for (int i = 0; i < count; ++i) {
-        TakeData &recorded = loaded.data.takes[static_cast<size_t>(i)];
-        Probe &probe = probes[static_cast<size_t>(i)];
-        if (!probe.note.isEmpty())
-            note(options, probe.note);
-        if (probe.recordedGood && probe.read.fromFile) {
-            headers.record(QFileInfo(probe.recordedFile).fileName(), probe.read.identity, probe.cached.header);
-            ++out.headersRead;
-        } else if (probe.read.missing) {
-            headers.forget(QFileInfo(probe.recordedFile).fileName()); // the cache folder was cleaned: the index follows
-        }
-        const SourceFile &source = probe.source;
-        const QByteArray key = cacheKeyOf(recorded);
-        CachedTake &cached = probe.cached;
-        QString file;
-        QByteArray sha;
-        const QString &tried = probe.recordedFile; // the file looked at first, and whether its header was good
-        const bool triedGood = probe.recordedGood;
-        if (triedGood && (!source.exists() || stampMatches(cached.header, source))) {
-            file = tried;
-            sha = recorded.source.sha256;
-        }
-        if (!options.rebuild && file.isEmpty() && source.exists()) {
-            // Touched, copied or changed since its recorded cache was made. The source index
-            // knows the hash of what it is now if an earlier open hashed it; else hash it
-            // (far cheaper than parsing: docs/PERFORMANCE.md, "Measurements behind the
-            // code") and remember.
-            sha = sourceIndex().lookUp(source.path, source.size, source.modifiedMs);
-            if (sha.isEmpty()) {
-                sha = sha256OfFile(source.path);
-                ++out.hashedSources;
-                if (!sha.isEmpty())
-                    index.record(source.path, source.size, source.modifiedMs, sha);
-            }
-            const QString f = sha.isEmpty() ? QString() : cacheFilePath(out.cacheDir, sha, key);
-            if (!f.isEmpty() && (f == tried ? triedGood : header(out, headers, f, sha, key, cached))) {
-                QString why;
-                if (!stampMatches(cached.header, source) && !restampTakeCache(f, source.path, &why))
-                    note(options, QStringLiteral("feature cache %1: cannot record the new time of %2: %3").arg(f, source.path, why));
-                file = f;
-            }
-        }
-        if (!file.isEmpty() && source.exists()) {
-            TakeData d = takeWithSource(recorded, source.path, sha, cached.header.frameCount);
-            d.frameTime = cached.header.frameTime;
-            d.featureMessage = cached.header.featureMessage;
-            if (d.source.state == SourceState::Changed)
-                loaded.warnings << d.source.stateMessage;
-            recorded = std::move(d);
-        } else if (!source.exists()) {
-            recorded.source.state = SourceState::Missing;
-            recorded.source.stateMessage = missingMessage(recorded);
-            loaded.warnings << recorded.source.stateMessage;
-            if (!file.isEmpty()) {
-                recorded.frameTime = cached.header.frameTime;
-                recorded.featureMessage = cached.header.featureMessage;
-            }
-        } else {
-            out.pending.push_back(i);
-        }
-        recorded.featureCacheFile = file;
-        out.cacheFiles << file;
+    return probes;
+}
+
+/** Back on the caller's thread: a probe's note goes to the log, what it read of the recorded cache to the header index. */
+void recordProbe(CachedProject &out, CacheHeaderIndex &headers, const Probe &probe)
+{
+    if (!probe.note.isEmpty())
+        note(out.options, probe.note);
+    if (probe.recordedGood && probe.read.fromFile) {
+        headers.record(QFileInfo(probe.recordedFile).fileName(), probe.read.identity, probe.cached.header);
+        ++out.headersRead;
+    } else if (probe.read.missing) {
+        headers.forget(QFileInfo(probe.recordedFile).fileName()); // the cache folder was cleaned: the index follows
     }
-    if (index.isModified()) {
+}
+
+/** The SHA-256 of source as it is now: from the source index when an earlier open hashed it, else hashed (and recorded). */
+QByteArray currentHashOf(const SourceFile &source, LazySourceIndex &sources, CachedProject &out)
+{
+    QByteArray sha = sources.index().lookUp(source.path, source.size, source.modifiedMs);
+    if (sha.isEmpty()) {
+        // Far cheaper than parsing: docs/PERFORMANCE.md, "Measurements behind the code".
+        sha = sha256OfFile(source.path);
+        ++out.hashedSources;
+        if (!sha.isEmpty())
+            sources.index().record(source.path, source.size, source.modifiedMs, sha);
+    }
+    return sha;
+}
+
+/** The cache a take reads its features from (file empty: none usable) and the hash it is of. */
+struct CacheChoice {
+    QString file;
+    QByteArray sha;
+};
+
+/**
+ * Which cache take recorded uses: the recorded one while its source is missing or unchanged by
+ * its stamp; else, for a source touched, copied or changed since, the cache of the hash of what
+ * it is now (its header read into probe.cached, and the new stamp recorded in it).
+ */
+CacheChoice chooseCache(CachedProject &out, CacheHeaderIndex &headers, LazySourceIndex &sources, const TakeData &recorded,
+                        Probe &probe)
+{
+    const SourceFile &source = probe.source;
+    CachedTake &cached = probe.cached;
+    if (probe.recordedGood && (!source.exists() || stampMatches(cached.header, source)))
+        return {probe.recordedFile, recorded.source.sha256};
+    CacheChoice choice;
+    if (out.options.rebuild || !source.exists())
+        return choice;
+    choice.sha = currentHashOf(source, sources, out);
+    if (choice.sha.isEmpty())
+        return choice;
+    const QByteArray key = cacheKeyOf(recorded);
+    const QString f = cacheFilePath(out.cacheDir, choice.sha, key);
+    // The recorded file was looked at already: its verdict stands.
+    if (f == probe.recordedFile ? probe.recordedGood : header(out, headers, f, choice.sha, key, cached)) {
         QString why;
-        if (!index.save(indexPath, &why))
-            note(options, QStringLiteral("source index: %1").arg(why));
+        if (!stampMatches(cached.header, source) && !restampTakeCache(f, source.path, &why))
+            note(out.options, QStringLiteral("feature cache %1: cannot record the new time of %2: %3").arg(f, source.path, why));
+        choice.file = f;
     }
+    return choice;
+}
+
+/**
+ * Take index as the cache choice leaves it: its source state, frame time and feature message
+ * from the cache's header; pending when its source is there but no cache is usable.
+ */
+void applyCacheChoice(CachedProject &out, size_t index, const Probe &probe, const CacheChoice &choice)
+{
+    LoadedProject &loaded = out.loaded;
+    TakeData &recorded = loaded.data.takes[index];
+    const SourceFile &source = probe.source;
+    const FeatureCacheHeader &header = probe.cached.header;
+    if (!choice.file.isEmpty() && source.exists()) {
+        TakeData d = takeWithSource(recorded, source.path, choice.sha, header.frameCount);
+        d.frameTime = header.frameTime;
+        d.featureMessage = header.featureMessage;
+        if (d.source.state == SourceState::Changed)
+            loaded.warnings << d.source.stateMessage;
+        recorded = std::move(d);
+    } else if (!source.exists()) {
+        recorded.source.state = SourceState::Missing;
+        recorded.source.stateMessage = missingMessage(recorded);
+        loaded.warnings << recorded.source.stateMessage;
+        if (!choice.file.isEmpty()) {
+            recorded.frameTime = header.frameTime;
+            recorded.featureMessage = header.featureMessage;
+        }
+    } else {
+        out.pending.push_back(static_cast<int>(index));
+    }
+    recorded.featureCacheFile = choice.file;
+    out.cacheFiles << choice.file;
+}
+
+} // namespace
+
+bool openCachedProject(const QString &path, const ProjectCacheOptions &options, CachedProject &out, LoadError &error)
+{
+    out = CachedProject();
+    out.options = options;
+    CacheHeaderIndex headers;
+    if (!readProjectAndHeaderIndex(path, out, headers, error))
+        return false;
+    // Look at every take on both cores, then decide take by take on this thread.
+    std::vector<Probe> probes = probeTakes(out, headers);
+    LazySourceIndex sources(out.cacheDir, out.options);
+    out.cacheFiles.reserve(static_cast<qsizetype>(probes.size()));
+    for (size_t i = 0; i < probes.size(); ++i) {
+        Probe &probe = probes[i];
+        recordProbe(out, headers, probe);
+        const CacheChoice choice = chooseCache(out, headers, sources, out.loaded.data.takes[i], probe);
+        applyCacheChoice(out, i, probe, choice);
+    }
+    sources.saveIfModified();
     saveHeaderIndex(headers, out.cacheDir, options);
     return true;
 }
@@ -314,16 +391,16 @@ int analyseCachedTakes(CachedProject &project, const CacheProgress &progress, co
         CachedTake writtenHeader;
     };
     std::vector<Result> results(project.pending.size());
-    std::vector<int> order(project.pending.size());
-    std::iota(order.begin(), order.end(), 0);
+    std::vector<size_t> order(project.pending.size());
+    std::iota(order.begin(), order.end(), size_t(0));
     QMutex progressMutex;
     int done = 0;
     const int total = static_cast<int>(order.size());
-    QtConcurrent::blockingMap(&pool, order, [&](int slot) {
+    QtConcurrent::blockingMap(&pool, order, [&](size_t slot) {
         if (cancel && cancel->load())
             return;
-        Result &r = results[static_cast<size_t>(slot)];
-        const TakeData &recorded = project.loaded.data.takes[static_cast<size_t>(project.pending[static_cast<size_t>(slot)])];
+        Result &r = results[slot];
+        const TakeData &recorded = project.loaded.data.takes[static_cast<size_t>(project.pending[slot])];
         const QString source = existingSourceOf(dir, recorded);
         TakeData fresh;
         LoadError e;
