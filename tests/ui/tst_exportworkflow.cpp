@@ -32,6 +32,22 @@
 using namespace mocapcut;
 using namespace mocapcut::uitest;
 
+namespace {
+
+/** The sample take opened in w (no questions asked) with every cut removed, so the test's cuts are the only ones; null when it did not open. */
+MotionDocument *openSampleWithoutCuts(MainWindow &w)
+{
+    w.documents()->setInteractive(false);
+    if (!w.openPaths({sampleTakePath()}))
+        return nullptr;
+    MotionDocument *doc = w.documents()->currentDocument();
+    if (doc)
+        doc->removeCutsInRange(1, doc->frameCount() - 1);
+    return doc;
+}
+
+} // namespace
+
 class TestExportWorkflow : public QObject {
     Q_OBJECT
 private slots:
@@ -71,11 +87,8 @@ private slots:
     void selectedClipKeepsItsNumber()
     {
         MainWindow w;
-        w.documents()->setInteractive(false);
-        QVERIFY(w.openPaths({sampleTakePath()}));
-        MotionDocument *doc = w.documents()->currentDocument();
+        MotionDocument *doc = openSampleWithoutCuts(w);
         QVERIFY(doc);
-        doc->removeCutsInRange(1, doc->frameCount() - 1);
         for (int f = 300; f < 3000; f += 300)
             QVERIFY(doc->insertCut(f).ok());
         QVERIFY(doc->setClipLabel(6, QStringLiteral("wave hand")).ok());
@@ -171,11 +184,8 @@ private slots:
         QCOMPARE(Preferences::instance().exportOptions().seamBlendFrames, 0);
 
         MainWindow w;
-        w.documents()->setInteractive(false);
-        QVERIFY(w.openPaths({sampleTakePath()}));
-        MotionDocument *doc = w.documents()->currentDocument();
+        MotionDocument *doc = openSampleWithoutCuts(w);
         QVERIFY(doc);
-        doc->removeCutsInRange(1, doc->frameCount() - 1);
         QVERIFY(doc->insertCut(469).ok());
         QVERIFY(doc->setClipLoop(0, {272, 404, 1}).ok());  // the jumping jacks' loop
         QTemporaryDir dir;
