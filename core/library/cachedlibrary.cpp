@@ -12,23 +12,23 @@ namespace mocapcut {
 SimilarityLibrary cachedSimilarityLibrary(CachedProject &project)
 {
     const auto &takes = project.loaded.data.takes;
-    const int count = static_cast<int>(takes.size());
     // Reading a thousand small sections is I/O and page faults: both cores, then the
     // failures (a damaged cache goes back to pending) one by one on this thread.
-    std::vector<CachedTake> cached(static_cast<size_t>(count));
-    std::vector<char> ok(static_cast<size_t>(count), 0);
-    std::vector<int> indices(static_cast<size_t>(count));
+    std::vector<CachedTake> cached(takes.size());
+    std::vector<char> ok(takes.size(), 0);
+    std::vector<int> indices(takes.size());
     std::iota(indices.begin(), indices.end(), 0);
     const CachedProject &constProject = project;
     QtConcurrent::blockingMap(indices, [&](int i) {
-        ok[static_cast<size_t>(i)] = peekCachedParts(constProject, i, CacheSequence, cached[static_cast<size_t>(i)]) ? 1 : 0;
+        CachedTake &c = cached[static_cast<size_t>(i)];
+        ok[static_cast<size_t>(i)] = peekCachedParts(constProject, i, CacheSequence, c) ? 1 : 0;
     });
     SimilarityLibrary library;
-    for (int i = 0; i < count; ++i) {
-        CachedTake &c = cached[static_cast<size_t>(i)];
-        if (!ok[static_cast<size_t>(i)] && !readCachedParts(project, i, CacheSequence, c))
+    for (size_t i = 0; i < takes.size(); ++i) {
+        CachedTake &c = cached[i];
+        if (!ok[i] && !readCachedParts(project, static_cast<int>(i), CacheSequence, c))
             c.sequence = FeatureSequence();
-        library.addDownsampledTake(takes[static_cast<size_t>(i)].name, std::move(c.sequence), takes[static_cast<size_t>(i)].cuts);
+        library.addDownsampledTake(takes[i].name, std::move(c.sequence), takes[i].cuts);
     }
     library.prepare();
     return library;
@@ -38,8 +38,9 @@ std::vector<CuratedTake> cachedCuratedTakes(CachedProject &project, int except)
 {
     std::vector<CuratedTake> out;
     const auto &takes = project.loaded.data.takes;
-    for (int i = 0; i < static_cast<int>(takes.size()); ++i) {
-        const TakeData &t = takes[static_cast<size_t>(i)];
+    int i = -1;
+    for (const TakeData &t : takes) {
+        ++i;
         if (i == except || project.cacheFiles.value(i).isEmpty() || !t.featureMessage.isEmpty() || !isCurated(t.cuts, true))
             continue;
         CachedTake cached;

@@ -33,23 +33,23 @@ bool buildSimilarityLibrary(const SimilarityLibraryInputs &inputs, SimilarityLib
                             const std::atomic<bool> *cancel)
 {
     const bool defaultRate = inputs.options.sampleRate == SequenceOptions().sampleRate;
-    std::vector<int> lazy;
-    for (int i = 0; i < static_cast<int>(inputs.takes.size()); ++i)
-        if (!inputs.takes[static_cast<size_t>(i)].features && !inputs.takes[static_cast<size_t>(i)].cacheFile.isEmpty() && defaultRate)
+    std::vector<size_t> lazy;
+    for (size_t i = 0; i < inputs.takes.size(); ++i)
+        if (!inputs.takes[i].features && !inputs.takes[i].cacheFile.isEmpty() && defaultRate)
             lazy.push_back(i);
     std::vector<FeatureSequence> cached(inputs.takes.size());
     std::vector<char> ok(inputs.takes.size(), 0);
     QMutex progressMutex;
     int done = 0;
     const int total = static_cast<int>(lazy.size());
-    QtConcurrent::blockingMap(lazy, [&](int i) {
+    QtConcurrent::blockingMap(lazy, [&](size_t i) {
         if (cancel && cancel->load(std::memory_order_relaxed))
             return;
-        const SimilarityLibraryInputs::Take &t = inputs.takes[static_cast<size_t>(i)];
+        const SimilarityLibraryInputs::Take &t = inputs.takes[i];
         CachedTake c;
         if (readTakeCache(t.cacheFile, t.sha256, t.cacheKey, CacheSequence, c, nullptr)) {
-            cached[static_cast<size_t>(i)] = std::move(c.sequence);
-            ok[static_cast<size_t>(i)] = 1;
+            cached[i] = std::move(c.sequence);
+            ok[i] = 1;
         }
         if (progress) {
             QMutexLocker lock(&progressMutex);

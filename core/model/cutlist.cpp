@@ -59,7 +59,7 @@ int CutList::lowerBound(int frame) const
 int CutList::indexOf(int frame) const
 {
     const int i = lowerBound(frame);
-    return i < cutCount() && mCuts[static_cast<size_t>(i)].frame == frame ? i : -1;
+    return i < cutCount() && cut(i).frame == frame ? i : -1;
 }
 
 int CutList::clipAt(int frame) const
@@ -74,12 +74,12 @@ int CutList::clipAt(int frame) const
 
 int CutList::clipFirst(int clipIndex) const
 {
-    return clipIndex <= 0 ? 0 : mCuts[static_cast<size_t>(clipIndex - 1)].frame;
+    return clipIndex <= 0 ? 0 : cut(clipIndex - 1).frame;
 }
 
 int CutList::clipLast(int clipIndex) const
 {
-    return clipIndex >= cutCount() ? mFrameCount - 1 : mCuts[static_cast<size_t>(clipIndex)].frame - 1;
+    return clipIndex >= cutCount() ? mFrameCount - 1 : cut(clipIndex).frame - 1;
 }
 
 Clip CutList::clip(int clipIndex) const
@@ -98,7 +98,7 @@ Clip CutList::clip(int clipIndex) const
 std::vector<Clip> CutList::clips() const
 {
     std::vector<Clip> out;
-    out.reserve(static_cast<size_t>(clipCount()));
+    out.reserve(mClips.size());
     for (int i = 0; i < clipCount(); ++i)
         out.push_back(clip(i));
     return out;
@@ -173,15 +173,16 @@ int CutList::clampMoveTarget(int index, int frame, int minClipFrames) const
 int CutList::insert(const Cut &cut)
 {
     const int index = lowerBound(cut.frame);
-    assert(index >= cutCount() || mCuts[static_cast<size_t>(index)].frame != cut.frame);
+    const size_t at = static_cast<size_t>(index); // the position in both vectors
+    assert(at >= mCuts.size() || mCuts[at].frame != cut.frame);
     mCuts.insert(mCuts.begin() + index, cut);
     // Clip `index` is split; the new right half (index + 1) copies its attributes, except the
     // loop: it stays with the half that holds its frames, and neither keeps a loop the cut
     // falls inside (its seam would be in the other clip).
-    const ClipAttributes attrs = mClips[static_cast<size_t>(index)];
+    const ClipAttributes attrs = mClips[at];
     mClips.insert(mClips.begin() + index + 1, attrs);
-    ClipAttributes &left = mClips[static_cast<size_t>(index)];
-    ClipAttributes &right = mClips[static_cast<size_t>(index) + 1];
+    ClipAttributes &left = mClips[at];
+    ClipAttributes &right = mClips[at + 1];
     if (!left.loop.fitsIn(clipFirst(index), clipLast(index)))
         left.loop = LoopRange();
     if (!right.loop.fitsIn(clipFirst(index + 1), clipLast(index + 1)))
@@ -191,10 +192,11 @@ int CutList::insert(const Cut &cut)
 
 CutList::Removed CutList::remove(int index)
 {
+    const size_t at = static_cast<size_t>(index); // the position in both vectors
     Removed r;
-    r.cut = mCuts[static_cast<size_t>(index)];
-    r.left = mClips[static_cast<size_t>(index)];
-    r.right = mClips[static_cast<size_t>(index + 1)];
+    r.cut = mCuts[at];
+    r.left = mClips[at];
+    r.right = mClips[at + 1];
     ClipAttributes merged = r.left;
     if (merged.label.isEmpty())
         merged.label = r.right.label;
@@ -203,15 +205,16 @@ CutList::Removed CutList::remove(int index)
         merged.loop = r.right.loop;  // it lies inside the merged clip too
     mCuts.erase(mCuts.begin() + index);
     mClips.erase(mClips.begin() + index + 1);
-    mClips[static_cast<size_t>(index)] = merged;
+    mClips[at] = merged;
     return r;
 }
 
 int CutList::restore(const Removed &removed)
 {
     const int index = insert(removed.cut);
-    mClips[static_cast<size_t>(index)] = removed.left;
-    mClips[static_cast<size_t>(index + 1)] = removed.right;
+    const size_t at = static_cast<size_t>(index);
+    mClips[at] = removed.left;
+    mClips[at + 1] = removed.right;
     return index;
 }
 
@@ -282,7 +285,7 @@ std::vector<std::pair<int, int>> attributeHeirs(const CutList &before, const Cut
     std::stable_sort(overlaps.begin(), overlaps.end(), [](const Overlap &a, const Overlap &b) {
         return a.frames != b.frames ? a.frames > b.frames : a.newClip < b.newClip;
     });
-    std::vector<char> oldUsed(static_cast<size_t>(before.clipCount()), 0), newUsed(static_cast<size_t>(after.clipCount()), 0);
+    std::vector<char> oldUsed(before.allClipAttributes().size(), 0), newUsed(after.allClipAttributes().size(), 0);
     std::vector<std::pair<int, int>> heirs;
     for (const Overlap &p : overlaps) {
         if (oldUsed[static_cast<size_t>(p.oldClip)] || newUsed[static_cast<size_t>(p.newClip)])
@@ -332,16 +335,17 @@ CutList CutList::withCandidates(const CandidateList &candidates, const Candidate
     out.mRejected = mRejected;
     out.mClips.assign(static_cast<size_t>(out.clipCount()), ClipAttributes());
     for (const auto &[oldClip, newClip] : attributeHeirs(*this, out)) {
-        out.mClips[static_cast<size_t>(newClip)] = mClips[static_cast<size_t>(oldClip)];
-        out.mClips[static_cast<size_t>(newClip)].loop = LoopRange();
+        ClipAttributes inherited = clipAttributes(oldClip);
+        inherited.loop = LoopRange();
+        out.setClipAttributes(newClip, inherited);
     }
     // A loop goes with its frames: to the new clip that holds it whole, if one does.
     for (const ClipAttributes &a : mClips) {
         if (!a.loop.isSet())
             continue;
         const int i = out.clipAt(a.loop.first);
-        if (i >= 0 && a.loop.last <= out.clipLast(i) && !out.mClips[static_cast<size_t>(i)].loop.isSet())
-            out.mClips[static_cast<size_t>(i)].loop = a.loop;
+        if (i >= 0 && a.loop.last <= out.clipLast(i) && !out.clipAttributes(i).loop.isSet())
+            out.setClipLoop(i, a.loop);
     }
     return out;
 }
@@ -394,10 +398,11 @@ CutList CutList::fromCuts(int frameCount, std::vector<Cut> cuts, std::vector<Cli
         out.mClips = std::move(clips);
     else
         out.mClips.assign(static_cast<size_t>(out.clipCount()), ClipAttributes());
-    for (int i = 0; i < out.clipCount(); ++i) {
-        LoopRange &loop = out.mClips[static_cast<size_t>(i)].loop;
-        if (loop.isSet() && !loop.fitsIn(out.clipFirst(i), out.clipLast(i)))
-            loop = LoopRange();
+    int clip = 0;
+    for (ClipAttributes &a : out.mClips) {
+        if (a.loop.isSet() && !a.loop.fitsIn(out.clipFirst(clip), out.clipLast(clip)))
+            a.loop = LoopRange();
+        ++clip;
     }
     return out;
 }
@@ -419,7 +424,7 @@ bool CutList::isValid(QString *why) const
             return fail(QStringLiteral("cut %1 at frame %2 not after frame %3").arg(i).arg(f).arg(mCuts[i - 1].frame));
     }
     for (int i = 0; i < clipCount(); ++i) {
-        const LoopRange &loop = mClips[static_cast<size_t>(i)].loop;
+        const LoopRange &loop = clipAttributes(i).loop;
         if (loop.isSet() && !loop.fitsIn(clipFirst(i), clipLast(i)))
             return fail(QStringLiteral("loop %1-%2 of clip %3 outside frames %4-%5")
                             .arg(loop.first).arg(loop.last).arg(i).arg(clipFirst(i)).arg(clipLast(i)));
