@@ -273,7 +273,7 @@ int runBatch(const QStringList &files, int jobs, bool progress, const DetectRequ
 {
     const bool json = request.json;
     const int n = static_cast<int>(files.size());
-    std::vector<std::optional<JobOutput>> results(static_cast<size_t>(n));
+    QList<std::optional<JobOutput>> results(n); // indexed like files
     QMutex mutex;
     QWaitCondition finished;
     int done = 0;
@@ -289,7 +289,7 @@ int runBatch(const QStringList &files, int jobs, bool progress, const DetectRequ
                 err += QStringLiteral("[%1/%2] %3\n").arg(done).arg(n).arg(QFileInfo(files[i]).fileName());
             writeErr(err);
             std::fflush(stderr);
-            results[static_cast<size_t>(i)] = std::move(job);
+            results[i] = std::move(job);
             finished.wakeAll();
         });
     }
@@ -299,10 +299,10 @@ int runBatch(const QStringList &files, int jobs, bool progress, const DetectRequ
         JobOutput job;
         {
             QMutexLocker lock(&mutex);
-            while (!results[static_cast<size_t>(i)])
+            while (!results[i])
                 finished.wait(&mutex);
-            job = std::move(*results[static_cast<size_t>(i)]);
-            results[static_cast<size_t>(i)].reset(); // release the text early in a long batch
+            job = std::move(*results[i]);
+            results[i].reset(); // release the text early in a long batch
         }
         if (job.out.isEmpty()) {
             exitCode = ExitBadInput;

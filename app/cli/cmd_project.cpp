@@ -263,7 +263,7 @@ void writeProjectSummary(const CachedProject &cache, const TakeFilter &filter)
     w.beginArray();
     for (size_t t = 0; t < project.data.takes.size(); ++t) {
         const TakeData &d = project.data.takes[t];
-        const bool cached = t < static_cast<size_t>(cache.cacheFiles.size()) && !cache.cacheFiles[static_cast<qsizetype>(t)].isEmpty();
+        const bool cached = !cache.cacheFiles.value(static_cast<qsizetype>(t)).isEmpty();
         const bool hasFeatures = d.features != nullptr || cached;
         // The whole summary (labels, the text words are looked up in) only when filtering.
         if (!filter.isEmpty() && !filter.matches(summarizeTake(d, hasFeatures)))

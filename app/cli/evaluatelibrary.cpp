@@ -50,12 +50,12 @@ void scoreCuts(const GroundTruth &truth, const std::vector<int> &cuts, double dr
 }
 
 /** Label of each frame by the segments (empty where none). */
-std::vector<QString> frameLabels(const std::vector<GroundTruth::Segment> &segments, int n)
+QStringList frameLabels(const std::vector<GroundTruth::Segment> &segments, int n)
 {
-    std::vector<QString> out(static_cast<size_t>(n));
+    QStringList out(n);
     for (const GroundTruth::Segment &s : segments)
         for (int f = std::max(0, s.start); f <= std::min(n - 1, s.end); ++f)
-            out[static_cast<size_t>(f)] = s.label;
+            out[f] = s.label;
     return out;
 }
 
@@ -149,22 +149,22 @@ int runLibraryCrossValidation(const std::vector<LibraryFoldTake> &takes, double 
         scoreCuts(t.truth, proposal.cuts, dragTol, lib);
         lib.labels = true;
         const int n = t.features->frameCount;
-        const std::vector<QString> truth = frameLabels(t.truth.segments, n);
-        std::vector<QString> proposed(static_cast<size_t>(n));
+        const QStringList truth = frameLabels(t.truth.segments, n);
+        QStringList proposed(n);
         for (const ProposedClip &c : proposal.clips)
             for (int f = std::max(0, c.first); f <= std::min(n - 1, c.last); ++f)
-                proposed[static_cast<size_t>(f)] = c.label;
+                proposed[f] = c.label;
         const QStringList vocabulary = library.vocabulary();
         for (int f = 1; f < n; ++f) {
-            const QString &l = truth[static_cast<size_t>(f)];
+            const QString &l = truth[f];
             if (l.isEmpty())
                 continue;
             if (vocabulary.contains(l)) {
                 ++lib.known;
-                lib.knownRight += proposed[static_cast<size_t>(f)] == l;
+                lib.knownRight += proposed[f] == l;
             } else {
                 ++lib.unknown;
-                lib.unknownUnlabelled += proposed[static_cast<size_t>(f)].isEmpty();
+                lib.unknownUnlabelled += proposed[f].isEmpty();
             }
         }
         Scores cp;

@@ -85,12 +85,12 @@ QImage renderEvaluationPlot(const QString &title, const std::vector<float> &sign
         QPainterPath path;
         const int columns = static_cast<int>(plotW);
         for (int c = 0; c < columns; ++c) {
-            const int f0 = static_cast<int>(std::floor(double(c) / columns * frames));
-            const int f1 = std::max(f0 + 1, static_cast<int>(std::floor(double(c + 1) / columns * frames)));
-            float mn = signal[static_cast<size_t>(f0)], mx = mn;
-            for (int f = f0; f < std::min(f1, frames); ++f) {
-                mn = std::min(mn, signal[static_cast<size_t>(f)]);
-                mx = std::max(mx, signal[static_cast<size_t>(f)]);
+            const size_t f0 = static_cast<size_t>(std::floor(double(c) / columns * frames));
+            const size_t f1 = std::max(f0 + 1, static_cast<size_t>(std::floor(double(c + 1) / columns * frames)));
+            float mn = signal[f0], mx = mn;
+            for (size_t f = f0; f < std::min(f1, signal.size()); ++f) {
+                mn = std::min(mn, signal[f]);
+                mx = std::max(mx, signal[f]);
             }
             auto yOf = [&](double v) { return top + 8 + (signalHeight - 16) * (1.0 - (v - vmin) / (vmax - vmin)); };
             if (c == 0)

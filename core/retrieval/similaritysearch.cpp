@@ -9,6 +9,8 @@
 #include <QMutexLocker>
 #include <QtConcurrent/QtConcurrentMap>
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -128,10 +130,11 @@ std::vector<SampleMatch> searchSubsequence(const FeatureSequence &seq, const std
                                            const float *query, int n, bool cyclic, const SearchOptions &options, int topK,
                                            const Threshold &threshold, const std::atomic<bool> *cancel, SubsequenceDtw &dtw)
 {
-    const size_t length = static_cast<size_t>(seq.length);
-    std::vector<float> cost(length, kInf);
-    std::vector<int> start(length, -1);
-    std::vector<int> region(length, -1);
+    // Per sample of the take: the best alignment ending there, where it starts, its region.
+    // Eigen vectors, indexed by the sample numbers themselves.
+    Eigen::VectorXf cost = Eigen::VectorXf::Constant(seq.length, kInf);
+    Eigen::VectorXi start = Eigen::VectorXi::Constant(seq.length, -1);
+    Eigen::VectorXi region = Eigen::VectorXi::Constant(seq.length, -1);
     const int minMatch = (n + 1) / 2;
     for (size_t r = 0; r < regions.size(); ++r) {
         const auto [a, b] = regions[r];
@@ -139,20 +142,19 @@ std::vector<SampleMatch> searchSubsequence(const FeatureSequence &seq, const std
             continue;
         if (cancel && cancel->load(std::memory_order_relaxed))
             return {};
-        const size_t off = static_cast<size_t>(a);
-        dtw.align(query, n, seq.sample(a), b - a, seq.dims, cost.data() + off, start.data() + off, threshold(), cancel);
+        dtw.align(query, n, seq.sample(a), b - a, seq.dims, cost.data() + a, start.data() + a, threshold(), cancel);
         for (int j = a; j < b; ++j) {
-            region[static_cast<size_t>(j)] = static_cast<int>(r);
-            if (start[static_cast<size_t>(j)] >= 0)
-                start[static_cast<size_t>(j)] += a;
+            region[j] = static_cast<int>(r);
+            if (start[j] >= 0)
+                start[j] += a;
         }
     }
     std::vector<int> ends;
-    ends.reserve(length);
+    ends.reserve(static_cast<size_t>(cost.size()));
     for (int j = 0; j < seq.length; ++j)
-        if (cost[static_cast<size_t>(j)] < kInf)
+        if (cost[j] < kInf)
             ends.push_back(j);
-    std::sort(ends.begin(), ends.end(), [&](int x, int y) { return cost[static_cast<size_t>(x)] < cost[static_cast<size_t>(y)]; });
+    std::sort(ends.begin(), ends.end(), [&](int x, int y) { return cost[x] < cost[y]; });
 
     std::vector<SampleMatch> picked;
     auto free = [&](int first, int last) {
@@ -168,14 +170,14 @@ std::vector<SampleMatch> searchSubsequence(const FeatureSequence &seq, const std
     for (int e : ends) {
         if (static_cast<int>(picked.size()) >= seeds)
             break;
-        const float c = cost[static_cast<size_t>(e)];
+        const float c = cost[e];
         if (c > threshold())
             break;
-        SampleMatch m{start[static_cast<size_t>(e)], e, c, cyclic ? 1 : 0};
+        SampleMatch m{start[e], e, c, cyclic ? 1 : 0};
         if (!free(m.first, m.last))
             continue;
         if (cyclic) {
-            const int r = region[static_cast<size_t>(e)];
+            const int r = region[e];
             const float limit = options.runExtendRatio * c;
             double sum = c;
             // Forward: the next period starts right after this one ends (within a quarter period).
@@ -183,15 +185,14 @@ std::vector<SampleMatch> searchSubsequence(const FeatureSequence &seq, const std
                 int best = -1;
                 const int hi = std::min(seq.length - 1, m.last + 2 * n + tol);
                 for (int j = m.last + minMatch; j <= hi; ++j) {
-                    const size_t u = static_cast<size_t>(j);
-                    if (region[u] != r || std::abs(start[u] - (m.last + 1)) > tol)
+                    if (region[j] != r || std::abs(start[j] - (m.last + 1)) > tol)
                         continue;
-                    if (best < 0 || cost[u] < cost[static_cast<size_t>(best)])
+                    if (best < 0 || cost[j] < cost[best])
                         best = j;
                 }
-                if (best < 0 || cost[static_cast<size_t>(best)] > limit || !free(m.last + 1, best))
+                if (best < 0 || cost[best] > limit || !free(m.last + 1, best))
                     break;
-                sum += cost[static_cast<size_t>(best)];
+                sum += cost[best];
                 m.last = best;
                 ++m.cycles;
             }
@@ -199,16 +200,15 @@ std::vector<SampleMatch> searchSubsequence(const FeatureSequence &seq, const std
             for (;;) {
                 int best = -1;
                 for (int j = std::max(0, m.first - 1 - tol); j <= std::min(seq.length - 1, m.first - 1 + tol); ++j) {
-                    const size_t u = static_cast<size_t>(j);
-                    if (region[u] != r || cost[u] == kInf || start[u] > m.first - minMatch)
+                    if (region[j] != r || cost[j] == kInf || start[j] > m.first - minMatch)
                         continue;
-                    if (best < 0 || cost[u] < cost[static_cast<size_t>(best)])
+                    if (best < 0 || cost[j] < cost[best])
                         best = j;
                 }
-                if (best < 0 || cost[static_cast<size_t>(best)] > limit || !free(start[static_cast<size_t>(best)], m.first - 1))
+                if (best < 0 || cost[best] > limit || !free(start[best], m.first - 1))
                     break;
-                sum += cost[static_cast<size_t>(best)];
-                m.first = start[static_cast<size_t>(best)];
+                sum += cost[best];
+                m.first = start[best];
                 ++m.cycles;
             }
             m.cost = static_cast<float>(sum / m.cycles);
