@@ -314,6 +314,13 @@
             <numerusform>A clip keeps at least %n frames (the detection&apos;s minimum clip): the cut can go as far as frame %1.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>A clip keeps at least %n frame(s) (the detection&apos;s minimum clip): the cut at frame %1 cannot move that way.</source>
+        <translation>
+            <numerusform>A clip keeps at least %n frame (the detection&apos;s minimum clip): the cut at frame %1 cannot move that way.</numerusform>
+            <numerusform>A clip keeps at least %n frames (the detection&apos;s minimum clip): the cut at frame %1 cannot move that way.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>DetectorChooser</name>

@@ -2045,6 +2045,12 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
             <numerusform>每个片段至少保留 %n 帧（检测的最短片段）：此分割点最远只能移到第 %1 帧。</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>A clip keeps at least %n frame(s) (the detection&apos;s minimum clip): the cut at frame %1 cannot move that way.</source>
+        <translation>
+            <numerusform>每个片段至少保留 %n 帧（检测的最短片段）：第 %1 帧的分割点不能再往这个方向移动。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>Detector</name>

@@ -139,11 +139,15 @@ QString CutList::canMove(int fromFrame, int toFrame, int minClipFrames) const
         return QCoreApplication::translate("CutList", "A cut cannot pass the cut at frame %1.").arg(cut(index + 1).frame);
     const int nearest = clampMoveTarget(index, toFrame, minClipFrames);
     const int shortest = std::max(1, minClipFrames); // a plain variable: lupdate reads no call as the count
-    if (nearest != toFrame)
-        return QCoreApplication::translate("CutList", "A clip keeps at least %n frame(s) (the detection's minimum clip): the cut can go as far as frame %1.",
+    if (nearest == toFrame)
+        return {};
+    if (nearest == fromFrame) // already that close (or closer): it cannot move this way at all
+        return QCoreApplication::translate("CutList", "A clip keeps at least %n frame(s) (the detection's minimum clip): the cut at frame %1 cannot move that way.",
                                            nullptr, shortest)
-            .arg(nearest);
-    return {};
+            .arg(fromFrame);
+    return QCoreApplication::translate("CutList", "A clip keeps at least %n frame(s) (the detection's minimum clip): the cut can go as far as frame %1.",
+                                       nullptr, shortest)
+        .arg(nearest);
 }
 
 QString CutList::checkClipIndex(int clipIndex) const

@@ -111,6 +111,11 @@ private slots:
         const QString tooClose = l.canMove(50, 75, 10);
         QVERIFY2(tooClose.contains(QStringLiteral("frame 70")), qPrintable(tooClose));
         QVERIFY2(tooClose.contains(QStringLiteral("at least 10 frame")), qPrintable(tooClose));
+        // 30 apart from both neighbours with a minimum of 30: it cannot move either way, and says so.
+        QCOMPARE(l.clampMoveTarget(1, 55, 30), 50);
+        const QString stuck = l.canMove(50, 55, 30);
+        QVERIFY2(stuck.contains(QStringLiteral("cut at frame 50 cannot move")), qPrintable(stuck));
+        QVERIFY(!l.canMove(50, 45, 30).isEmpty());
     }
 
     void insertSplitsKeepingLabel()

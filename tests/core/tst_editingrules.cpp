@@ -291,7 +291,7 @@ private slots:
         QCOMPARE(review.outcome(item), ReviewOutcome::Moved);
         const EditResult refused = review.nudge(1);
         QVERIFY(!refused.ok());
-        QVERIFY2(refused.reason.contains(QStringLiteral("frame 1010")), qPrintable(refused.reason));
+        QVERIFY2(refused.reason.contains(QStringLiteral("cut at frame 1010 cannot move")), qPrintable(refused.reason));
         QCOMPARE(doc.cut(0).frame, 1010);
         QCOMPARE(review.item(item).frame, 1010);
         QVERIFY(review.nudge(-1).ok());
