@@ -93,7 +93,7 @@ struct WindowPrefilter {
     const Eigen::MatrixXf &cross;     ///< query means^T x window means (Q x W)
     const Eigen::RowVectorXf &windowNorms;
     float queryNorm;
-    int q;
+    Eigen::Index q;
 
     // |q - w|^2 = |q|^2 + |w|^2 - 2 q.w
     float squaredDistance(int w) const { return std::max(0.0f, queryNorm + windowNorms(w) - 2.0f * cross(q, w)); }
@@ -280,30 +280,32 @@ Standardiser standardiserOver(const std::vector<RawTake> &raws)
 void LabelLibrary::Data::indexWindows()
 {
     n = static_cast<int>(std::lround(kQuerySeconds * kRateHz)) | 1;
-    std::vector<std::vector<float>> means;
-    for (int k = 0; k < static_cast<int>(takes.size()); ++k) {
-        const LibTake &t = takes[static_cast<size_t>(k)];
+    std::vector<Eigen::VectorXf> means;
+    int k = 0;
+    for (const LibTake &t : takes) {
         const int len = std::min(n, t.m);
-        std::vector<double> prefix((static_cast<size_t>(t.m) + 1) * kZDims, 0.0);
+        const Eigen::Map<const Eigen::MatrixXf> z(t.z.data(), kZDims, t.m); // column j: sample j
+        // Column j: the sum of z over samples [0, j).
+        Eigen::MatrixXd prefix = Eigen::MatrixXd::Zero(kZDims, t.m + 1);
         for (int j = 0; j < t.m; ++j)
             for (int c = 0; c < kZDims; ++c)
-                prefix[(static_cast<size_t>(j) + 1) * kZDims + c] = prefix[static_cast<size_t>(j) * kZDims + c] + t.z[static_cast<size_t>(j) * kZDims + c];
+                prefix(c, j + 1) = prefix(c, j) + z(c, j);
         for (int s = 0; s < std::max(1, t.m - n + 1); s += kHop) {
             const int l = t.label[static_cast<size_t>(std::min(t.m - 1, s + n / 2))];
             if (l < 0)
                 continue;
-            std::vector<float> mean(kZDims);
+            Eigen::VectorXf mean(kZDims);
             for (int c = 0; c < kZDims; ++c)
-                mean[static_cast<size_t>(c)] = static_cast<float>((prefix[static_cast<size_t>(s + len) * kZDims + c] - prefix[static_cast<size_t>(s) * kZDims + c]) / len);
+                mean(c) = static_cast<float>((prefix(c, s + len) - prefix(c, s)) / len);
             windows.emplace_back(k, s);
             windowLabel.push_back(l);
             means.push_back(std::move(mean));
         }
+        ++k;
     }
     windowMeans.resize(kZDims, static_cast<Eigen::Index>(means.size()));
     for (size_t w = 0; w < means.size(); ++w)
-        for (int c = 0; c < kZDims; ++c)
-            windowMeans(c, static_cast<Eigen::Index>(w)) = means[w][static_cast<size_t>(c)];
+        windowMeans.col(static_cast<Eigen::Index>(w)) = means[w];
 }
 
 LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const std::atomic<bool> *cancel)
@@ -359,17 +361,17 @@ QueryWindows queryWindows(const std::vector<float> &z, int m, int n)
     QueryWindows w;
     for (int c = n / 2; c < std::max(n / 2 + 1, m - n / 2); c += LabelLibrary::kHop)
         w.centres.push_back(c);
-    const int count = static_cast<int>(w.centres.size());
-    w.starts.resize(static_cast<size_t>(count));
-    w.means.resize(kZDims, count);
-    for (int q = 0; q < count; ++q) {
-        const int s = std::clamp(w.centres[static_cast<size_t>(q)] - n / 2, 0, m - n);
-        w.starts[static_cast<size_t>(q)] = s;
+    const Eigen::Map<const Eigen::MatrixXf> samples(z.data(), kZDims, m); // column j: sample j
+    w.starts.resize(w.centres.size());
+    w.means.resize(kZDims, static_cast<Eigen::Index>(w.centres.size()));
+    for (size_t q = 0; q < w.centres.size(); ++q) {
+        const int s = std::clamp(w.centres[q] - n / 2, 0, m - n);
+        w.starts[q] = s;
         for (int c = 0; c < kZDims; ++c) {
             double acc = 0.0;
             for (int i = 0; i < n; ++i)
-                acc += z[static_cast<size_t>(s + i) * kZDims + c];
-            w.means(c, q) = static_cast<float>(acc / n);
+                acc += samples(c, s + i);
+            w.means(c, static_cast<Eigen::Index>(q)) = static_cast<float>(acc / n);
         }
     }
     return w;
@@ -378,13 +380,13 @@ QueryWindows queryWindows(const std::vector<float> &z, int m, int n)
 /**
  * The performer gap of step 3: median over the query windows of the nearest other-performer
  * distance / the nearest own one, at least 1 (1 when either group has no finite distance).
- * nearest holds per query window 2 x L distances: own labels, then the others'.
+ * nearest holds a column per query window of 2 x labels distances: own labels, then the others'.
  */
-double performerGap(const std::vector<float> &nearest, int queries, int labels)
+double performerGap(const Eigen::MatrixXf &nearest, int labels)
 {
     std::vector<double> own, other;
-    for (int q = 0; q < queries; ++q) {
-        const float *r = nearest.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * labels);
+    for (Eigen::Index q = 0; q < nearest.cols(); ++q) {
+        const float *r = nearest.col(q).data();
         const float o = *std::min_element(r, r + labels), x = *std::min_element(r + labels, r + 2 * labels);
         if (std::isfinite(o) && std::isfinite(x)) {
             own.push_back(o);
@@ -606,30 +608,32 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     ownLabel.assign(static_cast<size_t>(L), 0);
     for (int l = 0; l < L; ++l)
         ownLabel[static_cast<size_t>(l)] = !windowsOf[static_cast<size_t>(2 * l)].empty();
-    std::vector<float> nearest(static_cast<size_t>(Q) * static_cast<size_t>(2 * L), kInf);
-    std::vector<int> queries(static_cast<size_t>(Q));
-    std::iota(queries.begin(), queries.end(), 0);
-    QtConcurrent::blockingMap(queries, [&](int q) {
+    // Per query window (a column): the nearest distance of each label among the own
+    // performer's windows, then among the others'.
+    Eigen::MatrixXf nearest = Eigen::MatrixXf::Constant(2 * L, Q, kInf);
+    const Eigen::Map<const Eigen::MatrixXf> zSamples(z.data(), kZDims, m); // column j: sample j
+    std::vector<size_t> queries(qw.starts.size());
+    std::iota(queries.begin(), queries.end(), size_t(0));
+    QtConcurrent::blockingMap(queries, [&](size_t q) {
         if (cancel && cancel->load(std::memory_order_relaxed))
             return;
-        const WindowPrefilter prefilter{cross, wn, qn(q), q};
-        alignQuery(z.data() + static_cast<size_t>(qw.starts[static_cast<size_t>(q)]) * kZDims, queryLength, windowsOf, prefilter,
-                   nearest.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L));
+        const Eigen::Index column = static_cast<Eigen::Index>(q);
+        const WindowPrefilter prefilter{cross, wn, qn(column), column};
+        alignQuery(zSamples.col(qw.starts[q]).data(), queryLength, windowsOf, prefilter, nearest.col(column).data());
     });
     if (cancel && cancel->load())
         return false;
     // Distances to other performers' takes are larger for every motion; scale them by how
     // much larger they are on this take (median nearest other / median nearest own).
-    const double gap = anyOwn ? performerGap(nearest, Q, L) : 1.0;
-    std::vector<float> perQuery(static_cast<size_t>(Q) * static_cast<size_t>(L), kInf);
+    const double gap = anyOwn ? performerGap(nearest, L) : 1.0;
+    Eigen::MatrixXf perQuery(L, Q);
     for (int q = 0; q < Q; ++q)
-        for (int l = 0; l < L; ++l) {
-            const float *r = nearest.data() + static_cast<size_t>(q) * static_cast<size_t>(2 * L);
-            perQuery[static_cast<size_t>(q) * L + l] = std::min(r[l], static_cast<float>(gap) * r[L + l]);
-        }
+        for (int l = 0; l < L; ++l)
+            perQuery(l, q) = std::min(nearest(l, q), static_cast<float>(gap) * nearest(L + l, q));
+    Eigen::Map<Eigen::MatrixXf> distanceOf(distance.data(), L, m); // column t: sample t's distance to each label
     for (int t = 0; t < m; ++t) {
         const int q = std::clamp(static_cast<int>(std::lround(static_cast<double>(t - qw.centres.front()) / kHop)), 0, Q - 1);
-        std::copy_n(perQuery.data() + static_cast<size_t>(q) * static_cast<size_t>(L), L, distance.data() + static_cast<size_t>(t) * static_cast<size_t>(L));
+        distanceOf.col(t) = perQuery.col(q);
     }
     return true;
 }
