@@ -468,46 +468,46 @@ std::vector<int> splitWhereTwoExercises(const std::vector<int> &edges, const std
  * clips between edges; a clip costs its summed LabelEvidence::cost() for the label (each sample's
  * distance, at most the threshold), unknown costs the threshold per sample; neighbours never
  * share a known label. segCost gets each clip's costs. Whether a clip keeps its label is
- * decided afterwards, by keepsLabel() on these costs.
+ * decided afterwards, by keepsLabel() on these costs (a column of segCost per clip).
  */
-std::vector<int> viterbiLabels(const std::vector<int> &edges, const LabelEvidence &evidence, std::vector<double> &segCost)
+std::vector<int> viterbiLabels(const std::vector<int> &edges, const LabelEvidence &evidence, Eigen::MatrixXd &segCost)
 {
     const int L = evidence.labels;
     const int S = static_cast<int>(edges.size()) - 1;
     const int states = L + 1;
-    segCost.assign(static_cast<size_t>(S) * static_cast<size_t>(states), 0.0);
+    segCost = Eigen::MatrixXd::Zero(states, S);
     std::vector<double> s;
     for (int k = 0; k < S; ++k) {
-        evidence.costs(edges[static_cast<size_t>(k)], edges[static_cast<size_t>(k) + 1], s);
-        double *c = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(states);
-        std::copy(s.begin(), s.end(), c);
-        c[L] = evidence.threshold * (edges[static_cast<size_t>(k) + 1] - edges[static_cast<size_t>(k)]);
+        const int a = edges[static_cast<size_t>(k)], b = edges[static_cast<size_t>(k) + 1];
+        evidence.costs(a, b, s);
+        std::copy(s.begin(), s.end(), segCost.col(k).data());
+        segCost(L, k) = evidence.threshold * (b - a);
     }
     const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> total(segCost.begin(), segCost.begin() + states);
-    std::vector<std::vector<int>> back;
+    Eigen::VectorXd total = segCost.col(0);
+    std::vector<Eigen::VectorXi> back;
     for (int k = 1; k < S; ++k) {
-        std::vector<int> arg(static_cast<size_t>(states), 0);
-        std::vector<double> next(static_cast<size_t>(states));
+        Eigen::VectorXi arg = Eigen::VectorXi::Zero(states);
+        Eigen::VectorXd next(states);
         for (int j = 0; j < states; ++j) {
             double bestValue = inf;
             int bestState = 0;
             for (int i = 0; i < states; ++i) {
-                const double v = total[static_cast<size_t>(i)] + ((i == j && j < L) ? inf : 0.0);
+                const double v = total(i) + ((i == j && j < L) ? inf : 0.0);
                 if (v < bestValue) {
                     bestValue = v;
                     bestState = i;
                 }
             }
-            arg[static_cast<size_t>(j)] = bestState;
-            next[static_cast<size_t>(j)] = bestValue + segCost[static_cast<size_t>(k) * static_cast<size_t>(states) + static_cast<size_t>(j)];
+            arg(j) = bestState;
+            next(j) = bestValue + segCost(j, k);
         }
         total = std::move(next);
         back.push_back(std::move(arg));
     }
-    std::vector<int> labels{static_cast<int>(std::min_element(total.begin(), total.end()) - total.begin())};
+    std::vector<int> labels{static_cast<int>(std::min_element(total.data(), total.data() + states) - total.data())};
     for (auto it = back.rbegin(); it != back.rend(); ++it)
-        labels.push_back((*it)[static_cast<size_t>(labels.back())]);
+        labels.push_back((*it)(labels.back()));
     std::reverse(labels.begin(), labels.end());
     return labels;
 }
@@ -661,7 +661,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         edges = splitWhereTwoExercises(edges, samples.splitPoints, g, evidence);
     if (evidence.ownPerformer && L > 1)
         edges = cutWhereRecognitionChanges(edges, evidence, minimumClipSamples()).edges;
-    std::vector<double> segCost;
+    Eigen::MatrixXd segCost;
     const std::vector<int> labels = viterbiLabels(edges, evidence, segCost);
 
     // Step 8: cut frames, clips and confidences.
@@ -683,7 +683,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         // A label no sample of the clip has as its own nearest one is only the least bad of the
         // clip's sums (a clip mixing other motions): unknown, never a guess. So is one hardly
         // nearer than the next label (kDistinctRatio).
-        const double *cost = segCost.data() + static_cast<size_t>(k) * static_cast<size_t>(L + 1);
+        const double *cost = segCost.col(k).data();
         if (l < L && evidence.keepsLabel(a, b, l, std::vector<double>(cost, cost + L))) {
             const int agree = static_cast<int>(std::count(evidence.vote.begin() + a, evidence.vote.begin() + b, l));
             c.label = d->vocabulary.at(l);
