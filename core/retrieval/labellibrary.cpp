@@ -523,9 +523,9 @@ std::vector<std::vector<int>> LabelLibrary::Data::windowsByLabelAndPerformer(con
     for (size_t k = 0; k < takes.size(); ++k)
         anyOwn |= (ownTake[k] = LabelLibrary::samePerformer(takes[k].boneLengths, boneLengths));
     std::vector<std::vector<int>> out(static_cast<size_t>(2 * L));
-    for (Eigen::Index w = 0; w < windowMeans.cols(); ++w) {
-        const int group = ownTake[static_cast<size_t>(windows[static_cast<size_t>(w)].first)] ? 0 : 1;
-        out[static_cast<size_t>(2 * windowLabel[static_cast<size_t>(w)] + group)].push_back(static_cast<int>(w));
+    for (size_t w = 0; w < windows.size(); ++w) {
+        const int group = ownTake[static_cast<size_t>(windows[w].first)] ? 0 : 1;
+        out[static_cast<size_t>(2 * windowLabel[w] + group)].push_back(static_cast<int>(w));
     }
     return out;
 }
@@ -606,8 +606,8 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     const Eigen::VectorXf qn = qw.means.colwise().squaredNorm().transpose();
     const std::vector<std::vector<int>> windowsOf = windowsByLabelAndPerformer(samples.boneLengths, anyOwn);
     ownLabel.assign(static_cast<size_t>(L), 0);
-    for (int l = 0; l < L; ++l)
-        ownLabel[static_cast<size_t>(l)] = !windowsOf[static_cast<size_t>(2 * l)].empty();
+    for (size_t l = 0; l < ownLabel.size(); ++l)
+        ownLabel[l] = !windowsOf[2 * l].empty();
     // Per query window (a column): the nearest distance of each label among the own
     // performer's windows, then among the others'.
     Eigen::MatrixXf nearest = Eigen::MatrixXf::Constant(2 * L, Q, kInf);
@@ -665,25 +665,25 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
     const std::vector<int> labels = viterbiLabels(edges, evidence, segCost);
 
     // Step 8: cut frames, clips and confidences.
-    const int S = static_cast<int>(edges.size()) - 1;
+    const size_t clips = edges.size() - 1;
     out.samePerformer = evidence.ownPerformer;
-    for (int k = 1; k < S; ++k) {
-        const double f = g.skip + static_cast<double>(edges[static_cast<size_t>(k)]) * g.step;
+    for (size_t k = 1; k < clips; ++k) {
+        const double f = g.skip + static_cast<double>(edges[k]) * g.step;
         out.cuts.push_back(std::clamp(static_cast<int>(std::nearbyint(f)), 1, g.n - 1));
     }
     std::vector<int> frameEdges{g.skip};
     frameEdges.insert(frameEdges.end(), out.cuts.begin(), out.cuts.end());
     frameEdges.push_back(g.n);
-    for (int k = 0; k < S; ++k) {
+    for (size_t k = 0; k < clips; ++k) {
         ProposedClip c;
-        c.first = frameEdges[static_cast<size_t>(k)];
-        c.last = frameEdges[static_cast<size_t>(k) + 1] - 1;
-        const int l = labels[static_cast<size_t>(k)];
-        const int a = edges[static_cast<size_t>(k)], b = edges[static_cast<size_t>(k) + 1];
+        c.first = frameEdges[k];
+        c.last = frameEdges[k + 1] - 1;
+        const int l = labels[k];
+        const int a = edges[k], b = edges[k + 1];
         // A label no sample of the clip has as its own nearest one is only the least bad of the
         // clip's sums (a clip mixing other motions): unknown, never a guess. So is one hardly
         // nearer than the next label (kDistinctRatio).
-        const double *cost = segCost.col(k).data();
+        const double *cost = segCost.col(static_cast<Eigen::Index>(k)).data();
         if (l < L && evidence.keepsLabel(a, b, l, std::vector<double>(cost, cost + L))) {
             const int agree = static_cast<int>(std::count(evidence.vote.begin() + a, evidence.vote.begin() + b, l));
             c.label = d->vocabulary.at(l);
