@@ -672,16 +672,6 @@
     </message>
 </context>
 <context>
-    <name>mocapcut::MotionDocument</name>
-    <message numerus="yes">
-        <source>Accept %n suggested label(s)</source>
-        <translation>
-            <numerusform>Accept %n suggested label</numerusform>
-            <numerusform>Accept %n suggested labels</numerusform>
-        </translation>
-    </message>
-</context>
-<context>
     <name>mocapcut::ProposalStatsDialog</name>
     <message numerus="yes">
         <source>%n curated take(s)</source>

@@ -2010,6 +2010,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>Dismiss suggested label “%1”</source>
         <translation>忽略建议标签“%1”</translation>
     </message>
+    <message>
+        <source>Accept suggested label “%1” for clip %2</source>
+        <translation>接受运动片段 %2 的建议标签“%1”</translation>
+    </message>
 </context>
 <context>
     <name>CutList</name>
@@ -3042,7 +3046,7 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>%1? %2 %</source>
         <comment>a label the project&apos;s curated takes suggest (shown in grey italics), and its confidence</comment>
-        <translation>%1？%2 %</translation>
+        <translation>%1? %2 %</translation>
     </message>
 </context>
 <context>
@@ -4220,6 +4224,23 @@ The signal chart, the clips and playback work as usual.</source>
     </message>
 </context>
 <context>
+    <name>mocapcut::MissingSourceNotice</name>
+    <message>
+        <source>Locate Source File…</source>
+        <translation>定位源文件…</translation>
+    </message>
+    <message>
+        <source>Source file not found</source>
+        <translation>找不到源文件</translation>
+    </message>
+    <message>
+        <source>%1 was read from %2, which is not there any more.
+Take ▸ Locate Source File… points the take at the file where it is now; its cuts and labels are kept.</source>
+        <translation>运动序列 %1 读取自 %2，但该文件已不在那里。
+“运动序列 ▸ 定位源文件…”可将运动序列指向文件现在的位置；分割点和标签都会保留。</translation>
+    </message>
+</context>
+<context>
     <name>mocapcut::MotionDocument</name>
     <message>
         <source>No cuts selected.</source>
@@ -4302,18 +4323,8 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>运动片段 %1 已有标签；建议永远不会替换它。</translation>
     </message>
     <message>
-        <source>Accept suggested label “%1” for clip %2</source>
-        <translation>接受运动片段 %2 的建议标签“%1”</translation>
-    </message>
-    <message>
         <source>No clip without a label has a suggested label.</source>
         <translation>没有哪个无标签的运动片段有建议标签。</translation>
-    </message>
-    <message numerus="yes">
-        <source>Accept %n suggested label(s)</source>
-        <translation>
-            <numerusform>接受 %n 个建议标签</numerusform>
-        </translation>
     </message>
     <message>
         <source>Frames %1-%2 are not inside clip %3 (frames %4-%5).</source>
@@ -4535,10 +4546,6 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>检测方法有多确定：“从本项目学习”的置信度，或证据超过检测方法阈值的程度。审阅时置信度最低的在前。</translation>
     </message>
     <message>
-        <source>A accept · R reject · ←/→ nudge (Shift: 10 frames) · N next · Esc end</source>
-        <translation>A 接受 · R 拒绝 · ←/→ 微调（Shift：10 帧） · N 下一个 · Esc 结束</translation>
-    </message>
-    <message>
         <source>A accept · R reject · N next · Esc end</source>
         <translation>A 接受 · R 拒绝 · N 下一个 · Esc 结束</translation>
     </message>
@@ -4573,6 +4580,10 @@ The signal chart, the clips and playback work as usual.</source>
     <message>
         <source>Stop reviewing (Esc); what you decided stays</source>
         <translation>停止审阅（Esc）；已作的决定保留</translation>
+    </message>
+    <message>
+        <source>A accept · R reject · %1/%2 nudge (Shift: 10 frames) · N next · Esc end</source>
+        <translation>A 接受 · R 拒绝 · %1/%2 微调（Shift：10 帧） · N 下一个 · Esc 结束</translation>
     </message>
 </context>
 <context>
@@ -4822,10 +4833,6 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>在此插入分割点(&amp;I)</translation>
     </message>
     <message>
-        <source>Open a take (File ▸ Open Take…) or drop a BVH file here</source>
-        <translation>打开运动序列（文件 ▸ 打开运动序列…），或将 BVH 文件拖放到此处</translation>
-    </message>
-    <message>
         <source>%1 %2</source>
         <translation>%1 %2</translation>
     </message>
@@ -4894,7 +4901,13 @@ frame %1, %2 s</source>
     <message>
         <source>%1 %2?</source>
         <comment>clip number and the label suggested for it</comment>
-        <translation>%1 %2？</translation>
+        <translation>%1 %2?</translation>
+    </message>
+    <message>
+        <source>Open a take with File ▸ Open Take(s)… (%1), or drop a motion file or a project here.
+Takes are read from BVH, ASF/AMC, FBX, glTF and Collada files.</source>
+        <translation>通过“文件 ▸ 打开运动序列…”（%1）打开运动序列，或将运动文件或项目拖放到此处。
+可读取 BVH、ASF/AMC、FBX、glTF 和 Collada 文件中的运动序列。</translation>
     </message>
 </context>
 <context>
@@ -4904,8 +4917,8 @@ frame %1, %2 s</source>
         <translation>&lt;span style=&apos;color:#f2b13a&apos;&gt;┆&lt;/span&gt; 候选 &amp;nbsp; &lt;span style=&apos;color:#eef0f3&apos;&gt;│&lt;/span&gt; 已确认 &amp;nbsp; &lt;span style=&apos;color:#ff4f4f&apos;&gt;▼&lt;/span&gt; 播放头 &amp;nbsp;&amp;nbsp;</translation>
     </message>
     <message>
-        <source>Drag a cut to move it (Shift: no snapping, Esc: cancel), double click to insert, Del to delete, Enter to confirm, Ctrl+←/→ to jump between cuts; wheel zooms, dragging the background pans, Shift+dragging it selects a range (right click it to find similar motions)</source>
-        <translation>拖动分割点可移动它（Shift：不吸附，Esc：取消），双击插入，Del 删除，Enter 确认，Ctrl+←/→ 在分割点之间跳转；滚轮缩放，拖动背景平移，按住 Shift 拖动背景选择范围（右键单击该范围可查找相似运动）</translation>
+        <source>Drag a cut to move it (Shift: no snapping, Esc: cancel), double click to insert, %1 to delete, %2 to confirm, %3/%4 to jump between cuts; wheel zooms, dragging the background pans, Shift+dragging it selects a range (right click it to find similar motions)</source>
+        <translation>拖动分割点可移动它（Shift：不吸附，Esc：取消），双击插入，%1 删除，%2 确认，%3/%4 在分割点之间跳转；滚轮缩放，拖动背景平移，按住 Shift 拖动背景选择范围（右键单击该范围可查找相似运动）</translation>
     </message>
 </context>
 <context>
@@ -5199,56 +5212,28 @@ Labels: %2</source>
         <translation>上一帧</translation>
     </message>
     <message>
-        <source>Previous frame (←)</source>
-        <translation>上一帧（←）</translation>
-    </message>
-    <message>
         <source>Next Frame</source>
         <translation>下一帧</translation>
-    </message>
-    <message>
-        <source>Next frame (→)</source>
-        <translation>下一帧（→）</translation>
     </message>
     <message>
         <source>Back 1 Second</source>
         <translation>后退 1 秒</translation>
     </message>
     <message>
-        <source>Back one second (Shift+←, Page Up)</source>
-        <translation>后退一秒（Shift+←，Page Up）</translation>
-    </message>
-    <message>
         <source>Forward 1 Second</source>
         <translation>前进 1 秒</translation>
-    </message>
-    <message>
-        <source>Forward one second (Shift+→, Page Down)</source>
-        <translation>前进一秒（Shift+→，Page Down）</translation>
     </message>
     <message>
         <source>First Frame</source>
         <translation>第一帧</translation>
     </message>
     <message>
-        <source>First frame (Home)</source>
-        <translation>第一帧（Home）</translation>
-    </message>
-    <message>
         <source>Last Frame</source>
         <translation>最后一帧</translation>
     </message>
     <message>
-        <source>Last frame (End)</source>
-        <translation>最后一帧（End）</translation>
-    </message>
-    <message>
         <source>Loop Selected Clip</source>
         <translation>循环播放所选运动片段</translation>
-    </message>
-    <message>
-        <source>Loop the selected clip while playing (L)</source>
-        <translation>播放时循环所选运动片段（L）</translation>
     </message>
     <message>
         <source>Speed</source>
@@ -5271,14 +5256,6 @@ Labels: %2</source>
         <translation>播放</translation>
     </message>
     <message>
-        <source>Pause (Space)</source>
-        <translation>暂停（空格键）</translation>
-    </message>
-    <message>
-        <source>Play (Space)</source>
-        <translation>播放（空格键）</translation>
-    </message>
-    <message>
         <source>Current frame, counted from 0 (type to jump)</source>
         <translation>当前帧，从 0 开始计数（输入帧号以跳转）</translation>
     </message>
@@ -5291,6 +5268,42 @@ Labels: %2</source>
         <source>of %1</source>
         <comment>transport: after the current frame number; %1 = number of frames</comment>
         <translation>共 %1 帧</translation>
+    </message>
+    <message>
+        <source>Previous frame (%1)</source>
+        <translation>上一帧（%1）</translation>
+    </message>
+    <message>
+        <source>Next frame (%1)</source>
+        <translation>下一帧（%1）</translation>
+    </message>
+    <message>
+        <source>Back one second (%1)</source>
+        <translation>后退一秒（%1）</translation>
+    </message>
+    <message>
+        <source>Forward one second (%1)</source>
+        <translation>前进一秒（%1）</translation>
+    </message>
+    <message>
+        <source>First frame (%1)</source>
+        <translation>第一帧（%1）</translation>
+    </message>
+    <message>
+        <source>Last frame (%1)</source>
+        <translation>最后一帧（%1）</translation>
+    </message>
+    <message>
+        <source>Loop the selected clip while playing (%1)</source>
+        <translation>播放时循环所选运动片段（%1）</translation>
+    </message>
+    <message>
+        <source>Pause (%1)</source>
+        <translation>暂停（%1）</translation>
+    </message>
+    <message>
+        <source>Play (%1)</source>
+        <translation>播放（%1）</translation>
     </message>
 </context>
 <context>

@@ -28,6 +28,23 @@ public:
     void drawPrimitive(PrimitiveElement element, const QStyleOption *option, QPainter *painter,
                        const QWidget *widget) const override
     {
+        if (element == PE_IndicatorItemViewItemCheck && (option->state & State_Selected)) {
+            // Fusion fills the box with the base colour: on a selected row a dark box in the
+            // blue highlight reads as ticked. In the selection colours the empty box is an
+            // outline on the highlight and the tick is drawn in the highlighted-text colour.
+            if (const auto *item = qstyleoption_cast<const QStyleOptionViewItem *>(option)) {
+                QStyleOptionViewItem selected(*item);
+                // The group QCommonStyle paints the row's highlight in.
+                const QPalette::ColorGroup group = !(option->state & State_Enabled) ? QPalette::Disabled
+                                                   : !(option->state & State_Active) ? QPalette::Inactive
+                                                                                     : QPalette::Normal;
+                selected.palette.setColor(QPalette::Base, option->palette.color(group, QPalette::Highlight));
+                selected.palette.setColor(QPalette::Text, option->palette.color(group, QPalette::HighlightedText));
+                selected.palette.setColor(QPalette::WindowText, option->palette.color(group, QPalette::HighlightedText));
+                QProxyStyle::drawPrimitive(element, &selected, painter, widget);
+                return;
+            }
+        }
         QProxyStyle::drawPrimitive(element, option, painter, widget);
         if (element != PE_IndicatorCheckBox)
             return;
@@ -35,7 +52,10 @@ public:
         painter->setRenderHint(QPainter::Antialiasing, false);
         painter->setBrush(Qt::NoBrush);
         const bool enabled = option->state & State_Enabled;
-        painter->setPen(enabled ? indicatorBorderColor() : option->palette.color(QPalette::Disabled, QPalette::WindowText));
+        QColor border = enabled ? indicatorBorderColor() : option->palette.color(QPalette::Disabled, QPalette::WindowText);
+        if (enabled && (option->state & State_Selected))
+            border = option->palette.color(QPalette::HighlightedText);
+        painter->setPen(border);
         painter->drawRect(option->rect.adjusted(0, 0, -1, -1));
         painter->restore();
     }

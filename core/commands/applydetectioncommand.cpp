@@ -10,7 +10,7 @@ namespace mocapcut {
 
 ApplyDetectionCommand::ApplyDetectionCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output,
                                              QUndoCommand *parent)
-    : QUndoCommand(parent), mDoc(doc), mBefore(doc->cutList()),
+    : TranslatedCommand(parent), mDoc(doc), mBefore(doc->cutList()),
       mAfter(doc->cutListWithCandidates(output ? *output : DetectionOutput())),
       mOldOutput(doc->detection()), mNewOutput(std::move(output)),
       mOldProposal(doc->proposal()), mNewProposal(doc->proposalAfter(mAfter, doc->detectionParams().method))
@@ -18,7 +18,7 @@ ApplyDetectionCommand::ApplyDetectionCommand(EditableTake *doc, std::shared_ptr<
     int candidates = 0;
     for (const Cut &c : mAfter.cuts())
         candidates += c.isConfirmed() ? 0 : 1;
-    setText(QCoreApplication::translate("Commands", "Detect cuts (%n candidate(s))", nullptr, candidates));
+    setText(CommandText(QT_TRANSLATE_N_NOOP("Commands", "Detect cuts (%n candidate(s))"), candidates));
 }
 
 void ApplyDetectionCommand::redo()

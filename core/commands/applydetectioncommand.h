@@ -5,7 +5,7 @@
 #include "model/featuresignal.h"
 #include "model/proposalrecord.h"
 
-#include <QUndoCommand>
+#include "commandtext.h"
 #include <memory>
 
 namespace mocapcut {
@@ -18,7 +18,7 @@ class EditableTake;
  * proposal record, so undo restores exactly what was there; one entry however many
  * cuts change.
  */
-class ApplyDetectionCommand : public QUndoCommand {
+class ApplyDetectionCommand : public TranslatedCommand {
 public:
     ApplyDetectionCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output,
                           QUndoCommand *parent = nullptr);

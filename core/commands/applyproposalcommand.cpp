@@ -10,7 +10,7 @@ namespace mocapcut {
 
 ApplyProposalCommand::ApplyProposalCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output,
                                            SuggestedLabels suggestions, const DetectionParams &params, QUndoCommand *parent)
-    : QUndoCommand(parent)
+    : TranslatedCommand(parent)
     , mDoc(doc)
     , mBeforeCuts(doc->cutList())
     , mAfterCuts(doc->cutListWithCandidates(output ? *output : DetectionOutput(), params))
@@ -28,7 +28,7 @@ ApplyProposalCommand::ApplyProposalCommand(EditableTake *doc, std::shared_ptr<co
     int candidates = 0;
     for (const Cut &c : mAfterCuts.cuts())
         candidates += c.isConfirmed() ? 0 : 1;
-    setText(QCoreApplication::translate("Commands", "Learn from this project (%n candidate(s))", nullptr, candidates));
+    setText(CommandText(QT_TRANSLATE_N_NOOP("Commands", "Learn from this project (%n candidate(s))"), candidates));
 }
 
 void ApplyProposalCommand::redo()

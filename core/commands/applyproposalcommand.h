@@ -7,7 +7,7 @@
 #include "model/proposalrecord.h"
 #include "model/suggestedlabel.h"
 
-#include <QUndoCommand>
+#include "commandtext.h"
 #include <memory>
 
 namespace mocapcut {
@@ -23,7 +23,7 @@ class EditableTake;
  * suggestions applied) and the detection method becomes "library". Stores everything
  * before and after, so undo restores exactly what was there; one entry.
  */
-class ApplyProposalCommand : public QUndoCommand {
+class ApplyProposalCommand : public TranslatedCommand {
 public:
     ApplyProposalCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
                          const DetectionParams &params, QUndoCommand *parent = nullptr);

@@ -9,13 +9,13 @@
 namespace mocapcut {
 
 ConfirmCutsCommand::ConfirmCutsCommand(EditableTake *doc, std::vector<int> frames, CutState state, QUndoCommand *parent)
-    : QUndoCommand(parent), mDoc(doc), mFrames(std::move(frames)), mState(state)
+    : TranslatedCommand(parent), mDoc(doc), mFrames(std::move(frames)), mState(state)
 {
     const int n = static_cast<int>(mFrames.size());
     if (state == CutState::Confirmed)
-        setText(QCoreApplication::translate("Commands", "Confirm %n cut(s)", nullptr, n));
+        setText(CommandText(QT_TRANSLATE_N_NOOP("Commands", "Confirm %n cut(s)"), n));
     else
-        setText(QCoreApplication::translate("Commands", "Mark %n cut(s) as candidates", nullptr, n));
+        setText(CommandText(QT_TRANSLATE_N_NOOP("Commands", "Mark %n cut(s) as candidates"), n));
 }
 
 void ConfirmCutsCommand::redo()

@@ -3,7 +3,7 @@
 
 #include "model/cut.h"
 
-#include <QUndoCommand>
+#include "commandtext.h"
 #include <vector>
 
 namespace mocapcut {
@@ -11,7 +11,7 @@ namespace mocapcut {
 class EditableTake;
 
 /** Sets the state of several cuts (accepting candidates, or turning cuts back into candidates). */
-class ConfirmCutsCommand : public QUndoCommand {
+class ConfirmCutsCommand : public TranslatedCommand {
 public:
     /** Every frame must hold a cut. */
     ConfirmCutsCommand(EditableTake *doc, std::vector<int> frames, CutState state = CutState::Confirmed,

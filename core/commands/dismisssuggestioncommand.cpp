@@ -11,7 +11,7 @@ namespace mocapcut {
 
 DismissSuggestionCommand::DismissSuggestionCommand(EditableTake *doc, int clipIndex, const SuggestedLabel &suggestion,
                                                    QUndoCommand *parent)
-    : QUndoCommand(parent)
+    : TranslatedCommand(parent)
     , mDoc(doc)
     , mBefore(doc->suggestions())
     , mAfter(doc->suggestions())
@@ -21,7 +21,7 @@ DismissSuggestionCommand::DismissSuggestionCommand(EditableTake *doc, int clipIn
     mAfter.erase(std::remove(mAfter.begin(), mAfter.end(), suggestion), mAfter.end());
     const Clip clip = doc->clip(clipIndex);
     addDismissal(mDismissedAfter, {clip.first, clip.last, suggestion.label});
-    setText(QCoreApplication::translate("Commands", "Dismiss suggested label \u201c%1\u201d").arg(suggestion.label));
+    setText(CommandText(QT_TRANSLATE_NOOP("Commands", "Dismiss suggested label \u201c%1\u201d")).arg(suggestion.label));
 }
 
 void DismissSuggestionCommand::redo()

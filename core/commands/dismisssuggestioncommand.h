@@ -3,7 +3,7 @@
 
 #include "model/suggestedlabel.h"
 
-#include <QUndoCommand>
+#include "commandtext.h"
 
 namespace mocapcut {
 
@@ -15,7 +15,7 @@ class EditableTake;
  * for the clip (a renewal of the proposals does not suggest it there again); undo puts the
  * suggestion back where it was and forgets the dismissal.
  */
-class DismissSuggestionCommand : public QUndoCommand {
+class DismissSuggestionCommand : public TranslatedCommand {
 public:
     /** suggestion must be one of doc's suggestions, the one shown for clipIndex. */
     DismissSuggestionCommand(EditableTake *doc, int clipIndex, const SuggestedLabel &suggestion, QUndoCommand *parent = nullptr);

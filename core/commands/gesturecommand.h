@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <QUndoCommand>
+#include "commandtext.h"
 
 namespace mocapcut {
 
@@ -12,7 +12,7 @@ namespace mocapcut {
  * entry stays as it is. A gesture id < 0 means a one-off edit that never merges.
  * Subclasses say how a later step of the same gesture extends this entry.
  */
-class GestureCommand : public QUndoCommand {
+class GestureCommand : public TranslatedCommand {
 public:
     int gestureId() const { return mGestureId; }
     bool isCommitted() const { return mCommitted; }
@@ -22,7 +22,7 @@ public:
     bool mergeWith(const QUndoCommand *other) final;
 
 protected:
-    GestureCommand(int gestureId, QUndoCommand *parent) : QUndoCommand(parent), mGestureId(gestureId) {}
+    GestureCommand(int gestureId, QUndoCommand *parent) : TranslatedCommand(parent), mGestureId(gestureId) {}
     /**
      * other (same id() and gesture, already applied by QUndoStack::push()) continues
      * this entry: take over its end state. Set this command obsolete when the gesture

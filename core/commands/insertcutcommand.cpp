@@ -9,9 +9,9 @@
 namespace mocapcut {
 
 InsertCutCommand::InsertCutCommand(EditableTake *doc, const Cut &cut, QUndoCommand *parent)
-    : QUndoCommand(parent), mDoc(doc), mCut(cut)
+    : TranslatedCommand(parent), mDoc(doc), mCut(cut)
 {
-    setText(QCoreApplication::translate("Commands", "Insert cut at frame %1").arg(cut.frame));
+    setText(CommandText(QT_TRANSLATE_NOOP("Commands", "Insert cut at frame %1")).arg(cut.frame));
 }
 
 InsertCutCommand *InsertCutCommand::split(EditableTake *doc, int frame)
@@ -20,7 +20,7 @@ InsertCutCommand *InsertCutCommand::split(EditableTake *doc, int frame)
     cut.frame = frame;
     cut.state = CutState::Confirmed;
     auto *cmd = new InsertCutCommand(doc, cut);
-    cmd->setText(QCoreApplication::translate("Commands", "Split clip %1 at frame %2").arg(doc->clipAt(frame) + 1).arg(frame));
+    cmd->setText(CommandText(QT_TRANSLATE_NOOP("Commands", "Split clip %1 at frame %2")).arg(doc->clipAt(frame) + 1).arg(frame));
     return cmd;
 }
 

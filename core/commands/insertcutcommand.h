@@ -4,7 +4,7 @@
 #include "model/clip.h"
 #include "model/cut.h"
 
-#include <QUndoCommand>
+#include "commandtext.h"
 
 namespace mocapcut {
 
@@ -16,7 +16,7 @@ class EditableTake;
  * clip back exactly as it was, loop range included.
  * "Split clip" is the same edit offered from the clip list: split() gives it that name.
  */
-class InsertCutCommand : public QUndoCommand {
+class InsertCutCommand : public TranslatedCommand {
 public:
     /** cut.frame must pass CutList::canInsert(). */
     InsertCutCommand(EditableTake *doc, const Cut &cut, QUndoCommand *parent = nullptr);

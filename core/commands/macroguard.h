@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <QString>
+#include "commandtext.h"
+
 #include <QUndoCommand>
 #include <QUndoStack>
 
@@ -13,17 +14,21 @@ namespace mocapcut {
  * return path. A macro in which nothing was pushed (every edit was refused) is
  * taken off the stack again, so a request that changed nothing leaves no entry and
  * keeps the stack's clean state.
+ *
+ * The macro QUndoStack makes is a plain QUndoCommand; its first child, a MacroTextCommand,
+ * keeps the CommandText so that retranslateCommands() can translate the entry again.
  */
 class MacroGuard {
 public:
-    MacroGuard(QUndoStack *stack, const QString &text)
+    MacroGuard(QUndoStack *stack, const CommandText &text)
         : mStack(stack)
         , mCountBefore(stack->count())
     {
-        mStack->beginMacro(text);
+        mStack->beginMacro(text.toString());
         // A top-level macro is on the stack from beginMacro() on; a nested one is a
         // child of the enclosing macro and is the enclosing guard's business.
         mTopLevel = mStack->count() == mCountBefore + 1;
+        mStack->push(new MacroTextCommand(text));
     }
     ~MacroGuard()
     {
@@ -31,7 +36,7 @@ public:
         if (!mTopLevel)
             return;
         const QUndoCommand *macro = mStack->command(mStack->index() - 1);
-        if (!macro || macro->childCount() > 0)
+        if (!macro || macro->childCount() > 1)
             return;
         // undo() of an empty macro changes nothing; pushing an obsolete command then
         // drops the undone entry above the index without adding one.

@@ -18,7 +18,7 @@ MoveCutCommand::MoveCutCommand(EditableTake *doc, int fromFrame, int toFrame, in
 
 void MoveCutCommand::updateText()
 {
-    setText(QCoreApplication::translate("Commands", "Move cut from frame %1 to %2").arg(mFrom).arg(mTo));
+    setText(CommandText(QT_TRANSLATE_NOOP("Commands", "Move cut from frame %1 to %2")).arg(mFrom).arg(mTo));
 }
 
 void MoveCutCommand::redo()

@@ -9,9 +9,9 @@
 namespace mocapcut {
 
 RemoveCutCommand::RemoveCutCommand(EditableTake *doc, int frame, QUndoCommand *parent)
-    : QUndoCommand(parent), mDoc(doc), mFrame(frame)
+    : TranslatedCommand(parent), mDoc(doc), mFrame(frame)
 {
-    setText(QCoreApplication::translate("Commands", "Remove cut at frame %1").arg(frame));
+    setText(CommandText(QT_TRANSLATE_NOOP("Commands", "Remove cut at frame %1")).arg(frame));
 }
 
 void RemoveCutCommand::redo()

@@ -3,7 +3,7 @@
 
 #include "model/cutlist.h"
 
-#include <QUndoCommand>
+#include "commandtext.h"
 
 namespace mocapcut {
 
@@ -13,7 +13,7 @@ class EditableTake;
  * Removes one cut, merging its two clips; undo restores the cut and both clips' labels
  * and flags. Removing a proposed cut also rejects its frame (see MotionDocument).
  */
-class RemoveCutCommand : public QUndoCommand {
+class RemoveCutCommand : public TranslatedCommand {
 public:
     /** frame must pass CutList::canRemove(). */
     RemoveCutCommand(EditableTake *doc, int frame, QUndoCommand *parent = nullptr);

@@ -10,7 +10,7 @@
 namespace mocapcut {
 
 RemoveCutsInRangeCommand::RemoveCutsInRangeCommand(EditableTake *doc, int first, int last, QUndoCommand *parent)
-    : QUndoCommand(parent)
+    : TranslatedCommand(parent)
 {
     const CutList &cuts = doc->cutList();
     const int begin = cuts.lowerBound(first);
@@ -18,8 +18,9 @@ RemoveCutsInRangeCommand::RemoveCutsInRangeCommand(EditableTake *doc, int first,
     // Highest first: each removal merges into the left clip, which is never one still to be removed.
     for (int i = end - 1; i >= begin; --i)
         new RemoveCutCommand(doc, cuts.cut(i).frame, this);
-    setText(QCoreApplication::translate("Commands", "Remove %n cut(s) between frames %1 and %2", nullptr, end - begin)
-                .arg(first).arg(last));
+    setText(CommandText(QT_TRANSLATE_N_NOOP("Commands", "Remove %n cut(s) between frames %1 and %2"), end - begin)
+                .arg(first)
+                .arg(last));
 }
 
 int RemoveCutsInRangeCommand::id() const

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <QUndoCommand>
+#include "commandtext.h"
 
 namespace mocapcut {
 
@@ -12,7 +12,7 @@ class EditableTake;
  * RemoveCutCommand child per cut (QUndoCommand runs children in order on redo
  * and in reverse on undo), so labels come back exactly.
  */
-class RemoveCutsInRangeCommand : public QUndoCommand {
+class RemoveCutsInRangeCommand : public TranslatedCommand {
 public:
     RemoveCutsInRangeCommand(EditableTake *doc, int first, int last, QUndoCommand *parent = nullptr);
     int id() const override;

@@ -9,7 +9,7 @@
 namespace mocapcut {
 
 RestoreCandidateCommand::RestoreCandidateCommand(EditableTake *doc, int frame, QUndoCommand *parent)
-    : QUndoCommand(parent), mDoc(doc)
+    : TranslatedCommand(parent), mDoc(doc)
 {
     mCut.frame = frame;
     mCut.state = CutState::Candidate;
@@ -20,7 +20,7 @@ RestoreCandidateCommand::RestoreCandidateCommand(EditableTake *doc, int frame, Q
                 mCut.evidence = c;
     }
     mInsert = doc->cutList().canInsert(frame).isEmpty();
-    setText(QCoreApplication::translate("Commands", "Restore rejected cut at frame %1").arg(frame));
+    setText(CommandText(QT_TRANSLATE_NOOP("Commands", "Restore rejected cut at frame %1")).arg(frame));
 }
 
 void RestoreCandidateCommand::redo()

@@ -4,7 +4,7 @@
 #include "model/clip.h"
 #include "model/cut.h"
 
-#include <QUndoCommand>
+#include "commandtext.h"
 
 namespace mocapcut {
 
@@ -15,7 +15,7 @@ class EditableTake;
  * again (with the evidence of the last detection when it still finds one there).
  * Undo rejects the frame again and removes the restored candidate.
  */
-class RestoreCandidateCommand : public QUndoCommand {
+class RestoreCandidateCommand : public TranslatedCommand {
 public:
     /** frame must be one of the take's rejected frames (CutList::rejectedFrames()). */
     RestoreCandidateCommand(EditableTake *doc, int frame, QUndoCommand *parent = nullptr);

@@ -9,10 +9,10 @@
 namespace mocapcut {
 
 SetBoneMapCommand::SetBoneMapCommand(EditableTake *doc, BoneMapState before, BoneMapState after, QUndoCommand *parent)
-    : QUndoCommand(parent), mDoc(doc), mBefore(std::move(before)), mAfter(std::move(after))
+    : TranslatedCommand(parent), mDoc(doc), mBefore(std::move(before)), mAfter(std::move(after))
 {
-    setText(mAfter.override ? QCoreApplication::translate("Commands", "Map bones by hand")
-                            : QCoreApplication::translate("Commands", "Map bones automatically"));
+    setText(CommandText(mAfter.override ? QT_TRANSLATE_NOOP("Commands", "Map bones by hand")
+                                        : QT_TRANSLATE_NOOP("Commands", "Map bones automatically")));
 }
 
 void SetBoneMapCommand::redo()

@@ -5,7 +5,7 @@
 #include "model/featuresignal.h"
 #include "model/takedata.h"
 
-#include <QUndoCommand>
+#include "commandtext.h"
 #include <memory>
 #include <optional>
 
@@ -28,7 +28,7 @@ struct BoneMapState {
  * chart signal, candidates and the proposal record follow; confirmed cuts and labels stay. Undo restores
  * the previous map and everything computed from it exactly.
  */
-class SetBoneMapCommand : public QUndoCommand {
+class SetBoneMapCommand : public TranslatedCommand {
 public:
     SetBoneMapCommand(EditableTake *doc, BoneMapState before, BoneMapState after, QUndoCommand *parent = nullptr);
     void redo() override;

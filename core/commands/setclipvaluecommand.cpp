@@ -17,11 +17,11 @@ void ClipLabelField::set(EditableTake &doc, int clipIndex, const QString &label)
     doc.doSetClipLabel(clipIndex, label);
 }
 
-QString ClipLabelField::text(int clipIndex, const QString &label)
+CommandText ClipLabelField::text(int clipIndex, const QString &label)
 {
     if (label.isEmpty())
-        return QCoreApplication::translate("Commands", "Clear label of clip %1").arg(clipIndex + 1);
-    return QCoreApplication::translate("Commands", "Label clip %1 \u201c%2\u201d").arg(clipIndex + 1).arg(label);
+        return CommandText(QT_TRANSLATE_NOOP("Commands", "Clear label of clip %1")).arg(clipIndex + 1);
+    return CommandText(QT_TRANSLATE_NOOP("Commands", "Label clip %1 \u201c%2\u201d")).arg(clipIndex + 1).arg(label);
 }
 
 bool ClipExcludedField::get(const EditableTake &doc, int clipIndex)
@@ -34,11 +34,11 @@ void ClipExcludedField::set(EditableTake &doc, int clipIndex, const bool &exclud
     doc.doSetClipExcluded(clipIndex, excluded);
 }
 
-QString ClipExcludedField::text(int clipIndex, const bool &excluded)
+CommandText ClipExcludedField::text(int clipIndex, const bool &excluded)
 {
     if (excluded)
-        return QCoreApplication::translate("Commands", "Exclude clip %1 from export").arg(clipIndex + 1);
-    return QCoreApplication::translate("Commands", "Include clip %1 in export").arg(clipIndex + 1);
+        return CommandText(QT_TRANSLATE_NOOP("Commands", "Exclude clip %1 from export")).arg(clipIndex + 1);
+    return CommandText(QT_TRANSLATE_NOOP("Commands", "Include clip %1 in export")).arg(clipIndex + 1);
 }
 
 LoopRange ClipLoopField::get(const EditableTake &doc, int clipIndex)
@@ -51,11 +51,11 @@ void ClipLoopField::set(EditableTake &doc, int clipIndex, const LoopRange &loop)
     doc.doSetClipLoop(clipIndex, loop);
 }
 
-QString ClipLoopField::text(int clipIndex, const LoopRange &loop)
+CommandText ClipLoopField::text(int clipIndex, const LoopRange &loop)
 {
     if (loop.isSet())
-        return QCoreApplication::translate("Commands", "Loop clip %1 over frames %2-%3").arg(clipIndex + 1).arg(loop.first).arg(loop.last);
-    return QCoreApplication::translate("Commands", "Clear the loop of clip %1").arg(clipIndex + 1);
+        return CommandText(QT_TRANSLATE_NOOP("Commands", "Loop clip %1 over frames %2-%3")).arg(clipIndex + 1).arg(loop.first).arg(loop.last);
+    return CommandText(QT_TRANSLATE_NOOP("Commands", "Clear the loop of clip %1")).arg(clipIndex + 1);
 }
 
 } // namespace mocapcut

@@ -2,10 +2,10 @@
 #pragma once
 
 #include "commandids.h"
+#include "commandtext.h"
 #include "model/clip.h"
 
 #include <QString>
-#include <QUndoCommand>
 #include <utility>
 
 namespace mocapcut {
@@ -22,21 +22,22 @@ class EditableTake;
  *         static constexpr CommandId id = ...;
  *         static Value get(const EditableTake &doc, int clipIndex);
  *         static void set(EditableTake &doc, int clipIndex, const Value &value); // emits the signals
- *         static QString text(int clipIndex, const Value &value);                 // the undo text
+ *         static CommandText text(int clipIndex, const Value &value);             // the undo text
  *     };
  *
  * The old value is read when the command is made. These commands do not merge: each change of
  * a clip is its own undo entry (id() is distinct so that no other command merges with them).
  */
 template<typename Field>
-class SetClipValueCommand : public QUndoCommand {
+class SetClipValueCommand : public TranslatedCommand {
 public:
     using Value = typename Field::Value;
 
     SetClipValueCommand(EditableTake *doc, int clipIndex, Value value, QUndoCommand *parent = nullptr)
-        : QUndoCommand(Field::text(clipIndex, value), parent), mDoc(doc), mClip(clipIndex),
+        : TranslatedCommand(parent), mDoc(doc), mClip(clipIndex),
           mOld(Field::get(*doc, clipIndex)), mNew(std::move(value))
     {
+        setText(Field::text(clipIndex, mNew));
     }
 
     void redo() override { Field::set(*mDoc, mClip, mNew); }
@@ -56,7 +57,7 @@ struct ClipLabelField {
     static constexpr CommandId id = CommandId::SetClipLabel;
     static Value get(const EditableTake &doc, int clipIndex);
     static void set(EditableTake &doc, int clipIndex, const Value &label);
-    static QString text(int clipIndex, const Value &label);
+    static CommandText text(int clipIndex, const Value &label);
 };
 
 /** A clip's "exclude from export" flag. */
@@ -65,7 +66,7 @@ struct ClipExcludedField {
     static constexpr CommandId id = CommandId::SetClipExcluded;
     static Value get(const EditableTake &doc, int clipIndex);
     static void set(EditableTake &doc, int clipIndex, const Value &excluded);
-    static QString text(int clipIndex, const Value &excluded);
+    static CommandText text(int clipIndex, const Value &excluded);
 };
 
 /** A clip's loop range (Make Loop; an unset range clears it). */
@@ -74,7 +75,7 @@ struct ClipLoopField {
     static constexpr CommandId id = CommandId::SetClipLoop;
     static Value get(const EditableTake &doc, int clipIndex);
     static void set(EditableTake &doc, int clipIndex, const Value &loop);
-    static QString text(int clipIndex, const Value &loop);
+    static CommandText text(int clipIndex, const Value &loop);
 };
 
 using SetClipLabelCommand = SetClipValueCommand<ClipLabelField>;

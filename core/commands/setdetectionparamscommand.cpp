@@ -19,7 +19,7 @@ SetDetectionParamsCommand::SetDetectionParamsCommand(EditableTake *doc, const De
         mAfter = doc->cutListWithCandidates(*mNewOutput, params);
         mNewProposal = doc->proposalAfter(*mAfter, params.method);
     }
-    setText(QCoreApplication::translate("Commands", "Change detection parameters"));
+    setText(CommandText(QT_TRANSLATE_NOOP("Commands", "Change detection parameters")));
 }
 
 void SetDetectionParamsCommand::redo()

@@ -381,7 +381,7 @@ EditResult MotionDocument::acceptSuggestion(int clipIndex)
     if (!mData.cuts.clipAttributes(clipIndex).label.isEmpty())
         return EditResult::refused(tr("Clip %1 already has a label; a suggestion never replaces it.").arg(clipIndex + 1));
     auto *cmd = new SetClipLabelCommand(this, clipIndex, s->label);
-    cmd->setText(tr("Accept suggested label \u201c%1\u201d for clip %2").arg(s->label).arg(clipIndex + 1));
+    cmd->setText(CommandText(QT_TRANSLATE_NOOP("Commands", "Accept suggested label \u201c%1\u201d for clip %2")).arg(s->label).arg(clipIndex + 1));
     mUndoStack.push(cmd);
     return EditResult::success();
 }
@@ -404,7 +404,7 @@ EditResult MotionDocument::acceptAllSuggestions()
     const int n = pendingSuggestionCount();
     if (n == 0)
         return EditResult::refused(tr("No clip without a label has a suggested label."));
-    MacroGuard guard(&mUndoStack, tr("Accept %n suggested label(s)", nullptr, n));
+    MacroGuard guard(&mUndoStack, CommandText(QT_TRANSLATE_N_NOOP("Commands", "Accept %n suggested label(s)"), n));
     for (int i = 0; i < clipCount(); ++i)
         if (mData.cuts.clipAttributes(i).label.isEmpty())
             if (const SuggestedLabel *s = suggestionFor(i))

@@ -182,7 +182,7 @@ QString applyCuratedCuts(MotionDocument &take, const CutList &curated)
         return QCoreApplication::translate("Evaluation", "the curated cuts are for %1 frames, the take has %2")
             .arg(curated.frameCount())
             .arg(take.frameCount());
-    MacroGuard guard(take.undoStack(), QCoreApplication::translate("Commands", "Curate %1 from its ground truth").arg(take.name()));
+    MacroGuard guard(take.undoStack(), CommandText(QT_TRANSLATE_NOOP("Commands", "Curate %1 from its ground truth")).arg(take.name()));
     if (take.cutCount() > 0)
         take.removeCutsInRange(0, take.frameCount());
     for (const Cut &c : curated.cuts())

@@ -32,12 +32,12 @@ LabelMatchesResult labelClips(Project &project, const std::map<int, std::map<int
         }
         if (todo.empty())
             continue;
-        QString text;
+        CommandText text;
         if (todo.size() == 1 || std::all_of(todo.begin(), todo.end(), [&](const auto &p) { return p.second == todo.front().second; }))
-            text = QCoreApplication::translate("Commands", "Label %n clip(s) as \"%1\"", nullptr, int(todo.size()))
+            text = CommandText(QT_TRANSLATE_N_NOOP("Commands", "Label %n clip(s) as \"%1\""), int(todo.size()))
                        .arg(todo.front().second.trimmed());
         else
-            text = QCoreApplication::translate("Commands", "Accept %n suggested label(s)", nullptr, int(todo.size()));
+            text = CommandText(QT_TRANSLATE_N_NOOP("Commands", "Accept %n suggested label(s)"), int(todo.size()));
         MacroGuard macro(doc->undoStack(), text);
         for (const auto &[clip, label] : todo)
             if (doc->setClipLabel(clip, label).ok())

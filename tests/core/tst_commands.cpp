@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands/commandids.h"
+#include "commands/commandtext.h"
 #include "commands/macroguard.h"
 #include "commands/movecutcommand.h"
 #include "analysis/bonemappresets.h"
 #include "document/motiondocument.h"
+#include "i18n/translationmanager.h"
 #include "project/projectio.h"
 #include "documenttesthelpers.h"
 #include "undoroundtrip.h"
@@ -407,7 +409,7 @@ private slots:
     {
         MotionDocument doc(syntheticTake(1000));
         {
-            MacroGuard guard(doc.undoStack(), QStringLiteral("two cuts"));
+            MacroGuard guard(doc.undoStack(), CommandText("two cuts"));
             QVERIFY(doc.insertCut(100).ok());
             QVERIFY(doc.insertCut(200).ok());
         }
@@ -422,7 +424,7 @@ private slots:
         QVERIFY(doc.insertCut(100).ok());
         doc.markSaved();
         {
-            MacroGuard guard(doc.undoStack(), QStringLiteral("refused"));
+            MacroGuard guard(doc.undoStack(), CommandText("refused"));
             QVERIFY(!doc.insertCut(100).ok());   // duplicate: refused, pushes nothing
             QVERIFY(!doc.insertCut(0).ok());     // out of range: refused
         }
@@ -433,14 +435,58 @@ private slots:
         QVERIFY(!doc.undoStack()->canRedo());
         // Nested: the inner empty macro stays inside the outer one, which is kept.
         {
-            MacroGuard outer(doc.undoStack(), QStringLiteral("outer"));
-            { MacroGuard inner(doc.undoStack(), QStringLiteral("inner")); }
+            MacroGuard outer(doc.undoStack(), CommandText("outer"));
+            { MacroGuard inner(doc.undoStack(), CommandText("inner")); }
             QVERIFY(doc.insertCut(300).ok());
         }
         QCOMPARE(doc.undoStack()->count(), 2);
         QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("outer"));
         doc.undoStack()->undo();
         QCOMPARE(frames(doc), std::vector<int>{100});
+    }
+
+    /** The undo texts are kept as source and arguments: a language switch translates them again, macros too. */
+    void undoTextsFollowTheLanguage()
+    {
+        TranslationManager tm;
+        QVERIFY(tm.setLanguage(QStringLiteral("en")));
+        MotionDocument doc(syntheticTake(1000, {200, 600}));
+        QVERIFY(doc.insertCut(400).ok());
+        {
+            MacroGuard guard(doc.undoStack(), CommandText(QT_TRANSLATE_N_NOOP("Commands", "Accept %n suggested label(s)"), 2));
+            QVERIFY(doc.setClipLabel(0, QStringLiteral("Walk")).ok());
+            QVERIFY(doc.setClipLabel(1, QStringLiteral("Run")).ok());
+        }
+        QVERIFY(doc.removeCut(600).ok());
+        QUndoStack *stack = doc.undoStack();
+        QCOMPARE(stack->count(), 3);
+        const QStringList english{QStringLiteral("Insert cut at frame 400"), QStringLiteral("Accept 2 suggested labels"),
+                                  QStringLiteral("Remove cut at frame 600")};
+        auto texts = [stack] {
+            QStringList out;
+            for (int i = 0; i < stack->count(); ++i)
+                out << stack->text(i);
+            return out;
+        };
+        QCOMPARE(texts(), english);
+
+        QVERIFY(tm.setLanguage(QStringLiteral("zh_CN")));
+        QCOMPARE(texts(), english); // made in English: nothing changes until they are translated again
+        retranslateCommands(stack);
+        QCOMPARE(texts(), (QStringList{QStringLiteral("在第 400 帧插入分割点"), QStringLiteral("接受 2 个建议的标签"),
+                                       QStringLiteral("删除第 600 帧的分割点")}));
+        QCOMPARE(stack->undoText(), texts().last());
+        // The macro is still one entry of two labels, undone and redone as one.
+        stack->undo();
+        stack->undo();
+        QCOMPARE(doc.clip(0).label, QString());
+        QCOMPARE(doc.clip(1).label, QString());
+        stack->redo();
+        QCOMPARE(doc.clip(1).label, QStringLiteral("Run"));
+
+        QVERIFY(tm.setLanguage(QStringLiteral("en")));
+        retranslateCommands(stack);
+        QCOMPARE(texts(), english);
     }
 
     /** A bone map by hand is one undo entry: features, candidates and the saved override follow; undo restores all of it. */

@@ -4,9 +4,12 @@
 // the style and the chart paint; a hovered cut looks different from the selected one; the
 // status bar names the selected cut.
 #include "chart/chartcolors.h"
+#include "clips/cliplistview.h"
+#include "clips/cliptablemodel.h"
 #include "document/project.h"
 #include "signalcharttestutil.h"
 #include "theme.h"
+#include "uitestutil.h"
 #include "window/documentcontroller.h"
 #include "window/mainwindow.h"
 #include "window/mainwindowactions.h"
@@ -106,6 +109,50 @@ private slots:
         const QImage image = check.grab().toImage();
         const double c = maxContrast(image, indicator.intersected(image.rect()), pal.color(QPalette::Window));
         QVERIFY2(c >= 3.0, qPrintable(QStringLiteral("QCheckBox: %1:1").arg(c)));
+    }
+
+    /**
+     * On a selected row the Exclude box is drawn in the selection's colours: unticked, it is an
+     * empty outline on the highlight (Fusion's dark fill there read as ticked); ticked, it shows
+     * the tick.
+     */
+    void selectedRowsShowWhetherExcluded()
+    {
+        std::unique_ptr<MotionDocument> doc = loadDocument();
+        QVERIFY(doc->clipCount() >= 3);
+        QVERIFY(doc->setClipExcluded(1, true).ok());
+        ClipListView view;
+        view.resize(700, 300);
+        view.setDocument(doc.get());
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        const QColor highlight = view.palette().color(QPalette::Highlight);
+        struct Box {
+            QRect outline;  // the box's border: what stands out 3:1 against the row's highlight
+            int marks = 0;  // pixels inside it that stand out 2:1 (the tick, or a fill)
+        };
+        auto boxOf = [&](int row) {
+            view.selectRow(row);
+            const QImage image = view.viewport()->grab().toImage();
+            const QRect cell = view.visualRect(view.clipModel()->index(row, ClipTableModel::ExcludeColumn));
+            Box box;
+            for (int y = cell.top(); y <= cell.bottom(); ++y)
+                for (int x = cell.left(); x <= cell.right(); ++x)
+                    if (contrastRatio(image.pixelColor(x, y), highlight) >= 3.0)
+                        box.outline |= QRect(x, y, 1, 1);
+            const QRect inner = box.outline.adjusted(2, 2, -2, -2);
+            for (int y = inner.top(); y <= inner.bottom(); ++y)
+                for (int x = inner.left(); x <= inner.right(); ++x)
+                    box.marks += contrastRatio(image.pixelColor(x, y), highlight) >= 2.0 ? 1 : 0;
+            return box;
+        };
+        const Box unticked = boxOf(0);
+        QVERIFY2(unticked.outline.width() >= 8 && unticked.outline.height() >= 8,
+                 "the unticked box on the selected row has no outline that stands out from the highlight");
+        QVERIFY2(unticked.marks == 0, qPrintable(QStringLiteral("%1 marked pixels in an unticked box").arg(unticked.marks)));
+        const Box ticked = boxOf(1);
+        QVERIFY(ticked.outline.width() >= 8 && ticked.outline.height() >= 8);
+        QVERIFY2(ticked.marks >= 6, qPrintable(QStringLiteral("the tick: %1 pixels").arg(ticked.marks)));
     }
 
     /** Cut lines and the selection against every band colour a clip can have. */

@@ -3,10 +3,13 @@
 // 中文 (简体) from View ▸ Language, and check that menus, docks, actions, the chart, the
 // status bar, Qt's own buttons and a reader error are Chinese; then back to English.
 #include "chart/signalchart.h"
+#include "document/motiondocument.h"
 #include "i18n/translationmanager.h"
 #include "io/takereader.h"
 #include "languagemenu.h"
 #include "window/mainwindow.h"
+#include "window/mainwindowactions.h"
+#include "window/documentcontroller.h"
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -22,6 +25,8 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QUndoStack>
+#include <QUndoView>
 #include <QtTest>
 
 using namespace mocapcut;
@@ -38,7 +43,7 @@ bool hasCjk(const QString &s)
 bool hasEnglishWords(QString s)
 {
     static const QRegularExpression ignore(QStringLiteral(
-        "MocapCut|BVH|ASF|AMC|FBX|glTF|GLB|Collada|Assimp|JSON|CSV|DTW|PPCA|MMD|SHA|Hz|rad|fps|OpenGL|Qt|Shift|Ctrl|Del|Enter|Esc|Home|End|Page ?(Up|Down)|Space|"
+        "MocapCut|BVH|ASF|AMC|FBX|glTF|GLB|Collada|Assimp|JSON|CSV|DTW|PPCA|MMD|SHA|Hz|rad|fps|OpenGL|Qt|Shift|Ctrl|Del|Enter|Esc|Home|End|Page ?(Up|Down)|Pg(Up|Down)|Space|"
         "\\\\t.*$|\\(&\\w\\)|&\\w+;|\\S+\\.(bvh|amc|asf|fbx|gltf|glb|dae|mocapcut)|[A-Za-z]:|\\bQ\\b"));
     static const QRegularExpression tags(QStringLiteral("<[^>]*>"));
     s.remove(tags);
@@ -99,6 +104,7 @@ private slots:
     void switchAtRuntime();
     void qtButtonsFollow();
     void menuRemembersChoice();
+    void historyFollowsLanguage();
 
 private:
     void checkEnglish(MainWindow &w);
@@ -262,6 +268,51 @@ void TstLanguageSwitch::menuRemembersChoice()
     menu.actionForLanguage(QStringLiteral("en"))->trigger();
     QCOMPARE(TranslationManager::savedLanguage(), QStringLiteral("en"));
     QSettings().remove(QStringLiteral("i18n/language"));
+}
+
+void TstLanguageSwitch::historyFollowsLanguage()
+{
+    TranslationManager tm;
+    QVERIFY(tm.setLanguage(QStringLiteral("en")));
+    MainWindow w;
+    QVERIFY(w.openPaths({QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/13_29.bvh")}));
+    MotionDocument *doc = w.documents()->currentDocument();
+    QVERIFY(doc);
+    doc->undoStack()->clear();
+    int cut = 1234;
+    while (!doc->cutList().canInsert(cut).isEmpty())
+        ++cut;
+    QVERIFY(doc->insertCut(cut).ok());
+    QVERIFY(doc->setClipLabel(0, QStringLiteral("Walk")).ok());
+    QVERIFY(doc->setClipExcluded(1, true).ok());
+    auto *view = w.findChild<QUndoView *>(QStringLiteral("undoView"));
+    QVERIFY(view);
+    // Row 0 is the empty state ("<opened take>"), then one row per command, oldest first.
+    auto entry = [view](int row) { return view->model()->index(row, 0).data().toString(); };
+    QCOMPARE(view->model()->rowCount(), 4);
+    QCOMPARE(entry(1), QStringLiteral("Insert cut at frame %1").arg(cut));
+    QCOMPARE(entry(2), QStringLiteral("Label clip 1 \u201cWalk\u201d"));
+    QCOMPARE(entry(3), QStringLiteral("Exclude clip 2 from export"));
+
+    auto *languageMenu = w.findChild<LanguageMenu *>(QStringLiteral("languageMenu"));
+    QVERIFY(languageMenu);
+    languageMenu->actionForLanguage(QStringLiteral("zh_CN"))->trigger();
+    settle();
+    QCOMPARE(entry(0), QStringLiteral("<打开的运动序列>"));
+    QCOMPARE(entry(1), QStringLiteral("在第 %1 帧插入分割点").arg(cut));
+    QCOMPARE(entry(2), QStringLiteral("将运动片段 1 的标签设为\u201cWalk\u201d"));
+    QVERIFY2(hasCjk(entry(3)) && !hasEnglishWords(entry(3)), qPrintable(entry(3)));
+    // Undo and Redo name the command in the new language too.
+    QVERIFY2(w.actions()->undo->text().contains(entry(3)), qPrintable(w.actions()->undo->text()));
+    doc->undoStack()->undo();
+    QVERIFY2(w.actions()->redo->text().contains(entry(3)), qPrintable(w.actions()->redo->text()));
+    QVERIFY2(w.actions()->undo->text().contains(entry(2)), qPrintable(w.actions()->undo->text()));
+
+    languageMenu->actionForLanguage(QStringLiteral("en"))->trigger();
+    settle();
+    QCOMPARE(entry(2), QStringLiteral("Label clip 1 \u201cWalk\u201d"));
+    QCOMPARE(entry(3), QStringLiteral("Exclude clip 2 from export"));
+    QCOMPARE(w.actions()->redo->text(), QStringLiteral("&Redo Exclude clip 2 from export"));
 }
 
 QTEST_MAIN(TstLanguageSwitch)

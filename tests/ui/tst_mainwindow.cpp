@@ -4,11 +4,13 @@
 #include "clips/cliplistview.h"
 #include "clips/cliptablemodel.h"
 #include "document/project.h"
+#include "i18n/translationmanager.h"
 #include "project/projectio.h"
 #include "project/takeloader.h"
 #include "panels/detectionpanel.h"
 #include "panels/takelistmodel.h"
 #include "panels/takesview.h"
+#include "playback/missingsourcenotice.h"
 #include "playback/playbackcontroller.h"
 #include "uitestutil.h"
 #include "window/bonemappingdialog.h"
@@ -23,6 +25,7 @@
 #include "skeleton/skeletonview.h"
 
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QApplication>
@@ -179,10 +182,36 @@ private slots:
         QCOMPARE(doc->sourceState(), SourceState::Missing);
         QVERIFY(w.actions()->locateSource->isEnabled());
         QVERIFY(!w.actions()->boneMapping->isEnabled());
+        // The player says why it is empty, names the file and the menu entry that fixes it.
+        auto *notice = w.findChild<MissingSourceNotice *>(QStringLiteral("missingSourceNotice"));
+        QVERIFY(notice);
+        QVERIFY(notice->isShown());
+        QVERIFY2(notice->text().contains(QDir::toNativeSeparators(take)), qPrintable(notice->text()));
+        QString locateEntry = w.actions()->locateSource->text();
+        locateEntry.remove(QLatin1Char('&'));
+        QVERIFY2(notice->text().contains(QStringLiteral("Take \u25b8 ") + locateEntry), qPrintable(notice->text()));
+        w.resize(1280, 720);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(notice->isVisible());
+        QCOMPARE(notice->geometry(), notice->parentWidget()->rect());
+        QVERIFY(notice->width() > 200 && notice->height() > 100);
+        {
+            TranslationManager tm;
+            QVERIFY(tm.setLanguage(QStringLiteral("zh_CN")));
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::LanguageChange);
+            QVERIFY2(notice->text().contains(QStringLiteral("\u6e90\u6587\u4ef6")), qPrintable(notice->text())); // 源文件
+            QVERIFY(notice->text().contains(QDir::toNativeSeparators(take)));
+            QVERIFY(tm.setLanguage(QStringLiteral("en")));
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::LanguageChange);
+        }
+        QVERIFY(notice->text().startsWith(QStringLiteral("Source file not found")));
         QVERIFY(!w.documents()->locateSource(dir.filePath(QStringLiteral("nothing.bvh"))));
         QCOMPARE(doc->sourceState(), SourceState::Missing);
+        QVERIFY(notice->isShown());
         QVERIFY(w.documents()->locateSource(moved));
         QCOMPARE(doc->sourceState(), SourceState::Ok);
+        QVERIFY(!notice->isShown());
         QVERIFY(doc->motion().frameCount() > 0);
         QCOMPARE(doc->cutList().cutFrames(), std::vector<int>{1200});
         QVERIFY(!w.actions()->locateSource->isEnabled());

@@ -9,6 +9,7 @@
 #include "loopbrackets.h"
 #include "signalchart.h"
 
+#include <QKeySequence>
 #include <QPainter>
 #include <QPainterPath>
 #include <QValueAxis>
@@ -138,8 +139,11 @@ void SignalChart::drawForeground(QPainter *painter, const QRectF &rect)
     if (!mDocument || mDocument->frameCount() == 0 || plot.width() < 2) {
         if (!mDocument || mDocument->frameCount() == 0) {
             painter->setPen(QColor(0x8a, 0x90, 0x99));
-            painter->drawText(plot, Qt::AlignCenter,
-                              tr("Open a take (File \u25b8 Open Take\u2026) or drop a BVH file here"));
+            // The menu path and key of the File menu's action, and every format a take can be read from.
+            painter->drawText(plot, Qt::AlignCenter | Qt::TextWordWrap,
+                              tr("Open a take with File \u25b8 Open Take(s)\u2026 (%1), or drop a motion file or a project here.\n"
+                                 "Takes are read from BVH, ASF/AMC, FBX, glTF and Collada files.")
+                                  .arg(QKeySequence(QKeySequence::Open).toString(QKeySequence::NativeText)));
         }
         return;
     }

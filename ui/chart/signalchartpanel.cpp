@@ -3,6 +3,7 @@
 
 #include "chartoverview.h"
 #include "icons.h"
+#include "keynames.h"
 #include "signalchart.h"
 
 #include <QAction>
@@ -59,9 +60,11 @@ void SignalChartPanel::retranslateUi()
                         "<span style='color:#eef0f3'>\u2502</span> confirmed &nbsp; "
                         "<span style='color:#ff4f4f'>\u25bc</span> playhead &nbsp;&nbsp;"));
     mLegend->setToolTip(tr("Drag a cut to move it (Shift: no snapping, Esc: cancel), double click to insert, "
-                           "Del to delete, Enter to confirm, Ctrl+\u2190/\u2192 to jump between cuts; "
+                           "%1 to delete, %2 to confirm, %3/%4 to jump between cuts; "
                            "wheel zooms, dragging the background pans, Shift+dragging it selects a range "
-                           "(right click it to find similar motions)"));
+                           "(right click it to find similar motions)")
+                            .arg(keyName(Qt::Key_Delete), keyName(Qt::Key_Enter), keyName(Qt::CTRL | Qt::Key_Left),
+                                 keyName(Qt::CTRL | Qt::Key_Right)));
 }
 
 void SignalChartPanel::changeEvent(QEvent *event)

@@ -25,24 +25,13 @@ TakesView::TakesView(QWidget *parent)
     // Unsorted (project order) until the user clicks a header.
     header()->setSortIndicator(-1, Qt::AscendingOrder);
     setSortingEnabled(true);
-    // Sized once from the header texts and a typical value: sizing to contents would measure
+    // Sized from the header texts and a typical value (fitColumns): sizing to contents would measure
     // thousands of rows on every change. The last column takes what is left; a narrow dock
     // scrolls sideways rather than squeezing the names.
     header()->setSectionResizeMode(QHeaderView::Interactive);
     header()->setStretchLastSection(true);
     header()->setMinimumSectionSize(24);
-    const QFontMetrics fm(font());
-    auto fit = [&](int column, const QString &sample) {
-        const QString title = mModel->headerData(column, Qt::Horizontal).toString();
-        // Room for the sort arrow beside the title.
-        header()->resizeSection(column, std::max(fm.horizontalAdvance(sample), fm.horizontalAdvance(title) + fm.height())
-                                            + 2 * fm.averageCharWidth());
-    };
-    fit(TakeListModel::NameColumn, QStringLiteral("take-00000 *"));
-    fit(TakeListModel::FramesColumn, QStringLiteral("00000"));
-    fit(TakeListModel::ClipsColumn, QStringLiteral("00"));
-    fit(TakeListModel::StateColumn, TakeFilter::stateName(TakeFilter::State::Uncurated));
-    fit(TakeListModel::ConfidenceColumn, QStringLiteral("100 %"));
+    fitColumns(false);
     connect(selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex &current) {
                 if (mSyncing || !current.isValid())
@@ -50,6 +39,22 @@ TakesView::TakesView(QWidget *parent)
                 mCurrent = mModel->document(mProxy->mapToSource(current).row());
                 emit currentTakeChanged(mCurrent);
             });
+}
+
+void TakesView::fitColumns(bool growOnly)
+{
+    const QFontMetrics fm(font());
+    auto fit = [&](int column, const QString &sample) {
+        const QString title = mModel->headerData(column, Qt::Horizontal).toString();
+        // Room for the sort arrow beside the title.
+        const int wanted = std::max(fm.horizontalAdvance(sample), fm.horizontalAdvance(title) + fm.height()) + 2 * fm.averageCharWidth();
+        header()->resizeSection(column, growOnly ? std::max(wanted, header()->sectionSize(column)) : wanted);
+    };
+    fit(TakeListModel::NameColumn, QStringLiteral("take-00000 *"));
+    fit(TakeListModel::FramesColumn, QStringLiteral("00000"));
+    fit(TakeListModel::ClipsColumn, QStringLiteral("00"));
+    fit(TakeListModel::StateColumn, TakeFilter::stateName(TakeFilter::State::Uncurated));
+    fit(TakeListModel::ConfidenceColumn, QStringLiteral("100 %"));
 }
 
 void TakesView::setProject(Project *project)
@@ -95,8 +100,12 @@ void TakesView::setCurrentDocument(MotionDocument *doc)
 
 void TakesView::changeEvent(QEvent *event)
 {
-    if (event->type() == QEvent::LanguageChange)
+    if (event->type() == QEvent::LanguageChange) {
         mModel->headerDataChanged(Qt::Horizontal, 0, TakeListModel::ColumnCount - 1);
+        // The titles of the other language may be wider ("Clips" is "运动片段"); a column the
+        // user widened stays as wide.
+        fitColumns(true);
+    }
     QTreeView::changeEvent(event);
 }
 

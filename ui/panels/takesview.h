@@ -41,6 +41,9 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
+    /** Each column as wide as its title and a typical value; growOnly keeps wider columns. */
+    void fitColumns(bool growOnly);
+
     TakeListModel *mModel;
     TakeFilterProxy *mProxy;
     QPointer<MotionDocument> mCurrent;  ///< the editor's current take, even while the filter hides it

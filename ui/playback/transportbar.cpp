@@ -2,6 +2,7 @@
 #include "transportbar.h"
 
 #include "icons.h"
+#include "keynames.h"
 #include "playbackcontroller.h"
 
 #include <QAction>
@@ -130,19 +131,19 @@ void TransportBar::retranslateUi()
 {
     updatePlaying(mController->isPlaying());
     mStepBack->setText(tr("Previous Frame"));
-    mStepBack->setToolTip(tr("Previous frame (\u2190)"));
+    mStepBack->setToolTip(tr("Previous frame (%1)").arg(keyNames(mStepBack->shortcuts())));
     mStepForward->setText(tr("Next Frame"));
-    mStepForward->setToolTip(tr("Next frame (\u2192)"));
+    mStepForward->setToolTip(tr("Next frame (%1)").arg(keyNames(mStepForward->shortcuts())));
     mJumpBack->setText(tr("Back 1 Second"));
-    mJumpBack->setToolTip(tr("Back one second (Shift+\u2190, Page Up)"));
+    mJumpBack->setToolTip(tr("Back one second (%1)").arg(keyNames(mJumpBack->shortcuts())));
     mJumpForward->setText(tr("Forward 1 Second"));
-    mJumpForward->setToolTip(tr("Forward one second (Shift+\u2192, Page Down)"));
+    mJumpForward->setToolTip(tr("Forward one second (%1)").arg(keyNames(mJumpForward->shortcuts())));
     mToStart->setText(tr("First Frame"));
-    mToStart->setToolTip(tr("First frame (Home)"));
+    mToStart->setToolTip(tr("First frame (%1)").arg(keyNames(mToStart->shortcuts())));
     mToEnd->setText(tr("Last Frame"));
-    mToEnd->setToolTip(tr("Last frame (End)"));
+    mToEnd->setToolTip(tr("Last frame (%1)").arg(keyNames(mToEnd->shortcuts())));
     mLoop->setText(tr("Loop Selected Clip"));
-    mLoop->setToolTip(tr("Loop the selected clip while playing (L)"));
+    mLoop->setToolTip(tr("Loop the selected clip while playing (%1)").arg(keyNames(mLoop->shortcuts())));
     mSpeedLabel->setText(tr("Speed"));
     mSpeed->setToolTip(tr("Playback speed, 0.1\u00d7 to 4\u00d7"));
     mFrame->setToolTip(tr("Current frame, counted from 0 (type to jump)"));
@@ -191,7 +192,7 @@ void TransportBar::updatePlaying(bool playing)
 {
     mPlay->setIcon(uiIcon(playing ? "pause" : "play"));
     mPlay->setText(playing ? tr("Pause") : tr("Play"));
-    mPlay->setToolTip(playing ? tr("Pause (Space)") : tr("Play (Space)"));
+    mPlay->setToolTip((playing ? tr("Pause (%1)") : tr("Play (%1)")).arg(keyNames(mPlay->shortcuts())));
 }
 
 } // namespace mocapcut

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "reviewbar.h"
 
+#include "keynames.h"
+
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -78,7 +80,8 @@ void ReviewBar::retranslateUi()
     mConfidence->setText(tr("confidence %1 %").arg(std::lround(mConfidenceValue * 100.0)));
     mConfidence->setToolTip(tr("How sure the detector was: the learned detector's confidence, or how far the evidence "
                                "clears the detector's threshold. The review shows the least confident first."));
-    mKeys->setText(mCanNudge ? tr("A accept \u00b7 R reject \u00b7 \u2190/\u2192 nudge (Shift: 10 frames) \u00b7 N next \u00b7 Esc end")
+    mKeys->setText(mCanNudge ? tr("A accept \u00b7 R reject \u00b7 %1/%2 nudge (Shift: 10 frames) \u00b7 N next \u00b7 Esc end")
+                                   .arg(keyName(Qt::Key_Left), keyName(Qt::Key_Right))
                              : tr("A accept \u00b7 R reject \u00b7 N next \u00b7 Esc end"));
     mAccept->setText(tr("Accept"));
     mAccept->setToolTip(tr("Confirm the cut, or accept the label, and go on (A)"));

@@ -20,6 +20,7 @@
 #include "panels/takefilterproxy.h"
 #include "panels/takespanel.h"
 #include "panels/takesview.h"
+#include "playback/missingsourcenotice.h"
 #include "playback/playbackcontroller.h"
 #include "proposals/proposalstatsdialog.h"
 #include "review/reviewbar.h"
@@ -124,6 +125,8 @@ void MainWindow::createDocks()
     pl->setContentsMargins(0, 0, 0, 0);
     pl->setSpacing(0);
     pl->addWidget(mSkeleton ? static_cast<QWidget *>(mSkeleton) : mGlNote, 1);
+    mSourceNotice = new MissingSourceNotice(mSkeleton ? static_cast<QWidget *>(mSkeleton) : mGlNote);
+    connect(mSourceNotice, &MissingSourceNotice::locateRequested, mActions->locateSource, &QAction::trigger);
     pl->addWidget(mTransport);
     addActions(mTransport->transportActions());
 
@@ -652,6 +655,7 @@ void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)
     mClipsPanel->setDocument(doc);
     mMakeLoop->setDocument(doc);
     mReview->setDocument(doc);
+    mSourceNotice->setDocument(doc);
     mDetection->setDocument(doc);
     mTakes->setCurrentDocument(doc);
     mGroundTruth->setCurrentDocument(doc);

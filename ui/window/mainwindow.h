@@ -34,6 +34,7 @@ class SkeletonView;
 class TakesPanel;
 class TakesView;
 class TransportBar;
+class MissingSourceNotice;
 class TruthMarkers;
 class UserGuideWindow;
 
@@ -126,6 +127,7 @@ private:
     SkeletonView *mSkeleton = nullptr;  ///< null when OpenGL 3.3 is unavailable (see glsupport.h)
     QLabel *mGlNote = nullptr;          ///< shown instead of the 3D view then
     TransportBar *mTransport = nullptr;
+    MissingSourceNotice *mSourceNotice = nullptr; ///< over the 3D view while the take's file is missing
     SignalChartPanel *mChartPanel = nullptr;
     ClipListView *mClipList = nullptr;
     ClipsPanel *mClipsPanel = nullptr;

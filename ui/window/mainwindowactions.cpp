@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mainwindowactions.h"
 
+#include "commands/commandtext.h"
 #include "icons.h"
 
 #include <QAction>
 #include <QUndoGroup>
+#include <QUndoStack>
 
 namespace mocapcut {
 
@@ -14,7 +16,6 @@ namespace {
 // created in; these texts follow a language switch (see retranslate()).
 void setUndoText(QAction *action, bool redo, const QString &command)
 {
-    action->setProperty("commandText", command);
     // What the action is, without the command it would undo now (Help > Keyboard Shortcuts).
     action->setProperty("shortcutName", redo ? MainWindowActions::tr("&Redo") : MainWindowActions::tr("&Undo"));
     if (command.isEmpty())
@@ -27,6 +28,7 @@ void setUndoText(QAction *action, bool redo, const QString &command)
 
 MainWindowActions::MainWindowActions(QUndoGroup *undoGroup, QObject *parent)
     : QObject(parent)
+    , mUndoGroup(undoGroup)
 {
     auto make = [this](const char *name, const char *icon, const QList<QKeySequence> &keys) {
         auto *a = new QAction(this);
@@ -131,8 +133,12 @@ void MainWindowActions::retranslate()
     clearGroundTruth->setText(tr("Forget Ground &Truth"));
     showGroundTruth->setText(tr("Show &Ground Truth"));
     quit->setText(tr("&Quit"));
-    setUndoText(undo, false, undo->property("commandText").toString());
-    setUndoText(redo, true, redo->property("commandText").toString());
+    // The history (QUndoView) and these two actions show the command texts: translate them
+    // first, in every take's stack (the others are shown when the user switches takes).
+    for (QUndoStack *stack : mUndoGroup->stacks())
+        retranslateCommands(stack);
+    setUndoText(undo, false, mUndoGroup->undoText());
+    setUndoText(redo, true, mUndoGroup->redoText());
     insertCut->setText(tr("&Insert Cut at Playhead"));
     markCut->setText(tr("&Mark Cut While Watching"));
     markCut->setToolTip(tr("Press M while the take plays: a confirmed cut where you saw the change "

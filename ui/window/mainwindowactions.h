@@ -56,7 +56,11 @@ public:
     QAction *clearRecent = nullptr;
 
     /** Retranslates every action (call on QEvent::LanguageChange). */
+    /** The texts in the language installed now; the undo history's command texts too. */
     void retranslate();
+
+private:
+    QUndoGroup *mUndoGroup;
 };
 
 } // namespace mocapcut

@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "shortcutsdialog.h"
 
+#include "keynames.h"
+
 #include <QAction>
 #include <QDialogButtonBox>
 #include <QHeaderView>
 #include <QKeySequence>
 #include <QRegularExpression>
+#include <QScreen>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace mocapcut {
 
@@ -35,7 +41,29 @@ ShortcutsDialog::ShortcutsDialog(const QList<QAction *> &actions, QWidget *paren
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(mTable);
     layout->addWidget(buttons);
-    resize(720, 560);
+    fitToContents();
+}
+
+void ShortcutsDialog::fitToContents()
+{
+    // As wide as the longest row (no sideways scrolling), as tall as the rows, within the screen;
+    // on a screen too narrow for that the descriptions wrap instead.
+    const QMargins margins = layout()->contentsMargins();
+    const int frame = 2 * mTable->frameWidth();
+    const int wanted = mTable->horizontalHeader()->length() + mTable->verticalScrollBar()->sizeHint().width() + frame
+        + margins.left() + margins.right();
+    const int rows = mTable->verticalHeader()->length() + mTable->horizontalHeader()->height() + frame;
+    const int buttons = layout()->itemAt(1)->sizeHint().height() + layout()->spacing();
+    const QRect screen = (parentWidget() ? parentWidget()->screen() : this->screen())->availableGeometry();
+    const int width = std::min(wanted, screen.width() * 9 / 10);
+    const int height = std::min(rows + buttons + margins.top() + margins.bottom(), screen.height() * 8 / 10);
+    if (width < wanted) {
+        mTable->setWordWrap(true);
+        mTable->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+        mTable->horizontalHeader()->setStretchLastSection(false);
+        mTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    }
+    resize(width, height);
 }
 
 QList<ShortcutRow> ShortcutsDialog::actionRows(const QList<QAction *> &actions)
@@ -50,7 +78,7 @@ QList<ShortcutRow> ShortcutsDialog::actionRows(const QList<QAction *> &actions)
             const int key = k[0].key();
             if (key >= Qt::Key_F13 && key <= Qt::Key_F35)
                 continue;
-            keys << k.toString(QKeySequence::NativeText);
+            keys << keyName(k);
         }
         if (keys.isEmpty())
             continue;
@@ -79,8 +107,8 @@ QList<ShortcutRow> ShortcutsDialog::gestureRows()
         {tr("Drag the background"), tr("Pan"), chart},
         {tr("Wheel"), tr("Zoom around the mouse"), chart},
         {tr("Shift+Wheel"), tr("Pan"), chart},
-        {QStringLiteral("Esc"), tr("Cancel a drag (the cut goes back), or clear the selection"), chart},
-        {QStringLiteral("+, -"), tr("Zoom in, out around the playhead"), chart},
+        {keyName(Qt::Key_Escape), tr("Cancel a drag (the cut goes back), or clear the selection"), chart},
+        {keyNames({Qt::Key_Plus, Qt::Key_Minus}), tr("Zoom in, out around the playhead"), chart},
         {QStringLiteral("F"), tr("Show the whole take"), chart},
         {tr("Drag"), tr("Orbit"), view},
         {tr("Shift+drag, middle drag"), tr("Pan"), view},
@@ -88,11 +116,11 @@ QList<ShortcutRow> ShortcutsDialog::gestureRows()
         {QStringLiteral("F"), tr("Frame the skeleton"), view},
         {QStringLiteral("A"), tr("Accept the proposal (confirm the cut, accept the label) and go on"), review},
         {QStringLiteral("R"), tr("Reject the proposal (delete the cut, dismiss the label) and go on"), review},
-        {QStringLiteral("←, →"), tr("Nudge the cut by a frame"), review},
-        {QStringLiteral("Shift+←, Shift+→"), tr("Nudge the cut by 10 frames"), review},
+        {keyNames({Qt::Key_Left, Qt::Key_Right}), tr("Nudge the cut by a frame"), review},
+        {keyNames({Qt::SHIFT | Qt::Key_Left, Qt::SHIFT | Qt::Key_Right}), tr("Nudge the cut by 10 frames"), review},
         {QStringLiteral("N"), tr("Go on to the next proposal without deciding"), review},
         {QStringLiteral("Shift+N"), tr("Go back to the previous proposal"), review},
-        {QStringLiteral("Esc"), tr("End the review"), review},
+        {keyName(Qt::Key_Escape), tr("End the review"), review},
     };
 }
 

@@ -38,6 +38,8 @@ public:
     static QList<ShortcutRow> gestureRows();
 
 private:
+    void fitToContents();
+
     QList<ShortcutRow> mRows;
     QTableWidget *mTable = nullptr;
 };
