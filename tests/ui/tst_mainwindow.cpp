@@ -28,6 +28,8 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QHeaderView>
+#include <QScrollBar>
 #include <QApplication>
 #include <QLabel>
 #include <QLineEdit>
@@ -414,6 +416,59 @@ private slots:
         for (QDockWidget *d : w.findChildren<QDockWidget *>())
             QVERIFY(!d->objectName().isEmpty());
         QVERIFY(!w.saveState().isEmpty());
+    }
+
+    void defaultLayoutFitsTheScreen_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1280x720") << QSize(1280, 720);
+        QTest::newRow("1600x1000") << QSize(1600, 1000);
+        QTest::newRow("1920x1080") << QSize(1920, 1080);
+    }
+
+    /**
+     * With no saved layout the docks are sized for the window: at least five takes show, every
+     * column of the clip list is whole, and the player keeps a third of the width.
+     */
+    void defaultLayoutFitsTheScreen()
+    {
+        QFETCH(QSize, size);
+        QSettings().remove(QStringLiteral("mainWindow"));
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        w.resize(size);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const QString bvh = QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/");
+        QVERIFY(w.openPaths({bvh + QStringLiteral("13_29.bvh"), bvh + QStringLiteral("13_30.bvh"), bvh + QStringLiteral("13_31.bvh"),
+                             bvh + QStringLiteral("14_14.bvh"), bvh + QStringLiteral("14_20.bvh")}));
+        auto *takes = w.findChild<TakesView *>();
+        QVERIFY(takes && takes->model()->rowCount() == 5);
+        const int row = takes->sizeHintForRow(0);
+        QTRY_VERIFY2(takes->viewport()->height() >= 5 * row,
+                     qPrintable(QStringLiteral("%1 px for takes of %2 px").arg(takes->viewport()->height()).arg(row)));
+
+        auto *clips = w.findChild<ClipListView *>(QStringLiteral("clipList"));
+        QVERIFY(clips && clips->model()->rowCount() > 0);
+        QCoreApplication::processEvents();
+        QHeaderView *header = clips->horizontalHeader();
+        QVERIFY2(!clips->horizontalScrollBar()->isVisible(), "the clip list scrolls sideways");
+        for (int c = 0; c < header->count(); ++c) {
+            const int right = header->sectionViewportPosition(c) + header->sectionSize(c);
+            QVERIFY2(right <= clips->viewport()->width(),
+                     qPrintable(QStringLiteral("column %1 ends at %2 of %3 px").arg(c).arg(right).arg(clips->viewport()->width())));
+        }
+        for (int r = 0; r < clips->model()->rowCount(); ++r) {
+            const QString duration = clips->model()->index(r, ClipTableModel::DurationColumn).data().toString();
+            QVERIFY2(clips->fontMetrics().horizontalAdvance(duration) < header->sectionSize(ClipTableModel::DurationColumn),
+                     qPrintable(duration));
+        }
+
+        auto *player = w.findChild<QDockWidget *>(QStringLiteral("playerDock"));
+        QVERIFY(player->width() >= size.width() / 3);
+        // From 1600 wide the transport has room for the time as well as the frame.
+        if (size.width() >= 1600)
+            QVERIFY(w.findChild<QLabel *>(QStringLiteral("transportTime"))->isVisible());
     }
 
     /** A layout saved by this build comes back; one saved before the docks changed does not. */

@@ -7,6 +7,8 @@
 #include <QEvent>
 #include <QHeaderView>
 #include <QItemSelectionModel>
+#include <QScrollBar>
+#include <QStyle>
 #include <QTimer>
 
 #include <algorithm>
@@ -77,6 +79,31 @@ void ClipListView::fitLabelColumn()
             others += h->sectionSize(c);
     const int wanted = std::max(sizeHintForColumn(ClipTableModel::LabelColumn), h->sectionSizeHint(ClipTableModel::LabelColumn));
     h->resizeSection(ClipTableModel::LabelColumn, std::max(wanted, viewport()->width() - others));
+}
+
+QSize ClipListView::sizeHint() const
+{
+    const QHeaderView *h = horizontalHeader();
+    const QFontMetrics fm(font());
+    // A cell's text plus the delegate's margins, as ResizeToContents measures it.
+    const int margins = 2 * (style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, this) + 1) + fm.averageCharWidth();
+    auto sample = [&](const QString &text) { return fm.horizontalAdvance(text) + margins; };
+    int width = 0;
+    for (int c = 0; c < h->count(); ++c) {
+        if (h->isSectionHidden(c))
+            continue;
+        int column = std::max(h->sectionSizeHint(c), sizeHintForColumn(c));
+        switch (c) {
+        case ClipTableModel::LabelColumn: column = std::max(column, sample(QStringLiteral("ToeTouch"))); break;
+        case ClipTableModel::StartColumn:
+        case ClipTableModel::EndColumn: column = std::max(column, sample(QStringLiteral("000000"))); break;
+        case ClipTableModel::DurationColumn: column = std::max(column, sample(QStringLiteral("000.00"))); break;
+        default: column = std::max(column, h->sectionSize(c)); break;
+        }
+        width += column;
+    }
+    width += verticalScrollBar()->sizeHint().width() + 2 * frameWidth();
+    return {width, QTableView::sizeHint().height()};
 }
 
 void ClipListView::setDocument(MotionDocument *document)

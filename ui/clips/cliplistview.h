@@ -26,6 +26,8 @@ public:
     LabelDelegate *labelDelegate() const { return mLabelDelegate; }
     /** Selected clip row, or -1. */
     int currentClip() const;
+    /** Wide enough for every column with typical values: the default layout gives it this much. */
+    QSize sizeHint() const override;
 
 public slots:
     /** Selects (and scrolls to) a clip without emitting clipSelected. */

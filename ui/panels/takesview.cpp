@@ -6,6 +6,7 @@
 
 #include <QEvent>
 #include <QHeaderView>
+#include <QScrollBar>
 #include <algorithm>
 
 namespace mocapcut {
@@ -55,6 +56,17 @@ void TakesView::fitColumns(bool growOnly)
     fit(TakeListModel::ClipsColumn, QStringLiteral("00"));
     fit(TakeListModel::StateColumn, TakeFilter::stateName(TakeFilter::State::Uncurated));
     fit(TakeListModel::ConfidenceColumn, QStringLiteral("100 %"));
+}
+
+QSize TakesView::sizeHint() const
+{
+    // The last column stretches: count it at its own width, not at what it stretched to.
+    const int last = header()->count() - 1;
+    int width = 0;
+    for (int c = 0; c < last; ++c)
+        width += header()->isSectionHidden(c) ? 0 : header()->sectionSize(c);
+    width += header()->sectionSizeHint(last);
+    return {width + verticalScrollBar()->sizeHint().width() + 2 * frameWidth(), QTreeView::sizeHint().height()};
 }
 
 void TakesView::setProject(Project *project)

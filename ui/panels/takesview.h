@@ -29,6 +29,8 @@ public:
      * shows (nextTakeToReview()); null when none is left.
      */
     MotionDocument *nextTakeToReview() const;
+    /** As wide as the columns; the default layout gives it that much where the screen allows. */
+    QSize sizeHint() const override;
 
 public slots:
     void setCurrentDocument(MotionDocument *doc);

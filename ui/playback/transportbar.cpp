@@ -10,6 +10,8 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLayout>
+#include <QResizeEvent>
 #include <QSpinBox>
 #include <QToolButton>
 #include <algorithm>
@@ -95,8 +97,8 @@ TransportBar::TransportBar(PlaybackController *controller, QWidget *parent)
     mono.setFamily(QStringLiteral("monospace"));
     mono.setStyleHint(QFont::Monospace);
     mTime->setFont(mono);
-    // Never squeezed: a clipped time reads as a wrong time. The bar's minimum width
-    // (and so the player dock's) grows instead, in every language.
+    // Never squeezed: a clipped time reads as a wrong time. A bar too narrow for it hides it
+    // (and the speed's label; resizeEvent), the frame number stays.
     mTime->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
     mFrameTotal->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
     layout->addWidget(mTime);
@@ -150,6 +152,30 @@ void TransportBar::retranslateUi()
     mFrameLabel->setText(tr("Frame", "transport: before the current frame number"));
     mFrameLabel->setBuddy(mFrame);
     updateFrame(mController->currentFrame());
+}
+
+int TransportBar::optionalWidth() const
+{
+    return mTime->sizeHint().width() + mSpeedLabel->sizeHint().width() + 2 * layout()->spacing();
+}
+
+QSize TransportBar::minimumSizeHint() const
+{
+    QSize size = QWidget::minimumSizeHint();
+    if (!mTime->isHidden())
+        size.rwidth() -= optionalWidth();
+    return size;
+}
+
+void TransportBar::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    const int full = layout()->minimumSize().width() + (mTime->isHidden() ? optionalWidth() : 0);
+    const bool room = event->size().width() >= full;
+    if (room == mTime->isHidden()) {
+        mTime->setVisible(room);
+        mSpeedLabel->setVisible(room);
+    }
 }
 
 void TransportBar::changeEvent(QEvent *event)

@@ -30,10 +30,16 @@ public:
     QAction *playAction() const { return mPlay; }
     QAction *loopAction() const { return mLoop; }
 
+    /** Without the time and the speed's label, which a narrow bar hides (never squeezes). */
+    QSize minimumSizeHint() const override;
+
 protected:
     void changeEvent(QEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
+    /** What the time and the speed's label take. */
+    int optionalWidth() const;
     void retranslateUi();
     void updateFrame(int frame);
     void updatePlaying(bool playing);

@@ -30,6 +30,7 @@
 #include "skeleton/glsupport.h"
 #include "skeleton/skeletonview.h"
 #include "window/bonemappingdialog.h"
+#include "window/defaultdocksizes.h"
 #include "window/documentcontroller.h"
 #include "window/libraryprogress.h"
 #include "window/mainwindowactions.h"
@@ -194,11 +195,14 @@ void MainWindow::createDocks()
     resizeDocks({mChartDock}, {330}, Qt::Vertical);
     resizeDocks({mTakesDock, mDetectionDock}, {300, 220}, Qt::Vertical);
     resizeDocks({mClipsDock, mHistoryDock}, {440, 110}, Qt::Vertical);
+    mDefaultSizes = new DefaultDockSizes(this, {mPlayerDock, mChartDock, mTakesDock, mDetectionDock, mClipsDock, mHistoryDock}, mTakes);
     // The main window needs a central widget for sensible resizing; the player dock
-    // takes the top area, so the central one is an empty widget of size zero.
+    // takes the top area, so the central one is an empty widget of no height. Its width
+    // is free: the player above it takes the width the side columns leave, instead of
+    // staying at its minimum while the columns share the rest.
     auto *central = new QWidget(this);
     central->setObjectName(QStringLiteral("centralPlaceholder"));
-    central->setMaximumSize(0, 0);
+    central->setMaximumHeight(0);
     setCentralWidget(central);
 }
 
@@ -525,7 +529,8 @@ void MainWindow::restoreLayout()
     }
     // A layout saved by a build with other docks (or other default sizes) is ignored: the
     // default arrangement is better than a stale one that squeezes the newer docks.
-    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kLayoutVersion);
+    if (!restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kLayoutVersion))
+        mDefaultSizes->apply();
 }
 
 void MainWindow::resetLayout()
@@ -533,6 +538,7 @@ void MainWindow::resetLayout()
     restoreState(mDefaultState, kLayoutVersion);
     for (QDockWidget *d : {mPlayerDock, mChartDock, mClipsDock, mTakesDock, mDetectionDock, mGroundTruthDock, mHistoryDock, mSimilarityDock})
         d->show();
+    mDefaultSizes->apply();
 }
 
 void MainWindow::rebuildRecentMenu()

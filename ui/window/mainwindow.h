@@ -35,6 +35,7 @@ class TakesPanel;
 class TakesView;
 class TransportBar;
 class MissingSourceNotice;
+class DefaultDockSizes;
 class TruthMarkers;
 class UserGuideWindow;
 
@@ -128,6 +129,7 @@ private:
     QLabel *mGlNote = nullptr;          ///< shown instead of the 3D view then
     TransportBar *mTransport = nullptr;
     MissingSourceNotice *mSourceNotice = nullptr; ///< over the 3D view while the take's file is missing
+    DefaultDockSizes *mDefaultSizes = nullptr;   ///< the default arrangement's sizes for the window's size
     SignalChartPanel *mChartPanel = nullptr;
     ClipListView *mClipList = nullptr;
     ClipsPanel *mClipsPanel = nullptr;
