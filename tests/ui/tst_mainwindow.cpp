@@ -469,6 +469,15 @@ private slots:
         // From 1600 wide the transport has room for the time as well as the frame.
         if (size.width() >= 1600)
             QVERIFY(w.findChild<QLabel *>(QStringLiteral("transportTime"))->isVisible());
+
+        // View ▸ Reset Layout after the docks were rearranged gives the same sizes back.
+        auto *takesDock = w.findChild<QDockWidget *>(QStringLiteral("takesDock"));
+        auto *detectionDock = w.findChild<QDockWidget *>(QStringLiteral("detectionDock"));
+        w.resizeDocks({takesDock, detectionDock}, {40, size.height()}, Qt::Vertical);
+        QTRY_VERIFY(takes->viewport()->height() < 5 * row);
+        w.actions()->resetLayout->trigger();
+        QTRY_VERIFY2(takes->viewport()->height() >= 5 * row,
+                     qPrintable(QStringLiteral("%1 px for takes of %2 px after Reset Layout").arg(takes->viewport()->height()).arg(row)));
     }
 
     /** A layout saved by this build comes back; one saved before the docks changed does not. */
