@@ -98,6 +98,12 @@ QSize ClipListView::sizeHint() const
         case ClipTableModel::StartColumn:
         case ClipTableModel::EndColumn: column = std::max(column, sample(QStringLiteral("000000"))); break;
         case ClipTableModel::DurationColumn: column = std::max(column, sample(QStringLiteral("000.00"))); break;
+        case ClipTableModel::LoopColumn: {
+            // Room for a loop range with its icon, which Make Loop adds later.
+            const int icon = style()->pixelMetric(QStyle::PM_SmallIconSize, nullptr, this) + 4;
+            column = std::max(column, sample(QStringLiteral("0000\u20130000 \u00d79")) + icon);
+            break;
+        }
         default: column = std::max(column, h->sectionSize(c)); break;
         }
         width += column;

@@ -8,10 +8,10 @@
 #include <QAction>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLayout>
-#include <QResizeEvent>
 #include <QSpinBox>
 #include <QToolButton>
 #include <algorithm>
@@ -100,6 +100,9 @@ TransportBar::TransportBar(PlaybackController *controller, QWidget *parent)
     // Never squeezed: a clipped time reads as a wrong time. A bar too narrow for it hides it
     // (and the speed's label; resizeEvent), the frame number stays.
     mTime->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
+    // As wide as any time below 100 minutes from the start, so the bar's width (and the
+    // default layout, which measures it before a take is open) does not change with the take.
+    mTime->setMinimumWidth(QFontMetrics(mono).horizontalAdvance(QStringLiteral("88:88.888 / 88:88.888")) + 2);
     mFrameTotal->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
     layout->addWidget(mTime);
     layout->addStretch(1);
@@ -151,12 +154,22 @@ void TransportBar::retranslateUi()
     mFrame->setToolTip(tr("Current frame, counted from 0 (type to jump)"));
     mFrameLabel->setText(tr("Frame", "transport: before the current frame number"));
     mFrameLabel->setBuddy(mFrame);
+    // As wide as the total of an hour-long take, for the same reason as the time's width.
+    mFrameTotal->setMinimumWidth(mFrameTotal->fontMetrics().horizontalAdvance(frameTotalText(888888)) + 2);
     updateFrame(mController->currentFrame());
 }
 
 int TransportBar::optionalWidth() const
 {
     return mTime->sizeHint().width() + mSpeedLabel->sizeHint().width() + 2 * layout()->spacing();
+}
+
+QSize TransportBar::sizeHint() const
+{
+    QSize size = QWidget::sizeHint();
+    if (mTime->isHidden())
+        size.rwidth() += optionalWidth();
+    return size;
 }
 
 QSize TransportBar::minimumSizeHint() const
@@ -170,8 +183,23 @@ QSize TransportBar::minimumSizeHint() const
 void TransportBar::resizeEvent(QResizeEvent *event)
 {
     QWidget::resizeEvent(event);
-    const int full = layout()->minimumSize().width() + (mTime->isHidden() ? optionalWidth() : 0);
-    const bool room = event->size().width() >= full;
+    fitOptionalParts();
+}
+
+bool TransportBar::event(QEvent *event)
+{
+    const bool handled = QWidget::event(event);
+    // A longer time (a take's length) asks for more room without resizing the bar.
+    if (event->type() == QEvent::LayoutRequest)
+        fitOptionalParts();
+    return handled;
+}
+
+void TransportBar::fitOptionalParts()
+{
+    // Shown only where every part gets its preferred width: below that the layout would squeeze
+    // the time first.
+    const bool room = width() >= sizeHint().width();
     if (room == mTime->isHidden()) {
         mTime->setVisible(room);
         mSpeedLabel->setVisible(room);
@@ -197,6 +225,11 @@ QString TransportBar::formatTime(double seconds) const
         .arg(ms, 3, 10, QLatin1Char('0'));
 }
 
+QString TransportBar::frameTotalText(int frames) const
+{
+    return tr("of %1", "transport: after the current frame number; %1 = number of frames").arg(frames);
+}
+
 void TransportBar::updateFrame(int frame)
 {
     const int frames = mController->frameCount();
@@ -207,8 +240,7 @@ void TransportBar::updateFrame(int frame)
     }
     // Frames are numbered from 0 and the total is the number of frames, as in the Takes
     // list: "Frame 0 of 4593" ... "Frame 4592 of 4593".
-    mFrameTotal->setText(tr("of %1", "transport: after the current frame number; %1 = number of frames")
-                             .arg(std::max(0, frames)));
+    mFrameTotal->setText(frameTotalText(std::max(0, frames)));
     mTime->setText(tr("%1 / %2")
                        .arg(formatTime(frame * mController->frameTime()),
                             formatTime(std::max(0, frames - 1) * mController->frameTime())));

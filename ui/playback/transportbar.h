@@ -30,20 +30,26 @@ public:
     QAction *playAction() const { return mPlay; }
     QAction *loopAction() const { return mLoop; }
 
+    /** With the time and the speed's label, also while they are hidden. */
+    QSize sizeHint() const override;
     /** Without the time and the speed's label, which a narrow bar hides (never squeezes). */
     QSize minimumSizeHint() const override;
 
 protected:
     void changeEvent(QEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
+    bool event(QEvent *event) override;
 
 private:
+    /** Shows the time and the speed's label when the bar has room for them, else hides them. */
+    void fitOptionalParts();
     /** What the time and the speed's label take. */
     int optionalWidth() const;
     void retranslateUi();
     void updateFrame(int frame);
     void updatePlaying(bool playing);
     QString formatTime(double seconds) const;
+    QString frameTotalText(int frames) const;
 
     PlaybackController *mController;
     QAction *mPlay = nullptr;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "defaultdocksizes.h"
 
+#include "playback/transportbar.h"
+
 #include <QAbstractItemView>
 #include <QDockWidget>
 #include <QEvent>
@@ -89,8 +91,10 @@ void DefaultDockSizes::applyNow()
     const int chart = area - separator - top;
     const int history = std::clamp(top * 22 / 100, 90, 180) + tabBarHeight(mDocks.history);
 
-    // Widths: the clip list all its columns, the takes theirs while the player keeps a third.
-    const int playerMinimum = std::max(width * 34 / 100, mDocks.player->minimumSizeHint().width());
+    // Widths: the clip list all its columns, the takes theirs while the player keeps a third and,
+    // where the window allows, its whole transport (the time with the frame).
+    const auto *transport = mDocks.player->findChild<TransportBar *>();
+    const int playerMinimum = std::max(width * 34 / 100, transport ? transport->sizeHint().width() : 0);
     const int clips = std::min(mDocks.clips->sizeHint().width(), width * 40 / 100);
     const int detectionMinimum = mDocks.detection->minimumSizeHint().width();
     const int room = width - playerMinimum - clips - 2 * separator;
