@@ -3,6 +3,7 @@
 #include "chart/loopbrackets.h"
 #include "signalcharttestutil.h"
 
+#include <QLegend>
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
@@ -58,6 +59,24 @@ private slots:
         QVERIFY(named);
         mDoc->undoStack()->undo();
         QCOMPARE(mDoc->clip(i + 1).loop, loop);
+    }
+
+    /** A short chart (a 720-pixel screen while reviewing) hides the series legend: its row goes to the plot. */
+    void shortChartGivesTheLegendRowToThePlot()
+    {
+        const auto plotHeightAt = [this](int height) {
+            mChart->resize(mChart->width(), height);
+            QCoreApplication::processEvents();
+            return mChart->plotRect().height();
+        };
+        const double tall = plotHeightAt(SignalChart::kMinHeightForLegend + 10);
+        QVERIFY(mChart->chart()->legend()->isVisible());
+        const double shortPlot = plotHeightAt(SignalChart::kMinHeightForLegend - 10);
+        QVERIFY(!mChart->chart()->legend()->isVisible());
+        // 20 pixels less chart, yet a taller plot: the legend's row was more than that.
+        QVERIFY2(shortPlot > tall, qPrintable(QStringLiteral("%1 vs %2").arg(shortPlot).arg(tall)));
+        plotHeightAt(400);
+        QVERIFY(mChart->chart()->legend()->isVisible());
     }
 
     void seriesAreReduced()

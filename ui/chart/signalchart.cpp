@@ -397,6 +397,7 @@ void SignalChart::resizeEvent(QResizeEvent *event)
 {
     mPlotCacheValid = false;
     mSceneLayer.invalidate();
+    mChart->legend()->setVisible(event->size().height() >= kMinHeightForLegend);
     QChartView::resizeEvent(event);
     updateSeries();
 }

@@ -61,6 +61,13 @@ public:
     explicit SignalChart(QWidget *parent = nullptr);
     ~SignalChart() override;
 
+    /**
+     * Below this height (pixels) the series legend is hidden: on a short chart (a 720-pixel
+     * screen while reviewing) its row would take a third of the plot, and the curves matter
+     * more than naming them (the toolbar's toggles name them too).
+     */
+    static constexpr int kMinHeightForLegend = 160;
+
     void setDocument(MotionDocument *document);
     MotionDocument *document() const;
 
