@@ -16,10 +16,22 @@ QString CommandText::toString() const
 {
     if (!mSource)
         return {};
-    QString text = QCoreApplication::translate("Commands", mSource, nullptr, mN);
-    for (const QString &a : mArgs)
-        text = text.arg(a);
-    return text;
+    const QString text = QCoreApplication::translate("Commands", mSource, nullptr, mN);
+    // QString's multi-argument arg() fills every marker in one pass; a chain of arg() calls
+    // would fill a marker that an earlier value brought in.
+    switch (mArgs.size()) {
+    case 0:
+        return text;
+    case 1:
+        return text.arg(mArgs[0]);
+    case 2:
+        return text.arg(mArgs[0], mArgs[1]);
+    case 3:
+        return text.arg(mArgs[0], mArgs[1], mArgs[2]);
+    default:
+        Q_ASSERT(mArgs.size() == 4); // no undo text has more
+        return text.arg(mArgs[0], mArgs[1], mArgs[2], mArgs[3]);
+    }
 }
 
 void retranslateCommands(QUndoStack *stack)

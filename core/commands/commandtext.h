@@ -27,7 +27,10 @@ public:
         , mN(n)
     {
     }
-    /** The next %-placeholder, as QString::arg() fills it (in order, lowest number first). */
+    /**
+     * The value of the next marker: the first call fills %1, the second %2, and so on. They are
+     * filled in one pass, so a value holding "%2" (a user's label) stays as typed.
+     */
     CommandText &arg(const QString &value);
     CommandText &arg(int value) { return arg(QString::number(value)); }
 

@@ -446,6 +446,16 @@ private slots:
     }
 
     /** The undo texts are kept as source and arguments: a language switch translates them again, macros too. */
+    /** A value holding a marker (a label typed as "50%2") is shown as typed, not filled by the next value. */
+    void undoTextsKeepValuesAsTyped()
+    {
+        TranslationManager tm;
+        QVERIFY(tm.setLanguage(QStringLiteral("en")));
+        CommandText text(QT_TRANSLATE_NOOP("Commands", "Accept suggested label \u201c%1\u201d for clip %2"));
+        text.arg(QStringLiteral("lap %2")).arg(3);
+        QCOMPARE(text.toString(), QStringLiteral("Accept suggested label \u201clap %2\u201d for clip 3"));
+    }
+
     void undoTextsFollowTheLanguage()
     {
         TranslationManager tm;
