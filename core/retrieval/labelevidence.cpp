@@ -53,7 +53,7 @@ void LabelEvidence::castVotes()
 {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     const size_t samples = static_cast<size_t>(m), width = static_cast<size_t>(labels);
-    std::vector<double> bestFinite;
+    std::vector<double> bestFinite, ownBestFinite;
     vote.assign(samples, -1);
     std::vector<float> best(samples, kInf);
     for (size_t t = 0; t < samples; ++t) {
@@ -63,10 +63,14 @@ void LabelEvidence::castVotes()
                 best[t] = row[l];
                 vote[t] = l;
             }
-        if (std::isfinite(best[t]))
+        if (std::isfinite(best[t])) {
             bestFinite.push_back(best[t]);
+            if (t < ownNearest.size() && ownNearest[t])
+                ownBestFinite.push_back(best[t]);
+        }
     }
-    threshold = bestFinite.empty() ? 0.0 : LabelLibrary::kAcceptFactor * medianOf(bestFinite);
+    const std::vector<double> &reference = ownBestFinite.empty() ? bestFinite : ownBestFinite;
+    threshold = reference.empty() ? 0.0 : LabelLibrary::kAcceptFactor * medianOf(reference);
     for (size_t t = 0; t < samples; ++t)
         if (!(best[t] <= threshold))
             vote[t] = -1;

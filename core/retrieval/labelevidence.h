@@ -16,9 +16,10 @@ struct LabelEvidence {
     int labels = 0;
     std::vector<float> distance; ///< m x max(labels, 1), row-major
     std::vector<int> vote;       ///< m
-    double threshold = 0.0;      ///< the unknown threshold: kAcceptFactor x the median best distance
+    double threshold = 0.0;      ///< the unknown threshold: kAcceptFactor x the median best distance (castVotes())
     bool ownPerformer = false;   ///< the library holds takes of this take's performer
     std::vector<char> ownLabel;  ///< per label: the performer's own curated takes have it
+    std::vector<char> ownNearest; ///< m, or empty: the sample's nearest label is in the performer's own takes
 
     /** Distance of sample t to label l, at most 1e6 (so sums of unmatched samples stay finite). */
     double at(int t, int l) const;
@@ -38,7 +39,13 @@ struct LabelEvidence {
      */
     bool keepsLabel(int a, int b, int l, const std::vector<double> &s) const;
 
-    /** Sets the threshold (kAcceptFactor x the median best distance) and the votes under it. */
+    /**
+     * Sets the threshold and the votes under it. The threshold is kAcceptFactor x the median
+     * best distance over the samples whose nearest label is one of the performer's own takes'
+     * (ownNearest), over every sample when there are none: the typical distance of a match of
+     * this performer's motion. Over every sample, a take that is mostly exercises the library
+     * does not know moves the median with them and lets them take known labels.
+     */
     void castVotes();
 };
 

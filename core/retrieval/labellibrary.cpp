@@ -123,7 +123,7 @@ struct LabelLibrary::Data {
     void alignQuery(const float *query, int queryLength, const std::vector<std::vector<int>> &windowsOf,
                     const WindowPrefilter &prefilter, float *row) const;
     bool labelDistances(const LabelSamples &samples, const Grid &g, const std::atomic<bool> *cancel,
-                        std::vector<float> &distance, bool &anyOwn, std::vector<char> &ownLabel) const;
+                        LabelEvidence &evidence) const;
 };
 
 LabelLibrary::LabelLibrary() : d(std::make_unique<Data>()) {}
@@ -589,12 +589,15 @@ void LabelLibrary::Data::alignQuery(const float *query, int queryLength, const s
 /**
  * Steps 1-3: the take's samples standardised with the library's statistics, query windows
  * every kHop samples, their distance to every label (own performer's takes and, scaled by the
- * performer gap, the others'), spread to the samples nearest each window's centre.
+ * performer gap, the others'), spread to the samples nearest each window's centre, with whether
+ * that nearest label came from the performer's own takes (the unknown threshold's reference).
  * False when cancelled.
  */
 bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid &g, const std::atomic<bool> *cancel,
-                                        std::vector<float> &distance, bool &anyOwn, std::vector<char> &ownLabel) const
+                                        LabelEvidence &evidence) const
 {
+    bool &anyOwn = evidence.ownPerformer;
+    std::vector<char> &ownLabel = evidence.ownLabel;
     const int L = static_cast<int>(vocabulary.size());
     const int m = g.m;
     const std::vector<float> z = stats.apply(samples.means, m);
@@ -627,13 +630,22 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     // much larger they are on this take (median nearest other / median nearest own).
     const double gap = anyOwn ? performerGap(nearest, L) : 1.0;
     Eigen::MatrixXf perQuery(L, Q);
-    for (int q = 0; q < Q; ++q)
-        for (int l = 0; l < L; ++l)
+    std::vector<char> ownNearest(static_cast<size_t>(Q), 0);
+    for (int q = 0; q < Q; ++q) {
+        float own = kInf, other = kInf;
+        for (int l = 0; l < L; ++l) {
+            own = std::min(own, nearest(l, q));
+            other = std::min(other, static_cast<float>(gap) * nearest(L + l, q));
             perQuery(l, q) = std::min(nearest(l, q), static_cast<float>(gap) * nearest(L + l, q));
-    Eigen::Map<Eigen::MatrixXf> distanceOf(distance.data(), L, m); // column t: sample t's distance to each label
+        }
+        ownNearest[static_cast<size_t>(q)] = std::isfinite(own) && own <= other;
+    }
+    Eigen::Map<Eigen::MatrixXf> distanceOf(evidence.distance.data(), L, m); // column t: sample t's distance to each label
+    evidence.ownNearest.assign(static_cast<size_t>(m), 0);
     for (int t = 0; t < m; ++t) {
         const int q = std::clamp(static_cast<int>(std::lround(static_cast<double>(t - qw.centres.front()) / kHop)), 0, Q - 1);
         distanceOf.col(t) = perQuery.col(q);
+        evidence.ownNearest[static_cast<size_t>(t)] = ownNearest[static_cast<size_t>(q)];
     }
     return true;
 }
@@ -649,7 +661,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
     evidence.m = g.m;
     evidence.labels = L;
     evidence.distance.assign(static_cast<size_t>(g.m) * static_cast<size_t>(std::max(L, 1)), kInf);
-    if (!isEmpty() && !d->labelDistances(samples, g, cancel, evidence.distance, evidence.ownPerformer, evidence.ownLabel)) {
+    if (!isEmpty() && !d->labelDistances(samples, g, cancel, evidence)) {
         out.cancelled = true;
         return out;
     }

@@ -192,7 +192,7 @@ private slots:
      * Exercises the library does not know: every label of each held-out take that the other two
      * takes know is dropped from the library in turn (16 runs). The dropped frames left
      * unlabelled, pooled, and the known-frame accuracy: the Python reference's 9001/10930 and
-     * 0.938 (evaluate.py unknown --fast).
+     * 0.932, 45082/48373 (evaluate.py unknown --fast).
      */
     void dropOneLabel()
     {
@@ -244,7 +244,7 @@ private slots:
         QVERIFY2(double(droppedLeft) / dropped >= 0.8, qPrintable(log));
         QVERIFY2(double(knownRight) / known >= 0.93, qPrintable(log));
         QCOMPARE(droppedLeft, 9001);
-        QCOMPARE(knownRight, 45579);
+        QCOMPARE(knownRight, 45082);
         QCOMPARE(dropped, 10930);
     }
 
@@ -411,6 +411,57 @@ private slots:
                 ++unknownMiddle;
         }
         QCOMPARE(unknownMiddle, 3);
+    }
+
+    /**
+     * A performer the library knows, doing exercises it does not: 86_09 cut at its cut 2160 (the
+     * one nearest its middle, as loso.py --folds half), its first half (walk, look_around)
+     * curated with the three mocap6 takes, the second half (clap, stand_and_clap, walk)
+     * proposed. The clapping is nearer to other performers' squats and jogs than to anything of
+     * this performer's, and it is more than half the take: the unknown threshold is measured on
+     * the samples matched by the performer's own takes (the walk), so the claps stay unlabelled
+     * (1476 of 1510 frames; with the median over every sample, none) and the walk keeps its label.
+     */
+    void knownPerformerKeepsUnknownExercisesUnknown()
+    {
+        REQUIRE_CLI();
+        QTemporaryDir dir;
+        const QString halves = dir.filePath(QStringLiteral("halves"));
+        testing::CliRun r = runCli({QStringLiteral("export"), kData + QStringLiteral("/cmu/asf_amc/86_09.amc"), QStringLiteral("--cuts"), QStringLiteral("2160"),
+                                    QStringLiteral("--out"), halves, QStringLiteral("--template"), QStringLiteral("{take}_{index}")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QString first = halves + QStringLiteral("/86_09_1.bvh"), second = halves + QStringLiteral("/86_09_2.bvh");
+        const QString p = makeProject(dir, {take("13_29"), take("13_30"), take("14_14"), first});
+        QVERIFY(!p.isEmpty());
+        const QString gt = dir.filePath(QStringLiteral("gt"));
+        QVERIFY(QDir().mkpath(gt));
+        for (const char *t : {"13_29", "13_30", "14_14"})
+            QVERIFY(QFile::copy(kData + QStringLiteral("/groundtruth/") + QLatin1String(t) + QStringLiteral(".json"),
+                                gt + QLatin1Char('/') + QLatin1String(t) + QStringLiteral(".json")));
+        QFile half(gt + QStringLiteral("/86_09_1.json"));
+        QVERIFY(half.open(QIODevice::WriteOnly));
+        half.write(R"({"take": "86_09_1", "fps": 120, "frames": 2160, "cuts": [1020],
+                       "segments": [{"start": 0, "end": 1019, "label": "walk"}, {"start": 1020, "end": 2159, "label": "look_around"}]})");
+        half.close();
+        r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), gt});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        r = runCli({QStringLiteral("detect"), second, QStringLiteral("--method"), QStringLiteral("library"), QStringLiteral("--library"), p, QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        // The second half's truth, in its own frames: clap 0-669, stand_and_clap 670-1509, walk 1510-2633.
+        int clapLeft = 0, walkRight = 0;
+        QString clips;
+        for (const QJsonValue &v : QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray()) {
+            const QJsonObject c = v.toObject();
+            const QString label = c.value(QStringLiteral("label")).toString();
+            const int a = c.value(QStringLiteral("first")).toInt(), b = c.value(QStringLiteral("last")).toInt();
+            clips += QStringLiteral("%1-%2 %3; ").arg(a).arg(b).arg(label.isEmpty() ? QStringLiteral("unknown") : label);
+            for (int f = a; f <= b; ++f) {
+                clapLeft += f < 1510 && label.isEmpty();
+                walkRight += f >= 1510 && label == QLatin1String("walk");
+            }
+        }
+        QVERIFY2(clapLeft >= 0.9 * 1510, qPrintable(clips));
+        QVERIFY2(walkRight >= 0.9 * 1124, qPrintable(clips));
     }
 
     /** A library without a curated take: a clear message and the change-point detector's cuts. */

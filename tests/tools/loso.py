@@ -8,11 +8,15 @@ held-out take is proposed with `detect --method library --library P --json` (and
 with tests/tools/score_cuts.py (+-0.5 s, cut windows honoured), edits (delete / insert / drag
 of a matched cut more than 0.1 s from its true cut and outside its window), frame labels.
 
-  loso.py [--folds subject|take] [--json] [--keep DIR] [--drop | --detectors]
+  loso.py [--folds subject|take|half] [--json] [--keep DIR] [--drop | --detectors]
 
 --folds subject (default): leave one performer out (every take of the subject is held out
 together, the library is the other subjects' takes). --folds take: leave one take out (the
-other takes of its performer stay in the library, as for a project's next take).
+other takes of its performer stay in the library, as for a project's next take). --folds half:
+each take is cut at its true cut nearest its middle (`export --cuts`, as BVH) and each half held
+out with the other half and every other take in the library: a performer the library knows,
+whose held-out half has exercises the performer's own curated half does not (14_14, 86_09 are
+their performer's only takes, so this is the one fold where their own takes are in the library).
 
 Environment: MOCAPCUT_CLI (default build/app/mocapcut-cli), MOCAPCUT_DATA (default tests/data).
 """
@@ -54,9 +58,40 @@ def run(args):
 GT_FILES = {'86_09': 'subject86/86_09.json'}
 
 
+HALVES = {}   # half take -> its ground truth (--folds half)
+
+
 def ground_truth(take):
+    if take in HALVES:
+        return HALVES[take]
     with open(os.path.join(GT_DIR, GT_FILES.get(take, take + '.json'))) as f:
         return json.load(f)
+
+
+def take_path(take):
+    return TAKES[take] if os.path.isabs(TAKES[take]) else os.path.join(DATA, TAKES[take])
+
+
+def split_in_halves(take, workdir):
+    """The take cut at its true cut nearest its middle, exported as two BVH files; their ground
+    truth (frames, segments, cuts and windows shifted to each half) registered in TAKES / HALVES."""
+    gt = ground_truth(take)
+    cut = min(gt['cuts'], key=lambda c: abs(c - gt['frames'] / 2))
+    out = os.path.join(workdir, 'halves')
+    run(['export', take_path(take), '--cuts', str(cut), '--out', out, '--template', '{take}_{index}', '--overwrite'])
+    names = []
+    for k, (lo, hi) in enumerate([(0, cut - 1), (cut, gt['frames'] - 1)], 1):
+        name = '%s_%d' % (take, k)   # the exported file's name: import-truth pairs ground truth by it
+        h = dict(gt, take=name, frames=hi - lo + 1)
+        h['segments'] = [dict(s, start=max(s['start'], lo) - lo, end=min(s['end'], hi) - lo)
+                         for s in gt['segments'] if s['end'] >= lo and s['start'] <= hi]
+        h['cuts'] = [c - lo for c in gt['cuts'] if lo < c <= hi]
+        h['cut_windows'] = [dict(w, cut=w['cut'] - lo, window_first=w['window_first'] - lo, window_last=w['window_last'] - lo)
+                            for w in gt.get('cut_windows', []) if lo < w['cut'] <= hi]
+        HALVES[name] = h
+        TAKES[name] = os.path.join(out, '%s_%d.bvh' % (take, k))
+        names.append(name)
+    return names
 
 
 def curate(workdir, library, drop=None):
@@ -70,13 +105,13 @@ def curate(workdir, library, drop=None):
             json.dump(gt, f)
     project = os.path.join(workdir, 'library.mocapcut')
     run(['project', 'new', project, '--force'])
-    run(['project', 'add', project, '--no-detect'] + [os.path.join(DATA, TAKES[t]) for t in library])
+    run(['project', 'add', project, '--no-detect'] + [take_path(t) for t in library])
     run(['project', 'import-truth', project, '--gt-dir', gt_dir])
     return project
 
 
 def detect(take, method, project=None):
-    args = ['detect', os.path.join(DATA, TAKES[take]), '--method', method, '--json']
+    args = ['detect', take_path(take), '--method', method, '--json']
     if project:
         args += ['--library', project]
     return json.loads(run(args))
@@ -162,8 +197,15 @@ def score_take(take, det, vocabulary):
     }
 
 
-def folds(kind):
-    takes = sorted(TAKES)
+def folds(kind, workdir=None):
+    takes = sorted(t for t in TAKES if t not in HALVES)
+    if kind == 'half':
+        out = []
+        for t in takes:
+            a, b = split_in_halves(t, workdir)
+            others = [u for u in takes if u != t]
+            out += [([a], [b] + others), ([b], [a] + others)]
+        return out
     if kind == 'take':
         return [([t], [u for u in takes if u != t]) for t in takes]
     subjects = sorted({subject(t) for t in takes})
@@ -235,7 +277,7 @@ def line_counts(name, r):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--folds', choices=('subject', 'take'), default='subject')
+    ap.add_argument('--folds', choices=('subject', 'take', 'half'), default='subject')
     ap.add_argument('--json', action='store_true')
     ap.add_argument('--keep', help='keep the fold projects in this directory')
     ap.add_argument('--drop', action='store_true',
@@ -244,6 +286,8 @@ def main():
     ap.add_argument('--detectors', action='store_true',
                     help='the four detectors without a library, each sensitivity chosen inside the folds')
     args = ap.parse_args()
+    if args.detectors and args.folds == 'half':
+        ap.error('--detectors leaves out takes or subjects, not halves')
     if args.detectors:
         rows = detectors_nested(args.folds)
         for method, held in rows.items():
@@ -256,7 +300,7 @@ def main():
     work = args.keep or tempfile.mkdtemp(prefix='mocapcut-loso-')
     if args.drop:
         rows = []
-        for k, (held, library) in enumerate(folds(args.folds)):
+        for k, (held, library) in enumerate(folds(args.folds, work)):
             vocab = vocabulary_of(library)
             for take in held:
                 for label in sorted({s['label'] for s in ground_truth(take)['segments']} & vocab):
@@ -272,7 +316,7 @@ def main():
             shutil.rmtree(work, ignore_errors=True)
         return
     results = {'library': [], 'changepoint': []}
-    for k, (held, library) in enumerate(folds(args.folds)):
+    for k, (held, library) in enumerate(folds(args.folds, work)):
         project = curate(os.path.join(work, 'fold%d' % k), library)
         vocab = vocabulary_of(library)
         for take in held:

@@ -168,14 +168,16 @@ class LibraryDetector:
         other-performer label / median of the nearest own-performer label), over the queries
         where both are finite (the windows every HOP samples of the fast path, every sample's
         in the exact one; 1 when no library take is the performer's): dl = min(own, gap x
-        other). Returns (dl, gap)."""
+        other). Returns (dl, gap, own_nearest): own_nearest[q] says the query's nearest label
+        is in the performer's own takes (the unknown threshold's reference, propose())."""
         gap = 1.0
         if any_own:
             o, x = d2[:, 0].min(1), d2[:, 1].min(1)
             both = np.isfinite(o) & np.isfinite(x)
             if both.any() and np.median(o[both]) > 0:
                 gap = max(1.0, float(np.median(x[both]) / np.median(o[both])))
-        return np.minimum(d2[:, 0], gap * d2[:, 1]), gap
+        o, x = d2[:, 0].min(1), (gap * d2[:, 1]).min(1)
+        return np.minimum(d2[:, 0], gap * d2[:, 1]), gap, np.isfinite(o) & (o <= x)
 
     def _window_index(self, n):
         """Library windows every HOP samples: (take, start) and their mean feature vector."""
@@ -235,9 +237,9 @@ class LibraryDetector:
                         labm = np.where(ok, t['lab'][a:b][mid], -1)
                         for j in np.unique(labm[labm >= 0]):
                             d2[q, g, j] = min(d2[q, g, j], cost[0][labm == j].min())
-        dw, gap = self.combine_groups(d2, any(own))
+        dw, gap, own_nearest = self.combine_groups(d2, any(own))
         near = np.clip(np.round((np.arange(m) - centres[0]) / HOP).astype(int), 0, len(centres) - 1)
-        return dw[near], gap
+        return dw[near], gap, own_nearest[near]
 
     # --- [4] change points ----------------------------------------------------------------
     @staticmethod
@@ -388,10 +390,14 @@ class LibraryDetector:
         'step', 'offset' (frames), 'same_performer', 'gap'}."""
         x, step = ml.block_means(th if rec is None else rec, ft, RATE_HZ)      # [1]
         m = len(x)
-        dl, gap = self.label_distances(self.std(x), lengths)                    # [2] [3]
+        dl, gap, own_nearest = self.label_distances(self.std(x), lengths)       # [2] [3]
         best = dl.min(1)
         fin = np.isfinite(best)
-        threshold = ACCEPT_FACTOR * float(np.median(best[fin])) if fin.any() else 0.0
+        # [6] the unknown threshold: the median best distance of the samples whose nearest label
+        # is the performer's own (every sample's when none is): a take mostly of exercises the
+        # library does not know must not move it
+        ref = fin & own_nearest if (fin & own_nearest).any() else fin
+        threshold = ACCEPT_FACTOR * float(np.median(best[ref])) if ref.any() else 0.0
         votes = np.where(best <= threshold, dl.argmin(1), -1)
         # [4] segments between the change-point cuts (samples)
         cand = self.cut_candidates(th, ft)
