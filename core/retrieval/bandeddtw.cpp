@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace mocapcut {
 
@@ -38,9 +39,12 @@ void DtwBand::rowRange(int i, int &lo, int &hi) const
 
 void BandedDtw::reserve(int maxLength)
 {
-    if (static_cast<int>(mPrev.size()) < maxLength) {
-        mPrev.resize(static_cast<size_t>(maxLength));
-        mCur.resize(static_cast<size_t>(maxLength));
+    if (maxLength <= 0)
+        return;
+    const size_t length = static_cast<size_t>(maxLength);
+    if (mPrev.size() < length) {
+        mPrev.resize(length);
+        mCur.resize(length);
     }
 }
 
@@ -54,10 +58,11 @@ float BandedDtw::cost(const float *a, const float *b, int dims, const DtwBand &b
     float *prev = mPrev.data();
     float *cur = mCur.data();
     int prevLo = 0, prevHi = -1;
+    const std::ptrdiff_t stride = dims; // values between consecutive samples
     for (int i = 0; i < n; ++i) {
         int lo, hi;
         band.rowRange(i, lo, hi);
-        const float *ai = a + static_cast<size_t>(i) * static_cast<size_t>(dims);
+        const float *ai = a + i * stride;
         float rowMin = kInfinity;
         for (int j = lo; j <= hi; ++j) {
             float best;
@@ -74,7 +79,7 @@ float BandedDtw::cost(const float *a, const float *b, int dims, const DtwBand &b
                         best = std::min(best, prev[j - 1]);
                 }
             }
-            const float c = best + squaredDistance(ai, b + static_cast<size_t>(j) * static_cast<size_t>(dims), dims);
+            const float c = best + squaredDistance(ai, b + j * stride, dims);
             cur[j] = c;
             rowMin = std::min(rowMin, c);
         }

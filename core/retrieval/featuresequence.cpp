@@ -40,10 +40,10 @@ FeatureSequence SequencePreparer::downsample(const FeatureSignal &features) cons
     if (out.length == 0 && usable > 0)
         out.length = 1;
     out.values.assign(static_cast<size_t>(out.length) * kLimbBoneCount, 0.0f);
-    for (int s = 0; s < out.length; ++s) {
+    float *dst = out.values.data();
+    for (int s = 0; s < out.length; ++s, dst += kLimbBoneCount) {
         const int f0 = out.firstFrame + s * out.step;
         const int f1 = std::min(features.frameCount, f0 + out.step);
-        float *dst = out.values.data() + static_cast<size_t>(s) * kLimbBoneCount;
         for (int f = f0; f < f1; ++f)
             for (int d = 0; d < kLimbBoneCount; ++d)
                 dst[d] += features.angle(f, d);
@@ -59,15 +59,15 @@ SequenceSums SequenceSums::of(const FeatureSequence &seq)
     SequenceSums out;
     for (int s = 0; s < seq.length; ++s) {
         const float *x = seq.sample(s);
-        for (int d = 0; d < kLimbBoneCount; ++d) {
-            out.sum[static_cast<size_t>(d)] += x[d];
-            out.sum2[static_cast<size_t>(d)] += double(x[d]) * x[d];
+        for (size_t d = 0; d < kLimbBoneCount; ++d) {
+            out.sum[d] += x[d];
+            out.sum2[d] += double(x[d]) * x[d];
         }
         out.count += 1;
         if (s > 0) {
             const float *p = seq.sample(s - 1);
-            for (int d = 0; d < kLimbBoneCount; ++d)
-                out.vsum2[static_cast<size_t>(d)] += double(x[d] - p[d]) * (x[d] - p[d]);
+            for (size_t d = 0; d < kLimbBoneCount; ++d)
+                out.vsum2[d] += double(x[d] - p[d]) * (x[d] - p[d]);
             out.vcount += 1;
         }
     }
@@ -129,11 +129,11 @@ void SequencePreparer::normaliseInto(const FeatureSequence &raw, const FeatureSt
     out.frameCount = raw.frameCount;
     out.dims = normalisedDims();
     out.values.resize(static_cast<size_t>(out.length) * static_cast<size_t>(out.dims));
-    for (int s = 0; s < raw.length; ++s) {
+    float *dst = out.values.data();
+    for (int s = 0; s < raw.length; ++s, dst += out.dims) {
         const float *x = raw.sample(s);
-        float *dst = out.values.data() + static_cast<size_t>(s) * static_cast<size_t>(out.dims);
-        for (int d = 0; d < kLimbBoneCount; ++d)
-            dst[d] = (x[d] - stats.mean[static_cast<size_t>(d)]) * stats.scale[static_cast<size_t>(d)];
+        for (size_t d = 0; d < kLimbBoneCount; ++d)
+            dst[d] = (x[d] - stats.mean[d]) * stats.scale[d];
         if (!mOptions.velocity)
             continue;
         // Central difference (one-sided at the ends), in units of one sample step.
@@ -141,8 +141,8 @@ void SequencePreparer::normaliseInto(const FeatureSequence &raw, const FeatureSt
         const float *next = raw.sample(std::min(raw.length - 1, s + 1));
         const int span = std::min(raw.length - 1, s + 1) - std::max(0, s - 1);
         const float inv = span > 0 ? 1.0f / static_cast<float>(span) : 0.0f;
-        for (int d = 0; d < kLimbBoneCount; ++d)
-            dst[kLimbBoneCount + d] = (next[d] - prev[d]) * inv * stats.velScale[static_cast<size_t>(d)] * mOptions.velocityWeight;
+        for (size_t d = 0; d < kLimbBoneCount; ++d)
+            dst[kLimbBoneCount + d] = (next[d] - prev[d]) * inv * stats.velScale[d] * mOptions.velocityWeight;
     }
 }
 

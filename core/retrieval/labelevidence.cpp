@@ -32,19 +32,22 @@ double LabelEvidence::cost(int t, int l) const
 void LabelEvidence::costs(int a, int b, std::vector<double> &s) const
 {
     s.assign(static_cast<size_t>(labels), 0.0);
-    for (int t = a; t < b; ++t)
-        for (int l = 0; l < labels; ++l)
-            s[static_cast<size_t>(l)] += cost(t, l);
+    for (int t = a; t < b; ++t) {
+        int l = 0;
+        for (double &labelCost : s)
+            labelCost += cost(t, l++);
+    }
 }
 
 bool LabelEvidence::keepsLabel(int a, int b, int l, const std::vector<double> &s) const
 {
     if (l < 0 || l >= labels || std::none_of(vote.begin() + a, vote.begin() + b, [l](int v) { return v == l; }))
         return false;
-    const double own = s[static_cast<size_t>(l)];
+    const size_t label = static_cast<size_t>(l);
+    const double own = s[label];
     double other = std::numeric_limits<double>::infinity();
     for (size_t j = 0; j < s.size(); ++j)
-        if (j != static_cast<size_t>(l))
+        if (j != label)
             other = std::min(other, s[j]);
     return !(own > LabelLibrary::kDistinctRatio * other);
 }

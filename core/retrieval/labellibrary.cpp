@@ -52,9 +52,9 @@ Grid gridOf(const FeatureSignal &f, const std::vector<float> &directions)
 std::vector<double> blockMeans(const std::vector<float> &directions, const Grid &g)
 {
     std::vector<double> x(static_cast<size_t>(g.m) * kDims, 0.0);
-    for (int j = 0; j < g.m; ++j) {
+    double *row = x.data();
+    for (int j = 0; j < g.m; ++j, row += kDims) {
         const int a = g.skip + j * g.step, b = std::min(g.n, a + g.step);
-        double *row = x.data() + static_cast<size_t>(j) * kDims;
         for (int fr = a; fr < b; ++fr) {
             const float *d = directions.data() + static_cast<size_t>(fr) * kDims;
             for (int k = 0; k < kDims; ++k)
@@ -74,14 +74,15 @@ struct Standardiser {
 
     std::vector<float> apply(const std::vector<double> &x, int m) const
     {
-        std::vector<float> z(static_cast<size_t>(m) * kZDims);
-        for (int j = 0; j < m; ++j) {
-            const int jl = std::max(0, j - 1), jr = std::min(m - 1, j + 1);
-            const double span = jr - jl;
+        const size_t samples = static_cast<size_t>(m);
+        std::vector<float> z(samples * kZDims);
+        for (size_t j = 0; j < samples; ++j) {
+            const size_t jl = j > 0 ? j - 1 : 0, jr = std::min(samples - 1, j + 1);
+            const double span = static_cast<double>(jr - jl);
             for (int k = 0; k < kDims; ++k) {
-                const double v = span > 0 ? (x[static_cast<size_t>(jr) * kDims + k] - x[static_cast<size_t>(jl) * kDims + k]) / span : 0.0;
-                z[static_cast<size_t>(j) * kZDims + k] = static_cast<float>((x[static_cast<size_t>(j) * kDims + k] - mean[k]) * scale[k]);
-                z[static_cast<size_t>(j) * kZDims + kDims + k] = static_cast<float>(LabelLibrary::kVelocityWeight * v * velScale[k]);
+                const double v = span > 0 ? (x[jr * kDims + k] - x[jl * kDims + k]) / span : 0.0;
+                z[j * kZDims + k] = static_cast<float>((x[j * kDims + k] - mean[k]) * scale[k]);
+                z[j * kZDims + kDims + k] = static_cast<float>(LabelLibrary::kVelocityWeight * v * velScale[k]);
             }
         }
         return z;
@@ -114,7 +115,7 @@ struct LabelLibrary::Data {
     Standardiser stats;
     // Window index: labelled library windows every kHop samples and their mean z.
     int n = 0;
-    std::vector<std::pair<int, int>> windows; ///< (take, start)
+    std::vector<std::pair<size_t, int>> windows; ///< (take, start)
     std::vector<int> windowLabel;
     Eigen::MatrixXf windowMeans;               ///< 48 x W
 
@@ -248,10 +249,10 @@ Standardiser standardiserOver(const std::vector<RawTake> &raws)
     long long count = 0, dcount = 0;
     for (const RawTake &r : raws) {
         const double *prev = nullptr;
-        for (int j = 0; j < r.grid.m; ++j) {
+        const double *x = r.x.data();
+        for (int j = 0; j < r.grid.m; ++j, x += kDims) {
             if (r.labels.at(j).isEmpty())
                 continue;
-            const double *x = r.x.data() + static_cast<size_t>(j) * kDims;
             for (int k = 0; k < kDims; ++k) {
                 sum[k] += x[k];
                 sq[k] += x[k] * x[k];
@@ -281,7 +282,7 @@ void LabelLibrary::Data::indexWindows()
 {
     n = static_cast<int>(std::lround(kQuerySeconds * kRateHz)) | 1;
     std::vector<Eigen::VectorXf> means;
-    int k = 0;
+    size_t k = 0;
     for (const LibTake &t : takes) {
         const int len = std::min(n, t.m);
         const Eigen::Map<const Eigen::MatrixXf> z(t.z.data(), kZDims, t.m); // column j: sample j
@@ -477,8 +478,9 @@ std::vector<int> viterbiLabels(const std::vector<int> &edges, const LabelEvidenc
     const int states = L + 1;
     segCost = Eigen::MatrixXd::Zero(states, S);
     std::vector<double> s;
-    for (int k = 0; k < S; ++k) {
-        const int a = edges[static_cast<size_t>(k)], b = edges[static_cast<size_t>(k) + 1];
+    auto edge = edges.begin();
+    for (int k = 0; k < S; ++k, ++edge) {
+        const int a = edge[0], b = edge[1];
         evidence.costs(a, b, s);
         std::copy(s.begin(), s.end(), segCost.col(k).data());
         segCost(L, k) = evidence.threshold * (b - a);
@@ -524,7 +526,7 @@ std::vector<std::vector<int>> LabelLibrary::Data::windowsByLabelAndPerformer(con
         anyOwn |= (ownTake[k] = LabelLibrary::samePerformer(takes[k].boneLengths, boneLengths));
     std::vector<std::vector<int>> out(static_cast<size_t>(2 * L));
     for (size_t w = 0; w < windows.size(); ++w) {
-        const int group = ownTake[static_cast<size_t>(windows[w].first)] ? 0 : 1;
+        const int group = ownTake[windows[w].first] ? 0 : 1;
         out[static_cast<size_t>(2 * windowLabel[w] + group)].push_back(static_cast<int>(w));
     }
     return out;
@@ -544,8 +546,8 @@ void LabelLibrary::Data::alignQuery(const float *query, int queryLength, const s
     thread_local std::vector<float> cost;
     thread_local std::vector<int> begin;
     std::vector<std::pair<float, int>> near;
-    for (int lg = 0; lg < 2 * L; ++lg) {
-        const std::vector<int> &ws = windowsOf[static_cast<size_t>(lg)];
+    for (size_t lg = 0; lg < windowsOf.size(); ++lg) {
+        const std::vector<int> &ws = windowsOf[lg];
         float *labelRow = row + (lg % 2) * L;
         if (ws.empty())
             continue;
@@ -554,29 +556,30 @@ void LabelLibrary::Data::alignQuery(const float *query, int queryLength, const s
             near.emplace_back(prefilter.squaredDistance(w), w);
         const int K = std::min<int>(kTopK, static_cast<int>(near.size()));
         std::partial_sort(near.begin(), near.begin() + K, near.end());
-        for (int k = 0; k < K; ++k) {
-            const auto [take, s] = windows[static_cast<size_t>(near[static_cast<size_t>(k)].second)];
-            const LibTake &t = takes[static_cast<size_t>(take)];
-            const int a = std::max(0, s - queryLength / 2), b = std::min(t.m, s + queryLength + queryLength / 2);
+        for (auto candidate = near.begin(); candidate != near.begin() + K; ++candidate) {
+            const auto [take, s] = windows[static_cast<size_t>(candidate->second)];
+            const LibTake &t = takes[take];
+            const size_t a = static_cast<size_t>(std::max(0, s - queryLength / 2));
+            const size_t b = static_cast<size_t>(std::min(t.m, s + queryLength + queryLength / 2));
             // Labelled runs of the stretch: unlabelled samples never match.
-            for (int r0 = a; r0 < b;) {
-                if (t.label[static_cast<size_t>(r0)] < 0) {
+            for (size_t r0 = a; r0 < b;) {
+                if (t.label[r0] < 0) {
                     ++r0;
                     continue;
                 }
-                int r1 = r0;
-                while (r1 < b && t.label[static_cast<size_t>(r1)] >= 0)
+                size_t r1 = r0;
+                while (r1 < b && t.label[r1] >= 0)
                     ++r1;
-                const int len = r1 - r0;
-                cost.assign(static_cast<size_t>(len), kInf);
-                begin.assign(static_cast<size_t>(len), -1);
-                dtw.align(query, queryLength, t.z.data() + static_cast<size_t>(r0) * kZDims, len, kZDims, cost.data(), begin.data());
-                for (int j = 0; j < len; ++j) {
-                    const float c = cost[static_cast<size_t>(j)];
+                const size_t len = r1 - r0;
+                cost.assign(len, kInf);
+                begin.assign(len, -1);
+                dtw.align(query, queryLength, t.z.data() + r0 * kZDims, static_cast<int>(len), kZDims, cost.data(), begin.data());
+                for (size_t j = 0; j < len; ++j) {
+                    const float c = cost[j];
                     if (!std::isfinite(c))
                         continue;
-                    const int mid = (std::max(0, begin[static_cast<size_t>(j)]) + j) / 2;
-                    const int lab = t.label[static_cast<size_t>(r0 + mid)];
+                    const size_t mid = (static_cast<size_t>(std::max(0, begin[j])) + j) / 2;
+                    const int lab = t.label[r0 + mid];
                     if (lab >= 0)
                         labelRow[lab] = std::min(labelRow[lab], c);
                 }
@@ -608,7 +611,7 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     const Eigen::RowVectorXf wn = windowMeans.colwise().squaredNorm();
     const Eigen::VectorXf qn = qw.means.colwise().squaredNorm().transpose();
     const std::vector<std::vector<int>> windowsOf = windowsByLabelAndPerformer(samples.boneLengths, anyOwn);
-    ownLabel.assign(static_cast<size_t>(L), 0);
+    ownLabel.assign(windowsOf.size() / 2, 0); // one per label
     for (size_t l = 0; l < ownLabel.size(); ++l)
         ownLabel[l] = !windowsOf[2 * l].empty();
     // Per query window (a column): the nearest distance of each label among the own

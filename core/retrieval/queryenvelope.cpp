@@ -2,6 +2,7 @@
 #include "queryenvelope.h"
 
 #include <algorithm>
+#include <cstddef>
 
 namespace mocapcut {
 
@@ -10,16 +11,18 @@ QueryEnvelope::QueryEnvelope(const float *query, int dims, const DtwBand &band)
 {
     const int n = band.n;
     const int m = band.m;
-    mLower.assign(static_cast<size_t>(m) * static_cast<size_t>(dims), BandedDtw::kInfinity);
-    mUpper.assign(static_cast<size_t>(m) * static_cast<size_t>(dims), -BandedDtw::kInfinity);
+    const std::ptrdiff_t stride = dims; // values between consecutive samples
+    const size_t cells = static_cast<size_t>(m * stride);
+    mLower.assign(cells, BandedDtw::kInfinity);
+    mUpper.assign(cells, -BandedDtw::kInfinity);
     // Row ranges are monotone, so each row touches a contiguous run of columns.
     for (int i = 0; i < n; ++i) {
         int lo, hi;
         band.rowRange(i, lo, hi);
-        const float *q = query + static_cast<size_t>(i) * static_cast<size_t>(dims);
+        const float *q = query + i * stride;
         for (int j = lo; j <= hi; ++j) {
-            float *l = mLower.data() + static_cast<size_t>(j) * static_cast<size_t>(dims);
-            float *u = mUpper.data() + static_cast<size_t>(j) * static_cast<size_t>(dims);
+            float *l = mLower.data() + j * stride;
+            float *u = mUpper.data() + j * stride;
             for (int d = 0; d < dims; ++d) {
                 l[d] = std::min(l[d], q[d]);
                 u[d] = std::max(u[d], q[d]);

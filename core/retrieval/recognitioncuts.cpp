@@ -11,9 +11,9 @@ namespace {
 /** Prefix sums of LabelEvidence::cost(): (m + 1) x labels, row t = the costs of samples [0, t). */
 class CostPrefix {
 public:
-    explicit CostPrefix(const LabelEvidence &evidence) : labels_(evidence.labels)
+    explicit CostPrefix(const LabelEvidence &evidence) : labels_(evidence.labels), width_(static_cast<size_t>(evidence.labels))
     {
-        prefix_.assign(static_cast<size_t>(evidence.m + 1) * static_cast<size_t>(labels_), 0.0);
+        prefix_.assign(static_cast<size_t>(evidence.m + 1) * width_, 0.0);
         for (int t = 0; t < evidence.m; ++t)
             for (int l = 0; l < labels_; ++l)
                 prefix_[index(t + 1, l)] = prefix_[index(t, l)] + evidence.cost(t, l);
@@ -33,15 +33,17 @@ public:
 
     void sums(int from, int to, std::vector<double> &s) const
     {
-        s.resize(static_cast<size_t>(labels_));
-        for (int l = 0; l < labels_; ++l)
-            s[static_cast<size_t>(l)] = sum(from, to, l);
+        s.resize(width_);
+        int l = 0;
+        for (double &labelSum : s)
+            labelSum = sum(from, to, l++);
     }
 
 private:
-    size_t index(int t, int l) const { return static_cast<size_t>(t) * static_cast<size_t>(labels_) + static_cast<size_t>(l); }
+    size_t index(int t, int l) const { return static_cast<size_t>(t) * width_ + static_cast<size_t>(l); }
 
     int labels_;
+    size_t width_; ///< labels_, the length of a row of prefix_
     std::vector<double> prefix_;
 };
 

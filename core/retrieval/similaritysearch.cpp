@@ -492,7 +492,7 @@ std::vector<SimilarityMatch> SimilaritySearch::runSequence(const std::vector<flo
         const CyclePeriod period = queryPeriod(query, options);
         if (period.isCyclic(options.minPeriodicity, options.minPeriodContrast)) {
             shared.cyclic = true;
-            shared.subQuery += static_cast<size_t>((shared.subN - period.period) / 2) * static_cast<size_t>(dims);
+            shared.subQuery += std::ptrdiff_t{(shared.subN - period.period) / 2} * dims;
             shared.subN = period.period;
         }
     }
