@@ -186,12 +186,12 @@ QString textReport(const std::vector<Report> &reports, const std::vector<Annotat
                    .arg(QCoreApplication::translate("Cli", "first tied setting"));
         for (const HeldOutFold &f : r.cv.folds)
             out += QStringLiteral("  %1 %2 %3 %4 %5 %6\n")
-                       .arg(padToWidth(takes[static_cast<size_t>(f.take)].truth.take, -10))
+                       .arg(padToWidth(takes[f.take].truth.take, -10))
                        .arg(pct(f.training.f1()), 10)
                        .arg(f.tiedSettings, 5)
                        .arg(QStringLiteral("%1/%2").arg(f.tiedMatched, 0, 'f', 2).arg(f.tiedDetected, 0, 'f', 2), 15)
                        .arg(counts(f.heldOut), 15)
-                       .arg(r.scores[static_cast<size_t>(f.chosen)].label);
+                       .arg(r.scores[f.chosen].label);
         out += QCoreApplication::translate("Cli", "  held-out, pooled, ties averaged: P %1 %, R %2 %, F1 %3 %; first tied setting: P %4 %, R %5 %, F1 %6 %\n")
                    .arg(pct(r.cv.tiedPrecision()), pct(r.cv.tiedRecall()), pct(r.cv.tiedF1()))
                    .arg(pct(r.cv.heldOut.precision()), pct(r.cv.heldOut.recall()), pct(r.cv.heldOut.f1()));
@@ -205,10 +205,10 @@ QJsonObject jsonReport(const std::vector<Report> &reports, const std::vector<Ann
     for (const Report &r : reports) {
         QJsonArray folds;
         for (const HeldOutFold &f : r.cv.folds)
-            folds.append(QJsonObject{{QStringLiteral("heldOut"), takes[static_cast<size_t>(f.take)].truth.take},
-                                     {QStringLiteral("chosen"), r.scores[static_cast<size_t>(f.chosen)].label},
-                                     {QStringLiteral("chosenIndex"), f.chosen},
-                                     {QStringLiteral("chosenValues"), r.values[static_cast<size_t>(f.chosen)]},
+            folds.append(QJsonObject{{QStringLiteral("heldOut"), takes[f.take].truth.take},
+                                     {QStringLiteral("chosen"), r.scores[f.chosen].label},
+                                     {QStringLiteral("chosenIndex"), static_cast<int>(f.chosen)},
+                                     {QStringLiteral("chosenValues"), r.values[f.chosen]},
                                      {QStringLiteral("tiedSettings"), f.tiedSettings},
                                      {QStringLiteral("tiedMatched"), f.tiedMatched},
                                      {QStringLiteral("tiedDetected"), f.tiedDetected},

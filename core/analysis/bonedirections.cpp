@@ -35,7 +35,7 @@ std::vector<float> restBoneLengths(const Take &take, const BoneMap &map)
         return {};
     const ForwardKinematics fk(take.skeleton, jointsOf(map));
     const std::vector<float> rest(static_cast<size_t>(take.skeleton.channelCount()), 0.0f);
-    std::vector<Eigen::Vector3d> positions(static_cast<size_t>(take.skeleton.jointCount()), Eigen::Vector3d::Zero());
+    std::vector<Eigen::Vector3d> positions(take.skeleton.joints().size(), Eigen::Vector3d::Zero());
     fk.pose(rest.data(), positions.data());
     std::vector<float> out;
     for (const BoneRef &b : map.bones)
@@ -52,11 +52,12 @@ std::vector<float> computeBoneDirections(const Take &take, const BoneMap &map)
     const ForwardKinematics fk(skeleton, jointsOf(map));
     const int n = motion.frameCount();
     std::vector<float> out(static_cast<size_t>(n) * kBoneDirectionDims, 0.0f);
-    std::vector<Eigen::Vector3f> positions(static_cast<size_t>(skeleton.jointCount()), Eigen::Vector3f::Zero());
+    std::vector<Eigen::Vector3f> positions(skeleton.joints().size(), Eigen::Vector3f::Zero());
     const BoneRef central = map.bone(FeatureBone::Central);
     const BoneRef lt = map.bone(FeatureBone::LeftThigh), rt = map.bone(FeatureBone::RightThigh);
     auto at = [&](int joint) { return positions[static_cast<size_t>(joint)].cast<double>(); };
-    for (int f = 0; f < n; ++f) {
+    float *row = out.data();
+    for (int f = 0; f < n; ++f, row += kBoneDirectionDims) {
         fk.pose(motion.row(f), positions.data());
         Eigen::Vector3d y = at(central.to) - at(central.from);
         y = y.norm() > 0.0 ? Eigen::Vector3d(y.normalized()) : Eigen::Vector3d::UnitY();
@@ -64,7 +65,6 @@ std::vector<float> computeBoneDirections(const Take &take, const BoneMap &map)
         x -= x.dot(y) * y;
         x = x.norm() > 0.0 ? Eigen::Vector3d(x.normalized()) : Eigen::Vector3d::UnitX();
         const Eigen::Vector3d z = x.cross(y);
-        float *row = out.data() + static_cast<size_t>(f) * kBoneDirectionDims;
         for (size_t k = 0; k < kLimbBoneCount; ++k) {
             const BoneRef b = map.bones[k];
             Eigen::Vector3d u = at(b.to) - at(b.from);

@@ -2,6 +2,7 @@
 #include "bonemap.h"
 
 #include <QCoreApplication>
+#include <QList>
 
 #include <algorithm>
 #include <limits>
@@ -162,15 +163,15 @@ NameInfo normalise(const QString &name)
 
 struct NameMatcher {
     const Skeleton &skeleton;
-    std::vector<NameInfo> infos;
-    std::vector<int> depth;
+    QList<NameInfo> infos; // per joint, indexed by the skeleton's int joint indices
+    QList<int> depth;
 
     explicit NameMatcher(const Skeleton &s) : skeleton(s)
     {
         for (int j = 0; j < s.jointCount(); ++j) {
             infos.push_back(normalise(s.joint(j).name));
             const int p = s.joint(j).parent;
-            depth.push_back(p >= 0 ? depth[static_cast<size_t>(p)] + 1 : 0);
+            depth.push_back(p >= 0 ? depth.at(p) + 1 : 0);
         }
     }
 
@@ -195,7 +196,7 @@ struct NameMatcher {
 
     int priorityOf(int j, Role role, Side side) const
     {
-        const NameInfo &info = infos[static_cast<size_t>(j)];
+        const NameInfo &info = infos.at(j);
         if (info.side != side)
             return -1;
         const Synonym *s = findSynonym(info.key);
@@ -211,7 +212,7 @@ struct NameMatcher {
                 continue;
             const int p = priorityOf(j, role, side);
             if (p >= 0)
-                found.push_back({p * 10000 + depth[static_cast<size_t>(j)], j});
+                found.push_back({p * 10000 + depth.at(j), j});
         }
         std::sort(found.begin(), found.end());
         std::vector<int> result;
@@ -277,7 +278,7 @@ struct NameMatcher {
         int chest = -1;
         int chestPriority = std::numeric_limits<int>::max();
         for (int j = 0; j < skeleton.jointCount(); ++j) {
-            const NameInfo &info = infos[static_cast<size_t>(j)];
+            const NameInfo &info = infos.at(j);
             const Synonym *s = info.side == Side::None ? findCentral(info.key) : nullptr;
             if (s && s->role == Role::Chest && (la >= 0 || ra >= 0) && aboveArms(j) && s->priority < chestPriority) {
                 chest = j;
@@ -293,7 +294,7 @@ struct NameMatcher {
         int root = -1;
         int rootPriority = std::numeric_limits<int>::max();
         for (int k = skeleton.joint(chest).parent; k >= 0; k = skeleton.joint(k).parent) {
-            const NameInfo &info = infos[static_cast<size_t>(k)];
+            const NameInfo &info = infos.at(k);
             const Synonym *s = info.side == Side::None ? findCentral(info.key) : nullptr;
             if (s && s->role == Role::Root && restVector(k, chest).norm() > 1e-9 && s->priority <= rootPriority) {
                 root = k;
@@ -319,7 +320,7 @@ struct NameMatcher {
         if (all.contains(QLatin1String("bip01")) || all.contains(QLatin1String("bip001")))
             return QStringLiteral("3ds Max Biped");
         const int arm = map.bone(FeatureBone::LeftUpperArm).from;
-        const QString key = arm >= 0 ? infos[static_cast<size_t>(arm)].key : QString();
+        const QString key = arm >= 0 ? infos.at(arm).key : QString();
         if (key == QLatin1String("humerus"))
             return QStringLiteral("CMU ASF/AMC");
         if (key == QLatin1String("uparm"))

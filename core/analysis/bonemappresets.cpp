@@ -70,10 +70,10 @@ BoneMapNames resolvePreset(const Skeleton &skeleton, const BoneMapPreset &preset
 BoneMapNames boneMapNames(const Skeleton &skeleton, const BoneMap &map)
 {
     BoneMapNames out;
-    for (int b = 0; b < kFeatureBoneCount; ++b) {
-        const BoneRef &ref = map.bones[static_cast<size_t>(b)];
+    for (size_t b = 0; b < map.bones.size(); ++b) {
+        const BoneRef &ref = map.bones[b];
         if (ref.isValid() && ref.from < skeleton.jointCount() && ref.to < skeleton.jointCount())
-            out[static_cast<size_t>(b)] = {skeleton.joint(ref.from).name, skeleton.joint(ref.to).name};
+            out[b] = {skeleton.joint(ref.from).name, skeleton.joint(ref.to).name};
     }
     return out;
 }

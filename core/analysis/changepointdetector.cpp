@@ -157,21 +157,22 @@ void sampleFeatures(const FeatureSignal &features, const Sampling &sp, const Cha
 {
     const int m = sp.m;
     sc.samples.assign(static_cast<size_t>(m) * kDims, 0.0);
-    for (int j = 0; j < m; ++j) {
+    double *x = sc.samples.data();
+    for (int j = 0; j < m; ++j, x += kDims) {
         const int first = sp.skip + j * sp.step, last = std::min(sp.n, first + sp.step);
-        double *x = sc.samples.data() + static_cast<size_t>(j) * kDims;
         for (int fr = first; fr < last; ++fr)
             for (int k = 0; k < kLimbBoneCount; ++k)
                 x[k] += features.angle(fr, k);
         for (int k = 0; k < kLimbBoneCount; ++k)
             x[k] /= (last - first);
     }
-    for (int j = 0; j < m; ++j) {
-        const int jl = std::max(0, j - 1), jr = std::min(m - 1, j + 1);
-        const double dt = (jr - jl) * sp.ts;
-        double *x = sc.samples.data() + static_cast<size_t>(j) * kDims;
-        const double *l = sc.samples.data() + static_cast<size_t>(jl) * kDims;
-        const double *r = sc.samples.data() + static_cast<size_t>(jr) * kDims;
+    const size_t samples = sc.samples.size() / kDims; // m
+    for (size_t j = 0; j < samples; ++j) {
+        const size_t jl = j > 0 ? j - 1 : 0, jr = std::min(samples - 1, j + 1);
+        const double dt = static_cast<double>(jr - jl) * sp.ts;
+        double *x = sc.samples.data() + j * kDims;
+        const double *l = sc.samples.data() + jl * kDims;
+        const double *r = sc.samples.data() + jr * kDims;
         for (int k = 0; k < kLimbBoneCount; ++k) {
             const double v = dt > 0 ? settings.velocitySeconds * (r[k] - l[k]) / dt : 0.0;
             x[kLimbBoneCount + k] = settings.signedVelocity ? v : std::abs(v);

@@ -16,7 +16,7 @@ CrossValidation leaveOneTakeOut(const std::vector<SettingScores> &settings)
         return cv;
     for (size_t held = 0; held < takes; ++held) {
         HeldOutFold fold;
-        fold.take = static_cast<int>(held);
+        fold.take = held;
         const auto heldOutOf = [held](const SettingScores &s) { return held < s.perTake.size() ? s.perTake[held] : MatchCounts{}; };
         std::vector<double> trainingF1(settings.size());
         double bestF1 = -1.0;
@@ -31,7 +31,7 @@ CrossValidation leaveOneTakeOut(const std::vector<SettingScores> &settings)
             trainingF1[s] = denominator > 0 ? 2.0 * training.matched / denominator : 0.0;
             if (trainingF1[s] > bestF1) {
                 bestF1 = trainingF1[s];
-                fold.chosen = static_cast<int>(s);
+                fold.chosen = s;
                 fold.training = training;
             }
         }
@@ -45,7 +45,7 @@ CrossValidation leaveOneTakeOut(const std::vector<SettingScores> &settings)
             }
         fold.tiedMatched /= fold.tiedSettings;
         fold.tiedDetected /= fold.tiedSettings;
-        fold.heldOut = heldOutOf(settings[static_cast<size_t>(fold.chosen)]);
+        fold.heldOut = heldOutOf(settings[fold.chosen]);
         cv.heldOut += fold.heldOut;
         cv.tiedMatched += fold.tiedMatched;
         cv.tiedDetected += fold.tiedDetected;

@@ -24,8 +24,8 @@ struct SettingScores {
 
 /** One fold: the take held out, the setting chosen without it, and how that setting does on it. */
 struct HeldOutFold {
-    int take = 0;            ///< index into perTake
-    int chosen = 0;          ///< index of the chosen setting
+    size_t take = 0;         ///< index into perTake
+    size_t chosen = 0;       ///< index of the chosen setting
     MatchCounts training;    ///< the chosen setting pooled over the other takes
     MatchCounts heldOut;     ///< the chosen setting on the held-out take
     int tiedSettings = 0;    ///< how many settings had the chosen one's training F1

@@ -31,11 +31,14 @@ bool computeRange(const ForwardKinematics &fk, const Motion &motion, const BoneM
 {
     // One scratch per thread, reused by every chunk it runs: no allocation per chunk.
     thread_local std::vector<Eigen::Vector3f> scratch;
-    if (scratch.size() < static_cast<size_t>(fk.skeleton().jointCount()))
-        scratch.resize(static_cast<size_t>(fk.skeleton().jointCount()), Eigen::Vector3f::Zero());
+    const size_t joints = fk.skeleton().joints().size();
+    if (scratch.size() < joints)
+        scratch.resize(joints, Eigen::Vector3f::Zero());
     Eigen::Vector3f *positions = scratch.data();
     const BoneRef central = map.bone(FeatureBone::Central);
-    for (int f = first; f < last; ++f) {
+    float *angles = out.angles.data() + static_cast<size_t>(first) * kLimbBoneCount; // frame f's row
+    float *q = out.q.data() + first;                                                  // frame f's Q
+    for (int f = first; f < last; ++f, angles += kLimbBoneCount, ++q) {
         if (((f - first) % kProgressStep) == 0) {
             if (cancel.load(std::memory_order_relaxed))
                 return false;
@@ -48,7 +51,6 @@ bool computeRange(const ForwardKinematics &fk, const Motion &motion, const BoneM
         // Double for the dot products: acos is steep near 0 and pi.
         const Eigen::Vector3d c = (positions[central.to] - positions[central.from]).cast<double>();
         const double cn = c.norm();
-        float *angles = out.angles.data() + static_cast<size_t>(f) * kLimbBoneCount;
         double sum = 0.0;
         for (size_t k = 0; k < kLimbBoneCount; ++k) {
             const BoneRef b = map.bones[k];
@@ -60,7 +62,7 @@ bool computeRange(const ForwardKinematics &fk, const Motion &motion, const BoneM
             angles[k] = static_cast<float>(theta);
             sum += theta * theta;
         }
-        out.q[static_cast<size_t>(f)] = static_cast<float>(std::sqrt(sum));
+        *q = static_cast<float>(std::sqrt(sum));
     }
     return true;
 }

@@ -20,7 +20,7 @@ ForwardKinematics::ForwardKinematics(const Skeleton &skeleton, const std::vector
 void ForwardKinematics::build(const std::vector<int> *needed)
 {
     const int n = mSkeleton.jointCount();
-    mOps.assign(static_cast<size_t>(n), JointOps());
+    mOps.assign(mSkeleton.joints().size(), JointOps());
     if (needed) {
         for (JointOps &op : mOps)
             op.active = false;
@@ -36,7 +36,7 @@ void ForwardKinematics::build(const std::vector<int> *needed)
         op.parent = joint.parent;
         for (int a = 0; a < 3; ++a)
             op.offset[a] = joint.offset[a];
-        op.firstRotation = static_cast<int>(mRotations.size());
+        op.firstRotation = mRotations.size();
         for (size_t c = 0; c < joint.channels.size(); ++c) {
             const Channel ch = joint.channels[c];
             const int column = joint.firstChannel + static_cast<int>(c);
@@ -45,7 +45,7 @@ void ForwardKinematics::build(const std::vector<int> *needed)
             else
                 op.posColumn[channelAxis(ch)] = column;
         }
-        op.rotationCount = static_cast<int>(mRotations.size()) - op.firstRotation;
+        op.rotationCount = mRotations.size() - op.firstRotation;
     }
 }
 
@@ -91,8 +91,8 @@ void ForwardKinematics::poseT(const float *row, Eigen::Matrix<S, 3, 1> *out) con
         // Intrinsic composition in file order: R = R_1 * R_2 * R_3, applied as
         // successive right-multiplications. Right-multiplying by an elementary
         // rotation about axis a only mixes the two other columns i, j.
-        for (int k = 0; k < op.rotationCount; ++k) {
-            const RotationOp &rot = mRotations[static_cast<size_t>(op.firstRotation + k)];
+        for (size_t k = 0; k < op.rotationCount; ++k) {
+            const RotationOp &rot = mRotations[op.firstRotation + k];
             const S angle = S(row[rot.column]) * degToRad;
             const S c = std::cos(angle);
             const S s = std::sin(angle);
@@ -121,9 +121,9 @@ std::vector<float> ForwardKinematics::allPositions(const Motion &motion) const
     const size_t joints = mOps.size();
     std::vector<float> result(static_cast<size_t>(motion.frameCount()) * joints * 3, 0.0f);
     std::vector<Eigen::Vector3f> frame(joints, Eigen::Vector3f::Zero());
-    for (int f = 0; f < motion.frameCount(); ++f) {
+    float *dst = result.data();
+    for (int f = 0; f < motion.frameCount(); ++f, dst += joints * 3) {
         pose(motion.row(f), frame.data());
-        float *dst = result.data() + static_cast<size_t>(f) * joints * 3;
         for (size_t j = 0; j < joints; ++j) {
             dst[3 * j] = frame[j].x();
             dst[3 * j + 1] = frame[j].y();

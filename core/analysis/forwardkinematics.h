@@ -48,8 +48,8 @@ private:
     struct JointOps {
         int parent = -1;
         int posColumn[3] = {-1, -1, -1}; ///< Motion column replacing offset x/y/z, or -1
-        int firstRotation = 0;            ///< index into mRotations
-        int rotationCount = 0;
+        size_t firstRotation = 0;         ///< index into mRotations
+        size_t rotationCount = 0;
         double offset[3] = {0, 0, 0};
         bool active = true;
     };

@@ -47,9 +47,10 @@ std::vector<float> coarsePositions(const PoseClouds &clouds, int from, int step,
 {
     const size_t dims = static_cast<size_t>(clouds.pointCount()) * 3;
     std::vector<float> out(static_cast<size_t>(std::max(0, n)) * dims);
-    for (int u = 0; u < n; ++u) {
+    float *dst = out.data();
+    for (int u = 0; u < n; ++u, dst += dims) {
         const float *x = clouds.coordinates(from + u * step);
-        std::copy(x, x + dims, out.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(u) * dims));
+        std::copy(x, x + dims, dst);
     }
     return out;
 }
@@ -59,8 +60,8 @@ std::vector<float> coarseAngles(const FeatureSignal &features, int from, int to,
 {
     n = (to - from + 1) / step;
     std::vector<float> out(static_cast<size_t>(std::max(0, n)) * kLimbBoneCount, 0.0f);
-    for (int u = 0; u < n; ++u) {
-        float *dst = out.data() + static_cast<size_t>(u) * kLimbBoneCount;
+    float *dst = out.data();
+    for (int u = 0; u < n; ++u, dst += kLimbBoneCount) {
         for (int k = 0; k < step; ++k)
             for (size_t d = 0; d < kLimbBoneCount; ++d)
                 dst[d] += features.angle(from + u * step + k, static_cast<int>(d));
@@ -82,11 +83,12 @@ public:
           mBase(sLo % step), mGridCount((clouds.frameCount() - 1 - sLo % step) / step + 1),
           mFramePrefix(static_cast<size_t>(mGridCount) + 1), mPairPrefix(static_cast<size_t>(mGridCount) + 1)
     {
+        FrameTerms *prefix = mFramePrefix.data(); // prefix[u]: the sums over grid frames [0, u)
         for (int u = 0; u < mGridCount; ++u) {
             AlignmentSums s;
             clouds.frameTerms(mBase + u * step, true, s);
-            const FrameTerms &prev = mFramePrefix[static_cast<size_t>(u)];
-            mFramePrefix[static_cast<size_t>(u) + 1] = {prev.a + s.pa, prev.b + s.pb, prev.norm + s.pNorm};
+            const FrameTerms &prev = prefix[u];
+            prefix[u + 1] = {prev.a + s.pa, prev.b + s.pb, prev.norm + s.pNorm};
         }
     }
 
@@ -104,6 +106,8 @@ public:
         double bestCost = std::numeric_limits<double>::infinity();
         int bestU = -1, bestLag = 0;
         const double points = mClouds.pointCount();
+        const FrameTerms *framePrefix = mFramePrefix.data();
+        PairTerms *pairPrefix = mPairPrefix.data();
         for (int lag = (lMin + mStep - 1) / mStep; lag * mStep <= lMax; ++lag) {
             const int length = lag * mStep;
             const int lastStart = mSHi - length + 1;  // the loop ends inside the clip
@@ -113,25 +117,25 @@ public:
             for (int u = 0; u <= uMax; ++u) {
                 double dot, cross, vertical;
                 mClouds.crossTerms(mBase + u * mStep, mBase + u * mStep + length, dot, cross, vertical);
-                const PairTerms &prev = mPairPrefix[static_cast<size_t>(u)];
-                mPairPrefix[static_cast<size_t>(u) + 1] = {prev.dot + dot, prev.cross + cross, prev.vertical + vertical};
+                const PairTerms &prev = pairPrefix[u];
+                pairPrefix[u + 1] = {prev.dot + dot, prev.cross + cross, prev.vertical + vertical};
             }
             const int uLast = std::min(uMax, (lastStart - mBase) / mStep);
             for (int u = (mSLo - mBase) / mStep; u <= uLast; ++u) {
                 const int k0 = std::max(-mHalf, -u), k1 = std::min(mHalf, uMax - u);
-                const size_t a = static_cast<size_t>(u + k0), b = static_cast<size_t>(u + k1 + 1);
-                const size_t qa = a + static_cast<size_t>(lag), qb = b + static_cast<size_t>(lag);
+                const int a = u + k0, b = u + k1 + 1;
+                const int qa = a + lag, qb = b + lag;
                 AlignmentSums s;
                 s.points = double(k1 - k0 + 1) * points;
-                s.dot = mPairPrefix[b].dot - mPairPrefix[a].dot;
-                s.cross = mPairPrefix[b].cross - mPairPrefix[a].cross;
-                s.vertical = mPairPrefix[b].vertical - mPairPrefix[a].vertical;
-                s.pa = mFramePrefix[b].a - mFramePrefix[a].a;
-                s.pb = mFramePrefix[b].b - mFramePrefix[a].b;
-                s.pNorm = mFramePrefix[b].norm - mFramePrefix[a].norm;
-                s.qa = mFramePrefix[qb].a - mFramePrefix[qa].a;
-                s.qb = mFramePrefix[qb].b - mFramePrefix[qa].b;
-                s.qNorm = mFramePrefix[qb].norm - mFramePrefix[qa].norm;
+                s.dot = pairPrefix[b].dot - pairPrefix[a].dot;
+                s.cross = pairPrefix[b].cross - pairPrefix[a].cross;
+                s.vertical = pairPrefix[b].vertical - pairPrefix[a].vertical;
+                s.pa = framePrefix[b].a - framePrefix[a].a;
+                s.pb = framePrefix[b].b - framePrefix[a].b;
+                s.pNorm = framePrefix[b].norm - framePrefix[a].norm;
+                s.qa = framePrefix[qb].a - framePrefix[qa].a;
+                s.qb = framePrefix[qb].b - framePrefix[qa].b;
+                s.qNorm = framePrefix[qb].norm - framePrefix[qa].norm;
                 const double cost = s.alignedMeanSquare();
                 if (cost < bestCost) {
                     bestCost = cost;

@@ -107,8 +107,9 @@ void LowPassFilter::apply(const float *in, int n, double frameTime, double cutof
     auto head = [&](int i) { return 2.0 * first - in[i]; };              // virtual x[-i]
     auto tail = [&](int i) { return 2.0 * last - in[n - 1 - i]; };       // virtual x[n-1+i]
 
-    out.reserve(static_cast<size_t>(n + pad));
-    out.resize(static_cast<size_t>(n + pad));
+    const size_t padded = static_cast<size_t>(n + pad); // the signal and the tail margin
+    out.reserve(padded);
+    out.resize(padded);
     float *y = out.data();
 
     // Forward (causal) pass over the head margin, the signal and the tail margin.

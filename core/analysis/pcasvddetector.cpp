@@ -76,6 +76,7 @@ CandidateList PcaSvdDetector::detectCuts(const FeatureSignal &features, const Pc
     const int lagSteps = std::max(1, static_cast<int>(std::lround(settings.lagSeconds / (step * features.frameTime))));
     const int historySteps = std::max(2, static_cast<int>(std::lround(settings.historySeconds / (step * features.frameTime))));
 
+    const size_t lag = static_cast<size_t>(lagSteps); // errors back to the one lagSteps earlier
     const double dFloor = 1e-8 * lagSteps * step;
     std::vector<double> errors; // e at i = s + T, s + T + step, ...
     int start = skip;
@@ -100,8 +101,8 @@ CandidateList PcaSvdDetector::detectCuts(const FeatureSignal &features, const Pc
                 discarded += lambda[k];
             errors.push_back(m.count * discarded);
             const size_t at = errors.size() - 1;
-            if (at >= static_cast<size_t>(lagSteps)) {
-                const double d = errors[at] - errors[at - static_cast<size_t>(lagSteps)];
+            if (at >= lag) {
+                const double d = errors[at] - errors[at - lag];
                 if (dCount >= historySteps) {
                     const double mean = dSum / dCount;
                     // Float32 angles: a residual variance below 1e-8 rad^2 per frame is rounding, not

@@ -140,10 +140,11 @@ CandidateList PpcaDetector::detectCuts(const FeatureSignal &features, const Ppca
         }
         if (found < 0)
             break;
+        const size_t peak = static_cast<size_t>(found);
         Candidate c;
-        c.frame = ks[static_cast<size_t>(found)];
+        c.frame = ks[peak];
         c.kind = Candidate::Kind::Score;
-        c.score = static_cast<float>(h[static_cast<size_t>(found)] - valley);
+        c.score = static_cast<float>(h[peak] - valley);
         c.ratio = static_cast<float>(rise > 0 ? c.score / rise : 0.0);
         c.param = static_cast<float>(rise);
         c.detector = QLatin1String(kId);

@@ -68,13 +68,13 @@ private slots:
         const CrossValidation cv = leaveOneTakeOut(settings);
         QCOMPARE(cv.folds.size(), size_t(3));
         // Held out 0: on takes 1+2, A = 5/11 of 8 (F1 0.53), B = 7/8 of 8 (F1 0.875): B, which scores 0/9 on take 0.
-        QCOMPARE(cv.folds[0].chosen, 1);
+        QCOMPARE(cv.folds[0].chosen, size_t(1));
         QCOMPARE(cv.folds[0].heldOut.matched, 0);
         QCOMPARE(cv.folds[0].heldOut.detected, 9);
         QCOMPARE(cv.folds[0].training.matched, 7);
         // Held out 1: A = 4/10 of 7, B = 3/12 of 7: A.  Held out 2: A = 9/9 of 9, B = 4/14: A, 0/6 on take 2.
-        QCOMPARE(cv.folds[1].chosen, 0);
-        QCOMPARE(cv.folds[2].chosen, 0);
+        QCOMPARE(cv.folds[1].chosen, size_t(0));
+        QCOMPARE(cv.folds[2].chosen, size_t(0));
         QCOMPARE(cv.folds[2].heldOut.detected, 6);
         QCOMPARE(cv.heldOut.matched, 0 + 5 + 0);
         QCOMPARE(cv.heldOut.detected, 9 + 5 + 6);
@@ -96,7 +96,7 @@ private slots:
         };
         const CrossValidation cv = leaveOneTakeOut(settings);
         const HeldOutFold &f = cv.folds[2];
-        QCOMPARE(f.chosen, 0);
+        QCOMPARE(f.chosen, size_t(0));
         QCOMPARE(f.tiedSettings, 2);
         QCOMPARE(f.heldOut.matched, 2);
         QCOMPARE(f.tiedMatched, 1.0);  // (2 + 0) / 2
@@ -121,7 +121,7 @@ private slots:
         const CrossValidation cv = leaveOneTakeOut(settings);
         // Held out take 2: a = 6/6 of 9, b = 8/11 of 9, both F1 = 12/15 = 16/20 = 0.8.
         QCOMPARE(cv.folds[2].tiedSettings, 2);
-        QCOMPARE(cv.folds[2].chosen, 0);
+        QCOMPARE(cv.folds[2].chosen, size_t(0));
         QCOMPARE(cv.folds[2].tiedMatched, 0.5);
         QCOMPARE(cv.folds[2].tiedDetected, 1.0);
     }
