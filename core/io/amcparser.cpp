@@ -146,17 +146,17 @@ private:
         const int dofCount = static_cast<int>(bone.dofs.size());
         const int valueCount = static_cast<int>(t.size()) - 1;
         if (valueCount != dofCount)
-            return fail(valueCount > dofCount ? t[static_cast<size_t>(dofCount) + 1].column : mScanner.endColumn(),
+            return fail(valueCount > dofCount ? t[bone.dofs.size() + 1].column : mScanner.endColumn(),
                         QCoreApplication::translate("AsfAmcReader", "bone '%1' has %n degree(s) of freedom but the line has %2 value(s)",
                                                     nullptr, dofCount)
                             .arg(asfTokenText(first)).arg(valueCount));
         double *v = mValues.data() + bone.firstValue;
-        for (int k = 0; k < dofCount; ++k) {
-            const AsfToken &tok = t[static_cast<size_t>(k) + 1];
+        for (size_t k = 0; k < bone.dofs.size(); ++k) {
+            const AsfToken &tok = t[k + 1];
             if (!asfParseDouble(tok.text, v[k]))
                 return fail(tok.column, QCoreApplication::translate("AsfAmcReader", "expected a number, found '%1'")
                                             .arg(asfTokenText(tok.text)));
-            if (asfIsRotation(bone.dofs[static_cast<size_t>(k)]) && mDegrees)
+            if (asfIsRotation(bone.dofs[k]) && mDegrees)
                 v[k] *= kDegToRad;
         }
         return true;

@@ -48,18 +48,18 @@ private:
     bool numbers(size_t first, int n, double *values)
     {
         const auto &t = mScanner.tokens();
-        for (int k = 0; k < n; ++k) {
-            const size_t i = first + static_cast<size_t>(k);
+        const size_t end = first + static_cast<size_t>(n);
+        for (size_t i = first; i < end; ++i) {
             if (i >= t.size())
                 return fail(mScanner.endColumn(),
                             QCoreApplication::translate("AsfAmcReader", "'%1' needs %n number(s)", nullptr, n).arg(asfTokenText(t[0].text)));
-            if (!asfParseDouble(t[i].text, values[k]))
+            if (!asfParseDouble(t[i].text, values[i - first]))
                 return failAtToken(i, QCoreApplication::translate("AsfAmcReader", "expected a number, found '%1'").arg(asfTokenText(t[i].text)));
         }
-        if (first + static_cast<size_t>(n) < t.size())
-            return failAtToken(first + static_cast<size_t>(n),
+        if (end < t.size())
+            return failAtToken(end,
                                QCoreApplication::translate("AsfAmcReader", "'%1' takes %n number(s); unexpected '%2'", nullptr, n)
-                                   .arg(asfTokenText(t[0].text), asfTokenText(t[first + static_cast<size_t>(n)].text)));
+                                   .arg(asfTokenText(t[0].text), asfTokenText(t[end].text)));
         return true;
     }
     double angle(double v) const { return mOut.anglesInDegrees ? v * kPi / 180.0 : v; }
@@ -270,11 +270,10 @@ bool Parser::boneLine()
         return true;
     }
     if (asfEqualsNoCase(key, "axis")) {
-        for (int k = 0; k < 3; ++k) {
-            const size_t i = static_cast<size_t>(k) + 1;
+        for (size_t i = 1; i <= 3; ++i) { // the three angles after the keyword
             if (i >= t.size())
                 return fail(mScanner.endColumn(), QCoreApplication::translate("AsfAmcReader", "'axis' needs three angles and a rotation order"));
-            if (!asfParseDouble(t[i].text, v[k]))
+            if (!asfParseDouble(t[i].text, v[i - 1]))
                 return failAtToken(i, QCoreApplication::translate("AsfAmcReader", "expected a number, found '%1'").arg(asfTokenText(t[i].text)));
         }
         mBoneRawAxis = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -325,7 +324,8 @@ bool Parser::hierarchyLine()
             return false;
         if (child == 0)
             return failAtToken(i, QCoreApplication::translate("AsfAmcReader", "the root cannot be the child of another bone"));
-        AsfBone &c = mOut.bones[static_cast<size_t>(child)];
+        const size_t childIndex = static_cast<size_t>(child);
+        AsfBone &c = mOut.bones[childIndex];
         if (c.parent >= 0)
             return failAtToken(i, QCoreApplication::translate("AsfAmcReader", "bone '%1' already has the parent '%2'")
                                       .arg(asfTokenText(t[i].text),
@@ -335,7 +335,7 @@ bool Parser::hierarchyLine()
         c.parent = parent;
         mOut.bones[static_cast<size_t>(parent)].children.push_back(child);
         mParentLine.resize(mOut.bones.size(), 0);
-        mParentLine[static_cast<size_t>(child)] = mScanner.line();
+        mParentLine[childIndex] = mScanner.line();
     }
     return true;
 }
@@ -440,19 +440,19 @@ bool Parser::finish()
         mOut.bones[i].axisAngles = mRawAxis[i].unaryExpr([this](double a) { return angle(a); });
 
     // Reachability from the root, with the depth bounded; iterative so a deep file cannot overflow the stack.
-    std::vector<std::pair<int, int>> stack{{0, 0}};
+    std::vector<std::pair<size_t, int>> stack{{0, 0}}; // (bone, depth)
     while (!stack.empty()) {
         const auto [b, depth] = stack.back();
         stack.pop_back();
         if (depth > mLimits.maxDepth) {
             mError.file = mName;
-            mError.line = static_cast<size_t>(b) < mParentLine.size() ? mParentLine[static_cast<size_t>(b)] : 0;
+            mError.line = b < mParentLine.size() ? mParentLine[b] : 0;
             mError.message = QCoreApplication::translate("AsfAmcReader", "the hierarchy is nested more than %n levels deep", nullptr, mLimits.maxDepth);
             return false;
         }
-        mOut.bones[static_cast<size_t>(b)].connected = true;
-        for (int c : mOut.bones[static_cast<size_t>(b)].children)
-            stack.push_back({c, depth + 1});
+        mOut.bones[b].connected = true;
+        for (int c : mOut.bones[b].children)
+            stack.push_back({static_cast<size_t>(c), depth + 1});
     }
     int value = 0;
     for (AsfBone &b : mOut.bones) {

@@ -300,9 +300,9 @@ std::vector<float> sampleMotion(const JointPlan &plan, const FrameGrid &grid, co
         samplers.emplace_back(s.channel, s.rest.position, s.rest.rotation);
     std::vector<EulerZxyTracker> trackers(plan.sources.size());
     std::vector<float> data(static_cast<size_t>(grid.frames) * static_cast<size_t>(plan.columns), 0.0f);
-    for (int f = 0; f < grid.frames; ++f) {
+    float *row = data.data();
+    for (int f = 0; f < grid.frames; ++f, row += plan.columns) {
         const double ticks = grid.first + f * grid.step;
-        float *row = data.data() + static_cast<size_t>(f) * static_cast<size_t>(plan.columns);
         for (size_t j = 0; j < plan.sources.size(); ++j) {
             const JointSource &s = plan.sources[j];
             if (s.rotationColumn < 0)

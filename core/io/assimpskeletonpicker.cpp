@@ -16,11 +16,11 @@ namespace {
 /** Scenes are walked before anything is bounded by the skeleton; a real one has a few thousand nodes. */
 constexpr int kMaxSceneNodes = 1'000'000;
 
-QHash<QByteArray, int> nodesByName(const std::vector<AssimpSkeletonPicker::Node> &nodes)
+QHash<QByteArray, size_t> nodesByName(const std::vector<AssimpSkeletonPicker::Node> &nodes)
 {
-    QHash<QByteArray, int> byName;
-    for (int i = static_cast<int>(nodes.size()) - 1; i >= 0; --i) // the first node of a name wins
-        byName.insert(QByteArray(nodes[static_cast<size_t>(i)].node->mName.C_Str()), i);
+    QHash<QByteArray, size_t> byName;
+    for (size_t i = nodes.size(); i-- > 0;) // the first node of a name wins
+        byName.insert(QByteArray(nodes[i].node->mName.C_Str()), i);
     return byName;
 }
 
@@ -47,11 +47,10 @@ bool AssimpSkeletonPicker::pick(const aiScene &scene, const aiAnimation &animati
         return false;
     }
     markBones(scene);
-    for (int i = static_cast<int>(mNodes.size()) - 1; i >= 0; --i) {
-        Node &n = mNodes[static_cast<size_t>(i)];
-        n.hasWanted = n.hasWanted || n.wanted;
-        if (n.hasWanted && n.parent >= 0)
-            mNodes[static_cast<size_t>(n.parent)].hasWanted = true;
+    for (auto n = mNodes.rbegin(); n != mNodes.rend(); ++n) {
+        n->hasWanted = n->hasWanted || n->wanted;
+        if (n->hasWanted && n->parent >= 0)
+            mNodes[static_cast<size_t>(n->parent)].hasWanted = true;
     }
     findRoot();
     return true;
@@ -93,7 +92,7 @@ bool AssimpSkeletonPicker::flatten(const aiNode *root, int maxDepth)
 
 bool AssimpSkeletonPicker::attachChannels(const aiAnimation &animation)
 {
-    const QHash<QByteArray, int> byName = nodesByName(mNodes);
+    const QHash<QByteArray, size_t> byName = nodesByName(mNodes);
     for (unsigned c = 0; animation.mChannels && c < animation.mNumChannels; ++c) {
         const aiNodeAnim *ch = animation.mChannels[c];
         if (!ch)
@@ -103,7 +102,7 @@ bool AssimpSkeletonPicker::attachChannels(const aiAnimation &animation)
             continue;
         if (!AssimpKeySampler::checkKeys(*ch))
             return false;
-        Node &n = mNodes[static_cast<size_t>(*it)];
+        Node &n = mNodes[*it];
         if (!n.channel && (ch->mNumPositionKeys > 0 || ch->mNumRotationKeys > 0)) {
             n.channel = ch;
             n.wanted = true;
@@ -115,7 +114,7 @@ bool AssimpSkeletonPicker::attachChannels(const aiAnimation &animation)
 void AssimpSkeletonPicker::markBones(const aiScene &scene)
 {
     // Skinned meshes: their bones belong to the skeleton even when this animation leaves them alone.
-    const QHash<QByteArray, int> byName = nodesByName(mNodes);
+    const QHash<QByteArray, size_t> byName = nodesByName(mNodes);
     for (unsigned m = 0; scene.mMeshes && m < scene.mNumMeshes; ++m) {
         const aiMesh *mesh = scene.mMeshes[m];
         for (unsigned b = 0; mesh && mesh->mBones && b < mesh->mNumBones; ++b) {
@@ -123,8 +122,8 @@ void AssimpSkeletonPicker::markBones(const aiScene &scene)
                 continue;
             const auto it = byName.constFind(QByteArray(mesh->mBones[b]->mName.C_Str()));
             if (it != byName.constEnd()) {
-                mNodes[static_cast<size_t>(*it)].wanted = true;
-                mNodes[static_cast<size_t>(*it)].bone = true;
+                mNodes[*it].wanted = true;
+                mNodes[*it].bone = true;
             }
         }
     }

@@ -14,8 +14,8 @@ namespace mocapcut {
 QJsonObject boneMapToJson(const BoneMapNames &names)
 {
     QJsonObject bm;
-    for (int b = 0; b < kFeatureBoneCount; ++b) {
-        const auto &pair = names[static_cast<size_t>(b)];
+    for (size_t b = 0; b < names.size(); ++b) {
+        const auto &pair = names[b];
         bm.insert(featureBoneId(static_cast<FeatureBone>(b)), QJsonArray{pair.first, pair.second});
     }
     return bm;
@@ -28,7 +28,7 @@ bool boneMapFromJson(const QJsonObject &object, BoneMapNames &names, QString *pr
     const QJsonObject bones = object.contains(QStringLiteral("boneMap")) ? object.value(QStringLiteral("boneMap")).toObject()
                                                                           : object;
     const QJsonObject map = bones.contains(QStringLiteral("bones")) ? bones.value(QStringLiteral("bones")).toObject() : bones;
-    for (int b = 0; b < kFeatureBoneCount; ++b) {
+    for (size_t b = 0; b < names.size(); ++b) {
         const QString id = featureBoneId(static_cast<FeatureBone>(b));
         const QJsonValue v = map.value(id);
         QString from, to;
@@ -44,7 +44,7 @@ bool boneMapFromJson(const QJsonObject &object, BoneMapNames &names, QString *pr
                 *problem = QCoreApplication::translate("BoneMap", "%1: expected [\"fromJoint\", \"toJoint\"]").arg(id);
             return false;
         }
-        names[static_cast<size_t>(b)] = {from, to};
+        names[b] = {from, to};
     }
     return true;
 }

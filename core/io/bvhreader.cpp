@@ -69,7 +69,7 @@ public:
 
 private:
     struct Open {
-        int joint;
+        size_t joint;
         const char *openedAt;   ///< the ROOT/JOINT/End keyword, for "opened at line N"
         bool hasOffset = false;
         bool hasChannels = false;
@@ -89,7 +89,7 @@ private:
         return at >= mTok.end() ? QCoreApplication::translate("BvhReader", "end of file") : QStringLiteral("'%1'").arg(excerpt(at, mTok.end()));
     }
     int lineOf(const char *at) const { return locate(mTok.begin(), mTok.end(), at).line; }
-    const QString &nameOf(const Open &o) const { return joints[static_cast<size_t>(o.joint)].name; }
+    const QString &nameOf(const Open &o) const { return joints[o.joint].name; }
 
     bool readLabel(std::string_view label, const char *expected);
     bool beginJoint(const char *keyword, bool isRoot, bool isEndSite);
@@ -151,7 +151,7 @@ bool HeaderParser::parse()
                                     .arg(lineOf(mStack.back().openedAt)));
             const std::string_view w = mTok.readWord();
             Open &open = mStack.back();
-            const bool inEndSite = joints[static_cast<size_t>(open.joint)].isEndSite;
+            const bool inEndSite = joints[open.joint].isEndSite;
             if (w == "}") {
                 if (!closeJoint())
                     return false;
@@ -199,7 +199,7 @@ bool HeaderParser::beginJoint(const char *keyword, bool isRoot, bool isEndSite)
     const char *namePos = mTok.pos();
     const std::string_view name = mTok.readName();
     Joint joint;
-    joint.parent = isRoot ? -1 : mStack.back().joint;
+    joint.parent = isRoot ? -1 : static_cast<int>(mStack.back().joint);
     joint.isEndSite = isEndSite;
     if (isEndSite) {
         joint.endSiteNamed = !name.empty();
@@ -214,7 +214,7 @@ bool HeaderParser::beginJoint(const char *keyword, bool isRoot, bool isEndSite)
     const char *bracePos = mTok.pos();
     if (mTok.readWord() != "{")
         return fail(bracePos, QCoreApplication::translate("BvhReader", "expected '{' after '%1', found %2").arg(joint.name, found(bracePos)));
-    mStack.push_back({static_cast<int>(joints.size()), keyword});
+    mStack.push_back({joints.size(), keyword});
     joints.push_back(std::move(joint));
     return true;
 }
@@ -224,7 +224,7 @@ bool HeaderParser::readOffset(Open &open, const char *keyword)
     if (open.hasOffset)
         return fail(keyword, QCoreApplication::translate("BvhReader", "joint '%1' has a second OFFSET").arg(nameOf(open)));
     open.hasOffset = true;
-    Eigen::Vector3d &offset = joints[static_cast<size_t>(open.joint)].offset;
+    Eigen::Vector3d &offset = joints[open.joint].offset;
     for (int i = 0; i < 3; ++i) {
         mTok.skipWhitespace();
         const char *at = mTok.pos();
@@ -249,7 +249,7 @@ bool HeaderParser::readOffset(Open &open, const char *keyword)
 
 bool HeaderParser::readChannels(Open &open, const char *keyword)
 {
-    Joint &joint = joints[static_cast<size_t>(open.joint)];
+    Joint &joint = joints[open.joint];
     if (open.hasChannels)
         return fail(keyword, QCoreApplication::translate("BvhReader", "joint '%1' has a second CHANNELS line").arg(joint.name));
     open.hasChannels = true;

@@ -5,6 +5,7 @@
 #include <QSaveFile>
 
 #include <charconv>
+#include <cstddef>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -27,9 +28,9 @@ void appendNumber(std::string &out, T value)
     out.append(buffer, r.ptr);
 }
 
-void indent(std::string &out, int depth)
+void indent(std::string &out, size_t depth)
 {
-    out.append(static_cast<size_t>(depth), '\t');
+    out.append(depth, '\t');
 }
 
 bool fail(QString *error, const QString &message)
@@ -78,16 +79,16 @@ bool validate(const Skeleton &skeleton, const Motion &motion, int first, int las
 /** HIERARCHY text and, in the order it lists the joints, the Motion columns of each channel. */
 std::string hierarchy(const Skeleton &skeleton, std::vector<int> &columns)
 {
-    const int n = skeleton.jointCount();
-    std::vector<std::vector<int>> children(static_cast<size_t>(n));
-    std::vector<int> roots;
-    for (int i = 0; i < n; ++i) {
-        const int p = skeleton.joint(i).parent;
+    const std::vector<Joint> &joints = skeleton.joints();
+    std::vector<std::vector<size_t>> children(joints.size());
+    std::vector<size_t> roots;
+    for (size_t i = 0; i < joints.size(); ++i) {
+        const int p = joints[i].parent;
         (p < 0 ? roots : children[static_cast<size_t>(p)]).push_back(i);
     }
     std::string out = "HIERARCHY\n";
-    auto open = [&](int index, int depth) {
-        const Joint &j = skeleton.joint(index);
+    auto open = [&](size_t index, size_t depth) {
+        const Joint &j = joints[index];
         indent(out, depth);
         if (j.isEndSite) {
             out += "End Site";
@@ -122,21 +123,21 @@ std::string hierarchy(const Skeleton &skeleton, std::vector<int> &columns)
         }
     };
     // Iterative depth-first walk: skeletons from code may be deeper than the C++ stack likes.
-    std::vector<std::pair<int, size_t>> stack;
-    for (int root : roots) {
+    std::vector<std::pair<size_t, size_t>> stack; // (joint, its next child)
+    for (size_t root : roots) {
         open(root, 0);
         stack.push_back({root, 0});
         while (!stack.empty()) {
-            const int joint = stack.back().first;
+            const size_t joint = stack.back().first;
             const size_t next = stack.back().second;
-            const std::vector<int> &kids = children[static_cast<size_t>(joint)];
+            const std::vector<size_t> &kids = children[joint];
             if (next < kids.size()) {
                 stack.back().second = next + 1;
-                open(kids[next], static_cast<int>(stack.size()));
+                open(kids[next], stack.size());
                 stack.push_back({kids[next], 0});
             } else {
                 stack.pop_back();
-                indent(out, static_cast<int>(stack.size()));
+                indent(out, stack.size());
                 out += "}\n";
             }
         }
@@ -144,9 +145,9 @@ std::string hierarchy(const Skeleton &skeleton, std::vector<int> &columns)
     return out;
 }
 
-bool writeAll(QIODevice &device, const char *bytes, size_t size, QString *error)
+bool writeAll(QIODevice &device, const char *begin, const char *end, QString *error)
 {
-    if (device.write(bytes, static_cast<qint64>(size)) != static_cast<qint64>(size))
+    if (device.write(begin, end - begin) != end - begin)
         return fail(error, QCoreApplication::translate("BvhWriter", "cannot write: %1").arg(device.errorString()));
     return true;
 }
@@ -172,11 +173,11 @@ bool BvhWriter::write(QIODevice &device, const Skeleton &skeleton, const Motion 
     appendNumber(out, motion.frameTime());
     out += '\n';
 
-    if (!writeAll(device, out.data(), out.size(), error))
+    if (!writeAll(device, out.data(), out.data() + out.size(), error))
         return false;
 
     // Rows go through one reused buffer, flushed about every 1 MB; no allocation per row.
-    constexpr size_t flushAt = size_t(1) << 20;
+    constexpr std::ptrdiff_t flushAt = std::ptrdiff_t(1) << 20;
     constexpr size_t maxChars = 16; // the longest shortest float ("-1.1754944e-38") + a separator
     const size_t channels = static_cast<size_t>(motion.channelCount());
     std::vector<char> buffer(flushAt + channels * maxChars + 2);
@@ -190,13 +191,13 @@ bool BvhWriter::write(QIODevice &device, const Skeleton &skeleton, const Motion 
             p = std::to_chars(p, p + maxChars, identity ? row[c] : row[columns[c]]).ptr;
         }
         *p++ = '\n';
-        if (static_cast<size_t>(p - start) >= flushAt) {
-            if (!writeAll(device, start, static_cast<size_t>(p - start), error))
+        if (p - start >= flushAt) {
+            if (!writeAll(device, start, p, error))
                 return false;
             p = start;
         }
     }
-    return writeAll(device, start, static_cast<size_t>(p - start), error);
+    return writeAll(device, start, p, error);
 }
 
 bool BvhWriter::writeFile(const QString &path, const Skeleton &skeleton, const Motion &motion, int firstFrame,

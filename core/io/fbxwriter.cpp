@@ -309,12 +309,13 @@ struct KeyTolerance {
  */
 KeyTolerance keyToleranceFor(const Skeleton &skeleton)
 {
-    std::vector<Eigen::Vector3d> world(static_cast<size_t>(skeleton.jointCount()));
+    const std::vector<Joint> &joints = skeleton.joints();
+    std::vector<Eigen::Vector3d> world(joints.size());
     double size = 0;
-    for (int j = 0; j < skeleton.jointCount(); ++j) {
-        const Joint &joint = skeleton.joint(j);
-        world[static_cast<size_t>(j)] = joint.offset + (joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Eigen::Vector3d::Zero());
-        size = std::max(size, (world[static_cast<size_t>(j)] - world.front()).norm());
+    for (size_t j = 0; j < joints.size(); ++j) {
+        const Joint &joint = joints[j];
+        world[j] = joint.offset + (joint.parent >= 0 ? world[static_cast<size_t>(joint.parent)] : Eigen::Vector3d::Zero());
+        size = std::max(size, (world[j] - world.front()).norm());
     }
     KeyTolerance t;
     t.degrees = kKeyToleranceDegrees;
@@ -334,12 +335,13 @@ KeyTolerance keyToleranceFor(const Skeleton &skeleton)
  */
 std::vector<std::int64_t> addSkeleton(FbxScene &scene, const Skeleton &skeleton, bool animated)
 {
-    std::vector<std::int64_t> models(static_cast<size_t>(skeleton.jointCount()));
-    for (int j = 0; j < skeleton.jointCount(); ++j) {
-        const Joint &joint = skeleton.joint(j);
+    const std::vector<Joint> &joints = skeleton.joints();
+    std::vector<std::int64_t> models(joints.size());
+    for (size_t j = 0; j < joints.size(); ++j) {
+        const Joint &joint = joints[j];
         const std::int64_t attribute = scene.newId();
         const std::int64_t model = scene.newId();
-        models[static_cast<size_t>(j)] = model;
+        models[j] = model;
         FbxNode &limb = scene.object("NodeAttribute", attribute, nameClass(QString(), "NodeAttribute"), "LimbNode");
         limb.child("TypeFlags").addString("Skeleton");
         FbxNode &node = scene.object("Model", model, nameClass(joint.name, "Model"), "LimbNode");
@@ -360,8 +362,9 @@ ClipTimes clipTimes(const AnimationClip &clip, const TimeMode &time)
     ClipTimes out;
     const int frames = clip.last - clip.first + 1;
     out.ticks.resize(static_cast<size_t>(frames));
-    for (int f = 0; f < frames; ++f)
-        out.ticks[static_cast<size_t>(f)] = ticksAt(f, time);
+    int frame = 0;
+    for (std::int64_t &tick : out.ticks)
+        tick = ticksAt(frame++, time);
     // A one-frame clip still lasts a frame: importers drop a stack that starts where it stops.
     out.stop = frames > 1 ? out.ticks.back() : ticksAt(1, time);
     return out;
@@ -502,8 +505,8 @@ QByteArray FbxWriter::toFbx(const Skeleton &skeleton, const Motion &motion, cons
     }
     // Joint by joint, so only one joint's tracks are held (for every clip, to find the curves
     // that stay at rest in all of them).
-    for (int j = 0; j < skeleton.jointCount(); ++j) {
-        const Joint &joint = skeleton.joint(j);
+    for (size_t j = 0; j < skeleton.joints().size(); ++j) {
+        const Joint &joint = skeleton.joints()[j];
         if (joint.isEndSite)
             continue;
         StillComponents stillTranslation{true, true, true};
@@ -515,7 +518,7 @@ QByteArray FbxWriter::toFbx(const Skeleton &skeleton, const Motion &motion, cons
             keepStill(stillRotation, tracks.back().rotation, Eigen::Vector3d::Zero());
         }
         for (size_t i = 0; i < tracks.size(); ++i)
-            addJointCurves(scene, layers[i], models[static_cast<size_t>(j)], tracks[i], stillTranslation, stillRotation, times[i],
+            addJointCurves(scene, layers[i], models[j], tracks[i], stillTranslation, stillRotation, times[i],
                            tolerance);
     }
     addDefinitions(definitions, scene);

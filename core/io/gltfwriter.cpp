@@ -8,6 +8,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QList>
 #include <QSaveFile>
 #include <QSet>
 #include <QtEndian>
@@ -90,7 +91,7 @@ QJsonObject animation(const Skeleton &skeleton, const Motion &motion, const Gltf
         const Joint &joint = skeleton.joint(j);
         if (hasRotationChannel(joint)) {
             std::vector<float> q;
-            q.reserve(static_cast<size_t>(frames) * 4);
+            q.reserve(times.size() * 4);
             Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
             for (int f = clip.first; f <= clip.last; ++f) {
                 Eigen::Quaterniond r = channelRotation(joint, motion.row(f));
@@ -103,7 +104,7 @@ QJsonObject animation(const Skeleton &skeleton, const Motion &motion, const Gltf
         }
         if (hasPositionChannel(joint)) {
             std::vector<float> t;
-            t.reserve(static_cast<size_t>(frames) * 3);
+            t.reserve(times.size() * 3);
             for (int f = clip.first; f <= clip.last; ++f) {
                 const Eigen::Vector3d p = channelTranslation(joint, motion.row(f));
                 t.insert(t.end(), {float(p.x()), float(p.y()), float(p.z())});
@@ -150,27 +151,27 @@ QByteArray GltfWriter::toGlb(const Skeleton &skeleton, const Motion &motion, con
 {
     BinaryBuilder bin;
     QJsonArray nodes, roots, jointList;
-    std::vector<Eigen::Vector3d> restWorld(static_cast<size_t>(skeleton.jointCount()));
-    std::vector<QJsonArray> children(static_cast<size_t>(skeleton.jointCount()));
+    Eigen::Matrix3Xd restWorld(3, skeleton.jointCount()); // column j: joint j's rest position
+    QList<QJsonArray> children(skeleton.jointCount());
     for (int j = 0; j < skeleton.jointCount(); ++j) {
         const int p = skeleton.joint(j).parent;
         if (p >= 0)
-            children[static_cast<size_t>(p)].append(j);
+            children[p].append(j);
         else
             roots.append(j);
-        restWorld[static_cast<size_t>(j)] = skeleton.joint(j).offset + (p >= 0 ? restWorld[static_cast<size_t>(p)] : Eigen::Vector3d::Zero());
+        restWorld.col(j) = skeleton.joint(j).offset + (p >= 0 ? Eigen::Vector3d(restWorld.col(p)) : Eigen::Vector3d::Zero());
     }
     std::vector<float> inverseBind;
     for (int j = 0; j < skeleton.jointCount(); ++j) {
         QJsonObject node;
         node.insert(QStringLiteral("name"), skeleton.joint(j).name);
         node.insert(QStringLiteral("translation"), vec(skeleton.joint(j).offset));
-        if (!children[static_cast<size_t>(j)].isEmpty())
-            node.insert(QStringLiteral("children"), children[static_cast<size_t>(j)]);
+        if (!children.at(j).isEmpty())
+            node.insert(QStringLiteral("children"), children.at(j));
         nodes.append(node);
         jointList.append(j);
         // Rest rotations are the identity, so the inverse bind matrix is a translation (column-major).
-        const Eigen::Vector3d &w = restWorld[static_cast<size_t>(j)];
+        const Eigen::Vector3d w = restWorld.col(j);
         inverseBind.insert(inverseBind.end(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, float(-w.x()), float(-w.y()), float(-w.z()), 1});
     }
     QJsonObject skin;

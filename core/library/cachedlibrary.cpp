@@ -16,12 +16,11 @@ SimilarityLibrary cachedSimilarityLibrary(CachedProject &project)
     // failures (a damaged cache goes back to pending) one by one on this thread.
     std::vector<CachedTake> cached(takes.size());
     std::vector<char> ok(takes.size(), 0);
-    std::vector<int> indices(takes.size());
-    std::iota(indices.begin(), indices.end(), 0);
+    std::vector<size_t> indices(takes.size());
+    std::iota(indices.begin(), indices.end(), size_t(0));
     const CachedProject &constProject = project;
-    QtConcurrent::blockingMap(indices, [&](int i) {
-        CachedTake &c = cached[static_cast<size_t>(i)];
-        ok[static_cast<size_t>(i)] = peekCachedParts(constProject, i, CacheSequence, c) ? 1 : 0;
+    QtConcurrent::blockingMap(indices, [&](size_t i) {
+        ok[i] = peekCachedParts(constProject, static_cast<int>(i), CacheSequence, cached[i]) ? 1 : 0;
     });
     SimilarityLibrary library;
     for (size_t i = 0; i < takes.size(); ++i) {
