@@ -31,10 +31,10 @@ public:
         QList<QPointF> points; ///< (frame, value), from SeriesReducer
     };
 
-    void resize(int count) { mCurves.resize(static_cast<size_t>(count)); }
+    void resize(int count) { mCurves.resize(count); }
     int count() const { return static_cast<int>(mCurves.size()); }
-    Curve &curve(int i) { return mCurves[static_cast<size_t>(i)]; }
-    const Curve &curve(int i) const { return mCurves[static_cast<size_t>(i)]; }
+    Curve &curve(int i) { return mCurves[i]; }
+    const Curve &curve(int i) const { return mCurves.at(i); }
 
     /**
      * Draws the visible curves, mapping x in [xMin, xMax] and y in [yMin, yMax] onto plot
@@ -43,7 +43,7 @@ public:
     void paint(QPainter *painter, const QRectF &plot, double xMin, double xMax, double yMin, double yMax) const;
 
 private:
-    std::vector<Curve> mCurves;
+    QList<Curve> mCurves;
     mutable QPolygonF mMapped;
 };
 

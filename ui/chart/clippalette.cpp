@@ -32,21 +32,21 @@ QColor clipColor(const QString &label, int clipIndex)
     // Each label seen in this run claims a hue: its hash's, or the next one no other label has,
     // so up to ten labels never share a colour (Twist and KneeRaise hash to the same hue). A
     // project's labels come in the same order every time it opens, so they keep their colours.
-    static QHash<QString, int> claimed;
+    static QHash<QString, size_t> claimed;
     static std::array<bool, hues.size()> taken{};
     const QString key = label.trimmed().toCaseFolded();
     auto it = claimed.constFind(key);
     if (it == claimed.constEnd()) {
-        const int preferred = static_cast<int>(labelHash(key) % hues.size());
-        int hue = preferred;
-        for (size_t step = 0; step < hues.size() && taken[static_cast<size_t>(hue)]; ++step)
-            hue = (hue + 1) % static_cast<int>(hues.size());
-        if (taken[static_cast<size_t>(hue)])
+        const size_t preferred = labelHash(key) % hues.size();
+        size_t hue = preferred;
+        for (size_t step = 0; step < hues.size() && taken[hue]; ++step)
+            hue = (hue + 1) % hues.size();
+        if (taken[hue])
             hue = preferred; // more than ten labels: colours repeat
-        taken[static_cast<size_t>(hue)] = true;
+        taken[hue] = true;
         it = claimed.insert(key, hue);
     }
-    return hues[static_cast<size_t>(*it)];
+    return hues[*it];
 }
 
 } // namespace mocapcut

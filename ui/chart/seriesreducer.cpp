@@ -11,22 +11,24 @@ void SeriesReducer::setValues(std::vector<float> values)
     mValues = std::move(values);
     mMin.clear();
     mMax.clear();
-    const int blocks = size() / kBaseBlock;
+    const size_t blocks = mValues.size() / kBaseBlock;
     if (blocks == 0)
         return;
-    std::vector<int> mins(static_cast<size_t>(blocks));
-    std::vector<int> maxs(static_cast<size_t>(blocks));
-    for (int j = 0; j < blocks; ++j) {
-        int lo = j * kBaseBlock;
+    std::vector<int> mins;
+    std::vector<int> maxs;
+    mins.reserve(blocks);
+    maxs.reserve(blocks);
+    for (int blockStart = 0; mins.size() < blocks; blockStart += kBaseBlock) {
+        int lo = blockStart;
         int hi = lo;
-        for (int i = j * kBaseBlock + 1; i < (j + 1) * kBaseBlock; ++i) {
+        for (int i = blockStart + 1; i < blockStart + kBaseBlock; ++i) {
             if (lessThan(i, lo))
                 lo = i;
             if (greaterThan(i, hi))
                 hi = i;
         }
-        mins[static_cast<size_t>(j)] = lo;
-        maxs[static_cast<size_t>(j)] = hi;
+        mins.push_back(lo);
+        maxs.push_back(hi);
     }
     mMin.push_back(std::move(mins));
     mMax.push_back(std::move(maxs));
@@ -100,16 +102,17 @@ void SeriesReducer::reduceWith(double first, double last, int pixels, QList<QPoi
     const Layout l = layout(first, last, pixels);
     if (l.last < l.first)
         return;
+    const float *value = mValues.data(); // value[i]: frame i's, for the int frames of the layout
     if (l.raw) {
         out.reserve(l.last - l.first + 1);
         for (int i = l.first; i <= l.last; ++i)
-            out.append(QPointF(i, mValues[static_cast<size_t>(i)]));
+            out.append(QPointF(i, value[i]));
         return;
     }
     const int w = l.bucketWidth;
     out.reserve(2 * ((l.last / w) - (l.first / w) + 2));
     // The end samples keep the line reaching the plot edges while panning.
-    out.append(QPointF(l.first, mValues[static_cast<size_t>(l.first)]));
+    out.append(QPointF(l.first, value[l.first]));
     for (int bucket = l.first / w; bucket <= l.last / w; ++bucket) {
         const int begin = std::max(l.first, bucket * w);
         const int end = std::min(l.last + 1, (bucket + 1) * w);
@@ -119,12 +122,12 @@ void SeriesReducer::reduceWith(double first, double last, int pixels, QList<QPoi
         const int a = std::min(lo, hi);
         const int b = std::max(lo, hi);
         if (a != l.first)
-            out.append(QPointF(a, mValues[static_cast<size_t>(a)]));
+            out.append(QPointF(a, value[a]));
         if (b != a)
-            out.append(QPointF(b, mValues[static_cast<size_t>(b)]));
+            out.append(QPointF(b, value[b]));
     }
     if (out.last().x() != l.last)
-        out.append(QPointF(l.last, mValues[static_cast<size_t>(l.last)]));
+        out.append(QPointF(l.last, value[l.last]));
 }
 
 void SeriesReducer::reduce(double first, double last, int pixels, QList<QPointF> &out) const

@@ -26,17 +26,17 @@ void TakeListModel::setProject(Project *project)
         // through the sorting and filtering proxy cost more than the takes themselves.
         connect(project, &Project::takesAboutToBeAdded, this, [this] { beginResetModel(); });
         connect(project, &Project::takesAdded, this, [this](int first, int last) {
-            mRows.reserve(static_cast<size_t>(last) + 1);
+            mRows.reserve(last + 1);
             for (int i = first; i <= last; ++i) {
                 MotionDocument *doc = mProject->take(i);
-                mRows.insert(mRows.begin() + i, summarizeTake(*doc));
+                mRows.insert(i, summarizeTake(*doc));
             }
             endResetModel();
             emit summariesChanged();
         });
         connect(project, &Project::takesAboutToBeRemoved, this, [this] { beginResetModel(); });
         connect(project, &Project::takesRemoved, this, [this](int first, int last) {
-            mRows.erase(mRows.begin() + first, mRows.begin() + last + 1);
+            mRows.remove(first, last - first + 1);
             endResetModel();
             emit summariesChanged();
         });
@@ -48,7 +48,7 @@ void TakeListModel::setProject(Project *project)
             if (mProject->isChangingTakesInBatch())
                 return;
             MotionDocument *doc = mProject->take(i);
-            mRows.insert(mRows.begin() + i, summarizeTake(*doc));
+            mRows.insert(i, summarizeTake(*doc));
             endInsertRows();
             emit summariesChanged();
         });
@@ -56,7 +56,7 @@ void TakeListModel::setProject(Project *project)
             if (mProject->isChangingTakesInBatch())
                 return;
             beginRemoveRows({}, i, i);
-            mRows.erase(mRows.begin() + i);
+            mRows.remove(i);
         });
         connect(project, &Project::takeRemoved, this, [this](int) {
             if (mProject->isChangingTakesInBatch())
@@ -77,7 +77,7 @@ void TakeListModel::rebuild()
     mRows.clear();
     if (!mProject)
         return;
-    mRows.reserve(static_cast<size_t>(mProject->takeCount()));
+    mRows.reserve(mProject->takeCount());
     for (const MotionDocument *doc : mProject->takes())
         mRows.push_back(summarizeTake(*doc));
 }
@@ -107,7 +107,7 @@ void TakeListModel::rowChanged(MotionDocument *doc)
     const int row = mProject ? mProject->indexOf(doc) : -1;
     if (row < 0 || row >= static_cast<int>(mRows.size()))
         return;
-    mRows[static_cast<size_t>(row)] = summarizeTake(*doc);
+    mRows[row] = summarizeTake(*doc);
     emit dataChanged(index(row, 0), index(row, ColumnCount - 1));
     emit summariesChanged();
 }
@@ -176,7 +176,7 @@ QVariant TakeListModel::data(const QModelIndex &index, int role) const
 {
     if (!index.isValid() || index.row() >= static_cast<int>(mRows.size()))
         return {};
-    const TakeSummary &s = mRows[static_cast<size_t>(index.row())];
+    const TakeSummary &s = mRows.at(index.row());
     switch (role) {
     case Qt::DisplayRole:
         switch (index.column()) {

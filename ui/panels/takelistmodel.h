@@ -5,6 +5,7 @@
 #include "library/takesummary.h"
 
 #include <QAbstractTableModel>
+#include <QList>
 #include <QPointer>
 #include <vector>
 
@@ -27,7 +28,7 @@ public:
     Project *project() const { return mProject; }
     MotionDocument *document(int row) const;
     /** The summary of the take in row (valid rows only). */
-    const TakeSummary &summary(int row) const { return mRows[static_cast<size_t>(row)]; }
+    const TakeSummary &summary(int row) const { return mRows.at(row); }
 
     int rowCount(const QModelIndex &parent = {}) const override;
     int columnCount(const QModelIndex &parent = {}) const override;
@@ -54,7 +55,7 @@ private:
     void rebuild();
 
     QPointer<Project> mProject;
-    std::vector<TakeSummary> mRows;
+    QList<TakeSummary> mRows; // one per row, in the project's take order
 };
 
 } // namespace mocapcut

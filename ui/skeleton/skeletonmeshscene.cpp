@@ -52,11 +52,11 @@ Eigen::Vector3f SkeletonMeshScene::toView(const Eigen::Vector3f &p, UpAxis up)
 
 std::vector<int> SkeletonMeshScene::featureOfJoint(const Skeleton &skeleton, const BoneMap &map)
 {
-    std::vector<int> feature(static_cast<size_t>(skeleton.jointCount()), -1);
+    std::vector<int> feature(skeleton.joints().size(), -1);
     // Central first so a limb never loses its colour to an overlapping chain.
-    const int order[kFeatureBoneCount] = {8, 0, 1, 2, 3, 4, 5, 6, 7};
-    for (int f : order) {
-        const BoneRef &ref = map.bones[static_cast<size_t>(f)];
+    const size_t order[kFeatureBoneCount] = {8, 0, 1, 2, 3, 4, 5, 6, 7};
+    for (size_t f : order) {
+        const BoneRef &ref = map.bones[f];
         if (!ref.isValid() || ref.to >= skeleton.jointCount() || ref.from >= skeleton.jointCount())
             continue;
         // A feature bone may span several skeleton bones (Hips -> Spine -> Chest):
@@ -70,7 +70,7 @@ std::vector<int> SkeletonMeshScene::featureOfJoint(const Skeleton &skeleton, con
         if (j != ref.from)
             continue;
         for (int c : chain)
-            feature[static_cast<size_t>(c)] = f;
+            feature[static_cast<size_t>(c)] = static_cast<int>(f);
     }
     return feature;
 }
@@ -95,7 +95,7 @@ void SkeletonMeshScene::setTake(const Skeleton &skeleton, const Motion *motion, 
     mFrameCount = motion->frameCount();
     mUp = up;
     mFk = std::make_unique<ForwardKinematics>(skeleton);
-    mPositions.assign(static_cast<size_t>(skeleton.jointCount()), Eigen::Vector3f::Zero());
+    mPositions.assign(skeleton.joints().size(), Eigen::Vector3f::Zero());
     measure(skeleton, map);
     buildBones(skeleton, map);
 }
@@ -189,16 +189,16 @@ void SkeletonMeshScene::colourBones(const Skeleton &skeleton, const BoneMap &map
     float bright[3];
     linearColor(QColor(255, 236, 120), bright);
     // The chain of the highlighted bone: every joint from `to` up to (not including) `from`.
-    std::vector<bool> onChain(static_cast<size_t>(skeleton.jointCount()), false);
+    std::vector<bool> onChain(skeleton.joints().size(), false);
     if (highlight.isValid() && highlight.to < skeleton.jointCount()) {
         for (int j = highlight.to; j >= 0 && j != highlight.from; j = skeleton.joint(j).parent)
             onChain[static_cast<size_t>(j)] = true;
     }
     for (Bone &b : mBones) {
-        if (b.child >= skeleton.jointCount())
+        if (b.child >= skeleton.joints().size())
             continue;
-        const int f = feature[static_cast<size_t>(b.child)];
-        if (onChain[static_cast<size_t>(b.child)])
+        const int f = feature[b.child];
+        if (onChain[b.child])
             std::copy(bright, bright + 3, b.color);
         else if (f >= 0)
             linearColor(featureBoneColor(static_cast<FeatureBone>(f)), b.color);
@@ -216,16 +216,17 @@ void SkeletonMeshScene::buildBones(const Skeleton &skeleton, const BoneMap &map)
     linearColor(neutralBoneColor().lighter(108), jointColor);
     const float minLength = 1.0e-4f * mSize;
 
-    std::vector<bool> hasBone(static_cast<size_t>(skeleton.jointCount()), false);
-    for (int j = 0; j < skeleton.jointCount(); ++j) {
-        const Joint &joint = skeleton.joint(j);
+    const std::vector<Joint> &joints = skeleton.joints();
+    std::vector<bool> hasBone(joints.size(), false);
+    for (size_t j = 0; j < joints.size(); ++j) {
+        const Joint &joint = joints[j];
         if (joint.parent < 0 || joint.offset.norm() < minLength)
             continue;
-        const Joint &parent = skeleton.joint(joint.parent);
         Bone b;
-        b.parent = joint.parent;
+        b.parent = static_cast<size_t>(joint.parent);
         b.child = j;
-        const int f = feature[static_cast<size_t>(j)];
+        const Joint &parent = joints[b.parent];
+        const int f = feature[j];
         const bool central = f == static_cast<int>(FeatureBone::Central);
         // Taper from parent to child so the direction of every bone reads at a glance.
         b.radiusA = mRadius * (central ? 1.35f : 1.0f);
@@ -238,11 +239,11 @@ void SkeletonMeshScene::buildBones(const Skeleton &skeleton, const BoneMap &map)
         else
             std::copy(neutral, neutral + 3, b.color);
         mBones.push_back(b);
-        hasBone[static_cast<size_t>(j)] = true;
-        hasBone[static_cast<size_t>(joint.parent)] = true;
+        hasBone[j] = true;
+        hasBone[b.parent] = true;
     }
-    for (int j = 0; j < skeleton.jointCount(); ++j) {
-        const Joint &joint = skeleton.joint(j);
+    for (size_t j = 0; j < joints.size(); ++j) {
+        const Joint &joint = joints[j];
         if (joint.isEndSite)
             continue;
         // A joint sitting exactly on its parent (zero-length bone) would draw twice.
@@ -274,9 +275,9 @@ void SkeletonMeshScene::writePose(int frame, CapsuleInstance *out, const QColor 
     };
     CapsuleInstance *p = out;
     for (const Bone &b : mBones)
-        put(*p++, mPositions[static_cast<size_t>(b.parent)], b.radiusA, mPositions[static_cast<size_t>(b.child)], b.radiusB, b.color);
+        put(*p++, mPositions[b.parent], b.radiusA, mPositions[b.child], b.radiusB, b.color);
     for (const Sphere &s : mJoints) {
-        const Eigen::Vector3f &c = mPositions[static_cast<size_t>(s.joint)];
+        const Eigen::Vector3f &c = mPositions[s.joint];
         put(*p++, c, s.radius, c, s.radius, s.color);
     }
 }

@@ -75,14 +75,14 @@ public:
 
 private:
     struct Bone {
-        int parent;
-        int child;
+        size_t parent;
+        size_t child;
         float radiusA;
         float radiusB;
         float color[3];
     };
     struct Sphere {
-        int joint;
+        size_t joint;
         float radius;
         float color[3];
     };

@@ -485,8 +485,9 @@ void SkeletonView::uploadInstances()
     const int needed = d->perPose;
     if (d->instanceCapacity < needed) {
         for (int slot = 0; slot < kPoseSlots; ++slot) {
-            d->instanceVbos[static_cast<size_t>(slot)].bind();
-            d->instanceVbos[static_cast<size_t>(slot)].allocate(needed * static_cast<int>(sizeof(CapsuleInstance)));
+            QOpenGLBuffer &vbo = d->instanceVbos[static_cast<size_t>(slot)];
+            vbo.bind();
+            vbo.allocate(needed * static_cast<int>(sizeof(CapsuleInstance)));
         }
         d->instanceVbos[kPoseSlots].bind();
         d->instanceVbos[kPoseSlots].allocate(kGizmoInstances * static_cast<int>(sizeof(CapsuleInstance)));
