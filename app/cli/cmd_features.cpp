@@ -66,8 +66,9 @@ public:
             csv += QByteArray::number(f);
             for (int b = 0; b < kLimbBoneCount; ++b)
                 number(features.angle(f, b));
-            number(features.q[static_cast<size_t>(f)]);
-            number(static_cast<size_t>(f) < output.filtered.size() ? output.filtered[static_cast<size_t>(f)] : std::nan(""));
+            const size_t row = static_cast<size_t>(f);
+            number(features.q[row]);
+            number(row < output.filtered.size() ? output.filtered[row] : std::nan(""));
             csv += '\n';
         }
         writeOut(csv);
