@@ -26,10 +26,10 @@ bool SubsequenceDtw::align(const float *query, int n, const float *y, int m, int
     int *psa = mPrevSA.data(), *psz = mPrevSZ.data(), *csa = mCurSA.data(), *csz = mCurSZ.data();
     const float abandonSum = abandonAbove == kInfinity ? kInfinity : abandonAbove * static_cast<float>(n);
 
-    const std::ptrdiff_t stride = dims; // values between consecutive samples
+    const size_t stride = static_cast<size_t>(dims); // values between consecutive samples
     // Row 0: the match may start at any sample.
     for (int j = 0; j < m; ++j) {
-        ca[j] = squaredDistance(query, y + j * stride, dims);
+        ca[j] = squaredDistance(query, y + static_cast<size_t>(j) * stride, dims);
         csa[j] = j;
         cz[j] = kInfinity;
         csz[j] = -1;
@@ -41,7 +41,7 @@ bool SubsequenceDtw::align(const float *query, int n, const float *y, int m, int
         std::swap(pz, cz);
         std::swap(psa, csa);
         std::swap(psz, csz);
-        const float *qi = query + i * stride;
+        const float *qi = query + static_cast<size_t>(i) * stride;
         float rowMin = kInfinity;
         // A 0-step never follows a 0-step, so at least floor(i/2) of the i steps advance:
         // columns before i/2 are unreachable in row i.
@@ -62,7 +62,7 @@ bool SubsequenceDtw::align(const float *query, int n, const float *y, int m, int
                 if (pa[j - 2] < best) { best = pa[j - 2]; from = psa[j - 2]; }
                 if (pz[j - 2] < best) { best = pz[j - 2]; from = psz[j - 2]; }
             }
-            const float c = squaredDistance(qi, y + j * stride, dims);
+            const float c = squaredDistance(qi, y + static_cast<size_t>(j) * stride, dims);
             ca[j] = best + c;
             csa[j] = from;
             // Arrive by staying on sample j, only after an advance (no two 0-steps in a row).
