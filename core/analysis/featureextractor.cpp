@@ -99,8 +99,9 @@ bool computeFeatures(const Take &take, const BoneMap &map, FeatureSignal &out, Q
     out.frameCount = n;
     out.frameTime = motion.frameTime();
     out.boneMap = map;
-    out.angles.assign(static_cast<size_t>(n) * kLimbBoneCount, 0.0f);
-    out.q.assign(static_cast<size_t>(n), 0.0f);
+    const size_t frames = static_cast<size_t>(n);
+    out.angles.assign(frames * kLimbBoneCount, 0.0f);
+    out.q.assign(frames, 0.0f);
 
     std::atomic<bool> cancel{false};
     bool ok = true;

@@ -78,6 +78,7 @@ void LowPassFilter::apply(const float *in, int n, double frameTime, double cutof
         out.clear();
         return;
     }
+    const size_t frames = static_cast<size_t>(n);
     const double sigma = frameTime > 0.0 ? sigmaSeconds(cutoffHz) / frameTime : 0.0;
     if (sigma < 0.5 || n < 4) {
         out.assign(in, in + n);
@@ -85,7 +86,7 @@ void LowPassFilter::apply(const float *in, int n, double frameTime, double cutof
     }
     const int radius = static_cast<int>(std::ceil(4.0 * sigma));
     if (sigma <= kMaxFirSigma && radius <= n - 1) {
-        out.resize(static_cast<size_t>(n));
+        out.resize(frames);
         firGaussian(in, n, sigma, std::min(radius, kMaxFirRadius), out.data());
         return;
     }
@@ -137,7 +138,7 @@ void LowPassFilter::apply(const float *in, int n, double frameTime, double cutof
         v3 = v2; v2 = v1; v1 = v;
         y[i] = static_cast<float>(v);
     }
-    out.resize(static_cast<size_t>(n));
+    out.resize(frames);
 }
 
 std::vector<float> LowPassFilter::apply(const std::vector<float> &in, double frameTime, double cutoffHz)

@@ -167,7 +167,7 @@ bool reportProgress(const MotionParseOptions &o, qint64 done)
 
 bool resizeRows(std::vector<float> &data, qint64 rows, int channels)
 {
-    const size_t n = static_cast<size_t>(rows) * static_cast<size_t>(channels);
+    const size_t n = static_cast<size_t>(rows * channels); // within ReadLimits::maxValues
     try {
 #ifdef __linux__
         // For big takes, ask for transparent huge pages before the vector first touches
@@ -235,7 +235,7 @@ bool parseSingle(const char *begin, const char *end, const MotionParseOptions &o
             return false;
         }
     }
-    data.resize(static_cast<size_t>(rows) * static_cast<size_t>(ch));
+    data.resize(static_cast<size_t>(rows * ch));
     if (data.capacity() > data.size() + data.size() / 4 + 4096)
         data.shrink_to_fit(); // Frames: overstated a lot; give the memory back
     frames = rows;
@@ -423,10 +423,10 @@ bool parseParallel(const char *begin, const char *end, const MotionParseOptions 
     for (int i = 0; i < n; ++i) {
         if (pieces[i].offset != rows)
             std::memmove(out + rows * ch, out + pieces[i].offset * ch,
-                         static_cast<size_t>(pieces[i].rows) * static_cast<size_t>(ch) * sizeof(float));
+                         static_cast<size_t>(pieces[i].rows * ch) * sizeof(float));
         rows += pieces[i].rows;
     }
-    data.resize(static_cast<size_t>(rows) * static_cast<size_t>(ch));
+    data.resize(static_cast<size_t>(rows * ch));
     if (data.capacity() > data.size() + data.size() / 4 + 4096)
         data.shrink_to_fit();
     frames = rows;

@@ -115,8 +115,9 @@ void SkeletonMeshScene::measure(const Skeleton &skeleton, const BoneMap &map)
     Eigen::Vector3f hi = -lo;
     std::vector<float> frameMinY;
     std::vector<float> frameSize;
-    frameMinY.reserve(static_cast<size_t>(samples));
-    frameSize.reserve(static_cast<size_t>(samples));
+    const size_t sampleCount = static_cast<size_t>(samples);
+    frameMinY.reserve(sampleCount);
+    frameSize.reserve(sampleCount);
     for (int s = 0; s < samples; ++s) {
         const int frame = samples > 1 ? static_cast<int>((static_cast<long long>(s) * (mFrameCount - 1)) / (samples - 1)) : 0;
         computePose(frame);
