@@ -4,6 +4,7 @@
 // Shared by the document/commands/project tests. Header-only.
 
 #include "document/motiondocument.h"
+#include "document/project.h"
 #include "project/projectio.h"
 #include "filebytes.h"
 
@@ -12,6 +13,7 @@
 #include <QJsonObject>
 #include <QObject>
 #include <QStringList>
+#include <QTemporaryDir>
 #include <QTest>
 
 namespace mocapcut::testing {
@@ -46,6 +48,24 @@ inline TakeData syntheticTake(int frameCount, const std::vector<int> &cuts = {},
     d.source.absolutePath = QStringLiteral("/nonexistent/mocapcut-test/synthetic.bvh");
     return d;
 }
+
+/**
+ * A project of one take (by default 3000 synthetic frames without cuts) and the path of its
+ * file in a temporary folder: the setup of a round trip through the project file.
+ */
+struct ProjectFileFixture {
+    explicit ProjectFileFixture(const QString &fileName, TakeData take = syntheticTake(3000))
+        : path(folder.filePath(fileName))
+    {
+        project.addTake(std::move(take));
+        doc = project.take(0);
+    }
+
+    QTemporaryDir folder;
+    const QString path;
+    Project project;
+    MotionDocument *doc = nullptr;
+};
 
 /** Absolute path of a file in tests/data (whether or not it exists: callers check). */
 inline QString dataPath(const QString &relative)

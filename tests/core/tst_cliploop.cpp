@@ -26,6 +26,7 @@
 #include <QUndoStack>
 
 using namespace mocapcut;
+using mocapcut::testing::ProjectFileFixture;
 using mocapcut::testing::syntheticTake;
 
 class TestClipLoop : public QObject {
@@ -233,14 +234,11 @@ private slots:
 
     void savedAndReadBack()
     {
-        QTemporaryDir tmp;
-        const QString path = tmp.filePath(QStringLiteral("loops.mocapcut"));
-        Project project;
-        project.addTake(syntheticTake(1000, {300, 700}));
-        QVERIFY(project.take(0)->setClipLoop(1, {350, 600, 2}).ok());
+        ProjectFileFixture file(QStringLiteral("loops.mocapcut"), syntheticTake(1000, {300, 700}));
+        QVERIFY(file.doc->setClipLoop(1, {350, 600, 2}).ok());
         QString why;
-        QVERIFY2(saveProject(project, path, &why), qPrintable(why));
-        QFile f(path);
+        QVERIFY2(saveProject(file.project, file.path, &why), qPrintable(why));
+        QFile f(file.path);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
         QVERIFY(root.value(QStringLiteral("formatVersion")).toInt() >= 5); // loops came with version 5
@@ -250,9 +248,9 @@ private slots:
         QVERIFY(clips.at(0).toObject().value(QStringLiteral("loop")).isNull());
         ProjectData data;
         LoadError error;
-        QVERIFY2(ProjectReader::readFile(path, data, error), qPrintable(error.toString()));
+        QVERIFY2(ProjectReader::readFile(file.path, data, error), qPrintable(error.toString()));
         QCOMPARE(data.takes.at(0).cuts.clip(1).loop, (LoopRange{350, 600, 2}));
-        QCOMPARE(data.takes.at(0).cuts, project.take(0)->cutList());
+        QCOMPARE(data.takes.at(0).cuts, file.doc->cutList());
     }
 
     void version3FilesOpenWithoutLoops()

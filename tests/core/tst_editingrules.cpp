@@ -147,17 +147,14 @@ private slots:
 
     void rejectedFramesRoundTripThroughTheProjectFile()
     {
-        QTemporaryDir tmp;
-        const QString path = tmp.filePath(QStringLiteral("rejected.mocapcut"));
-        Project project;
-        project.addTake(syntheticTake(3000));
-        MotionDocument *doc = project.take(0);
+        ProjectFileFixture file(QStringLiteral("rejected.mocapcut"));
+        MotionDocument *doc = file.doc;
         QVERIFY(doc->applyDetection(outputWith({600, 1200, 2400})).ok());
         QVERIFY(doc->removeCut(600).ok());
         QVERIFY(doc->removeCut(2400).ok());
         QString why;
-        QVERIFY2(saveProject(project, path, &why), qPrintable(why));
-        QFile f(path);
+        QVERIFY2(saveProject(file.project, file.path, &why), qPrintable(why));
+        QFile f(file.path);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
         QCOMPARE(root.value(QStringLiteral("formatVersion")).toInt(), ProjectFormat::kCurrentVersion);
@@ -165,7 +162,7 @@ private slots:
                  (QJsonArray{600, 2400}));
         ProjectData data;
         LoadError error;
-        QVERIFY2(ProjectReader::readFile(path, data, error), qPrintable(error.toString()));
+        QVERIFY2(ProjectReader::readFile(file.path, data, error), qPrintable(error.toString()));
         QCOMPARE(data.takes.at(0).cuts.rejectedFrames(), (std::vector<int>{600, 2400}));
         QCOMPARE(data.takes.at(0).cuts.cutFrames(), doc->cutList().cutFrames());
     }

@@ -159,16 +159,13 @@ private slots:
     /** Suggestions are saved with the take (format version 4) and read back unchanged. */
     void projectRoundTrip()
     {
-        QTemporaryDir tmp;
-        const QString path = tmp.filePath(QStringLiteral("suggested.mocapcut"));
-        Project project;
-        project.addTake(syntheticTake(3000));
-        MotionDocument *doc = project.take(0);
+        ProjectFileFixture file(QStringLiteral("suggested.mocapcut"));
+        MotionDocument *doc = file.doc;
         QVERIFY(doc->applyProposal(libraryOutput({1000, 2000}), threeSuggestions(), libraryParams()).ok());
         QVERIFY(doc->acceptSuggestion(0).ok());
         QString why;
-        QVERIFY2(saveProject(project, path, &why), qPrintable(why));
-        const QJsonObject root = readJson(path);
+        QVERIFY2(saveProject(file.project, file.path, &why), qPrintable(why));
+        const QJsonObject root = readJson(file.path);
         QCOMPARE(root.value(QStringLiteral("formatVersion")).toInt(), ProjectFormat::kCurrentVersion);
         const QJsonArray saved = root.value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("suggestions")).toArray();
         QCOMPARE(saved.size(), 3);
@@ -177,7 +174,7 @@ private slots:
 
         ProjectData data;
         LoadError error;
-        QVERIFY2(ProjectReader::readFile(path, data, error), qPrintable(error.toString()));
+        QVERIFY2(ProjectReader::readFile(file.path, data, error), qPrintable(error.toString()));
         const TakeData &back = data.takes.at(0);
         QCOMPARE(back.suggestions, threeSuggestions());
         QCOMPARE(back.params.method, QStringLiteral("library"));
@@ -325,25 +322,22 @@ private slots:
     /** Dismissals are saved with the take ("dismissed") and read back identically; files without the key have none. */
     void dismissalRoundTripsThroughTheProjectFile()
     {
-        QTemporaryDir tmp;
-        const QString path = tmp.filePath(QStringLiteral("dismissed.mocapcut"));
-        Project project;
-        project.addTake(syntheticTake(3000));
-        MotionDocument *doc = project.take(0);
+        ProjectFileFixture file(QStringLiteral("dismissed.mocapcut"));
+        MotionDocument *doc = file.doc;
         QVERIFY(doc->applyProposal(libraryOutput({1000, 2000}), threeSuggestions(), libraryParams()).ok());
         QCOMPARE(ProjectWriter::takeToJson(doc->data(), QString()).contains(QStringLiteral("dismissed")), false);
         QVERIFY(doc->dismissSuggestion(2).ok());
         QVERIFY(doc->dismissSuggestion(1).ok());
         QString why;
-        QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        QVERIFY2(saveProject(file.project, file.path, &why), qPrintable(why));
         const QJsonArray saved =
-            readJson(path).value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("dismissed")).toArray();
+            readJson(file.path).value(QStringLiteral("takes")).toArray().at(0).toObject().value(QStringLiteral("dismissed")).toArray();
         QCOMPARE(saved, (QJsonArray{QJsonObject{{"first", 1000}, {"last", 1999}, {"label", "run"}},
                                     QJsonObject{{"first", 2000}, {"last", 2999}, {"label", "kick"}}}));
 
         ProjectData data;
         LoadError error;
-        QVERIFY2(ProjectReader::readFile(path, data, error), qPrintable(error.toString()));
+        QVERIFY2(ProjectReader::readFile(file.path, data, error), qPrintable(error.toString()));
         const TakeData &back = data.takes.at(0);
         QCOMPARE(back.dismissed, doc->dismissedSuggestions());
         QCOMPARE(ProjectWriter::takeToJson(back, QString()), ProjectWriter::takeToJson(doc->data(), QString()));
@@ -354,14 +348,14 @@ private slots:
         QCOMPARE(reopened.suggestionFor(0)->label, QStringLiteral("walk"));
 
         // A dismissal outside the take is refused with its position.
-        QJsonObject root = readJson(path);
+        QJsonObject root = readJson(file.path);
         QJsonArray takes = root.value(QStringLiteral("takes")).toArray();
         QJsonObject take = takes.at(0).toObject();
         take.insert(QStringLiteral("dismissed"), QJsonArray{QJsonObject{{"first", 2000}, {"last", 3000}, {"label", "kick"}}});
         takes[0] = take;
         root.insert(QStringLiteral("takes"), takes);
-        writeJson(path, root);
-        QVERIFY(!ProjectReader::readFile(path, data, error));
+        writeJson(file.path, root);
+        QVERIFY(!ProjectReader::readFile(file.path, data, error));
         QVERIFY2(error.message.contains(QStringLiteral("synthetic.bvh: dismissed suggestion 1: frames 2000\u20133000 are not a range inside the take")),
                  qPrintable(error.toString()));
     }
