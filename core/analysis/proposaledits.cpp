@@ -27,19 +27,20 @@ int dominantClip(const std::vector<int> &curatedCuts, int first, int last)
 {
     // Clip i is [i == 0 ? 0 : cuts[i-1], i == n ? end : cuts[i] - 1].
     const auto clipOf = [&](int frame) {
-        return static_cast<int>(std::upper_bound(curatedCuts.begin(), curatedCuts.end(), frame) - curatedCuts.begin());
+        return static_cast<size_t>(std::upper_bound(curatedCuts.begin(), curatedCuts.end(), frame) - curatedCuts.begin());
     };
-    int best = clipOf(first), bestFrames = -1;
-    for (int clip = clipOf(first); clip <= clipOf(last); ++clip) {
-        const int clipFirst = clip == 0 ? 0 : curatedCuts[static_cast<size_t>(clip - 1)];
-        const int clipLast = clip == static_cast<int>(curatedCuts.size()) ? last : curatedCuts[static_cast<size_t>(clip)] - 1;
+    size_t best = clipOf(first);
+    int bestFrames = -1;
+    for (size_t clip = clipOf(first); clip <= clipOf(last); ++clip) {
+        const int clipFirst = clip == 0 ? 0 : curatedCuts[clip - 1];
+        const int clipLast = clip == curatedCuts.size() ? last : curatedCuts[clip] - 1;
         const int frames = std::min(last, clipLast) - std::max(first, clipFirst) + 1;
         if (frames > bestFrames) {
             best = clip;
             bestFrames = frames;
         }
     }
-    return best;
+    return static_cast<int>(best);
 }
 
 } // namespace

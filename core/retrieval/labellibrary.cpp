@@ -633,7 +633,7 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     // much larger they are on this take (median nearest other / median nearest own).
     const double gap = anyOwn ? performerGap(nearest, L) : 1.0;
     Eigen::MatrixXf perQuery(L, Q);
-    std::vector<char> ownNearest(static_cast<size_t>(Q), 0);
+    std::vector<char> ownNearest(qw.centres.size(), 0); // per query window
     for (int q = 0; q < Q; ++q) {
         float own = kInf, other = kInf;
         for (int l = 0; l < L; ++l) {
@@ -645,10 +645,11 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     }
     Eigen::Map<Eigen::MatrixXf> distanceOf(evidence.distance.data(), L, m); // column t: sample t's distance to each label
     evidence.ownNearest.assign(static_cast<size_t>(m), 0);
-    for (int t = 0; t < m; ++t) {
+    auto sampleOwnNearest = evidence.ownNearest.begin();
+    for (int t = 0; t < m; ++t, ++sampleOwnNearest) {
         const int q = std::clamp(static_cast<int>(std::lround(static_cast<double>(t - qw.centres.front()) / kHop)), 0, Q - 1);
         distanceOf.col(t) = perQuery.col(q);
-        evidence.ownNearest[static_cast<size_t>(t)] = ownNearest[static_cast<size_t>(q)];
+        *sampleOwnNearest = ownNearest[static_cast<size_t>(q)];
     }
     return true;
 }
