@@ -51,8 +51,8 @@ bool TakeCodec::decode(const QByteArray &bytes, Take &out, const ReadLimits &lim
         return false;
     take.upAxis = up == 1 ? UpAxis::Z : UpAxis::Y;
     std::vector<Joint> list(static_cast<size_t>(joints));
-    for (int i = 0; i < joints; ++i) {
-        Joint &j = list[static_cast<size_t>(i)];
+    int i = 0; // the joint's index: its parent comes before it
+    for (Joint &j : list) {
         qint32 parent = 0, channels = 0;
         in >> j.name >> parent >> j.offset.x() >> j.offset.y() >> j.offset.z() >> j.isEndSite >> j.endSiteNamed >> channels;
         if (in.status() != QDataStream::Ok || parent < -1 || parent >= i || channels < 0 || channels > 6 || !j.offset.allFinite())
@@ -65,6 +65,7 @@ bool TakeCodec::decode(const QByteArray &bytes, Take &out, const ReadLimits &lim
                 return false;
             j.channels.push_back(Channel(ch));
         }
+        ++i;
     }
     take.skeleton = Skeleton(std::move(list));
     qint32 frames = 0, channels = 0;

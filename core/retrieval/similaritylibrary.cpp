@@ -31,17 +31,17 @@ void SimilarityLibrary::prepare()
 {
     if (mFeatures.size() != mTakes.size())
         return; // prepared already
-    std::vector<size_t> indices(mTakes.size());
-    std::iota(indices.begin(), indices.end(), size_t(0));
+    std::vector<int> indices(mTakes.size());
+    std::iota(indices.begin(), indices.end(), 0);
     std::vector<SequenceSums> sums(mTakes.size());
-    QtConcurrent::blockingMap(indices, [&](size_t i) {
-        const auto &f = mFeatures[i];
-        FeatureSequence &raw = mTakes[i].raw;
+    QtConcurrent::blockingMap(indices, [&](int i) {
+        const auto &f = mFeatures[static_cast<size_t>(i)];
+        FeatureSequence &raw = mTakes[static_cast<size_t>(i)].raw;
         if (f && f->frameCount > 0)
             raw = mPreparer.downsample(*f);
         else
-            raw = std::move(mDownsampled[i]);
-        sums[i] = SequenceSums::of(raw);
+            raw = std::move(mDownsampled[static_cast<size_t>(i)]);
+        sums[static_cast<size_t>(i)] = SequenceSums::of(raw);
     });
     mDownsampled.clear();
     mFeatures.clear();

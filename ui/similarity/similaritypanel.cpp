@@ -299,7 +299,7 @@ void SimilarityPanel::showMatches()
             const QString label = t->cuts.clipAttributes(m.clip).label;
             item->setText(3, label.isEmpty() ? tr("Clip %1").arg(m.clip + 1) : tr("Clip %1: %2").arg(m.clip + 1).arg(label));
         }
-        item->setData(0, kRoleIndex, static_cast<int>(i));
+        item->setData(0, kRoleIndex, QVariant::fromValue(i)); // the row's index in mMatches / mSuggestions
     }
     mResults->resizeColumnToContents(0);
     updateButtons();
@@ -307,17 +307,17 @@ void SimilarityPanel::showMatches()
 
 void SimilarityPanel::onItemActivated(QTreeWidgetItem *item)
 {
-    const int i = item->data(0, kRoleIndex).toInt();
+    const size_t i = item->data(0, kRoleIndex).value<size_t>();
     if (mShowingSuggestions) {
-        if (i >= 0 && i < static_cast<int>(mSuggestions.size()) && mProject) {
-            const LabelSuggestion &s = mSuggestions[static_cast<size_t>(i)];
+        if (i < mSuggestions.size() && mProject) {
+            const LabelSuggestion &s = mSuggestions[i];
             if (MotionDocument *doc = mProject->take(s.take); doc && s.clip < doc->clipCount())
                 emit matchActivated(s.take, doc->clip(s.clip).first, doc->clip(s.clip).last);
         }
         return;
     }
-    if (i >= 0 && i < static_cast<int>(mMatches.size())) {
-        const auto &match = mMatches[static_cast<size_t>(i)];
+    if (i < mMatches.size()) {
+        const auto &match = mMatches[i];
         emit matchActivated(match.take, match.first, match.last);
     }
 }
@@ -388,7 +388,7 @@ void SimilarityPanel::showSuggestions()
         item->setText(2, tr("Clip %1").arg(s.clip + 1));
         item->setText(3, tr("%1 (like %2, clip %3)").arg(s.label, mLibrary ? mLibrary->take(s.sourceTake).name : QString()).arg(s.sourceClip + 1));
         item->setCheckState(0, Qt::Checked);
-        item->setData(0, kRoleIndex, static_cast<int>(i));
+        item->setData(0, kRoleIndex, QVariant::fromValue(i)); // the row's index in mMatches / mSuggestions
     }
     mResults->resizeColumnToContents(0);
 }
@@ -400,9 +400,9 @@ void SimilarityPanel::acceptSuggestions()
     std::vector<LabelSuggestion> accepted;
     for (int r = 0; r < mResults->topLevelItemCount(); ++r) {
         QTreeWidgetItem *item = mResults->topLevelItem(r);
-        const int i = item->data(0, kRoleIndex).toInt();
-        if (item->checkState(0) == Qt::Checked && i >= 0 && i < static_cast<int>(mSuggestions.size()))
-            accepted.push_back(mSuggestions[static_cast<size_t>(i)]);
+        const size_t i = item->data(0, kRoleIndex).value<size_t>();
+        if (item->checkState(0) == Qt::Checked && i < mSuggestions.size())
+            accepted.push_back(mSuggestions[i]);
     }
     const LabelMatchesResult r = LabelMatches::applySuggestions(*mProject, accepted);
     emit message(tr("Accepted %n suggested label(s).", nullptr, r.clipsLabelled));
