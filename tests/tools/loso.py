@@ -186,8 +186,9 @@ def score_take(take, det, vocabulary):
     d, i, g = edits(gt, dets)
     truth = frame_labels_truth(gt)
     proposed = frame_labels_proposed(det, len(truth))
-    known = [f for f, l in enumerate(truth) if l is not None and l in vocabulary]
-    unknown = [f for f, l in enumerate(truth) if l is not None and l not in vocabulary]
+    # vocabulary None: a detector that proposes no labels (no label counts)
+    known = [f for f, l in enumerate(truth) if vocabulary is not None and l is not None and l in vocabulary]
+    unknown = [f for f, l in enumerate(truth) if vocabulary is not None and l is not None and l not in vocabulary]
     return {
         'take': take, 'matched': m, 'detected': nd, 'true': nt,
         'deletes': d, 'inserts': i, 'drags': g, 'byHand': nt,
@@ -251,7 +252,7 @@ def detectors_nested(kind):
         for param in PARAMS:
             out = run(['detect', '--method', method, '--param', str(param), '--jsonl'] + [os.path.join(DATA, TAKES[t]) for t in takes])
             for t, text in zip(takes, out.splitlines()):
-                scored[(param, t)] = score_take(t, json.loads(text), set())
+                scored[(param, t)] = score_take(t, json.loads(text), None)
         held_rows = []
         for held, train in folds(kind):
             def f1(param):
@@ -321,7 +322,7 @@ def main():
         vocab = vocabulary_of(library)
         for take in held:
             results['library'].append(score_take(take, detect(take, 'library', project), vocab))
-            results['changepoint'].append(score_take(take, detect(take, 'changepoint'), set()))
+            results['changepoint'].append(score_take(take, detect(take, 'changepoint'), None))
     if args.json:
         print(json.dumps({m: {'takes': rows, 'pooled': pooled(rows)} for m, rows in results.items()}, indent=1))
     else:
