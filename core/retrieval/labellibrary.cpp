@@ -637,9 +637,10 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     for (int q = 0; q < Q; ++q) {
         float own = kInf, other = kInf;
         for (int l = 0; l < L; ++l) {
-            own = std::min(own, nearest(l, q));
-            other = std::min(other, static_cast<float>(gap) * nearest(L + l, q));
-            perQuery(l, q) = std::min(nearest(l, q), static_cast<float>(gap) * nearest(L + l, q));
+            const float o = nearest(l, q), x = static_cast<float>(gap) * nearest(L + l, q);
+            own = std::min(own, o);
+            other = std::min(other, x);
+            perQuery(l, q) = std::min(o, x);
         }
         ownNearest[static_cast<size_t>(q)] = std::isfinite(own) && own <= other;
     }

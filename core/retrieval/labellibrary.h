@@ -77,7 +77,8 @@ struct LibraryProposal {
  * directions against the labelled clips of the curated takes (distances to other performers'
  * takes scaled by how much further they lie on this take), one label per clip by a Viterbi
  * over the clips (neighbours never share a known label), unknown when a clip matches worse
- * than kAcceptFactor x the take's median best distance. docs/EVALUATION.md lists every
+ * than kAcceptFactor x the median best distance of the take's samples that the performer's own
+ * curated takes match best (of every sample without such takes). docs/EVALUATION.md lists every
  * setting and how it was chosen.
  *
  * Built once from values (a document-layer adapter turns a Project into CuratedTakes);
@@ -89,7 +90,7 @@ public:
     static constexpr double kRateHz = 10.0;         ///< analysis rate, as the change-point detector
     static constexpr double kQuerySeconds = 2.5;    ///< query window, = the change-point window
     static constexpr double kVelocityWeight = 0.7;  ///< as the similarity search
-    static constexpr double kAcceptFactor = 2.0;    ///< unknown above 2 x the take's median best distance
+    static constexpr double kAcceptFactor = 2.0;    ///< unknown above 2 x the take's typical match (LabelEvidence::castVotes())
     /**
      * A clip keeps its label only when its summed distance to it is at most this share of its
      * distance to every other label: an exercise the library does not know tends to be about
