@@ -1659,8 +1659,8 @@ Try &apos;%1 --help&apos; for more information.
         <translation>使用的检测方法：%1（默认 %2；指定 --library 时，使用项目中已整理的运动序列更适合的检测方法）。</translation>
     </message>
     <message>
-        <source>  library: unknown above %1; cuts %2; clips %3</source>
-        <translation>  学习检测：距离高于 %1 为未知；分割点 %2；运动片段 %3</translation>
+        <source>  library: unknown above %1 (own exercises %2 apart); cuts %3; clips %4</source>
+        <translation>  学习检测：距离高于 %1 为未知（本人各动作相距 %2）；分割点 %3；运动片段 %4</translation>
     </message>
     <message>
         <source>The project whose curated takes (confirmed cuts, labelled clips) the proposals learn from: with --method library, or without --method to use the detector they favour.</source>

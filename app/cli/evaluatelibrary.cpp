@@ -187,14 +187,16 @@ int runLibraryCrossValidation(const std::vector<LibraryFoldTake> &takes, double 
         }
         text += row(t.truth.take, QStringLiteral("library"), lib) + QLatin1Char('\n');
         text += row(t.truth.take, QString::fromLatin1(ChangePointDetector::kId), cp) + QLatin1Char('\n');
-        text += QCoreApplication::translate("Cli", "  library: unknown above %1; cuts %2; clips %3")
+        text += QCoreApplication::translate("Cli", "  library: unknown above %1 (own exercises %2 apart); cuts %3; clips %4")
                     .arg(proposal.threshold, 0, 'f', 2)
+                    .arg(proposal.separation > 0 ? QString::number(proposal.separation, 'f', 2) : QStringLiteral("-"))
                     .arg(cuts.join(QLatin1Char(' ')), clips.join(QStringLiteral(" | ")))
                 + QLatin1Char('\n');
         perTake.append(QJsonObject{{QStringLiteral("take"), t.truth.take},
                                    {QStringLiteral("library"), toJson(lib)},
                                    {QString::fromLatin1(ChangePointDetector::kId), toJson(cp)},
                                    {QStringLiteral("threshold"), proposal.threshold},
+                                   {QStringLiteral("separation"), proposal.separation},
                                    {QStringLiteral("cuts"), QJsonArray::fromVariantList([&] {
                                         QVariantList v;
                                         for (int c : proposal.cuts)

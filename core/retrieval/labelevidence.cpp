@@ -74,6 +74,8 @@ void LabelEvidence::castVotes()
     }
     const std::vector<double> &reference = ownBestFinite.empty() ? bestFinite : ownBestFinite;
     threshold = reference.empty() ? 0.0 : LabelLibrary::kAcceptFactor * medianOf(reference);
+    if (separation > 0)
+        threshold = std::min(threshold, separation);
     for (size_t t = 0; t < samples; ++t)
         if (!(best[t] <= threshold))
             vote[t] = -1;

@@ -16,7 +16,14 @@ struct LabelEvidence {
     int labels = 0;
     std::vector<float> distance; ///< m x max(labels, 1), row-major
     std::vector<int> vote;       ///< m
-    double threshold = 0.0;      ///< the unknown threshold: kAcceptFactor x the median best distance (castVotes())
+    double threshold = 0.0;      ///< the unknown threshold (castVotes())
+    /**
+     * How far apart the performer's own curated exercises lie: the median distance of a window of
+     * one of its labels to the nearest window of another of its labels (0: not known, e.g. no own
+     * takes or only one own label). A sample farther from its nearest label than that is as far
+     * as a different exercise is, whatever the take's own matches look like.
+     */
+    double separation = 0.0;
     bool ownPerformer = false;   ///< the library holds takes of this take's performer
     std::vector<char> ownLabel;  ///< per label: the performer's own curated takes have it
     std::vector<char> ownNearest; ///< m, or empty: the sample's nearest label is in the performer's own takes
@@ -43,8 +50,10 @@ struct LabelEvidence {
      * Sets the threshold and the votes under it. The threshold is kAcceptFactor x the median
      * best distance over the samples whose nearest label is one of the performer's own takes'
      * (ownNearest), over every sample when there are none: the typical distance of a match of
-     * this performer's motion. Over every sample, a take that is mostly exercises the library
-     * does not know moves the median with them and lets them take known labels.
+     * this performer's motion; and at most the separation, when known. Over every sample, a take
+     * that is mostly exercises the library does not know moves the median with them and lets
+     * them take known labels; over the own-nearest samples it still moves when those exercises
+     * are nearest one of the performer's own labels, which the separation bounds.
      */
     void castVotes();
 };

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -123,6 +124,7 @@ struct LabelLibrary::Data {
     std::vector<std::vector<int>> windowsByLabelAndPerformer(const std::vector<float> &boneLengths, bool &anyOwn) const;
     void alignQuery(const float *query, int queryLength, const std::vector<std::vector<int>> &windowsOf,
                     const WindowPrefilter &prefilter, float *row) const;
+    double ownSeparation(const std::vector<std::vector<int>> &windowsOf) const;
     bool labelDistances(const LabelSamples &samples, const Grid &g, const std::atomic<bool> *cancel,
                         LabelEvidence &evidence) const;
 };
@@ -590,6 +592,62 @@ void LabelLibrary::Data::alignQuery(const float *query, int queryLength, const s
 }
 
 /**
+ * LabelEvidence::separation: for up to kSeparationWindows of the own takes' windows that lie
+ * wholly in one labelled clip, evenly spread, step 3's distance to the nearest own window of
+ * another label, leaving out the windows of the same take within two window lengths (their
+ * stretches overlap the query's own samples); the median of those, 0 when there are none.
+ * windowsOf: windowsByLabelAndPerformer().
+ */
+double LabelLibrary::Data::ownSeparation(const std::vector<std::vector<int>> &windowsOf) const
+{
+    const int L = static_cast<int>(vocabulary.size());
+    std::vector<int> whole;
+    for (int l = 0; l < L; ++l)
+        for (int w : windowsOf[static_cast<size_t>(2 * l)]) {
+            const auto [take, s] = windows[static_cast<size_t>(w)];
+            const LibTake &t = takes[take];
+            if (s + n <= t.m && std::all_of(t.label.begin() + s, t.label.begin() + s + n, [l](int x) { return x == l; }))
+                whole.push_back(w);
+        }
+    if (whole.empty())
+        return 0.0;
+    std::sort(whole.begin(), whole.end());
+    const size_t count = std::min(whole.size(), static_cast<size_t>(kSeparationWindows));
+    std::vector<int> queries(count);
+    Eigen::MatrixXf queryMeans(kZDims, static_cast<Eigen::Index>(count));
+    for (size_t i = 0; i < count; ++i) {
+        queries[i] = whole[i * whole.size() / count];
+        queryMeans.col(static_cast<Eigen::Index>(i)) = windowMeans.col(queries[i]);
+    }
+    const Eigen::MatrixXf cross = queryMeans.transpose() * windowMeans;
+    const Eigen::RowVectorXf wn = windowMeans.colwise().squaredNorm();
+    const Eigen::VectorXf qn = queryMeans.colwise().squaredNorm().transpose();
+    std::vector<double> nearest(count, std::numeric_limits<double>::infinity());
+    std::vector<size_t> index(count);
+    std::iota(index.begin(), index.end(), size_t(0));
+    QtConcurrent::blockingMap(index, [&](size_t i) {
+        const auto [take, s] = windows[static_cast<size_t>(queries[i])];
+        const int l = windowLabel[static_cast<size_t>(queries[i])];
+        std::vector<std::vector<int>> others(windowsOf.size());
+        for (int other = 0; other < L; ++other)
+            for (int w : windowsOf[static_cast<size_t>(2 * other)]) {
+                const auto [otherTake, otherStart] = windows[static_cast<size_t>(w)];
+                if (other != l && (otherTake != take || std::abs(otherStart - s) >= 2 * n))
+                    others[static_cast<size_t>(2 * other)].push_back(w);
+            }
+        std::vector<float> row(static_cast<size_t>(2 * L), kInf);
+        const Eigen::Index column = static_cast<Eigen::Index>(i);
+        alignQuery(takes[take].z.data() + static_cast<size_t>(s) * kZDims, n, others, WindowPrefilter{cross, wn, qn(column), column},
+                   row.data());
+        row[static_cast<size_t>(l)] = kInf; // a stretch around another label's window may reach a clip of the query's label
+        nearest[i] = *std::min_element(row.begin(), row.begin() + L);
+    });
+    std::vector<double> finite;
+    std::copy_if(nearest.begin(), nearest.end(), std::back_inserter(finite), [](double v) { return std::isfinite(v); });
+    return medianOf(std::move(finite));
+}
+
+/**
  * Steps 1-3: the take's samples standardised with the library's statistics, query windows
  * every kHop samples, their distance to every label (own performer's takes and, scaled by the
  * performer gap, the others'), spread to the samples nearest each window's centre, with whether
@@ -614,6 +672,7 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     ownLabel.assign(windowsOf.size() / 2, 0); // one per label
     for (size_t l = 0; l < ownLabel.size(); ++l)
         ownLabel[l] = !windowsOf[2 * l].empty();
+    evidence.separation = anyOwn ? ownSeparation(windowsOf) : 0.0;
     // Per query window (a column): the nearest distance of each label among the own
     // performer's windows, then among the others'.
     Eigen::MatrixXf nearest = Eigen::MatrixXf::Constant(2 * L, Q, kInf);
@@ -672,6 +731,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
     }
     evidence.castVotes();
     out.threshold = evidence.threshold;
+    out.separation = evidence.separation;
 
     std::vector<int> edges = clipEdges(samples.changePoints, g);
     if (samples.hasSplitPoints && L > 1 && !samples.splitPoints.empty())

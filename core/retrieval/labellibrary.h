@@ -65,6 +65,7 @@ struct LibraryProposal {
     std::vector<int> cuts;          ///< frames, sorted
     std::vector<ProposedClip> clips; ///< cuts.size() + 1 clips from the first motion frame to the end
     double threshold = 0.0;          ///< distance above which a clip is unknown
+    double separation = 0.0;         ///< how far apart the performer's own curated exercises lie (0: not known); threshold <= it
     bool samePerformer = false;      ///< the library holds curated takes of the take's performer
     bool cancelled = false;
 };
@@ -78,8 +79,9 @@ struct LibraryProposal {
  * takes scaled by how much further they lie on this take), one label per clip by a Viterbi
  * over the clips (neighbours never share a known label), unknown when a clip matches worse
  * than kAcceptFactor x the median best distance of the take's samples that the performer's own
- * curated takes match best (of every sample without such takes). docs/EVALUATION.md lists every
- * setting and how it was chosen.
+ * curated takes match best (of every sample without such takes), or worse than the performer's
+ * own curated exercises lie from each other. docs/EVALUATION.md lists every setting and how it
+ * was chosen.
  *
  * Built once from values (a document-layer adapter turns a Project into CuratedTakes);
  * propose() is const and thread-safe.
@@ -112,6 +114,8 @@ public:
     static constexpr double kSamePerformerTolerance = 0.01;
     static constexpr int kHop = 5;                  ///< query and library windows every 0.5 s
     static constexpr int kTopK = 2;                 ///< library windows per label aligned by DTW
+    /** Own windows the separation (LabelEvidence::separation) is measured on, evenly spread: bounds its cost on a large library. */
+    static constexpr int kSeparationWindows = 256;
 
     LabelLibrary();
     ~LabelLibrary();

@@ -415,40 +415,72 @@ private slots:
 
     /**
      * A performer the library knows, doing exercises it does not: 86_09 cut at its cut 2160 (the
-     * one nearest its middle, as loso.py --folds half), its first half (walk, look_around)
-     * curated with the three mocap6 takes, the second half (clap, stand_and_clap, walk)
-     * proposed. The clapping is nearer to other performers' squats and jogs than to anything of
-     * this performer's, and it is more than half the take: the unknown threshold is measured on
-     * the samples matched by the performer's own takes (the walk), so the claps stay unlabelled
-     * (1476 of 1510 frames; with the median over every sample, none) and the walk keeps its label.
+     * one nearest its middle, as loso.py --folds half), one half curated with the three mocap6
+     * takes, the other proposed: its exercises the curated half lacks stay unlabelled and its
+     * walk keeps its label.
+     * - Curated first half (walk, look_around), proposed second (clap, stand_and_clap, walk): the
+     *   clapping is nearer other performers' squats and jogs than anything of this performer's,
+     *   and more than half the take. The threshold is measured on the samples the performer's own
+     *   takes match best (the walk): 1476 of 1510 frames stay unlabelled (with the median over
+     *   every sample, none).
+     * - Curated second half, proposed first: the look-around is nearest the performer's own clap
+     *   and more than half the take, so it moves even that median (threshold 44, 336 of 1140
+     *   frames left); the separation of the curated half's own exercises (18) bounds it: 1140.
      */
+    void knownPerformerKeepsUnknownExercisesUnknown_data()
+    {
+        QTest::addColumn<int>("curated");
+        QTest::addColumn<QByteArray>("curatedTruth");
+        QTest::addColumn<int>("unknownFirst");
+        QTest::addColumn<int>("unknownEnd");
+        QTest::addColumn<int>("walkFirst");
+        QTest::addColumn<int>("walkEnd");
+        // Each half's truth in its own frames: walk 0-1019, look_around 1020-2159 | clap 0-669, stand_and_clap 670-1509, walk 1510-2633.
+        QTest::newRow("second half, first curated")
+            << 1
+            << QByteArray(R"({"take": "86_09_1", "fps": 120, "frames": 2160, "cuts": [1020],
+                "segments": [{"start": 0, "end": 1019, "label": "walk"}, {"start": 1020, "end": 2159, "label": "look_around"}]})")
+            << 0 << 1510 << 1510 << 2634;
+        QTest::newRow("first half, second curated")
+            << 2
+            << QByteArray(R"({"take": "86_09_2", "fps": 120, "frames": 2634, "cuts": [670, 1510],
+                "segments": [{"start": 0, "end": 669, "label": "clap"}, {"start": 670, "end": 1509, "label": "stand_and_clap"},
+                             {"start": 1510, "end": 2633, "label": "walk"}]})")
+            << 1020 << 2160 << 0 << 1020;
+    }
+
     void knownPerformerKeepsUnknownExercisesUnknown()
     {
         REQUIRE_CLI();
+        QFETCH(int, curated);
+        QFETCH(QByteArray, curatedTruth);
+        QFETCH(int, unknownFirst);
+        QFETCH(int, unknownEnd);
+        QFETCH(int, walkFirst);
+        QFETCH(int, walkEnd);
         QTemporaryDir dir;
         const QString halves = dir.filePath(QStringLiteral("halves"));
         testing::CliRun r = runCli({QStringLiteral("export"), kData + QStringLiteral("/cmu/asf_amc/86_09.amc"), QStringLiteral("--cuts"), QStringLiteral("2160"),
                                     QStringLiteral("--out"), halves, QStringLiteral("--template"), QStringLiteral("{take}_{index}")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        const QString first = halves + QStringLiteral("/86_09_1.bvh"), second = halves + QStringLiteral("/86_09_2.bvh");
-        const QString p = makeProject(dir, {take("13_29"), take("13_30"), take("14_14"), first});
+        const QString curatedName = QStringLiteral("86_09_%1").arg(curated), proposedName = QStringLiteral("86_09_%1").arg(3 - curated);
+        const QString p = makeProject(dir, {take("13_29"), take("13_30"), take("14_14"), halves + QLatin1Char('/') + curatedName + QStringLiteral(".bvh")});
         QVERIFY(!p.isEmpty());
         const QString gt = dir.filePath(QStringLiteral("gt"));
         QVERIFY(QDir().mkpath(gt));
         for (const char *t : {"13_29", "13_30", "14_14"})
             QVERIFY(QFile::copy(kData + QStringLiteral("/groundtruth/") + QLatin1String(t) + QStringLiteral(".json"),
                                 gt + QLatin1Char('/') + QLatin1String(t) + QStringLiteral(".json")));
-        QFile half(gt + QStringLiteral("/86_09_1.json"));
+        QFile half(gt + QLatin1Char('/') + curatedName + QStringLiteral(".json"));
         QVERIFY(half.open(QIODevice::WriteOnly));
-        half.write(R"({"take": "86_09_1", "fps": 120, "frames": 2160, "cuts": [1020],
-                       "segments": [{"start": 0, "end": 1019, "label": "walk"}, {"start": 1020, "end": 2159, "label": "look_around"}]})");
+        half.write(curatedTruth);
         half.close();
         r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), gt});
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        r = runCli({QStringLiteral("detect"), second, QStringLiteral("--method"), QStringLiteral("library"), QStringLiteral("--library"), p, QStringLiteral("--json")});
+        r = runCli({QStringLiteral("detect"), halves + QLatin1Char('/') + proposedName + QStringLiteral(".bvh"), QStringLiteral("--method"),
+                    QStringLiteral("library"), QStringLiteral("--library"), p, QStringLiteral("--json")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        // The second half's truth, in its own frames: clap 0-669, stand_and_clap 670-1509, walk 1510-2633.
-        int clapLeft = 0, walkRight = 0;
+        int unknownLeft = 0, walkRight = 0;
         QString clips;
         for (const QJsonValue &v : QJsonDocument::fromJson(r.out).object().value(QStringLiteral("clips")).toArray()) {
             const QJsonObject c = v.toObject();
@@ -456,12 +488,12 @@ private slots:
             const int a = c.value(QStringLiteral("first")).toInt(), b = c.value(QStringLiteral("last")).toInt();
             clips += QStringLiteral("%1-%2 %3; ").arg(a).arg(b).arg(label.isEmpty() ? QStringLiteral("unknown") : label);
             for (int f = a; f <= b; ++f) {
-                clapLeft += f < 1510 && label.isEmpty();
-                walkRight += f >= 1510 && label == QLatin1String("walk");
+                unknownLeft += f >= unknownFirst && f < unknownEnd && label.isEmpty();
+                walkRight += f >= walkFirst && f < walkEnd && label == QLatin1String("walk");
             }
         }
-        QVERIFY2(clapLeft >= 0.9 * 1510, qPrintable(clips));
-        QVERIFY2(walkRight >= 0.9 * 1124, qPrintable(clips));
+        QVERIFY2(unknownLeft >= 0.9 * (unknownEnd - unknownFirst), qPrintable(clips));
+        QVERIFY2(walkRight >= 0.9 * (walkEnd - walkFirst), qPrintable(clips));
     }
 
     /** A library without a curated take: a clear message and the change-point detector's cuts. */

@@ -127,7 +127,7 @@ def loto(verbose=True):
             print(f'{held}: changept {fmt_cut([rc])}')
             kr, kn, ur, un = ls
             print(f'{held}: labels known {kr}/{kn} = {kr / max(kn, 1):.3f}; unknown left unlabelled {ur}/{un}; '
-                  f'relabels {le}/{len(gt["segments"])}; thr {out["threshold"]:.2f} offset {out["offset"] + 0.0:+.1f} fr '
+                  f'relabels {le}/{len(gt["segments"])}; thr {out["threshold"]:.2f} (own exercises {out["separation"]:.2f} apart) offset {out["offset"] + 0.0:+.1f} fr '
                   f'(own performer in the library: {out["same_performer"]}; gap {out["gap"]:.3f}); '
                   f'{time.time() - t0:.1f}s')
             print(f'   cuts {out["cuts"]}  true {gt["cuts"]}')
@@ -171,7 +171,7 @@ def unknown(verbose=True):
             tot += (kr, kn, du, dn)
             if verbose:
               print(f'{held} without {L:16s}: dropped frames unlabelled {du}/{dn} = {du / dn:.3f}; '
-                  f'known accuracy {kr / kn:.3f}; cuts ±0.5 {rc[0.5][0]}/{rc[0.5][1]}/{rc[0.5][2]}; thr {out["threshold"]:.2f}; '
+                  f'known accuracy {kr / kn:.3f}; cuts ±0.5 {rc[0.5][0]}/{rc[0.5][1]}/{rc[0.5][2]}; thr {out["threshold"]:.2f} (own exercises {out["separation"]:.2f} apart); '
                   f'proposed {" ".join(map(str, out["cuts"]))}',
                   flush=True)
     kr, kn, du, dn = tot

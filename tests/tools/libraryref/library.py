@@ -38,6 +38,7 @@ SCALE_FLOOR, VEL_FLOOR = 0.05, 0.01   # as SequencePreparer::statistics
 # window mean. FAST = False is the exact computation (every window, every library sample).
 FAST = False
 HOP = 5                 # 0.5 s = the protocol tolerance
+SEPARATION_WINDOWS = 256  # own windows the separation is measured on (bounds its cost)
 TOP_K = 2               # per label and performer group (own performer's takes / the others')
 DISTINCT = 0.95        # a clip keeps its label when its distance to it <= 0.95 x to any other
 SPLIT_RATIO = 0.5       # [5] split candidates: the change points at this share of the penalty
@@ -241,6 +242,55 @@ class LibraryDetector:
         near = np.clip(np.round((np.arange(m) - centres[0]) / HOP).astype(int), 0, len(centres) - 1)
         return dw[near], gap, own_nearest[near]
 
+    def own_separation(self, lengths, n):
+        """[6] How far apart the performer's own curated exercises lie (LabelEvidence::separation):
+        for up to SEPARATION_WINDOWS of the own takes' windows wholly in one labelled clip, evenly
+        spread, the fast path's distance to the nearest own window of another label (the same
+        take's windows within 2n left out: their stretches overlap the query); the median, 0
+        when there is none."""
+        where, desc = self._window_index(n)
+        own = self._own_takes(lengths)
+        lab = lambda k, s: self.takes[k]['lab'][min(len(self.takes[k]['z']) - 1, s + n // 2)]
+        whole = [i for i, (k, s) in enumerate(where) if own[k] and s + n <= len(self.takes[k]['z'])
+                 and (self.takes[k]['lab'][s:s + n] == lab(k, s)).all()]
+        if not whole:
+            return 0.0
+        count = min(len(whole), SEPARATION_WINDOWS)
+        queries = [whole[i * len(whole) // count] for i in range(count)]
+        dd = ml.sq_dists(desc[queries], desc)
+        wl = np.array([lab(k, s) for k, s in where])
+        near = []
+        for qi, w in enumerate(queries):
+            k, s = where[w]
+            l = wl[w]
+            qz = self.takes[k]['z'][s:s + n]
+            row = np.full(len(self.vocab), np.inf)
+            for j in range(len(self.vocab)):
+                if j == l:
+                    continue
+                idx = np.array([i for i, (k2, s2) in enumerate(where)
+                                if own[k2] and wl[i] == j and (k2 != k or abs(s2 - s) >= 2 * n)], dtype=int)
+                if len(idx) == 0:
+                    continue
+                K = min(TOP_K, len(idx))
+                for i in idx[np.argpartition(dd[qi, idx], K - 1)[:K]]:
+                    k2, s2 = where[i]
+                    t = self.takes[k2]
+                    a, b = max(0, s2 - n // 2), min(len(t['z']), s2 + n + n // 2)
+                    D = ml.sq_dists(qz, t['z'][a:b])
+                    D[:, t['lab'][a:b] < 0] = np.inf
+                    cost, begin = subsequence_dtw(D, [0], n)
+                    ok = np.isfinite(cost[0])
+                    mid = (np.maximum(begin[0], 0) + np.arange(b - a)) // 2
+                    labm = np.where(ok, t['lab'][a:b][mid], -1)
+                    for jj in np.unique(labm[labm >= 0]):
+                        row[jj] = min(row[jj], cost[0][labm == jj].min())
+            row[l] = np.inf          # a stretch may reach a clip of the query's own label
+            near.append(row.min())
+        near = np.array(near)
+        near = near[np.isfinite(near)]
+        return float(np.median(near)) if len(near) else 0.0
+
     # --- [4] change points ----------------------------------------------------------------
     @staticmethod
     def cut_candidates(th, ft, penalty_ratio=1.0):
@@ -398,6 +448,13 @@ class LibraryDetector:
         # library does not know must not move it
         ref = fin & own_nearest if (fin & own_nearest).any() else fin
         threshold = ACCEPT_FACTOR * float(np.median(best[ref])) if ref.any() else 0.0
+        # ... and at most how far apart the performer's own curated exercises lie: an exercise
+        # the library does not know that is nearest one of the performer's own labels moves
+        # even that median
+        separation = (self.own_separation(lengths, min(m, int(round(QUERY_SECONDS * RATE_HZ)) | 1))
+                      if any(self._own_takes(lengths)) else 0.0)
+        if separation > 0:
+            threshold = min(threshold, separation)
         votes = np.where(best <= threshold, dl.argmin(1), -1)
         # [4] segments between the change-point cuts (samples)
         cand = self.cut_candidates(th, ft)
@@ -445,7 +502,7 @@ class LibraryDetector:
             known = self._known(np.minimum(dl, threshold), votes, a, b, l)   # no supporting window, or hardly nearer: unknown
             clips.append({'first': fe[i], 'last': fe[i + 1] - 1, 'label': self.vocab[l] if known else None,
                           'confidence': confidence(int(np.sum(votes[a:b] == l)), b - a) if known else 0.0})
-        return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'step': step, 'offset': shift,
+        return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'separation': separation, 'step': step, 'offset': shift,
                 'same_performer': same_performer, 'gap': gap}
 
 
