@@ -17,6 +17,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <numeric>
 
 namespace mocapcut {
@@ -121,7 +122,14 @@ struct LabelLibrary::Data {
     Eigen::MatrixXf windowMeans;               ///< 48 x W
 
     void indexWindows();
-    std::vector<std::vector<int>> windowsByLabelAndPerformer(const std::vector<float> &boneLengths, bool &anyOwn) const;
+    // LabelEvidence::separation per set of own takes (a performer): it depends on the library
+    // only, and costs more than the proposal of a short take.
+    mutable std::mutex separationMutex;
+    mutable std::vector<std::pair<std::vector<char>, double>> separations;
+
+    std::vector<char> ownTakes(const std::vector<float> &boneLengths) const;
+    std::vector<std::vector<int>> windowsByLabelAndPerformer(const std::vector<char> &ownTake) const;
+    double separationOf(const std::vector<char> &ownTake, const std::vector<std::vector<int>> &windowsOf) const;
     void alignQuery(const float *query, int queryLength, const std::vector<std::vector<int>> &windowsOf,
                     const WindowPrefilter &prefilter, float *row) const;
     double ownSeparation(const std::vector<std::vector<int>> &windowsOf) const;
@@ -518,14 +526,19 @@ std::vector<int> viterbiLabels(const std::vector<int> &edges, const LabelEvidenc
 
 } // namespace
 
+/** Per library take: whether it is of the performer with these bone lengths. */
+std::vector<char> LabelLibrary::Data::ownTakes(const std::vector<float> &boneLengths) const
+{
+    std::vector<char> own(takes.size(), 0);
+    for (size_t k = 0; k < takes.size(); ++k)
+        own[k] = LabelLibrary::samePerformer(takes[k].boneLengths, boneLengths);
+    return own;
+}
+
 /** Per label (2 x L slots: label l of the take's own performer at 2l, of the others at 2l + 1) the library windows. */
-std::vector<std::vector<int>> LabelLibrary::Data::windowsByLabelAndPerformer(const std::vector<float> &boneLengths, bool &anyOwn) const
+std::vector<std::vector<int>> LabelLibrary::Data::windowsByLabelAndPerformer(const std::vector<char> &ownTake) const
 {
     const int L = static_cast<int>(vocabulary.size());
-    std::vector<char> ownTake(takes.size(), 0);
-    anyOwn = false;
-    for (size_t k = 0; k < takes.size(); ++k)
-        anyOwn |= (ownTake[k] = LabelLibrary::samePerformer(takes[k].boneLengths, boneLengths));
     std::vector<std::vector<int>> out(static_cast<size_t>(2 * L));
     for (size_t w = 0; w < windows.size(); ++w) {
         const int group = ownTake[windows[w].first] ? 0 : 1;
@@ -647,6 +660,21 @@ double LabelLibrary::Data::ownSeparation(const std::vector<std::vector<int>> &wi
     return medianOf(std::move(finite));
 }
 
+/** ownSeparation() for these own takes, computed once per library and performer. */
+double LabelLibrary::Data::separationOf(const std::vector<char> &ownTake, const std::vector<std::vector<int>> &windowsOf) const
+{
+    {
+        const std::lock_guard<std::mutex> lock(separationMutex);
+        for (const auto &[key, value] : separations)
+            if (key == ownTake)
+                return value;
+    }
+    const double value = ownSeparation(windowsOf); // outside the lock: concurrent proposals may both compute it
+    const std::lock_guard<std::mutex> lock(separationMutex);
+    separations.emplace_back(ownTake, value);
+    return value;
+}
+
 /**
  * Steps 1-3: the take's samples standardised with the library's statistics, query windows
  * every kHop samples, their distance to every label (own performer's takes and, scaled by the
@@ -668,11 +696,13 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     const Eigen::MatrixXf cross = qw.means.transpose() * windowMeans; // one GEMM for every query and window
     const Eigen::RowVectorXf wn = windowMeans.colwise().squaredNorm();
     const Eigen::VectorXf qn = qw.means.colwise().squaredNorm().transpose();
-    const std::vector<std::vector<int>> windowsOf = windowsByLabelAndPerformer(samples.boneLengths, anyOwn);
+    const std::vector<char> ownTake = ownTakes(samples.boneLengths);
+    anyOwn = std::find(ownTake.begin(), ownTake.end(), 1) != ownTake.end();
+    const std::vector<std::vector<int>> windowsOf = windowsByLabelAndPerformer(ownTake);
     ownLabel.assign(windowsOf.size() / 2, 0); // one per label
     for (size_t l = 0; l < ownLabel.size(); ++l)
         ownLabel[l] = !windowsOf[2 * l].empty();
-    evidence.separation = anyOwn ? ownSeparation(windowsOf) : 0.0;
+    evidence.separation = anyOwn ? separationOf(ownTake, windowsOf) : 0.0;
     // Per query window (a column): the nearest distance of each label among the own
     // performer's windows, then among the others'.
     Eigen::MatrixXf nearest = Eigen::MatrixXf::Constant(2 * L, Q, kInf);

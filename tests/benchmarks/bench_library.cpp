@@ -107,6 +107,18 @@ void BM_LibraryProposal10MinAgainst1Hour(benchmark::State &state)
 }
 BENCHMARK(BM_LibraryProposal10MinAgainst1Hour)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
 
+/** A take as long as a curated one (about 18 s) against the hour as 200 takes: what `project add` of a short take costs. */
+void BM_LibraryProposal18sAgainst200Takes(benchmark::State &state)
+{
+    static const LabelLibrary library = LabelLibrary::build(twoHundredTakes());
+    static const testing::AnnotatedTake take = slice(concatenation(10), 0, 2160);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(library.propose(take.features, take.directions, take.boneLengths));
+    state.counters["takeFrames"] = take.features.frameCount;
+    state.counters["libraryTakes"] = library.takeCount();
+}
+BENCHMARK(BM_LibraryProposal18sAgainst200Takes)->Unit(benchmark::kMillisecond)->Iterations(10)->MeasureProcessCPUTime()->UseRealTime();
+
 void BM_LibraryProposal10MinAgainst200Takes(benchmark::State &state)
 {
     static const LabelLibrary library = LabelLibrary::build(twoHundredTakes());
