@@ -223,24 +223,29 @@ class LibraryDetector:
                 K = min(TOP_K, len(idx))
                 top = idx[np.argpartition(dd[:, idx], K - 1, axis=1)[:, :K]]
                 for q, s0 in enumerate(starts):
-                    qz = z[s0:s0 + n]
                     for w in top[q]:
-                        k, s = where[w]
-                        t = self.takes[k]
-                        a, b = max(0, s - n // 2), min(len(t['z']), s + n + n // 2)
-                        D = ml.sq_dists(qz, t['z'][a:b])
-                        D[:, t['lab'][a:b] < 0] = np.inf
-                        cost, begin = subsequence_dtw(D, [0], n)
-                        ok = np.isfinite(cost[0])
-                        if not ok.any():
-                            continue
-                        mid = (np.maximum(begin[0], 0) + np.arange(b - a)) // 2
-                        labm = np.where(ok, t['lab'][a:b][mid], -1)
-                        for j in np.unique(labm[labm >= 0]):
-                            d2[q, g, j] = min(d2[q, g, j], cost[0][labm == j].min())
+                        self._align_stretch(z[s0:s0 + n], where[w], n, d2[q, g])
         dw, gap, own_nearest = self.combine_groups(d2, any(own))
         near = np.clip(np.round((np.arange(m) - centres[0]) / HOP).astype(int), 0, len(centres) - 1)
         return dw[near], gap, own_nearest[near]
+
+    def _align_stretch(self, qz, window, n, row):
+        """The fast path's alignment of query qz against the library stretch [s - n/2, s + 3n/2)
+        around window (take, s): row[l] lowered to the least cost of a subsequence whose middle
+        sample is labelled l."""
+        k, s = window
+        t = self.takes[k]
+        a, b = max(0, s - n // 2), min(len(t['z']), s + n + n // 2)
+        D = ml.sq_dists(qz, t['z'][a:b])
+        D[:, t['lab'][a:b] < 0] = np.inf
+        cost, begin = subsequence_dtw(D, [0], n)
+        ok = np.isfinite(cost[0])
+        if not ok.any():
+            return
+        mid = (np.maximum(begin[0], 0) + np.arange(b - a)) // 2
+        labm = np.where(ok, t['lab'][a:b][mid], -1)
+        for j in np.unique(labm[labm >= 0]):
+            row[j] = min(row[j], cost[0][labm == j].min())
 
     def own_separation(self, lengths, n):
         """[6] How far apart the performer's own curated exercises lie (LabelEvidence::separation):
@@ -274,17 +279,7 @@ class LibraryDetector:
                     continue
                 K = min(TOP_K, len(idx))
                 for i in idx[np.argpartition(dd[qi, idx], K - 1)[:K]]:
-                    k2, s2 = where[i]
-                    t = self.takes[k2]
-                    a, b = max(0, s2 - n // 2), min(len(t['z']), s2 + n + n // 2)
-                    D = ml.sq_dists(qz, t['z'][a:b])
-                    D[:, t['lab'][a:b] < 0] = np.inf
-                    cost, begin = subsequence_dtw(D, [0], n)
-                    ok = np.isfinite(cost[0])
-                    mid = (np.maximum(begin[0], 0) + np.arange(b - a)) // 2
-                    labm = np.where(ok, t['lab'][a:b][mid], -1)
-                    for jj in np.unique(labm[labm >= 0]):
-                        row[jj] = min(row[jj], cost[0][labm == jj].min())
+                    self._align_stretch(qz, where[i], n, row)
             row[l] = np.inf          # a stretch may reach a clip of the query's own label
             near.append(row.min())
         near = np.array(near)
