@@ -120,6 +120,7 @@ struct LabelLibrary::Data {
     std::vector<std::pair<size_t, int>> windows; ///< (take, start)
     std::vector<int> windowLabel;
     Eigen::MatrixXf windowMeans;               ///< 48 x W
+    Eigen::RowVectorXf windowNorms;            ///< |window mean|^2, W (the prefilter's)
 
     void indexWindows();
     // LabelEvidence::separation per set of own takes (a performer): it depends on the library
@@ -317,6 +318,7 @@ void LabelLibrary::Data::indexWindows()
     windowMeans.resize(kZDims, static_cast<Eigen::Index>(means.size()));
     for (size_t w = 0; w < means.size(); ++w)
         windowMeans.col(static_cast<Eigen::Index>(w)) = means[w];
+    windowNorms = windowMeans.colwise().squaredNorm();
 }
 
 LabelLibrary LabelLibrary::build(const std::vector<CuratedTake> &curated, const std::atomic<bool> *cancel)
@@ -633,7 +635,6 @@ double LabelLibrary::Data::ownSeparation(const std::vector<std::vector<int>> &wi
         queryMeans.col(static_cast<Eigen::Index>(i)) = windowMeans.col(queries[i]);
     }
     const Eigen::MatrixXf cross = queryMeans.transpose() * windowMeans;
-    const Eigen::RowVectorXf wn = windowMeans.colwise().squaredNorm();
     const Eigen::VectorXf qn = queryMeans.colwise().squaredNorm().transpose();
     std::vector<double> nearest(count, std::numeric_limits<double>::infinity());
     std::vector<size_t> index(count);
@@ -650,7 +651,7 @@ double LabelLibrary::Data::ownSeparation(const std::vector<std::vector<int>> &wi
             }
         std::vector<float> row(static_cast<size_t>(2 * L), kInf);
         const Eigen::Index column = static_cast<Eigen::Index>(i);
-        alignQuery(takes[take].z.data() + static_cast<size_t>(s) * kZDims, n, others, WindowPrefilter{cross, wn, qn(column), column},
+        alignQuery(takes[take].z.data() + static_cast<size_t>(s) * kZDims, n, others, WindowPrefilter{cross, windowNorms, qn(column), column},
                    row.data());
         row[static_cast<size_t>(l)] = kInf; // a stretch around another label's window may reach a clip of the query's label
         nearest[i] = *std::min_element(row.begin(), row.begin() + L);
@@ -694,7 +695,6 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
     const QueryWindows qw = queryWindows(z, m, queryLength);
     const int Q = static_cast<int>(qw.centres.size());
     const Eigen::MatrixXf cross = qw.means.transpose() * windowMeans; // one GEMM for every query and window
-    const Eigen::RowVectorXf wn = windowMeans.colwise().squaredNorm();
     const Eigen::VectorXf qn = qw.means.colwise().squaredNorm().transpose();
     const std::vector<char> ownTake = ownTakes(samples.boneLengths);
     anyOwn = std::find(ownTake.begin(), ownTake.end(), 1) != ownTake.end();
@@ -713,7 +713,7 @@ bool LabelLibrary::Data::labelDistances(const LabelSamples &samples, const Grid 
         if (cancel && cancel->load(std::memory_order_relaxed))
             return;
         const Eigen::Index column = static_cast<Eigen::Index>(q);
-        const WindowPrefilter prefilter{cross, wn, qn(column), column};
+        const WindowPrefilter prefilter{cross, windowNorms, qn(column), column};
         alignQuery(zSamples.col(qw.starts[q]).data(), queryLength, windowsOf, prefilter, nearest.col(column).data());
     });
     if (cancel && cancel->load())
