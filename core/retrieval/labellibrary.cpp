@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "labellibrary.h"
 
+#include "cliplabels.h"
+#include "exercisesplit.h"
 #include "labelevidence.h"
 #include "recognitioncuts.h"
 #include "subsequencedtw.h"
@@ -424,106 +426,22 @@ std::vector<int> clipEdges(const std::vector<int> &changePoints, const Grid &g)
     return edges;
 }
 
+/** The split candidates of step 5 (frames) as samples of grid g, sorted. */
+std::vector<int> gridSamples(const std::vector<int> &frames, const Grid &g)
+{
+    std::vector<int> out;
+    out.reserve(frames.size());
+    for (int f : frames)
+        out.push_back(sampleOf(g, f));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 /** The change-point detector's minimum clip, in samples: the shortest part a split may leave. */
 int minimumClipSamples()
 {
     const ChangePointSettings cp;
     return std::max(1, static_cast<int>(std::lround(cp.minSegmentSeconds * LabelLibrary::kRateHz)));
-}
-
-/**
- * Step 5: each clip is cut at the split candidates at least a minimum clip from its ends into
- * pieces; each piece takes its cheapest label (summed LabelEvidence::cost(), as steps 5b and 6),
- * equal neighbours join; where that label changes the clip is cut if every part keeps its label.
- */
-std::vector<int> splitWhereTwoExercises(const std::vector<int> &edges, const std::vector<int> &splitPoints, const Grid &g,
-                                        const LabelEvidence &evidence)
-{
-    const int minClip = minimumClipSamples();
-    std::vector<int> splits;
-    for (int c : splitPoints)
-        splits.push_back(sampleOf(g, c));
-    std::sort(splits.begin(), splits.end());
-    std::vector<int> split{0};
-    std::vector<double> s;
-    for (size_t k = 0; k + 1 < edges.size(); ++k) {
-        const int a = edges[k], b = edges[k + 1];
-        std::vector<int> pieces{a};
-        for (int w : splits)
-            if (w >= a + minClip && w <= b - minClip && w > pieces.back())
-                pieces.push_back(w);
-        pieces.push_back(b);
-        std::vector<int> partEdges{a}, partLabels;
-        for (size_t p = 0; p + 1 < pieces.size(); ++p) {
-            evidence.costs(pieces[p], pieces[p + 1], s);
-            const int l = static_cast<int>(std::min_element(s.begin(), s.end()) - s.begin());
-            if (!partLabels.empty() && partLabels.back() == l)
-                continue;
-            if (!partLabels.empty())
-                partEdges.push_back(pieces[p]);
-            partLabels.push_back(l);
-        }
-        partEdges.push_back(b);
-        bool all = partLabels.size() > 1;
-        for (size_t p = 0; all && p < partLabels.size(); ++p) {
-            evidence.costs(partEdges[p], partEdges[p + 1], s);
-            all = evidence.keepsLabel(partEdges[p], partEdges[p + 1], partLabels[p], s);
-        }
-        if (all)
-            split.insert(split.end(), partEdges.begin() + 1, partEdges.end() - 1);
-        split.push_back(b);
-    }
-    return split;
-}
-
-/**
- * Step 6: a label per clip (the states: the L labels, then unknown = L) by a Viterbi over the
- * clips between edges; a clip costs its summed LabelEvidence::cost() for the label (each sample's
- * distance, at most the threshold), unknown costs the threshold per sample; neighbours never
- * share a known label. segCost gets each clip's costs. Whether a clip keeps its label is
- * decided afterwards, by keepsLabel() on these costs (a column of segCost per clip).
- */
-std::vector<int> viterbiLabels(const std::vector<int> &edges, const LabelEvidence &evidence, Eigen::MatrixXd &segCost)
-{
-    const int L = evidence.labels;
-    const int S = static_cast<int>(edges.size()) - 1;
-    const int states = L + 1;
-    segCost = Eigen::MatrixXd::Zero(states, S);
-    std::vector<double> s;
-    auto edge = edges.begin();
-    for (int k = 0; k < S; ++k, ++edge) {
-        const int a = edge[0], b = edge[1];
-        evidence.costs(a, b, s);
-        std::copy(s.begin(), s.end(), segCost.col(k).data());
-        segCost(L, k) = evidence.threshold * (b - a);
-    }
-    const double inf = std::numeric_limits<double>::infinity();
-    Eigen::VectorXd total = segCost.col(0);
-    std::vector<Eigen::VectorXi> back;
-    for (int k = 1; k < S; ++k) {
-        Eigen::VectorXi arg = Eigen::VectorXi::Zero(states);
-        Eigen::VectorXd next(states);
-        for (int j = 0; j < states; ++j) {
-            double bestValue = inf;
-            int bestState = 0;
-            for (int i = 0; i < states; ++i) {
-                const double v = total(i) + ((i == j && j < L) ? inf : 0.0);
-                if (v < bestValue) {
-                    bestValue = v;
-                    bestState = i;
-                }
-            }
-            arg(j) = bestState;
-            next(j) = bestValue + segCost(j, k);
-        }
-        total = std::move(next);
-        back.push_back(std::move(arg));
-    }
-    std::vector<int> labels{static_cast<int>(std::min_element(total.data(), total.data() + states) - total.data())};
-    for (auto it = back.rbegin(); it != back.rend(); ++it)
-        labels.push_back((*it)(labels.back()));
-    std::reverse(labels.begin(), labels.end());
-    return labels;
 }
 
 } // namespace
@@ -765,7 +683,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
 
     std::vector<int> edges = clipEdges(samples.changePoints, g);
     if (samples.hasSplitPoints && L > 1 && !samples.splitPoints.empty())
-        edges = splitWhereTwoExercises(edges, samples.splitPoints, g, evidence);
+        edges = splitWhereTwoExercises(edges, gridSamples(samples.splitPoints, g), evidence, minimumClipSamples());
     if (evidence.ownPerformer && L > 1)
         edges = cutWhereRecognitionChanges(edges, evidence, minimumClipSamples()).edges;
     Eigen::MatrixXd segCost;
