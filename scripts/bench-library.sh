@@ -9,6 +9,8 @@
 #   show      mocapcut-cli project show P        (the JSON listing)
 #   similar   mocapcut-cli similar P --take take-0002 --range 1000:1400 (whole library; 100:400 for short takes)
 #   library   mocapcut-cli detect NEW --method library --library P (one new take, 13_31)
+#   automatic mocapcut-cli detect NEW --library P, the Automatic choice computed (each curated
+#             take, at most 40, held out from the others), then kept: the same again, reusing it
 #   editor    the editor opening P (MOCAPCUT_OPEN_BENCHMARK=1 build/app/mocapcut P, under xvfb-run): it
 #             prints when the window is usable (and the CPU time used by then), whether the first take's chart is drawn by then
 #             (from the feature cache) and when its motion is in, then the time to switch to
@@ -62,6 +64,9 @@ for N in "$@"; do
   [ -z "$FRAMES" ] || RANGE=100:400
   measure similar "$CLI" similar "$P" --take take-0002 --range "$RANGE" --json
   measure library "$CLI" detect "$NEW" --method library --library "$P"
+  rm -f "$P-cache/automatic-choice.json"
+  measure automatic "$CLI" detect "$NEW" --library "$P"
+  measure kept "$CLI" detect "$NEW" --library "$P"
   if [ -x "$GUI" ] && command -v xvfb-run > /dev/null; then
     H=$(mktemp -d)
     HOME=$H XDG_CONFIG_HOME=$H/c XDG_DATA_HOME=$H/d XDG_CACHE_HOME=$H/k MOCAPCUT_OPEN_BENCHMARK=1 \

@@ -235,6 +235,13 @@
             <numerusform>hint: move the missing files back, or give the takes their new place: &quot;source&quot; in the project file, or Take ▸ Locate Source File… in the editor (%n takes without a source file)</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>choosing the detector: %n curated take(s) each held out from the others…</source>
+        <translation>
+            <numerusform>choosing the detector: %n curated take held out from the others…</numerusform>
+            <numerusform>choosing the detector: %n curated takes each held out from the others…</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

@@ -1853,6 +1853,12 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>skipped: its source file is missing</source>
         <translation>已跳过：源文件缺失</translation>
     </message>
+    <message numerus="yes">
+        <source>choosing the detector: %n curated take(s) each held out from the others…</source>
+        <translation>
+            <numerusform>正在选择检测器：%n 个已整理的运动序列逐一留出，用其余序列检验……</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

@@ -4,8 +4,12 @@
 #include "clicommand.h"
 #include "cliproject.h"
 
+#include "library/cachedchoice.h"
+
 #include <QCoreApplication>
 #include <QThread>
+
+#include <algorithm>
 
 namespace mocapcut::cli {
 
@@ -66,6 +70,17 @@ bool openCachedForCli(const QString &path, const ProjectCacheOptions &options, C
     }
     printLoadWarnings(out.loaded);
     return true;
+}
+
+DetectorChoice automaticChoiceForCli(const CachedProject &project, const std::vector<CuratedTake> &curated)
+{
+    const int heldOut = std::min<int>(static_cast<int>(curated.size()), DetectorChooser::kMaxHeldOutTakes);
+    const DetectorChoice choice = keptDetectorChoice(detectorChoicePath(project.cacheDir), curated, [heldOut] {
+        writeErr(QCoreApplication::translate("Cli", "choosing the detector: %n curated take(s) each held out from the others…", nullptr, heldOut)
+                 + QLatin1Char('\n'));
+    });
+    writeErr(choice.explanation() + QLatin1Char('\n'));
+    return choice;
 }
 
 } // namespace mocapcut::cli

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "project/projectcache.h"
+#include "retrieval/detectorchooser.h"
 
 #include <QCommandLineParser>
 
@@ -19,5 +20,12 @@ int cacheOptionsFromParser(const QCommandLineParser &parser, ProjectCacheOptions
  * cannot be read (message printed).
  */
 bool openCachedForCli(const QString &path, const ProjectCacheOptions &options, CachedProject &out);
+
+/**
+ * The Automatic detector's choice over a project's curated takes (cachedCuratedTakes(project)),
+ * the one kept in its cache folder when they have not changed since (keptDetectorChoice()),
+ * else computed (a line on stderr says so first) and kept. Its explanation goes to stderr.
+ */
+DetectorChoice automaticChoiceForCli(const CachedProject &project, const std::vector<CuratedTake> &curated);
 
 } // namespace mocapcut::cli

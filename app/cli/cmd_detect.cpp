@@ -369,8 +369,7 @@ public:
             curated = cachedCuratedTakes(cache);
             if (automatic) {
                 // No --method: the detector the project's curated takes favour (leave-one-take-out).
-                const DetectorChoice choice = DetectorChooser::choose(curated);
-                writeErr(choice.explanation() + QLatin1Char('\n'));
+                const DetectorChoice choice = automaticChoiceForCli(cache, curated);
                 params.method = choice.method;
                 if (!parser.isSet(QStringLiteral("param")))
                     params.param = choice.param;

@@ -405,8 +405,7 @@ private:
                                                                 : detectorForNewTake(curatedTakeCount(project), QString::fromLatin1(ChangePointDetector::kId));
         if (!parser.isSet(QStringLiteral("method")) && !parser.isSet(QStringLiteral("no-detect")) && curatedTakeCount(project) >= 2) {
             // Automatic: the detector the curated takes favour, each held out from the others.
-            const DetectorChoice choice = DetectorChooser::choose(cachedCuratedTakes(cache));
-            writeErr(choice.explanation() + QLatin1Char('\n'));
+            const DetectorChoice choice = automaticChoiceForCli(cache, cachedCuratedTakes(cache));
             method = choice.method;
             if (!parser.isSet(QStringLiteral("param")))
                 params.param = choice.param;

@@ -171,7 +171,7 @@ private slots:
         const QJsonArray added = statsJson(p).value(QStringLiteral("uncurated")).toArray();
         QCOMPARE(added.size(), 1);
         QCOMPARE(added[0].toObject().value(QStringLiteral("method")).toString(),
-                 r.err.startsWith("Learned from this project") ? QStringLiteral("library") : QStringLiteral("changepoint"));
+                 r.err.contains("Learned from this project") ? QStringLiteral("library") : QStringLiteral("changepoint"));
     }
 
     /** Takes added without detection have no record; bad input exits 2 (a file) or 1 (arguments). */
