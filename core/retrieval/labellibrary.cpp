@@ -104,6 +104,19 @@ struct WindowPrefilter {
     float squaredDistance(int w) const { return std::max(0.0f, queryNorm + windowNorms(w) - 2.0f * cross(q, w)); }
 };
 
+/**
+ * Library windows a query of the separation (LabelEvidence::separation) must not be aligned
+ * with: the other performers', its own label's, and its own take's within radius samples of
+ * it (their stretches overlap the query's own samples). The default excludes nothing.
+ */
+struct WindowExclusion {
+    bool ownOnly = false;
+    int label = -1;
+    size_t take = std::numeric_limits<size_t>::max();
+    int start = 0;
+    int radius = 0;
+};
+
 struct LibTake {
     int m = 0;
     std::vector<float> z;     ///< m x 48
@@ -134,7 +147,7 @@ struct LabelLibrary::Data {
     std::vector<std::vector<int>> windowsByLabelAndPerformer(const std::vector<char> &ownTake) const;
     double separationOf(const std::vector<char> &ownTake, const std::vector<std::vector<int>> &windowsOf) const;
     void alignQuery(const float *query, int queryLength, const std::vector<std::vector<int>> &windowsOf,
-                    const WindowPrefilter &prefilter, float *row) const;
+                    const WindowPrefilter &prefilter, float *row, const WindowExclusion &exclude = {}) const;
     double ownSeparation(const std::vector<std::vector<int>> &windowsOf) const;
     bool labelDistances(const LabelSamples &samples, const Grid &g, const std::atomic<bool> *cancel,
                         LabelEvidence &evidence) const;
@@ -474,21 +487,26 @@ std::vector<std::vector<int>> LabelLibrary::Data::windowsByLabelAndPerformer(con
  * (own labels, then the others').
  */
 void LabelLibrary::Data::alignQuery(const float *query, int queryLength, const std::vector<std::vector<int>> &windowsOf,
-                                    const WindowPrefilter &prefilter, float *row) const
+                                    const WindowPrefilter &prefilter, float *row, const WindowExclusion &exclude) const
 {
     const int L = static_cast<int>(vocabulary.size());
     thread_local SubsequenceDtw dtw;
     thread_local std::vector<float> cost;
     thread_local std::vector<int> begin;
-    std::vector<std::pair<float, int>> near;
+    thread_local std::vector<std::pair<float, int>> near;
     for (size_t lg = 0; lg < windowsOf.size(); ++lg) {
         const std::vector<int> &ws = windowsOf[lg];
         float *labelRow = row + (lg % 2) * L;
-        if (ws.empty())
+        if (ws.empty() || (exclude.ownOnly && lg % 2 == 1) || static_cast<int>(lg / 2) == exclude.label)
             continue;
         near.clear();
-        for (int w : ws)
-            near.emplace_back(prefilter.squaredDistance(w), w);
+        for (int w : ws) {
+            const auto [take, s] = windows[static_cast<size_t>(w)];
+            if (take != exclude.take || std::abs(s - exclude.start) >= exclude.radius)
+                near.emplace_back(prefilter.squaredDistance(w), w);
+        }
+        if (near.empty())
+            continue;
         const int K = std::min<int>(kTopK, static_cast<int>(near.size()));
         std::partial_sort(near.begin(), near.begin() + K, near.end());
         for (auto candidate = near.begin(); candidate != near.begin() + K; ++candidate) {
@@ -560,17 +578,11 @@ double LabelLibrary::Data::ownSeparation(const std::vector<std::vector<int>> &wi
     QtConcurrent::blockingMap(index, [&](size_t i) {
         const auto [take, s] = windows[static_cast<size_t>(queries[i])];
         const int l = windowLabel[static_cast<size_t>(queries[i])];
-        std::vector<std::vector<int>> others(windowsOf.size());
-        for (int other = 0; other < L; ++other)
-            for (int w : windowsOf[static_cast<size_t>(2 * other)]) {
-                const auto [otherTake, otherStart] = windows[static_cast<size_t>(w)];
-                if (other != l && (otherTake != take || std::abs(otherStart - s) >= 2 * n))
-                    others[static_cast<size_t>(2 * other)].push_back(w);
-            }
-        std::vector<float> row(static_cast<size_t>(2 * L), kInf);
+        thread_local std::vector<float> row;
+        row.assign(static_cast<size_t>(2 * L), kInf);
         const Eigen::Index column = static_cast<Eigen::Index>(i);
-        alignQuery(takes[take].z.data() + static_cast<size_t>(s) * kZDims, n, others, WindowPrefilter{cross, windowNorms, qn(column), column},
-                   row.data());
+        alignQuery(takes[take].z.data() + static_cast<size_t>(s) * kZDims, n, windowsOf, WindowPrefilter{cross, windowNorms, qn(column), column},
+                   row.data(), WindowExclusion{true, l, take, s, 2 * n});
         row[static_cast<size_t>(l)] = kInf; // a stretch around another label's window may reach a clip of the query's label
         nearest[i] = *std::min_element(row.begin(), row.begin() + L);
     });
