@@ -468,15 +468,21 @@ void LibraryProposer::jobFinished()
         mChoice = result->choice;
         mChoiceKeys = job->keys;
     }
-    const std::optional<DetectorChoice> choice = job->choice ? job->choice : (result ? result->choice : std::nullopt);
+    const bool chosen = result && result->choice && !result->choice->cancelled;
+    const std::optional<DetectorChoice> choice = job->choice ? job->choice : (chosen ? result->choice : std::nullopt);
     int applied = 0;
+    bool automaticApplied = false; // the status bar says why only when a take got the choice
     const bool current = job->keys == curatedKeys();
-    for (size_t i = 0; current && result && i < job->targets.size(); ++i) {
+    // A job cancelled to start again (another take added meanwhile) stops before it proposes for
+    // every target, or before it proposes at all: the targets it has no proposal for stay queued.
+    const size_t proposed = result ? std::min(job->targets.size(), result->proposals.size()) : 0;
+    for (size_t i = 0; current && i < proposed; ++i) {
         MotionDocument *doc = job->targets[i].doc;
         const std::optional<LibraryProposal> &proposal = result->proposals[i];
         if (!doc || !proposal || proposal->cancelled || doc->features() != job->targets[i].source.features)
             continue; // stays queued when it is still there
         mExplicit.erase(std::remove(mExplicit.begin(), mExplicit.end(), QPointer<MotionDocument>(doc)), mExplicit.end());
+        automaticApplied = automaticApplied || job->targets[i].automatic;
         if (job->targets[i].automatic && choice && choice->method != QLatin1String(kLibraryMethodId)) {
             // Automatic: the change points needed fewer edits on this project's curated takes.
             mQueue.erase(std::remove(mQueue.begin(), mQueue.end(), QPointer<MotionDocument>(doc)), mQueue.end());
@@ -501,7 +507,7 @@ void LibraryProposer::jobFinished()
     if (applied > 0)
         text << tr("Proposed cuts and labels for %n take(s), learned from %1.", nullptr, applied)
                     .arg(tr("%n curated take(s)", nullptr, static_cast<int>(job->keys.size())));
-    if (choice && std::any_of(job->targets.begin(), job->targets.end(), [](const Job::Target &t) { return t.automatic; }))
+    if (choice && automaticApplied)
         text << tr("Automatic detector: %1").arg(choice->explanation());
     if (!text.isEmpty())
         emit message(text.join(QLatin1Char(' ')));

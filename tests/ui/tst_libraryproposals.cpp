@@ -367,6 +367,37 @@ private slots:
         QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
     }
 
+    /**
+     * Takes opened together (several files in File ▸ Open Take(s), or dropped at once): the
+     * second cancels the work started for the first, which stops before it has proposed
+     * anything; the work starts again and proposes for both, once each.
+     */
+    void takesOpenedTogetherAreAllProposed()
+    {
+        Project project;
+        LibraryProposer proposer(&project);
+        proposer.setDebounceInterval(50);
+        QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+        QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+        MotionDocument *first = addTake(project, "13_30");
+        MotionDocument *second = addTake(project, "13_31");
+        QSignalSpy applied(&proposer, &LibraryProposer::proposalApplied);
+        proposer.takeOpened(first);
+        proposer.takeOpened(second); // cancels the job just started for the first
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && !proposer.isBusy(), kTimeoutMs);
+        QVERIFY(proposer.choice());
+        const QString method = proposer.choice()->method;
+        for (MotionDocument *doc : {first, second}) {
+            QCOMPARE(doc->detectionParams().method, method);
+            if (method == QLatin1String("library")) {
+                QCOMPARE(doc->undoStack()->count(), 1);
+                QVERIFY(doc->cutCount() >= 3);
+            }
+        }
+        QCOMPARE(applied.count(), method == QLatin1String("library") ? 2 : 0);
+    }
+
     /** With "Learn from curated takes" off, an added take keeps the new-take detector's cuts. */
     void learningCanBeTurnedOff()
     {
