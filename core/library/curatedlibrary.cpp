@@ -143,6 +143,10 @@ std::vector<CuratedTake> curatedTakesOf(const Project &project, const MotionDocu
 
 QString curatedCutsFromTruth(const GroundTruth &truth, int frameCount, CutList &out)
 {
+    // A file made for another version of the take (trimmed, re-exported, the AMC instead of the
+    // BVH with its extra first frame) would put every cut and label off by the difference.
+    if (truth.frames > 0 && truth.frames != frameCount)
+        return QCoreApplication::translate("Evaluation", "it describes a take of %1 frames, the take has %2").arg(truth.frames).arg(frameCount);
     if (const QString why = truth.segmentProblem(frameCount); !why.isEmpty())
         return why;
     for (int c : truth.cuts)

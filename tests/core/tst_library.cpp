@@ -285,18 +285,23 @@ private slots:
     void importTruthBadFiles_data()
     {
         QTest::addColumn<QByteArray>("segments");
+        QTest::addColumn<int>("frames"); // the file's "frames" (0: not given)
         QTest::addColumn<QString>("reason");
         QTest::newRow("beyond the take") << QByteArray(R"([{"start": 1, "end": 900, "label": "A"}, {"start": 901, "end": 9000, "label": "B"}])")
-                                         << QStringLiteral("beyond the take");
+                                         << 0 << QStringLiteral("beyond the take");
         QTest::newRow("unsorted") << QByteArray(R"([{"start": 901, "end": 2000, "label": "B"}, {"start": 1, "end": 900, "label": "A"}])")
-                                  << QStringLiteral("sorted");
-        QTest::newRow("no labels") << QByteArray(R"([{"start": 1, "end": 900}, {"start": 901, "end": 2000}])") << QStringLiteral("no label");
-        QTest::newRow("no segments") << QByteArray("[]") << QStringLiteral("segments");
+                                  << 0 << QStringLiteral("sorted");
+        QTest::newRow("no labels") << QByteArray(R"([{"start": 1, "end": 900}, {"start": 901, "end": 2000}])") << 0 << QStringLiteral("no label");
+        QTest::newRow("no segments") << QByteArray("[]") << 0 << QStringLiteral("segments");
+        // Segments that fit 13_30 (2466 frames), in a file made for another version of the take.
+        QTest::newRow("another frame count") << QByteArray(R"([{"start": 1, "end": 900, "label": "A"}, {"start": 901, "end": 2000, "label": "B"}])")
+                                             << 3000 << QStringLiteral("it describes a take of 3000 frames, the take has 2466");
     }
     void importTruthBadFiles()
     {
         REQUIRE_CLI();
         QFETCH(QByteArray, segments);
+        QFETCH(int, frames);
         QFETCH(QString, reason);
         QTemporaryDir dir;
         const QString p = makeProject(dir, {take("13_30")});
@@ -305,7 +310,8 @@ private slots:
         const QString gt = dir.filePath(QStringLiteral("gt/13_30.json"));
         QFile f(gt);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(R"({"take": "13_30", "fps": 120, "cuts": [901], "segments": )" + segments + "}");
+        const QByteArray frameCount = frames > 0 ? R"("frames": )" + QByteArray::number(frames) + ", " : QByteArray();
+        f.write(R"({"take": "13_30", "fps": 120, )" + frameCount + R"("cuts": [901], "segments": )" + segments + "}");
         f.close();
         QFile before(p);
         QVERIFY(before.open(QIODevice::ReadOnly));
