@@ -2242,6 +2242,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>cut %1 has more than one window</source>
         <translation>分割点 %1 有不止一个窗口</translation>
     </message>
+    <message>
+        <source>it describes a take of %1 frames, the take has %2</source>
+        <translation>它描述的是 %1 帧的运动序列，而该运动序列有 %2 帧</translation>
+    </message>
 </context>
 <context>
     <name>EvaluationPlot</name>
@@ -3780,7 +3784,7 @@ cuts / true</source>
     <message numerus="yes">
         <source>Proposed cuts and labels for %n take(s), learned from %1.</source>
         <translation>
-            <numerusform>已为 %n 个运动序列给出从 %1 学习到的分割点和标签。</numerusform>
+            <numerusform>已为 %n 个运动序列给出从 %1学习到的分割点和标签。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
@@ -4535,6 +4539,10 @@ Take ▸ Locate Source File… points the take at the file where it is now; its 
     <message>
         <source>Labels accepted</source>
         <translation>接受的标签</translation>
+    </message>
+    <message>
+        <source>Automatic detector for added takes: %1</source>
+        <translation>新增运动序列的自动检测器：%1</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,8 @@
 // truth), following edits live; the window's action opens it.
 #include "analysis/evaluation.h"
 #include "library/curatedlibrary.h"
+#include "library/libraryproposer.h"
+#include "retrieval/detectorchooser.h"
 #include "document/project.h"
 #include "project/projectio.h"
 #include "library/proposalstats.h"
@@ -48,6 +50,31 @@ class TestProposalStatsDialog : public QObject {
     Q_OBJECT
 
 private slots:
+    void initTestCase() { qRegisterMetaType<MotionDocument *>(); }
+
+    /** Once Automatic has chosen for an added take, the view says which detector and why, for as long as it is open. */
+    void saysWhyAutomaticChose()
+    {
+        Project project;
+        LibraryProposer proposer(&project);
+        proposer.setDebounceInterval(50);
+        QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+        QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+        ProposalStatsDialog dialog(&project);
+        dialog.setProposer(&proposer);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        auto *choice = dialog.findChild<QLabel *>(QStringLiteral("proposalStatsChoice"));
+        QVERIFY(choice);
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), 120000);
+        QVERIFY(!choice->isVisible()); // nothing added since the takes were curated: no decision yet
+        proposer.takeOpened(addTake(project, "13_30"));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && proposer.choice(), 120000);
+        QTRY_VERIFY(choice->isVisible());
+        QCOMPARE(choice->text(), QStringLiteral("Automatic detector for added takes: ") + proposer.choice()->explanation());
+        QVERIFY(choice->text().contains(QStringLiteral("edits per take")));
+    }
+
     void showsTheProjectsNumbers()
     {
         Project project;

@@ -3,7 +3,9 @@
 
 #include "analysis/detector.h"
 #include "document/project.h"
+#include "library/libraryproposer.h"
 #include "library/proposalstats.h"
+#include "retrieval/detectorchooser.h"
 
 #include <QDialogButtonBox>
 #include <QEvent>
@@ -27,6 +29,10 @@ ProposalStatsDialog::ProposalStatsDialog(Project *project, QWidget *parent)
     mSummary = new QLabel(this);
     mSummary->setObjectName(QStringLiteral("proposalStatsSummary"));
     mSummary->setWordWrap(true);
+    mChoice = new QLabel(this);
+    mChoice->setObjectName(QStringLiteral("proposalStatsChoice"));
+    mChoice->setWordWrap(true);
+    mChoice->hide();
     mTable = new QTableWidget(0, ColumnCount, this);
     mTable->setObjectName(QStringLiteral("proposalStatsTable"));
     mTable->verticalHeader()->hide();
@@ -41,6 +47,7 @@ ProposalStatsDialog::ProposalStatsDialog(Project *project, QWidget *parent)
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(mSummary);
+    layout->addWidget(mChoice);
     layout->addWidget(mTable, 1);
     layout->addWidget(mNote);
     layout->addWidget(buttons);
@@ -63,6 +70,16 @@ ProposalStatsDialog::ProposalStatsDialog(Project *project, QWidget *parent)
     connect(project, &Project::takeAdded, this, &ProposalStatsDialog::scheduleRefresh);
     connect(project, &Project::takeRemoved, this, &ProposalStatsDialog::scheduleRefresh);
     retranslate();
+}
+
+void ProposalStatsDialog::setProposer(LibraryProposer *proposer)
+{
+    if (mProposer)
+        disconnect(mProposer, nullptr, this, nullptr);
+    mProposer = proposer;
+    if (proposer) // a decision is made, or renewed, when the learner has finished
+        connect(proposer, &LibraryProposer::busyChanged, this, &ProposalStatsDialog::scheduleRefresh);
+    refresh();
 }
 
 void ProposalStatsDialog::scheduleRefresh()
@@ -137,6 +154,10 @@ void ProposalStatsDialog::refresh()
                              "proposed labels were accepted.", nullptr, stats.curatedTakes)
                               .arg(p.edits()).arg(p.byHand()).arg(p.matched).arg(p.proposedCuts).arg(p.moved)
                               .arg(p.deleted).arg(p.inserted).arg(p.labelsAccepted).arg(p.labelsProposed));
+    const std::optional<DetectorChoice> choice = mProposer ? mProposer->choice() : std::nullopt;
+    if (choice)
+        mChoice->setText(tr("Automatic detector for added takes: %1").arg(choice->explanation()));
+    mChoice->setVisible(choice.has_value());
     QString note = tr("Kept: a proposed cut within 0.5 s of a curated cut (nearest first, one to one); moved: kept but more "
                       "than 0.1 s away; edits = deleted + inserted + moved; by hand = the curated cuts. A proposed label is "
                       "accepted when the curated clip holding most of its frames has that label.");

@@ -12,6 +12,7 @@ QT_END_NAMESPACE
 
 namespace mocapcut {
 
+class LibraryProposer;
 class MotionDocument;
 class Project;
 struct ProposalEdits;
@@ -27,6 +28,12 @@ class ProposalStatsDialog : public QDialog {
     Q_OBJECT
 public:
     explicit ProposalStatsDialog(Project *project, QWidget *parent = nullptr);
+
+    /**
+     * The project's learner: the view then also says which detector Automatic chose for added
+     * takes and why (the status bar says it only for a moment, when a take gets it).
+     */
+    void setProposer(LibraryProposer *proposer);
 
     /** Recomputes and redraws at once (normally a moment after the last change). */
     void refresh();
@@ -45,7 +52,9 @@ private:
     void fillRow(int row, const QString &take, const QString &method, const ProposalEdits *edits, bool pooled);
 
     QPointer<Project> mProject;
+    QPointer<LibraryProposer> mProposer;
     QLabel *mSummary = nullptr;
+    QLabel *mChoice = nullptr;
     QTableWidget *mTable = nullptr;
     QLabel *mNote = nullptr;
     QTimer mRefresh;

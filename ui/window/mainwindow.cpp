@@ -392,6 +392,7 @@ void MainWindow::connectActions()
     connect(mActions->proposalStats, &QAction::triggered, this, [this, dc] {
         if (!mProposalStats) {
             mProposalStats = new ProposalStatsDialog(dc->project(), this);
+            mProposalStats->setProposer(mProposer);
             connect(mProposalStats, &ProposalStatsDialog::takeActivated, dc, &DocumentController::setCurrentDocument);
         }
         mProposalStats->show();
