@@ -8,7 +8,9 @@
 #include <QAbstractItemModelTester>
 #include <QCompleter>
 #include <QIcon>
+#include <QAbstractItemView>
 #include <QLineEdit>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
@@ -161,6 +163,40 @@ private slots:
         QTest::keyClick(editor, Qt::Key_Return);
         QTRY_COMPARE(mDoc->clip(2).label, QStringLiteral("kick")); // the delegate commits queued
         QCOMPARE(mDoc->undoStack()->count(), before + 1);
+    }
+
+    /** A label the project already uses: the completion list is open when Return is pressed, and one Return labels the clip. */
+    void oneReturnLabelsWhileTheCompletionListIsOpen()
+    {
+        mView->show();
+        QVERIFY(QTest::qWaitForWindowExposed(mView.get()));
+        const QModelIndex idx = mView->clipModel()->index(2, ClipTableModel::LabelColumn);
+        mView->setCurrentIndex(idx);
+        mView->edit(idx);
+        auto *editor = mView->findChild<QLineEdit *>(QStringLiteral("clipLabelEditor"));
+        QVERIFY(editor);
+        const int before = mDoc->undoStack()->count();
+        QTest::keyClicks(editor, QStringLiteral("wal"));
+        QTRY_VERIFY(editor->completer()->popup()->isVisible());
+        QTest::keyClick(editor->completer()->popup(), Qt::Key_Down); // the user picks "walk" in the list
+        QTest::keyClick(editor->completer()->popup(), Qt::Key_Return);
+        QTRY_COMPARE(mDoc->clip(2).label, QStringLiteral("walk"));
+        QCOMPARE(mDoc->undoStack()->count(), before + 1);
+        QTRY_VERIFY(!mView->findChild<QLineEdit *>(QStringLiteral("clipLabelEditor")));
+
+        // The whole label typed, the list showing it, nothing picked: Return labels the clip, once.
+        QTest::failOnWarning(QRegularExpression(QStringLiteral("closeEditor|commitData")));
+        const QModelIndex next = mView->clipModel()->index(3, ClipTableModel::LabelColumn);
+        mView->setCurrentIndex(next);
+        mView->edit(next);
+        editor = mView->findChild<QLineEdit *>(QStringLiteral("clipLabelEditor"));
+        QVERIFY(editor);
+        QTest::keyClicks(editor, QStringLiteral("jump"));
+        QTRY_VERIFY(editor->completer()->popup()->isVisible());
+        QTest::keyClick(editor->completer()->popup(), Qt::Key_Return);
+        QTRY_COMPARE(mDoc->clip(3).label, QStringLiteral("jump"));
+        QCOMPARE(mDoc->undoStack()->count(), before + 2);
+        QTRY_VERIFY(!mView->findChild<QLineEdit *>(QStringLiteral("clipLabelEditor")));
     }
 
     void excludeCheckboxPushesCommand()
