@@ -206,6 +206,30 @@ private slots:
         QVERIFY(words.contains(QStringLiteral("throws the autosaved copy away")));
     }
 
+    /** Changes thrown away when quitting are not offered for recovery at the next start. */
+    void discardingOnQuitLeavesNothingToRecover()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc && doc->insertCut(1234).ok());
+        auto *autosave = w.findChild<AutosaveManager *>();
+        QVERIFY(autosave && autosave->saveNow());
+        const QString recovery = autosave->recoveryFile();
+        QVERIFY(QFile::exists(recovery));
+        bool asked = false;
+        QTimer::singleShot(100, this, [&] {
+            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+            QVERIFY(box && box->button(QMessageBox::Discard));
+            asked = true;
+            box->button(QMessageBox::Discard)->click();
+        });
+        QVERIFY(w.close());
+        QVERIFY(asked);
+        QVERIFY2(!QFile::exists(recovery), qPrintable(recovery));
+    }
+
     void aRecoveredTakeShowsAsModified()
     {
         RecoveryInfo info;

@@ -248,7 +248,11 @@ bool DocumentController::maybeSave()
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save)
         return save();
-    return answer == QMessageBox::Discard;
+    if (answer != QMessageBox::Discard)
+        return false;
+    // Thrown away on purpose: the next start must not offer them back as lost work.
+    mAutosave->discard();
+    return true;
 }
 
 bool DocumentController::newProject()
