@@ -68,6 +68,11 @@ DetectionPanel::DetectionPanel(QWidget *parent)
     mSummary = new QLabel(this);
     mSummary->setObjectName(QStringLiteral("detectionSummary"));
     mSummary->setWordWrap(true);
+    // Room for two lines from the start: a narrow panel (1280×720) wraps the summary of a
+    // proposed take ("… · 4 suggested labels"), and the dock, sized for one line, then squeezed
+    // the method box and the low-pass field until their text was cut off.
+    mSummary->setMinimumHeight(2 * mSummary->fontMetrics().lineSpacing());
+    mSummary->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     mProblem = new QLabel(this);
     mProblem->setWordWrap(true);
     // At most three lines, the whole text in the tooltip: a long bone-map warning must not
