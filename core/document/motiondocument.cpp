@@ -76,7 +76,13 @@ double MotionDocument::frameTime() const
 {
     if (mData.take.motion.frameTime() > 0)
         return mData.take.motion.frameTime();
-    return mData.features ? mData.features->frameTime : mData.frameTime;
+    if (mData.features)
+        return mData.features->frameTime;
+    if (mData.frameTime > 0)
+        return mData.frameTime;
+    // Neither motion nor features nor a cache (a missing source): the project file keeps the
+    // frame time only in the take's recorded proposal; without it durations would show 0 s.
+    return mData.proposal.frameTime;
 }
 
 bool MotionDocument::isModified() const

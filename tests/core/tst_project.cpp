@@ -339,6 +339,9 @@ private slots:
         QCOMPARE(doc->cutList(), cuts);
         QCOMPARE(doc->frameCount(), 4593);
         QVERIFY(!doc->features());
+        // Without motion, features or a cache, the frame time of the recorded proposal: the
+        // clips keep their durations in seconds.
+        QVERIFY(std::abs(doc->frameTime() - 1.0 / 120) < 1e-6);
         QVERIFY(doc->applyDetection().reason.size() > 0);  // no features: refused, not crashed
         QVERIFY(doc->insertCut(5).ok());                    // editing cuts still works
 
