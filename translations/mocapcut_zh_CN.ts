@@ -3797,6 +3797,11 @@ cuts / true</source>
         <source>Automatic detector: %1</source>
         <translation>自动检测器：%1</translation>
     </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>two sentences of the status bar, one after the other</comment>
+        <translation>%1%2</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::MainWindow</name>

@@ -509,8 +509,13 @@ void LibraryProposer::jobFinished()
                     .arg(tr("%n curated take(s)", nullptr, static_cast<int>(job->keys.size())));
     if (choice && automaticApplied)
         text << tr("Automatic detector: %1").arg(choice->explanation());
-    if (!text.isEmpty())
-        emit message(text.join(QLatin1Char(' ')));
+    if (!text.isEmpty()) {
+        // Sentences follow each other with a space in English, without one after a Chinese "。".
+        QString joined = text.takeFirst();
+        for (const QString &next : std::as_const(text))
+            joined = tr("%1 %2", "two sentences of the status bar, one after the other").arg(joined, next);
+        emit message(joined);
+    }
     // Takes still queued (the curated content or a take changed meanwhile): learn again.
     if (!mQueue.empty()) {
         startJob();
