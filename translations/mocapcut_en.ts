@@ -701,6 +701,13 @@
             <numerusform>%n takes have no recorded proposal (added without detection, or saved by an older MocapCut).</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>On %n curated take(s), the proposals needed %1 edits where cutting by hand takes %2 (kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); no label was proposed.</source>
+        <translation>
+            <numerusform>On %n curated take, the proposals needed %1 edits where cutting by hand takes %2 (kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); no label was proposed.</numerusform>
+            <numerusform>On %n curated takes, the proposals needed %1 edits where cutting by hand takes %2 (kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); no label was proposed.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::ReviewController</name>

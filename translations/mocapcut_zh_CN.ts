@@ -4549,6 +4549,12 @@ Take ▸ Locate Source File… points the take at the file where it is now; its 
         <source>Automatic detector for added takes: %1</source>
         <translation>新增运动序列的自动检测器：%1</translation>
     </message>
+    <message numerus="yes">
+        <source>On %n curated take(s), the proposals needed %1 edits where cutting by hand takes %2 (kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); no label was proposed.</source>
+        <translation>
+            <numerusform>在 %n 个已整理的运动序列上，提议需要 %1 次编辑，而手工分割需要 %2 次（%4 个提议分割点保留了 %3 个，其中 %5 个被移动；删除 %6 个，插入 %7 个）；没有提议标签。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::ReviewBar</name>

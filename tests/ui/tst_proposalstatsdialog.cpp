@@ -99,7 +99,10 @@ private slots:
         QCOMPARE(cell(table, 1, 0), QStringLiteral("13_30"));
         QCOMPARE(cell(table, 1, 3), QStringLiteral("not curated yet"));
         QCOMPARE(cell(table, 2, 8), QStringLiteral("6"));
-        QVERIFY(dialog.findChild<QLabel *>(QStringLiteral("proposalStatsSummary"))->text().contains(QStringLiteral("6 edits")));
+        const QString summary = dialog.findChild<QLabel *>(QStringLiteral("proposalStatsSummary"))->text();
+        QVERIFY2(summary.contains(QStringLiteral("6 edits")), qPrintable(summary));
+        // The change points proposed no label: said so, not "0 of 0 proposed labels were accepted".
+        QVERIFY2(summary.endsWith(QStringLiteral("no label was proposed.")), qPrintable(summary));
 
         // Curating the second take and undoing it: the view follows.
         MotionDocument *b = project.take(1);

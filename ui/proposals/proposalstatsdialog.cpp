@@ -148,6 +148,12 @@ void ProposalStatsDialog::refresh()
     if (stats.curatedTakes == 0)
         mSummary->setText(tr("No take with a proposal is curated yet. A take counts once it has a confirmed cut and at "
                              "least two labelled clips; then its proposal is compared with what you made of it."));
+    else if (p.labelsProposed == 0) // the change points label nothing: no "0 of 0 labels"
+        mSummary->setText(tr("On %n curated take(s), the proposals needed %1 edits where cutting by hand takes %2 "
+                             "(kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); no label was "
+                             "proposed.", nullptr, stats.curatedTakes)
+                              .arg(p.edits()).arg(p.byHand()).arg(p.matched).arg(p.proposedCuts).arg(p.moved)
+                              .arg(p.deleted).arg(p.inserted));
     else
         mSummary->setText(tr("On %n curated take(s), the proposals needed %1 edits where cutting by hand takes %2 "
                              "(kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); %8 of %9 "
