@@ -10,8 +10,26 @@
 #include <QThread>
 
 #include <algorithm>
+#include <cstdio>
+#ifdef Q_OS_WIN
+#include <io.h>
+#else
+#include <unistd.h>
+#endif
 
 namespace mocapcut::cli {
+namespace {
+
+bool stderrIsTerminal()
+{
+#ifdef Q_OS_WIN
+    return _isatty(_fileno(stderr)) != 0;
+#else
+    return isatty(fileno(stderr)) != 0;
+#endif
+}
+
+} // namespace
 
 void addCacheOptions(QCommandLineParser &parser, bool withJobs)
 {
@@ -61,11 +79,17 @@ bool openCachedForCli(const QString &path, const ProjectCacheOptions &options, C
         const int pending = static_cast<int>(out.pending.size());
         writeErr(QCoreApplication::translate("Cli", "analysing %n take(s) without a feature cache (%1 at a time)", nullptr, pending).arg(jobs)
                  + QLatin1Char('\n'));
-        analyseCachedTakes(out, [](int done, int total, const QString &name) {
-            // One line, rewritten: a thousand takes should not scroll a thousand lines.
-            writeErr(QStringLiteral("\r[%1/%2] %3").arg(done).arg(total).arg(name));
-            if (done == total)
-                writeErr(QStringLiteral("\n"));
+        const bool terminal = stderrIsTerminal();
+        analyseCachedTakes(out, [terminal](int done, int total, const QString &name) {
+            // On a terminal one line, rewritten: a thousand takes should not scroll a thousand
+            // lines. In a log (no terminal to rewrite on) a line per tenth of the takes.
+            if (terminal) {
+                writeErr(QStringLiteral("\r[%1/%2] %3").arg(done).arg(total).arg(name));
+                if (done == total)
+                    writeErr(QStringLiteral("\n"));
+            } else if (done == total || done % std::max(1, total / 10) == 0) {
+                writeErr(QStringLiteral("[%1/%2] %3\n").arg(done).arg(total).arg(name));
+            }
         });
     }
     printLoadWarnings(out.loaded);
