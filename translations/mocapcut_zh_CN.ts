@@ -2715,6 +2715,14 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>a whole number</source>
         <translation>整数</translation>
     </message>
+    <message>
+        <source>the file is empty</source>
+        <translation>文件为空</translation>
+    </message>
+    <message>
+        <source>the file contains only whitespace</source>
+        <translation>文件只包含空白字符</translation>
+    </message>
 </context>
 <context>
     <name>ProjectWriter</name>

@@ -630,6 +630,14 @@ namespace {
 /** The JSON of data, or false with error set (the line and column of a syntax error). */
 bool parseJson(const QByteArray &data, QJsonDocument &doc, LoadError &error)
 {
+    if (data.trimmed().isEmpty()) {
+        // Qt says "illegal value" at 1:1; an empty file is what a failed copy or a full disk leaves.
+        error.line = 1;
+        error.column = 1;
+        error.message = data.isEmpty() ? QCoreApplication::translate("ProjectReader", "the file is empty")
+                                       : QCoreApplication::translate("ProjectReader", "the file contains only whitespace");
+        return false;
+    }
     QJsonParseError pe;
     doc = QJsonDocument::fromJson(data, &pe);
     if (pe.error != QJsonParseError::NoError) {

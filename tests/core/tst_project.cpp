@@ -47,6 +47,8 @@ private slots:
         QTest::addColumn<int>("line");
         QTest::newRow("not json") << "broken_not_json" << "not valid JSON" << 4;
         QTest::newRow("truncated") << "broken_truncated" << "not valid JSON" << 0;
+        QTest::newRow("empty") << "broken_empty" << "the file is empty" << 1;
+        QTest::newRow("whitespace") << "broken_whitespace" << "the file contains only whitespace" << 1;
         QTest::newRow("root array") << "broken_root_array" << "not a JSON object" << 0;
         QTest::newRow("wrong format") << "broken_wrong_format" << "\"format\" is not \"mocapcut-project\"" << 0;
         QTest::newRow("version missing") << "broken_version_missing" << "root.formatVersion: expected a whole number, found nothing" << 0;
