@@ -104,17 +104,12 @@ QString detectorChoicePath(const QString &cacheDir)
 }
 
 DetectorChoice keptDetectorChoice(const QString &choicePath, const std::vector<CuratedTake> &curated,
-                                  const std::function<void()> &choosing, bool *reused)
+                                  const std::function<void()> &choosing)
 {
-    if (reused)
-        *reused = false;
     const QByteArray key = choicePath.isEmpty() ? QByteArray() : detectorChoiceKey(curated);
     DetectorChoice choice;
-    if (!key.isEmpty() && readChoice(choicePath, key, choice)) {
-        if (reused)
-            *reused = true;
+    if (!key.isEmpty() && readChoice(choicePath, key, choice))
         return choice;
-    }
     if (choosing)
         choosing();
     choice = DetectorChooser::choose(curated);

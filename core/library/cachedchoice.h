@@ -26,10 +26,10 @@ QByteArray detectorChoiceKey(const std::vector<CuratedTake> &curated);
  * the library again, which takes seconds with hundreds of curated takes. A missing, damaged
  * or stale file is recomputed and rewritten (atomically; a folder that cannot be written
  * only costs the time). choosing is called before a choice is computed (to say so: it takes
- * time); reused tells whether the kept one was used.
+ * time), not when the kept one is used.
  */
 DetectorChoice keptDetectorChoice(const QString &choicePath, const std::vector<CuratedTake> &curated,
-                                  const std::function<void()> &choosing = {}, bool *reused = nullptr);
+                                  const std::function<void()> &choosing = {});
 
 /** The file keptDetectorChoice() uses in a project's cache folder. */
 QString detectorChoicePath(const QString &cacheDir);

@@ -501,9 +501,12 @@ void LabelLibrary::Data::alignQuery(const float *query, int queryLength, const s
             continue;
         near.clear();
         for (int w : ws) {
-            const auto [take, s] = windows[static_cast<size_t>(w)];
-            if (take != exclude.take || std::abs(s - exclude.start) >= exclude.radius)
-                near.emplace_back(prefilter.squaredDistance(w), w);
+            if (exclude.radius > 0) { // only the separation's queries exclude: the proposal's loop stays as lean
+                const auto [take, s] = windows[static_cast<size_t>(w)];
+                if (take == exclude.take && std::abs(s - exclude.start) < exclude.radius)
+                    continue;
+            }
+            near.emplace_back(prefilter.squaredDistance(w), w);
         }
         if (near.empty())
             continue;
