@@ -206,7 +206,7 @@ void writeSourceSummary(JsonTextWriter &w, const TakeData &d)
 }
 
 /** One take of `project show`, keys in QJsonDocument's (sorted) order. */
-void writeTakeSummary(JsonTextWriter &w, const TakeData &d, bool hasFeatures)
+void writeTakeSummary(JsonTextWriter &w, const TakeData &d)
 {
     w.beginObject();
     w.key(QLatin1String("clips"));
@@ -222,7 +222,7 @@ void writeTakeSummary(JsonTextWriter &w, const TakeData &d, bool hasFeatures)
     for (const Cut &c : d.cuts.cuts())
         confirmed += c.isConfirmed() ? 1 : 0;
     w.member(QLatin1String("confirmedCuts"), confirmed);
-    w.member(QLatin1String("curation"), QLatin1String(curationId(curationStateOf(d, hasFeatures))));
+    w.member(QLatin1String("curation"), QLatin1String(curationId(curationStateOf(d))));
     w.key(QLatin1String("cuts"));
     writeCutsSummary(w, d.cuts);
     w.key(QLatin1String("detection"));
@@ -263,12 +263,10 @@ void writeProjectSummary(const CachedProject &cache, const TakeFilter &filter)
     w.beginArray();
     for (size_t t = 0; t < project.data.takes.size(); ++t) {
         const TakeData &d = project.data.takes[t];
-        const bool cached = !cache.cacheFiles.value(static_cast<qsizetype>(t)).isEmpty();
-        const bool hasFeatures = d.features != nullptr || cached;
         // The whole summary (labels, the text words are looked up in) only when filtering.
-        if (!filter.isEmpty() && !filter.matches(summarizeTake(d, hasFeatures)))
+        if (!filter.isEmpty() && !filter.matches(summarizeTake(d)))
             continue;
-        writeTakeSummary(w, d, hasFeatures);
+        writeTakeSummary(w, d);
     }
     w.endArray();
     w.endObject();

@@ -41,14 +41,14 @@ int nextTakeToReview(const std::function<const TakeSummary &(int)> &takes, const
     return *(here + 1);
 }
 
-CurationState curationStateOf(const TakeData &data, bool hasFeatures)
+CurationState curationStateOf(const TakeData &data)
 {
-    if (isCurated(data.cuts, hasFeatures))
+    if (isCurated(data.cuts, true))
         return CurationState::Curated;
     return data.proposal.isSet() ? CurationState::Proposed : CurationState::Uncurated;
 }
 
-TakeSummary summarizeTake(const TakeData &data, bool hasFeatures, bool modified)
+TakeSummary summarizeTake(const TakeData &data, bool modified)
 {
     TakeSummary s;
     s.name = data.name;
@@ -58,7 +58,7 @@ TakeSummary summarizeTake(const TakeData &data, bool hasFeatures, bool modified)
         if (!label.isEmpty() && !s.labels.contains(label))
             s.labels << label;
     }
-    s.curation = curationStateOf(data, hasFeatures);
+    s.curation = curationStateOf(data);
     s.source = data.source.state;
     s.modified = modified;
     s.frames = data.cuts.frameCount();
@@ -71,10 +71,7 @@ TakeSummary summarizeTake(const TakeData &data, bool hasFeatures, bool modified)
 
 TakeSummary summarizeTake(const MotionDocument &doc)
 {
-    TakeSummary s = summarizeTake(doc.data(), false, doc.isModified());
-    if (isCurated(doc))
-        s.curation = CurationState::Curated;
-    return s;
+    return summarizeTake(doc.data(), doc.isModified());
 }
 
 } // namespace mocapcut

@@ -59,12 +59,17 @@ struct TakeSummary {
  */
 int nextTakeToReview(const std::function<const TakeSummary &(int)> &takes, const std::vector<int> &candidates, int current);
 
-/** A take's curation state from its values (hasFeatures as for isCurated()). */
-CurationState curationStateOf(const TakeData &data, bool hasFeatures);
+/**
+ * A take's curation state from its cuts and labels: the user's work, whether or not its motion can
+ * be read right now. A curated take whose source is missing stays curated (its State says
+ * *missing*); whether the library can learn from it (its features in memory or in the cache) is
+ * isCurated(take)'s question, not this one.
+ */
+CurationState curationStateOf(const TakeData &data);
 
-/** The summary of a take's values; hasFeatures as for isCurated() (features in memory or in the feature cache). */
-TakeSummary summarizeTake(const TakeData &data, bool hasFeatures, bool modified = false);
-/** The summary of a document (isCurated(doc), its modified state). */
+/** The summary of a take's values (curation as curationStateOf()). */
+TakeSummary summarizeTake(const TakeData &data, bool modified = false);
+/** The summary of a document (curation as curationStateOf(), its modified state). */
 TakeSummary summarizeTake(const MotionDocument &doc);
 
 } // namespace mocapcut

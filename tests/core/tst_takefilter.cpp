@@ -156,7 +156,7 @@ private slots:
         std::vector<TakeSummary> takes = mTakes;
         TakeData renamed = mProject.take(2)->data();
         renamed.name = QStringLiteral("curated walk 2");
-        takes[2] = summarizeTake(renamed, true);
+        takes[2] = summarizeTake(renamed);
         QCOMPARE(matching(takes, QStringLiteral("\"curated walk\"")), std::vector<int>{2});
         QCOMPARE(matching(takes, QStringLiteral("\"d w")), std::vector<int>{2});  // an unclosed quote runs to the end
         // Unquoted, "curated" is the state: take 2 is not curated.

@@ -147,6 +147,49 @@ private slots:
         QCOMPARE(panel.progressText(), QStringLiteral("1 of 3 takes curated (33 %) \u00b7 1 shown"));
     }
 
+    /**
+     * A curated take whose file went missing (a disk not mounted, a folder moved) is still the
+     * user's work: the progress and the "curated" filter count it, its State says it is missing,
+     * and the review queue skips it (it cannot be reviewed). `project show` takes its
+     * "curation" from the same curationStateOf().
+     */
+    void curatedTakeWithMissingSourceStaysCurated()
+    {
+        QTemporaryDir dir;
+        const QString source = dir.filePath(QStringLiteral("13_30.bvh"));
+        QVERIFY(QFile::copy(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/13_30.bvh"), source));
+        TakeData copied;
+        LoadError error;
+        DetectionParams params;
+        params.method = QStringLiteral("changepoint");
+        QVERIFY2(loadNewTake(source, copied, error, true, {}, params), qPrintable(error.toString()));
+        Project project;
+        project.addTake(std::move(copied));
+        project.addTake(proposedTake(QStringLiteral("14_14"), 0.4));
+        curate(*project.take(0));
+        const QString path = dir.filePath(QStringLiteral("p.mocapcut"));
+        QString why;
+        QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        QVERIFY(QFile::remove(source));
+
+        LoadedProject loaded;
+        QVERIFY2(loadProject(path, loaded, error), qPrintable(error.toString()));
+        QCOMPARE(loaded.data.takes[0].source.state, SourceState::Missing);
+        Project reopened;
+        applyLoadedProject(reopened, std::move(loaded));
+        TakesPanel panel;
+        panel.view()->setProject(&reopened);
+        QCOMPARE(panel.progressText(), QStringLiteral("1 of 2 takes curated (50 %)"));
+        const TakeListModel *model = panel.view()->takeModel();
+        QCOMPARE(model->data(model->index(0, TakeListModel::StateColumn)).toString(), QStringLiteral("missing"));
+        panel.filterEdit()->setText(QStringLiteral("curated"));
+        QCOMPARE(shownNames(*panel.view()), QStringList{QStringLiteral("13_30")});
+        panel.filterEdit()->setText(QStringLiteral("uncurated"));
+        QCOMPARE(shownNames(*panel.view()), QStringList{QStringLiteral("14_14")});
+        const auto take = [model](int i) -> const TakeSummary & { return model->summary(i); };
+        QCOMPARE(nextTakeToReview(take, {0, 1}, -1), 1);
+    }
+
     void nextTakeToReviewInTheWindow()
     {
         Preferences::instance().setLearnFromProject(false);  // no re-proposal from a worker thread while the test runs
