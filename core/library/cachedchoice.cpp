@@ -71,8 +71,7 @@ QByteArray detectorChoiceKey(const std::vector<CuratedTake> &curated)
     QCryptographicHash hash(QCryptographicHash::Sha256);
     hash.addData(BuildInfo::versionLine().toUtf8());
     addValue(hash, DetectorChooser::kMaxHeldOutTakes);
-    for (double s : DetectorChooser::kSensitivities)
-        addValue(hash, s);
+    addValue(hash, DetectorChooser::kChangePointSensitivity);
     for (const CuratedTake &t : curated) {
         if (!t.samples)
             return {};

@@ -43,8 +43,6 @@ int DetectorChooser::edits(const std::vector<int> &proposed, const std::vector<i
 
 namespace {
 
-constexpr size_t kShipped = 2; // kSensitivities[2] = 0.5, the detector's default
-
 double frameTimeOf(const CuratedTake &t)
 {
     return t.samples ? t.samples->frameTime : (t.features ? t.features->frameTime : 0.0);
@@ -55,29 +53,12 @@ int frameCountOf(const CuratedTake &t)
     return t.samples ? t.samples->n : (t.features ? t.features->frameCount : 0);
 }
 
-/** The change points of t at each sensitivity; only the shipped one when t has no features. */
-std::vector<std::vector<int>> changePointsOf(const CuratedTake &t)
+/** The change points of t at the shipped sensitivity: from its cached samples, else from its features. */
+std::vector<int> changePointsOf(const CuratedTake &t)
 {
-    constexpr size_t count = std::size(DetectorChooser::kSensitivities);
-    std::vector<std::vector<int>> out(count);
-    if (!t.features) {
-        for (size_t s = 0; s < count; ++s)
-            if (s == kShipped && t.samples)
-                out[s] = t.samples->changePoints;
-        return out;
-    }
-    const ChangePointSettings settings;
-    std::vector<double> penalties;
-    for (double p : DetectorChooser::kSensitivities) {
-        DetectionParams params;
-        params.param = p;
-        penalties.push_back(ChangePointDetector::settingsFor(params).penaltySeconds);
-    }
-    const std::vector<CandidateList> lists = ChangePointDetector::detectCutsAtPenalties(*t.features, settings, penalties);
-    for (size_t s = 0; s < lists.size() && s < count; ++s)
-        for (const Candidate &c : lists[s])
-            out[s].push_back(c.frame);
-    return out;
+    if (t.samples)
+        return t.samples->changePoints;
+    return t.features ? LabelLibrary::changePoints(*t.features) : std::vector<int>{};
 }
 
 } // namespace
@@ -101,23 +82,16 @@ DetectorChoice DetectorChooser::choose(const std::vector<CuratedTake> &curated, 
     for (size_t k = 0; k < n; ++k)
         heldOut.push_back(usable[k * usable.size() / n]);
 
-    constexpr size_t sensitivities = std::size(kSensitivities);
-    std::vector<long long> cpEdits(sensitivities, 0);
-    std::vector<bool> cpMeasured(sensitivities, true);
-    long long libEdits = 0, cuts = 0;
+    long long cpEdits = 0, libEdits = 0, cuts = 0;
     for (size_t i : heldOut) {
         if (cancel && cancel->load())
-            return DetectorChoice{QString::fromLatin1(ChangePointDetector::kId), 0.5, 0, 0.0, 0.0, 0.0, true};
+            return DetectorChoice{QString::fromLatin1(ChangePointDetector::kId), kChangePointSensitivity, 0, 0.0, 0.0, 0.0, true};
         const CuratedTake &t = curated[i];
         const double fps = 1.0 / frameTimeOf(t);
         const int frames = frameCountOf(t);
         cuts += static_cast<long long>(t.cuts.size());
-        const std::vector<std::vector<int>> cp = changePointsOf(t);
-        for (size_t s = 0; s < sensitivities; ++s) {
-            if (!t.features && s != kShipped)
-                cpMeasured[s] = false;
-            cpEdits[s] += edits(cp[s], t.cuts, fps, frames);
-        }
+        const std::vector<int> cp = changePointsOf(t);
+        cpEdits += edits(cp, t.cuts, fps, frames);
         std::vector<CuratedTake> others;
         others.reserve(curated.size() - 1);
         for (size_t j = 0; j < curated.size(); ++j)
@@ -132,19 +106,15 @@ DetectorChoice DetectorChooser::choose(const std::vector<CuratedTake> &curated, 
                 proposal = library.propose(*t.features, *t.directions, t.boneLengths, cancel);
         }
         // An empty library proposes the change points, as the detector falls back to them.
-        libEdits += edits(library.isEmpty() ? cp[kShipped] : proposal.cuts, t.cuts, fps, frames);
+        libEdits += edits(library.isEmpty() ? cp : proposal.cuts, t.cuts, fps, frames);
     }
-    size_t best = kShipped;
-    for (size_t s = 0; s < sensitivities; ++s)
-        if (cpMeasured[s] && cpEdits[s] < cpEdits[best])
-            best = s;
     const double held = static_cast<double>(heldOut.size());
     choice.heldOutTakes = static_cast<int>(heldOut.size());
-    choice.param = kSensitivities[best];
-    choice.changepointEdits = cpEdits[best] / held;
+    choice.param = kChangePointSensitivity;
+    choice.changepointEdits = cpEdits / held;
     choice.libraryEdits = libEdits / held;
     choice.byHand = cuts / held;
-    choice.method = libEdits <= cpEdits[best] ? QString::fromLatin1(kLibraryMethodId) : QString::fromLatin1(ChangePointDetector::kId);
+    choice.method = libEdits <= cpEdits ? QString::fromLatin1(kLibraryMethodId) : QString::fromLatin1(ChangePointDetector::kId);
     return choice;
 }
 

@@ -20,10 +20,10 @@ namespace mocapcut {
  */
 struct DetectorChoice {
     QString method = QString::fromLatin1(ChangePointDetector::kId); ///< "changepoint" or "library"
-    double param = 0.5;           ///< the change-point sensitivity chosen (with method changepoint)
+    double param = 0.5;           ///< the change points' sensitivity (DetectorChooser::kChangePointSensitivity)
     int heldOutTakes = 0;         ///< curated takes the choice was measured on
     double libraryEdits = 0.0;    ///< edits per take from the library's proposals
-    double changepointEdits = 0.0; ///< edits per take from the change points at the chosen sensitivity
+    double changepointEdits = 0.0; ///< edits per take from the change points
     double byHand = 0.0;          ///< cuts per take (every one inserted by hand)
     bool cancelled = false;
 
@@ -33,16 +33,18 @@ struct DetectorChoice {
 
 /**
  * Leave-one-take-out over curated takes: for each (at most kMaxHeldOutTakes, spread over the
- * list), the library of the others proposes and the change-point detector proposes at each
- * of kSensitivities (only the shipped one for a take known from its cached samples alone);
- * the library is chosen when its total edits are no more than those of the best change-point
- * sensitivity (on a tie its label suggestions are the difference), else the change points at
- * that sensitivity. With one curated take there is nothing to hold out: the library (as
- * without a choice); with none, the change points.
+ * list), the library of the others proposes, and the change-point detector proposes at its
+ * shipped sensitivity (kChangePointSensitivity); the library is chosen when its total edits are
+ * no more than the change points' (on a tie its label suggestions are the difference), else the
+ * change points. With one curated take there is nothing to hold out: the library (as without a
+ * choice); with none, the change points. The sensitivity is not chosen: picked by fewest edits
+ * on the curated takes it lost true cuts on held-out takes (docs/EVALUATION.md, "The project's
+ * own numbers, and the automatic choice").
  */
 class DetectorChooser {
 public:
-    static constexpr double kSensitivities[] = {0.3, 0.4, 0.5, 0.6, 0.7};
+    /** The change points' sensitivity the choice measures and proposes with: the detector's default. */
+    static constexpr double kChangePointSensitivity = 0.5;
     /** Held-out takes at most: bounds the time for a large library (each holds one library build and one proposal). */
     static constexpr int kMaxHeldOutTakes = 40;
 

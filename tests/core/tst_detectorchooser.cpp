@@ -43,12 +43,36 @@ private slots:
         QCOMPARE(c.heldOutTakes, 3);
         QCOMPARE(c.byHand, 14.0 / 3);
         QCOMPARE(qRound(c.libraryEdits * 3), 10);      // the change points at the shipped sensitivity (0.5), 13_29's recognition cut, labels
-        QCOMPARE(qRound(c.changepointEdits * 3), 10);  // sensitivity 0.3 saves a drag
-        QCOMPARE(c.param, 0.3);
+        QCOMPARE(qRound(c.changepointEdits * 3), 11);  // the change points at the shipped sensitivity, without the recognition cut
+        QCOMPARE(c.param, DetectorChooser::kChangePointSensitivity);
         QCOMPARE(c.method == QLatin1String("library"), c.libraryEdits <= c.changepointEdits);
         QCOMPARE(c.method, QStringLiteral("library"));  // a tie goes to the library, for its labels
         QVERIFY(c.explanation().contains(QStringLiteral("on 3 curated take")));
         QVERIFY(!c.cancelled);
+    }
+
+    /**
+     * The command line knows curated takes from their cached samples, the editor from their
+     * motion once shown: both must make the same choice, for the same reasons.
+     */
+    void cachedSamplesChooseAsTheMotionDoes()
+    {
+        std::vector<CuratedTake> fromMotion, fromCache;
+        for (const auto &[name, t] : testing::annotatedTakes(kData)) {
+            fromMotion.push_back(curatedFromTruth(t));
+            CuratedTake cached = fromMotion.back();
+            cached.samples = std::make_shared<LabelSamples>(LabelLibrary::samplesOf(*cached.features, *cached.directions, cached.boneLengths));
+            cached.features.reset();
+            cached.directions.reset();
+            fromCache.push_back(std::move(cached));
+        }
+        const DetectorChoice a = DetectorChooser::choose(fromMotion);
+        const DetectorChoice b = DetectorChooser::choose(fromCache);
+        QCOMPARE(b.method, a.method);
+        QCOMPARE(b.param, a.param);
+        QCOMPARE(b.libraryEdits, a.libraryEdits);
+        QCOMPARE(b.changepointEdits, a.changepointEdits);
+        QCOMPARE(b.explanation(), a.explanation());
     }
 
     /** One curated take gives nothing to hold out: the library learns from it; none: the change points. */

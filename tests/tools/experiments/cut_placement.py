@@ -25,7 +25,7 @@ to the position that minimises the kernel cost of its two clips with a box windo
 (W = 0: the raw kernel). W x R over {0, 0.5, 1, 1.5} x {3, 5}, each combination alone, then
 both chosen by fewest edits on the library takes (nested; "none" among the choices).
 
-sensitivity: the change-point sensitivity (0.3-0.7, the range of the Automatic choice) that
+sensitivity: the change-point sensitivity (0.3-0.7, in steps of 0.05) that
 needs the fewest edits on the library takes; held-out counts averaged over tied values.
 
 Needs python3-numpy; MOCAPCUT_CLI as for loso.py.
