@@ -103,7 +103,7 @@ QString detectorChoicePath(const QString &cacheDir)
 }
 
 DetectorChoice keptDetectorChoice(const QString &choicePath, const std::vector<CuratedTake> &curated,
-                                  const std::function<void()> &choosing)
+                                  const std::function<void()> &choosing, const std::atomic<bool> *cancel)
 {
     const QByteArray key = choicePath.isEmpty() ? QByteArray() : detectorChoiceKey(curated);
     DetectorChoice choice;
@@ -111,7 +111,7 @@ DetectorChoice keptDetectorChoice(const QString &choicePath, const std::vector<C
         return choice;
     if (choosing)
         choosing();
-    choice = DetectorChooser::choose(curated);
+    choice = DetectorChooser::choose(curated, cancel);
     if (!key.isEmpty() && !choice.cancelled)
         writeChoice(choicePath, key, choice);
     return choice;

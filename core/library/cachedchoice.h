@@ -6,6 +6,8 @@
 #include <QByteArray>
 #include <QString>
 
+#include <atomic>
+
 #include <functional>
 #include <vector>
 
@@ -26,10 +28,11 @@ QByteArray detectorChoiceKey(const std::vector<CuratedTake> &curated);
  * the library again, which takes seconds with hundreds of curated takes. A missing, damaged
  * or stale file is recomputed and rewritten (atomically; a folder that cannot be written
  * only costs the time). choosing is called before a choice is computed (to say so: it takes
- * time), not when the kept one is used.
+ * time), not when the kept one is used. The editor and the command line share the file: the
+ * choice is the same whether a take is known from its samples or its motion.
  */
 DetectorChoice keptDetectorChoice(const QString &choicePath, const std::vector<CuratedTake> &curated,
-                                  const std::function<void()> &choosing = {});
+                                  const std::function<void()> &choosing = {}, const std::atomic<bool> *cancel = nullptr);
 
 /** The file keptDetectorChoice() uses in a project's cache folder. */
 QString detectorChoicePath(const QString &cacheDir);

@@ -3,6 +3,7 @@
 
 #include "retrieval/detectorchooser.h"
 
+#include "library/cachedchoice.h"
 #include "library/curatedlibrary.h"
 #include "document/motiondocument.h"
 #include "document/project.h"
@@ -48,7 +49,11 @@ struct LibraryProposer::Job {
         const Take *take = nullptr;
         std::shared_ptr<const FeatureSignal> features;
         std::shared_ptr<const std::vector<float>> directions; ///< null: compute
-        /** A curated take opened from the feature cache and not shown (no motion, no features): its samples are read from here. */
+        /**
+         * The take's feature cache: a curated take opened from it and not shown (no motion, no
+         * features) is known from the samples read from here, and every curated take with one is
+         * for the Automatic choice (kept with the project's cache, shared with the command line).
+         */
         QString cacheFile;
         QByteArray sha256;
         QByteArray mapKey;
@@ -65,6 +70,7 @@ struct LibraryProposer::Job {
     std::shared_ptr<const LabelLibrary> library; ///< null: build
     std::optional<DetectorChoice> choice;        ///< empty: choose (a target is automatic)
     bool choose = false;
+    QString choicePath; ///< where the choice is kept (detectorChoicePath() of the project's cache folder); empty: not kept
     std::vector<CuratedKey> keys;
     std::atomic<bool> cancel{false};
     std::atomic<int> done{0};
@@ -377,15 +383,17 @@ void LibraryProposer::startJob()
     }
     auto job = std::make_shared<Job>();
     job->keys = curatedKeys();
-    auto sourceOf = [this](const MotionDocument *d) {
+    const QString cacheDir = mProject->path().isEmpty() ? QString() : featureCacheDir(mProject->path(), cacheLocationSetting());
+    job->choicePath = detectorChoicePath(cacheDir);
+    auto sourceOf = [this, &cacheDir](const MotionDocument *d) {
         Job::Source s;
         s.take = &d->take();
         s.features = d->features();
-        if (!s.features) {
-            s.cacheFile = d->data().featureCacheFile;
-            s.sha256 = d->source().sha256;
-            s.mapKey = cacheKeyOf(d->data());
-        }
+        s.sha256 = d->source().sha256;
+        s.mapKey = cacheKeyOf(d->data());
+        s.cacheFile = d->data().featureCacheFile;
+        if (s.cacheFile.isEmpty() && !cacheDir.isEmpty() && !s.sha256.isEmpty())
+            s.cacheFile = cacheFilePath(cacheDir, s.sha256, s.mapKey); // a take added since the project was opened
         const auto it = mDirections.find(d);
         if (it != mDirections.end() && it->second.features.lock() == s.features)
             s.directions = it->second.values;
@@ -582,7 +590,18 @@ std::shared_ptr<LibraryProposer::Result> LibraryProposer::runJob(const std::shar
         step();
     }
     if (job->choose) {
-        out->choice = DetectorChooser::choose(job->curatedTakes, cancel);
+        // Every curated take with a feature cache as its cached samples: the choice (the same
+        // either way) then has the key `mocapcut-cli` keeps it under, and the file serves both.
+        std::vector<CuratedTake> forChoice = job->curatedTakes;
+        for (size_t i = 0; i < forChoice.size(); ++i) {
+            if (forChoice[i].samples || job->curated[i].cacheFile.isEmpty())
+                continue;
+            CachedTake cached;
+            if (readTakeCache(job->curated[i].cacheFile, job->curated[i].sha256, job->curated[i].mapKey, CacheLabelSamples,
+                              cached, nullptr))
+                forChoice[i].samples = std::move(cached.labelSamples);
+        }
+        out->choice = keptDetectorChoice(job->choicePath, forChoice, {}, cancel);
         if (cancel->load())
             return out;
     }

@@ -7,13 +7,16 @@
 // points; cancel keeps what the take had; a saved project shows its suggestions again.
 #include "analysis/evaluation.h"
 #include "chart/signalchart.h"
+#include "clirunner.h"
 #include "clips/cliplistview.h"
 #include "clips/clipspanel.h"
 #include "clips/cliptablemodel.h"
+#include "library/cachedchoice.h"
 #include "library/curatedlibrary.h"
 #include "library/libraryproposer.h"
 #include "document/project.h"
 #include "project/projectio.h"
+#include "project/takecache.h"
 #include "panels/detectionpanel.h"
 #include "uitestutil.h"
 #include "window/documentcontroller.h"
@@ -22,6 +25,8 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QSettings>
 #include <QSignalSpy>
@@ -365,6 +370,66 @@ private slots:
         QVERIFY(proposer.propose(doc));
         QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
         QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
+    }
+
+    /**
+     * The editor keeps the Automatic choice where `mocapcut-cli` does (automatic-choice.json in
+     * the project's cache folder) under the same key: the command line reuses the editor's
+     * choice, and an editor opened later reuses the kept one instead of holding every curated
+     * take out again (seconds with hundreds of them).
+     */
+    void automaticChoiceIsKeptWithTheProject()
+    {
+        REQUIRE_CLI();
+        QTemporaryDir tmp;
+        const QString path = tmp.filePath(QStringLiteral("curated.mocapcut"));
+        {
+            Project project;
+            QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+            QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+            QString why;
+            QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        }
+        QSettings().remove(QStringLiteral("detection/newTakeMethod"));
+        const QString kept = detectorChoicePath(featureCacheDir(path, cacheLocationSetting()));
+        QString explanation;
+        {
+            MainWindow w;
+            w.documents()->setInteractive(false);
+            QVERIFY(w.openPaths({path}));
+            QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle(), kTimeoutMs);
+            QVERIFY(w.openPaths({take("13_30")}));
+            QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle() && w.libraryProposer()->choice(), kTimeoutMs);
+            // Up to the count of takes ("on 2 curated take(s)": this test loads no English plurals).
+            explanation = w.libraryProposer()->choice()->explanation().section(QStringLiteral(", on "), 0, 0);
+            QVERIFY2(QFile::exists(kept), qPrintable(kept));
+        }
+        // The command line: the same curated takes, the editor's choice, nothing held out again.
+        const testing::CliRun cli = testing::runCli({QStringLiteral("detect"), take("13_31"), QStringLiteral("--library"), path});
+        QVERIFY2(cli.exitCode == 0, cli.err.constData());
+        QVERIFY2(!cli.err.contains("choosing the detector"), cli.err.constData());
+        QVERIFY2(QString::fromUtf8(cli.err).contains(explanation), cli.err.constData());
+
+        // The kept file is what decides: say the change points won, and a new editor proposes with them.
+        QFile file(kept);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QJsonObject o = QJsonDocument::fromJson(file.readAll()).object();
+        file.close();
+        o.insert(QStringLiteral("method"), QStringLiteral("changepoint"));
+        o.insert(QStringLiteral("changepointEdits"), 1.5);
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(QJsonDocument(o).toJson());
+        file.close();
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({path}));
+        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle(), kTimeoutMs);
+        QVERIFY(w.openPaths({take("13_30")}));
+        MotionDocument *doc = w.documents()->currentDocument();
+        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle() && w.libraryProposer()->choice(), kTimeoutMs);
+        QCOMPARE(w.libraryProposer()->choice()->method, QStringLiteral("changepoint"));
+        QCOMPARE(w.libraryProposer()->choice()->changepointEdits, 1.5);
+        QCOMPARE(doc->detectionParams().method, QStringLiteral("changepoint"));
     }
 
     /**
