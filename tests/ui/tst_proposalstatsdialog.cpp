@@ -14,7 +14,9 @@
 #include "window/mainwindow.h"
 
 #include <QAction>
+#include <QHeaderView>
 #include <QLabel>
+#include <QStyledItemDelegate>
 #include <QTableWidget>
 #include <QTest>
 
@@ -43,6 +45,18 @@ bool curate(MotionDocument *doc, const char *name)
 }
 
 QString cell(const QTableWidget *t, int row, int column) { return t->item(row, column) ? t->item(row, column)->text() : QString(); }
+
+/** Counts how often the table measures a cell: what sizing its columns to their contents costs. */
+class CountingDelegate : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+    QSize sizeHint(const QStyleOptionViewItem &option, const QModelIndex &index) const override
+    {
+        ++count;
+        return QStyledItemDelegate::sizeHint(option, index);
+    }
+    mutable qint64 count = 0;
+};
 
 } // namespace
 
@@ -111,6 +125,48 @@ private slots:
         QCOMPARE(cell(table, 2, 9), QStringLiteral("9"));
         b->undoStack()->undo();
         QTRY_COMPARE(cell(table, 1, 3), QStringLiteral("not curated yet"));
+    }
+
+    /**
+     * A library of 300 takes: filling the table measures each column about once, not again after
+     * every cell (which froze the window for seconds at every refresh, O(takes²)), and the
+     * columns still fit their contents.
+     */
+    void fillsALibraryOfHundredsOfTakesWithoutRemeasuringEveryCell()
+    {
+        Project project;
+        MotionDocument *first = addTake(project, "13_30");
+        // Copies of a real take's proposal, without its motion: the view reads only the records.
+        TakeData data = first->data();
+        data.take = Take();
+        data.features.reset();
+        data.detection.reset();
+        constexpr int kTakes = 300;
+        for (int i = 1; i < kTakes; ++i) {
+            TakeData copy = data;
+            copy.name = QStringLiteral("take-%1").arg(i, 4, 10, QLatin1Char('0'));
+            project.addTake(std::move(copy));
+        }
+        ProposalStatsDialog dialog(&project);
+        auto *table = dialog.findChild<QTableWidget *>(QStringLiteral("proposalStatsTable"));
+        QVERIFY(table);
+        CountingDelegate delegate;
+        table->setItemDelegate(&delegate);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        QCoreApplication::processEvents();
+        delegate.count = 0;
+        dialog.refresh();
+        QCoreApplication::processEvents(); // the header's one delayed measuring
+        QCOMPARE(table->rowCount(), kTakes + 1);
+        const qint64 cells = qint64(table->rowCount()) * table->columnCount();
+        // One pass over the cells measures every column; re-measuring after each cell costs ~rows times that.
+        QVERIFY2(delegate.count < 4 * cells, qPrintable(QStringLiteral("%1 measurements for %2 cells").arg(delegate.count).arg(cells)));
+        // Sized to their contents all the same: "not curated yet" fits its column.
+        const int curated = 3;
+        QVERIFY(table->columnWidth(curated) >= table->fontMetrics().horizontalAdvance(QStringLiteral("not curated yet")));
+        QCOMPARE(table->horizontalHeader()->sectionResizeMode(curated), QHeaderView::ResizeToContents);
+        QCOMPARE(table->horizontalHeader()->sectionResizeMode(1), QHeaderView::Stretch);
     }
 
     void windowActionOpensIt()

@@ -38,9 +38,7 @@ ProposalStatsDialog::ProposalStatsDialog(Project *project, QWidget *parent)
     mTable->verticalHeader()->hide();
     mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
-    // The numbers as wide as they need, the detector's name takes the rest.
-    mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    mTable->horizontalHeader()->setSectionResizeMode(MethodColumn, QHeaderView::Stretch);
+    setColumnSizing();
     mNote = new QLabel(this);
     mNote->setWordWrap(true);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
@@ -123,11 +121,24 @@ void ProposalStatsDialog::fillRow(int row, const QString &take, const QString &m
     }
 }
 
+void ProposalStatsDialog::setColumnSizing()
+{
+    // The numbers as wide as they need, the detector's name takes the rest.
+    mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mTable->horizontalHeader()->setSectionResizeMode(MethodColumn, QHeaderView::Stretch);
+}
+
 void ProposalStatsDialog::refresh()
 {
     if (!mProject)
         return;
     const ProjectProposalStats stats = proposalStatsOf(*mProject);
+    // A ResizeToContents header measures its whole column again after every setItem() (the new
+    // cell's repaint lays the header out), so filling a row per take cost O(takes²): seconds of
+    // a frozen window on a library of 300 takes, and a refresh after every edit. Fill with fixed
+    // sections, then measure once.
+    QHeaderView *header = mTable->horizontalHeader();
+    header->setSectionResizeMode(QHeaderView::Fixed);
     mTable->setRowCount(static_cast<int>(stats.takes.size()) + 1);
     int row = 0;
     for (const TakeProposalStats &t : stats.takes) {
@@ -143,6 +154,7 @@ void ProposalStatsDialog::refresh()
         ++row;
     }
     fillRow(row, tr("Pooled"), tr("%n curated take(s)", nullptr, stats.curatedTakes), &stats.pooled, true);
+    setColumnSizing();
 
     const ProposalEdits &p = stats.pooled;
     if (stats.curatedTakes == 0)

@@ -49,6 +49,7 @@ protected:
 private:
     void scheduleRefresh();
     void retranslate();
+    void setColumnSizing();
     void fillRow(int row, const QString &take, const QString &method, const ProposalEdits *edits, bool pooled);
 
     QPointer<Project> mProject;
