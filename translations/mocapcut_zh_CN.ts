@@ -1767,24 +1767,6 @@ Try &apos;%1 --help&apos; for more information.
         </translation>
     </message>
     <message>
-        <source>new PROJECT: create an empty project file.
-add PROJECT TAKE...: add takes, proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
-detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
-show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.
-clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.
-import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
-cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
-stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
-        <translation>new PROJECT：创建空的项目文件。
-add PROJECT TAKE...：添加运动序列，由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
-detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
-show PROJECT [--filter TEXT]：输出运动序列、分割点和运动片段的 JSON 摘要。
-clips PROJECT [--label L] [--json]：所有运动序列中标签为 L 的片段（不带 --label 时为所有已标注的片段）：运动序列、帧范围、时长、循环。
-import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理。
-cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
-stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
-    </message>
-    <message>
         <source>show: only the takes the editor&apos;s take filter shows for TEXT (every word matches the name, the source path or a clip label, or is a state: curated, uncurated, proposed, missing, changed).</source>
         <translation>show：只列出编辑器的运动序列筛选对 TEXT 显示的运动序列（每个词语须匹配名称、源文件路径或运动片段标签，或为状态：curated、uncurated、proposed、missing、changed）。</translation>
     </message>
@@ -1858,6 +1840,28 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>
             <numerusform>正在选择检测器：%n 个已整理的运动序列逐一留出，用其余序列检验……</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes (a folder: every take below it), proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.
+clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.
+import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
+cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
+stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列（给出文件夹时添加其下所有运动序列），由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
+detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
+show PROJECT [--filter TEXT]：输出运动序列、分割点和运动片段的 JSON 摘要。
+clips PROJECT [--label L] [--json]：所有运动序列中标签为 L 的片段（不带 --label 时为所有已标注的片段）：运动序列、帧范围、时长、循环。
+import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理。
+cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
+stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
+    </message>
+    <message>
+        <source>%1: no take in this folder or below it (MocapCut reads %2 files)</source>
+        <translation>%1：此文件夹及其子文件夹中没有运动序列（MocapCut 读取 %2 文件）</translation>
     </message>
 </context>
 <context>
@@ -3450,6 +3454,14 @@ Open Anyway lets both windows save to the same file; the other window keeps the 
     <message>
         <source>%1: not a take (%2) or a MocapCut project</source>
         <translation>%1：不是运动序列（%2），也不是 MocapCut 项目</translation>
+    </message>
+    <message>
+        <source>Cannot Open Folder</source>
+        <translation>无法打开文件夹</translation>
+    </message>
+    <message>
+        <source>%1: no take in this folder or below it (%2)</source>
+        <translation>%1：此文件夹及其子文件夹中没有运动序列（%2）</translation>
     </message>
 </context>
 <context>

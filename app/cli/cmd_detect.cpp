@@ -21,7 +21,6 @@
 
 #include <QCoreApplication>
 #include <QDir>
-#include <QDirIterator>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -172,21 +171,8 @@ QString toTable(const Result &r)
 QStringList expandInputs(const QStringList &args)
 {
     QStringList files;
-    for (const QString &arg : args) {
-        if (!QFileInfo(arg).isDir()) {
-            files << arg;
-            continue;
-        }
-        QStringList found;
-        QStringList patterns;
-        for (const QString &suffix : takeSuffixes())
-            patterns << QStringLiteral("*.") + suffix << QStringLiteral("*.") + suffix.toUpper();
-        QDirIterator it(arg, patterns, QDir::Files, QDirIterator::Subdirectories);
-        while (it.hasNext())
-            found << it.next();
-        found.sort();
-        files << found;
-    }
+    for (const QString &arg : args)
+        files << (QFileInfo(arg).isDir() ? takeFilesBelow(arg) : QStringList{arg});
     return files;
 }
 

@@ -22,6 +22,7 @@
 #include "io/jsontextwriter.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
+#include "io/takeformat.h"
 #include "retrieval/detectorchooser.h"
 
 #include <algorithm>
@@ -310,7 +311,7 @@ public:
         parser.addPositionalArgument(QStringLiteral("ACTION"),
                                      QCoreApplication::translate("Cli",
                                                                  "new PROJECT: create an empty project file.\n"
-                                                                 "add PROJECT TAKE...: add takes, proposed by the project's detector (learned from its curated takes once it has one, "
+                                                                 "add PROJECT TAKE...: add takes (a folder: every take below it), proposed by the project's detector (learned from its curated takes once it has one, "
                                                                  "else the change points; --method chooses another, --no-detect none).\n"
                                                                  "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
                                                                  "show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.\n"
@@ -416,7 +417,24 @@ private:
         // Read with the change points when the library proposes: its proposal replaces them.
         params.method = method == QLatin1String(kLibraryMethodId) ? QString::fromLatin1(ChangePointDetector::kId) : method;
         int code = ExitOk;
+        // A folder stands for every take below it, as for detect: libraries keep their takes in
+        // folders (one per performer), and a shell glob does not reach into subfolders.
+        QStringList files;
         for (const QString &t : takes) {
+            if (!QFileInfo(t).isDir()) {
+                files << t;
+                continue;
+            }
+            const QStringList found = takeFilesBelow(t);
+            if (found.isEmpty()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: no take in this folder or below it (MocapCut reads %2 files)")
+                             .arg(t, takeSuffixList())
+                         + QLatin1Char('\n'));
+                code = ExitBadInput;
+            }
+            files << found;
+        }
+        for (const QString &t : std::as_const(files)) {
             const QString abs = QFileInfo(t).absoluteFilePath();
             // One take per animation of the file; the ones already in the project are skipped.
             bool skipped = false;

@@ -6,6 +6,7 @@
 #include "sha256.h"
 
 #include <QCoreApplication>
+#include <QDirIterator>
 #include <QFileInfo>
 
 namespace mocapcut {
@@ -123,6 +124,19 @@ QStringList takeSuffixes()
     for (const TakeFormat *format : TakeFormat::all())
         out << format->suffixes();
     return out;
+}
+
+QStringList takeFilesBelow(const QString &folder)
+{
+    QStringList patterns;
+    for (const QString &suffix : takeSuffixes())
+        patterns << QStringLiteral("*.") + suffix << QStringLiteral("*.") + suffix.toUpper();
+    QStringList found;
+    QDirIterator it(folder, patterns, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext())
+        found << it.next();
+    found.sort();
+    return found;
 }
 
 QString takeSuffixList()

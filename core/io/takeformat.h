@@ -49,6 +49,13 @@ public:
 /** Every extension a take may have, lower case, without the dot, in registry order. */
 QStringList takeSuffixes();
 
+/**
+ * Every take file below a folder (any registered extension, any case), recursively, sorted by
+ * path so the order is reproducible: what giving a folder to `detect`, `project add` or the
+ * editor opens.
+ */
+QStringList takeFilesBelow(const QString &folder);
+
 /** The extensions as the help texts list them: ".bvh, .amc, .fbx, .gltf, .glb, .dae". */
 QString takeSuffixList();
 

@@ -145,6 +145,40 @@ private slots:
         QCOMPARE(runCli({"loop", p, "--take", "walk", "--clip", "1"}).err.count("walk: skipped: its source file is missing"), 1);
     }
 
+    /**
+     * A library is a folder of folders: `project add PROJECT FOLDER` adds every take below it
+     * (BVH and ASF/AMC, subfolders included, in path order), as `detect FOLDER` reads them, and
+     * a folder without a take is an error that says so instead of "unknown file type ''".
+     */
+    void addsEveryTakeBelowAFolder()
+    {
+        QTemporaryDir tmp;
+        const QString lib = tmp.filePath(QStringLiteral("takes"));
+        QVERIFY(QDir().mkpath(lib + QStringLiteral("/subject13")));
+        QVERIFY(QDir().mkpath(lib + QStringLiteral("/subject02")));
+        QVERIFY(QDir().mkpath(tmp.filePath(QStringLiteral("empty/notes"))));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), lib + QStringLiteral("/subject13/13_29.bvh")));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), lib + QStringLiteral("/subject13/13_30.BVH")));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/asf_amc/02.asf")), lib + QStringLiteral("/subject02/02.asf")));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/asf_amc/02_01.amc")), lib + QStringLiteral("/subject02/02_01.amc")));
+        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
+        QCOMPARE(runCli({"project", "new", p}).exitCode, 0);
+        CliRun r = runCli({"project", "add", p, lib});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray takes = QJsonDocument::fromJson(runCli({"project", "show", p}).out).object().value(QStringLiteral("takes")).toArray();
+        QStringList names;
+        for (const QJsonValue &t : takes)
+            names << t.toObject().value(QStringLiteral("name")).toString();
+        QCOMPARE(names, QStringList({QStringLiteral("02_01"), QStringLiteral("13_29"), QStringLiteral("13_30")}));
+        // Again: the takes are there already and skipped, nothing is added twice.
+        r = runCli({"project", "add", p, lib});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(QJsonDocument::fromJson(runCli({"project", "show", p}).out).object().value(QStringLiteral("takes")).toArray().size(), 3);
+        r = runCli({"project", "add", p, tmp.filePath(QStringLiteral("empty"))});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("no take in this folder or below it") && !r.err.contains("unknown file type"), r.err.constData());
+    }
+
     void brokenAndNewerProjects()
     {
         CliRun r = runCli({"project", "show", dataPath(QStringLiteral("projects/broken_cuts_unsorted.mocapcut"))});

@@ -9,6 +9,7 @@
 #include "project/autosavemanager.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QDropEvent>
 #include <QFile>
 #include <QMessageBox>
@@ -165,6 +166,43 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(catcher.seen.size(), 1, 20000);
         QTest::qWait(200); // no second box comes up
         checkOneReportNamesEveryFile(catcher.seen, mixedFiles());
+    }
+
+    /**
+     * A folder dropped on the window (or given on the command line) opens every take below it,
+     * subfolders included; its unreadable files are reported in the one message, and a folder
+     * without a take says so instead of "not a take or a MocapCut project".
+     */
+    void droppingAFolderOpensEveryTakeBelowIt()
+    {
+        QTemporaryDir library;
+        QVERIFY(QDir().mkpath(library.filePath(QStringLiteral("subject13"))));
+        QVERIFY(QDir().mkpath(library.filePath(QStringLiteral("subject02/incoming"))));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), library.filePath(QStringLiteral("subject13/13_30.bvh"))));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/asf_amc/02.asf")), library.filePath(QStringLiteral("subject02/02.asf"))));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/asf_amc/02_01.amc")), library.filePath(QStringLiteral("subject02/02_01.amc"))));
+        QVERIFY(QFile::copy(broken("too_few_values.bvh"), library.filePath(QStringLiteral("subject02/incoming/too_few_values.bvh"))));
+        QTemporaryDir empty;
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(library.path()), QUrl::fromLocalFile(empty.path())});
+        MessageBoxCatcher catcher(window.documents()->project());
+        QDragEnterEvent enter(QPoint(20, 20), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&window, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(20, 20), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&window, &drop);
+        QTRY_COMPARE_WITH_TIMEOUT(catcher.seen.size(), 1, 60000);
+        const Project *project = window.documents()->project();
+        QCOMPARE(project->takeCount(), 2);
+        QCOMPARE(project->take(0)->name(), QStringLiteral("02_01")); // in path order: subject02 before subject13
+        QCOMPARE(project->take(1)->name(), QStringLiteral("13_30"));
+        const QString text = catcher.seen.first().text;
+        QVERIFY2(text.contains(QStringLiteral("too_few_values.bvh:")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("no take in this folder or below it")) && !text.contains(QStringLiteral("not a take")),
+                 qPrintable(text));
     }
 
     /** One file that fails keeps its own message and title. */

@@ -449,13 +449,24 @@ bool DocumentController::openPaths(const QStringList &paths)
 {
     const OpenBatch batch(this);
     QStringList takes;
+    QStringList order; // the paths with each folder's takes in its place: the failures are listed in this order
     bool ok = false;
     for (const QString &p : paths) {
+        order << p;
         if (isProjectPath(p)) {
             if (maybeSave())
                 ok = openProject(p) || ok;
         } else if (isTakePath(p)) {
             takes << p;
+        } else if (QFileInfo(p).isDir()) {
+            // A folder stands for every take below it, as for `mocapcut-cli project add`: a
+            // library is a folder of folders, which the file dialog cannot select at once.
+            const QStringList found = takeFilesBelow(p);
+            if (found.isEmpty())
+                reportOpenFailure({p, tr("Cannot Open Folder"),
+                                   tr("%1: no take in this folder or below it (%2)").arg(QDir::toNativeSeparators(p), takeFormatNames())});
+            takes << found;
+            order << found;
         } else {
             reportOpenFailure({p, tr("Cannot Open File"),
                                tr("%1: not a take (%2) or a MocapCut project").arg(QDir::toNativeSeparators(p), takeFormatNames())});
@@ -463,7 +474,7 @@ bool DocumentController::openPaths(const QStringList &paths)
     }
     if (!takes.isEmpty())
         ok = openTakes(takes) || ok;
-    mOpenFailures.orderBy(paths);
+    mOpenFailures.orderBy(order);
     return ok;
 }
 

@@ -803,7 +803,8 @@ void MainWindow::dragEnterEvent(QDragEnterEvent *event)
         return;
     for (const QUrl &url : mime->urls()) {
         const QString path = url.toLocalFile();
-        if (DocumentController::isTakePath(path) || DocumentController::isProjectPath(path)) {
+        // A folder opens every take below it (DocumentController::openPaths).
+        if (DocumentController::isTakePath(path) || DocumentController::isProjectPath(path) || QFileInfo(path).isDir()) {
             event->acceptProposedAction();
             return;
         }
