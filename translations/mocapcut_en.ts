@@ -242,6 +242,13 @@
             <numerusform>choosing the detector: %n curated takes each held out from the others…</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 … and %n more (--json lists them all)</source>
+        <translation>
+            <numerusform>%1 … and %n more (--json lists them all)</numerusform>
+            <numerusform>%1 … and %n more (--json lists them all)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

@@ -1863,6 +1863,12 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>%1: no take in this folder or below it (MocapCut reads %2 files)</source>
         <translation>%1：此文件夹及其子文件夹中没有运动序列（MocapCut 读取 %2 文件）</translation>
     </message>
+    <message numerus="yes">
+        <source>%1 … and %n more (--json lists them all)</source>
+        <translation>
+            <numerusform>%1……以及另外 %n 个（--json 列出全部）</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

@@ -89,10 +89,19 @@ QString statsText(const ProjectProposalStats &stats)
     out += QCoreApplication::translate("Cli", "kept: proposed cuts within 0.5 s of a curated cut; moved: of those, more than 0.1 s away; "
               "edits = deleted + inserted + moved; by hand = the curated cuts; labels: accepted / proposed.")
         + QLatin1Char('\n');
-    if (!waiting.isEmpty())
+    if (!waiting.isEmpty()) {
+        // A library is mostly takes not curated yet: thousands of names on one line bury the
+        // table. The first few say which; --json (the "uncurated" list) has them all.
+        constexpr qsizetype kNamesShown = 10;
+        QString names = waiting.mid(0, kNamesShown).join(QStringLiteral(", "));
+        if (waiting.size() > kNamesShown)
+            names = QCoreApplication::translate("Cli", "%1 \u2026 and %n more (--json lists them all)", nullptr,
+                                                int(waiting.size() - kNamesShown))
+                        .arg(names);
         out += QCoreApplication::translate("Cli", "Not curated yet, so not scored (%n take(s)): %1", nullptr, int(waiting.size()))
-                   .arg(waiting.join(QStringLiteral(", ")))
+                   .arg(names)
             + QLatin1Char('\n');
+    }
     if (stats.takesWithoutRecord > 0)
         out += QCoreApplication::translate("Cli", "%n take(s) without a recorded proposal (added without detection, or by an older MocapCut).",
                                            nullptr, stats.takesWithoutRecord)

@@ -5,6 +5,8 @@
 #include "clirunner.h"
 #include "documenttesthelpers.h"
 
+#include <QDir>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -175,6 +177,31 @@ private slots:
     }
 
     /** Takes added without detection have no record; bad input exits 2 (a file) or 1 (arguments). */
+    /**
+     * A library is mostly takes not curated yet: the table names the first ten and says how many
+     * more (thousands of names on one line buried it); --json lists every one.
+     */
+    void manyUncuratedTakesAreCountedNotAllNamed()
+    {
+        QTemporaryDir dir;
+        const QString folder = dir.filePath(QStringLiteral("takes"));
+        QVERIFY(QDir().mkpath(folder));
+        constexpr int kTakes = 12;
+        for (int i = 1; i <= kTakes; ++i)
+            QVERIFY(QFile::copy(take("13_30"), folder + QStringLiteral("/take-%1.bvh").arg(i, 2, 10, QLatin1Char('0'))));
+        const QString p = dir.filePath(QStringLiteral("lib.mocapcut"));
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("new"), p}).exitCode, 0);
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("add"), p, folder}).exitCode, 0);
+        const CliRun r = runCli({QStringLiteral("project"), QStringLiteral("stats"), p});
+        QCOMPARE(r.exitCode, 0);
+        const QString out = QString::fromUtf8(r.out);
+        const QString line = out.mid(out.indexOf(QStringLiteral("Not curated yet")));
+        QVERIFY2(line.startsWith(QStringLiteral("Not curated yet, so not scored (12 takes): take-01, take-02,")), qPrintable(out));
+        QVERIFY2(line.contains(QStringLiteral("take-10 \u2026 and 2 more (--json lists them all)")), qPrintable(out));
+        QVERIFY2(!line.contains(QStringLiteral("take-11")) && !line.contains(QStringLiteral("take-12")), qPrintable(out));
+        QCOMPARE(statsJson(p).value(QStringLiteral("uncurated")).toArray().size(), kTakes);
+    }
+
     void noRecordAndBadInput()
     {
         QTemporaryDir dir;
