@@ -249,6 +249,20 @@
             <numerusform>%1 … and %n more (--json lists them all)</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 … and %n more</source>
+        <translation>
+            <numerusform>%1 … and %n more</numerusform>
+            <numerusform>%1 … and %n more</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>note: %n file(s) in %1 match no take of the project (a file is named after its take&apos;s file) and were skipped: %2</source>
+        <translation>
+            <numerusform>note: %n file in %1 matches no take of the project (a file is named after its take&apos;s file) and was skipped: %2</numerusform>
+            <numerusform>note: %n files in %1 match no take of the project (a file is named after its take&apos;s file) and were skipped: %2</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

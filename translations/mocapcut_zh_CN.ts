@@ -1869,6 +1869,18 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
             <numerusform>%1……以及另外 %n 个（--json 列出全部）</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 … and %n more</source>
+        <translation>
+            <numerusform>%1……以及另外 %n 个</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>note: %n file(s) in %1 match no take of the project (a file is named after its take&apos;s file) and were skipped: %2</source>
+        <translation>
+            <numerusform>注意：%1 中有 %n 个文件与项目中的任何运动序列都不对应（文件按其运动序列的文件命名），已跳过：%2</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

@@ -30,6 +30,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
+#include <QSet>
 
 namespace mocapcut::cli {
 namespace {
@@ -613,11 +614,13 @@ private:
         if (!openProject(parser, path, project, cache))
             return ExitBadInput;
         std::vector<std::pair<MotionDocument *, CutList>> imports;
+        QSet<QString> used; // the files that name a take: the others are said below
         for (MotionDocument *d : project.takes()) {
             const QString base = d->source().absolutePath.isEmpty() ? d->name() : QFileInfo(d->source().absolutePath).completeBaseName();
             const QString file = dir.filePath(base + QStringLiteral(".json"));
             if (!QFileInfo::exists(file))
                 continue;
+            used.insert(base + QStringLiteral(".json"));
             QString error;
             const std::optional<GroundTruth> gt = GroundTruth::readFile(file, &error);
             if (!gt) {
@@ -641,8 +644,26 @@ private:
                          .arg(d->name())
                      + QLatin1Char('\n'));
         }
-        if (imports.empty())
+        if (imports.empty()) {
             writeErr(QCoreApplication::translate("Cli", "warning: no ground truth in %1 matches a take of the project").arg(dir.path()) + QLatin1Char('\n'));
+        } else {
+            // A file named after no take (a typo, a take not added yet) was skipped without a
+            // word: among hundreds of files the curator never learnt that a take stayed uncurated.
+            QStringList unmatched;
+            for (const QString &name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+                if (!used.contains(name))
+                    unmatched << name;
+            constexpr qsizetype kNamesShown = 10;
+            if (!unmatched.isEmpty()) {
+                QString names = unmatched.mid(0, kNamesShown).join(QStringLiteral(", "));
+                if (unmatched.size() > kNamesShown)
+                    names = QCoreApplication::translate("Cli", "%1 \u2026 and %n more", nullptr, int(unmatched.size() - kNamesShown)).arg(names);
+                writeErr(QCoreApplication::translate("Cli", "note: %n file(s) in %1 match no take of the project (a file is named after its take's file) and were skipped: %2",
+                                                     nullptr, int(unmatched.size()))
+                             .arg(dir.path(), names)
+                         + QLatin1Char('\n'));
+            }
+        }
         if (project.isModified() && !save(project, path))
             return ExitBadInput;
         return ExitOk;

@@ -179,6 +179,30 @@ private slots:
         QVERIFY2(r.err.contains("no take in this folder or below it") && !r.err.contains("unknown file type"), r.err.constData());
     }
 
+    /**
+     * Ground truth is matched to the takes by file name; a file that names no take (a typo, a
+     * take not added yet) is said to be skipped, with its name, instead of passing unnoticed
+     * among the ones that were imported.
+     */
+    void aTruthFileOfNoTakeIsNamed()
+    {
+        QTemporaryDir tmp;
+        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
+        const QString truth = tmp.filePath(QStringLiteral("truth"));
+        QVERIFY(QDir().mkpath(truth));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/13_29.json")), truth + QStringLiteral("/13_29.json")));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/13_30.json")), truth + QStringLiteral("/13-30.json"))); // a typo
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/14_14.json")), truth + QStringLiteral("/14_14.json"))); // not added
+        QCOMPARE(runCli({"project", "new", p}).exitCode, 0);
+        QCOMPARE(runCli({"project", "add", p, dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), dataPath(QStringLiteral("cmu/bvh/13_30.bvh"))}).exitCode, 0);
+        const CliRun r = runCli({"project", "import-truth", p, "--gt-dir", truth});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.contains("13_29: 5 confirmed cuts"), r.out.constData());
+        QVERIFY2(r.err.contains("note: 2 files in " + truth.toUtf8() + " match no take of the project")
+                     && r.err.contains("skipped: 13-30.json, 14_14.json"),
+                 r.err.constData());
+    }
+
     void brokenAndNewerProjects()
     {
         CliRun r = runCli({"project", "show", dataPath(QStringLiteral("projects/broken_cuts_unsorted.mocapcut"))});
