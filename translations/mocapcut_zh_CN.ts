@@ -3443,7 +3443,7 @@ Decide Later keeps the autosaved copy and asks again the next time MocapCut star
     <message>
         <source>Exported %1 of %2 to %3</source>
         <extracomment>%1 is &quot;N clips&quot;, %2 &quot;M takes&quot;, %3 the folder</extracomment>
-        <translation>已将 %2 中的 %1 导出到 %3</translation>
+        <translation>已将 %2中的 %1导出到 %3</translation>
     </message>
     <message numerus="yes">
         <source>%n clip(s)</source>

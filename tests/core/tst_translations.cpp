@@ -186,6 +186,7 @@ private slots:
     void chineseIsComplete();
     void chineseKeepsPlaceholdersAndAccelerators();
     void chinesePunctuation();
+    void chineseCountedPhrasesJoinWithoutSpaces();
     void englishPlurals();
     void cataloguesAreEmbedded();
     void matchLanguage_data();
@@ -327,6 +328,24 @@ void TstTranslations::chinesePunctuation()
             if (bad.match(QString(t).replace(QStringLiteral(";;"), QStringLiteral(" "))).hasMatch()) // ";;" separates file filters
                 problems << describe(m.key()) + QStringLiteral(" → \"") + t + QLatin1Char('"');
     QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
+}
+
+void TstTranslations::chineseCountedPhrasesJoinWithoutSpaces()
+{
+    // A message built from counted phrases ("N clips", "M takes"): in Chinese each phrase ends in
+    // a Han noun, so a space the translator left around its placeholder (right before Latin text
+    // or a number) falls between two Han characters once it is filled in: "299 个运动序列 中的".
+    TranslationManager tm;
+    QVERIFY(tm.setLanguage(QStringLiteral("zh_CN")));
+    const char *context = "mocapcut::DocumentController";
+    const QString status = QCoreApplication::translate(context, "Exported %1 of %2 to %3")
+                               .arg(QCoreApplication::translate(context, "%n clip(s)", nullptr, 1385),
+                                    QCoreApplication::translate(context, "%n take(s)", nullptr, 299), QStringLiteral("/takes/out"));
+    QVERIFY(tm.setLanguage(QStringLiteral("en")));
+    QVERIFY2(cjk().match(status).hasMatch(), qPrintable(status));
+    static const QRegularExpression spaceBetweenHan(QStringLiteral("\\p{Han} +\\p{Han}"));
+    QVERIFY2(!spaceBetweenHan.match(status).hasMatch(), qPrintable(status));
+    QCOMPARE(status, QStringLiteral("已将 299 个运动序列中的 1385 个运动片段导出到 /takes/out"));
 }
 
 void TstTranslations::englishPlurals()
