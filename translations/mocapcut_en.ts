@@ -599,6 +599,13 @@
             <numerusform>Take ▸ Locate Source File… points a take to the file it should use now (%n takes without a source file).</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>MocapCut found unsaved work of an untitled project (%n take(s), autosaved %1). Recover it?</source>
+        <translation>
+            <numerusform>MocapCut found unsaved work of an untitled project (%n take, autosaved %1). Recover it?</numerusform>
+            <numerusform>MocapCut found unsaved work of an untitled project (%n takes, autosaved %1). Recover it?</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::ExportFormatDialog</name>

@@ -3256,10 +3256,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <source>an untitled project</source>
-        <translation>未命名项目</translation>
-    </message>
-    <message>
         <source>Recover Unsaved Work</source>
         <translation>恢复未保存的工作</translation>
     </message>
@@ -3480,6 +3476,12 @@ Open Anyway lets both windows save to the same file; the other window keeps the 
     <message>
         <source>%1: no take in this folder or below it (%2)</source>
         <translation>%1：此文件夹及其子文件夹中没有运动序列（%2）</translation>
+    </message>
+    <message numerus="yes">
+        <source>MocapCut found unsaved work of an untitled project (%n take(s), autosaved %1). Recover it?</source>
+        <translation>
+            <numerusform>MocapCut 发现了未命名项目中未保存的工作（%n 个运动序列，自动保存于 %1）。是否恢复？</numerusform>
+        </translation>
     </message>
 </context>
 <context>

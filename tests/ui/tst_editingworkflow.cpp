@@ -4,6 +4,7 @@
 // starts, marking while watching and one project in one window.
 #include "chart/clippalette.h"
 #include "chart/signalchart.h"
+#include "i18n/translationmanager.h"
 #include "project/autosavemanager.h"
 #include "document/project.h"
 #include "project/projectio.h"
@@ -204,6 +205,29 @@ private slots:
         QVERIFY2(words.contains(yes) && words.contains(no) && words.contains(later), qPrintable(words));
         QVERIFY(words.contains(QStringLiteral("asks again")));
         QVERIFY(words.contains(QStringLiteral("throws the autosaved copy away")));
+    }
+
+    /**
+     * The recovery question of an untitled project in Chinese: one sentence, without the spaces
+     * that set a path apart ("发现了 未命名项目 中" read as a gap between Han characters).
+     */
+    void recoveringAnUntitledProjectReadsInChinese()
+    {
+        RecoveryInfo info;
+        info.takeCount = 299;
+        info.savedAt = QDateTime::currentDateTimeUtc();
+        TranslationManager tm;
+        QVERIFY(tm.setLanguage(QStringLiteral("zh_CN")));
+        std::unique_ptr<QMessageBox> untitled(DocumentController::createRecoveryQuestion(nullptr, info));
+        info.projectPath = QStringLiteral("/tmp/library.mocapcut");
+        std::unique_ptr<QMessageBox> saved(DocumentController::createRecoveryQuestion(nullptr, info));
+        QVERIFY(tm.setLanguage(QStringLiteral("en")));
+        static const QRegularExpression spaceBetweenHan(QStringLiteral("\\p{Han} +\\p{Han}"));
+        QVERIFY2(untitled->text().contains(QStringLiteral("未命名项目中")), qPrintable(untitled->text()));
+        QVERIFY2(!spaceBetweenHan.match(untitled->text()).hasMatch(), qPrintable(untitled->text()));
+        QVERIFY2(untitled->text().contains(QStringLiteral("299 个运动序列")), qPrintable(untitled->text()));
+        // A path keeps its spaces: Latin text beside Chinese.
+        QVERIFY2(saved->text().contains(QStringLiteral(" /tmp/library.mocapcut ")), qPrintable(saved->text()));
     }
 
     /** Changes thrown away when quitting are not offered for recovery at the next start. */

@@ -617,12 +617,16 @@ bool DocumentController::recover(const RecoveryInfo &info)
 
 QMessageBox *DocumentController::createRecoveryQuestion(QWidget *parent, const RecoveryInfo &info)
 {
-    const QString what = info.projectPath.isEmpty() ? tr("an untitled project")
-                                                    : QDir::toNativeSeparators(info.projectPath);
-    auto *box = new QMessageBox(QMessageBox::Question, tr("Recover Unsaved Work"),
-                                tr("MocapCut found unsaved work from %1 (%n take(s), autosaved %2). Recover it?",
-                                   nullptr, info.takeCount)
-                                    .arg(what, QLocale().toString(info.savedAt.toLocalTime(), QLocale::ShortFormat)),
+    const QString savedAt = QLocale().toString(info.savedAt.toLocalTime(), QLocale::ShortFormat);
+    // An untitled project is a sentence of its own, not "an untitled project" put in for the
+    // path: the Chinese spaces that set a path apart fell between Han characters around it.
+    const QString question =
+        info.projectPath.isEmpty()
+            ? tr("MocapCut found unsaved work of an untitled project (%n take(s), autosaved %1). Recover it?", nullptr, info.takeCount)
+                  .arg(savedAt)
+            : tr("MocapCut found unsaved work from %1 (%n take(s), autosaved %2). Recover it?", nullptr, info.takeCount)
+                  .arg(QDir::toNativeSeparators(info.projectPath), savedAt);
+    auto *box = new QMessageBox(QMessageBox::Question, tr("Recover Unsaved Work"), question,
                                 QMessageBox::Yes | QMessageBox::No | QMessageBox::Ignore, parent);
     box->setObjectName(QStringLiteral("recoveryQuestion"));
     box->button(QMessageBox::Yes)->setText(tr("&Recover"));
