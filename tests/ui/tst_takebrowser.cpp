@@ -147,6 +147,33 @@ private slots:
         QCOMPARE(panel.progressText(), QStringLiteral("1 of 3 takes curated (33 %) \u00b7 1 shown"));
     }
 
+    /**
+     * "Equal values stay in project order" in both directions: reversing a sort reverses the
+     * values, not the takes that share one (sorted by State descending, a library's hundreds of
+     * "proposed" takes came last-added first).
+     */
+    void tiesStayInProjectOrderBothWays()
+    {
+        Project project;
+        const QStringList names{QStringLiteral("13_29"), QStringLiteral("13_30"), QStringLiteral("14_14"), QStringLiteral("14_20")};
+        for (const QString &n : names)
+            project.addTake(proposedTake(n, -1.0));
+        curate(*project.take(2));
+        TakesPanel panel;
+        panel.view()->setProject(&project);
+        const QString curated = QStringLiteral("14_14 *");
+        const QStringList proposed{QStringLiteral("13_29"), QStringLiteral("13_30"), QStringLiteral("14_20")};
+        panel.view()->sortByColumn(TakeListModel::StateColumn, Qt::AscendingOrder);
+        QCOMPARE(shownNames(*panel.view()), proposed + QStringList{curated});
+        panel.view()->sortByColumn(TakeListModel::StateColumn, Qt::DescendingOrder);
+        QCOMPARE(shownNames(*panel.view()), QStringList{curated} + proposed);
+        // A row that changes is put back among its equals in project order too.
+        QVERIFY(project.take(1)->setClipLabel(0, QStringLiteral("Jog")).ok());
+        QCOMPARE(shownNames(*panel.view()), (QStringList{curated, QStringLiteral("13_29"), QStringLiteral("13_30 *"), QStringLiteral("14_20")}));
+        panel.view()->sortByColumn(TakeListModel::ConfidenceColumn, Qt::DescendingOrder); // every take 0 %
+        QCOMPARE(shownNames(*panel.view()), (QStringList{QStringLiteral("13_29"), QStringLiteral("13_30 *"), curated, QStringLiteral("14_20")}));
+    }
+
     void nextTakeToReviewInTheWindow()
     {
         Preferences::instance().setLearnFromProject(false);  // no re-proposal from a worker thread while the test runs

@@ -43,7 +43,12 @@ bool TakeFilterProxy::lessThan(const QModelIndex &left, const QModelIndex &right
     case TakeListModel::EditedColumn: c = a.editedMs < b.editedMs ? -1 : a.editedMs > b.editedMs ? 1 : 0; break;
     default: break;
     }
-    return c != 0 ? c < 0 : left.row() < right.row();  // ties stay in project order
+    if (c != 0)
+        return c < 0;
+    // Ties stay in project order. A descending sort asks lessThan(right, left), so the project
+    // order is asked the other way round there: else reversing a sort reversed the takes that
+    // share a value too (a library's "proposed" takes last-added first).
+    return sortOrder() == Qt::AscendingOrder ? left.row() < right.row() : left.row() > right.row();
 }
 
 } // namespace mocapcut
