@@ -263,6 +263,13 @@
             <numerusform>note: %n files in %1 match no take of the project (a file is named after its take&apos;s file) and were skipped: %2</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n take file(s) below the folders given already in the project, skipped</source>
+        <translation>
+            <numerusform>%n take file below the folders given already in the project, skipped</numerusform>
+            <numerusform>%n take files below the folders given already in the project, skipped</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

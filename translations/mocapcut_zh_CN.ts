@@ -1881,6 +1881,12 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
             <numerusform>注意：%1 中有 %n 个文件与项目中的任何运动序列都不对应（文件按其运动序列的文件命名），已跳过：%2</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n take file(s) below the folders given already in the project, skipped</source>
+        <translation>
+            <numerusform>所给文件夹下有 %n 个运动序列文件已在项目中，已跳过</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

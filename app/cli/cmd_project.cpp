@@ -421,6 +421,7 @@ private:
         // A folder stands for every take below it, as for detect: libraries keep their takes in
         // folders (one per performer), and a shell glob does not reach into subfolders.
         QStringList files;
+        QSet<QString> fromFolders; // counted, not named, when already in the project: adding a folder again picks up its new takes
         for (const QString &t : takes) {
             if (!QFileInfo(t).isDir()) {
                 files << t;
@@ -434,7 +435,9 @@ private:
                 code = ExitBadInput;
             }
             files << found;
+            fromFolders.unite(QSet<QString>(found.cbegin(), found.cend()));
         }
+        int skippedInFolders = 0;
         for (const QString &t : std::as_const(files)) {
             const QString abs = QFileInfo(t).absoluteFilePath();
             // One take per animation of the file; the ones already in the project are skipped.
@@ -451,7 +454,9 @@ private:
                 code = ExitBadInput;
                 continue;
             }
-            if (skipped)
+            if (skipped && fromFolders.contains(t))
+                ++skippedInFolders;
+            else if (skipped)
                 writeErr(QCoreApplication::translate("Cli", "%1: already in the project, skipped").arg(t) + QLatin1Char('\n'));
             for (TakeData &data : added) {
                 if (!data.features)
@@ -475,6 +480,9 @@ private:
                 doc->adopt(std::move(kept));
             }
         }
+        if (skippedInFolders > 0)
+            writeErr(QCoreApplication::translate("Cli", "%n take file(s) below the folders given already in the project, skipped", nullptr, skippedInFolders)
+                     + QLatin1Char('\n'));
         if (project.isModified() && !save(project, path))
             return ExitBadInput;
         return code;

@@ -170,10 +170,19 @@ private slots:
         for (const QJsonValue &t : takes)
             names << t.toObject().value(QStringLiteral("name")).toString();
         QCOMPARE(names, QStringList({QStringLiteral("02_01"), QStringLiteral("13_29"), QStringLiteral("13_30")}));
-        // Again: the takes are there already and skipped, nothing is added twice.
+        // Again, with one take more: only the new one is added, the others are counted as
+        // skipped in one line (not a line per file of a library of hundreds).
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/14_14.bvh")), lib + QStringLiteral("/subject13/14_14.bvh")));
         r = runCli({"project", "add", p, lib});
         QCOMPARE(r.exitCode, 0);
-        QCOMPARE(QJsonDocument::fromJson(runCli({"project", "show", p}).out).object().value(QStringLiteral("takes")).toArray().size(), 3);
+        QVERIFY2(r.out.contains("14_14: ") && !r.out.contains("13_29"), r.out.constData());
+        QVERIFY2(r.err.contains("3 take files below the folders given already in the project, skipped")
+                     && !r.err.contains("already in the project, skipped\n13"), r.err.constData());
+        QCOMPARE(r.err.count("skipped"), 1);
+        QCOMPARE(QJsonDocument::fromJson(runCli({"project", "show", p}).out).object().value(QStringLiteral("takes")).toArray().size(), 4);
+        // A file named on its own is still named when skipped.
+        r = runCli({"project", "add", p, lib + QStringLiteral("/subject13/13_29.bvh")});
+        QVERIFY2(r.err.contains("13_29.bvh: already in the project, skipped"), r.err.constData());
         r = runCli({"project", "add", p, tmp.filePath(QStringLiteral("empty"))});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("no take in this folder or below it") && !r.err.contains("unknown file type"), r.err.constData());
