@@ -242,6 +242,34 @@
             <numerusform>choosing the detector: %n curated takes each held out from the others…</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 … and %n more (--json lists them all)</source>
+        <translation>
+            <numerusform>%1 … and %n more (--json lists them all)</numerusform>
+            <numerusform>%1 … and %n more (--json lists them all)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 … and %n more</source>
+        <translation>
+            <numerusform>%1 … and %n more</numerusform>
+            <numerusform>%1 … and %n more</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>note: %n file(s) in %1 match no take of the project (a file is named after its take&apos;s file) and were skipped: %2</source>
+        <translation>
+            <numerusform>note: %n file in %1 matches no take of the project (a file is named after its take&apos;s file) and was skipped: %2</numerusform>
+            <numerusform>note: %n files in %1 match no take of the project (a file is named after its take&apos;s file) and were skipped: %2</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take file(s) below the folders given already in the project, skipped</source>
+        <translation>
+            <numerusform>%n take file below the folders given already in the project, skipped</numerusform>
+            <numerusform>%n take files below the folders given already in the project, skipped</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -576,6 +604,13 @@
         <translation>
             <numerusform>Take ▸ Locate Source File… points a take to the file it should use now (%n take without a source file).</numerusform>
             <numerusform>Take ▸ Locate Source File… points a take to the file it should use now (%n takes without a source file).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>MocapCut found unsaved work of an untitled project (%n take(s), autosaved %1). Recover it?</source>
+        <translation>
+            <numerusform>MocapCut found unsaved work of an untitled project (%n take, autosaved %1). Recover it?</numerusform>
+            <numerusform>MocapCut found unsaved work of an untitled project (%n takes, autosaved %1). Recover it?</numerusform>
         </translation>
     </message>
 </context>

@@ -22,6 +22,7 @@
 #include "io/jsontextwriter.h"
 #include "io/projectreader.h"
 #include "io/projectwriter.h"
+#include "io/takeformat.h"
 #include "retrieval/detectorchooser.h"
 
 #include <algorithm>
@@ -29,6 +30,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
+#include <QSet>
 
 namespace mocapcut::cli {
 namespace {
@@ -308,7 +310,7 @@ public:
         parser.addPositionalArgument(QStringLiteral("ACTION"),
                                      QCoreApplication::translate("Cli",
                                                                  "new PROJECT: create an empty project file.\n"
-                                                                 "add PROJECT TAKE...: add takes, proposed by the project's detector (learned from its curated takes once it has one, "
+                                                                 "add PROJECT TAKE...: add takes (a folder: every take below it), proposed by the project's detector (learned from its curated takes once it has one, "
                                                                  "else the change points; --method chooses another, --no-detect none).\n"
                                                                  "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
                                                                  "show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.\n"
@@ -414,7 +416,27 @@ private:
         // Read with the change points when the library proposes: its proposal replaces them.
         params.method = method == QLatin1String(kLibraryMethodId) ? QString::fromLatin1(ChangePointDetector::kId) : method;
         int code = ExitOk;
+        // A folder stands for every take below it, as for detect: libraries keep their takes in
+        // folders (one per performer), and a shell glob does not reach into subfolders.
+        QStringList files;
+        QSet<QString> fromFolders; // counted, not named, when already in the project: adding a folder again picks up its new takes
         for (const QString &t : takes) {
+            if (!QFileInfo(t).isDir()) {
+                files << t;
+                continue;
+            }
+            const QStringList found = takeFilesBelow(t);
+            if (found.isEmpty()) {
+                writeErr(QCoreApplication::translate("Cli", "%1: no take in this folder or below it (MocapCut reads %2 files)")
+                             .arg(t, takeSuffixList())
+                         + QLatin1Char('\n'));
+                code = ExitBadInput;
+            }
+            files << found;
+            fromFolders.unite(QSet<QString>(found.cbegin(), found.cend()));
+        }
+        int skippedInFolders = 0;
+        for (const QString &t : std::as_const(files)) {
             const QString abs = QFileInfo(t).absoluteFilePath();
             // One take per animation of the file; the ones already in the project are skipped.
             bool skipped = false;
@@ -430,7 +452,9 @@ private:
                 code = ExitBadInput;
                 continue;
             }
-            if (skipped)
+            if (skipped && fromFolders.contains(t))
+                ++skippedInFolders;
+            else if (skipped)
                 writeErr(QCoreApplication::translate("Cli", "%1: already in the project, skipped").arg(t) + QLatin1Char('\n'));
             for (TakeData &data : added) {
                 if (!data.features)
@@ -454,6 +478,9 @@ private:
                 doc->adopt(std::move(kept));
             }
         }
+        if (skippedInFolders > 0)
+            writeErr(QCoreApplication::translate("Cli", "%n take file(s) below the folders given already in the project, skipped", nullptr, skippedInFolders)
+                     + QLatin1Char('\n'));
         if (project.isModified() && !save(project, path))
             return ExitBadInput;
         return code;
@@ -593,11 +620,13 @@ private:
         if (!openProject(parser, path, project, cache))
             return ExitBadInput;
         std::vector<std::pair<MotionDocument *, CutList>> imports;
+        QSet<QString> used; // the files that name a take: the others are said below
         for (MotionDocument *d : project.takes()) {
             const QString base = d->source().absolutePath.isEmpty() ? d->name() : QFileInfo(d->source().absolutePath).completeBaseName();
             const QString file = dir.filePath(base + QStringLiteral(".json"));
             if (!QFileInfo::exists(file))
                 continue;
+            used.insert(base + QStringLiteral(".json"));
             QString error;
             const std::optional<GroundTruth> gt = GroundTruth::readFile(file, &error);
             if (!gt) {
@@ -621,8 +650,26 @@ private:
                          .arg(d->name())
                      + QLatin1Char('\n'));
         }
-        if (imports.empty())
+        if (imports.empty()) {
             writeErr(QCoreApplication::translate("Cli", "warning: no ground truth in %1 matches a take of the project").arg(dir.path()) + QLatin1Char('\n'));
+        } else {
+            // A file named after no take (a typo, a take not added yet) was skipped without a
+            // word: among hundreds of files the curator never learnt that a take stayed uncurated.
+            QStringList unmatched;
+            for (const QString &name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+                if (!used.contains(name))
+                    unmatched << name;
+            constexpr qsizetype kNamesShown = 10;
+            if (!unmatched.isEmpty()) {
+                QString names = unmatched.mid(0, kNamesShown).join(QStringLiteral(", "));
+                if (unmatched.size() > kNamesShown)
+                    names = QCoreApplication::translate("Cli", "%1 \u2026 and %n more", nullptr, int(unmatched.size() - kNamesShown)).arg(names);
+                writeErr(QCoreApplication::translate("Cli", "note: %n file(s) in %1 match no take of the project (a file is named after its take's file) and were skipped: %2",
+                                                     nullptr, int(unmatched.size()))
+                             .arg(dir.path(), names)
+                         + QLatin1Char('\n'));
+            }
+        }
         if (project.isModified() && !save(project, path))
             return ExitBadInput;
         return ExitOk;

@@ -145,6 +145,73 @@ private slots:
         QCOMPARE(runCli({"loop", p, "--take", "walk", "--clip", "1"}).err.count("walk: skipped: its source file is missing"), 1);
     }
 
+    /**
+     * A library is a folder of folders: `project add PROJECT FOLDER` adds every take below it
+     * (BVH and ASF/AMC, subfolders included, in path order), as `detect FOLDER` reads them, and
+     * a folder without a take is an error that says so instead of "unknown file type ''".
+     */
+    void addsEveryTakeBelowAFolder()
+    {
+        QTemporaryDir tmp;
+        const QString lib = tmp.filePath(QStringLiteral("takes"));
+        QVERIFY(QDir().mkpath(lib + QStringLiteral("/subject13")));
+        QVERIFY(QDir().mkpath(lib + QStringLiteral("/subject02")));
+        QVERIFY(QDir().mkpath(tmp.filePath(QStringLiteral("empty/notes"))));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), lib + QStringLiteral("/subject13/13_29.bvh")));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_30.bvh")), lib + QStringLiteral("/subject13/13_30.BVH")));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/asf_amc/02.asf")), lib + QStringLiteral("/subject02/02.asf")));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/asf_amc/02_01.amc")), lib + QStringLiteral("/subject02/02_01.amc")));
+        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
+        QCOMPARE(runCli({"project", "new", p}).exitCode, 0);
+        CliRun r = runCli({"project", "add", p, lib});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray takes = QJsonDocument::fromJson(runCli({"project", "show", p}).out).object().value(QStringLiteral("takes")).toArray();
+        QStringList names;
+        for (const QJsonValue &t : takes)
+            names << t.toObject().value(QStringLiteral("name")).toString();
+        QCOMPARE(names, QStringList({QStringLiteral("02_01"), QStringLiteral("13_29"), QStringLiteral("13_30")}));
+        // Again, with one take more: only the new one is added, the others are counted as
+        // skipped in one line (not a line per file of a library of hundreds).
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/14_14.bvh")), lib + QStringLiteral("/subject13/14_14.bvh")));
+        r = runCli({"project", "add", p, lib});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.contains("14_14: ") && !r.out.contains("13_29"), r.out.constData());
+        QVERIFY2(r.err.contains("3 take files below the folders given already in the project, skipped")
+                     && !r.err.contains("already in the project, skipped\n13"), r.err.constData());
+        QCOMPARE(r.err.count("skipped"), 1);
+        QCOMPARE(QJsonDocument::fromJson(runCli({"project", "show", p}).out).object().value(QStringLiteral("takes")).toArray().size(), 4);
+        // A file named on its own is still named when skipped.
+        r = runCli({"project", "add", p, lib + QStringLiteral("/subject13/13_29.bvh")});
+        QVERIFY2(r.err.contains("13_29.bvh: already in the project, skipped"), r.err.constData());
+        r = runCli({"project", "add", p, tmp.filePath(QStringLiteral("empty"))});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("no take in this folder or below it") && !r.err.contains("unknown file type"), r.err.constData());
+    }
+
+    /**
+     * Ground truth is matched to the takes by file name; a file that names no take (a typo, a
+     * take not added yet) is said to be skipped, with its name, instead of passing unnoticed
+     * among the ones that were imported.
+     */
+    void aTruthFileOfNoTakeIsNamed()
+    {
+        QTemporaryDir tmp;
+        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
+        const QString truth = tmp.filePath(QStringLiteral("truth"));
+        QVERIFY(QDir().mkpath(truth));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/13_29.json")), truth + QStringLiteral("/13_29.json")));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/13_30.json")), truth + QStringLiteral("/13-30.json"))); // a typo
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/14_14.json")), truth + QStringLiteral("/14_14.json"))); // not added
+        QCOMPARE(runCli({"project", "new", p}).exitCode, 0);
+        QCOMPARE(runCli({"project", "add", p, dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), dataPath(QStringLiteral("cmu/bvh/13_30.bvh"))}).exitCode, 0);
+        const CliRun r = runCli({"project", "import-truth", p, "--gt-dir", truth});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.contains("13_29: 5 confirmed cuts"), r.out.constData());
+        QVERIFY2(r.err.contains("note: 2 files in " + truth.toUtf8() + " match no take of the project")
+                     && r.err.contains("skipped: 13-30.json, 14_14.json"),
+                 r.err.constData());
+    }
+
     void brokenAndNewerProjects()
     {
         CliRun r = runCli({"project", "show", dataPath(QStringLiteral("projects/broken_cuts_unsorted.mocapcut"))});

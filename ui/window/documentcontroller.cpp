@@ -449,13 +449,24 @@ bool DocumentController::openPaths(const QStringList &paths)
 {
     const OpenBatch batch(this);
     QStringList takes;
+    QStringList order; // the paths with each folder's takes in its place: the failures are listed in this order
     bool ok = false;
     for (const QString &p : paths) {
+        order << p;
         if (isProjectPath(p)) {
             if (maybeSave())
                 ok = openProject(p) || ok;
         } else if (isTakePath(p)) {
             takes << p;
+        } else if (QFileInfo(p).isDir()) {
+            // A folder stands for every take below it, as for `mocapcut-cli project add`: a
+            // library is a folder of folders, which the file dialog cannot select at once.
+            const QStringList found = takeFilesBelow(p);
+            if (found.isEmpty())
+                reportOpenFailure({p, tr("Cannot Open Folder"),
+                                   tr("%1: no take in this folder or below it (%2)").arg(QDir::toNativeSeparators(p), takeFormatNames())});
+            takes << found;
+            order << found;
         } else {
             reportOpenFailure({p, tr("Cannot Open File"),
                                tr("%1: not a take (%2) or a MocapCut project").arg(QDir::toNativeSeparators(p), takeFormatNames())});
@@ -463,7 +474,7 @@ bool DocumentController::openPaths(const QStringList &paths)
     }
     if (!takes.isEmpty())
         ok = openTakes(takes) || ok;
-    mOpenFailures.orderBy(paths);
+    mOpenFailures.orderBy(order);
     return ok;
 }
 
@@ -606,12 +617,16 @@ bool DocumentController::recover(const RecoveryInfo &info)
 
 QMessageBox *DocumentController::createRecoveryQuestion(QWidget *parent, const RecoveryInfo &info)
 {
-    const QString what = info.projectPath.isEmpty() ? tr("an untitled project")
-                                                    : QDir::toNativeSeparators(info.projectPath);
-    auto *box = new QMessageBox(QMessageBox::Question, tr("Recover Unsaved Work"),
-                                tr("MocapCut found unsaved work from %1 (%n take(s), autosaved %2). Recover it?",
-                                   nullptr, info.takeCount)
-                                    .arg(what, QLocale().toString(info.savedAt.toLocalTime(), QLocale::ShortFormat)),
+    const QString savedAt = QLocale().toString(info.savedAt.toLocalTime(), QLocale::ShortFormat);
+    // An untitled project is a sentence of its own, not "an untitled project" put in for the
+    // path: the Chinese spaces that set a path apart fell between Han characters around it.
+    const QString question =
+        info.projectPath.isEmpty()
+            ? tr("MocapCut found unsaved work of an untitled project (%n take(s), autosaved %1). Recover it?", nullptr, info.takeCount)
+                  .arg(savedAt)
+            : tr("MocapCut found unsaved work from %1 (%n take(s), autosaved %2). Recover it?", nullptr, info.takeCount)
+                  .arg(QDir::toNativeSeparators(info.projectPath), savedAt);
+    auto *box = new QMessageBox(QMessageBox::Question, tr("Recover Unsaved Work"), question,
                                 QMessageBox::Yes | QMessageBox::No | QMessageBox::Ignore, parent);
     box->setObjectName(QStringLiteral("recoveryQuestion"));
     box->button(QMessageBox::Yes)->setText(tr("&Recover"));
