@@ -270,6 +270,13 @@
             <numerusform>%n take files below the folders given already in the project, skipped</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>warning: the source files of %n take(s) are missing, their clips were not exported: %1</source>
+        <translation>
+            <numerusform>warning: the source file of %n take is missing, its clips were not exported: %1</numerusform>
+            <numerusform>warning: the source files of %n takes are missing, their clips were not exported: %1</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -611,6 +618,24 @@
         <translation>
             <numerusform>MocapCut found unsaved work of an untitled project (%n take, autosaved %1). Recover it?</numerusform>
             <numerusform>MocapCut found unsaved work of an untitled project (%n takes, autosaved %1). Recover it?</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <comment>takes not exported</comment>
+        <translation>
+            <numerusform>… and %n more</numerusform>
+            <numerusform>… and %n more</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The source files of %n take(s) are missing, so their clips were not exported; the other takes&apos; clips were:
+%1</source>
+        <translation>
+            <numerusform>The source file of %n take is missing, so its clips were not exported; the other takes&apos; clips were:
+%1</numerusform>
+            <numerusform>The source files of %n takes are missing, so their clips were not exported; the other takes&apos; clips were:
+%1</numerusform>
         </translation>
     </message>
 </context>

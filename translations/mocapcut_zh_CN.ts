@@ -1887,6 +1887,12 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
             <numerusform>所给文件夹下有 %n 个运动序列文件已在项目中，已跳过</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>warning: the source files of %n take(s) are missing, their clips were not exported: %1</source>
+        <translation>
+            <numerusform>警告：%n 个运动序列的源文件缺失，未导出其运动片段：%1</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1919,6 +1925,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>The source of %1 is missing (%2); nothing was exported.</source>
         <translation>%1 的源文件缺失（%2）；未导出任何内容。</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
     </message>
 </context>
 <context>
@@ -3487,6 +3497,25 @@ Open Anyway lets both windows save to the same file; the other window keeps the 
         <source>MocapCut found unsaved work of an untitled project (%n take(s), autosaved %1). Recover it?</source>
         <translation>
             <numerusform>MocapCut 发现了未命名项目中未保存的工作（%n 个运动序列，自动保存于 %1）。是否恢复？</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <comment>takes not exported</comment>
+        <translation>
+            <numerusform>……另有 %n 个</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Some Takes Were Not Exported</source>
+        <translation>部分运动序列未导出</translation>
+    </message>
+    <message numerus="yes">
+        <source>The source files of %n take(s) are missing, so their clips were not exported; the other takes&apos; clips were:
+%1</source>
+        <translation>
+            <numerusform>%n 个运动序列的源文件缺失，因此未导出其运动片段；其他运动序列的运动片段已导出：
+%1</numerusform>
         </translation>
     </message>
 </context>

@@ -57,6 +57,15 @@ void writeErr(const QString &text)
     std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stderr);
 }
 
+QString someNames(const QStringList &names)
+{
+    constexpr qsizetype kNamesShown = 10;
+    const QString shown = names.mid(0, kNamesShown).join(QStringLiteral(", "));
+    if (names.size() <= kNamesShown)
+        return shown;
+    return QCoreApplication::translate("Cli", "%1 \u2026 and %n more", nullptr, int(names.size() - kNamesShown)).arg(shown);
+}
+
 int usageError(const QString &message)
 {
     writeErr(QCoreApplication::translate("Cli", "%1: %2\nTry '%1 --help' for more information.\n")

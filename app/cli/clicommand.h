@@ -72,6 +72,12 @@ void writeOut(const QString &text);
 void writeOut(const QByteArray &bytes);
 void writeErr(const QString &text);
 
+/**
+ * The first ten of names joined with ", ", and "… and N more" after them when there are more:
+ * a message about hundreds of takes stays one readable line.
+ */
+QString someNames(const QStringList &names);
+
 /** A usage problem: prints "mocapcut-cli: <message>" and a --help hint on stderr, returns ExitUsage. */
 int usageError(const QString &message);
 

@@ -254,7 +254,14 @@ private:
                          .arg(QDir::toNativeSeparators(QDir(outDir).absolutePath()))
                      + QLatin1Char('\n'));
         }
-        return ExitOk;
+        if (result.skipped.isEmpty())
+            return ExitOk;
+        // The others are written; a script must still notice that the library is incomplete.
+        writeErr(QCoreApplication::translate("Cli", "warning: the source files of %n take(s) are missing, their clips were not exported: %1",
+                                             nullptr, int(result.skipped.size()))
+                     .arg(someNames(result.skipped))
+                 + QLatin1Char('\n'));
+        return ExitBadInput;
     }
 };
 

@@ -659,14 +659,10 @@ private:
             for (const QString &name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
                 if (!used.contains(name))
                     unmatched << name;
-            constexpr qsizetype kNamesShown = 10;
             if (!unmatched.isEmpty()) {
-                QString names = unmatched.mid(0, kNamesShown).join(QStringLiteral(", "));
-                if (unmatched.size() > kNamesShown)
-                    names = QCoreApplication::translate("Cli", "%1 \u2026 and %n more", nullptr, int(unmatched.size() - kNamesShown)).arg(names);
                 writeErr(QCoreApplication::translate("Cli", "note: %n file(s) in %1 match no take of the project (a file is named after its take's file) and were skipped: %2",
                                                      nullptr, int(unmatched.size()))
-                             .arg(dir.path(), names)
+                             .arg(dir.path(), someNames(unmatched))
                          + QLatin1Char('\n'));
             }
         }

@@ -73,6 +73,11 @@ struct ExportResult {
     QStringList conflicts;
     /** The progress callback stopped the export: clips (and the manifest) hold what was written until then. */
     bool cancelled = false;
+    /**
+     * Translated, one per take of a project or selection left out because its source file is
+     * missing ("walk_03 (/takes/walk_03.bvh)"): the other takes were exported.
+     */
+    QStringList skipped;
 
     bool ok() const { return error.isEmpty(); }
 };

@@ -23,6 +23,30 @@ ExportResult missingSource(const MotionDocument &doc)
     return r;
 }
 
+/** A take left out of a project's export: its name and where its file was. */
+QString skippedTake(const MotionDocument &doc)
+{
+    return QCoreApplication::translate("ClipExporter", "%1 (%2)").arg(doc.name(), QDir::toNativeSeparators(doc.source().absolutePath));
+}
+
+/**
+ * The export of sources, the takes whose source is missing listed as skipped: one missing file
+ * among hundreds of takes must not hold the others back. With every take missing there is
+ * nothing to export: that is the first one's error.
+ */
+ExportResult exportSkipping(const std::vector<ExportSource> &sources, const std::vector<const MotionDocument *> &missing,
+                            const QString &outDir, const ExportOptions &options, const ExportProgress &progress)
+{
+    if (sources.empty() && !missing.empty())
+        return missingSource(*missing.front());
+    if (sources.empty())
+        return ExportResult();
+    ExportResult result = ClipExporter::exportTakes(sources, outDir, options, progress);
+    for (const MotionDocument *doc : missing)
+        result.skipped << skippedTake(*doc);
+    return result;
+}
+
 /** The export source of doc: its own motion, or (a take opened from the feature cache and not shown) a reader of its source. */
 ExportSource sourceOf(const MotionDocument &doc)
 {
@@ -58,13 +82,15 @@ ExportResult exportProject(const Project &project, const QString &outDir, const 
                            const ExportProgress &progress)
 {
     std::vector<ExportSource> sources;
+    std::vector<const MotionDocument *> missing;
     sources.reserve(static_cast<size_t>(project.takeCount()));
     for (const MotionDocument *doc : project.takes()) {
         if (doc->sourceState() == SourceState::Missing)
-            return missingSource(*doc);
-        sources.push_back(sourceOf(*doc));
+            missing.push_back(doc);
+        else
+            sources.push_back(sourceOf(*doc));
     }
-    return ClipExporter::exportTakes(sources, outDir, options, progress);
+    return exportSkipping(sources, missing, outDir, options, progress);
 }
 
 ExportResult exportLibraryClips(const Project &project, const std::vector<LibraryClip> &selection, const QString &outDir,
@@ -78,10 +104,13 @@ ExportResult exportLibraryClips(const Project &project, const std::vector<Librar
     // rule (skip excluded clips) then writes the selection with the take's numbering.
     std::deque<CutList> marked;
     std::vector<ExportSource> sources;
+    std::vector<const MotionDocument *> missing;
     for (const auto &[take, clips] : wanted) {
         const MotionDocument &doc = *project.take(take);
-        if (doc.sourceState() == SourceState::Missing)
-            return missingSource(doc);
+        if (doc.sourceState() == SourceState::Missing) {
+            missing.push_back(&doc);
+            continue;
+        }
         CutList cuts = doc.cutList();
         for (int i = 0; i < cuts.clipCount(); ++i)
             cuts.setClipExcluded(i, clips.count(i) == 0);
@@ -90,11 +119,9 @@ ExportResult exportLibraryClips(const Project &project, const std::vector<Librar
         s.cuts = &marked.back();
         sources.push_back(std::move(s));
     }
-    if (sources.empty())
-        return ExportResult();
     ExportOptions selected = options;
     selected.includeExcluded = false;
-    return ClipExporter::exportTakes(sources, outDir, selected, progress);
+    return exportSkipping(sources, missing, outDir, selected, progress);
 }
 
 } // namespace mocapcut

@@ -15,8 +15,8 @@ struct LibraryClip;
 ExportResult exportDocument(const MotionDocument &doc, const QString &outDir, const ExportOptions &options = {});
 
 /**
- * All takes of a project into one folder, one manifest; a missing source is an error (and
- * nothing is written). A take opened from the feature cache and not shown is read from its
+ * All takes of a project into one folder, one manifest; a take whose source is missing is
+ * left out and named in ExportResult::skipped (every take missing: an error, nothing written). A take opened from the feature cache and not shown is read from its
  * source when its turn comes and dropped after its clips are written: the export holds the
  * motion of one such take at a time however large the library. progress hears of every take
  * written and may stop the export (ExportResult::cancelled).
@@ -29,8 +29,8 @@ ExportResult exportProject(const Project &project, const QString &outDir, const 
  * one folder, one manifest, through the project's export: each clip keeps its number in its
  * take ({index}), a loop clip is written as its loop, and a selected clip marked "exclude from
  * export" is written too (it was asked for by name). The takes of the selection are read one
- * at a time; a missing source among them is an error (nothing is written). An empty selection
- * writes nothing.
+ * at a time; a take whose source is missing is left out and named in ExportResult::skipped (as
+ * for exportProject()). An empty selection writes nothing.
  */
 ExportResult exportLibraryClips(const Project &project, const std::vector<LibraryClip> &selection, const QString &outDir,
                                 const ExportOptions &options = {}, const ExportProgress &progress = {});

@@ -146,6 +146,31 @@ private slots:
     }
 
     /**
+     * One take's file missing in a library does not hold back the export of the others: they
+     * are written, the missing one is named on stderr and the exit code (2) says the export is
+     * incomplete; with every take missing nothing is written (the verbs above).
+     */
+    void exportLeavesOutATakeWhoseSourceIsMissing()
+    {
+        QTemporaryDir tmp;
+        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
+        const QString walk = tmp.filePath(QStringLiteral("walk.bvh"));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), walk));
+        QCOMPARE(runCli({"project", "new", p}).exitCode, 0);
+        QCOMPARE(runCli({"project", "add", p, walk, dataPath(QStringLiteral("cmu/bvh/14_14.bvh"))}).exitCode, 0);
+        QVERIFY(QFile::remove(walk));
+        const QString out = tmp.filePath(QStringLiteral("out"));
+        const CliRun r = runCli({"export", p, "--out", out, "--template", "{take}-{index:03}"});
+        QVERIFY2(r.exitCode == 2, r.err.constData());
+        QVERIFY2(r.err.contains("warning: the source file of 1 take is missing, its clips were not exported: walk ("), r.err.constData());
+        const QStringList written = QDir(out).entryList({QStringLiteral("*.bvh")}, QDir::Files);
+        QVERIFY(!written.isEmpty());
+        for (const QString &f : written)
+            QVERIFY2(f.startsWith(QLatin1String("14_14-")), qPrintable(f));
+        QVERIFY2(r.out.contains(QByteArray::number(written.size()) + " clips written"), r.out.constData());
+    }
+
+    /**
      * A library is a folder of folders: `project add PROJECT FOLDER` adds every take below it
      * (BVH and ASF/AMC, subfolders included, in path order), as `detect FOLDER` reads them, and
      * a folder without a take is an error that says so instead of "unknown file type ''".

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "document/clippicker.h"
 #include "document/project.h"
+#include "project/libraryclips.h"
 #include "project/projectexport.h"
 #include "documenttesthelpers.h"
 #include "io/clipexporter.h"
@@ -138,6 +139,41 @@ private slots:
         QVERIFY(!r.ok());
         QVERIFY(r.error.contains(QStringLiteral("missing")));
         QVERIFY(QDir(tmp.path()).isEmpty());
+    }
+
+    /** A project's export leaves out a take whose source is missing and names it; with every take missing it writes nothing. */
+    void projectExportSkipsAMissingSource()
+    {
+        Project project;
+        project.addTake(mTake);
+        TakeData gone = syntheticTake(100, {50});
+        gone.name = QStringLiteral("gone");
+        gone.source.absolutePath = QStringLiteral("/takes/gone.bvh");
+        gone.source.state = SourceState::Missing;
+        project.addTake(std::move(gone));
+        QVERIFY(project.take(0)->insertCut(2000).ok());
+        QTemporaryDir tmp;
+        const ExportResult r = exportProject(project, tmp.path());
+        QVERIFY2(r.ok(), qPrintable(r.error));
+        QCOMPARE(r.clips.size(), 2);
+        QCOMPARE(r.skipped, QStringList{QStringLiteral("gone (%1)").arg(QDir::toNativeSeparators(QStringLiteral("/takes/gone.bvh")))});
+        // The selection of clips by label does the same.
+        LibraryClip first, missing;
+        first.take = 0;
+        first.clip = 0;
+        missing.take = 1;
+        missing.clip = 0;
+        const ExportResult selection = exportLibraryClips(project, {first, missing}, tmp.filePath(QStringLiteral("sel")));
+        QVERIFY2(selection.ok(), qPrintable(selection.error));
+        QCOMPARE(selection.clips.size(), 1);
+        QCOMPARE(selection.skipped.size(), 1);
+
+        project.removeTake(0);
+        QTemporaryDir empty;
+        const ExportResult none = exportProject(project, empty.path());
+        QVERIFY(!none.ok());
+        QVERIFY2(none.error.contains(QStringLiteral("nothing was exported")), qPrintable(none.error));
+        QVERIFY(QDir(empty.path()).isEmpty());
     }
 
     void projectExportSharesOneManifest()

@@ -2,6 +2,7 @@
 // Exporting from the editor: all takes of a project, asking before replacing files, a new folder typed by name,
 // the export dialog's seam blend of loops.
 #include "document/project.h"
+#include "project/projectio.h"
 #include "io/clipexporter.h"
 #include "uitestutil.h"
 #include "window/documentcontroller.h"
@@ -21,6 +22,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -161,6 +163,43 @@ private slots:
         QFile::resize(first, 3);
         QVERIFY(!w.documents()->exportClips(out));
         QCOMPARE(QFileInfo(first).size(), 3);
+    }
+
+    /**
+     * Export All Takes with one take's file missing: the others are written, and one message
+     * names the take left out (the status bar counts the takes exported).
+     */
+    void exportAllLeavesOutATakeWhoseSourceIsMissing()
+    {
+        QTemporaryDir dir;
+        const QString walk = dir.filePath(QStringLiteral("walk.bvh"));
+        QVERIFY(QFile::copy(QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/14_14.bvh"), walk));
+        const QString path = dir.filePath(QStringLiteral("p.mocapcut"));
+        {
+            Project project;
+            for (const QString &file : {sampleTakePath(), walk}) {
+                TakeData data;
+                LoadError error;
+                QVERIFY2(loadNewTake(file, data, error, true), qPrintable(error.toString()));
+                project.addTake(std::move(data));
+            }
+            QString why;
+            QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        }
+        QVERIFY(QFile::remove(walk));
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({path}));
+        QSignalSpy errors(w.documents(), &DocumentController::errorOccurred);
+        const QString out = dir.filePath(QStringLiteral("all"));
+        QVERIFY(w.documents()->exportProject(out));
+        const QStringList written = QDir(out).entryList({QStringLiteral("*.bvh")});
+        QCOMPARE(written.size(), w.documents()->project()->take(0)->clipCount());
+        for (const QString &f : written)
+            QVERIFY2(f.startsWith(QStringLiteral("13_29")), qPrintable(f));
+        QCOMPARE(errors.count(), 1);
+        const QString message = errors.first().at(0).toString();
+        QVERIFY2(message.contains(QStringLiteral("walk (")) && message.contains(QStringLiteral("missing")), qPrintable(message));
     }
 
     /**

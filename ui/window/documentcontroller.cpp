@@ -807,8 +807,9 @@ bool DocumentController::exportProject(const QString &outDir)
     //: %1 is "N clips", %2 "M takes", %3 the folder
     emit statusMessage(tr("Exported %1 of %2 to %3")
                            .arg(tr("%n clip(s)", nullptr, int(result.clips.size())),
-                                tr("%n take(s)", nullptr, mProject->takeCount()),
+                                tr("%n take(s)", nullptr, mProject->takeCount() - int(result.skipped.size())),
                                 QDir::toNativeSeparators(outDir)));
+    reportSkippedTakes(result.skipped);
     return true;
 }
 
@@ -838,7 +839,22 @@ bool DocumentController::exportLibraryClips(const std::vector<LibraryClip> &clip
                    result))
         return false;
     emit statusMessage(tr("Exported %n clip(s) to %1", nullptr, int(result.clips.size())).arg(QDir::toNativeSeparators(outDir)));
+    reportSkippedTakes(result.skipped);
     return true;
+}
+
+void DocumentController::reportSkippedTakes(const QStringList &skipped)
+{
+    if (skipped.isEmpty())
+        return;
+    constexpr qsizetype kNamesShown = 10;
+    QString names = skipped.mid(0, kNamesShown).join(QLatin1Char('\n'));
+    if (skipped.size() > kNamesShown)
+        names += QLatin1Char('\n') + tr("\u2026 and %n more", "takes not exported", int(skipped.size() - kNamesShown));
+    showError(tr("Some Takes Were Not Exported"),
+              tr("The source files of %n take(s) are missing, so their clips were not exported; the other takes' clips were:\n%1",
+                 nullptr, int(skipped.size()))
+                  .arg(names));
 }
 
 bool DocumentController::exportClip(int clipIndex, const QString &outDir)

@@ -166,6 +166,8 @@ private:
     class OpenBatch;
     void addRecent(const QString &path);
     void showError(const QString &title, const QString &message);
+    /** After an export: the takes left out because their source files are missing (ExportResult::skipped), in one message. */
+    void reportSkippedTakes(const QStringList &skipped);
     /** An open that failed (or opened with a warning): shown at once, or at the end of the batch. */
     void reportOpenFailure(const OpenFailureReport::Entry &entry);
     void showOpenFailures();
