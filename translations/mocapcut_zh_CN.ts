@@ -1671,8 +1671,8 @@ Try &apos;%1 --help&apos; for more information.
         <translation>将运动片段导出为单独的 BVH、glTF 或 FBX 文件，并附带 JSON 和 CSV 清单。</translation>
     </message>
     <message>
-        <source>File format of the clips: bvh, glb (binary glTF 2.0) or fbx (binary FBX 7.4). Default bvh.</source>
-        <translation>运动片段的文件格式：bvh、glb（二进制 glTF 2.0）或 fbx（二进制 FBX 7.4）。默认为 bvh。</translation>
+        <source>File format of the clips: bvh, glb (binary glTF 2.0; gltf means the same) or fbx (binary FBX 7.4). Default bvh.</source>
+        <translation>运动片段的文件格式：bvh、glb（二进制 glTF 2.0；也可写作 gltf）或 fbx（二进制 FBX 7.4）。默认为 bvh。</translation>
     </message>
     <message>
         <source>With --format glb or fbx: one file per take, each clip a named animation in it.</source>

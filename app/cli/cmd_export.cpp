@@ -77,7 +77,7 @@ public:
                                             QCoreApplication::translate("Cli", "Replace clip files that already exist in the output folder "
                                                                                "(without it, export refuses and writes nothing).")));
         parser.addOption(QCommandLineOption(QStringLiteral("format"),
-                                            QCoreApplication::translate("Cli", "File format of the clips: bvh, glb (binary glTF 2.0) or fbx (binary FBX 7.4). Default bvh."),
+                                            QCoreApplication::translate("Cli", "File format of the clips: bvh, glb (binary glTF 2.0; gltf means the same) or fbx (binary FBX 7.4). Default bvh."),
                                             QStringLiteral("FORMAT"), QStringLiteral("bvh")));
         parser.addOption(QCommandLineOption(QStringLiteral("one-file"),
                                             QCoreApplication::translate("Cli", "With --format glb or fbx: one file per take, each clip a named animation in it.")));

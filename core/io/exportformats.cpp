@@ -28,6 +28,9 @@ std::optional<ExportFormat> exportFormatById(const QString &id)
     for (const ExportFormatInfo &info : exportFormats())
         if (info.id == id)
             return info.format;
+    // The format's own name: the editor and the guide call it glTF, and .glb is binary glTF.
+    if (id == QLatin1String("gltf"))
+        return ExportFormat::Glb;
     return std::nullopt;
 }
 

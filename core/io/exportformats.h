@@ -25,7 +25,7 @@ std::vector<ExportFormatInfo> exportFormats();
 
 ExportFormatInfo exportFormatInfo(ExportFormat format);
 
-/** The format with this id (exact, lower case), if there is one. */
+/** The format with this id (exact, lower case), if there is one; "gltf" is the binary glTF export too. */
 std::optional<ExportFormat> exportFormatById(const QString &id);
 
 /** The ids for help and error texts: "bvh, glb, fbx". */

@@ -432,7 +432,7 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(parseObject(r.out).value(QStringLiteral("frames")).toInt(), 240);
         r = runCli({QStringLiteral("export"), QStringLiteral("--help")});
-        QVERIFY2(r.out.simplified().contains("bvh, glb (binary glTF 2.0) or fbx (binary FBX 7.4)"), r.out.constData()); // the help lists the format
+        QVERIFY2(r.out.simplified().contains("bvh, glb (binary glTF 2.0; gltf means the same) or fbx (binary FBX 7.4)"), r.out.constData()); // the help lists the format
 
         const QString project = dir.filePath(QStringLiteral("p.mocapcut"));
         QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("new"), project}).exitCode, 0);

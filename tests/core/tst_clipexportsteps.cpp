@@ -43,6 +43,7 @@ private slots:
         QVERIFY(!exportFormatInfo(ExportFormat::Bvh).severalAnimations);
         QVERIFY(exportFormatInfo(ExportFormat::Glb).severalAnimations);
         QVERIFY(!exportFormatById(QStringLiteral("obj")));
+        QCOMPARE(exportFormatById(QStringLiteral("gltf")), std::optional<ExportFormat>(ExportFormat::Glb)); // what the guide calls it
     }
 
     void planningNumbersCollidingNames()
