@@ -16,6 +16,24 @@
 using namespace mocapcut;
 using namespace mocapcut::testing;
 
+namespace {
+
+/**
+ * dir/lib.mocapcut holding a copy of 13_29 named walk.bvh (and the extra takes), then the copy
+ * removed: a take whose source file is missing. Empty when a step failed.
+ */
+QString projectWithMissingWalk(const QTemporaryDir &dir, const QStringList &extra = {})
+{
+    const QString p = dir.filePath(QStringLiteral("lib.mocapcut"));
+    const QString walk = dir.filePath(QStringLiteral("walk.bvh"));
+    if (!QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), walk) || runCli({"project", "new", p}).exitCode != 0
+        || runCli(QStringList{"project", "add", p, walk} + extra).exitCode != 0 || !QFile::remove(walk))
+        return {};
+    return p;
+}
+
+} // namespace
+
 class TestCliProject : public QObject {
     Q_OBJECT
 private slots:
@@ -124,12 +142,8 @@ private slots:
     void aMissingSourceIsSaidOnce()
     {
         QTemporaryDir tmp;
-        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
-        const QString walk = tmp.filePath(QStringLiteral("walk.bvh"));
-        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), walk));
-        QCOMPARE(runCli({"project", "new", p}).exitCode, 0);
-        QCOMPARE(runCli({"project", "add", p, walk}).exitCode, 0);
-        QVERIFY(QFile::remove(walk));
+        const QString p = projectWithMissingWalk(tmp);
+        QVERIFY(!p.isEmpty());
         QDir(p + QStringLiteral("-cache")).removeRecursively();
         const QList<QStringList> verbs{{"project", "show", p},
                                        {"project", "detect", p},
@@ -153,12 +167,8 @@ private slots:
     void exportLeavesOutATakeWhoseSourceIsMissing()
     {
         QTemporaryDir tmp;
-        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
-        const QString walk = tmp.filePath(QStringLiteral("walk.bvh"));
-        QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), walk));
-        QCOMPARE(runCli({"project", "new", p}).exitCode, 0);
-        QCOMPARE(runCli({"project", "add", p, walk, dataPath(QStringLiteral("cmu/bvh/14_14.bvh"))}).exitCode, 0);
-        QVERIFY(QFile::remove(walk));
+        const QString p = projectWithMissingWalk(tmp, {dataPath(QStringLiteral("cmu/bvh/14_14.bvh"))});
+        QVERIFY(!p.isEmpty());
         const QString out = tmp.filePath(QStringLiteral("out"));
         const CliRun r = runCli({"export", p, "--out", out, "--template", "{take}-{index:03}"});
         QVERIFY2(r.exitCode == 2, r.err.constData());

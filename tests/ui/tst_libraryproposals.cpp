@@ -67,6 +67,12 @@ bool curate(MotionDocument *doc, const char *name)
     return applyCuratedCuts(*doc, cuts).isEmpty();
 }
 
+/** 13_29 and 14_14 curated from their ground truth: two curated takes of two performers, enough for the Automatic choice. */
+bool curateTwoTakes(Project &project)
+{
+    return curate(addTake(project, "13_29"), "13_29") && curate(addTake(project, "14_14"), "14_14");
+}
+
 /** The label the clip containing frame shows as a suggestion in the clip list (empty: none). */
 QString suggestedAt(const ClipTableModel &model, const MotionDocument &doc, int frame)
 {
@@ -352,8 +358,7 @@ private slots:
         Project project;
         LibraryProposer proposer(&project);
         proposer.setDebounceInterval(50);
-        QVERIFY(curate(addTake(project, "13_29"), "13_29"));
-        QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+        QVERIFY(curateTwoTakes(project));
         QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
         QSignalSpy messages(&proposer, &LibraryProposer::message);
         MotionDocument *doc = addTake(project, "13_30");
@@ -385,21 +390,26 @@ private slots:
         const QString path = tmp.filePath(QStringLiteral("curated.mocapcut"));
         {
             Project project;
-            QVERIFY(curate(addTake(project, "13_29"), "13_29"));
-            QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+            QVERIFY(curateTwoTakes(project));
             QString why;
             QVERIFY2(saveProject(project, path, &why), qPrintable(why));
         }
         QSettings().remove(QStringLiteral("detection/newTakeMethod"));
         const QString kept = detectorChoicePath(featureCacheDir(path, cacheLocationSetting()));
-        QString explanation;
-        {
-            MainWindow w;
+        // An editor session: the project opened, 13_30 added and proposed (Automatic).
+        const auto openAndAdd = [&path](MainWindow &w) {
             w.documents()->setInteractive(false);
             QVERIFY(w.openPaths({path}));
             QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle(), kTimeoutMs);
             QVERIFY(w.openPaths({take("13_30")}));
             QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle() && w.libraryProposer()->choice(), kTimeoutMs);
+        };
+        QString explanation;
+        {
+            MainWindow w;
+            openAndAdd(w);
+            if (QTest::currentTestFailed())
+                return;
             // Up to the count of takes ("on 2 curated take(s)": this test loads no English plurals).
             explanation = w.libraryProposer()->choice()->explanation().section(QStringLiteral(", on "), 0, 0);
             QVERIFY2(QFile::exists(kept), qPrintable(kept));
@@ -421,12 +431,11 @@ private slots:
         file.write(QJsonDocument(o).toJson());
         file.close();
         MainWindow w;
-        w.documents()->setInteractive(false);
-        QVERIFY(w.openPaths({path}));
-        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle(), kTimeoutMs);
-        QVERIFY(w.openPaths({take("13_30")}));
-        MotionDocument *doc = w.documents()->currentDocument();
-        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle() && w.libraryProposer()->choice(), kTimeoutMs);
+        openAndAdd(w);
+        if (QTest::currentTestFailed())
+            return;
+        const MotionDocument *doc = w.documents()->currentDocument();
+        QCOMPARE(doc->name(), QStringLiteral("13_30"));
         QCOMPARE(w.libraryProposer()->choice()->method, QStringLiteral("changepoint"));
         QCOMPARE(w.libraryProposer()->choice()->changepointEdits, 1.5);
         QCOMPARE(doc->detectionParams().method, QStringLiteral("changepoint"));
@@ -442,8 +451,7 @@ private slots:
         Project project;
         LibraryProposer proposer(&project);
         proposer.setDebounceInterval(50);
-        QVERIFY(curate(addTake(project, "13_29"), "13_29"));
-        QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+        QVERIFY(curateTwoTakes(project));
         QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
         MotionDocument *first = addTake(project, "13_30");
         MotionDocument *second = addTake(project, "13_31");
