@@ -277,6 +277,20 @@
             <numerusform>warning: the source files of %n takes are missing, their clips were not exported: %1</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n take(s) not curated yet proposed again, learned from %1:</source>
+        <translation>
+            <numerusform>%n take not curated yet proposed again, learned from %1:</numerusform>
+            <numerusform>%n takes not curated yet proposed again, learned from %1:</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n curated take(s)</source>
+        <translation>
+            <numerusform>%n curated take</numerusform>
+            <numerusform>%n curated takes</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

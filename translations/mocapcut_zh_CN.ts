@@ -1135,10 +1135,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>detect：只处理此运动序列（名称、文件名或从 1 开始的序号）。</translation>
     </message>
     <message>
-        <source>add: do not detect candidates.</source>
-        <translation>add：不检测候选分割点。</translation>
-    </message>
-    <message>
         <source>new: replace an existing file.</source>
         <translation>new：替换已有的文件。</translation>
     </message>
@@ -1842,24 +1838,6 @@ Try &apos;%1 --help&apos; for more information.
         </translation>
     </message>
     <message>
-        <source>new PROJECT: create an empty project file.
-add PROJECT TAKE...: add takes (a folder: every take below it), proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
-detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
-show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.
-clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.
-import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.
-cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
-stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
-        <translation>new PROJECT：创建空的项目文件。
-add PROJECT TAKE...：添加运动序列（给出文件夹时添加其下所有运动序列），由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
-detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
-show PROJECT [--filter TEXT]：输出运动序列、分割点和运动片段的 JSON 摘要。
-clips PROJECT [--label L] [--json]：所有运动序列中标签为 L 的片段（不带 --label 时为所有已标注的片段）：运动序列、帧范围、时长、循环。
-import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理。
-cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
-stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
-    </message>
-    <message>
         <source>%1: no take in this folder or below it (MocapCut reads %2 files)</source>
         <translation>%1：此文件夹及其子文件夹中没有运动序列（MocapCut 读取 %2 文件）</translation>
     </message>
@@ -1891,6 +1869,40 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>warning: the source files of %n take(s) are missing, their clips were not exported: %1</source>
         <translation>
             <numerusform>警告：%n 个运动序列的源文件缺失，未导出其运动片段：%1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes (a folder: every take below it), proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.
+clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.
+import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand; the takes not curated and not edited yet are proposed again from the curated ones, as in the editor (--no-detect keeps what they have).
+cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
+stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列（给出文件夹时添加其下所有运动序列），由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
+detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
+show PROJECT [--filter TEXT]：输出运动序列、分割点和运动片段的 JSON 摘要。
+clips PROJECT [--label L] [--json]：所有运动序列中标签为 L 的片段（不带 --label 时为所有已标注的片段）：运动序列、帧范围、时长、循环。
+import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理；尚未整理也未编辑的运动序列随后按已整理的运动序列重新提议，与编辑器相同（--no-detect 保留它们现有的提议）。
+cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
+stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
+    </message>
+    <message>
+        <source>add: do not detect candidates; import-truth: do not propose the other takes again.</source>
+        <translation>add：不检测候选分割点；import-truth：不重新提议其他运动序列。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n take(s) not curated yet proposed again, learned from %1:</source>
+        <translation>
+            <numerusform>重新提议了 %n 个尚未整理的运动序列，学习自 %1：</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n curated take(s)</source>
+        <translation>
+            <numerusform>%n 个已整理的运动序列</numerusform>
         </translation>
     </message>
 </context>

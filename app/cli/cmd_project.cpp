@@ -315,7 +315,8 @@ public:
                                                                  "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
                                                                  "show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.\n"
                                                                  "clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.\n"
-                                                                 "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand.\n"
+                                                                 "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand; the takes not curated "
+                                                                 "and not edited yet are proposed again from the curated ones, as in the editor (--no-detect keeps what they have).\n"
                                                                  "cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).\n"
                                                                  "stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted."),
                                      QStringLiteral("new|add|detect|show|clips|import-truth|cache|stats"));
@@ -331,7 +332,7 @@ public:
                                             QCoreApplication::translate("Cli", "show: only the takes the editor's take filter shows for TEXT (every word matches the name, "
                                                                                "the source path or a clip label, or is a state: curated, uncurated, proposed, missing, changed)."),
                                             QStringLiteral("TEXT")));
-        parser.addOption(QCommandLineOption(QStringLiteral("no-detect"), QCoreApplication::translate("Cli", "add: do not detect candidates.")));
+        parser.addOption(QCommandLineOption(QStringLiteral("no-detect"), QCoreApplication::translate("Cli", "add: do not detect candidates; import-truth: do not propose the other takes again.")));
         parser.addOption(QCommandLineOption(QStringLiteral("force"), QCoreApplication::translate("Cli", "new: replace an existing file.")));
         parser.addOption(QCommandLineOption(QStringLiteral("rebuild"), QCoreApplication::translate("Cli", "cache: analyse every take again, ignoring the existing cache.")));
         parser.addOption(QCommandLineOption(QStringLiteral("json"), QCoreApplication::translate("Cli", "stats, clips: print JSON instead of a table.")));
@@ -641,7 +642,9 @@ private:
             }
             imports.emplace_back(d, std::move(cuts));
         }
+        bool curationChanged = false;
         for (auto &[d, cuts] : imports) {
+            const CutList before = d->cutList();
             if (const QString why = applyCuratedCuts(*d, cuts); !why.isEmpty()) {
                 writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), why) + QLatin1Char('\n'));
                 return ExitBadInput;
@@ -649,7 +652,15 @@ private:
             writeOut(QCoreApplication::translate("Cli", "%1: %n confirmed cut(s) and their clip labels from the ground truth", nullptr, cuts.cutCount())
                          .arg(d->name())
                      + QLatin1Char('\n'));
+            if (d->cutList() != before) {
+                curationChanged = true;
+                // The library reads the curated takes from the opened project's records.
+                cache.loaded.data.takes[static_cast<size_t>(project.indexOf(d))].cuts = d->cutList();
+            }
         }
+        int code = ExitOk;
+        if (curationChanged && !parser.isSet(QStringLiteral("no-detect")))
+            code = proposeUndecidedAgain(project, cache);
         if (imports.empty()) {
             writeErr(QCoreApplication::translate("Cli", "warning: no ground truth in %1 matches a take of the project").arg(dir.path()) + QLatin1Char('\n'));
         } else {
@@ -668,7 +679,54 @@ private:
         }
         if (project.isModified() && !save(project, path))
             return ExitBadInput;
-        return ExitOk;
+        return code;
+    }
+
+    /**
+     * After the curation changed, what the editor does: the takes nobody has decided on yet (not
+     * curated, no confirmed cut; proposed by the library, or change-point candidates and no label)
+     * are proposed again by the detector a take added now would get, so `project add` of every
+     * take then `import-truth` of some of them leaves the others proposed from those.
+     */
+    static int proposeUndecidedAgain(Project &project, CachedProject &cache)
+    {
+        const int curated = curatedTakeCount(project);
+        if (curated < kMinimumCuratedTakes)
+            return ExitOk;
+        std::vector<std::pair<MotionDocument *, bool>> undecided; // the take, and whether the library proposed it
+        for (MotionDocument *d : project.takes()) {
+            if (d->sourceState() == SourceState::Missing || isCurated(*d))
+                continue;
+            const auto &cuts = d->cutList().cuts();
+            if (std::any_of(cuts.begin(), cuts.end(), [](const Cut &c) { return c.isConfirmed(); }))
+                continue;
+            const QString &method = d->detectionParams().method;
+            const auto &attributes = d->cutList().allClipAttributes();
+            const bool labelled = std::any_of(attributes.begin(), attributes.end(), [](const ClipAttributes &a) { return !a.label.isEmpty(); });
+            if (method == QLatin1String(kLibraryMethodId))
+                undecided.emplace_back(d, true);
+            else if (method == QLatin1String(ChangePointDetector::kId) && !labelled)
+                undecided.emplace_back(d, false);
+        }
+        if (undecided.empty())
+            return ExitOk;
+        // The Automatic choice for the takes the change points proposed; when it is the change
+        // points again, what they have stays.
+        QString method = detectorForNewTake(curated, QString::fromLatin1(ChangePointDetector::kId));
+        const bool anyAutomatic = std::any_of(undecided.begin(), undecided.end(), [](const auto &u) { return !u.second; });
+        if (anyAutomatic && curated >= 2)
+            method = automaticChoiceForCli(cache, cachedCuratedTakes(cache)).method;
+        QList<MotionDocument *> byLibrary;
+        for (const auto &[d, library] : undecided)
+            if (library || method == QLatin1String(kLibraryMethodId))
+                byLibrary << d;
+        if (byLibrary.isEmpty())
+            return ExitOk;
+        writeOut(QCoreApplication::translate("Cli", "%n take(s) not curated yet proposed again, learned from %1:", nullptr, int(byLibrary.size()))
+                     .arg(QCoreApplication::translate("Cli", "%n curated take(s)", nullptr, curated))
+                 + QLatin1Char('\n'));
+        bool changed = false;
+        return detectWithLibrary(project, cache, byLibrary, changed);
     }
 
     static int show(const QCommandLineParser &parser, const QString &path, const QStringList &rest)

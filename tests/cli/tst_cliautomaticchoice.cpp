@@ -70,7 +70,8 @@ private slots:
         QDir().mkpath(gt);
         for (const char *t : {"13_29", "14_14"})
             QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/%1.json").arg(QLatin1String(t))), gt + QStringLiteral("/%1.json").arg(QLatin1String(t))));
-        r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), gt});
+        // --no-detect: 13_30 is not proposed again from them, so the choice is first made below.
+        r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), gt, QStringLiteral("--no-detect")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
 
         // First Automatic proposal: computed (stderr says so), explained, kept.
@@ -118,11 +119,13 @@ private slots:
         QCOMPARE(readJson(kept).value(QStringLiteral("method")).toString(), method);
 
         // A third curated take changes what the choice is learned from: computed again, on 3.
+        // (import-truth makes it when it proposes 14_20 again with the change points' candidates.)
         r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), truthOf1330(dir)});
         QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QByteArray importErr = r.err;
         r = runCli(detect);
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        QVERIFY2(r.err.contains("choosing the detector: 3 curated takes"), r.err.constData());
+        QVERIFY2((importErr + r.err).count("choosing the detector: 3 curated takes") == 1, (importErr + r.err).constData());
         QCOMPARE(readJson(kept).value(QStringLiteral("heldOutTakes")).toInt(), 3);
     }
 };

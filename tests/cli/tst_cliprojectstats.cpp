@@ -176,6 +176,40 @@ private slots:
                  r.err.contains("Learned from this project") ? QStringLiteral("library") : QStringLiteral("changepoint"));
     }
 
+    /**
+     * Every take added first, then one curated from its ground truth: as in the editor, the other
+     * takes (no decision of the user yet) are proposed again from it, so their records are the
+     * library's; --no-detect keeps the change points they had.
+     */
+    void importTruthProposesTheUndecidedTakesAgain()
+    {
+        QTemporaryDir dir;
+        const QString truth = dir.filePath(QStringLiteral("truth"));
+        QVERIFY(QDir().mkpath(truth));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/13_29.json")), truth + QStringLiteral("/13_29.json")));
+        for (const bool noDetect : {false, true}) {
+            const QString p = dir.filePath(noDetect ? QStringLiteral("kept.mocapcut") : QStringLiteral("again.mocapcut"));
+            QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("new"), p}).exitCode, 0);
+            CliRun r = runCli({QStringLiteral("project"), QStringLiteral("add"), p, take("13_29"), take("13_30")});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            QStringList args{QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), truth};
+            if (noDetect)
+                args << QStringLiteral("--no-detect");
+            r = runCli(args);
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            QCOMPARE(r.out.contains("proposed again"), !noDetect);
+            const QJsonArray waiting = statsJson(p).value(QStringLiteral("uncurated")).toArray();
+            QCOMPARE(waiting.size(), 1);
+            const QJsonObject t = waiting[0].toObject();
+            QCOMPARE(t.value(QStringLiteral("take")).toString(), QStringLiteral("13_30"));
+            QCOMPARE(t.value(QStringLiteral("method")).toString(), noDetect ? QStringLiteral("changepoint") : QStringLiteral("library"));
+            QVERIFY(!t.value(QStringLiteral("proposed")).toArray().isEmpty());
+            // The same truth again changes no curation: nothing is proposed again.
+            r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), truth});
+            QVERIFY2(r.exitCode == 0 && !r.out.contains("proposed again"), r.out.constData());
+        }
+    }
+
     /** Takes added without detection have no record; bad input exits 2 (a file) or 1 (arguments). */
     /**
      * A library is mostly takes not curated yet: the table names the first ten and says how many
