@@ -5274,10 +5274,6 @@ Labels: %2</source>
         <translation>已整理：有已确认的分割点和至少两个带标签的运动片段。已提议：检测方法的提议等待审核。缺失或已更改：指源文件。</translation>
     </message>
     <message>
-        <source>The least confident label the take&apos;s proposal suggested (0 % when it recognised nothing).</source>
-        <translation>该运动序列的提议中最不确定的标签的置信度（什么都没有识别出时为 0%）。</translation>
-    </message>
-    <message>
         <source>When someone last edited the take&apos;s cuts or labels.</source>
         <translation>最后一次编辑该运动序列的分割点或标签的时间。</translation>
     </message>
@@ -5288,6 +5284,10 @@ Labels: %2</source>
     <message>
         <source>Edited</source>
         <translation>编辑时间</translation>
+    </message>
+    <message>
+        <source>The least confident label the take&apos;s proposal suggested (0 % when it recognised nothing); empty once the take is curated.</source>
+        <translation>该运动序列的提议中最不确定的标签的置信度（什么都没有识别出时为 0%）；运动序列整理完成后不再显示。</translation>
     </message>
 </context>
 <context>

@@ -25,6 +25,8 @@
 #include "skeleton/skeletonview.h"
 
 #include <QComboBox>
+#include <QDate>
+#include <QLocale>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -462,6 +464,18 @@ private slots:
             const QString duration = clips->model()->index(r, ClipTableModel::DurationColumn).data().toString();
             QVERIFY2(clips->fontMetrics().horizontalAdvance(duration) < header->sectionSize(ClipTableModel::DurationColumn),
                      qPrintable(duration));
+        }
+
+        // From 1920 wide every column of the takes is whole, a date in the last one (Edited) too
+        // (at 1600 the player's transport and the clip list leave the takes 66 px short: they scroll).
+        if (size.width() >= 1920) {
+            QCoreApplication::processEvents();
+            const int last = takes->header()->count() - 1;
+            const QString date = QLocale().toString(QDate(2026, 12, 28), QLocale::ShortFormat);
+            const int right = takes->header()->sectionViewportPosition(last) + takes->fontMetrics().horizontalAdvance(date)
+                + 2 * takes->fontMetrics().averageCharWidth(); // the cell's margins, as the other columns are fitted
+            QVERIFY2(right <= takes->viewport()->width(),
+                     qPrintable(QStringLiteral("a date in the last take column ends at %1 of %2 px").arg(right).arg(takes->viewport()->width())));
         }
 
         auto *player = w.findChild<QDockWidget *>(QStringLiteral("playerDock"));

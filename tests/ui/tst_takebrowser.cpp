@@ -109,6 +109,8 @@ private slots:
         QCOMPARE(model->data(model->index(0, TakeListModel::StateColumn)).toString(), QStringLiteral("proposed"));
         QCOMPARE(model->data(model->index(0, TakeListModel::ConfidenceColumn)).toString(), QStringLiteral("70 %"));
         QCOMPARE(model->data(model->index(2, TakeListModel::ConfidenceColumn)).toString(), QStringLiteral("0 %"));
+        // Curated: the review is done, its proposal's confidence (20 %) is no longer shown.
+        QCOMPARE(model->data(model->index(1, TakeListModel::ConfidenceColumn)).toString(), QString());
         QVERIFY(!model->data(model->index(1, TakeListModel::EditedColumn)).toString().isEmpty());
         QVERIFY(model->data(model->index(0, TakeListModel::EditedColumn)).toString().isEmpty());
 

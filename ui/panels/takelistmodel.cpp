@@ -184,7 +184,8 @@ QVariant TakeListModel::data(const QModelIndex &index, int role) const
         case FramesColumn: return s.frames;
         case ClipsColumn: return s.clips;
         case StateColumn: return stateText(s);
-        case ConfidenceColumn: return confidenceText(s);
+        // A curated take's review is done: what its proposal was sure of is history (project stats).
+        case ConfidenceColumn: return s.curation == CurationState::Curated ? QString() : confidenceText(s);
         case EditedColumn: return editedText(s.editedMs);
         default: return {};
         }
@@ -224,7 +225,7 @@ QVariant TakeListModel::headerData(int section, Qt::Orientation orientation, int
             return tr("Curated: confirmed cuts and at least two labelled clips. Proposed: a detector's proposal awaits review. "
                       "Missing or changed: the source file.");
         case ConfidenceColumn:
-            return tr("The least confident label the take's proposal suggested (0 % when it recognised nothing).");
+            return tr("The least confident label the take's proposal suggested (0 % when it recognised nothing); empty once the take is curated.");
         case EditedColumn: return tr("When someone last edited the take's cuts or labels.");
         default: return {};
         }

@@ -4,7 +4,10 @@
 #include "takefilterproxy.h"
 #include "takelistmodel.h"
 
+#include <QDate>
 #include <QEvent>
+#include <QLocale>
+#include <QTime>
 #include <QHeaderView>
 #include <QScrollBar>
 #include <algorithm>
@@ -56,6 +59,12 @@ void TakesView::fitColumns(bool growOnly)
     fit(TakeListModel::ClipsColumn, QStringLiteral("00"));
     fit(TakeListModel::StateColumn, TakeFilter::stateName(TakeFilter::State::Uncurated));
     fit(TakeListModel::ConfidenceColumn, QStringLiteral("100 %"));
+    // The last column stretches, so it is not resized; the dock asks for room for a date in it
+    // (today's edits show the time, older ones the date: the longer of the two in this locale).
+    const QLocale locale;
+    const QString date = locale.toString(QDate(2026, 12, 28), QLocale::ShortFormat);
+    const QString time = locale.toString(QTime(23, 59), QLocale::ShortFormat);
+    mEditedWidth = std::max(fm.horizontalAdvance(date), fm.horizontalAdvance(time)) + 2 * fm.averageCharWidth();
 }
 
 QSize TakesView::sizeHint() const
@@ -65,7 +74,7 @@ QSize TakesView::sizeHint() const
     int width = 0;
     for (int c = 0; c < last; ++c)
         width += header()->isSectionHidden(c) ? 0 : header()->sectionSize(c);
-    width += header()->sectionSizeHint(last);
+    width += std::max(header()->sectionSizeHint(last), last == TakeListModel::EditedColumn ? mEditedWidth : 0);
     return {width + verticalScrollBar()->sizeHint().width() + 2 * frameWidth(), QTreeView::sizeHint().height()};
 }
 

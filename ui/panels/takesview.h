@@ -50,6 +50,7 @@ private:
     TakeFilterProxy *mProxy;
     QPointer<MotionDocument> mCurrent;  ///< the editor's current take, even while the filter hides it
     bool mSyncing = false;
+    int mEditedWidth = 0; ///< what the stretched Edited column needs for a date (fitColumns()), for sizeHint()
 };
 
 } // namespace mocapcut
