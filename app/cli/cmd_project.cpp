@@ -685,7 +685,8 @@ private:
     /**
      * After the curation changed, what the editor does: the takes nobody has decided on yet (not
      * curated, no confirmed cut; proposed by the library, or change-point candidates and no label)
-     * are proposed again by the detector a take added now would get, so `project add` of every
+     * are proposed again by the detector a take added now would get (a take added without
+     * detection is left alone), so `project add` of every
      * take then `import-truth` of some of them leaves the others proposed from those.
      */
     static int proposeUndecidedAgain(Project &project, CachedProject &cache)
@@ -695,7 +696,8 @@ private:
             return ExitOk;
         std::vector<std::pair<MotionDocument *, bool>> undecided; // the take, and whether the library proposed it
         for (MotionDocument *d : project.takes()) {
-            if (d->sourceState() == SourceState::Missing || isCurated(*d))
+            // A take added without detection (no proposal recorded) is left as its owner asked.
+            if (d->sourceState() == SourceState::Missing || !d->proposal().isSet() || isCurated(*d))
                 continue;
             const auto &cuts = d->cutList().cuts();
             if (std::any_of(cuts.begin(), cuts.end(), [](const Cut &c) { return c.isConfirmed(); }))
