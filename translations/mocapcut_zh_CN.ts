@@ -1905,6 +1905,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
             <numerusform>%n 个已整理的运动序列</numerusform>
         </translation>
     </message>
+    <message>
+        <source>note: %1: no curated take is of this take&apos;s performer (by its bone lengths); its labels come from other people&apos;s takes: check them, whatever their confidence</source>
+        <translation>注意：%1：已整理的运动序列中没有这个运动序列的表演者（按骨骼长度判断）；它的标签来自其他人的运动序列：无论置信度如何，都请检查。</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -3888,6 +3892,20 @@ cuts / true</source>
         <source>%1 %2</source>
         <comment>two sentences of the status bar, one after the other</comment>
         <translation>%1%2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>、</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 and %n more</source>
+        <translation>
+            <numerusform>%1 以及另外 %n 个</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No curated take is of the performer of %1: the labels come from other people&apos;s takes, check them.</source>
+        <translation>已整理的运动序列中没有 %1 的表演者：标签来自其他人的运动序列，请检查。</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "clicommand.h"
 
+#include "retrieval/labellibrary.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -64,6 +66,17 @@ QString someNames(const QStringList &names)
     if (names.size() <= kNamesShown)
         return shown;
     return QCoreApplication::translate("Cli", "%1 \u2026 and %n more", nullptr, int(names.size() - kNamesShown)).arg(shown);
+}
+
+QString labelsFromOtherPerformersNote(const QString &name, const LibraryProposal &proposal)
+{
+    const bool labelled = std::any_of(proposal.clips.begin(), proposal.clips.end(), [](const ProposedClip &c) { return !c.label.isEmpty(); });
+    if (!labelled || proposal.samePerformer)
+        return {};
+    return QCoreApplication::translate("Cli", "note: %1: no curated take is of this take's performer (by its bone lengths); its labels "
+                                              "come from other people's takes: check them, whatever their confidence")
+               .arg(name)
+        + QLatin1Char('\n');
 }
 
 int usageError(const QString &message)

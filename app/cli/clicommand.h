@@ -7,6 +7,10 @@
 #include <memory>
 #include <vector>
 
+namespace mocapcut {
+struct LibraryProposal;
+}
+
 namespace mocapcut::cli {
 
 /** Process exit codes of mocapcut-cli (documented in --help). */
@@ -77,6 +81,14 @@ void writeErr(const QString &text);
  * a message about hundreds of takes stays one readable line.
  */
 QString someNames(const QStringList &names);
+
+/**
+ * The note (a line for stderr, empty when there is none) for a library proposal that labelled
+ * clips of take name without a curated take of its performer: across performers the library
+ * recognises exercises poorly (docs/EVALUATION.md), so the labels need checking whatever their
+ * confidence.
+ */
+QString labelsFromOtherPerformersNote(const QString &name, const mocapcut::LibraryProposal &proposal);
 
 /** A usage problem: prints "mocapcut-cli: <message>" and a --help hint on stderr, returns ExitUsage. */
 int usageError(const QString &message);

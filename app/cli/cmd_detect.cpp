@@ -72,6 +72,7 @@ struct Result {
     DetectionParams params;
     CandidateList candidates;
     std::optional<std::vector<ProposedClip>> clips; ///< the library detector's labelled clips
+    bool samePerformer = false;                     ///< the library holds curated takes of this take's performer
     double loadMs = 0;
     double analysisMs = 0;
 };
@@ -118,6 +119,7 @@ QJsonObject toJson(const Result &r)
             clips.append(o);
         }
         out[QStringLiteral("clips")] = clips;
+        out[QStringLiteral("samePerformer")] = r.samePerformer;
     }
     out[QStringLiteral("timing")] = timing;
     return out;
@@ -233,6 +235,8 @@ JobOutput detectOne(const QString &path, const DetectRequest &request, int reade
         const LibraryProposal proposal = request.library->propose(features, computeBoneDirections(take, map.map), restBoneLengths(take, map.map));
         r.candidates = libraryCandidates(proposal);
         r.clips = proposal.clips;
+        r.samePerformer = proposal.samePerformer;
+        job.err += labelsFromOtherPerformersNote(QFileInfo(path).fileName(), proposal);
     } else {
         r.candidates = request.detector->detect(features, params).candidates;
     }

@@ -294,6 +294,7 @@ EditResult proposeWithLibrary(const LabelLibrary &library, MotionDocument &doc)
 {
     const BoneMap &map = doc.features()->boneMap;
     const LibraryProposal proposal = library.propose(*doc.features(), computeBoneDirections(doc.take(), map), restBoneLengths(doc.take(), map));
+    writeErr(labelsFromOtherPerformersNote(doc.name(), proposal));
     return applyLibraryProposal(doc, proposal);
 }
 
@@ -572,6 +573,7 @@ private:
                 d->setDetectionParams(p, true);
             } else {
                 const LibraryProposal proposal = library.propose(*samples);
+                writeErr(labelsFromOtherPerformersNote(d->name(), proposal));
                 // As in the editor: method "library", the labels also kept as suggestions.
                 const EditResult r = applyLibraryProposal(*d, proposal);
                 if (!r.ok()) {

@@ -479,6 +479,7 @@ void LibraryProposer::jobFinished()
     const bool chosen = result && result->choice && !result->choice->cancelled;
     const std::optional<DetectorChoice> choice = job->choice ? job->choice : (chosen ? result->choice : std::nullopt);
     int applied = 0;
+    QStringList otherPerformers; // labelled takes no curated take is of the performer of
     bool automaticApplied = false; // the status bar says why only when a take got the choice
     const bool current = job->keys == curatedKeys();
     // A job cancelled to start again (another take added meanwhile) stops before it proposes for
@@ -509,6 +510,9 @@ void LibraryProposer::jobFinished()
             continue;
         }
         ++applied;
+        if (!proposal->samePerformer
+            && std::any_of(proposal->clips.begin(), proposal->clips.end(), [](const ProposedClip &c) { return !c.label.isEmpty(); }))
+            otherPerformers << doc->name();
         emit proposalApplied(doc);
     }
     QStringList text;
@@ -517,6 +521,14 @@ void LibraryProposer::jobFinished()
                     .arg(tr("%n curated take(s)", nullptr, static_cast<int>(job->keys.size())));
     if (choice && automaticApplied)
         text << tr("Automatic detector: %1").arg(choice->explanation());
+    if (!otherPerformers.isEmpty()) {
+        // Across performers the library recognises exercises poorly and takes ones it does not
+        // know for known ones (docs/EVALUATION.md): say so, whatever the confidence says.
+        const QString names = otherPerformers.size() <= 3 ? otherPerformers.join(tr(", "))
+                                                          : tr("%1 and %n more", nullptr, int(otherPerformers.size()) - 3)
+                                                                .arg(otherPerformers.mid(0, 3).join(tr(", ")));
+        text << tr("No curated take is of the performer of %1: the labels come from other people's takes, check them.").arg(names);
+    }
     if (!text.isEmpty()) {
         // Sentences follow each other with a space in English, without one after a Chinese "。".
         QString joined = text.takeFirst();

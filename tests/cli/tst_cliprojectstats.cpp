@@ -210,6 +210,33 @@ private slots:
         }
     }
 
+    /**
+     * With only subject 13 curated, 14_14's labels come from another person's take: the JSON says
+     * samePerformer false and stderr says to check them; 13_30 (subject 13) gets neither.
+     */
+    void labelsFromAnotherPerformerAreFlagged()
+    {
+        QTemporaryDir dir;
+        const QString p = dir.filePath(QStringLiteral("one.mocapcut"));
+        const QString truth = dir.filePath(QStringLiteral("truth"));
+        QVERIFY(QDir().mkpath(truth));
+        QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/13_29.json")), truth + QStringLiteral("/13_29.json")));
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("new"), p}).exitCode, 0);
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("add"), p, take("13_29"), QStringLiteral("--no-detect")}).exitCode, 0);
+        QCOMPARE(runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), truth}).exitCode, 0);
+        for (const char *name : {"13_30", "14_14"}) {
+            const bool other = QByteArray(name) == "14_14";
+            const CliRun r = runCli({QStringLiteral("detect"), take(name), QStringLiteral("--method"), QStringLiteral("library"),
+                                     QStringLiteral("--library"), p, QStringLiteral("--json")});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+            QCOMPARE(o.value(QStringLiteral("samePerformer")).toBool(true), !other);
+            const QJsonArray clips = o.value(QStringLiteral("clips")).toArray();
+            QVERIFY(std::any_of(clips.begin(), clips.end(), [](const QJsonValue &c) { return c.toObject().value(QStringLiteral("label")).isString(); }));
+            QCOMPARE(r.err.contains("no curated take is of this take's performer"), other);
+        }
+    }
+
     /** Takes added without detection have no record; bad input exits 2 (a file) or 1 (arguments). */
     /**
      * A library is mostly takes not curated yet: the table names the first ten and says how many

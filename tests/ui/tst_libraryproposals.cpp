@@ -217,6 +217,30 @@ private slots:
         QCOMPARE(t1329->detectionParams().method, QStringLiteral("changepoint"));
     }
 
+    /**
+     * The status bar says when a take's labels come only from other people's takes (across
+     * performers the library recognises poorly, whatever the confidence): 14_14 against subject
+     * 13's 13_29 does, 13_30 does not.
+     */
+    void labelsFromAnotherPerformerAreSaidToNeedChecking()
+    {
+        Project project;
+        LibraryProposer proposer(&project);
+        proposer.setDebounceInterval(50);
+        QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+        for (const char *name : {"13_30", "14_14"}) {
+            QSignalSpy messages(&proposer, &LibraryProposer::message);
+            MotionDocument *doc = addTake(project, name);
+            proposer.takeOpened(doc);
+            QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+            QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
+            QVERIFY(!messages.isEmpty());
+            const QString text = messages.last().at(0).toString();
+            QCOMPARE(text.contains(QStringLiteral("No curated take is of the performer of %1").arg(doc->name())), QByteArray(name) == "14_14");
+        }
+    }
+
     void noCuratedTakeFallsBackToChangePoints()
     {
         Project project;
