@@ -52,6 +52,21 @@ bool LabelEvidence::keepsLabel(int a, int b, int l, const std::vector<double> &s
     return !(own > LabelLibrary::kDistinctRatio * other);
 }
 
+double LabelEvidence::confidence(int a, int b, int l) const
+{
+    double sum = 0.0;
+    for (int t = a; t < b; ++t) {
+        if (vote[static_cast<size_t>(t)] != l)
+            continue;
+        double next = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < labels; ++k)
+            if (k != l)
+                next = std::min(next, at(t, k));
+        sum += std::isfinite(next) && next > 0.0 ? std::max(0.0, 1.0 - at(t, l) / next) : 1.0;
+    }
+    return sum / std::max(1, b - a);
+}
+
 void LabelEvidence::castVotes()
 {
     constexpr float kInf = std::numeric_limits<float>::infinity();

@@ -47,6 +47,15 @@ struct LabelEvidence {
     bool keepsLabel(int a, int b, int l, const std::vector<double> &s) const;
 
     /**
+     * The confidence of label l for the clip of samples [a, b): per sample that votes for l, how
+     * much nearer it is to l than to the next label (1 - distance to l / distance to the next;
+     * 1 without another label), a sample voting otherwise counting 0, averaged over the clip.
+     * Unlike the share of votes, it falls where the nearest label is hardly nearer than another,
+     * as across performers for exercises the library does not know (docs/EVALUATION.md).
+     */
+    double confidence(int a, int b, int l) const;
+
+    /**
      * Sets the threshold and the votes under it. The threshold is kAcceptFactor x the median
      * best distance over the samples whose nearest label is one of the performer's own takes'
      * (ownNearest), over every sample when there are none: the typical distance of a match of

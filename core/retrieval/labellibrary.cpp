@@ -725,9 +725,8 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         // nearer than the next label (kDistinctRatio).
         const double *cost = segCost.col(static_cast<Eigen::Index>(k)).data();
         if (l < L && evidence.keepsLabel(a, b, l, std::vector<double>(cost, cost + L))) {
-            const int agree = static_cast<int>(std::count(evidence.vote.begin() + a, evidence.vote.begin() + b, l));
             c.label = d->vocabulary.at(l);
-            c.confidence = std::round(1000.0 * agree / std::max(1, b - a)) / 1000.0;
+            c.confidence = std::round(1000.0 * evidence.confidence(a, b, l)) / 1000.0;
         }
         out.clips.push_back(c);
     }

@@ -192,12 +192,15 @@ private slots:
      * Exercises the library does not know: every label of each held-out take that the other two
      * takes know is dropped from the library in turn (16 runs). The dropped frames left
      * unlabelled, pooled, and the known-frame accuracy: the Python reference's 9001/10930 and
-     * 0.932, 45082/48373 (evaluate.py unknown --fast).
+     * 0.932, 45082/48373 (evaluate.py unknown --fast). The confidence of a labelled clip tells right
+     * labels (the true label of most of its frames) from wrong ones: a right clip is more
+     * confident than a wrong one in most pairs (0.87; the share of votes as confidence gave 0.51).
      */
     void dropOneLabel()
     {
         const auto &takes = testing::annotatedTakes(kData);
         int droppedLeft = 0, dropped = 0, knownRight = 0, known = 0, runs = 0;
+        std::vector<double> rightConfidence, wrongConfidence;
         QString log;
         for (const auto &[held, t] : takes) {
             QSet<QString> libraryLabels;
@@ -221,7 +224,13 @@ private slots:
                 QVERIFY(!library.vocabulary().contains(drop));
                 const LibraryProposal p = library.propose(t.features, t.directions, t.boneLengths);
                 int left = 0, all = 0;
-                for (const ProposedClip &c : p.clips)
+                for (const ProposedClip &c : p.clips) {
+                    std::map<QString, int> frames;
+                    for (int f = c.first; f <= c.last; ++f)
+                        ++frames[truth[static_cast<size_t>(f)]];
+                    const auto most = std::max_element(frames.begin(), frames.end(), [](const auto &a, const auto &b) { return a.second < b.second; });
+                    if (!c.label.isEmpty())
+                        (most->first == c.label ? rightConfidence : wrongConfidence).push_back(c.confidence);
                     for (int f = c.first; f <= c.last; ++f) {
                         const QString &l = truth[static_cast<size_t>(f)];
                         if (l == drop) {
@@ -232,14 +241,22 @@ private slots:
                             knownRight += c.label == l;
                         }
                     }
+                }
                 droppedLeft += left;
                 dropped += all;
                 ++runs;
                 log += QStringLiteral("%1 without %2: %3/%4; ").arg(held, drop).arg(left).arg(all);
             }
         }
-        log += QStringLiteral("pooled %1/%2, known %3/%4").arg(droppedLeft).arg(dropped).arg(knownRight).arg(known);
+        double pairs = 0.0;
+        for (double r : rightConfidence)
+            for (double w : wrongConfidence)
+                pairs += r > w ? 1.0 : r == w ? 0.5 : 0.0;
+        const double auc = pairs / double(rightConfidence.size() * wrongConfidence.size());
+        log += QStringLiteral("pooled %1/%2, known %3/%4, labelled clips right %5 wrong %6, right more confident in %7 of the pairs")
+                   .arg(droppedLeft).arg(dropped).arg(knownRight).arg(known).arg(rightConfidence.size()).arg(wrongConfidence.size()).arg(auc, 0, 'f', 3);
         qInfo("%s", qPrintable(log));
+        QVERIFY2(!wrongConfidence.empty() && auc > 0.7, qPrintable(log));
         QCOMPARE(runs, 16);
         QVERIFY2(double(droppedLeft) / dropped >= 0.8, qPrintable(log));
         QVERIFY2(double(knownRight) / known >= 0.93, qPrintable(log));

@@ -66,7 +66,7 @@ def report(name, rows):
     for lo, hi in ((0.0, 0.5), (0.5, 0.8), (0.8, 0.95), (0.95, 1.01)):
         b = [ok for c, ok, _ in rows if lo <= c < hi]
         bands.append('[%.2f,%.2f) %d/%d' % (lo, min(hi, 1.0), sum(b), len(b)))
-    print('%-8s clips %3d right %3d  mean conf right %.3f wrong %.3f  AUC %.3f  %s' % (
+    print('%-10s clips %3d right %3d  mean conf right %.3f wrong %.3f  AUC %.3f  %s' % (
         name, len(rows), len(right), mean(right), mean(wrong), auc(rows), '  '.join(bands)))
 
 
@@ -81,6 +81,8 @@ def main():
         rows = [c for run in runs(kind, args.drop, work) for c in run]
         report(kind, rows)
         everything += rows
+    for s in sorted({loso.subject(t) for _, _, t in everything}):
+        report('subject ' + s, [r for r in everything if loso.subject(r[2]) == s])
     report('pooled', everything)
     shutil.rmtree(work, ignore_errors=True)
 

@@ -496,14 +496,23 @@ class LibraryDetector:
             a, b = edges[i], edges[i + 1]
             known = self._known(np.minimum(dl, threshold), votes, a, b, l)   # no supporting window, or hardly nearer: unknown
             clips.append({'first': fe[i], 'last': fe[i + 1] - 1, 'label': self.vocab[l] if known else None,
-                          'confidence': confidence(int(np.sum(votes[a:b] == l)), b - a) if known else 0.0})
+                          'confidence': confidence(dl, votes, a, b, l) if known else 0.0})
         return {'cuts': cuts, 'clips': clips, 'dl': dl, 'threshold': threshold, 'separation': separation, 'step': step, 'offset': shift,
                 'same_performer': same_performer, 'gap': gap}
 
 
-def confidence(agree, n):
-    """agree / n to 3 decimals, halves away from 0 (std::round)."""
-    return math.floor(1000.0 * agree / max(1, n) + 0.5) / 1000.0
+def confidence(dl, votes, a, b, l):
+    """LabelEvidence::confidence(): per sample voting for l, 1 - its distance to l / to the next
+    label (1 without another), 0 for the others, averaged over [a, b); to 3 decimals, halves away
+    from 0 (std::round)."""
+    d = np.minimum(dl[a:b], 1e6)
+    if d.shape[1] > 1:
+        nxt = np.delete(d, l, axis=1).min(1)
+        m = np.where(nxt > 0, np.maximum(0.0, 1.0 - d[:, l] / np.where(nxt > 0, nxt, 1.0)), 1.0)
+    else:
+        m = np.ones(b - a)
+    value = float(np.sum(np.where(votes[a:b] == l, m, 0.0))) / max(1, b - a)
+    return math.floor(1000.0 * value + 0.5) / 1000.0
 
 
 def clip_frame_labels(clips, n):
