@@ -138,13 +138,6 @@
         </translation>
     </message>
     <message numerus="yes">
-        <source>%1: %n candidate(s), %2 labelled clip(s)</source>
-        <translation>
-            <numerusform>%1: %n candidate, %2 labelled clip(s)</numerusform>
-            <numerusform>%1: %n candidates, %2 labelled clip(s)</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>%1: %n confirmed cut(s) and their clip labels from the ground truth</source>
         <translation>
             <numerusform>%1: %n confirmed cut and its clip labels from the ground truth</numerusform>
@@ -289,6 +282,27 @@
         <translation>
             <numerusform>%n curated take</numerusform>
             <numerusform>%n curated takes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n labelled clip(s)</source>
+        <translation>
+            <numerusform>%n labelled clip</numerusform>
+            <numerusform>%n labelled clips</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n suggested label(s)</source>
+        <translation>
+            <numerusform>%n suggested label</numerusform>
+            <numerusform>%n suggested labels</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n candidate(s), %2</source>
+        <translation>
+            <numerusform>%1: %n candidate, %2</numerusform>
+            <numerusform>%1: %n candidates, %2</numerusform>
         </translation>
     </message>
 </context>

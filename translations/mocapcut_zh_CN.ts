@@ -1374,12 +1374,6 @@ Try &apos;%1 --help&apos; for more information.
         <source>the project has no curated take (confirmed cuts and labelled clips) to learn from; using the change-point detector</source>
         <translation>项目中没有可供学习的已整理运动序列（已确认的分割点和带标签的运动片段）；改用变点检测器</translation>
     </message>
-    <message numerus="yes">
-        <source>%1: %n candidate(s), %2 labelled clip(s)</source>
-        <translation>
-            <numerusform>%1：%n 个候选分割点，%2 个带标签的运动片段</numerusform>
-        </translation>
-    </message>
     <message>
         <source>project import-truth takes no TAKE arguments</source>
         <translation>project import-truth 不接受 TAKE 参数</translation>
@@ -1908,6 +1902,24 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>note: %1: no curated take is of this take&apos;s performer (by its bone lengths); its labels come from other people&apos;s takes: check them, whatever their confidence</source>
         <translation>注意：%1：已整理的运动序列中没有这个运动序列的表演者（按骨骼长度判断）；它的标签来自其他人的运动序列：无论置信度如何，都请检查。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n labelled clip(s)</source>
+        <translation>
+            <numerusform>%n 个带标签的运动片段</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n suggested label(s)</source>
+        <translation>
+            <numerusform>%n 个建议标签</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n candidate(s), %2</source>
+        <translation>
+            <numerusform>%1：%n 个候选分割点，%2</numerusform>
+        </translation>
     </message>
 </context>
 <context>

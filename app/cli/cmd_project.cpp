@@ -548,10 +548,11 @@ private:
 
     /**
      * Proposals of the project's curated takes for the selected takes without confirmed cuts:
-     * the candidates replaced, the suggested labels set on clips that have none. Without a
-     * curated take: a message and the change-point detector.
+     * the candidates replaced, and with setLabels the suggested labels also set on clips that
+     * have none (`project detect`; a take added or proposed again gets suggestions only, as in
+     * the editor). Without a curated take: a message and the change-point detector.
      */
-    static int detectWithLibrary(Project &project, CachedProject &cache, const QList<MotionDocument *> &docs, bool &changed)
+    static int detectWithLibrary(Project &project, CachedProject &cache, const QList<MotionDocument *> &docs, bool &changed, bool setLabels = true)
     {
         const LabelLibrary library = libraryOrMessage(cache);
         int code = ExitOk;
@@ -583,7 +584,7 @@ private:
                 }
                 // A label the user dismissed for a clip is not set on it either.
                 const DismissedSuggestions &dismissed = d->dismissedSuggestions();
-                for (int i = 0; i < static_cast<int>(proposal.clips.size()) && i < d->cutList().clipCount(); ++i) {
+                for (int i = 0; setLabels && i < static_cast<int>(proposal.clips.size()) && i < d->cutList().clipCount(); ++i) {
                     const QString &label = proposal.clips[static_cast<size_t>(i)].label;
                     const DismissedSuggestion clipLabel{d->cutList().clipFirst(i), d->cutList().clipLast(i), label};
                     if (!label.isEmpty() && d->cutList().clipAttributes(i).label.isEmpty()
@@ -596,9 +597,9 @@ private:
             int labelled = 0;
             for (const ClipAttributes &a : d->cutList().allClipAttributes())
                 labelled += a.label.isEmpty() ? 0 : 1;
-            writeOut(QCoreApplication::translate("Cli", "%1: %n candidate(s), %2 labelled clip(s)", nullptr, d->cutCount())
-                         .arg(d->name()).arg(labelled)
-                     + QLatin1Char('\n'));
+            const QString clips = setLabels ? QCoreApplication::translate("Cli", "%n labelled clip(s)", nullptr, labelled)
+                                            : QCoreApplication::translate("Cli", "%n suggested label(s)", nullptr, int(d->suggestions().size()));
+            writeOut(QCoreApplication::translate("Cli", "%1: %n candidate(s), %2", nullptr, d->cutCount()).arg(d->name(), clips) + QLatin1Char('\n'));
         }
         return code;
     }
@@ -730,7 +731,7 @@ private:
                      .arg(QCoreApplication::translate("Cli", "%n curated take(s)", nullptr, curated))
                  + QLatin1Char('\n'));
         bool changed = false;
-        return detectWithLibrary(project, cache, byLibrary, changed);
+        return detectWithLibrary(project, cache, byLibrary, changed, false);
     }
 
     static int show(const QCommandLineParser &parser, const QString &path, const QStringList &rest)

@@ -204,6 +204,15 @@ private slots:
             QCOMPARE(t.value(QStringLiteral("take")).toString(), QStringLiteral("13_30"));
             QCOMPARE(t.value(QStringLiteral("method")).toString(), noDetect ? QStringLiteral("changepoint") : QStringLiteral("library"));
             QVERIFY(!t.value(QStringLiteral("proposed")).toArray().isEmpty());
+            // Suggestions only, as the editor proposes: no clip label is set for the user.
+            const QJsonArray clips = QJsonDocument::fromJson(runCli({QStringLiteral("project"), QStringLiteral("show"), p}).out)
+                                         .object().value(QStringLiteral("takes")).toArray().at(1).toObject().value(QStringLiteral("clips")).toArray();
+            int suggested = 0;
+            for (const QJsonValue &c : clips) {
+                QVERIFY(c.toObject().value(QStringLiteral("label")).toString().isEmpty());
+                suggested += c.toObject().contains(QStringLiteral("suggestion")) ? 1 : 0;
+            }
+            QCOMPARE(suggested > 0, !noDetect);
             // The same truth again changes no curation: nothing is proposed again.
             r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), truth});
             QVERIFY2(r.exitCode == 0 && !r.out.contains("proposed again"), r.out.constData());
