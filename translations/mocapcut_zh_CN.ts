@@ -2179,10 +2179,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>从本项目学习</translation>
     </message>
     <message>
-        <source>learned from this project at %1 s: the movement changes here, and the cut sits where the curated takes put theirs; the clip it starts matches the curated clips with confidence %2 %</source>
-        <translation>于 %1 秒从本项目学习：运动在此发生变化，分割点位于已整理运动序列放置分割点的位置；由此开始的运动片段与已整理运动片段匹配的置信度为 %2 %</translation>
-    </message>
-    <message>
         <source>&amp;Sensitivity</source>
         <translation>灵敏度(&amp;S)</translation>
     </message>
@@ -2205,6 +2201,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>The paper&apos;s jump parameter: an extremum becomes a candidate when its smaller swing is at most this fraction of the larger one (0.5 works best)</source>
         <translation>论文中的信号跳变检测参数：当极值点较小一侧的振幅不超过较大一侧振幅的这一比例时，该极值点成为候选分割点（取 0.5 效果最好）</translation>
+    </message>
+    <message>
+        <source>learned from this project at %1 s: the movement changes here, or the curated takes&apos; exercises do; the clip it starts matches its label with confidence %2 %</source>
+        <translation>于 %1 秒从本项目学习：运动在此发生变化，或已整理运动序列中的练习在此变换；由此开始的运动片段与其标签匹配的置信度为 %2 %</translation>
     </message>
 </context>
 <context>

@@ -156,9 +156,10 @@ namespace {
 /** Explains a candidate of the library method (which is no Detector). */
 QString describeLibraryCandidate(const Candidate &c, double frameTime)
 {
-    return QCoreApplication::translate("Detector", "learned from this project at %1 s: the movement changes here, and the cut sits "
-                                                   "where the curated takes put theirs; the clip it starts matches the curated clips "
-                                                   "with confidence %2 %")
+    // The library's cuts are the change points and where it recognises another exercise; none
+    // is moved towards where the curated takes put theirs (docs/EVALUATION.md, step 7).
+    return QCoreApplication::translate("Detector", "learned from this project at %1 s: the movement changes here, or the curated takes' "
+                                                   "exercises do; the clip it starts matches its label with confidence %2 %")
         .arg(c.frame * frameTime, 0, 'f', 2)
         .arg(std::lround(c.score * 100.0f));
 }
