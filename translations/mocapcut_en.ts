@@ -305,6 +305,13 @@
             <numerusform>%1: %n candidates, %2</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>note: no curated take is of the performer of %n take(s) (by the bone lengths): %1; their labels come from other people&apos;s takes: check them, whatever their confidence</source>
+        <translation>
+            <numerusform>note: no curated take is of the performer of %n take (by the bone lengths): %1; its labels come from other people&apos;s takes: check them, whatever their confidence</numerusform>
+            <numerusform>note: no curated take is of the performer of %n takes (by the bone lengths): %1; their labels come from other people&apos;s takes: check them, whatever their confidence</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>

@@ -1866,24 +1866,6 @@ Try &apos;%1 --help&apos; for more information.
         </translation>
     </message>
     <message>
-        <source>new PROJECT: create an empty project file.
-add PROJECT TAKE...: add takes (a folder: every take below it), proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
-detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
-show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.
-clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.
-import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand; the takes not curated and not edited yet are proposed again from the curated ones, as in the editor (--no-detect keeps what they have).
-cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
-stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
-        <translation>new PROJECT：创建空的项目文件。
-add PROJECT TAKE...：添加运动序列（给出文件夹时添加其下所有运动序列），由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
-detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
-show PROJECT [--filter TEXT]：输出运动序列、分割点和运动片段的 JSON 摘要。
-clips PROJECT [--label L] [--json]：所有运动序列中标签为 L 的片段（不带 --label 时为所有已标注的片段）：运动序列、帧范围、时长、循环。
-import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理；尚未整理也未编辑的运动序列随后按已整理的运动序列重新提议，与编辑器相同（--no-detect 保留它们现有的提议）。
-cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
-stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
-    </message>
-    <message>
         <source>add: do not detect candidates; import-truth: do not propose the other takes again.</source>
         <translation>add：不检测候选分割点；import-truth：不重新提议其他运动序列。</translation>
     </message>
@@ -1898,10 +1880,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>
             <numerusform>%n 个已整理的运动序列</numerusform>
         </translation>
-    </message>
-    <message>
-        <source>note: %1: no curated take is of this take&apos;s performer (by its bone lengths); its labels come from other people&apos;s takes: check them, whatever their confidence</source>
-        <translation>注意：%1：已整理的运动序列中没有这个运动序列的表演者（按骨骼长度判断）；它的标签来自其他人的运动序列：无论置信度如何，都请检查。</translation>
     </message>
     <message numerus="yes">
         <source>%n labelled clip(s)</source>
@@ -1920,6 +1898,30 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>
             <numerusform>%1：%n 个候选分割点，%2</numerusform>
         </translation>
+    </message>
+    <message numerus="yes">
+        <source>note: no curated take is of the performer of %n take(s) (by the bone lengths): %1; their labels come from other people&apos;s takes: check them, whatever their confidence</source>
+        <translation>
+            <numerusform>注意：已整理的运动序列中没有这 %n 个运动序列的表演者（按骨骼长度判断）：%1；它们的标签来自其他人的运动序列：无论置信度如何，都请检查。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>new PROJECT: create an empty project file.
+add PROJECT TAKE...: add takes (a folder: every take below it), proposed by the project&apos;s detector (learned from its curated takes once it has one, else the change points; --method chooses another, --no-detect none).
+detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.
+show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.
+clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.
+import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand; as in the editor, the takes not curated that the library proposed, or whose change-point candidates nobody confirmed or labelled, are then proposed again from the curated ones (--no-detect keeps what they have).
+cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).
+stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted.</source>
+        <translation>new PROJECT：创建空的项目文件。
+add PROJECT TAKE...：添加运动序列（给出文件夹时添加其下所有运动序列），由项目的检测器提出分割点（项目有已整理的运动序列后从中学习，否则用变点检测；--method 选择其他检测器，--no-detect 不检测）。
+detect PROJECT：用新的检测结果替换候选分割点，保留已确认的分割点。
+show PROJECT [--filter TEXT]：输出运动序列、分割点和运动片段的 JSON 摘要。
+clips PROJECT [--label L] [--json]：所有运动序列中标签为 L 的片段（不带 --label 时为所有已标注的片段）：运动序列、帧范围、时长、循环。
+import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运动片段标签，如同手工整理；与编辑器相同，尚未整理、由本项目学习提议的运动序列，或变点候选无人确认也无人标注的运动序列，随后按已整理的运动序列重新提议（--no-detect 保留它们现有的提议）。
+cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
+stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
     </message>
 </context>
 <context>

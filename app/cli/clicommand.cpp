@@ -68,14 +68,20 @@ QString someNames(const QStringList &names)
     return QCoreApplication::translate("Cli", "%1 \u2026 and %n more", nullptr, int(names.size() - kNamesShown)).arg(shown);
 }
 
-QString labelsFromOtherPerformersNote(const QString &name, const LibraryProposal &proposal)
+bool labelsFromOtherPerformers(const LibraryProposal &proposal)
 {
-    const bool labelled = std::any_of(proposal.clips.begin(), proposal.clips.end(), [](const ProposedClip &c) { return !c.label.isEmpty(); });
-    if (!labelled || proposal.samePerformer)
+    return !proposal.samePerformer
+        && std::any_of(proposal.clips.begin(), proposal.clips.end(), [](const ProposedClip &c) { return !c.label.isEmpty(); });
+}
+
+QString labelsFromOtherPerformersNote(const QStringList &names)
+{
+    if (names.isEmpty())
         return {};
-    return QCoreApplication::translate("Cli", "note: %1: no curated take is of this take's performer (by its bone lengths); its labels "
-                                              "come from other people's takes: check them, whatever their confidence")
-               .arg(name)
+    return QCoreApplication::translate("Cli", "note: no curated take is of the performer of %n take(s) (by the bone lengths): %1; their labels "
+                                              "come from other people's takes: check them, whatever their confidence",
+                                       nullptr, int(names.size()))
+               .arg(someNames(names))
         + QLatin1Char('\n');
 }
 

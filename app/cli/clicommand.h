@@ -82,13 +82,16 @@ void writeErr(const QString &text);
  */
 QString someNames(const QStringList &names);
 
+/** Whether a library proposal labelled clips without a curated take of the take's performer. */
+bool labelsFromOtherPerformers(const mocapcut::LibraryProposal &proposal);
+
 /**
- * The note (a line for stderr, empty when there is none) for a library proposal that labelled
- * clips of take name without a curated take of its performer: across performers the library
+ * The note (a line for stderr, empty for no names) for the takes whose labels came from other
+ * performers' takes only (labelsFromOtherPerformers()): across performers the library
  * recognises exercises poorly (docs/EVALUATION.md), so the labels need checking whatever their
- * confidence.
+ * confidence. One line for any number of takes (someNames()).
  */
-QString labelsFromOtherPerformersNote(const QString &name, const mocapcut::LibraryProposal &proposal);
+QString labelsFromOtherPerformersNote(const QStringList &names);
 
 /** A usage problem: prints "mocapcut-cli: <message>" and a --help hint on stderr, returns ExitUsage. */
 int usageError(const QString &message);

@@ -236,7 +236,8 @@ JobOutput detectOne(const QString &path, const DetectRequest &request, int reade
         r.candidates = libraryCandidates(proposal);
         r.clips = proposal.clips;
         r.samePerformer = proposal.samePerformer;
-        job.err += labelsFromOtherPerformersNote(QFileInfo(path).fileName(), proposal);
+        if (labelsFromOtherPerformers(proposal))
+            job.err += labelsFromOtherPerformersNote({QFileInfo(path).fileName()});
     } else {
         r.candidates = request.detector->detect(features, params).candidates;
     }

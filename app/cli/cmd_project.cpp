@@ -26,6 +26,7 @@
 #include "retrieval/detectorchooser.h"
 
 #include <algorithm>
+#include <tuple>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
@@ -289,14 +290,24 @@ LabelLibrary libraryOrMessage(CachedProject &cache)
     return library;
 }
 
-/** The library's proposal for a take just read (motion and features in memory), as the editor makes it. */
-EditResult proposeWithLibrary(const LabelLibrary &library, MotionDocument &doc)
+/**
+ * The library's proposal for a take just read (motion and features in memory), as the editor
+ * makes it; the take's name joins otherPerformers when its labels come from other people's takes.
+ */
+EditResult proposeWithLibrary(const LabelLibrary &library, MotionDocument &doc, QStringList &otherPerformers)
 {
     const BoneMap &map = doc.features()->boneMap;
     const LibraryProposal proposal = library.propose(*doc.features(), computeBoneDirections(doc.take(), map), restBoneLengths(doc.take(), map));
-    writeErr(labelsFromOtherPerformersNote(doc.name(), proposal));
+    if (labelsFromOtherPerformers(proposal))
+        otherPerformers << doc.name();
     return applyLibraryProposal(doc, proposal);
 }
+
+/** What a library run over a project's takes is for. */
+enum class LibraryRun {
+    Detect, ///< `project detect --method library`: takes without a confirmed cut; the labels set as well as suggested
+    Renew,  ///< curation changed (`import-truth`): as the editor renews them, suggestions only
+};
 
 class ProjectCommand : public CliCommand {
 public:
@@ -316,8 +327,9 @@ public:
                                                                  "detect PROJECT: replace candidates with a new detection run, keeping confirmed cuts.\n"
                                                                  "show PROJECT [--filter TEXT]: print a JSON summary of takes, cuts and clips.\n"
                                                                  "clips PROJECT [--label L] [--json]: every clip labelled L across the takes (every labelled clip without --label): take, frames, length, loop.\n"
-                                                                 "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand; the takes not curated "
-                                                                 "and not edited yet are proposed again from the curated ones, as in the editor (--no-detect keeps what they have).\n"
+                                                                 "import-truth PROJECT --gt-dir DIR: confirmed cuts and clip labels from ground truth, as if curated by hand; as in the editor, the "
+                                                                 "takes not curated that the library proposed, or whose change-point candidates nobody confirmed or labelled, are then "
+                                                                 "proposed again from the curated ones (--no-detect keeps what they have).\n"
                                                                  "cache PROJECT [--rebuild]: build the feature cache of every take (show, similar and detect read it instead of the takes).\n"
                                                                  "stats PROJECT [--json]: how the proposals did on the curated takes: cuts kept, moved, deleted, inserted, labels accepted."),
                                      QStringLiteral("new|add|detect|show|clips|import-truth|cache|stats"));
@@ -438,6 +450,7 @@ private:
             fromFolders.unite(QSet<QString>(found.cbegin(), found.cend()));
         }
         int skippedInFolders = 0;
+        QStringList otherPerformers;
         for (const QString &t : std::as_const(files)) {
             const QString abs = QFileInfo(t).absoluteFilePath();
             // One take per animation of the file; the ones already in the project are skipped.
@@ -468,7 +481,7 @@ private:
                     writeErr(QCoreApplication::translate("Cli", "note: %1").arg(why) + QLatin1Char('\n'));
                 MotionDocument *doc = project.take(project.addTake(std::move(data)));
                 if (library && !library->isEmpty() && doc->features())
-                    if (const EditResult r = proposeWithLibrary(*library, *doc); !r.ok())
+                    if (const EditResult r = proposeWithLibrary(*library, *doc, otherPerformers); !r.ok())
                         writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(doc->name(), r.reason) + QLatin1Char('\n'));
                 writeOut(QCoreApplication::translate("Cli", "%1: %2 frames, %n cut(s)", nullptr, doc->cutCount())
                              .arg(doc->name()).arg(doc->frameCount())
@@ -483,6 +496,7 @@ private:
         if (skippedInFolders > 0)
             writeErr(QCoreApplication::translate("Cli", "%n take file(s) below the folders given already in the project, skipped", nullptr, skippedInFolders)
                      + QLatin1Char('\n'));
+        writeErr(labelsFromOtherPerformersNote(otherPerformers));
         if (project.isModified() && !save(project, path))
             return ExitBadInput;
         return code;
@@ -547,20 +561,22 @@ private:
     }
 
     /**
-     * Proposals of the project's curated takes for the selected takes without confirmed cuts:
-     * the candidates replaced, and with setLabels the suggested labels also set on clips that
-     * have none (`project detect`; a take added or proposed again gets suggestions only, as in
-     * the editor). Without a curated take: a message and the change-point detector.
+     * Proposals of the project's curated takes for the selected takes: the candidates replaced
+     * (confirmed cuts stay). LibraryRun::Detect skips takes with a confirmed cut and also sets the
+     * suggested labels on clips that have none; LibraryRun::Renew gives suggestions only, as a
+     * take added or renewed in the editor gets them. Without a curated take: a message and the
+     * change-point detector.
      */
-    static int detectWithLibrary(Project &project, CachedProject &cache, const QList<MotionDocument *> &docs, bool &changed, bool setLabels = true)
+    static int detectWithLibrary(Project &project, CachedProject &cache, const QList<MotionDocument *> &docs, bool &changed,
+                                 LibraryRun run = LibraryRun::Detect)
     {
+        const bool setLabels = run == LibraryRun::Detect;
         const LabelLibrary library = libraryOrMessage(cache);
         int code = ExitOk;
+        QStringList otherPerformers;
         for (MotionDocument *d : docs) {
-            bool confirmed = false;
-            for (const Cut &c : d->cutList().cuts())
-                confirmed = confirmed || c.isConfirmed();
-            if (confirmed)
+            const auto &cuts = d->cutList().cuts();
+            if (run == LibraryRun::Detect && std::any_of(cuts.begin(), cuts.end(), [](const Cut &c) { return c.isConfirmed(); }))
                 continue;
             std::shared_ptr<const LabelSamples> samples;
             if (!withFeatures(cache, project, *d, &samples) || !samples) {
@@ -574,7 +590,8 @@ private:
                 d->setDetectionParams(p, true);
             } else {
                 const LibraryProposal proposal = library.propose(*samples);
-                writeErr(labelsFromOtherPerformersNote(d->name(), proposal));
+                if (labelsFromOtherPerformers(proposal))
+                    otherPerformers << d->name();
                 // As in the editor: method "library", the labels also kept as suggestions.
                 const EditResult r = applyLibraryProposal(*d, proposal);
                 if (!r.ok()) {
@@ -601,6 +618,7 @@ private:
                                             : QCoreApplication::translate("Cli", "%n suggested label(s)", nullptr, int(d->suggestions().size()));
             writeOut(QCoreApplication::translate("Cli", "%1: %n candidate(s), %2", nullptr, d->cutCount()).arg(d->name(), clips) + QLatin1Char('\n'));
         }
+        writeErr(labelsFromOtherPerformersNote(otherPerformers));
         return code;
     }
 
@@ -645,9 +663,16 @@ private:
             }
             imports.emplace_back(d, std::move(cuts));
         }
+        // What the library learns from a take: whether it is curated, its confirmed cuts and labels
+        // (a loop or an exclusion dropped by the import teaches it nothing new).
+        const auto curatedContent = [](const MotionDocument &take) {
+            CuratedTake c;
+            curatedCutsAndLabels(take.cutList(), c);
+            return std::make_tuple(isCurated(take), c.cuts, c.clipLabels);
+        };
         bool curationChanged = false;
         for (auto &[d, cuts] : imports) {
-            const CutList before = d->cutList();
+            const auto before = curatedContent(*d);
             if (const QString why = applyCuratedCuts(*d, cuts); !why.isEmpty()) {
                 writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), why) + QLatin1Char('\n'));
                 return ExitBadInput;
@@ -655,15 +680,13 @@ private:
             writeOut(QCoreApplication::translate("Cli", "%1: %n confirmed cut(s) and their clip labels from the ground truth", nullptr, cuts.cutCount())
                          .arg(d->name())
                      + QLatin1Char('\n'));
-            if (d->cutList() != before) {
-                curationChanged = true;
-                // The library reads the curated takes from the opened project's records.
-                cache.loaded.data.takes[static_cast<size_t>(project.indexOf(d))].cuts = d->cutList();
-            }
+            // The library reads the curated takes from the opened project's records.
+            cache.loaded.data.takes[static_cast<size_t>(project.indexOf(d))].cuts = d->cutList();
+            curationChanged = curationChanged || curatedContent(*d) != before;
         }
-        int code = ExitOk;
+        // A take that cannot be proposed again is said, not an error: the import is done and saved.
         if (curationChanged && !parser.isSet(QStringLiteral("no-detect")))
-            code = proposeUndecidedAgain(project, cache);
+            renewProposals(project, cache);
         if (imports.empty()) {
             writeErr(QCoreApplication::translate("Cli", "warning: no ground truth in %1 matches a take of the project").arg(dir.path()) + QLatin1Char('\n'));
         } else {
@@ -682,56 +705,56 @@ private:
         }
         if (project.isModified() && !save(project, path))
             return ExitBadInput;
-        return code;
+        return ExitOk;
     }
 
     /**
-     * After the curation changed, what the editor does: the takes nobody has decided on yet (not
-     * curated, no confirmed cut; proposed by the library, or change-point candidates and no label)
-     * are proposed again by the detector a take added now would get (a take added without
-     * detection is left alone), so `project add` of every
-     * take then `import-truth` of some of them leaves the others proposed from those.
+     * After the curation changed, what the editor does: every take renewsWithCuration() says
+     * curating renews (not curated; the library's proposals, or change-point candidates nobody
+     * has confirmed or labelled) is proposed again by the detector a take added now would get,
+     * so `project add` of every take then `import-truth` of some leaves the others proposed
+     * from those. The Automatic choice applies to the change points' takes; the library's keep it.
      */
-    static int proposeUndecidedAgain(Project &project, CachedProject &cache)
+    static void renewProposals(Project &project, CachedProject &cache)
     {
         const int curated = curatedTakeCount(project);
         if (curated < kMinimumCuratedTakes)
-            return ExitOk;
-        std::vector<std::pair<MotionDocument *, bool>> undecided; // the take, and whether the library proposed it
-        for (MotionDocument *d : project.takes()) {
-            // A take added without detection (no proposal recorded) is left as its owner asked.
-            if (d->sourceState() == SourceState::Missing || !d->proposal().isSet() || isCurated(*d))
-                continue;
-            const auto &cuts = d->cutList().cuts();
-            if (std::any_of(cuts.begin(), cuts.end(), [](const Cut &c) { return c.isConfirmed(); }))
-                continue;
-            const QString &method = d->detectionParams().method;
-            const auto &attributes = d->cutList().allClipAttributes();
-            const bool labelled = std::any_of(attributes.begin(), attributes.end(), [](const ClipAttributes &a) { return !a.label.isEmpty(); });
-            if (method == QLatin1String(kLibraryMethodId))
-                undecided.emplace_back(d, true);
-            else if (method == QLatin1String(ChangePointDetector::kId) && !labelled)
-                undecided.emplace_back(d, false);
-        }
-        if (undecided.empty())
-            return ExitOk;
-        // The Automatic choice for the takes the change points proposed; when it is the change
-        // points again, what they have stays.
-        QString method = detectorForNewTake(curated, QString::fromLatin1(ChangePointDetector::kId));
-        const bool anyAutomatic = std::any_of(undecided.begin(), undecided.end(), [](const auto &u) { return !u.second; });
+            return;
+        std::vector<std::pair<MotionDocument *, bool>> renewed; // the take, and whether the library proposed it
+        for (MotionDocument *d : project.takes())
+            if (d->sourceState() != SourceState::Missing && renewsWithCuration(*d))
+                renewed.emplace_back(d, d->detectionParams().method == QLatin1String(kLibraryMethodId));
+        if (renewed.empty())
+            return;
+        DetectorChoice choice;
+        choice.method = detectorForNewTake(curated, QString::fromLatin1(ChangePointDetector::kId));
+        const bool anyAutomatic = std::any_of(renewed.begin(), renewed.end(), [](const auto &r) { return !r.second; });
         if (anyAutomatic && curated >= 2)
-            method = automaticChoiceForCli(cache, cachedCuratedTakes(cache)).method;
+            choice = automaticChoiceForCli(cache, cachedCuratedTakes(cache));
         QList<MotionDocument *> byLibrary;
-        for (const auto &[d, library] : undecided)
-            if (library || method == QLatin1String(kLibraryMethodId))
+        for (const auto &[d, library] : renewed) {
+            if (library || choice.method == QLatin1String(kLibraryMethodId)) {
                 byLibrary << d;
+                continue;
+            }
+            // Automatic chose the change points: as the editor, the choice's sensitivity.
+            DetectionParams params = d->detectionParams();
+            params.method = choice.method;
+            params.param = choice.param;
+            if (params == d->detectionParams())
+                continue;
+            const EditResult r = withFeatures(cache, project, *d) ? d->setDetectionParams(params, true) : EditResult{noFeaturesReason(*d), {}};
+            withoutFeatures(*d);
+            if (!r.ok())
+                writeErr(QCoreApplication::translate("Cli", "%1: %2").arg(d->name(), r.reason) + QLatin1Char('\n'));
+        }
         if (byLibrary.isEmpty())
-            return ExitOk;
+            return;
         writeOut(QCoreApplication::translate("Cli", "%n take(s) not curated yet proposed again, learned from %1:", nullptr, int(byLibrary.size()))
                      .arg(QCoreApplication::translate("Cli", "%n curated take(s)", nullptr, curated))
                  + QLatin1Char('\n'));
         bool changed = false;
-        return detectWithLibrary(project, cache, byLibrary, changed, false);
+        detectWithLibrary(project, cache, byLibrary, changed, LibraryRun::Renew);
     }
 
     static int show(const QCommandLineParser &parser, const QString &path, const QStringList &rest)

@@ -6,6 +6,7 @@
 #include "project/takecache.h"
 
 #include "analysis/bonedirections.h"
+#include "analysis/changepointdetector.h"
 #include "commands/macroguard.h"
 #include "analysis/detector.h"
 #include "analysis/detectorsupport.h"
@@ -42,6 +43,23 @@ bool isCurated(const CutList &cuts, bool hasFeatures)
         count(c.frame);
     }
     return confirmed && labelled >= kMinimumLabelledClips;
+}
+
+bool renewsWithCuration(const MotionDocument &take)
+{
+    if (isCurated(take))
+        return false;
+    const QString &method = take.detectionParams().method;
+    if (method == QLatin1String(kLibraryMethodId))
+        return true;
+    if (method != QLatin1String(ChangePointDetector::kId))
+        return false; // the user chose another detector for this take
+    const CutList &cuts = take.cutList();
+    const auto &all = cuts.cuts();
+    if (std::any_of(all.begin(), all.end(), [](const Cut &c) { return c.isConfirmed(); }))
+        return false;
+    const auto &attributes = cuts.allClipAttributes();
+    return std::none_of(attributes.begin(), attributes.end(), [](const ClipAttributes &a) { return !a.label.isEmpty(); });
 }
 
 int curatedTakeCount(const Project &project)

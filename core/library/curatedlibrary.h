@@ -43,6 +43,14 @@ bool isCurated(const CutList &cuts, bool hasFeatures);
 /** The confirmed cuts and per-clip labels curatedTakeOf() takes from a cut list (features left alone). */
 void curatedCutsAndLabels(const CutList &cuts, CuratedTake &out);
 
+/**
+ * Whether curating another take renews take's proposals (the editor's LibraryProposer and
+ * `mocapcut-cli project import-truth` alike): it is not curated, and either the library
+ * proposed it or it still has no decision of the user (method changepoint, no confirmed cut,
+ * no label). A take of another detector the user chose keeps what it has.
+ */
+bool renewsWithCuration(const MotionDocument &take);
+
 /** How many takes of the project are curated. */
 int curatedTakeCount(const Project &project);
 

@@ -227,20 +227,7 @@ std::vector<LibraryProposer::CuratedKey> LibraryProposer::curatedKeys() const
 
 bool LibraryProposer::refreshesAutomatically(const MotionDocument &doc) const
 {
-    if (!doc.features() || doc.frameCount() < 2 || isCurated(doc))
-        return false;
-    const QString &method = doc.detectionParams().method;
-    if (method == QLatin1String(kLibraryMethodId))
-        return true;
-    if (method != QLatin1String(ChangePointDetector::kId))
-        return false; // the user chose another detector for this take
-    for (const Cut &c : doc.cutList().cuts())
-        if (c.isConfirmed())
-            return false;
-    for (const ClipAttributes &a : doc.cutList().allClipAttributes())
-        if (!a.label.isEmpty())
-            return false;
-    return true;
+    return doc.features() && doc.frameCount() >= 2 && renewsWithCuration(doc);
 }
 
 void LibraryProposer::curatedContentMayHaveChanged()

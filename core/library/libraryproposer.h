@@ -113,7 +113,7 @@ private:
     std::vector<CuratedKey> curatedKeys() const;
     /** The key of one take; false when it is not curated. */
     static bool curatedKeyOf(const MotionDocument &doc, CuratedKey &key);
-    /** A take the library refreshes on its own: not curated, and method library or no user decision yet. */
+    /** A take the library refreshes on its own: renewsWithCuration(), with features to propose from. */
     bool refreshesAutomatically(const MotionDocument &doc) const;
     void enqueue(MotionDocument *doc);
     void startJob();

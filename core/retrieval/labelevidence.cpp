@@ -62,7 +62,8 @@ double LabelEvidence::confidence(int a, int b, int l) const
         for (int k = 0; k < labels; ++k)
             if (k != l)
                 next = std::min(next, at(t, k));
-        sum += std::isfinite(next) && next > 0.0 ? std::max(0.0, 1.0 - at(t, l) / next) : 1.0;
+        // No other label: nothing else is near. Another label as near (both at 0): no margin.
+        sum += !std::isfinite(next) ? 1.0 : next > 0.0 ? std::max(0.0, 1.0 - at(t, l) / next) : 0.0;
     }
     return sum / std::max(1, b - a);
 }

@@ -49,7 +49,8 @@ struct LabelEvidence {
     /**
      * The confidence of label l for the clip of samples [a, b): per sample that votes for l, how
      * much nearer it is to l than to the next label (1 - distance to l / distance to the next;
-     * 1 without another label), a sample voting otherwise counting 0, averaged over the clip.
+     * 1 without another label, 0 when the next is at distance 0 too), a sample voting otherwise
+     * counting 0, averaged over the clip.
      * Unlike the share of votes, it falls where the nearest label is hardly nearer than another,
      * as across performers for exercises the library does not know (docs/EVALUATION.md).
      */

@@ -726,7 +726,9 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         const double *cost = segCost.col(static_cast<Eigen::Index>(k)).data();
         if (l < L && evidence.keepsLabel(a, b, l, std::vector<double>(cost, cost + L))) {
             c.label = d->vocabulary.at(l);
-            c.confidence = std::round(1000.0 * evidence.confidence(a, b, l)) / 1000.0;
+            // At least 0.001: 0 means unknown (a clip a few samples of small margin keep labelled
+            // would round to it).
+            c.confidence = std::max(0.001, std::round(1000.0 * evidence.confidence(a, b, l)) / 1000.0);
         }
         out.clips.push_back(c);
     }

@@ -70,7 +70,8 @@ private slots:
         QDir().mkpath(gt);
         for (const char *t : {"13_29", "14_14"})
             QVERIFY(QFile::copy(dataPath(QStringLiteral("groundtruth/%1.json").arg(QLatin1String(t))), gt + QStringLiteral("/%1.json").arg(QLatin1String(t))));
-        r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), gt});
+        // --no-detect: 13_30 is not proposed again from them, so the choice is first made below.
+        r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"), gt, QStringLiteral("--no-detect")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
 
         // First Automatic proposal: computed (stderr says so), explained, kept.

@@ -242,7 +242,7 @@ private slots:
             QCOMPARE(o.value(QStringLiteral("samePerformer")).toBool(true), !other);
             const QJsonArray clips = o.value(QStringLiteral("clips")).toArray();
             QVERIFY(std::any_of(clips.begin(), clips.end(), [](const QJsonValue &c) { return c.toObject().value(QStringLiteral("label")).isString(); }));
-            QCOMPARE(r.err.contains("no curated take is of this take's performer"), other);
+            QCOMPARE(r.err.contains("no curated take is of the performer of 1 take"), other);
         }
     }
 

@@ -245,8 +245,9 @@ private slots:
         // 13_29 and 13_30 have ground truth (curated by import-truth), 14_20 has none.
         QVERIFY(makeCliProject(p, {dataPath(QStringLiteral("cmu/bvh/13_29.bvh")), dataPath(QStringLiteral("cmu/bvh/13_30.bvh")),
                                    dataPath(QStringLiteral("cmu/bvh/14_20.bvh"))}));
+        // --no-detect: 14_20 keeps no proposal (curating would renew it, as in the editor).
         CliRun r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, QStringLiteral("--gt-dir"),
-                           dataPath(QStringLiteral("groundtruth"))});
+                           dataPath(QStringLiteral("groundtruth")), QStringLiteral("--no-detect")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         auto names = [&](const QString &filter) {
             const CliRun show = runCli({QStringLiteral("project"), QStringLiteral("show"), p, QStringLiteral("--filter"), filter});

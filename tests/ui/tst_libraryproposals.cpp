@@ -241,6 +241,35 @@ private slots:
         }
     }
 
+    /**
+     * The takes curating renews (the editor's refresh and import-truth's alike): change-point
+     * candidates without a decision, the library's proposals even with a confirmed cut; not a
+     * labelled or confirmed change-point take, another detector's, nor a curated one.
+     */
+    void whichTakesCuratingRenews()
+    {
+        Project project;
+        MotionDocument *doc = addTake(project, "13_30");
+        QVERIFY(renewsWithCuration(*doc));
+        QVERIFY(doc->setClipLabel(0, QStringLiteral("JumpJack")).ok());
+        QVERIFY(!renewsWithCuration(*doc)); // the user labelled a clip
+        QVERIFY(doc->undoStack()->canUndo());
+        doc->undoStack()->undo();
+        QVERIFY(renewsWithCuration(*doc));
+        QVERIFY(doc->confirmCuts({doc->cutList().cuts().front().frame}).ok());
+        QVERIFY(!renewsWithCuration(*doc)); // the user confirmed a cut
+        DetectionParams params = doc->detectionParams();
+        params.method = QStringLiteral("library");
+        QVERIFY(doc->setDetectionParams(params, false).ok());
+        QVERIFY(renewsWithCuration(*doc)); // the library's proposals are renewed around what was confirmed
+        params.method = QStringLiteral("swing");
+        QVERIFY(doc->setDetectionParams(params, false).ok());
+        QVERIFY(!renewsWithCuration(*doc)); // a detector the user chose
+        MotionDocument *curated = addTake(project, "13_29");
+        QVERIFY(curate(curated, "13_29"));
+        QVERIFY(!renewsWithCuration(*curated));
+    }
+
     void noCuratedTakeFallsBackToChangePoints()
     {
         Project project;

@@ -132,7 +132,9 @@ private slots:
         QStringList byFrames = shownNames(*panel.view());
         QVERIFY2(byFrames.indexOf(QStringLiteral("13_30 *")) < byFrames.indexOf(QStringLiteral("13_29")), qPrintable(byFrames.join(',')));
         panel.view()->sortByColumn(TakeListModel::ConfidenceColumn, Qt::AscendingOrder);
-        QCOMPARE(shownNames(*panel.view()).first(), QStringLiteral("14_14"));  // 0 % (nothing labelled)
+        // The curated 13_30 shows no confidence and sorts as such (its hidden 20 % would put it
+        // between 14_14's 0 % (nothing labelled) and 13_29's 70 %).
+        QCOMPARE(shownNames(*panel.view()), (QStringList{QStringLiteral("13_30 *"), QStringLiteral("14_14"), QStringLiteral("13_29")}));
         panel.view()->sortByColumn(TakeListModel::StateColumn, Qt::DescendingOrder);
         QCOMPARE(shownNames(*panel.view()).first(), QStringLiteral("13_30 *"));  // curated last ascending, first descending
 
@@ -215,8 +217,8 @@ private slots:
         // A row that changes is put back among its equals in project order too.
         QVERIFY(project.take(1)->setClipLabel(0, QStringLiteral("Jog")).ok());
         QCOMPARE(shownNames(*panel.view()), (QStringList{curated, QStringLiteral("13_29"), QStringLiteral("13_30 *"), QStringLiteral("14_20")}));
-        panel.view()->sortByColumn(TakeListModel::ConfidenceColumn, Qt::DescendingOrder); // every take 0 %
-        QCOMPARE(shownNames(*panel.view()), (QStringList{QStringLiteral("13_29"), QStringLiteral("13_30 *"), curated, QStringLiteral("14_20")}));
+        panel.view()->sortByColumn(TakeListModel::ConfidenceColumn, Qt::DescendingOrder); // every uncurated take 0 %, the curated one none
+        QCOMPARE(shownNames(*panel.view()), (QStringList{QStringLiteral("13_29"), QStringLiteral("13_30 *"), QStringLiteral("14_20"), curated}));
     }
 
     void nextTakeToReviewInTheWindow()

@@ -39,7 +39,11 @@ bool TakeFilterProxy::lessThan(const QModelIndex &left, const QModelIndex &right
     case TakeListModel::FramesColumn: c = a.frames - b.frames; break;
     case TakeListModel::ClipsColumn: c = a.clips - b.clips; break;
     case TakeListModel::StateColumn: c = TakeListModel::stateRank(a) - TakeListModel::stateRank(b); break;
-    case TakeListModel::ConfidenceColumn: c = a.confidence < b.confidence ? -1 : a.confidence > b.confidence ? 1 : 0; break;
+    case TakeListModel::ConfidenceColumn: {
+        const double ca = TakeListModel::shownConfidence(a), cb = TakeListModel::shownConfidence(b);
+        c = ca < cb ? -1 : ca > cb ? 1 : 0;
+        break;
+    }
     case TakeListModel::EditedColumn: c = a.editedMs < b.editedMs ? -1 : a.editedMs > b.editedMs ? 1 : 0; break;
     default: break;
     }

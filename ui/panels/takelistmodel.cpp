@@ -142,11 +142,17 @@ QString TakeListModel::stateText(const TakeSummary &take)
     return TakeFilter::stateName(TakeFilter::State::Uncurated);
 }
 
+double TakeListModel::shownConfidence(const TakeSummary &take)
+{
+    return take.curation == CurationState::Curated ? kNoConfidence : take.confidence;
+}
+
 QString TakeListModel::confidenceText(const TakeSummary &take)
 {
-    if (take.confidence < 0.0)
+    const double confidence = shownConfidence(take);
+    if (confidence < 0.0)
         return {};
-    return tr("%1 %", "a proposal's confidence in percent").arg(std::lround(take.confidence * 100.0));
+    return tr("%1 %", "a proposal's confidence in percent").arg(std::lround(confidence * 100.0));
 }
 
 QString TakeListModel::editedText(qint64 editedMs)
@@ -184,8 +190,7 @@ QVariant TakeListModel::data(const QModelIndex &index, int role) const
         case FramesColumn: return s.frames;
         case ClipsColumn: return s.clips;
         case StateColumn: return stateText(s);
-        // A curated take's review is done: what its proposal was sure of is history (project stats).
-        case ConfidenceColumn: return s.curation == CurationState::Curated ? QString() : confidenceText(s);
+        case ConfidenceColumn: return confidenceText(s);
         case EditedColumn: return editedText(s.editedMs);
         default: return {};
         }

@@ -43,6 +43,11 @@ public:
     static QString editedText(qint64 editedMs);
     /** "62 %", or empty without a proposal. */
     static QString confidenceText(const TakeSummary &take);
+    /**
+     * The confidence the Confidence column shows and sorts by: none (kNoConfidence) for a curated
+     * take, whose review is done (How the Proposals Did keeps its proposal's record).
+     */
+    static double shownConfidence(const TakeSummary &take);
 
 signals:
     /** A row's summary changed (or rows came or went): the progress line recounts. */

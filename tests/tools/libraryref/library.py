@@ -503,16 +503,16 @@ class LibraryDetector:
 
 def confidence(dl, votes, a, b, l):
     """LabelEvidence::confidence(): per sample voting for l, 1 - its distance to l / to the next
-    label (1 without another), 0 for the others, averaged over [a, b); to 3 decimals, halves away
-    from 0 (std::round)."""
+    label (1 without another, 0 when the next is at 0 too), 0 for the others, averaged over [a, b);
+    to 3 decimals, halves away from 0 (std::round), at least 0.001."""
     d = np.minimum(dl[a:b], 1e6)
     if d.shape[1] > 1:
         nxt = np.delete(d, l, axis=1).min(1)
-        m = np.where(nxt > 0, np.maximum(0.0, 1.0 - d[:, l] / np.where(nxt > 0, nxt, 1.0)), 1.0)
+        m = np.where(nxt > 0, np.maximum(0.0, 1.0 - d[:, l] / np.where(nxt > 0, nxt, 1.0)), 0.0)
     else:
         m = np.ones(b - a)
     value = float(np.sum(np.where(votes[a:b] == l, m, 0.0))) / max(1, b - a)
-    return math.floor(1000.0 * value + 0.5) / 1000.0
+    return max(0.001, math.floor(1000.0 * value + 0.5) / 1000.0)
 
 
 def clip_frame_labels(clips, n):
