@@ -122,6 +122,13 @@ private slots:
             log += QStringLiteral("%1: cuts %2; ").arg(held).arg(joined(p.cuts));
             QCOMPARE(joined(p.cuts), expectedCuts.at(held));
             QCOMPARE(p.samePerformer, held != QLatin1String("14_14"));
+            if (held == QLatin1String("14_14")) {
+                // Its last clip, Twist, ends in 1.1 s of another motion: the least confident label.
+                const auto least = std::min_element(p.clips.begin(), p.clips.end(), [](const ProposedClip &a, const ProposedClip &b) {
+                    return (a.label.isEmpty() ? 2.0 : a.confidence) < (b.label.isEmpty() ? 2.0 : b.confidence);
+                });
+                QVERIFY2(least == p.clips.end() - 1 && least->label == QLatin1String("Twist"), qPrintable(least->label));
+            }
             const LibraryProposal anonymous = library.propose(t.features, t.directions, {});
             QVERIFY(!anonymous.samePerformer);
         }
