@@ -117,11 +117,15 @@ LibraryProposer::LibraryProposer(Project *project, QObject *parent)
             return;
         if (index != mProject->takeCount() - 1) {
             mBaseline = curatedKeys();
+            mBaselineContent = curatedContent();
             return;
         }
         CuratedKey k;
         if (curatedKeyOf(*doc, k))
             mBaseline.push_back(std::move(k));
+        CuratedKey content;
+        if (curatedContentKeyOf(*doc, content))
+            mBaselineContent.push_back(std::move(content));
     });
     connect(project, &Project::takeAboutToBeRemoved, this, [this](int index) {
         const MotionDocument *doc = mProject->take(index);
@@ -135,6 +139,7 @@ LibraryProposer::LibraryProposer(Project *project, QObject *parent)
             // The project was closed or cleared: nothing to learn from, nothing to wait for.
             mDebounce.stop();
             mBaseline.clear();
+            mBaselineContent.clear();
             mQueue.clear();
             updateBusy();
             return;
@@ -142,6 +147,7 @@ LibraryProposer::LibraryProposer(Project *project, QObject *parent)
         curatedContentMayHaveChanged();
     });
     mBaseline = curatedKeys();
+    mBaselineContent = curatedContent();
 }
 
 LibraryProposer::~LibraryProposer()
@@ -194,10 +200,26 @@ bool LibraryProposer::curatedKeyOf(const MotionDocument &d, CuratedKey &k)
 {
     if (!isCurated(d))
         return false;
+    contentKeyOf(d, k);
+    k.readable = d.features() != nullptr || !d.data().featureCacheFile.isEmpty();
+    return true;
+}
+
+bool LibraryProposer::curatedContentKeyOf(const MotionDocument &d, CuratedKey &k)
+{
+    if (!isCurated(d.cutList(), true))
+        return false;
+    contentKeyOf(d, k);
+    return true;
+}
+
+void LibraryProposer::contentKeyOf(const MotionDocument &d, CuratedKey &k)
+{
+    k = CuratedKey();
     k.doc = &d;
     k.sha256 = d.source().sha256;
     k.mapKey = cacheKeyOf(d.data());
-    k.readable = d.features() != nullptr || !d.data().featureCacheFile.isEmpty();
+    k.readable = false;
     const CutList &cuts = d.cutList();
     // As curatedTakeOf(): each clip between confirmed cuts labelled from its first frame.
     auto labelAt = [&cuts](int frame) {
@@ -211,7 +233,17 @@ bool LibraryProposer::curatedKeyOf(const MotionDocument &d, CuratedKey &k)
         k.cuts.push_back(c.frame);
         k.labels << labelAt(c.frame);
     }
-    return true;
+}
+
+std::vector<LibraryProposer::CuratedKey> LibraryProposer::curatedContent() const
+{
+    std::vector<CuratedKey> keys;
+    for (const MotionDocument *d : mProject->takes()) {
+        CuratedKey k;
+        if (curatedContentKeyOf(*d, k))
+            keys.push_back(std::move(k));
+    }
+    return keys;
 }
 
 std::vector<LibraryProposer::CuratedKey> LibraryProposer::curatedKeys() const
@@ -245,19 +277,27 @@ void LibraryProposer::checkLibrary()
     }
     const bool had = !mBaseline.empty();
     mBaseline = std::move(keys);
+    // A curated take whose features became readable (read again after the project opened
+    // without its cache, a source located) changes what the library can read, not what was
+    // curated: the library's saved proposals stay, as for opening the project; only the takes
+    // that still have the change points' candidates (added while nothing curated was
+    // readable) get the library's now.
+    std::vector<CuratedKey> content = curatedContent();
+    const bool curationChanged = content != mBaselineContent;
+    mBaselineContent = std::move(content);
     if (!mAutomatic) {
         updateBusy();
         return;
     }
     if (!hasLibrary()) {
-        if (had)
+        if (had && curationChanged)
             emit message(tr("The project has no curated take any more; the other takes keep their proposals."));
         updateBusy();
         return;
     }
     bool any = false;
     for (MotionDocument *d : mProject->takes()) {
-        if (refreshesAutomatically(*d)) {
+        if (refreshesAutomatically(*d) && (curationChanged || d->detectionParams().method != QLatin1String(kLibraryMethodId))) {
             enqueue(d);
             any = true;
         }
@@ -343,6 +383,7 @@ void LibraryProposer::resetBaseline()
     mDebounce.stop();
     mQueue.clear();
     mBaseline = curatedKeys();
+    mBaselineContent = curatedContent();
     updateBusy();
 }
 

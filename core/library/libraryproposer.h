@@ -113,6 +113,14 @@ private:
     std::vector<CuratedKey> curatedKeys() const;
     /** The key of one take; false when it is not curated. */
     static bool curatedKeyOf(const MotionDocument &doc, CuratedKey &key);
+    /**
+     * The key of what the user curated in doc (cuts, labels, what its features are), readable
+     * or not; false when its cut list is not curated. Compared to tell a curation from features
+     * becoming readable.
+     */
+    static bool curatedContentKeyOf(const MotionDocument &doc, CuratedKey &key);
+    static void contentKeyOf(const MotionDocument &doc, CuratedKey &key);
+    std::vector<CuratedKey> curatedContent() const;
     /** A take the library refreshes on its own: renewsWithCuration(), with features to propose from. */
     bool refreshesAutomatically(const MotionDocument &doc) const;
     void enqueue(MotionDocument *doc);
@@ -127,6 +135,7 @@ private:
     QTimer mDebounce;
     QTimer mPoll;
     std::vector<CuratedKey> mBaseline;
+    std::vector<CuratedKey> mBaselineContent; ///< curatedContent() when mBaseline was taken
     std::vector<QPointer<MotionDocument>> mQueue;
     QFutureWatcher<std::shared_ptr<Result>> mWatcher;
     std::shared_ptr<Job> mJob;               ///< the running job (null when idle)

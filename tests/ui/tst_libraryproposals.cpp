@@ -362,6 +362,43 @@ private slots:
         QVERIFY(!reopened.isModified());
     }
 
+    /**
+     * Opened in the editor without its feature cache (moved to another machine, the cache in the
+     * user's folder, the cache deleted): the curated take becomes readable only once it is read
+     * again, which changes what the library can read, not what was curated: the other take's
+     * saved proposals stay, with no undo entry and no change to save.
+     */
+    void reopenedWithoutItsCacheReproposesNothing()
+    {
+        QTemporaryDir tmp;
+        const QString path = tmp.filePath(QStringLiteral("nocache.mocapcut"));
+        CutList savedCuts;
+        {
+            // 13_30 first: the take the editor shows on opening; the curated 13_29 is read in the background.
+            Project project;
+            LibraryProposer proposer(&project);
+            MotionDocument *doc = addTake(project, "13_30");
+            QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+            QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+            QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
+            savedCuts = doc->cutList();
+            QString why;
+            QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+        }
+        QDir(featureCacheDir(path, cacheLocationSetting())).removeRecursively();
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({path}));
+        MotionDocument *doc = w.documents()->project()->take(0);
+        QCOMPARE(doc->name(), QStringLiteral("13_30"));
+        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle() && isCurated(*w.documents()->project()->take(1)), kTimeoutMs);
+        QTest::qWait(4 * LibraryProposer::kDebounceMs);
+        QTRY_VERIFY_WITH_TIMEOUT(w.libraryProposer()->isIdle(), kTimeoutMs);
+        QCOMPARE(doc->undoStack()->count(), 0);
+        QCOMPARE(doc->cutList(), savedCuts);
+        QVERIFY(!w.documents()->project()->isModified());
+    }
+
     /** The editor: opening a curated project and a new take shows the new take's suggestions. */
     void editorProposesForAnAddedTake()
     {
