@@ -235,26 +235,25 @@ void LibraryProposer::contentKeyOf(const MotionDocument &d, CuratedKey &k)
     }
 }
 
-std::vector<LibraryProposer::CuratedKey> LibraryProposer::curatedContent() const
+std::vector<LibraryProposer::CuratedKey> LibraryProposer::keysOf(bool (*keyOf)(const MotionDocument &, CuratedKey &)) const
 {
     std::vector<CuratedKey> keys;
     for (const MotionDocument *d : mProject->takes()) {
         CuratedKey k;
-        if (curatedContentKeyOf(*d, k))
+        if (keyOf(*d, k))
             keys.push_back(std::move(k));
     }
     return keys;
 }
 
+std::vector<LibraryProposer::CuratedKey> LibraryProposer::curatedContent() const
+{
+    return keysOf(&LibraryProposer::curatedContentKeyOf);
+}
+
 std::vector<LibraryProposer::CuratedKey> LibraryProposer::curatedKeys() const
 {
-    std::vector<CuratedKey> keys;
-    for (const MotionDocument *d : mProject->takes()) {
-        CuratedKey k;
-        if (curatedKeyOf(*d, k))
-            keys.push_back(std::move(k));
-    }
-    return keys;
+    return keysOf(&LibraryProposer::curatedKeyOf);
 }
 
 bool LibraryProposer::refreshesAutomatically(const MotionDocument &doc) const

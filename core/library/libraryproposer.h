@@ -121,6 +121,8 @@ private:
     static bool curatedContentKeyOf(const MotionDocument &doc, CuratedKey &key);
     static void contentKeyOf(const MotionDocument &doc, CuratedKey &key);
     std::vector<CuratedKey> curatedContent() const;
+    /** The keys keyOf gives the project's takes, in project order. */
+    std::vector<CuratedKey> keysOf(bool (*keyOf)(const MotionDocument &, CuratedKey &)) const;
     /** A take the library refreshes on its own: renewsWithCuration(), with features to propose from. */
     bool refreshesAutomatically(const MotionDocument &doc) const;
     void enqueue(MotionDocument *doc);
