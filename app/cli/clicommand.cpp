@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "clicommand.h"
 
-#include "retrieval/labellibrary.h"
-
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -66,12 +64,6 @@ QString someNames(const QStringList &names)
     if (names.size() <= kNamesShown)
         return shown;
     return QCoreApplication::translate("Cli", "%1 \u2026 and %n more", nullptr, int(names.size() - kNamesShown)).arg(shown);
-}
-
-bool labelsFromOtherPerformers(const LibraryProposal &proposal)
-{
-    return !proposal.samePerformer
-        && std::any_of(proposal.clips.begin(), proposal.clips.end(), [](const ProposedClip &c) { return !c.label.isEmpty(); });
 }
 
 QString labelsFromOtherPerformersNote(const QStringList &names)

@@ -7,9 +7,6 @@
 #include <memory>
 #include <vector>
 
-namespace mocapcut {
-struct LibraryProposal;
-}
 
 namespace mocapcut::cli {
 
@@ -82,12 +79,9 @@ void writeErr(const QString &text);
  */
 QString someNames(const QStringList &names);
 
-/** Whether a library proposal labelled clips without a curated take of the take's performer. */
-bool labelsFromOtherPerformers(const mocapcut::LibraryProposal &proposal);
-
 /**
  * The note (a line for stderr, empty for no names) for the takes whose labels came from other
- * performers' takes only (labelsFromOtherPerformers()): across performers the library
+ * performers' takes only (LibraryProposal::labelledFromOtherPerformersOnly()): across performers the library
  * recognises exercises poorly (docs/EVALUATION.md), so the labels need checking whatever their
  * confidence. One line for any number of takes (someNames()).
  */

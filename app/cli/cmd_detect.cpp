@@ -236,7 +236,7 @@ JobOutput detectOne(const QString &path, const DetectRequest &request, int reade
         r.candidates = libraryCandidates(proposal);
         r.clips = proposal.clips;
         r.samePerformer = proposal.samePerformer;
-        if (labelsFromOtherPerformers(proposal))
+        if (proposal.labelledFromOtherPerformersOnly())
             job.err += labelsFromOtherPerformersNote({QFileInfo(path).fileName()});
     } else {
         r.candidates = request.detector->detect(features, params).candidates;

@@ -298,7 +298,7 @@ EditResult proposeWithLibrary(const LabelLibrary &library, MotionDocument &doc, 
 {
     const BoneMap &map = doc.features()->boneMap;
     const LibraryProposal proposal = library.propose(*doc.features(), computeBoneDirections(doc.take(), map), restBoneLengths(doc.take(), map));
-    if (labelsFromOtherPerformers(proposal))
+    if (proposal.labelledFromOtherPerformersOnly())
         otherPerformers << doc.name();
     return applyLibraryProposal(doc, proposal);
 }
@@ -590,7 +590,7 @@ private:
                 d->setDetectionParams(p, true);
             } else {
                 const LibraryProposal proposal = library.propose(*samples);
-                if (labelsFromOtherPerformers(proposal))
+                if (proposal.labelledFromOtherPerformersOnly())
                     otherPerformers << d->name();
                 // As in the editor: method "library", the labels also kept as suggestions.
                 const EditResult r = applyLibraryProposal(*d, proposal);

@@ -537,8 +537,7 @@ void LibraryProposer::jobFinished()
             continue;
         }
         ++applied;
-        if (!proposal->samePerformer
-            && std::any_of(proposal->clips.begin(), proposal->clips.end(), [](const ProposedClip &c) { return !c.label.isEmpty(); }))
+        if (proposal->labelledFromOtherPerformersOnly())
             otherPerformers << doc->name();
         emit proposalApplied(doc);
     }

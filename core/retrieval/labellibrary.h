@@ -4,6 +4,7 @@
 #include "model/candidate.h"
 #include "model/featuresignal.h"
 
+#include <algorithm>
 #include <QString>
 #include <QStringList>
 
@@ -68,6 +69,16 @@ struct LibraryProposal {
     double separation = 0.0;         ///< how far apart the performer's own curated exercises lie (0: not known); threshold <= it
     bool samePerformer = false;      ///< the library holds curated takes of the take's performer
     bool cancelled = false;
+
+    /**
+     * Labelled clips without a curated take of the take's performer: across performers the
+     * library recognises exercises poorly (docs/EVALUATION.md), so the editor and the command
+     * line say the labels need checking whatever their confidence.
+     */
+    bool labelledFromOtherPerformersOnly() const
+    {
+        return !samePerformer && std::any_of(clips.begin(), clips.end(), [](const ProposedClip &c) { return !c.label.isEmpty(); });
+    }
 };
 
 /**
