@@ -1309,7 +1309,7 @@ Try &apos;%1 --help&apos; for more information.
     <message>
         <source>  held-out, pooled, ties averaged: P %1 %, R %2 %, F1 %3 %; first tied setting: P %4 %, R %5 %, F1 %6 %
 </source>
-        <translation>  留出序列合并（并列取平均）：P %1 %，R %2 %，F1 %3 %；首个并列设置：P %4 %，R %5 %，F1 %6 %
+        <translation>  留出序列合并（并列取平均）：P %1%，R %2%，F1 %3%；首个并列设置：P %4%，R %5%，F1 %6%
 </translation>
     </message>
     <message>
@@ -1923,6 +1923,10 @@ import-truth PROJECT --gt-dir DIR：从真值得到已确认的分割点和运�
 cache PROJECT [--rebuild]：为每个运动序列建立特征缓存（show、similar 和 detect 读取缓存而不读取运动序列）。
 stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、移动、删除、插入的分割点，接受的标签。</translation>
     </message>
+    <message>
+        <source>project import-truth takes the ground-truth folder as an option: --gt-dir %1</source>
+        <translation>project import-truth 的真值文件夹需用选项给出：--gt-dir %1</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -2206,7 +2210,7 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     </message>
     <message>
         <source>learned from this project at %1 s: the movement changes here, or the curated takes&apos; exercises do; the clip it starts matches its label with confidence %2 %</source>
-        <translation>于 %1 秒从本项目学习：运动在此发生变化，或已整理运动序列中的练习在此变换；由此开始的运动片段与其标签匹配的置信度为 %2 %</translation>
+        <translation>于 %1 秒从本项目学习：运动在此发生变化，或已整理运动序列中的练习在此变换；由此开始的运动片段与其标签匹配的置信度为 %2%</translation>
     </message>
 </context>
 <context>
@@ -3105,7 +3109,7 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     </message>
     <message>
         <source>Suggested from the project&apos;s curated takes: “%1”, confidence %2 %. Accept it, or type another label.</source>
-        <translation>根据本项目已整理的运动序列建议：“%1”，置信度 %2 %。可以接受它，或输入其他标签。</translation>
+        <translation>根据本项目已整理的运动序列建议：“%1”，置信度 %2%。可以接受它，或输入其他标签。</translation>
     </message>
     <message>
         <source>%1–%2</source>
@@ -3132,7 +3136,7 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>%1? %2 %</source>
         <comment>a label the project&apos;s curated takes suggest (shown in grey italics), and its confidence</comment>
-        <translation>%1? %2 %</translation>
+        <translation>%1? %2%</translation>
     </message>
 </context>
 <context>
@@ -4683,7 +4687,7 @@ Take ▸ Locate Source File… points the take at the file where it is now; its 
     </message>
     <message>
         <source>confidence %1 %</source>
-        <translation>置信度 %1 %</translation>
+        <translation>置信度 %1%</translation>
     </message>
     <message>
         <source>How sure the detector was: the learned detector&apos;s confidence, or how far the evidence clears the detector&apos;s threshold. The review shows the least confident first.</source>

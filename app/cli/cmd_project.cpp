@@ -628,8 +628,13 @@ private:
      */
     static int importTruth(const QCommandLineParser &parser, const QString &path, const QStringList &rest)
     {
-        if (!rest.isEmpty())
+        if (!rest.isEmpty()) {
+            // A newcomer's guess: the ground-truth folder as the second argument.
+            if (rest.size() == 1 && QFileInfo(rest.first()).isDir() && !parser.isSet(QStringLiteral("gt-dir")))
+                return usageError(QCoreApplication::translate("Cli", "project import-truth takes the ground-truth folder as an option: --gt-dir %1")
+                                      .arg(rest.first()));
             return usageError(QCoreApplication::translate("Cli", "project import-truth takes no TAKE arguments"));
+        }
         if (!parser.isSet(QStringLiteral("gt-dir")))
             return usageError(QCoreApplication::translate("Cli", "project import-truth needs --gt-dir DIR"));
         const QDir dir(parser.value(QStringLiteral("gt-dir")));

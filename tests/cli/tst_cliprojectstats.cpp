@@ -290,6 +290,10 @@ private slots:
         QCOMPARE(r.exitCode, 2);
         r = runCli({QStringLiteral("project"), QStringLiteral("stats"), p, take("13_30")});
         QCOMPARE(r.exitCode, 1);
+        // The ground-truth folder given as an argument: the message says how to give it.
+        r = runCli({QStringLiteral("project"), QStringLiteral("import-truth"), p, dir.path()});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains(QStringLiteral("--gt-dir %1").arg(dir.path()).toUtf8()), r.err.constData());
     }
 };
 
