@@ -3,7 +3,7 @@
 # Installs the Debian 12 packages MocapCut needs to build, test and run.
 # Idempotent: only missing packages are installed. Run as root (or via sudo).
 set -e
-PKGS="cmake g++ ninja-build ccache lld pkg-config python3 \
+PKGS="cmake g++ ninja-build ccache lld pkg-config python3 python3-numpy \
  qt6-base-dev qt6-base-dev-tools qt6-charts-dev libqt6opengl6-dev \
  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n \
  libgl-dev libegl-dev libglx-mesa0 libgl1-mesa-dri libxkbcommon-dev \

@@ -97,6 +97,16 @@ endforeach()
 add_test(NAME check_layers COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
 set_tests_properties(check_layers PROPERTIES LABELS core TIMEOUT 60)
 
+# The numpy reference of the library detector (tests/tools/libraryref), the oracle the
+# experiments in docs/EVALUATION.md run on, against the CLI's proposals clip by clip.
+# Debian's python3 with python3-numpy (scripts/setup-deps.sh installs both).
+if(TARGET mocapcut-cli AND EXISTS /usr/bin/python3)
+  add_test(NAME libraryref_matches_cli
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/libraryref/matches_cli.py)
+  set_tests_properties(libraryref_matches_cli PROPERTIES LABELS core TIMEOUT 120
+                       ENVIRONMENT "MOCAPCUT_CLI=$<TARGET_FILE:mocapcut-cli>;MOCAPCUT_DATA=${PROJECT_SOURCE_DIR}/tests/data")
+endif()
+
 # lupdate's inputs (translations/CMakeLists.txt) for the tests that check the .ts files.
 foreach(t tst_translations tst_languageswitch)
   if(TARGET ${t})
