@@ -2212,6 +2212,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>learned from this project at %1 s: the movement changes here, or the curated takes&apos; exercises do; the clip it starts matches its label with confidence %2 %</source>
         <translation>于 %1 秒从本项目学习：运动在此发生变化，或已整理运动序列中的练习在此变换；由此开始的运动片段与其标签匹配的置信度为 %2%</translation>
     </message>
+    <message>
+        <source>learned from this project at %1 s: the movement changes here (the cut saves %2× the change points&apos; penalty); the clip it starts is unlike the curated takes&apos; exercises, so it has no label</source>
+        <translation>于 %1 秒从本项目学习：运动在此发生变化（此分割点节省了变化点惩罚的 %2 倍）；由此开始的运动片段与已整理运动序列中的练习都不相像，因此没有标签</translation>
+    </message>
 </context>
 <context>
     <name>DetectorChooser</name>

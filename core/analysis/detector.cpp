@@ -158,10 +158,16 @@ QString describeLibraryCandidate(const Candidate &c, double frameTime)
 {
     // The library's cuts are the change points and where it recognises another exercise; none
     // is moved towards where the curated takes put theirs (docs/EVALUATION.md, step 7).
-    return QCoreApplication::translate("Detector", "learned from this project at %1 s: the movement changes here, or the curated takes' "
-                                                   "exercises do; the clip it starts matches its label with confidence %2 %")
+    if (c.score > 0.0f)
+        return QCoreApplication::translate("Detector", "learned from this project at %1 s: the movement changes here, or the curated takes' "
+                                                       "exercises do; the clip it starts matches its label with confidence %2 %")
+            .arg(c.frame * frameTime, 0, 'f', 2)
+            .arg(std::lround(c.score * 100.0f));
+    // The clip after it is unlike the curated exercises: the cut rests on the change point alone.
+    return QCoreApplication::translate("Detector", "learned from this project at %1 s: the movement changes here (the cut saves %2\u00d7 "
+                                                   "the change points' penalty); the clip it starts is unlike the curated takes' exercises, so it has no label")
         .arg(c.frame * frameTime, 0, 'f', 2)
-        .arg(std::lround(c.score * 100.0f));
+        .arg(c.ratio, 0, 'f', 2);
 }
 
 /** Explains and rates candidates whose detector id is unknown (restored by hand, or of another version). */
@@ -192,8 +198,13 @@ double candidateConfidence(const Candidate &c)
 {
     if (c.detector.isEmpty())
         return 0.0;
-    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String(kLibraryMethodId))
-        return std::clamp(double(c.score), 0.0, 1.0);
+    if (c.kind == Candidate::Kind::Score && c.detector == QLatin1String(kLibraryMethodId)) {
+        // The label confidence of the clip the cut starts; before a clip the library does not
+        // recognise, how clearly the movement changes there (as for the change points).
+        if (c.score > 0.0f)
+            return std::clamp(double(c.score), 0.0, 1.0);
+        return Detector::marginOver(c.ratio);
+    }
     return detectorOf(c).confidence(c);
 }
 

@@ -54,8 +54,6 @@ public:
     static const std::vector<const Detector *> &all();
     /** The detector with this id, or nullptr. */
     static const Detector *find(const QString &id);
-
-protected:
     /** 1 - 1 / multiple for evidence that is a multiple (> 1) of what the detector requires, else 0. */
     static double marginOver(double multiple);
 };

@@ -195,6 +195,21 @@ bool boneLengthsFromBytes(const QByteArray &bytes, std::vector<float> &lengths, 
     return true;
 }
 
+/** One finite, non-negative ratio per change point. */
+bool ratiosFromBytes(const QByteArray &bytes, size_t changePoints, std::vector<float> &ratios, QString *why)
+{
+    if (!featurecache::unpack(bytes, ratios) || ratios.size() != changePoints) {
+        *why = QStringLiteral("inconsistent change-point ratios");
+        return false;
+    }
+    for (float v : ratios)
+        if (!(std::isfinite(v) && v >= 0.0f)) {
+            *why = QStringLiteral("change-point ratio out of range");
+            return false;
+        }
+    return true;
+}
+
 bool readFrom(FeatureCacheReader &reader, const QByteArray &sha256, const QByteArray &mapKey, int parts, CachedTake &out,
               QString *why)
 {
@@ -246,6 +261,14 @@ bool readFrom(FeatureCacheReader &reader, const QByteArray &sha256, const QByteA
         }
         if (reader.hasSection(cachesection::kBoneLengths)) {
             if (!reader.section(cachesection::kBoneLengths, bytes, &reason) || !boneLengthsFromBytes(bytes, l->boneLengths, &reason)) {
+                if (why)
+                    *why = reason;
+                return false;
+            }
+        }
+        if (reader.hasSection(cachesection::kChangePointRatios)) {
+            if (!reader.section(cachesection::kChangePointRatios, bytes, &reason)
+                || !ratiosFromBytes(bytes, l->changePoints.size(), l->changePointRatios, &reason)) {
                 if (why)
                     *why = reason;
                 return false;
@@ -338,6 +361,7 @@ bool writeTakeCache(const QString &file, const TakeData &data, QString *why)
         const LabelSamples samples = LabelLibrary::samplesOf(*f, directions, restBoneLengths(data.take, f->boneMap));
         writer.addSection(cachesection::kLabelSamples, labelSamplesBytes(samples));
         writer.addSection(cachesection::kSplitPoints, framesBytes(samples.splitPoints));
+        writer.addSection(cachesection::kChangePointRatios, featurecache::pack(samples.changePointRatios));
         if (!samples.boneLengths.empty())
             writer.addSection(cachesection::kBoneLengths, featurecache::pack(samples.boneLengths));
     } else {

@@ -35,6 +35,7 @@ constexpr quint32 kSequence = 4;     ///< SequencePreparer::downsample() at the 
 constexpr quint32 kLabelSamples = 5; ///< LabelLibrary::samplesOf()
 constexpr quint32 kSplitPoints = 6;  ///< LabelSamples::splitPoints (absent in older caches)
 constexpr quint32 kBoneLengths = 7;  ///< LabelSamples::boneLengths, float x 9 (absent in older caches)
+constexpr quint32 kChangePointRatios = 8; ///< LabelSamples::changePointRatios (absent in older caches)
 }
 
 /** Which parts of a cache file to read besides the header. */

@@ -175,27 +175,29 @@ bool LabelLibrary::samePerformer(const std::vector<float> &a, const std::vector<
 namespace {
 
 /** The change points of take at each share of the shipped penalty (one kernel for all). */
-std::vector<std::vector<int>> changePointsAt(const FeatureSignal &take, const std::vector<double> &penaltyRatios)
+std::vector<CandidateList> changePointsAt(const FeatureSignal &take, const std::vector<double> &penaltyRatios)
 {
     const ChangePointSettings settings;
     std::vector<double> penalties;
     for (double r : penaltyRatios)
         penalties.push_back(settings.penaltySeconds * r);
-    std::vector<std::vector<int>> out;
-    for (const CandidateList &list : ChangePointDetector::detectCutsAtPenalties(take, settings, penalties)) {
-        std::vector<int> cuts;
-        for (const Candidate &c : list)
-            cuts.push_back(c.frame);
-        out.push_back(std::move(cuts));
-    }
-    return out;
+    return ChangePointDetector::detectCutsAtPenalties(take, settings, penalties);
+}
+
+std::vector<int> framesOf(const CandidateList &list)
+{
+    std::vector<int> frames;
+    frames.reserve(list.size());
+    for (const Candidate &c : list)
+        frames.push_back(c.frame);
+    return frames;
 }
 
 } // namespace
 
 std::vector<int> LabelLibrary::changePoints(const FeatureSignal &take, double penaltyRatio)
 {
-    return changePointsAt(take, {penaltyRatio}).front();
+    return framesOf(changePointsAt(take, {penaltyRatio}).front());
 }
 
 LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vector<float> &directions, const std::vector<float> &boneLengths)
@@ -211,9 +213,12 @@ LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vecto
     if (g.m < 1)
         return out;
     out.means = blockMeans(directions, g);
-    std::vector<std::vector<int>> points = changePointsAt(take, {1.0, kSplitPenaltyRatio});
-    out.changePoints = std::move(points[0]);
-    out.splitPoints = std::move(points[1]);
+    const std::vector<CandidateList> points = changePointsAt(take, {1.0, kSplitPenaltyRatio});
+    out.changePoints = framesOf(points[0]);
+    out.changePointRatios.reserve(points[0].size());
+    for (const Candidate &c : points[0])
+        out.changePointRatios.push_back(c.ratio);
+    out.splitPoints = framesOf(points[1]);
     return out;
 }
 
@@ -427,6 +432,24 @@ double performerGap(const Eigen::MatrixXf &nearest, int labels)
 }
 
 /** Step 4: the clips between the change points, as sample edges 0 = e0 < e1 < ... < m. */
+/**
+ * Per inner clip edge (a cut, in samples of g), the ratio of the change point at that sample,
+ * 0 where the cut is none (a split or recognition cut) or the samples have no ratios.
+ */
+std::vector<float> ratiosOfCuts(const std::vector<int> &edges, const LabelSamples &samples, const Grid &g)
+{
+    std::vector<float> out(edges.size() > 2 ? edges.size() - 2 : 0, 0.0f);
+    if (samples.changePointRatios.size() != samples.changePoints.size())
+        return out;
+    for (size_t j = 0; j < samples.changePoints.size(); ++j) {
+        const int b = sampleOf(g, samples.changePoints[j]);
+        const auto it = std::lower_bound(edges.begin() + 1, edges.end() - 1, b);
+        if (it != edges.end() - 1 && *it == b)
+            out[static_cast<size_t>(it - edges.begin() - 1)] = samples.changePointRatios[j];
+    }
+    return out;
+}
+
 std::vector<int> clipEdges(const std::vector<int> &changePoints, const Grid &g)
 {
     std::vector<int> edges{0};
@@ -711,6 +734,7 @@ LibraryProposal LabelLibrary::propose(const LabelSamples &samples, const std::at
         const double f = g.skip + static_cast<double>(edges[k]) * g.step;
         out.cuts.push_back(std::clamp(static_cast<int>(std::nearbyint(f)), 1, g.n - 1));
     }
+    out.cutRatios = ratiosOfCuts(edges, samples, g);
     std::vector<int> frameEdges{g.skip};
     frameEdges.insert(frameEdges.end(), out.cuts.begin(), out.cuts.end());
     frameEdges.push_back(g.n);
@@ -743,6 +767,7 @@ CandidateList libraryCandidates(const LibraryProposal &proposal)
         c.frame = proposal.cuts[i];
         c.kind = Candidate::Kind::Score;
         c.score = i + 1 < proposal.clips.size() ? static_cast<float>(proposal.clips[i + 1].confidence) : 0.0f;
+        c.ratio = i < proposal.cutRatios.size() ? proposal.cutRatios[i] : 0.0f;
         c.detector = QString::fromLatin1(kLibraryMethodId);
         out.push_back(c);
     }

@@ -28,6 +28,11 @@ struct LabelSamples {
     double frameTime = 0.0;
     std::vector<double> means;       ///< m x 24 (kBoneDirectionDims)
     std::vector<int> changePoints;   ///< LabelLibrary::changePoints() of the take
+    /**
+     * Per change point, the cost it saves in penalties (the change-point detector's
+     * Candidate::ratio): how clearly the movement changes there. Empty from an older cache.
+     */
+    std::vector<float> changePointRatios;
     /** changePoints(take, kSplitPenaltyRatio): where a clip may be split (see propose()). */
     std::vector<int> splitPoints;
     /** False for samples from a cache written before split points were kept: propose() then does not split. */
@@ -58,12 +63,18 @@ struct ProposedClip {
     int first = 0;
     int last = 0;
     QString label;           ///< empty: unlike everything in the library
-    double confidence = 0.0; ///< share of the clip's windows whose own nearest label is the clip's (0 when unknown)
+    double confidence = 0.0; ///< LabelEvidence::confidence() of its label, 0.001..1 (0 when unknown)
 };
 
 /** What the library proposes for a take. */
 struct LibraryProposal {
     std::vector<int> cuts;          ///< frames, sorted
+    /**
+     * Per cut, LabelSamples::changePointRatios of the change point it is, 0 for a cut of the
+     * split or recognition steps (or when the samples have no ratios): the evidence of a cut
+     * whose next clip the library does not recognise.
+     */
+    std::vector<float> cutRatios;
     std::vector<ProposedClip> clips; ///< cuts.size() + 1 clips from the first motion frame to the end
     double threshold = 0.0;          ///< distance above which a clip is unknown
     double separation = 0.0;         ///< how far apart the performer's own curated exercises lie (0: not known); threshold <= it

@@ -154,6 +154,15 @@ private slots:
         library.score = 0.8f;
         QVERIFY(describeCandidate(library, 1.0 / 120.0).contains(QStringLiteral("confidence 80 %")));
         QCOMPARE(candidateConfidence(library), double(0.8f));
+        // Before a clip the library does not recognise (no label, score 0) the cut rests on its
+        // change point: the confidence is the change points' own (1 - 1/ratio), and says so.
+        library.score = 0.0f;
+        library.ratio = 2.5f;
+        QCOMPARE(candidateConfidence(library), 1.0 - 1.0 / 2.5);
+        const QString why = describeCandidate(library, 1.0 / 120.0);
+        QVERIFY2(why.contains(QStringLiteral("saves 2.50\u00d7")) && why.contains(QStringLiteral("no label")), qPrintable(why));
+        library.ratio = 0.0f; // a split or recognition cut: no change point under it
+        QCOMPARE(candidateConfidence(library), 0.0);
     }
 };
 

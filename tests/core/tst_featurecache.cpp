@@ -128,6 +128,10 @@ private slots:
         QVERIFY(c.labelSamples);
         QCOMPARE(c.labelSamples->means, ls.means);
         QCOMPARE(c.labelSamples->changePoints, ls.changePoints);
+        QCOMPARE(c.labelSamples->changePointRatios, ls.changePointRatios);
+        QCOMPARE(ls.changePointRatios.size(), ls.changePoints.size());
+        for (float r : ls.changePointRatios)
+            QVERIFY(r >= 1.0f); // every kept change point saves at least the penalty
         QVERIFY(c.labelSamples->hasSplitPoints);
         QCOMPARE(c.labelSamples->splitPoints, ls.splitPoints);
         QVERIFY(ls.splitPoints.size() > ls.changePoints.size());
@@ -153,6 +157,7 @@ private slots:
             QVERIFY(!o.labelSamples->hasSplitPoints);
             QVERIFY(o.labelSamples->splitPoints.empty());
             QCOMPARE(o.labelSamples->changePoints, ls.changePoints);
+            QVERIFY(o.labelSamples->changePointRatios.empty()); // the library's cuts then carry no ratio
             QVERIFY(o.labelSamples->boneLengths.empty()); // the performer is not known
         }
         // Another source or another bone map: the same file is not theirs.

@@ -4,6 +4,7 @@
 // (project import-truth, detect --method library, project detect --method library, evaluate
 // --method library --cross-validate), bad input included.
 #include "analysis/changepointdetector.h"
+#include "analysis/detector.h"
 #include "clirunner.h"
 #include "concatenatedtakes.h"
 #include "curatedtakes.h"
@@ -128,6 +129,20 @@ private slots:
                     return (a.label.isEmpty() ? 2.0 : a.confidence) < (b.label.isEmpty() ? 2.0 : b.confidence);
                 });
                 QVERIFY2(least == p.clips.end() - 1 && least->label == QLatin1String("Twist"), qPrintable(least->label));
+            }
+            // Each change point keeps its ratio as the cut's evidence; 13_29's recognition cut
+            // (1165, where the change point 1345 was) has none, and the change point before its
+            // unknown toe touches (1897) gets the change points' confidence in the review.
+            QCOMPARE(p.cutRatios.size(), p.cuts.size());
+            const CandidateList candidates = libraryCandidates(p);
+            for (size_t i = 0; i < p.cuts.size(); ++i) {
+                const bool recognised = held == QLatin1String("13_29") && p.cuts[i] == 1165;
+                QVERIFY2(recognised ? p.cutRatios[i] == 0.0f : p.cutRatios[i] >= 1.0f, qPrintable(QString::number(p.cuts[i])));
+                QCOMPARE(candidates[i].ratio, p.cutRatios[i]);
+                if (p.clips[i + 1].label.isEmpty())
+                    QVERIFY2(candidateConfidence(candidates[i]) > 0.0, qPrintable(QString::number(p.cuts[i])));
+                else
+                    QCOMPARE(candidateConfidence(candidates[i]), double(static_cast<float>(p.clips[i + 1].confidence)));
             }
             const LibraryProposal anonymous = library.propose(t.features, t.directions, {});
             QVERIFY(!anonymous.samePerformer);
