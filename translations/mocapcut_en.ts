@@ -810,6 +810,13 @@
             <numerusform>On %n curated takes, the proposals needed %1 edits where cutting by hand takes %2 (kept %3 of %4 proposed cuts, %5 of them moved; %6 deleted, %7 inserted); no label was proposed.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Automatic detector for added takes: comparing the detectors on the %n curated take(s)…</source>
+        <translation>
+            <numerusform>Automatic detector for added takes: comparing the detectors on the %n curated take…</numerusform>
+            <numerusform>Automatic detector for added takes: comparing the detectors on the %n curated takes…</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::ReviewController</name>

@@ -4682,6 +4682,12 @@ Take ▸ Locate Source File… points the take at the file where it is now; its 
             <numerusform>在 %n 个已整理的运动序列上，提议需要 %1 次编辑，而手工分割需要 %2 次（%4 个提议分割点保留了 %3 个，其中 %5 个被移动；删除 %6 个，插入 %7 个）；没有提议标签。</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Automatic detector for added takes: comparing the detectors on the %n curated take(s)…</source>
+        <translation>
+            <numerusform>新增运动序列的自动检测器：正在 %n 个已整理的运动序列上比较各检测器…</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::ReviewBar</name>

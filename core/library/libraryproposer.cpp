@@ -394,6 +394,20 @@ void LibraryProposer::stopAndWait()
     mWatcher.waitForFinished();
 }
 
+bool LibraryProposer::isChoiceCurrent() const
+{
+    return mChoice && mChoiceKeys == curatedKeys();
+}
+
+void LibraryProposer::refreshChoice()
+{
+    if (!hasLibrary() || isChoiceCurrent())
+        return;
+    mChoiceWanted = true;
+    if (!mJob)
+        startJob(); // else when the running work has finished
+}
+
 void LibraryProposer::startJob()
 {
     mQueue.erase(std::remove_if(mQueue.begin(), mQueue.end(), [](const QPointer<MotionDocument> &p) { return !p; }), mQueue.end());
@@ -403,8 +417,11 @@ void LibraryProposer::startJob()
         updateBusy();
         return;
     }
-    if (mQueue.empty() || !hasLibrary()) {
+    if (mChoiceWanted && isChoiceCurrent())
+        mChoiceWanted = false;
+    if ((mQueue.empty() && !mChoiceWanted) || !hasLibrary()) {
         mQueue.clear();
+        mChoiceWanted = false;
         updateBusy();
         return;
     }
@@ -455,7 +472,7 @@ void LibraryProposer::startJob()
     if (mChoice && mChoiceKeys == job->keys)
         job->choice = mChoice;
     else
-        job->choose = anyAutomatic;
+        job->choose = anyAutomatic || mChoiceWanted;
     for (const Job::Source &s : job->curated)
         job->total += s.directions ? 0 : 1;
     for (const Job::Target &t : job->targets)
@@ -494,6 +511,7 @@ void LibraryProposer::jobFinished()
     if (mUserCancelled) {
         mUserCancelled = false;
         mQueue.clear();
+        mChoiceWanted = false;
         emit message(tr("Learning from this project was cancelled; the takes keep the proposals they had."));
         setBusy(false);
         updateBusy();
@@ -502,6 +520,7 @@ void LibraryProposer::jobFinished()
     if (result && result->choice && !result->choice->cancelled) {
         mChoice = result->choice;
         mChoiceKeys = job->keys;
+        emit choiceChanged();
     }
     const bool chosen = result && result->choice && !result->choice->cancelled;
     const std::optional<DetectorChoice> choice = job->choice ? job->choice : (chosen ? result->choice : std::nullopt);
@@ -562,11 +581,13 @@ void LibraryProposer::jobFinished()
             joined = tr("%1 %2", "two sentences of the status bar, one after the other").arg(joined, next);
         emit message(joined);
     }
-    // Takes still queued (the curated content or a take changed meanwhile): learn again.
-    if (!mQueue.empty()) {
+    // Takes still queued (the curated content or a take changed meanwhile), or a choice still
+    // wanted for what is curated now: learn again.
+    if (!mQueue.empty() || (mChoiceWanted && !isChoiceCurrent())) {
         startJob();
         return;
     }
+    mChoiceWanted = false;
     setBusy(false);
     updateBusy();
 }

@@ -76,6 +76,8 @@ public:
      * curated takes), made when a take was proposed on its own; empty before the first.
      */
     std::optional<DetectorChoice> choice() const { return mChoice; }
+    /** choice() was measured on the curated takes as they are now. */
+    bool isChoiceCurrent() const;
     /** Progress of the running work: steps done and the total (0 when idle). */
     int progressDone() const { return mProgressDone; }
     int progressTotal() const { return mProgressTotal; }
@@ -92,6 +94,11 @@ public slots:
     void cancel();
     /** The project was replaced: what is curated now is the baseline, nothing is re-proposed. */
     void resetBaseline();
+    /**
+     * Makes the Automatic choice again in the background when the curated takes changed since
+     * it was made (How the Proposals Did shows it); choiceChanged() when it is made.
+     */
+    void refreshChoice();
 
 signals:
     void busyChanged(bool busy);
@@ -100,6 +107,8 @@ signals:
     void message(const QString &text);
     /** doc received new proposals (one undo entry on its stack). */
     void proposalApplied(MotionDocument *doc);
+    /** choice() was made again. */
+    void choiceChanged();
 
 private:
     struct CuratedKey;
@@ -154,6 +163,7 @@ private:
     };
     std::map<const MotionDocument *, Directions> mDirections;
     bool mAutomatic = true;
+    bool mChoiceWanted = false; ///< refreshChoice() asked for a choice no added take needed yet
     bool mUserCancelled = false;
     bool mBusy = false;
     int mProgressDone = 0;

@@ -66,7 +66,10 @@ class TestProposalStatsDialog : public QObject {
 private slots:
     void initTestCase() { qRegisterMetaType<MotionDocument *>(); }
 
-    /** Once Automatic has chosen for an added take, the view says which detector and why, for as long as it is open. */
+    /**
+     * The view says which detector Automatic picks for added takes and why, made for the curated
+     * takes as they are: on opening (no take added yet), and again after another take is curated.
+     */
     void saysWhyAutomaticChose()
     {
         Project project;
@@ -74,19 +77,28 @@ private slots:
         proposer.setDebounceInterval(50);
         QVERIFY(curate(addTake(project, "13_29"), "13_29"));
         QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), 120000);
+        QVERIFY(!proposer.choice()); // nothing added since the takes were curated: no decision yet
         ProposalStatsDialog dialog(&project);
         dialog.setProposer(&proposer);
         dialog.show();
         QVERIFY(QTest::qWaitForWindowExposed(&dialog));
         auto *choice = dialog.findChild<QLabel *>(QStringLiteral("proposalStatsChoice"));
         QVERIFY(choice);
-        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), 120000);
-        QVERIFY(!choice->isVisible()); // nothing added since the takes were curated: no decision yet
-        proposer.takeOpened(addTake(project, "13_30"));
-        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && proposer.choice(), 120000);
-        QTRY_VERIFY(choice->isVisible());
-        QCOMPARE(choice->text(), QStringLiteral("Automatic detector for added takes: ") + proposer.choice()->explanation());
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && proposer.isChoiceCurrent(), 120000);
+        QCOMPARE(proposer.choice()->heldOutTakes, 2);
+        QTRY_COMPARE(choice->text(), QStringLiteral("Automatic detector for added takes: ") + proposer.choice()->explanation());
+        QVERIFY(choice->isVisible());
         QVERIFY(choice->text().contains(QStringLiteral("edits per take")));
+
+        // Added and curated: the decision shown is made again on the three curated takes.
+        MotionDocument *third = addTake(project, "13_30");
+        proposer.takeOpened(third);
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), 120000);
+        QVERIFY(curate(third, "13_30"));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && proposer.isChoiceCurrent() && proposer.choice()->heldOutTakes == 3, 120000);
+        QTRY_COMPARE(choice->text(), QStringLiteral("Automatic detector for added takes: ") + proposer.choice()->explanation());
+        QVERIFY2(choice->text().contains(QStringLiteral("on 3 curated take")), qPrintable(choice->text()));
     }
 
     void showsTheProjectsNumbers()

@@ -75,8 +75,10 @@ void ProposalStatsDialog::setProposer(LibraryProposer *proposer)
     if (mProposer)
         disconnect(mProposer, nullptr, this, nullptr);
     mProposer = proposer;
-    if (proposer) // a decision is made, or renewed, when the learner has finished
+    if (proposer) { // a decision is made, or renewed, when the learner has finished
         connect(proposer, &LibraryProposer::busyChanged, this, &ProposalStatsDialog::scheduleRefresh);
+        connect(proposer, &LibraryProposer::choiceChanged, this, &ProposalStatsDialog::scheduleRefresh);
+    }
     refresh();
 }
 
@@ -172,10 +174,18 @@ void ProposalStatsDialog::refresh()
                              "proposed labels were accepted.", nullptr, stats.curatedTakes)
                               .arg(p.edits()).arg(p.byHand()).arg(p.matched).arg(p.proposedCuts).arg(p.moved)
                               .arg(p.deleted).arg(p.inserted).arg(p.labelsAccepted).arg(p.labelsProposed));
-    const std::optional<DetectorChoice> choice = mProposer ? mProposer->choice() : std::nullopt;
-    if (choice)
+    // The choice made for the curated takes as they are now; one made before the last curation
+    // is made again (in the background) rather than shown.
+    const bool library = mProposer && mProposer->hasLibrary();
+    const std::optional<DetectorChoice> choice = library ? mProposer->choice() : std::nullopt;
+    if (library && !mProposer->isChoiceCurrent()) {
+        mProposer->refreshChoice();
+        mChoice->setText(tr("Automatic detector for added takes: comparing the detectors on the %n curated take(s)\u2026", nullptr,
+                            mProposer->curatedTakeCount()));
+    } else if (choice) {
         mChoice->setText(tr("Automatic detector for added takes: %1").arg(choice->explanation()));
-    mChoice->setVisible(choice.has_value());
+    }
+    mChoice->setVisible(library && (choice || !mProposer->isChoiceCurrent()));
     QString note = tr("Kept: a proposed cut within 0.5 s of a curated cut (nearest first, one to one); moved: kept but more "
                       "than 0.1 s away; edits = deleted + inserted + moved; by hand = the curated cuts. A proposed label is "
                       "accepted when the curated clip holding most of its frames has that label.");
