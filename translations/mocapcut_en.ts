@@ -537,6 +537,13 @@
             <numerusform>%n clips with a suggested label, learned from this project</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n clip(s) with a suggested label, learned only from other performers&apos; takes: check them</source>
+        <translation>
+            <numerusform>%n clip with a suggested label, learned only from other performers&apos; takes: check it</numerusform>
+            <numerusform>%n clips with a suggested label, learned only from other performers&apos; takes: check them</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::DetectionPanel</name>

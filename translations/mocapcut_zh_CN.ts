@@ -3169,6 +3169,16 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <comment>suggested labels</comment>
         <translation>全部接受建议标签</translation>
     </message>
+    <message numerus="yes">
+        <source>%n clip(s) with a suggested label, learned only from other performers&apos; takes: check them</source>
+        <translation>
+            <numerusform>%n 个运动片段有建议标签，仅从其他表演者的运动序列学到：请检查</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No curated take of this project is of this take&apos;s performer (by the bone lengths); across performers the library often takes one exercise for another.</source>
+        <translation>本项目已整理的运动序列中没有此运动序列的表演者（按骨骼长度判断）；跨表演者时，动画库常把一种练习当成另一种。</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::DetectionPanel</name>

@@ -9,7 +9,8 @@
 namespace mocapcut {
 
 ApplyProposalCommand::ApplyProposalCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output,
-                                           SuggestedLabels suggestions, const DetectionParams &params, QUndoCommand *parent)
+                                           SuggestedLabels suggestions, const DetectionParams &params, bool labelsFromOtherPerformers,
+                                           QUndoCommand *parent)
     : TranslatedCommand(parent)
     , mDoc(doc)
     , mBeforeCuts(doc->cutList())
@@ -25,6 +26,7 @@ ApplyProposalCommand::ApplyProposalCommand(EditableTake *doc, std::shared_ptr<co
     , mBeforeProposal(doc->proposal())
     , mAfterProposal(ProposalRecord::ofCandidates(params.method, mAfterCuts, mAfterSuggestions, doc->frameTime()))
 {
+    mAfterProposal.labelsFromOtherPerformers = labelsFromOtherPerformers && !mAfterSuggestions.empty();
     int candidates = 0;
     for (const Cut &c : mAfterCuts.cuts())
         candidates += c.isConfirmed() ? 0 : 1;

@@ -26,7 +26,7 @@ class EditableTake;
 class ApplyProposalCommand : public TranslatedCommand {
 public:
     ApplyProposalCommand(EditableTake *doc, std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
-                         const DetectionParams &params, QUndoCommand *parent = nullptr);
+                         const DetectionParams &params, bool labelsFromOtherPerformers = false, QUndoCommand *parent = nullptr);
     void redo() override;
     void undo() override;
     int id() const override;

@@ -419,7 +419,7 @@ EditResult MotionDocument::acceptAllSuggestions()
 }
 
 EditResult MotionDocument::applyProposal(std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
-                                         const DetectionParams &params)
+                                         const DetectionParams &params, bool labelsFromOtherPerformers)
 {
     if (!output)
         return EditResult::refused(tr("There is no detection result to apply."));
@@ -435,7 +435,7 @@ EditResult MotionDocument::applyProposal(std::shared_ptr<const DetectionOutput> 
             clean.push_back(std::move(g));
     }
     const LoopNotice before = LoopNotice::of(mData.cuts);
-    mUndoStack.push(new ApplyProposalCommand(this, std::move(output), std::move(clean), params));
+    mUndoStack.push(new ApplyProposalCommand(this, std::move(output), std::move(clean), params, labelsFromOtherPerformers));
     return EditResult::success(LoopNotice::notice(before, LoopNotice::of(mData.cuts)));
 }
 

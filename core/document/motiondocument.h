@@ -228,9 +228,10 @@ public:
      * The library detector's proposal (computed elsewhere, e.g. on a worker thread): candidates
      * from output (confirmed cuts, labels and rejected frames kept, as applyDetection()), the
      * label suggestions replaced and the parameters set (method "library"), as one undo entry.
+     * labelsFromOtherPerformers goes into the proposal record (ProposalRecord).
      */
     EditResult applyProposal(std::shared_ptr<const DetectionOutput> output, SuggestedLabels suggestions,
-                             const DetectionParams &params);
+                             const DetectionParams &params, bool labelsFromOtherPerformers = false);
 
     // --- non-undoable state changes (mark the document modified) -------------
     /** Uses another file for the take (after "Locate…"); cuts are kept, clamped to its length. */

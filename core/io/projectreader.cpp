@@ -404,7 +404,8 @@ public:
         const Where pw(where, "proposal");
         Array cuts;
         if (!getString(p, "method", pw, out.method) || !getNumber(p, "frameTime", pw, out.frameTime) || !getArray(p, "cuts", pw, cuts)
-            || !parseSuggestions(p, "labels", pw, frames, out.labels))
+            || !parseSuggestions(p, "labels", pw, frames, out.labels)
+            || !getBool(p, "labelsFromOtherPerformers", pw, out.labelsFromOtherPerformers, true))
             return false;
         if (out.method.isEmpty())
             return fail(Where(pw, "method"), QCoreApplication::translate("ProjectReader", "a proposal needs the detector that made it"));

@@ -56,10 +56,13 @@ QJsonValue proposalToJson(const ProposalRecord &p)
     QJsonArray cuts;
     for (int f : p.cuts)
         cuts.append(f);
-    return QJsonObject{{QStringLiteral("method"), p.method},
-                       {QStringLiteral("frameTime"), p.frameTime},
-                       {QStringLiteral("cuts"), cuts},
-                       {QStringLiteral("labels"), suggestionsToJson(p.labels)}};
+    QJsonObject out{{QStringLiteral("method"), p.method},
+                    {QStringLiteral("frameTime"), p.frameTime},
+                    {QStringLiteral("cuts"), cuts},
+                    {QStringLiteral("labels"), suggestionsToJson(p.labels)}};
+    if (p.labelsFromOtherPerformers) // optional: absent means false
+        out.insert(QStringLiteral("labelsFromOtherPerformers"), true);
+    return out;
 }
 }
 

@@ -81,7 +81,8 @@ EditResult applyLibraryProposal(MotionDocument &take, const LibraryProposal &pro
         return EditResult::refused(take.featureMessage());
     DetectionParams params = take.detectionParams();
     params.method = QString::fromLatin1(kLibraryMethodId);
-    return take.applyProposal(proposalOutput(*take.features(), params.cutoffHz, proposal), proposalSuggestions(proposal), params);
+    return take.applyProposal(proposalOutput(*take.features(), params.cutoffHz, proposal), proposalSuggestions(proposal), params,
+                              proposal.labelledFromOtherPerformersOnly());
 }
 
 std::shared_ptr<const DetectionOutput> proposalOutput(const FeatureSignal &features, double cutoffHz, const LibraryProposal &proposal)

@@ -22,11 +22,17 @@ struct ProposalRecord {
     double frameTime = 0.0;     ///< seconds per frame of the take when it was proposed
     std::vector<int> cuts;      ///< proposed cut frames, ascending
     SuggestedLabels labels;     ///< the proposed clips that carried a label (sorted, not overlapping)
+    /**
+     * The labels were learned only from other performers' takes (no curated take of the take's
+     * performer, LibraryProposal::labelledFromOtherPerformersOnly()): they need checking.
+     */
+    bool labelsFromOtherPerformers = false;
 
     bool isSet() const { return !method.isEmpty(); }
     bool operator==(const ProposalRecord &o) const
     {
-        return method == o.method && frameTime == o.frameTime && cuts == o.cuts && labels == o.labels;
+        return method == o.method && frameTime == o.frameTime && cuts == o.cuts && labels == o.labels
+            && labelsFromOtherPerformers == o.labelsFromOtherPerformers;
     }
     bool operator!=(const ProposalRecord &o) const { return !(*this == o); }
 

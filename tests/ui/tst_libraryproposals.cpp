@@ -222,23 +222,54 @@ private slots:
      * performers the library recognises poorly, whatever the confidence): 14_14 against subject
      * 13's 13_29 does, 13_30 does not.
      */
+    /**
+     * Labels learned only from other performers' takes are said to need checking: in the status
+     * bar when proposed, and in the Clips panel's bar for as long as they wait, also after the
+     * project is saved and opened again (the proposal record keeps it); undo takes it back.
+     */
     void labelsFromAnotherPerformerAreSaidToNeedChecking()
     {
-        Project project;
-        LibraryProposer proposer(&project);
-        proposer.setDebounceInterval(50);
-        QVERIFY(curate(addTake(project, "13_29"), "13_29"));
-        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
-        for (const char *name : {"13_30", "14_14"}) {
-            QSignalSpy messages(&proposer, &LibraryProposer::message);
-            MotionDocument *doc = addTake(project, name);
-            proposer.takeOpened(doc);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("performers.mocapcut"));
+        {
+            Project project;
+            LibraryProposer proposer(&project);
+            proposer.setDebounceInterval(50);
+            QVERIFY(curate(addTake(project, "13_29"), "13_29"));
             QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
-            QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
-            QVERIFY(!messages.isEmpty());
-            const QString text = messages.last().at(0).toString();
-            QCOMPARE(text.contains(QStringLiteral("No curated take is of the performer of %1").arg(doc->name())), QByteArray(name) == "14_14");
+            for (const char *name : {"13_30", "14_14"}) {
+                QSignalSpy messages(&proposer, &LibraryProposer::message);
+                MotionDocument *doc = addTake(project, name);
+                proposer.takeOpened(doc);
+                QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), kTimeoutMs);
+                QCOMPARE(doc->detectionParams().method, QStringLiteral("library"));
+                QVERIFY(!messages.isEmpty());
+                const bool others = QByteArray(name) == "14_14";
+                const QString text = messages.last().at(0).toString();
+                QCOMPARE(text.contains(QStringLiteral("No curated take is of the performer of %1").arg(doc->name())), others);
+                QCOMPARE(doc->proposal().labelsFromOtherPerformers, others);
+                ClipsPanel panel;
+                panel.setDocument(doc);
+                QVERIFY(!doc->suggestions().empty());
+                QCOMPARE(panel.findChild<QLabel *>(QStringLiteral("suggestionSummary"))->text().contains(QStringLiteral("other performers")),
+                         others);
+            }
+            QString why;
+            QVERIFY2(saveProject(project, path, &why), qPrintable(why));
+            MotionDocument *doc = project.take(2);
+            doc->undoStack()->undo(); // the proposal: back to the change points, no suggestions, no flag
+            QVERIFY(!doc->proposal().labelsFromOtherPerformers);
         }
+        LoadedProject loaded;
+        LoadError error;
+        QVERIFY2(loadProject(path, loaded, error), qPrintable(error.toString()));
+        Project reopened;
+        applyLoadedProject(reopened, std::move(loaded));
+        QVERIFY(!reopened.take(1)->proposal().labelsFromOtherPerformers);
+        QVERIFY(reopened.take(2)->proposal().labelsFromOtherPerformers);
+        ClipsPanel panel;
+        panel.setDocument(reopened.take(2));
+        QVERIFY(panel.findChild<QLabel *>(QStringLiteral("suggestionSummary"))->text().contains(QStringLiteral("other performers")));
     }
 
     /**

@@ -110,7 +110,14 @@ void ClipsPanel::updateSuggestions()
     mAcceptOne->setEnabled(selectedHasOne);
     mAcceptAll->setEnabled(pending > 0);
     mBar->setVisible(pending > 0);
-    mBarText->setText(tr("%n clip(s) with a suggested label, learned from this project", nullptr, pending));
+    // Across performers the library recognises exercises poorly: the bar says so for as long as
+    // the suggestions wait (the status bar's note of the proposal is gone after a few seconds).
+    const bool others = mDocument && mDocument->proposal().labelsFromOtherPerformers;
+    mBarText->setText(others ? tr("%n clip(s) with a suggested label, learned only from other performers' takes: check them", nullptr, pending)
+                             : tr("%n clip(s) with a suggested label, learned from this project", nullptr, pending));
+    mBarText->setToolTip(others ? tr("No curated take of this project is of this take's performer (by the bone lengths); "
+                                     "across performers the library often takes one exercise for another.")
+                                : QString());
 }
 
 void ClipsPanel::acceptSelected()

@@ -57,6 +57,8 @@
 #include <QUndoGroup>
 #include <QUndoView>
 #include <QVBoxLayout>
+
+#include <algorithm>
 #include <cmath>
 
 namespace mocapcut {
@@ -417,11 +419,11 @@ void MainWindow::connectActions()
         mTruthMarkers->setTruth(mGroundTruth->currentTruth());
         updateActions();
     });
-    connect(mGroundTruth, &GroundTruthController::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
+    connect(mGroundTruth, &GroundTruthController::statusMessage, this, [this](const QString &m) { showStatus(m); });
 
     connect(dc, &DocumentController::currentDocumentChanged, this, &MainWindow::onCurrentDocumentChanged);
     connect(dc, &DocumentController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
-    connect(dc, &DocumentController::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
+    connect(dc, &DocumentController::statusMessage, this, [this](const QString &m) { showStatus(m); });
     connect(dc, &DocumentController::projectReplaced, this, &MainWindow::updateTitle);
     connect(dc, &DocumentController::readOnlyChanged, this, &MainWindow::updateTitle);
     connect(dc->project(), &Project::modifiedChanged, this, &MainWindow::updateTitle);
@@ -431,13 +433,12 @@ void MainWindow::connectActions()
         if (MotionDocument *next = mTakes->nextTakeToReview())
             mDocuments->setCurrentDocument(next);
         else
-            statusBar()->showMessage(mTakes->filterProxy()->filterText().trimmed().isEmpty()
-                                         ? tr("No take is left to review: every take is curated or its file is missing.")
-                                         : tr("No take the filter shows is left to review."),
-                                     6000);
+            showStatus(mTakes->filterProxy()->filterText().trimmed().isEmpty()
+                           ? tr("No take is left to review: every take is curated or its file is missing.")
+                           : tr("No take the filter shows is left to review."));
     });
 
-    auto status = [this](const QString &m) { statusBar()->showMessage(m, 6000); };
+    auto status = [this](const QString &m) { showStatus(m); };
     connect(chart(), &SignalChart::statusMessage, this, status);
     connect(mClipList, &ClipListView::statusMessage, this, status);
     connect(mMakeLoop, &MakeLoopController::statusMessage, this, status);
@@ -585,7 +586,7 @@ void MainWindow::markCutWhileWatching()
     int frame = -1;
     const EditResult r = mDocument->markCutWhileWatching(mPlayback->currentFrame(), reaction, chart()->snapping(), &frame);
     if (r.ok() && !r.notice.isEmpty())
-        statusBar()->showMessage(r.notice, 6000);  // the cut cleared a loop range: worth more than the frame
+        showStatus(r.notice);  // the cut cleared a loop range: worth more than the frame
     else if (r.ok())
         statusBar()->showMessage(tr("Marked a cut at frame %1").arg(frame), 3000);
     else
@@ -650,6 +651,16 @@ void MainWindow::updateActions()
     mActions->clearGroundTruth->setEnabled(mGroundTruth->currentTruth() != nullptr);
     for (QAction *a : mTransport->transportActions())
         a->setEnabled(hasDoc);
+}
+
+void MainWindow::showStatus(const QString &text)
+{
+    // Long enough to read: a proposal's summary runs to two or three sentences. A CJK character
+    // counts as a short word.
+    int weight = 0;
+    for (const QChar c : text)
+        weight += c.unicode() >= 0x2E80 ? 3 : 1;
+    statusBar()->showMessage(text, std::clamp(weight * 60, 6000, 20000));
 }
 
 void MainWindow::onCurrentDocumentChanged(MotionDocument *doc)

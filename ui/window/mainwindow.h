@@ -105,6 +105,8 @@ private:
     /** The status bar names the cut selected on the chart. */
     void updateCutStatus();
     void updateActions();
+    /** A message in the status bar for as long as it takes to read (6 to 20 s). */
+    void showStatus(const QString &text);
     void onCurrentDocumentChanged(MotionDocument *doc);
     void onFrameChanged(int frame);
     void selectClip(int index, bool seekToStart);
