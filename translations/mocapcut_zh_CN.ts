@@ -1103,10 +1103,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>警告：%1</translation>
     </message>
     <message>
-        <source>the project has no take &apos;%1&apos;</source>
-        <translation>项目中没有运动序列“%1”</translation>
-    </message>
-    <message>
         <source>--take is for a project</source>
         <translation>--take 只用于项目</translation>
     </message>
@@ -1395,10 +1391,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>
             <numerusform>%1：根据真值标注设置了 %n 个已确认的分割点及其运动片段标签</numerusform>
         </translation>
-    </message>
-    <message>
-        <source>warning: no ground truth in %1 matches a take of the project</source>
-        <translation>警告：%1 中没有与项目中运动序列对应的真值标注</translation>
     </message>
     <message>
         <source>%1 %2  +-0.5 s P %3 R %4 F1 %5 (%6/%7/%8)  +-1.0 s F1 %9  edits %10 (del %11 ins %12 drag %13) vs by hand %14  mean |off| %15 s  labels known %16  unknown left unlabelled %17</source>
@@ -1927,6 +1919,30 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>project import-truth takes the ground-truth folder as an option: --gt-dir %1</source>
         <translation>project import-truth 的真值文件夹需用选项给出：--gt-dir %1</translation>
     </message>
+    <message>
+        <source>export takes the output folder as an option: --out %1</source>
+        <translation>export 的输出文件夹需用选项给出：--out %1</translation>
+    </message>
+    <message>
+        <source>%1 is %2, not a project: the project file (.mocapcut) comes first, as in project %3 PROJECT TAKE…</source>
+        <translation>%1 是%2，不是项目：项目文件（.mocapcut）要写在前面，如 project %3 PROJECT TAKE…</translation>
+    </message>
+    <message>
+        <source>a folder</source>
+        <translation>文件夹</translation>
+    </message>
+    <message>
+        <source>a take</source>
+        <translation>运动序列</translation>
+    </message>
+    <message>
+        <source>project add needs at least one TAKE (--gt-dir is for project import-truth)</source>
+        <translation>project add 至少需要一个 TAKE（--gt-dir 用于 project import-truth）</translation>
+    </message>
+    <message>
+        <source>%1: no ground truth file matches a take of the project (a file is named after its take&apos;s file: 13_29.json for 13_29.bvh); nothing was imported</source>
+        <translation>%1：没有与项目中运动序列对应的真值文件（文件按其运动序列的文件命名：13_29.bvh 对应 13_29.json）；未导入任何内容</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -1963,6 +1979,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>%1 (%2)</source>
         <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>%1 is a file, not a folder: clips are exported into a folder.</source>
+        <translation>%1 是文件，不是文件夹：运动片段会导出到文件夹中。</translation>
     </message>
 </context>
 <context>

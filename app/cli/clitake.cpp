@@ -142,9 +142,12 @@ int detectionParamsFromOptions(const QCommandLineParser &parser, DetectionParams
     } else if (allowsLibrary(methods) && params.method == QLatin1String(kLibraryMethodId)) {
         // the caller builds the library
     } else if (!Detector::find(params.method)) {
+        QString ids = detectorIds();
+        if (allowsLibrary(methods))
+            ids += QStringLiteral(", ") + QLatin1String(kLibraryMethodId);
         if (allowsAll(methods))
-            return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2, all").arg(params.method, detectorIds()));
-        return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2").arg(params.method, detectorIds()));
+            return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2, all").arg(params.method, ids));
+        return usageError(QCoreApplication::translate("Cli", "unknown method '%1'; available: %2").arg(params.method, ids));
     }
     bool ok = false;
     params.param = parser.value(QStringLiteral("param")).toDouble(&ok);

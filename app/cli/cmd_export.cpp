@@ -95,6 +95,9 @@ public:
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
+        if (context.files.size() == 2 && !parser.isSet(QStringLiteral("out")) && !QFileInfo(context.files[1]).isFile())
+            // A newcomer's guess: the output folder as the second argument.
+            return usageError(QCoreApplication::translate("Cli", "export takes the output folder as an option: --out %1").arg(context.files[1]));
         if (context.files.size() != 1)
             return usageError(QCoreApplication::translate("Cli", "export needs exactly one PROJECT_OR_TAKE"));
         if (!parser.isSet(QStringLiteral("out")))
@@ -161,8 +164,10 @@ private:
             for (int i = project.takeCount() - 1; i >= 0; --i)
                 if (!takeMatches(*project.take(i), i, want))
                     project.removeTake(i);
-            if (project.takeCount() == 0)
-                return usageError(QCoreApplication::translate("Cli", "the project has no take '%1'").arg(want));
+            if (project.takeCount() == 0) { // as loop: the project decides, not the command line (exit 2)
+                writeErr(QCoreApplication::translate("Cli", "%1: the project has no take '%2'").arg(input, want) + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
         }
         return ExitOk;
     }

@@ -117,7 +117,7 @@ bool save(Project &project, const QString &path)
 }
 
 /** Takes selected by --take (name, file name or 1-based index); all when not given. */
-bool selectTakes(const QCommandLineParser &parser, const Project &project, QList<MotionDocument *> &out)
+bool selectTakes(const QCommandLineParser &parser, const QString &path, const Project &project, QList<MotionDocument *> &out)
 {
     if (!parser.isSet(QStringLiteral("take"))) {
         out = project.takes();
@@ -127,8 +127,8 @@ bool selectTakes(const QCommandLineParser &parser, const Project &project, QList
     for (int i = 0; i < project.takeCount(); ++i)
         if (takeMatches(*project.take(i), i, want))
             out << project.take(i);
-    if (out.isEmpty()) {
-        usageError(QCoreApplication::translate("Cli", "the project has no take '%1'").arg(want));
+    if (out.isEmpty()) { // as loop: the project decides, not the command line (exit 2)
+        writeErr(QCoreApplication::translate("Cli", "%1: the project has no take '%2'").arg(path, want) + QLatin1Char('\n'));
         return false;
     }
     return true;
@@ -360,8 +360,21 @@ public:
         if (context.files.size() < 2)
             return usageError(QCoreApplication::translate("Cli", "project needs an action (new, add, detect, show, clips, import-truth, cache, stats) and a PROJECT file"));
         const QString action = context.files[0];
-        const QString path = QFileInfo(context.files[1]).absoluteFilePath();
+        QString path = QFileInfo(context.files[1]).absoluteFilePath();
         const QStringList rest = context.files.mid(2);
+        // A newcomer's mistake: the take (or its folder) first, the project after it.
+        const QFileInfo given(context.files[1]);
+        const QString suffix = given.suffix().toLower();
+        if (given.isDir() || TakeFormat::forSuffix(suffix) || suffix == QLatin1String("asf"))
+            return usageError(QCoreApplication::translate("Cli", "%1 is %2, not a project: the project file (.mocapcut) comes first, as in "
+                                                                 "project %3 PROJECT TAKE\u2026")
+                                  .arg(context.files[1],
+                                       given.isDir() ? QCoreApplication::translate("Cli", "a folder") : QCoreApplication::translate("Cli", "a take"),
+                                       action == QLatin1String("add") ? action : QStringLiteral("add")));
+        // A project named without its suffix (project new lib, project add lib …) is lib.mocapcut,
+        // the name the editor's project dialogs list.
+        if (given.suffix().isEmpty() && !given.exists())
+            path += QStringLiteral(".mocapcut");
         // The actions that write the project or its cache wait for no editor to have it open.
         ProjectLock lock(path);
         const QStringList writers{QStringLiteral("new"), QStringLiteral("add"), QStringLiteral("detect"), QStringLiteral("import-truth"), QStringLiteral("cache")};
@@ -406,7 +419,9 @@ private:
     static int add(const QCommandLineParser &parser, const QString &path, const QStringList &takes)
     {
         if (takes.isEmpty())
-            return usageError(QCoreApplication::translate("Cli", "project add needs at least one TAKE"));
+            return usageError(parser.isSet(QStringLiteral("gt-dir"))
+                                  ? QCoreApplication::translate("Cli", "project add needs at least one TAKE (--gt-dir is for project import-truth)")
+                                  : QCoreApplication::translate("Cli", "project add needs at least one TAKE"));
         DetectionParams params;
         if (const int code = detectionParamsFromOptions(parser, params, MethodChoice::OneOrLibrary))
             return code;
@@ -514,8 +529,8 @@ private:
         if (!openProject(parser, path, project, cache))
             return ExitBadInput;
         QList<MotionDocument *> docs;
-        if (!selectTakes(parser, project, docs))
-            return ExitUsage;
+        if (!selectTakes(parser, path, project, docs))
+            return ExitBadInput;
         bool changed = false;
         if (options.method == QLatin1String(kLibraryMethodId)) {
             const int code = detectWithLibrary(project, cache, docs, changed);
@@ -693,7 +708,13 @@ private:
         if (curationChanged && !parser.isSet(QStringLiteral("no-detect")))
             renewProposals(project, cache);
         if (imports.empty()) {
-            writeErr(QCoreApplication::translate("Cli", "warning: no ground truth in %1 matches a take of the project").arg(dir.path()) + QLatin1Char('\n'));
+            // Nothing imported (the takes' folder given by mistake, files named otherwise): a
+            // script must not go on as if the takes were curated.
+            writeErr(QCoreApplication::translate("Cli", "%1: no ground truth file matches a take of the project (a file is named after its "
+                                                        "take's file: 13_29.json for 13_29.bvh); nothing was imported")
+                         .arg(dir.path())
+                     + QLatin1Char('\n'));
+            return ExitBadInput;
         } else {
             // A file named after no take (a typo, a take not added yet) was skipped without a
             // word: among hundreds of files the curator never learnt that a take stayed uncurated.

@@ -17,6 +17,7 @@
 #include <QSaveFile>
 #include <QSet>
 
+#include <cmath>
 
 namespace mocapcut {
 
@@ -59,6 +60,11 @@ ExportResult run(const std::vector<ExportSource> &sources, const QList<Job> &job
 {
     ExportResult result;
     QDir dir(outDir);
+    if (QFileInfo(outDir).isFile()) {
+        result.error = QCoreApplication::translate("ClipExporter", "%1 is a file, not a folder: clips are exported into a folder.")
+                           .arg(QDir::toNativeSeparators(outDir));
+        return result;
+    }
     if (!dir.mkpath(QStringLiteral("."))) {
         result.error = QCoreApplication::translate("ClipExporter", "Cannot create the folder %1.").arg(QDir::toNativeSeparators(outDir));
         return result;
@@ -185,7 +191,7 @@ bool ClipExporter::writeManifest(const QList<ExportedClip> &clips, const QString
         o.insert(QStringLiteral("start"), c.start);
         o.insert(QStringLiteral("end"), c.end);
         o.insert(QStringLiteral("frames"), c.frames);
-        o.insert(QStringLiteral("seconds"), c.seconds);
+        o.insert(QStringLiteral("seconds"), std::round(c.seconds * 1e6) / 1e6); // as the CSV: to the microsecond
         o.insert(QStringLiteral("file"), c.file);
         if (!c.animation.isEmpty())
             o.insert(QStringLiteral("animation"), c.animation);

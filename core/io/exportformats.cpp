@@ -38,7 +38,7 @@ QString exportFormatIds()
 {
     QStringList ids;
     for (const ExportFormatInfo &info : exportFormats())
-        ids << info.id;
+        ids << (info.format == ExportFormat::Glb ? info.id + QStringLiteral(" (or gltf)") : info.id); // see exportFormatById()
     return ids.join(QLatin1String(", "));
 }
 

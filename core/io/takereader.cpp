@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "takereader.h"
 
+#include "model/regularfile.h"
 #include "takeformat.h"
 
 #include <QCoreApplication>
@@ -13,7 +14,10 @@ namespace {
 void unknownType(const QString &path, const QString &suffix, LoadError &error)
 {
     error.file = path;
-    if (suffix == QLatin1String("asf"))
+    // A mistyped path is missing, whatever its name looks like ("nosuchdir/", "takes_2026").
+    if (const QString why = notRegularFileReason(path); !QFileInfo::exists(path) && !why.isEmpty())
+        error.message = why;
+    else if (suffix == QLatin1String("asf"))
         error.message = QCoreApplication::translate("TakeReader", "an .asf file holds only a skeleton; open one of its .amc motion files instead");
     else
         error.message = QCoreApplication::translate("TakeReader", "unknown file type '%1'; MocapCut reads %2 files")

@@ -416,7 +416,7 @@ private slots:
         QCOMPARE(runCli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--one-file")}).exitCode, 1);
         r = runCli({QStringLiteral("export"), glb, QStringLiteral("--out"), dir.path(), QStringLiteral("--format"), QStringLiteral("obj")});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains("--format must be one of bvh, glb, fbx, not 'obj'"), r.err.constData());
+        QVERIFY2(r.err.contains("--format must be one of bvh, glb (or gltf), fbx, not 'obj'"), r.err.constData());
         // FBX: the same clips, one file, an animation stack per clip named after the clip.
         QTemporaryDir fbxDir;
         r = runCli({QStringLiteral("export"), glb, QStringLiteral("--out"), fbxDir.path(), QStringLiteral("--cuts"), QStringLiteral("240,480"),

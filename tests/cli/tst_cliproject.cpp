@@ -126,7 +126,10 @@ private slots:
         // errors
         QCOMPARE(runCli({"project", "frobnicate", p}).exitCode, 1);
         QCOMPARE(runCli({"project", "show"}).exitCode, 1);
-        QCOMPARE(runCli({"project", "detect", p, "--take", "nope"}).exitCode, 1);
+        r = runCli({"project", "detect", p, "--take", "nope"}); // the project decides: exit 2, as loop and export
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("the project has no take 'nope'"), r.err.constData());
+        QCOMPARE(runCli({"export", p, "--out", tmp.filePath(QStringLiteral("nope")), "--take", "nope"}).exitCode, 2);
         QCOMPARE(runCli({"project", "detect", p, "--param", "3"}).exitCode, 1);
         r = runCli({"project", "show", tmp.filePath(QStringLiteral("missing.mocapcut"))});
         QCOMPARE(r.exitCode, 2);
@@ -245,6 +248,53 @@ private slots:
         QVERIFY2(r.err.contains("note: 2 files in " + truth.toUtf8() + " match no take of the project")
                      && r.err.contains("skipped: 13-30.json, 14_14.json"),
                  r.err.constData());
+    }
+
+    /** The mistakes of someone new to the command line get a message that says what to type. */
+    void newcomersMistakesAreExplained()
+    {
+        QTemporaryDir tmp;
+        const QString take = dataPath(QStringLiteral("cmu/bvh/13_29.bvh"));
+        // The project named without its suffix is NAME.mocapcut, for every action.
+        QCOMPARE(runCli({"project", "new", tmp.filePath(QStringLiteral("lib"))}).exitCode, 0);
+        QVERIFY(QFileInfo::exists(tmp.filePath(QStringLiteral("lib.mocapcut"))));
+        QVERIFY(!QFileInfo::exists(tmp.filePath(QStringLiteral("lib"))));
+        const QString p = tmp.filePath(QStringLiteral("lib.mocapcut"));
+        // The take first: not "not valid JSON", but which comes first.
+        CliRun r = runCli({"project", "add", take, tmp.filePath(QStringLiteral("lib"))});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("13_29.bvh is a take, not a project: the project file (.mocapcut) comes first"), r.err.constData());
+        r = runCli({"project", "stats", dataPath(QStringLiteral("cmu/bvh"))});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("is a folder, not a project"), r.err.constData());
+        QCOMPARE(runCli({"project", "add", tmp.filePath(QStringLiteral("lib")), take, "--no-detect"}).exitCode, 0);
+        // A mistyped folder does not exist (it is no "unknown file type").
+        r = runCli({"detect", tmp.filePath(QStringLiteral("takes_2026/"))});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("does not exist") && !r.err.contains("unknown file type"), r.err.constData());
+        // Folders where options are expected.
+        r = runCli({"export", take, tmp.filePath(QStringLiteral("clips"))});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("--out " + tmp.filePath(QStringLiteral("clips")).toUtf8()), r.err.constData());
+        r = runCli({"project", "add", p, "--gt-dir", tmp.path()});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("--gt-dir is for project import-truth"), r.err.constData());
+        // Ground truth from a folder that has none for the project's takes: nothing imported, exit 2.
+        r = runCli({"project", "import-truth", p, "--gt-dir", dataPath(QStringLiteral("cmu/bvh"))});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("nothing was imported"), r.err.constData());
+        // An existing file as the output folder.
+        const QString file = tmp.filePath(QStringLiteral("notes.txt"));
+        QFile notes(file);
+        QVERIFY(notes.open(QIODevice::WriteOnly));
+        notes.close();
+        r = runCli({"export", take, "--out", file});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("notes.txt is a file, not a folder"), r.err.constData());
+        // An unknown detector lists every one --method takes, the library too where it can be used.
+        r = runCli({"project", "detect", p, "--method", "swingg"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains(", library"), r.err.constData());
     }
 
     void brokenAndNewerProjects()

@@ -35,6 +35,11 @@ private slots:
         QVERIFY(QFile::copy(dataPath(QStringLiteral("cmu/asf_amc/02.asf")), mDir.filePath(QStringLiteral("02.asf"))));
         QVERIFY(testing::makeCliProject(mProject, {mTake}));
         QVERIFY(QDir().mkpath(mDir.filePath(QStringLiteral("gt"))));
+        // Ground truth for the take, so that import-truth has something to write.
+        QFile truth(mDir.filePath(QStringLiteral("gt/02_01.json")));
+        QVERIFY(truth.open(QIODevice::WriteOnly));
+        truth.write(R"({"take": "02_01", "fps": 120, "frames": 343, "cuts": [170],
+                        "segments": [{"start": 0, "end": 169, "label": "walk"}, {"start": 170, "end": 342, "label": "turn"}]})");
     }
 
     void writersRefuseWhileTheProjectIsOpen_data()

@@ -286,8 +286,8 @@ private slots:
         CliRun r = runCli({QStringLiteral("project"), QStringLiteral("stats"), dir.filePath(QStringLiteral("nope.mocapcut"))});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("nope.mocapcut"), r.err.constData());
-        r = runCli({QStringLiteral("project"), QStringLiteral("stats"), take("13_30")});
-        QCOMPARE(r.exitCode, 2);
+        r = runCli({QStringLiteral("project"), QStringLiteral("stats"), take("13_30")}); // a take, not a project
+        QCOMPARE(r.exitCode, 1);
         r = runCli({QStringLiteral("project"), QStringLiteral("stats"), p, take("13_30")});
         QCOMPARE(r.exitCode, 1);
         // The ground-truth folder given as an argument: the message says how to give it.

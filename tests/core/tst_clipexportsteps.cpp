@@ -32,7 +32,7 @@ private slots:
     {
         const std::vector<ExportFormatInfo> formats = exportFormats();
         QCOMPARE(formats.size(), size_t(3));
-        QCOMPARE(exportFormatIds(), QStringLiteral("bvh, glb, fbx"));
+        QCOMPARE(exportFormatIds(), QStringLiteral("bvh, glb (or gltf), fbx"));
         QCOMPARE(formats.front().format, ExportFormat::Bvh); // the default first
         for (const ExportFormatInfo &f : formats) {
             QCOMPARE(exportFormatById(f.id), std::optional<ExportFormat>(f.format));
