@@ -1943,6 +1943,11 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>%1: no ground truth file matches a take of the project (a file is named after its take&apos;s file: 13_29.json for 13_29.bvh); nothing was imported</source>
         <translation>%1：没有与项目中运动序列对应的真值文件（文件按其运动序列的文件命名：13_29.bvh 对应 13_29.json）；未导入任何内容</translation>
     </message>
+    <message>
+        <source>&lt;command&gt; [options]</source>
+        <comment>the usage line after the program&apos;s name, as Qt&apos;s own &quot;[options]&quot;</comment>
+        <translation>&lt;命令&gt; [选项]</translation>
+    </message>
 </context>
 <context>
     <name>ClipExporter</name>
@@ -2818,6 +2823,11 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>the file contains only whitespace</source>
         <translation>文件只包含空白字符</translation>
+    </message>
+    <message>
+        <source>%1</source>
+        <comment>a field of the project file by its key, as in &quot;cut 2 frame&quot;</comment>
+        <translation>%1 字段</translation>
     </message>
 </context>
 <context>
@@ -4183,12 +4193,12 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>首选项(&amp;F)…</translation>
     </message>
     <message>
-        <source>&amp;Reset Layout</source>
-        <translation>重置布局(&amp;R)</translation>
+        <source>Rese&amp;t Layout</source>
+        <translation>重置布局(&amp;T)</translation>
     </message>
     <message>
-        <source>&amp;Frame Skeleton</source>
-        <translation>显示整个骨架(&amp;F)</translation>
+        <source>Frame S&amp;keleton</source>
+        <translation>显示整个骨架(&amp;K)</translation>
     </message>
     <message>
         <source>&amp;About MocapCut</source>
@@ -4267,8 +4277,8 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>将所选运动片段（或播放头所在的片段）写为 BVH 文件</translation>
     </message>
     <message>
-        <source>Export &amp;All Takes…</source>
-        <translation>导出全部运动序列(&amp;A)…</translation>
+        <source>Export All Ta&amp;kes…</source>
+        <translation>导出全部运动序列(&amp;K)…</translation>
     </message>
     <message>
         <source>Write every clip of every take in the project that is not excluded, with one manifest</source>
@@ -4287,8 +4297,8 @@ The signal chart, the clips and playback work as usual.</source>
         <translation>将所有未排除的运动片段写为 BVH、glTF 或 FBX 文件</translation>
     </message>
     <message>
-        <source>Next Take to &amp;Review</source>
-        <translation>下一个待审核的运动序列(&amp;R)</translation>
+        <source>Ne&amp;xt Take to Review</source>
+        <translation>下一个待审核的运动序列(&amp;X)</translation>
     </message>
     <message>
         <source>Go to the next take that is not curated, least confident proposal first (among the takes the filter shows)</source>

@@ -365,7 +365,7 @@ public:
         // A newcomer's mistake: the take (or its folder) first, the project after it.
         const QFileInfo given(context.files[1]);
         const QString suffix = given.suffix().toLower();
-        if (given.isDir() || TakeFormat::forSuffix(suffix) || suffix == QLatin1String("asf"))
+        if ((given.isDir() && suffix != QLatin1String("mocapcut")) || TakeFormat::forSuffix(suffix) || suffix == QLatin1String("asf"))
             return usageError(QCoreApplication::translate("Cli", "%1 is %2, not a project: the project file (.mocapcut) comes first, as in "
                                                                  "project %3 PROJECT TAKE\u2026")
                                   .arg(context.files[1],

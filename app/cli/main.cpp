@@ -86,7 +86,7 @@ int main(int argc, char *argv[])
     // First pass: only find the command word. Its own options are unknown yet, so
     // errors are ignored here and reported by the second pass.
     parser.addPositionalArgument(QStringLiteral("command"), QCoreApplication::translate("Cli", "The command to run (listed under Commands above)."),
-                                 QStringLiteral("<command> [options]"));
+                                 QCoreApplication::translate("Cli", "<command> [options]", "the usage line after the program's name, as Qt's own \"[options]\""));
     parser.setApplicationDescription(QCoreApplication::translate("Cli", "Inspect motion-capture takes (%1), detect cut candidates and dump bone-angle features.").arg(mocapcut::takeFormatNames())
                                      + QStringLiteral("\n\n") + commandList() + QLatin1Char('\n') + exitCodeHelp());
     parser.parse(QCoreApplication::arguments());

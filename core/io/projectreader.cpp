@@ -84,7 +84,11 @@ public:
         const bool saysParent = mIndex >= 0 && mParent->mIndex < 0 && mParent->mKey && qstrcmp(mParent->mKey, "proposal") == 0;
         const Where *parent = saysParent ? mParent->mParent : mParent;
         const QString above = parent ? parent->inWords() : QString();
-        const QString self = mIndex >= 0 ? itemInWords(mParent->mKey, mKey, mIndex) : QLatin1String(mKey);
+        // A field keeps its key (what the user finds in the file), marked as one in a translation.
+        const QString self = mIndex >= 0 ? itemInWords(mParent->mKey, mKey, mIndex)
+                                         : QCoreApplication::translate("ProjectReader", "%1", "a field of the project file by its key, as in "
+                                                                                              "\"cut 2 frame\"")
+                                               .arg(QLatin1String(mKey));
         return above.isEmpty() ? self : above + QLatin1Char(' ') + self;
     }
 

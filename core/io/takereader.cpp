@@ -14,8 +14,9 @@ namespace {
 void unknownType(const QString &path, const QString &suffix, LoadError &error)
 {
     error.file = path;
-    // A mistyped path is missing, whatever its name looks like ("nosuchdir/", "takes_2026").
-    if (const QString why = notRegularFileReason(path); !QFileInfo::exists(path) && !why.isEmpty())
+    // A missing path without a file type is a mistyped folder ("nosuchdir/", "takes_2026"), not
+    // a file of an unknown type.
+    if (const QString why = notRegularFileReason(path); suffix.isEmpty() && !QFileInfo::exists(path))
         error.message = why;
     else if (suffix == QLatin1String("asf"))
         error.message = QCoreApplication::translate("TakeReader", "an .asf file holds only a skeleton; open one of its .amc motion files instead");

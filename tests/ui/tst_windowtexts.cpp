@@ -14,6 +14,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QGroupBox>
+#include <QHash>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
@@ -139,6 +140,42 @@ private slots:
     }
 
     /** In the default layout at 1600×1000 the results list shows several rows. */
+    /**
+     * In English and in Chinese no two entries of a menu (the menu bar's titles included) share
+     * an Alt letter: a shared one only selects, and the second entry is never reached by it.
+     */
+    void menusHaveNoSharedMnemonic()
+    {
+        TranslationManager tm;
+        for (const QString &language : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+            QVERIFY(tm.setLanguage(language));
+            MainWindow w;
+            QStringList clashes;
+            auto mnemonic = [](const QString &text) {
+                for (qsizetype i = text.indexOf(QLatin1Char('&')); i >= 0 && i + 1 < text.size(); i = text.indexOf(QLatin1Char('&'), i + 2))
+                    if (text.at(i + 1) != QLatin1Char('&'))
+                        return text.at(i + 1).toLower();
+                return QChar();
+            };
+            auto checkActions = [&](const QString &where, const QList<QAction *> &actions) {
+                QHash<QChar, QString> seen;
+                for (const QAction *a : actions) {
+                    const QChar key = a->isSeparator() ? QChar() : mnemonic(a->text());
+                    if (key.isNull())
+                        continue;
+                    if (seen.contains(key))
+                        clashes << QStringLiteral("%1 %2: \"%3\" and \"%4\"").arg(language, where, seen.value(key), a->text());
+                    seen.insert(key, a->text());
+                }
+            };
+            checkActions(QStringLiteral("menu bar"), w.menuBar()->actions());
+            for (const QMenu *menu : w.menuBar()->findChildren<QMenu *>())
+                checkActions(menu->title(), menu->actions());
+            QVERIFY2(clashes.isEmpty(), qPrintable(clashes.join(QLatin1Char('\n'))));
+        }
+        QVERIFY(tm.setLanguage(QStringLiteral("en")));
+    }
+
     void similarityResultsHaveRoom()
     {
         MainWindow w;

@@ -126,7 +126,7 @@ void MainWindowActions::retranslate()
     exportClips->setToolTip(tr("Write every clip that is not excluded as BVH, glTF or FBX files"));
     exportSelectedClip->setText(tr("Export Se&lected Clip\u2026"));
     exportSelectedClip->setToolTip(tr("Write the selected clip (or the one under the playhead) as a BVH file"));
-    exportAllTakes->setText(tr("Export &All Takes\u2026"));
+    exportAllTakes->setText(tr("Export All Ta&kes\u2026"));
     exportAllTakes->setToolTip(tr("Write every clip of every take in the project that is not excluded, with one manifest"));
     importGroundTruth->setText(tr("Import &Ground Truth\u2026"));
     importGroundTruth->setToolTip(tr("Read the true cuts of the current take from a JSON file and score the cuts against them"));
@@ -152,12 +152,12 @@ void MainWindowActions::retranslate()
     boneMapping->setToolTip(tr("Choose the joints of the 8 limb bones and the spine axis the feature is measured on"));
     locateSource->setText(tr("&Locate Source File\u2026"));
     locateSource->setToolTip(tr("Point a take whose file moved or changed to the file it should use; cuts and labels are kept"));
-    nextTakeToReview->setText(tr("Next Take to &Review"));
+    nextTakeToReview->setText(tr("Ne&xt Take to Review"));
     nextTakeToReview->setToolTip(tr("Go to the next take that is not curated, least confident proposal first (among the takes the filter shows)"));
-    resetLayout->setText(tr("&Reset Layout"));
+    resetLayout->setText(tr("Rese&t Layout"));
     proposalStats->setText(tr("How the Pr&oposals Did\u2026"));
     proposalStats->setToolTip(tr("Per take and pooled: how far the detectors' proposals were from the takes you curated"));
-    frameSkeleton->setText(tr("&Frame Skeleton"));
+    frameSkeleton->setText(tr("Frame S&keleton"));
     keyboardShortcuts->setText(tr("&Keyboard Shortcuts"));
     userGuide->setText(tr("&User Guide"));
     userGuide->setToolTip(tr("Read the user guide: every panel, gesture and shortcut, and the command-line tool"));
