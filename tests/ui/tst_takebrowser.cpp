@@ -103,6 +103,18 @@ private slots:
         curate(*project.take(1));
         QCOMPARE(panel.progressText(), QStringLiteral("1 of 3 takes curated (33 %)"));
         QTRY_COMPARE(panel.findChild<QLabel *>(QStringLiteral("takeProgress"))->text(), panel.progressText());
+        {
+            // Rounded: two of three are 67 %.
+            Project three;
+            three.addTake(proposedTake(QStringLiteral("13_29"), 0.7));
+            three.addTake(proposedTake(QStringLiteral("13_30"), 0.2));
+            three.addTake(proposedTake(QStringLiteral("14_14"), -1.0));
+            TakesPanel progress;
+            progress.view()->setProject(&three);
+            curate(*three.take(0));
+            curate(*three.take(1));
+            QCOMPARE(progress.progressText(), QStringLiteral("2 of 3 takes curated (67 %)"));
+        }
         QCOMPARE(project.take(1)->cutCount() > 1, true);
         const TakeListModel *model = panel.view()->takeModel();
         QCOMPARE(model->data(model->index(1, TakeListModel::StateColumn)).toString(), QStringLiteral("curated"));

@@ -52,7 +52,12 @@ QString TakesPanel::progressText() const
     int curated = 0;
     for (int r = 0; r < total; ++r)
         curated += model->summary(r).curation == CurationState::Curated ? 1 : 0;
-    const int percent = total > 0 ? static_cast<int>(std::floor(100.0 * curated / total)) : 0;
+    // Rounded (2 of 3: 67 %), but 100 % only when every take is, and 0 % only when none is.
+    int percent = total > 0 ? static_cast<int>(std::lround(100.0 * curated / total)) : 0;
+    if (curated < total)
+        percent = std::min(percent, 99);
+    if (curated > 0)
+        percent = std::max(percent, 1);
     QString text = tr("%1 of %Ln take(s) curated (%2 %)", "the Takes panel's progress", total)
                        .arg(QLocale().toString(curated))
                        .arg(percent);
