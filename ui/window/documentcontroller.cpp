@@ -675,7 +675,17 @@ QString DocumentController::proposedSavePath() const
 QString DocumentController::askExportFolder()
 {
     QSettings settings;
-    ExportFolderDialog dialog(mDialogParent, tr("Export Clips To"), settings.value(QStringLiteral("lastExportDir")).toString());
+    // The folder clips were last exported to, else the project's, else Documents, else home:
+    // never the process's working folder (often the raw takes' folder, kept read-only in studios).
+    QString start;
+    for (const QString &f : {settings.value(QStringLiteral("lastExportDir")).toString(),
+                             mProject->path().isEmpty() ? QString() : QFileInfo(mProject->path()).absolutePath(),
+                             QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation), QDir::homePath()})
+        if (!f.isEmpty() && QFileInfo(f).isDir()) {
+            start = f;
+            break;
+        }
+    ExportFolderDialog dialog(mDialogParent, tr("Export Clips To"), start);
     if (dialog.exec() != QDialog::Accepted)
         return QString();
     const QString dir = dialog.folder();
