@@ -254,6 +254,32 @@ private slots:
         QVERIFY2(!QFile::exists(recovery), qPrintable(recovery));
     }
 
+    /** A take only looked at (opened, played) in an untitled project: quitting asks nothing; one edit, and it asks. */
+    void quittingAfterOnlyLookingAsksNothing()
+    {
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(w.openPaths({sampleTakePath()}));
+            QVERIFY(w.documents()->project()->isModified()); // the take is in no project file yet
+            QVERIFY(!w.documents()->hasWorkToLose());
+            bool asked = false;
+            QTimer::singleShot(500, this, [&] {
+                if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget())) {
+                    asked = true;
+                    box->button(QMessageBox::Cancel)->click();
+                }
+            });
+            QVERIFY(w.close());
+            QVERIFY(!asked);
+        }
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openPaths({sampleTakePath()}));
+        QVERIFY(w.documents()->currentDocument()->insertCut(1234).ok());
+        QVERIFY(w.documents()->hasWorkToLose());
+    }
+
     void aRecoveredTakeShowsAsModified()
     {
         RecoveryInfo info;

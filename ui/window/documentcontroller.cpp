@@ -242,6 +242,10 @@ bool DocumentController::maybeSave()
         return true;
     if (!mInteractive)
         return true;
+    if (!hasWorkToLose()) {
+        mAutosave->discard(); // nothing the next start should offer back
+        return true;
+    }
     const auto answer = QMessageBox::warning(
         mDialogParent, tr("Unsaved Changes"),
         tr("The project has unsaved changes. Do you want to save them?"),
@@ -253,6 +257,20 @@ bool DocumentController::maybeSave()
     // Thrown away on purpose: the next start must not offer them back as lost work.
     mAutosave->discard();
     return true;
+}
+
+bool DocumentController::hasWorkToLose() const
+{
+    if (!mProject->isModified())
+        return false;
+    // Takes only looked at in an untitled project (opened, played, no edit on any undo stack)
+    // open again as they are: quitting then asks nothing.
+    if (!mProject->path().isEmpty())
+        return true;
+    for (const MotionDocument *d : mProject->takes())
+        if (d->undoStack()->count() > 0)
+            return true;
+    return false;
 }
 
 bool DocumentController::newProject()

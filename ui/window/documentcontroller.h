@@ -119,6 +119,11 @@ public slots:
     bool saveAs();
     /** Before closing or replacing the project: Save / Discard / Cancel. Returns false on Cancel. */
     bool maybeSave();
+    /**
+     * Quitting or closing would lose something: the project changed since it was saved, except
+     * an untitled one whose takes were only opened (no edit on any undo stack).
+     */
+    bool hasWorkToLose() const;
     void clearRecentFiles();
     /** Exports every clip of the current take that is not excluded (asks for a folder). */
     bool exportClipsDialog();
