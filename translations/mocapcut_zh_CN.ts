@@ -299,10 +299,6 @@
         <translation>%1 是空文件</translation>
     </message>
     <message>
-        <source>%1 could not be read: %2</source>
-        <translation>无法读取 %1：%2</translation>
-    </message>
-    <message>
         <source>unknown error</source>
         <translation>未知错误</translation>
     </message>
@@ -371,6 +367,10 @@
     <message>
         <source>the animation in %1 would be %2 frames sampled from only %3 keys per channel</source>
         <translation>%1 中的动画每个通道只有 %3 个关键帧，却要采样成 %2 帧</translation>
+    </message>
+    <message>
+        <source>not a readable %1 file (cut short or damaged?): %2</source>
+        <translation>不是可读取的 %1 文件（可能不完整或已损坏）：%2</translation>
     </message>
 </context>
 <context>

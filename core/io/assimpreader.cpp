@@ -140,8 +140,13 @@ std::unique_ptr<aiScene> importScene(Assimp::Importer &importer, const QString &
         error.cancelled = true;
         return nullptr;
     }
-    if (!scene)
-        error.message = QCoreApplication::translate("AssimpReader", "%1 could not be read: %2").arg(fileName, why.isEmpty() ? QCoreApplication::translate("AssimpReader", "unknown error") : why);
+    if (!scene) {
+        // The importer's own words (English) come after ours: what kind of file, and the likely
+        // cause; error.file names the file.
+        const QString kind = suffix == "fbx" ? QStringLiteral("FBX") : suffix == "dae" ? QStringLiteral("Collada") : QStringLiteral("glTF");
+        error.message = QCoreApplication::translate("AssimpReader", "not a readable %1 file (cut short or damaged?): %2")
+                            .arg(kind, why.isEmpty() ? QCoreApplication::translate("AssimpReader", "unknown error") : why);
+    }
     return scene;
 }
 

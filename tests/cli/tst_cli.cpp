@@ -445,7 +445,7 @@ private slots:
         const QString broken = kData + QStringLiteral("/broken/glb_bad_json.glb");
         r = runCli({QStringLiteral("info"), broken});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.startsWith(broken.toUtf8() + ": glb_bad_json.glb could not be read: GLTF: JSON parse error"), r.err.constData());
+        QVERIFY2(r.err.startsWith(broken.toUtf8() + ": not a readable glTF file (cut short or damaged?): GLTF: JSON parse error"), r.err.constData());
         r = runCli({QStringLiteral("info"), kData + QStringLiteral("/formats/no_animation.gltf")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("no animation in no_animation.gltf"), r.err.constData());

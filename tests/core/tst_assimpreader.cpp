@@ -357,10 +357,10 @@ private slots:
         QVERIFY(!readTake(kBroken + file, take, error));
         qInfo("%s", qPrintable(error.toString()));
         QCOMPARE(error.file, kBroken + file);
-        QVERIFY2(error.message.contains(file), qPrintable(error.message));
-        // Assimp's own explanation follows the file name (an empty file is caught before Assimp).
+        QVERIFY2(error.toString().contains(file), qPrintable(error.toString()));
+        // Assimp's own explanation follows what kind of file it is not (an empty file is caught before Assimp).
         if (QFileInfo(kBroken + file).size() > 0)
-            QVERIFY2(error.message.contains(QStringLiteral(" could not be read: ")) && error.message.size() > file.size() + 30,
+            QVERIFY2(error.message.contains(QStringLiteral("not a readable ")) && error.message.size() > 50,
                      qPrintable(error.message));
     }
 
