@@ -680,6 +680,27 @@
 %1</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Exports %n clip(s) of %1 (clips marked Exclude are left out).</source>
+        <translation>
+            <numerusform>Exports %n clip of %1 (clips marked Exclude are left out).</numerusform>
+            <numerusform>Exports %n clips of %1 (clips marked Exclude are left out).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Exports the clips of every take of the project (%n take(s)).</source>
+        <translation>
+            <numerusform>Exports the clips of every take of the project (%n take).</numerusform>
+            <numerusform>Exports the clips of every take of the project (%n takes).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 %n of them not curated yet: their clips are cut where their cuts stand now, candidates included.</source>
+        <translation>
+            <numerusform>%1 %n of them is not curated yet: its clips are cut where its cuts stand now, candidates included.</numerusform>
+            <numerusform>%1 %n of them are not curated yet: their clips are cut where their cuts stand now, candidates included.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::ExportFormatDialog</name>
@@ -689,6 +710,13 @@
         <translation>
             <numerusform> frame</numerusform>
             <numerusform> frames</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>&amp;Only the %n curated take(s)</source>
+        <translation>
+            <numerusform>&amp;Only the %n curated take</numerusform>
+            <numerusform>&amp;Only the %n curated takes</numerusform>
         </translation>
     </message>
 </context>

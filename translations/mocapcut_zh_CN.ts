@@ -3596,6 +3596,28 @@ Open Anyway lets both windows save to the same file; the other window keeps the 
 %1</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Exports %n clip(s) of %1 (clips marked Exclude are left out).</source>
+        <translation>
+            <numerusform>导出 %1 的 %n 个运动片段（标为“排除”的片段不导出）。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Exports the clips of every take of the project (%n take(s)).</source>
+        <translation>
+            <numerusform>导出项目中每个运动序列的运动片段（共 %n 个运动序列）。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 %n of them not curated yet: their clips are cut where their cuts stand now, candidates included.</source>
+        <translation>
+            <numerusform>%1其中 %n 个尚未整理：按其当前的分割点（包括候选分割点）切分运动片段。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Exports clip %1 of %2 (frames %3–%4).</source>
+        <translation>导出 %2 的运动片段 %1（第 %3–%4 帧）。</translation>
+    </message>
 </context>
 <context>
     <name>mocapcut::ExportFolderDialog</name>
@@ -3648,6 +3670,16 @@ Open Anyway lets both windows save to the same file; the other window keeps the 
     <message>
         <source>Clips with a loop range (Clip ▸ Make Loop…): their last frames are eased into the frames before the first, so the file plays seamlessly on repeat. The manifest names the blend.</source>
         <translation>有循环范围的运动片段（运动片段 ▸ 制作循环…）：把最后几帧平滑过渡到第一帧之前的帧，使文件可以无缝重复播放。清单中会注明混合帧数。</translation>
+    </message>
+    <message numerus="yes">
+        <source>&amp;Only the %n curated take(s)</source>
+        <translation>
+            <numerusform>仅导出 %n 个已整理的运动序列(&amp;O)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Leave out the takes not curated yet: their cuts and labels are still proposals</source>
+        <translation>不导出尚未整理的运动序列：它们的分割点和标签仍是提议</translation>
     </message>
 </context>
 <context>

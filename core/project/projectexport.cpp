@@ -79,12 +79,14 @@ ExportResult exportDocument(const MotionDocument &doc, const QString &outDir, co
 }
 
 ExportResult exportProject(const Project &project, const QString &outDir, const ExportOptions &options,
-                           const ExportProgress &progress)
+                           const ExportProgress &progress, const std::function<bool(const MotionDocument &)> &includeTake)
 {
     std::vector<ExportSource> sources;
     std::vector<const MotionDocument *> missing;
     sources.reserve(static_cast<size_t>(project.takeCount()));
     for (const MotionDocument *doc : project.takes()) {
+        if (includeTake && !includeTake(*doc))
+            continue;
         if (doc->sourceState() == SourceState::Missing)
             missing.push_back(doc);
         else

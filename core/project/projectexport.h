@@ -3,6 +3,7 @@
 
 #include "io/clipexporter.h"
 
+#include <functional>
 #include <vector>
 
 namespace mocapcut {
@@ -19,10 +20,11 @@ ExportResult exportDocument(const MotionDocument &doc, const QString &outDir, co
  * left out and named in ExportResult::skipped (every take missing: an error, nothing written). A take opened from the feature cache and not shown is read from its
  * source when its turn comes and dropped after its clips are written: the export holds the
  * motion of one such take at a time however large the library. progress hears of every take
- * written and may stop the export (ExportResult::cancelled).
+ * written and may stop the export (ExportResult::cancelled). includeTake, when given, picks the
+ * takes to export (the editor's "curated takes only").
  */
 ExportResult exportProject(const Project &project, const QString &outDir, const ExportOptions &options = {},
-                           const ExportProgress &progress = {});
+                           const ExportProgress &progress = {}, const std::function<bool(const MotionDocument &)> &includeTake = {});
 
 /**
  * Just the clips of a selection (as findLibraryClips() gives them: take and clip index) into

@@ -4,6 +4,7 @@
 #include "document/project.h"
 #include "project/projectio.h"
 #include "io/clipexporter.h"
+#include "library/takesummary.h"
 #include "uitestutil.h"
 #include "window/documentcontroller.h"
 #include "window/exportfolderdialog.h"
@@ -17,6 +18,11 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QLineEdit>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QApplication>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
@@ -169,6 +175,54 @@ private slots:
      * Export All Takes with one take's file missing: the others are written, and one message
      * names the take left out (the status bar counts the takes exported).
      */
+    /**
+     * Export All Takes says what it exports, and with curated and other takes offers only the
+     * curated ones; ticked, the others' clips stay out.
+     */
+    void exportAllSaysWhatAndCanTakeOnlyTheCurated()
+    {
+        MainWindow w;
+        w.documents()->setInteractive(false);
+        QVERIFY(w.openPaths({sampleTakePath(), QStringLiteral(MOCAPCUT_TEST_DATA_DIR "/cmu/bvh/14_14.bvh")}));
+        Project *project = w.documents()->project();
+        MotionDocument *curated = project->take(0);
+        QVERIFY(curated->setClipLabel(0, QStringLiteral("JumpJack")).ok());
+        QVERIFY(curated->setClipLabel(1, QStringLiteral("Twist")).ok());
+        QList<int> frames;
+        for (const Cut &c : curated->cutList().cuts())
+            frames << c.frame;
+        QVERIFY(curated->confirmCuts(frames).ok());
+        QCOMPARE(curationStateOf(curated->data()), CurationState::Curated);
+
+        // The dialog as the menu opens it: the sentence and the choice, then Cancel.
+        bool seen = false;
+        QTimer::singleShot(200, this, [&] {
+            auto *dialog = qobject_cast<ExportFormatDialog *>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            const auto *subject = dialog->findChild<QLabel *>(QStringLiteral("exportSubject"));
+            const auto *only = dialog->findChild<QCheckBox *>(QStringLiteral("exportCuratedOnly"));
+            QVERIFY(subject && only);
+            QVERIFY2(subject->text().contains(QStringLiteral("2 take")) && subject->text().contains(QStringLiteral("not curated yet")),
+                     qPrintable(subject->text()));
+            QVERIFY(only->isVisible() && !only->isChecked());
+            QVERIFY2(only->text().contains(QStringLiteral("1 curated take")), qPrintable(only->text()));
+            seen = true;
+            dialog->reject();
+        });
+        QVERIFY(!w.documents()->exportProjectDialog());
+        QVERIFY(seen);
+
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("curated"));
+        QVERIFY(w.documents()->exportProject(out, true));
+        QFile manifest(QDir(out).filePath(QStringLiteral("manifest.json")));
+        QVERIFY(manifest.open(QIODevice::ReadOnly));
+        const QJsonArray clips = QJsonDocument::fromJson(manifest.readAll()).object().value(QStringLiteral("clips")).toArray();
+        QCOMPARE(clips.size(), curated->clipCount());
+        for (const QJsonValue &c : clips)
+            QCOMPARE(c.toObject().value(QStringLiteral("take")).toString(), curated->name());
+    }
+
     void exportAllLeavesOutATakeWhoseSourceIsMissing()
     {
         QTemporaryDir dir;

@@ -17,6 +17,7 @@
 #include "io/clipexporter.h"
 #include "io/projectformat.h"
 #include "io/projectwriter.h"
+#include "library/takesummary.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -768,6 +769,10 @@ bool DocumentController::exportClipsDialog()
     if (!mCurrent)
         return false;
     ExportFormatDialog format(true, mDialogParent);
+    int clips = 0;
+    for (int i = 0; i < mCurrent->clipCount(); ++i)
+        clips += mCurrent->clip(i).excluded ? 0 : 1;
+    format.setSubject(tr("Exports %n clip(s) of %1 (clips marked Exclude are left out).", nullptr, clips).arg(mCurrent->name()));
     if (format.exec() != QDialog::Accepted)
         return false;
     const QString dir = askExportFolder();
@@ -779,10 +784,20 @@ bool DocumentController::exportProjectDialog()
     if (mProject->takeCount() == 0)
         return false;
     ExportFormatDialog format(true, mDialogParent);
+    int curated = 0;
+    for (const MotionDocument *d : mProject->takes())
+        curated += curationStateOf(d->data()) == CurationState::Curated ? 1 : 0;
+    const int total = mProject->takeCount();
+    const QString all = tr("Exports the clips of every take of the project (%n take(s)).", nullptr, total);
+    format.setSubject(curated == total ? all
+                                       : tr("%1 %n of them not curated yet: their clips are cut where their cuts stand now, candidates included.",
+                                            nullptr, total - curated)
+                                             .arg(all));
+    format.offerCuratedOnly(curated, total);
     if (format.exec() != QDialog::Accepted)
         return false;
     const QString dir = askExportFolder();
-    return !dir.isEmpty() && exportProject(dir);
+    return !dir.isEmpty() && exportProject(dir, format.curatedOnly());
 }
 
 bool DocumentController::exportClipDialog(int clipIndex)
@@ -792,6 +807,8 @@ bool DocumentController::exportClipDialog(int clipIndex)
         return false;
     }
     ExportFormatDialog format(false, mDialogParent);
+    const Clip clip = mCurrent->clip(clipIndex);
+    format.setSubject(tr("Exports clip %1 of %2 (frames %3\u2013%4).").arg(clipIndex + 1).arg(mCurrent->name()).arg(clip.first).arg(clip.last));
     if (format.exec() != QDialog::Accepted)
         return false;
     const QString dir = askExportFolder();
@@ -817,7 +834,7 @@ bool DocumentController::exportClips(const QString &outDir)
     return true;
 }
 
-bool DocumentController::exportProject(const QString &outDir)
+bool DocumentController::exportProject(const QString &outDir, bool curatedOnly)
 {
     if (mProject->takeCount() == 0)
         return false;
@@ -828,14 +845,18 @@ bool DocumentController::exportProject(const QString &outDir)
     const TakeLoader::Hold hold(mLoader);
     if (!runExport(outDir, Preferences::instance().exportOptions(),
                    [&](const ExportOptions &options, const ExportProgress &progress) {
-                       return mocapcut::exportProject(*project, outDir, options, progress);
+                       return mocapcut::exportProject(*project, outDir, options, progress, curatedOnly ? [](const MotionDocument &d) {
+                           return curationStateOf(d.data()) == CurationState::Curated;
+                       } : std::function<bool(const MotionDocument &)>());
                    },
                    result))
         return false;
+    QSet<QString> takes; // the takes that gave clips (curated only: fewer than the project's)
+    for (const ExportedClip &c : result.clips)
+        takes.insert(c.take);
     //: %1 is "N clips", %2 "M takes", %3 the folder
     emit statusMessage(tr("Exported %1 of %2 to %3")
-                           .arg(tr("%n clip(s)", nullptr, int(result.clips.size())),
-                                tr("%n take(s)", nullptr, mProject->takeCount() - int(result.skipped.size())),
+                           .arg(tr("%n clip(s)", nullptr, int(result.clips.size())), tr("%n take(s)", nullptr, int(takes.size())),
                                 QDir::toNativeSeparators(outDir)));
     reportSkippedTakes(result.skipped);
     return true;

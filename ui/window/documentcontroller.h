@@ -133,7 +133,7 @@ public slots:
     bool exportProjectDialog();
     bool exportClips(const QString &outDir);
     bool exportClip(int clipIndex, const QString &outDir);
-    bool exportProject(const QString &outDir);
+    bool exportProject(const QString &outDir, bool curatedOnly = false);
     /** Exports the given clips of the project's takes, e.g. every "JumpJack" (asks for format and folder). */
     bool exportLibraryClipsDialog(const std::vector<LibraryClip> &clips);
     bool exportLibraryClips(const std::vector<LibraryClip> &clips, const QString &outDir);

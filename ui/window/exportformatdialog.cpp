@@ -64,7 +64,16 @@ ExportFormatDialog::ExportFormatDialog(bool withLayout, QWidget *parent)
     connect(mSeamBlend, &QCheckBox::toggled, mSeamBlendFrames, &QWidget::setEnabled);
     connect(mSeamBlendFrames, &QSpinBox::valueChanged, this, &ExportFormatDialog::updateBlendSuffix);
     mSeamBlendFrames->setEnabled(mSeamBlend->isChecked());
+    mSubject = new QLabel(this);
+    mSubject->setObjectName(QStringLiteral("exportSubject"));
+    mSubject->setWordWrap(true);
+    mSubject->hide();
+    mCuratedOnly = new QCheckBox(this);
+    mCuratedOnly->setObjectName(QStringLiteral("exportCuratedOnly"));
+    mCuratedOnly->hide();
     auto *layout = new QVBoxLayout(this);
+    layout->addWidget(mSubject);
+    layout->addWidget(mCuratedOnly);
     layout->addLayout(form);
     layout->addWidget(buttons);
     retranslateUi();
@@ -78,6 +87,24 @@ void ExportFormatDialog::accept()
     Preferences::instance().setExportFormat(format, oneFile);
     Preferences::instance().setExportSeamBlend(mSeamBlend->isChecked(), mSeamBlendFrames->value());
     QDialog::accept();
+}
+
+void ExportFormatDialog::setSubject(const QString &text)
+{
+    mSubject->setText(text);
+    mSubject->setVisible(!text.isEmpty());
+}
+
+void ExportFormatDialog::offerCuratedOnly(int curated, int total)
+{
+    mCurated = curated;
+    mCuratedOnly->setVisible(curated > 0 && curated < total);
+    retranslateUi();
+}
+
+bool ExportFormatDialog::curatedOnly() const
+{
+    return mCuratedOnly->isVisible() && mCuratedOnly->isChecked();
 }
 
 void ExportFormatDialog::updateLayoutEnabled()
@@ -106,6 +133,8 @@ void ExportFormatDialog::retranslateUi()
     mLayout->setItemText(0, tr("One file per clip"));
     mLayout->setItemText(1, tr("One file per take, each clip a named animation"));
     mSeamBlend->setText(tr("&Blend loop seams over"));
+    mCuratedOnly->setText(tr("&Only the %n curated take(s)", nullptr, mCurated));
+    mCuratedOnly->setToolTip(tr("Leave out the takes not curated yet: their cuts and labels are still proposals"));
     updateBlendSuffix();
     mSeamBlendNote->setText(tr("Clips with a loop range (Clip \u25b8 Make Loop\u2026): their last frames are eased into the "
                                "frames before the first, so the file plays seamlessly on repeat. The manifest names the blend."));

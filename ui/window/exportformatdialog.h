@@ -27,6 +27,15 @@ public:
     /** withLayout = false when a single clip is exported: only the format is asked. */
     explicit ExportFormatDialog(bool withLayout, QWidget *parent = nullptr);
 
+    /** What will be exported, in a sentence above the choices ("6 clips of 13_29"). */
+    void setSubject(const QString &text);
+    /**
+     * A project's export with curated and other takes: offers "only the curated takes" (their
+     * cuts are what the user decided; the others' are proposals).
+     */
+    void offerCuratedOnly(int curated, int total);
+    bool curatedOnly() const;
+
     void accept() override;
 
 protected:
@@ -43,6 +52,9 @@ private:
     QCheckBox *mSeamBlend = nullptr;
     QSpinBox *mSeamBlendFrames = nullptr;
     QLabel *mSeamBlendNote = nullptr;
+    QLabel *mSubject = nullptr;
+    QCheckBox *mCuratedOnly = nullptr;
+    int mCurated = 0;
     bool mWithLayout = true;
 };
 
