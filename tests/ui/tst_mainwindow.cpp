@@ -467,8 +467,8 @@ private slots:
         }
 
         // From 1920 wide every column of the takes is whole, a date in the last one (Edited) too
-        // (at 1600 the player's transport and the clip list leave the takes 66 px short: they scroll).
-        if (size.width() >= 1920) {
+        // From 1600 wide every column of the takes is whole, a date in the last one (Edited) too.
+        if (size.width() >= 1600) {
             QCoreApplication::processEvents();
             const int last = takes->header()->count() - 1;
             const QString date = QLocale().toString(QDate(2026, 12, 28), QLocale::ShortFormat);

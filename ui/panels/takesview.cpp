@@ -36,6 +36,9 @@ TakesView::TakesView(QWidget *parent)
     header()->setStretchLastSection(true);
     header()->setMinimumSectionSize(24);
     fitColumns(false);
+    // The sort arrow takes room beside the title of the sorted column only: that column grows
+    // when it is sorted by, instead of every column keeping room for an arrow it may never show.
+    connect(header(), &QHeaderView::sortIndicatorChanged, this, [this] { fitColumns(true); });
     connect(selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex &current) {
                 if (mSyncing || !current.isValid())
@@ -50,8 +53,8 @@ void TakesView::fitColumns(bool growOnly)
     const QFontMetrics fm(font());
     auto fit = [&](int column, const QString &sample) {
         const QString title = mModel->headerData(column, Qt::Horizontal).toString();
-        // Room for the sort arrow beside the title.
-        const int wanted = std::max(fm.horizontalAdvance(sample), fm.horizontalAdvance(title) + fm.height()) + 2 * fm.averageCharWidth();
+        const int arrow = column == header()->sortIndicatorSection() ? fm.height() : 0; // beside the sorted column's title
+        const int wanted = std::max(fm.horizontalAdvance(sample), fm.horizontalAdvance(title) + arrow) + 2 * fm.averageCharWidth();
         header()->resizeSection(column, growOnly ? std::max(wanted, header()->sectionSize(column)) : wanted);
     };
     fit(TakeListModel::NameColumn, QStringLiteral("take-00000 *"));

@@ -76,7 +76,7 @@ TransportBar::TransportBar(PlaybackController *controller, QWidget *parent)
     addButton(mToEnd);
     layout->addSpacing(6);
     addButton(mLoop);
-    layout->addSpacing(12);
+    layout->addSpacing(8);
 
     mFrameLabel = new QLabel(this);
     layout->addWidget(mFrameLabel);
@@ -85,12 +85,13 @@ TransportBar::TransportBar(PlaybackController *controller, QWidget *parent)
     mFrame->setKeyboardTracking(false);
     mFrame->setAlignment(Qt::AlignRight);
     mFrame->setButtonSymbols(QAbstractSpinBox::NoButtons);
-    mFrame->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0000000")) + 12);
+    // Six digits: an hour at 240 fps is 864,000 frames.
+    mFrame->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("000000")) + 12);
     connect(mFrame, &QSpinBox::valueChanged, controller, &PlaybackController::setFrame);
     layout->addWidget(mFrame);
     mFrameTotal = new QLabel(this);
     layout->addWidget(mFrameTotal);
-    layout->addSpacing(12);
+    layout->addSpacing(8);
     mTime = new QLabel(this);
     mTime->setObjectName(QStringLiteral("transportTime"));
     QFont mono = mTime->font();
@@ -106,7 +107,7 @@ TransportBar::TransportBar(PlaybackController *controller, QWidget *parent)
     mFrameTotal->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
     layout->addWidget(mTime);
     layout->addStretch(1);
-    layout->addSpacing(12);
+    layout->addSpacing(8);
     mSpeedLabel = new QLabel(this);
     layout->addWidget(mSpeedLabel);
     mSpeed = new QDoubleSpinBox(this);
