@@ -103,7 +103,7 @@ set_tests_properties(check_layers PROPERTIES LABELS core TIMEOUT 60)
 if(TARGET mocapcut-cli AND EXISTS /usr/bin/python3)
   add_test(NAME libraryref_matches_cli
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/libraryref/matches_cli.py)
-  set_tests_properties(libraryref_matches_cli PROPERTIES LABELS core TIMEOUT 120
+  set_tests_properties(libraryref_matches_cli PROPERTIES LABELS core TIMEOUT 120 SKIP_RETURN_CODE 77
                        ENVIRONMENT "MOCAPCUT_CLI=$<TARGET_FILE:mocapcut-cli>;MOCAPCUT_DATA=${PROJECT_SOURCE_DIR}/tests/data")
 endif()
 

@@ -1227,10 +1227,6 @@ Try &apos;%1 --help&apos; for more information.
         <translation>--top 必须是正数，而不是“%1”</translation>
     </message>
     <message>
-        <source>there is no take &apos;%1&apos;</source>
-        <translation>没有运动序列“%1”</translation>
-    </message>
-    <message>
         <source>rank  distance  take  frames  clip</source>
         <translation>排名  距离      运动序列  帧范围  运动片段</translation>
     </message>
@@ -1924,10 +1920,6 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <translation>export 的输出文件夹需用选项给出：--out %1</translation>
     </message>
     <message>
-        <source>%1 is %2, not a project: the project file (.mocapcut) comes first, as in project %3 PROJECT TAKE…</source>
-        <translation>%1 是%2，不是项目：项目文件（.mocapcut）要写在前面，如 project %3 PROJECT TAKE…</translation>
-    </message>
-    <message>
         <source>a folder</source>
         <translation>文件夹</translation>
     </message>
@@ -1947,6 +1939,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>&lt;command&gt; [options]</source>
         <comment>the usage line after the program&apos;s name, as Qt&apos;s own &quot;[options]&quot;</comment>
         <translation>&lt;命令&gt; [选项]</translation>
+    </message>
+    <message>
+        <source>%1 is %2, not a project: the project file (.mocapcut) comes first, as in %3</source>
+        <translation>%1 是%2，不是项目：项目文件（.mocapcut）要写在前面，如 %3</translation>
     </message>
 </context>
 <context>
@@ -2241,6 +2237,10 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
         <source>learned from this project at %1 s: the movement changes here (the cut saves %2× the change points&apos; penalty); the clip it starts is unlike the curated takes&apos; exercises, so it has no label</source>
         <translation>于 %1 秒从本项目学习：运动在此发生变化（此分割点节省了变化点惩罚的 %2 倍）；由此开始的运动片段与已整理运动序列中的练习都不相像，因此没有标签</translation>
     </message>
+    <message>
+        <source>learned from this project at %1 s; the clip it starts is unlike the curated takes&apos; exercises, so it has no label</source>
+        <translation>于 %1 秒从本项目学习；由此开始的运动片段与已整理运动序列中的练习都不相像，因此没有标签</translation>
+    </message>
 </context>
 <context>
     <name>DetectorChooser</name>
@@ -2380,6 +2380,14 @@ stats PROJECT [--json]：提议在已整理运动序列上的表现：保留、�
     <message>
         <source>FBX 7.4 binary (.fbx)</source>
         <translation>FBX 7.4 二进制 (.fbx)</translation>
+    </message>
+</context>
+<context>
+    <name>ExportFormats</name>
+    <message>
+        <source>%1 (or %2)</source>
+        <comment>a format&apos;s id and its other name</comment>
+        <translation>%1（或 %2）</translation>
     </message>
 </context>
 <context>
@@ -4759,6 +4767,10 @@ Take ▸ Locate Source File… points the take at the file where it is now; its 
         <translation>
             <numerusform>新增运动序列的自动检测器：正在 %n 个已整理的运动序列上比较各检测器…</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Automatic detector for added takes: not compared yet on the curated takes as they are now.</source>
+        <translation>新增运动序列的自动检测器：尚未在当前已整理的运动序列上比较。</translation>
     </message>
 </context>
 <context>

@@ -95,7 +95,9 @@ public:
 
     int run(const QCommandLineParser &parser, const CliContext &context) const override
     {
-        if (context.files.size() == 2 && !parser.isSet(QStringLiteral("out")) && !QFileInfo(context.files[1]).isFile())
+        const QString second = context.files.size() == 2 ? QFileInfo(context.files[1]).suffix().toLower() : QString();
+        if (context.files.size() == 2 && !parser.isSet(QStringLiteral("out")) && !QFileInfo(context.files[1]).isFile()
+            && !TakeFormat::forSuffix(second) && second != QLatin1String("mocapcut"))
             // A newcomer's guess: the output folder as the second argument.
             return usageError(QCoreApplication::translate("Cli", "export takes the output folder as an option: --out %1").arg(context.files[1]));
         if (context.files.size() != 1)

@@ -75,11 +75,11 @@ bool withFeatures(CachedProject &cache, const Project &project, MotionDocument &
     TakeData data = d.data();
     data.features = std::move(cached.features);
     d.adopt(std::move(data));
-    if (samples && cached.labelSamples && !cached.labelSamples->hasSplitPoints) {
-        // A cache written before split points were kept: compute them from its features.
+    if (samples && cached.labelSamples
+        && (!cached.labelSamples->hasSplitPoints || cached.labelSamples->changePointRatios.size() != cached.labelSamples->changePoints.size())) {
+        // A cache written before split points or the change points' ratios were kept: computed from its features.
         auto s = std::make_shared<LabelSamples>(*cached.labelSamples);
-        s->splitPoints = LabelLibrary::changePoints(*d.features(), LabelLibrary::kSplitPenaltyRatio);
-        s->hasSplitPoints = true;
+        LabelLibrary::completeFromFeatures(*d.features(), *s);
         cached.labelSamples = std::move(s);
     }
     if (samples)
@@ -362,19 +362,24 @@ public:
         const QString action = context.files[0];
         QString path = QFileInfo(context.files[1]).absoluteFilePath();
         const QStringList rest = context.files.mid(2);
-        // A newcomer's mistake: the take (or its folder) first, the project after it.
+        // A project named without its suffix (project new lib, project add lib …) is lib.mocapcut,
+        // the name the editor's project dialogs list; so is one named after a folder beside it
+        // (project new takes, with takes/ holding the takes).
         const QFileInfo given(context.files[1]);
         const QString suffix = given.suffix().toLower();
-        if ((given.isDir() && suffix != QLatin1String("mocapcut")) || TakeFormat::forSuffix(suffix) || suffix == QLatin1String("asf"))
-            return usageError(QCoreApplication::translate("Cli", "%1 is %2, not a project: the project file (.mocapcut) comes first, as in "
-                                                                 "project %3 PROJECT TAKE\u2026")
+        if (suffix.isEmpty()
+            && (!given.exists() || (given.isDir() && (action == QLatin1String("new") || QFileInfo::exists(path + QStringLiteral(".mocapcut")))))) {
+            path += QStringLiteral(".mocapcut");
+        } else if ((given.isDir() && suffix != QLatin1String("mocapcut")) || TakeFormat::forSuffix(suffix) || suffix == QLatin1String("asf")) {
+            // A newcomer's mistake: the take (or its folder) first, the project after it.
+            const QString example = action == QLatin1String("add")            ? QStringLiteral("project add PROJECT TAKE\u2026")
+                                    : action == QLatin1String("import-truth") ? QStringLiteral("project import-truth PROJECT --gt-dir DIR")
+                                                                              : QStringLiteral("project %1 PROJECT").arg(action);
+            return usageError(QCoreApplication::translate("Cli", "%1 is %2, not a project: the project file (.mocapcut) comes first, as in %3")
                                   .arg(context.files[1],
                                        given.isDir() ? QCoreApplication::translate("Cli", "a folder") : QCoreApplication::translate("Cli", "a take"),
-                                       action == QLatin1String("add") ? action : QStringLiteral("add")));
-        // A project named without its suffix (project new lib, project add lib …) is lib.mocapcut,
-        // the name the editor's project dialogs list.
-        if (given.suffix().isEmpty() && !given.exists())
-            path += QStringLiteral(".mocapcut");
+                                       example));
+        }
         // The actions that write the project or its cache wait for no editor to have it open.
         ProjectLock lock(path);
         const QStringList writers{QStringLiteral("new"), QStringLiteral("add"), QStringLiteral("detect"), QStringLiteral("import-truth"), QStringLiteral("cache")};

@@ -67,8 +67,12 @@ public:
         int queryTake = 0;
         if (parser.isSet(QStringLiteral("take"))) {
             queryTake = findTake(lib, parser.value(QStringLiteral("take")));
-            if (queryTake < 0)
-                return usageError(QCoreApplication::translate("Cli", "there is no take '%1'").arg(parser.value(QStringLiteral("take"))));
+            if (queryTake < 0) { // as loop: the project decides, not the command line (exit 2)
+                writeErr(QCoreApplication::translate("Cli", "%1: the project has no take '%2'").arg(context.files.join(QStringLiteral(", ")),
+                                                                                                  parser.value(QStringLiteral("take")))
+                         + QLatin1Char('\n'));
+                return ExitBadInput;
+            }
         }
         SimilarityLibrary &library = lib.library;
         QElapsedTimer timer;

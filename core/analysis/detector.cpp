@@ -163,7 +163,12 @@ QString describeLibraryCandidate(const Candidate &c, double frameTime)
                                                        "exercises do; the clip it starts matches its label with confidence %2 %")
             .arg(c.frame * frameTime, 0, 'f', 2)
             .arg(std::lround(c.score * 100.0f));
-    // The clip after it is unlike the curated exercises: the cut rests on the change point alone.
+    // The clip after it is unlike the curated exercises: the cut rests on the change point alone,
+    // or, with no change point under it (an older cache, a split), on nothing the tooltip can give.
+    if (!(c.ratio > 0.0f))
+        return QCoreApplication::translate("Detector", "learned from this project at %1 s; the clip it starts is unlike the curated takes' "
+                                                       "exercises, so it has no label")
+            .arg(c.frame * frameTime, 0, 'f', 2);
     return QCoreApplication::translate("Detector", "learned from this project at %1 s: the movement changes here (the cut saves %2\u00d7 "
                                                    "the change points' penalty); the clip it starts is unlike the curated takes' exercises, so it has no label")
         .arg(c.frame * frameTime, 0, 'f', 2)

@@ -38,7 +38,9 @@ QString exportFormatIds()
 {
     QStringList ids;
     for (const ExportFormatInfo &info : exportFormats())
-        ids << (info.format == ExportFormat::Glb ? info.id + QStringLiteral(" (or gltf)") : info.id); // see exportFormatById()
+        ids << (info.format == ExportFormat::Glb // see exportFormatById()
+                    ? QCoreApplication::translate("ExportFormats", "%1 (or %2)", "a format's id and its other name").arg(info.id, QStringLiteral("gltf"))
+                    : info.id);
     return ids.join(QLatin1String(", "));
 }
 

@@ -76,19 +76,22 @@ public:
      * "source frameCount" (an item of a list by its number from 1, a field by its key in the
      * file). Empty for the take itself.
      */
-    QString inWords() const
+    QString inWords(bool innermost = true) const
     {
         if (!mParent)
             return QString();
         // "proposed cut 2", not "proposal proposed cut 2".
         const bool saysParent = mIndex >= 0 && mParent->mIndex < 0 && mParent->mKey && qstrcmp(mParent->mKey, "proposal") == 0;
         const Where *parent = saysParent ? mParent->mParent : mParent;
-        const QString above = parent ? parent->inWords() : QString();
-        // A field keeps its key (what the user finds in the file), marked as one in a translation.
+        const QString above = parent ? parent->inWords(false) : QString();
+        // A field keeps its key (what the user finds in the file); the last one is marked as a
+        // field in a translation ("第 1 个分割点 frame 字段").
+        const QString key = QLatin1String(mKey);
         const QString self = mIndex >= 0 ? itemInWords(mParent->mKey, mKey, mIndex)
-                                         : QCoreApplication::translate("ProjectReader", "%1", "a field of the project file by its key, as in "
+                             : innermost ? QCoreApplication::translate("ProjectReader", "%1", "a field of the project file by its key, as in "
                                                                                               "\"cut 2 frame\"")
-                                               .arg(QLatin1String(mKey));
+                                               .arg(key)
+                                         : key;
         return above.isEmpty() ? self : above + QLatin1Char(' ') + self;
     }
 

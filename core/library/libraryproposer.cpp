@@ -403,6 +403,9 @@ void LibraryProposer::refreshChoice()
 {
     if (!hasLibrary() || isChoiceCurrent())
         return;
+    if (!mCancelledKeys.empty() && mCancelledKeys == curatedKeys())
+        return; // the user stopped it: not again before the curation changes
+    mCancelledKeys.clear();
     mChoiceWanted = true;
     if (!mJob)
         startJob(); // else when the running work has finished
@@ -512,6 +515,7 @@ void LibraryProposer::jobFinished()
         mUserCancelled = false;
         mQueue.clear();
         mChoiceWanted = false;
+        mCancelledKeys = job->keys;
         emit message(tr("Learning from this project was cancelled; the takes keep the proposals they had."));
         setBusy(false);
         updateBusy();

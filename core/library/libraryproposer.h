@@ -164,6 +164,8 @@ private:
     std::map<const MotionDocument *, Directions> mDirections;
     bool mAutomatic = true;
     bool mChoiceWanted = false; ///< refreshChoice() asked for a choice no added take needed yet
+    /** What was curated when the user cancelled the learning: refreshChoice() waits for a change. */
+    std::vector<CuratedKey> mCancelledKeys;
     bool mUserCancelled = false;
     bool mBusy = false;
     int mProgressDone = 0;

@@ -200,6 +200,24 @@ std::vector<int> LabelLibrary::changePoints(const FeatureSignal &take, double pe
     return framesOf(changePointsAt(take, {penaltyRatio}).front());
 }
 
+void LabelLibrary::completeFromFeatures(const FeatureSignal &take, LabelSamples &samples)
+{
+    const bool ratios = samples.changePointRatios.size() == samples.changePoints.size();
+    if (samples.hasSplitPoints && ratios)
+        return;
+    const std::vector<CandidateList> points = changePointsAt(take, {1.0, kSplitPenaltyRatio});
+    if (!ratios) {
+        samples.changePoints = framesOf(points[0]);
+        samples.changePointRatios.clear();
+        for (const Candidate &c : points[0])
+            samples.changePointRatios.push_back(c.ratio);
+    }
+    if (!samples.hasSplitPoints) {
+        samples.splitPoints = framesOf(points[1]);
+        samples.hasSplitPoints = true;
+    }
+}
+
 LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vector<float> &directions, const std::vector<float> &boneLengths)
 {
     LabelSamples out;

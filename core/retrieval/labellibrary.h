@@ -166,6 +166,13 @@ public:
     static LabelSamples samplesOf(const FeatureSignal &take, const std::vector<float> &directions,
                                   const std::vector<float> &boneLengths = {});
 
+    /**
+     * Fills in what samples from an older feature cache lack, from the take's features: the
+     * split points, and the change points' ratios (the change points themselves are the
+     * cache's, computed from the same features).
+     */
+    static void completeFromFeatures(const FeatureSignal &take, LabelSamples &samples);
+
     /** The change-point cuts, frames; penaltyRatio scales the shipped penalty. */
     static std::vector<int> changePoints(const FeatureSignal &take, double penaltyRatio = 1.0);
 

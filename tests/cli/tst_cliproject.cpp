@@ -264,9 +264,16 @@ private slots:
         CliRun r = runCli({"project", "add", take, tmp.filePath(QStringLiteral("lib"))});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("13_29.bvh is a take, not a project: the project file (.mocapcut) comes first"), r.err.constData());
-        r = runCli({"project", "stats", dataPath(QStringLiteral("cmu/bvh"))});
+        QVERIFY2(r.err.contains("as in project add PROJECT TAKE"), r.err.constData());
+        r = runCli({"project", "import-truth", dataPath(QStringLiteral("groundtruth")), p});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains("is a folder, not a project"), r.err.constData());
+        QVERIFY2(r.err.contains("is a folder, not a project") && r.err.contains("as in project import-truth PROJECT --gt-dir DIR"),
+                 r.err.constData());
+        // A project named after a folder beside it is NAME.mocapcut, not a mistake.
+        QVERIFY(QDir(tmp.path()).mkdir(QStringLiteral("takes")));
+        QCOMPARE(runCli({"project", "new", tmp.filePath(QStringLiteral("takes"))}).exitCode, 0);
+        QVERIFY(QFileInfo(tmp.filePath(QStringLiteral("takes.mocapcut"))).isFile());
+        QCOMPARE(runCli({"project", "show", tmp.filePath(QStringLiteral("takes"))}).exitCode, 0);
         QCOMPARE(runCli({"project", "add", tmp.filePath(QStringLiteral("lib")), take, "--no-detect"}).exitCode, 0);
         // A mistyped folder does not exist (it is no "unknown file type").
         r = runCli({"detect", tmp.filePath(QStringLiteral("takes_2026/"))});
@@ -276,6 +283,9 @@ private slots:
         r = runCli({"export", take, tmp.filePath(QStringLiteral("clips"))});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("--out " + tmp.filePath(QStringLiteral("clips")).toUtf8()), r.err.constData());
+        r = runCli({"export", take, tmp.filePath(QStringLiteral("nosuch.bvh"))}); // a second take, not a folder
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(!r.err.contains("--out"), r.err.constData());
         r = runCli({"project", "add", p, "--gt-dir", tmp.path()});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("--gt-dir is for project import-truth"), r.err.constData());

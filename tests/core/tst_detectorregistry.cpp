@@ -163,6 +163,8 @@ private slots:
         QVERIFY2(why.contains(QStringLiteral("saves 2.50\u00d7")) && why.contains(QStringLiteral("no label")), qPrintable(why));
         library.ratio = 0.0f; // a split or recognition cut: no change point under it
         QCOMPARE(candidateConfidence(library), 0.0);
+        const QString bare = describeCandidate(library, 1.0 / 120.0);
+        QVERIFY2(bare.contains(QStringLiteral("no label")) && !bare.contains(QStringLiteral("saves")), qPrintable(bare));
     }
 };
 

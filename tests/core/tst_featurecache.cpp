@@ -157,7 +157,14 @@ private slots:
             QVERIFY(!o.labelSamples->hasSplitPoints);
             QVERIFY(o.labelSamples->splitPoints.empty());
             QCOMPARE(o.labelSamples->changePoints, ls.changePoints);
-            QVERIFY(o.labelSamples->changePointRatios.empty()); // the library's cuts then carry no ratio
+            QVERIFY(o.labelSamples->changePointRatios.empty());
+            // What the cache lacks comes from the take's features, as when it is written now.
+            LabelSamples completed = *o.labelSamples;
+            LabelLibrary::completeFromFeatures(*t.features, completed);
+            QCOMPARE(completed.changePoints, ls.changePoints);
+            QCOMPARE(completed.changePointRatios, ls.changePointRatios);
+            QCOMPARE(completed.splitPoints, ls.splitPoints);
+            QVERIFY(completed.hasSplitPoints);
             QVERIFY(o.labelSamples->boneLengths.empty()); // the performer is not known
         }
         // Another source or another bone map: the same file is not theirs.

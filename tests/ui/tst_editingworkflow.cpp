@@ -273,10 +273,25 @@ private slots:
             QVERIFY(w.close());
             QVERIFY(!asked);
         }
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(w.openPaths({sampleTakePath()}));
+            QVERIFY(w.documents()->currentDocument()->insertCut(1234).ok());
+            QVERIFY(w.documents()->hasWorkToLose());
+        }
+        // An edit that leaves no undo entry (the file located elsewhere keeps the cuts, clears
+        // the stack) is still work.
+        QTemporaryDir dir;
+        const QString copy = dir.filePath(QStringLiteral("moved.bvh"));
+        QVERIFY(QFile::copy(sampleTakePath(), copy));
         MainWindow w;
         w.show();
         QVERIFY(w.openPaths({sampleTakePath()}));
-        QVERIFY(w.documents()->currentDocument()->insertCut(1234).ok());
+        MotionDocument *doc = w.documents()->currentDocument();
+        QVERIFY(doc->insertCut(1234).ok());
+        QVERIFY(doc->relocate(copy));
+        QCOMPARE(doc->undoStack()->count(), 0);
         QVERIFY(w.documents()->hasWorkToLose());
     }
 

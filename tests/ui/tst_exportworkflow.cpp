@@ -172,10 +172,6 @@ private slots:
     }
 
     /**
-     * Export All Takes with one take's file missing: the others are written, and one message
-     * names the take left out (the status bar counts the takes exported).
-     */
-    /**
      * Export All Takes says what it exports, and with curated and other takes offers only the
      * curated ones; ticked, the others' clips stay out.
      */
@@ -223,6 +219,10 @@ private slots:
             QCOMPARE(c.toObject().value(QStringLiteral("take")).toString(), curated->name());
     }
 
+    /**
+     * Export All Takes with one take's file missing: the others are written, and one message
+     * names the take left out (the status bar counts the takes exported).
+     */
     void exportAllLeavesOutATakeWhoseSourceIsMissing()
     {
         QTemporaryDir dir;

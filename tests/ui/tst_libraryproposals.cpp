@@ -218,13 +218,9 @@ private slots:
     }
 
     /**
-     * The status bar says when a take's labels come only from other people's takes (across
-     * performers the library recognises poorly, whatever the confidence): 14_14 against subject
-     * 13's 13_29 does, 13_30 does not.
-     */
-    /**
-     * Labels learned only from other performers' takes are said to need checking: in the status
-     * bar when proposed, and in the Clips panel's bar for as long as they wait, also after the
+     * Labels learned only from other people's takes are said to need checking (across performers
+     * the library recognises poorly, whatever the confidence; 14_14 against subject 13's 13_29,
+     * not 13_30): in the status bar when proposed, and in the Clips panel's bar for as long as they wait, also after the
      * project is saved and opened again (the proposal record keeps it); undo takes it back.
      */
     void labelsFromAnotherPerformerAreSaidToNeedChecking()

@@ -17,6 +17,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QStyledItemDelegate>
+#include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
 
@@ -99,6 +100,35 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle() && proposer.isChoiceCurrent() && proposer.choice()->heldOutTakes == 3, 120000);
         QTRY_COMPARE(choice->text(), QStringLiteral("Automatic detector for added takes: ") + proposer.choice()->explanation());
         QVERIFY2(choice->text().contains(QStringLiteral("on 3 curated take")), qPrintable(choice->text()));
+    }
+
+    /** The comparison the view starts, cancelled by the user, is not started again by the view's own refresh. */
+    void aCancelledComparisonStaysCancelled()
+    {
+        Project project;
+        LibraryProposer proposer(&project);
+        proposer.setDebounceInterval(50);
+        QVERIFY(curate(addTake(project, "13_29"), "13_29"));
+        QVERIFY(curate(addTake(project, "14_14"), "14_14"));
+        QVERIFY(curate(addTake(project, "13_30"), "13_30"));
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), 120000);
+        ProposalStatsDialog dialog(&project);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        dialog.setProposer(&proposer); // starts the comparison
+        if (!proposer.isBusy())
+            QSKIP("the comparison finished before it could be cancelled");
+        QSignalSpy busy(&proposer, &LibraryProposer::busyChanged);
+        proposer.cancel();
+        QTRY_VERIFY_WITH_TIMEOUT(proposer.isIdle(), 120000);
+        if (proposer.isChoiceCurrent())
+            QSKIP("the comparison finished before it could be cancelled");
+        QTest::qWait(600); // several of the view's refreshes
+        QVERIFY(proposer.isIdle());
+        QVERIFY(!proposer.isChoiceCurrent());
+        QCOMPARE(busy.count(), 1); // off once, never on again
+        auto *choice = dialog.findChild<QLabel *>(QStringLiteral("proposalStatsChoice"));
+        QVERIFY2(choice->text().contains(QStringLiteral("not compared yet")), qPrintable(choice->text()));
     }
 
     void showsTheProjectsNumbers()

@@ -139,7 +139,6 @@ private slots:
         QVERIFY(!similar->isHidden());
     }
 
-    /** In the default layout at 1600×1000 the results list shows several rows. */
     /**
      * In English and in Chinese no two entries of a menu (the menu bar's titles included) share
      * an Alt letter: a shared one only selects, and the second entry is never reached by it.
@@ -176,6 +175,7 @@ private slots:
         QVERIFY(tm.setLanguage(QStringLiteral("en")));
     }
 
+    /** In the default layout at 1600×1000 the results list shows several rows. */
     void similarityResultsHaveRoom()
     {
         MainWindow w;

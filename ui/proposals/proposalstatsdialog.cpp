@@ -178,14 +178,17 @@ void ProposalStatsDialog::refresh()
     // is made again (in the background) rather than shown.
     const bool library = mProposer && mProposer->hasLibrary();
     const std::optional<DetectorChoice> choice = library ? mProposer->choice() : std::nullopt;
-    if (library && !mProposer->isChoiceCurrent()) {
+    const bool current = library && mProposer->isChoiceCurrent(); // measures every take: once per refresh
+    if (library && !current) {
         mProposer->refreshChoice();
-        mChoice->setText(tr("Automatic detector for added takes: comparing the detectors on the %n curated take(s)\u2026", nullptr,
-                            mProposer->curatedTakeCount()));
+        mChoice->setText(mProposer->isBusy()
+                             ? tr("Automatic detector for added takes: comparing the detectors on the %n curated take(s)\u2026", nullptr,
+                                  mProposer->curatedTakeCount())
+                             : tr("Automatic detector for added takes: not compared yet on the curated takes as they are now."));
     } else if (choice) {
         mChoice->setText(tr("Automatic detector for added takes: %1").arg(choice->explanation()));
     }
-    mChoice->setVisible(library && (choice || !mProposer->isChoiceCurrent()));
+    mChoice->setVisible(library && (choice || !current));
     QString note = tr("Kept: a proposed cut within 0.5 s of a curated cut (nearest first, one to one); moved: kept but more "
                       "than 0.1 s away; edits = deleted + inserted + moved; by hand = the curated cuts. A proposed label is "
                       "accepted when the curated clip holding most of its frames has that label.");

@@ -264,12 +264,13 @@ bool DocumentController::hasWorkToLose() const
 {
     if (!mProject->isModified())
         return false;
-    // Takes only looked at in an untitled project (opened, played, no edit on any undo stack)
-    // open again as they are: quitting then asks nothing.
+    // Takes only looked at in an untitled project (opened, played, no edit) open again as they
+    // are: quitting then asks nothing. A take changed without an undo entry (recovered after a
+    // crash, its file located elsewhere) is modified, and is work.
     if (!mProject->path().isEmpty())
         return true;
     for (const MotionDocument *d : mProject->takes())
-        if (d->undoStack()->count() > 0)
+        if (d->isModified() || d->undoStack()->count() > 0)
             return true;
     return false;
 }
@@ -851,12 +852,13 @@ bool DocumentController::exportProject(const QString &outDir, bool curatedOnly)
                    },
                    result))
         return false;
-    QSet<QString> takes; // the takes that gave clips (curated only: fewer than the project's)
-    for (const ExportedClip &c : result.clips)
-        takes.insert(c.take);
+    int takes = 0; // the takes exported: every one, or the curated ones, but those skipped
+    for (const MotionDocument *d : mProject->takes())
+        takes += !curatedOnly || curationStateOf(d->data()) == CurationState::Curated ? 1 : 0;
+    takes -= int(result.skipped.size());
     //: %1 is "N clips", %2 "M takes", %3 the folder
     emit statusMessage(tr("Exported %1 of %2 to %3")
-                           .arg(tr("%n clip(s)", nullptr, int(result.clips.size())), tr("%n take(s)", nullptr, int(takes.size())),
+                           .arg(tr("%n clip(s)", nullptr, int(result.clips.size())), tr("%n take(s)", nullptr, takes),
                                 QDir::toNativeSeparators(outDir)));
     reportSkippedTakes(result.skipped);
     return true;

@@ -21,6 +21,12 @@ import sys
 import tempfile
 from contextlib import redirect_stdout
 
+try:
+    import numpy  # noqa: F401  (the reference is numpy)
+except ImportError:
+    print('skipped: no numpy for this python (apt-get install python3-numpy)')
+    sys.exit(77)   # CTest's SKIP_RETURN_CODE
+
 CACHE = tempfile.mkdtemp(prefix='mocapcut-libraryref-')
 os.environ['MOCAPCUT_CACHE'] = CACHE   # before mocaplib reads it
 
