@@ -33,15 +33,6 @@ struct Setting {
     QJsonObject values; ///< the setting's numbers, for --json (the label is translated)
 };
 
-std::vector<int> frames(const CandidateList &candidates)
-{
-    std::vector<int> out;
-    out.reserve(candidates.size());
-    for (const Candidate &c : candidates)
-        out.push_back(c.frame);
-    return out;
-}
-
 /** The detector's sensitivity: the requested value first, then the grid nearest first. */
 std::vector<Setting> sensitivitySettings(const Detector *detector, DetectionParams params)
 {
@@ -55,7 +46,7 @@ std::vector<Setting> sensitivitySettings(const Detector *detector, DetectionPara
         DetectionParams p = params;
         p.param = v;
         out.push_back({QCoreApplication::translate("Cli", "param %1").arg(v, 0, 'f', 2),
-                       [detector, p](const FeatureSignal &f) { return frames(detector->detect(f, p).candidates); },
+                       [detector, p](const FeatureSignal &f) { return candidateFrames(detector->detect(f, p).candidates); },
                        QJsonObject{{QStringLiteral("param"), v}}});
     }
     return out;
@@ -96,7 +87,7 @@ std::vector<Setting> changePointSettings(const DetectionParams &params)
                            .arg(s.windowScales)
                            .arg(s.minSegmentSeconds, 0, 'f', 1)
                            .arg(s.penaltySeconds, 0, 'f', 2),
-                       [s](const FeatureSignal &f) { return frames(ChangePointDetector::detectCuts(f, s)); },
+                       [s](const FeatureSignal &f) { return candidateFrames(ChangePointDetector::detectCuts(f, s)); },
                        QJsonObject{{QStringLiteral("speedSeconds"), s.velocitySeconds},
                                    {QStringLiteral("windowSeconds"), s.windowSeconds},
                                    {QStringLiteral("windowScales"), s.windowScales},

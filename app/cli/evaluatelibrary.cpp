@@ -168,9 +168,7 @@ int runLibraryCrossValidation(const std::vector<LibraryFoldTake> &takes, double 
             }
         }
         Scores cp;
-        std::vector<int> cpCuts;
-        for (const Candidate &c : ChangePointDetector::detectCuts(*t.features, ChangePointSettings()))
-            cpCuts.push_back(c.frame);
+        const std::vector<int> cpCuts = candidateFrames(ChangePointDetector::detectCuts(*t.features, ChangePointSettings()));
         scoreCuts(t.truth, cpCuts, dragTol, cp);
         pooledLibrary += lib;
         pooledChangePoint += cp;

@@ -33,4 +33,14 @@ struct Candidate {
 
 using CandidateList = std::vector<Candidate>;
 
+/** The candidates' frames, in their order. */
+inline std::vector<int> candidateFrames(const CandidateList &candidates)
+{
+    std::vector<int> frames;
+    frames.reserve(candidates.size());
+    for (const Candidate &c : candidates)
+        frames.push_back(c.frame);
+    return frames;
+}
+
 } // namespace mocapcut

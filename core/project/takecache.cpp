@@ -181,30 +181,16 @@ bool framesFromBytes(const QByteArray &bytes, const FeatureCacheHeader &h, std::
     return true;
 }
 
-bool boneLengthsFromBytes(const QByteArray &bytes, std::vector<float> &lengths, QString *why)
+/** count finite, non-negative floats (bone lengths, change-point ratios); what names them in why. */
+bool nonNegativeFromBytes(const QByteArray &bytes, size_t count, const char *what, std::vector<float> &out, QString *why)
 {
-    if (!featurecache::unpack(bytes, lengths) || lengths.size() != static_cast<size_t>(kFeatureBoneCount)) {
-        *why = QStringLiteral("inconsistent bone lengths");
+    if (!featurecache::unpack(bytes, out) || out.size() != count) {
+        *why = QStringLiteral("inconsistent %1").arg(QLatin1String(what));
         return false;
     }
-    for (float v : lengths)
+    for (float v : out)
         if (!(std::isfinite(v) && v >= 0.0f)) {
-            *why = QStringLiteral("bone length out of range");
-            return false;
-        }
-    return true;
-}
-
-/** One finite, non-negative ratio per change point. */
-bool ratiosFromBytes(const QByteArray &bytes, size_t changePoints, std::vector<float> &ratios, QString *why)
-{
-    if (!featurecache::unpack(bytes, ratios) || ratios.size() != changePoints) {
-        *why = QStringLiteral("inconsistent change-point ratios");
-        return false;
-    }
-    for (float v : ratios)
-        if (!(std::isfinite(v) && v >= 0.0f)) {
-            *why = QStringLiteral("change-point ratio out of range");
+            *why = QStringLiteral("%1 out of range").arg(QLatin1String(what));
             return false;
         }
     return true;
@@ -260,7 +246,7 @@ bool readFrom(FeatureCacheReader &reader, const QByteArray &sha256, const QByteA
             return false;
         }
         if (reader.hasSection(cachesection::kBoneLengths)) {
-            if (!reader.section(cachesection::kBoneLengths, bytes, &reason) || !boneLengthsFromBytes(bytes, l->boneLengths, &reason)) {
+            if (!reader.section(cachesection::kBoneLengths, bytes, &reason) || !nonNegativeFromBytes(bytes, size_t(kFeatureBoneCount), "bone lengths", l->boneLengths, &reason)) {
                 if (why)
                     *why = reason;
                 return false;
@@ -268,7 +254,7 @@ bool readFrom(FeatureCacheReader &reader, const QByteArray &sha256, const QByteA
         }
         if (reader.hasSection(cachesection::kChangePointRatios)) {
             if (!reader.section(cachesection::kChangePointRatios, bytes, &reason)
-                || !ratiosFromBytes(bytes, l->changePoints.size(), l->changePointRatios, &reason)) {
+                || !nonNegativeFromBytes(bytes, l->changePoints.size(), "change-point ratios", l->changePointRatios, &reason)) {
                 if (why)
                     *why = reason;
                 return false;

@@ -184,38 +184,35 @@ std::vector<CandidateList> changePointsAt(const FeatureSignal &take, const std::
     return ChangePointDetector::detectCutsAtPenalties(take, settings, penalties);
 }
 
-std::vector<int> framesOf(const CandidateList &list)
+/** The change points (with their ratios) and, when splits, the split points of samples, from the take. */
+void setChangePoints(const FeatureSignal &take, LabelSamples &samples, bool changePoints, bool splits)
 {
-    std::vector<int> frames;
-    frames.reserve(list.size());
-    for (const Candidate &c : list)
-        frames.push_back(c.frame);
-    return frames;
+    const std::vector<CandidateList> points = changePointsAt(take, {1.0, LabelLibrary::kSplitPenaltyRatio});
+    if (changePoints) {
+        samples.changePoints = candidateFrames(points[0]);
+        samples.changePointRatios.clear();
+        samples.changePointRatios.reserve(points[0].size());
+        for (const Candidate &c : points[0])
+            samples.changePointRatios.push_back(c.ratio);
+    }
+    if (splits) {
+        samples.splitPoints = candidateFrames(points[1]);
+        samples.hasSplitPoints = true;
+    }
 }
 
 } // namespace
 
 std::vector<int> LabelLibrary::changePoints(const FeatureSignal &take, double penaltyRatio)
 {
-    return framesOf(changePointsAt(take, {penaltyRatio}).front());
+    return candidateFrames(changePointsAt(take, {penaltyRatio}).front());
 }
 
 void LabelLibrary::completeFromFeatures(const FeatureSignal &take, LabelSamples &samples)
 {
     const bool ratios = samples.changePointRatios.size() == samples.changePoints.size();
-    if (samples.hasSplitPoints && ratios)
-        return;
-    const std::vector<CandidateList> points = changePointsAt(take, {1.0, kSplitPenaltyRatio});
-    if (!ratios) {
-        samples.changePoints = framesOf(points[0]);
-        samples.changePointRatios.clear();
-        for (const Candidate &c : points[0])
-            samples.changePointRatios.push_back(c.ratio);
-    }
-    if (!samples.hasSplitPoints) {
-        samples.splitPoints = framesOf(points[1]);
-        samples.hasSplitPoints = true;
-    }
+    if (!samples.hasSplitPoints || !ratios)
+        setChangePoints(take, samples, !ratios, !samples.hasSplitPoints);
 }
 
 LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vector<float> &directions, const std::vector<float> &boneLengths)
@@ -231,12 +228,7 @@ LabelSamples LabelLibrary::samplesOf(const FeatureSignal &take, const std::vecto
     if (g.m < 1)
         return out;
     out.means = blockMeans(directions, g);
-    const std::vector<CandidateList> points = changePointsAt(take, {1.0, kSplitPenaltyRatio});
-    out.changePoints = framesOf(points[0]);
-    out.changePointRatios.reserve(points[0].size());
-    for (const Candidate &c : points[0])
-        out.changePointRatios.push_back(c.ratio);
-    out.splitPoints = framesOf(points[1]);
+    setChangePoints(take, out, true, true);
     return out;
 }
 
@@ -449,7 +441,6 @@ double performerGap(const Eigen::MatrixXf &nearest, int labels)
     return std::max(1.0, medianOf(other) / medianOf(own));
 }
 
-/** Step 4: the clips between the change points, as sample edges 0 = e0 < e1 < ... < m. */
 /**
  * Per inner clip edge (a cut, in samples of g), the ratio of the change point at that sample,
  * 0 where the cut is none (a split or recognition cut) or the samples have no ratios.
@@ -468,6 +459,7 @@ std::vector<float> ratiosOfCuts(const std::vector<int> &edges, const LabelSample
     return out;
 }
 
+/** Step 4: the clips between the change points, as sample edges 0 = e0 < e1 < ... < m. */
 std::vector<int> clipEdges(const std::vector<int> &changePoints, const Grid &g)
 {
     std::vector<int> edges{0};
